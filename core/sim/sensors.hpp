@@ -1,0 +1,51 @@
+#pragma once
+// The robot's distance and attitude sensors (paper 2.1): an ultrasonic ranger (wide cone, first echo),
+// a Sharp GP2Y0A21-type infrared ranger (narrow beam, nonlinear voltage curve) and a 3-axis gyro.
+// Each reading carries the true value beside the measured one so fusion can be scored.
+
+#include <cstdint>
+
+namespace ers::sim {
+
+struct SensorParams {
+    double telemetry_hz = 20.0;
+    // Ultrasonic, mounted on the body at `ultrasonic_height_m`, looking along the heading.
+    double ultrasonic_cone_deg = 15.0;  // full cone angle
+    double ultrasonic_min_m = 0.03;
+    double ultrasonic_max_m = 3.0;
+    double ultrasonic_noise_m = 0.01;  // standard deviation, plus 1% of the range
+    double ultrasonic_height_m = 0.25;
+    // Infrared, narrow beam at `infrared_height_m`, slightly tilted down by `infrared_tilt_deg`.
+    double infrared_min_m = 0.10;
+    double infrared_max_m = 0.80;
+    double infrared_noise_v = 0.02;  // voltage noise standard deviation
+    double infrared_height_m = 0.20;
+    double infrared_tilt_deg = 0.0;
+    // Gyro: rates in rad/s with a constant bias and white noise.
+    double gyro_bias_rad_s = 0.01;
+    double gyro_noise_rad_s = 0.005;
+};
+
+/// One telemetry sample. Distances are metres along the sensor's axis; NaN = no echo / out of range.
+struct Telemetry {
+    double t = 0.0;  // seconds since the run began
+    double ultrasonic_m = 0.0;
+    double ultrasonic_true_m = 0.0;
+    double infrared_m = 0.0;
+    double infrared_true_m = 0.0;
+    double infrared_voltage = 0.0;
+    double gyro_rad_s[3] = {0, 0, 0};       // roll, pitch, yaw rates (camera attitude rates), measured
+    double gyro_true_rad_s[3] = {0, 0, 0};  // the same without bias and noise
+    double roll = 0, pitch = 0, yaw = 0;    // attitude (radians), the robot's own estimate
+    double gait_phase = 0.0;                // [0, 1)
+    std::uint32_t step_count = 0;
+    double battery_v = 7.4;
+    bool walking = false;
+};
+
+/// The Sharp GP2Y0A21 output voltage at distance d metres (the datasheet's curve, ~0.4 V at 0.8 m, ~2.3 V at
+/// 0.1 m), and its inverse. Outside 0.1-0.8 m the sensor is blind (the inverse returns NaN).
+double infrared_voltage_at(double distance_m);
+double infrared_distance_from_voltage(double voltage);
+
+}  // namespace ers::sim
