@@ -3,6 +3,10 @@
 # Nothing under core/ uses Qt.
 function(ers_core_library name)
   file(GLOB _srcs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  if(NOT _srcs)
+    # An area whose sources are not written yet still configures (an empty library).
+    set(_srcs "${PROJECT_SOURCE_DIR}/core/common/empty_area.cpp")
+  endif()
   add_library(${name} STATIC ${_srcs})
   add_library(ers::${name} ALIAS ${name})
   target_include_directories(${name} PUBLIC "${PROJECT_SOURCE_DIR}/core")

@@ -111,7 +111,8 @@ int Options::parse(const std::vector<std::string>& args) {
                 int v = 0;
                 auto [p, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
                 if (ec != std::errc() || p != value.data() + value.size()) {
-                    std::cerr << program_ << ": option --" << name << " wants an integer, got '" << value << "'\n";
+                    std::cerr << program_ << ": option --" << name << " wants an integer, got '" << value
+                              << "'\n";
                     return 2;
                 }
                 *opt->i = v;
@@ -119,7 +120,8 @@ int Options::parse(const std::vector<std::string>& args) {
                 char* end = nullptr;
                 double v = std::strtod(value.c_str(), &end);
                 if (value.empty() || end != value.c_str() + value.size()) {
-                    std::cerr << program_ << ": option --" << name << " wants a number, got '" << value << "'\n";
+                    std::cerr << program_ << ": option --" << name << " wants a number, got '" << value
+                              << "'\n";
                     return 2;
                 }
                 *opt->d = v;
@@ -150,11 +152,13 @@ int Options::parse(const std::vector<std::string>& args) {
 
 void Options::print_help(std::ostream& out) const {
     out << "usage: " << program_;
-    for (const auto& p : positionals_) out << (p->required ? " " : " [") << p->name << (p->required ? "" : "]");
+    for (const auto& p : positionals_)
+        out << (p->required ? " " : " [") << p->name << (p->required ? "" : "]");
     out << " [options]\n\n" << description_ << "\n";
     if (!positionals_.empty()) {
         out << "\narguments:\n";
-        for (const auto& p : positionals_) out << "  " << std::left << std::setw(26) << p->name << p->help << "\n";
+        for (const auto& p : positionals_)
+            out << "  " << std::left << std::setw(26) << p->name << p->help << "\n";
     }
     out << "\noptions:\n";
     for (const auto& o : options_) {
@@ -163,11 +167,14 @@ void Options::print_help(std::ostream& out) const {
         if (o->kind == Kind::Int) left += " N";
         if (o->kind == Kind::Double) left += " X";
         out << "  " << std::left << std::setw(26) << left << o->help;
-        if (o->required) out << " (required)";
-        else if (o->kind != Kind::Flag && !o->fallback_text.empty()) out << " (default " << o->fallback_text << ")";
+        if (o->required)
+            out << " (required)";
+        else if (o->kind != Kind::Flag && !o->fallback_text.empty())
+            out << " (default " << o->fallback_text << ")";
         out << "\n";
     }
-    out << "  " << std::left << std::setw(26) << "--help" << "show this help\n";
+    out << "  " << std::left << std::setw(26) << "--help"
+        << "show this help\n";
 }
 
 bool parse_size(const std::string& text, int& width, int& height) {

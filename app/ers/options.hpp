@@ -14,7 +14,7 @@
 namespace ers::cli {
 
 class Options {
-public:
+  public:
     Options(std::string program, std::string description);
 
     std::string& add_string(const std::string& name, std::string fallback, const std::string& help,
@@ -31,7 +31,7 @@ public:
     /// True when the option was given on the command line (not just defaulted).
     bool given(const std::string& name) const;
 
-private:
+  private:
     enum class Kind { String, Int, Double, Flag };
     struct Option {
         std::string name;

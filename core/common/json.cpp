@@ -14,11 +14,21 @@ void escape_to(std::string& out, const std::string& s) {
     out.push_back('"');
     for (char c : s) {
         switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\r': out += "\\r"; break;
-            case '\t': out += "\\t"; break;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\r':
+                out += "\\r";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
             default:
                 if (static_cast<unsigned char>(c) < 0x20) {
                     char buf[8];
@@ -33,7 +43,7 @@ void escape_to(std::string& out, const std::string& s) {
 }
 
 class Parser {
-public:
+  public:
     explicit Parser(std::string_view text) : text_(text) {}
 
     Result<Json> run() {
@@ -47,7 +57,7 @@ public:
         return v;
     }
 
-private:
+  private:
     Error fail() const { return Error{error_, "JSON at offset " + std::to_string(pos_)}; }
 
     void skip_ws() {
@@ -75,25 +85,31 @@ private:
         }
         bool ok = false;
         char c = text_[pos_];
-        if (c == '{') ok = object(out);
-        else if (c == '[') ok = array(out);
+        if (c == '{')
+            ok = object(out);
+        else if (c == '[')
+            ok = array(out);
         else if (c == '"') {
             std::string s;
             ok = string(s);
             out = Json(std::move(s));
-        } else if (c == 't') ok = literal("true") && (out = Json(true), true);
-        else if (c == 'f') ok = literal("false") && (out = Json(false), true);
-        else if (c == 'n') ok = literal("null") && (out = Json(), true);
-        else ok = number(out);
+        } else if (c == 't')
+            ok = literal("true") && (out = Json(true), true);
+        else if (c == 'f')
+            ok = literal("false") && (out = Json(false), true);
+        else if (c == 'n')
+            ok = literal("null") && (out = Json(), true);
+        else
+            ok = number(out);
         --depth_;
         return ok;
     }
     bool number(Json& out) {
         std::size_t start = pos_;
         if (pos_ < text_.size() && (text_[pos_] == '-' || text_[pos_] == '+')) ++pos_;
-        while (pos_ < text_.size() && (std::isdigit(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.' ||
-                                       text_[pos_] == 'e' || text_[pos_] == 'E' || text_[pos_] == '-' ||
-                                       text_[pos_] == '+'))
+        while (pos_ < text_.size() &&
+               (std::isdigit(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '.' ||
+                text_[pos_] == 'e' || text_[pos_] == 'E' || text_[pos_] == '-' || text_[pos_] == '+'))
             ++pos_;
         double v = 0;
         auto [ptr, ec] = std::from_chars(text_.data() + start, text_.data() + pos_, v);
@@ -117,14 +133,30 @@ private:
             if (pos_ >= text_.size()) break;
             char e = text_[pos_++];
             switch (e) {
-                case '"': out.push_back('"'); break;
-                case '\\': out.push_back('\\'); break;
-                case '/': out.push_back('/'); break;
-                case 'b': out.push_back('\b'); break;
-                case 'f': out.push_back('\f'); break;
-                case 'n': out.push_back('\n'); break;
-                case 'r': out.push_back('\r'); break;
-                case 't': out.push_back('\t'); break;
+                case '"':
+                    out.push_back('"');
+                    break;
+                case '\\':
+                    out.push_back('\\');
+                    break;
+                case '/':
+                    out.push_back('/');
+                    break;
+                case 'b':
+                    out.push_back('\b');
+                    break;
+                case 'f':
+                    out.push_back('\f');
+                    break;
+                case 'n':
+                    out.push_back('\n');
+                    break;
+                case 'r':
+                    out.push_back('\r');
+                    break;
+                case 't':
+                    out.push_back('\t');
+                    break;
                 case 'u': {
                     if (pos_ + 4 > text_.size()) {
                         error_ = "truncated \\u escape";
@@ -138,7 +170,8 @@ private:
                     }
                     pos_ += 4;
                     // UTF-8 encode the BMP code point (surrogate pairs are kept as two code points).
-                    if (code < 0x80) out.push_back(static_cast<char>(code));
+                    if (code < 0x80)
+                        out.push_back(static_cast<char>(code));
                     else if (code < 0x800) {
                         out.push_back(static_cast<char>(0xC0 | (code >> 6)));
                         out.push_back(static_cast<char>(0x80 | (code & 0x3F)));
@@ -149,7 +182,9 @@ private:
                     }
                     break;
                 }
-                default: error_ = "invalid escape"; return false;
+                default:
+                    error_ = "invalid escape";
+                    return false;
             }
         }
         error_ = "unterminated string";
@@ -239,7 +274,9 @@ Json Json::object() {
     return j;
 }
 
-Json Json::number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(); }
+Json Json::number_or_null(double v) {
+    return std::isfinite(v) ? Json(v) : Json();
+}
 
 void Json::push_back(Json v) {
     if (type_ == Type::Null) type_ = Type::Array;
@@ -252,8 +289,12 @@ std::size_t Json::size() const {
     return 0;
 }
 
-const Json& Json::operator[](std::size_t i) const { return i < array_.size() ? array_[i] : kNull; }
-Json& Json::operator[](std::size_t i) { return array_.at(i); }
+const Json& Json::operator[](std::size_t i) const {
+    return i < array_.size() ? array_[i] : kNull;
+}
+Json& Json::operator[](std::size_t i) {
+    return array_.at(i);
+}
 
 Json& Json::operator[](const std::string& key) {
     if (type_ == Type::Null) type_ = Type::Object;
@@ -283,8 +324,12 @@ std::string Json::dump(int precision) const {
 
 void Json::dump_to(std::string& out, int precision) const {
     switch (type_) {
-        case Type::Null: out += "null"; break;
-        case Type::Bool: out += bool_ ? "true" : "false"; break;
+        case Type::Null:
+            out += "null";
+            break;
+        case Type::Bool:
+            out += bool_ ? "true" : "false";
+            break;
         case Type::Number: {
             if (!std::isfinite(number_)) {
                 out += "null";
@@ -299,7 +344,9 @@ void Json::dump_to(std::string& out, int precision) const {
             out += buf;
             break;
         }
-        case Type::String: escape_to(out, string_); break;
+        case Type::String:
+            escape_to(out, string_);
+            break;
         case Type::Array: {
             out.push_back('[');
             for (std::size_t i = 0; i < array_.size(); ++i) {
@@ -323,6 +370,8 @@ void Json::dump_to(std::string& out, int precision) const {
     }
 }
 
-Result<Json> Json::parse(std::string_view text) { return Parser(text).run(); }
+Result<Json> Json::parse(std::string_view text) {
+    return Parser(text).run();
+}
 
 }  // namespace ers

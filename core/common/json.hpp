@@ -18,7 +18,7 @@
 namespace ers {
 
 class Json {
-public:
+  public:
     enum class Type { Null, Bool, Number, String, Array, Object };
 
     Json() = default;  // null
@@ -61,7 +61,7 @@ public:
     const std::vector<Json>& items() const { return array_; }
 
     // Objects: keys keep insertion order so streams read the way they were documented.
-    Json& operator[](const std::string& key);  // inserts null when missing (turns null into object)
+    Json& operator[](const std::string& key);      // inserts null when missing (turns null into object)
     const Json& at(const std::string& key) const;  // null value when missing
     bool contains(const std::string& key) const;
     const std::vector<std::pair<std::string, Json>>& members() const { return object_; }
@@ -70,7 +70,7 @@ public:
     std::string dump(int precision = 10) const;
     static Result<Json> parse(std::string_view text);
 
-private:
+  private:
     void dump_to(std::string& out, int precision) const;
 
     Type type_ = Type::Null;

@@ -22,7 +22,7 @@ struct Error {
 
 template <typename T>
 class Result {
-public:
+  public:
     Result(T value) : state_(std::move(value)) {}      // NOLINT: implicit by design, like std::expected
     Result(Error error) : state_(std::move(error)) {}  // NOLINT
 
@@ -39,20 +39,20 @@ public:
 
     const Error& error() const { return std::get<Error>(state_); }
 
-private:
+  private:
     std::variant<T, Error> state_;
 };
 
 /// For operations that return nothing but can fail.
 class Status {
-public:
+  public:
     Status() = default;
     Status(Error error) : error_(std::move(error)) {}  // NOLINT
     bool ok() const { return !error_.has_value(); }
     explicit operator bool() const { return ok(); }
     const Error& error() const { return *error_; }
 
-private:
+  private:
     std::optional<Error> error_;
 };
 

@@ -14,27 +14,27 @@
 namespace ers::sim {
 
 struct DatasetParams {
-    int per_class = 500;        // positives per obstacle class (wall, slope, stairs)
+    int per_class = 500;          // positives per obstacle class (wall, slope, stairs)
     int negatives_per_class = 0;  // 0: twice per_class in all (the paper's 1000 beside 500 of each)
-    int window = 25;            // crop side in pixels (25 or 30)
+    int window = 25;              // crop side in pixels (25 or 30)
     cv::Size frame_size{320, 240};
     std::uint64_t seed = 1;
-    int threads = 0;            // 0: hardware concurrency
+    int threads = 0;  // 0: hardware concurrency
 };
 
 /// One full frame of an obstacle (or of an obstacle-free scene) with its exact truth.
 struct DatasetFrame {
     cv::Mat image;  // CV_8UC3 BGR
     ObstacleClass cls = ObstacleClass::None;
-    cv::Rect roi;   // empty for None
+    cv::Rect roi;  // empty for None
     ObstacleTruth truth;
 };
 
 /// A window crop: grey, window x window, of an obstacle's ROI (positive) or of floor / clutter (negative).
 struct DatasetCrop {
-    cv::Mat image;  // CV_8UC1
+    cv::Mat image;                            // CV_8UC1
     ObstacleClass cls = ObstacleClass::None;  // None for negatives
-    int frame = -1;  // index into Dataset::frames it came from
+    int frame = -1;                           // index into Dataset::frames it came from
 };
 
 struct Dataset {

@@ -30,7 +30,7 @@ struct HeadOffset {
 enum class SupportPhase { Double, SingleLeft, SingleRight };
 
 class Gait {
-public:
+  public:
     explicit Gait(GaitParams params = {});
     const GaitParams& params() const { return params_; }
     double speed_mps() const { return params_.stride_m * params_.step_frequency_hz; }
@@ -41,7 +41,7 @@ public:
     double phase(double t) const;
     SupportPhase support(double t) const;
 
-private:
+  private:
     GaitParams params_;
 };
 

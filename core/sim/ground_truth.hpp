@@ -8,19 +8,21 @@
 #include <string>
 #include <vector>
 
+#include "common/camera.hpp"
 #include "common/json.hpp"
-#include "sim/camera.hpp"
 #include "sim/sensors.hpp"
 
 namespace ers::sim {
+
+using ers::CameraPose;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// A moving object in the image: centre of its visible pixels, their bounding box, and how much of it shows.
 struct ObjectTruth {
     int id = 0;
-    std::string kind;      // "human", "ball", "cart"
-    double x = 0, y = 0;   // image pixels
+    std::string kind;                     // "human", "ball", "cart"
+    double x = 0, y = 0;                  // image pixels
     std::array<int, 4> bbox{0, 0, 0, 0};  // x, y, w, h in pixels
     double visible_fraction = 0.0;        // visible pixels / pixels it would cover unoccluded
     double distance_m = 0.0;
@@ -35,8 +37,8 @@ ObstacleClass obstacle_class_from_string(const std::string& s);  // unknown -> N
 struct ObstacleTruth {
     ObstacleClass cls = ObstacleClass::None;
     std::array<int, 4> roi{0, 0, 0, 0};  // image box of its visible pixels
-    double distance_m = kNaN;            // horizontal distance from the camera to its near edge, along heading
-    double height_m = kNaN;              // wall height, total stairs rise, slope rise
+    double distance_m = kNaN;  // horizontal distance from the camera to its near edge, along heading
+    double height_m = kNaN;    // wall height, total stairs rise, slope rise
     double riser_m = kNaN;
     double tread_m = kNaN;
     int steps = 0;

@@ -8,14 +8,17 @@
 #include <limits>
 #include <opencv2/core.hpp>
 
-#include "sim/camera.hpp"
+#include "common/camera.hpp"
 #include "sim/scene.hpp"
 
 namespace ers::sim {
 
+using ers::CameraIntrinsics;
+using ers::CameraPose;
+
 /// Per-pixel label values: what each pixel shows.
 namespace label {
-constexpr std::uint16_t kNothing = 0;     // sky / backdrop
+constexpr std::uint16_t kNothing = 0;  // sky / backdrop
 constexpr std::uint16_t kFloor = 1;
 constexpr std::uint16_t kMoverBase = 100;  // mover with id k: kMoverBase + k (ids 1..899)
 constexpr std::uint16_t kWallBase = 1000;  // wall i: kWallBase + i
@@ -44,7 +47,7 @@ struct RenderedFrame {
 };
 
 class Renderer {
-public:
+  public:
     Renderer(const Scene& scene, CameraIntrinsics intrinsics);
 
     /// Renders the scene at time t (movers are where their paths put them at t). `previous` is the camera
@@ -56,7 +59,7 @@ public:
     const CameraIntrinsics& intrinsics() const { return intrinsics_; }
     const Scene& scene() const { return scene_; }
 
-private:
+  private:
     const Scene& scene_;
     CameraIntrinsics intrinsics_;
 };

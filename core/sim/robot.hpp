@@ -28,7 +28,7 @@ struct MotionCommand {
 };
 
 class SimulatedRobot {
-public:
+  public:
     struct Frame {
         int index = 0;
         double t = 0.0;
@@ -59,7 +59,7 @@ public:
     const CameraIntrinsics& intrinsics() const;
     CameraPose camera_pose() const;  // at the current time
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -8,14 +8,17 @@
 #include <string>
 #include <vector>
 
+#include "common/camera.hpp"
 #include "common/result.hpp"
-#include "sim/camera.hpp"
 #include "sim/gait.hpp"
 #include "sim/renderer.hpp"
 #include "sim/scene.hpp"
 #include "sim/sensors.hpp"
 
 namespace ers::sim {
+
+enum class MountKind { Fixed, Walking };
+using ers::CameraMount;
 
 struct Scenario {
     std::string name;
@@ -28,11 +31,12 @@ struct Scenario {
     double fps = 30.0;
     Eigen::Vector2d start_xy{0.0, 0.0};
     double start_yaw = 0.0;
-    bool walking = true;          // does the robot walk from t = 0 (a fixed camera never moves)
+    bool walking = true;           // does the robot walk from t = 0 (a fixed camera never moves)
     double turn_rate_rad_s = 0.0;  // constant turning while walking
 };
 
-/// The built-in scenario names: open-floor, people-crossing, wall-ahead, stairs-ahead, slope-ahead, mixed-walk.
+/// The built-in scenario names: open-floor, people-crossing, wall-ahead, stairs-ahead, slope-ahead,
+/// mixed-walk.
 std::vector<std::string> builtin_scenarios();
 
 /// A built-in scenario by name with its parameters drawn from `seed`, or a scenario file by path.

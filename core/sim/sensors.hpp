@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "common/telemetry.hpp"
+
 namespace ers::sim {
 
 struct SensorParams {
@@ -26,22 +28,7 @@ struct SensorParams {
     double gyro_noise_rad_s = 0.005;
 };
 
-/// One telemetry sample. Distances are metres along the sensor's axis; NaN = no echo / out of range.
-struct Telemetry {
-    double t = 0.0;  // seconds since the run began
-    double ultrasonic_m = 0.0;
-    double ultrasonic_true_m = 0.0;
-    double infrared_m = 0.0;
-    double infrared_true_m = 0.0;
-    double infrared_voltage = 0.0;
-    double gyro_rad_s[3] = {0, 0, 0};       // roll, pitch, yaw rates (camera attitude rates), measured
-    double gyro_true_rad_s[3] = {0, 0, 0};  // the same without bias and noise
-    double roll = 0, pitch = 0, yaw = 0;    // attitude (radians), the robot's own estimate
-    double gait_phase = 0.0;                // [0, 1)
-    std::uint32_t step_count = 0;
-    double battery_v = 7.4;
-    bool walking = false;
-};
+using ers::Telemetry;
 
 /// The Sharp GP2Y0A21 output voltage at distance d metres (the datasheet's curve, ~0.4 V at 0.8 m, ~2.3 V at
 /// 0.1 m), and its inverse. Outside 0.1-0.8 m the sensor is blind (the inverse returns NaN).

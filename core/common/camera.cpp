@@ -1,8 +1,8 @@
-#include "sim/camera.hpp"
+#include "common/camera.hpp"
 
 #include <cmath>
 
-namespace ers::sim {
+namespace ers {
 
 CameraIntrinsics CameraIntrinsics::from_hfov(int width, int height, double hfov_deg) {
     CameraIntrinsics k;
@@ -19,9 +19,13 @@ cv::Point2d CameraIntrinsics::project(const Eigen::Vector3d& p) const {
     return {fx * p.x() / p.z() + cx, fy * p.y() / p.z() + cy};
 }
 
-Eigen::Vector3d CameraIntrinsics::ray(double u, double v) const { return {(u - cx) / fx, (v - cy) / fy, 1.0}; }
+Eigen::Vector3d CameraIntrinsics::ray(double u, double v) const {
+    return {(u - cx) / fx, (v - cy) / fy, 1.0};
+}
 
-cv::Matx33d CameraIntrinsics::matrix() const { return {fx, 0, cx, 0, fy, cy, 0, 0, 1}; }
+cv::Matx33d CameraIntrinsics::matrix() const {
+    return {fx, 0, cx, 0, fy, cy, 0, 0, 1};
+}
 
 Eigen::Matrix3d CameraPose::world_from_camera() const {
     // At zero attitude the optical axis (camera z) looks along world +x, camera x (right) is world -y and
@@ -46,4 +50,4 @@ Eigen::Vector3d CameraPose::camera_to_world(const Eigen::Vector3d& p_camera) con
     return world_from_camera() * p_camera + position;
 }
 
-}  // namespace ers::sim
+}  // namespace ers

@@ -1,6 +1,7 @@
 #pragma once
-// The robot's head camera: pinhole intrinsics and its pose in the world.
-// Camera frame is OpenCV's: x right, y down, z forward (optical axis). Units: metres, radians, image pixels.
+// The robot's head camera: pinhole intrinsics and its pose in the world (shared by the simulator, fusion and
+// the console; world frame: x forward, y left, z up, metres). Camera frame is OpenCV's: x right, y down, z
+// forward (optical axis). Units: metres, radians, image pixels.
 //   auto K = CameraIntrinsics::from_hfov(320, 240, 56.0);
 //   cv::Point2d px = K.project(pose.world_to_camera(point_world));
 
@@ -8,7 +9,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
-namespace ers::sim {
+namespace ers {
 
 struct CameraIntrinsics {
     int width = 320;
@@ -38,8 +39,6 @@ struct CameraPose {
     Eigen::Vector3d camera_to_world(const Eigen::Vector3d& p_camera) const;
 };
 
-enum class MountKind { Fixed, Walking };
-
 /// The camera's mounting on the robot's head: height above the floor and downward pitch.
 struct CameraMount {
     double height_m = 0.45;
@@ -47,4 +46,4 @@ struct CameraMount {
     double hfov_deg = 56.0;
 };
 
-}  // namespace ers::sim
+}  // namespace ers

@@ -1,0 +1,2 @@
+ers_core_library(ers_recognition)
+target_link_libraries(ers_recognition PUBLIC ers_common)

@@ -1,0 +1,2 @@
+ers_core_library(ers_tracking)
+target_link_libraries(ers_tracking PUBLIC ers_common)

@@ -1,0 +1,5 @@
+# Every test_*.cpp here joins one executable, test_pipeline.
+file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
+if(_tests)
+  ers_add_gtest(NAME test_pipeline SOURCES ${_tests} LIBS ers_pipeline ers_link)
+endif()
