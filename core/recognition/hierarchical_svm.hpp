@@ -1,0 +1,75 @@
+#pragma once
+// The hierarchical SVM of paper 2.3.4 (Fig. 11): stage 1 tells a wall (not climbable: avoid) from a
+// climbable obstacle; only a climbable one goes on to stage 2, stairs versus slope. Both stages are
+// cv::ml::SVM (C-SVC) with a linear, polynomial or RBF kernel, C and gamma chosen by k-fold
+// cross-validation (cv::ml::SVM::trainAuto) on the PCA features.
+//   auto svm = HierarchicalSvm::train(features, classes, {.kernel = SvmKernel::Rbf});
+//   HierarchicalSvm::Decision d = svm->predict(features.row(0));   // d.cls, d.reached_stage2
+
+#include <opencv2/core.hpp>
+#include <opencv2/ml.hpp>
+#include <string>
+#include <vector>
+
+#include "common/result.hpp"
+#include "recognition/obstacle_class.hpp"
+
+namespace ers::recognition {
+
+enum class SvmKernel { Linear, Poly, Rbf };
+/// "linear", "poly", "rbf".
+const char* to_string(SvmKernel k);
+/// Accepts "linear", "poly" / "polynomial", "rbf" / "RBF".
+Result<SvmKernel> svm_kernel_from_string(const std::string& s);
+
+struct HierarchicalSvmParams {
+    SvmKernel kernel = SvmKernel::Rbf;
+    int k_fold = 5;              // cross-validation folds for C and gamma (>= 2)
+    bool cross_validate = true;  // false: train once with C and gamma below
+    double C = 1.0;              // used when cross_validate is false
+    double gamma = 0.02;         // RBF / poly kernel scale, when cross_validate is false
+    int poly_degree = 2;         // polynomial kernel (gamma * <x, y> + coef0)^degree
+    double poly_coef0 = 1.0;
+};
+
+class HierarchicalSvm {
+  public:
+    /// What the two stages said about one feature row.
+    struct Decision {
+        ObstacleClass cls = ObstacleClass::None;
+        bool reached_stage2 = false;  // false for a wall: stage 2 is never asked
+        double wall_margin = 0.0;     // stage-1 decision value, > 0 towards "wall" (|.| = confidence)
+        double stairs_margin = 0.0;   // stage-2 decision value, > 0 towards "stairs"; 0 when not reached
+        /// Confidence of the last stage used: |margin|.
+        double score() const;
+    };
+
+    HierarchicalSvm() = default;
+
+    /// features: N x D CV_32F (PCA coefficients); classes: N labels among Wall, Stairs, Slope (None rows
+    /// are ignored). Needs at least 2 rows of each of wall, climbable, stairs and slope.
+    static Result<HierarchicalSvm> train(const cv::Mat& features, const std::vector<ObstacleClass>& classes,
+                                         const HierarchicalSvmParams& params = {});
+
+    /// One feature row (1 x D CV_32F). Thread-safe (cv::ml::SVM::predict is const).
+    Decision predict(const cv::Mat& row) const;
+
+    bool empty() const { return wall_.empty() || stairs_.empty(); }
+    int feature_size() const { return wall_ ? wall_->getVarCount() : 0; }
+    const cv::Ptr<cv::ml::SVM>& wall_stage() const { return wall_; }
+    const cv::Ptr<cv::ml::SVM>& stairs_stage() const { return stairs_; }
+    /// A short text of each stage's kernel and chosen C / gamma, for manifests and logs.
+    std::string describe_wall_stage() const;
+    std::string describe_stairs_stage() const;
+
+    /// svm-wall.yml and svm-stairs.yml (cv::ml::SVM's own format).
+    Status save(const std::string& wall_path, const std::string& stairs_path) const;
+    /// Errors name the file at fault.
+    static Result<HierarchicalSvm> load(const std::string& wall_path, const std::string& stairs_path);
+
+  private:
+    cv::Ptr<cv::ml::SVM> wall_;    // label 0 = wall, 1 = climbable
+    cv::Ptr<cv::ml::SVM> stairs_;  // label 0 = stairs, 1 = slope
+};
+
+}  // namespace ers::recognition

@@ -1,0 +1,130 @@
+#include "recognition/obstacle_recognizer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <mutex>
+#include <opencv2/imgproc.hpp>
+
+#include "recognition/model_bundle.hpp"
+
+namespace ers::recognition {
+
+Json to_json(const Recognition& r) {
+    Json o = Json::object();
+    o["ms"] = r.ms;
+    o["detected"] = r.detected;
+    o["roi"] = r.detected ? Json::array({r.roi.x, r.roi.y, r.roi.width, r.roi.height}) : Json();
+    o["class"] = to_string(r.cls);
+    o["climbable"] = r.climbable;
+    o["score"] = r.score;
+    return o;
+}
+
+struct ObstacleRecognizer::Impl {
+    ModelBundle bundle;
+    RecognizerParams params;
+    mutable std::mutex detect_mutex;  // guards bundle.cascade (detectMultiScale is not reentrant)
+};
+
+ObstacleRecognizer::ObstacleRecognizer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ObstacleRecognizer::ObstacleRecognizer(ObstacleRecognizer&&) noexcept = default;
+ObstacleRecognizer& ObstacleRecognizer::operator=(ObstacleRecognizer&&) noexcept = default;
+ObstacleRecognizer::~ObstacleRecognizer() = default;
+
+Result<ObstacleRecognizer> ObstacleRecognizer::load(const std::string& bundle_dir,
+                                                    const RecognizerParams& params) {
+    auto bundle = ModelBundle::load(bundle_dir);
+    if (!bundle) return bundle.error();
+    auto impl = std::make_unique<Impl>();
+    impl->bundle = std::move(*bundle);
+    impl->params = params;
+    return ObstacleRecognizer(std::move(impl));
+}
+
+namespace {
+cv::Mat to_grey(const cv::Mat& frame) {
+    if (frame.channels() == 1) return frame;
+    cv::Mat g;
+    cv::cvtColor(frame, g, frame.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    return g;
+}
+}  // namespace
+
+std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame) const {
+    std::vector<Detection> out;
+    if (frame.empty()) return out;
+    cv::Mat grey = to_grey(frame);
+    const RecognizerParams& p = impl_->params;
+    std::vector<cv::Rect> boxes;
+    std::vector<int> neighbours;
+    const int min_side = p.min_size_px > 0 ? p.min_size_px : 0;
+    const int max_side = p.max_size_px > 0 ? p.max_size_px : 0;
+    {
+        std::lock_guard<std::mutex> lock(impl_->detect_mutex);
+        impl_->bundle.cascade.detectMultiScale(grey, boxes, neighbours, std::max(1.01, p.scale_factor),
+                                               std::max(0, p.min_neighbors), 0, cv::Size(min_side, min_side),
+                                               cv::Size(max_side, max_side));
+    }
+    out.reserve(boxes.size());
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+        out.push_back({boxes[i], i < neighbours.size() ? neighbours[i] : 0});
+    std::stable_sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) {
+        if (a.neighbours != b.neighbours) return a.neighbours > b.neighbours;
+        return a.box.area() > b.box.area();
+    });
+    return out;
+}
+
+Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {
+    Recognition r;
+    r.detected = true;
+    r.roi = roi & cv::Rect(0, 0, frame.cols, frame.rows);
+    const ModelBundle& b = impl_->bundle;
+    cv::Mat features = b.pca.project(roi_vector(frame, r.roi, b.pca.side()));
+    HierarchicalSvm::Decision d = b.svm.predict(features);
+    r.cls = d.cls;
+    r.climbable = is_climbable(d.cls);
+    r.score = d.score();
+    r.wall_margin = d.wall_margin;
+    r.stairs_margin = d.stairs_margin;
+    return r;
+}
+
+Recognition ObstacleRecognizer::recognize(const cv::Mat& frame) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    Recognition r;
+    if (!frame.empty()) {
+        cv::Mat grey = to_grey(frame);
+        std::vector<Detection> found = detect(grey);
+        if (!found.empty()) {
+            r = classify(grey, found.front().box);
+            r.neighbours = found.front().neighbours;
+        }
+    }
+    r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+const RecognizerParams& ObstacleRecognizer::params() const {
+    return impl_->params;
+}
+void ObstacleRecognizer::set_params(const RecognizerParams& params) {
+    impl_->params = params;
+}
+int ObstacleRecognizer::window() const {
+    return impl_->bundle.window.width;
+}
+int ObstacleRecognizer::roi_side() const {
+    return impl_->bundle.pca.side();
+}
+int ObstacleRecognizer::components() const {
+    return impl_->bundle.pca.components();
+}
+const std::string& ObstacleRecognizer::bundle_dir() const {
+    return impl_->bundle.dir;
+}
+const Json& ObstacleRecognizer::manifest() const {
+    return impl_->bundle.manifest;
+}
+
+}  // namespace ers::recognition

@@ -1,0 +1,89 @@
+#pragma once
+// The obstacle recogniser at run time (paper 2.3, Fig. 6): the boosted Haar cascade finds the obstacle's
+// region of interest in the frame (cv::CascadeClassifier::detectMultiScale; the strongest detection by
+// neighbour count, then size), PCA turns the ROI into features, and the hierarchical SVM says wall (avoid)
+// or climbable, then stairs or slope. No ROI means an even surface (class None).
+//   auto rec = ObstacleRecognizer::load(ers::resource_path("models/obstacles"));
+//   if (!rec) { std::cerr << rec.error().what() << "\n"; return 2; }
+//   Recognition r = rec->recognize(frame_bgr);   // r.detected, r.roi, r.cls, r.climbable, r.score, r.ms
+//
+// Thread safety: recognize(), detect() and classify() may be called from several threads on one instance,
+// but cv::CascadeClassifier::detectMultiScale is not safe to run concurrently on one classifier, so the
+// detection step is serialised by an internal mutex. For parallel throughput load one recogniser per
+// thread (loading is cheap: a few milliseconds). Copies are not allowed; instances move.
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "common/json.hpp"
+#include "common/result.hpp"
+#include "recognition/obstacle_class.hpp"
+
+namespace ers::recognition {
+
+struct RecognizerParams {
+    double scale_factor = 1.15;  // detectMultiScale pyramid step (> 1): smaller finds more, runs slower
+    int min_neighbors = 3;       // detections that must overlap to count (OpenCV groupRectangles)
+    int min_size_px = 0;         // smallest ROI side searched, image pixels (0: the cascade window)
+    int max_size_px = 0;         // largest ROI side searched, image pixels (0: the whole frame)
+};
+
+/// One cascade detection in frame pixels, with the number of raw windows grouped into it.
+struct Detection {
+    cv::Rect box;
+    int neighbours = 0;
+};
+
+/// The recogniser's answer for one frame (the JSON object of `ers recognize`, see to_json()).
+struct Recognition {
+    bool detected = false;  // the cascade found an obstacle ROI
+    cv::Rect roi;           // image pixels of the input frame (x, y, w, h); empty when not detected
+    ObstacleClass cls = ObstacleClass::None;  // None = even surface (no ROI)
+    bool climbable = false;                   // stairs or slope (is_climbable(cls))
+    double score = 0.0;          // confidence of the last SVM stage used (|decision value|); 0 when none
+    double wall_margin = 0.0;    // stage-1 decision value, > 0 towards wall
+    double stairs_margin = 0.0;  // stage-2 decision value, > 0 towards stairs (0 for a wall)
+    int neighbours = 0;          // grouped cascade windows behind the ROI
+    double ms = 0.0;             // wall-clock time of this call, milliseconds
+};
+
+/// {"ms", "detected", "roi": [x, y, w, h], "class", "climbable", "score"}; the caller adds "file" or
+/// "frame". roi is null when nothing was detected.
+Json to_json(const Recognition& r);
+
+class ObstacleRecognizer {
+  public:
+    /// Loads cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml and manifest.json from `bundle_dir`.
+    /// A missing or malformed file gives an error whose `where` is that file.
+    static Result<ObstacleRecognizer> load(const std::string& bundle_dir,
+                                           const RecognizerParams& params = {});
+
+    ObstacleRecognizer(ObstacleRecognizer&&) noexcept;
+    ObstacleRecognizer& operator=(ObstacleRecognizer&&) noexcept;
+    ~ObstacleRecognizer();
+
+    /// Detects and classifies. `frame`: CV_8UC3 BGR or CV_8UC1 grey, any size (the paper's is 320x240).
+    /// An empty frame gives a None recognition.
+    Recognition recognize(const cv::Mat& frame) const;
+    /// Cascade detections only, strongest first (neighbours, then area).
+    std::vector<Detection> detect(const cv::Mat& frame) const;
+    /// PCA + hierarchical SVM on a given ROI (image pixels; clipped to the frame); `detected` is true.
+    Recognition classify(const cv::Mat& frame, const cv::Rect& roi) const;
+
+    const RecognizerParams& params() const;
+    void set_params(const RecognizerParams& params);
+    int window() const;      // cascade window side, pixels (25 or 30)
+    int roi_side() const;    // PCA input side, pixels (25 or 50)
+    int components() const;  // PCA components (25 or 50)
+    const std::string& bundle_dir() const;
+    const Json& manifest() const;
+
+  private:
+    struct Impl;
+    explicit ObstacleRecognizer(std::unique_ptr<Impl> impl);
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ers::recognition
