@@ -1,0 +1,56 @@
+#pragma once
+// Beyond the paper: a moving-object tracker for a swaying camera. The background's image motion between two
+// frames is fitted by a RANSAC homography to all tracks; each track's residual after compensating it marks
+// the movers; movers are grouped spatially into any number of objects, and the objects are followed over
+// time by constant-velocity Kalman filters with Hungarian assignment (object_kalman.hpp), so ids are stable
+// and survive a few frames of occlusion. Tracks are re-used across frames and topped up where they thin out.
+//
+// Why a homography and not an affine map: the walking camera's frame-to-frame motion is dominated by
+// rotation (roll, pitch, yaw sway of the head) and the floor and walls are planes. A pure rotation, and any
+// motion over a plane, maps the image by an exact homography whatever the depth; an affine map cannot express
+// the perspective (keystone) part of a pitch or yaw at a 56 degree field of view, which leaves up to ~1 px of
+// residual at the image corners and false movers. With fewer than 8 usable tracks or a degenerate fit, an
+// affine map (estimateAffine2D) is the fallback.
+//   EgoMotionTracker t(TrackerParams{});  for (auto& o : t.process(frame).objects) use(o.id, o.centre);
+//
+// Thread-safety: one thread per instance.
+
+#include "tracking/klt_tracker.hpp"
+#include "tracking/object_kalman.hpp"
+#include "tracking/tracker.hpp"
+
+namespace ers::tracking {
+
+/// Background motion fitted to a set of flow vectors.
+struct BackgroundMotion {
+    cv::Matx33d model = cv::Matx33d::eye();  // previous -> current image, homogeneous pixels
+    bool valid = false;
+    bool homography = false;  // false: the affine fallback (or nothing when !valid)
+    int inliers = 0;
+};
+
+/// RANSAC homography (affine fallback) of from -> to with the given inlier threshold in pixels.
+BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
+                                double ransac_threshold_px);
+/// Where the background model moves point p.
+cv::Point2f apply(const cv::Matx33d& model, const cv::Point2f& p);
+
+class EgoMotionTracker : public Tracker {
+  public:
+    explicit EgoMotionTracker(const TrackerParams& params);
+    TrackResult process(const cv::Mat& frame) override;
+    void reset() override;
+    Method method() const override { return Method::EgoMotion; }
+    const TrackerParams& params() const override { return params_; }
+    /// The background model of the last frame (for the console and tests).
+    const BackgroundMotion& background() const { return background_; }
+
+  private:
+    TrackerParams params_;
+    KltTracker klt_;
+    ObjectTrackSet objects_;
+    BackgroundMotion background_;
+    int frame_ = 0;
+};
+
+}  // namespace ers::tracking

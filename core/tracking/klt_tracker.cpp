@@ -1,0 +1,91 @@
+#include "tracking/klt_tracker.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+namespace ers::tracking {
+
+KltTracker::KltTracker(const TrackerParams& params) : params_(params) {}
+
+void KltTracker::reset() {
+    prev_pyramid_.clear();
+    prev_grey_.release();
+    prev_points_.clear();
+    prev_ids_.clear();
+    detected_last_ = 0;
+}
+
+void KltTracker::detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
+                        int wanted) {
+    if (wanted <= 0) return;
+    cv::Mat mask;
+    if (!corners.empty()) {
+        // Keep new corners away from the ones we keep, so the top-up fills the thin areas.
+        mask = cv::Mat(grey.size(), CV_8UC1, cv::Scalar(255));
+        const int radius = std::max(1, static_cast<int>(params_.min_distance_px));
+        for (const auto& p : corners) cv::circle(mask, p, radius, cv::Scalar(0), -1);
+    }
+    std::vector<cv::Point2f> fresh;
+    cv::goodFeaturesToTrack(grey, fresh, wanted, params_.quality_level, params_.min_distance_px, mask,
+                            params_.block_size);
+    detected_last_ += static_cast<int>(fresh.size());
+    for (const auto& p : fresh) {
+        corners.push_back(p);
+        ids.push_back(next_id_++);
+    }
+}
+
+std::vector<KltVector> KltTracker::track(const cv::Mat& grey, bool reuse) {
+    CV_Assert(grey.type() == CV_8UC1);
+    detected_last_ = 0;
+    const cv::Size win(params_.lk_window_px, params_.lk_window_px);
+    std::vector<cv::Mat> pyramid;
+    cv::buildOpticalFlowPyramid(grey, pyramid, win, params_.lk_levels, true);
+
+    std::vector<KltVector> out;
+    const bool continuing = !prev_grey_.empty() && prev_grey_.size() == grey.size();
+    std::vector<cv::Point2f> kept;
+    std::vector<int> kept_ids;
+    if (continuing && !prev_points_.empty()) {
+        std::vector<cv::Point2f> next, back;
+        std::vector<uchar> status, status_back;
+        std::vector<float> err;
+        const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 0.03);
+        cv::calcOpticalFlowPyrLK(prev_pyramid_, pyramid, prev_points_, next, status, err, win,
+                                 params_.lk_levels, term);
+        back = prev_points_;  // initial guess for the backward pass: where they started
+        cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, next, back, status_back, err, win, params_.lk_levels,
+                                 term, cv::OPTFLOW_USE_INITIAL_FLOW);
+        const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
+        const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
+        out.reserve(next.size());
+        for (std::size_t i = 0; i < next.size(); ++i) {
+            if (!status[i] || !status_back[i]) continue;
+            const cv::Point2f d = back[i] - prev_points_[i];
+            if (d.dot(d) > max_err2) continue;
+            const cv::Point2f& q = next[i];
+            if (q.x < 0 || q.y < 0 || q.x > w - 1 || q.y > h - 1) continue;
+            out.push_back({prev_points_[i], q, prev_ids_[i]});
+            kept.push_back(q);
+            kept_ids.push_back(prev_ids_[i]);
+        }
+    }
+
+    // Corners for the next frame: the survivors topped up (reuse), or a fresh detection.
+    if (reuse) {
+        const int want = params_.features;
+        if (static_cast<double>(kept.size()) < params_.top_up_fraction * want || kept.empty())
+            detect(grey, kept, kept_ids, want - static_cast<int>(kept.size()));
+        prev_points_ = std::move(kept);
+        prev_ids_ = std::move(kept_ids);
+    } else {
+        prev_points_.clear();
+        prev_ids_.clear();
+        detect(grey, prev_points_, prev_ids_, params_.features);
+    }
+    prev_pyramid_ = std::move(pyramid);
+    prev_grey_ = grey;
+    return out;
+}
+
+}  // namespace ers::tracking

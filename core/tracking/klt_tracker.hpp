@@ -1,0 +1,47 @@
+#pragma once
+// Paper 2.2.3 steps 1-2: Shi-Tomasi good features to track and pyramidal Lucas-Kanade flow to the next
+// frame, with a forward-backward check that drops tracks whose round trip does not come back home.
+// Optionally keeps the surviving tracks as the next frame's features and tops them up only where they thin
+// out (re-detection is masked around the tracks it keeps), which saves most corner detections.
+//   KltTracker klt(params);
+//   auto flow = klt.track(grey);   // vectors from the previous frame to this one (empty on the first)
+//
+// Thread-safety: keeps the previous pyramid; one thread per instance.
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "tracking/tracker.hpp"
+
+namespace ers::tracking {
+
+/// A vector with the id of the corner it follows (stable while the corner is re-used across frames).
+struct KltVector {
+    cv::Point2f from, to;  // previous and current positions (pixels)
+    int track_id = 0;      // stable id of the corner (reuse mode), else the index of the vector
+};
+
+class KltTracker {
+  public:
+    explicit KltTracker(const TrackerParams& params);
+
+    /// Flow from the previous frame given to this one; CV_8UC1 grey input. First call: no vectors.
+    /// With `reuse` the surviving corners carry over; otherwise corners are re-detected every frame.
+    std::vector<KltVector> track(const cv::Mat& grey, bool reuse);
+    void reset();
+    /// Corners detected in the last call (for benchmarks and tests).
+    int detected_last() const { return detected_last_; }
+
+  private:
+    void detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids, int wanted);
+
+    TrackerParams params_;
+    std::vector<cv::Mat> prev_pyramid_;
+    cv::Mat prev_grey_;
+    std::vector<cv::Point2f> prev_points_;
+    std::vector<int> prev_ids_;
+    int next_id_ = 1;
+    int detected_last_ = 0;
+};
+
+}  // namespace ers::tracking

@@ -1,0 +1,128 @@
+#include "tracking/object_kalman.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "tracking/hungarian.hpp"
+
+namespace ers::tracking {
+
+ConstantVelocityKalman::ConstantVelocityKalman(const cv::Point2f& c, double q, double r) : q_(q), r_(r) {
+    x_ << c.x, c.y, 0, 0;
+    P_.setZero();
+    P_(0, 0) = P_(1, 1) = r;
+    P_(2, 2) = P_(3, 3) = 25.0;  // unknown velocity: +-5 px/frame
+}
+
+void ConstantVelocityKalman::predict() {
+    Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+    F(0, 2) = F(1, 3) = 1.0;
+    // Discrete white-noise acceleration model, dt = 1 frame.
+    Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+    Q(0, 0) = Q(1, 1) = q_ / 4.0;
+    Q(0, 2) = Q(2, 0) = Q(1, 3) = Q(3, 1) = q_ / 2.0;
+    Q(2, 2) = Q(3, 3) = q_;
+    x_ = F * x_;
+    P_ = F * P_ * F.transpose() + Q;
+}
+
+void ConstantVelocityKalman::update(const cv::Point2f& z) {
+    Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
+    H(0, 0) = H(1, 1) = 1.0;
+    const Eigen::Vector2d y = Eigen::Vector2d(z.x, z.y) - H * x_;
+    const Eigen::Matrix2d S = H * P_ * H.transpose() + Eigen::Matrix2d::Identity() * r_;
+    const Eigen::Matrix<double, 4, 2> K = P_ * H.transpose() * S.inverse();
+    x_ += K * y;
+    P_ = (Eigen::Matrix4d::Identity() - K * H) * P_;
+}
+
+ObjectTrackSet::ObjectTrackSet(const TrackerParams& params) : params_(params) {}
+
+void ObjectTrackSet::reset() {
+    tracks_.clear();
+    next_id_ = 1;
+}
+
+std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetection>& detections,
+                                                  std::vector<int>* detection_to_object) {
+    for (auto& t : tracks_) {
+        t.filter.predict();
+        ++t.age;
+    }
+    // Cost: distance from prediction to detection; pairs beyond the gate cost a large constant and are
+    // rejected after the assignment.
+    const double gate = params_.gate_px;
+    const double big = 1e6;
+    std::vector<std::vector<double>> cost(tracks_.size(), std::vector<double>(detections.size(), big));
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+        const cv::Point2f p = tracks_[i].filter.position();
+        // Coasting tracks grow their gate with their uncertainty.
+        const double g = gate + std::sqrt(tracks_[i].filter.position_variance()) * 0.5;
+        for (std::size_t j = 0; j < detections.size(); ++j) {
+            const cv::Point2f d = detections[j].centre - p;
+            const double dist = std::hypot(d.x, d.y);
+            if (dist <= g) cost[i][j] = dist;
+        }
+    }
+    std::vector<int> match = solve_assignment(cost);
+    std::vector<int> det_track(detections.size(), -1);
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+        const int j = match.empty() ? -1 : match[i];
+        if (j >= 0 && cost[i][j] < big) {
+            det_track[j] = static_cast<int>(i);
+            tracks_[i].filter.update(detections[j].centre);
+            tracks_[i].hits += 1;
+            tracks_[i].missed = 0;
+        } else {
+            tracks_[i].missed += 1;
+        }
+    }
+    // Drop tracks unseen too long (tentative ones at their first miss).
+    std::vector<Track> kept;
+    std::vector<int> remap(tracks_.size(), -1);
+    for (std::size_t i = 0; i < tracks_.size(); ++i) {
+        const Track& t = tracks_[i];
+        const bool drop = t.confirmed ? t.missed > params_.max_missed_frames : t.missed > 0;
+        if (drop) continue;
+        remap[i] = static_cast<int>(kept.size());
+        kept.push_back(t);
+    }
+    tracks_ = std::move(kept);
+    for (auto& dt : det_track)
+        if (dt >= 0) dt = remap[dt];
+    // New tentative tracks for unmatched detections.
+    for (std::size_t j = 0; j < detections.size(); ++j) {
+        if (det_track[j] >= 0) continue;
+        Track t{
+            0, ConstantVelocityKalman(detections[j].centre, params_.process_noise, params_.measurement_noise),
+            1, 0,
+            0, false,
+            -1};
+        det_track[j] = static_cast<int>(tracks_.size());
+        tracks_.push_back(t);
+    }
+    // Report confirmed tracks seen in this frame.
+    std::vector<TrackedObject> out;
+    if (detection_to_object) detection_to_object->assign(detections.size(), -1);
+    for (std::size_t j = 0; j < detections.size(); ++j) {
+        Track& t = tracks_[det_track[j]];
+        if (!t.confirmed && t.hits >= params_.confirm_frames) {
+            t.confirmed = true;
+            t.id = next_id_++;
+            t.first_reported_age = t.age;
+        }
+        if (!t.confirmed) continue;
+        TrackedObject o;
+        o.id = t.id;
+        o.centre = t.filter.position();
+        o.bbox = detections[j].bbox;
+        o.features = detections[j].features;
+        o.velocity = t.filter.velocity();
+        o.age = t.age - t.first_reported_age;
+        if (detection_to_object) (*detection_to_object)[j] = static_cast<int>(out.size());
+        out.push_back(o);
+    }
+    return out;
+}
+
+}  // namespace ers::tracking

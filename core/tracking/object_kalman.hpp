@@ -1,0 +1,69 @@
+#pragma once
+// Following moving objects over time (beyond the paper): a constant-velocity Kalman filter per object on its
+// image centre, and a track set that predicts every track, assigns this frame's detections to them
+// (Hungarian, gated by distance), confirms new tracks and lets unseen ones coast a few frames so ids survive
+// occlusion.
+//   ObjectTrackSet tracks(params);   auto reported = tracks.update(detections);
+//
+// Thread-safety: plain value types; one thread per instance.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "tracking/tracker.hpp"
+
+namespace ers::tracking {
+
+/// State [x, y, vx, vy] in pixels and pixels per frame; one predict() per frame.
+class ConstantVelocityKalman {
+  public:
+    /// Starts at `centre` with zero velocity. Noises: acceleration (px/frame^2)^2, measurement px^2.
+    ConstantVelocityKalman(const cv::Point2f& centre, double process_noise, double measurement_noise);
+    void predict();
+    void update(const cv::Point2f& measured_centre);
+    cv::Point2f position() const { return {static_cast<float>(x_(0)), static_cast<float>(x_(1))}; }
+    cv::Point2f velocity() const { return {static_cast<float>(x_(2)), static_cast<float>(x_(3))}; }
+    /// Position uncertainty (trace of the 2x2 position covariance), px^2.
+    double position_variance() const { return P_(0, 0) + P_(1, 1); }
+
+  private:
+    Eigen::Vector4d x_;
+    Eigen::Matrix4d P_;
+    double q_, r_;
+};
+
+/// One frame's detection: a group of residual movers.
+struct ObjectDetection {
+    cv::Point2f centre;  // centroid of the group's features (pixels)
+    cv::Rect bbox;
+    int features = 0;
+};
+
+class ObjectTrackSet {
+  public:
+    explicit ObjectTrackSet(const TrackerParams& params);
+    /// Predicts, assigns and updates; returns the confirmed tracks that were detected in this frame, with
+    /// their stable ids (the Kalman position as centre, the detection's box and feature count). The
+    /// assignment for each detection (index into the returned list, or -1) goes to `detection_to_object`.
+    std::vector<TrackedObject> update(const std::vector<ObjectDetection>& detections,
+                                      std::vector<int>* detection_to_object = nullptr);
+    void reset();
+    /// Tracks alive (confirmed or not, seen or coasting).
+    int alive() const { return static_cast<int>(tracks_.size()); }
+
+  private:
+    struct Track {
+        int id = 0;
+        ConstantVelocityKalman filter;
+        int hits = 0;    // frames with a detection
+        int missed = 0;  // consecutive frames without one
+        int age = 0;     // frames since it was created
+        bool confirmed = false;
+        int first_reported_age = -1;
+    };
+    TrackerParams params_;
+    std::vector<Track> tracks_;
+    int next_id_ = 1;
+};
+
+}  // namespace ers::tracking

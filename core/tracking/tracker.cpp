@@ -1,0 +1,60 @@
+#include "tracking/tracker.hpp"
+
+#include <algorithm>
+
+#include "tracking/egomotion_tracker.hpp"
+#include "tracking/paper_tracker.hpp"
+
+namespace ers::tracking {
+
+Tracker::~Tracker() = default;
+
+const char* to_string(Method method) {
+    switch (method) {
+        case Method::Paper:
+            return "paper";
+        case Method::EgoMotion:
+            return "egomotion";
+    }
+    return "paper";
+}
+
+Result<Method> method_from_string(const std::string& text) {
+    if (text == "paper") return Method::Paper;
+    if (text == "egomotion" || text == "ego-motion") return Method::EgoMotion;
+    return Error{"unknown tracking method '" + text + "' (paper or egomotion)", "--method"};
+}
+
+Status validate(const TrackerParams& p) {
+    auto bad = [](const char* field, const std::string& why) { return Error{why, field}; };
+    if (p.features < 1 || p.features > 20000) return bad("features", "must be in 1..20000");
+    if (p.clusters < 2 || p.clusters > 16) return bad("clusters", "must be in 2..16");
+    if (p.quality_level <= 0 || p.quality_level >= 1) return bad("quality_level", "must be in (0, 1)");
+    if (p.min_distance_px < 0) return bad("min_distance_px", "must be >= 0");
+    if (p.block_size < 2) return bad("block_size", "must be >= 2");
+    if (p.lk_window_px < 3) return bad("lk_window_px", "must be >= 3");
+    if (p.lk_levels < 0 || p.lk_levels > 8) return bad("lk_levels", "must be in 0..8");
+    if (p.fb_max_error_px <= 0) return bad("fb_max_error_px", "must be > 0");
+    if (p.angle_weight_px < 0) return bad("angle_weight_px", "must be >= 0");
+    if (p.merge_distance < 0) return bad("merge_distance", "must be >= 0");
+    if (p.kmeans_iterations < 1) return bad("kmeans_iterations", "must be >= 1");
+    if (p.ransac_threshold_px <= 0) return bad("ransac_threshold_px", "must be > 0");
+    if (p.residual_min_px <= 0) return bad("residual_min_px", "must be > 0");
+    if (p.group_radius_px <= 0) return bad("group_radius_px", "must be > 0");
+    if (p.min_object_features < 1) return bad("min_object_features", "must be >= 1");
+    if (p.max_missed_frames < 0) return bad("max_missed_frames", "must be >= 0");
+    if (p.confirm_frames < 1) return bad("confirm_frames", "must be >= 1");
+    if (p.gate_px <= 0) return bad("gate_px", "must be > 0");
+    if (p.top_up_fraction < 0 || p.top_up_fraction > 1) return bad("top_up_fraction", "must be in [0, 1]");
+    return {};
+}
+
+std::unique_ptr<Tracker> make_tracker(Method method, const TrackerParams& params) {
+    TrackerParams p = params;
+    p.features = std::clamp(p.features, 1, 20000);
+    p.clusters = std::clamp(p.clusters, 2, 16);
+    if (method == Method::Paper) return std::make_unique<PaperTracker>(p);
+    return std::make_unique<EgoMotionTracker>(p);
+}
+
+}  // namespace ers::tracking

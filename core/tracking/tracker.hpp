@@ -1,0 +1,108 @@
+#pragma once
+// The moving-object tracker's common interface: one grey or BGR frame in, the flow field and the moving
+// objects found in it out. Two methods stand behind it: the paper's modified optical flow (section 2.2:
+// K-means on the polar flow vectors, larger spread = object) and an ego-motion tracker beyond the paper
+// (background motion by RANSAC homography, residual movers grouped and followed by a Kalman filter).
+//   auto tracker = make_tracker(Method::EgoMotion, TrackerParams{});
+//   while (source.read(frame)) for (auto& o : tracker->process(frame).objects) draw(o.centre);
+//
+// Thread-safety: a Tracker keeps the previous frame and its tracks; one instance must be driven by one
+// thread at a time. Distinct instances share nothing and may run in parallel.
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "common/result.hpp"
+
+namespace ers::tracking {
+
+enum class Method {
+    Paper,      // section 2.2: polar K-means, larger standard deviation = object, merge rule
+    EgoMotion,  // beyond the paper: background homography, residual grouping, Kalman + assignment
+};
+
+const char* to_string(Method method);  // "paper", "egomotion"
+/// "paper" or "egomotion" (also "ego-motion"); anything else is an Error naming the text.
+Result<Method> method_from_string(const std::string& text);
+
+/// Every knob of both methods, with the paper's values where it gives them. Pixels are pixels of the frame
+/// given to process(); angles in radians; "per frame" means between two consecutive process() calls.
+struct TrackerParams {
+    // --- Features and flow (both methods) ---
+    int features = 300;            // Shi-Tomasi corners to track (paper Table 1: 200 / 300 / 400)
+    double quality_level = 0.01;   // goodFeaturesToTrack quality, relative to the strongest corner
+    double min_distance_px = 5.0;  // minimum spacing between corners
+    int block_size = 3;            // corner detector's window (pixels)
+    int lk_window_px = 15;         // Lucas-Kanade window side
+    int lk_levels = 3;             // pyramid levels above the base image
+    double fb_max_error_px = 1.0;  // forward-backward check: drop a track whose round trip misses by more
+    // --- Paper method (section 2.2.3) ---
+    int clusters = 2;              // K-means k (paper: 2; more clusters can hold more objects)
+    double angle_weight_px = 2.0;  // how many px/frame of speed one radian of direction is worth in the
+                                   // (r, theta) distance (scales theta against r)
+    double merge_distance = 1.0;   // cluster centres closer than this in that (r, theta) metric are one
+                                   // motion: no moving object (paper step 7's threshold)
+    int min_cluster_features = 3;  // a cluster with fewer vectors cannot be an object
+    int kmeans_iterations = 20;    // Lloyd iterations (deterministic farthest-point seeding)
+    // --- Ego-motion method ---
+    double ransac_threshold_px = 1.0;  // background model inlier threshold (reprojection error)
+    double residual_min_px = 1.2;    // a track whose motion differs from the background's by more is a mover
+    double group_radius_px = 20.0;   // movers closer than this join one object (single linkage)
+    int min_object_features = 3;     // smaller groups are dropped as noise
+    int max_missed_frames = 8;       // a Kalman track survives this many frames without a detection
+    int confirm_frames = 2;          // detections needed before an object is reported
+    double gate_px = 40.0;           // assignment gate: max distance between prediction and detection
+    double process_noise = 4.0;      // Kalman acceleration noise (px/frame^2)^2
+    double measurement_noise = 4.0;  // Kalman centre measurement noise (px^2)
+    bool reuse_features = true;      // keep tracks across frames and top them up, instead of re-detecting
+    double top_up_fraction = 0.8;    // re-detect in thin areas when fewer than this share of `features`
+};
+
+/// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
+struct FlowVector {
+    cv::Point2f from;     // previous frame position (pixels)
+    cv::Point2f to;       // this frame's position (pixels)
+    int cluster = -1;     // paper: K-means cluster index; egomotion: object index in TrackResult::objects,
+                          // or -1 for background / unassigned
+    bool object = false;  // true when the vector belongs to a reported moving object
+};
+
+/// A moving object as reported for this frame.
+struct TrackedObject {
+    int id = 0;            // stable across frames for the egomotion method; paper: cluster rank (1..)
+    cv::Point2f centre;    // centroid of its features' positions (pixels)
+    cv::Rect bbox;         // bounding box of its features (pixels)
+    int features = 0;      // flow vectors supporting it in this frame
+    cv::Point2f velocity;  // image velocity (pixels per frame); egomotion: the Kalman estimate
+    int age = 0;           // frames since first reported (0 = new this frame)
+};
+
+struct TrackResult {
+    int frame = 0;                       // 0-based count of process() calls since construction / reset()
+    double ms = 0.0;                     // wall time spent in process() for this frame
+    std::vector<FlowVector> flow;        // every surviving vector with its label (the console draws them)
+    std::vector<TrackedObject> objects;  // moving objects found in this frame
+    bool moving_object = false;          // whether any moving object exists (objects non-empty)
+};
+
+class Tracker {
+  public:
+    virtual ~Tracker();
+    /// Processes the next frame (CV_8UC1 or CV_8UC3 BGR, any size; a size change restarts the tracks).
+    /// The first frame has no flow and reports no object. An empty or blank frame reports nothing.
+    virtual TrackResult process(const cv::Mat& frame) = 0;
+    /// Forgets the previous frame and every track; the next frame counts as frame 0.
+    virtual void reset() = 0;
+    virtual Method method() const = 0;
+    virtual const TrackerParams& params() const = 0;
+};
+
+/// Checks the parameters (features > 0, clusters >= 2, ...); an Error names the first bad field.
+Status validate(const TrackerParams& params);
+
+/// The tracker for `method`. Parameters are assumed valid (see validate()); bad values are clamped.
+std::unique_ptr<Tracker> make_tracker(Method method, const TrackerParams& params = {});
+
+}  // namespace ers::tracking
