@@ -1,0 +1,73 @@
+#include "sim/shadow.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace ers::sim::detail {
+
+ShadowCaster::ShadowCaster(const Geometry& g, const Vec3& light_direction) : g_(g) {
+    to_light_ = -light_direction.normalized();
+    e1_ = to_light_.unitOrthogonal();
+    e2_ = to_light_.cross(e1_);
+    const int n = static_cast<int>(g.prims.size());
+    rects_.resize(n);
+    float lo1 = 1e30f, hi1 = -1e30f, lo2 = 1e30f, hi2 = -1e30f;
+    for (int i = 0; i < n; ++i) {
+        Rect r{1e30f, -1e30f, 1e30f, -1e30f};
+        for (const Vec3& c : g.prims[i].corners) {
+            const float a = c.dot(e1_), b = c.dot(e2_);
+            r.lo1 = std::min(r.lo1, a), r.hi1 = std::max(r.hi1, a);
+            r.lo2 = std::min(r.lo2, b), r.hi2 = std::max(r.hi2, b);
+        }
+        rects_[i] = r;
+        lo1 = std::min(lo1, r.lo1), hi1 = std::max(hi1, r.hi1);
+        lo2 = std::min(lo2, r.lo2), hi2 = std::max(hi2, r.hi2);
+    }
+    cell_start_.assign(kCells * kCells + 1, 0);
+    if (n == 0) return;
+    min1_ = lo1, min2_ = lo2;
+    inv_cell1_ = kCells / std::max(1e-6f, hi1 - lo1) * 0.9999f;
+    inv_cell2_ = kCells / std::max(1e-6f, hi2 - lo2) * 0.9999f;
+    auto cell_range = [&](const Rect& r, int& x0, int& x1, int& y0, int& y1) {
+        x0 = std::clamp(static_cast<int>((r.lo1 - min1_) * inv_cell1_), 0, kCells - 1);
+        x1 = std::clamp(static_cast<int>((r.hi1 - min1_) * inv_cell1_), 0, kCells - 1);
+        y0 = std::clamp(static_cast<int>((r.lo2 - min2_) * inv_cell2_), 0, kCells - 1);
+        y1 = std::clamp(static_cast<int>((r.hi2 - min2_) * inv_cell2_), 0, kCells - 1);
+    };
+    std::vector<int> counts(kCells * kCells, 0);
+    for (int i = 0; i < n; ++i) {
+        int x0, x1, y0, y1;
+        cell_range(rects_[i], x0, x1, y0, y1);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) ++counts[y * kCells + x];
+    }
+    for (int c = 0; c < kCells * kCells; ++c) cell_start_[c + 1] = cell_start_[c] + counts[c];
+    cell_prims_.resize(cell_start_.back());
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (int i = 0; i < n; ++i) {
+        int x0, x1, y0, y1;
+        cell_range(rects_[i], x0, x1, y0, y1);
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) cell_prims_[fill[y * kCells + x]++] = i;
+    }
+}
+
+bool ShadowCaster::occluded(const Vec3& x) const {
+    if (g_.prims.empty()) return false;
+    const float a = x.dot(e1_), b = x.dot(e2_);
+    const int cx = static_cast<int>((a - min1_) * inv_cell1_),
+              cy = static_cast<int>((b - min2_) * inv_cell2_);
+    if (a < min1_ || b < min2_ || cx >= kCells || cy >= kCells) return false;
+    const int cell = cy * kCells + cx;
+    for (int k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+        const int i = cell_prims_[k];
+        const Rect& r = rects_[i];
+        if (a < r.lo1 || a > r.hi1 || b < r.lo2 || b > r.hi2) continue;
+        Hit h;
+        if (intersect(g_.prims[i], x, to_light_, 1e4f, h)) return true;
+    }
+    return false;
+}
+
+}  // namespace ers::sim::detail
