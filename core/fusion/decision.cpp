@@ -1,0 +1,129 @@
+#include "fusion/decision.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace ers::fusion {
+
+const char* to_string(Action a) {
+    switch (a) {
+        case Action::Walk:
+            return "walk";
+        case Action::Stop:
+            return "stop";
+        case Action::AvoidLeft:
+            return "avoid_left";
+        case Action::AvoidRight:
+            return "avoid_right";
+        case Action::ClimbStairs:
+            return "climb_stairs";
+        case Action::ClimbSlope:
+            return "climb_slope";
+    }
+    return "walk";
+}
+
+std::optional<Action> action_from_string(const std::string& text) {
+    for (Action a : {Action::Walk, Action::Stop, Action::AvoidLeft, Action::AvoidRight, Action::ClimbStairs,
+                     Action::ClimbSlope})
+        if (text == to_string(a)) return a;
+    return std::nullopt;
+}
+
+Decision::Decision(DecisionParams params) : params_(params) {}
+
+void Decision::reset() {
+    current_ = Command{};
+    candidate_ = Action::Walk;
+    candidate_frames_ = 0;
+    last_free_side_ = FreeSide::Unknown;
+}
+
+Action Decision::propose(const Verdict& v, FreeSide free_side, bool mover_in_path) const {
+    const double d = v.distance.valid ? v.distance.distance_m : kNaN;
+    if (mover_in_path && params_.stop_for_movers) return Action::Stop;
+    if (v.cls == ObstacleClass::None || !std::isfinite(d)) return Action::Walk;
+    // Distance hysteresis: an obstacle already acted on stays in force until it is clearly farther away.
+    const bool acting = current_.action != Action::Walk && current_.action != Action::Stop;
+    const double limit = acting ? params_.release_distance_m : params_.act_distance_m;
+    if (d > limit) return Action::Walk;
+    // The paper's order: a wall (not climbable) first, then stairs or slope.
+    if (v.cls == ObstacleClass::Wall) {
+        if (d < params_.stop_distance_m && !acting) return Action::Stop;
+        if (free_side == FreeSide::Unknown) free_side = last_free_side_;
+        return free_side == FreeSide::Right ? Action::AvoidRight : Action::AvoidLeft;
+    }
+    if (v.cls == ObstacleClass::Stairs) return Action::ClimbStairs;
+    return Action::ClimbSlope;
+}
+
+Command Decision::make_command(Action a, const Verdict& v) const {
+    Command c;
+    c.action = a;
+    c.distance_m = v.distance.valid ? v.distance.distance_m : kNaN;
+    char buf[96];
+    if (a == Action::ClimbStairs) {
+        c.riser_m = v.geometry.riser_m;
+        c.tread_m = v.geometry.tread_m;
+        c.steps = v.geometry.steps;
+        std::snprintf(buf, sizeof buf, "stairs at %.2f m", c.distance_m);
+    } else if (a == Action::ClimbSlope) {
+        c.slope_deg = v.geometry.slope_deg;
+        std::snprintf(buf, sizeof buf, "slope at %.2f m", c.distance_m);
+    } else if (a == Action::AvoidLeft || a == Action::AvoidRight) {
+        std::snprintf(buf, sizeof buf, "wall at %.2f m", c.distance_m);
+    } else if (a == Action::Stop) {
+        std::snprintf(buf, sizeof buf, "blocked");
+    } else {
+        std::snprintf(buf, sizeof buf, "path clear");
+    }
+    c.reason = buf;
+    return c;
+}
+
+Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mover_in_path) {
+    if (free_side != FreeSide::Unknown) last_free_side_ = free_side;
+    // Overrides win at once, in this order, and leave the hysteresis state untouched underneath.
+    if (override_.emergency_stop) {
+        Command c;
+        c.action = Action::Stop;
+        c.reason = "emergency stop";
+        c.manual = true;
+        return c;
+    }
+    if (override_.manual) {
+        Command c = make_command(override_.manual_action, verdict_in);
+        c.reason = "manual";
+        c.manual = true;
+        return c;
+    }
+    Verdict verdict = verdict_in;
+    if (override_.forced_class) {
+        verdict.cls = *override_.forced_class;
+        verdict.forced = true;
+        verdict.climbable = verdict.cls == ObstacleClass::Stairs || verdict.cls == ObstacleClass::Slope;
+    }
+    const Action proposed = propose(verdict, free_side, mover_in_path);
+    const bool immediate = override_.forced_class.has_value() || params_.hold_frames <= 1;
+    if (proposed == current_.action) {
+        candidate_frames_ = 0;
+        current_ = make_command(proposed, verdict);  // refresh distances and geometry
+    } else {
+        if (proposed == candidate_) {
+            ++candidate_frames_;
+        } else {
+            candidate_ = proposed;
+            candidate_frames_ = 1;
+        }
+        if (immediate || candidate_frames_ >= params_.hold_frames) {
+            current_ = make_command(proposed, verdict);
+            candidate_frames_ = 0;
+        } else if (current_.action != Action::Walk) {
+            // Keep the current command but let its figures follow the newest verdict of the same class.
+            if (verdict.distance.valid) current_.distance_m = verdict.distance.distance_m;
+        }
+    }
+    return current_;
+}
+
+}  // namespace ers::fusion

@@ -1,0 +1,86 @@
+#pragma once
+// The walking decision: a state machine with hysteresis that turns the fused verdict into a robot command
+// (paper 2.1 and 2.3.4: walls are avoided first, then stairs or slopes are climbed with their geometry).
+// A new action must be proposed on `hold_frames` consecutive frames before it replaces the current one, so a
+// one-frame misclassification never makes the robot flinch. Operator overrides (emergency stop, manual mode,
+// a forced verdict) enter here and always win, immediately and without hysteresis.
+//   Decision decision(DecisionParams{});
+//   Command cmd = decision.update(verdict, free_side, mover_in_path);
+
+#include <optional>
+#include <string>
+
+#include "fusion/verdict.hpp"
+
+namespace ers::fusion {
+
+enum class Action { Walk, Stop, AvoidLeft, AvoidRight, ClimbStairs, ClimbSlope };
+const char* to_string(
+    Action a);  // "walk", "stop", "avoid_left", "avoid_right", "climb_stairs", "climb_slope"
+/// The inverse of to_string; anything else is nullopt.
+std::optional<Action> action_from_string(const std::string& text);
+
+/// What the robot is told to do, with what it needs to do it (NaN / 0 where it does not apply).
+struct Command {
+    Action action = Action::Walk;
+    double distance_m = kNaN;  // to the obstacle the command is about
+    double riser_m = kNaN;     // climb_stairs
+    double tread_m = kNaN;     // climb_stairs
+    int steps = 0;             // climb_stairs
+    double slope_deg = kNaN;   // climb_slope
+    std::string reason;        // why ("wall at 0.52 m", "emergency stop", "manual", "mover in path")
+    bool manual = false;       // chosen by the operator
+};
+
+/// Which side of the obstacle is free, as the pipeline sees it (from where the obstacle sits in the image).
+enum class FreeSide { Unknown, Left, Right };
+
+/// The operator's hand on the robot. The first rule that applies wins: emergency stop, manual, forced class.
+struct OperatorOverride {
+    bool emergency_stop = false;                // latched by the operator; Stop until cleared
+    bool manual = false;                        // the operator drives: `manual_action` is the command
+    Action manual_action = Action::Stop;        // in manual mode
+    std::optional<ObstacleClass> forced_class;  // replaces the recogniser's class (autonomous mode)
+};
+
+struct DecisionParams {
+    int hold_frames = 3;                 // frames a proposed action must persist before it is taken
+    double act_distance_m = 0.6;         // obstacles nearer than this (metres) trigger avoid / climb
+    double release_distance_m = 0.8;     // ... and release it again beyond this (distance hysteresis)
+    double stop_distance_m = 0.25;       // anything nearer than this that is not climbable: stop
+    double mover_stop_distance_m = 1.0;  // a moving object in the walking corridor nearer than this: stop
+    bool stop_for_movers = true;         // stop while a moving object crosses the path
+};
+
+class Decision {
+  public:
+    explicit Decision(DecisionParams params = {});
+
+    /// One frame: the verdict, the free side for avoiding, and whether a moving object blocks the path.
+    /// Returns the command in force after this frame.
+    Command update(const Verdict& verdict, FreeSide free_side = FreeSide::Unknown,
+                   bool mover_in_path = false);
+
+    /// The operator's overrides; they take effect on the next update() and always win.
+    void set_override(const OperatorOverride& o) { override_ = o; }
+    const OperatorOverride& override_state() const { return override_; }
+
+    /// The action the verdict alone would ask for on this frame (no hysteresis, no override).
+    Action propose(const Verdict& verdict, FreeSide free_side, bool mover_in_path) const;
+
+    const Command& current() const { return current_; }
+    void reset();
+    const DecisionParams& params() const { return params_; }
+
+  private:
+    Command make_command(Action a, const Verdict& v) const;
+
+    DecisionParams params_;
+    OperatorOverride override_;
+    Command current_;
+    Action candidate_ = Action::Walk;
+    int candidate_frames_ = 0;
+    FreeSide last_free_side_ = FreeSide::Unknown;
+};
+
+}  // namespace ers::fusion

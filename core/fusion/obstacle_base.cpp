@@ -1,0 +1,62 @@
+#include "fusion/obstacle_base.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace ers::fusion {
+
+std::vector<double> vertical_gradient_profile(const cv::Mat& grey, int x0, int x1) {
+    std::vector<double> profile(static_cast<std::size_t>(std::max(grey.rows, 0)), 0.0);
+    x0 = std::clamp(x0, 0, grey.cols);
+    x1 = std::clamp(x1, 0, grey.cols);
+    if (grey.empty() || x1 <= x0 || grey.rows < 3) return profile;
+    std::vector<double> sums(static_cast<std::size_t>(grey.rows), 0.0);
+    for (int y = 0; y < grey.rows; ++y) {
+        const std::uint8_t* row = grey.ptr<std::uint8_t>(y);
+        double s = 0;
+        for (int x = x0; x < x1; ++x) s += row[x];
+        sums[static_cast<std::size_t>(y)] = s / (x1 - x0);
+    }
+    for (int y = 1; y + 1 < grey.rows; ++y)
+        profile[static_cast<std::size_t>(y)] =
+            0.5 * (sums[static_cast<std::size_t>(y + 1)] - sums[static_cast<std::size_t>(y - 1)]);
+    return profile;
+}
+
+double find_base_row(const cv::Mat& grey_in, const cv::Rect& roi_in, const BaseRowParams& params) {
+    if (grey_in.empty() || roi_in.area() <= 0) return NAN;
+    cv::Mat grey = grey_in;
+    if (grey.channels() == 3) cv::cvtColor(grey_in, grey, cv::COLOR_BGR2GRAY);
+    const cv::Rect roi = roi_in & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (roi.area() <= 0) return NAN;
+    const int margin = static_cast<int>(roi.width * (1.0 - params.column_fraction) / 2.0);
+    cv::Mat smooth;
+    cv::GaussianBlur(grey, smooth, cv::Size(5, 5), 1.0);
+    const auto profile = vertical_gradient_profile(smooth, roi.x + margin, roi.x + roi.width - margin);
+    const int bottom = roi.y + roi.height;
+    const int reach = std::max(6, static_cast<int>(roi.height * params.search_fraction));
+    const int y0 = std::max(1, bottom - reach), y1 = std::min(grey.rows - 2, bottom + reach);
+    int best = -1;
+    double best_score = params.min_gradient;
+    for (int y = y0; y <= y1; ++y) {
+        const double g = std::abs(profile[static_cast<std::size_t>(y)]);
+        // Prefer edges near the ROI's bottom: a mild penalty with distance from it.
+        const double score = g * (1.0 - 0.3 * std::abs(y - bottom) / reach);
+        if (score > best_score && g >= std::abs(profile[static_cast<std::size_t>(y - 1)]) &&
+            g >= std::abs(profile[static_cast<std::size_t>(y + 1)])) {
+            best_score = score;
+            best = y;
+        }
+    }
+    if (best < 0) return NAN;
+    const double a = std::abs(profile[static_cast<std::size_t>(best - 1)]);
+    const double b = std::abs(profile[static_cast<std::size_t>(best)]);
+    const double c = std::abs(profile[static_cast<std::size_t>(best + 1)]);
+    const double denom = a - 2 * b + c;
+    const double offset = std::abs(denom) > 1e-9 ? 0.5 * (a - c) / denom : 0.0;
+    // The gradient peak sits between the last floor row and the first obstacle row: +0.5 to pixel edges.
+    return best + std::clamp(offset, -0.5, 0.5) + 0.5;
+}
+
+}  // namespace ers::fusion

@@ -1,0 +1,24 @@
+#pragma once
+// The image row where an obstacle meets the floor. The recogniser's ROI (paper 2.3.2) is only as tight as
+// the cascade's window grid, so the row is refined to the strongest near-horizontal edge around the ROI's
+// bottom (mean vertical gradient over the ROI's central columns, sub-pixel by parabolic interpolation).
+//   double v = find_base_row(grey, roi, {});   // NaN when no edge is found
+
+#include <opencv2/core.hpp>
+
+namespace ers::fusion {
+
+struct BaseRowParams {
+    double search_fraction = 0.35;  // search the ROI's bottom +- this share of its height (and at least 6 px)
+    double column_fraction = 0.6;   // central share of the ROI's width that is averaged
+    double min_gradient = 4.0;      // weakest mean |d/dy| (grey levels per pixel) accepted as an edge
+};
+
+/// Row profile of the mean vertical gradient over columns [x0, x1) of the grey image, one value per row
+/// (d/dy, positive where it gets brighter downwards). Rows outside the image read 0.
+std::vector<double> vertical_gradient_profile(const cv::Mat& grey, int x0, int x1);
+
+/// The refined base row in image pixels (sub-pixel), or NaN when no edge is strong enough.
+double find_base_row(const cv::Mat& grey, const cv::Rect& roi, const BaseRowParams& params = {});
+
+}  // namespace ers::fusion

@@ -1,0 +1,80 @@
+#pragma once
+// One frame of fusion (paper 2.1, 2.3.4): the recogniser's ROI and class, the telemetry since the last frame
+// and the camera model become distance readings (camera ground plane, ultrasonic, infrared) for the Kalman
+// filter, then the geometry of the class (stairs, slope, wall), then the decision's command.
+//   ObstacleFusion fusion(ObstacleFusionParams{});
+//   ObstacleFusionOutput out = fusion.update(input);   // out.verdict, out.command, out.measurements
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "common/camera.hpp"
+#include "common/telemetry.hpp"
+#include "fusion/camera_distance.hpp"
+#include "fusion/decision.hpp"
+#include "fusion/distance_filter.hpp"
+#include "fusion/obstacle_base.hpp"
+#include "fusion/slope_geometry.hpp"
+#include "fusion/stair_geometry.hpp"
+#include "fusion/verdict.hpp"
+#include "fusion/wall_geometry.hpp"
+
+namespace ers::fusion {
+
+struct ObstacleFusionParams {
+    DistanceFilterParams distance;
+    GroundPlaneParams ground;
+    DecisionParams decision;
+    BaseRowParams base;
+    StairGeometryParams stairs;
+    SlopeGeometryParams slope;
+    WallGeometryParams wall;
+    int forget_after_frames = 6;         // frames without an obstacle before the distance track is dropped
+    double corridor_half_width_m = 0.3;  // a mover whose foot lies within this of the heading is "in path"
+    double geometry_smoothing = 0.3;     // exponential smoothing weight of a new geometry estimate (0..1]
+    bool use_range_sensors = true;       // ultrasonic / infrared readings enter the filter
+    bool use_camera = true;              // the ground-plane camera reading enters the filter
+};
+
+struct ObstacleFusionInput {
+    cv::Mat frame;  // BGR or grey, the frame the ROI belongs to
+    double t = 0;   // seconds
+    CameraIntrinsics intrinsics;
+    CameraMount mount;
+    bool detected = false;
+    cv::Rect roi;  // image pixels
+    ObstacleClass cls = ObstacleClass::None;
+    std::vector<Telemetry> telemetry;  // samples since the last frame (oldest first)
+    const Telemetry* latest_telemetry =
+        nullptr;                   // newest sample known (attitude), may be older than this frame
+    std::vector<cv::Rect> movers;  // moving objects' boxes (image pixels)
+    bool enabled = true;           // false: no fusion, only the decision on the class
+};
+
+struct ObstacleFusionOutput {
+    std::vector<DistanceMeasurement> measurements;  // offered to the filter this frame
+    Verdict verdict;
+    Command command;
+    FreeSide free_side = FreeSide::Unknown;
+    bool mover_in_path = false;
+};
+
+class ObstacleFusion {
+  public:
+    explicit ObstacleFusion(ObstacleFusionParams params = {});
+    ObstacleFusionOutput update(const ObstacleFusionInput& in);
+    void set_override(const OperatorOverride& o) { decision_.set_override(o); }
+    void reset();
+    const ObstacleFusionParams& params() const { return params_; }
+
+  private:
+    ObstacleFusionParams params_;
+    DistanceFilter filter_;
+    Decision decision_;
+    ObstacleClass track_class_ = ObstacleClass::None;
+    int frames_without_ = 0;
+    ObstacleGeometry smoothed_;
+    bool has_smoothed_ = false;
+};
+
+}  // namespace ers::fusion

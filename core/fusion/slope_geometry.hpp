@@ -1,0 +1,42 @@
+#pragma once
+// Slope (ramp) inclination (paper 2.3.4: "the inclining degree of a slope"). The camera gives the ramp's foot
+// (ground-plane distance of its base row); the ultrasonic ranger's cone meets the rising surface nearer than
+// the floor would answer, and that first echo, with the sensor's height and cone, fixes the angle: tan(a) =
+// z_hit / (x_hit - x_foot) for the cone's lower edge ray. A camera-only fallback uses the ramp's far (crest)
+// edge and its width in pixels.
+//   SlopeEstimate s = estimate_slope(foot_distance_m, tm.ultrasonic_m, {});
+
+#include <opencv2/core.hpp>
+
+#include "common/camera.hpp"
+
+namespace ers::fusion {
+
+struct SlopeGeometryParams {
+    double ultrasonic_height_m = 0.25;  // ultrasonic ranger height above the floor (metres)
+    double ultrasonic_cone_deg = 15.0;  // its full cone angle (degrees)
+    double ultrasonic_offset_m = 0.0;   // sensor x minus camera x along the heading (metres)
+    double infrared_height_m = 0.20;    // infrared beam height (metres)
+    double infrared_tilt_deg = 0.0;     // infrared tilt down (degrees)
+    double infrared_offset_m = 0.0;
+    double min_angle_deg = 2.0, max_angle_deg = 40.0;  // plausible ramps
+};
+
+struct SlopeEstimate {
+    bool ok = false;
+    double angle_deg = 0;
+    double sd_deg = 0;
+    const char* source = "";  // "ultrasonic", "infrared"
+};
+
+/// Angle from one range reading along a ray leaving (0, height) at `depression_rad` below the horizontal:
+/// the ramp rises from x = foot_m with tan(angle). NaN when the reading does not land on the ramp.
+double slope_angle_from_range(double foot_m, double range_m, double height_m, double depression_rad,
+                              double sensor_offset_m = 0.0);
+
+/// Combines the ultrasonic and infrared readings (metres along their axes, NaN when blind) with the camera
+/// foot distance; the more precise of the valid angles wins.
+SlopeEstimate estimate_slope(double foot_distance_m, double ultrasonic_m, double infrared_m,
+                             const SlopeGeometryParams& params = {});
+
+}  // namespace ers::fusion

@@ -1,0 +1,45 @@
+#pragma once
+// Stair geometry from one frame (paper 2.1: "the distance to the stairs, the height and width of a stair"):
+// the step edges inside the ROI (near-horizontal line segments, cv::HoughLinesP on Canny edges) are matched
+// to the edges a flight of (riser, tread) steps would show from the camera's pose and the fused distance to
+// its first riser; the best (riser, tread) by a grid search plus a Gauss-Newton refinement wins.
+//   StairEstimate s = estimate_stairs(grey, roi, K, pose, fused_distance_m, {});
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "common/camera.hpp"
+
+namespace ers::fusion {
+
+struct StairGeometryParams {
+    double min_riser_m = 0.02, max_riser_m = 0.25;  // search range of the riser height (metres)
+    double min_tread_m = 0.06, max_tread_m = 0.50;  // search range of the tread depth (metres)
+    double grid_step_m = 0.002;                     // grid resolution (metres)
+    int max_steps = 10;                             // steps modelled
+    double max_line_angle_deg = 12.0;               // segments steeper than this (in the image) are not steps
+    double canny_low = 30, canny_high = 90;         // Canny thresholds (grey levels)
+    int hough_threshold = 12;                       // HoughLinesP accumulator threshold
+    double min_segment_fraction = 0.15;             // shortest segment kept, as a share of the ROI width
+    double edge_sigma_px = 1.0;                     // width of an edge in the row profile (pixels)
+    double distance_search_m = 0.08;                // the first riser may sit +- this from the fused distance
+};
+
+struct StairEstimate {
+    bool ok = false;
+    double riser_m = 0, tread_m = 0;
+    int steps = 0;                    // steps whose edges are inside the ROI and the image
+    double width_m = 0;               // across the heading, from the ROI's width at the first riser
+    double distance_m = 0;            // first riser, as refined by the fit
+    double score = 0;                 // share of the predicted edges that found a matching segment
+    std::vector<cv::Vec4f> segments;  // near-horizontal segments used (x1, y1, x2, y2), image pixels
+    std::vector<double> edge_rows;    // predicted edge rows of the fitted flight (image pixels, ROI centre)
+};
+
+/// `grey`: CV_8UC1 or BGR frame; `roi`: the recogniser's stairs ROI; `pose`: camera pose in the heading
+/// frame (camera_pose()); `distance_m`: fused horizontal distance to the first riser (metres).
+StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
+                              const CameraPose& pose, double distance_m,
+                              const StairGeometryParams& params = {});
+
+}  // namespace ers::fusion

@@ -1,0 +1,442 @@
+#include "pipeline/pipeline.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+#include <thread>
+
+#include "common/resources.hpp"
+#include "fusion/obstacle_fusion.hpp"
+#include "recognition/obstacle_recognizer.hpp"
+
+namespace ers::pipeline {
+
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double ms_between(Clock::time_point a, Clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+fusion::ObstacleClass to_fusion(recognition::ObstacleClass c) {
+    switch (c) {
+        case recognition::ObstacleClass::Wall:
+            return fusion::ObstacleClass::Wall;
+        case recognition::ObstacleClass::Stairs:
+            return fusion::ObstacleClass::Stairs;
+        case recognition::ObstacleClass::Slope:
+            return fusion::ObstacleClass::Slope;
+        case recognition::ObstacleClass::None:
+            break;
+    }
+    return fusion::ObstacleClass::None;
+}
+}  // namespace
+
+struct Pipeline::Impl {
+    PipelineParams params;
+    std::unique_ptr<FrameSource> source;
+    SimFrameSource* sim = nullptr;
+    CameraIntrinsics intrinsics;
+    CameraMount mount;
+
+    std::mutex tracker_mutex;  // guards pending_tracker
+    std::unique_ptr<tracking::Tracker> tracker;
+    std::unique_ptr<tracking::Tracker> pending_tracker;
+
+    std::optional<recognition::ObstacleRecognizer> recognizer;
+    std::string recognition_error;
+    RecognitionOutput last_recognition;
+    int frames_since_recognition = 1 << 20;
+
+    std::atomic<bool> tracking_on{true}, recognition_on{true}, fusion_on{true};
+    std::atomic<int> recognize_every{1};
+
+    mutable std::mutex telemetry_mutex;
+    std::vector<Telemetry> external_telemetry;  // pushed, not yet used
+    bool external_seen = false;
+    Telemetry last_telemetry;
+    bool has_telemetry = false;
+
+    mutable std::mutex override_mutex;
+    fusion::OperatorOverride override_state;
+
+    fusion::ObstacleFusion fuser;
+
+    std::thread worker;
+    std::atomic<bool> stop_requested{false}, worker_running{false}, ended{false};
+    std::atomic<std::uint64_t> processed{0};
+    LatestSlot<FrameResult> slot;
+    int frames_read = 0;
+
+    Impl(PipelineParams p, std::unique_ptr<FrameSource> s)
+        : params(std::move(p)), source(std::move(s)), fuser(fusion::ObstacleFusionParams{}) {}
+
+    Status init() {
+        sim = dynamic_cast<SimFrameSource*>(source.get());
+        if (sim) {
+            intrinsics = sim->robot().intrinsics();
+            mount = sim->robot().scenario().mount;
+        } else {
+            mount = params.mount;
+            const cv::Size size = source->size();
+            intrinsics = CameraIntrinsics::from_hfov(size.width > 0 ? size.width : 320,
+                                                     size.height > 0 ? size.height : 240, mount.hfov_deg);
+        }
+        if (Status st = tracking::validate(params.tracker); !st) return st;
+        tracker = tracking::make_tracker(params.tracker_method, params.tracker);
+        tracking_on = params.tracking_enabled;
+        recognition_on = params.recognition_enabled;
+        fusion_on = params.fusion_enabled;
+        recognize_every = std::max(1, params.recognize_every);
+        const std::string dir =
+            params.models_dir.empty() ? ers::resource_path("models/obstacles") : params.models_dir;
+        auto rec = recognition::ObstacleRecognizer::load(dir);
+        if (rec) {
+            recognizer.emplace(std::move(*rec));
+        } else {
+            recognition_error = rec.error().what();
+            if (params.require_models && params.recognition_enabled) return rec.error();
+        }
+        fusion::ObstacleFusionParams fp;
+        fp.distance = params.distance;
+        fp.ground = params.ground;
+        fp.decision = params.decision;
+        fuser = fusion::ObstacleFusion(fp);
+        return {};
+    }
+
+    std::vector<Telemetry> telemetry_for_frame() {
+        std::vector<Telemetry> samples;
+        {
+            std::lock_guard<std::mutex> lock(telemetry_mutex);
+            if (!external_telemetry.empty()) {
+                samples.swap(external_telemetry);
+                external_seen = true;
+            }
+        }
+        if (sim && params.use_source_telemetry) {
+            auto own = sim->telemetry();  // always drain, so the stream matches `ers simulate`
+            bool external;
+            {
+                std::lock_guard<std::mutex> lock(telemetry_mutex);
+                external = external_seen;
+            }
+            if (!external) samples = std::move(own);
+        }
+        return samples;
+    }
+
+    FrameResult run_frame(const cv::Mat& frame, int index, double t, Clock::time_point captured,
+                          const std::optional<sim::FrameTruth>& truth,
+                          const std::vector<Telemetry>& samples) {
+        FrameResult r;
+        r.frame = index;
+        r.t = t;
+        r.image = frame;
+        r.captured = captured;
+        r.truth = truth;
+        {
+            std::lock_guard<std::mutex> lock(tracker_mutex);
+            if (pending_tracker) tracker = std::move(pending_tracker);
+        }
+        // Tracking.
+        auto t0 = Clock::now();
+        if (tracking_on && tracker) {
+            r.tracking = tracker->process(frame);
+            r.tracking.frame = index;
+            r.tracking_ran = true;
+        }
+        auto t1 = Clock::now();
+        r.ms.track_ms = r.tracking_ran ? ms_between(t0, t1) : 0.0;
+        // Recognition, every k-th frame; the last answer is reused in between.
+        ++frames_since_recognition;
+        if (recognition_on && recognizer) {
+            if (frames_since_recognition >= recognize_every) {
+                const recognition::Recognition rec = recognizer->recognize(frame);
+                last_recognition = RecognitionOutput{};
+                last_recognition.available = true;
+                last_recognition.detected = rec.detected;
+                last_recognition.roi = rec.roi;
+                last_recognition.cls = to_fusion(rec.cls);
+                last_recognition.climbable = rec.climbable;
+                last_recognition.score = rec.score;
+                frames_since_recognition = 0;
+                r.recognition = last_recognition;
+                r.recognition.ran = true;
+            } else {
+                r.recognition = last_recognition;
+                r.recognition.ran = false;
+                r.recognition.age_frames = frames_since_recognition;
+            }
+        } else {
+            r.recognition = RecognitionOutput{};
+            r.recognition.available = recognizer.has_value();
+            last_recognition = RecognitionOutput{};
+            frames_since_recognition = 1 << 20;
+        }
+        auto t2 = Clock::now();
+        r.ms.recognize_ms = r.recognition.ran ? ms_between(t1, t2) : 0.0;
+        // Telemetry, fusion, geometry, decision.
+        if (!samples.empty()) {
+            last_telemetry = samples.back();
+            has_telemetry = true;
+        }
+        r.has_telemetry = has_telemetry;
+        r.telemetry = last_telemetry;
+        {
+            std::lock_guard<std::mutex> lock(override_mutex);
+            fuser.set_override(override_state);
+        }
+        fusion::ObstacleFusionInput in;
+        in.frame = frame;
+        in.t = t;
+        in.intrinsics = intrinsics;
+        in.mount = mount;
+        in.detected = r.recognition.detected;
+        in.roi = r.recognition.roi;
+        in.cls = r.recognition.cls;
+        in.telemetry = samples;
+        in.latest_telemetry = has_telemetry ? &last_telemetry : nullptr;
+        for (const auto& o : r.tracking.objects) in.movers.push_back(o.bbox);
+        in.enabled = fusion_on;
+        fusion::ObstacleFusionOutput out = fuser.update(in);
+        r.measurements = std::move(out.measurements);
+        r.verdict = out.verdict;
+        r.command = out.command;
+        auto t3 = Clock::now();
+        r.ms.fuse_ms = ms_between(t2, t3);
+        if (sim && params.drive_simulated_robot) apply_to_robot(r.command);
+        r.finished = Clock::now();
+        r.ms.total_ms = ms_between(captured, r.finished);
+        ++processed;
+        return r;
+    }
+
+    void apply_to_robot(const fusion::Command& c) {
+        sim::MotionCommand m;
+        switch (c.action) {
+            case fusion::Action::Walk:
+                m.kind = sim::MotionCommand::Kind::Walk;
+                break;
+            case fusion::Action::Stop:
+                m.kind = sim::MotionCommand::Kind::Stop;
+                break;
+            case fusion::Action::AvoidLeft:
+                m.kind = sim::MotionCommand::Kind::AvoidLeft;
+                break;
+            case fusion::Action::AvoidRight:
+                m.kind = sim::MotionCommand::Kind::AvoidRight;
+                break;
+            case fusion::Action::ClimbStairs:
+                m.kind = sim::MotionCommand::Kind::ClimbStairs;
+                break;
+            case fusion::Action::ClimbSlope:
+                m.kind = sim::MotionCommand::Kind::ClimbSlope;
+                break;
+        }
+        sim->robot().command(m);
+    }
+
+    std::optional<FrameResult> step() {
+        if (ended) return std::nullopt;
+        if (params.max_frames > 0 && frames_read >= params.max_frames) {
+            ended = true;
+            return std::nullopt;
+        }
+        const auto captured = Clock::now();
+        cv::Mat frame;
+        if (!source->read(frame) || frame.empty()) {
+            ended = true;
+            return std::nullopt;
+        }
+        ++frames_read;
+        const int index = source->index();
+        std::optional<sim::FrameTruth> truth;
+        double t;
+        if (sim) {
+            truth = sim->truth();
+            t = truth->t;
+        } else {
+            const double fps = source->fps() > 0 ? source->fps() : 30.0;
+            t = index / fps;
+        }
+        return run_frame(frame, index, t, captured, truth, telemetry_for_frame());
+    }
+
+    void worker_loop(Consumer consumer) {
+        double fps = params.pace_fps;
+        if (fps < 0) fps = source->fps();
+        const auto period =
+            fps > 0 ? std::chrono::duration<double>(1.0 / fps) : std::chrono::duration<double>(0);
+        auto next = Clock::now();
+        while (!stop_requested) {
+            auto r = step();
+            if (!r) break;
+            if (consumer) consumer(*r);
+            slot.put(std::move(*r));
+            if (period.count() > 0) {
+                next += std::chrono::duration_cast<Clock::duration>(period);
+                const auto now = Clock::now();
+                if (next > now)
+                    std::this_thread::sleep_until(next);
+                else
+                    next = now;  // late: do not try to catch up with a burst
+            }
+        }
+        worker_running = false;
+        slot.close();
+    }
+};
+
+Pipeline::Pipeline(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+
+Pipeline::~Pipeline() {
+    stop();
+}
+
+Result<std::unique_ptr<Pipeline>> Pipeline::open(const std::string& source_spec, PipelineParams params) {
+    auto source = FrameSource::open(source_spec);
+    if (!source) return source.error();
+    return create(std::move(*source), std::move(params));
+}
+
+Result<std::unique_ptr<Pipeline>> Pipeline::create(std::unique_ptr<FrameSource> source,
+                                                   PipelineParams params) {
+    if (!source) return Error{"no frame source", "pipeline"};
+    auto impl = std::make_unique<Impl>(std::move(params), std::move(source));
+    if (Status st = impl->init(); !st) return st.error();
+    return std::unique_ptr<Pipeline>(new Pipeline(std::move(impl)));
+}
+
+std::optional<FrameResult> Pipeline::step() {
+    return impl_->step();
+}
+
+FrameResult Pipeline::process(const cv::Mat& frame, double t, const std::optional<sim::FrameTruth>& truth) {
+    const int index = impl_->frames_read++;
+    std::vector<Telemetry> samples;
+    {
+        std::lock_guard<std::mutex> lock(impl_->telemetry_mutex);
+        samples.swap(impl_->external_telemetry);
+    }
+    if (samples.empty() && truth) samples.push_back(truth->sensors);
+    return impl_->run_frame(frame, index, t, Clock::now(), truth, samples);
+}
+
+void Pipeline::start(Consumer consumer) {
+    if (impl_->worker_running) return;
+    if (impl_->worker.joinable()) impl_->worker.join();
+    impl_->stop_requested = false;
+    impl_->worker_running = true;
+    impl_->slot.reopen();
+    impl_->worker = std::thread([this, consumer = std::move(consumer)] { impl_->worker_loop(consumer); });
+}
+
+void Pipeline::stop() {
+    if (!impl_) return;
+    impl_->stop_requested = true;
+    if (impl_->worker.joinable()) impl_->worker.join();
+    impl_->worker_running = false;
+}
+
+bool Pipeline::running() const {
+    return impl_->worker_running;
+}
+bool Pipeline::finished() const {
+    return impl_->ended;
+}
+std::optional<FrameResult> Pipeline::take_latest() {
+    return impl_->slot.take();
+}
+std::optional<FrameResult> Pipeline::wait_latest(std::chrono::milliseconds timeout) {
+    return impl_->slot.wait_take(timeout);
+}
+std::uint64_t Pipeline::dropped_frames() const {
+    return impl_->slot.dropped();
+}
+std::uint64_t Pipeline::frames_processed() const {
+    return impl_->processed;
+}
+
+void Pipeline::set_tracking_enabled(bool on) {
+    impl_->tracking_on = on;
+}
+bool Pipeline::tracking_enabled() const {
+    return impl_->tracking_on;
+}
+void Pipeline::set_recognition_enabled(bool on) {
+    impl_->recognition_on = on;
+}
+bool Pipeline::recognition_enabled() const {
+    return impl_->recognition_on;
+}
+void Pipeline::set_fusion_enabled(bool on) {
+    impl_->fusion_on = on;
+}
+bool Pipeline::fusion_enabled() const {
+    return impl_->fusion_on;
+}
+void Pipeline::set_recognize_every(int k) {
+    impl_->recognize_every = std::max(1, k);
+}
+int Pipeline::recognize_every() const {
+    return impl_->recognize_every;
+}
+
+Status Pipeline::set_tracker(tracking::Method method, const tracking::TrackerParams& params) {
+    if (Status st = tracking::validate(params); !st) return st;
+    auto t = tracking::make_tracker(method, params);
+    std::lock_guard<std::mutex> lock(impl_->tracker_mutex);
+    impl_->pending_tracker = std::move(t);
+    return {};
+}
+
+void Pipeline::push_telemetry(const Telemetry& telemetry) {
+    std::lock_guard<std::mutex> lock(impl_->telemetry_mutex);
+    impl_->external_telemetry.push_back(telemetry);
+    if (impl_->external_telemetry.size() > 256)
+        impl_->external_telemetry.erase(impl_->external_telemetry.begin());
+}
+
+void Pipeline::set_override(const fusion::OperatorOverride& o) {
+    std::lock_guard<std::mutex> lock(impl_->override_mutex);
+    impl_->override_state = o;
+}
+
+fusion::OperatorOverride Pipeline::override_state() const {
+    std::lock_guard<std::mutex> lock(impl_->override_mutex);
+    return impl_->override_state;
+}
+
+void Pipeline::emergency_stop(bool on) {
+    std::lock_guard<std::mutex> lock(impl_->override_mutex);
+    impl_->override_state.emergency_stop = on;
+}
+
+const FrameSource& Pipeline::source() const {
+    return *impl_->source;
+}
+SimFrameSource* Pipeline::sim_source() {
+    return impl_->sim;
+}
+const CameraIntrinsics& Pipeline::intrinsics() const {
+    return impl_->intrinsics;
+}
+const CameraMount& Pipeline::mount() const {
+    return impl_->mount;
+}
+bool Pipeline::recognition_available() const {
+    return impl_->recognizer.has_value();
+}
+std::string Pipeline::recognition_error() const {
+    return impl_->recognition_error;
+}
+const PipelineParams& Pipeline::params() const {
+    return impl_->params;
+}
+
+}  // namespace ers::pipeline
