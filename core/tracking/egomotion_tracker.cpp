@@ -24,8 +24,8 @@ BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std:
     if (from.size() >= 8) {
         cv::Mat h = cv::findHomography(from, to, cv::RANSAC, threshold, inliers, 500, 0.995);
         if (!h.empty()) {
-            cv::Matx33d m;
-            h.convertTo(cv::Mat(m), CV_64F);
+            h.convertTo(h, CV_64F);
+            const cv::Matx33d m(h.ptr<double>());
             // Reject a degenerate fit (folding or wild perspective between consecutive frames).
             const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
             if (det > 0.5 && det < 2.0 && std::abs(m(2, 0)) < 0.01 && std::abs(m(2, 1)) < 0.01) {
@@ -39,8 +39,8 @@ BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std:
     inliers.clear();
     cv::Mat a = cv::estimateAffine2D(from, to, inliers, cv::RANSAC, threshold, 500, 0.995);
     if (a.empty()) return bg;
-    cv::Matx23d m;
-    a.convertTo(cv::Mat(m), CV_64F);
+    a.convertTo(a, CV_64F);
+    const cv::Matx23d m(a.ptr<double>());
     bg.model = cv::Matx33d(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), 0, 0, 1);
     bg.valid = true;
     bg.inliers = cv::countNonZero(inliers);

@@ -20,7 +20,7 @@ double wrap_angle(double a) {
 
 double polar_distance2(const PolarFlow& a, const PolarFlow& b, double w) {
     const double dr = a.r - b.r;
-    const double dt = w * wrap_angle(a.theta - b.theta);
+    const double dt = w * 0.5 * (a.r + b.r) * wrap_angle(a.theta - b.theta);
     return dr * dr + dt * dt;
 }
 
@@ -111,7 +111,7 @@ FlowClusters cluster_flow(const std::vector<cv::Point2f>& displacements, const T
 
     std::vector<PolarFlow> pts(n);
     for (int i = 0; i < n; ++i) pts[i] = to_polar(displacements[i]);
-    const double w = params.angle_weight_px;
+    const double w = params.angle_weight;
 
     cv::RNG rng(0x5eed1234ULL);
     Run best;

@@ -4,8 +4,12 @@
 // closer than a threshold: one motion, no object).
 //
 // Direction is circular: theta = -179 deg and +179 deg are 2 degrees apart, not 358. The K-means distance is
-//   d^2 = (r_a - r_b)^2 + (w * wrap(theta_a - theta_b))^2,   wrap() into (-pi, pi],
-// with w = TrackerParams::angle_weight_px (pixels/frame of speed per radian). A cluster's centre direction is
+//   d^2 = (r_a - r_b)^2 + (w * (r_a + r_b) / 2 * wrap(theta_a - theta_b))^2,   wrap() into (-pi, pi],
+// with w = TrackerParams::angle_weight (dimensionless). The angular term is the arc length between the two
+// directions at the pair's mean speed, so both terms are in pixels per frame: a direction only counts as much
+// as its vector is long. (A fixed weight per radian would let the random directions of the near-zero
+// vectors of a still background dominate, and make the background the "wider" cluster; the paper does not
+// say how it scaled theta against r.) A cluster's centre direction is
 // the circular mean atan2(sum sin, sum cos) of its members, never the arithmetic mean, and its spread (the
 // paper's sigma, eq. 11) is the root mean square of this same distance to the centre.
 //   auto c = cluster_flow(vectors, params);   if (c.moving_object) mark(c.object_clusters);
@@ -26,7 +30,7 @@ struct PolarFlow {
 PolarFlow to_polar(const cv::Point2f& displacement);
 /// Wraps an angle difference into (-pi, pi].
 double wrap_angle(double radians);
-/// The circular K-means distance above (squared), with w = angle_weight (pixels per radian).
+/// The circular K-means distance above (squared), with w = angle_weight (dimensionless).
 double polar_distance2(const PolarFlow& a, const PolarFlow& b, double angle_weight);
 
 struct FlowClusters {

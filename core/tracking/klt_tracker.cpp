@@ -13,6 +13,7 @@ void KltTracker::reset() {
     prev_points_.clear();
     prev_ids_.clear();
     detected_last_ = 0;
+    since_top_up_ = 0;
 }
 
 void KltTracker::detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
@@ -74,8 +75,12 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey, bool reuse) {
     // Corners for the next frame: the survivors topped up (reuse), or a fresh detection.
     if (reuse) {
         const int want = params_.features;
-        if (static_cast<double>(kept.size()) < params_.top_up_fraction * want || kept.empty())
+        ++since_top_up_;
+        if (static_cast<double>(kept.size()) < params_.top_up_fraction * want || kept.empty() ||
+            since_top_up_ >= params_.top_up_interval) {
+            since_top_up_ = 0;
             detect(grey, kept, kept_ids, want - static_cast<int>(kept.size()));
+        }
         prev_points_ = std::move(kept);
         prev_ids_ = std::move(kept_ids);
     } else {

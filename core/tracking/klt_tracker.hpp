@@ -42,6 +42,7 @@ class KltTracker {
     std::vector<int> prev_ids_;
     int next_id_ = 1;
     int detected_last_ = 0;
+    int since_top_up_ = 0;
 };
 
 }  // namespace ers::tracking

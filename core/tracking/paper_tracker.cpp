@@ -36,6 +36,33 @@ TrackedObject object_from_points(const std::vector<cv::Point2f>& points, int id)
     return o;
 }
 
+std::vector<TrackedObject> paper_objects(std::vector<FlowVector>& flow, const TrackerParams& params) {
+    std::vector<cv::Point2f> displacements;
+    displacements.reserve(flow.size());
+    for (const auto& f : flow) displacements.push_back(f.to - f.from);
+    FlowClusters clusters = cluster_flow(displacements, params);
+    for (std::size_t i = 0; i < flow.size(); ++i) {
+        flow[i].cluster = clusters.labels.empty() ? -1 : clusters.labels[i];
+        flow[i].object = false;
+    }
+    std::vector<TrackedObject> objects;
+    int rank = 1;
+    for (int c : clusters.object_clusters) {
+        std::vector<cv::Point2f> points;
+        cv::Point2f motion(0, 0);
+        for (auto& f : flow) {
+            if (f.cluster != c) continue;
+            f.object = true;
+            points.push_back(f.to);
+            motion += f.to - f.from;
+        }
+        TrackedObject o = object_from_points(points, rank++);
+        if (o.features > 0) o.velocity = motion * (1.0f / static_cast<float>(o.features));
+        objects.push_back(o);
+    }
+    return objects;
+}
+
 PaperTracker::PaperTracker(const TrackerParams& params) : params_(params), klt_(params) {}
 
 void PaperTracker::reset() {
@@ -52,30 +79,9 @@ TrackResult PaperTracker::process(const cv::Mat& frame) {
         klt_.reset();
     } else {
         auto vectors = klt_.track(grey, /*reuse=*/false);
-        std::vector<cv::Point2f> displacements;
-        displacements.reserve(vectors.size());
-        for (const auto& v : vectors) displacements.push_back(v.to - v.from);
-        FlowClusters clusters = cluster_flow(displacements, params_);
         result.flow.reserve(vectors.size());
-        for (std::size_t i = 0; i < vectors.size(); ++i) {
-            FlowVector f{vectors[i].from, vectors[i].to, clusters.labels.empty() ? -1 : clusters.labels[i],
-                         false};
-            result.flow.push_back(f);
-        }
-        int rank = 1;
-        for (int c : clusters.object_clusters) {
-            std::vector<cv::Point2f> points;
-            cv::Point2f motion(0, 0);
-            for (auto& f : result.flow) {
-                if (f.cluster != c) continue;
-                f.object = true;
-                points.push_back(f.to);
-                motion += f.to - f.from;
-            }
-            TrackedObject o = object_from_points(points, rank++);
-            if (o.features > 0) o.velocity = motion * (1.0f / static_cast<float>(o.features));
-            result.objects.push_back(o);
-        }
+        for (const auto& v : vectors) result.flow.push_back({v.from, v.to, -1, false});
+        result.objects = paper_objects(result.flow, params_);
         result.moving_object = !result.objects.empty();
     }
     result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -28,6 +28,10 @@ class PaperTracker : public Tracker {
 /// Grey CV_8UC1 view or conversion of a CV_8UC1 / CV_8UC3 (BGR) / CV_8UC4 frame; empty for anything else.
 cv::Mat to_grey(const cv::Mat& frame);
 
+/// Paper steps 3-8 on a flow field: clusters the vectors (labels each FlowVector's cluster and object flag)
+/// and returns the object(s), ids 1.. in cluster order, centre = centroid of the object cluster's positions.
+std::vector<TrackedObject> paper_objects(std::vector<FlowVector>& flow, const TrackerParams& params);
+
 /// Object from a set of image positions: centroid, bounding box, count.
 TrackedObject object_from_points(const std::vector<cv::Point2f>& points, int id);
 

@@ -35,7 +35,7 @@ Status validate(const TrackerParams& p) {
     if (p.lk_window_px < 3) return bad("lk_window_px", "must be >= 3");
     if (p.lk_levels < 0 || p.lk_levels > 8) return bad("lk_levels", "must be in 0..8");
     if (p.fb_max_error_px <= 0) return bad("fb_max_error_px", "must be > 0");
-    if (p.angle_weight_px < 0) return bad("angle_weight_px", "must be >= 0");
+    if (p.angle_weight < 0) return bad("angle_weight", "must be >= 0");
     if (p.merge_distance < 0) return bad("merge_distance", "must be >= 0");
     if (p.kmeans_iterations < 1) return bad("kmeans_iterations", "must be >= 1");
     if (p.ransac_threshold_px <= 0) return bad("ransac_threshold_px", "must be > 0");

@@ -40,8 +40,8 @@ struct TrackerParams {
     double fb_max_error_px = 1.0;  // forward-backward check: drop a track whose round trip misses by more
     // --- Paper method (section 2.2.3) ---
     int clusters = 2;              // K-means k (paper: 2; more clusters can hold more objects)
-    double angle_weight_px = 2.0;  // how many px/frame of speed one radian of direction is worth in the
-                                   // (r, theta) distance (scales theta against r)
+    double angle_weight = 1.0;     // weight of the direction term of the (r, theta) distance, which is the
+                                   // arc length at the pair's mean speed (flow_clusterer.hpp); 1 = arc
     double merge_distance = 1.0;   // cluster centres closer than this in that (r, theta) metric are one
                                    // motion: no moving object (paper step 7's threshold)
     int min_cluster_features = 3;  // a cluster with fewer vectors cannot be an object
@@ -58,6 +58,7 @@ struct TrackerParams {
     double measurement_noise = 4.0;  // Kalman centre measurement noise (px^2)
     bool reuse_features = true;      // keep tracks across frames and top them up, instead of re-detecting
     double top_up_fraction = 0.8;    // re-detect in thin areas when fewer than this share of `features`
+    int top_up_interval = 3;         // ... and at least every this many frames (new objects need corners)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

@@ -1,0 +1,153 @@
+// Both trackers on synthetic image streams: a textured world seen by a moving camera, patches that move
+// on their own. The same contract for both methods, then what only the ego-motion tracker promises.
+#include <gtest/gtest.h>
+
+#include "synthetic_frames.hpp"
+#include "tracking/egomotion_tracker.hpp"
+#include "tracking/tracker.hpp"
+
+using namespace ers::tracking;
+using namespace ers::tracking::testing;
+
+class BothTrackers : public ::testing::TestWithParam<Method> {};
+
+TEST_P(BothTrackers, FirstFrameHasNoFlowAndNoObject) {
+    auto tracker = make_tracker(GetParam());
+    cv::Mat bg = texture({400, 320}, 1);
+    auto r = tracker->process(render(
+        bg, [](int) { return translation(0, 0); }, {}, 0));
+    EXPECT_EQ(r.frame, 0);
+    EXPECT_TRUE(r.flow.empty());
+    EXPECT_TRUE(r.objects.empty());
+    EXPECT_FALSE(r.moving_object);
+}
+
+TEST_P(BothTrackers, BlankAndEmptyFramesGiveNoObjectAndNoCrash) {
+    auto tracker = make_tracker(GetParam());
+    cv::Mat blank(240, 320, CV_8UC3, cv::Scalar(90, 90, 90));
+    for (int i = 0; i < 4; ++i) {
+        auto r = tracker->process(blank);
+        EXPECT_TRUE(r.objects.empty());
+        EXPECT_TRUE(r.flow.empty());
+    }
+    EXPECT_TRUE(tracker->process(cv::Mat()).objects.empty());
+    EXPECT_TRUE(tracker->process(cv::Mat(240, 320, CV_32FC1, cv::Scalar(0.5))).objects.empty());
+    // A size change in the middle of a stream restarts cleanly.
+    cv::Mat bg = texture({400, 320}, 2);
+    tracker->process(render(bg, [](int i) { return translation(-i, 0); }, {}, 0, {160, 120}));
+    EXPECT_TRUE(tracker
+                    ->process(render(
+                        bg, [](int i) { return translation(-i, 0); }, {}, 1))
+                    .objects.empty());
+}
+
+TEST_P(BothTrackers, TooFewFeaturesGiveNoObject) {
+    TrackerParams p;
+    p.features = 4;
+    auto tracker = make_tracker(GetParam(), p);
+    cv::Mat bg = texture({400, 320}, 3);
+    std::vector<Patch> patches{{texture({30, 50}, 4), {100, 100}, {3, 0}}};
+    for (int i = 0; i < 5; ++i) {
+        auto r = tracker->process(render(
+            bg, [](int k) { return translation(-k, 0); }, patches, i));
+        EXPECT_TRUE(r.objects.empty());
+    }
+}
+
+TEST_P(BothTrackers, FindsAPatchMovingAgainstAStillBackground) {
+    auto tracker = make_tracker(GetParam());
+    cv::Mat bg = texture({400, 320}, 5);
+    std::vector<Patch> patches{{texture({40, 60}, 6, 1.2), {60, 80}, {3, 0.5}}};
+    int found = 0;
+    for (int i = 0; i < 12; ++i) {
+        auto r = tracker->process(render(
+            bg, [](int) { return translation(0, 0); }, patches, i));
+        if (i < 3) continue;
+        if (r.objects.empty()) continue;
+        ++found;
+        EXPECT_LT(cv::norm(r.objects[0].centre - patches[0].centre(i)), 12.0) << "frame " << i;
+    }
+    EXPECT_GE(found, 7);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tracking, BothTrackers, ::testing::Values(Method::Paper, Method::EgoMotion),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+TEST(EgoMotionTracker, PureCameraRotationGivesNoObject) {
+    EgoMotionTracker tracker{TrackerParams{}};
+    cv::Mat bg = texture({640, 480}, 8);
+    // A swaying head: yaw, pitch and roll oscillating a few degrees, several pixels per frame at the edges.
+    auto camera = [](int i) {
+        const double t = i / 30.0;
+        return rotation(0.05 * std::sin(2 * M_PI * 0.75 * t), 0.04 * std::sin(2 * M_PI * 1.5 * t),
+                        0.04 * std::sin(2 * M_PI * 0.75 * t + 1.0)) *
+               translation(-160, -120);
+    };
+    int with_objects = 0;
+    for (int i = 0; i < 30; ++i) {
+        auto r = tracker.process(render(bg, camera, {}, i));
+        if (!r.objects.empty()) ++with_objects;
+        if (i > 0) {
+            EXPECT_GT(r.flow.size(), 100u);
+        }
+    }
+    EXPECT_EQ(with_objects, 0);
+    EXPECT_TRUE(tracker.background().homography);
+}
+
+TEST(EgoMotionTracker, FindsAMoverWhileTheCameraSways) {
+    EgoMotionTracker tracker{TrackerParams{}};
+    cv::Mat bg = texture({640, 480}, 9);
+    auto camera = [](int i) { return translation(-160 - 3.0 * std::sin(i * 0.3), -120 - 0.2 * i); };
+    std::vector<Patch> patches{{texture({36, 60}, 10, 1.2), {40, 90}, {4, 0}}};
+    int found = 0;
+    for (int i = 0; i < 25; ++i) {
+        auto r = tracker.process(render(bg, camera, patches, i));
+        if (i < 3 || r.objects.empty()) continue;
+        ASSERT_EQ(r.objects.size(), 1u) << "frame " << i;
+        EXPECT_LT(cv::norm(r.objects[0].centre - patches[0].centre(i)), 8.0) << "frame " << i;
+        ++found;
+    }
+    EXPECT_GE(found, 18);
+}
+
+TEST(EgoMotionTracker, TwoMoversAreTwoObjects) {
+    EgoMotionTracker tracker{TrackerParams{}};
+    cv::Mat bg = texture({640, 480}, 11);
+    auto camera = [](int i) { return translation(-150 - i, -120); };
+    std::vector<Patch> patches{{texture({36, 60}, 12, 1.2), {30, 40}, {4, 0}},
+                               {texture({36, 60}, 13, 1.2), {250, 140}, {-3, 0}}};
+    auto r = tracker.process(render(bg, camera, patches, 0));
+    for (int i = 1; i < 10; ++i) r = tracker.process(render(bg, camera, patches, i));
+    EXPECT_EQ(r.objects.size(), 2u);
+}
+
+TEST(EgoMotionTracker, IdSurvivesAShortOcclusion) {
+    EgoMotionTracker tracker{TrackerParams{}};
+    cv::Mat bg = texture({640, 480}, 14);
+    auto camera = [](int) { return translation(-160, -120); };
+    std::vector<Patch> patches{{texture({30, 50}, 15, 1.2), {20, 100}, {4, 0}}};
+    int id_before = -1, id_after = -1;
+    for (int i = 0; i < 60; ++i) {
+        // A pillar covers x in [150, 190): the patch (30 wide, 4 px/frame) is wholly hidden for 3 frames.
+        auto r = tracker.process(render(bg, camera, patches, i, {320, 240}, cv::Rect(150, 0, 40, 240)));
+        const float cx = patches[0].centre(i).x;
+        if (!r.objects.empty() && cx < 120) id_before = r.objects[0].id;
+        if (!r.objects.empty() && cx > 215 && id_after < 0) id_after = r.objects[0].id;
+    }
+    ASSERT_GT(id_before, 0);
+    EXPECT_EQ(id_after, id_before);
+}
+
+TEST(Method, ParsesBothNames) {
+    EXPECT_EQ(*method_from_string("paper"), Method::Paper);
+    EXPECT_EQ(*method_from_string("egomotion"), Method::EgoMotion);
+    auto bad = method_from_string("kalman");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_NE(bad.error().what().find("kalman"), std::string::npos);
+    TrackerParams p;
+    p.clusters = 1;
+    EXPECT_FALSE(validate(p).ok());
+    EXPECT_EQ(validate(p).error().where, "clusters");
+    EXPECT_TRUE(validate(TrackerParams{}).ok());
+}
