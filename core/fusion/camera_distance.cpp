@@ -10,9 +10,9 @@ CameraPose camera_pose(const CameraMount& mount, const Telemetry* attitude) {
     pose.pitch = mount.pitch_deg * M_PI / 180.0;
     pose.roll = 0.0;
     pose.yaw = 0.0;
-    if (attitude) {
-        pose.pitch += attitude->pitch;
-        pose.roll += attitude->roll;
+    if (attitude && std::isfinite(attitude->pitch) && std::isfinite(attitude->roll)) {
+        pose.pitch = attitude->pitch;  // the head's own estimate already includes the mount's pitch
+        pose.roll = attitude->roll;
     }
     return pose;
 }

@@ -21,8 +21,9 @@ struct GroundPlaneParams {
 };
 
 /// The camera's pose relative to the robot's heading frame at the floor below it (x forward, z up, yaw 0):
-/// height and pitch from the mount, plus the head's roll and pitch from the telemetry's attitude estimate
-/// when one is given (radians, CameraPose's signs: pitch + looks down, roll + right side down).
+/// height from the mount; pitch from the mount, or, when telemetry is given, the head's absolute roll and
+/// pitch from its attitude estimate (Telemetry::roll/pitch include the mount's pitch; radians, CameraPose's
+/// signs: pitch + looks down, roll + right side down).
 CameraPose camera_pose(const CameraMount& mount, const Telemetry* attitude = nullptr);
 
 /// The floor point seen at pixel (u, v): its horizontal distance along the heading (metres) with a standard

@@ -34,10 +34,11 @@ struct RangeSensorModel {
 };
 
 struct DistanceFilterParams {
-    /// Ultrasonic: 0.03-3 m, 1 cm + 1% (the simulated SRF-style ranger), widened for echo jitter.
-    RangeSensorModel ultrasonic{0.03, 3.0, 0.015, 0.015, 0.0, 0.0};
+    /// Ultrasonic: 0.03-3 m, 1 cm + 1% (the simulated SRF-style ranger), widened for echo jitter; it sits
+    /// 5 cm ahead of the camera on the body (offset_m), as in the simulated robot.
+    RangeSensorModel ultrasonic{0.03, 3.0, 0.015, 0.015, 0.0, 0.05};
     /// Infrared (Sharp GP2Y0A21): blind outside 0.1-0.8 m; its voltage noise grows ~ d^2 in distance.
-    RangeSensorModel infrared{0.10, 0.80, 0.004, 0.0, 0.07, 0.0};
+    RangeSensorModel infrared{0.10, 0.80, 0.004, 0.0, 0.07, 0.05};
     /// Camera ground-plane distance: its sd comes with each measurement; this is the fallback model.
     RangeSensorModel camera{0.05, 6.0, 0.01, 0.03, 0.0, 0.0};
     double accel_sd_m_s2 = 0.3;        // process noise: how fast the closing speed may change (m/s^2)

@@ -15,10 +15,10 @@ namespace ers::fusion {
 struct SlopeGeometryParams {
     double ultrasonic_height_m = 0.25;  // ultrasonic ranger height above the floor (metres)
     double ultrasonic_cone_deg = 15.0;  // its full cone angle (degrees)
-    double ultrasonic_offset_m = 0.0;   // sensor x minus camera x along the heading (metres)
+    double ultrasonic_offset_m = 0.05;  // sensor x minus camera x along the heading (metres)
     double infrared_height_m = 0.20;    // infrared beam height (metres)
     double infrared_tilt_deg = 0.0;     // infrared tilt down (degrees)
-    double infrared_offset_m = 0.0;
+    double infrared_offset_m = 0.05;
     double min_angle_deg = 2.0, max_angle_deg = 40.0;  // plausible ramps
 };
 
