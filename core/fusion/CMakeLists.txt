@@ -1,1 +1,2 @@
-ers_core_library(ers_fusion) target_link_libraries(ers_fusion PUBLIC ers_common)
+ers_core_library(ers_fusion)
+target_link_libraries(ers_fusion PUBLIC ers_common)
