@@ -40,7 +40,7 @@ void LinkSupervisor::set_local_status(OperatingMode mode, RobotState state) {
     local_state_ = state;
 }
 
-void LinkSupervisor::emit(const Message& message) {
+void LinkSupervisor::queue_frame(const Message& message) {
     std::size_t before = outgoing_.size();
     encoder_.encode_into(message, outgoing_);
     std::size_t n = outgoing_.size() - before;
@@ -64,7 +64,7 @@ void LinkSupervisor::set_state(LinkState s) {
 }
 
 void LinkSupervisor::send(const Message& message) {
-    emit(message);
+    queue_frame(message);
 }
 
 std::uint16_t LinkSupervisor::submit(Message message, MessageId id) {
@@ -76,7 +76,7 @@ std::uint16_t LinkSupervisor::submit(Message message, MessageId id) {
         },
         message);
     double now = clock_();
-    emit(message);
+    queue_frame(message);
     pending_.push_back({std::move(message), id, command_id, now, now, 1});
     ++counters_.commands_sent;
     return command_id;
@@ -96,7 +96,7 @@ void LinkSupervisor::acknowledge(MessageId acked, std::uint16_t command_id, AckR
     for (auto& a : answered_) {
         if (a.id == acked && a.command_id == command_id) a.result = result;
     }
-    emit(Ack{acked, command_id, result});
+    queue_frame(Ack{acked, command_id, result});
 }
 
 void LinkSupervisor::reset_input() {
@@ -162,7 +162,7 @@ bool LinkSupervisor::handle_acknowledged(const DecodedFrame&, MessageId id, std:
     for (const auto& a : answered_) {
         if (a.id != id || a.command_id != command_id) continue;
         ++counters_.duplicates;
-        if (a.result) emit(Ack{id, command_id, *a.result});
+        if (a.result) queue_frame(Ack{id, command_id, *a.result});
         return false;  // already delivered
     }
     answered_.push_back({id, command_id, std::nullopt});
@@ -206,7 +206,7 @@ void LinkSupervisor::tick() {
         hb.mode = local_mode_;
         hb.state = local_state_;
         hb.uptime_ms = static_cast<std::uint32_t>(std::max(0.0, (now - start_s_) * 1000.0));
-        emit(hb);
+        queue_frame(hb);
         ++counters_.heartbeats_sent;
     }
     for (auto it = pending_.begin(); it != pending_.end();) {
@@ -229,7 +229,7 @@ void LinkSupervisor::tick() {
             if (handlers_.on_outcome) handlers_.on_outcome(outcome);
             continue;
         }
-        emit(it->message);
+        queue_frame(it->message);
         it->last_sent_s = now;
         ++it->attempts;
         ++counters_.retries;

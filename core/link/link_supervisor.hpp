@@ -141,7 +141,7 @@ class LinkSupervisor {
         std::optional<AckResult> result;  // nullopt: delivered, not answered yet
     };
 
-    void emit(const Message& message);
+    void queue_frame(const Message& message);
     void set_state(LinkState s);
     void handle_heartbeat(const Heartbeat& hb);
     void handle_ack(const Ack& ack);
