@@ -57,6 +57,10 @@ struct FrameTruth {
 };
 
 Json to_json(const FrameTruth& truth);
+Json to_json(const ObstacleTruth& obstacle);  // the "obstacle" object of a gt.jsonl line
+Json to_json(const Telemetry& sample);        // the "sensors" object of a gt.jsonl line
+Result<ObstacleTruth> obstacle_truth_from_json(const Json& j);
+Telemetry telemetry_from_json(const Json& j);  // missing numbers read as NaN
 /// Reads one gt.jsonl line back (for evaluations and tests).
 Result<FrameTruth> frame_truth_from_json(const Json& j);
 

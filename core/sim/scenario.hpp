@@ -33,6 +33,8 @@ struct Scenario {
     double start_yaw = 0.0;
     bool walking = true;           // does the robot walk from t = 0 (a fixed camera never moves)
     double turn_rate_rad_s = 0.0;  // constant turning while walking
+    bool auto_climb = false;  // climb stairs and slopes walked into without being told (else: stop there)
+    std::string description;  // one line for --help and docs
 };
 
 /// The built-in scenario names: open-floor, people-crossing, wall-ahead, stairs-ahead, slope-ahead,
@@ -42,5 +44,10 @@ std::vector<std::string> builtin_scenarios();
 /// A built-in scenario by name with its parameters drawn from `seed`, or a scenario file by path.
 /// Errors name the file and the field ("scene.stairs[0].riser_m: must be a number > 0").
 Result<Scenario> load_scenario(const std::string& name_or_path, std::uint64_t seed);
+
+/// One built-in scenario (an Error naming the unknown name otherwise).
+Result<Scenario> builtin_scenario(const std::string& name, std::uint64_t seed);
+/// A scenario file (.json, .yml, .yaml, .xml); `seed` randomises what the file leaves to a built-in `base`.
+Result<Scenario> load_scenario_file(const std::string& path, std::uint64_t seed);
 
 }  // namespace ers::sim

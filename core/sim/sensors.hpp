@@ -3,9 +3,11 @@
 // a Sharp GP2Y0A21-type infrared ranger (narrow beam, nonlinear voltage curve) and a 3-axis gyro.
 // Each reading carries the true value beside the measured one so fusion can be scored.
 
+#include <Eigen/Core>
 #include <cstdint>
 
 #include "common/telemetry.hpp"
+#include "sim/scene.hpp"
 
 namespace ers::sim {
 
@@ -34,5 +36,31 @@ using ers::Telemetry;
 /// 0.1 m), and its inverse. Outside 0.1-0.8 m the sensor is blind (the inverse returns NaN).
 double infrared_voltage_at(double distance_m);
 double infrared_distance_from_voltage(double voltage);
+
+/// Where a body-mounted ranger sits and where it looks (world frame): origin in metres, yaw about +z
+/// (0 = along +x), pitch positive = tilted DOWN (CameraPose's convention).
+struct SensorPose {
+    Eigen::Vector3d origin{0, 0, 0.25};
+    double yaw = 0.0;
+    double pitch = 0.0;
+};
+
+/// True distance of the first echo within the ultrasonic cone (rays over the cone, nearest hit; the floor
+/// answers when the cone reaches it), or NaN when nothing lies within ultrasonic_min_m..ultrasonic_max_m.
+double ultrasonic_first_echo(const Scene& scene, double t, const SensorPose& pose,
+                             const SensorParams& params);
+/// True distance along the infrared beam (tilted down by infrared_tilt_deg), +inf when nothing within 5 m.
+double infrared_beam(const Scene& scene, double t, const SensorPose& pose, const SensorParams& params);
+
+/// Fills the range fields of `out` (ultrasonic_m/_true_m, infrared_m/_true_m/_voltage) for telemetry sample
+/// number `sample`; the noise is a pure function of (seed, sample). Measured values are NaN when blind.
+void measure_ranges(const Scene& scene, double t, const SensorPose& ultrasonic_pose,
+                    const SensorPose& infrared_pose, const SensorParams& params, std::uint64_t seed,
+                    std::uint64_t sample, Telemetry& out);
+/// Fills gyro_rad_s / gyro_true_rad_s from the true roll, pitch, yaw rates (rad/s): bias + white noise.
+void measure_gyro(const double true_rates[3], const SensorParams& params, std::uint64_t seed,
+                  std::uint64_t sample, Telemetry& out);
+/// The constant bias of gyro axis 0..2 (roll, pitch, yaw) for a run with this seed (rad/s).
+double gyro_bias(const SensorParams& params, std::uint64_t seed, int axis);
 
 }  // namespace ers::sim
