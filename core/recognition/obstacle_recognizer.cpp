@@ -50,21 +50,17 @@ cv::Mat to_grey(const cv::Mat& frame) {
 }
 }  // namespace
 
-std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame) const {
+std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& grey,
+                                        const RecognizerParams& p) {
     std::vector<Detection> out;
-    if (frame.empty()) return out;
-    cv::Mat grey = to_grey(frame);
-    const RecognizerParams& p = impl_->params;
+    if (grey.empty() || cascade.empty()) return out;
     std::vector<cv::Rect> boxes;
     std::vector<int> neighbours;
     const int min_side = p.min_size_px > 0 ? p.min_size_px : 0;
     const int max_side = p.max_size_px > 0 ? p.max_size_px : 0;
-    {
-        std::lock_guard<std::mutex> lock(impl_->detect_mutex);
-        impl_->bundle.cascade.detectMultiScale(grey, boxes, neighbours, std::max(1.01, p.scale_factor),
-                                               std::max(0, p.min_neighbors), 0, cv::Size(min_side, min_side),
-                                               cv::Size(max_side, max_side));
-    }
+    cascade.detectMultiScale(grey, boxes, neighbours, std::max(1.01, p.scale_factor),
+                             std::max(0, p.min_neighbors), 0, cv::Size(min_side, min_side),
+                             cv::Size(max_side, max_side));
     out.reserve(boxes.size());
     for (std::size_t i = 0; i < boxes.size(); ++i)
         out.push_back({boxes[i], i < neighbours.size() ? neighbours[i] : 0});
@@ -73,6 +69,13 @@ std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame) const {
         return a.box.area() > b.box.area();
     });
     return out;
+}
+
+std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame) const {
+    if (frame.empty()) return {};
+    cv::Mat grey = to_grey(frame);
+    std::lock_guard<std::mutex> lock(impl_->detect_mutex);
+    return detect_obstacles(impl_->bundle.cascade, grey, impl_->params);
 }
 
 Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {

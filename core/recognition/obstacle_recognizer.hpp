@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <opencv2/core.hpp>
+#include <opencv2/objdetect.hpp>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,11 @@ struct Recognition {
     int neighbours = 0;          // grouped cascade windows behind the ROI
     double ms = 0.0;             // wall-clock time of this call, milliseconds
 };
+
+/// Runs `cascade` on a grey frame with `params`; detections strongest first (neighbours, then area).
+/// Not safe to call concurrently with the same cascade object.
+std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& grey,
+                                        const RecognizerParams& params);
 
 /// {"ms", "detected", "roi": [x, y, w, h], "class", "climbable", "score"}; the caller adds "file" or
 /// "frame". roi is null when nothing was detected.

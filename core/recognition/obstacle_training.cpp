@@ -1,0 +1,305 @@
+#include "recognition/obstacle_training.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+#include "recognition/cascade_xml.hpp"
+#include "recognition/model_bundle.hpp"
+
+namespace ers::recognition {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+cv::Mat grey_of(const cv::Mat& m) {
+    if (m.channels() == 1) return m;
+    cv::Mat g;
+    cv::cvtColor(m, g, m.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    return g;
+}
+
+int idx(ObstacleClass c) {
+    return static_cast<int>(c);
+}
+const ObstacleClass kClasses[] = {ObstacleClass::None, ObstacleClass::Wall, ObstacleClass::Stairs,
+                                  ObstacleClass::Slope};
+
+double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
+    const double i = (a & b).area();
+    const double m = std::min(a.area(), b.area());
+    return m > 0 ? i / m : 0.0;
+}
+}  // namespace
+
+double ClassAccuracy::accuracy(ObstacleClass c) const {
+    return frames[idx(c)] ? static_cast<double>(correct[idx(c)]) / frames[idx(c)] : 0.0;
+}
+
+double ClassAccuracy::mean_ms() const {
+    const int n = frames[0] + frames[1] + frames[2] + frames[3];
+    return n ? total_ms / n : 0.0;
+}
+
+Json ClassAccuracy::to_json() const {
+    Json o = Json::object();
+    for (ObstacleClass c : kClasses) {
+        Json k = Json::object();
+        k["frames"] = frames[idx(c)];
+        k["accuracy"] = Json::number_or_null(frames[idx(c)] ? accuracy(c) : std::nan(""));
+        Json row = Json::object();
+        for (ObstacleClass p : kClasses) row[to_string(p)] = confusion[idx(c)][idx(p)];
+        k["predicted"] = row;
+        o[to_string(c)] = k;
+    }
+    o["ms_per_frame"] = mean_ms();
+    return o;
+}
+
+ClassAccuracy measure_accuracy(const ObstacleRecognizer& recognizer,
+                               const std::vector<LabelledFrame>& frames) {
+    ClassAccuracy a;
+    for (const auto& f : frames) {
+        Recognition r = recognizer.recognize(f.image);
+        a.frames[idx(f.cls)]++;
+        a.confusion[idx(f.cls)][idx(r.cls)]++;
+        if (r.cls == f.cls) a.correct[idx(f.cls)]++;
+        a.total_ms += r.ms;
+    }
+    return a;
+}
+
+void split_frames(const std::vector<LabelledFrame>& frames, double held_out_fraction, std::uint64_t seed,
+                  std::vector<LabelledFrame>& train, std::vector<LabelledFrame>& held_out) {
+    std::mt19937_64 rng(seed * 31 + 7);
+    for (ObstacleClass c : kClasses) {
+        std::vector<int> ids;
+        for (int i = 0; i < static_cast<int>(frames.size()); ++i)
+            if (frames[static_cast<std::size_t>(i)].cls == c) ids.push_back(i);
+        std::shuffle(ids.begin(), ids.end(), rng);
+        const std::size_t n_out = static_cast<std::size_t>(std::lround(ids.size() * held_out_fraction));
+        for (std::size_t k = 0; k < ids.size(); ++k)
+            (k < n_out ? held_out : train).push_back(frames[static_cast<std::size_t>(ids[k])]);
+    }
+}
+
+Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>& frames,
+                                                const ObstacleTrainingParams& params,
+                                                const std::function<void(const std::string&)>& log) {
+    CascadeTrainerParams cp = params.cascade;
+    cp.window = params.window;
+    cp.seed = params.seed;
+    if (params.threads > 0) cp.threads = params.threads;
+    std::vector<cv::Mat> positives, background;
+    std::vector<int> obstacle_ids;
+    for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
+        const auto& f = frames[static_cast<std::size_t>(i)];
+        if (f.image.empty()) continue;
+        if (f.cls == ObstacleClass::None)
+            background.push_back(grey_of(f.image));
+        else if (f.roi.area() > 0)
+            obstacle_ids.push_back(i);
+    }
+    if (obstacle_ids.empty()) return Error{"no obstacle frames with an ROI to train on", "data"};
+    if (background.empty()) return Error{"no obstacle-free frames for the negatives", "data"};
+    // Positives: augmented context squares, cut as the detector's pyramid sees them (in parallel, one
+    // seeded generator per frame so the set does not depend on the thread count).
+    const int per = std::max(1, params.positives_per_frame);
+    std::vector<cv::Mat> crops(obstacle_ids.size() * static_cast<std::size_t>(per));
+    parallel_chunks(static_cast<int>(obstacle_ids.size()), cp.threads, [&](int b, int e) {
+        for (int k = b; k < e; ++k) {
+            const auto& f = frames[static_cast<std::size_t>(obstacle_ids[static_cast<std::size_t>(k)])];
+            std::mt19937_64 rng(params.seed * 1000003ull +
+                                static_cast<std::uint64_t>(obstacle_ids[static_cast<std::size_t>(k)]));
+            const cv::Mat grey = grey_of(f.image);
+            for (int j = 0; j < per; ++j) {
+                cv::Mat crop;
+                if (j == 0) {
+                    crop = detector_window(grey, context_square(f.roi, grey.size()), params.window);
+                } else {
+                    AugmentedFrame a = augment_frame(grey, f.roi, params.augment, rng);
+                    crop = detector_window(a.grey, jittered_square(a.roi, a.grey.size(), params.augment, rng),
+                                           params.window);
+                }
+                crops[static_cast<std::size_t>(k) * per + static_cast<std::size_t>(j)] = crop;
+            }
+        }
+    });
+    for (auto& c : crops)
+        if (!c.empty()) positives.push_back(std::move(c));
+    // Background: the obstacle-free frames and a photometrically varied, mirrored copy of each.
+    const std::size_t n_bg = background.size();
+    for (std::size_t i = 0; i < n_bg; ++i) {
+        std::mt19937_64 rng(params.seed * 7919ull + i);
+        AugmentParams ap = params.augment;
+        ap.rotation_deg = 0;
+        background.push_back(augment_frame(background[i], cv::Rect(0, 0, 1, 1), ap, rng).grey);
+    }
+    if (log) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "cascade: %zu positives from %zu obstacle frames, %zu background frames, window %d",
+                      positives.size(), obstacle_ids.size(), background.size(), params.window);
+        log(buf);
+    }
+    auto r = HaarCascadeTrainer(cp).train(positives, background, [&](const StageReport& s) {
+        if (log) log(s.line());
+    });
+    if (r && log) {
+        char buf[200];
+        std::snprintf(
+            buf, sizeof buf, "cascade: %zu stages, %d weak classifiers, %d flat positives dropped; %s",
+            r->cascade.stages.size(), r->cascade.weak_count(), r->positives_rejected, r->stop_reason.c_str());
+        log(buf);
+    }
+    return r;
+}
+
+std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame>& frames,
+                                                 cv::CascadeClassifier& cascade,
+                                                 const ObstacleTrainingParams& params) {
+    std::vector<ClassifierSample> out;
+    for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
+        const auto& f = frames[static_cast<std::size_t>(i)];
+        if (f.cls == ObstacleClass::None || f.roi.area() <= 0 || f.image.empty()) continue;
+        const cv::Mat grey = grey_of(f.image);
+        int taken = 0;
+        for (const Detection& d : detect_obstacles(cascade, grey, params.detection)) {
+            if (overlap_of_smaller(d.box, f.roi) < 0.5) continue;
+            out.push_back({i, d.box, f.cls});
+            if (++taken == 2) break;
+        }
+        std::mt19937_64 rng(params.seed * 104729ull + static_cast<std::uint64_t>(i));
+        for (int j = 0; j < params.classifier_samples_per_frame; ++j) {
+            cv::Rect sq = j == 0 ? context_square(f.roi, grey.size())
+                                 : jittered_square(f.roi, grey.size(), params.augment, rng);
+            out.push_back({i, sq, f.cls});
+        }
+    }
+    return out;
+}
+
+Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& frames,
+                                             const std::vector<ClassifierSample>& samples,
+                                             const ObstacleTrainingParams& params) {
+    const int side = params.roi_side > 0 ? params.roi_side : (params.components >= 50 ? 50 : 25);
+    if (samples.empty()) return Error{"no classifier samples", "data"};
+    cv::Mat rows(static_cast<int>(samples.size()), side * side, CV_32F);
+    std::vector<ObstacleClass> classes(samples.size());
+    parallel_chunks(static_cast<int>(samples.size()), params.threads, [&](int b, int e) {
+        for (int k = b; k < e; ++k) {
+            const auto& s = samples[static_cast<std::size_t>(k)];
+            roi_vector(frames[static_cast<std::size_t>(s.frame)].image, s.roi, side).copyTo(rows.row(k));
+            classes[static_cast<std::size_t>(k)] = s.cls;
+        }
+    });
+    auto pca = ObstaclePca::fit(rows, params.components);
+    if (!pca) return pca.error();
+    cv::Mat features = pca->project(rows);
+    HierarchicalSvmParams sp = params.svm;
+    sp.kernel = params.kernel;
+    auto svm = HierarchicalSvm::train(features, classes, sp);
+    if (!svm) return svm.error();
+    return ClassifierHead{std::move(*pca), std::move(*svm)};
+}
+
+Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledFrame>& frames,
+                                                     const ObstacleTrainingParams& params,
+                                                     const std::string& out_dir,
+                                                     const std::function<void(const std::string&)>& log) {
+    const auto t_start = Clock::now();
+    if (params.window < 12 || params.window > 60) return Error{"window must be 12..60 pixels", "window"};
+    if (params.components < 1) return Error{"components must be >= 1", "components"};
+    ObstacleTrainingReport rep;
+    std::vector<LabelledFrame> train, held_out;
+    split_frames(frames, params.validation_fraction, params.seed, train, held_out);
+    rep.train_frames = static_cast<int>(train.size());
+    rep.validation_frames = static_cast<int>(held_out.size());
+
+    auto t0 = Clock::now();
+    auto cascade = train_roi_cascade(train, params, log);
+    if (!cascade) return cascade.error();
+    rep.cascade = std::move(*cascade);
+    rep.seconds_cascade = seconds_since(t0);
+    std::error_code ec;
+    std::filesystem::create_directories(out_dir, ec);
+    if (ec) return Error{"cannot create directory: " + ec.message(), out_dir};
+    const std::string cascade_path = bundle_path(out_dir, bundle_file::kCascade);
+    CascadeXmlInfo info;
+    info.boost_type = params.cascade.boost == BoostType::Gentle ? "GAB" : "DAB";
+    info.min_hit_rate = params.cascade.min_hit_rate;
+    info.max_false_alarm = params.cascade.max_false_alarm;
+    if (auto st = write_cascade_xml(rep.cascade.cascade, cascade_path, info); !st) return st.error();
+
+    t0 = Clock::now();
+    cv::CascadeClassifier cc;
+    if (!cc.load(cascade_path)) return Error{"OpenCV cannot load the cascade just written", cascade_path};
+    std::vector<ClassifierSample> samples = classifier_samples(train, cc, params);
+    rep.classifier_samples = static_cast<int>(samples.size());
+    if (log) log("classifier: " + std::to_string(samples.size()) + " ROIs (detections and jittered squares)");
+    auto head = train_classifier_head(train, samples, params);
+    if (!head) return head.error();
+    rep.seconds_classifier = seconds_since(t0);
+    if (log)
+        log("classifier: wall stage " + head->svm.describe_wall_stage() + "; stairs stage " +
+            head->svm.describe_stairs_stage());
+
+    Json m = Json::object();
+    m["format"] = "ers-obstacle-bundle-1";
+    m["window"] = params.window;
+    m["components"] = head->pca.components();
+    m["roi_side"] = head->pca.side();
+    m["kernel"] = to_string(params.kernel);
+    m["kernels"] = Json::object();
+    m["kernels"]["wall"] = head->svm.describe_wall_stage();
+    m["kernels"]["stairs"] = head->svm.describe_stairs_stage();
+    m["boost"] = params.cascade.boost == BoostType::Gentle ? "gentle" : "discrete";
+    m["seed"] = static_cast<double>(params.seed);
+    m["data"] = params.data_description;
+    Json c = Json::object();
+    c["stages"] = static_cast<int>(rep.cascade.cascade.stages.size());
+    c["weak_classifiers"] = rep.cascade.cascade.weak_count();
+    c["features"] = static_cast<int>(rep.cascade.cascade.features.size());
+    c["positives"] = rep.cascade.positives_used;
+    c["stop_reason"] = rep.cascade.stop_reason;
+    c["min_hit_rate"] = params.cascade.min_hit_rate;
+    c["max_false_alarm"] = params.cascade.max_false_alarm;
+    m["cascade"] = c;
+    m["train_frames"] = rep.train_frames;
+    m["validation_frames"] = rep.validation_frames;
+    m["classifier_samples"] = rep.classifier_samples;
+    if (auto st = save_bundle_parts(out_dir, head->pca, head->svm, m); !st) return st.error();
+
+    // Held-out accuracy of the bundle as written, through the runtime recogniser.
+    auto rec = ObstacleRecognizer::load(out_dir, params.detection);
+    if (!rec) return rec.error();
+    rep.validation = measure_accuracy(*rec, held_out);
+    rep.seconds_total = seconds_since(t_start);
+    m["validation"] = rep.validation.to_json();
+    Json t = Json::object();
+    t["cascade_s"] = rep.seconds_cascade;
+    t["classifier_s"] = rep.seconds_classifier;
+    t["total_s"] = rep.seconds_total;
+    m["training_time"] = t;
+    rep.manifest = m;
+    if (auto st = save_bundle_parts(out_dir, head->pca, head->svm, m); !st) return st.error();
+    if (log) {
+        char buf[240];
+        std::snprintf(
+            buf, sizeof buf,
+            "held-out frames: wall %.3f, stairs %.3f, slope %.3f, none %.3f (%d frames), %.2f ms/frame",
+            rep.validation.accuracy(ObstacleClass::Wall), rep.validation.accuracy(ObstacleClass::Stairs),
+            rep.validation.accuracy(ObstacleClass::Slope), rep.validation.accuracy(ObstacleClass::None),
+            rep.validation_frames, rep.validation.mean_ms());
+        log(buf);
+    }
+    return rep;
+}
+
+}  // namespace ers::recognition

@@ -1,0 +1,112 @@
+#pragma once
+// Training a whole obstacle-recogniser bundle from labelled frames (paper 2.3 and 3.2.1): context squares
+// around the obstacles (augmented) train the Haar cascade against windows bootstrapped from obstacle-free
+// frames; the trained cascade is then run on the training frames and its detections (plus jittered
+// ground-truth squares) train the PCA and the hierarchical SVM, so the classifier learns from ROIs as the
+// detector really finds them. Writes cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml and manifest.json.
+// Uses OpenCV only; `ers train` gathers the frames (from the simulator or a dataset directory).
+//   auto report = train_obstacle_bundle(frames, params, "models/", [](const std::string& l) { log(l); });
+
+#include <cstdint>
+#include <functional>
+#include <opencv2/core.hpp>
+#include <opencv2/objdetect.hpp>
+#include <string>
+#include <vector>
+
+#include "common/json.hpp"
+#include "common/result.hpp"
+#include "recognition/haar_cascade_trainer.hpp"
+#include "recognition/hierarchical_svm.hpp"
+#include "recognition/obstacle_class.hpp"
+#include "recognition/obstacle_pca.hpp"
+#include "recognition/obstacle_recognizer.hpp"
+#include "recognition/training_samples.hpp"
+
+namespace ers::recognition {
+
+/// A frame with its truth: the obstacle's class and image box (class None and empty box for a frame that
+/// shows no obstacle).
+struct LabelledFrame {
+    cv::Mat image;  // CV_8UC3 BGR or CV_8UC1
+    ObstacleClass cls = ObstacleClass::None;
+    cv::Rect roi;
+};
+
+struct ObstacleTrainingParams {
+    int window = 25;      // cascade window (25 or 30)
+    int components = 25;  // PCA components (25 or 50)
+    int roi_side = 0;     // PCA input side in pixels; 0: 25 for 25 components, 50 for 50
+    SvmKernel kernel = SvmKernel::Rbf;
+    int positives_per_frame = 3;           // augmented context squares per obstacle frame for the cascade
+    int classifier_samples_per_frame = 3;  // jittered ROIs per obstacle frame for PCA / SVM (+ the detection)
+    double validation_fraction = 0.2;      // frames held out to measure the bundle's accuracy (manifest)
+    CascadeTrainerParams cascade;          // window and seed are set from this struct
+    HierarchicalSvmParams svm;             // kernel is set from this struct
+    AugmentParams augment;
+    RecognizerParams detection;  // detectMultiScale settings used for the classifier's ROIs
+    std::uint64_t seed = 1;
+    int threads = 0;        // 0: hardware concurrency
+    Json data_description;  // what the frames were (recorded in manifest.json as "data")
+};
+
+/// Per-class accuracy of a recogniser on labelled frames: the share of frames of each class recognised as
+/// that class (None: no ROI found), and the mean time per frame.
+struct ClassAccuracy {
+    int frames[4] = {0, 0, 0, 0};  // indexed by ObstacleClass
+    int correct[4] = {0, 0, 0, 0};
+    int confusion[4][4] = {};  // [truth][predicted]
+    double total_ms = 0;
+    double accuracy(ObstacleClass c) const;
+    double mean_ms() const;
+    Json to_json() const;
+};
+ClassAccuracy measure_accuracy(const ObstacleRecognizer& recognizer,
+                               const std::vector<LabelledFrame>& frames);
+
+struct ObstacleTrainingReport {
+    CascadeTrainingResult cascade;
+    int train_frames = 0, validation_frames = 0;
+    int classifier_samples = 0;
+    ClassAccuracy validation;
+    double seconds_cascade = 0, seconds_classifier = 0, seconds_total = 0;
+    Json manifest;
+};
+
+/// Step 1: the ROI cascade from the obstacle frames' augmented context squares (positives) and the
+/// obstacle-free frames (background for bootstrapped negatives).
+Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>& frames,
+                                                const ObstacleTrainingParams& params,
+                                                const std::function<void(const std::string&)>& log = {});
+
+/// An ROI for the classifier: the frame it is cut from, the box, and the frame's class.
+struct ClassifierSample {
+    int frame = 0;
+    cv::Rect roi;
+    ObstacleClass cls = ObstacleClass::None;
+};
+/// Step 2: the ROIs the classifier learns from, for every obstacle frame: the cascade's detections that
+/// overlap the truth (at most two) and classifier_samples_per_frame jittered context squares.
+std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame>& frames,
+                                                 cv::CascadeClassifier& cascade,
+                                                 const ObstacleTrainingParams& params);
+/// Step 3: PCA and the hierarchical SVM on those ROIs.
+struct ClassifierHead {
+    ObstaclePca pca;
+    HierarchicalSvm svm;
+};
+Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& frames,
+                                             const std::vector<ClassifierSample>& samples,
+                                             const ObstacleTrainingParams& params);
+
+/// Splits frames into training and held-out sets, stratified by class (seeded).
+void split_frames(const std::vector<LabelledFrame>& frames, double held_out_fraction, std::uint64_t seed,
+                  std::vector<LabelledFrame>& train, std::vector<LabelledFrame>& held_out);
+
+/// All three steps; writes the bundle into `out_dir` (created). `log` receives one line per step and stage.
+Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledFrame>& frames,
+                                                     const ObstacleTrainingParams& params,
+                                                     const std::string& out_dir,
+                                                     const std::function<void(const std::string&)>& log = {});
+
+}  // namespace ers::recognition

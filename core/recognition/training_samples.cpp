@@ -1,0 +1,94 @@
+#include "recognition/training_samples.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace ers::recognition {
+
+cv::Rect context_square(const cv::Rect& roi, cv::Size frame, double scale) {
+    const int limit = std::min(frame.width, frame.height);
+    int side = static_cast<int>(std::lround(std::max(roi.width, roi.height) * scale));
+    side = std::clamp(side, 1, limit);
+    const cv::Point2d c(roi.x + roi.width * 0.5, roi.y + roi.height * 0.5);
+    int x = static_cast<int>(std::lround(c.x - side * 0.5));
+    int y = static_cast<int>(std::lround(c.y - side * 0.5));
+    x = std::clamp(x, 0, frame.width - side);
+    y = std::clamp(y, 0, frame.height - side);
+    return {x, y, side, side};
+}
+
+cv::Mat detector_window(const cv::Mat& grey, const cv::Rect& square, int window) {
+    const float scale = static_cast<float>(square.width) / static_cast<float>(window);
+    if (scale <= 1.0f) {
+        cv::Mat out;
+        cv::resize(grey(square & cv::Rect(0, 0, grey.cols, grey.rows)), out, cv::Size(window, window), 0, 0,
+                   cv::INTER_LINEAR_EXACT);
+        return out;
+    }
+    const cv::Size sz(cvRound(grey.cols / scale), cvRound(grey.rows / scale));
+    cv::Mat level;
+    cv::resize(grey, level, sz, 1. / scale, 1. / scale, cv::INTER_LINEAR_EXACT);
+    int x = cvRound(square.x / scale), y = cvRound(square.y / scale);
+    x = std::clamp(x, 0, std::max(0, level.cols - window));
+    y = std::clamp(y, 0, std::max(0, level.rows - window));
+    cv::Rect r(x, y, std::min(window, level.cols), std::min(window, level.rows));
+    cv::Mat out = level(r).clone();
+    if (out.size() != cv::Size(window, window)) cv::resize(out, out, cv::Size(window, window));
+    return out;
+}
+
+AugmentedFrame augment_frame(const cv::Mat& grey, const cv::Rect& roi, const AugmentParams& p,
+                             std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    AugmentedFrame out;
+    out.roi = roi;
+    cv::Mat img = grey;
+    // Geometry: a small rotation about the ROI centre (border replicated), then a flip.
+    const double angle = p.rotation_deg * u(rng);
+    if (std::abs(angle) > 0.2) {
+        const cv::Point2f c(roi.x + roi.width * 0.5f, roi.y + roi.height * 0.5f);
+        cv::Mat rot = cv::getRotationMatrix2D(c, angle, 1.0);
+        cv::warpAffine(img, img, rot, img.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    } else {
+        img = img.clone();
+    }
+    if (p.flip && u01(rng) < 0.5) {
+        cv::flip(img, img, 1);
+        out.roi.x = img.cols - roi.x - roi.width;
+    }
+    // Photometry: gain, offset, gamma, blur, noise.
+    cv::Mat f;
+    img.convertTo(f, CV_32F, 1.0 / 255.0);
+    const double g = 1.0 + p.gamma * u(rng);
+    cv::pow(f, g, f);
+    const double gain = 1.0 + p.contrast * u(rng);
+    const double offset = p.brightness * u(rng) / 255.0;
+    f = f * gain + offset;
+    if (p.blur_sigma > 0 && u01(rng) < 0.5) {
+        const double s = p.blur_sigma * u01(rng);
+        if (s > 0.2) cv::GaussianBlur(f, f, cv::Size(0, 0), s);
+    }
+    if (p.noise_sigma > 0) {
+        cv::Mat n(f.size(), CV_32F);
+        cv::randn(n, 0.0, p.noise_sigma * u01(rng) / 255.0);
+        f += n;
+    }
+    f.convertTo(out.grey, CV_8U, 255.0);
+    return out;
+}
+
+cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParams& p, std::mt19937_64& rng,
+                         double context_scale) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double s = context_scale * (1.0 + p.scale * u(rng));
+    cv::Rect sq = context_square(roi, frame, s);
+    const int dx = static_cast<int>(std::lround(p.shift * sq.width * u(rng)));
+    const int dy = static_cast<int>(std::lround(p.shift * sq.height * u(rng)));
+    sq.x = std::clamp(sq.x + dx, 0, frame.width - sq.width);
+    sq.y = std::clamp(sq.y + dy, 0, frame.height - sq.height);
+    return sq;
+}
+
+}  // namespace ers::recognition

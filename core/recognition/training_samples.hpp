@@ -1,0 +1,49 @@
+#pragma once
+// Training windows for the obstacle recogniser (paper 3.2.1: obstacle images "taken by rotationally and
+// horizontally moving the obstacles"): a square around an obstacle's ROI with its context (the cascade needs
+// edges: a window inside a plain wall is flat and never fires), cut from the frame exactly as
+// cv::CascadeClassifier's pyramid would see it, and photometric / geometric augmentation so the recogniser
+// is not trained for one renderer's look (brightness, contrast, gamma, blur, noise, small rotations and
+// scales, shifts, horizontal flips: walls, stairs and slopes are all mirror-symmetric).
+//   cv::Rect sq = context_square(roi, frame.size(), 1.1);
+//   cv::Mat crop = detector_window(grey, sq, 25);   // 25x25, as the detector's pyramid level shows it
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <random>
+
+namespace ers::recognition {
+
+/// The square (image pixels) centred on `roi`, side max(w, h) * scale, at most the frame's smaller side,
+/// shifted to lie inside the frame.
+cv::Rect context_square(const cv::Rect& roi, cv::Size frame, double scale = 1.1);
+
+/// The window x window grey crop of `square` as detectMultiScale evaluates it: the frame is resized by
+/// 1 / (side / window) with INTER_LINEAR_EXACT (as FeatureEvaluator::setImage) and the window cut there.
+cv::Mat detector_window(const cv::Mat& grey, const cv::Rect& square, int window);
+
+struct AugmentParams {
+    double brightness = 35.0;   // +- grey levels
+    double contrast = 0.35;     // gain in [1 - c, 1 + c]
+    double gamma = 0.35;        // exponent in [1 - g, 1 + g]
+    double blur_sigma = 1.2;    // Gaussian blur sigma in [0, b] pixels (half of the samples)
+    double noise_sigma = 8.0;   // Gaussian noise sigma in [0, n] grey levels
+    double rotation_deg = 6.0;  // +- degrees about the ROI centre
+    double scale = 0.15;        // square side x [1 - s, 1 + s]
+    double shift = 0.12;        // centre shift +- s x side
+    bool flip = true;           // horizontal flip with probability 1/2
+};
+
+/// A randomly varied copy of a grey frame and of its ROI (rotation about the ROI centre, flip, photometry).
+/// The returned ROI is the (unrotated) box transformed with the frame.
+struct AugmentedFrame {
+    cv::Mat grey;
+    cv::Rect roi;
+};
+AugmentedFrame augment_frame(const cv::Mat& grey, const cv::Rect& roi, const AugmentParams& params,
+                             std::mt19937_64& rng);
+/// The context square of an augmented frame's ROI with the random scale and shift of `params`.
+cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParams& params,
+                         std::mt19937_64& rng, double context_scale = 1.1);
+
+}  // namespace ers::recognition

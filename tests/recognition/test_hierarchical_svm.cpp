@@ -1,0 +1,125 @@
+// The hierarchical SVM: routing (a wall never reaches stage 2), every kernel separates clusters, the
+// cross-validated C / gamma save and load, and bad model files fail naming the file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "recognition/hierarchical_svm.hpp"
+
+namespace ers::recognition {
+namespace {
+
+// Three Gaussian clusters in 6-D: wall around +3 e0, stairs around +3 e1, slope around -3 e1.
+void clusters(int n, std::uint64_t seed, cv::Mat& x, std::vector<ObstacleClass>& y) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<float> g(0.f, 0.7f);
+    const ObstacleClass cls[] = {ObstacleClass::Wall, ObstacleClass::Stairs, ObstacleClass::Slope};
+    x = cv::Mat(0, 6, CV_32F);
+    y.clear();
+    for (int i = 0; i < n; ++i) {
+        const int c = i % 3;
+        cv::Mat row(1, 6, CV_32F);
+        for (int d = 0; d < 6; ++d) row.at<float>(d) = g(rng);
+        if (c == 0) row.at<float>(0) += 3.f;
+        if (c == 1) row.at<float>(1) += 3.f;
+        if (c == 2) row.at<float>(1) -= 3.f;
+        x.push_back(row);
+        y.push_back(cls[c]);
+    }
+}
+
+class HierarchicalSvmKernels : public ::testing::TestWithParam<SvmKernel> {};
+
+TEST_P(HierarchicalSvmKernels, SeparatesClustersAndRoutesWallsAwayFromStageTwo) {
+    cv::Mat x, xt;
+    std::vector<ObstacleClass> y, yt;
+    clusters(150, 1, x, y);
+    clusters(90, 2, xt, yt);
+    HierarchicalSvmParams p;
+    p.kernel = GetParam();
+    p.k_fold = 3;
+    auto svm = HierarchicalSvm::train(x, y, p);
+    ASSERT_TRUE(svm.ok()) << svm.error().what();
+    int correct = 0;
+    for (int i = 0; i < xt.rows; ++i) {
+        const auto d = svm->predict(xt.row(i));
+        correct += d.cls == yt[static_cast<std::size_t>(i)];
+        if (d.cls == ObstacleClass::Wall) {
+            EXPECT_FALSE(d.reached_stage2);
+            EXPECT_EQ(d.stairs_margin, 0.0);
+            EXPECT_GT(d.wall_margin, 0.0);
+        } else {
+            EXPECT_TRUE(d.reached_stage2);
+            EXPECT_LE(d.wall_margin, 0.0);
+            EXPECT_EQ(d.stairs_margin > 0.0, d.cls == ObstacleClass::Stairs);
+        }
+        EXPECT_GE(d.score(), 0.0);
+    }
+    EXPECT_GE(correct, xt.rows * 95 / 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllKernels, HierarchicalSvmKernels,
+                         ::testing::Values(SvmKernel::Linear, SvmKernel::Poly, SvmKernel::Rbf));
+
+TEST(HierarchicalSvm, AWallNeverReachesStageTwoEvenWhenStageTwoWouldFire) {
+    // Stage 2 is trained on climbable samples only; points deep in wall territory must stop at stage 1
+    // however stage 2 would have labelled them.
+    cv::Mat x;
+    std::vector<ObstacleClass> y;
+    clusters(120, 3, x, y);
+    HierarchicalSvmParams p;
+    p.cross_validate = false;
+    p.kernel = SvmKernel::Linear;
+    auto svm = HierarchicalSvm::train(x, y, p);
+    ASSERT_TRUE(svm.ok());
+    for (float s : {3.f, 5.f, 10.f}) {
+        cv::Mat wall = cv::Mat::zeros(1, 6, CV_32F);
+        wall.at<float>(0) = s;
+        wall.at<float>(1) = s / 3;  // stage 2 alone would call this "stairs"
+        const auto d = svm->predict(wall);
+        EXPECT_EQ(d.cls, ObstacleClass::Wall);
+        EXPECT_FALSE(d.reached_stage2);
+    }
+}
+
+TEST(HierarchicalSvm, SaveLoadSameDecisionsAndBadFilesNamed) {
+    cv::Mat x;
+    std::vector<ObstacleClass> y;
+    clusters(90, 4, x, y);
+    HierarchicalSvmParams p;
+    p.k_fold = 3;
+    auto svm = HierarchicalSvm::train(x, y, p);
+    ASSERT_TRUE(svm.ok());
+    const auto dir = std::filesystem::temp_directory_path();
+    const std::string w = (dir / "ers_test_svm-wall.yml").string(),
+                      s = (dir / "ers_test_svm-stairs.yml").string();
+    ASSERT_TRUE(svm->save(w, s).ok());
+    auto back = HierarchicalSvm::load(w, s);
+    ASSERT_TRUE(back.ok()) << back.error().what();
+    for (int i = 0; i < x.rows; ++i) {
+        EXPECT_EQ(back->predict(x.row(i)).cls, svm->predict(x.row(i)).cls);
+        EXPECT_NEAR(back->predict(x.row(i)).wall_margin, svm->predict(x.row(i)).wall_margin, 1e-4);
+    }
+    std::ofstream(s) << "%YAML:1.0\nopencv_ml_svm:\n  format: 3\n";
+    auto bad = HierarchicalSvm::load(w, s);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().where, s);
+    std::filesystem::remove(w);
+    auto missing = HierarchicalSvm::load(w, s);
+    ASSERT_FALSE(missing.ok());
+    EXPECT_EQ(missing.error().where, w);
+    std::filesystem::remove(s);
+}
+
+TEST(HierarchicalSvm, RejectsTooFewSamplesAndUnknownKernels) {
+    cv::Mat x = cv::Mat::zeros(3, 4, CV_32F);
+    std::vector<ObstacleClass> y{ObstacleClass::Wall, ObstacleClass::Stairs, ObstacleClass::Slope};
+    EXPECT_FALSE(HierarchicalSvm::train(x, y).ok());
+    EXPECT_FALSE(svm_kernel_from_string("sigmoid").ok());
+    EXPECT_EQ(*svm_kernel_from_string("polynomial"), SvmKernel::Poly);
+}
+
+}  // namespace
+}  // namespace ers::recognition
