@@ -29,10 +29,10 @@ class ByteChannel;
 struct ChannelSpec {
     enum class Kind { Pty, Device, Tcp };
     Kind kind = Kind::Pty;
-    std::string pty_link;  // Pty: optional stable symlink to the slave (replaced on every start)
-    std::string device;    // Device: path, e.g. /dev/ttyUSB0
-    int baud = 115200;     // Device: 9600-921600, 8N1
-    int tcp_port = 5760;   // Tcp: on 127.0.0.1; 0 = any free port
+    std::string pty_link{};  // Pty: optional stable symlink to the slave (replaced on every start)
+    std::string device{};    // Device: path, e.g. /dev/ttyUSB0
+    int baud = 115200;       // Device: 9600-921600, 8N1
+    int tcp_port = 5760;     // Tcp: on 127.0.0.1; 0 = any free port
 };
 
 struct RobotServiceParams {
@@ -40,8 +40,8 @@ struct RobotServiceParams {
     std::uint64_t seed = 1;
     double failsafe_timeout_s = 0.6;  // stop walking after this long without a host heartbeat (< 1 s)
     bool wait_for_host = true;        // stand still until the host's first heartbeat, then walk as scripted
-    std::string log_path;             // optional JSON-lines log of every received message and event
-    std::string raw_log_path;         // optional raw byte log of both directions (link/raw_log.hpp)
+    std::string log_path{};           // optional JSON-lines log of every received message and event
+    std::string raw_log_path{};       // optional raw byte log of both directions (link/raw_log.hpp)
 };
 
 /// A snapshot of the robot's state, for tests and the console.

@@ -72,6 +72,7 @@ class PtyLink : public ::testing::Test {
     QTemporaryDir dir_;
     QString link_path_;
     QProcess robot_;
+    QCoreApplication* app_ = testing::app();  // before link_: its timers need the application
     RobotLink link_;
     ers::Telemetry last_;
     std::uint16_t last_flags_ = 0;

@@ -21,7 +21,7 @@ struct RawHost {
     int fd = -1;
     LinkSupervisor sup{{.role = Role::Host}};
     int telemetry = 0;
-    Telemetry last;
+    link::Telemetry last;
     std::vector<CommandOutcome> outcomes;
 
     explicit RawHost(const std::string& path) {
@@ -34,7 +34,7 @@ struct RawHost {
         }
         sup.set_handlers({.on_message =
                               [this](const DecodedFrame& f) {
-                                  if (auto* t = std::get_if<Telemetry>(&f.message)) {
+                                  if (auto* t = std::get_if<link::Telemetry>(&f.message)) {
                                       last = *t;
                                       ++telemetry;
                                   }
