@@ -173,7 +173,7 @@ Item make_positive(const DatasetParams& p, ObstacleClass cls, Rng rng) {
         const cv::Rect roi(truth.roi[0], truth.roi[1], truth.roi[2], truth.roi[3]);
         const int pixels = static_cast<int>(truth.visible_fraction * p.frame_size.area() + 0.5);
         if (pixels < min_pixels || roi.width < p.window || roi.height < p.window / 2) continue;
-        item.frame.image = f.image;
+        item.frame.image = f.image.clone();  // render() reuses per-thread buffers
         item.frame.cls = cls;
         item.frame.roi = roi;
         item.frame.truth = truth;
@@ -228,7 +228,7 @@ Item make_negative(const DatasetParams& p, Rng rng) {
         const int y = rng.integer(std::min(size.height - side, size.height / 4), size.height - side);
         box = {x, y, side, side};
     }
-    item.frame.image = f.image;
+    item.frame.image = f.image.clone();  // render() reuses per-thread buffers
     item.frame.cls = ObstacleClass::None;
     item.crop.image = grey_crop(f.image, box, p.window);
     item.crop.cls = ObstacleClass::None;

@@ -132,12 +132,13 @@ Material random_material(Rng& rng, SurfaceUse use) {
 
 Light random_light(Rng& rng, double shadow_probability) {
     Light l;
-    const double azimuth = rng.uniform(-M_PI, M_PI);
+    // Mostly from behind the camera (x < 0 side), so surfaces facing the robot are usually lit.
+    const double azimuth = rng.chance(0.8) ? M_PI + rng.uniform(-1.75, 1.75) : rng.uniform(-M_PI, M_PI);
     const double elevation = rng.uniform(25.0, 80.0) * M_PI / 180.0;
     l.direction = {-std::cos(elevation) * std::cos(azimuth), -std::cos(elevation) * std::sin(azimuth),
                    -std::sin(elevation)};
     l.directional = rng.uniform(0.35, 0.95);
-    l.ambient = rng.uniform(0.2, 0.55);
+    l.ambient = rng.uniform(0.25, 0.6);
     l.shadows = rng.chance(shadow_probability);
     return l;
 }

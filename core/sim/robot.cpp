@@ -117,9 +117,10 @@ SimulatedRobot::Frame SimulatedRobot::next_frame() {
     RenderedFrame r =
         m.renderer.render(pose, f.t, m.scenario.effects, blur ? &previous : nullptr,
                           hash64(m.seed, streams::kFrameNoise, static_cast<std::uint64_t>(f.index)));
-    f.image = r.image;
-    f.depth = r.depth;
-    f.labels = r.labels;
+    // Own copies: Renderer::render reuses per-thread buffers between calls.
+    f.image = r.image.clone();
+    f.depth = r.depth.clone();
+    f.labels = r.labels.clone();
     f.truth.frame = f.index;
     f.truth.t = f.t;
     f.truth.camera = pose;
