@@ -196,13 +196,11 @@ bool intersect(const Primitive& p, const Vec3& o, const Vec3& d, float t_max, Hi
             return true;
         }
         case PrimKind::Capsule: {
-            // Inigo Quilez's ray-capsule intersection, on the unit direction.
-            const float len = d.norm();
-            const Vec3 rd = d / len;
+            // Inigo Quilez's ray-capsule intersection, for a direction of any length.
             const Vec3 ba = p.b - p.a, oa = o - p.a;
-            const float baba = ba.dot(ba), bard = ba.dot(rd), baoa = ba.dot(oa);
-            const float rdoa = rd.dot(oa), oaoa = oa.dot(oa), r2 = p.radius * p.radius;
-            const float qa = baba - bard * bard, qb = baba * rdoa - baoa * bard;
+            const float baba = ba.dot(ba), bard = ba.dot(d), baoa = ba.dot(oa);
+            const float dd = d.dot(d), doa = d.dot(oa), oaoa = oa.dot(oa), r2 = p.radius * p.radius;
+            const float qa = baba * dd - bard * bard, qb = baba * doa - baoa * bard;
             const float qc = baba * oaoa - baoa * baoa - r2 * baba;
             float h = qb * qb - qa * qc;
             if (h < 0.0f) return false;
@@ -210,12 +208,11 @@ bool intersect(const Primitive& p, const Vec3& o, const Vec3& d, float t_max, Hi
             const float y = baoa + t * bard;
             if (!(qa > 1e-12f && y > 0.0f && y < baba)) {
                 const Vec3 oc = y <= 0.0f ? oa : Vec3(o - p.b);
-                const float b2 = rd.dot(oc), c2 = oc.dot(oc) - r2;
-                h = b2 * b2 - c2;
+                const float b2 = d.dot(oc), c2 = oc.dot(oc) - r2;
+                h = b2 * b2 - dd * c2;
                 if (h <= 0.0f) return false;
-                t = -b2 - std::sqrt(h);
+                t = (-b2 - std::sqrt(h)) / dd;
             }
-            t /= len;
             if (t <= 0.0f || t >= t_max) return false;
             hit.t = t;
             hit.face = 0;

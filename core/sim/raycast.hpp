@@ -90,6 +90,30 @@ inline bool intersect_convex(const Primitive& p, const float* num, const Vec3& d
     return true;
 }
 
+/// Convex primitive with both terms precomputed per pixel: num[k] as above, den[k] = normal_k . direction.
+inline bool intersect_convex(int face_count, const float* num, const float* den, float t_max, Hit& hit) {
+    float t_near = 0.0f, t_far = t_max;
+    int face = -1;
+    for (int k = 0; k < face_count; ++k) {
+        if (den[k] > 0.0f) {
+            const float tk = num[k] / den[k];
+            if (tk < t_far) t_far = tk;
+        } else if (den[k] < 0.0f) {
+            const float tk = num[k] / den[k];
+            if (tk > t_near) {
+                t_near = tk;
+                face = k;
+            }
+        } else if (num[k] < 0.0f) {
+            return false;
+        }
+    }
+    if (face < 0 || t_near >= t_far) return false;
+    hit.t = t_near;
+    hit.face = face;
+    return true;
+}
+
 /// Any primitive, origin and direction in the world frame.
 bool intersect(const Primitive& p, const Vec3& origin, const Vec3& d, float t_max, Hit& hit);
 

@@ -68,9 +68,20 @@ bool screen_rect(const Primitive& p, const Eigen::Matrix3f& camera_from_world, c
     return sp.x0 <= sp.x1 && sp.y0 <= sp.y1;
 }
 
-inline std::uint8_t to_byte(float v) {
-    v = v * 255.0f + 0.5f;
-    return static_cast<std::uint8_t>(v <= 0.0f ? 0.0f : (v >= 255.0f ? 255.0f : v));
+/// An 8-bit channel times a fixed-point (x 256) shade, saturated.
+inline std::uint8_t shade_byte(std::uint32_t channel, int shade) {
+    return static_cast<std::uint8_t>(std::min(255, (static_cast<int>(channel) * shade + 128) >> 8));
+}
+
+/// `m` when the caller has released it (only this cache holds it), else a fresh matrix: frame after frame the
+/// output buffers are reused instead of faulting in new pages.
+cv::Mat reuse_or_create(cv::Mat& cache, int rows, int cols, int type) {
+    if (cache.empty() || !cache.u || cache.u->refcount != 1 || cache.rows != rows || cache.cols != cols ||
+        cache.type() != type) {
+        cache.release();  // create() alone would keep a same-sized buffer the caller still holds
+        cache.create(rows, cols, type);
+    }
+    return cache;
 }
 
 }  // namespace
@@ -82,9 +93,10 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
                                const CameraPose* previous, std::uint64_t noise_seed) const {
     const int W = std::max(1, intrinsics_.width), H = std::max(1, intrinsics_.height);
     RenderedFrame out;
-    out.image.create(H, W, CV_8UC3);
-    out.depth.create(H, W, CV_32FC1);
-    out.labels.create(H, W, CV_16UC1);
+    thread_local cv::Mat image_cache, depth_cache, labels_cache;
+    out.image = reuse_or_create(image_cache, H, W, CV_8UC3);
+    out.depth = reuse_or_create(depth_cache, H, W, CV_32FC1);
+    out.labels = reuse_or_create(labels_cache, H, W, CV_16UC1);
     const float inf = std::numeric_limits<float>::infinity();
 
     const detail::Geometry g = detail::build_geometry(scene_, t);
@@ -97,8 +109,11 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
     const Vec3 D0 = R * Vec3((0.5f - cx) / fx, (0.5f - cy) / fy, 1.0f);
     const Vec3 Du = R.col(0) / fx, Dv = R.col(1) / fy;
 
-    std::vector<std::uint16_t> hit_id(static_cast<std::size_t>(W) * H, kHitNothing);
-    std::vector<std::uint8_t> hit_face(static_cast<std::size_t>(W) * H, 0);
+    // Per-thread scratch (no allocation per frame once warm): which primitive and face each pixel shows.
+    thread_local std::vector<std::uint16_t> hit_id;
+    thread_local std::vector<std::uint8_t> hit_face;
+    hit_id.assign(static_cast<std::size_t>(W) * H, kHitNothing);
+    hit_face.resize(static_cast<std::size_t>(W) * H);
     float* depth = out.depth.ptr<float>();
 
     // Floor z = 0, analytic.
@@ -139,6 +154,33 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
     for (const ScreenPrim& sp : visible) {
         const Primitive& p = g.prims[sp.index];
         const auto id = static_cast<std::uint16_t>(2 + sp.index);
+        if (p.kind == PrimKind::Convex) {
+            // normal . ray is linear in the pixel position: one add per face and pixel.
+            const int nf = p.face_count;
+            float den0[6], den_dx[6], den_dy[6];
+            for (int k = 0; k < nf; ++k) {
+                den0[k] = p.faces[k].normal.dot(D0);
+                den_dx[k] = p.faces[k].normal.dot(Du);
+                den_dy[k] = p.faces[k].normal.dot(Dv);
+            }
+            for (int y = sp.y0; y <= sp.y1; ++y) {
+                const std::size_t row = static_cast<std::size_t>(y) * W;
+                float* drow = depth + row;
+                float den[6];
+                for (int k = 0; k < nf; ++k) den[k] = den0[k] + y * den_dy[k] + sp.x0 * den_dx[k];
+                for (int x = sp.x0; x <= sp.x1; ++x) {
+                    const float current = drow[x];
+                    Hit h;
+                    if (current > sp.min_depth && detail::intersect_convex(nf, sp.num, den, current, h)) {
+                        drow[x] = h.t;
+                        hit_id[row + x] = id;
+                        hit_face[row + x] = static_cast<std::uint8_t>(h.face);
+                    }
+                    for (int k = 0; k < nf; ++k) den[k] += den_dx[k];
+                }
+            }
+            continue;
+        }
         for (int y = sp.y0; y <= sp.y1; ++y) {
             const std::size_t row = static_cast<std::size_t>(y) * W;
             float* drow = depth + row;
@@ -148,26 +190,19 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
                 if (current <= sp.min_depth) continue;
                 Hit h;
                 bool hit = false;
-                switch (p.kind) {
-                    case PrimKind::Convex:
-                        hit = detail::intersect_convex(p, sp.num, d, current, h);
-                        break;
-                    case PrimKind::Sphere: {
-                        const float a = d.squaredNorm(), b = d.dot(sp.oc);
-                        const float disc = b * b - a * sp.c;
-                        if (disc >= 0.0f) {
-                            const float tt = (-b - std::sqrt(disc)) / a;
-                            if (tt > 0.0f && tt < current) {
-                                h.t = tt;
-                                h.face = 0;
-                                hit = true;
-                            }
+                if (p.kind == PrimKind::Sphere) {
+                    const float a = d.squaredNorm(), b = d.dot(sp.oc);
+                    const float disc = b * b - a * sp.c;
+                    if (disc >= 0.0f) {
+                        const float tt = (-b - std::sqrt(disc)) / a;
+                        if (tt > 0.0f && tt < current) {
+                            h.t = tt;
+                            h.face = 0;
+                            hit = true;
                         }
-                        break;
                     }
-                    case PrimKind::Capsule:
-                        hit = detail::intersect(p, o, d, current, h);
-                        break;
+                } else {
+                    hit = detail::intersect(p, o, d, current, h);
                 }
                 if (hit) {
                     drow[x] = h.t;
@@ -179,8 +214,12 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
     }
 
     // Shading: texture x (ambient + directional Lambert, unless in shadow), labels.
-    std::vector<std::shared_ptr<const detail::TextureTile>> tex(g.materials.size());
-    for (std::size_t i = 0; i < g.materials.size(); ++i) tex[i] = detail::texture_for(g.materials[i]);
+    std::vector<std::shared_ptr<const detail::TextureTile>> tex_owner(g.materials.size());
+    std::vector<const detail::TextureTile*> tex(g.materials.size());
+    for (std::size_t i = 0; i < g.materials.size(); ++i) {
+        tex_owner[i] = detail::texture_for(g.materials[i]);
+        tex[i] = tex_owner[i].get();
+    }
     const Light& light = scene_.light;
     Vec3 L = light.direction.cast<float>();
     if (L.squaredNorm() < 1e-12f) L = Vec3(0, 0, -1);
@@ -190,8 +229,9 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
     std::unique_ptr<detail::ShadowCaster> shadows;
     if (light.shadows && directional > 0.0f && !g.prims.empty())
         shadows = std::make_unique<detail::ShadowCaster>(g, L);
-    const cv::Vec3b sky(to_byte(scene_.sky_colour[0]), to_byte(scene_.sky_colour[1]),
-                        to_byte(scene_.sky_colour[2]));
+    const cv::Vec3b sky(cv::saturate_cast<std::uint8_t>(scene_.sky_colour[0] * 255.0f),
+                        cv::saturate_cast<std::uint8_t>(scene_.sky_colour[1] * 255.0f),
+                        cv::saturate_cast<std::uint8_t>(scene_.sky_colour[2] * 255.0f));
     const float inv_fx = 1.0f / fx;
     for (int y = 0; y < H; ++y) {
         const std::size_t row = static_cast<std::size_t>(y) * W;
@@ -219,18 +259,27 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
             } else {
                 const Primitive& p = g.prims[id - 2];
                 const Hit h{tt, hit_face[row + x]};
-                n = detail::surface_normal(p, h, X);
-                detail::surface_uv(p, h, X, u, v, material);
+                if (p.kind == PrimKind::Convex) {
+                    const detail::Face& f = p.faces[h.face];
+                    n = f.normal;
+                    u = X.dot(f.u_axis);
+                    v = X.dot(f.v_axis);
+                    material = f.material;
+                } else {
+                    n = detail::surface_normal(p, h, X);
+                    detail::surface_uv(p, h, X, u, v, material);
+                }
                 lrow[x] = p.label;
             }
-            const float dn = std::abs(n.dot(d)), dd = d.norm();
-            const float footprint = tt * dd * inv_fx * std::min(8.0f, dd / std::max(dn, 1e-6f));
-            const cv::Vec3f albedo = tex[material]->sample(u, v, footprint);
+            // Pixel footprint on the surface (|d| ~ 1 within the field of view), at most 8x the head-on one.
+            const float dn = std::abs(n.dot(d));
+            const float footprint = tt * inv_fx * (dn > 0.125f ? 1.0f / dn : 8.0f);
+            const std::uint32_t albedo = tex[material]->sample(u, v, footprint);
             float lambert = -n.dot(L);
             if (lambert > 0.0f && shadows && shadows->occluded(X + 2e-3f * n)) lambert = 0.0f;
-            const float shade = ambient + directional * std::max(0.0f, lambert);
-            irow[x] =
-                cv::Vec3b(to_byte(albedo[0] * shade), to_byte(albedo[1] * shade), to_byte(albedo[2] * shade));
+            const int shade = static_cast<int>(256.0f * (ambient + directional * std::max(0.0f, lambert)));
+            irow[x] = cv::Vec3b(shade_byte(albedo & 0xff, shade), shade_byte((albedo >> 8) & 0xff, shade),
+                                shade_byte((albedo >> 16) & 0xff, shade));
         }
     }
 

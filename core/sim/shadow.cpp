@@ -12,6 +12,10 @@ ShadowCaster::ShadowCaster(const Geometry& g, const Vec3& light_direction) : g_(
     e2_ = to_light_.cross(e1_);
     const int n = static_cast<int>(g.prims.size());
     rects_.resize(n);
+    den_.resize(n);
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < g.prims[i].face_count; ++k)
+            den_[i][k] = g.prims[i].faces[k].normal.dot(to_light_);
     float lo1 = 1e30f, hi1 = -1e30f, lo2 = 1e30f, hi2 = -1e30f;
     for (int i = 0; i < n; ++i) {
         Rect r{1e30f, -1e30f, 1e30f, -1e30f};
@@ -64,8 +68,15 @@ bool ShadowCaster::occluded(const Vec3& x) const {
         const int i = cell_prims_[k];
         const Rect& r = rects_[i];
         if (a < r.lo1 || a > r.hi1 || b < r.lo2 || b > r.hi2) continue;
+        const Primitive& p = g_.prims[i];
         Hit h;
-        if (intersect(g_.prims[i], x, to_light_, 1e4f, h)) return true;
+        if (p.kind == PrimKind::Convex) {
+            float num[6];
+            for (int k = 0; k < p.face_count; ++k) num[k] = p.faces[k].offset - p.faces[k].normal.dot(x);
+            if (intersect_convex(p.face_count, num, den_[i].data(), 1e4f, h)) return true;
+        } else if (intersect(p, x, to_light_, 1e4f, h)) {
+            return true;
+        }
     }
     return false;
 }

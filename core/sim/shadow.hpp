@@ -5,6 +5,7 @@
 //   detail::ShadowCaster shadows(geometry, light_direction);
 //   bool dark = shadows.occluded(point_world);
 
+#include <array>
 #include <vector>
 
 #include "sim/raycast.hpp"
@@ -27,8 +28,9 @@ class ShadowCaster {
     struct Rect {
         float lo1, hi1, lo2, hi2;
     };
-    std::vector<Rect> rects_;      // per primitive, light-view footprint
-    std::vector<int> cell_start_;  // kCells*kCells + 1 offsets into cell_prims_
+    std::vector<Rect> rects_;                // per primitive, light-view footprint
+    std::vector<std::array<float, 6>> den_;  // Convex: normal_k . to_light
+    std::vector<int> cell_start_;            // kCells*kCells + 1 offsets into cell_prims_
     std::vector<int> cell_prims_;
 };
 

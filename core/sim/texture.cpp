@@ -182,7 +182,13 @@ TextureTile::TextureTile(const Material& m) {
     for (int l = 0; l < levels_; ++l) {
         offsets_[l] = static_cast<int>(texels_.size());
         for (int y = 0; y < cur.rows; ++y)
-            for (int x = 0; x < cur.cols; ++x) texels_.push_back(cur.at<cv::Vec3f>(y, x));
+            for (int x = 0; x < cur.cols; ++x) {
+                const cv::Vec3f& c = cur.at<cv::Vec3f>(y, x);
+                auto byte = [](float f) {
+                    return static_cast<std::uint32_t>(std::clamp(f * 255.0f + 0.5f, 0.0f, 255.0f));
+                };
+                texels_.push_back(byte(c[0]) | byte(c[1]) << 8 | byte(c[2]) << 16);
+            }
         if (cur.rows > 1) {
             cv::Mat next(cur.rows / 2, cur.cols / 2, CV_32FC3);
             for (int y = 0; y < next.rows; ++y)
@@ -218,10 +224,8 @@ cv::Mat texture_preview(const Material& m) {
     cv::Mat out(TextureTile::kSize, TextureTile::kSize, CV_8UC3);
     for (int y = 0; y < out.rows; ++y)
         for (int x = 0; x < out.cols; ++x) {
-            const cv::Vec3f c = tile.sample((x + 0.5f) * step, (out.rows - 1 - y + 0.5f) * step, 0.0f);
-            out.at<cv::Vec3b>(y, x) =
-                cv::Vec3b(cv::saturate_cast<uchar>(c[0] * 255), cv::saturate_cast<uchar>(c[1] * 255),
-                          cv::saturate_cast<uchar>(c[2] * 255));
+            const std::uint32_t c = tile.sample((x + 0.5f) * step, (out.rows - 1 - y + 0.5f) * step, 0.0f);
+            out.at<cv::Vec3b>(y, x) = cv::Vec3b(c & 0xff, (c >> 8) & 0xff, (c >> 16) & 0xff);
         }
     return out;
 }

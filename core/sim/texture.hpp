@@ -4,8 +4,11 @@
 // kSize x kSize texels covering Material::scale_m square metres, with a mip pyramid, so that texturing a
 // pixel is one lookup at the level matching the pixel's footprint on the surface (no shimmering far away).
 //   auto tile = detail::texture_for(material);            // cached, process-wide
-//   cv::Vec3f bgr = tile->sample(u_m, v_m, footprint_m);   // BGR in [0, 1]
+//   std::uint32_t bgr = tile->sample(u_m, v_m, footprint_m);   // packed B | G << 8 | R << 16
 
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -25,10 +28,15 @@ class TextureTile {
 
     /// Colour at surface coordinates (u, v) in metres; `footprint_m` is the size of one image pixel on the
     /// surface (metres), choosing the mip level. Tiles repeat every scale_m metres.
-    cv::Vec3f sample(float u_m, float v_m, float footprint_m) const {
+    /// The colour is packed 8-bit B | G << 8 | R << 16.
+    std::uint32_t sample(float u_m, float v_m, float footprint_m) const {
         const float texels = footprint_m * texels_per_m_;
         int level = 0;
-        if (texels > 1.0f) level = std::min(levels_ - 1, std::ilogb(texels) + 1);
+        if (texels > 1.0f) {
+            std::uint32_t bits;
+            std::memcpy(&bits, &texels, sizeof bits);
+            level = std::min(levels_ - 1, static_cast<int>((bits >> 23) & 0xffu) - 126);  // floor(log2) + 1
+        }
         const int size = kSize >> level;
         const float k = texels_per_m_ / static_cast<float>(1 << level);
         const float fu = u_m * k, fv = v_m * k;
@@ -38,13 +46,13 @@ class TextureTile {
         return texels_[offsets_[level] + (iv & (size - 1)) * size + (iu & (size - 1))];
     }
 
-    /// Mean colour (the coarsest level).
-    cv::Vec3f mean() const { return texels_.back(); }
+    /// Mean colour (the coarsest level), packed like sample().
+    std::uint32_t mean() const { return texels_.back(); }
     /// False when an image texture could not be read (the tile is then the flat colour).
     bool loaded() const { return loaded_; }
 
   private:
-    std::vector<cv::Vec3f> texels_;  // all levels, level 0 first
+    std::vector<std::uint32_t> texels_;  // all levels, level 0 first, packed 8-bit BGR
     int offsets_[16] = {};
     int levels_ = 1;
     float texels_per_m_ = 1.0f;
