@@ -241,7 +241,10 @@ struct RobotService::Impl {
         while (robot->time() + frame_s <= t) robot->next_frame();
         for (const auto& sample : robot->telemetry_until(t)) {
             step_count = sample.step_count;
-            if (!silenced) link.send(to_message(sample, status_flags()));
+            // Telemetry streams once a host has been heard (heartbeats always): before that it would only
+            // fill the line's buffers with stale samples.
+            if (silenced || !heard_host) continue;
+            link.send(to_message(sample, status_flags()));
             std::lock_guard lock(status_mutex);
             ++status.telemetry_sent;
         }

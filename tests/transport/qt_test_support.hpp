@@ -5,6 +5,8 @@
 #include <QElapsedTimer>
 #include <QProcess>
 #include <QThread>
+#include <QTimer>
+#include <algorithm>
 #include <functional>
 #include <string>
 
@@ -36,6 +38,34 @@ inline bool wait_until(const std::function<bool()>& done, int timeout_ms) {
 inline void spin(int ms) {
     wait_until([] { return false; }, ms);
 }
+
+/// Measures how late the event loop runs (the machine's load): the longest gap between 5 ms timer ticks,
+/// beyond the 5 ms. Timing assertions add it as slack, so they test the link logic, not the scheduler.
+class LoopLatency {
+  public:
+    LoopLatency() {
+        timer_.setInterval(5);
+        timer_.setTimerType(Qt::PreciseTimer);
+        QObject::connect(&timer_, &QTimer::timeout, [this] {
+            const qint64 now = clock_.elapsed();
+            if (last_ >= 0) max_gap_ms_ = std::max(max_gap_ms_, now - last_ - 5);
+            last_ = now;
+        });
+        clock_.start();
+        timer_.start();
+    }
+    void reset() {
+        max_gap_ms_ = 0;
+        last_ = -1;
+    }
+    double max_gap_s() const { return static_cast<double>(max_gap_ms_) / 1000.0; }
+
+  private:
+    QTimer timer_;
+    QElapsedTimer clock_;
+    qint64 last_ = -1;
+    qint64 max_gap_ms_ = 0;
+};
 
 inline QString robot_sim_binary() {
     return QString(ERS_TEST_BINARY_DIR) + "/bin/ers-robot-sim";

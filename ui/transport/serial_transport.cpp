@@ -71,6 +71,8 @@ bool SerialTransport::tryOpen(const QString& device, QString* why) {
         port->close();
         return false;
     }
+    // Bytes queued before we opened (a robot talking to nobody) are stale: drop them.
+    port->clear(QSerialPort::AllDirections);
     port->clearError();
     connect(port.get(), &QSerialPort::readyRead, this, [this] {
         if (port_) emit bytesReceived(port_->readAll());
