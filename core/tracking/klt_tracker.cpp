@@ -14,6 +14,7 @@ void KltTracker::reset() {
     prev_ids_.clear();
     detected_last_ = 0;
     since_top_up_ = 0;
+    prev_mean_ = 0;
 }
 
 void KltTracker::detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
@@ -36,9 +37,19 @@ void KltTracker::detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, 
     }
 }
 
-std::vector<KltVector> KltTracker::track(const cv::Mat& grey, bool reuse) {
-    CV_Assert(grey.type() == CV_8UC1);
+std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
+    CV_Assert(grey_in.type() == CV_8UC1);
     detected_last_ = 0;
+    cv::Mat grey = grey_in;
+    if (params_.gain_compensation) {
+        // Exposure changes scale the whole image: undo the gain against the previous (compensated) frame.
+        const double mean = cv::mean(grey_in)[0];
+        if (prev_mean_ > 0 && mean > 1.0 && !prev_grey_.empty() && prev_grey_.size() == grey_in.size()) {
+            const double gain = prev_mean_ / mean;
+            if (std::abs(gain - 1.0) > 0.002) grey_in.convertTo(grey, CV_8U, gain);
+        }
+        prev_mean_ = cv::mean(grey)[0];
+    }
     const cv::Size win(params_.lk_window_px, params_.lk_window_px);
     std::vector<cv::Mat> pyramid;
     cv::buildOpticalFlowPyramid(grey, pyramid, win, params_.lk_levels, true);
@@ -53,7 +64,7 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey, bool reuse) {
         std::vector<float> err;
         const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 0.03);
         cv::calcOpticalFlowPyrLK(prev_pyramid_, pyramid, prev_points_, next, status, err, win,
-                                 params_.lk_levels, term);
+                                 params_.lk_levels, term, 0, params_.lk_min_eigen);
         back = prev_points_;  // initial guess for the backward pass: where they started
         cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, next, back, status_back, err, win, params_.lk_levels,
                                  term, cv::OPTFLOW_USE_INITIAL_FLOW);

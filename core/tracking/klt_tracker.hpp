@@ -43,6 +43,7 @@ class KltTracker {
     int next_id_ = 1;
     int detected_last_ = 0;
     int since_top_up_ = 0;
+    double prev_mean_ = 0;
 };
 
 }  // namespace ers::tracking

@@ -1,6 +1,7 @@
 #include "tracking/tracker.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tracking/egomotion_tracker.hpp"
 #include "tracking/paper_tracker.hpp"
@@ -45,8 +46,47 @@ Status validate(const TrackerParams& p) {
     if (p.max_missed_frames < 0) return bad("max_missed_frames", "must be >= 0");
     if (p.confirm_frames < 1) return bad("confirm_frames", "must be >= 1");
     if (p.gate_px <= 0) return bad("gate_px", "must be > 0");
+    if (p.lk_min_eigen < 0) return bad("lk_min_eigen", "must be >= 0");
+    if (p.top_up_interval < 1) return bad("top_up_interval", "must be >= 1");
     if (p.top_up_fraction < 0 || p.top_up_fraction > 1) return bad("top_up_fraction", "must be in [0, 1]");
     return {};
+}
+
+Status set_param(TrackerParams& p, const std::string& name, double v) {
+    const int i = static_cast<int>(std::lround(v));
+#define ERS_PARAM(field, expr) \
+    if (name == #field) {      \
+        p.field = expr;        \
+        return validate(p);    \
+    }
+    ERS_PARAM(features, i)
+    ERS_PARAM(quality_level, v)
+    ERS_PARAM(min_distance_px, v)
+    ERS_PARAM(block_size, i)
+    ERS_PARAM(lk_window_px, i)
+    ERS_PARAM(lk_levels, i)
+    ERS_PARAM(fb_max_error_px, v)
+    ERS_PARAM(lk_min_eigen, v)
+    ERS_PARAM(gain_compensation, v != 0)
+    ERS_PARAM(clusters, i)
+    ERS_PARAM(angle_weight, v)
+    ERS_PARAM(merge_distance, v)
+    ERS_PARAM(min_cluster_features, i)
+    ERS_PARAM(kmeans_iterations, i)
+    ERS_PARAM(ransac_threshold_px, v)
+    ERS_PARAM(residual_min_px, v)
+    ERS_PARAM(group_radius_px, v)
+    ERS_PARAM(min_object_features, i)
+    ERS_PARAM(max_missed_frames, i)
+    ERS_PARAM(confirm_frames, i)
+    ERS_PARAM(gate_px, v)
+    ERS_PARAM(process_noise, v)
+    ERS_PARAM(measurement_noise, v)
+    ERS_PARAM(reuse_features, v != 0)
+    ERS_PARAM(top_up_fraction, v)
+    ERS_PARAM(top_up_interval, i)
+#undef ERS_PARAM
+    return Error{"unknown tracker parameter", name};
 }
 
 std::unique_ptr<Tracker> make_tracker(Method method, const TrackerParams& params) {

@@ -38,6 +38,11 @@ struct TrackerParams {
     int lk_window_px = 15;         // Lucas-Kanade window side
     int lk_levels = 3;             // pyramid levels above the base image
     double fb_max_error_px = 1.0;  // forward-backward check: drop a track whose round trip misses by more
+    double lk_min_eigen = 1e-3;    // LK drops a point whose gradient matrix's smaller eigenvalue (per pixel
+                                   // of the window, OpenCV's minEigThreshold) is below this: flat floor
+    bool gain_compensation =
+        true;  // scale each frame's grey levels to the previous frame's mean first, so
+               // an exposure change is not read as motion (LK assumes constant brightness)
     // --- Paper method (section 2.2.3) ---
     int clusters = 2;              // K-means k (paper: 2; more clusters can hold more objects)
     double angle_weight = 1.0;     // weight of the direction term of the (r, theta) distance, which is the
@@ -102,6 +107,10 @@ class Tracker {
 
 /// Checks the parameters (features > 0, clusters >= 2, ...); an Error names the first bad field.
 Status validate(const TrackerParams& params);
+
+/// Sets one field by its name as written above ("residual_min_px", "features", "reuse_features" as 0/1 ...),
+/// for command-line overrides (`--set name=value`). Unknown names are an Error naming them.
+Status set_param(TrackerParams& params, const std::string& name, double value);
 
 /// The tracker for `method`. Parameters are assumed valid (see validate()); bad values are clamped.
 std::unique_ptr<Tracker> make_tracker(Method method, const TrackerParams& params = {});

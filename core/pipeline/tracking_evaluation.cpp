@@ -1,0 +1,330 @@
+#include "pipeline/tracking_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <limits>
+#include <opencv2/core/utility.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "sim/renderer.hpp"
+#include "sim/robot.hpp"
+
+namespace ers::pipeline {
+
+namespace {
+
+constexpr int kRecipes = 10;
+const char* const kRecipeNames[kRecipes] = {"empty",      "one-near",     "one-far",  "two-crossing",
+                                            "rolling",    "towards",      "occluded", "several",
+                                            "mixed-walk", "wall-no-mover"};
+
+Result<sim::Scenario> load(const std::string& name, std::uint64_t seed) {
+    auto s = sim::load_scenario(name, seed);
+    if (!s) return s.error();
+    return std::move(*s);
+}
+
+/// A person crossing the robot's path at `x` metres ahead, entering from just outside the view so that
+/// most of the stream shows them.
+void cross_at(sim::Mover& m, double x, double side, cv::RNG& rng) {
+    const double half = 0.5 * x + 0.35;  // just outside the 56-degree view at that distance
+    m.path = {{x, side * half}, {x + rng.uniform(-0.3, 0.3), -side * (half + 1.0)}};
+    m.start_time_s = rng.uniform(0.0, 0.6);
+    m.loop = false;
+}
+
+}  // namespace
+
+double thread_cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+Result<TrackingStream> tracking_stream(int index, sim::MountKind camera, std::uint64_t seed) {
+    const int recipe = ((index % kRecipes) + kRecipes) % kRecipes;
+    TrackingStream out;
+    out.index = index;
+    out.recipe = kRecipeNames[recipe];
+    cv::RNG rng(seed * 7919 + 17);
+    Result<sim::Scenario> loaded = Error{"no scenario", "tracking_stream"};
+    switch (recipe) {
+        case 0:
+            loaded = load("open-floor", seed);
+            break;
+        case 1:
+        case 2:
+        case 3:
+        case 6:
+        case 7:
+            loaded = load("people-crossing", seed);
+            break;
+        case 4:
+            loaded = load("rolling-objects", seed);
+            break;
+        case 5:
+            loaded = load("corridor", seed);
+            break;
+        case 8:
+            loaded = load("mixed-walk", seed);
+            break;
+        case 9:
+            loaded = load("wall-ahead", seed);
+            break;
+    }
+    if (!loaded) return loaded.error();
+    sim::Scenario s = std::move(*loaded);
+    auto& movers = s.scene.movers;
+    switch (recipe) {
+        case 1:  // one person, near
+            movers.resize(1);
+            cross_at(movers[0], rng.uniform(1.1, 1.7), rng.uniform(0.0, 1.0) < 0.5 ? 1 : -1, rng);
+            break;
+        case 2:  // one person, far
+            movers.resize(1);
+            cross_at(movers[0], rng.uniform(3.2, 4.5), rng.uniform(0.0, 1.0) < 0.5 ? 1 : -1, rng);
+            break;
+        case 3: {  // two people crossing each other in opposite directions
+            movers.resize(1);
+            movers.push_back(movers[0]);
+            movers[1].id = 2;
+            movers[1].material.colour = cv::Vec3f(movers[0].material.colour[2], movers[0].material.colour[0],
+                                                  movers[0].material.colour[1]);
+            const double x = rng.uniform(1.6, 2.4);
+            cross_at(movers[0], x, 1, rng);
+            cross_at(movers[1], x + rng.uniform(0.3, 0.8), -1, rng);
+            break;
+        }
+        case 6: {  // a person passing behind a pillar
+            movers.resize(1);
+            const double x = rng.uniform(2.0, 2.8);
+            cross_at(movers[0], x, rng.uniform(0.0, 1.0) < 0.5 ? 1 : -1, rng);
+            movers[0].start_time_s = 0.0;
+            sim::Box pillar;
+            pillar.centre = {x - rng.uniform(0.6, 0.9), rng.uniform(-0.25, 0.25)};
+            pillar.yaw = 0;
+            pillar.size_m = {0.15, rng.uniform(0.15, 0.3), 1.6};
+            pillar.material.texture = sim::TextureKind::Bricks;
+            pillar.material.colour = {0.35f, 0.4f, 0.65f};
+            s.scene.boxes.push_back(pillar);
+            break;
+        }
+        case 7: {  // several: three people and a ball at various distances
+            movers.resize(1);
+            for (int i = 1; i < 3; ++i) {
+                movers.push_back(movers[0]);
+                movers[i].id = i + 1;
+                movers[i].height_m = rng.uniform(0.75, 1.25);
+                movers[i].speed_mps = rng.uniform(0.35, 0.9);
+                movers[i].material.colour = cv::Vec3f(static_cast<float>(rng.uniform(0.1, 0.9)),
+                                                      static_cast<float>(rng.uniform(0.1, 0.9)),
+                                                      static_cast<float>(rng.uniform(0.1, 0.9)));
+            }
+            cross_at(movers[0], rng.uniform(1.2, 1.8), 1, rng);
+            cross_at(movers[1], rng.uniform(2.0, 2.8), -1, rng);
+            cross_at(movers[2], rng.uniform(3.0, 4.0), 1, rng);
+            sim::Mover ball;
+            ball.id = 4;
+            ball.kind = sim::MoverKind::Ball;
+            ball.height_m = rng.uniform(0.15, 0.3);
+            ball.speed_mps = rng.uniform(0.5, 1.0);
+            ball.material.texture = sim::TextureKind::Tiles;
+            ball.material.colour = {0.1f, 0.3f, 0.9f};
+            cross_at(ball, rng.uniform(1.4, 2.2), -1, rng);
+            movers.push_back(ball);
+            break;
+        }
+        default:
+            break;  // the built-in scenario as it comes
+    }
+    if (recipe == 0 || recipe == 9) movers.clear();
+    s.camera = camera;
+    if (camera == sim::MountKind::Fixed) s.walking = false;
+    s.name += std::string("/") + out.recipe;
+    out.scenario = std::move(s);
+    return out;
+}
+
+void score_frame(const tracking::TrackResult& result, const sim::FrameTruth& truth,
+                 const std::vector<sim::Mover>& movers, double fps, const TrackingEvalParams& params,
+                 TrackingScore& score) {
+    auto inside = [](const std::array<int, 4>& b, const cv::Point2f& p) {
+        return p.x >= b[0] && p.y >= b[1] && p.x < b[0] + b[2] && p.y < b[1] + b[3];
+    };
+    auto moving = [&](int id) {
+        for (const auto& m : movers) {
+            if (m.id != id) continue;
+            const double dt = 1.0 / (fps > 0 ? fps : 30.0);
+            const Eigen::Vector2d a = sim::mover_position(m, truth.t - dt),
+                                  b = sim::mover_position(m, truth.t);
+            return (b - a).norm() / dt > 0.05;
+        }
+        return false;
+    };
+    std::vector<const sim::ObjectTruth*> visible, significant;
+    for (const auto& o : truth.objects) {
+        if (o.bbox[2] <= 0 || o.bbox[3] <= 0) continue;
+        visible.push_back(&o);
+        if (o.visible_fraction >= params.min_visible && o.bbox[2] * o.bbox[3] >= params.min_area_px &&
+            moving(o.id))
+            significant.push_back(&o);
+    }
+    for (const auto* o : significant) {
+        ++score.true_movers;
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& r : result.objects)
+            if (inside(o->bbox, r.centre))
+                best = std::min(best, std::hypot(r.centre.x - o->x, r.centre.y - o->y));
+        if (std::isfinite(best)) {
+            ++score.recalled;
+            score.centre_error_sum += best;
+        }
+    }
+    if (!significant.empty()) {
+        bool ok = !result.objects.empty();
+        for (const auto& r : result.objects) {
+            bool in_some = false;
+            for (const auto* o : visible) in_some = in_some || inside(o->bbox, r.centre);
+            ok = ok && in_some;
+        }
+        ++score.frames;
+        ++score.mover_frames;
+        score.correct += ok;
+        score.correct_mover_frames += ok;
+    } else if (visible.empty()) {
+        const bool ok = result.objects.empty();
+        ++score.frames;
+        score.correct += ok;
+        score.correct_empty_frames += ok;
+    }
+}
+
+Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams& params,
+                                                       std::ostream* progress) {
+    if (params.streams < 1) return Error{"must be >= 1", "streams"};
+    if (params.frames < 2) return Error{"must be >= 2", "frames"};
+    if (params.features.empty() || params.methods.empty() || params.mounts.empty())
+        return Error{"nothing to evaluate", "features/methods/mounts"};
+    const int threads_before = cv::getNumThreads();
+    if (params.single_thread) cv::setNumThreads(1);
+
+    std::vector<TrackingEvalRow> rows;
+    for (auto mount : params.mounts)
+        for (auto method : params.methods)
+            for (int f : params.features) rows.push_back({method, mount, f, {}});
+
+    for (auto mount : params.mounts) {
+        for (int s = 0; s < params.streams; ++s) {
+            auto stream = tracking_stream(s, mount, params.seed + static_cast<std::uint64_t>(s));
+            if (!stream) {
+                cv::setNumThreads(threads_before);
+                return stream.error();
+            }
+            const std::vector<sim::Mover> movers = stream->scenario.scene.movers;
+            const double fps = stream->scenario.fps;
+            sim::SimulatedRobot robot(stream->scenario, params.size,
+                                      params.seed + static_cast<std::uint64_t>(s));
+            std::vector<cv::Mat> frames;
+            std::vector<sim::FrameTruth> truths;
+            for (int i = 0; i < params.frames; ++i) {
+                auto f = robot.next_frame();
+                frames.push_back(f.image);
+                truths.push_back(std::move(f.truth));
+            }
+            int with_movers = 0;
+            for (const auto& t : truths) with_movers += t.objects.empty() ? 0 : 1;
+            for (auto& row : rows) {
+                if (row.camera != mount) continue;
+                tracking::TrackerParams tp = params.tracker;
+                tp.features = row.features;
+                auto tracker = tracking::make_tracker(row.method, tp);
+                for (int i = 0; i < params.frames; ++i) {
+                    const double c0 = thread_cpu_ms();
+                    auto r = tracker->process(frames[i]);
+                    row.score.processed += 1;
+                    row.score.ms_sum += thread_cpu_ms() - c0;
+                    if (i == 0) continue;  // no flow on the first frame
+                    score_frame(r, truths[i], movers, fps, params, row.score);
+                }
+            }
+            if (progress)
+                *progress << "stream " << s << " (" << (mount == sim::MountKind::Fixed ? "fixed" : "walking")
+                          << ", " << stream->recipe << ", " << movers.size() << " movers, " << with_movers
+                          << "/" << params.frames << " frames with a visible mover)\n"
+                          << std::flush;
+        }
+    }
+    cv::setNumThreads(threads_before);
+    return rows;
+}
+
+namespace {
+const char* mount_name(sim::MountKind m) {
+    return m == sim::MountKind::Fixed ? "fixed" : "walking";
+}
+std::string fmt(double v, int decimals) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return buf;
+}
+}  // namespace
+
+std::string tracking_markdown(const std::vector<TrackingEvalRow>& rows) {
+    std::ostringstream out;
+    std::vector<tracking::Method> methods;
+    for (const auto& r : rows)
+        if (std::find(methods.begin(), methods.end(), r.method) == methods.end()) methods.push_back(r.method);
+    for (auto method : methods) {
+        out << "\nMethod `" << tracking::to_string(method) << "`\n\n"
+            << "| camera | num_features | processing time (ms) | tracking accuracy (%) | recall (%) | "
+               "centre error (px) | accuracy, mover frames (%) | accuracy, empty frames (%) | frames |\n"
+            << "|---|---|---|---|---|---|---|---|---|\n";
+        TrackingScore total;
+        int n = 0;
+        for (const auto& r : rows) {
+            if (r.method != method) continue;
+            const auto& s = r.score;
+            out << "| " << mount_name(r.camera) << " | " << r.features << " | " << fmt(s.ms_per_frame(), 2)
+                << " | " << fmt(s.accuracy(), 2) << " | " << fmt(s.recall(), 2) << " | "
+                << fmt(s.mean_centre_error(), 1) << " | " << fmt(s.mover_accuracy(), 2) << " | "
+                << fmt(s.empty_accuracy(), 2) << " | " << s.frames << " |\n";
+            total.frames += s.frames;
+            total.mover_frames += s.mover_frames;
+            total.correct += s.correct;
+            total.correct_mover_frames += s.correct_mover_frames;
+            total.correct_empty_frames += s.correct_empty_frames;
+            total.true_movers += s.true_movers;
+            total.recalled += s.recalled;
+            total.centre_error_sum += s.centre_error_sum;
+            total.processed += s.processed;
+            total.ms_sum += s.ms_sum;
+            ++n;
+        }
+        if (n > 1)
+            out << "| average | | " << fmt(total.ms_per_frame(), 2) << " | " << fmt(total.accuracy(), 2)
+                << " | " << fmt(total.recall(), 2) << " | " << fmt(total.mean_centre_error(), 1) << " | "
+                << fmt(total.mover_accuracy(), 2) << " | " << fmt(total.empty_accuracy(), 2) << " | "
+                << total.frames << " |\n";
+    }
+    return out.str();
+}
+
+std::string tracking_csv(const std::vector<TrackingEvalRow>& rows) {
+    std::ostringstream out;
+    out << "method,camera,features,ms_per_frame,accuracy,recall,centre_error_px,accuracy_mover_frames,"
+           "accuracy_empty_frames,frames,mover_frames,correct,true_movers,recalled\n";
+    for (const auto& r : rows) {
+        const auto& s = r.score;
+        out << tracking::to_string(r.method) << "," << mount_name(r.camera) << "," << r.features << ","
+            << fmt(s.ms_per_frame(), 3) << "," << fmt(s.accuracy(), 3) << "," << fmt(s.recall(), 3) << ","
+            << fmt(s.mean_centre_error(), 3) << "," << fmt(s.mover_accuracy(), 3) << ","
+            << fmt(s.empty_accuracy(), 3) << "," << s.frames << "," << s.mover_frames << "," << s.correct
+            << "," << s.true_movers << "," << s.recalled << "\n";
+    }
+    return out.str();
+}
+
+}  // namespace ers::pipeline
