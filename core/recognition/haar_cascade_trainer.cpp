@@ -389,8 +389,10 @@ Result<CascadeTrainingResult> HaarCascadeTrainer::train(
             // Threshold keeping min_hit_rate of the held-out positives.
             std::vector<double> sorted = pos_val_sum;
             std::sort(sorted.begin(), sorted.end());
+            // Misses allowed: (1 - min_hit_rate) of the held-out positives, rounded (a few hundred held-out
+            // positives would otherwise allow none, and one odd sample would block every stage).
             const std::size_t miss =
-                static_cast<std::size_t>(std::floor((1.0 - p.min_hit_rate) * sorted.size()));
+                static_cast<std::size_t>(std::lround((1.0 - p.min_hit_rate) * sorted.size()));
             const double thr_d = sorted[std::min(miss, sorted.size() - 1)];
             float thr = static_cast<float>(thr_d);
             if (static_cast<double>(thr) > thr_d) thr = std::nextafter(thr, -INFINITY);

@@ -89,34 +89,22 @@ void split_frames(const std::vector<LabelledFrame>& frames, double held_out_frac
     }
 }
 
-Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>& frames,
-                                                const ObstacleTrainingParams& params,
-                                                const std::function<void(const std::string&)>& log) {
-    CascadeTrainerParams cp = params.cascade;
-    cp.window = params.window;
-    cp.seed = params.seed;
-    if (params.threads > 0) cp.threads = params.threads;
-    std::vector<cv::Mat> positives, background;
+std::vector<cv::Mat> cascade_positives(const std::vector<LabelledFrame>& frames,
+                                       const ObstacleTrainingParams& params) {
     std::vector<int> obstacle_ids;
     for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
         const auto& f = frames[static_cast<std::size_t>(i)];
-        if (f.image.empty()) continue;
-        if (f.cls == ObstacleClass::None)
-            background.push_back(grey_of(f.image));
-        else if (f.roi.area() > 0)
-            obstacle_ids.push_back(i);
+        if (!f.image.empty() && f.cls != ObstacleClass::None && f.roi.area() > 0) obstacle_ids.push_back(i);
     }
-    if (obstacle_ids.empty()) return Error{"no obstacle frames with an ROI to train on", "data"};
-    if (background.empty()) return Error{"no obstacle-free frames for the negatives", "data"};
-    // Positives: augmented context squares, cut as the detector's pyramid sees them (in parallel, one
-    // seeded generator per frame so the set does not depend on the thread count).
+    // Augmented context squares, cut as the detector's pyramid sees them (one seeded generator per frame,
+    // so the set does not depend on the thread count).
     const int per = std::max(1, params.positives_per_frame);
     std::vector<cv::Mat> crops(obstacle_ids.size() * static_cast<std::size_t>(per));
-    parallel_chunks(static_cast<int>(obstacle_ids.size()), cp.threads, [&](int b, int e) {
+    parallel_chunks(static_cast<int>(obstacle_ids.size()), params.threads, [&](int b, int e) {
         for (int k = b; k < e; ++k) {
-            const auto& f = frames[static_cast<std::size_t>(obstacle_ids[static_cast<std::size_t>(k)])];
-            std::mt19937_64 rng(params.seed * 1000003ull +
-                                static_cast<std::uint64_t>(obstacle_ids[static_cast<std::size_t>(k)]));
+            const int id = obstacle_ids[static_cast<std::size_t>(k)];
+            const auto& f = frames[static_cast<std::size_t>(id)];
+            std::mt19937_64 rng(params.seed * 1000003ull + static_cast<std::uint64_t>(id));
             const cv::Mat grey = grey_of(f.image);
             for (int j = 0; j < per; ++j) {
                 cv::Mat crop;
@@ -131,9 +119,18 @@ Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>
             }
         }
     });
+    std::vector<cv::Mat> out;
     for (auto& c : crops)
-        if (!c.empty()) positives.push_back(std::move(c));
-    // Background: the obstacle-free frames and a photometrically varied, mirrored copy of each.
+        if (!c.empty()) out.push_back(std::move(c));
+    return out;
+}
+
+std::vector<cv::Mat> cascade_background(const std::vector<LabelledFrame>& frames,
+                                        const ObstacleTrainingParams& params) {
+    std::vector<cv::Mat> background;
+    for (const auto& f : frames)
+        if (!f.image.empty() && f.cls == ObstacleClass::None) background.push_back(grey_of(f.image));
+    // A photometrically varied, possibly mirrored copy of each.
     const std::size_t n_bg = background.size();
     for (std::size_t i = 0; i < n_bg; ++i) {
         std::mt19937_64 rng(params.seed * 7919ull + i);
@@ -141,11 +138,24 @@ Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>
         ap.rotation_deg = 0;
         background.push_back(augment_frame(background[i], cv::Rect(0, 0, 1, 1), ap, rng).grey);
     }
+    return background;
+}
+
+Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>& frames,
+                                                const ObstacleTrainingParams& params,
+                                                const std::function<void(const std::string&)>& log) {
+    CascadeTrainerParams cp = params.cascade;
+    cp.window = params.window;
+    cp.seed = params.seed;
+    if (params.threads > 0) cp.threads = params.threads;
+    std::vector<cv::Mat> positives = cascade_positives(frames, params);
+    std::vector<cv::Mat> background = cascade_background(frames, params);
+    if (positives.empty()) return Error{"no obstacle frames with an ROI to train on", "data"};
+    if (background.empty()) return Error{"no obstacle-free frames for the negatives", "data"};
     if (log) {
         char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "cascade: %zu positives from %zu obstacle frames, %zu background frames, window %d",
-                      positives.size(), obstacle_ids.size(), background.size(), params.window);
+        std::snprintf(buf, sizeof buf, "cascade: %zu positives, %zu background frames, window %d",
+                      positives.size(), background.size(), params.window);
         log(buf);
     }
     auto r = HaarCascadeTrainer(cp).train(positives, background, [&](const StageReport& s) {

@@ -73,6 +73,13 @@ struct ObstacleTrainingReport {
     Json manifest;
 };
 
+/// The cascade's positives (augmented context squares of the obstacle frames, window x window grey) and
+/// its background frames (obstacle-free frames and a varied mirrored copy of each).
+std::vector<cv::Mat> cascade_positives(const std::vector<LabelledFrame>& frames,
+                                       const ObstacleTrainingParams& params);
+std::vector<cv::Mat> cascade_background(const std::vector<LabelledFrame>& frames,
+                                        const ObstacleTrainingParams& params);
+
 /// Step 1: the ROI cascade from the obstacle frames' augmented context squares (positives) and the
 /// obstacle-free frames (background for bootstrapped negatives).
 Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>& frames,

@@ -1,0 +1,149 @@
+// `ers train`: trains an obstacle-recogniser bundle (cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml,
+// manifest.json) from an `ers dataset` directory or, without --data, from data the simulator makes.
+#include <chrono>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "command.hpp"
+#include "options.hpp"
+#include "pipeline/recognition_evaluation.hpp"
+#include "recognition/obstacle_training.hpp"
+#include "sim/dataset.hpp"
+
+namespace {
+
+using namespace ers;
+using recognition::ObstacleClass;
+
+int run_train(const std::vector<std::string>& args) {
+    cli::Options opts(
+        "ers train",
+        "Train the obstacle recogniser (Haar cascade ROI detector, PCA, hierarchical SVM) into a "
+        "model bundle directory. Without --data the training frames come from the simulator.");
+    auto& out = opts.add_string("out", "", "bundle directory to write", /*required=*/true);
+    auto& data =
+        opts.add_string("data", "", "an `ers dataset` directory (frames + labels.jsonl) to train on");
+    auto& window = opts.add_int("window", 25, "cascade detection window side in pixels: 25 or 30");
+    auto& components =
+        opts.add_int("components", 25, "PCA components: 25 or 50 (ROI resized to 25x25 or 50x50)");
+    auto& kernel =
+        opts.add_string("kernel", "rbf", "SVM kernel: linear, poly or rbf (C, gamma by cross-validation)");
+    auto& per_class =
+        opts.add_int("per-class", 500, "simulated obstacle frames per class (wall, slope, stairs)");
+    auto& seed = opts.add_int("seed", 1, "random seed (simulated data, augmentation, splits)");
+    auto& source = opts.add_string("source", "both",
+                                   "simulated data without --data: dataset (random views), streams (walks "
+                                   "through the built-in scenarios) or both (half each)");
+    auto& boost = opts.add_string("boost", "gentle", "AdaBoost variant for the cascade: gentle or discrete");
+    auto& stages = opts.add_int("stages", 14, "cascade stages at most (the paper: 14)");
+    auto& threads = opts.add_int("threads", 0, "worker threads (0: all cores)");
+    if (int rc = opts.parse(args); rc >= 0) return rc;
+
+    if (window != 25 && window != 30) {
+        std::cerr << "ers train: --window must be 25 or 30\n";
+        return 2;
+    }
+    if (components != 25 && components != 50) {
+        std::cerr << "ers train: --components must be 25 or 50\n";
+        return 2;
+    }
+    auto k = recognition::svm_kernel_from_string(kernel);
+    if (!k) {
+        std::cerr << "ers train: --kernel: " << k.error().message << "\n";
+        return 2;
+    }
+    if (per_class < 4) {
+        std::cerr << "ers train: --per-class must be >= 4\n";
+        return 2;
+    }
+    if (source != "dataset" && source != "streams" && source != "both") {
+        std::cerr << "ers train: --source must be dataset, streams or both\n";
+        return 2;
+    }
+    if (boost != "gentle" && boost != "discrete") {
+        std::cerr << "ers train: --boost must be gentle or discrete\n";
+        return 2;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<recognition::LabelledFrame> frames;
+    Json data_desc = Json::object();
+    if (!data.empty()) {
+        auto d = sim::read_dataset(data);
+        if (!d) {
+            std::cerr << "ers train: " << d.error().what() << "\n";
+            return 2;
+        }
+        frames = pipeline::frames_from_dataset(*d);
+        data_desc["source"] = "dataset directory";
+        data_desc["path"] = data;
+    } else {
+        const int n_dataset = source == "streams" ? 0 : (source == "both" ? per_class / 2 : per_class);
+        const int n_streams = per_class - n_dataset;
+        if (n_dataset > 0) {
+            sim::DatasetParams dp;
+            dp.per_class = n_dataset;
+            dp.window = window;
+            dp.seed = static_cast<std::uint64_t>(seed);
+            dp.threads = threads;
+            std::cout << "data: generating " << n_dataset << " random views per class with the simulator\n"
+                      << std::flush;
+            auto part = pipeline::frames_from_dataset(sim::generate_dataset(dp));
+            frames.insert(frames.end(), std::make_move_iterator(part.begin()),
+                          std::make_move_iterator(part.end()));
+        }
+        if (n_streams > 0) {
+            pipeline::SimulatedFramesParams sp;
+            sp.per_class = n_streams;
+            sp.seed = static_cast<std::uint64_t>(seed);
+            sp.threads = threads;
+            std::cout << "data: walking the built-in scenarios for " << n_streams << " frames per class\n"
+                      << std::flush;
+            auto part = pipeline::simulated_training_frames(sp);
+            frames.insert(frames.end(), std::make_move_iterator(part.begin()),
+                          std::make_move_iterator(part.end()));
+        }
+        data_desc["source"] = "simulator";
+        data_desc["dataset_per_class"] = n_dataset;
+        data_desc["stream_frames_per_class"] = n_streams;
+        data_desc["seed"] = seed;
+    }
+    int counts[4] = {0, 0, 0, 0};
+    for (const auto& f : frames) counts[static_cast<int>(f.cls)]++;
+    data_desc["frames"] = Json::object();
+    for (ObstacleClass c :
+         {ObstacleClass::Wall, ObstacleClass::Stairs, ObstacleClass::Slope, ObstacleClass::None})
+        data_desc["frames"][recognition::to_string(c)] = counts[static_cast<int>(c)];
+    const double data_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "data: " << frames.size() << " frames (wall " << counts[1] << ", stairs " << counts[2]
+              << ", slope " << counts[3] << ", none " << counts[0] << ") in " << data_s << " s\n"
+              << std::flush;
+    data_desc["seconds"] = data_s;
+
+    recognition::ObstacleTrainingParams tp;
+    tp.window = window;
+    tp.components = components;
+    tp.kernel = *k;
+    tp.seed = static_cast<std::uint64_t>(seed);
+    tp.threads = threads;
+    tp.cascade.max_stages = stages;
+    tp.cascade.boost = boost == "gentle" ? recognition::BoostType::Gentle : recognition::BoostType::Discrete;
+    tp.data_description = data_desc;
+    auto rep = recognition::train_obstacle_bundle(frames, tp, out, [](const std::string& line) {
+        std::cout << line << "\n" << std::flush;
+    });
+    if (!rep) {
+        std::cerr << "ers train: " << rep.error().what() << "\n";
+        return rep.error().where == "data" ? 2 : 1;
+    }
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "train: wrote " << out << " in " << total << " s (data " << data_s << " s, cascade "
+              << rep->seconds_cascade << " s, classifier " << rep->seconds_classifier << " s), "
+              << std::thread::hardware_concurrency() << " hardware threads\n";
+    return 0;
+}
+
+}  // namespace
+
+ERS_COMMAND(train, "train", "train the obstacle recogniser into a model bundle (cascade, PCA, SVMs)",
+            run_train);

@@ -1,0 +1,341 @@
+#include "pipeline/recognition_evaluation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <mutex>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <sstream>
+
+#include "recognition/cascade_xml.hpp"
+#include "recognition/haar_cascade_trainer.hpp"
+#include "recognition/model_bundle.hpp"
+#include "sim/robot.hpp"
+#include "sim/scenario.hpp"
+
+namespace ers::pipeline {
+
+using recognition::LabelledFrame;
+using recognition::ObstacleClass;
+
+recognition::ObstacleClass to_recognition_class(sim::ObstacleClass c) {
+    switch (c) {
+        case sim::ObstacleClass::Wall:
+            return ObstacleClass::Wall;
+        case sim::ObstacleClass::Stairs:
+            return ObstacleClass::Stairs;
+        case sim::ObstacleClass::Slope:
+            return ObstacleClass::Slope;
+        case sim::ObstacleClass::None:
+            break;
+    }
+    return ObstacleClass::None;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+cv::Rect roi_of(const sim::ObstacleTruth& t) {
+    return {t.roi[0], t.roi[1], t.roi[2], t.roi[3]};
+}
+
+cv::Mat keep(const cv::Mat& bgr, bool grey) {
+    if (!grey) return bgr.clone();
+    cv::Mat g;
+    cv::cvtColor(bgr, g, cv::COLOR_BGR2GRAY);
+    return g;
+}
+
+// Frames of one scenario draw that show `want` (None: obstacle-free).
+std::vector<LabelledFrame> frames_of_draw(const std::string& scenario, std::uint64_t seed, ObstacleClass want,
+                                          const SimulatedFramesParams& p) {
+    std::vector<LabelledFrame> out;
+    auto s = sim::load_scenario(scenario, seed);
+    if (!s) return out;
+    if (p.vary_camera) {
+        std::mt19937_64 rng(seed ^ 0x5bd1e995ull);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        s->mount.height_m *= 1.0 + (u(rng) > 0 ? 0.25 : 0.2) * std::abs(u(rng));
+        s->mount.pitch_deg += 6.0 * u(rng);
+        s->mount.hfov_deg = 57.0 + 7.0 * u(rng);
+    }
+    sim::SimulatedRobot robot(std::move(*s), p.size, seed);
+    const int total = p.frames_per_draw * std::max(1, p.frame_step);
+    for (int i = 0; i < total; ++i) {
+        auto f = robot.next_frame();
+        if (i % std::max(1, p.frame_step) != 0) continue;
+        const ObstacleClass c = to_recognition_class(f.truth.obstacle.cls);
+        if (c != want) continue;
+        const cv::Rect roi = roi_of(f.truth.obstacle);
+        if (want != ObstacleClass::None && roi.area() < 64) continue;
+        out.push_back({keep(f.image, p.grey), c, want == ObstacleClass::None ? cv::Rect() : roi});
+    }
+    return out;
+}
+
+}  // namespace
+
+std::vector<LabelledFrame> simulated_training_frames(const SimulatedFramesParams& p) {
+    struct Want {
+        ObstacleClass cls;
+        int count;
+    };
+    const int background = p.background > 0 ? p.background : 2 * p.per_class;
+    const std::vector<Want> wants{{ObstacleClass::Wall, p.per_class},
+                                  {ObstacleClass::Stairs, p.per_class},
+                                  {ObstacleClass::Slope, p.per_class},
+                                  {ObstacleClass::None, background}};
+    std::vector<LabelledFrame> all;
+    std::uint64_t draw = 0;
+    for (const Want& w : wants) {
+        std::vector<LabelledFrame> got;
+        // Batches of draws in parallel; results kept in draw order, so the set does not depend on threads.
+        for (int round = 0; round < 8 && static_cast<int>(got.size()) < w.count; ++round) {
+            const int missing = w.count - static_cast<int>(got.size());
+            const int draws = std::max(1, (missing + p.frames_per_draw - 1) / p.frames_per_draw * 5 / 4 + 1);
+            std::vector<std::vector<LabelledFrame>> per(static_cast<std::size_t>(draws));
+            recognition::parallel_chunks(draws, p.threads, [&](int b, int e) {
+                for (int k = b; k < e; ++k) {
+                    const std::uint64_t d = draw + static_cast<std::uint64_t>(k);
+                    const char* name = w.cls == ObstacleClass::Wall     ? "wall-ahead"
+                                       : w.cls == ObstacleClass::Stairs ? "stairs-ahead"
+                                       : w.cls == ObstacleClass::Slope  ? "slope-ahead"
+                                       : (d % 2 == 0)                   ? "open-floor"
+                                                                        : "people-crossing";
+                    per[static_cast<std::size_t>(k)] =
+                        frames_of_draw(name, p.seed * 1000000ull + d, w.cls, p);
+                }
+            });
+            draw += static_cast<std::uint64_t>(draws);
+            for (auto& v : per)
+                for (auto& f : v)
+                    if (static_cast<int>(got.size()) < w.count) got.push_back(std::move(f));
+        }
+        for (auto& f : got) all.push_back(std::move(f));
+    }
+    return all;
+}
+
+std::vector<LabelledFrame> frames_from_dataset(const sim::Dataset& d, bool grey) {
+    std::vector<LabelledFrame> out;
+    out.reserve(d.frames.size());
+    for (const auto& f : d.frames) {
+        if (f.image.empty()) continue;
+        LabelledFrame l;
+        l.image = f.image.channels() == 3 ? keep(f.image, grey) : f.image.clone();
+        l.cls = to_recognition_class(f.cls);
+        l.roi = l.cls == ObstacleClass::None ? cv::Rect() : f.roi;
+        out.push_back(std::move(l));
+    }
+    return out;
+}
+
+Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
+    const RecognitionEvalParams& p, const std::function<void(const std::string&)>& log) {
+    namespace fs = std::filesystem;
+    if (p.training_frames.empty()) return Error{"no training frames", "training"};
+    if (p.work_dir.empty()) return Error{"no work directory", "work_dir"};
+    std::error_code ec;
+    fs::create_directories(p.work_dir, ec);
+    if (ec) return Error{"cannot create directory: " + ec.message(), p.work_dir};
+    auto say = [&](const std::string& s) {
+        if (log) log(s);
+    };
+
+    // 1. Train every configuration: one cascade per window, one head per (components, kernel).
+    std::vector<RecognitionEvalRow> rows;
+    std::vector<std::string> dirs;
+    for (int window : p.windows) {
+        recognition::ObstacleTrainingParams tp = p.training;
+        tp.window = window;
+        if (p.threads > 0) tp.threads = p.threads;
+        auto t0 = Clock::now();
+        auto cascade = recognition::train_roi_cascade(p.training_frames, tp, say);
+        if (!cascade) return cascade.error();
+        char name[64];
+        std::snprintf(name, sizeof name, "cascade-w%d.xml", window);
+        const std::string cascade_path = (fs::path(p.work_dir) / name).string();
+        if (auto st = recognition::write_cascade_xml(cascade->cascade, cascade_path); !st) return st.error();
+        say("window " + std::to_string(window) + ": cascade trained in " + std::to_string(seconds_since(t0)) +
+            " s");
+        cv::CascadeClassifier cc;
+        if (!cc.load(cascade_path)) return Error{"OpenCV cannot load the cascade", cascade_path};
+        const auto samples = recognition::classifier_samples(p.training_frames, cc, tp);
+        for (int comps : p.components) {
+            for (recognition::SvmKernel k : p.kernels) {
+                tp.components = comps;
+                tp.roi_side = 0;
+                tp.kernel = k;
+                auto t1 = Clock::now();
+                auto head = recognition::train_classifier_head(p.training_frames, samples, tp);
+                if (!head) return head.error();
+                std::snprintf(name, sizeof name, "w%d-pc%d-%s", window, comps, recognition::to_string(k));
+                const std::string dir = (fs::path(p.work_dir) / name).string();
+                fs::create_directories(dir, ec);
+                fs::copy_file(cascade_path, recognition::bundle_path(dir, recognition::bundle_file::kCascade),
+                              fs::copy_options::overwrite_existing, ec);
+                if (ec) return Error{"cannot copy the cascade: " + ec.message(), dir};
+                Json m = Json::object();
+                m["format"] = "ers-obstacle-bundle-1";
+                m["window"] = window;
+                m["components"] = comps;
+                m["roi_side"] = head->pca.side();
+                m["kernel"] = recognition::to_string(k);
+                m["note"] = "Table 2 evaluation configuration (ers eval recognition)";
+                if (auto st = recognition::save_bundle_parts(dir, head->pca, head->svm, m); !st)
+                    return st.error();
+                RecognitionEvalRow row;
+                row.window = window;
+                row.components = comps;
+                row.kernel = k;
+                row.train_seconds = seconds_since(t1);
+                rows.push_back(row);
+                dirs.push_back(dir);
+                say(std::string("trained ") + name + " (" + head->svm.describe_wall_stage() + " | " +
+                    head->svm.describe_stairs_stage() + ")");
+            }
+        }
+    }
+
+    // 2. Held-out streams, rendered once, every configuration on every frame; one recogniser set per thread,
+    //    OpenCV single-threaded so that ms/frame is one core's time.
+    struct Job {
+        std::string scenario;
+        std::uint64_t seed;
+    };
+    std::vector<Job> jobs;
+    const char* scenarios[] = {"wall-ahead", "slope-ahead", "stairs-ahead"};
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < p.streams_per_class; ++i)
+            jobs.push_back(
+                {scenarios[c], 900000000ull + p.seed * 1000ull + static_cast<std::uint64_t>(c * 100 + i)});
+    const int threads = p.threads > 0 ? p.threads : std::max(1, cv::getNumberOfCPUs());
+    const int cv_threads = cv::getNumThreads();
+    cv::setNumThreads(1);
+    std::mutex mu;
+    std::vector<recognition::ClassAccuracy> acc(rows.size());
+    std::string load_error;
+    int done = 0;
+    recognition::parallel_chunks(static_cast<int>(jobs.size()), threads, [&](int b, int e) {
+        std::vector<recognition::ObstacleRecognizer> recs;
+        for (const auto& d : dirs) {
+            auto r = recognition::ObstacleRecognizer::load(d, p.training.detection);
+            if (!r) {
+                std::lock_guard<std::mutex> lock(mu);
+                load_error = r.error().what();
+                return;
+            }
+            recs.push_back(std::move(*r));
+        }
+        std::vector<recognition::ClassAccuracy> local(rows.size());
+        for (int j = b; j < e; ++j) {
+            auto s = sim::load_scenario(jobs[static_cast<std::size_t>(j)].scenario,
+                                        jobs[static_cast<std::size_t>(j)].seed);
+            if (!s) continue;
+            sim::SimulatedRobot robot(std::move(*s), {320, 240}, jobs[static_cast<std::size_t>(j)].seed);
+            for (int f = 0; f < p.frames_per_stream; ++f) {
+                auto frame = robot.next_frame();
+                const ObstacleClass truth = to_recognition_class(frame.truth.obstacle.cls);
+                for (std::size_t k = 0; k < recs.size(); ++k) {
+                    auto r = recs[k].recognize(frame.image);
+                    auto& a = local[k];
+                    a.frames[static_cast<int>(truth)]++;
+                    a.confusion[static_cast<int>(truth)][static_cast<int>(r.cls)]++;
+                    if (r.cls == truth) a.correct[static_cast<int>(truth)]++;
+                    a.total_ms += r.ms;
+                }
+            }
+            std::lock_guard<std::mutex> lock(mu);
+            ++done;
+            if (log) log("stream " + std::to_string(done) + "/" + std::to_string(jobs.size()) + " done");
+        }
+        std::lock_guard<std::mutex> lock(mu);
+        for (std::size_t k = 0; k < local.size(); ++k) {
+            for (int t = 0; t < 4; ++t) {
+                acc[k].frames[t] += local[k].frames[t];
+                acc[k].correct[t] += local[k].correct[t];
+                for (int q = 0; q < 4; ++q) acc[k].confusion[t][q] += local[k].confusion[t][q];
+            }
+            acc[k].total_ms += local[k].total_ms;
+        }
+    });
+    cv::setNumThreads(cv_threads);
+    if (!load_error.empty()) return Error{load_error, "bundle"};
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        rows[k].accuracy = acc[k];
+        rows[k].ms_per_frame = acc[k].mean_ms();
+    }
+    return rows;
+}
+
+namespace {
+std::string pct(const recognition::ClassAccuracy& a, ObstacleClass c) {
+    if (a.frames[static_cast<int>(c)] == 0) return "-";
+    char b[16];
+    std::snprintf(b, sizeof b, "%.1f", 100.0 * a.accuracy(c));
+    return b;
+}
+const char* kernel_name(recognition::SvmKernel k) {
+    return k == recognition::SvmKernel::Linear ? "linear"
+           : k == recognition::SvmKernel::Poly ? "polynomial"
+                                               : "RBF";
+}
+}  // namespace
+
+std::string table2_markdown(const std::vector<RecognitionEvalRow>& rows) {
+    std::ostringstream o;
+    o << "| Ada_win_size | num_PC | SVM_kernel | wall (%) | slope (%) | stairs (%) | none (%) | time (ms) "
+         "|\n";
+    o << "|---|---|---|---|---|---|---|---|\n";
+    double sw = 0, ss = 0, st = 0, sn = 0, sm = 0;
+    for (const auto& r : rows) {
+        char ms[16];
+        std::snprintf(ms, sizeof ms, "%.2f", r.ms_per_frame);
+        o << "| " << r.window << "x" << r.window << " | " << r.components << " | " << kernel_name(r.kernel)
+          << " | " << pct(r.accuracy, ObstacleClass::Wall) << " | " << pct(r.accuracy, ObstacleClass::Slope)
+          << " | " << pct(r.accuracy, ObstacleClass::Stairs) << " | " << pct(r.accuracy, ObstacleClass::None)
+          << " | " << ms << " |\n";
+        sw += r.accuracy.accuracy(ObstacleClass::Wall);
+        ss += r.accuracy.accuracy(ObstacleClass::Slope);
+        st += r.accuracy.accuracy(ObstacleClass::Stairs);
+        sn += r.accuracy.accuracy(ObstacleClass::None);
+        sm += r.ms_per_frame;
+    }
+    if (!rows.empty()) {
+        const double n = static_cast<double>(rows.size());
+        char b[200];
+        std::snprintf(b, sizeof b, "| average | | | %.2f | %.2f | %.2f | %.2f | %.2f |\n", 100 * sw / n,
+                      100 * ss / n, 100 * st / n, 100 * sn / n, sm / n);
+        o << b;
+        const auto& a = rows.front().accuracy;
+        o << "\nFrames per truth class: wall " << a.frames[1] << ", slope " << a.frames[3] << ", stairs "
+          << a.frames[2] << ", none " << a.frames[0] << ".\n";
+    }
+    return o.str();
+}
+
+std::string table2_csv(const std::vector<RecognitionEvalRow>& rows) {
+    std::ostringstream o;
+    o << "window,components,kernel,wall_accuracy,slope_accuracy,stairs_accuracy,none_accuracy,ms_per_frame,"
+         "wall_frames,slope_frames,stairs_frames,none_frames,train_seconds\n";
+    for (const auto& r : rows) {
+        char b[320];
+        std::snprintf(b, sizeof b, "%d,%d,%s,%.4f,%.4f,%.4f,%.4f,%.3f,%d,%d,%d,%d,%.1f\n", r.window,
+                      r.components, recognition::to_string(r.kernel),
+                      r.accuracy.accuracy(ObstacleClass::Wall), r.accuracy.accuracy(ObstacleClass::Slope),
+                      r.accuracy.accuracy(ObstacleClass::Stairs), r.accuracy.accuracy(ObstacleClass::None),
+                      r.ms_per_frame, r.accuracy.frames[1], r.accuracy.frames[3], r.accuracy.frames[2],
+                      r.accuracy.frames[0], r.train_seconds);
+        o << b;
+    }
+    return o.str();
+}
+
+}  // namespace ers::pipeline
