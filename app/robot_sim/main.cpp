@@ -19,7 +19,7 @@ void on_signal(int) {
 constexpr const char* kUsage =
     "usage: ers-robot-sim [--pty [--pty-link PATH] | --device PATH [--baud B] | --tcp PORT]\n"
     "                     [--scenario NAME] [--seed S] [--log FILE] [--raw-log FILE]\n"
-    "                     [--failsafe SECONDS] [--no-wait] [--duration SECONDS]\n"
+    "                     [--failsafe SECONDS] [--no-wait] [--duration SECONDS] [--quiet]\n"
     "Plays the simulated biped robot at the far end of the ERS link (docs/protocol.md):\n"
     "  --pty            open a pseudo-terminal pair and print the device to connect to (default)\n"
     "  --pty-link PATH  also make PATH a symlink to it (stable name across restarts)\n"
@@ -31,7 +31,8 @@ constexpr const char* kUsage =
     "  --raw-log FILE   every raw byte in and out, timestamped\n"
     "  --failsafe S     stop walking after S seconds without a host heartbeat (default 0.6)\n"
     "  --no-wait        walk as scripted at once, without waiting for the host's first heartbeat\n"
-    "  --duration S     exit after S seconds (default: until SIGINT/SIGTERM)\n";
+    "  --duration S     exit after S seconds (default: until SIGINT/SIGTERM)\n"
+    "  --quiet          do not print events and received commands on stderr\n";
 
 int usage_error(const std::string& message) {
     std::cerr << "ers-robot-sim: " << message << "\n" << kUsage;
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> args(argv + 1, argv + argc);
     ChannelSpec channel;
     ers::robot_sim::RobotServiceParams params;
+    params.log_to_stderr = true;
     double duration_s = -1;
     int kinds = 0;
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -102,6 +104,8 @@ int main(int argc, char** argv) {
             if (!value(v) || !parse_number(v, number) || number <= 0)
                 return usage_error("--failsafe needs seconds > 0");
             params.failsafe_timeout_s = number;
+        } else if (a == "--quiet") {
+            params.log_to_stderr = false;
         } else if (a == "--no-wait") {
             params.wait_for_host = false;
         } else if (a == "--duration") {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -40,6 +41,9 @@ struct RobotService::Impl {
     double sim_time() const { return clock() - t0; }
 
     void log_event(const std::string& event, const std::string& detail) {
+        if (params.log_to_stderr && !(event == "rx" && detail.rfind("Verdict", 0) == 0)) {
+            std::fprintf(stderr, "ers-robot-sim: %.3f %s %s\n", sim_time(), event.c_str(), detail.c_str());
+        }
         if (!log.is_open()) return;
         Json j = Json::object();
         j["t"] = sim_time();

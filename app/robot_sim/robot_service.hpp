@@ -41,7 +41,8 @@ struct RobotServiceParams {
     double failsafe_timeout_s = 0.6;  // stop walking after this long without a host heartbeat (< 1 s)
     bool wait_for_host = true;        // stand still until the host's first heartbeat, then walk as scripted
     std::string log_path{};           // optional JSON-lines log of every received message and event
-    std::string raw_log_path{};       // optional raw byte log of both directions (link/raw_log.hpp)
+    std::string raw_log_path{};
+    bool log_to_stderr = false;  // also print events and received commands (not verdicts) on stderr       // optional raw byte log of both directions (link/raw_log.hpp)
 };
 
 /// A snapshot of the robot's state, for tests and the console.
