@@ -85,7 +85,8 @@ FusedDistance DistanceFilter::update(double t, const std::vector<DistanceMeasure
     }
     std::sort(readings.begin(), readings.end(), [](const Reading& a, const Reading& b) { return a.r < b.r; });
 
-    if (initialised_ && t - last_accept_t_ > params_.max_gap_s) initialised_ = false;
+    // A long gap only ends the track when there is something new to start from.
+    if (initialised_ && !readings.empty() && t - last_accept_t_ > params_.max_gap_s) initialised_ = false;
     std::uint8_t used = 0, rejected = 0;
     if (!initialised_ && !readings.empty()) {
         // Start from the readings that agree with the most precise one (a floor echo must not seed it).

@@ -45,7 +45,8 @@ struct DistanceFilterParams {
     double initial_rate_sd_m_s = 0.3;  // closing-speed uncertainty at initialisation (m/s)
     double gate_chi2 = 9.0;            // innovation gate (chi-square, 1 dof): 9 = 3 sigma
     int reset_after_rejections = 4;  // this many updates in a row with every reading rejected: re-initialise
-    double max_gap_s = 1.0;          // no accepted reading for this long: re-initialise on the next one
+    double max_gap_s = 4.0;          // no accepted reading for this long: re-initialise on the next one
+                                     // (without readings the track coasts on its speed, its sd growing)
 };
 
 class DistanceFilter {

@@ -32,21 +32,26 @@ double find_base_row(const cv::Mat& grey_in, const cv::Rect& roi_in, const BaseR
     if (roi.area() <= 0) return NAN;
     const int margin = static_cast<int>(roi.width * (1.0 - params.column_fraction) / 2.0);
     cv::Mat smooth;
-    cv::GaussianBlur(grey, smooth, cv::Size(5, 5), 1.0);
+    cv::GaussianBlur(grey, smooth, cv::Size(3, 3), 0.8);
     const auto profile = vertical_gradient_profile(smooth, roi.x + margin, roi.x + roi.width - margin);
     const int bottom = roi.y + roi.height;
     const int reach = std::max(6, static_cast<int>(roi.height * params.search_fraction));
-    const int y0 = std::max(1, bottom - reach), y1 = std::min(grey.rows - 2, bottom + reach);
+    const int below = std::max(3, static_cast<int>(roi.height * 0.15));
+    const int y0 = std::max(1, bottom - reach), y1 = std::min(grey.rows - 2, bottom + below);
+    // The base is the LOWEST strong edge: below it lies only floor, above it the obstacle's own edges
+    // (stair noses, texture) that may well be stronger.
+    double strongest = 0;
+    for (int y = y0; y <= y1; ++y)
+        strongest = std::max(strongest, std::abs(profile[static_cast<std::size_t>(y)]));
+    if (strongest < params.min_gradient) return NAN;
     int best = -1;
-    double best_score = params.min_gradient;
-    for (int y = y0; y <= y1; ++y) {
+    for (int y = y1; y >= y0; --y) {
         const double g = std::abs(profile[static_cast<std::size_t>(y)]);
-        // Prefer edges near the ROI's bottom: a mild penalty with distance from it.
-        const double score = g * (1.0 - 0.3 * std::abs(y - bottom) / reach);
-        if (score > best_score && g >= std::abs(profile[static_cast<std::size_t>(y - 1)]) &&
+        if (g >= std::max(params.min_gradient, params.lowest_edge_fraction * strongest) &&
+            g >= std::abs(profile[static_cast<std::size_t>(y - 1)]) &&
             g >= std::abs(profile[static_cast<std::size_t>(y + 1)])) {
-            best_score = score;
             best = y;
+            break;
         }
     }
     if (best < 0) return NAN;
@@ -57,6 +62,24 @@ double find_base_row(const cv::Mat& grey_in, const cv::Rect& roi_in, const BaseR
     const double offset = std::abs(denom) > 1e-9 ? 0.5 * (a - c) / denom : 0.0;
     // The gradient peak sits between the last floor row and the first obstacle row: +0.5 to pixel edges.
     return best + std::clamp(offset, -0.5, 0.5) + 0.5;
+}
+
+std::vector<cv::Point2d> find_base_line(const cv::Mat& grey_in, const cv::Rect& roi_in, int bands,
+                                        const BaseRowParams& params) {
+    std::vector<cv::Point2d> points;
+    if (grey_in.empty() || roi_in.area() <= 0 || bands < 1) return points;
+    cv::Mat grey = grey_in;
+    if (grey.channels() == 3) cv::cvtColor(grey_in, grey, cv::COLOR_BGR2GRAY);
+    const cv::Rect roi = roi_in & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (roi.width < bands * 4) return points;
+    BaseRowParams band_params = params;
+    band_params.column_fraction = 0.9;
+    for (int b = 0; b < bands; ++b) {
+        const int x0 = roi.x + roi.width * b / bands, x1 = roi.x + roi.width * (b + 1) / bands;
+        const double v = find_base_row(grey, cv::Rect(x0, roi.y, x1 - x0, roi.height), band_params);
+        if (std::isfinite(v)) points.emplace_back(0.5 * (x0 + x1), v);
+    }
+    return points;
 }
 
 }  // namespace ers::fusion

@@ -1,7 +1,8 @@
 #pragma once
 // The image row where an obstacle meets the floor. The recogniser's ROI (paper 2.3.2) is only as tight as
 // the cascade's window grid, so the row is refined to the strongest near-horizontal edge around the ROI's
-// bottom (mean vertical gradient over the ROI's central columns, sub-pixel by parabolic interpolation).
+// bottom: the lowest edge of comparable strength (mean vertical gradient over the ROI's central columns,
+// sub-pixel by parabolic interpolation).
 //   double v = find_base_row(grey, roi, {});   // NaN when no edge is found
 
 #include <opencv2/core.hpp>
@@ -12,6 +13,7 @@ struct BaseRowParams {
     double search_fraction = 0.35;  // search the ROI's bottom +- this share of its height (and at least 6 px)
     double column_fraction = 0.6;   // central share of the ROI's width that is averaged
     double min_gradient = 4.0;      // weakest mean |d/dy| (grey levels per pixel) accepted as an edge
+    double lowest_edge_fraction = 0.35;  // the lowest edge at least this share of the strongest one wins
 };
 
 /// Row profile of the mean vertical gradient over columns [x0, x1) of the grey image, one value per row
@@ -20,5 +22,10 @@ std::vector<double> vertical_gradient_profile(const cv::Mat& grey, int x0, int x
 
 /// The refined base row in image pixels (sub-pixel), or NaN when no edge is strong enough.
 double find_base_row(const cv::Mat& grey, const cv::Rect& roi, const BaseRowParams& params = {});
+
+/// The base edge sampled across the ROI: the refined base row of each of `bands` vertical bands, as image
+/// points (column at the band's centre, sub-pixel row); bands without an edge are left out.
+std::vector<cv::Point2d> find_base_line(const cv::Mat& grey, const cv::Rect& roi, int bands = 5,
+                                        const BaseRowParams& params = {});
 
 }  // namespace ers::fusion

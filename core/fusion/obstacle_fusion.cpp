@@ -1,5 +1,6 @@
 #include "fusion/obstacle_fusion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -13,15 +14,20 @@ void ObstacleFusion::reset() {
     decision_.reset();
     track_class_ = ObstacleClass::None;
     frames_without_ = 0;
-    has_smoothed_ = false;
-    smoothed_ = ObstacleGeometry{};
+    history_.clear();
 }
 
 namespace {
-double smooth(double old_value, double new_value, double w, bool has_old) {
-    if (!std::isfinite(new_value)) return has_old ? old_value : new_value;
-    if (!has_old || !std::isfinite(old_value)) return new_value;
-    return (1.0 - w) * old_value + w * new_value;
+/// Appends a finite value (keeping the last `window`) and returns the median of what is kept (NaN if none).
+double push_median(std::vector<double>& h, double value, int window) {
+    if (std::isfinite(value)) {
+        h.push_back(value);
+        if (static_cast<int>(h.size()) > window) h.erase(h.begin());
+    }
+    if (h.empty()) return kNaN;
+    std::vector<double> sorted = h;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    return sorted[sorted.size() / 2];
 }
 }  // namespace
 
@@ -49,25 +55,54 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     if (present) {
         if (in.cls != track_class_) {
             filter_.reset();
-            has_smoothed_ = false;
-            smoothed_ = ObstacleGeometry{};
+            history_.clear();
             track_class_ = in.cls;
         }
         frames_without_ = 0;
     } else if (++frames_without_ > params_.forget_after_frames) {
         filter_.reset();
-        has_smoothed_ = false;
-        smoothed_ = ObstacleGeometry{};
+        history_.clear();
         track_class_ = ObstacleClass::None;
     }
 
     double base_row = NAN;
-    if (present && !grey.empty()) {
+    // Nearer than about 0.7 m the obstacle's foot drops out of the bottom of the image: then the camera has
+    // no reading (the filter carries the distance on by its closing speed and the range sensors).
+    const bool base_visible = roi.y + roi.height < in.frame.rows - params_.base_margin_px;
+    if (present && !grey.empty() && base_visible) {
         base_row = find_base_row(grey, roi, params_.base);
         if (!std::isfinite(base_row)) base_row = roi.y + roi.height;
         if (params_.use_camera) {
             DistanceMeasurement m =
                 ground_plane_distance(in.intrinsics, pose, roi.x + roi.width / 2.0, base_row, params_.ground);
+            // The obstacle's distance is that of its nearest point inside the walking corridor: fit the base
+            // edge's floor points x = a + b y across the ROI and take the nearer end within the corridor.
+            const auto line = find_base_line(grey, roi, 5, params_.base);
+            std::vector<Eigen::Vector2d> floor;
+            for (const auto& p : line)
+                if (auto q = point_on_horizontal_plane(in.intrinsics, pose, p.x, p.y, 0.0))
+                    if (q->x() > 0) floor.emplace_back(q->x(), q->y());
+            if (floor.size() >= 3 && std::isfinite(m.distance_m)) {
+                double sy = 0, sx = 0, syy = 0, sxy = 0, ymin = 1e9, ymax = -1e9;
+                for (const auto& f : floor) {
+                    sx += f.x(), sy += f.y(), syy += f.y() * f.y(), sxy += f.x() * f.y();
+                    ymin = std::min(ymin, f.y()), ymax = std::max(ymax, f.y());
+                }
+                const double n = static_cast<double>(floor.size());
+                const double den = n * syy - sy * sy;
+                if (den > 1e-9) {
+                    const double b = (n * sxy - sx * sy) / den, a = (sx - b * sy) / n;
+                    // Only a gently turned face (|b| < 0.6, about 30 degrees) is trusted to extrapolate.
+                    if (std::abs(b) < 0.6) {
+                        const double half = params_.corridor_half_width_m;
+                        const double y0 = std::max(-half, ymin), y1 = std::min(half, ymax);
+                        if (y0 <= y1) {
+                            const double near = std::min(a + b * y0, a + b * y1);
+                            if (std::abs(near - m.distance_m) < 0.25 * m.distance_m) m.distance_m = near;
+                        }
+                    }
+                }
+            }
             out.measurements.push_back(m);
         }
     }
@@ -91,7 +126,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     g.base_row_px = base_row;
     const double d = v.distance.valid ? v.distance.distance_m : kNaN;
     if (present && std::isfinite(d) && !grey.empty()) {
-        if (in.cls == ObstacleClass::Stairs) {
+        if (in.cls == ObstacleClass::Stairs && base_visible) {
             const StairEstimate s = estimate_stairs(grey, roi, in.intrinsics, pose, d, params_.stairs);
             if (s.ok) {
                 g.riser_m = s.riser_m;
@@ -109,17 +144,16 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             g.width_m = w.width_m;
         }
     }
-    const double w = params_.geometry_smoothing;
-    smoothed_.riser_m = smooth(smoothed_.riser_m, g.riser_m, w, has_smoothed_);
-    smoothed_.tread_m = smooth(smoothed_.tread_m, g.tread_m, w, has_smoothed_);
-    smoothed_.width_m = smooth(smoothed_.width_m, g.width_m, w, has_smoothed_);
-    smoothed_.slope_deg = smooth(smoothed_.slope_deg, g.slope_deg, w, has_smoothed_);
-    smoothed_.height_m = smooth(smoothed_.height_m, g.height_m, w, has_smoothed_);
-    if (g.steps > 0) smoothed_.steps = g.steps;
-    smoothed_.base_row_px = g.base_row_px;
-    if (present) has_smoothed_ = true;
     if (present) {
-        v.geometry = smoothed_;
+        const int n = params_.geometry_window;
+        v.geometry.riser_m = push_median(history_.riser, g.riser_m, n);
+        v.geometry.tread_m = push_median(history_.tread, g.tread_m, n);
+        v.geometry.width_m = push_median(history_.width, g.width_m, n);
+        v.geometry.slope_deg = push_median(history_.slope, g.slope_deg, n);
+        v.geometry.height_m = push_median(history_.height, g.height_m, n);
+        const double steps = push_median(history_.steps, g.steps > 0 ? g.steps : kNaN, n);
+        v.geometry.steps = std::isfinite(steps) ? static_cast<int>(steps) : 0;
+        v.geometry.base_row_px = g.base_row_px;
         if (in.cls == ObstacleClass::Stairs && std::isfinite(v.geometry.riser_m) && v.geometry.steps > 0)
             v.geometry.height_m = v.geometry.riser_m * v.geometry.steps;
     } else {

@@ -5,6 +5,7 @@
 //   ObstacleFusion fusion(ObstacleFusionParams{});
 //   ObstacleFusionOutput out = fusion.update(input);   // out.verdict, out.command, out.measurements
 
+#include <deque>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -29,11 +30,14 @@ struct ObstacleFusionParams {
     StairGeometryParams stairs;
     SlopeGeometryParams slope;
     WallGeometryParams wall;
-    int forget_after_frames = 6;         // frames without an obstacle before the distance track is dropped
-    double corridor_half_width_m = 0.3;  // a mover whose foot lies within this of the heading is "in path"
-    double geometry_smoothing = 0.3;     // exponential smoothing weight of a new geometry estimate (0..1]
-    bool use_range_sensors = true;       // ultrasonic / infrared readings enter the filter
-    bool use_camera = true;              // the ground-plane camera reading enters the filter
+    int base_margin_px = 2;       // an ROI this close to the image's bottom has its foot out of view
+    int forget_after_frames = 6;  // frames without an obstacle before the distance track is dropped
+    double corridor_half_width_m =
+        0.2;                        // half the walking corridor (m, the simulator's 0.4 m): movers in it
+                                    // stop the robot, and the obstacle's distance is its nearest point in it
+    int geometry_window = 15;       // geometry is the median of the last this-many frames' estimates
+    bool use_range_sensors = true;  // ultrasonic / infrared readings enter the filter
+    bool use_camera = true;         // the ground-plane camera reading enters the filter
 };
 
 struct ObstacleFusionInput {
@@ -73,8 +77,12 @@ class ObstacleFusion {
     Decision decision_;
     ObstacleClass track_class_ = ObstacleClass::None;
     int frames_without_ = 0;
-    ObstacleGeometry smoothed_;
-    bool has_smoothed_ = false;
+    struct History {
+        std::vector<double> riser, tread, width, slope, height, steps;
+        void clear() {
+            riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();
+        }
+    } history_;
 };
 
 }  // namespace ers::fusion

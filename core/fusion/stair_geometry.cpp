@@ -109,7 +109,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
         tilt = std::tan(-pose.roll);
     }
     cv::Mat full_blur;
-    cv::GaussianBlur(grey, full_blur, cv::Size(5, 5), 1.0);
+    cv::GaussianBlur(grey, full_blur, cv::Size(3, 3), 0.8);
     cv::Sobel(full_blur, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
     const double uc = roi.x + roi.width / 2.0;
     const int margin = roi.width / 6;
@@ -127,8 +127,11 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
 
     // Score: the edges of a flight alternate in sign (riser foot, nosing, riser foot, ...), so the signed
     // sum of the profile at the predicted rows, with alternating weights, rewards the true flight only.
-    auto score = [&](double d, double r, double t, int* n_edges) {
-        double sum = 0;
+    // Score: the edges of a flight alternate in sign (riser foot, nosing, riser foot, ...), so the signed
+    // sum of the profile at the predicted rows, with alternating weights, rewards the true flight only. The
+    // sum over the first k steps, normalised by sqrt(edges), is maximised over k (the visible steps).
+    auto score = [&](double d, double r, double t, int* n_steps) {
+        double sum = 0, best_score = -1;
         int n = 0;
         for (int k = 0; k < P.max_steps; ++k) {
             const double x = d + k * t;
@@ -141,14 +144,20 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
             }
             sum -= profile.at(nose);
             ++n;
+            if (k >= 1) {
+                const double s = std::abs(sum) / std::sqrt(static_cast<double>(n));
+                if (s > best_score) {
+                    best_score = s;
+                    if (n_steps) *n_steps = k + 1;
+                }
+            }
         }
-        if (n_edges) *n_edges = n;
-        return n >= 4 ? std::abs(sum) / n : -1.0;
+        return best_score;
     };
 
     Fit best;
     const double coarse = std::max(P.grid_step_m, 0.005);
-    for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.01) {
+    for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.005) {
         const double d = distance_m + dd;
         if (d <= 0.05) continue;
         for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += coarse)
@@ -162,7 +171,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     // Fine search around the coarse optimum.
     const Fit c = best;
     const double fine = P.grid_step_m / 2.0;
-    for (double d = c.distance - 0.01; d <= c.distance + 0.01 + 1e-9; d += 0.0025)
+    for (double d = c.distance - 0.005; d <= c.distance + 0.005 + 1e-9; d += 0.0025)
         for (double r = c.riser - coarse; r <= c.riser + coarse + 1e-9; r += fine)
             for (double t = c.tread - coarse; t <= c.tread + coarse + 1e-9; t += fine) {
                 if (r < P.min_riser_m || t < P.min_tread_m) continue;
@@ -170,20 +179,12 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
                 const double s = score(d, r, t, &n);
                 if (s > best.score) best = {s, r, t, d, n};
             }
-    if (best.score < 1.5 * mean_abs) return out;  // nothing like a flight of steps in the profile
-
-    // Visible steps: nosings inside the image with an edge of the expected sign.
-    const double sign = profile.at(proj.row(best.distance, best.riser)) < 0 ? 1.0 : -1.0;  // nosing sign
-    int steps = 0;
-    for (int k = 0; k < P.max_steps; ++k) {
+    if (best.score < 2.0 * mean_abs) return out;  // nothing like a flight of steps in the profile
+    const int steps = best.edges;
+    for (int k = 0; k < steps; ++k) {
         const double x = best.distance + k * best.tread;
-        const double foot = proj.row(x, k * best.riser);
-        const double nose = proj.row(x, (k + 1) * best.riser);
-        if (!std::isfinite(nose) || nose < std::max(0.0, double(roi.y) - pad_y)) break;
-        out.edge_rows.push_back(foot);
-        out.edge_rows.push_back(nose);
-        if (-sign * profile.at(nose) < 0.5 * best.score) break;
-        ++steps;
+        out.edge_rows.push_back(proj.row(x, k * best.riser));
+        out.edge_rows.push_back(proj.row(x, (k + 1) * best.riser));
     }
     out.ok = steps > 0;
     out.riser_m = best.riser;
@@ -191,6 +192,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     out.steps = steps;
     out.distance_m = best.distance;
     out.score = best.score / mean_abs;
+    (void)pad_y;
     if (auto l = point_on_vertical_plane(K, pose, roi.x, roi.y + roi.height, best.distance))
         if (auto rgt = point_on_vertical_plane(K, pose, roi.x + roi.width, roi.y + roi.height, best.distance))
             out.width_m = std::abs(l->y() - rgt->y());

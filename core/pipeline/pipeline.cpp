@@ -440,3 +440,77 @@ const PipelineParams& Pipeline::params() const {
 }
 
 }  // namespace ers::pipeline
+
+namespace ers::pipeline {
+
+Json to_json(const fusion::Command& c) {
+    Json j = Json::object();
+    j["action"] = fusion::to_string(c.action);
+    j["distance_m"] = Json::number_or_null(c.distance_m);
+    if (c.action == fusion::Action::ClimbStairs) {
+        j["riser_m"] = Json::number_or_null(c.riser_m);
+        j["tread_m"] = Json::number_or_null(c.tread_m);
+        j["steps"] = c.steps;
+    }
+    if (c.action == fusion::Action::ClimbSlope) j["slope_deg"] = Json::number_or_null(c.slope_deg);
+    j["reason"] = c.reason;
+    j["manual"] = c.manual;
+    return j;
+}
+
+Json to_json(const FrameResult& r) {
+    Json j = Json::object();
+    j["frame"] = r.frame;
+    j["t"] = r.t;
+    Json ms = Json::object();
+    ms["track"] = r.ms.track_ms;
+    ms["recognize"] = r.ms.recognize_ms;
+    ms["fuse"] = r.ms.fuse_ms;
+    ms["total"] = r.ms.total_ms;
+    j["ms"] = ms;
+    Json objects = Json::array();
+    for (const auto& o : r.tracking.objects) {
+        Json jo = Json::object();
+        jo["id"] = o.id;
+        jo["x"] = o.centre.x;
+        jo["y"] = o.centre.y;
+        jo["bbox"] = Json::array({o.bbox.x, o.bbox.y, o.bbox.width, o.bbox.height});
+        jo["features"] = o.features;
+        objects.push_back(jo);
+    }
+    j["objects"] = objects;
+    Json rec = Json::object();
+    rec["ran"] = r.recognition.ran;
+    rec["detected"] = r.recognition.detected;
+    if (r.recognition.detected)
+        rec["roi"] = Json::array(
+            {r.recognition.roi.x, r.recognition.roi.y, r.recognition.roi.width, r.recognition.roi.height});
+    else
+        rec["roi"] = Json();
+    rec["class"] = fusion::to_string(r.recognition.cls);
+    rec["score"] = r.recognition.score;
+    j["recognition"] = rec;
+    const fusion::Verdict& v = r.verdict;
+    const bool stairs = v.cls == fusion::ObstacleClass::Stairs;
+    Json jv = Json::object();
+    jv["class"] = fusion::to_string(v.cls);
+    jv["distance_m"] = v.distance.valid ? Json::number_or_null(v.distance.distance_m) : Json();
+    jv["distance_sd_m"] = v.distance.valid ? Json::number_or_null(v.distance.sd_m) : Json();
+    Json sources = Json::array();
+    for (auto s : {fusion::DistanceSource::Camera, fusion::DistanceSource::Ultrasonic,
+                   fusion::DistanceSource::Infrared})
+        if (v.distance.uses(s)) sources.push_back(fusion::to_string(s));
+    jv["sources"] = sources;
+    jv["riser_m"] = Json::number_or_null(v.geometry.riser_m);
+    jv["tread_m"] = Json::number_or_null(v.geometry.tread_m);
+    jv["steps"] = stairs && v.geometry.steps > 0 ? Json(v.geometry.steps) : Json();
+    jv["slope_deg"] = Json::number_or_null(v.geometry.slope_deg);
+    jv["height_m"] = Json::number_or_null(v.geometry.height_m);
+    jv["width_m"] = Json::number_or_null(v.geometry.width_m);
+    jv["forced"] = v.forced;
+    j["verdict"] = jv;
+    j["command"] = to_json(r.command);
+    return j;
+}
+
+}  // namespace ers::pipeline

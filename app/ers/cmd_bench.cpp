@@ -1,0 +1,182 @@
+// `ers bench [--json] [--size WxH]`: milliseconds per frame of a bare OpenCV goodFeaturesToTrack +
+// calcOpticalFlowPyrLK baseline, the tracker, the recogniser and the whole pipeline, on the same simulated
+// frames, in one run, on one core (issue 5 targets: pipeline <= 8 ms at 320x240, <= 20 ms at 640x480).
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "command.hpp"
+#include "common/resources.hpp"
+#include "options.hpp"
+#include "pipeline/fusion_evaluation.hpp"
+#include "pipeline/pipeline.hpp"
+#include "recognition/obstacle_recognizer.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Stat {
+    double median = NAN, p90 = NAN;
+};
+Stat stat(std::vector<double> v) {
+    Stat s;
+    if (v.empty()) return s;
+    ers::pipeline::median_p90(v, s.median, s.p90);
+    return s;
+}
+
+int run_bench(const std::vector<std::string>& args) {
+    ers::cli::Options opts(
+        "ers bench",
+        "Milliseconds per frame, one core, on the same simulated frames: bare OpenCV "
+        "goodFeaturesToTrack + calcOpticalFlowPyrLK, the tracker, the recogniser, the whole "
+        "pipeline (median and 90th percentile).");
+    auto& json = opts.add_flag(
+        "json", "print {size, bare_lk_ms, track_ms, recognize_ms, pipeline_ms, track_over_bare}");
+    auto& size_text = opts.add_string("size", "320x240", "frame size WxH");
+    auto& frames = opts.add_int("frames", 150, "frames to time");
+    auto& scenario = opts.add_string("scenario", "mixed-walk", "simulated scenario the frames come from");
+    auto& method = opts.add_string("method", "egomotion", "tracker method: paper or egomotion");
+    auto& features = opts.add_int("features", 300, "features for the baseline and the tracker");
+    auto& models = opts.add_string("models", "", "model bundle (default: the shipped one)");
+    if (int rc = opts.parse(args); rc >= 0) return rc;
+    int w = 0, h = 0;
+    if (!ers::cli::parse_size(size_text, w, h) || w < 16 || h < 16) {
+        std::cerr << "ers bench: --size wants WxH, got '" << size_text << "'\n";
+        return 2;
+    }
+    auto m = ers::tracking::method_from_string(method);
+    if (!m) {
+        std::cerr << "ers bench: " << m.error().what() << "\n";
+        return 2;
+    }
+    if (frames < 2 || features < 1) {
+        std::cerr << "ers bench: --frames must be >= 2 and --features >= 1\n";
+        return 2;
+    }
+    cv::setNumThreads(1);
+    const std::string spec = "sim:" + scenario + ",seed=1,size=" + size_text;
+    auto parsed = ers::pipeline::parse_sim_spec(spec);
+    if (!parsed) {
+        std::cerr << "ers bench: " << parsed.error().what() << "\n";
+        return 2;
+    }
+    auto source = ers::pipeline::SimFrameSource::create(*parsed, spec);
+    if (!source) {
+        std::cerr << "ers bench: " << source.error().what() << "\n";
+        return 2;
+    }
+    // Render first, so only the perception is timed.
+    std::vector<cv::Mat> images;
+    std::vector<ers::sim::FrameTruth> truths;
+    cv::Mat f;
+    for (int i = 0; i < frames && (*source)->read(f); ++i) {
+        images.push_back(f.clone());
+        truths.push_back((*source)->truth());
+    }
+
+    // 1. Bare OpenCV: detect corners on the previous frame, track them into this one.
+    std::vector<double> bare;
+    {
+        cv::Mat prev;
+        std::vector<cv::Point2f> p0, p1;
+        std::vector<unsigned char> status;
+        std::vector<float> err;
+        for (const auto& img : images) {
+            const auto t0 = Clock::now();
+            cv::Mat grey;
+            cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
+            if (!prev.empty()) {
+                cv::goodFeaturesToTrack(prev, p0, features, 0.01, 5.0);
+                if (!p0.empty())
+                    cv::calcOpticalFlowPyrLK(prev, grey, p0, p1, status, err, cv::Size(15, 15), 3);
+            }
+            prev = grey;
+            if (&img != &images.front()) bare.push_back(since(t0));
+        }
+    }
+    // 2. The tracker alone.
+    std::vector<double> track;
+    {
+        ers::tracking::TrackerParams tp;
+        tp.features = features;
+        auto tracker = ers::tracking::make_tracker(*m, tp);
+        for (std::size_t i = 0; i < images.size(); ++i) {
+            const auto t0 = Clock::now();
+            tracker->process(images[i]);
+            if (i > 0) track.push_back(since(t0));
+        }
+    }
+    // 3. The recogniser alone.
+    std::vector<double> recognize;
+    std::string recognizer_note;
+    {
+        auto rec = ers::recognition::ObstacleRecognizer::load(
+            models.empty() ? ers::resource_path("models/obstacles") : models);
+        if (rec) {
+            for (const auto& img : images) {
+                const auto t0 = Clock::now();
+                rec->recognize(img);
+                recognize.push_back(since(t0));
+            }
+        } else {
+            recognizer_note = rec.error().what();
+        }
+    }
+    // 4. The whole pipeline on the same frames (tracking, recognition every frame, fusion, decision).
+    std::vector<double> whole;
+    {
+        ers::pipeline::PipelineParams pp;
+        pp.tracker_method = *m;
+        pp.tracker.features = features;
+        pp.models_dir = models;
+        pp.require_models = false;
+        auto p = ers::pipeline::Pipeline::open(spec, pp);
+        if (!p) {
+            std::cerr << "ers bench: " << p.error().what() << "\n";
+            return 2;
+        }
+        for (std::size_t i = 0; i < images.size(); ++i) {
+            const auto t0 = Clock::now();
+            (*p)->process(images[i], truths[i].t, truths[i]);
+            if (i > 0) whole.push_back(since(t0));
+        }
+    }
+    const Stat b = stat(bare), t = stat(track), r = stat(recognize), p = stat(whole);
+    const double ratio = t.median / b.median;
+    if (json) {
+        ers::Json j = ers::Json::object();
+        j["size"] = size_text;
+        j["bare_lk_ms"] = b.median;
+        j["track_ms"] = t.median;
+        j["recognize_ms"] = ers::Json::number_or_null(r.median);
+        j["pipeline_ms"] = p.median;
+        j["track_over_bare"] = ratio;
+        std::cout << j.dump(4) << "\n";
+        return 0;
+    }
+    std::printf("ers bench: %s, %zu frames of sim:%s, tracker %s with %d features, one core\n",
+                size_text.c_str(), images.size(), scenario.c_str(), method.c_str(), features);
+    std::printf("%-28s %10s %10s\n", "stage", "median ms", "p90 ms");
+    std::printf("%-28s %10.2f %10.2f\n", "bare goodFeatures+LK", b.median, b.p90);
+    std::printf("%-28s %10.2f %10.2f\n", "tracker", t.median, t.p90);
+    if (recognize.empty())
+        std::printf("%-28s %10s %10s   (%s)\n", "recogniser", "-", "-", recognizer_note.c_str());
+    else
+        std::printf("%-28s %10.2f %10.2f\n", "recogniser", r.median, r.p90);
+    std::printf("%-28s %10.2f %10.2f\n", "whole pipeline", p.median, p.p90);
+    std::printf("tracker / bare = %.2f\n", ratio);
+    return 0;
+}
+
+}  // namespace
+
+ERS_COMMAND(bench, "bench", "ms per frame: bare LK baseline, tracker, recogniser, whole pipeline (one core)",
+            run_bench);

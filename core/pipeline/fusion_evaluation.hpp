@@ -1,0 +1,63 @@
+#pragma once
+// `ers eval fusion`: the fusion stage scored against the simulator's exact ground truth (issue 5 targets at
+// 0.3-2 m: distance within 5%, riser within 1 cm, tread within 2 cm, slope within 2 degrees). The simulated
+// robot walks towards a wall, stairs or a slope; each frame's camera, ultrasonic, infrared and fused
+// distances and the geometry are compared with the truth; the table gives median and 90th percentile of the
+// absolute error per quantity and source. By default the recogniser is replaced by the truth's class and ROI
+// (an oracle), so the table measures fusion alone; `use_recognizer` runs the real one instead.
+//   FusionEvaluation e = evaluate_fusion(FusionEvaluationParams{});   std::cout << to_markdown(e);
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/json.hpp"
+#include "common/result.hpp"
+#include "fusion/obstacle_fusion.hpp"
+
+namespace ers::pipeline {
+
+struct FusionEvaluationParams {
+    std::vector<std::string> scenarios{"wall-ahead", "stairs-ahead", "slope-ahead"};
+    int seeds = 4;                   // seeds 1..seeds per scenario
+    int frames = 300;                // frames per run (30 fps: 10 s of walking)
+    cv::Size size{320, 240};         // image pixels
+    std::string camera = "walking";  // camera mount: fixed or walking
+    double min_distance_m = 0.3;     // frames are scored when the truth distance lies in [min, max]
+    double max_distance_m = 2.0;
+    bool use_recognizer = false;  // false: the truth's class and ROI stand in for the recogniser
+    std::string models_dir;       // with use_recognizer: bundle directory (empty: shipped)
+    fusion::ObstacleFusionParams fusion;
+};
+
+/// One row of the error table.
+struct FusionErrorRow {
+    std::string quantity;  // "distance", "riser", "tread", "slope", "wall height"
+    std::string obstacle;  // "wall", "stairs", "slope", "all"
+    std::string source;    // "camera", "ultrasonic", "infrared", "fused", "vision"
+    std::string unit;      // "%" (relative), "cm", "deg"
+    int n = 0;             // frames scored
+    double median = 0, p90 = 0;
+    double target = 0;         // the issue's tolerance in `unit` (0: none)
+    int frames_estimated = 0;  // frames in range where an estimate existed (coverage = n / frames_in_range)
+    int frames_in_range = 0;
+};
+
+struct FusionEvaluation {
+    FusionEvaluationParams params;
+    std::vector<FusionErrorRow> rows;
+    int frames_total = 0;
+    double seconds = 0;
+};
+
+/// Runs every scenario and seed; an Error names a scenario that does not load or a bad bundle.
+Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params);
+
+std::string to_markdown(const FusionEvaluation& e);
+std::string to_csv(const FusionEvaluation& e);
+Json to_json(const FusionEvaluation& e);
+
+/// Median and 90th percentile (linear interpolation) of `values` (reordered); 0 when empty.
+void median_p90(std::vector<double>& values, double& median, double& p90);
+
+}  // namespace ers::pipeline
