@@ -84,6 +84,8 @@ class PtyLink : public ::testing::Test {
 };
 
 TEST_F(PtyLink, TelemetryFlowsAtTwentyHertzWithoutErrors) {
+    const QString raw = dir_.filePath("host.rawlog");
+    ASSERT_TRUE(link_.setRawLog(raw));
     std::vector<std::uint32_t> stamps;
     auto c1 = QObject::connect(
         &link_, &RobotLink::telemetryReceived,
@@ -104,6 +106,17 @@ TEST_F(PtyLink, TelemetryFlowsAtTwentyHertzWithoutErrors) {
     EXPECT_GT(c.rx_bytes_per_s, 0.0);
     std::printf("rx %.0f bytes/s, tx %.0f bytes/s\n", c.rx_bytes_per_s, c.tx_bytes_per_s);
     EXPECT_TRUE(last_flags_ & status::kHostLinkUp);
+    // The raw byte log replays through the same decoder: the telemetry seen live, and our own heartbeats.
+    link_.setRawLog({});
+    auto rx = link::replay_raw_log(raw.toStdString(), link::Direction::Rx);
+    ASSERT_TRUE(rx.ok()) << rx.error().what();
+    std::size_t replayed_telemetry = 0;
+    for (const auto& f : rx->frames) replayed_telemetry += std::holds_alternative<link::Telemetry>(f.message);
+    EXPECT_GE(replayed_telemetry, stamps.size());
+    EXPECT_EQ(rx->stats.crc_errors, 0u);
+    auto tx = link::replay_raw_log(raw.toStdString(), link::Direction::Tx);
+    ASSERT_TRUE(tx.ok());
+    EXPECT_GE(tx->frames.size(), 7u);  // 1.5 s of 5 Hz heartbeats
 }
 
 TEST_F(PtyLink, CommandIsExecutedAndAcknowledged) {

@@ -1,6 +1,9 @@
 // Serial transport pieces that need no robot: settings, port families, a device that does not exist.
 #include <gtest/gtest.h>
 
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
 #include <QTemporaryDir>
 
 #include "qt_test_support.hpp"
@@ -68,6 +71,31 @@ TEST(SerialTransport, InvalidBaudIsRefusedBeforeOpening) {
     QObject::connect(&port, &Transport::errorOccurred, [&](const QString& e) { error = e; });
     EXPECT_FALSE(port.open());
     EXPECT_TRUE(error.contains("12345"));
+}
+
+TEST(SerialTransport, AppliesBaudAnd8N1ToTheDevice) {
+    testing::app();
+    int master = -1, slave = -1;
+    char name[256] = {0};
+    ASSERT_EQ(::openpty(&master, &slave, name, nullptr, nullptr), 0);
+    ::close(slave);
+    for (int baud : {9600, 57600, 921600}) {
+        SerialTransport port({.device = name, .baud = baud, .auto_reconnect = false});
+        ASSERT_TRUE(port.open()) << name;
+        // A pty's master reads back the line settings the slave was given.
+        termios tio{};
+        ASSERT_EQ(::tcgetattr(master, &tio), 0);
+        const speed_t expected = baud == 9600 ? B9600 : baud == 57600 ? B57600 : B921600;
+        EXPECT_EQ(::cfgetospeed(&tio), expected) << baud;
+        EXPECT_EQ(tio.c_cflag & CSIZE, static_cast<tcflag_t>(CS8));
+        EXPECT_EQ(tio.c_cflag & PARENB, 0u);
+        EXPECT_EQ(tio.c_cflag & CSTOPB, 0u);
+        EXPECT_EQ(tio.c_cflag & CRTSCTS, 0u);
+        EXPECT_EQ(port.settings().baud, baud);
+        EXPECT_TRUE(port.endpoint().contains(QString::number(baud)));
+        port.close();
+    }
+    ::close(master);
 }
 
 TEST(RobotSim, ADeviceThatDoesNotExistExitsWithStatus2) {
