@@ -184,7 +184,8 @@ struct RobotService::Impl {
     /// Autonomous mode: the robot acts on the host's verdicts itself (paper 2.3: climb or avoid).
     void react_autonomously(const Verdict& v) {
         if (mode != OperatingMode::Autonomous || estop || fail_safe || !robot->walking()) return;
-        if (sim_time() - last_autonomous_action_s < 3.0 || !std::isfinite(v.distance_m)) return;
+        if (sim_time() - last_autonomous_action_s < params.autonomous_hold_s || !std::isfinite(v.distance_m))
+            return;
         Command c;
         if (v.cls == VerdictClass::Wall || (v.cls != VerdictClass::None && !v.climbable)) {
             if (v.distance_m > 0.45f) return;

@@ -105,6 +105,39 @@ TEST(RobotService, FailSafeStopsTheRobotWhenTheHostFallsSilent) {
     EXPECT_LE(stopped_after, 1.0);
 }
 
+TEST(RobotService, ModeIsAcknowledgedAndVerdictsDriveTheAutonomousRobot) {
+    auto service = RobotService::create({.scenario = "open-floor", .autonomous_hold_s = 0.1}, ChannelSpec{});
+    ASSERT_TRUE(service.ok());
+    (*service)->start();
+    RawHost host((*service)->endpoint());
+    host.run_for(0.8);
+    ASSERT_TRUE((*service)->status().walking);
+    // Autonomous (the default): a wall 0.3 m ahead makes the robot avoid it by itself.
+    host.sup.send(Verdict{.cls = VerdictClass::Wall, .distance_m = 0.3f, .distance_sigma_m = 0.02f});
+    host.run_for(0.2);
+    EXPECT_EQ((*service)->status().verdicts, 1u);
+    EXPECT_EQ((*service)->status().last_command, CommandKind::AvoidLeft);
+    // Manual: acknowledged, reported in telemetry, and verdicts no longer move the robot.
+    host.sup.send_mode(OperatingMode::Manual);
+    host.run_for(0.3);
+    ASSERT_EQ(host.outcomes.size(), 1u);
+    EXPECT_EQ(host.outcomes[0].message, MessageId::Mode);
+    EXPECT_EQ(host.outcomes[0].kind, CommandOutcome::Kind::Acked);
+    EXPECT_EQ((*service)->status().mode, OperatingMode::Manual);
+    EXPECT_TRUE(host.last.status_flags & status::kManualMode);
+    host.sup.send_command({.kind = CommandKind::Walk});
+    host.run_for(0.2);
+    host.sup.send(Verdict{.cls = VerdictClass::Stairs,
+                          .climbable = true,
+                          .distance_m = 0.2f,
+                          .stair_height_m = 0.05f,
+                          .stair_depth_m = 0.2f,
+                          .stair_count = 3});
+    host.run_for(0.2);
+    EXPECT_EQ((*service)->status().last_command, CommandKind::Walk);
+    (*service)->stop();
+}
+
 TEST(RobotService, UnknownScenarioAndMissingDeviceAreClearErrors) {
     auto bad = RobotService::create({.scenario = "no-such-scenario"}, ChannelSpec{});
     ASSERT_FALSE(bad.ok());
