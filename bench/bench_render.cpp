@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/renderer.hpp"
@@ -64,10 +65,9 @@ Scene realistic_scene() {
     return s;
 }
 
-void render_frames(benchmark::State& state, bool effects_on) {
+void render_frames(benchmark::State& state, const SensorEffects& effects) {
     const Scene scene = realistic_scene();
     const Renderer renderer(scene, ers::CameraIntrinsics::from_hfov(320, 240, 56.0));
-    const SensorEffects effects = effects_on ? SensorEffects::all() : SensorEffects::none();
     int frame = 0;
     for (auto _ : state) {
         // A swaying walking camera: a little pitch/roll/yaw change per frame, so blur has motion to follow.
@@ -91,13 +91,30 @@ void render_frames(benchmark::State& state, bool effects_on) {
 }
 
 void BM_Render320x240_EffectsOff(benchmark::State& state) {
-    render_frames(state, false);
+    render_frames(state, SensorEffects::none());
 }
 void BM_Render320x240_EffectsAll(benchmark::State& state) {
-    render_frames(state, true);
+    render_frames(state, SensorEffects::all());
+}
+
+/// One effect at its SensorEffects::all() strength, the others off (argument: 0 noise, 1 motion blur,
+/// 2 exposure jitter, 3 vignetting, 4 JPEG).
+void BM_Render320x240_OneEffect(benchmark::State& state) {
+    const SensorEffects all = SensorEffects::all();
+    SensorEffects e = SensorEffects::none();
+    const char* names[] = {"noise", "motion blur", "exposure jitter", "vignetting", "jpeg"};
+    const auto which = static_cast<int>(state.range(0));
+    if (which == 0) e.noise_sigma = all.noise_sigma;
+    if (which == 1) e.motion_blur = all.motion_blur;
+    if (which == 2) e.exposure_jitter = all.exposure_jitter;
+    if (which == 3) e.vignetting = all.vignetting;
+    if (which == 4) e.jpeg_quality = all.jpeg_quality;
+    state.SetLabel(names[std::clamp(which, 0, 4)]);
+    render_frames(state, e);
 }
 
 BENCHMARK(BM_Render320x240_EffectsOff)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render320x240_EffectsAll)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Render320x240_OneEffect)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 }  // namespace

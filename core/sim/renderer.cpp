@@ -238,6 +238,7 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
         cv::Vec3b* irow = out.image.ptr<cv::Vec3b>(y);
         std::uint16_t* lrow = out.labels.ptr<std::uint16_t>(y);
         Vec3 d = D0 + static_cast<float>(y) * Dv;
+        int shadow_hint = -1;
         for (int x = 0; x < W; ++x, d += Du) {
             const std::uint16_t id = hit_id[row + x];
             if (id == kHitNothing) {
@@ -276,7 +277,7 @@ RenderedFrame Renderer::render(const CameraPose& pose, double t, const SensorEff
             const float footprint = tt * inv_fx * (dn > 0.125f ? 1.0f / dn : 8.0f);
             const std::uint32_t albedo = tex[material]->sample(u, v, footprint);
             float lambert = -n.dot(L);
-            if (lambert > 0.0f && shadows && shadows->occluded(X + 2e-3f * n)) lambert = 0.0f;
+            if (lambert > 0.0f && shadows && shadows->occluded(X + 2e-3f * n, &shadow_hint)) lambert = 0.0f;
             const int shade = static_cast<int>(256.0f * (ambient + directional * std::max(0.0f, lambert)));
             irow[x] = cv::Vec3b(shade_byte(albedo & 0xff, shade), shade_byte((albedo >> 8) & 0xff, shade),
                                 shade_byte((albedo >> 16) & 0xff, shade));

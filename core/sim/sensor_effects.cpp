@@ -42,32 +42,47 @@ struct MotionModel {
 
 void motion_blur(cv::Mat& image, const cv::Mat& depth, const MotionModel& mm, float strength) {
     const int W = image.cols, H = image.rows;
-    const cv::Mat src = image.clone();
-    constexpr int kMaxSamples = 12;
+    thread_local cv::Mat src;
+    image.copyTo(src);
+    const std::uint8_t* base = src.ptr<std::uint8_t>(0);
+    const std::size_t stride = src.step[0];
+    constexpr int kMaxSamples = 10;
     for (int y = 0; y < H; ++y) {
         const float* drow = depth.ptr<float>(y);
-        cv::Vec3b* out = image.ptr<cv::Vec3b>(y);
+        std::uint8_t* out = image.ptr<std::uint8_t>(y);
         Eigen::Vector3f ray = mm.r0 + static_cast<float>(y) * mm.ry;
         for (int x = 0; x < W; ++x, ray += mm.rx) {
             const cv::Point2f prev = mm.previous_pixel(ray, drow[x]);
             // Blur from where the point was (one exposure ago) to where it is now.
             float dx = (prev.x - (x + 0.5f)) * strength, dy = (prev.y - (y + 0.5f)) * strength;
-            const float len = std::sqrt(dx * dx + dy * dy);
-            if (!(len >= 0.75f)) continue;
+            const float len2 = dx * dx + dy * dy;
+            if (!(len2 >= 0.5625f)) continue;  // under 0.75 px
+            const float len = std::sqrt(len2);
             if (len > 40.0f) dx *= 40.0f / len, dy *= 40.0f / len;
             const int n = std::min(kMaxSamples, static_cast<int>(len) + 2);
+            // Fixed-point walk along the segment (16.16), clamped to the image once at its ends.
+            const float ex = std::clamp(x + 0.5f + dx, 0.0f, W - 0.001f),
+                        ey = std::clamp(y + 0.5f + dy, 0.0f, H - 0.001f);
+            const float sx0 = x + 0.5f, sy0 = y + 0.5f;
+            int px = static_cast<int>(sx0 * 65536.0f), py = static_cast<int>(sy0 * 65536.0f);
+            const int step_x = static_cast<int>((ex - sx0) * 65536.0f / (n - 1));
+            const int step_y = static_cast<int>((ey - sy0) * 65536.0f / (n - 1));
             int sum0 = 0, sum1 = 0, sum2 = 0;
-            for (int s = 0; s < n; ++s) {
-                const float f = static_cast<float>(s) / (n - 1);
-                const int sx = std::clamp(static_cast<int>(x + 0.5f + f * dx), 0, W - 1);
-                const int sy = std::clamp(static_cast<int>(y + 0.5f + f * dy), 0, H - 1);
-                const cv::Vec3b& c = src.at<cv::Vec3b>(sy, sx);
+            for (int s = 0; s < n; ++s, px += step_x, py += step_y) {
+                const std::uint8_t* c = base + static_cast<std::size_t>(py >> 16) * stride + 3 * (px >> 16);
                 sum0 += c[0], sum1 += c[1], sum2 += c[2];
             }
-            out[x] = cv::Vec3b(static_cast<uchar>((sum0 + n / 2) / n), static_cast<uchar>((sum1 + n / 2) / n),
-                               static_cast<uchar>((sum2 + n / 2) / n));
+            const int half = n / 2;
+            out[3 * x] = static_cast<std::uint8_t>((sum0 + half) / n);
+            out[3 * x + 1] = static_cast<std::uint8_t>((sum1 + half) / n);
+            out[3 * x + 2] = static_cast<std::uint8_t>((sum2 + half) / n);
         }
     }
+}
+
+/// Counter-based random bits: the k-th value of a stream depends only on (seed, k).
+inline std::uint32_t random_bits(std::uint64_t seed, std::uint64_t k) {
+    return static_cast<std::uint32_t>(splitmix64(seed + k * 0x9e3779b97f4a7c15ull) >> 32);
 }
 
 }  // namespace
@@ -94,24 +109,28 @@ void apply_sensor_effects(RenderedFrame& frame, const CameraIntrinsics& intrinsi
     const float vignetting = static_cast<float>(std::clamp(e.vignetting, 0.0, 1.0));
     const float sigma = static_cast<float>(std::max(0.0, e.noise_sigma));
     if (gain != 1.0f || vignetting > 0.0f || sigma > 0.0f) {
-        cv::Mat noise;
-        if (sigma > 0.0f) {
-            noise.create(H, W * 3, CV_32F);
-            rng.fill(noise, cv::RNG::NORMAL, 0.0, sigma);
-        }
+        // Gaussian noise approximated by the sum of four uniform bytes of one random word (Irwin-Hall,
+        // within 0.5 % of a normal's spread), cheap enough for every channel of every pixel.
+        const std::uint64_t noise_stream = splitmix64(noise_seed + 0x632be59bd9b4e019ull);
+        const float noise_scale = sigma / (255.0f * std::sqrt(4.0f / 12.0f));
         // Vignetting: gain falls off with the squared distance from the centre, by `vignetting` at the
         // corners.
         const float inv_r2 = 1.0f / (0.25f * (static_cast<float>(W) * W + static_cast<float>(H) * H));
         for (int y = 0; y < H; ++y) {
             std::uint8_t* row = image.ptr<std::uint8_t>(y);
-            const float* nrow = sigma > 0.0f ? noise.ptr<float>(y) : nullptr;
+            std::uint64_t k = static_cast<std::uint64_t>(y) * W * 3;
             const float dy = y + 0.5f - 0.5f * H;
             for (int x = 0; x < W; ++x) {
                 const float dx = x + 0.5f - 0.5f * W;
                 const float gx = gain * (1.0f - vignetting * (dx * dx + dy * dy) * inv_r2);
                 for (int c = 0; c < 3; ++c) {
                     float v = row[3 * x + c] * gx + 0.5f;
-                    if (nrow) v += nrow[3 * x + c];
+                    if (sigma > 0.0f) {
+                        const std::uint32_t r = random_bits(noise_stream, k++);
+                        const int sum =
+                            static_cast<int>((r & 0xff) + ((r >> 8) & 0xff) + ((r >> 16) & 0xff) + (r >> 24));
+                        v += static_cast<float>(sum - 510) * noise_scale;
+                    }
                     row[3 * x + c] = static_cast<std::uint8_t>(v <= 0.0f ? 0.0f : (v >= 255.0f ? 255.0f : v));
                 }
             }

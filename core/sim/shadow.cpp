@@ -12,10 +12,13 @@ ShadowCaster::ShadowCaster(const Geometry& g, const Vec3& light_direction) : g_(
     e2_ = to_light_.cross(e1_);
     const int n = static_cast<int>(g.prims.size());
     rects_.resize(n);
-    den_.resize(n);
+    slabs_.resize(n);
     for (int i = 0; i < n; ++i)
-        for (int k = 0; k < g.prims[i].face_count; ++k)
-            den_[i][k] = g.prims[i].faces[k].normal.dot(to_light_);
+        for (int k = 0; k < g.prims[i].face_count; ++k) {
+            const float den = g.prims[i].faces[k].normal.dot(to_light_);
+            slabs_[i].sign[k] = den > 0.0f ? 1 : (den < 0.0f ? -1 : 0);
+            slabs_[i].inv_den[k] = den != 0.0f ? 1.0f / den : 0.0f;
+        }
     float lo1 = 1e30f, hi1 = -1e30f, lo2 = 1e30f, hi2 = -1e30f;
     for (int i = 0; i < n; ++i) {
         Rect r{1e30f, -1e30f, 1e30f, -1e30f};
@@ -57,9 +60,36 @@ ShadowCaster::ShadowCaster(const Geometry& g, const Vec3& light_direction) : g_(
     }
 }
 
-bool ShadowCaster::occluded(const Vec3& x) const {
+bool ShadowCaster::blocks(int i, const Vec3& x) const {
+    const Primitive& p = g_.prims[i];
+    if (p.kind != PrimKind::Convex) {
+        Hit h;
+        return intersect(p, x, to_light_, 1e4f, h);
+    }
+    // Slab test along the fixed light direction: the reciprocals are per primitive, no division here.
+    const Slab& s = slabs_[i];
+    float t_near = 0.0f, t_far = 1e30f;
+    for (int k = 0; k < p.face_count; ++k) {
+        const float num = p.faces[k].offset - p.faces[k].normal.dot(x);
+        if (s.sign[k] > 0) {
+            t_far = std::min(t_far, num * s.inv_den[k]);
+        } else if (s.sign[k] < 0) {
+            t_near = std::max(t_near, num * s.inv_den[k]);
+        } else if (num < 0.0f) {
+            return false;
+        }
+        if (t_near >= t_far) return false;
+    }
+    return true;
+}
+
+bool ShadowCaster::occluded(const Vec3& x, int* hint) const {
     if (g_.prims.empty()) return false;
     const float a = x.dot(e1_), b = x.dot(e2_);
+    if (hint && *hint >= 0) {
+        const Rect& r = rects_[*hint];
+        if (a >= r.lo1 && a <= r.hi1 && b >= r.lo2 && b <= r.hi2 && blocks(*hint, x)) return true;
+    }
     const int cx = static_cast<int>((a - min1_) * inv_cell1_),
               cy = static_cast<int>((b - min2_) * inv_cell2_);
     if (a < min1_ || b < min2_ || cx >= kCells || cy >= kCells) return false;
@@ -68,13 +98,8 @@ bool ShadowCaster::occluded(const Vec3& x) const {
         const int i = cell_prims_[k];
         const Rect& r = rects_[i];
         if (a < r.lo1 || a > r.hi1 || b < r.lo2 || b > r.hi2) continue;
-        const Primitive& p = g_.prims[i];
-        Hit h;
-        if (p.kind == PrimKind::Convex) {
-            float num[6];
-            for (int k = 0; k < p.face_count; ++k) num[k] = p.faces[k].offset - p.faces[k].normal.dot(x);
-            if (intersect_convex(p.face_count, num, den_[i].data(), 1e4f, h)) return true;
-        } else if (intersect(p, x, to_light_, 1e4f, h)) {
+        if ((!hint || i != *hint) && blocks(i, x)) {
+            if (hint) *hint = i;
             return true;
         }
     }

@@ -17,8 +17,9 @@ class ShadowCaster {
     /// `light_direction`: the direction the light travels (world frame, any length). g must outlive this.
     ShadowCaster(const Geometry& g, const Vec3& light_direction);
 
-    /// True when some primitive lies between world point x and the light.
-    bool occluded(const Vec3& x) const;
+    /// True when some primitive lies between world point x and the light. `hint` (optional, start at -1)
+    /// remembers the last occluder and is tried first: neighbouring pixels usually share it.
+    bool occluded(const Vec3& x, int* hint = nullptr) const;
 
   private:
     static constexpr int kCells = 64;
@@ -28,9 +29,14 @@ class ShadowCaster {
     struct Rect {
         float lo1, hi1, lo2, hi2;
     };
-    std::vector<Rect> rects_;                // per primitive, light-view footprint
-    std::vector<std::array<float, 6>> den_;  // Convex: normal_k . to_light
-    std::vector<int> cell_start_;            // kCells*kCells + 1 offsets into cell_prims_
+    std::vector<Rect> rects_;  // per primitive, light-view footprint
+    struct Slab {
+        std::array<float, 6> inv_den{};  // Convex: 1 / (normal_k . to_light)
+        std::array<int, 6> sign{};
+    };
+    std::vector<Slab> slabs_;
+    bool blocks(int prim, const Vec3& x) const;
+    std::vector<int> cell_start_;  // kCells*kCells + 1 offsets into cell_prims_
     std::vector<int> cell_prims_;
 };
 
