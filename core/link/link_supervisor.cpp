@@ -114,7 +114,7 @@ LinkCounters LinkSupervisor::counters() const {
     c.state = state_;
     c.heartbeat_age_s = heartbeat_age_s();
     c.rx = decoder_.stats();
-    c.rx_bytes_per_s = const_cast<FrameDecoder&>(decoder_).bytes_per_second(now);
+    c.rx_bytes_per_s = decoder_.bytes_per_second(now);
     double tx = 0;
     for (const auto& [t, n] : tx_window_) {
         if (t > now - 1.0) tx += static_cast<double>(n);
