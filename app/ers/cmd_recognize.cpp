@@ -21,21 +21,27 @@ namespace fs = std::filesystem;
 
 bool is_image_path(const fs::path& p) {
     std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(e.begin(), e.end(), e.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     for (const char* x : {".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".webp", ".pgm", ".ppm", ".pnm"})
         if (e == x) return true;
     return false;
 }
 
 int run_recognize(const std::vector<std::string>& args) {
-    cli::Options opts("ers recognize",
-                      "Recognise the obstacle ahead (wall, stairs, slope or none) in an image, a directory of "
-                      "images, a video or sim:SCENARIO; one JSON object per image or frame.");
-    auto& input = opts.add_positional("INPUT", "image, directory of images, video file or sim:SCENARIO[,seed=S]");
-    auto& models = opts.add_string("models", "", "model bundle directory (default: the shipped models/obstacles)");
+    cli::Options opts(
+        "ers recognize",
+        "Recognise the obstacle ahead (wall, stairs, slope or none) in an image, a directory of "
+        "images, a video or sim:SCENARIO; one JSON object per image or frame.");
+    auto& input =
+        opts.add_positional("INPUT", "image, directory of images, video file or sim:SCENARIO[,seed=S]");
+    auto& models =
+        opts.add_string("models", "", "model bundle directory (default: the shipped models/obstacles)");
     auto& jsonl = opts.add_string("jsonl", "-", "where the JSON lines go: a file, or - for standard output");
-    auto& frames = opts.add_int("frames", 0, "stop after N frames of a video or simulation (0: all; sim: 300)");
-    auto& min_neighbors = opts.add_int("min-neighbors", 3, "cascade detections that must agree (detectMultiScale)");
+    auto& frames =
+        opts.add_int("frames", 0, "stop after N frames of a video or simulation (0: all; sim: 300)");
+    auto& min_neighbors =
+        opts.add_int("min-neighbors", 3, "cascade detections that must agree (detectMultiScale)");
     auto& scale = opts.add_double("scale-factor", 1.15, "cascade pyramid step (detectMultiScale, > 1)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
@@ -66,7 +72,8 @@ int run_recognize(const std::vector<std::string>& args) {
     double total_ms = 0;
     auto emit = [&](Json head, const cv::Mat& image) {
         recognition::Recognition r = rec->recognize(image);
-        for (const auto& [k, v] : recognition::to_json(r).members()) head[k] = v;
+        const Json body = recognition::to_json(r);
+        for (const auto& [k, v] : body.members()) head[k] = v;
         *out << head.dump() << "\n";
         counts[static_cast<int>(r.cls)]++;
         total_ms += r.ms;
@@ -130,8 +137,8 @@ int run_recognize(const std::vector<std::string>& args) {
     }
     out->flush();
     const int n = counts[0] + counts[1] + counts[2] + counts[3];
-    std::cerr << "recognize: " << n << " recognised (wall " << counts[1] << ", stairs " << counts[2] << ", slope "
-              << counts[3] << ", none " << counts[0] << ")";
+    std::cerr << "recognize: " << n << " recognised (wall " << counts[1] << ", stairs " << counts[2]
+              << ", slope " << counts[3] << ", none " << counts[0] << ")";
     if (unreadable) std::cerr << ", " << unreadable << " unreadable skipped";
     if (n) std::cerr << ", " << total_ms / n << " ms per frame";
     std::cerr << "\n";
@@ -140,4 +147,5 @@ int run_recognize(const std::vector<std::string>& args) {
 
 }  // namespace
 
-ERS_COMMAND(recognize, "recognize", "recognise obstacles (wall, stairs, slope) in images, videos or sim:", run_recognize);
+ERS_COMMAND(recognize, "recognize",
+            "recognise obstacles (wall, stairs, slope) in images, videos or sim:", run_recognize);

@@ -52,13 +52,13 @@ struct Bootstrap {
 };
 
 // Windows of one background frame that the cascade accepts, reservoir-sampled to at most `cap` (0: all).
-void scan_frame(const HaarCascade& cascade, const cv::Mat& grey, double scale_factor, int cap,
+void scan_frame(const HaarCascade& cascade, const cv::Mat& grey, double scale_factor, int min_window, int cap,
                 std::mt19937_64& rng, std::vector<cv::Mat>& out, double& scanned, double& accepted) {
     const cv::Size w = cascade.window;
     const cv::Rect nr = norm_rect(w);
     const double area = nr.area();
     std::vector<std::pair<const PyramidLevel*, cv::Point>> kept;
-    const auto levels = build_pyramid(grey, w, scale_factor);
+    const auto levels = build_pyramid(grey, w, scale_factor, cv::Size(min_window, min_window));
     long seen = 0;
     for (const PyramidLevel& l : levels) {
         const int* sum = l.sum.ptr<int>();
@@ -118,7 +118,7 @@ Bootstrap bootstrap(const HaarCascade& cascade, const std::vector<cv::Mat>& back
                     std::mt19937_64 frng(stage_seed * 1000003ull + static_cast<std::uint64_t>(fi) * 7919ull +
                                          static_cast<std::uint64_t>(pass));
                     scan_frame(cascade, background[static_cast<std::size_t>(fi)], p.scan_scale_factor,
-                               caps[pass], frng, got[static_cast<std::size_t>(k)],
+                               p.min_window_px, caps[pass], frng, got[static_cast<std::size_t>(k)],
                                scanned[static_cast<std::size_t>(k)], accepted[static_cast<std::size_t>(k)]);
                 }
             });

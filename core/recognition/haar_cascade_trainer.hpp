@@ -36,6 +36,8 @@ struct CascadeTrainerParams {
     int feature_pool = 8000;      // features drawn at random (per stage) from all positions and scales
     HaarFeatureParams features;   // which kinds enter the pool
     double scan_scale_factor = 1.15;  // pyramid step when scanning background frames for negatives
+    int min_window_px = 0;            // smallest background window scanned, frame pixels (0: the window);
+                                      // match RecognizerParams::min_size_px
     int max_hits_per_frame = 24;      // negatives taken from one background frame per stage, at most
     double min_acceptance = 2e-6;     // stop when the cascade accepts fewer background windows than this
     int threads = 0;                  // 0: hardware concurrency

@@ -27,8 +27,9 @@ namespace ers::recognition {
 struct RecognizerParams {
     double scale_factor = 1.15;  // detectMultiScale pyramid step (> 1): smaller finds more, runs slower
     int min_neighbors = 3;       // detections that must overlap to count (OpenCV groupRectangles)
-    int min_size_px = 0;         // smallest ROI side searched, image pixels (0: the cascade window)
-    int max_size_px = 0;         // largest ROI side searched, image pixels (0: the whole frame)
+    int min_size_px = 48;  // smallest ROI side searched, image pixels (0: the cascade window); an obstacle
+                           // within 3 m of the robot is larger than this in a 320x240 frame
+    int max_size_px = 0;   // largest ROI side searched, image pixels (0: the whole frame)
 };
 
 /// One cascade detection in frame pixels, with the number of raw windows grouped into it.
