@@ -1,0 +1,17 @@
+# test_ui: the operator console under QTest (QT_QPA_PLATFORM=offscreen), only when the console is built.
+if(NOT TARGET ers_ui OR NOT TARGET Qt6::Test)
+  message(STATUS "tests/ui skipped (no ers_ui or no Qt6::Test)")
+  return()
+endif()
+add_executable(test_ui test_console.cpp)
+target_link_libraries(test_ui PRIVATE ers_ui Qt6::Test)
+set_target_properties(test_ui PROPERTIES AUTOMOC ON)
+target_compile_definitions(test_ui PRIVATE ERS_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
+                                           ERS_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# One CTest test per QTest function, so a failure names the behaviour.
+foreach(fn togglesSwitchStagesAndOverlays stairsScenarioDrivesRecognitionPanel ptyLinkShowsTelemetry
+           emergencyStopReachesRobot settingsSurviveRestart badVideoShowsMessageAndKeepsRunning
+           recordingIsReplayable headlessWithoutDisplaySaysSo)
+  add_test(NAME ui.${fn} COMMAND test_ui ${fn})
+  set_tests_properties(ui.${fn} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 60 LABELS ui)
+endforeach()

@@ -1,0 +1,264 @@
+// The operator console under QTest (issue 7's list): stage toggles reach the pipeline and the overlays; a
+// stairs scenario lights the recognition panel; the pty link shows telemetry; the emergency stop reaches the
+// simulated robot; settings survive a restart; a bad video is a message, not a crash; a recording replays;
+// without a display the binary runs headless and says so. Runs with QT_QPA_PLATFORM=offscreen.
+#include <QApplication>
+#include <QCheckBox>
+#include <QDir>
+#include <QFile>
+#include <QLabel>
+#include <QProcess>
+#include <QPushButton>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <memory>
+
+#include "camera_view.h"
+#include "link_panel.h"
+#include "log_panel.h"
+#include "main_window.h"
+#include "override_panel.h"
+#include "pipeline/recording.hpp"
+#include "recognition_panel.h"
+#include "robot_service.hpp"
+#include "tracking_panel.h"
+
+using namespace ers;
+using namespace ers::ui;
+
+namespace {
+constexpr int kTimeoutMs = 15000;
+
+/// A window on its own INI file, so tests never touch the user's settings.
+struct Console {
+    explicit Console(const QString& ini) : settings(ini, QSettings::IniFormat), window(session, settings) {
+        window.show();
+        QObject::connect(&session.controller(), &ConsoleController::frameReady,
+                         [this](const pipeline::FrameResult& r) {
+                             last = r;
+                             ++frames;
+                         });
+    }
+    ~Console() {
+        session.controller().stop();
+        session.link().close();
+    }
+    /// Waits for `n` more frames.
+    bool waitFrames(int n) {
+        const int target = frames + n;
+        QElapsedTimer t;
+        t.start();
+        while (frames < target && t.elapsed() < kTimeoutMs) QTest::qWait(10);
+        return frames >= target;
+    }
+    ConsoleSession session;
+    QSettings settings;
+    MainWindow window;
+    pipeline::FrameResult last;
+    int frames = 0;
+};
+}  // namespace
+
+class ConsoleTest : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() { QVERIFY(tmp_.isValid()); }
+
+    void togglesSwitchStagesAndOverlays() {
+        Console c(tmp_.filePath("toggles.ini"));
+        QVERIFY(c.session.openScenario("people-crossing", 1, /*connect_robot=*/false));
+        QVERIFY(c.waitFrames(15));
+        QVERIFY(c.last.tracking_ran);
+        QVERIFY(c.window.cameraView()->drawnFlowVectors() > 0);
+
+        QTest::mouseClick(c.window.trackingPanel()->trackingButton(), Qt::LeftButton);
+        QVERIFY(!c.window.trackingPanel()->tracking());
+        QVERIFY(!c.session.controller().trackingEnabled());
+        QVERIFY(c.waitFrames(3));
+        QVERIFY(!c.last.tracking_ran);
+        QCOMPARE(c.window.cameraView()->drawnFlowVectors(), 0);
+        QCOMPARE(c.window.cameraView()->drawnObjects(), 0);
+
+        QTest::mouseClick(c.window.trackingPanel()->trackingButton(), Qt::LeftButton);
+        QVERIFY(c.waitFrames(5));
+        QVERIFY(c.last.tracking_ran);
+        QVERIFY(c.window.cameraView()->drawnFlowVectors() > 0);
+
+        // Recognition: when a bundle is there the switch stops the recogniser; without one it is disabled
+        // with the reason shown.
+        auto* rec = c.window.recognitionPanel()->recognitionButton();
+        if (c.session.controller().recognitionAvailable()) {
+            QTest::mouseClick(rec, Qt::LeftButton);
+            QVERIFY(!c.session.controller().recognitionEnabled());
+            QVERIFY(c.waitFrames(3));
+            QVERIFY(!c.last.recognition.ran);
+            QVERIFY(!c.window.cameraView()->drawnRoi());
+        } else {
+            QVERIFY(!rec->isEnabled());
+            c.window.recognitionPanel()->setRecognition(true);
+            c.session.controller().setRecognitionEnabled(false);
+            QVERIFY(c.waitFrames(2));
+            QVERIFY(!c.last.recognition.ran);
+        }
+    }
+
+    void stairsScenarioDrivesRecognitionPanel() {
+        Console c(tmp_.filePath("stairs.ini"));
+        QVERIFY(c.session.openScenario("stairs-ahead", 1, false));
+        if (!c.session.controller().recognitionAvailable())
+            QSKIP(qPrintable("no obstacle model bundle yet: " + c.session.controller().recognitionError()));
+        auto* panel = c.window.recognitionPanel();
+        QTRY_VERIFY_WITH_TIMEOUT(panel->obstacleDetected() && panel->movable() &&
+                                     panel->className().startsWith("stairs") && panel->distanceText() != "-",
+                                 kTimeoutMs * 2);
+        QVERIFY(panel->distanceText().contains(" m"));
+    }
+
+    void ptyLinkShowsTelemetry() {
+        Console c(tmp_.filePath("link.ini"));
+        QVERIFY(c.session.openScenario("open-floor", 1, /*connect_robot=*/true));
+        auto& link = c.session.link();
+        QVERIFY(link.simulatedRobot() != nullptr);
+        QVERIFY(link.status().endpoint.startsWith("/dev/pts/"));  // the real pseudo-terminal
+        QTRY_COMPARE_WITH_TIMEOUT(link.status().state, QString("up"), kTimeoutMs);
+        QTRY_VERIFY_WITH_TIMEOUT(c.window.linkPanel()->telemetryText() != "-", kTimeoutMs);
+        QTRY_COMPARE_WITH_TIMEOUT(c.window.linkPanel()->stateText(), QString("up"), kTimeoutMs);
+        QVERIFY(link.status().received > 5);
+        QCOMPARE(link.status().crc_errors, 0u);
+        QVERIFY(c.window.statusLinkLabel()->text().contains("up"));
+    }
+
+    void emergencyStopReachesRobot() {
+        Console c(tmp_.filePath("estop.ini"));
+        QVERIFY(c.session.openScenario("open-floor", 1, true));
+        auto& link = c.session.link();
+        QTRY_COMPARE_WITH_TIMEOUT(link.status().state, QString("up"), kTimeoutMs);
+        QCOMPARE(link.simulatedRobot()->status().emergency_stops, 0u);
+        QTest::mouseClick(c.window.emergencyStopButton()->stopButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(link.simulatedRobot()->status().emergency_stops >= 1, kTimeoutMs);
+        QTRY_VERIFY_WITH_TIMEOUT(link.simulatedRobot()->status().emergency_stopped, kTimeoutMs);
+        QVERIFY(c.window.emergencyStopButton()->latched());
+        // The decision obeys at once: the pipeline's command is stop.
+        QVERIFY(c.waitFrames(2));
+        QCOMPARE(c.last.command.action, fusion::Action::Stop);
+        // Release clears it on the robot too.
+        QTest::mouseClick(c.window.emergencyStopButton()->releaseButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(!link.simulatedRobot()->status().emergency_stopped, kTimeoutMs);
+    }
+
+    void settingsSurviveRestart() {
+        const QString ini = tmp_.filePath("restart.ini");
+        {
+            Console c(ini);
+            QTest::mouseClick(c.window.trackingPanel()->trackingButton(), Qt::LeftButton);  // off
+            c.window.trackingPanel()->showDistanceBox()->setChecked(false);
+            c.window.trackingPanel()->setFeatures(450);
+            c.window.trackingPanel()->setMethod(tracking::Method::Paper);
+            LinkSettings s;
+            s.kind = LinkSettings::Kind::Serial;
+            s.port = "/dev/rfcomm7";
+            s.baud = 57600;
+            c.window.linkPanel()->setSettings(s);
+            c.window.close();  // saves
+        }
+        {
+            Console c(ini);
+            QVERIFY(!c.window.trackingPanel()->tracking());
+            QVERIFY(!c.window.trackingPanel()->showDistance());
+            QCOMPARE(c.window.trackingPanel()->features(), 450);
+            QCOMPARE(c.window.trackingPanel()->method(), tracking::Method::Paper);
+            QCOMPARE(c.window.linkPanel()->settings().port, QString("/dev/rfcomm7"));
+            QCOMPARE(c.window.linkPanel()->settings().baud, 57600);
+            QVERIFY(!c.session.controller().trackingEnabled());
+            c.window.resetToDefaults();
+            QVERIFY(c.window.trackingPanel()->tracking());
+            QCOMPARE(c.window.trackingPanel()->features(), 300);
+            QCOMPARE(c.window.linkPanel()->settings().kind, LinkSettings::Kind::SimulatedRobot);
+        }
+    }
+
+    void badVideoShowsMessageAndKeepsRunning() {
+        Console c(tmp_.filePath("bad.ini"));
+        const QString missing = tmp_.filePath("no-such-video.avi");
+        QVERIFY(!c.session.openSource(missing));
+        QVERIFY(c.window.logPanel()->lastError().contains(missing));
+        QVERIFY(c.window.isVisible());
+        // A corrupt file: bytes that are no video.
+        const QString corrupt = tmp_.filePath("corrupt.avi");
+        {
+            QFile f(corrupt);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QByteArray(4096, '\x5a'));
+        }
+        QVERIFY(!c.session.openSource(corrupt));
+        QVERIFY(c.window.logPanel()->lastError().contains("corrupt.avi"));
+        // A camera that cannot open.
+        QVERIFY(!c.session.openSource("cam:57"));
+        QVERIFY(c.window.logPanel()->lastError().contains("cam:57"));
+        // The console still works.
+        QVERIFY(c.session.openScenario("open-floor", 1, false));
+        QVERIFY(c.waitFrames(3));
+        // A port that does not exist: a message, no crash, nothing open.
+        LinkSettings s;
+        s.kind = LinkSettings::Kind::Serial;
+        s.port = "/dev/ers-no-such-port";
+        c.session.link().setAutoReconnect(false);
+        QVERIFY(!c.session.link().open(s));
+        QVERIFY(c.window.logPanel()->lastError().contains("/dev/ers-no-such-port"));
+        QVERIFY(c.waitFrames(3));
+    }
+
+    void recordingIsReplayable() {
+        Console c(tmp_.filePath("rec.ini"));
+        QVERIFY(c.session.openScenario("open-floor", 1, false));
+        QVERIFY(c.waitFrames(2));
+        const QString dir = tmp_.filePath("recording");
+        QVERIFY(c.session.controller().startRecording(dir));
+        QVERIFY(c.waitFrames(10));
+        QTest::mouseClick(c.window.emergencyStopButton()->stopButton(), Qt::LeftButton);
+        QVERIFY(c.waitFrames(3));
+        c.session.controller().stopRecording();
+        auto rec = pipeline::load_recording(dir.toStdString());
+        QVERIFY2(rec.ok(), rec ? "" : rec.error().what().c_str());
+        QVERIFY(rec->complete);
+        QVERIFY(rec->counts["frame"] >= 10);
+        QVERIFY(rec->counts["operator"] >= 1);
+        QCOMPARE(QString::fromStdString(rec->header.source), QString("sim:open-floor,seed=1"));
+        // And the console replays it (its video through the pipeline).
+        const int before = c.frames;
+        QVERIFY(c.session.openRecording(dir));
+        QVERIFY(c.waitFrames(5));
+        QVERIFY(c.frames > before);
+        QVERIFY(c.session.controller().sourceSpec().endsWith("video.avi"));
+    }
+
+    void headlessWithoutDisplaySaysSo() {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        env.remove("QT_QPA_PLATFORM");
+        p.setProcessEnvironment(env);
+        p.start(ERS_TEST_BINARY_DIR "/bin/ers-console", {"--frames", "20", "--scenario", "open-floor"});
+        QVERIFY(p.waitForFinished(30000));
+        const QString out = QString::fromLocal8Bit(p.readAllStandardOutput());
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY2(out.contains("headless"), qPrintable(out));
+        QVERIFY2(out.contains("20 frames shown"), qPrintable(out));
+        QVERIFY2(out.contains("/dev/pts/"), qPrintable(out));  // the robot over a real pty
+
+        QProcess bad;
+        bad.setProcessEnvironment(env);
+        bad.start(ERS_TEST_BINARY_DIR "/bin/ers-console", {"--source", "/nonexistent/video.avi"});
+        QVERIFY(bad.waitForFinished(30000));
+        QCOMPARE(bad.exitCode(), 2);
+        QVERIFY(QString::fromLocal8Bit(bad.readAllStandardError()).contains("/nonexistent/video.avi"));
+    }
+
+  private:
+    QTemporaryDir tmp_;
+};
+
+QTEST_MAIN(ConsoleTest)
+#include "test_console.moc"

@@ -1,0 +1,124 @@
+#include "charts_panel.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QLineSeries>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <cmath>
+
+namespace ers::ui {
+
+namespace {
+QChart* make_chart(const QString& title, std::array<QLineSeries*, 4>& series, const QStringList& names,
+                   const std::array<QColor, 4>& colours, QValueAxis*& x, QValueAxis*& y,
+                   const QString& y_title) {
+    auto* chart = new QChart;
+    chart->setTitle(title);
+    chart->legend()->setAlignment(Qt::AlignBottom);
+    chart->setMargins(QMargins(2, 2, 2, 2));
+    x = new QValueAxis;
+    x->setTitleText(QObject::tr("t (s)"));
+    x->setLabelFormat("%.0f");
+    y = new QValueAxis;
+    y->setTitleText(y_title);
+    chart->addAxis(x, Qt::AlignBottom);
+    chart->addAxis(y, Qt::AlignLeft);
+    for (int i = 0; i < 4; ++i) {
+        series[i] = new QLineSeries;
+        series[i]->setName(names[i]);
+        series[i]->setPen(QPen(colours[i], 1.6));
+        chart->addSeries(series[i]);
+        series[i]->attachAxis(x);
+        series[i]->attachAxis(y);
+    }
+    return chart;
+}
+}  // namespace
+
+ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
+    setObjectName("ChartsPanel");
+    timing_ =
+        make_chart(tr("Per-stage time"), stage_, {tr("track"), tr("recognise"), tr("fuse"), tr("total")},
+                   {QColor(30, 136, 229), QColor(229, 57, 53), QColor(67, 160, 71), QColor(90, 90, 90)},
+                   timing_x_, timing_y_, tr("ms"));
+    distance_ =
+        make_chart(tr("Distance to the obstacle"), distances_,
+                   {tr("ultrasonic"), tr("infrared"), tr("camera"), tr("fused")},
+                   {QColor(251, 140, 0), QColor(142, 36, 170), QColor(0, 137, 123), QColor(20, 20, 20)},
+                   distance_x_, distance_y_, tr("m"));
+    distance_y_->setRange(0, 3);
+    auto* tv = new QChartView(timing_, this);
+    auto* dv = new QChartView(distance_, this);
+    tv->setRenderHint(QPainter::Antialiasing);
+    dv->setRenderHint(QPainter::Antialiasing);
+    tv->setMinimumHeight(170);
+    dv->setMinimumHeight(170);
+    auto* layout = new QHBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(tv);
+    layout->addWidget(dv);
+    redraw_timer_ = new QTimer(this);
+    redraw_timer_->setInterval(200);
+    connect(redraw_timer_, &QTimer::timeout, this, &ChartsPanel::redraw);
+    redraw_timer_->start();
+}
+
+void ChartsPanel::trim(QLineSeries* s, double t_min) {
+    int n = 0;
+    while (n < s->count() && s->at(n).x() < t_min) ++n;
+    if (n > 0) s->removePoints(0, n);
+}
+
+void ChartsPanel::addFrame(const pipeline::FrameResult& r) {
+    const double t = r.t;
+    if (t + 1.0 < last_t_) clear();  // a new source started again at 0
+    last_t_ = t;
+    stage_[0]->append(t, r.ms.track_ms);
+    stage_[1]->append(t, r.ms.recognize_ms);
+    stage_[2]->append(t, r.ms.fuse_ms);
+    stage_[3]->append(t, r.ms.total_ms);
+    for (const auto& m : r.measurements)
+        if (m.source == fusion::DistanceSource::Camera && std::isfinite(m.distance_m))
+            distances_[2]->append(t, m.distance_m);
+    if (r.verdict.distance.valid && std::isfinite(r.verdict.distance.distance_m))
+        distances_[3]->append(t, r.verdict.distance.distance_m);
+    if (r.has_telemetry) addTelemetry(r.telemetry);
+    dirty_ = true;
+}
+
+void ChartsPanel::addTelemetry(const Telemetry& tel) {
+    // Telemetry is plotted against the frames' clock: its own time when it comes from the source, else "now".
+    const double t = last_t_;
+    if (std::isfinite(tel.ultrasonic_m)) distances_[0]->append(t, tel.ultrasonic_m);
+    if (std::isfinite(tel.infrared_m)) distances_[1]->append(t, tel.infrared_m);
+    dirty_ = true;
+}
+
+void ChartsPanel::clear() {
+    for (auto* s : stage_) s->clear();
+    for (auto* s : distances_) s->clear();
+    last_t_ = 0.0;
+}
+
+int ChartsPanel::stagePoints() const {
+    return static_cast<int>(stage_[3]->count());
+}
+
+void ChartsPanel::redraw() {
+    if (!dirty_) return;
+    dirty_ = false;
+    const double t_min = last_t_ - window_s_;
+    double ms_max = 5.0;
+    for (auto* s : stage_) {
+        trim(s, t_min);
+        for (int i = 0; i < s->count(); ++i) ms_max = std::max(ms_max, s->at(i).y());
+    }
+    for (auto* s : distances_) trim(s, t_min);
+    timing_x_->setRange(std::max(0.0, t_min), std::max(window_s_, last_t_));
+    distance_x_->setRange(std::max(0.0, t_min), std::max(window_s_, last_t_));
+    timing_y_->setRange(0, std::ceil(ms_max * 1.15));
+}
+
+}  // namespace ers::ui

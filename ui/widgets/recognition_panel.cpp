@@ -1,0 +1,173 @@
+#include "recognition_panel.h"
+
+#include <QFormLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "lamp.h"
+
+namespace ers::ui {
+
+namespace {
+void style_toggle(QPushButton* b, bool on) {
+    b->setText(on ? QObject::tr("Recognition On") : QObject::tr("Recognition Off"));
+    b->setStyleSheet(on ? "QPushButton{background:#2e7d32;color:white;font-weight:bold;padding:4px}"
+                        : "QPushButton{background:#555;color:#ddd;padding:4px}");
+}
+bool finite(double v) {
+    return std::isfinite(v);
+}
+}  // namespace
+
+QString distance_text(const fusion::FusedDistance& d) {
+    if (!d.valid || !finite(d.distance_m)) return QStringLiteral("-");
+    return QStringLiteral("%1 \u00b1 %2 m").arg(d.distance_m, 0, 'f', 2).arg(d.sd_m, 0, 'f', 2);
+}
+
+QString geometry_text(const fusion::Verdict& v) {
+    const auto& g = v.geometry;
+    switch (v.cls) {
+        case fusion::ObstacleClass::Stairs: {
+            QStringList parts;
+            if (finite(g.riser_m)) parts << QObject::tr("riser %1 m").arg(g.riser_m, 0, 'f', 3);
+            if (finite(g.tread_m)) parts << QObject::tr("tread %1 m").arg(g.tread_m, 0, 'f', 3);
+            if (g.steps > 0) parts << QObject::tr("%n step(s)", nullptr, g.steps);
+            return parts.isEmpty() ? QObject::tr("stairs (geometry not measured)") : parts.join(", ");
+        }
+        case fusion::ObstacleClass::Slope:
+            return finite(g.slope_deg) ? QObject::tr("slope %1\u00b0").arg(g.slope_deg, 0, 'f', 1)
+                                       : QObject::tr("slope (angle not measured)");
+        case fusion::ObstacleClass::Wall:
+            return finite(g.height_m) ? QObject::tr("wall height %1 m").arg(g.height_m, 0, 'f', 2)
+                                      : QObject::tr("wall (top not visible)");
+        case fusion::ObstacleClass::None:
+            break;
+    }
+    return QStringLiteral("-");
+}
+
+QString command_text(const fusion::Command& c) {
+    QString text = QString::fromLatin1(fusion::to_string(c.action));
+    if (c.action == fusion::Action::ClimbStairs && c.steps > 0)
+        text += QStringLiteral(" (%1 x %2/%3 m)")
+                    .arg(c.steps)
+                    .arg(c.riser_m, 0, 'f', 2)
+                    .arg(c.tread_m, 0, 'f', 2);
+    if (c.action == fusion::Action::ClimbSlope && finite(c.slope_deg))
+        text += QStringLiteral(" (%1\u00b0)").arg(c.slope_deg, 0, 'f', 1);
+    if (c.manual) text += QObject::tr(" [manual]");
+    if (!c.reason.empty()) text += QStringLiteral(" \u2014 ") + QString::fromStdString(c.reason);
+    return text;
+}
+
+RecognitionPanel::RecognitionPanel(QWidget* parent) : QWidget(parent) {
+    setObjectName("RecognitionPanel");
+    recognition_ = new QPushButton(this);
+    recognition_->setObjectName("recognitionButton");
+    recognition_->setCheckable(true);
+    recognition_->setChecked(true);
+    recognition_->setToolTip(tr("Switch the obstacle recogniser on or off (R)"));
+    style_toggle(recognition_, true);
+    detected_ = new Lamp(tr("Obstacle Detected"), QColor(235, 70, 50), this);
+    detected_->setObjectName("obstacleDetectedLamp");
+    movable_ = new Lamp(tr("Movable"), QColor(60, 200, 90), this);
+    movable_->setObjectName("movableLamp");
+    movable_->setToolTip(tr("The obstacle can be climbed (stairs or slope)"));
+    class_ = new QLabel("-", this);
+    class_->setObjectName("classLabel");
+    QFont big = class_->font();
+    big.setBold(true);
+    big.setPointSizeF(big.pointSizeF() * 1.25);
+    class_->setFont(big);
+    distance_ = new QLabel("-", this);
+    distance_->setObjectName("distanceLabel");
+    sources_ = new QLabel("-", this);
+    geometry_ = new QLabel("-", this);
+    geometry_->setObjectName("geometryLabel");
+    geometry_->setWordWrap(true);
+    command_ = new QLabel("-", this);
+    command_->setObjectName("commandLabel");
+    command_->setWordWrap(true);
+    unavailable_ = new QLabel(this);
+    unavailable_->setWordWrap(true);
+    unavailable_->setStyleSheet("color:#e65100");
+    unavailable_->hide();
+
+    auto* lamps = new QHBoxLayout;
+    lamps->addWidget(detected_);
+    lamps->addWidget(movable_);
+    auto* form = new QFormLayout;
+    form->addRow(tr("Class"), class_);
+    form->addRow(tr("Distance"), distance_);
+    form->addRow(tr("Sources"), sources_);
+    form->addRow(tr("Geometry"), geometry_);
+    form->addRow(tr("Command sent"), command_);
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(recognition_);
+    layout->addWidget(unavailable_);
+    layout->addLayout(lamps);
+    layout->addLayout(form);
+    layout->addStretch(1);
+
+    connect(recognition_, &QPushButton::toggled, this, [this](bool on) {
+        style_toggle(recognition_, on);
+        emit recognitionToggled(on);
+    });
+}
+
+void RecognitionPanel::setRecognition(bool on) {
+    QSignalBlocker b(recognition_);
+    recognition_->setChecked(on);
+    style_toggle(recognition_, on);
+}
+bool RecognitionPanel::recognition() const {
+    return recognition_->isChecked();
+}
+
+void RecognitionPanel::setAvailable(bool available, const QString& why) {
+    recognition_->setEnabled(available);
+    unavailable_->setVisible(!available);
+    unavailable_->setText(tr("Recognition unavailable: %1").arg(why));
+}
+
+void RecognitionPanel::showResult(const pipeline::FrameResult& r) {
+    const auto& v = r.verdict;
+    const bool detected =
+        v.cls != fusion::ObstacleClass::None || (r.recognition.available && r.recognition.detected);
+    detected_->setOn(detected);
+    movable_->setOn(detected && (v.climbable || r.recognition.climbable));
+    const auto cls = v.cls != fusion::ObstacleClass::None ? v.cls : r.recognition.cls;
+    class_->setText(QString::fromLatin1(fusion::to_string(cls)) + (v.forced ? tr(" (forced)") : QString()));
+    distance_->setText(distance_text(v.distance));
+    QStringList used;
+    for (auto s : {fusion::DistanceSource::Camera, fusion::DistanceSource::Ultrasonic,
+                   fusion::DistanceSource::Infrared})
+        if (v.distance.uses(s)) used << QString::fromLatin1(fusion::to_string(s));
+    sources_->setText(used.isEmpty() ? QStringLiteral("-") : used.join(", "));
+    geometry_->setText(geometry_text(v));
+    command_->setText(command_text(r.command));
+}
+
+bool RecognitionPanel::obstacleDetected() const {
+    return detected_->isOn();
+}
+bool RecognitionPanel::movable() const {
+    return movable_->isOn();
+}
+QString RecognitionPanel::className() const {
+    return class_->text();
+}
+QString RecognitionPanel::distanceText() const {
+    return distance_->text();
+}
+QString RecognitionPanel::geometryText() const {
+    return geometry_->text();
+}
+QString RecognitionPanel::commandText() const {
+    return command_->text();
+}
+
+}  // namespace ers::ui

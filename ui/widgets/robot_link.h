@@ -1,0 +1,101 @@
+#pragma once
+// The console's end of the robot link (paper 2.1's Bluetooth RS-232C; issue 6's protocol): owns the port
+// (QSerialPort for a serial device or a pseudo-terminal, QTcpSocket for a TCP robot) and the Qt-free
+// ers::link::LinkSupervisor that frames, checks, heartbeats and retries. The default robot is the simulated
+// one: an in-process ers::robot_sim::RobotService on its own thread behind a REAL pseudo-terminal, which this
+// class opens through QSerialPort like any serial device, so the serial code path runs. A port that vanishes
+// is reported and, with auto-connect, retried every second (also under a new name of the same family).
+//   RobotLink link;  link.open(LinkSettings{});   // the simulated robot over a pty
+//   link.sendEmergencyStop(false);
+//
+// Thread-safety: a QObject of the GUI thread; the port is asynchronous, nothing here blocks.
+
+#include <QObject>
+#include <QPointer>
+#include <QStringList>
+#include <QTimer>
+#include <memory>
+
+#include "console_types.h"
+#include "fusion/decision.hpp"
+#include "link/link_supervisor.hpp"
+#include "override_panel.h"
+
+class QIODevice;
+
+namespace ers::robot_sim {
+class RobotService;
+}
+
+namespace ers::ui {
+
+class RobotLink : public QObject {
+    Q_OBJECT
+  public:
+    explicit RobotLink(QObject* parent = nullptr);
+    ~RobotLink() override;
+
+    /// Serial ports present (QSerialPortInfo, plus /dev/rfcomm* and /dev/pts/* links it does not list).
+    static QStringList availablePorts();
+
+    /// Closes any open link and opens `settings`. Errors (no such device, refused) go out through message()
+    /// and, with auto-connect, are retried.
+    bool open(const LinkSettings& settings);
+    void close();
+    bool isOpen() const;
+    LinkStatus status() const;
+    LinkSettings settings() const { return settings_; }
+    void setAutoReconnect(bool on) { auto_reconnect_ = on; }
+    bool autoReconnect() const { return auto_reconnect_; }
+
+    // Host to robot.
+    /// The pipeline's command in autonomous mode: sent when its action changes; the verdict when its class
+    /// changes or the distance moved by 5 cm (at most 5 Hz).
+    void forward(const pipeline::FrameResult& result);
+    void sendCommand(const fusion::Command& command);
+    void sendManual(ManualAction action);
+    void sendMode(bool manual);
+    void sendEmergencyStop(bool release);
+
+    /// The in-process simulated robot (nullptr for other links): tests read what it received.
+    robot_sim::RobotService* simulatedRobot() const { return robot_.get(); }
+    const link::LinkSupervisor* supervisor() const { return supervisor_.get(); }
+
+  signals:
+    void telemetryReceived(const ers::Telemetry& telemetry);
+    void statusChanged(const ers::ui::LinkStatus& status);
+    /// A message that went to the robot, described ("Command{id=3 kind=walk}"), for the log and recording.
+    void sent(const QString& description);
+    void message(const QString& text, bool error);
+
+  private:
+    bool openDevice();
+    void closeDevice(const QString& why);
+    void onReadyRead();
+    void onTick();
+    void onDeviceError(const QString& error);
+    void flushOutgoing();
+    void submit(const link::Message& m);
+
+    LinkSettings settings_;
+    bool wanted_ = false;  // the operator asked for this link (auto-reconnect keeps trying)
+    bool auto_reconnect_ = true;
+    std::unique_ptr<robot_sim::RobotService> robot_;
+    QPointer<QIODevice> device_;
+    QString endpoint_;
+    std::unique_ptr<link::LinkSupervisor> supervisor_;
+    QTimer* tick_ = nullptr;
+    QTimer* retry_ = nullptr;
+    int status_divider_ = 0;
+    QString robot_state_;
+    fusion::Action last_action_ = fusion::Action::Walk;
+    bool have_last_action_ = false;
+    fusion::Verdict last_verdict_;
+    std::chrono::steady_clock::time_point last_verdict_sent_{};
+    bool manual_ = false;
+};
+
+/// The wire command for a pipeline command (NaN fields become 0).
+link::Command to_link_command(const fusion::Command& command);
+
+}  // namespace ers::ui

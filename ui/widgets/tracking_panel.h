@@ -1,0 +1,54 @@
+#pragma once
+// The Tracking panel of the paper's Fig. 2 (left of the bottom window): Tracking On/Off, Show distance,
+// the method (paper 2.2's modified optical flow or the ego-motion tracker) and the feature count, plus what
+// the tracker found on the last frame. Emits the operator's choices; knows nothing of the pipeline.
+//   connect(panel, &TrackingPanel::trackingToggled, controller, &ConsoleController::setTrackingEnabled);
+
+#include <QWidget>
+
+#include "pipeline/pipeline.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace ers::ui {
+
+class TrackingPanel : public QWidget {
+    Q_OBJECT
+  public:
+    explicit TrackingPanel(QWidget* parent = nullptr);
+
+    void setTracking(bool on);           // without emitting
+    void setShowDistance(bool on);       // without emitting
+    void setMethod(tracking::Method m);  // without emitting
+    void setFeatures(int n);             // without emitting
+    bool tracking() const;
+    bool showDistance() const;
+    tracking::Method method() const;
+    int features() const;
+    /// The last frame's tracking output (objects, vectors, ms).
+    void showResult(const pipeline::FrameResult& result);
+
+    QPushButton* trackingButton() const { return tracking_; }
+    QCheckBox* showDistanceBox() const { return show_distance_; }
+
+  signals:
+    void trackingToggled(bool on);
+    void showDistanceToggled(bool on);
+    /// The method or the feature count changed.
+    void trackerChanged(ers::tracking::Method method, int features);
+
+  private:
+    QPushButton* tracking_ = nullptr;
+    QCheckBox* show_distance_ = nullptr;
+    QComboBox* method_ = nullptr;
+    QSpinBox* features_ = nullptr;
+    QLabel* objects_ = nullptr;
+    QLabel* vectors_ = nullptr;
+    QLabel* ms_ = nullptr;
+};
+
+}  // namespace ers::ui
