@@ -1,5 +1,6 @@
 // `ers simulate`: a simulated walk rendered to a video (MJPG AVI) with per-frame ground truth (gt.jsonl).
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -16,6 +17,12 @@ namespace {
 namespace fs = std::filesystem;
 using namespace ers::sim;
 
+double thread_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // Rendering speed alone (Renderer::render), single thread, on the scenario's own walk.
 void bench(const Scenario& scenario, cv::Size size, int frames, std::uint64_t seed) {
     SimulatedRobot robot(scenario, size, seed);
@@ -28,15 +35,18 @@ void bench(const Scenario& scenario, cv::Size size, int frames, std::uint64_t se
     for (int pass = 0; pass < 2; ++pass) {
         const SensorEffects effects = pass == 0 ? SensorEffects::none() : SensorEffects::all();
         const auto start = std::chrono::steady_clock::now();
+        const double cpu_start = thread_cpu_seconds();
         for (std::size_t i = 0; i < poses.size(); ++i) {
             const CameraPose* prev = i > 0 ? &poses[i - 1] : nullptr;
             RenderedFrame f = renderer.render(poses[i], i / scenario.fps, effects, pass ? prev : nullptr, i);
             (void)f;
         }
         const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double cpu = thread_cpu_seconds() - cpu_start;
         std::cout << "bench: " << scenario.name << " " << size.width << "x" << size.height << " effects "
                   << (pass ? "on " : "off") << ": " << std::fixed << std::setprecision(1) << poses.size() / s
-                  << " frames/s (" << poses.size() << " frames, one thread)\n";
+                  << " frames/s wall, " << poses.size() / cpu << " frames/s per CPU-second (" << poses.size()
+                  << " frames, one thread)\n";
     }
 }
 

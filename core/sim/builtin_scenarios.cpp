@@ -201,10 +201,10 @@ Scenario rolling_objects(Rng& rng) {
         m.id = i + 1;
         m.kind = i == 0 ? MoverKind::Cart : MoverKind::Ball;
         m.height_m = m.kind == MoverKind::Cart ? rng.uniform(0.2, 0.4) : rng.uniform(0.1, 0.3);
-        const double x = rng.uniform(1.0, 3.0), side = rng.chance(0.5) ? 1.0 : -1.0;
-        m.path = {{x, side * 2.0}, {x + rng.uniform(-0.5, 0.5), -side * 2.0}};
-        m.speed_mps = rng.uniform(0.3, 1.2);
-        m.start_time_s = rng.uniform(0.0, 2.0);
+        const double x = rng.uniform(1.0, 2.5), side = rng.chance(0.5) ? 1.0 : -1.0;
+        m.path = {{x, side * rng.uniform(0.6, 1.2)}, {x + rng.uniform(-0.5, 0.5), -side * 2.0}};
+        m.speed_mps = rng.uniform(0.3, 1.0);
+        m.start_time_s = rng.uniform(0.0, 0.5);
         m.material = random_material(rng, m.kind == MoverKind::Cart ? SurfaceUse::Box : SurfaceUse::Ball);
         m.second_material = random_material(rng, SurfaceUse::Ball);
         s.scene.movers.push_back(m);
