@@ -157,7 +157,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
 
     Fit best;
     const double coarse = std::max(P.grid_step_m, 0.005);
-    for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.005) {
+    for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.01) {
         const double d = distance_m + dd;
         if (d <= 0.05) continue;
         for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += coarse)

@@ -22,7 +22,7 @@ struct StairGeometryParams {
     int hough_threshold = 12;                       // HoughLinesP accumulator threshold
     double min_segment_fraction = 0.15;             // shortest segment kept, as a share of the ROI width
     double edge_sigma_px = 1.0;                     // width of an edge in the row profile (pixels)
-    double distance_search_m = 0.03;                // the first riser may sit +- this from the fused distance
+    double distance_search_m = 0.02;                // the first riser may sit +- this from the fused distance
 };
 
 struct StairEstimate {

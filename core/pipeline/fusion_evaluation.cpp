@@ -139,7 +139,8 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                         has_latest ? latest.ultrasonic_m + fp.distance.ultrasonic.offset_m : NAN;
                     const double ir = has_latest ? latest.infrared_m + fp.distance.infrared.offset_m : NAN;
                     add({"distance", cls, "ultrasonic", "%", 5.0}, rel(us), true);
-                    add({"distance", cls, "infrared", "%", 5.0}, rel(ir), d <= 0.8);
+                    add({"distance", cls, "infrared", "%", 5.0}, rel(ir),
+                        true);  // coverage: frames with a reading
                 }
                 const bool same_class = out.verdict.cls == to_fusion(ob.cls);
                 const double fused =

@@ -95,8 +95,9 @@ TEST(Pipeline, SimFramesAndTelemetryAreThoseOfTheSimulatedRobot) {
             ASSERT_TRUE(r->has_telemetry);
             EXPECT_DOUBLE_EQ(r->telemetry.t, tm.back().t);
             EXPECT_EQ(std::isnan(r->telemetry.ultrasonic_m), std::isnan(tm.back().ultrasonic_m));
-            if (!std::isnan(tm.back().ultrasonic_m))
+            if (!std::isnan(tm.back().ultrasonic_m)) {
                 EXPECT_DOUBLE_EQ(r->telemetry.ultrasonic_m, tm.back().ultrasonic_m);
+            }
         }
     }
 }
