@@ -80,11 +80,6 @@ void motion_blur(cv::Mat& image, const cv::Mat& depth, const MotionModel& mm, fl
     }
 }
 
-/// Counter-based random bits: the k-th value of a stream depends only on (seed, k).
-inline std::uint32_t random_bits(std::uint64_t seed, std::uint64_t k) {
-    return static_cast<std::uint32_t>(splitmix64(seed + k * 0x9e3779b97f4a7c15ull) >> 32);
-}
-
 }  // namespace
 
 cv::Point2f image_motion(const CameraIntrinsics& intrinsics, const CameraPose& pose,
@@ -109,35 +104,46 @@ void apply_sensor_effects(RenderedFrame& frame, const CameraIntrinsics& intrinsi
     const float vignetting = static_cast<float>(std::clamp(e.vignetting, 0.0, 1.0));
     const float sigma = static_cast<float>(std::max(0.0, e.noise_sigma));
     if (gain != 1.0f || vignetting > 0.0f || sigma > 0.0f) {
-        // Gaussian noise approximated by the sum of four uniform bytes of one random word (Irwin-Hall,
-        // within 0.5 % of a normal's spread), cheap enough for every channel of every pixel.
+        // Gaussian noise approximated by the sum of four uniform bytes (Irwin-Hall: a normal's spread,
+        // tails cut at 3.5 sigma); one 64-bit xorshift* word gives two samples. Each row's stream is seeded
+        // from (seed, row), so any row is reproducible on its own.
         const std::uint64_t noise_stream = splitmix64(noise_seed + 0x632be59bd9b4e019ull);
-        const float noise_scale = sigma / (255.0f * std::sqrt(4.0f / 12.0f));
+        const float noise_scale = sigma / std::sqrt(4.0f * (256.0f * 256.0f - 1.0f) / 12.0f);
         // Vignetting: gain falls off with the squared distance from the centre, by `vignetting` at the
         // corners.
         const float inv_r2 = 1.0f / (0.25f * (static_cast<float>(W) * W + static_cast<float>(H) * H));
+        thread_local std::vector<float> gains;
+        gains.resize(static_cast<std::size_t>(3 * W + 1));
         for (int y = 0; y < H; ++y) {
             std::uint8_t* row = image.ptr<std::uint8_t>(y);
-            std::uint64_t k = static_cast<std::uint64_t>(y) * W * 3;
             const float dy = y + 0.5f - 0.5f * H;
             for (int x = 0; x < W; ++x) {
                 const float dx = x + 0.5f - 0.5f * W;
-                const float gx = gain * (1.0f - vignetting * (dx * dx + dy * dy) * inv_r2);
-                for (int c = 0; c < 3; ++c) {
-                    float v = row[3 * x + c] * gx + 0.5f;
-                    if (sigma > 0.0f) {
-                        const std::uint32_t r = random_bits(noise_stream, k++);
-                        const int sum =
-                            static_cast<int>((r & 0xff) + ((r >> 8) & 0xff) + ((r >> 16) & 0xff) + (r >> 24));
-                        v += static_cast<float>(sum - 510) * noise_scale;
-                    }
-                    row[3 * x + c] = static_cast<std::uint8_t>(v <= 0.0f ? 0.0f : (v >= 255.0f ? 255.0f : v));
+                gains[3 * x] = gains[3 * x + 1] = gains[3 * x + 2] =
+                    gain * (1.0f - vignetting * (dx * dx + dy * dy) * inv_r2);
+            }
+            std::uint64_t state = splitmix64(noise_stream + static_cast<std::uint64_t>(y)) | 1u;
+            for (int i = 0; i < 3 * W; i += 2) {
+                float noise[2] = {0.0f, 0.0f};
+                if (sigma > 0.0f) {
+                    state ^= state >> 12, state ^= state << 25, state ^= state >> 27;
+                    const std::uint64_t r = state * 0x2545f4914f6cdd1dull;
+                    const std::uint64_t lanes =
+                        (r & 0x00ff00ff00ff00ffull) + ((r >> 8) & 0x00ff00ff00ff00ffull);
+                    const int a = static_cast<int>((lanes & 0xffff) + ((lanes >> 16) & 0xffff));
+                    const int b = static_cast<int>(((lanes >> 32) & 0xffff) + (lanes >> 48));
+                    noise[0] = static_cast<float>(a - 510) * noise_scale;
+                    noise[1] = static_cast<float>(b - 510) * noise_scale;
+                }
+                for (int c = 0; c < 2 && i + c < 3 * W; ++c) {
+                    const float v = row[i + c] * gains[i + c] + 0.5f + noise[c];
+                    row[i + c] = static_cast<std::uint8_t>(v <= 0.0f ? 0.0f : (v >= 255.0f ? 255.0f : v));
                 }
             }
         }
     }
     if (e.jpeg_quality > 0) {
-        std::vector<std::uint8_t> buffer;
+        thread_local std::vector<std::uint8_t> buffer;
         const std::vector<int> params{cv::IMWRITE_JPEG_QUALITY, std::clamp(e.jpeg_quality, 1, 100)};
         if (cv::imencode(".jpg", image, buffer, params)) {
             cv::Mat decoded = cv::imdecode(buffer, cv::IMREAD_COLOR);
