@@ -21,6 +21,27 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 constexpr int kAttempts = 12;
 
+// Textures are built once per distinct material (renderer's texture cache, 512 entries): items draw their
+// materials from a seeded pool of a few hundred instead of inventing new ones each time, which keeps the
+// cache warm and generation fast while the looks still vary widely.
+class MaterialPool {
+  public:
+    explicit MaterialPool(std::uint64_t seed) {
+        Rng rng(seed, streams::kDataset);
+        rng = rng.fork(0xfeedULL);
+        const std::pair<SurfaceUse, int> sizes[] = {
+            {SurfaceUse::Floor, 110},      {SurfaceUse::Wall, 110}, {SurfaceUse::StairsTread, 50},
+            {SurfaceUse::StairsRiser, 50}, {SurfaceUse::Slope, 50}, {SurfaceUse::Box, 40},
+            {SurfaceUse::Clothes, 16},     {SurfaceUse::Skin, 4},   {SurfaceUse::Ball, 10}};
+        for (const auto& [use, n] : sizes)
+            for (int i = 0; i < n; ++i) pool_[static_cast<int>(use)].push_back(random_material(rng, use));
+    }
+    const Material& pick(Rng& rng, SurfaceUse use) const { return rng.pick(pool_[static_cast<int>(use)]); }
+
+  private:
+    std::vector<Material> pool_[9];
+};
+
 struct Item {
     DatasetFrame frame;
     DatasetCrop crop;
@@ -38,7 +59,7 @@ SensorEffects random_effects(Rng& rng) {
     return e;
 }
 
-Mover random_person(Rng& rng, int id) {
+Mover random_person(const MaterialPool& pool, Rng& rng, int id) {
     Mover m;
     m.id = id;
     m.kind = rng.chance(0.75) ? MoverKind::Human : (rng.chance(0.5) ? MoverKind::Ball : MoverKind::Cart);
@@ -48,13 +69,12 @@ Mover random_person(Rng& rng, int id) {
     m.path = {p, p + Eigen::Vector2d(std::cos(h), std::sin(h)) * 3.0};
     m.speed_mps = rng.uniform(0.0, 0.8);
     m.start_time_s = 0.0;
-    m.material = random_material(rng, m.kind == MoverKind::Human ? SurfaceUse::Clothes : SurfaceUse::Ball);
-    m.second_material =
-        random_material(rng, m.kind == MoverKind::Human ? SurfaceUse::Skin : SurfaceUse::Ball);
+    m.material = pool.pick(rng, m.kind == MoverKind::Human ? SurfaceUse::Clothes : SurfaceUse::Ball);
+    m.second_material = pool.pick(rng, m.kind == MoverKind::Human ? SurfaceUse::Skin : SurfaceUse::Ball);
     return m;
 }
 
-void add_clutter(Rng& rng, Scene& scene, int max_boxes, double min_abs_y) {
+void add_clutter(const MaterialPool& pool, Rng& rng, Scene& scene, int max_boxes, double min_abs_y) {
     const int n = rng.integer(0, max_boxes);
     for (int i = 0; i < n; ++i) {
         Box b;
@@ -62,7 +82,7 @@ void add_clutter(Rng& rng, Scene& scene, int max_boxes, double min_abs_y) {
         b.centre = {rng.uniform(0.5, 4.0), side * rng.uniform(min_abs_y, min_abs_y + 1.5)};
         b.yaw = rng.uniform(-M_PI, M_PI);
         b.size_m = {rng.uniform(0.08, 0.5), rng.uniform(0.08, 0.5), rng.uniform(0.05, 0.5)};
-        b.material = random_material(rng, SurfaceUse::Box);
+        b.material = pool.pick(rng, SurfaceUse::Box);
         scene.boxes.push_back(b);
     }
 }
@@ -90,7 +110,7 @@ CameraPose random_camera(Rng& rng, CameraPose* previous) {
     return pose_at(t);
 }
 
-void place_obstacle(Rng& rng, ObstacleClass cls, Scene& scene) {
+void place_obstacle(const MaterialPool& pool, Rng& rng, ObstacleClass cls, Scene& scene) {
     const double d = rng.uniform(0.3, 3.0);
     const double yaw = rng.uniform(-35.0, 35.0) * kDeg;
     const double lateral = rng.uniform(-0.5, 0.5) * std::min(1.0, d);
@@ -102,7 +122,7 @@ void place_obstacle(Rng& rng, ObstacleClass cls, Scene& scene) {
         w.centre = near + 0.5 * w.thickness_m * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
         w.width_m = rng.uniform(0.6, 4.0);
         w.height_m = rng.uniform(0.4, 2.5);
-        w.material = random_material(rng, SurfaceUse::Wall);
+        w.material = pool.pick(rng, SurfaceUse::Wall);
         scene.walls.push_back(w);
     } else if (cls == ObstacleClass::Stairs) {
         Stairs s;
@@ -114,8 +134,8 @@ void place_obstacle(Rng& rng, ObstacleClass cls, Scene& scene) {
         s.tread_m = full_size ? rng.uniform(0.24, 0.34) : rng.uniform(0.08, 0.22);
         s.width_m = rng.uniform(0.5, 2.2);
         s.landing_m = rng.uniform(0.2, 1.2);
-        s.tread_material = random_material(rng, SurfaceUse::StairsTread);
-        s.riser_material = rng.chance(0.5) ? s.tread_material : random_material(rng, SurfaceUse::StairsRiser);
+        s.tread_material = pool.pick(rng, SurfaceUse::StairsTread);
+        s.riser_material = rng.chance(0.5) ? s.tread_material : pool.pick(rng, SurfaceUse::StairsRiser);
         scene.stairs.push_back(s);
     } else {
         Slope s;
@@ -125,7 +145,7 @@ void place_obstacle(Rng& rng, ObstacleClass cls, Scene& scene) {
         s.length_m = rng.uniform(0.5, 2.5);
         s.width_m = rng.uniform(0.5, 2.2);
         s.top_m = rng.uniform(0.2, 1.0);
-        s.material = random_material(rng, SurfaceUse::Slope);
+        s.material = pool.pick(rng, SurfaceUse::Slope);
         scene.slopes.push_back(s);
     }
 }
@@ -149,7 +169,7 @@ cv::Rect square_around(const cv::Rect& roi, cv::Size size, int min_side) {
     return {x, y, side, side};
 }
 
-Item make_positive(const DatasetParams& p, ObstacleClass cls, Rng rng) {
+Item make_positive(const MaterialPool& pool, const DatasetParams& p, ObstacleClass cls, Rng rng) {
     Item item;
     const CameraIntrinsics K =
         CameraIntrinsics::from_hfov(p.frame_size.width, p.frame_size.height, rng.uniform(50.0, 64.0));
@@ -157,12 +177,12 @@ Item make_positive(const DatasetParams& p, ObstacleClass cls, Rng rng) {
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
         Rng r = rng.fork(static_cast<std::uint64_t>(attempt));
         Scene scene;
-        scene.floor = random_material(r, SurfaceUse::Floor);
+        scene.floor = pool.pick(r, SurfaceUse::Floor);
         scene.light = random_light(r, 0.75);
         scene.sky_colour = random_sky(r);
-        place_obstacle(r, cls, scene);
-        add_clutter(r, scene, 3, 0.9);
-        if (r.chance(0.2)) scene.movers.push_back(random_person(r, 1));
+        place_obstacle(pool, r, cls, scene);
+        add_clutter(pool, r, scene, 3, 0.9);
+        if (r.chance(0.2)) scene.movers.push_back(random_person(pool, r, 1));
         CameraPose previous;
         const CameraPose pose = random_camera(r, &previous);
         const SensorEffects effects = random_effects(r);
@@ -185,17 +205,17 @@ Item make_positive(const DatasetParams& p, ObstacleClass cls, Rng rng) {
     return item;
 }
 
-Item make_negative(const DatasetParams& p, Rng rng) {
+Item make_negative(const MaterialPool& pool, const DatasetParams& p, Rng rng) {
     Item item;
     const CameraIntrinsics K =
         CameraIntrinsics::from_hfov(p.frame_size.width, p.frame_size.height, rng.uniform(50.0, 64.0));
     Scene scene;
-    scene.floor = random_material(rng, SurfaceUse::Floor);
+    scene.floor = pool.pick(rng, SurfaceUse::Floor);
     scene.light = random_light(rng, 0.75);
     scene.sky_colour = random_sky(rng);
-    add_clutter(rng, scene, 6, 0.0);
+    add_clutter(pool, rng, scene, 6, 0.0);
     const int people = rng.chance(0.4) ? rng.integer(1, 2) : 0;
-    for (int i = 0; i < people; ++i) scene.movers.push_back(random_person(rng, i + 1));
+    for (int i = 0; i < people; ++i) scene.movers.push_back(random_person(pool, rng, i + 1));
     CameraPose previous;
     const CameraPose pose = random_camera(rng, &previous);
     const SensorEffects effects = random_effects(rng);
@@ -246,20 +266,22 @@ Dataset generate_dataset(const DatasetParams& params) {
     const ObstacleClass classes[3] = {ObstacleClass::Wall, ObstacleClass::Slope, ObstacleClass::Stairs};
     std::vector<Item> items(static_cast<std::size_t>(total));
     const Rng root(p.seed, streams::kDataset);
+    const MaterialPool pool(p.seed);
     std::atomic<int> next{0};
     auto worker = [&] {
         for (int i = next++; i < total; i = next++) {
             const Rng rng = root.fork(static_cast<std::uint64_t>(i));
-            items[static_cast<std::size_t>(i)] =
-                i < 3 * p.per_class ? make_positive(p, classes[i / p.per_class], rng) : make_negative(p, rng);
+            items[static_cast<std::size_t>(i)] = i < 3 * p.per_class
+                                                     ? make_positive(pool, p, classes[i / p.per_class], rng)
+                                                     : make_negative(pool, p, rng);
         }
     };
     unsigned threads = p.threads > 0 ? static_cast<unsigned>(p.threads) : std::thread::hardware_concurrency();
     threads = std::clamp(threads, 1u, 64u);
-    std::vector<std::thread> pool;
-    for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+    std::vector<std::thread> workers;
+    for (unsigned t = 1; t < threads; ++t) workers.emplace_back(worker);
     worker();
-    for (auto& t : pool) t.join();
+    for (auto& t : workers) t.join();
 
     Dataset d;
     d.window = p.window;
