@@ -36,7 +36,7 @@ double find_base_row(const cv::Mat& grey_in, const cv::Rect& roi_in, const BaseR
     const auto profile = vertical_gradient_profile(smooth, roi.x + margin, roi.x + roi.width - margin);
     const int bottom = roi.y + roi.height;
     const int reach = std::max(6, static_cast<int>(roi.height * params.search_fraction));
-    const int below = std::max(3, static_cast<int>(roi.height * 0.15));
+    const int below = std::max(2, static_cast<int>(roi.height * params.below_fraction));
     const int y0 = std::max(1, bottom - reach), y1 = std::min(grey.rows - 2, bottom + below);
     // The base is the LOWEST strong edge: below it lies only floor, above it the obstacle's own edges
     // (stair noses, texture) that may well be stronger.

@@ -10,7 +10,9 @@
 namespace ers::fusion {
 
 struct BaseRowParams {
-    double search_fraction = 0.35;  // search the ROI's bottom +- this share of its height (and at least 6 px)
+    double search_fraction = 0.35;  // search up to this share of the ROI's height above its bottom (>= 6 px)
+    double below_fraction = 0.05;   // ... and this share below it (>= 2 px): further down lie the obstacle's
+                                    // own shadow edges on the floor, which must not pass for its foot
     double column_fraction = 0.6;   // central share of the ROI's width that is averaged
     double min_gradient = 4.0;      // weakest mean |d/dy| (grey levels per pixel) accepted as an edge
     double lowest_edge_fraction = 0.35;  // the lowest edge at least this share of the strongest one wins
