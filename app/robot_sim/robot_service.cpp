@@ -240,10 +240,8 @@ struct RobotService::Impl {
             fail_safe = false;
             log_event("host", "heartbeat back");
         }
-        // SimulatedRobot advances its clock a camera frame at a time; the frames here are tiny and clean
-        // (see create()), so this costs little, and only the telemetry is used.
-        const double frame_s = 1.0 / robot->scenario().fps;
-        while (robot->time() + frame_s <= t) robot->next_frame();
+        // Only motion and telemetry are needed here: the camera is never rendered.
+        robot->advance_to(t);
         for (const auto& sample : robot->telemetry_until(t)) {
             step_count = sample.step_count;
             // Telemetry streams once a host has been heard (heartbeats always): before that it would only
@@ -302,7 +300,7 @@ Result<std::unique_ptr<RobotService>> RobotService::create(RobotServiceParams pa
     impl->params = params;
     impl->channel = std::move(*channel);
     const bool scripted_walk = scenario->walking;
-    // Telemetry only: frames are rendered just to advance the robot's clock, so tiny and without effects.
+    // Telemetry only: the camera is never rendered (advance_to), so the frame size is nominal.
     scenario->effects = sim::SensorEffects::none();
     impl->robot = std::make_unique<sim::SimulatedRobot>(std::move(*scenario), cv::Size(32, 24), params.seed);
     if (!params.log_path.empty()) {

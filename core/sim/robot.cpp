@@ -132,6 +132,16 @@ SimulatedRobot::Frame SimulatedRobot::next_frame() {
     return f;
 }
 
+void SimulatedRobot::advance_to(double t) {
+    Impl& m = *impl_;
+    if (!(t > m.now)) return;
+    m.now = t;
+    const long next = static_cast<long>(std::floor(t * m.scenario.fps + 1e-9)) + 1;
+    m.next_frame_index = std::max(m.next_frame_index, static_cast<int>(next));
+    m.extend_to(t + kLookahead_s);
+    m.trim();
+}
+
 std::vector<Telemetry> SimulatedRobot::telemetry_until(double t) {
     Impl& m = *impl_;
     std::vector<Telemetry> out;

@@ -49,6 +49,10 @@ class SimulatedRobot {
     std::vector<Telemetry> telemetry_until(double t);
     /// Telemetry at the current time, without consuming the stream.
     Telemetry telemetry_now() const;
+    /// Advances time to t seconds (no-op if t <= time()) without rendering, for users that need only the
+    /// motion and telemetry (ers-robot-sim). The frames in between are skipped: the next next_frame() is the
+    /// first one due after t. A command() after it takes effect from t (not from the last frame's time).
+    void advance_to(double t);
 
     void command(const MotionCommand& cmd);
     void emergency_stop();
