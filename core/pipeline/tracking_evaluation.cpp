@@ -81,7 +81,7 @@ Result<TrackingStream> tracking_stream(int index, sim::MountKind camera, std::ui
     switch (recipe) {
         case 1:  // one person, near
             movers.resize(1);
-            cross_at(movers[0], rng.uniform(1.1, 1.7), rng.uniform(0.0, 1.0) < 0.5 ? 1 : -1, rng);
+            cross_at(movers[0], rng.uniform(1.6, 2.2), rng.uniform(0.0, 1.0) < 0.5 ? 1 : -1, rng);
             break;
         case 2:  // one person, far
             movers.resize(1);

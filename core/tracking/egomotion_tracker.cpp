@@ -1,8 +1,10 @@
 #include "tracking/egomotion_tracker.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
+#include <unordered_map>
 
 #include "tracking/paper_tracker.hpp"
 
@@ -17,11 +19,21 @@ cv::Point2f apply(const cv::Matx33d& m, const cv::Point2f& p) {
 }
 
 BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
-                                double threshold) {
+                                double threshold, BackgroundModel model) {
     BackgroundMotion bg;
     if (from.size() < 3 || from.size() != to.size()) return bg;
     std::vector<uchar> inliers;
-    if (from.size() >= 8) {
+    if (model == BackgroundModel::Similarity) {
+        cv::Mat a = cv::estimateAffinePartial2D(from, to, inliers, cv::RANSAC, threshold, 500, 0.995);
+        if (a.empty()) return bg;
+        a.convertTo(a, CV_64F);
+        const cv::Matx23d m(a.ptr<double>());
+        bg.model = cv::Matx33d(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), 0, 0, 1);
+        bg.valid = true;
+        bg.inliers = cv::countNonZero(inliers);
+        return bg;
+    }
+    if (model == BackgroundModel::Homography && from.size() >= 8) {
         cv::Mat h = cv::findHomography(from, to, cv::RANSAC, threshold, inliers, 500, 0.995);
         if (!h.empty()) {
             h.convertTo(h, CV_64F);
@@ -66,6 +78,7 @@ void EgoMotionTracker::reset() {
     klt_.reset();
     objects_.reset();
     background_ = {};
+    streak_.clear();
     frame_ = 0;
 }
 
@@ -78,6 +91,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     std::vector<std::vector<int>> members;  // flow indices per detection
     if (grey.empty()) {
         klt_.reset();
+        streak_.clear();
     } else {
         auto vectors = klt_.track(grey, params_.reuse_features);
         const int n = static_cast<int>(vectors.size());
@@ -88,15 +102,29 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             to[i] = vectors[i].to;
             result.flow.push_back({from[i], to[i], -1, false});
         }
-        background_ = fit_background(from, to, params_.ransac_threshold_px);
+        background_ = fit_background(from, to, params_.ransac_threshold_px,
+                                     static_cast<BackgroundModel>(params_.background_model));
         if (background_.valid) {
-            // Movers: tracks that the background's motion does not explain.
-            const float min2 = static_cast<float>(params_.residual_min_px * params_.residual_min_px);
+            // Movers: tracks that the background's motion does not explain, by more than the larger of
+            // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),
+            // for mover_streak frames in a row (a corner's id lives as long as it is tracked).
+            std::vector<float> residual(n);
+            for (int i = 0; i < n; ++i)
+                residual[i] = static_cast<float>(cv::norm(to[i] - apply(background_.model, from[i])));
+            std::vector<float> sorted = residual;
+            std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+            const double threshold =
+                std::max(params_.residual_min_px, params_.residual_noise_factor * (n ? sorted[n / 2] : 0.0f));
+            std::unordered_map<int, int> streaks;
             std::vector<int> movers;
             for (int i = 0; i < n; ++i) {
-                const cv::Point2f r = to[i] - apply(background_.model, from[i]);
-                if (r.dot(r) > min2) movers.push_back(i);
+                if (residual[i] <= threshold) continue;
+                auto it = streak_.find(vectors[i].track_id);
+                const int streak = (it == streak_.end() ? 0 : it->second) + 1;
+                streaks[vectors[i].track_id] = streak;
+                if (streak >= params_.mover_streak || !params_.reuse_features) movers.push_back(i);
             }
+            streak_ = std::move(streaks);
             // Single-linkage grouping of the movers' current positions.
             const int m = static_cast<int>(movers.size());
             std::vector<int> parent(m);

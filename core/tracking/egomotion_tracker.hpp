@@ -15,6 +15,8 @@
 //
 // Thread-safety: one thread per instance.
 
+#include <unordered_map>
+
 #include "tracking/klt_tracker.hpp"
 #include "tracking/object_kalman.hpp"
 #include "tracking/tracker.hpp"
@@ -29,9 +31,14 @@ struct BackgroundMotion {
     int inliers = 0;
 };
 
-/// RANSAC homography (affine fallback) of from -> to with the given inlier threshold in pixels.
+/// Which model the background's frame-to-frame motion is fitted with (TrackerParams::background_model).
+enum class BackgroundModel { Homography = 0, Affine = 1, Similarity = 2 };
+
+/// RANSAC fit of from -> to with the given inlier threshold in pixels. Homography falls back to affine
+/// with fewer than 8 vectors or a degenerate fit.
 BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
-                                double ransac_threshold_px);
+                                double ransac_threshold_px,
+                                BackgroundModel model = BackgroundModel::Homography);
 /// Where the background model moves point p.
 cv::Point2f apply(const cv::Matx33d& model, const cv::Point2f& p);
 
@@ -50,6 +57,7 @@ class EgoMotionTracker : public Tracker {
     KltTracker klt_;
     ObjectTrackSet objects_;
     BackgroundMotion background_;
+    std::unordered_map<int, int> streak_;  // corner id -> consecutive frames as a mover
     int frame_ = 0;
 };
 

@@ -39,8 +39,11 @@ Status validate(const TrackerParams& p) {
     if (p.angle_weight < 0) return bad("angle_weight", "must be >= 0");
     if (p.merge_distance < 0) return bad("merge_distance", "must be >= 0");
     if (p.kmeans_iterations < 1) return bad("kmeans_iterations", "must be >= 1");
+    if (p.background_model < 0 || p.background_model > 2) return bad("background_model", "must be 0, 1 or 2");
     if (p.ransac_threshold_px <= 0) return bad("ransac_threshold_px", "must be > 0");
     if (p.residual_min_px <= 0) return bad("residual_min_px", "must be > 0");
+    if (p.residual_noise_factor < 0) return bad("residual_noise_factor", "must be >= 0");
+    if (p.mover_streak < 1) return bad("mover_streak", "must be >= 1");
     if (p.group_radius_px <= 0) return bad("group_radius_px", "must be > 0");
     if (p.min_object_features < 1) return bad("min_object_features", "must be >= 1");
     if (p.max_missed_frames < 0) return bad("max_missed_frames", "must be >= 0");
@@ -73,8 +76,11 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(merge_distance, v)
     ERS_PARAM(min_cluster_features, i)
     ERS_PARAM(kmeans_iterations, i)
+    ERS_PARAM(background_model, i)
     ERS_PARAM(ransac_threshold_px, v)
     ERS_PARAM(residual_min_px, v)
+    ERS_PARAM(residual_noise_factor, v)
+    ERS_PARAM(mover_streak, i)
     ERS_PARAM(group_radius_px, v)
     ERS_PARAM(min_object_features, i)
     ERS_PARAM(max_missed_frames, i)

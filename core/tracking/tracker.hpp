@@ -52,18 +52,21 @@ struct TrackerParams {
     int min_cluster_features = 3;  // a cluster with fewer vectors cannot be an object
     int kmeans_iterations = 20;    // Lloyd iterations (deterministic farthest-point seeding)
     // --- Ego-motion method ---
+    int background_model = 0;          // 0 homography, 1 affine, 2 similarity (egomotion_tracker.hpp)
     double ransac_threshold_px = 1.0;  // background model inlier threshold (reprojection error)
-    double residual_min_px = 1.2;    // a track whose motion differs from the background's by more is a mover
-    double group_radius_px = 20.0;   // movers closer than this join one object (single linkage)
-    int min_object_features = 3;     // smaller groups are dropped as noise
-    int max_missed_frames = 8;       // a Kalman track survives this many frames without a detection
-    int confirm_frames = 2;          // detections needed before an object is reported
-    double gate_px = 40.0;           // assignment gate: max distance between prediction and detection
-    double process_noise = 4.0;      // Kalman acceleration noise (px/frame^2)^2
-    double measurement_noise = 4.0;  // Kalman centre measurement noise (px^2)
-    bool reuse_features = true;      // keep tracks across frames and top them up, instead of re-detecting
-    double top_up_fraction = 0.8;    // re-detect in thin areas when fewer than this share of `features`
-    int top_up_interval = 3;         // ... and at least every this many frames (new objects need corners)
+    double residual_min_px = 1.2;  // a track whose motion differs from the background's by more is a mover
+    double residual_noise_factor = 2.0;  // ... and more than this times the frame's median residual
+    int mover_streak = 1;                // a corner must be a mover this many frames in a row (reuse mode)
+    double group_radius_px = 25.0;       // movers closer than this join one object (single linkage)
+    int min_object_features = 4;         // smaller groups are dropped as noise
+    int max_missed_frames = 8;           // a Kalman track survives this many frames without a detection
+    int confirm_frames = 2;              // detections needed before an object is reported
+    double gate_px = 40.0;               // assignment gate: max distance between prediction and detection
+    double process_noise = 4.0;          // Kalman acceleration noise (px/frame^2)^2
+    double measurement_noise = 4.0;      // Kalman centre measurement noise (px^2)
+    bool reuse_features = true;          // keep tracks across frames and top them up, instead of re-detecting
+    double top_up_fraction = 0.8;        // re-detect in thin areas when fewer than this share of `features`
+    int top_up_interval = 3;             // ... and at least every this many frames (new objects need corners)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

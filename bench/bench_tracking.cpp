@@ -1,0 +1,82 @@
+// Tracker cost against bare OpenCV on the same frames (issue 3 target: at most 1.3x a goodFeaturesToTrack +
+// calcOpticalFlowPyrLK per frame at 320x240 on one core). Frames come from the simulated walking robot.
+//   build-*/bin/bench_tracking --benchmark_filter=320x240
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "pipeline/tracking_evaluation.hpp"
+#include "sim/robot.hpp"
+#include "tracking/tracker.hpp"
+
+namespace {
+
+const std::vector<cv::Mat>& frames() {
+    static const std::vector<cv::Mat> cached = [] {
+        auto stream = ers::pipeline::tracking_stream(1, ers::sim::MountKind::Walking, 2);
+        ers::sim::SimulatedRobot robot(stream->scenario, {320, 240}, 2);
+        std::vector<cv::Mat> out;
+        for (int i = 0; i < 60; ++i) {
+            cv::Mat grey;
+            cv::cvtColor(robot.next_frame().image, grey, cv::COLOR_BGR2GRAY);
+            out.push_back(grey);
+        }
+        return out;
+    }();
+    return cached;
+}
+
+void BM_BareOpenCV(benchmark::State& state) {
+    cv::setNumThreads(1);
+    const auto& f = frames();
+    const int features = static_cast<int>(state.range(0));
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const cv::Mat& prev = f[i % f.size()];
+        const cv::Mat& next = f[(i + 1) % f.size()];
+        std::vector<cv::Point2f> corners, moved;
+        std::vector<uchar> status;
+        std::vector<float> err;
+        cv::goodFeaturesToTrack(prev, corners, features, 0.01, 5.0);
+        if (!corners.empty()) cv::calcOpticalFlowPyrLK(prev, next, corners, moved, status, err);
+        benchmark::DoNotOptimize(moved.data());
+        ++i;
+    }
+}
+
+void BM_Tracker(benchmark::State& state, ers::tracking::Method method) {
+    cv::setNumThreads(1);
+    const auto& f = frames();
+    ers::tracking::TrackerParams p;
+    p.features = static_cast<int>(state.range(0));
+    auto tracker = ers::tracking::make_tracker(method, p);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        auto r = tracker->process(f[i % f.size()]);
+        benchmark::DoNotOptimize(r.objects.data());
+        if (++i % f.size() == 0) tracker->reset();  // no jump from the last frame to the first
+    }
+}
+
+}  // namespace
+
+BENCHMARK(BM_BareOpenCV)
+    ->Name("320x240/bare_gftt_lk")
+    ->Arg(200)
+    ->Arg(300)
+    ->Arg(400)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Tracker, paper, ers::tracking::Method::Paper)
+    ->Name("320x240/paper")
+    ->Arg(200)
+    ->Arg(300)
+    ->Arg(400)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Tracker, egomotion, ers::tracking::Method::EgoMotion)
+    ->Name("320x240/egomotion")
+    ->Arg(200)
+    ->Arg(300)
+    ->Arg(400)
+    ->Unit(benchmark::kMillisecond);
