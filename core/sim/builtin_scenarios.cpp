@@ -29,7 +29,7 @@ Mover human(Rng& rng, int id, Eigen::Vector2d from, Eigen::Vector2d to) {
     m.kind = MoverKind::Human;
     m.path = {from, to};
     m.speed_mps = rng.uniform(0.35, 0.9);
-    m.start_time_s = rng.uniform(0.0, 1.5);
+    m.start_time_s = rng.uniform(0.0, 0.5);
     m.loop = true;
     m.height_m = rng.uniform(0.75, 1.25);
     m.material = random_material(rng, SurfaceUse::Clothes);
@@ -100,12 +100,13 @@ Scenario open_floor(Rng& rng) {
 
 Scenario people_crossing(Rng& rng) {
     Scenario s = base("people-crossing", rng);
-    s.description = "one to three people crossing the robot's path 1.2-3 m ahead";
+    s.description =
+        "one to three people crossing the robot's path 1.2-3 m ahead, entering the view within ~1 s";
     const int n = rng.integer(1, 3);
     for (int i = 0; i < n; ++i) {
         const double x = rng.uniform(1.2, 3.0);
         const double side = i % 2 == 0 ? 1.0 : -1.0;
-        const double half = rng.uniform(1.5, 2.5);
+        const double half = rng.uniform(1.0, 1.8);  // starts just outside the view, enters within ~1 s
         s.scene.movers.push_back(
             human(rng, i + 1, {x, side * half}, {x + rng.uniform(-0.4, 0.4), -side * half}));
         s.scene.movers.back().loop = true;
@@ -141,7 +142,7 @@ Scenario slope_ahead(Rng& rng) {
 Scenario mixed_walk(Rng& rng) {
     Scenario s = base("mixed-walk", rng);
     s.description = "a longer walk: a person and a ball crossing, clutter, stairs then a wall further on";
-    s.scene.movers.push_back(human(rng, 1, {rng.uniform(1.5, 2.5), 2.0}, {rng.uniform(1.5, 2.5), -2.0}));
+    s.scene.movers.push_back(human(rng, 1, {rng.uniform(1.5, 2.5), 1.4}, {rng.uniform(1.5, 2.5), -1.8}));
     Mover ball;
     ball.id = 2;
     ball.kind = MoverKind::Ball;

@@ -187,7 +187,7 @@ class Reader {
                 fail(join(path, "image"), "cannot read image file " + out.image_path);
         }
         double seed = out.seed;
-        number(n, path, "seed", seed, kNonNegative);
+        number(n, path, "seed", seed, Range{0, 4294967295.0, false});
         out.seed = static_cast<std::uint32_t>(seed);
     }
 
