@@ -3,6 +3,7 @@
 // frames, in one run, on one core (issue 5 targets: pipeline <= 8 ms at 320x240, <= 20 ms at 640x480).
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
@@ -17,9 +18,23 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+// Milliseconds of this thread's CPU time (default; a machine shared with other jobs does not inflate it) or
+// of the wall clock (--wall). Everything timed runs on this one thread (cv::setNumThreads(1)).
+bool g_wall = false;
+struct Stamp {
+    std::chrono::steady_clock::time_point wall;
+    timespec cpu;
+};
+Stamp now() {
+    Stamp s;
+    s.wall = std::chrono::steady_clock::now();
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &s.cpu);
+    return s;
+}
+double since(const Stamp& t0) {
+    const Stamp t1 = now();
+    if (g_wall) return std::chrono::duration<double, std::milli>(t1.wall - t0.wall).count();
+    return (t1.cpu.tv_sec - t0.cpu.tv_sec) * 1e3 + (t1.cpu.tv_nsec - t0.cpu.tv_nsec) * 1e-6;
 }
 
 struct Stat {
@@ -46,6 +61,7 @@ int run_bench(const std::vector<std::string>& args) {
     auto& method = opts.add_string("method", "egomotion", "tracker method: paper or egomotion");
     auto& features = opts.add_int("features", 300, "features for the baseline and the tracker");
     auto& models = opts.add_string("models", "", "model bundle (default: the shipped one)");
+    auto& wall = opts.add_flag("wall", "time by the wall clock instead of the thread's CPU time");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     int w = 0, h = 0;
     if (!ers::cli::parse_size(size_text, w, h) || w < 16 || h < 16) {
@@ -62,6 +78,7 @@ int run_bench(const std::vector<std::string>& args) {
         return 2;
     }
     cv::setNumThreads(1);
+    g_wall = wall;
     const std::string spec = "sim:" + scenario + ",seed=1,size=" + size_text;
     auto parsed = ers::pipeline::parse_sim_spec(spec);
     if (!parsed) {
@@ -90,7 +107,7 @@ int run_bench(const std::vector<std::string>& args) {
         std::vector<unsigned char> status;
         std::vector<float> err;
         for (const auto& img : images) {
-            const auto t0 = Clock::now();
+            const auto t0 = now();
             cv::Mat grey;
             cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
             if (!prev.empty()) {
@@ -109,7 +126,7 @@ int run_bench(const std::vector<std::string>& args) {
         tp.features = features;
         auto tracker = ers::tracking::make_tracker(*m, tp);
         for (std::size_t i = 0; i < images.size(); ++i) {
-            const auto t0 = Clock::now();
+            const auto t0 = now();
             tracker->process(images[i]);
             if (i > 0) track.push_back(since(t0));
         }
@@ -122,7 +139,7 @@ int run_bench(const std::vector<std::string>& args) {
             models.empty() ? ers::resource_path("models/obstacles") : models);
         if (rec) {
             for (const auto& img : images) {
-                const auto t0 = Clock::now();
+                const auto t0 = now();
                 rec->recognize(img);
                 recognize.push_back(since(t0));
             }
@@ -144,7 +161,7 @@ int run_bench(const std::vector<std::string>& args) {
             return 2;
         }
         for (std::size_t i = 0; i < images.size(); ++i) {
-            const auto t0 = Clock::now();
+            const auto t0 = now();
             (*p)->process(images[i], truths[i].t, truths[i]);
             if (i > 0) whole.push_back(since(t0));
         }
@@ -162,8 +179,9 @@ int run_bench(const std::vector<std::string>& args) {
         std::cout << j.dump(4) << "\n";
         return 0;
     }
-    std::printf("ers bench: %s, %zu frames of sim:%s, tracker %s with %d features, one core\n",
-                size_text.c_str(), images.size(), scenario.c_str(), method.c_str(), features);
+    std::printf("ers bench: %s, %zu frames of sim:%s, tracker %s with %d features, one core, %s\n",
+                size_text.c_str(), images.size(), scenario.c_str(), method.c_str(), features,
+                wall ? "wall clock" : "thread CPU time");
     std::printf("%-28s %10s %10s\n", "stage", "median ms", "p90 ms");
     std::printf("%-28s %10.2f %10.2f\n", "bare goodFeatures+LK", b.median, b.p90);
     std::printf("%-28s %10.2f %10.2f\n", "tracker", t.median, t.p90);
