@@ -34,3 +34,62 @@ inline cv::Mat square_window(int window, std::mt19937_64& rng) {
 }
 
 }  // namespace ers::recognition::testing
+
+#include "recognition/obstacle_training.hpp"
+
+namespace ers::recognition::testing {
+
+/// A small synthetic obstacle world: 120x90 noise frames, with (cls != None) a square patch whose texture
+/// tells the class: wall = dark flat, stairs = horizontal bars, slope = a diagonal ramp of grey.
+inline LabelledFrame synthetic_frame(ObstacleClass cls, std::mt19937_64& rng) {
+    LabelledFrame f;
+    f.cls = cls;
+    f.image = noise_image({120, 90}, rng, 150, 30);
+    if (cls == ObstacleClass::None) return f;
+    std::uniform_int_distribution<int> side_d(34, 46);
+    const int side = side_d(rng);
+    std::uniform_int_distribution<int> xd(2, 120 - side - 2), yd(2, 90 - side - 2);
+    const cv::Rect r(xd(rng), yd(rng), side, side);
+    cv::Mat roi = f.image(r);
+    std::uniform_int_distribution<int> n(-8, 8);
+    for (int y = 0; y < roi.rows; ++y)
+        for (int x = 0; x < roi.cols; ++x) {
+            int v = 0;
+            if (cls == ObstacleClass::Wall) v = 40;
+            if (cls == ObstacleClass::Stairs) v = (y / 5) % 2 ? 30 : 230;
+            if (cls == ObstacleClass::Slope) v = 20 + 220 * (x + y) / (2 * side);
+            roi.at<uchar>(y, x) = cv::saturate_cast<uchar>(v + n(rng));
+        }
+    f.roi = r;
+    return f;
+}
+
+inline std::vector<LabelledFrame> synthetic_frames(int per_class, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::vector<LabelledFrame> out;
+    for (ObstacleClass c :
+         {ObstacleClass::Wall, ObstacleClass::Stairs, ObstacleClass::Slope, ObstacleClass::None})
+        for (int i = 0; i < per_class; ++i) out.push_back(synthetic_frame(c, rng));
+    return out;
+}
+
+/// Training settings small enough for a unit test (a few seconds).
+inline ObstacleTrainingParams tiny_training_params() {
+    ObstacleTrainingParams p;
+    p.window = 20;
+    p.components = 10;
+    p.roi_side = 16;
+    p.positives_per_frame = 2;
+    p.classifier_samples_per_frame = 2;
+    p.cascade.max_stages = 5;
+    p.cascade.feature_pool = 1500;
+    p.cascade.max_weak_per_stage = 20;
+    p.svm.k_fold = 3;
+    p.detection.min_size_px = 24;
+    p.detection.min_neighbors = 2;
+    p.threads = 2;
+    p.seed = 4;
+    return p;
+}
+
+}  // namespace ers::recognition::testing

@@ -1,0 +1,96 @@
+// `ers eval recognition`: the paper's Table 2 on held-out simulated streams (window 25/30 x PCA components
+// 25/50 x SVM kernel linear/poly/RBF): per-class accuracy and milliseconds per frame, markdown and CSV.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "command.hpp"
+#include "options.hpp"
+#include "pipeline/recognition_evaluation.hpp"
+
+namespace {
+
+using namespace ers;
+
+int run_eval_recognition(const std::vector<std::string>& args) {
+    cli::Options opts(
+        "ers eval recognition",
+        "Table 2: trains every configuration (window 25/30, 25/50 PCA components, linear/poly/RBF "
+        "SVM) on simulated frames, then scores them on held-out simulated streams of walls, slopes "
+        "and stairs (seeds never used in training).");
+    auto& quick =
+        opts.add_flag("quick", "a small run: 60 training frames per class, 2 streams of 90 frames per class");
+    auto& per_class = opts.add_int("per-class", 200, "training frames per obstacle class (simulated)");
+    auto& streams = opts.add_int("streams", 10, "held-out streams per category (the paper: 10)");
+    auto& frames = opts.add_int("frames", 300, "frames per stream (the paper: 10 s at 30 fps = 300)");
+    auto& seed = opts.add_int("seed", 1, "seed of the training data and of the held-out streams");
+    auto& work = opts.add_string("work", "", "directory for the trained bundles (default: a temporary one)");
+    auto& csv = opts.add_string("csv", "", "also write the table as CSV to this file");
+    auto& markdown = opts.add_string("markdown", "", "also write the markdown table to this file");
+    auto& threads = opts.add_int("threads", 0, "worker threads (0: all cores)");
+    if (int rc = opts.parse(args); rc >= 0) return rc;
+    if (quick) {
+        if (!opts.given("per-class")) per_class = 60;
+        if (!opts.given("streams")) streams = 2;
+        if (!opts.given("frames")) frames = 90;
+    }
+    if (per_class < 4 || streams < 1 || frames < 1) {
+        std::cerr << "ers eval recognition: --per-class >= 4, --streams >= 1 and --frames >= 1\n";
+        return 2;
+    }
+    namespace fs = std::filesystem;
+    const std::string dir =
+        work.empty() ? (fs::temp_directory_path() / ("ers-eval-recognition-" + std::to_string(seed))).string()
+                     : work;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto log = [](const std::string& s) { std::cerr << s << "\n"; };
+
+    pipeline::SimulatedFramesParams sp;
+    sp.per_class = per_class;
+    sp.seed = static_cast<std::uint64_t>(seed);
+    sp.threads = threads;
+    pipeline::RecognitionEvalParams ep;
+    ep.training_frames = pipeline::simulated_training_frames(sp);
+    log("eval recognition: " + std::to_string(ep.training_frames.size()) + " training frames");
+    ep.streams_per_class = streams;
+    ep.frames_per_stream = frames;
+    ep.seed = static_cast<std::uint64_t>(seed);
+    ep.work_dir = dir;
+    ep.threads = threads;
+    ep.training.seed = static_cast<std::uint64_t>(seed);
+    ep.training.threads = threads;
+    if (quick) ep.training.cascade.max_stages = 8;
+    auto rows = pipeline::run_recognition_evaluation(ep, log);
+    if (!rows) {
+        std::cerr << "ers eval recognition: " << rows.error().what() << "\n";
+        return 1;
+    }
+    const std::string md = pipeline::table2_markdown(*rows);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << md << "\n(" << streams << " streams x " << frames << " frames per category, " << per_class
+              << " training frames per class, seed " << seed << ", " << secs << " s; bundles in " << dir
+              << ")\n";
+    if (!csv.empty()) {
+        std::ofstream f(csv);
+        f << pipeline::table2_csv(*rows);
+        if (!f) {
+            std::cerr << "ers eval recognition: cannot write " << csv << "\n";
+            return 2;
+        }
+    }
+    if (!markdown.empty()) {
+        std::ofstream f(markdown);
+        f << md;
+        if (!f) {
+            std::cerr << "ers eval recognition: cannot write " << markdown << "\n";
+            return 2;
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+ERS_COMMAND(eval_recognition, "eval recognition",
+            "Table 2: obstacle recognition accuracy and time on simulated streams", run_eval_recognition);
