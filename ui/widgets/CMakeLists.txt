@@ -11,7 +11,12 @@ add_library(ers_ui STATIC ${ERS_UI_SOURCES})
 target_include_directories(ers_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ers_ui PUBLIC ers_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Network Qt6::SerialPort
                                     Qt6::Charts)
-# The in-process simulated robot (app/robot_sim, defined after ui/): linked when that target exists.
-target_link_libraries(ers_ui PUBLIC $<TARGET_NAME_IF_EXISTS:ers_robot_service>)
-target_include_directories(ers_ui PUBLIC "${PROJECT_SOURCE_DIR}/app/robot_sim")
-target_compile_definitions(ers_ui PUBLIC ERS_HAVE_ROBOT_SERVICE=$<TARGET_EXISTS:ers_robot_service>)
+# The in-process simulated robot (app/robot_sim, defined after ui/ under the same condition as below).
+# Linked by name (not a generator expression) so the build tracks it as a real dependency.
+if(EXISTS "${PROJECT_SOURCE_DIR}/core/sim/robot.cpp" AND EXISTS "${PROJECT_SOURCE_DIR}/app/robot_sim/CMakeLists.txt")
+  target_link_libraries(ers_ui PUBLIC ers_robot_service)
+  target_include_directories(ers_ui PUBLIC "${PROJECT_SOURCE_DIR}/app/robot_sim")
+  target_compile_definitions(ers_ui PUBLIC ERS_HAVE_ROBOT_SERVICE=1)
+else()
+  target_compile_definitions(ers_ui PUBLIC ERS_HAVE_ROBOT_SERVICE=0)
+endif()
