@@ -60,7 +60,9 @@ TEST(Recording, RoundTripKeepsEveryEventAndFrame) {
     EXPECT_EQ(frames[3]->at("frame").as_number(), 3);
     EXPECT_EQ(frames[3]->at("command").at("action").as_string(), "climb_stairs");
     for (const auto& e : rec->events)
-        if (e.at("type").as_string() == "telemetry") EXPECT_DOUBLE_EQ(e.at("ultrasonic_m").as_number(), 1.25);
+        if (e.at("type").as_string() == "telemetry") {
+            EXPECT_DOUBLE_EQ(e.at("ultrasonic_m").as_number(), 1.25);
+        }
 
     cv::VideoCapture cap(rec->video_path);
     ASSERT_TRUE(cap.isOpened());

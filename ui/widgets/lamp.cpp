@@ -7,7 +7,7 @@ namespace ers::ui {
 Lamp::Lamp(const QString& caption, QColor on_colour, QWidget* parent)
     : QWidget(parent), caption_(caption), on_colour_(on_colour), colour_(on_colour) {
     setAccessibleName(caption);
-    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Fixed);  // never narrower than its caption
 }
 
 void Lamp::setOn(bool on) {
@@ -31,8 +31,10 @@ void Lamp::setCaption(const QString& caption) {
 }
 
 QSize Lamp::sizeHint() const {
-    const int h = fontMetrics().height();
-    return {h * 2 + fontMetrics().horizontalAdvance(caption_) + 8, h * 2};
+    QFont bold = font();
+    bold.setBold(true);  // lit lamps draw their caption in bold: size for that
+    const QFontMetrics fm(bold);
+    return {fm.height() * 2 + fm.horizontalAdvance(caption_) + 12, fm.height() * 2};
 }
 
 void Lamp::paintEvent(QPaintEvent*) {
