@@ -9,7 +9,7 @@ KltTracker::KltTracker(const TrackerParams& params) : params_(params) {}
 
 void KltTracker::reset() {
     prev_pyramid_.clear();
-    prev_grey_.release();
+    prev_size_ = cv::Size();
     prev_points_.clear();
     prev_ids_.clear();
     detected_last_ = 0;
@@ -44,18 +44,25 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
     if (params_.gain_compensation) {
         // Exposure changes scale the whole image: undo the gain against the previous (compensated) frame.
         const double mean = cv::mean(grey_in)[0];
-        if (prev_mean_ > 0 && mean > 1.0 && !prev_grey_.empty() && prev_grey_.size() == grey_in.size()) {
+        double out_mean = mean;
+        if (prev_mean_ > 0 && mean > 1.0 && prev_size_ == grey_in.size()) {
             const double gain = prev_mean_ / mean;
-            if (std::abs(gain - 1.0) > 0.002) grey_in.convertTo(grey, CV_8U, gain);
+            if (std::abs(gain - 1.0) > 0.002) {
+                grey_in.convertTo(gain_buffer_, CV_8U, gain);
+                grey = gain_buffer_;
+                out_mean = mean * gain;
+            }
         }
-        prev_mean_ = cv::mean(grey)[0];
+        prev_mean_ = out_mean;
     }
     const cv::Size win(params_.lk_window_px, params_.lk_window_px);
-    std::vector<cv::Mat> pyramid;
-    cv::buildOpticalFlowPyramid(grey, pyramid, win, params_.lk_levels, true);
+    // Two pyramids swap roles every frame, so their buffers are allocated once (fresh pages per frame cost
+    // more than the flow itself at 320x240).
+    std::vector<cv::Mat>& pyramid = spare_pyramid_;
+    cv::buildOpticalFlowPyramid(grey, pyramid, win, params_.lk_levels, false);
 
     std::vector<KltVector> out;
-    const bool continuing = !prev_grey_.empty() && prev_grey_.size() == grey.size();
+    const bool continuing = prev_size_ == grey.size();
     std::vector<cv::Point2f> kept;
     std::vector<int> kept_ids;
     if (continuing && !prev_points_.empty()) {
@@ -99,8 +106,8 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
         prev_ids_.clear();
         detect(grey, prev_points_, prev_ids_, params_.features);
     }
-    prev_pyramid_ = std::move(pyramid);
-    prev_grey_ = grey;
+    std::swap(prev_pyramid_, spare_pyramid_);
+    prev_size_ = grey.size();
     return out;
 }
 

@@ -36,8 +36,9 @@ class KltTracker {
     void detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids, int wanted);
 
     TrackerParams params_;
-    std::vector<cv::Mat> prev_pyramid_;
-    cv::Mat prev_grey_;
+    std::vector<cv::Mat> prev_pyramid_, spare_pyramid_;
+    cv::Mat gain_buffer_;
+    cv::Size prev_size_;  // empty before the first frame
     std::vector<cv::Point2f> prev_points_;
     std::vector<int> prev_ids_;
     int next_id_ = 1;

@@ -1,0 +1,96 @@
+// `ers bench tracking`: the tracker's cost against bare OpenCV (goodFeaturesToTrack + calcOpticalFlowPyrLK)
+// on the same simulated frames, side by side in one run, on one core (issue 3: target <= 1.3x at 320x240).
+#include <cstdio>
+#include <iostream>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+#include "command.hpp"
+#include "options.hpp"
+#include "pipeline/tracking_evaluation.hpp"
+#include "sim/robot.hpp"
+#include "tracking/tracker.hpp"
+
+namespace {
+
+int run_bench_tracking(const std::vector<std::string>& args) {
+    ers::cli::Options opts(
+        "ers bench tracking",
+        "Per-frame CPU time of bare OpenCV goodFeaturesToTrack + calcOpticalFlowPyrLK and of the\n"
+        "tracker on the same simulated walking-camera frames, one core, and their ratio.");
+    auto& method_text = opts.add_string("method", "egomotion", "paper | egomotion");
+    auto& features = opts.add_int("features", 300, "corners (both sides)");
+    auto& frames_n = opts.add_int("frames", 200, "frames rendered (then processed in order)");
+    auto& repeats = opts.add_int("repeats", 3, "passes over the frames (the best pass counts)");
+    auto& size = opts.add_string("size", "320x240", "frame size WxH");
+    auto& seed = opts.add_int("seed", 2, "stream seed");
+    if (int rc = opts.parse(args); rc >= 0) return rc;
+    auto method = ers::tracking::method_from_string(method_text);
+    if (!method) {
+        std::cerr << "ers bench tracking: " << method.error().what() << "\n";
+        return 2;
+    }
+    int w = 0, h = 0;
+    if (!ers::cli::parse_size(size, w, h) || w < 32 || h < 32) {
+        std::cerr << "ers bench tracking: --size: expected WxH, got '" << size << "'\n";
+        return 2;
+    }
+    if (features < 1 || frames_n < 2 || repeats < 1 || seed < 0) {
+        std::cerr << "ers bench tracking: --features, --frames, --repeats must be positive\n";
+        return 2;
+    }
+    auto stream =
+        ers::pipeline::tracking_stream(1, ers::sim::MountKind::Walking, static_cast<std::uint64_t>(seed));
+    if (!stream) {
+        std::cerr << "ers bench tracking: " << stream.error().what() << "\n";
+        return 1;
+    }
+    ers::sim::SimulatedRobot robot(stream->scenario, {w, h}, static_cast<std::uint64_t>(seed));
+    std::vector<cv::Mat> frames;
+    for (int i = 0; i < frames_n; ++i) {
+        cv::Mat grey;
+        cv::cvtColor(robot.next_frame().image, grey, cv::COLOR_BGR2GRAY);
+        frames.push_back(grey);
+    }
+    cv::setNumThreads(1);
+    ers::tracking::TrackerParams params;
+    params.features = features;
+    double best_bare = 1e30, best_tracker = 1e30;
+    for (int r = 0; r < repeats; ++r) {
+        // Bare OpenCV: detect on frame i-1, track to frame i (what the paper's loop does per frame).
+        double t0 = ers::pipeline::thread_cpu_ms();
+        std::size_t sink = 0;
+        for (std::size_t i = 1; i < frames.size(); ++i) {
+            std::vector<cv::Point2f> corners, moved;
+            std::vector<uchar> status;
+            std::vector<float> err;
+            cv::goodFeaturesToTrack(frames[i - 1], corners, features, 0.01, 5.0);
+            if (!corners.empty())
+                cv::calcOpticalFlowPyrLK(frames[i - 1], frames[i], corners, moved, status, err);
+            sink += moved.size();
+        }
+        const double bare = (ers::pipeline::thread_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
+        auto tracker = ers::tracking::make_tracker(*method, params);
+        tracker->process(frames[0]);
+        t0 = ers::pipeline::thread_cpu_ms();
+        for (std::size_t i = 1; i < frames.size(); ++i) sink += tracker->process(frames[i]).flow.size();
+        const double tracked = (ers::pipeline::thread_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
+        best_bare = std::min(best_bare, bare);
+        best_tracker = std::min(best_tracker, tracked);
+        if (sink == 0) std::cerr << "(no vectors)\n";
+    }
+    std::printf("bench tracking: %dx%d, %d features, %d frames, best of %d, one core (CPU time)\n", w, h,
+                features, frames_n, repeats);
+    std::printf("  bare goodFeaturesToTrack + calcOpticalFlowPyrLK: %.3f ms/frame\n", best_bare);
+    std::printf("  tracker (%s):%*s %.3f ms/frame\n", ers::tracking::to_string(*method),
+                static_cast<int>(29 - std::string(ers::tracking::to_string(*method)).size()), "",
+                best_tracker);
+    std::printf("  ratio tracker / bare: %.2fx (target <= 1.30x)\n", best_tracker / best_bare);
+    return 0;
+}
+
+}  // namespace
+
+ERS_COMMAND(bench_tracking, "bench tracking", "tracker cost vs bare OpenCV flow, one core",
+            run_bench_tracking);
