@@ -32,7 +32,15 @@ constexpr int kTimeoutMs = 15000;
 
 /// A window on its own INI file, so tests never touch the user's settings.
 struct Console {
-    explicit Console(const QString& ini) : settings(ini, QSettings::IniFormat), window(session, settings) {
+    /// Without `models` the recogniser is off (no bundle), which keeps the frame rate up for the tests that
+    /// are not about recognition.
+    explicit Console(const QString& ini, bool models = false)
+        : settings(ini, QSettings::IniFormat), window(session, settings) {
+        if (!models) {
+            ControllerParams p;
+            p.models_dir = "/nonexistent/ers-test-no-models";
+            session.controller().setParams(p);
+        }
         window.show();
         QObject::connect(&session.controller(), &ConsoleController::frameReady,
                          [this](const pipeline::FrameResult& r) {
@@ -104,7 +112,7 @@ class ConsoleTest : public QObject {
     }
 
     void stairsScenarioDrivesRecognitionPanel() {
-        Console c(tmp_.filePath("stairs.ini"));
+        Console c(tmp_.filePath("stairs.ini"), /*models=*/true);
         QVERIFY(c.session.openScenario("stairs-ahead", 1, false));
         if (!c.session.controller().recognitionAvailable())
             QSKIP(qPrintable("no obstacle model bundle yet: " + c.session.controller().recognitionError()));
@@ -240,7 +248,8 @@ class ConsoleTest : public QObject {
         env.remove("WAYLAND_DISPLAY");
         env.remove("QT_QPA_PLATFORM");
         p.setProcessEnvironment(env);
-        p.start(ERS_TEST_BINARY_DIR "/bin/ers-console", {"--frames", "20", "--scenario", "open-floor"});
+        p.start(ERS_TEST_BINARY_DIR "/bin/ers-console", {"--frames", "20", "--scenario", "open-floor",
+                                                         "--models", "/nonexistent/ers-test-no-models"});
         QVERIFY(p.waitForFinished(30000));
         const QString out = QString::fromLocal8Bit(p.readAllStandardOutput());
         QCOMPARE(p.exitCode(), 0);
