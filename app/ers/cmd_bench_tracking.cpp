@@ -59,7 +59,7 @@ int run_bench_tracking(const std::vector<std::string>& args) {
     double best_bare = 1e30, best_tracker = 1e30;
     for (int r = 0; r < repeats; ++r) {
         // Bare OpenCV: detect on frame i-1, track to frame i (what the paper's loop does per frame).
-        double t0 = ers::pipeline::thread_cpu_ms();
+        double t0 = ers::pipeline::process_cpu_ms();
         std::size_t sink = 0;
         for (std::size_t i = 1; i < frames.size(); ++i) {
             std::vector<cv::Point2f> corners, moved;
@@ -70,12 +70,13 @@ int run_bench_tracking(const std::vector<std::string>& args) {
                 cv::calcOpticalFlowPyrLK(frames[i - 1], frames[i], corners, moved, status, err);
             sink += moved.size();
         }
-        const double bare = (ers::pipeline::thread_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
+        const double bare = (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
         auto tracker = ers::tracking::make_tracker(*method, params);
         tracker->process(frames[0]);
-        t0 = ers::pipeline::thread_cpu_ms();
+        t0 = ers::pipeline::process_cpu_ms();
         for (std::size_t i = 1; i < frames.size(); ++i) sink += tracker->process(frames[i]).flow.size();
-        const double tracked = (ers::pipeline::thread_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
+        const double tracked =
+            (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
         best_bare = std::min(best_bare, bare);
         best_tracker = std::min(best_tracker, tracked);
         if (sink == 0) std::cerr << "(no vectors)\n";

@@ -44,6 +44,12 @@ double thread_cpu_ms() {
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
+double process_cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
 Result<TrackingStream> tracking_stream(int index, sim::MountKind camera, std::uint64_t seed) {
     const int recipe = ((index % kRecipes) + kRecipes) % kRecipes;
     TrackingStream out;

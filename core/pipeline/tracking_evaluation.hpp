@@ -91,6 +91,8 @@ void score_frame(const tracking::TrackResult& result, const sim::FrameTruth& tru
 /// CPU time of the calling thread in milliseconds (the evaluation's clock: on a shared machine wall time
 /// measures the neighbours; with cv::setNumThreads(1) the thread's CPU time is the whole cost).
 double thread_cpu_ms();
+/// CPU time of the whole process in milliseconds (counts work OpenCV hands to its own threads).
+double process_cpu_ms();
 
 /// Renders every stream once and runs every configuration on the same frames. `progress` (may be null)
 /// receives one line per stream.
