@@ -6,10 +6,11 @@ cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 ./scripts/build.sh
 BIN=${BUILD_DIR:-build}/bin
-if [ -x "$BIN/ers-console" ] && { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; }; then
+if [ -x "$BIN/ers-console" ]; then
+  # With no display the console runs its pipeline and robot link headless, says so, and prints a summary.
   exec "$BIN/ers-console" "$@"
 fi
-echo "run: no display found; running headless instead (set DISPLAY, or use xvfb-run, for the console)"
+echo "run: the console was not built (Qt 6 missing?); rendering a simulated walk headless instead"
 OUT=${OUT:-out/walk}
 "$BIN/ers" simulate --scenario mixed-walk --frames 300 --seed 1 --camera walking --out "$OUT"
 echo "run: wrote $OUT/video.avi and $OUT/gt.jsonl"

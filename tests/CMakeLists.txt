@@ -1,16 +1,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# ers_add_gtest(NAME test_x SOURCES a.cpp b.cpp LIBS ers_sim [LABELS slow])
+# ers_add_gtest(NAME test_x SOURCES a.cpp b.cpp LIBS ers_sim [LABELS slow] [RUN_SERIAL])
 # One executable per area; CTest sees each GoogleTest case (discovered when the tests run).
+# RUN_SERIAL: the cases measure real time (link loss within 1 s, fail-safe stops), so CTest runs them alone
+# rather than beside a CPU-heavy test on a 2-core machine.
 function(ers_add_gtest)
-  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "RUN_SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  set(_serial FALSE)
+  if(T_RUN_SERIAL)
+    set(_serial TRUE)
+  endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE ERS_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                ERS_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${T_NAME} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                                  RUN_SERIAL ${_serial})
 endfunction()
 
 file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")

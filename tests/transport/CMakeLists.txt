@@ -5,5 +5,6 @@ if(NOT TARGET ers_transport OR NOT TARGET ers-robot-sim)
   return()
 endif()
 file(GLOB _tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp")
-ers_add_gtest(NAME test_transport SOURCES ${_tests} LIBS ers_transport ers_robot_service Qt6::Core)
+ers_add_gtest(NAME test_transport SOURCES ${_tests} LIBS ers_transport ers_robot_service Qt6::Core
+              RUN_SERIAL)
 add_dependencies(test_transport ers-robot-sim)
