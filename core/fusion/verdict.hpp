@@ -9,17 +9,17 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include "common/obstacle_class.hpp"
 
 namespace ers::fusion {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// The obstacle classes of the paper's hierarchical SVM (Fig. 11). Fusion keeps its own enum so it depends on
-/// common only; the pipeline maps the recogniser's class onto it by name.
-enum class ObstacleClass { None, Wall, Stairs, Slope };
-const char* to_string(ObstacleClass c);  // "none", "wall", "stairs", "slope"
-/// The inverse of to_string; anything else gives None and sets *ok to false when given.
-ObstacleClass obstacle_class_from_string(const std::string& text, bool* ok = nullptr);
+/// The obstacle classes of the paper's hierarchical SVM (Fig. 11).
+using ers::is_climbable;
+using ers::obstacle_class_from_string;
+using ers::ObstacleClass;  // one type across ground truth, recognition and fusion (common/obstacle_class.hpp)
+using ers::to_string;
 
 /// A distance source. Bit flags so a FusedDistance can say which of them it used.
 enum class DistanceSource : std::uint8_t { Camera = 1, Ultrasonic = 2, Infrared = 4 };

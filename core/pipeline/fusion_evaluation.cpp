@@ -30,24 +30,6 @@ void median_p90(std::vector<double>& v, double& median, double& p90) {
 
 namespace {
 
-fusion::ObstacleClass to_fusion(sim::ObstacleClass c) {
-    switch (c) {
-        case sim::ObstacleClass::Wall:
-            return fusion::ObstacleClass::Wall;
-        case sim::ObstacleClass::Stairs:
-            return fusion::ObstacleClass::Stairs;
-        case sim::ObstacleClass::Slope:
-            return fusion::ObstacleClass::Slope;
-        case sim::ObstacleClass::None:
-            break;
-    }
-    return fusion::ObstacleClass::None;
-}
-
-fusion::ObstacleClass to_fusion(recognition::ObstacleClass c) {
-    return fusion::obstacle_class_from_string(recognition::to_string(c));
-}
-
 struct Key {
     std::string quantity, obstacle, source, unit;
     double target;
@@ -114,11 +96,11 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     const auto rec = recognizer->recognize(frame);
                     in.detected = rec.detected;
                     in.roi = rec.roi;
-                    in.cls = to_fusion(rec.cls);
+                    in.cls = rec.cls;
                 } else {
                     in.detected = ob.cls != sim::ObstacleClass::None && ob.roi[2] > 0 && ob.roi[3] > 0;
                     in.roi = cv::Rect(ob.roi[0], ob.roi[1], ob.roi[2], ob.roi[3]);
-                    in.cls = to_fusion(ob.cls);
+                    in.cls = ob.cls;
                 }
                 const fusion::ObstacleFusionOutput out = fusion_stage.update(in);
                 const double d = ob.distance_m;
@@ -142,7 +124,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     add({"distance", cls, "infrared", "%", 5.0}, rel(ir),
                         true);  // coverage: frames with a reading
                 }
-                const bool same_class = out.verdict.cls == to_fusion(ob.cls);
+                const bool same_class = out.verdict.cls == ob.cls;
                 const double fused =
                     same_class && out.verdict.distance.valid ? out.verdict.distance.distance_m : NAN;
                 add({"distance", cls, "fused", "%", 5.0}, rel(fused), true);

@@ -21,19 +21,6 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-fusion::ObstacleClass to_fusion(recognition::ObstacleClass c) {
-    switch (c) {
-        case recognition::ObstacleClass::Wall:
-            return fusion::ObstacleClass::Wall;
-        case recognition::ObstacleClass::Stairs:
-            return fusion::ObstacleClass::Stairs;
-        case recognition::ObstacleClass::Slope:
-            return fusion::ObstacleClass::Slope;
-        case recognition::ObstacleClass::None:
-            break;
-    }
-    return fusion::ObstacleClass::None;
-}
 }  // namespace
 
 struct Pipeline::Impl {
@@ -161,7 +148,7 @@ struct Pipeline::Impl {
                 last_recognition.available = true;
                 last_recognition.detected = rec.detected;
                 last_recognition.roi = rec.roi;
-                last_recognition.cls = to_fusion(rec.cls);
+                last_recognition.cls = rec.cls;
                 last_recognition.climbable = rec.climbable;
                 last_recognition.score = rec.score;
                 frames_since_recognition = 0;

@@ -21,20 +21,6 @@ namespace ers::pipeline {
 using recognition::LabelledFrame;
 using recognition::ObstacleClass;
 
-recognition::ObstacleClass to_recognition_class(sim::ObstacleClass c) {
-    switch (c) {
-        case sim::ObstacleClass::Wall:
-            return ObstacleClass::Wall;
-        case sim::ObstacleClass::Stairs:
-            return ObstacleClass::Stairs;
-        case sim::ObstacleClass::Slope:
-            return ObstacleClass::Slope;
-        case sim::ObstacleClass::None:
-            break;
-    }
-    return ObstacleClass::None;
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -71,7 +57,7 @@ std::vector<LabelledFrame> frames_of_draw(const std::string& scenario, std::uint
     for (int i = 0; i < total; ++i) {
         auto f = robot.next_frame();
         if (i % std::max(1, p.frame_step) != 0) continue;
-        const ObstacleClass c = to_recognition_class(f.truth.obstacle.cls);
+        const ObstacleClass c = f.truth.obstacle.cls;
         if (c != want) continue;
         const cv::Rect roi = roi_of(f.truth.obstacle);
         if (want != ObstacleClass::None && roi.area() < 64) continue;
@@ -130,7 +116,7 @@ std::vector<LabelledFrame> frames_from_dataset(const sim::Dataset& d, bool grey)
         if (f.image.empty()) continue;
         LabelledFrame l;
         l.image = f.image.channels() == 3 ? keep(f.image, grey) : f.image.clone();
-        l.cls = to_recognition_class(f.cls);
+        l.cls = f.cls;
         l.roi = l.cls == ObstacleClass::None ? cv::Rect() : f.roi;
         out.push_back(std::move(l));
     }
@@ -242,7 +228,7 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
             sim::SimulatedRobot robot(std::move(*s), {320, 240}, jobs[static_cast<std::size_t>(j)].seed);
             for (int f = 0; f < p.frames_per_stream; ++f) {
                 auto frame = robot.next_frame();
-                const ObstacleClass truth = to_recognition_class(frame.truth.obstacle.cls);
+                const ObstacleClass truth = frame.truth.obstacle.cls;
                 for (std::size_t k = 0; k < recs.size(); ++k) {
                     auto r = recs[k].recognize(frame.image);
                     auto& a = local[k];

@@ -17,8 +17,6 @@
 
 namespace ers::pipeline {
 
-recognition::ObstacleClass to_recognition_class(sim::ObstacleClass c);
-
 struct SimulatedFramesParams {
     int per_class = 500;      // frames per obstacle class (wall, stairs, slope)
     int background = 0;       // obstacle-free frames (open-floor, people-crossing); 0: 2 x per_class

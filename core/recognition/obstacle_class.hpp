@@ -1,21 +1,15 @@
 #pragma once
-// What the recogniser says an obstacle is (paper 2.3.4, Fig. 11): a wall (not climbable: avoid), or a
-// climbable obstacle that is stairs or a slope; None is an even surface (no obstacle region found).
+// What the recogniser says an obstacle is (paper 2.3.4, Fig. 11): the project-wide ers::ObstacleClass, named
+// in the recogniser's namespace as well.
 //   ObstacleClass c = obstacle_class_from_string("stairs");  bool up = is_climbable(c);
 
-#include <string>
+#include "common/obstacle_class.hpp"
 
 namespace ers::recognition {
 
-enum class ObstacleClass { None, Wall, Stairs, Slope };
-
-/// "none", "wall", "stairs", "slope" (the names used in JSON streams and in ground truth).
-const char* to_string(ObstacleClass c);
-/// The inverse of to_string; anything else gives None and sets *ok to false when given.
-ObstacleClass obstacle_class_from_string(const std::string& s, bool* ok = nullptr);
-/// Stairs and slopes are climbable; a wall is not; None (even surface) has nothing to climb (false).
-inline bool is_climbable(ObstacleClass c) {
-    return c == ObstacleClass::Stairs || c == ObstacleClass::Slope;
-}
+using ers::is_climbable;
+using ers::obstacle_class_from_string;
+using ers::ObstacleClass;  // one type across ground truth, recognition and fusion (common/obstacle_class.hpp)
+using ers::to_string;
 
 }  // namespace ers::recognition

@@ -4,27 +4,6 @@
 
 namespace ers::sim {
 
-const char* to_string(ObstacleClass c) {
-    switch (c) {
-        case ObstacleClass::Wall:
-            return "wall";
-        case ObstacleClass::Stairs:
-            return "stairs";
-        case ObstacleClass::Slope:
-            return "slope";
-        case ObstacleClass::None:
-            break;
-    }
-    return "none";
-}
-
-ObstacleClass obstacle_class_from_string(const std::string& s) {
-    if (s == "wall") return ObstacleClass::Wall;
-    if (s == "stairs") return ObstacleClass::Stairs;
-    if (s == "slope") return ObstacleClass::Slope;
-    return ObstacleClass::None;
-}
-
 namespace {
 Json box_json(const std::array<int, 4>& b) {
     return Json::array({b[0], b[1], b[2], b[3]});

@@ -10,6 +10,7 @@
 
 #include "common/camera.hpp"
 #include "common/json.hpp"
+#include "common/obstacle_class.hpp"
 #include "sim/sensors.hpp"
 
 namespace ers::sim {
@@ -28,9 +29,10 @@ struct ObjectTruth {
     double distance_m = 0.0;
 };
 
-enum class ObstacleClass { None, Wall, Stairs, Slope };
-const char* to_string(ObstacleClass c);
-ObstacleClass obstacle_class_from_string(const std::string& s);  // unknown -> None
+using ers::is_climbable;
+using ers::obstacle_class_from_string;
+using ers::ObstacleClass;  // one type across ground truth, recognition and fusion (common/obstacle_class.hpp)
+using ers::to_string;
 
 /// The obstacle ahead of the robot (the nearest wall, stairs or slope whose footprint crosses the robot's
 /// walking corridor within 3 m). NaN where a quantity does not apply (written as null).

@@ -1,6 +1,6 @@
-#include "recognition/obstacle_class.hpp"
+#include "common/obstacle_class.hpp"
 
-namespace ers::recognition {
+namespace ers {
 
 const char* to_string(ObstacleClass c) {
     switch (c) {
@@ -16,13 +16,13 @@ const char* to_string(ObstacleClass c) {
     return "none";
 }
 
-ObstacleClass obstacle_class_from_string(const std::string& s, bool* ok) {
+ObstacleClass obstacle_class_from_string(const std::string& text, bool* ok) {
     if (ok) *ok = true;
-    if (s == "wall") return ObstacleClass::Wall;
-    if (s == "stairs") return ObstacleClass::Stairs;
-    if (s == "slope") return ObstacleClass::Slope;
-    if (s != "none" && ok) *ok = false;
+    if (text == "wall") return ObstacleClass::Wall;
+    if (text == "stairs") return ObstacleClass::Stairs;
+    if (text == "slope") return ObstacleClass::Slope;
+    if (text != "none" && ok) *ok = false;
     return ObstacleClass::None;
 }
 
-}  // namespace ers::recognition
+}  // namespace ers
