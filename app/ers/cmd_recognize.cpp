@@ -58,16 +58,9 @@ int run_recognize(const std::vector<std::string>& args) {
         std::cerr << "ers recognize: " << rec.error().what() << "\n";
         return 2;
     }
-    std::ofstream file;
-    std::ostream* out = &std::cout;
-    if (jsonl != "-") {
-        file.open(jsonl);
-        if (!file) {
-            std::cerr << "ers recognize: cannot write " << jsonl << "\n";
-            return 2;
-        }
-        out = &file;
-    }
+    ers::cli::JsonlOutput output;
+    if (!output.open(jsonl, "ers recognize")) return 2;
+    std::ostream* out = output.stream() ? output.stream() : &std::cout;
     int counts[4] = {0, 0, 0, 0}, unreadable = 0;
     double total_ms = 0;
     auto emit = [&](Json head, const cv::Mat& image) {

@@ -61,16 +61,9 @@ int run_run(const std::vector<std::string>& args) {
         std::cerr << "ers run: " << pipeline.error().what() << "\n";
         return 2;
     }
-    std::ofstream file;
-    std::ostream* out = &std::cout;
-    if (jsonl != "-") {
-        file.open(jsonl);
-        if (!file) {
-            std::cerr << "ers run: " << jsonl << ": cannot write\n";
-            return 2;
-        }
-        out = &file;
-    }
+    ers::cli::JsonlOutput output;
+    if (!output.open(jsonl, "ers run")) return 2;
+    std::ostream* out = output.stream() ? output.stream() : &std::cout;
     int n = 0;
     while (auto r = (*pipeline)->step()) {
         *out << ers::pipeline::to_json(*r).dump(6) << "\n";

@@ -71,18 +71,9 @@ int run_track(const std::vector<std::string>& args) {
         std::cerr << "ers track: cannot open input " << source.error().what() << "\n";
         return 2;
     }
-    std::ofstream file;
-    std::ostream* out = nullptr;
-    if (jsonl == "-") {
-        out = &std::cout;
-    } else if (!jsonl.empty()) {
-        file.open(jsonl);
-        if (!file) {
-            std::cerr << "ers track: cannot write " << jsonl << "\n";
-            return 2;
-        }
-        out = &file;
-    }
+    ers::cli::JsonlOutput output;
+    if (!output.open(jsonl, "ers track")) return 2;
+    std::ostream* out = output.stream();
     auto tracker = ers::tracking::make_tracker(*method, params);
     cv::VideoWriter writer;
     cv::Mat frame;
@@ -110,7 +101,7 @@ int run_track(const std::vector<std::string>& args) {
         ++n;
     }
     if (out) out->flush();
-    if (out == &file && !file) {
+    if (out && !*out) {
         std::cerr << "ers track: error writing " << jsonl << "\n";
         return 1;
     }

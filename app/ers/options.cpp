@@ -177,6 +177,22 @@ void Options::print_help(std::ostream& out) const {
         << "show this help\n";
 }
 
+bool JsonlOutput::open(const std::string& path, const std::string& program) {
+    out_ = nullptr;
+    if (path.empty()) return true;
+    if (path == "-") {
+        out_ = &std::cout;
+        return true;
+    }
+    file_ = std::make_unique<std::ofstream>(path);
+    if (!*file_) {
+        std::cerr << program << ": cannot write " << path << "\n";
+        return false;
+    }
+    out_ = file_.get();
+    return true;
+}
+
 bool parse_size(const std::string& text, int& width, int& height) {
     auto x = text.find('x');
     if (x == std::string::npos) return false;

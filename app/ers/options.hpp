@@ -5,6 +5,7 @@
 //   auto& out = opts.add_string("out", "", "output directory", /*required=*/true);
 //   if (int rc = opts.parse(args); rc >= 0) return rc;   // printed help (0) or an error (2)
 
+#include <fstream>
 #include <map>
 #include <memory>
 #include <ostream>
@@ -51,6 +52,19 @@ class Options {
     std::string description_;
     std::vector<std::unique_ptr<Option>> options_;
     std::vector<std::unique_ptr<Option>> positionals_;
+};
+
+/// Where a command's JSON lines go: "-" is standard output, "" is nowhere (stream() is nullptr), anything
+/// else a file created for writing. open() prints "PROGRAM: cannot write PATH" and returns false when it
+/// cannot.
+class JsonlOutput {
+  public:
+    bool open(const std::string& path, const std::string& program);
+    std::ostream* stream() const { return out_; }
+
+  private:
+    std::unique_ptr<std::ofstream> file_;
+    std::ostream* out_ = nullptr;
 };
 
 /// Parses "WxH" (e.g. "320x240"). Returns false on anything else.
