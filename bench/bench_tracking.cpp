@@ -13,6 +13,11 @@
 
 namespace {
 
+// Both sides under the same allocator settings (tracking_evaluation.hpp: by default OpenCV's per-call work
+// images cost page faults whose number depends on the heap's history, the old 5x disagreement with
+// `ers bench tracking`).
+[[maybe_unused]] const bool g_heap = (ers::pipeline::keep_freed_memory(), true);
+
 const std::vector<cv::Mat>& frames() {
     static const std::vector<cv::Mat> cached = [] {
         auto stream = ers::pipeline::tracking_stream(1, ers::sim::MountKind::Walking, 2);
@@ -31,7 +36,9 @@ const std::vector<cv::Mat>& frames() {
 void BM_BareOpenCV(benchmark::State& state) {
     cv::setNumThreads(1);
     const auto& f = frames();
-    const int features = static_cast<int>(state.range(0));
+    ers::tracking::TrackerParams p;  // the tracker's own corner and LK parameters: the same work
+    p.features = static_cast<int>(state.range(0));
+    const cv::Size win(p.lk_window_px, p.lk_window_px);
     std::size_t i = 0;
     for (auto _ : state) {
         const cv::Mat& prev = f[i % f.size()];
@@ -39,8 +46,10 @@ void BM_BareOpenCV(benchmark::State& state) {
         std::vector<cv::Point2f> corners, moved;
         std::vector<uchar> status;
         std::vector<float> err;
-        cv::goodFeaturesToTrack(prev, corners, features, 0.01, 5.0);
-        if (!corners.empty()) cv::calcOpticalFlowPyrLK(prev, next, corners, moved, status, err);
+        cv::goodFeaturesToTrack(prev, corners, p.features, p.quality_level, p.min_distance_px, cv::noArray(),
+                                p.block_size);
+        if (!corners.empty())
+            cv::calcOpticalFlowPyrLK(prev, next, corners, moved, status, err, win, p.lk_levels);
         benchmark::DoNotOptimize(moved.data());
         ++i;
     }

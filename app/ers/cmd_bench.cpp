@@ -14,6 +14,7 @@
 #include "options.hpp"
 #include "pipeline/fusion_evaluation.hpp"
 #include "pipeline/pipeline.hpp"
+#include "pipeline/tracking_evaluation.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 
 namespace {
@@ -99,31 +100,33 @@ int run_bench(const std::vector<std::string>& args) {
         truths.push_back((*source)->truth());
     }
 
-    // 1. Bare OpenCV: detect corners on the previous frame, track them into this one.
-    std::vector<double> bare;
-    {
+    // 1. Bare OpenCV: detect corners on the previous frame, track them into this one, with the tracker's
+    // own corner and LK parameters (the same work as the tracker's flow, minus what the tracker adds).
+    // 2. The tracker alone. Each runs once untimed first (buffers, lazy initialisation), then timed.
+    ers::pipeline::keep_freed_memory();  // see tracking_evaluation.hpp: page faults otherwise dominate
+    ers::tracking::TrackerParams tp;
+    tp.features = features;
+    std::vector<double> bare, track;
+    for (int pass = 0; pass < 2; ++pass) {
+        bare.clear();
         cv::Mat prev;
         std::vector<cv::Point2f> p0, p1;
         std::vector<unsigned char> status;
         std::vector<float> err;
+        const cv::Size win(tp.lk_window_px, tp.lk_window_px);
         for (const auto& img : images) {
             const auto t0 = now();
             cv::Mat grey;
             cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
             if (!prev.empty()) {
-                cv::goodFeaturesToTrack(prev, p0, features, 0.01, 5.0);
-                if (!p0.empty())
-                    cv::calcOpticalFlowPyrLK(prev, grey, p0, p1, status, err, cv::Size(15, 15), 3);
+                cv::goodFeaturesToTrack(prev, p0, tp.features, tp.quality_level, tp.min_distance_px,
+                                        cv::noArray(), tp.block_size);
+                if (!p0.empty()) cv::calcOpticalFlowPyrLK(prev, grey, p0, p1, status, err, win, tp.lk_levels);
             }
             prev = grey;
             if (&img != &images.front()) bare.push_back(since(t0));
         }
-    }
-    // 2. The tracker alone.
-    std::vector<double> track;
-    {
-        ers::tracking::TrackerParams tp;
-        tp.features = features;
+        track.clear();
         auto tracker = ers::tracking::make_tracker(*m, tp);
         for (std::size_t i = 0; i < images.size(); ++i) {
             const auto t0 = now();

@@ -54,35 +54,48 @@ int run_bench_tracking(const std::vector<std::string>& args) {
         frames.push_back(grey);
     }
     cv::setNumThreads(1);
+    ers::pipeline::keep_freed_memory();
     ers::tracking::TrackerParams params;
     params.features = features;
-    double best_bare = 1e30, best_tracker = 1e30;
-    for (int r = 0; r < repeats; ++r) {
-        // Bare OpenCV: detect on frame i-1, track to frame i (what the paper's loop does per frame).
-        double t0 = ers::pipeline::process_cpu_ms();
-        std::size_t sink = 0;
+    // The same work on both sides: the tracker's corner count, quality, spacing, block size, LK window
+    // and pyramid levels. The baseline detects on frame i-1 and tracks into frame i (one forward pass, no
+    // check), which is what a bare OpenCV loop does; the tracker adds whatever it adds on top.
+    const cv::Size win(params.lk_window_px, params.lk_window_px);
+    std::size_t sink = 0;
+    auto bare_pass = [&] {
+        const double t0 = ers::pipeline::process_cpu_ms();
         for (std::size_t i = 1; i < frames.size(); ++i) {
             std::vector<cv::Point2f> corners, moved;
             std::vector<uchar> status;
             std::vector<float> err;
-            cv::goodFeaturesToTrack(frames[i - 1], corners, features, 0.01, 5.0);
+            cv::goodFeaturesToTrack(frames[i - 1], corners, params.features, params.quality_level,
+                                    params.min_distance_px, cv::noArray(), params.block_size);
             if (!corners.empty())
-                cv::calcOpticalFlowPyrLK(frames[i - 1], frames[i], corners, moved, status, err);
+                cv::calcOpticalFlowPyrLK(frames[i - 1], frames[i], corners, moved, status, err, win,
+                                         params.lk_levels);
             sink += moved.size();
         }
-        const double bare = (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
+        return (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
+    };
+    auto tracker_pass = [&] {
         auto tracker = ers::tracking::make_tracker(*method, params);
         tracker->process(frames[0]);
-        t0 = ers::pipeline::process_cpu_ms();
+        const double t0 = ers::pipeline::process_cpu_ms();
         for (std::size_t i = 1; i < frames.size(); ++i) sink += tracker->process(frames[i]).flow.size();
-        const double tracked =
-            (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
-        best_bare = std::min(best_bare, bare);
-        best_tracker = std::min(best_tracker, tracked);
-        if (sink == 0) std::cerr << "(no vectors)\n";
+        return (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
+    };
+    bare_pass();  // warm-up of both (first-touch of buffers, OpenCV's lazy initialisation)
+    tracker_pass();
+    double best_bare = 1e30, best_tracker = 1e30;
+    for (int r = 0; r < repeats; ++r) {  // alternating passes, so a neighbour's load hits both alike
+        best_bare = std::min(best_bare, bare_pass());
+        best_tracker = std::min(best_tracker, tracker_pass());
     }
-    std::printf("bench tracking: %dx%d, %d features, %d frames, best of %d, one core (CPU time)\n", w, h,
-                features, frames_n, repeats);
+    if (sink == 0) std::cerr << "(no vectors)\n";
+    std::printf(
+        "bench tracking: %dx%d, %d features, %d frames, best of %d alternating passes after a warm-up,\n"
+        "one core (process CPU time), LK window %d, %d levels\n",
+        w, h, features, frames_n, repeats, params.lk_window_px, params.lk_levels);
     std::printf("  bare goodFeaturesToTrack + calcOpticalFlowPyrLK: %.3f ms/frame\n", best_bare);
     std::printf("  tracker (%s):%*s %.3f ms/frame\n", ers::tracking::to_string(*method),
                 static_cast<int>(29 - std::string(ers::tracking::to_string(*method)).size()), "",

@@ -120,6 +120,7 @@ int run_eval_tracking(const std::vector<std::string>& args) {
         std::cerr << "ers eval tracking: --" << v.error().where << ": " << v.error().message << "\n";
         return 2;
     }
+    ers::pipeline::keep_freed_memory();  // timing without the allocator's page faults (both methods alike)
     auto rows = ers::pipeline::evaluate_tracking(p, verbose ? &std::cerr : nullptr);
     if (!rows) {
         std::cerr << "ers eval tracking: --" << rows.error().what() << "\n";

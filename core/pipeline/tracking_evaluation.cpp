@@ -1,5 +1,6 @@
 #include "pipeline/tracking_evaluation.hpp"
 
+#include <malloc.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -48,6 +49,14 @@ double process_cpu_ms() {
     timespec ts{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+    mallopt(M_MMAP_THRESHOLD,
+            32 << 20);  // (glibc maximum) buffers below 32 MB come from the heap and stay mapped
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+#endif
 }
 
 Result<TrackingStream> tracking_stream(int index, sim::MountKind camera, std::uint64_t seed) {

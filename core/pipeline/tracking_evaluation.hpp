@@ -94,6 +94,14 @@ double thread_cpu_ms();
 /// CPU time of the whole process in milliseconds (counts work OpenCV hands to its own threads).
 double process_cpu_ms();
 
+/// Makes glibc's malloc keep freed memory in the process (no mmap per large buffer, no trimming of the
+/// heap), for timing. Measured: on this machine's VM a page fault is expensive, and OpenCV allocates its
+/// work images on every call (goodFeaturesToTrack's eigenvalue image, LK's derivative buffers), so by
+/// default the same gftt + LK costs 1.3 ms or 7 ms per frame depending on the heap's history (which
+/// buffers happened to be mmap'ed); that was the 5x disagreement between `ers bench tracking` and
+/// bench_tracking. Every timing command calls this first, so both sides of a ratio run under it.
+void keep_freed_memory();
+
 /// Renders every stream once and runs every configuration on the same frames. `progress` (may be null)
 /// receives one line per stream.
 Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams& params,
