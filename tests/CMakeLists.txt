@@ -7,17 +7,20 @@ include(GoogleTest)
 # rather than beside a CPU-heavy test on a 2-core machine.
 function(ers_add_gtest)
   cmake_parse_arguments(T "RUN_SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
-  set(_serial FALSE)
-  if(T_RUN_SERIAL)
-    set(_serial TRUE)
-  endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE ERS_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                ERS_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(${T_NAME} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
-                                  RUN_SERIAL ${_serial})
+  # The property list reaches CTest flattened into one list, so an empty value (no LABELS) would shift
+  # every later key onto the wrong value: RUN_SERIAL and ENVIRONMENT were silently lost that way.
+  set(_props ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  if(T_LABELS)
+    list(APPEND _props LABELS "${T_LABELS}")
+  endif()
+  if(T_RUN_SERIAL)
+    list(APPEND _props RUN_SERIAL TRUE)
+  endif()
+  gtest_discover_tests(${T_NAME} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
 endfunction()
 
 file(GLOB _areas LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
