@@ -132,7 +132,7 @@ class ConsoleTest : public QObject {
         QTRY_COMPARE_WITH_TIMEOUT(link.status().state, QString("up"), kTimeoutMs);
         QTRY_VERIFY_WITH_TIMEOUT(c.window.linkPanel()->telemetryText() != "-", kTimeoutMs);
         QTRY_COMPARE_WITH_TIMEOUT(c.window.linkPanel()->stateText(), QString("up"), kTimeoutMs);
-        QVERIFY(link.status().received > 5);
+        QTRY_VERIFY_WITH_TIMEOUT(link.status().received > 5, kTimeoutMs);  // telemetry keeps flowing
         QCOMPARE(link.status().crc_errors, 0u);
         QVERIFY(c.window.statusLinkLabel()->text().contains("up"));
     }

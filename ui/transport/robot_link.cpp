@@ -120,6 +120,7 @@ quint16 RobotLink::sendCommand(const link::Command& command) {
 }
 
 quint16 RobotLink::setMode(link::OperatingMode mode) {
+    supervisor_->set_local_status(mode, link::RobotState::Idle);  // our heartbeats carry the mode too
     auto id = supervisor_->send_mode(mode);
     flush();
     return id;

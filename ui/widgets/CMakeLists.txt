@@ -9,7 +9,7 @@ endif()
 file(GLOB ERS_UI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
 add_library(ers_ui STATIC ${ERS_UI_SOURCES})
 target_include_directories(ers_ui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(ers_ui PUBLIC ers_core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Network Qt6::SerialPort
+target_link_libraries(ers_ui PUBLIC ers_core ers_transport Qt6::Core Qt6::Gui Qt6::Widgets Qt6::Network Qt6::SerialPort
                                     Qt6::Charts)
 # The in-process simulated robot (app/robot_sim, defined after ui/ under the same condition as below).
 # Linked by name (not a generator expression) so the build tracks it as a real dependency.

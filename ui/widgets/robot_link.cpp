@@ -1,11 +1,6 @@
 #include "robot_link.h"
 
-#include <QDir>
 #include <QFileInfo>
-#include <QRegularExpression>
-#include <QSerialPort>
-#include <QSerialPortInfo>
-#include <QTcpSocket>
 #include <cmath>
 
 #if ERS_HAVE_ROBOT_SERVICE
@@ -15,9 +10,7 @@
 namespace ers::ui {
 
 namespace {
-constexpr int kTickMs = 20;            // supervisor tick (>= 20 Hz required; 50 Hz here)
-constexpr int kStatusEveryTicks = 10;  // status to the panel at 5 Hz
-constexpr int kRetryMs = 1000;         // auto-reconnect period
+constexpr std::chrono::milliseconds kStatusInterval{200};  // status to the panel at 5 Hz
 constexpr double kVerdictDistanceStep_m = 0.05;
 constexpr std::chrono::milliseconds kVerdictMinPeriod{200};
 
@@ -75,18 +68,42 @@ link::Command to_link_command(const fusion::Command& c) {
     return m;
 }
 
-RobotLink::RobotLink(QObject* parent) : QObject(parent) {
+RobotLink::RobotLink(QObject* parent) : QObject(parent), link_(this) {
     qRegisterMetaType<ers::Telemetry>();
     qRegisterMetaType<ers::ui::LinkStatus>();
-    tick_ = new QTimer(this);
-    tick_->setInterval(kTickMs);
-    connect(tick_, &QTimer::timeout, this, &RobotLink::onTick);
-    retry_ = new QTimer(this);
-    retry_->setInterval(kRetryMs);
-    connect(retry_, &QTimer::timeout, this, [this] {
-        if (!wanted_ || device_ || !auto_reconnect_) return;
-        openDevice();
+    connect(&link_, &transport::RobotLink::telemetryReceived, this,
+            [this](const ers::Telemetry& t, const link::Telemetry&) { emit telemetryReceived(t); });
+    connect(&link_, &transport::RobotLink::heartbeatReceived, this,
+            [this](const link::Heartbeat& hb) { robot_state_ = robot_state_text(hb.state); });
+    connect(&link_, &transport::RobotLink::linkStateChanged, this, [this](link::LinkState s) {
+        emit message(tr("Link %1").arg(QString::fromLatin1(link::to_string(s))), s == link::LinkState::Lost);
+        emit statusChanged(status());
     });
+    connect(&link_, &transport::RobotLink::commandOutcome, this, [this](const link::CommandOutcome& o) {
+        if (o.kind == link::CommandOutcome::Kind::Acked) return;
+        emit message(tr("%1 #%2 %3 (%4)")
+                         .arg(QString::fromLatin1(link::message_name(o.message)))
+                         .arg(o.command_id)
+                         .arg(o.kind == link::CommandOutcome::Kind::Nacked ? tr("refused") : tr("timed out"))
+                         .arg(QString::fromLatin1(link::to_string(o.result))),
+                     true);
+    });
+    connect(&link_, &transport::RobotLink::transportOpened, this, [this](const QString& endpoint) {
+        endpoint_ = endpoint;
+        emit message(tr("Link opened: %1").arg(endpoint), false);
+        emit statusChanged(status());
+    });
+    connect(&link_, &transport::RobotLink::transportClosed, this, [this](const QString& why) {
+        if (!wanted_) return;
+        emit message(tr("Link to %1 closed: %2%3")
+                         .arg(endpoint_, why, auto_reconnect_ ? tr(" (retrying every second)") : QString()),
+                     true);
+        emit statusChanged(status());
+    });
+    connect(&link_, &transport::RobotLink::errorOccurred, this,
+            [this](const QString& error) { emit message(error, true); });
+    status_timer_.setInterval(kStatusInterval);
+    connect(&status_timer_, &QTimer::timeout, this, [this] { emit statusChanged(status()); });
 }
 
 RobotLink::~RobotLink() {
@@ -94,204 +111,86 @@ RobotLink::~RobotLink() {
 }
 
 QStringList RobotLink::availablePorts() {
-    QStringList ports;
-    for (const auto& info : QSerialPortInfo::availablePorts()) ports << info.systemLocation();
-    for (const auto& f : QDir("/dev").entryInfoList({"rfcomm*", "ttyUSB*", "ttyACM*"}, QDir::System))
-        if (!ports.contains(f.absoluteFilePath())) ports << f.absoluteFilePath();
-    ports.sort();
-    return ports;
+    return transport::RobotLink::availablePorts();
 }
 
 bool RobotLink::open(const LinkSettings& settings) {
     close();
     settings_ = settings;
     wanted_ = true;
-    if (settings.kind == LinkSettings::Kind::SimulatedRobot) {
+    bool ok = false;
+    if (settings.kind == LinkSettings::Kind::Tcp) {
+        endpoint_ = QStringLiteral("%1:%2").arg(settings.host).arg(settings.tcp_port);
+        ok = link_.connectTcp(
+            {.host = settings.host, .port = settings.tcp_port, .auto_reconnect = auto_reconnect_});
+    } else {
+        QString device = settings.port;
+        if (settings.kind == LinkSettings::Kind::SimulatedRobot) {
 #if ERS_HAVE_ROBOT_SERVICE
-        robot_sim::RobotServiceParams rp;
-        rp.scenario = settings.scenario.toStdString();
-        rp.seed = settings.seed;
-        auto svc = robot_sim::RobotService::create(rp, robot_sim::ChannelSpec{});
-        if (!svc) {
-            wanted_ = false;
-            emit message(
-                tr("Cannot start the simulated robot: %1").arg(QString::fromStdString(svc.error().what())),
-                true);
-            return false;
-        }
-        robot_ = std::move(*svc);
-        robot_->start();
-        emit message(tr("Simulated robot (%1) on pseudo-terminal %2")
-                         .arg(settings.scenario, QString::fromStdString(robot_->endpoint())),
-                     false);
+            robot_sim::RobotServiceParams rp;
+            rp.scenario = settings.scenario.toStdString();
+            rp.seed = settings.seed;
+            auto svc = robot_sim::RobotService::create(rp, robot_sim::ChannelSpec{});
+            if (!svc) {
+                wanted_ = false;
+                emit message(tr("Cannot start the simulated robot: %1")
+                                 .arg(QString::fromStdString(svc.error().what())),
+                             true);
+                return false;
+            }
+            robot_ = std::move(*svc);
+            robot_->start();
+            device = QString::fromStdString(robot_->endpoint());
+            emit message(tr("Simulated robot (%1) on pseudo-terminal %2").arg(settings.scenario, device),
+                         false);
 #else
-        wanted_ = false;
-        emit message(tr("This build has no simulated robot (app/robot_sim)"), true);
-        return false;
+            wanted_ = false;
+            emit message(tr("This build has no simulated robot (app/robot_sim)"), true);
+            return false;
 #endif
+        } else if (!QFileInfo::exists(device) && !device.startsWith('/') &&
+                   QFileInfo::exists("/dev/" + device)) {
+            device = "/dev/" + device;  // "ttyUSB0" as the operator typed it
+        }
+        endpoint_ = device;
+        ok = link_.connectSerial({.device = device,
+                                  .baud = settings.baud,
+                                  .auto_reconnect = auto_reconnect_,
+                                  .follow_renamed_device = auto_reconnect_});
     }
-    const bool ok = openDevice();
-    retry_->start();
+    status_timer_.start();
+    emit statusChanged(status());
     return ok;
 }
 
-bool RobotLink::openDevice() {
-    supervisor_ = std::make_unique<link::LinkSupervisor>(link::SupervisorParams{.role = link::Role::Host});
-    supervisor_->set_local_status(manual_ ? link::OperatingMode::Manual : link::OperatingMode::Autonomous,
-                                  link::RobotState::Idle);
-    link::LinkSupervisor::Handlers h;
-    h.on_message = [this](const link::DecodedFrame& f) {
-        if (const auto* t = std::get_if<link::Telemetry>(&f.message))
-            emit telemetryReceived(link::from_message(*t));
-    };
-    h.on_heartbeat = [this](const link::Heartbeat& hb) { robot_state_ = robot_state_text(hb.state); };
-    h.on_state = [this](link::LinkState s) {
-        emit message(tr("Link %1").arg(QString::fromLatin1(link::to_string(s))), s == link::LinkState::Lost);
-    };
-    h.on_outcome = [this](const link::CommandOutcome& o) {
-        if (o.kind != link::CommandOutcome::Kind::Acked)
-            emit message(
-                tr("%1 #%2 %3 (%4)")
-                    .arg(QString::fromLatin1(link::message_name(o.message)))
-                    .arg(o.command_id)
-                    .arg(o.kind == link::CommandOutcome::Kind::Nacked ? tr("refused") : tr("timed out"))
-                    .arg(QString::fromLatin1(link::to_string(o.result))),
-                true);
-    };
-    supervisor_->set_handlers(std::move(h));
-
-    QIODevice* dev = nullptr;
-    if (settings_.kind == LinkSettings::Kind::Tcp) {
-        auto* sock = new QTcpSocket(this);
-        connect(sock, &QTcpSocket::errorOccurred, this, [this, sock] { onDeviceError(sock->errorString()); });
-        connect(sock, &QTcpSocket::disconnected, this,
-                [this] { onDeviceError(tr("the robot closed the connection")); });
-        sock->connectToHost(settings_.host, static_cast<quint16>(settings_.tcp_port));
-        endpoint_ = QStringLiteral("%1:%2").arg(settings_.host).arg(settings_.tcp_port);
-        dev = sock;
-    } else {
-        QString name = settings_.port;
-#if ERS_HAVE_ROBOT_SERVICE
-        if (settings_.kind == LinkSettings::Kind::SimulatedRobot && robot_)
-            name = QString::fromStdString(robot_->endpoint());
-#endif
-        if (settings_.kind == LinkSettings::Kind::Serial && !QFileInfo::exists(name) &&
-            !name.startsWith("/dev/")) {
-            if (QFileInfo::exists("/dev/" + name)) name = "/dev/" + name;
-        }
-        if (settings_.kind == LinkSettings::Kind::Serial && !QFileInfo::exists(name) && auto_reconnect_) {
-            // A Bluetooth / USB adapter that came back under a new name of the same family.
-            const QString family = QFileInfo(name).fileName().remove(QRegularExpression("[0-9]+$"));
-            for (const auto& p : availablePorts())
-                if (!family.isEmpty() && QFileInfo(p).fileName().startsWith(family)) {
-                    emit message(tr("%1 is gone; trying %2").arg(name, p), false);
-                    name = p;
-                    break;
-                }
-        }
-        auto* port = new QSerialPort(this);
-        port->setPortName(name);
-        port->setBaudRate(settings_.baud);
-        port->setDataBits(QSerialPort::Data8);
-        port->setParity(QSerialPort::NoParity);
-        port->setStopBits(QSerialPort::OneStop);
-        port->setFlowControl(QSerialPort::NoFlowControl);
-        if (!port->open(QIODevice::ReadWrite)) {
-            const QString err = port->errorString();
-            delete port;
-            emit message(tr("Cannot open %1: %2").arg(name, err), true);
-            endpoint_ = name;
-            emit statusChanged(status());
-            return false;
-        }
-        connect(port, &QSerialPort::errorOccurred, this, [this, port](QSerialPort::SerialPortError e) {
-            if (e == QSerialPort::ResourceError || e == QSerialPort::PermissionError)
-                onDeviceError(port->errorString());
-        });
-        endpoint_ = name;
-        dev = port;
-    }
-    device_ = dev;
-    connect(dev, &QIODevice::readyRead, this, &RobotLink::onReadyRead);
-    tick_->start();
-    emit message(tr("Link opened: %1").arg(endpoint_), false);
-    emit statusChanged(status());
-    return true;
-}
-
-void RobotLink::closeDevice(const QString& why) {
-    tick_->stop();
-    if (device_) {
-        QIODevice* d = device_;
-        device_ = nullptr;
-        d->disconnect(this);
-        d->close();
-        d->deleteLater();
-        if (!why.isEmpty()) emit message(why, true);
-    }
-    emit statusChanged(status());
-}
-
 void RobotLink::close() {
+    const bool was_wanted = wanted_;
     wanted_ = false;
-    retry_->stop();
-    closeDevice({});
+    link_.disconnectLink();
+    status_timer_.stop();
 #if ERS_HAVE_ROBOT_SERVICE
     if (robot_) robot_->stop();
 #endif
     robot_.reset();
-    supervisor_.reset();
     have_last_action_ = false;
     robot_state_.clear();
-    emit statusChanged(status());
+    if (was_wanted) emit statusChanged(status());
 }
 
 bool RobotLink::isOpen() const {
-    return device_ != nullptr;
-}
-
-void RobotLink::onDeviceError(const QString& error) {
-    if (!device_) return;
-    closeDevice(tr("Link to %1 failed: %2%3")
-                    .arg(endpoint_, error, auto_reconnect_ ? tr(" (retrying every second)") : QString()));
-}
-
-void RobotLink::onReadyRead() {
-    if (!device_ || !supervisor_) return;
-    const QByteArray bytes = device_->readAll();
-    supervisor_->receive(std::span<const std::uint8_t>(
-        reinterpret_cast<const std::uint8_t*>(bytes.constData()), static_cast<std::size_t>(bytes.size())));
-    flushOutgoing();
-}
-
-void RobotLink::flushOutgoing() {
-    if (!device_ || !supervisor_ || !supervisor_->has_outgoing()) return;
-    auto* sock = qobject_cast<QTcpSocket*>(device_.data());
-    if (sock && sock->state() != QAbstractSocket::ConnectedState) return;  // keep it until connected
-    const auto out = supervisor_->take_outgoing();
-    device_->write(reinterpret_cast<const char*>(out.data()), static_cast<qint64>(out.size()));
-}
-
-void RobotLink::onTick() {
-    if (!supervisor_) return;
-    supervisor_->tick();
-    flushOutgoing();
-    if (++status_divider_ >= kStatusEveryTicks) {
-        status_divider_ = 0;
-        emit statusChanged(status());
-    }
+    return link_.transportOpen();
 }
 
 LinkStatus RobotLink::status() const {
     LinkStatus s;
-    s.open = device_ != nullptr;
-    s.endpoint = endpoint_;
-    if (!s.open) {
+    s.open = link_.transportOpen();
+    s.endpoint = link_.endpoint().isEmpty() ? endpoint_ : link_.endpoint();
+    const auto c = link_.counters();
+    if (s.open)
+        s.state = QString::fromLatin1(link::to_string(c.state)).toLower();
+    else
         s.state = wanted_ ? QStringLiteral("lost") : QStringLiteral("closed");
-    }
-    if (supervisor_) {
-        const auto c = supervisor_->counters();
-        if (s.open) s.state = QString::fromLatin1(link::to_string(c.state)).toLower();
+    if (wanted_) {
         s.received = c.rx.frames;
         s.lost = c.rx.lost_frames;
         s.crc_errors = c.rx.crc_errors;
@@ -306,20 +205,23 @@ LinkStatus RobotLink::status() const {
 }
 
 void RobotLink::submit(const link::Message& m) {
-    if (!supervisor_) return;
     emit sent(QString::fromStdString(link::describe(m)));
-    flushOutgoing();
+}
+
+quint16 RobotLink::send(const link::Command& command) {
+    link::Command m = command;
+    m.command_id = link_.sendCommand(command);
+    submit(m);
+    return m.command_id;
 }
 
 void RobotLink::sendCommand(const fusion::Command& command) {
-    if (!supervisor_) return;
-    link::Command m = to_link_command(command);
-    m.command_id = supervisor_->send_command(m);
-    submit(m);
+    if (!wanted_) return;
+    send(to_link_command(command));
 }
 
 void RobotLink::sendManual(ManualAction action) {
-    if (!supervisor_) return;
+    if (!wanted_) return;
     link::Command m;
     switch (action) {
         case ManualAction::Walk:
@@ -361,32 +263,30 @@ void RobotLink::sendManual(ManualAction action) {
     if (action == ManualAction::ClimbSlope)
         m.slope_deg =
             std::isfinite(last_verdict_.geometry.slope_deg) ? last_verdict_.geometry.slope_deg : 10.0f;
-    m.command_id = supervisor_->send_command(m);
-    submit(m);
+    send(m);
 }
 
 void RobotLink::sendMode(bool manual) {
     manual_ = manual;
     have_last_action_ = false;  // back in autonomous mode the current command is sent again
-    if (!supervisor_) return;
+    if (!wanted_) return;
     const auto mode = manual ? link::OperatingMode::Manual : link::OperatingMode::Autonomous;
-    supervisor_->set_local_status(mode, link::RobotState::Idle);
-    const auto id = supervisor_->send_mode(mode);
+    const auto id = link_.setMode(mode);
     submit(link::Mode{.command_id = id, .mode = mode});
 }
 
 void RobotLink::sendEmergencyStop(bool release) {
     have_last_action_ = false;
-    if (!supervisor_) {
+    if (!wanted_) {
         emit message(tr("Emergency stop: no robot link open (the pipeline is stopped)"), true);
         return;
     }
-    const auto id = supervisor_->send_emergency_stop(release);
+    const auto id = release ? link_.releaseEmergencyStop() : link_.emergencyStop();
     submit(link::EmergencyStop{.command_id = id, .release = release});
 }
 
 void RobotLink::forward(const pipeline::FrameResult& r) {
-    if (!supervisor_ || !device_) return;
+    if (!wanted_ || !link_.transportOpen()) return;
     if (!manual_ && (!have_last_action_ || r.command.action != last_action_)) {
         last_action_ = r.command.action;
         have_last_action_ = true;
@@ -410,8 +310,7 @@ void RobotLink::forward(const pipeline::FrameResult& r) {
         m.stair_depth_m = zero_if_nan(v.geometry.tread_m);
         m.stair_count = static_cast<std::uint8_t>(std::clamp(v.geometry.steps, 0, 255));
         m.slope_deg = zero_if_nan(v.geometry.slope_deg);
-        supervisor_->send(m);
-        flushOutgoing();
+        link_.sendVerdict(m);
         last_verdict_ = v;
         last_verdict_sent_ = now;
     }

@@ -1,27 +1,26 @@
 #pragma once
-// The console's end of the robot link (paper 2.1's Bluetooth RS-232C; issue 6's protocol): owns the port
-// (QSerialPort for a serial device or a pseudo-terminal, QTcpSocket for a TCP robot) and the Qt-free
-// ers::link::LinkSupervisor that frames, checks, heartbeats and retries. The default robot is the simulated
-// one: an in-process ers::robot_sim::RobotService on its own thread behind a REAL pseudo-terminal, which this
-// class opens through QSerialPort like any serial device, so the serial code path runs. A port that vanishes
-// is reported and, with auto-connect, retried every second (also under a new name of the same family).
+// The console's end of the robot link (paper 2.1's Bluetooth RS-232C; issue 6's protocol). The port, the
+// framing, heartbeats, loss detection, reconnection and acked commands are ers::transport::RobotLink's (the
+// same class ers-robot-sim's tests drive); this adapter adds what only the console needs: the default
+// simulated robot (an in-process ers::robot_sim::RobotService on its own thread behind a REAL
+// pseudo-terminal, opened through QSerialPort like any serial device, so the serial code path runs), the
+// pipeline's command and verdict forwarding, manual actions, and the panel's LinkStatus.
 //   RobotLink link;  link.open(LinkSettings{});   // the simulated robot over a pty
 //   link.sendEmergencyStop(false);
 //
 // Thread-safety: a QObject of the GUI thread; the port is asynchronous, nothing here blocks.
 
 #include <QObject>
-#include <QPointer>
 #include <QStringList>
 #include <QTimer>
+#include <chrono>
 #include <memory>
 
 #include "console_types.h"
 #include "fusion/decision.hpp"
 #include "link/link_supervisor.hpp"
 #include "override_panel.h"
-
-class QIODevice;
+#include "transport/robot_link.hpp"
 
 namespace ers::robot_sim {
 class RobotService;
@@ -35,7 +34,7 @@ class RobotLink : public QObject {
     explicit RobotLink(QObject* parent = nullptr);
     ~RobotLink() override;
 
-    /// Serial ports present (QSerialPortInfo, plus /dev/rfcomm* and /dev/pts/* links it does not list).
+    /// Serial ports present (QSerialPortInfo, plus /dev/rfcomm*, /dev/ttyUSB*, /dev/ttyACM* it misses).
     static QStringList availablePorts();
 
     /// Closes any open link and opens `settings`. Errors (no such device, refused) go out through message()
@@ -45,6 +44,7 @@ class RobotLink : public QObject {
     bool isOpen() const;
     LinkStatus status() const;
     LinkSettings settings() const { return settings_; }
+    /// Applies to the next open(): whether a closed or vanished port is retried (and followed when renamed).
     void setAutoReconnect(bool on) { auto_reconnect_ = on; }
     bool autoReconnect() const { return auto_reconnect_; }
 
@@ -59,7 +59,8 @@ class RobotLink : public QObject {
 
     /// The in-process simulated robot (nullptr for other links): tests read what it received.
     robot_sim::RobotService* simulatedRobot() const { return robot_.get(); }
-    const link::LinkSupervisor* supervisor() const { return supervisor_.get(); }
+    /// The underlying link (counters, raw byte log).
+    transport::RobotLink& link() { return link_; }
 
   signals:
     void telemetryReceived(const ers::Telemetry& telemetry);
@@ -69,24 +70,16 @@ class RobotLink : public QObject {
     void message(const QString& text, bool error);
 
   private:
-    bool openDevice();
-    void closeDevice(const QString& why);
-    void onReadyRead();
-    void onTick();
-    void onDeviceError(const QString& error);
-    void flushOutgoing();
     void submit(const link::Message& m);
+    quint16 send(const link::Command& m);
 
     LinkSettings settings_;
     bool wanted_ = false;  // the operator asked for this link (auto-reconnect keeps trying)
     bool auto_reconnect_ = true;
     std::unique_ptr<robot_sim::RobotService> robot_;
-    QPointer<QIODevice> device_;
+    transport::RobotLink link_;
     QString endpoint_;
-    std::unique_ptr<link::LinkSupervisor> supervisor_;
-    QTimer* tick_ = nullptr;
-    QTimer* retry_ = nullptr;
-    int status_divider_ = 0;
+    QTimer status_timer_;
     QString robot_state_;
     fusion::Action last_action_ = fusion::Action::Walk;
     bool have_last_action_ = false;
