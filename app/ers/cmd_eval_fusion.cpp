@@ -23,6 +23,7 @@ int run_eval_fusion(const std::vector<std::string>& args) {
     auto& use_recognizer = opts.add_flag("recognizer", "use the real recogniser instead of the truth's ROI");
     auto& models = opts.add_string("models", "", "with --recognizer: model bundle directory");
     auto& csv = opts.add_string("csv", "", "also write the table as CSV to FILE");
+    auto& dump = opts.add_string("dump", "", "also write one JSON line per scored frame to FILE");
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     auto& quick = opts.add_flag("quick", "1 seed x 200 frames per scenario");
     if (int rc = opts.parse(args); rc >= 0) return rc;
@@ -46,6 +47,7 @@ int run_eval_fusion(const std::vector<std::string>& args) {
     p.frames = quick ? 200 : frames;
     p.use_recognizer = use_recognizer;
     p.models_dir = models;
+    p.dump_jsonl = dump;
     p.scenarios.clear();
     std::stringstream ss(scenarios);
     for (std::string s; std::getline(ss, s, ',');)

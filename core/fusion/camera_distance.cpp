@@ -1,5 +1,6 @@
 #include "fusion/camera_distance.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ers::fusion {
@@ -14,6 +15,17 @@ CameraPose camera_pose(const CameraMount& mount, const Telemetry* attitude) {
         pose.pitch = attitude->pitch;  // the head's own estimate already includes the mount's pitch
         pose.roll = attitude->roll;
     }
+    return pose;
+}
+
+CameraPose camera_pose(const CameraMount& mount, const Telemetry* attitude, double t,
+                       double max_extrapolation_s) {
+    CameraPose pose = camera_pose(mount, attitude);
+    if (!attitude || !std::isfinite(attitude->pitch) || !std::isfinite(attitude->roll) || !std::isfinite(t))
+        return pose;
+    const double dt = std::clamp(t - attitude->t, 0.0, max_extrapolation_s);
+    if (std::isfinite(attitude->gyro_rad_s[0])) pose.roll += attitude->gyro_rad_s[0] * dt;
+    if (std::isfinite(attitude->gyro_rad_s[1])) pose.pitch += attitude->gyro_rad_s[1] * dt;
     return pose;
 }
 

@@ -26,6 +26,12 @@ struct GroundPlaneParams {
 /// signs: pitch + looks down, roll + right side down).
 CameraPose camera_pose(const CameraMount& mount, const Telemetry* attitude = nullptr);
 
+/// The same at time t (seconds): the sample's attitude carried forward by its gyro rates over t - attitude->t
+/// (at most max_extrapolation_s). Telemetry comes at 20 Hz and frames at 30 Hz, so the newest sample is up to
+/// 50 ms old, and the walking head pitches by up to ~1 degree in that time (gait sway, heel strikes).
+CameraPose camera_pose(const CameraMount& mount, const Telemetry* attitude, double t,
+                       double max_extrapolation_s = 0.1);
+
 /// The floor point seen at pixel (u, v): its horizontal distance along the heading (metres) with a standard
 /// deviation from the row, attitude and height uncertainties. NaN distance when the ray does not meet the
 /// floor in front of the camera (at or above the horizon) or meets it beyond max_distance_m.

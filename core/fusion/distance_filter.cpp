@@ -65,6 +65,17 @@ FusedDistance DistanceFilter::predict(double t) {
     return estimate_;
 }
 
+void DistanceFilter::observe_rate(double t, double rate_m_s, double sd_m_s) {
+    if (!initialised_ || !std::isfinite(rate_m_s) || !(sd_m_s > 0)) return;
+    predict_to(t);
+    const double s = P_(1, 1) + sd_m_s * sd_m_s;
+    const Eigen::Vector2d k = P_.col(1) / s;
+    x_ += k * (rate_m_s - x_(1));
+    P_ = (Eigen::Matrix2d::Identity() - k * Eigen::RowVector2d(0.0, 1.0)) * P_;
+    P_ = 0.5 * (P_ + P_.transpose()).eval();
+    estimate_ = snapshot();
+}
+
 FusedDistance DistanceFilter::update(double t, const std::vector<DistanceMeasurement>& measurements) {
     struct Reading {
         DistanceSource source;

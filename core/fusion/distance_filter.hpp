@@ -59,6 +59,10 @@ class DistanceFilter {
     /// Predicts to time t without a measurement (the estimate's sd grows).
     FusedDistance predict(double t);
 
+    /// Predicts to time t and applies a direct reading of the closing speed (m/s, with its sd): the robot's
+    /// own knowledge that it stands still (rate 0) when its gait has stopped. No-op before initialisation.
+    void observe_rate(double t, double rate_m_s, double sd_m_s);
+
     /// Forgets the obstacle (a new one will start afresh).
     void reset();
     bool initialised() const { return initialised_; }

@@ -24,20 +24,39 @@ std::vector<double> vertical_gradient_profile(const cv::Mat& grey, int x0, int x
     return profile;
 }
 
-double find_base_row(const cv::Mat& grey_in, const cv::Rect& roi_in, const BaseRowParams& params) {
-    if (grey_in.empty() || roi_in.area() <= 0) return NAN;
-    cv::Mat grey = grey_in;
-    if (grey.channels() == 3) cv::cvtColor(grey_in, grey, cv::COLOR_BGR2GRAY);
-    const cv::Rect roi = roi_in & cv::Rect(0, 0, grey.cols, grey.rows);
+std::vector<double> edge_profile(const cv::Mat& frame, int x0, int x1) {
+    if (frame.channels() != 3) return vertical_gradient_profile(frame, x0, x1);
+    cv::Mat channels[3];
+    cv::split(frame, channels);
+    std::vector<double> best = vertical_gradient_profile(channels[0], x0, x1);
+    for (int c = 1; c < 3; ++c) {
+        const std::vector<double> p = vertical_gradient_profile(channels[c], x0, x1);
+        for (std::size_t y = 0; y < best.size(); ++y)
+            if (std::abs(p[y]) > std::abs(best[y])) best[y] = p[y];
+    }
+    return best;
+}
+
+double find_base_row(const cv::Mat& frame, const cv::Rect& roi_in, const BaseRowParams& params) {
+    if (frame.empty() || roi_in.area() <= 0) return NAN;
+    const cv::Rect roi = roi_in & cv::Rect(0, 0, frame.cols, frame.rows);
     if (roi.area() <= 0) return NAN;
     const int margin = static_cast<int>(roi.width * (1.0 - params.column_fraction) / 2.0);
-    cv::Mat smooth;
-    cv::GaussianBlur(grey, smooth, cv::Size(3, 3), 0.8);
-    const auto profile = vertical_gradient_profile(smooth, roi.x + margin, roi.x + roi.width - margin);
     const int bottom = roi.y + roi.height;
     const int reach = std::max(6, static_cast<int>(roi.height * params.search_fraction));
     const int below = std::max(2, static_cast<int>(roi.height * params.below_fraction));
-    const int y0 = std::max(1, bottom - reach), y1 = std::min(grey.rows - 2, bottom + below);
+    const int y0 = std::max(1, bottom - reach), y1 = std::min(frame.rows - 2, bottom + below);
+    if (y1 < y0) return NAN;
+    // Only the searched rows (and the blur's and the gradient's reach) of the central columns are needed.
+    const cv::Rect area = cv::Rect(roi.x + margin, y0 - 4, std::max(1, roi.width - 2 * margin), y1 - y0 + 9) &
+                          cv::Rect(0, 0, frame.cols, frame.rows);
+    cv::Mat smooth;
+    cv::GaussianBlur(frame(area), smooth, cv::Size(3, 3), 0.8);
+    if (!params.use_colour && smooth.channels() == 3) cv::cvtColor(smooth, smooth, cv::COLOR_BGR2GRAY);
+    const std::vector<double> local = edge_profile(smooth, 0, smooth.cols);
+    std::vector<double> profile(static_cast<std::size_t>(frame.rows), 0.0);
+    for (int y = 1; y + 1 < smooth.rows; ++y)
+        profile[static_cast<std::size_t>(area.y + y)] = local[static_cast<std::size_t>(y)];
     // The base is the LOWEST strong edge: below it lies only floor, above it the obstacle's own edges
     // (stair noses, texture) that may well be stronger.
     double strongest = 0;
@@ -68,8 +87,7 @@ std::vector<cv::Point2d> find_base_line(const cv::Mat& grey_in, const cv::Rect& 
                                         const BaseRowParams& params) {
     std::vector<cv::Point2d> points;
     if (grey_in.empty() || roi_in.area() <= 0 || bands < 1) return points;
-    cv::Mat grey = grey_in;
-    if (grey.channels() == 3) cv::cvtColor(grey_in, grey, cv::COLOR_BGR2GRAY);
+    const cv::Mat& grey = grey_in;
     const cv::Rect roi = roi_in & cv::Rect(0, 0, grey.cols, grey.rows);
     if (roi.width < bands * 4) return points;
     BaseRowParams band_params = params;

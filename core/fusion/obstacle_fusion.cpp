@@ -37,7 +37,9 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     const bool present = in.detected && in.cls != ObstacleClass::None && in.roi.area() > 0;
     v.cls = present ? in.cls : ObstacleClass::None;
     v.climbable = v.cls == ObstacleClass::Stairs || v.cls == ObstacleClass::Slope;
-    const CameraPose pose = camera_pose(in.mount, in.latest_telemetry);
+    const CameraPose pose =
+        camera_pose(in.mount, in.latest_telemetry, in.t, params_.attitude_extrapolation_s);
+    out.pose = pose;
     const cv::Rect roi = in.roi & cv::Rect(0, 0, in.frame.cols, in.frame.rows);
 
     if (!in.enabled) {
@@ -70,14 +72,14 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     // no reading (the filter carries the distance on by its closing speed and the range sensors).
     const bool base_visible = roi.y + roi.height < in.frame.rows - params_.base_margin_px;
     if (present && !grey.empty() && base_visible) {
-        base_row = find_base_row(grey, roi, params_.base);
+        base_row = find_base_row(in.frame, roi, params_.base);
         if (!std::isfinite(base_row)) base_row = roi.y + roi.height;
         if (params_.use_camera) {
             DistanceMeasurement m =
                 ground_plane_distance(in.intrinsics, pose, roi.x + roi.width / 2.0, base_row, params_.ground);
             // The obstacle's distance is that of its nearest point inside the walking corridor: fit the base
             // edge's floor points x = a + b y across the ROI and take the nearer end within the corridor.
-            const auto line = find_base_line(grey, roi, 5, params_.base);
+            const auto line = find_base_line(in.frame, roi, 5, params_.base);
             std::vector<Eigen::Vector2d> floor;
             for (const auto& p : line)
                 if (auto q = point_on_horizontal_plane(in.intrinsics, pose, p.x, p.y, 0.0))
@@ -105,6 +107,24 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             }
             out.measurements.push_back(m);
         }
+    } else if (present && !grey.empty() && in.cls == ObstacleClass::Stairs && params_.use_camera &&
+               params_.locate_stairs_out_of_view && filter_.initialised()) {
+        // The flight's foot is below the image, its upper edges are not: with the riser and tread measured
+        // while the foot was in view, they place the flight (the distance no longer coasts on the filter's
+        // closing speed alone).
+        const double riser = push_median(history_.riser, kNaN, params_.geometry_window);
+        const double tread = push_median(history_.tread, kNaN, params_.geometry_window);
+        if (std::isfinite(riser) && std::isfinite(tread)) {
+            const FusedDistance predicted = filter_.predict(in.t);
+            const double search = std::clamp(3.0 * predicted.sd_m, 0.03, 0.45 * tread);
+            const StairLocation loc = locate_stairs(grey, roi, in.intrinsics, pose, predicted.distance_m,
+                                                    search, riser, tread, params_.stairs);
+            if (loc.ok) {
+                out.measurements.push_back({DistanceSource::Camera, loc.distance_m, loc.sd_m});
+                out.stair_distance_m = loc.distance_m;
+                out.stair_score = loc.score;
+            }
+        }
     }
     // The range sensors look straight ahead at their own height: they see a wall's face, but on stairs and
     // slopes they meet a higher step or the ramp's surface, so there they feed the geometry, not the
@@ -117,6 +137,10 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         }
     }
     if (present) {
+        // A standing robot (its gait stopped, or it bumped into the obstacle) does not close in: without
+        // this the filter would coast on at its last closing speed whenever the camera loses the foot.
+        if (latest && !latest->walking && params_.standing_rate_sd_m_s > 0)
+            filter_.observe_rate(in.t, 0.0, params_.standing_rate_sd_m_s);
         v.distance = filter_.update(in.t, out.measurements);
     } else {
         v.distance = FusedDistance{};
@@ -128,7 +152,10 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     if (present && std::isfinite(d) && !grey.empty()) {
         if (in.cls == ObstacleClass::Stairs && base_visible) {
             const StairEstimate s = estimate_stairs(grey, roi, in.intrinsics, pose, d, params_.stairs);
+            out.stair_segments = static_cast<int>(s.segments.size());
+            out.stair_score = s.score;
             if (s.ok) {
+                out.stair_distance_m = s.distance_m;
                 g.riser_m = s.riser_m;
                 g.tread_m = s.tread_m;
                 g.steps = s.steps;
@@ -138,18 +165,40 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             const SlopeEstimate s = estimate_slope(d, latest ? latest->ultrasonic_m : kNaN,
                                                    latest ? latest->infrared_m : kNaN, params_.slope);
             if (s.ok) g.slope_deg = s.angle_deg;
+            const SlopeGeometryParams& sp = params_.slope;
+            auto& points = history_.slope_points;
+            for (const Telemetry& sample : in.telemetry) {
+                // The foot's distance when the sample was taken (the robot has walked on since).
+                const double foot = d - v.distance.rate_m_s * (in.t - sample.t);
+                auto add = [&](std::optional<SlopePoint> q) {
+                    if (!q) return;
+                    q->t = sample.t;
+                    points.push_back(*q);
+                };
+                add(slope_hit_point(foot, sample.ultrasonic_m, sp.ultrasonic_height_m,
+                                    0.5 * sp.ultrasonic_cone_deg * M_PI / 180.0, sp.ultrasonic_offset_m));
+                if (params_.distance.infrared.in_range(sample.infrared_m))
+                    add(slope_hit_point(foot, sample.infrared_m, sp.infrared_height_m,
+                                        sp.infrared_tilt_deg * M_PI / 180.0, sp.infrared_offset_m));
+            }
+            while (!points.empty() && points.front().t < in.t - sp.fit_window_s) points.erase(points.begin());
         } else if (in.cls == ObstacleClass::Wall) {
             const WallEstimate w = estimate_wall(grey, roi, in.intrinsics, pose, d, params_.wall);
             g.height_m = w.height_m;
             g.width_m = w.width_m;
         }
     }
+    out.frame_geometry = g;
     if (present) {
         const int n = params_.geometry_window;
         v.geometry.riser_m = push_median(history_.riser, g.riser_m, n);
         v.geometry.tread_m = push_median(history_.tread, g.tread_m, n);
         v.geometry.width_m = push_median(history_.width, g.width_m, n);
         v.geometry.slope_deg = push_median(history_.slope, g.slope_deg, n);
+        if (in.cls == ObstacleClass::Slope && params_.fit_slope_over_time) {
+            const SlopeEstimate fit = fit_slope(history_.slope_points, params_.slope);
+            if (fit.ok) v.geometry.slope_deg = fit.angle_deg;
+        }
         v.geometry.height_m = push_median(history_.height, g.height_m, n);
         const double steps = push_median(history_.steps, g.steps > 0 ? g.steps : kNaN, n);
         v.geometry.steps = std::isfinite(steps) ? static_cast<int>(steps) : 0;

@@ -38,6 +38,14 @@ struct ObstacleFusionParams {
     int geometry_window = 15;       // geometry is the median of the last this-many frames' estimates
     bool use_range_sensors = true;  // ultrasonic / infrared readings enter the filter
     bool use_camera = true;         // the ground-plane camera reading enters the filter
+    bool fit_slope_over_time = true;        // the slope's angle from a line through the echoes of the last
+                                            // seconds (fit_slope()), not the median of one-reading angles
+    bool locate_stairs_out_of_view = true;  // stairs whose foot left the image: their upper edges and the
+                                            // measured riser / tread give the camera's distance
+    double standing_rate_sd_m_s = 0.01;     // the telemetry says the robot stands (walking == false): its
+                                            // closing speed is 0 +- this (m/s; 0: not used)
+    double attitude_extrapolation_s = 0.1;  // carry the newest attitude sample to the frame's time by its
+                                            // gyro rates, over at most this long (0: use it as it is)
 };
 
 struct ObstacleFusionInput {
@@ -61,6 +69,13 @@ struct ObstacleFusionOutput {
     Command command;
     FreeSide free_side = FreeSide::Unknown;
     bool mover_in_path = false;
+    // Diagnostics (evaluation, replay): this frame's own geometry before the window's median, the camera
+    // pose fusion used, and the stair fit's evidence.
+    ObstacleGeometry frame_geometry;
+    CameraPose pose;
+    int stair_segments = 0;          // near-horizontal segments found in the stairs ROI
+    double stair_score = 0;          // the stair fit's score over the profile's noise level
+    double stair_distance_m = kNaN;  // first riser as the stair fit placed it (metres)
 };
 
 class ObstacleFusion {
@@ -79,8 +94,10 @@ class ObstacleFusion {
     int frames_without_ = 0;
     struct History {
         std::vector<double> riser, tread, width, slope, height, steps;
+        std::vector<SlopePoint> slope_points;  // range echoes on the ramp (fit_slope()), oldest first
         void clear() {
             riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();
+            slope_points.clear();
         }
     } history_;
 };

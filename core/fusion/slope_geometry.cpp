@@ -1,5 +1,6 @@
 #include "fusion/slope_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ers::fusion {
@@ -11,6 +12,39 @@ double slope_angle_from_range(double foot_m, double range_m, double height_m, do
     const double z = height_m - range_m * std::sin(depression_rad);
     if (z <= 0.005 || x <= foot_m + 0.01) return NAN;  // on the floor, or before the ramp's foot
     return std::atan2(z, x - foot_m) * 180.0 / M_PI;
+}
+
+std::optional<SlopePoint> slope_hit_point(double foot_m, double range_m, double height_m,
+                                          double depression_rad, double sensor_offset_m) {
+    if (!std::isfinite(foot_m) || !std::isfinite(range_m) || range_m <= 0) return std::nullopt;
+    const double x = sensor_offset_m + range_m * std::cos(depression_rad);
+    const double z = height_m - range_m * std::sin(depression_rad);
+    if (z <= 0.005 || x <= foot_m + 0.01) return std::nullopt;
+    return SlopePoint{0.0, x - foot_m, z};
+}
+
+SlopeEstimate fit_slope(const std::vector<SlopePoint>& points, const SlopeGeometryParams& p) {
+    SlopeEstimate out;
+    const auto n = static_cast<double>(points.size());
+    if (static_cast<int>(points.size()) < std::max(2, p.fit_min_points)) return out;
+    // The ramp through its foot: run = height / tan(angle). Each point's height is off by the range times
+    // the sensor's pitch sway and its run by the range noise and the foot's error; both swing with the
+    // gait around zero, so the ratio of the sums (not a least-squares slope, which the height errors would
+    // bias) over several steps averages them out.
+    double su = 0, sz = 0;
+    for (const auto& q : points) su += q.run_m, sz += q.height_m;
+    if (sz <= 1e-9 || su <= 1e-9) return out;
+    const double cot = su / sz;
+    double spread = 0;
+    for (const auto& q : points) spread += std::pow(q.run_m - cot * q.height_m, 2);
+    const double cot_sd = std::sqrt(spread / std::max(1.0, n - 1)) / sz * std::sqrt(n);
+    const double angle = std::atan2(1.0, cot) * 180.0 / M_PI;
+    out.sd_deg = cot_sd / (1.0 + cot * cot) * 180.0 / M_PI;
+    out.source = "ultrasonic fit";
+    if (!std::isfinite(angle) || angle < p.min_angle_deg || angle > p.max_angle_deg) return out;
+    out.ok = true;
+    out.angle_deg = angle;
+    return out;
 }
 
 SlopeEstimate estimate_slope(double foot_m, double ultrasonic_m, double infrared_m,

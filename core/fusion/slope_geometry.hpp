@@ -7,6 +7,8 @@
 //   SlopeEstimate s = estimate_slope(foot_distance_m, tm.ultrasonic_m, {});
 
 #include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
 
 #include "common/camera.hpp"
 
@@ -20,6 +22,16 @@ struct SlopeGeometryParams {
     double infrared_tilt_deg = 0.0;     // infrared tilt down (degrees)
     double infrared_offset_m = 0.05;
     double min_angle_deg = 2.0, max_angle_deg = 40.0;  // plausible ramps
+    double fit_window_s = 4.0;  // fit_slope(): echo points of the last this-many seconds (several steps)
+    int fit_min_points = 8;     // fit_slope(): fewest points to fit
+};
+
+/// A range sensor's echo point on the ramp, relative to the ramp's foot: run along the heading beyond the
+/// foot and height above the floor (metres).
+struct SlopePoint {
+    double t = 0;  // seconds (the telemetry sample's time)
+    double run_m = 0;
+    double height_m = 0;
 };
 
 struct SlopeEstimate {
@@ -33,6 +45,16 @@ struct SlopeEstimate {
 /// the ramp rises from x = foot_m with tan(angle). NaN when the reading does not land on the ramp.
 double slope_angle_from_range(double foot_m, double range_m, double height_m, double depression_rad,
                               double sensor_offset_m = 0.0);
+
+/// The echo point of a range reading along a ray leaving (sensor_offset_m, height_m) at depression_rad below
+/// the horizontal, relative to the foot at foot_m; nullopt when it lies on the floor or before the foot.
+std::optional<SlopePoint> slope_hit_point(double foot_m, double range_m, double height_m,
+                                          double depression_rad, double sensor_offset_m);
+
+/// The ramp's angle from the echo points gathered over the last seconds of walking towards it: the line
+/// through the foot, tan(angle) = sum(height) / sum(run). One reading's angle swings by several degrees
+/// with the sensor's pitch and height sway over each step; over several steps these average out.
+SlopeEstimate fit_slope(const std::vector<SlopePoint>& points, const SlopeGeometryParams& params = {});
 
 /// Combines the ultrasonic and infrared readings (metres along their axes, NaN when blind) with the camera
 /// foot distance; the more precise of the valid angles wins.

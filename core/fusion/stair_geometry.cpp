@@ -69,25 +69,37 @@ struct Fit {
     int edges = 0;
 };
 
-}  // namespace
+/// What a frame shows of a flight: the signed edge profile along the steps' tilt, and the projector of
+/// heading-frame points on the ROI's central column to image rows.
+struct Evidence {
+    bool ok = false;
+    Profile profile;
+    RowProjector proj;
+    double top = 0, bottom = 0;  // rows of the searched area
+    double mean_abs = 0;         // the profile's mean |value| (its noise level)
+    int max_steps = 0;
+    double row(double x, double z) const { return proj.row(x, z); }
+};
 
-StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, const CameraIntrinsics& K,
-                              const CameraPose& pose, double distance_m, const StairGeometryParams& P) {
-    StairEstimate out;
-    if (frame.empty() || !std::isfinite(distance_m) || distance_m <= 0.05) return out;
+Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const CameraIntrinsics& K,
+                         const CameraPose& pose, const StairGeometryParams& P,
+                         std::vector<cv::Vec4f>* segments) {
+    Evidence ev;
+    ev.max_steps = P.max_steps;
+    if (frame.empty()) return ev;
     cv::Mat grey = frame;
     if (frame.channels() == 3) cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
     const cv::Rect image(0, 0, grey.cols, grey.rows);
     const cv::Rect roi = roi_in & image;
-    if (roi.width < 8 || roi.height < 8) return out;
+    if (roi.width < 8 || roi.height < 8) return ev;
     // Look a little beyond the ROI: the cascade's box is loose.
     const int pad_y = std::max(4, roi.height / 6);
     const cv::Rect area = cv::Rect(roi.x, roi.y - pad_y, roi.width, roi.height + 2 * pad_y) & image;
 
-    cv::Mat blurred, gy;
+    cv::Mat blurred;
     cv::GaussianBlur(grey(area), blurred, cv::Size(5, 5), 1.0);
     // Step edges as near-horizontal line segments (Canny + probabilistic Hough): their median tilt is the
-    // image's roll at the stairs, and their rows the evidence the model is scored against.
+    // image's roll at the stairs.
     cv::Mat edges;
     cv::Canny(blurred, edges, P.canny_low, P.canny_high);
     std::vector<cv::Vec4i> lines;
@@ -99,7 +111,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
         const double dx = l[2] - l[0], dy = l[3] - l[1];
         if (std::abs(dx) < 1 || std::abs(dy / dx) > max_tan) continue;
         tilts.push_back(dy / dx);
-        out.segments.emplace_back(l[0] + area.x, l[1] + area.y, l[2] + area.x, l[3] + area.y);
+        if (segments) segments->emplace_back(l[0] + area.x, l[1] + area.y, l[2] + area.x, l[3] + area.y);
     }
     double tilt = 0;
     if (!tilts.empty()) {
@@ -108,53 +120,75 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     } else {
         tilt = std::tan(-pose.roll);
     }
-    cv::Mat full_blur;
-    cv::GaussianBlur(grey, full_blur, cv::Size(3, 3), 0.8);
-    cv::Sobel(full_blur, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+    // The vertical gradient only where the profile samples it (the area and the tilt's reach).
     const double uc = roi.x + roi.width / 2.0;
     const int margin = roi.width / 6;
-    const Profile profile = tilted_profile(gy, uc, tilt, roi.x + margin, roi.x + roi.width - margin, area.y,
-                                           area.y + area.height, 0.25);
-    // Profile noise level, to tell supported edges from empty rows.
-    double mean_abs = 0;
-    for (double v : profile.value) mean_abs += std::abs(v);
-    mean_abs /= std::max<std::size_t>(1, profile.value.size());
-    if (mean_abs <= 1e-6) return out;
+    const int reach = static_cast<int>(std::ceil(std::abs(tilt) * roi.width / 2.0)) + 4;
+    const cv::Rect band = cv::Rect(roi.x, area.y - reach, roi.width, area.height + 2 * reach) & image;
+    cv::Mat band_blur, band_gy;
+    cv::GaussianBlur(grey(band), band_blur, cv::Size(3, 3), 0.8);
+    cv::Sobel(band_blur, band_gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+    cv::Mat gy(grey.size(), CV_32F, cv::Scalar(0));
+    band_gy.copyTo(gy(band));
+    ev.profile = tilted_profile(gy, uc, tilt, roi.x + margin, roi.x + roi.width - margin, area.y,
+                                area.y + area.height, 0.25);
+    for (double v : ev.profile.value) ev.mean_abs += std::abs(v);
+    ev.mean_abs /= std::max<std::size_t>(1, ev.profile.value.size());
+    if (ev.mean_abs <= 1e-6) return ev;
+    ev.proj = RowProjector{pose.world_from_camera().transpose(), pose.position, K.fy, K.cy, K.fx, K.cx, 0.0};
+    if (auto p = point_on_horizontal_plane(K, pose, uc, roi.y + roi.height, 0.0)) ev.proj.lateral = p->y();
+    ev.top = area.y;
+    ev.bottom = area.y + area.height;
+    ev.ok = true;
+    return ev;
+}
 
-    RowProjector proj{pose.world_from_camera().transpose(), pose.position, K.fy, K.cy, K.fx, K.cx, 0.0};
-    if (auto p = point_on_horizontal_plane(K, pose, uc, roi.y + roi.height, 0.0)) proj.lateral = p->y();
-    const double top = area.y, bottom = area.y + area.height;
-
-    // Score: the edges of a flight alternate in sign (riser foot, nosing, riser foot, ...), so the signed
-    // sum of the profile at the predicted rows, with alternating weights, rewards the true flight only.
-    // Score: the edges of a flight alternate in sign (riser foot, nosing, riser foot, ...), so the signed
-    // sum of the profile at the predicted rows, with alternating weights, rewards the true flight only. The
-    // sum over the first k steps, normalised by sqrt(edges), is maximised over k (the visible steps).
-    auto score = [&](double d, double r, double t, int* n_steps) {
-        double sum = 0, best_score = -1;
-        int n = 0;
-        for (int k = 0; k < P.max_steps; ++k) {
-            const double x = d + k * t;
-            const double foot = proj.row(x, k * r);
-            const double nose = proj.row(x, (k + 1) * r);
-            if (!std::isfinite(foot) || !std::isfinite(nose) || nose < top) break;
-            if (foot <= bottom) {
-                sum += profile.at(foot);
-                ++n;
-            }
-            sum -= profile.at(nose);
+/// The edges of a flight alternate in sign (riser foot, nosing, riser foot, ...), so the signed sum of the
+/// profile at the predicted rows, with alternating weights, rewards the true flight only. The sum over the
+/// first k steps, normalised by sqrt(edges), is maximised over k (the visible steps). Edges below the area
+/// (the foot out of view) are left out.
+double flight_score(const Evidence& ev, double d, double r, double t, int* n_steps, int* n_edges = nullptr) {
+    double sum = 0, best_score = -1;
+    int n = 0;
+    for (int k = 0; k < ev.max_steps; ++k) {
+        const double x = d + k * t;
+        const double foot = ev.row(x, k * r);
+        const double nose = ev.row(x, (k + 1) * r);
+        if (!std::isfinite(foot) || !std::isfinite(nose) || nose < ev.top) break;
+        if (foot <= ev.bottom) {
+            sum += ev.profile.at(foot);
             ++n;
-            if (k >= 1) {
-                const double s = std::abs(sum) / std::sqrt(static_cast<double>(n));
-                if (s > best_score) {
-                    best_score = s;
-                    if (n_steps) *n_steps = k + 1;
-                }
+        }
+        if (nose <= ev.bottom) {
+            sum -= ev.profile.at(nose);
+            ++n;
+        }
+        if (k >= 1 && n > 0) {
+            const double s = std::abs(sum) / std::sqrt(static_cast<double>(n));
+            if (s > best_score) {
+                best_score = s;
+                if (n_steps) *n_steps = k + 1;
+                if (n_edges) *n_edges = n;
             }
         }
-        return best_score;
-    };
+    }
+    return best_score;
+}
 
+}  // namespace
+
+StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, const CameraIntrinsics& K,
+                              const CameraPose& pose, double distance_m, const StairGeometryParams& P) {
+    StairEstimate out;
+    if (frame.empty() || !std::isfinite(distance_m) || distance_m <= 0.05) return out;
+    const Evidence ev = gather_evidence(frame, roi_in, K, pose, P, &out.segments);
+    if (!ev.ok) return out;
+    const cv::Rect roi = roi_in & cv::Rect(0, 0, frame.cols, frame.rows);
+    auto score = [&](double d, double r, double t, int* n_steps) {
+        return flight_score(ev, d, r, t, n_steps);
+    };
+    const double mean_abs = ev.mean_abs;
+    const auto& proj = ev.proj;
     Fit best;
     const double coarse = std::max(P.grid_step_m, 0.005);
     for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.01) {
@@ -192,10 +226,66 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     out.steps = steps;
     out.distance_m = best.distance;
     out.score = best.score / mean_abs;
-    (void)pad_y;
     if (auto l = point_on_vertical_plane(K, pose, roi.x, roi.y + roi.height, best.distance))
         if (auto rgt = point_on_vertical_plane(K, pose, roi.x + roi.width, roi.y + roi.height, best.distance))
             out.width_m = std::abs(l->y() - rgt->y());
+    return out;
+}
+
+StairLocation locate_stairs(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
+                            const CameraPose& pose, double predicted_distance_m, double search_m,
+                            double riser_m, double tread_m, const StairGeometryParams& P) {
+    StairLocation out;
+    if (frame.empty() || !std::isfinite(predicted_distance_m) || !(riser_m > 0) || !(tread_m > 0) ||
+        !(search_m > 0))
+        return out;
+    const Evidence ev = gather_evidence(frame, roi, K, pose, P, nullptr);
+    if (!ev.ok) return out;
+    double best_score = -1, best_d = kNaN;
+    auto consider = [&](double d) {
+        if (d <= 0.05) return;
+        int steps = 0;
+        const double s = flight_score(ev, d, riser_m, tread_m, &steps);
+        if (s > best_score) best_score = s, best_d = d;
+    };
+    for (double d = predicted_distance_m - search_m; d <= predicted_distance_m + search_m + 1e-9; d += 0.002)
+        consider(d);
+    if (!std::isfinite(best_d)) return out;
+    const double coarse_d = best_d;
+    for (double d = coarse_d - 0.002; d <= coarse_d + 0.002 + 1e-9; d += 0.0005) consider(d);
+    int steps = 0, edges = 0;
+    flight_score(ev, best_d, riser_m, tread_m, &steps, &edges);
+    // A flight pinned at the window's edge was not found inside it.
+    if (best_score < 2.0 * ev.mean_abs || edges < P.min_located_edges ||
+        std::abs(best_d - predicted_distance_m) > search_m - 0.003)
+        return out;
+    // Uncertainty: a row error (the edge's width over the edges seen, and the attitude's) moves the lowest
+    // edge in view; its rows per metre of distance turn that into metres.
+    double rows_per_m = 0, rows_per_m_height = 0;
+    for (int k = 0; k < steps; ++k) {
+        const double x = best_d + k * tread_m;
+        for (const double z : {k * riser_m, (k + 1) * riser_m}) {
+            const double v = ev.row(x, z);
+            if (std::isfinite(v) && v <= ev.bottom) {
+                rows_per_m = std::abs(ev.row(x + 1e-3, z) - v) / 1e-3;
+                // A camera higher by dh sees the edge as if it were dh lower.
+                rows_per_m_height = std::abs(ev.row(x, z - 1e-3) - v) / 1e-3;
+                break;
+            }
+        }
+        if (rows_per_m > 0) break;
+    }
+    if (!(rows_per_m > 0)) return out;
+    const double row_sd = P.edge_sigma_px / std::sqrt(static_cast<double>(edges));
+    const double attitude_row_sd = K.fy * P.attitude_sd_rad;
+    out.ok = true;
+    out.distance_m = best_d;
+    const double height_row_sd = rows_per_m_height * P.height_sd_m;
+    out.sd_m =
+        std::sqrt(row_sd * row_sd + attitude_row_sd * attitude_row_sd + height_row_sd * height_row_sd) /
+        rows_per_m;
+    out.score = best_score / ev.mean_abs;
+    out.edges = edges;
     return out;
 }
 

@@ -23,6 +23,9 @@ struct StairGeometryParams {
     double min_segment_fraction = 0.15;             // shortest segment kept, as a share of the ROI width
     double edge_sigma_px = 1.0;                     // width of an edge in the row profile (pixels)
     double distance_search_m = 0.02;                // the first riser may sit +- this from the fused distance
+    int min_located_edges = 3;                      // locate_stairs(): fewest edges in view to trust
+    double attitude_sd_rad = 0.006;                 // locate_stairs(): the pitch's uncertainty (radians)
+    double height_sd_m = 0.009;                     // locate_stairs(): the camera height's (gait bob, metres)
 };
 
 struct StairEstimate {
@@ -36,10 +39,27 @@ struct StairEstimate {
     std::vector<double> edge_rows;    // predicted edge rows of the fitted flight (image pixels, ROI centre)
 };
 
+/// Where a flight of known (riser, tread) stands: its first riser's distance, from the step edges in view.
+struct StairLocation {
+    bool ok = false;
+    double distance_m = 0;  // horizontal distance to the first riser (metres)
+    double sd_m = 0;   // one standard deviation (metres): edge width and attitude, through the lowest edge
+    double score = 0;  // the fit's score over the profile's noise level
+    int edges = 0;     // edges in view that the fit used
+};
+
 /// `grey`: CV_8UC1 or BGR frame; `roi`: the recogniser's stairs ROI; `pose`: camera pose in the heading
 /// frame (camera_pose()); `distance_m`: fused horizontal distance to the first riser (metres).
 StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
                               const CameraPose& pose, double distance_m,
                               const StairGeometryParams& params = {});
+
+/// The first riser's distance of a flight whose riser and tread are known (earlier frames' estimates), from
+/// the edges in view: nearer than ~0.7 m the flight's foot leaves the image, but its upper noses and riser
+/// feet stay in view down to ~0.3 m and fix where it stands. Searches predicted_distance_m +- search_m (keep
+/// it under half a tread: one tread further the flight looks much alike). ok == false when no flight fits.
+StairLocation locate_stairs(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
+                            const CameraPose& pose, double predicted_distance_m, double search_m,
+                            double riser_m, double tread_m, const StairGeometryParams& params = {});
 
 }  // namespace ers::fusion

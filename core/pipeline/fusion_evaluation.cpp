@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -55,6 +56,11 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
             params.models_dir.empty() ? ers::resource_path("models/obstacles") : params.models_dir);
         if (!r) return r.error();
         recognizer.emplace(std::move(*r));
+    }
+    std::ofstream dump;
+    if (!params.dump_jsonl.empty()) {
+        dump.open(params.dump_jsonl);
+        if (!dump) return Error{"cannot write", params.dump_jsonl};
     }
     std::map<Key, Bucket> buckets;
     auto add = [&](const Key& k, double err, bool in_range) {
@@ -144,6 +150,46 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     add({"wall height", cls, "vision", "cm", 0.0},
                         same_class ? 100.0 * std::abs(g.height_m - ob.height_m) : NAN,
                         std::isfinite(g.height_m));
+                }
+                if (dump.is_open()) {
+                    auto num = [](double x) { return std::isfinite(x) ? Json(x) : Json(); };
+                    const auto& fg = out.frame_geometry;
+                    Json j = Json::object();
+                    j["scenario"] = scenario;
+                    j["seed"] = seed;
+                    j["frame"] = i;
+                    j["cls"] = cls;
+                    j["d_true"] = d;
+                    j["d_camera"] = num(camera);
+                    j["d_fused"] = num(fused);
+                    j["sd_fused"] = num(out.verdict.distance.sd_m);
+                    j["used"] = static_cast<int>(out.verdict.distance.used);
+                    j["rejected"] = static_cast<int>(out.verdict.distance.rejected);
+                    j["riser_true"] = num(ob.riser_m);
+                    j["tread_true"] = num(ob.tread_m);
+                    j["steps_true"] = ob.steps;
+                    j["slope_true"] = num(ob.slope_deg);
+                    j["riser"] = num(g.riser_m);
+                    j["tread"] = num(g.tread_m);
+                    j["steps"] = g.steps;
+                    j["slope"] = num(g.slope_deg);
+                    j["riser_frame"] = num(fg.riser_m);
+                    j["tread_frame"] = num(fg.tread_m);
+                    j["steps_frame"] = fg.steps;
+                    j["slope_frame"] = num(fg.slope_deg);
+                    j["base_row"] = num(fg.base_row_px);
+                    j["roi_bottom"] = ob.roi[1] + ob.roi[3];
+                    j["segments"] = out.stair_segments;
+                    j["stair_score"] = out.stair_score;
+                    j["stair_d"] = num(out.stair_distance_m);
+                    j["pitch_err_deg"] = (out.pose.pitch - truth.camera.pitch) * 180.0 / M_PI;
+                    j["roll_err_deg"] = (out.pose.roll - truth.camera.roll) * 180.0 / M_PI;
+                    j["height_err_m"] = out.pose.position.z() - truth.camera.position.z();
+                    j["gait_phase"] = has_latest ? latest.gait_phase : 0.0;
+                    j["telemetry_age_s"] = has_latest ? truth.t - latest.t : -1.0;
+                    j["us"] = has_latest ? num(latest.ultrasonic_m) : Json();
+                    j["ir"] = has_latest ? num(latest.infrared_m) : Json();
+                    dump << j.dump() << "\n";
                 }
             }
         }

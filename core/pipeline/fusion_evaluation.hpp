@@ -27,6 +27,8 @@ struct FusionEvaluationParams {
     double max_distance_m = 2.0;
     bool use_recognizer = false;  // false: the truth's class and ROI stand in for the recogniser
     std::string models_dir;       // with use_recognizer: bundle directory (empty: shipped)
+    std::string dump_jsonl;       // non-empty: one JSON line per scored frame (truth, per-frame estimates,
+                                  // pose error, gait phase) to this file, for finding the worst cases
     fusion::ObstacleFusionParams fusion;
 };
 
