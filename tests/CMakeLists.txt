@@ -5,9 +5,10 @@ include(GoogleTest)
 # One executable per area; CTest sees each GoogleTest case (discovered when the tests run).
 # RUN_SERIAL: the cases measure real time (link loss within 1 s, fail-safe stops), so CTest runs them alone
 # rather than beside a CPU-heavy test on a 2-core machine.
+set(ERS_TEST_SUPPORT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/support")
 function(ers_add_gtest)
   cmake_parse_arguments(T "RUN_SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${T_NAME} ${T_SOURCES})
+  add_executable(${T_NAME} ${T_SOURCES} "${ERS_TEST_SUPPORT_DIR}/per_process_tmpdir.cpp")
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE ERS_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                                ERS_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -3,7 +3,7 @@ if(NOT TARGET ers_ui OR NOT TARGET Qt6::Test)
   message(STATUS "tests/ui skipped (no ers_ui or no Qt6::Test)")
   return()
 endif()
-add_executable(test_ui test_console.cpp)
+add_executable(test_ui test_console.cpp "${ERS_TEST_SUPPORT_DIR}/per_process_tmpdir.cpp")
 target_link_libraries(test_ui PRIVATE ers_ui Qt6::Test)
 set_target_properties(test_ui PROPERTIES AUTOMOC ON)
 target_compile_definitions(test_ui PRIVATE ERS_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
