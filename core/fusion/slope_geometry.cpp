@@ -33,7 +33,7 @@ SlopeEstimate fit_slope(const std::vector<SlopePoint>& points, const SlopeGeomet
     // bias) over several steps averages them out.
     double su = 0, sz = 0;
     for (const auto& q : points) su += q.run_m, sz += q.height_m;
-    if (sz <= 1e-9 || su <= 1e-9) return out;
+    if (sz <= 1e-9 || su <= 1e-9 || sz / n < p.fit_min_mean_height_m) return out;
     const double cot = su / sz;
     double spread = 0;
     for (const auto& q : points) spread += std::pow(q.run_m - cot * q.height_m, 2);

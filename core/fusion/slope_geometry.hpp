@@ -24,6 +24,9 @@ struct SlopeGeometryParams {
     double min_angle_deg = 2.0, max_angle_deg = 40.0;  // plausible ramps
     double fit_window_s = 4.0;  // fit_slope(): echo points of the last this-many seconds (several steps)
     int fit_min_points = 8;     // fit_slope(): fewest points to fit
+    double fit_min_mean_height_m = 0.05;  // fit_slope(): no angle until the echoes reach this high on the
+                                          // ramp on average (nearer its foot one sway of the sensor is
+                                          // a large share of the height: 8 deg median error at 2-3 cm)
 };
 
 /// A range sensor's echo point on the ramp, relative to the ramp's foot: run along the heading beyond the

@@ -1,0 +1,143 @@
+// Obstacle geometry: the slope fit on synthetic echoes (the gait's sway averages out, no angle from echoes
+// too near the foot), attitude carried to the frame time by the gyro, a standing robot stops the distance
+// coasting, and the tolerances at the 90th percentile on rendered stairs and ramps (fixed seeds,
+// the truth's ROI standing in for the recogniser so the floors guard fusion alone).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fusion/camera_distance.hpp"
+#include "fusion/distance_filter.hpp"
+#include "fusion/slope_geometry.hpp"
+#include "pipeline/fusion_evaluation.hpp"
+
+using namespace ers;
+using namespace ers::fusion;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+
+/// Echoes of the ultrasonic cone's lower edge on a ramp of `angle_deg` while the robot walks from 1.4 m
+/// to 0.8 m at 20 Hz, the sensor pitching by +-1 degree with each step (1.5 steps/s).
+std::vector<SlopePoint> swaying_echoes(double angle_deg, double foot_bias_m = 0.0) {
+    const SlopeGeometryParams p;
+    std::vector<SlopePoint> points;
+    const double tan_a = std::tan(angle_deg * kDeg);
+    for (int k = 0; k < 100; ++k) {
+        const double t = k / 20.0;
+        const double foot = 1.4 - 0.12 * t;  // true foot, from the sensor's axis origin
+        const double depression =
+            0.5 * p.ultrasonic_cone_deg * kDeg + 1.0 * kDeg * std::sin(2 * M_PI * 1.5 * t);
+        // Where the swayed lower ray meets the ramp z = (x - foot) tan_a, from (offset, height).
+        const double dx = std::cos(depression), dz = -std::sin(depression);
+        const double s = (p.ultrasonic_height_m - (p.ultrasonic_offset_m - foot) * tan_a) / (dx * tan_a - dz);
+        if (auto q = slope_hit_point(foot + foot_bias_m, s, p.ultrasonic_height_m,
+                                     0.5 * p.ultrasonic_cone_deg * kDeg, p.ultrasonic_offset_m)) {
+            q->t = t;
+            points.push_back(*q);
+        }
+    }
+    return points;
+}
+
+const pipeline::FusionErrorRow* row(const pipeline::FusionEvaluation& e, const std::string& quantity,
+                                    const std::string& obstacle, const std::string& source) {
+    for (const auto& r : e.rows)
+        if (r.quantity == quantity && r.obstacle == obstacle && r.source == source) return &r;
+    return nullptr;
+}
+
+pipeline::FusionEvaluation evaluate(const std::string& scenario, int seeds) {
+    pipeline::FusionEvaluationParams p;
+    p.scenarios = {scenario};
+    p.seeds = seeds;
+    p.frames = 300;
+    auto e = pipeline::evaluate_fusion(p);
+    EXPECT_TRUE(e) << (e ? "" : e.error().what());
+    return e ? *e : pipeline::FusionEvaluation{};
+}
+}  // namespace
+
+TEST(SlopeGeometry, FitAveragesTheSensorsSway) {
+    for (double angle : {8.0, 14.0, 20.0}) {
+        const auto points = swaying_echoes(angle);
+        ASSERT_GT(points.size(), 50u);
+        const SlopeEstimate s = fit_slope(points);
+        ASSERT_TRUE(s.ok) << angle;
+        EXPECT_NEAR(s.angle_deg, angle, 0.5) << angle;
+        // One reading alone swings by degrees with the sway.
+        double worst = 0;
+        for (const auto& q : points)
+            worst = std::max(worst, std::abs(std::atan2(q.height_m, q.run_m) / kDeg - angle));
+        EXPECT_GT(worst, 1.0) << angle;
+    }
+}
+
+TEST(SlopeGeometry, NoAngleFromEchoesNearTheFoot) {
+    std::vector<SlopePoint> low;
+    for (int k = 0; k < 40; ++k) low.push_back({k / 20.0, 0.1, 0.02});  // 2 cm up the ramp
+    EXPECT_FALSE(fit_slope(low).ok);
+    std::vector<SlopePoint> high;
+    for (int k = 0; k < 40; ++k) high.push_back({k / 20.0, 0.3, 0.08});
+    const SlopeEstimate s = fit_slope(high);
+    ASSERT_TRUE(s.ok);
+    EXPECT_NEAR(s.angle_deg, std::atan2(0.08, 0.3) / kDeg, 1e-6);
+}
+
+TEST(FusionAttitude, GyroCarriesTheSampleToTheFrameTime) {
+    CameraMount mount;
+    Telemetry sample;
+    sample.t = 1.00;
+    sample.pitch = 0.20;
+    sample.roll = 0.01;
+    sample.gyro_rad_s[0] = -0.1;
+    sample.gyro_rad_s[1] = 0.4;
+    const CameraPose now = camera_pose(mount, &sample, 1.04);
+    EXPECT_NEAR(now.pitch, 0.20 + 0.4 * 0.04, 1e-12);
+    EXPECT_NEAR(now.roll, 0.01 - 0.1 * 0.04, 1e-12);
+    // Never backwards, and never further than the limit.
+    EXPECT_NEAR(camera_pose(mount, &sample, 0.9).pitch, 0.20, 1e-12);
+    EXPECT_NEAR(camera_pose(mount, &sample, 5.0, 0.1).pitch, 0.20 + 0.4 * 0.1, 1e-12);
+}
+
+TEST(KalmanDistance, StandingRobotStopsCoasting) {
+    // Walking in at 0.12 m/s, then the robot stops and the camera loses the obstacle.
+    DistanceFilter walking, standing;
+    for (int i = 0; i <= 60; ++i) {
+        const double t = i / 30.0, d = 1.5 - 0.12 * t;
+        walking.update(t, {{DistanceSource::Camera, d, 0.01}});
+        standing.update(t, {{DistanceSource::Camera, d, 0.01}});
+    }
+    const double stop = 1.5 - 0.12 * 2.0;
+    FusedDistance a, b;
+    for (int i = 61; i <= 120; ++i) {
+        const double t = i / 30.0;
+        a = walking.update(t, {});
+        standing.observe_rate(t, 0.0, 0.01);
+        b = standing.update(t, {});
+    }
+    EXPECT_GT(std::abs(a.distance_m - stop), 0.08);  // coasting on the closing speed
+    EXPECT_NEAR(b.distance_m, stop, 0.03);
+    EXPECT_NEAR(b.rate_m_s, 0.0, 0.02);
+}
+
+// The tolerances, read at the 90th percentile (a robot that misjudges one stair in ten falls).
+TEST(FusionGeometry, RenderedStairsWithinToleranceAtP90) {
+    const auto e = evaluate("stairs-ahead", 2);
+    const auto* riser = row(e, "riser", "stairs", "vision");
+    const auto* tread = row(e, "tread", "stairs", "vision");
+    const auto* distance = row(e, "distance", "stairs", "fused");
+    ASSERT_TRUE(riser && tread && distance);
+    EXPECT_GT(riser->n, 300);
+    EXPECT_LT(riser->p90, 1.0);     // cm
+    EXPECT_LT(tread->p90, 2.0);     // cm
+    EXPECT_LT(distance->p90, 5.0);  // %
+}
+
+TEST(FusionGeometry, RenderedSlopeAngleWithinToleranceAtP90) {
+    const auto e = evaluate("slope-ahead", 2);
+    const auto* slope = row(e, "slope", "slope", "ultrasonic+camera");
+    ASSERT_TRUE(slope);
+    EXPECT_GT(slope->n, 0.4 * slope->frames_in_range);  // the angle is claimed from about 1.2 m on
+    EXPECT_LT(slope->p90, 2.0);                         // degrees
+}
