@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "command.hpp"
 #include "options.hpp"
@@ -29,6 +30,15 @@ int run_eval_recognition(const std::vector<std::string>& args) {
     auto& csv = opts.add_string("csv", "", "also write the table as CSV to this file");
     auto& markdown = opts.add_string("markdown", "", "also write the markdown table to this file");
     auto& threads = opts.add_int("threads", 0, "worker threads (0: all cores)");
+    auto& models = opts.add_string(
+        "models", "", "score only this bundle (no training; e.g. the shipped resources/models/obstacles)");
+    auto& none_streams = opts.add_int("none-streams", -1,
+                                      "held-out obstacle-free streams (open-floor / people-crossing) for the "
+                                      "none column (-1: as --streams)");
+    auto& oracle =
+        opts.add_flag("oracle-roi",
+                      "also classify the TRUE ROI of every obstacle frame (the classifier's share of "
+                      "the errors, apart from the cascade's)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (quick) {
         if (!opts.given("per-class")) per_class = 60;
@@ -51,8 +61,13 @@ int run_eval_recognition(const std::vector<std::string>& args) {
     sp.seed = static_cast<std::uint64_t>(seed);
     sp.threads = threads;
     pipeline::RecognitionEvalParams ep;
-    ep.training_frames = pipeline::simulated_training_frames(sp);
-    log("eval recognition: " + std::to_string(ep.training_frames.size()) + " training frames");
+    if (models.empty()) {
+        ep.training_frames = pipeline::simulated_training_frames(sp);
+        log("eval recognition: " + std::to_string(ep.training_frames.size()) + " training frames");
+    }
+    ep.bundle_dir = models;
+    ep.oracle_roi = oracle;
+    ep.none_streams = none_streams >= 0 ? none_streams : streams;
     ep.streams_per_class = streams;
     ep.frames_per_stream = frames;
     ep.seed = static_cast<std::uint64_t>(seed);
@@ -66,7 +81,28 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         std::cerr << "ers eval recognition: " << rows.error().what() << "\n";
         return 1;
     }
-    const std::string md = pipeline::table2_markdown(*rows);
+    std::string md = pipeline::table2_markdown(*rows);
+    {
+        std::ostringstream extra;
+        extra << "\nObstacle frames without any detection:";
+        for (const auto& r : *rows)
+            extra << " w" << r.window << "-pc" << r.components << "-" << recognition::to_string(r.kernel)
+                  << " " << r.missed << ";";
+        extra << "\n";
+        if (oracle) {
+            extra << "\nClassifier alone on the TRUE ROIs (context squares; --oracle-roi):\n\n";
+            std::vector<pipeline::RecognitionEvalRow> o = *rows;
+            for (auto& r : o) r.accuracy = r.oracle;
+            extra << pipeline::table2_markdown(o);
+        }
+        for (const auto& r : *rows) {
+            extra << "\nConfusion w" << r.window << "-pc" << r.components << "-"
+                  << recognition::to_string(r.kernel)
+                  << " (truth -> predicted): " << r.accuracy.to_json().dump() << "\n";
+            if (oracle) extra << "  oracle ROIs: " << r.oracle.to_json().dump() << "\n";
+        }
+        md += extra.str();
+    }
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cout << md << "\n(" << streams << " streams x " << frames << " frames per category, " << per_class
               << " training frames per class, seed " << seed << ", " << secs << " s; bundles in " << dir

@@ -38,6 +38,17 @@ int run_train(const std::vector<std::string>& args) {
     auto& boost = opts.add_string("boost", "gentle", "AdaBoost variant for the cascade: gentle or discrete");
     auto& stages = opts.add_int("stages", 14, "cascade stages at most (the paper: 14)");
     auto& threads = opts.add_int("threads", 0, "worker threads (0: all cores)");
+    auto& per_draw = opts.add_int(
+        "frames-per-draw", 2, "simulated streams: frames taken from one scenario draw (fewer: more variety)");
+    auto& max_weak = opts.add_int("max-weak", 40, "cascade: stumps per stage at most");
+    auto& min_hit = opts.add_double("min-hit-rate", 0.995, "cascade: held-out hit rate each stage keeps");
+    auto& max_fa =
+        opts.add_double("max-false-alarm", 0.5, "cascade: held-out false alarm each stage reaches");
+    auto& negatives =
+        opts.add_int("negatives", 0, "cascade: bootstrapped negatives per stage (0: 1.5 x positives)");
+    auto& min_size = opts.add_int("min-size", 64,
+                                  "smallest detection window side, pixels of a 240-row frame (the obstacle "
+                                  "range: a closer-than-3 m obstacle's context square is larger)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     if (window != 25 && window != 30) {
@@ -97,6 +108,7 @@ int run_train(const std::vector<std::string>& args) {
             sp.per_class = n_streams;
             sp.seed = static_cast<std::uint64_t>(seed);
             sp.threads = threads;
+            sp.frames_per_draw = std::max(1, static_cast<int>(per_draw));
             std::cout << "data: walking the built-in scenarios for " << n_streams << " frames per class\n"
                       << std::flush;
             auto part = pipeline::simulated_training_frames(sp);
@@ -127,6 +139,12 @@ int run_train(const std::vector<std::string>& args) {
     tp.seed = static_cast<std::uint64_t>(seed);
     tp.threads = threads;
     tp.cascade.max_stages = stages;
+    tp.cascade.max_weak_per_stage = std::max(1, static_cast<int>(max_weak));
+    tp.cascade.min_hit_rate = min_hit;
+    tp.cascade.max_false_alarm = max_fa;
+    tp.cascade.negatives_per_stage = std::max(0, static_cast<int>(negatives));
+    tp.detection.min_size_px = std::max(0, static_cast<int>(min_size));
+    tp.detection.reference_height = 240;  // the simulator's frames; photographs of other sizes scale
     tp.cascade.boost = boost == "gentle" ? recognition::BoostType::Gentle : recognition::BoostType::Discrete;
     tp.data_description = data_desc;
     auto rep = recognition::train_obstacle_bundle(frames, tp, out, [](const std::string& line) {

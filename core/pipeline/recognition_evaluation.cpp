@@ -13,6 +13,7 @@
 #include "recognition/cascade_xml.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/model_bundle.hpp"
+#include "recognition/training_samples.hpp"
 #include "sim/robot.hpp"
 #include "sim/scenario.hpp"
 
@@ -126,7 +127,7 @@ std::vector<LabelledFrame> frames_from_dataset(const sim::Dataset& d, bool grey)
 Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
     const RecognitionEvalParams& p, const std::function<void(const std::string&)>& log) {
     namespace fs = std::filesystem;
-    if (p.training_frames.empty()) return Error{"no training frames", "training"};
+    if (p.training_frames.empty() && p.bundle_dir.empty()) return Error{"no training frames", "training"};
     if (p.work_dir.empty()) return Error{"no work directory", "work_dir"};
     std::error_code ec;
     fs::create_directories(p.work_dir, ec);
@@ -135,10 +136,22 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
         if (log) log(s);
     };
 
-    // 1. Train every configuration: one cascade per window, one head per (components, kernel).
+    // 1. Train every configuration: one cascade per window, one head per (components, kernel); or score the
+    //    given bundle only.
     std::vector<RecognitionEvalRow> rows;
     std::vector<std::string> dirs;
-    for (int window : p.windows) {
+    if (!p.bundle_dir.empty()) {
+        auto b = recognition::ModelBundle::load(p.bundle_dir);
+        if (!b) return b.error();
+        RecognitionEvalRow row;
+        row.window = b->window.width;
+        row.components = b->pca.components();
+        auto k = recognition::svm_kernel_from_string(b->manifest.at("kernel").as_string());
+        row.kernel = k ? *k : recognition::SvmKernel::Rbf;
+        rows.push_back(row);
+        dirs.push_back(p.bundle_dir);
+    }
+    for (int window : (p.bundle_dir.empty() ? p.windows : std::vector<int>{})) {
         recognition::ObstacleTrainingParams tp = p.training;
         tp.window = window;
         if (p.threads > 0) tp.threads = p.threads;
@@ -175,6 +188,7 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
                 m["roi_side"] = head->pca.side();
                 m["kernel"] = recognition::to_string(k);
                 m["note"] = "Table 2 evaluation configuration (ers eval recognition)";
+                m["detection"] = tp.detection.to_json();
                 if (auto st = recognition::save_bundle_parts(dir, head->pca, head->svm, m); !st)
                     return st.error();
                 RecognitionEvalRow row;
@@ -202,17 +216,22 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
         for (int i = 0; i < p.streams_per_class; ++i)
             jobs.push_back(
                 {scenarios[c], 900000000ull + p.seed * 1000ull + static_cast<std::uint64_t>(c * 100 + i)});
+    for (int i = 0; i < p.none_streams; ++i)
+        jobs.push_back({i % 2 == 0 ? "open-floor" : "people-crossing",
+                        900000000ull + p.seed * 1000ull + static_cast<std::uint64_t>(300 + i)});
     const int threads = p.threads > 0 ? p.threads : std::max(1, cv::getNumberOfCPUs());
     const int cv_threads = cv::getNumThreads();
     cv::setNumThreads(1);
     std::mutex mu;
-    std::vector<recognition::ClassAccuracy> acc(rows.size());
+    std::vector<recognition::ClassAccuracy> acc(rows.size()), oracle(rows.size());
+    std::vector<int> missed(rows.size(), 0);
     std::string load_error;
     int done = 0;
     recognition::parallel_chunks(static_cast<int>(jobs.size()), threads, [&](int b, int e) {
         std::vector<recognition::ObstacleRecognizer> recs;
         for (const auto& d : dirs) {
-            auto r = recognition::ObstacleRecognizer::load(d, p.training.detection);
+            auto r = p.bundle_dir.empty() ? recognition::ObstacleRecognizer::load(d, p.training.detection)
+                                          : recognition::ObstacleRecognizer::load(d);
             if (!r) {
                 std::lock_guard<std::mutex> lock(mu);
                 load_error = r.error().what();
@@ -220,7 +239,8 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
             }
             recs.push_back(std::move(*r));
         }
-        std::vector<recognition::ClassAccuracy> local(rows.size());
+        std::vector<recognition::ClassAccuracy> local(rows.size()), local_oracle(rows.size());
+        std::vector<int> local_missed(rows.size(), 0);
         for (int j = b; j < e; ++j) {
             auto s = sim::load_scenario(jobs[static_cast<std::size_t>(j)].scenario,
                                         jobs[static_cast<std::size_t>(j)].seed);
@@ -236,6 +256,17 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
                     a.confusion[static_cast<int>(truth)][static_cast<int>(r.cls)]++;
                     if (r.cls == truth) a.correct[static_cast<int>(truth)]++;
                     a.total_ms += r.ms;
+                    if (truth != ObstacleClass::None && !r.detected) local_missed[k]++;
+                    if (p.oracle_roi && truth != ObstacleClass::None) {
+                        const cv::Rect roi = roi_of(frame.truth.obstacle);
+                        if (roi.area() <= 0) continue;
+                        auto o = recs[k].classify(frame.image,
+                                                  recognition::context_square(roi, frame.image.size()));
+                        auto& q = local_oracle[k];
+                        q.frames[static_cast<int>(truth)]++;
+                        q.confusion[static_cast<int>(truth)][static_cast<int>(o.cls)]++;
+                        if (o.cls == truth) q.correct[static_cast<int>(truth)]++;
+                    }
                 }
             }
             std::lock_guard<std::mutex> lock(mu);
@@ -243,19 +274,26 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
             if (log) log("stream " + std::to_string(done) + "/" + std::to_string(jobs.size()) + " done");
         }
         std::lock_guard<std::mutex> lock(mu);
-        for (std::size_t k = 0; k < local.size(); ++k) {
+        auto merge = [](recognition::ClassAccuracy& into, const recognition::ClassAccuracy& from) {
             for (int t = 0; t < 4; ++t) {
-                acc[k].frames[t] += local[k].frames[t];
-                acc[k].correct[t] += local[k].correct[t];
-                for (int q = 0; q < 4; ++q) acc[k].confusion[t][q] += local[k].confusion[t][q];
+                into.frames[t] += from.frames[t];
+                into.correct[t] += from.correct[t];
+                for (int q = 0; q < 4; ++q) into.confusion[t][q] += from.confusion[t][q];
             }
-            acc[k].total_ms += local[k].total_ms;
+            into.total_ms += from.total_ms;
+        };
+        for (std::size_t k = 0; k < local.size(); ++k) {
+            merge(acc[k], local[k]);
+            merge(oracle[k], local_oracle[k]);
+            missed[k] += local_missed[k];
         }
     });
     cv::setNumThreads(cv_threads);
     if (!load_error.empty()) return Error{load_error, "bundle"};
     for (std::size_t k = 0; k < rows.size(); ++k) {
         rows[k].accuracy = acc[k];
+        rows[k].oracle = oracle[k];
+        rows[k].missed = missed[k];
         rows[k].ms_per_frame = acc[k].mean_ms();
     }
     return rows;

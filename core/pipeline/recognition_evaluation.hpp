@@ -21,7 +21,7 @@ struct SimulatedFramesParams {
     int per_class = 500;      // frames per obstacle class (wall, stairs, slope)
     int background = 0;       // obstacle-free frames (open-floor, people-crossing); 0: 2 x per_class
     std::uint64_t seed = 1;   // scenario draws use seeds seed * 1e6 + k (never the evaluation's)
-    int frames_per_draw = 4;  // frames taken from one scenario draw (its walk, frame_step apart)
+    int frames_per_draw = 2;  // frames taken from one scenario draw (its walk, frame_step apart)
     int frame_step = 4;       // frames between takes (30 fps)
     cv::Size size{320, 240};
     bool vary_camera =
@@ -48,6 +48,13 @@ struct RecognitionEvalParams {
     std::vector<recognition::LabelledFrame> training_frames;  // what every configuration is trained on
     std::string work_dir;  // one bundle per configuration is written under it
     int threads = 0;
+    /// Obstacle-free held-out streams (open-floor and people-crossing, alternating) for the none column.
+    int none_streams = 0;
+    /// When set: no training; only this bundle is scored (with its own detection settings).
+    std::string bundle_dir;
+    /// Also classify every obstacle frame's TRUE ROI (its context square), which separates the SVM's
+    /// errors from the cascade's (RecognitionEvalRow::oracle).
+    bool oracle_roi = false;
 };
 
 /// One line of Table 2: a configuration and what it achieved on the held-out streams.
@@ -56,6 +63,8 @@ struct RecognitionEvalRow {
     int components = 25;
     recognition::SvmKernel kernel = recognition::SvmKernel::Rbf;
     recognition::ClassAccuracy accuracy;  // per truth class over all stream frames
+    recognition::ClassAccuracy oracle;    // classifier alone on the true ROIs (oracle_roi), obstacle frames
+    int missed = 0;                       // obstacle frames with no detection at all
     double ms_per_frame = 0;              // mean recognise() time, one thread
     double train_seconds = 0;             // PCA + SVM (the cascade is shared by a window size)
 };

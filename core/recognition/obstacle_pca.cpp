@@ -5,7 +5,7 @@
 
 namespace ers::recognition {
 
-cv::Mat patch_vector(const cv::Mat& patch, int side) {
+cv::Mat patch_vector(const cv::Mat& patch, int side, bool canonical_polarity) {
     cv::Mat row = cv::Mat::zeros(1, side * side, CV_32F);
     if (patch.empty() || side <= 0) return row;
     cv::Mat grey;
@@ -23,6 +23,11 @@ cv::Mat patch_vector(const cv::Mat& patch, int side) {
     cv::meanStdDev(f, mean, stddev);
     if (stddev[0] > 1e-3) {
         f = (f - mean[0]) / stddev[0];
+        if (canonical_polarity) {
+            const int q = side / 4;
+            const cv::Rect centre(q, q, std::max(1, side - 2 * q), std::max(1, side - 2 * q));
+            if (cv::mean(f(centre))[0] < 0) f = -f;
+        }
     } else {
         f.setTo(0);
     }
@@ -30,10 +35,10 @@ cv::Mat patch_vector(const cv::Mat& patch, int side) {
     return row;
 }
 
-cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, int side) {
+cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, int side, bool canonical_polarity) {
     cv::Rect r = roi & cv::Rect(0, 0, image.cols, image.rows);
     if (r.area() <= 0) return cv::Mat::zeros(1, side * side, CV_32F);
-    return patch_vector(image(r), side);
+    return patch_vector(image(r), side, canonical_polarity);
 }
 
 Result<ObstaclePca> ObstaclePca::fit(const cv::Mat& samples, int components) {
@@ -68,7 +73,7 @@ Status ObstaclePca::save(const std::string& path) const {
     try {
         cv::FileStorage fs(path, cv::FileStorage::WRITE);
         if (!fs.isOpened()) return Error{"cannot write", path};
-        fs << "side" << side_ << "components" << components();
+        fs << "side" << side_ << "components" << components() << "canonical_polarity" << (polarity_ ? 1 : 0);
         fs << "mean" << pca_.mean << "eigenvalues" << pca_.eigenvalues << "eigenvectors" << pca_.eigenvectors;
     } catch (const cv::Exception& e) {
         return Error{std::string("cannot write: ") + e.what(), path};
@@ -84,6 +89,7 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
         if (fs["side"].empty() || !fs["side"].isInt())
             return Error{"field 'side' missing or not an integer", path};
         out.side_ = static_cast<int>(fs["side"]);
+        out.polarity_ = !fs["canonical_polarity"].empty() && static_cast<int>(fs["canonical_polarity"]) != 0;
         fs["mean"] >> out.pca_.mean;
         fs["eigenvalues"] >> out.pca_.eigenvalues;
         fs["eigenvectors"] >> out.pca_.eigenvectors;

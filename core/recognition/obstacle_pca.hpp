@@ -16,9 +16,12 @@ namespace ers::recognition {
 /// resized with area interpolation to side x side, then shifted and scaled to zero mean and unit standard
 /// deviation (a flat patch stays all zeros), so lighting and exposure do not enter the features.
 /// An empty ROI after clipping gives an all-zero row.
-cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, int side);
+/// canonical_polarity: the row is also negated when its centre (the middle half of each side) is darker
+/// than the whole, so an obstacle darker than its surroundings and one brighter give the same vector
+/// (materials and light decide which, not the obstacle's kind).
+cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, int side, bool canonical_polarity = false);
 /// The same for a patch that is already the ROI (any size).
-cv::Mat patch_vector(const cv::Mat& patch, int side);
+cv::Mat patch_vector(const cv::Mat& patch, int side, bool canonical_polarity = false);
 
 class ObstaclePca {
   public:
@@ -40,6 +43,13 @@ class ObstaclePca {
     /// The ROI side the vectors were made with (sqrt of input_size()).
     int side() const { return side_; }
     bool empty() const { return pca_.eigenvectors.empty(); }
+    /// Whether the ROI vectors are polarity-normalised (see roi_vector); saved in pca.yml.
+    bool canonical_polarity() const { return polarity_; }
+    void set_canonical_polarity(bool on) { polarity_ = on; }
+    /// roi_vector with this model's side and polarity.
+    cv::Mat vector_of(const cv::Mat& image, const cv::Rect& roi) const {
+        return roi_vector(image, roi, side_, polarity_);
+    }
 
     /// cv::FileStorage YAML: side, components, mean, eigenvalues, eigenvectors.
     Status save(const std::string& path) const;
@@ -49,6 +59,7 @@ class ObstaclePca {
   private:
     cv::PCA pca_;
     int side_ = 0;
+    bool polarity_ = false;
 };
 
 }  // namespace ers::recognition

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
@@ -20,6 +21,27 @@ Json to_json(const Recognition& r) {
     return o;
 }
 
+Json RecognizerParams::to_json() const {
+    Json o = Json::object();
+    o["scale_factor"] = scale_factor;
+    o["min_neighbors"] = min_neighbors;
+    o["min_size_px"] = min_size_px;
+    o["max_size_px"] = max_size_px;
+    o["reference_height"] = reference_height;
+    return o;
+}
+
+RecognizerParams RecognizerParams::from_json(const Json& j) {
+    RecognizerParams p;
+    if (!j.is_object()) return p;
+    p.scale_factor = j.at("scale_factor").as_number(p.scale_factor);
+    p.min_neighbors = static_cast<int>(j.at("min_neighbors").as_number(p.min_neighbors));
+    p.min_size_px = static_cast<int>(j.at("min_size_px").as_number(p.min_size_px));
+    p.max_size_px = static_cast<int>(j.at("max_size_px").as_number(p.max_size_px));
+    p.reference_height = static_cast<int>(j.at("reference_height").as_number(p.reference_height));
+    return p;
+}
+
 struct ObstacleRecognizer::Impl {
     ModelBundle bundle;
     RecognizerParams params;
@@ -32,12 +54,12 @@ ObstacleRecognizer& ObstacleRecognizer::operator=(ObstacleRecognizer&&) noexcept
 ObstacleRecognizer::~ObstacleRecognizer() = default;
 
 Result<ObstacleRecognizer> ObstacleRecognizer::load(const std::string& bundle_dir,
-                                                    const RecognizerParams& params) {
+                                                    const std::optional<RecognizerParams>& params) {
     auto bundle = ModelBundle::load(bundle_dir);
     if (!bundle) return bundle.error();
     auto impl = std::make_unique<Impl>();
     impl->bundle = std::move(*bundle);
-    impl->params = params;
+    impl->params = params ? *params : RecognizerParams::from_json(impl->bundle.manifest.at("detection"));
     return ObstacleRecognizer(std::move(impl));
 }
 
@@ -56,8 +78,9 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
     if (grey.empty() || cascade.empty()) return out;
     std::vector<cv::Rect> boxes;
     std::vector<int> neighbours;
-    const int min_side = p.min_size_px > 0 ? p.min_size_px : 0;
-    const int max_side = p.max_size_px > 0 ? p.max_size_px : 0;
+    const double k = p.reference_height > 0 ? static_cast<double>(grey.rows) / p.reference_height : 1.0;
+    const int min_side = p.min_size_px > 0 ? static_cast<int>(std::lround(p.min_size_px * k)) : 0;
+    const int max_side = p.max_size_px > 0 ? static_cast<int>(std::lround(p.max_size_px * k)) : 0;
     cascade.detectMultiScale(grey, boxes, neighbours, std::max(1.01, p.scale_factor),
                              std::max(0, p.min_neighbors), 0, cv::Size(min_side, min_side),
                              cv::Size(max_side, max_side));
@@ -83,7 +106,7 @@ Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& r
     r.detected = true;
     r.roi = roi & cv::Rect(0, 0, frame.cols, frame.rows);
     const ModelBundle& b = impl_->bundle;
-    cv::Mat features = b.pca.project(roi_vector(frame, r.roi, b.pca.side()));
+    cv::Mat features = b.pca.project(b.pca.vector_of(frame, r.roi));
     HierarchicalSvm::Decision d = b.svm.predict(features);
     r.cls = d.cls;
     r.climbable = is_climbable(d.cls);

@@ -15,6 +15,7 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/objdetect.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,17 @@ namespace ers::recognition {
 struct RecognizerParams {
     double scale_factor = 1.15;  // detectMultiScale pyramid step (> 1): smaller finds more, runs slower
     int min_neighbors = 3;       // detections that must overlap to count (OpenCV groupRectangles)
-    int min_size_px = 48;  // smallest ROI side searched, image pixels (0: the cascade window); an obstacle
-                           // within 3 m of the robot is larger than this in a 320x240 frame
+    int min_size_px = 64;  // smallest ROI side searched, image pixels (0: the cascade window); the context
+                           // square of an obstacle within 3 m of the robot is larger in a 320x240 frame
     int max_size_px = 0;   // largest ROI side searched, image pixels (0: the whole frame)
+    /// When > 0, the sides above are for a frame of this height and other frame heights scale them (with
+    /// 240, a 640x480 photograph searches twice the sides). 0: sides in pixels of any frame.
+    int reference_height = 0;
+
+    /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height"}
+    Json to_json() const;
+    /// Reads the keys of to_json(); missing keys keep this struct's defaults.
+    static RecognizerParams from_json(const Json& j);
 };
 
 /// One cascade detection in frame pixels, with the number of raw windows grouped into it.
@@ -63,9 +72,11 @@ Json to_json(const Recognition& r);
 class ObstacleRecognizer {
   public:
     /// Loads cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml and manifest.json from `bundle_dir`.
-    /// A missing or malformed file gives an error whose `where` is that file.
+    /// A missing or malformed file gives an error whose `where` is that file. Without `params` the
+    /// detection settings are the ones the bundle was trained with (manifest "detection"; defaults when
+    /// the manifest has none).
     static Result<ObstacleRecognizer> load(const std::string& bundle_dir,
-                                           const RecognizerParams& params = {});
+                                           const std::optional<RecognizerParams>& params = std::nullopt);
 
     ObstacleRecognizer(ObstacleRecognizer&&) noexcept;
     ObstacleRecognizer& operator=(ObstacleRecognizer&&) noexcept;

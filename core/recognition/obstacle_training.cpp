@@ -94,7 +94,11 @@ std::vector<cv::Mat> cascade_positives(const std::vector<LabelledFrame>& frames,
     std::vector<int> obstacle_ids;
     for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
         const auto& f = frames[static_cast<std::size_t>(i)];
-        if (!f.image.empty() && f.cls != ObstacleClass::None && f.roi.area() > 0) obstacle_ids.push_back(i);
+        if (f.image.empty() || f.cls == ObstacleClass::None || f.roi.area() <= 0) continue;
+        // An obstacle whose context square is well below the smallest window searched is never detected
+        // (it is further than the recogniser's range): no positive.
+        if (context_square(f.roi, f.image.size()).width * 5 < params.detection.min_size_px * 4) continue;
+        obstacle_ids.push_back(i);
     }
     // Augmented context squares, cut as the detector's pyramid sees them (one seeded generator per frame,
     // so the set does not depend on the thread count).
@@ -191,7 +195,7 @@ std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame
         for (int j = 0; j < params.classifier_samples_per_frame; ++j) {
             cv::Rect sq = j == 0 ? context_square(f.roi, grey.size())
                                  : jittered_square(f.roi, grey.size(), params.augment, rng);
-            out.push_back({i, sq, f.cls});
+            out.push_back({i, sq, f.cls, j == 0 ? 0 : rng() | 1u});
         }
     }
     return out;
@@ -207,12 +211,24 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
     parallel_chunks(static_cast<int>(samples.size()), params.threads, [&](int b, int e) {
         for (int k = b; k < e; ++k) {
             const auto& s = samples[static_cast<std::size_t>(k)];
-            roi_vector(frames[static_cast<std::size_t>(s.frame)].image, s.roi, side).copyTo(rows.row(k));
+            const cv::Mat& image = frames[static_cast<std::size_t>(s.frame)].image;
+            if (s.augment_seed == 0) {
+                roi_vector(image, s.roi, side, params.canonical_polarity).copyTo(rows.row(k));
+            } else {
+                const cv::Rect r = s.roi & cv::Rect(0, 0, image.cols, image.rows);
+                cv::Mat patch = grey_of(image)(r).clone();
+                std::mt19937_64 rng(s.augment_seed);
+                AugmentParams ap = params.augment;
+                ap.rotation_deg = 0;
+                patch = augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
+                patch_vector(patch, side, params.canonical_polarity).copyTo(rows.row(k));
+            }
             classes[static_cast<std::size_t>(k)] = s.cls;
         }
     });
     auto pca = ObstaclePca::fit(rows, params.components);
     if (!pca) return pca.error();
+    pca->set_canonical_polarity(params.canonical_polarity);
     cv::Mat features = pca->project(rows);
     HierarchicalSvmParams sp = params.svm;
     sp.kernel = params.kernel;
@@ -274,6 +290,7 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     m["boost"] = params.cascade.boost == BoostType::Gentle ? "gentle" : "discrete";
     m["seed"] = static_cast<double>(params.seed);
     m["data"] = params.data_description;
+    m["detection"] = params.detection.to_json();
     Json c = Json::object();
     c["stages"] = static_cast<int>(rep.cascade.cascade.stages.size());
     c["weak_classifiers"] = rep.cascade.cascade.weak_count();

@@ -34,15 +34,18 @@ struct LabelledFrame {
 };
 
 struct ObstacleTrainingParams {
-    int window = 25;      // cascade window (25 or 30)
-    int components = 25;  // PCA components (25 or 50)
-    int roi_side = 0;     // PCA input side in pixels; 0: 25 for 25 components, 50 for 50
+    int window = 25;                 // cascade window (25 or 30)
+    int components = 25;             // PCA components (25 or 50)
+    int roi_side = 0;                // PCA input side in pixels; 0: 25 for 25 components, 50 for 50
+    bool canonical_polarity = true;  // ROI vectors polarity-normalised (roi_vector)
     SvmKernel kernel = SvmKernel::Rbf;
-    int positives_per_frame = 3;           // augmented context squares per obstacle frame for the cascade
-    int classifier_samples_per_frame = 3;  // jittered ROIs per obstacle frame for PCA / SVM (+ the detection)
-    double validation_fraction = 0.2;      // frames held out to measure the bundle's accuracy (manifest)
-    CascadeTrainerParams cascade;          // window and seed are set from this struct
-    HierarchicalSvmParams svm;             // kernel is set from this struct
+    int positives_per_frame = 3;  // augmented context squares per obstacle frame for the cascade
+    int classifier_samples_per_frame =
+        5;                             // jittered ROIs per obstacle frame for PCA / SVM (+ the detection);
+                                       // all but the first are also photometrically varied and flipped
+    double validation_fraction = 0.2;  // frames held out to measure the bundle's accuracy (manifest)
+    CascadeTrainerParams cascade;      // window and seed are set from this struct
+    HierarchicalSvmParams svm;         // kernel is set from this struct
     AugmentParams augment;
     RecognizerParams detection;  // detectMultiScale settings used for the classifier's ROIs
     std::uint64_t seed = 1;
@@ -91,6 +94,7 @@ struct ClassifierSample {
     int frame = 0;
     cv::Rect roi;
     ObstacleClass cls = ObstacleClass::None;
+    std::uint64_t augment_seed = 0;  // != 0: the ROI's pixels are varied (AugmentParams, no rotation)
 };
 /// Step 2: the ROIs the classifier learns from, for every obstacle frame: the cascade's detections that
 /// overlap the truth (at most two) and classifier_samples_per_frame jittered context squares.

@@ -57,6 +57,30 @@ TEST(ObstaclePca, PatchVectorIgnoresBrightnessAndContrast) {
     EXPECT_EQ(cv::countNonZero(outside), 0);
 }
 
+TEST(ObstaclePca, CanonicalPolarityMakesDarkAndBrightObstaclesAlike) {
+    // A dark square on a light ground and a light square on a dark ground: opposite raw vectors, the same
+    // polarity-normalised vector (centre brighter than the whole).
+    cv::Mat dark(40, 40, CV_8UC1, cv::Scalar(200)), light(40, 40, CV_8UC1, cv::Scalar(50));
+    dark(cv::Rect(12, 12, 16, 16)).setTo(60);
+    light(cv::Rect(12, 12, 16, 16)).setTo(190);
+    const cv::Mat rd = patch_vector(dark, 25), rl = patch_vector(light, 25);
+    EXPECT_GT(cv::norm(rd, rl, cv::NORM_INF), 1.0);
+    const cv::Mat cd = patch_vector(dark, 25, true), cl = patch_vector(light, 25, true);
+    EXPECT_LT(cv::norm(cd, cl, cv::NORM_INF), 0.05);
+    EXPECT_GT(cd.at<float>(0, 12 * 25 + 12), 0.0f);  // the centre is the bright side
+    // The flag travels in pca.yml.
+    const cv::Mat samples = structured_samples(30, 25, 5);
+    auto pca = ObstaclePca::fit(samples, 5);
+    ASSERT_TRUE(pca.ok());
+    pca->set_canonical_polarity(true);
+    const std::string path = (std::filesystem::temp_directory_path() / "ers_test_pca_polarity.yml").string();
+    ASSERT_TRUE(pca->save(path).ok());
+    auto back = ObstaclePca::load(path);
+    ASSERT_TRUE(back.ok()) << back.error().what();
+    EXPECT_TRUE(back->canonical_polarity());
+    std::filesystem::remove(path);
+}
+
 TEST(ObstaclePca, SaveLoadRoundTripAndBadFiles) {
     const cv::Mat samples = structured_samples(60, 25, 3);
     auto pca = ObstaclePca::fit(samples, 25);

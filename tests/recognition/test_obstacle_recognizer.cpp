@@ -48,6 +48,24 @@ TEST_F(SyntheticBundle, WritesEveryFileAndAManifest) {
     EXPECT_TRUE(rec->manifest().at("validation").is_object());
 }
 
+TEST_F(SyntheticBundle, LoadsTheDetectionSettingsItWasTrainedWith) {
+    const RecognizerParams trained = testing::tiny_training_params().detection;
+    auto rec = ObstacleRecognizer::load(dir_);  // no params: the manifest's "detection"
+    ASSERT_TRUE(rec.ok()) << rec.error().what();
+    EXPECT_EQ(rec->params().min_size_px, trained.min_size_px);
+    EXPECT_EQ(rec->params().min_neighbors, trained.min_neighbors);
+    EXPECT_DOUBLE_EQ(rec->params().scale_factor, trained.scale_factor);
+    RecognizerParams other;
+    other.min_neighbors = 7;
+    auto given = ObstacleRecognizer::load(dir_, other);  // explicit params win
+    ASSERT_TRUE(given.ok());
+    EXPECT_EQ(given->params().min_neighbors, 7);
+    const RecognizerParams back = RecognizerParams::from_json(other.to_json());
+    EXPECT_EQ(back.min_neighbors, 7);
+    EXPECT_EQ(back.min_size_px, other.min_size_px);
+    EXPECT_EQ(RecognizerParams::from_json(Json()).min_size_px, RecognizerParams{}.min_size_px);
+}
+
 TEST_F(SyntheticBundle, RecognisesHeldOutFrames) {
     auto rec = ObstacleRecognizer::load(dir_, testing::tiny_training_params().detection);
     ASSERT_TRUE(rec.ok());
