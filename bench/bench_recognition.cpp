@@ -1,9 +1,12 @@
 // Speed of the obstacle recogniser (issue target: <= 5 ms per 320x240 frame on one core; the paper: ~22 ms).
 // Uses the shipped bundle (resources/models/obstacles) on simulated frames of each category, OpenCV limited
-// to one thread. Run: build/bin/bench_recognition
+// to one thread. Run: build/bin/bench_recognition (ERS_BENCH_MODELS=DIR: another bundle). The CPU column is
+// the process's CPU time per frame, the fairer figure on a shared machine.
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <opencv2/core/utility.hpp>
+#include <string>
 
 #include "common/resources.hpp"
 #include "recognition/obstacle_recognizer.hpp"
@@ -26,7 +29,9 @@ std::vector<cv::Mat> frames_of(const char* scenario, int n) {
 
 void BM_Recognize(benchmark::State& state, const char* scenario) {
     cv::setNumThreads(1);
-    auto rec = ers::recognition::ObstacleRecognizer::load(ers::resource_path("models/obstacles"));
+    const char* dir = std::getenv("ERS_BENCH_MODELS");
+    auto rec = ers::recognition::ObstacleRecognizer::load(
+        dir && *dir ? std::string(dir) : ers::resource_path("models/obstacles"));
     if (!rec) {
         state.SkipWithError(rec.error().what().c_str());
         return;

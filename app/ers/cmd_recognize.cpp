@@ -40,24 +40,27 @@ int run_recognize(const std::vector<std::string>& args) {
     auto& jsonl = opts.add_string("jsonl", "-", "where the JSON lines go: a file, or - for standard output");
     auto& frames =
         opts.add_int("frames", 0, "stop after N frames of a video or simulation (0: all; sim: 300)");
-    auto& min_neighbors =
-        opts.add_int("min-neighbors", 3, "cascade detections that must agree (detectMultiScale)");
-    auto& scale = opts.add_double("scale-factor", 1.15, "cascade pyramid step (detectMultiScale, > 1)");
+    auto& min_neighbors = opts.add_int(
+        "min-neighbors", 3, "cascade detections that must agree (detectMultiScale; default: the bundle's)");
+    auto& scale = opts.add_double("scale-factor", 1.15,
+                                  "cascade pyramid step (detectMultiScale, > 1; default: the bundle's)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     const std::string dir = models.empty() ? resource_path("models/obstacles") : models;
-    recognition::RecognizerParams rp;
-    rp.min_neighbors = min_neighbors;
-    rp.scale_factor = scale;
     if (scale <= 1.0) {
         std::cerr << "ers recognize: --scale-factor must be > 1\n";
         return 2;
     }
-    auto rec = recognition::ObstacleRecognizer::load(dir, rp);
+    // The bundle's own detection settings (manifest "detection"), overridden only by options given.
+    auto rec = recognition::ObstacleRecognizer::load(dir);
     if (!rec) {
         std::cerr << "ers recognize: " << rec.error().what() << "\n";
         return 2;
     }
+    recognition::RecognizerParams rp = rec->params();
+    if (opts.given("min-neighbors")) rp.min_neighbors = min_neighbors;
+    if (opts.given("scale-factor")) rp.scale_factor = scale;
+    rec->set_params(rp);
     ers::cli::JsonlOutput output;
     if (!output.open(jsonl, "ers recognize")) return 2;
     std::ostream* out = output.stream() ? output.stream() : &std::cout;
