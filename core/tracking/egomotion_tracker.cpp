@@ -19,7 +19,7 @@ cv::Point2f apply(const cv::Matx33d& m, const cv::Point2f& p) {
 }
 
 BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
-                                double threshold, BackgroundModel model) {
+                                double threshold, BackgroundModel model, int robust) {
     BackgroundMotion bg;
     if (from.size() < 3 || from.size() != to.size()) return bg;
     std::vector<uchar> inliers;
@@ -34,7 +34,11 @@ BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std:
         return bg;
     }
     if (model == BackgroundModel::Homography && from.size() >= 8) {
-        cv::Mat h = cv::findHomography(from, to, cv::RANSAC, threshold, inliers, 500, 0.995);
+        const int method = robust == 1   ? cv::RHO
+                           : robust == 2 ? cv::LMEDS
+                           : robust == 3 ? cv::USAC_FAST
+                                         : cv::RANSAC;
+        cv::Mat h = cv::findHomography(from, to, method, threshold, inliers, 500, 0.995);
         if (!h.empty()) {
             h.convertTo(h, CV_64F);
             const cv::Matx33d m(h.ptr<double>());
@@ -71,8 +75,42 @@ int find_root(std::vector<int>& parent, int i) {
 
 }  // namespace
 
+cv::Vec3d structure_tensor(const cv::Mat& grey, const cv::Point2f& at, int radius) {
+    const int cx = cvRound(at.x), cy = cvRound(at.y);
+    const int x0 = std::max(1, cx - radius), x1 = std::min(grey.cols - 2, cx + radius);
+    const int y0 = std::max(1, cy - radius), y1 = std::min(grey.rows - 2, cy + radius);
+    double gxx = 0, gxy = 0, gyy = 0;
+    for (int y = y0; y <= y1; ++y) {
+        const uchar* up = grey.ptr<uchar>(y - 1);
+        const uchar* row = grey.ptr<uchar>(y);
+        const uchar* down = grey.ptr<uchar>(y + 1);
+        for (int x = x0; x <= x1; ++x) {
+            const double ix = row[x + 1] - row[x - 1], iy = down[x] - up[x];
+            gxx += ix * ix, gxy += ix * iy, gyy += iy * iy;
+        }
+    }
+    return {gxx, gxy, gyy};
+}
+
+float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotropy) {
+    const double half = 0.5 * (g[0] + g[2]);
+    const double root = std::sqrt(0.25 * (g[0] - g[2]) * (g[0] - g[2]) + g[1] * g[1]);
+    const double lmax = half + root;
+    if (isotropy) *isotropy = lmax > 0 ? (half - root) / lmax : 0.0;
+    if (lmax <= 0) return 0.0f;
+    const double q = (g[0] * r.x * r.x + 2 * g[1] * r.x * r.y + g[2] * r.y * r.y) / lmax;
+    return static_cast<float>(std::sqrt(std::max(0.0, q)));
+}
+
+namespace {
+TrackerParams klt_params(TrackerParams p) {
+    p.lk_min_eigen = p.egomotion_min_eigen;
+    return p;
+}
+}  // namespace
+
 EgoMotionTracker::EgoMotionTracker(const TrackerParams& params)
-    : params_(params), klt_(params), objects_(params) {}
+    : params_(params), klt_(klt_params(params)), objects_(params) {}
 
 void EgoMotionTracker::reset() {
     klt_.reset();
@@ -102,15 +140,35 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             to[i] = vectors[i].to;
             result.flow.push_back({from[i], to[i], -1, false});
         }
-        background_ = fit_background(from, to, params_.ransac_threshold_px,
-                                     static_cast<BackgroundModel>(params_.background_model));
+        // The background is fitted without the corners that were movers in the previous frame (a corner's
+        // id lives as long as it is tracked), so a mover that grows to cover much of the view (a near cart,
+        // a person walking up) does not become the "background" once it has more corners than the floor.
+        std::vector<cv::Point2f> bg_from, bg_to;
+        if (params_.background_excludes_movers && !streak_.empty()) {
+            for (int i = 0; i < n; ++i)
+                if (!streak_.count(vectors[i].track_id)) bg_from.push_back(from[i]), bg_to.push_back(to[i]);
+        }
+        const bool excluded = static_cast<int>(bg_from.size()) >= std::max(8, n * 3 / 10);
+        background_ =
+            fit_background(excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
+                           static_cast<BackgroundModel>(params_.background_model), params_.background_solver);
         if (background_.valid) {
             // Movers: tracks that the background's motion does not explain, by more than the larger of
             // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),
             // for mover_streak frames in a row (a corner's id lives as long as it is tracked).
             std::vector<float> residual(n);
-            for (int i = 0; i < n; ++i)
-                residual[i] = static_cast<float>(cv::norm(to[i] - apply(background_.model, from[i])));
+            std::vector<uchar> edge_like(n, 0);
+            for (int i = 0; i < n; ++i) {
+                const cv::Point2f r = to[i] - apply(background_.model, from[i]);
+                if (params_.residual_structure_radius > 0) {
+                    double isotropy = 1.0;
+                    residual[i] = visible_residual(
+                        structure_tensor(grey, to[i], params_.residual_structure_radius), r, &isotropy);
+                    edge_like[i] = isotropy < params_.mover_min_isotropy;
+                } else {
+                    residual[i] = static_cast<float>(cv::norm(r));
+                }
+            }
             std::vector<float> sorted = residual;
             std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
             const double threshold =
@@ -118,7 +176,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             std::unordered_map<int, int> streaks;
             std::vector<int> movers;
             for (int i = 0; i < n; ++i) {
-                if (residual[i] <= threshold) continue;
+                if (residual[i] <= threshold || edge_like[i]) continue;
                 auto it = streak_.find(vectors[i].track_id);
                 const int streak = (it == streak_.end() ? 0 : it->second) + 1;
                 streaks[vectors[i].track_id] = streak;

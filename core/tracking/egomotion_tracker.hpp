@@ -34,13 +34,23 @@ struct BackgroundMotion {
 /// Which model the background's frame-to-frame motion is fitted with (TrackerParams::background_model).
 enum class BackgroundModel { Homography = 0, Affine = 1, Similarity = 2 };
 
-/// RANSAC fit of from -> to with the given inlier threshold in pixels. Homography falls back to affine
+/// Robust fit of from -> to with the given inlier threshold in pixels; the homography's solver is
+/// TrackerParams::background_solver (0 RANSAC, 1 RHO, 2 LMedS). Homography falls back to affine
 /// with fewer than 8 vectors or a degenerate fit.
 BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
                                 double ransac_threshold_px,
-                                BackgroundModel model = BackgroundModel::Homography);
+                                BackgroundModel model = BackgroundModel::Homography, int solver = 1);
 /// Where the background model moves point p.
 cv::Point2f apply(const cv::Matx33d& model, const cv::Point2f& p);
+
+/// Structure tensor (sum of gradient outer products: gxx, gxy, gyy) of `grey` in a (2 radius + 1)^2 window
+/// around `at`.
+cv::Vec3d structure_tensor(const cv::Mat& grey, const cv::Point2f& at, int radius);
+/// The part of a track's residual `r` that the image can confirm where structure tensor `g` was taken:
+/// sqrt(r^T G r / lambda_max(G)). At a corner it is |r|; on a straight edge only the component across the
+/// edge counts, because LK cannot measure motion along an edge (the aperture problem: tracks on the
+/// horizon slide along it). `isotropy` (may be null) gets lambda_min / lambda_max (0 edge .. 1 corner).
+float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotropy = nullptr);
 
 class EgoMotionTracker : public Tracker {
   public:

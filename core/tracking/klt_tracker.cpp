@@ -12,6 +12,7 @@ void KltTracker::reset() {
     prev_size_ = cv::Size();
     prev_points_.clear();
     prev_ids_.clear();
+    prev_motion_.clear();
     detected_last_ = 0;
     since_top_up_ = 0;
     prev_mean_ = 0;
@@ -65,16 +66,29 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
     const bool continuing = prev_size_ == grey.size();
     std::vector<cv::Point2f> kept;
     std::vector<int> kept_ids;
+    std::vector<cv::Point2f> kept_motion;
     if (continuing && !prev_points_.empty()) {
         std::vector<cv::Point2f> next, back;
         std::vector<uchar> status, status_back;
         std::vector<float> err;
-        const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 20, 0.03);
+        const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, params_.lk_iterations,
+                                    0.03);
+        int flags = 0;
+        if (reuse && params_.predict_flow && prev_motion_.size() == prev_points_.size()) {
+            // Initial guess: each corner moves as it did in the last frame (zero for fresh corners).
+            next.resize(prev_points_.size());
+            for (std::size_t i = 0; i < next.size(); ++i) next[i] = prev_points_[i] + prev_motion_[i];
+            flags = cv::OPTFLOW_USE_INITIAL_FLOW;
+        }
         cv::calcOpticalFlowPyrLK(prev_pyramid_, pyramid, prev_points_, next, status, err, win,
-                                 params_.lk_levels, term, 0, params_.lk_min_eigen);
-        back = prev_points_;  // initial guess for the backward pass: where they started
-        cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, next, back, status_back, err, win, params_.lk_levels,
-                                 term, cv::OPTFLOW_USE_INITIAL_FLOW);
+                                 params_.lk_levels, term, flags, params_.lk_min_eigen);
+        // Backward pass on the same two pyramids, started where the corner came from: a track whose
+        // forward result is right stays there within a few iterations, so the finest fb_levels levels
+        // suffice; a wrong one drifts away and fails the round-trip test.
+        back = prev_points_;
+        cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, next, back, status_back, err, win,
+                                 std::min(params_.fb_levels, params_.lk_levels), term,
+                                 cv::OPTFLOW_USE_INITIAL_FLOW);
         const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
         const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
         out.reserve(next.size());
@@ -87,6 +101,7 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
             out.push_back({prev_points_[i], q, prev_ids_[i]});
             kept.push_back(q);
             kept_ids.push_back(prev_ids_[i]);
+            kept_motion.push_back(q - prev_points_[i]);
         }
     }
 
@@ -99,11 +114,14 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
             since_top_up_ = 0;
             detect(grey, kept, kept_ids, want - static_cast<int>(kept.size()));
         }
+        kept_motion.resize(kept.size(), cv::Point2f(0, 0));
         prev_points_ = std::move(kept);
         prev_ids_ = std::move(kept_ids);
+        prev_motion_ = std::move(kept_motion);
     } else {
         prev_points_.clear();
         prev_ids_.clear();
+        prev_motion_.clear();
         detect(grey, prev_points_, prev_ids_, params_.features);
     }
     std::swap(prev_pyramid_, spare_pyramid_);

@@ -41,6 +41,7 @@ class KltTracker {
     cv::Size prev_size_;  // empty before the first frame
     std::vector<cv::Point2f> prev_points_;
     std::vector<int> prev_ids_;
+    std::vector<cv::Point2f> prev_motion_;  // last displacement of each of prev_points_ (reuse mode)
     int next_id_ = 1;
     int detected_last_ = 0;
     int since_top_up_ = 0;

@@ -114,7 +114,7 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
         if (!t.confirmed) continue;
         TrackedObject o;
         o.id = t.id;
-        o.centre = t.filter.position();
+        o.centre = params_.report_filtered_centre ? t.filter.position() : detections[j].centre;
         o.bbox = detections[j].bbox;
         o.features = detections[j].features;
         o.velocity = t.filter.velocity();

@@ -35,20 +35,26 @@ Status validate(const TrackerParams& p) {
     if (p.block_size < 2) return bad("block_size", "must be >= 2");
     if (p.lk_window_px < 3) return bad("lk_window_px", "must be >= 3");
     if (p.lk_levels < 0 || p.lk_levels > 8) return bad("lk_levels", "must be in 0..8");
+    if (p.fb_levels < 0 || p.fb_levels > 8) return bad("fb_levels", "must be in 0..8");
+    if (p.lk_iterations < 1) return bad("lk_iterations", "must be >= 1");
     if (p.fb_max_error_px <= 0) return bad("fb_max_error_px", "must be > 0");
     if (p.angle_weight < 0) return bad("angle_weight", "must be >= 0");
     if (p.merge_distance < 0) return bad("merge_distance", "must be >= 0");
     if (p.kmeans_iterations < 1) return bad("kmeans_iterations", "must be >= 1");
     if (p.background_model < 0 || p.background_model > 2) return bad("background_model", "must be 0, 1 or 2");
+    if (p.background_solver < 0 || p.background_solver > 3)
+        return bad("background_solver", "must be in 0..3");
     if (p.ransac_threshold_px <= 0) return bad("ransac_threshold_px", "must be > 0");
     if (p.residual_min_px <= 0) return bad("residual_min_px", "must be > 0");
     if (p.residual_noise_factor < 0) return bad("residual_noise_factor", "must be >= 0");
+    if (p.residual_structure_radius < 0) return bad("residual_structure_radius", "must be >= 0");
     if (p.mover_streak < 1) return bad("mover_streak", "must be >= 1");
     if (p.group_radius_px <= 0) return bad("group_radius_px", "must be > 0");
     if (p.min_object_features < 1) return bad("min_object_features", "must be >= 1");
     if (p.max_missed_frames < 0) return bad("max_missed_frames", "must be >= 0");
     if (p.confirm_frames < 1) return bad("confirm_frames", "must be >= 1");
     if (p.gate_px <= 0) return bad("gate_px", "must be > 0");
+    if (p.egomotion_min_eigen < 0) return bad("egomotion_min_eigen", "must be >= 0");
     if (p.lk_min_eigen < 0) return bad("lk_min_eigen", "must be >= 0");
     if (p.top_up_interval < 1) return bad("top_up_interval", "must be >= 1");
     if (p.top_up_fraction < 0 || p.top_up_fraction > 1) return bad("top_up_fraction", "must be in [0, 1]");
@@ -69,6 +75,9 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(lk_window_px, i)
     ERS_PARAM(lk_levels, i)
     ERS_PARAM(fb_max_error_px, v)
+    ERS_PARAM(fb_levels, i)
+    ERS_PARAM(lk_iterations, i)
+    ERS_PARAM(predict_flow, v != 0)
     ERS_PARAM(lk_min_eigen, v)
     ERS_PARAM(gain_compensation, v != 0)
     ERS_PARAM(clusters, i)
@@ -77,15 +86,21 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(min_cluster_features, i)
     ERS_PARAM(kmeans_iterations, i)
     ERS_PARAM(background_model, i)
+    ERS_PARAM(background_solver, i)
     ERS_PARAM(ransac_threshold_px, v)
     ERS_PARAM(residual_min_px, v)
     ERS_PARAM(residual_noise_factor, v)
+    ERS_PARAM(residual_structure_radius, i)
+    ERS_PARAM(egomotion_min_eigen, v)
+    ERS_PARAM(background_excludes_movers, v != 0)
+    ERS_PARAM(mover_min_isotropy, v)
     ERS_PARAM(mover_streak, i)
     ERS_PARAM(group_radius_px, v)
     ERS_PARAM(min_object_features, i)
     ERS_PARAM(max_missed_frames, i)
     ERS_PARAM(confirm_frames, i)
     ERS_PARAM(gate_px, v)
+    ERS_PARAM(report_filtered_centre, v != 0)
     ERS_PARAM(process_noise, v)
     ERS_PARAM(measurement_noise, v)
     ERS_PARAM(reuse_features, v != 0)

@@ -38,6 +38,10 @@ struct TrackerParams {
     int lk_window_px = 15;         // Lucas-Kanade window side
     int lk_levels = 3;             // pyramid levels above the base image
     double fb_max_error_px = 1.0;  // forward-backward check: drop a track whose round trip misses by more
+    int fb_levels = 3;             // pyramid levels of the backward pass, started at the corner's origin
+                                   // (0 is 20 % faster, measured a few points less accurate)
+    int lk_iterations = 20;        // LK iterations per level at most
+    bool predict_flow = false;     // reuse mode: start LK at the corner's last displacement
     double lk_min_eigen = 1e-3;    // LK drops a point whose gradient matrix's smaller eigenvalue (per pixel
                                    // of the window, OpenCV's minEigThreshold) is below this: flat floor
     bool gain_compensation =
@@ -52,16 +56,27 @@ struct TrackerParams {
     int min_cluster_features = 3;  // a cluster with fewer vectors cannot be an object
     int kmeans_iterations = 20;    // Lloyd iterations (deterministic farthest-point seeding)
     // --- Ego-motion method ---
-    int background_model = 0;          // 0 homography, 1 affine, 2 similarity (egomotion_tracker.hpp)
+    int background_model = 0;   // 0 homography, 1 affine, 2 similarity (egomotion_tracker.hpp)
+    int background_solver = 0;  // homography solver: 0 RANSAC, 1 RHO, 2 LMedS, 3 USAC_FAST. RHO fits in
+                                // 0.09 ms against RANSAC's 2.5 ms here but drifts the synthetic swaying
+                                // test's object by 9-35 px, so RANSAC stays the default (docs/tracking.md)
     double ransac_threshold_px = 1.0;  // background model inlier threshold (reprojection error)
     double residual_min_px = 1.2;  // a track whose motion differs from the background's by more is a mover
-    double residual_noise_factor = 2.0;  // ... and more than this times the frame's median residual
+    double residual_noise_factor = 2.0;      // ... and more than this times the frame's median residual
+    int residual_structure_radius = 7;       // residual measured across the local edge only (aperture
+                                             // problem, egomotion_tracker.hpp visible_residual); 0 = plain
+    double mover_min_isotropy = 0.1;         // corners more edge-like than this (lambda_min / lambda_max of
+                                             // that window) are never movers
+    double egomotion_min_eigen = 3e-3;       // lk_min_eigen of this method's KLT: flatter corners are dropped
+                                             // (measured: fewer false movers, no empty-frame false alarm)
+    bool background_excludes_movers = true;  // fit the background without last frame's mover corners
     int mover_streak = 1;                // a corner must be a mover this many frames in a row (reuse mode)
-    double group_radius_px = 25.0;       // movers closer than this join one object (single linkage)
+    double group_radius_px = 40.0;       // movers closer than this join one object (single linkage)
     int min_object_features = 4;         // smaller groups are dropped as noise
     int max_missed_frames = 8;           // a Kalman track survives this many frames without a detection
     int confirm_frames = 2;              // detections needed before an object is reported
     double gate_px = 40.0;               // assignment gate: max distance between prediction and detection
+    bool report_filtered_centre = true;  // report the Kalman position (true) or this frame's centroid
     double process_noise = 4.0;          // Kalman acceleration noise (px/frame^2)^2
     double measurement_noise = 4.0;      // Kalman centre measurement noise (px^2)
     bool reuse_features = true;          // keep tracks across frames and top them up, instead of re-detecting
