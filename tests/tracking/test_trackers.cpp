@@ -151,3 +151,19 @@ TEST(Method, ParsesBothNames) {
     EXPECT_EQ(validate(p).error().where, "clusters");
     EXPECT_TRUE(validate(TrackerParams{}).ok());
 }
+
+TEST(EgoMotionResidual, OnlyTheComponentAcrossAnEdgeCounts) {
+    // A vertical step edge: motion along it (y) is invisible to LK, motion across it (x) is not.
+    cv::Mat edge(40, 40, CV_8UC1, cv::Scalar(40));
+    edge.colRange(20, 40).setTo(200);
+    double isotropy = 1.0;
+    const cv::Vec3d g = structure_tensor(edge, {20, 20}, 7);
+    EXPECT_LT(visible_residual(g, {0, 3}, &isotropy), 0.05f);
+    EXPECT_LT(isotropy, 0.01);
+    EXPECT_NEAR(visible_residual(g, {3, 0}), 3.0f, 0.05f);
+    // A textured patch (a corner-rich texture) keeps the whole residual.
+    cv::Mat tex = texture({40, 40}, 3, 1.0);
+    const cv::Vec3d t = structure_tensor(tex, {20, 20}, 7);
+    EXPECT_GT(visible_residual(t, {0, 3}, &isotropy), 1.0f);
+    EXPECT_GT(isotropy, 0.1);
+}
