@@ -43,6 +43,8 @@ int parse_console_options(QCoreApplication& app, ConsoleOptions& o) {
     const QCommandLineOption tcp("tcp", "connect to a TCP robot", "HOST:PORT");
     const QCommandLineOption models("models", "obstacle model bundle directory", "DIR");
     const QCommandLineOption every("recognize-every", "run the recogniser on every k-th frame", "K", "1");
+    const QCommandLineOption sync_rec(
+        "recognize-sync", "run the recogniser inside each frame's step (default: its own thread)");
     const QCommandLineOption frames("frames", "headless: frames to show before the summary", "N", "300");
     const QCommandLineOption bench("bench",
                                    "benchmark for SECONDS: fps, dropped frames, frame-to-overlay "
@@ -56,9 +58,9 @@ int parse_console_options(QCoreApplication& app, ConsoleOptions& o) {
     const QCommandLineOption settings("settings", "use this INI file for settings", "FILE");
     const QCommandLineOption reset("reset-settings", "start from the default settings and layout");
     const QCommandLineOption headless("headless", "no window even when a display is there");
-    p.addOptions({scenario, seed,       source,     replay,   no_robot, serial,    baud,
-                  tcp,      models,     every,      frames,   bench,    bench_log, record,
-                  shot,     shot_after, quit_after, settings, reset,    headless});
+    p.addOptions({scenario, seed,   source,     replay,     no_robot, serial, baud,
+                  tcp,      models, every,      sync_rec,   frames,   bench,  bench_log,
+                  record,   shot,   shot_after, quit_after, settings, reset,  headless});
     if (!p.parse(app.arguments())) {
         std::fprintf(stderr, "ers-console: %s\n", qPrintable(p.errorText()));
         return 2;
@@ -92,6 +94,7 @@ int parse_console_options(QCoreApplication& app, ConsoleOptions& o) {
     o.tcp = p.value(tcp);
     o.models = p.value(models);
     o.recognize_every = static_cast<int>(number(every, 1, 1000));
+    o.recognize_sync = p.isSet(sync_rec);
     o.frames = static_cast<int>(number(frames, 1, 1e9));
     if (p.isSet(bench)) o.bench_s = number(bench, 0.5, 86400);
     o.bench_log = p.value(bench_log);

@@ -19,11 +19,12 @@ struct ConsoleOptions {
     QString tcp;     // connect to host:port instead
     QString models;  // model bundle directory
     int recognize_every = 1;
-    int frames = 300;      // headless: stop after this many shown frames
-    double bench_s = 0.0;  // > 0: benchmark for this many seconds, print figures, quit
-    QString bench_log;     // benchmark: CSV of frame, captured, shown, latency
-    QString record;        // record into this directory from the start
-    QString screenshot;    // window: save a screenshot here after `screenshot_after_s`, then quit
+    bool recognize_sync = false;  // --recognize-sync
+    int frames = 300;             // headless: stop after this many shown frames
+    double bench_s = 0.0;         // > 0: benchmark for this many seconds, print figures, quit
+    QString bench_log;            // benchmark: CSV of frame, captured, shown, latency
+    QString record;               // record into this directory from the start
+    QString screenshot;           // window: save a screenshot here after `screenshot_after_s`, then quit
     double screenshot_after_s = 4.0;
     double quit_after_s = 0.0;  // window: quit after this long (0 = never)
     QString settings_file;      // an INI file instead of the user's settings (tests, clean runs)

@@ -36,6 +36,14 @@ void BenchProbe::start(std::uint64_t frames_processed, std::uint64_t dropped) {
     frames0_ = frames_processed;
     dropped0_ = dropped;
     samples_.clear();
+    recognize_ms_.clear();
+    answer_age_.clear();
+}
+
+void BenchProbe::recognition(const pipeline::FrameResult& r) {
+    if (r.captured < t0_ || !r.recognition.available || r.recognition.source_frame < 0) return;
+    if (r.ms.recognize_ms > 0.0) recognize_ms_.push_back(r.ms.recognize_ms);
+    answer_age_.push_back(r.recognition.age_frames);
 }
 
 void BenchProbe::sample(int frame, std::chrono::steady_clock::time_point captured, double pipeline_ms) {
@@ -64,6 +72,12 @@ bool BenchProbe::report(std::uint64_t frames_processed, std::uint64_t dropped, c
                 latency.empty() ? std::nan("") : *std::max_element(latency.begin(), latency.end()));
     std::printf("pipeline ms/frame: median %.2f  p90 %.2f\n", percentile(pipeline, 0.5),
                 percentile(pipeline, 0.9));
+    if (!answer_age_.empty())
+        std::printf(
+            "recognition: %zu answers (%.1f per s), %.1f ms each (median), answer age median %.0f  p90 %.0f "
+            "frames\n",
+            recognize_ms_.size(), static_cast<double>(recognize_ms_.size()) / elapsed_s,
+            percentile(recognize_ms_, 0.5), percentile(answer_age_, 0.5), percentile(answer_age_, 0.9));
     std::fflush(stdout);
     if (log_path.isEmpty()) return true;
     QFile f(log_path);
@@ -127,6 +141,7 @@ int run_headless(ui::ConsoleSession& session, const ConsoleOptions& o) {
                      [&](const Telemetry&) { ++telemetry; });
     QObject::connect(&c, &ui::ConsoleController::frameReady, [&](const pipeline::FrameResult& r) {
         probe.sample(r.frame, r.captured, r.ms.total_ms);
+        probe.recognition(r);
         ++actions[fusion::to_string(r.command.action)];
         last = r;
         ++shown;
@@ -190,6 +205,8 @@ int run_window(ui::ConsoleSession& session, const ConsoleOptions& o) {
                              [&](int frame, std::chrono::steady_clock::time_point captured) {
                                  probe.sample(frame, captured, 0.0);
                              });
+            QObject::connect(&session.controller(), &ui::ConsoleController::frameReady,
+                             [&](const pipeline::FrameResult& r) { probe.recognition(r); });
         });
         QTimer::singleShot(static_cast<int>((o.bench_s + 1.0) * 1000), [&] { window.close(); });
     }

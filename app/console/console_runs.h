@@ -19,6 +19,8 @@ class BenchProbe {
   public:
     void start(std::uint64_t frames_processed, std::uint64_t dropped);
     void sample(int frame, std::chrono::steady_clock::time_point captured, double pipeline_ms);
+    /// Every pipeline result: how often a new recogniser answer arrived and how old the answers were.
+    void recognition(const pipeline::FrameResult& result);
     /// Prints the figures to stdout; writes the CSV log when `log_path` is given. Returns false when the
     /// log cannot be written.
     bool report(std::uint64_t frames_processed, std::uint64_t dropped, const QString& log_path,
@@ -34,6 +36,8 @@ class BenchProbe {
     std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
     std::uint64_t frames0_ = 0, dropped0_ = 0;
     std::vector<Sample> samples_;
+    std::vector<double> recognize_ms_;  // per new answer
+    std::vector<double> answer_age_;    // frames, per frame with an answer shown
 };
 
 /// Opens what the options ask for (replay, source, scenario; serial / TCP robot; recording). Returns false

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     ers::ui::ControllerParams params;
     params.models_dir = options.models.toStdString();
     params.recognize_every = options.recognize_every;
+    params.recognize_async = !options.recognize_sync;
     session.controller().setParams(params);
     return headless ? run_headless(session, options) : run_window(session, options);
 }

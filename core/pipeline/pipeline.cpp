@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <mutex>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
@@ -39,6 +40,23 @@ struct Pipeline::Impl {
     RecognitionOutput last_recognition;
     int frames_since_recognition = 1 << 20;
 
+    // recognize_async: the recogniser's own thread, fed the newest frame (latest wins), and its answers.
+    struct AsyncRecognition {
+        std::thread thread;
+        std::mutex mutex;
+        std::condition_variable wake;
+        bool quit = false;
+        cv::Mat pending;  // the frame to recognise next (empty: none)
+        int pending_index = -1;
+        std::uint64_t pending_generation = 0;
+        bool busy = false;
+        std::optional<RecognitionOutput> done;  // finished, not yet taken by a frame
+        double done_ms = 0.0;
+        std::uint64_t done_generation = 0;
+    } async_rec;
+    std::uint64_t recognition_generation =
+        0;  // bumped when recognition is switched off: older answers are void
+
     std::atomic<bool> tracking_on{true}, recognition_on{true}, fusion_on{true};
     std::atomic<int> recognize_every{1};
 
@@ -61,6 +79,68 @@ struct Pipeline::Impl {
 
     Impl(PipelineParams p, std::unique_ptr<FrameSource> s)
         : params(std::move(p)), source(std::move(s)), fuser(fusion::ObstacleFusionParams{}) {}
+    ~Impl() {
+        {
+            std::lock_guard<std::mutex> lock(async_rec.mutex);
+            async_rec.quit = true;
+        }
+        async_rec.wake.notify_all();
+        if (async_rec.thread.joinable()) async_rec.thread.join();
+    }
+
+    static RecognitionOutput to_output(const recognition::Recognition& rec, int frame) {
+        RecognitionOutput o;
+        o.available = true;
+        o.detected = rec.detected;
+        o.roi = rec.roi;
+        o.cls = rec.cls;
+        o.climbable = rec.climbable;
+        o.score = rec.score;
+        o.source_frame = frame;
+        return o;
+    }
+
+    void recognition_loop() {
+        std::unique_lock<std::mutex> lock(async_rec.mutex);
+        while (true) {
+            async_rec.wake.wait(lock, [&] { return async_rec.quit || !async_rec.pending.empty(); });
+            if (async_rec.quit) return;
+            cv::Mat frame = std::move(async_rec.pending);
+            async_rec.pending = cv::Mat();
+            const int index = async_rec.pending_index;
+            const std::uint64_t generation = async_rec.pending_generation;
+            async_rec.busy = true;
+            lock.unlock();
+            const auto t0 = Clock::now();
+            const recognition::Recognition rec = recognizer->recognize(frame);
+            const double ms = ms_between(t0, Clock::now());
+            lock.lock();
+            async_rec.busy = false;
+            async_rec.done = to_output(rec, index);
+            async_rec.done_ms = ms;
+            async_rec.done_generation = generation;
+        }
+    }
+
+    /// recognize_async: hands `frame` to the recogniser when it is free and returns the newest answer
+    /// finished since the last call (with its compute time), if any.
+    std::optional<std::pair<RecognitionOutput, double>> exchange_async(const cv::Mat& frame, int index) {
+        std::optional<std::pair<RecognitionOutput, double>> out;
+        {
+            std::lock_guard<std::mutex> lock(async_rec.mutex);
+            if (!async_rec.thread.joinable()) async_rec.thread = std::thread([this] { recognition_loop(); });
+            if (async_rec.done && async_rec.done_generation == recognition_generation)
+                out.emplace(*async_rec.done, async_rec.done_ms);
+            async_rec.done.reset();
+            if (!async_rec.busy) {  // latest wins: a frame waiting is replaced by the newer one
+                async_rec.pending = frame;
+                async_rec.pending_index = index;
+                async_rec.pending_generation = recognition_generation;
+            }
+        }
+        async_rec.wake.notify_one();
+        return out;
+    }
 
     Status init() {
         sim = dynamic_cast<SimFrameSource*>(source.get());
@@ -141,16 +221,21 @@ struct Pipeline::Impl {
         r.ms.track_ms = r.tracking_ran ? ms_between(t0, t1) : 0.0;
         // Recognition, every k-th frame; the last answer is reused in between.
         ++frames_since_recognition;
-        if (recognition_on && recognizer) {
+        double async_ms = 0.0;
+        if (recognition_on && recognizer && params.recognize_async) {
+            if (auto answer = exchange_async(frame, index)) {
+                last_recognition = answer->first;
+                async_ms = answer->second;
+            }
+            r.recognition = last_recognition;
+            r.recognition.available = true;
+            r.recognition.ran = false;
+            r.recognition.age_frames =
+                last_recognition.source_frame >= 0 ? index - last_recognition.source_frame : 0;
+        } else if (recognition_on && recognizer) {
             if (frames_since_recognition >= recognize_every) {
                 const recognition::Recognition rec = recognizer->recognize(frame);
-                last_recognition = RecognitionOutput{};
-                last_recognition.available = true;
-                last_recognition.detected = rec.detected;
-                last_recognition.roi = rec.roi;
-                last_recognition.cls = rec.cls;
-                last_recognition.climbable = rec.climbable;
-                last_recognition.score = rec.score;
+                last_recognition = to_output(rec, index);
                 frames_since_recognition = 0;
                 r.recognition = last_recognition;
                 r.recognition.ran = true;
@@ -164,9 +249,15 @@ struct Pipeline::Impl {
             r.recognition.available = recognizer.has_value();
             last_recognition = RecognitionOutput{};
             frames_since_recognition = 1 << 20;
+            if (params.recognize_async) {
+                std::lock_guard<std::mutex> lock(async_rec.mutex);
+                ++recognition_generation;  // an answer still being computed is void
+                async_rec.pending = cv::Mat();
+                async_rec.done.reset();
+            }
         }
         auto t2 = Clock::now();
-        r.ms.recognize_ms = r.recognition.ran ? ms_between(t1, t2) : 0.0;
+        r.ms.recognize_ms = r.recognition.ran ? ms_between(t1, t2) : async_ms;
         // Telemetry, fusion, geometry, decision.
         if (!samples.empty()) {
             last_telemetry = samples.back();

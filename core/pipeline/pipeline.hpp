@@ -42,6 +42,11 @@ struct PipelineParams {
     int recognize_every = 1;  // run the recogniser on every k-th frame (>= 1); between runs the last
                               // result is reused (RecognitionOutput::age_frames says how old)
     bool recognition_enabled = true;
+    /// Run the recogniser on a thread of its own, on the newest frame whenever it is free, instead of inside
+    /// the frame's step: the frame rate then follows the tracker, and each frame carries the newest finished
+    /// answer (RecognitionOutput::age_frames says how many frames old its image is). For the console on a
+    /// multi-core machine; off for `ers run`, whose output must not depend on timing.
+    bool recognize_async = false;
     bool require_models = true;  // true: a missing / bad bundle fails open(); false: recognition is off
     // --- Fusion and decision (paper 2.1, 2.3.4) ---
     bool fusion_enabled = true;
@@ -67,15 +72,17 @@ struct RecognitionOutput {
     fusion::ObstacleClass cls = fusion::ObstacleClass::None;
     bool climbable = false;
     double score = 0.0;
-    int age_frames = 0;  // frames since this answer was computed (0 when ran)
+    int age_frames = 0;     // frames since this answer was computed (0 when ran)
+    int source_frame = -1;  // the frame the answer was computed on
 };
 
 /// Milliseconds spent per stage on this frame (wall clock, steady_clock).
 struct StageTimes {
     double track_ms = 0.0;
-    double recognize_ms = 0.0;
-    double fuse_ms = 0.0;   // distance filter, geometry and decision
-    double total_ms = 0.0;  // from the frame read to the result, all stages (and the read itself)
+    double recognize_ms = 0.0;  // recognize_async: the answer that arrived with this frame (run in parallel,
+                                // not part of total_ms)
+    double fuse_ms = 0.0;       // distance filter, geometry and decision
+    double total_ms = 0.0;      // from the frame read to the result, all stages (and the read itself)
 };
 
 /// Everything the pipeline made of one frame. `image` is the very frame the overlays belong to (a shared

@@ -31,6 +31,7 @@ pipeline::PipelineParams ConsoleController::pipelineParams() const {
     p.recognition_enabled = recognition_;
     p.models_dir = params_.models_dir;
     p.recognize_every = params_.recognize_every;
+    p.recognize_async = params_.recognize_async;
     p.require_models = false;  // missing models: recognition off with a message, never a failed start
     p.pace_fps = params_.pace_fps;
     p.max_frames = params_.max_frames;

@@ -31,6 +31,7 @@ struct ControllerParams {
     int max_frames = 0;      // stop after this many frames (0 = until the source ends)
     std::string models_dir;  // empty: the shipped resources/models/obstacles
     int recognize_every = 1;
+    bool recognize_async = true;        // the recogniser on its own thread: the view keeps the camera's rate
     bool drive_simulated_robot = true;  // sim: the pipeline's commands move the camera's robot
 };
 
