@@ -3,9 +3,10 @@ if(NOT TARGET ers_ui OR NOT TARGET Qt6::Test)
   message(STATUS "tests/ui skipped (no ers_ui or no Qt6::Test)")
   return()
 endif()
-add_executable(test_ui test_console.cpp "${ERS_TEST_SUPPORT_DIR}/per_process_tmpdir.cpp")
+add_executable(test_ui test_console.cpp "${ERS_TEST_SUPPORT_DIR}/per_process_tmpdir.cpp"
+                       "${PROJECT_SOURCE_DIR}/resources/console.qrc")
 target_link_libraries(test_ui PRIVATE ers_ui Qt6::Test)
-set_target_properties(test_ui PROPERTIES AUTOMOC ON)
+set_target_properties(test_ui PROPERTIES AUTOMOC ON AUTORCC ON)
 target_compile_definitions(test_ui PRIVATE ERS_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
                                            ERS_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # One CTest test per QTest function, so a failure names the behaviour.

@@ -116,6 +116,9 @@ void CameraView::drawOverlays(QPainter& p) const {
         QString label = class_text(r);
         if (options_.distance && r.verdict.distance.valid)
             label += QStringLiteral(" %1 m").arg(r.verdict.distance.distance_m, 0, 'f', 2);
+        // The recogniser's own thread may lag: say so when its ROI is from a visibly older frame.
+        if (r.recognition.age_frames >= 3)
+            label += QStringLiteral(" (%1 frames old)").arg(r.recognition.age_frames);
         const QFontMetricsF fm(p.font());
         const QRectF box(roi.left(), std::max(0.0, roi.top() - fm.height() - 2),
                          fm.horizontalAdvance(label) + 6, fm.height() + 2);
