@@ -54,8 +54,8 @@ struct Pipeline::Impl {
         double done_ms = 0.0;
         std::uint64_t done_generation = 0;
     } async_rec;
-    std::uint64_t recognition_generation =
-        0;  // bumped when recognition is switched off: older answers are void
+    // Bumped while recognition is switched off: answers computed before that are void.
+    std::uint64_t recognition_generation = 0;
 
     std::atomic<bool> tracking_on{true}, recognition_on{true}, fusion_on{true};
     std::atomic<int> recognize_every{1};
