@@ -175,10 +175,14 @@ Result<std::unique_ptr<FrameSource>> open_video(const std::string& spec) {
     std::error_code ec;
     if (!std::filesystem::exists(spec, ec)) return Error{"no such file", spec};
     if (std::filesystem::is_directory(spec, ec)) return Error{"is a directory, not a video file", spec};
+    // Named backends only: with CAP_ANY a file FFmpeg cannot read falls through to the gPhoto2 backend,
+    // which enumerates every USB camera (slow, leaks in libusb, and could open a real camera instead).
     cv::VideoCapture cap;
-    try {
-        cap.open(spec, cv::CAP_ANY);
-    } catch (const cv::Exception&) {
+    for (int api : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
+        try {
+            if (cap.open(spec, api)) break;
+        } catch (const cv::Exception&) {
+        }
     }
     if (!cap.isOpened()) return Error{"cannot open as a video (unreadable or unknown format)", spec};
     return std::unique_ptr<FrameSource>(new VideoSource(spec, std::move(cap), SourceKind::Video));
