@@ -1,6 +1,8 @@
 // `ers train`: trains an obstacle-recogniser bundle (cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml,
 // manifest.json) from an `ers dataset` directory or, without --data, from data the simulator makes.
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -8,6 +10,8 @@
 #include "command.hpp"
 #include "options.hpp"
 #include "pipeline/recognition_evaluation.hpp"
+#include "recognition/cascade_xml.hpp"
+#include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_training.hpp"
 #include "sim/dataset.hpp"
 
@@ -15,6 +19,62 @@ namespace {
 
 using namespace ers;
 using recognition::ObstacleClass;
+
+// --cascade-only: step 1 of train_obstacle_bundle on the same training split, cascade.xml and a manifest.
+int write_cascade_only(const std::vector<recognition::LabelledFrame>& frames,
+                       const recognition::ObstacleTrainingParams& tp, const std::string& out,
+                       std::chrono::steady_clock::time_point t0) {
+    std::vector<recognition::LabelledFrame> train, held_out;
+    recognition::split_frames(frames, tp.validation_fraction, tp.seed, train, held_out);
+    const auto t1 = std::chrono::steady_clock::now();
+    auto cascade = recognition::train_roi_cascade(train, tp, [](const std::string& line) {
+        std::cout << line << "\n" << std::flush;
+    });
+    if (!cascade) {
+        std::cerr << "ers train: " << cascade.error().what() << "\n";
+        return cascade.error().where == "data" ? 2 : 1;
+    }
+    const double cascade_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    recognition::CascadeXmlInfo info;
+    info.boost_type = tp.cascade.boost == recognition::BoostType::Gentle ? "GAB" : "DAB";
+    info.min_hit_rate = tp.cascade.min_hit_rate;
+    info.max_false_alarm = tp.cascade.max_false_alarm;
+    if (auto st = recognition::write_cascade_xml(
+            cascade->cascade, recognition::bundle_path(out, recognition::bundle_file::kCascade), info);
+        !st) {
+        std::cerr << "ers train: " << st.error().what() << "\n";
+        return 1;
+    }
+    Json m = Json::object();
+    m["format"] = "ers-obstacle-bundle-1";
+    m["note"] = "cascade only (ers train --cascade-only): no pca.yml or SVMs";
+    m["window"] = tp.window;
+    m["seed"] = static_cast<double>(tp.seed);
+    m["data"] = tp.data_description;
+    m["detection"] = tp.detection.to_json();
+    Json c = Json::object();
+    c["stages"] = static_cast<int>(cascade->cascade.stages.size());
+    c["weak_classifiers"] = cascade->cascade.weak_count();
+    c["weak_per_stage"] = Json::array();
+    for (const auto& st : cascade->cascade.stages)
+        c["weak_per_stage"].push_back(static_cast<int>(st.stumps.size()));
+    c["positives"] = cascade->positives_used;
+    c["stop_reason"] = cascade->stop_reason;
+    c["seconds"] = cascade_s;
+    m["cascade"] = c;
+    std::ofstream f(recognition::bundle_path(out, recognition::bundle_file::kManifest));
+    f << m.dump() << "\n";
+    if (!f) {
+        std::cerr << "ers train: cannot write the manifest in " << out << "\n";
+        return 1;
+    }
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cout << "train: wrote the cascade to " << out << " in " << total << " s (cascade " << cascade_s
+              << " s)\n";
+    return 0;
+}
 
 int run_train(const std::vector<std::string>& args) {
     cli::Options opts(
@@ -49,6 +109,23 @@ int run_train(const std::vector<std::string>& args) {
     auto& min_size = opts.add_int("min-size", 64,
                                   "smallest detection window side, pixels of a 240-row frame (the obstacle "
                                   "range: a closer-than-3 m obstacle's context square is larger)");
+    auto& row_gate = opts.add_flag(
+        "row-gate",
+        "learn a detection row gate from the training obstacles (manifest detection min_centre_row_px): "
+        "boxes centred above the lowest obstacle centre row (1 % quantile, minus 5 % of the height) are "
+        "dropped, and background windows there are not bootstrapped");
+    auto& first_weak = opts.add_int(
+        "first-stage-weak", 0, "cascade: stage k has at most min(--max-weak, N x (k+1)) stumps (0: off)");
+    auto& background = opts.add_int(
+        "background", 0, "simulated obstacle-free stream frames (0: 2 x the stream frames per class)");
+    auto& background_scenarios = opts.add_string(
+        "background-scenarios", "open-floor,people-crossing",
+        "comma-separated scenarios the obstacle-free stream frames come from (their frames with no obstacle "
+        "within 3 m), e.g. open-floor,people-crossing,corridor,mixed-walk,rolling-objects");
+    auto& cascade_only = opts.add_flag(
+        "cascade-only",
+        "train and write only cascade.xml and manifest.json (detection settings, cascade figures) on the "
+        "same training split as the full bundle: for scoring the detector with `ers eval cascade`");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     if (window != 25 && window != 30) {
@@ -109,6 +186,11 @@ int run_train(const std::vector<std::string>& args) {
             sp.seed = static_cast<std::uint64_t>(seed);
             sp.threads = threads;
             sp.frames_per_draw = std::max(1, static_cast<int>(per_draw));
+            sp.background = std::max(0, static_cast<int>(background));
+            sp.background_scenarios.clear();
+            std::stringstream list(background_scenarios);
+            for (std::string name; std::getline(list, name, ',');)
+                if (!name.empty()) sp.background_scenarios.push_back(name);
             std::cout << "data: walking the built-in scenarios for " << n_streams << " frames per class\n"
                       << std::flush;
             auto part = pipeline::simulated_training_frames(sp);
@@ -119,6 +201,7 @@ int run_train(const std::vector<std::string>& args) {
         data_desc["dataset_per_class"] = n_dataset;
         data_desc["stream_frames_per_class"] = n_streams;
         data_desc["seed"] = seed;
+        data_desc["background_scenarios"] = background_scenarios;
     }
     int counts[4] = {0, 0, 0, 0};
     for (const auto& f : frames) counts[static_cast<int>(f.cls)]++;
@@ -146,7 +229,24 @@ int run_train(const std::vector<std::string>& args) {
     tp.detection.min_size_px = std::max(0, static_cast<int>(min_size));
     tp.detection.reference_height = 240;  // the simulator's frames; photographs of other sizes scale
     tp.cascade.boost = boost == "gentle" ? recognition::BoostType::Gentle : recognition::BoostType::Discrete;
+    tp.cascade.first_stage_weak = std::max(0, static_cast<int>(first_weak));
+    if (row_gate) {
+        std::vector<recognition::LabelledFrame> train, held_out;
+        recognition::split_frames(frames, tp.validation_fraction, tp.seed, train, held_out);
+        std::vector<cv::Rect> rois;
+        std::vector<cv::Size> sizes;
+        for (const auto& f : train)
+            if (f.cls != ObstacleClass::None && f.roi.area() > 0) {
+                rois.push_back(f.roi);
+                sizes.push_back(f.image.size());
+            }
+        tp.detection.min_centre_row_px =
+            recognition::centre_row_gate(rois, sizes, tp.detection.reference_height);
+        std::cout << "row gate: detection boxes centred above row " << tp.detection.min_centre_row_px
+                  << " of " << tp.detection.reference_height << " are dropped\n";
+    }
     tp.data_description = data_desc;
+    if (cascade_only) return write_cascade_only(frames, tp, out, t0);
     auto rep = recognition::train_obstacle_bundle(frames, tp, out, [](const std::string& line) {
         std::cout << line << "\n" << std::flush;
     });

@@ -91,11 +91,12 @@ std::vector<LabelledFrame> simulated_training_frames(const SimulatedFramesParams
             recognition::parallel_chunks(draws, p.threads, [&](int b, int e) {
                 for (int k = b; k < e; ++k) {
                     const std::uint64_t d = draw + static_cast<std::uint64_t>(k);
-                    const char* name = w.cls == ObstacleClass::Wall     ? "wall-ahead"
-                                       : w.cls == ObstacleClass::Stairs ? "stairs-ahead"
-                                       : w.cls == ObstacleClass::Slope  ? "slope-ahead"
-                                       : (d % 2 == 0)                   ? "open-floor"
-                                                                        : "people-crossing";
+                    const auto& bg = p.background_scenarios;
+                    const std::string name = w.cls == ObstacleClass::Wall     ? "wall-ahead"
+                                             : w.cls == ObstacleClass::Stairs ? "stairs-ahead"
+                                             : w.cls == ObstacleClass::Slope  ? "slope-ahead"
+                                             : bg.empty() ? (d % 2 == 0 ? "open-floor" : "people-crossing")
+                                                          : bg[static_cast<std::size_t>(d % bg.size())];
                     per[static_cast<std::size_t>(k)] =
                         frames_of_draw(name, p.seed * 1000000ull + d, w.cls, p);
                 }

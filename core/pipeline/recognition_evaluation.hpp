@@ -18,8 +18,11 @@
 namespace ers::pipeline {
 
 struct SimulatedFramesParams {
-    int per_class = 500;      // frames per obstacle class (wall, stairs, slope)
-    int background = 0;       // obstacle-free frames (open-floor, people-crossing); 0: 2 x per_class
+    int per_class = 500;  // frames per obstacle class (wall, stairs, slope)
+    int background = 0;   // obstacle-free frames (open-floor, people-crossing); 0: 2 x per_class
+    /// Scenarios the obstacle-free frames come from, in turn (frames whose truth is none: for corridor or
+    /// mixed-walk, the far walls and stairs beyond the 3 m range).
+    std::vector<std::string> background_scenarios{"open-floor", "people-crossing"};
     std::uint64_t seed = 1;   // scenario draws use seeds seed * 1e6 + k (never the evaluation's)
     int frames_per_draw = 2;  // frames taken from one scenario draw (its walk, frame_step apart)
     int frame_step = 4;       // frames between takes (30 fps)

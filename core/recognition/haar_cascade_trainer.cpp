@@ -52,8 +52,9 @@ struct Bootstrap {
 };
 
 // Windows of one background frame that the cascade accepts, reservoir-sampled to at most `cap` (0: all).
-void scan_frame(const HaarCascade& cascade, const cv::Mat& grey, double scale_factor, int min_window, int cap,
-                std::mt19937_64& rng, std::vector<cv::Mat>& out, double& scanned, double& accepted) {
+void scan_frame(const HaarCascade& cascade, const cv::Mat& grey, double scale_factor, int min_window,
+                int min_centre_row, int cap, std::mt19937_64& rng, std::vector<cv::Mat>& out, double& scanned,
+                double& accepted) {
     const cv::Size w = cascade.window;
     const cv::Rect nr = norm_rect(w);
     const double area = nr.area();
@@ -66,6 +67,7 @@ void scan_frame(const HaarCascade& cascade, const cv::Mat& grey, double scale_fa
         const double* sq = l.sqsum.ptr<double>();
         const int qstep = static_cast<int>(l.sqsum.step1());
         for (int y = 0; y + w.height < l.sum.rows; y += l.ystep) {
+            if (min_centre_row > 0 && (y + 0.5 * w.height) * l.scale < min_centre_row) continue;
             for (int x = 0; x + w.width < l.sum.cols; x += l.ystep) {
                 scanned += 1;
                 const int* p = sum + y * step + x;
@@ -118,8 +120,9 @@ Bootstrap bootstrap(const HaarCascade& cascade, const std::vector<cv::Mat>& back
                     std::mt19937_64 frng(stage_seed * 1000003ull + static_cast<std::uint64_t>(fi) * 7919ull +
                                          static_cast<std::uint64_t>(pass));
                     scan_frame(cascade, background[static_cast<std::size_t>(fi)], p.scan_scale_factor,
-                               p.min_window_px, caps[pass], frng, got[static_cast<std::size_t>(k)],
-                               scanned[static_cast<std::size_t>(k)], accepted[static_cast<std::size_t>(k)]);
+                               p.min_window_px, p.min_centre_row_px, caps[pass], frng,
+                               got[static_cast<std::size_t>(k)], scanned[static_cast<std::size_t>(k)],
+                               accepted[static_cast<std::size_t>(k)]);
                 }
             });
             for (int k = 0; k < n; ++k) {
@@ -323,7 +326,10 @@ Result<CascadeTrainingResult> HaarCascadeTrainer::train(
             neg_val_sum(neg_val.size(), 0.0);
         HaarStage st;
         double hit = 0, fa = 1, train_hit = 0;
-        for (int round = 0; round < p.max_weak_per_stage; ++round) {
+        const int max_weak = p.first_stage_weak > 0
+                                 ? std::min(p.max_weak_per_stage, p.first_stage_weak * (stage + 1))
+                                 : p.max_weak_per_stage;
+        for (int round = 0; round < max_weak; ++round) {
             double w_total = 0, wy_total = 0, wpos = 0;
             for (int i = 0; i < n; ++i) {
                 wy[static_cast<std::size_t>(i)] =

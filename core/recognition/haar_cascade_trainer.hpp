@@ -38,9 +38,13 @@ struct CascadeTrainerParams {
     double scan_scale_factor = 1.15;  // pyramid step when scanning background frames for negatives
     int min_window_px = 0;            // smallest background window scanned, frame pixels (0: the window);
                                       // match RecognizerParams::min_size_px
-    int max_hits_per_frame = 24;      // negatives taken from one background frame per stage, at most
-    double min_acceptance = 2e-6;     // stop when the cascade accepts fewer background windows than this
-    int threads = 0;                  // 0: hardware concurrency
+    int min_centre_row_px = 0;        // background windows whose centre row is above this (frame pixels)
+                                      // are not scanned; match RecognizerParams::min_centre_row_px
+    int first_stage_weak = 0;  // > 0: stage k has at most min(max_weak_per_stage, first_stage_weak x (k+1))
+                               // stumps, so the first stages are cheap (most windows stop there)
+    int max_hits_per_frame = 24;   // negatives taken from one background frame per stage, at most
+    double min_acceptance = 2e-6;  // stop when the cascade accepts fewer background windows than this
+    int threads = 0;               // 0: hardware concurrency
     std::uint64_t seed = 1;
 };
 

@@ -28,6 +28,7 @@ Json RecognizerParams::to_json() const {
     o["min_size_px"] = min_size_px;
     o["max_size_px"] = max_size_px;
     o["reference_height"] = reference_height;
+    o["min_centre_row_px"] = min_centre_row_px;
     return o;
 }
 
@@ -39,6 +40,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.min_size_px = static_cast<int>(j.at("min_size_px").as_number(p.min_size_px));
     p.max_size_px = static_cast<int>(j.at("max_size_px").as_number(p.max_size_px));
     p.reference_height = static_cast<int>(j.at("reference_height").as_number(p.reference_height));
+    p.min_centre_row_px = static_cast<int>(j.at("min_centre_row_px").as_number(p.min_centre_row_px));
     return p;
 }
 
@@ -76,17 +78,40 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
                                         const RecognizerParams& p) {
     std::vector<Detection> out;
     if (grey.empty() || cascade.empty()) return out;
+    // A frame taller than the reference height is searched at the reference height (the cascade was
+    // trained there, and a 640x480 frame then costs what a 320x240 one does); a smaller one at its own size
+    // with the window sides scaled down.
+    cv::Mat searched = grey;
+    double back = 1.0;  // searched pixels -> frame pixels
+    double k = 1.0;     // reference pixels -> searched pixels
+    if (p.reference_height > 0 && grey.rows > p.reference_height) {
+        back = static_cast<double>(grey.rows) / p.reference_height;
+        const int cols = std::max(1, static_cast<int>(std::lround(grey.cols / back)));
+        cv::resize(grey, searched, cv::Size(cols, p.reference_height), 0, 0, cv::INTER_AREA);
+    } else if (p.reference_height > 0) {
+        k = static_cast<double>(grey.rows) / p.reference_height;
+    }
     std::vector<cv::Rect> boxes;
     std::vector<int> neighbours;
-    const double k = p.reference_height > 0 ? static_cast<double>(grey.rows) / p.reference_height : 1.0;
     const int min_side = p.min_size_px > 0 ? static_cast<int>(std::lround(p.min_size_px * k)) : 0;
     const int max_side = p.max_size_px > 0 ? static_cast<int>(std::lround(p.max_size_px * k)) : 0;
-    cascade.detectMultiScale(grey, boxes, neighbours, std::max(1.01, p.scale_factor),
+    cascade.detectMultiScale(searched, boxes, neighbours, std::max(1.01, p.scale_factor),
                              std::max(0, p.min_neighbors), 0, cv::Size(min_side, min_side),
                              cv::Size(max_side, max_side));
     out.reserve(boxes.size());
-    for (std::size_t i = 0; i < boxes.size(); ++i)
-        out.push_back({boxes[i], i < neighbours.size() ? neighbours[i] : 0});
+    const cv::Rect frame(0, 0, grey.cols, grey.rows);
+    const double gate = p.min_centre_row_px * k;  // searched pixels
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        cv::Rect b = boxes[i];
+        if (gate > 0 && b.y + 0.5 * b.height < gate) continue;
+        if (back != 1.0) {
+            b = cv::Rect(static_cast<int>(std::lround(b.x * back)), static_cast<int>(std::lround(b.y * back)),
+                         static_cast<int>(std::lround(b.width * back)),
+                         static_cast<int>(std::lround(b.height * back))) &
+                frame;
+        }
+        out.push_back({b, i < neighbours.size() ? neighbours[i] : 0});
+    }
     std::stable_sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) {
         if (a.neighbours != b.neighbours) return a.neighbours > b.neighbours;
         return a.box.area() > b.box.area();

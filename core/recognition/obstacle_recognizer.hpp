@@ -31,11 +31,20 @@ struct RecognizerParams {
     int min_size_px = 64;  // smallest ROI side searched, image pixels (0: the cascade window); the context
                            // square of an obstacle within 3 m of the robot is larger in a 320x240 frame
     int max_size_px = 0;   // largest ROI side searched, image pixels (0: the whole frame)
-    /// When > 0, the sides above are for a frame of this height and other frame heights scale them (with
-    /// 240, a 640x480 photograph searches twice the sides). 0: sides in pixels of any frame.
+    /// When > 0, the sides above are for a frame of this height: a taller frame is searched downscaled to
+    /// this height (INTER_AREA; a 640x480 photograph costs what a 320x240 frame does, and its boxes are
+    /// scaled back), a shorter one at its own size with the sides scaled down. 0: sides in pixels of any
+    /// frame, searched at full size.
     int reference_height = 0;
+    /// When > 0, a detection box whose centre row is above this row (pixels of a reference-height frame;
+    /// of the frame itself when reference_height is 0) is dropped: with the camera at the robot's head,
+    /// an obstacle within range lies below the horizon, and the floor meeting the far background there
+    /// looks like a wall's base to a window-sized detector. `ers train --row-gate` learns it from the
+    /// training obstacles. 0: no gate.
+    int min_centre_row_px = 0;
 
-    /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height"}
+    /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
+    /// "min_centre_row_px"}
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);

@@ -153,6 +153,7 @@ Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>
     cp.seed = params.seed;
     cp.min_window_px = params.detection.min_size_px;
     cp.scan_scale_factor = params.detection.scale_factor;
+    cp.min_centre_row_px = params.detection.min_centre_row_px;
     if (params.threads > 0) cp.threads = params.threads;
     std::vector<cv::Mat> positives = cascade_positives(frames, params);
     std::vector<cv::Mat> background = cascade_background(frames, params);

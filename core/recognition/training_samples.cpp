@@ -91,4 +91,18 @@ cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParam
     return sq;
 }
 
+int centre_row_gate(const std::vector<cv::Rect>& rois, const std::vector<cv::Size>& frames,
+                    int reference_height, double quantile, double margin) {
+    std::vector<double> rows;
+    for (std::size_t i = 0; i < rois.size() && i < frames.size(); ++i) {
+        if (rois[i].area() <= 0 || frames[i].height <= 0) continue;
+        const cv::Rect sq = context_square(rois[i], frames[i]);
+        rows.push_back((sq.y + 0.5 * sq.height) * reference_height / frames[i].height);
+    }
+    if (rows.empty()) return 0;
+    std::sort(rows.begin(), rows.end());
+    const auto k = static_cast<std::size_t>(std::clamp(quantile, 0.0, 1.0) * (rows.size() - 1));
+    return std::max(0, static_cast<int>(std::floor(rows[k] - margin * reference_height)));
+}
+
 }  // namespace ers::recognition

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <random>
+#include <vector>
 
 namespace ers::recognition {
 
@@ -45,5 +46,11 @@ AugmentedFrame augment_frame(const cv::Mat& grey, const cv::Rect& roi, const Aug
 /// The context square of an augmented frame's ROI with the random scale and shift of `params`.
 cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParams& params,
                          std::mt19937_64& rng, double context_scale = 1.1);
+
+/// The detection row gate (RecognizerParams::min_centre_row_px) learnt from obstacle ROIs: the `quantile`
+/// of their context squares' centre rows (scaled to `reference_height` rows) minus `margin` x that height.
+/// 0 when there are no ROIs.
+int centre_row_gate(const std::vector<cv::Rect>& rois, const std::vector<cv::Size>& frames,
+                    int reference_height, double quantile = 0.01, double margin = 0.05);
 
 }  // namespace ers::recognition

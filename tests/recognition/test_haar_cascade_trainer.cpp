@@ -117,6 +117,28 @@ TEST(HaarCascadeTrainer, OpenCvDecidesEveryWindowAsTheTrainersEvaluator) {
     std::filesystem::remove(path);
 }
 
+TEST(HaarCascadeTrainer, FirstStageWeakCapsTheEarlyStages) {
+    // Guards the cheap-first-stages schedule: stage k has at most first_stage_weak x (k + 1) stumps.
+    TinyProblem t = tiny_problem(20, 11);
+    std::mt19937_64 rng(12);
+    for (int i = 0; i < 150; ++i) t.positives.push_back(noise_image({20, 20}, rng));  // inseparable share
+    CascadeTrainerParams p;
+    p.window = 20;
+    p.max_stages = 4;
+    p.feature_pool = 1500;
+    p.max_false_alarm = 0.05;  // unreachable with noise among the positives: stages run to their caps
+    p.first_stage_weak = 2;
+    p.max_weak_per_stage = 5;
+    p.threads = 2;
+    p.seed = 3;
+    auto r = HaarCascadeTrainer(p).train(t.positives, t.background);
+    ASSERT_TRUE(r.ok()) << r.error().what();
+    ASSERT_GE(r->cascade.stages.size(), 2u);
+    for (std::size_t k = 0; k < r->cascade.stages.size(); ++k)
+        EXPECT_LE(r->cascade.stages[k].stumps.size(), std::min<std::size_t>(5, 2 * (k + 1))) << "stage " << k;
+    EXPECT_EQ(r->cascade.stages[0].stumps.size(), 2u);
+}
+
 TEST(HaarCascadeTrainer, RejectsBadInput) {
     CascadeTrainerParams p;
     p.window = 20;

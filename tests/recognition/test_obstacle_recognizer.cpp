@@ -9,6 +9,7 @@
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/obstacle_training.hpp"
+#include "recognition/training_samples.hpp"
 #include "recognition_test_util.hpp"
 
 namespace ers::recognition {
@@ -88,6 +89,69 @@ TEST_F(SyntheticBundle, RecognisesHeldOutFrames) {
     EXPECT_GE(r.ms, 0.0);
     // An empty frame is an even surface, not a crash.
     EXPECT_EQ(rec->recognize(cv::Mat()).cls, ObstacleClass::None);
+}
+
+TEST_F(SyntheticBundle, ATallerFrameIsSearchedAtTheReferenceHeight) {
+    // Guards the 640x480 cost: a frame twice the reference height is searched downscaled, so it gives the
+    // small frame's boxes scaled by two (INTER_AREA of a pixel-doubled frame is the frame itself).
+    RecognizerParams p = testing::tiny_training_params().detection;
+    p.reference_height = 90;
+    auto rec = ObstacleRecognizer::load(dir_, p);
+    ASSERT_TRUE(rec.ok());
+    std::mt19937_64 rng(21);
+    int compared = 0;
+    for (int i = 0; i < 6; ++i) {
+        const LabelledFrame f = testing::synthetic_frame(ObstacleClass::Stairs, rng);
+        cv::Mat big;
+        cv::resize(f.image, big, {240, 180}, 0, 0, cv::INTER_NEAREST);
+        const auto small_boxes = rec->detect(f.image);
+        const auto big_boxes = rec->detect(big);
+        ASSERT_EQ(small_boxes.size(), big_boxes.size());
+        for (std::size_t k = 0; k < small_boxes.size(); ++k) {
+            const cv::Rect a = small_boxes[k].box, b = big_boxes[k].box;
+            EXPECT_NEAR(b.x, 2 * a.x, 1);
+            EXPECT_NEAR(b.y, 2 * a.y, 1);
+            EXPECT_NEAR(b.width, 2 * a.width, 1);
+            EXPECT_NEAR(b.height, 2 * a.height, 1);
+            ++compared;
+        }
+    }
+    EXPECT_GT(compared, 0);
+}
+
+TEST_F(SyntheticBundle, TheRowGateDropsBoxesCentredAboveIt) {
+    RecognizerParams p = testing::tiny_training_params().detection;
+    auto rec = ObstacleRecognizer::load(dir_, p);
+    ASSERT_TRUE(rec.ok());
+    std::mt19937_64 rng(8);
+    int checked = 0;
+    for (int i = 0; i < 10; ++i) {
+        const LabelledFrame f = testing::synthetic_frame(ObstacleClass::Wall, rng);
+        const auto all = rec->detect(f.image);
+        if (all.empty()) continue;
+        const int gate = all.front().box.y + all.front().box.height / 2 + 1;
+        p.min_centre_row_px = gate;
+        rec->set_params(p);
+        for (const auto& d : rec->detect(f.image)) EXPECT_GE(d.box.y + 0.5 * d.box.height, gate);
+        p.min_centre_row_px = 0;
+        rec->set_params(p);
+        ++checked;
+    }
+    EXPECT_GT(checked, 0);
+    EXPECT_EQ(RecognizerParams::from_json(p.to_json()).min_centre_row_px, 0);
+    p.min_centre_row_px = 57;
+    EXPECT_EQ(RecognizerParams::from_json(p.to_json()).min_centre_row_px, 57);
+}
+
+TEST(CentreRowGate, IsTheLowQuantileOfTheContextSquaresCentresLessTheMargin) {
+    const cv::Size frame(320, 240);
+    // Context squares (1.1 x the longer side) centred on rows 170, 150 and 130.
+    const std::vector<cv::Rect> rois{{100, 150, 40, 40}, {100, 130, 40, 40}, {100, 110, 40, 40}};
+    const std::vector<cv::Size> sizes(3, frame);
+    EXPECT_EQ(centre_row_gate(rois, sizes, 240, 0.0, 0.05), 130 - 12);
+    EXPECT_EQ(centre_row_gate(rois, sizes, 240, 1.0, 0.0), 170);
+    EXPECT_EQ(centre_row_gate(rois, sizes, 120, 0.0, 0.0), 65);  // reference height half the frame's
+    EXPECT_EQ(centre_row_gate({}, {}, 240), 0);
 }
 
 TEST_F(SyntheticBundle, MissingOrMalformedFilesAreNamed) {

@@ -1,0 +1,286 @@
+// `ers eval cascade`: the recogniser's ROI detector alone (cascade.xml + the manifest's "detection") on
+// held-out simulated streams (the seeds of `ers eval recognition`): obstacle frames whose strongest
+// detection overlaps the truth, obstacle-free frames with no detection, streams with no hit at all, and
+// the detection's CPU time per frame on one thread. No PCA or SVM is needed, so a cascade trained with
+// `ers train --cascade-only` can be scored in a minute.
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "command.hpp"
+#include "common/json.hpp"
+#include "common/resources.hpp"
+#include "options.hpp"
+#include "recognition/haar_cascade_trainer.hpp"
+#include "recognition/model_bundle.hpp"
+#include "recognition/obstacle_recognizer.hpp"
+#include "sim/robot.hpp"
+#include "sim/scenario.hpp"
+
+namespace {
+
+using namespace ers;
+using recognition::ObstacleClass;
+namespace fs = std::filesystem;
+
+double thread_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
+    const double i = (a & b).area();
+    const double m = std::min(a.area(), b.area());
+    return m > 0 ? i / m : 0.0;
+}
+
+struct StreamResult {
+    std::string scenario;
+    std::uint64_t seed = 0;
+    ObstacleClass cls = ObstacleClass::None;  // the stream's category (None: obstacle-free stream)
+    int frames[4] = {0, 0, 0, 0};             // by truth class
+    int hit = 0;  // obstacle frames whose strongest detection overlaps the truth (>= 0.5 of the smaller)
+    int loose_hit = 0;  // ... overlaps it by >= 0.25 of the smaller (a wall's base square is half floor)
+    int any_hit = 0;    // obstacle frames where some detection overlaps the truth
+    int missed = 0;     // obstacle frames with no detection at all
+    int clean = 0;      // obstacle-free frames with no detection
+    double cpu_ms = 0, wall_ms = 0;
+    int timed = 0;
+};
+
+int run_eval_cascade(const std::vector<std::string>& args) {
+    cli::Options opts("ers eval cascade",
+                      "Scores the obstacle ROI detector alone (a bundle's cascade.xml with its manifest "
+                      "\"detection\" settings) on held-out simulated streams: obstacle frames whose "
+                      "strongest detection overlaps the truth, obstacle-free frames with no detection, "
+                      "and detection CPU ms per frame on one thread.");
+    auto& models =
+        opts.add_string("models", "", "bundle directory (cascade.xml, manifest.json); default: the shipped");
+    auto& streams = opts.add_int("streams", 3, "held-out streams per obstacle category");
+    auto& frames = opts.add_int("frames", 60, "frames per stream");
+    auto& none_streams = opts.add_int("none-streams", -1, "obstacle-free streams (-1: as --streams)");
+    auto& seed = opts.add_int("seed", 1, "held-out streams use seeds 900000000 + seed x 1000 + ...");
+    auto& threads = opts.add_int("threads", 2, "worker threads (one stream each; OpenCV on one thread)");
+    auto& size = opts.add_string("size", "320x240", "rendered frame size WxH");
+    auto& scale = opts.add_double("scale-factor", 0, "override detection scale_factor (> 1)");
+    auto& neighbours = opts.add_int("min-neighbors", -1, "override detection min_neighbors");
+    auto& min_size = opts.add_int("min-size", -1, "override detection min_size_px (reference-height pixels)");
+    auto& max_size = opts.add_int("max-size", -1, "override detection max_size_px");
+    auto& reference = opts.add_int("reference-height", -1, "override detection reference_height");
+    auto& gate = opts.add_int("min-centre-row", -1, "override detection min_centre_row_px (the row gate)");
+    auto& dump = opts.add_string("dump", "", "write every 10th wrong frame with its boxes to this directory");
+    auto& json = opts.add_string("json", "", "also write the summary as one JSON object to this file");
+    if (int rc = opts.parse(args); rc >= 0) return rc;
+    int width = 0, height = 0;
+    if (!cli::parse_size(size, width, height)) {
+        std::cerr << "ers eval cascade: --size must be WxH\n";
+        return 2;
+    }
+    const std::string dir = models.empty() ? resource_path("models/obstacles") : models;
+    const std::string cascade_path = recognition::bundle_path(dir, recognition::bundle_file::kCascade);
+    recognition::RecognizerParams rp;
+    {
+        std::ifstream f(recognition::bundle_path(dir, recognition::bundle_file::kManifest));
+        std::stringstream ss;
+        ss << f.rdbuf();
+        auto m = Json::parse(ss.str());
+        if (!f || !m) {
+            std::cerr << "ers eval cascade: " << dir << "/manifest.json: missing or malformed\n";
+            return 2;
+        }
+        rp = recognition::RecognizerParams::from_json(m->at("detection"));
+    }
+    if (scale > 1) rp.scale_factor = scale;
+    if (neighbours >= 0) rp.min_neighbors = neighbours;
+    if (min_size >= 0) rp.min_size_px = min_size;
+    if (max_size >= 0) rp.max_size_px = max_size;
+    if (reference >= 0) rp.reference_height = reference;
+    if (gate >= 0) rp.min_centre_row_px = gate;
+    {
+        cv::CascadeClassifier probe;
+        if (!probe.load(cascade_path)) {
+            std::cerr << "ers eval cascade: " << cascade_path << ": OpenCV cannot load it\n";
+            return 2;
+        }
+    }
+    if (!dump.empty()) fs::create_directories(dump);
+
+    std::vector<StreamResult> jobs;
+    const char* scenarios[] = {"wall-ahead", "slope-ahead", "stairs-ahead"};
+    const ObstacleClass classes[] = {ObstacleClass::Wall, ObstacleClass::Slope, ObstacleClass::Stairs};
+    const std::uint64_t base = 900000000ull + static_cast<std::uint64_t>(seed) * 1000ull;
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < streams; ++i)
+            jobs.push_back({scenarios[c], base + static_cast<std::uint64_t>(c * 100 + i), classes[c]});
+    const int n_none = none_streams >= 0 ? none_streams : streams;
+    for (int i = 0; i < n_none; ++i)
+        jobs.push_back({i % 2 == 0 ? "open-floor" : "people-crossing", base + 300u + static_cast<unsigned>(i),
+                        ObstacleClass::None});
+
+    const int cv_threads = cv::getNumThreads();
+    cv::setNumThreads(1);
+    std::mutex mu;
+    recognition::parallel_chunks(
+        static_cast<int>(jobs.size()), std::max(1, static_cast<int>(threads)), [&](int b, int e) {
+            cv::CascadeClassifier cascade;
+            if (!cascade.load(cascade_path)) return;
+            for (int j = b; j < e; ++j) {
+                StreamResult& r = jobs[static_cast<std::size_t>(j)];
+                auto s = sim::load_scenario(r.scenario, r.seed);
+                if (!s) continue;
+                sim::SimulatedRobot robot(std::move(*s), {width, height}, r.seed);
+                for (int f = 0; f < frames; ++f) {
+                    auto frame = robot.next_frame();
+                    cv::Mat grey;
+                    cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
+                    const auto w0 = std::chrono::steady_clock::now();
+                    const double c0 = thread_cpu_ms();
+                    auto found = recognition::detect_obstacles(cascade, grey, rp);
+                    r.cpu_ms += thread_cpu_ms() - c0;
+                    r.wall_ms +=
+                        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0)
+                            .count();
+                    ++r.timed;
+                    const ObstacleClass truth = frame.truth.obstacle.cls;
+                    r.frames[static_cast<int>(truth)]++;
+                    bool wrong = false;
+                    const auto& t = frame.truth.obstacle.roi;
+                    const cv::Rect roi(t[0], t[1], t[2], t[3]);
+                    if (truth == ObstacleClass::None) {
+                        if (found.empty())
+                            ++r.clean;
+                        else
+                            wrong = true;
+                    } else if (found.empty()) {
+                        ++r.missed;
+                        wrong = true;
+                    } else {
+                        const double o = overlap_of_smaller(found.front().box, roi);
+                        if (o >= 0.5)
+                            ++r.hit;
+                        else
+                            wrong = true;
+                        if (o >= 0.25) ++r.loose_hit;
+                        for (const auto& d : found)
+                            if (overlap_of_smaller(d.box, roi) >= 0.5) {
+                                ++r.any_hit;
+                                break;
+                            }
+                    }
+                    if (wrong && !dump.empty() && f % 10 == 0) {
+                        cv::Mat img = frame.image.clone();
+                        if (roi.area() > 0) cv::rectangle(img, roi, {0, 255, 0}, 1);
+                        for (std::size_t k = 0; k < found.size(); ++k)
+                            cv::rectangle(img, found[k].box,
+                                          k == 0 ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 200, 255),
+                                          k == 0 ? 2 : 1);
+                        char name[160];
+                        std::snprintf(name, sizeof name, "%s-%llu-%03d.png", r.scenario.c_str(),
+                                      static_cast<unsigned long long>(r.seed), f);
+                        cv::imwrite((fs::path(dump) / name).string(), img);
+                    }
+                }
+                std::lock_guard<std::mutex> lock(mu);
+                std::cerr << "stream " << r.scenario << " " << r.seed << ": " << r.hit << " hits, "
+                          << r.missed << " without detection, " << r.clean << " clean of " << frames << "\n";
+            }
+        });
+    cv::setNumThreads(cv_threads);
+
+    // Summary per category.
+    struct Sum {
+        int frames = 0, hit = 0, loose_hit = 0, any_hit = 0, missed = 0, clean = 0, streams = 0,
+            dead_streams = 0;
+    } sums[4];
+    double cpu = 0, wall = 0;
+    int timed = 0;
+    for (const auto& r : jobs) {
+        Sum& s = sums[static_cast<int>(r.cls)];
+        s.streams++;
+        if (r.cls == ObstacleClass::None) {
+            s.frames += r.frames[0];
+            s.clean += r.clean;
+        } else {
+            s.frames += r.frames[static_cast<int>(r.cls)];
+            s.hit += r.hit;
+            s.loose_hit += r.loose_hit;
+            s.any_hit += r.any_hit;
+            s.missed += r.missed;
+            if (r.hit == 0) s.dead_streams++;
+        }
+        cpu += r.cpu_ms;
+        wall += r.wall_ms;
+        timed += r.timed;
+    }
+    auto pct = [](int a, int b) { return b ? 100.0 * a / b : 0.0; };
+    char buf[256];
+    std::cout
+        << "| truth | streams | frames | strongest box on the obstacle (%) | strongest >= 0.25 on it (%) "
+           "| some box on it (%) | no detection (%) | streams with no hit |\n"
+           "|---|---|---|---|---|---|---|---|\n";
+    Json o = Json::object();
+    o["models"] = dir;
+    o["detection"] = rp.to_json();
+    o["size"] = size;
+    int obstacle_frames = 0, obstacle_hits = 0;
+    for (ObstacleClass c : {ObstacleClass::Wall, ObstacleClass::Slope, ObstacleClass::Stairs}) {
+        const Sum& s = sums[static_cast<int>(c)];
+        std::snprintf(buf, sizeof buf, "| %s | %d | %d | %.1f | %.1f | %.1f | %.1f | %d |\n",
+                      recognition::to_string(c), s.streams, s.frames, pct(s.hit, s.frames),
+                      pct(s.loose_hit, s.frames), pct(s.any_hit, s.frames), pct(s.missed, s.frames),
+                      s.dead_streams);
+        std::cout << buf;
+        Json k = Json::object();
+        k["frames"] = s.frames;
+        k["strongest_on_truth"] = s.frames ? static_cast<double>(s.hit) / s.frames : 0.0;
+        k["strongest_quarter_on_truth"] = s.frames ? static_cast<double>(s.loose_hit) / s.frames : 0.0;
+        k["some_on_truth"] = s.frames ? static_cast<double>(s.any_hit) / s.frames : 0.0;
+        k["no_detection"] = s.frames ? static_cast<double>(s.missed) / s.frames : 0.0;
+        k["streams_without_hit"] = s.dead_streams;
+        o[recognition::to_string(c)] = k;
+        obstacle_frames += s.frames;
+        obstacle_hits += s.hit;
+    }
+    const Sum& n = sums[0];
+    std::snprintf(buf, sizeof buf, "| none | %d | %d | - | - | - | %.1f (correct) | - |\n", n.streams,
+                  n.frames, pct(n.clean, n.frames));
+    std::cout << buf;
+    Json k = Json::object();
+    k["frames"] = n.frames;
+    k["no_detection"] = n.frames ? static_cast<double>(n.clean) / n.frames : 0.0;
+    o["none"] = k;
+    o["obstacle_hit_rate"] = obstacle_frames ? static_cast<double>(obstacle_hits) / obstacle_frames : 0.0;
+    o["detect_cpu_ms"] = timed ? cpu / timed : 0.0;
+    o["detect_wall_ms"] = timed ? wall / timed : 0.0;
+    std::snprintf(
+        buf, sizeof buf,
+        "\nobstacle frames with the strongest box on the obstacle: %.1f %%; obstacle-free frames "
+        "left alone: %.1f %%; detection %.2f ms CPU (%.2f ms wall-clock) per %s frame, one thread\n",
+        pct(obstacle_hits, obstacle_frames), pct(n.clean, n.frames), timed ? cpu / timed : 0.0,
+        timed ? wall / timed : 0.0, size.c_str());
+    std::cout << buf;
+    if (!json.empty()) {
+        std::ofstream f(json);
+        f << o.dump() << "\n";
+        if (!f) {
+            std::cerr << "ers eval cascade: cannot write " << json << "\n";
+            return 2;
+        }
+    }
+    return 0;
+}
+
+}  // namespace
+
+ERS_COMMAND(eval_cascade, "eval cascade",
+            "the recogniser's ROI detector alone on held-out simulated streams: hits, false alarms, ms",
+            run_eval_cascade);
