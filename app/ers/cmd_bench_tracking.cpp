@@ -25,6 +25,10 @@ int run_bench_tracking(const std::vector<std::string>& args) {
     auto& repeats = opts.add_int("repeats", 3, "passes over the frames (the best pass counts)");
     auto& size = opts.add_string("size", "320x240", "frame size WxH");
     auto& seed = opts.add_int("seed", 2, "stream seed");
+    auto& set = opts.add_string("set", "",
+                                "tracker parameter overrides name=value[,name=value...] "
+                                "(core/tracking/tracker.hpp TrackerParams; the baseline keeps the corner "
+                                "and LK settings)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     auto method = ers::tracking::method_from_string(method_text);
     if (!method) {
@@ -57,6 +61,24 @@ int run_bench_tracking(const std::vector<std::string>& args) {
     ers::pipeline::keep_freed_memory();
     ers::tracking::TrackerParams params;
     params.features = features;
+    ers::tracking::TrackerParams tracker_params = params;
+    for (std::size_t pos = 0; !set.empty() && pos <= set.size();) {
+        const std::size_t comma = set.find(',', pos);
+        const std::string kv = set.substr(pos, comma - pos);
+        const std::size_t eq = kv.find('=');
+        char* end = nullptr;
+        const double v = eq == std::string::npos ? 0.0 : std::strtod(kv.c_str() + eq + 1, &end);
+        if (eq == std::string::npos || end == kv.c_str() + eq + 1 || *end != '\0') {
+            std::cerr << "ers bench tracking: --set: expected name=value, got '" << kv << "'\n";
+            return 2;
+        }
+        if (auto st = ers::tracking::set_param(tracker_params, kv.substr(0, eq), v); !st) {
+            std::cerr << "ers bench tracking: --set: " << st.error().what() << "\n";
+            return 2;
+        }
+        if (comma == std::string::npos) break;
+        pos = comma + 1;
+    }
     // The same work on both sides: the tracker's corner count, quality, spacing, block size, LK window
     // and pyramid levels. The baseline detects on frame i-1 and tracks into frame i (one forward pass, no
     // check), which is what a bare OpenCV loop does; the tracker adds whatever it adds on top.
@@ -78,7 +100,7 @@ int run_bench_tracking(const std::vector<std::string>& args) {
         return (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
     };
     auto tracker_pass = [&] {
-        auto tracker = ers::tracking::make_tracker(*method, params);
+        auto tracker = ers::tracking::make_tracker(*method, tracker_params);
         tracker->process(frames[0]);
         const double t0 = ers::pipeline::process_cpu_ms();
         for (std::size_t i = 1; i < frames.size(); ++i) sink += tracker->process(frames[i]).flow.size();

@@ -44,7 +44,9 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     auto& set = opts.add_string("set", "",
                                 "tracker parameter overrides name=value[,name=value...] "
                                 "(core/tracking/tracker.hpp TrackerParams)");
-    auto& verbose = opts.add_flag("verbose", "print one line per stream");
+    auto& verbose = opts.add_flag("verbose", "print one line per stream and its scores per configuration");
+    auto& dump =
+        opts.add_string("dump", "", "write every wrongly scored frame as DIR/sNN_recipe_..._fNNN.png");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     ers::pipeline::TrackingEvalParams p;
@@ -98,6 +100,7 @@ int run_eval_tracking(const std::vector<std::string>& args) {
         return 2;
     }
     p.seed = static_cast<std::uint64_t>(seed);
+    p.dump_dir = dump;
     p.tracker.clusters = clusters;
     for (std::size_t pos = 0; !set.empty() && pos <= set.size();) {
         const std::size_t comma = set.find(',', pos);

@@ -7,11 +7,14 @@
 #include <ctime>
 #include <limits>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <ostream>
 #include <sstream>
 
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
+#include "tracking/track_drawing.hpp"
 
 namespace ers::pipeline {
 
@@ -37,7 +40,43 @@ void cross_at(sim::Mover& m, double x, double side, cv::RNG& rng) {
     m.loop = false;
 }
 
+/// Writes a wrongly scored frame for inspection (TrackingEvalParams::dump_dir).
+void dump_frame(const std::string& dir, const std::string& name, const cv::Mat& image,
+                const tracking::TrackResult& result, const sim::FrameTruth& truth,
+                const TrackingEvalParams& params) {
+    cv::Mat bgr;
+    if (image.channels() == 1)
+        cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+    else
+        bgr = image.clone();
+    for (const auto& o : truth.objects) {
+        if (o.bbox[2] <= 0 || o.bbox[3] <= 0) continue;
+        const bool big =
+            o.visible_fraction >= params.min_visible && o.bbox[2] * o.bbox[3] >= params.min_area_px;
+        cv::rectangle(bgr, cv::Rect(o.bbox[0], o.bbox[1], o.bbox[2], o.bbox[3]),
+                      big ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 255, 255), 1);
+    }
+    tracking::draw_tracking(bgr, result);
+    cv::resize(bgr, bgr, bgr.size() * 2, 0, 0, cv::INTER_NEAREST);
+    cv::imwrite(dir + "/" + name + ".png", bgr);
+}
+
 }  // namespace
+
+void add_score(TrackingScore& total, const TrackingScore& s) {
+    total.frames += s.frames;
+    total.mover_frames += s.mover_frames;
+    total.correct += s.correct;
+    total.correct_mover_frames += s.correct_mover_frames;
+    total.correct_empty_frames += s.correct_empty_frames;
+    total.true_movers += s.true_movers;
+    total.recalled += s.recalled;
+    total.centre_error_sum += s.centre_error_sum;
+    total.false_alarm_frames += s.false_alarm_frames;
+    total.missed_frames += s.missed_frames;
+    total.processed += s.processed;
+    total.ms_sum += s.ms_sum;
+}
 
 double thread_cpu_ms() {
     timespec ts{};
@@ -205,13 +244,22 @@ void score_frame(const tracking::TrackResult& result, const sim::FrameTruth& tru
             for (const auto* o : visible) in_some = in_some || inside(o->bbox, r.centre);
             ok = ok && in_some;
         }
+        bool false_alarm = false;
+        for (const auto& r : result.objects) {
+            bool in_some = false;
+            for (const auto* o : visible) in_some = in_some || inside(o->bbox, r.centre);
+            false_alarm = false_alarm || !in_some;
+        }
         ++score.frames;
         ++score.mover_frames;
+        score.false_alarm_frames += false_alarm;
+        score.missed_frames += result.objects.empty();
         score.correct += ok;
         score.correct_mover_frames += ok;
     } else if (visible.empty()) {
         const bool ok = result.objects.empty();
         ++score.frames;
+        score.false_alarm_frames += !ok;
         score.correct += ok;
         score.correct_empty_frames += ok;
     }
@@ -251,25 +299,43 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
             }
             int with_movers = 0;
             for (const auto& t : truths) with_movers += t.objects.empty() ? 0 : 1;
+            std::ostringstream per_row;
             for (auto& row : rows) {
                 if (row.camera != mount) continue;
+                TrackingScore stream_score;
                 tracking::TrackerParams tp = params.tracker;
                 tp.features = row.features;
                 auto tracker = tracking::make_tracker(row.method, tp);
                 for (int i = 0; i < params.frames; ++i) {
                     const double c0 = thread_cpu_ms();
                     auto r = tracker->process(frames[i]);
-                    row.score.processed += 1;
-                    row.score.ms_sum += thread_cpu_ms() - c0;
+                    stream_score.processed += 1;
+                    stream_score.ms_sum += thread_cpu_ms() - c0;
                     if (i == 0) continue;  // no flow on the first frame
-                    score_frame(r, truths[i], movers, fps, params, row.score);
+                    const TrackingScore before = stream_score;
+                    score_frame(r, truths[i], movers, fps, params, stream_score);
+                    if (!params.dump_dir.empty() && stream_score.frames > before.frames &&
+                        stream_score.correct == before.correct) {
+                        char name[160];
+                        std::snprintf(
+                            name, sizeof name, "s%02d_%s_%s%d_f%03d_%s", s, stream->recipe.c_str(),
+                            tracking::to_string(row.method), row.features, i,
+                            stream_score.false_alarm_frames > before.false_alarm_frames ? "false" : "missed");
+                        dump_frame(params.dump_dir, name, frames[i], r, truths[i], params);
+                    }
                 }
+                add_score(row.score, stream_score);
+                const auto& q = stream_score;
+                per_row << "  " << tracking::to_string(row.method) << " " << row.features << ": accuracy "
+                        << q.correct << "/" << q.frames << ", recall " << q.recalled << "/" << q.true_movers
+                        << ", false-alarm frames " << q.false_alarm_frames << ", missed frames "
+                        << q.missed_frames << "\n";
             }
             if (progress)
                 *progress << "stream " << s << " (" << (mount == sim::MountKind::Fixed ? "fixed" : "walking")
                           << ", " << stream->recipe << ", " << movers.size() << " movers, " << with_movers
                           << "/" << params.frames << " frames with a visible mover)\n"
-                          << std::flush;
+                          << per_row.str() << std::flush;
         }
     }
     cv::setNumThreads(threads_before);
@@ -306,16 +372,7 @@ std::string tracking_markdown(const std::vector<TrackingEvalRow>& rows) {
                 << " | " << fmt(s.accuracy(), 2) << " | " << fmt(s.recall(), 2) << " | "
                 << fmt(s.mean_centre_error(), 1) << " | " << fmt(s.mover_accuracy(), 2) << " | "
                 << fmt(s.empty_accuracy(), 2) << " | " << s.frames << " |\n";
-            total.frames += s.frames;
-            total.mover_frames += s.mover_frames;
-            total.correct += s.correct;
-            total.correct_mover_frames += s.correct_mover_frames;
-            total.correct_empty_frames += s.correct_empty_frames;
-            total.true_movers += s.true_movers;
-            total.recalled += s.recalled;
-            total.centre_error_sum += s.centre_error_sum;
-            total.processed += s.processed;
-            total.ms_sum += s.ms_sum;
+            add_score(total, s);
             ++n;
         }
         if (n > 1)
@@ -330,14 +387,16 @@ std::string tracking_markdown(const std::vector<TrackingEvalRow>& rows) {
 std::string tracking_csv(const std::vector<TrackingEvalRow>& rows) {
     std::ostringstream out;
     out << "method,camera,features,ms_per_frame,accuracy,recall,centre_error_px,accuracy_mover_frames,"
-           "accuracy_empty_frames,frames,mover_frames,correct,true_movers,recalled\n";
+           "accuracy_empty_frames,frames,mover_frames,correct,true_movers,recalled,false_alarm_frames,"
+           "missed_frames\n";
     for (const auto& r : rows) {
         const auto& s = r.score;
         out << tracking::to_string(r.method) << "," << mount_name(r.camera) << "," << r.features << ","
             << fmt(s.ms_per_frame(), 3) << "," << fmt(s.accuracy(), 3) << "," << fmt(s.recall(), 3) << ","
             << fmt(s.mean_centre_error(), 3) << "," << fmt(s.mover_accuracy(), 3) << ","
             << fmt(s.empty_accuracy(), 3) << "," << s.frames << "," << s.mover_frames << "," << s.correct
-            << "," << s.true_movers << "," << s.recalled << "\n";
+            << "," << s.true_movers << "," << s.recalled << "," << s.false_alarm_frames << ","
+            << s.missed_frames << "\n";
     }
     return out.str();
 }

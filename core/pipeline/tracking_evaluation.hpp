@@ -49,6 +49,8 @@ struct TrackingEvalParams {
     double min_visible = 0.25;        // true-mover visibility threshold (share of the object)
     int min_area_px = 80;             // true-mover box area threshold (pixels)
     bool single_thread = true;        // cv::setNumThreads(1) for the timing (the paper's one core)
+    std::string dump_dir;             // when set: every wrongly scored frame as a PNG (2x), flow, objects,
+                                      // truth boxes (green: true mover, yellow: other visible mover)
 };
 
 /// Counts for one (method, mount, features) configuration; ratios computed on demand.
@@ -61,7 +63,9 @@ struct TrackingScore {
     int true_movers = 0;  // (mover, frame) pairs
     int recalled = 0;
     double centre_error_sum = 0;
-    int processed = 0;  // frames processed (for the time)
+    int false_alarm_frames = 0;  // scored frames with a reported centre outside every visible mover's box
+    int missed_frames = 0;       // frames with a true mover and nothing reported
+    int processed = 0;           // frames processed (for the time)
     double ms_sum = 0;
 
     double accuracy() const { return frames ? 100.0 * correct / frames : 0.0; }
@@ -74,6 +78,9 @@ struct TrackingScore {
     }
     double mover_accuracy() const { return mover_frames ? 100.0 * correct_mover_frames / mover_frames : 0.0; }
 };
+
+/// Adds the counts of `s` to `total`.
+void add_score(TrackingScore& total, const TrackingScore& s);
 
 struct TrackingEvalRow {
     tracking::Method method = tracking::Method::Paper;

@@ -18,8 +18,166 @@ cv::Point2f apply(const cv::Matx33d& m, const cv::Point2f& p) {
     return {static_cast<float>(x / w), static_cast<float>(y / w)};
 }
 
+namespace {
+
+bool plausible(const cv::Matx33d& m) {
+    const double det = m(0, 0) * m(1, 1) - m(0, 1) * m(1, 0);
+    return det > 0.5 && det < 2.0 && std::abs(m(2, 0)) < 0.01 && std::abs(m(2, 1)) < 0.01;
+}
+
+int select_inliers(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
+                   const cv::Matx33d& m, double threshold, std::vector<uchar>& inliers) {
+    const double t2 = threshold * threshold;
+    int count = 0;
+    inliers.resize(from.size());
+    for (std::size_t i = 0; i < from.size(); ++i) {
+        const cv::Point2f d = to[i] - apply(m, from[i]);
+        inliers[i] = d.dot(d) <= t2;
+        count += inliers[i];
+    }
+    return count;
+}
+
+}  // namespace
+
+BackgroundMotion fit_homography_guided(const std::vector<cv::Point2f>& from,
+                                       const std::vector<cv::Point2f>& to, double threshold,
+                                       const BackgroundMotion* prior) {
+    BackgroundMotion bg;
+    const int n = static_cast<int>(from.size());
+    if (n < 8 || to.size() != from.size()) return bg;
+    // Guesses: the median flow as a translation, and the previous frame's model (the head's motion is
+    // smooth).
+    std::vector<float> dx(n), dy(n);
+    for (int i = 0; i < n; ++i) dx[i] = to[i].x - from[i].x, dy[i] = to[i].y - from[i].y;
+    std::nth_element(dx.begin(), dx.begin() + n / 2, dx.end());
+    std::nth_element(dy.begin(), dy.begin() + n / 2, dy.end());
+    std::vector<cv::Matx33d> guesses{cv::Matx33d(1, 0, dx[n / 2], 0, 1, dy[n / 2], 0, 0, 1)};
+    if (prior && prior->valid) guesses.push_back(prior->model);
+    const double wide = 3.0 * threshold;
+    std::vector<uchar> inliers, best_inliers;
+    int best = -1;
+    cv::Matx33d model;
+    for (const auto& g : guesses) {
+        const int c = select_inliers(from, to, g, wide, inliers);
+        if (c > best) best = c, best_inliers = inliers, model = g;
+    }
+    // Least-squares refits on the inliers with a shrinking threshold: 3t, 2t, t, t.
+    const double thresholds[] = {2.0 * threshold, threshold, threshold};
+    for (double t : thresholds) {
+        std::vector<cv::Point2f> in_from, in_to;
+        for (int i = 0; i < n; ++i)
+            if (best_inliers[i]) in_from.push_back(from[i]), in_to.push_back(to[i]);
+        if (in_from.size() < 8) return bg;
+        cv::Mat h = cv::findHomography(in_from, in_to, 0);
+        if (h.empty()) return bg;
+        h.convertTo(h, CV_64F);
+        model = cv::Matx33d(h.ptr<double>());
+        if (!plausible(model)) return bg;
+        best = select_inliers(from, to, model, t, best_inliers);
+    }
+    // A consistent majority: else the guesses were wrong (a jolt) and a blind search must decide.
+    if (best < std::max(8, n / 2)) return bg;
+    bg.model = model;
+    bg.valid = bg.homography = true;
+    bg.inliers = best;
+    return bg;
+}
+
+namespace {
+
+/// Rows of the linear rotation + expansion flow model at normalised point (a, b): flow / f =
+/// [a b, -(1 + a^2), b, a] . w (x), [1 + b^2, -a b, -a, b] . w (y), w = (wx, wy, wz, sigma).
+void rotation_rows(double a, double b, double* rx, double* ry) {
+    rx[0] = a * b, rx[1] = -(1 + a * a), rx[2] = b, rx[3] = a;
+    ry[0] = 1 + b * b, ry[1] = -a * b, ry[2] = -a, ry[3] = b;
+}
+
+/// Least-squares w from the selected vectors (normalised coordinates); false when singular.
+bool solve_rotation(const std::vector<cv::Point2d>& a, const std::vector<cv::Point2d>& d,
+                    const std::vector<int>& use, cv::Vec4d& w) {
+    cv::Matx44d ata = cv::Matx44d::zeros();
+    cv::Vec4d atb(0, 0, 0, 0);
+    double rx[4], ry[4];
+    for (int i : use) {
+        rotation_rows(a[i].x, a[i].y, rx, ry);
+        for (int r = 0; r < 4; ++r) {
+            for (int c = 0; c < 4; ++c) ata(r, c) += rx[r] * rx[c] + ry[r] * ry[c];
+            atb[r] += rx[r] * d[i].x + ry[r] * d[i].y;
+        }
+    }
+    return cv::solve(ata, atb, w, cv::DECOMP_CHOLESKY);
+}
+
+cv::Matx33d rotation_homography(const cv::Vec4d& w, double f, double cx, double cy) {
+    // H = K (I + [w]x + sigma diag(1, 1, 0)) K^-1, to first order the flow model above.
+    const cv::Matx33d k(f, 0, cx, 0, f, cy, 0, 0, 1), k_inv(1 / f, 0, -cx / f, 0, 1 / f, -cy / f, 0, 0, 1);
+    const cv::Matx33d m(1 + w[3], w[2], -w[1], -w[2], 1 + w[3], w[0], w[1], -w[0], 1);
+    return k * m * k_inv;
+}
+
+}  // namespace
+
+BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
+                              double threshold, cv::Size image, double hfov_deg) {
+    BackgroundMotion bg;
+    const int n = static_cast<int>(from.size());
+    if (n < 3 || to.size() != from.size() || image.width <= 0) return bg;
+    const double f = 0.5 * image.width / std::tan(0.5 * hfov_deg * CV_PI / 180.0);
+    const double cx = 0.5 * (image.width - 1), cy = 0.5 * (image.height - 1);
+    std::vector<cv::Point2d> a(n), d(n);
+    for (int i = 0; i < n; ++i) {
+        a[i] = {(from[i].x - cx) / f, (from[i].y - cy) / f};
+        d[i] = {(to[i].x - from[i].x) / f, (to[i].y - from[i].y) / f};
+    }
+    const double t2 = (threshold / f) * (threshold / f);
+    auto count = [&](const cv::Vec4d& w, std::vector<int>* in) {
+        int c = 0;
+        double rx[4], ry[4];
+        for (int i = 0; i < n; ++i) {
+            rotation_rows(a[i].x, a[i].y, rx, ry);
+            double ex = d[i].x, ey = d[i].y;
+            for (int k = 0; k < 4; ++k) ex -= rx[k] * w[k], ey -= ry[k] * w[k];
+            if (ex * ex + ey * ey <= t2) {
+                ++c;
+                if (in) in->push_back(i);
+            }
+        }
+        return c;
+    };
+    // RANSAC over 2-vector samples (4 equations, 4 unknowns), deterministic sampling.
+    cv::RNG rng(0x5eed);
+    int best = -1;
+    cv::Vec4d best_w;
+    const int iterations = std::min(200, n * (n - 1) / 2);
+    for (int it = 0; it < iterations; ++it) {
+        const int i = rng.uniform(0, n);
+        int j = rng.uniform(0, n - 1);
+        if (j >= i) ++j;
+        cv::Vec4d w;
+        if (!solve_rotation(a, d, {i, j}, w)) continue;
+        const int c = count(w, nullptr);
+        if (c > best) best = c, best_w = w;
+        if (best >= 0.9 * n) break;
+    }
+    if (best < 3) return bg;
+    for (int pass = 0; pass < 2; ++pass) {
+        std::vector<int> in;
+        count(best_w, &in);
+        cv::Vec4d w;
+        if (in.size() < 3 || !solve_rotation(a, d, in, w)) break;
+        best_w = w;
+    }
+    bg.model = rotation_homography(best_w, f, cx, cy);
+    bg.valid = true;
+    bg.homography = true;
+    bg.inliers = count(best_w, nullptr);
+    return bg;
+}
+
 BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
-                                double threshold, BackgroundModel model, int robust) {
+                                double threshold, BackgroundModel model, int robust, bool refit,
+                                const BackgroundMotion* prior, cv::Size image, double hfov_deg) {
     BackgroundMotion bg;
     if (from.size() < 3 || from.size() != to.size()) return bg;
     std::vector<uchar> inliers;
@@ -33,12 +191,39 @@ BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std:
         bg.inliers = cv::countNonZero(inliers);
         return bg;
     }
+    if (model == BackgroundModel::Rotation) return fit_rotation(from, to, threshold, image, hfov_deg);
+    if (model == BackgroundModel::Homography && from.size() >= 8 && robust == 4) {
+        bg = fit_homography_guided(from, to, threshold, prior);
+        if (bg.valid) return bg;
+        robust = 0;  // no consistent majority near the guesses: RANSAC's blind search
+    }
     if (model == BackgroundModel::Homography && from.size() >= 8) {
         const int method = robust == 1   ? cv::RHO
                            : robust == 2 ? cv::LMEDS
                            : robust == 3 ? cv::USAC_FAST
                                          : cv::RANSAC;
         cv::Mat h = cv::findHomography(from, to, method, threshold, inliers, 500, 0.995);
+        if (!h.empty() && refit) {
+            // Least-squares refit on the inliers, then once more on the inliers of the refit: the robust
+            // solver's model comes from a minimal sample (RHO's especially varies from frame to frame),
+            // the refit from every consistent track.
+            h.convertTo(h, CV_64F);
+            for (int pass = 0; pass < 2; ++pass) {
+                std::vector<cv::Point2f> in_from, in_to;
+                for (std::size_t i = 0; i < from.size(); ++i)
+                    if (inliers[i]) in_from.push_back(from[i]), in_to.push_back(to[i]);
+                if (in_from.size() < 8) break;
+                cv::Mat ls = cv::findHomography(in_from, in_to, 0);
+                if (ls.empty()) break;
+                ls.convertTo(h, CV_64F);
+                const cv::Matx33d m(h.ptr<double>());
+                const double t2 = threshold * threshold;
+                for (std::size_t i = 0; i < from.size(); ++i) {
+                    const cv::Point2f d = to[i] - apply(m, from[i]);
+                    inliers[i] = d.dot(d) <= t2;
+                }
+            }
+        }
         if (!h.empty()) {
             h.convertTo(h, CV_64F);
             const cv::Matx33d m(h.ptr<double>());
@@ -102,6 +287,35 @@ float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotrop
     return static_cast<float>(std::sqrt(std::max(0.0, q)));
 }
 
+float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const cv::Matx33d& prev_to_cur,
+                        const std::vector<cv::Point2f>& points, int radius) {
+    if (cur.type() != CV_8UC3 || prev.type() != CV_8UC3 || cur.size() != prev.size() || points.empty())
+        return -1.0f;
+    const cv::Matx33d back = prev_to_cur.inv();
+    int changed = 0, achromatic = 0;
+    for (const auto& p : points) {
+        const int cx = cvRound(p.x), cy = cvRound(p.y);
+        for (int y = std::max(0, cy - radius); y <= std::min(cur.rows - 1, cy + radius); ++y) {
+            const cv::Vec3b* row = cur.ptr<cv::Vec3b>(y);
+            for (int x = std::max(0, cx - radius); x <= std::min(cur.cols - 1, cx + radius); ++x) {
+                const cv::Point2f q = apply(back, cv::Point2f(static_cast<float>(x), static_cast<float>(y)));
+                const int px = cvRound(q.x), py = cvRound(q.y);
+                if (px < 0 || py < 0 || px >= prev.cols || py >= prev.rows) continue;
+                const cv::Vec3b c = row[x], o = prev.at<cv::Vec3b>(py, px);
+                const int sc = c[0] + c[1] + c[2], so = o[0] + o[1] + o[2];
+                if (sc < 30 || so < 30) continue;                           // too dark to tell a colour
+                if (std::abs(sc - so) < 0.15 * std::max(sc, so)) continue;  // not a clear brightness change
+                ++changed;
+                float d = 0;
+                for (int k = 0; k < 3; ++k)
+                    d = std::max(d, std::abs(static_cast<float>(c[k]) / sc - static_cast<float>(o[k]) / so));
+                achromatic += d < 0.04f;
+            }
+        }
+    }
+    return changed < 8 ? -1.0f : static_cast<float>(achromatic) / changed;
+}
+
 namespace {
 TrackerParams klt_params(TrackerParams p) {
     p.lk_min_eigen = p.egomotion_min_eigen;
@@ -117,6 +331,7 @@ void EgoMotionTracker::reset() {
     objects_.reset();
     background_ = {};
     streak_.clear();
+    prev_frame_.release();
     frame_ = 0;
 }
 
@@ -151,7 +366,8 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         const bool excluded = static_cast<int>(bg_from.size()) >= std::max(8, n * 3 / 10);
         background_ =
             fit_background(excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
-                           static_cast<BackgroundModel>(params_.background_model), params_.background_solver);
+                           static_cast<BackgroundModel>(params_.background_model), params_.background_solver,
+                           params_.background_refit, &background_, grey.size(), params_.camera_hfov_deg);
         if (background_.valid) {
             // Movers: tracks that the background's motion does not explain, by more than the larger of
             // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),
@@ -207,13 +423,23 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 if (static_cast<int>(g.size()) < params_.min_object_features) continue;
                 std::vector<cv::Point2f> pts;
                 for (int i : g) pts.push_back(to[i]);
+                if (params_.shadow_max_achromatic < 1.0 &&
+                    achromatic_change(frame, prev_frame_, background_.model, pts, 3) >
+                        params_.shadow_max_achromatic)
+                    continue;  // a moving shadow: the floor got darker (or lighter), its colour stayed
                 TrackedObject o = object_from_points(pts, 0);
-                detections.push_back({o.centre, o.bbox, o.features});
+                std::vector<float> vx, vy;
+                for (int i : g) vx.push_back(to[i].x - from[i].x), vy.push_back(to[i].y - from[i].y);
+                std::nth_element(vx.begin(), vx.begin() + vx.size() / 2, vx.end());
+                std::nth_element(vy.begin(), vy.begin() + vy.size() / 2, vy.end());
+                detections.push_back(
+                    {o.centre, o.bbox, o.features, cv::Point2f(vx[vx.size() / 2], vy[vy.size() / 2]), true});
                 kept.push_back(std::move(g));
             }
             members = std::move(kept);
         }
     }
+    if (params_.shadow_max_achromatic < 1.0 && frame.type() == CV_8UC3) frame.copyTo(prev_frame_);
     std::vector<int> det_to_obj;
     result.objects = objects_.update(detections, &det_to_obj);
     for (std::size_t j = 0; j < members.size(); ++j) {

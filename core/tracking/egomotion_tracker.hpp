@@ -32,14 +32,31 @@ struct BackgroundMotion {
 };
 
 /// Which model the background's frame-to-frame motion is fitted with (TrackerParams::background_model).
-enum class BackgroundModel { Homography = 0, Affine = 1, Similarity = 2 };
+/// Rotation: the head's rotation (3 angles) and an expansion, with the focal length from the field of view:
+/// 4 parameters, well conditioned when the background's corners are few or lie on a line (fit_rotation).
+enum class BackgroundModel { Homography = 0, Affine = 1, Similarity = 2, Rotation = 3 };
 
 /// Robust fit of from -> to with the given inlier threshold in pixels; the homography's solver is
-/// TrackerParams::background_solver (0 RANSAC, 1 RHO, 2 LMedS). Homography falls back to affine
-/// with fewer than 8 vectors or a degenerate fit.
+/// TrackerParams::background_solver (0 RANSAC, 1 RHO, 2 LMedS, 3 USAC_FAST), followed with `refit` by a
+/// least-squares fit to its inliers (twice, re-selecting the inliers at the threshold). Homography falls
+/// back to affine with fewer than 8 vectors or a degenerate fit.
 BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
                                 double ransac_threshold_px,
-                                BackgroundModel model = BackgroundModel::Homography, int solver = 1);
+                                BackgroundModel model = BackgroundModel::Homography, int solver = 1,
+                                bool refit = true, const BackgroundMotion* prior = nullptr,
+                                cv::Size image = {}, double hfov_deg = 56.0);
+/// The background as a small camera rotation w = (wx, wy, wz) plus an expansion sigma (forward motion), in
+/// the first-order flow model of a camera with focal length f = width / (2 tan(hfov / 2)) and the principal
+/// point at the image centre: RANSAC over 2-vector samples (200 at most), then two least-squares refits on
+/// the inliers. Returned as the homography K (I + [w]x + sigma) K^-1.
+BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
+                              double threshold, cv::Size image, double hfov_deg);
+/// Solver 4 ("guided"): the better of two guesses (the median flow as a translation, and `prior`, the last
+/// frame's model) selects inliers at 3x the threshold, then least-squares homography refits re-select them
+/// at 2x and 1x. Invalid when fewer than half the vectors end up inliers (fit_background then runs RANSAC).
+BackgroundMotion fit_homography_guided(const std::vector<cv::Point2f>& from,
+                                       const std::vector<cv::Point2f>& to, double threshold,
+                                       const BackgroundMotion* prior);
 /// Where the background model moves point p.
 cv::Point2f apply(const cv::Matx33d& model, const cv::Point2f& p);
 
@@ -51,6 +68,13 @@ cv::Vec3d structure_tensor(const cv::Mat& grey, const cv::Point2f& at, int radiu
 /// edge counts, because LK cannot measure motion along an edge (the aperture problem: tracks on the
 /// horizon slide along it). `isotropy` (may be null) gets lambda_min / lambda_max (0 edge .. 1 corner).
 float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotropy = nullptr);
+
+/// Moving-shadow test: of the pixels in (2 radius + 1)^2 windows around `points` (this frame, BGR) whose
+/// brightness changed by 15 %+ against the previous frame carried by the background model, the share whose
+/// colour (chromaticity b, g, r over their sum) stayed within 0.04: a shadow only scales the floor's shade,
+/// an object replaces its colour. -1 when too few pixels changed or the frames are not BGR.
+float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const cv::Matx33d& prev_to_cur,
+                        const std::vector<cv::Point2f>& points, int radius);
 
 class EgoMotionTracker : public Tracker {
   public:
@@ -68,6 +92,7 @@ class EgoMotionTracker : public Tracker {
     ObjectTrackSet objects_;
     BackgroundMotion background_;
     std::unordered_map<int, int> streak_;  // corner id -> consecutive frames as a mover
+    cv::Mat prev_frame_;                   // last BGR frame (the shadow test)
     int frame_ = 0;
 };
 

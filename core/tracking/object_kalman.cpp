@@ -36,6 +36,19 @@ void ConstantVelocityKalman::update(const cv::Point2f& z) {
     P_ = (Eigen::Matrix4d::Identity() - K * H) * P_;
 }
 
+void ConstantVelocityKalman::update(const cv::Point2f& z, const cv::Point2f& v, double velocity_noise) {
+    const Eigen::Vector4d y = Eigen::Vector4d(z.x, z.y, v.x, v.y) - x_;
+    Eigen::Matrix4d S = P_;
+    S(0, 0) += r_, S(1, 1) += r_, S(2, 2) += velocity_noise, S(3, 3) += velocity_noise;
+    const Eigen::Matrix4d K = P_ * S.inverse();
+    x_ += K * y;
+    P_ = (Eigen::Matrix4d::Identity() - K) * P_;
+}
+
+void ConstantVelocityKalman::set_velocity(const cv::Point2f& v) {
+    x_(2) = v.x, x_(3) = v.y;
+}
+
 ObjectTrackSet::ObjectTrackSet(const TrackerParams& params) : params_(params) {}
 
 void ObjectTrackSet::reset() {
@@ -70,7 +83,11 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
         const int j = match.empty() ? -1 : match[i];
         if (j >= 0 && cost[i][j] < big) {
             det_track[j] = static_cast<int>(i);
-            tracks_[i].filter.update(detections[j].centre);
+            if (detections[j].has_velocity && params_.velocity_noise > 0)
+                tracks_[i].filter.update(detections[j].centre, detections[j].velocity,
+                                         params_.velocity_noise);
+            else
+                tracks_[i].filter.update(detections[j].centre);
             tracks_[i].hits += 1;
             tracks_[i].missed = 0;
         } else {
@@ -98,6 +115,8 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
             1, 0,
             0, false,
             -1};
+        if (detections[j].has_velocity && params_.velocity_noise > 0)
+            t.filter.set_velocity(detections[j].velocity);
         det_track[j] = static_cast<int>(tracks_.size());
         tracks_.push_back(t);
     }

@@ -21,6 +21,11 @@ class ConstantVelocityKalman {
     ConstantVelocityKalman(const cv::Point2f& centre, double process_noise, double measurement_noise);
     void predict();
     void update(const cv::Point2f& measured_centre);
+    /// Update with the centre and a measured image velocity (px/frame, noise in (px/frame)^2): the median
+    /// flow of the object's features, which stays right while an occluder eats into the object and its
+    /// centroid slows down.
+    void update(const cv::Point2f& measured_centre, const cv::Point2f& velocity, double velocity_noise);
+    void set_velocity(const cv::Point2f& velocity);
     cv::Point2f position() const { return {static_cast<float>(x_(0)), static_cast<float>(x_(1))}; }
     cv::Point2f velocity() const { return {static_cast<float>(x_(2)), static_cast<float>(x_(3))}; }
     /// Position uncertainty (trace of the 2x2 position covariance), px^2.
@@ -37,6 +42,8 @@ struct ObjectDetection {
     cv::Point2f centre;  // centroid of the group's features (pixels)
     cv::Rect bbox;
     int features = 0;
+    cv::Point2f velocity{};     // median flow of its features (px/frame)
+    bool has_velocity = false;  // ... when measured
 };
 
 class ObjectTrackSet {

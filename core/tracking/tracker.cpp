@@ -41,9 +41,11 @@ Status validate(const TrackerParams& p) {
     if (p.angle_weight < 0) return bad("angle_weight", "must be >= 0");
     if (p.merge_distance < 0) return bad("merge_distance", "must be >= 0");
     if (p.kmeans_iterations < 1) return bad("kmeans_iterations", "must be >= 1");
-    if (p.background_model < 0 || p.background_model > 2) return bad("background_model", "must be 0, 1 or 2");
-    if (p.background_solver < 0 || p.background_solver > 3)
-        return bad("background_solver", "must be in 0..3");
+    if (p.background_model < 0 || p.background_model > 3) return bad("background_model", "must be in 0..3");
+    if (p.camera_hfov_deg <= 1 || p.camera_hfov_deg >= 179)
+        return bad("camera_hfov_deg", "must be in (1, 179)");
+    if (p.background_solver < 0 || p.background_solver > 4)
+        return bad("background_solver", "must be in 0..4");
     if (p.ransac_threshold_px <= 0) return bad("ransac_threshold_px", "must be > 0");
     if (p.residual_min_px <= 0) return bad("residual_min_px", "must be > 0");
     if (p.residual_noise_factor < 0) return bad("residual_noise_factor", "must be >= 0");
@@ -53,6 +55,7 @@ Status validate(const TrackerParams& p) {
     if (p.min_object_features < 1) return bad("min_object_features", "must be >= 1");
     if (p.max_missed_frames < 0) return bad("max_missed_frames", "must be >= 0");
     if (p.confirm_frames < 1) return bad("confirm_frames", "must be >= 1");
+    if (p.velocity_noise < 0) return bad("velocity_noise", "must be >= 0");
     if (p.gate_px <= 0) return bad("gate_px", "must be > 0");
     if (p.egomotion_min_eigen < 0) return bad("egomotion_min_eigen", "must be >= 0");
     if (p.lk_min_eigen < 0) return bad("lk_min_eigen", "must be >= 0");
@@ -87,6 +90,8 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(kmeans_iterations, i)
     ERS_PARAM(background_model, i)
     ERS_PARAM(background_solver, i)
+    ERS_PARAM(camera_hfov_deg, v)
+    ERS_PARAM(background_refit, v != 0)
     ERS_PARAM(ransac_threshold_px, v)
     ERS_PARAM(residual_min_px, v)
     ERS_PARAM(residual_noise_factor, v)
@@ -97,12 +102,14 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(mover_streak, i)
     ERS_PARAM(group_radius_px, v)
     ERS_PARAM(min_object_features, i)
+    ERS_PARAM(shadow_max_achromatic, v)
     ERS_PARAM(max_missed_frames, i)
     ERS_PARAM(confirm_frames, i)
     ERS_PARAM(gate_px, v)
     ERS_PARAM(report_filtered_centre, v != 0)
     ERS_PARAM(process_noise, v)
     ERS_PARAM(measurement_noise, v)
+    ERS_PARAM(velocity_noise, v)
     ERS_PARAM(reuse_features, v != 0)
     ERS_PARAM(top_up_fraction, v)
     ERS_PARAM(top_up_interval, i)

@@ -56,12 +56,21 @@ struct TrackerParams {
     int min_cluster_features = 3;  // a cluster with fewer vectors cannot be an object
     int kmeans_iterations = 20;    // Lloyd iterations (deterministic farthest-point seeding)
     // --- Ego-motion method ---
-    int background_model = 0;   // 0 homography, 1 affine, 2 similarity (egomotion_tracker.hpp)
-    int background_solver = 0;  // homography solver: 0 RANSAC, 1 RHO, 2 LMedS, 3 USAC_FAST. RHO fits in
-                                // 0.09 ms against RANSAC's 2.5 ms here but drifts the synthetic swaying
-                                // test's object by 9-35 px, so RANSAC stays the default (docs/tracking.md)
-    double ransac_threshold_px = 1.0;  // background model inlier threshold (reprojection error)
-    double residual_min_px = 1.2;  // a track whose motion differs from the background's by more is a mover
+    // Background model: 3 rotation (the head's 3 rotation angles + an expansion, focal length from the
+    // field of view; well conditioned with the few, nearly collinear background corners of the simulated
+    // scenes, where the 8-parameter homography also fits part of a mover), 0 homography, 1 affine,
+    // 2 similarity (egomotion_tracker.hpp). Measured: rotation 84.95 % / 55.9 % on the walking quick run,
+    // homography with the same thresholds 69.7 % / 41.3 % (docs/tracking.md).
+    int background_model = 3;
+    double camera_hfov_deg = 56.0;  // horizontal field of view (the rotation model's focal length)
+    // Homography solver: 0 RANSAC, 1 RHO, 2 LMedS, 3 USAC_FAST, 4 guided (median-flow / last-model guesses
+    // and least-squares refits, egomotion_tracker.hpp). RHO drifts the synthetic swaying test's object
+    // by 9-35 px, so RANSAC stays the homography's default.
+    int background_solver = 0;
+    bool background_refit = false;     // least-squares refit of the homography on its inliers (measured:
+                                       // 3.5 points less accurate with RANSAC on the quick run)
+    double ransac_threshold_px = 0.7;  // background model inlier threshold (reprojection error)
+    double residual_min_px = 0.5;  // a track whose motion differs from the background's by more is a mover
     double residual_noise_factor = 2.0;      // ... and more than this times the frame's median residual
     int residual_structure_radius = 7;       // residual measured across the local edge only (aperture
                                              // problem, egomotion_tracker.hpp visible_residual); 0 = plain
@@ -73,15 +82,19 @@ struct TrackerParams {
     int mover_streak = 1;                // a corner must be a mover this many frames in a row (reuse mode)
     double group_radius_px = 40.0;       // movers closer than this join one object (single linkage)
     int min_object_features = 4;         // smaller groups are dropped as noise
+    double shadow_max_achromatic = 0.7;  // a group whose changed pixels kept their colour in a larger share
+                                         // is a moving shadow, not reported (BGR input only; 1 = off)
     int max_missed_frames = 8;           // a Kalman track survives this many frames without a detection
     int confirm_frames = 2;              // detections needed before an object is reported
     double gate_px = 40.0;               // assignment gate: max distance between prediction and detection
     bool report_filtered_centre = true;  // report the Kalman position (true) or this frame's centroid
     double process_noise = 4.0;          // Kalman acceleration noise (px/frame^2)^2
     double measurement_noise = 4.0;      // Kalman centre measurement noise (px^2)
-    bool reuse_features = true;          // keep tracks across frames and top them up, instead of re-detecting
-    double top_up_fraction = 0.8;        // re-detect in thin areas when fewer than this share of `features`
-    int top_up_interval = 3;             // ... and at least every this many frames (new objects need corners)
+    double velocity_noise = 0.25;  // Kalman velocity measurement noise ((px/frame)^2): the median flow of
+                                   // an object's features is measured too (0 = centre only)
+    bool reuse_features = true;    // keep tracks across frames and top them up, instead of re-detecting
+    double top_up_fraction = 0.8;  // re-detect in thin areas when fewer than this share of `features`
+    int top_up_interval = 3;       // ... and at least every this many frames (new objects need corners)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

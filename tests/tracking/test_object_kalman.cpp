@@ -41,7 +41,13 @@ TEST(ObjectTrackSet, ConfirmsCoastsAndKeepsIds) {
     p.confirm_frames = 2;
     p.max_missed_frames = 4;
     ObjectTrackSet set(p);
-    auto det = [](float x) { return ObjectDetection{{x, 50}, cv::Rect(int(x) - 5, 40, 10, 20), 6}; };
+    auto det = [](float x) {
+        ObjectDetection d;
+        d.centre = {x, 50};
+        d.bbox = cv::Rect(int(x) - 5, 40, 10, 20);
+        d.features = 6;
+        return d;
+    };
     EXPECT_TRUE(set.update({det(10)}).empty());  // tentative
     auto r = set.update({det(13)});
     ASSERT_EQ(r.size(), 1u);
