@@ -122,6 +122,13 @@ int run_train(const std::vector<std::string>& args) {
         "background-scenarios", "open-floor,people-crossing",
         "comma-separated scenarios the obstacle-free stream frames come from (their frames with no obstacle "
         "within 3 m), e.g. open-floor,people-crossing,corridor,mixed-walk,rolling-objects");
+    auto& scale_factor = opts.add_double(
+        "scale-factor", 1.15,
+        "run-time detection pyramid step (manifest detection scale_factor; also the classifier's training "
+        "detections; the cascade's bootstrapping scan stays at 1.15)");
+    auto& min_neighbors = opts.add_int("min-neighbors", 3,
+                                       "run-time detection: raw windows that must agree (manifest detection "
+                                       "min_neighbors; also the classifier's training detections)");
     auto& cascade_only = opts.add_flag(
         "cascade-only",
         "train and write only cascade.xml and manifest.json (detection settings, cascade figures) on the "
@@ -230,6 +237,8 @@ int run_train(const std::vector<std::string>& args) {
     tp.detection.reference_height = 240;  // the simulator's frames; photographs of other sizes scale
     tp.cascade.boost = boost == "gentle" ? recognition::BoostType::Gentle : recognition::BoostType::Discrete;
     tp.cascade.first_stage_weak = std::max(0, static_cast<int>(first_weak));
+    tp.detection.scale_factor = std::max(1.01, static_cast<double>(scale_factor));
+    tp.detection.min_neighbors = std::max(0, static_cast<int>(min_neighbors));
     if (row_gate) {
         std::vector<recognition::LabelledFrame> train, held_out;
         recognition::split_frames(frames, tp.validation_fraction, tp.seed, train, held_out);

@@ -152,7 +152,8 @@ Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>
     cp.window = params.window;
     cp.seed = params.seed;
     cp.min_window_px = params.detection.min_size_px;
-    cp.scan_scale_factor = params.detection.scale_factor;
+    // The bootstrapping scan keeps params.cascade.scan_scale_factor (1.15): a coarser run-time step
+    // (detection.scale_factor) leaves the cascade as it is.
     cp.min_centre_row_px = params.detection.min_centre_row_px;
     if (params.threads > 0) cp.threads = params.threads;
     std::vector<cv::Mat> positives = cascade_positives(frames, params);
