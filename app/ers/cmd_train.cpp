@@ -106,6 +106,13 @@ int run_train(const std::vector<std::string>& args) {
         opts.add_double("max-false-alarm", 0.5, "cascade: held-out false alarm each stage reaches");
     auto& negatives =
         opts.add_int("negatives", 0, "cascade: bootstrapped negatives per stage (0: 1.5 x positives)");
+    auto& vector = opts.add_string("vector", "gradients",
+                                   "classifier ROI vector: gradients (oriented-gradient cells of the resized "
+                                   "ROI) or pixels (its grey values)");
+    auto& cell = opts.add_int("gradient-cell", 0,
+                              "gradients: cell side in pixels of the resized ROI (0: a fifth of its side)");
+    auto& cv_folds = opts.add_int("cv-folds", 3, "SVM: cross-validation folds for C and gamma");
+    auto& grid_step = opts.add_double("cv-grid-step", 10.0, "SVM: geometric step of the C and gamma grids");
     auto& min_size = opts.add_int("min-size", 64,
                                   "smallest detection window side, pixels of a 240-row frame (the obstacle "
                                   "range: a closer-than-3 m obstacle's context square is larger)");
@@ -141,6 +148,15 @@ int run_train(const std::vector<std::string>& args) {
     }
     if (components != 25 && components != 50) {
         std::cerr << "ers train: --components must be 25 or 50\n";
+        return 2;
+    }
+    auto vector_kind = recognition::roi_vector_kind_from_string(vector);
+    if (!vector_kind) {
+        std::cerr << "ers train: --vector: " << vector_kind.error().message << "\n";
+        return 2;
+    }
+    if (cv_folds < 2 || grid_step <= 1.0) {
+        std::cerr << "ers train: --cv-folds must be >= 2 and --cv-grid-step > 1\n";
         return 2;
     }
     auto k = recognition::svm_kernel_from_string(kernel);
@@ -226,6 +242,10 @@ int run_train(const std::vector<std::string>& args) {
     tp.window = window;
     tp.components = components;
     tp.kernel = *k;
+    tp.vector_kind = *vector_kind;
+    tp.gradient_cell = cell;
+    tp.svm.k_fold = cv_folds;
+    tp.svm.grid_step = grid_step;
     tp.seed = static_cast<std::uint64_t>(seed);
     tp.threads = threads;
     tp.cascade.max_stages = stages;

@@ -187,6 +187,7 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
                 m["window"] = window;
                 m["components"] = comps;
                 m["roi_side"] = head->pca.side();
+                m["vector"] = recognition::to_string(head->pca.spec().kind);
                 m["kernel"] = recognition::to_string(k);
                 m["note"] = "Table 2 evaluation configuration (ers eval recognition)";
                 m["detection"] = tp.detection.to_json();

@@ -1,5 +1,6 @@
 #include "recognition/hierarchical_svm.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -31,7 +32,7 @@ double HierarchicalSvm::Decision::score() const {
 
 namespace {
 
-cv::Ptr<cv::ml::SVM> train_stage(const cv::Mat& x, const cv::Mat& labels, const HierarchicalSvmParams& p) {
+cv::Ptr<cv::ml::SVM> make_svm(const HierarchicalSvmParams& p, double C, double gamma) {
     auto svm = cv::ml::SVM::create();
     svm->setType(cv::ml::SVM::C_SVC);
     switch (p.kernel) {
@@ -47,16 +48,22 @@ cv::Ptr<cv::ml::SVM> train_stage(const cv::Mat& x, const cv::Mat& labels, const 
             svm->setKernel(cv::ml::SVM::RBF);
             break;
     }
-    svm->setC(p.C);
-    svm->setGamma(p.gamma);
+    svm->setC(C);
+    svm->setGamma(gamma);
     svm->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 20000, 1e-4));
+    return svm;
+}
+
+cv::Ptr<cv::ml::SVM> train_stage(const cv::Mat& x, const cv::Mat& labels, const HierarchicalSvmParams& p) {
+    auto svm = make_svm(p, p.C, p.gamma);
     auto data = cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, labels);
     if (p.cross_validate) {
         // Grids of C and gamma (geometric); the polynomial degree and coef0 stay fixed (a grid over them
         // multiplies the work for little gain). A grid with min == max holds a parameter fixed.
-        cv::ml::ParamGrid c_grid(0.01, 1000.0, 4.0);
+        const double step = std::max(1.1, p.grid_step);
+        cv::ml::ParamGrid c_grid(0.01, 1000.0, step);
         cv::ml::ParamGrid gamma_grid =
-            p.kernel == SvmKernel::Linear ? cv::ml::ParamGrid(1, 1, 2) : cv::ml::ParamGrid(1e-4, 2.0, 4.0);
+            p.kernel == SvmKernel::Linear ? cv::ml::ParamGrid(1, 1, 2) : cv::ml::ParamGrid(1e-4, 2.0, step);
         auto fixed = [](double v) { return cv::ml::ParamGrid(v, v, 2.0); };
         svm->trainAuto(data, std::max(2, p.k_fold), c_grid, gamma_grid, fixed(0.1) /*p*/, fixed(0.1) /*nu*/,
                        fixed(p.poly_coef0 > 0 ? p.poly_coef0 : 1.0), fixed(std::max(1, p.poly_degree)),

@@ -24,7 +24,8 @@ Result<SvmKernel> svm_kernel_from_string(const std::string& s);
 
 struct HierarchicalSvmParams {
     SvmKernel kernel = SvmKernel::Rbf;
-    int k_fold = 5;              // cross-validation folds for C and gamma (>= 2)
+    int k_fold = 3;              // cross-validation folds for C and gamma (>= 2)
+    double grid_step = 10.0;     // geometric step of the C grid (0.01..1000) and gamma grid (1e-4..2)
     bool cross_validate = true;  // false: train once with C and gamma below
     double C = 1.0;              // used when cross_validate is false
     double gamma = 0.02;         // RBF / poly kernel scale, when cross_validate is false

@@ -6,33 +6,11 @@
 namespace ers::recognition {
 
 cv::Mat patch_vector(const cv::Mat& patch, int side, bool canonical_polarity) {
-    cv::Mat row = cv::Mat::zeros(1, side * side, CV_32F);
-    if (patch.empty() || side <= 0) return row;
-    cv::Mat grey;
-    if (patch.channels() == 3)
-        cv::cvtColor(patch, grey, cv::COLOR_BGR2GRAY);
-    else if (patch.channels() == 4)
-        cv::cvtColor(patch, grey, cv::COLOR_BGRA2GRAY);
-    else
-        grey = patch;
-    cv::Mat small;
-    cv::resize(grey, small, cv::Size(side, side), 0, 0, grey.cols > side ? cv::INTER_AREA : cv::INTER_LINEAR);
-    cv::Mat f;
-    small.convertTo(f, CV_32F);
-    cv::Scalar mean, stddev;
-    cv::meanStdDev(f, mean, stddev);
-    if (stddev[0] > 1e-3) {
-        f = (f - mean[0]) / stddev[0];
-        if (canonical_polarity) {
-            const int q = side / 4;
-            const cv::Rect centre(q, q, std::max(1, side - 2 * q), std::max(1, side - 2 * q));
-            if (cv::mean(f(centre))[0] < 0) f = -f;
-        }
-    } else {
-        f.setTo(0);
-    }
-    f.reshape(1, 1).copyTo(row);
-    return row;
+    RoiVectorSpec spec;
+    spec.side = side;
+    spec.canonical_polarity = canonical_polarity;
+    if (side <= 0) return cv::Mat::zeros(1, std::max(1, side * side), CV_32F);
+    return patch_vector(patch, spec);
 }
 
 cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, int side, bool canonical_polarity) {
@@ -46,20 +24,50 @@ Result<ObstaclePca> ObstaclePca::fit(const cv::Mat& samples, int components) {
         return Error{"PCA needs at least 2 CV_32F sample rows", "pca"};
     int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(samples.cols))));
     if (side * side != samples.cols) return Error{"sample length is not a square side*side", "pca"};
+    RoiVectorSpec spec;
+    spec.side = side;
+    return fit(samples, components, spec, false);
+}
+
+Result<ObstaclePca> ObstaclePca::fit(const cv::Mat& samples, int components, const RoiVectorSpec& spec,
+                                     bool whiten) {
+    if (samples.empty() || samples.rows < 2 || samples.type() != CV_32F)
+        return Error{"PCA needs at least 2 CV_32F sample rows", "pca"};
+    if (std::string e = spec.check(); !e.empty()) return Error{e, "pca"};
+    if (samples.cols != spec.size())
+        return Error{"sample length " + std::to_string(samples.cols) + " is not the vector's " +
+                         std::to_string(spec.size()),
+                     "pca"};
     if (components < 1) return Error{"components must be >= 1", "pca"};
     components = std::min({components, samples.rows, samples.cols});
     ObstaclePca out;
     out.pca_ = cv::PCA(samples, cv::noArray(), cv::PCA::DATA_AS_ROW, components);
-    out.side_ = side;
+    out.spec_ = spec;
+    out.set_whiten(whiten);
     return out;
 }
 
+void ObstaclePca::set_whiten(bool on) {
+    whiten_ = on;
+    scale_.release();
+    if (!on || pca_.eigenvalues.empty()) return;
+    scale_.create(1, components(), CV_32F);
+    for (int i = 0; i < components(); ++i)
+        scale_.at<float>(0, i) = 1.0f / std::sqrt(std::max(pca_.eigenvalues.at<float>(i), 1e-12f));
+}
+
 cv::Mat ObstaclePca::project(const cv::Mat& rows) const {
-    return pca_.project(rows);
+    cv::Mat p = pca_.project(rows);
+    if (whiten_ && !scale_.empty())
+        for (int r = 0; r < p.rows; ++r) p.row(r) = p.row(r).mul(scale_);
+    return p;
 }
 
 cv::Mat ObstaclePca::back_project(const cv::Mat& coefficients) const {
-    return pca_.backProject(coefficients);
+    if (!whiten_ || scale_.empty()) return pca_.backProject(coefficients);
+    cv::Mat c = coefficients.clone();
+    for (int r = 0; r < c.rows; ++r) c.row(r) = c.row(r) / scale_;
+    return pca_.backProject(c);
 }
 
 double ObstaclePca::reconstruction_error(const cv::Mat& samples) const {
@@ -73,7 +81,12 @@ Status ObstaclePca::save(const std::string& path) const {
     try {
         cv::FileStorage fs(path, cv::FileStorage::WRITE);
         if (!fs.isOpened()) return Error{"cannot write", path};
-        fs << "side" << side_ << "components" << components() << "canonical_polarity" << (polarity_ ? 1 : 0);
+        fs << "vector" << to_string(spec_.kind) << "side" << spec_.side << "components" << components()
+           << "canonical_polarity" << (spec_.canonical_polarity ? 1 : 0);
+        if (spec_.kind == RoiVectorKind::Gradients)
+            fs << "cell" << spec_.cell << "bins" << spec_.bins << "block_normalise"
+               << (spec_.block_normalise ? 1 : 0);
+        fs << "whiten" << (whiten_ ? 1 : 0);
         fs << "mean" << pca_.mean << "eigenvalues" << pca_.eigenvalues << "eigenvectors" << pca_.eigenvectors;
     } catch (const cv::Exception& e) {
         return Error{std::string("cannot write: ") + e.what(), path};
@@ -88,22 +101,45 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
         if (!fs.isOpened()) return Error{"missing or unreadable PCA model", path};
         if (fs["side"].empty() || !fs["side"].isInt())
             return Error{"field 'side' missing or not an integer", path};
-        out.side_ = static_cast<int>(fs["side"]);
-        out.polarity_ = !fs["canonical_polarity"].empty() && static_cast<int>(fs["canonical_polarity"]) != 0;
+        if (!fs["vector"].empty()) {
+            if (!fs["vector"].isString()) return Error{"field 'vector' is not a string", path};
+            auto kind = roi_vector_kind_from_string(static_cast<std::string>(fs["vector"]));
+            if (!kind) return Error{"field 'vector': " + kind.error().message, path};
+            out.spec_.kind = *kind;
+        }
+        out.spec_.side = static_cast<int>(fs["side"]);
+        auto flag = [&](const char* key, bool fallback) {
+            return fs[key].empty() ? fallback : static_cast<int>(fs[key]) != 0;
+        };
+        out.spec_.canonical_polarity = flag("canonical_polarity", false);
+        if (out.spec_.kind == RoiVectorKind::Gradients) {
+            if (fs["cell"].empty() || !fs["cell"].isInt() || fs["bins"].empty() || !fs["bins"].isInt())
+                return Error{"fields 'cell' and 'bins' missing or not integers (gradient vectors)", path};
+            out.spec_.cell = static_cast<int>(fs["cell"]);
+            out.spec_.bins = static_cast<int>(fs["bins"]);
+            out.spec_.block_normalise = flag("block_normalise", true);
+        }
+        out.whiten_ = flag("whiten", false);
         fs["mean"] >> out.pca_.mean;
         fs["eigenvalues"] >> out.pca_.eigenvalues;
         fs["eigenvectors"] >> out.pca_.eigenvectors;
     } catch (const cv::Exception& e) {
         return Error{std::string("malformed PCA model: ") + e.what(), path};
     }
-    const int d = out.side_ * out.side_;
-    if (out.side_ <= 0) return Error{"field 'side' must be > 0", path};
+    if (std::string e = out.spec_.check(); !e.empty()) return Error{"bad vector fields: " + e, path};
+    const int d = out.spec_.size();
     if (out.pca_.mean.empty() || out.pca_.mean.rows != 1 || out.pca_.mean.cols != d ||
         out.pca_.mean.type() != CV_32F)
-        return Error{"field 'mean' missing or not a 1 x side^2 float matrix", path};
+        return Error{"field 'mean' missing or not a 1 x " + std::to_string(d) + " float matrix", path};
     if (out.pca_.eigenvectors.empty() || out.pca_.eigenvectors.cols != d ||
         out.pca_.eigenvectors.type() != CV_32F)
-        return Error{"field 'eigenvectors' missing or not a components x side^2 float matrix", path};
+        return Error{
+            "field 'eigenvectors' missing or not a components x " + std::to_string(d) + " float matrix",
+            path};
+    if (out.whiten_ && (out.pca_.eigenvalues.total() < static_cast<std::size_t>(out.components()) ||
+                        out.pca_.eigenvalues.type() != CV_32F))
+        return Error{"field 'eigenvalues' missing or too short for a whitened model", path};
+    out.set_whiten(out.whiten_);
     return out;
 }
 

@@ -1,14 +1,16 @@
 #pragma once
 // Feature extraction for the obstacle classifier (paper 2.3.3, Fig. 9): the ROI is cut from the grey frame,
-// resized to side x side (25x25 = 625 or 50x50 = 2500 values), normalised for brightness and contrast, and
-// projected on its first principal components (25 or 50) learnt by PCA over the training ROIs.
-//   ObstaclePca pca = ObstaclePca::fit(samples, 25);    // samples: N x side^2 rows from roi_vector()
-//   cv::Mat features = pca.project(roi_vector(grey, roi, 25));  // 1 x 25, CV_32F
+// resized to side x side (25x25 or 50x50), turned into a vector (its normalised grey values, or oriented-
+// gradient channels: recognition/roi_features.hpp) and projected on its first principal components (25 or
+// 50) learnt by PCA over the training ROIs. pca.yml records which vector it was fitted on.
+//   ObstaclePca pca = ObstaclePca::fit(samples, 25, spec);    // samples: N x spec.size() rows (roi_vector)
+//   cv::Mat features = pca.project(pca.vector_of(grey, roi));  // 1 x 25, CV_32F
 
 #include <opencv2/core.hpp>
 #include <string>
 
 #include "common/result.hpp"
+#include "recognition/roi_features.hpp"
 
 namespace ers::recognition {
 
@@ -28,10 +30,16 @@ class ObstaclePca {
     ObstaclePca() = default;
 
     /// Learns the mean and the first `components` principal directions of `samples` (N x D, CV_32F,
-    /// one roi_vector per row, N >= 2). components is clamped to min(N, D).
+    /// one roi_vector per row, N >= 2). components is clamped to min(N, D). This overload: grey-value
+    /// vectors (RoiVectorKind::Pixels), side = sqrt(D).
     static Result<ObstaclePca> fit(const cv::Mat& samples, int components);
+    /// The same for vectors made with `spec` (D must be spec.size()). whiten: project() divides every
+    /// component by its standard deviation over the training rows (each component then weighs the same in
+    /// the SVM's kernel).
+    static Result<ObstaclePca> fit(const cv::Mat& samples, int components, const RoiVectorSpec& spec,
+                                   bool whiten = false);
 
-    /// Rows of D values to rows of components() values (CV_32F).
+    /// Rows of D values to rows of components() values (CV_32F), whitened when the model is.
     cv::Mat project(const cv::Mat& rows) const;
     /// Components back to the input space (for the reconstruction-error check).
     cv::Mat back_project(const cv::Mat& coefficients) const;
@@ -40,26 +48,34 @@ class ObstaclePca {
 
     int components() const { return pca_.eigenvectors.rows; }
     int input_size() const { return pca_.mean.cols; }
-    /// The ROI side the vectors were made with (sqrt of input_size()).
-    int side() const { return side_; }
+    /// The ROI side the vectors were made with (pixels).
+    int side() const { return spec_.side; }
     bool empty() const { return pca_.eigenvectors.empty(); }
     /// Whether the ROI vectors are polarity-normalised (see roi_vector); saved in pca.yml.
-    bool canonical_polarity() const { return polarity_; }
-    void set_canonical_polarity(bool on) { polarity_ = on; }
-    /// roi_vector with this model's side and polarity.
+    bool canonical_polarity() const { return spec_.canonical_polarity; }
+    void set_canonical_polarity(bool on) { spec_.canonical_polarity = on; }
+    bool whitened() const { return whiten_; }
+    /// Turns whitening on or off for project() / back_project() (the eigenvalues stay as fitted).
+    void set_whiten(bool on);
+    /// What the vectors are (saved in pca.yml).
+    const RoiVectorSpec& spec() const { return spec_; }
+    /// roi_vector with this model's vector spec.
     cv::Mat vector_of(const cv::Mat& image, const cv::Rect& roi) const {
-        return roi_vector(image, roi, side_, polarity_);
+        return roi_vector(image, roi, spec_);
     }
 
-    /// cv::FileStorage YAML: side, components, mean, eigenvalues, eigenvectors.
+    /// cv::FileStorage YAML: vector (kind, side, cell, bins, block_normalise, canonical_polarity),
+    /// components, whiten, mean, eigenvalues, eigenvectors.
     Status save(const std::string& path) const;
-    /// Errors name the file and the field that is missing or malformed.
+    /// Errors name the file and the field that is missing or malformed. A pca.yml without "vector" (bundles
+    /// before session 3) holds grey-value vectors.
     static Result<ObstaclePca> load(const std::string& path);
 
   private:
     cv::PCA pca_;
-    int side_ = 0;
-    bool polarity_ = false;
+    RoiVectorSpec spec_;
+    bool whiten_ = false;
+    cv::Mat scale_;  // 1 x components: 1 / sqrt(eigenvalue) when whitened
 };
 
 }  // namespace ers::recognition

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <numeric>
 #include <opencv2/imgproc.hpp>
@@ -203,19 +204,36 @@ std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame
     return out;
 }
 
+RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params) {
+    RoiVectorSpec spec;
+    spec.kind = params.vector_kind;
+    spec.side = params.roi_side > 0 ? params.roi_side : (params.components >= 50 ? 50 : 25);
+    spec.canonical_polarity = params.canonical_polarity;
+    spec.cell = params.gradient_cell;
+    if (spec.cell <= 0) {  // the divisor of the side nearest a fifth of it (50: 10, 25: 5, 16: 4)
+        spec.cell = 2;
+        for (int c = 2; c <= spec.side; ++c)
+            if (spec.side % c == 0 && std::abs(c * 5 - spec.side) < std::abs(spec.cell * 5 - spec.side))
+                spec.cell = c;
+    }
+    spec.bins = params.gradient_bins;
+    return spec;
+}
+
 Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& frames,
                                              const std::vector<ClassifierSample>& samples,
                                              const ObstacleTrainingParams& params) {
-    const int side = params.roi_side > 0 ? params.roi_side : (params.components >= 50 ? 50 : 25);
+    const RoiVectorSpec spec = classifier_vector_spec(params);
+    if (std::string e = spec.check(); !e.empty()) return Error{e, "vector"};
     if (samples.empty()) return Error{"no classifier samples", "data"};
-    cv::Mat rows(static_cast<int>(samples.size()), side * side, CV_32F);
+    cv::Mat rows(static_cast<int>(samples.size()), spec.size(), CV_32F);
     std::vector<ObstacleClass> classes(samples.size());
     parallel_chunks(static_cast<int>(samples.size()), params.threads, [&](int b, int e) {
         for (int k = b; k < e; ++k) {
             const auto& s = samples[static_cast<std::size_t>(k)];
             const cv::Mat& image = frames[static_cast<std::size_t>(s.frame)].image;
             if (s.augment_seed == 0) {
-                roi_vector(image, s.roi, side, params.canonical_polarity).copyTo(rows.row(k));
+                roi_vector(image, s.roi, spec).copyTo(rows.row(k));
             } else {
                 const cv::Rect r = s.roi & cv::Rect(0, 0, image.cols, image.rows);
                 cv::Mat patch = grey_of(image)(r).clone();
@@ -223,14 +241,13 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
                 AugmentParams ap = params.augment;
                 ap.rotation_deg = 0;
                 patch = augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
-                patch_vector(patch, side, params.canonical_polarity).copyTo(rows.row(k));
+                patch_vector(patch, spec).copyTo(rows.row(k));
             }
             classes[static_cast<std::size_t>(k)] = s.cls;
         }
     });
-    auto pca = ObstaclePca::fit(rows, params.components);
+    auto pca = ObstaclePca::fit(rows, params.components, spec, params.whiten);
     if (!pca) return pca.error();
-    pca->set_canonical_polarity(params.canonical_polarity);
     cv::Mat features = pca->project(rows);
     HierarchicalSvmParams sp = params.svm;
     sp.kernel = params.kernel;
@@ -285,6 +302,7 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     m["window"] = params.window;
     m["components"] = head->pca.components();
     m["roi_side"] = head->pca.side();
+    m["vector"] = to_string(head->pca.spec().kind);
     m["kernel"] = to_string(params.kernel);
     m["kernels"] = Json::object();
     m["kernels"]["wall"] = head->svm.describe_wall_stage();

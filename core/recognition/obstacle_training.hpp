@@ -37,7 +37,15 @@ struct ObstacleTrainingParams {
     int window = 25;                 // cascade window (25 or 30)
     int components = 25;             // PCA components (25 or 50)
     int roi_side = 0;                // PCA input side in pixels; 0: 25 for 25 components, 50 for 50
-    bool canonical_polarity = true;  // ROI vectors polarity-normalised (roi_vector)
+    bool canonical_polarity = true;  // pixel ROI vectors polarity-normalised (roi_vector)
+    /// What the ROI vector is (roi_features.hpp). Gradients (the default since session 3): on held-out
+X
+    /// (docs/recognition.md, `ers eval classifier`).
+    RoiVectorKind vector_kind = RoiVectorKind::Gradients;
+    int gradient_cell = 0;  // gradients: cell side, pixels of the resized ROI (0: the divisor of the side
+                            // nearest side / 5: 5 x 5 cells for 25 and 50)
+    int gradient_bins = 9;  // gradients: orientation bins over 0..180 deg
+    bool whiten = false;    // PCA components scaled to unit variance
     SvmKernel kernel = SvmKernel::Rbf;
     int positives_per_frame = 3;  // augmented context squares per obstacle frame for the cascade
     int classifier_samples_per_frame =
@@ -101,6 +109,9 @@ struct ClassifierSample {
 std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame>& frames,
                                                  cv::CascadeClassifier& cascade,
                                                  const ObstacleTrainingParams& params);
+/// The ROI vector the classifier head of `params` uses (kind, side from roi_side / components, polarity,
+/// gradient cell and bins).
+RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params);
 /// Step 3: PCA and the hierarchical SVM on those ROIs.
 struct ClassifierHead {
     ObstaclePca pca;

@@ -1,0 +1,138 @@
+#include "recognition/roi_features.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace ers::recognition {
+
+const char* to_string(RoiVectorKind k) {
+    return k == RoiVectorKind::Gradients ? "gradients" : "pixels";
+}
+
+Result<RoiVectorKind> roi_vector_kind_from_string(const std::string& s) {
+    if (s == "pixels" || s == "grey") return RoiVectorKind::Pixels;
+    if (s == "gradients" || s == "grad" || s == "hog") return RoiVectorKind::Gradients;
+    return Error{"unknown ROI vector kind '" + s + "' (pixels or gradients)", "vector"};
+}
+
+int RoiVectorSpec::size() const {
+    if (kind == RoiVectorKind::Pixels) return side * side;
+    const int cells = cell > 0 ? side / cell : 0;
+    return cells * cells * bins;
+}
+
+std::string RoiVectorSpec::check() const {
+    if (side < 4) return "ROI side must be >= 4 pixels";
+    if (kind == RoiVectorKind::Gradients) {
+        if (cell < 2 || side % cell != 0) return "gradient cell must be >= 2 pixels and divide the ROI side";
+        if (bins < 2 || bins > 36) return "gradient bins must be 2..36";
+    }
+    return {};
+}
+
+namespace {
+
+cv::Mat resized_grey(const cv::Mat& patch, int side) {
+    cv::Mat grey;
+    if (patch.channels() == 3)
+        cv::cvtColor(patch, grey, cv::COLOR_BGR2GRAY);
+    else if (patch.channels() == 4)
+        cv::cvtColor(patch, grey, cv::COLOR_BGRA2GRAY);
+    else
+        grey = patch;
+    cv::Mat small, f;
+    cv::resize(grey, small, cv::Size(side, side), 0, 0, grey.cols > side ? cv::INTER_AREA : cv::INTER_LINEAR);
+    small.convertTo(f, CV_32F);
+    return f;
+}
+
+void pixels_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row) {
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(f, mean, stddev);
+    if (stddev[0] <= 1e-3) return;  // flat: zeros
+    cv::Mat g = (f - mean[0]) / stddev[0];
+    if (spec.canonical_polarity) {
+        const int q = spec.side / 4;
+        const int w = std::max(1, spec.side - 2 * q);
+        if (cv::mean(g(cv::Rect(q, q, w, w)))[0] < 0) g = -g;
+    }
+    g.reshape(1, 1).copyTo(row);
+}
+
+// Unsigned orientation histograms of the gradient (central differences) per cell, each bin shared linearly
+// between its two nearest orientations, then each cell divided by the L2 norm of its 3 x 3 neighbourhood.
+void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row) {
+    const int side = spec.side, cell = spec.cell, bins = spec.bins, cells = side / cell;
+    cv::Mat gx, gy, mag, ang;
+    cv::Sobel(f, gx, CV_32F, 1, 0, 1);
+    cv::Sobel(f, gy, CV_32F, 0, 1, 1);
+    cv::cartToPolar(gx, gy, mag, ang, /*angleInDegrees=*/true);
+    std::vector<float> hist(static_cast<std::size_t>(cells * cells * bins), 0.0f);
+    const float per_bin = 180.0f / static_cast<float>(bins);
+    for (int y = 0; y < cells * cell; ++y) {
+        const float* m = mag.ptr<float>(y);
+        const float* a = ang.ptr<float>(y);
+        for (int x = 0; x < cells * cell; ++x) {
+            if (m[x] <= 0.0f) continue;
+            float t = std::fmod(a[x], 180.0f) / per_bin - 0.5f;  // bin centres at (b + 0.5) * per_bin
+            if (t < 0) t += static_cast<float>(bins);
+            const int b0 = static_cast<int>(t) % bins;
+            const int b1 = (b0 + 1) % bins;
+            const float w1 = t - std::floor(t);
+            float* h = &hist[static_cast<std::size_t>(((y / cell) * cells + x / cell) * bins)];
+            h[b0] += m[x] * (1.0f - w1);
+            h[b1] += m[x] * w1;
+        }
+    }
+    std::vector<float> energy(static_cast<std::size_t>(cells * cells), 0.0f);
+    double total = 0;
+    for (int c = 0; c < cells * cells; ++c) {
+        float e = 0;
+        for (int b = 0; b < bins; ++b)
+            e += hist[static_cast<std::size_t>(c * bins + b)] * hist[static_cast<std::size_t>(c * bins + b)];
+        energy[static_cast<std::size_t>(c)] = e;
+        total += e;
+    }
+    if (total <= 1e-6) return;  // flat: zeros
+    // A floor under the neighbourhood norm so that a nearly flat cell among flat cells stays small
+    // instead of blowing its noise up to full contrast.
+    const float floor_energy = static_cast<float>(0.01 * total / (cells * cells));
+    float* out = row.ptr<float>(0);
+    for (int cy = 0; cy < cells; ++cy)
+        for (int cx = 0; cx < cells; ++cx) {
+            float e = floor_energy;
+            if (spec.block_normalise) {
+                for (int ny = std::max(0, cy - 1); ny <= std::min(cells - 1, cy + 1); ++ny)
+                    for (int nx = std::max(0, cx - 1); nx <= std::min(cells - 1, cx + 1); ++nx)
+                        e += energy[static_cast<std::size_t>(ny * cells + nx)];
+            } else {
+                e += static_cast<float>(total / (cells * cells)) * 9.0f;
+            }
+            const float k = 1.0f / std::sqrt(e);
+            const int c = cy * cells + cx;
+            for (int b = 0; b < bins; ++b)
+                out[c * bins + b] = hist[static_cast<std::size_t>(c * bins + b)] * k;
+        }
+}
+
+}  // namespace
+
+cv::Mat patch_vector(const cv::Mat& patch, const RoiVectorSpec& spec) {
+    cv::Mat row = cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
+    if (patch.empty() || !spec.check().empty()) return row;
+    const cv::Mat f = resized_grey(patch, spec.side);
+    if (spec.kind == RoiVectorKind::Pixels)
+        pixels_vector(f, spec, row);
+    else
+        gradients_vector(f, spec, row);
+    return row;
+}
+
+cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, const RoiVectorSpec& spec) {
+    const cv::Rect r = roi & cv::Rect(0, 0, image.cols, image.rows);
+    if (r.area() <= 0) return cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
+    return patch_vector(image(r), spec);
+}
+
+}  // namespace ers::recognition

@@ -1,0 +1,50 @@
+#pragma once
+// The obstacle classifier's ROI vector (paper 2.3.3: the ROI resized to 25x25 or 50x50 before PCA), in one
+// of two kinds: the normalised grey values themselves (side x side values, the paper's), or oriented-
+// gradient channels of the same resized ROI (cells x cells x bins values, HOG-like), which keep the shape
+// of the obstacle's edges (a wall's top edge, the stairs' repeated step edges, a ramp's slanted sides) and
+// drop most of the surface texture, lighting and polarity that the grey values carry.
+//   RoiVectorSpec spec{.kind = RoiVectorKind::Gradients, .side = 50};
+//   cv::Mat row = roi_vector(grey, roi, spec);   // 1 x spec.size(), CV_32F
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "common/result.hpp"
+
+namespace ers::recognition {
+
+enum class RoiVectorKind {
+    Pixels,     // side x side grey values, zero mean, unit variance (optionally polarity-normalised)
+    Gradients,  // oriented gradient energy per cell, (side / cell)^2 x bins values (see RoiVectorSpec)
+};
+/// "pixels", "gradients".
+const char* to_string(RoiVectorKind k);
+/// Accepts "pixels" / "grey", "gradients" / "grad" / "hog".
+Result<RoiVectorKind> roi_vector_kind_from_string(const std::string& s);
+
+/// How an ROI becomes the classifier's vector.
+struct RoiVectorSpec {
+    RoiVectorKind kind = RoiVectorKind::Pixels;
+    int side = 25;                    // the ROI is resized to side x side pixels (25 or 50; >= 4)
+    bool canonical_polarity = false;  // pixels: negate when the centre is darker than the whole
+    int cell = 5;                     // gradients: cell side in pixels of the resized ROI (divides side)
+    int bins = 9;                     // gradients: unsigned orientation bins over 0..180 degrees
+    /// Gradients: each cell's histogram is divided by the L2 norm of the 3 x 3 cells around it (local
+    /// contrast normalisation), so a dim part of the obstacle and a brightly lit one weigh the same.
+    bool block_normalise = true;
+
+    /// Length of the vector: side^2 for pixels, (side / cell)^2 * bins for gradients.
+    int size() const;
+    /// An error text when the spec cannot make vectors (bad side, cell or bins), else empty.
+    std::string check() const;
+};
+
+/// The ROI of a grey (CV_8UC1) or BGR frame as one CV_32F row of spec.size() values; the ROI is clipped
+/// to the image and resized with area interpolation to side x side. An empty ROI after clipping, or a flat
+/// one, gives an all-zero row.
+cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, const RoiVectorSpec& spec);
+/// The same for a patch that is already the ROI (any size).
+cv::Mat patch_vector(const cv::Mat& patch, const RoiVectorSpec& spec);
+
+}  // namespace ers::recognition

@@ -1,0 +1,141 @@
+// The classifier's ROI vectors: lengths, gradient channels that ignore lighting and polarity and tell
+// horizontal edges (steps) from vertical ones, and pca.yml recording which vector it was fitted on (old
+// files without it load as grey values; an unknown kind fails naming the file).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "recognition/obstacle_pca.hpp"
+#include "recognition/roi_features.hpp"
+#include "recognition_test_util.hpp"
+
+namespace ers::recognition {
+namespace {
+
+RoiVectorSpec gradients(int side) {
+    RoiVectorSpec s;
+    s.kind = RoiVectorKind::Gradients;
+    s.side = side;
+    return s;
+}
+
+// Horizontal stripes (edges along x: steps) or vertical ones, period `period` pixels.
+cv::Mat stripes(bool horizontal, int period, std::mt19937_64& rng) {
+    cv::Mat m = testing::noise_image({80, 80}, rng, 120, 6);
+    for (int y = 0; y < m.rows; ++y)
+        for (int x = 0; x < m.cols; ++x)
+            if (((horizontal ? y : x) / period) % 2 == 0) m.at<uchar>(y, x) += 60;
+    return m;
+}
+
+// Sum of each orientation bin over all cells.
+std::vector<float> orientation_energy(const cv::Mat& row, int bins) {
+    std::vector<float> e(static_cast<std::size_t>(bins), 0.0f);
+    for (int i = 0; i < row.cols; ++i) e[static_cast<std::size_t>(i % bins)] += row.at<float>(0, i);
+    return e;
+}
+
+TEST(RoiFeatures, LengthsAndKinds) {
+    EXPECT_EQ(RoiVectorSpec{}.size(), 625);
+    EXPECT_EQ(gradients(50).size(), 10 * 10 * 9);
+    EXPECT_EQ(gradients(25).size(), 5 * 5 * 9);
+    RoiVectorSpec bad = gradients(25);
+    bad.cell = 4;  // does not divide 25
+    EXPECT_FALSE(bad.check().empty());
+    EXPECT_TRUE(roi_vector_kind_from_string("gradients").ok());
+    EXPECT_FALSE(roi_vector_kind_from_string("sift").ok());
+    std::mt19937_64 rng(1);
+    const cv::Mat img = testing::noise_image({60, 60}, rng);
+    EXPECT_EQ(roi_vector(img, cv::Rect(5, 5, 40, 40), gradients(50)).cols, 900);
+    // Flat or outside the frame: zeros of the right length.
+    EXPECT_EQ(cv::countNonZero(patch_vector(cv::Mat(30, 30, CV_8UC1, cv::Scalar(90)), gradients(50))), 0);
+    const cv::Mat outside = roi_vector(img, cv::Rect(100, 100, 10, 10), gradients(25));
+    EXPECT_EQ(outside.cols, 225);
+    EXPECT_EQ(cv::countNonZero(outside), 0);
+}
+
+TEST(RoiFeatures, GradientsIgnoreGainOffsetAndPolarity) {
+    std::mt19937_64 rng(2);
+    const cv::Mat a = stripes(true, 7, rng);
+    cv::Mat dim, inverted;
+    a.convertTo(dim, CV_8U, 0.5, 30);
+    inverted = 255 - a;
+    const cv::Mat va = patch_vector(a, gradients(50));
+    EXPECT_GT(cv::norm(va, cv::NORM_L2), 1.0);
+    EXPECT_LT(cv::norm(va, patch_vector(dim, gradients(50)), cv::NORM_L2), 0.05 * cv::norm(va, cv::NORM_L2));
+    // (the 8-bit resize rounds the inverted copy differently by a grey level here and there)
+    EXPECT_LT(cv::norm(va, patch_vector(inverted, gradients(50)), cv::NORM_L2), 0.03 * cv::norm(va));
+}
+
+TEST(RoiFeatures, GradientsTellStepEdgesFromVerticalEdges) {
+    // Orientation of the gradient: horizontal stripes have vertical gradients (90 deg, bin 4 of 9), vertical
+    // stripes horizontal ones (0 / 180 deg, bins 0 and 8).
+    std::mt19937_64 rng(3);
+    const auto h = orientation_energy(patch_vector(stripes(true, 6, rng), gradients(50)), 9);
+    const auto v = orientation_energy(patch_vector(stripes(false, 6, rng), gradients(50)), 9);
+    EXPECT_GT(h[4], 5 * (h[0] + h[8]));
+    EXPECT_GT(v[0] + v[8], 5 * v[4]);
+}
+
+TEST(RoiFeatures, PcaRecordsItsVectorAndOldFilesLoadAsPixels) {
+    std::mt19937_64 rng(4);
+    const RoiVectorSpec spec = gradients(25);
+    cv::Mat rows;
+    for (int i = 0; i < 40; ++i) rows.push_back(patch_vector(stripes(i % 2 == 0, 4 + i % 5, rng), spec));
+    auto pca = ObstaclePca::fit(rows, 10, spec, /*whiten=*/true);
+    ASSERT_TRUE(pca.ok()) << pca.error().what();
+    // Whitened components have unit variance over the training rows.
+    const cv::Mat p = pca->project(rows);
+    cv::Scalar mean, sd;
+    cv::meanStdDev(p.col(0), mean, sd);
+    EXPECT_NEAR(sd[0] * std::sqrt(40.0 / 39.0), 1.0, 0.05);
+    // A PCA refuses vectors of another length.
+    EXPECT_FALSE(ObstaclePca::fit(rows, 10, RoiVectorSpec{}).ok());
+
+    const std::string path = (std::filesystem::temp_directory_path() / "ers_test_pca_vector.yml").string();
+    ASSERT_TRUE(pca->save(path).ok());
+    auto back = ObstaclePca::load(path);
+    ASSERT_TRUE(back.ok()) << back.error().what();
+    EXPECT_EQ(back->spec().kind, RoiVectorKind::Gradients);
+    EXPECT_EQ(back->spec().cell, 5);
+    EXPECT_TRUE(back->whitened());
+    const cv::Mat probe = patch_vector(stripes(true, 5, rng), spec);
+    EXPECT_LT(cv::norm(pca->project(probe), back->project(probe), cv::NORM_INF), 1e-4);
+
+    // An unknown vector kind fails naming the file.
+    {
+        std::ifstream in(path);
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        text.replace(text.find("gradients"), 9, "wavelets");
+        std::ofstream(path) << text;
+    }
+    auto unknown = ObstaclePca::load(path);
+    ASSERT_FALSE(unknown.ok());
+    EXPECT_EQ(unknown.error().where, path);
+    EXPECT_NE(unknown.error().message.find("wavelets"), std::string::npos);
+
+    // A file from before the "vector" field (grey values) still loads as pixels.
+    cv::Mat grey_rows;
+    for (int i = 0; i < 20; ++i) grey_rows.push_back(patch_vector(stripes(i % 2 == 0, 5, rng), 25));
+    auto old = ObstaclePca::fit(grey_rows, 5);
+    ASSERT_TRUE(old.ok());
+    ASSERT_TRUE(old->save(path).ok());
+    {
+        std::ifstream in(path);
+        std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const auto at = text.find("vector:");
+        ASSERT_NE(at, std::string::npos);
+        text.erase(at, text.find('\n', at) - at + 1);
+        std::ofstream(path) << text;
+    }
+    auto loaded = ObstaclePca::load(path);
+    ASSERT_TRUE(loaded.ok()) << loaded.error().what();
+    EXPECT_EQ(loaded->spec().kind, RoiVectorKind::Pixels);
+    EXPECT_FALSE(loaded->whitened());
+    std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace ers::recognition
