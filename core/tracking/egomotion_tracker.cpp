@@ -332,6 +332,7 @@ void EgoMotionTracker::reset() {
     background_ = {};
     streak_.clear();
     prev_frame_.release();
+    last_boxes_.clear();
     frame_ = 0;
 }
 
@@ -346,6 +347,15 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         klt_.reset();
         streak_.clear();
     } else {
+        if (params_.dense_region_features > 0) {
+            // Denser corners in the boxes of the last frame's movers (tentative ones too), for the top-up
+            // after this frame's flow.
+            std::vector<cv::Rect> regions;
+            const int m = static_cast<int>(params_.dense_region_margin_px);
+            for (const auto& b : last_boxes_)
+                regions.emplace_back(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m);
+            klt_.set_dense_regions(std::move(regions));
+        }
         auto vectors = klt_.track(grey, params_.reuse_features);
         const int n = static_cast<int>(vectors.size());
         result.flow.reserve(n);
@@ -440,6 +450,8 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         }
     }
     if (params_.shadow_max_achromatic < 1.0 && frame.type() == CV_8UC3) frame.copyTo(prev_frame_);
+    last_boxes_.clear();
+    for (const auto& d : detections) last_boxes_.push_back(d.bbox);
     std::vector<int> det_to_obj;
     result.objects = objects_.update(detections, &det_to_obj);
     for (std::size_t j = 0; j < members.size(); ++j) {

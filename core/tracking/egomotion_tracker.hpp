@@ -93,6 +93,7 @@ class EgoMotionTracker : public Tracker {
     BackgroundMotion background_;
     std::unordered_map<int, int> streak_;  // corner id -> consecutive frames as a mover
     cv::Mat prev_frame_;                   // last BGR frame (the shadow test)
+    std::vector<cv::Rect> last_boxes_;     // this frame's detections, dense top-up regions of the next
     int frame_ = 0;
 };
 

@@ -22,6 +22,48 @@ void KltTracker::detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, 
                         int wanted) {
     if (wanted <= 0) return;
     cv::Mat mask;
+    if (!corners.empty() && !params_.top_up_masked) {
+        // The whole frame's corners at the full frame's quality (the strongest corner sets the floor, as
+        // in a fresh detection), then only those away from the corners we keep.
+        std::vector<cv::Point2f> fresh;
+        cv::goodFeaturesToTrack(grey, fresh, params_.features, params_.quality_level, params_.min_distance_px,
+                                cv::noArray(), params_.block_size);
+        const float d2 = static_cast<float>(params_.min_distance_px * params_.min_distance_px);
+        const std::size_t kept = corners.size();
+        for (const auto& p : fresh) {
+            if (static_cast<int>(corners.size() - kept) >= wanted) break;
+            bool near = false;
+            for (std::size_t k = 0; k < kept && !near; ++k) {
+                const cv::Point2f d = corners[k] - p;
+                near = d.dot(d) < d2;
+            }
+            if (near) continue;
+            corners.push_back(p);
+            ids.push_back(next_id_++);
+            ++detected_last_;
+        }
+        // Denser corners inside the regions asked for (the movers' boxes): each region's own strongest
+        // corner sets its quality floor, masked around the corners already there.
+        for (const cv::Rect& r0 : dense_regions_) {
+            const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
+            if (r.width < 8 || r.height < 8 || params_.dense_region_features <= 0) continue;
+            cv::Mat mask(r.size(), CV_8UC1, cv::Scalar(255));
+            const int radius = std::max(1, static_cast<int>(params_.min_distance_px));
+            for (const auto& p : corners)
+                if (r.contains(cv::Point(cvRound(p.x), cvRound(p.y))))
+                    cv::circle(mask, cv::Point(cvRound(p.x) - r.x, cvRound(p.y) - r.y), radius, cv::Scalar(0),
+                               -1);
+            std::vector<cv::Point2f> local;
+            cv::goodFeaturesToTrack(grey(r), local, params_.dense_region_features, params_.quality_level,
+                                    params_.min_distance_px, mask, params_.block_size);
+            for (const auto& p : local) {
+                corners.push_back(p + cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y)));
+                ids.push_back(next_id_++);
+                ++detected_last_;
+            }
+        }
+        return;
+    }
     if (!corners.empty()) {
         // Keep new corners away from the ones we keep, so the top-up fills the thin areas.
         mask = cv::Mat(grey.size(), CV_8UC1, cv::Scalar(255));
@@ -110,7 +152,7 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
         const int want = params_.features;
         ++since_top_up_;
         if (static_cast<double>(kept.size()) < params_.top_up_fraction * want || kept.empty() ||
-            since_top_up_ >= params_.top_up_interval) {
+            !dense_regions_.empty() || since_top_up_ >= params_.top_up_interval) {
             since_top_up_ = 0;
             detect(grey, kept, kept_ids, want - static_cast<int>(kept.size()));
         }
@@ -124,6 +166,7 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
         prev_motion_.clear();
         detect(grey, prev_points_, prev_ids_, params_.features);
     }
+    dense_regions_.clear();
     std::swap(prev_pyramid_, spare_pyramid_);
     prev_size_ = grey.size();
     return out;

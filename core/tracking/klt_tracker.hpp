@@ -29,6 +29,9 @@ class KltTracker {
     /// With `reuse` the surviving corners carry over; otherwise corners are re-detected every frame.
     std::vector<KltVector> track(const cv::Mat& grey, bool reuse);
     void reset();
+    /// Regions (this frame's pixels) where the next top-up adds corners at the region's own quality floor,
+    /// up to TrackerParams::dense_region_features each (unmasked top-up mode); cleared by the next frame.
+    void set_dense_regions(std::vector<cv::Rect> regions) { dense_regions_ = std::move(regions); }
     /// Corners detected in the last call (for benchmarks and tests).
     int detected_last() const { return detected_last_; }
 
@@ -42,6 +45,7 @@ class KltTracker {
     std::vector<cv::Point2f> prev_points_;
     std::vector<int> prev_ids_;
     std::vector<cv::Point2f> prev_motion_;  // last displacement of each of prev_points_ (reuse mode)
+    std::vector<cv::Rect> dense_regions_;
     int next_id_ = 1;
     int detected_last_ = 0;
     int since_top_up_ = 0;

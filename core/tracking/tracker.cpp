@@ -113,6 +113,9 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(reuse_features, v != 0)
     ERS_PARAM(top_up_fraction, v)
     ERS_PARAM(top_up_interval, i)
+    ERS_PARAM(top_up_masked, v != 0)
+    ERS_PARAM(dense_region_features, i)
+    ERS_PARAM(dense_region_margin_px, v)
 #undef ERS_PARAM
     return Error{"unknown tracker parameter", name};
 }

@@ -90,11 +90,19 @@ struct TrackerParams {
     bool report_filtered_centre = true;  // report the Kalman position (true) or this frame's centroid
     double process_noise = 4.0;          // Kalman acceleration noise (px/frame^2)^2
     double measurement_noise = 4.0;      // Kalman centre measurement noise (px^2)
-    double velocity_noise = 0.25;  // Kalman velocity measurement noise ((px/frame)^2): the median flow of
-                                   // an object's features is measured too (0 = centre only)
-    bool reuse_features = true;    // keep tracks across frames and top them up, instead of re-detecting
-    double top_up_fraction = 0.8;  // re-detect in thin areas when fewer than this share of `features`
-    int top_up_interval = 3;       // ... and at least every this many frames (new objects need corners)
+    double velocity_noise = 0.25;   // Kalman velocity measurement noise ((px/frame)^2): the median flow of
+                                    // an object's features is measured too (0 = centre only)
+    bool reuse_features = true;     // keep tracks across frames and top them up, instead of re-detecting
+    double top_up_fraction = 0.8;   // re-detect in thin areas when fewer than this share of `features`
+    int top_up_interval = 3;        // ... and at least every this many frames (new objects need corners)
+    bool top_up_masked = true;      // top up by a detection masked around the kept corners (its quality
+                                    // floor is relative to the strongest corner left unmasked, so it adds
+                                    // weak corners); false: the full frame's detection, minus those near
+                                    // kept corners
+    int dense_region_features = 0;  // unmasked top-up: up to this many more corners in each box of the
+                                    // last frame's objects (grown by dense_region_margin_px), at the box's
+                                    // own quality floor, so movers keep enough tracks
+    double dense_region_margin_px = 10.0;
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
