@@ -39,7 +39,7 @@ struct ObstacleTrainingParams {
     int roi_side = 0;                // PCA input side in pixels; 0: 25 for 25 components, 50 for 50
     bool canonical_polarity = true;  // pixel ROI vectors polarity-normalised (roi_vector)
     /// What the ROI vector is (roi_features.hpp). Gradients (the default since session 3): on held-out
-X
+    /// streams' true ROIs they were right 97.7-100 % per class where grey values were 57-84 %
     /// (docs/recognition.md, `ers eval classifier`).
     RoiVectorKind vector_kind = RoiVectorKind::Gradients;
     int gradient_cell = 0;  // gradients: cell side, pixels of the resized ROI (0: the divisor of the side
