@@ -1,16 +1,19 @@
 #pragma once
 // Beyond the paper: a moving-object tracker for a swaying camera. The background's image motion between two
-// frames is fitted by a RANSAC homography to all tracks; each track's residual after compensating it marks
+// frames is fitted to the tracks, by default as a small camera rotation plus an expansion (fit_rotation:
+// 4 parameters, well conditioned when the background's corners are few and nearly collinear, as in the
+// simulated scenes, where an 8-parameter homography also fits part of the movers; docs/tracking.md), or
+// as a RANSAC homography / affine / similarity map; each track's residual after compensating it marks
 // the movers; movers are grouped spatially into any number of objects, and the objects are followed over
 // time by constant-velocity Kalman filters with Hungarian assignment (object_kalman.hpp), so ids are stable
 // and survive a few frames of occlusion. Tracks are re-used across frames and topped up where they thin out.
 //
-// Why a homography and not an affine map: the walking camera's frame-to-frame motion is dominated by
-// rotation (roll, pitch, yaw sway of the head) and the floor and walls are planes. A pure rotation, and any
-// motion over a plane, maps the image by an exact homography whatever the depth; an affine map cannot express
-// the perspective (keystone) part of a pitch or yaw at a 56 degree field of view, which leaves up to ~1 px of
-// residual at the image corners and false movers. With fewer than 8 usable tracks or a degenerate fit, an
-// affine map (estimateAffine2D) is the fallback.
+// Why a homography (when chosen) and not an affine map: the walking camera's frame-to-frame motion is
+// dominated by rotation (roll, pitch, yaw sway of the head) and the floor and walls are planes. A pure
+// rotation, and any motion over a plane, maps the image by an exact homography whatever the depth; an affine
+// map cannot express the perspective (keystone) part of a pitch or yaw at a 56 degree field of view, which
+// leaves up to ~1 px of residual at the image corners and false movers. With fewer than 8 usable tracks or a
+// degenerate fit, an affine map (estimateAffine2D) is the fallback.
 //   EgoMotionTracker t(TrackerParams{});  for (auto& o : t.process(frame).objects) use(o.id, o.centre);
 //
 // Thread-safety: one thread per instance.

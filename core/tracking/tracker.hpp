@@ -2,7 +2,8 @@
 // The moving-object tracker's common interface: one grey or BGR frame in, the flow field and the moving
 // objects found in it out. Two methods stand behind it: the paper's modified optical flow (section 2.2:
 // K-means on the polar flow vectors, larger spread = object) and an ego-motion tracker beyond the paper
-// (background motion by RANSAC homography, residual movers grouped and followed by a Kalman filter).
+// (background motion by a rotation model or a RANSAC homography, residual movers grouped and followed by a
+// Kalman filter).
 //   auto tracker = make_tracker(Method::EgoMotion, TrackerParams{});
 //   while (source.read(frame)) for (auto& o : tracker->process(frame).objects) draw(o.centre);
 //
