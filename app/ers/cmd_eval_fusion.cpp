@@ -14,7 +14,9 @@ int run_eval_fusion(const std::vector<std::string>& args) {
         "ers eval fusion",
         "Score distance fusion and obstacle geometry against the simulator's ground truth at "
         "0.3-2 m: median and 90th percentile error per quantity, per source and fused.");
-    auto& seeds = opts.add_int("seeds", 4, "seeds per scenario (1..N)");
+    auto& seeds = opts.add_int("seeds", 4, "seeds per scenario (first-seed .. first-seed+N-1)");
+    auto& first_seed = opts.add_int("first-seed", 1, "first seed (e.g. --first-seed 9 --seeds 8: 9-16)");
+    auto& per_seed = opts.add_flag("per-seed", "also print one row per scenario and seed");
     auto& frames = opts.add_int("frames", 300, "frames per run (30 fps)");
     auto& size_text = opts.add_string("size", "320x240", "frame size WxH");
     auto& camera = opts.add_string("camera", "walking", "camera mount: fixed or walking");
@@ -24,6 +26,8 @@ int run_eval_fusion(const std::vector<std::string>& args) {
     auto& models = opts.add_string("models", "", "with --recognizer: model bundle directory");
     auto& csv = opts.add_string("csv", "", "also write the table as CSV to FILE");
     auto& dump = opts.add_string("dump", "", "also write one JSON line per scored frame to FILE");
+    auto& no_odometry = opts.add_flag(
+        "no-odometry", "fusion does not know the robot's stride (no step-counter closing speed)");
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     auto& quick = opts.add_flag("quick", "1 seed x 200 frames per scenario");
     if (int rc = opts.parse(args); rc >= 0) return rc;
@@ -44,6 +48,8 @@ int run_eval_fusion(const std::vector<std::string>& args) {
     }
     p.camera = camera;
     p.seeds = quick ? 1 : seeds;
+    p.first_seed = first_seed;
+    p.odometry = !no_odometry;
     p.frames = quick ? 200 : frames;
     p.use_recognizer = use_recognizer;
     p.models_dir = models;
@@ -60,7 +66,7 @@ int run_eval_fusion(const std::vector<std::string>& args) {
     if (json)
         std::cout << ers::pipeline::to_json(*e).dump(6) << "\n";
     else
-        std::cout << ers::pipeline::to_markdown(*e);
+        std::cout << ers::pipeline::to_markdown(*e, per_seed);
     if (!csv.empty()) {
         std::ofstream f(csv);
         if (!f) {

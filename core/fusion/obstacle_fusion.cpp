@@ -14,7 +14,18 @@ void ObstacleFusion::reset() {
     decision_.reset();
     track_class_ = ObstacleClass::None;
     frames_without_ = 0;
+    stair_frames_ = 0;
     history_.clear();
+    step_times_.clear();
+    has_step_count_ = false;
+    odometry_speed_ = kNaN;
+}
+
+double ObstacleFusion::cadence_hz() const {
+    if (step_times_.size() < 3) return kNaN;
+    const double dt = step_times_.back().first - step_times_.front().first;
+    const double steps = static_cast<double>(step_times_.back().second - step_times_.front().second);
+    return dt > 0.5 && steps > 0 ? steps / dt : kNaN;
 }
 
 namespace {
@@ -42,28 +53,37 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     out.pose = pose;
     const cv::Rect roi = in.roi & cv::Rect(0, 0, in.frame.cols, in.frame.rows);
 
+    // Odometry: the times at which the step counter rose while walking give the cadence.
+    for (const Telemetry& sample : in.telemetry) {
+        if (!sample.walking) step_times_.clear();
+        if (has_step_count_ && sample.walking && sample.step_count > last_step_count_)
+            step_times_.emplace_back(sample.t, sample.step_count);
+        last_step_count_ = sample.step_count;
+        has_step_count_ = true;
+    }
+    while (!step_times_.empty() && step_times_.front().first < in.t - params_.odometry_window_s)
+        step_times_.pop_front();
+    odometry_speed_ = kNaN;
+
     if (!in.enabled) {
         out.command = decision_.update(v, FreeSide::Unknown, false);
         return out;
     }
-    cv::Mat grey;
-    if (!in.frame.empty()) {
-        if (in.frame.channels() == 3)
-            cv::cvtColor(in.frame, grey, cv::COLOR_BGR2GRAY);
-        else
-            grey = in.frame;
-    }
+    // The geometry converts only the pixels it looks at (the ROI's rows), not the whole frame.
+    const bool have_frame = !in.frame.empty();
 
     if (present) {
         if (in.cls != track_class_) {
             filter_.reset();
             history_.clear();
+            stair_frames_ = 0;
             track_class_ = in.cls;
         }
         frames_without_ = 0;
     } else if (++frames_without_ > params_.forget_after_frames) {
         filter_.reset();
         history_.clear();
+        stair_frames_ = 0;
         track_class_ = ObstacleClass::None;
     }
 
@@ -71,7 +91,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     // Nearer than about 0.7 m the obstacle's foot drops out of the bottom of the image: then the camera has
     // no reading (the filter carries the distance on by its closing speed and the range sensors).
     const bool base_visible = roi.y + roi.height < in.frame.rows - params_.base_margin_px;
-    if (present && !grey.empty() && base_visible) {
+    if (present && have_frame && base_visible) {
         base_row = find_base_row(in.frame, roi, params_.base);
         if (!std::isfinite(base_row)) base_row = roi.y + roi.height;
         if (params_.use_camera) {
@@ -107,7 +127,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             }
             out.measurements.push_back(m);
         }
-    } else if (present && !grey.empty() && in.cls == ObstacleClass::Stairs && params_.use_camera &&
+    } else if (present && have_frame && in.cls == ObstacleClass::Stairs && params_.use_camera &&
                params_.locate_stairs_out_of_view && filter_.initialised()) {
         // The flight's foot is below the image, its upper edges are not: with the riser and tread measured
         // while the foot was in view, they place the flight (the distance no longer coasts on the filter's
@@ -117,7 +137,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         if (std::isfinite(riser) && std::isfinite(tread)) {
             const FusedDistance predicted = filter_.predict(in.t);
             const double search = std::clamp(3.0 * predicted.sd_m, 0.03, 0.45 * tread);
-            const StairLocation loc = locate_stairs(grey, roi, in.intrinsics, pose, predicted.distance_m,
+            const StairLocation loc = locate_stairs(in.frame, roi, in.intrinsics, pose, predicted.distance_m,
                                                     search, riser, tread, params_.stairs);
             if (loc.ok) {
                 out.measurements.push_back({DistanceSource::Camera, loc.distance_m, loc.sd_m});
@@ -139,8 +159,17 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     if (present) {
         // A standing robot (its gait stopped, or it bumped into the obstacle) does not close in: without
         // this the filter would coast on at its last closing speed whenever the camera loses the foot.
-        if (latest && !latest->walking && params_.standing_rate_sd_m_s > 0)
+        if (latest && !latest->walking && params_.standing_rate_sd_m_s > 0) {
             filter_.observe_rate(in.t, 0.0, params_.standing_rate_sd_m_s);
+        } else if (latest && latest->walking && params_.stride_m > 0 && filter_.initialised()) {
+            // The robot walks along its heading, the distance is measured along it: it closes in at
+            // stride x cadence.
+            const double cadence = cadence_hz();
+            if (std::isfinite(cadence)) {
+                odometry_speed_ = params_.stride_m * cadence;
+                filter_.observe_rate(in.t, -odometry_speed_, params_.odometry_rate_sd_m_s);
+            }
+        }
         v.distance = filter_.update(in.t, out.measurements);
     } else {
         v.distance = FusedDistance{};
@@ -149,9 +178,10 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     ObstacleGeometry g;
     g.base_row_px = base_row;
     const double d = v.distance.valid ? v.distance.distance_m : kNaN;
-    if (present && std::isfinite(d) && !grey.empty()) {
-        if (in.cls == ObstacleClass::Stairs && base_visible) {
-            const StairEstimate s = estimate_stairs(grey, roi, in.intrinsics, pose, d, params_.stairs);
+    if (present && std::isfinite(d) && have_frame) {
+        if (in.cls == ObstacleClass::Stairs && base_visible &&
+            stair_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
+            const StairEstimate s = estimate_stairs(in.frame, roi, in.intrinsics, pose, d, params_.stairs);
             out.stair_segments = static_cast<int>(s.segments.size());
             out.stair_score = s.score;
             if (s.ok) {
@@ -183,7 +213,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             }
             while (!points.empty() && points.front().t < in.t - sp.fit_window_s) points.erase(points.begin());
         } else if (in.cls == ObstacleClass::Wall) {
-            const WallEstimate w = estimate_wall(grey, roi, in.intrinsics, pose, d, params_.wall);
+            const WallEstimate w = estimate_wall(in.frame, roi, in.intrinsics, pose, d, params_.wall);
             g.height_m = w.height_m;
             g.width_m = w.width_m;
         }

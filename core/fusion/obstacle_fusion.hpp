@@ -36,6 +36,8 @@ struct ObstacleFusionParams {
         0.2;                        // half the walking corridor (m, the simulator's 0.4 m): movers in it
                                     // stop the robot, and the obstacle's distance is its nearest point in it
     int geometry_window = 15;       // geometry is the median of the last this-many frames' estimates
+    int stair_fit_every = 3;        // the stair fit (about 3 ms per call at 320x240) runs on every k-th
+                                    // frame of a stairs track; the median of its estimates holds between
     bool use_range_sensors = true;  // ultrasonic / infrared readings enter the filter
     bool use_camera = true;         // the ground-plane camera reading enters the filter
     bool fit_slope_over_time = true;        // the slope's angle from a line through the echoes of the last
@@ -44,6 +46,12 @@ struct ObstacleFusionParams {
                                             // measured riser / tread give the camera's distance
     double standing_rate_sd_m_s = 0.01;     // the telemetry says the robot stands (walking == false): its
                                             // closing speed is 0 +- this (m/s; 0: not used)
+    double stride_m = 0.0;  // the gait's forward distance per step (metres; 0: unknown). With it, the cadence
+                            // measured from the telemetry's step counter gives the closing speed while
+                            // the robot walks (odometry), so the filter no longer coasts on a speed
+                            // guessed from the camera alone once the obstacle's foot leaves the image
+    double odometry_rate_sd_m_s = 0.012;    // that closing speed's uncertainty (stride length, sway, m/s)
+    double odometry_window_s = 4.0;         // cadence from the step counter's increments over this long
     double attitude_extrapolation_s = 0.1;  // carry the newest attitude sample to the frame's time by its
                                             // gyro rates, over at most this long (0: use it as it is)
 };
@@ -82,6 +90,8 @@ class ObstacleFusion {
   public:
     explicit ObstacleFusion(ObstacleFusionParams params = {});
     ObstacleFusionOutput update(const ObstacleFusionInput& in);
+    /// The closing speed odometry gave this frame (m/s, > 0 approaching; NaN: none).
+    double odometry_speed_m_s() const { return odometry_speed_; }
     void set_override(const OperatorOverride& o) { decision_.set_override(o); }
     void reset();
     const ObstacleFusionParams& params() const { return params_; }
@@ -91,9 +101,16 @@ class ObstacleFusion {
     DistanceFilter filter_;
     Decision decision_;
     ObstacleClass track_class_ = ObstacleClass::None;
+    double odometry_speed_ = kNaN;
     int frames_without_ = 0;
+    int stair_frames_ = 0;  // frames of the current stairs track (stair_fit_every)
+    std::deque<std::pair<double, std::uint32_t>> step_times_;  // (t, count) where the step counter rose
+    std::uint32_t last_step_count_ = 0;
+    bool has_step_count_ = false;
+    double cadence_hz() const;  // steps per second from step_times_, NaN when unknown
     struct History {
         std::vector<double> riser, tread, width, slope, height, steps;
+        std::vector<double> stair_weight;      // per riser / tread entry: 1 / distance^2 (its pixels' worth)
         std::vector<SlopePoint> slope_points;  // range echoes on the ramp (fit_slope()), oldest first
         void clear() {
             riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();

@@ -10,16 +10,21 @@ namespace ers::fusion {
 
 namespace {
 
-/// A fast projector of heading-frame points (x forward, z up, on the ROI's central column) to image rows.
+/// A fast projector of heading-frame points (x forward, z up, on the ROI's central column) to image rows:
+/// the camera-frame point is x a + z b + e, so a row costs a few multiplications and one division.
 struct RowProjector {
-    Eigen::Matrix3d Rt;
-    Eigen::Vector3d c;
-    double fy, cy, fx, cx;
-    double lateral;  // heading-frame y of the ROI's central column at the first riser
+    double ay = 0, az = 0, by = 0, bz = 0, ey = 0, ez = 0;  // y and z components of a, b, e
+    double fy = 0, cy = 0;
+    RowProjector() = default;
+    RowProjector(const Eigen::Matrix3d& Rt, const Eigen::Vector3d& c, double fy_, double cy_, double lateral)
+        : fy(fy_), cy(cy_) {
+        const Eigen::Vector3d a = Rt.col(0), b = Rt.col(2), e = Rt * (Eigen::Vector3d(0, lateral, 0) - c);
+        ay = a.y(), az = a.z(), by = b.y(), bz = b.z(), ey = e.y(), ez = e.z();
+    }
     double row(double x, double z) const {
-        const Eigen::Vector3d p = Rt * (Eigen::Vector3d(x, lateral, z) - c);
-        if (p.z() <= 1e-6) return NAN;
-        return fy * p.y() / p.z() + cy;
+        const double pz = x * az + z * bz + ez;
+        if (pz <= 1e-6) return NAN;
+        return fy * (x * ay + z * by + ey) / pz + cy;
     }
 };
 
@@ -37,26 +42,48 @@ struct Profile {
     }
 };
 
-Profile tilted_profile(const cv::Mat& gy, double uc, double tilt, int x0, int x1, double y0, double y1,
-                       double step) {
+/// Clips the profile at the q-quantile of its |value| and scales it to [-1, 1]; returns its mean |value|
+/// afterwards. q <= 0: left as it is (the mean |value| is returned all the same).
+double clip_profile(Profile& p, double q) {
+    if (p.value.empty()) return 0.0;
+    if (q > 0) {
+        std::vector<double> a(p.value.size());
+        for (std::size_t i = 0; i < a.size(); ++i) a[i] = std::abs(p.value[i]);
+        const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * (a.size() - 1));
+        std::nth_element(a.begin(), a.begin() + k, a.end());
+        const double cap = a[k];
+        if (cap > 1e-6)
+            for (double& v : p.value) v = std::clamp(v / cap, -1.0, 1.0);
+    }
+    double mean_abs = 0;
+    for (double v : p.value) mean_abs += std::abs(v);
+    return mean_abs / p.value.size();
+}
+
+Profile tilted_profile(const cv::Mat& gy, cv::Point origin, double uc, double tilt, int x0, int x1, double y0,
+                       double y1, double step) {
+    // gy covers image pixels from `origin` on (the band the gradient was computed over).
     Profile p;
     p.y0 = y0;
     p.step = step;
     const int n = std::max(0, static_cast<int>((y1 - y0) / step) + 1);
     p.value.assign(static_cast<std::size_t>(n), 0.0);
-    x0 = std::clamp(x0, 0, gy.cols - 1);
-    x1 = std::clamp(x1, 0, gy.cols - 1);
+    x0 = std::clamp(x0, origin.x, origin.x + gy.cols - 1);
+    x1 = std::clamp(x1, origin.x, origin.x + gy.cols - 1);
     if (x1 <= x0) return p;
     for (int i = 0; i < n; ++i) {
         const double y = y0 + i * step;
         double sum = 0;
         int count = 0;
         for (int x = x0; x < x1; ++x) {
-            const double yy = y + (x + 0.5 - uc) * tilt - 0.5;  // pixel centres at +0.5
+            const double yy = y + (x + 0.5 - uc) * tilt - 0.5 - origin.y;  // pixel centres at +0.5
             const int yi = static_cast<int>(std::floor(yy));
             if (yi < 0 || yi + 1 >= gy.rows) continue;
             const double a = yy - yi;
-            sum += (1 - a) * gy.at<float>(yi, x) + a * gy.at<float>(yi + 1, x);
+            const float* r0 = gy.ptr<float>(yi);
+            const float* r1 = gy.ptr<float>(yi + 1);
+            const int xi = x - origin.x;
+            sum += (1 - a) * r0[xi] + a * r1[xi];
             ++count;
         }
         p.value[static_cast<std::size_t>(i)] = count ? sum / count : 0.0;
@@ -73,10 +100,10 @@ struct Fit {
 /// heading-frame points on the ROI's central column to image rows.
 struct Evidence {
     bool ok = false;
-    Profile profile;
+    std::vector<Profile> profiles;  // one per channel scored (grey, or B, G, R)
     RowProjector proj;
     double top = 0, bottom = 0;  // rows of the searched area
-    double mean_abs = 0;         // the profile's mean |value| (its noise level)
+    double mean_abs = 0;         // the profiles' mean |value| summed over channels (their noise level)
     int max_steps = 0;
     double row(double x, double z) const { return proj.row(x, z); }
 };
@@ -87,17 +114,26 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
     Evidence ev;
     ev.max_steps = P.max_steps;
     if (frame.empty()) return ev;
-    cv::Mat grey = frame;
-    if (frame.channels() == 3) cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
-    const cv::Rect image(0, 0, grey.cols, grey.rows);
+    const cv::Rect image(0, 0, frame.cols, frame.rows);
     const cv::Rect roi = roi_in & image;
     if (roi.width < 8 || roi.height < 8) return ev;
     // Look a little beyond the ROI: the cascade's box is loose.
     const int pad_y = std::max(4, roi.height / 6);
     const cv::Rect area = cv::Rect(roi.x, roi.y - pad_y, roi.width, roi.height + 2 * pad_y) & image;
+    // Only the rows the profile can reach are converted: the area and the steepest tilt's reach.
+    const int max_reach =
+        static_cast<int>(std::ceil(std::tan(P.max_line_angle_deg * M_PI / 180.0) * roi.width / 2.0)) + 4;
+    const cv::Rect region =
+        cv::Rect(roi.x, area.y - max_reach, roi.width, area.height + 2 * max_reach) & image;
+    cv::Mat grey_region;
+    if (frame.channels() == 3)
+        cv::cvtColor(frame(region), grey_region, cv::COLOR_BGR2GRAY);
+    else
+        grey_region = frame(region);
+    const auto local = [&](const cv::Rect& r) { return r - region.tl(); };
 
     cv::Mat blurred;
-    cv::GaussianBlur(grey(area), blurred, cv::Size(5, 5), 1.0);
+    cv::GaussianBlur(grey_region(local(area)), blurred, cv::Size(5, 5), 1.0);
     // Step edges as near-horizontal line segments (Canny + probabilistic Hough): their median tilt is the
     // image's roll at the stairs.
     cv::Mat edges;
@@ -123,20 +159,25 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
     // The vertical gradient only where the profile samples it (the area and the tilt's reach).
     const double uc = roi.x + roi.width / 2.0;
     const int margin = roi.width / 6;
-    const int reach = static_cast<int>(std::ceil(std::abs(tilt) * roi.width / 2.0)) + 4;
-    const cv::Rect band = cv::Rect(roi.x, area.y - reach, roi.width, area.height + 2 * reach) & image;
-    cv::Mat band_blur, band_gy;
-    cv::GaussianBlur(grey(band), band_blur, cv::Size(3, 3), 0.8);
-    cv::Sobel(band_blur, band_gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-    cv::Mat gy(grey.size(), CV_32F, cv::Scalar(0));
-    band_gy.copyTo(gy(band));
-    ev.profile = tilted_profile(gy, uc, tilt, roi.x + margin, roi.x + roi.width - margin, area.y,
-                                area.y + area.height, 0.25);
-    for (double v : ev.profile.value) ev.mean_abs += std::abs(v);
-    ev.mean_abs /= std::max<std::size_t>(1, ev.profile.value.size());
+    const int reach = std::min(max_reach, static_cast<int>(std::ceil(std::abs(tilt) * roi.width / 2.0)) + 4);
+    const cv::Rect band = cv::Rect(roi.x, area.y - reach, roi.width, area.height + 2 * reach) & region;
+    std::vector<cv::Mat> planes;
+    if (P.use_colour && frame.channels() == 3)
+        cv::split(frame(band), planes);
+    else
+        planes.push_back(grey_region(local(band)));
+    for (const cv::Mat& plane : planes) {
+        cv::Mat band_blur, band_gy;
+        cv::GaussianBlur(plane, band_blur, cv::Size(3, 3), 0.8);
+        cv::Sobel(band_blur, band_gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+        ev.profiles.push_back(tilted_profile(band_gy, band.tl(), uc, tilt, roi.x + margin,
+                                             roi.x + roi.width - margin, area.y, area.y + area.height, 0.25));
+        ev.mean_abs += clip_profile(ev.profiles.back(), P.edge_cap_quantile);
+    }
     if (ev.mean_abs <= 1e-6) return ev;
-    ev.proj = RowProjector{pose.world_from_camera().transpose(), pose.position, K.fy, K.cy, K.fx, K.cx, 0.0};
-    if (auto p = point_on_horizontal_plane(K, pose, uc, roi.y + roi.height, 0.0)) ev.proj.lateral = p->y();
+    double lateral = 0.0;  // heading-frame y of the ROI's central column at the first riser
+    if (auto p = point_on_horizontal_plane(K, pose, uc, roi.y + roi.height, 0.0)) lateral = p->y();
+    ev.proj = RowProjector(pose.world_from_camera().transpose(), pose.position, K.fy, K.cy, lateral);
     ev.top = area.y;
     ev.bottom = area.y + area.height;
     ev.ok = true;
@@ -144,11 +185,13 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
 }
 
 /// The edges of a flight alternate in sign (riser foot, nosing, riser foot, ...), so the signed sum of the
-/// profile at the predicted rows, with alternating weights, rewards the true flight only. The sum over the
+/// profile at the predicted rows, with alternating weights, rewards the true flight only; with colour, each
+/// channel's sum counts on its own (a riser may be bluer and darker-red than its tread). The sum over the
 /// first k steps, normalised by sqrt(edges), is maximised over k (the visible steps). Edges below the area
 /// (the foot out of view) are left out.
 double flight_score(const Evidence& ev, double d, double r, double t, int* n_steps, int* n_edges = nullptr) {
-    double sum = 0, best_score = -1;
+    double sum[3] = {0, 0, 0}, best_score = -1;
+    const std::size_t nc = std::min<std::size_t>(3, ev.profiles.size());
     int n = 0;
     for (int k = 0; k < ev.max_steps; ++k) {
         const double x = d + k * t;
@@ -156,15 +199,16 @@ double flight_score(const Evidence& ev, double d, double r, double t, int* n_ste
         const double nose = ev.row(x, (k + 1) * r);
         if (!std::isfinite(foot) || !std::isfinite(nose) || nose < ev.top) break;
         if (foot <= ev.bottom) {
-            sum += ev.profile.at(foot);
+            for (std::size_t c = 0; c < nc; ++c) sum[c] += ev.profiles[c].at(foot);
             ++n;
         }
         if (nose <= ev.bottom) {
-            sum -= ev.profile.at(nose);
+            for (std::size_t c = 0; c < nc; ++c) sum[c] -= ev.profiles[c].at(nose);
             ++n;
         }
         if (k >= 1 && n > 0) {
-            const double s = std::abs(sum) / std::sqrt(static_cast<double>(n));
+            const double s =
+                (std::abs(sum[0]) + std::abs(sum[1]) + std::abs(sum[2])) / std::sqrt(static_cast<double>(n));
             if (s > best_score) {
                 best_score = s;
                 if (n_steps) *n_steps = k + 1;

@@ -26,6 +26,11 @@ struct StairGeometryParams {
     int min_located_edges = 3;                      // locate_stairs(): fewest edges in view to trust
     double attitude_sd_rad = 0.006;                 // locate_stairs(): the pitch's uncertainty (radians)
     double height_sd_m = 0.009;                     // locate_stairs(): the camera height's (gait bob, metres)
+    bool use_colour = true;  // on a BGR frame, score the B, G and R profiles each (a riser and a tread that
+                             // share their luminance still differ in colour)
+    double edge_cap_quantile = 0.8;  // each profile is clipped at this quantile of its |value| (0: not
+                                     // clipped), so every step edge counts alike and the flight's strong
+                                     // foot and far landing edge cannot outvote its weaker inner edges
 };
 
 struct StairEstimate {

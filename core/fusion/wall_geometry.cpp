@@ -15,10 +15,10 @@ WallEstimate estimate_wall(const cv::Mat& frame, const cv::Rect& roi_in, const C
     if (frame.empty() || !std::isfinite(distance_m) || distance_m <= 0) return w;
     const cv::Rect roi = roi_in & cv::Rect(0, 0, frame.cols, frame.rows);
     if (roi.area() <= 0) return w;
-    cv::Mat grey = frame;
-    if (frame.channels() == 3) cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
     const double uc = roi.x + roi.width / 2.0;
     if (roi.y > params.border_px) {
+        cv::Mat grey = frame;
+        if (frame.channels() == 3) cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
         // The top edge: the strongest horizontal edge around the ROI's top row.
         cv::Mat smooth;
         cv::GaussianBlur(grey, smooth, cv::Size(5, 5), 1.0);

@@ -70,7 +70,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
     };
     const auto& fp = params.fusion;
     for (const std::string& scenario : params.scenarios) {
-        for (int seed = 1; seed <= params.seeds; ++seed) {
+        for (int seed = params.first_seed; seed < params.first_seed + params.seeds; ++seed) {
             std::ostringstream spec;
             spec << "sim:" << scenario << ",seed=" << seed << ",camera=" << params.camera
                  << ",size=" << params.size.width << "x" << params.size.height;
@@ -79,10 +79,16 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
             auto source = SimFrameSource::create(*parsed, spec.str());
             if (!source) return source.error();
             SimFrameSource& src = **source;
-            fusion::ObstacleFusion fusion_stage(fp);
+            fusion::ObstacleFusionParams run_fp = fp;
+            if (params.odometry) run_fp.stride_m = src.robot().scenario().gait.stride_m;
+            fusion::ObstacleFusion fusion_stage(run_fp);
             Telemetry latest;
             bool has_latest = false;
             cv::Mat frame;
+            std::vector<double> seed_distance, seed_riser, seed_tread, seed_slope;
+            FusionSeedRow seed_row;
+            seed_row.scenario = scenario;
+            seed_row.seed = seed;
             for (int i = 0; i < params.frames && src.read(frame); ++i) {
                 ++e.frames_total;
                 const sim::FrameTruth& truth = src.truth();
@@ -134,9 +140,16 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                 const double fused =
                     same_class && out.verdict.distance.valid ? out.verdict.distance.distance_m : NAN;
                 add({"distance", cls, "fused", "%", 5.0}, rel(fused), true);
+                if (std::isfinite(fused)) seed_distance.push_back(rel(fused));
                 add({"distance", "all", "fused", "%", 5.0}, rel(fused), true);
                 const auto& g = out.verdict.geometry;
                 if (ob.cls == sim::ObstacleClass::Stairs) {
+                    seed_row.truth_riser_m = ob.riser_m;
+                    seed_row.truth_tread_m = ob.tread_m;
+                    if (same_class && std::isfinite(g.riser_m)) {
+                        seed_riser.push_back(100.0 * std::abs(g.riser_m - ob.riser_m));
+                        seed_tread.push_back(100.0 * std::abs(g.tread_m - ob.tread_m));
+                    }
                     add({"riser", cls, "vision", "cm", 1.0},
                         same_class ? 100.0 * std::abs(g.riser_m - ob.riser_m) : NAN, true);
                     add({"tread", cls, "vision", "cm", 2.0},
@@ -144,6 +157,9 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     add({"steps", cls, "vision", "steps", 0.0},
                         same_class && g.steps > 0 ? std::abs(g.steps - ob.steps) : NAN, true);
                 } else if (ob.cls == sim::ObstacleClass::Slope) {
+                    seed_row.truth_slope_deg = ob.slope_deg;
+                    if (same_class && std::isfinite(g.slope_deg))
+                        seed_slope.push_back(std::abs(g.slope_deg - ob.slope_deg));
                     add({"slope", cls, "ultrasonic+camera", "deg", 2.0},
                         same_class ? std::abs(g.slope_deg - ob.slope_deg) : NAN, true);
                 } else if (ob.cls == sim::ObstacleClass::Wall && std::isfinite(ob.height_m)) {
@@ -192,6 +208,17 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     dump << j.dump() << "\n";
                 }
             }
+            auto p90_of = [](std::vector<double>& v) {
+                if (v.empty()) return fusion::kNaN;
+                double m = 0, q = 0;
+                median_p90(v, m, q);
+                return q;
+            };
+            seed_row.distance_p90 = p90_of(seed_distance);
+            seed_row.riser_p90 = p90_of(seed_riser);
+            seed_row.tread_p90 = p90_of(seed_tread);
+            seed_row.slope_p90 = p90_of(seed_slope);
+            e.per_seed.push_back(seed_row);
         }
     }
     for (auto& [k, b] : buckets) {
@@ -211,13 +238,14 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
     return e;
 }
 
-std::string to_markdown(const FusionEvaluation& e) {
+std::string to_markdown(const FusionEvaluation& e, bool per_seed) {
     std::ostringstream o;
     o << "Fusion errors against the simulator's ground truth, " << e.params.min_distance_m << "-"
       << e.params.max_distance_m << " m, " << e.params.size.width << "x" << e.params.size.height << ", "
-      << e.params.camera << " camera, " << e.params.seeds << " seeds x " << e.params.frames
-      << " frames per scenario, " << (e.params.use_recognizer ? "real recogniser" : "oracle ROI and class")
-      << " (" << e.frames_total << " frames, " << static_cast<int>(e.seconds) << " s)\n\n";
+      << e.params.camera << " camera, " << e.params.seeds << " seeds (" << e.params.first_seed << "-"
+      << e.params.first_seed + e.params.seeds - 1 << ") x " << e.params.frames << " frames per scenario, "
+      << (e.params.use_recognizer ? "real recogniser" : "oracle ROI and class") << " (" << e.frames_total
+      << " frames, " << static_cast<int>(e.seconds) << " s)\n\n";
     o << "| quantity | obstacle | source | frames | coverage | median | p90 | target |\n";
     o << "|---|---|---|---:|---:|---:|---:|---:|\n";
     char buf[256];
@@ -229,6 +257,28 @@ std::string to_markdown(const FusionEvaluation& e) {
                       r.quantity.c_str(), r.obstacle.c_str(), r.source.c_str(), r.n, coverage, r.median,
                       r.unit.c_str(), r.p90, r.unit.c_str(), target.c_str());
         o << buf;
+    }
+    if (per_seed) {
+        o << "\nPer seed (p90 of the fused distance, riser, tread, slope angle; the scene's truth):\n\n";
+        o << "| scenario | seed | distance p90 | riser p90 | tread p90 | slope p90 | truth |\n";
+        o << "|---|---:|---:|---:|---:|---:|---|\n";
+        auto cell = [](double x, const char* unit) {
+            if (!std::isfinite(x)) return std::string("-");
+            char b[48];
+            std::snprintf(b, sizeof b, "%.2f %s", x, unit);
+            return std::string(b);
+        };
+        for (const auto& r : e.per_seed) {
+            std::string truth = "-";
+            if (std::isfinite(r.truth_riser_m))
+                truth = "riser " + cell(100 * r.truth_riser_m, "cm") + ", tread " +
+                        cell(100 * r.truth_tread_m, "cm");
+            else if (std::isfinite(r.truth_slope_deg))
+                truth = cell(r.truth_slope_deg, "deg");
+            o << "| " << r.scenario << " | " << r.seed << " | " << cell(r.distance_p90, "%") << " | "
+              << cell(r.riser_p90, "cm") << " | " << cell(r.tread_p90, "cm") << " | "
+              << cell(r.slope_p90, "deg") << " | " << truth << " |\n";
+        }
     }
     return o.str();
 }
@@ -261,6 +311,19 @@ Json to_json(const FusionEvaluation& e) {
         rows.push_back(jr);
     }
     j["rows"] = rows;
+    Json seeds = Json::array();
+    auto num = [](double x) { return std::isfinite(x) ? Json(x) : Json(); };
+    for (const auto& r : e.per_seed) {
+        Json js = Json::object();
+        js["scenario"] = r.scenario;
+        js["seed"] = r.seed;
+        js["distance_p90"] = num(r.distance_p90);
+        js["riser_p90"] = num(r.riser_p90);
+        js["tread_p90"] = num(r.tread_p90);
+        js["slope_p90"] = num(r.slope_p90);
+        seeds.push_back(js);
+    }
+    j["per_seed"] = seeds;
     return j;
 }
 

@@ -19,7 +19,8 @@ namespace ers::pipeline {
 
 struct FusionEvaluationParams {
     std::vector<std::string> scenarios{"wall-ahead", "stairs-ahead", "slope-ahead"};
-    int seeds = 4;                   // seeds 1..seeds per scenario
+    int seeds = 4;                   // seeds first_seed..first_seed+seeds-1 per scenario
+    int first_seed = 1;              // e.g. 9 with seeds 8: seeds 9-16, never looked at while tuning
     int frames = 300;                // frames per run (30 fps: 10 s of walking)
     cv::Size size{320, 240};         // image pixels
     std::string camera = "walking";  // camera mount: fixed or walking
@@ -29,6 +30,8 @@ struct FusionEvaluationParams {
     std::string models_dir;       // with use_recognizer: bundle directory (empty: shipped)
     std::string dump_jsonl;       // non-empty: one JSON line per scored frame (truth, per-frame estimates,
                                   // pose error, gait phase) to this file, for finding the worst cases
+    bool odometry = true;  // fusion knows the simulated robot's stride (its gait), so the telemetry's step
+                           // counter gives the closing speed (ObstacleFusionParams::stride_m)
     fusion::ObstacleFusionParams fusion;
 };
 
@@ -45,9 +48,23 @@ struct FusionErrorRow {
     int frames_in_range = 0;
 };
 
+/// Per seed: the p90 of each stairs / slope quantity on that seed's run (finding which scenes fail).
+struct FusionSeedRow {
+    std::string scenario;
+    int seed = 0;
+    double distance_p90 = 0;              // fused distance, % (frames with an estimate)
+    double riser_p90 = fusion::kNaN;      // cm (stairs)
+    double tread_p90 = fusion::kNaN;      // cm (stairs)
+    double slope_p90 = fusion::kNaN;      // deg (slope)
+    double truth_riser_m = fusion::kNaN;  // the scene's riser and tread (stairs), slope angle (slope)
+    double truth_tread_m = fusion::kNaN;
+    double truth_slope_deg = fusion::kNaN;
+};
+
 struct FusionEvaluation {
     FusionEvaluationParams params;
     std::vector<FusionErrorRow> rows;
+    std::vector<FusionSeedRow> per_seed;
     int frames_total = 0;
     double seconds = 0;
 };
@@ -55,7 +72,8 @@ struct FusionEvaluation {
 /// Runs every scenario and seed; an Error names a scenario that does not load or a bad bundle.
 Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params);
 
-std::string to_markdown(const FusionEvaluation& e);
+/// The error table; with `per_seed` also one row per scenario and seed.
+std::string to_markdown(const FusionEvaluation& e, bool per_seed = false);
 std::string to_csv(const FusionEvaluation& e);
 Json to_json(const FusionEvaluation& e);
 

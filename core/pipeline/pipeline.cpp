@@ -172,6 +172,7 @@ struct Pipeline::Impl {
         fp.distance = params.distance;
         fp.ground = params.ground;
         fp.decision = params.decision;
+        if (sim) fp.stride_m = sim->robot().scenario().gait.stride_m;  // the robot knows its own gait
         fuser = fusion::ObstacleFusion(fp);
         return {};
     }

@@ -47,10 +47,11 @@ const pipeline::FusionErrorRow* row(const pipeline::FusionEvaluation& e, const s
     return nullptr;
 }
 
-pipeline::FusionEvaluation evaluate(const std::string& scenario, int seeds) {
+pipeline::FusionEvaluation evaluate(const std::string& scenario, int seeds, int first_seed = 1) {
     pipeline::FusionEvaluationParams p;
     p.scenarios = {scenario};
     p.seeds = seeds;
+    p.first_seed = first_seed;
     p.frames = 300;
     auto e = pipeline::evaluate_fusion(p);
     EXPECT_TRUE(e) << (e ? "" : e.error().what());
@@ -134,10 +135,27 @@ TEST(FusionGeometry, RenderedStairsWithinToleranceAtP90) {
     EXPECT_LT(distance->p90, 5.0);  // %
 }
 
+// Seed 6 of stairs-ahead: riser and tread share their luminance, so the grey profile's inner edges are weak
+// beside the flight's foot and far landing edge; the fit took two "steps" of three risers each (tread p90
+// 34.5 cm) until every edge was made to count alike (clipped profiles) and the colour channels were scored.
+TEST(FusionGeometry, StairsFitDoesNotSkipWeakInnerEdges) {
+    const auto e = evaluate("stairs-ahead", 1, 6);
+    const auto* riser = row(e, "riser", "stairs", "vision");
+    const auto* tread = row(e, "tread", "stairs", "vision");
+    ASSERT_TRUE(riser && tread);
+    EXPECT_GT(riser->n, 150);
+    EXPECT_LT(riser->p90, 1.0);  // cm (was 6.5)
+    EXPECT_LT(tread->p90, 4.0);  // cm (was 34.5)
+}
+
 TEST(FusionGeometry, RenderedSlopeAngleWithinToleranceAtP90) {
     const auto e = evaluate("slope-ahead", 2);
     const auto* slope = row(e, "slope", "slope", "ultrasonic+camera");
-    ASSERT_TRUE(slope);
+    const auto* distance = row(e, "distance", "slope", "fused");
+    ASSERT_TRUE(slope && distance);
+    // Once the ramp's foot leaves the image, the step counter's cadence times the stride keeps the
+    // distance from coasting (it was 5.25 % p90 on seeds 1-4 without odometry).
+    EXPECT_LT(distance->p90, 5.0);                      // %
     EXPECT_GT(slope->n, 0.4 * slope->frames_in_range);  // the angle is claimed from about 1.2 m on
     EXPECT_LT(slope->p90, 2.0);                         // degrees
 }
