@@ -8,6 +8,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
+#include <optional>
 
 #include "command.hpp"
 #include "common/resources.hpp"
@@ -63,6 +64,8 @@ int run_bench(const std::vector<std::string>& args) {
     auto& features = opts.add_int("features", 300, "features for the baseline and the tracker");
     auto& models = opts.add_string("models", "", "model bundle (default: the shipped one)");
     auto& wall = opts.add_flag("wall", "time by the wall clock instead of the thread's CPU time");
+    auto& every = opts.add_int(
+        "recognize-every", 3, "also time the pipeline with the recogniser on every k-th frame (paper 3.2.2)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     int w = 0, h = 0;
     if (!ers::cli::parse_size(size_text, w, h) || w < 16 || h < 16) {
@@ -74,8 +77,8 @@ int run_bench(const std::vector<std::string>& args) {
         std::cerr << "ers bench: " << m.error().what() << "\n";
         return 2;
     }
-    if (frames < 2 || features < 1) {
-        std::cerr << "ers bench: --frames must be >= 2 and --features >= 1\n";
+    if (frames < 2 || features < 1 || every < 1) {
+        std::cerr << "ers bench: --frames must be >= 2, --features and --recognize-every >= 1\n";
         return 2;
     }
     cv::setNumThreads(1);
@@ -150,26 +153,41 @@ int run_bench(const std::vector<std::string>& args) {
             recognizer_note = rec.error().what();
         }
     }
-    // 4. The whole pipeline on the same frames (tracking, recognition every frame, fusion, decision).
-    std::vector<double> whole;
-    {
+    // 4. The whole pipeline on the same frames (tracking, recognition, fusion, decision): with the recogniser
+    // on every frame (k = 1, `pipeline_ms`), on every k-th (--recognize-every), and without it (what the
+    // pipeline costs besides the recogniser). Each pipeline is fresh; the fusion stage's own share is timed
+    // by the pipeline (FrameResult::ms.fuse_ms, wall clock).
+    struct PipelineRun {
+        std::vector<double> total, fuse;
+    };
+    auto run_pipeline = [&](int k, bool recognition) -> std::optional<PipelineRun> {
         ers::pipeline::PipelineParams pp;
         pp.tracker_method = *m;
         pp.tracker.features = features;
         pp.models_dir = models;
         pp.require_models = false;
+        pp.recognize_every = k;
+        pp.recognition_enabled = recognition;
         auto p = ers::pipeline::Pipeline::open(spec, pp);
         if (!p) {
             std::cerr << "ers bench: " << p.error().what() << "\n";
-            return 2;
+            return std::nullopt;
         }
+        PipelineRun run;
         for (std::size_t i = 0; i < images.size(); ++i) {
             const auto t0 = now();
-            (*p)->process(images[i], truths[i].t, truths[i]);
-            if (i > 0) whole.push_back(since(t0));
+            const auto r = (*p)->process(images[i], truths[i].t, truths[i]);
+            if (i > 0) run.total.push_back(since(t0)), run.fuse.push_back(r.ms.fuse_ms);
         }
-    }
+        return run;
+    };
+    const auto every_frame = run_pipeline(1, true);
+    const auto every_k = run_pipeline(every, true);
+    const auto no_recognition = run_pipeline(1, false);
+    if (!every_frame || !every_k || !no_recognition) return 2;
+    const std::vector<double>& whole = every_frame->total;
     const Stat b = stat(bare), t = stat(track), r = stat(recognize), p = stat(whole);
+    const Stat pk = stat(every_k->total), pn = stat(no_recognition->total), fu = stat(every_frame->fuse);
     const double ratio = t.median / b.median;
     if (json) {
         ers::Json j = ers::Json::object();
@@ -177,8 +195,16 @@ int run_bench(const std::vector<std::string>& args) {
         j["bare_lk_ms"] = b.median;
         j["track_ms"] = t.median;
         j["recognize_ms"] = ers::Json::number_or_null(r.median);
-        j["pipeline_ms"] = p.median;
+        j["pipeline_ms"] = p.median;  // recogniser on every frame (k = 1)
         j["track_over_bare"] = ratio;
+        j["pipeline_p90_ms"] = p.p90;
+        j["recognize_every"] = every;
+        j["pipeline_every_k_ms"] = pk.median;  // recogniser on every k-th frame
+        j["pipeline_every_k_p90_ms"] = pk.p90;
+        j["pipeline_no_recognition_ms"] = pn.median;  // tracker + fusion + the pipeline's own work
+        j["fuse_ms"] = fu.median;                     // fusion stage, wall clock, k = 1
+        j["fuse_p90_ms"] = fu.p90;
+        j["clock"] = wall ? "wall" : "thread_cpu";
         std::cout << j.dump(4) << "\n";
         return 0;
     }
@@ -192,7 +218,14 @@ int run_bench(const std::vector<std::string>& args) {
         std::printf("%-28s %10s %10s   (%s)\n", "recogniser", "-", "-", recognizer_note.c_str());
     else
         std::printf("%-28s %10.2f %10.2f\n", "recogniser", r.median, r.p90);
-    std::printf("%-28s %10.2f %10.2f\n", "whole pipeline", p.median, p.p90);
+    std::printf("%-28s %10.2f %10.2f\n", "whole pipeline, k = 1", p.median, p.p90);
+    char label[64];
+    std::snprintf(label, sizeof label, "whole pipeline, k = %d", static_cast<int>(every));
+    std::printf("%-28s %10.2f %10.2f\n", label, pk.median, pk.p90);
+    std::printf("%-28s %10.2f %10.2f\n", "pipeline, no recogniser", pn.median, pn.p90);
+    std::printf("%-28s %10.2f %10.2f   (wall clock, inside the k = 1 run)\n", "  fusion stage", fu.median,
+                fu.p90);
+    std::printf("k: the recogniser runs on every k-th frame and its answer is reused in between\n");
     std::printf("tracker / bare = %.2f\n", ratio);
     return 0;
 }
