@@ -8,6 +8,7 @@
 
 #include "fusion/camera_distance.hpp"
 #include "fusion/distance_filter.hpp"
+#include "fusion/obstacle_fusion.hpp"
 #include "fusion/slope_geometry.hpp"
 #include "pipeline/fusion_evaluation.hpp"
 
@@ -120,6 +121,50 @@ TEST(KalmanDistance, StandingRobotStopsCoasting) {
     EXPECT_GT(std::abs(a.distance_m - stop), 0.08);  // coasting on the closing speed
     EXPECT_NEAR(b.distance_m, stop, 0.03);
     EXPECT_NEAR(b.rate_m_s, 0.0, 0.02);
+}
+
+// Odometry: the step counter rises at 1.5 steps/s while the camera keeps seeing the same (wrong: constant)
+// distance; with the gait's stride known the filter's closing speed follows stride x cadence, without it the
+// constant readings hold it near 0.
+TEST(ObstacleFusion, StepCounterGivesTheClosingSpeed) {
+    auto run = [](double stride_m, double* odometry) {
+        ObstacleFusionParams params;
+        params.stride_m = stride_m;
+        ObstacleFusion fusion(params);
+        const cv::Mat frame(240, 320, CV_8UC3, cv::Scalar(90, 100, 110));  // no edges: the ROI's bottom
+        ObstacleFusionOutput out;
+        Telemetry last;  // the newest sample, as the pipeline keeps it
+        for (int i = 0; i < 150; ++i) {
+            ObstacleFusionInput in;
+            in.frame = frame;
+            in.t = i / 30.0;
+            in.intrinsics = CameraIntrinsics::from_hfov(320, 240, 56.0);
+            in.detected = true;
+            in.cls = ObstacleClass::Slope;
+            in.roi = cv::Rect(100, 120, 120, 60);
+            if (i % 3 != 2) {  // 20 Hz telemetry
+                Telemetry s;
+                s.t = in.t;
+                s.walking = true;
+                s.step_count = static_cast<std::uint32_t>(1.5 * in.t);
+                s.pitch = 12.0 * kDeg;
+                s.ultrasonic_m = s.infrared_m = NAN;
+                in.telemetry.push_back(s);
+                last = s;
+            }
+            in.latest_telemetry = i > 0 ? &last : nullptr;
+            out = fusion.update(in);
+        }
+        *odometry = fusion.odometry_speed_m_s();
+        return out.verdict.distance;
+    };
+    double with_speed = 0, without_speed = 0;
+    const FusedDistance with = run(0.08, &with_speed), without = run(0.0, &without_speed);
+    ASSERT_TRUE(with.valid && without.valid);
+    EXPECT_NEAR(with_speed, 0.12, 0.01);
+    EXPECT_TRUE(std::isnan(without_speed));
+    EXPECT_LT(with.rate_m_s, -0.06);
+    EXPECT_GT(without.rate_m_s, -0.03);
 }
 
 // The tolerances, read at the 90th percentile (a robot that misjudges one stair in ten falls).
