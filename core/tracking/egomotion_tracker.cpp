@@ -333,6 +333,7 @@ void EgoMotionTracker::reset() {
     streak_.clear();
     prev_frame_.release();
     last_boxes_.clear();
+    last_mover_.clear();
     frame_ = 0;
 }
 
@@ -346,6 +347,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     if (grey.empty()) {
         klt_.reset();
         streak_.clear();
+        last_mover_.clear();
     } else {
         if (params_.dense_region_features > 0) {
             // Denser corners in the boxes of the last frame's movers (tentative ones too), for the top-up
@@ -369,9 +371,13 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         // id lives as long as it is tracked), so a mover that grows to cover much of the view (a near cart,
         // a person walking up) does not become the "background" once it has more corners than the floor.
         std::vector<cv::Point2f> bg_from, bg_to;
-        if (params_.background_excludes_movers && !streak_.empty()) {
-            for (int i = 0; i < n; ++i)
-                if (!streak_.count(vectors[i].track_id)) bg_from.push_back(from[i]), bg_to.push_back(to[i]);
+        if (params_.background_excludes_movers && !last_mover_.empty()) {
+            for (int i = 0; i < n; ++i) {
+                auto it = last_mover_.find(vectors[i].track_id);
+                const bool recent =
+                    it != last_mover_.end() && result.frame - it->second <= params_.mover_memory_frames;
+                if (!recent) bg_from.push_back(from[i]), bg_to.push_back(to[i]);
+            }
         }
         const bool excluded = static_cast<int>(bg_from.size()) >= std::max(8, n * 3 / 10);
         background_ =
@@ -409,6 +415,10 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 if (streak >= params_.mover_streak || !params_.reuse_features) movers.push_back(i);
             }
             streak_ = std::move(streaks);
+            for (int i : movers) last_mover_[vectors[i].track_id] = result.frame;
+            for (auto it = last_mover_.begin(); it != last_mover_.end();)
+                it = result.frame - it->second > params_.mover_memory_frames ? last_mover_.erase(it)
+                                                                             : std::next(it);
             // Single-linkage grouping of the movers' current positions.
             const int m = static_cast<int>(movers.size());
             std::vector<int> parent(m);

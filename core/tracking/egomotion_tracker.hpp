@@ -94,9 +94,10 @@ class EgoMotionTracker : public Tracker {
     KltTracker klt_;
     ObjectTrackSet objects_;
     BackgroundMotion background_;
-    std::unordered_map<int, int> streak_;  // corner id -> consecutive frames as a mover
-    cv::Mat prev_frame_;                   // last BGR frame (the shadow test)
-    std::vector<cv::Rect> last_boxes_;     // this frame's detections, dense top-up regions of the next
+    std::unordered_map<int, int> streak_;      // corner id -> consecutive frames as a mover
+    cv::Mat prev_frame_;                       // last BGR frame (the shadow test)
+    std::unordered_map<int, int> last_mover_;  // corner id -> last frame it was a mover
+    std::vector<cv::Rect> last_boxes_;         // this frame's detections, dense top-up regions of the next
     int frame_ = 0;
 };
 

@@ -50,6 +50,7 @@ Status validate(const TrackerParams& p) {
     if (p.residual_min_px <= 0) return bad("residual_min_px", "must be > 0");
     if (p.residual_noise_factor < 0) return bad("residual_noise_factor", "must be >= 0");
     if (p.residual_structure_radius < 0) return bad("residual_structure_radius", "must be >= 0");
+    if (p.mover_memory_frames < 1) return bad("mover_memory_frames", "must be >= 1");
     if (p.mover_streak < 1) return bad("mover_streak", "must be >= 1");
     if (p.group_radius_px <= 0) return bad("group_radius_px", "must be > 0");
     if (p.min_object_features < 1) return bad("min_object_features", "must be >= 1");
@@ -98,6 +99,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(residual_structure_radius, i)
     ERS_PARAM(egomotion_min_eigen, v)
     ERS_PARAM(background_excludes_movers, v != 0)
+    ERS_PARAM(mover_memory_frames, i)
     ERS_PARAM(mover_min_isotropy, v)
     ERS_PARAM(mover_streak, i)
     ERS_PARAM(group_radius_px, v)

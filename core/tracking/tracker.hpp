@@ -80,6 +80,8 @@ struct TrackerParams {
     double egomotion_min_eigen = 3e-3;       // lk_min_eigen of this method's KLT: flatter corners are dropped
                                              // (measured: fewer false movers, no empty-frame false alarm)
     bool background_excludes_movers = true;  // fit the background without last frame's mover corners
+    int mover_memory_frames = 1;             // ... without the corners that were movers in the last this
+                                             // many frames (1: the last frame only)
     int mover_streak = 1;                // a corner must be a mover this many frames in a row (reuse mode)
     double group_radius_px = 40.0;       // movers closer than this join one object (single linkage)
     int min_object_features = 4;         // smaller groups are dropped as noise
