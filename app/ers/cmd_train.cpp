@@ -112,6 +112,9 @@ int run_train(const std::vector<std::string>& args) {
     auto& cell = opts.add_int("gradient-cell", 0,
                               "gradients: cell side in pixels of the resized ROI (0: a fifth of its side)");
     auto& cv_folds = opts.add_int("cv-folds", 3, "SVM: cross-validation folds for C and gamma");
+    auto& detections = opts.add_int("classifier-detections", 2,
+                                    "cascade detections per training frame among the classifier's ROIs "
+                                    "(0: jittered true squares only)");
     auto& grid_step = opts.add_double("cv-grid-step", 10.0, "SVM: geometric step of the C and gamma grids");
     auto& min_size = opts.add_int("min-size", 64,
                                   "smallest detection window side, pixels of a 240-row frame (the obstacle "
@@ -245,6 +248,7 @@ int run_train(const std::vector<std::string>& args) {
     tp.vector_kind = *vector_kind;
     tp.gradient_cell = cell;
     tp.svm.k_fold = cv_folds;
+    tp.classifier_detections_per_frame = std::max(0, static_cast<int>(detections));
     tp.svm.grid_step = grid_step;
     tp.seed = static_cast<std::uint64_t>(seed);
     tp.threads = threads;

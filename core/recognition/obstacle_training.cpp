@@ -189,11 +189,12 @@ std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame
         if (f.cls == ObstacleClass::None || f.roi.area() <= 0 || f.image.empty()) continue;
         const cv::Mat grey = grey_of(f.image);
         int taken = 0;
-        for (const Detection& d : detect_obstacles(cascade, grey, params.detection)) {
-            if (overlap_of_smaller(d.box, f.roi) < 0.5) continue;
-            out.push_back({i, d.box, f.cls});
-            if (++taken == 2) break;
-        }
+        if (params.classifier_detections_per_frame > 0)
+            for (const Detection& d : detect_obstacles(cascade, grey, params.detection)) {
+                if (overlap_of_smaller(d.box, f.roi) < 0.5) continue;
+                out.push_back({i, d.box, f.cls});
+                if (++taken == params.classifier_detections_per_frame) break;
+            }
         std::mt19937_64 rng(params.seed * 104729ull + static_cast<std::uint64_t>(i));
         for (int j = 0; j < params.classifier_samples_per_frame; ++j) {
             cv::Rect sq = j == 0 ? context_square(f.roi, grey.size())

@@ -49,11 +49,13 @@ struct ObstacleTrainingParams {
     SvmKernel kernel = SvmKernel::Rbf;
     int positives_per_frame = 3;  // augmented context squares per obstacle frame for the cascade
     int classifier_samples_per_frame =
-        5;                             // jittered ROIs per obstacle frame for PCA / SVM (+ the detection);
-                                       // all but the first are also photometrically varied and flipped
-    double validation_fraction = 0.2;  // frames held out to measure the bundle's accuracy (manifest)
-    CascadeTrainerParams cascade;      // window and seed are set from this struct
-    HierarchicalSvmParams svm;         // kernel is set from this struct
+        5;  // jittered ROIs per obstacle frame for PCA / SVM (+ the detection);
+            // all but the first are also photometrically varied and flipped
+    int classifier_detections_per_frame = 2;  // cascade detections overlapping the truth, per obstacle frame,
+                                              // added to the classifier's ROIs (0: jittered squares only)
+    double validation_fraction = 0.2;         // frames held out to measure the bundle's accuracy (manifest)
+    CascadeTrainerParams cascade;             // window and seed are set from this struct
+    HierarchicalSvmParams svm;                // kernel is set from this struct
     AugmentParams augment;
     RecognizerParams detection;  // detectMultiScale settings used for the classifier's ROIs
     std::uint64_t seed = 1;
