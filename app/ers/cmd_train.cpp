@@ -14,6 +14,7 @@
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_training.hpp"
 #include "sim/dataset.hpp"
+#include "train_verifier.hpp"
 
 namespace {
 
@@ -81,7 +82,7 @@ int run_train(const std::vector<std::string>& args) {
         "ers train",
         "Train the obstacle recogniser (Haar cascade ROI detector, PCA, hierarchical SVM) into a "
         "model bundle directory. Without --data the training frames come from the simulator.");
-    auto& out = opts.add_string("out", "", "bundle directory to write", /*required=*/true);
+    auto& out = opts.add_string("out", "", "bundle directory to write (required unless --verifier-only)");
     auto& data =
         opts.add_string("data", "", "an `ers dataset` directory (frames + labels.jsonl) to train on");
     auto& window = opts.add_int("window", 25, "cascade detection window side in pixels: 25 or 30");
@@ -143,7 +144,33 @@ int run_train(const std::vector<std::string>& args) {
         "cascade-only",
         "train and write only cascade.xml and manifest.json (detection settings, cascade figures) on the "
         "same training split as the full bundle: for scoring the detector with `ers eval cascade`");
+    auto& verifier_only = opts.add_flag(
+        "verifier-only",
+        "train only the verifier (svm-object.yml: obstacle vs background on the cascade's detections) into "
+        "the existing bundle --models, with its cascade, PCA and detection settings, on its training split "
+        "(window, per-class, seed, source, background scenarios or data path from its manifest; other data "
+        "options as given)");
+    auto& models = opts.add_string("models", "", "--verifier-only: the bundle directory to add it to");
+    auto& verifier_cv = opts.add_flag(
+        "verifier-cv", "--verifier-only: C and gamma by 3-fold cross-validation (default: the wall stage's)");
+    auto& verifier_samples =
+        opts.add_int("verifier-samples", 4000, "--verifier-only: obstacle and background ROIs each at most");
     if (int rc = opts.parse(args); rc >= 0) return rc;
+    if (verifier_only) {
+        if (models.empty()) {
+            std::cerr << "ers train: --verifier-only needs --models DIR\n";
+            return 2;
+        }
+        std::string error;
+        if (!cli_train::data_options_from_bundle(models, window, per_class, seed, source,
+                                                 background_scenarios, data, error)) {
+            std::cerr << "ers train: " << error << "\n";
+            return 2;
+        }
+    } else if (out.empty()) {
+        std::cerr << "ers train: --out is required\n";
+        return 2;
+    }
 
     if (window != 25 && window != 30) {
         std::cerr << "ers train: --window must be 25 or 30\n";
@@ -280,6 +307,13 @@ int run_train(const std::vector<std::string>& args) {
     }
     tp.data_description = data_desc;
     if (cascade_only) return write_cascade_only(frames, tp, out, t0);
+    if (verifier_only) {
+        cli_train::VerifierCliOptions vo;
+        vo.cross_validate = verifier_cv;
+        vo.max_samples = std::max(2, static_cast<int>(verifier_samples));
+        vo.threads = threads;
+        return cli_train::train_verifier_into(frames, tp, models, vo);
+    }
     auto rep = recognition::train_obstacle_bundle(frames, tp, out, [](const std::string& line) {
         std::cout << line << "\n" << std::flush;
     });

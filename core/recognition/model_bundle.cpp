@@ -43,7 +43,29 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
     if (!manifest) return Error{"malformed manifest: " + manifest.error().what(), manifest_path};
     if (!manifest->is_object()) return Error{"malformed manifest: not a JSON object", manifest_path};
     b.manifest = std::move(*manifest);
+    auto verifier = load_verifier(bundle_path(dir, bundle_file::kSvmObject), b.pca.components());
+    if (!verifier) return verifier.error();
+    b.verifier = std::move(*verifier);
     return b;
+}
+
+Result<cv::Ptr<cv::ml::SVM>> load_verifier(const std::string& path, int features) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return cv::Ptr<cv::ml::SVM>();
+    if (!std::ifstream(path).good()) return Error{"unreadable verifier SVM", path};
+    cv::Ptr<cv::ml::SVM> svm;
+    try {
+        svm = cv::Algorithm::load<cv::ml::SVM>(path);
+    } catch (const cv::Exception& e) {
+        return Error{std::string("malformed verifier SVM: ") + e.what(), path};
+    }
+    if (!svm || !svm->isTrained() || svm->getSupportVectors().empty())
+        return Error{"malformed verifier SVM (no trained opencv_ml_svm found)", path};
+    if (svm->getVarCount() != features)
+        return Error{"verifier SVM expects " + std::to_string(svm->getVarCount()) +
+                         " features but pca.yml gives " + std::to_string(features),
+                     path};
+    return svm;
 }
 
 Status save_bundle_parts(const std::string& dir, const ObstaclePca& pca, const HierarchicalSvm& svm,

@@ -22,6 +22,7 @@ inline constexpr const char* kPca = "pca.yml";
 inline constexpr const char* kSvmWall = "svm-wall.yml";
 inline constexpr const char* kSvmStairs = "svm-stairs.yml";
 inline constexpr const char* kManifest = "manifest.json";
+inline constexpr const char* kSvmObject = "svm-object.yml";  // optional verifier (stage 0)
 }  // namespace bundle_file
 
 struct ModelBundle {
@@ -31,13 +32,22 @@ struct ModelBundle {
     ObstaclePca pca;
     HierarchicalSvm svm;
     Json manifest;  // manifest.json as read
+    /// Optional stage 0 (svm-object.yml, `ers train --verifier-only`): C-SVC on the same PCA features,
+    /// label 0 = obstacle, 1 = background (a cascade detection with no obstacle in it). Empty when the
+    /// bundle has no svm-object.yml: the recogniser then takes the strongest detection as before.
+    cv::Ptr<cv::ml::SVM> verifier;
 
-    /// Loads every file; a missing or malformed one gives an error whose `where` is that file's path.
+    /// Loads every file; a missing or malformed one gives an error whose `where` is that file's path
+    /// (svm-object.yml may be missing; present but malformed, or of another feature size, it is an error).
     static Result<ModelBundle> load(const std::string& dir);
 };
 
 /// Path of `file` inside bundle directory `dir`.
 std::string bundle_path(const std::string& dir, const std::string& file);
+
+/// Loads an optional svm-object.yml: nullptr when `path` does not exist; an error naming it when it is
+/// malformed or expects other than `features` inputs.
+Result<cv::Ptr<cv::ml::SVM>> load_verifier(const std::string& path, int features);
 
 /// Writes pca.yml, svm-wall.yml, svm-stairs.yml and manifest.json into `dir` (created when missing);
 /// cascade.xml is written beside them by the caller (write_cascade_xml).

@@ -47,6 +47,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
 struct ObstacleRecognizer::Impl {
     ModelBundle bundle;
     RecognizerParams params;
+    bool use_verifier = true;
     mutable std::mutex detect_mutex;  // guards bundle.cascade (detectMultiScale is not reentrant)
 };
 
@@ -141,15 +142,49 @@ Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& r
     return r;
 }
 
+double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {
+    if (!has_verifier()) return 1.0;
+    const ModelBundle& b = impl_->bundle;
+    const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
+    if (r.area() <= 0) return 0.0;
+    cv::Mat features = b.pca.project(b.pca.vector_of(frame, r));
+    // The label decides (0 = obstacle); the decision value gives the confidence.
+    const bool obstacle = b.verifier->predict(features) < 0.5f;
+    const double m = std::abs(b.verifier->predict(features, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT));
+    return obstacle ? std::max(m, 1e-9) : -m;
+}
+
+bool ObstacleRecognizer::has_verifier() const {
+    return impl_->use_verifier && !impl_->bundle.verifier.empty();
+}
+
+void ObstacleRecognizer::set_use_verifier(bool use) {
+    impl_->use_verifier = use;
+}
+
 Recognition ObstacleRecognizer::recognize(const cv::Mat& frame) const {
     const auto t0 = std::chrono::steady_clock::now();
     Recognition r;
     if (!frame.empty()) {
         cv::Mat grey = to_grey(frame);
         std::vector<Detection> found = detect(grey);
-        if (!found.empty()) {
-            r = classify(grey, found.front().box);
-            r.neighbours = found.front().neighbours;
+        if (!has_verifier()) {
+            if (!found.empty()) {
+                r = classify(grey, found.front().box);
+                r.neighbours = found.front().neighbours;
+            }
+        } else {
+            int tried = 0;
+            for (const Detection& d : found) {
+                ++tried;
+                const double m = object_margin(grey, d.box);
+                if (m <= 0) continue;
+                r = classify(grey, d.box);
+                r.neighbours = d.neighbours;
+                r.object_margin = m;
+                break;
+            }
+            r.candidates = tried;
         }
     }
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

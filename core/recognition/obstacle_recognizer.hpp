@@ -66,6 +66,8 @@ struct Recognition {
     double wall_margin = 0.0;    // stage-1 decision value, > 0 towards wall
     double stairs_margin = 0.0;  // stage-2 decision value, > 0 towards stairs (0 for a wall)
     int neighbours = 0;          // grouped cascade windows behind the ROI
+    int candidates = 0;          // cascade detections the verifier was asked about (0 without a verifier)
+    double object_margin = 0.0;  // verifier decision value of the ROI, > 0 towards obstacle (0: none)
     double ms = 0.0;             // wall-clock time of this call, milliseconds
 };
 
@@ -92,10 +94,18 @@ class ObstacleRecognizer {
     ~ObstacleRecognizer();
 
     /// Detects and classifies. `frame`: CV_8UC3 BGR or CV_8UC1 grey, any size (the paper's is 320x240).
-    /// An empty frame gives a None recognition.
+    /// An empty frame gives a None recognition. With a verifier (svm-object.yml in the bundle) the
+    /// detections are tried strongest first and the first one the verifier calls an obstacle is
+    /// classified; when it accepts none there is no ROI (None, an even surface).
     Recognition recognize(const cv::Mat& frame) const;
     /// Cascade detections only, strongest first (neighbours, then area).
     std::vector<Detection> detect(const cv::Mat& frame) const;
+    /// The verifier's decision value for an ROI (> 0: obstacle, <= 0: background); +1 without a verifier.
+    double object_margin(const cv::Mat& frame, const cv::Rect& roi) const;
+    /// True when the bundle has svm-object.yml and it is in use (set_use_verifier).
+    bool has_verifier() const;
+    /// Turns an available verifier off (false: the strongest detection is classified, as without one).
+    void set_use_verifier(bool use);
     /// PCA + hierarchical SVM on a given ROI (image pixels; clipped to the frame); `detected` is true.
     Recognition classify(const cv::Mat& frame, const cv::Rect& roi) const;
 

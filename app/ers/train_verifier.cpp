@@ -1,0 +1,127 @@
+#include "train_verifier.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "recognition/model_bundle.hpp"
+#include "recognition/verifier_training.hpp"
+
+namespace ers::cli_train {
+
+namespace {
+Result<Json> read_manifest(const std::string& dir) {
+    const std::string path = recognition::bundle_path(dir, recognition::bundle_file::kManifest);
+    std::ifstream in(path);
+    if (!in) return Error{"missing or unreadable manifest", path};
+    std::stringstream text;
+    text << in.rdbuf();
+    auto m = Json::parse(text.str());
+    if (!m) return Error{"malformed manifest: " + m.error().what(), path};
+    if (!m->is_object()) return Error{"malformed manifest: not a JSON object", path};
+    return *m;
+}
+}  // namespace
+
+bool data_options_from_bundle(const std::string& dir, int& window, int& per_class, int& seed,
+                              std::string& source, std::string& background_scenarios, std::string& data_path,
+                              std::string& error) {
+    auto m = read_manifest(dir);
+    if (!m) {
+        error = m.error().what();
+        return false;
+    }
+    window = static_cast<int>(m->at("window").as_number(window));
+    const Json& d = m->at("data");
+    if (!d.is_object()) return true;
+    const std::string src = d.at("source").as_string();
+    if (src == "dataset directory") {
+        if (d.at("path").is_string()) data_path = d.at("path").as_string();
+        return true;
+    }
+    const int n_dataset = static_cast<int>(d.at("dataset_per_class").as_number(-1));
+    const int n_streams = static_cast<int>(d.at("stream_frames_per_class").as_number(-1));
+    if (n_dataset >= 0 && n_streams >= 0) {
+        per_class = n_dataset + n_streams;
+        source = n_dataset == 0 ? "streams" : (n_streams == 0 ? "dataset" : "both");
+    }
+    seed = static_cast<int>(d.at("seed").as_number(seed));
+    if (d.at("background_scenarios").is_string())
+        background_scenarios = d.at("background_scenarios").as_string();
+    return true;
+}
+
+int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
+                        const recognition::ObstacleTrainingParams& tp, const std::string& dir,
+                        const VerifierCliOptions& opts) {
+    using Clock = std::chrono::steady_clock;
+    const auto t0 = Clock::now();
+    auto bundle = recognition::ModelBundle::load(dir);
+    if (!bundle) {
+        std::cerr << "ers train: " << bundle.error().what() << "\n";
+        return 2;
+    }
+    std::vector<recognition::LabelledFrame> train, held_out;
+    recognition::split_frames(frames, tp.validation_fraction, tp.seed, train, held_out);
+    recognition::VerifierTrainingParams vp;
+    vp.detection = recognition::RecognizerParams::from_json(bundle->manifest.at("detection"));
+    vp.seed = tp.seed;
+    vp.threads = opts.threads;
+    vp.max_samples = opts.max_samples;
+    vp.cross_validate = opts.cross_validate;
+    vp.augment = tp.augment;
+    if (const auto& w = bundle->svm.wall_stage(); w) {
+        vp.C = w->getC();
+        vp.gamma = w->getGamma();
+    }
+    const std::string cascade_path = recognition::bundle_path(dir, recognition::bundle_file::kCascade);
+    std::cout << "verifier: " << train.size() << " training frames, " << held_out.size()
+              << " held out; cascade, PCA and detection of " << dir << "\n"
+              << std::flush;
+    auto v = recognition::train_verifier(train, cascade_path, bundle->pca, vp);
+    if (!v) {
+        std::cerr << "ers train: " << v.error().what() << "\n";
+        return v.error().where == "data" ? 2 : 1;
+    }
+    const double train_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    std::cout << "verifier: " << v->positives << " obstacle ROIs, " << v->negatives << " background ROIs; "
+              << v->describe << " (" << train_s << " s)\n"
+              << std::flush;
+    auto score = recognition::score_verifier(v->svm, held_out, cascade_path, bundle->pca, vp);
+    if (!score) {
+        std::cerr << "ers train: " << score.error().what() << "\n";
+        return 1;
+    }
+    std::cout << "verifier held-out detections: " << score->positives_kept << " / " << score->positives
+              << " obstacle kept, " << score->negatives_rejected << " / " << score->negatives
+              << " background rejected\n";
+    const std::string svm_path = recognition::bundle_path(dir, recognition::bundle_file::kSvmObject);
+    try {
+        v->svm->save(svm_path);
+    } catch (const cv::Exception& e) {
+        std::cerr << "ers train: cannot write " << svm_path << ": " << e.what() << "\n";
+        return 1;
+    }
+    Json m = bundle->manifest;
+    Json vj = Json::object();
+    vj["file"] = recognition::bundle_file::kSvmObject;
+    vj["kernel"] = v->describe;
+    vj["positives"] = v->positives;
+    vj["negatives"] = v->negatives;
+    vj["cross_validated"] = opts.cross_validate;
+    vj["held_out"] = score->to_json();
+    vj["seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
+    m["verifier"] = vj;
+    const std::string manifest_path = recognition::bundle_path(dir, recognition::bundle_file::kManifest);
+    std::ofstream out(manifest_path);
+    out << m.dump() << "\n";
+    if (!out) {
+        std::cerr << "ers train: cannot write " << manifest_path << "\n";
+        return 1;
+    }
+    std::cout << "train: wrote " << svm_path << " in " << vj.at("seconds").as_number(0) << " s\n";
+    return 0;
+}
+
+}  // namespace ers::cli_train

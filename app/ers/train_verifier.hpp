@@ -1,0 +1,32 @@
+#pragma once
+// `ers train --verifier-only --models DIR`: trains only the verifier (svm-object.yml, stage 0: obstacle vs
+// background) into an existing bundle, on that bundle's training split (same data, seed and split as the
+// bundle), with its cascade, PCA and detection settings; adds "verifier" to its manifest.json.
+
+#include <string>
+#include <vector>
+
+#include "recognition/obstacle_training.hpp"
+
+namespace ers::cli_train {
+
+/// The bundle's cascade window and recorded training data (manifest "window", "data"): simulator per-class
+/// frames, seed, source, background scenarios, or a dataset path. Fields the manifest lacks are left as they
+/// are. false with a message in `error` when the bundle or its manifest cannot be read.
+bool data_options_from_bundle(const std::string& dir, int& window, int& per_class, int& seed,
+                              std::string& source, std::string& background_scenarios, std::string& data_path,
+                              std::string& error);
+
+struct VerifierCliOptions {
+    bool cross_validate = false;  // C and gamma by 3-fold cross-validation (else the wall stage's)
+    int max_samples = 4000;       // positives and negatives each at most
+    int threads = 0;
+};
+
+/// Trains svm-object.yml into `dir` from `frames` (split as the bundle was with tp.validation_fraction and
+/// tp.seed); prints progress and the held-out verifier figures. Returns the process exit code.
+int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
+                        const recognition::ObstacleTrainingParams& tp, const std::string& dir,
+                        const VerifierCliOptions& opts);
+
+}  // namespace ers::cli_train

@@ -1,0 +1,198 @@
+#include "recognition/verifier_training.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <sstream>
+
+#include "recognition/haar_cascade_trainer.hpp"
+
+namespace ers::recognition {
+
+namespace {
+cv::Mat grey_of(const cv::Mat& m) {
+    if (m.channels() == 1) return m;
+    cv::Mat g;
+    cv::cvtColor(m, g, m.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+    return g;
+}
+double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
+    const double i = (a & b).area();
+    const double m = std::min(a.area(), b.area());
+    return m > 0 ? i / m : 0.0;
+}
+// Keeps at most n of v (seeded shuffle, then the original order restored).
+void subsample(std::vector<VerifierSample>& v, int n, std::uint64_t seed) {
+    if (n <= 0 || static_cast<int>(v.size()) <= n) return;
+    std::vector<std::size_t> ids(v.size());
+    std::iota(ids.begin(), ids.end(), 0);
+    std::mt19937_64 rng(seed);
+    std::shuffle(ids.begin(), ids.end(), rng);
+    ids.resize(static_cast<std::size_t>(n));
+    std::sort(ids.begin(), ids.end());
+    std::vector<VerifierSample> out;
+    out.reserve(ids.size());
+    for (std::size_t i : ids) out.push_back(v[i]);
+    v = std::move(out);
+}
+}  // namespace
+
+Json VerifierScore::to_json() const {
+    Json o = Json::object();
+    o["positives"] = positives;
+    o["negatives"] = negatives;
+    o["positives_kept"] = positives ? static_cast<double>(positives_kept) / positives : 0.0;
+    o["negatives_rejected"] = negatives ? static_cast<double>(negatives_rejected) / negatives : 0.0;
+    return o;
+}
+
+Result<std::vector<VerifierSample>> verifier_samples(const std::vector<LabelledFrame>& frames,
+                                                     const std::string& cascade_path,
+                                                     const VerifierTrainingParams& params, bool with_jitter) {
+    {
+        cv::CascadeClassifier probe;
+        if (!probe.load(cascade_path)) return Error{"OpenCV cannot load the cascade", cascade_path};
+    }
+    const int n = static_cast<int>(frames.size());
+    std::vector<std::vector<VerifierSample>> per_frame(frames.size());
+    const int cv_threads = cv::getNumThreads();
+    cv::setNumThreads(1);  // our own threads; OpenCV's inside detectMultiScale would oversubscribe
+    parallel_chunks(n, params.threads, [&](int b, int e) {
+        cv::CascadeClassifier cascade;
+        cascade.load(cascade_path);
+        for (int i = b; i < e; ++i) {
+            const auto& f = frames[static_cast<std::size_t>(i)];
+            if (f.image.empty()) continue;
+            auto& out = per_frame[static_cast<std::size_t>(i)];
+            const cv::Mat grey = grey_of(f.image);
+            const bool obstacle = f.cls != ObstacleClass::None && f.roi.area() > 0;
+            int pos = 0, neg = 0;
+            for (const Detection& d : detect_obstacles(cascade, grey, params.detection)) {
+                if (!obstacle) {
+                    if (neg < params.negative_detections) out.push_back({i, d.box, false, 0});
+                    ++neg;
+                    continue;
+                }
+                const double ov = overlap_of_smaller(d.box, f.roi);
+                if (ov >= params.positive_overlap && pos < params.positive_detections) {
+                    out.push_back({i, d.box, true, 0});
+                    ++pos;
+                } else if (ov < params.negative_overlap && neg < params.negative_detections) {
+                    out.push_back({i, d.box, false, 0});
+                    ++neg;
+                }
+            }
+            if (obstacle && with_jitter) {
+                std::mt19937_64 rng(params.seed * 15485863ull + static_cast<std::uint64_t>(i));
+                for (int j = 0; j < params.jittered_positives; ++j) {
+                    const cv::Rect sq = j == 0 ? context_square(f.roi, grey.size())
+                                               : jittered_square(f.roi, grey.size(), params.augment, rng);
+                    out.push_back({i, sq, true, j == 0 ? 0 : (rng() | 1u)});
+                }
+            }
+        }
+    });
+    cv::setNumThreads(cv_threads);
+    std::vector<VerifierSample> all;
+    for (auto& v : per_frame) all.insert(all.end(), v.begin(), v.end());
+    return all;
+}
+
+cv::Mat verifier_features(const std::vector<LabelledFrame>& frames,
+                          const std::vector<VerifierSample>& samples, const ObstaclePca& pca,
+                          const VerifierTrainingParams& params) {
+    cv::Mat rows(static_cast<int>(samples.size()), pca.input_size(), CV_32F);
+    parallel_chunks(static_cast<int>(samples.size()), params.threads, [&](int b, int e) {
+        for (int k = b; k < e; ++k) {
+            const auto& s = samples[static_cast<std::size_t>(k)];
+            const cv::Mat& image = frames[static_cast<std::size_t>(s.frame)].image;
+            if (s.augment_seed == 0) {
+                pca.vector_of(image, s.roi).copyTo(rows.row(k));
+            } else {
+                const cv::Rect r = s.roi & cv::Rect(0, 0, image.cols, image.rows);
+                cv::Mat patch = grey_of(image)(r).clone();
+                std::mt19937_64 rng(s.augment_seed);
+                AugmentParams ap = params.augment;
+                ap.rotation_deg = 0;
+                patch = augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
+                pca.vector_of(patch, cv::Rect(0, 0, patch.cols, patch.rows)).copyTo(rows.row(k));
+            }
+        }
+    });
+    return pca.project(rows);
+}
+
+Result<VerifierTrainingResult> train_verifier(const std::vector<LabelledFrame>& frames,
+                                              const std::string& cascade_path, const ObstaclePca& pca,
+                                              const VerifierTrainingParams& params) {
+    if (pca.empty()) return Error{"no PCA to train the verifier on", "pca"};
+    auto samples = verifier_samples(frames, cascade_path, params, /*with_jitter=*/true);
+    if (!samples) return samples.error();
+    std::vector<VerifierSample> pos, neg;
+    for (const auto& s : *samples) (s.obstacle ? pos : neg).push_back(s);
+    subsample(pos, params.max_samples, params.seed * 3 + 1);
+    subsample(neg, params.max_samples, params.seed * 3 + 2);
+    if (pos.size() < 2 || neg.size() < 2)
+        return Error{"need at least 2 obstacle and 2 background detections (have " +
+                         std::to_string(pos.size()) + ", " + std::to_string(neg.size()) + ")",
+                     "data"};
+    std::vector<VerifierSample> both = pos;
+    both.insert(both.end(), neg.begin(), neg.end());
+    cv::Mat x = verifier_features(frames, both, pca, params);
+    cv::Mat y(static_cast<int>(both.size()), 1, CV_32S);
+    for (int i = 0; i < y.rows; ++i) y.at<int>(i) = both[static_cast<std::size_t>(i)].obstacle ? 0 : 1;
+    auto svm = cv::ml::SVM::create();
+    svm->setType(cv::ml::SVM::C_SVC);
+    svm->setKernel(cv::ml::SVM::RBF);
+    svm->setC(params.C);
+    svm->setGamma(params.gamma);
+    svm->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 20000, 1e-4));
+    try {
+        auto data = cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y);
+        if (params.cross_validate) {
+            const double step = std::max(1.1, params.grid_step);
+            auto fixed = [](double v) { return cv::ml::ParamGrid(v, v, 2.0); };
+            svm->trainAuto(data, std::max(2, params.k_fold), cv::ml::ParamGrid(0.01, 1000.0, step),
+                           cv::ml::ParamGrid(1e-4, 2.0, step), fixed(0.1), fixed(0.1), fixed(1.0), fixed(2.0),
+                           /*balanced=*/true);
+        } else {
+            svm->train(data);
+        }
+    } catch (const cv::Exception& e) {
+        return Error{std::string("verifier SVM training failed: ") + e.what(), "svm"};
+    }
+    VerifierTrainingResult r;
+    r.svm = svm;
+    r.positives = static_cast<int>(pos.size());
+    r.negatives = static_cast<int>(neg.size());
+    std::ostringstream o;
+    o << "rbf C=" << svm->getC() << " gamma=" << svm->getGamma()
+      << " support_vectors=" << svm->getSupportVectors().rows;
+    r.describe = o.str();
+    return r;
+}
+
+Result<VerifierScore> score_verifier(const cv::Ptr<cv::ml::SVM>& svm,
+                                     const std::vector<LabelledFrame>& frames,
+                                     const std::string& cascade_path, const ObstaclePca& pca,
+                                     const VerifierTrainingParams& params) {
+    auto samples = verifier_samples(frames, cascade_path, params, /*with_jitter=*/false);
+    if (!samples) return samples.error();
+    VerifierScore s;
+    if (samples->empty()) return s;
+    cv::Mat x = verifier_features(frames, *samples, pca, params);
+    for (int i = 0; i < x.rows; ++i) {
+        const bool obstacle = svm->predict(x.row(i)) < 0.5f;
+        if ((*samples)[static_cast<std::size_t>(i)].obstacle) {
+            ++s.positives;
+            if (obstacle) ++s.positives_kept;
+        } else {
+            ++s.negatives;
+            if (!obstacle) ++s.negatives_rejected;
+        }
+    }
+    return s;
+}
+
+}  // namespace ers::recognition
