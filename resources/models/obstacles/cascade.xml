@@ -19,4275 +19,4240 @@
   <stageNum>14</stageNum>
   <stages>
     <_>
-      <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-2.2569122314453125e+00</stageThreshold>
+      <maxWeakCount>53</maxWeakCount>
+      <stageThreshold>-1.8691926002502441e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 0 2.3436013609170914e-02</internalNodes>
+            0 -1 0 1.0133607313036919e-02</internalNodes>
           <leafValues>
-            -2.3257943987846375e-01 5.7972508668899536e-01</leafValues></_>
+            -2.2488562762737274e-01 5.9521251916885376e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 1 -9.2747155576944351e-03</internalNodes>
+            0 -1 1 -3.4434706321917474e-05</internalNodes>
           <leafValues>
-            5.0262981653213501e-01 -2.1458172798156738e-01</leafValues></_>
+            2.1672147512435913e-01 -5.0701892375946045e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 2 -4.4361688196659088e-04</internalNodes>
+            0 -1 2 -2.2799627913627774e-05</internalNodes>
           <leafValues>
-            -5.6025350093841553e-01 2.1608519554138184e-01</leafValues></_>
+            -5.4323357343673706e-01 2.2083100676536560e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 3 3.6154198460280895e-04</internalNodes>
+            0 -1 3 -9.9268266931176186e-03</internalNodes>
           <leafValues>
-            1.9737832248210907e-01 -4.7610169649124146e-01</leafValues></_>
+            4.3727836012840271e-01 -1.9761441648006439e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 4 -3.9995573461055756e-03</internalNodes>
+            0 -1 4 -7.6742423698306084e-03</internalNodes>
           <leafValues>
-            3.1064480543136597e-01 -1.8440422415733337e-01</leafValues></_>
+            4.3878737092018127e-01 -1.2638895213603973e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 5 4.1810072958469391e-02</internalNodes>
+            0 -1 5 2.6334025897085667e-03</internalNodes>
           <leafValues>
-            -1.2595604360103607e-01 4.7655898332595825e-01</leafValues></_>
+            -1.4570188522338867e-01 3.9440420269966125e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 6 -3.8240501453401521e-05</internalNodes>
+            0 -1 6 -1.7331298440694809e-03</internalNodes>
           <leafValues>
-            -3.4695234894752502e-01 1.3461107015609741e-01</leafValues></_>
+            2.4336744844913483e-01 -2.7610296010971069e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 7 -2.3009241558611393e-03</internalNodes>
+            0 -1 7 -2.5997257232666016e-01</internalNodes>
           <leafValues>
-            3.3203500509262085e-01 -1.3788986206054688e-01</leafValues></_>
+            -6.2688297033309937e-01 8.0571971833705902e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 8 -7.5041293166577816e-03</internalNodes>
+            0 -1 8 2.2595538757741451e-03</internalNodes>
           <leafValues>
-            3.3264982700347900e-01 -1.3282725214958191e-01</leafValues></_>
+            1.2608708441257477e-01 -3.6636185646057129e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 9 -5.8977433945983648e-04</internalNodes>
+            0 -1 9 4.2007281444966793e-03</internalNodes>
           <leafValues>
-            2.0403619110584259e-01 -2.8932023048400879e-01</leafValues></_>
+            -1.4073507487773895e-01 3.5920548439025879e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 10 -3.6262225359678268e-02</internalNodes>
+            0 -1 10 2.4626625236123800e-03</internalNodes>
           <leafValues>
-            -6.0490733385086060e-01 7.1784339845180511e-02</leafValues></_>
+            2.9180601239204407e-01 -1.5857851505279541e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 11 2.7990459930151701e-03</internalNodes>
+            0 -1 11 -3.4194549079984426e-03</internalNodes>
           <leafValues>
-            1.2336450815200806e-01 -3.5840043425559998e-01</leafValues></_>
+            3.2453936338424683e-01 -1.3415591418743134e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 12 -4.5931693166494370e-03</internalNodes>
+            0 -1 12 -2.7225466328673065e-04</internalNodes>
           <leafValues>
-            2.6832935214042664e-01 -1.6238664090633392e-01</leafValues></_>
+            -3.5990634560585022e-01 1.0566029697656631e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 13 3.0636154115200043e-03</internalNodes>
+            0 -1 13 -4.4016581960022449e-03</internalNodes>
           <leafValues>
-            -1.3718636333942413e-01 2.9897752404212952e-01</leafValues></_>
+            2.6418840885162354e-01 -1.4696080982685089e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 14 -4.1792439296841621e-03</internalNodes>
+            0 -1 14 1.6721785068511963e-02</internalNodes>
           <leafValues>
-            2.8554698824882507e-01 -1.5711840987205505e-01</leafValues></_>
+            -7.6660647988319397e-02 5.3401082754135132e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 15 7.5545959407463670e-04</internalNodes>
+            0 -1 15 -1.3575982302427292e-03</internalNodes>
           <leafValues>
-            9.5535069704055786e-02 -4.1806915402412415e-01</leafValues></_>
+            2.0350448787212372e-01 -1.8989425897598267e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 4.7381944023072720e-03</internalNodes>
+            0 -1 16 -1.4671350363641977e-03</internalNodes>
           <leafValues>
-            -9.6565440297126770e-02 4.6300557255744934e-01</leafValues></_>
+            2.4244490265846252e-01 -1.3335280120372772e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 17 -5.6986048817634583e-02</internalNodes>
+            0 -1 17 4.1492655873298645e-02</internalNodes>
           <leafValues>
-            -7.3618054389953613e-01 5.1512081176042557e-02</leafValues></_>
+            6.0735046863555908e-02 -5.8389097452163696e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 18 -9.4524363521486521e-04</internalNodes>
+            0 -1 18 1.8863615114241838e-03</internalNodes>
           <leafValues>
-            2.7941909432411194e-01 -1.2314403057098389e-01</leafValues></_>
+            -2.1607550978660583e-01 1.8113712966442108e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 19 4.4772870838642120e-02</internalNodes>
+            0 -1 19 -1.8972225487232208e-02</internalNodes>
           <leafValues>
-            4.2454332113265991e-02 -7.8514236211776733e-01</leafValues></_>
+            -8.5423386096954346e-01 3.7813082337379456e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 20 -2.0338667673058808e-04</internalNodes>
+            0 -1 20 -1.4530641492456198e-03</internalNodes>
           <leafValues>
-            1.7025747895240784e-01 -1.7089721560478210e-01</leafValues></_>
+            1.6599179804325104e-01 -1.9416406750679016e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 21 -1.0922451037913561e-03</internalNodes>
+            0 -1 21 -1.8435704987496138e-03</internalNodes>
           <leafValues>
-            -3.3118093013763428e-01 1.1537418514490128e-01</leafValues></_>
+            3.7970730662345886e-01 -8.5591018199920654e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 22 -1.2108655646443367e-03</internalNodes>
+            0 -1 22 -3.7044070195406675e-03</internalNodes>
           <leafValues>
-            2.3887491226196289e-01 -1.2130299955606461e-01</leafValues></_>
+            2.1401773393154144e-01 -1.3698667287826538e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 23 -6.6048372536897659e-04</internalNodes>
+            0 -1 23 -1.9070289563387632e-03</internalNodes>
           <leafValues>
-            1.6788612306118011e-01 -1.7134356498718262e-01</leafValues></_>
+            -3.5573029518127441e-01 8.7484888732433319e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 24 -1.5274425968527794e-02</internalNodes>
+            0 -1 24 3.1174193136394024e-03</internalNodes>
           <leafValues>
-            2.5452724099159241e-01 -1.2236492335796356e-01</leafValues></_>
+            1.1320921033620834e-01 -3.4042578935623169e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 25 -4.2254142463207245e-02</internalNodes>
+            0 -1 25 -1.7835710605140775e-04</internalNodes>
           <leafValues>
-            -6.6523081064224243e-01 5.8458421379327774e-02</leafValues></_>
+            3.0331510305404663e-01 -1.2065725028514862e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 26 -5.8181518688797951e-03</internalNodes>
+            0 -1 26 2.6026573032140732e-03</internalNodes>
           <leafValues>
-            2.5923553109169006e-01 -1.4074625074863434e-01</leafValues></_>
+            -7.4180714786052704e-02 4.1083034873008728e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 27 -4.5554498210549355e-03</internalNodes>
+            0 -1 27 -3.9462447166442871e-03</internalNodes>
           <leafValues>
-            2.5492084026336670e-01 -1.2432393431663513e-01</leafValues></_>
+            2.2426073253154755e-01 -1.2363417446613312e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 28 5.8627124875783920e-02</internalNodes>
+            0 -1 28 6.8071700632572174e-02</internalNodes>
           <leafValues>
-            5.2208788692951202e-02 -5.6706511974334717e-01</leafValues></_>
+            4.1249416768550873e-02 -6.7643320560455322e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 29 8.0332942306995392e-03</internalNodes>
+            0 -1 29 -1.5327011235058308e-02</internalNodes>
           <leafValues>
-            -1.2195033580064774e-01 2.4558930099010468e-01</leafValues></_>
+            2.9686889052391052e-01 -8.9140117168426514e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 30 6.2091713771224022e-03</internalNodes>
+            0 -1 30 -2.5085592642426491e-04</internalNodes>
           <leafValues>
-            -1.0103914886713028e-01 2.7288028597831726e-01</leafValues></_>
+            1.8651349842548370e-01 -1.5099528431892395e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 31 2.6012654416263103e-03</internalNodes>
+            0 -1 31 -7.9988557845354080e-03</internalNodes>
           <leafValues>
-            -7.2157345712184906e-02 3.8937103748321533e-01</leafValues></_>
+            1.7759285867214203e-01 -1.5886059403419495e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 32 9.0638715773820877e-03</internalNodes>
+            0 -1 32 2.4538832902908325e-01</internalNodes>
           <leafValues>
-            4.8758622258901596e-02 -6.7182165384292603e-01</leafValues></_>
+            -6.7598432302474976e-02 4.5552855730056763e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 33 -5.4079340770840645e-04</internalNodes>
+            0 -1 33 1.2041397392749786e-02</internalNodes>
           <leafValues>
-            1.2450504302978516e-01 -2.2431492805480957e-01</leafValues></_>
+            8.6462818086147308e-02 -3.3069249987602234e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 34 -7.1797566488385201e-03</internalNodes>
+            0 -1 34 -5.8335345238447189e-03</internalNodes>
           <leafValues>
-            -2.8223296999931335e-01 1.2263649702072144e-01</leafValues></_>
+            -2.1569940447807312e-01 1.2178318202495575e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 35 -2.2924544289708138e-02</internalNodes>
+            0 -1 35 -1.3844866771250963e-03</internalNodes>
           <leafValues>
-            3.0484861135482788e-01 -9.3866772949695587e-02</leafValues></_>
+            2.3188069462776184e-01 -1.1220178008079529e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 36 4.3240267038345337e-01</internalNodes>
+            0 -1 36 -2.2532152943313122e-03</internalNodes>
           <leafValues>
-            -4.1463539004325867e-02 6.2075263261795044e-01</leafValues></_>
+            1.8025171756744385e-01 -1.2612296640872955e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 37 -9.6497032791376114e-03</internalNodes>
+            0 -1 37 1.0681806132197380e-02</internalNodes>
           <leafValues>
-            1.5713998675346375e-01 -1.7391361296176910e-01</leafValues></_>
+            -8.1351444125175476e-02 3.4069082140922546e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 38 -6.7661092616617680e-03</internalNodes>
+            0 -1 38 5.4041057825088501e-02</internalNodes>
           <leafValues>
-            4.3808487057685852e-01 -6.2178105115890503e-02</leafValues></_>
+            4.0205188095569611e-02 -6.2611997127532959e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 39 -7.2753941640257835e-03</internalNodes>
+            0 -1 39 -1.1774647980928421e-02</internalNodes>
           <leafValues>
-            1.6311179101467133e-01 -1.8976016342639923e-01</leafValues></_>
+            -4.3639391660690308e-01 4.2471062391996384e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 40 4.3909420492127538e-04</internalNodes>
+            0 -1 40 -1.2635948136448860e-02</internalNodes>
           <leafValues>
-            -1.9767825305461884e-01 1.5164898335933685e-01</leafValues></_>
+            2.8558975458145142e-01 -9.0746827423572540e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 41 -1.5575046418234706e-03</internalNodes>
+            0 -1 41 9.1908191097900271e-04</internalNodes>
           <leafValues>
-            2.2721630334854126e-01 -1.1291328817605972e-01</leafValues></_>
+            -1.3149011135101318e-01 1.8209931254386902e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 42 -2.2357595153152943e-03</internalNodes>
+            0 -1 42 1.4944011345505714e-02</internalNodes>
           <leafValues>
-            2.3502735793590546e-01 -1.0939507931470871e-01</leafValues></_>
+            7.6218254864215851e-02 -2.9696089029312134e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 43 2.3750101681798697e-03</internalNodes>
+            0 -1 43 4.5052124187350273e-03</internalNodes>
           <leafValues>
-            9.2842675745487213e-02 -2.8197234869003296e-01</leafValues></_>
+            -5.8585900813341141e-02 3.7630197405815125e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 44 -6.2929000705480576e-03</internalNodes>
+            0 -1 44 -2.5303731672465801e-04</internalNodes>
           <leafValues>
-            3.5912862420082092e-01 -7.1816839277744293e-02</leafValues></_>
+            -2.9611730575561523e-01 8.6642391979694366e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 45 6.3515760004520416e-02</internalNodes>
+            0 -1 45 -1.0245366021990776e-02</internalNodes>
           <leafValues>
-            3.9137396961450577e-02 -6.2150257825851440e-01</leafValues></_>
+            2.2052273154258728e-01 -9.2895090579986572e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 46 -1.2452049180865288e-02</internalNodes>
+            0 -1 46 -2.3638734593987465e-02</internalNodes>
           <leafValues>
-            2.1803812682628632e-01 -1.0423906892538071e-01</leafValues></_>
+            2.6073721051216125e-01 -8.3273008465766907e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 47 -4.0406569838523865e-02</internalNodes>
+            0 -1 47 1.7101049423217773e-02</internalNodes>
           <leafValues>
-            -9.0575379133224487e-01 2.4901198223233223e-02</leafValues></_>
+            3.8318000733852386e-02 -5.3278231620788574e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 48 3.1301565468311310e-02</internalNodes>
+            0 -1 48 -2.7808628510683775e-03</internalNodes>
           <leafValues>
-            2.6312017813324928e-02 -5.4973787069320679e-01</leafValues></_>
+            3.8329750299453735e-01 -5.7868417352437973e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 49 -3.7477505393326283e-03</internalNodes>
+            0 -1 49 2.3662066087126732e-03</internalNodes>
           <leafValues>
-            1.8054164946079254e-01 -1.1788405478000641e-01</leafValues></_>
+            -5.5888086557388306e-02 4.3247666954994202e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 50 -5.6947013363242149e-03</internalNodes>
+            0 -1 50 4.2716562747955322e-01</internalNodes>
           <leafValues>
-            2.2502911090850830e-01 -9.0869478881359100e-02</leafValues></_>
+            -3.5343986004590988e-02 5.3660392761230469e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 51 -1.4570944476872683e-03</internalNodes>
+            0 -1 51 2.0963960560038686e-04</internalNodes>
           <leafValues>
-            -2.8295540809631348e-01 6.9745957851409912e-02</leafValues></_>
+            9.7734235227108002e-02 -2.1665635704994202e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 52 -1.7948774620890617e-03</internalNodes>
+            0 -1 52 -1.3758512213826180e-02</internalNodes>
           <leafValues>
-            2.9814901947975159e-01 -6.7674085497856140e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 53 1.1110304296016693e-01</internalNodes>
-          <leafValues>
-            3.7041042000055313e-02 -5.5335646867752075e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 54 5.0580576062202454e-03</internalNodes>
-          <leafValues>
-            -5.9308178722858429e-02 3.4379342198371887e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 55 -2.9362745117396116e-03</internalNodes>
-          <leafValues>
-            -3.4685048460960388e-01 5.9622287750244141e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 56 5.0769742578268051e-02</internalNodes>
-          <leafValues>
-            -4.3420836329460144e-02 5.4768562316894531e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 57 5.3885322995483875e-04</internalNodes>
-          <leafValues>
-            9.8317876458168030e-02 -2.0472478866577148e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 58 5.1146754994988441e-03</internalNodes>
-          <leafValues>
-            -4.0449518710374832e-02 4.6808892488479614e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 59 3.9658077061176300e-02</internalNodes>
-          <leafValues>
-            4.2593069374561310e-02 -4.3871226906776428e-01</leafValues></_></weakClassifiers></_>
+            2.5845831632614136e-01 -8.0832481384277344e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-2.2248742580413818e+00</stageThreshold>
+      <stageThreshold>-1.9847068786621094e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 60 1.4522997662425041e-02</internalNodes>
+            0 -1 53 2.7252353727817535e-02</internalNodes>
           <leafValues>
-            -2.2497387230396271e-01 5.5431210994720459e-01</leafValues></_>
+            -2.1628543734550476e-01 6.1282551288604736e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 61 -1.7983531579375267e-03</internalNodes>
+            0 -1 54 -2.7322070673108101e-03</internalNodes>
           <leafValues>
-            2.5083550810813904e-01 -3.6293330788612366e-01</leafValues></_>
+            3.1953993439674377e-01 -2.6166287064552307e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 62 -1.1872880160808563e-02</internalNodes>
+            0 -1 55 -1.8766199937090278e-03</internalNodes>
           <leafValues>
-            4.0412861108779907e-01 -1.5100599825382233e-01</leafValues></_>
+            -5.1835900545120239e-01 1.2242136150598526e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 63 -1.9935873569920659e-04</internalNodes>
+            0 -1 56 -8.9709868188947439e-04</internalNodes>
           <leafValues>
-            1.4794255793094635e-01 -3.9224523305892944e-01</leafValues></_>
+            1.8014262616634369e-01 -3.1324025988578796e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 64 -4.5412383042275906e-03</internalNodes>
+            0 -1 57 -1.3312151655554771e-02</internalNodes>
           <leafValues>
-            -4.6109452843666077e-01 1.5442985296249390e-01</leafValues></_>
+            4.0870240330696106e-01 -1.2486120313405991e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 65 -5.1664849743247032e-03</internalNodes>
+            0 -1 58 9.3031793832778931e-02</internalNodes>
           <leafValues>
-            3.2844173908233643e-01 -1.6118015348911285e-01</leafValues></_>
+            8.7509803473949432e-02 -5.9468275308609009e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 66 8.2054939121007919e-03</internalNodes>
+            0 -1 59 -1.2363966088742018e-03</internalNodes>
           <leafValues>
-            -1.1754124611616135e-01 3.9290127158164978e-01</leafValues></_>
+            2.2182229161262512e-01 -2.1663695573806763e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 67 3.0311876907944679e-02</internalNodes>
+            0 -1 60 1.8030920997262001e-02</internalNodes>
           <leafValues>
-            9.6640683710575104e-02 -5.1215296983718872e-01</leafValues></_>
+            -1.0624077171087265e-01 5.2717077732086182e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 68 -8.4163330029696226e-05</internalNodes>
+            0 -1 61 -9.7971397917717695e-04</internalNodes>
           <leafValues>
-            -3.9174789190292358e-01 1.1917953193187714e-01</leafValues></_>
+            -3.3431011438369751e-01 1.1678481847047806e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 69 -1.7729657702147961e-03</internalNodes>
+            0 -1 62 5.8921216987073421e-03</internalNodes>
           <leafValues>
-            3.3606013655662537e-01 -1.2186316400766373e-01</leafValues></_>
+            -1.0963733494281769e-01 4.2649349570274353e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 70 3.5120770335197449e-03</internalNodes>
+            0 -1 63 -2.4252398870885372e-03</internalNodes>
           <leafValues>
-            -1.8021824955940247e-01 2.9173967242240906e-01</leafValues></_>
+            2.9656118154525757e-01 -1.3559415936470032e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 71 2.0257483422756195e-01</internalNodes>
+            0 -1 64 -7.2237830609083176e-03</internalNodes>
           <leafValues>
-            4.8111520707607269e-02 -7.3913770914077759e-01</leafValues></_>
+            2.0514193177223206e-01 -1.7788712680339813e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 72 -2.0618345588445663e-03</internalNodes>
+            0 -1 65 -5.0347293727099895e-03</internalNodes>
           <leafValues>
-            2.1920442581176758e-01 -1.5347650647163391e-01</leafValues></_>
+            2.5998803973197937e-01 -1.2914675474166870e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 73 -8.3110211417078972e-03</internalNodes>
+            0 -1 66 -4.4495746260508895e-04</internalNodes>
           <leafValues>
-            2.9478287696838379e-01 -1.4582757651805878e-01</leafValues></_>
+            1.6563890874385834e-01 -2.4962618947029114e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 74 2.5909575633704662e-03</internalNodes>
+            0 -1 67 1.1894573981408030e-04</internalNodes>
           <leafValues>
-            -7.6871864497661591e-02 4.7759008407592773e-01</leafValues></_>
+            9.6648670732975006e-02 -3.1283113360404968e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 75 -4.4815323781222105e-04</internalNodes>
+            0 -1 68 3.9736893959343433e-03</internalNodes>
           <leafValues>
-            1.6880822181701660e-01 -2.3049350082874298e-01</leafValues></_>
+            -1.0876972973346710e-01 2.7352041006088257e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 76 -4.7205330338329077e-04</internalNodes>
+            0 -1 69 -8.4193330258131027e-03</internalNodes>
           <leafValues>
-            2.3903445899486542e-01 -1.3009282946586609e-01</leafValues></_>
+            -3.6126694083213806e-01 8.2735471427440643e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 77 -2.3935537785291672e-02</internalNodes>
+            0 -1 70 2.1903710067272186e-01</internalNodes>
           <leafValues>
-            -5.5469173192977905e-01 5.9893295168876648e-02</leafValues></_>
+            4.9788009375333786e-02 -5.4750418663024902e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 78 3.3064594026654959e-03</internalNodes>
+            0 -1 71 6.7708324640989304e-03</internalNodes>
           <leafValues>
-            -1.0834993422031403e-01 2.7084520459175110e-01</leafValues></_>
+            -1.3234196603298187e-01 2.6972490549087524e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 79 4.5580539852380753e-02</internalNodes>
+            0 -1 72 -1.4929643366485834e-03</internalNodes>
           <leafValues>
-            5.2040930837392807e-02 -5.9211105108261108e-01</leafValues></_>
+            3.0164620280265808e-01 -9.5004834234714508e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 80 -2.6409132406115532e-03</internalNodes>
+            0 -1 73 1.6525340033695102e-03</internalNodes>
           <leafValues>
-            2.7312859892845154e-01 -1.1315768957138062e-01</leafValues></_>
+            -8.8136188685894012e-02 3.1152299046516418e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 81 -7.1656936779618263e-03</internalNodes>
+            0 -1 74 9.6291474997997284e-02</internalNodes>
           <leafValues>
-            2.7512899041175842e-01 -8.8662445545196533e-02</leafValues></_>
+            4.3685588985681534e-02 -6.6603225469589233e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 82 -1.5366943262051791e-04</internalNodes>
+            0 -1 75 -3.3295694738626480e-03</internalNodes>
           <leafValues>
-            1.4304967224597931e-01 -2.0044110715389252e-01</leafValues></_>
+            3.2881599664688110e-01 -8.4291115403175354e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 83 -8.7447436526417732e-03</internalNodes>
+            0 -1 76 -2.9228404164314270e-03</internalNodes>
           <leafValues>
-            2.3648674786090851e-01 -1.1806893348693848e-01</leafValues></_>
+            3.7882760167121887e-01 -6.4004309475421906e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 84 3.7154017481952906e-03</internalNodes>
+            0 -1 77 2.1025654859840870e-03</internalNodes>
           <leafValues>
-            8.9887365698814392e-02 -3.0552241206169128e-01</leafValues></_>
+            -7.1104206144809723e-02 3.1750360131263733e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 85 -2.1472953259944916e-02</internalNodes>
+            0 -1 78 -3.8306701928377151e-02</internalNodes>
           <leafValues>
-            2.5624510645866394e-01 -1.0545165836811066e-01</leafValues></_>
+            -8.3188444375991821e-01 2.9808526858687401e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 86 -1.7701191245578229e-04</internalNodes>
+            0 -1 79 -3.1661789864301682e-02</internalNodes>
           <leafValues>
-            -2.7154442667961121e-01 9.6733845770359039e-02</leafValues></_>
+            -6.3034921884536743e-01 2.8017617762088776e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 87 -2.5562422815710306e-03</internalNodes>
+            0 -1 80 6.8863504566252232e-03</internalNodes>
           <leafValues>
-            2.4168007075786591e-01 -1.0667572915554047e-01</leafValues></_>
+            -3.6714538931846619e-02 6.7593401670455933e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 88 1.2390860170125961e-01</internalNodes>
+            0 -1 81 -4.6636690385639668e-03</internalNodes>
           <leafValues>
-            3.6029390990734100e-02 -6.7040377855300903e-01</leafValues></_>
+            2.5915455818176270e-01 -8.6324416100978851e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 89 1.0404795408248901e-02</internalNodes>
+            0 -1 81 2.9907345306128263e-03</internalNodes>
           <leafValues>
-            -6.7462146282196045e-02 4.1514289379119873e-01</leafValues></_>
+            -1.1084587872028351e-01 2.1168811619281769e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 90 -2.3866345873102546e-04</internalNodes>
+            0 -1 82 3.3484217710793018e-03</internalNodes>
           <leafValues>
-            1.1260689795017242e-01 -2.1994671225547791e-01</leafValues></_>
+            7.8099459409713745e-02 -3.0308797955513000e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 91 -3.9088064804673195e-03</internalNodes>
+            0 -1 83 2.7598463930189610e-03</internalNodes>
           <leafValues>
-            2.5279474258422852e-01 -1.1328008770942688e-01</leafValues></_>
+            -1.4935483038425446e-01 1.6348810493946075e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 92 -1.5335273742675781e-01</internalNodes>
+            0 -1 84 -2.1790298819541931e-01</internalNodes>
           <leafValues>
-            -4.9814626574516296e-01 4.5754496008157730e-02</leafValues></_>
+            -6.2616711854934692e-01 4.9781195819377899e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 93 5.9514534473419189e-01</internalNodes>
+            0 -1 85 -4.8357443884015083e-03</internalNodes>
           <leafValues>
-            -4.9254812300205231e-02 5.2899193763732910e-01</leafValues></_>
+            1.7923729121685028e-01 -1.2132006138563156e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 94 -1.3478772016242146e-03</internalNodes>
+            0 -1 86 -5.1208343356847763e-03</internalNodes>
           <leafValues>
-            2.8058892488479614e-01 -7.7832669019699097e-02</leafValues></_>
+            -2.0582287013530731e-01 1.0737171024084091e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 95 -3.1538221519440413e-03</internalNodes>
+            0 -1 87 1.8979934975504875e-03</internalNodes>
           <leafValues>
-            1.2660211324691772e-01 -1.7008817195892334e-01</leafValues></_>
+            1.0118730366230011e-01 -2.5409850478172302e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 96 -2.2053185384720564e-03</internalNodes>
+            0 -1 88 -4.2889048345386982e-03</internalNodes>
           <leafValues>
-            2.4217529594898224e-01 -9.6799291670322418e-02</leafValues></_>
+            3.2966306805610657e-01 -6.8269118666648865e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 97 -3.4400851000100374e-03</internalNodes>
+            0 -1 89 1.8648467084858567e-04</internalNodes>
           <leafValues>
-            2.5297847390174866e-01 -8.3036690950393677e-02</leafValues></_>
+            -1.7178472876548767e-01 1.2526778876781464e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 98 1.0348367504775524e-03</internalNodes>
+            0 -1 90 -1.1742405593395233e-02</internalNodes>
           <leafValues>
-            5.7030498981475830e-02 -3.9491260051727295e-01</leafValues></_>
+            2.1817465126514435e-01 -9.3650385737419128e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 99 6.7409579060040414e-05</internalNodes>
+            0 -1 91 5.9390917886048555e-04</internalNodes>
           <leafValues>
-            -2.1275766193866730e-01 9.9296830594539642e-02</leafValues></_>
+            8.5109435021877289e-02 -2.4968670308589935e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 100 -1.0367704089730978e-03</internalNodes>
+            0 -1 92 6.7112118005752563e-01</internalNodes>
           <leafValues>
-            2.1582989394664764e-01 -1.0492371767759323e-01</leafValues></_>
+            -3.5206686705350876e-02 5.8667248487472534e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 101 4.2300096154212952e-01</internalNodes>
+            0 -1 93 -2.1844916045665741e-03</internalNodes>
           <leafValues>
-            -3.2140579074621201e-02 6.5784651041030884e-01</leafValues></_>
+            1.2976612150669098e-01 -1.6853766143321991e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 102 1.3506740797311068e-03</internalNodes>
+            0 -1 94 4.2833597399294376e-04</internalNodes>
           <leafValues>
-            1.9805884361267090e-01 -9.5807969570159912e-02</leafValues></_>
+            2.1681083738803864e-01 -1.0727086663246155e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 103 -3.8785696960985661e-04</internalNodes>
+            0 -1 95 2.8909195214509964e-02</internalNodes>
           <leafValues>
-            1.1416275799274445e-01 -1.9661249220371246e-01</leafValues></_>
+            3.0513947829604149e-02 -6.8423670530319214e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 104 3.9801642298698425e-02</internalNodes>
+            0 -1 96 2.0322450436651707e-03</internalNodes>
           <leafValues>
-            2.6545070111751556e-02 -7.3130363225936890e-01</leafValues></_>
+            -7.5899936258792877e-02 2.9947137832641602e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 105 3.5837993491441011e-03</internalNodes>
+            0 -1 97 -5.5713090114295483e-04</internalNodes>
           <leafValues>
-            -5.3895540535449982e-02 4.0122771263122559e-01</leafValues></_>
+            1.6394126415252686e-01 -1.2061215937137604e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 106 1.1947202682495117e-01</internalNodes>
+            0 -1 98 1.1185541370650753e-04</internalNodes>
           <leafValues>
-            2.9821835458278656e-02 -7.6631164550781250e-01</leafValues></_>
+            -1.6109788417816162e-01 1.2215057760477066e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 107 6.8747922778129578e-03</internalNodes>
+            0 -1 99 3.6322787404060364e-02</internalNodes>
           <leafValues>
-            2.9453067108988762e-02 -5.0552916526794434e-01</leafValues></_>
+            2.7994956821203232e-02 -6.5435504913330078e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 108 -4.1219918057322502e-03</internalNodes>
+            0 -1 100 2.4893828667700291e-03</internalNodes>
           <leafValues>
-            4.2869678139686584e-01 -4.5344192534685135e-02</leafValues></_>
+            -1.0489805787801743e-01 1.7672674357891083e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 109 -2.6982091367244720e-03</internalNodes>
+            0 -1 101 -5.7177031412720680e-03</internalNodes>
           <leafValues>
-            -2.6179379224777222e-01 7.5721830129623413e-02</leafValues></_>
+            2.7363210916519165e-01 -7.8788667917251587e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 110 5.5425576865673065e-03</internalNodes>
+            0 -1 102 3.7354584783315659e-02</internalNodes>
           <leafValues>
-            1.0482140630483627e-01 -1.9281005859375000e-01</leafValues></_>
+            2.1609686315059662e-02 -8.8028776645660400e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 111 1.7084802966564894e-03</internalNodes>
+            0 -1 103 6.4412331581115723e-01</internalNodes>
           <leafValues>
-            -9.3266256153583527e-02 1.9593401253223419e-01</leafValues></_>
+            -4.3092306703329086e-02 4.8157817125320435e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 112 -1.3763238675892353e-03</internalNodes>
+            0 -1 104 -5.7624392211437225e-03</internalNodes>
           <leafValues>
-            1.6309745609760284e-01 -1.2188851833343506e-01</leafValues></_>
+            4.4634336233139038e-01 -3.6198772490024567e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 113 1.6164563130587339e-03</internalNodes>
+            0 -1 105 2.9054030164843425e-05</internalNodes>
           <leafValues>
-            -1.0987536609172821e-01 1.9597560167312622e-01</leafValues></_>
+            -1.3404130935668945e-01 1.2443465739488602e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 114 3.4119075280614197e-05</internalNodes>
+            0 -1 106 1.1033826740458608e-03</internalNodes>
           <leafValues>
-            -2.0238031446933746e-01 9.0534150600433350e-02</leafValues></_>
+            5.3552445024251938e-02 -3.1781497597694397e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 115 -4.7180676483549178e-04</internalNodes>
+            0 -1 107 -1.5306293498724699e-03</internalNodes>
           <leafValues>
-            1.7935132980346680e-01 -1.0155464708805084e-01</leafValues></_>
+            1.8840226531028748e-01 -8.9955404400825500e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 116 -9.2684691771864891e-03</internalNodes>
+            0 -1 108 1.2703177053481340e-03</internalNodes>
           <leafValues>
-            2.1631892025470734e-01 -8.3767406642436981e-02</leafValues></_>
+            -1.0027591139078140e-01 1.7573723196983337e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 117 5.0042167305946350e-02</internalNodes>
+            0 -1 109 -1.8108122458215803e-04</internalNodes>
           <leafValues>
-            2.7505453675985336e-02 -7.0868152379989624e-01</leafValues></_>
+            8.5957683622837067e-02 -2.1425068378448486e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 118 2.1852223575115204e-01</internalNodes>
+            0 -1 110 -1.9237231463193893e-03</internalNodes>
           <leafValues>
-            -6.0679934918880463e-02 3.4528607130050659e-01</leafValues></_>
+            -2.7084824442863464e-01 6.5522268414497375e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 119 -5.6268372572958469e-03</internalNodes>
+            0 -1 111 -3.8138718809932470e-04</internalNodes>
           <leafValues>
-            1.3325372338294983e-01 -1.8730597198009491e-01</leafValues></_></weakClassifiers></_>
+            1.7735487222671509e-01 -9.9720850586891174e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.8477146625518799e+00</stageThreshold>
+      <stageThreshold>-1.7457005977630615e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 120 1.6922269016504288e-02</internalNodes>
+            0 -1 112 1.5001241117715836e-02</internalNodes>
           <leafValues>
-            -1.8726624548435211e-01 5.2473801374435425e-01</leafValues></_>
+            -1.8263189494609833e-01 4.9169614911079407e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 121 -1.5009773895144463e-02</internalNodes>
+            0 -1 113 -3.7950454279780388e-03</internalNodes>
           <leafValues>
-            3.6501568555831909e-01 -2.2283904254436493e-01</leafValues></_>
+            3.2925260066986084e-01 -2.9771697521209717e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 122 -4.3279904639348388e-04</internalNodes>
+            0 -1 114 -6.2248291214928031e-04</internalNodes>
           <leafValues>
-            2.0897839963436127e-01 -3.3059611916542053e-01</leafValues></_>
+            1.6513407230377197e-01 -3.2947674393653870e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 123 -5.8875815011560917e-04</internalNodes>
+            0 -1 115 -1.3504369184374809e-02</internalNodes>
           <leafValues>
-            -4.4089472293853760e-01 1.3429392874240875e-01</leafValues></_>
+            3.6898612976074219e-01 -1.3537546992301941e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 124 1.0102555155754089e-02</internalNodes>
+            0 -1 116 -5.5449426174163818e-01</internalNodes>
           <leafValues>
-            -1.1810730397701263e-01 4.5151695609092712e-01</leafValues></_>
+            7.7085262537002563e-01 -6.2287390232086182e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 125 2.1211267448961735e-03</internalNodes>
+            0 -1 117 -1.0632261633872986e-02</internalNodes>
           <leafValues>
-            -1.3836368918418884e-01 3.2743322849273682e-01</leafValues></_>
+            4.0624940395355225e-01 -1.1490424722433090e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 126 -2.9724866617470980e-03</internalNodes>
+            0 -1 118 -8.4667827468365431e-04</internalNodes>
           <leafValues>
-            3.4184420108795166e-01 -1.2061579525470734e-01</leafValues></_>
+            -4.1888675093650818e-01 1.2228547781705856e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 127 -1.2195443268865347e-03</internalNodes>
+            0 -1 119 -9.9688221234828234e-04</internalNodes>
           <leafValues>
-            1.5472579002380371e-01 -2.6133102178573608e-01</leafValues></_>
+            2.6959583163261414e-01 -1.4354476332664490e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 128 -1.6650497913360596e-02</internalNodes>
+            0 -1 120 -1.1310535483062267e-03</internalNodes>
           <leafValues>
-            3.1678155064582825e-01 -1.3575246930122375e-01</leafValues></_>
+            1.6089232265949249e-01 -2.2715318202972412e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 129 -1.5825591981410980e-02</internalNodes>
+            0 -1 121 -8.6359027773141861e-03</internalNodes>
           <leafValues>
-            1.9697774946689606e-01 -2.2858217358589172e-01</leafValues></_>
+            2.3205786943435669e-01 -1.3928510248661041e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 130 3.4268036484718323e-01</internalNodes>
+            0 -1 122 3.5055166482925415e-01</internalNodes>
           <leafValues>
-            -6.5062798559665680e-02 5.8079248666763306e-01</leafValues></_>
+            -7.6072245836257935e-02 5.0756508111953735e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 131 -8.1103871343657374e-04</internalNodes>
+            0 -1 123 -9.9642551504075527e-04</internalNodes>
           <leafValues>
-            1.9136470556259155e-01 -1.7158184945583344e-01</leafValues></_>
+            1.4178001880645752e-01 -2.2994974255561829e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 132 -5.4060858488082886e-01</internalNodes>
+            0 -1 124 -4.7493409365415573e-03</internalNodes>
           <leafValues>
-            6.6887569427490234e-01 -4.7722283750772476e-02</leafValues></_>
+            2.5462663173675537e-01 -1.0277629643678665e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 133 2.1135825663805008e-02</internalNodes>
+            0 -1 125 8.3381338045001030e-03</internalNodes>
           <leafValues>
-            6.9980673491954803e-02 -4.2623698711395264e-01</leafValues></_>
+            -9.5517650246620178e-02 2.8701654076576233e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 134 5.3576929494738579e-03</internalNodes>
+            0 -1 126 -3.4791357815265656e-02</internalNodes>
           <leafValues>
-            -1.4387124776840210e-01 2.2623848915100098e-01</leafValues></_>
+            -5.2209132909774780e-01 5.7102560997009277e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 135 7.5568363070487976e-02</internalNodes>
+            0 -1 127 -1.3882957864552736e-03</internalNodes>
           <leafValues>
-            4.0043033659458160e-02 -6.8876779079437256e-01</leafValues></_>
+            2.0320056378841400e-01 -1.3485138118267059e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 136 -7.2819041088223457e-03</internalNodes>
+            0 -1 128 3.4422151744365692e-02</internalNodes>
           <leafValues>
-            2.6220706105232239e-01 -1.0217469930648804e-01</leafValues></_>
+            5.1059480756521225e-02 -5.3328865766525269e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 137 1.0561899282038212e-02</internalNodes>
+            0 -1 129 6.3254963606595993e-03</internalNodes>
           <leafValues>
-            -1.1475442349910736e-01 2.3870852589607239e-01</leafValues></_>
+            -8.6938321590423584e-02 3.0535811185836792e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 138 -2.8722859919071198e-02</internalNodes>
+            0 -1 130 7.3214955627918243e-03</internalNodes>
           <leafValues>
-            -7.3188686370849609e-01 3.6301705986261368e-02</leafValues></_>
+            -8.6708582937717438e-02 3.0362963676452637e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 139 1.4768367633223534e-02</internalNodes>
+            0 -1 131 -7.2720963507890701e-03</internalNodes>
           <leafValues>
-            -1.0082212835550308e-01 2.6229354739189148e-01</leafValues></_>
+            2.5722780823707581e-01 -9.4331800937652588e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 140 -1.1234844103455544e-02</internalNodes>
+            0 -1 132 2.8119459748268127e-03</internalNodes>
           <leafValues>
-            2.9343950748443604e-01 -9.6978783607482910e-02</leafValues></_>
+            -8.3212681114673615e-02 2.8886529803276062e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 141 -1.2318391352891922e-02</internalNodes>
+            0 -1 133 6.7113459110260010e-02</internalNodes>
           <leafValues>
-            2.0403669774532318e-01 -1.5936450660228729e-01</leafValues></_>
+            3.3462814986705780e-02 -6.8953329324722290e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 142 -1.1732383864000440e-03</internalNodes>
+            0 -1 134 -2.1695934236049652e-02</internalNodes>
           <leafValues>
-            1.8390780687332153e-01 -1.7071229219436646e-01</leafValues></_>
+            -4.5137280225753784e-01 4.7582112252712250e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 143 -3.6658413708209991e-02</internalNodes>
+            0 -1 135 1.0918695479631424e-02</internalNodes>
           <leafValues>
-            -3.8150358200073242e-01 8.5434176027774811e-02</leafValues></_>
+            -7.3170468211174011e-02 3.4268677234649658e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 144 -7.1361009031534195e-03</internalNodes>
+            0 -1 136 -5.8258771896362305e-03</internalNodes>
           <leafValues>
-            2.3659732937812805e-01 -1.1969006061553955e-01</leafValues></_>
+            2.2031019628047943e-01 -8.7280191481113434e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 145 7.0296628109645098e-05</internalNodes>
+            0 -1 137 -2.2005985956639051e-03</internalNodes>
           <leafValues>
-            9.8517738282680511e-02 -2.9499101638793945e-01</leafValues></_>
+            2.1049067378044128e-01 -9.5622442662715912e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 146 9.6065485849976540e-03</internalNodes>
+            0 -1 138 -1.0469096712768078e-02</internalNodes>
           <leafValues>
-            -8.6861111223697662e-02 2.5611183047294617e-01</leafValues></_>
+            1.3402536511421204e-01 -1.7780429124832153e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 147 -7.2373198345303535e-03</internalNodes>
+            0 -1 139 -1.3572947122156620e-02</internalNodes>
           <leafValues>
-            2.2850687801837921e-01 -9.8779015243053436e-02</leafValues></_>
+            -4.4259107112884521e-01 4.9282655119895935e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 148 1.3539361953735352e-01</internalNodes>
+            0 -1 140 -9.5208926359191537e-04</internalNodes>
           <leafValues>
-            5.0561446696519852e-02 -4.4307196140289307e-01</leafValues></_>
+            1.0492819547653198e-01 -2.0632629096508026e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 149 -3.2953411340713501e-02</internalNodes>
+            0 -1 141 9.3702605227008462e-05</internalNodes>
           <leafValues>
-            -7.1334749460220337e-01 2.9139313846826553e-02</leafValues></_>
+            2.0667350292205811e-01 -1.2948627769947052e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 150 3.8914168253540993e-03</internalNodes>
+            0 -1 142 -5.4182442836463451e-03</internalNodes>
           <leafValues>
-            -1.0743767023086548e-01 2.1015048027038574e-01</leafValues></_>
+            3.8924407958984375e-01 -5.2483838051557541e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 151 4.9191841483116150e-01</internalNodes>
+            0 -1 143 5.9322634479030967e-04</internalNodes>
           <leafValues>
-            -4.3294079601764679e-02 5.1672285795211792e-01</leafValues></_>
+            7.1431986987590790e-02 -3.2189220190048218e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 152 4.0022656321525574e-02</internalNodes>
+            0 -1 144 7.0797337684780359e-05</internalNodes>
           <leafValues>
-            4.5953355729579926e-02 -5.1272529363632202e-01</leafValues></_>
+            -2.3963269591331482e-01 8.3562202751636505e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 153 -3.8314057746902108e-04</internalNodes>
+            0 -1 145 -2.3331766948103905e-02</internalNodes>
           <leafValues>
-            1.3646937906742096e-01 -1.5381455421447754e-01</leafValues></_>
+            7.4937987327575684e-01 -2.7160180732607841e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 154 -4.5116781257092953e-03</internalNodes>
+            0 -1 146 5.4356567561626434e-03</internalNodes>
           <leafValues>
-            2.2904127836227417e-01 -9.4309188425540924e-02</leafValues></_>
+            -4.3626092374324799e-02 3.6978653073310852e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 155 1.4450520393438637e-04</internalNodes>
+            0 -1 147 9.7447761800140142e-04</internalNodes>
           <leafValues>
-            -2.0731116831302643e-01 9.3460112810134888e-02</leafValues></_>
+            -8.8958010077476501e-02 1.9668224453926086e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 156 1.2289076112210751e-03</internalNodes>
+            0 -1 148 2.7290597790852189e-04</internalNodes>
           <leafValues>
-            9.9341332912445068e-02 -2.4717025458812714e-01</leafValues></_>
+            6.4626306295394897e-02 -2.9687407612800598e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 157 -4.4136116048321128e-04</internalNodes>
+            0 -1 149 -3.4723356366157532e-03</internalNodes>
           <leafValues>
-            2.1843332052230835e-01 -1.0471883416175842e-01</leafValues></_>
+            -3.6692908406257629e-01 5.2284579724073410e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 158 -2.1441504359245300e-03</internalNodes>
+            0 -1 150 9.6629358828067780e-02</internalNodes>
           <leafValues>
-            2.0045506954193115e-01 -9.7149610519409180e-02</leafValues></_>
+            3.3780407160520554e-02 -5.6485027074813843e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 159 9.7632873803377151e-04</internalNodes>
+            0 -1 151 2.5059790350496769e-03</internalNodes>
           <leafValues>
-            -1.0188294947147369e-01 2.1122637391090393e-01</leafValues></_>
+            -1.1612549424171448e-01 1.7357175052165985e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 160 -7.8483819961547852e-03</internalNodes>
+            0 -1 152 -8.0049429088830948e-03</internalNodes>
           <leafValues>
-            3.7694406509399414e-01 -5.1970332860946655e-02</leafValues></_>
+            2.1005053818225861e-01 -8.8208407163619995e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 161 -1.8696364713832736e-04</internalNodes>
+            0 -1 153 -6.9266697391867638e-04</internalNodes>
           <leafValues>
-            -2.5073769688606262e-01 8.2992203533649445e-02</leafValues></_>
+            2.1134644746780396e-01 -8.3484381437301636e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 162 4.4860869646072388e-02</internalNodes>
+            0 -1 154 4.4122617691755295e-03</internalNodes>
           <leafValues>
-            -4.0626544505357742e-02 5.7898807525634766e-01</leafValues></_>
+            6.0014642775058746e-02 -2.8392288088798523e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 163 8.1516113132238388e-03</internalNodes>
+            0 -1 155 -5.1922403508797288e-04</internalNodes>
           <leafValues>
-            7.3870889842510223e-02 -3.1055667996406555e-01</leafValues></_>
+            -2.2166869044303894e-01 7.4867561459541321e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 164 8.4671418881043792e-04</internalNodes>
+            0 -1 156 -1.8287466082256287e-04</internalNodes>
           <leafValues>
-            -1.1588234454393387e-01 1.7514371871948242e-01</leafValues></_>
+            1.7285953462123871e-01 -1.0168059915304184e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 165 8.3125360310077667e-02</internalNodes>
+            0 -1 157 3.9987304806709290e-01</internalNodes>
           <leafValues>
-            2.3041531443595886e-02 -8.6210989952087402e-01</leafValues></_>
+            -4.1609138250350952e-02 4.0751761198043823e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 166 -1.4354691666085273e-04</internalNodes>
+            0 -1 158 -1.1849092319607735e-02</internalNodes>
           <leafValues>
-            1.0819231718778610e-01 -1.6314817965030670e-01</leafValues></_>
+            3.3310672640800476e-01 -5.7676795870065689e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 156 -1.8714100588113070e-03</internalNodes>
+            0 -1 159 -8.8637508451938629e-03</internalNodes>
           <leafValues>
-            -2.2666789591312408e-01 7.9618692398071289e-02</leafValues></_>
+            3.1837007403373718e-01 -5.6815318763256073e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 167 -8.6667826399207115e-03</internalNodes>
+            0 -1 160 -1.6224361024796963e-03</internalNodes>
           <leafValues>
-            2.3694412410259247e-01 -7.6930820941925049e-02</leafValues></_>
+            2.1864251792430878e-01 -8.3131611347198486e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 168 -1.0272971121594310e-03</internalNodes>
+            0 -1 161 8.0946050584316254e-03</internalNodes>
           <leafValues>
-            1.4671002328395844e-01 -1.2376304715871811e-01</leafValues></_>
+            3.5894535481929779e-02 -5.0165778398513794e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 169 -4.8281396739184856e-03</internalNodes>
+            0 -1 88 -7.1907062083482742e-03</internalNodes>
           <leafValues>
-            2.0500630140304565e-01 -9.3944378197193146e-02</leafValues></_>
+            3.3860772848129272e-01 -5.0942882895469666e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 170 4.5394587516784668e-01</internalNodes>
+            0 -1 162 -5.9198057278990746e-03</internalNodes>
           <leafValues>
-            -5.6264352053403854e-02 3.4488078951835632e-01</leafValues></_>
+            -5.1686054468154907e-01 3.3151935786008835e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 171 -1.2415088713169098e-03</internalNodes>
+            0 -1 163 1.1571684808586724e-05</internalNodes>
           <leafValues>
-            1.9703932106494904e-01 -9.7895376384258270e-02</leafValues></_>
+            1.2744483351707458e-01 -1.2284420430660248e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 172 -3.1767638865858316e-03</internalNodes>
+            0 -1 164 -1.8332042964175344e-04</internalNodes>
           <leafValues>
-            -2.9065376520156860e-01 7.7826909720897675e-02</leafValues></_>
+            1.1245976388454437e-01 -1.5754523873329163e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 173 -1.1879891157150269e-02</internalNodes>
+            0 -1 165 -5.2668810822069645e-03</internalNodes>
           <leafValues>
-            5.8785247802734375e-01 -3.3414766192436218e-02</leafValues></_>
+            3.0133563280105591e-01 -5.6360855698585510e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 174 8.2103256136178970e-03</internalNodes>
+            0 -1 166 -2.1591514348983765e-02</internalNodes>
           <leafValues>
-            -3.2375771552324295e-02 5.2588921785354614e-01</leafValues></_>
+            -5.5820196866989136e-01 3.3340629190206528e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 175 -2.4752529338002205e-02</internalNodes>
+            0 -1 167 -2.8020504117012024e-01</internalNodes>
           <leafValues>
-            5.2615922689437866e-01 -3.2585896551609039e-02</leafValues></_>
+            6.5280520915985107e-01 -3.0476037412881851e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 176 1.7154380679130554e-02</internalNodes>
+            0 -1 168 3.7650477141141891e-02</internalNodes>
           <leafValues>
-            6.0288008302450180e-02 -3.8803601264953613e-01</leafValues></_>
+            -2.8346568346023560e-02 5.1032412052154541e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 177 -1.4086475595831871e-02</internalNodes>
+            0 -1 169 -4.8342772061005235e-04</internalNodes>
           <leafValues>
-            1.6142046451568604e-01 -1.1135122179985046e-01</leafValues></_>
+            1.5807981789112091e-01 -1.0075327754020691e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 178 -1.2521882308647037e-03</internalNodes>
+            0 -1 170 1.7333779484033585e-02</internalNodes>
           <leafValues>
-            1.7864319682121277e-01 -8.8480472564697266e-02</leafValues></_></weakClassifiers></_>
+            3.7063781172037125e-02 -4.0955966711044312e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.8620526790618896e+00</stageThreshold>
+      <stageThreshold>-1.8041110038757324e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 179 3.5803917795419693e-02</internalNodes>
+            0 -1 171 2.2187085822224617e-02</internalNodes>
           <leafValues>
-            -1.8264232575893402e-01 5.0677466392517090e-01</leafValues></_>
+            -1.7863982915878296e-01 4.4373077154159546e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 180 -1.5116672962903976e-02</internalNodes>
+            0 -1 172 -1.6062345355749130e-02</internalNodes>
           <leafValues>
-            2.9444691538810730e-01 -2.6023337244987488e-01</leafValues></_>
+            3.0893096327781677e-01 -2.1577355265617371e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 181 3.8729680818505585e-04</internalNodes>
+            0 -1 173 1.8323486438021064e-04</internalNodes>
           <leafValues>
-            -3.8823333382606506e-01 1.3957761228084564e-01</leafValues></_>
+            -4.0054857730865479e-01 1.2848983705043793e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 182 1.1460192501544952e-01</internalNodes>
+            0 -1 174 -7.1606636047363281e-01</internalNodes>
           <leafValues>
-            4.9005404114723206e-02 -6.8346381187438965e-01</leafValues></_>
+            7.7722167968750000e-01 -5.1736947149038315e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 183 2.5949450209736824e-03</internalNodes>
+            0 -1 175 -1.4396045356988907e-02</internalNodes>
           <leafValues>
-            -1.3070723414421082e-01 2.8571531176567078e-01</leafValues></_>
+            2.7192482352256775e-01 -1.3147053122520447e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 183 -2.9692533425986767e-03</internalNodes>
+            0 -1 176 -6.6055720672011375e-03</internalNodes>
           <leafValues>
-            3.5033127665519714e-01 -1.2521204352378845e-01</leafValues></_>
+            2.9141369462013245e-01 -1.4779572188854218e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 184 -5.5337738245725632e-02</internalNodes>
+            0 -1 177 -2.9194592498242855e-03</internalNodes>
           <leafValues>
-            3.5457465052604675e-01 -9.0944051742553711e-02</leafValues></_>
+            2.3911936581134796e-01 -1.3418057560920715e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 185 -6.8844145536422729e-01</internalNodes>
+            0 -1 178 4.1833531577140093e-04</internalNodes>
           <leafValues>
-            7.3921006917953491e-01 -4.6139992773532867e-02</leafValues></_>
+            9.9599249660968781e-02 -3.3137932419776917e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 186 -2.1246612071990967e-01</internalNodes>
+            0 -1 179 1.5322409570217133e-02</internalNodes>
           <leafValues>
-            -6.3872730731964111e-01 5.4895695298910141e-02</leafValues></_>
+            -1.2473777681589127e-01 2.5293812155723572e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 187 -1.5693146269768476e-03</internalNodes>
+            0 -1 180 -4.4519640505313873e-04</internalNodes>
           <leafValues>
-            1.7436955869197845e-01 -2.1030855178833008e-01</leafValues></_>
+            1.6823379695415497e-01 -2.4024476110935211e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 188 -4.5164725743234158e-03</internalNodes>
+            0 -1 181 1.0511945933103561e-02</internalNodes>
           <leafValues>
-            2.4514238536357880e-01 -1.2322670221328735e-01</leafValues></_>
+            -8.9747630059719086e-02 3.6526185274124146e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 189 -8.1073853652924299e-04</internalNodes>
+            0 -1 182 -2.6314926147460938e-01</internalNodes>
           <leafValues>
-            1.3178539276123047e-01 -2.3803700506687164e-01</leafValues></_>
+            -5.5190169811248779e-01 5.3304020315408707e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 190 -1.8793150782585144e-02</internalNodes>
+            0 -1 183 3.6188792437314987e-02</internalNodes>
           <leafValues>
-            2.1580581367015839e-01 -1.5504173934459686e-01</leafValues></_>
+            6.5040275454521179e-02 -4.2798602581024170e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 191 -3.4444537013769150e-03</internalNodes>
+            0 -1 184 2.0696311257779598e-03</internalNodes>
           <leafValues>
-            2.3682072758674622e-01 -1.3420194387435913e-01</leafValues></_>
+            -1.1034606397151947e-01 2.4730205535888672e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 192 6.3623837195336819e-03</internalNodes>
+            0 -1 185 -6.1815418303012848e-03</internalNodes>
           <leafValues>
-            -7.8173384070396423e-02 3.6506792902946472e-01</leafValues></_>
+            3.9455896615982056e-01 -6.2268238514661789e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 193 -4.0398951387032866e-04</internalNodes>
+            0 -1 186 -8.2105128094553947e-03</internalNodes>
           <leafValues>
-            -2.8127259016036987e-01 9.7447931766510010e-02</leafValues></_>
+            2.0659351348876953e-01 -1.1152680963277817e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 194 4.1851834394037724e-03</internalNodes>
+            0 -1 187 4.5855590142309666e-03</internalNodes>
           <leafValues>
-            -1.1769087612628937e-01 2.3130030930042267e-01</leafValues></_>
+            -1.3997304439544678e-01 2.2266326844692230e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 195 1.9054284691810608e-01</internalNodes>
+            0 -1 188 6.8714424967765808e-02</internalNodes>
           <leafValues>
-            3.7527889013290405e-02 -6.8153738975524902e-01</leafValues></_>
+            4.8760417848825455e-02 -6.2823951244354248e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 196 2.6733425911515951e-03</internalNodes>
+            0 -1 189 -6.8386448547244072e-03</internalNodes>
           <leafValues>
-            -1.0669893771409988e-01 2.4255363643169403e-01</leafValues></_>
+            2.2646416723728180e-01 -1.0846043378114700e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 197 7.0963340112939477e-04</internalNodes>
+            0 -1 190 -6.0343444347381592e-03</internalNodes>
           <leafValues>
-            6.6441096365451813e-02 -4.2078873515129089e-01</leafValues></_>
+            2.0205220580101013e-01 -1.2831699848175049e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 198 4.9989577382802963e-03</internalNodes>
+            0 -1 191 3.6826664209365845e-01</internalNodes>
           <leafValues>
-            -6.5451383590698242e-02 3.8795879483222961e-01</leafValues></_>
+            -6.7886523902416229e-02 5.1115626096725464e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 199 -2.5267653167247772e-02</internalNodes>
+            0 -1 192 -3.6349275615066290e-04</internalNodes>
           <leafValues>
-            -6.1842060089111328e-01 3.9308011531829834e-02</leafValues></_>
+            1.1493370682001114e-01 -2.0157106220722198e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 200 1.1953087523579597e-02</internalNodes>
+            0 -1 193 5.2484711632132530e-03</internalNodes>
           <leafValues>
-            -5.9425376355648041e-02 3.9368474483489990e-01</leafValues></_>
+            -3.5523105412721634e-02 6.1914205551147461e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 201 -1.1677746661007404e-03</internalNodes>
+            0 -1 194 5.6013666093349457e-02</internalNodes>
           <leafValues>
-            1.8371368944644928e-01 -1.3394458591938019e-01</leafValues></_>
+            3.2958243042230606e-02 -7.3581057786941528e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 202 -2.6373088359832764e-02</internalNodes>
+            0 -1 195 -9.9145378917455673e-03</internalNodes>
           <leafValues>
-            -5.3281182050704956e-01 4.0616594254970551e-02</leafValues></_>
+            2.6149344444274902e-01 -9.9171012639999390e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 203 -8.8260862976312637e-03</internalNodes>
+            0 -1 196 -1.6488332767039537e-03</internalNodes>
           <leafValues>
-            5.0987392663955688e-01 -4.3803844600915909e-02</leafValues></_>
+            1.8099133670330048e-01 -1.3753497600555420e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 204 -2.8466654475778341e-04</internalNodes>
+            0 -1 197 -1.7924092710018158e-02</internalNodes>
           <leafValues>
-            1.0781868547201157e-01 -2.2003309428691864e-01</leafValues></_>
+            -4.9314060807228088e-01 5.9697985649108887e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 205 2.2310232743620872e-03</internalNodes>
+            0 -1 198 -7.0378449745476246e-03</internalNodes>
           <leafValues>
-            -4.4476110488176346e-02 4.8769870400428772e-01</leafValues></_>
+            1.6151721775531769e-01 -1.3051152229309082e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 206 3.6321725929155946e-04</internalNodes>
+            0 -1 199 -1.7797898501157761e-02</internalNodes>
           <leafValues>
-            1.5449558198451996e-01 -1.3984245061874390e-01</leafValues></_>
+            2.4999174475669861e-01 -8.3267301321029663e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 207 3.3994144760072231e-03</internalNodes>
+            0 -1 200 -4.7769484808668494e-04</internalNodes>
           <leafValues>
-            -5.3409337997436523e-02 4.3937027454376221e-01</leafValues></_>
+            1.1278974264860153e-01 -2.1712251007556915e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 208 -2.9641522094607353e-02</internalNodes>
+            0 -1 201 -3.9282571524381638e-03</internalNodes>
           <leafValues>
-            -6.7302531003952026e-01 3.3525094389915466e-02</leafValues></_>
+            2.3056311905384064e-01 -1.0681954771280289e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 209 -1.0695574805140495e-02</internalNodes>
+            0 -1 202 8.2404026761651039e-04</internalNodes>
           <leafValues>
-            3.5897180438041687e-01 -5.9185400605201721e-02</leafValues></_>
+            -1.6384664177894592e-01 1.1756296455860138e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 210 -1.2793358182534575e-03</internalNodes>
+            0 -1 203 7.2719575837254524e-03</internalNodes>
           <leafValues>
-            1.8540900945663452e-01 -9.1924250125885010e-02</leafValues></_>
+            -5.0609327852725983e-02 3.8158306479454041e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 211 5.6155794300138950e-04</internalNodes>
+            0 -1 204 -4.7258529812097549e-03</internalNodes>
           <leafValues>
-            7.6618142426013947e-02 -2.6750934123992920e-01</leafValues></_>
+            3.8313907384872437e-01 -4.9368008971214294e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 212 -6.4745042473077774e-03</internalNodes>
+            0 -1 205 8.6685956921428442e-04</internalNodes>
           <leafValues>
-            -3.0300557613372803e-01 5.7635314762592316e-02</leafValues></_>
+            6.1677213758230209e-02 -3.0578628182411194e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 213 -1.7480466514825821e-02</internalNodes>
+            0 -1 206 -3.4782579168677330e-03</internalNodes>
           <leafValues>
-            2.7431249618530273e-01 -6.4516298472881317e-02</leafValues></_>
+            2.6094710826873779e-01 -7.6071098446846008e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 214 5.6058671325445175e-03</internalNodes>
+            0 -1 207 2.4046868085861206e-02</internalNodes>
           <leafValues>
-            -1.1864643543958664e-01 1.8594744801521301e-01</leafValues></_>
+            2.3724623024463654e-02 -8.4972667694091797e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 215 6.6810712218284607e-02</internalNodes>
+            0 -1 208 -9.2062447220087051e-04</internalNodes>
           <leafValues>
-            3.9238035678863525e-02 -5.4713106155395508e-01</leafValues></_>
+            -2.4431866407394409e-01 7.6397366821765900e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 216 1.2475375086069107e-02</internalNodes>
+            0 -1 209 -8.5596687858924270e-04</internalNodes>
           <leafValues>
-            -1.0083410143852234e-01 1.7401206493377686e-01</leafValues></_>
+            2.2352959215641022e-01 -8.0796673893928528e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 217 -3.0537785496562719e-03</internalNodes>
+            0 -1 210 3.3568115904927254e-03</internalNodes>
           <leafValues>
-            1.8117116391658783e-01 -1.0530506819486618e-01</leafValues></_>
+            -9.7266249358654022e-02 1.7771574854850769e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 218 -5.0138588994741440e-03</internalNodes>
+            0 -1 211 -3.1152525544166565e-01</internalNodes>
           <leafValues>
-            1.9761192798614502e-01 -9.9816180765628815e-02</leafValues></_>
+            -8.4877514839172363e-01 2.0179502665996552e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 219 -1.6069950535893440e-02</internalNodes>
+            0 -1 212 -3.3298914786428213e-04</internalNodes>
           <leafValues>
-            -5.0197935104370117e-01 3.9492819458246231e-02</leafValues></_>
+            1.0277660936117172e-01 -1.6901458799839020e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 220 -7.3211104609072208e-04</internalNodes>
+            0 -1 213 7.0509081706404686e-04</internalNodes>
           <leafValues>
-            1.3760013878345490e-01 -1.4261817932128906e-01</leafValues></_>
+            1.9353853166103363e-01 -9.3024551868438721e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 221 1.7657671123743057e-03</internalNodes>
+            0 -1 214 -7.7194869518280029e-03</internalNodes>
           <leafValues>
-            -5.9236619621515274e-02 2.8573966026306152e-01</leafValues></_>
+            2.3461765050888062e-01 -7.8313529491424561e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 222 8.8149439543485641e-03</internalNodes>
+            0 -1 215 1.9141528755426407e-02</internalNodes>
           <leafValues>
-            1.4343854784965515e-01 -1.1738187819719315e-01</leafValues></_>
+            3.4444913268089294e-02 -5.1159012317657471e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 223 -3.3765402622520924e-03</internalNodes>
+            0 -1 216 -3.5199699923396111e-03</internalNodes>
           <leafValues>
-            -3.2293060421943665e-01 5.6098505854606628e-02</leafValues></_>
+            1.8149402737617493e-01 -1.0275297611951828e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 224 -5.6371325254440308e-01</internalNodes>
+            0 -1 216 3.4269588068127632e-03</internalNodes>
           <leafValues>
-            -4.1601541638374329e-01 4.0512692183256149e-02</leafValues></_>
+            -9.7587421536445618e-02 1.6908457875251770e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 225 2.3008189164102077e-03</internalNodes>
+            0 -1 217 4.2674713768064976e-04</internalNodes>
           <leafValues>
-            7.6621487736701965e-02 -2.3585529625415802e-01</leafValues></_>
+            7.5792811810970306e-02 -2.1655412018299103e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 226 -5.3632322698831558e-02</internalNodes>
+            0 -1 218 2.6017304509878159e-02</internalNodes>
           <leafValues>
-            4.4246634840965271e-01 -4.6584133058786392e-02</leafValues></_>
+            2.0567862316966057e-02 -6.8288719654083252e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 227 -2.6340432668803260e-05</internalNodes>
+            0 -1 219 2.3995279334485531e-03</internalNodes>
           <leafValues>
-            9.8566338419914246e-02 -1.7939151823520660e-01</leafValues></_>
+            -5.3246177732944489e-02 2.9043048620223999e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 228 -1.5381409786641598e-02</internalNodes>
+            0 -1 220 -1.9668699242174625e-03</internalNodes>
           <leafValues>
-            2.5396704673767090e-01 -7.6774388551712036e-02</leafValues></_>
+            -2.2341050207614899e-01 7.1114644408226013e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 229 -1.6018550843000412e-02</internalNodes>
+            0 -1 221 3.9459200343117118e-04</internalNodes>
           <leafValues>
-            -4.6510848402976990e-01 3.6631692200899124e-02</leafValues></_>
+            7.8633569180965424e-02 -2.1621680259704590e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 230 -1.0734890401363373e-01</internalNodes>
+            0 -1 222 -8.7291263043880463e-03</internalNodes>
           <leafValues>
-            -7.9981029033660889e-01 1.6454568132758141e-02</leafValues></_>
+            4.4187676906585693e-01 -4.1937135159969330e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 231 7.2298259474337101e-03</internalNodes>
+            0 -1 223 7.1756285615265369e-04</internalNodes>
           <leafValues>
-            -1.0968536883592606e-01 1.8217495083808899e-01</leafValues></_>
+            -1.2646493315696716e-01 1.3231857120990753e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 232 7.4402473866939545e-02</internalNodes>
+            0 -1 223 -6.1019044369459152e-03</internalNodes>
           <leafValues>
-            2.4026535451412201e-02 -6.4603304862976074e-01</leafValues></_>
+            4.2544779181480408e-01 -4.0105640888214111e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 233 9.3430265784263611e-02</internalNodes>
+            0 -1 224 1.1470301542431116e-03</internalNodes>
           <leafValues>
-            -4.2286109179258347e-02 4.1381296515464783e-01</leafValues></_>
+            -3.0481085181236267e-02 5.0411343574523926e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 234 8.5666626691818237e-03</internalNodes>
+            0 -1 225 2.8950232081115246e-04</internalNodes>
           <leafValues>
-            -4.4147275388240814e-02 3.1991988420486450e-01</leafValues></_>
+            7.6424501836299896e-02 -2.1500021219253540e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 235 3.2448828220367432e-02</internalNodes>
+            0 -1 226 3.5097849369049072e-01</internalNodes>
           <leafValues>
-            3.5079870373010635e-02 -4.4082167744636536e-01</leafValues></_>
+            -3.0733421444892883e-02 5.2820098400115967e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 236 2.6351143606007099e-03</internalNodes>
+            0 -1 227 -5.0927437841892242e-03</internalNodes>
           <leafValues>
-            -1.0618171095848083e-01 1.3924743235111237e-01</leafValues></_>
+            1.5609660744667053e-01 -1.0343644767999649e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 237 7.7507883543148637e-04</internalNodes>
+            0 -1 228 -1.8834149464964867e-02</internalNodes>
           <leafValues>
-            1.5644836425781250e-01 -9.9016912281513214e-02</leafValues></_></weakClassifiers></_>
+            -4.8144549131393433e-01 3.4043569117784500e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.7537059783935547e+00</stageThreshold>
+      <stageThreshold>-1.7136515378952026e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 238 1.5336738899350166e-02</internalNodes>
+            0 -1 229 1.7971675843000412e-02</internalNodes>
           <leafValues>
-            -2.1060933172702789e-01 4.8995602130889893e-01</leafValues></_>
+            -2.0126870274543762e-01 4.9362412095069885e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 239 1.3312401250004768e-02</internalNodes>
+            0 -1 230 1.0639395564794540e-02</internalNodes>
           <leafValues>
-            -1.9848170876502991e-01 3.4562736749649048e-01</leafValues></_>
+            -1.8006716668605804e-01 3.1968376040458679e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 240 -3.6913355870638043e-05</internalNodes>
+            0 -1 231 3.5600194241851568e-03</internalNodes>
           <leafValues>
-            1.4573416113853455e-01 -2.8353691101074219e-01</leafValues></_>
+            -1.1636108160018921e-01 2.8932043910026550e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 241 -2.5705222506076097e-03</internalNodes>
+            0 -1 232 -5.6507593393325806e-01</internalNodes>
           <leafValues>
-            -3.9342316985130310e-01 1.0033629089593887e-01</leafValues></_>
+            5.8949118852615356e-01 -5.9444483369588852e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 242 -1.3915199087932706e-03</internalNodes>
+            0 -1 233 3.8708192296326160e-03</internalNodes>
           <leafValues>
-            2.8714406490325928e-01 -1.3315130770206451e-01</leafValues></_>
+            -8.5989199578762054e-02 3.8014996051788330e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 243 5.8739311061799526e-03</internalNodes>
+            0 -1 234 1.3309628702700138e-03</internalNodes>
           <leafValues>
-            -1.1242421716451645e-01 3.3634871244430542e-01</leafValues></_>
+            1.0654375702142715e-01 -3.3766329288482666e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 244 -5.9143966436386108e-01</internalNodes>
+            0 -1 235 -4.8704613000154495e-03</internalNodes>
           <leafValues>
-            6.8578207492828369e-01 -4.4453579932451248e-02</leafValues></_>
+            -4.1672796010971069e-01 8.0317310988903046e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 245 -1.0193016380071640e-02</internalNodes>
+            0 -1 236 -2.3071961477398872e-03</internalNodes>
           <leafValues>
-            2.5936821103096008e-01 -1.0141626000404358e-01</leafValues></_>
+            2.0215068757534027e-01 -1.5680389106273651e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 246 -1.3129364233464003e-03</internalNodes>
+            0 -1 237 -2.0860764198005199e-03</internalNodes>
           <leafValues>
-            1.8901921808719635e-01 -2.2199043631553650e-01</leafValues></_>
+            2.5715604424476624e-01 -1.1377178132534027e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 247 -3.1343451701104641e-03</internalNodes>
+            0 -1 238 -1.5572661533951759e-02</internalNodes>
           <leafValues>
-            1.7500917613506317e-01 -1.6571985185146332e-01</leafValues></_>
+            2.7477553486824036e-01 -1.0712392628192902e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 248 6.8210922181606293e-03</internalNodes>
+            0 -1 239 -7.0482672890648246e-04</internalNodes>
           <leafValues>
-            -7.5550347566604614e-02 4.3003210425376892e-01</leafValues></_>
+            1.4620694518089294e-01 -2.2813415527343750e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 249 -9.5683410763740540e-03</internalNodes>
+            0 -1 240 -4.8202835023403168e-03</internalNodes>
           <leafValues>
-            2.4843479692935944e-01 -1.1322382092475891e-01</leafValues></_>
+            1.6651017963886261e-01 -1.7525579035282135e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 250 6.6817115293815732e-04</internalNodes>
+            0 -1 241 2.6217408478260040e-02</internalNodes>
           <leafValues>
-            9.1805741190910339e-02 -3.2110989093780518e-01</leafValues></_>
+            7.0272654294967651e-02 -4.0007340908050537e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 251 -4.6805078163743019e-03</internalNodes>
+            0 -1 242 2.4121268652379513e-03</internalNodes>
           <leafValues>
-            1.8536522984504700e-01 -1.4240197837352753e-01</leafValues></_>
+            -8.1010177731513977e-02 3.4480294585227966e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 252 -4.1817501187324524e-03</internalNodes>
+            0 -1 243 -4.1725229471921921e-02</internalNodes>
           <leafValues>
-            -3.6363053321838379e-01 6.7491844296455383e-02</leafValues></_>
+            -5.2159023284912109e-01 5.2702248096466064e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 253 -2.7984508778899908e-03</internalNodes>
+            0 -1 244 -7.4619143269956112e-03</internalNodes>
           <leafValues>
-            1.9981379806995392e-01 -1.2049172073602676e-01</leafValues></_>
+            2.3394371569156647e-01 -1.0236790776252747e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 254 4.8809852451086044e-03</internalNodes>
+            0 -1 245 3.6464491859078407e-03</internalNodes>
           <leafValues>
-            -6.3951224088668823e-02 3.5139906406402588e-01</leafValues></_>
+            -1.1152005940675735e-01 2.0275497436523438e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 254 -2.6562316343188286e-03</internalNodes>
+            0 -1 246 4.1758924722671509e-02</internalNodes>
           <leafValues>
-            2.9028096795082092e-01 -8.2273133099079132e-02</leafValues></_>
+            3.2246749848127365e-02 -6.4786553382873535e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 255 -1.1347828432917595e-02</internalNodes>
+            0 -1 247 -3.2875512260943651e-03</internalNodes>
           <leafValues>
-            -5.2354407310485840e-01 4.4936873018741608e-02</leafValues></_>
+            1.8054109811782837e-01 -1.1803337931632996e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 256 2.6219042483717203e-03</internalNodes>
+            0 -1 248 1.8895992543548346e-03</internalNodes>
           <leafValues>
-            -9.8389260470867157e-02 2.6384001970291138e-01</leafValues></_>
+            -6.0910776257514954e-02 3.7937742471694946e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 257 -9.3347728252410889e-03</internalNodes>
+            0 -1 249 -9.0481573715806007e-04</internalNodes>
           <leafValues>
-            2.3932914435863495e-01 -1.0835661739110947e-01</leafValues></_>
+            -3.1067866086959839e-01 7.1753025054931641e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 258 4.2272303253412247e-02</internalNodes>
+            0 -1 250 -1.2579057365655899e-03</internalNodes>
           <leafValues>
-            4.8146784305572510e-02 -5.6367588043212891e-01</leafValues></_>
+            2.0651279389858246e-01 -8.5798114538192749e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 259 -2.3715361021459103e-03</internalNodes>
+            0 -1 251 -8.2312691956758499e-03</internalNodes>
           <leafValues>
-            1.9743919372558594e-01 -1.1030531674623489e-01</leafValues></_>
+            1.5385994315147400e-01 -1.3023878633975983e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 260 -2.9453283175826073e-02</internalNodes>
+            0 -1 252 -9.5954705029726028e-03</internalNodes>
           <leafValues>
-            -6.5612381696701050e-01 3.3320382237434387e-02</leafValues></_>
+            2.3463641107082367e-01 -8.3779327571392059e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 261 9.2166271060705185e-03</internalNodes>
+            0 -1 253 -2.9354723665164784e-05</internalNodes>
           <leafValues>
-            -6.6887140274047852e-02 3.0870229005813599e-01</leafValues></_>
+            1.0792835056781769e-01 -1.8978586792945862e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 262 5.2596218883991241e-02</internalNodes>
+            0 -1 254 -1.9109122222289443e-03</internalNodes>
           <leafValues>
-            3.1634174287319183e-02 -6.8288284540176392e-01</leafValues></_>
+            -3.3907955884933472e-01 6.2874637544155121e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 263 -9.8588166292756796e-04</internalNodes>
+            0 -1 255 2.0490451715886593e-03</internalNodes>
           <leafValues>
-            1.1794826388359070e-01 -1.8228019773960114e-01</leafValues></_>
+            1.8667450547218323e-01 -1.1275538802146912e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 264 -3.1168505083769560e-03</internalNodes>
+            0 -1 256 -1.9816432148218155e-02</internalNodes>
           <leafValues>
-            2.2042916715145111e-01 -9.8056361079216003e-02</leafValues></_>
+            1.7034161090850830e-01 -1.2017580121755600e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 265 -1.8997307866811752e-02</internalNodes>
+            0 -1 257 3.3239558339118958e-01</internalNodes>
           <leafValues>
-            1.4655710756778717e-01 -1.5846785902976990e-01</leafValues></_>
+            -5.5658720433712006e-02 3.8500079512596130e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 266 4.3465054035186768e-01</internalNodes>
+            0 -1 258 -5.0658348482102156e-04</internalNodes>
           <leafValues>
-            -3.9790563285350800e-02 5.6501621007919312e-01</leafValues></_>
+            1.7253787815570831e-01 -1.1546837538480759e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 267 -4.3053003028035164e-03</internalNodes>
+            0 -1 259 1.0017892718315125e-01</internalNodes>
           <leafValues>
-            2.2071231901645660e-01 -9.0007893741130829e-02</leafValues></_>
+            2.3399179801344872e-02 -7.9146593809127808e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 268 -2.7314887847751379e-04</internalNodes>
+            0 -1 260 -1.6003919765353203e-02</internalNodes>
           <leafValues>
-            1.0767773538827896e-01 -1.8090184032917023e-01</leafValues></_>
+            -4.4667163491249084e-01 3.3218078315258026e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 269 -2.0577752962708473e-02</internalNodes>
+            0 -1 261 -1.6279710689559579e-03</internalNodes>
           <leafValues>
-            3.0294367671012878e-01 -7.8957438468933105e-02</leafValues></_>
+            2.1231994032859802e-01 -8.9575178921222687e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 270 2.2346004843711853e-02</internalNodes>
+            0 -1 262 -5.8330539613962173e-03</internalNodes>
           <leafValues>
-            3.5002473741769791e-02 -5.2474343776702881e-01</leafValues></_>
+            1.9967609643936157e-01 -1.0130064934492111e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 271 3.7190216779708862e-01</internalNodes>
+            0 -1 263 5.1284478977322578e-03</internalNodes>
           <leafValues>
-            -6.1579938977956772e-02 2.9433745145797729e-01</leafValues></_>
+            -1.0484896600246429e-01 1.7592661082744598e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 272 -1.0415134020149708e-03</internalNodes>
+            0 -1 264 5.5081520229578018e-02</internalNodes>
           <leafValues>
-            1.7883726954460144e-01 -9.7799941897392273e-02</leafValues></_>
+            2.7994822710752487e-02 -6.7868804931640625e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 273 -4.8377044731751084e-04</internalNodes>
+            0 -1 265 -2.1039251238107681e-02</internalNodes>
           <leafValues>
-            -2.4819582700729370e-01 7.2687983512878418e-02</leafValues></_>
+            -4.7748211026191711e-01 3.7283021956682205e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 274 -3.9031391497701406e-04</internalNodes>
+            0 -1 266 -6.2503141816705465e-04</internalNodes>
           <leafValues>
-            1.9414451718330383e-01 -9.6590086817741394e-02</leafValues></_>
+            1.3471013307571411e-01 -1.3847932219505310e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 275 -1.1089206673204899e-03</internalNodes>
+            0 -1 267 5.1284232176840305e-04</internalNodes>
           <leafValues>
-            1.9897657632827759e-01 -9.2637047171592712e-02</leafValues></_>
+            -1.4509791135787964e-01 1.2048081308603287e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 276 -8.9352478971704841e-04</internalNodes>
+            0 -1 268 -3.8585923612117767e-03</internalNodes>
           <leafValues>
-            -2.7580904960632324e-01 6.5148346126079559e-02</leafValues></_>
+            3.1529590487480164e-01 -5.8719541877508163e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 277 -2.5339297950267792e-02</internalNodes>
+            0 -1 269 -9.2499773018062115e-05</internalNodes>
           <leafValues>
-            1.5566706657409668e-01 -1.2604092061519623e-01</leafValues></_>
+            -1.9494040310382843e-01 8.8486604392528534e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 278 -1.3272647745907307e-02</internalNodes>
+            0 -1 270 -6.6587049514055252e-04</internalNodes>
           <leafValues>
-            1.8922030925750732e-01 -9.4282083213329315e-02</leafValues></_>
+            1.8953658640384674e-01 -1.0086638480424881e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 279 -6.9297966547310352e-04</internalNodes>
+            0 -1 271 1.5069668181240559e-02</internalNodes>
           <leafValues>
-            -2.2911944985389709e-01 6.9550499320030212e-02</leafValues></_>
+            -4.5036077499389648e-02 3.5510104894638062e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 280 -1.1975319124758244e-02</internalNodes>
+            0 -1 272 4.8040924593806267e-04</internalNodes>
           <leafValues>
-            5.2248817682266235e-01 -3.3930249512195587e-02</leafValues></_>
+            5.4021965712308884e-02 -3.1037858128547668e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 281 -1.4664091169834137e-02</internalNodes>
+            0 -1 273 -1.3607911532744765e-03</internalNodes>
           <leafValues>
-            -6.1648124456405640e-01 2.9162889346480370e-02</leafValues></_>
+            1.3652202486991882e-01 -1.1338166892528534e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 282 1.4887891709804535e-02</internalNodes>
+            0 -1 274 2.1910198032855988e-02</internalNodes>
           <leafValues>
-            -8.7263539433479309e-02 1.9223973155021667e-01</leafValues></_>
+            3.5548090934753418e-02 -4.7409692406654358e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 283 2.3692436516284943e-02</internalNodes>
+            0 -1 275 -1.9413366680964828e-04</internalNodes>
           <leafValues>
-            3.2161198556423187e-02 -5.3878080844879150e-01</leafValues></_>
+            1.5831248462200165e-01 -9.9654898047447205e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 284 -1.2067724019289017e-03</internalNodes>
+            0 -1 276 -1.0643969289958477e-02</internalNodes>
           <leafValues>
-            1.8725599348545074e-01 -8.7614715099334717e-02</leafValues></_>
+            -3.8690492510795593e-01 3.7576012313365936e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 285 -6.4237695187330246e-03</internalNodes>
+            0 -1 277 9.2021912336349487e-02</internalNodes>
           <leafValues>
-            -4.2570930719375610e-01 3.9192177355289459e-02</leafValues></_>
+            -2.6498381048440933e-02 6.0173851251602173e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 286 -2.2359350696206093e-03</internalNodes>
+            0 -1 278 -7.3272930458188057e-03</internalNodes>
           <leafValues>
-            1.4798609912395477e-01 -1.1652605980634689e-01</leafValues></_>
+            2.0448495447635651e-01 -8.0856092274188995e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 287 2.7694363961927593e-04</internalNodes>
+            0 -1 279 1.2239146046340466e-02</internalNodes>
           <leafValues>
-            1.5969304740428925e-01 -1.0319059342145920e-01</leafValues></_>
+            6.6360719501972198e-02 -2.5384286046028137e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 288 -2.6353214707341976e-05</internalNodes>
+            0 -1 280 -2.2637653164565563e-03</internalNodes>
           <leafValues>
-            1.0320287197828293e-01 -1.5070538222789764e-01</leafValues></_>
+            -1.8867897987365723e-01 8.1198543310165405e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 289 4.5514525845646858e-03</internalNodes>
+            0 -1 278 8.7663978338241577e-03</internalNodes>
           <leafValues>
-            -5.7615287601947784e-02 2.6694935560226440e-01</leafValues></_>
+            -7.4575871229171753e-02 2.1095824241638184e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 290 7.6930157840251923e-02</internalNodes>
+            0 -1 281 -4.9928370863199234e-02</internalNodes>
           <leafValues>
-            2.6358028873801231e-02 -6.4561635255813599e-01</leafValues></_>
+            -5.2551645040512085e-01 3.3085081726312637e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 291 1.4339672401547432e-02</internalNodes>
+            0 -1 282 -1.0530544444918633e-02</internalNodes>
           <leafValues>
-            -4.2277611792087555e-02 3.8216131925582886e-01</leafValues></_>
+            2.1738220751285553e-01 -7.4149742722511292e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 292 -1.1203123722225428e-04</internalNodes>
+            0 -1 283 -7.6659757178276777e-04</internalNodes>
           <leafValues>
-            -2.4813430011272430e-01 6.2917709350585938e-02</leafValues></_>
+            9.8606795072555542e-02 -1.6482993960380554e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 293 2.2428494412451982e-03</internalNodes>
+            0 -1 284 -4.9856881378218532e-04</internalNodes>
           <leafValues>
-            -7.6665282249450684e-02 2.0351280272006989e-01</leafValues></_>
+            2.3491692543029785e-01 -6.5996982157230377e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 294 3.4715396165847778e-01</internalNodes>
+            0 -1 285 -8.1648239865899086e-03</internalNodes>
           <leafValues>
-            -4.0251083672046661e-02 3.9823505282402039e-01</leafValues></_>
+            1.4798957109451294e-01 -1.0811066627502441e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 295 -2.6449100114405155e-03</internalNodes>
+            0 -1 286 1.1224951595067978e-02</internalNodes>
           <leafValues>
-            2.0172572135925293e-01 -7.3578506708145142e-02</leafValues></_>
+            -4.7368489205837250e-02 3.9554506540298462e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 296 2.8771778568625450e-02</internalNodes>
+            0 -1 287 1.8739838153123856e-02</internalNodes>
           <leafValues>
-            4.3163891881704330e-02 -3.7082988023757935e-01</leafValues></_></weakClassifiers></_>
+            2.2568985819816589e-02 -7.4674320220947266e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.9547080993652344e+00</stageThreshold>
+      <stageThreshold>-1.8954561948776245e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 297 2.7661193162202835e-02</internalNodes>
+            0 -1 288 2.8599608689546585e-02</internalNodes>
           <leafValues>
-            -2.0231024920940399e-01 4.8810306191444397e-01</leafValues></_>
+            -2.0650772750377655e-01 4.6838515996932983e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 298 1.8024498422164470e-04</internalNodes>
+            0 -1 289 -3.9528690278530121e-02</internalNodes>
           <leafValues>
-            1.3947404921054840e-01 -4.2003872990608215e-01</leafValues></_>
+            4.3713143467903137e-01 -1.1819113045930862e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 299 7.9637188464403152e-03</internalNodes>
+            0 -1 290 4.7757758875377476e-04</internalNodes>
           <leafValues>
-            -1.5385888516902924e-01 3.4287470579147339e-01</leafValues></_>
+            1.2033250182867050e-01 -3.7066352367401123e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 300 2.9034234583377838e-02</internalNodes>
+            0 -1 291 -8.6813338566571474e-04</internalNodes>
           <leafValues>
-            7.5750701129436493e-02 -4.4160225987434387e-01</leafValues></_>
+            -4.2987376451492310e-01 7.0820972323417664e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 301 4.6129435300827026e-02</internalNodes>
+            0 -1 292 2.3647304624319077e-02</internalNodes>
           <leafValues>
-            -9.3567743897438049e-02 3.0931600928306580e-01</leafValues></_>
+            -9.2369817197322845e-02 3.0227905511856079e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 302 -7.2816796600818634e-03</internalNodes>
+            0 -1 293 -3.5108579322695732e-03</internalNodes>
           <leafValues>
-            3.0595910549163818e-01 -1.2528067827224731e-01</leafValues></_>
+            2.1882635354995728e-01 -1.5618605911731720e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 303 -9.3198288232088089e-04</internalNodes>
+            0 -1 294 1.6960473731160164e-03</internalNodes>
           <leafValues>
-            1.3561584055423737e-01 -2.4876289069652557e-01</leafValues></_>
+            -9.2376835644245148e-02 2.7315244078636169e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 304 -2.3977148812264204e-03</internalNodes>
+            0 -1 295 -3.3831354230642319e-03</internalNodes>
           <leafValues>
-            -4.2895430326461792e-01 7.7450819313526154e-02</leafValues></_>
+            2.7900606393814087e-01 -1.0463929921388626e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 305 -2.1801246330142021e-03</internalNodes>
+            0 -1 296 -5.9452950954437256e-02</internalNodes>
           <leafValues>
-            2.1276962757110596e-01 -1.1781764030456543e-01</leafValues></_>
+            -5.7178032398223877e-01 4.7662209719419479e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 305 3.5025137476623058e-03</internalNodes>
+            0 -1 297 5.7847350835800171e-02</internalNodes>
           <leafValues>
-            -1.1580148339271545e-01 2.4421027302742004e-01</leafValues></_>
+            3.7319686263799667e-02 -6.6193628311157227e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 306 5.7208411395549774e-02</internalNodes>
+            0 -1 298 4.0027666836977005e-03</internalNodes>
           <leafValues>
-            4.4540435075759888e-02 -5.7694178819656372e-01</leafValues></_>
+            -7.9887904226779938e-02 3.3534201979637146e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 307 1.5602027997374535e-03</internalNodes>
+            0 -1 299 -1.0439267382025719e-02</internalNodes>
           <leafValues>
-            -9.5582909882068634e-02 2.4620991945266724e-01</leafValues></_>
+            1.2667275965213776e-01 -2.1493649482727051e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 308 -8.8988225907087326e-03</internalNodes>
+            0 -1 300 -3.4745875746011734e-03</internalNodes>
           <leafValues>
-            1.8501006066799164e-01 -1.1318939924240112e-01</leafValues></_>
+            2.4667011201381683e-01 -1.1291833221912384e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 309 -1.7633864190429449e-03</internalNodes>
+            0 -1 301 4.6963137388229370e-01</internalNodes>
           <leafValues>
-            1.9131769239902496e-01 -1.4588132500648499e-01</leafValues></_>
+            -4.6207845211029053e-02 5.6483578681945801e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 310 -4.6577742323279381e-03</internalNodes>
+            0 -1 302 -9.4476214144378901e-04</internalNodes>
           <leafValues>
-            2.0468772947788239e-01 -1.2314864248037338e-01</leafValues></_>
+            1.2279877811670303e-01 -2.0313423871994019e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 311 7.5032114982604980e-02</internalNodes>
+            0 -1 303 -1.2332171201705933e-02</internalNodes>
           <leafValues>
-            -5.5234998464584351e-02 4.2414930462837219e-01</leafValues></_>
+            2.0987112820148468e-01 -1.2305080890655518e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 312 4.3223280459642410e-02</internalNodes>
+            0 -1 304 8.6741801351308823e-03</internalNodes>
           <leafValues>
-            3.3529981970787048e-02 -6.3851904869079590e-01</leafValues></_>
+            -9.4944976270198822e-02 2.4519211053848267e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 313 -1.0485027451068163e-03</internalNodes>
+            0 -1 305 5.9355501434765756e-05</internalNodes>
           <leafValues>
-            2.1219344437122345e-01 -1.0028702020645142e-01</leafValues></_>
+            -2.5640892982482910e-01 9.8631784319877625e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 314 -3.9777331054210663e-02</internalNodes>
+            0 -1 306 -3.4725636942312121e-04</internalNodes>
           <leafValues>
-            -5.8191704750061035e-01 3.7694029510021210e-02</leafValues></_>
+            1.9375620782375336e-01 -1.1537969112396240e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 315 5.6406855583190918e-03</internalNodes>
+            0 -1 307 1.5028445050120354e-03</internalNodes>
           <leafValues>
-            -6.3017733395099640e-02 3.5315892100334167e-01</leafValues></_>
+            7.2564683854579926e-02 -2.5901800394058228e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 316 -8.6910687969066203e-05</internalNodes>
+            0 -1 308 2.9942051041871309e-03</internalNodes>
           <leafValues>
-            -2.4387854337692261e-01 8.2914210855960846e-02</leafValues></_>
+            -5.9673611074686050e-02 3.3973237872123718e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 317 -6.7456448450684547e-03</internalNodes>
+            0 -1 309 9.7842246294021606e-02</internalNodes>
           <leafValues>
-            2.5659513473510742e-01 -8.0518387258052826e-02</leafValues></_>
+            -2.4741662666201591e-02 7.3693364858627319e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 318 -1.5310853719711304e-02</internalNodes>
+            0 -1 310 -4.8464339226484299e-02</internalNodes>
           <leafValues>
-            1.4995642006397247e-01 -1.3384824991226196e-01</leafValues></_>
+            -6.4388620853424072e-01 3.4504018723964691e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 319 -5.2498735021799803e-04</internalNodes>
+            0 -1 311 -7.7209100127220154e-02</internalNodes>
           <leafValues>
-            1.0568087548017502e-01 -1.8358455598354340e-01</leafValues></_>
+            -6.8986845016479492e-01 2.2429721429944038e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 320 -1.8126703798770905e-04</internalNodes>
+            0 -1 312 -2.8206103015691042e-03</internalNodes>
           <leafValues>
-            1.9659851491451263e-01 -1.2437070161104202e-01</leafValues></_>
+            2.1929423511028290e-01 -9.0813279151916504e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 321 3.4256633371114731e-03</internalNodes>
+            0 -1 313 2.1215625107288361e-02</internalNodes>
           <leafValues>
-            -1.0988945513963699e-01 1.7359969019889832e-01</leafValues></_>
+            3.5773932933807373e-02 -5.6569910049438477e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 322 -3.8217962719500065e-04</internalNodes>
+            0 -1 314 -1.4598947018384933e-02</internalNodes>
           <leafValues>
-            1.1754058301448822e-01 -1.7543481290340424e-01</leafValues></_>
+            2.7211028337478638e-01 -7.7150203287601471e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 323 2.8817936778068542e-02</internalNodes>
+            0 -1 315 1.5196288004517555e-03</internalNodes>
           <leafValues>
-            4.8274848610162735e-02 -3.6336827278137207e-01</leafValues></_>
+            -8.1611439585685730e-02 2.2149607539176941e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 324 -3.1059514731168747e-03</internalNodes>
+            0 -1 316 -9.8112924024462700e-04</internalNodes>
           <leafValues>
-            2.1879687905311584e-01 -8.4847919642925262e-02</leafValues></_>
+            -2.8102871775627136e-01 6.4742036163806915e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 325 -1.3351878151297569e-02</internalNodes>
+            0 -1 317 3.4737202804535627e-03</internalNodes>
           <leafValues>
-            -4.2219489812850952e-01 4.1911020874977112e-02</leafValues></_>
+            -8.1755854189395905e-02 2.1560709178447723e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 326 3.5505171399563551e-03</internalNodes>
+            0 -1 304 -1.3055707328021526e-02</internalNodes>
           <leafValues>
-            -4.8297446221113205e-02 3.5771772265434265e-01</leafValues></_>
+            2.3401725292205811e-01 -7.2498805820941925e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 327 -6.7979946732521057e-02</internalNodes>
+            0 -1 318 -1.6240157186985016e-02</internalNodes>
           <leafValues>
-            -5.9369343519210815e-01 2.9491711407899857e-02</leafValues></_>
+            -4.8445481061935425e-01 4.1025996208190918e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 328 8.6403954774141312e-03</internalNodes>
+            0 -1 319 1.1097751121269539e-04</internalNodes>
           <leafValues>
-            -8.6725704371929169e-02 1.7964369058609009e-01</leafValues></_>
+            7.2441168129444122e-02 -2.1587742865085602e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 329 -2.7567911893129349e-03</internalNodes>
+            0 -1 320 -9.7005274146795273e-03</internalNodes>
           <leafValues>
-            1.5803179144859314e-01 -1.0319875925779343e-01</leafValues></_>
+            1.8795667588710785e-01 -8.9996650815010071e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 330 1.6946179792284966e-02</internalNodes>
+            0 -1 321 -4.3300632387399673e-04</internalNodes>
           <leafValues>
-            2.5641629472374916e-02 -5.9943735599517822e-01</leafValues></_>
+            1.1173021793365479e-01 -1.5249201655387878e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 331 1.3520108768716455e-03</internalNodes>
+            0 -1 322 1.0473515093326569e-01</internalNodes>
           <leafValues>
-            5.4054465144872665e-02 -2.7000868320465088e-01</leafValues></_>
+            3.5968285053968430e-02 -4.6938693523406982e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 332 4.1820251941680908e-01</internalNodes>
+            0 -1 312 3.0697006732225418e-03</internalNodes>
           <leafValues>
-            -2.9849760234355927e-02 4.8818415403366089e-01</leafValues></_>
+            -8.1284753978252411e-02 1.9756036996841431e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 333 -1.1518909595906734e-03</internalNodes>
+            0 -1 323 -2.1100128069519997e-03</internalNodes>
           <leafValues>
-            1.6541577875614166e-01 -8.8280417025089264e-02</leafValues></_>
+            -2.3380073904991150e-01 7.4260108172893524e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 334 -4.3711643666028976e-03</internalNodes>
+            0 -1 324 2.3304861038923264e-02</internalNodes>
           <leafValues>
-            -2.4698173999786377e-01 6.0069888830184937e-02</leafValues></_>
+            6.0461658984422684e-02 -3.3526536822319031e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 335 4.2400199919939041e-02</internalNodes>
+            0 -1 325 3.8491892628371716e-03</internalNodes>
           <leafValues>
-            1.3744985684752464e-02 -9.4429743289947510e-01</leafValues></_>
+            -6.2395755201578140e-02 2.9622253775596619e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 336 1.2001005234196782e-03</internalNodes>
+            0 -1 326 -7.1858917362987995e-03</internalNodes>
           <leafValues>
-            -7.4442163109779358e-02 1.9370186328887939e-01</leafValues></_>
+            -4.7706243395805359e-01 3.6919239908456802e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 337 -7.3072832310572267e-04</internalNodes>
+            0 -1 327 -1.3285570312291384e-03</internalNodes>
           <leafValues>
-            9.2450380325317383e-02 -1.5630841255187988e-01</leafValues></_>
+            2.0405486226081848e-01 -8.3415195345878601e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 338 -3.3984018955379725e-03</internalNodes>
+            0 -1 328 -8.2764768600463867e-01</internalNodes>
           <leafValues>
-            2.0842778682708740e-01 -6.9060780107975006e-02</leafValues></_>
+            -6.5727555751800537e-01 2.5294508785009384e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 339 -1.0185132268816233e-03</internalNodes>
+            0 -1 329 -2.4174253921955824e-03</internalNodes>
           <leafValues>
-            -2.3622998595237732e-01 6.2535196542739868e-02</leafValues></_>
+            1.8452279269695282e-01 -8.1916064023971558e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 340 8.6267488077282906e-03</internalNodes>
+            0 -1 330 4.9126369412988424e-04</internalNodes>
           <leafValues>
-            -5.4528914391994476e-02 2.8480824828147888e-01</leafValues></_>
+            -2.1343438327312469e-01 9.1490902006626129e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 341 -1.2628025375306606e-02</internalNodes>
+            0 -1 331 -6.7959070205688477e-02</internalNodes>
           <leafValues>
-            -4.5234927535057068e-01 3.5828463733196259e-02</leafValues></_>
+            -6.6924053430557251e-01 2.2727502509951591e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 342 5.3604170680046082e-02</internalNodes>
+            0 -1 332 -1.2344924733042717e-02</internalNodes>
           <leafValues>
-            -5.7993251830339432e-02 2.6531752943992615e-01</leafValues></_>
+            -3.6688929796218872e-01 3.8733374327421188e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 343 -2.3035258054733276e-03</internalNodes>
+            0 -1 333 2.8636609204113483e-03</internalNodes>
           <leafValues>
-            1.7939859628677368e-01 -7.9138934612274170e-02</leafValues></_>
+            -5.4239947348833084e-02 3.0575045943260193e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 344 1.6221195459365845e-02</internalNodes>
+            0 -1 334 5.9031967073678970e-02</internalNodes>
           <leafValues>
-            2.4996386840939522e-02 -5.8646959066390991e-01</leafValues></_>
+            3.1164955347776413e-02 -4.7477349638938904e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 345 -3.5779911559075117e-03</internalNodes>
+            0 -1 335 1.6710299998521805e-02</internalNodes>
           <leafValues>
-            -2.0218278467655182e-01 6.5654002130031586e-02</leafValues></_>
+            -6.9686561822891235e-02 2.3224878311157227e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 346 -7.4037574231624603e-03</internalNodes>
+            0 -1 336 -1.9101332873106003e-02</internalNodes>
           <leafValues>
-            1.9600129127502441e-01 -7.4803359806537628e-02</leafValues></_>
+            1.6290816664695740e-01 -1.0101640224456787e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 347 -9.5295649953186512e-04</internalNodes>
+            0 -1 337 1.4996866229921579e-03</internalNodes>
           <leafValues>
-            1.5404525399208069e-01 -9.1334789991378784e-02</leafValues></_>
+            -8.4582194685935974e-02 2.4104814231395721e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 348 -9.2189505696296692e-02</internalNodes>
+            0 -1 338 2.4677081964910030e-03</internalNodes>
           <leafValues>
-            1.7582929134368896e-01 -8.5350878536701202e-02</leafValues></_>
+            6.4706839621067047e-02 -2.5427734851837158e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 349 -9.3347247457131743e-04</internalNodes>
+            0 -1 339 2.2778668999671936e-01</internalNodes>
           <leafValues>
-            1.4293935894966125e-01 -1.1902412772178650e-01</leafValues></_>
+            -4.6914871782064438e-02 3.5854488611221313e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 350 -1.3185266871005297e-03</internalNodes>
+            0 -1 340 -3.8146324455738068e-02</internalNodes>
           <leafValues>
-            2.5159937143325806e-01 -6.8181365728378296e-02</leafValues></_>
+            1.5520854294300079e-01 -1.0261266678571701e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 351 1.4797357143834233e-03</internalNodes>
+            0 -1 341 -4.2756594717502594e-02</internalNodes>
           <leafValues>
-            7.2598129510879517e-02 -2.3015892505645752e-01</leafValues></_>
+            1.6326288878917694e-01 -1.1024125665426254e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 339 3.6136584822088480e-03</internalNodes>
+            0 -1 342 2.1350290626287460e-03</internalNodes>
           <leafValues>
-            3.6810468882322311e-02 -3.8166299462318420e-01</leafValues></_>
+            -8.9917473495006561e-02 1.6227318346500397e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 352 -7.4061481282114983e-03</internalNodes>
+            0 -1 343 -1.4160098508000374e-03</internalNodes>
           <leafValues>
-            1.4485763013362885e-01 -9.8372347652912140e-02</leafValues></_>
+            1.3356846570968628e-01 -1.0574832558631897e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 353 2.2858339361846447e-03</internalNodes>
+            0 -1 344 -1.0577457956969738e-02</internalNodes>
           <leafValues>
-            7.7771782875061035e-02 -1.7387983202934265e-01</leafValues></_>
+            -6.6234987974166870e-01 2.0003188401460648e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 354 2.7535539120435715e-03</internalNodes>
+            0 -1 345 -2.2384967654943466e-02</internalNodes>
           <leafValues>
-            -5.6324359029531479e-02 2.7050867676734924e-01</leafValues></_></weakClassifiers></_>
+            3.1785234808921814e-01 -4.6964295208454132e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.5677005052566528e+00</stageThreshold>
+      <stageThreshold>-1.4645937681198120e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 355 2.3566452786326408e-02</internalNodes>
+            0 -1 346 5.3048536181449890e-02</internalNodes>
           <leafValues>
-            -1.7884549498558044e-01 4.5712274312973022e-01</leafValues></_>
+            -1.9129867851734161e-01 4.3714517354965210e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 356 -8.6827166378498077e-03</internalNodes>
+            0 -1 347 -6.0960523784160614e-02</internalNodes>
           <leafValues>
-            2.9399672150611877e-01 -1.6975103318691254e-01</leafValues></_>
+            3.6912226676940918e-01 -1.3238391280174255e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 357 -4.6927336370572448e-05</internalNodes>
+            0 -1 348 -6.8843108601868153e-04</internalNodes>
           <leafValues>
-            -3.5967525839805603e-01 1.0001382231712341e-01</leafValues></_>
+            1.8023326992988586e-01 -2.5328078866004944e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 34 1.2266680598258972e-02</internalNodes>
+            0 -1 349 -9.0191279014106840e-05</internalNodes>
           <leafValues>
-            9.3785196542739868e-02 -4.0963825583457947e-01</leafValues></_>
+            -3.7402600049972534e-01 9.8381236195564270e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 358 -1.1162751354277134e-02</internalNodes>
+            0 -1 350 6.1939153820276260e-03</internalNodes>
           <leafValues>
-            2.9812407493591309e-01 -1.1941192299127579e-01</leafValues></_>
+            -1.0621161013841629e-01 3.4985539317131042e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 359 -8.4121948480606079e-01</internalNodes>
+            0 -1 351 -2.3855702602304518e-04</internalNodes>
           <leafValues>
-            8.2395398616790771e-01 -3.5108476877212524e-02</leafValues></_>
+            1.0627213865518570e-01 -2.3720282316207886e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 360 -8.8309193961322308e-04</internalNodes>
+            0 -1 352 2.3439264297485352e-01</internalNodes>
           <leafValues>
-            1.5163446962833405e-01 -2.1673436462879181e-01</leafValues></_>
+            5.6632813066244125e-02 -4.8078116774559021e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 361 -5.9661131352186203e-02</internalNodes>
+            0 -1 353 -1.3368293875828385e-03</internalNodes>
           <leafValues>
-            -5.3007644414901733e-01 5.2844282239675522e-02</leafValues></_>
+            2.8939497470855713e-01 -8.5338413715362549e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 362 -2.2260067053139210e-03</internalNodes>
+            0 -1 354 -2.2114373277872801e-03</internalNodes>
           <leafValues>
-            2.7519729733467102e-01 -1.0261353105306625e-01</leafValues></_>
+            3.2794344425201416e-01 -6.4972706139087677e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 363 9.4422325491905212e-04</internalNodes>
+            0 -1 355 -2.4210810661315918e-03</internalNodes>
           <leafValues>
-            -1.0094036906957626e-01 2.7444392442703247e-01</leafValues></_>
+            -3.6667287349700928e-01 6.1130926012992859e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 364 2.2051155567169189e-01</internalNodes>
+            0 -1 356 1.3412239030003548e-02</internalNodes>
           <leafValues>
-            5.3014665842056274e-02 -5.1773619651794434e-01</leafValues></_>
+            -7.0217847824096680e-02 2.9019525647163391e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 365 -2.9681085143238306e-03</internalNodes>
+            0 -1 357 -4.4968292117118835e-01</internalNodes>
           <leafValues>
-            3.0073875188827515e-01 -8.7915204465389252e-02</leafValues></_>
+            4.3503093719482422e-01 -5.5249162018299103e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 366 1.8352759070694447e-03</internalNodes>
+            0 -1 358 -2.5953485164791346e-03</internalNodes>
           <leafValues>
-            -5.6562751531600952e-02 3.7865230441093445e-01</leafValues></_>
+            1.7015220224857330e-01 -1.3727299869060516e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 367 -1.3565674424171448e-01</internalNodes>
+            0 -1 359 -3.6051641218364239e-03</internalNodes>
           <leafValues>
-            -6.8364858627319336e-01 3.6714624613523483e-02</leafValues></_>
+            2.1643343567848206e-01 -1.3242986798286438e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 368 1.0056968778371811e-02</internalNodes>
+            0 -1 360 -3.4941300749778748e-02</internalNodes>
           <leafValues>
-            -7.8608743846416473e-02 3.1609588861465454e-01</leafValues></_>
+            -5.2869576215744019e-01 4.0597245097160339e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 369 -3.1160339131020010e-04</internalNodes>
+            0 -1 361 9.3776490539312363e-03</internalNodes>
           <leafValues>
-            1.0541065037250519e-01 -2.1409128606319427e-01</leafValues></_>
+            4.7728046774864197e-02 -3.9241254329681396e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 370 -4.9926331266760826e-03</internalNodes>
+            0 -1 362 -1.7076671123504639e-01</internalNodes>
           <leafValues>
-            1.8919631838798523e-01 -1.1721815168857574e-01</leafValues></_>
+            -7.8869152069091797e-01 2.5173410773277283e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 371 3.3805996645241976e-03</internalNodes>
+            0 -1 363 2.2088796831667423e-03</internalNodes>
           <leafValues>
-            -8.7751060724258423e-02 2.2857952117919922e-01</leafValues></_>
+            -1.0441140085458755e-01 1.9661881029605865e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 372 -1.2402503052726388e-03</internalNodes>
+            0 -1 364 1.1345146596431732e-01</internalNodes>
           <leafValues>
-            1.4020441472530365e-01 -1.5615282952785492e-01</leafValues></_>
+            4.1082192212343216e-02 -4.9017757177352905e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 373 -1.7308121547102928e-02</internalNodes>
+            0 -1 365 6.8760630674660206e-03</internalNodes>
           <leafValues>
-            2.6912966370582581e-01 -7.3514409363269806e-02</leafValues></_>
+            -8.8655903935432434e-02 2.5499197840690613e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 374 -1.3161417096853256e-02</internalNodes>
+            0 -1 366 -1.3007309753447771e-03</internalNodes>
           <leafValues>
-            -5.0244140625000000e-01 3.9821777492761612e-02</leafValues></_>
+            1.9972580671310425e-01 -9.8946101963520050e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 375 -1.3148120045661926e-01</internalNodes>
+            0 -1 367 1.2175593525171280e-02</internalNodes>
           <leafValues>
-            -6.0358792543411255e-01 3.1403034925460815e-02</leafValues></_>
+            -6.7011214792728424e-02 3.0426973104476929e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 376 6.5491005778312683e-02</internalNodes>
+            0 -1 368 6.4693301916122437e-02</internalNodes>
           <leafValues>
-            3.3054981380701065e-02 -4.4335514307022095e-01</leafValues></_>
+            4.0377665311098099e-02 -4.8153254389762878e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 377 2.2811025381088257e-01</internalNodes>
+            0 -1 369 6.5468628890812397e-03</internalNodes>
           <leafValues>
-            -4.6924006193876266e-02 4.1461598873138428e-01</leafValues></_>
+            -1.2089157849550247e-01 1.7643363773822784e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 378 -2.8953023720532656e-03</internalNodes>
+            0 -1 370 6.2806472182273865e-02</internalNodes>
           <leafValues>
-            2.4846881628036499e-01 -7.0202291011810303e-02</leafValues></_>
+            3.6447778344154358e-02 -5.3324973583221436e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 379 -1.9345054402947426e-02</internalNodes>
+            0 -1 371 1.8584921956062317e-02</internalNodes>
           <leafValues>
-            2.0070710778236389e-01 -8.9599132537841797e-02</leafValues></_>
+            2.9966771602630615e-02 -4.7299224138259888e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 380 -9.6484634559601545e-04</internalNodes>
+            0 -1 372 2.5252052582800388e-03</internalNodes>
           <leafValues>
-            1.2972868978977203e-01 -1.4749352633953094e-01</leafValues></_>
+            -5.0017233937978745e-02 3.2475504279136658e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 381 2.7209384366869926e-02</internalNodes>
+            0 -1 373 -2.5084316730499268e-02</internalNodes>
           <leafValues>
-            3.9753805845975876e-02 -4.4642090797424316e-01</leafValues></_>
+            1.5348723530769348e-01 -1.0195887833833694e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 382 6.8392814137041569e-04</internalNodes>
+            0 -1 374 6.3399302959442139e-01</internalNodes>
           <leafValues>
-            4.9306321889162064e-02 -3.2126757502555847e-01</leafValues></_>
+            -4.0123548358678818e-02 4.9330249428749084e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 383 -4.4323196634650230e-03</internalNodes>
+            0 -1 375 -2.4160293862223625e-02</internalNodes>
           <leafValues>
-            -2.0153848826885223e-01 8.3022639155387878e-02</leafValues></_>
+            -6.0732531547546387e-01 2.8936829417943954e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 384 -1.6434416174888611e-03</internalNodes>
+            0 -1 376 -3.4887213259935379e-03</internalNodes>
           <leafValues>
-            2.4385493993759155e-01 -7.2416745126247406e-02</leafValues></_>
+            1.9516712427139282e-01 -8.3034329116344452e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 385 2.7430653572082520e-02</internalNodes>
+            0 -1 377 -3.6540521250572056e-05</internalNodes>
           <leafValues>
-            2.5565912947058678e-02 -6.3966530561447144e-01</leafValues></_>
+            9.8355554044246674e-02 -1.9513298571109772e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 386 7.4267309904098511e-01</internalNodes>
+            0 -1 378 1.6038650274276733e-01</internalNodes>
           <leafValues>
-            -3.0760001391172409e-02 5.7773411273956299e-01</leafValues></_>
+            4.1875991970300674e-02 -4.3685603141784668e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 387 2.0246100611984730e-03</internalNodes>
+            0 -1 379 8.3411902189254761e-02</internalNodes>
           <leafValues>
-            -7.0251286029815674e-02 2.3035849630832672e-01</leafValues></_>
+            2.1407859399914742e-02 -7.5467509031295776e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 388 4.4949389994144440e-03</internalNodes>
+            0 -1 380 2.5500599294900894e-03</internalNodes>
           <leafValues>
-            -8.2367248833179474e-02 1.8987703323364258e-01</leafValues></_>
+            -8.5868068039417267e-02 2.0557050406932831e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 389 9.6936672925949097e-03</internalNodes>
+            0 -1 381 1.2918407097458839e-02</internalNodes>
           <leafValues>
-            5.2508708089590073e-02 -3.4735846519470215e-01</leafValues></_>
+            2.8279496356844902e-02 -5.6898665428161621e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 390 -3.9599770680069923e-03</internalNodes>
+            0 -1 382 -9.3755302950739861e-03</internalNodes>
           <leafValues>
-            1.1598791182041168e-01 -1.2506042420864105e-01</leafValues></_>
+            1.8018828332424164e-01 -9.5961868762969971e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 391 -2.0266338251531124e-03</internalNodes>
+            0 -1 383 1.5043561870697886e-04</internalNodes>
           <leafValues>
-            1.8123352527618408e-01 -9.5400631427764893e-02</leafValues></_>
+            7.3759980499744415e-02 -2.1631863713264465e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 392 -3.7440398335456848e-01</internalNodes>
+            0 -1 384 4.4198716059327126e-03</internalNodes>
           <leafValues>
-            -8.3635056018829346e-01 1.8641853705048561e-02</leafValues></_>
+            -9.1032549738883972e-02 1.7440468072891235e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 393 8.5695601999759674e-02</internalNodes>
+            0 -1 385 -9.5054443227127194e-04</internalNodes>
           <leafValues>
-            1.6722543165087700e-02 -7.3219192028045654e-01</leafValues></_>
+            2.1372468769550323e-01 -7.1270070970058441e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 394 -2.3288261145353317e-02</internalNodes>
+            0 -1 386 2.3712305846856907e-05</internalNodes>
           <leafValues>
-            2.6508796215057373e-01 -6.3263706862926483e-02</leafValues></_>
+            -1.6551905870437622e-01 9.2535465955734253e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 395 -1.6682615969330072e-03</internalNodes>
+            0 -1 387 -1.3030990958213806e-02</internalNodes>
           <leafValues>
-            1.5099927783012390e-01 -1.0327274352312088e-01</leafValues></_>
+            2.3725064098834991e-01 -6.2195513397455215e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 396 -7.1239680051803589e-02</internalNodes>
+            0 -1 388 4.7932095825672150e-02</internalNodes>
           <leafValues>
-            -7.0795780420303345e-01 2.4349244311451912e-02</leafValues></_>
+            2.6118040084838867e-02 -5.5671304464340210e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 397 -5.5347704328596592e-03</internalNodes>
+            0 -1 389 1.4254778623580933e-02</internalNodes>
           <leafValues>
-            3.3290818333625793e-01 -4.9091331660747528e-02</leafValues></_>
+            -6.2567040324211121e-02 2.4997776746749878e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 398 -3.0454366933554411e-03</internalNodes>
+            0 -1 390 1.6802791506052017e-02</internalNodes>
           <leafValues>
-            3.0165928602218628e-01 -4.8688292503356934e-02</leafValues></_>
+            5.1965933293104172e-02 -3.0677866935729980e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 399 -4.9398065311834216e-04</internalNodes>
+            0 -1 391 1.5359410317614675e-03</internalNodes>
           <leafValues>
-            1.4051161706447601e-01 -1.1596295982599258e-01</leafValues></_>
+            -1.7640492320060730e-01 9.8916284739971161e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 400 1.6078237444162369e-02</internalNodes>
+            0 -1 392 -1.6496591269969940e-02</internalNodes>
           <leafValues>
-            -6.5664798021316528e-02 2.3358659446239471e-01</leafValues></_>
+            2.8640338778495789e-01 -6.5740302205085754e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 401 -2.1005804592277855e-04</internalNodes>
+            0 -1 393 1.7923437990248203e-03</internalNodes>
           <leafValues>
-            -2.2902697324752808e-01 7.7340789139270782e-02</leafValues></_>
+            -5.4297458380460739e-02 2.7584514021873474e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 402 1.7497207969427109e-02</internalNodes>
+            0 -1 394 -7.4326670728623867e-03</internalNodes>
           <leafValues>
-            3.3996596932411194e-02 -4.0889889001846313e-01</leafValues></_>
+            -3.2779088616371155e-01 4.8000536859035492e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 403 -4.8964330926537514e-04</internalNodes>
+            0 -1 395 -1.7017577774822712e-03</internalNodes>
           <leafValues>
-            9.0392872691154480e-02 -1.5681688487529755e-01</leafValues></_>
+            1.3914898037910461e-01 -1.1544320732355118e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 404 -5.9282882139086723e-03</internalNodes>
+            0 -1 396 3.9600107818841934e-02</internalNodes>
           <leafValues>
-            4.4895938038825989e-01 -3.3950500190258026e-02</leafValues></_>
+            3.1963471323251724e-02 -4.8263436555862427e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 405 1.2330571189522743e-02</internalNodes>
+            0 -1 397 -5.6216591037809849e-03</internalNodes>
           <leafValues>
-            -5.2700523287057877e-02 2.6499849557876587e-01</leafValues></_>
+            1.9306090474128723e-01 -7.5525201857089996e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 406 1.3141549425199628e-04</internalNodes>
+            0 -1 398 1.2412151321768761e-02</internalNodes>
           <leafValues>
-            6.8675160408020020e-02 -2.1222612261772156e-01</leafValues></_>
+            2.0277146250009537e-02 -7.3420268297195435e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 407 -5.7033081538975239e-03</internalNodes>
+            0 -1 399 3.3009576797485352e-01</internalNodes>
           <leafValues>
-            1.8932405114173889e-01 -7.5105056166648865e-02</leafValues></_>
+            -3.5898871719837189e-02 4.1618037223815918e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 408 1.3205122202634811e-02</internalNodes>
+            0 -1 400 -6.9883942604064941e-01</internalNodes>
           <leafValues>
-            3.6853298544883728e-02 -4.1281479597091675e-01</leafValues></_>
+            -5.5979341268539429e-01 2.7700264006853104e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 409 -3.0428182799369097e-04</internalNodes>
+            0 -1 401 4.1170329786837101e-03</internalNodes>
           <leafValues>
-            1.7570076882839203e-01 -8.6260475218296051e-02</leafValues></_>
+            8.0553404986858368e-02 -1.7224393784999847e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 410 -3.1314199441112578e-04</internalNodes>
+            0 -1 402 2.6533827185630798e-02</internalNodes>
           <leafValues>
-            -2.4089100956916809e-01 6.5515689551830292e-02</leafValues></_>
+            -2.7853403240442276e-02 5.8265465497970581e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 411 -3.3094093203544617e-02</internalNodes>
+            0 -1 403 -3.0775414779782295e-03</internalNodes>
           <leafValues>
-            4.4949182868003845e-01 -4.2066343128681183e-02</leafValues></_>
+            -2.2121532261371613e-01 7.9103663563728333e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 412 -9.8881428129971027e-04</internalNodes>
+            0 -1 404 -3.3390680328011513e-03</internalNodes>
           <leafValues>
-            2.3362663388252258e-01 -6.6881611943244934e-02</leafValues></_>
+            3.4533166885375977e-01 -4.3957643210887909e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 413 4.4811129570007324e-01</internalNodes>
+            0 -1 405 -3.5668819327838719e-04</internalNodes>
           <leafValues>
-            -2.5783192366361618e-02 5.7220733165740967e-01</leafValues></_></weakClassifiers></_>
+            1.0628218203783035e-01 -1.4170350134372711e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.6715363264083862e+00</stageThreshold>
+      <stageThreshold>-1.2581741809844971e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 414 2.0121224224567413e-02</internalNodes>
+            0 -1 406 2.3674510419368744e-02</internalNodes>
           <leafValues>
-            -1.9336944818496704e-01 4.4638493657112122e-01</leafValues></_>
+            -1.9403886795043945e-01 4.4008147716522217e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 415 -7.6246373355388641e-03</internalNodes>
+            0 -1 407 -6.0516688972711563e-03</internalNodes>
           <leafValues>
-            3.8727545738220215e-01 -1.3969020545482635e-01</leafValues></_>
+            3.5057589411735535e-01 -1.6090558469295502e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 416 -5.8216706383973360e-04</internalNodes>
+            0 -1 408 -4.7623220831155777e-02</internalNodes>
           <leafValues>
-            1.3518507778644562e-01 -2.6281857490539551e-01</leafValues></_>
+            3.4585800766944885e-01 -9.1688990592956543e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 417 -5.2673560567200184e-03</internalNodes>
+            0 -1 409 6.0303332284092903e-03</internalNodes>
           <leafValues>
-            3.5157993435859680e-01 -1.1271831393241882e-01</leafValues></_>
+            -1.2271664291620255e-01 3.6318716406822205e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 418 6.3819987699389458e-03</internalNodes>
+            0 -1 410 -2.0587556064128876e-03</internalNodes>
           <leafValues>
-            -9.3761503696441650e-02 3.2484441995620728e-01</leafValues></_>
+            1.8833044171333313e-01 -1.8478435277938843e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 419 -1.1533391661942005e-03</internalNodes>
+            0 -1 411 3.4528425894677639e-03</internalNodes>
           <leafValues>
-            -4.6156054735183716e-01 6.7713439464569092e-02</leafValues></_>
+            -8.4326550364494324e-02 3.3986693620681763e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 420 4.1184779256582260e-03</internalNodes>
+            0 -1 412 -6.9132503122091293e-03</internalNodes>
           <leafValues>
-            -8.6487129330635071e-02 3.6024564504623413e-01</leafValues></_>
+            1.4141020178794861e-01 -2.1019123494625092e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 421 -4.2529059574007988e-03</internalNodes>
+            0 -1 413 2.8496382292360067e-03</internalNodes>
           <leafValues>
-            2.4460226297378540e-01 -1.2350827455520630e-01</leafValues></_>
+            -9.7120404243469238e-02 2.5118377804756165e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 15 -2.7676374884322286e-05</internalNodes>
+            0 -1 414 -3.8633993826806545e-03</internalNodes>
           <leafValues>
-            1.0100295394659042e-01 -3.2528251409530640e-01</leafValues></_>
+            2.0716200768947601e-01 -1.4058715105056763e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 422 -1.6826456412672997e-03</internalNodes>
+            0 -1 415 -4.0403692401014268e-04</internalNodes>
           <leafValues>
-            2.2636592388153076e-01 -1.2724319100379944e-01</leafValues></_>
+            1.0474322736263275e-01 -2.5462597608566284e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 423 5.3818882443010807e-03</internalNodes>
+            0 -1 416 -5.0974878831766546e-05</internalNodes>
           <leafValues>
-            -8.8726349174976349e-02 2.3899404704570770e-01</leafValues></_>
+            -2.4497921764850616e-01 9.9483489990234375e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 424 5.3147763013839722e-02</internalNodes>
+            0 -1 417 2.7609199285507202e-02</internalNodes>
           <leafValues>
-            4.1465528309345245e-02 -5.1594668626785278e-01</leafValues></_>
+            -6.9173052906990051e-02 3.5756051540374756e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 425 1.7164382734335959e-04</internalNodes>
+            0 -1 418 -2.1537761203944683e-03</internalNodes>
           <leafValues>
-            1.6740848124027252e-01 -1.2135130167007446e-01</leafValues></_>
+            2.0897793769836426e-01 -1.2334579974412918e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 426 -5.9579021763056517e-04</internalNodes>
+            0 -1 419 1.9418112933635712e-02</internalNodes>
           <leafValues>
-            1.6451235115528107e-01 -1.8994763493537903e-01</leafValues></_>
+            5.5826462805271149e-02 -4.0181002020835876e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 427 1.0204164683818817e-01</internalNodes>
+            0 -1 420 4.0636811405420303e-02</internalNodes>
           <leafValues>
-            3.4871917217969894e-02 -5.8311676979064941e-01</leafValues></_>
+            3.1145405024290085e-02 -6.5321791172027588e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 428 1.1103482684120536e-03</internalNodes>
+            0 -1 421 -6.2494131270796061e-04</internalNodes>
           <leafValues>
-            -7.8801050782203674e-02 2.5394150614738464e-01</leafValues></_>
+            2.3078486323356628e-01 -9.6852533519268036e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 429 7.5105085968971252e-02</internalNodes>
+            0 -1 422 -6.3955690711736679e-04</internalNodes>
           <leafValues>
-            3.0729196965694427e-02 -6.0004878044128418e-01</leafValues></_>
+            1.6343331336975098e-01 -1.3411183655261993e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 430 3.6948136985301971e-02</internalNodes>
+            0 -1 423 -1.1535870144143701e-03</internalNodes>
           <leafValues>
-            3.0095215886831284e-02 -5.3667616844177246e-01</leafValues></_>
+            -3.8806989789009094e-01 5.3854614496231079e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 431 -3.1944694928824902e-03</internalNodes>
+            0 -1 424 -1.0563766118139029e-03</internalNodes>
           <leafValues>
-            1.8438985943794250e-01 -1.0506512969732285e-01</leafValues></_>
+            2.5653791427612305e-01 -8.6124472320079803e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 432 4.4828024692833424e-03</internalNodes>
+            0 -1 425 3.9716738462448120e-01</internalNodes>
           <leafValues>
-            -8.3484202623367310e-02 2.2658236324787140e-01</leafValues></_>
+            -4.3400935828685760e-02 4.3843328952789307e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 433 -2.1895379759371281e-03</internalNodes>
+            0 -1 426 3.9397068321704865e-02</internalNodes>
           <leafValues>
-            -2.3840013146400452e-01 7.9081572592258453e-02</leafValues></_>
+            4.3155945837497711e-02 -4.7384050488471985e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 434 1.2125857174396515e-02</internalNodes>
+            0 -1 427 5.9866402298212051e-02</internalNodes>
           <leafValues>
-            4.6085663139820099e-02 -4.5361676812171936e-01</leafValues></_>
+            1.8829084932804108e-02 -8.4094405174255371e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 435 4.2922300100326538e-01</internalNodes>
+            0 -1 428 -9.5215672627091408e-04</internalNodes>
           <leafValues>
-            -4.9790117889642715e-02 3.9652079343795776e-01</leafValues></_>
+            1.8519406020641327e-01 -1.0594559460878372e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 436 -3.9508221670985222e-03</internalNodes>
+            0 -1 429 1.3205217197537422e-02</internalNodes>
           <leafValues>
-            1.8132962286472321e-01 -1.2747593224048615e-01</leafValues></_>
+            -8.2305192947387695e-02 2.6479685306549072e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 437 -3.7120641209185123e-03</internalNodes>
+            0 -1 430 1.6443271189928055e-02</internalNodes>
           <leafValues>
-            2.0567555725574493e-01 -1.0737508535385132e-01</leafValues></_>
+            -4.9702282994985580e-02 4.1888529062271118e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 438 -4.9818031489849091e-02</internalNodes>
+            0 -1 431 -7.3246797546744347e-03</internalNodes>
           <leafValues>
-            1.3394577801227570e-01 -1.3902801275253296e-01</leafValues></_>
+            2.3875297605991364e-01 -1.0440769791603088e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 439 2.2209804505109787e-02</internalNodes>
+            0 -1 432 -4.9371417844668031e-04</internalNodes>
           <leafValues>
-            -6.1843920499086380e-02 3.2419312000274658e-01</leafValues></_>
+            9.7823545336723328e-02 -1.7835007607936859e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 440 1.9640245591290295e-04</internalNodes>
+            0 -1 433 -2.8965850360691547e-03</internalNodes>
           <leafValues>
-            8.2816123962402344e-02 -2.2983096539974213e-01</leafValues></_>
+            1.7177020013332367e-01 -1.1497453600168228e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 441 -4.4856490567326546e-03</internalNodes>
+            0 -1 434 -1.1908074375241995e-03</internalNodes>
           <leafValues>
-            4.0388652682304382e-01 -4.6817459166049957e-02</leafValues></_>
+            1.8452280759811401e-01 -9.7728028893470764e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 442 -1.0178887285292149e-02</internalNodes>
+            0 -1 435 6.6836529970169067e-01</internalNodes>
           <leafValues>
-            1.7918531596660614e-01 -9.0989381074905396e-02</leafValues></_>
+            -4.4954292476177216e-02 4.0320909023284912e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 443 -1.0536851361393929e-02</internalNodes>
+            0 -1 436 -1.6273935325443745e-03</internalNodes>
           <leafValues>
-            -5.1136380434036255e-01 3.6311842501163483e-02</leafValues></_>
+            1.2513937056064606e-01 -1.3079081475734711e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 444 -1.3013053685426712e-03</internalNodes>
+            0 -1 437 -5.9037231840193272e-03</internalNodes>
           <leafValues>
-            1.8106611073017120e-01 -9.9029488861560822e-02</leafValues></_>
+            -2.7433586120605469e-01 6.2944523990154266e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 445 8.2331895828247070e-03</internalNodes>
+            0 -1 438 2.2394196130335331e-03</internalNodes>
           <leafValues>
-            -9.9723674356937408e-02 1.7544631659984589e-01</leafValues></_>
+            8.2267880439758301e-02 -2.2555154561996460e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 446 -1.4511663466691971e-02</internalNodes>
+            0 -1 439 -8.8651813566684723e-03</internalNodes>
           <leafValues>
-            -4.5067939162254333e-01 3.9929378777742386e-02</leafValues></_>
+            1.8884874880313873e-01 -9.5029793679714203e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 447 3.2735008280724287e-03</internalNodes>
+            0 -1 440 1.4184199972078204e-03</internalNodes>
           <leafValues>
-            6.0798775404691696e-02 -2.7119046449661255e-01</leafValues></_>
+            -6.5806932747364044e-02 2.4161985516548157e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 448 5.7765265228226781e-04</internalNodes>
+            0 -1 441 4.3903343379497528e-02</internalNodes>
           <leafValues>
-            -1.4128285646438599e-01 1.4930768311023712e-01</leafValues></_>
+            -5.1516529172658920e-02 2.8526610136032104e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 449 3.7317514419555664e-02</internalNodes>
+            0 -1 442 2.3847635835409164e-02</internalNodes>
           <leafValues>
-            -6.3810259103775024e-02 2.7068847417831421e-01</leafValues></_>
+            3.4240521490573883e-02 -4.7320547699928284e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 450 -7.3162117041647434e-03</internalNodes>
+            0 -1 443 -9.1476002708077431e-03</internalNodes>
           <leafValues>
-            -2.4917382001876831e-01 6.0679983347654343e-02</leafValues></_>
+            3.1220325827598572e-01 -5.8094531297683716e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 451 -9.1480411356315017e-04</internalNodes>
+            0 -1 444 -1.2606497853994370e-02</internalNodes>
           <leafValues>
-            2.0419414341449738e-01 -7.5076267123222351e-02</leafValues></_>
+            -5.6056970357894897e-01 2.8452934697270393e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 452 -1.9086259417235851e-03</internalNodes>
+            0 -1 445 4.1473885066807270e-03</internalNodes>
           <leafValues>
-            1.2130334973335266e-01 -1.2268583476543427e-01</leafValues></_>
+            -4.3457977473735809e-02 3.4436824917793274e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 453 1.7412245273590088e-01</internalNodes>
+            0 -1 446 -3.8002852350473404e-02</internalNodes>
           <leafValues>
-            -5.2191767841577530e-02 3.1641674041748047e-01</leafValues></_>
+            -5.1658099889755249e-01 2.8696971014142036e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 454 -2.9214069945737720e-04</internalNodes>
+            0 -1 447 1.6663134098052979e-02</internalNodes>
           <leafValues>
-            1.6295790672302246e-01 -9.4254374504089355e-02</leafValues></_>
+            -9.4747349619865417e-02 1.5726406872272491e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 455 2.5149133056402206e-02</internalNodes>
+            0 -1 448 -7.6475582318380475e-04</internalNodes>
           <leafValues>
-            2.2962911054491997e-02 -6.1428481340408325e-01</leafValues></_>
+            1.4158214628696442e-01 -1.0376978665590286e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 456 -3.2425665995106101e-04</internalNodes>
+            0 -1 449 4.7205638838931918e-04</internalNodes>
           <leafValues>
-            1.2938381731510162e-01 -1.0993517190217972e-01</leafValues></_>
+            7.5961969792842865e-02 -1.9809260964393616e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 457 -3.0186390504240990e-03</internalNodes>
+            0 -1 450 -1.8237207084894180e-02</internalNodes>
           <leafValues>
-            1.7096237838268280e-01 -8.3847276866436005e-02</leafValues></_>
+            3.8483020663261414e-01 -3.9628505706787109e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 458 -8.7996618822216988e-04</internalNodes>
+            0 -1 451 4.1070760926231742e-04</internalNodes>
           <leafValues>
-            1.1906722933053970e-01 -1.1841367930173874e-01</leafValues></_>
+            -1.8111728131771088e-01 8.9056201279163361e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 459 -3.7040695315226912e-04</internalNodes>
+            0 -1 452 -9.8668131977319717e-04</internalNodes>
           <leafValues>
-            1.3300740718841553e-01 -9.8103068768978119e-02</leafValues></_>
+            1.5610340237617493e-01 -9.7035020589828491e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 460 -2.2888246923685074e-02</internalNodes>
+            0 -1 453 1.8151435069739819e-03</internalNodes>
           <leafValues>
-            -8.3906126022338867e-01 1.5677299350500107e-02</leafValues></_>
+            3.5447414964437485e-02 -4.1128849983215332e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 234 9.3737347051501274e-03</internalNodes>
+            0 -1 454 -1.7478764057159424e-03</internalNodes>
           <leafValues>
-            -5.0308175384998322e-02 2.9034245014190674e-01</leafValues></_>
+            1.7375482618808746e-01 -8.5974350571632385e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 461 -7.4487989768385887e-03</internalNodes>
+            0 -1 455 1.8475274555385113e-04</internalNodes>
           <leafValues>
-            -2.1879655122756958e-01 5.8503914624452591e-02</leafValues></_>
+            7.9968333244323730e-02 -2.2634509205818176e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 462 -1.3710076455026865e-03</internalNodes>
+            0 -1 456 -7.0917725563049316e-02</internalNodes>
           <leafValues>
-            1.9016142189502716e-01 -7.3913790285587311e-02</leafValues></_>
+            -5.9347617626190186e-01 2.2091927006840706e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 463 1.7470417078584433e-03</internalNodes>
+            0 -1 457 1.2797072529792786e-01</internalNodes>
           <leafValues>
-            4.7437608242034912e-02 -2.7172905206680298e-01</leafValues></_>
+            2.0065391436219215e-02 -5.8839923143386841e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 464 3.7420567125082016e-02</internalNodes>
+            0 -1 458 2.7426616288721561e-03</internalNodes>
           <leafValues>
-            -3.5386729985475540e-02 4.2889055609703064e-01</leafValues></_>
+            -5.5997505784034729e-02 2.5049272179603577e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 465 -1.1708470992743969e-04</internalNodes>
+            0 -1 459 -3.8305716589093208e-03</internalNodes>
           <leafValues>
-            1.1375104635953903e-01 -1.9061055779457092e-01</leafValues></_>
+            2.0059359073638916e-01 -6.7308925092220306e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 466 7.8723765909671783e-03</internalNodes>
+            0 -1 460 1.2154972180724144e-02</internalNodes>
           <leafValues>
-            -7.1256153285503387e-02 1.9601202011108398e-01</leafValues></_>
+            2.7303073555231094e-02 -5.2191996574401855e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 467 -3.5741781175602227e-05</internalNodes>
+            0 -1 461 1.3034483417868614e-03</internalNodes>
           <leafValues>
-            1.7123980820178986e-01 -9.8594836890697479e-02</leafValues></_>
+            1.4737574756145477e-01 -8.8251926004886627e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 468 -3.0668464023619890e-04</internalNodes>
+            0 -1 462 -2.8691248735412955e-04</internalNodes>
           <leafValues>
-            8.5826471447944641e-02 -1.6227687895298004e-01</leafValues></_>
+            1.1536792665719986e-01 -1.4313733577728271e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 469 6.1385622248053551e-03</internalNodes>
+            0 -1 459 5.0160349346697330e-03</internalNodes>
           <leafValues>
-            3.6767199635505676e-02 -3.6092880368232727e-01</leafValues></_>
+            -6.7652739584445953e-02 2.0328743755817413e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 470 1.9755527377128601e-02</internalNodes>
+            0 -1 463 2.4383123964071274e-02</internalNodes>
           <leafValues>
-            -1.7145885154604912e-02 8.4527510404586792e-01</leafValues></_>
+            3.8811895996332169e-02 -3.9731168746948242e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 471 9.4262522179633379e-04</internalNodes>
+            0 -1 464 -3.3145204186439514e-02</internalNodes>
           <leafValues>
-            -8.5340760648250580e-02 1.4858379960060120e-01</leafValues></_></weakClassifiers></_>
+            -8.1845575571060181e-01 1.3821751810610294e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.6584508419036865e+00</stageThreshold>
+      <stageThreshold>-1.3455636501312256e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 472 4.4364291243255138e-03</internalNodes>
+            0 -1 465 4.8725735396146774e-03</internalNodes>
           <leafValues>
-            -2.0200841128826141e-01 4.0755814313888550e-01</leafValues></_>
+            -1.9498212635517120e-01 3.8803017139434814e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 473 -1.7748851329088211e-02</internalNodes>
+            0 -1 466 -4.2598992586135864e-03</internalNodes>
           <leafValues>
-            3.0318862199783325e-01 -1.8850134313106537e-01</leafValues></_>
+            3.0598172545433044e-01 -1.4836086332798004e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 474 2.6762741617858410e-04</internalNodes>
+            0 -1 467 -2.5676626712083817e-02</internalNodes>
           <leafValues>
-            9.8701335489749908e-02 -3.4702399373054504e-01</leafValues></_>
+            3.6451438069343567e-01 -1.0794360190629959e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 475 3.3667723182588816e-03</internalNodes>
+            0 -1 468 5.0418889150023460e-03</internalNodes>
           <leafValues>
-            -1.0299941897392273e-01 3.7537455558776855e-01</leafValues></_>
+            -1.1388545483350754e-01 3.1951734423637390e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 476 1.2719340622425079e-02</internalNodes>
+            0 -1 469 -2.0257529104128480e-04</internalNodes>
           <leafValues>
-            -1.0980506986379623e-01 4.2427644133567810e-01</leafValues></_>
+            1.0995256155729294e-01 -3.1238010525703430e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 477 2.4450281634926796e-03</internalNodes>
+            0 -1 470 2.0827110856771469e-03</internalNodes>
           <leafValues>
-            -7.1045286953449249e-02 3.5382953286170959e-01</leafValues></_>
+            -8.1707552075386047e-02 3.4280791878700256e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 245 -3.3049457706511021e-03</internalNodes>
+            0 -1 471 -5.7053053751587868e-04</internalNodes>
           <leafValues>
-            2.2773307561874390e-01 -1.1695167422294617e-01</leafValues></_>
+            1.4334794878959656e-01 -1.6624456644058228e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 478 -9.5253618201240897e-04</internalNodes>
+            0 -1 472 -6.4273709431290627e-03</internalNodes>
           <leafValues>
-            1.3441573083400726e-01 -2.1653299033641815e-01</leafValues></_>
+            2.1128341555595398e-01 -1.1669808626174927e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 479 -3.0726838856935501e-02</internalNodes>
+            0 -1 473 -3.4235569182783365e-03</internalNodes>
           <leafValues>
-            -5.5146944522857666e-01 4.4334679841995239e-02</leafValues></_>
+            2.4860762059688568e-01 -9.6092887222766876e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 480 -1.1556998360902071e-03</internalNodes>
+            0 -1 474 -4.2144421604461968e-04</internalNodes>
           <leafValues>
-            2.8306248784065247e-01 -9.5189251005649567e-02</leafValues></_>
+            1.1986042559146881e-01 -2.0899403095245361e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 481 2.3863069713115692e-02</internalNodes>
+            0 -1 475 -3.1730404589325190e-03</internalNodes>
           <leafValues>
-            7.0123597979545593e-02 -3.9100244641304016e-01</leafValues></_>
+            3.0215072631835938e-01 -8.0808974802494049e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 482 1.7430093139410019e-03</internalNodes>
+            0 -1 476 -2.2544458508491516e-02</internalNodes>
           <leafValues>
-            -9.4224214553833008e-02 2.9320460557937622e-01</leafValues></_>
+            -5.5253702402114868e-01 4.7265443950891495e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 483 -1.1993354186415672e-02</internalNodes>
+            0 -1 477 1.3500042259693146e-01</internalNodes>
           <leafValues>
-            1.4373670518398285e-01 -1.4460025727748871e-01</leafValues></_>
+            2.5311455130577087e-02 -7.9234355688095093e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 484 9.4271255657076836e-03</internalNodes>
+            0 -1 478 9.4537623226642609e-03</internalNodes>
           <leafValues>
-            -1.0673476755619049e-01 2.4189968407154083e-01</leafValues></_>
+            -5.6481737643480301e-02 4.2095923423767090e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 485 -1.4979898929595947e-01</internalNodes>
+            0 -1 479 4.1277706623077393e-02</internalNodes>
           <leafValues>
-            -5.6710475683212280e-01 3.9218466728925705e-02</leafValues></_>
+            6.5174393355846405e-02 -3.4578064084053040e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 486 -1.2565212324261665e-02</internalNodes>
+            0 -1 480 -4.0982994250953197e-03</internalNodes>
           <leafValues>
-            2.8452971577644348e-01 -7.8675985336303711e-02</leafValues></_>
+            3.0877721309661865e-01 -7.2934120893478394e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 487 -1.1192483827471733e-02</internalNodes>
+            0 -1 481 -1.2792260386049747e-03</internalNodes>
           <leafValues>
-            3.3174377679824829e-01 -6.2771156430244446e-02</leafValues></_>
+            2.6317650079727173e-01 -7.8239001333713531e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 488 2.0391444559209049e-04</internalNodes>
+            0 -1 482 -2.3431938141584396e-02</internalNodes>
           <leafValues>
-            9.1105662286281586e-02 -2.7928113937377930e-01</leafValues></_>
+            1.8206679821014404e-01 -1.3392883539199829e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 489 6.9058723747730255e-03</internalNodes>
+            0 -1 483 -1.9064834341406822e-03</internalNodes>
           <leafValues>
-            -1.0083083063364029e-01 2.4504616856575012e-01</leafValues></_>
+            -3.0662679672241211e-01 6.6973932087421417e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 490 4.5824635028839111e-01</internalNodes>
+            0 -1 484 -6.5003121271729469e-03</internalNodes>
           <leafValues>
-            -3.3368524163961411e-02 5.4157382249832153e-01</leafValues></_>
+            2.2910220921039581e-01 -9.2434503138065338e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 491 4.0403734892606735e-02</internalNodes>
+            0 -1 485 -6.2303263694047928e-03</internalNodes>
           <leafValues>
-            3.7794530391693115e-02 -5.8624577522277832e-01</leafValues></_>
+            3.6218985915184021e-01 -5.4024264216423035e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 492 1.7405033577233553e-03</internalNodes>
+            0 -1 486 -2.6160070672631264e-02</internalNodes>
           <leafValues>
-            -9.9536269903182983e-02 1.9722920656204224e-01</leafValues></_>
+            -7.0829671621322632e-01 2.3971306160092354e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 493 -1.7605321481823921e-03</internalNodes>
+            0 -1 487 1.5182065777480602e-02</internalNodes>
           <leafValues>
-            2.4014000594615936e-01 -7.1155205368995667e-02</leafValues></_>
+            -6.4732149243354797e-02 2.6246517896652222e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 494 8.0967409303411841e-05</internalNodes>
+            0 -1 488 -5.3476560860872269e-03</internalNodes>
           <leafValues>
-            -2.4880553781986237e-01 6.8453423678874969e-02</leafValues></_>
+            1.8301257491111755e-01 -1.1520080268383026e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 495 2.6217609411105514e-04</internalNodes>
+            0 -1 489 3.6293650045990944e-03</internalNodes>
           <leafValues>
-            1.5631406009197235e-01 -1.0979129374027252e-01</leafValues></_>
+            7.6716609299182892e-02 -2.1310111880302429e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 496 -7.5102958362549543e-04</internalNodes>
+            0 -1 490 1.2306142598390579e-02</internalNodes>
           <leafValues>
-            1.2508466839790344e-01 -1.8553134799003601e-01</leafValues></_>
+            -7.1525238454341888e-02 2.4444012343883514e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 497 -4.5739553752355278e-04</internalNodes>
+            0 -1 491 9.3307763338088989e-02</internalNodes>
           <leafValues>
-            1.0957822203636169e-01 -1.6653132438659668e-01</leafValues></_>
+            2.8379054740071297e-02 -6.2913632392883301e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 498 1.2226884812116623e-01</internalNodes>
+            0 -1 485 2.0300480537116528e-03</internalNodes>
           <leafValues>
-            2.3844363167881966e-02 -6.8743693828582764e-01</leafValues></_>
+            -7.7927134931087494e-02 2.1889849007129669e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 499 1.8076982814818621e-03</internalNodes>
+            0 -1 492 1.4840012416243553e-02</internalNodes>
           <leafValues>
-            -9.4615839421749115e-02 1.7966270446777344e-01</leafValues></_>
+            3.2363615930080414e-02 -4.9914124608039856e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 500 2.6241061277687550e-03</internalNodes>
+            0 -1 493 -2.5725578889250755e-03</internalNodes>
           <leafValues>
-            -3.9983786642551422e-02 3.7869137525558472e-01</leafValues></_>
+            1.8162651360034943e-01 -8.8745169341564178e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 501 -1.7338530160486698e-03</internalNodes>
+            0 -1 494 -7.2181504219770432e-03</internalNodes>
           <leafValues>
-            1.6349491477012634e-01 -9.0048149228096008e-02</leafValues></_>
+            2.6943060755729675e-01 -5.4517768323421478e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 502 -1.9681585952639580e-02</internalNodes>
+            0 -1 495 -9.1567188501358032e-03</internalNodes>
           <leafValues>
-            -4.8570957779884338e-01 3.0524384230375290e-02</leafValues></_>
+            -3.5275581479072571e-01 4.7594666481018066e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 503 -9.6351364627480507e-03</internalNodes>
+            0 -1 496 -3.1495788134634495e-03</internalNodes>
           <leafValues>
-            2.0236141979694366e-01 -7.1127906441688538e-02</leafValues></_>
+            3.9945697784423828e-01 -4.4032629579305649e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 504 4.4323563575744629e-01</internalNodes>
+            0 -1 497 -5.9420578181743622e-02</internalNodes>
           <leafValues>
-            -4.5147079974412918e-02 3.3900758624076843e-01</leafValues></_>
+            -5.3644984960556030e-01 3.3362228423357010e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 505 -3.8464518729597330e-04</internalNodes>
+            0 -1 498 1.2101906351745129e-02</internalNodes>
           <leafValues>
-            1.7998981475830078e-01 -8.1728488206863403e-02</leafValues></_>
+            2.6152251288294792e-02 -5.0749117136001587e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 506 -7.2279684245586395e-03</internalNodes>
+            0 -1 499 -8.9422520250082016e-03</internalNodes>
           <leafValues>
-            1.8291923403739929e-01 -8.2150220870971680e-02</leafValues></_>
+            1.7358280718326569e-01 -8.7991870939731598e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 507 7.4717833194881678e-04</internalNodes>
+            0 -1 500 6.0591213405132294e-03</internalNodes>
           <leafValues>
-            1.2575419247150421e-01 -1.2198834866285324e-01</leafValues></_>
+            -5.7737380266189575e-02 2.5634911656379700e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 508 -1.7165418248623610e-03</internalNodes>
+            0 -1 501 -2.2123716771602631e-02</internalNodes>
           <leafValues>
-            1.5918710827827454e-01 -1.2566819787025452e-01</leafValues></_>
+            1.3566540181636810e-01 -1.2891672551631927e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 509 1.2195259332656860e-02</internalNodes>
+            0 -1 502 -5.5715460330247879e-03</internalNodes>
           <leafValues>
-            2.5302918627858162e-02 -5.8060652017593384e-01</leafValues></_>
+            2.6253423094749451e-01 -6.7560449242591858e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 510 1.3516035396605730e-03</internalNodes>
+            0 -1 503 6.0972797870635986e-01</internalNodes>
           <leafValues>
-            5.3132861852645874e-02 -2.4971655011177063e-01</leafValues></_>
+            -4.4976931065320969e-02 3.6514484882354736e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 511 1.4506081060972065e-04</internalNodes>
+            0 -1 504 -9.3448255211114883e-03</internalNodes>
           <leafValues>
-            1.6481602191925049e-01 -9.3479230999946594e-02</leafValues></_>
+            -3.0382719635963440e-01 5.2943553775548935e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 512 7.6254969462752342e-03</internalNodes>
+            0 -1 505 1.1277555022388697e-03</internalNodes>
           <leafValues>
-            -7.2536468505859375e-02 2.2884963452816010e-01</leafValues></_>
+            5.6882087141275406e-02 -2.5032266974449158e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 513 -9.2419236898422241e-02</internalNodes>
+            0 -1 506 -3.7231359630823135e-02</internalNodes>
           <leafValues>
-            -6.6011548042297363e-01 2.2320035845041275e-02</leafValues></_>
+            4.9357536435127258e-01 -3.3010616898536682e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 514 -2.2620966192334890e-03</internalNodes>
+            0 -1 507 1.4735481142997742e-01</internalNodes>
           <leafValues>
-            2.4366056919097900e-01 -6.4998306334018707e-02</leafValues></_>
+            1.7976220697164536e-02 -8.9964747428894043e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 515 -4.0362691506743431e-03</internalNodes>
+            0 -1 508 -6.0663069598376751e-04</internalNodes>
           <leafValues>
-            -2.4660594761371613e-01 6.2405429780483246e-02</leafValues></_>
+            1.7331376671791077e-01 -8.4493197500705719e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 516 1.6716357786208391e-03</internalNodes>
+            0 -1 509 -1.1643188772723079e-03</internalNodes>
           <leafValues>
-            -9.1509014368057251e-02 1.5579083561897278e-01</leafValues></_>
+            1.0669633746147156e-01 -1.4072889089584351e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 517 -9.4621628522872925e-04</internalNodes>
+            0 -1 510 2.2263512946665287e-03</internalNodes>
           <leafValues>
-            8.8487453758716583e-02 -1.7396178841590881e-01</leafValues></_>
+            1.2009983509778976e-01 -1.1829609423875809e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 518 -1.5507746487855911e-02</internalNodes>
+            0 -1 511 -1.7754156142473221e-03</internalNodes>
           <leafValues>
-            2.5674006342887878e-01 -5.3557522594928741e-02</leafValues></_>
+            1.7669090628623962e-01 -8.3480551838874817e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 519 4.6480188029818237e-04</internalNodes>
+            0 -1 512 7.1333907544612885e-03</internalNodes>
           <leafValues>
-            1.1844281107187271e-01 -1.2024173140525818e-01</leafValues></_>
+            3.4888431429862976e-02 -3.9429438114166260e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 520 8.2351500168442726e-03</internalNodes>
+            0 -1 513 2.4125285446643829e-02</internalNodes>
           <leafValues>
-            -3.8141805678606033e-02 4.2499992251396179e-01</leafValues></_>
+            -8.2757666707038879e-02 1.7439508438110352e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 521 -1.8633373081684113e-02</internalNodes>
+            0 -1 514 -2.9683229513466358e-04</internalNodes>
           <leafValues>
-            -4.4973662495613098e-01 3.6467887461185455e-02</leafValues></_>
+            -2.4031206965446472e-01 7.8864812850952148e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 522 -2.8770074248313904e-01</internalNodes>
+            0 -1 515 -1.9387625157833099e-02</internalNodes>
           <leafValues>
-            6.7116671800613403e-01 -2.2732244804501534e-02</leafValues></_>
+            1.6728606820106506e-01 -8.9338183403015137e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 523 3.3279776107519865e-04</internalNodes>
+            0 -1 516 -1.3027453096583486e-03</internalNodes>
           <leafValues>
-            -1.8607573211193085e-01 9.2247441411018372e-02</leafValues></_>
+            1.0139358788728714e-01 -1.6677854955196381e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 524 3.6131113767623901e-02</internalNodes>
+            0 -1 517 -6.4835562370717525e-03</internalNodes>
           <leafValues>
-            1.8609987571835518e-02 -7.0103687047958374e-01</leafValues></_>
+            2.2708742320537567e-01 -5.6821472942829132e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 525 -1.2111687101423740e-03</internalNodes>
+            0 -1 518 8.9797526597976685e-02</internalNodes>
           <leafValues>
-            1.8659597635269165e-01 -7.2229161858558655e-02</leafValues></_>
+            2.3110331967473030e-02 -6.2423080205917358e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 526 -8.5013877833262086e-04</internalNodes>
+            0 -1 519 -6.2445661751553416e-04</internalNodes>
           <leafValues>
-            1.3106174767017365e-01 -1.1471837759017944e-01</leafValues></_>
+            1.4970985054969788e-01 -9.1018244624137878e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 527 3.4595642238855362e-02</internalNodes>
+            0 -1 520 1.2139957398176193e-02</internalNodes>
           <leafValues>
-            2.0448643714189529e-02 -6.0242438316345215e-01</leafValues></_>
+            1.9824752584099770e-02 -6.6732865571975708e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 528 2.1317626815289259e-03</internalNodes>
+            0 -1 521 5.6434226036071777e-01</internalNodes>
           <leafValues>
-            -6.1152044683694839e-02 2.1160177886486053e-01</leafValues></_>
+            -2.4910541251301765e-02 5.7327216863632202e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 529 3.8882255554199219e-02</internalNodes>
+            0 -1 522 2.6403678581118584e-02</internalNodes>
           <leafValues>
-            2.1312059834599495e-02 -6.6095095872879028e-01</leafValues></_>
+            -6.7458488047122955e-02 1.8683935701847076e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 530 4.2960181832313538e-02</internalNodes>
+            0 -1 523 1.5002405270934105e-03</internalNodes>
           <leafValues>
-            1.5280522406101227e-02 -6.9462162256240845e-01</leafValues></_></weakClassifiers></_>
+            5.4952267557382584e-02 -2.7495509386062622e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.5500147342681885e+00</stageThreshold>
+      <stageThreshold>-1.4219654798507690e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 531 2.7663275599479675e-02</internalNodes>
+            0 -1 524 7.3093906976282597e-03</internalNodes>
           <leafValues>
-            -1.8956804275512695e-01 3.7764072418212891e-01</leafValues></_>
+            -1.8473765254020691e-01 3.6278557777404785e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 532 -1.8378915265202522e-02</internalNodes>
+            0 -1 525 -2.0780708640813828e-02</internalNodes>
           <leafValues>
-            2.6767569780349731e-01 -1.9825373589992523e-01</leafValues></_>
+            3.0869674682617188e-01 -1.8215063214302063e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 533 -1.0337891289964318e-03</internalNodes>
+            0 -1 526 -5.4273390769958496e-01</internalNodes>
           <leafValues>
-            -4.5061230659484863e-01 7.3308862745761871e-02</leafValues></_>
+            5.2866858243942261e-01 -5.7948265224695206e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 534 -2.8988059610128403e-02</internalNodes>
+            0 -1 527 1.6750894486904144e-02</internalNodes>
           <leafValues>
-            3.9801397919654846e-01 -8.5667848587036133e-02</leafValues></_>
+            -8.4568947553634644e-02 3.2285961508750916e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 535 -5.4168105125427246e-01</internalNodes>
+            0 -1 528 5.5330223403871059e-04</internalNodes>
           <leafValues>
-            5.6993150711059570e-01 -6.2422107905149460e-02</leafValues></_>
+            -2.8997108340263367e-01 8.7200671434402466e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 536 1.8724491819739342e-03</internalNodes>
+            0 -1 529 1.9928200636059046e-03</internalNodes>
           <leafValues>
-            -6.2135402113199234e-02 4.0413045883178711e-01</leafValues></_>
+            7.0162542164325714e-02 -3.6083197593688965e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 537 -2.0877472124993801e-03</internalNodes>
+            0 -1 530 -6.7522390745580196e-03</internalNodes>
           <leafValues>
-            3.7520161271095276e-01 -7.2596006095409393e-02</leafValues></_>
+            4.0574783086776733e-01 -6.0614299029111862e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 538 3.1951419077813625e-03</internalNodes>
+            0 -1 531 -1.5898663550615311e-03</internalNodes>
           <leafValues>
-            -1.0004107654094696e-01 2.6085293292999268e-01</leafValues></_>
+            2.8157380223274231e-01 -9.0031541883945465e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 538 -2.1950504742562771e-03</internalNodes>
+            0 -1 532 3.1927595846354961e-03</internalNodes>
           <leafValues>
-            2.2496892511844635e-01 -1.0587306320667267e-01</leafValues></_>
+            -9.5390133559703827e-02 2.3850965499877930e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 539 3.1464274972677231e-02</internalNodes>
+            0 -1 13 -3.5360415931791067e-03</internalNodes>
           <leafValues>
-            5.9702489525079727e-02 -3.7441146373748779e-01</leafValues></_>
+            1.8799526989459991e-01 -1.1345113068819046e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 540 1.7929953173734248e-04</internalNodes>
+            0 -1 533 -1.7954160284716636e-04</internalNodes>
           <leafValues>
-            -2.5561293959617615e-01 8.9069388806819916e-02</leafValues></_>
+            -2.9655477404594421e-01 7.8684359788894653e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 541 3.6042872816324234e-03</internalNodes>
+            0 -1 534 1.8374209757894278e-03</internalNodes>
           <leafValues>
-            -8.7894082069396973e-02 2.3611716926097870e-01</leafValues></_>
+            -8.4489338099956512e-02 3.2511779665946960e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 542 -2.2701479028910398e-03</internalNodes>
+            0 -1 535 -4.8667021095752716e-02</internalNodes>
           <leafValues>
-            1.9218073785305023e-01 -1.1711774021387100e-01</leafValues></_>
+            -5.4208630323410034e-01 3.7369623780250549e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 543 -8.7235085666179657e-03</internalNodes>
+            0 -1 536 4.3866131454706192e-03</internalNodes>
           <leafValues>
-            1.8487410247325897e-01 -1.4824178814888000e-01</leafValues></_>
+            -5.2801020443439484e-02 3.7302666902542114e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 544 -1.8110087141394615e-02</internalNodes>
+            0 -1 537 3.7642184644937515e-02</internalNodes>
           <leafValues>
-            -3.7781757116317749e-01 5.4833158850669861e-02</leafValues></_>
+            5.3320311009883881e-02 -3.7187927961349487e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 528 5.6408364325761795e-03</internalNodes>
+            0 -1 538 -1.3985550403594971e-01</internalNodes>
           <leafValues>
-            -5.4467037320137024e-02 3.8505449891090393e-01</leafValues></_>
+            -6.2091630697250366e-01 3.0004724860191345e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 545 3.7495768629014492e-03</internalNodes>
+            0 -1 539 1.6339367721229792e-03</internalNodes>
           <leafValues>
-            -7.9470105469226837e-02 2.7853497862815857e-01</leafValues></_>
+            -1.8296618759632111e-01 8.4700398147106171e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 546 -7.9103503376245499e-03</internalNodes>
+            0 -1 540 -1.2705887202173471e-03</internalNodes>
           <leafValues>
-            1.4554649591445923e-01 -1.3631835579872131e-01</leafValues></_>
+            1.8385221064090729e-01 -1.0097064077854156e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 547 -3.1353649683296680e-03</internalNodes>
+            0 -1 541 -1.7762565985321999e-03</internalNodes>
           <leafValues>
-            2.8426522016525269e-01 -6.4940743148326874e-02</leafValues></_>
+            1.3511623442173004e-01 -1.5685920417308807e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 548 5.7473834604024887e-03</internalNodes>
+            0 -1 542 4.4277904089540243e-04</internalNodes>
           <leafValues>
-            5.9467993676662445e-02 -3.0072945356369019e-01</leafValues></_>
+            -1.3190646469593048e-01 1.7893794178962708e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 549 -1.7547288443893194e-03</internalNodes>
+            0 -1 543 -4.3214228004217148e-02</internalNodes>
           <leafValues>
-            1.4964489638805389e-01 -1.1732020229101181e-01</leafValues></_>
+            -5.0146853923797607e-01 3.0369456857442856e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 550 -2.3015472106635571e-03</internalNodes>
+            0 -1 544 2.8230168391019106e-03</internalNodes>
           <leafValues>
-            3.6248689889907837e-01 -4.9209419637918472e-02</leafValues></_>
+            -6.7432872951030731e-02 2.5651746988296509e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 551 7.8104145824909210e-02</internalNodes>
+            0 -1 545 -5.0430819392204285e-03</internalNodes>
           <leafValues>
-            3.3780965954065323e-02 -5.1613217592239380e-01</leafValues></_>
+            2.4127456545829773e-01 -6.0430757701396942e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 552 -9.0051774168387055e-04</internalNodes>
+            0 -1 546 -1.7632566392421722e-02</internalNodes>
           <leafValues>
-            1.1599884927272797e-01 -1.5359587967395782e-01</leafValues></_>
+            -4.1757979989051819e-01 3.9094489067792892e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 553 -1.7232501413673162e-03</internalNodes>
+            0 -1 547 -1.0218280367553234e-03</internalNodes>
           <leafValues>
-            2.2924576699733734e-01 -6.8835407495498657e-02</leafValues></_>
+            1.4766232669353485e-01 -1.2278565764427185e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 554 -2.2614868357777596e-03</internalNodes>
+            0 -1 548 4.5512258075177670e-03</internalNodes>
           <leafValues>
-            -3.8887235522270203e-01 3.9314094930887222e-02</leafValues></_>
+            -4.6180453151464462e-02 3.5463431477546692e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 271 4.5509743690490723e-01</internalNodes>
+            0 -1 549 -2.1187025122344494e-03</internalNodes>
           <leafValues>
-            -4.4976416975259781e-02 3.5065102577209473e-01</leafValues></_>
+            2.5206407904624939e-01 -5.8906752616167068e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 555 1.5704793622717261e-03</internalNodes>
+            0 -1 550 6.6064554266631603e-04</internalNodes>
           <leafValues>
-            1.4915600419044495e-01 -1.1041028052568436e-01</leafValues></_>
+            7.4040278792381287e-02 -1.9973914325237274e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 556 -6.0364883393049240e-03</internalNodes>
+            0 -1 551 1.4390777796506882e-02</internalNodes>
           <leafValues>
-            2.9250404238700867e-01 -5.5058870464563370e-02</leafValues></_>
+            -5.4853942245244980e-02 2.7648851275444031e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 557 4.2931534349918365e-02</internalNodes>
+            0 -1 552 -4.5029558241367340e-02</internalNodes>
           <leafValues>
-            3.0825825408101082e-02 -4.8489427566528320e-01</leafValues></_>
+            -4.1899585723876953e-01 4.0502786636352539e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 558 -1.3697573915123940e-02</internalNodes>
+            0 -1 553 -9.9888667464256287e-03</internalNodes>
           <leafValues>
-            -3.7079006433486938e-01 3.9614200592041016e-02</leafValues></_>
+            1.9390462338924408e-01 -8.4710814058780670e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 559 -1.1180588975548744e-02</internalNodes>
+            0 -1 554 -1.5408400446176529e-02</internalNodes>
           <leafValues>
-            5.7448518276214600e-01 -2.9608897864818573e-02</leafValues></_>
+            2.2551605105400085e-01 -7.0825062692165375e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 560 5.4017326328903437e-04</internalNodes>
+            0 -1 555 5.4139781743288040e-02</internalNodes>
           <leafValues>
-            5.8255963027477264e-02 -3.1937369704246521e-01</leafValues></_>
+            3.1148545444011688e-02 -5.1103490591049194e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 561 -5.4774708114564419e-03</internalNodes>
+            0 -1 556 3.5517400503158569e-01</internalNodes>
           <leafValues>
-            1.1849966645240784e-01 -1.4167313277721405e-01</leafValues></_>
+            -5.1354490220546722e-02 3.3028829097747803e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 562 1.3804554939270020e-02</internalNodes>
+            0 -1 557 5.0625372678041458e-03</internalNodes>
           <leafValues>
-            -6.7466244101524353e-02 2.6036009192466736e-01</leafValues></_>
+            -9.0019561350345612e-02 1.8920515477657318e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 563 -8.8126100599765778e-03</internalNodes>
+            0 -1 558 4.2130306363105774e-02</internalNodes>
           <leafValues>
-            2.2114095091819763e-01 -7.7541321516036987e-02</leafValues></_>
+            1.7322538420557976e-02 -8.1574159860610962e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 564 -8.9443448814563453e-05</internalNodes>
+            0 -1 559 -3.1599604990333319e-03</internalNodes>
           <leafValues>
-            8.7631277740001678e-02 -1.8821479380130768e-01</leafValues></_>
+            3.2473090291023254e-01 -4.7439932823181152e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 565 8.8836895301938057e-03</internalNodes>
+            0 -1 560 4.9192516598850489e-04</internalNodes>
           <leafValues>
-            -6.4416259527206421e-02 2.9884967207908630e-01</leafValues></_>
+            5.4301057010889053e-02 -2.6135075092315674e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 566 6.7752171307802200e-03</internalNodes>
+            0 -1 561 -2.3903474211692810e-03</internalNodes>
           <leafValues>
-            -5.3612604737281799e-02 3.3942654728889465e-01</leafValues></_>
+            1.4673280715942383e-01 -9.1510072350502014e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 567 -1.3918927288614213e-04</internalNodes>
+            0 -1 562 -1.5707643702626228e-02</internalNodes>
           <leafValues>
-            -2.0427902042865753e-01 8.5778750479221344e-02</leafValues></_>
+            -4.2380002140998840e-01 3.1511023640632629e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 568 -5.4801832884550095e-03</internalNodes>
+            0 -1 563 2.8677661903202534e-03</internalNodes>
           <leafValues>
-            2.0559127628803253e-01 -7.3699176311492920e-02</leafValues></_>
+            -5.1191750913858414e-02 2.7735874056816101e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 569 1.0951677104458213e-03</internalNodes>
+            0 -1 564 4.9418188631534576e-02</internalNodes>
           <leafValues>
-            8.5858054459095001e-02 -1.7461255192756653e-01</leafValues></_>
+            1.7908796668052673e-02 -7.7026635408401489e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 570 3.6113807000219822e-03</internalNodes>
+            0 -1 565 4.1977046057581902e-03</internalNodes>
           <leafValues>
-            -8.0077707767486572e-02 1.7723821103572845e-01</leafValues></_>
+            -6.0753121972084045e-02 2.2709970176219940e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 571 -1.5583747066557407e-02</internalNodes>
+            0 -1 566 -1.4144575688987970e-03</internalNodes>
           <leafValues>
-            -4.7649735212326050e-01 3.1111979857087135e-02</leafValues></_>
+            1.6288858652114868e-01 -7.7722147107124329e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 572 -9.3350987881422043e-03</internalNodes>
+            0 -1 567 -5.5508408695459366e-04</internalNodes>
           <leafValues>
-            -1.6718837618827820e-01 7.9549230635166168e-02</leafValues></_>
+            1.2806309759616852e-01 -1.1139448732137680e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 573 -1.5085900202393532e-02</internalNodes>
+            0 -1 568 -2.9377808095887303e-04</internalNodes>
           <leafValues>
-            1.8015508353710175e-01 -9.1933429241180420e-02</leafValues></_>
+            7.1804635226726532e-02 -2.1893519163131714e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 574 2.1015349775552750e-02</internalNodes>
+            0 -1 569 7.5637586414813995e-02</internalNodes>
           <leafValues>
-            3.1511519104242325e-02 -4.7919422388076782e-01</leafValues></_>
+            1.5877740457653999e-02 -8.1955325603485107e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 575 -2.2895510774105787e-03</internalNodes>
+            0 -1 570 3.7961718626320362e-03</internalNodes>
           <leafValues>
-            3.5155180096626282e-01 -4.3507821857929230e-02</leafValues></_>
+            -1.0329990833997726e-01 1.2859331071376801e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 576 6.3430462032556534e-03</internalNodes>
+            0 -1 571 3.5825137048959732e-02</internalNodes>
           <leafValues>
-            -3.7538256496191025e-02 3.5529410839080811e-01</leafValues></_>
+            2.0821563899517059e-02 -6.1911201477050781e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 577 -2.7066379785537720e-01</internalNodes>
+            0 -1 572 -8.5044335573911667e-03</internalNodes>
           <leafValues>
-            -7.7878034114837646e-01 1.6875036060810089e-02</leafValues></_>
+            3.2986459136009216e-01 -4.1143059730529785e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 578 -8.4433052688837051e-04</internalNodes>
+            0 -1 573 1.3246189057826996e-01</internalNodes>
           <leafValues>
-            1.7502352595329285e-01 -7.1455776691436768e-02</leafValues></_>
+            -3.3534202724695206e-02 3.8712435960769653e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 579 -1.9100325182080269e-02</internalNodes>
+            0 -1 574 2.6265546679496765e-02</internalNodes>
           <leafValues>
-            -5.9215152263641357e-01 2.0759440958499908e-02</leafValues></_>
+            2.5369774550199509e-02 -5.2073192596435547e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 580 -1.7663948528934270e-04</internalNodes>
+            0 -1 575 1.4919874956831336e-04</internalNodes>
           <leafValues>
-            1.4872302114963531e-01 -8.2643650472164154e-02</leafValues></_>
+            6.1933372169733047e-02 -1.8822212517261505e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 581 2.3498893715441227e-03</internalNodes>
+            0 -1 576 1.3610017485916615e-03</internalNodes>
           <leafValues>
-            5.5763501673936844e-02 -2.3642453551292419e-01</leafValues></_>
+            -7.8045085072517395e-02 1.6026717424392700e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 582 -1.2869272381067276e-02</internalNodes>
+            0 -1 577 2.4704076349735260e-02</internalNodes>
           <leafValues>
-            2.5859540700912476e-01 -4.8177324235439301e-02</leafValues></_>
+            5.6865125894546509e-02 -2.2203436493873596e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 583 3.5291090607643127e-03</internalNodes>
+            0 -1 578 -1.7502710223197937e-02</internalNodes>
           <leafValues>
-            2.8103346005082130e-02 -4.3032461404800415e-01</leafValues></_>
+            7.5201553106307983e-01 -1.6796637326478958e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 584 6.4918454736471176e-03</internalNodes>
+            0 -1 579 -9.1388747096061707e-03</internalNodes>
           <leafValues>
-            -2.5232255458831787e-02 4.7584494948387146e-01</leafValues></_>
+            -5.7106572389602661e-01 2.2659160196781158e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 585 3.7343025207519531e-01</internalNodes>
+            0 -1 580 -3.7669290322810411e-03</internalNodes>
           <leafValues>
-            -2.9715787619352341e-02 3.8403812050819397e-01</leafValues></_>
+            1.4879542589187622e-01 -7.8328080475330353e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 586 -9.0106520801782608e-03</internalNodes>
+            0 -1 581 5.2448883652687073e-03</internalNodes>
           <leafValues>
-            3.3403789997100830e-01 -3.5585079342126846e-02</leafValues></_>
+            -7.1285791695117950e-02 1.6832049190998077e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 587 2.8881852049380541e-03</internalNodes>
+            0 -1 582 -2.9891166836023331e-02</internalNodes>
           <leafValues>
-            -1.0860206186771393e-01 1.1646024137735367e-01</leafValues></_></weakClassifiers></_>
+            1.7422817647457123e-01 -6.4711391925811768e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.2875363826751709e+00</stageThreshold>
+      <stageThreshold>-1.2691403627395630e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 588 1.3389015570282936e-02</internalNodes>
+            0 -1 583 5.4476059973239899e-02</internalNodes>
           <leafValues>
-            -1.6576573252677917e-01 3.9911159873008728e-01</leafValues></_>
+            -1.4491403102874756e-01 4.5859864354133606e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 589 -3.9871528744697571e-02</internalNodes>
+            0 -1 584 2.1600617095828056e-02</internalNodes>
           <leafValues>
-            3.3309185504913330e-01 -1.4163163304328918e-01</leafValues></_>
+            -1.3502466678619385e-01 3.1768804788589478e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 590 -5.3279672283679247e-04</internalNodes>
+            0 -1 585 3.0424718715948984e-05</internalNodes>
           <leafValues>
-            1.2894146144390106e-01 -2.6874613761901855e-01</leafValues></_>
+            1.1810009181499481e-01 -3.2354336977005005e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 591 2.2499589249491692e-03</internalNodes>
+            0 -1 586 2.7223086357116699e-01</internalNodes>
           <leafValues>
-            -1.0935529321432114e-01 2.8659614920616150e-01</leafValues></_>
+            -6.9158375263214111e-02 3.8332679867744446e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 592 2.5235349312424660e-03</internalNodes>
+            0 -1 587 -3.8607418537139893e-02</internalNodes>
           <leafValues>
-            -8.0281056463718414e-02 3.6924061179161072e-01</leafValues></_>
+            -6.0820853710174561e-01 4.5925371348857880e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 593 -8.1978347152471542e-03</internalNodes>
+            0 -1 588 -1.8360794056206942e-03</internalNodes>
           <leafValues>
-            2.5574350357055664e-01 -9.4213284552097321e-02</leafValues></_>
+            1.3010774552822113e-01 -1.7877794802188873e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 594 -3.3074750099331141e-03</internalNodes>
+            0 -1 589 7.0009799674153328e-03</internalNodes>
           <leafValues>
-            2.0679408311843872e-01 -1.3198168575763702e-01</leafValues></_>
+            -1.0374823957681656e-01 2.9080069065093994e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 595 2.6157923042774200e-02</internalNodes>
+            0 -1 590 3.1253136694431305e-02</internalNodes>
           <leafValues>
-            5.2309691905975342e-02 -5.0747418403625488e-01</leafValues></_>
+            4.5724771916866302e-02 -4.8056286573410034e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 596 -8.3653058391064405e-04</internalNodes>
+            0 -1 591 2.8383298777043819e-03</internalNodes>
           <leafValues>
-            -3.2684245705604553e-01 6.9660656154155731e-02</leafValues></_>
+            -6.9577880203723907e-02 2.7939221262931824e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 597 6.3962920103222132e-04</internalNodes>
+            0 -1 592 -1.6013790154829621e-03</internalNodes>
           <leafValues>
-            -9.5463007688522339e-02 2.5725427269935608e-01</leafValues></_>
+            1.6295452415943146e-01 -1.4141812920570374e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 598 5.1528364419937134e-03</internalNodes>
+            0 -1 593 -3.5597709938883781e-03</internalNodes>
           <leafValues>
-            -7.3986671864986420e-02 2.7388185262680054e-01</leafValues></_>
+            1.9873085618019104e-01 -1.3356262445449829e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 599 -4.6531050466001034e-03</internalNodes>
+            0 -1 594 9.0767756104469299e-02</internalNodes>
           <leafValues>
-            1.8074084818363190e-01 -1.5497826039791107e-01</leafValues></_>
+            3.9631810039281845e-02 -5.4020959138870239e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 600 1.7053675651550293e-01</internalNodes>
+            0 -1 595 2.3817424662411213e-03</internalNodes>
           <leafValues>
-            3.2715622335672379e-02 -6.5844565629959106e-01</leafValues></_>
+            -7.0605427026748657e-02 2.7370092272758484e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 601 -3.4354471135884523e-03</internalNodes>
+            0 -1 596 1.3041442725807428e-03</internalNodes>
           <leafValues>
-            3.1854826211929321e-01 -5.8768689632415771e-02</leafValues></_>
+            -6.9809898734092712e-02 2.6551935076713562e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 602 -2.2550625726580620e-02</internalNodes>
+            0 -1 597 2.6087001970154233e-05</internalNodes>
           <leafValues>
-            1.4552590250968933e-01 -1.2551173567771912e-01</leafValues></_>
+            -2.9056522250175476e-01 6.6465020179748535e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 603 -1.0939503554254770e-03</internalNodes>
+            0 -1 598 2.9752382542937994e-03</internalNodes>
           <leafValues>
-            1.9263277947902679e-01 -1.1369935423135757e-01</leafValues></_>
+            -5.1012463867664337e-02 3.2779559493064880e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 604 -3.7372251972556114e-03</internalNodes>
+            0 -1 599 3.6255379673093557e-03</internalNodes>
           <leafValues>
-            1.5662966668605804e-01 -1.1222403496503830e-01</leafValues></_>
+            -1.0133215039968491e-01 1.8719787895679474e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 605 2.5956009048968554e-03</internalNodes>
+            0 -1 600 4.7982978867366910e-04</internalNodes>
           <leafValues>
-            1.4161494374275208e-01 -1.3473923504352570e-01</leafValues></_>
+            5.8018572628498077e-02 -3.1438001990318298e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 151 4.6726667881011963e-01</internalNodes>
+            0 -1 601 4.3760031461715698e-02</internalNodes>
           <leafValues>
-            -5.1815308630466461e-02 4.2973601818084717e-01</leafValues></_>
+            2.2229811176657677e-02 -7.0436239242553711e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 606 -2.7048266492784023e-03</internalNodes>
+            0 -1 304 -1.3831822201609612e-02</internalNodes>
           <leafValues>
-            2.7780586481094360e-01 -5.8197539299726486e-02</leafValues></_>
+            2.0689699053764343e-01 -7.8388951718807220e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 607 1.5045639884192497e-04</internalNodes>
+            0 -1 602 9.8324101418256760e-03</internalNodes>
           <leafValues>
-            -2.0456078648567200e-01 9.0069256722927094e-02</leafValues></_>
+            -6.6318258643150330e-02 2.2868868708610535e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 608 1.5301928855478764e-02</internalNodes>
+            0 -1 603 2.2162680979818106e-03</internalNodes>
           <leafValues>
-            -7.8260898590087891e-02 2.2406987845897675e-01</leafValues></_>
+            1.3331609964370728e-01 -1.2922509014606476e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 609 1.0627166926860809e-01</internalNodes>
+            0 -1 604 -1.3522848486900330e-02</internalNodes>
           <leafValues>
-            2.5724081322550774e-02 -6.8931853771209717e-01</leafValues></_>
+            -4.0930530428886414e-01 4.1618265211582184e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 610 -5.6806020438671112e-03</internalNodes>
+            0 -1 605 -7.9659187793731689e-01</internalNodes>
           <leafValues>
-            3.1561627984046936e-01 -5.1915280520915985e-02</leafValues></_>
+            -7.1561980247497559e-01 2.1991629153490067e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 611 -1.1241734772920609e-01</internalNodes>
+            0 -1 606 4.6809623017907143e-03</internalNodes>
           <leafValues>
-            -5.8539897203445435e-01 3.0336344614624977e-02</leafValues></_>
+            -5.8212742209434509e-02 2.7484905719757080e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 612 -4.1684426367282867e-02</internalNodes>
+            0 -1 607 6.0344941448420286e-04</internalNodes>
           <leafValues>
-            -4.3271270394325256e-01 3.4252308309078217e-02</leafValues></_>
+            -1.5863803029060364e-01 9.8458014428615570e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 613 1.2111087562516332e-03</internalNodes>
+            0 -1 608 -7.7072426676750183e-02</internalNodes>
           <leafValues>
-            6.3360296189785004e-02 -2.3092000186443329e-01</leafValues></_>
+            -8.4297591447830200e-01 1.7689086496829987e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 614 1.1527003720402718e-02</internalNodes>
+            0 -1 609 1.1875922977924347e-01</internalNodes>
           <leafValues>
-            -3.9376355707645416e-02 3.9837867021560669e-01</leafValues></_>
+            1.8691806122660637e-02 -6.4658033847808838e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 615 4.5511074364185333e-02</internalNodes>
+            0 -1 49 2.0385596435517073e-03</internalNodes>
           <leafValues>
-            3.7053011357784271e-02 -4.3476536870002747e-01</leafValues></_>
+            -4.9908313900232315e-02 2.9664650559425354e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 616 -1.2535165250301361e-01</internalNodes>
+            0 -1 610 3.9993156678974628e-03</internalNodes>
           <leafValues>
-            -4.5068356394767761e-01 2.9346298426389694e-02</leafValues></_>
+            1.5548802912235260e-01 -8.2280859351158142e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 617 -4.0726307779550552e-03</internalNodes>
+            0 -1 611 -1.9973577582277358e-04</internalNodes>
           <leafValues>
-            3.2683822512626648e-01 -5.1151711493730545e-02</leafValues></_>
+            1.0024657845497131e-01 -1.8980444967746735e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 618 2.5343608576804399e-03</internalNodes>
+            0 -1 612 7.4931240081787109e-01</internalNodes>
           <leafValues>
-            -5.2132036536931992e-02 2.7305674552917480e-01</leafValues></_>
+            -2.7818370610475540e-02 5.2461206912994385e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 619 -3.5387524403631687e-03</internalNodes>
+            0 -1 613 -1.1149587109684944e-02</internalNodes>
           <leafValues>
-            1.4164540171623230e-01 -1.0363257676362991e-01</leafValues></_>
+            3.7875783443450928e-01 -3.9170078933238983e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 620 -3.8516144268214703e-03</internalNodes>
+            0 -1 614 -5.5898290127515793e-02</internalNodes>
           <leafValues>
-            1.9608882069587708e-01 -7.7375009655952454e-02</leafValues></_>
+            1.3954901695251465e-01 -1.1526054888963699e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 621 -1.1029614135622978e-02</internalNodes>
+            0 -1 584 8.1900128861889243e-04</internalNodes>
           <leafValues>
-            -3.4189343452453613e-01 4.4507034122943878e-02</leafValues></_>
+            1.3724565505981445e-01 -1.2239917367696762e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 622 -4.6193100512027740e-02</internalNodes>
+            0 -1 615 5.8529716730117798e-01</internalNodes>
           <leafValues>
-            5.1370495557785034e-01 -2.9121909290552139e-02</leafValues></_>
+            -3.0264157801866531e-02 5.5913352966308594e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 623 -2.6404677191749215e-04</internalNodes>
+            0 -1 616 2.8542202198877931e-04</internalNodes>
           <leafValues>
-            1.0174756497144699e-01 -1.7342174053192139e-01</leafValues></_>
+            6.5914936363697052e-02 -2.2722534835338593e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 624 -3.7422569002956152e-03</internalNodes>
+            0 -1 617 7.5442749075591564e-03</internalNodes>
           <leafValues>
-            1.8016377091407776e-01 -8.6958490312099457e-02</leafValues></_>
+            -3.8361102342605591e-02 3.9123091101646423e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 625 4.9815617967396975e-04</internalNodes>
+            0 -1 618 -2.6439793873578310e-03</internalNodes>
           <leafValues>
-            6.2389042228460312e-02 -2.5111719965934753e-01</leafValues></_>
+            -3.1114107370376587e-01 4.7172725200653076e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 626 -3.7722671404480934e-03</internalNodes>
+            0 -1 619 2.0346073433756828e-03</internalNodes>
           <leafValues>
-            -2.1721746027469635e-01 7.2177603840827942e-02</leafValues></_>
+            -7.1135729551315308e-02 1.8328988552093506e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 627 -1.1552781797945499e-03</internalNodes>
+            0 -1 620 -3.3547217026352882e-03</internalNodes>
           <leafValues>
-            1.9003890454769135e-01 -8.3555899560451508e-02</leafValues></_>
+            1.3327187299728394e-01 -1.1080545186996460e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 628 4.4559562206268311e-01</internalNodes>
+            0 -1 621 -2.2511977702379227e-02</internalNodes>
           <leafValues>
-            -2.3931628093123436e-02 5.7736384868621826e-01</leafValues></_>
+            5.0633692741394043e-01 -2.6130946353077888e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 629 -1.3088579289615154e-03</internalNodes>
+            0 -1 622 -1.5388058498501778e-02</internalNodes>
           <leafValues>
-            2.0851445198059082e-01 -5.8703929185867310e-02</leafValues></_>
+            -4.2844778299331665e-01 3.3495139330625534e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 630 -3.2407787512056530e-04</internalNodes>
+            0 -1 623 -1.5250445576384664e-03</internalNodes>
           <leafValues>
-            8.1988632678985596e-02 -1.5464533865451813e-01</leafValues></_>
+            1.5064980089664459e-01 -8.6698666214942932e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 631 1.6480688005685806e-02</internalNodes>
+            0 -1 624 1.5855506062507629e-02</internalNodes>
           <leafValues>
-            -3.6392398178577423e-02 4.2239087820053101e-01</leafValues></_>
+            -4.3392878025770187e-02 3.1797233223915100e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 629 6.8921060301363468e-04</internalNodes>
+            0 -1 625 3.9849028689786792e-04</internalNodes>
           <leafValues>
-            -7.3949985206127167e-02 1.7646910250186920e-01</leafValues></_>
+            -1.6536942124366760e-01 9.6765428781509399e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 632 -1.7715450376272202e-02</internalNodes>
+            0 -1 626 8.3468127995729446e-03</internalNodes>
           <leafValues>
-            -4.2306244373321533e-01 3.2528575509786606e-02</leafValues></_>
+            2.2353287786245346e-02 -5.7350349426269531e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 633 8.1615373492240906e-03</internalNodes>
+            0 -1 627 -3.6925545427948236e-03</internalNodes>
           <leafValues>
-            -3.4755967557430267e-02 4.0416333079338074e-01</leafValues></_>
+            2.0863002538681030e-01 -6.4275018870830536e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 634 -1.5075913397595286e-03</internalNodes>
+            0 -1 628 5.2386011928319931e-02</internalNodes>
           <leafValues>
-            -4.0008312463760376e-01 3.6224640905857086e-02</leafValues></_>
+            2.7697417885065079e-02 -4.7619837522506714e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 635 -1.5277925413101912e-03</internalNodes>
+            0 -1 629 3.4608133137226105e-03</internalNodes>
           <leafValues>
-            1.2597970664501190e-01 -1.0065150260925293e-01</leafValues></_>
+            -3.3481057733297348e-02 4.1101315617561340e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 636 -8.1385540962219238e-01</internalNodes>
+            0 -1 630 2.2294063121080399e-02</internalNodes>
           <leafValues>
-            -6.3099467754364014e-01 2.1459804847836494e-02</leafValues></_>
+            3.1263317912817001e-02 -4.7720211744308472e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 637 3.7411686207633466e-05</internalNodes>
+            0 -1 631 -1.1334113776683807e-02</internalNodes>
           <leafValues>
-            7.1997158229351044e-02 -1.8178667128086090e-01</leafValues></_>
+            6.3749521970748901e-01 -2.2025847807526588e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 638 1.2513890396803617e-03</internalNodes>
+            0 -1 632 -1.0009802877902985e-02</internalNodes>
           <leafValues>
-            1.6190758347511292e-01 -1.0121230781078339e-01</leafValues></_>
+            2.3920795321464539e-01 -4.7868780791759491e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 639 3.8916304707527161e-02</internalNodes>
+            0 -1 633 -1.3015296310186386e-02</internalNodes>
           <leafValues>
-            -6.9936305284500122e-02 2.0572628080844879e-01</leafValues></_>
+            -5.3999853134155273e-01 2.6107139885425568e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 640 1.4516133815050125e-02</internalNodes>
+            0 -1 633 6.9205430336296558e-03</internalNodes>
           <leafValues>
-            2.7674539014697075e-02 -4.5872795581817627e-01</leafValues></_>
+            3.4579634666442871e-02 -3.5055723786354065e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 641 3.1856745481491089e-03</internalNodes>
+            0 -1 634 2.9027988202869892e-03</internalNodes>
           <leafValues>
-            -1.0286537557840347e-01 1.2401318550109863e-01</leafValues></_>
+            -3.5997316241264343e-02 3.8134023547172546e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 642 2.1308947354555130e-02</internalNodes>
+            0 -1 635 9.2638819478452206e-04</internalNodes>
           <leafValues>
-            5.9786576777696609e-02 -2.4640715122222900e-01</leafValues></_>
+            5.4073251783847809e-02 -2.6864591240882874e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 643 -1.1670187115669250e-02</internalNodes>
+            0 -1 636 -2.2736538201570511e-02</internalNodes>
           <leafValues>
-            1.7964005470275879e-01 -7.7105805277824402e-02</leafValues></_>
+            -6.8185555934906006e-01 1.6671173274517059e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 644 -4.2239660397171974e-03</internalNodes>
+            0 -1 637 2.4097237735986710e-02</internalNodes>
           <leafValues>
-            -2.4681031703948975e-01 6.1779856681823730e-02</leafValues></_>
+            -7.5747221708297729e-02 1.8799491226673126e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 645 -7.6243951916694641e-02</internalNodes>
+            0 -1 638 -1.2207811232656240e-04</internalNodes>
           <leafValues>
-            3.4922316670417786e-01 -4.2633887380361557e-02</leafValues></_></weakClassifiers></_>
+            1.7107760906219482e-01 -1.0218425095081329e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.3996008634567261e+00</stageThreshold>
+      <stageThreshold>-1.1296788454055786e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 646 2.3217119276523590e-02</internalNodes>
+            0 -1 639 4.0158182382583618e-02</internalNodes>
           <leafValues>
-            -2.0353573560714722e-01 4.8352733254432678e-01</leafValues></_>
+            -2.0281115174293518e-01 4.5035618543624878e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 647 4.7414069995284081e-03</internalNodes>
+            0 -1 640 -3.8683578372001648e-02</internalNodes>
           <leafValues>
-            -9.6112892031669617e-02 4.5779594779014587e-01</leafValues></_>
+            4.9494782090187073e-01 -1.0614005476236343e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 648 -6.9145530462265015e-02</internalNodes>
+            0 -1 641 4.7535877674818039e-03</internalNodes>
           <leafValues>
-            3.4139531850814819e-01 -9.3806505203247070e-02</leafValues></_>
+            -8.5845284163951874e-02 2.9419249296188354e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 649 -3.2925312407314777e-03</internalNodes>
+            0 -1 642 -2.3553701117634773e-02</internalNodes>
           <leafValues>
-            2.3189197480678558e-01 -1.4257238805294037e-01</leafValues></_>
+            2.2172619402408600e-01 -1.4756238460540771e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 650 -9.8681822419166565e-04</internalNodes>
+            0 -1 643 2.0452909171581268e-02</internalNodes>
           <leafValues>
-            2.0194227993488312e-01 -1.4800290763378143e-01</leafValues></_>
+            4.7923102974891663e-02 -5.9538614749908447e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 651 3.1618573702871799e-03</internalNodes>
+            0 -1 644 -2.7884831652045250e-03</internalNodes>
           <leafValues>
-            -1.0076630860567093e-01 2.6550528407096863e-01</leafValues></_>
+            2.1453553438186646e-01 -1.1878481507301331e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 652 -1.2892993167042732e-02</internalNodes>
+            0 -1 645 3.8550640456378460e-03</internalNodes>
           <leafValues>
-            -4.3638589978218079e-01 5.4300282150506973e-02</leafValues></_>
+            -9.7199320793151855e-02 2.6277890801429749e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 100 -1.9357078708708286e-03</internalNodes>
+            0 -1 646 1.7143622972071171e-03</internalNodes>
           <leafValues>
-            2.3413497209548950e-01 -9.5022648572921753e-02</leafValues></_>
+            -1.0115598887205124e-01 2.1729363501071930e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 653 -6.2636320944875479e-04</internalNodes>
+            0 -1 647 -3.2746295910328627e-03</internalNodes>
           <leafValues>
-            2.3869453370571136e-01 -8.2641996443271637e-02</leafValues></_>
+            2.0060963928699493e-01 -1.1661190539598465e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 654 -1.9567871466279030e-02</internalNodes>
+            0 -1 648 -1.2147189117968082e-02</internalNodes>
           <leafValues>
-            -5.0370126962661743e-01 4.1229411959648132e-02</leafValues></_>
+            -4.7415152192115784e-01 5.2070092409849167e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 655 -1.5450697392225266e-03</internalNodes>
+            0 -1 649 -2.7534700930118561e-03</internalNodes>
           <leafValues>
-            1.0060707479715347e-01 -1.9609139859676361e-01</leafValues></_>
+            1.2043781578540802e-01 -1.6762915253639221e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 391 1.0476217139512300e-03</internalNodes>
+            0 -1 623 2.6675839908421040e-03</internalNodes>
           <leafValues>
-            1.9778686761856079e-01 -1.1004636436700821e-01</leafValues></_>
+            -8.5664160549640656e-02 2.3974929749965668e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 656 1.0934867896139622e-02</internalNodes>
+            0 -1 650 4.3712789192795753e-03</internalNodes>
           <leafValues>
-            -1.0033161193132401e-01 2.2333228588104248e-01</leafValues></_>
+            -7.3839232325553894e-02 3.4042870998382568e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 657 2.0605672150850296e-02</internalNodes>
+            0 -1 651 3.7682406604290009e-02</internalNodes>
           <leafValues>
-            4.0625054389238358e-02 -5.0141048431396484e-01</leafValues></_>
+            4.8719309270381927e-02 -4.4274073839187622e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 658 2.0079896785318851e-03</internalNodes>
+            0 -1 652 -1.3342764973640442e-01</internalNodes>
           <leafValues>
-            -7.9070664942264557e-02 2.6532256603240967e-01</leafValues></_>
+            4.3862551450729370e-01 -4.0847986936569214e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 659 -3.4985516685992479e-04</internalNodes>
+            0 -1 653 -2.2301445715129375e-03</internalNodes>
           <leafValues>
-            1.2567587196826935e-01 -1.5367908775806427e-01</leafValues></_>
+            1.7134207487106323e-01 -1.1048644781112671e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 660 -1.2527698650956154e-02</internalNodes>
+            0 -1 654 -1.6081545036286116e-03</internalNodes>
           <leafValues>
-            2.3391047120094299e-01 -7.8984998166561127e-02</leafValues></_>
+            -3.3702138066291809e-01 5.3017079830169678e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 661 1.6718457639217377e-01</internalNodes>
+            0 -1 655 -4.0519707836210728e-03</internalNodes>
           <leafValues>
-            3.1495492905378342e-02 -5.6429415941238403e-01</leafValues></_>
+            1.9368536770343781e-01 -9.3654461205005646e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 662 2.2297543473541737e-03</internalNodes>
+            0 -1 656 5.5279874801635742e-01</internalNodes>
           <leafValues>
-            4.6547230333089828e-02 -3.4402480721473694e-01</leafValues></_>
+            -4.4080633670091629e-02 4.6774977445602417e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 663 -7.5935886707156897e-04</internalNodes>
+            0 -1 657 -6.6666339989751577e-04</internalNodes>
           <leafValues>
-            1.6226650774478912e-01 -1.1588157713413239e-01</leafValues></_>
+            1.4078269898891449e-01 -1.2958458065986633e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 664 3.0370645225048065e-02</internalNodes>
+            0 -1 658 -4.4137140503153205e-04</internalNodes>
           <leafValues>
-            -6.2601365149021149e-02 3.0607253313064575e-01</leafValues></_>
+            1.9146049022674561e-01 -8.3933189511299133e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 665 6.7073196172714233e-02</internalNodes>
+            0 -1 659 -9.3466124963015318e-04</internalNodes>
           <leafValues>
-            -4.5359376817941666e-02 4.1149327158927917e-01</leafValues></_>
+            1.7283859848976135e-01 -8.2550376653671265e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 666 -1.2032308150082827e-03</internalNodes>
+            0 -1 660 -6.5333168022334576e-03</internalNodes>
           <leafValues>
-            1.1483468860387802e-01 -1.9915235042572021e-01</leafValues></_>
+            -3.6036100983619690e-01 4.3237935751676559e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 667 -3.5066292621195316e-03</internalNodes>
+            0 -1 661 -1.1872609611600637e-03</internalNodes>
           <leafValues>
-            2.9918673634529114e-01 -6.3278324902057648e-02</leafValues></_>
+            1.5671300888061523e-01 -8.9641362428665161e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 668 9.0653970837593079e-02</internalNodes>
+            0 -1 662 -3.6684927181340754e-04</internalNodes>
           <leafValues>
-            2.7538536116480827e-02 -6.6618788242340088e-01</leafValues></_>
+            1.0615348070859909e-01 -1.7179065942764282e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 669 9.0821385383605957e-03</internalNodes>
+            0 -1 663 -1.0994309559464455e-02</internalNodes>
           <leafValues>
-            -1.3152229785919189e-01 1.6781851649284363e-01</leafValues></_>
+            1.9777025282382965e-01 -8.1811398267745972e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 670 -3.1478742603212595e-03</internalNodes>
+            0 -1 664 1.4393669366836548e-01</internalNodes>
           <leafValues>
-            -4.8819717764854431e-01 3.6693438887596130e-02</leafValues></_>
+            3.1380306929349899e-02 -5.3899955749511719e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 671 -1.4815566828474402e-03</internalNodes>
+            0 -1 665 -2.3307509720325470e-02</internalNodes>
           <leafValues>
-            2.0570154488086700e-01 -7.0808097720146179e-02</leafValues></_>
+            -4.0378528833389282e-01 3.4571487456560135e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 672 9.2877988936379552e-04</internalNodes>
+            0 -1 666 7.3513668030500412e-04</internalNodes>
           <leafValues>
-            3.8867037743330002e-02 -3.7304860353469849e-01</leafValues></_>
+            -7.8611992299556732e-02 1.9088648259639740e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 673 9.2636253684759140e-03</internalNodes>
+            0 -1 667 7.9552305396646261e-04</internalNodes>
           <leafValues>
-            -6.9083981215953827e-02 2.1044299006462097e-01</leafValues></_>
+            4.2504072189331055e-02 -3.5610905289649963e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 674 4.5269787311553955e-01</internalNodes>
+            0 -1 668 3.5454346798360348e-03</internalNodes>
           <leafValues>
-            -3.1920906156301498e-02 4.6703761816024780e-01</leafValues></_>
+            -6.8323612213134766e-02 2.1001455187797546e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 675 9.1857404913753271e-04</internalNodes>
+            0 -1 669 1.2084515392780304e-01</internalNodes>
           <leafValues>
-            1.6959595680236816e-01 -1.0595336556434631e-01</leafValues></_>
+            -2.5753688067197800e-02 5.5050641298294067e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 676 -3.2345128711313009e-03</internalNodes>
+            0 -1 670 -7.5209885835647583e-04</internalNodes>
           <leafValues>
-            1.8881094455718994e-01 -9.7538061439990997e-02</leafValues></_>
+            1.7122545838356018e-01 -8.7133452296257019e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 677 -5.8215655386447906e-02</internalNodes>
+            0 -1 671 4.3946194648742676e-01</internalNodes>
           <leafValues>
-            1.6241712868213654e-01 -1.1680885404348373e-01</leafValues></_>
+            -3.4125510603189468e-02 4.4577255845069885e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 678 1.4483490958809853e-03</internalNodes>
+            0 -1 672 -2.8309084882494062e-05</internalNodes>
           <leafValues>
-            1.1717455089092255e-01 -1.3945253193378448e-01</leafValues></_>
+            -2.3179417848587036e-01 7.3020704090595245e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 679 4.7674360685050488e-03</internalNodes>
+            0 -1 673 -8.8191527174785733e-04</internalNodes>
           <leafValues>
-            -3.4793090075254440e-02 4.5579981803894043e-01</leafValues></_>
+            1.7382645606994629e-01 -1.0358468443155289e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 680 5.0917891785502434e-03</internalNodes>
+            0 -1 674 3.4407044295221567e-03</internalNodes>
           <leafValues>
-            5.3092349320650101e-02 -3.2767480611801147e-01</leafValues></_>
+            -4.9718078225851059e-02 2.8426364064216614e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 681 -6.8682497367262840e-03</internalNodes>
+            0 -1 675 -5.0619500689208508e-04</internalNodes>
           <leafValues>
-            1.9365130364894867e-01 -8.1652417778968811e-02</leafValues></_>
+            1.3542552292346954e-01 -9.4982720911502838e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 682 3.5482265055179596e-02</internalNodes>
+            0 -1 676 -1.2979037128388882e-03</internalNodes>
           <leafValues>
-            2.8959009796380997e-02 -5.6852418184280396e-01</leafValues></_>
+            2.3380985856056213e-01 -6.2972120940685272e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 683 -1.2419717386364937e-03</internalNodes>
+            0 -1 677 8.4812641143798828e-03</internalNodes>
           <leafValues>
-            2.1721698343753815e-01 -6.4765900373458862e-02</leafValues></_>
+            3.7245839834213257e-02 -3.6259713768959045e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 55 -2.9640938155353069e-03</internalNodes>
+            0 -1 678 2.7573373168706894e-02</internalNodes>
           <leafValues>
-            -3.4533196687698364e-01 4.1790645569562912e-02</leafValues></_>
+            1.6463134437799454e-02 -7.0772814750671387e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 684 -1.3911281712353230e-02</internalNodes>
+            0 -1 679 2.4895617389120162e-04</internalNodes>
           <leafValues>
-            -7.3614507913589478e-01 1.6927899792790413e-02</leafValues></_>
+            6.2467195093631744e-02 -2.0846067368984222e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 685 -1.3133576139807701e-03</internalNodes>
+            0 -1 680 4.4540640711784363e-01</internalNodes>
           <leafValues>
-            2.0794634521007538e-01 -6.4000084996223450e-02</leafValues></_>
+            -4.0445841848850250e-02 3.6919811367988586e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 686 -2.4718761444091797e-02</internalNodes>
+            0 -1 681 4.1157803498208523e-03</internalNodes>
           <leafValues>
-            -6.2322431802749634e-01 2.0080512389540672e-02</leafValues></_>
+            1.3356985151767731e-01 -1.2176752090454102e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 687 4.0310300886631012e-02</internalNodes>
+            0 -1 682 -7.7855377458035946e-04</internalNodes>
           <leafValues>
-            1.3805336318910122e-02 -7.2756373882293701e-01</leafValues></_>
+            1.4736391603946686e-01 -9.2291250824928284e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 688 -4.1026528924703598e-04</internalNodes>
+            0 -1 683 1.8873648950830102e-03</internalNodes>
           <leafValues>
-            -2.4850156903266907e-01 4.5234072953462601e-02</leafValues></_>
+            -1.1119043827056885e-01 1.3300135731697083e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 689 -3.6616070428863168e-04</internalNodes>
+            0 -1 684 -3.8453247398138046e-03</internalNodes>
           <leafValues>
-            1.5553757548332214e-01 -7.9671137034893036e-02</leafValues></_>
+            1.5621013939380646e-01 -9.3369275331497192e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 690 -8.6094010621309280e-03</internalNodes>
+            0 -1 685 -1.0652432218194008e-02</internalNodes>
           <leafValues>
-            1.8527612090110779e-01 -6.2233593314886093e-02</leafValues></_>
+            2.9584565758705139e-01 -4.3217893689870834e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 691 4.8375102877616882e-01</internalNodes>
+            0 -1 686 -2.3090217728167772e-03</internalNodes>
           <leafValues>
-            -2.1106939762830734e-02 5.7742655277252197e-01</leafValues></_>
+            2.6853257417678833e-01 -4.8934891819953918e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 692 1.9260026514530182e-02</internalNodes>
+            0 -1 687 -4.5444760471582413e-03</internalNodes>
           <leafValues>
-            -9.4542562961578369e-02 1.3148245215415955e-01</leafValues></_>
+            -4.1439884901046753e-01 3.1963821500539780e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 693 -6.3374274759553373e-05</internalNodes>
+            0 -1 688 -6.0569168999791145e-03</internalNodes>
           <leafValues>
-            1.2497709691524506e-01 -1.0558544844388962e-01</leafValues></_>
+            2.6311534643173218e-01 -4.7514904290437698e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 694 -1.0079538915306330e-03</internalNodes>
+            0 -1 689 -2.1727507933974266e-02</internalNodes>
           <leafValues>
-            1.5582846105098724e-01 -8.4814153611660004e-02</leafValues></_>
+            -5.2385377883911133e-01 2.9620012268424034e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 695 -1.3851328985765576e-03</internalNodes>
+            0 -1 690 4.1178770363330841e-02</internalNodes>
           <leafValues>
-            1.3982813060283661e-01 -1.0237561911344528e-01</leafValues></_>
+            1.6912231221795082e-02 -6.5359783172607422e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 696 2.3030526936054230e-03</internalNodes>
+            0 -1 691 5.1313960552215576e-01</internalNodes>
           <leafValues>
-            7.4778616428375244e-02 -1.7087081074714661e-01</leafValues></_>
+            -3.2474998384714127e-02 4.0850105881690979e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 697 -2.0907120779156685e-02</internalNodes>
+            0 -1 692 2.1269332617521286e-02</internalNodes>
           <leafValues>
-            1.7858597636222839e-01 -8.5517570376396179e-02</leafValues></_>
+            4.9188692122697830e-02 -2.7947556972503662e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 698 -1.2446973472833633e-02</internalNodes>
+            0 -1 693 5.9483833611011505e-03</internalNodes>
           <leafValues>
-            -1.8113513290882111e-01 9.7529925405979156e-02</leafValues></_>
+            -4.6523533761501312e-02 2.8334155678749084e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 699 -2.4765031412243843e-02</internalNodes>
+            0 -1 694 -1.3344950042665005e-02</internalNodes>
           <leafValues>
-            3.1513646245002747e-01 -3.8846626877784729e-02</leafValues></_>
+            -6.3043612241744995e-01 1.9533105194568634e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 700 9.9207296443637460e-05</internalNodes>
+            0 -1 695 4.2266264557838440e-02</internalNodes>
           <leafValues>
-            6.7935004830360413e-02 -2.1412397921085358e-01</leafValues></_>
+            -6.6853992640972137e-02 1.8003557622432709e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 701 1.1941550672054291e-01</internalNodes>
+            0 -1 696 -1.5045612119138241e-02</internalNodes>
           <leafValues>
-            -2.4925196543335915e-02 5.5896520614624023e-01</leafValues></_>
+            2.0580416917800903e-01 -7.0861972868442535e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 702 1.0430282913148403e-02</internalNodes>
+            0 -1 697 -2.7212738059461117e-03</internalNodes>
           <leafValues>
-            -5.3539697080850601e-02 2.3393595218658447e-01</leafValues></_></weakClassifiers></_>
+            -3.0456233024597168e-01 4.3098330497741699e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.2753243446350098e+00</stageThreshold>
+      <stageThreshold>-1.4772988557815552e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 703 -8.3529663085937500e-01</internalNodes>
+            0 -1 698 -6.8009423557668924e-04</internalNodes>
           <leafValues>
-            7.1700525283813477e-01 -5.6486926972866058e-02</leafValues></_>
+            1.3281947374343872e-01 -2.5737717747688293e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 704 -1.6969166463240981e-03</internalNodes>
+            0 -1 699 -5.7965672016143799e-01</internalNodes>
           <leafValues>
-            1.6340984404087067e-01 -2.2074246406555176e-01</leafValues></_>
+            5.3931212425231934e-01 -6.9080531597137451e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 705 -2.3051863536238670e-02</internalNodes>
+            0 -1 103 6.4278960227966309e-01</internalNodes>
           <leafValues>
-            3.4105581045150757e-01 -1.0386253148317337e-01</leafValues></_>
+            -5.2323430776596069e-02 6.0917007923126221e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 706 2.7777314186096191e-01</internalNodes>
+            0 -1 700 -2.9639653861522675e-02</internalNodes>
           <leafValues>
-            -6.8333715200424194e-02 4.5714062452316284e-01</leafValues></_>
+            3.2059770822525024e-01 -7.6682694256305695e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 707 -1.1873300536535680e-04</internalNodes>
+            0 -1 701 4.6755885705351830e-05</internalNodes>
           <leafValues>
-            9.8649010062217712e-02 -2.7364125847816467e-01</leafValues></_>
+            1.1873888969421387e-01 -2.5638297200202942e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 708 -1.8483784049749374e-02</internalNodes>
+            0 -1 307 1.4750263653695583e-03</internalNodes>
           <leafValues>
-            1.9633272290229797e-01 -1.0952699929475784e-01</leafValues></_>
+            6.7842304706573486e-02 -3.4259709715843201e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 709 -1.0639954358339310e-02</internalNodes>
+            0 -1 702 1.3686702586710453e-03</internalNodes>
           <leafValues>
-            1.6614183783531189e-01 -1.6112206876277924e-01</leafValues></_>
+            -1.1480449140071869e-01 2.0458620786666870e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 710 -4.4403197534848005e-05</internalNodes>
+            0 -1 703 -1.9872859120368958e-02</internalNodes>
           <leafValues>
-            1.0577598214149475e-01 -2.0282782614231110e-01</leafValues></_>
+            -4.7068384289741516e-01 5.3169738501310349e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 711 1.2632959987968206e-03</internalNodes>
+            0 -1 704 1.4757787575945258e-03</internalNodes>
           <leafValues>
-            -6.4105048775672913e-02 3.2864236831665039e-01</leafValues></_>
+            -9.2158675193786621e-02 2.2730235755443573e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 712 -3.2939023803919554e-03</internalNodes>
+            0 -1 705 5.0429541617631912e-02</internalNodes>
           <leafValues>
-            3.2695174217224121e-01 -6.1198644340038300e-02</leafValues></_>
+            2.9456103220582008e-02 -7.0925819873809814e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 713 -1.8354923231527209e-03</internalNodes>
+            0 -1 706 1.5841927379369736e-03</internalNodes>
           <leafValues>
-            -4.3264821171760559e-01 4.7244966030120850e-02</leafValues></_>
+            -6.3532978296279907e-02 3.3169659972190857e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 714 -5.3043169900774956e-03</internalNodes>
+            0 -1 707 -3.7698387168347836e-03</internalNodes>
           <leafValues>
-            3.7507408857345581e-01 -5.2928071469068527e-02</leafValues></_>
+            -3.2196724414825439e-01 6.0248281806707382e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 715 -3.2865628600120544e-04</internalNodes>
+            0 -1 708 -5.1251291297376156e-03</internalNodes>
           <leafValues>
-            1.4335721731185913e-01 -1.2385389208793640e-01</leafValues></_>
+            2.9122900962829590e-01 -6.9467037916183472e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 716 2.5322823785245419e-03</internalNodes>
+            0 -1 709 1.0518741328269243e-03</internalNodes>
           <leafValues>
-            6.6833488643169403e-02 -2.7251204848289490e-01</leafValues></_>
+            -6.6043764352798462e-02 2.5540581345558167e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 717 -1.8911874294281006e-01</internalNodes>
+            0 -1 710 -1.4419194310903549e-02</internalNodes>
           <leafValues>
-            -8.4111398458480835e-01 1.9734799861907959e-02</leafValues></_>
+            2.4923352897167206e-01 -6.7543737590312958e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 718 -3.1906759832054377e-03</internalNodes>
+            0 -1 711 -6.2699709087610245e-03</internalNodes>
           <leafValues>
-            2.1073995530605316e-01 -7.8248217701911926e-02</leafValues></_>
+            1.1383818835020065e-01 -1.9813463091850281e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 719 3.5122513771057129e-01</internalNodes>
+            0 -1 712 -2.7438546530902386e-03</internalNodes>
           <leafValues>
-            -2.9709886759519577e-02 5.2919292449951172e-01</leafValues></_>
+            1.5874525904655457e-01 -1.2772457301616669e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 720 2.5228920858353376e-03</internalNodes>
+            0 -1 713 1.6793712973594666e-02</internalNodes>
           <leafValues>
-            -1.1333033442497253e-01 1.6108992695808411e-01</leafValues></_>
+            5.7005070149898529e-02 -3.1381905078887939e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 721 4.9871645867824554e-02</internalNodes>
+            0 -1 714 1.7319429665803909e-02</internalNodes>
           <leafValues>
-            2.1064534783363342e-02 -8.2085472345352173e-01</leafValues></_>
+            -6.5801560878753662e-02 2.7548432350158691e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 722 -1.3708424754440784e-02</internalNodes>
+            0 -1 715 -4.8158103600144386e-03</internalNodes>
           <leafValues>
-            -5.2972972393035889e-01 2.4801218882203102e-02</leafValues></_>
+            2.3140425980091095e-01 -7.4849002063274384e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 723 -1.8321431707590818e-03</internalNodes>
+            0 -1 716 -2.7075270190834999e-04</internalNodes>
           <leafValues>
-            2.0859184861183167e-01 -7.8405328094959259e-02</leafValues></_>
+            8.5528865456581116e-02 -1.9777166843414307e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 724 8.6576497415080667e-04</internalNodes>
+            0 -1 717 -3.5668183118104935e-03</internalNodes>
           <leafValues>
-            1.4367567002773285e-01 -1.0520102828741074e-01</leafValues></_>
+            2.4859656393527985e-01 -6.1655528843402863e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 725 1.9340506987646222e-03</internalNodes>
+            0 -1 718 -1.7375044524669647e-02</internalNodes>
           <leafValues>
-            -7.7067613601684570e-02 2.3522844910621643e-01</leafValues></_>
+            -4.0406873822212219e-01 4.0112938731908798e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 726 1.0662184096872807e-02</internalNodes>
+            0 -1 719 -4.8365863040089607e-03</internalNodes>
           <leafValues>
-            2.6893457397818565e-02 -5.8785837888717651e-01</leafValues></_>
+            1.5128393471240997e-01 -9.9485173821449280e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 727 5.6066107749938965e-01</internalNodes>
+            0 -1 720 -6.5852599218487740e-03</internalNodes>
           <leafValues>
-            -3.3348191529512405e-02 4.9307999014854431e-01</leafValues></_>
+            3.0408313870429993e-01 -5.2905309945344925e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 728 6.5723313018679619e-03</internalNodes>
+            0 -1 721 2.0392827689647675e-02</internalNodes>
           <leafValues>
-            -4.5183062553405762e-02 3.0786335468292236e-01</leafValues></_>
+            2.6375999674201012e-02 -6.0599505901336670e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 729 3.6531060934066772e-02</internalNodes>
+            0 -1 722 -2.1890193223953247e-02</internalNodes>
           <leafValues>
-            3.4671023488044739e-02 -4.4019535183906555e-01</leafValues></_>
+            -7.1296244859695435e-01 1.6681896522641182e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 263 4.2848201701417565e-04</internalNodes>
+            0 -1 723 4.6635496616363525e-01</internalNodes>
           <leafValues>
-            5.7767778635025024e-02 -2.3800943791866302e-01</leafValues></_>
+            -2.5708058848977089e-02 6.3913714885711670e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 730 -4.1935993358492851e-03</internalNodes>
+            0 -1 724 2.3904205299913883e-03</internalNodes>
           <leafValues>
-            1.7452684044837952e-01 -8.1811167299747467e-02</leafValues></_>
+            -1.0932065546512604e-01 1.4589448273181915e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 731 -2.0961141213774681e-02</internalNodes>
+            0 -1 725 3.0545178800821304e-02</internalNodes>
           <leafValues>
-            1.0944420844316483e-01 -1.4201164245605469e-01</leafValues></_>
+            1.5747074037790298e-02 -8.6356371641159058e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 732 -2.3890337906777859e-03</internalNodes>
+            0 -1 726 -9.7941304557025433e-04</internalNodes>
           <leafValues>
-            1.8729643523693085e-01 -6.9036670029163361e-02</leafValues></_>
+            1.1831765621900558e-01 -1.1637608706951141e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 579 -2.2363871335983276e-02</internalNodes>
+            0 -1 727 -1.4926040545105934e-02</internalNodes>
           <leafValues>
-            -7.0493638515472412e-01 1.9535219296813011e-02</leafValues></_>
+            2.9340475797653198e-01 -5.3869873285293579e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 733 -5.4658735170960426e-03</internalNodes>
+            0 -1 728 4.8935219645500183e-02</internalNodes>
           <leafValues>
-            5.3066003322601318e-01 -2.6349831372499466e-02</leafValues></_>
+            2.2066261619329453e-02 -7.4726110696792603e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 734 6.8608589936047792e-04</internalNodes>
+            0 -1 148 3.3001249539665878e-04</internalNodes>
           <leafValues>
-            5.5119160562753677e-02 -2.4953669309616089e-01</leafValues></_>
+            4.4676605612039566e-02 -2.9467919468879700e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 735 1.1669293744489551e-03</internalNodes>
+            0 -1 729 -3.4480588510632515e-04</internalNodes>
           <leafValues>
-            -8.4589958190917969e-02 1.6306550800800323e-01</leafValues></_>
+            1.7597313225269318e-01 -8.7483078241348267e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 736 -5.7976860553026199e-03</internalNodes>
+            0 -1 730 2.8013747185468674e-02</internalNodes>
           <leafValues>
-            1.9537304341793060e-01 -7.5676105916500092e-02</leafValues></_>
+            2.1652773022651672e-02 -6.5044486522674561e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 737 2.1940896287560463e-02</internalNodes>
+            0 -1 731 7.5661200098693371e-03</internalNodes>
           <leafValues>
-            3.1433604657649994e-02 -5.1880681514739990e-01</leafValues></_>
+            -4.9028571695089340e-02 3.0091777443885803e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 738 -1.8645534873940051e-04</internalNodes>
+            0 -1 732 -1.8333130283281207e-03</internalNodes>
           <leafValues>
-            1.1248635500669479e-01 -1.2295498698949814e-01</leafValues></_>
+            -3.6981984972953796e-01 3.8327358663082123e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 739 1.2138428166508675e-02</internalNodes>
+            0 -1 733 5.4089576005935669e-02</internalNodes>
           <leafValues>
-            -4.6645645052194595e-02 2.9755288362503052e-01</leafValues></_>
+            1.3685606420040131e-02 -8.3571964502334595e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 740 -5.7271579280495644e-03</internalNodes>
+            0 -1 734 -6.1873774975538254e-03</internalNodes>
           <leafValues>
-            -2.2678156197071075e-01 5.9540793299674988e-02</leafValues></_>
+            1.6846004128456116e-01 -8.5036575794219971e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 741 -3.9903316646814346e-03</internalNodes>
+            0 -1 735 1.5808992087841034e-02</internalNodes>
           <leafValues>
-            1.7911142110824585e-01 -7.5012184679508209e-02</leafValues></_>
+            2.2759500890970230e-02 -5.9445196390151978e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 742 -7.4990669963881373e-04</internalNodes>
+            0 -1 736 7.4552586302161217e-03</internalNodes>
           <leafValues>
-            1.7071552574634552e-01 -1.0395356267690659e-01</leafValues></_>
+            -7.8496240079402924e-02 1.6983644664287567e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 743 1.5675585716962814e-02</internalNodes>
+            0 -1 737 -8.8189088273793459e-04</internalNodes>
           <leafValues>
-            -7.0969432592391968e-02 2.3226468265056610e-01</leafValues></_>
+            1.5924106538295746e-01 -9.6852228045463562e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 744 2.9439784586429596e-02</internalNodes>
+            0 -1 738 -1.0342184687033296e-03</internalNodes>
           <leafValues>
-            1.9608689472079277e-02 -7.8952866792678833e-01</leafValues></_>
+            1.0053804516792297e-01 -1.8012920022010803e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 745 2.7648836374282837e-02</internalNodes>
+            0 -1 739 -8.5445970296859741e-02</internalNodes>
           <leafValues>
-            2.8952332213521004e-02 -3.9769467711448669e-01</leafValues></_>
+            -7.3174285888671875e-01 1.8017686903476715e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 746 -1.3431620318442583e-03</internalNodes>
+            0 -1 740 3.9445748552680016e-03</internalNodes>
           <leafValues>
-            2.1216104924678802e-01 -6.5737426280975342e-02</leafValues></_>
+            -5.6445319205522537e-02 2.4030703306198120e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 747 2.5480074808001518e-02</internalNodes>
+            0 -1 741 -2.2067655809223652e-03</internalNodes>
           <leafValues>
-            1.7838805913925171e-02 -7.4554395675659180e-01</leafValues></_>
+            2.3078404366970062e-01 -5.1050495356321335e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 748 2.7218058705329895e-02</internalNodes>
+            0 -1 742 2.8294080402702093e-03</internalNodes>
           <leafValues>
-            1.7285788431763649e-02 -6.2188678979873657e-01</leafValues></_>
+            2.5394799187779427e-02 -5.1954579353332520e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 749 -7.4173975735902786e-03</internalNodes>
+            0 -1 743 -1.8497389554977417e-01</internalNodes>
           <leafValues>
-            1.4319191873073578e-01 -8.5044130682945251e-02</leafValues></_>
+            -7.9774385690689087e-01 1.3991987332701683e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 749 5.9884088113903999e-03</internalNodes>
+            0 -1 744 -6.5425341017544270e-03</internalNodes>
           <leafValues>
-            -9.6543729305267334e-02 1.5838564932346344e-01</leafValues></_>
+            2.9359996318817139e-01 -5.0169356167316437e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 750 3.2090097665786743e-02</internalNodes>
+            0 -1 745 6.5360974986106157e-04</internalNodes>
           <leafValues>
-            1.4471881091594696e-02 -8.5798603296279907e-01</leafValues></_>
+            4.9660105258226395e-02 -2.7521720528602600e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 751 3.1800027936697006e-02</internalNodes>
+            0 -1 746 -7.1766099426895380e-04</internalNodes>
           <leafValues>
-            1.7995892092585564e-02 -5.4199528694152832e-01</leafValues></_>
+            1.5581062436103821e-01 -7.9692229628562927e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 752 -1.2876732507720590e-03</internalNodes>
+            0 -1 747 -2.3239976726472378e-03</internalNodes>
           <leafValues>
-            2.0219705998897552e-01 -6.2904231250286102e-02</leafValues></_>
+            -2.1825341880321503e-01 5.9814605861902237e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 753 -1.4117981772869825e-03</internalNodes>
+            0 -1 748 7.7859510201960802e-04</internalNodes>
           <leafValues>
-            1.4559370279312134e-01 -8.6745806038379669e-02</leafValues></_>
+            -5.4701190441846848e-02 2.3383049666881561e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 754 -8.7778288871049881e-03</internalNodes>
+            0 -1 749 2.5480180978775024e-02</internalNodes>
           <leafValues>
-            -3.4468513727188110e-01 3.5606615245342255e-02</leafValues></_>
+            1.8891461193561554e-02 -6.9932419061660767e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 755 -6.4326962456107140e-03</internalNodes>
+            0 -1 750 -8.3939671516418457e-01</internalNodes>
           <leafValues>
-            1.6563980281352997e-01 -7.2183549404144287e-02</leafValues></_>
+            -5.1102608442306519e-01 2.0886678248643875e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 756 2.7398212114349008e-04</internalNodes>
+            0 -1 751 4.1238619014620781e-03</internalNodes>
           <leafValues>
-            -1.2911224365234375e-01 9.4940640032291412e-02</leafValues></_>
+            4.0473662316799164e-02 -2.7822178602218628e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 757 1.8397435778751969e-03</internalNodes>
+            0 -1 752 9.5989715191535652e-05</internalNodes>
           <leafValues>
-            4.6312119811773300e-02 -2.8866416215896606e-01</leafValues></_>
+            -1.7602650821208954e-01 6.8326599895954132e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 758 -1.0499877855181694e-02</internalNodes>
+            0 -1 753 2.8262731432914734e-01</internalNodes>
           <leafValues>
-            -4.7971868515014648e-01 2.4494841694831848e-02</leafValues></_>
+            -3.8378048688173294e-02 2.9676061868667603e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 759 2.4118064902722836e-03</internalNodes>
+            0 -1 754 -2.3461021482944489e-03</internalNodes>
           <leafValues>
-            -8.9931316673755646e-02 1.6635039448738098e-01</leafValues></_></weakClassifiers></_>
+            1.5143409371376038e-01 -9.9004663527011871e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.2154442071914673e+00</stageThreshold>
+      <stageThreshold>-1.4290913343429565e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 760 2.9697397723793983e-02</internalNodes>
+            0 -1 755 2.0713584497570992e-02</internalNodes>
           <leafValues>
-            -1.7427349090576172e-01 3.6863693594932556e-01</leafValues></_>
+            -1.6603726148605347e-01 2.9635542631149292e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 761 -6.0436226427555084e-02</internalNodes>
+            0 -1 756 -4.3083213269710541e-02</internalNodes>
           <leafValues>
-            4.2290428280830383e-01 -8.6555480957031250e-02</leafValues></_>
+            4.0727701783180237e-01 -9.2417947947978973e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 762 8.7523914407938719e-04</internalNodes>
+            0 -1 757 4.5987418852746487e-03</internalNodes>
           <leafValues>
-            -3.1067964434623718e-01 1.0336963087320328e-01</leafValues></_>
+            -1.2972305715084076e-01 2.0692957937717438e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 763 4.3999128974974155e-03</internalNodes>
+            0 -1 758 -7.9290282726287842e-01</internalNodes>
           <leafValues>
-            -7.5056843459606171e-02 3.2894471287727356e-01</leafValues></_>
+            6.9753652811050415e-01 -4.4055733829736710e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 764 3.9713592268526554e-03</internalNodes>
+            0 -1 759 1.2498768046498299e-03</internalNodes>
           <leafValues>
-            -8.1937126815319061e-02 3.1108069419860840e-01</leafValues></_>
+            9.9248088896274567e-02 -2.4015590548515320e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 765 -1.6216957941651344e-02</internalNodes>
+            0 -1 760 3.3985251188278198e-01</internalNodes>
           <leafValues>
-            -4.1293752193450928e-01 5.3187906742095947e-02</leafValues></_>
+            -4.8987418413162231e-02 4.5825147628784180e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 766 -1.8869002815335989e-03</internalNodes>
+            0 -1 761 1.7858497798442841e-02</internalNodes>
           <leafValues>
-            3.2503512501716614e-01 -7.0700965821743011e-02</leafValues></_>
+            -3.9306633174419403e-02 5.0138193368911743e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 767 1.4286506921052933e-03</internalNodes>
+            0 -1 762 -2.6588303968310356e-02</internalNodes>
           <leafValues>
-            8.6902722716331482e-02 -2.4792918562889099e-01</leafValues></_>
+            -3.9373072981834412e-01 5.7121597230434418e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 768 -8.7840249761939049e-03</internalNodes>
+            0 -1 763 -5.1167642232030630e-04</internalNodes>
           <leafValues>
-            1.9549855589866638e-01 -1.1198003590106964e-01</leafValues></_>
+            2.2711248695850372e-01 -1.0162770748138428e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 769 2.6847037952393293e-03</internalNodes>
+            0 -1 763 1.0753140086308122e-03</internalNodes>
           <leafValues>
-            -1.0318455100059509e-01 2.2348904609680176e-01</leafValues></_>
+            -8.7580040097236633e-02 2.3323242366313934e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 770 -1.5242018271237612e-03</internalNodes>
+            0 -1 764 3.3798996359109879e-02</internalNodes>
           <leafValues>
-            1.7786680161952972e-01 -1.1745384335517883e-01</leafValues></_>
+            4.3836522847414017e-02 -4.4341698288917542e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 771 5.6201733648777008e-02</internalNodes>
+            0 -1 765 5.4846041166456416e-05</internalNodes>
           <leafValues>
-            3.0446261167526245e-02 -6.2643057107925415e-01</leafValues></_>
+            -2.3430873453617096e-01 7.6556928455829620e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 772 2.3993363138288260e-03</internalNodes>
+            0 -1 766 1.4448237605392933e-02</internalNodes>
           <leafValues>
-            -1.2097726762294769e-01 1.7686626315116882e-01</leafValues></_>
+            -6.0360513627529144e-02 3.1615138053894043e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 773 -1.8260111100971699e-03</internalNodes>
+            0 -1 767 -8.7860114872455597e-03</internalNodes>
           <leafValues>
-            1.9932964444160461e-01 -1.0138420015573502e-01</leafValues></_>
+            2.3616078495979309e-01 -9.6253991127014160e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 774 -2.0306403748691082e-03</internalNodes>
+            0 -1 768 -5.6523710489273071e-02</internalNodes>
           <leafValues>
-            1.5766632556915283e-01 -1.2925119698047638e-01</leafValues></_>
+            -7.1770608425140381e-01 2.5774179026484489e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 775 3.2271295785903931e-02</internalNodes>
+            0 -1 769 -1.0502449423074722e-01</internalNodes>
           <leafValues>
-            2.4502279236912727e-02 -7.2155952453613281e-01</leafValues></_>
+            -7.1584409475326538e-01 1.7912134528160095e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 776 7.3975704610347748e-02</internalNodes>
+            0 -1 770 -7.4546097312122583e-04</internalNodes>
           <leafValues>
-            3.1545590609312057e-02 -4.6168103814125061e-01</leafValues></_>
+            2.1580602228641510e-01 -7.9340867698192596e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 777 -2.3679353296756744e-02</internalNodes>
+            0 -1 771 -3.8483604788780212e-02</internalNodes>
           <leafValues>
-            3.3174040913581848e-01 -5.0861865282058716e-02</leafValues></_>
+            -5.3372108936309814e-01 2.9132518917322159e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 778 -2.0966568961739540e-02</internalNodes>
+            0 -1 772 3.1754135852679610e-04</internalNodes>
           <leafValues>
-            -4.2068356275558472e-01 4.1402421891689301e-02</leafValues></_>
+            8.2895338535308838e-02 -1.7107538878917694e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 779 -5.5279940366744995e-01</internalNodes>
+            0 -1 773 -1.1667951941490173e-02</internalNodes>
           <leafValues>
-            6.3466995954513550e-01 -2.9233813285827637e-02</leafValues></_>
+            2.4226349592208862e-01 -6.8861208856105804e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 780 2.7203662320971489e-03</internalNodes>
+            0 -1 774 -1.0132990777492523e-02</internalNodes>
           <leafValues>
-            -6.1713416129350662e-02 2.7116897702217102e-01</leafValues></_>
+            -3.8024446368217468e-01 3.9329860359430313e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 781 1.2139730155467987e-02</internalNodes>
+            0 -1 775 -4.9738469533622265e-04</internalNodes>
           <leafValues>
-            3.1868830323219299e-02 -5.3330338001251221e-01</leafValues></_>
+            8.1138484179973602e-02 -1.8169364333152771e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 782 2.5916835293173790e-02</internalNodes>
+            0 -1 776 -3.2182978466153145e-03</internalNodes>
           <leafValues>
-            2.6858689263463020e-02 -5.4172158241271973e-01</leafValues></_>
+            1.5710069239139557e-01 -1.0187513381242752e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 783 -3.1453515402972698e-03</internalNodes>
+            0 -1 777 1.5832718461751938e-02</internalNodes>
           <leafValues>
-            2.7078595757484436e-01 -5.5177282541990280e-02</leafValues></_>
+            -6.1506759375333786e-02 2.9346755146980286e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 784 -2.3954539210535586e-04</internalNodes>
+            0 -1 778 -5.7927996385842562e-04</internalNodes>
           <leafValues>
-            1.6855475306510925e-01 -8.8259980082511902e-02</leafValues></_>
+            -2.1550716459751129e-01 7.4873656034469604e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 785 1.4018949866294861e-01</internalNodes>
+            0 -1 779 6.0651088133454323e-03</internalNodes>
           <leafValues>
-            3.2783299684524536e-02 -4.5445737242698669e-01</leafValues></_>
+            -4.4407714158296585e-02 3.4055456519126892e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 786 -5.6961192749440670e-03</internalNodes>
+            0 -1 780 1.3062114827334881e-02</internalNodes>
           <leafValues>
-            2.4175947904586792e-01 -6.8585775792598724e-02</leafValues></_>
+            -4.6334408223628998e-02 3.0761668086051941e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 787 1.4218444703146815e-03</internalNodes>
+            0 -1 781 2.2449968382716179e-03</internalNodes>
           <leafValues>
-            3.0084572732448578e-02 -5.2700459957122803e-01</leafValues></_>
+            -7.7454872429370880e-02 1.8435336649417877e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 788 -5.7518198445905000e-05</internalNodes>
+            0 -1 782 -2.0464483648538589e-02</internalNodes>
           <leafValues>
-            -2.3606382310390472e-01 5.8305654674768448e-02</leafValues></_>
+            -4.0991020202636719e-01 4.0333937853574753e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 789 2.1559186279773712e-02</internalNodes>
+            0 -1 783 1.3899723067879677e-02</internalNodes>
           <leafValues>
-            -8.0798648297786713e-02 2.0916232466697693e-01</leafValues></_>
+            1.3179382681846619e-01 -1.1600635200738907e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 790 -1.2418016791343689e-02</internalNodes>
+            0 -1 784 -2.5929126422852278e-03</internalNodes>
           <leafValues>
-            1.5708100795745850e-01 -9.0967431664466858e-02</leafValues></_>
+            1.7637042701244354e-01 -1.0965868830680847e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 791 4.7202757559716702e-03</internalNodes>
+            0 -1 150 9.8503172397613525e-02</internalNodes>
           <leafValues>
-            -4.8457920551300049e-02 3.1798139214515686e-01</leafValues></_>
+            2.8397034853696823e-02 -5.6008350849151611e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 792 2.0945244468748569e-03</internalNodes>
+            0 -1 785 1.8467310583218932e-03</internalNodes>
           <leafValues>
-            4.2764749377965927e-02 -3.7773644924163818e-01</leafValues></_>
+            -5.9131477028131485e-02 2.4278807640075684e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 793 1.0911549441516399e-02</internalNodes>
+            0 -1 786 1.4125253073871136e-04</internalNodes>
           <leafValues>
-            2.4345003068447113e-02 -5.5754685401916504e-01</leafValues></_>
+            6.2731824815273285e-02 -2.3133975267410278e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 794 -1.5303001273423433e-03</internalNodes>
+            0 -1 787 1.2187098618596792e-03</internalNodes>
           <leafValues>
-            2.4372275173664093e-01 -6.4441643655300140e-02</leafValues></_>
+            -1.0857916623353958e-01 1.2466890364885330e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 795 -2.8587323613464832e-03</internalNodes>
+            0 -1 779 -5.7987207546830177e-03</internalNodes>
           <leafValues>
-            2.0627404749393463e-01 -7.2492040693759918e-02</leafValues></_>
+            3.3467543125152588e-01 -4.2602807283401489e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 796 -1.0699760168790817e-03</internalNodes>
+            0 -1 788 -8.2183703780174255e-03</internalNodes>
           <leafValues>
-            -2.9029065370559692e-01 5.9618238359689713e-02</leafValues></_>
+            -3.5801845788955688e-01 3.8539763540029526e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 797 2.3832537699490786e-03</internalNodes>
+            0 -1 789 2.9631000012159348e-02</internalNodes>
           <leafValues>
-            -7.0730395615100861e-02 2.4112141132354736e-01</leafValues></_>
+            -2.2340867668390274e-02 6.6225981712341309e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 798 9.9487304687500000e-03</internalNodes>
+            0 -1 790 -4.7651591012254357e-04</internalNodes>
           <leafValues>
-            -4.7761667519807816e-02 2.9363059997558594e-01</leafValues></_>
+            1.6863915324211121e-01 -8.3863034844398499e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 799 1.6137862578034401e-02</internalNodes>
+            0 -1 791 8.2628745585680008e-03</internalNodes>
           <leafValues>
-            2.3227103054523468e-02 -6.0214793682098389e-01</leafValues></_>
+            2.3979913443326950e-02 -5.0276046991348267e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 800 -5.8129429817199707e-03</internalNodes>
+            0 -1 792 7.5979962944984436e-02</internalNodes>
           <leafValues>
-            1.5453614294528961e-01 -8.8220395147800446e-02</leafValues></_>
+            2.5527011603116989e-02 -4.1081938147544861e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 801 3.8920812308788300e-02</internalNodes>
+            0 -1 793 -1.5286099910736084e-01</internalNodes>
           <leafValues>
-            1.3322727382183075e-01 -1.2448809295892715e-01</leafValues></_>
+            3.3594569563865662e-01 -3.7414591759443283e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 802 5.5357831716537476e-01</internalNodes>
+            0 -1 794 1.2797415256500244e-03</internalNodes>
           <leafValues>
-            -2.4675063788890839e-02 6.3322973251342773e-01</leafValues></_>
+            -9.0167321264743805e-02 1.3004302978515625e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 803 -4.4583290815353394e-02</internalNodes>
+            0 -1 795 -2.2582145174965262e-04</internalNodes>
           <leafValues>
-            2.9288366436958313e-01 -4.3727397918701172e-02</leafValues></_>
+            1.0112337768077850e-01 -1.2641859054565430e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 804 2.8346166945993900e-03</internalNodes>
+            0 -1 796 -3.1342375278472900e-01</internalNodes>
           <leafValues>
-            -8.0683119595050812e-02 1.7444708943367004e-01</leafValues></_>
+            1.2473480403423309e-01 -1.0844419896602631e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 805 -3.0621485784649849e-03</internalNodes>
+            0 -1 797 5.3270906209945679e-04</internalNodes>
           <leafValues>
-            2.1764937043190002e-01 -5.9274945408105850e-02</leafValues></_>
+            -4.9420133233070374e-02 3.0295246839523315e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 806 -5.0323794130235910e-04</internalNodes>
+            0 -1 798 1.0327910073101521e-02</internalNodes>
           <leafValues>
-            -3.6351004242897034e-01 3.7461366504430771e-02</leafValues></_>
+            -3.6049686372280121e-02 3.4404319524765015e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 807 1.6146726906299591e-02</internalNodes>
+            0 -1 799 9.0138930827379227e-03</internalNodes>
           <leafValues>
-            4.1324645280838013e-02 -2.8646796941757202e-01</leafValues></_>
+            -4.6155840158462524e-02 2.6457303762435913e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 808 1.5293236076831818e-01</internalNodes>
+            0 -1 800 5.7998135685920715e-02</internalNodes>
           <leafValues>
-            -2.2683693096041679e-02 5.6304210424423218e-01</leafValues></_>
+            1.7980638891458511e-02 -7.1914565563201904e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 809 1.5698061324656010e-03</internalNodes>
+            0 -1 801 3.0273962020874023e-01</internalNodes>
           <leafValues>
-            -4.7206263989210129e-02 2.5857508182525635e-01</leafValues></_>
+            -4.5630138367414474e-02 2.7862101793289185e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 193 -7.2602019645273685e-04</internalNodes>
+            0 -1 802 3.3701998181641102e-03</internalNodes>
           <leafValues>
-            -2.4634744226932526e-01 5.7485833764076233e-02</leafValues></_>
+            1.5442954003810883e-01 -8.3119399845600128e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 810 -2.4634089641040191e-05</internalNodes>
+            0 -1 803 -9.0621341951191425e-04</internalNodes>
           <leafValues>
-            8.4460251033306122e-02 -1.6025939583778381e-01</leafValues></_>
+            -2.6694425940513611e-01 5.3024169057607651e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 811 -9.3509757425636053e-04</internalNodes>
+            0 -1 804 1.2235700851306319e-03</internalNodes>
           <leafValues>
-            1.4382104575634003e-01 -8.4368966519832611e-02</leafValues></_>
+            4.6742010861635208e-02 -2.5626611709594727e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 812 -1.0404742788523436e-03</internalNodes>
+            0 -1 805 -6.8895494937896729e-01</internalNodes>
           <leafValues>
-            1.7228710651397705e-01 -7.4165575206279755e-02</leafValues></_>
+            -6.7184013128280640e-01 1.8207509070634842e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 813 8.6663069669157267e-04</internalNodes>
+            0 -1 806 -2.0488346926867962e-03</internalNodes>
           <leafValues>
-            -7.6080031692981720e-02 1.5742042660713196e-01</leafValues></_>
+            2.4039289355278015e-01 -5.4389189928770065e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 814 -1.7387259751558304e-02</internalNodes>
+            0 -1 796 5.3107684850692749e-01</internalNodes>
           <leafValues>
-            -2.6308345794677734e-01 4.8161283135414124e-02</leafValues></_>
+            -3.4255191683769226e-02 3.4218385815620422e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 815 -1.3567529618740082e-02</internalNodes>
+            0 -1 807 -3.9058836409822106e-04</internalNodes>
           <leafValues>
-            3.7110799551010132e-01 -3.2147012650966644e-02</leafValues></_>
+            8.5943534970283508e-02 -1.3538955152034760e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 816 9.9606690928339958e-03</internalNodes>
+            0 -1 808 -5.2994601428508759e-03</internalNodes>
           <leafValues>
-            6.6242761909961700e-02 -1.8259942531585693e-01</leafValues></_>
+            2.2867169976234436e-01 -5.7245317846536636e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 817 -1.7179501010105014e-03</internalNodes>
+            0 -1 809 1.8471488729119301e-03</internalNodes>
           <leafValues>
-            1.6139525175094604e-01 -6.9770999252796173e-02</leafValues></_>
+            1.1557602882385254e-01 -1.1051560193300247e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 818 5.4572120308876038e-02</internalNodes>
+            0 -1 810 -5.5767625570297241e-01</internalNodes>
           <leafValues>
-            1.7772924154996872e-02 -6.6395288705825806e-01</leafValues></_></weakClassifiers></_></stages>
+            5.9162533283233643e-01 -2.2729516029357910e-02</leafValues></_></weakClassifiers></_></stages>
   <features>
     <_>
       <rects>
         <_>
-          11 8 6 16 -1.</_>
+          18 7 2 18 -1.</_>
         <_>
-          11 16 6 8 2.</_></rects>
+          18 16 2 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 7 8 7 -1.</_>
+          13 18 12 7 -1.</_>
         <_>
-          21 7 4 7 2.</_></rects>
+          19 18 6 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4299,23 +4264,65 @@
     <_>
       <rects>
         <_>
-          10 18 14 6 -1.</_>
+          17 7 8 7 -1.</_>
         <_>
-          17 18 7 6 2.</_></rects>
+          21 7 4 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 14 8 8 -1.</_>
+          12 13 6 12 -1.</_>
         <_>
-          7 18 8 4 2.</_></rects>
+          12 17 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 11 9 14 -1.</_>
+          9 9 1 14 -1.</_>
         <_>
-          3 18 9 7 2.</_></rects>
+          9 16 1 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 17 11 8 -1.</_>
+        <_>
+          6 21 11 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 20 24 -1.</_>
+        <_>
+          15 0 10 24 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 22 22 2 -1.</_>
+        <_>
+          14 22 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 6 4 11 -1.</_>
+        <_>
+          2 6 2 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 10 24 12 -1.</_>
+        <_>
+          9 14 8 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 7 9 3 -1.</_>
+        <_>
+          5 8 3 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4327,55 +4334,6 @@
     <_>
       <rects>
         <_>
-          13 5 12 6 -1.</_>
-        <_>
-          17 5 4 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 12 18 12 -1.</_>
-        <_>
-          12 16 6 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 18 11 6 -1.</_>
-        <_>
-          7 21 11 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 5 10 14 -1.</_>
-        <_>
-          13 5 5 14 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 22 1 -1.</_>
-        <_>
-          13 0 11 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 5 18 6 -1.</_>
-        <_>
-          8 7 6 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 7 4 10 -1.</_>
-        <_>
-          3 7 2 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
           4 8 21 6 -1.</_>
         <_>
           11 10 7 2 9.</_></rects>
@@ -4383,271 +4341,51 @@
     <_>
       <rects>
         <_>
-          13 23 12 2 -1.</_>
+          9 5 8 6 -1.</_>
         <_>
-          19 23 6 2 2.</_></rects>
+          9 8 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 4 3 6 -1.</_>
+          18 1 6 6 -1.</_>
         <_>
-          14 7 3 3 2.</_></rects>
+          21 1 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 5 12 16 -1.</_>
+          13 2 12 15 -1.</_>
         <_>
-          8 5 4 16 3.</_></rects>
+          17 2 4 15 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 11 15 2 -1.</_>
+          6 6 12 18 -1.</_>
         <_>
-          8 12 15 1 2.</_></rects>
+          10 6 4 18 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 16 15 9 -1.</_>
+          2 11 8 7 -1.</_>
         <_>
-          13 16 5 9 3.</_></rects>
+          6 11 4 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 1 2 5 -1.</_>
+          9 4 6 12 -1.</_>
         <_>
-          22 1 1 5 2.</_></rects>
+          11 4 2 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 12 1 -1.</_>
+          20 3 5 12 -1.</_>
         <_>
-          13 0 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 4 16 3 -1.</_>
-        <_>
-          9 5 16 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 21 7 4 -1.</_>
-        <_>
-          2 23 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 7 24 6 -1.</_>
-        <_>
-          8 9 8 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 3 12 17 -1.</_>
-        <_>
-          11 3 4 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 15 15 -1.</_>
-        <_>
-          8 15 15 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 4 14 10 -1.</_>
-        <_>
-          11 4 7 5 2.</_>
-        <_>
-          18 9 7 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 1 12 23 -1.</_>
-        <_>
-          12 1 4 23 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 9 4 15 -1.</_>
-        <_>
-          17 14 4 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 12 10 -1.</_>
-        <_>
-          1 0 6 5 2.</_>
-        <_>
-          7 5 6 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 14 5 3 -1.</_>
-        <_>
-          5 15 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 3 3 19 -1.</_>
-        <_>
-          18 3 1 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 1 8 5 -1.</_>
-        <_>
-          19 1 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 20 24 4 -1.</_>
-        <_>
-          13 20 12 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 12 24 6 -1.</_>
-        <_>
-          9 14 8 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 25 16 -1.</_>
-        <_>
-          0 9 25 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 3 10 21 -1.</_>
-        <_>
-          20 3 5 21 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 17 5 6 -1.</_>
-        <_>
-          11 19 5 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 21 15 -1.</_>
-        <_>
-          7 8 7 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 8 5 -1.</_>
-        <_>
-          7 11 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 9 12 4 -1.</_>
-        <_>
-          0 11 12 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 14 6 6 -1.</_>
-        <_>
-          20 16 2 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 10 8 6 -1.</_>
-        <_>
-          15 10 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 3 6 8 -1.</_>
-        <_>
-          19 3 3 4 2.</_>
-        <_>
-          22 7 3 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 10 15 15 -1.</_>
-        <_>
-          9 10 5 15 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 14 22 -1.</_>
-        <_>
-          1 3 7 11 2.</_>
-        <_>
-          8 14 7 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 4 4 15 -1.</_>
-        <_>
-          21 4 2 15 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 3 8 14 -1.</_>
-        <_>
-          12 3 4 7 2.</_>
-        <_>
-          16 10 4 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 6 18 6 -1.</_>
-        <_>
-          13 8 6 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 19 23 4 -1.</_>
-        <_>
-          0 21 23 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 22 18 2 -1.</_>
-        <_>
-          9 22 9 2 2.</_></rects>
+          20 7 5 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4659,204 +4397,249 @@
     <_>
       <rects>
         <_>
-          1 1 15 21 -1.</_>
+          0 16 16 6 -1.</_>
         <_>
-          6 1 5 21 3.</_></rects>
+          0 19 16 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 6 7 4 -1.</_>
+          0 22 18 2 -1.</_>
         <_>
-          16 8 7 2 2.</_></rects>
+          9 22 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 21 12 3 -1.</_>
+          2 0 22 1 -1.</_>
         <_>
-          17 21 4 3 3.</_></rects>
+          13 0 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 17 11 8 -1.</_>
+          0 0 18 8 -1.</_>
         <_>
-          3 21 11 4 2.</_></rects>
+          6 0 6 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 7 6 16 -1.</_>
+          5 14 5 3 -1.</_>
         <_>
-          18 7 3 16 2.</_></rects>
+          5 15 5 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 3 2 18 -1.</_>
+          1 4 10 20 -1.</_>
         <_>
-          1 3 1 9 2.</_>
+          1 4 5 10 2.</_>
         <_>
-          2 12 1 9 2.</_></rects>
+          6 14 5 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 9 19 -1.</_>
+          8 1 12 23 -1.</_>
         <_>
-          3 3 3 19 3.</_></rects>
+          12 1 4 23 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 7 3 18 -1.</_>
+          12 11 12 6 -1.</_>
         <_>
-          15 16 3 9 2.</_></rects>
+          16 13 4 2 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 19 21 6 -1.</_>
+          1 14 24 2 -1.</_>
         <_>
-          3 22 21 3 2.</_></rects>
+          1 15 24 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 12 12 12 -1.</_>
+          1 5 15 12 -1.</_>
         <_>
-          5 16 12 4 3.</_></rects>
+          6 9 5 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 20 14 5 -1.</_>
+          9 1 13 24 -1.</_>
         <_>
-          18 20 7 5 2.</_></rects>
+          9 9 13 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 18 20 7 -1.</_>
+          9 9 10 14 -1.</_>
         <_>
-          10 18 10 7 2.</_></rects>
+          14 9 5 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 3 4 14 -1.</_>
+          2 15 20 10 -1.</_>
         <_>
-          22 3 2 14 2.</_></rects>
+          12 15 10 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 10 4 10 -1.</_>
+          9 4 16 3 -1.</_>
         <_>
-          5 15 4 5 2.</_></rects>
+          9 5 16 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 8 12 17 -1.</_>
+          16 9 8 4 -1.</_>
         <_>
-          13 8 6 17 2.</_></rects>
+          20 9 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 10 1 -1.</_>
+          5 15 11 10 -1.</_>
         <_>
-          7 0 5 1 2.</_></rects>
+          5 20 11 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 18 3 -1.</_>
+          13 2 9 23 -1.</_>
         <_>
-          6 7 6 3 3.</_></rects>
+          16 2 3 23 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 5 6 7 -1.</_>
+          5 10 8 7 -1.</_>
         <_>
-          3 5 3 7 2.</_></rects>
+          9 10 4 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 18 23 -1.</_>
+          0 10 24 3 -1.</_>
         <_>
-          6 0 6 23 3.</_></rects>
+          8 11 8 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 15 8 6 -1.</_>
+          7 6 12 2 -1.</_>
         <_>
-          9 18 8 3 2.</_></rects>
+          11 6 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 9 18 12 -1.</_>
+          5 15 14 8 -1.</_>
         <_>
-          11 13 6 4 9.</_></rects>
+          12 15 7 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 6 1 6 -1.</_>
+          13 8 4 4 -1.</_>
         <_>
-          14 9 1 3 2.</_></rects>
+          13 10 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 2 4 15 -1.</_>
+          6 1 6 1 -1.</_>
         <_>
-          21 7 4 5 3.</_></rects>
+          9 1 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 8 4 4 -1.</_>
+          0 18 20 6 -1.</_>
         <_>
-          8 10 4 2 2.</_></rects>
+          0 21 20 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 4 8 15 -1.</_>
+          24 0 1 16 -1.</_>
         <_>
-          11 4 4 15 2.</_></rects>
+          24 8 1 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 2 6 12 -1.</_>
+          10 8 9 7 -1.</_>
         <_>
-          1 2 3 6 2.</_>
-        <_>
-          4 8 3 6 2.</_></rects>
+          13 8 3 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 3 10 9 -1.</_>
+          9 12 8 2 -1.</_>
         <_>
-          11 3 5 9 2.</_></rects>
+          9 13 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 6 10 -1.</_>
+          11 12 5 2 -1.</_>
         <_>
-          0 0 3 5 2.</_>
+          11 13 5 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          3 5 3 5 2.</_></rects>
+          0 1 25 16 -1.</_>
+        <_>
+          0 9 25 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 4 12 1 -1.</_>
+        <_>
+          17 4 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 3 24 3 -1.</_>
+        <_>
+          9 4 8 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 5 16 -1.</_>
+        <_>
+          8 16 5 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          20 8 4 17 -1.</_>
+        <_>
+          22 8 2 17 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 21 16 3 -1.</_>
+        <_>
+          9 21 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 21 25 4 -1.</_>
+        <_>
+          0 23 25 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4868,9 +4651,230 @@
     <_>
       <rects>
         <_>
-          11 18 10 4 -1.</_>
+          3 9 20 16 -1.</_>
         <_>
-          11 20 10 2 2.</_></rects>
+          13 9 10 16 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 18 14 4 -1.</_>
+        <_>
+          9 20 14 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 3 14 -1.</_>
+        <_>
+          5 18 3 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 12 2 -1.</_>
+        <_>
+          10 0 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 6 5 6 -1.</_>
+        <_>
+          12 9 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 8 14 4 -1.</_>
+        <_>
+          1 10 14 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 3 6 12 -1.</_>
+        <_>
+          2 7 2 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 10 12 15 -1.</_>
+        <_>
+          8 15 12 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 19 17 4 -1.</_>
+        <_>
+          0 21 17 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 20 14 5 -1.</_>
+        <_>
+          18 20 7 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 6 8 10 -1.</_>
+        <_>
+          1 6 4 5 2.</_>
+        <_>
+          5 11 4 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 23 24 2 -1.</_>
+        <_>
+          13 23 12 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 16 24 -1.</_>
+        <_>
+          9 0 8 24 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 8 6 -1.</_>
+        <_>
+          4 5 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 8 11 2 -1.</_>
+        <_>
+          13 9 11 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 8 12 2 -1.</_>
+        <_>
+          0 9 12 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 12 23 -1.</_>
+        <_>
+          5 1 4 23 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 11 9 3 -1.</_>
+        <_>
+          3 12 9 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 12 2 -1.</_>
+        <_>
+          0 13 12 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 10 1 8 -1.</_>
+        <_>
+          15 14 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 8 9 13 -1.</_>
+        <_>
+          14 8 3 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 6 9 19 -1.</_>
+        <_>
+          8 6 3 19 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 19 2 6 -1.</_>
+        <_>
+          7 22 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 0 6 18 -1.</_>
+        <_>
+          19 0 3 9 2.</_>
+        <_>
+          22 9 3 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 24 20 1 -1.</_>
+        <_>
+          11 24 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 12 7 -1.</_>
+        <_>
+          11 4 4 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 14 22 -1.</_>
+        <_>
+          18 0 7 22 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 16 15 6 -1.</_>
+        <_>
+          1 19 15 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 20 24 4 -1.</_>
+        <_>
+          13 20 12 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 1 16 2 -1.</_>
+        <_>
+          13 1 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 18 1 -1.</_>
+        <_>
+          6 5 6 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 6 1 -1.</_>
+        <_>
+          4 0 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4884,95 +4888,76 @@
     <_>
       <rects>
         <_>
-          5 1 16 2 -1.</_>
+          7 20 16 1 -1.</_>
         <_>
-          13 1 8 2 2.</_></rects>
+          15 20 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 18 22 -1.</_>
+          2 0 21 24 -1.</_>
         <_>
-          7 0 9 11 2.</_>
-        <_>
-          16 11 9 11 2.</_></rects>
+          9 8 7 8 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 3 10 1 -1.</_>
+          21 2 4 15 -1.</_>
         <_>
-          8 3 5 1 2.</_></rects>
+          21 7 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 11 9 3 -1.</_>
+          1 10 21 12 -1.</_>
         <_>
-          3 12 3 1 9.</_></rects>
+          8 14 7 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 0 15 21 -1.</_>
+          9 3 9 9 -1.</_>
         <_>
-          10 0 5 21 3.</_></rects>
+          12 3 3 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 4 12 4 -1.</_>
+          1 2 22 2 -1.</_>
         <_>
-          8 6 12 2 2.</_></rects>
+          1 2 11 1 2.</_>
+        <_>
+          12 3 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 0 14 2 -1.</_>
+          6 7 16 3 -1.</_>
         <_>
-          18 0 7 2 2.</_></rects>
+          6 8 16 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 4 12 13 -1.</_>
+          1 14 4 2 -1.</_>
         <_>
-          17 4 4 13 3.</_></rects>
+          3 14 2 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 0 12 25 -1.</_>
+          5 3 9 13 -1.</_>
         <_>
-          18 0 6 25 2.</_></rects>
+          8 3 3 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 4 24 21 -1.</_>
+          6 4 18 6 -1.</_>
         <_>
-          9 11 8 7 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          6 4 9 3 2.</_>
         <_>
-          4 12 4 3 -1.</_>
-        <_>
-          4 13 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 4 21 -1.</_>
-        <_>
-          1 9 4 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 13 10 4 -1.</_>
-        <_>
-          2 15 10 2 2.</_></rects>
+          15 7 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4986,246 +4971,106 @@
     <_>
       <rects>
         <_>
-          11 20 8 1 -1.</_>
+          1 5 2 10 -1.</_>
         <_>
-          15 20 4 1 2.</_></rects>
+          1 10 2 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 24 8 1 -1.</_>
+          1 4 24 21 -1.</_>
         <_>
-          4 24 4 1 2.</_></rects>
+          9 11 8 7 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 7 8 3 -1.</_>
+          10 9 8 2 -1.</_>
         <_>
-          4 8 8 1 3.</_></rects>
+          10 10 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 14 22 -1.</_>
+          5 8 2 3 -1.</_>
         <_>
-          0 14 14 11 2.</_></rects>
+          6 8 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 10 21 12 -1.</_>
+          14 21 3 3 -1.</_>
         <_>
-          8 14 7 4 9.</_></rects>
+          14 22 3 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 17 12 6 -1.</_>
+          5 11 18 4 -1.</_>
         <_>
-          4 20 12 3 2.</_></rects>
+          5 11 9 2 2.</_>
+        <_>
+          14 13 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 3 9 13 -1.</_>
+          3 10 16 6 -1.</_>
         <_>
-          8 3 3 13 3.</_></rects>
+          3 10 8 3 2.</_>
+        <_>
+          11 13 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 2 4 4 -1.</_>
+          15 22 10 3 -1.</_>
         <_>
-          10 4 4 2 2.</_></rects>
+          20 22 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 12 14 -1.</_>
+          5 0 14 1 -1.</_>
         <_>
-          4 1 4 14 3.</_></rects>
+          12 0 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 22 12 2 -1.</_>
+          5 6 14 2 -1.</_>
         <_>
-          11 22 4 2 3.</_></rects>
+          5 6 7 1 2.</_>
+        <_>
+          12 7 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 18 6 3 -1.</_>
+          15 9 3 16 -1.</_>
         <_>
-          14 19 6 1 3.</_></rects>
+          15 17 3 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 13 8 7 -1.</_>
+          11 15 8 10 -1.</_>
         <_>
-          10 13 4 7 2.</_></rects>
+          11 20 8 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 10 8 14 -1.</_>
+          9 21 16 3 -1.</_>
         <_>
-          10 10 4 14 2.</_></rects>
+          17 21 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 7 18 4 -1.</_>
+          4 11 12 12 -1.</_>
         <_>
-          4 7 9 2 2.</_>
-        <_>
-          13 9 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 15 6 -1.</_>
-        <_>
-          0 7 15 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 5 7 6 -1.</_>
-        <_>
-          18 7 7 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 21 6 2 -1.</_>
-        <_>
-          3 21 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 10 7 15 -1.</_>
-        <_>
-          8 15 7 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 17 10 8 -1.</_>
-        <_>
-          0 21 10 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 12 16 -1.</_>
-        <_>
-          11 8 4 16 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 1 14 18 -1.</_>
-        <_>
-          10 10 14 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          23 0 2 24 -1.</_>
-        <_>
-          23 8 2 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 8 3 16 -1.</_>
-        <_>
-          18 16 3 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 14 19 10 -1.</_>
-        <_>
-          6 19 19 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 23 18 2 -1.</_>
-        <_>
-          16 23 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 22 18 3 -1.</_>
-        <_>
-          9 22 9 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 13 5 10 -1.</_>
-        <_>
-          5 18 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 6 10 -1.</_>
-        <_>
-          0 5 3 5 2.</_>
-        <_>
-          3 10 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 1 4 18 -1.</_>
-        <_>
-          1 1 2 9 2.</_>
-        <_>
-          3 10 2 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 19 18 6 -1.</_>
-        <_>
-          0 22 18 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 10 15 15 -1.</_>
-        <_>
-          6 15 15 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          20 0 5 12 -1.</_>
-        <_>
-          20 6 5 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 21 16 -1.</_>
-        <_>
-          3 11 21 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 3 2 21 -1.</_>
-        <_>
-          22 3 1 21 2.</_></rects>
+          4 15 12 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5233,57 +5078,6 @@
           5 0 16 24 -1.</_>
         <_>
           5 8 16 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 14 12 11 -1.</_>
-        <_>
-          12 14 6 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 8 6 -1.</_>
-        <_>
-          4 5 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 12 14 -1.</_>
-        <_>
-          6 1 4 14 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 13 14 12 -1.</_>
-        <_>
-          5 17 14 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 2 20 10 -1.</_>
-        <_>
-          5 2 10 5 2.</_>
-        <_>
-          15 7 10 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 8 9 16 -1.</_>
-        <_>
-          14 8 3 16 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 10 5 15 -1.</_>
-        <_>
-          11 15 5 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5297,69 +5091,51 @@
     <_>
       <rects>
         <_>
-          8 6 15 18 -1.</_>
+          0 22 18 3 -1.</_>
         <_>
-          8 12 15 6 3.</_></rects>
+          9 22 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 17 19 4 -1.</_>
+          16 13 8 1 -1.</_>
         <_>
-          2 19 19 2 2.</_></rects>
+          20 13 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 8 14 16 -1.</_>
+          6 2 3 15 -1.</_>
         <_>
-          13 8 7 16 2.</_></rects>
+          7 7 1 5 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 4 12 6 -1.</_>
+          12 8 12 15 -1.</_>
         <_>
-          14 6 4 2 9.</_></rects>
+          16 13 4 5 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 0 8 3 -1.</_>
+          3 4 18 21 -1.</_>
         <_>
-          20 0 4 3 2.</_></rects>
+          9 11 6 7 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 10 12 -1.</_>
+          11 1 14 3 -1.</_>
         <_>
-          0 2 5 6 2.</_>
-        <_>
-          5 8 5 6 2.</_></rects>
+          18 1 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 4 18 8 -1.</_>
+          0 5 24 3 -1.</_>
         <_>
-          0 4 9 4 2.</_>
-        <_>
-          9 8 9 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 21 13 -1.</_>
-        <_>
-          10 0 7 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 9 15 -1.</_>
-        <_>
-          11 4 3 15 3.</_></rects>
+          8 6 8 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5373,23 +5149,37 @@
     <_>
       <rects>
         <_>
-          1 3 21 21 -1.</_>
+          7 5 10 15 -1.</_>
         <_>
-          8 10 7 7 9.</_></rects>
+          12 5 5 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 9 22 -1.</_>
+          5 16 13 4 -1.</_>
         <_>
-          3 3 3 22 3.</_></rects>
+          5 18 13 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 22 16 2 -1.</_>
+          8 5 10 15 -1.</_>
         <_>
-          9 23 16 1 2.</_></rects>
+          13 5 5 15 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 12 3 10 -1.</_>
+        <_>
+          6 17 3 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 10 10 3 -1.</_>
+        <_>
+          5 10 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5401,102 +5191,69 @@
     <_>
       <rects>
         <_>
-          0 0 12 1 -1.</_>
+          8 8 9 3 -1.</_>
         <_>
-          6 0 6 1 2.</_></rects>
+          8 9 9 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 22 20 1 -1.</_>
+          3 2 12 13 -1.</_>
         <_>
-          13 22 10 1 2.</_></rects>
+          7 2 4 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 14 7 2 -1.</_>
+          3 8 12 17 -1.</_>
         <_>
-          18 15 7 1 2.</_></rects>
+          7 8 4 17 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 5 24 3 -1.</_>
+          4 2 14 6 -1.</_>
         <_>
-          8 6 8 1 9.</_></rects>
+          4 2 7 3 2.</_>
+        <_>
+          11 5 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 5 10 3 -1.</_>
+          0 2 10 12 -1.</_>
         <_>
-          8 6 10 1 3.</_></rects>
+          0 2 5 6 2.</_>
+        <_>
+          5 8 5 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 13 12 3 -1.</_>
+          5 13 14 12 -1.</_>
         <_>
-          6 14 12 1 3.</_></rects>
+          5 17 14 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 16 8 4 -1.</_>
+          10 0 15 18 -1.</_>
         <_>
-          5 16 4 4 2.</_></rects>
+          15 6 5 6 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 17 10 8 -1.</_>
+          12 7 9 13 -1.</_>
         <_>
-          3 21 10 4 2.</_></rects>
+          15 7 3 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 6 8 14 -1.</_>
+          6 19 19 6 -1.</_>
         <_>
-          15 6 4 14 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 6 17 3 -1.</_>
-        <_>
-          3 7 17 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 5 12 13 -1.</_>
-        <_>
-          9 5 4 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 19 5 4 -1.</_>
-        <_>
-          0 21 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 10 20 8 -1.</_>
-        <_>
-          3 10 10 4 2.</_>
-        <_>
-          13 14 10 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 13 8 2 -1.</_>
-        <_>
-          20 13 4 2 2.</_></rects>
+          6 22 19 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5508,83 +5265,225 @@
     <_>
       <rects>
         <_>
-          1 0 23 22 -1.</_>
+          10 10 6 3 -1.</_>
         <_>
-          1 11 23 11 2.</_></rects>
+          10 11 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 9 12 4 -1.</_>
+          11 24 8 1 -1.</_>
         <_>
-          8 11 12 2 2.</_></rects>
+          15 24 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 12 10 8 -1.</_>
+          0 13 12 12 -1.</_>
         <_>
-          8 12 5 8 2.</_></rects>
+          6 13 6 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 15 16 2 -1.</_>
+          3 21 21 2 -1.</_>
         <_>
-          9 16 16 1 2.</_></rects>
+          10 21 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 4 12 2 -1.</_>
+          17 6 5 4 -1.</_>
         <_>
-          7 4 6 1 2.</_>
-        <_>
-          13 5 6 1 2.</_></rects>
+          17 8 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 19 24 3 -1.</_>
+          8 5 10 3 -1.</_>
         <_>
-          8 19 8 3 3.</_></rects>
+          8 6 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 3 8 22 -1.</_>
+          17 22 8 2 -1.</_>
         <_>
-          16 3 4 22 2.</_></rects>
+          21 22 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 5 18 9 -1.</_>
+          2 24 20 1 -1.</_>
         <_>
-          7 8 6 3 9.</_></rects>
+          12 24 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 4 8 6 -1.</_>
+          6 1 15 23 -1.</_>
         <_>
-          17 4 4 3 2.</_>
-        <_>
-          21 7 4 3 2.</_></rects>
+          11 1 5 23 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 9 7 14 -1.</_>
+          5 5 12 5 -1.</_>
         <_>
-          7 16 7 7 2.</_></rects>
+          9 5 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 10 14 14 -1.</_>
+          13 5 12 14 -1.</_>
         <_>
-          18 10 7 14 2.</_></rects>
+          13 5 6 7 2.</_>
+        <_>
+          19 12 6 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 12 10 2 -1.</_>
+        <_>
+          11 13 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 20 1 -1.</_>
+        <_>
+          12 0 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 8 3 -1.</_>
+        <_>
+          10 0 4 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 11 6 2 -1.</_>
+        <_>
+          13 12 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 2 15 22 -1.</_>
+        <_>
+          4 13 15 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 14 21 4 -1.</_>
+        <_>
+          1 16 21 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 1 12 6 -1.</_>
+        <_>
+          13 1 6 3 2.</_>
+        <_>
+          19 4 6 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 19 2 -1.</_>
+        <_>
+          6 9 19 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 5 4 14 -1.</_>
+        <_>
+          15 5 2 7 2.</_>
+        <_>
+          17 12 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 2 3 11 -1.</_>
+        <_>
+          7 2 1 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 9 10 4 -1.</_>
+        <_>
+          3 11 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 18 4 3 -1.</_>
+        <_>
+          23 18 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 13 12 3 -1.</_>
+        <_>
+          4 14 12 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 4 9 15 -1.</_>
+        <_>
+          11 4 3 15 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 11 15 -1.</_>
+        <_>
+          10 5 11 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 17 7 8 -1.</_>
+        <_>
+          8 21 7 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 17 15 2 -1.</_>
+        <_>
+          1 18 15 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 10 8 11 -1.</_>
+        <_>
+          16 10 4 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 9 7 12 -1.</_>
+        <_>
+          6 15 7 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 6 12 11 -1.</_>
+        <_>
+          19 6 6 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5596,29 +5495,6 @@
     <_>
       <rects>
         <_>
-          6 1 14 21 -1.</_>
-        <_>
-          13 1 7 21 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 7 10 6 -1.</_>
-        <_>
-          0 7 5 3 2.</_>
-        <_>
-          5 10 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 11 15 12 -1.</_>
-        <_>
-          5 17 15 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
           3 0 19 24 -1.</_>
         <_>
           3 8 19 8 3.</_></rects>
@@ -5626,58 +5502,251 @@
     <_>
       <rects>
         <_>
-          11 1 14 22 -1.</_>
+          6 15 13 10 -1.</_>
         <_>
-          18 1 7 22 2.</_></rects>
+          6 20 13 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 17 14 6 -1.</_>
+          3 10 13 15 -1.</_>
         <_>
-          6 20 14 3 2.</_></rects>
+          3 15 13 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 11 11 12 -1.</_>
+          5 5 10 6 -1.</_>
         <_>
-          3 15 11 4 3.</_></rects>
+          5 7 10 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 0 12 3 -1.</_>
+          9 0 14 1 -1.</_>
         <_>
-          19 0 6 3 2.</_></rects>
+          16 0 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 3 18 9 -1.</_>
+          12 9 6 16 -1.</_>
         <_>
-          13 6 6 3 9.</_></rects>
+          12 17 6 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 7 4 9 -1.</_>
+          8 17 8 6 -1.</_>
         <_>
-          11 10 4 3 3.</_></rects>
+          8 20 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 8 11 4 -1.</_>
+          5 5 7 6 -1.</_>
         <_>
-          10 10 11 2 2.</_></rects>
+          5 7 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 1 14 1 -1.</_>
+          3 2 22 22 -1.</_>
         <_>
-          9 1 7 1 2.</_></rects>
+          14 2 11 22 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 12 22 -1.</_>
+        <_>
+          15 3 6 22 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 7 5 6 -1.</_>
+        <_>
+          11 9 5 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 10 3 -1.</_>
+        <_>
+          6 14 10 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 6 24 6 -1.</_>
+        <_>
+          8 8 8 2 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 8 6 9 -1.</_>
+        <_>
+          3 8 3 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 9 24 -1.</_>
+        <_>
+          3 0 3 24 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 3 9 6 -1.</_>
+        <_>
+          7 5 9 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 7 15 18 -1.</_>
+        <_>
+          6 13 5 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 4 23 21 -1.</_>
+        <_>
+          1 11 23 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 21 20 4 -1.</_>
+        <_>
+          1 23 20 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 13 2 3 -1.</_>
+        <_>
+          14 14 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 8 12 14 -1.</_>
+        <_>
+          8 8 4 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 14 16 -1.</_>
+        <_>
+          0 7 7 8 2.</_>
+        <_>
+          7 15 7 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 24 9 -1.</_>
+        <_>
+          8 10 8 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 7 12 13 -1.</_>
+        <_>
+          9 7 4 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 4 9 9 -1.</_>
+        <_>
+          19 7 3 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 24 6 -1.</_>
+        <_>
+          9 2 8 2 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 1 12 3 -1.</_>
+        <_>
+          19 1 6 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 12 13 12 -1.</_>
+        <_>
+          10 16 13 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 15 10 4 -1.</_>
+        <_>
+          7 15 5 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          20 15 3 6 -1.</_>
+        <_>
+          20 18 3 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 3 18 2 -1.</_>
+        <_>
+          4 3 9 1 2.</_>
+        <_>
+          13 4 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 23 14 2 -1.</_>
+        <_>
+          18 23 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 18 2 -1.</_>
+        <_>
+          6 4 6 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 2 4 14 -1.</_>
+        <_>
+          9 2 2 14 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 14 2 -1.</_>
+        <_>
+          10 0 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 12 3 3 -1.</_>
+        <_>
+          15 13 3 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5691,60 +5760,81 @@
     <_>
       <rects>
         <_>
-          0 1 18 23 -1.</_>
+          1 0 19 4 -1.</_>
         <_>
-          6 1 6 23 3.</_></rects>
+          1 2 19 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 8 10 6 -1.</_>
+          4 19 19 4 -1.</_>
         <_>
-          15 8 5 3 2.</_>
-        <_>
-          20 11 5 3 2.</_></rects>
+          4 21 19 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 23 12 1 -1.</_>
+          4 13 18 12 -1.</_>
         <_>
-          18 23 6 1 2.</_></rects>
+          10 17 6 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 11 8 3 -1.</_>
+          4 8 4 9 -1.</_>
         <_>
-          9 12 8 1 3.</_></rects>
+          4 11 4 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 5 9 12 -1.</_>
+          15 4 6 21 -1.</_>
         <_>
-          9 5 3 12 3.</_></rects>
+          17 4 2 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 13 3 8 -1.</_>
+          17 2 8 16 -1.</_>
         <_>
-          19 17 3 4 2.</_></rects>
+          17 2 4 8 2.</_>
+        <_>
+          21 10 4 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 16 13 4 -1.</_>
+          15 15 6 7 -1.</_>
         <_>
-          3 18 13 2 2.</_></rects>
+          18 15 3 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 12 12 7 -1.</_>
+          5 1 6 14 -1.</_>
         <_>
-          13 12 6 7 2.</_></rects>
+          7 1 2 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 9 9 2 -1.</_>
+        <_>
+          13 10 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 22 24 1 -1.</_>
+        <_>
+          12 22 12 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 22 20 1 -1.</_>
+        <_>
+          15 22 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5756,30 +5846,37 @@
     <_>
       <rects>
         <_>
-          1 21 20 4 -1.</_>
+          0 14 6 3 -1.</_>
         <_>
-          1 23 20 2 2.</_></rects>
+          3 14 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 6 1 4 -1.</_>
+          11 6 1 2 -1.</_>
         <_>
-          12 8 1 2 2.</_></rects>
+          11 7 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 6 12 18 -1.</_>
+          12 21 8 2 -1.</_>
         <_>
-          12 12 12 6 3.</_></rects>
+          12 22 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 12 8 2 -1.</_>
+          3 8 21 15 -1.</_>
         <_>
-          8 13 8 1 2.</_></rects>
+          10 13 7 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 24 4 -1.</_>
+        <_>
+          0 7 24 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -5791,252 +5888,16 @@
     <_>
       <rects>
         <_>
-          13 0 12 6 -1.</_>
+          9 9 5 14 -1.</_>
         <_>
-          13 0 6 3 2.</_>
-        <_>
-          19 3 6 3 2.</_></rects>
+          9 16 5 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 6 8 6 -1.</_>
+          0 3 8 11 -1.</_>
         <_>
-          17 6 4 3 2.</_>
-        <_>
-          21 9 4 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 0 14 1 -1.</_>
-        <_>
-          16 0 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 21 16 4 -1.</_>
-        <_>
-          12 21 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 15 12 8 -1.</_>
-        <_>
-          13 19 12 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 5 5 20 -1.</_>
-        <_>
-          5 15 5 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 7 10 18 -1.</_>
-        <_>
-          9 7 5 18 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 10 11 -1.</_>
-        <_>
-          6 2 5 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 8 15 6 -1.</_>
-        <_>
-          14 10 5 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 11 12 12 -1.</_>
-        <_>
-          16 15 4 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 0 6 20 -1.</_>
-        <_>
-          15 0 2 20 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 17 5 6 -1.</_>
-        <_>
-          12 20 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 9 10 2 -1.</_>
-        <_>
-          0 9 5 1 2.</_>
-        <_>
-          5 10 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 8 18 15 -1.</_>
-        <_>
-          8 13 6 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 11 6 7 -1.</_>
-        <_>
-          8 11 3 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 23 20 -1.</_>
-        <_>
-          1 13 23 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 18 14 5 -1.</_>
-        <_>
-          15 18 7 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 13 10 12 -1.</_>
-        <_>
-          4 17 10 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 20 11 4 -1.</_>
-        <_>
-          7 22 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 24 7 -1.</_>
-        <_>
-          9 3 8 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 4 6 17 -1.</_>
-        <_>
-          6 4 2 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 2 8 10 -1.</_>
-        <_>
-          21 2 4 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 1 12 24 -1.</_>
-        <_>
-          13 1 6 12 2.</_>
-        <_>
-          19 13 6 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 5 14 10 -1.</_>
-        <_>
-          11 5 7 5 2.</_>
-        <_>
-          18 10 7 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 12 12 12 -1.</_>
-        <_>
-          4 16 12 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 14 4 -1.</_>
-        <_>
-          1 2 7 2 2.</_>
-        <_>
-          8 4 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 4 9 21 -1.</_>
-        <_>
-          6 4 3 21 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 13 4 -1.</_>
-        <_>
-          0 2 13 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 10 20 15 -1.</_>
-        <_>
-          2 15 20 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 7 3 18 -1.</_>
-        <_>
-          14 16 3 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 8 14 -1.</_>
-        <_>
-          4 3 4 14 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 18 18 4 -1.</_>
-        <_>
-          15 18 9 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 18 18 7 -1.</_>
-        <_>
-          9 18 9 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 12 15 -1.</_>
-        <_>
-          4 0 4 15 3.</_></rects>
+          4 3 4 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6057,223 +5918,114 @@
     <_>
       <rects>
         <_>
-          4 10 9 15 -1.</_>
+          9 6 3 6 -1.</_>
         <_>
-          4 15 9 5 3.</_></rects>
+          9 9 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 18 9 6 -1.</_>
+          5 21 20 3 -1.</_>
         <_>
-          4 21 9 3 2.</_></rects>
+          15 21 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 4 5 12 -1.</_>
+          3 21 16 4 -1.</_>
         <_>
-          19 8 5 4 3.</_></rects>
+          11 21 8 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 6 8 4 -1.</_>
+          8 21 12 4 -1.</_>
         <_>
-          15 8 8 2 2.</_></rects>
+          8 23 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 9 24 9 -1.</_>
+          1 3 12 10 -1.</_>
         <_>
-          8 12 8 3 9.</_></rects>
+          5 3 4 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 22 16 2 -1.</_>
+          4 10 13 15 -1.</_>
         <_>
-          16 22 8 2 2.</_></rects>
+          4 15 13 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 14 11 8 -1.</_>
+          0 18 22 4 -1.</_>
         <_>
-          2 18 11 4 2.</_></rects>
+          0 20 22 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 23 24 1 -1.</_>
+          8 5 17 12 -1.</_>
         <_>
-          12 23 12 1 2.</_></rects>
+          8 9 17 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 6 10 6 -1.</_>
+          8 5 12 17 -1.</_>
         <_>
-          15 8 10 2 3.</_></rects>
+          14 5 6 17 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 11 9 3 -1.</_>
+          9 8 11 2 -1.</_>
         <_>
-          5 12 9 1 3.</_></rects>
+          9 9 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 12 12 4 -1.</_>
+          6 7 12 12 -1.</_>
         <_>
-          10 12 4 4 3.</_></rects>
+          12 7 6 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 12 2 12 -1.</_>
+          8 11 15 9 -1.</_>
         <_>
-          12 18 2 6 2.</_></rects>
+          13 14 5 3 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 16 18 -1.</_>
+          9 11 6 9 -1.</_>
         <_>
-          0 7 8 9 2.</_>
-        <_>
-          8 16 8 9 2.</_></rects>
+          9 14 6 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 0 8 16 -1.</_>
+          8 1 12 8 -1.</_>
         <_>
-          9 0 4 16 2.</_></rects>
+          12 1 4 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 3 9 6 -1.</_>
+          9 7 15 6 -1.</_>
         <_>
-          16 5 9 2 3.</_></rects>
+          9 9 15 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 3 9 17 -1.</_>
+          15 7 6 2 -1.</_>
         <_>
-          11 3 3 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 18 4 -1.</_>
-        <_>
-          3 3 9 2 2.</_>
-        <_>
-          12 5 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 12 17 -1.</_>
-        <_>
-          11 8 4 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 21 14 4 -1.</_>
-        <_>
-          10 23 14 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 13 17 12 -1.</_>
-        <_>
-          3 17 17 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 18 15 -1.</_>
-        <_>
-          7 8 6 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 23 16 -1.</_>
-        <_>
-          1 8 23 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 8 15 4 -1.</_>
-        <_>
-          9 10 15 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 17 8 6 -1.</_>
-        <_>
-          8 20 8 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 12 18 9 -1.</_>
-        <_>
-          1 15 18 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 1 6 23 -1.</_>
-        <_>
-          17 1 2 23 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 4 21 21 -1.</_>
-        <_>
-          9 11 7 7 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 10 5 9 -1.</_>
-        <_>
-          13 13 5 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 20 15 5 -1.</_>
-        <_>
-          5 20 5 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 6 14 2 -1.</_>
-        <_>
-          8 7 14 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 5 12 3 -1.</_>
-        <_>
-          4 6 12 1 3.</_></rects>
+          15 8 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6285,18 +6037,30 @@
     <_>
       <rects>
         <_>
-          8 3 16 15 -1.</_>
+          4 10 17 2 -1.</_>
         <_>
-          16 3 8 15 2.</_></rects>
+          4 11 17 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 3 16 22 -1.</_>
+          0 0 3 15 -1.</_>
         <_>
-          9 3 8 11 2.</_>
+          0 5 3 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          17 14 8 11 2.</_></rects>
+          2 13 23 12 -1.</_>
+        <_>
+          2 17 23 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 19 6 4 -1.</_>
+        <_>
+          13 21 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6308,124 +6072,76 @@
     <_>
       <rects>
         <_>
-          1 20 24 1 -1.</_>
+          0 9 24 9 -1.</_>
         <_>
-          9 20 8 1 3.</_></rects>
+          8 12 8 3 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 15 9 8 -1.</_>
+          12 3 12 14 -1.</_>
         <_>
-          9 15 3 8 3.</_></rects>
+          18 3 6 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 5 18 14 -1.</_>
+          11 1 14 24 -1.</_>
         <_>
-          6 5 9 7 2.</_>
-        <_>
-          15 12 9 7 2.</_></rects>
+          11 13 14 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 1 6 22 -1.</_>
+          3 11 8 9 -1.</_>
         <_>
-          13 1 3 11 2.</_>
-        <_>
-          16 12 3 11 2.</_></rects>
+          3 14 8 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 3 13 3 -1.</_>
+          9 10 15 15 -1.</_>
         <_>
-          10 4 13 1 3.</_></rects>
+          14 10 5 15 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 13 6 9 -1.</_>
+          4 3 6 21 -1.</_>
         <_>
-          17 13 2 9 3.</_></rects>
+          6 3 2 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 7 10 9 -1.</_>
+          0 7 18 4 -1.</_>
         <_>
-          10 10 10 3 3.</_></rects>
+          6 7 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 10 12 15 -1.</_>
+          1 4 12 18 -1.</_>
         <_>
-          11 15 12 5 3.</_></rects>
+          1 4 6 9 2.</_>
+        <_>
+          7 13 6 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 20 14 2 -1.</_>
+          1 2 10 20 -1.</_>
         <_>
-          0 21 14 1 2.</_></rects>
+          1 2 5 10 2.</_>
+        <_>
+          6 12 5 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 8 7 4 -1.</_>
+          8 0 9 25 -1.</_>
         <_>
-          17 10 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 15 7 -1.</_>
-        <_>
-          5 1 5 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 16 4 -1.</_>
-        <_>
-          0 1 8 2 2.</_>
-        <_>
-          8 3 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 6 1 -1.</_>
-        <_>
-          3 1 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 5 14 4 -1.</_>
-        <_>
-          2 5 7 2 2.</_>
-        <_>
-          9 7 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 5 17 20 -1.</_>
-        <_>
-          8 15 17 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 4 22 -1.</_>
-        <_>
-          0 3 2 11 2.</_>
-        <_>
-          2 14 2 11 2.</_></rects>
+          11 0 3 25 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6437,74 +6153,206 @@
     <_>
       <rects>
         <_>
-          7 8 6 16 -1.</_>
+          5 14 20 4 -1.</_>
         <_>
-          7 16 6 8 2.</_></rects>
+          5 16 20 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 22 16 3 -1.</_>
+          0 0 4 4 -1.</_>
         <_>
-          17 22 8 3 2.</_></rects>
+          0 2 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 6 8 -1.</_>
+          6 3 12 4 -1.</_>
         <_>
-          3 7 3 8 2.</_></rects>
+          6 3 6 2 2.</_>
+        <_>
+          12 5 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 3 12 19 -1.</_>
+          4 5 8 3 -1.</_>
         <_>
-          15 3 6 19 2.</_></rects>
+          8 5 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 10 11 15 -1.</_>
+          13 3 12 10 -1.</_>
         <_>
-          5 15 11 5 3.</_></rects>
+          17 3 4 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 12 11 12 -1.</_>
+          9 15 10 6 -1.</_>
         <_>
-          3 16 11 4 3.</_></rects>
+          9 17 10 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 19 11 6 -1.</_>
+          14 24 6 1 -1.</_>
         <_>
-          7 22 11 3 2.</_></rects>
+          17 24 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 24 22 1 -1.</_>
+          3 16 14 4 -1.</_>
         <_>
-          11 24 11 1 2.</_></rects>
+          3 18 14 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 7 14 6 -1.</_>
+          0 2 1 21 -1.</_>
         <_>
-          11 7 7 3 2.</_>
-        <_>
-          18 10 7 3 2.</_></rects>
+          0 9 1 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 9 25 -1.</_>
+          8 14 1 6 -1.</_>
         <_>
-          4 0 3 25 3.</_></rects>
+          8 16 1 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 15 12 7 -1.</_>
+        <_>
+          15 15 4 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 17 12 8 -1.</_>
+        <_>
+          4 21 12 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 10 14 -1.</_>
+        <_>
+          15 0 5 7 2.</_>
+        <_>
+          20 7 5 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 19 14 6 -1.</_>
+        <_>
+          10 19 7 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 21 20 3 -1.</_>
+        <_>
+          12 21 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 12 12 -1.</_>
+        <_>
+          3 1 6 6 2.</_>
+        <_>
+          9 7 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 14 10 -1.</_>
+        <_>
+          0 4 7 5 2.</_>
+        <_>
+          7 9 7 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 13 6 8 -1.</_>
+        <_>
+          20 13 3 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 13 1 3 -1.</_>
+        <_>
+          14 14 1 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 3 18 9 -1.</_>
+        <_>
+          10 6 6 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 4 10 4 -1.</_>
+        <_>
+          11 6 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 9 3 -1.</_>
+        <_>
+          11 8 3 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 8 7 16 -1.</_>
+        <_>
+          9 16 7 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 11 9 12 -1.</_>
+        <_>
+          9 17 9 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 17 16 6 -1.</_>
+        <_>
+          17 17 8 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 22 16 2 -1.</_>
+        <_>
+          8 22 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 5 14 -1.</_>
+        <_>
+          4 17 5 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 15 7 8 -1.</_>
+        <_>
+          8 19 7 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6518,51 +6366,25 @@
     <_>
       <rects>
         <_>
-          17 7 6 15 -1.</_>
+          0 6 10 6 -1.</_>
         <_>
-          17 12 6 5 3.</_></rects>
+          0 6 5 3 2.</_>
+        <_>
+          5 9 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 15 8 6 -1.</_>
+          4 3 15 13 -1.</_>
         <_>
-          6 18 8 3 2.</_></rects>
+          9 3 5 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 2 1 12 -1.</_>
+          5 5 12 20 -1.</_>
         <_>
-          3 6 1 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 13 11 12 -1.</_>
-        <_>
-          3 19 11 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 6 20 -1.</_>
-        <_>
-          8 0 3 20 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 7 3 -1.</_>
-        <_>
-          3 12 7 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 3 9 22 -1.</_>
-        <_>
-          16 3 3 22 3.</_></rects>
+          9 5 4 20 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6574,616 +6396,37 @@
     <_>
       <rects>
         <_>
-          1 0 14 2 -1.</_>
+          19 0 6 24 -1.</_>
         <_>
-          8 0 7 2 2.</_></rects>
+          19 8 6 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 13 7 12 -1.</_>
+          11 12 10 12 -1.</_>
         <_>
-          12 17 7 4 3.</_></rects>
+          11 16 10 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 4 12 12 -1.</_>
+          6 1 18 20 -1.</_>
         <_>
-          16 8 4 4 9.</_></rects>
+          6 11 18 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 17 11 6 -1.</_>
+          7 19 11 6 -1.</_>
         <_>
-          3 20 11 3 2.</_></rects>
+          7 22 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 9 12 15 -1.</_>
+          9 8 15 12 -1.</_>
         <_>
-          0 14 12 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 4 8 20 -1.</_>
-        <_>
-          0 4 4 10 2.</_>
-        <_>
-          4 14 4 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          20 14 4 6 -1.</_>
-        <_>
-          22 14 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 14 14 11 -1.</_>
-        <_>
-          12 14 7 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 10 6 -1.</_>
-        <_>
-          0 6 5 3 2.</_>
-        <_>
-          5 9 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 15 12 9 -1.</_>
-        <_>
-          14 15 4 9 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 6 9 2 -1.</_>
-        <_>
-          11 7 9 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 10 7 -1.</_>
-        <_>
-          20 0 5 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 2 10 20 -1.</_>
-        <_>
-          15 2 5 10 2.</_>
-        <_>
-          20 12 5 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 4 10 16 -1.</_>
-        <_>
-          15 4 5 8 2.</_>
-        <_>
-          20 12 5 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 7 6 11 -1.</_>
-        <_>
-          15 7 2 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 23 16 2 -1.</_>
-        <_>
-          5 23 8 1 2.</_>
-        <_>
-          13 24 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 9 24 15 -1.</_>
-        <_>
-          8 14 8 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 12 15 6 -1.</_>
-        <_>
-          11 14 5 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 10 14 -1.</_>
-        <_>
-          8 11 5 14 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 20 15 5 -1.</_>
-        <_>
-          12 20 5 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 7 16 2 -1.</_>
-        <_>
-          5 7 8 1 2.</_>
-        <_>
-          13 8 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 0 6 6 -1.</_>
-        <_>
-          20 0 3 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 15 21 9 -1.</_>
-        <_>
-          9 18 7 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 22 9 2 -1.</_>
-        <_>
-          10 22 3 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 20 4 -1.</_>
-        <_>
-          2 1 10 2 2.</_>
-        <_>
-          12 3 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 6 6 19 -1.</_>
-        <_>
-          15 6 2 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 5 4 20 -1.</_>
-        <_>
-          16 15 4 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 4 22 -1.</_>
-        <_>
-          0 1 2 11 2.</_>
-        <_>
-          2 12 2 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 6 10 -1.</_>
-        <_>
-          7 0 2 10 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 22 1 -1.</_>
-        <_>
-          13 1 11 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 6 6 8 -1.</_>
-        <_>
-          22 6 3 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 1 17 6 -1.</_>
-        <_>
-          5 3 17 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 24 9 -1.</_>
-        <_>
-          9 6 8 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 7 5 9 -1.</_>
-        <_>
-          15 10 5 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 12 8 2 -1.</_>
-        <_>
-          13 13 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 8 8 5 -1.</_>
-        <_>
-          19 8 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 18 18 -1.</_>
-        <_>
-          7 4 9 9 2.</_>
-        <_>
-          16 13 9 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 1 22 1 -1.</_>
-        <_>
-          12 1 11 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 2 15 -1.</_>
-        <_>
-          4 0 1 15 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 8 4 16 -1.</_>
-        <_>
-          16 16 4 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 15 8 10 -1.</_>
-        <_>
-          7 20 8 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 21 16 4 -1.</_>
-        <_>
-          8 21 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 12 12 12 -1.</_>
-        <_>
-          8 16 12 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 1 24 24 -1.</_>
-        <_>
-          1 9 24 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 19 8 6 -1.</_>
-        <_>
-          12 22 8 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 5 14 14 -1.</_>
-        <_>
-          12 5 7 14 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 9 3 -1.</_>
-        <_>
-          6 8 9 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 7 4 3 -1.</_>
-        <_>
-          8 8 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 22 16 -1.</_>
-        <_>
-          11 1 11 16 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 12 12 3 -1.</_>
-        <_>
-          9 13 12 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 12 4 2 -1.</_>
-        <_>
-          11 13 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 16 9 -1.</_>
-        <_>
-          16 0 8 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 6 7 6 -1.</_>
-        <_>
-          17 9 7 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 8 2 -1.</_>
-        <_>
-          20 0 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 9 17 12 -1.</_>
-        <_>
-          2 13 17 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 10 4 7 -1.</_>
-        <_>
-          2 10 2 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 10 12 -1.</_>
-        <_>
-          7 8 10 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 13 15 12 -1.</_>
-        <_>
-          7 17 15 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 9 10 -1.</_>
-        <_>
-          10 8 3 10 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 5 18 -1.</_>
-        <_>
-          0 15 5 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 12 25 -1.</_>
-        <_>
-          7 0 4 25 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 9 18 15 -1.</_>
-        <_>
-          7 14 6 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 3 19 2 -1.</_>
-        <_>
-          6 4 19 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 9 15 12 -1.</_>
-        <_>
-          7 13 5 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 15 13 6 -1.</_>
-        <_>
-          1 18 13 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 0 9 22 -1.</_>
-        <_>
-          13 0 3 22 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 22 8 2 -1.</_>
-        <_>
-          20 22 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 21 24 4 -1.</_>
-        <_>
-          12 21 12 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 8 16 2 -1.</_>
-        <_>
-          5 8 8 1 2.</_>
-        <_>
-          13 9 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 6 6 11 -1.</_>
-        <_>
-          4 6 2 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 24 21 -1.</_>
-        <_>
-          8 8 8 7 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 12 3 -1.</_>
-        <_>
-          1 4 12 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 9 2 16 -1.</_>
-        <_>
-          12 17 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 9 8 11 -1.</_>
-        <_>
-          16 9 4 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 18 20 6 -1.</_>
-        <_>
-          2 21 20 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 10 15 15 -1.</_>
-        <_>
-          6 15 5 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 23 4 -1.</_>
-        <_>
-          0 2 23 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 9 16 10 -1.</_>
-        <_>
-          8 9 8 5 2.</_>
-        <_>
-          16 14 8 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 3 16 8 -1.</_>
-        <_>
-          9 3 8 4 2.</_>
-        <_>
-          17 7 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 6 12 6 -1.</_>
-        <_>
-          11 8 4 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 12 14 -1.</_>
-        <_>
-          5 0 6 7 2.</_>
-        <_>
-          11 7 6 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 14 8 3 -1.</_>
-        <_>
-          10 15 8 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 0 1 4 -1.</_>
-        <_>
-          19 2 1 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 7 3 9 -1.</_>
-        <_>
-          18 10 3 3 3.</_></rects>
+          14 12 5 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -7197,46 +6440,674 @@
     <_>
       <rects>
         <_>
-          2 0 10 4 -1.</_>
+          0 0 14 2 -1.</_>
         <_>
-          7 0 5 4 2.</_></rects>
+          7 0 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 11 9 13 -1.</_>
+          5 7 13 2 -1.</_>
         <_>
-          10 11 3 13 3.</_></rects>
+          5 8 13 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 17 4 8 -1.</_>
+          6 22 18 2 -1.</_>
         <_>
-          23 17 2 8 2.</_></rects>
+          15 22 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 14 8 1 -1.</_>
+          0 10 10 2 -1.</_>
         <_>
-          4 14 4 1 2.</_></rects>
+          0 11 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 18 6 -1.</_>
+          3 17 13 8 -1.</_>
         <_>
-          2 0 9 3 2.</_>
-        <_>
-          11 3 9 3 2.</_></rects>
+          3 21 13 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 4 8 1 -1.</_>
+          12 7 8 16 -1.</_>
         <_>
-          19 4 4 1 2.</_></rects>
+          16 7 4 16 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 8 20 -1.</_>
+        <_>
+          1 0 4 10 2.</_>
+        <_>
+          5 10 4 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 4 22 -1.</_>
+        <_>
+          0 1 2 11 2.</_>
+        <_>
+          2 12 2 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 3 6 17 -1.</_>
+        <_>
+          18 3 2 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 1 12 10 -1.</_>
+        <_>
+          13 1 6 5 2.</_>
+        <_>
+          19 6 6 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 4 10 4 -1.</_>
+        <_>
+          14 4 5 2 2.</_>
+        <_>
+          19 6 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 23 18 2 -1.</_>
+        <_>
+          13 23 6 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 13 14 6 -1.</_>
+        <_>
+          11 13 7 3 2.</_>
+        <_>
+          18 16 7 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 7 9 13 -1.</_>
+        <_>
+          9 7 3 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 18 8 6 -1.</_>
+        <_>
+          9 21 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 15 12 -1.</_>
+        <_>
+          7 14 5 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 17 12 4 -1.</_>
+        <_>
+          8 19 12 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 14 10 -1.</_>
+        <_>
+          7 0 7 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 18 12 4 -1.</_>
+        <_>
+          11 18 6 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 14 14 11 -1.</_>
+        <_>
+          12 14 7 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 15 10 3 -1.</_>
+        <_>
+          9 16 10 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 11 6 5 -1.</_>
+        <_>
+          14 11 3 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 10 17 2 -1.</_>
+        <_>
+          5 11 17 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 1 23 22 -1.</_>
+        <_>
+          2 12 23 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 12 18 12 -1.</_>
+        <_>
+          10 16 6 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 6 6 -1.</_>
+        <_>
+          3 15 3 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 3 14 -1.</_>
+        <_>
+          0 14 3 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 4 9 12 -1.</_>
+        <_>
+          12 4 3 12 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 12 9 2 -1.</_>
+        <_>
+          7 13 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 2 12 19 -1.</_>
+        <_>
+          13 2 4 19 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 22 6 -1.</_>
+        <_>
+          0 2 11 3 2.</_>
+        <_>
+          11 5 11 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 7 21 18 -1.</_>
+        <_>
+          3 13 21 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          20 7 1 8 -1.</_>
+        <_>
+          20 11 1 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 5 4 19 -1.</_>
+        <_>
+          19 5 2 19 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 18 15 -1.</_>
+        <_>
+          9 15 6 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 3 24 9 -1.</_>
+        <_>
+          9 6 8 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 19 14 -1.</_>
+        <_>
+          6 13 19 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 9 4 9 -1.</_>
+        <_>
+          5 9 2 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 7 16 6 -1.</_>
+        <_>
+          9 9 16 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 4 3 20 -1.</_>
+        <_>
+          7 4 1 20 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 18 3 -1.</_>
+        <_>
+          6 16 6 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 7 9 18 -1.</_>
+        <_>
+          6 16 9 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 10 15 14 -1.</_>
+        <_>
+          5 17 15 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 0 8 2 -1.</_>
+        <_>
+          20 0 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 24 10 1 -1.</_>
+        <_>
+          5 24 5 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 11 7 6 -1.</_>
+        <_>
+          17 14 7 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 21 15 4 -1.</_>
+        <_>
+          7 23 15 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 22 23 -1.</_>
+        <_>
+          11 0 11 23 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 9 3 3 -1.</_>
+        <_>
+          3 10 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 15 5 3 -1.</_>
+        <_>
+          9 16 5 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 24 22 1 -1.</_>
+        <_>
+          11 24 11 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 6 8 6 -1.</_>
+        <_>
+          15 9 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 1 15 24 -1.</_>
+        <_>
+          6 9 15 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 16 12 6 -1.</_>
+        <_>
+          9 19 12 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 16 12 -1.</_>
+        <_>
+          2 14 16 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 5 10 10 -1.</_>
+        <_>
+          10 5 5 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 12 8 12 -1.</_>
+        <_>
+          15 12 4 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 4 5 20 -1.</_>
+        <_>
+          1 14 5 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 20 4 -1.</_>
+        <_>
+          4 10 10 2 2.</_>
+        <_>
+          14 12 10 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 16 24 -1.</_>
+        <_>
+          9 0 8 12 2.</_>
+        <_>
+          17 12 8 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 16 6 -1.</_>
+        <_>
+          9 3 8 3 2.</_>
+        <_>
+          17 6 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 13 9 4 -1.</_>
+        <_>
+          0 15 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 8 6 -1.</_>
+        <_>
+          4 14 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 12 25 -1.</_>
+        <_>
+          7 0 4 25 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 6 12 -1.</_>
+        <_>
+          4 1 3 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 9 21 -1.</_>
+        <_>
+          3 0 3 21 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 17 12 8 -1.</_>
+        <_>
+          11 17 4 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 6 9 2 -1.</_>
+        <_>
+          5 7 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 7 23 15 -1.</_>
+        <_>
+          1 12 23 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 4 24 21 -1.</_>
+        <_>
+          8 11 8 7 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 2 6 17 -1.</_>
+        <_>
+          17 2 2 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 14 15 9 -1.</_>
+        <_>
+          7 17 5 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 19 8 4 -1.</_>
+        <_>
+          1 21 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 0 7 24 -1.</_>
+        <_>
+          18 8 7 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 11 15 14 -1.</_>
+        <_>
+          14 11 5 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 6 16 4 -1.</_>
+        <_>
+          3 6 8 2 2.</_>
+        <_>
+          11 8 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 3 6 9 -1.</_>
+        <_>
+          12 3 2 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 0 12 20 -1.</_>
+        <_>
+          13 0 6 10 2.</_>
+        <_>
+          19 10 6 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 24 8 1 -1.</_>
+        <_>
+          17 24 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 6 16 8 -1.</_>
+        <_>
+          9 6 8 4 2.</_>
+        <_>
+          17 10 8 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 6 4 3 -1.</_>
+        <_>
+          9 7 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 19 2 5 -1.</_>
+        <_>
+          1 19 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 13 14 12 -1.</_>
+        <_>
+          11 17 14 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 9 17 -1.</_>
+        <_>
+          6 1 3 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 16 8 -1.</_>
+        <_>
+          3 0 8 4 2.</_>
+        <_>
+          11 4 8 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 8 10 17 -1.</_>
+        <_>
+          14 8 5 17 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 16 8 6 -1.</_>
+        <_>
+          4 16 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 13 21 3 -1.</_>
+        <_>
+          8 14 7 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 8 2 -1.</_>
+        <_>
+          8 10 8 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 13 8 6 -1.</_>
+        <_>
+          14 13 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 7 8 9 -1.</_>
+        <_>
+          7 10 8 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 4 10 12 -1.</_>
+        <_>
+          13 4 5 6 2.</_>
+        <_>
+          18 10 5 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -7248,51 +7119,65 @@
     <_>
       <rects>
         <_>
-          14 4 6 15 -1.</_>
+          21 1 3 6 -1.</_>
         <_>
-          16 4 2 15 3.</_></rects>
+          22 1 1 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 6 5 2 -1.</_>
+          5 0 18 15 -1.</_>
         <_>
-          12 7 5 1 2.</_></rects>
+          11 5 6 5 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 18 4 4 -1.</_>
+          0 2 25 18 -1.</_>
         <_>
-          3 18 2 4 2.</_></rects>
+          0 11 25 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 16 12 9 -1.</_>
+          7 13 12 12 -1.</_>
         <_>
-          10 19 12 3 3.</_></rects>
+          13 13 6 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 9 7 2 -1.</_>
+          2 19 10 6 -1.</_>
         <_>
-          1 10 7 1 2.</_></rects>
+          2 22 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 1 14 20 -1.</_>
+          0 17 20 8 -1.</_>
         <_>
-          3 11 14 10 2.</_></rects>
+          10 17 10 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 9 6 14 -1.</_>
+          5 12 8 2 -1.</_>
         <_>
-          10 16 6 7 2.</_></rects>
+          5 13 8 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 18 3 6 -1.</_>
+        <_>
+          10 21 3 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 7 4 18 -1.</_>
+        <_>
+          11 16 4 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -7304,30 +7189,23 @@
     <_>
       <rects>
         <_>
+          9 10 9 14 -1.</_>
+        <_>
+          9 17 9 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 11 2 12 -1.</_>
+        <_>
+          18 17 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
           9 19 9 6 -1.</_>
         <_>
           9 22 9 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 13 6 12 -1.</_>
-        <_>
-          9 17 6 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 10 3 8 -1.</_>
-        <_>
-          3 14 3 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 22 14 3 -1.</_>
-        <_>
-          7 22 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -7339,222 +7217,86 @@
     <_>
       <rects>
         <_>
-          12 11 12 9 -1.</_>
+          0 0 2 14 -1.</_>
         <_>
-          16 14 4 3 9.</_></rects>
+          0 7 2 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 9 12 3 -1.</_>
+          12 10 2 9 -1.</_>
         <_>
-          17 10 4 1 9.</_></rects>
+          12 13 2 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 11 4 9 -1.</_>
+          0 7 10 18 -1.</_>
         <_>
-          16 14 4 3 3.</_></rects>
+          0 13 10 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 1 9 24 -1.</_>
+          13 23 12 2 -1.</_>
         <_>
-          19 1 3 24 3.</_></rects>
+          19 23 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 10 15 12 -1.</_>
+          3 1 12 1 -1.</_>
         <_>
-          3 14 15 4 3.</_></rects>
+          9 1 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 17 13 4 -1.</_>
+          15 5 8 8 -1.</_>
         <_>
-          9 19 13 2 2.</_></rects>
+          15 9 8 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 12 19 -1.</_>
+          1 9 12 6 -1.</_>
         <_>
-          4 0 4 19 3.</_></rects>
+          5 11 4 2 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 9 3 3 -1.</_>
+          11 6 10 19 -1.</_>
         <_>
-          19 10 3 1 3.</_></rects>
+          16 6 5 19 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 3 12 18 -1.</_>
+          5 10 12 15 -1.</_>
         <_>
-          15 3 4 18 3.</_></rects>
+          9 10 4 15 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 8 12 13 -1.</_>
+          13 12 6 2 -1.</_>
         <_>
-          10 8 4 13 3.</_></rects>
+          13 13 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 8 12 16 -1.</_>
+          1 7 6 6 -1.</_>
         <_>
-          0 8 6 8 2.</_>
-        <_>
-          6 16 6 8 2.</_></rects>
+          1 9 6 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 6 20 4 -1.</_>
+          0 22 14 3 -1.</_>
         <_>
-          5 6 10 2 2.</_>
-        <_>
-          15 8 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 19 20 6 -1.</_>
-        <_>
-          10 19 10 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 10 8 12 -1.</_>
-        <_>
-          15 10 4 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 7 24 18 -1.</_>
-        <_>
-          9 13 8 6 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 7 15 15 -1.</_>
-        <_>
-          8 12 5 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 2 8 16 -1.</_>
-        <_>
-          17 2 4 8 2.</_>
-        <_>
-          21 10 4 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 16 10 -1.</_>
-        <_>
-          8 5 16 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 4 16 6 -1.</_>
-        <_>
-          5 7 16 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 6 4 -1.</_>
-        <_>
-          17 0 3 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 13 4 3 -1.</_>
-        <_>
-          8 14 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 2 18 14 -1.</_>
-        <_>
-          0 2 9 7 2.</_>
-        <_>
-          9 9 9 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 12 10 3 -1.</_>
-        <_>
-          10 12 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 14 10 4 -1.</_>
-        <_>
-          1 16 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 12 18 -1.</_>
-        <_>
-          0 5 6 9 2.</_>
-        <_>
-          6 14 6 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 6 22 -1.</_>
-        <_>
-          17 0 2 22 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 24 20 1 -1.</_>
-        <_>
-          11 24 10 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 13 6 2 -1.</_>
-        <_>
-          4 13 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 12 10 12 -1.</_>
-        <_>
-          7 18 10 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 7 9 18 -1.</_>
-        <_>
-          6 7 3 18 3.</_></rects>
+          7 22 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -7566,413 +7308,257 @@
     <_>
       <rects>
         <_>
-          0 4 4 12 -1.</_>
+          0 6 21 18 -1.</_>
         <_>
-          0 8 4 4 3.</_></rects>
+          7 12 7 6 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 4 11 21 -1.</_>
+          1 4 9 19 -1.</_>
         <_>
-          10 11 11 7 3.</_></rects>
+          4 4 3 19 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 10 14 2 -1.</_>
+          11 0 9 21 -1.</_>
         <_>
-          5 11 14 1 2.</_></rects>
+          14 0 3 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 4 6 11 -1.</_>
+          14 12 9 12 -1.</_>
         <_>
-          6 4 2 11 3.</_></rects>
+          14 16 9 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 14 21 2 -1.</_>
+          9 12 6 12 -1.</_>
         <_>
-          0 15 21 1 2.</_></rects>
+          9 16 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 9 18 3 -1.</_>
+          8 3 9 6 -1.</_>
         <_>
-          6 10 6 1 9.</_></rects>
+          8 6 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 2 2 22 -1.</_>
+          4 3 9 4 -1.</_>
         <_>
-          22 2 1 22 2.</_></rects>
+          4 5 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 11 17 6 -1.</_>
+          21 16 4 9 -1.</_>
         <_>
-          4 13 17 2 3.</_></rects>
+          23 16 2 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 3 6 13 -1.</_>
+          8 6 17 4 -1.</_>
         <_>
-          10 3 2 13 3.</_></rects>
+          8 8 17 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 18 14 7 -1.</_>
+          2 10 18 15 -1.</_>
         <_>
-          12 18 7 7 2.</_></rects>
+          2 15 18 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 13 20 2 -1.</_>
+          1 0 24 24 -1.</_>
         <_>
-          1 13 10 1 2.</_>
-        <_>
-          11 14 10 1 2.</_></rects>
+          1 12 24 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 20 12 1 -1.</_>
+          9 16 6 8 -1.</_>
         <_>
-          12 20 6 1 2.</_></rects>
+          9 20 6 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 17 9 8 -1.</_>
+          2 22 22 2 -1.</_>
         <_>
-          6 21 9 4 2.</_></rects>
+          13 22 11 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 18 10 4 -1.</_>
+          1 0 22 1 -1.</_>
         <_>
-          3 20 10 2 2.</_></rects>
+          12 0 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 10 12 6 -1.</_>
+          1 3 20 10 -1.</_>
         <_>
-          11 13 12 3 2.</_></rects>
+          1 3 10 5 2.</_>
+        <_>
+          11 8 10 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 10 15 15 -1.</_>
+          11 7 11 2 -1.</_>
         <_>
-          1 15 15 5 3.</_></rects>
+          11 8 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 17 3 8 -1.</_>
+          5 13 9 12 -1.</_>
         <_>
-          0 21 3 4 2.</_></rects>
+          5 19 9 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 9 4 12 -1.</_>
+          8 4 8 14 -1.</_>
         <_>
-          5 9 2 6 2.</_>
+          8 4 4 7 2.</_>
         <_>
-          7 15 2 6 2.</_></rects>
+          12 11 4 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 6 6 2 -1.</_>
+          2 2 18 4 -1.</_>
         <_>
-          9 7 6 1 2.</_></rects>
+          2 2 9 2 2.</_>
+        <_>
+          11 4 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 2 4 6 -1.</_>
+          7 13 12 3 -1.</_>
         <_>
-          4 4 4 2 3.</_></rects>
+          11 13 4 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 9 2 14 -1.</_>
+          7 14 4 3 -1.</_>
         <_>
-          7 16 2 7 2.</_></rects>
+          7 15 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 13 12 12 -1.</_>
+          21 0 4 24 -1.</_>
         <_>
-          6 19 12 6 2.</_></rects>
+          23 0 2 24 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 0 12 2 -1.</_>
+          0 4 14 8 -1.</_>
         <_>
-          17 0 6 2 2.</_></rects>
+          7 4 7 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 6 3 6 -1.</_>
+          11 8 7 6 -1.</_>
         <_>
-          5 9 3 3 2.</_></rects>
+          11 10 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 12 4 10 -1.</_>
+          5 22 18 1 -1.</_>
         <_>
-          15 17 4 5 2.</_></rects>
+          14 22 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 11 10 2 -1.</_>
+          0 4 24 1 -1.</_>
         <_>
-          12 12 10 1 2.</_></rects>
+          8 4 8 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 19 9 6 -1.</_>
+          0 0 8 2 -1.</_>
         <_>
-          15 22 9 3 2.</_></rects>
+          4 0 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 6 10 13 -1.</_>
+          0 7 18 3 -1.</_>
         <_>
-          12 6 5 13 2.</_></rects>
+          6 8 6 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 8 10 2 -1.</_>
+          11 12 6 1 -1.</_>
         <_>
-          5 9 10 1 2.</_></rects>
+          13 12 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 7 12 15 -1.</_>
+          5 13 12 12 -1.</_>
         <_>
-          13 7 6 15 2.</_></rects>
+          5 17 12 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 8 13 2 -1.</_>
+          2 18 22 6 -1.</_>
         <_>
-          4 9 13 1 2.</_></rects>
+          2 21 22 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 4 9 15 -1.</_>
+          2 7 20 8 -1.</_>
         <_>
-          3 9 3 5 9.</_></rects>
+          2 7 10 4 2.</_>
+        <_>
+          12 11 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 6 6 11 -1.</_>
+          1 0 4 24 -1.</_>
         <_>
-          3 6 3 11 2.</_></rects>
+          1 8 4 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 0 12 23 -1.</_>
+          17 5 5 4 -1.</_>
         <_>
-          18 0 6 23 2.</_></rects>
+          17 7 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 2 10 10 -1.</_>
+          0 3 6 12 -1.</_>
         <_>
-          15 2 5 5 2.</_>
+          0 3 3 6 2.</_>
         <_>
-          20 7 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 15 12 9 -1.</_>
-        <_>
-          9 18 12 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 20 14 1 -1.</_>
-        <_>
-          17 20 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 0 8 14 -1.</_>
-        <_>
-          17 0 4 7 2.</_>
-        <_>
-          21 7 4 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 24 15 -1.</_>
-        <_>
-          8 8 8 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 7 12 13 -1.</_>
-        <_>
-          11 7 4 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          20 10 2 10 -1.</_>
-        <_>
-          20 15 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 15 2 -1.</_>
-        <_>
-          7 11 15 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 19 10 6 -1.</_>
-        <_>
-          6 19 5 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 10 6 15 -1.</_>
-        <_>
-          16 15 6 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 18 23 4 -1.</_>
-        <_>
-          0 20 23 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 2 3 15 -1.</_>
-        <_>
-          0 7 3 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 15 18 -1.</_>
-        <_>
-          6 2 5 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 8 18 4 -1.</_>
-        <_>
-          1 8 9 2 2.</_>
-        <_>
-          10 10 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 4 2 4 -1.</_>
-        <_>
-          15 6 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 9 4 15 -1.</_>
-        <_>
-          1 14 4 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 9 20 -1.</_>
-        <_>
-          11 4 3 20 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 10 12 -1.</_>
-        <_>
-          0 1 5 6 2.</_>
-        <_>
-          5 7 5 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 22 20 -1.</_>
-        <_>
-          1 10 22 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 15 5 2 -1.</_>
-        <_>
-          14 16 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 11 4 -1.</_>
-        <_>
-          3 5 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 6 15 18 -1.</_>
-        <_>
-          10 12 15 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 15 9 6 -1.</_>
-        <_>
-          7 18 9 3 2.</_></rects>
+          3 9 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -7984,6 +7570,322 @@
     <_>
       <rects>
         <_>
+          5 11 18 9 -1.</_>
+        <_>
+          11 14 6 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 14 2 10 -1.</_>
+        <_>
+          22 14 1 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 6 20 -1.</_>
+        <_>
+          2 2 2 20 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 4 18 -1.</_>
+        <_>
+          3 0 2 9 2.</_>
+        <_>
+          5 9 2 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 8 2 14 -1.</_>
+        <_>
+          17 15 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 7 4 11 -1.</_>
+        <_>
+          23 7 2 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 12 20 12 -1.</_>
+        <_>
+          3 16 20 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 2 10 -1.</_>
+        <_>
+          4 15 2 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 20 8 4 -1.</_>
+        <_>
+          21 20 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 8 10 2 -1.</_>
+        <_>
+          5 9 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 17 11 4 -1.</_>
+        <_>
+          13 19 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 9 18 9 -1.</_>
+        <_>
+          12 12 6 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 13 12 12 -1.</_>
+        <_>
+          9 17 12 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 19 5 6 -1.</_>
+        <_>
+          11 22 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 7 3 -1.</_>
+        <_>
+          8 9 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 8 14 -1.</_>
+        <_>
+          11 4 4 14 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 18 11 -1.</_>
+        <_>
+          10 0 6 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 5 9 4 -1.</_>
+        <_>
+          2 7 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 1 14 24 -1.</_>
+        <_>
+          14 1 7 24 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 9 9 3 -1.</_>
+        <_>
+          10 10 9 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 11 2 -1.</_>
+        <_>
+          4 11 11 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 4 21 9 -1.</_>
+        <_>
+          8 7 7 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 19 18 6 -1.</_>
+        <_>
+          9 19 9 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 8 24 -1.</_>
+        <_>
+          0 1 4 12 2.</_>
+        <_>
+          4 13 4 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 11 9 3 -1.</_>
+        <_>
+          6 12 9 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 3 6 18 -1.</_>
+        <_>
+          16 3 2 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 13 6 12 -1.</_>
+        <_>
+          17 19 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 15 5 10 -1.</_>
+        <_>
+          6 20 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 20 22 4 -1.</_>
+        <_>
+          14 20 11 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 12 12 -1.</_>
+        <_>
+          1 0 6 6 2.</_>
+        <_>
+          7 6 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 7 15 18 -1.</_>
+        <_>
+          8 7 5 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 5 6 13 -1.</_>
+        <_>
+          16 5 2 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 3 8 8 -1.</_>
+        <_>
+          0 3 4 4 2.</_>
+        <_>
+          4 7 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 15 7 9 -1.</_>
+        <_>
+          9 18 7 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 8 10 -1.</_>
+        <_>
+          8 10 4 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 14 3 3 -1.</_>
+        <_>
+          11 15 3 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          22 5 2 20 -1.</_>
+        <_>
+          22 15 2 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 2 3 22 -1.</_>
+        <_>
+          22 2 1 22 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 16 12 -1.</_>
+        <_>
+          7 14 16 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 6 2 8 -1.</_>
+        <_>
+          19 10 2 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 4 9 15 -1.</_>
+        <_>
+          19 9 3 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 3 18 3 -1.</_>
+        <_>
+          7 4 18 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 24 24 -1.</_>
+        <_>
+          8 8 8 8 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 10 6 13 -1.</_>
+        <_>
+          15 10 3 13 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
           12 18 12 6 -1.</_>
         <_>
           18 18 6 6 2.</_></rects>
@@ -7991,46 +7893,78 @@
     <_>
       <rects>
         <_>
-          2 11 21 9 -1.</_>
+          3 19 21 6 -1.</_>
         <_>
-          9 14 7 3 9.</_></rects>
+          10 21 7 2 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 7 5 8 -1.</_>
+          0 3 18 8 -1.</_>
         <_>
-          19 11 5 4 2.</_></rects>
+          6 3 6 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 11 12 6 -1.</_>
+          1 11 16 2 -1.</_>
         <_>
-          0 14 12 3 2.</_></rects>
+          1 11 8 1 2.</_>
+        <_>
+          9 12 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 13 7 3 -1.</_>
+          18 19 7 6 -1.</_>
         <_>
-          3 14 7 1 3.</_></rects>
+          18 22 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 1 20 1 -1.</_>
+          9 7 12 12 -1.</_>
         <_>
-          13 1 10 1 2.</_></rects>
+          13 11 4 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 5 22 4 -1.</_>
+          8 12 7 12 -1.</_>
         <_>
-          1 5 11 2 2.</_>
+          8 16 7 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          12 7 11 2 2.</_></rects>
+          20 2 3 16 -1.</_>
+        <_>
+          21 2 1 16 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 18 20 -1.</_>
+        <_>
+          0 2 9 10 2.</_>
+        <_>
+          9 12 9 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 3 12 1 -1.</_>
+        <_>
+          9 3 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 1 20 20 -1.</_>
+        <_>
+          5 1 10 10 2.</_>
+        <_>
+          15 11 10 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8042,125 +7976,69 @@
     <_>
       <rects>
         <_>
-          13 13 8 12 -1.</_>
+          19 2 6 10 -1.</_>
         <_>
-          13 17 8 4 3.</_></rects>
+          19 2 3 5 2.</_>
+        <_>
+          22 7 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 8 15 9 -1.</_>
+          11 0 12 15 -1.</_>
         <_>
-          5 11 15 3 3.</_></rects>
+          15 0 4 15 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 1 10 4 -1.</_>
+          2 11 8 3 -1.</_>
         <_>
-          6 1 5 2 2.</_>
-        <_>
-          11 3 5 2 2.</_></rects>
+          2 12 8 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 7 9 18 -1.</_>
+          3 5 3 19 -1.</_>
         <_>
-          8 7 3 18 3.</_></rects>
+          4 5 1 19 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 18 21 -1.</_>
+          3 2 20 18 -1.</_>
         <_>
-          9 3 9 21 2.</_></rects>
+          3 11 20 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 14 6 5 -1.</_>
+          5 2 20 14 -1.</_>
         <_>
-          3 14 3 5 2.</_></rects>
+          5 2 10 7 2.</_>
+        <_>
+          15 9 10 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 1 6 11 -1.</_>
+          15 12 4 6 -1.</_>
         <_>
-          9 1 3 11 2.</_></rects>
+          17 12 2 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 9 5 3 -1.</_>
+          17 8 2 16 -1.</_>
         <_>
-          15 10 5 1 3.</_></rects>
+          17 16 2 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 6 11 6 -1.</_>
+          7 13 13 12 -1.</_>
         <_>
-          11 8 11 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 19 15 6 -1.</_>
-        <_>
-          7 19 5 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 6 5 4 -1.</_>
-        <_>
-          15 8 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          23 2 2 12 -1.</_>
-        <_>
-          23 8 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 10 10 -1.</_>
-        <_>
-          12 6 5 5 2.</_>
-        <_>
-          17 11 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 7 6 18 -1.</_>
-        <_>
-          11 16 6 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 7 12 12 -1.</_>
-        <_>
-          19 7 6 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 21 14 4 -1.</_>
-        <_>
-          7 21 7 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 12 7 10 -1.</_>
-        <_>
-          10 17 7 5 2.</_></rects>
+          7 19 13 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8172,16 +8050,39 @@
     <_>
       <rects>
         <_>
-          6 11 6 2 -1.</_>
+          13 7 12 18 -1.</_>
         <_>
-          6 12 6 1 2.</_></rects>
+          13 7 6 9 2.</_>
+        <_>
+          19 16 6 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 11 9 2 -1.</_>
+          0 21 14 4 -1.</_>
         <_>
-          6 12 9 1 2.</_></rects>
+          7 21 7 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 22 16 3 -1.</_>
+        <_>
+          15 22 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 13 7 3 -1.</_>
+        <_>
+          8 14 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 12 6 3 -1.</_>
+        <_>
+          9 13 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8195,6 +8096,34 @@
     <_>
       <rects>
         <_>
+          1 0 12 2 -1.</_>
+        <_>
+          7 0 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 8 3 4 -1.</_>
+        <_>
+          11 10 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 10 12 10 -1.</_>
+        <_>
+          15 10 6 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 6 13 2 -1.</_>
+        <_>
+          10 7 13 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
           6 9 14 16 -1.</_>
         <_>
           13 9 7 16 2.</_></rects>
@@ -8202,65 +8131,65 @@
     <_>
       <rects>
         <_>
-          0 21 6 4 -1.</_>
+          10 0 8 6 -1.</_>
         <_>
-          3 21 3 4 2.</_></rects>
+          10 3 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 9 3 8 -1.</_>
+          6 20 18 4 -1.</_>
         <_>
-          20 13 3 4 2.</_></rects>
+          12 20 6 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 9 14 15 -1.</_>
+          15 10 9 15 -1.</_>
         <_>
-          9 14 14 5 3.</_></rects>
+          15 15 9 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 15 20 8 -1.</_>
+          11 17 11 6 -1.</_>
         <_>
-          2 19 20 4 2.</_></rects>
+          11 20 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 16 12 9 -1.</_>
+          7 9 1 16 -1.</_>
         <_>
-          14 16 6 9 2.</_></rects>
+          7 17 1 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 14 4 10 -1.</_>
+          2 1 9 20 -1.</_>
         <_>
-          1 19 4 5 2.</_></rects>
+          5 1 3 20 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 6 12 -1.</_>
+          0 9 6 4 -1.</_>
         <_>
-          2 7 2 4 9.</_></rects>
+          2 9 2 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 12 8 3 -1.</_>
+          12 15 7 9 -1.</_>
         <_>
-          17 13 8 1 3.</_></rects>
+          12 18 7 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 14 10 10 -1.</_>
+          4 11 10 10 -1.</_>
         <_>
-          16 14 5 10 2.</_></rects>
+          9 11 5 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8272,23 +8201,11 @@
     <_>
       <rects>
         <_>
-          12 15 7 2 -1.</_>
+          1 3 8 4 -1.</_>
         <_>
-          12 16 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          1 3 4 2 2.</_>
         <_>
-          1 0 12 21 -1.</_>
-        <_>
-          5 0 4 21 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 19 5 6 -1.</_>
-        <_>
-          16 22 5 3 2.</_></rects>
+          5 5 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8300,39 +8217,202 @@
     <_>
       <rects>
         <_>
-          6 23 12 1 -1.</_>
+          0 18 19 4 -1.</_>
         <_>
-          12 23 6 1 2.</_></rects>
+          0 20 19 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 8 15 12 -1.</_>
+          10 15 9 8 -1.</_>
         <_>
-          12 12 5 4 9.</_></rects>
+          10 19 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 2 10 6 -1.</_>
+          7 2 15 22 -1.</_>
         <_>
-          15 2 5 3 2.</_>
-        <_>
-          20 5 5 3 2.</_></rects>
+          12 2 5 22 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 4 12 14 -1.</_>
+          4 4 15 4 -1.</_>
         <_>
-          12 4 4 14 3.</_></rects>
+          4 6 15 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 8 12 10 -1.</_>
+          9 2 16 10 -1.</_>
         <_>
-          11 8 4 10 3.</_></rects>
+          9 2 8 5 2.</_>
+        <_>
+          17 7 8 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 4 12 18 -1.</_>
+        <_>
+          14 4 4 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 6 21 18 -1.</_>
+        <_>
+          10 12 7 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 2 16 8 -1.</_>
+        <_>
+          7 2 8 4 2.</_>
+        <_>
+          15 6 8 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 9 17 -1.</_>
+        <_>
+          11 8 3 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 14 11 2 -1.</_>
+        <_>
+          14 15 11 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          20 21 4 2 -1.</_>
+        <_>
+          20 22 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 9 5 9 -1.</_>
+        <_>
+          14 12 5 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 6 25 -1.</_>
+        <_>
+          17 0 2 25 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 5 14 2 -1.</_>
+        <_>
+          9 6 14 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 17 15 8 -1.</_>
+        <_>
+          6 17 5 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 8 3 6 -1.</_>
+        <_>
+          19 11 3 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 10 12 -1.</_>
+        <_>
+          0 16 10 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 7 15 9 -1.</_>
+        <_>
+          6 10 5 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 17 8 6 -1.</_>
+        <_>
+          21 17 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 15 15 10 -1.</_>
+        <_>
+          14 15 5 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 14 8 5 -1.</_>
+        <_>
+          4 14 4 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 4 6 20 -1.</_>
+        <_>
+          3 4 2 20 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 2 11 3 -1.</_>
+        <_>
+          4 3 11 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 15 20 10 -1.</_>
+        <_>
+          1 20 20 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 2 6 18 -1.</_>
+        <_>
+          5 2 2 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 20 13 4 -1.</_>
+        <_>
+          4 22 13 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 2 14 3 -1.</_>
+        <_>
+          8 3 14 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 21 5 -1.</_>
+        <_>
+          11 0 7 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8344,331 +8424,53 @@
     <_>
       <rects>
         <_>
-          13 21 12 2 -1.</_>
+          8 5 6 6 -1.</_>
         <_>
-          19 21 6 2 2.</_></rects>
+          10 5 2 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 4 14 12 -1.</_>
+          11 4 8 6 -1.</_>
         <_>
-          5 8 14 4 3.</_></rects>
+          11 6 8 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 18 8 -1.</_>
+          1 6 12 3 -1.</_>
         <_>
-          0 0 9 4 2.</_>
-        <_>
-          9 4 9 4 2.</_></rects>
+          5 7 4 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 13 16 12 -1.</_>
+          3 3 22 18 -1.</_>
         <_>
-          4 17 16 4 3.</_></rects>
+          3 3 11 9 2.</_>
+        <_>
+          14 12 11 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 17 14 6 -1.</_>
+          11 10 10 12 -1.</_>
         <_>
-          3 20 14 3 2.</_></rects>
+          11 16 10 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 15 6 10 -1.</_>
+          7 8 11 12 -1.</_>
         <_>
-          16 20 6 5 2.</_></rects>
+          7 12 11 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 8 7 4 -1.</_>
+          12 0 10 4 -1.</_>
         <_>
-          10 10 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 14 2 -1.</_>
-        <_>
-          8 2 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 5 16 6 -1.</_>
-        <_>
-          9 5 8 3 2.</_>
-        <_>
-          17 8 8 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 2 14 3 -1.</_>
-        <_>
-          13 2 7 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 0 6 16 -1.</_>
-        <_>
-          18 0 3 8 2.</_>
-        <_>
-          21 8 3 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 2 6 17 -1.</_>
-        <_>
-          17 2 2 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 15 24 8 -1.</_>
-        <_>
-          12 15 12 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 2 18 20 -1.</_>
-        <_>
-          7 2 9 10 2.</_>
-        <_>
-          16 12 9 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 13 15 4 -1.</_>
-        <_>
-          10 13 5 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 12 2 3 -1.</_>
-        <_>
-          6 13 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 4 6 4 -1.</_>
-        <_>
-          12 6 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 16 4 -1.</_>
-        <_>
-          3 2 16 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 10 4 3 -1.</_>
-        <_>
-          13 11 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 6 14 -1.</_>
-        <_>
-          8 4 3 7 2.</_>
-        <_>
-          11 11 3 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 11 4 2 -1.</_>
-        <_>
-          15 12 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 5 6 8 -1.</_>
-        <_>
-          16 5 3 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 14 6 -1.</_>
-        <_>
-          0 3 7 3 2.</_>
-        <_>
-          7 6 7 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 21 6 3 -1.</_>
-        <_>
-          16 21 2 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 17 14 2 -1.</_>
-        <_>
-          8 17 7 1 2.</_>
-        <_>
-          15 18 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 7 23 14 -1.</_>
-        <_>
-          2 14 23 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 9 13 2 -1.</_>
-        <_>
-          5 10 13 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 11 8 5 -1.</_>
-        <_>
-          4 11 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 9 3 14 -1.</_>
-        <_>
-          17 16 3 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 11 13 14 -1.</_>
-        <_>
-          5 18 13 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 19 6 5 -1.</_>
-        <_>
-          22 19 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 10 1 10 -1.</_>
-        <_>
-          4 15 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 4 4 -1.</_>
-        <_>
-          12 8 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 7 12 -1.</_>
-        <_>
-          3 15 7 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 6 3 9 -1.</_>
-        <_>
-          13 9 3 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 13 14 10 -1.</_>
-        <_>
-          15 13 7 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 18 16 4 -1.</_>
-        <_>
-          8 18 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 9 2 3 -1.</_>
-        <_>
-          13 10 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 14 4 10 -1.</_>
-        <_>
-          10 19 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 16 11 8 -1.</_>
-        <_>
-          6 20 11 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 1 18 18 -1.</_>
-        <_>
-          7 1 6 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 9 4 3 -1.</_>
-        <_>
-          11 10 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 0 6 15 -1.</_>
-        <_>
-          21 5 2 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 10 18 15 -1.</_>
-        <_>
-          1 15 18 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 6 4 16 -1.</_>
-        <_>
-          23 6 2 16 2.</_></rects>
+          17 0 5 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8680,176 +8482,9 @@
     <_>
       <rects>
         <_>
-          16 13 6 3 -1.</_>
+          9 2 8 21 -1.</_>
         <_>
-          16 14 6 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 8 1 -1.</_>
-        <_>
-          4 0 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 18 10 -1.</_>
-        <_>
-          0 0 9 5 2.</_>
-        <_>
-          9 5 9 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 1 12 16 -1.</_>
-        <_>
-          11 1 6 16 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 14 9 3 -1.</_>
-        <_>
-          15 15 9 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 9 7 12 -1.</_>
-        <_>
-          0 15 7 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 2 10 17 -1.</_>
-        <_>
-          13 2 5 17 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 24 22 1 -1.</_>
-        <_>
-          14 24 11 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 13 4 -1.</_>
-        <_>
-          0 5 13 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 1 9 24 -1.</_>
-        <_>
-          4 1 3 24 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 10 25 -1.</_>
-        <_>
-          19 0 5 25 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 15 16 2 -1.</_>
-        <_>
-          7 16 16 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 8 3 4 -1.</_>
-        <_>
-          18 10 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 7 6 12 -1.</_>
-        <_>
-          21 11 2 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 8 10 -1.</_>
-        <_>
-          2 0 4 5 2.</_>
-        <_>
-          6 5 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 10 9 12 -1.</_>
-        <_>
-          6 10 3 12 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 16 9 9 -1.</_>
-        <_>
-          7 19 9 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 21 7 4 -1.</_>
-        <_>
-          4 23 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 11 21 9 -1.</_>
-        <_>
-          8 14 7 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 20 8 5 -1.</_>
-        <_>
-          18 20 4 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 22 22 2 -1.</_>
-        <_>
-          13 22 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 14 12 4 -1.</_>
-        <_>
-          0 14 6 2 2.</_>
-        <_>
-          6 16 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 1 14 20 -1.</_>
-        <_>
-          5 11 14 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 12 4 3 -1.</_>
-        <_>
-          14 13 4 1 3.</_></rects>
+          13 2 4 21 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8861,69 +8496,322 @@
     <_>
       <rects>
         <_>
-          14 18 11 6 -1.</_>
+          10 13 5 12 -1.</_>
         <_>
-          14 21 11 3 2.</_></rects>
+          10 19 5 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 3 9 21 -1.</_>
+          9 12 14 9 -1.</_>
         <_>
-          11 3 3 21 3.</_></rects>
+          16 12 7 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 1 8 4 -1.</_>
+          18 5 1 8 -1.</_>
         <_>
-          9 1 4 2 2.</_>
-        <_>
-          13 3 4 2 2.</_></rects>
+          18 9 1 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 1 6 1 -1.</_>
+          8 7 9 12 -1.</_>
         <_>
-          16 1 2 1 3.</_></rects>
+          8 11 9 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 8 9 9 -1.</_>
+          8 13 16 6 -1.</_>
         <_>
-          8 11 9 3 3.</_></rects>
+          8 16 16 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 22 22 -1.</_>
+          7 0 15 23 -1.</_>
         <_>
-          0 11 22 11 2.</_></rects>
+          12 0 5 23 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 13 4 12 -1.</_>
+          12 11 11 2 -1.</_>
         <_>
-          19 13 2 12 2.</_></rects>
+          12 12 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 10 21 15 -1.</_>
+          12 10 3 3 -1.</_>
         <_>
-          2 15 21 5 3.</_></rects>
+          12 11 3 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 22 16 -1.</_>
+          0 21 12 4 -1.</_>
         <_>
-          0 3 11 8 2.</_>
+          6 21 6 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          11 11 11 8 2.</_></rects>
+          9 13 9 2 -1.</_>
+        <_>
+          9 14 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 8 10 12 -1.</_>
+        <_>
+          15 8 5 6 2.</_>
+        <_>
+          20 14 5 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 21 12 2 -1.</_>
+        <_>
+          19 21 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 3 9 14 -1.</_>
+        <_>
+          8 3 3 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 8 12 -1.</_>
+        <_>
+          0 2 4 6 2.</_>
+        <_>
+          4 8 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 6 23 18 -1.</_>
+        <_>
+          2 12 23 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 9 12 9 -1.</_>
+        <_>
+          9 9 4 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 22 22 -1.</_>
+        <_>
+          1 12 22 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 9 8 3 -1.</_>
+        <_>
+          12 10 8 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 3 6 5 -1.</_>
+        <_>
+          5 3 3 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 2 6 11 -1.</_>
+        <_>
+          21 2 3 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 15 13 -1.</_>
+        <_>
+          5 5 5 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 10 18 15 -1.</_>
+        <_>
+          7 15 6 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 17 3 8 -1.</_>
+        <_>
+          7 21 3 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 21 24 -1.</_>
+        <_>
+          2 12 21 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 17 9 6 -1.</_>
+        <_>
+          4 19 9 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 20 8 -1.</_>
+        <_>
+          2 4 20 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 1 21 21 -1.</_>
+        <_>
+          8 8 7 7 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 24 12 1 -1.</_>
+        <_>
+          16 24 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 7 4 -1.</_>
+        <_>
+          9 5 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 23 12 2 -1.</_>
+        <_>
+          17 23 4 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 4 4 -1.</_>
+        <_>
+          2 12 2 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 6 18 9 -1.</_>
+        <_>
+          6 9 6 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 14 4 -1.</_>
+        <_>
+          4 0 7 2 2.</_>
+        <_>
+          11 2 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 3 6 22 -1.</_>
+        <_>
+          7 3 2 22 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 4 3 6 -1.</_>
+        <_>
+          14 6 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 15 4 10 -1.</_>
+        <_>
+          18 20 4 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 18 8 2 -1.</_>
+        <_>
+          5 18 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 8 3 16 -1.</_>
+        <_>
+          19 8 1 16 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 15 11 4 -1.</_>
+        <_>
+          5 17 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 15 18 9 -1.</_>
+        <_>
+          7 15 6 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 15 4 2 -1.</_>
+        <_>
+          16 16 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 11 10 14 -1.</_>
+        <_>
+          7 11 5 7 2.</_>
+        <_>
+          12 18 5 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 21 20 2 -1.</_>
+        <_>
+          5 21 10 1 2.</_>
+        <_>
+          15 22 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 4 6 10 -1.</_>
+        <_>
+          19 4 3 5 2.</_>
+        <_>
+          22 9 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8935,74 +8823,51 @@
     <_>
       <rects>
         <_>
-          0 8 4 14 -1.</_>
+          19 13 6 1 -1.</_>
         <_>
-          2 8 2 14 2.</_></rects>
+          22 13 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 17 16 8 -1.</_>
+          13 18 12 6 -1.</_>
         <_>
-          10 17 8 8 2.</_></rects>
+          19 18 6 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 12 16 -1.</_>
+          24 10 1 14 -1.</_>
         <_>
-          0 0 6 8 2.</_>
-        <_>
-          6 8 6 8 2.</_></rects>
+          24 17 1 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 12 12 13 -1.</_>
+          9 9 8 15 -1.</_>
         <_>
-          7 12 4 13 3.</_></rects>
+          9 14 8 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 24 7 -1.</_>
+          1 10 18 15 -1.</_>
         <_>
-          8 0 8 7 3.</_></rects>
+          1 15 18 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 9 7 14 -1.</_>
+          7 7 7 18 -1.</_>
         <_>
-          6 16 7 7 2.</_></rects>
+          7 16 7 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 6 3 6 -1.</_>
+          5 12 10 10 -1.</_>
         <_>
-          9 9 3 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 10 15 12 -1.</_>
-        <_>
-          4 16 15 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 8 8 9 -1.</_>
-        <_>
-          4 11 8 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 12 4 4 -1.</_>
-        <_>
-          23 12 2 4 2.</_></rects>
+          5 17 10 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9014,142 +8879,185 @@
     <_>
       <rects>
         <_>
-          3 11 15 14 -1.</_>
+          3 15 22 10 -1.</_>
         <_>
-          8 11 5 14 3.</_></rects>
+          3 20 22 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 13 5 2 -1.</_>
+          7 13 10 9 -1.</_>
         <_>
-          6 14 5 1 2.</_></rects>
+          12 13 5 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 12 10 7 -1.</_>
+          2 9 4 15 -1.</_>
         <_>
-          14 12 5 7 2.</_></rects>
+          2 14 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 19 16 6 -1.</_>
+          13 10 11 4 -1.</_>
         <_>
-          5 22 16 3 2.</_></rects>
+          13 12 11 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 10 4 15 -1.</_>
+          1 6 8 6 -1.</_>
         <_>
-          6 15 4 5 3.</_></rects>
+          1 6 4 3 2.</_>
+        <_>
+          5 9 4 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 9 10 9 -1.</_>
+          6 9 7 9 -1.</_>
         <_>
-          14 9 5 9 2.</_></rects>
+          6 12 7 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 7 6 3 -1.</_>
+          3 13 18 12 -1.</_>
         <_>
-          7 8 6 1 3.</_></rects>
+          9 13 6 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 2 3 12 -1.</_>
+          1 0 1 18 -1.</_>
         <_>
-          1 6 3 4 3.</_></rects>
+          1 6 1 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 13 16 12 -1.</_>
+          12 6 6 4 -1.</_>
         <_>
-          3 17 16 4 3.</_></rects>
+          12 8 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 18 23 -1.</_>
+          3 13 15 12 -1.</_>
         <_>
-          9 0 6 23 3.</_></rects>
+          8 13 5 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 19 14 5 -1.</_>
+          5 1 4 24 -1.</_>
         <_>
-          18 19 7 5 2.</_></rects>
+          5 9 4 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 16 4 -1.</_>
+          0 16 16 4 -1.</_>
         <_>
-          0 9 16 2 2.</_></rects>
+          0 18 16 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 4 7 10 -1.</_>
+          2 22 14 3 -1.</_>
         <_>
-          14 9 7 5 2.</_></rects>
+          9 22 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 15 17 10 -1.</_>
+          5 12 13 9 -1.</_>
         <_>
-          3 20 17 5 2.</_></rects>
+          5 15 13 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 17 18 6 -1.</_>
+          6 0 18 24 -1.</_>
         <_>
-          4 20 18 3 2.</_></rects>
+          6 12 18 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 12 8 3 -1.</_>
+          21 5 2 14 -1.</_>
         <_>
-          5 13 8 1 3.</_></rects>
+          22 5 1 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 15 9 -1.</_>
+          13 10 6 2 -1.</_>
         <_>
-          5 0 5 9 3.</_></rects>
+          13 11 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 10 8 -1.</_>
+          16 9 6 3 -1.</_>
         <_>
-          5 0 5 8 2.</_></rects>
+          16 10 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 22 8 1 -1.</_>
+          1 17 12 8 -1.</_>
         <_>
-          18 22 4 1 2.</_></rects>
+          5 17 4 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 10 12 2 -1.</_>
+          15 10 7 15 -1.</_>
         <_>
-          11 11 12 1 2.</_></rects>
+          15 15 7 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 18 5 6 -1.</_>
+        <_>
+          13 21 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 14 10 -1.</_>
+        <_>
+          0 2 7 5 2.</_>
+        <_>
+          7 7 7 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 21 9 -1.</_>
+        <_>
+          7 0 7 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 7 10 14 -1.</_>
+        <_>
+          10 7 5 7 2.</_>
+        <_>
+          15 14 5 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 14 2 -1.</_>
+        <_>
+          6 8 7 1 2.</_>
+        <_>
+          13 9 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9161,212 +9069,11 @@
     <_>
       <rects>
         <_>
-          1 14 9 9 -1.</_>
+          2 2 8 8 -1.</_>
         <_>
-          1 17 9 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          2 2 4 4 2.</_>
         <_>
-          9 1 15 22 -1.</_>
-        <_>
-          9 12 15 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 9 12 15 -1.</_>
-        <_>
-          8 14 4 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 15 7 6 -1.</_>
-        <_>
-          8 18 7 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 16 8 -1.</_>
-        <_>
-          2 4 16 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 12 12 -1.</_>
-        <_>
-          4 9 4 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 3 3 4 -1.</_>
-        <_>
-          4 5 3 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 6 5 -1.</_>
-        <_>
-          10 10 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 3 12 10 -1.</_>
-        <_>
-          13 3 6 5 2.</_>
-        <_>
-          19 8 6 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 9 17 -1.</_>
-        <_>
-          15 6 3 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 8 2 -1.</_>
-        <_>
-          3 12 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 3 4 16 -1.</_>
-        <_>
-          8 3 2 8 2.</_>
-        <_>
-          10 11 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 7 14 2 -1.</_>
-        <_>
-          3 7 7 1 2.</_>
-        <_>
-          10 8 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 3 6 18 -1.</_>
-        <_>
-          16 3 2 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 1 22 -1.</_>
-        <_>
-          0 11 1 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 23 4 2 -1.</_>
-        <_>
-          5 23 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 6 10 2 -1.</_>
-        <_>
-          4 6 5 1 2.</_>
-        <_>
-          9 7 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 10 18 -1.</_>
-        <_>
-          0 6 5 9 2.</_>
-        <_>
-          5 15 5 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 15 20 -1.</_>
-        <_>
-          2 11 15 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 21 6 -1.</_>
-        <_>
-          9 3 7 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 7 15 9 -1.</_>
-        <_>
-          7 10 5 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 10 9 15 -1.</_>
-        <_>
-          3 15 3 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 16 5 6 -1.</_>
-        <_>
-          5 19 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 22 2 -1.</_>
-        <_>
-          13 0 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 20 24 -1.</_>
-        <_>
-          5 0 10 12 2.</_>
-        <_>
-          15 12 10 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 15 24 8 -1.</_>
-        <_>
-          13 15 12 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 16 8 -1.</_>
-        <_>
-          6 0 8 4 2.</_>
-        <_>
-          14 4 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 2 12 2 -1.</_>
-        <_>
-          18 2 6 2 2.</_></rects>
+          6 6 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9378,235 +9085,250 @@
     <_>
       <rects>
         <_>
-          10 14 7 9 -1.</_>
+          7 7 6 3 -1.</_>
         <_>
-          10 17 7 3 3.</_></rects>
+          7 8 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 24 24 -1.</_>
+          0 6 24 16 -1.</_>
         <_>
-          0 8 24 8 3.</_></rects>
+          0 14 24 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 18 15 6 -1.</_>
+          2 1 10 2 -1.</_>
         <_>
-          8 21 15 3 2.</_></rects>
+          7 1 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 12 13 12 -1.</_>
+          11 8 11 3 -1.</_>
         <_>
-          3 16 13 4 3.</_></rects>
+          11 9 11 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 7 21 18 -1.</_>
+          0 2 22 2 -1.</_>
         <_>
-          2 13 21 6 3.</_></rects>
+          0 2 11 1 2.</_>
+        <_>
+          11 3 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 22 8 2 -1.</_>
+          11 10 7 6 -1.</_>
         <_>
-          21 22 4 2 2.</_></rects>
+          11 12 7 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 8 12 12 -1.</_>
+          4 13 8 2 -1.</_>
         <_>
-          17 12 4 4 9.</_></rects>
+          4 14 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          22 1 3 15 -1.</_>
+          10 9 6 12 -1.</_>
         <_>
-          23 6 1 5 9.</_></rects>
+          10 9 3 6 2.</_>
+        <_>
+          13 15 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 23 17 2 -1.</_>
+          24 7 1 18 -1.</_>
         <_>
-          1 24 17 1 2.</_></rects>
+          24 13 1 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 8 4 2 -1.</_>
+          11 3 12 2 -1.</_>
         <_>
-          13 9 4 1 2.</_></rects>
+          17 3 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 13 5 3 -1.</_>
+          1 1 23 24 -1.</_>
         <_>
-          9 14 5 1 3.</_></rects>
+          1 9 23 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 22 12 3 -1.</_>
+          6 6 18 9 -1.</_>
         <_>
-          7 22 6 3 2.</_></rects>
+          12 9 6 3 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 14 7 3 -1.</_>
+          13 10 5 9 -1.</_>
         <_>
-          11 15 7 1 3.</_></rects>
+          13 13 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 14 7 4 -1.</_>
+          1 12 10 2 -1.</_>
         <_>
-          10 16 7 2 2.</_></rects>
+          6 12 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 20 1 -1.</_>
+          11 4 14 4 -1.</_>
         <_>
-          13 0 10 1 2.</_></rects>
+          11 6 14 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 6 7 16 -1.</_>
+          2 14 13 4 -1.</_>
         <_>
-          0 14 7 8 2.</_></rects>
+          2 16 13 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 8 10 3 -1.</_>
+          0 3 12 2 -1.</_>
         <_>
-          14 9 10 1 3.</_></rects>
+          0 3 6 1 2.</_>
+        <_>
+          6 4 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 18 15 -1.</_>
+          1 19 6 6 -1.</_>
         <_>
-          6 8 6 5 9.</_></rects>
+          3 19 2 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 6 8 16 -1.</_>
+          1 2 24 1 -1.</_>
         <_>
-          0 6 4 8 2.</_>
-        <_>
-          4 14 4 8 2.</_></rects>
+          9 2 8 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 2 9 16 -1.</_>
+          3 0 6 20 -1.</_>
         <_>
-          8 2 3 16 3.</_></rects>
+          5 0 2 20 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 9 9 9 -1.</_>
+          10 2 9 16 -1.</_>
         <_>
-          10 9 3 9 3.</_></rects>
+          13 2 3 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 5 8 3 -1.</_>
+          1 0 24 15 -1.</_>
         <_>
-          5 6 8 1 3.</_></rects>
+          9 5 8 5 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 7 24 12 -1.</_>
+          2 0 9 21 -1.</_>
         <_>
-          9 11 8 4 9.</_></rects>
+          5 0 3 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 5 2 12 -1.</_>
+          2 14 4 6 -1.</_>
         <_>
-          2 5 1 12 2.</_></rects>
+          2 16 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 3 3 22 -1.</_>
+          18 2 3 23 -1.</_>
         <_>
-          19 3 1 22 3.</_></rects>
+          19 2 1 23 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 5 24 18 -1.</_>
+          0 0 22 20 -1.</_>
         <_>
-          8 11 8 6 9.</_></rects>
+          0 0 11 10 2.</_>
+        <_>
+          11 10 11 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 11 9 3 -1.</_>
+          4 0 16 16 -1.</_>
         <_>
-          7 12 9 1 3.</_></rects>
+          4 0 8 8 2.</_>
+        <_>
+          12 8 8 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 17 18 7 -1.</_>
+          13 21 12 3 -1.</_>
         <_>
-          8 17 6 7 3.</_></rects>
+          17 21 4 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 10 7 15 -1.</_>
+          10 21 14 4 -1.</_>
         <_>
-          13 15 7 5 3.</_></rects>
+          10 23 14 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 6 18 -1.</_>
+          3 0 17 24 -1.</_>
         <_>
-          2 6 2 6 9.</_></rects>
+          3 8 17 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 3 17 3 -1.</_>
+          10 10 7 15 -1.</_>
         <_>
-          6 4 17 1 3.</_></rects>
+          10 15 7 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 12 2 13 -1.</_>
+          6 18 17 4 -1.</_>
         <_>
-          2 12 1 13 2.</_></rects>
+          6 20 17 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 19 14 3 -1.</_>
+          14 11 1 10 -1.</_>
         <_>
-          18 19 7 3 2.</_></rects>
+          14 16 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 15 9 -1.</_>
+        <_>
+          11 8 5 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9618,102 +9340,146 @@
     <_>
       <rects>
         <_>
-          1 6 15 3 -1.</_>
+          7 8 12 16 -1.</_>
         <_>
-          6 7 5 1 9.</_></rects>
+          11 8 4 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 3 6 21 -1.</_>
+          13 8 4 2 -1.</_>
         <_>
-          4 3 2 21 3.</_></rects>
+          13 9 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 7 18 9 -1.</_>
+          2 24 22 1 -1.</_>
         <_>
-          7 10 18 3 3.</_></rects>
+          13 24 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 6 4 6 -1.</_>
+          8 10 6 3 -1.</_>
         <_>
-          18 9 4 3 2.</_></rects>
+          10 11 2 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 24 1 -1.</_>
+          14 10 5 2 -1.</_>
         <_>
-          13 0 12 1 2.</_></rects>
+          14 11 5 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 15 4 8 -1.</_>
+          4 12 8 12 -1.</_>
         <_>
-          13 19 4 4 2.</_></rects>
+          4 16 8 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 9 7 15 -1.</_>
+          0 2 16 18 -1.</_>
         <_>
-          7 14 7 5 3.</_></rects>
+          0 8 16 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 12 6 12 -1.</_>
+          0 16 11 6 -1.</_>
         <_>
-          6 16 6 4 3.</_></rects>
+          0 19 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 11 9 12 -1.</_>
+          6 13 12 12 -1.</_>
         <_>
-          12 11 3 12 3.</_></rects>
+          12 13 6 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 5 10 13 -1.</_>
+          3 14 8 8 -1.</_>
         <_>
-          16 5 5 13 2.</_></rects>
+          3 18 8 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 4 4 3 -1.</_>
+          15 4 10 6 -1.</_>
         <_>
-          7 5 4 1 3.</_></rects>
+          15 4 5 3 2.</_>
+        <_>
+          20 7 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 6 1 18 -1.</_>
+          18 1 6 4 -1.</_>
         <_>
-          0 12 1 6 3.</_></rects>
+          21 1 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 17 12 8 -1.</_>
+          5 11 8 3 -1.</_>
         <_>
-          14 17 4 8 3.</_></rects>
+          5 12 8 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 4 12 18 -1.</_>
+          4 8 8 15 -1.</_>
         <_>
-          13 4 6 9 2.</_>
+          8 8 4 15 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          19 13 6 9 2.</_></rects>
+          4 4 21 6 -1.</_>
+        <_>
+          4 6 21 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 8 7 3 -1.</_>
+        <_>
+          12 9 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 4 9 6 -1.</_>
+        <_>
+          12 4 3 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 2 6 13 -1.</_>
+        <_>
+          13 2 2 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 18 18 -1.</_>
+        <_>
+          6 7 6 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 8 16 -1.</_>
+        <_>
+          0 7 4 8 2.</_>
+        <_>
+          4 15 4 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9725,122 +9491,239 @@
     <_>
       <rects>
         <_>
-          18 4 6 15 -1.</_>
+          6 16 13 4 -1.</_>
         <_>
-          20 4 2 15 3.</_></rects>
+          6 18 13 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 17 9 2 -1.</_>
+          2 14 15 6 -1.</_>
         <_>
-          6 18 9 1 2.</_></rects>
+          2 16 15 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 7 10 8 -1.</_>
+          0 0 4 15 -1.</_>
         <_>
-          15 7 5 4 2.</_>
-        <_>
-          20 11 5 4 2.</_></rects>
+          2 0 2 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 3 4 14 -1.</_>
+          10 6 9 2 -1.</_>
         <_>
-          16 3 2 14 2.</_></rects>
+          10 7 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 8 18 -1.</_>
+          16 3 6 20 -1.</_>
         <_>
-          0 2 4 9 2.</_>
-        <_>
-          4 11 4 9 2.</_></rects>
+          18 3 2 20 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 22 4 3 -1.</_>
+          12 4 8 4 -1.</_>
         <_>
-          2 22 2 3 2.</_></rects>
+          12 6 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 22 16 1 -1.</_>
+          1 22 12 3 -1.</_>
         <_>
-          14 22 8 1 2.</_></rects>
+          7 22 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 3 3 22 -1.</_>
+          6 3 8 9 -1.</_>
         <_>
-          4 3 1 22 3.</_></rects>
+          10 3 4 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 5 6 12 -1.</_>
+          3 3 12 16 -1.</_>
         <_>
-          0 5 3 6 2.</_>
+          3 3 6 8 2.</_>
         <_>
-          3 11 3 6 2.</_></rects>
+          9 11 6 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 8 7 16 -1.</_>
+          5 1 6 9 -1.</_>
         <_>
-          3 16 7 8 2.</_></rects>
+          7 1 2 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 12 14 10 -1.</_>
+          11 9 6 8 -1.</_>
         <_>
-          6 17 14 5 2.</_></rects>
+          11 13 6 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 20 12 5 -1.</_>
+          7 9 7 15 -1.</_>
         <_>
-          6 20 6 5 2.</_></rects>
+          7 14 7 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 13 2 8 -1.</_>
+          6 17 8 8 -1.</_>
         <_>
-          21 17 2 4 2.</_></rects>
+          6 21 8 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 6 3 6 -1.</_>
+          5 8 18 10 -1.</_>
         <_>
-          8 9 3 3 2.</_></rects>
+          5 8 9 5 2.</_>
+        <_>
+          14 13 9 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 10 10 12 -1.</_>
+          0 5 6 6 -1.</_>
         <_>
-          8 10 5 12 2.</_></rects>
+          0 5 3 3 2.</_>
+        <_>
+          3 8 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 10 10 2 -1.</_>
+          15 14 5 3 -1.</_>
         <_>
-          0 10 5 1 2.</_>
+          15 15 5 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          5 11 5 1 2.</_></rects>
+          16 10 3 3 -1.</_>
+        <_>
+          17 10 1 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 6 6 18 -1.</_>
+        <_>
+          0 15 6 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 13 9 3 -1.</_>
+        <_>
+          12 14 9 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 23 7 2 -1.</_>
+        <_>
+          1 24 7 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 13 7 12 -1.</_>
+        <_>
+          9 17 7 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 14 12 5 -1.</_>
+        <_>
+          13 14 4 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 6 2 5 -1.</_>
+        <_>
+          11 6 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 6 1 18 -1.</_>
+        <_>
+          0 12 1 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 25 20 -1.</_>
+        <_>
+          0 10 25 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 20 2 -1.</_>
+        <_>
+          0 1 20 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 6 2 -1.</_>
+        <_>
+          4 0 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 2 13 18 -1.</_>
+        <_>
+          12 11 13 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 7 21 4 -1.</_>
+        <_>
+          1 9 21 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 7 5 18 -1.</_>
+        <_>
+          4 16 5 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 16 8 -1.</_>
+        <_>
+          5 15 16 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 4 16 -1.</_>
+        <_>
+          2 7 2 16 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 20 24 -1.</_>
+        <_>
+          3 8 20 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9852,6 +9735,120 @@
     <_>
       <rects>
         <_>
+          1 7 18 18 -1.</_>
+        <_>
+          7 13 6 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 14 15 3 -1.</_>
+        <_>
+          6 15 15 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 12 16 13 -1.</_>
+        <_>
+          10 12 8 13 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 11 8 2 -1.</_>
+        <_>
+          16 12 8 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 9 14 10 -1.</_>
+        <_>
+          13 9 7 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 22 6 2 -1.</_>
+        <_>
+          3 22 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 15 9 6 -1.</_>
+        <_>
+          9 18 9 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 10 16 -1.</_>
+        <_>
+          15 0 5 8 2.</_>
+        <_>
+          20 8 5 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 2 9 14 -1.</_>
+        <_>
+          17 2 3 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 0 6 23 -1.</_>
+        <_>
+          22 0 3 23 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 12 2 3 -1.</_>
+        <_>
+          16 13 2 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 8 2 14 -1.</_>
+        <_>
+          0 15 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 16 18 4 -1.</_>
+        <_>
+          0 18 18 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 11 9 -1.</_>
+        <_>
+          6 16 11 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 22 10 3 -1.</_>
+        <_>
+          18 22 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 17 4 8 -1.</_>
+        <_>
+          23 17 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
           0 8 24 6 -1.</_>
         <_>
           8 10 8 2 9.</_></rects>
@@ -9859,127 +9856,32 @@
     <_>
       <rects>
         <_>
-          19 7 6 14 -1.</_>
+          14 4 7 8 -1.</_>
         <_>
-          19 7 3 7 2.</_>
-        <_>
-          22 14 3 7 2.</_></rects>
+          14 8 7 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 6 6 14 -1.</_>
+          2 2 16 1 -1.</_>
         <_>
-          19 6 3 7 2.</_>
-        <_>
-          22 13 3 7 2.</_></rects>
+          10 2 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 1 9 24 -1.</_>
+          10 15 9 3 -1.</_>
         <_>
-          17 1 3 24 3.</_></rects>
+          10 16 9 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 10 6 4 -1.</_>
+          1 2 12 6 -1.</_>
         <_>
-          3 10 3 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          1 2 6 3 2.</_>
         <_>
-          10 10 4 12 -1.</_>
-        <_>
-          10 14 4 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 17 17 4 -1.</_>
-        <_>
-          7 19 17 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 18 15 6 -1.</_>
-        <_>
-          10 18 5 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          22 0 3 24 -1.</_>
-        <_>
-          23 8 1 8 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 14 17 6 -1.</_>
-        <_>
-          3 16 17 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 12 21 -1.</_>
-        <_>
-          12 4 4 21 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 1 15 21 -1.</_>
-        <_>
-          4 8 15 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 4 10 4 -1.</_>
-        <_>
-          1 4 5 2 2.</_>
-        <_>
-          6 6 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 1 3 19 -1.</_>
-        <_>
-          22 1 1 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 6 12 -1.</_>
-        <_>
-          3 3 2 12 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 11 5 3 -1.</_>
-        <_>
-          11 12 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 12 4 2 -1.</_>
-        <_>
-          13 13 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 18 22 -1.</_>
-        <_>
-          11 0 6 22 3.</_></rects>
+          7 5 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -9993,41 +9895,166 @@
     <_>
       <rects>
         <_>
-          21 21 4 3 -1.</_>
+          8 4 12 21 -1.</_>
         <_>
-          23 21 2 3 2.</_></rects>
+          12 4 4 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 8 1 -1.</_>
+          2 9 18 12 -1.</_>
         <_>
-          5 0 4 1 2.</_></rects>
+          8 13 6 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 18 16 -1.</_>
+          4 17 15 4 -1.</_>
         <_>
-          0 3 9 8 2.</_>
-        <_>
-          9 11 9 8 2.</_></rects>
+          4 19 15 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 20 18 -1.</_>
+          2 10 12 2 -1.</_>
         <_>
-          0 0 10 9 2.</_>
+          2 10 6 1 2.</_>
         <_>
-          10 9 10 9 2.</_></rects>
+          8 11 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 5 7 4 -1.</_>
+          13 20 10 1 -1.</_>
         <_>
-          18 7 7 2 2.</_></rects>
+          18 20 5 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 3 10 14 -1.</_>
+        <_>
+          0 3 5 7 2.</_>
+        <_>
+          5 10 5 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 15 12 10 -1.</_>
+        <_>
+          8 15 4 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 20 18 4 -1.</_>
+        <_>
+          5 22 18 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 10 2 -1.</_>
+        <_>
+          2 10 5 1 2.</_>
+        <_>
+          7 11 5 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 5 3 12 -1.</_>
+        <_>
+          3 5 1 12 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          22 0 3 24 -1.</_>
+        <_>
+          23 8 1 8 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 11 14 14 -1.</_>
+        <_>
+          7 18 14 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 9 2 14 -1.</_>
+        <_>
+          15 16 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 15 12 4 -1.</_>
+        <_>
+          5 17 12 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 25 18 -1.</_>
+        <_>
+          0 10 25 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 8 1 2 -1.</_>
+        <_>
+          15 9 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 2 12 4 -1.</_>
+        <_>
+          8 2 6 2 2.</_>
+        <_>
+          14 4 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 8 10 -1.</_>
+        <_>
+          0 0 4 5 2.</_>
+        <_>
+          4 5 4 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 14 15 10 -1.</_>
+        <_>
+          8 14 5 10 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 10 24 15 -1.</_>
+        <_>
+          9 15 8 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 21 12 -1.</_>
+        <_>
+          10 14 7 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 18 12 3 -1.</_>
+        <_>
+          7 18 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -10039,189 +10066,43 @@
     <_>
       <rects>
         <_>
-          5 1 3 24 -1.</_>
+          3 2 21 20 -1.</_>
         <_>
-          6 1 1 24 3.</_></rects>
+          3 12 21 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 9 3 3 -1.</_>
+          9 12 4 3 -1.</_>
         <_>
-          20 10 3 1 3.</_></rects>
+          9 13 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 14 7 9 -1.</_>
+          18 21 6 4 -1.</_>
         <_>
-          18 17 7 3 3.</_></rects>
+          18 23 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 24 18 1 -1.</_>
+          8 16 15 9 -1.</_>
         <_>
-          10 24 9 1 2.</_></rects>
+          13 19 5 3 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 11 2 6 -1.</_>
+          2 8 15 12 -1.</_>
         <_>
-          17 14 2 3 2.</_></rects>
+          2 12 15 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 14 6 -1.</_>
+          3 0 22 15 -1.</_>
         <_>
-          0 0 7 3 2.</_>
-        <_>
-          7 3 7 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 3 9 4 -1.</_>
-        <_>
-          7 3 3 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 16 7 8 -1.</_>
-        <_>
-          5 20 7 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 7 24 15 -1.</_>
-        <_>
-          8 12 8 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 22 16 -1.</_>
-        <_>
-          1 11 22 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 2 12 -1.</_>
-        <_>
-          0 6 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 8 20 4 -1.</_>
-        <_>
-          0 8 10 2 2.</_>
-        <_>
-          10 10 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 15 7 4 -1.</_>
-        <_>
-          9 17 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 24 4 1 -1.</_>
-        <_>
-          2 24 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 2 8 23 -1.</_>
-        <_>
-          13 2 4 23 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 17 23 8 -1.</_>
-        <_>
-          0 21 23 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 15 7 2 -1.</_>
-        <_>
-          13 16 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 19 4 4 -1.</_>
-        <_>
-          4 21 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 7 6 3 -1.</_>
-        <_>
-          14 8 2 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 7 3 -1.</_>
-        <_>
-          12 7 7 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          20 1 3 12 -1.</_>
-        <_>
-          20 7 3 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 6 10 10 -1.</_>
-        <_>
-          14 6 5 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 12 4 -1.</_>
-        <_>
-          1 2 6 2 2.</_>
-        <_>
-          7 4 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 10 10 15 -1.</_>
-        <_>
-          11 10 5 15 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 2 2 14 -1.</_>
-        <_>
-          22 2 1 14 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 9 22 -1.</_>
-        <_>
-          6 3 3 22 3.</_></rects>
+          3 5 22 5 3.</_></rects>
       <tilted>0</tilted></_></features></cascade>
 </opencv_storage>
