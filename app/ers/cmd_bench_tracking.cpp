@@ -62,22 +62,9 @@ int run_bench_tracking(const std::vector<std::string>& args) {
     ers::tracking::TrackerParams params;
     params.features = features;
     ers::tracking::TrackerParams tracker_params = params;
-    for (std::size_t pos = 0; !set.empty() && pos <= set.size();) {
-        const std::size_t comma = set.find(',', pos);
-        const std::string kv = set.substr(pos, comma - pos);
-        const std::size_t eq = kv.find('=');
-        char* end = nullptr;
-        const double v = eq == std::string::npos ? 0.0 : std::strtod(kv.c_str() + eq + 1, &end);
-        if (eq == std::string::npos || end == kv.c_str() + eq + 1 || *end != '\0') {
-            std::cerr << "ers bench tracking: --set: expected name=value, got '" << kv << "'\n";
-            return 2;
-        }
-        if (auto st = ers::tracking::set_param(tracker_params, kv.substr(0, eq), v); !st) {
-            std::cerr << "ers bench tracking: --set: " << st.error().what() << "\n";
-            return 2;
-        }
-        if (comma == std::string::npos) break;
-        pos = comma + 1;
+    if (auto st = ers::tracking::set_params(tracker_params, set); !st) {
+        std::cerr << "ers bench tracking: --set: " << st.error().what() << "\n";
+        return 2;
     }
     // The same work on both sides: the tracker's corner count, quality, spacing, block size, LK window
     // and pyramid levels. The baseline detects on frame i-1 and tracks into frame i (one forward pass, no

@@ -102,22 +102,9 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     p.seed = static_cast<std::uint64_t>(seed);
     p.dump_dir = dump;
     p.tracker.clusters = clusters;
-    for (std::size_t pos = 0; !set.empty() && pos <= set.size();) {
-        const std::size_t comma = set.find(',', pos);
-        const std::string kv = set.substr(pos, comma - pos);
-        const std::size_t eq = kv.find('=');
-        char* end = nullptr;
-        const double v = eq == std::string::npos ? 0.0 : std::strtod(kv.c_str() + eq + 1, &end);
-        if (eq == std::string::npos || end == kv.c_str() + eq + 1 || *end != '\0') {
-            std::cerr << "ers eval tracking: --set: expected name=value, got '" << kv << "'\n";
-            return 2;
-        }
-        if (auto st = ers::tracking::set_param(p.tracker, kv.substr(0, eq), v); !st) {
-            std::cerr << "ers eval tracking: --set: " << st.error().what() << "\n";
-            return 2;
-        }
-        if (comma == std::string::npos) break;
-        pos = comma + 1;
+    if (auto st = ers::tracking::set_params(p.tracker, set); !st) {
+        std::cerr << "ers eval tracking: --set: " << st.error().what() << "\n";
+        return 2;
     }
     if (auto v = ers::tracking::validate(p.tracker); !v) {
         std::cerr << "ers eval tracking: --" << v.error().where << ": " << v.error().message << "\n";

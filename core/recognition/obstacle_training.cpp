@@ -221,6 +221,18 @@ RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params) {
     return spec;
 }
 
+cv::Mat training_roi_vector(const cv::Mat& image, const cv::Rect& roi, std::uint64_t augment_seed,
+                            const RoiVectorSpec& spec, const AugmentParams& augment) {
+    if (augment_seed == 0) return roi_vector(image, roi, spec);
+    const cv::Rect r = roi & cv::Rect(0, 0, image.cols, image.rows);
+    cv::Mat patch = grey_of(image)(r).clone();
+    std::mt19937_64 rng(augment_seed);
+    AugmentParams ap = augment;
+    ap.rotation_deg = 0;
+    patch = augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
+    return patch_vector(patch, spec);
+}
+
 Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& frames,
                                              const std::vector<ClassifierSample>& samples,
                                              const ObstacleTrainingParams& params) {
@@ -233,17 +245,7 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
         for (int k = b; k < e; ++k) {
             const auto& s = samples[static_cast<std::size_t>(k)];
             const cv::Mat& image = frames[static_cast<std::size_t>(s.frame)].image;
-            if (s.augment_seed == 0) {
-                roi_vector(image, s.roi, spec).copyTo(rows.row(k));
-            } else {
-                const cv::Rect r = s.roi & cv::Rect(0, 0, image.cols, image.rows);
-                cv::Mat patch = grey_of(image)(r).clone();
-                std::mt19937_64 rng(s.augment_seed);
-                AugmentParams ap = params.augment;
-                ap.rotation_deg = 0;
-                patch = augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
-                patch_vector(patch, spec).copyTo(rows.row(k));
-            }
+            training_roi_vector(image, s.roi, s.augment_seed, spec, params.augment).copyTo(rows.row(k));
             classes[static_cast<std::size_t>(k)] = s.cls;
         }
     });

@@ -114,6 +114,11 @@ std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame
 /// The ROI vector the classifier head of `params` uses (kind, side from roi_side / components, polarity,
 /// gradient cell and bins).
 RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params);
+/// One training ROI's vector: the ROI as cut from the frame, or, when augment_seed != 0, its pixels varied
+/// by `augment` without rotation (the jittered square already moved; a rotation would pull in the outside).
+/// The classifier head and the verifier train on exactly these vectors.
+cv::Mat training_roi_vector(const cv::Mat& image, const cv::Rect& roi, std::uint64_t augment_seed,
+                            const RoiVectorSpec& spec, const AugmentParams& augment);
 /// Step 3: PCA and the hierarchical SVM on those ROIs.
 struct ClassifierHead {
     ObstaclePca pca;

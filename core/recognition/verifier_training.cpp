@@ -107,17 +107,7 @@ cv::Mat verifier_features(const std::vector<LabelledFrame>& frames,
         for (int k = b; k < e; ++k) {
             const auto& s = samples[static_cast<std::size_t>(k)];
             const cv::Mat& image = frames[static_cast<std::size_t>(s.frame)].image;
-            if (s.augment_seed == 0) {
-                pca.vector_of(image, s.roi).copyTo(rows.row(k));
-            } else {
-                const cv::Rect r = s.roi & cv::Rect(0, 0, image.cols, image.rows);
-                cv::Mat patch = grey_of(image)(r).clone();
-                std::mt19937_64 rng(s.augment_seed);
-                AugmentParams ap = params.augment;
-                ap.rotation_deg = 0;
-                patch = augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
-                pca.vector_of(patch, cv::Rect(0, 0, patch.cols, patch.rows)).copyTo(rows.row(k));
-            }
+            training_roi_vector(image, s.roi, s.augment_seed, pca.spec(), params.augment).copyTo(rows.row(k));
         }
     });
     return pca.project(rows);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "tracking/egomotion_tracker.hpp"
 #include "tracking/paper_tracker.hpp"
@@ -120,6 +121,22 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(dense_region_margin_px, v)
 #undef ERS_PARAM
     return Error{"unknown tracker parameter", name};
+}
+
+Status set_params(TrackerParams& p, const std::string& list) {
+    for (std::size_t pos = 0; !list.empty() && pos <= list.size();) {
+        const std::size_t comma = list.find(',', pos);
+        const std::string kv = list.substr(pos, comma - pos);
+        const std::size_t eq = kv.find('=');
+        char* end = nullptr;
+        const double v = eq == std::string::npos ? 0.0 : std::strtod(kv.c_str() + eq + 1, &end);
+        if (eq == std::string::npos || end == kv.c_str() + eq + 1 || *end != '\0')
+            return Error{"expected name=value, got '" + kv + "'", ""};
+        if (auto st = set_param(p, kv.substr(0, eq), v); !st) return st;
+        if (comma == std::string::npos) break;
+        pos = comma + 1;
+    }
+    return {};
 }
 
 std::unique_ptr<Tracker> make_tracker(Method method, const TrackerParams& params) {

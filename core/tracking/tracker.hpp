@@ -153,6 +153,9 @@ Status validate(const TrackerParams& params);
 /// Sets one field by its name as written above ("residual_min_px", "features", "reuse_features" as 0/1 ...),
 /// for command-line overrides (`--set name=value`). Unknown names are an Error naming them.
 Status set_param(TrackerParams& params, const std::string& name, double value);
+/// set_param for each item of "name=value,name=value" (an empty list sets nothing); an Error names the
+/// first malformed item or unknown name.
+Status set_params(TrackerParams& params, const std::string& list);
 
 /// The tracker for `method`. Parameters are assumed valid (see validate()); bad values are clamped.
 std::unique_ptr<Tracker> make_tracker(Method method, const TrackerParams& params = {});

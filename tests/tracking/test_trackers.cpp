@@ -167,3 +167,18 @@ TEST(EgoMotionResidual, OnlyTheComponentAcrossAnEdgeCounts) {
     EXPECT_GT(visible_residual(t, {0, 3}, &isotropy), 1.0f);
     EXPECT_GT(isotropy, 0.1);
 }
+
+TEST(TrackerParamsText, SetsEveryItemAndNamesTheBadOne) {
+    ers::tracking::TrackerParams p;
+    ASSERT_TRUE(ers::tracking::set_params(p, "features=123,residual_min_px=0.75"));
+    EXPECT_EQ(p.features, 123);
+    EXPECT_DOUBLE_EQ(p.residual_min_px, 0.75);
+    EXPECT_TRUE(ers::tracking::set_params(p, ""));  // nothing to set
+    auto bad = ers::tracking::set_params(p, "features=50,features");
+    ASSERT_FALSE(bad);
+    EXPECT_NE(bad.error().message.find("'features'"), std::string::npos);
+    EXPECT_EQ(p.features, 50);  // items before the bad one are set
+    auto unknown = ers::tracking::set_params(p, "no_such_knob=1");
+    ASSERT_FALSE(unknown);
+    EXPECT_EQ(unknown.error().where, "no_such_knob");
+}
