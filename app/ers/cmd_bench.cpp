@@ -39,12 +39,17 @@ double since(const Stamp& t0) {
     return (t1.cpu.tv_sec - t0.cpu.tv_sec) * 1e3 + (t1.cpu.tv_nsec - t0.cpu.tv_nsec) * 1e-6;
 }
 
+// The mean matters beside the median when the recogniser runs on every k-th frame: the median is a frame
+// without it, the mean is what a frame costs on average (the CPU a robot must budget).
 struct Stat {
-    double median = NAN, p90 = NAN;
+    double median = NAN, p90 = NAN, mean = NAN;
 };
 Stat stat(std::vector<double> v) {
     Stat s;
     if (v.empty()) return s;
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    s.mean = sum / static_cast<double>(v.size());
     ers::pipeline::median_p90(v, s.median, s.p90);
     return s;
 }
@@ -201,6 +206,8 @@ int run_bench(const std::vector<std::string>& args) {
         j["recognize_every"] = every;
         j["pipeline_every_k_ms"] = pk.median;  // recogniser on every k-th frame
         j["pipeline_every_k_p90_ms"] = pk.p90;
+        j["pipeline_mean_ms"] = p.mean;
+        j["pipeline_every_k_mean_ms"] = pk.mean;
         j["pipeline_no_recognition_ms"] = pn.median;  // tracker + fusion + the pipeline's own work
         j["fuse_ms"] = fu.median;                     // fusion stage, wall clock, k = 1
         j["fuse_p90_ms"] = fu.p90;
@@ -211,20 +218,20 @@ int run_bench(const std::vector<std::string>& args) {
     std::printf("ers bench: %s, %zu frames of sim:%s, tracker %s with %d features, one core, %s\n",
                 size_text.c_str(), images.size(), scenario.c_str(), method.c_str(), features,
                 wall ? "wall clock" : "thread CPU time");
-    std::printf("%-28s %10s %10s\n", "stage", "median ms", "p90 ms");
-    std::printf("%-28s %10.2f %10.2f\n", "bare goodFeatures+LK", b.median, b.p90);
-    std::printf("%-28s %10.2f %10.2f\n", "tracker", t.median, t.p90);
+    std::printf("%-28s %10s %10s %10s\n", "stage", "median ms", "p90 ms", "mean ms");
+    std::printf("%-28s %10.2f %10.2f %10.2f\n", "bare goodFeatures+LK", b.median, b.p90, b.mean);
+    std::printf("%-28s %10.2f %10.2f %10.2f\n", "tracker", t.median, t.p90, t.mean);
     if (recognize.empty())
-        std::printf("%-28s %10s %10s   (%s)\n", "recogniser", "-", "-", recognizer_note.c_str());
+        std::printf("%-28s %10s %10s %10s   (%s)\n", "recogniser", "-", "-", "-", recognizer_note.c_str());
     else
-        std::printf("%-28s %10.2f %10.2f\n", "recogniser", r.median, r.p90);
-    std::printf("%-28s %10.2f %10.2f\n", "whole pipeline, k = 1", p.median, p.p90);
+        std::printf("%-28s %10.2f %10.2f %10.2f\n", "recogniser", r.median, r.p90, r.mean);
+    std::printf("%-28s %10.2f %10.2f %10.2f\n", "whole pipeline, k = 1", p.median, p.p90, p.mean);
     char label[64];
     std::snprintf(label, sizeof label, "whole pipeline, k = %d", static_cast<int>(every));
-    std::printf("%-28s %10.2f %10.2f\n", label, pk.median, pk.p90);
-    std::printf("%-28s %10.2f %10.2f\n", "pipeline, no recogniser", pn.median, pn.p90);
-    std::printf("%-28s %10.2f %10.2f   (wall clock, inside the k = 1 run)\n", "  fusion stage", fu.median,
-                fu.p90);
+    std::printf("%-28s %10.2f %10.2f %10.2f\n", label, pk.median, pk.p90, pk.mean);
+    std::printf("%-28s %10.2f %10.2f %10.2f\n", "pipeline, no recogniser", pn.median, pn.p90, pn.mean);
+    std::printf("%-28s %10.2f %10.2f %10.2f   (wall clock, inside the k = 1 run)\n", "  fusion stage",
+                fu.median, fu.p90, fu.mean);
     std::printf("k: the recogniser runs on every k-th frame and its answer is reused in between\n");
     std::printf("tracker / bare = %.2f\n", ratio);
     return 0;
