@@ -87,6 +87,18 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         track_class_ = ObstacleClass::None;
     }
 
+    // Stairs whose first riser's foot has no edge (most recent stair fits said so): the base edge is the
+    // first nose, at the riser's height on the base row's ray, nearer than that ray's floor point by r / h.
+    double base_scale = 1.0;
+    if (present && in.cls == ObstacleClass::Stairs && params_.correct_hidden_first_riser &&
+        !history_.hidden.empty()) {
+        double votes = 0;
+        for (double h : history_.hidden) votes += h;
+        const double riser = push_median(history_.riser, kNaN, params_.geometry_window);
+        const double h = pose.position.z();
+        if (2 * votes > static_cast<double>(history_.hidden.size()) && std::isfinite(riser) && riser < h)
+            base_scale = (h - riser) / h;
+    }
     double base_row = NAN;
     // Nearer than about 0.7 m the obstacle's foot drops out of the bottom of the image: then the camera has
     // no reading (the filter carries the distance on by its closing speed and the range sensors).
@@ -125,6 +137,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                     }
                 }
             }
+            m.distance_m *= base_scale;
+            m.sd_m *= base_scale;
             out.measurements.push_back(m);
         }
     } else if (present && have_frame && in.cls == ObstacleClass::Stairs && params_.use_camera &&
@@ -181,11 +195,17 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     if (present && std::isfinite(d) && have_frame) {
         if (in.cls == ObstacleClass::Stairs && base_visible &&
             stair_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
-            const StairEstimate s = estimate_stairs(in.frame, roi, in.intrinsics, pose, d, params_.stairs);
+            // The fit is anchored on the base edge's floor point (its own hypotheses say which edge it is).
+            const StairEstimate s =
+                estimate_stairs(in.frame, roi, in.intrinsics, pose, d / base_scale, params_.stairs);
             out.stair_segments = static_cast<int>(s.segments.size());
             out.stair_score = s.score;
             if (s.ok) {
                 out.stair_distance_m = s.distance_m;
+                out.stair_first_riser_hidden = s.first_riser_hidden;
+                history_.hidden.push_back(s.first_riser_hidden ? 1.0 : 0.0);
+                if (static_cast<int>(history_.hidden.size()) > params_.geometry_window)
+                    history_.hidden.erase(history_.hidden.begin());
                 g.riser_m = s.riser_m;
                 g.tread_m = s.tread_m;
                 g.steps = s.steps;

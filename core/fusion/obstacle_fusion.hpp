@@ -50,10 +50,14 @@ struct ObstacleFusionParams {
                             // measured from the telemetry's step counter gives the closing speed while
                             // the robot walks (odometry), so the filter no longer coasts on a speed
                             // guessed from the camera alone once the obstacle's foot leaves the image
-    double odometry_rate_sd_m_s = 0.012;    // that closing speed's uncertainty (stride length, sway, m/s)
-    double odometry_window_s = 4.0;         // cadence from the step counter's increments over this long
-    double attitude_extrapolation_s = 0.1;  // carry the newest attitude sample to the frame's time by its
-                                            // gyro rates, over at most this long (0: use it as it is)
+    double odometry_rate_sd_m_s = 0.012;     // that closing speed's uncertainty (stride length, sway, m/s)
+    double odometry_window_s = 4.0;          // cadence from the step counter's increments over this long
+    double attitude_extrapolation_s = 0.1;   // carry the newest attitude sample to the frame's time by its
+                                             // gyro rates, over at most this long (0: use it as it is)
+    bool correct_hidden_first_riser = true;  // when most of the window's stair fits found the first
+                                             // riser's foot without an edge (StairEstimate::
+                                             // first_riser_hidden), the camera's base edge is taken as the
+                                             // first nose, at the riser's height, not on the floor
 };
 
 struct ObstacleFusionInput {
@@ -81,9 +85,10 @@ struct ObstacleFusionOutput {
     // pose fusion used, and the stair fit's evidence.
     ObstacleGeometry frame_geometry;
     CameraPose pose;
-    int stair_segments = 0;          // near-horizontal segments found in the stairs ROI
-    double stair_score = 0;          // the stair fit's score over the profile's noise level
-    double stair_distance_m = kNaN;  // first riser as the stair fit placed it (metres)
+    int stair_segments = 0;                 // near-horizontal segments found in the stairs ROI
+    double stair_score = 0;                 // the stair fit's score over the profile's noise level
+    double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)
+    bool stair_first_riser_hidden = false;  // the stair fit put the base edge on the first nose (this frame)
 };
 
 class ObstacleFusion {
@@ -110,10 +115,11 @@ class ObstacleFusion {
     double cadence_hz() const;  // steps per second from step_times_, NaN when unknown
     struct History {
         std::vector<double> riser, tread, width, slope, height, steps;
-        std::vector<double> stair_weight;      // per riser / tread entry: 1 / distance^2 (its pixels' worth)
+        std::vector<double> hidden;            // per stair fit: 1 when its first riser's foot was hidden
         std::vector<SlopePoint> slope_points;  // range echoes on the ramp (fit_slope()), oldest first
         void clear() {
             riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();
+            hidden.clear();
             slope_points.clear();
         }
     } history_;

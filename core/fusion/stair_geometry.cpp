@@ -234,16 +234,26 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     const double mean_abs = ev.mean_abs;
     const auto& proj = ev.proj;
     Fit best;
+    bool hidden = false;  // the best flight's first riser foot is the base edge's ray at the riser's height
     const double coarse = std::max(P.grid_step_m, 0.005);
-    for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.01) {
-        const double d = distance_m + dd;
-        if (d <= 0.05) continue;
-        for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += coarse)
-            for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += coarse) {
-                int n = 0;
-                const double s = score(d, r, t, &n);
-                if (s > best.score) best = {s, r, t, d, n};
+    const double h = pose.position.z();
+    for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += coarse) {
+        // (a) the distance given is the first riser's foot; (b) its foot has no edge (floor and riser of one
+        // colour), the base edge was the first nose at height r on the same ray: nearer by r / h.
+        const double anchors[2] = {distance_m,
+                                   P.hidden_first_riser && h > r ? distance_m * (h - r) / h : kNaN};
+        for (int a = 0; a < 2; ++a) {
+            if (!std::isfinite(anchors[a])) continue;
+            for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.01) {
+                const double d = anchors[a] + dd;
+                if (d <= 0.05) continue;
+                for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += coarse) {
+                    int n = 0;
+                    const double s = score(d, r, t, &n);
+                    if (s > best.score) best = {s, r, t, d, n}, hidden = a == 1;
+                }
             }
+        }
     }
     if (best.score <= 0) return out;
     // Fine search around the coarse optimum.
@@ -269,6 +279,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     out.tread_m = best.tread;
     out.steps = steps;
     out.distance_m = best.distance;
+    out.first_riser_hidden = hidden;
     out.score = best.score / mean_abs;
     if (auto l = point_on_vertical_plane(K, pose, roi.x, roi.y + roi.height, best.distance))
         if (auto rgt = point_on_vertical_plane(K, pose, roi.x + roi.width, roi.y + roi.height, best.distance))

@@ -31,6 +31,8 @@ struct StairGeometryParams {
     double edge_cap_quantile = 0.8;  // each profile is clipped at this quantile of its |value| (0: not
                                      // clipped), so every step edge counts alike and the flight's strong
                                      // foot and far landing edge cannot outvote its weaker inner edges
+    bool hidden_first_riser = true;  // also try flights whose first riser's foot shows no edge (floor and
+                                     // riser of one colour): the base edge is then the first nose
 };
 
 struct StairEstimate {
@@ -39,6 +41,8 @@ struct StairEstimate {
     int steps = 0;                    // steps whose edges are inside the ROI and the image
     double width_m = 0;               // across the heading, from the ROI's width at the first riser
     double distance_m = 0;            // first riser, as refined by the fit
+    bool first_riser_hidden = false;  // the fit placed the first riser's foot below the base edge's ray
+                                      // (the base edge given was its first nose)
     double score = 0;                 // share of the predicted edges that found a matching segment
     std::vector<cv::Vec4f> segments;  // near-horizontal segments used (x1, y1, x2, y2), image pixels
     std::vector<double> edge_rows;    // predicted edge rows of the fitted flight (image pixels, ROI centre)
