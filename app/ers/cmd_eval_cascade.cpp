@@ -18,6 +18,7 @@
 #include "command.hpp"
 #include "common/json.hpp"
 #include "common/resources.hpp"
+#include "fusion/camera_distance.hpp"
 #include "options.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/model_bundle.hpp"
@@ -77,7 +78,19 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     auto& max_size = opts.add_int("max-size", -1, "override detection max_size_px");
     auto& reference = opts.add_int("reference-height", -1, "override detection reference_height");
     auto& gate = opts.add_int("min-centre-row", -1, "override detection min_centre_row_px (the row gate)");
+    auto& gate_pose = opts.add_string(
+        "gate", "telemetry",
+        "camera view for the base-row gate: telemetry (the head's attitude estimate, as the pipeline "
+        "gives it), truth (the simulator's camera pose), mount (the fixed mounting pitch) or off");
+    auto& gate_distance =
+        opts.add_double("gate-distance", -1, "override detection gate_distance_m (0: no base-row gate)");
+    auto& gate_fraction =
+        opts.add_double("gate-fraction", -1,
+                        "override detection gate_box_fraction (the box row taken as the obstacle's base)");
     auto& dump = opts.add_string("dump", "", "write every 10th wrong frame with its boxes to this directory");
+    auto& frames_jsonl = opts.add_string(
+        "frames-jsonl", "",
+        "write one JSON line per frame (stream, frame, truth class and roi, gate row, boxes) to this file");
     auto& json = opts.add_string("json", "", "also write the summary as one JSON object to this file");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     int width = 0, height = 0;
@@ -105,6 +118,13 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     if (max_size >= 0) rp.max_size_px = max_size;
     if (reference >= 0) rp.reference_height = reference;
     if (gate >= 0) rp.min_centre_row_px = gate;
+    if (gate_distance >= 0) rp.gate_distance_m = gate_distance;
+    if (gate_fraction >= 0) rp.gate_box_fraction = gate_fraction;
+    const std::string gate_kind = gate_pose;
+    if (gate_kind != "telemetry" && gate_kind != "truth" && gate_kind != "mount" && gate_kind != "off") {
+        std::cerr << "ers eval cascade: --gate must be telemetry, truth, mount or off\n";
+        return 2;
+    }
     {
         cv::CascadeClassifier probe;
         if (!probe.load(cascade_path)) {
@@ -113,6 +133,14 @@ int run_eval_cascade(const std::vector<std::string>& args) {
         }
     }
     if (!dump.empty()) fs::create_directories(dump);
+    std::ofstream per_frame;
+    if (!frames_jsonl.empty()) {
+        per_frame.open(frames_jsonl);
+        if (!per_frame) {
+            std::cerr << "ers eval cascade: cannot write " << frames_jsonl << "\n";
+            return 2;
+        }
+    }
 
     std::vector<StreamResult> jobs;
     const char* scenarios[] = {"wall-ahead", "slope-ahead", "stairs-ahead"};
@@ -138,13 +166,36 @@ int run_eval_cascade(const std::vector<std::string>& args) {
                 auto s = sim::load_scenario(r.scenario, r.seed);
                 if (!s) continue;
                 sim::SimulatedRobot robot(std::move(*s), {width, height}, r.seed);
+                Telemetry attitude;  // the newest sample so far, as the pipeline holds it
+                bool has_attitude = false;
                 for (int f = 0; f < frames; ++f) {
                     auto frame = robot.next_frame();
+                    if (gate_kind != "truth" && gate_kind != "mount") {
+                        auto samples = robot.telemetry_until(frame.truth.t);
+                        if (!samples.empty()) {
+                            attitude = samples.back();
+                            has_attitude = true;
+                        }
+                    }
                     cv::Mat grey;
                     cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
                     const auto w0 = std::chrono::steady_clock::now();
                     const double c0 = thread_cpu_ms();
-                    auto found = recognition::detect_obstacles(cascade, grey, rp);
+                    double gate_row = -1;  // with --gate off: the telemetry's row, logged, not applied
+                    {
+                        recognition::CameraView view{robot.intrinsics(), {}};
+                        const CameraMount& mount = robot.scenario().mount;
+                        if (gate_kind == "truth")
+                            view.pose = frame.truth.camera;
+                        else if (gate_kind != "mount")
+                            view.pose =
+                                fusion::camera_pose(mount, has_attitude ? &attitude : nullptr, frame.truth.t);
+                        else
+                            view.pose = fusion::camera_pose(mount);
+                        gate_row = recognition::base_row_gate(rp, grey.size(), view);
+                    }
+                    auto found = recognition::detect_obstacles(cascade, grey, rp,
+                                                               gate_kind == "off" ? -1.0 : gate_row);
                     r.cpu_ms += thread_cpu_ms() - c0;
                     r.wall_ms +=
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0)
@@ -176,8 +227,28 @@ int run_eval_cascade(const std::vector<std::string>& args) {
                                 break;
                             }
                     }
+                    if (per_frame.is_open()) {
+                        Json line = Json::object();
+                        line["scenario"] = r.scenario;
+                        line["seed"] = static_cast<double>(r.seed);
+                        line["frame"] = f;
+                        line["truth"] = recognition::to_string(truth);
+                        line["roi"] = Json::array({roi.x, roi.y, roi.width, roi.height});
+                        line["distance_m"] = frame.truth.obstacle.distance_m;
+                        line["gate_row"] = gate_row;
+                        Json boxes = Json::array();
+                        for (std::size_t q = 0; q < found.size() && q < 5; ++q)
+                            boxes.push_back(Json::array({found[q].box.x, found[q].box.y, found[q].box.width,
+                                                         found[q].box.height, found[q].neighbours}));
+                        line["boxes"] = boxes;
+                        std::lock_guard<std::mutex> lock(mu);
+                        per_frame << line.dump() << "\n";
+                    }
                     if (wrong && !dump.empty() && f % 10 == 0) {
                         cv::Mat img = frame.image.clone();
+                        if (gate_row > 0 && gate_kind != "off")
+                            cv::line(img, {0, static_cast<int>(gate_row)},
+                                     {img.cols, static_cast<int>(gate_row)}, {255, 0, 0}, 1);
                         if (roi.area() > 0) cv::rectangle(img, roi, {0, 255, 0}, 1);
                         for (std::size_t k = 0; k < found.size(); ++k)
                             cv::rectangle(img, found[k].box,
@@ -231,6 +302,7 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     o["models"] = dir;
     o["detection"] = rp.to_json();
     o["size"] = size;
+    o["gate"] = gate_kind;
     int obstacle_frames = 0, obstacle_hits = 0;
     for (ObstacleClass c : {ObstacleClass::Wall, ObstacleClass::Slope, ObstacleClass::Stairs}) {
         const Sum& s = sums[static_cast<int>(c)];
@@ -261,12 +333,13 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     o["obstacle_hit_rate"] = obstacle_frames ? static_cast<double>(obstacle_hits) / obstacle_frames : 0.0;
     o["detect_cpu_ms"] = timed ? cpu / timed : 0.0;
     o["detect_wall_ms"] = timed ? wall / timed : 0.0;
-    std::snprintf(
-        buf, sizeof buf,
-        "\nobstacle frames with the strongest box on the obstacle: %.1f %%; obstacle-free frames "
-        "left alone: %.1f %%; detection %.2f ms CPU (%.2f ms wall-clock) per %s frame, one thread\n",
-        pct(obstacle_hits, obstacle_frames), pct(n.clean, n.frames), timed ? cpu / timed : 0.0,
-        timed ? wall / timed : 0.0, size.c_str());
+    std::snprintf(buf, sizeof buf,
+                  "\nobstacle frames with the strongest box on the obstacle: %.1f %%; obstacle-free frames "
+                  "left alone: %.1f %%; detection %.2f ms CPU (%.2f ms wall-clock) per %s frame, one thread; "
+                  "base-row gate: %s at %.2f m, box row %.2f\n",
+                  pct(obstacle_hits, obstacle_frames), pct(n.clean, n.frames), timed ? cpu / timed : 0.0,
+                  timed ? wall / timed : 0.0, size.c_str(), gate_kind.c_str(), rp.gate_distance_m,
+                  rp.gate_box_fraction);
     std::cout << buf;
     if (!json.empty()) {
         std::ofstream f(json);

@@ -29,6 +29,8 @@ Json RecognizerParams::to_json() const {
     o["max_size_px"] = max_size_px;
     o["reference_height"] = reference_height;
     o["min_centre_row_px"] = min_centre_row_px;
+    o["gate_distance_m"] = gate_distance_m;
+    o["gate_box_fraction"] = gate_box_fraction;
     return o;
 }
 
@@ -41,6 +43,8 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.max_size_px = static_cast<int>(j.at("max_size_px").as_number(p.max_size_px));
     p.reference_height = static_cast<int>(j.at("reference_height").as_number(p.reference_height));
     p.min_centre_row_px = static_cast<int>(j.at("min_centre_row_px").as_number(p.min_centre_row_px));
+    p.gate_distance_m = j.at("gate_distance_m").as_number(p.gate_distance_m);
+    p.gate_box_fraction = j.at("gate_box_fraction").as_number(p.gate_box_fraction);
     return p;
 }
 
@@ -75,8 +79,35 @@ cv::Mat to_grey(const cv::Mat& frame) {
 }
 }  // namespace
 
+double floor_row_px(const CameraIntrinsics& K, const CameraPose& pose, double distance_m) {
+    if (!(distance_m > 0) || !(pose.position.z() > 0)) return NAN;
+    CameraPose heading = pose;  // the floor below the camera, looking along +x
+    heading.position = Eigen::Vector3d(0.0, 0.0, pose.position.z());
+    heading.yaw = 0.0;
+    auto project = [&](double y, cv::Point2d& px) {
+        const Eigen::Vector3d c = heading.world_to_camera(Eigen::Vector3d(distance_m, y, 0.0));
+        if (!(c.z() > 1e-6)) return false;
+        px = K.project(c);
+        return true;
+    };
+    cv::Point2d a, b;  // two points of the floor line x = distance_m
+    if (!project(-0.5, a) || !project(0.5, b)) return NAN;
+    if (std::abs(b.x - a.x) < 1e-9) return std::min(a.y, b.y);
+    const double slope = (b.y - a.y) / (b.x - a.x);
+    const double v_left = a.y + slope * (0.0 - a.x);
+    const double v_right = a.y + slope * (K.width - a.x);
+    return std::min(v_left, v_right);
+}
+
+double base_row_gate(const RecognizerParams& params, cv::Size frame, const CameraView& view) {
+    if (!(params.gate_distance_m > 0) || frame.height <= 0 || view.intrinsics.height <= 0) return -1.0;
+    const double v = floor_row_px(view.intrinsics, view.pose, params.gate_distance_m);
+    if (!std::isfinite(v)) return -1.0;
+    return v * frame.height / view.intrinsics.height;
+}
+
 std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& grey,
-                                        const RecognizerParams& p) {
+                                        const RecognizerParams& p, double min_base_row_px) {
     std::vector<Detection> out;
     if (grey.empty() || cascade.empty()) return out;
     // A frame taller than the reference height is searched at the reference height (the cascade was
@@ -101,10 +132,12 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
                              cv::Size(max_side, max_side));
     out.reserve(boxes.size());
     const cv::Rect frame(0, 0, grey.cols, grey.rows);
-    const double gate = p.min_centre_row_px * k;  // searched pixels
+    const double gate = p.min_centre_row_px * k;      // searched pixels
+    const double base_gate = min_base_row_px / back;  // searched pixels
     for (std::size_t i = 0; i < boxes.size(); ++i) {
         cv::Rect b = boxes[i];
         if (gate > 0 && b.y + 0.5 * b.height < gate) continue;
+        if (base_gate > 0 && b.y + p.gate_box_fraction * b.height < base_gate) continue;
         if (back != 1.0) {
             b = cv::Rect(static_cast<int>(std::lround(b.x * back)), static_cast<int>(std::lround(b.y * back)),
                          static_cast<int>(std::lround(b.width * back)),
@@ -121,10 +154,18 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
 }
 
 std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame) const {
+    return detect_gated(frame, -1.0);
+}
+
+std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame, const CameraView& view) const {
+    return detect_gated(frame, base_row_gate(impl_->params, frame.size(), view));
+}
+
+std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, double min_base_row_px) const {
     if (frame.empty()) return {};
     cv::Mat grey = to_grey(frame);
     std::lock_guard<std::mutex> lock(impl_->detect_mutex);
-    return detect_obstacles(impl_->bundle.cascade, grey, impl_->params);
+    return detect_obstacles(impl_->bundle.cascade, grey, impl_->params, min_base_row_px);
 }
 
 Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {
@@ -163,11 +204,19 @@ void ObstacleRecognizer::set_use_verifier(bool use) {
 }
 
 Recognition ObstacleRecognizer::recognize(const cv::Mat& frame) const {
+    return recognize_gated(frame, -1.0);
+}
+
+Recognition ObstacleRecognizer::recognize(const cv::Mat& frame, const CameraView& view) const {
+    return recognize_gated(frame, base_row_gate(impl_->params, frame.size(), view));
+}
+
+Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, double min_base_row_px) const {
     const auto t0 = std::chrono::steady_clock::now();
     Recognition r;
     if (!frame.empty()) {
         cv::Mat grey = to_grey(frame);
-        std::vector<Detection> found = detect(grey);
+        std::vector<Detection> found = detect_gated(grey, min_base_row_px);
         if (!has_verifier()) {
             if (!found.empty()) {
                 r = classify(grey, found.front().box);
@@ -187,6 +236,7 @@ Recognition ObstacleRecognizer::recognize(const cv::Mat& frame) const {
             r.candidates = tried;
         }
     }
+    r.gate_row = min_base_row_px > 0 ? min_base_row_px : -1.0;
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "common/camera.hpp"
 #include "common/json.hpp"
 #include "common/result.hpp"
 #include "recognition/obstacle_class.hpp"
@@ -42,13 +43,37 @@ struct RecognizerParams {
     /// looks like a wall's base to a window-sized detector. `ers train --row-gate` learns it from the
     /// training obstacles. 0: no gate.
     int min_centre_row_px = 0;
+    /// The base-row gate, used only when a call gives the frame's camera view (recognize(frame, view),
+    /// detect(frame, view)): an obstacle within the 3 m range stands on the floor nearer than this
+    /// distance, so a box whose BOTTOM row lies above the row where the floor this far ahead shows (the
+    /// highest such row across the frame, with the head's pitch and roll) is far away and dropped. It is
+    /// what tells the floor meeting the far background (the horizon) from a near wall's base. 0: no gate.
+    double gate_distance_m = 3.5;
+    /// Where in a box the gate looks for the obstacle's base: the row y + gate_box_fraction x height
+    /// (1: the box's bottom; a cascade trained on squares centred on the obstacle puts its base at 0.5-0.95
+    /// of the square, so only the bottom is safe for it).
+    double gate_box_fraction = 1.0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
-    /// "min_centre_row_px"}
+    /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction"}
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
 };
+
+/// The camera's view of the floor for one frame: what the robot knows from its head's attitude estimate
+/// (gyro) and mounting (see fusion::camera_pose). Only the pose's height (position.z), pitch and roll are
+/// used (heading frame: x forward, yaw 0). The intrinsics are those of the frame; a frame of another size
+/// than intrinsics.height is taken as the same view scaled.
+struct CameraView {
+    CameraIntrinsics intrinsics;
+    CameraPose pose;
+};
+
+/// The highest image row (smallest v, pixels of K's image) at which the floor `distance_m` ahead of the
+/// camera (horizontal, along the heading) appears anywhere across the image's width; with roll the floor
+/// line is tilted and its higher end counts. NaN when that floor line is not in front of the camera.
+double floor_row_px(const CameraIntrinsics& K, const CameraPose& pose, double distance_m);
 
 /// One cascade detection in frame pixels, with the number of raw windows grouped into it.
 struct Detection {
@@ -68,13 +93,22 @@ struct Recognition {
     int neighbours = 0;          // grouped cascade windows behind the ROI
     int candidates = 0;          // cascade detections the verifier was asked about (0 without a verifier)
     double object_margin = 0.0;  // verifier decision value of the ROI, > 0 towards obstacle (0: none)
+    double gate_row = -1.0;      // base-row gate used (frame pixels; -1: none)
     double ms = 0.0;             // wall-clock time of this call, milliseconds
 };
 
 /// Runs `cascade` on a grey frame with `params`; detections strongest first (neighbours, then area).
-/// Not safe to call concurrently with the same cascade object.
+/// When min_base_row_px > 0, boxes whose base row (y + params.gate_box_fraction x height, frame pixels)
+/// is above it are dropped
+/// (after grouping: min_neighbors counts as without the gate). Not safe to call concurrently with the same
+/// cascade object.
 std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& grey,
-                                        const RecognizerParams& params);
+                                        const RecognizerParams& params, double min_base_row_px = 0.0);
+
+/// The base-row gate for a frame of `frame` size seen with `view` (frame pixels): floor_row_px at
+/// params.gate_distance_m, scaled to the frame; -1 when there is no gate (gate_distance_m <= 0, or that
+/// floor is not in view: then nothing is dropped).
+double base_row_gate(const RecognizerParams& params, cv::Size frame, const CameraView& view);
 
 /// {"ms", "detected", "roi": [x, y, w, h], "class", "climbable", "score"}; the caller adds "file" or
 /// "frame". roi is null when nothing was detected.
@@ -98,8 +132,12 @@ class ObstacleRecognizer {
     /// detections are tried strongest first and the first one the verifier calls an obstacle is
     /// classified; when it accepts none there is no ROI (None, an even surface).
     Recognition recognize(const cv::Mat& frame) const;
+    /// The same with the frame's camera view (the pose from the robot's attitude estimate): detections
+    /// whose base lies above the floor row at params().gate_distance_m are dropped (base_row_gate).
+    Recognition recognize(const cv::Mat& frame, const CameraView& view) const;
     /// Cascade detections only, strongest first (neighbours, then area).
     std::vector<Detection> detect(const cv::Mat& frame) const;
+    std::vector<Detection> detect(const cv::Mat& frame, const CameraView& view) const;
     /// The verifier's decision value for an ROI (> 0: obstacle, <= 0: background); +1 without a verifier.
     double object_margin(const cv::Mat& frame, const cv::Rect& roi) const;
     /// True when the bundle has svm-object.yml and it is in use (set_use_verifier).
@@ -120,6 +158,8 @@ class ObstacleRecognizer {
   private:
     struct Impl;
     explicit ObstacleRecognizer(std::unique_ptr<Impl> impl);
+    Recognition recognize_gated(const cv::Mat& frame, double min_base_row_px) const;
+    std::vector<Detection> detect_gated(const cv::Mat& frame, double min_base_row_px) const;
     std::unique_ptr<Impl> impl_;
 };
 

@@ -3,6 +3,7 @@
 // fails with that file named.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -141,6 +142,73 @@ TEST_F(SyntheticBundle, TheRowGateDropsBoxesCentredAboveIt) {
     EXPECT_EQ(RecognizerParams::from_json(p.to_json()).min_centre_row_px, 0);
     p.min_centre_row_px = 57;
     EXPECT_EQ(RecognizerParams::from_json(p.to_json()).min_centre_row_px, 57);
+}
+
+TEST(FloorRow, IsWhereTheFloorThatFarAheadProjects) {
+    const CameraIntrinsics K = CameraIntrinsics::from_hfov(320, 240, 56.0);
+    CameraPose level;
+    level.position = Eigen::Vector3d(5.0, -2.0, 0.45);  // x, y and yaw do not matter
+    level.yaw = 1.0;
+    EXPECT_NEAR(floor_row_px(K, level, 3.5), K.cy + K.fy * 0.45 / 3.5, 1e-6);
+    // 12 degrees down (the mounting): the 3.5 m floor row lies 7.3 degrees below the horizon.
+    CameraPose down = level;
+    down.pitch = 12.0 * M_PI / 180.0;
+    const double v = floor_row_px(K, down, 3.5);
+    EXPECT_NEAR(v, K.cy - K.fy * std::tan(down.pitch - std::atan2(0.45, 3.5)), 0.05);
+    EXPECT_GT(floor_row_px(K, down, 3.0), v);  // nearer floor shows lower in the frame
+    // Rolled either way, the floor line tilts and its higher end counts.
+    CameraPose rolled = down;
+    rolled.roll = 0.08;
+    const double vr = floor_row_px(K, rolled, 3.5);
+    rolled.roll = -0.08;
+    EXPECT_NEAR(floor_row_px(K, rolled, 3.5), vr, 1e-6);
+    EXPECT_LT(vr, v - 5);
+    EXPECT_TRUE(std::isnan(floor_row_px(K, down, 0.0)));
+    // The gate for a frame twice the size is twice the row; no gate at distance 0.
+    RecognizerParams p;
+    EXPECT_NEAR(base_row_gate(p, {640, 480}, {K, down}), 2 * v, 1e-6);
+    p.gate_distance_m = 0;
+    EXPECT_LT(base_row_gate(p, {320, 240}, {K, down}), 0);
+    EXPECT_DOUBLE_EQ(RecognizerParams::from_json(p.to_json()).gate_distance_m, 0.0);
+    p.gate_distance_m = 4.25;
+    EXPECT_DOUBLE_EQ(RecognizerParams::from_json(p.to_json()).gate_distance_m, 4.25);
+    EXPECT_DOUBLE_EQ(RecognizerParams::from_json(Json::object()).gate_distance_m, 3.5);
+    p.gate_box_fraction = 0.75;
+    EXPECT_DOUBLE_EQ(RecognizerParams::from_json(p.to_json()).gate_box_fraction, 0.75);
+    EXPECT_DOUBLE_EQ(RecognizerParams::from_json(Json::object()).gate_box_fraction, 1.0);
+}
+
+TEST_F(SyntheticBundle, TheBaseRowGateDropsBoxesWhoseBottomIsAboveTheFloorRow) {
+    RecognizerParams params = testing::tiny_training_params().detection;
+    params.gate_box_fraction = 0.8;
+    auto rec = ObstacleRecognizer::load(dir_, params);
+    ASSERT_TRUE(rec.ok());
+    std::mt19937_64 rng(8);
+    int dropped = 0, kept = 0;
+    for (int i = 0; i < 10; ++i) {
+        const LabelledFrame f = testing::synthetic_frame(ObstacleClass::Wall, rng);
+        const auto all = rec->detect(f.image);
+        const CameraIntrinsics K = CameraIntrinsics::from_hfov(f.image.cols, f.image.rows);
+        for (double pitch : {-0.3, 0.0, 0.3}) {
+            CameraView view{K, {}};
+            view.pose.position = Eigen::Vector3d(0, 0, 0.45);
+            view.pose.pitch = pitch;
+            const double gate = base_row_gate(rec->params(), f.image.size(), view);
+            ASSERT_GT(gate, 0);
+            const auto gated = rec->detect(f.image, view);
+            std::size_t expected = 0;
+            for (const auto& d : all) expected += d.box.y + 0.8 * d.box.height >= gate;
+            EXPECT_EQ(gated.size(), expected);
+            for (const auto& d : gated) EXPECT_GE(d.box.y + 0.8 * d.box.height, gate);
+            dropped += static_cast<int>(all.size() - gated.size());
+            kept += static_cast<int>(gated.size());
+            const Recognition r = rec->recognize(f.image, view);
+            EXPECT_EQ(r.detected, !gated.empty());
+            EXPECT_EQ(r.gate_row, gate);
+        }
+    }
+    EXPECT_GT(dropped, 0);
+    EXPECT_GT(kept, 0);
 }
 
 TEST(CentreRowGate, IsTheLowQuantileOfTheContextSquaresCentresLessTheMargin) {
