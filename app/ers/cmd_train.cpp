@@ -125,6 +125,13 @@ int run_train(const std::vector<std::string>& args) {
         "learn a detection row gate from the training obstacles (manifest detection min_centre_row_px): "
         "boxes centred above the lowest obstacle centre row (1 % quantile, minus 5 % of the height) are "
         "dropped, and background windows there are not bootstrapped");
+    auto& base_square = opts.add_double(
+        "base-square", 0,
+        "cascade positives: squares anchored on the obstacle's base at this fraction of the side (e.g. 0.75; "
+        "also the manifest's detection gate_box_fraction); 0: centred on the obstacle");
+    auto& gate_row = opts.add_int("gate-row", 0,
+                                  "cascade: background windows whose base row (--base-square's fraction) is "
+                                  "above this row of a 240-row frame are not bootstrapped (0: all)");
     auto& first_weak = opts.add_int(
         "first-stage-weak", 0, "cascade: stage k has at most min(--max-weak, N x (k+1)) stumps (0: off)");
     auto& background = opts.add_int(
@@ -288,6 +295,12 @@ int run_train(const std::vector<std::string>& args) {
     tp.detection.reference_height = 240;  // the simulator's frames; photographs of other sizes scale
     tp.cascade.boost = boost == "gentle" ? recognition::BoostType::Gentle : recognition::BoostType::Discrete;
     tp.cascade.first_stage_weak = std::max(0, static_cast<int>(first_weak));
+    if (base_square > 0) {
+        tp.cascade.positive_base_fraction = base_square;
+        tp.detection.gate_box_fraction = base_square;
+    }
+    tp.cascade.gate_row_px = std::max(0, static_cast<int>(gate_row));
+    tp.cascade.gate_box_fraction = tp.detection.gate_box_fraction;
     tp.detection.scale_factor = std::max(1.01, static_cast<double>(scale_factor));
     tp.detection.min_neighbors = std::max(0, static_cast<int>(min_neighbors));
     if (row_gate) {

@@ -53,8 +53,8 @@ struct Bootstrap {
 
 // Windows of one background frame that the cascade accepts, reservoir-sampled to at most `cap` (0: all).
 void scan_frame(const HaarCascade& cascade, const cv::Mat& grey, double scale_factor, int min_window,
-                int min_centre_row, int cap, std::mt19937_64& rng, std::vector<cv::Mat>& out, double& scanned,
-                double& accepted) {
+                int min_centre_row, int gate_row, double gate_fraction, int cap, std::mt19937_64& rng,
+                std::vector<cv::Mat>& out, double& scanned, double& accepted) {
     const cv::Size w = cascade.window;
     const cv::Rect nr = norm_rect(w);
     const double area = nr.area();
@@ -68,6 +68,7 @@ void scan_frame(const HaarCascade& cascade, const cv::Mat& grey, double scale_fa
         const int qstep = static_cast<int>(l.sqsum.step1());
         for (int y = 0; y + w.height < l.sum.rows; y += l.ystep) {
             if (min_centre_row > 0 && (y + 0.5 * w.height) * l.scale < min_centre_row) continue;
+            if (gate_row > 0 && (y + gate_fraction * w.height) * l.scale < gate_row) continue;
             for (int x = 0; x + w.width < l.sum.cols; x += l.ystep) {
                 scanned += 1;
                 const int* p = sum + y * step + x;
@@ -120,9 +121,9 @@ Bootstrap bootstrap(const HaarCascade& cascade, const std::vector<cv::Mat>& back
                     std::mt19937_64 frng(stage_seed * 1000003ull + static_cast<std::uint64_t>(fi) * 7919ull +
                                          static_cast<std::uint64_t>(pass));
                     scan_frame(cascade, background[static_cast<std::size_t>(fi)], p.scan_scale_factor,
-                               p.min_window_px, p.min_centre_row_px, caps[pass], frng,
-                               got[static_cast<std::size_t>(k)], scanned[static_cast<std::size_t>(k)],
-                               accepted[static_cast<std::size_t>(k)]);
+                               p.min_window_px, p.min_centre_row_px, p.gate_row_px, p.gate_box_fraction,
+                               caps[pass], frng, got[static_cast<std::size_t>(k)],
+                               scanned[static_cast<std::size_t>(k)], accepted[static_cast<std::size_t>(k)]);
                 }
             });
             for (int k = 0; k < n; ++k) {

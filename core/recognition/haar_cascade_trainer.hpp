@@ -40,6 +40,14 @@ struct CascadeTrainerParams {
                                       // match RecognizerParams::min_size_px
     int min_centre_row_px = 0;        // background windows whose centre row is above this (frame pixels)
                                       // are not scanned; match RecognizerParams::min_centre_row_px
+    /// Background windows that the run-time base-row gate drops for every camera pose are not scanned:
+    /// those whose base row (y + gate_box_fraction x side, frame pixels) is above gate_row_px (the highest
+    /// the gate row gets: the 3.5 m floor row with the head pitched furthest down). 0: scan all.
+    int gate_row_px = 0;
+    double gate_box_fraction = 1.0;
+    /// > 0: positives are squares anchored on the obstacle's base at this fraction of the side
+    /// (context_square's base_fraction; the caller cuts them); 0: squares centred on the obstacle.
+    double positive_base_fraction = 0.0;
     int first_stage_weak = 0;  // > 0: stage k has at most min(max_weak_per_stage, first_stage_weak x (k+1))
                                // stumps, so the first stages are cheap (most windows stop there)
     int max_hits_per_frame = 24;   // negatives taken from one background frame per stage, at most

@@ -114,10 +114,14 @@ std::vector<cv::Mat> cascade_positives(const std::vector<LabelledFrame>& frames,
             for (int j = 0; j < per; ++j) {
                 cv::Mat crop;
                 if (j == 0) {
-                    crop = detector_window(grey, context_square(f.roi, grey.size()), params.window);
+                    crop = detector_window(
+                        grey, context_square(f.roi, grey.size(), 1.1, params.cascade.positive_base_fraction),
+                        params.window);
                 } else {
                     AugmentedFrame a = augment_frame(grey, f.roi, params.augment, rng);
-                    crop = detector_window(a.grey, jittered_square(a.roi, a.grey.size(), params.augment, rng),
+                    crop = detector_window(a.grey,
+                                           jittered_square(a.roi, a.grey.size(), params.augment, rng, 1.1,
+                                                           params.cascade.positive_base_fraction),
                                            params.window);
                 }
                 crops[static_cast<std::size_t>(k) * per + static_cast<std::size_t>(j)] = crop;

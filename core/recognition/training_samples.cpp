@@ -6,13 +6,14 @@
 
 namespace ers::recognition {
 
-cv::Rect context_square(const cv::Rect& roi, cv::Size frame, double scale) {
+cv::Rect context_square(const cv::Rect& roi, cv::Size frame, double scale, double base_fraction) {
     const int limit = std::min(frame.width, frame.height);
     int side = static_cast<int>(std::lround(std::max(roi.width, roi.height) * scale));
     side = std::clamp(side, 1, limit);
     const cv::Point2d c(roi.x + roi.width * 0.5, roi.y + roi.height * 0.5);
     int x = static_cast<int>(std::lround(c.x - side * 0.5));
-    int y = static_cast<int>(std::lround(c.y - side * 0.5));
+    int y = static_cast<int>(
+        std::lround(base_fraction > 0 ? roi.y + roi.height - base_fraction * side : c.y - side * 0.5));
     x = std::clamp(x, 0, frame.width - side);
     y = std::clamp(y, 0, frame.height - side);
     return {x, y, side, side};
@@ -80,12 +81,14 @@ AugmentedFrame augment_frame(const cv::Mat& grey, const cv::Rect& roi, const Aug
 }
 
 cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParams& p, std::mt19937_64& rng,
-                         double context_scale) {
+                         double context_scale, double base_fraction) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     const double s = context_scale * (1.0 + p.scale * u(rng));
-    cv::Rect sq = context_square(roi, frame, s);
+    cv::Rect sq = context_square(roi, frame, s, base_fraction);
     const int dx = static_cast<int>(std::lround(p.shift * sq.width * u(rng)));
-    const int dy = static_cast<int>(std::lround(p.shift * sq.height * u(rng)));
+    // Anchored on the base, the base's place in the square is what the gate reads: half the shift.
+    const double vertical = base_fraction > 0 ? 0.5 * p.shift : p.shift;
+    const int dy = static_cast<int>(std::lround(vertical * sq.height * u(rng)));
     sq.x = std::clamp(sq.x + dx, 0, frame.width - sq.width);
     sq.y = std::clamp(sq.y + dy, 0, frame.height - sq.height);
     return sq;

@@ -16,8 +16,11 @@
 namespace ers::recognition {
 
 /// The square (image pixels) centred on `roi`, side max(w, h) * scale, at most the frame's smaller side,
-/// shifted to lie inside the frame.
-cv::Rect context_square(const cv::Rect& roi, cv::Size frame, double scale = 1.1);
+/// shifted to lie inside the frame. With base_fraction > 0 the square is centred on the roi across but
+/// anchored on its BASE (bottom row) down the frame: the base lies base_fraction of the side below the
+/// square's top (before the shift into the frame), so a cascade trained on such squares says where the
+/// obstacle meets the floor (RecognizerParams::gate_box_fraction).
+cv::Rect context_square(const cv::Rect& roi, cv::Size frame, double scale = 1.1, double base_fraction = 0.0);
 
 /// The window x window grey crop of `square` as detectMultiScale evaluates it: the frame is resized by
 /// 1 / (side / window) with INTER_LINEAR_EXACT (as FeatureEvaluator::setImage) and the window cut there.
@@ -45,7 +48,7 @@ AugmentedFrame augment_frame(const cv::Mat& grey, const cv::Rect& roi, const Aug
                              std::mt19937_64& rng);
 /// The context square of an augmented frame's ROI with the random scale and shift of `params`.
 cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParams& params,
-                         std::mt19937_64& rng, double context_scale = 1.1);
+                         std::mt19937_64& rng, double context_scale = 1.1, double base_fraction = 0.0);
 
 /// The detection row gate (RecognizerParams::min_centre_row_px) learnt from obstacle ROIs: the `quantile`
 /// of their context squares' centre rows (scaled to `reference_height` rows) minus `margin` x that height.
