@@ -28,6 +28,8 @@ int run_run(const std::vector<std::string>& args) {
     auto& every = opts.add_int("recognize-every", 1, "run the recogniser on every k-th frame");
     auto& no_tracking = opts.add_flag("no-tracking", "switch the tracker off");
     auto& no_recognition = opts.add_flag("no-recognition", "switch the recogniser off (no models needed)");
+    auto& no_gate = opts.add_flag("no-recognition-gate",
+                                  "do not drop detections whose base is beyond the bundle's gate distance");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     ers::pipeline::PipelineParams params;
@@ -44,6 +46,7 @@ int run_run(const std::vector<std::string>& args) {
     params.tracking_enabled = !no_tracking;
     params.recognition_enabled = !no_recognition;
     params.require_models = !no_recognition;
+    params.recognition_gate = !no_gate;
     if (every < 1) {
         std::cerr << "ers run: --recognize-every must be >= 1\n";
         return 2;

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "common/resources.hpp"
+#include "fusion/camera_distance.hpp"
 #include "fusion/obstacle_fusion.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 
@@ -46,7 +47,8 @@ struct Pipeline::Impl {
         std::mutex mutex;
         std::condition_variable wake;
         bool quit = false;
-        cv::Mat pending;  // the frame to recognise next (empty: none)
+        cv::Mat pending;                                      // the frame to recognise next (empty: none)
+        std::optional<recognition::CameraView> pending_view;  // its camera view, when the gate has one
         int pending_index = -1;
         std::uint64_t pending_generation = 0;
         bool busy = false;
@@ -107,12 +109,13 @@ struct Pipeline::Impl {
             if (async_rec.quit) return;
             cv::Mat frame = std::move(async_rec.pending);
             async_rec.pending = cv::Mat();
+            const std::optional<recognition::CameraView> view = async_rec.pending_view;
             const int index = async_rec.pending_index;
             const std::uint64_t generation = async_rec.pending_generation;
             async_rec.busy = true;
             lock.unlock();
             const auto t0 = Clock::now();
-            const recognition::Recognition rec = recognizer->recognize(frame);
+            const recognition::Recognition rec = recognize(frame, view);
             const double ms = ms_between(t0, Clock::now());
             lock.lock();
             async_rec.busy = false;
@@ -122,9 +125,22 @@ struct Pipeline::Impl {
         }
     }
 
+    recognition::Recognition recognize(const cv::Mat& frame,
+                                       const std::optional<recognition::CameraView>& view) const {
+        return view ? recognizer->recognize(frame, *view) : recognizer->recognize(frame);
+    }
+
+    /// The camera view for the recogniser's base-row gate: the newest telemetry's attitude carried to the
+    /// frame's time; none without telemetry (or with the gate off).
+    std::optional<recognition::CameraView> camera_view(double t) const {
+        if (!params.recognition_gate || !has_telemetry) return std::nullopt;
+        return recognition::CameraView{intrinsics, fusion::camera_pose(mount, &last_telemetry, t)};
+    }
+
     /// recognize_async: hands `frame` to the recogniser when it is free and returns the newest answer
     /// finished since the last call (with its compute time), if any.
-    std::optional<std::pair<RecognitionOutput, double>> exchange_async(const cv::Mat& frame, int index) {
+    std::optional<std::pair<RecognitionOutput, double>> exchange_async(
+        const cv::Mat& frame, int index, const std::optional<recognition::CameraView>& view) {
         std::optional<std::pair<RecognitionOutput, double>> out;
         {
             std::lock_guard<std::mutex> lock(async_rec.mutex);
@@ -134,6 +150,7 @@ struct Pipeline::Impl {
             async_rec.done.reset();
             if (!async_rec.busy) {  // latest wins: a frame waiting is replaced by the newer one
                 async_rec.pending = frame;
+                async_rec.pending_view = view;
                 async_rec.pending_index = index;
                 async_rec.pending_generation = recognition_generation;
             }
@@ -220,11 +237,16 @@ struct Pipeline::Impl {
         }
         auto t1 = Clock::now();
         r.ms.track_ms = r.tracking_ran ? ms_between(t0, t1) : 0.0;
+        // The newest telemetry first: the recogniser's gate needs the head's attitude.
+        if (!samples.empty()) {
+            last_telemetry = samples.back();
+            has_telemetry = true;
+        }
         // Recognition, every k-th frame; the last answer is reused in between.
         ++frames_since_recognition;
         double async_ms = 0.0;
         if (recognition_on && recognizer && params.recognize_async) {
-            if (auto answer = exchange_async(frame, index)) {
+            if (auto answer = exchange_async(frame, index, camera_view(t))) {
                 last_recognition = answer->first;
                 async_ms = answer->second;
             }
@@ -235,7 +257,7 @@ struct Pipeline::Impl {
                 last_recognition.source_frame >= 0 ? index - last_recognition.source_frame : 0;
         } else if (recognition_on && recognizer) {
             if (frames_since_recognition >= recognize_every) {
-                const recognition::Recognition rec = recognizer->recognize(frame);
+                const recognition::Recognition rec = recognize(frame, camera_view(t));
                 last_recognition = to_output(rec, index);
                 frames_since_recognition = 0;
                 r.recognition = last_recognition;
@@ -259,11 +281,7 @@ struct Pipeline::Impl {
         }
         auto t2 = Clock::now();
         r.ms.recognize_ms = r.recognition.ran ? ms_between(t1, t2) : async_ms;
-        // Telemetry, fusion, geometry, decision.
-        if (!samples.empty()) {
-            last_telemetry = samples.back();
-            has_telemetry = true;
-        }
+        // Fusion, geometry, decision.
         r.has_telemetry = has_telemetry;
         r.telemetry = last_telemetry;
         {

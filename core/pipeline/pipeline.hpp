@@ -48,6 +48,11 @@ struct PipelineParams {
     /// multi-core machine; off for `ers run`, whose output must not depend on timing.
     bool recognize_async = false;
     bool require_models = true;  // true: a missing / bad bundle fails open(); false: recognition is off
+    /// Give the recogniser the camera's view (intrinsics, the mount's height and the head's attitude from the
+    /// newest telemetry) so that detections whose base lies above the floor row at the bundle's gate distance
+    /// (beyond the 3 m range: mostly the floor meeting the far background) are dropped. Only with telemetry:
+    /// without an attitude the pitch of a hand-held or unknown camera is a guess, and no gate is used.
+    bool recognition_gate = true;
     // --- Fusion and decision (paper 2.1, 2.3.4) ---
     bool fusion_enabled = true;
     fusion::DistanceFilterParams distance;
