@@ -17,6 +17,7 @@
 #include "command.hpp"
 #include "options.hpp"
 #include "pipeline/recognition_evaluation.hpp"
+#include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_training.hpp"
 #include "recognition/training_samples.hpp"
 #include "sim/dataset.hpp"
@@ -157,6 +158,20 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     auto& whiten = opts.add_flag("whiten", "PCA components scaled to unit variance");
     auto& cell = opts.add_int("cell", 0, "gradients: cell side in pixels (0: a fifth of the ROI side)");
     auto& bins = opts.add_int("bins", 9, "gradients: orientation bins");
+    auto& train_fraction =
+        opts.add_double("train-fraction", 1.0,
+                        "train on this share of the training frames (stratified, seeded as ers train)");
+    auto& split_none = opts.add_int("split-none", 0,
+                                    "--train-fraction: split as ers train does a set with this many "
+                                    "obstacle-free frames (its split then keeps the same obstacle frames)");
+    auto& models = opts.add_string(
+        "models", "", "score this bundle's pca.yml + svm-*.yml instead of training (no cascade)");
+    auto& save =
+        opts.add_string("save", "",
+                        "write the trained head (pca.yml, svm-*.yml, manifest.json) here, with the "
+                        "cascade and detection settings of --cascade-from, for ers eval recognition");
+    auto& cascade_from = opts.add_string("cascade-from", "resources/models/obstacles",
+                                         "--save: bundle whose cascade.xml is copied");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     auto k = recognition::svm_kernel_from_string(kernel);
     if (!k) {
@@ -185,6 +200,20 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     auto test = read_cache(cache, "test");
     std::vector<LabelledFrame> train;
     for (auto& c : train_c) train.push_back(c.frame);
+    if (train_fraction < 1.0) {
+        // Obstacle-free stand-ins first (class None, no image), so that split_frames draws the same
+        // obstacle frames as ers train's split of a set with that many obstacle-free frames.
+        std::vector<LabelledFrame> all(static_cast<std::size_t>(std::max(0, static_cast<int>(split_none))));
+        all.insert(all.end(), train.begin(), train.end());
+        std::vector<LabelledFrame> kept, left;
+        recognition::split_frames(all, 1.0 - std::max(0.0, static_cast<double>(train_fraction)),
+                                  static_cast<std::uint64_t>(seed), kept, left);
+        const std::size_t n_all = train.size();
+        train.clear();
+        for (auto& f : kept)
+            if (f.cls != ObstacleClass::None) train.push_back(std::move(f));
+        std::fprintf(stderr, "training on %zu of %zu frames\n", train.size(), n_all);
+    }
 
     recognition::ObstacleTrainingParams tp;
     tp.components = components;
@@ -205,14 +234,51 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     tp.svm.gamma = gamma;
     cv::setNumThreads(std::max(1, static_cast<int>(threads)));
     cv::CascadeClassifier no_cascade;  // empty: jittered true squares only
-    const auto rois = recognition::classifier_samples(train, no_cascade, tp);
+    std::vector<recognition::ClassifierSample> rois;
     const double t_samples = secs();
-    auto head = recognition::train_classifier_head(train, rois, tp);
+    Result<recognition::ClassifierHead> head = Error{"not trained", "head"};
+    if (!models.empty()) {
+        auto b = recognition::ModelBundle::load(models);
+        if (!b) {
+            std::cerr << "ers eval classifier: " << b.error().what() << "\n";
+            return 2;
+        }
+        head = recognition::ClassifierHead{std::move(b->pca), std::move(b->svm)};
+    } else {
+        rois = recognition::classifier_samples(train, no_cascade, tp);
+        head = recognition::train_classifier_head(train, rois, tp);
+    }
     if (!head) {
         std::cerr << "ers eval classifier: " << head.error().what() << "\n";
         return 1;
     }
     const double t_train = secs() - t_samples;
+    if (!save.empty()) {
+        std::error_code ec;
+        fs::create_directories(save, ec);
+        Json m = Json::object();
+        if (auto src = recognition::ModelBundle::load(cascade_from); src) m = src->manifest;
+        fs::copy_file(recognition::bundle_path(cascade_from, recognition::bundle_file::kCascade),
+                      recognition::bundle_path(save, recognition::bundle_file::kCascade),
+                      fs::copy_options::overwrite_existing, ec);
+        if (ec) {
+            std::cerr << "ers eval classifier: cannot copy the cascade of " << cascade_from << ": "
+                      << ec.message() << "\n";
+            return 2;
+        }
+        m["note"] = "classifier head of ers eval classifier (cascade of " + cascade_from + ")";
+        m["components"] = head->pca.components();
+        m["roi_side"] = head->pca.side();
+        m["vector"] = recognition::to_string(head->pca.spec().kind);
+        m["kernels"] = Json::object();
+        m["kernels"]["wall"] = head->svm.describe_wall_stage();
+        m["kernels"]["stairs"] = head->svm.describe_stairs_stage();
+        if (auto st = recognition::save_bundle_parts(save, head->pca, head->svm, m); !st) {
+            std::cerr << "ers eval classifier: " << st.error().what() << "\n";
+            return 2;
+        }
+        std::fprintf(stderr, "wrote the head to %s\n", save.c_str());
+    }
 
     // Training accuracy on the un-jittered squares, and held-out accuracy on the true context squares.
     auto score = [&](const std::vector<CachedFrame>& set, int max_stream, recognition::ClassAccuracy& a) {

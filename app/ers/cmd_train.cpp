@@ -162,6 +162,16 @@ int run_train(const std::vector<std::string>& args) {
         "verifier-cv", "--verifier-only: C and gamma by 3-fold cross-validation (default: the wall stage's)");
     auto& verifier_samples =
         opts.add_int("verifier-samples", 4000, "--verifier-only: obstacle and background ROIs each at most");
+    auto& reuse_cascade = opts.add_string("reuse-cascade", "",
+                                          "skip the cascade training: copy this bundle directory's "
+                                          "cascade.xml (or this cascade file) and train "
+                                          "only the PCA and SVMs, on the same training split");
+    auto& classifier_all = opts.add_flag(
+        "classifier-all-frames",
+        "the PCA and SVMs also learn from the 20 % of frames held out for the manifest's validation (the "
+        "cascade does not); that validation then scores the classifier on frames it saw");
+    auto& samples_per_frame = opts.add_int(
+        "classifier-samples", 5, "jittered true context squares per obstacle frame for the classifier");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (verifier_only) {
         if (models.empty()) {
@@ -283,6 +293,8 @@ int run_train(const std::vector<std::string>& args) {
     tp.gradient_cell = cell;
     tp.svm.k_fold = cv_folds;
     tp.classifier_detections_per_frame = std::max(0, static_cast<int>(detections));
+    tp.classifier_all_frames = classifier_all;
+    tp.classifier_samples_per_frame = std::max(1, static_cast<int>(samples_per_frame));
     tp.svm.grid_step = grid_step;
     tp.seed = static_cast<std::uint64_t>(seed);
     tp.threads = threads;
@@ -319,6 +331,15 @@ int run_train(const std::vector<std::string>& args) {
                   << " of " << tp.detection.reference_height << " are dropped\n";
     }
     tp.data_description = data_desc;
+    if (!reuse_cascade.empty()) {
+        tp.reuse_cascade = std::filesystem::is_directory(reuse_cascade)
+                               ? recognition::bundle_path(reuse_cascade, recognition::bundle_file::kCascade)
+                               : reuse_cascade;
+        if (!std::filesystem::exists(tp.reuse_cascade)) {
+            std::cerr << "ers train: --reuse-cascade: no " << tp.reuse_cascade << "\n";
+            return 2;
+        }
+    }
     if (cascade_only) return write_cascade_only(frames, tp, out, t0);
     if (verifier_only) {
         cli_train::VerifierCliOptions vo;

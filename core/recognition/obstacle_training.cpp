@@ -277,27 +277,47 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     rep.validation_frames = static_cast<int>(held_out.size());
 
     auto t0 = Clock::now();
-    auto cascade = train_roi_cascade(train, params, log);
-    if (!cascade) return cascade.error();
-    rep.cascade = std::move(*cascade);
-    rep.seconds_cascade = seconds_since(t0);
     std::error_code ec;
     std::filesystem::create_directories(out_dir, ec);
     if (ec) return Error{"cannot create directory: " + ec.message(), out_dir};
     const std::string cascade_path = bundle_path(out_dir, bundle_file::kCascade);
-    CascadeXmlInfo info;
-    info.boost_type = params.cascade.boost == BoostType::Gentle ? "GAB" : "DAB";
-    info.min_hit_rate = params.cascade.min_hit_rate;
-    info.max_false_alarm = params.cascade.max_false_alarm;
-    if (auto st = write_cascade_xml(rep.cascade.cascade, cascade_path, info); !st) return st.error();
+    if (!params.reuse_cascade.empty()) {
+        auto read = read_cascade_xml(params.reuse_cascade);
+        if (!read) return read.error();
+        rep.cascade.cascade = std::move(*read);
+        rep.cascade.stop_reason = "reused " + params.reuse_cascade;
+        if (std::filesystem::absolute(params.reuse_cascade) != std::filesystem::absolute(cascade_path))
+            std::filesystem::copy_file(params.reuse_cascade, cascade_path,
+                                       std::filesystem::copy_options::overwrite_existing, ec);
+        if (ec) return Error{"cannot copy the cascade: " + ec.message(), cascade_path};
+        if (log) log("cascade: reused " + params.reuse_cascade);
+    } else {
+        auto cascade = train_roi_cascade(train, params, log);
+        if (!cascade) return cascade.error();
+        rep.cascade = std::move(*cascade);
+        CascadeXmlInfo info;
+        info.boost_type = params.cascade.boost == BoostType::Gentle ? "GAB" : "DAB";
+        info.min_hit_rate = params.cascade.min_hit_rate;
+        info.max_false_alarm = params.cascade.max_false_alarm;
+        if (auto st = write_cascade_xml(rep.cascade.cascade, cascade_path, info); !st) return st.error();
+    }
+    rep.seconds_cascade = seconds_since(t0);
 
     t0 = Clock::now();
     cv::CascadeClassifier cc;
     if (!cc.load(cascade_path)) return Error{"OpenCV cannot load the cascade just written", cascade_path};
-    std::vector<ClassifierSample> samples = classifier_samples(train, cc, params);
+    std::vector<LabelledFrame> all_frames;
+    if (params.classifier_all_frames) {
+        all_frames = train;
+        all_frames.insert(all_frames.end(), held_out.begin(), held_out.end());
+    }
+    const std::vector<LabelledFrame>& head_frames = params.classifier_all_frames ? all_frames : train;
+    std::vector<ClassifierSample> samples = classifier_samples(head_frames, cc, params);
     rep.classifier_samples = static_cast<int>(samples.size());
-    if (log) log("classifier: " + std::to_string(samples.size()) + " ROIs (detections and jittered squares)");
-    auto head = train_classifier_head(train, samples, params);
+    if (log)
+        log("classifier: " + std::to_string(samples.size()) + " ROIs (detections and jittered squares" +
+            (params.classifier_all_frames ? ", training and held-out frames)" : ")"));
+    auto head = train_classifier_head(head_frames, samples, params);
     if (!head) return head.error();
     rep.seconds_classifier = seconds_since(t0);
     if (log)
@@ -330,6 +350,10 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     m["train_frames"] = rep.train_frames;
     m["validation_frames"] = rep.validation_frames;
     m["classifier_samples"] = rep.classifier_samples;
+    m["classifier_detections_per_frame"] = params.classifier_detections_per_frame;
+    m["classifier_samples_per_frame"] = params.classifier_samples_per_frame;
+    m["classifier_frames"] =
+        params.classifier_all_frames ? "all (validation frames included)" : "training split";
     if (auto st = save_bundle_parts(out_dir, head->pca, head->svm, m); !st) return st.error();
 
     // Held-out accuracy of the bundle as written, through the runtime recogniser.

@@ -54,10 +54,17 @@ struct ObstacleTrainingParams {
     int classifier_detections_per_frame = 2;  // cascade detections overlapping the truth, per obstacle frame,
                                               // added to the classifier's ROIs (0: jittered squares only)
     double validation_fraction = 0.2;         // frames held out to measure the bundle's accuracy (manifest)
-    CascadeTrainerParams cascade;             // window and seed are set from this struct
-    HierarchicalSvmParams svm;                // kernel is set from this struct
+    /// The PCA and SVMs learn from the held-out frames too (the cascade never does): the manifest's
+    /// validation then scores the classifier on frames it saw. The classifier's accuracy on held-out
+    /// streams moves with which frames it gets (docs/recognition.md, "The shipped bundle").
+    bool classifier_all_frames = false;
+    CascadeTrainerParams cascade;  // window and seed are set from this struct
+    HierarchicalSvmParams svm;     // kernel is set from this struct
     AugmentParams augment;
     RecognizerParams detection;  // detectMultiScale settings used for the classifier's ROIs
+    /// Non-empty: step 1 is skipped and this existing cascade.xml is copied into the bundle (the PCA and
+    /// SVM are trained on the same split as usual; `ers train --reuse-cascade DIR`).
+    std::string reuse_cascade;
     std::uint64_t seed = 1;
     int threads = 0;        // 0: hardware concurrency
     Json data_description;  // what the frames were (recorded in manifest.json as "data")
