@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <opencv2/imgproc.hpp>
 
 namespace ers::fusion {
@@ -15,6 +16,7 @@ void ObstacleFusion::reset() {
     track_class_ = ObstacleClass::None;
     frames_without_ = 0;
     stair_frames_ = 0;
+    stair_fits_ = 0;
     history_.clear();
     step_times_.clear();
     has_step_count_ = false;
@@ -196,16 +198,32 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         if (in.cls == ObstacleClass::Stairs && base_visible &&
             stair_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
             // The fit is anchored on the base edge's floor point (its own hypotheses say which edge it is).
-            const StairEstimate s =
-                estimate_stairs(in.frame, roi, in.intrinsics, pose, d / base_scale, params_.stairs);
+            // Both placements of the first riser (its foot on the base edge, or hidden below the base
+            // edge's ray) while the recent fits disagree, and every `stair_anchor_recheck`-th fit; only the
+            // one they agreed on otherwise (the fit's cost halves).
+            StairGeometryParams sp = params_.stairs;
+            const auto& votes = history_.hidden;
+            const int recent = std::min<int>(static_cast<int>(votes.size()), params_.stair_anchor_agreement);
+            if (recent >= params_.stair_anchor_agreement && recent > 0 &&
+                stair_fits_++ % std::max(1, params_.stair_anchor_recheck) != 0) {
+                const double sum = std::accumulate(votes.end() - recent, votes.end(), 0.0);
+                if (sum == 0) sp.anchors = StairAnchors::FootOnly;
+                if (sum == recent) sp.anchors = StairAnchors::HiddenFootOnly;
+            }
+            const StairEstimate s = estimate_stairs(in.frame, roi, in.intrinsics, pose, d / base_scale, sp);
             out.stair_segments = static_cast<int>(s.segments.size());
             out.stair_score = s.score;
             if (s.ok) {
                 out.stair_distance_m = s.distance_m;
                 out.stair_first_riser_hidden = s.first_riser_hidden;
-                history_.hidden.push_back(s.first_riser_hidden ? 1.0 : 0.0);
-                if (static_cast<int>(history_.hidden.size()) > params_.geometry_window)
-                    history_.hidden.erase(history_.hidden.begin());
+                out.stair_inner_edge = s.inner_edge_grey;
+                push_median(history_.inner_edge, s.inner_edge_grey, params_.geometry_window);
+                // Only a fit that tried both placements votes (one that tried one would vote for it).
+                if (sp.anchors == StairAnchors::Both) {
+                    history_.hidden.push_back(s.first_riser_hidden ? 1.0 : 0.0);
+                    if (static_cast<int>(history_.hidden.size()) > params_.geometry_window)
+                        history_.hidden.erase(history_.hidden.begin());
+                }
                 g.riser_m = s.riser_m;
                 g.tread_m = s.tread_m;
                 g.steps = s.steps;
@@ -253,6 +271,12 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         const double steps = push_median(history_.steps, g.steps > 0 ? g.steps : kNaN, n);
         v.geometry.steps = std::isfinite(steps) ? static_cast<int>(steps) : 0;
         v.geometry.base_row_px = g.base_row_px;
+        // A flight whose inner edges are at the texture's level: the fit found texture, not steps.
+        if (in.cls == ObstacleClass::Stairs && params_.stair_min_inner_edge > 0 &&
+            push_median(history_.inner_edge, kNaN, n) < params_.stair_min_inner_edge) {
+            v.geometry.riser_m = v.geometry.tread_m = v.geometry.height_m = kNaN;
+            v.geometry.steps = 0;
+        }
         if (in.cls == ObstacleClass::Stairs && std::isfinite(v.geometry.riser_m) && v.geometry.steps > 0)
             v.geometry.height_m = v.geometry.riser_m * v.geometry.steps;
     } else {

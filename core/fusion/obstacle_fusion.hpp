@@ -50,10 +50,19 @@ struct ObstacleFusionParams {
                             // measured from the telemetry's step counter gives the closing speed while
                             // the robot walks (odometry), so the filter no longer coasts on a speed
                             // guessed from the camera alone once the obstacle's foot leaves the image
-    double odometry_rate_sd_m_s = 0.012;     // that closing speed's uncertainty (stride length, sway, m/s)
-    double odometry_window_s = 4.0;          // cadence from the step counter's increments over this long
-    double attitude_extrapolation_s = 0.1;   // carry the newest attitude sample to the frame's time by its
-                                             // gyro rates, over at most this long (0: use it as it is)
+    double odometry_rate_sd_m_s = 0.012;    // that closing speed's uncertainty (stride length, sway, m/s)
+    double odometry_window_s = 4.0;         // cadence from the step counter's increments over this long
+    double attitude_extrapolation_s = 0.1;  // carry the newest attitude sample to the frame's time by its
+                                            // gyro rates, over at most this long (0: use it as it is)
+    double stair_min_inner_edge = 1.4;      // grey levels per pixel: when the window's stair fits found the
+                                            // flight's inner edges weaker than this (median), they are at the
+                                            // texture's level and the verdict has no riser / tread / steps
+                                            // ("no estimate"; 0: always claimed)
+    int stair_anchor_agreement = 0;  // > 0: when this many last stair fits that tried both placements of
+                                     // the first riser (foot on the base edge, or hidden) agreed, only
+                                     // that one is tried (half the fit's cost) ...
+    int stair_anchor_recheck = 3;    // ... except on every this-many-th fit, which tries both and votes.
+                                     // Off by default: on 16 seeds tread p90 2.38 against 2.28 cm
     bool correct_hidden_first_riser = true;  // when most of the window's stair fits found the first
                                              // riser's foot without an edge (StairEstimate::
                                              // first_riser_hidden), the camera's base edge is taken as the
@@ -89,6 +98,7 @@ struct ObstacleFusionOutput {
     double stair_score = 0;                 // the stair fit's score over the profile's noise level
     double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)
     bool stair_first_riser_hidden = false;  // the stair fit put the base edge on the first nose (this frame)
+    double stair_inner_edge = 0;  // the stair fit's inner-edge strength (StairEstimate::inner_edge_grey)
 };
 
 class ObstacleFusion {
@@ -109,6 +119,7 @@ class ObstacleFusion {
     double odometry_speed_ = kNaN;
     int frames_without_ = 0;
     int stair_frames_ = 0;  // frames of the current stairs track (stair_fit_every)
+    int stair_fits_ = 0;    // stair fits run (stair_anchor_recheck)
     std::deque<std::pair<double, std::uint32_t>> step_times_;  // (t, count) where the step counter rose
     std::uint32_t last_step_count_ = 0;
     bool has_step_count_ = false;
@@ -116,10 +127,11 @@ class ObstacleFusion {
     struct History {
         std::vector<double> riser, tread, width, slope, height, steps;
         std::vector<double> hidden;            // per stair fit: 1 when its first riser's foot was hidden
+        std::vector<double> inner_edge;        // per stair fit: its inner edges' strength (grey levels / px)
         std::vector<SlopePoint> slope_points;  // range echoes on the ramp (fit_slope()), oldest first
         void clear() {
             riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();
-            hidden.clear();
+            hidden.clear(), inner_edge.clear();
             slope_points.clear();
         }
     } history_;

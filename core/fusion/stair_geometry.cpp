@@ -42,18 +42,22 @@ struct Profile {
     }
 };
 
-/// Clips the profile at the q-quantile of its |value| and scales it to [-1, 1]; returns its mean |value|
-/// afterwards. q <= 0: left as it is (the mean |value| is returned all the same).
-double clip_profile(Profile& p, double q) {
+/// Clips the profile at the q-quantile of its |value| and scales it to [-1, 1] (the cap it was divided by
+/// in `cap_out`, 1 when not scaled); returns its mean |value| afterwards. q <= 0: left as it is (the mean
+/// |value| is returned all the same).
+double clip_profile(Profile& p, double q, double* cap_out) {
     if (p.value.empty()) return 0.0;
+    *cap_out = 1.0;
     if (q > 0) {
         std::vector<double> a(p.value.size());
         for (std::size_t i = 0; i < a.size(); ++i) a[i] = std::abs(p.value[i]);
         const auto k = static_cast<std::size_t>(std::clamp(q, 0.0, 1.0) * (a.size() - 1));
         std::nth_element(a.begin(), a.begin() + k, a.end());
         const double cap = a[k];
-        if (cap > 1e-6)
+        if (cap > 1e-6) {
             for (double& v : p.value) v = std::clamp(v / cap, -1.0, 1.0);
+            *cap_out = cap;
+        }
     }
     double mean_abs = 0;
     for (double v : p.value) mean_abs += std::abs(v);
@@ -104,6 +108,7 @@ struct Evidence {
     RowProjector proj;
     double top = 0, bottom = 0;  // rows of the searched area
     double mean_abs = 0;         // the profiles' mean |value| summed over channels (their noise level)
+    std::vector<double> caps;    // per profile: the |gradient| it was clipped at (grey levels per pixel)
     int max_steps = 0;
     double row(double x, double z) const { return proj.row(x, z); }
 };
@@ -172,7 +177,9 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
         cv::Sobel(band_blur, band_gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
         ev.profiles.push_back(tilted_profile(band_gy, band.tl(), uc, tilt, roi.x + margin,
                                              roi.x + roi.width - margin, area.y, area.y + area.height, 0.25));
-        ev.mean_abs += clip_profile(ev.profiles.back(), P.edge_cap_quantile);
+        double cap = 1.0;
+        ev.mean_abs += clip_profile(ev.profiles.back(), P.edge_cap_quantile, &cap);
+        ev.caps.push_back(cap);
     }
     if (ev.mean_abs <= 1e-6) return ev;
     double lateral = 0.0;  // heading-frame y of the ROI's central column at the first riser
@@ -233,46 +240,77 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     };
     const double mean_abs = ev.mean_abs;
     const auto& proj = ev.proj;
-    Fit best;
-    bool hidden = false;  // the best flight's first riser foot is the base edge's ray at the riser's height
     const double coarse = std::max(P.grid_step_m, 0.005);
     const double h = pose.position.z();
-    for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += coarse) {
-        // (a) the distance given is the first riser's foot; (b) its foot has no edge (floor and riser of one
-        // colour), the base edge was the first nose at height r on the same ray: nearer by r / h.
-        const double anchors[2] = {distance_m,
-                                   P.hidden_first_riser && h > r ? distance_m * (h - r) / h : kNaN};
-        for (int a = 0; a < 2; ++a) {
-            if (!std::isfinite(anchors[a])) continue;
+    // Coarse grid over (d, r, t) for one anchor: (a) the distance given is the first riser's foot; (b) that
+    // foot has no edge (floor and riser of one colour) and the base edge was the first nose, at height r on
+    // the same ray, so the first riser stands nearer by r / h.
+    auto coarse_search = [&](bool hidden_foot, double step) {
+        Fit f;
+        for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += step) {
+            if (hidden_foot && !(h > r)) break;
+            const double anchor = hidden_foot ? distance_m * (h - r) / h : distance_m;
             for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.01) {
-                const double d = anchors[a] + dd;
+                const double d = anchor + dd;
                 if (d <= 0.05) continue;
-                for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += coarse) {
+                for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += step) {
                     int n = 0;
                     const double s = score(d, r, t, &n);
-                    if (s > best.score) best = {s, r, t, d, n}, hidden = a == 1;
+                    if (s > f.score) f = {s, r, t, d, n};
                 }
             }
         }
+        return f;
+    };
+    // Fine search around a coarse optimum.
+    auto refine = [&](const Fit& c, double span) {
+        Fit f = c;
+        const double fine = P.grid_step_m / 2.0;
+        for (double d = c.distance - 0.005; d <= c.distance + 0.005 + 1e-9; d += 0.0025)
+            for (double r = c.riser - span; r <= c.riser + span + 1e-9; r += fine)
+                for (double t = c.tread - span; t <= c.tread + span + 1e-9; t += fine) {
+                    if (r < P.min_riser_m || t < P.min_tread_m) continue;
+                    int n = 0;
+                    const double s = score(d, r, t, &n);
+                    if (s > f.score) f = {s, r, t, d, n};
+                }
+        return f;
+    };
+    Fit best;
+    bool hidden = false;  // the best flight's first riser foot is below the base edge's ray
+    if (P.anchors != StairAnchors::HiddenFootOnly) {
+        best = coarse_search(false, coarse);
+        if (best.score > 0) best = refine(best, coarse);
+    }
+    if (P.hidden_first_riser && P.anchors != StairAnchors::FootOnly) {
+        Fit b = coarse_search(true, coarse);
+        if (b.score > 0) {
+            b = refine(b, coarse);
+            if (b.score > best.score) best = b, hidden = true;
+        }
     }
     if (best.score <= 0) return out;
-    // Fine search around the coarse optimum.
-    const Fit c = best;
-    const double fine = P.grid_step_m / 2.0;
-    for (double d = c.distance - 0.005; d <= c.distance + 0.005 + 1e-9; d += 0.0025)
-        for (double r = c.riser - coarse; r <= c.riser + coarse + 1e-9; r += fine)
-            for (double t = c.tread - coarse; t <= c.tread + coarse + 1e-9; t += fine) {
-                if (r < P.min_riser_m || t < P.min_tread_m) continue;
-                int n = 0;
-                const double s = score(d, r, t, &n);
-                if (s > best.score) best = {s, r, t, d, n};
-            }
     if (best.score < 2.0 * mean_abs) return out;  // nothing like a flight of steps in the profile
     const int steps = best.edges;
     for (int k = 0; k < steps; ++k) {
         const double x = best.distance + k * best.tread;
         out.edge_rows.push_back(proj.row(x, k * best.riser));
         out.edge_rows.push_back(proj.row(x, (k + 1) * best.riser));
+    }
+    // How strong the flight's inner edges are (all but its first and last, which meet the floor and the
+    // background): the strongest channel's |vertical gradient| there, median over those edges.
+    std::vector<double> inner;
+    for (std::size_t e = 1; e + 1 < out.edge_rows.size(); ++e) {
+        const double y = out.edge_rows[e];
+        if (!std::isfinite(y) || y < ev.top || y > ev.bottom) continue;
+        double g = 0;
+        for (std::size_t c = 0; c < ev.profiles.size(); ++c)
+            g = std::max(g, std::min(1.0, std::abs(ev.profiles[c].at(y))) * ev.caps[c]);
+        inner.push_back(g);
+    }
+    if (!inner.empty()) {
+        std::nth_element(inner.begin(), inner.begin() + inner.size() / 2, inner.end());
+        out.inner_edge_grey = inner[inner.size() / 2];
     }
     out.ok = steps > 0;
     out.riser_m = best.riser;

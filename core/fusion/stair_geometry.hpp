@@ -12,6 +12,10 @@
 
 namespace ers::fusion {
 
+/// Where the stair fit places the first riser: at the base edge's floor point (its foot), below the base
+/// edge's ray (the foot has no edge, the base edge was the first nose), or both.
+enum class StairAnchors { Both, FootOnly, HiddenFootOnly };
+
 struct StairGeometryParams {
     double min_riser_m = 0.02, max_riser_m = 0.25;  // search range of the riser height (metres)
     double min_tread_m = 0.06, max_tread_m = 0.50;  // search range of the tread depth (metres)
@@ -33,6 +37,8 @@ struct StairGeometryParams {
                                      // foot and far landing edge cannot outvote its weaker inner edges
     bool hidden_first_riser = true;  // also try flights whose first riser's foot shows no edge (floor and
                                      // riser of one colour): the base edge is then the first nose
+    StairAnchors anchors = StairAnchors::Both;  // which of the two the fit tries (the caller may try only
+                                                // the one its recent fits agreed on: half the cost)
 };
 
 struct StairEstimate {
@@ -44,6 +50,9 @@ struct StairEstimate {
     bool first_riser_hidden = false;  // the fit placed the first riser's foot below the base edge's ray
                                       // (the base edge given was its first nose)
     double score = 0;                 // share of the predicted edges that found a matching segment
+    double inner_edge_grey = 0;       // median |vertical gradient| at the flight's inner edges (all but
+                                      // its first foot and last nose), strongest channel, in grey levels
+                                      // per pixel (a clipped value counts as its cap)
     std::vector<cv::Vec4f> segments;  // near-horizontal segments used (x1, y1, x2, y2), image pixels
     std::vector<double> edge_rows;    // predicted edge rows of the fitted flight (image pixels, ROI centre)
 };

@@ -199,6 +199,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["stair_score"] = out.stair_score;
                     j["stair_d"] = num(out.stair_distance_m);
                     j["stair_hidden"] = out.stair_first_riser_hidden;
+                    j["stair_inner_edge"] = out.stair_inner_edge;
                     j["pitch_err_deg"] = (out.pose.pitch - truth.camera.pitch) * 180.0 / M_PI;
                     j["roll_err_deg"] = (out.pose.roll - truth.camera.roll) * 180.0 / M_PI;
                     j["height_err_m"] = out.pose.position.z() - truth.camera.position.z();

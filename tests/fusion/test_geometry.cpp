@@ -193,6 +193,40 @@ TEST(FusionGeometry, StairsFitDoesNotSkipWeakInnerEdges) {
     EXPECT_LT(tread->p90, 4.0);  // cm (was 34.5)
 }
 
+// Seed 7 of stairs-ahead: floor and risers of one colour, so the flight's foot shows no edge and the base
+// edge is the first nose; the camera put the flight 11 % too far (fused p90 13.3 %) and the fit's tread was
+// 14.7 cm off. The fit now also tries a first riser hidden below the base edge's ray, and fusion lifts the
+// base edge to the riser's height when most fits say so.
+TEST(FusionGeometry, StairsWithoutAnEdgeAtTheirFoot) {
+    const auto e = evaluate("stairs-ahead", 1, 7);
+    const auto* riser = row(e, "riser", "stairs", "vision");
+    const auto* tread = row(e, "tread", "stairs", "vision");
+    const auto* distance = row(e, "distance", "stairs", "fused");
+    ASSERT_TRUE(riser && tread && distance);
+    EXPECT_GT(tread->n, 0.9 * tread->frames_in_range);
+    EXPECT_LT(distance->p90, 5.0);  // % (was 13.3)
+    EXPECT_LT(riser->p90, 1.0);     // cm
+    EXPECT_LT(tread->p90, 4.0);     // cm (was 14.7)
+}
+
+// Seed 15 of stairs-ahead: riser and tread of one material, inner edges at the texture's level (about 1 grey
+// level per pixel): the fit found r 3 / t 25-30 cm (truth 3.8 / 13). It now says "no estimate" on nearly
+// every frame instead, while the distance (from the flight's foot) stays.
+TEST(FusionGeometry, StairsAtTheTexturesLevelGiveNoEstimate) {
+    const auto e = evaluate("stairs-ahead", 1, 15);
+    const auto* tread = row(e, "tread", "stairs", "vision");
+    const auto* distance = row(e, "distance", "stairs", "fused");
+    ASSERT_TRUE(tread && distance);
+    EXPECT_LT(tread->n, 0.1 * tread->frames_in_range);
+    EXPECT_LT(distance->p90, 5.0);  // %
+    // A flight with clear edges is still measured (seed 3's are the weakest of seeds 1-16 that fit right).
+    const auto e3 = evaluate("stairs-ahead", 1, 3);
+    const auto* tread3 = row(e3, "tread", "stairs", "vision");
+    ASSERT_TRUE(tread3);
+    EXPECT_GT(tread3->n, 0.9 * tread3->frames_in_range);
+    EXPECT_LT(tread3->p90, 2.0);  // cm
+}
+
 TEST(FusionGeometry, RenderedSlopeAngleWithinToleranceAtP90) {
     const auto e = evaluate("slope-ahead", 2);
     const auto* slope = row(e, "slope", "slope", "ultrasonic+camera");
