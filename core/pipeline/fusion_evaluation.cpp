@@ -86,6 +86,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
             bool has_latest = false;
             cv::Mat frame;
             std::vector<double> seed_distance, seed_riser, seed_tread, seed_slope;
+            int seed_geometry_frames = 0;  // frames in range of a stairs / slope scene
             FusionSeedRow seed_row;
             seed_row.scenario = scenario;
             seed_row.seed = seed;
@@ -144,6 +145,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                 add({"distance", "all", "fused", "%", 5.0}, rel(fused), true);
                 const auto& g = out.verdict.geometry;
                 if (ob.cls == sim::ObstacleClass::Stairs) {
+                    ++seed_geometry_frames;
                     seed_row.truth_riser_m = ob.riser_m;
                     seed_row.truth_tread_m = ob.tread_m;
                     if (same_class && std::isfinite(g.riser_m)) {
@@ -157,6 +159,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     add({"steps", cls, "vision", "steps", 0.0},
                         same_class && g.steps > 0 ? std::abs(g.steps - ob.steps) : NAN, true);
                 } else if (ob.cls == sim::ObstacleClass::Slope) {
+                    ++seed_geometry_frames;
                     seed_row.truth_slope_deg = ob.slope_deg;
                     if (same_class && std::isfinite(g.slope_deg))
                         seed_slope.push_back(std::abs(g.slope_deg - ob.slope_deg));
@@ -216,6 +219,12 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                 median_p90(v, m, q);
                 return q;
             };
+            if (seed_geometry_frames > 0)
+                seed_row.geometry_coverage =
+                    100.0 *
+                    static_cast<double>(std::isfinite(seed_row.truth_riser_m) ? seed_tread.size()
+                                                                              : seed_slope.size()) /
+                    seed_geometry_frames;
             seed_row.distance_p90 = p90_of(seed_distance);
             seed_row.riser_p90 = p90_of(seed_riser);
             seed_row.tread_p90 = p90_of(seed_tread);
@@ -261,9 +270,11 @@ std::string to_markdown(const FusionEvaluation& e, bool per_seed) {
         o << buf;
     }
     if (per_seed) {
-        o << "\nPer seed (p90 of the fused distance, riser, tread, slope angle; the scene's truth):\n\n";
-        o << "| scenario | seed | distance p90 | riser p90 | tread p90 | slope p90 | truth |\n";
-        o << "|---|---:|---:|---:|---:|---:|---|\n";
+        o << "\nPer seed (p90 of the fused distance, riser, tread, slope angle; coverage: share of the "
+             "frames "
+             "with a riser / tread or angle, the rest said \"no estimate\"; the scene's truth):\n\n";
+        o << "| scenario | seed | distance p90 | riser p90 | tread p90 | slope p90 | coverage | truth |\n";
+        o << "|---|---:|---:|---:|---:|---:|---:|---|\n";
         auto cell = [](double x, const char* unit) {
             if (!std::isfinite(x)) return std::string("-");
             char b[48];
@@ -279,7 +290,8 @@ std::string to_markdown(const FusionEvaluation& e, bool per_seed) {
                 truth = cell(r.truth_slope_deg, "deg");
             o << "| " << r.scenario << " | " << r.seed << " | " << cell(r.distance_p90, "%") << " | "
               << cell(r.riser_p90, "cm") << " | " << cell(r.tread_p90, "cm") << " | "
-              << cell(r.slope_p90, "deg") << " | " << truth << " |\n";
+              << cell(r.slope_p90, "deg") << " | " << cell(r.geometry_coverage, "%") << " | " << truth
+              << " |\n";
         }
     }
     return o.str();
@@ -323,6 +335,7 @@ Json to_json(const FusionEvaluation& e) {
         js["riser_p90"] = num(r.riser_p90);
         js["tread_p90"] = num(r.tread_p90);
         js["slope_p90"] = num(r.slope_p90);
+        js["geometry_coverage"] = num(r.geometry_coverage);
         seeds.push_back(js);
     }
     j["per_seed"] = seeds;

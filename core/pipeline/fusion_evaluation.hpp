@@ -52,11 +52,13 @@ struct FusionErrorRow {
 struct FusionSeedRow {
     std::string scenario;
     int seed = 0;
-    double distance_p90 = 0;              // fused distance, % (frames with an estimate)
-    double riser_p90 = fusion::kNaN;      // cm (stairs)
-    double tread_p90 = fusion::kNaN;      // cm (stairs)
-    double slope_p90 = fusion::kNaN;      // deg (slope)
-    double truth_riser_m = fusion::kNaN;  // the scene's riser and tread (stairs), slope angle (slope)
+    double distance_p90 = 0;                  // fused distance, % (frames with an estimate)
+    double riser_p90 = fusion::kNaN;          // cm (stairs)
+    double tread_p90 = fusion::kNaN;          // cm (stairs)
+    double slope_p90 = fusion::kNaN;          // deg (slope)
+    double geometry_coverage = fusion::kNaN;  // share of the frames in range with a riser / tread (stairs)
+                                              // or an angle (slope), %: the rest said "no estimate"
+    double truth_riser_m = fusion::kNaN;      // the scene's riser and tread (stairs), slope angle (slope)
     double truth_tread_m = fusion::kNaN;
     double truth_slope_deg = fusion::kNaN;
 };
