@@ -87,6 +87,7 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     auto& gate_fraction =
         opts.add_double("gate-fraction", -1,
                         "override detection gate_box_fraction (the box row taken as the obstacle's base)");
+    auto& invert = opts.add_flag("invert", "diagnosis: search the inverted grey frame (255 - grey)");
     auto& dump = opts.add_string("dump", "", "write every 10th wrong frame with its boxes to this directory");
     auto& frames_jsonl = opts.add_string(
         "frames-jsonl", "",
@@ -179,6 +180,7 @@ int run_eval_cascade(const std::vector<std::string>& args) {
                     }
                     cv::Mat grey;
                     cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
+                    if (invert) grey = 255 - grey;
                     const auto w0 = std::chrono::steady_clock::now();
                     const double c0 = thread_cpu_ms();
                     double gate_row = -1;  // with --gate off: the telemetry's row, logged, not applied

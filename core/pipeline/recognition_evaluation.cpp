@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "fusion/camera_distance.hpp"
 #include "recognition/cascade_xml.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/model_bundle.hpp"
@@ -248,11 +249,21 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
                                         jobs[static_cast<std::size_t>(j)].seed);
             if (!s) continue;
             sim::SimulatedRobot robot(std::move(*s), {320, 240}, jobs[static_cast<std::size_t>(j)].seed);
+            Telemetry attitude;  // the newest telemetry sample, as the pipeline holds it (base-row gate)
+            bool has_attitude = false;
             for (int f = 0; f < p.frames_per_stream; ++f) {
                 auto frame = robot.next_frame();
+                for (const Telemetry& tm : robot.telemetry_until(frame.truth.t)) {
+                    attitude = tm;
+                    has_attitude = true;
+                }
+                const recognition::CameraView view{
+                    robot.intrinsics(),
+                    fusion::camera_pose(robot.scenario().mount, has_attitude ? &attitude : nullptr,
+                                        frame.truth.t)};
                 const ObstacleClass truth = frame.truth.obstacle.cls;
                 for (std::size_t k = 0; k < recs.size(); ++k) {
-                    auto r = recs[k].recognize(frame.image);
+                    auto r = recs[k].recognize(frame.image, view);
                     auto& a = local[k];
                     a.frames[static_cast<int>(truth)]++;
                     a.confusion[static_cast<int>(truth)][static_cast<int>(r.cls)]++;
