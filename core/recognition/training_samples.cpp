@@ -45,15 +45,16 @@ AugmentedFrame augment_frame(const cv::Mat& grey, const cv::Rect& roi, const Aug
     std::uniform_real_distribution<double> u01(0.0, 1.0);
     AugmentedFrame out;
     out.roi = roi;
-    cv::Mat img = grey;
-    // Geometry: a small rotation about the ROI centre (border replicated), then a flip.
+    // Geometry: a small rotation about the ROI centre (border replicated), then a flip; always into a new
+    // buffer (warpAffine into `grey` itself rotated, and the flip then mirrored, the caller's frame).
+    cv::Mat img;
     const double angle = p.rotation_deg * u(rng);
     if (std::abs(angle) > 0.2) {
         const cv::Point2f c(roi.x + roi.width * 0.5f, roi.y + roi.height * 0.5f);
         cv::Mat rot = cv::getRotationMatrix2D(c, angle, 1.0);
-        cv::warpAffine(img, img, rot, img.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+        cv::warpAffine(grey, img, rot, grey.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
     } else {
-        img = img.clone();
+        img = grey.clone();
     }
     if (p.flip && u01(rng) < 0.5) {
         cv::flip(img, img, 1);
