@@ -8,6 +8,7 @@
 #include <random>
 
 #include "recognition/obstacle_pca.hpp"
+#include "recognition/obstacle_training.hpp"
 #include "recognition/roi_features.hpp"
 #include "recognition_test_util.hpp"
 
@@ -135,6 +136,43 @@ TEST(RoiFeatures, PcaRecordsItsVectorAndOldFilesLoadAsPixels) {
     EXPECT_EQ(loaded->spec().kind, RoiVectorKind::Pixels);
     EXPECT_FALSE(loaded->whitened());
     std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace ers::recognition
+
+namespace ers::recognition {
+namespace {
+
+// The classifier's ROIs are cut from the training frames after the cascade's positives were made from
+// them: making the augmented positives must leave the frames' pixels alone (it used to rotate and flip
+// them in place, away from their truth boxes).
+TEST(RoiFeatures, CascadePositivesLeaveTheTrainingFramesAlone) {
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> u(0, 255);
+    std::vector<LabelledFrame> frames;
+    for (int k = 0; k < 6; ++k) {
+        LabelledFrame f;
+        f.image = cv::Mat(240, 320, CV_8UC1);
+        for (int y = 0; y < f.image.rows; ++y)
+            for (int x = 0; x < f.image.cols; ++x)
+                f.image.at<unsigned char>(y, x) = static_cast<unsigned char>(u(rng));
+        f.cls = ObstacleClass::Stairs;
+        f.roi = cv::Rect(100, 90, 120, 100);
+        frames.push_back(f);
+    }
+    std::vector<cv::Mat> before;
+    for (const auto& f : frames) before.push_back(f.image.clone());
+    ObstacleTrainingParams p;
+    p.positives_per_frame = 3;
+    p.detection.min_size_px = 40;
+    p.threads = 1;
+    const auto positives = cascade_positives(frames, p);
+    EXPECT_EQ(positives.size(), 18u);
+    for (std::size_t k = 0; k < frames.size(); ++k)
+        EXPECT_EQ(cv::norm(frames[k].image, before[k], cv::NORM_INF), 0.0) << "frame " << k;
+    const auto background = cascade_background(frames, p);  // (obstacle frames: nothing taken)
+    EXPECT_TRUE(background.empty());
 }
 
 }  // namespace
