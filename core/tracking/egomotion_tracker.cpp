@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
 #include <unordered_map>
@@ -119,7 +120,8 @@ cv::Matx33d rotation_homography(const cv::Vec4d& w, double f, double cx, double 
 }  // namespace
 
 BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
-                              double threshold, cv::Size image, double hfov_deg) {
+                              double threshold, cv::Size image, double hfov_deg,
+                              const std::vector<float>* weights, const RotationPrior* prior) {
     BackgroundMotion bg;
     const int n = static_cast<int>(from.size());
     if (n < 3 || to.size() != from.size() || image.width <= 0) return bg;
@@ -131,6 +133,20 @@ BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::v
         d[i] = {(to[i].x - from[i].x) / f, (to[i].y - from[i].y) / f};
     }
     const double t2 = (threshold / f) * (threshold / f);
+    const bool weighted = weights && static_cast<int>(weights->size()) == n;
+    double total = n;
+    if (weighted) total = std::accumulate(weights->begin(), weights->end(), 0.0);
+    auto support = [&](const cv::Vec4d& w) {
+        double c = 0;
+        double rx[4], ry[4];
+        for (int i = 0; i < n; ++i) {
+            rotation_rows(a[i].x, a[i].y, rx, ry);
+            double ex = d[i].x, ey = d[i].y;
+            for (int k = 0; k < 4; ++k) ex -= rx[k] * w[k], ey -= ry[k] * w[k];
+            if (ex * ex + ey * ey <= t2) c += weighted ? (*weights)[i] : 1.0;
+        }
+        return c;
+    };
     auto count = [&](const cv::Vec4d& w, std::vector<int>* in) {
         int c = 0;
         double rx[4], ry[4];
@@ -147,8 +163,24 @@ BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::v
     };
     // RANSAC over 2-vector samples (4 equations, 4 unknowns), deterministic sampling.
     cv::RNG rng(0x5eed);
-    int best = -1;
-    cv::Vec4d best_w;
+    // The prior's test: the flow difference to the prior's model on a 3x3 grid, in pixels.
+    const double ga = 0.5 * image.width / f, gb = 0.5 * image.height / f;
+    auto near_prior = [&](const cv::Vec4d& w) {
+        if (!prior) return true;
+        const double limit2 = (prior->max_change_px / f) * (prior->max_change_px / f);
+        double rx[4], ry[4];
+        for (int gy = -1; gy <= 1; ++gy)
+            for (int gx = -1; gx <= 1; ++gx) {
+                rotation_rows(gx * ga, gy * gb, rx, ry);
+                double ex = 0, ey = 0;
+                for (int k = 0; k < 4; ++k)
+                    ex += rx[k] * (w[k] - prior->w[k]), ey += ry[k] * (w[k] - prior->w[k]);
+                if (ex * ex + ey * ey > limit2) return false;
+            }
+        return true;
+    };
+    double best = -1, best_near = -1;
+    cv::Vec4d best_w, best_near_w;
     const int iterations = std::min(200, n * (n - 1) / 2);
     for (int it = 0; it < iterations; ++it) {
         const int i = rng.uniform(0, n);
@@ -156,11 +188,13 @@ BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::v
         if (j >= i) ++j;
         cv::Vec4d w;
         if (!solve_rotation(a, d, {i, j}, w)) continue;
-        const int c = count(w, nullptr);
+        const double c = support(w);
         if (c > best) best = c, best_w = w;
-        if (best >= 0.9 * n) break;
+        if (prior && c > best_near && near_prior(w)) best_near = c, best_near_w = w;
+        if (best >= 0.9 * total && (!prior || best_near == best)) break;
     }
-    if (best < 3) return bg;
+    if (prior && best_near >= std::max(3.0, prior->min_share * best)) best = best_near, best_w = best_near_w;
+    if (best < 0 || count(best_w, nullptr) < 3) return bg;
     for (int pass = 0; pass < 2; ++pass) {
         std::vector<int> in;
         count(best_w, &in);
@@ -169,15 +203,154 @@ BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::v
         best_w = w;
     }
     bg.model = rotation_homography(best_w, f, cx, cy);
+    bg.rotation = best_w;
+    bg.rotation_valid = true;
     bg.valid = true;
     bg.homography = true;
     bg.inliers = count(best_w, nullptr);
     return bg;
 }
 
+namespace {
+
+/// 1 / depth of the floor seen along normalised ray (a, b), times the camera height: 0 above the horizon.
+double floor_inverse_depth(const BackgroundMotion& bg, double b) {
+    return std::max(0.0, b * bg.floor_cos + bg.floor_sin) / bg.floor_h;
+}
+
+/// Rows of the 7-parameter model (wx, wy, wz, sigma, tx, ty, tz) at normalised (a, b) with floor inverse
+/// depth rho: the rotation rows plus rho (-tx + a tz, -ty + b tz).
+void floor_rows(double a, double b, double rho, double* rx, double* ry) {
+    rotation_rows(a, b, rx, ry);
+    rx[4] = -rho, rx[5] = 0, rx[6] = rho * a;
+    ry[4] = 0, ry[5] = -rho, ry[6] = rho * b;
+}
+
+}  // namespace
+
+cv::Point2f predict(const BackgroundMotion& bg, const cv::Point2f& p) {
+    const cv::Point2f q = apply(bg.model, p);
+    if (!bg.floor) return q;
+    const double a = (p.x - bg.cx) / bg.focal, b = (p.y - bg.cy) / bg.focal;
+    const double rho = floor_inverse_depth(bg, b);
+    if (rho <= 0) return q;
+    const cv::Vec3d& t = bg.translation;
+    return {q.x + static_cast<float>(bg.focal * rho * (-t[0] + a * t[2])),
+            q.y + static_cast<float>(bg.focal * rho * (-t[1] + b * t[2]))};
+}
+
+BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
+                                    double threshold, cv::Size image, double hfov_deg,
+                                    const FloorGeometry& floor, const RotationPrior* prior) {
+    BackgroundMotion bg;
+    const int n = static_cast<int>(from.size());
+    if (n < 4 || to.size() != from.size() || image.width <= 0) return bg;
+    const double f = 0.5 * image.width / std::tan(0.5 * hfov_deg * CV_PI / 180.0);
+    bg.focal = f;
+    bg.cx = 0.5 * (image.width - 1), bg.cy = 0.5 * (image.height - 1);
+    bg.floor_sin = std::sin(floor.pitch_deg * CV_PI / 180.0);
+    bg.floor_cos = std::cos(floor.pitch_deg * CV_PI / 180.0);
+    bg.floor_h = std::max(0.05, floor.height_m);
+    using Vec7 = cv::Vec<double, 7>;
+    using Mat7 = cv::Matx<double, 7, 7>;
+    std::vector<double> rx(7 * n), ry(7 * n), dx(n), dy(n);
+    for (int i = 0; i < n; ++i) {
+        const double a = (from[i].x - bg.cx) / f, b = (from[i].y - bg.cy) / f;
+        floor_rows(a, b, floor_inverse_depth(bg, b), &rx[7 * i], &ry[7 * i]);
+        dx[i] = (to[i].x - from[i].x) / f, dy[i] = (to[i].y - from[i].y) / f;
+    }
+    // Ridge on the translation: a few corners' worth of "no translation", so samples without floor corners
+    // still solve (as the rotation model) and the translation stays small unless the floor shows it.
+    const double ridge = 0.02;
+    auto solve = [&](const std::vector<int>& use, Vec7& p) {
+        Mat7 ata = Mat7::zeros();
+        Vec7 atb = Vec7::all(0);
+        for (int i : use) {
+            const double* x = &rx[7 * i];
+            const double* y = &ry[7 * i];
+            for (int r = 0; r < 7; ++r) {
+                for (int c = 0; c < 7; ++c) ata(r, c) += x[r] * x[c] + y[r] * y[c];
+                atb[r] += x[r] * dx[i] + y[r] * dy[i];
+            }
+        }
+        for (int k = 4; k < 7; ++k) ata(k, k) += ridge;
+        return cv::solve(ata, atb, p, cv::DECOMP_CHOLESKY);
+    };
+    const double t2 = (threshold / f) * (threshold / f);
+    auto error2 = [&](const Vec7& p, int i) {
+        double ex = dx[i], ey = dy[i];
+        for (int k = 0; k < 7; ++k) ex -= rx[7 * i + k] * p[k], ey -= ry[7 * i + k] * p[k];
+        return ex * ex + ey * ey;
+    };
+    auto count = [&](const Vec7& p, std::vector<int>* in) {
+        int c = 0;
+        for (int i = 0; i < n; ++i)
+            if (error2(p, i) <= t2) {
+                ++c;
+                if (in) in->push_back(i);
+            }
+        return c;
+    };
+    const double ga = 0.5 * image.width / f, gb = 0.5 * image.height / f;
+    auto near_prior = [&](const Vec7& p) {
+        if (!prior) return true;
+        const double limit2 = (prior->max_change_px / f) * (prior->max_change_px / f);
+        double x[4], y[4];
+        for (int gy = -1; gy <= 1; ++gy)
+            for (int gx = -1; gx <= 1; ++gx) {
+                rotation_rows(gx * ga, gy * gb, x, y);
+                double ex = 0, ey = 0;
+                for (int k = 0; k < 4; ++k)
+                    ex += x[k] * (p[k] - prior->w[k]), ey += y[k] * (p[k] - prior->w[k]);
+                if (ex * ex + ey * ey > limit2) return false;
+            }
+        return true;
+    };
+    // The camera cannot move faster than it walks: a sample whose floor moves faster is a mover on it.
+    auto plausible_translation = [&](const Vec7& p) {
+        return p[4] * p[4] + p[5] * p[5] + p[6] * p[6] <= floor.max_translation_m * floor.max_translation_m;
+    };
+    cv::RNG rng(0x5eed);
+    int best = -1, best_near = -1;
+    Vec7 best_p = Vec7::all(0), best_near_p;
+    const int iterations = 200;
+    for (int it = 0; it < iterations; ++it) {
+        std::vector<int> sample;
+        while (static_cast<int>(sample.size()) < 4) {
+            const int k = rng.uniform(0, n);
+            if (std::find(sample.begin(), sample.end(), k) == sample.end()) sample.push_back(k);
+        }
+        Vec7 p;
+        if (!solve(sample, p) || !plausible_translation(p)) continue;
+        const int c = count(p, nullptr);
+        if (c > best) best = c, best_p = p;
+        if (prior && c > best_near && near_prior(p)) best_near = c, best_near_p = p;
+        if (best >= 0.9 * n && (!prior || best_near == best)) break;
+    }
+    if (prior && best_near >= std::max(3.0, prior->min_share * best)) best = best_near, best_p = best_near_p;
+    if (best < 3) return bg;
+    for (int pass = 0; pass < 2; ++pass) {
+        std::vector<int> in;
+        count(best_p, &in);
+        Vec7 p;
+        if (in.size() < 4 || !solve(in, p) || !plausible_translation(p)) break;
+        best_p = p;
+    }
+    const cv::Vec4d w(best_p[0], best_p[1], best_p[2], best_p[3]);
+    bg.model = rotation_homography(w, f, bg.cx, bg.cy);
+    bg.rotation = w;
+    bg.rotation_valid = true;
+    bg.translation = cv::Vec3d(best_p[4], best_p[5], best_p[6]);
+    bg.floor = true;
+    bg.valid = bg.homography = true;
+    bg.inliers = count(best_p, nullptr);
+    return bg;
+}
+
 BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
                                 double threshold, BackgroundModel model, int robust, bool refit,
-                                const BackgroundMotion* prior, cv::Size image, double hfov_deg) {
+                                const BackgroundMotion* prior, cv::Size image, double hfov_deg,
+                                const std::vector<float>* weights, const RotationPrior* rotation_prior) {
     BackgroundMotion bg;
     if (from.size() < 3 || from.size() != to.size()) return bg;
     std::vector<uchar> inliers;
@@ -191,7 +364,8 @@ BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std:
         bg.inliers = cv::countNonZero(inliers);
         return bg;
     }
-    if (model == BackgroundModel::Rotation) return fit_rotation(from, to, threshold, image, hfov_deg);
+    if (model == BackgroundModel::Rotation)
+        return fit_rotation(from, to, threshold, image, hfov_deg, weights, rotation_prior);
     if (model == BackgroundModel::Homography && from.size() >= 8 && robust == 4) {
         bg = fit_homography_guided(from, to, threshold, prior);
         if (bg.valid) return bg;
@@ -334,6 +508,7 @@ void EgoMotionTracker::reset() {
     prev_frame_.release();
     last_boxes_.clear();
     last_mover_.clear();
+    history_.clear();
     frame_ = 0;
 }
 
@@ -348,6 +523,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         klt_.reset();
         streak_.clear();
         last_mover_.clear();
+        history_.clear();
     } else {
         if (params_.dense_region_features > 0) {
             // Denser corners in the boxes of the last frame's movers (tentative ones too), for the top-up
@@ -357,6 +533,11 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             for (const auto& b : last_boxes_)
                 regions.emplace_back(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m);
             klt_.set_dense_regions(std::move(regions));
+        }
+        if (params_.fb_skip_px > 0 && background_.valid) {
+            // The head moves smoothly: the last model predicts where the background's corners land.
+            const BackgroundMotion last = background_;
+            klt_.set_expected([last](const cv::Point2f& p) { return predict(last, p); });
         }
         auto vectors = klt_.track(grey, params_.reuse_features);
         const int n = static_cast<int>(vectors.size());
@@ -370,51 +551,139 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         // The background is fitted without the corners that were movers in the previous frame (a corner's
         // id lives as long as it is tracked), so a mover that grows to cover much of the view (a near cart,
         // a person walking up) does not become the "background" once it has more corners than the floor.
+        // Each live corner's history (background frames, last residuals); corners lost are forgotten.
+        std::unordered_map<int, CornerHistory> history;
+        history.reserve(n);
+        std::vector<CornerHistory*> hist(n);
+        for (int i = 0; i < n; ++i) {
+            auto it = history_.find(vectors[i].track_id);
+            CornerHistory& h = history[vectors[i].track_id];
+            if (it != history_.end()) h = it->second;
+            hist[i] = &h;
+        }
+        const bool use_weights = params_.background_history_weight > 0;
+        auto weight_of = [&](int i) {
+            return static_cast<float>(
+                1.0 + params_.background_history_weight *
+                          std::min(hist[i]->background_frames, params_.background_history_cap));
+        };
         std::vector<cv::Point2f> bg_from, bg_to;
-        if (params_.background_excludes_movers && !last_mover_.empty()) {
+        std::vector<float> bg_weights, all_weights;
+        const bool by_boxes = params_.background_excludes_boxes_px >= 0 && !last_boxes_.empty();
+        if (params_.background_excludes_movers && (!last_mover_.empty() || by_boxes)) {
+            const int margin =
+                static_cast<int>(std::lround(std::max(0.0, params_.background_excludes_boxes_px)));
             for (int i = 0; i < n; ++i) {
                 auto it = last_mover_.find(vectors[i].track_id);
-                const bool recent =
+                bool recent =
                     it != last_mover_.end() && result.frame - it->second <= params_.mover_memory_frames;
-                if (!recent) bg_from.push_back(from[i]), bg_to.push_back(to[i]);
+                for (std::size_t b = 0; by_boxes && !recent && b < last_boxes_.size(); ++b) {
+                    const cv::Rect& r = last_boxes_[b];
+                    recent = from[i].x >= r.x - margin && from[i].y >= r.y - margin &&
+                             from[i].x < r.x + r.width + margin && from[i].y < r.y + r.height + margin;
+                }
+                if (!recent) {
+                    bg_from.push_back(from[i]), bg_to.push_back(to[i]);
+                    if (use_weights) bg_weights.push_back(weight_of(i));
+                }
             }
         }
+        if (use_weights)
+            for (int i = 0; i < n; ++i) all_weights.push_back(weight_of(i));
         const bool excluded = static_cast<int>(bg_from.size()) >= std::max(8, n * 3 / 10);
-        background_ =
-            fit_background(excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
-                           static_cast<BackgroundModel>(params_.background_model), params_.background_solver,
-                           params_.background_refit, &background_, grey.size(), params_.camera_hfov_deg);
+        RotationPrior prior;
+        prior.max_change_px = params_.background_max_change_px;
+        prior.min_share = params_.background_prior_min_share;
+        const bool use_prior = params_.background_max_change_px > 0 && background_.rotation_valid;
+        if (use_prior) prior.w = background_.rotation;
+        if (params_.background_model == static_cast<int>(BackgroundModel::RotationFloor)) {
+            FloorGeometry floor;
+            floor.height_m = params_.camera_height_m;
+            floor.pitch_deg = params_.camera_pitch_deg;
+            floor.max_translation_m = params_.camera_max_translation_m;
+            background_ = fit_rotation_floor(excluded ? bg_from : from, excluded ? bg_to : to,
+                                             params_.ransac_threshold_px, grey.size(),
+                                             params_.camera_hfov_deg, floor, use_prior ? &prior : nullptr);
+        } else {
+            background_ = fit_background(
+                excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
+                static_cast<BackgroundModel>(params_.background_model), params_.background_solver,
+                params_.background_refit, &background_, grey.size(), params_.camera_hfov_deg,
+                use_weights ? (excluded ? &bg_weights : &all_weights) : nullptr,
+                use_prior ? &prior : nullptr);
+        }
         if (background_.valid) {
             // Movers: tracks that the background's motion does not explain, by more than the larger of
             // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),
             // for mover_streak frames in a row (a corner's id lives as long as it is tracked).
-            std::vector<float> residual(n);
+            std::vector<float> residual(n), plain(n), window(n, -1.0f);
+            std::vector<uchar> steady(n, 0);  // this frame's residual carries on the window's direction
             std::vector<uchar> edge_like(n, 0);
+            const int wn = params_.residual_window;
             for (int i = 0; i < n; ++i) {
-                const cv::Point2f r = to[i] - apply(background_.model, from[i]);
+                const cv::Point2f r = to[i] - predict(background_, from[i]);
+                plain[i] = static_cast<float>(cv::norm(r));
+                cv::Vec3d g;
                 if (params_.residual_structure_radius > 0) {
                     double isotropy = 1.0;
-                    residual[i] = visible_residual(
-                        structure_tensor(grey, to[i], params_.residual_structure_radius), r, &isotropy);
+                    g = structure_tensor(grey, to[i], params_.residual_structure_radius);
+                    residual[i] = visible_residual(g, r, &isotropy);
                     edge_like[i] = isotropy < params_.mover_min_isotropy;
                 } else {
-                    residual[i] = static_cast<float>(cv::norm(r));
+                    residual[i] = plain[i];
+                }
+                if (wn > 0) {
+                    // The residual vectors of the last wn frames, summed: a slow mover's add up.
+                    CornerHistory& h = *hist[i];
+                    h.residuals[h.head] = r;
+                    h.head = (h.head + 1) % wn;
+                    h.count = std::min(h.count + 1, wn);
+                    if (h.count >= 2) {
+                        cv::Point2f sum(0, 0);
+                        for (int k = 0; k < h.count; ++k) sum += h.residuals[k];
+                        window[i] = params_.residual_structure_radius > 0 ? visible_residual(g, sum)
+                                                                          : static_cast<float>(cv::norm(sum));
+                        // A corner that moved and stopped (stuck on an occluder's edge, say) keeps a large
+                        // sum for a while: it counts only while it still moves at half its mean rate.
+                        const double len = cv::norm(sum);
+                        steady[i] = len > 0 && r.dot(sum) / len >= 0.5 * len / h.count;
+                    }
                 }
             }
             std::vector<float> sorted = residual;
             std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
             const double threshold =
                 std::max(params_.residual_min_px, params_.residual_noise_factor * (n ? sorted[n / 2] : 0.0f));
+            double window_threshold = std::numeric_limits<double>::infinity();
+            if (wn > 0) {
+                std::vector<float> w;
+                for (float v : window)
+                    if (v >= 0) w.push_back(v);
+                if (!w.empty()) {
+                    std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
+                    window_threshold = std::max(params_.residual_window_min_px,
+                                                params_.residual_noise_factor * w[w.size() / 2]);
+                }
+            }
             std::unordered_map<int, int> streaks;
             std::vector<int> movers;
+            std::vector<uchar> is_mover(n, 0);
             for (int i = 0; i < n; ++i) {
-                if (residual[i] <= threshold || edge_like[i]) continue;
+                const bool now = residual[i] > threshold, slow = window[i] > window_threshold && steady[i];
+                if (!(now || slow) || edge_like[i]) continue;
                 auto it = streak_.find(vectors[i].track_id);
                 const int streak = (it == streak_.end() ? 0 : it->second) + 1;
                 streaks[vectors[i].track_id] = streak;
-                if (streak >= params_.mover_streak || !params_.reuse_features) movers.push_back(i);
+                if (streak >= params_.mover_streak || !params_.reuse_features)
+                    movers.push_back(i), is_mover[i] = 1;
             }
             streak_ = std::move(streaks);
+            for (int i = 0; i < n; ++i) {
+                if (is_mover[i])
+                    hist[i]->background_frames = 0;
+                else if (plain[i] <= params_.ransac_threshold_px)
+                    ++hist[i]->background_frames;
+            }
             for (int i : movers) last_mover_[vectors[i].track_id] = result.frame;
             for (auto it = last_mover_.begin(); it != last_mover_.end();)
                 it = result.frame - it->second > params_.mover_memory_frames ? last_mover_.erase(it)
@@ -448,6 +717,14 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         params_.shadow_max_achromatic)
                     continue;  // a moving shadow: the floor got darker (or lighter), its colour stayed
                 TrackedObject o = object_from_points(pts, 0);
+                if (params_.group_min_mover_share > 0) {
+                    // Scattered single movers among many still corners (LK slips on a repetitive texture)
+                    // are not an object: the group must hold that share of the corners in its box.
+                    int inside = 0;
+                    for (int i = 0; i < n; ++i)
+                        inside += o.bbox.contains(cv::Point(cvRound(to[i].x), cvRound(to[i].y)));
+                    if (static_cast<double>(g.size()) < params_.group_min_mover_share * inside) continue;
+                }
                 std::vector<float> vx, vy;
                 for (int i : g) vx.push_back(to[i].x - from[i].x), vy.push_back(to[i].y - from[i].y);
                 std::nth_element(vx.begin(), vx.begin() + vx.size() / 2, vx.end());
@@ -458,12 +735,19 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             }
             members = std::move(kept);
         }
+        history_ = std::move(history);
     }
     if (params_.shadow_max_achromatic < 1.0 && frame.type() == CV_8UC3) frame.copyTo(prev_frame_);
     last_boxes_.clear();
     for (const auto& d : detections) last_boxes_.push_back(d.bbox);
     std::vector<int> det_to_obj;
     result.objects = objects_.update(detections, &det_to_obj);
+    if (params_.report_coasting_frames > 0 && !grey.empty()) {
+        // Coasting objects (no features this frame) only while their predicted box stays in the frame.
+        const cv::Rect inside(0, 0, grey.cols, grey.rows);
+        std::erase_if(result.objects,
+                      [&](const TrackedObject& o) { return o.features == 0 && (o.bbox & inside) != o.bbox; });
+    }
     for (std::size_t j = 0; j < members.size(); ++j) {
         for (int i : members[j]) {
             result.flow[i].cluster = det_to_obj[j];

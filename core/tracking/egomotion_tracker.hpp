@@ -32,12 +32,39 @@ struct BackgroundMotion {
     bool valid = false;
     bool homography = false;  // false: the affine fallback (or nothing when !valid)
     int inliers = 0;
+    cv::Vec4d rotation{0, 0, 0, 0};  // rotation model only: (wx, wy, wz, sigma) per frame
+    bool rotation_valid = false;
+    // Floor model only (BackgroundModel::RotationFloor): the camera's translation over the floor
+    // t = T / f (normalised, per frame), added to `model`'s rotation flow as the floor's parallax below
+    // the horizon (see predict()).
+    bool floor = false;
+    cv::Vec3d translation{0, 0, 0};
+    double focal = 1, cx = 0, cy = 0;                  // pixels
+    double floor_sin = 0, floor_cos = 1, floor_h = 1;  // camera pitch (down) and height (m)
+};
+
+/// Camera geometry the floor model needs: the floor plane in camera coordinates.
+struct FloorGeometry {
+    double height_m = 0.45;           // camera above the floor (ers::CameraMount's default)
+    double pitch_deg = 12.0;          // downward
+    double max_translation_m = 0.01;  // per frame: samples implying a faster camera are rejected
+};
+
+/// Temporal prior of the rotation model (TrackerParams::background_max_change_px): hypotheses whose flow
+/// differs from `w` by more than `max_change_px` anywhere on a 3x3 grid over the image are skipped, unless
+/// none of them keeps `min_share` of the unconstrained best support.
+struct RotationPrior {
+    cv::Vec4d w{0, 0, 0, 0};
+    double max_change_px = 2.0;
+    double min_share = 0.2;
 };
 
 /// Which model the background's frame-to-frame motion is fitted with (TrackerParams::background_model).
 /// Rotation: the head's rotation (3 angles) and an expansion, with the focal length from the field of view:
 /// 4 parameters, well conditioned when the background's corners are few or lie on a line (fit_rotation).
-enum class BackgroundModel { Homography = 0, Affine = 1, Similarity = 2, Rotation = 3 };
+/// RotationFloor (session 4): the rotation model plus the camera's translation, which moves the floor
+/// (below the horizon, depth from the camera's height and pitch) by a plane's parallax: 7 parameters.
+enum class BackgroundModel { Homography = 0, Affine = 1, Similarity = 2, Rotation = 3, RotationFloor = 4 };
 
 /// Robust fit of from -> to with the given inlier threshold in pixels; the homography's solver is
 /// TrackerParams::background_solver (0 RANSAC, 1 RHO, 2 LMedS, 3 USAC_FAST), followed with `refit` by a
@@ -47,13 +74,19 @@ BackgroundMotion fit_background(const std::vector<cv::Point2f>& from, const std:
                                 double ransac_threshold_px,
                                 BackgroundModel model = BackgroundModel::Homography, int solver = 1,
                                 bool refit = true, const BackgroundMotion* prior = nullptr,
-                                cv::Size image = {}, double hfov_deg = 56.0);
+                                cv::Size image = {}, double hfov_deg = 56.0,
+                                const std::vector<float>* weights = nullptr,
+                                const RotationPrior* rotation_prior = nullptr);
 /// The background as a small camera rotation w = (wx, wy, wz) plus an expansion sigma (forward motion), in
 /// the first-order flow model of a camera with focal length f = width / (2 tan(hfov / 2)) and the principal
 /// point at the image centre: RANSAC over 2-vector samples (200 at most), then two least-squares refits on
-/// the inliers. Returned as the homography K (I + [w]x + sigma) K^-1.
+/// the inliers. Returned as the homography K (I + [w]x + sigma) K^-1. With `weights` (one per vector), a
+/// sample's support is the sum of its inliers' weights instead of their count (BackgroundMotion::inliers
+/// stays the count); only the rotation model uses them.
 BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
-                              double threshold, cv::Size image, double hfov_deg);
+                              double threshold, cv::Size image, double hfov_deg,
+                              const std::vector<float>* weights = nullptr,
+                              const RotationPrior* prior = nullptr);
 /// Solver 4 ("guided"): the better of two guesses (the median flow as a translation, and `prior`, the last
 /// frame's model) selects inliers at 3x the threshold, then least-squares homography refits re-select them
 /// at 2x and 1x. Invalid when fewer than half the vectors end up inliers (fit_background then runs RANSAC).
@@ -62,6 +95,15 @@ BackgroundMotion fit_homography_guided(const std::vector<cv::Point2f>& from,
                                        const BackgroundMotion* prior);
 /// Where the background model moves point p.
 cv::Point2f apply(const cv::Matx33d& model, const cv::Point2f& p);
+/// Where the background moves point p: `apply(bg.model, p)` plus, for the floor model, the floor's
+/// parallax at p (zero above the horizon: there the background counts as far).
+cv::Point2f predict(const BackgroundMotion& bg, const cv::Point2f& p);
+/// The rotation + floor model (BackgroundModel::RotationFloor): RANSAC over 4-vector samples (200 at most,
+/// deterministic; the translation is ridge-regularised, so a floor without corners gives the rotation
+/// model), two least-squares refits on the inliers. With `prior` as fit_rotation.
+BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const std::vector<cv::Point2f>& to,
+                                    double threshold, cv::Size image, double hfov_deg,
+                                    const FloorGeometry& floor, const RotationPrior* prior = nullptr);
 
 /// Structure tensor (sum of gradient outer products: gxx, gxy, gyy) of `grey` in a (2 radius + 1)^2 window
 /// around `at`.
@@ -98,6 +140,12 @@ class EgoMotionTracker : public Tracker {
     cv::Mat prev_frame_;                       // last BGR frame (the shadow test)
     std::unordered_map<int, int> last_mover_;  // corner id -> last frame it was a mover
     std::vector<cv::Rect> last_boxes_;         // this frame's detections, dense top-up regions of the next
+    struct CornerHistory {
+        int background_frames = 0;  // frames as a background inlier since it was last a mover
+        cv::Point2f residuals[16];  // last residual vectors (ring, TrackerParams::residual_window)
+        int count = 0, head = 0;
+    };
+    std::unordered_map<int, CornerHistory> history_;  // corner id -> its history (live corners only)
     int frame_ = 0;
 };
 

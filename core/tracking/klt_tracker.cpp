@@ -128,9 +128,36 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
         // forward result is right stays there within a few iterations, so the finest fb_levels levels
         // suffice; a wrong one drifts away and fails the round-trip test.
         back = prev_points_;
-        cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, next, back, status_back, err, win,
-                                 std::min(params_.fb_levels, params_.lk_levels), term,
-                                 cv::OPTFLOW_USE_INITIAL_FLOW);
+        if (expected_ && params_.fb_skip_px > 0) {
+            // Only the corners that do not move as expected go back: a track that lands where the
+            // background model puts it is not one LK lost.
+            const float skip2 = static_cast<float>(params_.fb_skip_px * params_.fb_skip_px);
+            std::vector<int> check;
+            std::vector<cv::Point2f> check_from, check_back;
+            for (std::size_t i = 0; i < next.size(); ++i) {
+                if (!status[i]) continue;
+                const cv::Point2f d = next[i] - expected_(prev_points_[i]);
+                if (d.dot(d) <= skip2) continue;
+                check.push_back(static_cast<int>(i));
+                check_from.push_back(next[i]);
+                check_back.push_back(prev_points_[i]);
+            }
+            status_back.assign(next.size(), 1);
+            if (!check.empty()) {
+                std::vector<uchar> st;
+                cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, check_from, check_back, st, err, win,
+                                         std::min(params_.fb_levels, params_.lk_levels), term,
+                                         cv::OPTFLOW_USE_INITIAL_FLOW);
+                for (std::size_t k = 0; k < check.size(); ++k) {
+                    status_back[check[k]] = st[k];
+                    back[check[k]] = check_back[k];
+                }
+            }
+        } else {
+            cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, next, back, status_back, err, win,
+                                     std::min(params_.fb_levels, params_.lk_levels), term,
+                                     cv::OPTFLOW_USE_INITIAL_FLOW);
+        }
         const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
         const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
         out.reserve(next.size());
@@ -167,6 +194,7 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
         detect(grey, prev_points_, prev_ids_, params_.features);
     }
     dense_regions_.clear();
+    expected_ = nullptr;
     std::swap(prev_pyramid_, spare_pyramid_);
     prev_size_ = grey.size();
     return out;

@@ -8,6 +8,7 @@
 //
 // Thread-safety: keeps the previous pyramid; one thread per instance.
 
+#include <functional>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -32,6 +33,12 @@ class KltTracker {
     /// Regions (this frame's pixels) where the next top-up adds corners at the region's own quality floor,
     /// up to TrackerParams::dense_region_features each (unmasked top-up mode); cleared by the next frame.
     void set_dense_regions(std::vector<cv::Rect> regions) { dense_regions_ = std::move(regions); }
+    /// Where the next call should expect each corner (the last background model, say): the backward pass of
+    /// the forward-backward check then runs only on corners whose flow misses that by more than
+    /// TrackerParams::fb_skip_px (the others keep their forward result). Cleared by the next call.
+    void set_expected(std::function<cv::Point2f(const cv::Point2f&)> expected) {
+        expected_ = std::move(expected);
+    }
     /// Corners detected in the last call (for benchmarks and tests).
     int detected_last() const { return detected_last_; }
 
@@ -46,6 +53,7 @@ class KltTracker {
     std::vector<int> prev_ids_;
     std::vector<cv::Point2f> prev_motion_;  // last displacement of each of prev_points_ (reuse mode)
     std::vector<cv::Rect> dense_regions_;
+    std::function<cv::Point2f(const cv::Point2f&)> expected_;
     int next_id_ = 1;
     int detected_last_ = 0;
     int since_top_up_ = 0;

@@ -90,6 +90,8 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
                 tracks_[i].filter.update(detections[j].centre);
             tracks_[i].hits += 1;
             tracks_[i].missed = 0;
+            tracks_[i].bbox = detections[j].bbox;
+            tracks_[i].features = detections[j].features;
         } else {
             tracks_[i].missed += 1;
         }
@@ -111,10 +113,15 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
     for (std::size_t j = 0; j < detections.size(); ++j) {
         if (det_track[j] >= 0) continue;
         Track t{
-            0, ConstantVelocityKalman(detections[j].centre, params_.process_noise, params_.measurement_noise),
-            1, 0,
-            0, false,
-            -1};
+            0,
+            ConstantVelocityKalman(detections[j].centre, params_.process_noise, params_.measurement_noise),
+            1,
+            0,
+            0,
+            false,
+            -1,
+            detections[j].bbox,
+            detections[j].features};
         if (detections[j].has_velocity && params_.velocity_noise > 0)
             t.filter.set_velocity(detections[j].velocity);
         det_track[j] = static_cast<int>(tracks_.size());
@@ -140,6 +147,22 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
         o.age = t.age - t.first_reported_age;
         if (detection_to_object) (*detection_to_object)[j] = static_cast<int>(out.size());
         out.push_back(o);
+    }
+    if (params_.report_coasting_frames > 0) {
+        for (const Track& t : tracks_) {
+            if (!t.confirmed || t.missed < 1 || t.missed > params_.report_coasting_frames ||
+                t.hits < params_.coast_min_hits)
+                continue;
+            TrackedObject o;
+            o.id = t.id;
+            o.centre = t.filter.position();
+            const cv::Point2f shift = t.filter.velocity() * static_cast<float>(t.missed);
+            o.bbox = t.bbox + cv::Point(cvRound(shift.x), cvRound(shift.y));
+            o.features = 0;  // nothing seen in this frame
+            o.velocity = t.filter.velocity();
+            o.age = t.age - t.first_reported_age;
+            out.push_back(o);
+        }
     }
     return out;
 }

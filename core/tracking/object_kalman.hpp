@@ -50,7 +50,9 @@ class ObjectTrackSet {
   public:
     explicit ObjectTrackSet(const TrackerParams& params);
     /// Predicts, assigns and updates; returns the confirmed tracks that were detected in this frame, with
-    /// their stable ids (the Kalman position as centre, the detection's box and feature count). The
+    /// their stable ids (the Kalman position as centre, the detection's box and feature count), then
+    /// (TrackerParams::report_coasting_frames > 0) the confirmed ones missed for at most that many frames
+    /// at their prediction, with the last box moved along. The
     /// assignment for each detection (index into the returned list, or -1) goes to `detection_to_object`.
     std::vector<TrackedObject> update(const std::vector<ObjectDetection>& detections,
                                       std::vector<int>* detection_to_object = nullptr);
@@ -67,6 +69,8 @@ class ObjectTrackSet {
         int age = 0;     // frames since it was created
         bool confirmed = false;
         int first_reported_age = -1;
+        cv::Rect bbox;  // the last detection's box
+        int features = 0;
     };
     TrackerParams params_;
     std::vector<Track> tracks_;

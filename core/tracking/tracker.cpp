@@ -37,12 +37,15 @@ Status validate(const TrackerParams& p) {
     if (p.lk_window_px < 3) return bad("lk_window_px", "must be >= 3");
     if (p.lk_levels < 0 || p.lk_levels > 8) return bad("lk_levels", "must be in 0..8");
     if (p.fb_levels < 0 || p.fb_levels > 8) return bad("fb_levels", "must be in 0..8");
+    if (p.fb_skip_px < 0) return bad("fb_skip_px", "must be >= 0");
     if (p.lk_iterations < 1) return bad("lk_iterations", "must be >= 1");
     if (p.fb_max_error_px <= 0) return bad("fb_max_error_px", "must be > 0");
     if (p.angle_weight < 0) return bad("angle_weight", "must be >= 0");
     if (p.merge_distance < 0) return bad("merge_distance", "must be >= 0");
     if (p.kmeans_iterations < 1) return bad("kmeans_iterations", "must be >= 1");
-    if (p.background_model < 0 || p.background_model > 3) return bad("background_model", "must be in 0..3");
+    if (p.background_model < 0 || p.background_model > 4) return bad("background_model", "must be in 0..4");
+    if (p.camera_height_m <= 0) return bad("camera_height_m", "must be > 0");
+    if (p.camera_max_translation_m < 0) return bad("camera_max_translation_m", "must be >= 0");
     if (p.camera_hfov_deg <= 1 || p.camera_hfov_deg >= 179)
         return bad("camera_hfov_deg", "must be in (1, 179)");
     if (p.background_solver < 0 || p.background_solver > 4)
@@ -63,6 +66,14 @@ Status validate(const TrackerParams& p) {
     if (p.lk_min_eigen < 0) return bad("lk_min_eigen", "must be >= 0");
     if (p.top_up_interval < 1) return bad("top_up_interval", "must be >= 1");
     if (p.top_up_fraction < 0 || p.top_up_fraction > 1) return bad("top_up_fraction", "must be in [0, 1]");
+    if (p.background_history_weight < 0) return bad("background_history_weight", "must be >= 0");
+    if (p.background_history_cap < 0) return bad("background_history_cap", "must be >= 0");
+    if (p.residual_window < 0 || p.residual_window > 16) return bad("residual_window", "must be in 0..16");
+    if (p.residual_window_min_px <= 0) return bad("residual_window_min_px", "must be > 0");
+    if (p.report_coasting_frames < 0) return bad("report_coasting_frames", "must be >= 0");
+    if (p.group_min_mover_share < 0 || p.group_min_mover_share > 1)
+        return bad("group_min_mover_share", "must be in [0, 1]");
+    if (p.coast_min_hits < 1) return bad("coast_min_hits", "must be >= 1");
     return {};
 }
 
@@ -81,6 +92,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(lk_levels, i)
     ERS_PARAM(fb_max_error_px, v)
     ERS_PARAM(fb_levels, i)
+    ERS_PARAM(fb_skip_px, v)
     ERS_PARAM(lk_iterations, i)
     ERS_PARAM(predict_flow, v != 0)
     ERS_PARAM(lk_min_eigen, v)
@@ -93,6 +105,9 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(background_model, i)
     ERS_PARAM(background_solver, i)
     ERS_PARAM(camera_hfov_deg, v)
+    ERS_PARAM(camera_height_m, v)
+    ERS_PARAM(camera_pitch_deg, v)
+    ERS_PARAM(camera_max_translation_m, v)
     ERS_PARAM(background_refit, v != 0)
     ERS_PARAM(ransac_threshold_px, v)
     ERS_PARAM(residual_min_px, v)
@@ -105,6 +120,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(mover_streak, i)
     ERS_PARAM(group_radius_px, v)
     ERS_PARAM(min_object_features, i)
+    ERS_PARAM(group_min_mover_share, v)
     ERS_PARAM(shadow_max_achromatic, v)
     ERS_PARAM(max_missed_frames, i)
     ERS_PARAM(confirm_frames, i)
@@ -119,6 +135,15 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(top_up_masked, v != 0)
     ERS_PARAM(dense_region_features, i)
     ERS_PARAM(dense_region_margin_px, v)
+    ERS_PARAM(background_history_weight, v)
+    ERS_PARAM(background_history_cap, i)
+    ERS_PARAM(residual_window, i)
+    ERS_PARAM(residual_window_min_px, v)
+    ERS_PARAM(report_coasting_frames, i)
+    ERS_PARAM(coast_min_hits, i)
+    ERS_PARAM(background_max_change_px, v)
+    ERS_PARAM(background_prior_min_share, v)
+    ERS_PARAM(background_excludes_boxes_px, v)
 #undef ERS_PARAM
     return Error{"unknown tracker parameter", name};
 }

@@ -41,6 +41,8 @@ struct TrackerParams {
     double fb_max_error_px = 1.0;  // forward-backward check: drop a track whose round trip misses by more
     int fb_levels = 3;             // pyramid levels of the backward pass, started at the corner's origin
                                    // (0 is 20 % faster, measured a few points less accurate)
+    double fb_skip_px = 0;         // egomotion: no backward pass for a corner whose flow lands within this
+                                   // of where the last frame's background model puts it (0 = check all)
     int lk_iterations = 20;        // LK iterations per level at most
     bool predict_flow = false;     // reuse mode: start LK at the corner's last displacement
     double lk_min_eigen = 1e-3;    // LK drops a point whose gradient matrix's smaller eigenvalue (per pixel
@@ -57,13 +59,19 @@ struct TrackerParams {
     int min_cluster_features = 3;  // a cluster with fewer vectors cannot be an object
     int kmeans_iterations = 20;    // Lloyd iterations (deterministic farthest-point seeding)
     // --- Ego-motion method ---
-    // Background model: 3 rotation (the head's 3 rotation angles + an expansion, focal length from the
+    // Background model: 4 rotation + floor (session 4 default: model 3 plus the camera's translation,
+    // which moves the floor below the horizon by a plane's parallax; depth from camera_height_m and
+    // camera_pitch_deg), 3 rotation (the head's 3 rotation angles + an expansion, focal length from the
     // field of view; well conditioned with the few, nearly collinear background corners of the simulated
     // scenes, where the 8-parameter homography also fits part of a mover), 0 homography, 1 affine,
-    // 2 similarity (egomotion_tracker.hpp). Measured: rotation 84.95 % / 55.9 % on the walking quick run,
-    // homography with the same thresholds 69.7 % / 41.3 % (docs/tracking.md).
-    int background_model = 3;
-    double camera_hfov_deg = 56.0;  // horizontal field of view (the rotation model's focal length)
+    // 2 similarity (egomotion_tracker.hpp). Measured: rotation 84.95 % / 55.9 % on session 3's walking
+    // quick run, homography with the same thresholds 69.7 % / 41.3 %; session 4 figures in docs/tracking.md.
+    int background_model = 4;
+    double camera_hfov_deg = 56.0;   // horizontal field of view (the rotation model's focal length)
+    double camera_height_m = 0.45;   // camera above the floor, and its downward pitch (degrees): where the
+    double camera_pitch_deg = 12.0;  // floor is, for background_model 4 (ers::CameraMount's defaults)
+    double camera_max_translation_m = 0.01;  // background_model 4: the camera's largest move per frame (m;
+                                             // the simulated gait's is ~0.006 at 30 fps)
     // Homography solver: 0 RANSAC, 1 RHO, 2 LMedS, 3 USAC_FAST, 4 guided (median-flow / last-model guesses
     // and least-squares refits, egomotion_tracker.hpp). RHO drifts the synthetic swaying test's object
     // by 9-35 px, so RANSAC stays the homography's default.
@@ -85,6 +93,8 @@ struct TrackerParams {
     int mover_streak = 1;                // a corner must be a mover this many frames in a row (reuse mode)
     double group_radius_px = 40.0;       // movers closer than this join one object (single linkage)
     int min_object_features = 4;         // smaller groups are dropped as noise
+    double group_min_mover_share = 0.0;  // ... and groups that hold less than this share of the corners
+                                         // inside their box (scattered LK slips on a repetitive texture)
     double shadow_max_achromatic = 0.7;  // a group whose changed pixels kept their colour in a larger share
                                          // is a moving shadow, not reported (BGR input only; 1 = off)
     int max_missed_frames = 8;           // a Kalman track survives this many frames without a detection
@@ -106,6 +116,29 @@ struct TrackerParams {
                                     // last frame's objects (grown by dense_region_margin_px), at the box's
                                     // own quality floor, so movers keep enough tracks
     double dense_region_margin_px = 10.0;
+    // --- Session 4 (egomotion; docs/tracking.md) ---
+    double background_history_weight = 0.0;  // RANSAC inlier weight of a corner: 1 + this x the frames
+                                             // (up to background_history_cap) it has been a background
+                                             // inlier, so the long-seen background outvotes a large
+                                             // mover's fresh corners (0 = every corner counts 1)
+    int background_history_cap = 10;
+    int residual_window = 8;              // also sum each corner's residual vectors over the last this many
+                                          // frames (0 = off): a slow mover's residuals add up, noise does not
+    double residual_window_min_px = 1.5;  // ... and call it a mover when that sum's visible part exceeds
+                                          // this (and residual_noise_factor x the frame's median sum)
+    int report_coasting_frames = 3;       // also report a confirmed object this many frames after its last
+                                          // detection, at the Kalman prediction (0 = detected objects only)
+    int coast_min_hits = 5;               // ... when it was detected in at least this many frames, and its
+                                          // predicted box is still inside the frame
+    double background_max_change_px = -1;  // rotation model: prefer the best sample whose flow differs
+                                           // from the last frame's model by at most this anywhere on the
+                                           // image (the head turns smoothly; a big near mover's corners
+                                           // outnumber the background's), unless it keeps less than
+                                           // background_prior_min_share of the best support (-1 = off)
+    double background_prior_min_share = 0.2;
+    double background_excludes_boxes_px = -1;  // fit the background also without the corners inside the
+                                               // last frame's object boxes grown by this margin (-1 = off):
+                                               // a mover's freshly detected corners have no mover history
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

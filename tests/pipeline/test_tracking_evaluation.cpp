@@ -111,7 +111,8 @@ TEST(TrackingEvaluation, AccuracyFloorOnAFixedSeedStream) {
 // KNOWN FAILING (disabled, see docs/tracking.md "Not done"): in the simulator a person splits into several
 // residual groups (legs, body, shadow) whose ids alternate, so the id inside the box changes ~46 times in 90
 // frames (29 with the grouping of commit 4685c16, 30 with session 3's rotation model and velocity-measuring
-// Kalman filter: still far from one or two).
+// Kalman filter: still far from one or two; 54 with session 4's defaults, which also report an established
+// object for 3 frames after its last detection, so more of a person's parts alternate).
 // The synthetic-stream test tests/tracking EgoMotionTracker.IdSurvivesAShortOcclusion passes.
 TEST(EgoMotionInSimulation, DISABLED_IdStaysStableThroughAShortOcclusion) {
     // A person walks behind a pillar in front of a fixed camera: the id before and after must match when the

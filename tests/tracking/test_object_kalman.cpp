@@ -40,6 +40,7 @@ TEST(ObjectTrackSet, ConfirmsCoastsAndKeepsIds) {
     TrackerParams p;
     p.confirm_frames = 2;
     p.max_missed_frames = 4;
+    p.report_coasting_frames = 0;  // unseen tracks are not reported (coasting: the next test)
     ObjectTrackSet set(p);
     auto det = [](float x) {
         ObjectDetection d;
@@ -64,4 +65,39 @@ TEST(ObjectTrackSet, ConfirmsCoastsAndKeepsIds) {
     r = set.update({det(203)});
     ASSERT_EQ(r.size(), 1u);
     EXPECT_NE(r[0].id, id);
+}
+
+TEST(ObjectTrackSet, ReportsAnEstablishedTrackWhileItCoasts) {
+    TrackerParams p;
+    p.confirm_frames = 2;
+    p.max_missed_frames = 8;
+    p.report_coasting_frames = 3;
+    p.coast_min_hits = 5;
+    ObjectTrackSet set(p);
+    auto det = [](float x) {
+        ObjectDetection d;
+        d.centre = {x, 50};
+        d.bbox = cv::Rect(int(x) - 5, 40, 10, 20);
+        d.features = 6;
+        return d;
+    };
+    std::vector<TrackedObject> r;
+    for (int i = 0; i < 8; ++i) r = set.update({det(10.0f + 3.0f * i)});  // x = 31 last
+    ASSERT_EQ(r.size(), 1u);
+    const int id = r[0].id;
+    // Unseen: reported for 3 frames at the prediction (3 px/frame on), with no features, then not.
+    for (int k = 1; k <= 3; ++k) {
+        r = set.update({});
+        ASSERT_EQ(r.size(), 1u) << "coasting frame " << k;
+        EXPECT_EQ(r[0].id, id);
+        EXPECT_EQ(r[0].features, 0);
+        EXPECT_NEAR(r[0].centre.x, 31.0f + 3.0f * k, 1.5f);
+        EXPECT_NEAR(r[0].bbox.x + 0.5f * r[0].bbox.width, 31.0f + 3.0f * k, 2.0f);
+    }
+    EXPECT_TRUE(set.update({}).empty());
+    // A track seen fewer than coast_min_hits times is not reported once unseen.
+    ObjectTrackSet young(p);
+    young.update({det(100)});
+    ASSERT_EQ(young.update({det(103)}).size(), 1u);
+    EXPECT_TRUE(young.update({}).empty());
 }

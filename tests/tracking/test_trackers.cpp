@@ -139,6 +139,42 @@ TEST(EgoMotionTracker, IdSurvivesAShortOcclusion) {
     EXPECT_EQ(id_after, id_before);
 }
 
+TEST(EgoMotionFloorModel, ExplainsTheFloorsParallaxThatTheRotationModelLeaves) {
+    // Flow of a camera 0.45 m above a floor, pitched down 12 degrees, that turns a little and moves
+    // 6 mm (forward and sideways): the floor's points move by its parallax, the far ones (above the
+    // horizon) by the rotation alone.
+    const cv::Size size(320, 240);
+    const double f = 0.5 * size.width / std::tan(28.0 * CV_PI / 180.0), cx = 159.5, cy = 119.5;
+    const double s12 = std::sin(12.0 * CV_PI / 180.0), c12 = std::cos(12.0 * CV_PI / 180.0);
+    const double wx = 0.002, wy = -0.003, wz = 0.001, tx = 0.003, ty = 0.001, tz = 0.005;
+    std::vector<cv::Point2f> from, to;
+    for (int y = 10; y < 240; y += 20)
+        for (int x = 10; x < 320; x += 20) {
+            const double a = (x - cx) / f, b = (y - cy) / f;
+            const double rho = std::max(0.0, b * c12 + s12) / 0.45;
+            const double u = a * b * wx - (1 + a * a) * wy + b * wz + rho * (-tx + a * tz);
+            const double v = (1 + b * b) * wx - a * b * wy - a * wz + rho * (-ty + b * tz);
+            from.emplace_back(static_cast<float>(x), static_cast<float>(y));
+            to.emplace_back(static_cast<float>(x + f * u), static_cast<float>(y + f * v));
+        }
+    FloorGeometry floor;
+    const BackgroundMotion bg = fit_rotation_floor(from, to, 0.3, size, 56.0, floor);
+    ASSERT_TRUE(bg.valid);
+    EXPECT_TRUE(bg.floor);
+    double worst_floor = 0, worst_rotation = 0;
+    const BackgroundMotion rot = fit_rotation(from, to, 0.3, size, 56.0);
+    for (std::size_t i = 0; i < from.size(); ++i) {
+        worst_floor = std::max(worst_floor, cv::norm(to[i] - predict(bg, from[i])));
+        worst_rotation = std::max(worst_rotation, cv::norm(to[i] - predict(rot, from[i])));
+    }
+    EXPECT_LT(worst_floor, 0.15);
+    EXPECT_GT(worst_rotation, 1.0);  // the rotation model cannot follow the near floor
+    // A sample implying a faster camera than camera_max_translation_m is refused: a mover on the floor.
+    floor.max_translation_m = 0.001;
+    const BackgroundMotion slow = fit_rotation_floor(from, to, 0.3, size, 56.0, floor);
+    EXPECT_LT(cv::norm(slow.translation), 0.0011);
+}
+
 TEST(Method, ParsesBothNames) {
     EXPECT_EQ(*method_from_string("paper"), Method::Paper);
     EXPECT_EQ(*method_from_string("egomotion"), Method::EgoMotion);
