@@ -89,16 +89,19 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         track_class_ = ObstacleClass::None;
     }
 
-    // Stairs whose first riser's foot has no edge (most recent stair fits said so): the base edge is the
-    // first nose, at the riser's height on the base row's ray, nearer than that ray's floor point by r / h.
+    // Stairs whose first riser's foot has no edge (nearly all recent stair fits said so): the base edge is
+    // the first nose, at the riser's height on the base row's ray, nearer than that ray's floor point by r /
+    // h.
     double base_scale = 1.0;
-    if (present && in.cls == ObstacleClass::Stairs && params_.correct_hidden_first_riser &&
-        !history_.hidden.empty()) {
+    double hidden_share = kNaN;  // share of the window's stair fits that found the first riser's foot hidden
+    if (present && in.cls == ObstacleClass::Stairs && !history_.hidden.empty()) {
         double votes = 0;
         for (double h : history_.hidden) votes += h;
+        hidden_share = votes / static_cast<double>(history_.hidden.size());
         const double riser = push_median(history_.riser, kNaN, params_.geometry_window);
         const double h = pose.position.z();
-        if (2 * votes > static_cast<double>(history_.hidden.size()) && std::isfinite(riser) && riser < h)
+        if (params_.correct_hidden_first_riser && hidden_share > params_.hidden_vote_share &&
+            std::isfinite(riser) && riser < h)
             base_scale = (h - riser) / h;
     }
     double base_row = NAN;
@@ -224,9 +227,17 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                     if (static_cast<int>(history_.hidden.size()) > params_.geometry_window)
                         history_.hidden.erase(history_.hidden.begin());
                 }
-                g.riser_m = s.riser_m;
-                g.tread_m = s.tread_m;
-                g.steps = s.steps;
+                // A fit that placed the first riser against the window's verdict is an outlier, its riser
+                // and tread do not enter the median: hidden while most fits saw the foot, or on the foot
+                // while the window corrects the base edge for a hidden one.
+                const bool against =
+                    std::isfinite(hidden_share) &&
+                    (s.first_riser_hidden ? hidden_share < 0.5 : hidden_share > params_.hidden_vote_share);
+                if (!against || !params_.drop_contradicting_stair_fits) {
+                    g.riser_m = s.riser_m;
+                    g.tread_m = s.tread_m;
+                    g.steps = s.steps;
+                }
                 g.width_m = s.width_m;
             }
         } else if (in.cls == ObstacleClass::Slope) {

@@ -58,15 +58,22 @@ struct ObstacleFusionParams {
                                             // flight's inner edges weaker than this (median), they are at the
                                             // texture's level and the verdict has no riser / tread / steps
                                             // ("no estimate"; 0: always claimed)
-    int stair_anchor_agreement = 0;  // > 0: when this many last stair fits that tried both placements of
-                                     // the first riser (foot on the base edge, or hidden) agreed, only
-                                     // that one is tried (half the fit's cost) ...
-    int stair_anchor_recheck = 3;    // ... except on every this-many-th fit, which tries both and votes.
-                                     // Off by default: on 16 seeds tread p90 2.38 against 2.28 cm
-    bool correct_hidden_first_riser = true;  // when most of the window's stair fits found the first
-                                             // riser's foot without an edge (StairEstimate::
-                                             // first_riser_hidden), the camera's base edge is taken as the
-                                             // first nose, at the riser's height, not on the floor
+    int stair_anchor_agreement = 0;   // > 0: when this many last stair fits that tried both placements of
+                                      // the first riser (foot on the base edge, or hidden) agreed, only
+                                      // that one is tried (half the fit's cost) ...
+    int stair_anchor_recheck = 3;     // ... except on every this-many-th fit, which tries both and votes.
+                                      // Off by default: on 16 seeds tread p90 2.38 against 2.28 cm
+    double hidden_vote_share = 0.75;  // ... when more than this share of the window's fits said so (at
+                                      // 0.5, seed 21 of stairs-ahead, whose foot shows, flipped on 40 %
+                                      // hidden fits: fused distance p90 6.4 -> 18 %)
+    bool drop_contradicting_stair_fits = true;  // a fit whose first-riser placement contradicts the
+                                                // window's (hidden while most fits saw the foot, or on
+                                                // the foot while the base edge is corrected) gives no
+                                                // riser / tread that frame
+    bool correct_hidden_first_riser = true;     // when the window's stair fits found the first
+                                                // riser's foot without an edge (StairEstimate::
+                                                // first_riser_hidden), the camera's base edge is taken as the
+                                                // first nose, at the riser's height, not on the floor
 };
 
 struct ObstacleFusionInput {
