@@ -196,7 +196,7 @@ TEST(FusionGeometry, StairsFitDoesNotSkipWeakInnerEdges) {
 // Seed 7 of stairs-ahead: floor and risers of one colour, so the flight's foot shows no edge and the base
 // edge is the first nose; the camera put the flight 11 % too far (fused p90 13.3 %) and the fit's tread was
 // 14.7 cm off. The fit now also tries a first riser hidden below the base edge's ray, and fusion lifts the
-// base edge to the riser's height when most fits say so.
+// base edge to the riser's height when more than 75 % of the window's fits say so.
 TEST(FusionGeometry, StairsWithoutAnEdgeAtTheirFoot) {
     const auto e = evaluate("stairs-ahead", 1, 7);
     const auto* riser = row(e, "riser", "stairs", "vision");
