@@ -36,8 +36,9 @@ struct ObstacleFusionParams {
         0.2;                        // half the walking corridor (m, the simulator's 0.4 m): movers in it
                                     // stop the robot, and the obstacle's distance is its nearest point in it
     int geometry_window = 15;       // geometry is the median of the last this-many frames' estimates
-    int stair_fit_every = 3;        // the stair fit (about 3 ms per call at 320x240) runs on every k-th
-                                    // frame of a stairs track; the median of its estimates holds between
+    int stair_fit_every = 6;        // the stair fit (5-10 ms per call at 320x240 since its hidden-riser
+                                    // hypotheses) runs on every k-th frame of a stairs track; the median
+                                    // of its estimates holds between (6 and 3 measured alike, docs/fusion.md)
     bool use_range_sensors = true;  // ultrasonic / infrared readings enter the filter
     bool use_camera = true;         // the ground-plane camera reading enters the filter
     bool fit_slope_over_time = true;        // the slope's angle from a line through the echoes of the last
