@@ -6,6 +6,17 @@
 
 using namespace ers::tracking;
 
+namespace {
+// A small object detected at column x, row 50.
+ObjectDetection det(float x) {
+    ObjectDetection d;
+    d.centre = {x, 50};
+    d.bbox = cv::Rect(int(x) - 5, 40, 10, 20);
+    d.features = 6;
+    return d;
+}
+}  // namespace
+
 TEST(Hungarian, FindsTheCheapestAssignment) {
     // Greedy would take (0,0)=1 and then pay 10; the optimum is 2 + 3.
     std::vector<std::vector<double>> cost{{1, 2}, {3, 10}};
@@ -42,13 +53,6 @@ TEST(ObjectTrackSet, ConfirmsCoastsAndKeepsIds) {
     p.max_missed_frames = 4;
     p.report_coasting_frames = 0;  // unseen tracks are not reported (coasting: the next test)
     ObjectTrackSet set(p);
-    auto det = [](float x) {
-        ObjectDetection d;
-        d.centre = {x, 50};
-        d.bbox = cv::Rect(int(x) - 5, 40, 10, 20);
-        d.features = 6;
-        return d;
-    };
     EXPECT_TRUE(set.update({det(10)}).empty());  // tentative
     auto r = set.update({det(13)});
     ASSERT_EQ(r.size(), 1u);
@@ -74,13 +78,6 @@ TEST(ObjectTrackSet, ReportsAnEstablishedTrackWhileItCoasts) {
     p.report_coasting_frames = 3;
     p.coast_min_hits = 5;
     ObjectTrackSet set(p);
-    auto det = [](float x) {
-        ObjectDetection d;
-        d.centre = {x, 50};
-        d.bbox = cv::Rect(int(x) - 5, 40, 10, 20);
-        d.features = 6;
-        return d;
-    };
     std::vector<TrackedObject> r;
     for (int i = 0; i < 8; ++i) r = set.update({det(10.0f + 3.0f * i)});  // x = 31 last
     ASSERT_EQ(r.size(), 1u);
