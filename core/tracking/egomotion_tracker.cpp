@@ -110,6 +110,23 @@ bool solve_rotation(const std::vector<cv::Point2d>& a, const std::vector<cv::Poi
     return cv::solve(ata, atb, w, cv::DECOMP_CHOLESKY);
 }
 
+/// True when rotation coefficients `w` (the first four of a model) move no point of a 3x3 grid over the
+/// image (half-extents ga, gb, normalised) more than prior.max_change_px from the prior's model.
+bool near_rotation_prior(const double* w, const RotationPrior* prior, double ga, double gb, double f) {
+    if (!prior) return true;
+    const double limit2 = (prior->max_change_px / f) * (prior->max_change_px / f);
+    double rx[4], ry[4];
+    for (int gy = -1; gy <= 1; ++gy)
+        for (int gx = -1; gx <= 1; ++gx) {
+            rotation_rows(gx * ga, gy * gb, rx, ry);
+            double ex = 0, ey = 0;
+            for (int k = 0; k < 4; ++k)
+                ex += rx[k] * (w[k] - prior->w[k]), ey += ry[k] * (w[k] - prior->w[k]);
+            if (ex * ex + ey * ey > limit2) return false;
+        }
+    return true;
+}
+
 cv::Matx33d rotation_homography(const cv::Vec4d& w, double f, double cx, double cy) {
     // H = K (I + [w]x + sigma diag(1, 1, 0)) K^-1, to first order the flow model above.
     const cv::Matx33d k(f, 0, cx, 0, f, cy, 0, 0, 1), k_inv(1 / f, 0, -cx / f, 0, 1 / f, -cy / f, 0, 0, 1);
@@ -165,20 +182,7 @@ BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::v
     cv::RNG rng(0x5eed);
     // The prior's test: the flow difference to the prior's model on a 3x3 grid, in pixels.
     const double ga = 0.5 * image.width / f, gb = 0.5 * image.height / f;
-    auto near_prior = [&](const cv::Vec4d& w) {
-        if (!prior) return true;
-        const double limit2 = (prior->max_change_px / f) * (prior->max_change_px / f);
-        double rx[4], ry[4];
-        for (int gy = -1; gy <= 1; ++gy)
-            for (int gx = -1; gx <= 1; ++gx) {
-                rotation_rows(gx * ga, gy * gb, rx, ry);
-                double ex = 0, ey = 0;
-                for (int k = 0; k < 4; ++k)
-                    ex += rx[k] * (w[k] - prior->w[k]), ey += ry[k] * (w[k] - prior->w[k]);
-                if (ex * ex + ey * ey > limit2) return false;
-            }
-        return true;
-    };
+    auto near_prior = [&](const cv::Vec4d& w) { return near_rotation_prior(w.val, prior, ga, gb, f); };
     double best = -1, best_near = -1;
     cv::Vec4d best_w, best_near_w;
     const int iterations = std::min(200, n * (n - 1) / 2);
@@ -292,20 +296,7 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
         return c;
     };
     const double ga = 0.5 * image.width / f, gb = 0.5 * image.height / f;
-    auto near_prior = [&](const Vec7& p) {
-        if (!prior) return true;
-        const double limit2 = (prior->max_change_px / f) * (prior->max_change_px / f);
-        double x[4], y[4];
-        for (int gy = -1; gy <= 1; ++gy)
-            for (int gx = -1; gx <= 1; ++gx) {
-                rotation_rows(gx * ga, gy * gb, x, y);
-                double ex = 0, ey = 0;
-                for (int k = 0; k < 4; ++k)
-                    ex += x[k] * (p[k] - prior->w[k]), ey += y[k] * (p[k] - prior->w[k]);
-                if (ex * ex + ey * ey > limit2) return false;
-            }
-        return true;
-    };
+    auto near_prior = [&](const Vec7& p) { return near_rotation_prior(p.val, prior, ga, gb, f); };
     // The camera cannot move faster than it walks: a sample whose floor moves faster is a mover on it.
     auto plausible_translation = [&](const Vec7& p) {
         return p[4] * p[4] + p[5] * p[5] + p[6] * p[6] <= floor.max_translation_m * floor.max_translation_m;
