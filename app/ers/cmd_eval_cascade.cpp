@@ -20,9 +20,11 @@
 #include "common/resources.hpp"
 #include "fusion/camera_distance.hpp"
 #include "options.hpp"
+#include "recognition/cascade_xml.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
+#include "recognition/training_samples.hpp"
 #include "sim/robot.hpp"
 #include "sim/scenario.hpp"
 
@@ -56,7 +58,87 @@ struct StreamResult {
     int clean = 0;      // obstacle-free frames with no detection
     double cpu_ms = 0, wall_ms = 0;
     int timed = 0;
+    // --window-stats: the windows detectMultiScale scans whose box overlaps the truth ROI by >= 0.5 of
+    // the smaller box (obstacle frames only).
+    long long on_truth = 0;          // such windows
+    long long flat = 0;              // ... rejected by HaarEvaluator::setWindow (std dev <= 10 grey levels)
+    long long passed = 0;            // ... accepted by every stage
+    std::vector<float> stds;         // their grey-level standard deviations (norm rect)
+    std::vector<long long> depth;    // [k]: valid windows rejected by stage k; last: passed all
+    std::vector<float> square_stds;  // std dev of the truth context square's own detector window
 };
+
+// The windows of `grey` that detect_obstacles() would scan (same resize, pyramid, steps and sizes) whose
+// frame box overlaps `roi` by >= 0.5 of the smaller box: their standard deviation as HaarEvaluator sees it
+// and how deep into the cascade they get.
+void window_stats(const recognition::HaarCascade& cascade, const cv::Mat& grey,
+                  const recognition::RecognizerParams& p, const cv::Rect& roi, StreamResult& r) {
+    cv::Mat searched = grey;
+    double back = 1.0, k = 1.0;
+    if (p.reference_height > 0 && grey.rows > p.reference_height) {
+        back = static_cast<double>(grey.rows) / p.reference_height;
+        const int cols = std::max(1, static_cast<int>(std::lround(grey.cols / back)));
+        cv::resize(grey, searched, cv::Size(cols, p.reference_height), 0, 0, cv::INTER_AREA);
+    } else if (p.reference_height > 0) {
+        k = static_cast<double>(grey.rows) / p.reference_height;
+    }
+    const int min_side = p.min_size_px > 0 ? static_cast<int>(std::lround(p.min_size_px * k)) : 0;
+    const int max_side = p.max_size_px > 0 ? static_cast<int>(std::lround(p.max_size_px * k)) : 0;
+    const cv::Size w = cascade.window;
+    const cv::Rect nr = recognition::norm_rect(w);
+    const double area = nr.area();
+    if (r.depth.empty()) r.depth.assign(cascade.stages.size() + 1, 0);
+    for (const auto& l :
+         recognition::build_pyramid(searched, w, std::max(1.01, p.scale_factor), cv::Size(min_side, min_side),
+                                    cv::Size(max_side, max_side))) {
+        const int* sum = l.sum.ptr<int>();
+        const int step = static_cast<int>(l.sum.step1());
+        const double* sq = l.sqsum.ptr<double>();
+        const int qstep = static_cast<int>(l.sqsum.step1());
+        for (int y = 0; y + w.height < l.sum.rows; y += l.ystep) {
+            for (int x = 0; x + w.width < l.sum.cols; x += l.ystep) {
+                const double f = l.scale * back;
+                const cv::Rect box(cvRound(x * f), cvRound(y * f), cvRound(w.width * f),
+                                   cvRound(w.height * f));
+                if (overlap_of_smaller(box, roi) < 0.5) continue;
+                const int* pp = sum + y * step + x;
+                const int s = recognition::rect_sum(pp, step, nr);
+                const double* q = sq + y * qstep + x;
+                const double qs = q[nr.y * qstep + nr.x] - q[nr.y * qstep + nr.x + nr.width] -
+                                  q[(nr.y + nr.height) * qstep + nr.x] +
+                                  q[(nr.y + nr.height) * qstep + nr.x + nr.width];
+                const double var = qs / area - (s / area) * (s / area);
+                r.stds.push_back(static_cast<float>(std::sqrt(std::max(0.0, var))));
+                ++r.on_truth;
+                bool ok = false;
+                const float nf = recognition::window_norm_factor(s, static_cast<unsigned>(qs), area, &ok);
+                if (!ok) {
+                    ++r.flat;
+                    continue;
+                }
+                const int e = cascade.evaluate(pp, step, nf);
+                if (e == 1) {
+                    ++r.passed;
+                    r.depth.back()++;
+                } else {
+                    r.depth[static_cast<std::size_t>(-e)]++;
+                }
+            }
+        }
+    }
+    const cv::Rect sq = recognition::context_square(roi, grey.size());
+    cv::Mat win = recognition::detector_window(grey, sq, w.width);
+    cv::Scalar mean, dev;
+    cv::meanStdDev(win(nr), mean, dev);
+    r.square_stds.push_back(static_cast<float>(dev[0]));
+}
+
+float quantile(std::vector<float> v, double q) {
+    if (v.empty()) return 0.f;
+    const auto k = static_cast<std::size_t>(q * (v.size() - 1));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+    return v[k];
+}
 
 int run_eval_cascade(const std::vector<std::string>& args) {
     cli::Options opts("ers eval cascade",
@@ -93,6 +175,10 @@ int run_eval_cascade(const std::vector<std::string>& args) {
         "frames-jsonl", "",
         "write one JSON line per frame (stream, frame, truth class and roi, gate row, boxes) to this file");
     auto& json = opts.add_string("json", "", "also write the summary as one JSON object to this file");
+    auto& stats = opts.add_flag(
+        "window-stats",
+        "diagnosis: per stream, the scanned windows on the truth ROI (>= 0.5 of the smaller box): their grey "
+        "standard deviation (HaarEvaluator rejects <= 10), how many pass every stage, where the rest stop");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     int width = 0, height = 0;
     if (!cli::parse_size(size, width, height)) {
@@ -133,6 +219,15 @@ int run_eval_cascade(const std::vector<std::string>& args) {
             return 2;
         }
     }
+    recognition::HaarCascade own;
+    if (stats) {
+        auto c = recognition::read_cascade_xml(cascade_path);
+        if (!c) {
+            std::cerr << "ers eval cascade: " << c.error().what() << "\n";
+            return 2;
+        }
+        own = std::move(*c);
+    }
     if (!dump.empty()) fs::create_directories(dump);
     std::ofstream per_frame;
     if (!frames_jsonl.empty()) {
@@ -144,16 +239,23 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     }
 
     std::vector<StreamResult> jobs;
+    auto add_job = [&jobs](const std::string& scenario, std::uint64_t stream_seed, ObstacleClass cls) {
+        StreamResult r;
+        r.scenario = scenario;
+        r.seed = stream_seed;
+        r.cls = cls;
+        jobs.push_back(std::move(r));
+    };
     const char* scenarios[] = {"wall-ahead", "slope-ahead", "stairs-ahead"};
     const ObstacleClass classes[] = {ObstacleClass::Wall, ObstacleClass::Slope, ObstacleClass::Stairs};
     const std::uint64_t base = 900000000ull + static_cast<std::uint64_t>(seed) * 1000ull;
     for (int c = 0; c < 3; ++c)
         for (int i = 0; i < streams; ++i)
-            jobs.push_back({scenarios[c], base + static_cast<std::uint64_t>(c * 100 + i), classes[c]});
+            add_job(scenarios[c], base + static_cast<std::uint64_t>(c * 100 + i), classes[c]);
     const int n_none = none_streams >= 0 ? none_streams : streams;
     for (int i = 0; i < n_none; ++i)
-        jobs.push_back({i % 2 == 0 ? "open-floor" : "people-crossing", base + 300u + static_cast<unsigned>(i),
-                        ObstacleClass::None});
+        add_job(i % 2 == 0 ? "open-floor" : "people-crossing", base + 300u + static_cast<unsigned>(i),
+                ObstacleClass::None);
 
     const int cv_threads = cv::getNumThreads();
     cv::setNumThreads(1);
@@ -208,6 +310,8 @@ int run_eval_cascade(const std::vector<std::string>& args) {
                     bool wrong = false;
                     const auto& t = frame.truth.obstacle.roi;
                     const cv::Rect roi(t[0], t[1], t[2], t[3]);
+                    if (stats && truth != ObstacleClass::None && roi.area() > 0)
+                        window_stats(own, grey, rp, roi, r);
                     if (truth == ObstacleClass::None) {
                         if (found.empty())
                             ++r.clean;
@@ -265,6 +369,17 @@ int run_eval_cascade(const std::vector<std::string>& args) {
                 std::lock_guard<std::mutex> lock(mu);
                 std::cerr << "stream " << r.scenario << " " << r.seed << ": " << r.hit << " hits, "
                           << r.missed << " without detection, " << r.clean << " clean of " << frames << "\n";
+                if (stats && r.on_truth > 0) {
+                    std::cerr << "  windows on the truth: " << r.on_truth << ", std dev <= 10: " << r.flat
+                              << " (" << 100.0 * r.flat / r.on_truth << " %), std dev p10 / p50 / p90 "
+                              << quantile(r.stds, 0.1) << " / " << quantile(r.stds, 0.5) << " / "
+                              << quantile(r.stds, 0.9) << "; truth square's window std p10 / p50 / p90 "
+                              << quantile(r.square_stds, 0.1) << " / " << quantile(r.square_stds, 0.5)
+                              << " / " << quantile(r.square_stds, 0.9) << "; pass all stages: " << r.passed
+                              << "; valid windows stopped at stage 0..n-1:";
+                    for (std::size_t d = 0; d + 1 < r.depth.size(); ++d) std::cerr << " " << r.depth[d];
+                    std::cerr << "\n";
+                }
             }
         });
     cv::setNumThreads(cv_threads);
