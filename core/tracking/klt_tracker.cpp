@@ -100,9 +100,12 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
     }
     const cv::Size win(params_.lk_window_px, params_.lk_window_px);
     // Two pyramids swap roles every frame, so their buffers are allocated once (fresh pages per frame cost
-    // more than the flow itself at 320x240).
+    // more than the flow itself at 320x240). They hold each level's Scharr derivatives too: LK needs them
+    // for the image it tracks from, which is the previous frame in the forward pass and this frame in the
+    // backward one, so each frame's derivatives are computed once instead of twice (the same numbers:
+    // calcOpticalFlowPyrLK computes them the same way when a pyramid lacks them).
     std::vector<cv::Mat>& pyramid = spare_pyramid_;
-    cv::buildOpticalFlowPyramid(grey, pyramid, win, params_.lk_levels, false);
+    cv::buildOpticalFlowPyramid(grey, pyramid, win, params_.lk_levels, true);
 
     std::vector<KltVector> out;
     const bool continuing = prev_size_ == grey.size();
@@ -110,8 +113,8 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
     std::vector<int> kept_ids;
     std::vector<cv::Point2f> kept_motion;
     if (continuing && !prev_points_.empty()) {
-        std::vector<cv::Point2f> next, back;
-        std::vector<uchar> status, status_back;
+        std::vector<cv::Point2f> next;
+        std::vector<uchar> status;
         std::vector<float> err;
         const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, params_.lk_iterations,
                                     0.03);
@@ -126,47 +129,50 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
                                  params_.lk_levels, term, flags, params_.lk_min_eigen);
         // Backward pass on the same two pyramids, started where the corner came from: a track whose
         // forward result is right stays there within a few iterations, so the finest fb_levels levels
-        // suffice; a wrong one drifts away and fails the round-trip test.
-        back = prev_points_;
-        if (expected_ && params_.fb_skip_px > 0) {
-            // Only the corners that do not move as expected go back: a track that lands where the
-            // background model puts it is not one LK lost.
-            const float skip2 = static_cast<float>(params_.fb_skip_px * params_.fb_skip_px);
-            std::vector<int> check;
-            std::vector<cv::Point2f> check_from, check_back;
-            for (std::size_t i = 0; i < next.size(); ++i) {
-                if (!status[i]) continue;
-                const cv::Point2f d = next[i] - expected_(prev_points_[i]);
+        // suffice; a wrong one drifts away and fails the round-trip test. Only the forward pass's
+        // survivors that stay inside the frame go back (the others are dropped anyway). With an expected
+        // position (set_expected, fb_skip_px), a track that lands where the background model puts it is
+        // not one LK lost and keeps its forward result.
+        const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
+        const float skip2 = static_cast<float>(params_.fb_skip_px * params_.fb_skip_px);
+        const bool skip = expected_ && params_.fb_skip_px > 0;
+        std::vector<int> candidates, check;
+        std::vector<cv::Point2f> check_from, check_back;
+        candidates.reserve(next.size());
+        check.reserve(next.size());
+        check_from.reserve(next.size());
+        check_back.reserve(next.size());
+        for (std::size_t i = 0; i < next.size(); ++i) {
+            const cv::Point2f& q = next[i];
+            if (!status[i] || q.x < 0 || q.y < 0 || q.x > w - 1 || q.y > h - 1) continue;
+            candidates.push_back(static_cast<int>(i));
+            if (skip) {
+                const cv::Point2f d = q - expected_(prev_points_[i]);
                 if (d.dot(d) <= skip2) continue;
-                check.push_back(static_cast<int>(i));
-                check_from.push_back(next[i]);
-                check_back.push_back(prev_points_[i]);
             }
-            status_back.assign(next.size(), 1);
-            if (!check.empty()) {
-                std::vector<uchar> st;
-                cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, check_from, check_back, st, err, win,
-                                         std::min(params_.fb_levels, params_.lk_levels), term,
-                                         cv::OPTFLOW_USE_INITIAL_FLOW);
-                for (std::size_t k = 0; k < check.size(); ++k) {
-                    status_back[check[k]] = st[k];
-                    back[check[k]] = check_back[k];
-                }
-            }
-        } else {
-            cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, next, back, status_back, err, win,
+            check.push_back(static_cast<int>(i));
+            check_from.push_back(q);
+            check_back.push_back(prev_points_[i]);
+        }
+        std::vector<uchar> back_ok(next.size(), 1);
+        if (!check.empty()) {
+            std::vector<uchar> st;
+            cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, check_from, check_back, st, err, win,
                                      std::min(params_.fb_levels, params_.lk_levels), term,
                                      cv::OPTFLOW_USE_INITIAL_FLOW);
+            const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
+            for (std::size_t k = 0; k < check.size(); ++k) {
+                const cv::Point2f d = check_back[k] - prev_points_[check[k]];
+                back_ok[check[k]] = st[k] && d.dot(d) <= max_err2;
+            }
         }
-        const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
-        const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
-        out.reserve(next.size());
-        for (std::size_t i = 0; i < next.size(); ++i) {
-            if (!status[i] || !status_back[i]) continue;
-            const cv::Point2f d = back[i] - prev_points_[i];
-            if (d.dot(d) > max_err2) continue;
+        out.reserve(candidates.size());
+        kept.reserve(candidates.size());
+        kept_ids.reserve(candidates.size());
+        kept_motion.reserve(candidates.size());
+        for (int i : candidates) {
+            if (!back_ok[i]) continue;
             const cv::Point2f& q = next[i];
-            if (q.x < 0 || q.y < 0 || q.x > w - 1 || q.y > h - 1) continue;
             out.push_back({prev_points_[i], q, prev_ids_[i]});
             kept.push_back(q);
             kept_ids.push_back(prev_ids_[i]);
