@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "recognition/model_bundle.hpp"
+#include "recognition/training_samples.hpp"
 
 namespace ers::recognition {
 
@@ -31,6 +32,7 @@ Json RecognizerParams::to_json() const {
     o["min_centre_row_px"] = min_centre_row_px;
     o["gate_distance_m"] = gate_distance_m;
     o["gate_box_fraction"] = gate_box_fraction;
+    o["contrast"] = contrast;
     return o;
 }
 
@@ -45,6 +47,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.min_centre_row_px = static_cast<int>(j.at("min_centre_row_px").as_number(p.min_centre_row_px));
     p.gate_distance_m = j.at("gate_distance_m").as_number(p.gate_distance_m);
     p.gate_box_fraction = j.at("gate_box_fraction").as_number(p.gate_box_fraction);
+    if (j.at("contrast").is_string()) p.contrast = j.at("contrast").as_string();
     return p;
 }
 
@@ -106,10 +109,11 @@ double base_row_gate(const RecognizerParams& params, cv::Size frame, const Camer
     return v * frame.height / view.intrinsics.height;
 }
 
-std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& grey,
+std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& frame_grey,
                                         const RecognizerParams& p, double min_base_row_px) {
     std::vector<Detection> out;
-    if (grey.empty() || cascade.empty()) return out;
+    if (frame_grey.empty() || cascade.empty()) return out;
+    const cv::Mat grey = normalise_contrast(frame_grey, p.contrast);  // as the cascade was trained
     // A frame taller than the reference height is searched at the reference height (the cascade was
     // trained there, and a 640x480 frame then costs what a 320x240 one does); a smaller one at its own size
     // with the window sides scaled down.

@@ -53,9 +53,13 @@ struct RecognizerParams {
     /// (1: the box's bottom; a cascade trained on squares centred on the obstacle puts its base at 0.5-0.95
     /// of the square, so only the bottom is safe for it).
     double gate_box_fraction = 1.0;
+    /// The frame's contrast normalisation before detection, as the cascade was trained with it
+    /// (normalise_contrast in training_samples.hpp: "none", "equalize", "clahe"); "none" for bundles
+    /// whose manifest has no "contrast".
+    std::string contrast = "none";
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
-    /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction"}
+    /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast"}
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
