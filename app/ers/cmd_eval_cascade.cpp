@@ -71,8 +71,9 @@ struct StreamResult {
 // The windows of `grey` that detect_obstacles() would scan (same resize, pyramid, steps and sizes) whose
 // frame box overlaps `roi` by >= 0.5 of the smaller box: their standard deviation as HaarEvaluator sees it
 // and how deep into the cascade they get.
-void window_stats(const recognition::HaarCascade& cascade, const cv::Mat& grey,
+void window_stats(const recognition::HaarCascade& cascade, const cv::Mat& frame_grey,
                   const recognition::RecognizerParams& p, const cv::Rect& roi, StreamResult& r) {
+    const cv::Mat grey = recognition::normalise_contrast(frame_grey, p.contrast);  // as detect_obstacles
     cv::Mat searched = grey;
     double back = 1.0, k = 1.0;
     if (p.reference_height > 0 && grey.rows > p.reference_height) {
@@ -169,6 +170,8 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     auto& gate_fraction =
         opts.add_double("gate-fraction", -1,
                         "override detection gate_box_fraction (the box row taken as the obstacle's base)");
+    auto& contrast = opts.add_string(
+        "contrast", "", "override detection contrast (none, equalize, clahe: as the cascade was trained)");
     auto& invert = opts.add_flag("invert", "diagnosis: search the inverted grey frame (255 - grey)");
     auto& dump = opts.add_string("dump", "", "write every 10th wrong frame with its boxes to this directory");
     auto& frames_jsonl = opts.add_string(
@@ -207,6 +210,13 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     if (gate >= 0) rp.min_centre_row_px = gate;
     if (gate_distance >= 0) rp.gate_distance_m = gate_distance;
     if (gate_fraction >= 0) rp.gate_box_fraction = gate_fraction;
+    if (!contrast.empty()) {
+        if (!recognition::is_contrast_mode(contrast)) {
+            std::cerr << "ers eval cascade: --contrast must be none, equalize or clahe\n";
+            return 2;
+        }
+        rp.contrast = contrast;
+    }
     const std::string gate_kind = gate_pose;
     if (gate_kind != "telemetry" && gate_kind != "truth" && gate_kind != "mount" && gate_kind != "off") {
         std::cerr << "ers eval cascade: --gate must be telemetry, truth, mount or off\n";

@@ -97,6 +97,10 @@ int run_train(const std::vector<std::string>& args) {
                                    "simulated data without --data: dataset (random views), streams (walks "
                                    "through the built-in scenarios) or both (half each)");
     auto& boost = opts.add_string("boost", "gentle", "AdaBoost variant for the cascade: gentle or discrete");
+    auto& contrast = opts.add_string(
+        "contrast", "none",
+        "grey-frame contrast normalisation before the cascade, in training and detection (manifest detection "
+        "contrast): none, equalize (cv::equalizeHist) or clahe");
     auto& stages = opts.add_int("stages", 14, "cascade stages at most (the paper: 14)");
     auto& threads = opts.add_int("threads", 0, "worker threads (0: all cores)");
     auto& per_draw = opts.add_int(
@@ -173,6 +177,10 @@ int run_train(const std::vector<std::string>& args) {
     auto& samples_per_frame = opts.add_int(
         "classifier-samples", 5, "jittered true context squares per obstacle frame for the classifier");
     if (int rc = opts.parse(args); rc >= 0) return rc;
+    if (!recognition::is_contrast_mode(contrast)) {
+        std::cerr << "ers train: --contrast must be none, equalize or clahe\n";
+        return 2;
+    }
     if (verifier_only) {
         if (models.empty()) {
             std::cerr << "ers train: --verifier-only needs --models DIR\n";
@@ -304,6 +312,7 @@ int run_train(const std::vector<std::string>& args) {
     tp.cascade.max_false_alarm = max_fa;
     tp.cascade.negatives_per_stage = std::max(0, static_cast<int>(negatives));
     tp.detection.min_size_px = std::max(0, static_cast<int>(min_size));
+    tp.detection.contrast = contrast;
     tp.detection.reference_height = 240;  // the simulator's frames; photographs of other sizes scale
     tp.cascade.boost = boost == "gentle" ? recognition::BoostType::Gentle : recognition::BoostType::Discrete;
     tp.cascade.first_stage_weak = std::max(0, static_cast<int>(first_weak));

@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "recognition/training_samples.hpp"
+
 namespace ers::recognition {
 
 std::string bundle_path(const std::string& dir, const std::string& file) {
@@ -42,6 +44,10 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
     auto manifest = Json::parse(text.str());
     if (!manifest) return Error{"malformed manifest: " + manifest.error().what(), manifest_path};
     if (!manifest->is_object()) return Error{"malformed manifest: not a JSON object", manifest_path};
+    if (const Json& c = manifest->at("detection").at("contrast");
+        !c.is_null() && !(c.is_string() && is_contrast_mode(c.as_string())))
+        return Error{"malformed manifest: detection.contrast must be \"none\", \"equalize\" or \"clahe\"",
+                     manifest_path};
     b.manifest = std::move(*manifest);
     auto verifier = load_verifier(bundle_path(dir, bundle_file::kSvmObject), b.pca.components());
     if (!verifier) return verifier.error();

@@ -111,15 +111,19 @@ std::vector<cv::Mat> cascade_positives(const std::vector<LabelledFrame>& frames,
             const auto& f = frames[static_cast<std::size_t>(id)];
             std::mt19937_64 rng(params.seed * 1000003ull + static_cast<std::uint64_t>(id));
             const cv::Mat grey = grey_of(f.image);
+            // The detector normalises the frame it is given (detect_obstacles): here the frame as the
+            // camera would give it, i.e. after augmentation.
+            const std::string& contrast = params.detection.contrast;
             for (int j = 0; j < per; ++j) {
                 cv::Mat crop;
                 if (j == 0) {
                     crop = detector_window(
-                        grey, context_square(f.roi, grey.size(), 1.1, params.cascade.positive_base_fraction),
+                        normalise_contrast(grey, contrast),
+                        context_square(f.roi, grey.size(), 1.1, params.cascade.positive_base_fraction),
                         params.window);
                 } else {
                     AugmentedFrame a = augment_frame(grey, f.roi, params.augment, rng);
-                    crop = detector_window(a.grey,
+                    crop = detector_window(normalise_contrast(a.grey, contrast),
                                            jittered_square(a.roi, a.grey.size(), params.augment, rng, 1.1,
                                                            params.cascade.positive_base_fraction),
                                            params.window);
@@ -147,6 +151,7 @@ std::vector<cv::Mat> cascade_background(const std::vector<LabelledFrame>& frames
         ap.rotation_deg = 0;
         background.push_back(augment_frame(background[i], cv::Rect(0, 0, 1, 1), ap, rng).grey);
     }
+    for (auto& b : background) b = normalise_contrast(b, params.detection.contrast);  // as detection does
     return background;
 }
 

@@ -6,6 +6,24 @@
 
 namespace ers::recognition {
 
+bool is_contrast_mode(const std::string& mode) {
+    return mode == "none" || mode == "equalize" || mode == "clahe";
+}
+
+cv::Mat normalise_contrast(const cv::Mat& grey, const std::string& mode) {
+    if (grey.empty() || grey.type() != CV_8UC1 || mode == "none" || mode.empty()) return grey;
+    cv::Mat out;
+    if (mode == "equalize") {
+        cv::equalizeHist(grey, out);
+    } else if (mode == "clahe") {
+        thread_local cv::Ptr<cv::CLAHE> clahe = cv::createCLAHE(2.0, cv::Size(4, 4));
+        clahe->apply(grey, out);
+    } else {
+        return grey;
+    }
+    return out;
+}
+
 cv::Rect context_square(const cv::Rect& roi, cv::Size frame, double scale, double base_fraction) {
     const int limit = std::min(frame.width, frame.height);
     int side = static_cast<int>(std::lround(std::max(roi.width, roi.height) * scale));

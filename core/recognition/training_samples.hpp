@@ -11,9 +11,23 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace ers::recognition {
+
+/// The grey frame's contrast normalisation before the cascade sees it (manifest "detection" key
+/// "contrast", RecognizerParams::contrast), done identically in training (positives after augmentation,
+/// background frames) and detection (detect_obstacles, on the frame as given, before any resize).
+/// OpenCV's HaarEvaluator rejects every window whose grey standard deviation is <= 10, so without it a
+/// dark, low-contrast wall can never fire (docs/recognition.md, "Cascade (session 5)").
+///   "none"     the frame as it is (bundles without the key)
+///   "equalize" cv::equalizeHist of the whole frame
+///   "clahe"    cv::createCLAHE(clip 2, 4 x 4 tiles)
+/// Returns the frame itself for "none" (and for anything not CV_8UC1); an unknown name is not accepted by
+/// is_contrast_mode().
+cv::Mat normalise_contrast(const cv::Mat& grey, const std::string& mode);
+bool is_contrast_mode(const std::string& mode);
 
 /// The square (image pixels) centred on `roi`, side max(w, h) * scale, at most the frame's smaller side,
 /// shifted to lie inside the frame. With base_fraction > 0 the square is centred on the roi across but
