@@ -20,6 +20,35 @@ void KltTracker::reset() {
 
 void KltTracker::detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
                         int wanted) {
+    const std::size_t first = corners.size();
+    detect_corners(grey, corners, ids, wanted);
+    keep_trackable(corners, ids, first);
+}
+
+void KltTracker::keep_trackable(std::vector<cv::Point2f>& corners, std::vector<int>& ids, std::size_t first) {
+    // The next frame's forward pass drops a corner whose gradient matrix over the LK window, taken on this
+    // frame's level 0 at the corner, has a smaller eigenvalue (per window pixel) under lk_min_eigen: that
+    // test depends on this frame and the corner only, not on the next frame. LK runs it after tracking the
+    // corner through the coarser levels, so half of the top-up's weak corners cost most of a track for
+    // nothing. The same OpenCV code runs the test now: level 0 only, from this pyramid to itself (the
+    // corner stays put), one iteration. The tracks are the same as without it.
+    if (corners.size() <= first || spare_pyramid_.empty()) return;
+    std::vector<cv::Point2f> fresh(corners.begin() + static_cast<std::ptrdiff_t>(first), corners.end()), out;
+    std::vector<uchar> status;
+    std::vector<float> err;
+    const cv::Size win(params_.lk_window_px, params_.lk_window_px);
+    cv::calcOpticalFlowPyrLK(spare_pyramid_, spare_pyramid_, fresh, out, status, err, win, 0,
+                             cv::TermCriteria(cv::TermCriteria::COUNT, 1, 0), 0, params_.lk_min_eigen);
+    std::size_t k = first;
+    for (std::size_t i = 0; i < fresh.size(); ++i)
+        if (status[i]) corners[k] = fresh[i], ids[k] = ids[first + i], ++k;
+    detected_last_ -= static_cast<int>(corners.size() - k);
+    corners.resize(k);
+    ids.resize(k);
+}
+
+void KltTracker::detect_corners(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
+                                int wanted) {
     if (wanted <= 0) return;
     cv::Mat mask;
     if (!corners.empty() && !params_.top_up_masked) {

@@ -39,11 +39,18 @@ class KltTracker {
     void set_expected(std::function<cv::Point2f(const cv::Point2f&)> expected) {
         expected_ = std::move(expected);
     }
-    /// Corners detected in the last call (for benchmarks and tests).
+    /// Corners detected in the last call and kept (for benchmarks and tests).
     int detected_last() const { return detected_last_; }
 
   private:
+    /// Adds up to `wanted` fresh corners of `grey` (detect_corners), less those the next frame's LK would
+    /// drop at once (keep_trackable).
     void detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids, int wanted);
+    void detect_corners(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
+                        int wanted);
+    /// Drops the corners from index `first` on whose LK gradient matrix on this frame's pyramid fails the
+    /// minimum-eigenvalue test (lk_min_eigen), which the next frame's forward pass would drop them by.
+    void keep_trackable(std::vector<cv::Point2f>& corners, std::vector<int>& ids, std::size_t first);
 
     TrackerParams params_;
     std::vector<cv::Mat> prev_pyramid_, spare_pyramid_;
