@@ -503,6 +503,65 @@ void EgoMotionTracker::reset() {
     frame_ = 0;
 }
 
+BackgroundMotion EgoMotionTracker::fit_motion(const std::vector<KltVector>& vectors, cv::Size size,
+                                              int frame) const {
+    // The background is fitted without the corners that were movers in the previous frame (a corner's id
+    // lives as long as it is tracked), so a mover that grows to cover much of the view (a near cart, a
+    // person walking up) does not become the "background" once it has more corners than the floor.
+    const int n = static_cast<int>(vectors.size());
+    std::vector<cv::Point2f> from(n), to(n);
+    for (int i = 0; i < n; ++i) from[i] = vectors[i].from, to[i] = vectors[i].to;
+    const bool use_weights = params_.background_history_weight > 0;
+    auto weight_of = [&](int i) {
+        auto it = history_.find(vectors[i].track_id);
+        const int frames = it == history_.end() ? 0 : it->second.background_frames;
+        return static_cast<float>(1.0 + params_.background_history_weight *
+                                            std::min(frames, params_.background_history_cap));
+    };
+    std::vector<cv::Point2f> bg_from, bg_to;
+    std::vector<float> bg_weights, all_weights;
+    const bool by_boxes = params_.background_excludes_boxes_px >= 0 && !last_boxes_.empty();
+    if (params_.background_excludes_movers && (!last_mover_.empty() || by_boxes)) {
+        const int margin = static_cast<int>(std::lround(std::max(0.0, params_.background_excludes_boxes_px)));
+        for (int i = 0; i < n; ++i) {
+            auto it = last_mover_.find(vectors[i].track_id);
+            bool recent = it != last_mover_.end() && frame - it->second <= params_.mover_memory_frames;
+            for (std::size_t b = 0; by_boxes && !recent && b < last_boxes_.size(); ++b) {
+                const cv::Rect& r = last_boxes_[b];
+                recent = from[i].x >= r.x - margin && from[i].y >= r.y - margin &&
+                         from[i].x < r.x + r.width + margin && from[i].y < r.y + r.height + margin;
+            }
+            if (!recent) {
+                bg_from.push_back(from[i]), bg_to.push_back(to[i]);
+                if (use_weights) bg_weights.push_back(weight_of(i));
+            }
+        }
+    }
+    if (use_weights)
+        for (int i = 0; i < n; ++i) all_weights.push_back(weight_of(i));
+    const bool excluded = static_cast<int>(bg_from.size()) >= std::max(8, n * 3 / 10);
+    RotationPrior prior;
+    prior.max_change_px = params_.background_max_change_px;
+    prior.min_share = params_.background_prior_min_share;
+    const bool use_prior = params_.background_max_change_px > 0 && background_.rotation_valid;
+    if (use_prior) prior.w = background_.rotation;
+    if (params_.background_model == static_cast<int>(BackgroundModel::RotationFloor)) {
+        FloorGeometry floor;
+        floor.height_m = params_.camera_height_m;
+        floor.pitch_deg = params_.camera_pitch_deg;
+        floor.max_translation_m = params_.camera_max_translation_m;
+        return fit_rotation_floor(excluded ? bg_from : from, excluded ? bg_to : to,
+                                  params_.ransac_threshold_px, size, params_.camera_hfov_deg, floor,
+                                  use_prior ? &prior : nullptr);
+    } else {
+        return fit_background(
+            excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
+            static_cast<BackgroundModel>(params_.background_model), params_.background_solver,
+            params_.background_refit, &background_, size, params_.camera_hfov_deg,
+            use_weights ? (excluded ? &bg_weights : &all_weights) : nullptr, use_prior ? &prior : nullptr);
+    }
+}
+
 TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     const auto t0 = std::chrono::steady_clock::now();
     TrackResult result;
@@ -530,7 +589,30 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             const BackgroundMotion last = background_;
             klt_.set_expected([last](const cv::Point2f& p) { return predict(last, p); });
         }
-        auto vectors = klt_.track(grey, params_.reuse_features);
+        std::vector<KltVector> vectors;
+        if (params_.fb_residual_px > 0 && params_.reuse_features) {
+            // The forward-backward check only where it matters: for the tracks that this frame's
+            // background model (fitted to the unchecked tracks, as below) does not explain. A track that
+            // lands where the background puts it is background whether LK lost it or not; the check
+            // exists to keep LK's slips from reading as movers.
+            vectors = klt_.track_forward(grey, true);
+            const BackgroundMotion pre = fit_motion(vectors, grey.size(), result.frame);
+            std::vector<uchar> check(vectors.size(), 1);
+            if (pre.valid) {
+                const float c2 = static_cast<float>(params_.fb_residual_px * params_.fb_residual_px);
+                for (std::size_t k = 0; k < vectors.size(); ++k) {
+                    const cv::Point2f d = vectors[k].to - predict(pre, vectors[k].from);
+                    check[k] = d.dot(d) > c2;
+                }
+            }
+            const std::vector<uchar> ok = klt_.finish(check);
+            std::size_t k = 0;
+            for (std::size_t i = 0; i < vectors.size(); ++i)
+                if (ok[i]) vectors[k++] = vectors[i];
+            vectors.resize(k);
+        } else {
+            vectors = klt_.track(grey, params_.reuse_features);
+        }
         const int n = static_cast<int>(vectors.size());
         result.flow.reserve(n);
         std::vector<cv::Point2f> from(n), to(n);
@@ -552,57 +634,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             if (it != history_.end()) h = it->second;
             hist[i] = &h;
         }
-        const bool use_weights = params_.background_history_weight > 0;
-        auto weight_of = [&](int i) {
-            return static_cast<float>(
-                1.0 + params_.background_history_weight *
-                          std::min(hist[i]->background_frames, params_.background_history_cap));
-        };
-        std::vector<cv::Point2f> bg_from, bg_to;
-        std::vector<float> bg_weights, all_weights;
-        const bool by_boxes = params_.background_excludes_boxes_px >= 0 && !last_boxes_.empty();
-        if (params_.background_excludes_movers && (!last_mover_.empty() || by_boxes)) {
-            const int margin =
-                static_cast<int>(std::lround(std::max(0.0, params_.background_excludes_boxes_px)));
-            for (int i = 0; i < n; ++i) {
-                auto it = last_mover_.find(vectors[i].track_id);
-                bool recent =
-                    it != last_mover_.end() && result.frame - it->second <= params_.mover_memory_frames;
-                for (std::size_t b = 0; by_boxes && !recent && b < last_boxes_.size(); ++b) {
-                    const cv::Rect& r = last_boxes_[b];
-                    recent = from[i].x >= r.x - margin && from[i].y >= r.y - margin &&
-                             from[i].x < r.x + r.width + margin && from[i].y < r.y + r.height + margin;
-                }
-                if (!recent) {
-                    bg_from.push_back(from[i]), bg_to.push_back(to[i]);
-                    if (use_weights) bg_weights.push_back(weight_of(i));
-                }
-            }
-        }
-        if (use_weights)
-            for (int i = 0; i < n; ++i) all_weights.push_back(weight_of(i));
-        const bool excluded = static_cast<int>(bg_from.size()) >= std::max(8, n * 3 / 10);
-        RotationPrior prior;
-        prior.max_change_px = params_.background_max_change_px;
-        prior.min_share = params_.background_prior_min_share;
-        const bool use_prior = params_.background_max_change_px > 0 && background_.rotation_valid;
-        if (use_prior) prior.w = background_.rotation;
-        if (params_.background_model == static_cast<int>(BackgroundModel::RotationFloor)) {
-            FloorGeometry floor;
-            floor.height_m = params_.camera_height_m;
-            floor.pitch_deg = params_.camera_pitch_deg;
-            floor.max_translation_m = params_.camera_max_translation_m;
-            background_ = fit_rotation_floor(excluded ? bg_from : from, excluded ? bg_to : to,
-                                             params_.ransac_threshold_px, grey.size(),
-                                             params_.camera_hfov_deg, floor, use_prior ? &prior : nullptr);
-        } else {
-            background_ = fit_background(
-                excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
-                static_cast<BackgroundModel>(params_.background_model), params_.background_solver,
-                params_.background_refit, &background_, grey.size(), params_.camera_hfov_deg,
-                use_weights ? (excluded ? &bg_weights : &all_weights) : nullptr,
-                use_prior ? &prior : nullptr);
-        }
+        background_ = fit_motion(vectors, grey.size(), result.frame);
         if (background_.valid) {
             // Movers: tracks that the background's motion does not explain, by more than the larger of
             // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),

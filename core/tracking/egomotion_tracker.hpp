@@ -132,6 +132,9 @@ class EgoMotionTracker : public Tracker {
     const BackgroundMotion& background() const { return background_; }
 
   private:
+    /// The background's motion fitted to `vectors` (without the recent movers' corners), for this frame.
+    BackgroundMotion fit_motion(const std::vector<KltVector>& vectors, cv::Size size, int frame) const;
+
     TrackerParams params_;
     KltTracker klt_;
     ObjectTrackSet objects_;

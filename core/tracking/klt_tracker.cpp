@@ -15,7 +15,11 @@ void KltTracker::reset() {
     prev_motion_.clear();
     detected_last_ = 0;
     since_top_up_ = 0;
+    after_top_up_ = 0;
     prev_mean_ = 0;
+    pending_grey_.release();
+    pending_index_.clear();
+    pending_next_.clear();
 }
 
 void KltTracker::detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
@@ -109,7 +113,27 @@ void KltTracker::detect_corners(const cv::Mat& grey, std::vector<cv::Point2f>& c
     }
 }
 
-std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
+std::vector<KltVector> KltTracker::track(const cv::Mat& grey, bool reuse) {
+    std::vector<KltVector> out = track_forward(grey, reuse);
+    std::vector<uchar> check(out.size(), 1);
+    if (expected_ && params_.fb_skip_px > 0) {
+        // Only the corners that do not move as expected go back: a track that lands where the background
+        // model puts it is not one LK lost.
+        const float skip2 = static_cast<float>(params_.fb_skip_px * params_.fb_skip_px);
+        for (std::size_t k = 0; k < out.size(); ++k) {
+            const cv::Point2f d = out[k].to - expected_(out[k].from);
+            check[k] = d.dot(d) > skip2;
+        }
+    }
+    const std::vector<uchar> ok = finish(check);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < out.size(); ++i)
+        if (ok[i]) out[k++] = out[i];
+    out.resize(k);
+    return out;
+}
+
+std::vector<KltVector> KltTracker::track_forward(const cv::Mat& grey_in, bool reuse) {
     CV_Assert(grey_in.type() == CV_8UC1);
     detected_last_ = 0;
     cv::Mat grey = grey_in;
@@ -133,20 +157,17 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
     // for the image it tracks from, which is the previous frame in the forward pass and this frame in the
     // backward one, so each frame's derivatives are computed once instead of twice (the same numbers:
     // calcOpticalFlowPyrLK computes them the same way when a pyramid lacks them).
-    std::vector<cv::Mat>& pyramid = spare_pyramid_;
-    cv::buildOpticalFlowPyramid(grey, pyramid, win, params_.lk_levels, true);
+    cv::buildOpticalFlowPyramid(grey, spare_pyramid_, win, params_.lk_levels, true);
 
+    pending_grey_ = grey;
+    pending_reuse_ = reuse;
+    pending_index_.clear();
+    pending_next_.clear();
     std::vector<KltVector> out;
-    const bool continuing = prev_size_ == grey.size();
-    std::vector<cv::Point2f> kept;
-    std::vector<int> kept_ids;
-    std::vector<cv::Point2f> kept_motion;
-    if (continuing && !prev_points_.empty()) {
+    if (prev_size_ == grey.size() && !prev_points_.empty()) {
         std::vector<cv::Point2f> next;
         std::vector<uchar> status;
         std::vector<float> err;
-        const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, params_.lk_iterations,
-                                    0.03);
         int flags = 0;
         if (reuse && params_.predict_flow && prev_motion_.size() == prev_points_.size()) {
             // Initial guess: each corner moves as it did in the last frame (zero for fresh corners).
@@ -154,69 +175,81 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
             for (std::size_t i = 0; i < next.size(); ++i) next[i] = prev_points_[i] + prev_motion_[i];
             flags = cv::OPTFLOW_USE_INITIAL_FLOW;
         }
-        cv::calcOpticalFlowPyrLK(prev_pyramid_, pyramid, prev_points_, next, status, err, win,
-                                 params_.lk_levels, term, flags, params_.lk_min_eigen);
-        // Backward pass on the same two pyramids, started where the corner came from: a track whose
-        // forward result is right stays there within a few iterations, so the finest fb_levels levels
-        // suffice; a wrong one drifts away and fails the round-trip test. Only the forward pass's
-        // survivors that stay inside the frame go back (the others are dropped anyway). With an expected
-        // position (set_expected, fb_skip_px), a track that lands where the background model puts it is
-        // not one LK lost and keeps its forward result.
+        cv::calcOpticalFlowPyrLK(prev_pyramid_, spare_pyramid_, prev_points_, next, status, err, win,
+                                 params_.lk_levels, term(), flags, params_.lk_min_eigen);
         const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
-        const float skip2 = static_cast<float>(params_.fb_skip_px * params_.fb_skip_px);
-        const bool skip = expected_ && params_.fb_skip_px > 0;
-        std::vector<int> candidates, check;
-        std::vector<cv::Point2f> check_from, check_back;
-        candidates.reserve(next.size());
-        check.reserve(next.size());
-        check_from.reserve(next.size());
-        check_back.reserve(next.size());
+        out.reserve(next.size());
+        pending_index_.reserve(next.size());
+        pending_next_.reserve(next.size());
         for (std::size_t i = 0; i < next.size(); ++i) {
             const cv::Point2f& q = next[i];
             if (!status[i] || q.x < 0 || q.y < 0 || q.x > w - 1 || q.y > h - 1) continue;
-            candidates.push_back(static_cast<int>(i));
-            if (skip) {
-                const cv::Point2f d = q - expected_(prev_points_[i]);
-                if (d.dot(d) <= skip2) continue;
-            }
-            check.push_back(static_cast<int>(i));
-            check_from.push_back(q);
-            check_back.push_back(prev_points_[i]);
-        }
-        std::vector<uchar> back_ok(next.size(), 1);
-        if (!check.empty()) {
-            std::vector<uchar> st;
-            cv::calcOpticalFlowPyrLK(pyramid, prev_pyramid_, check_from, check_back, st, err, win,
-                                     std::min(params_.fb_levels, params_.lk_levels), term,
-                                     cv::OPTFLOW_USE_INITIAL_FLOW);
-            const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
-            for (std::size_t k = 0; k < check.size(); ++k) {
-                const cv::Point2f d = check_back[k] - prev_points_[check[k]];
-                back_ok[check[k]] = st[k] && d.dot(d) <= max_err2;
-            }
-        }
-        out.reserve(candidates.size());
-        kept.reserve(candidates.size());
-        kept_ids.reserve(candidates.size());
-        kept_motion.reserve(candidates.size());
-        for (int i : candidates) {
-            if (!back_ok[i]) continue;
-            const cv::Point2f& q = next[i];
             out.push_back({prev_points_[i], q, prev_ids_[i]});
-            kept.push_back(q);
-            kept_ids.push_back(prev_ids_[i]);
-            kept_motion.push_back(q - prev_points_[i]);
+            pending_index_.push_back(static_cast<int>(i));
+            pending_next_.push_back(q);
         }
     }
+    return out;
+}
 
+std::vector<uchar> KltTracker::finish(const std::vector<uchar>& check) {
+    const cv::Size win(params_.lk_window_px, params_.lk_window_px);
+    const std::size_t n = pending_index_.size();
+    CV_Assert(check.size() == n);
+    // Backward pass on the same two pyramids, started where the corner came from: a track whose forward
+    // result is right stays there within a few iterations, so the finest fb_levels levels suffice; a wrong
+    // one drifts away and fails the round-trip test.
+    std::vector<uchar> ok(n, 1);
+    std::vector<int> checked;
+    std::vector<cv::Point2f> check_from, check_back;
+    checked.reserve(n);
+    check_from.reserve(n);
+    check_back.reserve(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        if (!check[k]) continue;
+        checked.push_back(static_cast<int>(k));
+        check_from.push_back(pending_next_[k]);
+        check_back.push_back(prev_points_[pending_index_[k]]);
+    }
+    if (!checked.empty()) {
+        std::vector<uchar> st;
+        std::vector<float> err;
+        cv::calcOpticalFlowPyrLK(spare_pyramid_, prev_pyramid_, check_from, check_back, st, err, win,
+                                 std::min(params_.fb_levels, params_.lk_levels), term(),
+                                 cv::OPTFLOW_USE_INITIAL_FLOW);
+        const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
+        for (std::size_t j = 0; j < checked.size(); ++j) {
+            const cv::Point2f d = check_back[j] - prev_points_[pending_index_[checked[j]]];
+            ok[checked[j]] = st[j] && d.dot(d) <= max_err2;
+        }
+    }
     // Corners for the next frame: the survivors topped up (reuse), or a fresh detection.
-    if (reuse) {
+    const cv::Mat grey = pending_grey_;
+    if (pending_reuse_) {
+        std::vector<cv::Point2f> kept, kept_motion;
+        std::vector<int> kept_ids;
+        kept.reserve(n);
+        kept_ids.reserve(n);
+        kept_motion.reserve(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!ok[k]) continue;
+            const int i = pending_index_[k];
+            kept.push_back(pending_next_[k]);
+            kept_ids.push_back(prev_ids_[i]);
+            kept_motion.push_back(pending_next_[k] - prev_points_[i]);
+        }
         const int want = params_.features;
         ++since_top_up_;
-        if (static_cast<double>(kept.size()) < params_.top_up_fraction * want || kept.empty() ||
+        // With top_up_loss_fraction, a frame that kept nearly all the corners of the last top-up skips it
+        // (between the every-top_up_interval ones).
+        const bool thinned = params_.top_up_loss_fraction <= 0 ||
+                             static_cast<double>(kept.size()) <
+                                 (1.0 - params_.top_up_loss_fraction) * static_cast<double>(after_top_up_);
+        if ((static_cast<double>(kept.size()) < params_.top_up_fraction * want && thinned) || kept.empty() ||
             !dense_regions_.empty() || since_top_up_ >= params_.top_up_interval) {
             since_top_up_ = 0;
             detect(grey, kept, kept_ids, want - static_cast<int>(kept.size()));
+            after_top_up_ = kept.size();
         }
         kept_motion.resize(kept.size(), cv::Point2f(0, 0));
         prev_points_ = std::move(kept);
@@ -230,9 +263,16 @@ std::vector<KltVector> KltTracker::track(const cv::Mat& grey_in, bool reuse) {
     }
     dense_regions_.clear();
     expected_ = nullptr;
+    pending_grey_.release();
+    pending_index_.clear();
+    pending_next_.clear();
     std::swap(prev_pyramid_, spare_pyramid_);
     prev_size_ = grey.size();
-    return out;
+    return ok;
+}
+
+cv::TermCriteria KltTracker::term() const {
+    return {cv::TermCriteria::COUNT | cv::TermCriteria::EPS, params_.lk_iterations, 0.03};
 }
 
 }  // namespace ers::tracking

@@ -29,6 +29,13 @@ class KltTracker {
     /// Flow from the previous frame given to this one; CV_8UC1 grey input. First call: no vectors.
     /// With `reuse` the surviving corners carry over; otherwise corners are re-detected every frame.
     std::vector<KltVector> track(const cv::Mat& grey, bool reuse);
+    /// track() in two steps, so the caller can choose the tracks that the forward-backward check verifies
+    /// (the ego-motion tracker: only those its background model does not explain). track_forward: the
+    /// forward pass; the vectors that LK kept inside the frame, none checked yet. finish(check), once per
+    /// track_forward, with one flag per vector returned: the backward pass for the flagged ones, then the
+    /// corners for the next frame (the survivors, topped up). Returns which vectors survive (1) and go on.
+    std::vector<KltVector> track_forward(const cv::Mat& grey, bool reuse);
+    std::vector<uchar> finish(const std::vector<uchar>& check);
     void reset();
     /// Regions (this frame's pixels) where the next top-up adds corners at the region's own quality floor,
     /// up to TrackerParams::dense_region_features each (unmasked top-up mode); cleared by the next frame.
@@ -52,7 +59,13 @@ class KltTracker {
     /// minimum-eigenvalue test (lk_min_eigen), which the next frame's forward pass would drop them by.
     void keep_trackable(std::vector<cv::Point2f>& corners, std::vector<int>& ids, std::size_t first);
 
+    cv::TermCriteria term() const;
+
     TrackerParams params_;
+    cv::Mat pending_grey_;  // between track_forward and finish: this frame
+    bool pending_reuse_ = false;
+    std::vector<int> pending_index_;         // ... each returned vector's index in prev_points_
+    std::vector<cv::Point2f> pending_next_;  // ... and where LK put it
     std::vector<cv::Mat> prev_pyramid_, spare_pyramid_;
     cv::Mat gain_buffer_;
     cv::Size prev_size_;  // empty before the first frame
@@ -64,6 +77,7 @@ class KltTracker {
     int next_id_ = 1;
     int detected_last_ = 0;
     int since_top_up_ = 0;
+    std::size_t after_top_up_ = 0;  // corners right after the last top-up
     double prev_mean_ = 0;
 };
 

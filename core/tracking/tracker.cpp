@@ -38,6 +38,9 @@ Status validate(const TrackerParams& p) {
     if (p.lk_levels < 0 || p.lk_levels > 8) return bad("lk_levels", "must be in 0..8");
     if (p.fb_levels < 0 || p.fb_levels > 8) return bad("fb_levels", "must be in 0..8");
     if (p.fb_skip_px < 0) return bad("fb_skip_px", "must be >= 0");
+    if (p.fb_residual_px < 0) return bad("fb_residual_px", "must be >= 0");
+    if (p.top_up_loss_fraction < 0 || p.top_up_loss_fraction >= 1)
+        return bad("top_up_loss_fraction", "must be in [0, 1)");
     if (p.lk_iterations < 1) return bad("lk_iterations", "must be >= 1");
     if (p.fb_max_error_px <= 0) return bad("fb_max_error_px", "must be > 0");
     if (p.angle_weight < 0) return bad("angle_weight", "must be >= 0");
@@ -93,6 +96,8 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(fb_max_error_px, v)
     ERS_PARAM(fb_levels, i)
     ERS_PARAM(fb_skip_px, v)
+    ERS_PARAM(fb_residual_px, v)
+    ERS_PARAM(top_up_loss_fraction, v)
     ERS_PARAM(lk_iterations, i)
     ERS_PARAM(predict_flow, v != 0)
     ERS_PARAM(lk_min_eigen, v)

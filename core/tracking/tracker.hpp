@@ -43,6 +43,9 @@ struct TrackerParams {
                                    // (0 is 20 % faster, measured a few points less accurate)
     double fb_skip_px = 0;         // egomotion: no backward pass for a corner whose flow lands within this
                                    // of where the last frame's background model puts it (0 = check all)
+    double fb_residual_px = 0;     // egomotion: the backward pass only for the tracks whose forward flow
+                                   // misses this frame's background model (fitted to the unchecked
+                                   // tracks) by more than this (0 = check all)
     int lk_iterations = 20;        // LK iterations per level at most
     bool predict_flow = false;     // reuse mode: start LK at the corner's last displacement
     double lk_min_eigen = 1e-3;    // LK drops a point whose gradient matrix's smaller eigenvalue (per pixel
@@ -103,18 +106,20 @@ struct TrackerParams {
     bool report_filtered_centre = true;  // report the Kalman position (true) or this frame's centroid
     double process_noise = 4.0;          // Kalman acceleration noise (px/frame^2)^2
     double measurement_noise = 4.0;      // Kalman centre measurement noise (px^2)
-    double velocity_noise = 0.25;   // Kalman velocity measurement noise ((px/frame)^2): the median flow of
-                                    // an object's features is measured too (0 = centre only)
-    bool reuse_features = true;     // keep tracks across frames and top them up, instead of re-detecting
-    double top_up_fraction = 0.8;   // re-detect in thin areas when fewer than this share of `features`
-    int top_up_interval = 3;        // ... and at least every this many frames (new objects need corners)
-    bool top_up_masked = true;      // top up by a detection masked around the kept corners (its quality
-                                    // floor is relative to the strongest corner left unmasked, so it adds
-                                    // weak corners); false: the full frame's detection, minus those near
-                                    // kept corners
-    int dense_region_features = 0;  // unmasked top-up: up to this many more corners in each box of the
-                                    // last frame's objects (grown by dense_region_margin_px), at the box's
-                                    // own quality floor, so movers keep enough tracks
+    double velocity_noise = 0.25;     // Kalman velocity measurement noise ((px/frame)^2): the median flow of
+                                      // an object's features is measured too (0 = centre only)
+    bool reuse_features = true;       // keep tracks across frames and top them up, instead of re-detecting
+    double top_up_fraction = 0.8;     // re-detect in thin areas when fewer than this share of `features`
+    int top_up_interval = 3;          // ... and at least every this many frames (new objects need corners)
+    double top_up_loss_fraction = 0;  // between those, top up only when more than this share of the
+                                      // corners of the last top-up is lost (0 = every thin frame)
+    bool top_up_masked = true;        // top up by a detection masked around the kept corners (its quality
+                                      // floor is relative to the strongest corner left unmasked, so it adds
+                                      // weak corners); false: the full frame's detection, minus those near
+                                      // kept corners
+    int dense_region_features = 0;    // unmasked top-up: up to this many more corners in each box of the
+                                      // last frame's objects (grown by dense_region_margin_px), at the box's
+                                      // own quality floor, so movers keep enough tracks
     double dense_region_margin_px = 10.0;
     // --- Session 4 (egomotion; docs/tracking.md) ---
     double background_history_weight = 0.0;  // RANSAC inlier weight of a corner: 1 + this x the frames
