@@ -134,15 +134,18 @@ HierarchicalSvm::Decision HierarchicalSvm::predict(const cv::Mat& row) const {
     if (empty()) return d;
     cv::Mat r = row.type() == CV_32F ? row : cv::Mat();
     if (r.empty()) row.convertTo(r, CV_32F);
+    // One kernel evaluation per stage: OpenCV's two-class label is the smaller one (0) exactly when the
+    // decision value is > 0 (SVMImpl::predict votes `sum > 0 ? i : j`), so the label is read off the
+    // margin instead of a second predict() over every support vector (tests/recognition/
+    // test_hierarchical_svm.cpp checks that they agree).
     d.wall_margin = raw_margin(wall_, r);
-    const bool wall = wall_->predict(r) < 0.5f;
-    if (wall) {
+    if (d.wall_margin > 0) {
         d.cls = ObstacleClass::Wall;
         return d;
     }
     d.reached_stage2 = true;
     d.stairs_margin = raw_margin(stairs_, r);
-    d.cls = stairs_->predict(r) < 0.5f ? ObstacleClass::Stairs : ObstacleClass::Slope;
+    d.cls = d.stairs_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
     return d;
 }
 

@@ -60,6 +60,34 @@ TEST_P(HierarchicalSvmKernels, SeparatesClustersAndRoutesWallsAwayFromStageTwo) 
     EXPECT_GE(correct, xt.rows * 95 / 100);
 }
 
+// predict() reads each stage's label off its decision value (one kernel sum per stage): it must be the
+// label cv::ml::SVM::predict gives, also for rows near the boundaries (blends of the clusters).
+TEST_P(HierarchicalSvmKernels, TheLabelFromTheMarginIsOpenCvsLabel) {
+    cv::Mat x, xt;
+    std::vector<ObstacleClass> y, yt;
+    clusters(150, 1, x, y);
+    clusters(60, 5, xt, yt);
+    HierarchicalSvmParams p;
+    p.kernel = GetParam();
+    p.cross_validate = false;
+    auto svm = HierarchicalSvm::train(x, y, p);
+    ASSERT_TRUE(svm.ok()) << svm.error().what();
+    int checked = 0;
+    for (int i = 0; i + 1 < xt.rows; ++i)
+        for (float t : {0.0f, 0.3f, 0.45f, 0.5f, 0.55f, 0.7f}) {
+            const cv::Mat row = xt.row(i) * (1.0f - t) + xt.row(i + 1) * t;
+            const auto d = svm->predict(row);
+            const bool wall = svm->wall_stage()->predict(row) < 0.5f;
+            EXPECT_EQ(d.cls == ObstacleClass::Wall, wall);
+            if (!wall) {
+                const bool stairs = svm->stairs_stage()->predict(row) < 0.5f;
+                EXPECT_EQ(d.cls == ObstacleClass::Stairs, stairs);
+            }
+            ++checked;
+        }
+    EXPECT_GT(checked, 300);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllKernels, HierarchicalSvmKernels,
                          ::testing::Values(SvmKernel::Linear, SvmKernel::Poly, SvmKernel::Rbf));
 
