@@ -28,6 +28,10 @@ int run_eval_fusion(const std::vector<std::string>& args) {
     auto& dump = opts.add_string("dump", "", "also write one JSON line per scored frame to FILE");
     auto& no_odometry = opts.add_flag(
         "no-odometry", "fusion does not know the robot's stride (no step-counter closing speed)");
+    auto& by_distance = opts.add_flag(
+        "by-distance", "also print the stairs' signed / absolute errors per 0.25 m of true distance");
+    auto& truth_pose = opts.add_flag(
+        "truth-pose", "diagnostics: give fusion the simulator's true camera pose instead of the telemetry's");
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     auto& quick = opts.add_flag("quick", "1 seed x 200 frames per scenario");
     if (int rc = opts.parse(args); rc >= 0) return rc;
@@ -50,6 +54,8 @@ int run_eval_fusion(const std::vector<std::string>& args) {
     p.seeds = quick ? 1 : seeds;
     p.first_seed = first_seed;
     p.odometry = !no_odometry;
+    p.by_distance = by_distance;
+    p.truth_pose = truth_pose;
     p.frames = quick ? 200 : frames;
     p.use_recognizer = use_recognizer;
     p.models_dir = models;

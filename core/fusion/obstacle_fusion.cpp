@@ -51,7 +51,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     v.cls = present ? in.cls : ObstacleClass::None;
     v.climbable = v.cls == ObstacleClass::Stairs || v.cls == ObstacleClass::Slope;
     const CameraPose pose =
-        camera_pose(in.mount, in.latest_telemetry, in.t, params_.attitude_extrapolation_s);
+        in.pose_override ? *in.pose_override
+                         : camera_pose(in.mount, in.latest_telemetry, in.t, params_.attitude_extrapolation_s);
     out.pose = pose;
     const cv::Rect roi = in.roi & cv::Rect(0, 0, in.frame.cols, in.frame.rows);
 

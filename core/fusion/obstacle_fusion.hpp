@@ -90,6 +90,7 @@ struct ObstacleFusionInput {
         nullptr;                   // newest sample known (attitude), may be older than this frame
     std::vector<cv::Rect> movers;  // moving objects' boxes (image pixels)
     bool enabled = true;           // false: no fusion, only the decision on the class
+    const CameraPose* pose_override = nullptr;  // diagnostics: this camera pose instead of the telemetry's
 };
 
 struct ObstacleFusionOutput {

@@ -110,14 +110,48 @@ struct Evidence {
     double mean_abs = 0;         // the profiles' mean |value| summed over channels (their noise level)
     std::vector<double> caps;    // per profile: the |gradient| it was clipped at (grey levels per pixel)
     int max_steps = 0;
+    double interaction_sigma = 0;     // the profile's blur (pixels, 1 sd); 0: edges do not interact
+    std::vector<double> interaction;  // peak shift over sigma, per 1/16 of (separation / sigma)
     double row(double x, double z) const { return proj.row(x, z); }
+    /// How far an edge's profile peak moves away from a neighbouring edge of opposite sign `u` rows off
+    /// (signed: away from it).
+    double interaction_shift(double u) const {
+        const double a = std::abs(u) / interaction_sigma * 16.0;
+        const auto i = static_cast<std::size_t>(a);
+        if (i + 1 >= interaction.size()) return 0.0;
+        const double f = a - i;
+        const double v = ((1 - f) * interaction[i] + f * interaction[i + 1]) * interaction_sigma;
+        return u > 0 ? v : -v;
+    }
 };
+
+/// The peak of g(y) - g(y - u) (unit Gaussians) near y = 0 lies at y = -shift(u); the table holds shift(u)
+/// for u = 0, 1/16, ... 6 (sigmas). Below ~1 sigma the two peaks merge; the shift is held at its value there.
+const std::vector<double>& interaction_table() {
+    static const std::vector<double> table = [] {
+        std::vector<double> t;
+        for (int i = 0; i <= 6 * 16; ++i) {
+            const double u = std::max(1.0, i / 16.0);
+            double best = -1e9, at = 0;
+            for (double y = -3.0; y <= u / 2; y += 0.001) {
+                const double f = std::exp(-0.5 * y * y) - std::exp(-0.5 * (y - u) * (y - u));
+                if (f > best) best = f, at = y;
+            }
+            t.push_back(-at);
+        }
+        t.back() = 0.0;
+        return t;
+    }();
+    return table;
+}
 
 Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const CameraIntrinsics& K,
                          const CameraPose& pose, const StairGeometryParams& P,
                          std::vector<cv::Vec4f>* segments) {
     Evidence ev;
     ev.max_steps = P.max_steps;
+    ev.interaction_sigma = P.edge_interaction_sigma_px;
+    if (ev.interaction_sigma > 0) ev.interaction = interaction_table();
     if (frame.empty()) return ev;
     const cv::Rect image(0, 0, frame.cols, frame.rows);
     const cv::Rect roi = roi_in & image;
@@ -199,18 +233,41 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
 double flight_score(const Evidence& ev, double d, double r, double t, int* n_steps, int* n_edges = nullptr) {
     double sum[3] = {0, 0, 0}, best_score = -1;
     const std::size_t nc = std::min<std::size_t>(3, ev.profiles.size());
-    int n = 0;
-    for (int k = 0; k < ev.max_steps; ++k) {
+    // Edge rows from the bottom up: foot 0, nose 0, foot 1, nose 1, ... (one foot beyond the last nose
+    // in view: it is that nose's neighbour across the tread).
+    constexpr int kMaxEdges = 2 * 32 + 1;
+    double rows[kMaxEdges];
+    int m = 0;
+    const int steps = std::min(ev.max_steps, 32);
+    for (int k = 0; k <= steps && m + 2 <= kMaxEdges; ++k) {
         const double x = d + k * t;
         const double foot = ev.row(x, k * r);
+        if (!std::isfinite(foot)) break;
+        rows[m++] = foot;
+        if (k == steps) break;
         const double nose = ev.row(x, (k + 1) * r);
-        if (!std::isfinite(foot) || !std::isfinite(nose) || nose < ev.top) break;
+        if (!std::isfinite(nose) || nose < ev.top) break;
+        rows[m++] = nose;
+    }
+    // Where the blurred profile peaks: neighbouring edges of opposite sign closer than ~3 sigma push each
+    // other's peaks apart (a 2 px tread shows as ~2.5 px), so each edge is looked for where its peak is.
+    double at[kMaxEdges];
+    for (int i = 0; i < m; ++i) {
+        at[i] = rows[i];
+        if (ev.interaction_sigma > 0) {
+            if (i > 0) at[i] += ev.interaction_shift(rows[i] - rows[i - 1]);
+            if (i + 1 < m) at[i] += ev.interaction_shift(rows[i] - rows[i + 1]);
+        }
+    }
+    int n = 0;
+    for (int k = 0; 2 * k + 1 < m; ++k) {
+        const double foot = rows[2 * k], nose = rows[2 * k + 1];
         if (foot <= ev.bottom) {
-            for (std::size_t c = 0; c < nc; ++c) sum[c] += ev.profiles[c].at(foot);
+            for (std::size_t c = 0; c < nc; ++c) sum[c] += ev.profiles[c].at(at[2 * k]);
             ++n;
         }
         if (nose <= ev.bottom) {
-            for (std::size_t c = 0; c < nc; ++c) sum[c] -= ev.profiles[c].at(nose);
+            for (std::size_t c = 0; c < nc; ++c) sum[c] -= ev.profiles[c].at(at[2 * k + 1]);
             ++n;
         }
         if (k >= 1 && n > 0) {
@@ -379,6 +436,67 @@ StairLocation locate_stairs(const cv::Mat& frame, const cv::Rect& roi, const Cam
         rows_per_m;
     out.score = best_score / ev.mean_abs;
     out.edges = edges;
+    return out;
+}
+
+}  // namespace ers::fusion
+
+namespace ers::fusion {
+
+std::vector<StairEdgeCheck> check_stair_edges(const cv::Mat& frame, const cv::Rect& roi,
+                                              const CameraIntrinsics& K, const CameraPose& pose,
+                                              double distance_m, double riser_m, double tread_m,
+                                              const StairGeometryParams& params) {
+    std::vector<StairEdgeCheck> out;
+    StairGeometryParams P = params;
+    P.edge_cap_quantile = 0;  // peaks of the raw gradient
+    const Evidence ev = gather_evidence(frame, roi, K, pose, P, nullptr);
+    if (!ev.ok) return out;
+    for (int k = 0; k < ev.max_steps; ++k) {
+        for (int e = 0; e < 2; ++e) {
+            StairEdgeCheck c;
+            c.nose = e == 1;
+            c.row = ev.row(distance_m + k * tread_m, (k + e) * riser_m);
+            if (!std::isfinite(c.row) || c.row < ev.top) return out;
+            if (c.row > ev.bottom) continue;
+            double best = 0;
+            for (const Profile& p : ev.profiles) {
+                for (double y = c.row - 3; y <= c.row + 3 + 1e-9; y += p.step) {
+                    const double v = std::abs(p.at(y));
+                    if (v > best) {
+                        best = v;
+                        const double a = std::abs(p.at(y - p.step)), b = std::abs(p.at(y + p.step));
+                        const double den = a - 2 * v + b;
+                        c.peak_row = y + (den < 0 ? 0.5 * (a - b) / den * p.step : 0.0);
+                    }
+                }
+            }
+            c.strength = best;
+            out.push_back(c);
+        }
+    }
+    return out;
+}
+
+double stair_flight_score(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
+                          const CameraPose& pose, double distance_m, double riser_m, double tread_m,
+                          const StairGeometryParams& params, int* steps) {
+    const Evidence ev = gather_evidence(frame, roi, K, pose, params, nullptr);
+    if (!ev.ok) return kNaN;
+    int n = 0;
+    const double s = flight_score(ev, distance_m, riser_m, tread_m, &n);
+    if (steps) *steps = n;
+    return s / ev.mean_abs;
+}
+
+StairProfiles stair_profiles(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
+                             const CameraPose& pose, const StairGeometryParams& params) {
+    StairProfiles out;
+    const Evidence ev = gather_evidence(frame, roi, K, pose, params, nullptr);
+    if (!ev.ok) return out;
+    out.y0 = ev.profiles.front().y0;
+    out.step = ev.profiles.front().step;
+    for (const Profile& p : ev.profiles) out.values.push_back(p.value);
     return out;
 }
 

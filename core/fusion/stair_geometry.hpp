@@ -5,6 +5,7 @@
 // its first riser; the best (riser, tread) by a grid search plus a Gauss-Newton refinement wins.
 //   StairEstimate s = estimate_stairs(grey, roi, K, pose, fused_distance_m, {});
 
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct StairGeometryParams {
                                      // foot and far landing edge cannot outvote its weaker inner edges
     bool hidden_first_riser = true;  // also try flights whose first riser's foot shows no edge (floor and
                                      // riser of one colour): the base edge is then the first nose
+    double edge_interaction_sigma_px = 1.0;     // the edge profile's blur (pixels, 1 sd): each edge is looked
+                                                // for where its blurred peak lies, pushed away by its
+                                                // neighbours of opposite sign (0: at the edge itself)
     StairAnchors anchors = StairAnchors::Both;  // which of the two the fit tries (the caller may try only
                                                 // the one its recent fits agreed on: half the cost)
 };
@@ -79,5 +83,30 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi, const C
 StairLocation locate_stairs(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
                             const CameraPose& pose, double predicted_distance_m, double search_m,
                             double riser_m, double tread_m, const StairGeometryParams& params = {});
+
+/// Diagnostics (`ers eval fusion --dump`): where a given flight's edges are predicted and where the frame's
+/// (unclipped) profile peaks near them.
+struct StairEdgeCheck {
+    bool nose = false;      // a nose (else a riser's foot)
+    double row = 0;         // predicted row (image pixels, on the ROI's central column)
+    double peak_row = NAN;  // the strongest channel's |profile| maximum within +-3 px (sub-pixel)
+    double strength = 0;    // |gradient| there, grey levels per pixel
+};
+std::vector<StairEdgeCheck> check_stair_edges(const cv::Mat& frame, const cv::Rect& roi,
+                                              const CameraIntrinsics& K, const CameraPose& pose,
+                                              double distance_m, double riser_m, double tread_m,
+                                              const StairGeometryParams& params = {});
+/// The stair fit's score (over the profile's noise level, as StairEstimate::score) of one given flight;
+/// `steps` gets its visible steps. NaN when the frame gives no evidence.
+double stair_flight_score(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
+                          const CameraPose& pose, double distance_m, double riser_m, double tread_m,
+                          const StairGeometryParams& params = {}, int* steps = nullptr);
+/// The clipped, scaled edge profiles the fit scores (one per channel), sampled from row y0 every `step`.
+struct StairProfiles {
+    double y0 = 0, step = 0.25;
+    std::vector<std::vector<double>> values;
+};
+StairProfiles stair_profiles(const cv::Mat& frame, const cv::Rect& roi, const CameraIntrinsics& K,
+                             const CameraPose& pose, const StairGeometryParams& params = {});
 
 }  // namespace ers::fusion

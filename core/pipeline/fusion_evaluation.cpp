@@ -69,6 +69,11 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
         if (std::isfinite(err)) b.errors.push_back(err);
     };
     const auto& fp = params.fusion;
+    constexpr double kBin = 0.25;
+    std::map<std::pair<std::string, int>, std::vector<double>> binned;  // (quantity, bin) -> signed errors
+    auto add_binned = [&](const std::string& q, double d, double err) {
+        if (std::isfinite(err)) binned[{q, static_cast<int>(std::floor(d / kBin))}].push_back(err);
+    };
     for (const std::string& scenario : params.scenarios) {
         for (int seed = params.first_seed; seed < params.first_seed + params.seeds; ++seed) {
             std::ostringstream spec;
@@ -115,6 +120,12 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     in.roi = cv::Rect(ob.roi[0], ob.roi[1], ob.roi[2], ob.roi[3]);
                     in.cls = ob.cls;
                 }
+                // --truth-pose: the simulator's camera pose (heading frame, yaw 0) instead of the
+                // telemetry's.
+                CameraPose true_pose = truth.camera;
+                true_pose.position = Eigen::Vector3d(0, 0, truth.camera.position.z());
+                true_pose.yaw = 0;
+                if (params.truth_pose) in.pose_override = &true_pose;
                 const fusion::ObstacleFusionOutput out = fusion_stage.update(in);
                 const double d = ob.distance_m;
                 const bool in_range = ob.cls != sim::ObstacleClass::None && std::isfinite(d) &&
@@ -151,6 +162,12 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     if (same_class && std::isfinite(g.riser_m)) {
                         seed_riser.push_back(100.0 * std::abs(g.riser_m - ob.riser_m));
                         seed_tread.push_back(100.0 * std::abs(g.tread_m - ob.tread_m));
+                    }
+                    if (same_class) {
+                        add_binned("tread", d, 100.0 * (g.tread_m - ob.tread_m));
+                        add_binned("riser", d, 100.0 * (g.riser_m - ob.riser_m));
+                        add_binned("tread (fit)", d, 100.0 * (out.frame_geometry.tread_m - ob.tread_m));
+                        if (std::isfinite(fused)) add_binned("distance", d, 100.0 * (fused - d) / d);
                     }
                     add({"riser", cls, "vision", "cm", 1.0},
                         same_class ? 100.0 * std::abs(g.riser_m - ob.riser_m) : NAN, true);
@@ -206,8 +223,65 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["pitch_err_deg"] = (out.pose.pitch - truth.camera.pitch) * 180.0 / M_PI;
                     j["roll_err_deg"] = (out.pose.roll - truth.camera.roll) * 180.0 / M_PI;
                     j["height_err_m"] = out.pose.position.z() - truth.camera.position.z();
+                    j["pitch_true_deg"] = truth.camera.pitch * 180.0 / M_PI;
+                    j["height_true_m"] = truth.camera.position.z();
                     j["gait_phase"] = has_latest ? latest.gait_phase : 0.0;
                     j["telemetry_age_s"] = has_latest ? truth.t - latest.t : -1.0;
+                    if (ob.cls == sim::ObstacleClass::Stairs && i % 6 == 0 &&
+                        !src.robot().scenario().scene.stairs.empty() && in.roi.area() > 0) {
+                        // The true flight along the ROI's central column, seen from the true pose, and
+                        // the stair fit given the true pose and / or the true first riser's distance.
+                        const sim::Stairs& st = src.robot().scenario().scene.stairs.front();
+                        CameraPose tp = truth.camera;
+                        tp.position = Eigen::Vector3d(0, 0, truth.camera.position.z());
+                        const double uc = in.roi.x + in.roi.width / 2.0;
+                        if (auto q = fusion::point_on_horizontal_plane(in.intrinsics, tp, uc,
+                                                                       in.roi.y + in.roi.height, 0.0)) {
+                            const double yw = truth.camera.position.y() + q->y();
+                            const double c = std::cos(st.yaw), sn = std::sin(st.yaw);
+                            const double dc =
+                                st.start.x() - (yw - st.start.y()) * sn / c - truth.camera.position.x();
+                            const double te = st.tread_m / c;
+                            j["d_column_true"] = dc;
+                            Json edges = Json::array();
+                            for (const auto& ec : fusion::check_stair_edges(frame, in.roi, in.intrinsics, tp,
+                                                                            dc, st.riser_m, te, fp.stairs)) {
+                                Json je = Json::array();
+                                je.push_back(ec.nose ? 1 : 0);
+                                je.push_back(ec.row);
+                                je.push_back(num(ec.peak_row - ec.row));
+                                je.push_back(ec.strength);
+                                edges.push_back(je);
+                            }
+                            j["edges_true"] = edges;
+                            const double dfused =
+                                out.verdict.distance.valid ? out.verdict.distance.distance_m : fusion::kNaN;
+                            auto fit = [&](const CameraPose& pose, double dist, const char* name) {
+                                if (!std::isfinite(dist)) return;
+                                const auto s = fusion::estimate_stairs(frame, in.roi, in.intrinsics, pose,
+                                                                       dist, fp.stairs);
+                                if (!s.ok) return;
+                                Json jf = Json::object();
+                                jf["score"] = s.score;
+                                int steps_truth = 0;
+                                jf["score_truth"] =
+                                    num(fusion::stair_flight_score(frame, in.roi, in.intrinsics, pose, dc,
+                                                                   st.riser_m, te, fp.stairs, &steps_truth));
+                                jf["steps_truth"] = steps_truth;
+                                jf["steps"] = s.steps;
+                                jf["riser"] = s.riser_m;
+                                jf["tread"] = s.tread_m;
+                                jf["d"] = s.distance_m;
+                                jf["hidden"] = s.first_riser_hidden;
+                                j[name] = jf;
+                            };
+                            fit(tp, dc, "fit_true_pose_dist");
+                            fit(tp, dfused, "fit_true_pose");
+                            fit(out.pose, dc, "fit_true_dist");
+                            fit(out.pose, dfused, "fit_fused");
+                            j["tread_column_true"] = te;
+                        }
+                    }
                     j["us"] = has_latest ? num(latest.ultrasonic_m) : Json();
                     j["ir"] = has_latest ? num(latest.infrared_m) : Json();
                     dump << j.dump() << "\n";
@@ -245,6 +319,21 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
         median_p90(b.errors, row.median, row.p90);
         e.rows.push_back(row);
     }
+    for (const char* q : {"distance", "riser", "tread", "tread (fit)"})
+        for (auto& [key, errors] : binned) {
+            if (key.first != q) continue;
+            FusionDistanceBin b;
+            b.quantity = q;
+            b.from_m = key.second * kBin;
+            b.to_m = b.from_m + kBin;
+            b.n = static_cast<int>(errors.size());
+            double q90 = 0;
+            median_p90(errors, b.signed_median, q90);
+            std::vector<double> a(errors.size());
+            for (std::size_t k = 0; k < a.size(); ++k) a[k] = std::abs(errors[k]);
+            median_p90(a, b.abs_median, b.p90);
+            e.by_distance.push_back(b);
+        }
     e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return e;
 }
@@ -268,6 +357,19 @@ std::string to_markdown(const FusionEvaluation& e, bool per_seed) {
                       r.quantity.c_str(), r.obstacle.c_str(), r.source.c_str(), r.n, coverage, r.median,
                       r.unit.c_str(), r.p90, r.unit.c_str(), target.c_str());
         o << buf;
+    }
+    if (e.params.by_distance && !e.by_distance.empty()) {
+        o << "\nStairs by true distance (estimate - truth; the verdict's riser / tread / fused distance, and "
+             "\"tread (fit)\": the frame's own stair fit, on the frames it ran):\n\n";
+        o << "| quantity | distance | frames | signed median | median abs | p90 abs |\n";
+        o << "|---|---|---:|---:|---:|---:|\n";
+        for (const auto& b : e.by_distance) {
+            const char* unit = b.quantity == "distance" ? "%" : "cm";
+            std::snprintf(buf, sizeof buf, "| %s | %.2f-%.2f m | %d | %+.2f %s | %.2f %s | %.2f %s |\n",
+                          b.quantity.c_str(), b.from_m, b.to_m, b.n, b.signed_median, unit, b.abs_median,
+                          unit, b.p90, unit);
+            o << buf;
+        }
     }
     if (per_seed) {
         o << "\nPer seed (p90 of the fused distance, riser, tread, slope angle; coverage: share of the "
@@ -339,6 +441,21 @@ Json to_json(const FusionEvaluation& e) {
         seeds.push_back(js);
     }
     j["per_seed"] = seeds;
+    if (e.params.by_distance) {
+        Json bins = Json::array();
+        for (const auto& b : e.by_distance) {
+            Json jb = Json::object();
+            jb["quantity"] = b.quantity;
+            jb["from_m"] = b.from_m;
+            jb["to_m"] = b.to_m;
+            jb["frames"] = b.n;
+            jb["signed_median"] = b.signed_median;
+            jb["abs_median"] = b.abs_median;
+            jb["p90"] = b.p90;
+            bins.push_back(jb);
+        }
+        j["by_distance"] = bins;
+    }
     return j;
 }
 

@@ -30,6 +30,9 @@ struct FusionEvaluationParams {
     std::string models_dir;       // with use_recognizer: bundle directory (empty: shipped)
     std::string dump_jsonl;       // non-empty: one JSON line per scored frame (truth, per-frame estimates,
                                   // pose error, gait phase) to this file, for finding the worst cases
+    bool truth_pose = false;      // diagnostics: fusion is given the simulator's true camera pose (height,
+                                  // roll, pitch) instead of the one from the telemetry
+    bool by_distance = false;     // to_markdown() adds the stairs' signed / absolute errors per 0.25 m bin
     bool odometry = true;  // fusion knows the simulated robot's stride (its gait), so the telemetry's step
                            // counter gives the closing speed (ObstacleFusionParams::stride_m)
     fusion::ObstacleFusionParams fusion;
@@ -63,10 +66,21 @@ struct FusionSeedRow {
     double truth_slope_deg = fusion::kNaN;
 };
 
+/// Stairs errors of one quantity in one band of true distance (--by-distance): a bias shows as a signed
+/// median away from 0.
+struct FusionDistanceBin {
+    std::string quantity;  // "tread", "riser" (the verdict's, cm), "tread (fit)" (that frame's own stair
+                           // fit, cm), "distance" (fused, %)
+    double from_m = 0, to_m = 0;
+    int n = 0;
+    double signed_median = 0, abs_median = 0, p90 = 0;  // estimate - truth
+};
+
 struct FusionEvaluation {
     FusionEvaluationParams params;
     std::vector<FusionErrorRow> rows;
     std::vector<FusionSeedRow> per_seed;
+    std::vector<FusionDistanceBin> by_distance;  // stairs, 0.25 m bands
     int frames_total = 0;
     double seconds = 0;
 };

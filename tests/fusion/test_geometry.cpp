@@ -180,6 +180,30 @@ TEST(FusionGeometry, RenderedStairsWithinToleranceAtP90) {
     EXPECT_LT(distance->p90, 5.0);  // %
 }
 
+// Seeds 12 and 19 of stairs-ahead (risers 6.5 / 7.2 cm, treads 17.7 / 13.0 cm): beyond 1.5 m a tread spans
+// 2-4 px, its nose and the next riser's foot (edges of opposite sign) blur into each other and their profile
+// peaks move apart, so the fit stretched the tread (windowed tread +2.3 / +3.5 cm median at 1.5-2 m). The
+// fit now looks for each edge where its blurred peak lies (StairGeometryParams::edge_interaction_sigma_px).
+TEST(FusionGeometry, NoTreadBiasAtFarRange) {
+    for (const int seed : {12, 19}) {
+        pipeline::FusionEvaluationParams p;
+        p.scenarios = {"stairs-ahead"};
+        p.seeds = 1;
+        p.first_seed = seed;
+        p.frames = 300;
+        p.by_distance = true;
+        auto e = pipeline::evaluate_fusion(p);
+        ASSERT_TRUE(e) << e.error().what();
+        int bins = 0;
+        for (const auto& b : e->by_distance) {
+            if (b.quantity != "tread" || b.from_m < 1.5 || b.n < 20) continue;
+            ++bins;
+            EXPECT_LT(std::abs(b.signed_median), 1.5) << "seed " << seed << " at " << b.from_m << " m";
+        }
+        EXPECT_GE(bins, 2) << "seed " << seed;
+    }
+}
+
 // Seed 6 of stairs-ahead: riser and tread share their luminance, so the grey profile's inner edges are weak
 // beside the flight's foot and far landing edge; the fit took two "steps" of three risers each (tread p90
 // 34.5 cm) until every edge was made to count alike (clipped profiles) and the colour channels were scored.
