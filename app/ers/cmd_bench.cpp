@@ -12,10 +12,12 @@
 
 #include "command.hpp"
 #include "common/resources.hpp"
+#include "fusion/camera_distance.hpp"
 #include "options.hpp"
 #include "pipeline/fusion_evaluation.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/tracking_evaluation.hpp"
+#include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 
 namespace {
@@ -100,12 +102,21 @@ int run_bench(const std::vector<std::string>& args) {
         return 2;
     }
     // Render first, so only the perception is timed.
+    // The recogniser is given each frame's camera view as the pipeline gives it (its base-row gate):
+    // the newest telemetry's attitude carried to the frame's time.
     std::vector<cv::Mat> images;
     std::vector<ers::sim::FrameTruth> truths;
+    std::vector<ers::recognition::CameraView> views;
     cv::Mat f;
+    ers::Telemetry newest;
+    bool has_telemetry = false;
     for (int i = 0; i < frames && (*source)->read(f); ++i) {
         images.push_back(f.clone());
         truths.push_back((*source)->truth());
+        for (const ers::Telemetry& t : (*source)->telemetry()) newest = t, has_telemetry = true;
+        views.push_back({(*source)->robot().intrinsics(),
+                         ers::fusion::camera_pose((*source)->robot().scenario().mount,
+                                                  has_telemetry ? &newest : nullptr, truths.back().t)});
     }
 
     // 1. Bare OpenCV: detect corners on the previous frame, track them into this one, with the tracker's
@@ -142,20 +153,43 @@ int run_bench(const std::vector<std::string>& args) {
             if (i > 0) track.push_back(since(t0));
         }
     }
-    // 3. The recogniser alone.
-    std::vector<double> recognize;
+    // 3. The recogniser alone, then its steps one by one on the same frames (the split): grey conversion,
+    // the cascade search (resize, detectMultiScale and its grouping, the gate), and on the strongest
+    // detection the ROI vector, the PCA projection and the hierarchical SVM (recognize() without a verifier
+    // does exactly these).
+    std::vector<double> recognize, grey_ms, detect_ms, vector_ms, pca_ms, svm_ms;
     std::string recognizer_note;
     {
-        auto rec = ers::recognition::ObstacleRecognizer::load(
-            models.empty() ? ers::resource_path("models/obstacles") : models);
-        if (rec) {
-            for (const auto& img : images) {
+        const std::string dir = models.empty() ? ers::resource_path("models/obstacles") : models;
+        auto rec = ers::recognition::ObstacleRecognizer::load(dir);
+        auto bundle = ers::recognition::ModelBundle::load(dir);
+        if (rec && bundle) {
+            for (std::size_t i = 0; i < images.size(); ++i) {
                 const auto t0 = now();
-                rec->recognize(img);
+                rec->recognize(images[i], views[i]);
                 recognize.push_back(since(t0));
             }
+            for (std::size_t i = 0; i < images.size(); ++i) {
+                auto t0 = now();
+                cv::Mat grey;
+                cv::cvtColor(images[i], grey, cv::COLOR_BGR2GRAY);
+                grey_ms.push_back(since(t0));
+                t0 = now();
+                const auto found = rec->detect(grey, views[i]);
+                detect_ms.push_back(since(t0));
+                if (found.empty()) continue;
+                t0 = now();
+                const cv::Mat v = bundle->pca.vector_of(grey, found.front().box);
+                vector_ms.push_back(since(t0));
+                t0 = now();
+                const cv::Mat x = bundle->pca.project(v);
+                pca_ms.push_back(since(t0));
+                t0 = now();
+                bundle->svm.predict(x);
+                svm_ms.push_back(since(t0));
+            }
         } else {
-            recognizer_note = rec.error().what();
+            recognizer_note = rec ? bundle.error().what() : rec.error().what();
         }
     }
     // 4. The whole pipeline on the same frames (tracking, recognition, fusion, decision): with the recogniser
@@ -211,6 +245,15 @@ int run_bench(const std::vector<std::string>& args) {
         j["pipeline_no_recognition_ms"] = pn.median;  // tracker + fusion + the pipeline's own work
         j["fuse_ms"] = fu.median;                     // fusion stage, wall clock, k = 1
         j["fuse_p90_ms"] = fu.p90;
+        j["recognize_p90_ms"] = ers::Json::number_or_null(r.p90);
+        j["recognize_over_bare"] = ers::Json::number_or_null(r.median / b.median);
+        // The recogniser's split (medians; the classifier steps over the frames with a detection).
+        j["recognize_grey_ms"] = ers::Json::number_or_null(stat(grey_ms).median);
+        j["recognize_detect_ms"] = ers::Json::number_or_null(stat(detect_ms).median);
+        j["recognize_detect_p90_ms"] = ers::Json::number_or_null(stat(detect_ms).p90);
+        j["recognize_vector_ms"] = ers::Json::number_or_null(stat(vector_ms).median);
+        j["recognize_pca_ms"] = ers::Json::number_or_null(stat(pca_ms).median);
+        j["recognize_svm_ms"] = ers::Json::number_or_null(stat(svm_ms).median);
         j["clock"] = wall ? "wall" : "thread_cpu";
         std::cout << j.dump(4) << "\n";
         return 0;
@@ -223,8 +266,21 @@ int run_bench(const std::vector<std::string>& args) {
     std::printf("%-28s %10.2f %10.2f %10.2f\n", "tracker", t.median, t.p90, t.mean);
     if (recognize.empty())
         std::printf("%-28s %10s %10s %10s   (%s)\n", "recogniser", "-", "-", "-", recognizer_note.c_str());
-    else
-        std::printf("%-28s %10.2f %10.2f %10.2f\n", "recogniser", r.median, r.p90, r.mean);
+    else {
+        std::printf("%-28s %10.2f %10.2f %10.2f   (%.2f x bare)\n", "recogniser", r.median, r.p90, r.mean,
+                    r.median / b.median);
+        auto row = [](const char* name, const std::vector<double>& v, const char* note) {
+            const Stat s = stat(v);
+            std::printf("%-28s %10.3f %10.3f %10.3f%s\n", name, s.median, s.p90, s.mean, note);
+        };
+        row("  grey conversion", grey_ms, "");
+        row("  detection (cascade)", detect_ms, "");
+        char note[64];
+        std::snprintf(note, sizeof note, "   (%zu frames with a detection)", vector_ms.size());
+        row("  ROI vector", vector_ms, note);
+        row("  PCA projection", pca_ms, "");
+        row("  SVM stages", svm_ms, "");
+    }
     std::printf("%-28s %10.2f %10.2f %10.2f\n", "whole pipeline, k = 1", p.median, p.p90, p.mean);
     char label[64];
     std::snprintf(label, sizeof label, "whole pipeline, k = %d", static_cast<int>(every));
