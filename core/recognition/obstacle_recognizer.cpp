@@ -33,6 +33,10 @@ Json RecognizerParams::to_json() const {
     o["gate_distance_m"] = gate_distance_m;
     o["gate_box_fraction"] = gate_box_fraction;
     o["contrast"] = contrast;
+    o["level_step"] = level_step;
+    o["level_step_min_px"] = level_step_min_px;
+    o["band_min_u"] = band_min_u;
+    o["band_max_u"] = band_max_u;
     return o;
 }
 
@@ -48,6 +52,10 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.gate_distance_m = j.at("gate_distance_m").as_number(p.gate_distance_m);
     p.gate_box_fraction = j.at("gate_box_fraction").as_number(p.gate_box_fraction);
     if (j.at("contrast").is_string()) p.contrast = j.at("contrast").as_string();
+    p.level_step = static_cast<int>(j.at("level_step").as_number(p.level_step));
+    p.level_step_min_px = static_cast<int>(j.at("level_step_min_px").as_number(p.level_step_min_px));
+    p.band_min_u = j.at("band_min_u").as_number(p.band_min_u);
+    p.band_max_u = j.at("band_max_u").as_number(p.band_max_u);
     return p;
 }
 
@@ -109,8 +117,67 @@ double base_row_gate(const RecognizerParams& params, cv::Size frame, const Camer
     return v * frame.height / view.intrinsics.height;
 }
 
+namespace {
+// detectMultiScale with params.level_step and the horizon band (see RecognizerParams; horizon in pixels of
+// `img`, NaN: no band): grouped boxes and their raw-window counts.
+void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const RecognizerParams& p,
+                    int min_side, int max_side, int step_min_side, double horizon,
+                    std::vector<cv::Rect>& boxes, std::vector<int>& neighbours) {
+    const double sf = std::max(1.01, p.scale_factor);
+    const int min_neighbors = std::max(0, p.min_neighbors);
+    const bool band = std::isfinite(horizon) && (p.band_min_u != 0.0 || p.band_max_u != 0.0);
+    if (p.level_step != 2 && !band) {
+        cascade.detectMultiScale(img, boxes, neighbours, sf, min_neighbors, 0, cv::Size(min_side, min_side),
+                                 cv::Size(max_side, max_side));
+        return;
+    }
+    // The levels OpenCV would search (CascadeClassifierImpl::detectMultiScaleNoGrouping): factors sf^i
+    // whose window fits the image and lies within [min_side, max_side]; its grid step is 1 from a
+    // (float) factor of 2 up, 2 below. Each level is searched alone here.
+    const cv::Size win = cascade.getOriginalWindowSize();
+    double below2 = 1.0;  // the largest sf^i below 2
+    while (static_cast<float>(below2 * sf) < 2.0f) below2 *= sf;
+    std::vector<cv::Rect> raw, level;
+    for (double f = 1.0;; f *= sf) {
+        const cv::Size ws(cvRound(win.width * f), cvRound(win.height * f));
+        if (ws.width > img.cols || ws.height > img.rows) break;
+        if (max_side > 0 && (ws.width > max_side || ws.height > max_side)) break;
+        if (ws.width < min_side || ws.height < min_side) continue;
+        // level_step 2: this level on the image scaled by 1/q so that the level's scale to it is below2.
+        const bool coarse = p.level_step == 2 && static_cast<float>(f) >= 2.0f && ws.width >= step_min_side;
+        const double q = coarse ? f / below2 : 1.0;
+        const double fl = f / q;  // the level's scale to the image searched
+        cv::Mat src = img;
+        if (q != 1.0)
+            cv::resize(img, src, cv::Size(cvRound(img.cols / q), cvRound(img.rows / q)), 0, 0,
+                       cv::INTER_LINEAR);
+        const cv::Size side(cvRound(win.width * fl), cvRound(win.height * fl));
+        // The rows whose windows have their bottom within the band: top y in [lo, hi] (pixels of src).
+        int r0 = 0, r1 = src.rows;
+        if (band) {
+            const double h = horizon / q, s = side.height;
+            const double lo = p.band_min_u != 0.0 ? h + (p.band_min_u - 1.0) * s : -1e9;
+            const double hi = p.band_max_u != 0.0 ? h + (p.band_max_u - 1.0) * s : 1e9;
+            if (hi < 0 || lo > src.rows - s) continue;
+            // Start on the level's own grid (step 1 or 2 level pixels = fl or 2 fl image rows).
+            const double grid = (static_cast<float>(fl) >= 2.0f ? 1.0 : 2.0) * fl;
+            r0 = std::max(0, static_cast<int>(std::floor(std::max(0.0, lo) / grid) * grid));
+            r1 = std::min(src.rows, static_cast<int>(std::ceil(hi + s)) + 2);
+            if (r1 - r0 < side.height + 1) continue;
+        }
+        cascade.detectMultiScale(src.rowRange(r0, r1), level, sf, 0, 0, side, side);
+        for (const cv::Rect& b : level)
+            raw.emplace_back(cvRound(b.x * q), cvRound((b.y + r0) * q), cvRound(b.width * q),
+                             cvRound(b.height * q));
+    }
+    cv::groupRectangles(raw, neighbours, min_neighbors, 0.2);  // detectMultiScale's GROUP_EPS
+    boxes = std::move(raw);
+}
+}  // namespace
+
 std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& frame_grey,
-                                        const RecognizerParams& p, double min_base_row_px) {
+                                        const RecognizerParams& p, double min_base_row_px,
+                                        double horizon_row_px) {
     std::vector<Detection> out;
     if (frame_grey.empty() || cascade.empty()) return out;
     const cv::Mat grey = normalise_contrast(frame_grey, p.contrast);  // as the cascade was trained
@@ -131,9 +198,9 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
     std::vector<int> neighbours;
     const int min_side = p.min_size_px > 0 ? static_cast<int>(std::lround(p.min_size_px * k)) : 0;
     const int max_side = p.max_size_px > 0 ? static_cast<int>(std::lround(p.max_size_px * k)) : 0;
-    cascade.detectMultiScale(searched, boxes, neighbours, std::max(1.01, p.scale_factor),
-                             std::max(0, p.min_neighbors), 0, cv::Size(min_side, min_side),
-                             cv::Size(max_side, max_side));
+    const int step_min_side = static_cast<int>(std::lround(p.level_step_min_px * k));
+    search_cascade(cascade, searched, p, min_side, max_side, step_min_side, horizon_row_px / back, boxes,
+                   neighbours);
     out.reserve(boxes.size());
     const cv::Rect frame(0, 0, grey.cols, grey.rows);
     const double gate = p.min_centre_row_px * k;      // searched pixels
@@ -158,18 +225,29 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
 }
 
 std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame) const {
-    return detect_gated(frame, -1.0);
+    return detect_gated(frame, Gates{});
 }
 
 std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame, const CameraView& view) const {
-    return detect_gated(frame, base_row_gate(impl_->params, frame.size(), view));
+    return detect_gated(frame, gates_of(frame, view));
 }
 
-std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, double min_base_row_px) const {
+ObstacleRecognizer::Gates ObstacleRecognizer::gates_of(const cv::Mat& frame, const CameraView& view) const {
+    Gates g;
+    g.base_row = base_row_gate(impl_->params, frame.size(), view);
+    const RecognizerParams& p = impl_->params;
+    if ((p.band_min_u != 0.0 || p.band_max_u != 0.0) && view.intrinsics.height > 0) {
+        const double v = floor_row_px(view.intrinsics, view.pose, 1e4);  // the horizon
+        if (std::isfinite(v)) g.horizon = v * frame.rows / view.intrinsics.height;
+    }
+    return g;
+}
+
+std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, const Gates& gates) const {
     if (frame.empty()) return {};
     cv::Mat grey = to_grey(frame);
     std::lock_guard<std::mutex> lock(impl_->detect_mutex);
-    return detect_obstacles(impl_->bundle.cascade, grey, impl_->params, min_base_row_px);
+    return detect_obstacles(impl_->bundle.cascade, grey, impl_->params, gates.base_row, gates.horizon);
 }
 
 Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {
@@ -208,19 +286,19 @@ void ObstacleRecognizer::set_use_verifier(bool use) {
 }
 
 Recognition ObstacleRecognizer::recognize(const cv::Mat& frame) const {
-    return recognize_gated(frame, -1.0);
+    return recognize_gated(frame, Gates{});
 }
 
 Recognition ObstacleRecognizer::recognize(const cv::Mat& frame, const CameraView& view) const {
-    return recognize_gated(frame, base_row_gate(impl_->params, frame.size(), view));
+    return recognize_gated(frame, gates_of(frame, view));
 }
 
-Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, double min_base_row_px) const {
+Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gates& gates) const {
     const auto t0 = std::chrono::steady_clock::now();
     Recognition r;
     if (!frame.empty()) {
         cv::Mat grey = to_grey(frame);
-        std::vector<Detection> found = detect_gated(grey, min_base_row_px);
+        std::vector<Detection> found = detect_gated(grey, gates);
         if (!has_verifier()) {
             if (!found.empty()) {
                 r = classify(grey, found.front().box);
@@ -240,7 +318,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, double min
             r.candidates = tried;
         }
     }
-    r.gate_row = min_base_row_px > 0 ? min_base_row_px : -1.0;
+    r.gate_row = gates.base_row > 0 ? gates.base_row : -1.0;
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

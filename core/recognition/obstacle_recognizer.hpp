@@ -12,6 +12,7 @@
 // detection step is serialised by an internal mutex. For parallel throughput load one recogniser per
 // thread (loading is cheap: a few milliseconds). Copies are not allowed; instances move.
 
+#include <cmath>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <opencv2/objdetect.hpp>
@@ -57,9 +58,25 @@ struct RecognizerParams {
     /// (normalise_contrast in training_samples.hpp: "none", "equalize", "clahe"); "none" for bundles
     /// whose manifest has no "contrast".
     std::string contrast = "none";
+    /// The search grid of the pyramid levels. 0: OpenCV's own (detectMultiScale evaluates every pixel of
+    /// a level whose scale to the searched frame is 2 or more and every second pixel below 2, so the
+    /// larger windows are scanned twice as densely, relative to their size, as the smallest). 2: every
+    /// second pixel of every level (each level of scale >= 2 is searched alone on the frame prescaled so
+    /// that its scale is just below 2; the same window sizes; all raw windows grouped together as
+    /// OpenCV groups them). About a quarter of the windows at those levels: min_neighbors must shrink.
+    int level_step = 0;
+    /// level_step 2 only for levels whose window side is at least this (reference pixels; 0: all).
+    int level_step_min_px = 0;
+    /// The horizon band, used only when a call gives the frame's camera view: a window of side s whose
+    /// bottom row lies u x s below the horizon (the floor row very far ahead; u < 0 above it) is searched
+    /// only when band_min_u <= u <= band_max_u. Each pyramid level is then searched alone on the rows that
+    /// can hold such windows (a crop of the frame, not a mask). 0: no bound on that side.
+    double band_min_u = 0.0;
+    double band_max_u = 0.0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
-    /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast"}
+    /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
+    /// "level_step_min_px", "band_min_u", "band_max_u"}
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -106,8 +123,10 @@ struct Recognition {
 /// is above it are dropped
 /// (after grouping: min_neighbors counts as without the gate). Not safe to call concurrently with the same
 /// cascade object.
+/// horizon_row_px (frame pixels; NaN: unknown) places params' horizon band.
 std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& grey,
-                                        const RecognizerParams& params, double min_base_row_px = 0.0);
+                                        const RecognizerParams& params, double min_base_row_px = 0.0,
+                                        double horizon_row_px = NAN);
 
 /// The base-row gate for a frame of `frame` size seen with `view` (frame pixels): floor_row_px at
 /// params.gate_distance_m, scaled to the frame; -1 when there is no gate (gate_distance_m <= 0, or that
@@ -162,8 +181,13 @@ class ObstacleRecognizer {
   private:
     struct Impl;
     explicit ObstacleRecognizer(std::unique_ptr<Impl> impl);
-    Recognition recognize_gated(const cv::Mat& frame, double min_base_row_px) const;
-    std::vector<Detection> detect_gated(const cv::Mat& frame, double min_base_row_px) const;
+    struct Gates {
+        double base_row = -1.0;  // base_row_gate (frame pixels; <= 0: none)
+        double horizon = NAN;    // horizon row for the band (frame pixels; NaN: none)
+    };
+    Gates gates_of(const cv::Mat& frame, const CameraView& view) const;
+    Recognition recognize_gated(const cv::Mat& frame, const Gates& gates) const;
+    std::vector<Detection> detect_gated(const cv::Mat& frame, const Gates& gates) const;
     std::unique_ptr<Impl> impl_;
 };
 

@@ -211,6 +211,63 @@ TEST_F(SyntheticBundle, TheBaseRowGateDropsBoxesWhoseBottomIsAboveTheFloorRow) {
     EXPECT_GT(kept, 0);
 }
 
+// The horizon band searches every pyramid level alone on a crop of rows: a band that admits every window
+// must give exactly OpenCV's single-call detections (same levels, grid and grouping), and a narrow one
+// only windows inside it (to within the level's grid step).
+TEST_F(SyntheticBundle, AHorizonBandSearchesEachLevelOnItsRowsOnly) {
+    RecognizerParams params = testing::tiny_training_params().detection;
+    auto rec = ObstacleRecognizer::load(dir_, params);
+    ASSERT_TRUE(rec.ok());
+    std::mt19937_64 rng(8);
+    int same = 0, banded = 0;
+    for (int i = 0; i < 8; ++i) {
+        const LabelledFrame f =
+            testing::synthetic_frame(i % 2 ? ObstacleClass::Wall : ObstacleClass::Stairs, rng);
+        const CameraIntrinsics K = CameraIntrinsics::from_hfov(f.image.cols, f.image.rows);
+        CameraView view{K, {}};
+        view.pose.position = Eigen::Vector3d(0, 0, 0.45);
+        rec->set_params(params);
+        const auto plain = rec->detect(f.image, view);
+        RecognizerParams wide = params;
+        wide.band_min_u = -100;
+        wide.band_max_u = 100;
+        rec->set_params(wide);
+        const auto all = rec->detect(f.image, view);
+        ASSERT_EQ(all.size(), plain.size());
+        for (std::size_t k = 0; k < all.size(); ++k) {
+            EXPECT_EQ(all[k].box, plain[k].box);
+            EXPECT_EQ(all[k].neighbours, plain[k].neighbours);
+        }
+        same += !all.empty();
+        RecognizerParams narrow = params;
+        narrow.min_neighbors = 0;  // raw windows: each must lie in the band
+        narrow.band_min_u = 0.6;
+        narrow.band_max_u = 1.0;
+        rec->set_params(narrow);
+        const double horizon = floor_row_px(K, view.pose, 1e4);
+        for (const auto& d : rec->detect(f.image, view)) {
+            // The crop starts on the level's grid (a step of at most 2 level pixels) and ends 2 rows late.
+            const double s = d.box.height, u = (d.box.y + s - horizon) / s;
+            const double grid = 2.0 * s / rec->window();
+            EXPECT_GE(u, 0.6 - (grid + 1.0) / s);
+            EXPECT_LE(u, 1.0 + 4.0 / s);
+            ++banded;
+        }
+    }
+    EXPECT_GT(same, 0);
+    EXPECT_GT(banded, 0);
+    RecognizerParams j = params;
+    j.band_min_u = 0.4;
+    j.band_max_u = 1.4;
+    j.level_step = 2;
+    j.level_step_min_px = 70;
+    const RecognizerParams back = RecognizerParams::from_json(j.to_json());
+    EXPECT_EQ(back.band_min_u, 0.4);
+    EXPECT_EQ(back.band_max_u, 1.4);
+    EXPECT_EQ(back.level_step, 2);
+    EXPECT_EQ(back.level_step_min_px, 70);
+}
+
 TEST(CentreRowGate, IsTheLowQuantileOfTheContextSquaresCentresLessTheMargin) {
     const cv::Size frame(320, 240);
     // Context squares (1.1 x the longer side) centred on rows 170, 150 and 130.
