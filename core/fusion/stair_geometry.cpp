@@ -75,23 +75,40 @@ Profile tilted_profile(const cv::Mat& gy, cv::Point origin, double uc, double ti
     x0 = std::clamp(x0, origin.x, origin.x + gy.cols - 1);
     x1 = std::clamp(x1, origin.x, origin.x + gy.cols - 1);
     if (x1 <= x0) return p;
-    for (int i = 0; i < n; ++i) {
-        const double y = y0 + i * step;
-        double sum = 0;
-        int count = 0;
-        for (int x = x0; x < x1; ++x) {
-            const double yy = y + (x + 0.5 - uc) * tilt - 0.5 - origin.y;  // pixel centres at +0.5
+    // Columns whose row offset along the tilt, (x + 0.5 - uc) tilt, rounds to the same 1/8 pixel share their
+    // interpolation weights: their rows are summed first and sampled once (a run of columns for a small
+    // tilt; the offsets inside a run spread +-1/16 px around its own, which blurs but does not shift).
+    constexpr double kQuantum = 8.0;
+    std::vector<double> sums(static_cast<std::size_t>(gy.rows));
+    std::vector<double> total(static_cast<std::size_t>(n), 0.0);
+    std::vector<int> count(static_cast<std::size_t>(n), 0);
+    for (int xa = x0; xa < x1;) {
+        const long q = std::lround((xa + 0.5 - uc) * tilt * kQuantum);
+        int xb = xa + 1;
+        while (xb < x1 && std::lround((xb + 0.5 - uc) * tilt * kQuantum) == q) ++xb;
+        const int cols = xb - xa;
+        for (int yi = 0; yi < gy.rows; ++yi) {
+            const float* r = gy.ptr<float>(yi) + (xa - origin.x);
+            double sum = 0;
+            for (int c = 0; c < cols; ++c) sum += r[c];
+            sums[static_cast<std::size_t>(yi)] = sum;
+        }
+        const double offset = q / kQuantum - 0.5 - origin.y;  // pixel centres at +0.5
+        for (int i = 0; i < n; ++i) {
+            const double yy = y0 + i * step + offset;
             const int yi = static_cast<int>(std::floor(yy));
             if (yi < 0 || yi + 1 >= gy.rows) continue;
             const double a = yy - yi;
-            const float* r0 = gy.ptr<float>(yi);
-            const float* r1 = gy.ptr<float>(yi + 1);
-            const int xi = x - origin.x;
-            sum += (1 - a) * r0[xi] + a * r1[xi];
-            ++count;
+            total[static_cast<std::size_t>(i)] +=
+                (1 - a) * sums[static_cast<std::size_t>(yi)] + a * sums[static_cast<std::size_t>(yi + 1)];
+            count[static_cast<std::size_t>(i)] += cols;
         }
-        p.value[static_cast<std::size_t>(i)] = count ? sum / count : 0.0;
+        xa = xb;
     }
+    for (int i = 0; i < n; ++i)
+        if (count[static_cast<std::size_t>(i)] > 0)
+            p.value[static_cast<std::size_t>(i)] =
+                total[static_cast<std::size_t>(i)] / count[static_cast<std::size_t>(i)];
     return p;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -63,6 +64,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
         if (!dump) return Error{"cannot write", params.dump_jsonl};
     }
     std::map<Key, Bucket> buckets;
+    std::map<std::string, std::vector<double>> stage_ms;  // per scenario: fusion's thread CPU per frame
     auto add = [&](const Key& k, double err, bool in_range) {
         Bucket& b = buckets[k];
         if (in_range) ++b.in_range;
@@ -126,7 +128,12 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                 true_pose.position = Eigen::Vector3d(0, 0, truth.camera.position.z());
                 true_pose.yaw = 0;
                 if (params.truth_pose) in.pose_override = &true_pose;
+                timespec cpu0{}, cpu1{};
+                clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
                 const fusion::ObstacleFusionOutput out = fusion_stage.update(in);
+                clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
+                stage_ms[scenario].push_back((cpu1.tv_sec - cpu0.tv_sec) * 1e3 +
+                                             (cpu1.tv_nsec - cpu0.tv_nsec) * 1e-6);
                 const double d = ob.distance_m;
                 const bool in_range = ob.cls != sim::ObstacleClass::None && std::isfinite(d) &&
                                       d >= params.min_distance_m && d <= params.max_distance_m;
@@ -196,6 +203,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["frame"] = i;
                     j["cls"] = cls;
                     j["d_true"] = d;
+                    j["fusion_cpu_ms"] = stage_ms[scenario].back();
                     j["d_camera"] = num(camera);
                     j["d_fused"] = num(fused);
                     j["sd_fused"] = num(out.verdict.distance.sd_m);
@@ -319,6 +327,16 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
         median_p90(b.errors, row.median, row.p90);
         e.rows.push_back(row);
     }
+    for (const std::string& scenario : params.scenarios) {
+        std::vector<double>& v = stage_ms[scenario];
+        FusionEvaluation::StageTime st;
+        st.scenario = scenario;
+        st.frames = static_cast<int>(v.size());
+        for (double x : v) st.mean_ms += x, st.max_ms = std::max(st.max_ms, x);
+        if (!v.empty()) st.mean_ms /= v.size();
+        median_p90(v, st.median_ms, st.p90_ms);
+        e.fusion_cpu.push_back(st);
+    }
     for (const char* q : {"distance", "riser", "tread", "tread (fit)"})
         for (auto& [key, errors] : binned) {
             if (key.first != q) continue;
@@ -358,6 +376,13 @@ std::string to_markdown(const FusionEvaluation& e, bool per_seed) {
                       r.unit.c_str(), r.p90, r.unit.c_str(), target.c_str());
         o << buf;
     }
+    o << "\nFusion stage, thread CPU per frame (ObstacleFusion::update):";
+    for (const auto& st : e.fusion_cpu) {
+        std::snprintf(buf, sizeof buf, " %s mean %.3f / median %.3f / p90 %.3f / max %.2f ms;",
+                      st.scenario.c_str(), st.mean_ms, st.median_ms, st.p90_ms, st.max_ms);
+        o << buf;
+    }
+    o << "\n";
     if (e.params.by_distance && !e.by_distance.empty()) {
         o << "\nStairs by true distance (estimate - truth; the verdict's riser / tread / fused distance, and "
              "\"tread (fit)\": the frame's own stair fit, on the frames it ran):\n\n";
@@ -441,6 +466,18 @@ Json to_json(const FusionEvaluation& e) {
         seeds.push_back(js);
     }
     j["per_seed"] = seeds;
+    Json cpu = Json::array();
+    for (const auto& st : e.fusion_cpu) {
+        Json jc = Json::object();
+        jc["scenario"] = st.scenario;
+        jc["frames"] = st.frames;
+        jc["mean_ms"] = st.mean_ms;
+        jc["median_ms"] = st.median_ms;
+        jc["p90_ms"] = st.p90_ms;
+        jc["max_ms"] = st.max_ms;
+        cpu.push_back(jc);
+    }
+    j["fusion_cpu"] = cpu;
     if (e.params.by_distance) {
         Json bins = Json::array();
         for (const auto& b : e.by_distance) {

@@ -81,6 +81,12 @@ struct FusionEvaluation {
     std::vector<FusionErrorRow> rows;
     std::vector<FusionSeedRow> per_seed;
     std::vector<FusionDistanceBin> by_distance;  // stairs, 0.25 m bands
+    struct StageTime {
+        std::string scenario;
+        int frames = 0;
+        double mean_ms = 0, median_ms = 0, p90_ms = 0, max_ms = 0;  // thread CPU of ObstacleFusion::update
+    };
+    std::vector<StageTime> fusion_cpu;  // per scenario
     int frames_total = 0;
     double seconds = 0;
 };
