@@ -484,6 +484,7 @@ float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const cv::Matx3
 namespace {
 TrackerParams klt_params(TrackerParams p) {
     p.lk_min_eigen = p.egomotion_min_eigen;
+    if (p.egomotion_lk_levels >= 0) p.lk_levels = p.egomotion_lk_levels;
     return p;
 }
 }  // namespace
@@ -584,7 +585,16 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 regions.emplace_back(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m);
             klt_.set_dense_regions(std::move(regions));
         }
-        if (params_.fb_skip_px > 0 && background_.valid) {
+        if (params_.top_up_cell_px > 0) {
+            // The partial top-ups cover the last frame's movers, grown by the dense-region margin.
+            std::vector<cv::Rect> regions;
+            const int m = static_cast<int>(params_.dense_region_margin_px);
+            for (const auto& b : last_boxes_)
+                regions.emplace_back(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m);
+            klt_.set_top_up_regions(std::move(regions));
+        }
+        if ((params_.fb_skip_px > 0 || (params_.predict_flow && params_.predict_fresh_from_background)) &&
+            background_.valid) {
             // The head moves smoothly: the last model predicts where the background's corners land.
             const BackgroundMotion last = background_;
             klt_.set_expected([last](const cv::Point2f& p) { return predict(last, p); });

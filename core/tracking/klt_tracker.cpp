@@ -1,5 +1,6 @@
 #include "tracking/klt_tracker.hpp"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
@@ -13,6 +14,7 @@ void KltTracker::reset() {
     prev_points_.clear();
     prev_ids_.clear();
     prev_motion_.clear();
+    prev_fresh_.clear();
     detected_last_ = 0;
     since_top_up_ = 0;
     after_top_up_ = 0;
@@ -26,6 +28,36 @@ void KltTracker::detect(const cv::Mat& grey, std::vector<cv::Point2f>& corners, 
                         int wanted) {
     const std::size_t first = corners.size();
     detect_corners(grey, corners, ids, wanted);
+    keep_trackable(corners, ids, first);
+}
+
+void KltTracker::detect_regions(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
+                                const std::vector<cv::Rect>& regions, int wanted) {
+    // Each region's detection masked around the corners there (kept and new), its floor set by the
+    // region's own strongest unmasked corner, as the masked full-frame top-up's by the frame's.
+    const std::size_t first = corners.size();
+    const int radius = std::max(1, static_cast<int>(params_.min_distance_px));
+    const cv::Rect frame(0, 0, grey.cols, grey.rows);
+    for (const cv::Rect& r0 : regions) {
+        const int left = wanted - static_cast<int>(corners.size() - first);
+        if (left <= 0) break;
+        const cv::Rect r = r0 & frame;
+        if (r.width < 8 || r.height < 8) continue;
+        cv::Mat mask(r.size(), CV_8UC1, cv::Scalar(255));
+        const cv::Rect near(r.x - radius, r.y - radius, r.width + 2 * radius, r.height + 2 * radius);
+        for (const auto& p : corners)
+            if (near.contains(cv::Point(cvRound(p.x), cvRound(p.y))))
+                cv::circle(mask, cv::Point(cvRound(p.x) - r.x, cvRound(p.y) - r.y), radius, cv::Scalar(0),
+                           -1);
+        std::vector<cv::Point2f> local;
+        cv::goodFeaturesToTrack(grey(r), local, left, params_.quality_level, params_.min_distance_px, mask,
+                                params_.block_size);
+        for (const auto& p : local) {
+            corners.push_back(p + cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y)));
+            ids.push_back(next_id_++);
+            ++detected_last_;
+        }
+    }
     keep_trackable(corners, ids, first);
 }
 
@@ -170,9 +202,14 @@ std::vector<KltVector> KltTracker::track_forward(const cv::Mat& grey_in, bool re
         std::vector<float> err;
         int flags = 0;
         if (reuse && params_.predict_flow && prev_motion_.size() == prev_points_.size()) {
-            // Initial guess: each corner moves as it did in the last frame (zero for fresh corners).
+            // Initial guess: each corner moves as it did in the last frame; a fresh corner as the expected
+            // position says (set_expected: the last background model), else not at all.
             next.resize(prev_points_.size());
-            for (std::size_t i = 0; i < next.size(); ++i) next[i] = prev_points_[i] + prev_motion_[i];
+            const bool fresh_expected = expected_ && params_.predict_fresh_from_background &&
+                                        prev_fresh_.size() == prev_points_.size();
+            for (std::size_t i = 0; i < next.size(); ++i)
+                next[i] = fresh_expected && prev_fresh_[i] ? expected_(prev_points_[i])
+                                                           : prev_points_[i] + prev_motion_[i];
             flags = cv::OPTFLOW_USE_INITIAL_FLOW;
         }
         cv::calcOpticalFlowPyrLK(prev_pyramid_, spare_pyramid_, prev_points_, next, status, err, win,
@@ -245,12 +282,36 @@ std::vector<uchar> KltTracker::finish(const std::vector<uchar>& check) {
         const bool thinned = params_.top_up_loss_fraction <= 0 ||
                              static_cast<double>(kept.size()) <
                                  (1.0 - params_.top_up_loss_fraction) * static_cast<double>(after_top_up_);
-        if ((static_cast<double>(kept.size()) < params_.top_up_fraction * want && thinned) || kept.empty() ||
-            !dense_regions_.empty() || since_top_up_ >= params_.top_up_interval) {
+        const bool thin = static_cast<double>(kept.size()) < params_.top_up_fraction * want && thinned;
+        if (kept.empty() || !dense_regions_.empty() || since_top_up_ >= params_.top_up_interval ||
+            (thin && params_.top_up_cell_px <= 0)) {
             since_top_up_ = 0;
             detect(grey, kept, kept_ids, want - static_cast<int>(kept.size()));
             after_top_up_ = kept.size();
+        } else if (thin) {
+            // Between the full top-ups: only the cells that lost a corner this frame, and the regions asked
+            // for (set_top_up_regions: the movers' boxes), where new corners are needed most.
+            const int cell = params_.top_up_cell_px;
+            const int cols = (grey.cols + cell - 1) / cell, rows = (grey.rows + cell - 1) / cell;
+            std::vector<uchar> need(static_cast<std::size_t>(cols * rows), 0);
+            std::vector<uchar> survived(prev_points_.size(), 0);
+            for (std::size_t k = 0; k < n; ++k) survived[pending_index_[k]] = ok[k];
+            for (std::size_t i = 0; i < prev_points_.size(); ++i) {
+                if (survived[i]) continue;
+                const int cx = std::clamp(static_cast<int>(prev_points_[i].x) / cell, 0, cols - 1);
+                const int cy = std::clamp(static_cast<int>(prev_points_[i].y) / cell, 0, rows - 1);
+                need[static_cast<std::size_t>(cy * cols + cx)] = 1;
+            }
+            std::vector<cv::Rect> regions = std::move(top_up_regions_);
+            for (int cy = 0; cy < rows; ++cy)
+                for (int cx = 0; cx < cols; ++cx)
+                    if (need[static_cast<std::size_t>(cy * cols + cx)])
+                        regions.emplace_back(cx * cell, cy * cell, cell, cell);
+            detect_regions(grey, kept, kept_ids, regions, want - static_cast<int>(kept.size()));
         }
+        prev_fresh_.assign(kept.size(), 0);
+        std::fill(prev_fresh_.begin() + static_cast<std::ptrdiff_t>(kept_motion.size()), prev_fresh_.end(),
+                  1);
         kept_motion.resize(kept.size(), cv::Point2f(0, 0));
         prev_points_ = std::move(kept);
         prev_ids_ = std::move(kept_ids);
@@ -262,6 +323,7 @@ std::vector<uchar> KltTracker::finish(const std::vector<uchar>& check) {
         detect(grey, prev_points_, prev_ids_, params_.features);
     }
     dense_regions_.clear();
+    top_up_regions_.clear();
     expected_ = nullptr;
     pending_grey_.release();
     pending_index_.clear();

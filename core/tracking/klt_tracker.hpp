@@ -40,9 +40,13 @@ class KltTracker {
     /// Regions (this frame's pixels) where the next top-up adds corners at the region's own quality floor,
     /// up to TrackerParams::dense_region_features each (unmasked top-up mode); cleared by the next frame.
     void set_dense_regions(std::vector<cv::Rect> regions) { dense_regions_ = std::move(regions); }
+    /// Regions (this frame's pixels) that the next partial top-up (TrackerParams::top_up_cell_px) covers
+    /// besides the cells that lost corners; cleared by the next frame.
+    void set_top_up_regions(std::vector<cv::Rect> regions) { top_up_regions_ = std::move(regions); }
     /// Where the next call should expect each corner (the last background model, say): the backward pass of
     /// the forward-backward check then runs only on corners whose flow misses that by more than
-    /// TrackerParams::fb_skip_px (the others keep their forward result). Cleared by the next call.
+    /// TrackerParams::fb_skip_px (the others keep their forward result), and with predict_flow and
+    /// predict_fresh_from_background LK starts the fresh corners there. Cleared by the next call.
     void set_expected(std::function<cv::Point2f(const cv::Point2f&)> expected) {
         expected_ = std::move(expected);
     }
@@ -57,6 +61,9 @@ class KltTracker {
                         int wanted);
     /// Drops the corners from index `first` on whose LK gradient matrix on this frame's pyramid fails the
     /// minimum-eigenvalue test (lk_min_eigen), which the next frame's forward pass would drop them by.
+    /// Masked detections inside `regions` only, up to `wanted` corners in all, then keep_trackable.
+    void detect_regions(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
+                        const std::vector<cv::Rect>& regions, int wanted);
     void keep_trackable(std::vector<cv::Point2f>& corners, std::vector<int>& ids, std::size_t first);
 
     cv::TermCriteria term() const;
@@ -72,7 +79,8 @@ class KltTracker {
     std::vector<cv::Point2f> prev_points_;
     std::vector<int> prev_ids_;
     std::vector<cv::Point2f> prev_motion_;  // last displacement of each of prev_points_ (reuse mode)
-    std::vector<cv::Rect> dense_regions_;
+    std::vector<uchar> prev_fresh_;         // ... 1: detected in the last frame (no displacement yet)
+    std::vector<cv::Rect> dense_regions_, top_up_regions_;
     std::function<cv::Point2f(const cv::Point2f&)> expected_;
     int next_id_ = 1;
     int detected_last_ = 0;

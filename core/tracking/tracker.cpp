@@ -39,6 +39,7 @@ Status validate(const TrackerParams& p) {
     if (p.fb_levels < 0 || p.fb_levels > 8) return bad("fb_levels", "must be in 0..8");
     if (p.fb_skip_px < 0) return bad("fb_skip_px", "must be >= 0");
     if (p.fb_residual_px < 0) return bad("fb_residual_px", "must be >= 0");
+    if (p.top_up_cell_px < 0) return bad("top_up_cell_px", "must be >= 0");
     if (p.top_up_loss_fraction < 0 || p.top_up_loss_fraction >= 1)
         return bad("top_up_loss_fraction", "must be in [0, 1)");
     if (p.lk_iterations < 1) return bad("lk_iterations", "must be >= 1");
@@ -66,6 +67,8 @@ Status validate(const TrackerParams& p) {
     if (p.velocity_noise < 0) return bad("velocity_noise", "must be >= 0");
     if (p.gate_px <= 0) return bad("gate_px", "must be > 0");
     if (p.egomotion_min_eigen < 0) return bad("egomotion_min_eigen", "must be >= 0");
+    if (p.egomotion_lk_levels < -1 || p.egomotion_lk_levels > 8)
+        return bad("egomotion_lk_levels", "must be in -1..8");
     if (p.lk_min_eigen < 0) return bad("lk_min_eigen", "must be >= 0");
     if (p.top_up_interval < 1) return bad("top_up_interval", "must be >= 1");
     if (p.top_up_fraction < 0 || p.top_up_fraction > 1) return bad("top_up_fraction", "must be in [0, 1]");
@@ -98,6 +101,8 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(fb_skip_px, v)
     ERS_PARAM(fb_residual_px, v)
     ERS_PARAM(top_up_loss_fraction, v)
+    ERS_PARAM(top_up_cell_px, i)
+    ERS_PARAM(predict_fresh_from_background, v != 0)
     ERS_PARAM(lk_iterations, i)
     ERS_PARAM(predict_flow, v != 0)
     ERS_PARAM(lk_min_eigen, v)
@@ -119,6 +124,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(residual_noise_factor, v)
     ERS_PARAM(residual_structure_radius, i)
     ERS_PARAM(egomotion_min_eigen, v)
+    ERS_PARAM(egomotion_lk_levels, i)
     ERS_PARAM(background_excludes_movers, v != 0)
     ERS_PARAM(mover_memory_frames, i)
     ERS_PARAM(mover_min_isotropy, v)

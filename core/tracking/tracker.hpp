@@ -47,9 +47,12 @@ struct TrackerParams {
                                    // misses this frame's background model (fitted to the unchecked
                                    // tracks) by more than this (0 = check all)
     int lk_iterations = 20;        // LK iterations per level at most
-    bool predict_flow = false;     // reuse mode: start LK at the corner's last displacement
-    double lk_min_eigen = 1e-3;    // LK drops a point whose gradient matrix's smaller eigenvalue (per pixel
-                                   // of the window, OpenCV's minEigThreshold) is below this: flat floor
+    bool predict_flow = true;      // reuse mode (egomotion): start LK at the corner's last displacement
+                                   // (session 5 default, with egomotion_lk_levels; was false)
+    bool predict_fresh_from_background = false;  // egomotion, predict_flow: a corner detected in the last
+                                                 // frame starts where the last background model puts it
+    double lk_min_eigen = 1e-3;  // LK drops a point whose gradient matrix's smaller eigenvalue (per pixel
+                                 // of the window, OpenCV's minEigThreshold) is below this: flat floor
     bool gain_compensation =
         true;  // scale each frame's grey levels to the previous frame's mean first, so
                // an exposure change is not read as motion (LK assumes constant brightness)
@@ -88,6 +91,9 @@ struct TrackerParams {
                                              // problem, egomotion_tracker.hpp visible_residual); 0 = plain
     double mover_min_isotropy = 0.1;         // corners more edge-like than this (lambda_min / lambda_max of
                                              // that window) are never movers
+    int egomotion_lk_levels = 1;             // lk_levels of this method's KLT (-1 = lk_levels): with
+                                             // predict_flow a re-used corner starts at its last
+                                             // displacement, so 2 levels suffice (session 5; was 3)
     double egomotion_min_eigen = 3e-3;       // lk_min_eigen of this method's KLT: flatter corners are dropped
                                              // (measured: fewer false movers, no empty-frame false alarm)
     bool background_excludes_movers = true;  // fit the background without last frame's mover corners
@@ -106,11 +112,16 @@ struct TrackerParams {
     bool report_filtered_centre = true;  // report the Kalman position (true) or this frame's centroid
     double process_noise = 4.0;          // Kalman acceleration noise (px/frame^2)^2
     double measurement_noise = 4.0;      // Kalman centre measurement noise (px^2)
-    double velocity_noise = 0.25;     // Kalman velocity measurement noise ((px/frame)^2): the median flow of
-                                      // an object's features is measured too (0 = centre only)
-    bool reuse_features = true;       // keep tracks across frames and top them up, instead of re-detecting
-    double top_up_fraction = 0.8;     // re-detect in thin areas when fewer than this share of `features`
-    int top_up_interval = 3;          // ... and at least every this many frames (new objects need corners)
+    double velocity_noise = 0.25;  // Kalman velocity measurement noise ((px/frame)^2): the median flow of
+                                   // an object's features is measured too (0 = centre only)
+    bool reuse_features = true;    // keep tracks across frames and top them up, instead of re-detecting
+    double top_up_fraction = 0.8;  // re-detect in thin areas when fewer than this share of `features`
+    int top_up_interval = 5;       // ... and at least every this many frames (new objects need corners;
+                                   // session 5 default with top_up_cell_px; was 3)
+    int top_up_cell_px = 80;       // > 0: between the every-top_up_interval full top-ups, a thin frame tops
+                                   // up only in the cells of this size that lost a corner and in the last
+                                   // frame's object boxes (egomotion), not the whole frame (0 = whole
+                                   // frame; session 5 default 80, was 0)
     double top_up_loss_fraction = 0;  // between those, top up only when more than this share of the
                                       // corners of the last top-up is lost (0 = every thin frame)
     bool top_up_masked = true;        // top up by a detection masked around the kept corners (its quality
