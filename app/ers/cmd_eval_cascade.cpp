@@ -134,6 +134,27 @@ void window_stats(const recognition::HaarCascade& cascade, const cv::Mat& frame_
     r.square_stds.push_back(static_cast<float>(dev[0]));
 }
 
+// The lowest row of `box` (frame pixels) whose mean vertical-gradient magnitude across the box is at least
+// `share` of the box's strongest row: where the lowest strong horizontal edge (an obstacle's base on the
+// floor, or the horizon when it is the only edge) lies.
+int lowest_edge_row(const cv::Mat& grey, const cv::Rect& box, double share) {
+    const cv::Rect b = box & cv::Rect(0, 1, grey.cols, grey.rows - 2);
+    if (b.area() <= 0) return -1;
+    std::vector<double> prof(static_cast<std::size_t>(b.height), 0.0);
+    for (int y = b.y; y < b.y + b.height; ++y) {
+        const uchar* up = grey.ptr<uchar>(y - 1);
+        const uchar* dn = grey.ptr<uchar>(y + 1);
+        double acc = 0;
+        for (int x = b.x; x < b.x + b.width; ++x) acc += std::abs(int(dn[x]) - int(up[x]));
+        prof[static_cast<std::size_t>(y - b.y)] = acc / b.width;
+    }
+    const double top = *std::max_element(prof.begin(), prof.end());
+    if (!(top > 0)) return -1;
+    for (int i = b.height - 1; i >= 0; --i)
+        if (prof[static_cast<std::size_t>(i)] >= share * top) return b.y + i;
+    return -1;
+}
+
 float quantile(std::vector<float> v, double q) {
     if (v.empty()) return 0.f;
     const auto k = static_cast<std::size_t>(q * (v.size() - 1));
@@ -171,12 +192,17 @@ int run_eval_cascade(const std::vector<std::string>& args) {
         opts.add_double("gate-fraction", -1,
                         "override detection gate_box_fraction (the box row taken as the obstacle's base)");
     auto& contrast = opts.add_string(
-        "contrast", "", "override detection contrast (none, equalize, clahe: as the cascade was trained)");
+        "contrast", "",
+        "override detection contrast (none, equalize, clahe, stretch: as the cascade was trained)");
     auto& invert = opts.add_flag("invert", "diagnosis: search the inverted grey frame (255 - grey)");
     auto& dump = opts.add_string("dump", "", "write every 10th wrong frame with its boxes to this directory");
     auto& frames_jsonl = opts.add_string(
         "frames-jsonl", "",
         "write one JSON line per frame (stream, frame, truth class and roi, gate row, boxes) to this file");
+    auto& edge_gate = opts.add_double(
+        "edge-gate", 0,
+        "experiment: drop boxes whose lowest strong horizontal edge (rows >= this share of the box's "
+        "strongest, e.g. 0.5) lies above the base-row gate row (0: off)");
     auto& json = opts.add_string("json", "", "also write the summary as one JSON object to this file");
     auto& stats = opts.add_flag(
         "window-stats",
@@ -212,7 +238,7 @@ int run_eval_cascade(const std::vector<std::string>& args) {
     if (gate_fraction >= 0) rp.gate_box_fraction = gate_fraction;
     if (!contrast.empty()) {
         if (!recognition::is_contrast_mode(contrast)) {
-            std::cerr << "ers eval cascade: --contrast must be none, equalize or clahe\n";
+            std::cerr << "ers eval cascade: --contrast must be none, equalize, clahe or stretch\n";
             return 2;
         }
         rp.contrast = contrast;
@@ -310,6 +336,12 @@ int run_eval_cascade(const std::vector<std::string>& args) {
                     }
                     auto found = recognition::detect_obstacles(cascade, grey, rp,
                                                                gate_kind == "off" ? -1.0 : gate_row);
+                    if (edge_gate > 0 && gate_row > 0) {
+                        std::vector<recognition::Detection> kept;
+                        for (const auto& d : found)
+                            if (lowest_edge_row(grey, d.box, edge_gate) >= gate_row) kept.push_back(d);
+                        found.swap(kept);
+                    }
                     r.cpu_ms += thread_cpu_ms() - c0;
                     r.wall_ms +=
                         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0)

@@ -100,7 +100,7 @@ int run_train(const std::vector<std::string>& args) {
     auto& contrast = opts.add_string(
         "contrast", "none",
         "grey-frame contrast normalisation before the cascade, in training and detection (manifest detection "
-        "contrast): none, equalize (cv::equalizeHist) or clahe");
+        "contrast): none, equalize (cv::equalizeHist), clahe or stretch (a gain for low-contrast frames)");
     auto& stages = opts.add_int("stages", 14, "cascade stages at most (the paper: 14)");
     auto& threads = opts.add_int("threads", 0, "worker threads (0: all cores)");
     auto& per_draw = opts.add_int(
@@ -178,7 +178,7 @@ int run_train(const std::vector<std::string>& args) {
         "classifier-samples", 5, "jittered true context squares per obstacle frame for the classifier");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (!recognition::is_contrast_mode(contrast)) {
-        std::cerr << "ers train: --contrast must be none, equalize or clahe\n";
+        std::cerr << "ers train: --contrast must be none, equalize, clahe or stretch\n";
         return 2;
     }
     if (verifier_only) {

@@ -46,8 +46,9 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
     if (!manifest->is_object()) return Error{"malformed manifest: not a JSON object", manifest_path};
     if (const Json& c = manifest->at("detection").at("contrast");
         !c.is_null() && !(c.is_string() && is_contrast_mode(c.as_string())))
-        return Error{"malformed manifest: detection.contrast must be \"none\", \"equalize\" or \"clahe\"",
-                     manifest_path};
+        return Error{
+            "malformed manifest: detection.contrast must be \"none\", \"equalize\", \"clahe\" or \"stretch\"",
+            manifest_path};
     b.manifest = std::move(*manifest);
     auto verifier = load_verifier(bundle_path(dir, bundle_file::kSvmObject), b.pca.components());
     if (!verifier) return verifier.error();

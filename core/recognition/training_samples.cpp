@@ -7,7 +7,7 @@
 namespace ers::recognition {
 
 bool is_contrast_mode(const std::string& mode) {
-    return mode == "none" || mode == "equalize" || mode == "clahe";
+    return mode == "none" || mode == "equalize" || mode == "clahe" || mode == "stretch";
 }
 
 cv::Mat normalise_contrast(const cv::Mat& grey, const std::string& mode) {
@@ -18,6 +18,15 @@ cv::Mat normalise_contrast(const cv::Mat& grey, const std::string& mode) {
     } else if (mode == "clahe") {
         thread_local cv::Ptr<cv::CLAHE> clahe = cv::createCLAHE(2.0, cv::Size(4, 4));
         clahe->apply(grey, out);
+    } else if (mode == "stretch") {
+        // A linear gain about the frame's mean, only up: the Haar features are divided by the window's
+        // deviation, so a gain k changes no decision of the cascade except OpenCV's flat-window gate,
+        // which it moves from std dev 10 to 10 / k (and what clipping at 0 / 255 cuts).
+        cv::Scalar mean, dev;
+        cv::meanStdDev(grey, mean, dev);
+        const double k = std::clamp(kStretchTargetStd / std::max(dev[0], 1e-3), 1.0, kStretchMaxGain);
+        if (k <= 1.0) return grey;
+        grey.convertTo(out, CV_8U, k, mean[0] * (1.0 - k));
     } else {
         return grey;
     }

@@ -24,9 +24,14 @@ namespace ers::recognition {
 ///   "none"     the frame as it is (bundles without the key)
 ///   "equalize" cv::equalizeHist of the whole frame
 ///   "clahe"    cv::createCLAHE(clip 2, 4 x 4 tiles)
+///   "stretch"  a linear gain k = clamp(kStretchTargetStd / the frame's std dev, 1, kStretchMaxGain) about
+///              the frame's mean: low-contrast frames only; the same as lowering OpenCV's flat-window
+///              gate to 10 / k for the cascade (its features are divided by the window's deviation)
 /// Returns the frame itself for "none" (and for anything not CV_8UC1); an unknown name is not accepted by
 /// is_contrast_mode().
 cv::Mat normalise_contrast(const cv::Mat& grey, const std::string& mode);
+inline constexpr double kStretchTargetStd = 32.0;
+inline constexpr double kStretchMaxGain = 4.0;
 bool is_contrast_mode(const std::string& mode);
 
 /// The square (image pixels) centred on `roi`, side max(w, h) * scale, at most the frame's smaller side,

@@ -29,6 +29,7 @@ TEST(Contrast, ModesAndTheirEffectOnTheWindowDeviation) {
     EXPECT_TRUE(is_contrast_mode("none"));
     EXPECT_TRUE(is_contrast_mode("equalize"));
     EXPECT_TRUE(is_contrast_mode("clahe"));
+    EXPECT_TRUE(is_contrast_mode("stretch"));
     EXPECT_FALSE(is_contrast_mode("bogus"));
     std::mt19937_64 rng(3);
     const LabelledFrame f = dim(testing::synthetic_frame(ObstacleClass::Wall, rng));
@@ -48,6 +49,19 @@ TEST(Contrast, ModesAndTheirEffectOnTheWindowDeviation) {
     const cv::Mat cl = normalise_contrast(f.image, "clahe");  // local, clipped: a milder lift
     ASSERT_EQ(cl.size(), f.image.size());
     EXPECT_GT(deviation(cl), deviation(f.image));
+    // stretch: a gain k = target / the frame's deviation (at most kStretchMaxGain) about the mean, so a
+    // window's deviation grows by up to k (less where the gain clips at 0 or 255); the Haar decisions,
+    // divided by it, change only where it clips.
+    cv::Scalar mean, dev;
+    cv::meanStdDev(f.image, mean, dev);
+    const double k = std::min(kStretchTargetStd / dev[0], kStretchMaxGain);
+    ASSERT_GT(k, 2.0);
+    const cv::Mat st = normalise_contrast(f.image, "stretch");
+    EXPECT_GT(deviation(st), 2.0 * deviation(f.image));
+    EXPECT_LE(deviation(st), k * deviation(f.image) + 0.5);
+    cv::Mat bright;
+    cv::normalize(f.image, bright, 0, 255, cv::NORM_MINMAX);
+    EXPECT_EQ(normalise_contrast(bright, "stretch").data, bright.data);  // contrast enough: unchanged
 }
 
 TEST(Contrast, IsADetectionSettingOldManifestsReadAsNone) {
