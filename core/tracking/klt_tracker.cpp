@@ -293,19 +293,19 @@ std::vector<uchar> KltTracker::finish(const std::vector<uchar>& check) {
             // for (set_top_up_regions: the movers' boxes), where new corners are needed most.
             const int cell = params_.top_up_cell_px;
             const int cols = (grey.cols + cell - 1) / cell, rows = (grey.rows + cell - 1) / cell;
-            std::vector<uchar> need(static_cast<std::size_t>(cols * rows), 0);
+            std::vector<int> need(static_cast<std::size_t>(cols * rows), 0);
             std::vector<uchar> survived(prev_points_.size(), 0);
             for (std::size_t k = 0; k < n; ++k) survived[pending_index_[k]] = ok[k];
             for (std::size_t i = 0; i < prev_points_.size(); ++i) {
                 if (survived[i]) continue;
                 const int cx = std::clamp(static_cast<int>(prev_points_[i].x) / cell, 0, cols - 1);
                 const int cy = std::clamp(static_cast<int>(prev_points_[i].y) / cell, 0, rows - 1);
-                need[static_cast<std::size_t>(cy * cols + cx)] = 1;
+                ++need[static_cast<std::size_t>(cy * cols + cx)];
             }
             std::vector<cv::Rect> regions = std::move(top_up_regions_);
             for (int cy = 0; cy < rows; ++cy)
                 for (int cx = 0; cx < cols; ++cx)
-                    if (need[static_cast<std::size_t>(cy * cols + cx)])
+                    if (need[static_cast<std::size_t>(cy * cols + cx)] >= params_.top_up_cell_min_lost)
                         regions.emplace_back(cx * cell, cy * cell, cell, cell);
             detect_regions(grey, kept, kept_ids, regions, want - static_cast<int>(kept.size()));
         }

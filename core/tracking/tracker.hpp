@@ -122,6 +122,7 @@ struct TrackerParams {
                                    // up only in the cells of this size that lost a corner and in the last
                                    // frame's object boxes (egomotion), not the whole frame (0 = whole
                                    // frame; session 5 default 80, was 0)
+    int top_up_cell_min_lost = 1;  // ... cells that lost at least this many corners
     double top_up_loss_fraction = 0;  // between those, top up only when more than this share of the
                                       // corners of the last top-up is lost (0 = every thin frame)
     bool top_up_masked = true;        // top up by a detection masked around the kept corners (its quality
