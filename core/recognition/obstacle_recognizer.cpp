@@ -35,6 +35,7 @@ Json RecognizerParams::to_json() const {
     o["contrast"] = contrast;
     o["level_step"] = level_step;
     o["level_step_min_px"] = level_step_min_px;
+    o["level_phases"] = level_phases;
     o["band_min_u"] = band_min_u;
     o["band_max_u"] = band_max_u;
     return o;
@@ -54,6 +55,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     if (j.at("contrast").is_string()) p.contrast = j.at("contrast").as_string();
     p.level_step = static_cast<int>(j.at("level_step").as_number(p.level_step));
     p.level_step_min_px = static_cast<int>(j.at("level_step_min_px").as_number(p.level_step_min_px));
+    p.level_phases = static_cast<int>(j.at("level_phases").as_number(p.level_phases));
     p.band_min_u = j.at("band_min_u").as_number(p.band_min_u);
     p.band_max_u = j.at("band_max_u").as_number(p.band_max_u);
     return p;
@@ -143,13 +145,15 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
         if (ws.width > img.cols || ws.height > img.rows) break;
         if (max_side > 0 && (ws.width > max_side || ws.height > max_side)) break;
         if (ws.width < min_side || ws.height < min_side) continue;
-        // level_step 2: this level on the image scaled by 1/q so that the level's scale to it is below2.
+        // level_step 2: this level's own image (OpenCV's: the frame resized to cvRound(size / f), linear),
+        // searched at scale 1, where OpenCV's grid step is 2 level pixels; level_phases 2 adds the grid
+        // shifted by (1, 1) (a checkerboard: half of OpenCV's windows), 4 all four shifts.
         const bool coarse = p.level_step == 2 && static_cast<float>(f) >= 2.0f && ws.width >= step_min_side;
-        const double q = coarse ? f / below2 : 1.0;
-        const double fl = f / q;  // the level's scale to the image searched
+        const double q = coarse ? f : 1.0;  // searched image pixels -> img pixels
+        const double fl = f / q;            // the level's scale to the image searched
         cv::Mat src = img;
-        if (q != 1.0)
-            cv::resize(img, src, cv::Size(cvRound(img.cols / q), cvRound(img.rows / q)), 0, 0,
+        if (coarse)
+            cv::resize(img, src, cv::Size(cvRound(img.cols / f), cvRound(img.rows / f)), 0, 0,
                        cv::INTER_LINEAR);
         const cv::Size side(cvRound(win.width * fl), cvRound(win.height * fl));
         // The rows whose windows have their bottom within the band: top y in [lo, hi] (pixels of src).
@@ -165,10 +169,17 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
             r1 = std::min(src.rows, static_cast<int>(std::ceil(hi + s)) + 2);
             if (r1 - r0 < side.height + 1) continue;
         }
-        cascade.detectMultiScale(src.rowRange(r0, r1), level, sf, 0, 0, side, side);
-        for (const cv::Rect& b : level)
-            raw.emplace_back(cvRound(b.x * q), cvRound((b.y + r0) * q), cvRound(b.width * q),
-                             cvRound(b.height * q));
+        static const cv::Point kPhases[] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+        const int phases = coarse ? std::clamp(p.level_phases, 1, 4) : 1;
+        for (int ph = 0; ph < phases; ++ph) {
+            const cv::Point o = kPhases[ph];
+            if (src.cols - o.x < side.width + 1 || r1 - r0 - o.y < side.height + 1) continue;
+            cascade.detectMultiScale(src(cv::Rect(o.x, r0 + o.y, src.cols - o.x, r1 - r0 - o.y)), level, sf,
+                                     0, 0, side, side);
+            for (const cv::Rect& b : level)
+                raw.emplace_back(cvRound((b.x + o.x) * q), cvRound((b.y + r0 + o.y) * q),
+                                 cvRound(b.width * q), cvRound(b.height * q));
+        }
     }
     cv::groupRectangles(raw, neighbours, min_neighbors, 0.2);  // detectMultiScale's GROUP_EPS
     boxes = std::move(raw);

@@ -60,13 +60,16 @@ struct RecognizerParams {
     std::string contrast = "none";
     /// The search grid of the pyramid levels. 0: OpenCV's own (detectMultiScale evaluates every pixel of
     /// a level whose scale to the searched frame is 2 or more and every second pixel below 2, so the
-    /// larger windows are scanned twice as densely, relative to their size, as the smallest). 2: every
-    /// second pixel of every level (each level of scale >= 2 is searched alone on the frame prescaled so
-    /// that its scale is just below 2; the same window sizes; all raw windows grouped together as
-    /// OpenCV groups them). About a quarter of the windows at those levels: min_neighbors must shrink.
+    /// larger windows are scanned twice as densely, relative to their size, as the smallest). 2: each
+    /// level of scale >= 2 is searched alone on its own level image (the same pixels OpenCV makes), where
+    /// OpenCV's grid is every second pixel, in level_phases shifts of that grid (1: a quarter of OpenCV's
+    /// windows there; 2: with the grid shifted by one pixel both ways, a checkerboard, half; 4: all of
+    /// them); all raw windows grouped together as OpenCV groups them. Fewer windows: min_neighbors must
+    /// shrink.
     int level_step = 0;
     /// level_step 2 only for levels whose window side is at least this (reference pixels; 0: all).
     int level_step_min_px = 0;
+    int level_phases = 1;
     /// The horizon band, used only when a call gives the frame's camera view: a window of side s whose
     /// bottom row lies u x s below the horizon (the floor row very far ahead; u < 0 above it) is searched
     /// only when band_min_u <= u <= band_max_u. Each pyramid level is then searched alone on the rows that
@@ -76,7 +79,7 @@ struct RecognizerParams {
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
-    /// "level_step_min_px", "band_min_u", "band_max_u"}
+    /// "level_step_min_px", "level_phases", "band_min_u", "band_max_u"}
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);

@@ -261,11 +261,13 @@ TEST_F(SyntheticBundle, AHorizonBandSearchesEachLevelOnItsRowsOnly) {
     j.band_max_u = 1.4;
     j.level_step = 2;
     j.level_step_min_px = 70;
+    j.level_phases = 2;
     const RecognizerParams back = RecognizerParams::from_json(j.to_json());
     EXPECT_EQ(back.band_min_u, 0.4);
     EXPECT_EQ(back.band_max_u, 1.4);
     EXPECT_EQ(back.level_step, 2);
     EXPECT_EQ(back.level_step_min_px, 70);
+    EXPECT_EQ(back.level_phases, 2);
 }
 
 TEST(CentreRowGate, IsTheLowQuantileOfTheContextSquaresCentresLessTheMargin) {
