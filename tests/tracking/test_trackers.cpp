@@ -4,6 +4,7 @@
 
 #include "synthetic_frames.hpp"
 #include "tracking/egomotion_tracker.hpp"
+#include "tracking/klt_tracker.hpp"
 #include "tracking/tracker.hpp"
 
 using namespace ers::tracking;
@@ -217,4 +218,31 @@ TEST(TrackerParamsText, SetsEveryItemAndNamesTheBadOne) {
     auto unknown = ers::tracking::set_params(p, "no_such_knob=1");
     ASSERT_FALSE(unknown);
     EXPECT_EQ(unknown.error().where, "no_such_knob");
+}
+
+TEST(KltTracker, TrackIsTrackForwardThenFinishWithEveryVectorChecked) {
+    TrackerParams p;
+    p.lk_min_eigen = 3e-3;  // the ego-motion tracker's floor: fresh weak corners are dropped at detection
+    KltTracker one(p), two(p);
+    cv::Mat bg = texture({400, 320}, 5, 3.0);
+    for (int i = 0; i < 8; ++i) {
+        cv::Mat frame = render(
+            bg, [](int k) { return translation(-1.5 * k, 0.5 * k); }, {}, i);
+        const auto a = one.track(frame, true);
+        auto b = two.track_forward(frame, true);
+        const auto ok = two.finish(std::vector<uchar>(b.size(), 1));
+        ASSERT_EQ(ok.size(), b.size());
+        std::size_t k = 0;
+        for (std::size_t j = 0; j < b.size(); ++j)
+            if (ok[j]) b[k++] = b[j];
+        b.resize(k);
+        ASSERT_EQ(a.size(), b.size()) << "frame " << i;
+        for (std::size_t j = 0; j < a.size(); ++j) {
+            EXPECT_EQ(a[j].track_id, b[j].track_id);
+            EXPECT_EQ(a[j].to, b[j].to);
+        }
+        if (i > 0) {
+            EXPECT_GT(a.size(), 20u) << "frame " << i;
+        }
+    }
 }
