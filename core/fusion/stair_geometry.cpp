@@ -126,6 +126,20 @@ struct Evidence {
     double top = 0, bottom = 0;  // rows of the searched area
     double mean_abs = 0;         // the profiles' mean |value| summed over channels (their noise level)
     std::vector<double> caps;    // per profile: the |gradient| it was clipped at (grey levels per pixel)
+    std::vector<double> packed;  // the profiles interleaved (3 values per sample, 0 for a missing channel)
+    double packed_y0 = 0, packed_inv_step = 4.0;
+    std::size_t packed_n = 0;
+    /// The channels' values at row y, summed into acc[0..2] with weight w (+1 foot, -1 nose).
+    void add_at(double y, double w, double* acc) const {
+        const double f = (y - packed_y0) * packed_inv_step;
+        if (!(f >= 0) || f >= packed_n - 1.0) return;
+        const auto i = static_cast<std::size_t>(f);
+        const double a = (f - i) * w, b = w - a;
+        const double* v = packed.data() + 3 * i;
+        acc[0] += b * v[0] + a * v[3];
+        acc[1] += b * v[1] + a * v[4];
+        acc[2] += b * v[2] + a * v[5];
+    }
     int max_steps = 0;
     double interaction_sigma = 0;     // the profile's blur (pixels, 1 sd); 0: edges do not interact
     std::vector<double> interaction;  // peak shift over sigma, per 1/16 of (separation / sigma)
@@ -233,6 +247,12 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
         ev.caps.push_back(cap);
     }
     if (ev.mean_abs <= 1e-6) return ev;
+    ev.packed_n = ev.profiles.front().value.size();
+    ev.packed_y0 = ev.profiles.front().y0;
+    ev.packed_inv_step = 1.0 / ev.profiles.front().step;
+    ev.packed.assign(3 * ev.packed_n, 0.0);
+    for (std::size_t c = 0; c < std::min<std::size_t>(3, ev.profiles.size()); ++c)
+        for (std::size_t i = 0; i < ev.packed_n; ++i) ev.packed[3 * i + c] = ev.profiles[c].value[i];
     double lateral = 0.0;  // heading-frame y of the ROI's central column at the first riser
     if (auto p = point_on_horizontal_plane(K, pose, uc, roi.y + roi.height, 0.0)) lateral = p->y();
     ev.proj = RowProjector(pose.world_from_camera().transpose(), pose.position, K.fy, K.cy, lateral);
@@ -249,7 +269,6 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
 /// (the foot out of view) are left out.
 double flight_score(const Evidence& ev, double d, double r, double t, int* n_steps, int* n_edges = nullptr) {
     double sum[3] = {0, 0, 0}, best_score = -1;
-    const std::size_t nc = std::min<std::size_t>(3, ev.profiles.size());
     // Edge rows from the bottom up: foot 0, nose 0, foot 1, nose 1, ... (one foot beyond the last nose
     // in view: it is that nose's neighbour across the tread).
     constexpr int kMaxEdges = 2 * 32 + 1;
@@ -280,11 +299,11 @@ double flight_score(const Evidence& ev, double d, double r, double t, int* n_ste
     for (int k = 0; 2 * k + 1 < m; ++k) {
         const double foot = rows[2 * k], nose = rows[2 * k + 1];
         if (foot <= ev.bottom) {
-            for (std::size_t c = 0; c < nc; ++c) sum[c] += ev.profiles[c].at(at[2 * k]);
+            ev.add_at(at[2 * k], 1.0, sum);
             ++n;
         }
         if (nose <= ev.bottom) {
-            for (std::size_t c = 0; c < nc; ++c) sum[c] -= ev.profiles[c].at(at[2 * k + 1]);
+            ev.add_at(at[2 * k + 1], -1.0, sum);
             ++n;
         }
         if (k >= 1 && n > 0) {
@@ -315,19 +334,26 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     const double mean_abs = ev.mean_abs;
     const auto& proj = ev.proj;
     const double coarse = std::max(P.grid_step_m, 0.005);
+    // Farther than coarse_far_m a millimetre of riser or tread moves the edges by fewer pixels (riser: as
+    // 1 / d, tread: as 1 / d^2), so the grid steps grow alike (at most 2x and 3x): the same step in pixels.
+    const double far_scale = P.coarse_far_m > 0 ? std::max(1.0, distance_m / P.coarse_far_m) : 1.0;
+    const double scale_r = std::min(far_scale, 2.0), scale_t = std::min(far_scale * far_scale, 3.0);
     const double h = pose.position.z();
     // Coarse grid over (d, r, t) for one anchor: (a) the distance given is the first riser's foot; (b) that
     // foot has no edge (floor and riser of one colour) and the base edge was the first nose, at height r on
     // the same ray, so the first riser stands nearer by r / h.
-    auto coarse_search = [&](bool hidden_foot, double step) {
+    auto coarse_search = [&](bool hidden_foot, double step_r, double step_t) {
         Fit f;
-        for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += step) {
+        for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += step_r) {
             if (hidden_foot && !(h > r)) break;
             const double anchor = hidden_foot ? distance_m * (h - r) / h : distance_m;
             for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.01) {
                 const double d = anchor + dd;
                 if (d <= 0.05) continue;
-                for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += step) {
+                for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += step_t) {
+                    // A flight needs its second step's nose in view, and a longer tread only lifts it
+                    // further towards the horizon (2 r below the camera).
+                    if (2 * r < h && ev.row(d + t, 2 * r) < ev.top) break;
                     int n = 0;
                     const double s = score(d, r, t, &n);
                     if (s > f.score) f = {s, r, t, d, n};
@@ -337,12 +363,12 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
         return f;
     };
     // Fine search around a coarse optimum.
-    auto refine = [&](const Fit& c, double span) {
+    auto refine = [&](const Fit& c, double span_r, double span_t) {
         Fit f = c;
-        const double fine = P.grid_step_m / 2.0;
+        const double fine_r = P.grid_step_m / 2.0 * scale_r, fine_t = P.grid_step_m / 2.0 * scale_t;
         for (double d = c.distance - 0.005; d <= c.distance + 0.005 + 1e-9; d += 0.0025)
-            for (double r = c.riser - span; r <= c.riser + span + 1e-9; r += fine)
-                for (double t = c.tread - span; t <= c.tread + span + 1e-9; t += fine) {
+            for (double r = c.riser - span_r; r <= c.riser + span_r + 1e-9; r += fine_r)
+                for (double t = c.tread - span_t; t <= c.tread + span_t + 1e-9; t += fine_t) {
                     if (r < P.min_riser_m || t < P.min_tread_m) continue;
                     int n = 0;
                     const double s = score(d, r, t, &n);
@@ -353,13 +379,13 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     Fit best;
     bool hidden = false;  // the best flight's first riser foot is below the base edge's ray
     if (P.anchors != StairAnchors::HiddenFootOnly) {
-        best = coarse_search(false, coarse);
-        if (best.score > 0) best = refine(best, coarse);
+        best = coarse_search(false, coarse * scale_r, coarse * scale_t);
+        if (best.score > 0) best = refine(best, coarse * scale_r, coarse * scale_t);
     }
     if (P.hidden_first_riser && P.anchors != StairAnchors::FootOnly) {
-        Fit b = coarse_search(true, coarse);
+        Fit b = coarse_search(true, coarse * scale_r, coarse * scale_t);
         if (b.score > 0) {
-            b = refine(b, coarse);
+            b = refine(b, coarse * scale_r, coarse * scale_t);
             if (b.score > best.score) best = b, hidden = true;
         }
     }
