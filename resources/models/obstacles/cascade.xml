@@ -19,6012 +19,4646 @@
   <stageNum>14</stageNum>
   <stages>
     <_>
-      <maxWeakCount>56</maxWeakCount>
-      <stageThreshold>-1.9066814184188843e+00</stageThreshold>
+      <maxWeakCount>60</maxWeakCount>
+      <stageThreshold>-2.0830156803131104e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 0 6.7093679681420326e-03</internalNodes>
+            0 -1 0 1.7700569331645966e-01</internalNodes>
           <leafValues>
-            -2.2693647444248199e-01 6.0107910633087158e-01</leafValues></_>
+            -1.9566817581653595e-01 7.4768984317779541e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 1 4.4739539735019207e-03</internalNodes>
+            0 -1 1 6.7529484629631042e-02</internalNodes>
           <leafValues>
-            -2.2812755405902863e-01 4.3446698784828186e-01</leafValues></_>
+            1.9624811410903931e-01 -7.1544432640075684e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 2 1.0633871424943209e-03</internalNodes>
+            0 -1 2 -4.7208189964294434e-02</internalNodes>
           <leafValues>
-            2.2141709923744202e-01 -5.6438171863555908e-01</leafValues></_>
+            -7.4038463830947876e-01 1.9611747562885284e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 3 -1.5559060557279736e-04</internalNodes>
+            0 -1 3 1.3173848390579224e-01</internalNodes>
           <leafValues>
-            -4.6268278360366821e-01 1.7318546772003174e-01</leafValues></_>
+            -1.7981940507888794e-01 4.8073700070381165e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 4 -9.6470555290579796e-03</internalNodes>
+            0 -1 4 2.5417413562536240e-02</internalNodes>
           <leafValues>
-            4.5595949888229370e-01 -1.4037208259105682e-01</leafValues></_>
+            1.4745634794235229e-01 -4.7262847423553467e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 5 1.0086454451084137e-02</internalNodes>
+            0 -1 5 -2.5122598744928837e-03</internalNodes>
           <leafValues>
-            -1.4832691848278046e-01 4.1780018806457520e-01</leafValues></_>
+            -4.9489253759384155e-01 1.1980198323726654e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 6 -3.3508748747408390e-03</internalNodes>
+            0 -1 6 -3.9618574082851410e-02</internalNodes>
           <leafValues>
-            3.5019841790199280e-01 -1.3161508738994598e-01</leafValues></_>
+            3.6605569720268250e-01 -1.5078900754451752e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 7 -6.5554599277675152e-03</internalNodes>
+            0 -1 7 4.3180596828460693e-01</internalNodes>
           <leafValues>
-            2.6757514476776123e-01 -2.0162923634052277e-01</leafValues></_>
+            -8.7963774800300598e-02 6.5353244543075562e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 8 6.1635434627532959e-02</internalNodes>
+            0 -1 8 -4.6710544265806675e-03</internalNodes>
           <leafValues>
-            9.5723278820514679e-02 -5.5071365833282471e-01</leafValues></_>
+            1.8699868023395538e-01 -2.4566859006881714e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 9 -8.0223853001371026e-04</internalNodes>
+            0 -1 9 -2.2368999198079109e-02</internalNodes>
           <leafValues>
-            -3.9958214759826660e-01 1.1352326720952988e-01</leafValues></_>
+            4.9478343129158020e-01 -1.0888112336397171e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 10 -8.3163278177380562e-03</internalNodes>
+            0 -1 10 -3.2419450581073761e-02</internalNodes>
           <leafValues>
-            3.0722233653068542e-01 -1.6055287420749664e-01</leafValues></_>
+            -7.8796327114105225e-01 5.5250428617000580e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 11 5.2675064653158188e-03</internalNodes>
+            0 -1 11 -1.6411760821938515e-02</internalNodes>
           <leafValues>
-            -8.2809694111347198e-02 5.4136520624160767e-01</leafValues></_>
+            1.5134887397289276e-01 -2.5852033495903015e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 12 1.2397271580994129e-02</internalNodes>
+            0 -1 12 4.0980771183967590e-02</internalNodes>
           <leafValues>
-            9.2431873083114624e-02 -5.1560926437377930e-01</leafValues></_>
+            -7.9428486526012421e-02 5.8878427743911743e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 13 -7.9067633487284184e-04</internalNodes>
+            0 -1 13 -9.9872900173068047e-03</internalNodes>
           <leafValues>
-            3.5266789793968201e-01 -1.2785896658897400e-01</leafValues></_>
+            2.0645160973072052e-01 -1.6475768387317657e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 14 -8.1829022383317351e-04</internalNodes>
+            0 -1 14 4.5247882604598999e-02</internalNodes>
           <leafValues>
-            2.3066921532154083e-01 -1.4876343309879303e-01</leafValues></_>
+            -1.0492508113384247e-01 3.4369841217994690e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 15 -2.3428332805633545e-01</internalNodes>
+            0 -1 15 -3.5158891114406288e-04</internalNodes>
           <leafValues>
-            -6.9985246658325195e-01 5.0669658929109573e-02</leafValues></_>
+            -3.0915603041648865e-01 9.7787596285343170e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 3.2844516681507230e-04</internalNodes>
+            0 -1 16 8.2464754581451416e-02</internalNodes>
           <leafValues>
-            1.4197663962841034e-01 -2.5839647650718689e-01</leafValues></_>
+            6.1608076095581055e-02 -5.4616409540176392e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 17 -4.9544111825525761e-03</internalNodes>
+            0 -1 17 -3.5534179769456387e-03</internalNodes>
           <leafValues>
-            2.7089744806289673e-01 -1.2884171307086945e-01</leafValues></_>
+            1.4627042412757874e-01 -2.0309498906135559e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 18 -5.3477362962439656e-04</internalNodes>
+            0 -1 18 -2.1535536274313927e-02</internalNodes>
           <leafValues>
-            1.7936274409294128e-01 -2.3276479542255402e-01</leafValues></_>
+            3.0569076538085938e-01 -1.3253958523273468e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 19 -7.1780811995267868e-03</internalNodes>
+            0 -1 19 -3.3835239708423615e-02</internalNodes>
           <leafValues>
-            2.0888163149356842e-01 -1.9151975214481354e-01</leafValues></_>
+            -5.0353193283081055e-01 6.4721442759037018e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 20 8.1730040255934000e-04</internalNodes>
+            0 -1 20 -1.3407053425908089e-02</internalNodes>
           <leafValues>
-            -1.8340884149074554e-01 2.0123521983623505e-01</leafValues></_>
+            1.6804303228855133e-01 -1.7709068953990936e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 21 -4.5609934022650123e-04</internalNodes>
+            0 -1 21 1.1105834506452084e-02</internalNodes>
           <leafValues>
-            2.5544953346252441e-01 -1.2694954872131348e-01</leafValues></_>
+            1.5149764716625214e-01 -1.8340326845645905e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 22 -1.5228552743792534e-02</internalNodes>
+            0 -1 22 2.6198411360383034e-02</internalNodes>
           <leafValues>
-            2.2142583131790161e-01 -1.2806177139282227e-01</leafValues></_>
+            -1.0153787583112717e-01 3.0807471275329590e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 23 -1.4062810223549604e-03</internalNodes>
+            0 -1 23 -1.8593454733490944e-02</internalNodes>
           <leafValues>
-            -3.2119598984718323e-01 8.6316064000129700e-02</leafValues></_>
+            2.7853012084960938e-01 -1.0406724363565445e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 24 -3.6300204694271088e-02</internalNodes>
+            0 -1 24 -2.5821726769208908e-02</internalNodes>
           <leafValues>
-            5.3506654500961304e-01 -6.1060879379510880e-02</leafValues></_>
+            3.9945417642593384e-01 -6.0922898352146149e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 25 3.4274673461914062e-01</internalNodes>
+            0 -1 25 7.2452872991561890e-03</internalNodes>
           <leafValues>
-            -5.2759125828742981e-02 5.0861603021621704e-01</leafValues></_>
+            -1.8805208802223206e-01 1.8333321809768677e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 26 2.3442900273948908e-03</internalNodes>
+            0 -1 26 7.3914438486099243e-02</internalNodes>
           <leafValues>
-            -1.2391588836908340e-01 2.5248071551322937e-01</leafValues></_>
+            5.5731635540723801e-02 -4.9314403533935547e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 27 7.1990466676652431e-04</internalNodes>
+            0 -1 27 -7.0036143064498901e-02</internalNodes>
           <leafValues>
-            1.0951731353998184e-01 -2.8643915057182312e-01</leafValues></_>
+            -4.9393263459205627e-01 4.8044390976428986e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 28 -7.2516943328082561e-04</internalNodes>
+            0 -1 28 -1.7424344550818205e-03</internalNodes>
           <leafValues>
-            2.6065734028816223e-01 -1.2659022212028503e-01</leafValues></_>
+            1.3221789896488190e-01 -1.9113144278526306e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 29 -1.9341716542840004e-02</internalNodes>
+            0 -1 29 -3.4557219594717026e-02</internalNodes>
           <leafValues>
-            3.1431844830513000e-01 -9.5281228423118591e-02</leafValues></_>
+            3.8400256633758545e-01 -6.6987991333007812e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 30 -1.8311290070414543e-02</internalNodes>
+            0 -1 30 2.7985759079456329e-02</internalNodes>
           <leafValues>
-            3.2348561286926270e-01 -9.5778048038482666e-02</leafValues></_>
+            -3.9881974458694458e-02 5.8494597673416138e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 31 -2.8492609038949013e-02</internalNodes>
+            0 -1 31 1.9734703004360199e-02</internalNodes>
           <leafValues>
-            -6.5089339017868042e-01 5.6181259453296661e-02</leafValues></_>
+            3.9535332471132278e-02 -6.5295910835266113e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 32 -5.6772679090499878e-03</internalNodes>
+            0 -1 32 1.2766044586896896e-02</internalNodes>
           <leafValues>
-            4.2572870850563049e-01 -8.1213325262069702e-02</leafValues></_>
+            -4.9948792904615402e-02 4.9469399452209473e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 33 2.9664754867553711e-02</internalNodes>
+            0 -1 33 9.2464573681354523e-03</internalNodes>
           <leafValues>
-            5.4121363908052444e-02 -6.1273598670959473e-01</leafValues></_>
+            3.1843394041061401e-02 -7.1576678752899170e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 34 -8.1145856529474258e-04</internalNodes>
+            0 -1 34 -1.9346948713064194e-02</internalNodes>
           <leafValues>
-            1.4550338685512543e-01 -2.1695342659950256e-01</leafValues></_>
+            -2.4237282574176788e-01 8.8858395814895630e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 35 -2.3093619383871555e-03</internalNodes>
+            0 -1 35 -1.2760302983224392e-02</internalNodes>
           <leafValues>
-            2.3162245750427246e-01 -1.3992752134799957e-01</leafValues></_>
+            1.7709650099277496e-01 -1.3509917259216309e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 36 -7.2535076178610325e-03</internalNodes>
+            0 -1 36 2.2233355790376663e-02</internalNodes>
           <leafValues>
-            -5.5236172676086426e-01 4.5894116163253784e-02</leafValues></_>
+            6.6312201321125031e-02 -3.5847628116607666e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 37 -8.0377124249935150e-03</internalNodes>
+            0 -1 37 2.5905435904860497e-02</internalNodes>
           <leafValues>
-            3.2420721650123596e-01 -7.8745916485786438e-02</leafValues></_>
+            -7.1700274944305420e-02 3.4286487102508545e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 38 -1.0986323468387127e-03</internalNodes>
+            0 -1 38 -2.2007783409208059e-03</internalNodes>
           <leafValues>
-            1.7853371798992157e-01 -1.3763259351253510e-01</leafValues></_>
+            1.9051413238048553e-01 -1.1893518269062042e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 39 -1.8065370619297028e-02</internalNodes>
+            0 -1 39 -1.4973445795476437e-03</internalNodes>
           <leafValues>
-            -6.2329161167144775e-01 4.4704873114824295e-02</leafValues></_>
+            1.8131582438945770e-01 -1.0550838708877563e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 40 -2.9101723432540894e-01</internalNodes>
+            0 -1 40 1.2773692607879639e-02</internalNodes>
           <leafValues>
-            1.9572904706001282e-01 -1.3083767890930176e-01</leafValues></_>
+            -5.1302630454301834e-02 3.8743385672569275e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 41 -3.4146751277148724e-03</internalNodes>
+            0 -1 41 -2.6513682678341866e-02</internalNodes>
           <leafValues>
-            3.1935948133468628e-01 -9.2894546687602997e-02</leafValues></_>
+            1.9940561056137085e-01 -1.0819974541664124e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 42 -5.9348382055759430e-03</internalNodes>
+            0 -1 42 1.2206174433231354e-01</internalNodes>
           <leafValues>
-            -2.9597938060760498e-01 9.7260467708110809e-02</leafValues></_>
+            -1.6099432110786438e-01 1.6391578316688538e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 43 4.2455727234482765e-03</internalNodes>
+            0 -1 43 -3.0848544090986252e-02</internalNodes>
           <leafValues>
-            1.1030747741460800e-01 -2.3311293125152588e-01</leafValues></_>
+            4.5441472530364990e-01 -4.5405000448226929e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 44 -2.1114540868438780e-04</internalNodes>
+            0 -1 44 -3.1987447291612625e-02</internalNodes>
           <leafValues>
-            2.3101538419723511e-01 -1.1827678233385086e-01</leafValues></_>
+            -6.9003057479858398e-01 3.6091048270463943e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 45 -4.2673880234360695e-03</internalNodes>
+            0 -1 45 -4.2500846087932587e-02</internalNodes>
           <leafValues>
-            2.5461193919181824e-01 -9.3199990689754486e-02</leafValues></_>
+            2.9494613409042358e-01 -6.8647861480712891e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 45 2.5075655430555344e-03</internalNodes>
+            0 -1 46 2.0493767224252224e-03</internalNodes>
           <leafValues>
-            -1.2228146195411682e-01 2.2815932333469391e-01</leafValues></_>
+            -9.5322571694850922e-02 2.0240005850791931e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 46 8.2911370554938912e-05</internalNodes>
+            0 -1 47 2.8705712407827377e-02</internalNodes>
           <leafValues>
-            -2.1963587403297424e-01 1.1334723979234695e-01</leafValues></_>
+            2.6408117264509201e-02 -7.6030832529067993e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 47 -6.9756284356117249e-02</internalNodes>
+            0 -1 48 -6.7520309239625931e-03</internalNodes>
           <leafValues>
-            -4.5886361598968506e-01 4.5983750373125076e-02</leafValues></_>
+            2.1643640100955963e-01 -9.2274434864521027e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 48 -1.5533225610852242e-02</internalNodes>
+            0 -1 49 7.5711281970143318e-03</internalNodes>
           <leafValues>
-            2.0844440162181854e-01 -1.1736743152141571e-01</leafValues></_>
+            -5.8964494615793228e-02 3.3206853270530701e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 49 -8.6476517026312649e-05</internalNodes>
+            0 -1 50 1.0399227961897850e-02</internalNodes>
           <leafValues>
-            1.2555882334709167e-01 -1.9427645206451416e-01</leafValues></_>
+            -1.2187801301479340e-01 1.6503369808197021e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 50 1.3167472556233406e-02</internalNodes>
+            0 -1 51 4.1139069944620132e-03</internalNodes>
           <leafValues>
-            -4.5637965202331543e-02 5.3195720911026001e-01</leafValues></_>
+            5.2015457302331924e-02 -4.0257555246353149e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 51 1.4903781935572624e-02</internalNodes>
+            0 -1 52 2.5055956840515137e-01</internalNodes>
           <leafValues>
-            -6.3132837414741516e-02 3.3751535415649414e-01</leafValues></_>
+            -4.8063486814498901e-02 4.1707947850227356e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 52 2.5426276028156281e-02</internalNodes>
+            0 -1 53 1.5642648562788963e-02</internalNodes>
           <leafValues>
-            5.7914521545171738e-02 -4.0038147568702698e-01</leafValues></_>
+            -7.1402132511138916e-02 2.5660699605941772e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 53 -1.1078533716499805e-02</internalNodes>
+            0 -1 54 5.8377915993332863e-03</internalNodes>
           <leafValues>
-            2.9210266470909119e-01 -7.9977214336395264e-02</leafValues></_>
+            7.7674970030784607e-02 -2.7294662594795227e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 54 -6.4150348305702209e-02</internalNodes>
+            0 -1 55 -2.7743520215153694e-02</internalNodes>
           <leafValues>
-            -7.2370481491088867e-01 3.6027800291776657e-02</leafValues></_></weakClassifiers></_>
+            -2.4100971221923828e-01 8.8172174990177155e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 15 8.5341650992631912e-03</internalNodes>
+          <leafValues>
+            7.0345938205718994e-02 -2.8780984878540039e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 56 -5.2778027020394802e-03</internalNodes>
+          <leafValues>
+            2.9365715384483337e-01 -6.5079040825366974e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 57 -1.6204263269901276e-01</internalNodes>
+          <leafValues>
+            -6.2579786777496338e-01 2.9139950871467590e-02</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 58 -3.9876982569694519e-02</internalNodes>
+          <leafValues>
+            2.4225924909114838e-01 -8.9254364371299744e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-2.1655890941619873e+00</stageThreshold>
+      <stageThreshold>-1.7222023010253906e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 55 2.6803189888596535e-02</internalNodes>
+            0 -1 59 9.9667951464653015e-02</internalNodes>
           <leafValues>
-            -2.1046856045722961e-01 5.8699828386306763e-01</leafValues></_>
+            -1.8121095001697540e-01 6.1883735656738281e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 56 -9.1574601829051971e-03</internalNodes>
+            0 -1 60 2.4841022677719593e-03</internalNodes>
           <leafValues>
-            3.6895990371704102e-01 -2.3798483610153198e-01</leafValues></_>
+            -4.1562840342521667e-01 1.6360417008399963e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 57 9.5753894129302353e-06</internalNodes>
+            0 -1 61 3.2052874565124512e-02</internalNodes>
           <leafValues>
-            -3.5137113928794861e-01 1.7464536428451538e-01</leafValues></_>
+            1.3052177429199219e-01 -4.8487198352813721e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 58 3.5776510834693909e-02</internalNodes>
+            0 -1 62 6.2441445887088776e-02</internalNodes>
           <leafValues>
-            8.0902017652988434e-02 -5.9206825494766235e-01</leafValues></_>
+            -9.5280602574348450e-02 5.4519969224929810e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 59 -4.9165310338139534e-04</internalNodes>
+            0 -1 63 2.2427609562873840e-01</internalNodes>
           <leafValues>
-            1.9071085751056671e-01 -2.5290161371231079e-01</leafValues></_>
+            -1.1723214387893677e-01 5.2301865816116333e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 60 2.4464535526931286e-03</internalNodes>
+            0 -1 64 -4.0492899715900421e-02</internalNodes>
           <leafValues>
-            -1.4692133665084839e-01 3.2306933403015137e-01</leafValues></_>
+            -4.8049733042716980e-01 9.3348719179630280e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 60 -2.5985962711274624e-03</internalNodes>
+            0 -1 65 -7.9001061385497451e-04</internalNodes>
           <leafValues>
-            3.8602244853973389e-01 -1.4542710781097412e-01</leafValues></_>
+            1.4482758939266205e-01 -3.0307203531265259e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 61 -3.1587369740009308e-02</internalNodes>
+            0 -1 66 -4.8758845776319504e-02</internalNodes>
           <leafValues>
-            -5.3545701503753662e-01 9.2170879244804382e-02</leafValues></_>
+            3.1034719944000244e-01 -1.3092969357967377e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 62 -5.9788851067423820e-03</internalNodes>
+            0 -1 67 4.8407353460788727e-02</internalNodes>
           <leafValues>
-            2.8086259961128235e-01 -1.5786920487880707e-01</leafValues></_>
+            -1.0545867681503296e-01 3.7162235379219055e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 63 -4.6521935611963272e-02</internalNodes>
+            0 -1 68 -4.4171800836920738e-03</internalNodes>
           <leafValues>
-            4.3929454684257507e-01 -1.1765512824058533e-01</leafValues></_>
+            1.6690967977046967e-01 -2.1237227320671082e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 64 1.9264020025730133e-02</internalNodes>
+            0 -1 69 5.2922535687685013e-02</internalNodes>
           <leafValues>
-            -1.1558472365140915e-01 3.4418126940727234e-01</leafValues></_>
+            -6.2915697693824768e-02 6.1807680130004883e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 65 1.6710797790437937e-03</internalNodes>
+            0 -1 70 -1.3741550967097282e-02</internalNodes>
           <leafValues>
-            -1.3269369304180145e-01 3.0837664008140564e-01</leafValues></_>
+            3.3171293139457703e-01 -8.9157007634639740e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 66 5.0732172094285488e-03</internalNodes>
+            0 -1 71 1.9432672858238220e-01</internalNodes>
           <leafValues>
-            1.2275292724370956e-01 -3.3118534088134766e-01</leafValues></_>
+            -6.7738041281700134e-02 4.5288074016571045e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 67 1.9734681118279696e-03</internalNodes>
+            0 -1 72 1.5826027840375900e-02</internalNodes>
           <leafValues>
-            -2.6791980862617493e-01 1.4892852306365967e-01</leafValues></_>
+            -8.0921754240989685e-02 3.0399507284164429e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 68 1.9046199321746826e-01</internalNodes>
+            0 -1 73 -1.1918155360035598e-04</internalNodes>
           <leafValues>
-            3.7822943180799484e-02 -7.7424395084381104e-01</leafValues></_>
+            -2.7733427286148071e-01 9.5983788371086121e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 69 1.4272075146436691e-02</internalNodes>
+            0 -1 74 -1.7472773790359497e-02</internalNodes>
           <leafValues>
-            -1.0750027000904083e-01 3.0613631010055542e-01</leafValues></_>
+            2.4098804593086243e-01 -1.0388801246881485e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 70 -3.6699385382235050e-03</internalNodes>
+            0 -1 75 -1.9414214417338371e-02</internalNodes>
           <leafValues>
-            2.2323757410049438e-01 -1.2886407971382141e-01</leafValues></_>
+            1.6408348083496094e-01 -1.6238005459308624e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 71 -7.1252733469009399e-02</internalNodes>
+            0 -1 76 2.0220343023538589e-02</internalNodes>
           <leafValues>
-            -8.1623256206512451e-01 3.4193426370620728e-02</leafValues></_>
+            -1.1223524063825607e-01 2.9832375049591064e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 72 6.2988670542836189e-03</internalNodes>
+            0 -1 77 -2.2281003184616566e-03</internalNodes>
           <leafValues>
-            -7.3260992765426636e-02 3.8923171162605286e-01</leafValues></_>
+            1.4768153429031372e-01 -1.6371488571166992e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 73 6.6943228244781494e-02</internalNodes>
+            0 -1 78 -2.1625611931085587e-02</internalNodes>
           <leafValues>
-            5.4399184882640839e-02 -5.3533041477203369e-01</leafValues></_>
+            3.0039215087890625e-01 -8.6235277354717255e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 74 -6.3775158487260342e-03</internalNodes>
+            0 -1 79 1.0639078170061111e-01</internalNodes>
           <leafValues>
-            3.2770848274230957e-01 -8.8787913322448730e-02</leafValues></_>
+            -5.5013444274663925e-02 3.6980858445167542e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 75 -3.4108909312635660e-04</internalNodes>
+            0 -1 80 -9.9423490464687347e-03</internalNodes>
           <leafValues>
-            1.6991138458251953e-01 -1.8227030336856842e-01</leafValues></_>
+            2.6899686455726624e-01 -8.8768362998962402e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 76 -3.3830010797828436e-03</internalNodes>
+            0 -1 81 -2.7850042097270489e-03</internalNodes>
           <leafValues>
-            -3.5244709253311157e-01 8.5349477827548981e-02</leafValues></_>
+            1.3996315002441406e-01 -1.7094011604785919e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 77 -9.0457275509834290e-03</internalNodes>
+            0 -1 82 -4.8052757978439331e-02</internalNodes>
           <leafValues>
-            2.1180005371570587e-01 -1.2562927603721619e-01</leafValues></_>
+            2.4081212282180786e-01 -9.4068527221679688e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 78 4.7584882378578186e-01</internalNodes>
+            0 -1 83 5.2518628537654877e-02</internalNodes>
           <leafValues>
-            -5.8141700923442841e-02 5.3378069400787354e-01</leafValues></_>
+            3.4485850483179092e-02 -5.9530478715896606e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 79 -4.0852490928955376e-04</internalNodes>
+            0 -1 84 1.2130406685173512e-03</internalNodes>
           <leafValues>
-            1.4309523999691010e-01 -1.9253928959369659e-01</leafValues></_>
+            -1.1984250694513321e-01 1.8476270139217377e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 80 -4.5308265835046768e-03</internalNodes>
+            0 -1 85 4.6488560736179352e-02</internalNodes>
           <leafValues>
-            2.5069570541381836e-01 -1.1326973140239716e-01</leafValues></_>
+            5.1750585436820984e-02 -3.6640903353691101e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 81 -1.2315956410020590e-03</internalNodes>
+            0 -1 86 2.2029648534953594e-03</internalNodes>
           <leafValues>
-            1.5629534423351288e-01 -2.0594835281372070e-01</leafValues></_>
+            -1.2569227814674377e-01 1.3954287767410278e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 82 -6.9369550328701735e-04</internalNodes>
+            0 -1 87 -1.1011787690222263e-02</internalNodes>
           <leafValues>
-            1.3521555066108704e-01 -1.8919430673122406e-01</leafValues></_>
+            2.0303328335285187e-01 -9.8927639424800873e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 83 3.1775154173374176e-02</internalNodes>
+            0 -1 88 6.2286900356411934e-03</internalNodes>
           <leafValues>
-            -4.6990815550088882e-02 5.9346967935562134e-01</leafValues></_>
+            -7.4664846062660217e-02 2.5527060031890869e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 84 -9.6430524718016386e-04</internalNodes>
+            0 -1 89 -1.7223484814167023e-02</internalNodes>
           <leafValues>
-            3.2498016953468323e-01 -7.4514254927635193e-02</leafValues></_>
+            2.1391034126281738e-01 -1.1732814460992813e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 85 -6.8830937147140503e-02</internalNodes>
+            0 -1 90 1.9882202148437500e-02</internalNodes>
           <leafValues>
-            -6.2790077924728394e-01 4.3653585016727448e-02</leafValues></_>
+            -9.0802066028118134e-02 2.4603964388370514e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 86 -1.7462022369727492e-03</internalNodes>
+            0 -1 91 -1.4586485922336578e-02</internalNodes>
           <leafValues>
-            3.1244584918022156e-01 -8.4352478384971619e-02</leafValues></_>
+            1.9700637459754944e-01 -9.0233884751796722e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 87 -9.6799097955226898e-03</internalNodes>
+            0 -1 92 -7.0074899122118950e-03</internalNodes>
           <leafValues>
-            2.1528902649879456e-01 -1.0714774578809738e-01</leafValues></_>
+            9.1571412980556488e-02 -1.9848595559597015e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 88 3.9833988994359970e-03</internalNodes>
+            0 -1 93 2.6613363996148109e-02</internalNodes>
           <leafValues>
-            -3.9534378796815872e-02 5.7747745513916016e-01</leafValues></_>
+            -3.2489240169525146e-02 6.9393956661224365e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 89 -1.7966390587389469e-03</internalNodes>
+            0 -1 94 9.2738918960094452e-02</internalNodes>
           <leafValues>
-            2.3546729981899261e-01 -9.7638778388500214e-02</leafValues></_>
+            2.6582039892673492e-02 -8.2735955715179443e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 90 2.3707807064056396e-02</internalNodes>
+            0 -1 95 1.5185480937361717e-02</internalNodes>
           <leafValues>
-            6.8394534289836884e-02 -3.7603816390037537e-01</leafValues></_>
+            -4.3434470891952515e-02 3.9461198449134827e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 91 6.5386863425374031e-03</internalNodes>
+            0 -1 96 -8.0871656537055969e-02</internalNodes>
           <leafValues>
-            -5.5025424808263779e-02 4.5702609419822693e-01</leafValues></_>
+            -7.1395403146743774e-01 2.3243455216288567e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 92 -9.2481300234794617e-03</internalNodes>
+            0 -1 97 -4.3019309639930725e-01</internalNodes>
           <leafValues>
-            -2.9582250118255615e-01 7.1309126913547516e-02</leafValues></_>
+            8.8157910108566284e-01 -2.2057030349969864e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 93 4.5179456472396851e-02</internalNodes>
+            0 -1 98 4.6181632205843925e-03</internalNodes>
           <leafValues>
-            -6.2992155551910400e-02 4.3860110640525818e-01</leafValues></_>
+            -5.5282056331634521e-02 2.7557241916656494e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 94 9.6478506922721863e-02</internalNodes>
+            0 -1 99 -1.1241754516959190e-02</internalNodes>
           <leafValues>
-            2.7613703161478043e-02 -8.2715666294097900e-01</leafValues></_>
+            -4.6815681457519531e-01 4.0239509195089340e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 95 -4.0707728476263583e-04</internalNodes>
+            0 -1 100 5.3089365363121033e-02</internalNodes>
           <leafValues>
-            1.3514466583728790e-01 -1.4048741757869720e-01</leafValues></_>
+            -2.7211977168917656e-02 6.7666500806808472e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 96 -1.8967135110870004e-04</internalNodes>
+            0 -1 101 -1.7206018092110753e-03</internalNodes>
           <leafValues>
-            1.8836291134357452e-01 -1.2650497257709503e-01</leafValues></_>
+            1.2960471212863922e-01 -1.3503567874431610e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 97 1.5597944729961455e-04</internalNodes>
+            0 -1 102 -1.1275646276772022e-02</internalNodes>
           <leafValues>
-            9.8018348217010498e-02 -2.3959188163280487e-01</leafValues></_>
+            -5.0247669219970703e-01 3.2986283302307129e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 98 -2.1854783408343792e-03</internalNodes>
+            0 -1 103 -2.9247565194964409e-02</internalNodes>
           <leafValues>
-            1.9983080029487610e-01 -9.2717275023460388e-02</leafValues></_>
+            -3.5739880800247192e-01 4.3958738446235657e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 99 8.7580725550651550e-02</internalNodes>
+            0 -1 104 -1.0533923283219337e-02</internalNodes>
           <leafValues>
-            2.8834439814090729e-02 -7.0716202259063721e-01</leafValues></_>
+            2.2029581665992737e-01 -7.4621900916099548e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 100 5.3508109413087368e-03</internalNodes>
+            0 -1 105 1.2107229232788086e-01</internalNodes>
           <leafValues>
-            -7.8488759696483612e-02 2.9579749703407288e-01</leafValues></_>
+            -7.0488505065441132e-02 2.6104947924613953e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 101 9.8692497704178095e-04</internalNodes>
+            0 -1 106 1.8899131566286087e-02</internalNodes>
           <leafValues>
-            8.6445681750774384e-02 -2.4871990084648132e-01</leafValues></_>
+            -4.5372802764177322e-02 3.4799042344093323e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 102 -5.7105841115117073e-03</internalNodes>
+            0 -1 107 -2.6632178574800491e-02</internalNodes>
           <leafValues>
-            2.4918556213378906e-01 -8.2082130014896393e-02</leafValues></_>
+            2.2933110594749451e-01 -7.1371152997016907e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 103 -1.1241933330893517e-02</internalNodes>
+            0 -1 108 -7.0573650300502777e-03</internalNodes>
           <leafValues>
-            1.4078164100646973e-01 -1.6371092200279236e-01</leafValues></_>
+            1.3424304127693176e-01 -1.3109257817268372e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 104 -8.1456098705530167e-03</internalNodes>
+            0 -1 109 -1.2828493118286133e-01</internalNodes>
           <leafValues>
-            2.8979042172431946e-01 -7.2095282375812531e-02</leafValues></_>
+            -2.9034814238548279e-01 5.8787859976291656e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 105 -3.0415076762437820e-02</internalNodes>
+            0 -1 110 2.9548094607889652e-03</internalNodes>
           <leafValues>
-            -5.0202310085296631e-01 4.6700738370418549e-02</leafValues></_>
+            8.3126641809940338e-02 -2.0547145605087280e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 106 4.6042390167713165e-03</internalNodes>
+            0 -1 111 -2.8614711016416550e-02</internalNodes>
           <leafValues>
-            -6.1683330684900284e-02 3.1862285733222961e-01</leafValues></_>
+            1.8398682773113251e-01 -9.6829824149608612e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 107 -4.4469836354255676e-01</internalNodes>
+            0 -1 112 4.6623211354017258e-02</internalNodes>
           <leafValues>
-            8.6097764968872070e-01 -2.0369229838252068e-02</leafValues></_>
+            6.0764241963624954e-02 -2.7184602618217468e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 108 -3.6854945123195648e-02</internalNodes>
+            0 -1 113 4.1535995900630951e-02</internalNodes>
           <leafValues>
-            -4.5299354195594788e-01 5.2570905536413193e-02</leafValues></_>
+            -8.9422836899757385e-02 1.7934742569923401e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 109 -9.5214201137423515e-03</internalNodes>
+            0 -1 114 1.7315192148089409e-02</internalNodes>
           <leafValues>
-            1.8538507819175720e-01 -1.0563305020332336e-01</leafValues></_>
+            4.2498897761106491e-02 -3.6453586816787720e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 110 6.7707812413573265e-03</internalNodes>
+            0 -1 115 -1.1475613340735435e-02</internalNodes>
           <leafValues>
-            -1.0618459433317184e-01 2.0336911082267761e-01</leafValues></_>
+            -3.2377207279205322e-01 4.4185947626829147e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 111 2.2148690186440945e-03</internalNodes>
+            0 -1 116 2.0583506557159126e-04</internalNodes>
           <leafValues>
-            7.1858443319797516e-02 -2.6713502407073975e-01</leafValues></_>
+            -1.0232535004615784e-01 1.4450329542160034e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 112 -4.2660241015255451e-03</internalNodes>
+            0 -1 117 2.7020111680030823e-02</internalNodes>
           <leafValues>
-            2.1697241067886353e-01 -1.0462228208780289e-01</leafValues></_>
+            -2.6000898331403732e-02 5.3941887617111206e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 113 -2.0300394296646118e-01</internalNodes>
+            0 -1 118 -1.8126624636352062e-03</internalNodes>
           <leafValues>
-            -6.5590107440948486e-01 3.0788686126470566e-02</leafValues></_></weakClassifiers></_>
+            9.1028921306133270e-02 -1.7874193191528320e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.7678046226501465e+00</stageThreshold>
+      <stageThreshold>-1.8636131286621094e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 114 1.3805767521262169e-02</internalNodes>
+            0 -1 119 1.4309024810791016e-01</internalNodes>
           <leafValues>
-            -2.0269274711608887e-01 5.0317215919494629e-01</leafValues></_>
+            -1.3753169775009155e-01 6.9375431537628174e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 115 -2.8352225199341774e-03</internalNodes>
+            0 -1 120 -1.2053409591317177e-04</internalNodes>
           <leafValues>
-            3.8414907455444336e-01 -2.4962531030178070e-01</leafValues></_>
+            1.5849052369594574e-01 -3.6086747050285339e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 116 -2.8704782016575336e-04</internalNodes>
+            0 -1 121 4.9074539542198181e-01</internalNodes>
           <leafValues>
-            1.7015454173088074e-01 -3.8208338618278503e-01</leafValues></_>
+            -7.7612489461898804e-02 6.3122600317001343e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 117 -7.9324766993522644e-03</internalNodes>
+            0 -1 122 -6.9788968563079834e-01</internalNodes>
           <leafValues>
-            5.2390635013580322e-01 -1.1199528723955154e-01</leafValues></_>
+            8.5983842611312866e-01 -4.5496232807636261e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 118 -1.0536493733525276e-02</internalNodes>
+            0 -1 123 8.2600703462958336e-03</internalNodes>
           <leafValues>
-            3.1957936286926270e-01 -1.5285609662532806e-01</leafValues></_>
+            -3.2157281041145325e-01 1.4174233376979828e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 119 -2.4583656340837479e-04</internalNodes>
+            0 -1 124 1.4774966239929199e-01</internalNodes>
           <leafValues>
-            1.6230696439743042e-01 -3.2261618971824646e-01</leafValues></_>
+            -6.1019726097583771e-02 5.8796817064285278e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 120 -5.1702908240258694e-03</internalNodes>
+            0 -1 125 -1.5285264700651169e-02</internalNodes>
           <leafValues>
-            -4.8153734207153320e-01 8.3475649356842041e-02</leafValues></_>
+            1.8833041191101074e-01 -2.0902459323406219e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 121 -4.3612197041511536e-03</internalNodes>
+            0 -1 126 -1.3893058523535728e-02</internalNodes>
           <leafValues>
-            2.8667271137237549e-01 -1.4407473802566528e-01</leafValues></_>
+            2.9870295524597168e-01 -1.1356446892023087e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 80 -1.4849171042442322e-02</internalNodes>
+            0 -1 127 -8.2875281572341919e-02</internalNodes>
           <leafValues>
-            3.4164378046989441e-01 -1.0902347415685654e-01</leafValues></_>
+            2.9830849170684814e-01 -1.1432721465826035e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 122 6.7358966916799545e-03</internalNodes>
+            0 -1 128 3.9658136665821075e-02</internalNodes>
           <leafValues>
-            -1.1062031984329224e-01 3.6655139923095703e-01</leafValues></_>
+            -9.5300547778606415e-02 3.8009518384933472e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 123 7.3054261505603790e-02</internalNodes>
+            0 -1 129 2.8340876102447510e-01</internalNodes>
           <leafValues>
-            6.3455939292907715e-02 -5.9031254053115845e-01</leafValues></_>
+            -5.5323347449302673e-02 5.0356280803680420e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 124 -1.3625896535813808e-03</internalNodes>
+            0 -1 130 4.6036291122436523e-01</internalNodes>
           <leafValues>
-            2.1640890836715698e-01 -1.8078099191188812e-01</leafValues></_>
+            -5.5835612118244171e-02 4.8451948165893555e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 125 2.2481483756564558e-04</internalNodes>
+            0 -1 131 4.5981340110301971e-02</internalNodes>
           <leafValues>
-            9.7375310957431793e-02 -3.4954112768173218e-01</leafValues></_>
+            8.7549895048141479e-02 -3.0479541420936584e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 126 9.0234586969017982e-03</internalNodes>
+            0 -1 132 -1.7240703105926514e-02</internalNodes>
           <leafValues>
-            -1.2177715450525284e-01 3.3293369412422180e-01</leafValues></_>
+            -3.4528833627700806e-01 7.7670194208621979e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 127 -2.6491601020097733e-03</internalNodes>
+            0 -1 133 -8.4102004766464233e-03</internalNodes>
           <leafValues>
-            2.6981544494628906e-01 -1.4621075987815857e-01</leafValues></_>
+            2.2019247710704803e-01 -1.1308066546916962e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 128 4.5115798711776733e-02</internalNodes>
+            0 -1 134 -1.4178873971104622e-02</internalNodes>
           <leafValues>
-            4.2952407151460648e-02 -6.9302040338516235e-01</leafValues></_>
+            2.4898627400398254e-01 -1.0310238599777222e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 129 1.5950915403664112e-03</internalNodes>
+            0 -1 135 1.8226521089673042e-02</internalNodes>
           <leafValues>
-            -1.3194683194160461e-01 2.4194961786270142e-01</leafValues></_>
+            -6.2465634196996689e-02 3.5477226972579956e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 130 2.2995649487711489e-05</internalNodes>
+            0 -1 136 -1.8247518688440323e-02</internalNodes>
           <leafValues>
-            -2.4606631696224213e-01 1.1036627739667892e-01</leafValues></_>
+            -4.6760910749435425e-01 4.6073831617832184e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 131 -1.2970827519893646e-03</internalNodes>
+            0 -1 137 -7.9507129266858101e-03</internalNodes>
           <leafValues>
-            2.3569720983505249e-01 -1.2045047432184219e-01</leafValues></_>
+            2.3239891231060028e-01 -9.2076323926448822e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 132 5.0984285771846771e-03</internalNodes>
+            0 -1 138 3.9549671113491058e-02</internalNodes>
           <leafValues>
-            9.4644129276275635e-02 -3.1577077507972717e-01</leafValues></_>
+            2.8846824541687965e-02 -7.0355832576751709e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 133 -1.2280326336622238e-03</internalNodes>
+            0 -1 139 1.7162058502435684e-02</internalNodes>
           <leafValues>
-            2.9044327139854431e-01 -9.6318617463111877e-02</leafValues></_>
+            -6.8013131618499756e-02 3.1564354896545410e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 134 -1.7998439725488424e-03</internalNodes>
+            0 -1 140 -8.4184650331735611e-03</internalNodes>
           <leafValues>
-            2.3489861190319061e-01 -1.5922476351261139e-01</leafValues></_>
+            1.7788712680339813e-01 -1.5409749746322632e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 135 3.1325400341302156e-03</internalNodes>
+            0 -1 141 5.5512681603431702e-02</internalNodes>
           <leafValues>
-            -1.0931813716888428e-01 2.5456801056861877e-01</leafValues></_>
+            4.1820544749498367e-02 -5.1925915479660034e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 136 -1.5611982904374599e-02</internalNodes>
+            0 -1 142 -2.9772605746984482e-02</internalNodes>
           <leafValues>
-            1.7254245281219482e-01 -1.6712993383407593e-01</leafValues></_>
+            -4.4059383869171143e-01 4.1856564581394196e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 137 -3.7289582192897797e-02</internalNodes>
+            0 -1 143 -4.0856875479221344e-02</internalNodes>
           <leafValues>
-            -4.8705869913101196e-01 5.1679670810699463e-02</leafValues></_>
+            2.8963562846183777e-01 -7.6157204806804657e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 138 -5.7112433016300201e-02</internalNodes>
+            0 -1 144 -4.7247861512005329e-03</internalNodes>
           <leafValues>
-            6.0254287719726562e-01 -4.3873026967048645e-02</leafValues></_>
+            1.3869667053222656e-01 -1.3932055234909058e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 139 -7.9970407485961914e-01</internalNodes>
+            0 -1 145 2.0092381164431572e-02</internalNodes>
           <leafValues>
-            9.1853874921798706e-01 -2.1815318614244461e-02</leafValues></_>
+            -6.4753569662570953e-02 2.7781662344932556e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 140 2.7346758171916008e-02</internalNodes>
+            0 -1 146 -3.0419245362281799e-02</internalNodes>
           <leafValues>
-            5.1514185965061188e-02 -5.1179790496826172e-01</leafValues></_>
+            2.2476975619792938e-01 -8.6640954017639160e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 141 2.3726774379611015e-03</internalNodes>
+            0 -1 147 -1.2613993138074875e-02</internalNodes>
           <leafValues>
-            -1.2477651983499527e-01 1.9339630007743835e-01</leafValues></_>
+            2.2117683291435242e-01 -7.6406218111515045e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 142 -5.6931637227535248e-03</internalNodes>
+            0 -1 148 1.5072974376380444e-02</internalNodes>
           <leafValues>
-            2.4214786291122437e-01 -1.0766069591045380e-01</leafValues></_>
+            3.7959445267915726e-02 -5.5626350641250610e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 117 1.8295363988727331e-03</internalNodes>
+            0 -1 149 -2.0718034356832504e-02</internalNodes>
           <leafValues>
-            -1.0653603076934814e-01 2.2104929387569427e-01</leafValues></_>
+            -4.7028133273124695e-01 3.1684793531894684e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 143 4.2190417647361755e-01</internalNodes>
+            0 -1 150 -1.4222547411918640e-02</internalNodes>
           <leafValues>
-            -6.3703268766403198e-02 3.8156557083129883e-01</leafValues></_>
+            3.4214878082275391e-01 -5.2714560180902481e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 129 -1.1930826585739851e-03</internalNodes>
+            0 -1 151 1.2804111838340759e-01</internalNodes>
           <leafValues>
-            1.9513368606567383e-01 -1.0715208947658539e-01</leafValues></_>
+            -6.4338043332099915e-02 2.4484343826770782e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 144 -4.6609900891780853e-04</internalNodes>
+            0 -1 152 -4.1779186576604843e-03</internalNodes>
           <leafValues>
-            1.0660493373870850e-01 -1.8953078985214233e-01</leafValues></_>
+            1.5789815783500671e-01 -1.1466542631387711e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 145 1.0107179172337055e-02</internalNodes>
+            0 -1 153 1.1766636744141579e-02</internalNodes>
           <leafValues>
-            5.4884847253561020e-02 -3.6556461453437805e-01</leafValues></_>
+            -8.2447797060012817e-02 2.4814449250698090e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 146 -1.4507587766274810e-03</internalNodes>
+            0 -1 145 -2.2442461922764778e-03</internalNodes>
           <leafValues>
-            -2.1204838156700134e-01 9.7873240709304810e-02</leafValues></_>
+            1.6224701702594757e-01 -1.1062465608119965e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 147 -2.1639758720993996e-02</internalNodes>
+            0 -1 154 -3.9800453931093216e-02</internalNodes>
           <leafValues>
-            2.7848091721534729e-01 -7.7448651194572449e-02</leafValues></_>
+            -7.7552211284637451e-01 2.1811535581946373e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 148 -5.7537360116839409e-03</internalNodes>
+            0 -1 155 1.4563471078872681e-02</internalNodes>
           <leafValues>
-            3.6966919898986816e-01 -5.3978819400072098e-02</leafValues></_>
+            -4.2539395391941071e-02 4.1903087496757507e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 149 1.2749928236007690e-01</internalNodes>
+            0 -1 156 -2.9201703146100044e-03</internalNodes>
           <leafValues>
-            2.4791345000267029e-02 -8.8215118646621704e-01</leafValues></_>
+            1.2080858647823334e-01 -1.4516028761863708e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 150 -1.0678409598767757e-02</internalNodes>
+            0 -1 157 3.3694420009851456e-02</internalNodes>
           <leafValues>
-            3.8783270120620728e-01 -5.5986180901527405e-02</leafValues></_>
+            3.2533790916204453e-02 -4.7893330454826355e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 151 -5.4428307339549065e-03</internalNodes>
+            0 -1 158 -1.0693645104765892e-02</internalNodes>
           <leafValues>
-            1.6537436842918396e-01 -1.1403037607669830e-01</leafValues></_>
+            2.4808926880359650e-01 -6.5704435110092163e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 152 1.1135292152175680e-04</internalNodes>
+            0 -1 159 2.3582922294735909e-03</internalNodes>
           <leafValues>
-            8.7245129048824310e-02 -2.5964906811714172e-01</leafValues></_>
+            -1.0072097182273865e-01 1.5584981441497803e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 153 -3.0068608466535807e-03</internalNodes>
+            0 -1 160 -6.8725612945854664e-03</internalNodes>
           <leafValues>
-            2.0901568233966827e-01 -1.1673049628734589e-01</leafValues></_>
+            1.9348099827766418e-01 -8.4562607109546661e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 154 -3.0345765408128500e-03</internalNodes>
+            0 -1 161 3.6276930570602417e-01</internalNodes>
           <leafValues>
-            2.7436837553977966e-01 -7.9893574118614197e-02</leafValues></_>
+            -3.7051148712635040e-02 4.9918287992477417e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 155 3.7702716886997223e-02</internalNodes>
+            0 -1 162 -3.4732604399323463e-03</internalNodes>
           <leafValues>
-            3.0687572434544563e-02 -6.3486546277999878e-01</leafValues></_>
+            1.2910123169422150e-01 -1.2122918665409088e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 156 -5.5310770403593779e-04</internalNodes>
+            0 -1 163 1.1986286845058203e-03</internalNodes>
           <leafValues>
-            1.3138683140277863e-01 -1.3966137170791626e-01</leafValues></_>
+            -1.2147960811853409e-01 1.2344226241111755e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 157 3.4056448936462402e-01</internalNodes>
+            0 -1 164 -2.4108245968818665e-02</internalNodes>
           <leafValues>
-            -5.7169213891029358e-02 3.7937465310096741e-01</leafValues></_>
+            -4.5026227831840515e-01 3.3012419939041138e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 158 3.9329323917627335e-03</internalNodes>
+            0 -1 56 -4.0446822531521320e-03</internalNodes>
           <leafValues>
-            5.9014666825532913e-02 -3.2512134313583374e-01</leafValues></_>
+            2.4634976685047150e-01 -6.5748080611228943e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 159 9.5324311405420303e-03</internalNodes>
+            0 -1 165 -1.0137879289686680e-02</internalNodes>
           <leafValues>
-            -8.9581109583377838e-02 2.2509664297103882e-01</leafValues></_>
+            2.2124576568603516e-01 -6.6865473985671997e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 160 2.6868404820561409e-03</internalNodes>
+            0 -1 166 2.0523266866803169e-02</internalNodes>
           <leafValues>
-            1.8139402568340302e-01 -9.9949702620506287e-02</leafValues></_>
+            -7.4620477855205536e-02 2.3284620046615601e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 161 -1.0634093996486627e-05</internalNodes>
+            0 -1 167 -8.3571416325867176e-04</internalNodes>
           <leafValues>
-            -2.3466497659683228e-01 8.4709569811820984e-02</leafValues></_>
+            1.4633700251579285e-01 -1.0904014855623245e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 162 -2.0713347941637039e-02</internalNodes>
+            0 -1 168 2.6750223711133003e-02</internalNodes>
           <leafValues>
-            -5.2405661344528198e-01 3.3294536173343658e-02</leafValues></_>
+            2.9896151274442673e-02 -5.2636331319808960e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 163 -3.8909960538148880e-02</internalNodes>
+            0 -1 169 5.7052962481975555e-02</internalNodes>
           <leafValues>
-            3.3756342530250549e-01 -6.9799751043319702e-02</leafValues></_>
+            -6.7113719880580902e-02 2.3020450770854950e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 164 -6.5027532400563359e-04</internalNodes>
+            0 -1 170 1.1694377288222313e-02</internalNodes>
           <leafValues>
-            1.8000803887844086e-01 -1.2470169365406036e-01</leafValues></_>
+            1.2354975193738937e-01 -1.3735982775688171e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 165 -4.8896297812461853e-04</internalNodes>
+            0 -1 171 -3.1803227029740810e-03</internalNodes>
           <leafValues>
-            -2.6538419723510742e-01 6.1614632606506348e-02</leafValues></_>
+            1.2069569528102875e-01 -1.5657967329025269e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 166 1.5207430114969611e-03</internalNodes>
+            0 -1 172 2.8902282938361168e-02</internalNodes>
           <leafValues>
-            -9.0659752488136292e-02 1.8321225047111511e-01</leafValues></_>
+            -7.8093871474266052e-02 1.7888145148754120e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 167 1.0946129805233795e-05</internalNodes>
+            0 -1 173 -6.7044226452708244e-03</internalNodes>
           <leafValues>
-            7.6218359172344208e-02 -2.1567599475383759e-01</leafValues></_>
+            1.9159500300884247e-01 -7.2254322469234467e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 168 -2.2949370741844177e-01</internalNodes>
+            0 -1 174 1.9040965707972646e-04</internalNodes>
           <leafValues>
-            1.7270627617835999e-01 -1.0769610852003098e-01</leafValues></_>
+            7.2978891432285309e-02 -1.7721933126449585e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 169 2.0732607226818800e-03</internalNodes>
+            0 -1 175 -1.8052812665700912e-02</internalNodes>
           <leafValues>
-            -6.7202433943748474e-02 2.5990742444992065e-01</leafValues></_>
+            -2.4954201281070709e-01 5.8736793696880341e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 170 -1.2649608775973320e-02</internalNodes>
+            0 -1 176 -7.8871529549360275e-03</internalNodes>
           <leafValues>
-            3.6797806620597839e-01 -4.3112445622682571e-02</leafValues></_></weakClassifiers></_>
+            1.9723209738731384e-01 -8.1728778779506683e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.6350290775299072e+00</stageThreshold>
+      <stageThreshold>-1.5539900064468384e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 171 1.1409496888518333e-02</internalNodes>
+            0 -1 177 1.0936321318149567e-01</internalNodes>
           <leafValues>
-            -1.7748984694480896e-01 4.3331977725028992e-01</leafValues></_>
+            -1.5204101800918579e-01 6.0281467437744141e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 172 -1.3999069109559059e-02</internalNodes>
+            0 -1 178 3.6642812192440033e-02</internalNodes>
           <leafValues>
-            3.4787324070930481e-01 -2.0992000401020050e-01</leafValues></_>
+            -2.5174644589424133e-01 2.3629906773567200e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 173 -8.9317845413461328e-04</internalNodes>
+            0 -1 179 -6.3041692972183228e-01</internalNodes>
           <leafValues>
-            1.5715911984443665e-01 -2.8313514590263367e-01</leafValues></_>
+            7.8729599714279175e-01 -5.3563266992568970e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 174 2.3633336240891367e-04</internalNodes>
+            0 -1 180 1.2989282608032227e-01</internalNodes>
           <leafValues>
-            -3.5849002003669739e-01 1.1863092333078384e-01</leafValues></_>
+            -1.1320042610168457e-01 4.3457072973251343e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 175 -6.6507300361990929e-03</internalNodes>
+            0 -1 181 -2.6006306870840490e-04</internalNodes>
           <leafValues>
-            2.5472697615623474e-01 -1.5412840247154236e-01</leafValues></_>
+            1.2379219383001328e-01 -2.5986278057098389e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 176 4.8527419567108154e-03</internalNodes>
+            0 -1 182 -1.0582717508077621e-01</internalNodes>
           <leafValues>
-            -8.3953082561492920e-02 4.4800558686256409e-01</leafValues></_>
+            -3.4426039457321167e-01 9.0107485651969910e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 177 -3.8977474905550480e-03</internalNodes>
+            0 -1 183 3.9328426122665405e-02</internalNodes>
           <leafValues>
-            1.9844433665275574e-01 -2.3325893282890320e-01</leafValues></_>
+            -6.8182952702045441e-02 4.5214956998825073e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 178 6.4941160380840302e-03</internalNodes>
+            0 -1 184 -6.7582903429865837e-03</internalNodes>
           <leafValues>
-            -1.2508490681648254e-01 2.2990655899047852e-01</leafValues></_>
+            1.5091337263584137e-01 -2.3189392685890198e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 179 7.3676846921443939e-02</internalNodes>
+            0 -1 185 -3.8334038108587265e-02</internalNodes>
           <leafValues>
-            5.9450872242450714e-02 -5.4270046949386597e-01</leafValues></_>
+            2.8840830922126770e-01 -9.9509380757808685e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 180 -4.4345026835799217e-03</internalNodes>
+            0 -1 186 -7.0770354941487312e-03</internalNodes>
           <leafValues>
-            3.0105373263359070e-01 -1.1285654455423355e-01</leafValues></_>
+            2.0338626205921173e-01 -1.9274879992008209e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 181 -9.5713939517736435e-03</internalNodes>
+            0 -1 187 4.5612922310829163e-01</internalNodes>
           <leafValues>
-            2.7194336056709290e-01 -9.5352768898010254e-02</leafValues></_>
+            -6.4445920288562775e-02 4.9841263890266418e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 182 -7.6713273301720619e-04</internalNodes>
+            0 -1 188 3.1874619424343109e-02</internalNodes>
           <leafValues>
-            1.5147787332534790e-01 -2.1059396862983704e-01</leafValues></_>
+            -7.0116810500621796e-02 3.6534479260444641e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 183 -2.3063200060278177e-03</internalNodes>
+            0 -1 189 -1.1186328716576099e-02</internalNodes>
           <leafValues>
-            2.5084429979324341e-01 -1.2457194924354553e-01</leafValues></_>
+            1.5079215168952942e-01 -1.9275371730327606e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 184 -2.2137138247489929e-01</internalNodes>
+            0 -1 190 4.9601938575506210e-02</internalNodes>
           <leafValues>
-            -6.5602493286132812e-01 4.4031921774148941e-02</leafValues></_>
+            5.5276017636060715e-02 -4.8622214794158936e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 185 -1.1747287353500724e-03</internalNodes>
+            0 -1 191 2.5269484519958496e-01</internalNodes>
           <leafValues>
-            1.9467259943485260e-01 -1.5124565362930298e-01</leafValues></_>
+            -4.8841588199138641e-02 5.0140416622161865e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 186 1.0785514116287231e-01</internalNodes>
+            0 -1 192 1.2018483877182007e-01</internalNodes>
           <leafValues>
-            3.4986402839422226e-02 -8.5791242122650146e-01</leafValues></_>
+            -3.2457359135150909e-02 5.6833755970001221e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 187 -6.3699362799525261e-03</internalNodes>
+            0 -1 193 -5.5784787982702255e-02</internalNodes>
           <leafValues>
-            3.6223858594894409e-01 -7.5403884053230286e-02</leafValues></_>
+            1.7652717232704163e-01 -1.1381974816322327e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 188 3.4486091136932373e-01</internalNodes>
+            0 -1 194 3.7632070481777191e-02</internalNodes>
           <leafValues>
-            -5.0308912992477417e-02 4.5065274834632874e-01</leafValues></_>
+            -8.8145069777965546e-02 2.4530769884586334e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 189 3.3312283921986818e-03</internalNodes>
+            0 -1 195 3.5068593919277191e-02</internalNodes>
           <leafValues>
-            -1.0444168001413345e-01 2.3922644555568695e-01</leafValues></_>
+            8.5614532232284546e-02 -2.5362694263458252e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 190 -2.6835121214389801e-02</internalNodes>
+            0 -1 196 -5.4082699120044708e-02</internalNodes>
           <leafValues>
-            -4.4975340366363525e-01 5.6347053498029709e-02</leafValues></_>
+            1.9118939340114594e-01 -9.8673336207866669e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 191 -3.6695958115160465e-03</internalNodes>
+            0 -1 197 2.2758364677429199e-02</internalNodes>
           <leafValues>
-            2.1325781941413879e-01 -1.3314358890056610e-01</leafValues></_>
+            -1.5945105254650116e-01 1.2990823388099670e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 192 -3.9523104205727577e-03</internalNodes>
+            0 -1 198 -2.2448718547821045e-02</internalNodes>
           <leafValues>
-            1.7736877501010895e-01 -1.3023269176483154e-01</leafValues></_>
+            -5.2383720874786377e-01 3.2347910106182098e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 193 -4.8157628625631332e-03</internalNodes>
+            0 -1 199 -1.3012837618589401e-02</internalNodes>
           <leafValues>
-            2.3618775606155396e-01 -1.1332803964614868e-01</leafValues></_>
+            2.7102416753768921e-01 -6.3796117901802063e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 194 -3.7635548505932093e-04</internalNodes>
+            0 -1 200 -3.5574883222579956e-02</internalNodes>
           <leafValues>
-            1.3549485802650452e-01 -1.9321444630622864e-01</leafValues></_>
+            2.3456652462482452e-01 -7.2479158639907837e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 189 -2.3092972114682198e-03</internalNodes>
+            0 -1 201 7.5029261410236359e-02</internalNodes>
           <leafValues>
-            2.1932360529899597e-01 -1.1167144030332565e-01</leafValues></_>
+            2.8875779360532761e-02 -6.3800972700119019e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 195 6.8616624921560287e-03</internalNodes>
+            0 -1 202 1.0040830820798874e-02</internalNodes>
           <leafValues>
-            -4.7356925904750824e-02 4.4920295476913452e-01</leafValues></_>
+            -4.7283578664064407e-02 3.7788438796997070e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 196 2.1597545593976974e-02</internalNodes>
+            0 -1 203 1.0419996455311775e-02</internalNodes>
           <leafValues>
-            6.1419650912284851e-02 -4.1422632336616516e-01</leafValues></_>
+            4.6014688909053802e-02 -3.7945917248725891e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 197 3.4754820168018341e-02</internalNodes>
+            0 -1 204 4.3418638408184052e-02</internalNodes>
           <leafValues>
-            -6.9342151284217834e-02 2.8637605905532837e-01</leafValues></_>
+            3.1340740621089935e-02 -5.0584274530410767e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 198 2.2478177561424673e-04</internalNodes>
+            0 -1 205 1.4551065862178802e-02</internalNodes>
           <leafValues>
-            -1.9819147884845734e-01 1.0646676272153854e-01</leafValues></_>
+            -7.3057286441326141e-02 2.2704395651817322e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 199 9.1756153851747513e-03</internalNodes>
+            0 -1 206 8.7481841444969177e-02</internalNodes>
           <leafValues>
-            -6.9922983646392822e-02 3.3908981084823608e-01</leafValues></_>
+            -5.5188473314046860e-02 2.8274765610694885e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 200 1.9384954124689102e-02</internalNodes>
+            0 -1 207 1.9228953123092651e-01</internalNodes>
           <leafValues>
-            -5.8718774467706680e-02 4.1340461373329163e-01</leafValues></_>
+            -1.6296546906232834e-02 8.6849963665008545e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 201 4.0218017995357513e-02</internalNodes>
+            0 -1 208 -6.3449963927268982e-03</internalNodes>
           <leafValues>
-            6.8177342414855957e-02 -3.4849226474761963e-01</leafValues></_>
+            1.1230711638927460e-01 -1.3141906261444092e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 202 4.3888399377465248e-03</internalNodes>
+            0 -1 209 -9.4443298876285553e-03</internalNodes>
           <leafValues>
-            -1.1031191796064377e-01 1.9964626431465149e-01</leafValues></_>
+            -3.7629607319831848e-01 4.5528963208198547e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 203 -3.4116111695766449e-02</internalNodes>
+            0 -1 210 1.6791868954896927e-02</internalNodes>
           <leafValues>
-            -4.3405851721763611e-01 5.5856280028820038e-02</leafValues></_>
+            -3.7899121642112732e-02 4.6375295519828796e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 204 2.2023480385541916e-02</internalNodes>
+            0 -1 211 -1.9687667489051819e-02</internalNodes>
           <leafValues>
-            -9.7725495696067810e-02 2.5288757681846619e-01</leafValues></_>
+            2.0900085568428040e-01 -7.3328569531440735e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 205 -1.1981744319200516e-03</internalNodes>
+            0 -1 212 -2.2485097870230675e-03</internalNodes>
           <leafValues>
-            1.3003389537334442e-01 -1.5346503257751465e-01</leafValues></_>
+            1.2285803258419037e-01 -1.3562045991420746e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 206 -1.6881825868040323e-03</internalNodes>
+            0 -1 213 -1.9781298935413361e-02</internalNodes>
           <leafValues>
-            -2.2338286042213440e-01 9.4356827437877655e-02</leafValues></_>
+            -4.7108656167984009e-01 3.4178957343101501e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 207 8.9244060218334198e-03</internalNodes>
+            0 -1 214 -6.8789589405059814e-01</internalNodes>
           <leafValues>
-            1.0380440950393677e-01 -2.3651945590972900e-01</leafValues></_>
+            9.3763720989227295e-01 -1.7052736133337021e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 208 -1.3319514691829681e-03</internalNodes>
+            0 -1 215 1.8050106242299080e-02</internalNodes>
           <leafValues>
-            2.4893786013126373e-01 -9.0024493634700775e-02</leafValues></_>
+            4.1804041713476181e-02 -3.4715449810028076e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 209 1.0663685388863087e-03</internalNodes>
+            0 -1 216 -7.1250885725021362e-02</internalNodes>
           <leafValues>
-            -6.7549712955951691e-02 2.6382103562355042e-01</leafValues></_>
+            -9.0508902072906494e-01 1.3282004743814468e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 210 1.4516510069370270e-01</internalNodes>
+            0 -1 217 -9.5990952104330063e-03</internalNodes>
           <leafValues>
-            2.9560744762420654e-02 -7.2083824872970581e-01</leafValues></_>
+            3.8902214169502258e-01 -3.8181666284799576e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 211 5.0295576453208923e-02</internalNodes>
+            0 -1 218 1.6254544258117676e-02</internalNodes>
           <leafValues>
-            3.4248583018779755e-02 -4.7568514943122864e-01</leafValues></_>
+            -1.0914356261491776e-01 1.4353626966476440e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 212 1.5816895756870508e-03</internalNodes>
+            0 -1 219 3.4362569451332092e-02</internalNodes>
           <leafValues>
-            -1.1484485864639282e-01 1.8605974316596985e-01</leafValues></_>
+            3.6277499049901962e-02 -3.9417672157287598e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 213 -5.9629171155393124e-03</internalNodes>
+            0 -1 220 1.0338407009840012e-02</internalNodes>
           <leafValues>
-            1.8984338641166687e-01 -9.9682368338108063e-02</leafValues></_>
+            -4.2845532298088074e-02 3.4907603263854980e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 214 -5.4277982562780380e-02</internalNodes>
+            0 -1 221 2.0711574703454971e-02</internalNodes>
           <leafValues>
-            5.0024443864822388e-01 -3.4859903156757355e-02</leafValues></_>
+            2.5885133072733879e-02 -5.6316137313842773e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 215 -1.3573147356510162e-02</internalNodes>
+            0 -1 222 -2.0280806347727776e-02</internalNodes>
           <leafValues>
-            -8.3094787597656250e-01 2.4251502007246017e-02</leafValues></_>
+            2.1170209348201752e-01 -7.4709117412567139e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 216 -4.9709004815667868e-04</internalNodes>
+            0 -1 223 -4.0669701993465424e-03</internalNodes>
           <leafValues>
-            1.4182081818580627e-01 -1.2401226162910461e-01</leafValues></_>
+            1.1417969316244125e-01 -1.3282051682472229e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 217 -1.0500772623345256e-03</internalNodes>
+            0 -1 224 -1.7111162887886167e-03</internalNodes>
           <leafValues>
-            -3.0813840031623840e-01 5.5075071752071381e-02</leafValues></_>
+            2.5716826319694519e-01 -5.7959441095590591e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 218 -6.2843635678291321e-03</internalNodes>
+            0 -1 225 1.4392179250717163e-01</internalNodes>
           <leafValues>
-            1.8502794206142426e-01 -8.6578093469142914e-02</leafValues></_>
+            -4.3352220207452774e-02 3.4136745333671570e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 219 -6.1703445389866829e-03</internalNodes>
+            0 -1 226 1.6075125336647034e-01</internalNodes>
           <leafValues>
-            -2.8602707386016846e-01 5.9365238994359970e-02</leafValues></_>
+            -5.2828721702098846e-02 2.6884561777114868e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 220 -3.1107938848435879e-03</internalNodes>
+            0 -1 227 -2.0923629403114319e-02</internalNodes>
           <leafValues>
-            2.6000756025314331e-01 -6.4885117113590240e-02</leafValues></_>
+            1.9010664522647858e-01 -9.0050473809242249e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 221 2.7388811111450195e-01</internalNodes>
+            0 -1 228 1.1887311004102230e-02</internalNodes>
           <leafValues>
-            -3.6066062748432159e-02 4.5503434538841248e-01</leafValues></_>
+            -3.9859652519226074e-02 3.6400443315505981e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 222 -4.0643615648150444e-03</internalNodes>
+            0 -1 229 4.1255760192871094e-01</internalNodes>
           <leafValues>
-            2.0094512403011322e-01 -8.5297971963882446e-02</leafValues></_>
+            -2.8751036152243614e-02 4.3933695554733276e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 223 2.6177422842010856e-04</internalNodes>
+            0 -1 230 -1.7471816390752792e-02</internalNodes>
           <leafValues>
-            7.5915798544883728e-02 -2.1933822333812714e-01</leafValues></_>
+            4.1057783365249634e-01 -3.0369695276021957e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 222 6.9329468533396721e-03</internalNodes>
+            0 -1 231 -5.9776967391371727e-03</internalNodes>
           <leafValues>
-            -8.0886177718639374e-02 2.3879463970661163e-01</leafValues></_>
+            1.0881710797548294e-01 -1.2059948593378067e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 224 -8.4456220269203186e-02</internalNodes>
+            0 -1 232 -1.1847143061459064e-02</internalNodes>
           <leafValues>
-            -6.5452140569686890e-01 2.6777753606438637e-02</leafValues></_>
+            2.2498688101768494e-01 -6.8417787551879883e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 225 -2.8123015537858009e-02</internalNodes>
+            0 -1 233 6.4976662397384644e-02</internalNodes>
           <leafValues>
-            3.3436927199363708e-01 -5.1267419010400772e-02</leafValues></_>
+            2.4394111707806587e-02 -5.8923196792602539e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 226 -5.6863166391849518e-03</internalNodes>
+            0 -1 234 9.8696248605847359e-03</internalNodes>
           <leafValues>
-            1.2944605946540833e-01 -1.2492024153470993e-01</leafValues></_>
+            -9.0503565967082977e-02 1.5117920935153961e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 227 -1.0021758498623967e-03</internalNodes>
+            0 -1 235 2.6866510510444641e-02</internalNodes>
           <leafValues>
-            1.6613338887691498e-01 -1.0350807756185532e-01</leafValues></_>
+            -4.5924488455057144e-02 3.2073721289634705e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 228 -1.7188338097184896e-03</internalNodes>
+            0 -1 236 -9.3380724138114601e-05</internalNodes>
           <leafValues>
-            -3.9628902077674866e-01 4.3601427227258682e-02</leafValues></_></weakClassifiers></_>
+            1.4982931315898895e-01 -8.8292896747589111e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.5113658905029297e+00</stageThreshold>
+      <stageThreshold>-1.7267601490020752e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 229 8.5165593773126602e-03</internalNodes>
+            0 -1 237 9.2453002929687500e-02</internalNodes>
           <leafValues>
-            -2.0758612453937531e-01 4.6521970629692078e-01</leafValues></_>
+            -1.8254075944423676e-01 5.1557278633117676e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 230 7.2264699265360832e-03</internalNodes>
+            0 -1 238 -3.6696682218462229e-04</internalNodes>
           <leafValues>
-            -2.0138880610466003e-01 2.8284877538681030e-01</leafValues></_>
+            1.2660333514213562e-01 -3.8015544414520264e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 231 -6.5294098854064941e-01</internalNodes>
+            0 -1 239 2.1275255084037781e-01</internalNodes>
           <leafValues>
-            7.2561305761337280e-01 -5.5156052112579346e-02</leafValues></_>
+            -1.0547748208045959e-01 4.1006770730018616e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 232 -4.4863224029541016e-03</internalNodes>
+            0 -1 122 -6.9872885942459106e-01</internalNodes>
           <leafValues>
-            2.9864057898521423e-01 -1.2093348801136017e-01</leafValues></_>
+            8.3662885427474976e-01 -4.8635948449373245e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 233 -7.3148682713508606e-04</internalNodes>
+            0 -1 240 4.2987298220396042e-03</internalNodes>
           <leafValues>
-            1.4891123771667480e-01 -2.9970714449882507e-01</leafValues></_>
+            -3.2022792100906372e-01 1.3622547686100006e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 234 4.4316127896308899e-03</internalNodes>
+            0 -1 241 -4.7975089401006699e-02</internalNodes>
           <leafValues>
-            8.2574799656867981e-02 -3.7184134125709534e-01</leafValues></_>
+            -4.4993597269058228e-01 4.8707194626331329e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 235 2.7818745002150536e-03</internalNodes>
+            0 -1 242 -2.8658460360020399e-03</internalNodes>
           <leafValues>
-            -8.9438386261463165e-02 3.5566198825836182e-01</leafValues></_>
+            1.2101519107818604e-01 -1.8856681883335114e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 236 -2.8637957293540239e-03</internalNodes>
+            0 -1 243 -2.1919161081314087e-02</internalNodes>
           <leafValues>
-            2.4339403212070465e-01 -1.7268805205821991e-01</leafValues></_>
+            2.5579723715782166e-01 -1.0625395178794861e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 237 -1.7942269332706928e-03</internalNodes>
+            0 -1 71 1.7903646826744080e-01</internalNodes>
           <leafValues>
-            -4.0363708138465881e-01 8.4935523569583893e-02</leafValues></_>
+            -8.0728314816951752e-02 3.9745974540710449e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 238 4.0129674598574638e-03</internalNodes>
+            0 -1 244 1.6060352325439453e-02</internalNodes>
           <leafValues>
-            -1.0669680684804916e-01 2.8581634163856506e-01</leafValues></_>
+            -1.5146510303020477e-01 1.6440509259700775e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 239 -1.9709297921508551e-03</internalNodes>
+            0 -1 245 -2.7101863175630569e-02</internalNodes>
           <leafValues>
-            3.2795751094818115e-01 -8.0561146140098572e-02</leafValues></_>
+            2.1989549696445465e-01 -9.6835918724536896e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 240 -5.3120870143175125e-04</internalNodes>
+            0 -1 246 -8.0646472051739693e-03</internalNodes>
           <leafValues>
-            1.2936854362487793e-01 -1.9759088754653931e-01</leafValues></_>
+            2.1845760941505432e-01 -1.0979755967855453e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 241 4.3832290917634964e-02</internalNodes>
+            0 -1 247 1.1263314634561539e-02</internalNodes>
           <leafValues>
-            -6.9326184689998627e-02 4.1359630227088928e-01</leafValues></_>
+            -1.3330577313899994e-01 1.4966849982738495e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 242 -5.4281756281852722e-02</internalNodes>
+            0 -1 248 5.8110654354095459e-02</internalNodes>
           <leafValues>
-            -5.0648510456085205e-01 5.7826906442642212e-02</leafValues></_>
+            6.2509380280971527e-02 -3.7684118747711182e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 243 -4.3436428532004356e-03</internalNodes>
+            0 -1 249 -1.2103145942091942e-02</internalNodes>
           <leafValues>
-            2.1707876026630402e-01 -1.2057720869779587e-01</leafValues></_>
+            -2.5333744287490845e-01 7.8756682574748993e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 244 6.5258797258138657e-03</internalNodes>
+            0 -1 250 6.9314128160476685e-01</internalNodes>
           <leafValues>
-            -1.0260290652513504e-01 2.1504218876361847e-01</leafValues></_>
+            -5.0077918916940689e-02 4.4106277823448181e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 245 1.9482517614960670e-02</internalNodes>
+            0 -1 251 -8.5237389430403709e-03</internalNodes>
           <leafValues>
-            4.9070637673139572e-02 -4.8035800457000732e-01</leafValues></_>
+            2.0806224644184113e-01 -9.2919066548347473e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 246 -1.5458565903827548e-03</internalNodes>
+            0 -1 252 -4.5019000768661499e-02</internalNodes>
           <leafValues>
-            1.5860299766063690e-01 -1.4004504680633545e-01</leafValues></_>
+            2.2563384473323822e-01 -8.6479328572750092e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 247 -7.7613033354282379e-03</internalNodes>
+            0 -1 253 -2.7098827064037323e-02</internalNodes>
           <leafValues>
-            2.7668336033821106e-01 -8.7490558624267578e-02</leafValues></_>
+            2.6947480440139771e-01 -7.0713683962821960e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 248 -6.5853667911142111e-04</internalNodes>
+            0 -1 254 -6.8551576696336269e-03</internalNodes>
           <leafValues>
-            1.7617316544055939e-01 -1.5174223482608795e-01</leafValues></_>
+            1.3519512116909027e-01 -1.6831430792808533e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 249 2.1862245630472898e-03</internalNodes>
+            0 -1 255 1.1935070157051086e-01</internalNodes>
           <leafValues>
-            -1.0002911090850830e-01 2.5140017271041870e-01</leafValues></_>
+            -6.2150452286005020e-02 3.8322362303733826e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 250 -2.4398554116487503e-02</internalNodes>
+            0 -1 256 1.4262752607464790e-02</internalNodes>
           <leafValues>
-            -5.4737579822540283e-01 4.8706572502851486e-02</leafValues></_>
+            -5.9261012822389603e-02 3.4063857793807983e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 251 -6.0774241574108601e-03</internalNodes>
+            0 -1 257 -9.7902240231633186e-03</internalNodes>
           <leafValues>
-            2.1318913996219635e-01 -9.3592591583728790e-02</leafValues></_>
+            -5.6537407636642456e-01 3.3619925379753113e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 249 -1.0706128086894751e-03</internalNodes>
+            0 -1 258 -3.0950520187616348e-02</internalNodes>
           <leafValues>
-            1.7911747097969055e-01 -1.1715412139892578e-01</leafValues></_>
+            -5.6293004751205444e-01 2.6096999645233154e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 252 4.3523050844669342e-03</internalNodes>
+            0 -1 259 -1.3275755569338799e-02</internalNodes>
           <leafValues>
-            2.0160830020904541e-01 -1.1081424355506897e-01</leafValues></_>
+            -2.9335731267929077e-01 5.2935067564249039e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 253 -5.7578263804316521e-03</internalNodes>
+            0 -1 260 6.3233857508748770e-04</internalNodes>
           <leafValues>
-            1.7759057879447937e-01 -1.6935315728187561e-01</leafValues></_>
+            6.9868937134742737e-02 -2.4091868102550507e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 254 3.5965401679277420e-02</internalNodes>
+            0 -1 261 2.4039633572101593e-02</internalNodes>
           <leafValues>
-            3.5594195127487183e-02 -6.1170667409896851e-01</leafValues></_>
+            -2.7020743116736412e-02 6.1982560157775879e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 255 1.3628039509057999e-02</internalNodes>
+            0 -1 262 6.5327018499374390e-02</internalNodes>
           <leafValues>
-            -8.0525338649749756e-02 2.5250735878944397e-01</leafValues></_>
+            2.2092446684837341e-02 -8.0119794607162476e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 256 -3.8587511517107487e-04</internalNodes>
+            0 -1 263 1.0378669016063213e-02</internalNodes>
           <leafValues>
-            1.9040521979331970e-01 -1.1280181258916855e-01</leafValues></_>
+            -7.7235244214534760e-02 1.9768318533897400e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 257 -1.0273049119859934e-03</internalNodes>
+            0 -1 264 1.2082023546099663e-02</internalNodes>
           <leafValues>
-            -2.8017058968544006e-01 8.4704719483852386e-02</leafValues></_>
+            -7.8205168247222900e-02 2.0116940140724182e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 258 8.9939287863671780e-04</internalNodes>
+            0 -1 265 -7.8476574271917343e-03</internalNodes>
           <leafValues>
-            1.0719263553619385e-01 -2.1970362961292267e-01</leafValues></_>
+            1.8843133747577667e-01 -8.6550302803516388e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 259 4.6549791097640991e-01</internalNodes>
+            0 -1 266 5.5272632744163275e-04</internalNodes>
           <leafValues>
-            -5.6749988347291946e-02 3.9941850304603577e-01</leafValues></_>
+            1.6106760501861572e-01 -1.0662054270505905e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 260 -4.6204491518437862e-03</internalNodes>
+            0 -1 267 -2.9964097775518894e-03</internalNodes>
           <leafValues>
-            2.3705992102622986e-01 -9.1127216815948486e-02</leafValues></_>
+            1.3126999139785767e-01 -1.3995210826396942e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 261 -1.8799727549776435e-03</internalNodes>
+            0 -1 268 -6.6998666152358055e-03</internalNodes>
           <leafValues>
-            1.7888031899929047e-01 -1.1365225166082382e-01</leafValues></_>
+            1.9938834011554718e-01 -8.2609646022319794e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 262 5.4348733276128769e-02</internalNodes>
+            0 -1 269 4.6890556812286377e-02</internalNodes>
           <leafValues>
-            2.5685120373964310e-02 -8.1814295053482056e-01</leafValues></_>
+            2.2370481863617897e-02 -7.3460781574249268e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 263 -1.6698571853339672e-03</internalNodes>
+            0 -1 270 4.8603448085486889e-03</internalNodes>
           <leafValues>
-            2.4523903429508209e-01 -8.8640533387660980e-02</leafValues></_>
+            -6.0788139700889587e-02 2.6638126373291016e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 264 3.9517937693744898e-05</internalNodes>
+            0 -1 271 3.9306282997131348e-02</internalNodes>
           <leafValues>
-            -2.3716627061367035e-01 9.4344764947891235e-02</leafValues></_>
+            2.7652997523546219e-02 -5.3102195262908936e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 265 -2.2921394556760788e-02</internalNodes>
+            0 -1 246 4.0545994415879250e-03</internalNodes>
           <leafValues>
-            2.7078416943550110e-01 -7.2247266769409180e-02</leafValues></_>
+            -8.6554564535617828e-02 1.6948170959949493e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 266 -1.2261981610208750e-03</internalNodes>
+            0 -1 272 4.1444788803346455e-04</internalNodes>
           <leafValues>
-            1.6738671064376831e-01 -1.0847456753253937e-01</leafValues></_>
+            6.5728522837162018e-02 -2.0373292267322540e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 267 1.1685471981763840e-01</internalNodes>
+            0 -1 273 4.0779113769531250e-03</internalNodes>
           <leafValues>
-            1.9586170092225075e-02 -8.9400833845138550e-01</leafValues></_>
+            -8.2786880433559418e-02 1.6558463871479034e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 268 4.6421736478805542e-02</internalNodes>
+            0 -1 274 -1.2713959440588951e-02</internalNodes>
           <leafValues>
-            2.0312793552875519e-02 -6.9249325990676880e-01</leafValues></_>
+            -5.7102322578430176e-01 2.4390110746026039e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 269 -2.4049137718975544e-03</internalNodes>
+            0 -1 275 -4.1989097371697426e-03</internalNodes>
           <leafValues>
-            2.0670104026794434e-01 -8.9941471815109253e-02</leafValues></_>
+            9.4371996819972992e-02 -1.4528796076774597e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 270 -3.0387067818082869e-04</internalNodes>
+            0 -1 276 -1.6098694875836372e-02</internalNodes>
           <leafValues>
-            -1.9814540445804596e-01 1.0206112265586853e-01</leafValues></_>
+            2.1098487079143524e-01 -8.4621831774711609e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 271 5.1802853122353554e-03</internalNodes>
+            0 -1 277 -2.9549002647399902e-03</internalNodes>
           <leafValues>
-            -7.5707197189331055e-02 2.5187453627586365e-01</leafValues></_>
+            1.6462054848670959e-01 -1.0750090330839157e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 272 2.7702070772647858e-02</internalNodes>
+            0 -1 278 1.5738142654299736e-02</internalNodes>
           <leafValues>
-            3.6913089454174042e-02 -5.4544347524642944e-01</leafValues></_>
+            -9.7576715052127838e-02 1.8435253202915192e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 273 1.3998865149915218e-02</internalNodes>
+            0 -1 279 7.4903341010212898e-03</internalNodes>
           <leafValues>
-            -5.4339241236448288e-02 3.3446121215820312e-01</leafValues></_>
+            1.1254237592220306e-01 -1.5166480839252472e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 274 1.7905710265040398e-03</internalNodes>
+            0 -1 280 -3.6569910589605570e-03</internalNodes>
           <leafValues>
-            6.6456735134124756e-02 -2.9988554120063782e-01</leafValues></_>
+            1.2987411022186279e-01 -1.6120639443397522e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 275 3.5484354943037033e-02</internalNodes>
+            0 -1 281 -2.1603852510452271e-02</internalNodes>
           <leafValues>
-            1.8535468727350235e-02 -8.6472684144973755e-01</leafValues></_>
+            -3.1380796432495117e-01 4.4713050127029419e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 276 -1.8678497872315347e-04</internalNodes>
+            0 -1 282 7.8484993427991867e-03</internalNodes>
           <leafValues>
-            9.7832091152667999e-02 -1.7830009758472443e-01</leafValues></_>
+            3.3716175705194473e-02 -4.0829399228096008e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 277 1.7838949337601662e-02</internalNodes>
+            0 -1 283 -3.5246022045612335e-02</internalNodes>
           <leafValues>
-            -2.8050731867551804e-02 6.6796076297760010e-01</leafValues></_>
+            2.3066194355487823e-01 -6.0032408684492111e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 278 -1.9044527411460876e-01</internalNodes>
+            0 -1 284 -2.7859801054000854e-01</internalNodes>
           <leafValues>
-            -8.1476485729217529e-01 2.3635454475879669e-02</leafValues></_>
+            5.5862724781036377e-01 -2.4358946830034256e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 279 -2.9622116126120090e-03</internalNodes>
+            0 -1 285 -1.2136207893490791e-02</internalNodes>
           <leafValues>
-            2.3667664825916290e-01 -7.4817329645156860e-02</leafValues></_>
+            -2.1338985860347748e-01 6.7525818943977356e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 280 -1.9399367272853851e-02</internalNodes>
+            0 -1 286 5.4544797167181969e-03</internalNodes>
           <leafValues>
-            -5.9060662984848022e-01 3.1647548079490662e-02</leafValues></_>
+            -7.7835738658905029e-02 1.8415674567222595e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 281 -3.7844516336917877e-03</internalNodes>
+            0 -1 287 -1.1968303471803665e-02</internalNodes>
           <leafValues>
-            -4.0136039257049561e-01 3.8085587322711945e-02</leafValues></_>
+            1.5838675200939178e-01 -8.5721649229526520e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 282 -5.8929128572344780e-03</internalNodes>
+            0 -1 288 2.4908006191253662e-02</internalNodes>
           <leafValues>
-            1.9477981328964233e-01 -8.8471867144107819e-02</leafValues></_>
+            -7.5786031782627106e-02 1.9187282025814056e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 283 1.8481735140085220e-02</internalNodes>
+            0 -1 289 1.2642776593565941e-02</internalNodes>
           <leafValues>
-            1.9253432750701904e-02 -8.4878307580947876e-01</leafValues></_>
+            2.9755823314189911e-02 -4.6835678815841675e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 284 -1.7038149235304445e-04</internalNodes>
+            0 -1 290 -5.7853078469634056e-03</internalNodes>
           <leafValues>
-            8.1936538219451904e-02 -1.7660571634769440e-01</leafValues></_>
+            1.9323022663593292e-01 -7.1936525404453278e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 285 3.3038607798516750e-03</internalNodes>
+            0 -1 291 -7.1250095963478088e-02</internalNodes>
           <leafValues>
-            7.9537056386470795e-02 -2.0232437551021576e-01</leafValues></_>
+            -8.3616590499877930e-01 1.7177756875753403e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 286 -1.3608789071440697e-02</internalNodes>
+            0 -1 292 -6.7584286443889141e-03</internalNodes>
           <leafValues>
-            1.8412005901336670e-01 -9.8111577332019806e-02</leafValues></_>
+            2.0960380136966705e-01 -6.5047174692153931e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 287 -1.4780501369386911e-03</internalNodes>
+            0 -1 293 -1.1127229779958725e-02</internalNodes>
           <leafValues>
-            1.8580535054206848e-01 -9.4222657382488251e-02</leafValues></_></weakClassifiers></_>
+            -3.0970603227615356e-01 4.0186900645494461e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.6177086830139160e+00</stageThreshold>
+      <stageThreshold>-1.5465363264083862e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 288 5.1716841757297516e-02</internalNodes>
+            0 -1 294 9.0391263365745544e-02</internalNodes>
           <leafValues>
-            -1.9613501429557800e-01 4.6385049819946289e-01</leafValues></_>
+            -1.7606931924819946e-01 5.6949388980865479e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 289 -4.0394023060798645e-02</internalNodes>
+            0 -1 295 1.9643800333142281e-03</internalNodes>
           <leafValues>
-            4.4891324639320374e-01 -1.1396719515323639e-01</leafValues></_>
+            1.2346760183572769e-01 -4.8962646722793579e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 290 3.3350766170769930e-04</internalNodes>
+            0 -1 296 5.3751599788665771e-01</internalNodes>
           <leafValues>
-            1.2602643668651581e-01 -3.9682710170745850e-01</leafValues></_>
+            -9.3047991394996643e-02 4.7452461719512939e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 291 1.4212385285645723e-03</internalNodes>
+            0 -1 297 7.4487119913101196e-02</internalNodes>
           <leafValues>
-            -1.0161557793617249e-01 2.9269850254058838e-01</leafValues></_>
+            -7.6389759778976440e-02 5.0610798597335815e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 292 -4.2951116338372231e-03</internalNodes>
+            0 -1 298 -1.9913889467716217e-02</internalNodes>
           <leafValues>
-            -3.4764483571052551e-01 8.2647435367107391e-02</leafValues></_>
+            1.6711284220218658e-01 -1.9209261238574982e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 293 2.5116221513599157e-03</internalNodes>
+            0 -1 299 -1.5916489064693451e-02</internalNodes>
           <leafValues>
-            -7.5993932783603668e-02 3.5301971435546875e-01</leafValues></_>
+            2.5631025433540344e-01 -1.1974602937698364e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 294 -4.1697667911648750e-03</internalNodes>
+            0 -1 300 -1.6229677945375443e-02</internalNodes>
           <leafValues>
-            2.4796552956104279e-01 -1.3162380456924438e-01</leafValues></_>
+            -4.8232346773147583e-01 5.9558916836977005e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 295 -3.7270549684762955e-02</internalNodes>
+            0 -1 301 3.1121144071221352e-02</internalNodes>
           <leafValues>
-            -5.9174305200576782e-01 4.0765341371297836e-02</leafValues></_>
+            7.1263812482357025e-02 -3.6772102117538452e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 296 3.5911402665078640e-03</internalNodes>
+            0 -1 302 -2.8703268617391586e-02</internalNodes>
           <leafValues>
-            -1.0813537240028381e-01 2.0480978488922119e-01</leafValues></_>
+            1.9357335567474365e-01 -1.2878644466400146e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 296 -4.7974428161978722e-03</internalNodes>
+            0 -1 303 -1.5443407755810767e-04</internalNodes>
           <leafValues>
-            2.4767854809761047e-01 -1.1462184786796570e-01</leafValues></_>
+            1.2444564700126648e-01 -1.9401404261589050e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 297 1.3267195224761963e-01</internalNodes>
+            0 -1 304 -3.6094658076763153e-02</internalNodes>
           <leafValues>
-            3.7025813013315201e-02 -6.7074084281921387e-01</leafValues></_>
+            2.1260018646717072e-01 -9.9815793335437775e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 298 4.2104996740818024e-02</internalNodes>
+            0 -1 305 3.4068742394447327e-01</internalNodes>
           <leafValues>
-            4.3861974030733109e-02 -4.9467417597770691e-01</leafValues></_>
+            -4.0163837373256683e-02 5.7358068227767944e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 299 -2.4185465648770332e-02</internalNodes>
+            0 -1 306 8.2438848912715912e-03</internalNodes>
           <leafValues>
-            2.3849475383758545e-01 -8.4275908768177032e-02</leafValues></_>
+            -9.0799711644649506e-02 2.3878251016139984e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 300 -4.2596063576638699e-04</internalNodes>
+            0 -1 307 -7.8355409204959869e-02</internalNodes>
           <leafValues>
-            1.2540122866630554e-01 -2.1976158022880554e-01</leafValues></_>
+            1.9069501757621765e-01 -9.3960270285606384e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 301 -3.1241050455719233e-03</internalNodes>
+            0 -1 146 2.7613259851932526e-02</internalNodes>
           <leafValues>
-            1.6261216998100281e-01 -1.3241952657699585e-01</leafValues></_>
+            -7.6388612389564514e-02 2.4197201430797577e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 302 3.4704883582890034e-03</internalNodes>
+            0 -1 308 -1.9502498209476471e-02</internalNodes>
           <leafValues>
-            -8.4967344999313354e-02 3.1360754370689392e-01</leafValues></_>
+            1.7780306935310364e-01 -1.0944022983312607e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 303 -1.1927254498004913e-02</internalNodes>
+            0 -1 309 3.0375223606824875e-02</internalNodes>
           <leafValues>
-            1.5509086847305298e-01 -1.3480556011199951e-01</leafValues></_>
+            -8.4450349211692810e-02 2.2454813122749329e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 304 -6.7145764827728271e-02</internalNodes>
+            0 -1 310 4.4466659426689148e-02</internalNodes>
           <leafValues>
-            -5.6055158376693726e-01 3.3386003226041794e-02</leafValues></_>
+            -3.7273779511451721e-02 4.8834890127182007e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 305 -3.0469497665762901e-02</internalNodes>
+            0 -1 311 -4.6010273508727551e-03</internalNodes>
           <leafValues>
-            -6.5854132175445557e-01 2.5116441771388054e-02</leafValues></_>
+            1.2513813376426697e-01 -1.3837912678718567e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 306 -3.9050943451002240e-04</internalNodes>
+            0 -1 312 -1.5882829204201698e-02</internalNodes>
           <leafValues>
-            1.7385745048522949e-01 -1.0906492918729782e-01</leafValues></_>
+            4.2292919754981995e-01 -4.0287841111421585e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 307 -5.2741426770808175e-05</internalNodes>
+            0 -1 313 -3.5203896462917328e-02</internalNodes>
           <leafValues>
-            1.7201377451419830e-01 -1.0839051753282547e-01</leafValues></_>
+            -4.6668994426727295e-01 3.7492249161005020e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 308 -2.2464641369879246e-03</internalNodes>
+            0 -1 314 1.2618169188499451e-01</internalNodes>
           <leafValues>
-            1.3136737048625946e-01 -1.6502609848976135e-01</leafValues></_>
+            5.3606789559125900e-02 -2.9938337206840515e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 309 -9.5627008704468608e-04</internalNodes>
+            0 -1 315 3.1234877184033394e-02</internalNodes>
           <leafValues>
-            1.6048488020896912e-01 -1.2179168313741684e-01</leafValues></_>
+            -6.2194086611270905e-02 2.7522757649421692e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 310 3.5439389944076538e-01</internalNodes>
+            0 -1 316 -5.3317181766033173e-02</internalNodes>
           <leafValues>
-            -4.8980280756950378e-02 4.1368743777275085e-01</leafValues></_>
+            1.7561757564544678e-01 -1.0119608789682388e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 311 -3.6773786414414644e-03</internalNodes>
+            0 -1 317 -1.6391256824135780e-02</internalNodes>
           <leafValues>
-            -2.6509344577789307e-01 8.4767639636993408e-02</leafValues></_>
+            4.5077267289161682e-01 -3.7726745009422302e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 312 1.2884807586669922e-01</internalNodes>
+            0 -1 318 -6.0042915865778923e-03</internalNodes>
           <leafValues>
-            -3.2563403248786926e-02 5.9109133481979370e-01</leafValues></_>
+            1.2698642909526825e-01 -1.2107782065868378e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 313 -3.4090853296220303e-03</internalNodes>
+            0 -1 319 -2.3982938379049301e-02</internalNodes>
           <leafValues>
-            2.8967830538749695e-01 -5.3673110902309418e-02</leafValues></_>
+            2.7588072419166565e-01 -6.1310496181249619e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 314 -2.2723166272044182e-02</internalNodes>
+            0 -1 320 -1.0254282504320145e-02</internalNodes>
           <leafValues>
-            -6.1629122495651245e-01 2.8752619400620461e-02</leafValues></_>
+            1.9917979836463928e-01 -8.5823163390159607e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 315 1.9894738215953112e-04</internalNodes>
+            0 -1 321 -1.8759908154606819e-02</internalNodes>
           <leafValues>
-            1.1390464752912521e-01 -1.4655950665473938e-01</leafValues></_>
+            -6.9425404071807861e-01 2.6815997436642647e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 316 1.6490176785737276e-03</internalNodes>
+            0 -1 322 -4.6783238649368286e-03</internalNodes>
           <leafValues>
-            -5.4539922624826431e-02 3.5970869660377502e-01</leafValues></_>
+            -3.7600421905517578e-01 3.7508256733417511e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 317 3.9172712713479996e-03</internalNodes>
+            0 -1 323 -3.1340904533863068e-02</internalNodes>
           <leafValues>
-            2.7131125330924988e-02 -6.9848126173019409e-01</leafValues></_>
+            1.9332315027713776e-01 -7.2383113205432892e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 318 -2.8342843055725098e-02</internalNodes>
+            0 -1 324 2.3956183344125748e-02</internalNodes>
           <leafValues>
-            2.4981021881103516e-01 -8.0785013735294342e-02</leafValues></_>
+            -6.9882519543170929e-02 1.9501154124736786e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 319 4.4820923358201981e-03</internalNodes>
+            0 -1 325 -8.7225306779146194e-03</internalNodes>
           <leafValues>
-            -5.0564903765916824e-02 3.4586644172668457e-01</leafValues></_>
+            1.8683701753616333e-01 -8.6688660085201263e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 320 5.4889013990759850e-03</internalNodes>
+            0 -1 326 -1.2790127098560333e-01</internalNodes>
           <leafValues>
-            -3.0974872410297394e-02 5.4853552579879761e-01</leafValues></_>
+            -7.0283651351928711e-01 1.9812567159533501e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 321 3.0715519096702337e-04</internalNodes>
+            0 -1 327 4.6239839866757393e-03</internalNodes>
           <leafValues>
-            6.9922186434268951e-02 -2.9594281315803528e-01</leafValues></_>
+            -7.9131059348583221e-02 1.7524792253971100e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 322 -8.0033145844936371e-02</internalNodes>
+            0 -1 328 -7.4282884597778320e-03</internalNodes>
           <leafValues>
-            1.4935396611690521e-01 -1.0055816918611526e-01</leafValues></_>
+            -3.1302374601364136e-01 4.5472960919141769e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 323 -5.7879963424056768e-04</internalNodes>
+            0 -1 329 -2.0809760317206383e-03</internalNodes>
           <leafValues>
-            1.5351115167140961e-01 -1.1705730855464935e-01</leafValues></_>
+            9.4104483723640442e-02 -1.3527606427669525e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 324 -1.6252510249614716e-02</internalNodes>
+            0 -1 330 -6.6580586135387421e-02</internalNodes>
           <leafValues>
-            -4.5650920271873474e-01 4.1137427091598511e-02</leafValues></_>
+            -4.9134379625320435e-01 2.8534945100545883e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 325 8.5193440318107605e-03</internalNodes>
+            0 -1 331 -2.7145046740770340e-02</internalNodes>
           <leafValues>
-            -4.0565174072980881e-02 4.4873532652854919e-01</leafValues></_>
+            5.4721748828887939e-01 -2.7704901993274689e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 326 -1.4648488722741604e-03</internalNodes>
+            0 -1 332 -3.3192723989486694e-02</internalNodes>
           <leafValues>
-            1.8360017240047455e-01 -9.5960818231105804e-02</leafValues></_>
+            -5.8275967836380005e-01 2.4337640032172203e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 327 -4.2537576518952847e-05</internalNodes>
+            0 -1 333 -2.1669114939868450e-03</internalNodes>
           <leafValues>
-            1.0174763947725296e-01 -1.6572189331054688e-01</leafValues></_>
+            -2.5499758124351501e-01 4.6197764575481415e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 328 -4.9597424268722534e-01</internalNodes>
+            0 -1 334 -1.5450010076165199e-02</internalNodes>
           <leafValues>
-            9.4708573818206787e-01 -1.8337160348892212e-02</leafValues></_>
+            2.0028203725814819e-01 -6.5307095646858215e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 329 1.3769911602139473e-02</internalNodes>
+            0 -1 335 1.1171343794558197e-04</internalNodes>
           <leafValues>
-            -3.6039404571056366e-02 3.9873608946800232e-01</leafValues></_>
+            -1.6706313192844391e-01 7.5586006045341492e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 330 -7.3750810697674751e-03</internalNodes>
+            0 -1 336 -2.5630939006805420e-01</internalNodes>
           <leafValues>
-            -3.0674660205841064e-01 6.8995431065559387e-02</leafValues></_>
+            7.3039454221725464e-01 -1.8412962555885315e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 331 3.6648814566433430e-03</internalNodes>
+            0 -1 337 2.2715803980827332e-01</internalNodes>
           <leafValues>
-            -9.3416348099708557e-02 1.9798240065574646e-01</leafValues></_>
+            -3.0695056542754173e-02 3.6053144931793213e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 332 -1.2025443837046623e-02</internalNodes>
+            0 -1 338 1.1634102091193199e-02</internalNodes>
           <leafValues>
-            -7.6383256912231445e-01 2.3770555853843689e-02</leafValues></_>
+            5.4003018885850906e-02 -2.4409185349941254e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 333 -3.4527666866779327e-03</internalNodes>
+            0 -1 339 4.0611502528190613e-01</internalNodes>
           <leafValues>
-            2.2173756361007690e-01 -6.7853398621082306e-02</leafValues></_>
+            -1.6253121197223663e-02 8.9240670204162598e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 334 4.9991421401500702e-02</internalNodes>
+            0 -1 340 -1.2937284773215652e-03</internalNodes>
           <leafValues>
-            3.8382742553949356e-02 -4.2278033494949341e-01</leafValues></_>
+            2.1619825065135956e-01 -5.7454559952020645e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 335 -1.1224270565435290e-04</internalNodes>
+            0 -1 341 4.1871462017297745e-02</internalNodes>
           <leafValues>
-            7.8149452805519104e-02 -1.9699285924434662e-01</leafValues></_>
+            -5.2603214979171753e-02 2.4031406641006470e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 336 -8.0178752541542053e-03</internalNodes>
+            0 -1 342 -3.5454619210213423e-03</internalNodes>
           <leafValues>
-            1.3119225203990936e-01 -1.0919913649559021e-01</leafValues></_>
+            1.9177159667015076e-01 -6.3537076115608215e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 337 -7.8201023861765862e-03</internalNodes>
+            0 -1 343 -1.9932016730308533e-03</internalNodes>
           <leafValues>
-            1.6846658289432526e-01 -8.9544877409934998e-02</leafValues></_>
+            1.5476396679878235e-01 -8.5500456392765045e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 337 1.0685990564525127e-02</internalNodes>
+            0 -1 344 1.0296308249235153e-01</internalNodes>
           <leafValues>
-            -9.2763938009738922e-02 1.7322735488414764e-01</leafValues></_>
+            1.6827650368213654e-02 -7.8206366300582886e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 338 -2.4964712793007493e-04</internalNodes>
+            0 -1 345 -1.2189778499305248e-03</internalNodes>
           <leafValues>
-            1.1284952610731125e-01 -1.1410303413867950e-01</leafValues></_>
+            7.3247067630290985e-02 -1.5343980491161346e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 339 4.1812963783740997e-02</internalNodes>
+            0 -1 346 2.6959706097841263e-02</internalNodes>
           <leafValues>
-            -6.0412205755710602e-02 3.0806776881217957e-01</leafValues></_>
+            -2.8337985277175903e-02 4.2520275712013245e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 340 -1.0142825776711106e-03</internalNodes>
+            0 -1 347 -2.4519364535808563e-01</internalNodes>
           <leafValues>
-            -2.3089429736137390e-01 6.3255138695240021e-02</leafValues></_>
+            -6.6946548223495483e-01 1.9147673621773720e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 341 -1.4957924140617251e-03</internalNodes>
+            0 -1 348 7.3028254508972168e-01</internalNodes>
           <leafValues>
-            1.8780763447284698e-01 -7.7620692551136017e-02</leafValues></_>
+            -2.1989859640598297e-02 6.9178867340087891e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 342 6.0276791453361511e-02</internalNodes>
+            0 -1 349 2.6585742831230164e-02</internalNodes>
           <leafValues>
-            2.1593542769551277e-02 -6.4066010713577271e-01</leafValues></_>
+            1.4736139215528965e-02 -9.6832060813903809e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 343 1.7238759901374578e-03</internalNodes>
+            0 -1 350 -1.4380345121026039e-02</internalNodes>
           <leafValues>
-            -8.8041320443153381e-02 1.5067407488822937e-01</leafValues></_>
+            2.7040874958038330e-01 -4.5301891863346100e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 344 -9.3607269227504730e-03</internalNodes>
+            0 -1 351 2.8647426515817642e-03</internalNodes>
           <leafValues>
-            -6.6489505767822266e-01 1.9464647397398949e-02</leafValues></_>
+            -6.7113444209098816e-02 1.6667532920837402e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 345 1.1046704836189747e-02</internalNodes>
+            0 -1 352 4.4710099697113037e-02</internalNodes>
           <leafValues>
-            -2.4373415857553482e-02 5.9859085083007812e-01</leafValues></_></weakClassifiers></_>
+            2.4658795446157455e-02 -4.8238235712051392e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.3005225658416748e+00</stageThreshold>
+      <stageThreshold>-1.2820872068405151e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 346 4.7678858041763306e-02</internalNodes>
+            0 -1 353 4.8876628279685974e-02</internalNodes>
           <leafValues>
-            -1.7364919185638428e-01 4.5800662040710449e-01</leafValues></_>
+            -1.5015466511249542e-01 4.9872025847434998e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 347 -1.1222630739212036e-02</internalNodes>
+            0 -1 354 -8.5391011089086533e-03</internalNodes>
           <leafValues>
-            2.9855945706367493e-01 -1.5468654036521912e-01</leafValues></_>
+            2.0176614820957184e-01 -2.6037314534187317e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 348 -7.9434260260313749e-04</internalNodes>
+            0 -1 355 1.4131224155426025e-01</internalNodes>
           <leafValues>
-            1.0722833126783371e-01 -3.2171508669853210e-01</leafValues></_>
+            -1.0621540993452072e-01 3.7702381610870361e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 349 4.1458299383521080e-03</internalNodes>
+            0 -1 356 -2.8385609388351440e-01</internalNodes>
           <leafValues>
-            -8.2144126296043396e-02 3.4937456250190735e-01</leafValues></_>
+            6.6016346216201782e-01 -6.8368986248970032e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 350 -6.7486912012100220e-01</internalNodes>
+            0 -1 357 3.8222938776016235e-02</internalNodes>
           <leafValues>
-            6.4502322673797607e-01 -4.3962195515632629e-02</leafValues></_>
+            9.3201130628585815e-02 -4.6768996119499207e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 351 -3.0358400195837021e-02</internalNodes>
+            0 -1 358 -3.0401265248656273e-03</internalNodes>
           <leafValues>
-            -6.0642194747924805e-01 5.8141432702541351e-02</leafValues></_>
+            -4.2727062106132507e-01 8.2277812063694000e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 352 -2.7999714948236942e-03</internalNodes>
+            0 -1 359 -3.1155603937804699e-03</internalNodes>
           <leafValues>
-            3.7063777446746826e-01 -7.5454927980899811e-02</leafValues></_>
+            1.4208219945430756e-01 -1.6098837554454803e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 353 6.7179724574089050e-02</internalNodes>
+            0 -1 360 8.3265990018844604e-02</internalNodes>
           <leafValues>
-            5.6426580995321274e-02 -3.9472821354866028e-01</leafValues></_>
+            -7.2619847953319550e-02 4.1725590825080872e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 354 4.6802902221679688e-01</internalNodes>
+            0 -1 361 2.3313447833061218e-01</internalNodes>
           <leafValues>
-            -5.2349064499139786e-02 4.7244340181350708e-01</leafValues></_>
+            -4.5326676219701767e-02 4.5251712203025818e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 355 -3.6787479184567928e-03</internalNodes>
+            0 -1 362 1.0330119170248508e-02</internalNodes>
           <leafValues>
-            3.3954033255577087e-01 -6.2810629606246948e-02</leafValues></_>
+            -4.1122827678918839e-02 5.1447784900665283e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 356 3.7097763270139694e-02</internalNodes>
+            0 -1 363 -7.5545359868556261e-04</internalNodes>
           <leafValues>
-            4.9047086387872696e-02 -4.5210343599319458e-01</leafValues></_>
+            1.2781575322151184e-01 -1.6862048208713531e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 357 -5.5894728749990463e-02</internalNodes>
+            0 -1 364 -9.1191530227661133e-03</internalNodes>
           <leafValues>
-            -4.6343919634819031e-01 3.9875131100416183e-02</leafValues></_>
+            2.1699002385139465e-01 -8.5099421441555023e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 358 -1.0775359347462654e-02</internalNodes>
+            0 -1 365 2.7359890937805176e-01</internalNodes>
           <leafValues>
-            3.1081119179725647e-01 -1.0736712813377380e-01</leafValues></_>
+            -4.7247607260942459e-02 4.2418131232261658e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 359 -8.3464343333616853e-04</internalNodes>
+            0 -1 366 -2.6670977473258972e-02</internalNodes>
           <leafValues>
-            1.1473252624273300e-01 -1.9347278773784637e-01</leafValues></_>
+            -4.2228013277053833e-01 4.4925767928361893e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 360 -1.1010069865733385e-03</internalNodes>
+            0 -1 367 -2.9780048877000809e-02</internalNodes>
           <leafValues>
-            1.7445355653762817e-01 -1.2776710093021393e-01</leafValues></_>
+            -4.4114798307418823e-01 3.7589516490697861e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 361 5.5757079273462296e-02</internalNodes>
+            0 -1 368 -1.6982687637209892e-02</internalNodes>
           <leafValues>
-            3.4996457397937775e-02 -5.8390378952026367e-01</leafValues></_>
+            -3.6129540205001831e-01 4.6959329396486282e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 362 9.3095432966947556e-03</internalNodes>
+            0 -1 369 -3.4481198526918888e-03</internalNodes>
           <leafValues>
-            -8.0451160669326782e-02 2.5663250684738159e-01</leafValues></_>
+            2.2474636137485504e-01 -6.7430071532726288e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 363 -1.1850565671920776e-02</internalNodes>
+            0 -1 370 -4.2472491040825844e-03</internalNodes>
           <leafValues>
-            2.0091137290000916e-01 -1.0018236190080643e-01</leafValues></_>
+            9.8640516400337219e-02 -1.5423212945461273e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 364 7.6219150796532631e-03</internalNodes>
+            0 -1 371 -3.8474082946777344e-02</internalNodes>
           <leafValues>
-            -5.4823383688926697e-02 3.4324443340301514e-01</leafValues></_>
+            2.8063610196113586e-01 -8.0841608345508575e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 365 6.7952331155538559e-03</internalNodes>
+            0 -1 372 -4.0081359446048737e-02</internalNodes>
           <leafValues>
-            7.5128778815269470e-02 -2.5367543101310730e-01</leafValues></_>
+            -3.0785039067268372e-01 5.1280979067087173e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 366 -1.5245020622387528e-03</internalNodes>
+            0 -1 373 -1.0590052232146263e-02</internalNodes>
           <leafValues>
-            -3.0395132303237915e-01 7.8989669680595398e-02</leafValues></_>
+            1.8396325409412384e-01 -8.8390834629535675e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 367 1.6375668346881866e-02</internalNodes>
+            0 -1 374 5.7941153645515442e-03</internalNodes>
           <leafValues>
-            -5.6889008730649948e-02 3.4747350215911865e-01</leafValues></_>
+            6.0030985623598099e-02 -2.6780745387077332e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 368 -1.8454427481628954e-04</internalNodes>
+            0 -1 375 1.4340111985802650e-02</internalNodes>
           <leafValues>
-            1.2212083488702774e-01 -1.6516049206256866e-01</leafValues></_>
+            -3.1067825853824615e-02 5.6364309787750244e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 369 -1.5760272741317749e-02</internalNodes>
+            0 -1 376 -1.2039530556648970e-03</internalNodes>
           <leafValues>
-            -4.2654922604560852e-01 4.1407171636819839e-02</leafValues></_>
+            1.1777991801500320e-01 -1.3449461758136749e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 370 -3.4483647905290127e-03</internalNodes>
+            0 -1 377 1.9678074866533279e-02</internalNodes>
           <leafValues>
-            2.2115190327167511e-01 -9.0171068906784058e-02</leafValues></_>
+            -5.5333584547042847e-02 2.8034943342208862e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 371 -7.6140956953167915e-03</internalNodes>
+            0 -1 378 -2.8650513850152493e-03</internalNodes>
           <leafValues>
-            3.7581142783164978e-01 -4.8655927181243896e-02</leafValues></_>
+            -1.8174059689044952e-01 7.9874753952026367e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 372 5.3390633314847946e-02</internalNodes>
+            0 -1 379 -9.7325760871171951e-03</internalNodes>
           <leafValues>
-            4.3665032833814621e-02 -4.4874924421310425e-01</leafValues></_>
+            -2.6574954390525818e-01 5.5337209254503250e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 373 -1.6511732246726751e-03</internalNodes>
+            0 -1 380 1.9656065851449966e-02</internalNodes>
           <leafValues>
-            2.1811357140541077e-01 -8.5912376642227173e-02</leafValues></_>
+            -4.2478840798139572e-02 3.2968047261238098e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 374 -2.3907810827950016e-05</internalNodes>
+            0 -1 381 1.1865203082561493e-01</internalNodes>
           <leafValues>
-            8.9353032410144806e-02 -2.1328522264957428e-01</leafValues></_>
+            -6.4924769103527069e-02 2.4519617855548859e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 375 -1.7387393862009048e-02</internalNodes>
+            0 -1 382 5.2460571750998497e-03</internalNodes>
           <leafValues>
-            2.7194610238075256e-01 -7.1168079972267151e-02</leafValues></_>
+            -1.1491625010967255e-01 1.2091389298439026e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 376 -2.6490304619073868e-02</internalNodes>
+            0 -1 383 7.0911228656768799e-02</internalNodes>
           <leafValues>
-            -6.0839694738388062e-01 2.9422679916024208e-02</leafValues></_>
+            -2.7750352397561073e-02 5.2790337800979614e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 377 -2.1774196997284889e-02</internalNodes>
+            0 -1 364 4.7460183501243591e-02</internalNodes>
           <leafValues>
-            -6.7960691452026367e-01 1.8364390358328819e-02</leafValues></_>
+            -5.1225163042545319e-02 2.7111846208572388e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 62 -6.0049002058804035e-03</internalNodes>
+            0 -1 384 1.1879174970090389e-02</internalNodes>
           <leafValues>
-            1.5879194438457489e-01 -9.4953916966915131e-02</leafValues></_>
+            2.3267710581421852e-02 -6.0908675193786621e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 378 5.4511410417035222e-04</internalNodes>
+            0 -1 385 -1.0878586210310459e-02</internalNodes>
           <leafValues>
-            7.1520224213600159e-02 -2.2989208996295929e-01</leafValues></_>
+            3.2274860143661499e-01 -4.4073060154914856e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 379 -3.9770605508238077e-04</internalNodes>
+            0 -1 386 -1.8340427428483963e-02</internalNodes>
           <leafValues>
-            1.7111708223819733e-01 -1.0305435955524445e-01</leafValues></_>
+            -6.1382764577865601e-01 2.2737976163625717e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 380 2.5922739878296852e-03</internalNodes>
+            0 -1 387 5.7722248136997223e-02</internalNodes>
           <leafValues>
-            -5.4034262895584106e-02 2.8430277109146118e-01</leafValues></_>
+            1.0964645072817802e-02 -9.6198379993438721e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 381 2.6750260076369159e-05</internalNodes>
+            0 -1 388 4.0820166468620300e-03</internalNodes>
           <leafValues>
-            -2.0058149099349976e-01 7.4460335075855255e-02</leafValues></_>
+            -7.4510343372821808e-02 1.7829422652721405e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 382 -4.8788776621222496e-03</internalNodes>
+            0 -1 389 6.0700271278619766e-03</internalNodes>
           <leafValues>
-            2.3877863585948944e-01 -6.7199863493442535e-02</leafValues></_>
+            -4.8600088804960251e-02 2.4717450141906738e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 383 2.1200401242822409e-03</internalNodes>
+            0 -1 390 -1.3150201179087162e-02</internalNodes>
           <leafValues>
-            1.1982902139425278e-01 -1.2238586694002151e-01</leafValues></_>
+            3.6570960283279419e-01 -3.4059029072523117e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 384 4.1843233630061150e-03</internalNodes>
+            0 -1 391 1.4064225251786411e-04</internalNodes>
           <leafValues>
-            -6.5297558903694153e-02 2.9116714000701904e-01</leafValues></_>
+            -1.3703294098377228e-01 9.1470092535018921e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 385 -8.8369827717542648e-03</internalNodes>
+            0 -1 392 5.9145484119653702e-03</internalNodes>
           <leafValues>
-            -4.3093383312225342e-01 3.9277896285057068e-02</leafValues></_>
+            -6.2033690512180328e-02 2.0111384987831116e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 386 3.8531965017318726e-01</internalNodes>
+            0 -1 393 -5.7991392910480499e-02</internalNodes>
           <leafValues>
-            -2.4745477363467216e-02 6.4501678943634033e-01</leafValues></_>
+            1.8260775506496429e-01 -6.8109855055809021e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 387 -1.2292105238884687e-03</internalNodes>
+            0 -1 394 -4.9331076443195343e-02</internalNodes>
           <leafValues>
-            1.0005962848663330e-01 -1.5440015494823456e-01</leafValues></_>
+            -3.9886328577995300e-01 3.6112703382968903e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 388 -6.5962178632616997e-04</internalNodes>
+            0 -1 395 -1.7646385356783867e-02</internalNodes>
           <leafValues>
-            1.5217576920986176e-01 -9.0046040713787079e-02</leafValues></_>
+            2.3033714294433594e-01 -5.7532019913196564e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 389 -2.0389366149902344e-01</internalNodes>
+            0 -1 396 6.3547737896442413e-02</internalNodes>
           <leafValues>
-            -7.7234542369842529e-01 2.0615659654140472e-02</leafValues></_>
+            1.9256878644227982e-02 -7.2537273168563843e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 390 -1.0268267989158630e-01</internalNodes>
+            0 -1 397 1.3245350122451782e-01</internalNodes>
           <leafValues>
-            -5.6465983390808105e-01 2.1220294758677483e-02</leafValues></_>
+            -5.8317769318819046e-02 2.4321408569812775e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 391 8.4485877305269241e-03</internalNodes>
+            0 -1 398 -2.1641957573592663e-03</internalNodes>
           <leafValues>
-            -7.1287490427494049e-02 2.1935658156871796e-01</leafValues></_>
+            1.7320562899112701e-01 -9.1046459972858429e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 69 -9.9950563162565231e-03</internalNodes>
+            0 -1 377 -2.1587945520877838e-02</internalNodes>
           <leafValues>
-            1.9120578467845917e-01 -8.1168822944164276e-02</leafValues></_>
+            2.2351579368114471e-01 -6.1392448842525482e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 392 9.0752154588699341e-02</internalNodes>
+            0 -1 399 -2.3373081348836422e-03</internalNodes>
           <leafValues>
-            2.6637876406311989e-02 -5.8625179529190063e-01</leafValues></_>
+            9.5304988324642181e-02 -1.3277459144592285e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 393 5.5268779397010803e-04</internalNodes>
+            0 -1 400 -2.1259926259517670e-02</internalNodes>
           <leafValues>
-            -1.2317898124456406e-01 1.1567945033311844e-01</leafValues></_>
+            4.5141378045082092e-01 -3.1109428033232689e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 394 4.6257099509239197e-01</internalNodes>
+            0 -1 401 -7.6408511959016323e-03</internalNodes>
           <leafValues>
-            -2.1349569782614708e-02 6.4707225561141968e-01</leafValues></_>
+            -2.7433860301971436e-01 4.7689724713563919e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 395 -9.1842114925384521e-03</internalNodes>
+            0 -1 402 3.7774203810840845e-03</internalNodes>
           <leafValues>
-            2.4726121127605438e-01 -5.6081723421812057e-02</leafValues></_>
+            -1.2195540219545364e-01 1.2730579078197479e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 396 -4.0692696347832680e-04</internalNodes>
+            0 -1 403 4.9206536263227463e-02</internalNodes>
           <leafValues>
-            1.4220765233039856e-01 -1.3264010846614838e-01</leafValues></_>
+            1.7390271648764610e-02 -6.8320953845977783e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 397 -1.8157593905925751e-02</internalNodes>
+            0 -1 404 -9.3333393335342407e-02</internalNodes>
           <leafValues>
-            -4.2164629697799683e-01 3.3965107053518295e-02</leafValues></_>
+            -3.5819879174232483e-01 3.0704928562045097e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 69 1.6797274351119995e-02</internalNodes>
+            0 -1 405 -8.5655432194471359e-03</internalNodes>
           <leafValues>
-            -6.5608389675617218e-02 2.1324719488620758e-01</leafValues></_>
+            -3.5831728577613831e-01 3.3322095870971680e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 398 -1.0122642852365971e-02</internalNodes>
+            0 -1 406 2.7420127391815186e-01</internalNodes>
           <leafValues>
-            2.5934341549873352e-01 -5.6873120367527008e-02</leafValues></_>
+            -4.2993154376745224e-02 2.8744909167289734e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 399 -9.8407920449972153e-03</internalNodes>
+            0 -1 407 -2.1930256858468056e-02</internalNodes>
           <leafValues>
-            -4.2172345519065857e-01 3.5656869411468506e-02</leafValues></_>
+            -5.2758777141571045e-01 2.2829990833997726e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 400 5.5140137672424316e-02</internalNodes>
+            0 -1 408 -4.0519377216696739e-03</internalNodes>
           <leafValues>
-            1.9114719703793526e-02 -6.6364723443984985e-01</leafValues></_>
+            2.2291518747806549e-01 -5.5276516824960709e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 401 2.1332077682018280e-02</internalNodes>
+            0 -1 409 8.8116771075874567e-04</internalNodes>
           <leafValues>
-            1.3914684765040874e-02 -7.6587343215942383e-01</leafValues></_>
+            -9.6940897405147552e-02 1.1352376639842987e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 402 1.9356339471414685e-03</internalNodes>
+            0 -1 410 -1.7767902463674545e-02</internalNodes>
           <leafValues>
-            -6.3162460923194885e-02 2.1172042191028595e-01</leafValues></_></weakClassifiers></_>
+            1.5994663536548615e-01 -7.2748035192489624e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.4352930784225464e+00</stageThreshold>
+      <stageThreshold>-1.5157471895217896e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 403 9.4864564016461372e-03</internalNodes>
+            0 -1 411 9.0832516551017761e-02</internalNodes>
           <leafValues>
-            -2.0710578560829163e-01 4.3759858608245850e-01</leafValues></_>
+            -1.6844178736209869e-01 4.7034114599227905e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 289 -4.0389657020568848e-02</internalNodes>
+            0 -1 412 -9.0496204793453217e-03</internalNodes>
           <leafValues>
-            4.9729135632514954e-01 -1.2567523121833801e-01</leafValues></_>
+            1.7347992956638336e-01 -2.9455715417861938e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 404 -1.2190593406558037e-03</internalNodes>
+            0 -1 413 8.1748902797698975e-02</internalNodes>
           <leafValues>
-            1.6849547624588013e-01 -2.5687262415885925e-01</leafValues></_>
+            -9.7734175622463226e-02 3.3233395218849182e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 405 7.7948151156306267e-03</internalNodes>
+            0 -1 414 4.0528781712055206e-02</internalNodes>
           <leafValues>
-            -1.2184170633554459e-01 2.6539924740791321e-01</leafValues></_>
+            -7.8585490584373474e-02 4.1122832894325256e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 406 1.0957108810544014e-02</internalNodes>
+            0 -1 415 1.2081356346607208e-01</internalNodes>
           <leafValues>
-            -1.3666521012783051e-01 2.9401707649230957e-01</leafValues></_>
+            -2.0004095137119293e-01 1.5639664232730865e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 407 9.0076196938753128e-03</internalNodes>
+            0 -1 416 -7.9000722616910934e-03</internalNodes>
           <leafValues>
-            5.2596893161535263e-02 -5.1008898019790649e-01</leafValues></_>
+            -4.3448910117149353e-01 5.7867854833602905e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 408 -2.1875207312405109e-03</internalNodes>
+            0 -1 417 2.8359185904264450e-02</internalNodes>
           <leafValues>
-            3.7026095390319824e-01 -6.8899847567081451e-02</leafValues></_>
+            6.3436523079872131e-02 -3.4133374691009521e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 409 -2.8933647554367781e-03</internalNodes>
+            0 -1 418 6.4775846898555756e-02</internalNodes>
           <leafValues>
-            3.0737128853797913e-01 -8.3899162709712982e-02</leafValues></_>
+            -7.0620030164718628e-02 3.0980998277664185e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 410 -8.7561493273824453e-04</internalNodes>
+            0 -1 419 -1.7117690294981003e-02</internalNodes>
           <leafValues>
-            -3.4766909480094910e-01 7.0776060223579407e-02</leafValues></_>
+            2.5871184468269348e-01 -1.0262228548526764e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 411 8.3526391535997391e-03</internalNodes>
+            0 -1 420 -9.5378234982490540e-03</internalNodes>
           <leafValues>
-            -6.3538365066051483e-02 3.2374331355094910e-01</leafValues></_>
+            1.4884205162525177e-01 -1.3979908823966980e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 412 -2.6556474040262401e-05</internalNodes>
+            0 -1 421 -6.5810650587081909e-02</internalNodes>
           <leafValues>
-            1.8096114695072174e-01 -1.4756205677986145e-01</leafValues></_>
+            2.4400524795055389e-01 -9.8184600472450256e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 413 -1.9396498799324036e-02</internalNodes>
+            0 -1 422 3.5940907895565033e-02</internalNodes>
           <leafValues>
-            2.9503998160362244e-01 -7.4635013937950134e-02</leafValues></_>
+            -5.7335570454597473e-02 3.1355077028274536e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 414 -1.8829955661203712e-04</internalNodes>
+            0 -1 423 -1.3235876336693764e-02</internalNodes>
           <leafValues>
-            1.1342426389455795e-01 -2.1521407365798950e-01</leafValues></_>
+            3.8055354356765747e-01 -4.4335331767797470e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 415 -1.3080991804599762e-02</internalNodes>
+            0 -1 424 8.1329513341188431e-03</internalNodes>
           <leafValues>
-            -8.1134653091430664e-01 2.5901034474372864e-02</leafValues></_>
+            -8.1893630325794220e-02 2.0116190612316132e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 416 -5.6872016284614801e-04</internalNodes>
+            0 -1 425 -7.3029750585556030e-01</internalNodes>
           <leafValues>
-            1.9567267596721649e-01 -1.1672360450029373e-01</leafValues></_>
+            7.6503735780715942e-01 -2.1808207035064697e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 416 1.2897057458758354e-03</internalNodes>
+            0 -1 426 -1.9403386861085892e-02</internalNodes>
           <leafValues>
-            -1.0181398689746857e-01 2.3198994994163513e-01</leafValues></_>
+            -2.4962310492992401e-01 6.3336439430713654e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 417 6.4769417047500610e-02</internalNodes>
+            0 -1 427 4.1452981531620026e-02</internalNodes>
           <leafValues>
-            3.7422928959131241e-02 -5.6328505277633667e-01</leafValues></_>
+            2.4486558511853218e-02 -6.1238008737564087e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 418 2.3439498618245125e-02</internalNodes>
+            0 -1 428 -2.0580159500241280e-02</internalNodes>
           <leafValues>
-            3.4527108073234558e-02 -5.2078515291213989e-01</leafValues></_>
+            -4.2482832074165344e-01 3.4100335091352463e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 419 -1.6057808697223663e-01</internalNodes>
+            0 -1 429 -2.7989696245640516e-03</internalNodes>
           <leafValues>
-            4.1931813955307007e-01 -4.6961367130279541e-02</leafValues></_>
+            1.2591117620468140e-01 -1.2575294077396393e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 420 -8.5623823106288910e-03</internalNodes>
+            0 -1 430 -5.4488949477672577e-02</internalNodes>
           <leafValues>
-            2.3016960918903351e-01 -8.1882327795028687e-02</leafValues></_>
+            -5.3476321697235107e-01 2.8720479458570480e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 421 -7.1425607893615961e-04</internalNodes>
+            0 -1 431 4.7989372164011002e-02</internalNodes>
           <leafValues>
-            -2.8237050771713257e-01 7.5741097331047058e-02</leafValues></_>
+            -5.2077107131481171e-02 3.0895870923995972e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 422 -1.0797388385981321e-03</internalNodes>
+            0 -1 432 -2.5194657500833273e-03</internalNodes>
           <leafValues>
-            1.5021499991416931e-01 -1.2228974699974060e-01</leafValues></_>
+            1.0732188075780869e-01 -1.4146237075328827e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 423 2.0265601575374603e-02</internalNodes>
+            0 -1 433 1.2375768274068832e-02</internalNodes>
           <leafValues>
-            3.6992866545915604e-02 -4.8099651932716370e-01</leafValues></_>
+            -4.1419018059968948e-02 3.3591324090957642e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 424 2.8464873321354389e-03</internalNodes>
+            0 -1 434 2.2362180054187775e-02</internalNodes>
           <leafValues>
-            -7.5846731662750244e-02 2.3923462629318237e-01</leafValues></_>
+            4.4180735945701599e-02 -3.2126379013061523e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 425 3.1454317271709442e-02</internalNodes>
+            0 -1 435 -5.3207650780677795e-03</internalNodes>
           <leafValues>
-            1.4247782528400421e-01 -1.3983561098575592e-01</leafValues></_>
+            -3.6363291740417480e-01 3.7889257073402405e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 426 3.4112358093261719e-01</internalNodes>
+            0 -1 436 -6.1908692121505737e-02</internalNodes>
           <leafValues>
-            -4.0979422628879547e-02 4.6738788485527039e-01</leafValues></_>
+            -7.3577052354812622e-01 1.7005419358611107e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 427 3.7787556648254395e-03</internalNodes>
+            0 -1 437 -1.2901619076728821e-02</internalNodes>
           <leafValues>
-            -5.3377449512481689e-02 3.3715534210205078e-01</leafValues></_>
+            3.3785367012023926e-01 -4.4871211051940918e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 428 -1.1612769216299057e-01</internalNodes>
+            0 -1 438 -5.5470615625381470e-03</internalNodes>
           <leafValues>
-            1.7539884150028229e-01 -9.5185868442058563e-02</leafValues></_>
+            2.1944484114646912e-01 -5.9688910841941833e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 429 -6.0121313435956836e-04</internalNodes>
+            0 -1 439 -1.0904206428676844e-03</internalNodes>
           <leafValues>
-            1.9364766776561737e-01 -9.7946591675281525e-02</leafValues></_>
+            8.6313769221305847e-02 -1.5065406262874603e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 430 -9.8053307738155127e-04</internalNodes>
+            0 -1 440 -1.4459725469350815e-02</internalNodes>
           <leafValues>
-            1.4349019527435303e-01 -1.1914227902889252e-01</leafValues></_>
+            -2.4838124215602875e-01 5.4135147482156754e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 431 -8.4940646775066853e-04</internalNodes>
+            0 -1 441 -4.3811085633933544e-03</internalNodes>
           <leafValues>
-            1.6911482810974121e-01 -1.0927502065896988e-01</leafValues></_>
+            1.6397337615489960e-01 -8.6786322295665741e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 432 -1.2918908149003983e-02</internalNodes>
+            0 -1 442 1.6131274402141571e-01</internalNodes>
           <leafValues>
-            -8.0413204431533813e-01 2.1032072603702545e-02</leafValues></_>
+            -4.9453686922788620e-02 2.6514932513237000e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 433 1.5301330713555217e-03</internalNodes>
+            0 -1 443 -4.7043688595294952e-02</internalNodes>
           <leafValues>
-            -9.6035324037075043e-02 1.6900648176670074e-01</leafValues></_>
+            2.0240071415901184e-01 -8.2790717482566833e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 434 -1.1159138754010201e-02</internalNodes>
+            0 -1 444 8.3436127752065659e-03</internalNodes>
           <leafValues>
-            -5.1877677440643311e-01 3.1637333333492279e-02</leafValues></_>
+            -8.1715933978557587e-02 1.7768716812133789e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 435 4.7676801681518555e-02</internalNodes>
+            0 -1 445 1.5176631277427077e-03</internalNodes>
           <leafValues>
-            1.5310808084905148e-02 -8.0919092893600464e-01</leafValues></_>
+            -1.3330601155757904e-01 1.4637228846549988e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 436 -1.2652202276512980e-03</internalNodes>
+            0 -1 446 1.2885455042123795e-02</internalNodes>
           <leafValues>
-            1.2620230019092560e-01 -1.2615643441677094e-01</leafValues></_>
+            -4.4028889387845993e-02 2.9843223094940186e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 437 2.0438753999769688e-03</internalNodes>
+            0 -1 447 -1.1426934041082859e-02</internalNodes>
           <leafValues>
-            8.3483338356018066e-02 -1.9305057823657990e-01</leafValues></_>
+            -7.0224881172180176e-01 1.9002066925168037e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 438 -6.7241245415061712e-04</internalNodes>
+            0 -1 448 5.0574548542499542e-02</internalNodes>
           <leafValues>
-            -2.3735994100570679e-01 6.5587133169174194e-02</leafValues></_>
+            2.6794455945491791e-02 -3.9411392807960510e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 439 1.7850894480943680e-02</internalNodes>
+            0 -1 449 3.3058375120162964e-01</internalNodes>
           <leafValues>
-            -5.1285542547702789e-02 2.8860872983932495e-01</leafValues></_>
+            -4.6686217188835144e-02 2.5797381997108459e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 440 3.1088050454854965e-02</internalNodes>
+            0 -1 450 1.4257155358791351e-02</internalNodes>
           <leafValues>
-            -4.6320229768753052e-02 3.4356132149696350e-01</leafValues></_>
+            -7.6306328177452087e-02 1.5577408671379089e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 441 1.1564536020159721e-02</internalNodes>
+            0 -1 451 -1.5428602695465088e-02</internalNodes>
           <leafValues>
-            -2.3962497711181641e-02 5.8630216121673584e-01</leafValues></_>
+            2.2670020163059235e-01 -6.6598013043403625e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 442 -4.0290057659149170e-03</internalNodes>
+            0 -1 452 -2.1748878061771393e-03</internalNodes>
           <leafValues>
-            1.6199761629104614e-01 -8.2752771675586700e-02</leafValues></_>
+            -2.4570636451244354e-01 4.8612467944622040e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 443 -1.5793301165103912e-02</internalNodes>
+            0 -1 453 6.7450113594532013e-02</internalNodes>
           <leafValues>
-            1.8663285672664642e-01 -7.5024925172328949e-02</leafValues></_>
+            -2.5087513029575348e-02 4.7911429405212402e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 444 -3.3094896934926510e-03</internalNodes>
+            0 -1 454 1.2745173880830407e-03</internalNodes>
           <leafValues>
-            -5.8439081907272339e-01 2.5637920945882797e-02</leafValues></_>
+            7.7236317098140717e-02 -1.6781747341156006e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 445 -1.4427553396672010e-03</internalNodes>
+            0 -1 455 -4.3749026954174042e-02</internalNodes>
           <leafValues>
-            9.2309370636940002e-02 -1.5568906068801880e-01</leafValues></_>
+            -4.7647044062614441e-01 2.5721775367856026e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 446 3.8509808480739594e-02</internalNodes>
+            0 -1 456 1.1226964183151722e-02</internalNodes>
           <leafValues>
-            2.8471088036894798e-02 -5.3593754768371582e-01</leafValues></_>
+            -7.3909699916839600e-02 1.7550364136695862e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 447 1.7919187666848302e-03</internalNodes>
+            0 -1 457 2.4500388652086258e-02</internalNodes>
           <leafValues>
-            -1.0106161981821060e-01 1.4848469197750092e-01</leafValues></_>
+            -8.0063723027706146e-02 1.6842699050903320e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 442 8.9824404567480087e-03</internalNodes>
+            0 -1 458 -2.1734610199928284e-02</internalNodes>
           <leafValues>
-            -9.3841351568698883e-02 1.8336462974548340e-01</leafValues></_>
+            1.2746328115463257e-01 -1.2636770308017731e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 448 8.4168575704097748e-03</internalNodes>
+            0 -1 459 -6.3106184825301170e-04</internalNodes>
           <leafValues>
-            2.5447765365242958e-02 -5.8401829004287720e-01</leafValues></_>
+            1.3294377923011780e-01 -8.9823402464389801e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 449 -1.4629733050242066e-03</internalNodes>
+            0 -1 460 -5.7849511504173279e-02</internalNodes>
           <leafValues>
-            1.8311220407485962e-01 -7.2791539132595062e-02</leafValues></_>
+            -7.7395695447921753e-01 1.5894401818513870e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 450 -2.6674354448914528e-03</internalNodes>
+            0 -1 461 -1.3190675526857376e-02</internalNodes>
           <leafValues>
-            1.1617234349250793e-01 -1.2372921407222748e-01</leafValues></_>
+            -2.6213046908378601e-01 3.8724485784769058e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 451 -5.2435940597206354e-04</internalNodes>
+            0 -1 462 1.0387315414845943e-02</internalNodes>
           <leafValues>
-            1.7928774654865265e-01 -7.7623039484024048e-02</leafValues></_>
+            -2.9638534411787987e-02 4.0217158198356628e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 452 -1.4738909900188446e-02</internalNodes>
+            0 -1 463 -2.7859590481966734e-03</internalNodes>
           <leafValues>
-            -3.2700335979461670e-01 4.4423881918191910e-02</leafValues></_>
+            1.9803686439990997e-01 -5.4840914905071259e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 453 -7.3180317878723145e-01</internalNodes>
+            0 -1 464 4.7718617133796215e-03</internalNodes>
           <leafValues>
-            -5.2674746513366699e-01 2.2454692050814629e-02</leafValues></_>
+            -5.9913862496614456e-02 1.8927276134490967e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 454 3.3906239271163940e-01</internalNodes>
+            0 -1 465 1.0098348371684551e-02</internalNodes>
           <leafValues>
-            -2.0220560953021049e-02 6.9705224037170410e-01</leafValues></_>
+            2.7784924954175949e-02 -4.4091022014617920e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 455 -1.3024499639868736e-02</internalNodes>
+            0 -1 466 -3.6628376692533493e-03</internalNodes>
           <leafValues>
-            -6.7458939552307129e-01 2.2289892658591270e-02</leafValues></_>
+            -1.6440957784652710e-01 6.6691175103187561e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 456 -9.6103241667151451e-03</internalNodes>
+            0 -1 467 -2.9355492442846298e-03</internalNodes>
           <leafValues>
-            7.2440809011459351e-01 -2.1262176334857941e-02</leafValues></_>
+            1.6801416873931885e-01 -6.4276203513145447e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 457 -2.1107213571667671e-02</internalNodes>
+            0 -1 468 9.8745636641979218e-03</internalNodes>
           <leafValues>
-            -3.7200102210044861e-01 3.6416623741388321e-02</leafValues></_>
+            -6.7569710314273834e-02 1.7231388390064240e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 458 -2.4180063046514988e-03</internalNodes>
+            0 -1 469 -2.7326144278049469e-02</internalNodes>
           <leafValues>
-            1.4488269388675690e-01 -8.9909657835960388e-02</leafValues></_>
+            1.6722387075424194e-01 -7.1019470691680908e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 459 9.2195170000195503e-03</internalNodes>
+            0 -1 470 3.1672210898250341e-03</internalNodes>
           <leafValues>
-            -6.1801642179489136e-02 2.4917349219322205e-01</leafValues></_></weakClassifiers></_>
+            -8.3880148828029633e-02 1.4424490928649902e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.2198359966278076e+00</stageThreshold>
+      <stageThreshold>-1.3300720453262329e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 460 5.6939101777970791e-03</internalNodes>
+            0 -1 471 9.0567819774150848e-02</internalNodes>
           <leafValues>
-            -1.8423643708229065e-01 3.9928239583969116e-01</leafValues></_>
+            -1.3493633270263672e-01 5.4088944196701050e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 461 -1.5681290999054909e-02</internalNodes>
+            0 -1 472 -7.8945467248558998e-04</internalNodes>
           <leafValues>
-            3.7732270359992981e-01 -1.2516742944717407e-01</leafValues></_>
+            1.3255538046360016e-01 -3.6932155489921570e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 462 -3.7519955076277256e-03</internalNodes>
+            0 -1 473 -6.5115010738372803e-01</internalNodes>
           <leafValues>
-            1.7641744017601013e-01 -2.5134181976318359e-01</leafValues></_>
+            7.5212317705154419e-01 -4.6920977532863617e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 463 -4.4885483384132385e-01</internalNodes>
+            0 -1 474 1.7242777347564697e-01</internalNodes>
           <leafValues>
-            4.9839162826538086e-01 -5.9895619750022888e-02</leafValues></_>
+            -8.5871018469333649e-02 3.7639421224594116e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 464 2.1177991293370724e-03</internalNodes>
+            0 -1 475 4.0629791328683496e-05</internalNodes>
           <leafValues>
-            -8.1194728612899780e-02 4.1546100378036499e-01</leafValues></_>
+            -3.3974730968475342e-01 9.2653572559356689e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 465 1.7645377665758133e-03</internalNodes>
+            0 -1 476 1.6646632924675941e-02</internalNodes>
           <leafValues>
-            8.8597171008586884e-02 -3.7903678417205811e-01</leafValues></_>
+            -1.6791792213916779e-01 1.2926384806632996e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 466 5.0137937068939209e-03</internalNodes>
+            0 -1 477 9.4026356935501099e-02</internalNodes>
           <leafValues>
-            -9.8155647516250610e-02 2.4851025640964508e-01</leafValues></_>
+            -7.3011301457881927e-02 3.7543204426765442e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 467 1.2657517800107598e-03</internalNodes>
+            0 -1 478 5.7243067771196365e-02</internalNodes>
           <leafValues>
-            -1.2285560369491577e-01 2.1883629262447357e-01</leafValues></_>
+            -6.1314594000577927e-02 3.4186851978302002e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 468 -1.7572172509972006e-05</internalNodes>
+            0 -1 479 -2.0002605393528938e-02</internalNodes>
           <leafValues>
-            1.8947504460811615e-01 -1.2078041583299637e-01</leafValues></_>
+            -4.2167747020721436e-01 5.1411192864179611e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 469 -1.9202663097530603e-03</internalNodes>
+            0 -1 480 2.3978028446435928e-02</internalNodes>
           <leafValues>
-            2.0606411993503571e-01 -1.7892859876155853e-01</leafValues></_>
+            6.4544364809989929e-02 -3.2811149954795837e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 470 7.5983271002769470e-02</internalNodes>
+            0 -1 481 -1.2600172776728868e-03</internalNodes>
           <leafValues>
-            3.2170604914426804e-02 -6.9534116983413696e-01</leafValues></_>
+            1.1007526516914368e-01 -1.9634690880775452e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 471 -6.1391564086079597e-03</internalNodes>
+            0 -1 482 -1.9865188747644424e-02</internalNodes>
           <leafValues>
-            4.5893472433090210e-01 -5.1492869853973389e-02</leafValues></_>
+            1.9617734849452972e-01 -9.1448612511157990e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 472 -2.1104561164975166e-03</internalNodes>
+            0 -1 483 -1.7699993913993239e-03</internalNodes>
           <leafValues>
-            2.6538494229316711e-01 -8.1393554806709290e-02</leafValues></_>
+            1.2055425345897675e-01 -2.0179896056652069e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 473 7.2347605600953102e-04</internalNodes>
+            0 -1 484 -1.3991612941026688e-02</internalNodes>
           <leafValues>
-            5.5265571922063828e-02 -3.6553084850311279e-01</leafValues></_>
+            -4.3008413910865784e-01 4.9876552075147629e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 474 2.4691955186426640e-03</internalNodes>
+            0 -1 485 1.3409096002578735e-01</internalNodes>
           <leafValues>
-            -6.7667625844478607e-02 3.2829830050468445e-01</leafValues></_>
+            -8.1784375011920929e-02 2.2542384266853333e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 475 -6.0409503057599068e-03</internalNodes>
+            0 -1 486 4.4239312410354614e-03</internalNodes>
           <leafValues>
-            1.5601314604282379e-01 -1.2934702634811401e-01</leafValues></_>
+            -1.1621541529893875e-01 1.4856819808483124e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 476 -9.8529290407896042e-03</internalNodes>
+            0 -1 487 1.0766070336103439e-02</internalNodes>
           <leafValues>
-            -4.3071037530899048e-01 5.0101231783628464e-02</leafValues></_>
+            -4.8474293202161789e-02 4.1895568370819092e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 477 -3.1998610496520996e-01</internalNodes>
+            0 -1 488 -2.1557070314884186e-02</internalNodes>
           <leafValues>
-            -4.8449382185935974e-01 4.5786798000335693e-02</leafValues></_>
+            1.6107410192489624e-01 -1.2051305174827576e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 478 -3.1139431521296501e-03</internalNodes>
+            0 -1 489 -6.1490274965763092e-02</internalNodes>
           <leafValues>
-            3.0374041199684143e-01 -7.1836337447166443e-02</leafValues></_>
+            -5.8222490549087524e-01 2.8985094279050827e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 479 -2.4931512773036957e-02</internalNodes>
+            0 -1 490 -5.0031132996082306e-02</internalNodes>
           <leafValues>
-            -4.8576301336288452e-01 3.8736276328563690e-02</leafValues></_>
+            -8.1271141767501831e-01 1.5676697716116905e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 480 1.7083257436752319e-01</internalNodes>
+            0 -1 491 2.0089518278837204e-02</internalNodes>
           <leafValues>
-            3.0918033793568611e-02 -5.7618248462677002e-01</leafValues></_>
+            -5.9019487351179123e-02 2.7537846565246582e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 135 5.3300322033464909e-03</internalNodes>
+            0 -1 492 1.4110593125224113e-02</internalNodes>
           <leafValues>
-            -8.3632744848728180e-02 2.4597544968128204e-01</leafValues></_>
+            -4.2810078710317612e-02 3.3859074115753174e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 481 -4.7800689935684204e-04</internalNodes>
+            0 -1 493 -7.0563019253313541e-03</internalNodes>
           <leafValues>
-            1.2673884630203247e-01 -1.3179995119571686e-01</leafValues></_>
+            -3.6335933208465576e-01 4.1905216872692108e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 482 -2.6381905190646648e-03</internalNodes>
+            0 -1 494 1.2840154580771923e-02</internalNodes>
           <leafValues>
-            3.7377232313156128e-01 -4.7300491482019424e-02</leafValues></_>
+            -4.0174968540668488e-02 3.8658943772315979e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 483 4.1970826685428619e-02</internalNodes>
+            0 -1 495 7.3583322763442993e-01</internalNodes>
           <leafValues>
-            2.3860957473516464e-02 -7.9214793443679810e-01</leafValues></_>
+            -2.0969089120626450e-02 6.4347863197326660e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 484 -1.9876789301633835e-03</internalNodes>
+            0 -1 496 6.7012771964073181e-02</internalNodes>
           <leafValues>
-            2.9398217797279358e-01 -5.9907045215368271e-02</leafValues></_>
+            2.1274680271744728e-02 -7.3925185203552246e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 485 -2.2720710840076208e-03</internalNodes>
+            0 -1 497 -1.3969019055366516e-01</internalNodes>
           <leafValues>
-            2.0575082302093506e-01 -7.3614090681076050e-02</leafValues></_>
+            -6.7940455675125122e-01 1.7100794240832329e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 486 5.6390392780303955e-01</internalNodes>
+            0 -1 498 -5.1006514579057693e-02</internalNodes>
           <leafValues>
-            -1.9398754462599754e-02 7.6800054311752319e-01</leafValues></_>
+            -6.2737327814102173e-01 1.8726838752627373e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 487 1.5723668038845062e-02</internalNodes>
+            0 -1 491 -3.6451430059969425e-03</internalNodes>
           <leafValues>
-            3.8539845496416092e-02 -4.3975532054901123e-01</leafValues></_>
+            1.6674229502677917e-01 -9.3456171452999115e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 488 -9.0365088544785976e-04</internalNodes>
+            0 -1 499 -2.7525972574949265e-02</internalNodes>
           <leafValues>
-            1.3443006575107574e-01 -1.1690104007720947e-01</leafValues></_>
+            -4.2236119508743286e-01 3.3763200044631958e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 489 -1.3856957666575909e-03</internalNodes>
+            0 -1 500 1.0835425928235054e-02</internalNodes>
           <leafValues>
-            -2.4285006523132324e-01 7.6343603432178497e-02</leafValues></_>
+            -5.0487104803323746e-02 2.8732225298881531e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 490 1.4839453622698784e-02</internalNodes>
+            0 -1 501 -2.0619914866983891e-03</internalNodes>
           <leafValues>
-            -6.6703453660011292e-02 2.5939393043518066e-01</leafValues></_>
+            1.1147275567054749e-01 -1.2988202273845673e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 491 4.7999955713748932e-02</internalNodes>
+            0 -1 502 -1.4811133965849876e-02</internalNodes>
           <leafValues>
-            2.3704480379819870e-02 -6.6015100479125977e-01</leafValues></_>
+            2.5142920017242432e-01 -6.7143760621547699e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 492 7.9250093549489975e-03</internalNodes>
+            0 -1 503 -8.8402088731527328e-03</internalNodes>
           <leafValues>
-            -8.8393576443195343e-02 1.7541006207466125e-01</leafValues></_>
+            -2.8946128487586975e-01 4.4859629124403000e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 493 5.6580727687105536e-04</internalNodes>
+            0 -1 504 1.8968723714351654e-02</internalNodes>
           <leafValues>
-            7.1000814437866211e-02 -2.5410938262939453e-01</leafValues></_>
+            -7.7729798853397369e-02 1.7808416485786438e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 494 6.1858114786446095e-03</internalNodes>
+            0 -1 505 -5.3596835583448410e-02</internalNodes>
           <leafValues>
-            -4.6437013894319534e-02 3.5694551467895508e-01</leafValues></_>
+            1.7275255918502808e-01 -1.0125810652971268e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 495 -1.0336800478398800e-03</internalNodes>
+            0 -1 506 1.2512223795056343e-02</internalNodes>
           <leafValues>
-            1.8151868879795074e-01 -9.6950277686119080e-02</leafValues></_>
+            -6.4120963215827942e-02 1.9867907464504242e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 496 5.2426224946975708e-01</internalNodes>
+            0 -1 507 -7.9130977392196655e-03</internalNodes>
           <leafValues>
-            -4.7337435185909271e-02 3.9126044511795044e-01</leafValues></_>
+            1.7272327840328217e-01 -8.4821455180644989e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 497 -1.6956873238086700e-02</internalNodes>
+            0 -1 508 1.5464982017874718e-02</internalNodes>
           <leafValues>
-            -5.4054403305053711e-01 3.4673057496547699e-02</leafValues></_>
+            3.5542614758014679e-02 -3.9564165472984314e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 498 -1.2728184228762984e-03</internalNodes>
+            0 -1 509 -6.3752243295311928e-03</internalNodes>
           <leafValues>
-            2.1512684226036072e-01 -7.3980107903480530e-02</leafValues></_>
+            1.6229704022407532e-01 -8.7983518838882446e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 499 -2.0639976719394326e-04</internalNodes>
+            0 -1 510 -6.3046552240848541e-03</internalNodes>
           <leafValues>
-            1.3683098554611206e-01 -1.2402723729610443e-01</leafValues></_>
+            1.0100087523460388e-01 -1.4115133881568909e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 500 1.4928288874216378e-04</internalNodes>
+            0 -1 383 6.1745904386043549e-02</internalNodes>
           <leafValues>
-            -1.7585976421833038e-01 8.8833026587963104e-02</leafValues></_>
+            -2.9666278511285782e-02 4.6413579583168030e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 501 1.0769178159534931e-02</internalNodes>
+            0 -1 511 5.7151276618242264e-02</internalNodes>
           <leafValues>
-            -3.0083056539297104e-02 5.4566228389739990e-01</leafValues></_>
+            1.6770651564002037e-02 -8.5719263553619385e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 502 2.3598052561283112e-02</internalNodes>
+            0 -1 512 -1.7707969993352890e-02</internalNodes>
           <leafValues>
-            -4.8620294779539108e-02 2.9827710986137390e-01</leafValues></_>
+            1.0798377543687820e-01 -1.1868039518594742e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 503 1.2353851925581694e-03</internalNodes>
+            0 -1 513 1.6361664980649948e-02</internalNodes>
           <leafValues>
-            5.0558790564537048e-02 -3.2290264964103699e-01</leafValues></_>
+            -3.9552256464958191e-02 3.1911152601242065e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 504 -5.4667685180902481e-03</internalNodes>
+            0 -1 514 5.3081452846527100e-02</internalNodes>
           <leafValues>
-            2.8009814023971558e-01 -5.2395142614841461e-02</leafValues></_>
+            -2.5179054588079453e-02 5.0592291355133057e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 505 9.9125714041292667e-04</internalNodes>
+            0 -1 515 7.4595240876078606e-03</internalNodes>
           <leafValues>
-            3.0092900618910789e-02 -5.1615005731582642e-01</leafValues></_>
+            3.1585391610860825e-02 -4.0521115064620972e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 506 -2.3618198931217194e-02</internalNodes>
+            0 -1 516 1.2646736577153206e-02</internalNodes>
           <leafValues>
-            -5.6608265638351440e-01 2.4428468197584152e-02</leafValues></_>
+            -3.0004229396581650e-02 4.1112685203552246e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 507 7.9759601503610611e-03</internalNodes>
+            0 -1 517 -2.7177054435014725e-03</internalNodes>
           <leafValues>
-            -6.0111697763204575e-02 2.4895523488521576e-01</leafValues></_>
+            9.1065123677253723e-02 -1.2727026641368866e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 508 -2.3113038390874863e-02</internalNodes>
+            0 -1 518 -2.4745635688304901e-02</internalNodes>
           <leafValues>
-            -5.5438214540481567e-01 2.4900261312723160e-02</leafValues></_>
+            1.6835735738277435e-01 -7.0476986467838287e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 509 5.8379870653152466e-01</internalNodes>
+            0 -1 519 1.5261542052030563e-02</internalNodes>
           <leafValues>
-            -4.7744847834110260e-02 4.3050920963287354e-01</leafValues></_>
+            -7.6660439372062683e-02 1.8895930051803589e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 510 1.2655110098421574e-02</internalNodes>
+            0 -1 520 5.2530366927385330e-02</internalNodes>
           <leafValues>
-            1.7787803709506989e-01 -9.6095800399780273e-02</leafValues></_>
+            1.7580827698111534e-02 -7.0493948459625244e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 511 -1.8095804844051600e-03</internalNodes>
+            0 -1 521 -1.3845803914591670e-03</internalNodes>
           <leafValues>
-            1.0320334136486053e-01 -1.4383068680763245e-01</leafValues></_>
+            1.1797636747360229e-01 -1.0335523635149002e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 512 8.0548062920570374e-02</internalNodes>
+            0 -1 522 5.2573629654943943e-03</internalNodes>
           <leafValues>
-            2.4678915739059448e-02 -5.7183659076690674e-01</leafValues></_>
+            1.7169471830129623e-02 -6.8746191263198853e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 513 6.4683213829994202e-02</internalNodes>
+            0 -1 523 -3.8034975528717041e-02</internalNodes>
           <leafValues>
-            1.9208157435059547e-02 -6.3609194755554199e-01</leafValues></_>
+            -2.5136572122573853e-01 4.4204015284776688e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 514 -1.8632095307111740e-02</internalNodes>
+            0 -1 524 -3.0414730310440063e-02</internalNodes>
           <leafValues>
-            -5.4707145690917969e-01 2.2651653736829758e-02</leafValues></_>
+            1.7500807344913483e-01 -6.2704391777515411e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 515 -7.4583785608410835e-03</internalNodes>
+            0 -1 525 7.9452805221080780e-03</internalNodes>
           <leafValues>
-            2.8032284975051880e-01 -6.0133073478937149e-02</leafValues></_>
+            -8.8296391069889069e-02 1.3466779887676239e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 516 -1.4415814075618982e-03</internalNodes>
+            0 -1 526 -9.4976648688316345e-03</internalNodes>
           <leafValues>
-            1.8838112056255341e-01 -6.8547487258911133e-02</leafValues></_>
+            4.1144633293151855e-01 -3.1605221331119537e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 517 1.1969675542786717e-03</internalNodes>
+            0 -1 527 1.8831409513950348e-02</internalNodes>
           <leafValues>
-            -4.6553675085306168e-02 2.7358835935592651e-01</leafValues></_>
+            1.8369853496551514e-02 -6.8457996845245361e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 518 -1.2955170823261142e-03</internalNodes>
+            0 -1 528 3.7556543247774243e-04</internalNodes>
           <leafValues>
-            -2.9402855038642883e-01 4.7599658370018005e-02</leafValues></_></weakClassifiers></_>
+            -9.3435816466808319e-02 1.1936014145612717e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.2944507598876953e+00</stageThreshold>
+      <stageThreshold>-1.1300904750823975e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 519 2.1938584744930267e-02</internalNodes>
+            0 -1 529 8.3184495568275452e-02</internalNodes>
           <leafValues>
-            -1.7851036787033081e-01 3.7340199947357178e-01</leafValues></_>
+            -1.9142901897430420e-01 4.6819770336151123e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 520 -3.4226864576339722e-02</internalNodes>
+            0 -1 530 4.5986443758010864e-01</internalNodes>
           <leafValues>
-            4.1027170419692993e-01 -1.1887115240097046e-01</leafValues></_>
+            -6.1938252300024033e-02 4.4854798913002014e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 521 2.5165569968521595e-03</internalNodes>
+            0 -1 122 -7.0113623142242432e-01</internalNodes>
           <leafValues>
-            -6.9489970803260803e-02 3.4703016281127930e-01</leafValues></_>
+            6.6964197158813477e-01 -3.9543386548757553e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 522 -6.9466292858123779e-01</internalNodes>
+            0 -1 531 -5.8101443573832512e-03</internalNodes>
           <leafValues>
-            5.1102703809738159e-01 -5.1677264273166656e-02</leafValues></_>
+            1.2973417341709137e-01 -2.5895270705223083e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 523 5.2049748599529266e-02</internalNodes>
+            0 -1 532 7.5866831466555595e-03</internalNodes>
           <leafValues>
-            -1.4995856583118439e-01 1.8931645154953003e-01</leafValues></_>
+            6.6238038241863251e-02 -2.8540530800819397e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 524 -5.3065773099660873e-03</internalNodes>
+            0 -1 533 -1.7416808009147644e-01</internalNodes>
           <leafValues>
-            3.7247529625892639e-01 -6.3721910119056702e-02</leafValues></_>
+            -4.5569011569023132e-01 4.3042208999395370e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 525 2.9137831181287766e-02</internalNodes>
+            0 -1 534 -1.4352213591337204e-02</internalNodes>
           <leafValues>
-            6.5152600407600403e-02 -3.5937812924385071e-01</leafValues></_>
+            2.2671104967594147e-01 -8.6334697902202606e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 526 -4.2789615690708160e-02</internalNodes>
+            0 -1 535 1.8142452836036682e-01</internalNodes>
           <leafValues>
-            -5.2854472398757935e-01 4.1352003812789917e-02</leafValues></_>
+            -5.8468498289585114e-02 3.1740799546241760e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 527 9.2910015955567360e-03</internalNodes>
+            0 -1 536 -2.1325027570128441e-02</internalNodes>
           <leafValues>
-            -1.1675547063350677e-01 2.1241359412670135e-01</leafValues></_>
+            2.5112453103065491e-01 -9.4144284725189209e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 528 1.9198260270059109e-03</internalNodes>
+            0 -1 537 4.5190732926130295e-02</internalNodes>
           <leafValues>
-            -5.4804217070341110e-02 4.0557351708412170e-01</leafValues></_>
+            -4.6274043619632721e-02 4.7674641013145447e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 529 -1.4124470180831850e-04</internalNodes>
+            0 -1 538 6.4940485171973705e-03</internalNodes>
           <leafValues>
-            9.5948830246925354e-02 -2.3904033005237579e-01</leafValues></_>
+            -1.6045661270618439e-01 1.4620551466941833e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 530 -7.2509092278778553e-03</internalNodes>
+            0 -1 539 -3.9245136082172394e-02</internalNodes>
           <leafValues>
-            2.4282714724540710e-01 -8.8855050504207611e-02</leafValues></_>
+            1.8089880049228668e-01 -1.0952411592006683e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 531 -4.1820629849098623e-04</internalNodes>
+            0 -1 540 -1.5802736161276698e-03</internalNodes>
           <leafValues>
-            -3.1509289145469666e-01 6.4138010144233704e-02</leafValues></_>
+            1.1539659649133682e-01 -1.4668652415275574e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 532 -1.6183259431272745e-03</internalNodes>
+            0 -1 541 -5.6231170892715454e-03</internalNodes>
           <leafValues>
-            3.5868206620216370e-01 -5.4790493100881577e-02</leafValues></_>
+            -3.9131468534469604e-01 3.9676561951637268e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 533 -4.1068522259593010e-03</internalNodes>
+            0 -1 542 -1.3770518824458122e-02</internalNodes>
           <leafValues>
-            3.1231269240379333e-01 -5.5270072072744370e-02</leafValues></_>
+            3.6981076002120972e-01 -4.5446984469890594e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 534 6.3283927738666534e-04</internalNodes>
+            0 -1 543 -1.6078714281320572e-02</internalNodes>
           <leafValues>
-            5.3905952721834183e-02 -3.2279497385025024e-01</leafValues></_>
+            2.7879965305328369e-01 -5.6182362139225006e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 535 -2.6529429014772177e-03</internalNodes>
+            0 -1 544 2.0131796598434448e-02</internalNodes>
           <leafValues>
-            2.4722298979759216e-01 -6.7920386791229248e-02</leafValues></_>
+            -6.8944565951824188e-02 2.1754765510559082e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 536 5.5700908415019512e-03</internalNodes>
+            0 -1 545 -3.1245704740285873e-02</internalNodes>
           <leafValues>
-            -6.6085241734981537e-02 2.5114509463310242e-01</leafValues></_>
+            2.2575758397579193e-01 -7.4308916926383972e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 537 4.8652116209268570e-02</internalNodes>
+            0 -1 546 1.0245067067444324e-02</internalNodes>
           <leafValues>
-            2.3861546069383621e-02 -7.3532253503799438e-01</leafValues></_>
+            -7.2076581418514252e-02 2.2349028289318085e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 538 -3.4106993116438389e-03</internalNodes>
+            0 -1 547 1.1954498477280140e-02</internalNodes>
           <leafValues>
-            2.0814931392669678e-01 -7.5892560184001923e-02</leafValues></_>
+            4.3752361088991165e-02 -3.5348525643348694e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 539 4.2268744111061096e-01</internalNodes>
+            0 -1 548 7.5576074421405792e-02</internalNodes>
           <leafValues>
-            -3.9295159280300140e-02 3.9146837592124939e-01</leafValues></_>
+            -6.2353625893592834e-02 2.2906248271465302e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 540 -5.1500029861927032e-02</internalNodes>
+            0 -1 549 -7.1830949746072292e-03</internalNodes>
           <leafValues>
-            -5.6691431999206543e-01 3.1624861061573029e-02</leafValues></_>
+            1.9126109778881073e-01 -8.1487253308296204e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 541 -5.0970306620001793e-03</internalNodes>
+            0 -1 550 -4.1988561861217022e-03</internalNodes>
           <leafValues>
-            -2.4296927452087402e-01 6.5507769584655762e-02</leafValues></_>
+            1.0117536783218384e-01 -1.5153001248836517e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 542 -1.7524051945656538e-03</internalNodes>
+            0 -1 551 4.1118156164884567e-02</internalNodes>
           <leafValues>
-            1.4375105500221252e-01 -1.1573725193738937e-01</leafValues></_>
+            -5.8386020362377167e-02 3.2954403758049011e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 543 6.7170802503824234e-03</internalNodes>
+            0 -1 552 1.5760356560349464e-02</internalNodes>
           <leafValues>
-            -7.4016809463500977e-02 2.8604647517204285e-01</leafValues></_>
+            -6.2615260481834412e-02 2.2541905939579010e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 544 3.2706543803215027e-02</internalNodes>
+            0 -1 553 -9.0054254978895187e-03</internalNodes>
           <leafValues>
-            4.0124081075191498e-02 -4.7237348556518555e-01</leafValues></_>
+            -3.6835294961929321e-01 4.1210174560546875e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 545 -7.0580616593360901e-02</internalNodes>
+            0 -1 554 1.7856661230325699e-02</internalNodes>
           <leafValues>
-            -7.5414466857910156e-01 1.7727155238389969e-02</leafValues></_>
+            3.6064460873603821e-02 -4.0894255042076111e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 546 -9.4577425625175238e-04</internalNodes>
+            0 -1 555 1.2603456154465675e-02</internalNodes>
           <leafValues>
-            1.5474098920822144e-01 -9.1899074614048004e-02</leafValues></_>
+            -8.1186659634113312e-02 1.6090020537376404e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 547 -1.3642020057886839e-03</internalNodes>
+            0 -1 556 -3.5614324733614922e-03</internalNodes>
           <leafValues>
-            2.2797274589538574e-01 -6.8758755922317505e-02</leafValues></_>
+            7.8499227762222290e-02 -1.6367195546627045e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 548 3.4734373912215233e-03</internalNodes>
+            0 -1 556 -3.0394660308957100e-02</internalNodes>
           <leafValues>
-            7.4189916253089905e-02 -1.8462741374969482e-01</leafValues></_>
+            -5.8327299356460571e-01 2.5001650676131248e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 549 2.4927044287323952e-03</internalNodes>
+            0 -1 532 -1.9858428277075291e-03</internalNodes>
           <leafValues>
-            -6.0180816799402237e-02 2.4087525904178619e-01</leafValues></_>
+            -1.5499301254749298e-01 8.2601904869079590e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 550 3.2760265748947859e-03</internalNodes>
+            0 -1 557 -4.1235601529479027e-03</internalNodes>
           <leafValues>
-            1.2559081614017487e-01 -1.2275497615337372e-01</leafValues></_>
+            1.7151521146297455e-01 -7.4231117963790894e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 551 2.7945125475525856e-04</internalNodes>
+            0 -1 558 4.9531934782862663e-03</internalNodes>
           <leafValues>
-            1.5202453732490540e-01 -9.8271131515502930e-02</leafValues></_>
+            -6.9686815142631531e-02 1.7469523847103119e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 552 -1.3654367066919804e-03</internalNodes>
+            0 -1 559 2.5912296026945114e-02</internalNodes>
           <leafValues>
-            1.1367736011743546e-01 -1.8633835017681122e-01</leafValues></_>
+            2.0956367254257202e-02 -5.8957982063293457e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 553 3.4826125949621201e-02</internalNodes>
+            0 -1 560 -6.2251374125480652e-02</internalNodes>
           <leafValues>
-            2.6777453720569611e-02 -5.1798397302627563e-01</leafValues></_>
+            -6.9199621677398682e-01 1.4746566303074360e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 554 9.1294012963771820e-03</internalNodes>
+            0 -1 561 -1.1896321550011635e-02</internalNodes>
           <leafValues>
-            -4.5914374291896820e-02 3.3135133981704712e-01</leafValues></_>
+            1.0142009705305099e-01 -1.1298549920320511e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 555 -5.7537006214261055e-03</internalNodes>
+            0 -1 562 -8.9198127388954163e-03</internalNodes>
           <leafValues>
-            1.8163603544235229e-01 -7.1171820163726807e-02</leafValues></_>
+            -2.7546015381813049e-01 5.5319525301456451e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 556 9.3172409106045961e-04</internalNodes>
+            0 -1 563 -1.1121759191155434e-02</internalNodes>
           <leafValues>
-            -9.1164752840995789e-02 1.3473841547966003e-01</leafValues></_>
+            2.7344995737075806e-01 -4.3593466281890869e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 557 -3.4719114191830158e-03</internalNodes>
+            0 -1 564 3.8282372988760471e-03</internalNodes>
           <leafValues>
-            -2.7625542879104614e-01 5.7103328406810760e-02</leafValues></_>
+            2.3613277822732925e-02 -5.0180220603942871e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 558 -6.4477701671421528e-03</internalNodes>
+            0 -1 565 7.7560124918818474e-03</internalNodes>
           <leafValues>
-            2.5794556736946106e-01 -5.7075403630733490e-02</leafValues></_>
+            -5.8820262551307678e-02 1.9917018711566925e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 559 -7.7759916894137859e-03</internalNodes>
+            0 -1 566 -2.3062979802489281e-02</internalNodes>
           <leafValues>
-            -3.9369079470634460e-01 4.0265925228595734e-02</leafValues></_>
+            -4.0237435698509216e-01 3.1486101448535919e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 560 1.9244153518229723e-03</internalNodes>
+            0 -1 567 9.6398487687110901e-02</internalNodes>
           <leafValues>
-            3.9823468774557114e-02 -3.0536368489265442e-01</leafValues></_>
+            -2.8232078999280930e-02 4.9855786561965942e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 561 -8.1023965030908585e-03</internalNodes>
+            0 -1 568 5.0933817401528358e-03</internalNodes>
           <leafValues>
-            2.1422551572322845e-01 -6.8171881139278412e-02</leafValues></_>
+            -5.6809332221746445e-02 2.1341206133365631e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 562 9.4498563557863235e-03</internalNodes>
+            0 -1 569 8.9808449149131775e-02</internalNodes>
           <leafValues>
-            1.5084584057331085e-01 -9.9808372557163239e-02</leafValues></_>
+            -5.6101258844137192e-02 2.2318543493747711e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 563 9.1988081112504005e-03</internalNodes>
+            0 -1 570 -8.6826249025762081e-04</internalNodes>
           <leafValues>
-            -7.5480759143829346e-02 1.8273782730102539e-01</leafValues></_>
+            1.5154121816158295e-01 -8.7836518883705139e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 564 1.5399819239974022e-02</internalNodes>
+            0 -1 571 3.8973309099674225e-02</internalNodes>
           <leafValues>
-            2.2327326238155365e-02 -5.6507825851440430e-01</leafValues></_>
+            -4.9837119877338409e-02 2.5484260916709900e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 565 -2.1448603365570307e-03</internalNodes>
+            0 -1 185 1.3346840441226959e-01</internalNodes>
           <leafValues>
-            1.2615586817264557e-01 -1.0082086175680161e-01</leafValues></_>
+            -5.9683289378881454e-02 2.4982361495494843e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 566 -1.4911249745637178e-03</internalNodes>
+            0 -1 572 3.0731964856386185e-02</internalNodes>
           <leafValues>
-            1.4230610430240631e-01 -1.0715293884277344e-01</leafValues></_>
+            2.4506773799657822e-02 -5.0721120834350586e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 567 -2.3038722574710846e-02</internalNodes>
+            0 -1 573 2.2302726283669472e-03</internalNodes>
           <leafValues>
-            2.7552792429924011e-01 -4.5803509652614594e-02</leafValues></_>
+            -1.0847946256399155e-01 1.0455220192670822e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 568 2.5015175924636424e-04</internalNodes>
+            0 -1 551 -1.0135158896446228e-01</internalNodes>
           <leafValues>
-            6.5479390323162079e-02 -2.1781408786773682e-01</leafValues></_>
+            -4.2710167169570923e-01 2.6972638443112373e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 569 -6.9413278251886368e-03</internalNodes>
+            0 -1 574 -1.6418520361185074e-02</internalNodes>
           <leafValues>
-            1.7481420934200287e-01 -8.4340170025825500e-02</leafValues></_>
+            3.9542868733406067e-01 -2.8637446463108063e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 570 2.8766819013981149e-05</internalNodes>
+            0 -1 575 -2.0957007072865963e-03</internalNodes>
           <leafValues>
-            -2.0194427669048309e-01 6.5914317965507507e-02</leafValues></_>
+            -5.2653133869171143e-01 2.1123684942722321e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 569 3.7011546082794666e-03</internalNodes>
+            0 -1 576 -4.0965871885418892e-03</internalNodes>
           <leafValues>
-            -9.4181552529335022e-02 1.4673355221748352e-01</leafValues></_>
+            7.8813403844833374e-02 -1.3653925061225891e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 571 1.3865770306438208e-03</internalNodes>
+            0 -1 577 -1.0355670005083084e-02</internalNodes>
           <leafValues>
-            -8.7828353047370911e-02 1.6857206821441650e-01</leafValues></_>
+            1.3514567911624908e-01 -9.5634266734123230e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 572 -2.8515863232314587e-03</internalNodes>
+            0 -1 578 5.1560916006565094e-02</internalNodes>
           <leafValues>
-            2.3585368692874908e-01 -6.3028268516063690e-02</leafValues></_>
+            -6.4375840127468109e-02 1.9277527928352356e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 573 5.7153947651386261e-02</internalNodes>
+            0 -1 579 -4.9030669033527374e-03</internalNodes>
           <leafValues>
-            5.1214449107646942e-02 -2.6463657617568970e-01</leafValues></_>
+            1.5585561096668243e-01 -7.6984360814094543e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 574 -1.2415916426107287e-03</internalNodes>
+            0 -1 580 1.4360308647155762e-02</internalNodes>
           <leafValues>
-            1.4192737638950348e-01 -9.3954339623451233e-02</leafValues></_>
+            -9.8129540681838989e-02 1.1893848329782486e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 575 2.9171478003263474e-02</internalNodes>
+            0 -1 581 -9.1609144583344460e-03</internalNodes>
           <leafValues>
-            2.3811848834156990e-02 -5.3542673587799072e-01</leafValues></_>
+            -4.0773552656173706e-01 2.7479087933897972e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 576 -1.7070472240447998e-02</internalNodes>
+            0 -1 582 4.9157943576574326e-03</internalNodes>
           <leafValues>
-            4.5975938439369202e-01 -2.7102136984467506e-02</leafValues></_>
+            7.5988255441188812e-02 -1.4451086521148682e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 577 1.3772897422313690e-02</internalNodes>
+            0 -1 583 3.0453454237431288e-03</internalNodes>
           <leafValues>
-            -4.9228053539991379e-02 2.3801094293594360e-01</leafValues></_></weakClassifiers></_>
+            -7.6717287302017212e-02 1.6889402270317078e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.3807530403137207e+00</stageThreshold>
+      <stageThreshold>-1.3188278675079346e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 578 2.6996357366442680e-02</internalNodes>
+            0 -1 584 8.3047643303871155e-02</internalNodes>
           <leafValues>
-            -1.5579709410667419e-01 4.0262171626091003e-01</leafValues></_>
+            -1.7870299518108368e-01 3.7217167019844055e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 579 -1.2778731063008308e-02</internalNodes>
+            0 -1 585 2.0458400831557810e-04</internalNodes>
           <leafValues>
-            3.8279721140861511e-01 -1.1877303570508957e-01</leafValues></_>
+            1.1321008950471878e-01 -3.7649598717689514e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 580 -2.9861833900213242e-04</internalNodes>
+            0 -1 586 2.6497101783752441e-01</internalNodes>
           <leafValues>
-            1.1418148130178452e-01 -2.5707930326461792e-01</leafValues></_>
+            -7.9360388219356537e-02 3.7658020853996277e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 581 1.5309786424040794e-02</internalNodes>
+            0 -1 587 1.3335217954590917e-03</internalNodes>
           <leafValues>
-            -9.1336101293563843e-02 3.4962862730026245e-01</leafValues></_>
+            -2.7655112743377686e-01 9.8676614463329315e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 582 1.6907590907067060e-03</internalNodes>
+            0 -1 588 -7.1045875549316406e-01</internalNodes>
           <leafValues>
-            -1.1230262368917465e-01 2.6298817992210388e-01</leafValues></_>
+            7.6266974210739136e-01 -3.3819604665040970e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 583 -7.8684592153877020e-04</internalNodes>
+            0 -1 589 -6.3740842044353485e-02</internalNodes>
           <leafValues>
-            -3.6685886979103088e-01 8.1649452447891235e-02</leafValues></_>
+            -5.1584571599960327e-01 5.1781903952360153e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 584 5.3569220006465912e-02</internalNodes>
+            0 -1 590 -1.4266096055507660e-02</internalNodes>
           <leafValues>
-            3.5177793353796005e-02 -6.1255651712417603e-01</leafValues></_>
+            2.3088251054286957e-01 -1.0382619500160217e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 585 -5.5585252121090889e-03</internalNodes>
+            0 -1 591 -6.0049234889447689e-03</internalNodes>
           <leafValues>
-            4.7066333889961243e-01 -4.4675104320049286e-02</leafValues></_>
+            1.2712681293487549e-01 -1.7800796031951904e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 586 5.3078003227710724e-02</internalNodes>
+            0 -1 592 -2.4325951933860779e-02</internalNodes>
           <leafValues>
-            5.7939734309911728e-02 -3.4672665596008301e-01</leafValues></_>
+            1.9610926508903503e-01 -1.1609581112861633e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 587 -1.3525934191420674e-03</internalNodes>
+            0 -1 593 3.9798769354820251e-01</internalNodes>
           <leafValues>
-            2.1436470746994019e-01 -8.8009200990200043e-02</leafValues></_>
+            -4.2292471975088120e-02 4.8492801189422607e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 588 -6.1443587765097618e-04</internalNodes>
+            0 -1 594 5.8809451758861542e-02</internalNodes>
           <leafValues>
-            1.2171766161918640e-01 -1.4476048946380615e-01</leafValues></_>
+            5.4057411849498749e-02 -3.3820435404777527e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 589 -8.9916549623012543e-03</internalNodes>
+            0 -1 595 1.1973465007031336e-05</internalNodes>
           <leafValues>
-            1.9267752766609192e-01 -1.0499560087919235e-01</leafValues></_>
+            7.7803499996662140e-02 -2.1874263882637024e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 590 3.4107714891433716e-02</internalNodes>
+            0 -1 596 3.8181200623512268e-02</internalNodes>
           <leafValues>
-            -8.8901482522487640e-02 2.3247954249382019e-01</leafValues></_>
+            4.7759190201759338e-02 -3.7647888064384460e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 591 4.1638445691205561e-04</internalNodes>
+            0 -1 597 7.4832700192928314e-03</internalNodes>
           <leafValues>
-            5.6945394724607468e-02 -3.1257221102714539e-01</leafValues></_>
+            -7.0714868605136871e-02 2.6208674907684326e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 592 1.3478742912411690e-03</internalNodes>
+            0 -1 598 2.6426799595355988e-02</internalNodes>
           <leafValues>
-            -7.8439369797706604e-02 2.1348370611667633e-01</leafValues></_>
+            -5.2586950361728668e-02 3.0662426352500916e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 593 7.0561431348323822e-02</internalNodes>
+            0 -1 599 1.0650590993463993e-02</internalNodes>
           <leafValues>
-            2.6502497494220734e-02 -6.8597602844238281e-01</leafValues></_>
+            -1.1615359038114548e-01 1.8164968490600586e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 594 2.8793558478355408e-02</internalNodes>
+            0 -1 600 4.9375467933714390e-03</internalNodes>
           <leafValues>
-            2.2011222317814827e-02 -6.1431705951690674e-01</leafValues></_>
+            -4.4037383049726486e-02 3.7358787655830383e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 595 -5.5254683829843998e-03</internalNodes>
+            0 -1 601 -1.1786422692239285e-02</internalNodes>
           <leafValues>
-            1.8952830135822296e-01 -9.2929184436798096e-02</leafValues></_>
+            1.9754615426063538e-01 -7.0466183125972748e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 596 -1.5246698167175055e-03</internalNodes>
+            0 -1 602 -1.7021710518747568e-03</internalNodes>
           <leafValues>
-            -4.2843779921531677e-01 3.9629254490137100e-02</leafValues></_>
+            9.1228395700454712e-02 -1.6891007125377655e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 597 -6.4207557588815689e-03</internalNodes>
+            0 -1 603 -1.0977969504892826e-02</internalNodes>
           <leafValues>
-            2.1467900276184082e-01 -8.4147959947586060e-02</leafValues></_>
+            3.1303271651268005e-01 -4.5982062816619873e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 598 -3.2010327558964491e-03</internalNodes>
+            0 -1 604 -2.5059135630726814e-02</internalNodes>
           <leafValues>
-            2.7337929606437683e-01 -6.1670660972595215e-02</leafValues></_>
+            -4.4459149241447449e-01 3.2589308917522430e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 599 2.1581720560789108e-02</internalNodes>
+            0 -1 605 4.2148560285568237e-02</internalNodes>
           <leafValues>
-            -3.5911679267883301e-02 4.2279225587844849e-01</leafValues></_>
+            2.8811229392886162e-02 -4.3991643190383911e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 600 -1.3481832575052977e-03</internalNodes>
+            0 -1 606 -2.2898275405168533e-02</internalNodes>
           <leafValues>
-            1.5730640292167664e-01 -1.2813690304756165e-01</leafValues></_>
+            1.8168684840202332e-01 -8.1678345799446106e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 601 3.6103557795286179e-03</internalNodes>
+            0 -1 607 7.7371289953589439e-03</internalNodes>
           <leafValues>
-            1.3100793957710266e-01 -1.3524296879768372e-01</leafValues></_>
+            -9.8269946873188019e-02 1.6661240160465240e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 602 -1.5043749008327723e-03</internalNodes>
+            0 -1 608 -7.7651515603065491e-02</internalNodes>
           <leafValues>
-            1.2698386609554291e-01 -1.4676007628440857e-01</leafValues></_>
+            1.8720269203186035e-01 -8.3029851317405701e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 603 4.1363382339477539e-01</internalNodes>
+            0 -1 609 2.1680252626538277e-02</internalNodes>
           <leafValues>
-            -4.2387455701828003e-02 4.4372254610061646e-01</leafValues></_>
+            -7.6183512806892395e-02 2.3847225308418274e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 604 1.0770322754979134e-02</internalNodes>
+            0 -1 28 -2.8022448532283306e-03</internalNodes>
           <leafValues>
-            4.3225850909948349e-02 -3.7845426797866821e-01</leafValues></_>
+            1.0199382156133652e-01 -1.3549165427684784e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 605 -2.2931220009922981e-03</internalNodes>
+            0 -1 610 1.8360907211899757e-02</internalNodes>
           <leafValues>
-            2.7032077312469482e-01 -6.2491428107023239e-02</leafValues></_>
+            -4.3740924447774887e-02 3.3225747942924500e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 606 4.6706169843673706e-02</internalNodes>
+            0 -1 611 -2.5943148881196976e-02</internalNodes>
           <leafValues>
-            2.4247836321592331e-02 -6.8010383844375610e-01</leafValues></_>
+            -2.7177163958549500e-01 5.2539858967065811e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 607 -5.8063054457306862e-03</internalNodes>
+            0 -1 612 -5.7974043302237988e-03</internalNodes>
           <leafValues>
-            2.5553277134895325e-01 -6.3561610877513885e-02</leafValues></_>
+            1.8678964674472809e-01 -7.9402454197406769e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 608 -8.2683227956295013e-02</internalNodes>
+            0 -1 613 6.4923800528049469e-02</internalNodes>
           <leafValues>
-            -5.0168240070343018e-01 3.8827177137136459e-02</leafValues></_>
+            -4.8576217144727707e-02 2.7050808072090149e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 609 3.4141407813876867e-03</internalNodes>
+            0 -1 614 -1.1508693546056747e-01</internalNodes>
           <leafValues>
-            -3.8221932947635651e-02 4.0394666790962219e-01</leafValues></_>
+            -7.1558028459548950e-01 2.0782833918929100e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 610 5.9333723038434982e-04</internalNodes>
+            0 -1 603 1.1082680895924568e-02</internalNodes>
           <leafValues>
-            -7.3665492236614227e-02 1.9620384275913239e-01</leafValues></_>
+            -4.3391283601522446e-02 3.0909100174903870e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 611 -1.0424077045172453e-03</internalNodes>
+            0 -1 615 2.8053991496562958e-02</internalNodes>
           <leafValues>
-            -5.1728409528732300e-01 3.0464049428701401e-02</leafValues></_>
+            -6.9881312549114227e-02 1.8036033213138580e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 612 3.0726682394742966e-02</internalNodes>
+            0 -1 18 1.3163575902581215e-02</internalNodes>
           <leafValues>
-            1.6273567453026772e-02 -7.4432045221328735e-01</leafValues></_>
+            1.4824484288692474e-01 -8.9942276477813721e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 613 -2.3752084234729409e-04</internalNodes>
+            0 -1 616 -1.2727284338325262e-03</internalNodes>
           <leafValues>
-            7.9045623540878296e-02 -1.6948007047176361e-01</leafValues></_>
+            1.0274786502122879e-01 -1.5658782422542572e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 614 1.1670307721942663e-03</internalNodes>
+            0 -1 617 9.7450174391269684e-02</internalNodes>
           <leafValues>
-            1.9191184639930725e-01 -7.3641784489154816e-02</leafValues></_>
+            1.6972545534372330e-02 -7.2909355163574219e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 615 -2.6584586501121521e-01</internalNodes>
+            0 -1 618 1.9157465547323227e-02</internalNodes>
           <leafValues>
-            -5.6008261442184448e-01 2.8421377763152122e-02</leafValues></_>
+            7.6602920889854431e-02 -1.5731480717658997e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 616 3.6824664473533630e-01</internalNodes>
+            0 -1 619 -3.2292392849922180e-01</internalNodes>
           <leafValues>
-            -4.6668320894241333e-02 3.4008350968360901e-01</leafValues></_>
+            -7.2512549161911011e-01 1.6764415428042412e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 617 3.6773557076230645e-04</internalNodes>
+            0 -1 620 4.6151047945022583e-01</internalNodes>
           <leafValues>
-            1.6830626130104065e-01 -9.3958541750907898e-02</leafValues></_>
+            -4.3359450995922089e-02 3.1861051917076111e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 618 7.2334939613938332e-04</internalNodes>
+            0 -1 621 -9.0375803411006927e-03</internalNodes>
           <leafValues>
-            -1.6840858757495880e-01 9.9427446722984314e-02</leafValues></_>
+            1.1219201236963272e-01 -1.2923818826675415e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 619 -2.8945617377758026e-03</internalNodes>
+            0 -1 622 1.5014317817986012e-02</internalNodes>
           <leafValues>
-            1.1319775879383087e-01 -1.3929422199726105e-01</leafValues></_>
+            -5.9894487261772156e-02 2.1256785094738007e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 620 -1.5912924427539110e-03</internalNodes>
+            0 -1 623 -1.1647934094071388e-02</internalNodes>
           <leafValues>
-            1.7713499069213867e-01 -8.2704514265060425e-02</leafValues></_>
+            2.1931371092796326e-01 -5.5636916309595108e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 621 -1.2302941177040339e-03</internalNodes>
+            0 -1 624 4.8586461693048477e-02</internalNodes>
           <leafValues>
-            1.8371638655662537e-01 -8.0756567418575287e-02</leafValues></_>
+            -1.3484746217727661e-01 1.0086496919393539e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 622 2.5542723014950752e-02</internalNodes>
+            0 -1 589 1.0626207292079926e-01</internalNodes>
           <leafValues>
-            2.5572272017598152e-02 -5.5767261981964111e-01</leafValues></_>
+            5.7796515524387360e-02 -2.4297113716602325e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 623 9.8983204225078225e-05</internalNodes>
+            0 -1 625 3.0158972367644310e-03</internalNodes>
           <leafValues>
-            6.2902837991714478e-02 -2.2995066642761230e-01</leafValues></_>
+            5.6869197636842728e-02 -2.0196637511253357e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 624 3.0696090310811996e-02</internalNodes>
+            0 -1 626 -3.3762049674987793e-01</internalNodes>
           <leafValues>
-            2.8179490938782692e-02 -4.4105046987533569e-01</leafValues></_>
+            -8.0722516775131226e-01 1.4060125686228275e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 625 1.4475166797637939e-01</internalNodes>
+            0 -1 627 1.2238564901053905e-02</internalNodes>
           <leafValues>
-            1.7486125230789185e-02 -6.5868800878524780e-01</leafValues></_>
+            3.2981991767883301e-02 -3.2982498407363892e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 626 1.2892672792077065e-02</internalNodes>
+            0 -1 628 -1.9345831125974655e-02</internalNodes>
           <leafValues>
-            -7.0640332996845245e-02 2.0314693450927734e-01</leafValues></_>
+            -3.5623386502265930e-01 2.9682748019695282e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 627 -1.9511103630065918e-02</internalNodes>
+            0 -1 629 2.2637590765953064e-02</internalNodes>
           <leafValues>
-            -7.7856594324111938e-01 1.8185196444392204e-02</leafValues></_>
+            -5.4188717156648636e-02 2.1118828654289246e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 628 5.2191281318664551e-01</internalNodes>
+            0 -1 630 7.7653257176280022e-03</internalNodes>
           <leafValues>
-            -3.5513199865818024e-02 4.0612408518791199e-01</leafValues></_>
+            3.6756690591573715e-02 -3.0629122257232666e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 629 -9.9943596869707108e-03</internalNodes>
+            0 -1 631 -1.0857652872800827e-02</internalNodes>
           <leafValues>
-            4.4500079751014709e-01 -2.6410395279526711e-02</leafValues></_>
+            1.0317006707191467e-01 -1.0411162674427032e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 630 -9.9846981465816498e-03</internalNodes>
+            0 -1 632 -1.4400638639926910e-02</internalNodes>
           <leafValues>
-            -3.3313959836959839e-01 4.5144967734813690e-02</leafValues></_>
+            2.0284149050712585e-01 -5.8639626950025558e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 631 -8.6856470443308353e-04</internalNodes>
+            0 -1 633 -1.1516913771629333e-01</internalNodes>
           <leafValues>
-            1.6859126091003418e-01 -9.1727800667285919e-02</leafValues></_>
+            5.8850502967834473e-01 -1.7874846234917641e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 632 -7.8918220242485404e-04</internalNodes>
+            0 -1 634 1.9307255744934082e-01</internalNodes>
           <leafValues>
-            1.8534016609191895e-01 -7.2480149567127228e-02</leafValues></_>
+            1.6513355076313019e-02 -6.8913781642913818e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 633 2.1752952598035336e-03</internalNodes>
+            0 -1 635 3.7262028455734253e-01</internalNodes>
           <leafValues>
-            -6.1422094702720642e-02 1.9130438566207886e-01</leafValues></_>
+            -3.9940413087606430e-02 3.1260868906974792e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 634 2.3464176803827286e-02</internalNodes>
+            0 -1 636 -2.7374053373932838e-02</internalNodes>
           <leafValues>
-            1.0313320159912109e-01 -1.3351657986640930e-01</leafValues></_>
+            -7.5413489341735840e-01 1.5137577429413795e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 635 -2.1780976385343820e-04</internalNodes>
+            0 -1 637 1.8030285835266113e-02</internalNodes>
           <leafValues>
-            1.6143546998500824e-01 -8.9477203786373138e-02</leafValues></_>
+            -5.8262515813112259e-02 1.8924157321453094e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 636 -7.5206416845321655e-01</internalNodes>
+            0 -1 638 -3.4585730172693729e-03</internalNodes>
           <leafValues>
-            -6.1271530389785767e-01 2.0166365429759026e-02</leafValues></_>
+            1.6272960603237152e-01 -6.5475031733512878e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 637 -2.9600989073514938e-03</internalNodes>
+            0 -1 639 4.2677931487560272e-02</internalNodes>
           <leafValues>
-            -3.2467842102050781e-01 3.3980067819356918e-02</leafValues></_></weakClassifiers></_>
+            3.3825732767581940e-02 -3.2171031832695007e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.2353054285049438e+00</stageThreshold>
+      <stageThreshold>-1.2051941156387329e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 638 4.7638252377510071e-02</internalNodes>
+            0 -1 640 6.5603092312812805e-02</internalNodes>
           <leafValues>
-            -2.0396141707897186e-01 4.4005918502807617e-01</leafValues></_>
+            -1.7030546069145203e-01 5.4328393936157227e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 639 -4.1013240814208984e-02</internalNodes>
+            0 -1 641 2.3208864033222198e-01</internalNodes>
           <leafValues>
-            4.3053051829338074e-01 -1.2583446502685547e-01</leafValues></_>
+            -7.2425618767738342e-02 4.9403512477874756e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 640 1.8956332933157682e-03</internalNodes>
+            0 -1 642 1.6843761503696442e-01</internalNodes>
           <leafValues>
-            -9.0513274073600769e-02 2.9654684662818909e-01</leafValues></_>
+            -6.1532016843557358e-02 3.4683963656425476e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 641 1.3542184606194496e-02</internalNodes>
+            0 -1 643 -3.9282292127609253e-02</internalNodes>
           <leafValues>
-            -7.7213808894157410e-02 3.2878452539443970e-01</leafValues></_>
+            2.8084793686866760e-01 -9.4321556389331818e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 642 1.7726384103298187e-03</internalNodes>
+            0 -1 644 -4.8322845250368118e-03</internalNodes>
           <leafValues>
-            6.6500067710876465e-02 -4.4401687383651733e-01</leafValues></_>
+            1.3256664574146271e-01 -1.9832292199134827e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 643 2.5696300435811281e-03</internalNodes>
+            0 -1 179 -7.5070196390151978e-01</internalNodes>
           <leafValues>
-            -6.2811411917209625e-02 3.6544138193130493e-01</leafValues></_>
+            7.7934658527374268e-01 -2.6072407141327858e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 644 -9.0728187933564186e-03</internalNodes>
+            0 -1 645 4.9696558713912964e-01</internalNodes>
           <leafValues>
-            3.4592315554618835e-01 -5.2237499505281448e-02</leafValues></_>
+            -2.6286447420716286e-02 5.8113634586334229e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 645 -8.0067198723554611e-05</internalNodes>
+            0 -1 646 4.0268927812576294e-02</internalNodes>
           <leafValues>
-            8.9508876204490662e-02 -2.1222048997879028e-01</leafValues></_>
+            -1.3321495056152344e-01 1.3841487467288971e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 646 -4.3830340728163719e-03</internalNodes>
+            0 -1 647 1.2760274112224579e-02</internalNodes>
           <leafValues>
-            2.4132911860942841e-01 -7.9845115542411804e-02</leafValues></_>
+            -8.8595688343048096e-02 2.3209527134895325e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 647 -6.4688245765864849e-04</internalNodes>
+            0 -1 648 -5.7912711054086685e-03</internalNodes>
           <leafValues>
-            1.6313280165195465e-01 -1.2598411738872528e-01</leafValues></_>
+            2.2305113077163696e-01 -7.8261107206344604e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 648 -2.7431393042206764e-02</internalNodes>
+            0 -1 649 -7.4930056929588318e-02</internalNodes>
           <leafValues>
-            -4.8783507943153381e-01 4.1617229580879211e-02</leafValues></_>
+            -3.4014865756034851e-01 4.6426184475421906e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 649 -5.6579289957880974e-03</internalNodes>
+            0 -1 650 2.0805848762392998e-03</internalNodes>
           <leafValues>
-            2.0827141404151917e-01 -9.6644610166549683e-02</leafValues></_>
+            -1.2787991762161255e-01 1.3678950071334839e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 650 -7.9083684831857681e-03</internalNodes>
+            0 -1 651 -2.8330001980066299e-02</internalNodes>
           <leafValues>
-            1.9245301187038422e-01 -1.0807035863399506e-01</leafValues></_>
+            -4.2113688588142395e-01 3.7141442298889160e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 651 5.5664520710706711e-02</internalNodes>
+            0 -1 652 1.2999758124351501e-01</internalNodes>
           <leafValues>
-            3.6897558718919754e-02 -6.2481659650802612e-01</leafValues></_>
+            -3.2073106616735458e-02 5.1814812421798706e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 652 -4.2678341269493103e-03</internalNodes>
+            0 -1 653 -3.5731350071728230e-03</internalNodes>
           <leafValues>
-            1.7869046330451965e-01 -9.7054079174995422e-02</leafValues></_>
+            1.1209736019372940e-01 -1.6979917883872986e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 653 1.6328972997143865e-03</internalNodes>
+            0 -1 654 3.5233071446418762e-01</internalNodes>
           <leafValues>
-            -8.1987649202346802e-02 2.1874913573265076e-01</leafValues></_>
+            -3.3939693123102188e-02 5.4117071628570557e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 654 7.9483044147491455e-01</internalNodes>
+            0 -1 655 7.5718596577644348e-02</internalNodes>
           <leafValues>
-            -2.4235047399997711e-02 6.5858060121536255e-01</leafValues></_>
+            -6.1644591391086578e-02 2.5395926833152771e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 655 -2.9571433551609516e-03</internalNodes>
+            0 -1 656 5.8987386524677277e-02</internalNodes>
           <leafValues>
-            1.6520375013351440e-01 -1.2453240156173706e-01</leafValues></_>
+            -6.3885457813739777e-02 2.7584266662597656e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 656 1.0715894168242812e-03</internalNodes>
+            0 -1 657 3.4291367977857590e-02</internalNodes>
           <leafValues>
-            -7.4469700455665588e-02 2.2426722943782806e-01</leafValues></_>
+            6.8722404539585114e-02 -2.0969323813915253e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 657 1.0404576361179352e-01</internalNodes>
+            0 -1 658 -7.6347542926669121e-04</internalNodes>
           <leafValues>
-            3.1650263816118240e-02 -5.7638406753540039e-01</leafValues></_>
+            8.2370065152645111e-02 -1.7361618578433990e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 658 -6.2031857669353485e-03</internalNodes>
+            0 -1 659 1.1468805372714996e-02</internalNodes>
           <leafValues>
-            -5.2039712667465210e-01 3.0622536316514015e-02</leafValues></_>
+            -3.5659138113260269e-02 3.6462274193763733e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 659 -8.0971363931894302e-03</internalNodes>
+            0 -1 660 1.1439383029937744e-01</internalNodes>
           <leafValues>
-            2.6940962672233582e-01 -6.3755527138710022e-02</leafValues></_>
+            -5.4914727807044983e-02 2.4447171390056610e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 660 -1.7227038741111755e-02</internalNodes>
+            0 -1 661 -1.0560300201177597e-02</internalNodes>
           <leafValues>
-            -6.9300019741058350e-01 2.2612906992435455e-02</leafValues></_>
+            1.9897134602069855e-01 -8.4377571940422058e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 661 6.7166483495384455e-04</internalNodes>
+            0 -1 662 -4.7213781625032425e-02</internalNodes>
           <leafValues>
-            -7.7920854091644287e-02 1.9185310602188110e-01</leafValues></_>
+            -4.3475797772407532e-01 3.4757345914840698e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 654 -8.5771149396896362e-01</internalNodes>
+            0 -1 253 -1.1453373357653618e-02</internalNodes>
           <leafValues>
-            -6.1788320541381836e-01 2.4511737748980522e-02</leafValues></_>
+            2.1982912719249725e-01 -8.5006915032863617e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 662 -5.2849752828478813e-03</internalNodes>
+            0 -1 663 4.6229939471231773e-05</internalNodes>
           <leafValues>
-            2.9933637380599976e-01 -5.4806645959615707e-02</leafValues></_>
+            -2.4634802341461182e-01 6.3791289925575256e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 663 -3.1283521093428135e-04</internalNodes>
+            0 -1 664 4.0496396832168102e-03</internalNodes>
           <leafValues>
-            -2.9642528295516968e-01 5.9382468461990356e-02</leafValues></_>
+            4.1049584746360779e-02 -3.4205344319343567e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 664 1.2941870372742414e-03</internalNodes>
+            0 -1 665 -2.6236455887556076e-03</internalNodes>
           <leafValues>
-            -7.7847912907600403e-02 1.8951076269149780e-01</leafValues></_>
+            2.0203779637813568e-01 -6.8772740662097931e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 665 4.6693342737853527e-03</internalNodes>
+            0 -1 666 -1.4804317057132721e-01</internalNodes>
           <leafValues>
-            5.3320016711950302e-02 -2.7308678627014160e-01</leafValues></_>
+            1.5481995046138763e-01 -7.4195422232151031e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 666 -6.9819192867726088e-04</internalNodes>
+            0 -1 667 2.6829738169908524e-02</internalNodes>
           <leafValues>
-            1.8142594397068024e-01 -8.3910286426544189e-02</leafValues></_>
+            -6.2996879220008850e-02 2.5573539733886719e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 667 -3.2688014209270477e-02</internalNodes>
+            0 -1 668 4.4678281992673874e-03</internalNodes>
           <leafValues>
-            -5.0460785627365112e-01 3.1302478164434433e-02</leafValues></_>
+            1.2465036660432816e-01 -1.0554395616054535e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 668 -3.0476190149784088e-02</internalNodes>
+            0 -1 669 -1.8821496050804853e-03</internalNodes>
           <leafValues>
-            3.0069214105606079e-01 -4.6125873923301697e-02</leafValues></_>
+            1.1418550461530685e-01 -1.3306096196174622e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 669 1.3072440633550286e-03</internalNodes>
+            0 -1 670 -5.2235485054552555e-03</internalNodes>
           <leafValues>
-            -1.1141286045312881e-01 1.1704871803522110e-01</leafValues></_>
+            1.8190039694309235e-01 -7.6594091951847076e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 670 1.4698848128318787e-02</internalNodes>
+            0 -1 671 -2.9281523078680038e-02</internalNodes>
           <leafValues>
-            -6.0747090727090836e-02 3.0511566996574402e-01</leafValues></_>
+            1.6034163534641266e-01 -7.5094819068908691e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 671 7.2629452915862203e-05</internalNodes>
+            0 -1 672 -8.6434800177812576e-03</internalNodes>
           <leafValues>
-            8.7303616106510162e-02 -2.0997211337089539e-01</leafValues></_>
+            1.7939469218254089e-01 -6.9027394056320190e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 672 -1.9985545077361166e-04</internalNodes>
+            0 -1 673 3.8960194587707520e-01</internalNodes>
           <leafValues>
-            1.6621281206607819e-01 -1.0336931794881821e-01</leafValues></_>
+            -2.3740721866488457e-02 5.8042585849761963e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 673 2.8069042600691319e-03</internalNodes>
+            0 -1 674 -5.9478762559592724e-03</internalNodes>
           <leafValues>
-            7.0013754069805145e-02 -2.2738040983676910e-01</leafValues></_>
+            2.3471400141716003e-01 -5.5241446942090988e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 674 -1.2457670643925667e-02</internalNodes>
+            0 -1 675 -3.9934013038873672e-03</internalNodes>
           <leafValues>
-            -5.6382620334625244e-01 2.6101790368556976e-02</leafValues></_>
+            3.1079497933387756e-01 -3.7733271718025208e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 675 -3.2791723497211933e-03</internalNodes>
+            0 -1 676 2.4308096617460251e-02</internalNodes>
           <leafValues>
-            1.3448062539100647e-01 -9.9843375384807587e-02</leafValues></_>
+            -1.0371243208646774e-01 1.1930453032255173e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 676 -7.3405876755714417e-02</internalNodes>
+            0 -1 677 -1.0647097602486610e-02</internalNodes>
           <leafValues>
-            -5.0057011842727661e-01 3.4950453788042068e-02</leafValues></_>
+            -4.2811986804008484e-01 2.7656465768814087e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 677 -1.7705298960208893e-02</internalNodes>
+            0 -1 678 4.7679569572210312e-02</internalNodes>
           <leafValues>
-            -4.1661983728408813e-01 2.9679533094167709e-02</leafValues></_>
+            1.6414180397987366e-02 -6.2806570529937744e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 678 -1.4999549835920334e-02</internalNodes>
+            0 -1 679 2.4223295040428638e-03</internalNodes>
           <leafValues>
-            3.9002358913421631e-01 -3.6061123013496399e-02</leafValues></_>
+            -5.2839320152997971e-02 2.3429983854293823e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 679 3.3205308020114899e-02</internalNodes>
+            0 -1 543 -1.3072789646685123e-02</internalNodes>
           <leafValues>
-            1.7582876607775688e-02 -8.2464402914047241e-01</leafValues></_>
+            2.0458130538463593e-01 -5.6784112006425858e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 680 3.5334959626197815e-02</internalNodes>
+            0 -1 680 1.3171297032386065e-03</internalNodes>
           <leafValues>
-            2.6538938283920288e-02 -4.3438857793807983e-01</leafValues></_>
+            1.1241566389799118e-01 -1.0426949709653854e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 681 -2.3192917928099632e-02</internalNodes>
+            0 -1 681 -5.8417949825525284e-02</internalNodes>
           <leafValues>
-            1.9215808808803558e-01 -7.0587478578090668e-02</leafValues></_>
+            -9.6162551641464233e-01 1.2371439486742020e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 682 2.6044137775897980e-02</internalNodes>
+            0 -1 682 -3.1243322155205533e-05</internalNodes>
           <leafValues>
-            -6.8198233842849731e-02 2.0245684683322906e-01</leafValues></_>
+            -2.0458802580833435e-01 5.1934890449047089e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 683 -2.5104597443714738e-04</internalNodes>
+            0 -1 683 -2.7076696278527379e-04</internalNodes>
           <leafValues>
-            1.3106879591941833e-01 -9.5959745347499847e-02</leafValues></_>
+            1.5519177913665771e-01 -7.0527859032154083e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 684 -1.0474283248186111e-02</internalNodes>
+            0 -1 684 2.7953948825597763e-02</internalNodes>
           <leafValues>
-            -8.1371384859085083e-01 1.5758119523525238e-02</leafValues></_>
+            2.0219424739480019e-02 -5.6238263845443726e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 685 -2.6847978588193655e-03</internalNodes>
+            0 -1 685 3.7530042231082916e-02</internalNodes>
           <leafValues>
-            1.6426588594913483e-01 -8.5125967860221863e-02</leafValues></_>
+            -2.0228423178195953e-02 6.7683321237564087e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 686 -2.4236796889454126e-05</internalNodes>
+            0 -1 686 1.7561557888984680e-01</internalNodes>
           <leafValues>
-            8.9377440512180328e-02 -1.7961952090263367e-01</leafValues></_>
+            -3.8349103182554245e-02 2.5545820593833923e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 687 1.6278206021524966e-04</internalNodes>
+            0 -1 687 3.7895265966653824e-02</internalNodes>
           <leafValues>
-            -1.0921433568000793e-01 1.2870875000953674e-01</leafValues></_>
+            -3.0167285352945328e-02 3.6471816897392273e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 688 -5.3608551621437073e-02</internalNodes>
+            0 -1 688 -7.3985790368169546e-04</internalNodes>
           <leafValues>
-            -7.1827685832977295e-01 1.9124271348118782e-02</leafValues></_>
+            9.0812690556049347e-02 -1.4501437544822693e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 689 -1.0073489975184202e-03</internalNodes>
+            0 -1 689 -4.9397712573409081e-03</internalNodes>
           <leafValues>
-            -2.7201518416404724e-01 4.3583836406469345e-02</leafValues></_>
+            3.0851370096206665e-01 -3.5585932433605194e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 690 -1.1037836782634258e-02</internalNodes>
+            0 -1 690 -7.9768782597966492e-05</internalNodes>
           <leafValues>
-            6.1716574430465698e-01 -2.1913884207606316e-02</leafValues></_>
+            1.4360070228576660e-01 -6.9963298738002777e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 691 4.6398796141147614e-02</internalNodes>
+            0 -1 691 -2.4030812084674835e-02</internalNodes>
           <leafValues>
-            3.8673155009746552e-02 -3.4830054640769958e-01</leafValues></_>
+            -4.7328597307205200e-01 2.5795171037316322e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 683 1.5062127495184541e-03</internalNodes>
+            0 -1 692 -3.4754641354084015e-02</internalNodes>
           <leafValues>
-            -7.1789823472499847e-02 1.8089623749256134e-01</leafValues></_>
+            1.1296850442886353e-01 -9.3578062951564789e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 692 -1.0985296219587326e-02</internalNodes>
+            0 -1 693 -1.3638816308230162e-03</internalNodes>
           <leafValues>
-            1.1428237706422806e-01 -9.7160778939723969e-02</leafValues></_>
+            1.4638391137123108e-01 -7.6941445469856262e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 693 9.4682648777961731e-03</internalNodes>
+            0 -1 694 -1.6096256673336029e-02</internalNodes>
           <leafValues>
-            -5.7083740830421448e-02 2.8219795227050781e-01</leafValues></_>
+            -3.9654040336608887e-01 2.5699300691485405e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 694 -4.2283663060516119e-04</internalNodes>
+            0 -1 695 -2.2965774405747652e-03</internalNodes>
           <leafValues>
-            1.4735782146453857e-01 -8.6022488772869110e-02</leafValues></_>
+            1.5823929011821747e-01 -6.5377570688724518e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 695 1.1338979005813599e-02</internalNodes>
+            0 -1 696 1.4639707282185555e-02</internalNodes>
           <leafValues>
-            -7.4807710945606232e-02 2.3152235150337219e-01</leafValues></_></weakClassifiers></_>
+            -5.2192967385053635e-02 1.8104174733161926e-01</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.1837476491928101e+00</stageThreshold>
+      <stageThreshold>-1.5836812257766724e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 696 -1.1764571536332369e-03</internalNodes>
+            0 -1 697 -5.8438116312026978e-01</internalNodes>
           <leafValues>
-            1.8522085249423981e-01 -1.9576710462570190e-01</leafValues></_>
+            7.3171776533126831e-01 -7.1889087557792664e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 522 -7.2787070274353027e-01</internalNodes>
+            0 -1 698 -2.9816613532602787e-03</internalNodes>
           <leafValues>
-            5.4612183570861816e-01 -5.9027474373579025e-02</leafValues></_>
+            1.2300230562686920e-01 -3.6524197459220886e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 697 -3.1913571059703827e-02</internalNodes>
+            0 -1 699 2.3512402176856995e-01</internalNodes>
           <leafValues>
-            3.5333079099655151e-01 -8.8168397545814514e-02</leafValues></_>
+            -7.8112706542015076e-02 3.9391383528709412e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 152 -1.7239601584151387e-04</internalNodes>
+            0 -1 700 1.3739748392254114e-03</internalNodes>
           <leafValues>
-            9.7154334187507629e-02 -3.1560227274894714e-01</leafValues></_>
+            8.5198327898979187e-02 -2.7366888523101807e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 698 3.4037839621305466e-02</internalNodes>
+            0 -1 701 -4.0131226181983948e-02</internalNodes>
           <leafValues>
-            -1.2898701429367065e-01 2.5246196985244751e-01</leafValues></_>
+            2.7444759011268616e-01 -8.5926130414009094e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 699 -2.8321184217929840e-03</internalNodes>
+            0 -1 702 -7.9055856913328171e-03</internalNodes>
           <leafValues>
-            1.7629002034664154e-01 -1.5109421312808990e-01</leafValues></_>
+            1.3312666118144989e-01 -2.2608171403408051e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 700 -1.2556610628962517e-02</internalNodes>
+            0 -1 703 1.3134029693901539e-02</internalNodes>
           <leafValues>
-            2.6671379804611206e-01 -7.8096419572830200e-02</leafValues></_>
+            -8.2775190472602844e-02 3.0768331885337830e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 701 -1.3151296298019588e-04</internalNodes>
+            0 -1 704 -3.1846471130847931e-02</internalNodes>
           <leafValues>
-            9.8342753946781158e-02 -2.4109664559364319e-01</leafValues></_>
+            -3.7370601296424866e-01 7.0300564169883728e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 702 -1.7348019406199455e-02</internalNodes>
+            0 -1 705 3.9532039314508438e-02</internalNodes>
           <leafValues>
-            -3.0937951803207397e-01 6.6767536103725433e-02</leafValues></_>
+            -7.9814665019512177e-02 2.2994059324264526e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 703 2.8837623540312052e-03</internalNodes>
+            0 -1 706 4.1512292623519897e-01</internalNodes>
           <leafValues>
-            -7.1876905858516693e-02 2.7087005972862244e-01</leafValues></_>
+            -3.8205195218324661e-02 4.4231510162353516e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 703 -1.3089915737509727e-03</internalNodes>
+            0 -1 707 -1.5057525597512722e-02</internalNodes>
           <leafValues>
-            2.1198378503322601e-01 -1.0077435523271561e-01</leafValues></_>
+            -4.1263929009437561e-01 4.1321840137243271e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 704 4.1407649405300617e-03</internalNodes>
+            0 -1 708 -2.9200396966189146e-03</internalNodes>
           <leafValues>
-            7.2797313332557678e-02 -2.9561159014701843e-01</leafValues></_>
+            1.8408641219139099e-01 -8.5350282490253448e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 705 -6.7539182491600513e-03</internalNodes>
+            0 -1 709 3.8032245356589556e-04</internalNodes>
           <leafValues>
-            1.8614418804645538e-01 -9.7409561276435852e-02</leafValues></_>
+            6.6752105951309204e-02 -2.2912600636482239e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 706 -1.4497374650090933e-03</internalNodes>
+            0 -1 145 -3.8788951933383942e-03</internalNodes>
           <leafValues>
-            1.5833607316017151e-01 -1.1677414923906326e-01</leafValues></_>
+            1.5149158239364624e-01 -9.2918112874031067e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 707 1.4683064073324203e-02</internalNodes>
+            0 -1 710 5.5083921179175377e-03</internalNodes>
           <leafValues>
-            2.8338158503174782e-02 -5.6219738721847534e-01</leafValues></_>
+            -9.9651582539081573e-02 1.4931870996952057e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 708 8.1731304526329041e-03</internalNodes>
+            0 -1 475 -1.4182536397129297e-03</internalNodes>
           <leafValues>
-            -5.0129089504480362e-02 3.4605091810226440e-01</leafValues></_>
+            -2.9657030105590820e-01 5.0298731774091721e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 709 1.3927055522799492e-02</internalNodes>
+            0 -1 711 8.4549471735954285e-02</internalNodes>
           <leafValues>
-            -6.9794178009033203e-02 2.6762717962265015e-01</leafValues></_>
+            6.0256950557231903e-02 -2.1819926798343658e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 710 -3.5337409935891628e-03</internalNodes>
+            0 -1 712 -2.1239330992102623e-02</internalNodes>
           <leafValues>
-            1.8838219344615936e-01 -8.7512500584125519e-02</leafValues></_>
+            1.4101141691207886e-01 -1.2871605157852173e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 711 -4.1714262217283249e-02</internalNodes>
+            0 -1 713 -6.4369579777121544e-03</internalNodes>
           <leafValues>
-            -5.2104276418685913e-01 3.1332656741142273e-02</leafValues></_>
+            1.8270476162433624e-01 -9.8928093910217285e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 712 -2.1091541275382042e-03</internalNodes>
+            0 -1 714 -4.1710026562213898e-03</internalNodes>
           <leafValues>
-            1.7113733291625977e-01 -8.8661208748817444e-02</leafValues></_>
+            1.8110413849353790e-01 -7.9077295958995819e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 713 5.5945324897766113e-01</internalNodes>
+            0 -1 715 5.4722182452678680e-02</internalNodes>
           <leafValues>
-            -2.1711111068725586e-02 6.5854060649871826e-01</leafValues></_>
+            3.3702317625284195e-02 -4.2484658956527710e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 714 3.4727673977613449e-02</internalNodes>
+            0 -1 534 -5.0727624446153641e-02</internalNodes>
           <leafValues>
-            2.9503820464015007e-02 -6.3684904575347900e-01</leafValues></_>
+            2.5025999546051025e-01 -5.7291585952043533e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 510 4.3954831361770630e-01</internalNodes>
+            0 -1 716 -2.7059637941420078e-03</internalNodes>
           <leafValues>
-            -3.5474020987749100e-02 4.7181162238121033e-01</leafValues></_>
+            1.1492652446031570e-01 -1.7127387225627899e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 715 -1.5578763559460640e-03</internalNodes>
+            0 -1 717 -8.7449913844466209e-03</internalNodes>
           <leafValues>
-            1.4500465989112854e-01 -1.0350675135850906e-01</leafValues></_>
+            1.8290375173091888e-01 -8.6110085248947144e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 716 2.1298371255397797e-02</internalNodes>
+            0 -1 718 2.1013086661696434e-02</internalNodes>
           <leafValues>
-            1.3160534203052521e-01 -1.1299643665552139e-01</leafValues></_>
+            3.9054188877344131e-02 -3.8882830739021301e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 717 1.2408457405399531e-04</internalNodes>
+            0 -1 719 1.1252976953983307e-02</internalNodes>
           <leafValues>
-            1.0853314399719238e-01 -1.6974985599517822e-01</leafValues></_>
+            -4.7848895192146301e-02 3.0263531208038330e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 718 -2.6099197566509247e-03</internalNodes>
+            0 -1 720 1.3819620013237000e-02</internalNodes>
           <leafValues>
-            3.5157534480094910e-01 -5.2139606326818466e-02</leafValues></_>
+            -5.7213470339775085e-02 2.3142258822917938e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 719 5.5249506840482354e-04</internalNodes>
+            0 -1 721 3.7577025592327118e-02</internalNodes>
           <leafValues>
-            6.4295820891857147e-02 -2.2206687927246094e-01</leafValues></_>
+            -5.3197838366031647e-02 3.0379816889762878e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 720 -4.0555978193879128e-03</internalNodes>
+            0 -1 722 -9.6225715242326260e-04</internalNodes>
           <leafValues>
-            -1.6654300689697266e-01 8.8565483689308167e-02</leafValues></_>
+            -2.1959394216537476e-01 6.3618637621402740e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 721 5.7976618409156799e-03</internalNodes>
+            0 -1 723 2.0101275295019150e-02</internalNodes>
           <leafValues>
-            1.6404725611209869e-01 -9.0022645890712738e-02</leafValues></_>
+            -8.9704103767871857e-02 1.7063029110431671e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 722 8.1563019193708897e-05</internalNodes>
+            0 -1 724 3.8769436068832874e-03</internalNodes>
           <leafValues>
-            8.5462659597396851e-02 -1.8042609095573425e-01</leafValues></_>
+            5.3970042616128922e-02 -2.2564229369163513e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 723 2.4280338548123837e-03</internalNodes>
+            0 -1 636 -1.9985446706414223e-03</internalNodes>
           <leafValues>
-            -4.7922004014253616e-02 3.1512635946273804e-01</leafValues></_>
+            9.1789044439792633e-02 -1.3317087292671204e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 724 -1.2399917840957642e-01</internalNodes>
+            0 -1 725 -9.1538932174444199e-03</internalNodes>
           <leafValues>
-            -7.1105676889419556e-01 2.1563775837421417e-02</leafValues></_>
+            1.5710008144378662e-01 -8.2141309976577759e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 725 1.5763110714033246e-03</internalNodes>
+            0 -1 726 -5.3889781236648560e-02</internalNodes>
           <leafValues>
-            -7.4270546436309814e-02 1.9702316820621490e-01</leafValues></_>
+            -5.3308194875717163e-01 2.3791631683707237e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 726 -3.5755775868892670e-02</internalNodes>
+            0 -1 727 8.3742644637823105e-03</internalNodes>
           <leafValues>
-            -5.4473870992660522e-01 2.6715261861681938e-02</leafValues></_>
+            -4.6990532428026199e-02 2.7073577046394348e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 374 6.6369197156745940e-05</internalNodes>
+            0 -1 728 1.8769614398479462e-02</internalNodes>
           <leafValues>
-            5.6177113205194473e-02 -2.2919349372386932e-01</leafValues></_>
+            1.4493199996650219e-02 -8.4460413455963135e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 727 6.6676442511379719e-03</internalNodes>
+            0 -1 729 -9.3987979926168919e-04</internalNodes>
           <leafValues>
-            -6.5355598926544189e-02 2.1708144247531891e-01</leafValues></_>
+            1.1850141733884811e-01 -9.7988270223140717e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 728 2.2335143294185400e-03</internalNodes>
+            0 -1 730 -4.8032258637249470e-03</internalNodes>
           <leafValues>
-            -7.8735582530498505e-02 1.7848382890224457e-01</leafValues></_>
+            -3.3146393299102783e-01 3.6319714039564133e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 728 -1.5806087758392096e-03</internalNodes>
+            0 -1 731 -2.5967140682041645e-03</internalNodes>
           <leafValues>
-            1.5706531703472137e-01 -8.1941358745098114e-02</leafValues></_>
+            8.6912520229816437e-02 -1.2446371465921402e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 729 -2.1446280181407928e-02</internalNodes>
+            0 -1 732 -8.9078331366181374e-03</internalNodes>
           <leafValues>
-            -7.5606006383895874e-01 1.7549050971865654e-02</leafValues></_>
+            1.6990642249584198e-01 -7.3212623596191406e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 730 -1.6279285773634911e-03</internalNodes>
+            0 -1 733 -4.1413800790905952e-03</internalNodes>
           <leafValues>
-            -3.6702430248260498e-01 3.0551519244909286e-02</leafValues></_>
+            1.5582509338855743e-01 -9.6958152949810028e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 731 4.0330330375581980e-04</internalNodes>
+            0 -1 734 1.3409256003797054e-02</internalNodes>
           <leafValues>
-            -6.8521156907081604e-02 2.0246087014675140e-01</leafValues></_>
+            -6.5201289951801300e-02 1.9664897024631500e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 732 -1.9188482314348221e-02</internalNodes>
+            0 -1 735 1.2306371331214905e-01</internalNodes>
           <leafValues>
-            -4.7496327757835388e-01 2.5563193485140800e-02</leafValues></_>
+            1.6946662217378616e-02 -7.7730655670166016e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 733 -3.3351001143455505e-01</internalNodes>
+            0 -1 736 2.8652558103203773e-03</internalNodes>
           <leafValues>
-            7.0265966653823853e-01 -1.9737057387828827e-02</leafValues></_>
+            2.4284631013870239e-02 -4.4296494126319885e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 734 -1.8234545364975929e-02</internalNodes>
+            0 -1 737 -4.0339633822441101e-02</internalNodes>
           <leafValues>
-            1.7958579957485199e-01 -6.9099470973014832e-02</leafValues></_>
+            -6.4106816053390503e-01 1.6050875186920166e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 735 5.0861962139606476e-02</internalNodes>
+            0 -1 738 -1.2363225687295198e-03</internalNodes>
           <leafValues>
-            1.5419275499880314e-02 -8.7065935134887695e-01</leafValues></_>
+            1.2207566946744919e-01 -9.9264793097972870e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 736 1.3052785769104958e-02</internalNodes>
+            0 -1 739 -1.7127578612416983e-03</internalNodes>
           <leafValues>
-            -5.3531084209680557e-02 2.7708724141120911e-01</leafValues></_>
+            -2.5289529561996460e-01 4.3107412755489349e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 737 -4.9012934323400259e-04</internalNodes>
+            0 -1 740 -1.2028896017000079e-03</internalNodes>
           <leafValues>
-            -1.8913580477237701e-01 6.5358288586139679e-02</leafValues></_>
+            1.7024461925029755e-01 -6.7483007907867432e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 738 1.0077945888042450e-02</internalNodes>
+            0 -1 741 -1.7039321362972260e-01</internalNodes>
           <leafValues>
-            1.1973860673606396e-02 -9.1177409887313843e-01</leafValues></_>
+            2.8455674648284912e-01 -4.0786895900964737e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 739 1.0477813333272934e-01</internalNodes>
+            0 -1 742 -2.4144388735294342e-02</internalNodes>
           <leafValues>
-            1.1406172998249531e-02 -7.4139684438705444e-01</leafValues></_>
+            -3.3507448434829712e-01 3.3094909042119980e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 740 -2.0369770936667919e-03</internalNodes>
+            0 -1 743 1.4876353088766336e-03</internalNodes>
           <leafValues>
-            1.7414814233779907e-01 -6.6530749201774597e-02</leafValues></_>
+            -7.7158346772193909e-02 1.4130041003227234e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 740 3.0881874263286591e-03</internalNodes>
+            0 -1 744 -1.1942477896809578e-02</internalNodes>
           <leafValues>
-            -6.1754792928695679e-02 2.1394029259681702e-01</leafValues></_>
+            2.1797582507133484e-01 -4.7550559043884277e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 741 7.6546991476789117e-04</internalNodes>
+            0 -1 745 -1.0443919338285923e-02</internalNodes>
           <leafValues>
-            6.8461947143077850e-02 -1.6898927092552185e-01</leafValues></_>
+            -9.4775933027267456e-01 1.0859867557883263e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 742 -1.4697317034006119e-02</internalNodes>
+            0 -1 746 -4.3782112188637257e-03</internalNodes>
           <leafValues>
-            -4.8476269841194153e-01 2.2907869890332222e-02</leafValues></_>
+            1.6824533045291901e-01 -5.9424728155136108e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 743 -1.7473801271989942e-03</internalNodes>
+            0 -1 747 6.5479993820190430e-01</internalNodes>
           <leafValues>
-            1.6067850589752197e-01 -6.9655850529670715e-02</leafValues></_>
+            -3.0242936685681343e-02 3.4044072031974792e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 744 3.4839063882827759e-02</internalNodes>
+            0 -1 748 -1.4733325224369764e-03</internalNodes>
           <leafValues>
-            -7.5476571917533875e-02 1.7663289606571198e-01</leafValues></_>
+            1.3200898468494415e-01 -7.6730586588382721e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 744 -5.7802547235041857e-04</internalNodes>
+            0 -1 749 -7.3868627659976482e-03</internalNodes>
           <leafValues>
-            1.4703784883022308e-01 -9.8850034177303314e-02</leafValues></_>
+            1.8666964769363403e-01 -5.6543134152889252e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 745 -5.8097660075873137e-04</internalNodes>
+            0 -1 750 2.6995711028575897e-02</internalNodes>
           <leafValues>
-            1.1113926023244858e-01 -1.4236284792423248e-01</leafValues></_>
+            2.2325471043586731e-02 -4.9172201752662659e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 746 2.5227962061762810e-02</internalNodes>
+            0 -1 751 2.8305405750870705e-02</internalNodes>
           <leafValues>
-            2.3999018594622612e-02 -4.7028762102127075e-01</leafValues></_>
+            -5.8566853404045105e-02 1.8525582551956177e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 747 -1.2816775590181351e-02</internalNodes>
+            0 -1 752 -7.2919532656669617e-02</internalNodes>
           <leafValues>
-            1.7310874164104462e-01 -7.0213705301284790e-02</leafValues></_></weakClassifiers></_>
+            3.7298193573951721e-01 -3.2767754048109055e-02</leafValues></_></weakClassifiers></_>
     <_>
       <maxWeakCount>60</maxWeakCount>
-      <stageThreshold>-1.4539980888366699e+00</stageThreshold>
+      <stageThreshold>-1.2137298583984375e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 748 1.9606601446866989e-02</internalNodes>
+            0 -1 753 4.1231848299503326e-02</internalNodes>
           <leafValues>
-            -1.3603812456130981e-01 3.7733370065689087e-01</leafValues></_>
+            -1.7191472649574280e-01 4.0605473518371582e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 749 -1.7899598926305771e-02</internalNodes>
+            0 -1 754 1.5342062711715698e-01</internalNodes>
           <leafValues>
-            4.2556235194206238e-01 -9.3323364853858948e-02</leafValues></_>
+            -9.0893089771270752e-02 3.2638052105903625e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 750 8.4022078663110733e-03</internalNodes>
+            0 -1 755 -1.0362988337874413e-02</internalNodes>
           <leafValues>
-            -9.5916263759136200e-02 2.6763558387756348e-01</leafValues></_>
+            1.1801114678382874e-01 -2.3589228093624115e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 751 1.6636833548545837e-02</internalNodes>
+            0 -1 756 -5.2012908458709717e-01</internalNodes>
           <leafValues>
-            -7.2575300931930542e-02 3.8524091243743896e-01</leafValues></_>
+            6.8337601423263550e-01 -4.1329957544803619e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 752 5.8840669225901365e-04</internalNodes>
+            0 -1 757 7.2229325771331787e-02</internalNodes>
           <leafValues>
-            -2.7770775556564331e-01 9.3067251145839691e-02</leafValues></_>
+            -5.4705396294593811e-02 3.7852489948272705e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 753 -1.4300432521849871e-03</internalNodes>
+            0 -1 758 7.0880308747291565e-02</internalNodes>
           <leafValues>
-            2.4768920242786407e-01 -7.4073873460292816e-02</leafValues></_>
+            5.3487841039896011e-02 -4.1872003674507141e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 754 3.7969337427057326e-04</internalNodes>
+            0 -1 759 -4.0005058050155640e-02</internalNodes>
           <leafValues>
-            5.8088500052690506e-02 -3.3776247501373291e-01</leafValues></_>
+            -4.1977518796920776e-01 5.1212873309850693e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 755 1.1552989017218351e-03</internalNodes>
+            0 -1 760 2.9399931430816650e-01</internalNodes>
           <leafValues>
-            -7.5140133500099182e-02 2.3865130543708801e-01</leafValues></_>
+            -3.4414961934089661e-02 5.3855764865875244e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 756 -1.4229794032871723e-03</internalNodes>
+            0 -1 761 -1.5975983813405037e-02</internalNodes>
           <leafValues>
-            -2.6094612479209900e-01 6.5304815769195557e-02</leafValues></_>
+            2.1537955105304718e-01 -7.4832260608673096e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 757 -5.2142143249511719e-03</internalNodes>
+            0 -1 762 1.4875687193125486e-03</internalNodes>
           <leafValues>
-            1.9031850993633270e-01 -8.7308920919895172e-02</leafValues></_>
+            -1.9041000306606293e-01 8.7766803801059723e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 758 -2.0276993513107300e-02</internalNodes>
+            0 -1 763 -1.4654435217380524e-02</internalNodes>
           <leafValues>
-            1.6679839789867401e-01 -1.0585940629243851e-01</leafValues></_>
+            1.8044200539588928e-01 -9.8902374505996704e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 759 -9.5509225502610207e-03</internalNodes>
+            0 -1 764 -1.0938568040728569e-02</internalNodes>
           <leafValues>
-            1.9411648809909821e-01 -1.0670694708824158e-01</leafValues></_>
+            1.2108681350946426e-01 -1.5801914036273956e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 760 -6.2077501788735390e-03</internalNodes>
+            0 -1 765 -1.2807982042431831e-02</internalNodes>
           <leafValues>
-            -3.4161141514778137e-01 6.0336176306009293e-02</leafValues></_>
+            -3.4831124544143677e-01 4.9614731222391129e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 761 3.1301200389862061e-01</internalNodes>
+            0 -1 762 1.6345042735338211e-02</internalNodes>
           <leafValues>
-            -5.0689734518527985e-02 3.4537637233734131e-01</leafValues></_>
+            2.3658061400055885e-02 -6.2826484441757202e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 762 1.1094873398542404e-01</internalNodes>
+            0 -1 766 2.3727500811219215e-02</internalNodes>
           <leafValues>
-            2.9630441218614578e-02 -5.6476718187332153e-01</leafValues></_>
+            -3.6527305841445923e-02 4.4211664795875549e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 763 -1.4394691213965416e-02</internalNodes>
+            0 -1 767 1.3799814041703939e-03</internalNodes>
           <leafValues>
-            -3.7640574574470520e-01 3.7597030401229858e-02</leafValues></_>
+            6.7044720053672791e-02 -2.2287301719188690e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 764 -5.2607771940529346e-03</internalNodes>
+            0 -1 768 2.5414273142814636e-02</internalNodes>
           <leafValues>
-            2.9437288641929626e-01 -5.0601176917552948e-02</leafValues></_>
+            -6.3156694173812866e-02 2.1151165664196014e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 765 4.9474127590656281e-02</internalNodes>
+            0 -1 769 8.6738064885139465e-02</internalNodes>
           <leafValues>
-            3.2667744904756546e-02 -4.3407371640205383e-01</leafValues></_>
+            -4.5759733766317368e-02 3.4263446927070618e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 766 -3.5534179769456387e-03</internalNodes>
+            0 -1 770 -3.7396911531686783e-02</internalNodes>
           <leafValues>
-            2.2027783095836639e-01 -7.6560616493225098e-02</leafValues></_>
+            -5.1201719045639038e-01 3.1732086092233658e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 767 1.2204387458041310e-03</internalNodes>
+            0 -1 771 5.4734377190470695e-03</internalNodes>
           <leafValues>
-            3.5071678459644318e-02 -4.2763295769691467e-01</leafValues></_>
+            -1.1818507313728333e-01 1.1977361142635345e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 768 3.9803091436624527e-02</internalNodes>
+            0 -1 772 -2.9384743422269821e-02</internalNodes>
           <leafValues>
-            2.2207546979188919e-02 -5.8099347352981567e-01</leafValues></_>
+            2.3511098325252533e-01 -5.5622458457946777e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 769 -1.3575804186984897e-03</internalNodes>
+            0 -1 773 1.2758250348269939e-02</internalNodes>
           <leafValues>
-            2.3763039708137512e-01 -6.2375567853450775e-02</leafValues></_>
+            -7.0897750556468964e-02 2.2847807407379150e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 770 -9.8819509730674326e-05</internalNodes>
+            0 -1 774 -3.6005586385726929e-02</internalNodes>
           <leafValues>
-            7.6922357082366943e-02 -1.6373242437839508e-01</leafValues></_>
+            -4.4326525926589966e-01 2.9407553374767303e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 771 1.4496756717562675e-02</internalNodes>
+            0 -1 775 6.4179822802543640e-02</internalNodes>
           <leafValues>
-            -3.2794557511806488e-02 4.2003828287124634e-01</leafValues></_>
+            1.8326502293348312e-02 -6.2642449140548706e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 772 -6.8530221469700336e-03</internalNodes>
+            0 -1 776 1.8894463777542114e-02</internalNodes>
           <leafValues>
-            -2.7455943822860718e-01 5.5463127791881561e-02</leafValues></_>
+            -7.0470131933689117e-02 1.8304465711116791e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 773 -9.3883904628455639e-04</internalNodes>
+            0 -1 777 1.3461003080010414e-02</internalNodes>
           <leafValues>
-            1.8281136453151703e-01 -7.1728549897670746e-02</leafValues></_>
+            -6.8708457052707672e-02 1.9197529554367065e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 774 -1.5715800691395998e-03</internalNodes>
+            0 -1 778 1.4877976849675179e-02</internalNodes>
           <leafValues>
-            1.8728530406951904e-01 -8.7891109287738800e-02</leafValues></_>
+            3.1000886112451553e-02 -3.9800012111663818e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 775 -4.1114710271358490e-02</internalNodes>
+            0 -1 779 5.4129194468259811e-02</internalNodes>
           <leafValues>
-            -6.7337208986282349e-01 1.8108814954757690e-02</leafValues></_>
+            -1.2524484097957611e-01 1.0001847892999649e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 776 -5.9089285787194967e-04</internalNodes>
+            0 -1 780 -3.7965201772749424e-03</internalNodes>
           <leafValues>
-            1.4079350233078003e-01 -8.4572121500968933e-02</leafValues></_>
+            1.5650516748428345e-01 -7.7403604984283447e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 777 -7.5417163316160440e-04</internalNodes>
+            0 -1 781 5.4699707776308060e-02</internalNodes>
           <leafValues>
-            1.7116084694862366e-01 -6.7107804119586945e-02</leafValues></_>
+            1.7590742558240891e-02 -6.6149705648422241e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 778 9.0353988343849778e-04</internalNodes>
+            0 -1 782 2.6770167052745819e-02</internalNodes>
           <leafValues>
-            5.7826094329357147e-02 -2.2796778380870819e-01</leafValues></_>
+            -5.9073548763990402e-02 1.9878968596458435e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 779 1.8322706455364823e-04</internalNodes>
+            0 -1 783 -6.9162640720605850e-03</internalNodes>
           <leafValues>
-            -1.8584457039833069e-01 6.4261414110660553e-02</leafValues></_>
+            -3.1811624765396118e-01 4.8838831484317780e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 780 -1.4871917665004730e-03</internalNodes>
+            0 -1 784 3.0723642557859421e-02</internalNodes>
           <leafValues>
-            1.5391007065773010e-01 -8.3522848784923553e-02</leafValues></_>
+            -6.0919772833585739e-02 2.0538295805454254e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 781 -9.4531825743615627e-04</internalNodes>
+            0 -1 785 -5.2716890349984169e-03</internalNodes>
           <leafValues>
-            2.3847699165344238e-01 -6.2380436807870865e-02</leafValues></_>
+            1.7806626856327057e-01 -8.8217429816722870e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 782 -2.7705226093530655e-02</internalNodes>
+            0 -1 786 -4.8485104925930500e-03</internalNodes>
           <leafValues>
-            -6.5394586324691772e-01 1.9258053973317146e-02</leafValues></_>
+            1.0279893130064011e-01 -1.3039046525955200e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 783 2.8591908514499664e-02</internalNodes>
+            0 -1 787 -1.4411434531211853e-02</internalNodes>
           <leafValues>
-            -6.3205778598785400e-02 1.9086420536041260e-01</leafValues></_>
+            2.2909897565841675e-01 -5.4513473063707352e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 784 5.4184207692742348e-03</internalNodes>
+            0 -1 788 -1.6564999241381884e-03</internalNodes>
           <leafValues>
-            -3.9266034960746765e-02 3.1930461525917053e-01</leafValues></_>
+            1.3070984184741974e-01 -9.7818158566951752e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 785 -5.7581486180424690e-03</internalNodes>
+            0 -1 789 -2.7391776442527771e-02</internalNodes>
           <leafValues>
-            -3.2403200864791870e-01 3.7716004997491837e-02</leafValues></_>
+            -6.2127077579498291e-01 2.1034400910139084e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 786 3.3494770526885986e-02</internalNodes>
+            0 -1 790 -3.8276582956314087e-02</internalNodes>
           <leafValues>
-            -5.2708338946104050e-02 2.4881814420223236e-01</leafValues></_>
+            -6.8919956684112549e-01 1.3780657202005386e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 787 -1.4917372027412057e-04</internalNodes>
+            0 -1 791 -7.9049840569496155e-02</internalNodes>
           <leafValues>
-            8.7738923728466034e-02 -1.7140343785285950e-01</leafValues></_>
+            -8.9066696166992188e-01 1.0041680186986923e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 788 9.6966642886400223e-03</internalNodes>
+            0 -1 789 -3.6481153219938278e-03</internalNodes>
           <leafValues>
-            1.9082054495811462e-01 -7.8083366155624390e-02</leafValues></_>
+            2.3804932832717896e-01 -5.3964331746101379e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 789 -1.6716897953301668e-03</internalNodes>
+            0 -1 792 2.2156324237585068e-02</internalNodes>
           <leafValues>
-            1.2478315085172653e-01 -1.0878539085388184e-01</leafValues></_>
+            -7.3801524937152863e-02 1.7279428243637085e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 790 -7.4021541513502598e-04</internalNodes>
+            0 -1 793 -1.7642909660935402e-02</internalNodes>
           <leafValues>
-            1.8208248913288116e-01 -6.8720251321792603e-02</leafValues></_>
+            1.5264107286930084e-01 -7.8509666025638580e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 791 -1.1733220890164375e-02</internalNodes>
+            0 -1 794 2.3002518340945244e-02</internalNodes>
           <leafValues>
-            -2.6523235440254211e-01 4.9771104007959366e-02</leafValues></_>
+            -2.1637214347720146e-02 4.9914264678955078e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 792 -2.5792093947529793e-04</internalNodes>
+            0 -1 795 4.2326934635639191e-02</internalNodes>
           <leafValues>
-            -1.0868738591670990e-01 1.2630662322044373e-01</leafValues></_>
+            2.3874908685684204e-02 -4.9736237525939941e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 793 5.0988909788429737e-04</internalNodes>
+            0 -1 796 4.3759524822235107e-02</internalNodes>
           <leafValues>
-            4.7804307192564011e-02 -2.6754072308540344e-01</leafValues></_>
+            -2.1614598110318184e-02 5.2363246679306030e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 794 -2.7585722273215652e-04</internalNodes>
+            0 -1 797 5.5160835385322571e-02</internalNodes>
           <leafValues>
-            1.0363426804542542e-01 -1.1865612864494324e-01</leafValues></_>
+            1.9772326573729515e-02 -5.9418463706970215e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 795 4.9845546483993530e-02</internalNodes>
+            0 -1 798 -2.8976205736398697e-02</internalNodes>
           <leafValues>
-            1.0706302523612976e-01 -1.1364369839429855e-01</leafValues></_>
+            -2.3229151964187622e-01 4.3900299817323685e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 796 -3.4955297596752644e-03</internalNodes>
+            0 -1 799 2.9039500281214714e-02</internalNodes>
           <leafValues>
-            1.3693308830261230e-01 -9.5380999147891998e-02</leafValues></_>
+            -2.6307621970772743e-02 4.0976923704147339e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 797 -2.0621693693101406e-03</internalNodes>
+            0 -1 800 -2.7963998727500439e-03</internalNodes>
           <leafValues>
-            1.5706242620944977e-01 -8.0914475023746490e-02</leafValues></_>
+            -2.9557356238365173e-01 3.7382192909717560e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 798 3.4934826195240021e-02</internalNodes>
+            0 -1 801 -1.7642062157392502e-03</internalNodes>
           <leafValues>
-            2.3302780464291573e-02 -4.9199509620666504e-01</leafValues></_>
+            1.5088388323783875e-01 -7.3391191661357880e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 799 3.3018849790096283e-02</internalNodes>
+            0 -1 802 2.9431323055177927e-03</internalNodes>
           <leafValues>
-            1.0834308341145515e-02 -8.3949285745620728e-01</leafValues></_>
+            -7.6644830405712128e-02 1.3918654620647430e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 800 9.4125920441001654e-04</internalNodes>
+            0 -1 803 1.9767437130212784e-02</internalNodes>
           <leafValues>
-            -5.5667582899332047e-02 1.9657221436500549e-01</leafValues></_>
+            2.8079859912395477e-02 -3.8314059376716614e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 801 -1.1603580787777901e-02</internalNodes>
+            0 -1 804 -2.7647361159324646e-02</internalNodes>
           <leafValues>
-            1.6260756552219391e-01 -6.5914064645767212e-02</leafValues></_>
+            -6.1932188272476196e-01 1.4882233925163746e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 802 3.4048017114400864e-03</internalNodes>
+            0 -1 805 -4.0937457233667374e-03</internalNodes>
           <leafValues>
-            3.5563025623559952e-02 -3.2441619038581848e-01</leafValues></_>
+            1.4024257659912109e-01 -7.2632096707820892e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 803 7.4657872319221497e-03</internalNodes>
+            0 -1 806 4.3607208877801895e-02</internalNodes>
           <leafValues>
-            2.8821649029850960e-02 -3.4572303295135498e-01</leafValues></_>
+            -4.4563051313161850e-02 2.6752570271492004e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 804 -1.5351291513070464e-03</internalNodes>
+            0 -1 807 1.6737484931945801e-01</internalNodes>
           <leafValues>
-            1.5004210174083710e-01 -7.4880637228488922e-02</leafValues></_>
+            -2.6866218075156212e-02 4.1756117343902588e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 805 -2.6295956224203110e-02</internalNodes>
+            0 -1 808 -1.8361818511039019e-03</internalNodes>
           <leafValues>
-            -4.9450245499610901e-01 2.5129273533821106e-02</leafValues></_>
+            8.7903879582881927e-02 -1.2502597272396088e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 806 7.1248956955969334e-03</internalNodes>
+            0 -1 809 2.0517468452453613e-02</internalNodes>
           <leafValues>
-            -6.9557882845401764e-02 1.6493545472621918e-01</leafValues></_>
+            2.7895286679267883e-02 -3.8715004920959473e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 807 3.1603060662746429e-02</internalNodes>
+            0 -1 810 6.6436901688575745e-02</internalNodes>
           <leafValues>
-            3.6117535084486008e-02 -3.0546563863754272e-01</leafValues></_></weakClassifiers></_></stages>
+            -2.1913515403866768e-02 5.4900962114334106e-01</leafValues></_></weakClassifiers></_></stages>
   <features>
     <_>
       <rects>
         <_>
-          17 8 2 14 -1.</_>
+          4 7 18 18 -1.</_>
         <_>
-          17 15 2 7 2.</_></rects>
+          4 16 18 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 8 6 7 -1.</_>
+          9 0 14 25 -1.</_>
         <_>
-          3 8 3 7 2.</_></rects>
+          16 0 7 25 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 21 16 4 -1.</_>
+          2 10 16 15 -1.</_>
         <_>
-          17 21 8 4 2.</_></rects>
+          10 10 8 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 18 14 6 -1.</_>
+          6 6 15 18 -1.</_>
         <_>
-          7 18 7 6 2.</_></rects>
+          6 12 15 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 13 6 12 -1.</_>
+          6 15 14 8 -1.</_>
         <_>
-          13 17 6 4 3.</_></rects>
+          13 15 7 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 13 8 12 -1.</_>
+          0 23 14 2 -1.</_>
         <_>
-          4 17 8 4 3.</_></rects>
+          7 23 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 4 12 10 -1.</_>
+          9 3 7 10 -1.</_>
         <_>
-          4 4 4 10 3.</_></rects>
+          9 8 7 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 9 8 12 -1.</_>
+          3 2 21 18 -1.</_>
         <_>
-          21 9 4 12 2.</_></rects>
+          10 8 7 6 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 2 15 22 -1.</_>
+          6 21 19 4 -1.</_>
         <_>
-          9 2 5 22 3.</_></rects>
+          6 23 19 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 16 1 -1.</_>
+          0 9 24 5 -1.</_>
         <_>
-          9 0 8 1 2.</_></rects>
+          8 9 8 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 7 15 6 -1.</_>
+          7 12 10 7 -1.</_>
         <_>
-          15 9 5 2 9.</_></rects>
+          12 12 5 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 6 6 4 -1.</_>
+          15 8 10 16 -1.</_>
         <_>
-          13 8 6 2 2.</_></rects>
+          20 8 5 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 12 10 11 -1.</_>
+          9 15 8 10 -1.</_>
         <_>
-          15 12 5 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 10 7 2 -1.</_>
-        <_>
-          13 11 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 14 10 4 -1.</_>
-        <_>
-          2 16 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 20 22 -1.</_>
-        <_>
-          13 3 10 22 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 18 3 -1.</_>
-        <_>
-          15 0 9 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 11 24 9 -1.</_>
-        <_>
-          9 14 8 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 20 11 4 -1.</_>
-        <_>
-          7 22 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 4 15 12 -1.</_>
-        <_>
-          5 8 5 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 4 4 7 -1.</_>
-        <_>
-          5 4 2 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 9 4 3 -1.</_>
-        <_>
-          16 10 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 2 9 9 -1.</_>
-        <_>
-          19 5 3 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 23 18 2 -1.</_>
-        <_>
-          9 23 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 16 10 9 -1.</_>
-        <_>
-          9 19 10 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 17 20 -1.</_>
-        <_>
-          2 10 17 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 3 6 14 -1.</_>
-        <_>
-          19 3 3 7 2.</_>
-        <_>
-          22 10 3 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 4 10 2 -1.</_>
-        <_>
-          16 4 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 13 6 3 -1.</_>
-        <_>
-          5 14 6 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 1 14 14 -1.</_>
-        <_>
-          11 1 7 7 2.</_>
-        <_>
-          18 8 7 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 8 24 3 -1.</_>
-        <_>
-          8 9 8 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 1 9 21 -1.</_>
-        <_>
-          12 1 3 21 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 15 4 6 -1.</_>
-        <_>
-          12 17 4 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 8 12 10 -1.</_>
-        <_>
-          12 8 4 10 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 17 14 6 -1.</_>
-        <_>
-          9 20 14 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 10 18 15 -1.</_>
-        <_>
-          5 15 18 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 7 6 9 -1.</_>
-        <_>
-          11 7 2 9 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 6 18 4 -1.</_>
-        <_>
-          3 6 9 2 2.</_>
-        <_>
-          12 8 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 1 2 24 -1.</_>
-        <_>
-          22 1 1 24 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 3 6 22 -1.</_>
-        <_>
-          9 3 2 22 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 24 21 -1.</_>
-        <_>
-          9 9 8 7 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 2 4 16 -1.</_>
-        <_>
-          21 2 2 8 2.</_>
-        <_>
-          23 10 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 15 10 10 -1.</_>
-        <_>
-          12 15 5 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 17 20 7 -1.</_>
-        <_>
-          14 17 10 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 12 1 3 -1.</_>
-        <_>
-          9 13 1 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 6 18 -1.</_>
-        <_>
-          0 3 3 9 2.</_>
-        <_>
-          3 12 3 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 6 3 -1.</_>
-        <_>
-          4 2 3 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 14 18 -1.</_>
-        <_>
-          1 0 7 9 2.</_>
-        <_>
-          8 9 7 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 1 20 24 -1.</_>
-        <_>
-          3 1 10 12 2.</_>
-        <_>
-          13 13 10 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 7 10 2 -1.</_>
-        <_>
-          18 7 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 16 9 4 -1.</_>
-        <_>
-          8 18 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 22 4 -1.</_>
-        <_>
-          1 3 11 2 2.</_>
-        <_>
-          12 5 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 12 14 -1.</_>
-        <_>
-          10 7 4 14 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 18 13 6 -1.</_>
-        <_>
-          0 21 13 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 1 6 23 -1.</_>
-        <_>
-          20 1 3 23 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 8 5 16 -1.</_>
-        <_>
-          8 16 5 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 9 8 11 -1.</_>
-        <_>
-          21 9 4 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 12 2 -1.</_>
-        <_>
-          8 0 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 14 15 -1.</_>
-        <_>
-          14 10 7 15 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 21 8 4 -1.</_>
-        <_>
-          17 23 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 6 10 -1.</_>
-        <_>
-          0 5 3 5 2.</_>
-        <_>
-          3 10 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 6 12 19 -1.</_>
-        <_>
-          11 6 6 19 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 18 6 -1.</_>
-        <_>
-          13 10 6 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 15 10 -1.</_>
-        <_>
-          4 16 15 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 7 4 18 -1.</_>
-        <_>
-          14 16 4 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 7 4 6 -1.</_>
-        <_>
-          11 9 4 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 19 22 5 -1.</_>
-        <_>
-          14 19 11 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 15 10 8 -1.</_>
-        <_>
-          5 15 5 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 18 21 -1.</_>
-        <_>
-          6 3 6 21 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 14 12 -1.</_>
-        <_>
-          0 0 7 6 2.</_>
-        <_>
-          7 6 7 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 5 16 4 -1.</_>
-        <_>
-          2 7 16 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 1 12 20 -1.</_>
-        <_>
-          10 1 4 20 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 5 9 4 -1.</_>
-        <_>
-          8 7 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 2 10 19 -1.</_>
-        <_>
-          9 2 5 19 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 15 12 3 -1.</_>
-        <_>
-          5 16 4 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 18 6 4 -1.</_>
-        <_>
-          3 20 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 21 20 2 -1.</_>
-        <_>
-          11 21 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 8 21 12 -1.</_>
-        <_>
-          11 12 7 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 4 21 21 -1.</_>
-        <_>
-          10 11 7 7 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 8 2 -1.</_>
-        <_>
-          19 0 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 12 11 12 -1.</_>
-        <_>
-          4 16 11 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          22 0 2 18 -1.</_>
-        <_>
-          22 6 2 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 18 10 6 -1.</_>
-        <_>
-          8 21 10 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 19 18 6 -1.</_>
-        <_>
-          2 22 18 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 11 2 3 -1.</_>
-        <_>
-          12 12 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 5 10 18 -1.</_>
-        <_>
-          15 5 5 18 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 8 3 3 -1.</_>
-        <_>
-          16 9 3 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 14 22 -1.</_>
-        <_>
-          1 2 7 11 2.</_>
-        <_>
-          8 13 7 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 14 5 2 -1.</_>
-        <_>
-          15 15 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 5 4 14 -1.</_>
-        <_>
-          21 5 2 7 2.</_>
-        <_>
-          23 12 2 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 14 14 10 -1.</_>
-        <_>
-          12 14 7 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 3 6 4 -1.</_>
-        <_>
-          16 5 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 12 12 11 -1.</_>
-        <_>
-          9 12 6 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 13 7 12 -1.</_>
-        <_>
-          15 19 7 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 2 12 10 -1.</_>
-        <_>
-          4 2 4 10 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 17 8 4 -1.</_>
-        <_>
-          10 19 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 9 15 15 -1.</_>
-        <_>
-          4 14 15 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 18 20 6 -1.</_>
-        <_>
-          5 21 20 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 5 6 -1.</_>
-        <_>
-          7 10 5 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 12 17 -1.</_>
-        <_>
-          9 0 4 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 5 2 10 -1.</_>
-        <_>
-          5 10 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 14 1 -1.</_>
-        <_>
-          14 4 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 14 9 9 -1.</_>
-        <_>
-          12 17 9 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 4 11 15 -1.</_>
-        <_>
-          14 9 11 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 20 4 -1.</_>
-        <_>
-          1 3 10 2 2.</_>
-        <_>
-          11 5 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 9 12 9 -1.</_>
-        <_>
-          13 9 6 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 2 8 -1.</_>
-        <_>
-          8 8 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 1 24 21 -1.</_>
-        <_>
-          9 1 8 21 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 2 12 22 -1.</_>
-        <_>
-          8 2 4 22 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 1 14 22 -1.</_>
-        <_>
-          11 1 7 11 2.</_>
-        <_>
-          18 12 7 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 3 12 16 -1.</_>
-        <_>
-          11 3 6 8 2.</_>
-        <_>
-          17 11 6 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 15 10 9 -1.</_>
-        <_>
-          19 15 5 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 12 15 9 -1.</_>
-        <_>
-          15 15 5 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 1 12 22 -1.</_>
-        <_>
-          19 1 6 22 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 9 4 14 -1.</_>
-        <_>
-          6 16 4 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 15 13 6 -1.</_>
-        <_>
-          6 18 13 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 20 10 3 -1.</_>
-        <_>
-          20 20 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 3 6 10 -1.</_>
-        <_>
-          19 3 3 5 2.</_>
-        <_>
-          22 8 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 9 15 12 -1.</_>
-        <_>
-          8 13 15 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 19 9 6 -1.</_>
-        <_>
-          1 22 9 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 23 22 2 -1.</_>
-        <_>
-          11 23 11 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 10 6 -1.</_>
-        <_>
-          12 8 10 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 10 2 12 -1.</_>
-        <_>
-          19 16 2 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 15 14 -1.</_>
-        <_>
-          11 0 5 14 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 17 6 6 -1.</_>
-        <_>
-          9 20 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 0 10 2 -1.</_>
-        <_>
-          18 0 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 10 14 -1.</_>
-        <_>
-          0 1 5 7 2.</_>
-        <_>
-          5 8 5 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 4 12 8 -1.</_>
-        <_>
-          0 4 6 4 2.</_>
-        <_>
-          6 8 6 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 1 9 19 -1.</_>
-        <_>
-          7 1 3 19 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 10 6 -1.</_>
-        <_>
-          0 5 5 3 2.</_>
-        <_>
-          5 8 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 6 5 -1.</_>
-        <_>
-          7 0 3 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 4 9 9 -1.</_>
-        <_>
-          19 4 3 9 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 16 12 9 -1.</_>
-        <_>
-          14 16 6 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 13 10 2 -1.</_>
-        <_>
-          11 14 10 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 8 10 9 -1.</_>
-        <_>
-          8 11 10 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 8 6 16 -1.</_>
-        <_>
-          19 8 3 8 2.</_>
-        <_>
-          22 16 3 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 9 15 -1.</_>
-        <_>
-          7 5 3 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 10 14 11 -1.</_>
-        <_>
-          12 10 7 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 16 11 9 -1.</_>
-        <_>
-          9 19 11 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 1 22 24 -1.</_>
-        <_>
-          3 9 22 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 6 10 8 -1.</_>
-        <_>
-          12 6 5 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 13 10 2 -1.</_>
-        <_>
-          5 13 5 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 10 7 15 -1.</_>
-        <_>
-          12 15 7 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 23 22 -1.</_>
-        <_>
-          2 11 23 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 21 14 4 -1.</_>
-        <_>
-          11 23 14 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 16 8 9 -1.</_>
-        <_>
-          11 16 4 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 14 18 6 -1.</_>
-        <_>
-          10 14 9 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 11 18 6 -1.</_>
-        <_>
-          6 13 6 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 18 9 4 -1.</_>
-        <_>
-          7 20 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 10 24 -1.</_>
-        <_>
-          15 0 5 12 2.</_>
-        <_>
-          20 12 5 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 2 14 4 -1.</_>
-        <_>
-          11 2 7 2 2.</_>
-        <_>
-          18 4 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 7 14 18 -1.</_>
-        <_>
-          10 13 14 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 18 6 7 -1.</_>
-        <_>
-          22 18 3 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 4 18 6 -1.</_>
-        <_>
-          9 6 6 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 15 8 4 -1.</_>
-        <_>
-          13 17 8 2 2.</_></rects>
+          9 20 8 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
           1 0 6 18 -1.</_>
         <_>
-          3 0 2 18 3.</_></rects>
+          1 6 6 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 7 12 9 -1.</_>
+          8 2 16 10 -1.</_>
         <_>
-          12 10 12 3 3.</_></rects>
+          8 7 16 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 4 22 21 -1.</_>
+          1 0 10 2 -1.</_>
         <_>
-          1 11 22 7 3.</_></rects>
+          6 0 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 5 4 17 -1.</_>
+          5 2 12 16 -1.</_>
         <_>
-          17 5 2 17 2.</_></rects>
+          11 2 6 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 1 20 8 -1.</_>
+          4 18 20 4 -1.</_>
         <_>
-          2 1 10 4 2.</_>
-        <_>
-          12 5 10 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 21 12 -1.</_>
-        <_>
-          10 15 7 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 19 14 5 -1.</_>
-        <_>
-          8 19 7 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 9 18 -1.</_>
-        <_>
-          11 4 3 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 4 24 8 -1.</_>
-        <_>
-          9 4 8 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 3 2 10 -1.</_>
-        <_>
-          22 3 1 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 4 8 1 -1.</_>
-        <_>
-          10 4 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 7 10 6 -1.</_>
-        <_>
-          11 7 5 3 2.</_>
-        <_>
-          16 10 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 23 12 1 -1.</_>
-        <_>
-          19 23 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 24 18 -1.</_>
-        <_>
-          8 7 8 6 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 2 11 -1.</_>
-        <_>
-          2 3 1 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 15 16 6 -1.</_>
-        <_>
-          0 15 8 3 2.</_>
-        <_>
-          8 18 8 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 8 2 16 -1.</_>
-        <_>
-          9 16 2 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 14 15 10 -1.</_>
-        <_>
-          3 19 15 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 19 16 5 -1.</_>
-        <_>
-          16 19 8 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 21 14 4 -1.</_>
-        <_>
-          7 21 7 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 9 12 12 -1.</_>
-        <_>
-          17 13 4 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 7 6 4 -1.</_>
-        <_>
-          14 9 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 3 6 15 -1.</_>
-        <_>
-          19 8 6 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 8 8 6 -1.</_>
-        <_>
-          4 8 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 2 12 21 -1.</_>
-        <_>
-          11 2 6 21 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 9 11 -1.</_>
-        <_>
-          3 5 3 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 8 12 -1.</_>
-        <_>
-          4 15 8 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 17 11 6 -1.</_>
-        <_>
-          8 20 11 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 7 8 4 -1.</_>
-        <_>
-          14 9 8 2 2.</_></rects>
+          4 20 20 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 0 14 23 -1.</_>
+          0 10 21 15 -1.</_>
         <_>
-          18 0 7 23 2.</_></rects>
+          0 15 21 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 12 6 3 -1.</_>
+          0 12 3 12 -1.</_>
         <_>
-          21 12 3 3 2.</_></rects>
+          0 18 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 2 12 20 -1.</_>
+          3 15 14 8 -1.</_>
         <_>
-          5 2 4 20 3.</_></rects>
+          3 19 14 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 13 11 3 -1.</_>
+          9 1 16 21 -1.</_>
         <_>
-          7 14 11 1 3.</_></rects>
+          9 8 16 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 4 19 21 -1.</_>
+          6 4 3 18 -1.</_>
         <_>
-          4 11 19 7 3.</_></rects>
+          6 10 3 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 7 14 6 -1.</_>
+          5 9 9 9 -1.</_>
         <_>
-          11 7 7 3 2.</_>
-        <_>
-          18 10 7 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 0 12 23 -1.</_>
-        <_>
-          13 0 4 23 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 18 4 -1.</_>
-        <_>
-          3 5 18 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 6 12 -1.</_>
-        <_>
-          0 10 6 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 11 13 12 -1.</_>
-        <_>
-          6 15 13 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 21 10 4 -1.</_>
-        <_>
-          12 23 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 4 6 4 -1.</_>
-        <_>
-          13 6 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 0 9 23 -1.</_>
-        <_>
-          14 0 3 23 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 10 9 12 -1.</_>
-        <_>
-          11 14 9 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 10 1 -1.</_>
-        <_>
-          5 0 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 15 5 10 -1.</_>
-        <_>
-          18 20 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 16 6 -1.</_>
-        <_>
-          1 0 8 3 2.</_>
-        <_>
-          9 3 8 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 8 16 15 -1.</_>
-        <_>
-          13 8 8 15 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 4 8 18 -1.</_>
-        <_>
-          1 4 4 9 2.</_>
-        <_>
-          5 13 4 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 4 12 15 -1.</_>
-        <_>
-          11 4 6 15 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 3 18 16 -1.</_>
-        <_>
-          7 3 9 8 2.</_>
-        <_>
-          16 11 9 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 14 4 11 -1.</_>
-        <_>
-          23 14 2 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 23 24 2 -1.</_>
-        <_>
-          12 23 12 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 18 20 7 -1.</_>
-        <_>
-          12 18 10 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 6 5 3 -1.</_>
-        <_>
-          14 7 5 1 3.</_></rects>
+          5 12 9 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 9 8 2 -1.</_>
+          1 1 24 5 -1.</_>
         <_>
-          1 9 4 1 2.</_>
-        <_>
-          5 10 4 1 2.</_></rects>
+          9 1 8 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 18 12 -1.</_>
+          5 0 15 7 -1.</_>
         <_>
-          8 0 6 12 3.</_></rects>
+          10 0 5 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 9 23 -1.</_>
+          4 2 12 23 -1.</_>
         <_>
-          3 2 3 23 3.</_></rects>
+          8 2 4 23 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 6 3 -1.</_>
+          5 0 20 4 -1.</_>
         <_>
-          3 7 3 3 2.</_></rects>
+          15 0 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          13 5 12 14 -1.</_>
         <_>
-          13 5 6 7 2.</_>
+          17 1 6 6 -1.</_>
         <_>
-          19 12 6 7 2.</_></rects>
+          20 1 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 18 21 6 -1.</_>
-        <_>
-          8 20 7 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          13 2 12 12 -1.</_>
         <_>
-          8 12 9 5 -1.</_>
+          13 2 6 6 2.</_>
         <_>
-          11 12 3 5 3.</_></rects>
+          19 8 6 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 10 6 6 -1.</_>
+          17 12 8 6 -1.</_>
         <_>
-          13 12 2 2 9.</_></rects>
+          21 12 4 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 24 12 1 -1.</_>
-        <_>
-          6 24 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          8 5 4 20 -1.</_>
         <_>
-          5 11 15 9 -1.</_>
+          8 5 2 10 2.</_>
         <_>
-          10 14 5 3 9.</_></rects>
+          10 15 2 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 12 15 13 -1.</_>
-        <_>
-          12 12 5 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          1 8 20 2 -1.</_>
         <_>
-          7 9 9 3 -1.</_>
+          1 8 10 1 2.</_>
         <_>
-          7 10 9 1 3.</_></rects>
+          11 9 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 2 12 21 -1.</_>
+          3 18 4 3 -1.</_>
         <_>
-          15 9 4 7 9.</_></rects>
+          5 18 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 8 12 -1.</_>
+          3 13 18 6 -1.</_>
         <_>
-          0 2 4 6 2.</_>
-        <_>
-          4 8 4 6 2.</_></rects>
+          12 13 9 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 14 1 -1.</_>
+          3 19 11 6 -1.</_>
         <_>
-          17 0 7 1 2.</_></rects>
+          3 22 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 1 6 18 -1.</_>
+          9 9 8 13 -1.</_>
         <_>
-          22 1 3 18 2.</_></rects>
+          13 9 4 13 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          6 0 16 8 -1.</_>
         <_>
-          6 0 8 4 2.</_>
+          5 14 8 10 -1.</_>
         <_>
-          14 4 8 4 2.</_></rects>
+          5 19 8 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 5 15 12 -1.</_>
+          0 5 4 20 -1.</_>
         <_>
-          7 9 5 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 14 5 6 -1.</_>
+          0 5 2 10 2.</_>
         <_>
-          11 17 5 3 2.</_></rects>
+          2 15 2 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 15 2 10 -1.</_>
+          3 8 18 2 -1.</_>
         <_>
-          15 15 1 5 2.</_>
+          3 8 9 1 2.</_>
         <_>
-          16 20 1 5 2.</_></rects>
+          12 9 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 7 2 18 -1.</_>
+          13 7 8 4 -1.</_>
         <_>
-          18 16 2 9 2.</_></rects>
+          13 9 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 5 6 14 -1.</_>
+          2 5 21 12 -1.</_>
         <_>
-          3 5 3 14 2.</_></rects>
+          9 9 7 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 19 24 -1.</_>
+          1 3 24 21 -1.</_>
         <_>
-          1 8 19 8 3.</_></rects>
+          9 3 8 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 12 12 12 -1.</_>
+          0 5 8 10 -1.</_>
         <_>
-          6 16 12 4 3.</_></rects>
+          4 5 4 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 18 16 6 -1.</_>
+          1 16 9 8 -1.</_>
         <_>
-          4 21 16 3 2.</_></rects>
+          4 16 3 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 20 20 3 -1.</_>
+          1 13 17 12 -1.</_>
         <_>
-          14 20 10 3 2.</_></rects>
+          1 17 17 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 6 2 6 -1.</_>
-        <_>
-          14 9 2 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          7 10 18 2 -1.</_>
         <_>
-          11 7 9 9 -1.</_>
+          7 10 9 1 2.</_>
         <_>
-          11 10 9 3 3.</_></rects>
+          16 11 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 23 16 2 -1.</_>
+          9 20 15 3 -1.</_>
         <_>
-          10 23 8 2 2.</_></rects>
+          9 21 15 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 6 6 16 -1.</_>
+          0 10 24 4 -1.</_>
         <_>
-          19 6 3 8 2.</_>
+          0 10 12 2 2.</_>
         <_>
-          22 14 3 8 2.</_></rects>
+          12 12 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 12 5 3 -1.</_>
+          3 5 6 4 -1.</_>
         <_>
-          14 13 5 1 3.</_></rects>
+          3 7 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 14 4 7 -1.</_>
+          5 0 13 9 -1.</_>
         <_>
-          22 14 2 7 2.</_></rects>
+          5 3 13 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 13 9 12 -1.</_>
+          10 7 9 1 -1.</_>
         <_>
-          11 19 9 6 2.</_></rects>
+          13 7 3 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 2 12 16 -1.</_>
+          3 7 19 18 -1.</_>
         <_>
-          13 2 6 16 2.</_></rects>
+          3 13 19 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6038,438 +4672,2726 @@
     <_>
       <rects>
         <_>
-          12 3 12 14 -1.</_>
+          16 7 6 17 -1.</_>
         <_>
-          12 3 6 7 2.</_>
-        <_>
-          18 10 6 7 2.</_></rects>
+          19 7 3 17 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 11 10 13 -1.</_>
+          0 19 24 5 -1.</_>
         <_>
-          15 11 5 13 2.</_></rects>
+          12 19 12 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 17 15 4 -1.</_>
+          10 15 5 3 -1.</_>
         <_>
-          6 19 15 2 2.</_></rects>
+          10 16 5 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 13 11 9 -1.</_>
+          10 10 12 12 -1.</_>
         <_>
-          5 16 11 3 3.</_></rects>
+          14 14 4 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 5 18 9 -1.</_>
+          0 8 12 15 -1.</_>
         <_>
-          6 8 6 3 9.</_></rects>
+          0 13 12 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 7 5 6 -1.</_>
+          7 6 9 18 -1.</_>
         <_>
-          8 9 5 2 3.</_></rects>
+          7 15 9 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 0 9 19 -1.</_>
+          0 16 12 8 -1.</_>
         <_>
-          8 0 3 19 3.</_></rects>
+          6 16 6 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 3 10 6 -1.</_>
+          8 1 12 23 -1.</_>
         <_>
-          8 5 10 2 3.</_></rects>
+          14 1 6 23 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 9 21 12 -1.</_>
+          6 13 12 10 -1.</_>
         <_>
-          7 13 7 4 9.</_></rects>
+          6 18 12 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 15 15 8 -1.</_>
+          1 5 22 18 -1.</_>
         <_>
-          1 19 15 4 2.</_></rects>
+          1 11 22 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 0 8 20 -1.</_>
+          7 9 12 12 -1.</_>
         <_>
-          12 0 4 10 2.</_>
-        <_>
-          16 10 4 10 2.</_></rects>
+          13 9 6 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 16 8 -1.</_>
+          18 0 6 4 -1.</_>
         <_>
-          0 2 8 4 2.</_>
-        <_>
-          8 6 8 4 2.</_></rects>
+          21 0 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 9 18 6 -1.</_>
+          12 3 13 8 -1.</_>
         <_>
-          13 11 6 2 9.</_></rects>
+          12 7 13 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 16 2 -1.</_>
+          6 3 11 12 -1.</_>
         <_>
-          9 0 8 2 2.</_></rects>
+          6 7 11 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 20 1 -1.</_>
+          1 18 9 6 -1.</_>
         <_>
-          13 0 10 1 2.</_></rects>
+          1 21 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 24 20 -1.</_>
+          3 17 13 8 -1.</_>
         <_>
-          1 10 24 10 2.</_></rects>
+          3 21 13 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 11 9 9 -1.</_>
+          17 1 8 12 -1.</_>
         <_>
-          13 14 9 3 3.</_></rects>
+          17 1 4 6 2.</_>
+        <_>
+          21 7 4 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 5 9 6 -1.</_>
+          1 9 22 15 -1.</_>
         <_>
-          7 7 3 2 9.</_></rects>
+          1 14 22 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 9 12 14 -1.</_>
+          0 1 8 14 -1.</_>
         <_>
-          12 9 4 14 3.</_></rects>
+          0 1 4 7 2.</_>
+        <_>
+          4 8 4 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 15 4 4 -1.</_>
+          3 0 8 2 -1.</_>
         <_>
-          13 17 4 2 2.</_></rects>
+          7 0 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 21 6 3 -1.</_>
+          9 10 13 15 -1.</_>
         <_>
-          3 21 3 3 2.</_></rects>
+          9 15 13 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 1 22 8 -1.</_>
+          7 1 18 18 -1.</_>
         <_>
-          3 1 11 4 2.</_>
-        <_>
-          14 5 11 4 2.</_></rects>
+          7 7 18 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 8 20 3 -1.</_>
+          11 2 11 8 -1.</_>
         <_>
-          5 9 20 1 3.</_></rects>
+          11 6 11 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 1 10 24 -1.</_>
+          8 21 6 4 -1.</_>
         <_>
-          15 1 5 12 2.</_>
-        <_>
-          20 13 5 12 2.</_></rects>
+          8 23 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 6 4 8 -1.</_>
+          0 9 24 3 -1.</_>
         <_>
-          1 10 4 4 2.</_></rects>
+          8 10 8 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 0 6 16 -1.</_>
+          5 6 17 12 -1.</_>
         <_>
-          20 0 2 16 3.</_></rects>
+          5 10 17 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 8 13 -1.</_>
+          3 6 9 4 -1.</_>
         <_>
-          9 1 4 13 2.</_></rects>
+          3 8 9 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 3 20 4 -1.</_>
+          14 17 6 6 -1.</_>
         <_>
-          2 3 10 2 2.</_>
-        <_>
-          12 5 10 2 2.</_></rects>
+          14 20 6 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 6 9 16 -1.</_>
+          0 7 12 12 -1.</_>
         <_>
-          15 6 3 16 3.</_></rects>
+          4 11 4 4 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 15 10 6 -1.</_>
+          1 19 15 6 -1.</_>
         <_>
-          5 17 10 2 3.</_></rects>
+          6 19 5 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 11 4 14 -1.</_>
+          1 8 2 5 -1.</_>
         <_>
-          18 11 2 14 2.</_></rects>
+          2 8 1 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 17 12 8 -1.</_>
+          5 11 14 9 -1.</_>
         <_>
-          8 17 4 8 3.</_></rects>
+          12 11 7 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 21 5 4 -1.</_>
+          2 0 4 7 -1.</_>
         <_>
-          18 23 5 2 2.</_></rects>
+          4 0 2 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 19 5 6 -1.</_>
+          11 1 10 6 -1.</_>
         <_>
-          6 22 5 3 2.</_></rects>
+          11 4 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 25 2 -1.</_>
+          8 0 1 14 -1.</_>
         <_>
-          0 2 25 1 2.</_></rects>
+          8 7 1 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 0 5 6 -1.</_>
+          0 7 20 18 -1.</_>
         <_>
-          11 2 5 2 3.</_></rects>
+          0 13 20 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 4 6 19 -1.</_>
+          14 11 9 9 -1.</_>
         <_>
-          6 4 2 19 3.</_></rects>
+          14 14 9 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 22 12 3 -1.</_>
+          0 5 15 6 -1.</_>
         <_>
-          8 22 4 3 3.</_></rects>
+          5 7 5 2 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 9 15 6 -1.</_>
+          15 15 10 10 -1.</_>
         <_>
-          5 11 5 2 9.</_></rects>
+          20 15 5 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 2 3 17 -1.</_>
+          19 11 6 5 -1.</_>
         <_>
-          20 2 1 17 3.</_></rects>
+          22 11 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 20 9 4 -1.</_>
+          6 7 12 16 -1.</_>
         <_>
-          7 22 9 2 2.</_></rects>
+          10 7 4 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 24 1 -1.</_>
+          9 12 9 3 -1.</_>
         <_>
-          12 1 12 1 2.</_></rects>
+          9 13 9 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 18 18 -1.</_>
+          4 2 12 16 -1.</_>
         <_>
-          7 0 9 9 2.</_>
-        <_>
-          16 9 9 9 2.</_></rects>
+          8 2 4 16 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 10 9 15 -1.</_>
+          1 0 24 24 -1.</_>
         <_>
-          0 15 9 5 3.</_></rects>
+          9 0 8 24 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 7 9 18 -1.</_>
+          2 2 2 11 -1.</_>
         <_>
-          8 16 9 9 2.</_></rects>
+          3 2 1 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 12 12 10 -1.</_>
+          0 22 9 3 -1.</_>
         <_>
-          8 17 12 5 2.</_></rects>
+          3 22 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 17 14 8 -1.</_>
+          7 15 14 4 -1.</_>
         <_>
-          17 17 7 8 2.</_></rects>
+          7 17 14 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 9 1 8 -1.</_>
+          5 14 19 4 -1.</_>
         <_>
-          21 13 1 4 2.</_></rects>
+          5 16 19 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 22 22 3 -1.</_>
+          0 19 2 6 -1.</_>
         <_>
-          11 22 11 3 2.</_></rects>
+          0 22 2 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 13 1 8 -1.</_>
+          0 10 3 12 -1.</_>
         <_>
-          4 17 1 4 2.</_></rects>
+          0 16 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 7 4 12 -1.</_>
+          4 11 10 6 -1.</_>
         <_>
-          23 7 2 12 2.</_></rects>
+          4 13 10 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 0 9 24 -1.</_>
+          8 6 13 18 -1.</_>
         <_>
-          7 0 3 24 3.</_></rects>
+          8 12 13 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 10 10 -1.</_>
+          1 2 22 4 -1.</_>
         <_>
-          0 3 5 5 2.</_>
+          1 2 11 2 2.</_>
         <_>
-          5 8 5 5 2.</_></rects>
+          12 4 11 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 15 24 -1.</_>
+          7 10 10 15 -1.</_>
         <_>
-          6 0 5 24 3.</_></rects>
+          7 15 10 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 9 16 8 -1.</_>
+          5 17 10 6 -1.</_>
         <_>
-          14 9 8 8 2.</_></rects>
+          5 20 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 11 14 12 -1.</_>
+          1 14 24 11 -1.</_>
         <_>
-          4 15 14 4 3.</_></rects>
+          13 14 12 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 18 8 6 -1.</_>
+          11 3 10 14 -1.</_>
         <_>
-          17 21 8 3 2.</_></rects>
+          16 3 5 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 7 8 12 -1.</_>
+          5 1 20 24 -1.</_>
         <_>
-          3 11 8 4 3.</_></rects>
+          5 1 10 12 2.</_>
+        <_>
+          15 13 10 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 6 3 6 -1.</_>
+          3 14 15 11 -1.</_>
         <_>
-          5 9 3 3 2.</_></rects>
+          8 14 5 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 1 3 15 -1.</_>
+          3 0 12 12 -1.</_>
         <_>
-          2 6 1 5 9.</_></rects>
+          3 4 12 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 22 23 3 -1.</_>
+        <_>
+          2 23 23 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 22 17 3 -1.</_>
+        <_>
+          4 23 17 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 8 2 2 -1.</_>
+        <_>
+          13 9 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 20 14 4 -1.</_>
+        <_>
+          3 22 14 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 19 11 6 -1.</_>
+        <_>
+          14 22 11 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 12 14 -1.</_>
+        <_>
+          7 15 12 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 22 16 2 -1.</_>
+        <_>
+          17 22 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 5 21 18 -1.</_>
+        <_>
+          11 11 7 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 1 20 24 -1.</_>
+        <_>
+          2 9 20 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 14 13 -1.</_>
+        <_>
+          7 12 7 13 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 15 12 -1.</_>
+        <_>
+          6 19 15 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 19 20 6 -1.</_>
+        <_>
+          2 22 20 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 13 12 12 -1.</_>
+        <_>
+          9 17 12 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 2 21 8 -1.</_>
+        <_>
+          3 6 21 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 5 13 9 -1.</_>
+        <_>
+          5 8 13 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 5 17 16 -1.</_>
+        <_>
+          3 13 17 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 21 18 -1.</_>
+        <_>
+          7 7 7 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 4 12 19 -1.</_>
+        <_>
+          12 4 6 19 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 23 24 2 -1.</_>
+        <_>
+          12 23 12 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 8 4 9 -1.</_>
+        <_>
+          23 8 2 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 8 21 6 -1.</_>
+        <_>
+          10 10 7 2 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 13 4 -1.</_>
+        <_>
+          8 10 13 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 9 9 9 -1.</_>
+        <_>
+          12 9 3 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 8 16 6 -1.</_>
+        <_>
+          0 8 8 3 2.</_>
+        <_>
+          8 11 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 9 8 14 -1.</_>
+        <_>
+          4 9 4 7 2.</_>
+        <_>
+          8 16 4 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 13 5 10 -1.</_>
+        <_>
+          16 18 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 17 9 6 -1.</_>
+        <_>
+          13 20 9 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 12 13 -1.</_>
+        <_>
+          11 8 4 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 11 2 14 -1.</_>
+        <_>
+          0 18 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 13 21 12 -1.</_>
+        <_>
+          0 17 21 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 19 6 6 -1.</_>
+        <_>
+          10 22 6 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 10 6 -1.</_>
+        <_>
+          7 6 10 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 20 6 -1.</_>
+        <_>
+          3 3 20 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 11 10 9 -1.</_>
+        <_>
+          10 14 10 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 14 6 10 -1.</_>
+        <_>
+          7 14 3 5 2.</_>
+        <_>
+          10 19 3 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 10 6 14 -1.</_>
+        <_>
+          16 10 3 7 2.</_>
+        <_>
+          19 17 3 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 6 12 -1.</_>
+        <_>
+          0 2 3 6 2.</_>
+        <_>
+          3 8 3 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 7 19 15 -1.</_>
+        <_>
+          2 12 19 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 4 11 21 -1.</_>
+        <_>
+          13 11 11 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 5 8 -1.</_>
+        <_>
+          3 4 5 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 10 10 10 -1.</_>
+        <_>
+          9 10 5 5 2.</_>
+        <_>
+          14 15 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 14 16 2 -1.</_>
+        <_>
+          2 15 16 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 14 11 6 -1.</_>
+        <_>
+          14 17 11 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 21 15 4 -1.</_>
+        <_>
+          7 21 5 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 21 3 -1.</_>
+        <_>
+          10 2 7 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 3 2 9 -1.</_>
+        <_>
+          17 6 2 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 12 9 9 -1.</_>
+        <_>
+          10 15 9 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 23 18 -1.</_>
+        <_>
+          0 13 23 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 0 3 18 -1.</_>
+        <_>
+          21 6 3 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 8 8 1 -1.</_>
+        <_>
+          5 8 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 1 6 22 -1.</_>
+        <_>
+          10 1 2 22 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 4 12 8 -1.</_>
+        <_>
+          1 4 6 4 2.</_>
+        <_>
+          7 8 6 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 8 18 -1.</_>
+        <_>
+          0 0 4 9 2.</_>
+        <_>
+          4 9 4 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 9 15 9 -1.</_>
+        <_>
+          9 12 15 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 11 8 14 -1.</_>
+        <_>
+          10 11 4 7 2.</_>
+        <_>
+          14 18 4 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 4 9 15 -1.</_>
+        <_>
+          9 9 9 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 14 24 -1.</_>
+        <_>
+          4 8 14 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 16 8 6 -1.</_>
+        <_>
+          2 19 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 0 10 12 -1.</_>
+        <_>
+          14 6 10 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 9 18 3 -1.</_>
+        <_>
+          13 10 6 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 1 12 1 -1.</_>
+        <_>
+          16 1 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 9 14 10 -1.</_>
+        <_>
+          10 9 7 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 2 10 10 -1.</_>
+        <_>
+          12 2 5 5 2.</_>
+        <_>
+          17 7 5 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 9 15 12 -1.</_>
+        <_>
+          6 15 15 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 19 24 6 -1.</_>
+        <_>
+          8 19 8 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 1 18 24 -1.</_>
+        <_>
+          4 9 18 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 18 15 -1.</_>
+        <_>
+          4 11 18 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 12 3 -1.</_>
+        <_>
+          17 0 6 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 22 25 -1.</_>
+        <_>
+          11 0 11 25 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 14 9 10 -1.</_>
+        <_>
+          15 19 9 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 19 16 6 -1.</_>
+        <_>
+          2 22 16 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 10 17 15 -1.</_>
+        <_>
+          3 15 17 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 2 11 15 -1.</_>
+        <_>
+          14 7 11 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 3 24 15 -1.</_>
+        <_>
+          9 8 8 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 4 8 9 -1.</_>
+        <_>
+          6 7 8 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 16 8 -1.</_>
+        <_>
+          0 19 16 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 20 18 5 -1.</_>
+        <_>
+          11 20 6 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 22 15 -1.</_>
+        <_>
+          2 15 22 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 17 20 8 -1.</_>
+        <_>
+          3 21 20 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 17 10 -1.</_>
+        <_>
+          2 5 17 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 1 10 12 -1.</_>
+        <_>
+          7 7 10 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 15 22 10 -1.</_>
+        <_>
+          14 15 11 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 5 18 15 -1.</_>
+        <_>
+          8 10 6 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 3 10 17 -1.</_>
+        <_>
+          6 3 5 17 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 6 6 16 -1.</_>
+        <_>
+          7 6 3 8 2.</_>
+        <_>
+          10 14 3 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 3 6 12 -1.</_>
+        <_>
+          19 3 3 6 2.</_>
+        <_>
+          22 9 3 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 10 24 9 -1.</_>
+        <_>
+          9 13 8 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 11 16 14 -1.</_>
+        <_>
+          2 11 8 7 2.</_>
+        <_>
+          10 18 8 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 15 18 2 -1.</_>
+        <_>
+          7 15 9 1 2.</_>
+        <_>
+          16 16 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 10 6 9 -1.</_>
+        <_>
+          17 10 3 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 9 16 -1.</_>
+        <_>
+          14 0 3 16 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 2 14 10 -1.</_>
+        <_>
+          11 2 7 5 2.</_>
+        <_>
+          18 7 7 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 7 18 -1.</_>
+        <_>
+          4 12 7 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 1 10 22 -1.</_>
+        <_>
+          17 1 5 22 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 9 8 5 -1.</_>
+        <_>
+          21 9 4 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 14 1 -1.</_>
+        <_>
+          17 0 7 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 9 22 2 -1.</_>
+        <_>
+          0 9 11 1 2.</_>
+        <_>
+          11 10 11 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 9 10 15 -1.</_>
+        <_>
+          9 14 10 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 16 13 4 -1.</_>
+        <_>
+          3 18 13 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 9 1 16 -1.</_>
+        <_>
+          0 17 1 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 19 21 -1.</_>
+        <_>
+          2 7 19 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 20 22 3 -1.</_>
+        <_>
+          2 21 22 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 10 12 12 -1.</_>
+        <_>
+          10 10 6 6 2.</_>
+        <_>
+          16 16 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 8 2 -1.</_>
+        <_>
+          4 12 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 6 6 13 -1.</_>
+        <_>
+          3 6 3 13 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 3 9 15 -1.</_>
+        <_>
+          9 3 3 15 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 12 13 2 -1.</_>
+        <_>
+          10 13 13 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 17 8 8 -1.</_>
+        <_>
+          4 17 4 4 2.</_>
+        <_>
+          8 21 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 13 21 12 -1.</_>
+        <_>
+          4 17 21 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 19 6 6 -1.</_>
+        <_>
+          0 22 6 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 12 2 2 -1.</_>
+        <_>
+          1 13 2 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 15 14 -1.</_>
+        <_>
+          4 18 15 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 15 12 -1.</_>
+        <_>
+          14 4 5 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 7 12 -1.</_>
+        <_>
+          10 4 7 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 2 6 4 -1.</_>
+        <_>
+          3 4 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 4 23 16 -1.</_>
+        <_>
+          2 12 23 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 16 2 -1.</_>
+        <_>
+          7 11 16 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 16 5 8 -1.</_>
+        <_>
+          16 20 5 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 12 18 3 -1.</_>
+        <_>
+          13 13 6 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 7 14 12 -1.</_>
+        <_>
+          2 7 7 6 2.</_>
+        <_>
+          9 13 7 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 20 10 -1.</_>
+        <_>
+          0 7 10 5 2.</_>
+        <_>
+          10 12 10 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 2 20 6 -1.</_>
+        <_>
+          1 2 10 3 2.</_>
+        <_>
+          11 5 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          20 6 1 2 -1.</_>
+        <_>
+          20 7 1 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 8 13 16 -1.</_>
+        <_>
+          8 16 13 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 15 16 9 -1.</_>
+        <_>
+          17 15 8 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 4 21 18 -1.</_>
+        <_>
+          3 10 21 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 18 10 7 -1.</_>
+        <_>
+          5 18 5 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 14 11 -1.</_>
+        <_>
+          12 11 7 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 21 11 4 -1.</_>
+        <_>
+          12 23 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 10 14 15 -1.</_>
+        <_>
+          6 15 14 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 12 9 -1.</_>
+        <_>
+          9 3 4 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 18 12 -1.</_>
+        <_>
+          6 12 18 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 2 8 12 -1.</_>
+        <_>
+          17 2 4 6 2.</_>
+        <_>
+          21 8 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 15 8 -1.</_>
+        <_>
+          15 0 5 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 0 10 22 -1.</_>
+        <_>
+          11 0 5 22 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 7 1 18 -1.</_>
+        <_>
+          0 16 1 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 24 21 -1.</_>
+        <_>
+          9 7 8 7 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 14 6 -1.</_>
+        <_>
+          7 10 14 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 24 6 -1.</_>
+        <_>
+          0 3 24 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 13 11 12 -1.</_>
+        <_>
+          12 17 11 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 17 12 6 -1.</_>
+        <_>
+          13 20 12 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 13 22 12 -1.</_>
+        <_>
+          3 19 22 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 7 5 6 -1.</_>
+        <_>
+          5 10 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 19 6 2 -1.</_>
+        <_>
+          19 19 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 1 6 24 -1.</_>
+        <_>
+          16 1 2 24 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 23 22 2 -1.</_>
+        <_>
+          11 23 11 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 14 1 -1.</_>
+        <_>
+          16 0 7 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 14 7 3 -1.</_>
+        <_>
+          6 15 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 20 18 4 -1.</_>
+        <_>
+          9 20 6 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 8 6 -1.</_>
+        <_>
+          3 4 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 8 16 -1.</_>
+        <_>
+          0 5 4 8 2.</_>
+        <_>
+          4 13 4 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 6 8 18 -1.</_>
+        <_>
+          0 6 4 9 2.</_>
+        <_>
+          4 15 4 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 7 20 15 -1.</_>
+        <_>
+          2 12 20 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 15 6 6 -1.</_>
+        <_>
+          5 18 6 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 6 18 3 -1.</_>
+        <_>
+          13 7 6 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 1 9 11 -1.</_>
+        <_>
+          8 1 3 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 8 3 4 -1.</_>
+        <_>
+          19 10 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 12 12 12 -1.</_>
+        <_>
+          5 12 6 6 2.</_>
+        <_>
+          11 18 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 24 6 1 -1.</_>
+        <_>
+          21 24 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 9 8 8 -1.</_>
+        <_>
+          17 9 4 4 2.</_>
+        <_>
+          21 13 4 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 16 2 6 -1.</_>
+        <_>
+          1 19 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 17 10 6 -1.</_>
+        <_>
+          2 20 10 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 10 15 12 -1.</_>
+        <_>
+          1 14 15 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 5 21 12 -1.</_>
+        <_>
+          8 9 7 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 3 13 8 -1.</_>
+        <_>
+          5 7 13 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 1 15 18 -1.</_>
+        <_>
+          0 7 15 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 14 13 6 -1.</_>
+        <_>
+          1 17 13 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 10 13 -1.</_>
+        <_>
+          9 0 5 13 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 12 1 -1.</_>
+        <_>
+          9 0 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 1 14 14 -1.</_>
+        <_>
+          11 1 7 7 2.</_>
+        <_>
+          18 8 7 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 20 18 -1.</_>
+        <_>
+          10 2 10 18 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 14 16 4 -1.</_>
+        <_>
+          12 14 8 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 3 20 3 -1.</_>
+        <_>
+          2 4 20 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 8 14 9 -1.</_>
+        <_>
+          3 11 14 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 5 5 15 -1.</_>
+        <_>
+          2 10 5 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 6 4 12 -1.</_>
+        <_>
+          16 6 2 6 2.</_>
+        <_>
+          18 12 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 11 4 9 -1.</_>
+        <_>
+          9 14 4 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 14 12 -1.</_>
+        <_>
+          8 12 7 6 2.</_>
+        <_>
+          15 18 7 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 9 10 3 -1.</_>
+        <_>
+          14 10 10 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 7 6 11 -1.</_>
+        <_>
+          9 7 2 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 7 10 16 -1.</_>
+        <_>
+          5 15 10 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 20 12 5 -1.</_>
+        <_>
+          19 20 6 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 4 24 18 -1.</_>
+        <_>
+          9 10 8 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 11 8 14 -1.</_>
+        <_>
+          14 18 8 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 17 16 8 -1.</_>
+        <_>
+          6 21 16 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 10 21 15 -1.</_>
+        <_>
+          2 15 21 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 14 10 11 -1.</_>
+        <_>
+          8 14 5 11 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 16 16 6 -1.</_>
+        <_>
+          12 16 8 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 4 11 12 -1.</_>
+        <_>
+          13 8 11 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 17 6 4 -1.</_>
+        <_>
+          14 19 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 8 19 15 -1.</_>
+        <_>
+          4 13 19 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 1 15 18 -1.</_>
+        <_>
+          6 10 15 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 9 4 7 -1.</_>
+        <_>
+          2 9 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 25 8 -1.</_>
+        <_>
+          0 4 25 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 7 17 12 -1.</_>
+        <_>
+          8 11 17 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 7 5 15 -1.</_>
+        <_>
+          16 12 5 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 17 9 8 -1.</_>
+        <_>
+          8 21 9 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 19 15 4 -1.</_>
+        <_>
+          1 21 15 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 12 8 3 -1.</_>
+        <_>
+          15 13 8 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 4 12 13 -1.</_>
+        <_>
+          9 4 4 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 1 18 19 -1.</_>
+        <_>
+          11 1 6 19 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 4 16 6 -1.</_>
+        <_>
+          8 7 16 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 7 12 -1.</_>
+        <_>
+          2 6 7 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 13 8 3 -1.</_>
+        <_>
+          11 14 8 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 2 10 4 -1.</_>
+        <_>
+          19 2 5 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 0 8 16 -1.</_>
+        <_>
+          17 0 4 8 2.</_>
+        <_>
+          21 8 4 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 16 10 -1.</_>
+        <_>
+          0 5 8 5 2.</_>
+        <_>
+          8 10 8 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 8 5 -1.</_>
+        <_>
+          12 12 4 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 21 4 2 -1.</_>
+        <_>
+          20 21 2 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 8 9 9 -1.</_>
+        <_>
+          3 11 3 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 7 4 15 -1.</_>
+        <_>
+          8 12 4 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 9 6 12 -1.</_>
+        <_>
+          17 13 6 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 4 18 18 -1.</_>
+        <_>
+          2 4 9 9 2.</_>
+        <_>
+          11 13 9 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 6 16 4 -1.</_>
+        <_>
+          1 6 8 2 2.</_>
+        <_>
+          9 8 8 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 23 12 2 -1.</_>
+        <_>
+          4 23 4 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 13 6 8 -1.</_>
+        <_>
+          18 17 6 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          20 9 3 16 -1.</_>
+        <_>
+          20 17 3 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 14 10 3 -1.</_>
+        <_>
+          11 15 10 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 2 6 18 -1.</_>
+        <_>
+          17 2 2 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 12 2 -1.</_>
+        <_>
+          9 0 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 15 12 9 -1.</_>
+        <_>
+          13 18 12 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 20 6 1 -1.</_>
+        <_>
+          3 20 3 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 4 20 14 -1.</_>
+        <_>
+          12 4 10 14 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 16 16 -1.</_>
+        <_>
+          8 17 16 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 10 8 14 -1.</_>
+        <_>
+          16 10 4 14 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 0 16 23 -1.</_>
+        <_>
+          17 0 8 23 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 3 2 6 -1.</_>
+        <_>
+          19 3 1 3 2.</_>
+        <_>
+          20 6 1 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 6 5 15 -1.</_>
+        <_>
+          3 11 5 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 8 13 2 -1.</_>
+        <_>
+          0 9 13 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 7 9 3 -1.</_>
+        <_>
+          6 8 9 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 5 12 19 -1.</_>
+        <_>
+          10 5 4 19 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 21 9 4 -1.</_>
+        <_>
+          0 23 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 19 9 6 -1.</_>
+        <_>
+          3 22 9 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 13 23 12 -1.</_>
+        <_>
+          2 17 23 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 24 18 -1.</_>
+        <_>
+          8 8 8 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 7 6 7 -1.</_>
+        <_>
+          15 7 2 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 10 11 3 -1.</_>
+        <_>
+          1 11 11 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 20 2 -1.</_>
+        <_>
+          4 11 10 1 2.</_>
+        <_>
+          14 12 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 20 15 5 -1.</_>
+        <_>
+          6 20 5 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 8 5 16 -1.</_>
+        <_>
+          5 16 5 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 19 13 6 -1.</_>
+        <_>
+          11 22 13 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 19 15 -1.</_>
+        <_>
+          4 11 19 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 1 9 24 -1.</_>
+        <_>
+          10 9 9 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 14 13 -1.</_>
+        <_>
+          14 8 7 13 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 22 14 3 -1.</_>
+        <_>
+          8 22 7 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 16 5 6 -1.</_>
+        <_>
+          14 19 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 11 10 14 -1.</_>
+        <_>
+          3 18 10 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 18 12 -1.</_>
+        <_>
+          13 8 6 4 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 12 4 3 -1.</_>
+        <_>
+          11 13 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 2 8 1 -1.</_>
+        <_>
+          21 2 4 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 13 9 12 -1.</_>
+        <_>
+          11 17 9 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 7 18 18 -1.</_>
+        <_>
+          1 13 18 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 8 24 -1.</_>
+        <_>
+          8 0 4 12 2.</_>
+        <_>
+          12 12 4 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          22 15 3 10 -1.</_>
+        <_>
+          22 20 3 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 18 12 7 -1.</_>
+        <_>
+          17 18 4 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 12 4 3 -1.</_>
+        <_>
+          13 13 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 17 14 6 -1.</_>
+        <_>
+          4 20 14 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 11 16 12 -1.</_>
+        <_>
+          2 15 16 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 5 14 7 -1.</_>
+        <_>
+          14 5 7 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 1 8 14 -1.</_>
+        <_>
+          17 1 4 7 2.</_>
+        <_>
+          21 8 4 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 22 1 -1.</_>
+        <_>
+          13 0 11 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 14 7 2 -1.</_>
+        <_>
+          9 15 7 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 17 6 4 -1.</_>
+        <_>
+          0 19 6 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 2 10 12 -1.</_>
+        <_>
+          15 2 5 6 2.</_>
+        <_>
+          20 8 5 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 22 1 -1.</_>
+        <_>
+          12 0 11 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 11 9 11 -1.</_>
+        <_>
+          14 11 3 11 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 6 5 6 -1.</_>
+        <_>
+          12 9 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 21 12 -1.</_>
+        <_>
+          2 4 21 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 18 2 -1.</_>
+        <_>
+          12 6 6 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 19 19 6 -1.</_>
+        <_>
+          1 22 19 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 12 12 1 -1.</_>
+        <_>
+          12 12 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 10 6 3 -1.</_>
+        <_>
+          9 11 6 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 18 4 7 -1.</_>
+        <_>
+          21 18 2 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 11 12 10 -1.</_>
+        <_>
+          3 11 6 5 2.</_>
+        <_>
+          9 16 6 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 10 3 -1.</_>
+        <_>
+          4 11 10 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 5 4 8 -1.</_>
+        <_>
+          1 5 2 4 2.</_>
+        <_>
+          3 9 2 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 12 20 1 -1.</_>
+        <_>
+          10 12 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 18 2 5 -1.</_>
+        <_>
+          3 18 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 5 3 6 -1.</_>
+        <_>
+          7 7 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 4 18 9 -1.</_>
+        <_>
+          9 7 6 3 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 1 15 17 -1.</_>
+        <_>
+          9 1 5 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 15 12 6 -1.</_>
+        <_>
+          4 17 12 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 11 18 8 -1.</_>
+        <_>
+          5 11 9 4 2.</_>
+        <_>
+          14 15 9 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 9 12 15 -1.</_>
+        <_>
+          17 14 4 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 9 13 15 -1.</_>
+        <_>
+          10 14 13 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 17 20 4 -1.</_>
+        <_>
+          4 19 20 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 9 6 8 -1.</_>
+        <_>
+          3 9 3 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 21 4 4 -1.</_>
+        <_>
+          0 23 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 11 4 6 -1.</_>
+        <_>
+          2 11 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 10 14 4 -1.</_>
+        <_>
+          12 10 7 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 13 8 12 -1.</_>
+        <_>
+          0 19 8 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 23 9 2 -1.</_>
+        <_>
+          19 23 3 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 16 21 -1.</_>
+        <_>
+          7 11 16 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          20 1 3 23 -1.</_>
+        <_>
+          21 1 1 23 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 7 4 6 -1.</_>
+        <_>
+          1 7 2 3 2.</_>
+        <_>
+          3 10 2 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 5 12 1 -1.</_>
+        <_>
+          15 5 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 9 20 12 -1.</_>
+        <_>
+          5 13 20 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 7 10 18 -1.</_>
+        <_>
+          10 16 10 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 19 19 6 -1.</_>
+        <_>
+          2 22 19 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 6 11 15 -1.</_>
+        <_>
+          12 11 11 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 12 6 12 -1.</_>
+        <_>
+          4 18 6 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 2 24 22 -1.</_>
+        <_>
+          9 2 8 22 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 24 18 1 -1.</_>
+        <_>
+          12 24 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 15 14 10 -1.</_>
+        <_>
+          13 15 7 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 10 8 15 -1.</_>
+        <_>
+          15 15 8 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 10 11 15 -1.</_>
+        <_>
+          8 15 11 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 16 13 6 -1.</_>
+        <_>
+          1 19 13 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 3 9 10 -1.</_>
+        <_>
+          14 8 9 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 5 12 -1.</_>
+        <_>
+          4 10 5 4 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 11 8 3 -1.</_>
+        <_>
+          7 12 8 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 6 8 6 -1.</_>
+        <_>
+          10 8 8 2 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 1 20 21 -1.</_>
+        <_>
+          2 8 20 7 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          24 4 1 20 -1.</_>
+        <_>
+          24 14 1 10 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 10 9 12 -1.</_>
+        <_>
+          13 10 3 12 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 3 8 9 -1.</_>
+        <_>
+          12 3 4 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 15 14 4 -1.</_>
+        <_>
+          0 17 14 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6483,123 +7405,548 @@
     <_>
       <rects>
         <_>
-          17 7 6 16 -1.</_>
+          12 13 7 12 -1.</_>
         <_>
-          19 7 2 16 3.</_></rects>
+          12 19 7 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 7 17 2 -1.</_>
+          13 17 5 6 -1.</_>
         <_>
-          5 8 17 1 2.</_></rects>
+          13 20 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 10 11 15 -1.</_>
+          5 11 8 3 -1.</_>
         <_>
-          10 15 11 5 3.</_></rects>
+          5 12 8 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 17 17 6 -1.</_>
+          7 20 12 5 -1.</_>
         <_>
-          1 20 17 3 2.</_></rects>
+          11 20 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 9 7 9 -1.</_>
+          7 22 12 1 -1.</_>
         <_>
-          15 12 7 3 3.</_></rects>
+          11 22 4 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 25 16 -1.</_>
+          9 11 14 10 -1.</_>
         <_>
-          0 9 25 8 2.</_></rects>
+          9 11 7 5 2.</_>
+        <_>
+          16 16 7 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 20 2 -1.</_>
+          5 15 9 3 -1.</_>
         <_>
-          11 0 10 2 2.</_></rects>
+          5 16 9 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 17 22 8 -1.</_>
+          1 1 4 6 -1.</_>
         <_>
-          0 21 22 4 2.</_></rects>
+          1 3 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 13 20 2 -1.</_>
+          12 20 12 1 -1.</_>
         <_>
-          0 13 10 1 2.</_>
-        <_>
-          10 14 10 1 2.</_></rects>
+          18 20 6 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 2 6 20 -1.</_>
+          0 10 2 12 -1.</_>
         <_>
-          16 2 2 20 3.</_></rects>
+          0 16 2 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 5 8 12 -1.</_>
+          11 12 12 12 -1.</_>
         <_>
-          10 9 8 4 3.</_></rects>
+          11 16 12 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 7 5 2 -1.</_>
+          2 8 18 15 -1.</_>
         <_>
-          16 8 5 1 2.</_></rects>
+          2 13 18 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 24 9 1 -1.</_>
+          4 8 19 12 -1.</_>
         <_>
-          10 24 3 1 3.</_></rects>
+          4 12 19 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 14 13 10 -1.</_>
+          0 3 8 12 -1.</_>
         <_>
-          7 19 13 5 2.</_></rects>
+          0 3 4 6 2.</_>
+        <_>
+          4 9 4 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 11 6 3 -1.</_>
+          0 6 8 1 -1.</_>
         <_>
-          8 12 6 1 3.</_></rects>
+          4 6 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 1 4 2 -1.</_>
+          4 6 9 3 -1.</_>
         <_>
-          23 1 2 2 2.</_></rects>
+          4 7 9 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 22 4 2 -1.</_>
+          16 18 6 2 -1.</_>
         <_>
-          22 22 2 2 2.</_></rects>
+          19 18 3 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 12 13 -1.</_>
+        <_>
+          12 0 4 13 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 5 21 15 -1.</_>
+        <_>
+          10 10 7 5 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 5 22 10 -1.</_>
+        <_>
+          3 5 11 5 2.</_>
+        <_>
+          14 10 11 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 6 18 8 -1.</_>
+        <_>
+          3 6 9 4 2.</_>
+        <_>
+          12 10 9 4 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 14 2 -1.</_>
+        <_>
+          8 0 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 19 16 6 -1.</_>
+        <_>
+          7 22 16 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 18 1 -1.</_>
+        <_>
+          13 0 9 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 8 12 16 -1.</_>
+        <_>
+          6 8 6 8 2.</_>
+        <_>
+          12 16 6 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 8 10 12 -1.</_>
+        <_>
+          0 8 5 6 2.</_>
+        <_>
+          5 14 5 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 1 13 10 -1.</_>
+        <_>
+          8 6 13 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 1 10 18 -1.</_>
+        <_>
+          4 7 10 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 11 12 2 -1.</_>
+        <_>
+          3 12 12 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 5 16 6 -1.</_>
+        <_>
+          1 5 8 3 2.</_>
+        <_>
+          9 8 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 9 17 -1.</_>
+        <_>
+          13 0 3 17 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 1 4 8 -1.</_>
+        <_>
+          23 1 2 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 4 3 -1.</_>
+        <_>
+          7 5 4 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 3 6 -1.</_>
+        <_>
+          8 3 3 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          24 1 1 10 -1.</_>
+        <_>
+          24 6 1 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 14 8 2 -1.</_>
+        <_>
+          16 14 4 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 13 20 2 -1.</_>
+        <_>
+          2 13 10 1 2.</_>
+        <_>
+          12 14 10 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 11 22 6 -1.</_>
+        <_>
+          2 11 11 3 2.</_>
+        <_>
+          13 14 11 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 3 20 18 -1.</_>
+        <_>
+          5 3 10 9 2.</_>
+        <_>
+          15 12 10 9 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 8 18 4 -1.</_>
+        <_>
+          5 8 9 2 2.</_>
+        <_>
+          14 10 9 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 9 15 10 -1.</_>
+        <_>
+          4 14 15 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 20 16 3 -1.</_>
+        <_>
+          17 20 8 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 1 17 24 -1.</_>
+        <_>
+          5 9 17 8 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 4 16 18 -1.</_>
+        <_>
+          6 10 16 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 22 10 3 -1.</_>
+        <_>
+          5 22 5 3 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 18 9 -1.</_>
+        <_>
+          9 0 6 9 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 16 12 -1.</_>
+        <_>
+          6 19 16 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 10 7 15 -1.</_>
+        <_>
+          18 15 7 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 12 12 5 -1.</_>
+        <_>
+          13 12 6 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 14 12 8 -1.</_>
+        <_>
+          12 14 6 8 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 21 7 4 -1.</_>
+        <_>
+          18 23 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 10 25 15 -1.</_>
+        <_>
+          0 15 25 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 18 17 4 -1.</_>
+        <_>
+          8 20 17 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 11 1 14 -1.</_>
+        <_>
+          0 18 1 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 7 23 15 -1.</_>
+        <_>
+          2 12 23 5 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 0 6 9 -1.</_>
+        <_>
+          12 3 6 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 5 5 4 -1.</_>
+        <_>
+          12 7 5 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 5 17 18 -1.</_>
+        <_>
+          8 11 17 6 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 12 24 -1.</_>
+        <_>
+          5 0 6 12 2.</_>
+        <_>
+          11 12 6 12 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 14 12 10 -1.</_>
+        <_>
+          10 14 6 5 2.</_>
+        <_>
+          16 19 6 5 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 2 8 12 -1.</_>
+        <_>
+          0 2 4 6 2.</_>
+        <_>
+          4 8 4 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 12 10 3 -1.</_>
+        <_>
+          11 13 10 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 21 6 3 -1.</_>
+        <_>
+          2 21 2 3 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 13 7 3 -1.</_>
+        <_>
+          18 14 7 1 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 6 24 18 -1.</_>
+        <_>
+          9 12 8 6 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 9 18 -1.</_>
+        <_>
+          8 0 3 18 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 0 5 14 -1.</_>
+        <_>
+          19 7 5 7 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 6 12 14 -1.</_>
+        <_>
+          8 6 4 14 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 9 15 -1.</_>
+        <_>
+          14 0 3 15 3.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 7 4 -1.</_>
+        <_>
+          7 10 7 2 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 4 4 6 -1.</_>
+        <_>
+          23 4 2 6 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 12 21 3 -1.</_>
+        <_>
+          9 13 7 1 9.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 24 12 1 -1.</_>
+        <_>
+          18 24 6 1 2.</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 2 12 8 -1.</_>
+        <_>
+          7 6 12 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -6611,1248 +7958,986 @@
     <_>
       <rects>
         <_>
-          5 8 15 9 -1.</_>
+          5 0 9 6 -1.</_>
         <_>
-          10 11 5 3 9.</_></rects>
+          5 3 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 6 9 15 -1.</_>
+          7 8 18 6 -1.</_>
         <_>
-          9 6 3 15 3.</_></rects>
+          13 10 6 2 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 3 6 4 -1.</_>
+          18 2 4 22 -1.</_>
         <_>
-          4 5 6 2 2.</_></rects>
+          20 2 2 22 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 11 6 12 -1.</_>
+          8 12 14 12 -1.</_>
         <_>
-          11 15 6 4 3.</_></rects>
+          8 16 14 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 23 10 2 -1.</_>
+          16 17 6 8 -1.</_>
         <_>
-          0 24 10 1 2.</_></rects>
+          16 21 6 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 2 24 23 -1.</_>
+          3 10 18 6 -1.</_>
         <_>
-          9 2 8 23 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 15 5 6 -1.</_>
-        <_>
-          12 17 5 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 11 15 13 -1.</_>
-        <_>
-          12 11 5 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 4 6 14 -1.</_>
-        <_>
-          0 4 3 7 2.</_>
-        <_>
-          3 11 3 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 5 3 15 -1.</_>
-        <_>
-          5 5 1 15 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 4 14 -1.</_>
-        <_>
-          1 3 2 7 2.</_>
-        <_>
-          3 10 2 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 1 21 4 -1.</_>
-        <_>
-          8 1 7 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 0 14 2 -1.</_>
-        <_>
-          18 0 7 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 4 12 9 -1.</_>
-        <_>
-          17 7 4 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 12 22 -1.</_>
-        <_>
-          0 1 6 11 2.</_>
-        <_>
-          6 12 6 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 7 9 9 -1.</_>
-        <_>
-          13 10 9 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 2 3 21 -1.</_>
-        <_>
-          16 9 3 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 2 12 2 -1.</_>
-        <_>
-          8 2 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 5 10 3 -1.</_>
-        <_>
-          15 6 10 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 17 18 8 -1.</_>
-        <_>
-          8 17 6 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 1 12 8 -1.</_>
-        <_>
-          7 1 6 4 2.</_>
-        <_>
-          13 5 6 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 10 6 4 -1.</_>
-        <_>
-          13 10 2 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 17 16 2 -1.</_>
-        <_>
-          5 17 8 1 2.</_>
-        <_>
-          13 18 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 9 10 14 -1.</_>
-        <_>
-          8 16 10 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 14 9 10 -1.</_>
-        <_>
-          3 19 9 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          3 10 9 3 2.</_>
         <_>
-          13 19 12 6 -1.</_>
-        <_>
-          19 19 6 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 7 6 4 -1.</_>
-        <_>
-          17 9 6 2 2.</_></rects>
+          12 13 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 0 19 24 -1.</_>
+          0 3 25 15 -1.</_>
         <_>
-          5 8 19 8 3.</_></rects>
+          0 8 25 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 6 10 17 -1.</_>
+          10 9 12 3 -1.</_>
         <_>
-          10 6 5 17 2.</_></rects>
+          10 10 12 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 12 11 2 -1.</_>
+          9 3 10 6 -1.</_>
         <_>
-          7 13 11 1 2.</_></rects>
+          9 6 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 15 23 -1.</_>
+          12 10 6 3 -1.</_>
         <_>
-          10 1 5 23 3.</_></rects>
+          15 10 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 24 18 -1.</_>
+          9 14 10 2 -1.</_>
         <_>
-          8 13 8 6 9.</_></rects>
+          9 15 10 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 13 6 3 -1.</_>
+          1 19 13 4 -1.</_>
         <_>
-          8 14 6 1 3.</_></rects>
+          1 21 13 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 10 14 12 -1.</_>
+          2 10 17 12 -1.</_>
         <_>
-          13 10 7 12 2.</_></rects>
+          2 14 17 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          22 5 2 20 -1.</_>
+          13 9 4 12 -1.</_>
         <_>
-          22 15 2 10 2.</_></rects>
+          13 13 4 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 12 9 12 -1.</_>
+          6 15 15 5 -1.</_>
         <_>
-          3 16 9 4 3.</_></rects>
+          11 15 5 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 19 9 6 -1.</_>
+          21 8 2 9 -1.</_>
         <_>
-          15 22 9 3 2.</_></rects>
+          22 8 1 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 7 2 9 -1.</_>
+          0 4 1 3 -1.</_>
         <_>
-          18 10 2 3 3.</_></rects>
+          0 5 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 2 9 21 -1.</_>
+          6 21 18 4 -1.</_>
         <_>
-          4 2 3 21 3.</_></rects>
+          15 21 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          1 6 6 8 -1.</_>
-        <_>
-          4 6 3 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 5 21 6 -1.</_>
         <_>
-          11 7 7 2 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          0 5 24 14 -1.</_>
         <_>
-          11 5 9 4 -1.</_>
+          0 5 12 7 2.</_>
         <_>
-          11 7 9 2 2.</_></rects>
+          12 12 12 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 17 12 8 -1.</_>
+          0 6 4 10 -1.</_>
         <_>
-          12 17 6 8 2.</_></rects>
+          2 6 2 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 20 18 5 -1.</_>
+          0 9 4 5 -1.</_>
         <_>
-          9 20 9 5 2.</_></rects>
+          2 9 2 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 15 6 10 -1.</_>
-        <_>
-          7 20 6 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          6 14 6 8 -1.</_>
         <_>
-          14 17 7 4 -1.</_>
+          6 14 3 4 2.</_>
         <_>
-          14 19 7 2 2.</_></rects>
+          9 18 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 5 9 15 -1.</_>
+          9 0 7 3 -1.</_>
         <_>
-          14 5 3 15 3.</_></rects>
+          9 1 7 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 15 11 -1.</_>
+          8 7 12 18 -1.</_>
         <_>
-          5 0 5 11 3.</_></rects>
+          8 16 12 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 11 10 3 -1.</_>
+          1 6 24 15 -1.</_>
         <_>
-          7 12 10 1 3.</_></rects>
+          9 11 8 5 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 12 23 -1.</_>
+          1 19 14 6 -1.</_>
         <_>
-          14 0 4 23 3.</_></rects>
+          1 22 14 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 8 7 3 -1.</_>
+          0 1 24 1 -1.</_>
         <_>
-          10 9 7 1 3.</_></rects>
+          12 1 12 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 1 8 1 -1.</_>
+          0 0 22 21 -1.</_>
         <_>
-          19 1 4 1 2.</_></rects>
+          11 0 11 21 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 13 12 12 -1.</_>
+          6 13 18 12 -1.</_>
         <_>
-          12 17 12 4 3.</_></rects>
+          6 17 18 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 2 6 17 -1.</_>
+          5 9 20 15 -1.</_>
         <_>
-          5 2 2 17 3.</_></rects>
+          5 14 20 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 7 6 16 -1.</_>
+          15 9 9 12 -1.</_>
         <_>
-          17 7 2 16 3.</_></rects>
+          15 13 9 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 19 7 4 -1.</_>
+          3 5 11 6 -1.</_>
         <_>
-          14 21 7 2 2.</_></rects>
+          3 8 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 12 10 2 -1.</_>
+          1 3 18 3 -1.</_>
         <_>
-          8 13 10 1 2.</_></rects>
+          7 3 6 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 8 11 2 -1.</_>
+          14 0 6 12 -1.</_>
         <_>
-          8 9 11 1 2.</_></rects>
+          14 6 6 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 12 2 -1.</_>
+          0 23 15 2 -1.</_>
         <_>
-          6 0 6 2 2.</_></rects>
+          0 24 15 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 1 24 6 -1.</_>
+          19 23 6 2 -1.</_>
         <_>
-          9 1 8 6 3.</_></rects>
+          21 23 2 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 6 15 18 -1.</_>
+          5 13 9 3 -1.</_>
         <_>
-          9 12 15 6 3.</_></rects>
+          5 14 9 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          17 9 6 4 -1.</_>
         <_>
-          17 11 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          19 2 6 14 -1.</_>
         <_>
-          9 10 9 8 -1.</_>
+          19 2 3 7 2.</_>
         <_>
-          12 10 3 8 3.</_></rects>
+          22 9 3 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 9 23 12 -1.</_>
+          4 1 9 8 -1.</_>
         <_>
-          2 15 23 6 2.</_></rects>
+          4 5 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 9 4 16 -1.</_>
+          1 8 24 6 -1.</_>
         <_>
-          23 9 2 16 2.</_></rects>
+          9 10 8 2 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 10 4 15 -1.</_>
+          11 8 8 6 -1.</_>
         <_>
-          19 15 4 5 3.</_></rects>
+          11 10 8 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 4 6 20 -1.</_>
+          12 10 8 10 -1.</_>
         <_>
-          0 14 6 10 2.</_></rects>
+          16 10 4 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 22 12 -1.</_>
+          2 8 10 15 -1.</_>
         <_>
-          0 7 11 6 2.</_>
-        <_>
-          11 13 11 6 2.</_></rects>
+          2 13 10 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 2 18 6 -1.</_>
+          3 12 9 9 -1.</_>
         <_>
-          2 2 9 3 2.</_>
-        <_>
-          11 5 9 3 2.</_></rects>
+          3 15 9 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 18 6 -1.</_>
+          9 16 12 6 -1.</_>
         <_>
-          6 0 6 6 3.</_></rects>
+          9 19 12 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 2 14 -1.</_>
+          7 13 7 12 -1.</_>
         <_>
-          3 0 1 14 2.</_></rects>
+          7 19 7 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          3 3 18 16 -1.</_>
         <_>
-          3 11 18 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          0 4 20 6 -1.</_>
         <_>
-          11 11 2 12 -1.</_>
+          0 4 10 3 2.</_>
         <_>
-          11 17 2 6 2.</_></rects>
+          10 7 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 7 2 12 -1.</_>
+          3 16 8 7 -1.</_>
         <_>
-          13 11 2 4 3.</_></rects>
+          7 16 4 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 5 8 14 -1.</_>
+          4 14 8 4 -1.</_>
         <_>
-          11 5 4 7 2.</_>
-        <_>
-          15 12 4 7 2.</_></rects>
+          8 14 4 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 14 6 -1.</_>
+          0 8 24 8 -1.</_>
         <_>
-          0 3 7 3 2.</_>
+          0 8 12 4 2.</_>
         <_>
-          7 6 7 3 2.</_></rects>
+          12 12 12 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 0 6 12 -1.</_>
+          19 19 6 6 -1.</_>
         <_>
-          17 0 2 12 3.</_></rects>
+          22 19 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 3 9 12 -1.</_>
-        <_>
-          5 3 3 12 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          2 10 16 4 -1.</_>
         <_>
-          24 3 1 15 -1.</_>
+          2 10 8 2 2.</_>
         <_>
-          24 8 1 5 3.</_></rects>
+          10 12 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          5 12 14 2 -1.</_>
         <_>
-          5 13 14 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          19 4 6 12 -1.</_>
         <_>
-          9 8 3 16 -1.</_>
+          19 4 3 6 2.</_>
         <_>
-          9 16 3 8 2.</_></rects>
+          22 10 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 19 11 6 -1.</_>
+          3 22 12 3 -1.</_>
         <_>
-          6 22 11 3 2.</_></rects>
+          7 22 4 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 10 5 14 -1.</_>
-        <_>
-          17 17 5 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          6 0 10 20 -1.</_>
         <_>
-          0 6 8 8 -1.</_>
+          6 0 5 10 2.</_>
         <_>
-          4 6 4 8 2.</_></rects>
+          11 10 5 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 12 8 11 -1.</_>
+          0 14 25 6 -1.</_>
         <_>
-          16 12 4 11 2.</_></rects>
+          0 17 25 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 13 8 2 -1.</_>
+          24 11 1 12 -1.</_>
         <_>
-          10 14 8 1 2.</_></rects>
+          24 17 1 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 12 8 3 -1.</_>
+          10 15 10 3 -1.</_>
         <_>
-          9 13 8 1 3.</_></rects>
+          10 16 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 20 16 3 -1.</_>
+          1 0 3 2 -1.</_>
         <_>
-          8 20 8 3 2.</_></rects>
+          1 1 3 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          14 6 4 6 -1.</_>
         <_>
-          14 9 4 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          4 3 20 4 -1.</_>
         <_>
-          1 7 18 9 -1.</_>
+          4 3 10 2 2.</_>
         <_>
-          7 10 6 3 9.</_></rects>
+          14 5 10 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 13 18 12 -1.</_>
+          13 14 9 11 -1.</_>
         <_>
-          10 17 6 4 9.</_></rects>
+          16 14 3 11 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 22 6 2 -1.</_>
+          5 17 15 8 -1.</_>
         <_>
-          22 22 3 2 2.</_></rects>
+          5 21 15 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 12 6 7 -1.</_>
+          3 5 8 3 -1.</_>
         <_>
-          13 12 3 7 2.</_></rects>
+          3 6 8 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 11 17 2 -1.</_>
+          2 2 18 12 -1.</_>
         <_>
-          6 12 17 1 2.</_></rects>
+          2 6 18 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 9 23 -1.</_>
+          3 5 6 3 -1.</_>
         <_>
-          3 0 3 23 3.</_></rects>
+          3 6 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 9 10 10 -1.</_>
+          16 5 4 15 -1.</_>
         <_>
-          13 9 5 10 2.</_></rects>
+          16 10 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 5 24 -1.</_>
+          6 8 8 7 -1.</_>
         <_>
-          5 9 5 8 3.</_></rects>
+          10 8 4 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 2 10 10 -1.</_>
+          1 8 2 14 -1.</_>
         <_>
-          15 2 5 5 2.</_>
-        <_>
-          20 7 5 5 2.</_></rects>
+          2 8 1 14 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 14 1 -1.</_>
+          5 14 10 3 -1.</_>
         <_>
-          10 0 7 1 2.</_></rects>
+          5 15 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 4 6 3 -1.</_>
+          18 2 2 1 -1.</_>
         <_>
-          20 4 3 3 2.</_></rects>
+          19 2 1 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 0 6 25 -1.</_>
+          0 15 24 6 -1.</_>
         <_>
-          17 0 2 25 3.</_></rects>
+          0 18 24 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 8 7 4 -1.</_>
+          10 5 12 18 -1.</_>
         <_>
-          2 10 7 2 2.</_></rects>
+          10 11 12 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 6 21 18 -1.</_>
+          9 8 8 15 -1.</_>
         <_>
-          10 12 7 6 9.</_></rects>
+          9 13 8 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 7 18 18 -1.</_>
+          9 13 10 9 -1.</_>
         <_>
-          10 13 6 6 9.</_></rects>
+          9 16 10 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 5 5 4 -1.</_>
+          0 17 18 3 -1.</_>
         <_>
-          8 7 5 2 2.</_></rects>
+          6 18 6 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 18 12 -1.</_>
+          11 15 4 7 -1.</_>
         <_>
-          6 6 6 4 9.</_></rects>
+          13 15 2 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 8 3 4 -1.</_>
+          9 13 8 11 -1.</_>
         <_>
-          16 10 3 2 2.</_></rects>
+          13 13 4 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 13 9 6 -1.</_>
-        <_>
-          10 16 9 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          1 1 24 4 -1.</_>
         <_>
-          8 10 11 9 -1.</_>
+          1 1 12 2 2.</_>
         <_>
-          8 13 11 3 3.</_></rects>
+          13 3 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 20 9 5 -1.</_>
+          5 7 14 18 -1.</_>
         <_>
-          18 20 3 5 3.</_></rects>
+          5 16 14 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          1 8 16 4 -1.</_>
         <_>
-          1 8 8 2 2.</_>
+          11 18 12 7 -1.</_>
         <_>
-          9 10 8 2 2.</_></rects>
+          17 18 6 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 8 6 10 -1.</_>
+          2 5 21 18 -1.</_>
         <_>
-          7 8 3 5 2.</_>
-        <_>
-          10 13 3 5 2.</_></rects>
+          2 11 21 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 5 8 8 -1.</_>
+          1 20 10 3 -1.</_>
         <_>
-          1 5 4 4 2.</_>
-        <_>
-          5 9 4 4 2.</_></rects>
+          6 20 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 15 4 8 -1.</_>
+          4 0 16 24 -1.</_>
         <_>
-          16 19 4 4 2.</_></rects>
+          4 8 16 8 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 1 21 -1.</_>
+          4 3 18 17 -1.</_>
         <_>
-          0 9 1 7 3.</_></rects>
+          10 3 6 17 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 21 15 3 -1.</_>
+          2 10 12 15 -1.</_>
         <_>
-          13 21 5 3 3.</_></rects>
+          2 15 12 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 3 5 10 -1.</_>
+          10 17 11 6 -1.</_>
         <_>
-          19 8 5 5 2.</_></rects>
+          10 20 11 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 15 9 10 -1.</_>
+          2 7 16 12 -1.</_>
         <_>
-          5 20 9 5 2.</_></rects>
+          2 11 16 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 13 4 3 -1.</_>
+          6 2 18 18 -1.</_>
         <_>
-          15 14 4 1 3.</_></rects>
+          12 8 6 6 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          0 7 12 18 -1.</_>
         <_>
-          0 7 6 9 2.</_>
+          5 2 12 21 -1.</_>
         <_>
-          6 16 6 9 2.</_></rects>
+          9 2 4 21 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 3 12 18 -1.</_>
+          17 20 6 4 -1.</_>
         <_>
-          13 3 6 9 2.</_>
-        <_>
-          19 12 6 9 2.</_></rects>
+          20 20 3 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 11 4 3 -1.</_>
+          10 14 12 10 -1.</_>
         <_>
-          11 11 2 3 2.</_></rects>
+          14 14 4 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 0 8 5 -1.</_>
+          18 8 3 6 -1.</_>
         <_>
-          21 0 4 5 2.</_></rects>
+          18 11 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 1 9 21 -1.</_>
+          17 13 5 10 -1.</_>
         <_>
-          15 1 3 21 3.</_></rects>
+          17 18 5 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 8 8 16 -1.</_>
+          0 11 6 6 -1.</_>
         <_>
-          16 8 4 8 2.</_>
-        <_>
-          20 16 4 8 2.</_></rects>
+          3 11 3 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          8 5 4 10 -1.</_>
         <_>
-          8 5 2 5 2.</_>
+          18 13 4 2 -1.</_>
         <_>
-          10 10 2 5 2.</_></rects>
+          18 14 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 3 8 3 -1.</_>
+          7 13 9 12 -1.</_>
         <_>
-          10 4 8 1 3.</_></rects>
+          7 17 9 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 5 8 12 -1.</_>
+          4 19 18 4 -1.</_>
         <_>
-          12 9 8 4 3.</_></rects>
+          4 21 18 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 13 8 2 -1.</_>
+          6 10 7 3 -1.</_>
         <_>
-          13 14 8 1 2.</_></rects>
+          6 11 7 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 1 9 24 -1.</_>
+          8 3 8 18 -1.</_>
         <_>
-          15 1 3 24 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          8 3 4 9 2.</_>
         <_>
-          0 1 24 18 -1.</_>
-        <_>
-          0 10 24 9 2.</_></rects>
+          12 12 4 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 15 15 -1.</_>
-        <_>
-          8 5 5 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          4 9 12 16 -1.</_>
         <_>
-          4 1 3 14 -1.</_>
+          4 9 6 8 2.</_>
         <_>
-          5 1 1 14 3.</_></rects>
+          10 17 6 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          5 21 18 2 -1.</_>
         <_>
-          5 21 9 1 2.</_>
+          4 10 18 12 -1.</_>
         <_>
-          14 22 9 1 2.</_></rects>
+          4 14 18 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 6 12 18 -1.</_>
+          9 12 5 9 -1.</_>
         <_>
-          9 6 4 18 3.</_></rects>
+          9 15 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 9 15 9 -1.</_>
+          12 2 11 10 -1.</_>
         <_>
-          12 12 5 3 9.</_></rects>
+          12 7 11 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 5 1 18 -1.</_>
+          2 4 6 10 -1.</_>
         <_>
-          18 11 1 6 3.</_></rects>
+          2 9 6 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 9 4 10 -1.</_>
+          12 15 3 10 -1.</_>
         <_>
-          3 14 4 5 2.</_></rects>
+          12 20 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 12 14 12 -1.</_>
+          0 19 22 5 -1.</_>
         <_>
-          3 16 14 4 3.</_></rects>
+          11 19 11 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 19 25 6 -1.</_>
-        <_>
-          0 22 25 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          15 6 10 6 -1.</_>
         <_>
-          7 0 13 24 -1.</_>
+          15 6 5 3 2.</_>
         <_>
-          7 8 13 8 3.</_></rects>
+          20 9 5 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 6 3 4 -1.</_>
+          5 3 14 9 -1.</_>
         <_>
-          4 8 3 2 2.</_></rects>
+          5 6 14 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 20 16 5 -1.</_>
+          0 3 5 12 -1.</_>
         <_>
-          16 20 8 5 2.</_></rects>
+          0 9 5 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 10 6 5 -1.</_>
+          3 11 7 12 -1.</_>
         <_>
-          3 10 3 5 2.</_></rects>
+          3 15 7 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 9 1 16 -1.</_>
+          1 21 5 4 -1.</_>
         <_>
-          18 17 1 8 2.</_></rects>
+          1 23 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 9 12 15 -1.</_>
+          7 2 15 10 -1.</_>
         <_>
-          13 14 12 5 3.</_></rects>
+          12 2 5 10 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 15 10 6 -1.</_>
+          0 21 24 4 -1.</_>
         <_>
-          8 18 10 3 2.</_></rects>
+          12 21 12 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 12 25 -1.</_>
+          0 7 21 10 -1.</_>
         <_>
-          11 0 4 25 3.</_></rects>
+          0 12 21 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 11 4 3 -1.</_>
+          2 1 21 18 -1.</_>
         <_>
-          7 12 4 1 3.</_></rects>
+          9 7 7 6 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 10 8 3 -1.</_>
+          1 0 9 18 -1.</_>
         <_>
-          5 11 8 1 3.</_></rects>
+          1 6 9 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 22 8 3 -1.</_>
+          5 0 6 8 -1.</_>
         <_>
-          21 22 4 3 2.</_></rects>
+          5 4 6 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 8 3 4 -1.</_>
+          1 8 24 4 -1.</_>
         <_>
-          8 10 3 2 2.</_></rects>
+          9 8 8 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 7 17 15 -1.</_>
+          0 8 21 13 -1.</_>
         <_>
-          6 12 17 5 3.</_></rects>
+          7 8 7 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 10 8 11 -1.</_>
+          15 3 6 10 -1.</_>
         <_>
-          8 10 4 11 2.</_></rects>
+          18 3 3 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 3 12 20 -1.</_>
+          1 10 24 10 -1.</_>
         <_>
-          13 13 12 10 2.</_></rects>
+          1 15 24 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 14 10 3 -1.</_>
+          1 24 18 1 -1.</_>
         <_>
-          12 15 10 1 3.</_></rects>
+          7 24 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 0 9 18 -1.</_>
+          8 13 10 6 -1.</_>
         <_>
-          14 0 3 18 3.</_></rects>
+          13 13 5 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 0 18 23 -1.</_>
+          8 7 14 6 -1.</_>
         <_>
-          13 0 6 23 3.</_></rects>
+          8 9 14 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 18 7 4 -1.</_>
+          7 8 6 5 -1.</_>
         <_>
-          7 20 7 2 2.</_></rects>
+          9 8 2 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 13 8 1 -1.</_>
+          2 16 7 8 -1.</_>
         <_>
-          4 13 4 1 2.</_></rects>
+          2 20 7 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 3 9 12 -1.</_>
+          10 13 7 9 -1.</_>
         <_>
-          8 3 3 12 3.</_></rects>
+          10 16 7 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 15 8 2 -1.</_>
+          6 1 4 16 -1.</_>
         <_>
-          7 16 8 1 2.</_></rects>
+          6 9 4 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 9 12 3 -1.</_>
+          1 0 21 9 -1.</_>
         <_>
-          2 10 12 1 3.</_></rects>
+          8 0 7 9 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 24 15 -1.</_>
+          0 10 21 15 -1.</_>
         <_>
-          8 6 8 5 9.</_></rects>
+          7 15 7 5 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 8 10 5 -1.</_>
+          0 23 22 2 -1.</_>
         <_>
-          12 8 5 5 2.</_></rects>
+          0 24 22 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          19 6 6 14 -1.</_>
-        <_>
-          19 6 3 7 2.</_>
         <_>
-          22 13 3 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          1 2 24 6 -1.</_>
         <_>
-          4 0 14 2 -1.</_>
+          1 2 12 3 2.</_>
         <_>
-          11 0 7 2 2.</_></rects>
+          13 5 12 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 14 10 -1.</_>
+          1 3 16 4 -1.</_>
         <_>
-          0 0 7 5 2.</_>
+          1 3 8 2 2.</_>
         <_>
-          7 5 7 5 2.</_></rects>
+          9 5 8 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          3 3 9 21 -1.</_>
-        <_>
-          6 3 3 21 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 14 12 -1.</_>
         <_>
-          0 6 7 6 2.</_>
+          12 0 9 20 -1.</_>
         <_>
-          7 12 7 6 2.</_></rects>
+          15 0 3 20 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 14 2 -1.</_>
+          11 9 9 14 -1.</_>
         <_>
-          17 0 7 2 2.</_></rects>
+          11 16 9 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 3 8 4 -1.</_>
+          2 6 23 15 -1.</_>
         <_>
-          1 5 8 2 2.</_></rects>
+          2 11 23 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -7864,1075 +8949,107 @@
     <_>
       <rects>
         <_>
-          4 1 20 22 -1.</_>
+          1 10 18 12 -1.</_>
         <_>
-          4 12 20 11 2.</_></rects>
+          1 14 18 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 3 6 22 -1.</_>
+          1 15 17 6 -1.</_>
         <_>
-          6 3 2 22 3.</_></rects>
+          1 18 17 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 5 5 3 -1.</_>
+          1 1 17 22 -1.</_>
         <_>
-          12 6 5 1 3.</_></rects>
+          1 12 17 11 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 6 11 4 -1.</_>
+          3 0 18 9 -1.</_>
         <_>
-          1 8 11 2 2.</_></rects>
+          9 3 6 3 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 1 10 1 -1.</_>
+          11 5 5 9 -1.</_>
         <_>
-          7 1 5 1 2.</_></rects>
+          11 8 5 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 16 7 3 -1.</_>
+          8 7 12 3 -1.</_>
         <_>
-          15 17 7 1 3.</_></rects>
+          8 8 12 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 18 8 -1.</_>
+          0 17 13 8 -1.</_>
         <_>
-          0 0 9 4 2.</_>
-        <_>
-          9 4 9 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 24 14 1 -1.</_>
-        <_>
-          16 24 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 1 16 4 -1.</_>
-        <_>
-          8 1 8 2 2.</_>
-        <_>
-          16 3 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 24 4 1 -1.</_>
-        <_>
-          23 24 2 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 9 10 5 -1.</_>
-        <_>
-          14 9 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 13 8 6 -1.</_>
-        <_>
-          9 15 8 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          23 13 2 10 -1.</_>
-        <_>
-          23 18 2 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 4 24 21 -1.</_>
-        <_>
-          9 11 8 7 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 9 24 15 -1.</_>
-        <_>
-          9 14 8 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 17 9 8 -1.</_>
-        <_>
-          8 21 9 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 2 12 13 -1.</_>
-        <_>
-          4 2 4 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 6 14 10 -1.</_>
-        <_>
-          11 6 7 5 2.</_>
-        <_>
-          18 11 7 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 10 1 14 -1.</_>
-        <_>
-          1 17 1 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 15 7 9 -1.</_>
-        <_>
-          12 18 7 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 8 12 2 -1.</_>
-        <_>
-          6 9 12 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 4 2 -1.</_>
-        <_>
-          7 9 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 22 15 1 -1.</_>
-        <_>
-          5 22 5 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 8 7 14 -1.</_>
-        <_>
-          12 15 7 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 11 8 12 -1.</_>
-        <_>
-          9 17 8 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 8 12 2 -1.</_>
-        <_>
-          8 9 12 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 21 24 -1.</_>
-        <_>
-          1 8 21 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 6 24 18 -1.</_>
-        <_>
-          8 6 8 18 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 10 7 3 -1.</_>
-        <_>
-          10 11 7 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 8 14 17 -1.</_>
-        <_>
-          13 8 7 17 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 9 14 12 -1.</_>
-        <_>
-          11 9 7 12 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 9 4 16 -1.</_>
-        <_>
-          6 17 4 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 8 6 2 -1.</_>
-        <_>
-          17 8 3 1 2.</_>
-        <_>
-          20 9 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 21 9 4 -1.</_>
-        <_>
-          0 23 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 4 12 8 -1.</_>
-        <_>
-          13 4 6 4 2.</_>
-        <_>
-          19 8 6 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 12 1 -1.</_>
-        <_>
-          8 0 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 15 4 2 -1.</_>
-        <_>
-          6 16 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 11 9 3 -1.</_>
-        <_>
-          12 12 9 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 23 12 1 -1.</_>
-        <_>
-          17 23 6 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 9 6 3 -1.</_>
-        <_>
-          15 10 6 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 18 4 -1.</_>
-        <_>
-          7 4 9 2 2.</_>
-        <_>
-          16 6 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 9 12 16 -1.</_>
-        <_>
-          11 9 4 16 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 12 14 4 -1.</_>
-        <_>
-          0 14 14 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 5 21 18 -1.</_>
-        <_>
-          11 11 7 6 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 7 2 18 -1.</_>
-        <_>
-          1 16 2 9 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 21 22 3 -1.</_>
-        <_>
-          12 21 11 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 17 6 6 -1.</_>
-        <_>
-          15 20 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 15 7 10 -1.</_>
-        <_>
-          15 20 7 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 9 12 15 -1.</_>
-        <_>
-          15 9 6 15 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 8 8 16 -1.</_>
-        <_>
-          18 8 4 16 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 12 11 3 -1.</_>
-        <_>
-          7 13 11 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 13 4 3 -1.</_>
-        <_>
-          12 14 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 20 1 -1.</_>
-        <_>
-          10 0 10 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 10 8 1 -1.</_>
-        <_>
-          4 10 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 6 18 9 -1.</_>
-        <_>
-          9 9 6 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 10 8 15 -1.</_>
-        <_>
-          12 15 8 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 17 15 6 -1.</_>
-        <_>
-          8 20 15 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 14 15 8 -1.</_>
-        <_>
-          7 14 5 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 4 10 4 -1.</_>
-        <_>
-          11 6 10 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 22 6 -1.</_>
-        <_>
-          1 3 11 3 2.</_>
-        <_>
-          12 6 11 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 8 1 16 -1.</_>
-        <_>
-          11 16 1 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 5 6 10 -1.</_>
-        <_>
-          9 5 3 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 15 8 9 -1.</_>
-        <_>
-          2 18 8 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 17 15 8 -1.</_>
-        <_>
-          6 17 5 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 24 8 1 -1.</_>
-        <_>
-          7 24 4 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 19 10 6 -1.</_>
-        <_>
-          7 22 10 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 9 18 15 -1.</_>
-        <_>
-          8 14 6 5 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 12 12 -1.</_>
-        <_>
-          0 5 6 6 2.</_>
-        <_>
-          6 11 6 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 0 3 22 -1.</_>
-        <_>
-          22 0 1 22 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          20 7 3 9 -1.</_>
-        <_>
-          21 10 1 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 4 9 -1.</_>
-        <_>
-          0 6 4 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 18 8 -1.</_>
-        <_>
-          6 0 9 4 2.</_>
-        <_>
-          15 4 9 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 1 8 4 -1.</_>
-        <_>
-          19 1 4 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 3 10 16 -1.</_>
-        <_>
-          15 3 5 8 2.</_>
-        <_>
-          20 11 5 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 20 10 3 -1.</_>
-        <_>
-          7 20 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 1 7 12 -1.</_>
-        <_>
-          5 7 7 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 8 13 2 -1.</_>
-        <_>
-          7 9 13 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 18 14 -1.</_>
-        <_>
-          11 0 6 14 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 14 4 4 -1.</_>
-        <_>
-          23 14 2 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 7 3 9 -1.</_>
-        <_>
-          0 10 3 3 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 14 9 3 -1.</_>
-        <_>
-          13 15 9 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 22 6 -1.</_>
-        <_>
-          0 0 11 3 2.</_>
-        <_>
-          11 3 11 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 9 5 14 -1.</_>
-        <_>
-          16 16 5 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 12 5 10 -1.</_>
-        <_>
-          14 17 5 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 0 8 2 -1.</_>
-        <_>
-          20 0 4 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 5 6 8 -1.</_>
-        <_>
-          14 9 6 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 11 1 10 -1.</_>
-        <_>
-          4 16 1 5 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 19 16 2 -1.</_>
-        <_>
-          8 19 8 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 3 14 14 -1.</_>
-        <_>
-          7 3 7 7 2.</_>
-        <_>
-          14 10 7 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 14 12 2 -1.</_>
-        <_>
-          7 15 12 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 6 14 19 -1.</_>
-        <_>
-          11 6 7 19 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 6 8 3 -1.</_>
-        <_>
-          10 7 8 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 18 9 4 -1.</_>
-        <_>
-          0 20 9 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 9 11 15 -1.</_>
-        <_>
-          4 14 11 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 10 15 -1.</_>
-        <_>
-          7 15 10 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 22 14 1 -1.</_>
-        <_>
-          18 22 7 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 6 2 10 -1.</_>
-        <_>
-          4 6 1 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 17 21 7 -1.</_>
-        <_>
-          7 17 7 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 1 6 12 -1.</_>
-        <_>
-          19 1 2 12 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 8 21 3 -1.</_>
-        <_>
-          9 9 7 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 22 12 2 -1.</_>
-        <_>
-          6 22 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 1 6 16 -1.</_>
-        <_>
-          19 1 3 8 2.</_>
-        <_>
-          22 9 3 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 11 8 3 -1.</_>
-        <_>
-          10 12 8 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 17 8 8 -1.</_>
-        <_>
-          2 21 8 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 16 3 8 -1.</_>
-        <_>
-          10 20 3 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 6 15 18 -1.</_>
-        <_>
-          10 12 15 6 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 1 15 -1.</_>
-        <_>
-          2 6 1 5 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 2 21 18 -1.</_>
-        <_>
-          7 8 7 6 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 8 8 6 -1.</_>
-        <_>
-          17 8 4 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 10 4 3 -1.</_>
-        <_>
-          15 11 4 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 1 9 15 -1.</_>
-        <_>
-          7 1 3 15 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 7 6 7 -1.</_>
-        <_>
-          3 7 3 7 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 15 20 -1.</_>
-        <_>
-          6 0 5 20 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 3 2 4 -1.</_>
-        <_>
-          5 5 2 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 14 2 3 -1.</_>
-        <_>
-          13 15 2 1 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 24 6 1 -1.</_>
-        <_>
-          3 24 3 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 10 12 6 -1.</_>
-        <_>
-          9 10 6 3 2.</_>
-        <_>
-          15 13 6 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 21 6 4 -1.</_>
-        <_>
-          2 23 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 15 21 9 -1.</_>
-        <_>
-          9 18 7 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 8 12 16 -1.</_>
-        <_>
-          1 16 12 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 18 21 -1.</_>
-        <_>
-          9 10 6 7 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 11 18 9 -1.</_>
-        <_>
-          9 14 6 3 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 15 6 6 -1.</_>
-        <_>
-          5 15 3 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 5 19 12 -1.</_>
-        <_>
-          0 9 19 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 12 3 12 -1.</_>
-        <_>
-          19 16 3 4 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 3 2 6 -1.</_>
-        <_>
-          6 5 2 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 2 6 22 -1.</_>
-        <_>
-          5 2 2 22 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 16 6 8 -1.</_>
-        <_>
-          22 16 3 8 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 12 12 11 -1.</_>
-        <_>
-          15 12 4 11 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 0 21 8 -1.</_>
-        <_>
-          11 0 7 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 3 10 20 -1.</_>
-        <_>
-          15 3 5 10 2.</_>
-        <_>
-          20 13 5 10 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          22 0 2 20 -1.</_>
-        <_>
-          23 0 1 20 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 1 17 22 -1.</_>
-        <_>
-          5 12 17 11 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 19 7 6 -1.</_>
-        <_>
-          2 21 7 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 12 12 9 -1.</_>
-        <_>
-          14 12 4 9 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 12 18 3 -1.</_>
-        <_>
-          13 13 6 1 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 13 8 2 -1.</_>
-        <_>
-          11 14 8 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 5 2 13 -1.</_>
-        <_>
-          2 5 1 13 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 7 18 12 -1.</_>
-        <_>
-          7 11 6 4 9.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 14 5 2 -1.</_>
-        <_>
-          12 15 5 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 2 23 20 -1.</_>
-        <_>
-          2 12 23 10 2.</_></rects>
+          0 21 13 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 23 12 2 -1.</_>
+          9 8 15 1 -1.</_>
         <_>
-          11 23 6 2 2.</_></rects>
+          14 8 5 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 8 13 16 -1.</_>
+          4 9 10 16 -1.</_>
         <_>
-          7 16 13 8 2.</_></rects>
+          9 9 5 16 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 10 9 12 -1.</_>
+          1 17 24 8 -1.</_>
         <_>
-          9 16 9 6 2.</_></rects>
+          1 21 24 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 8 2 6 -1.</_>
+          2 19 14 4 -1.</_>
         <_>
-          20 11 2 3 2.</_></rects>
+          2 21 14 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 13 4 12 -1.</_>
+          2 9 22 14 -1.</_>
         <_>
-          4 17 4 4 3.</_></rects>
+          2 16 22 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 20 14 4 -1.</_>
+          4 5 10 15 -1.</_>
         <_>
-          18 20 7 4 2.</_></rects>
+          4 10 10 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 8 7 2 -1.</_>
+          7 3 15 9 -1.</_>
         <_>
-          5 9 7 1 2.</_></rects>
+          7 6 15 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 10 12 3 -1.</_>
+          6 6 12 19 -1.</_>
         <_>
-          1 11 12 1 3.</_></rects>
+          12 6 6 19 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -8944,1175 +9061,1107 @@
     <_>
       <rects>
         <_>
-          3 13 7 12 -1.</_>
+          1 15 22 2 -1.</_>
         <_>
-          3 17 7 4 3.</_></rects>
+          1 15 11 1 2.</_>
+        <_>
+          12 16 11 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 9 7 9 -1.</_>
+          13 7 10 18 -1.</_>
         <_>
-          18 12 7 3 3.</_></rects>
+          13 13 10 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 12 14 11 -1.</_>
+          1 11 12 9 -1.</_>
         <_>
-          10 12 7 11 2.</_></rects>
+          1 14 12 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 8 18 3 -1.</_>
+          0 10 3 14 -1.</_>
         <_>
-          7 9 6 1 9.</_></rects>
+          0 17 3 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 16 10 8 -1.</_>
+          1 19 12 4 -1.</_>
         <_>
-          5 20 10 4 2.</_></rects>
+          7 19 6 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 14 18 9 -1.</_>
+          15 12 4 6 -1.</_>
         <_>
-          10 14 6 9 3.</_></rects>
+          17 12 2 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 4 10 6 -1.</_>
+          15 3 3 3 -1.</_>
         <_>
-          7 6 10 2 3.</_></rects>
+          16 4 1 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 5 10 3 -1.</_>
+          0 0 21 18 -1.</_>
         <_>
-          9 6 10 1 3.</_></rects>
+          7 6 7 6 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 24 22 -1.</_>
+          6 0 7 10 -1.</_>
         <_>
-          0 12 24 11 2.</_></rects>
+          6 5 7 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 7 3 15 -1.</_>
+          16 5 7 18 -1.</_>
         <_>
-          19 12 3 5 3.</_></rects>
+          16 11 7 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 6 9 2 -1.</_>
+          6 16 3 6 -1.</_>
         <_>
-          1 7 9 1 2.</_></rects>
+          6 19 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 14 8 -1.</_>
+          3 12 5 12 -1.</_>
         <_>
-          7 0 7 8 2.</_></rects>
+          3 16 5 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 22 12 3 -1.</_>
+          0 0 7 8 -1.</_>
         <_>
-          4 22 4 3 3.</_></rects>
+          0 4 7 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 14 10 6 -1.</_>
+          6 7 3 9 -1.</_>
         <_>
-          14 16 10 2 3.</_></rects>
+          6 10 3 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 8 6 16 -1.</_>
+          2 1 17 16 -1.</_>
         <_>
-          10 8 3 8 2.</_>
-        <_>
-          13 16 3 8 2.</_></rects>
+          2 9 17 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 10 3 3 -1.</_>
+          1 14 9 3 -1.</_>
         <_>
-          10 11 3 1 3.</_></rects>
+          1 15 9 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 12 8 3 -1.</_>
+          7 12 4 2 -1.</_>
         <_>
-          10 13 8 1 3.</_></rects>
+          7 13 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 6 2 -1.</_>
+          5 2 18 6 -1.</_>
         <_>
-          5 0 3 2 2.</_></rects>
+          11 4 6 2 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>
+          17 12 4 10 -1.</_>
         <_>
-          14 6 2 6 -1.</_>
+          17 12 2 5 2.</_>
         <_>
-          14 8 2 2 3.</_></rects>
+          19 17 2 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 17 10 6 -1.</_>
+          5 13 15 5 -1.</_>
         <_>
-          13 17 5 6 2.</_></rects>
+          10 13 5 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 7 14 2 -1.</_>
+          5 9 4 2 -1.</_>
         <_>
-          5 7 7 1 2.</_>
-        <_>
-          12 8 7 1 2.</_></rects>
+          5 10 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 8 12 8 -1.</_>
+          1 6 16 12 -1.</_>
         <_>
-          12 8 6 8 2.</_></rects>
+          1 10 16 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 0 18 8 -1.</_>
+          10 10 10 14 -1.</_>
         <_>
-          5 0 9 4 2.</_>
+          10 10 5 7 2.</_>
         <_>
-          14 4 9 4 2.</_></rects>
+          15 17 5 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 14 8 2 -1.</_>
+          7 22 18 3 -1.</_>
         <_>
-          4 14 4 2 2.</_></rects>
+          13 22 6 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 14 5 10 -1.</_>
+          15 2 1 3 -1.</_>
         <_>
-          12 19 5 5 2.</_></rects>
+          15 3 1 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 17 12 6 -1.</_>
+          4 22 21 3 -1.</_>
         <_>
-          8 20 12 3 2.</_></rects>
+          4 23 21 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 13 2 12 -1.</_>
+          9 21 12 4 -1.</_>
         <_>
-          14 17 2 4 3.</_></rects>
+          9 23 12 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 20 1 -1.</_>
+          14 4 10 21 -1.</_>
         <_>
-          12 0 10 1 2.</_></rects>
+          14 11 10 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          24 12 1 12 -1.</_>
+          7 16 10 6 -1.</_>
         <_>
-          24 18 1 6 2.</_></rects>
+          7 19 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          15 2 10 20 -1.</_>
         <_>
-          15 2 5 10 2.</_>
+          4 18 6 4 -1.</_>
         <_>
-          20 12 5 10 2.</_></rects>
+          4 20 6 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 0 12 23 -1.</_>
+          7 13 2 3 -1.</_>
         <_>
-          16 0 4 23 3.</_></rects>
+          7 14 2 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 6 9 18 -1.</_>
+          2 10 11 15 -1.</_>
         <_>
-          7 6 3 18 3.</_></rects>
+          2 15 11 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 17 9 6 -1.</_>
+          1 17 18 5 -1.</_>
         <_>
-          4 19 9 2 3.</_></rects>
+          7 17 6 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 9 4 -1.</_>
+          0 2 8 18 -1.</_>
         <_>
-          1 2 9 2 2.</_></rects>
+          0 8 8 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 2 10 11 -1.</_>
+          11 4 10 3 -1.</_>
         <_>
-          15 2 5 11 2.</_></rects>
+          11 5 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 18 20 -1.</_>
+          8 6 9 7 -1.</_>
         <_>
-          5 1 9 10 2.</_>
-        <_>
-          14 11 9 10 2.</_></rects>
+          11 6 3 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          5 2 20 14 -1.</_>
         <_>
-          5 2 10 7 2.</_>
+          8 3 13 3 -1.</_>
         <_>
-          15 9 10 7 2.</_></rects>
+          8 4 13 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 7 6 3 -1.</_>
+          11 0 9 6 -1.</_>
         <_>
-          5 8 6 1 3.</_></rects>
+          11 3 9 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 21 9 3 -1.</_>
+          2 2 21 21 -1.</_>
         <_>
-          19 21 3 3 3.</_></rects>
+          2 9 21 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 10 12 15 -1.</_>
+          17 17 8 8 -1.</_>
         <_>
-          6 15 4 5 9.</_></rects>
+          21 17 4 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 19 1 6 -1.</_>
+          8 7 17 18 -1.</_>
         <_>
-          12 22 1 3 2.</_></rects>
+          8 13 17 6 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 9 2 12 -1.</_>
+          8 22 14 1 -1.</_>
         <_>
-          9 15 2 6 2.</_></rects>
+          15 22 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 9 18 6 -1.</_>
+          10 10 14 15 -1.</_>
         <_>
-          6 9 9 3 2.</_>
-        <_>
-          15 12 9 3 2.</_></rects>
+          10 15 14 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 22 15 1 -1.</_>
+          10 17 11 8 -1.</_>
         <_>
-          9 22 5 1 3.</_></rects>
+          10 21 11 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 21 24 1 -1.</_>
+          17 13 3 10 -1.</_>
         <_>
-          8 21 8 1 3.</_></rects>
+          17 18 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 0 14 18 -1.</_>
+          6 2 12 15 -1.</_>
         <_>
-          9 0 7 9 2.</_>
-        <_>
-          16 9 7 9 2.</_></rects>
+          12 2 6 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 7 12 -1.</_>
+          5 10 15 9 -1.</_>
         <_>
-          0 7 7 4 3.</_></rects>
+          5 13 15 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 1 9 6 -1.</_>
+          4 3 21 15 -1.</_>
         <_>
-          4 4 9 3 2.</_></rects>
+          11 8 7 5 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 10 4 15 -1.</_>
+          24 11 1 14 -1.</_>
         <_>
-          2 15 4 5 3.</_></rects>
+          24 18 1 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 11 5 12 -1.</_>
+          7 7 10 3 -1.</_>
         <_>
-          4 15 5 4 3.</_></rects>
+          7 8 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 18 14 4 -1.</_>
+          13 23 10 2 -1.</_>
         <_>
-          9 20 14 2 2.</_></rects>
+          18 23 5 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          6 10 7 12 -1.</_>
         <_>
-          6 16 7 6 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          8 2 16 14 -1.</_>
         <_>
-          9 9 7 16 -1.</_>
+          8 2 8 7 2.</_>
         <_>
-          9 17 7 8 2.</_></rects>
+          16 9 8 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          23 0 1 15 -1.</_>
+          8 0 15 24 -1.</_>
         <_>
-          23 5 1 5 3.</_></rects>
+          13 0 5 24 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 14 16 9 -1.</_>
+          3 15 15 8 -1.</_>
         <_>
-          8 17 16 3 3.</_></rects>
+          3 19 15 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 20 17 4 -1.</_>
+          17 9 7 12 -1.</_>
         <_>
-          4 22 17 2 2.</_></rects>
+          17 13 7 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 10 14 14 -1.</_>
+          5 8 14 3 -1.</_>
         <_>
-          11 10 7 14 2.</_></rects>
+          5 9 14 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 8 7 3 -1.</_>
+          8 3 14 12 -1.</_>
         <_>
-          8 9 7 1 3.</_></rects>
+          15 3 7 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 23 18 2 -1.</_>
+          7 20 11 4 -1.</_>
         <_>
-          12 23 9 2 2.</_></rects>
+          7 22 11 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 10 9 9 -1.</_>
+          1 8 21 6 -1.</_>
         <_>
-          19 13 3 3 9.</_></rects>
+          8 10 7 2 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          2 16 5 6 -1.</_>
         <_>
-          2 19 5 3 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          3 12 8 12 -1.</_>
         <_>
-          11 9 8 6 -1.</_>
+          3 12 4 6 2.</_>
         <_>
-          15 9 4 6 2.</_></rects>
+          7 18 4 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 15 2 10 -1.</_>
+          4 10 9 3 -1.</_>
         <_>
-          3 20 2 5 2.</_></rects>
+          4 11 9 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 6 5 8 -1.</_>
-        <_>
-          18 10 5 4 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          0 3 8 10 -1.</_>
         <_>
-          0 8 11 4 -1.</_>
+          0 3 4 5 2.</_>
         <_>
-          0 10 11 2 2.</_></rects>
+          4 8 4 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 5 10 14 -1.</_>
+          14 12 8 8 -1.</_>
         <_>
-          13 5 5 14 2.</_></rects>
+          14 16 8 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 7 16 4 -1.</_>
+          0 0 18 1 -1.</_>
         <_>
-          8 7 8 2 2.</_>
-        <_>
-          16 9 8 2 2.</_></rects>
+          9 0 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 1 21 18 -1.</_>
+          8 1 9 12 -1.</_>
         <_>
-          8 7 7 6 9.</_></rects>
+          8 7 9 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 9 12 7 -1.</_>
+          3 0 18 1 -1.</_>
         <_>
-          12 9 4 7 3.</_></rects>
+          12 0 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 6 11 6 -1.</_>
-        <_>
-          3 8 11 2 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          0 3 18 12 -1.</_>
         <_>
-          3 9 21 12 -1.</_>
+          0 3 9 6 2.</_>
         <_>
-          10 13 7 4 9.</_></rects>
+          9 9 9 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 16 20 4 -1.</_>
+          6 1 12 18 -1.</_>
         <_>
-          0 18 20 2 2.</_></rects>
+          6 1 6 9 2.</_>
+        <_>
+          12 10 6 9 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 15 7 2 -1.</_>
+          7 14 6 3 -1.</_>
         <_>
-          6 16 7 1 2.</_></rects>
+          7 15 6 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 15 6 10 -1.</_>
+          0 0 4 4 -1.</_>
         <_>
-          19 15 3 10 2.</_></rects>
+          0 2 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          23 8 2 16 -1.</_>
+          2 14 17 2 -1.</_>
         <_>
-          23 16 2 8 2.</_></rects>
+          2 15 17 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 11 21 12 -1.</_>
+          15 0 8 1 -1.</_>
         <_>
-          11 15 7 4 9.</_></rects>
+          19 0 4 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 18 17 4 -1.</_>
+          10 18 14 4 -1.</_>
         <_>
-          7 20 17 2 2.</_></rects>
+          10 20 14 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 12 6 2 -1.</_>
+          11 13 11 12 -1.</_>
         <_>
-          14 13 6 1 2.</_></rects>
+          11 17 11 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 0 8 23 -1.</_>
+          2 9 14 9 -1.</_>
         <_>
-          20 0 4 23 2.</_></rects>
+          2 12 14 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 4 2 12 -1.</_>
+          16 8 8 6 -1.</_>
         <_>
-          4 4 1 12 2.</_></rects>
+          16 11 8 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 8 18 -1.</_>
+          2 6 22 12 -1.</_>
         <_>
-          5 1 4 9 2.</_>
+          2 6 11 6 2.</_>
         <_>
-          9 10 4 9 2.</_></rects>
+          13 12 11 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 14 4 10 -1.</_>
+          23 19 2 3 -1.</_>
         <_>
-          9 19 4 5 2.</_></rects>
+          24 19 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 4 16 -1.</_>
+          9 12 14 6 -1.</_>
         <_>
-          0 1 2 8 2.</_>
+          9 12 7 3 2.</_>
         <_>
-          2 9 2 8 2.</_></rects>
+          16 15 7 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 2 6 13 -1.</_>
+          0 10 15 3 -1.</_>
         <_>
-          9 2 2 13 3.</_></rects>
+          0 11 15 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 21 10 3 -1.</_>
+          0 24 16 1 -1.</_>
         <_>
-          5 21 5 3 2.</_></rects>
+          8 24 8 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
+        <_>
+          7 3 14 2 -1.</_>
         <_>
-          14 11 2 2 -1.</_>
+          7 3 7 1 2.</_>
         <_>
-          14 12 2 1 2.</_></rects>
+          14 4 7 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 7 6 18 -1.</_>
+          6 0 6 24 -1.</_>
         <_>
-          18 7 2 18 3.</_></rects>
+          8 8 2 8 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 20 20 -1.</_>
+          13 2 9 14 -1.</_>
         <_>
-          10 1 10 20 2.</_></rects>
+          16 2 3 14 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 5 20 14 -1.</_>
+          8 2 14 4 -1.</_>
         <_>
-          2 5 10 7 2.</_>
+          8 2 7 2 2.</_>
         <_>
-          12 12 10 7 2.</_></rects>
+          15 4 7 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 3 14 6 -1.</_>
+          19 3 6 10 -1.</_>
         <_>
-          6 3 7 3 2.</_>
+          19 3 3 5 2.</_>
         <_>
-          13 6 7 3 2.</_></rects>
+          22 8 3 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 4 8 6 -1.</_>
+          0 19 1 6 -1.</_>
         <_>
-          14 7 8 3 2.</_></rects>
+          0 22 1 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 2 14 1 -1.</_>
+          12 15 3 6 -1.</_>
         <_>
-          10 2 7 1 2.</_></rects>
+          12 17 3 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 10 3 5 -1.</_>
+          0 7 24 18 -1.</_>
         <_>
-          19 10 1 5 3.</_></rects>
+          8 13 8 6 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 9 20 -1.</_>
+          9 12 11 3 -1.</_>
         <_>
-          3 3 3 20 3.</_></rects>
+          9 13 11 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 3 14 3 -1.</_>
+          9 13 16 3 -1.</_>
         <_>
-          4 4 14 1 3.</_></rects>
+          9 14 16 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 4 14 2 -1.</_>
+          4 4 6 13 -1.</_>
         <_>
-          14 4 7 2 2.</_></rects>
+          6 4 2 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 12 9 13 -1.</_>
+          1 3 20 6 -1.</_>
         <_>
-          12 12 3 13 3.</_></rects>
+          1 5 20 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 14 4 9 -1.</_>
+          10 2 7 9 -1.</_>
         <_>
-          11 17 4 3 3.</_></rects>
+          10 5 7 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 9 10 15 -1.</_>
+          9 8 6 16 -1.</_>
         <_>
-          11 14 10 5 3.</_></rects>
+          9 16 6 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 17 6 6 -1.</_>
+          3 7 20 15 -1.</_>
         <_>
-          10 20 6 3 2.</_></rects>
+          3 12 20 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 11 10 14 -1.</_>
+          3 19 22 6 -1.</_>
         <_>
-          9 11 5 7 2.</_>
-        <_>
-          14 18 5 7 2.</_></rects>
+          3 22 22 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 4 20 8 -1.</_>
+          4 3 16 21 -1.</_>
         <_>
-          0 4 10 4 2.</_>
-        <_>
-          10 8 10 4 2.</_></rects>
+          4 10 16 7 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 10 9 8 -1.</_>
+          14 3 7 15 -1.</_>
         <_>
-          7 14 9 4 2.</_></rects>
+          14 8 7 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 11 4 10 -1.</_>
+          6 1 16 18 -1.</_>
         <_>
-          7 16 4 5 2.</_></rects>
+          14 1 8 18 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 11 3 14 -1.</_>
+          6 8 12 15 -1.</_>
         <_>
-          3 18 3 7 2.</_></rects>
+          12 8 6 15 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 5 9 6 -1.</_>
+          1 8 19 12 -1.</_>
         <_>
-          11 8 9 3 2.</_></rects>
+          1 14 19 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 20 10 5 -1.</_>
+          6 13 19 12 -1.</_>
         <_>
-          5 20 5 5 2.</_></rects>
+          6 17 19 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 11 9 2 -1.</_>
+          0 23 8 2 -1.</_>
         <_>
-          0 12 9 1 2.</_></rects>
+          4 23 4 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 22 12 3 -1.</_>
+          0 9 24 12 -1.</_>
         <_>
-          19 22 6 3 2.</_></rects>
+          0 13 24 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 11 6 2 -1.</_>
+          14 16 9 8 -1.</_>
         <_>
-          1 12 6 1 2.</_></rects>
+          14 20 9 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 22 22 1 -1.</_>
+          24 8 1 14 -1.</_>
         <_>
-          11 22 11 1 2.</_></rects>
+          24 15 1 7 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 9 6 6 -1.</_>
+          6 14 10 3 -1.</_>
         <_>
-          20 11 2 2 9.</_></rects>
+          6 15 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 15 17 10 -1.</_>
+          5 0 18 1 -1.</_>
         <_>
-          2 20 17 5 2.</_></rects>
+          14 0 9 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 10 22 12 -1.</_>
+          15 9 9 9 -1.</_>
         <_>
-          1 14 22 4 3.</_></rects>
+          15 12 9 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 10 1 14 -1.</_>
+          2 13 11 12 -1.</_>
         <_>
-          0 17 1 7 2.</_></rects>
+          2 19 11 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 4 15 21 -1.</_>
+          1 13 21 12 -1.</_>
         <_>
-          15 11 5 7 9.</_></rects>
+          8 13 7 12 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 1 15 23 -1.</_>
+          6 3 15 3 -1.</_>
         <_>
-          14 1 5 23 3.</_></rects>
+          11 4 5 1 9.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          6 9 15 7 -1.</_>
         <_>
-          11 9 5 7 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          7 3 18 10 -1.</_>
         <_>
-          16 13 8 3 -1.</_>
+          7 3 9 5 2.</_>
         <_>
-          16 14 8 1 3.</_></rects>
+          16 8 9 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          23 0 2 24 -1.</_>
         <_>
-          23 8 2 8 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          13 1 12 12 -1.</_>
         <_>
-          14 14 5 6 -1.</_>
+          13 1 6 6 2.</_>
         <_>
-          14 17 5 3 2.</_></rects>
+          19 7 6 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 22 8 1 -1.</_>
+          12 20 10 5 -1.</_>
         <_>
-          15 22 4 1 2.</_></rects>
+          17 20 5 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 1 9 17 -1.</_>
-        <_>
-          9 1 3 17 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          2 10 18 10 -1.</_>
         <_>
-          14 8 5 2 -1.</_>
+          2 10 9 5 2.</_>
         <_>
-          14 9 5 1 2.</_></rects>
+          11 15 9 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 1 14 1 -1.</_>
+          3 5 17 6 -1.</_>
         <_>
-          16 1 7 1 2.</_></rects>
+          3 7 17 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 12 4 -1.</_>
+          0 11 20 8 -1.</_>
         <_>
-          0 2 6 2 2.</_>
+          0 11 10 4 2.</_>
         <_>
-          6 4 6 2 2.</_></rects>
+          10 15 10 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 20 1 -1.</_>
+          12 23 12 2 -1.</_>
         <_>
-          15 1 10 1 2.</_></rects>
+          16 23 4 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 24 7 -1.</_>
+          1 4 18 19 -1.</_>
         <_>
-          8 3 8 7 3.</_></rects>
+          7 4 6 19 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 8 4 4 -1.</_>
+          0 7 14 3 -1.</_>
         <_>
-          22 8 2 4 2.</_></rects>
+          0 8 14 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 0 4 14 -1.</_>
+          4 4 9 13 -1.</_>
         <_>
-          23 0 2 14 2.</_></rects>
+          7 4 3 13 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 12 6 3 -1.</_>
+          14 6 5 12 -1.</_>
         <_>
-          14 13 6 1 3.</_></rects>
+          14 10 5 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 13 9 2 -1.</_>
+          0 11 1 10 -1.</_>
         <_>
-          9 14 9 1 2.</_></rects>
+          0 16 1 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 24 10 1 -1.</_>
+          19 9 4 15 -1.</_>
         <_>
-          12 24 5 1 2.</_></rects>
+          19 14 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 10 3 -1.</_>
+          9 10 11 12 -1.</_>
         <_>
-          6 0 5 3 2.</_></rects>
+          9 14 11 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 9 12 3 -1.</_>
+          2 17 18 4 -1.</_>
         <_>
-          13 10 4 1 9.</_></rects>
+          2 19 18 2 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 10 5 2 -1.</_>
+          5 15 10 6 -1.</_>
         <_>
-          13 11 5 1 2.</_></rects>
+          5 17 10 2 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 1 4 23 -1.</_>
+          9 8 8 9 -1.</_>
         <_>
-          17 1 2 23 2.</_></rects>
+          9 11 8 3 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 8 15 8 -1.</_>
+          1 12 24 1 -1.</_>
         <_>
-          5 12 15 4 2.</_></rects>
+          9 12 8 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 4 6 4 -1.</_>
+          8 1 8 20 -1.</_>
         <_>
-          16 6 6 2 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          8 1 4 10 2.</_>
         <_>
-          11 10 9 4 -1.</_>
-        <_>
-          14 10 3 4 3.</_></rects>
+          12 11 4 10 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 14 10 10 -1.</_>
+          0 17 16 8 -1.</_>
         <_>
-          6 19 10 5 2.</_></rects>
+          8 17 8 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 19 9 4 -1.</_>
+          4 1 8 12 -1.</_>
         <_>
-          8 21 9 2 2.</_></rects>
+          4 7 8 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 13 24 12 -1.</_>
+          22 2 2 12 -1.</_>
         <_>
-          9 17 8 4 9.</_></rects>
+          22 8 2 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 17 15 4 -1.</_>
+          2 11 14 2 -1.</_>
         <_>
-          7 19 15 2 2.</_></rects>
+          2 12 14 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          11 11 10 2 -1.</_>
         <_>
-          11 12 10 1 2.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          6 8 14 10 -1.</_>
         <_>
-          2 13 14 12 -1.</_>
+          6 8 7 5 2.</_>
         <_>
-          9 13 7 12 2.</_></rects>
+          13 13 7 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 9 3 16 -1.</_>
+          10 19 10 6 -1.</_>
         <_>
-          17 17 3 8 2.</_></rects>
+          10 22 10 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 6 1 -1.</_>
+          9 16 16 8 -1.</_>
         <_>
-          13 0 3 1 2.</_></rects>
+          17 16 8 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 14 19 4 -1.</_>
+          0 19 22 6 -1.</_>
         <_>
-          4 16 19 2 2.</_></rects>
+          11 19 11 6 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 6 21 18 -1.</_>
+          8 10 14 3 -1.</_>
         <_>
-          7 12 7 6 9.</_></rects>
+          8 11 14 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          17 1 8 20 -1.</_>
         <_>
-          17 1 4 10 2.</_>
+          21 24 4 1 -1.</_>
         <_>
-          21 11 4 10 2.</_></rects>
+          23 24 2 1 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          23 4 2 21 -1.</_>
+          13 5 10 3 -1.</_>
         <_>
-          24 4 1 21 2.</_></rects>
+          13 6 10 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 1 6 24 -1.</_>
+          10 5 14 3 -1.</_>
         <_>
-          3 1 2 24 3.</_></rects>
+          10 6 14 1 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 0 6 13 -1.</_>
-        <_>
-          7 0 2 13 3.</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          8 15 10 10 -1.</_>
         <_>
-          11 13 5 2 -1.</_>
+          8 15 5 5 2.</_>
         <_>
-          11 14 5 1 2.</_></rects>
+          13 20 5 5 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 12 22 -1.</_>
+          2 1 4 24 -1.</_>
         <_>
-          0 3 6 11 2.</_>
+          2 1 2 12 2.</_>
         <_>
-          6 14 6 11 2.</_></rects>
+          4 13 2 12 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 10 3 14 -1.</_>
+          12 12 9 12 -1.</_>
         <_>
-          19 10 1 14 3.</_></rects>
+          12 16 9 4 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 12 8 4 -1.</_>
+          4 10 4 15 -1.</_>
         <_>
-          11 12 4 4 2.</_></rects>
+          4 15 4 5 3.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 15 7 -1.</_>
+          1 5 21 8 -1.</_>
         <_>
-          5 3 5 7 3.</_></rects>
+          1 9 21 4 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 6 10 12 -1.</_>
+          19 3 6 3 -1.</_>
         <_>
-          7 6 5 6 2.</_>
-        <_>
-          12 12 5 6 2.</_></rects>
+          22 3 3 3 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          17 3 8 22 -1.</_>
         <_>
-          17 3 4 11 2.</_>
+          1 0 1 16 -1.</_>
         <_>
-          21 14 4 11 2.</_></rects>
+          1 8 1 8 2.</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 5 8 6 -1.</_>
+          2 3 19 4 -1.</_>
         <_>
-          0 7 8 2 3.</_></rects>
+          2 5 19 2 2.</_></rects>
       <tilted>0</tilted></_></features></cascade>
 </opencv_storage>
