@@ -73,16 +73,10 @@ struct StreamResult {
 // and how deep into the cascade they get.
 void window_stats(const recognition::HaarCascade& cascade, const cv::Mat& frame_grey,
                   const recognition::RecognizerParams& p, const cv::Rect& roi, StreamResult& r) {
-    const cv::Mat grey = recognition::normalise_contrast(frame_grey, p.contrast);  // as detect_obstacles
-    cv::Mat searched = grey;
-    double back = 1.0, k = 1.0;
-    if (p.reference_height > 0 && grey.rows > p.reference_height) {
-        back = static_cast<double>(grey.rows) / p.reference_height;
-        const int cols = std::max(1, static_cast<int>(std::lround(grey.cols / back)));
-        cv::resize(grey, searched, cv::Size(cols, p.reference_height), 0, 0, cv::INTER_AREA);
-    } else if (p.reference_height > 0) {
-        k = static_cast<double>(grey.rows) / p.reference_height;
-    }
+    const recognition::SearchImage si = recognition::search_image(frame_grey, p);  // as detect_obstacles
+    const cv::Mat& grey = si.normalised;
+    const cv::Mat& searched = si.image;
+    const double back = si.back, k = si.k;
     const int min_side = p.min_size_px > 0 ? static_cast<int>(std::lround(p.min_size_px * k)) : 0;
     const int max_side = p.max_size_px > 0 ? static_cast<int>(std::lround(p.max_size_px * k)) : 0;
     const cv::Size w = cascade.window;

@@ -186,25 +186,31 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
 }
 }  // namespace
 
+SearchImage search_image(const cv::Mat& frame_grey, const RecognizerParams& p) {
+    SearchImage si;
+    si.normalised = normalise_contrast(frame_grey, p.contrast);  // as the cascade was trained
+    si.image = si.normalised;
+    const int rows = frame_grey.rows;
+    if (p.reference_height > 0 && rows > p.reference_height) {
+        si.back = static_cast<double>(rows) / p.reference_height;
+        const int cols = std::max(1, static_cast<int>(std::lround(frame_grey.cols / si.back)));
+        cv::Mat resized;  // a new buffer: si.image still shares si.normalised's (or the caller's) pixels
+        cv::resize(si.normalised, resized, cv::Size(cols, p.reference_height), 0, 0, cv::INTER_AREA);
+        si.image = resized;
+    } else if (p.reference_height > 0) {
+        si.k = static_cast<double>(rows) / p.reference_height;
+    }
+    return si;
+}
+
 std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& frame_grey,
                                         const RecognizerParams& p, double min_base_row_px,
                                         double horizon_row_px) {
     std::vector<Detection> out;
     if (frame_grey.empty() || cascade.empty()) return out;
-    const cv::Mat grey = normalise_contrast(frame_grey, p.contrast);  // as the cascade was trained
-    // A frame taller than the reference height is searched at the reference height (the cascade was
-    // trained there, and a 640x480 frame then costs what a 320x240 one does); a smaller one at its own size
-    // with the window sides scaled down.
-    cv::Mat searched = grey;
-    double back = 1.0;  // searched pixels -> frame pixels
-    double k = 1.0;     // reference pixels -> searched pixels
-    if (p.reference_height > 0 && grey.rows > p.reference_height) {
-        back = static_cast<double>(grey.rows) / p.reference_height;
-        const int cols = std::max(1, static_cast<int>(std::lround(grey.cols / back)));
-        cv::resize(grey, searched, cv::Size(cols, p.reference_height), 0, 0, cv::INTER_AREA);
-    } else if (p.reference_height > 0) {
-        k = static_cast<double>(grey.rows) / p.reference_height;
-    }
+    const SearchImage si = search_image(frame_grey, p);
+    const cv::Mat& searched = si.image;
+    const double back = si.back, k = si.k;
     std::vector<cv::Rect> boxes;
     std::vector<int> neighbours;
     const int min_side = p.min_size_px > 0 ? static_cast<int>(std::lround(p.min_size_px * k)) : 0;
@@ -213,7 +219,7 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
     search_cascade(cascade, searched, p, min_side, max_side, step_min_side, horizon_row_px / back, boxes,
                    neighbours);
     out.reserve(boxes.size());
-    const cv::Rect frame(0, 0, grey.cols, grey.rows);
+    const cv::Rect frame(0, 0, frame_grey.cols, frame_grey.rows);
     const double gate = p.min_centre_row_px * k;      // searched pixels
     const double base_gate = min_base_row_px / back;  // searched pixels
     for (std::size_t i = 0; i < boxes.size(); ++i) {

@@ -121,6 +121,17 @@ struct Recognition {
     double ms = 0.0;             // wall-clock time of this call, milliseconds
 };
 
+/// The image the cascade searches for a grey frame (contrast-normalised as the bundle was trained; a frame
+/// taller than params.reference_height resized to it, so a 640x480 frame costs what a 320x240 one does; a
+/// smaller one searched at its own size with the window sides scaled down) and the two scales between them.
+struct SearchImage {
+    cv::Mat normalised;  // the contrast-normalised frame, frame size
+    cv::Mat image;       // what detectMultiScale searches
+    double back = 1.0;   // searched pixels -> frame pixels
+    double k = 1.0;      // reference pixels -> searched pixels
+};
+SearchImage search_image(const cv::Mat& frame_grey, const RecognizerParams& params);
+
 /// Runs `cascade` on a grey frame with `params`; detections strongest first (neighbours, then area).
 /// When min_base_row_px > 0, boxes whose base row (y + params.gate_box_fraction x height, frame pixels)
 /// is above it are dropped
