@@ -576,23 +576,17 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         last_mover_.clear();
         history_.clear();
     } else {
-        if (params_.dense_region_features > 0) {
-            // Denser corners in the boxes of the last frame's movers (tentative ones too), for the top-up
-            // after this frame's flow.
+        // The boxes of the last frame's movers (tentative ones too), grown by the dense-region margin:
+        // denser corners there for the top-up after this frame's flow, and the partial top-ups cover them.
+        auto grown_mover_boxes = [&] {
             std::vector<cv::Rect> regions;
             const int m = static_cast<int>(params_.dense_region_margin_px);
             for (const auto& b : last_boxes_)
                 regions.emplace_back(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m);
-            klt_.set_dense_regions(std::move(regions));
-        }
-        if (params_.top_up_cell_px > 0) {
-            // The partial top-ups cover the last frame's movers, grown by the dense-region margin.
-            std::vector<cv::Rect> regions;
-            const int m = static_cast<int>(params_.dense_region_margin_px);
-            for (const auto& b : last_boxes_)
-                regions.emplace_back(b.x - m, b.y - m, b.width + 2 * m, b.height + 2 * m);
-            klt_.set_top_up_regions(std::move(regions));
-        }
+            return regions;
+        };
+        if (params_.dense_region_features > 0) klt_.set_dense_regions(grown_mover_boxes());
+        if (params_.top_up_cell_px > 0) klt_.set_top_up_regions(grown_mover_boxes());
         if ((params_.fb_skip_px > 0 || (params_.predict_flow && params_.predict_fresh_from_background)) &&
             background_.valid) {
             // The head moves smoothly: the last model predicts where the background's corners land.
