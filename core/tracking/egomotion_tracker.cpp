@@ -153,25 +153,24 @@ BackgroundMotion fit_rotation(const std::vector<cv::Point2f>& from, const std::v
     const bool weighted = weights && static_cast<int>(weights->size()) == n;
     double total = n;
     if (weighted) total = std::accumulate(weights->begin(), weights->end(), 0.0);
+    // Track i is explained by the model w within the threshold.
+    auto inlier = [&](int i, const cv::Vec4d& w) {
+        double rx[4], ry[4];
+        rotation_rows(a[i].x, a[i].y, rx, ry);
+        double ex = d[i].x, ey = d[i].y;
+        for (int k = 0; k < 4; ++k) ex -= rx[k] * w[k], ey -= ry[k] * w[k];
+        return ex * ex + ey * ey <= t2;
+    };
     auto support = [&](const cv::Vec4d& w) {
         double c = 0;
-        double rx[4], ry[4];
-        for (int i = 0; i < n; ++i) {
-            rotation_rows(a[i].x, a[i].y, rx, ry);
-            double ex = d[i].x, ey = d[i].y;
-            for (int k = 0; k < 4; ++k) ex -= rx[k] * w[k], ey -= ry[k] * w[k];
-            if (ex * ex + ey * ey <= t2) c += weighted ? (*weights)[i] : 1.0;
-        }
+        for (int i = 0; i < n; ++i)
+            if (inlier(i, w)) c += weighted ? (*weights)[i] : 1.0;
         return c;
     };
     auto count = [&](const cv::Vec4d& w, std::vector<int>* in) {
         int c = 0;
-        double rx[4], ry[4];
         for (int i = 0; i < n; ++i) {
-            rotation_rows(a[i].x, a[i].y, rx, ry);
-            double ex = d[i].x, ey = d[i].y;
-            for (int k = 0; k < 4; ++k) ex -= rx[k] * w[k], ey -= ry[k] * w[k];
-            if (ex * ex + ey * ey <= t2) {
+            if (inlier(i, w)) {
                 ++c;
                 if (in) in->push_back(i);
             }
