@@ -47,6 +47,9 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     auto& verbose = opts.add_flag("verbose", "print one line per stream and its scores per configuration");
     auto& dump =
         opts.add_string("dump", "", "write every wrongly scored frame as DIR/sNN_recipe_..._fNNN.png");
+    auto& diag = opts.add_string("diag", "",
+                                 "write one JSON line per scored frame to FILE (reported objects and what "
+                                 "their features lie on, true objects; for the breakdown of errors)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     ers::pipeline::TrackingEvalParams p;
@@ -101,6 +104,7 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     }
     p.seed = static_cast<std::uint64_t>(seed);
     p.dump_dir = dump;
+    p.diag_file = diag;
     p.tracker.clusters = clusters;
     if (auto st = ers::tracking::set_params(p.tracker, set); !st) {
         std::cerr << "ers eval tracking: --set: " << st.error().what() << "\n";

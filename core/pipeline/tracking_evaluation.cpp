@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
 #include <limits>
+#include <map>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -59,6 +61,98 @@ void dump_frame(const std::string& dir, const std::string& name, const cv::Mat& 
     tracking::draw_tracking(bgr, result);
     cv::resize(bgr, bgr, bgr.size() * 2, 0, 0, cv::INTER_NEAREST);
     cv::imwrite(dir + "/" + name + ".png", bgr);
+}
+
+/// What a label value shows, for the diagnostics: "floor", "mover", "wall", "stairs", "slope", "box",
+/// "sky".
+const char* label_kind(std::uint16_t l) {
+    if (l == sim::label::kFloor) return "floor";
+    if (l >= sim::label::kBoxBase) return "box";
+    if (l >= sim::label::kSlopeBase) return "slope";
+    if (l >= sim::label::kStairsBase) return "stairs";
+    if (l >= sim::label::kWallBase) return "wall";
+    if (l >= sim::label::kMoverBase) return "mover";
+    return "sky";
+}
+
+/// One JSON line describing a scored frame (TrackingEvalParams::diag_file).
+std::string diag_line(int stream, const std::string& recipe, int frame, const tracking::TrackResult& r,
+                      const sim::FrameTruth& truth, const cv::Mat& labels, const TrackingScore& before,
+                      const TrackingScore& after, const std::vector<sim::Mover>& movers, double fps,
+                      const TrackingEvalParams& params) {
+    std::ostringstream o;
+    auto inside = [](const std::array<int, 4>& b, const cv::Point2f& p) {
+        return p.x >= b[0] && p.y >= b[1] && p.x < b[0] + b[2] && p.y < b[1] + b[3];
+    };
+    auto label_at = [&](const cv::Point2f& p) -> std::uint16_t {
+        const int x = cvRound(p.x), y = cvRound(p.y);
+        if (labels.empty() || x < 0 || y < 0 || x >= labels.cols || y >= labels.rows) return 0;
+        return labels.at<std::uint16_t>(y, x);
+    };
+    o << "{\"stream\":" << stream << ",\"recipe\":\"" << recipe << "\",\"frame\":" << frame
+      << ",\"ok\":" << (after.correct > before.correct ? "true" : "false")
+      << ",\"mover_frame\":" << (after.mover_frames > before.mover_frames ? "true" : "false")
+      << ",\"false\":" << (after.false_alarm_frames > before.false_alarm_frames ? "true" : "false")
+      << ",\"objects\":[";
+    for (std::size_t k = 0; k < r.objects.size(); ++k) {
+        const auto& ob = r.objects[k];
+        int in_box = -1;
+        for (const auto& t : truth.objects)
+            if (t.bbox[2] > 0 && t.bbox[3] > 0 && inside(t.bbox, ob.centre)) in_box = t.id;
+        o << (k ? "," : "") << "{\"id\":" << ob.id << ",\"x\":" << ob.centre.x << ",\"y\":" << ob.centre.y
+          << ",\"bbox\":[" << ob.bbox.x << "," << ob.bbox.y << "," << ob.bbox.width << "," << ob.bbox.height
+          << "],\"features\":" << ob.features << ",\"age\":" << ob.age << ",\"vx\":" << ob.velocity.x
+          << ",\"vy\":" << ob.velocity.y << ",\"in_box\":" << in_box << ",\"centre_on\":\""
+          << label_kind(label_at(ob.centre)) << "\",\"on\":{";
+        std::map<std::string, int> on;
+        std::map<int, int> on_mover;
+        for (const auto& f : r.flow) {
+            if (f.cluster != static_cast<int>(k) || !f.object) continue;
+            const std::uint16_t l = label_at(f.to);
+            ++on[label_kind(l)];
+            if (l >= sim::label::kMoverBase && l < sim::label::kWallBase)
+                ++on_mover[l - sim::label::kMoverBase];
+        }
+        bool first = true;
+        for (const auto& [name, c] : on) o << (first ? "" : ",") << "\"" << name << "\":" << c, first = false;
+        o << "},\"on_mover\":{";
+        first = true;
+        for (const auto& [id, c] : on_mover)
+            o << (first ? "" : ",") << "\"" << id << "\":" << c, first = false;
+        o << "}}";
+    }
+    o << "],\"truth\":[";
+    bool first = true;
+    for (const auto& t : truth.objects) {
+        if (t.bbox[2] <= 0 || t.bbox[3] <= 0) continue;
+        double speed = 0;
+        for (const auto& m : movers) {
+            if (m.id != t.id) continue;
+            const double dt = 1.0 / (fps > 0 ? fps : 30.0);
+            speed = (sim::mover_position(m, truth.t) - sim::mover_position(m, truth.t - dt)).norm() / dt;
+        }
+        const bool sig = t.visible_fraction >= params.min_visible &&
+                         t.bbox[2] * t.bbox[3] >= params.min_area_px && speed > 0.05;
+        bool recalled = false;
+        for (const auto& ob : r.objects) recalled = recalled || inside(t.bbox, ob.centre);
+        int flow_in = 0, flow_on = 0, obj_flow_on = 0;
+        for (const auto& f : r.flow) {
+            if (!inside(t.bbox, f.to)) continue;
+            ++flow_in;
+            const bool on = label_at(f.to) == sim::label::kMoverBase + t.id;
+            flow_on += on;
+            obj_flow_on += on && f.object;
+        }
+        o << (first ? "" : ",") << "{\"id\":" << t.id << ",\"kind\":\"" << t.kind << "\",\"x\":" << t.x
+          << ",\"y\":" << t.y << ",\"bbox\":[" << t.bbox[0] << "," << t.bbox[1] << "," << t.bbox[2] << ","
+          << t.bbox[3] << "],\"vis\":" << t.visible_fraction << ",\"dist\":" << t.distance_m
+          << ",\"speed\":" << speed << ",\"sig\":" << (sig ? "true" : "false")
+          << ",\"recalled\":" << (recalled ? "true" : "false") << ",\"flow_in\":" << flow_in
+          << ",\"flow_on\":" << flow_on << ",\"obj_flow_on\":" << obj_flow_on << "}";
+        first = false;
+    }
+    o << "]}\n";
+    return o.str();
 }
 
 }  // namespace
@@ -274,6 +368,15 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
     const int threads_before = cv::getNumThreads();
     if (params.single_thread) cv::setNumThreads(1);
 
+    std::ofstream diag_out;
+    if (!params.diag_file.empty()) {
+        diag_out.open(params.diag_file);
+        if (!diag_out) {
+            cv::setNumThreads(threads_before);
+            return Error{"cannot write " + params.diag_file, "diag"};
+        }
+    }
+    const bool diag = diag_out.is_open();
     std::vector<TrackingEvalRow> rows;
     for (auto mount : params.mounts)
         for (auto method : params.methods)
@@ -290,11 +393,12 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
             const double fps = stream->scenario.fps;
             sim::SimulatedRobot robot(stream->scenario, params.size,
                                       params.seed + static_cast<std::uint64_t>(s));
-            std::vector<cv::Mat> frames;
+            std::vector<cv::Mat> frames, labels;
             std::vector<sim::FrameTruth> truths;
             for (int i = 0; i < params.frames; ++i) {
                 auto f = robot.next_frame();
                 frames.push_back(f.image);
+                if (diag) labels.push_back(f.labels);
                 truths.push_back(std::move(f.truth));
             }
             int with_movers = 0;
@@ -314,6 +418,9 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                     if (i == 0) continue;  // no flow on the first frame
                     const TrackingScore before = stream_score;
                     score_frame(r, truths[i], movers, fps, params, stream_score);
+                    if (diag && stream_score.frames > before.frames)
+                        diag_out << diag_line(s, stream->recipe, i, r, truths[i], labels[i], before,
+                                              stream_score, movers, fps, params);
                     if (!params.dump_dir.empty() && stream_score.frames > before.frames &&
                         stream_score.correct == before.correct) {
                         char name[160];

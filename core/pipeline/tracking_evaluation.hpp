@@ -51,6 +51,9 @@ struct TrackingEvalParams {
     bool single_thread = true;        // cv::setNumThreads(1) for the timing (the paper's one core)
     std::string dump_dir;             // when set: every wrongly scored frame as a PNG (2x), flow, objects,
                                       // truth boxes (green: true mover, yellow: other visible mover)
+    std::string diag_file;            // when set: one JSON line per scored frame (reported objects with
+                                      // what their features lie on, true objects with their flow counts),
+                                      // for the per-class breakdown of misses and false alarms
 };
 
 /// Counts for one (method, mount, features) configuration; ratios computed on demand.
