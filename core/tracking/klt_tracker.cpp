@@ -1,10 +1,52 @@
 #include "tracking/klt_tracker.hpp"
 
 #include <algorithm>
+#include <cfloat>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
 namespace ers::tracking {
+
+float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
+    CV_Assert(deriv.type() == CV_16SC2);
+    // lkpyramid.cpp (LKTrackerInvoker): at an integer position the bilinear weights are (1, 0, 0, 0), so
+    // each window pixel's derivative is the stored one. Its SSE loop takes 8 pixels of a row per step, in
+    // two halves of 4 that accumulate into the same 4 float lanes; the row's remaining pixels go to a
+    // scalar float sum; at the end the lanes are added as (0 + 2) + (1 + 3) onto the scalar sum.
+    // The products are exact in float (|Scharr| <= 4080), the sums are not: hence the same order.
+    const int half = (win - 1) / 2;
+    const std::ptrdiff_t step = static_cast<std::ptrdiff_t>(deriv.step / sizeof(short));
+    const short* base = reinterpret_cast<const short*>(deriv.data);
+    float l11[4] = {0, 0, 0, 0}, l12[4] = {0, 0, 0, 0}, l22[4] = {0, 0, 0, 0};
+    float s11 = 0, s12 = 0, s22 = 0;
+    for (int y = 0; y < win; ++y) {
+        const short* row = base + static_cast<std::ptrdiff_t>(p.y - half + y) * step + 2 * (p.x - half);
+        int x = 0;
+        for (; x <= win - 8; x += 8)
+            for (int h = 0; h < 8; h += 4)
+                for (int k = 0; k < 4; ++k) {
+                    const float fx = row[2 * (x + h + k)], fy = row[2 * (x + h + k) + 1];
+                    l22[k] += fy * fy;
+                    l12[k] += fx * fy;
+                    l11[k] += fx * fx;
+                }
+        for (; x < win; ++x) {
+            const int ix = row[2 * x], iy = row[2 * x + 1];
+            s11 += static_cast<float>(ix * ix);
+            s12 += static_cast<float>(ix * iy);
+            s22 += static_cast<float>(iy * iy);
+        }
+    }
+    s11 += (l11[0] + l11[2]) + (l11[1] + l11[3]);
+    s12 += (l12[0] + l12[2]) + (l12[1] + l12[3]);
+    s22 += (l22[0] + l22[2]) + (l22[1] + l22[3]);
+    const float scale = 1.f / (1 << 20);
+    const float a11 = s11 * scale, a12 = s12 * scale, a22 = s22 * scale;
+    if (det) *det = a11 * a22 - a12 * a12;
+    return (a22 + a11 - std::sqrt((a11 - a22) * (a11 - a22) + 4.f * a12 * a12)) /
+           static_cast<float>(2 * win * win);
+}
 
 KltTracker::KltTracker(const TrackerParams& params) : params_(params) {}
 
@@ -66,18 +108,34 @@ void KltTracker::keep_trackable(std::vector<cv::Point2f>& corners, std::vector<i
     // frame's level 0 at the corner, has a smaller eigenvalue (per window pixel) under lk_min_eigen: that
     // test depends on this frame and the corner only, not on the next frame. LK runs it after tracking the
     // corner through the coarser levels, so half of the top-up's weak corners cost most of a track for
-    // nothing. The same OpenCV code runs the test now: level 0 only, from this pyramid to itself (the
-    // corner stays put), one iteration. The tracks are the same as without it.
-    if (corners.size() <= first || spare_pyramid_.empty()) return;
-    std::vector<cv::Point2f> fresh(corners.begin() + static_cast<std::ptrdiff_t>(first), corners.end()), out;
-    std::vector<uchar> status;
-    std::vector<float> err;
-    const cv::Size win(params_.lk_window_px, params_.lk_window_px);
-    cv::calcOpticalFlowPyrLK(spare_pyramid_, spare_pyramid_, fresh, out, status, err, win, 0,
-                             cv::TermCriteria(cv::TermCriteria::COUNT, 1, 0), 0, params_.lk_min_eigen);
+    // nothing. The same test runs now on this frame's level-0 derivatives, bit for bit as LK computes it
+    // (lk_min_eigen_at; detected corners sit on whole pixels; otherwise, or with an even window, LK from
+    // this pyramid to itself, one iteration, as in session 5). The tracks are the same as without it.
+    if (corners.size() <= first || spare_pyramid_.size() < 2) return;
+    const int win = params_.lk_window_px;
+    bool whole = win % 2 == 1;  // an odd window centred on a whole pixel: LK's weights are (1, 0, 0, 0)
+    for (std::size_t i = first; i < corners.size() && whole; ++i)
+        whole = corners[i].x == std::floor(corners[i].x) && corners[i].y == std::floor(corners[i].y);
+    std::vector<uchar> status(corners.size() - first, 0);
+    if (whole) {
+        const cv::Mat& deriv = spare_pyramid_[1];
+        const float min_eigen = static_cast<float>(params_.lk_min_eigen);
+        for (std::size_t i = first; i < corners.size(); ++i) {
+            float det = 0;
+            const float eig = lk_min_eigen_at(
+                deriv, cv::Point(static_cast<int>(corners[i].x), static_cast<int>(corners[i].y)), win, &det);
+            status[i - first] = !(eig < min_eigen || det < FLT_EPSILON);
+        }
+    } else {
+        std::vector<cv::Point2f> fresh(corners.begin() + static_cast<std::ptrdiff_t>(first), corners.end()),
+            out;
+        std::vector<float> err;
+        cv::calcOpticalFlowPyrLK(spare_pyramid_, spare_pyramid_, fresh, out, status, err, cv::Size(win, win),
+                                 0, cv::TermCriteria(cv::TermCriteria::COUNT, 1, 0), 0, params_.lk_min_eigen);
+    }
     std::size_t k = first;
-    for (std::size_t i = 0; i < fresh.size(); ++i)
-        if (status[i]) corners[k] = fresh[i], ids[k] = ids[first + i], ++k;
+    for (std::size_t i = first; i < corners.size(); ++i)
+        if (status[i - first]) corners[k] = corners[i], ids[k] = ids[i], ++k;
     detected_last_ -= static_cast<int>(corners.size() - k);
     corners.resize(k);
     ids.resize(k);

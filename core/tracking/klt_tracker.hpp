@@ -22,6 +22,14 @@ struct KltVector {
     int track_id = 0;      // stable id of the corner (reuse mode), else the index of the vector
 };
 
+/// The smaller eigenvalue of LK's gradient matrix per window pixel, the number that calcOpticalFlowPyrLK
+/// compares with its minEigThreshold, at the integer pixel `p` of a pyramid level whose Scharr derivatives
+/// are `deriv` (CV_16SC2, as buildOpticalFlowPyramid(..., true) stores them, with their border), for a
+/// `win` x `win` window: the same float operations in the same order as OpenCV 4.6's x86 (SSE) path, so
+/// the same bits (tests/tracking/test_klt.cpp). `det` receives the matrix's determinant (LK also drops a
+/// point whose determinant is under FLT_EPSILON).
+float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det = nullptr);
+
 class KltTracker {
   public:
     explicit KltTracker(const TrackerParams& params);
