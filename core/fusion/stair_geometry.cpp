@@ -333,7 +333,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     };
     const double mean_abs = ev.mean_abs;
     const auto& proj = ev.proj;
-    const double coarse = std::max(P.grid_step_m, 0.005);
+    const double coarse = std::max(P.grid_step_m, P.coarse_step_m);
     // Farther than coarse_far_m a millimetre of riser or tread moves the edges by fewer pixels (riser: as
     // 1 / d, tread: as 1 / d^2), so the grid steps grow alike (at most 2x and 3x): the same step in pixels.
     const double far_scale = P.coarse_far_m > 0 ? std::max(1.0, distance_m / P.coarse_far_m) : 1.0;
@@ -347,7 +347,8 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
         for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += step_r) {
             if (hidden_foot && !(h > r)) break;
             const double anchor = hidden_foot ? distance_m * (h - r) / h : distance_m;
-            for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9; dd += 0.01) {
+            for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9;
+                 dd += P.coarse_distance_step_m) {
                 const double d = anchor + dd;
                 if (d <= 0.05) continue;
                 for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += step_t) {

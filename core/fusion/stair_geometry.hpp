@@ -21,15 +21,19 @@ struct StairGeometryParams {
     double min_riser_m = 0.02, max_riser_m = 0.25;  // search range of the riser height (metres)
     double min_tread_m = 0.06, max_tread_m = 0.50;  // search range of the tread depth (metres)
     double grid_step_m = 0.002;                     // grid resolution (metres)
-    double coarse_far_m = 1.5;  // beyond this distance the riser / tread grid steps grow as d and d^2 (at
-                                // most 2x / 3x: the same steps in pixels; 0: fixed steps)
-    int max_steps = 10;         // steps modelled
+    double coarse_step_m = 0.005;  // the first, coarse grid's riser / tread step (at least grid_step_m); a
+                                   // fine grid at grid_step_m / 2 then covers +- one coarse step
+    double coarse_far_m = 1.5;     // beyond this distance the riser / tread grid steps grow as d and d^2 (at
+                                   // most 2x / 3x: the same steps in pixels; 0: fixed steps)
+    int max_steps = 10;            // steps modelled
     double max_line_angle_deg = 12.0;        // segments steeper than this (in the image) are not steps
     double canny_low = 30, canny_high = 90;  // Canny thresholds (grey levels)
     int hough_threshold = 12;                // HoughLinesP accumulator threshold
     double min_segment_fraction = 0.15;      // shortest segment kept, as a share of the ROI width
     double edge_sigma_px = 1.0;              // width of an edge in the row profile (pixels)
     double distance_search_m = 0.02;         // the first riser may sit +- this from the fused distance
+    double coarse_distance_step_m = 0.02;    // ... searched in steps of this on the coarse grid (the fine
+                                             // search then covers +- 5 mm around the coarse optimum)
     int min_located_edges = 3;               // locate_stairs(): fewest edges in view to trust
     double attitude_sd_rad = 0.006;          // locate_stairs(): the pitch's uncertainty (radians)
     double height_sd_m = 0.009;              // locate_stairs(): the camera height's (gait bob, metres)
