@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
@@ -18,19 +19,26 @@ float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
     const int half = (win - 1) / 2;
     const std::ptrdiff_t step = static_cast<std::ptrdiff_t>(deriv.step / sizeof(short));
     const short* base = reinterpret_cast<const short*>(deriv.data);
-    float l11[4] = {0, 0, 0, 0}, l12[4] = {0, 0, 0, 0}, l22[4] = {0, 0, 0, 0};
+    cv::v_float32x4 q11 = cv::v_setzero_f32(), q12 = cv::v_setzero_f32(), q22 = cv::v_setzero_f32();
     float s11 = 0, s12 = 0, s22 = 0;
     for (int y = 0; y < win; ++y) {
         const short* row = base + static_cast<std::ptrdiff_t>(p.y - half + y) * step + 2 * (p.x - half);
         int x = 0;
-        for (; x <= win - 8; x += 8)
-            for (int h = 0; h < 8; h += 4)
-                for (int k = 0; k < 4; ++k) {
-                    const float fx = row[2 * (x + h + k)], fy = row[2 * (x + h + k) + 1];
-                    l22[k] += fy * fy;
-                    l12[k] += fx * fy;
-                    l11[k] += fx * fx;
-                }
+        for (; x <= win - 8; x += 8) {
+            cv::v_int16x8 ix, iy;
+            cv::v_load_deinterleave(row + 2 * x, ix, iy);
+            cv::v_int32x4 ix0, ix1, iy0, iy1;
+            cv::v_expand(ix, ix0, ix1);
+            cv::v_expand(iy, iy0, iy1);
+            const cv::v_float32x4 fx0 = cv::v_cvt_f32(ix0), fy0 = cv::v_cvt_f32(iy0);
+            const cv::v_float32x4 fx1 = cv::v_cvt_f32(ix1), fy1 = cv::v_cvt_f32(iy1);
+            q22 = q22 + fy0 * fy0;  // a product, then a sum: OpenCV's v_muladd without FMA
+            q12 = q12 + fx0 * fy0;
+            q11 = q11 + fx0 * fx0;
+            q22 = q22 + fy1 * fy1;
+            q12 = q12 + fx1 * fy1;
+            q11 = q11 + fx1 * fx1;
+        }
         for (; x < win; ++x) {
             const int ix = row[2 * x], iy = row[2 * x + 1];
             s11 += static_cast<float>(ix * ix);
@@ -38,6 +46,10 @@ float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
             s22 += static_cast<float>(iy * iy);
         }
     }
+    float l11[4], l12[4], l22[4];
+    cv::v_store(l11, q11);
+    cv::v_store(l12, q12);
+    cv::v_store(l22, q22);
     s11 += (l11[0] + l11[2]) + (l11[1] + l11[3]);
     s12 += (l12[0] + l12[2]) + (l12[1] + l12[3]);
     s22 += (l22[0] + l22[2]) + (l22[1] + l22[3]);
@@ -47,6 +59,241 @@ float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
     return (a22 + a11 - std::sqrt((a11 - a22) * (a11 - a22) + 4.f * a12 * a12)) /
            static_cast<float>(2 * win * win);
 }
+
+namespace {
+
+/// goodFeaturesToTrack's selection on a score map `eig` (floor, 3x3 maxima, sort, minimum distance).
+void select_corners(const cv::Mat& eig, std::vector<cv::Point2f>& corners, int max_corners, double quality,
+                    double min_distance, const cv::Mat& mask, GoodFeaturesScratch& scratch);
+
+/// cornerMinEigenVal(image, eig, 3, 3) up to float rounding: the Sobel derivatives in integers (exact),
+/// the 3 x 3 sums of their products in integers (exact; the sums reflect at the image's own border, as
+/// OpenCV's box filter does on the products of a sub-matrix), then OpenCV's eigenvalue formula in float on
+/// those sums, scaled as OpenCV scales the derivatives (1 / (4 * 3 * 255)). Plain loops that the compiler
+/// vectorises, and OpenCV's universal intrinsics for the square root.
+void sobel_min_eigen(const cv::Mat& image, cv::Mat& eig, GoodFeaturesScratch& scratch) {
+    const int w = image.cols, h = image.rows;
+    // The source with one pixel around it: the image's own neighbours where it has them (a sub-matrix),
+    // else reflected (BORDER_REFLECT_101), as Sobel reads them.
+    cv::copyMakeBorder(image, scratch.padded, 1, 1, 1, 1, cv::BORDER_REFLECT_101);
+    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    scratch.sums.resize(3 * n + 3 * static_cast<std::size_t>(w + 2));
+    scratch.derivs.resize(2 * static_cast<std::size_t>(w));
+    int* const ra = scratch.sums.data() + 3 * n;  // one row of products dx^2, dx dy, dy^2, w + 2 wide
+    int* const rb = ra + (w + 2);
+    int* const rc = rb + (w + 2);
+    short* const dx = scratch.derivs.data();
+    short* const dy = dx + w;
+    for (int y = 0; y < h; ++y) {
+        const uchar* s0 = scratch.padded.ptr<uchar>(y);
+        const uchar* s1 = scratch.padded.ptr<uchar>(y + 1);
+        const uchar* s2 = scratch.padded.ptr<uchar>(y + 2);
+        for (int x = 0; x < w; ++x) {
+            dx[x] = static_cast<short>((s0[x + 2] - s0[x]) + 2 * (s1[x + 2] - s1[x]) + (s2[x + 2] - s2[x]));
+            dy[x] =
+                static_cast<short>((s2[x] - s0[x]) + 2 * (s2[x + 1] - s0[x + 1]) + (s2[x + 2] - s0[x + 2]));
+        }
+        for (int x = 0; x < w; ++x) {
+            ra[x + 1] = dx[x] * dx[x];
+            rb[x + 1] = dx[x] * dy[x];
+            rc[x + 1] = dy[x] * dy[x];
+        }
+        // Reflect-101 at both ends of the row, then the sums of 3 along it.
+        const int l = w > 1 ? 2 : 1, r = w > 1 ? w - 1 : w;
+        ra[0] = ra[l], rb[0] = rb[l], rc[0] = rc[l];
+        ra[w + 1] = ra[r], rb[w + 1] = rb[r], rc[w + 1] = rc[r];
+        int* ha = scratch.sums.data() + static_cast<std::size_t>(y) * w;
+        int* hb = ha + n;
+        int* hc = hb + n;
+        for (int x = 0; x < w; ++x) {
+            ha[x] = ra[x] + ra[x + 1] + ra[x + 2];
+            hb[x] = rb[x] + rb[x + 1] + rb[x + 2];
+            hc[x] = rc[x] + rc[x + 1] + rc[x + 2];
+        }
+    }
+    eig.create(h, w, CV_32FC1);
+    const float scale = static_cast<float>(1.0 / (3060.0 * 3060.0));
+    const int* pa = scratch.sums.data();
+    const int* pb = pa + n;
+    const int* pc = pb + n;
+    for (int y = 0; y < h; ++y) {
+        const std::size_t y0 = static_cast<std::size_t>(y > 0 ? y - 1 : (h > 1 ? 1 : 0)) * w;
+        const std::size_t y1 = static_cast<std::size_t>(y) * w;
+        const std::size_t y2 = static_cast<std::size_t>(y + 1 < h ? y + 1 : (h > 1 ? h - 2 : 0)) * w;
+        float* e = eig.ptr<float>(y);
+        int x = 0;
+        // OpenCV's calcMinEigenVal: a, c halved; (a + c) - sqrt((a - c)^2 + b^2).
+        const cv::v_float32x4 half = cv::v_setall_f32(0.5f * scale), full = cv::v_setall_f32(scale);
+        for (; x + 4 <= w; x += 4) {
+            const cv::v_int32x4 ia =
+                cv::v_load(pa + y0 + x) + cv::v_load(pa + y1 + x) + cv::v_load(pa + y2 + x);
+            const cv::v_int32x4 ib =
+                cv::v_load(pb + y0 + x) + cv::v_load(pb + y1 + x) + cv::v_load(pb + y2 + x);
+            const cv::v_int32x4 ic =
+                cv::v_load(pc + y0 + x) + cv::v_load(pc + y1 + x) + cv::v_load(pc + y2 + x);
+            const cv::v_float32x4 fa = cv::v_cvt_f32(ia) * half, fb = cv::v_cvt_f32(ib) * full,
+                                  fc = cv::v_cvt_f32(ic) * half;
+            const cv::v_float32x4 d = fa - fc;
+            cv::v_store(e + x, (fa + fc) - cv::v_sqrt(d * d + fb * fb));
+        }
+        for (; x < w; ++x) {
+            const float fa = static_cast<float>(pa[y0 + x] + pa[y1 + x] + pa[y2 + x]) * (0.5f * scale);
+            const float fb = static_cast<float>(pb[y0 + x] + pb[y1 + x] + pb[y2 + x]) * scale;
+            const float fc = static_cast<float>(pc[y0 + x] + pc[y1 + x] + pc[y2 + x]) * (0.5f * scale);
+            e[x] = (fa + fc) - std::sqrt((fa - fc) * (fa - fc) + fb * fb);
+        }
+    }
+}
+
+}  // namespace
+
+void good_features_fast(const cv::Mat& image, std::vector<cv::Point2f>& corners, int max_corners,
+                        double quality, double min_distance, const cv::Mat& mask, int block_size,
+                        GoodFeaturesScratch& scratch) {
+    corners.clear();
+    CV_Assert(image.type() == CV_8UC1 &&
+              (mask.empty() || (mask.type() == CV_8UC1 && mask.size() == image.size())));
+    if (block_size != 3 || image.rows < 3 || image.cols < 3) {
+        good_features(image, corners, max_corners, quality, min_distance, mask, block_size, scratch);
+        return;
+    }
+    sobel_min_eigen(image, scratch.eig, scratch);
+    select_corners(scratch.eig, corners, max_corners, quality, min_distance, mask, scratch);
+}
+
+void good_features(const cv::Mat& image, std::vector<cv::Point2f>& corners, int max_corners, double quality,
+                   double min_distance, const cv::Mat& mask, int block_size, GoodFeaturesScratch& scratch) {
+    // OpenCV 4.6 featureselect.cpp, step by step.
+    corners.clear();
+    CV_Assert(image.type() == CV_8UC1 &&
+              (mask.empty() || (mask.type() == CV_8UC1 && mask.size() == image.size())));
+    if (image.rows < 3 || image.cols < 3) {
+        cv::goodFeaturesToTrack(image, corners, max_corners, quality, min_distance, mask, block_size);
+        return;
+    }
+    cv::cornerMinEigenVal(image, scratch.eig, block_size, 3);
+    select_corners(scratch.eig, corners, max_corners, quality, min_distance, mask, scratch);
+}
+
+namespace {
+
+void select_corners(const cv::Mat& eig, std::vector<cv::Point2f>& corners, int max_corners, double quality,
+                    double min_distance, const cv::Mat& mask, GoodFeaturesScratch& scratch) {
+    corners.clear();
+    const int w = eig.cols, h = eig.rows;
+    // minMaxLoc(eig, 0, &maxVal, 0, 0, mask): the largest score under the mask (0 when it hides all).
+    bool any = false;
+    float max_val = 0;
+    for (int y = 0; y < h; ++y) {
+        const float* e = eig.ptr<float>(y);
+        const uchar* m = mask.empty() ? nullptr : mask.ptr<uchar>(y);
+        for (int x = 0; x < w; ++x)
+            if (!m || m[x]) {
+                if (!any || e[x] > max_val) max_val = e[x];
+                any = true;
+            }
+    }
+    // threshold(eig, eig, maxVal * quality, 0, THRESH_TOZERO) (a float threshold), dilate by 3x3 (the border
+    // does not count), then a candidate is a non-zero score equal to its 3x3 maximum, under the mask, not on
+    // the image's outer ring.
+    const float thr = static_cast<float>(static_cast<double>(any ? max_val : 0.f) * quality);
+    std::vector<const float*>& cand = scratch.candidates;
+    cand.clear();
+    if (h < 3 || w < 3) return;
+    // The floored scores (row by row), their maxima over 3 along each row, then down 3 rows: OpenCV's
+    // dilation, for the pixels off the outer ring, which are the only ones it looks at.
+    const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+    scratch.floored.resize(2 * n);
+    float* const fl = scratch.floored.data();
+    float* const hm = fl + n;
+    const cv::v_float32x4 vthr = cv::v_setall_f32(thr), zero = cv::v_setzero_f32();
+    for (int y = 0; y < h; ++y) {
+        const float* e = eig.ptr<float>(y);
+        float* f = fl + static_cast<std::size_t>(y) * w;
+        int x = 0;
+        for (; x + 4 <= w; x += 4) {
+            const cv::v_float32x4 v = cv::v_load(e + x);
+            cv::v_store(f + x, cv::v_select(v > vthr, v, zero));
+        }
+        for (; x < w; ++x) f[x] = e[x] > thr ? e[x] : 0.f;
+        float* m = hm + static_cast<std::size_t>(y) * w;
+        x = 1;
+        for (; x + 4 <= w - 1; x += 4)
+            cv::v_store(
+                m + x, cv::v_max(cv::v_max(cv::v_load(f + x - 1), cv::v_load(f + x)), cv::v_load(f + x + 1)));
+        for (; x < w - 1; ++x) m[x] = std::max(std::max(f[x - 1], f[x]), f[x + 1]);
+    }
+    for (int y = 1; y < h - 1; ++y) {
+        const float* f = fl + static_cast<std::size_t>(y) * w;
+        const float* m0 = hm + static_cast<std::size_t>(y - 1) * w;
+        const float* m1 = m0 + w;
+        const float* m2 = m1 + w;
+        const uchar* mk = mask.empty() ? nullptr : mask.ptr<uchar>(y);
+        const float* e = eig.ptr<float>(y);
+        int x = 1;
+        auto take = [&](int i) {
+            const float v = f[i];
+            if (v != 0 && v == std::max(std::max(m0[i], m1[i]), m2[i]) && (!mk || mk[i]))
+                cand.push_back(e + i);
+        };
+        for (; x + 4 <= w - 1; x += 4) {
+            const cv::v_float32x4 v = cv::v_load(f + x);
+            const cv::v_float32x4 d =
+                cv::v_max(cv::v_max(cv::v_load(m0 + x), cv::v_load(m1 + x)), cv::v_load(m2 + x));
+            const int bits = cv::v_signmask((v != zero) & (v == d));
+            if (!bits) continue;
+            for (int k = 0; k < 4; ++k)
+                if ((bits >> k) & 1) take(x + k);
+        }
+        for (; x < w - 1; ++x) take(x);
+    }
+    if (cand.empty()) return;
+    // Strongest first; equal scores by address, highest first (OpenCV's greaterThanPtr).
+    std::sort(cand.begin(), cand.end(), [](const float* a, const float* b) {
+        return (*a > *b) ? true : (*a < *b) ? false : (a > b);
+    });
+    auto position = [&eig](const float* p) {
+        const std::size_t ofs = static_cast<std::size_t>(reinterpret_cast<const uchar*>(p) - eig.ptr());
+        const int y = static_cast<int>(ofs / eig.step);
+        const int x = static_cast<int>((ofs - static_cast<std::size_t>(y) * eig.step) / sizeof(float));
+        return cv::Point(x, y);
+    };
+    if (min_distance < 1) {
+        for (const float* p : cand) {
+            corners.emplace_back(position(p));
+            if (max_corners > 0 && static_cast<int>(corners.size()) == max_corners) break;
+        }
+        return;
+    }
+    // A candidate closer than min_distance to an accepted corner is dropped: accepted corners are listed per
+    // grid cell of min_distance (rounded), and the 3 x 3 cells around a candidate are searched.
+    const int cell = cvRound(min_distance);
+    const int gw = (w + cell - 1) / cell, gh = (h + cell - 1) / cell;
+    const double d2 = min_distance * min_distance;
+    scratch.grid_head.assign(static_cast<std::size_t>(gw * gh), -1);
+    scratch.grid_next.clear();
+    for (const float* p : cand) {
+        const cv::Point q = position(p);
+        const int cx = q.x / cell, cy = q.y / cell;
+        bool good = true;
+        for (int yy = std::max(0, cy - 1); yy <= std::min(gh - 1, cy + 1) && good; ++yy)
+            for (int xx = std::max(0, cx - 1); xx <= std::min(gw - 1, cx + 1) && good; ++xx)
+                for (int k = scratch.grid_head[static_cast<std::size_t>(yy * gw + xx)]; k >= 0 && good;
+                     k = scratch.grid_next[static_cast<std::size_t>(k)]) {
+                    const float dx = static_cast<float>(q.x) - corners[static_cast<std::size_t>(k)].x;
+                    const float dy = static_cast<float>(q.y) - corners[static_cast<std::size_t>(k)].y;
+                    good = !(dx * dx + dy * dy < d2);
+                }
+        if (!good) continue;
+        int& head = scratch.grid_head[static_cast<std::size_t>(cy * gw + cx)];
+        scratch.grid_next.push_back(head);
+        head = static_cast<int>(corners.size());
+        corners.emplace_back(static_cast<float>(q.x), static_cast<float>(q.y));
+        if (max_corners > 0 && static_cast<int>(corners.size()) == max_corners) break;
+    }
+}
+
+}  // namespace
 
 KltTracker::KltTracker(const TrackerParams& params) : params_(params) {}
 
@@ -92,8 +339,7 @@ void KltTracker::detect_regions(const cv::Mat& grey, std::vector<cv::Point2f>& c
                 cv::circle(mask, cv::Point(cvRound(p.x) - r.x, cvRound(p.y) - r.y), radius, cv::Scalar(0),
                            -1);
         std::vector<cv::Point2f> local;
-        cv::goodFeaturesToTrack(grey(r), local, left, params_.quality_level, params_.min_distance_px, mask,
-                                params_.block_size);
+        find_corners(grey, r, local, left, mask);
         for (const auto& p : local) {
             corners.push_back(p + cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y)));
             ids.push_back(next_id_++);
@@ -101,6 +347,18 @@ void KltTracker::detect_regions(const cv::Mat& grey, std::vector<cv::Point2f>& c
         }
     }
     keep_trackable(corners, ids, first);
+}
+
+void KltTracker::find_corners(const cv::Mat& grey, cv::Rect r, std::vector<cv::Point2f>& corners, int wanted,
+                              const cv::Mat& mask) {
+    // Reuse mode's detections (the top-ups) may use the integer score (top_up_detector 1); the paper
+    // method's every-frame detection stays goodFeaturesToTrack's (good_features: the same corners).
+    if (params_.top_up_detector == 1 && pending_reuse_)
+        good_features_fast(grey(r), corners, wanted, params_.quality_level, params_.min_distance_px, mask,
+                           params_.block_size, scratch_);
+    else
+        good_features(grey(r), corners, wanted, params_.quality_level, params_.min_distance_px, mask,
+                      params_.block_size, scratch_);
 }
 
 void KltTracker::keep_trackable(std::vector<cv::Point2f>& corners, std::vector<int>& ids, std::size_t first) {
@@ -149,8 +407,8 @@ void KltTracker::detect_corners(const cv::Mat& grey, std::vector<cv::Point2f>& c
         // The whole frame's corners at the full frame's quality (the strongest corner sets the floor, as
         // in a fresh detection), then only those away from the corners we keep.
         std::vector<cv::Point2f> fresh;
-        cv::goodFeaturesToTrack(grey, fresh, params_.features, params_.quality_level, params_.min_distance_px,
-                                cv::noArray(), params_.block_size);
+        good_features(grey, fresh, params_.features, params_.quality_level, params_.min_distance_px,
+                      cv::Mat(), params_.block_size, scratch_);
         const float d2 = static_cast<float>(params_.min_distance_px * params_.min_distance_px);
         const std::size_t kept = corners.size();
         for (const auto& p : fresh) {
@@ -177,8 +435,8 @@ void KltTracker::detect_corners(const cv::Mat& grey, std::vector<cv::Point2f>& c
                     cv::circle(mask, cv::Point(cvRound(p.x) - r.x, cvRound(p.y) - r.y), radius, cv::Scalar(0),
                                -1);
             std::vector<cv::Point2f> local;
-            cv::goodFeaturesToTrack(grey(r), local, params_.dense_region_features, params_.quality_level,
-                                    params_.min_distance_px, mask, params_.block_size);
+            good_features(grey(r), local, params_.dense_region_features, params_.quality_level,
+                          params_.min_distance_px, mask, params_.block_size, scratch_);
             for (const auto& p : local) {
                 corners.push_back(p + cv::Point2f(static_cast<float>(r.x), static_cast<float>(r.y)));
                 ids.push_back(next_id_++);
@@ -194,8 +452,7 @@ void KltTracker::detect_corners(const cv::Mat& grey, std::vector<cv::Point2f>& c
         for (const auto& p : corners) cv::circle(mask, p, radius, cv::Scalar(0), -1);
     }
     std::vector<cv::Point2f> fresh;
-    cv::goodFeaturesToTrack(grey, fresh, wanted, params_.quality_level, params_.min_distance_px, mask,
-                            params_.block_size);
+    find_corners(grey, cv::Rect(0, 0, grey.cols, grey.rows), fresh, wanted, mask);
     detected_last_ += static_cast<int>(fresh.size());
     for (const auto& p : fresh) {
         corners.push_back(p);

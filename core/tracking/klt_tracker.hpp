@@ -30,6 +30,32 @@ struct KltVector {
 /// point whose determinant is under FLT_EPSILON).
 float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det = nullptr);
 
+/// Buffers that good_features() re-uses between calls (no allocation once they have grown).
+struct GoodFeaturesScratch {
+    cv::Mat eig;
+    std::vector<const float*> candidates;
+    std::vector<int> grid_head, grid_next;
+    std::vector<int> sums;
+    std::vector<short> derivs;
+    std::vector<float> floored;
+    cv::Mat padded;
+};
+
+/// cv::goodFeaturesToTrack(image, corners, max_corners, quality, min_distance, mask, block_size) with the
+/// Shi-Tomasi score and gradient size 3: the same corners in the same order (its cornerMinEigenVal, then its
+/// floor, 3x3 maxima, sort and minimum-distance rule, re-written without its per-call allocations and
+/// dilation; tests/tracking/test_klt.cpp compares the two). `corners` is replaced; an empty `mask` is none.
+void good_features(const cv::Mat& image, std::vector<cv::Point2f>& corners, int max_corners, double quality,
+                   double min_distance, const cv::Mat& mask, int block_size, GoodFeaturesScratch& scratch);
+
+/// good_features with its own Shi-Tomasi score (block size 3; others: good_features): the Sobel
+/// derivatives and their 3 x 3 sums in integers, the eigenvalue in float, so the score equals
+/// cornerMinEigenVal's up to float rounding (not bit for bit: a near tie or a score at the floor may go
+/// the other way), in a fraction of its time.
+void good_features_fast(const cv::Mat& image, std::vector<cv::Point2f>& corners, int max_corners,
+                        double quality, double min_distance, const cv::Mat& mask, int block_size,
+                        GoodFeaturesScratch& scratch);
+
 class KltTracker {
   public:
     explicit KltTracker(const TrackerParams& params);
@@ -73,10 +99,15 @@ class KltTracker {
     void detect_regions(const cv::Mat& grey, std::vector<cv::Point2f>& corners, std::vector<int>& ids,
                         const std::vector<cv::Rect>& regions, int wanted);
     void keep_trackable(std::vector<cv::Point2f>& corners, std::vector<int>& ids, std::size_t first);
+    /// Up to `wanted` corners in `r` of this frame (in r's pixels; `mask` of r's size or empty):
+    /// top_up_detector.
+    void find_corners(const cv::Mat& grey, cv::Rect r, std::vector<cv::Point2f>& corners, int wanted,
+                      const cv::Mat& mask);
 
     cv::TermCriteria term() const;
 
     TrackerParams params_;
+    GoodFeaturesScratch scratch_;
     cv::Mat pending_grey_;  // between track_forward and finish: this frame
     bool pending_reuse_ = false;
     std::vector<int> pending_index_;         // ... each returned vector's index in prev_points_

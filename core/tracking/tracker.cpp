@@ -41,6 +41,7 @@ Status validate(const TrackerParams& p) {
     if (p.fb_residual_px < 0) return bad("fb_residual_px", "must be >= 0");
     if (p.top_up_cell_px < 0) return bad("top_up_cell_px", "must be >= 0");
     if (p.top_up_cell_min_lost < 1) return bad("top_up_cell_min_lost", "must be >= 1");
+    if (p.top_up_detector < 0 || p.top_up_detector > 1) return bad("top_up_detector", "must be 0 or 1");
     if (p.top_up_loss_fraction < 0 || p.top_up_loss_fraction >= 1)
         return bad("top_up_loss_fraction", "must be in [0, 1)");
     if (p.lk_iterations < 1) return bad("lk_iterations", "must be >= 1");
@@ -104,6 +105,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(top_up_loss_fraction, v)
     ERS_PARAM(top_up_cell_px, i)
     ERS_PARAM(top_up_cell_min_lost, i)
+    ERS_PARAM(top_up_detector, i)
     ERS_PARAM(predict_fresh_from_background, v != 0)
     ERS_PARAM(lk_iterations, i)
     ERS_PARAM(predict_flow, v != 0)
