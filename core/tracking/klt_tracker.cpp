@@ -105,7 +105,13 @@ void sobel_min_eigen(const cv::Mat& image, cv::Mat& eig, GoodFeaturesScratch& sc
         int* ha = scratch.sums.data() + static_cast<std::size_t>(y) * w;
         int* hb = ha + n;
         int* hc = hb + n;
-        for (int x = 0; x < w; ++x) {
+        int x = 0;
+        for (; x + 4 <= w; x += 4) {
+            cv::v_store(ha + x, cv::v_load(ra + x) + cv::v_load(ra + x + 1) + cv::v_load(ra + x + 2));
+            cv::v_store(hb + x, cv::v_load(rb + x) + cv::v_load(rb + x + 1) + cv::v_load(rb + x + 2));
+            cv::v_store(hc + x, cv::v_load(rc + x) + cv::v_load(rc + x + 1) + cv::v_load(rc + x + 2));
+        }
+        for (; x < w; ++x) {
             ha[x] = ra[x] + ra[x + 1] + ra[x + 2];
             hb[x] = rb[x] + rb[x + 1] + rb[x + 2];
             hc[x] = rc[x] + rc[x + 1] + rc[x + 2];
@@ -182,17 +188,39 @@ void select_corners(const cv::Mat& eig, std::vector<cv::Point2f>& corners, int m
     corners.clear();
     const int w = eig.cols, h = eig.rows;
     // minMaxLoc(eig, 0, &maxVal, 0, 0, mask): the largest score under the mask (0 when it hides all).
+    // (The maximum of floats does not depend on the order it is taken in.)
     bool any = false;
-    float max_val = 0;
+    float max_val = -FLT_MAX;
+    const cv::v_float32x4 lowest = cv::v_setall_f32(-FLT_MAX);
+    const cv::v_uint32x4 none = cv::v_setzero_u32();
+    cv::v_float32x4 vmax = lowest;
     for (int y = 0; y < h; ++y) {
         const float* e = eig.ptr<float>(y);
         const uchar* m = mask.empty() ? nullptr : mask.ptr<uchar>(y);
-        for (int x = 0; x < w; ++x)
-            if (!m || m[x]) {
-                if (!any || e[x] > max_val) max_val = e[x];
-                any = true;
+        int x = 0;
+        if (!m) {
+            any = any || w > 0;
+            cv::v_float32x4 m1 = lowest, m2 = lowest, m3 = lowest;  // independent chains
+            for (; x + 16 <= w; x += 16) {
+                vmax = cv::v_max(vmax, cv::v_load(e + x));
+                m1 = cv::v_max(m1, cv::v_load(e + x + 4));
+                m2 = cv::v_max(m2, cv::v_load(e + x + 8));
+                m3 = cv::v_max(m3, cv::v_load(e + x + 12));
             }
+            vmax = cv::v_max(cv::v_max(vmax, m1), cv::v_max(m2, m3));
+            for (; x + 4 <= w; x += 4) vmax = cv::v_max(vmax, cv::v_load(e + x));
+            for (; x < w; ++x) max_val = std::max(max_val, e[x]);
+            continue;
+        }
+        for (; x + 4 <= w; x += 4) {
+            const cv::v_uint32x4 on = cv::v_load_expand_q(m + x) != none;
+            vmax = cv::v_max(vmax, cv::v_select(cv::v_reinterpret_as_f32(on), cv::v_load(e + x), lowest));
+            any = any || cv::v_check_any(on);
+        }
+        for (; x < w; ++x)
+            if (m[x]) max_val = std::max(max_val, e[x]), any = true;
     }
+    max_val = std::max(max_val, cv::v_reduce_max(vmax));
     // threshold(eig, eig, maxVal * quality, 0, THRESH_TOZERO) (a float threshold), dilate by 3x3 (the border
     // does not count), then a candidate is a non-zero score equal to its 3x3 maximum, under the mask, not on
     // the image's outer ring.
