@@ -164,9 +164,11 @@ int run_bench(const std::vector<std::string>& args) {
         auto rec = ers::recognition::ObstacleRecognizer::load(dir);
         auto bundle = ers::recognition::ModelBundle::load(dir);
         if (rec && bundle) {
+            // The stream call, as the pipeline makes it (the bundle's track_every applies; 0: recognize()).
+            ers::recognition::RecognizerStream stream;
             for (std::size_t i = 0; i < images.size(); ++i) {
                 const auto t0 = now();
-                rec->recognize(images[i], views[i]);
+                rec->recognize(images[i], views[i], stream);
                 recognize.push_back(since(t0));
             }
             for (std::size_t i = 0; i < images.size(); ++i) {

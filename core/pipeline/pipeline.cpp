@@ -127,8 +127,12 @@ struct Pipeline::Impl {
 
     recognition::Recognition recognize(const cv::Mat& frame,
                                        const std::optional<recognition::CameraView>& view) const {
-        return view ? recognizer->recognize(frame, *view) : recognizer->recognize(frame);
+        // The stream call: the bundle's track_every (temporal search) applies; with 0 it is recognize().
+        // Only one thread recognises (this one, or the recogniser's own with recognize_async).
+        return view ? recognizer->recognize(frame, *view, rec_stream)
+                    : recognizer->recognize(frame, rec_stream);
     }
+    mutable recognition::RecognizerStream rec_stream;
 
     /// The camera view for the recogniser's base-row gate: the newest telemetry's attitude carried to the
     /// frame's time; none without telemetry (or with the gate off).

@@ -251,6 +251,8 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
             sim::SimulatedRobot robot(std::move(*s), {320, 240}, jobs[static_cast<std::size_t>(j)].seed);
             Telemetry attitude;  // the newest telemetry sample, as the pipeline holds it (base-row gate)
             bool has_attitude = false;
+            // One stream state per recogniser: the frames go in stream order (temporal search, track_every).
+            std::vector<recognition::RecognizerStream> streams(recs.size());
             for (int f = 0; f < p.frames_per_stream; ++f) {
                 auto frame = robot.next_frame();
                 for (const Telemetry& tm : robot.telemetry_until(frame.truth.t)) {
@@ -263,7 +265,7 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
                                         frame.truth.t)};
                 const ObstacleClass truth = frame.truth.obstacle.cls;
                 for (std::size_t k = 0; k < recs.size(); ++k) {
-                    auto r = recs[k].recognize(frame.image, view);
+                    auto r = recs[k].recognize(frame.image, view, streams[k]);
                     auto& a = local[k];
                     a.frames[static_cast<int>(truth)]++;
                     a.confusion[static_cast<int>(truth)][static_cast<int>(r.cls)]++;

@@ -36,8 +36,12 @@ Json RecognizerParams::to_json() const {
     o["level_step"] = level_step;
     o["level_step_min_px"] = level_step_min_px;
     o["level_phases"] = level_phases;
+    o["level_thin_fine"] = level_thin_fine;
     o["band_min_u"] = band_min_u;
     o["band_max_u"] = band_max_u;
+    o["track_every"] = track_every;
+    o["track_margin"] = track_margin;
+    o["track_scale"] = track_scale;
     return o;
 }
 
@@ -56,8 +60,12 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.level_step = static_cast<int>(j.at("level_step").as_number(p.level_step));
     p.level_step_min_px = static_cast<int>(j.at("level_step_min_px").as_number(p.level_step_min_px));
     p.level_phases = static_cast<int>(j.at("level_phases").as_number(p.level_phases));
+    if (j.at("level_thin_fine").is_bool()) p.level_thin_fine = j.at("level_thin_fine").as_bool();
     p.band_min_u = j.at("band_min_u").as_number(p.band_min_u);
     p.band_max_u = j.at("band_max_u").as_number(p.band_max_u);
+    p.track_every = static_cast<int>(j.at("track_every").as_number(p.track_every));
+    p.track_margin = j.at("track_margin").as_number(p.track_margin);
+    p.track_scale = j.at("track_scale").as_number(p.track_scale);
     return p;
 }
 
@@ -149,12 +157,15 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
         // searched at scale 1, where OpenCV's grid step is 2 level pixels; level_phases 2 adds the grid
         // shifted by (1, 1) (a checkerboard: half of OpenCV's windows), 4 all four shifts.
         const bool coarse = p.level_step == 2 && static_cast<float>(f) >= 2.0f && ws.width >= step_min_side;
-        const double q = coarse ? f : 1.0;  // searched image pixels -> img pixels
-        const double fl = f / q;            // the level's scale to the image searched
+        // OpenCV keeps the level's factor as a float (its level size, grid and raw boxes come from it) and
+        // resizes with INTER_LINEAR_EXACT (FeatureEvaluator::setImage).
+        const float sc = static_cast<float>(f);
+        const double q = coarse ? sc : 1.0;  // searched image pixels -> img pixels
+        const double fl = f / q;             // the level's scale to the image searched
         cv::Mat src = img;
         if (coarse)
-            cv::resize(img, src, cv::Size(cvRound(img.cols / f), cvRound(img.rows / f)), 0, 0,
-                       cv::INTER_LINEAR);
+            cv::resize(img, src, cv::Size(cvRound(img.cols / sc), cvRound(img.rows / sc)), 0, 0,
+                       cv::INTER_LINEAR_EXACT);
         const cv::Size side(cvRound(win.width * fl), cvRound(win.height * fl));
         // The rows whose windows have their bottom within the band: top y in [lo, hi] (pixels of src).
         int r0 = 0, r1 = src.rows;
@@ -184,6 +195,88 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
     cv::groupRectangles(raw, neighbours, min_neighbors, 0.2);  // detectMultiScale's GROUP_EPS
     boxes = std::move(raw);
 }
+
+// detectMultiScale's windows of `img` that lie inside `region` with sides in [side_lo, side_hi] (pixels of
+// img), found level by level on crops of OpenCV's own level images and grouped as detectMultiScale groups
+// them: the temporal search (detect_obstacles with a SearchRegion) and params.level_step (a coarse level:
+// one of scale >= 2 and side >= step_min_side searched on every second level pixel, in level_phases
+// shifts of that grid).
+void search_around(cv::CascadeClassifier& cascade, const cv::Mat& img, const RecognizerParams& p,
+                   int min_side, int max_side, const cv::Rect2d& region, double side_lo, double side_hi,
+                   int step_min_side, std::vector<cv::Rect>& boxes, std::vector<int>& neighbours) {
+    const double sf = std::max(1.01, p.scale_factor);
+    const cv::Size win = cascade.getOriginalWindowSize();
+    const cv::Size max_win = max_side > 0 ? cv::Size(max_side, max_side) : img.size();
+    const cv::Rect image(0, 0, img.cols, img.rows);
+    std::vector<cv::Rect> raw, hits;
+    cv::Mat level, up;
+    // The levels of CascadeClassifierImpl::detectMultiScaleNoGrouping: factors sf^i (kept as float) whose
+    // window fits the image and lies within [min_side, max_side].
+    for (double factor = 1.0;; factor *= sf) {
+        const cv::Size ws(cvRound(win.width * factor), cvRound(win.height * factor));
+        if (ws.width > img.cols || ws.height > img.rows) break;
+        if (ws.width > max_win.width || ws.height > max_win.height) break;
+        if (ws.width < min_side || ws.height < min_side) continue;
+        const float sc = static_cast<float>(factor);
+        // OpenCV's raw box of level position (x, y): (cvRound(x * sc), cvRound(y * sc)) and this size.
+        const cv::Size box(cvRound(win.width * sc), cvRound(win.height * sc));
+        if (box.width < side_lo || box.width > side_hi) continue;
+        // Its level image (FeatureEvaluator::setImage: the image resized to round(size / sc), bit-exact
+        // linear: OpenCV 4 resizes with INTER_LINEAR_EXACT, as build_pyramid does) and grid: every second
+        // level pixel below scale 2, every pixel from 2 (FeatureEvaluator::ScaleData).
+        const cv::Size sz(cvRound(img.cols / sc), cvRound(img.rows / sc));
+        const bool coarse = p.level_step == 2 && sc >= 2 && ws.width >= step_min_side;
+        const int step = sc >= 2 && !coarse ? 1 : 2;
+        const int x_last = sz.width - win.width, y_last = sz.height - win.height;
+        if (x_last < 0 || y_last < 0) continue;
+        // The grid positions whose box lies inside the region.
+        int x0 = std::max(0, static_cast<int>(std::ceil(region.x / sc)));
+        int y0 = std::max(0, static_cast<int>(std::ceil(region.y / sc)));
+        const int x1 =
+            std::min(x_last, static_cast<int>(std::floor((region.x + region.width - box.width) / sc)));
+        const int y1 =
+            std::min(y_last, static_cast<int>(std::floor((region.y + region.height - box.height) / sc)));
+        x0 -= x0 % step;
+        y0 -= y0 % step;
+        if (x0 > x1 || y0 > y1) continue;
+        if (sz == img.size())
+            level = img;
+        else
+            cv::resize(img, level, sz, 0, 0, cv::INTER_LINEAR_EXACT);
+        // detectMultiScale searches a crop at scale 1 on its grid of step 2 (positions x0 + 0, 2, 4, ...;
+        // x0 even); a step-1 level is searched at scale 2 in the crop enlarged twice by pixel repetition,
+        // whose level image (halved again) is the crop itself, scanned at step 1. Either way OpenCV's
+        // evaluator decides each window on the same pixels, and skips the position after a first-stage
+        // rejection as it does in the whole level. A coarse level: step 2 in level_phases grid shifts.
+        static const cv::Point kPhases[] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+        const int phases = coarse ? std::clamp(p.level_phases, 1, 4) : 1;
+        const bool thin = p.level_thin_fine && p.level_step == 2 && p.level_phases == 2 && sc < 2;
+        for (int ph = 0; ph < phases; ++ph) {
+            const cv::Point o = kPhases[ph];
+            const int cx = x0 + o.x, cy = y0 + o.y;
+            if (cx > x1 || cy > y1) continue;
+            const cv::Mat crop = level(cv::Rect(cx, cy, x1 - cx + win.width, y1 - cy + win.height));
+            if (step == 2) {
+                cascade.detectMultiScale(crop, hits, sf, 0, 0, win, win);
+                for (const cv::Rect& h : hits) {
+                    // level_thin_fine: a fine level's checkerboard half of its (step-2) grid.
+                    if (thin && ((cx + h.x) / 2 + (cy + h.y) / 2) % 2 != 0) continue;
+                    raw.emplace_back(cvRound(static_cast<float>(cx + h.x) * sc),
+                                     cvRound(static_cast<float>(cy + h.y) * sc), box.width, box.height);
+                }
+            } else {
+                cv::resize(crop, up, cv::Size(crop.cols * 2, crop.rows * 2), 0, 0, cv::INTER_NEAREST);
+                cascade.detectMultiScale(up, hits, 2.0, 0, 0, win * 2, win * 2);
+                for (const cv::Rect& h : hits)
+                    raw.emplace_back(cvRound(static_cast<float>(cx + h.x / 2) * sc),
+                                     cvRound(static_cast<float>(cy + h.y / 2) * sc), box.width, box.height);
+            }
+        }
+    }
+    cv::groupRectangles(raw, neighbours, std::max(0, p.min_neighbors), 0.2);  // detectMultiScale's GROUP_EPS
+    for (cv::Rect& b : raw) b &= image;  // as detectMultiScale clips its (grouped) boxes to the image
+    boxes = std::move(raw);
+}
 }  // namespace
 
 SearchImage search_image(const cv::Mat& frame_grey, const RecognizerParams& p) {
@@ -203,9 +296,10 @@ SearchImage search_image(const cv::Mat& frame_grey, const RecognizerParams& p) {
     return si;
 }
 
-std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& frame_grey,
-                                        const RecognizerParams& p, double min_base_row_px,
-                                        double horizon_row_px) {
+namespace {
+std::vector<Detection> detect_in(cv::CascadeClassifier& cascade, const cv::Mat& frame_grey,
+                                 const RecognizerParams& p, double min_base_row_px, double horizon_row_px,
+                                 const SearchRegion* around) {
     std::vector<Detection> out;
     if (frame_grey.empty() || cascade.empty()) return out;
     const SearchImage si = search_image(frame_grey, p);
@@ -216,8 +310,20 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
     const int min_side = p.min_size_px > 0 ? static_cast<int>(std::lround(p.min_size_px * k)) : 0;
     const int max_side = p.max_size_px > 0 ? static_cast<int>(std::lround(p.max_size_px * k)) : 0;
     const int step_min_side = static_cast<int>(std::lround(p.level_step_min_px * k));
-    search_cascade(cascade, searched, p, min_side, max_side, step_min_side, horizon_row_px / back, boxes,
-                   neighbours);
+    const bool band = std::isfinite(horizon_row_px) && (p.band_min_u != 0.0 || p.band_max_u != 0.0);
+    if (around) {
+        const cv::Rect2d region(around->region.x / back, around->region.y / back, around->region.width / back,
+                                around->region.height / back);
+        search_around(cascade, searched, p, min_side, max_side, region, around->min_side / back,
+                      around->max_side > 0 ? around->max_side / back : 1e9, step_min_side, boxes, neighbours);
+    } else if (p.level_step == 2 && !band) {
+        search_around(cascade, searched, p, min_side, max_side,
+                      cv::Rect2d(0, 0, searched.cols, searched.rows), 0.0, 1e9, step_min_side, boxes,
+                      neighbours);
+    } else {
+        search_cascade(cascade, searched, p, min_side, max_side, step_min_side, horizon_row_px / back, boxes,
+                       neighbours);
+    }
     out.reserve(boxes.size());
     const cv::Rect frame(0, 0, frame_grey.cols, frame_grey.rows);
     const double gate = p.min_centre_row_px * k;      // searched pixels
@@ -240,6 +346,33 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
     });
     return out;
 }
+}  // namespace
+
+std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& frame_grey,
+                                        const RecognizerParams& p, double min_base_row_px,
+                                        double horizon_row_px) {
+    return detect_in(cascade, frame_grey, p, min_base_row_px, horizon_row_px, nullptr);
+}
+
+std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& frame_grey,
+                                        const RecognizerParams& p, const SearchRegion& around,
+                                        double min_base_row_px) {
+    return detect_in(cascade, frame_grey, p, min_base_row_px, NAN, &around);
+}
+
+SearchRegion search_region_around(const cv::Rect& roi, cv::Size frame, const RecognizerParams& p) {
+    (void)frame;
+    SearchRegion sr;
+    const double side = std::max(roi.width, roi.height);
+    const double m = std::max(0.0, p.track_margin) * side;
+    sr.region = cv::Rect(static_cast<int>(std::floor(roi.x - m)), static_cast<int>(std::floor(roi.y - m)),
+                         static_cast<int>(std::ceil(roi.width + 2 * m)),
+                         static_cast<int>(std::ceil(roi.height + 2 * m)));
+    const double q = std::max(1.0, p.track_scale);
+    sr.min_side = side / q;
+    sr.max_side = side * q;
+    return sr;
+}
 
 std::vector<Detection> ObstacleRecognizer::detect(const cv::Mat& frame) const {
     return detect_gated(frame, Gates{});
@@ -260,19 +393,20 @@ ObstacleRecognizer::Gates ObstacleRecognizer::gates_of(const cv::Mat& frame, con
     return g;
 }
 
-std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, const Gates& gates) const {
+std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, const Gates& gates,
+                                                        const SearchRegion* around) const {
     if (frame.empty()) return {};
     cv::Mat grey = to_grey(frame);
     std::lock_guard<std::mutex> lock(impl_->detect_mutex);
-    return detect_obstacles(impl_->bundle.cascade, grey, impl_->params, gates.base_row, gates.horizon);
+    return detect_in(impl_->bundle.cascade, grey, impl_->params, gates.base_row, gates.horizon, around);
 }
 
-Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {
+namespace {
+// The hierarchical SVM's answer for the PCA features of a clipped ROI.
+Recognition classify_features(const ModelBundle& b, const cv::Mat& features, const cv::Rect& roi) {
     Recognition r;
     r.detected = true;
-    r.roi = roi & cv::Rect(0, 0, frame.cols, frame.rows);
-    const ModelBundle& b = impl_->bundle;
-    cv::Mat features = b.pca.project(b.pca.vector_of(frame, r.roi));
+    r.roi = roi;
     HierarchicalSvm::Decision d = b.svm.predict(features);
     r.cls = d.cls;
     r.climbable = is_climbable(d.cls);
@@ -282,16 +416,28 @@ Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& r
     return r;
 }
 
+// The verifier's decision value for the PCA features of an ROI (see object_margin).
+double verifier_margin(const ModelBundle& b, const cv::Mat& features) {
+    // One kernel sum: OpenCV's two-class label is the smaller one (0 = obstacle) exactly when the decision
+    // value is > 0 (as HierarchicalSvm::predict reads its stages), so the label is read off the margin
+    // instead of a second predict() over every support vector.
+    const double raw = b.verifier->predict(features, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
+    return raw > 0 ? std::max(raw, 1e-9) : -std::abs(raw);
+}
+}  // namespace
+
+Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {
+    const ModelBundle& b = impl_->bundle;
+    const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
+    return classify_features(b, b.pca.project(b.pca.vector_of(frame, r)), r);
+}
+
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {
     if (!has_verifier()) return 1.0;
     const ModelBundle& b = impl_->bundle;
     const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
     if (r.area() <= 0) return 0.0;
-    cv::Mat features = b.pca.project(b.pca.vector_of(frame, r));
-    // The label decides (0 = obstacle); the decision value gives the confidence.
-    const bool obstacle = b.verifier->predict(features) < 0.5f;
-    const double m = std::abs(b.verifier->predict(features, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT));
-    return obstacle ? std::max(m, 1e-9) : -m;
+    return verifier_margin(b, b.pca.project(b.pca.vector_of(frame, r)));
 }
 
 bool ObstacleRecognizer::has_verifier() const {
@@ -310,24 +456,61 @@ Recognition ObstacleRecognizer::recognize(const cv::Mat& frame, const CameraView
     return recognize_gated(frame, gates_of(frame, view));
 }
 
-Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gates& gates) const {
+Recognition ObstacleRecognizer::recognize(const cv::Mat& frame, RecognizerStream& stream) const {
+    return recognize_stream(frame, Gates{}, stream);
+}
+
+Recognition ObstacleRecognizer::recognize(const cv::Mat& frame, const CameraView& view,
+                                          RecognizerStream& stream) const {
+    return recognize_stream(frame, gates_of(frame, view), stream);
+}
+
+Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gates& gates,
+                                                 RecognizerStream& stream) const {
+    const auto t0 = std::chrono::steady_clock::now();
+    const RecognizerParams& p = impl_->params;
+    Recognition r;
+    if (p.track_every > 0 && stream.has_roi && stream.since_full + 1 < p.track_every) {
+        const SearchRegion around = search_region_around(stream.roi, frame.size(), p);
+        r = recognize_gated(frame, gates, &around);
+        r.searched_around = true;
+        if (!r.detected) r = recognize_gated(frame, gates);  // lost around the last ROI: the whole frame
+    } else {
+        r = recognize_gated(frame, gates);
+    }
+    stream.since_full = r.searched_around ? stream.since_full + 1 : 0;
+    stream.has_roi = r.detected;
+    stream.roi = r.roi;
+    r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+}
+
+Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gates& gates,
+                                                const SearchRegion* around) const {
     const auto t0 = std::chrono::steady_clock::now();
     Recognition r;
     if (!frame.empty()) {
         cv::Mat grey = to_grey(frame);
-        std::vector<Detection> found = detect_gated(grey, gates);
+        std::vector<Detection> found = detect_gated(grey, gates, around);
         if (!has_verifier()) {
             if (!found.empty()) {
                 r = classify(grey, found.front().box);
                 r.neighbours = found.front().neighbours;
             }
         } else {
+            // The verifier and the classifier share each candidate's PCA features (object_margin() and
+            // classify() would compute them twice).
+            const ModelBundle& b = impl_->bundle;
+            const cv::Rect image(0, 0, grey.cols, grey.rows);
             int tried = 0;
             for (const Detection& d : found) {
                 ++tried;
-                const double m = object_margin(grey, d.box);
+                const cv::Rect box = d.box & image;
+                if (box.area() <= 0) continue;
+                const cv::Mat features = b.pca.project(b.pca.vector_of(grey, box));
+                const double m = verifier_margin(b, features);
                 if (m <= 0) continue;
-                r = classify(grey, d.box);
+                r = classify_features(b, features, box);
                 r.neighbours = d.neighbours;
                 r.object_margin = m;
                 break;

@@ -70,16 +70,31 @@ struct RecognizerParams {
     /// level_step 2 only for levels whose window side is at least this (reference pixels; 0: all).
     int level_step_min_px = 0;
     int level_phases = 1;
+    /// With level_step 2 and level_phases 2: the levels below scale 2 (searched by OpenCV on every second
+    /// level pixel) keep only the checkerboard half of their raw windows too, so that every level keeps
+    /// the same share of OpenCV's windows and the grouped box's mix of sizes stays OpenCV's (without it
+    /// the smallest level weighs twice as much in each group and the boxes shrink).
+    bool level_thin_fine = false;
     /// The horizon band, used only when a call gives the frame's camera view: a window of side s whose
     /// bottom row lies u x s below the horizon (the floor row very far ahead; u < 0 above it) is searched
     /// only when band_min_u <= u <= band_max_u. Each pyramid level is then searched alone on the rows that
     /// can hold such windows (a crop of the frame, not a mask). 0: no bound on that side.
     double band_min_u = 0.0;
     double band_max_u = 0.0;
+    /// Temporal search, used only by the stream calls (recognize(frame, [view,] stream)): when the last
+    /// frame had an ROI, only the windows around it are searched (inside that ROI grown by track_margin x
+    /// its side on each side, of sides within track_scale of its side), the whole frame only every
+    /// track_every-th frame, when the last frame had none, or when the search around it finds none.
+    /// Every window searched is decided exactly as in the whole-frame search (OpenCV's own level image and
+    /// grid; search_around). 0: off, the whole frame every frame.
+    int track_every = 0;
+    double track_margin = 0.3;
+    double track_scale = 1.4;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
-    /// "level_step_min_px", "level_phases", "band_min_u", "band_max_u"}
+    /// "level_step_min_px", "level_phases", "level_thin_fine", "band_min_u", "band_max_u", "track_every",
+    /// "track_margin", "track_scale"}
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -111,15 +126,36 @@ struct Recognition {
     cv::Rect roi;           // image pixels of the input frame (x, y, w, h); empty when not detected
     ObstacleClass cls = ObstacleClass::None;  // None = even surface (no ROI)
     bool climbable = false;                   // stairs or slope (is_climbable(cls))
-    double score = 0.0;          // confidence of the last SVM stage used (|decision value|); 0 when none
-    double wall_margin = 0.0;    // stage-1 decision value, > 0 towards wall
-    double stairs_margin = 0.0;  // stage-2 decision value, > 0 towards stairs (0 for a wall)
-    int neighbours = 0;          // grouped cascade windows behind the ROI
-    int candidates = 0;          // cascade detections the verifier was asked about (0 without a verifier)
-    double object_margin = 0.0;  // verifier decision value of the ROI, > 0 towards obstacle (0: none)
-    double gate_row = -1.0;      // base-row gate used (frame pixels; -1: none)
-    double ms = 0.0;             // wall-clock time of this call, milliseconds
+    double score = 0.0;            // confidence of the last SVM stage used (|decision value|); 0 when none
+    double wall_margin = 0.0;      // stage-1 decision value, > 0 towards wall
+    double stairs_margin = 0.0;    // stage-2 decision value, > 0 towards stairs (0 for a wall)
+    int neighbours = 0;            // grouped cascade windows behind the ROI
+    int candidates = 0;            // cascade detections the verifier was asked about (0 without a verifier)
+    double object_margin = 0.0;    // verifier decision value of the ROI, > 0 towards obstacle (0: none)
+    double gate_row = -1.0;        // base-row gate used (frame pixels; -1: none)
+    bool searched_around = false;  // the stream call searched only around the last ROI (track_every)
+    double ms = 0.0;               // wall-clock time of this call, milliseconds
 };
+
+/// What the stream calls (ObstacleRecognizer::recognize(frame, [view,] stream)) keep from one frame to the
+/// next of one stream: the last ROI and how long ago the whole frame was searched. One per stream;
+/// reset() (or a fresh one) when a new stream starts.
+struct RecognizerStream {
+    bool has_roi = false;
+    cv::Rect roi;        // the last frame's ROI, frame pixels
+    int since_full = 0;  // frames since the last whole-frame search
+    void reset() { *this = RecognizerStream{}; }
+};
+
+/// The part of a frame the cascade searches around a known ROI: windows lying inside `region` (frame
+/// pixels) whose side is within [min_side, max_side] (frame pixels; 0: no bound).
+struct SearchRegion {
+    cv::Rect region;
+    double min_side = 0.0;
+    double max_side = 0.0;
+};
+/// The search region params' temporal search uses around `roi` in a frame of `frame` size.
+SearchRegion search_region_around(const cv::Rect& roi, cv::Size frame, const RecognizerParams& params);
 
 /// The image the cascade searches for a grey frame (contrast-normalised as the bundle was trained; a frame
 /// taller than params.reference_height resized to it, so a 640x480 frame costs what a 320x240 one does; a
@@ -141,6 +177,15 @@ SearchImage search_image(const cv::Mat& frame_grey, const RecognizerParams& para
 std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& grey,
                                         const RecognizerParams& params, double min_base_row_px = 0.0,
                                         double horizon_row_px = NAN);
+/// The same search restricted to the windows of `around` (the temporal search): each pyramid level that
+/// has windows of those sides is made as detectMultiScale makes it (the searched image resized to
+/// round(size / scale), linear) and only its crop holding the windows inside the region is searched, on
+/// OpenCV's grid of that level (every second level pixel below scale 2, every pixel from 2); the raw
+/// windows are grouped as detectMultiScale groups them. A region holding the whole frame gives
+/// detect_obstacles' detections (params.level_step and the horizon band are not used here).
+std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv::Mat& grey,
+                                        const RecognizerParams& params, const SearchRegion& around,
+                                        double min_base_row_px = 0.0);
 
 /// The base-row gate for a frame of `frame` size seen with `view` (frame pixels): floor_row_px at
 /// params.gate_distance_m, scaled to the frame; -1 when there is no gate (gate_distance_m <= 0, or that
@@ -172,6 +217,11 @@ class ObstacleRecognizer {
     /// The same with the frame's camera view (the pose from the robot's attitude estimate): detections
     /// whose base lies above the floor row at params().gate_distance_m are dropped (base_row_gate).
     Recognition recognize(const cv::Mat& frame, const CameraView& view) const;
+    /// One frame of a stream (video, simulation, camera) with params().track_every's temporal search:
+    /// `stream` carries the last ROI from frame to frame (see RecognizerStream). With track_every 0 the
+    /// answer is recognize(frame[, view])'s.
+    Recognition recognize(const cv::Mat& frame, RecognizerStream& stream) const;
+    Recognition recognize(const cv::Mat& frame, const CameraView& view, RecognizerStream& stream) const;
     /// Cascade detections only, strongest first (neighbours, then area).
     std::vector<Detection> detect(const cv::Mat& frame) const;
     std::vector<Detection> detect(const cv::Mat& frame, const CameraView& view) const;
@@ -200,8 +250,11 @@ class ObstacleRecognizer {
         double horizon = NAN;    // horizon row for the band (frame pixels; NaN: none)
     };
     Gates gates_of(const cv::Mat& frame, const CameraView& view) const;
-    Recognition recognize_gated(const cv::Mat& frame, const Gates& gates) const;
-    std::vector<Detection> detect_gated(const cv::Mat& frame, const Gates& gates) const;
+    Recognition recognize_gated(const cv::Mat& frame, const Gates& gates,
+                                const SearchRegion* around = nullptr) const;
+    Recognition recognize_stream(const cv::Mat& frame, const Gates& gates, RecognizerStream& stream) const;
+    std::vector<Detection> detect_gated(const cv::Mat& frame, const Gates& gates,
+                                        const SearchRegion* around = nullptr) const;
     std::unique_ptr<Impl> impl_;
 };
 

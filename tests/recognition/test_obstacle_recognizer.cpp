@@ -3,9 +3,12 @@
 // fails with that file named.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <tuple>
 
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
@@ -268,6 +271,106 @@ TEST_F(SyntheticBundle, AHorizonBandSearchesEachLevelOnItsRowsOnly) {
     EXPECT_EQ(back.level_step, 2);
     EXPECT_EQ(back.level_step_min_px, 70);
     EXPECT_EQ(back.level_phases, 2);
+}
+
+// The search around a known ROI (temporal search, track_every) makes each pyramid level as OpenCV does and
+// searches crops of it on OpenCV's grid: a region holding the whole frame must give exactly
+// detectMultiScale's raw windows and grouped detections, and a smaller one only raw windows inside it, of
+// sides in its range.
+TEST_F(SyntheticBundle, TheSearchAroundARegionDecidesEveryWindowAsTheWholeFrameSearch) {
+    auto bundle = ModelBundle::load(dir_);
+    ASSERT_TRUE(bundle.ok()) << bundle.error().what();
+    const RecognizerParams params = testing::tiny_training_params().detection;
+    RecognizerParams raw_params = params;
+    raw_params.min_neighbors = 0;  // raw windows, one per entry
+    const SearchRegion everything{cv::Rect(-1000, -1000, 4000, 4000), 0.0, 0.0};
+    std::mt19937_64 rng(9);
+    int found = 0, inside = 0;
+    for (int i = 0; i < 8; ++i) {
+        const LabelledFrame f =
+            testing::synthetic_frame(i % 2 ? ObstacleClass::Wall : ObstacleClass::Stairs, rng);
+        cv::Mat grey = f.image;
+        if (grey.channels() == 3) cv::cvtColor(f.image, grey, cv::COLOR_BGR2GRAY);
+        // As sets: OpenCV's threads hand in the raw windows in any order.
+        auto sorted = [](std::vector<Detection> v) {
+            std::sort(v.begin(), v.end(), [](const Detection& a, const Detection& b) {
+                return std::make_tuple(a.box.x, a.box.y, a.box.width, a.box.height, a.neighbours) <
+                       std::make_tuple(b.box.x, b.box.y, b.box.width, b.box.height, b.neighbours);
+            });
+            return v;
+        };
+        for (const RecognizerParams& p : {params, raw_params}) {
+            const auto whole = sorted(detect_obstacles(bundle->cascade, grey, p));
+            const auto around = sorted(detect_obstacles(bundle->cascade, grey, p, everything));
+            ASSERT_EQ(around.size(), whole.size());
+            for (std::size_t k = 0; k < whole.size(); ++k) {
+                EXPECT_EQ(around[k].box, whole[k].box);
+                EXPECT_EQ(around[k].neighbours, whole[k].neighbours);
+            }
+            found += !whole.empty();
+        }
+        const SearchRegion part{cv::Rect(grey.cols / 4, grey.rows / 5, grey.cols / 2, grey.rows * 3 / 4),
+                                30.0, 80.0};
+        for (const Detection& d : detect_obstacles(bundle->cascade, grey, raw_params, part)) {
+            // Inside to within the rounding of level pixels to frame pixels (cvRound(x * scale)).
+            const cv::Rect grown(part.region.x - 1, part.region.y - 1, part.region.width + 2,
+                                 part.region.height + 2);
+            EXPECT_EQ(d.box & grown, d.box);
+            EXPECT_GE(d.box.width, part.min_side);
+            EXPECT_LE(d.box.width, part.max_side);
+            ++inside;
+        }
+    }
+    EXPECT_GT(found, 0);
+    EXPECT_GT(inside, 0);
+}
+
+// The stream calls: with track_every 0 every frame is recognize()'s; with track_every 3 a frame after one
+// with an ROI is searched around it (at most two in a row), and reset() starts a stream afresh.
+TEST_F(SyntheticBundle, TheStreamCallSearchesAroundTheLastRoiBetweenWholeFrameSearches) {
+    RecognizerParams params = testing::tiny_training_params().detection;
+    auto rec = ObstacleRecognizer::load(dir_, params);
+    ASSERT_TRUE(rec.ok());
+    std::mt19937_64 rng(10);
+    std::vector<cv::Mat> frames;
+    for (int i = 0; i < 6; ++i) frames.push_back(testing::synthetic_frame(ObstacleClass::Wall, rng).image);
+    RecognizerStream stream;
+    for (const cv::Mat& f : frames) {
+        const Recognition a = rec->recognize(f), b = rec->recognize(f, stream);
+        EXPECT_EQ(b.detected, a.detected);
+        EXPECT_EQ(b.roi, a.roi);
+        EXPECT_EQ(b.cls, a.cls);
+        EXPECT_FALSE(b.searched_around);
+    }
+    params.track_every = 3;
+    rec->set_params(params);
+    stream.reset();
+    EXPECT_FALSE(stream.has_roi);
+    int around = 0, run = 0;
+    bool last_detected = false;
+    for (int i = 0; i < 12; ++i) {
+        const cv::Mat& f = frames[static_cast<std::size_t>(i / 2)];  // each frame twice: it stays in view
+        const Recognition r = rec->recognize(f, stream);
+        if (r.searched_around) {
+            EXPECT_TRUE(last_detected);
+            EXPECT_TRUE(r.detected);  // a search around that finds nothing falls back to the whole frame
+            ++around;
+            EXPECT_LE(++run, 2);
+        } else {
+            run = 0;
+        }
+        EXPECT_EQ(stream.has_roi, r.detected);
+        last_detected = r.detected;
+    }
+    EXPECT_GT(around, 0);
+    RecognizerParams j = params;
+    j.track_margin = 0.4;
+    j.track_scale = 1.8;
+    const RecognizerParams back = RecognizerParams::from_json(j.to_json());
+    EXPECT_EQ(back.track_every, 3);
+    EXPECT_EQ(back.track_margin, 0.4);
+    EXPECT_EQ(back.track_scale, 1.8);
+    EXPECT_EQ(RecognizerParams::from_json(Json::object()).track_every, 0);
 }
 
 TEST(CentreRowGate, IsTheLowQuantileOfTheContextSquaresCentresLessTheMargin) {
