@@ -399,7 +399,11 @@ void KltTracker::keep_trackable(std::vector<cv::Point2f>& corners, std::vector<i
     // this pyramid to itself, one iteration, as in session 5). The tracks are the same as without it.
     if (corners.size() <= first || spare_pyramid_.size() < 2) return;
     const int win = params_.lk_window_px;
+#if defined(__x86_64__) || defined(__i386__)
     bool whole = win % 2 == 1;  // an odd window centred on a whole pixel: LK's weights are (1, 0, 0, 0)
+#else
+    bool whole = false;  // lk_min_eigen_at sums in the order of OpenCV's x86 code; elsewhere LK itself
+#endif
     for (std::size_t i = first; i < corners.size() && whole; ++i)
         whole = corners[i].x == std::floor(corners[i].x) && corners[i].y == std::floor(corners[i].y);
     std::vector<uchar> status(corners.size() - first, 0);
