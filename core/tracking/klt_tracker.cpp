@@ -419,9 +419,9 @@ void KltTracker::keep_trackable(std::vector<cv::Point2f>& corners, std::vector<i
     } else {
         std::vector<cv::Point2f> fresh(corners.begin() + static_cast<std::ptrdiff_t>(first), corners.end()),
             out;
-        std::vector<float> err;
-        cv::calcOpticalFlowPyrLK(spare_pyramid_, spare_pyramid_, fresh, out, status, err, cv::Size(win, win),
-                                 0, cv::TermCriteria(cv::TermCriteria::COUNT, 1, 0), 0, params_.lk_min_eigen);
+        cv::calcOpticalFlowPyrLK(spare_pyramid_, spare_pyramid_, fresh, out, status, cv::noArray(),
+                                 cv::Size(win, win), 0, cv::TermCriteria(cv::TermCriteria::COUNT, 1, 0), 0,
+                                 params_.lk_min_eigen);
     }
     std::size_t k = first;
     for (std::size_t i = first; i < corners.size(); ++i)
@@ -546,7 +546,6 @@ std::vector<KltVector> KltTracker::track_forward(const cv::Mat& grey_in, bool re
     if (prev_size_ == grey.size() && !prev_points_.empty()) {
         std::vector<cv::Point2f> next;
         std::vector<uchar> status;
-        std::vector<float> err;
         int flags = 0;
         if (reuse && params_.predict_flow && prev_motion_.size() == prev_points_.size()) {
             // Initial guess: each corner moves as it did in the last frame; a fresh corner as the expected
@@ -559,8 +558,8 @@ std::vector<KltVector> KltTracker::track_forward(const cv::Mat& grey_in, bool re
                                                            : prev_points_[i] + prev_motion_[i];
             flags = cv::OPTFLOW_USE_INITIAL_FLOW;
         }
-        cv::calcOpticalFlowPyrLK(prev_pyramid_, spare_pyramid_, prev_points_, next, status, err, win,
-                                 params_.lk_levels, term(), flags, params_.lk_min_eigen);
+        cv::calcOpticalFlowPyrLK(prev_pyramid_, spare_pyramid_, prev_points_, next, status, cv::noArray(),
+                                 win, params_.lk_levels, term(), flags, params_.lk_min_eigen);
         const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
         out.reserve(next.size());
         pending_index_.reserve(next.size());
@@ -597,9 +596,8 @@ std::vector<uchar> KltTracker::finish(const std::vector<uchar>& check) {
     }
     if (!checked.empty()) {
         std::vector<uchar> st;
-        std::vector<float> err;
-        cv::calcOpticalFlowPyrLK(spare_pyramid_, prev_pyramid_, check_from, check_back, st, err, win,
-                                 std::min(params_.fb_levels, params_.lk_levels), term(),
+        cv::calcOpticalFlowPyrLK(spare_pyramid_, prev_pyramid_, check_from, check_back, st, cv::noArray(),
+                                 win, std::min(params_.fb_levels, params_.lk_levels), term(),
                                  cv::OPTFLOW_USE_INITIAL_FLOW);
         const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
         for (std::size_t j = 0; j < checked.size(); ++j) {
