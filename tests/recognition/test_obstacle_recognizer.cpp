@@ -325,6 +325,47 @@ TEST_F(SyntheticBundle, TheSearchAroundARegionDecidesEveryWindowAsTheWholeFrameS
     EXPECT_GT(inside, 0);
 }
 
+// level_step 2 with level_phases 2 searches the checkerboard half of every step-1 level's windows, and
+// level_thin_fine keeps the checkerboard half of the finer levels' (step-2) raw windows too: fewer raw
+// windows, and those of the finer levels are the whole-frame search's.
+TEST_F(SyntheticBundle, TheCheckerboardSearchKeepsHalfOfEveryLevelsWindows) {
+    auto bundle = ModelBundle::load(dir_);
+    ASSERT_TRUE(bundle.ok()) << bundle.error().what();
+    RecognizerParams whole_p = testing::tiny_training_params().detection;
+    whole_p.min_neighbors = 0;  // raw windows
+    RecognizerParams board = whole_p;
+    board.level_step = 2;
+    board.level_phases = 2;
+    board.level_thin_fine = true;
+    std::mt19937_64 rng(11);
+    std::size_t all = 0, kept = 0;
+    for (int i = 0; i < 8; ++i) {
+        const LabelledFrame f =
+            testing::synthetic_frame(i % 2 ? ObstacleClass::Wall : ObstacleClass::Stairs, rng);
+        cv::Mat grey = f.image;
+        if (grey.channels() == 3) cv::cvtColor(f.image, grey, cv::COLOR_BGR2GRAY);
+        const auto whole = detect_obstacles(bundle->cascade, grey, whole_p);
+        const auto half = detect_obstacles(bundle->cascade, grey, board);
+        for (const Detection& d : half) {
+            // A finer level (scale < 2, OpenCV's step-2 grid) loses windows only; a step-1 level searched
+            // on every second pixel has its own skip-after-a-first-stage-rejection chain, so a few of its
+            // windows are ones the whole-frame scan skipped.
+            if (d.box.width >= 2 * bundle->window.width) continue;
+            const bool found =
+                std::any_of(whole.begin(), whole.end(), [&](const Detection& w) { return w.box == d.box; });
+            EXPECT_TRUE(found) << d.box;
+        }
+        all += whole.size();
+        kept += half.size();
+    }
+    EXPECT_GT(all, 0u);
+    EXPECT_LT(kept, all);
+    EXPECT_GT(kept, 0u);
+    const RecognizerParams back = RecognizerParams::from_json(board.to_json());
+    EXPECT_TRUE(back.level_thin_fine);
+    EXPECT_FALSE(RecognizerParams::from_json(Json::object()).level_thin_fine);
+}
+
 // The stream calls: with track_every 0 every frame is recognize()'s; with track_every 3 a frame after one
 // with an ROI is searched around it (at most two in a row), and reset() starts a stream afresh.
 TEST_F(SyntheticBundle, TheStreamCallSearchesAroundTheLastRoiBetweenWholeFrameSearches) {
