@@ -558,6 +558,9 @@ std::vector<KltVector> KltTracker::track_forward(const cv::Mat& grey_in, bool re
                                                            : prev_points_[i] + prev_motion_[i];
             flags = cv::OPTFLOW_USE_INITIAL_FLOW;
         }
+        // No error output: LK then skips the extra level-0 pass that measures it (~10 % of the flow's
+        // time). That pass also drops points that end a window or more outside the frame, which the
+        // bounds test below drops anyway (and whose round trip would fail), so nothing changes.
         cv::calcOpticalFlowPyrLK(prev_pyramid_, spare_pyramid_, prev_points_, next, status, cv::noArray(),
                                  win, params_.lk_levels, term(), flags, params_.lk_min_eigen);
         const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
