@@ -123,7 +123,7 @@ struct TrackerParams {
                                    // frame's object boxes (egomotion), not the whole frame (0 = whole
                                    // frame; session 5 default 80, was 0)
     int top_up_cell_min_lost = 1;  // ... cells that lost at least this many corners
-    int top_up_detector = 1;       // reuse mode (egomotion) detections: 1 good_features_fast (its
+    int top_up_detector = 1;       // reuse mode's masked detections: 1 good_features_fast (its
                                    // Shi-Tomasi score in integers, equal to goodFeaturesToTrack's up to
                                    // float rounding, ~2x faster; session 6 default), 0 goodFeaturesToTrack
     double top_up_loss_fraction = 0;  // between those, top up only when more than this share of the
