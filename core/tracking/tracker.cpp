@@ -159,6 +159,13 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(background_max_change_px, v)
     ERS_PARAM(background_prior_min_share, v)
     ERS_PARAM(background_excludes_boxes_px, v)
+    ERS_PARAM(shadow_rescue_max_achromatic, v)
+    ERS_PARAM(kalman_ego_compensation, v != 0)
+    ERS_PARAM(group_split_min_px, v)
+    ERS_PARAM(group_split_min_share, v)
+    ERS_PARAM(background_cell_px, i)
+    ERS_PARAM(background_cell_cap, i)
+    ERS_PARAM(background_veteran_frames, i)
 #undef ERS_PARAM
     return Error{"unknown tracker parameter", name};
 }

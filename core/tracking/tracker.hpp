@@ -159,6 +159,31 @@ struct TrackerParams {
     double background_excludes_boxes_px = -1;  // fit the background also without the corners inside the
                                                // last frame's object boxes grown by this margin (-1 = off):
                                                // a mover's freshly detected corners have no mover history
+    // --- Session 6 (egomotion accuracy; docs/tracking.md "Session 6: accuracy") ---
+    double shadow_rescue_max_achromatic = 0.3;  // a group the shadow test drops is kept as its corners
+                                                // whose own 7x7 window's share is at most this (their
+                                                // colour changed: a person grouped with their shadow at
+                                                // the feet; textured clothes moving over themselves keep
+                                                // their colour too, so the group's share can be a
+                                                // shadow's; session 6 default; -1 = off, as before)
+    bool kalman_ego_compensation = false;       // move each object track by the background's motion
+                                                // before its prediction, and measure its velocity as
+                                                // the median residual flow (the object's own motion)
+    double group_split_min_px = 0;              // > 0: a group is split in two (2-means on the residual
+    double group_split_min_share = 0.25;        // vectors) when the parts' mean motions differ by more than
+                                                // this (px) and half the larger, and each part holds this
+                                                // share of the group (and min_object_features); 0 = off
+    int background_cell_px = 0;                 // > 0 (floor model): a RANSAC sample's support is the
+                                                // number of grid cells of this size holding an inlier (then
+                                                // the count): the background spreads over the view, a near
+                                                // person with more corners covers a few cells (0 = count)
+    int background_cell_cap = 1;                // ... counting at most this many inliers per cell
+    int background_veteran_frames = 5;          // > 0 (floor model): when the fit explains fewer than
+                                                // half the corners that were background inliers in this
+                                                // many frames since they were last movers (at least 8 of
+                                                // them), their own fit is used if it explains 70 % of
+                                                // them: a near person's fresh corners outnumbered the
+                                                // floor's (session 6 default; 0 = off, as before)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
