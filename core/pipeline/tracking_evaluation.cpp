@@ -16,6 +16,7 @@
 
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
+#include "tracking/egomotion_tracker.hpp"
 #include "tracking/track_drawing.hpp"
 
 namespace ers::pipeline {
@@ -79,7 +80,8 @@ const char* label_kind(std::uint16_t l) {
 std::string diag_line(int stream, const std::string& recipe, int frame, const tracking::TrackResult& r,
                       const sim::FrameTruth& truth, const cv::Mat& labels, const TrackingScore& before,
                       const TrackingScore& after, const std::vector<sim::Mover>& movers, double fps,
-                      const TrackingEvalParams& params) {
+                      const TrackingEvalParams& params, const tracking::BackgroundMotion* bg,
+                      const cv::Mat& image, const cv::Mat& prev) {
     std::ostringstream o;
     auto inside = [](const std::array<int, 4>& b, const cv::Point2f& p) {
         return p.x >= b[0] && p.y >= b[1] && p.x < b[0] + b[2] && p.y < b[1] + b[3];
@@ -136,22 +138,44 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
         bool recalled = false;
         for (const auto& ob : r.objects) recalled = recalled || inside(t.bbox, ob.centre);
         int flow_in = 0, flow_on = 0, obj_flow_on = 0;
+        std::vector<float> res;  // residuals after the background model of the corners on the mover
         for (const auto& f : r.flow) {
             if (!inside(t.bbox, f.to)) continue;
             ++flow_in;
             const bool on = label_at(f.to) == sim::label::kMoverBase + t.id;
             flow_on += on;
             obj_flow_on += on && f.object;
+            if (on && bg && bg->valid)
+                res.push_back(static_cast<float>(cv::norm(f.to - tracking::predict(*bg, f.from))));
         }
+        std::sort(res.begin(), res.end());
         o << (first ? "" : ",") << "{\"id\":" << t.id << ",\"kind\":\"" << t.kind << "\",\"x\":" << t.x
           << ",\"y\":" << t.y << ",\"bbox\":[" << t.bbox[0] << "," << t.bbox[1] << "," << t.bbox[2] << ","
           << t.bbox[3] << "],\"vis\":" << t.visible_fraction << ",\"dist\":" << t.distance_m
           << ",\"speed\":" << speed << ",\"sig\":" << (sig ? "true" : "false")
           << ",\"recalled\":" << (recalled ? "true" : "false") << ",\"flow_in\":" << flow_in
-          << ",\"flow_on\":" << flow_on << ",\"obj_flow_on\":" << obj_flow_on << "}";
+          << ",\"flow_on\":" << flow_on << ",\"obj_flow_on\":" << obj_flow_on
+          << ",\"res_med\":" << (res.empty() ? -1.0f : res[res.size() / 2])
+          << ",\"res_max\":" << (res.empty() ? -1.0f : res.back()) << "}";
         first = false;
     }
-    o << "]}\n";
+    o << "]";
+    if (bg && bg->valid && !prev.empty()) {
+        // Shadow-test values of the frame's residual movers on true movers and on the floor (diagnostics).
+        std::vector<cv::Point2f> on_mover, on_floor;
+        for (const auto& f : r.flow) {
+            if (cv::norm(f.to - tracking::predict(*bg, f.from)) <= 0.5) continue;
+            const std::uint16_t l = label_at(f.to);
+            if (l >= sim::label::kMoverBase && l < sim::label::kWallBase) on_mover.push_back(f.to);
+            if (l == sim::label::kFloor) on_floor.push_back(f.to);
+        }
+        // [count, share] per set: the pooled shadow test (achromatic_change) of those corners.
+        o << ",\"sh_mover\":[" << on_mover.size() << ","
+          << tracking::achromatic_change(image, prev, bg->model, on_mover, 3) << "],\"sh_floor\":["
+          << on_floor.size() << "," << tracking::achromatic_change(image, prev, bg->model, on_floor, 3);
+        o << "]";
+    }
+    o << "}\n";
     return o.str();
 }
 
@@ -410,6 +434,7 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                 tracking::TrackerParams tp = params.tracker;
                 tp.features = row.features;
                 auto tracker = tracking::make_tracker(row.method, tp);
+                const auto* ego = dynamic_cast<const tracking::EgoMotionTracker*>(tracker.get());
                 for (int i = 0; i < params.frames; ++i) {
                     const double c0 = thread_cpu_ms();
                     auto r = tracker->process(frames[i]);
@@ -420,7 +445,8 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                     score_frame(r, truths[i], movers, fps, params, stream_score);
                     if (diag && stream_score.frames > before.frames)
                         diag_out << diag_line(s, stream->recipe, i, r, truths[i], labels[i], before,
-                                              stream_score, movers, fps, params);
+                                              stream_score, movers, fps, params,
+                                              ego ? &ego->background() : nullptr, frames[i], frames[i - 1]);
                     if (!params.dump_dir.empty() && stream_score.frames > before.frames &&
                         stream_score.correct == before.correct) {
                         char name[160];

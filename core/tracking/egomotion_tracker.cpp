@@ -300,8 +300,37 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
     auto plausible_translation = [&](const Vec7& p) {
         return p[4] * p[4] + p[5] * p[5] + p[6] * p[6] <= floor.max_translation_m * floor.max_translation_m;
     };
+    // Support of a sample: its inlier count, or with floor.cell_px the number of grid cells holding an
+    // inlier first (count second): the background spreads over the view, a near person covers a few
+    // cells however many corners it has.
+    std::vector<int> cell_of;
+    int cells = 0;
+    if (floor.cell_px > 0) {
+        const int cols = (image.width + floor.cell_px - 1) / floor.cell_px;
+        cells = cols * ((image.height + floor.cell_px - 1) / floor.cell_px);
+        cell_of.resize(n);
+        for (int i = 0; i < n; ++i) {
+            const int cx = std::clamp(static_cast<int>(from[i].x) / floor.cell_px, 0, cols - 1);
+            const int cy = std::clamp(static_cast<int>(from[i].y) / floor.cell_px, 0, cells / cols - 1);
+            cell_of[i] = cy * cols + cx;
+        }
+    }
+    std::vector<int> covered(cells);
+    const int cap = std::max(1, floor.cell_cap);
+    auto support = [&](const Vec7& p, int& c) {
+        if (cells == 0) return c = count(p, nullptr);
+        std::fill(covered.begin(), covered.end(), 0);
+        c = 0;
+        int k = 0;
+        for (int i = 0; i < n; ++i)
+            if (error2(p, i) <= t2) {
+                ++c;
+                k += covered[cell_of[i]]++ < cap;
+            }
+        return k * (n + 1) + c;
+    };
     cv::RNG rng(0x5eed);
-    int best = -1, best_near = -1;
+    int best = -1, best_near = -1, best_count = 0, best_near_count = 0;
     Vec7 best_p = Vec7::all(0), best_near_p;
     const int iterations = 200;
     for (int it = 0; it < iterations; ++it) {
@@ -312,13 +341,15 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
         }
         Vec7 p;
         if (!solve(sample, p) || !plausible_translation(p)) continue;
-        const int c = count(p, nullptr);
-        if (c > best) best = c, best_p = p;
-        if (prior && c > best_near && near_prior(p)) best_near = c, best_near_p = p;
-        if (best >= 0.9 * n && (!prior || best_near == best)) break;
+        int cnt = 0;
+        const int c = support(p, cnt);
+        if (c > best) best = c, best_p = p, best_count = cnt;
+        if (prior && c > best_near && near_prior(p)) best_near = c, best_near_p = p, best_near_count = cnt;
+        if (best_count >= 0.9 * n && (!prior || best_near == best)) break;
     }
-    if (prior && best_near >= std::max(3.0, prior->min_share * best)) best = best_near, best_p = best_near_p;
-    if (best < 3) return bg;
+    if (prior && best_near_count >= std::max(3.0, prior->min_share * best_count))
+        best_count = best_near_count, best_p = best_near_p;
+    if (best_count < 3) return bg;
     for (int pass = 0; pass < 2; ++pass) {
         std::vector<int> in;
         count(best_p, &in);
@@ -550,9 +581,39 @@ BackgroundMotion EgoMotionTracker::fit_motion(const std::vector<KltVector>& vect
         floor.height_m = params_.camera_height_m;
         floor.pitch_deg = params_.camera_pitch_deg;
         floor.max_translation_m = params_.camera_max_translation_m;
-        return fit_rotation_floor(excluded ? bg_from : from, excluded ? bg_to : to,
-                                  params_.ransac_threshold_px, size, params_.camera_hfov_deg, floor,
-                                  use_prior ? &prior : nullptr);
+        floor.cell_px = params_.background_cell_px;
+        floor.cell_cap = params_.background_cell_cap;
+        BackgroundMotion bg =
+            fit_rotation_floor(excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
+                               size, params_.camera_hfov_deg, floor, use_prior ? &prior : nullptr);
+        if (params_.background_veteran_frames > 0 && bg.valid) {
+            // The corners that were background inliers in that many frames since they were last movers
+            // ("veterans"): if the fit explains fewer than half of them, it took a mover's fresh corners
+            // (a near person walking in, with more corners than the untextured floor) for the
+            // background; the veterans' own fit then wins.
+            std::vector<cv::Point2f> v_from, v_to;
+            for (int i = 0; i < n; ++i) {
+                auto it = history_.find(vectors[i].track_id);
+                if (it != history_.end() && it->second.background_frames >= params_.background_veteran_frames)
+                    v_from.push_back(from[i]), v_to.push_back(to[i]);
+            }
+            const double t2 = params_.ransac_threshold_px * params_.ransac_threshold_px;
+            auto explained = [&](const BackgroundMotion& m) {
+                int c = 0;
+                for (std::size_t k = 0; k < v_from.size(); ++k) {
+                    const cv::Point2f d = v_to[k] - predict(m, v_from[k]);
+                    c += d.dot(d) <= t2;
+                }
+                return c;
+            };
+            const int nv = static_cast<int>(v_from.size());
+            if (nv >= 8 && explained(bg) < nv / 2) {
+                BackgroundMotion vet = fit_rotation_floor(v_from, v_to, params_.ransac_threshold_px, size,
+                                                          params_.camera_hfov_deg, floor, nullptr);
+                if (vet.valid && explained(vet) >= 0.7 * nv) bg = vet;
+            }
+        }
+        return bg;
     } else {
         return fit_background(
             excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
@@ -643,11 +704,13 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),
             // for mover_streak frames in a row (a corner's id lives as long as it is tracked).
             std::vector<float> residual(n), plain(n), window(n, -1.0f);
+            std::vector<cv::Point2f> residual_vec(n);
             std::vector<uchar> steady(n, 0);  // this frame's residual carries on the window's direction
             std::vector<uchar> edge_like(n, 0);
             const int wn = params_.residual_window;
             for (int i = 0; i < n; ++i) {
                 const cv::Point2f r = to[i] - predict(background_, from[i]);
+                residual_vec[i] = r;
                 plain[i] = static_cast<float>(cv::norm(r));
                 cv::Vec3d g;
                 if (params_.residual_structure_radius > 0) {
@@ -733,6 +796,58 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 }
                 members[group_of[root]].push_back(movers[a]);
             }
+            if (params_.group_split_min_px > 0) {
+                // A group whose corners move two clearly different ways (two people crossing, a ball in
+                // front of a person) is split in two by 2-means on their residual vectors, when both
+                // parts are substantial and their mean motions differ by more than the larger of
+                // group_split_min_px and half the larger one; repeated on the parts.
+                const int min_part = params_.min_object_features;
+                for (std::size_t gi = 0; gi < members.size() && members.size() < 64; ++gi) {
+                    std::vector<int>& g = members[gi];
+                    if (static_cast<int>(g.size()) < 2 * min_part) continue;
+                    // Seeds: the two residuals farthest apart (from the first, the farthest; from it, the
+                    // farthest).
+                    auto farthest = [&](const cv::Point2f& c) {
+                        int best = g[0];
+                        double d = -1;
+                        for (int i : g)
+                            if (cv::norm(residual_vec[i] - c) > d)
+                                d = cv::norm(residual_vec[i] - c), best = i;
+                        return best;
+                    };
+                    cv::Point2f c0 = residual_vec[farthest(residual_vec[g[0]])];
+                    cv::Point2f c1 = residual_vec[farthest(c0)];
+                    std::vector<uchar> side(g.size(), 0);
+                    for (int it = 0; it < 8; ++it) {
+                        cv::Point2f s0(0, 0), s1(0, 0);
+                        int n0 = 0, n1 = 0;
+                        for (std::size_t k = 0; k < g.size(); ++k) {
+                            const cv::Point2f r = residual_vec[g[k]];
+                            side[k] = cv::norm(r - c1) < cv::norm(r - c0);
+                            if (side[k])
+                                s1 += r, ++n1;
+                            else
+                                s0 += r, ++n0;
+                        }
+                        if (!n0 || !n1) break;
+                        c0 = s0 / n0, c1 = s1 / n1;
+                    }
+                    const int n1 = static_cast<int>(std::count(side.begin(), side.end(), 1));
+                    const int n0 = static_cast<int>(g.size()) - n1;
+                    const int need =
+                        std::max(min_part, static_cast<int>(params_.group_split_min_share * g.size()));
+                    const double sep = cv::norm(c0 - c1);
+                    if (n0 < need || n1 < need ||
+                        sep <=
+                            std::max(params_.group_split_min_px, 0.5 * std::max(cv::norm(c0), cv::norm(c1))))
+                        continue;
+                    std::vector<int> a, b;
+                    for (std::size_t k = 0; k < g.size(); ++k) (side[k] ? b : a).push_back(g[k]);
+                    g = std::move(a);
+                    members.push_back(std::move(b));
+                    --gi;  // the part left here may split again
+                }
+            }
             std::vector<std::vector<int>> kept;
             for (auto& g : members) {
                 if (static_cast<int>(g.size()) < params_.min_object_features) continue;
@@ -740,8 +855,20 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 for (int i : g) pts.push_back(to[i]);
                 if (params_.shadow_max_achromatic < 1.0 &&
                     achromatic_change(frame, prev_frame_, background_.model, pts, 3) >
-                        params_.shadow_max_achromatic)
-                    continue;  // a moving shadow: the floor got darker (or lighter), its colour stayed
+                        params_.shadow_max_achromatic) {
+                    // A moving shadow: the floor got darker (or lighter), its colour stayed. Or a person
+                    // grouped with their shadow: the corners whose own window changed colour are theirs.
+                    if (params_.shadow_rescue_max_achromatic < 0) continue;
+                    std::vector<int> rescued;
+                    for (int i : g) {
+                        const float a = achromatic_change(frame, prev_frame_, background_.model, {to[i]}, 3);
+                        if (a >= 0 && a <= params_.shadow_rescue_max_achromatic) rescued.push_back(i);
+                    }
+                    if (static_cast<int>(rescued.size()) < params_.min_object_features) continue;
+                    g = std::move(rescued);
+                    pts.clear();
+                    for (int i : g) pts.push_back(to[i]);
+                }
                 TrackedObject o = object_from_points(pts, 0);
                 if (params_.group_min_mover_share > 0) {
                     // Scattered single movers among many still corners (LK slips on a repetitive texture)
@@ -752,7 +879,13 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     if (static_cast<double>(g.size()) < params_.group_min_mover_share * inside) continue;
                 }
                 std::vector<float> vx, vy;
-                for (int i : g) vx.push_back(to[i].x - from[i].x), vy.push_back(to[i].y - from[i].y);
+                for (int i : g) {
+                    // The object's own motion (kalman_ego_compensation) or its image motion.
+                    const cv::Point2f v = params_.kalman_ego_compensation
+                                              ? to[i] - predict(background_, from[i])
+                                              : to[i] - from[i];
+                    vx.push_back(v.x), vy.push_back(v.y);
+                }
                 std::nth_element(vx.begin(), vx.begin() + vx.size() / 2, vx.end());
                 std::nth_element(vy.begin(), vy.begin() + vy.size() / 2, vy.end());
                 detections.push_back(
@@ -767,6 +900,8 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     last_boxes_.clear();
     for (const auto& d : detections) last_boxes_.push_back(d.bbox);
     std::vector<int> det_to_obj;
+    if (params_.kalman_ego_compensation && background_.valid && !grey.empty())
+        objects_.warp([this](const cv::Point2f& p) { return predict(background_, p); });
     result.objects = objects_.update(detections, &det_to_obj);
     if (params_.report_coasting_frames > 0 && !grey.empty()) {
         // Coasting objects (no features this frame) only while their predicted box stays in the frame.

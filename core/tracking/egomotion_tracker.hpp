@@ -48,6 +48,8 @@ struct FloorGeometry {
     double height_m = 0.45;           // camera above the floor (ers::CameraMount's default)
     double pitch_deg = 12.0;          // downward
     double max_translation_m = 0.01;  // per frame: samples implying a faster camera are rejected
+    int cell_px = 0;   // > 0: RANSAC support = the inliers counted at most cell_cap per grid cell of this
+    int cell_cap = 1;  // size, then all inliers
 };
 
 /// Temporal prior of the rotation model (TrackerParams::background_max_change_px): hypotheses whose flow

@@ -49,6 +49,10 @@ void ConstantVelocityKalman::set_velocity(const cv::Point2f& v) {
     x_(2) = v.x, x_(3) = v.y;
 }
 
+void ConstantVelocityKalman::shift(const cv::Point2f& d) {
+    x_(0) += d.x, x_(1) += d.y;
+}
+
 ObjectTrackSet::ObjectTrackSet(const TrackerParams& params) : params_(params) {}
 
 void ObjectTrackSet::reset() {
@@ -92,6 +96,7 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
             tracks_[i].missed = 0;
             tracks_[i].bbox = detections[j].bbox;
             tracks_[i].features = detections[j].features;
+            tracks_[i].updated_at = tracks_[i].filter.position();
         } else {
             tracks_[i].missed += 1;
         }
@@ -121,7 +126,8 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
             false,
             -1,
             detections[j].bbox,
-            detections[j].features};
+            detections[j].features,
+            detections[j].centre};
         if (detections[j].has_velocity && params_.velocity_noise > 0)
             t.filter.set_velocity(detections[j].velocity);
         det_track[j] = static_cast<int>(tracks_.size());
@@ -156,7 +162,8 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
             TrackedObject o;
             o.id = t.id;
             o.centre = t.filter.position();
-            const cv::Point2f shift = t.filter.velocity() * static_cast<float>(t.missed);
+            // The last box moved as the filter moved since (with warp(): the camera's motion too).
+            const cv::Point2f shift = t.filter.position() - t.updated_at;
             o.bbox = t.bbox + cv::Point(cvRound(shift.x), cvRound(shift.y));
             o.features = 0;  // nothing seen in this frame
             o.velocity = t.filter.velocity();

@@ -26,6 +26,8 @@ class ConstantVelocityKalman {
     /// centroid slows down.
     void update(const cv::Point2f& measured_centre, const cv::Point2f& velocity, double velocity_noise);
     void set_velocity(const cv::Point2f& velocity);
+    /// Moves the position by `d` (pixels), e.g. by the camera's own motion; covariance unchanged.
+    void shift(const cv::Point2f& d);
     cv::Point2f position() const { return {static_cast<float>(x_(0)), static_cast<float>(x_(1))}; }
     cv::Point2f velocity() const { return {static_cast<float>(x_(2)), static_cast<float>(x_(3))}; }
     /// Position uncertainty (trace of the 2x2 position covariance), px^2.
@@ -57,6 +59,18 @@ class ObjectTrackSet {
     std::vector<TrackedObject> update(const std::vector<ObjectDetection>& detections,
                                       std::vector<int>* detection_to_object = nullptr);
     void reset();
+    /// Moves every track's position (and its last box) by where `motion` carries it: the background's
+    /// image motion since the last update (TrackerParams::kalman_ego_compensation), so the filters'
+    /// velocities are the objects' own motion and a coasting object follows the camera's sway.
+    template <class Motion>
+    void warp(const Motion& motion) {
+        for (auto& t : tracks_) {
+            const cv::Point2f p = t.filter.position();
+            const cv::Point2f d = motion(p) - p;
+            t.filter.shift(d);
+            t.updated_at += d;
+        }
+    }
     /// Tracks alive (confirmed or not, seen or coasting).
     int alive() const { return static_cast<int>(tracks_.size()); }
 
@@ -71,6 +85,7 @@ class ObjectTrackSet {
         int first_reported_age = -1;
         cv::Rect bbox;  // the last detection's box
         int features = 0;
+        cv::Point2f updated_at;  // the filter's position after that detection (moved along by warp())
     };
     TrackerParams params_;
     std::vector<Track> tracks_;
