@@ -42,6 +42,7 @@ Json RecognizerParams::to_json() const {
     o["track_every"] = track_every;
     o["track_margin"] = track_margin;
     o["track_scale"] = track_scale;
+    o["classify_votes"] = classify_votes;
     return o;
 }
 
@@ -66,6 +67,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.track_every = static_cast<int>(j.at("track_every").as_number(p.track_every));
     p.track_margin = j.at("track_margin").as_number(p.track_margin);
     p.track_scale = j.at("track_scale").as_number(p.track_scale);
+    p.classify_votes = static_cast<int>(j.at("classify_votes").as_number(p.classify_votes));
     return p;
 }
 
@@ -516,6 +518,13 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 break;
             }
             r.candidates = tried;
+        }
+        if (r.detected && impl_->params.classify_votes > 0) {  // cascade task (session 6)
+            std::vector<int> classes;
+            for (const cv::Rect& v : vote_boxes(r.roi, grey.size(), impl_->params.classify_votes))
+                classes.push_back(static_cast<int>(classify(grey, v).cls));
+            r.cls = static_cast<ObstacleClass>(majority_class(static_cast<int>(r.cls), classes));
+            r.climbable = is_climbable(r.cls);
         }
     }
     r.gate_row = gates.base_row > 0 ? gates.base_row : -1.0;

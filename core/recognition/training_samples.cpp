@@ -122,6 +122,33 @@ cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParam
     return sq;
 }
 
+std::vector<cv::Rect> vote_boxes(const cv::Rect& box, cv::Size frame, int n) {
+    static const double kVariants[8][3] = {{0.1, 0, 1},  {-0.1, 0, 1}, {0, 0.1, 1},   {0, -0.1, 1},
+                                           {0, 0, 0.85}, {0, 0, 1.15}, {0.1, 0.1, 1}, {-0.1, -0.1, 1}};
+    std::vector<cv::Rect> out;
+    if (box.area() <= 0 || frame.width <= 0 || frame.height <= 0) return out;
+    for (int v = 0; v < std::min(8, n); ++v) {
+        const int side = std::max(1, std::min(static_cast<int>(std::lround(box.width * kVariants[v][2])),
+                                              std::min(frame.width, frame.height)));
+        const int cx = box.x + box.width / 2 + static_cast<int>(std::lround(kVariants[v][0] * box.width));
+        const int cy = box.y + box.height / 2 + static_cast<int>(std::lround(kVariants[v][1] * box.height));
+        out.emplace_back(std::clamp(cx - side / 2, 0, frame.width - side),
+                         std::clamp(cy - side / 2, 0, frame.height - side), side, side);
+    }
+    return out;
+}
+
+int majority_class(int first, const std::vector<int>& classes) {
+    int votes[4] = {};
+    if (first >= 0 && first < 4) votes[first] += 2;  // ties go to the box's own class
+    for (int c : classes)
+        if (c >= 0 && c < 4) votes[c] += 2;
+    int best = first >= 0 && first < 4 ? first : 0;
+    for (int k = 0; k < 4; ++k)
+        if (votes[k] > votes[best]) best = k;
+    return best;
+}
+
 int centre_row_gate(const std::vector<cv::Rect>& rois, const std::vector<cv::Size>& frames,
                     int reference_height, double quantile, double margin) {
     std::vector<double> rows;

@@ -69,6 +69,15 @@ AugmentedFrame augment_frame(const cv::Mat& grey, const cv::Rect& roi, const Aug
 cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParams& params,
                          std::mt19937_64& rng, double context_scale = 1.1, double base_fraction = 0.0);
 
+/// The shifted / scaled copies of a detection box the classifier votes with (RecognizerParams::
+/// classify_votes, at most 8, in this order): the box moved by 10 % of its side right, left, down, up,
+/// scaled 0.85 and 1.15 about its centre, moved 10 % down-right and up-left; each kept square and inside
+/// the frame. Session 6: the class of the cascade's box alone moves with a few pixels of the box (slope
+/// streams called stairs where the true context square is right).
+std::vector<cv::Rect> vote_boxes(const cv::Rect& box, cv::Size frame, int n);
+/// The majority class of `first` (the box's own class, which wins ties) and the classes of `classes`.
+int majority_class(int first, const std::vector<int>& classes);
+
 /// The detection row gate (RecognizerParams::min_centre_row_px) learnt from obstacle ROIs: the `quantile`
 /// of their context squares' centre rows (scaled to `reference_height` rows) minus `margin` x that height.
 /// 0 when there are no ROIs.
