@@ -252,7 +252,8 @@ void search_around(cv::CascadeClassifier& cascade, const cv::Mat& img, const Rec
         // rejection as it does in the whole level. A coarse level: step 2 in level_phases grid shifts.
         static const cv::Point kPhases[] = {{0, 0}, {1, 1}, {1, 0}, {0, 1}};
         const int phases = coarse ? std::clamp(p.level_phases, 1, 4) : 1;
-        const bool thin = p.level_thin_fine && p.level_step == 2 && p.level_phases == 2 && sc < 2;
+        const bool thin =
+            p.level_thin_fine && p.level_step == 2 && (p.level_phases == 1 || p.level_phases == 2) && sc < 2;
         for (int ph = 0; ph < phases; ++ph) {
             const cv::Point o = kPhases[ph];
             const int cx = x0 + o.x, cy = y0 + o.y;
@@ -261,8 +262,11 @@ void search_around(cv::CascadeClassifier& cascade, const cv::Mat& img, const Rec
             if (step == 2) {
                 cascade.detectMultiScale(crop, hits, sf, 0, 0, win, win);
                 for (const cv::Rect& h : hits) {
-                    // level_thin_fine: a fine level's checkerboard half of its (step-2) grid.
-                    if (thin && ((cx + h.x) / 2 + (cy + h.y) / 2) % 2 != 0) continue;
+                    // level_thin_fine: of a fine level's (step-2) grid the share the coarse levels keep of
+                    // theirs: its checkerboard half (level_phases 2) or its even quarter (1).
+                    const int gx = (cx + h.x) / 2, gy = (cy + h.y) / 2;
+                    if (thin && (p.level_phases == 2 ? (gx + gy) % 2 != 0 : gx % 2 != 0 || gy % 2 != 0))
+                        continue;
                     raw.emplace_back(cvRound(static_cast<float>(cx + h.x) * sc),
                                      cvRound(static_cast<float>(cy + h.y) * sc), box.width, box.height);
                 }

@@ -70,10 +70,11 @@ struct RecognizerParams {
     /// level_step 2 only for levels whose window side is at least this (reference pixels; 0: all).
     int level_step_min_px = 0;
     int level_phases = 1;
-    /// With level_step 2 and level_phases 2: the levels below scale 2 (searched by OpenCV on every second
-    /// level pixel) keep only the checkerboard half of their raw windows too, so that every level keeps
-    /// the same share of OpenCV's windows and the grouped box's mix of sizes stays OpenCV's (without it
-    /// the smallest level weighs twice as much in each group and the boxes shrink).
+    /// With level_step 2 and level_phases 2 (or 1): the levels below scale 2 (searched by OpenCV on every
+    /// second level pixel) keep only the checkerboard half (or the even quarter) of their raw windows too,
+    /// so that every level keeps the same share of OpenCV's windows and the grouped box's mix of sizes
+    /// stays OpenCV's (without it the smallest level weighs 2 or 4 times as much in each group and the
+    /// boxes shrink). Those levels are still searched whole (no CPU saved there).
     bool level_thin_fine = false;
     /// The horizon band, used only when a call gives the frame's camera view: a window of side s whose
     /// bottom row lies u x s below the horizon (the floor row very far ahead; u < 0 above it) is searched

@@ -338,7 +338,7 @@ TEST_F(SyntheticBundle, TheCheckerboardSearchKeepsHalfOfEveryLevelsWindows) {
     board.level_phases = 2;
     board.level_thin_fine = true;
     std::mt19937_64 rng(11);
-    std::size_t all = 0, kept = 0;
+    std::size_t all = 0, kept = 0, quarter = 0;
     for (int i = 0; i < 8; ++i) {
         const LabelledFrame f =
             testing::synthetic_frame(i % 2 ? ObstacleClass::Wall : ObstacleClass::Stairs, rng);
@@ -357,10 +357,14 @@ TEST_F(SyntheticBundle, TheCheckerboardSearchKeepsHalfOfEveryLevelsWindows) {
         }
         all += whole.size();
         kept += half.size();
+        RecognizerParams q = board;  // the quarter grid: level_phases 1
+        q.level_phases = 1;
+        quarter += detect_obstacles(bundle->cascade, grey, q).size();
     }
     EXPECT_GT(all, 0u);
     EXPECT_LT(kept, all);
     EXPECT_GT(kept, 0u);
+    EXPECT_LT(quarter, kept);
     const RecognizerParams back = RecognizerParams::from_json(board.to_json());
     EXPECT_TRUE(back.level_thin_fine);
     EXPECT_FALSE(RecognizerParams::from_json(Json::object()).level_thin_fine);
