@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cmd_eval_recognition_breakdown.hpp"
 #include "command.hpp"
 #include "options.hpp"
 #include "pipeline/recognition_evaluation.hpp"
@@ -39,6 +40,22 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         opts.add_flag("oracle-roi",
                       "also classify the TRUE ROI of every obstacle frame (the classifier's share of "
                       "the errors, apart from the cascade's)");
+    auto& breakdown = opts.add_flag(
+        "breakdown",
+        "with --models: instead of Table 2, per stream the frames right and the cause of each loss (no box, "
+        "verifier rejected every box, box off the truth, classifier wrong on a good box, false alarm)");
+    auto& frames_jsonl = opts.add_string(
+        "frames-jsonl", "", "with --breakdown: one JSON line per frame with every detection and its margins");
+    auto& dump = opts.add_string("dump", "",
+                                 "with --breakdown: write every 10th lost frame of each cause and stream "
+                                 "(boxes drawn) into this existing directory");
+    auto& classify_scale = opts.add_double(
+        "classify-scale", 1.0,
+        "with --breakdown (experiment): classify each detection grown by this factor about its centre");
+    auto& classify_votes = opts.add_int(
+        "classify-votes", -1,
+        "with --breakdown: the class is the majority of the box and N (<= 8) shifted / scaled copies of it "
+        "(overrides manifest detection \"classify_votes\"; -1: the bundle's)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (quick) {
         if (!opts.given("per-class")) per_class = 60;
@@ -48,6 +65,24 @@ int run_eval_recognition(const std::vector<std::string>& args) {
     if (per_class < 4 || streams < 1 || frames < 1) {
         std::cerr << "ers eval recognition: --per-class >= 4, --streams >= 1 and --frames >= 1\n";
         return 2;
+    }
+    if (breakdown) {
+        if (models.empty()) {
+            std::cerr << "ers eval recognition: --breakdown needs --models DIR\n";
+            return 2;
+        }
+        cli::BreakdownParams bp;
+        bp.models = models;
+        bp.streams = streams;
+        bp.none_streams = none_streams >= 0 ? none_streams : streams;
+        bp.frames = frames;
+        bp.seed = static_cast<std::uint64_t>(seed);
+        bp.threads = threads > 0 ? threads : 1;
+        bp.frames_jsonl = frames_jsonl;
+        bp.dump_dir = dump;
+        bp.classify_scale = classify_scale;
+        bp.classify_votes = static_cast<int>(classify_votes);
+        return cli::run_recognition_breakdown(bp);
     }
     namespace fs = std::filesystem;
     const std::string dir =

@@ -1,0 +1,291 @@
+// `ers eval recognition --models DIR --breakdown`: where the held-out frames are lost, per stream and per
+// cause. The same streams, seeds and camera views as run_recognition_evaluation; each frame's detections
+// (detect(frame, view)) are walked as recognize() walks them (strongest first, the first one the verifier
+// accepts is classified), so the class is recognize()'s, and every frame gets one cause:
+//   ok          the class is right
+//   no_box      the cascade gave no detection (after the base-row gate)
+//   rejected    the verifier rejected every detection (on_truth: one of them overlapped the truth)
+//   wrong_box   the classified box does not overlap the truth by >= 0.5 of the smaller box
+//   wrong_class the classified box is on the truth, the classifier's class is wrong
+//   false_alarm an obstacle-free frame given a class
+// --frames-jsonl F writes one line per frame with every detection (box, neighbours, overlap, verifier
+// margin, class of classify()), so other verifier thresholds can be replayed offline.
+#include "cmd_eval_recognition_breakdown.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "common/json.hpp"
+#include "fusion/camera_distance.hpp"
+#include "recognition/haar_cascade_trainer.hpp"
+#include "recognition/obstacle_recognizer.hpp"
+#include "recognition/training_samples.hpp"
+#include "sim/robot.hpp"
+#include "sim/scenario.hpp"
+
+namespace ers::cli {
+
+namespace {
+
+using recognition::ObstacleClass;
+
+double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
+    const double i = (a & b).area();
+    const double m = std::min(a.area(), b.area());
+    return m > 0 ? i / m : 0.0;
+}
+
+enum Cause { kOk, kNoBox, kRejected, kRejectedOnTruth, kWrongBox, kWrongClass, kFalseAlarm, kCauses };
+const char* kCauseNames[kCauses] = {"ok",        "no_box",      "rejected",   "rejected_on_truth",
+                                    "wrong_box", "wrong_class", "false_alarm"};
+
+struct StreamBreakdown {
+    std::string scenario;
+    std::uint64_t seed = 0;
+    ObstacleClass category = ObstacleClass::None;
+    int frames = 0;  // frames of the stream's category (obstacle frames; all for a none stream)
+    int other = 0;   // frames whose truth is another class (not counted below)
+    int cause[kCauses] = {};
+    int predicted[4] = {};  // over the category's frames
+    int oracle_ok = 0;      // classifier right on the TRUE context square (obstacle frames)
+    int oracle_accept = 0;  // verifier accepts the TRUE context square
+};
+
+}  // namespace
+
+int run_recognition_breakdown(const BreakdownParams& p) {
+    std::vector<StreamBreakdown> jobs;
+    const char* scenarios[] = {"wall-ahead", "slope-ahead", "stairs-ahead"};
+    const ObstacleClass classes[] = {ObstacleClass::Wall, ObstacleClass::Slope, ObstacleClass::Stairs};
+    const std::uint64_t base = 900000000ull + p.seed * 1000ull;
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < p.streams; ++i) {
+            StreamBreakdown s;
+            s.scenario = scenarios[c];
+            s.seed = base + static_cast<std::uint64_t>(c * 100 + i);
+            s.category = classes[c];
+            jobs.push_back(s);
+        }
+    for (int i = 0; i < p.none_streams; ++i) {
+        StreamBreakdown s;
+        s.scenario = i % 2 == 0 ? "open-floor" : "people-crossing";
+        s.seed = base + 300u + static_cast<unsigned>(i);
+        jobs.push_back(s);
+    }
+    std::ofstream jsonl;
+    if (!p.frames_jsonl.empty()) {
+        jsonl.open(p.frames_jsonl);
+        if (!jsonl) {
+            std::cerr << "ers eval recognition: cannot write " << p.frames_jsonl << "\n";
+            return 2;
+        }
+    }
+    {
+        auto probe = recognition::ObstacleRecognizer::load(p.models);
+        if (!probe) {
+            std::cerr << "ers eval recognition: " << probe.error().what() << "\n";
+            return 2;
+        }
+    }
+    const int cv_threads = cv::getNumThreads();
+    cv::setNumThreads(1);
+    std::mutex mu;
+    recognition::parallel_chunks(static_cast<int>(jobs.size()), std::max(1, p.threads), [&](int b, int e) {
+        auto rec = recognition::ObstacleRecognizer::load(p.models);
+        if (!rec) return;
+        if (p.classify_votes >= 0) {
+            recognition::RecognizerParams rp = rec->params();
+            rp.classify_votes = p.classify_votes;
+            rec->set_params(rp);
+        }
+        for (int j = b; j < e; ++j) {
+            StreamBreakdown& r = jobs[static_cast<std::size_t>(j)];
+            auto s = sim::load_scenario(r.scenario, r.seed);
+            if (!s) continue;
+            sim::SimulatedRobot robot(std::move(*s), {320, 240}, r.seed);
+            Telemetry attitude;
+            bool has_attitude = false;
+            std::ostringstream lines;
+            for (int f = 0; f < p.frames; ++f) {
+                auto frame = robot.next_frame();
+                for (const Telemetry& tm : robot.telemetry_until(frame.truth.t)) {
+                    attitude = tm;
+                    has_attitude = true;
+                }
+                const recognition::CameraView view{
+                    robot.intrinsics(),
+                    fusion::camera_pose(robot.scenario().mount, has_attitude ? &attitude : nullptr,
+                                        frame.truth.t)};
+                const ObstacleClass truth = frame.truth.obstacle.cls;
+                if (truth != r.category) {
+                    ++r.other;
+                    continue;
+                }
+                ++r.frames;
+                const auto& t = frame.truth.obstacle.roi;
+                const cv::Rect roi(t[0], t[1], t[2], t[3]);
+                cv::Mat grey;
+                cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
+                const auto found = rec->detect(grey, view);
+                // recognize()'s walk: the first detection the verifier accepts is classified.
+                Json boxes = Json::array();
+                int chosen = -1;
+                bool any_on_truth = false;
+                recognition::Recognition got;
+                for (std::size_t q = 0; q < found.size(); ++q) {
+                    const auto& d = found[q];
+                    const double m = rec->object_margin(grey, d.box);
+                    const double ov = roi.area() > 0 ? overlap_of_smaller(d.box, roi) : 0.0;
+                    if (ov >= 0.5) any_on_truth = true;
+                    const bool want_class = chosen < 0 && m > 0;
+                    recognition::Recognition c;
+                    cv::Rect cbox = d.box;
+                    if (p.classify_scale != 1.0) {
+                        const int side =
+                            std::min(static_cast<int>(std::lround(d.box.width * p.classify_scale)),
+                                     std::min(grey.cols, grey.rows));
+                        cbox =
+                            cv::Rect(std::clamp(d.box.x + d.box.width / 2 - side / 2, 0, grey.cols - side),
+                                     std::clamp(d.box.y + d.box.height / 2 - side / 2, 0, grey.rows - side),
+                                     side, side);
+                    }
+                    if (want_class || jsonl.is_open()) c = rec->classify(grey, cbox);
+                    const int votes = rec->params().classify_votes;
+                    if (want_class && votes > 0) {  // as recognize() votes
+                        std::vector<int> classes;
+                        for (const cv::Rect& v : recognition::vote_boxes(cbox, grey.size(), votes))
+                            classes.push_back(static_cast<int>(rec->classify(grey, v).cls));
+                        c.cls = static_cast<ObstacleClass>(
+                            recognition::majority_class(static_cast<int>(c.cls), classes));
+                    }
+                    if (want_class) {
+                        chosen = static_cast<int>(q);
+                        got = c;
+                    }
+                    if (jsonl.is_open() && q < 8)
+                        boxes.push_back(
+                            Json::array({d.box.x, d.box.y, d.box.width, d.box.height, d.neighbours, ov, m,
+                                         recognition::to_string(c.cls), c.wall_margin, c.stairs_margin}));
+                }
+                const ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
+                r.predicted[static_cast<int>(cls)]++;
+                Cause cause = kOk;
+                if (truth == ObstacleClass::None) {
+                    cause = cls == ObstacleClass::None ? kOk : kFalseAlarm;
+                } else if (cls == truth) {
+                    cause = kOk;
+                } else if (found.empty()) {
+                    cause = kNoBox;
+                } else if (chosen < 0) {
+                    cause = any_on_truth ? kRejectedOnTruth : kRejected;
+                } else if (overlap_of_smaller(found[static_cast<std::size_t>(chosen)].box, roi) < 0.5) {
+                    cause = kWrongBox;
+                } else {
+                    cause = kWrongClass;
+                }
+                r.cause[cause]++;
+                if (!p.dump_dir.empty() && cause != kOk && (r.cause[cause] - 1) % 10 == 0) {
+                    // Truth green, the classified box red, other detections orange; name says the cause.
+                    cv::Mat img = frame.image.clone();
+                    if (roi.area() > 0) cv::rectangle(img, roi, {0, 255, 0}, 1);
+                    for (std::size_t q = 0; q < found.size(); ++q)
+                        cv::rectangle(
+                            img, found[q].box,
+                            static_cast<int>(q) == chosen ? cv::Scalar(0, 0, 255) : cv::Scalar(0, 160, 255),
+                            static_cast<int>(q) == chosen ? 2 : 1);
+                    char name[200];
+                    std::snprintf(name, sizeof name, "/%s-%llu-%03d-%s-%s.png", r.scenario.c_str(),
+                                  static_cast<unsigned long long>(r.seed), f, kCauseNames[cause],
+                                  recognition::to_string(cls));
+                    cv::imwrite(p.dump_dir + name, img);
+                }
+                double oracle_margin = 0;
+                std::string oracle_cls;
+                if (truth != ObstacleClass::None && roi.area() > 0) {
+                    const cv::Rect sq = recognition::context_square(roi, grey.size());
+                    const auto o = rec->classify(grey, sq);
+                    oracle_cls = recognition::to_string(o.cls);
+                    if (o.cls == truth) ++r.oracle_ok;
+                    oracle_margin = rec->object_margin(grey, sq);
+                    if (oracle_margin > 0) ++r.oracle_accept;
+                }
+                if (jsonl.is_open()) {
+                    Json line = Json::object();
+                    line["scenario"] = r.scenario;
+                    line["seed"] = static_cast<double>(r.seed);
+                    line["frame"] = f;
+                    line["truth"] = recognition::to_string(truth);
+                    line["roi"] = Json::array({roi.x, roi.y, roi.width, roi.height});
+                    line["distance_m"] = frame.truth.obstacle.distance_m;
+                    line["class"] = recognition::to_string(cls);
+                    line["cause"] = kCauseNames[cause];
+                    line["chosen"] = chosen;
+                    line["boxes"] = boxes;
+                    if (!oracle_cls.empty()) {
+                        line["oracle_class"] = oracle_cls;
+                        line["oracle_object_margin"] = oracle_margin;
+                    }
+                    lines << line.dump() << "\n";
+                }
+            }
+            std::lock_guard<std::mutex> lock(mu);
+            if (jsonl.is_open()) jsonl << lines.str();
+            std::cerr << "breakdown: " << r.scenario << " " << r.seed << " done\n";
+        }
+    });
+    cv::setNumThreads(cv_threads);
+
+    std::ostringstream o;
+    o << "\nLosses per stream (" << p.models << ", seed " << p.seed << ", " << p.frames
+      << " frames per stream; frames of the stream's own class; rejected: the verifier rejected every "
+         "box, (on truth): one of them was on the truth):\n\n";
+    o << "| stream | seed | frames | ok | no box | rejected | rejected (on truth) | wrong box | wrong class "
+         "| "
+         "false alarm | predicted none / wall / stairs / slope | oracle class ok | verifier accepts truth "
+         "|\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    StreamBreakdown tot[4];
+    for (const auto& r : jobs) {
+        o << "| " << r.scenario << " | " << r.seed << " | " << r.frames;
+        for (int c = 0; c < kCauses; ++c) o << " | " << r.cause[c];
+        o << " | " << r.predicted[0] << " / " << r.predicted[1] << " / " << r.predicted[2] << " / "
+          << r.predicted[3];
+        if (r.category == ObstacleClass::None)
+            o << " | - | - |\n";
+        else
+            o << " | " << r.oracle_ok << " | " << r.oracle_accept << " |\n";
+        StreamBreakdown& t = tot[static_cast<int>(r.category)];
+        t.frames += r.frames;
+        for (int c = 0; c < kCauses; ++c) t.cause[c] += r.cause[c];
+        for (int c = 0; c < 4; ++c) t.predicted[c] += r.predicted[c];
+        t.oracle_ok += r.oracle_ok;
+        t.oracle_accept += r.oracle_accept;
+    }
+    const ObstacleClass order[] = {ObstacleClass::Wall, ObstacleClass::Slope, ObstacleClass::Stairs,
+                                   ObstacleClass::None};
+    for (ObstacleClass c : order) {
+        const StreamBreakdown& t = tot[static_cast<int>(c)];
+        if (t.frames == 0) continue;
+        char pct[32];
+        std::snprintf(pct, sizeof pct, "%.1f %%", 100.0 * t.cause[kOk] / t.frames);
+        o << "| **all " << recognition::to_string(c) << "** (" << pct << ") | | " << t.frames;
+        for (int k = 0; k < kCauses; ++k) o << " | " << t.cause[k];
+        o << " | " << t.predicted[0] << " / " << t.predicted[1] << " / " << t.predicted[2] << " / "
+          << t.predicted[3];
+        if (c == ObstacleClass::None)
+            o << " | - | - |\n";
+        else
+            o << " | " << t.oracle_ok << " | " << t.oracle_accept << " |\n";
+    }
+    std::cout << o.str();
+    return 0;
+}
+
+}  // namespace ers::cli

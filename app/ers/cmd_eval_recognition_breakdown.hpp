@@ -1,0 +1,26 @@
+#pragma once
+// `ers eval recognition --models DIR --breakdown [--frames-jsonl F]`: per stream, how many frames of the
+// held-out streams are right and why the others are lost (no box, verifier rejected, box off the truth,
+// classifier wrong on a good box, false alarm). See cmd_eval_recognition_breakdown.cpp.
+#include <cstdint>
+#include <string>
+
+namespace ers::cli {
+
+struct BreakdownParams {
+    std::string models;
+    int streams = 3;
+    int none_streams = 3;
+    int frames = 60;
+    std::uint64_t seed = 1;
+    int threads = 1;
+    std::string frames_jsonl;     // one line per frame with every detection ("" : none)
+    double classify_scale = 1.0;  // experiment: classify each detection grown by this about its centre
+    int classify_votes = -1;      // >= 0: overrides the manifest's "classify_votes" (-1: the bundle's)
+    std::string dump_dir;         // every 10th lost frame of each cause and stream as PNG ("": none)
+};
+
+/// Prints the markdown table; 0 on success, 2 when the bundle or the jsonl file cannot be opened.
+int run_recognition_breakdown(const BreakdownParams& params);
+
+}  // namespace ers::cli
