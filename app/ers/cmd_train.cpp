@@ -77,6 +77,21 @@ int write_cascade_only(const std::vector<recognition::LabelledFrame>& frames,
     return 0;
 }
 
+// Records the command that made the bundle in its manifest ("made_by"), unless one is there already.
+void record_made_by(const std::string& dir, const std::vector<std::string>& args) {
+    const std::string path = recognition::bundle_path(dir, recognition::bundle_file::kManifest);
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    auto m = Json::parse(text.str());
+    if (!m || !m->is_object() || m->at("made_by").is_string()) return;
+    std::string cmd = "ers train";
+    for (const auto& a : args) cmd += " " + a;
+    (*m)["made_by"] = cmd;
+    std::ofstream out(path);
+    out << m->dump() << "\n";
+}
+
 int run_train(const std::vector<std::string>& args) {
     cli::Options opts(
         "ers train",
@@ -166,6 +181,29 @@ int run_train(const std::vector<std::string>& args) {
         "verifier-cv", "--verifier-only: C and gamma by 3-fold cross-validation (default: the wall stage's)");
     auto& verifier_samples =
         opts.add_int("verifier-samples", 4000, "--verifier-only: obstacle and background ROIs each at most");
+    auto& run_reference = opts.add_int(
+        "run-reference-height", 0,
+        "the recogniser's detection at run time: the frame searched at this height (e.g. 120; --min-size is "
+        "scaled to it), for the classifier's ROIs, the held-out figures and manifest \"detection\" (0: as "
+        "the "
+        "cascade's training search, reference 240)");
+    auto& run_neighbors =
+        opts.add_int("run-min-neighbors", 0,
+                     "with --run-reference-height: min_neighbors at run time (0: --min-neighbors)");
+    auto& detection_jitter = opts.add_int("classifier-detection-jitter", 0,
+                                          "jittered copies (scale, shift, photometric, flip) of each cascade "
+                                          "detection the classifier learns from");
+    auto& with_verifier = opts.add_flag(
+        "with-verifier",
+        "also train the verifier (svm-object.yml) into the new bundle, as --verifier-only does");
+    auto& verifier_all =
+        opts.add_flag("verifier-all-frames", "verifier: train on the held-out 20 % of the frames too");
+    auto& verifier_jitter =
+        opts.add_int("verifier-jitter", 2, "verifier: jittered true context squares per obstacle frame");
+    auto& verifier_detections =
+        opts.add_int("verifier-detections", 2, "verifier: detections on the truth per obstacle frame");
+    auto& verifier_negatives =
+        opts.add_int("verifier-negatives", 4, "verifier: detections per obstacle-free frame");
     auto& reuse_cascade = opts.add_string("reuse-cascade", "",
                                           "skip the cascade training: copy this bundle directory's "
                                           "cascade.xml (or this cascade file) and train "
@@ -302,6 +340,7 @@ int run_train(const std::vector<std::string>& args) {
     tp.svm.k_fold = cv_folds;
     tp.classifier_detections_per_frame = std::max(0, static_cast<int>(detections));
     tp.classifier_all_frames = classifier_all;
+    tp.classifier_detection_jitter = std::max(0, static_cast<int>(detection_jitter));
     tp.classifier_samples_per_frame = std::max(1, static_cast<int>(samples_per_frame));
     tp.svm.grid_step = grid_step;
     tp.seed = static_cast<std::uint64_t>(seed);
@@ -339,6 +378,14 @@ int run_train(const std::vector<std::string>& args) {
         std::cout << "row gate: detection boxes centred above row " << tp.detection.min_centre_row_px
                   << " of " << tp.detection.reference_height << " are dropped\n";
     }
+    if (run_reference > 0) {
+        recognition::RecognizerParams run = tp.detection;
+        run.reference_height = static_cast<int>(run_reference);
+        run.min_size_px = static_cast<int>(std::lround(
+            tp.detection.min_size_px * static_cast<double>(run_reference) / tp.detection.reference_height));
+        if (run_neighbors > 0) run.min_neighbors = static_cast<int>(run_neighbors);
+        tp.run_detection = run;
+    }
     tp.data_description = data_desc;
     if (!reuse_cascade.empty()) {
         tp.reuse_cascade = std::filesystem::is_directory(reuse_cascade)
@@ -350,13 +397,15 @@ int run_train(const std::vector<std::string>& args) {
         }
     }
     if (cascade_only) return write_cascade_only(frames, tp, out, t0);
-    if (verifier_only) {
-        cli_train::VerifierCliOptions vo;
-        vo.cross_validate = verifier_cv;
-        vo.max_samples = std::max(2, static_cast<int>(verifier_samples));
-        vo.threads = threads;
-        return cli_train::train_verifier_into(frames, tp, models, vo);
-    }
+    cli_train::VerifierCliOptions vo;
+    vo.cross_validate = verifier_cv;
+    vo.max_samples = std::max(2, static_cast<int>(verifier_samples));
+    vo.threads = threads;
+    vo.all_frames = verifier_all;
+    vo.jittered_positives = static_cast<int>(verifier_jitter);
+    vo.positive_detections = static_cast<int>(verifier_detections);
+    vo.negative_detections = static_cast<int>(verifier_negatives);
+    if (verifier_only) return cli_train::train_verifier_into(frames, tp, models, vo);
     auto rep = recognition::train_obstacle_bundle(frames, tp, out, [](const std::string& line) {
         std::cout << line << "\n" << std::flush;
     });
@@ -368,7 +417,10 @@ int run_train(const std::vector<std::string>& args) {
     std::cout << "train: wrote " << out << " in " << total << " s (data " << data_s << " s, cascade "
               << rep->seconds_cascade << " s, classifier " << rep->seconds_classifier << " s), "
               << std::thread::hardware_concurrency() << " hardware threads\n";
-    return 0;
+    int rc = 0;
+    if (with_verifier) rc = cli_train::train_verifier_into(frames, tp, out, vo);
+    if (rc == 0) record_made_by(out, args);
+    return rc;
 }
 
 }  // namespace

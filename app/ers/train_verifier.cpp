@@ -1,5 +1,6 @@
 #include "train_verifier.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -71,6 +72,9 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
     vp.max_samples = opts.max_samples;
     vp.cross_validate = opts.cross_validate;
     vp.augment = tp.augment;
+    vp.jittered_positives = std::max(0, opts.jittered_positives);
+    vp.positive_detections = std::max(0, opts.positive_detections);
+    vp.negative_detections = std::max(0, opts.negative_detections);
     if (const auto& w = bundle->svm.wall_stage(); w) {
         vp.C = w->getC();
         vp.gamma = w->getGamma();
@@ -79,7 +83,12 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
     std::cout << "verifier: " << train.size() << " training frames, " << held_out.size()
               << " held out; cascade, PCA and detection of " << dir << "\n"
               << std::flush;
-    auto v = recognition::train_verifier(train, cascade_path, bundle->pca, vp);
+    std::vector<recognition::LabelledFrame> all;
+    if (opts.all_frames) {
+        all = train;
+        all.insert(all.end(), held_out.begin(), held_out.end());
+    }
+    auto v = recognition::train_verifier(opts.all_frames ? all : train, cascade_path, bundle->pca, vp);
     if (!v) {
         std::cerr << "ers train: " << v.error().what() << "\n";
         return v.error().where == "data" ? 2 : 1;
@@ -110,6 +119,10 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
     vj["positives"] = v->positives;
     vj["negatives"] = v->negatives;
     vj["cross_validated"] = opts.cross_validate;
+    vj["frames"] = opts.all_frames ? "all (validation frames included)" : "training split";
+    vj["jittered_positives"] = vp.jittered_positives;
+    vj["positive_detections"] = vp.positive_detections;
+    vj["negative_detections"] = vp.negative_detections;
     vj["held_out"] = score->to_json();
     vj["seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
     m["verifier"] = vj;

@@ -21,6 +21,10 @@ struct VerifierCliOptions {
     bool cross_validate = false;  // C and gamma by 3-fold cross-validation (else the wall stage's)
     int max_samples = 4000;       // positives and negatives each at most
     int threads = 0;
+    bool all_frames = false;      // train on the bundle's held-out 20 % too (as --classifier-all-frames)
+    int jittered_positives = 2;   // jittered true context squares per obstacle frame
+    int positive_detections = 2;  // detections on the truth per obstacle frame
+    int negative_detections = 4;  // detections per obstacle-free frame
 };
 
 /// Trains svm-object.yml into `dir` from `frames` (split as the bundle was with tp.validation_fraction and

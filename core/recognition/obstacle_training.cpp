@@ -199,9 +199,27 @@ std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame
         const cv::Mat grey = grey_of(f.image);
         int taken = 0;
         if (params.classifier_detections_per_frame > 0)
-            for (const Detection& d : detect_obstacles(cascade, grey, params.detection)) {
+            for (const Detection& d :
+                 detect_obstacles(cascade, grey, params.run_detection.value_or(params.detection))) {
                 if (overlap_of_smaller(d.box, f.roi) < 0.5) continue;
                 out.push_back({i, d.box, f.cls});
+                if (params.classifier_detection_jitter > 0) {
+                    std::mt19937_64 jr(params.seed * 7919ull + static_cast<std::uint64_t>(i) * 31ull +
+                                       static_cast<std::uint64_t>(taken));
+                    std::uniform_real_distribution<double> u(-1.0, 1.0);
+                    for (int j = 0; j < params.classifier_detection_jitter; ++j) {
+                        const double s = 1.0 + params.augment.scale * u(jr);
+                        const int side = std::clamp(static_cast<int>(std::lround(d.box.width * s)), 8,
+                                                    std::min(grey.cols, grey.rows));
+                        const double cx = d.box.x + 0.5 * d.box.width + params.augment.shift * side * u(jr);
+                        const double cy = d.box.y + 0.5 * d.box.height + params.augment.shift * side * u(jr);
+                        cv::Rect sq(static_cast<int>(std::lround(cx - 0.5 * side)),
+                                    static_cast<int>(std::lround(cy - 0.5 * side)), side, side);
+                        sq.x = std::clamp(sq.x, 0, grey.cols - side);
+                        sq.y = std::clamp(sq.y, 0, grey.rows - side);
+                        out.push_back({i, sq, f.cls, jr() | 1u});
+                    }
+                }
                 if (++taken == params.classifier_detections_per_frame) break;
             }
         std::mt19937_64 rng(params.seed * 104729ull + static_cast<std::uint64_t>(i));
@@ -342,7 +360,7 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     m["boost"] = params.cascade.boost == BoostType::Gentle ? "gentle" : "discrete";
     m["seed"] = static_cast<double>(params.seed);
     m["data"] = params.data_description;
-    m["detection"] = params.detection.to_json();
+    m["detection"] = params.run_detection.value_or(params.detection).to_json();
     Json c = Json::object();
     c["stages"] = static_cast<int>(rep.cascade.cascade.stages.size());
     c["weak_classifiers"] = rep.cascade.cascade.weak_count();
@@ -357,12 +375,14 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     m["classifier_samples"] = rep.classifier_samples;
     m["classifier_detections_per_frame"] = params.classifier_detections_per_frame;
     m["classifier_samples_per_frame"] = params.classifier_samples_per_frame;
+    if (params.classifier_detection_jitter > 0)
+        m["classifier_detection_jitter"] = params.classifier_detection_jitter;
     m["classifier_frames"] =
         params.classifier_all_frames ? "all (validation frames included)" : "training split";
     if (auto st = save_bundle_parts(out_dir, head->pca, head->svm, m); !st) return st.error();
 
     // Held-out accuracy of the bundle as written, through the runtime recogniser.
-    auto rec = ObstacleRecognizer::load(out_dir, params.detection);
+    auto rec = ObstacleRecognizer::load(out_dir, params.run_detection.value_or(params.detection));
     if (!rec) return rec.error();
     rep.validation = measure_accuracy(*rec, held_out);
     rep.seconds_total = seconds_since(t_start);

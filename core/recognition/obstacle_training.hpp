@@ -11,6 +11,7 @@
 #include <functional>
 #include <opencv2/core.hpp>
 #include <opencv2/objdetect.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,7 +54,11 @@ struct ObstacleTrainingParams {
             // all but the first are also photometrically varied and flipped
     int classifier_detections_per_frame = 2;  // cascade detections overlapping the truth, per obstacle frame,
                                               // added to the classifier's ROIs (0: jittered squares only)
-    double validation_fraction = 0.2;         // frames held out to measure the bundle's accuracy (manifest)
+    /// Jittered copies (scale, shift, photometric, flip as the jittered squares) of each detection taken
+    /// above: the cascade's boxes are 0.55-0.7 x the context square's side (held-out streams, session 6),
+    /// a scale the jittered context squares (1.1 x +-15 %) never show the classifier.
+    int classifier_detection_jitter = 0;
+    double validation_fraction = 0.2;  // frames held out to measure the bundle's accuracy (manifest)
     /// The PCA and SVMs learn from the held-out frames too (the cascade never does): the manifest's
     /// validation then scores the classifier on frames it saw. The classifier's accuracy on held-out
     /// streams moves with which frames it gets (docs/recognition.md, "The shipped bundle").
@@ -62,6 +67,10 @@ struct ObstacleTrainingParams {
     HierarchicalSvmParams svm;     // kernel is set from this struct
     AugmentParams augment;
     RecognizerParams detection;  // detectMultiScale settings used for the classifier's ROIs
+    /// When set: the run-time detection (e.g. the frame searched at reference height 120), used instead of
+    /// `detection` for the classifier's ROIs, the held-out accuracy and manifest "detection", so the PCA and
+    /// SVM learn from the boxes the recogniser will give them; the cascade still trains with `detection`.
+    std::optional<RecognizerParams> run_detection;
     /// Non-empty: step 1 is skipped and this existing cascade.xml is copied into the bundle (the PCA and
     /// SVM are trained on the same split as usual; `ers train --reuse-cascade DIR`).
     std::string reuse_cascade;
