@@ -56,6 +56,10 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         "classify-votes", -1,
         "with --breakdown: the class is the majority of the box and N (<= 8) shifted / scaled copies of it "
         "(overrides manifest detection \"classify_votes\"; -1: the bundle's)");
+    auto& verifier_votes = opts.add_int(
+        "verifier-votes", -1,
+        "with --breakdown: the verifier's margin is the mean over the box and N (<= 8) shifted / scaled "
+        "copies (overrides manifest detection \"verifier_votes\"; -1: the bundle's)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (quick) {
         if (!opts.given("per-class")) per_class = 60;
@@ -81,6 +85,7 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         bp.frames_jsonl = frames_jsonl;
         bp.dump_dir = dump;
         bp.classify_scale = classify_scale;
+        bp.verifier_votes = static_cast<int>(verifier_votes);
         bp.classify_votes = static_cast<int>(classify_votes);
         return cli::run_recognition_breakdown(bp);
     }

@@ -105,6 +105,11 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             rp.classify_votes = p.classify_votes;
             rec->set_params(rp);
         }
+        if (p.verifier_votes >= 0) {
+            recognition::RecognizerParams rp = rec->params();
+            rp.verifier_votes = p.verifier_votes;
+            rec->set_params(rp);
+        }
         for (int j = b; j < e; ++j) {
             StreamBreakdown& r = jobs[static_cast<std::size_t>(j)];
             auto s = sim::load_scenario(r.scenario, r.seed);
@@ -141,7 +146,12 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 recognition::Recognition got;
                 for (std::size_t q = 0; q < found.size(); ++q) {
                     const auto& d = found[q];
-                    const double m = rec->object_margin(grey, d.box);
+                    double m = rec->object_margin(grey, d.box);
+                    if (const int n = rec->params().verifier_votes; n > 0) {  // as recognize() averages
+                        const auto vb = recognition::vote_boxes(d.box, grey.size(), n);
+                        for (const cv::Rect& v : vb) m += rec->object_margin(grey, v);
+                        m /= static_cast<double>(vb.size() + 1);
+                    }
                     const double ov = roi.area() > 0 ? overlap_of_smaller(d.box, roi) : 0.0;
                     if (ov >= 0.5) any_on_truth = true;
                     const bool want_class = chosen < 0 && m > 0;

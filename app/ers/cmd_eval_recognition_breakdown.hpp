@@ -17,6 +17,7 @@ struct BreakdownParams {
     std::string frames_jsonl;     // one line per frame with every detection ("" : none)
     double classify_scale = 1.0;  // experiment: classify each detection grown by this about its centre
     int classify_votes = -1;      // >= 0: overrides the manifest's "classify_votes" (-1: the bundle's)
+    int verifier_votes = -1;      // >= 0: overrides the manifest's "verifier_votes" (-1: the bundle's)
     std::string dump_dir;         // every 10th lost frame of each cause and stream as PNG ("": none)
 };
 

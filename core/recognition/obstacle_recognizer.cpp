@@ -43,6 +43,7 @@ Json RecognizerParams::to_json() const {
     o["track_margin"] = track_margin;
     o["track_scale"] = track_scale;
     o["classify_votes"] = classify_votes;
+    o["verifier_votes"] = verifier_votes;
     return o;
 }
 
@@ -68,6 +69,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.track_margin = j.at("track_margin").as_number(p.track_margin);
     p.track_scale = j.at("track_scale").as_number(p.track_scale);
     p.classify_votes = static_cast<int>(j.at("classify_votes").as_number(p.classify_votes));
+    p.verifier_votes = static_cast<int>(j.at("verifier_votes").as_number(p.verifier_votes));
     return p;
 }
 
@@ -514,7 +516,12 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 const cv::Rect box = d.box & image;
                 if (box.area() <= 0) continue;
                 const cv::Mat features = b.pca.project(b.pca.vector_of(grey, box));
-                const double m = verifier_margin(b, features);
+                double m = verifier_margin(b, features);
+                if (const int n = impl_->params.verifier_votes; n > 0) {  // cascade task (session 6)
+                    const std::vector<cv::Rect> vb = vote_boxes(box, grey.size(), n);
+                    for (const cv::Rect& v : vb) m += object_margin(grey, v);
+                    m /= static_cast<double>(vb.size() + 1);
+                }
                 if (m <= 0) continue;
                 r = classify_features(b, features, box);
                 r.neighbours = d.neighbours;

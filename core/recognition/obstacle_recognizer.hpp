@@ -95,11 +95,15 @@ struct RecognizerParams {
     /// (vote_boxes in training_samples.hpp, at most 8; the ROI's class wins ties; margins and score stay
     /// the ROI's). 0: the ROI's class alone.
     int classify_votes = 0;
+    /// With a verifier: a detection's verifier margin is the mean over it and this many copies of it
+    /// (vote_boxes, at most 8). 0: the detection's own margin.
+    int verifier_votes = 0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
     /// "level_step_min_px", "level_phases", "level_thin_fine", "band_min_u", "band_max_u", "track_every",
-    /// "track_margin", "track_scale", "classify_votes"}
+    /// "track_margin", "track_scale", "classify_votes",
+    /// "verifier_votes"}
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);

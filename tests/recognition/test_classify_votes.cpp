@@ -49,6 +49,10 @@ TEST(ClassifyVotes, ManifestKeyRoundTripsAndDefaultsToOff) {
     EXPECT_EQ(RecognizerParams::from_json(Json::object()).classify_votes, 0);
     p.classify_votes = 8;
     EXPECT_EQ(RecognizerParams::from_json(p.to_json()).classify_votes, 8);
+    EXPECT_EQ(p.verifier_votes, 0);
+    EXPECT_EQ(RecognizerParams::from_json(Json::object()).verifier_votes, 0);
+    p.verifier_votes = 8;
+    EXPECT_EQ(RecognizerParams::from_json(p.to_json()).verifier_votes, 8);
 }
 
 }  // namespace
