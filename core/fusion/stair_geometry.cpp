@@ -1,7 +1,9 @@
 #include "fusion/stair_geometry.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 #include "fusion/camera_distance.hpp"
@@ -79,36 +81,92 @@ Profile tilted_profile(const cv::Mat& gy, cv::Point origin, double uc, double ti
     // interpolation weights: their rows are summed first and sampled once (a run of columns for a small
     // tilt; the offsets inside a run spread +-1/16 px around its own, which blurs but does not shift).
     constexpr double kQuantum = 8.0;
-    std::vector<double> sums(static_cast<std::size_t>(gy.rows));
-    std::vector<double> total(static_cast<std::size_t>(n), 0.0);
-    std::vector<int> count(static_cast<std::size_t>(n), 0);
+    struct Run {
+        long q;
+        int xa, cols;
+    };
+    std::vector<Run> runs;
     for (int xa = x0; xa < x1;) {
         const long q = std::lround((xa + 0.5 - uc) * tilt * kQuantum);
         int xb = xa + 1;
         while (xb < x1 && std::lround((xb + 0.5 - uc) * tilt * kQuantum) == q) ++xb;
-        const int cols = xb - xa;
-        for (int yi = 0; yi < gy.rows; ++yi) {
-            const float* r = gy.ptr<float>(yi) + (xa - origin.x);
-            double sum = 0;
-            for (int c = 0; c < cols; ++c) sum += r[c];
-            sums[static_cast<std::size_t>(yi)] = sum;
-        }
-        const double offset = q / kQuantum - 0.5 - origin.y;  // pixel centres at +0.5
-        for (int i = 0; i < n; ++i) {
-            const double yy = y0 + i * step + offset;
-            const int yi = static_cast<int>(std::floor(yy));
-            if (yi < 0 || yi + 1 >= gy.rows) continue;
-            const double a = yy - yi;
-            total[static_cast<std::size_t>(i)] +=
-                (1 - a) * sums[static_cast<std::size_t>(yi)] + a * sums[static_cast<std::size_t>(yi + 1)];
-            count[static_cast<std::size_t>(i)] += cols;
-        }
+        runs.push_back({q, xa, xb - xa});
         xa = xb;
     }
-    for (int i = 0; i < n; ++i)
-        if (count[static_cast<std::size_t>(i)] > 0)
-            p.value[static_cast<std::size_t>(i)] =
-                total[static_cast<std::size_t>(i)] / count[static_cast<std::size_t>(i)];
+    const int rows = gy.rows;
+    auto run_sum = [&](const Run& run, int yi) {
+        const float* r = gy.ptr<float>(yi) + (run.xa - origin.x);
+        double sum = 0;
+        for (int c = 0; c < run.cols; ++c) sum += r[c];
+        return sum;
+    };
+    // Sample i of a run with offset q / 8 px interpolates the run's row sums at y0 + i step + q / 8 - 0.5
+    // (pixel centres at +0.5); only samples whose two rows are inside gy count.
+    auto sample_runs = [&](int i, double* total, int* count) {
+        for (const Run& run : runs) {
+            const double yy = y0 + i * step + (run.q / kQuantum - 0.5 - origin.y);
+            const int yi = static_cast<int>(std::floor(yy));
+            if (yi < 0 || yi + 1 >= rows) continue;
+            const double a = yy - yi;
+            *total += (1 - a) * run_sum(run, yi) + a * run_sum(run, yi + 1);
+            *count += run.cols;
+        }
+    };
+    // With many runs (a tilted flight) the runs' row sums are first spread onto one 1/8 px grid (run q's
+    // row yi at 8 yi - q): a sample is then the linear interpolation kernel over that grid (15 taps), the
+    // same weights as interpolating every run on its own. Needs samples on the 1/8 px grid.
+    const double y8 = (y0 - 0.5 - origin.y) * kQuantum, s8 = step * kQuantum;
+    const bool on_grid = y8 == std::floor(y8) && s8 == std::floor(s8) && s8 > 0;
+    if (runs.size() < 8 || !on_grid || rows < 2) {
+        std::vector<double> sums(static_cast<std::size_t>(rows));
+        std::vector<double> total(static_cast<std::size_t>(n), 0.0);
+        std::vector<int> count(static_cast<std::size_t>(n), 0);
+        for (const Run& run : runs) {
+            for (int yi = 0; yi < rows; ++yi) sums[static_cast<std::size_t>(yi)] = run_sum(run, yi);
+            const double offset = run.q / kQuantum - 0.5 - origin.y;  // pixel centres at +0.5
+            for (int i = 0; i < n; ++i) {
+                const double yy = y0 + i * step + offset;
+                const int yi = static_cast<int>(std::floor(yy));
+                if (yi < 0 || yi + 1 >= rows) continue;
+                const double a = yy - yi;
+                total[static_cast<std::size_t>(i)] +=
+                    (1 - a) * sums[static_cast<std::size_t>(yi)] + a * sums[static_cast<std::size_t>(yi + 1)];
+                count[static_cast<std::size_t>(i)] += run.cols;
+            }
+        }
+        for (int i = 0; i < n; ++i)
+            if (count[static_cast<std::size_t>(i)] > 0)
+                p.value[static_cast<std::size_t>(i)] =
+                    total[static_cast<std::size_t>(i)] / count[static_cast<std::size_t>(i)];
+        return p;
+    }
+    long qmin = runs.front().q, qmax = runs.front().q;
+    for (const Run& run : runs) qmin = std::min(qmin, run.q), qmax = std::max(qmax, run.q);
+    const long jmin = -qmax, jmax = 8L * (rows - 1) - qmin;  // grid positions 8 yi - q
+    std::vector<double> grid(static_cast<std::size_t>(jmax - jmin + 1), 0.0);
+    for (const Run& run : runs)
+        for (int yi = 0; yi < rows; ++yi)
+            grid[static_cast<std::size_t>(8L * yi - run.q - jmin)] += run_sum(run, yi);
+    const int all_cols = x1 - x0;
+    auto floor8 = [](long v) { return v >= 0 ? v / 8 : -((-v + 7) / 8); };
+    const long Y8 = std::lround(y8), S8 = std::lround(s8);
+    for (int i = 0; i < n; ++i) {
+        const long P = Y8 + i * S8;  // the sample's row (times 8) before the run's offset
+        double total = 0;
+        int count = 0;
+        // Every run's two rows inside gy: the kernel over the grid; else run by run.
+        if (floor8(P + qmin) >= 0 && floor8(P + qmax) + 1 <= rows - 1) {
+            for (long dj = -7; dj <= 7; ++dj) {
+                const long j = P + dj;
+                if (j < jmin || j > jmax) continue;
+                total += grid[static_cast<std::size_t>(j - jmin)] * ((8 - std::abs(dj)) / 8.0);
+            }
+            count = all_cols;
+        } else {
+            sample_runs(i, &total, &count);
+        }
+        if (count > 0) p.value[static_cast<std::size_t>(i)] = total / count;
+    }
     return p;
 }
 
@@ -143,11 +201,13 @@ struct Evidence {
     int max_steps = 0;
     double interaction_sigma = 0;     // the profile's blur (pixels, 1 sd); 0: edges do not interact
     std::vector<double> interaction;  // peak shift over sigma, per 1/16 of (separation / sigma)
+    double interaction_scale = 0;     // 16 / interaction_sigma: table entries per pixel of separation
+    double sqrt_n[2 * 32 + 2] = {};   // sqrt(n) for the score's normalisation by the edges counted
     double row(double x, double z) const { return proj.row(x, z); }
     /// How far an edge's profile peak moves away from a neighbouring edge of opposite sign `u` rows off
     /// (signed: away from it).
     double interaction_shift(double u) const {
-        const double a = std::abs(u) / interaction_sigma * 16.0;
+        const double a = std::abs(u) * interaction_scale;
         const auto i = static_cast<std::size_t>(a);
         if (i + 1 >= interaction.size()) return 0.0;
         const double f = a - i;
@@ -183,6 +243,9 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
     ev.max_steps = P.max_steps;
     ev.interaction_sigma = P.edge_interaction_sigma_px;
     if (ev.interaction_sigma > 0) ev.interaction = interaction_table();
+    if (ev.interaction_sigma > 0) ev.interaction_scale = 16.0 / ev.interaction_sigma;
+    for (int i = 0; i < static_cast<int>(std::size(ev.sqrt_n)); ++i)
+        ev.sqrt_n[i] = std::sqrt(static_cast<double>(i));
     if (frame.empty()) return ev;
     const cv::Rect image(0, 0, frame.cols, frame.rows);
     const cv::Rect roi = roi_in & image;
@@ -271,10 +334,10 @@ double flight_score(const Evidence& ev, double d, double r, double t, int* n_ste
     double sum[3] = {0, 0, 0}, best_score = -1;
     // Edge rows from the bottom up: foot 0, nose 0, foot 1, nose 1, ... (one foot beyond the last nose
     // in view: it is that nose's neighbour across the tread).
-    constexpr int kMaxEdges = 2 * 32 + 1;
+    constexpr int kMaxSteps = 32, kMaxEdges = 2 * kMaxSteps + 1;
+    const int steps = std::min(ev.max_steps, kMaxSteps);
     double rows[kMaxEdges];
     int m = 0;
-    const int steps = std::min(ev.max_steps, 32);
     for (int k = 0; k <= steps && m + 2 <= kMaxEdges; ++k) {
         const double x = d + k * t;
         const double foot = ev.row(x, k * r);
@@ -287,14 +350,15 @@ double flight_score(const Evidence& ev, double d, double r, double t, int* n_ste
     }
     // Where the blurred profile peaks: neighbouring edges of opposite sign closer than ~3 sigma push each
     // other's peaks apart (a 2 px tread shows as ~2.5 px), so each edge is looked for where its peak is.
+    // The shift is odd in the separation, so each neighbouring pair is looked up once.
     double at[kMaxEdges];
-    for (int i = 0; i < m; ++i) {
-        at[i] = rows[i];
-        if (ev.interaction_sigma > 0) {
-            if (i > 0) at[i] += ev.interaction_shift(rows[i] - rows[i - 1]);
-            if (i + 1 < m) at[i] += ev.interaction_shift(rows[i] - rows[i + 1]);
+    for (int i = 0; i < m; ++i) at[i] = rows[i];
+    if (ev.interaction_sigma > 0)
+        for (int i = 0; i + 1 < m; ++i) {
+            const double s = ev.interaction_shift(rows[i] - rows[i + 1]);
+            at[i] += s;
+            at[i + 1] -= s;
         }
-    }
     int n = 0;
     for (int k = 0; 2 * k + 1 < m; ++k) {
         const double foot = rows[2 * k], nose = rows[2 * k + 1];
@@ -307,8 +371,7 @@ double flight_score(const Evidence& ev, double d, double r, double t, int* n_ste
             ++n;
         }
         if (k >= 1 && n > 0) {
-            const double s =
-                (std::abs(sum[0]) + std::abs(sum[1]) + std::abs(sum[2])) / std::sqrt(static_cast<double>(n));
+            const double s = (std::abs(sum[0]) + std::abs(sum[1]) + std::abs(sum[2])) / ev.sqrt_n[n];
             if (s > best_score) {
                 best_score = s;
                 if (n_steps) *n_steps = k + 1;
@@ -317,6 +380,109 @@ double flight_score(const Evidence& ev, double d, double r, double t, int* n_ste
         }
     }
     return best_score;
+}
+
+/// An upper bound of flight_score() over every tread in [ta, tb] (riser r, first riser at d), for pruning
+/// the grid search exactly: each edge sweeps the rows between its rows at ta and tb (a row is monotonic in
+/// the distance), widened by the largest peak shift a neighbour closer than the shift table's reach can add;
+/// over that span channel c's signed contribution lies between the range minimum and maximum of +-value_c
+/// (sparse tables). Edges that may count add to the sums, only those that count for every tread to the
+/// sqrt(edges) divisor.
+struct BoundTable {
+    // levels[l][6 i + 2 c] / [6 i + 2 c + 1]: max / -min of channel c over samples i .. i + 2^l - 1
+    std::vector<std::vector<double>> levels;
+    double y0 = 0, inv_step = 4.0, shift = 0, reach = 0;
+    int n = 0;
+    explicit BoundTable(const Evidence& ev) {
+        n = static_cast<int>(ev.packed_n);
+        y0 = ev.packed_y0;
+        inv_step = ev.packed_inv_step;
+        for (double v : ev.interaction) shift = std::max(shift, std::abs(v));
+        shift = ev.interaction_sigma > 0 ? shift * ev.interaction_sigma + 1e-6 : 0.0;
+        reach = ev.interaction_sigma > 0
+                    ? (ev.interaction.size() - 1.0) / ev.interaction_scale * (1 + 1e-9) + 1e-9
+                    : 0.0;
+        std::vector<double> base(static_cast<std::size_t>(6 * n));
+        for (int i = 0; i < n; ++i)
+            for (int c = 0; c < 3; ++c) {
+                base[static_cast<std::size_t>(6 * i + 2 * c)] =
+                    ev.packed[static_cast<std::size_t>(3 * i + c)];
+                base[static_cast<std::size_t>(6 * i + 2 * c + 1)] =
+                    -ev.packed[static_cast<std::size_t>(3 * i + c)];
+            }
+        levels.push_back(std::move(base));
+        for (int w = 1; 2 * w <= n; w *= 2) {
+            const std::vector<double>& prev = levels.back();
+            std::vector<double> next(static_cast<std::size_t>(6 * (n - 2 * w + 1)));
+            for (std::size_t i = 0; i < next.size(); ++i) next[i] = std::max(prev[i], prev[i + 6 * w]);
+            levels.push_back(std::move(next));
+        }
+    }
+    /// Adds to up[c] the largest and to down[c] the smallest (negated) contribution w value_c (w = +1 foot,
+    /// -1 nose) that add_at() can make for a row in [a, b]; `maybe_zero`: the edge may not count at all.
+    void add(double a, double b, double w, bool maybe_zero, double* up, double* down) const {
+        const double fa = (a - y0) * inv_step, fb = (b - y0) * inv_step;
+        // add_at() reads samples floor(f) and floor(f) + 1 for 0 <= f < n - 1, else adds nothing.
+        if (!(fa >= 0) || fb >= n - 1.0) maybe_zero = true;
+        const int i0 = static_cast<int>(std::max(0.0, std::floor(fa)));
+        const int i1 = static_cast<int>(std::min<double>(n - 1, std::floor(fb) + 1));
+        if (i1 < i0) return;  // nothing read: adds 0
+        const int l = std::bit_width(static_cast<unsigned>(i1 - i0 + 1)) - 1;
+        const double* p = levels[static_cast<std::size_t>(l)].data() + 6 * i0;
+        const double* q = levels[static_cast<std::size_t>(l)].data() + 6 * (i1 - (1 << l) + 1);
+        const int sw = w > 0 ? 0 : 1;  // w value's maximum: value's (foot) or -value's (nose)
+        const double floor0 = maybe_zero ? 0.0 : -std::numeric_limits<double>::infinity();
+        for (int c = 0; c < 3; ++c) {
+            up[c] += std::max({p[2 * c + sw], q[2 * c + sw], floor0});
+            down[c] += std::max({p[2 * c + 1 - sw], q[2 * c + 1 - sw], floor0});
+        }
+    }
+};
+
+double flight_bound(const Evidence& ev, const BoundTable& B, double d, double r, double ta, double tb) {
+    const RowProjector& P = ev.proj;
+    const int steps = std::min(ev.max_steps, 32);
+    constexpr int kMaxEdges = 2 * 32;
+    double lo[kMaxEdges], hi[kMaxEdges];
+    int m = 0;
+    auto edge = [&](double x0, double x1, double z) {
+        const double p0 = x0 * P.az + z * P.bz + P.ez, p1 = x1 * P.az + z * P.bz + P.ez;
+        if (!(p0 > 1e-6) || !(p1 > 1e-6)) return false;
+        const double r0 = P.fy * (x0 * P.ay + z * P.by + P.ey) / p0 + P.cy;
+        const double r1 = P.fy * (x1 * P.ay + z * P.by + P.ey) / p1 + P.cy;
+        if (!std::isfinite(r0) || !std::isfinite(r1)) return false;
+        lo[m] = std::min(r0, r1), hi[m] = std::max(r0, r1);
+        ++m;
+        return true;
+    };
+    for (int k = 0; k < steps; ++k) {
+        const double x0 = d + k * ta, x1 = d + k * tb;
+        if (!edge(x0, x1, k * r) || !edge(x0, x1, (k + 1) * r))
+            return k == 0 ? 0.0 : std::numeric_limits<double>::infinity();
+        if (hi[m - 1] < ev.top) {  // this nose is above the area for every tread: the flight ends before it
+            m -= 2;
+            break;
+        }
+    }
+    double up[3] = {0, 0, 0}, down[3] = {0, 0, 0}, bound = 0;
+    int n_sure = 0;
+    for (int e = 0; e < m; ++e) {
+        // Neighbours whose rows may come within the shift table's reach push this edge's peak.
+        double widen = 0;
+        if (B.shift > 0) {
+            if (e > 0 && std::max(lo[e] - hi[e - 1], lo[e - 1] - hi[e]) < B.reach) widen += B.shift;
+            if (e + 1 >= m || std::max(lo[e] - hi[e + 1], lo[e + 1] - hi[e]) < B.reach) widen += B.shift;
+        }
+        if (lo[e] <= ev.bottom)
+            B.add(lo[e] - widen, hi[e] + widen, e % 2 == 0 ? 1.0 : -1.0, hi[e] > ev.bottom, up, down);
+        if (hi[e] <= ev.bottom) ++n_sure;
+        if (e % 2 == 1 && e >= 3) {
+            double sum = 0;
+            for (int c = 0; c < 3; ++c) sum += std::max(up[c], down[c]);
+            bound = std::max(bound, sum / std::sqrt(static_cast<double>(std::max(1, n_sure))));
+        }
+    }
+    return bound * (1 + 1e-9) + 1e-12;
 }
 
 }  // namespace
@@ -342,22 +508,70 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     // Coarse grid over (d, r, t) for one anchor: (a) the distance given is the first riser's foot; (b) that
     // foot has no edge (floor and riser of one colour) and the base edge was the first nose, at height r on
     // the same ray, so the first riser stands nearer by r / h.
+    // Exact pruning of the coarse grid: the fit that wins is the best score, the first in the grid's order
+    // (riser, distance, tread) among equal ones, whatever order the points are scored in. A sparse pass
+    // (every 3rd riser and tread) first finds a good score; then the tread loop of every (riser, distance)
+    // is searched by halving blocks of treads, and a block whose bound (flight_bound) is below the best
+    // score so far is skipped: none of its fits could win.
+    const BoundTable bounds(ev);
+    std::vector<double> treads, risers;
     auto coarse_search = [&](bool hidden_foot, double step_r, double step_t) {
         Fit f;
+        long f_index = -1;  // the best fit's place in the grid's order
+        treads.clear();
+        risers.clear();
+        for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += step_t) treads.push_back(t);
         for (double r = P.min_riser_m; r <= P.max_riser_m + 1e-9; r += step_r) {
             if (hidden_foot && !(h > r)) break;
-            const double anchor = hidden_foot ? distance_m * (h - r) / h : distance_m;
-            for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9;
-                 dd += P.coarse_distance_step_m) {
-                const double d = anchor + dd;
-                if (d <= 0.05) continue;
-                for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += step_t) {
+            risers.push_back(r);
+        }
+        const long nt = static_cast<long>(treads.size());
+        long n_dd = 0;
+        for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9;
+             dd += P.coarse_distance_step_m)
+            ++n_dd;
+        constexpr int kSparse = 3;
+        auto consider = [&](double d, double r, std::size_t j, long index) {
+            int n = 0;
+            const double s = score(d, r, treads[j], &n);
+            if (s > f.score || (s == f.score && index < f_index))
+                f = {s, r, treads[j], d, n}, f_index = index;
+        };
+        for (int pass = 0; pass < 2; ++pass) {
+            for (std::size_t ir = 0; ir < risers.size(); ++ir) {
+                const double r = risers[ir];
+                const double anchor = hidden_foot ? distance_m * (h - r) / h : distance_m;
+                long id = 0;
+                for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9;
+                     dd += P.coarse_distance_step_m, ++id) {
+                    const double d = anchor + dd;
+                    if (d <= 0.05) continue;
+                    const bool sparse_r = ir % kSparse == 0;
+                    if (pass == 0 && !sparse_r) continue;
                     // A flight needs its second step's nose in view, and a longer tread only lifts it
                     // further towards the horizon (2 r below the camera).
-                    if (2 * r < h && ev.row(d + t, 2 * r) < ev.top) break;
-                    int n = 0;
-                    const double s = score(d, r, t, &n);
-                    if (s > f.score) f = {s, r, t, d, n};
+                    std::size_t end = 0;
+                    while (end < treads.size() && !(2 * r < h && ev.row(d + treads[end], 2 * r) < ev.top))
+                        ++end;
+                    const long base = (static_cast<long>(ir) * n_dd + id) * nt;
+                    if (pass == 0) {
+                        for (std::size_t j = 0; j < end; j += kSparse)
+                            consider(d, r, j, base + static_cast<long>(j));
+                        continue;
+                    }
+                    auto search = [&](auto& self, std::size_t j0, std::size_t j1) -> void {
+                        if (j1 - j0 > 2) {
+                            if (flight_bound(ev, bounds, d, r, treads[j0], treads[j1 - 1]) < f.score) return;
+                            const std::size_t mid = (j0 + j1) / 2;
+                            self(self, j0, mid);
+                            self(self, mid, j1);
+                            return;
+                        }
+                        for (std::size_t j = j0; j < j1; ++j)
+                            if (!(sparse_r && j % kSparse == 0))
+                                consider(d, r, j, base + static_cast<long>(j));
+                    };
+                    if (end > 0) search(search, 0, end);
                 }
             }
         }
