@@ -123,6 +123,49 @@ TEST(EgoMotionTracker, TwoMoversAreTwoObjects) {
     EXPECT_EQ(r.objects.size(), 2u);
 }
 
+/// Frames of a mostly flat background with a few textured squares (few corners, as the simulated floor),
+/// the camera swaying sideways, and from frame `enter` on a large textured patch moving right: its fresh
+/// corners outnumber the background's at once.
+static std::vector<cv::Mat> big_mover_stream(int frames, int enter, float speed) {
+    cv::Mat bg(480, 640, CV_8UC1, cv::Scalar(128));
+    for (int k = 0; k < 24; ++k) {
+        const cv::Rect r(40 + (k % 6) * 100, 40 + (k / 6) * 110, 14, 14);
+        texture(r.size(), 40u + k, 1.2).copyTo(bg(r));
+    }
+    auto camera = [](int i) { return translation(-160 - 3.0 * std::sin(i * 0.35), -120); };
+    std::vector<Patch> patch{{texture({130, 150}, 21, 1.2), {70, 40}, {speed, 0}}};
+    std::vector<cv::Mat> out;
+    for (int i = 0; i < frames; ++i)
+        out.push_back(i < enter ? render(bg, camera, {}, i) : render(bg, camera, patch, i));
+    return out;
+}
+
+TEST(EgoMotionTracker, ABigFreshMoverDoesNotBecomeTheBackground) {
+    // background_veteran_frames: the corners seen as background for 5+ frames outvote the big patch's fresh
+    // corners, so the background model stays the background's and the still squares are not reported.
+    // Without it the fit takes the patch for the background and reports the squares as movers. (The patch
+    // itself is not found either way: holding most corners, its residual is the frame's median, which
+    // residual_noise_factor takes for noise; docs/tracking.md "Session 6: accuracy".)
+    const int enter = 12, frames = 40;
+    const auto stream = big_mover_stream(frames, enter, 2.5f);
+    auto false_frames = [&](const TrackerParams& p) {
+        EgoMotionTracker tracker{p};
+        int count = 0;
+        for (int i = 0; i < frames; ++i) {
+            auto r = tracker.process(stream[i]);
+            const cv::Rect patch(cvRound(70 + 2.5f * i), 40, 130, 150);
+            bool outside = false;
+            for (const auto& o : r.objects) outside = outside || !patch.contains(o.centre);
+            count += i >= enter && outside;
+        }
+        return count;
+    };
+    TrackerParams p;
+    EXPECT_EQ(false_frames(p), 0);
+    p.background_veteran_frames = 0;
+    EXPECT_GT(false_frames(p), 10);
+}
+
 TEST(EgoMotionTracker, IdSurvivesAShortOcclusion) {
     EgoMotionTracker tracker{TrackerParams{}};
     cv::Mat bg = texture({640, 480}, 14);
