@@ -439,12 +439,19 @@ struct BoundTable {
     }
 };
 
-double flight_bound(const Evidence& ev, const BoundTable& B, double d, double r, double ta, double tb) {
+/// Whether some tread in [ta, tb] may score above `threshold` (at or above it with `or_equal`): false only
+/// when the bound over the whole block stays below. Stops at the first prefix whose bound reaches it.
+bool flight_may_beat(const Evidence& ev, const BoundTable& B, double d, double r, double ta, double tb,
+                     double threshold, bool or_equal) {
     const RowProjector& P = ev.proj;
     const int steps = std::min(ev.max_steps, 32);
     constexpr int kMaxEdges = 2 * 32;
     double lo[kMaxEdges], hi[kMaxEdges];
     int m = 0;
+    auto beats = [&](double bound) {
+        bound = bound * (1 + 1e-9) + 1e-12;
+        return or_equal ? bound >= threshold : bound > threshold;
+    };
     auto edge = [&](double x0, double x1, double z) {
         const double p0 = x0 * P.az + z * P.bz + P.ez, p1 = x1 * P.az + z * P.bz + P.ez;
         if (!(p0 > 1e-6) || !(p1 > 1e-6)) return false;
@@ -455,18 +462,10 @@ double flight_bound(const Evidence& ev, const BoundTable& B, double d, double r,
         ++m;
         return true;
     };
-    for (int k = 0; k < steps; ++k) {
-        const double x0 = d + k * ta, x1 = d + k * tb;
-        if (!edge(x0, x1, k * r) || !edge(x0, x1, (k + 1) * r))
-            return k == 0 ? 0.0 : std::numeric_limits<double>::infinity();
-        if (hi[m - 1] < ev.top) {  // this nose is above the area for every tread: the flight ends before it
-            m -= 2;
-            break;
-        }
-    }
-    double up[3] = {0, 0, 0}, down[3] = {0, 0, 0}, bound = 0;
-    int n_sure = 0;
-    for (int e = 0; e < m; ++e) {
+    double up[3] = {0, 0, 0}, down[3] = {0, 0, 0};
+    int n_sure = 0, done = 0;
+    // Edge e is bounded once its upper neighbour's rows are known (or the flight ends at it).
+    auto process = [&](int e) {
         // Neighbours whose rows may come within the shift table's reach push this edge's peak.
         double widen = 0;
         if (B.shift > 0) {
@@ -479,10 +478,25 @@ double flight_bound(const Evidence& ev, const BoundTable& B, double d, double r,
         if (e % 2 == 1 && e >= 3) {
             double sum = 0;
             for (int c = 0; c < 3; ++c) sum += std::max(up[c], down[c]);
-            bound = std::max(bound, sum / std::sqrt(static_cast<double>(std::max(1, n_sure))));
+            if (beats(sum / std::sqrt(static_cast<double>(std::max(1, n_sure))))) return true;
         }
+        return false;
+    };
+    for (int k = 0;; ++k) {
+        bool end = k >= steps;
+        if (!end) {
+            const double x0 = d + k * ta, x1 = d + k * tb;
+            // The first step does not move with the tread: a flight without it scores nothing (-1).
+            if (!edge(x0, x1, k * r) || !edge(x0, x1, (k + 1) * r)) return k == 0 ? beats(0.0) : true;
+            if (hi[m - 1] < ev.top) {  // this nose is above the area for every tread: the flight ends
+                m -= 2;
+                end = true;
+            }
+        }
+        for (const int upto = end ? m : m - 1; done < upto; ++done)
+            if (process(done)) return true;
+        if (end) return false;
     }
-    return bound * (1 + 1e-9) + 1e-12;
 }
 
 }  // namespace
@@ -510,9 +524,9 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     // the same ray, so the first riser stands nearer by r / h.
     // Exact pruning of the coarse grid: the fit that wins is the best score, the first in the grid's order
     // (riser, distance, tread) among equal ones, whatever order the points are scored in. A sparse pass
-    // (every 3rd riser and tread) first finds a good score; then the tread loop of every (riser, distance)
-    // is searched by halving blocks of treads, and a block whose bound (flight_bound) is below the best
-    // score so far is skipped: none of its fits could win.
+    // (every 4th riser, every 8th tread) first finds a good score; then the tread loop of every (riser,
+    // distance) is searched by halving blocks of treads, and a block whose bound (flight_may_beat) is below
+    // the best score so far is skipped: none of its fits could win.
     const BoundTable bounds(ev);
     std::vector<double> treads, risers;
     auto coarse_search = [&](bool hidden_foot, double step_r, double step_t) {
@@ -530,7 +544,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
         for (double dd = -P.distance_search_m; dd <= P.distance_search_m + 1e-9;
              dd += P.coarse_distance_step_m)
             ++n_dd;
-        constexpr int kSparse = 3;
+        constexpr int kSparseR = 4, kSparseT = 8;
         auto consider = [&](double d, double r, std::size_t j, long index) {
             int n = 0;
             const double s = score(d, r, treads[j], &n);
@@ -546,7 +560,7 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
                      dd += P.coarse_distance_step_m, ++id) {
                     const double d = anchor + dd;
                     if (d <= 0.05) continue;
-                    const bool sparse_r = ir % kSparse == 0;
+                    const bool sparse_r = ir % kSparseR == 0;
                     if (pass == 0 && !sparse_r) continue;
                     // A flight needs its second step's nose in view, and a longer tread only lifts it
                     // further towards the horizon (2 r below the camera).
@@ -555,20 +569,21 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
                         ++end;
                     const long base = (static_cast<long>(ir) * n_dd + id) * nt;
                     if (pass == 0) {
-                        for (std::size_t j = 0; j < end; j += kSparse)
+                        for (std::size_t j = 0; j < end; j += kSparseT)
                             consider(d, r, j, base + static_cast<long>(j));
                         continue;
                     }
                     auto search = [&](auto& self, std::size_t j0, std::size_t j1) -> void {
                         if (j1 - j0 > 2) {
-                            if (flight_bound(ev, bounds, d, r, treads[j0], treads[j1 - 1]) < f.score) return;
+                            if (!flight_may_beat(ev, bounds, d, r, treads[j0], treads[j1 - 1], f.score, true))
+                                return;
                             const std::size_t mid = (j0 + j1) / 2;
                             self(self, j0, mid);
                             self(self, mid, j1);
                             return;
                         }
                         for (std::size_t j = j0; j < j1; ++j)
-                            if (!(sparse_r && j % kSparse == 0))
+                            if (!(sparse_r && j % kSparseT == 0))
                                 consider(d, r, j, base + static_cast<long>(j));
                     };
                     if (end > 0) search(search, 0, end);
@@ -578,17 +593,36 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
         return f;
     };
     // Fine search around a coarse optimum.
+    // Fine search around a coarse optimum; its tread loop pruned like the coarse grid's (in order, so a
+    // block that cannot beat the best so far is skipped).
+    std::vector<double> fine_treads;
     auto refine = [&](const Fit& c, double span_r, double span_t) {
         Fit f = c;
         const double fine_r = P.grid_step_m / 2.0 * scale_r, fine_t = P.grid_step_m / 2.0 * scale_t;
+        fine_treads.clear();
+        for (double t = c.tread - span_t; t <= c.tread + span_t + 1e-9; t += fine_t)
+            if (!(t < P.min_tread_m)) fine_treads.push_back(t);
         for (double d = c.distance - 0.005; d <= c.distance + 0.005 + 1e-9; d += 0.0025)
-            for (double r = c.riser - span_r; r <= c.riser + span_r + 1e-9; r += fine_r)
-                for (double t = c.tread - span_t; t <= c.tread + span_t + 1e-9; t += fine_t) {
-                    if (r < P.min_riser_m || t < P.min_tread_m) continue;
-                    int n = 0;
-                    const double s = score(d, r, t, &n);
-                    if (s > f.score) f = {s, r, t, d, n};
-                }
+            for (double r = c.riser - span_r; r <= c.riser + span_r + 1e-9; r += fine_r) {
+                if (r < P.min_riser_m) continue;
+                auto search = [&](auto& self, std::size_t j0, std::size_t j1) -> void {
+                    if (j1 - j0 > 2) {
+                        if (!flight_may_beat(ev, bounds, d, r, fine_treads[j0], fine_treads[j1 - 1], f.score,
+                                             false))
+                            return;
+                        const std::size_t mid = (j0 + j1) / 2;
+                        self(self, j0, mid);
+                        self(self, mid, j1);
+                        return;
+                    }
+                    for (std::size_t j = j0; j < j1; ++j) {
+                        int n = 0;
+                        const double s = score(d, r, fine_treads[j], &n);
+                        if (s > f.score) f = {s, r, fine_treads[j], d, n};
+                    }
+                };
+                if (!fine_treads.empty()) search(search, 0, fine_treads.size());
+            }
         return f;
     };
     Fit best;
