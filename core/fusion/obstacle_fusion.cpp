@@ -215,6 +215,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 if (sum == recent) sp.anchors = StairAnchors::HiddenFootOnly;
             }
             const StairEstimate s = estimate_stairs(in.frame, roi, in.intrinsics, pose, d / base_scale, sp);
+            out.stair_fit = true;
             out.stair_segments = static_cast<int>(s.segments.size());
             out.stair_score = s.score;
             if (s.ok) {

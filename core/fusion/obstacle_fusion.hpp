@@ -103,6 +103,7 @@ struct ObstacleFusionOutput {
     // pose fusion used, and the stair fit's evidence.
     ObstacleGeometry frame_geometry;
     CameraPose pose;
+    bool stair_fit = false;                 // the stair fit (estimate_stairs) ran on this frame
     int stair_segments = 0;                 // near-horizontal segments found in the stairs ROI
     double stair_score = 0;                 // the stair fit's score over the profile's noise level
     double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)

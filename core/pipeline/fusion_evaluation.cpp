@@ -65,6 +65,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
     }
     std::map<Key, Bucket> buckets;
     std::map<std::string, std::vector<double>> stage_ms;  // per scenario: fusion's thread CPU per frame
+    std::map<std::string, std::vector<double>> fit_ms;    // ... on the frames the stair fit ran
     auto add = [&](const Key& k, double err, bool in_range) {
         Bucket& b = buckets[k];
         if (in_range) ++b.in_range;
@@ -134,6 +135,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                 clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
                 stage_ms[scenario].push_back((cpu1.tv_sec - cpu0.tv_sec) * 1e3 +
                                              (cpu1.tv_nsec - cpu0.tv_nsec) * 1e-6);
+                if (out.stair_fit) fit_ms[scenario].push_back(stage_ms[scenario].back());
                 const double d = ob.distance_m;
                 const bool in_range = ob.cls != sim::ObstacleClass::None && std::isfinite(d) &&
                                       d >= params.min_distance_m && d <= params.max_distance_m;
@@ -204,6 +206,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["cls"] = cls;
                     j["d_true"] = d;
                     j["fusion_cpu_ms"] = stage_ms[scenario].back();
+                    j["stair_fit"] = out.stair_fit;
                     j["d_camera"] = num(camera);
                     j["d_fused"] = num(fused);
                     j["sd_fused"] = num(out.verdict.distance.sd_m);
@@ -335,6 +338,11 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
         for (double x : v) st.mean_ms += x, st.max_ms = std::max(st.max_ms, x);
         if (!v.empty()) st.mean_ms /= v.size();
         median_p90(v, st.median_ms, st.p90_ms);
+        std::vector<double>& f = fit_ms[scenario];
+        st.fit_frames = static_cast<int>(f.size());
+        for (double x : f) st.fit_mean_ms += x;
+        if (!f.empty()) st.fit_mean_ms /= f.size();
+        median_p90(f, st.fit_median_ms, st.fit_p90_ms);
         e.fusion_cpu.push_back(st);
     }
     for (const char* q : {"distance", "riser", "tread", "tread (fit)"})
@@ -380,6 +388,13 @@ std::string to_markdown(const FusionEvaluation& e, bool per_seed) {
     for (const auto& st : e.fusion_cpu) {
         std::snprintf(buf, sizeof buf, " %s mean %.3f / median %.3f / p90 %.3f / max %.2f ms;",
                       st.scenario.c_str(), st.mean_ms, st.median_ms, st.p90_ms, st.max_ms);
+        o << buf;
+    }
+    for (const auto& st : e.fusion_cpu) {
+        if (st.fit_frames == 0) continue;
+        std::snprintf(buf, sizeof buf,
+                      " %s on its %d stair fit frames mean %.3f / median %.3f / p90 %.3f ms;",
+                      st.scenario.c_str(), st.fit_frames, st.fit_mean_ms, st.fit_median_ms, st.fit_p90_ms);
         o << buf;
     }
     o << "\n";
@@ -475,6 +490,10 @@ Json to_json(const FusionEvaluation& e) {
         jc["median_ms"] = st.median_ms;
         jc["p90_ms"] = st.p90_ms;
         jc["max_ms"] = st.max_ms;
+        jc["fit_frames"] = st.fit_frames;
+        jc["fit_mean_ms"] = st.fit_mean_ms;
+        jc["fit_median_ms"] = st.fit_median_ms;
+        jc["fit_p90_ms"] = st.fit_p90_ms;
         cpu.push_back(jc);
     }
     j["fusion_cpu"] = cpu;

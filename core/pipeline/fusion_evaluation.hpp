@@ -85,6 +85,8 @@ struct FusionEvaluation {
         std::string scenario;
         int frames = 0;
         double mean_ms = 0, median_ms = 0, p90_ms = 0, max_ms = 0;  // thread CPU of ObstacleFusion::update
+        int fit_frames = 0;  // frames on which the stair fit ran, and the stage's CPU on those alone
+        double fit_mean_ms = 0, fit_median_ms = 0, fit_p90_ms = 0;
     };
     std::vector<StageTime> fusion_cpu;  // per scenario
     int frames_total = 0;
