@@ -157,7 +157,7 @@ int run_bench(const std::vector<std::string>& args) {
     // the cascade search (resize, detectMultiScale and its grouping, the gate), and on the strongest
     // detection the ROI vector, the PCA projection and the hierarchical SVM (recognize() without a verifier
     // does exactly these).
-    std::vector<double> recognize, grey_ms, detect_ms, vector_ms, pca_ms, svm_ms;
+    std::vector<double> recognize, grey_ms, detect_ms, vector_ms, pca_ms, svm_ms, no_votes_ms, votes_ms;
     std::string recognizer_note;
     {
         const std::string dir = models.empty() ? ers::resource_path("models/obstacles") : models;
@@ -170,6 +170,25 @@ int run_bench(const std::vector<std::string>& args) {
                 const auto t0 = now();
                 rec->recognize(images[i], views[i], stream);
                 recognize.push_back(since(t0));
+            }
+            // The votes (classify_votes, verifier_votes): the same stream call with both 0, per frame the
+            // difference (only when the bundle votes).
+            const auto& params = rec->params();
+            if (params.classify_votes > 0 || params.verifier_votes > 0) {
+                auto rec0 = ers::recognition::ObstacleRecognizer::load(dir);
+                if (rec0) {
+                    auto p0 = params;
+                    p0.classify_votes = 0;
+                    p0.verifier_votes = 0;
+                    rec0->set_params(p0);
+                    ers::recognition::RecognizerStream stream0;
+                    for (std::size_t i = 0; i < images.size(); ++i) {
+                        const auto t0 = now();
+                        rec0->recognize(images[i], views[i], stream0);
+                        no_votes_ms.push_back(since(t0));
+                        votes_ms.push_back(recognize[i] - no_votes_ms.back());
+                    }
+                }
             }
             for (std::size_t i = 0; i < images.size(); ++i) {
                 auto t0 = now();
@@ -256,6 +275,8 @@ int run_bench(const std::vector<std::string>& args) {
         j["recognize_vector_ms"] = ers::Json::number_or_null(stat(vector_ms).median);
         j["recognize_pca_ms"] = ers::Json::number_or_null(stat(pca_ms).median);
         j["recognize_svm_ms"] = ers::Json::number_or_null(stat(svm_ms).median);
+        j["recognize_no_votes_ms"] = ers::Json::number_or_null(stat(no_votes_ms).median);
+        j["recognize_votes_ms"] = ers::Json::number_or_null(stat(votes_ms).median);
         j["clock"] = wall ? "wall" : "thread_cpu";
         std::cout << j.dump(4) << "\n";
         return 0;
@@ -282,6 +303,10 @@ int run_bench(const std::vector<std::string>& args) {
         row("  ROI vector", vector_ms, note);
         row("  PCA projection", pca_ms, "");
         row("  SVM stages", svm_ms, "");
+        if (!votes_ms.empty()) {
+            row("  without the votes", no_votes_ms, "");
+            row("  votes", votes_ms, "   (per frame: recogniser - without)");
+        }
     }
     std::printf("%-28s %10.2f %10.2f %10.2f\n", "whole pipeline, k = 1", p.median, p.p90, p.mean);
     char label[64];

@@ -1,7 +1,9 @@
 #include "recognition/hierarchical_svm.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -74,9 +76,119 @@ cv::Ptr<cv::ml::SVM> train_stage(const cv::Mat& x, const cv::Mat& labels, const 
     return svm;
 }
 
-double raw_margin(const cv::Ptr<cv::ml::SVM>& svm, const cv::Mat& row) {
+// OpenCV's calc_rbf for n support vectors at once (svt: d x n, dimension-major): for each one the double
+// sum of its float differences to x squared, two at a time (s += t0*t0 + t1*t1) in steps of 4 variables,
+// the rest one at a time, times -gamma, as a float. Each lane does calc_rbf's operations in calc_rbf's
+// order (no reassociation, no FMA: neither target enables it), so the floats are calc_rbf's.
+__attribute__((target_clones("avx2", "default"))) void rbf_exponents(int n, int d, const float* svt,
+                                                                     const float* x, double neg_gamma,
+                                                                     double* s, float* out) {
+    for (int j = 0; j < n; ++j) s[j] = 0.0;
+    int k = 0;
+    for (; k <= d - 4; k += 4) {
+        const float* a0 = svt + static_cast<std::size_t>(k) * n;
+        const float* a1 = a0 + n;
+        const float* a2 = a1 + n;
+        const float* a3 = a2 + n;
+        const float x0 = x[k], x1 = x[k + 1], x2 = x[k + 2], x3 = x[k + 3];
+        for (int j = 0; j < n; ++j) {
+            double t0 = a0[j] - x0;
+            double t1 = a1[j] - x1;
+            s[j] += t0 * t0 + t1 * t1;
+            t0 = a2[j] - x2;
+            t1 = a3[j] - x3;
+            s[j] += t0 * t0 + t1 * t1;
+        }
+    }
+    for (; k < d; ++k) {
+        const float* a = svt + static_cast<std::size_t>(k) * n;
+        const float xk = x[k];
+        for (int j = 0; j < n; ++j) {
+            const double t0 = a[j] - xk;
+            s[j] += t0 * t0;
+        }
+    }
+    for (int j = 0; j < n; ++j) out[j] = static_cast<float>(s[j] * neg_gamma);
+}
+
+}  // namespace
+
+SvmMargin::SvmMargin(const cv::Ptr<cv::ml::SVM>& svm) : svm_(svm) {
+    if (!svm || !svm->isTrained() || svm->getType() != cv::ml::SVM::C_SVC ||
+        svm->getKernelType() != cv::ml::SVM::RBF)
+        return;
+    const cv::Mat sv = svm->getSupportVectors();
+    if (sv.empty() || sv.type() != CV_32F || !sv.isContinuous()) return;
+    cv::Mat alpha, index;
+    try {
+        rho_ = svm->getDecisionFunction(0, alpha, index);
+    } catch (const cv::Exception&) {
+        return;
+    }
+    // Two classes: one decision function (a second one means more classes: predict() then).
+    if (alpha.empty() || alpha.type() != CV_64F || index.type() != CV_32S || alpha.total() != index.total())
+        return;
+    {
+        cv::Mat a2, i2;
+        bool more = true;
+        try {
+            svm->getDecisionFunction(1, a2, i2);
+        } catch (const cv::Exception&) {
+            more = false;
+        }
+        if (more) return;
+    }
+    const int n = sv.rows, d = sv.cols;
+    if (d != svm->getVarCount()) return;
+    for (int i = 0; i < static_cast<int>(index.total()); ++i)
+        if (index.at<int>(i) < 0 || index.at<int>(i) >= n) return;
+    svt_.resize(static_cast<std::size_t>(n) * d);
+    for (int j = 0; j < n; ++j)
+        for (int k = 0; k < d; ++k) svt_[static_cast<std::size_t>(k) * n + j] = sv.at<float>(j, k);
+    alpha_.assign(alpha.ptr<double>(), alpha.ptr<double>() + alpha.total());
+    index_.assign(index.ptr<int>(), index.ptr<int>() + index.total());
+    gamma_ = -svm->getGamma();
+    n_ = n;
+    d_ = d;
+    // A check against predict() on a few rows (support vectors and their mean): any difference (an OpenCV
+    // whose predict() differs from the one this mirrors) turns the vectorised path off.
+    cv::Mat mean;
+    cv::reduce(sv, mean, 0, cv::REDUCE_AVG, CV_32F);
+    for (const cv::Mat& row : {sv.row(0), sv.row(n - 1), mean}) {
+        const cv::Mat r = row.clone();
+        const float want = svm->predict(r, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
+        const float got = (*this)(r);
+        if (std::memcmp(&want, &got, sizeof want) != 0) {
+            n_ = 0;
+            return;
+        }
+    }
+}
+
+float SvmMargin::operator()(const cv::Mat& row) const {
+    if (svm_.empty()) return 0.0f;
+    if (n_ <= 0 || row.type() != CV_32F || row.rows != 1 || row.cols != d_ || !row.isContinuous())
+        return svm_->predict(row, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
+    thread_local std::vector<double> s;
+    thread_local std::vector<float> k;
+    s.resize(static_cast<std::size_t>(n_));
+    k.resize(static_cast<std::size_t>(n_));
+    rbf_exponents(n_, d_, svt_.data(), row.ptr<float>(0), gamma_, s.data(), k.data());
+    cv::Mat K(1, n_, CV_32F, k.data());
+    cv::exp(K, K);
+    const float max_val = static_cast<float>(FLT_MAX * 1e-3);  // SVMKernelImpl::calc's clamp
+    for (int j = 0; j < n_; ++j)
+        if (k[static_cast<std::size_t>(j)] > max_val) k[static_cast<std::size_t>(j)] = max_val;
+    double sum = -rho_;
+    for (std::size_t i = 0; i < alpha_.size(); ++i) sum += alpha_[i] * k[static_cast<std::size_t>(index_[i])];
+    return static_cast<float>(sum);
+}
+
+namespace {
+
+double raw_margin(const SvmMargin& margin, const cv::Mat& row) {
     // OpenCV's two-class decision value is positive towards the smaller label (0 here).
-    return svm->predict(row, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
+    return margin(row);
 }
 
 std::string describe(const cv::Ptr<cv::ml::SVM>& svm) {
@@ -123,6 +235,7 @@ Result<HierarchicalSvm> HierarchicalSvm::train(const cv::Mat& features,
     try {
         out.wall_ = train_stage(x1, y1, params);
         out.stairs_ = train_stage(x2, y2, params);
+        out.make_margins();
     } catch (const cv::Exception& e) {
         return Error{std::string("SVM training failed: ") + e.what(), "svm"};
     }
@@ -138,15 +251,20 @@ HierarchicalSvm::Decision HierarchicalSvm::predict(const cv::Mat& row) const {
     // decision value is > 0 (SVMImpl::predict votes `sum > 0 ? i : j`), so the label is read off the
     // margin instead of a second predict() over every support vector (tests/recognition/
     // test_hierarchical_svm.cpp checks that they agree).
-    d.wall_margin = raw_margin(wall_, r);
+    d.wall_margin = raw_margin(wall_margin_, r);
     if (d.wall_margin > 0) {
         d.cls = ObstacleClass::Wall;
         return d;
     }
     d.reached_stage2 = true;
-    d.stairs_margin = raw_margin(stairs_, r);
+    d.stairs_margin = raw_margin(stairs_margin_, r);
     d.cls = d.stairs_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
     return d;
+}
+
+void HierarchicalSvm::make_margins() {
+    wall_margin_ = SvmMargin(wall_);
+    stairs_margin_ = SvmMargin(stairs_);
 }
 
 std::string HierarchicalSvm::describe_wall_stage() const {
@@ -193,6 +311,7 @@ Result<HierarchicalSvm> HierarchicalSvm::load(const std::string& wall_path, cons
     HierarchicalSvm out;
     out.wall_ = *w;
     out.stairs_ = *s;
+    out.make_margins();
     return out;
 }
 

@@ -33,6 +33,32 @@ struct HierarchicalSvmParams {
     double poly_coef0 = 1.0;
 };
 
+/// cv::ml::SVM::predict(row, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT) of one feature row, bit for bit,
+/// faster for a two-class RBF C-SVC: OpenCV's kernel sums (SVMKernelImpl::calc_rbf: per support vector a
+/// double sum of float differences squared, in pairs, in the same order; then cv::exp on the floats, the
+/// same clamp, and the decision sum over the support vectors in order) evaluated over all support vectors
+/// at once (vectorised across them, AVX2 where the CPU has it, never fused multiply-adds) instead of one
+/// after another. Any other SVM is handed to predict().
+class SvmMargin {
+  public:
+    SvmMargin() = default;
+    explicit SvmMargin(const cv::Ptr<cv::ml::SVM>& svm);
+    /// The raw two-class decision value (OpenCV's float) of a 1 x var_count CV_32F row.
+    float operator()(const cv::Mat& row) const;
+    /// True when the vectorised path is used (two-class RBF C-SVC).
+    bool vectorised() const { return n_ > 0; }
+    bool empty() const { return svm_.empty(); }
+
+  private:
+    cv::Ptr<cv::ml::SVM> svm_;
+    int n_ = 0, d_ = 0;   // support vectors, variables
+    double gamma_ = 0.0;  // -gamma, as calc_rbf multiplies
+    double rho_ = 0.0;
+    std::vector<float> svt_;  // d_ x n_: the support vectors, dimension-major
+    std::vector<double> alpha_;
+    std::vector<int> index_;
+};
+
 class HierarchicalSvm {
   public:
     /// What the two stages said about one feature row.
@@ -69,8 +95,10 @@ class HierarchicalSvm {
     static Result<HierarchicalSvm> load(const std::string& wall_path, const std::string& stairs_path);
 
   private:
-    cv::Ptr<cv::ml::SVM> wall_;    // label 0 = wall, 1 = climbable
-    cv::Ptr<cv::ml::SVM> stairs_;  // label 0 = stairs, 1 = slope
+    void make_margins();
+    cv::Ptr<cv::ml::SVM> wall_;              // label 0 = wall, 1 = climbable
+    cv::Ptr<cv::ml::SVM> stairs_;            // label 0 = stairs, 1 = slope
+    SvmMargin wall_margin_, stairs_margin_;  // their predict(RAW_OUTPUT), bit for bit
 };
 
 }  // namespace ers::recognition

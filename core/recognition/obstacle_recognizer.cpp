@@ -77,6 +77,7 @@ struct ObstacleRecognizer::Impl {
     ModelBundle bundle;
     RecognizerParams params;
     bool use_verifier = true;
+    SvmMargin verifier;               // bundle.verifier's predict(RAW_OUTPUT), bit for bit
     mutable std::mutex detect_mutex;  // guards bundle.cascade (detectMultiScale is not reentrant)
 };
 
@@ -91,6 +92,7 @@ Result<ObstacleRecognizer> ObstacleRecognizer::load(const std::string& bundle_di
     if (!bundle) return bundle.error();
     auto impl = std::make_unique<Impl>();
     impl->bundle = std::move(*bundle);
+    if (!impl->bundle.verifier.empty()) impl->verifier = SvmMargin(impl->bundle.verifier);
     impl->params = params ? *params : RecognizerParams::from_json(impl->bundle.manifest.at("detection"));
     return ObstacleRecognizer(std::move(impl));
 }
@@ -425,11 +427,11 @@ Recognition classify_features(const ModelBundle& b, const cv::Mat& features, con
 }
 
 // The verifier's decision value for the PCA features of an ROI (see object_margin).
-double verifier_margin(const ModelBundle& b, const cv::Mat& features) {
+double verifier_margin(const SvmMargin& verifier, const cv::Mat& features) {
     // One kernel sum: OpenCV's two-class label is the smaller one (0 = obstacle) exactly when the decision
     // value is > 0 (as HierarchicalSvm::predict reads its stages), so the label is read off the margin
     // instead of a second predict() over every support vector.
-    const double raw = b.verifier->predict(features, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
+    const double raw = verifier(features);
     return raw > 0 ? std::max(raw, 1e-9) : -std::abs(raw);
 }
 }  // namespace
@@ -445,7 +447,7 @@ double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& r
     const ModelBundle& b = impl_->bundle;
     const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
     if (r.area() <= 0) return 0.0;
-    return verifier_margin(b, b.pca.project(b.pca.vector_of(frame, r)));
+    return verifier_margin(impl_->verifier, b.pca.project(b.pca.vector_of(frame, r)));
 }
 
 bool ObstacleRecognizer::has_verifier() const {
@@ -500,6 +502,8 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
     if (!frame.empty()) {
         cv::Mat grey = to_grey(frame);
         std::vector<Detection> found = detect_gated(grey, gates, around);
+        std::vector<cv::Rect> vote_rois;     // the accepted candidate's verifier vote boxes
+        std::vector<cv::Mat> vote_features;  // and their PCA features (empty: a box outside the frame)
         if (!has_verifier()) {
             if (!found.empty()) {
                 r = classify(grey, found.front().box);
@@ -507,7 +511,8 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             }
         } else {
             // The verifier and the classifier share each candidate's PCA features (object_margin() and
-            // classify() would compute them twice).
+            // classify() would compute them twice), and the classifier's votes below reuse the accepted
+            // candidate's vote-box features (the same boxes: vote_boxes is a prefix in n).
             const ModelBundle& b = impl_->bundle;
             const cv::Rect image(0, 0, grey.cols, grey.rows);
             int tried = 0;
@@ -516,11 +521,21 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 const cv::Rect box = d.box & image;
                 if (box.area() <= 0) continue;
                 const cv::Mat features = b.pca.project(b.pca.vector_of(grey, box));
-                double m = verifier_margin(b, features);
+                double m = verifier_margin(impl_->verifier, features);
+                vote_features.clear();
                 if (const int n = impl_->params.verifier_votes; n > 0) {  // cascade task (session 6)
-                    const std::vector<cv::Rect> vb = vote_boxes(box, grey.size(), n);
-                    for (const cv::Rect& v : vb) m += object_margin(grey, v);
-                    m /= static_cast<double>(vb.size() + 1);
+                    vote_rois = vote_boxes(box, grey.size(), n);
+                    for (const cv::Rect& v : vote_rois) {
+                        // object_margin(grey, v): v lies inside the frame (vote_boxes clamps it).
+                        const cv::Rect vr = v & image;
+                        if (vr.area() <= 0) {
+                            vote_features.emplace_back();
+                            continue;  // object_margin's 0
+                        }
+                        vote_features.push_back(b.pca.project(b.pca.vector_of(grey, vr)));
+                        m += verifier_margin(impl_->verifier, vote_features.back());
+                    }
+                    m /= static_cast<double>(vote_rois.size() + 1);
                 }
                 if (m <= 0) continue;
                 r = classify_features(b, features, box);
@@ -531,10 +546,41 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             r.candidates = tried;
         }
         if (r.detected && impl_->params.classify_votes > 0) {  // cascade task (session 6)
+            // majority_class(r.cls, classes of the copies), stopping as soon as no remaining copy can
+            // change its answer (the ROI's class wins ties: it is decided once it is at least every other
+            // class's count plus the copies left; another class once it is strictly above).
+            const ModelBundle& b = impl_->bundle;
+            const cv::Rect image(0, 0, grey.cols, grey.rows);
+            const std::vector<cv::Rect> vb = vote_boxes(r.roi, grey.size(), impl_->params.classify_votes);
+            const int first = static_cast<int>(r.cls);
+            int counts[4] = {};
+            if (first >= 0 && first < 4) ++counts[first];
             std::vector<int> classes;
-            for (const cv::Rect& v : vote_boxes(r.roi, grey.size(), impl_->params.classify_votes))
-                classes.push_back(static_cast<int>(classify(grey, v).cls));
-            r.cls = static_cast<ObstacleClass>(majority_class(static_cast<int>(r.cls), classes));
+            for (std::size_t i = 0; i < vb.size(); ++i) {
+                const cv::Rect vr = vb[i] & image;
+                const bool cached = i < vote_features.size() && i < vote_rois.size() && vote_rois[i] == vb[i];
+                int c;
+                if (vr.area() <= 0)
+                    c = static_cast<int>(
+                        classify_features(b, b.pca.project(b.pca.vector_of(grey, vr)), vr).cls);
+                else
+                    c = static_cast<int>(
+                        classify_features(
+                            b, cached ? vote_features[i] : b.pca.project(b.pca.vector_of(grey, vr)), vr)
+                            .cls);
+                classes.push_back(c);
+                if (c >= 0 && c < 4) ++counts[c];
+                const int left = static_cast<int>(vb.size() - i - 1);
+                const int lead = majority_class(first, classes);
+                bool decided = true;
+                for (int k = 0; k < 4 && decided; ++k) {
+                    if (k == lead) continue;
+                    if (lead == first ? counts[k] + left > counts[lead] : counts[k] + left >= counts[lead])
+                        decided = false;
+                }
+                if (decided) break;
+            }
+            r.cls = static_cast<ObstacleClass>(majority_class(first, classes));
             r.climbable = is_climbable(r.cls);
         }
     }
