@@ -70,17 +70,36 @@ void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row)
     cv::cartToPolar(gx, gy, mag, ang, /*angleInDegrees=*/true);
     std::vector<float> hist(static_cast<std::size_t>(cells * cells * bins), 0.0f);
     const float per_bin = 180.0f / static_cast<float>(bins);
+    // The cell of each column and row, once (no integer division per pixel).
+    std::vector<int> cell_of(static_cast<std::size_t>(cells * cell));
+    for (int x = 0; x < cells * cell; ++x) cell_of[static_cast<std::size_t>(x)] = x / cell;
     for (int y = 0; y < cells * cell; ++y) {
         const float* m = mag.ptr<float>(y);
         const float* a = ang.ptr<float>(y);
+        float* hrow = &hist[static_cast<std::size_t>(cell_of[static_cast<std::size_t>(y)] * cells * bins)];
         for (int x = 0; x < cells * cell; ++x) {
             if (m[x] <= 0.0f) continue;
-            float t = std::fmod(a[x], 180.0f) / per_bin - 0.5f;  // bin centres at (b + 0.5) * per_bin
+            // std::fmod(a, 180) without the libm call (most of this loop's time): for a in [180, 360)
+            // a - 180 is exact (Sterbenz), as fmod's result is; anything else (360, NaN) goes to fmod.
+            const float ax = a[x];
+            const float folded = ax >= 0.0f && ax < 180.0f     ? ax
+                                 : ax >= 180.0f && ax < 360.0f ? ax - 180.0f
+                                                               : std::fmod(ax, 180.0f);
+            float t = folded / per_bin - 0.5f;  // bin centres at (b + 0.5) * per_bin
             if (t < 0) t += static_cast<float>(bins);
-            const int b0 = static_cast<int>(t) % bins;
-            const int b1 = (b0 + 1) % bins;
-            const float w1 = t - std::floor(t);
-            float* h = &hist[static_cast<std::size_t>(((y / cell) * cells + x / cell) * bins)];
+            int b0, b1;
+            float w1;
+            if (t >= 0.0f) {  // the usual case: trunc is floor, and b0 < 2 bins
+                const int ti = static_cast<int>(t);
+                b0 = ti < bins ? ti : ti % bins;
+                b1 = b0 + 1 < bins ? b0 + 1 : (b0 + 1) % bins;
+                w1 = t - static_cast<float>(ti);
+            } else {
+                b0 = static_cast<int>(t) % bins;
+                b1 = (b0 + 1) % bins;
+                w1 = t - std::floor(t);
+            }
+            float* h = hrow + cell_of[static_cast<std::size_t>(x)] * bins;
             h[b0] += m[x] * (1.0f - w1);
             h[b1] += m[x] * w1;
         }
