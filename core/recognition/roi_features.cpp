@@ -60,13 +60,37 @@ void pixels_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row) {
     g.reshape(1, 1).copyTo(row);
 }
 
+// cv::Sobel(f, gx, CV_32F, 1, 0, 1) and cv::Sobel(f, gy, CV_32F, 0, 1, 1) (kernel [-1 0 1], no smoothing,
+// BORDER_REFLECT_101: zero on the first and last column / row) of a resized grey patch: f holds whole
+// numbers 0..255, so each difference is exact whatever the order OpenCV sums in (+0 where equal).
+void central_differences(const cv::Mat& f, cv::Mat& gx, cv::Mat& gy) {
+    if (f.type() != CV_32F || f.rows < 2 || f.cols < 2) {
+        cv::Sobel(f, gx, CV_32F, 1, 0, 1);
+        cv::Sobel(f, gy, CV_32F, 0, 1, 1);
+        return;
+    }
+    const int w = f.cols, h = f.rows;
+    gx.create(h, w, CV_32F);
+    gy.create(h, w, CV_32F);
+    for (int y = 0; y < h; ++y) {
+        const float* r = f.ptr<float>(y);
+        const float* up = f.ptr<float>(y == 0 ? 1 : y - 1);
+        const float* dn = f.ptr<float>(y == h - 1 ? h - 2 : y + 1);
+        float* ox = gx.ptr<float>(y);
+        float* oy = gy.ptr<float>(y);
+        ox[0] = r[1] - r[1];
+        for (int x = 1; x + 1 < w; ++x) ox[x] = r[x + 1] - r[x - 1];
+        ox[w - 1] = r[w - 2] - r[w - 2];
+        for (int x = 0; x < w; ++x) oy[x] = dn[x] - up[x];
+    }
+}
+
 // Unsigned orientation histograms of the gradient (central differences) per cell, each bin shared linearly
 // between its two nearest orientations, then each cell divided by the L2 norm of its 3 x 3 neighbourhood.
 void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row) {
     const int side = spec.side, cell = spec.cell, bins = spec.bins, cells = side / cell;
     cv::Mat gx, gy, mag, ang;
-    cv::Sobel(f, gx, CV_32F, 1, 0, 1);
-    cv::Sobel(f, gy, CV_32F, 0, 1, 1);
+    central_differences(f, gx, gy);  // cv::Sobel(f, g, CV_32F, 1, 0, 1) and (0, 1, 1), bit for bit
     cv::cartToPolar(gx, gy, mag, ang, /*angleInDegrees=*/true);
     std::vector<float> hist(static_cast<std::size_t>(cells * cells * bins), 0.0f);
     const float per_bin = 180.0f / static_cast<float>(bins);
