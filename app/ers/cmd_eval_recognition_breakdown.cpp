@@ -23,7 +23,7 @@
 #include <sstream>
 
 #include "common/json.hpp"
-#include "fusion/camera_distance.hpp"
+#include "pipeline/sim_camera_view.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/training_samples.hpp"
@@ -115,19 +115,11 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             auto s = sim::load_scenario(r.scenario, r.seed);
             if (!s) continue;
             sim::SimulatedRobot robot(std::move(*s), {320, 240}, r.seed);
-            Telemetry attitude;
-            bool has_attitude = false;
+            pipeline::SimCameraView views(robot);
             std::ostringstream lines;
             for (int f = 0; f < p.frames; ++f) {
                 auto frame = robot.next_frame();
-                for (const Telemetry& tm : robot.telemetry_until(frame.truth.t)) {
-                    attitude = tm;
-                    has_attitude = true;
-                }
-                const recognition::CameraView view{
-                    robot.intrinsics(),
-                    fusion::camera_pose(robot.scenario().mount, has_attitude ? &attitude : nullptr,
-                                        frame.truth.t)};
+                const recognition::CameraView view = views.at(frame.truth.t);
                 const ObstacleClass truth = frame.truth.obstacle.cls;
                 if (truth != r.category) {
                     ++r.other;

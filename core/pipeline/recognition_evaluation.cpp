@@ -10,7 +10,7 @@
 #include <random>
 #include <sstream>
 
-#include "fusion/camera_distance.hpp"
+#include "pipeline/sim_camera_view.hpp"
 #include "recognition/cascade_xml.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/model_bundle.hpp"
@@ -249,20 +249,12 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
                                         jobs[static_cast<std::size_t>(j)].seed);
             if (!s) continue;
             sim::SimulatedRobot robot(std::move(*s), {320, 240}, jobs[static_cast<std::size_t>(j)].seed);
-            Telemetry attitude;  // the newest telemetry sample, as the pipeline holds it (base-row gate)
-            bool has_attitude = false;
+            SimCameraView views(robot);  // the base-row gate's pose, as the pipeline gives it
             // One stream state per recogniser: the frames go in stream order (temporal search, track_every).
             std::vector<recognition::RecognizerStream> streams(recs.size());
             for (int f = 0; f < p.frames_per_stream; ++f) {
                 auto frame = robot.next_frame();
-                for (const Telemetry& tm : robot.telemetry_until(frame.truth.t)) {
-                    attitude = tm;
-                    has_attitude = true;
-                }
-                const recognition::CameraView view{
-                    robot.intrinsics(),
-                    fusion::camera_pose(robot.scenario().mount, has_attitude ? &attitude : nullptr,
-                                        frame.truth.t)};
+                const recognition::CameraView view = views.at(frame.truth.t);
                 const ObstacleClass truth = frame.truth.obstacle.cls;
                 for (std::size_t k = 0; k < recs.size(); ++k) {
                     auto r = recs[k].recognize(frame.image, view, streams[k]);
