@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
@@ -213,7 +215,10 @@ void select_corners(const cv::Mat& eig, std::vector<cv::Point2f>& corners, int m
             continue;
         }
         for (; x + 4 <= w; x += 4) {
-            const cv::v_uint32x4 on = cv::v_load_expand_q(m + x) != none;
+            // v_load_expand_q reads its 4 bytes as one int: copied first, as mask rows need not be aligned.
+            std::uint32_t four;
+            std::memcpy(&four, m + x, sizeof four);
+            const cv::v_uint32x4 on = cv::v_load_expand_q(reinterpret_cast<const uchar*>(&four)) != none;
             vmax = cv::v_max(vmax, cv::v_select(cv::v_reinterpret_as_f32(on), cv::v_load(e + x), lowest));
             any = any || cv::v_check_any(on);
         }
