@@ -18,6 +18,7 @@
 #include "command.hpp"
 #include "common/json.hpp"
 #include "common/resources.hpp"
+#include "frame_record.hpp"
 #include "fusion/camera_distance.hpp"
 #include "options.hpp"
 #include "recognition/cascade_xml.hpp"
@@ -370,13 +371,8 @@ int run_eval_cascade(const std::vector<std::string>& args) {
                             }
                     }
                     if (per_frame.is_open()) {
-                        Json line = Json::object();
-                        line["scenario"] = r.scenario;
-                        line["seed"] = static_cast<double>(r.seed);
-                        line["frame"] = f;
-                        line["truth"] = recognition::to_string(truth);
-                        line["roi"] = Json::array({roi.x, roi.y, roi.width, roi.height});
-                        line["distance_m"] = frame.truth.obstacle.distance_m;
+                        Json line = cli::frame_record(r.scenario, r.seed, f, truth, roi,
+                                                      frame.truth.obstacle.distance_m);
                         line["gate_row"] = gate_row;
                         Json boxes = Json::array();
                         for (std::size_t q = 0; q < found.size() && q < 5; ++q)

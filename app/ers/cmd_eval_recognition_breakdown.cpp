@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include "common/json.hpp"
+#include "frame_record.hpp"
 #include "pipeline/sim_camera_view.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/obstacle_recognizer.hpp"
@@ -219,13 +220,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     if (oracle_margin > 0) ++r.oracle_accept;
                 }
                 if (jsonl.is_open()) {
-                    Json line = Json::object();
-                    line["scenario"] = r.scenario;
-                    line["seed"] = static_cast<double>(r.seed);
-                    line["frame"] = f;
-                    line["truth"] = recognition::to_string(truth);
-                    line["roi"] = Json::array({roi.x, roi.y, roi.width, roi.height});
-                    line["distance_m"] = frame.truth.obstacle.distance_m;
+                    Json line =
+                        frame_record(r.scenario, r.seed, f, truth, roi, frame.truth.obstacle.distance_m);
                     line["class"] = recognition::to_string(cls);
                     line["cause"] = kCauseNames[cause];
                     line["chosen"] = chosen;
