@@ -83,6 +83,86 @@ double find_base_row(const cv::Mat& frame, const cv::Rect& roi_in, const BaseRow
     return best + std::clamp(offset, -0.5, 0.5) + 0.5;
 }
 
+double find_base_row_in_box(const cv::Mat& frame, const cv::Rect& box_in, double top_row,
+                            const BoxBaseParams& params) {
+    if (frame.empty() || box_in.area() <= 0 || frame.rows < 16) return NAN;
+    const cv::Rect box = box_in & cv::Rect(0, 0, frame.cols, frame.rows);
+    if (box.width < 4) return NAN;
+    const int margin = static_cast<int>(box.width * (1.0 - params.column_fraction) / 2.0);
+    const int gap = std::max(1, params.step_gap_px), w = std::max(1, params.step_rows);
+    const int y0 = std::max({1 + gap + w, static_cast<int>(std::ceil(top_row)),
+                             box.y + static_cast<int>(params.top_fraction * box.height)});
+    const int y1 = frame.rows - 1 - std::max({1, params.bottom_margin_px, gap + w});
+    if (y1 < y0) return NAN;
+    const cv::Rect area = cv::Rect(box.x + margin, y0 - gap - w - 2, std::max(1, box.width - 2 * margin),
+                                   y1 - y0 + 2 * (gap + w + 2) + 1) &
+                          cv::Rect(0, 0, frame.cols, frame.rows);
+    cv::Mat smooth;
+    cv::GaussianBlur(frame(area), smooth, cv::Size(3, 3), 0.8);
+    const int nc = smooth.channels();
+    // Per channel, the mean of each row over the columns (index: image row).
+    std::vector<std::vector<double>> mean(static_cast<std::size_t>(nc),
+                                          std::vector<double>(static_cast<std::size_t>(frame.rows), 0.0));
+    for (int y = 0; y < smooth.rows; ++y) {
+        const std::uint8_t* row = smooth.ptr<std::uint8_t>(y);
+        for (int c = 0; c < nc; ++c) {
+            double s = 0;
+            for (int x = 0; x < smooth.cols; ++x) s += row[x * nc + c];
+            mean[static_cast<std::size_t>(c)][static_cast<std::size_t>(area.y + y)] = s / smooth.cols;
+        }
+    }
+    const int lo = area.y + 1, hi = area.y + smooth.rows - 2;  // rows whose gradient is defined
+    auto gradient = [&](int y) {
+        double g = 0;
+        for (int c = 0; c < nc; ++c) {
+            const auto& m = mean[static_cast<std::size_t>(c)];
+            const double d = 0.5 * (m[static_cast<std::size_t>(y + 1)] - m[static_cast<std::size_t>(y - 1)]);
+            if (std::abs(d) > std::abs(g)) g = d;
+        }
+        return g;
+    };
+    auto step = [&](int y) {
+        double best = 0;
+        for (int c = 0; c < nc; ++c) {
+            const auto& m = mean[static_cast<std::size_t>(c)];
+            double above = 0, below = 0;
+            for (int k = 0; k < w; ++k) {
+                above += m[static_cast<std::size_t>(y - gap - k)];
+                below += m[static_cast<std::size_t>(y + gap + k)];
+            }
+            best = std::max(best, std::abs(below - above) / w);
+        }
+        return best;
+    };
+    struct Candidate {
+        int y;
+        double step;
+    };
+    std::vector<Candidate> candidates;
+    double strongest = 0;
+    for (int y = std::max(y0, lo + 1); y <= std::min(y1, hi - 1); ++y) {
+        const double g = std::abs(gradient(y));
+        if (g < params.min_gradient || g < std::abs(gradient(y - 1)) || g < std::abs(gradient(y + 1)))
+            continue;
+        const double s = step(y);
+        if (s < params.min_step) continue;
+        candidates.push_back({y, s});
+        strongest = std::max(strongest, s);
+    }
+    int best = -1;
+    for (auto it = candidates.rbegin(); it != candidates.rend(); ++it)
+        if (it->step >= params.lowest_step_fraction * strongest) {
+            best = it->y;
+            break;
+        }
+    if (best < 0) return NAN;
+    const double a = std::abs(gradient(best - 1)), b = std::abs(gradient(best)),
+                 c = std::abs(gradient(best + 1));
+    const double denom = a - 2 * b + c;
+    const double offset = std::abs(denom) > 1e-9 ? 0.5 * (a - c) / denom : 0.0;
+    return best + std::clamp(offset, -0.5, 0.5) + 0.5;
+}
+
 std::vector<cv::Point2d> find_base_line(const cv::Mat& grey_in, const cv::Rect& roi_in, int bands,
                                         const BaseRowParams& params) {
     std::vector<cv::Point2d> points;

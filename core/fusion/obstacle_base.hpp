@@ -32,6 +32,29 @@ std::vector<double> edge_profile(const cv::Mat& frame, int x0, int x1);
 /// a BGR frame (then its colour edges count, see BaseRowParams::use_colour).
 double find_base_row(const cv::Mat& grey, const cv::Rect& roi, const BaseRowParams& params = {});
 
+/// Where the base is looked for when the ROI is the recogniser's box: the cascade's window is a context
+/// square around the obstacle (about 0.55-0.70 of the truth's context square, 130-140 px at 320x240 whatever
+/// the distance), so its bottom is not the obstacle's base. On the simulator (ers eval fusion --recognizer
+/// --seeds 4 --dump, the frames whose base is in view) the true base row lies at 0.50-1.45 of the box's
+/// height below its top (5th-95th percentile), from 60 px above the box's bottom to 60 px below it.
+struct BoxBaseParams {
+    double top_fraction = 0.4;     // the base is looked for below this share of the box's height ...
+    int bottom_margin_px = 2;      // ... down to this far above the image's bottom
+    double column_fraction = 0.6;  // central share of the box's width that is averaged
+    double min_gradient = 4.0;  // weakest mean |d/dy| (grey levels per pixel, strongest channel) of an edge
+    int step_gap_px = 2;        // an edge is a step between the floor and the obstacle: the mean colours of
+    int step_rows = 5;          // step_rows rows above and below it (step_gap_px rows left out at the edge,
+                                // so a thin line on the floor, a tile joint, is no step) ...
+    double min_step = 8.0;      // ... differ by at least this (grey levels, strongest channel) ...
+    double lowest_step_fraction = 0.3;  // ... and by this share of the strongest step's; the lowest one wins
+};
+
+/// The obstacle's base inside (or below) a detector's box: the lowest step edge (floor below, something else
+/// above) between `top_row` (the caller's bound: the box's top_fraction, the horizon's reach) and the image's
+/// bottom, over the box's central columns; sub-pixel, NaN when there is none.
+double find_base_row_in_box(const cv::Mat& frame, const cv::Rect& box, double top_row,
+                            const BoxBaseParams& params = {});
+
 /// The base edge sampled across the ROI: the refined base row of each of `bands` vertical bands, as image
 /// points (column at the band's centre, sub-pixel row); bands without an edge are left out.
 std::vector<cv::Point2d> find_base_line(const cv::Mat& grey, const cv::Rect& roi, int bands = 5,

@@ -54,7 +54,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         in.pose_override ? *in.pose_override
                          : camera_pose(in.mount, in.latest_telemetry, in.t, params_.attitude_extrapolation_s);
     out.pose = pose;
-    const cv::Rect roi = in.roi & cv::Rect(0, 0, in.frame.cols, in.frame.rows);
+    cv::Rect roi = in.roi & cv::Rect(0, 0, in.frame.cols, in.frame.rows);
 
     // Odometry: the times at which the step counter rose while walking give the cadence.
     for (const Telemetry& sample : in.telemetry) {
@@ -77,9 +77,11 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
 
     if (present) {
         if (in.cls != track_class_) {
-            filter_.reset();
-            history_.clear();
-            stair_frames_ = 0;
+            if (!params_.keep_track_over_class_flips || track_class_ == ObstacleClass::None) {
+                filter_.reset();
+                history_.clear();
+                stair_frames_ = 0;
+            }
             track_class_ = in.cls;
         }
         frames_without_ = 0;
@@ -108,9 +110,32 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     double base_row = NAN;
     // Nearer than about 0.7 m the obstacle's foot drops out of the bottom of the image: then the camera has
     // no reading (the filter carries the distance on by its closing speed and the range sensors).
-    const bool base_visible = roi.y + roi.height < in.frame.rows - params_.base_margin_px;
+    bool base_visible = roi.y + roi.height < in.frame.rows - params_.base_margin_px;
+    double box_base = NAN;  // RoiKind::Detector: the base found in and below the recogniser's box
+    const bool detector_roi = in.roi_kind == RoiKind::Detector;
+    if (detector_roi && present && have_frame && roi.area() > 0) {
+        // The box is a context square, not the obstacle's outline: the base is the lowest step edge (floor
+        // below it) from the box's upper part down to the image's bottom, no higher than the floor at
+        // box_max_distance_m. The geometry then works on the box cut at that base, as on an outline.
+        const double far_row =
+            image_row_of(in.intrinsics, pose, Eigen::Vector3d(params_.box_max_distance_m, 0.0, 0.0));
+        box_base =
+            find_base_row_in_box(in.frame, roi, std::isfinite(far_row) ? far_row : 0.0, params_.box_base);
+        base_visible = std::isfinite(box_base);
+        if (base_visible && params_.box_out_of_view_by_track && filter_.initialised()) {
+            // The track says the foot is below the image: the lowest edge in view is one of the obstacle's.
+            const double row =
+                image_row_of(in.intrinsics, pose, Eigen::Vector3d(filter_.estimate().distance_m, 0.0, 0.0));
+            if (std::isfinite(row) && row > in.frame.rows + 2.0) base_visible = false;
+        }
+        if (std::isfinite(box_base)) {
+            const int bottom = std::min(in.frame.rows, static_cast<int>(std::ceil(box_base)) + 1);
+            const int top = std::min(roi.y, bottom - 8);
+            roi = cv::Rect(roi.x, std::max(0, top), roi.width, bottom - std::max(0, top));
+        }
+    }
     if (present && have_frame && base_visible) {
-        base_row = find_base_row(in.frame, roi, params_.base);
+        base_row = detector_roi ? box_base : find_base_row(in.frame, roi, params_.base);
         if (!std::isfinite(base_row)) base_row = roi.y + roi.height;
         if (params_.use_camera) {
             DistanceMeasurement m =
@@ -290,6 +315,14 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             v.geometry.riser_m = v.geometry.tread_m = v.geometry.height_m = kNaN;
             v.geometry.steps = 0;
         }
+        // The window may hold another class's estimates (keep_track_over_class_flips): only this class's.
+        if (in.cls != ObstacleClass::Stairs) {
+            v.geometry.riser_m = v.geometry.tread_m = kNaN;
+            v.geometry.steps = 0;
+        }
+        if (in.cls != ObstacleClass::Slope) v.geometry.slope_deg = kNaN;
+        if (in.cls != ObstacleClass::Wall) v.geometry.height_m = kNaN;
+        if (in.cls == ObstacleClass::Slope) v.geometry.width_m = kNaN;
         if (in.cls == ObstacleClass::Stairs && std::isfinite(v.geometry.riser_m) && v.geometry.steps > 0)
             v.geometry.height_m = v.geometry.riser_m * v.geometry.steps;
     } else {

@@ -22,31 +22,48 @@
 
 namespace ers::fusion {
 
+/// What the ROI handed to fusion outlines.
+enum class RoiKind {
+    Detector,  // the recogniser's box: a context square around the obstacle (the cascade's window), whose
+               // bottom is not the obstacle's base (it may lie 60 px above or below it at 320x240)
+    Outline,   // the obstacle's own bounding box (the simulator's truth): its bottom is the base
+};
+
 struct ObstacleFusionParams {
     DistanceFilterParams distance;
     GroundPlaneParams ground;
     DecisionParams decision;
     BaseRowParams base;
+    BoxBaseParams box_base;           // RoiKind::Detector: the base searched for in and below the box ...
+    double box_max_distance_m = 4.0;  // ... no higher than the floor row this far ahead (gyro attitude)
+    bool box_out_of_view_by_track = true;  // RoiKind::Detector: the distance track's prediction puts the
+                                           // foot below the image: no camera reading from the box (the
+                                           // lowest edge in view is then some upper edge of the obstacle)
     StairGeometryParams stairs;
     SlopeGeometryParams slope;
     WallGeometryParams wall;
     int base_margin_px = 2;       // an ROI this close to the image's bottom has its foot out of view
     int forget_after_frames = 6;  // frames without an obstacle before the distance track is dropped
     double corridor_half_width_m =
-        0.2;                        // half the walking corridor (m, the simulator's 0.4 m): movers in it
-                                    // stop the robot, and the obstacle's distance is its nearest point in it
-    int geometry_window = 15;       // geometry is the median of the last this-many frames' estimates
-    int stair_fit_every = 6;        // the stair fit (5-10 ms per call at 320x240 since its hidden-riser
-                                    // hypotheses) runs on every k-th frame of a stairs track; the median
-                                    // of its estimates holds between (6 and 3 measured alike, docs/fusion.md)
-    bool use_range_sensors = true;  // ultrasonic / infrared readings enter the filter
-    bool use_camera = true;         // the ground-plane camera reading enters the filter
-    bool fit_slope_over_time = true;        // the slope's angle from a line through the echoes of the last
-                                            // seconds (fit_slope()), not the median of one-reading angles
-    bool locate_stairs_out_of_view = true;  // stairs whose foot left the image: their upper edges and the
-                                            // measured riser / tread give the camera's distance
-    double standing_rate_sd_m_s = 0.01;     // the telemetry says the robot stands (walking == false): its
-                                            // closing speed is 0 +- this (m/s; 0: not used)
+        0.2;                   // half the walking corridor (m, the simulator's 0.4 m): movers in it
+                               // stop the robot, and the obstacle's distance is its nearest point in it
+    int geometry_window = 15;  // geometry is the median of the last this-many frames' estimates
+    int stair_fit_every = 6;   // the stair fit (5-10 ms per call at 320x240 since its hidden-riser
+                               // hypotheses) runs on every k-th frame of a stairs track; the median
+                               // of its estimates holds between (6 and 3 measured alike, docs/fusion.md)
+    bool keep_track_over_class_flips = true;  // the recogniser's class of one obstacle may flip for a few
+                                              // frames (stairs <-> slope <-> wall): the distance track and
+                                              // the geometry's window go on (a new obstacle restarts the
+                                              // track by its gating, or after forget_after_frames); the
+                                              // verdict gives only the current class's quantities
+    bool use_range_sensors = true;            // ultrasonic / infrared readings enter the filter
+    bool use_camera = true;                   // the ground-plane camera reading enters the filter
+    bool fit_slope_over_time = true;          // the slope's angle from a line through the echoes of the last
+                                              // seconds (fit_slope()), not the median of one-reading angles
+    bool locate_stairs_out_of_view = true;    // stairs whose foot left the image: their upper edges and the
+                                              // measured riser / tread give the camera's distance
+    double standing_rate_sd_m_s = 0.01;       // the telemetry says the robot stands (walking == false): its
+                                              // closing speed is 0 +- this (m/s; 0: not used)
     double stride_m = 0.0;  // the gait's forward distance per step (metres; 0: unknown). With it, the cadence
                             // measured from the telemetry's step counter gives the closing speed while
                             // the robot walks (odometry), so the filter no longer coasts on a speed
@@ -83,7 +100,8 @@ struct ObstacleFusionInput {
     CameraIntrinsics intrinsics;
     CameraMount mount;
     bool detected = false;
-    cv::Rect roi;  // image pixels
+    cv::Rect roi;                          // image pixels
+    RoiKind roi_kind = RoiKind::Detector;  // what `roi` outlines (the pipeline's: the recogniser's box)
     ObstacleClass cls = ObstacleClass::None;
     std::vector<Telemetry> telemetry;  // samples since the last frame (oldest first)
     const Telemetry* latest_telemetry =

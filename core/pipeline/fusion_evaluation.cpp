@@ -121,6 +121,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                 } else {
                     in.detected = ob.cls != sim::ObstacleClass::None && ob.roi[2] > 0 && ob.roi[3] > 0;
                     in.roi = cv::Rect(ob.roi[0], ob.roi[1], ob.roi[2], ob.roi[3]);
+                    in.roi_kind = fusion::RoiKind::Outline;
                     in.cls = ob.cls;
                 }
                 // --truth-pose: the simulator's camera pose (heading frame, yaw 0) instead of the
@@ -226,6 +227,11 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["slope_frame"] = num(fg.slope_deg);
                     j["base_row"] = num(fg.base_row_px);
                     j["roi_bottom"] = ob.roi[1] + ob.roi[3];
+                    j["roi_true"] = Json::array({ob.roi[0], ob.roi[1], ob.roi[2], ob.roi[3]});
+                    j["roi"] = Json::array({in.roi.x, in.roi.y, in.roi.width, in.roi.height});
+                    j["base_row_true"] =
+                        num(fusion::image_row_of(in.intrinsics, true_pose, Eigen::Vector3d(d, 0.0, 0.0)));
+                    j["cls_in"] = in.detected ? std::string(ers::to_string(in.cls)) : std::string("none");
                     j["segments"] = out.stair_segments;
                     j["stair_score"] = out.stair_score;
                     j["stair_d"] = num(out.stair_distance_m);

@@ -142,7 +142,8 @@ TEST(ObstacleFusion, StepCounterGivesTheClosingSpeed) {
             in.detected = true;
             in.cls = ObstacleClass::Slope;
             in.roi = cv::Rect(100, 120, 120, 60);
-            if (i % 3 != 2) {  // 20 Hz telemetry
+            in.roi_kind = RoiKind::Outline;  // its bottom is the base
+            if (i % 3 != 2) {                // 20 Hz telemetry
                 Telemetry s;
                 s.t = in.t;
                 s.walking = true;
