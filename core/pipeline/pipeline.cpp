@@ -29,6 +29,7 @@ struct Pipeline::Impl {
     PipelineParams params;
     std::unique_ptr<FrameSource> source;
     SimFrameSource* sim = nullptr;
+    std::optional<fusion::Action> robot_action;  // the action last sent to the simulated robot
     CameraIntrinsics intrinsics;
     CameraMount mount;
 
@@ -317,7 +318,11 @@ struct Pipeline::Impl {
         return r;
     }
 
+    // Sent when the action changes, as the console's link does: the robot carries a command out on its own
+    // (an avoid turn of 45 degrees, a climb), so repeating it every frame would restart it every frame.
     void apply_to_robot(const fusion::Command& c) {
+        if (robot_action == c.action) return;
+        robot_action = c.action;
         sim::MotionCommand m;
         switch (c.action) {
             case fusion::Action::Walk:

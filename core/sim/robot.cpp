@@ -180,6 +180,9 @@ void SimulatedRobot::emergency_stop() {
 bool SimulatedRobot::walking() const {
     return impl_->state_at(impl_->now).walking;
 }
+bool SimulatedRobot::bumped() const {
+    return impl_->state_at(impl_->now).bumped;
+}
 double SimulatedRobot::time() const {
     return impl_->now;
 }

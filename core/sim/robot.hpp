@@ -57,6 +57,9 @@ class SimulatedRobot {
     void command(const MotionCommand& cmd);
     void emergency_stop();
     bool walking() const;
+    /// The base was stopped by something in the way (a wall, a box, stairs or a slope it was not told to
+    /// climb) and has not been commanded since.
+    bool bumped() const;
 
     double time() const;
     const Scenario& scenario() const;

@@ -1,0 +1,217 @@
+#include "pipeline/mission_evaluation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "pipeline/pipeline.hpp"
+#include "sim/robot.hpp"
+
+namespace ers::pipeline {
+
+namespace {
+
+std::string expected_for(ObstacleClass c) {
+    switch (c) {
+        case ObstacleClass::Wall:
+            return "avoid";
+        case ObstacleClass::Stairs:
+            return "climb_stairs";
+        case ObstacleClass::Slope:
+            return "climb_slope";
+        default:
+            return "walk";
+    }
+}
+
+bool matches(const std::string& expected, const std::string& action) {
+    if (expected == "avoid") return action == "avoid_left" || action == "avoid_right";
+    return expected == action;
+}
+
+std::string fmt(const char* f, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+// What the run came to, against what the scene asks for. A robot told nothing at an obstacle walks into it
+// and the simulator stops it there (a bump), so "no bump" is the core of every rule; climbing also needs the
+// camera to have risen, i.e. the robot really went up.
+void judge(MissionRun& r) {
+    const bool right_first = matches(r.expected, r.first_action);
+    if (r.bumped) {
+        r.success = false;
+        r.outcome = "bumped" + (std::isfinite(r.bump_truth_m) ? fmt(" at %.2f m", r.bump_truth_m) : "") +
+                    " (first command " + r.first_action + ")";
+        return;
+    }
+    if (r.expected == "climb_stairs" || r.expected == "climb_slope") {
+        const bool rose = r.rise_m >= 0.5 * r.height_m && r.rise_m > 0.01;
+        r.success = right_first && rose;
+        r.outcome =
+            (rose ? "climbed " : "rose only ") + fmt("%.2f", r.rise_m) + fmt(" of %.2f m", r.height_m);
+        if (!right_first) r.outcome += " (first command " + r.first_action + ")";
+        return;
+    }
+    if (r.expected == "avoid") {
+        r.success = right_first;
+        r.outcome =
+            right_first ? "avoided (" + r.first_action + ")" : "no bump, first command " + r.first_action;
+        return;
+    }
+    r.success = r.first_action == "walk";
+    r.outcome = r.success ? "walked on" : "needless " + r.first_action;
+}
+
+}  // namespace
+
+Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
+    const auto start = std::chrono::steady_clock::now();
+    MissionEvaluation e;
+    e.params = params;
+    std::ofstream dump;
+    if (!params.dump_jsonl.empty()) {
+        dump.open(params.dump_jsonl);
+        if (!dump) return Error{"cannot write", params.dump_jsonl};
+    }
+    for (const auto& scenario : params.scenarios) {
+        for (int seed = params.first_seed; seed < params.first_seed + params.seeds; ++seed) {
+            std::ostringstream spec;
+            spec << "sim:" << scenario << ",seed=" << seed << ",camera=" << params.camera
+                 << ",size=" << params.size.width << "x" << params.size.height;
+            PipelineParams pp;
+            pp.models_dir = params.models_dir;
+            pp.recognize_every = std::max(1, params.recognize_every);
+            pp.drive_simulated_robot = true;
+            pp.recognition_enabled = params.recognition;
+            pp.require_models = params.recognition;
+            pp.max_frames = params.frames;
+            auto opened = Pipeline::open(spec.str(), pp);
+            if (!opened) return opened.error();
+            Pipeline& p = **opened;
+            sim::SimulatedRobot& robot = p.sim_source()->robot();
+            MissionRun run;
+            run.scenario = scenario;
+            run.seed = seed;
+            run.first_action_truth_m = run.first_action_estimate_m = run.bump_truth_m = fusion::kNaN;
+            double z0 = fusion::kNaN;
+            std::string last_action;
+            while (auto r = p.step()) {
+                const sim::FrameTruth& t = *r->truth;
+                if (run.frames == 0) {
+                    run.obstacle = to_string(t.obstacle.cls);
+                    run.expected = expected_for(t.obstacle.cls);
+                    run.height_m = std::isfinite(t.obstacle.height_m) ? t.obstacle.height_m : 0.0;
+                    z0 = t.camera.position.z();
+                }
+                ++run.frames;
+                const std::string action = fusion::to_string(r->command.action);
+                if (!last_action.empty() && action != last_action) ++run.command_changes;
+                last_action = action;
+                if (run.first_action == "walk" && action != "walk") {
+                    run.first_action = action;
+                    run.first_action_frame = r->frame;
+                    run.first_action_truth_m = t.obstacle.distance_m;
+                    run.first_action_estimate_m = r->verdict.distance.distance_m;
+                }
+                // The camera's own height follows the gait's bob (a few cm); the climb is what stays.
+                run.rise_m = std::max(run.rise_m, t.camera.position.z() - z0 - 0.02);
+                const bool bumped = robot.bumped();
+                if (bumped && !run.bumped) {
+                    run.bumped = true;
+                    run.bump_frame = r->frame;
+                    run.bump_truth_m = t.obstacle.distance_m;
+                }
+                if (dump) {
+                    Json j = Json::object();
+                    j["scenario"] = scenario;
+                    j["seed"] = seed;
+                    j["frame"] = r->frame;
+                    j["truth_class"] = to_string(t.obstacle.cls);
+                    j["truth_m"] = Json::number_or_null(t.obstacle.distance_m);
+                    j["class"] = to_string(r->verdict.cls);
+                    j["recognised"] = to_string(r->recognition.cls);
+                    j["distance_m"] = Json::number_or_null(r->verdict.distance.distance_m);
+                    j["action"] = action;
+                    j["x"] = t.camera.position.x();
+                    j["y"] = t.camera.position.y();
+                    j["z"] = t.camera.position.z();
+                    j["bumped"] = bumped;
+                    dump << j.dump(6) << "\n";
+                }
+            }
+            run.rise_m = std::max(0.0, run.rise_m);
+            judge(run);
+            e.runs.push_back(run);
+        }
+    }
+    e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return e;
+}
+
+std::string to_markdown(const MissionEvaluation& e) {
+    std::ostringstream o;
+    auto m = [](double v) { return std::isfinite(v) ? fmt("%.2f", v) : std::string("-"); };
+    o << "Closed-loop missions: the pipeline's commands drive the simulated robot (" << e.params.camera
+      << " camera, " << e.params.size.width << "x" << e.params.size.height << ", " << e.params.frames
+      << " frames per run)\n\n";
+    o << "| scenario | seed | obstacle | expected | first command | at frame | true m | fused m | bumped | "
+         "rise m "
+         "| command changes | outcome |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    std::map<std::string, std::pair<int, int>> per;
+    for (const auto& r : e.runs) {
+        o << "| " << r.scenario << " | " << r.seed << " | " << r.obstacle << " | " << r.expected << " | "
+          << r.first_action << " | "
+          << (r.first_action_frame >= 0 ? std::to_string(r.first_action_frame) : "-") << " | "
+          << m(r.first_action_truth_m) << " | " << m(r.first_action_estimate_m) << " | "
+          << (r.bumped ? "yes, frame " + std::to_string(r.bump_frame) : "no") << " | " << m(r.rise_m) << " | "
+          << r.command_changes << " | " << (r.success ? "**ok**: " : "FAIL: ") << r.outcome << " |\n";
+        auto& c = per[r.scenario];
+        c.first += r.success;
+        c.second += 1;
+    }
+    o << "\n| scenario | succeeded |\n|---|---|\n";
+    int ok = 0, all = 0;
+    for (const auto& [s, c] : per) {
+        o << "| " << s << " | " << c.first << " / " << c.second << " |\n";
+        ok += c.first;
+        all += c.second;
+    }
+    o << "| all | " << ok << " / " << all << " |\n\n" << fmt("%.1f s\n", e.seconds);
+    return o.str();
+}
+
+Json to_json(const MissionEvaluation& e) {
+    Json runs = Json::array();
+    for (const auto& r : e.runs) {
+        Json j = Json::object();
+        j["scenario"] = r.scenario;
+        j["seed"] = r.seed;
+        j["obstacle"] = r.obstacle;
+        j["expected"] = r.expected;
+        j["first_action"] = r.first_action;
+        j["first_action_frame"] = r.first_action_frame;
+        j["first_action_truth_m"] = Json::number_or_null(r.first_action_truth_m);
+        j["first_action_estimate_m"] = Json::number_or_null(r.first_action_estimate_m);
+        j["bumped"] = r.bumped;
+        j["bump_frame"] = r.bump_frame;
+        j["bump_truth_m"] = Json::number_or_null(r.bump_truth_m);
+        j["rise_m"] = r.rise_m;
+        j["height_m"] = r.height_m;
+        j["command_changes"] = r.command_changes;
+        j["frames"] = r.frames;
+        j["success"] = r.success;
+        j["outcome"] = r.outcome;
+        runs.push_back(j);
+    }
+    Json o = Json::object();
+    o["runs"] = runs;
+    o["seconds"] = e.seconds;
+    return o;
+}
+
+}  // namespace ers::pipeline

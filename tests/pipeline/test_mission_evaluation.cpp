@@ -1,0 +1,50 @@
+// The closed-loop mission check: the pipeline's commands drive the simulated robot, and the run is judged by
+// what the robot did. A blind robot (no recogniser) must be seen walking into the wall; open floor is a
+// success that the robot walks on.
+#include <gtest/gtest.h>
+
+#include "pipeline/mission_evaluation.hpp"
+
+using namespace ers::pipeline;
+
+TEST(MissionEvaluation, ABlindRobotIsSeenToBumpIntoTheWall) {
+    MissionParams p;
+    p.scenarios = {"wall-ahead"};
+    p.first_seed = 2;  // the wall 1.75 m ahead: reached within 500 frames
+    p.seeds = 1;
+    p.frames = 500;
+    p.recognition = false;
+    auto e = evaluate_missions(p);
+    ASSERT_TRUE(e.ok()) << e.error().what();
+    ASSERT_EQ(e->runs.size(), 1u);
+    const MissionRun& r = e->runs[0];
+    EXPECT_EQ(r.obstacle, "wall");
+    EXPECT_EQ(r.expected, "avoid");
+    EXPECT_TRUE(r.bumped);
+    EXPECT_FALSE(r.success);
+    EXPECT_LT(r.bump_truth_m, 0.2);
+    EXPECT_EQ(r.outcome.rfind("bumped", 0), 0u) << r.outcome;
+    EXPECT_NE(to_markdown(*e).find("FAIL: bumped"), std::string::npos);
+}
+
+TEST(MissionEvaluation, OpenFloorIsWalkedOn) {
+    MissionParams p;
+    p.scenarios = {"open-floor"};
+    p.seeds = 1;
+    p.frames = 60;
+    p.recognition = false;
+    auto e = evaluate_missions(p);
+    ASSERT_TRUE(e.ok()) << e.error().what();
+    ASSERT_EQ(e->runs.size(), 1u);
+    EXPECT_EQ(e->runs[0].frames, 60);
+    EXPECT_FALSE(e->runs[0].bumped);
+    EXPECT_TRUE(e->runs[0].success) << e->runs[0].outcome;
+    EXPECT_EQ(to_json(*e)["runs"][0]["outcome"].as_string(), "walked on");
+}
+
+TEST(MissionEvaluation, AnUnknownScenarioIsAnError) {
+    MissionParams p;
+    p.scenarios = {"no-such-scenario"};
+    p.seeds = 1;
+    EXPECT_FALSE(evaluate_missions(p).ok());
+}
