@@ -1,5 +1,6 @@
 #include "fusion/decision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -36,7 +37,34 @@ void Decision::reset() {
     current_ = Command{};
     candidate_ = Action::Walk;
     candidate_frames_ = 0;
+    quiet_frames_ = 0;
+    current_class_ = ObstacleClass::None;
     last_free_side_ = FreeSide::Unknown;
+    recent_.clear();
+}
+
+Verdict Decision::voted(const Verdict& newest) const {
+    if (recent_.empty()) return newest;
+    int votes[4] = {0, 0, 0, 0};
+    for (const Verdict& v : recent_) ++votes[static_cast<int>(v.cls)];
+    const int obstacles = votes[1] + votes[2] + votes[3];
+    if (obstacles == 0 || obstacles < params_.class_min_share * static_cast<double>(recent_.size())) {
+        Verdict none = newest;
+        none.cls = ObstacleClass::None;
+        none.climbable = false;
+        none.distance = FusedDistance{};
+        return none;
+    }
+    ObstacleClass best = ObstacleClass::Wall;  // the paper's order breaks ties: wall, stairs, slope
+    for (ObstacleClass c : {ObstacleClass::Stairs, ObstacleClass::Slope})
+        if (votes[static_cast<int>(c)] > votes[static_cast<int>(best)]) best = c;
+    // The newest verdict of that class carries the distance and geometry (other classes' distances come from
+    // other sources: the range sensors see a wall, not a flight).
+    for (auto it = recent_.rbegin(); it != recent_.rend(); ++it)
+        if (it->cls == best && it->distance.valid) return *it;
+    for (auto it = recent_.rbegin(); it != recent_.rend(); ++it)
+        if (it->cls == best) return *it;
+    return newest;
 }
 
 Action Decision::propose(const Verdict& v, FreeSide free_side, bool mover_in_path) const {
@@ -83,6 +111,8 @@ Command Decision::make_command(Action a, const Verdict& v) const {
 
 Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mover_in_path) {
     if (free_side != FreeSide::Unknown) last_free_side_ = free_side;
+    recent_.push_back(verdict_in);  // also under an override, so the vote is current when it is lifted
+    while (static_cast<int>(recent_.size()) > std::max(1, params_.class_window)) recent_.pop_front();
     // Overrides win at once, in this order, and leave the hysteresis state untouched underneath.
     if (override_.emergency_stop) {
         Command c;
@@ -97,17 +127,30 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
         c.manual = true;
         return c;
     }
-    Verdict verdict = verdict_in;
+    Verdict verdict = override_.forced_class ? verdict_in : voted(verdict_in);
     if (override_.forced_class) {
         verdict.cls = *override_.forced_class;
         verdict.forced = true;
         verdict.climbable = verdict.cls == ObstacleClass::Stairs || verdict.cls == ObstacleClass::Slope;
     }
-    const Action proposed = propose(verdict, free_side, mover_in_path);
+    Action proposed = propose(verdict, free_side, mover_in_path);
+    const bool acting = current_.action != Action::Walk && current_.action != Action::Stop;
+    if (acting && proposed == Action::Walk && !verdict.forced) {
+        // Released only by the same obstacle seen clearly farther away, or by a long enough quiet spell.
+        const bool same_class_far = verdict.cls == current_class_ && verdict.distance.valid;
+        if (!same_class_far && ++quiet_frames_ < params_.release_frames) proposed = current_.action;
+    } else {
+        quiet_frames_ = 0;
+    }
     const bool immediate = override_.forced_class.has_value() || params_.hold_frames <= 1;
     if (proposed == current_.action) {
         candidate_frames_ = 0;
-        current_ = make_command(proposed, verdict);  // refresh distances and geometry
+        // Refresh distances and geometry from a verdict about the same obstacle only.
+        if (verdict.cls == current_class_ || current_.action == Action::Walk ||
+            current_.action == Action::Stop) {
+            current_ = make_command(proposed, verdict);
+            current_class_ = verdict.cls;
+        }
     } else {
         if (proposed == candidate_) {
             ++candidate_frames_;
@@ -117,6 +160,7 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
         }
         if (immediate || candidate_frames_ >= params_.hold_frames) {
             current_ = make_command(proposed, verdict);
+            current_class_ = verdict.cls;
             candidate_frames_ = 0;
         } else if (current_.action != Action::Walk) {
             // Keep the current command but let its figures follow the newest verdict of the same class.

@@ -2,11 +2,15 @@
 // The walking decision: a state machine with hysteresis that turns the fused verdict into a robot command
 // (paper 2.1 and 2.3.4: walls are avoided first, then stairs or slopes are climbed with their geometry).
 // A new action must be proposed on `hold_frames` consecutive frames before it replaces the current one, so a
-// one-frame misclassification never makes the robot flinch. Operator overrides (emergency stop, manual mode,
-// a forced verdict) enter here and always win, immediately and without hysteresis.
+// one-frame misclassification never makes the robot flinch. The proposal itself is made from a vote over the
+// last `class_window` verdicts, not from the newest one alone: close to a wall or a flight the recogniser's
+// answer flickers (wall, none, stairs on consecutive frames), and a proposal that follows it never holds for
+// `hold_frames`, so the robot walked into what it had seen on most frames. Operator overrides (emergency
+// stop, manual mode, a forced verdict) enter here and always win, immediately and without hysteresis.
 //   Decision decision(DecisionParams{});
 //   Command cmd = decision.update(verdict, free_side, mover_in_path);
 
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -50,6 +54,17 @@ struct DecisionParams {
     double stop_distance_m = 0.25;       // anything nearer than this that is not climbable: stop
     double mover_stop_distance_m = 1.0;  // a moving object in the walking corridor nearer than this: stop
     bool stop_for_movers = true;         // stop while a moving object crosses the path
+    /// The class acted on is the most frequent obstacle class of the last `class_window` verdicts (ties in
+    /// the paper's order: wall, stairs, slope), provided obstacles make up at least `class_min_share` of
+    /// them; its distance is the newest valid one of that class. 1: the newest verdict alone.
+    int class_window = 9;
+    double class_min_share = 1.0 / 3.0;
+    /// An avoid or climb in force is released when its obstacle is seen beyond `release_distance_m`, or
+    /// after this many frames in a row without it nearer than that. Losing sight of it does not release
+    /// it at once: within about 0.6 m a wall fills the view and the foot of a flight leaves it, and the
+    /// recogniser then says "none" or another class on many frames, which used to turn a half-done avoid
+    /// back into walking (into the wall).
+    int release_frames = 30;
 };
 
 class Decision {
@@ -65,8 +80,10 @@ class Decision {
     void set_override(const OperatorOverride& o) { override_ = o; }
     const OperatorOverride& override_state() const { return override_; }
 
-    /// The action the verdict alone would ask for on this frame (no hysteresis, no override).
+    /// The action the verdict alone would ask for on this frame (no hysteresis, no vote, no override).
     Action propose(const Verdict& verdict, FreeSide free_side, bool mover_in_path) const;
+    /// The verdict the last `class_window` verdicts vote for (see DecisionParams::class_window).
+    Verdict voted(const Verdict& newest) const;
 
     const Command& current() const { return current_; }
     void reset();
@@ -80,7 +97,12 @@ class Decision {
     Command current_;
     Action candidate_ = Action::Walk;
     int candidate_frames_ = 0;
+    int quiet_frames_ = 0;
+    ObstacleClass current_class_ =
+        ObstacleClass::None;  // the class the current command acts on  // consecutive frames without the
+                              // acted-on obstacle within release distance
     FreeSide last_free_side_ = FreeSide::Unknown;
+    std::deque<Verdict> recent_;  // the last class_window verdicts, newest last
 };
 
 }  // namespace ers::fusion

@@ -32,6 +32,61 @@ TEST(Decision, DoesNotFlickerOnOneFrameMisclassification) {
     EXPECT_EQ(dec.update(verdict(ObstacleClass::None, NAN)).action, Action::ClimbStairs);
 }
 
+// Close to a wall the recogniser's answer flickers from frame to frame; the decision acts on what most of
+// the last frames saw, with that class's own distance (the stairs frames here carry a wrong one).
+TEST(Decision, ActsOnAFlickeringRecognitionByItsMajority) {
+    Decision dec;
+    const ObstacleClass pattern[] = {ObstacleClass::Wall,   ObstacleClass::None, ObstacleClass::Wall,
+                                     ObstacleClass::Stairs, ObstacleClass::None, ObstacleClass::Wall};
+    Command c;
+    for (int i = 0; i < 18; ++i) {
+        const ObstacleClass k = pattern[i % 6];
+        c = dec.update(verdict(k, k == ObstacleClass::Stairs ? 1.0
+                                  : k == ObstacleClass::Wall ? 0.45
+                                                             : NAN),
+                       FreeSide::Left);
+    }
+    EXPECT_EQ(c.action, Action::AvoidLeft);
+    EXPECT_DOUBLE_EQ(c.distance_m, 0.45);
+    // With the vote off, the same stream never holds a proposal for three frames.
+    DecisionParams p;
+    p.class_window = 1;
+    Decision newest_only(p);
+    for (int i = 0; i < 18; ++i) {
+        const ObstacleClass k = pattern[i % 6];
+        c = newest_only.update(verdict(k, k == ObstacleClass::Stairs ? 1.0
+                                          : k == ObstacleClass::Wall ? 0.45
+                                                                     : NAN),
+                               FreeSide::Left);
+    }
+    EXPECT_EQ(c.action, Action::Walk);
+    // Once the obstacle is gone from most of the window, the robot walks on.
+    for (int i = 0; i < 45; ++i) c = dec.update(verdict(ObstacleClass::None, NAN));
+    EXPECT_EQ(c.action, Action::Walk);
+}
+
+// An avoid in force outlives the frames where the wall, now filling the view, is not recognised, and a
+// far reading of another class; the wall itself seen far away, or a long quiet spell, releases it.
+TEST(Decision, AnAvoidInForceIsReleasedOnlyByItsObstacleOrAQuietSpell) {
+    DecisionParams p;
+    Decision dec(p);
+    for (int i = 0; i < 5; ++i) dec.update(verdict(ObstacleClass::Wall, 0.5), FreeSide::Left);
+    ASSERT_EQ(dec.current().action, Action::AvoidLeft);
+    for (int i = 0; i < 12; ++i) dec.update(verdict(ObstacleClass::None, NAN));
+    EXPECT_EQ(dec.current().action, Action::AvoidLeft);
+    for (int i = 0; i < 12; ++i) dec.update(verdict(ObstacleClass::Stairs, 1.2));
+    EXPECT_EQ(dec.current().action, Action::AvoidLeft);
+    EXPECT_DOUBLE_EQ(dec.current().distance_m, 0.5);  // the stairs' reading is not the wall's
+    for (int i = 0; i < 8; ++i) dec.update(verdict(ObstacleClass::Wall, 1.2));
+    EXPECT_EQ(dec.current().action, Action::Walk);
+    Decision quiet(p);
+    for (int i = 0; i < 5; ++i) quiet.update(verdict(ObstacleClass::Wall, 0.5), FreeSide::Left);
+    int frames = 0;
+    while (quiet.update(verdict(ObstacleClass::None, NAN)).action != Action::Walk && frames < 100) ++frames;
+    EXPECT_GE(frames, p.release_frames - 1);
+    EXPECT_LE(frames, p.release_frames + p.class_window + p.hold_frames);
+}
+
 TEST(Decision, ChangesAfterHoldFrames) {
     DecisionParams p;
     p.hold_frames = 3;
