@@ -15,6 +15,7 @@ void ObstacleFusion::reset() {
     decision_.reset();
     track_class_ = ObstacleClass::None;
     frames_without_ = 0;
+    camera_disagreements_ = 0;
     stair_frames_ = 0;
     stair_fits_ = 0;
     history_.clear();
@@ -87,6 +88,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         frames_without_ = 0;
     } else if (++frames_without_ > params_.forget_after_frames) {
         filter_.reset();
+        camera_disagreements_ = 0;
         history_.clear();
         stair_frames_ = 0;
         track_class_ = ObstacleClass::None;
@@ -215,7 +217,39 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 filter_.observe_rate(in.t, -odometry_speed_, params_.odometry_rate_sd_m_s);
             }
         }
-        v.distance = filter_.update(in.t, out.measurements);
+        std::vector<DistanceMeasurement> readings = out.measurements;
+        bool held_back = false;
+        if (detector_roi && params_.box_camera_patience > 0 && filter_.initialised()) {
+            // The box's camera reading that disagrees with the track is held back for a while (see
+            // box_camera_patience); a reading that agrees ends the streak.
+            const FusedDistance predicted = filter_.predict(in.t);
+            bool disagrees = false, agrees = false;
+            for (const DistanceMeasurement& m : readings) {
+                if (m.source != DistanceSource::Camera || !std::isfinite(m.distance_m)) continue;
+                const double sd = std::isfinite(m.sd_m) ? m.sd_m : filter_.model(m.source).sd(m.distance_m);
+                const double e = m.distance_m - predicted.distance_m;
+                const bool off =
+                    e * e > params_.box_camera_gate_chi2 * (predicted.sd_m * predicted.sd_m + sd * sd);
+                disagrees = disagrees || off;
+                agrees = agrees || !off;
+            }
+            if (agrees) camera_disagreements_ = 0;
+            if (disagrees && !agrees) {
+                if (++camera_disagreements_ < params_.box_camera_patience) {
+                    held_back = true;
+                    readings.erase(std::remove_if(readings.begin(), readings.end(),
+                                                  [](const DistanceMeasurement& m) {
+                                                      return m.source == DistanceSource::Camera;
+                                                  }),
+                                   readings.end());
+                } else {
+                    filter_.reset();
+                    camera_disagreements_ = 0;
+                }
+            }
+        }
+        v.distance = filter_.update(in.t, readings);
+        if (held_back) v.distance.rejected |= static_cast<std::uint8_t>(DistanceSource::Camera);
     } else {
         v.distance = FusedDistance{};
     }

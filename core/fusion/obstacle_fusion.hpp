@@ -51,6 +51,12 @@ struct ObstacleFusionParams {
     int stair_fit_every = 6;   // the stair fit (5-10 ms per call at 320x240 since its hidden-riser
                                // hypotheses) runs on every k-th frame of a stairs track; the median
                                // of its estimates holds between (6 and 3 measured alike, docs/fusion.md)
+    double box_camera_gate_chi2 = 9.0;  // RoiKind::Detector: a camera reading this far off the track's
+    int box_camera_patience = 15;       // prediction is held back from the filter (it does not count towards
+                                        // the filter's reset after 4 rejections: the lowest edge in the box
+                                        // can be an upper edge for many frames, e.g. a stair nose while the
+                                        // foot is just below the image) until this many frames in a row
+                                        // disagreed: then the track starts afresh from the camera (0: off)
     bool keep_track_over_class_flips = true;  // the recogniser's class of one obstacle may flip for a few
                                               // frames (stairs <-> slope <-> wall): the distance track and
                                               // the geometry's window go on (a new obstacle restarts the
@@ -146,8 +152,9 @@ class ObstacleFusion {
     ObstacleClass track_class_ = ObstacleClass::None;
     double odometry_speed_ = kNaN;
     int frames_without_ = 0;
-    int stair_frames_ = 0;  // frames of the current stairs track (stair_fit_every)
-    int stair_fits_ = 0;    // stair fits run (stair_anchor_recheck)
+    int camera_disagreements_ = 0;  // frames in a row whose box camera reading the track held back
+    int stair_frames_ = 0;          // frames of the current stairs track (stair_fit_every)
+    int stair_fits_ = 0;            // stair fits run (stair_anchor_recheck)
     std::deque<std::pair<double, std::uint32_t>> step_times_;  // (t, count) where the step counter rose
     std::uint32_t last_step_count_ = 0;
     bool has_step_count_ = false;
