@@ -139,6 +139,12 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
         // Released only by the same obstacle seen clearly farther away, or by a long enough quiet spell.
         const bool same_class_far = verdict.cls == current_class_ && verdict.distance.valid;
         if (!same_class_far && ++quiet_frames_ < params_.release_frames) proposed = current_.action;
+    } else if (acting && proposed != Action::Stop && !verdict.forced) {
+        // A manoeuvre in force is seen through: at the foot of a flight the riser fills the view and reads as
+        // a wall, on a ramp its surface as stairs, and turning away there (or changing climbs) is worse than
+        // finishing. Only a release (above) or a stop ends it.
+        proposed = current_.action;
+        quiet_frames_ = 0;
     } else {
         quiet_frames_ = 0;
     }

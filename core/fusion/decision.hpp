@@ -65,6 +65,8 @@ struct DecisionParams {
     /// recogniser then says "none" or another class on many frames, which used to turn a half-done avoid
     /// back into walking (into the wall).
     int release_frames = 30;
+    // While an avoid or climb is in force, another avoid / climb is not taken up (the manoeuvre is finished
+    // first); a stop (a mover in the path, an override) still is.
 };
 
 class Decision {

@@ -1,5 +1,6 @@
 #include "pipeline/mission_evaluation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,25 +47,34 @@ void judge(MissionRun& r) {
     if (r.bumped) {
         r.success = false;
         r.outcome = "bumped" + (std::isfinite(r.bump_truth_m) ? fmt(" at %.2f m", r.bump_truth_m) : "") +
-                    " (first command " + r.first_action + ")";
+                    " (first manoeuvre " + r.first_action + ")";
         return;
     }
+    // A command nearer than this is too late for a real robot to change its gait, though the simulated one
+    // (which climbs as soon as it is told) may still make it.
+    constexpr double kLate_m = 0.25;
+    const bool late = std::isfinite(r.first_action_truth_m) && r.first_action_truth_m < kLate_m;
     if (r.expected == "climb_stairs" || r.expected == "climb_slope") {
-        const bool rose = r.rise_m >= 0.5 * r.height_m && r.rise_m > 0.01;
-        r.success = right_first && rose;
+        // Onto it: up by half its rise or by 3 cm (a long ramp is not walked to its top within the run).
+        const bool rose = r.rise_m >= std::min(0.5 * r.height_m, 0.03);
+        r.success = right_first && rose && !late;
         r.outcome =
             (rose ? "climbed " : "rose only ") + fmt("%.2f", r.rise_m) + fmt(" of %.2f m", r.height_m);
-        if (!right_first) r.outcome += " (first command " + r.first_action + ")";
+        if (!right_first) r.outcome += " (first manoeuvre " + r.first_action + ")";
+        if (late) r.outcome += fmt(" (command late, at %.2f m)", r.first_action_truth_m);
         return;
     }
     if (r.expected == "avoid") {
-        r.success = right_first;
+        r.success = right_first && !late;
         r.outcome =
-            right_first ? "avoided (" + r.first_action + ")" : "no bump, first command " + r.first_action;
+            right_first ? "avoided (" + r.first_action + ")" : "no bump, first manoeuvre " + r.first_action;
+        if (late) r.outcome += fmt(" (command late, at %.2f m)", r.first_action_truth_m);
         return;
     }
-    r.success = r.first_action == "walk";
-    r.outcome = r.success ? "walked on" : "needless " + r.first_action;
+    r.success = r.first_action == "walk" && r.stop_frames == 0;
+    r.outcome = r.first_action != "walk" ? "needless " + r.first_action
+                : r.stop_frames > 0      ? "stopped for " + std::to_string(r.stop_frames) + " frames"
+                                         : "walked on";
 }
 
 }  // namespace
@@ -112,11 +122,12 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
                 const std::string action = fusion::to_string(r->command.action);
                 if (!last_action.empty() && action != last_action) ++run.command_changes;
                 last_action = action;
-                if (run.first_action == "walk" && action != "walk") {
+                run.stop_frames += action == "stop";
+                if (run.first_action == "walk" && action != "walk" && action != "stop") {
                     run.first_action = action;
                     run.first_action_frame = r->frame;
                     run.first_action_truth_m = t.obstacle.distance_m;
-                    run.first_action_estimate_m = r->verdict.distance.distance_m;
+                    run.first_action_estimate_m = r->command.distance_m;
                 }
                 // The camera's own height follows the gait's bob (a few cm); the climb is what stays.
                 run.rise_m = std::max(run.rise_m, t.camera.position.z() - z0 - 0.02);
@@ -159,9 +170,10 @@ std::string to_markdown(const MissionEvaluation& e) {
     o << "Closed-loop missions: the pipeline's commands drive the simulated robot (" << e.params.camera
       << " camera, " << e.params.size.width << "x" << e.params.size.height << ", " << e.params.frames
       << " frames per run)\n\n";
-    o << "| scenario | seed | obstacle | expected | first command | at frame | true m | fused m | bumped | "
+    o << "| scenario | seed | obstacle | expected | first manoeuvre | at frame | true m | fused m | bumped | "
          "rise m "
-         "| command changes | outcome |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "| command changes | stop frames | outcome "
+         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::map<std::string, std::pair<int, int>> per;
     for (const auto& r : e.runs) {
         o << "| " << r.scenario << " | " << r.seed << " | " << r.obstacle << " | " << r.expected << " | "
@@ -169,7 +181,8 @@ std::string to_markdown(const MissionEvaluation& e) {
           << (r.first_action_frame >= 0 ? std::to_string(r.first_action_frame) : "-") << " | "
           << m(r.first_action_truth_m) << " | " << m(r.first_action_estimate_m) << " | "
           << (r.bumped ? "yes, frame " + std::to_string(r.bump_frame) : "no") << " | " << m(r.rise_m) << " | "
-          << r.command_changes << " | " << (r.success ? "**ok**: " : "FAIL: ") << r.outcome << " |\n";
+          << r.command_changes << " | " << r.stop_frames << " | " << (r.success ? "**ok**: " : "FAIL: ")
+          << r.outcome << " |\n";
         auto& c = per[r.scenario];
         c.first += r.success;
         c.second += 1;
@@ -203,6 +216,7 @@ Json to_json(const MissionEvaluation& e) {
         j["rise_m"] = r.rise_m;
         j["height_m"] = r.height_m;
         j["command_changes"] = r.command_changes;
+        j["stop_frames"] = r.stop_frames;
         j["frames"] = r.frames;
         j["success"] = r.success;
         j["outcome"] = r.outcome;

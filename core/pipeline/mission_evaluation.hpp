@@ -36,16 +36,17 @@ struct MissionRun {
     int seed = 0;
     std::string obstacle;  // the truth's class at frame 0: "wall", "stairs", "slope" or "none"
     std::string expected;  // what the scene asks for: "avoid", "climb_stairs", "climb_slope", "walk"
-    std::string first_action = "walk";  // first command other than walk ("walk": none was given)
+    std::string first_action = "walk";  // first avoid / climb command ("walk": none was given)
     int first_action_frame = -1;
     double first_action_truth_m = 0;     // true distance to the obstacle then (NaN: none in view)
-    double first_action_estimate_m = 0;  // the fused distance the command was given at (NaN: none)
+    double first_action_estimate_m = 0;  // the distance the decision acted on (NaN: none)
     bool bumped = false;                 // the robot was stopped by something in the way
     int bump_frame = -1;
     double bump_truth_m = 0;  // true distance at the bump (NaN: none in view)
     double rise_m = 0;        // how far the camera rose above its start (climbing), metres
     double height_m = 0;      // the obstacle's rise (stairs, slope; truth), metres
     int command_changes = 0;  // how often the command's action changed (flicker shows here)
+    int stop_frames = 0;      // frames under a stop command (a mover in the path, real or not)
     int frames = 0;
     bool success = false;
     std::string outcome;  // one line: "climbed 0.10 m", "bumped at 0.09 m", "avoided", ...

@@ -87,6 +87,18 @@ TEST(Decision, AnAvoidInForceIsReleasedOnlyByItsObstacleOrAQuietSpell) {
     EXPECT_LE(frames, p.release_frames + p.class_window + p.hold_frames);
 }
 
+// At the foot of a flight the riser fills the view and is recognised as a wall: the climb in force is
+// finished, not turned into an avoid; a mover in the path still stops it.
+TEST(Decision, AClimbInForceIsNotTurnedIntoAnotherManoeuvre) {
+    Decision dec;
+    for (int i = 0; i < 5; ++i) dec.update(verdict(ObstacleClass::Stairs, 0.5));
+    ASSERT_EQ(dec.current().action, Action::ClimbStairs);
+    for (int i = 0; i < 20; ++i) dec.update(verdict(ObstacleClass::Wall, 0.1), FreeSide::Left);
+    EXPECT_EQ(dec.current().action, Action::ClimbStairs);
+    for (int i = 0; i < 5; ++i) dec.update(verdict(ObstacleClass::Wall, 0.1), FreeSide::Left, true);
+    EXPECT_EQ(dec.current().action, Action::Stop);
+}
+
 TEST(Decision, ChangesAfterHoldFrames) {
     DecisionParams p;
     p.hold_frames = 3;
