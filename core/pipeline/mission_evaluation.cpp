@@ -39,6 +39,22 @@ std::string fmt(const char* f, double v) {
     return b;
 }
 
+// The climb's parameters as the robot receives them; empty for other commands, "none" for a climb without.
+std::string geometry_of(const fusion::Command& c) {
+    char b[96];
+    if (c.action == fusion::Action::ClimbStairs) {
+        if (!(c.riser_m > 0) || !(c.tread_m > 0) || c.steps <= 0) return "none";
+        std::snprintf(b, sizeof b, "riser %.3f m, tread %.3f m, %d steps", c.riser_m, c.tread_m, c.steps);
+        return b;
+    }
+    if (c.action == fusion::Action::ClimbSlope) {
+        if (!(c.slope_deg > 0)) return "none";
+        std::snprintf(b, sizeof b, "%.1f deg", c.slope_deg);
+        return b;
+    }
+    return "";
+}
+
 // What the run came to, against what the scene asks for. A robot told nothing at an obstacle walks into it
 // and the simulator stops it there (a bump), so "no bump" is the core of every rule; climbing also needs the
 // camera to have risen, i.e. the robot really went up.
@@ -57,11 +73,13 @@ void judge(MissionRun& r) {
     if (r.expected == "climb_stairs" || r.expected == "climb_slope") {
         // Onto it: up by half its rise or by 3 cm (a long ramp is not walked to its top within the run).
         const bool rose = r.rise_m >= std::min(0.5 * r.height_m, 0.03);
-        r.success = right_first && rose && !late;
+        const bool no_geometry = r.geometry == "none";
+        r.success = right_first && rose && !late && !no_geometry;
         r.outcome =
             (rose ? "climbed " : "rose only ") + fmt("%.2f", r.rise_m) + fmt(" of %.2f m", r.height_m);
         if (!right_first) r.outcome += " (first manoeuvre " + r.first_action + ")";
         if (late) r.outcome += fmt(" (command late, at %.2f m)", r.first_action_truth_m);
+        if (no_geometry) r.outcome += " (the climb carried no geometry: a robot refuses it)";
         return;
     }
     if (r.expected == "avoid") {
@@ -128,6 +146,7 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
                     run.first_action_frame = r->frame;
                     run.first_action_truth_m = t.obstacle.distance_m;
                     run.first_action_estimate_m = r->command.distance_m;
+                    run.geometry = geometry_of(r->command);
                 }
                 // The camera's own height follows the gait's bob (a few cm); the climb is what stays.
                 run.rise_m = std::max(run.rise_m, t.camera.position.z() - z0 - 0.02);
@@ -170,16 +189,18 @@ std::string to_markdown(const MissionEvaluation& e) {
     o << "Closed-loop missions: the pipeline's commands drive the simulated robot (" << e.params.camera
       << " camera, " << e.params.size.width << "x" << e.params.size.height << ", " << e.params.frames
       << " frames per run)\n\n";
-    o << "| scenario | seed | obstacle | expected | first manoeuvre | at frame | true m | fused m | bumped | "
+    o << "| scenario | seed | obstacle | expected | first manoeuvre | at frame | true m | fused m | geometry "
+         "sent | bumped | "
          "rise m "
          "| command changes | stop frames | outcome "
-         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     std::map<std::string, std::pair<int, int>> per;
     for (const auto& r : e.runs) {
         o << "| " << r.scenario << " | " << r.seed << " | " << r.obstacle << " | " << r.expected << " | "
           << r.first_action << " | "
           << (r.first_action_frame >= 0 ? std::to_string(r.first_action_frame) : "-") << " | "
           << m(r.first_action_truth_m) << " | " << m(r.first_action_estimate_m) << " | "
+          << (r.geometry.empty() ? "-" : r.geometry) << " | "
           << (r.bumped ? "yes, frame " + std::to_string(r.bump_frame) : "no") << " | " << m(r.rise_m) << " | "
           << r.command_changes << " | " << r.stop_frames << " | " << (r.success ? "**ok**: " : "FAIL: ")
           << r.outcome << " |\n";
@@ -210,6 +231,7 @@ Json to_json(const MissionEvaluation& e) {
         j["first_action_frame"] = r.first_action_frame;
         j["first_action_truth_m"] = Json::number_or_null(r.first_action_truth_m);
         j["first_action_estimate_m"] = Json::number_or_null(r.first_action_estimate_m);
+        j["geometry"] = r.geometry;
         j["bumped"] = r.bumped;
         j["bump_frame"] = r.bump_frame;
         j["bump_truth_m"] = Json::number_or_null(r.bump_truth_m);

@@ -40,7 +40,10 @@ struct MissionRun {
     int first_action_frame = -1;
     double first_action_truth_m = 0;     // true distance to the obstacle then (NaN: none in view)
     double first_action_estimate_m = 0;  // the distance the decision acted on (NaN: none)
-    bool bumped = false;                 // the robot was stopped by something in the way
+    /// What the first climb command told the robot: "riser 0.04 m, tread 0.10 m, 3 steps", "12.0 deg", or
+    /// "none" when it carried no geometry: a robot refuses such a climb (ers-robot-sim does), so it fails.
+    std::string geometry;
+    bool bumped = false;  // the robot was stopped by something in the way
     int bump_frame = -1;
     double bump_truth_m = 0;  // true distance at the bump (NaN: none in view)
     double rise_m = 0;        // how far the camera rose above its start (climbing), metres
