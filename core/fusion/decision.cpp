@@ -100,6 +100,9 @@ Command Decision::make_command(Action a, const Verdict& v) const {
         std::snprintf(buf, sizeof buf, "slope at %.2f m", c.distance_m);
     } else if (a == Action::AvoidLeft || a == Action::AvoidRight) {
         std::snprintf(buf, sizeof buf, "wall at %.2f m", c.distance_m);
+    } else if (a == Action::Stop && is_climbable(v.cls) && std::isfinite(c.distance_m) &&
+               c.distance_m <= params_.act_distance_m) {
+        std::snprintf(buf, sizeof buf, "%s at %.2f m: geometry not measured", to_string(v.cls), c.distance_m);
     } else if (a == Action::Stop) {
         std::snprintf(buf, sizeof buf, "blocked");
     } else {
@@ -134,6 +137,14 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
         verdict.climbable = verdict.cls == ObstacleClass::Stairs || verdict.cls == ObstacleClass::Slope;
     }
     Action proposed = propose(verdict, free_side, mover_in_path);
+    // A robot cannot climb what it was given no riser, tread and count or angle for (ers-robot-sim refuses
+    // such a command, as a real controller would): it stops in front until the geometry is measured, or the
+    // operator takes over. A forced verdict is the operator's call and goes through.
+    const ObstacleGeometry& g = verdict.geometry;
+    if (!verdict.forced && proposed != current_.action &&
+        ((proposed == Action::ClimbStairs && !(g.riser_m > 0 && g.tread_m > 0 && g.steps > 0)) ||
+         (proposed == Action::ClimbSlope && !(g.slope_deg > 0))))
+        proposed = Action::Stop;
     const bool acting = current_.action != Action::Walk && current_.action != Action::Stop;
     if (acting && proposed == Action::Walk && !verdict.forced) {
         // Released only by the same obstacle seen clearly farther away, or by a long enough quiet spell.

@@ -99,6 +99,20 @@ TEST(Decision, AClimbInForceIsNotTurnedIntoAnotherManoeuvre) {
     EXPECT_EQ(dec.current().action, Action::Stop);
 }
 
+// A climb needs its geometry: without a measured angle the robot stops in front of the slope instead of
+// being sent a command it must refuse, and climbs once the angle is there.
+TEST(Decision, AClimbWaitsForItsGeometry) {
+    Decision dec;
+    Verdict v = verdict(ObstacleClass::Slope, 0.5);
+    for (int i = 0; i < 5; ++i) dec.update(v);
+    EXPECT_EQ(dec.current().action, Action::Stop);
+    EXPECT_EQ(dec.current().reason, "slope at 0.50 m: geometry not measured");
+    v.geometry.slope_deg = 12.0;
+    for (int i = 0; i < 5; ++i) dec.update(v);
+    EXPECT_EQ(dec.current().action, Action::ClimbSlope);
+    EXPECT_DOUBLE_EQ(dec.current().slope_deg, 12.0);
+}
+
 TEST(Decision, ChangesAfterHoldFrames) {
     DecisionParams p;
     p.hold_frames = 3;
