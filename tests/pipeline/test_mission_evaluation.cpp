@@ -48,3 +48,21 @@ TEST(MissionEvaluation, AnUnknownScenarioIsAnError) {
     p.seeds = 1;
     EXPECT_FALSE(evaluate_missions(p).ok());
 }
+
+// The whole chain on one fixed seed: the recogniser sees the flight, fusion puts it within the act distance
+// in time, the decision sends climb_stairs with its geometry, and the robot goes up instead of bumping.
+TEST(MissionEvaluation, TheRobotClimbsTheStairsOfAFixedSeed) {
+    MissionParams p;
+    p.scenarios = {"stairs-ahead"};
+    p.seeds = 1;
+    p.frames = 330;  // seed 1: the flight 1.2 m ahead, reached after about 9 s
+    auto e = evaluate_missions(p);
+    ASSERT_TRUE(e.ok()) << e.error().what();
+    ASSERT_EQ(e->runs.size(), 1u);
+    const MissionRun& r = e->runs[0];
+    EXPECT_EQ(r.first_action, "climb_stairs");
+    EXPECT_GE(r.first_action_truth_m, 0.3);
+    EXPECT_NE(r.geometry, "none");
+    EXPECT_FALSE(r.bumped) << r.outcome;
+    EXPECT_TRUE(r.success) << r.outcome;
+}
