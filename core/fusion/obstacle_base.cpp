@@ -83,17 +83,24 @@ double find_base_row(const cv::Mat& frame, const cv::Rect& roi_in, const BaseRow
     return best + std::clamp(offset, -0.5, 0.5) + 0.5;
 }
 
-double find_base_row_in_box(const cv::Mat& frame, const cv::Rect& box_in, double top_row,
+double find_base_row_in_box(const cv::Mat& frame, const cv::Rect& box, double top_row,
                             const BoxBaseParams& params) {
-    if (frame.empty() || box_in.area() <= 0 || frame.rows < 16) return NAN;
+    const std::vector<double> rows = find_base_rows_in_box(frame, box, top_row, params);
+    return rows.empty() ? NAN : rows.front();
+}
+
+std::vector<double> find_base_rows_in_box(const cv::Mat& frame, const cv::Rect& box_in, double top_row,
+                                          const BoxBaseParams& params) {
+    std::vector<double> rows;
+    if (frame.empty() || box_in.area() <= 0 || frame.rows < 16) return rows;
     const cv::Rect box = box_in & cv::Rect(0, 0, frame.cols, frame.rows);
-    if (box.width < 4) return NAN;
+    if (box.width < 4) return rows;
     const int margin = static_cast<int>(box.width * (1.0 - params.column_fraction) / 2.0);
     const int gap = std::max(1, params.step_gap_px), w = std::max(1, params.step_rows);
     const int y0 = std::max({1 + gap + w, static_cast<int>(std::ceil(top_row)),
                              box.y + static_cast<int>(params.top_fraction * box.height)});
     const int y1 = frame.rows - 1 - std::max({1, params.bottom_margin_px, gap + w});
-    if (y1 < y0) return NAN;
+    if (y1 < y0) return rows;
     const cv::Rect area = cv::Rect(box.x + margin, y0 - gap - w - 2, std::max(1, box.width - 2 * margin),
                                    y1 - y0 + 2 * (gap + w + 2) + 1) &
                           cv::Rect(0, 0, frame.cols, frame.rows);
@@ -149,18 +156,16 @@ double find_base_row_in_box(const cv::Mat& frame, const cv::Rect& box_in, double
         candidates.push_back({y, s});
         strongest = std::max(strongest, s);
     }
-    int best = -1;
-    for (auto it = candidates.rbegin(); it != candidates.rend(); ++it)
-        if (it->step >= params.lowest_step_fraction * strongest) {
-            best = it->y;
-            break;
-        }
-    if (best < 0) return NAN;
-    const double a = std::abs(gradient(best - 1)), b = std::abs(gradient(best)),
-                 c = std::abs(gradient(best + 1));
-    const double denom = a - 2 * b + c;
-    const double offset = std::abs(denom) > 1e-9 ? 0.5 * (a - c) / denom : 0.0;
-    return best + std::clamp(offset, -0.5, 0.5) + 0.5;
+    for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
+        if (it->step < params.lowest_step_fraction * strongest) continue;
+        const int best = it->y;
+        const double a = std::abs(gradient(best - 1)), b = std::abs(gradient(best)),
+                     c = std::abs(gradient(best + 1));
+        const double denom = a - 2 * b + c;
+        const double offset = std::abs(denom) > 1e-9 ? 0.5 * (a - c) / denom : 0.0;
+        rows.push_back(best + std::clamp(offset, -0.5, 0.5) + 0.5);
+    }
+    return rows;
 }
 
 std::vector<cv::Point2d> find_base_line(const cv::Mat& grey_in, const cv::Rect& roi_in, int bands,

@@ -55,6 +55,12 @@ struct BoxBaseParams {
 double find_base_row_in_box(const cv::Mat& frame, const cv::Rect& box, double top_row,
                             const BoxBaseParams& params = {});
 
+/// Every step edge that passes for a base there, lowest first (the first is find_base_row_in_box()'s): the
+/// caller may pick the lowest one that another sensor confirms (a wall's shadow on the floor ends in a step
+/// edge below its base).
+std::vector<double> find_base_rows_in_box(const cv::Mat& frame, const cv::Rect& box, double top_row,
+                                          const BoxBaseParams& params = {});
+
 /// The base edge sampled across the ROI: the refined base row of each of `bands` vertical bands, as image
 /// points (column at the band's centre, sub-pixel row); bands without an edge are left out.
 std::vector<cv::Point2d> find_base_line(const cv::Mat& grey, const cv::Rect& roi, int bands = 5,

@@ -121,8 +121,27 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         // box_max_distance_m. The geometry then works on the box cut at that base, as on an outline.
         const double far_row =
             image_row_of(in.intrinsics, pose, Eigen::Vector3d(params_.box_max_distance_m, 0.0, 0.0));
-        box_base =
-            find_base_row_in_box(in.frame, roi, std::isfinite(far_row) ? far_row : 0.0, params_.box_base);
+        const std::vector<double> candidates =
+            find_base_rows_in_box(in.frame, roi, std::isfinite(far_row) ? far_row : 0.0, params_.box_base);
+        if (!candidates.empty()) box_base = candidates.front();
+        // A wall's face answers the ultrasonic sensor: the base is the lowest candidate it confirms (none:
+        // the lowest, the echo may have come off the floor).
+        const Telemetry* newest = in.telemetry.empty() ? in.latest_telemetry : &in.telemetry.back();
+        const RangeSensorModel& us = params_.distance.ultrasonic;
+        if (in.cls == ObstacleClass::Wall && params_.use_range_sensors && newest &&
+            us.in_range(newest->ultrasonic_m) && newest->ultrasonic_m <= params_.box_ultrasonic_max_m &&
+            !candidates.empty()) {
+            const double echo = newest->ultrasonic_m + us.offset_m;
+            for (const double row : candidates) {
+                const double d =
+                    ground_plane_distance(in.intrinsics, pose, roi.x + roi.width / 2.0, row, params_.ground)
+                        .distance_m;
+                if (std::isfinite(d) && std::abs(d - echo) <= params_.box_ultrasonic_tolerance * echo) {
+                    box_base = row;
+                    break;
+                }
+            }
+        }
         base_visible = std::isfinite(box_base);
         if (base_visible && params_.box_out_of_view_by_track && filter_.initialised()) {
             // The track says the foot is below the image: the lowest edge in view is one of the obstacle's.
@@ -146,9 +165,12 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             // edge's floor points x = a + b y across the ROI and take the nearer end within the corridor.
             const auto line = find_base_line(in.frame, roi, 5, params_.base);
             std::vector<Eigen::Vector2d> floor;
-            for (const auto& p : line)
+            for (const auto& p : line) {
+                // The recogniser's box is wider than the obstacle: its side bands may see other edges.
+                if (detector_roi && std::abs(p.y - base_row) > params_.box_line_tolerance_px) continue;
                 if (auto q = point_on_horizontal_plane(in.intrinsics, pose, p.x, p.y, 0.0))
                     if (q->x() > 0) floor.emplace_back(q->x(), q->y());
+            }
             if (floor.size() >= 3 && std::isfinite(m.distance_m)) {
                 double sy = 0, sx = 0, syy = 0, sxy = 0, ymin = 1e9, ymax = -1e9;
                 for (const auto& f : floor) {

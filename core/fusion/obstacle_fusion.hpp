@@ -34,11 +34,18 @@ struct ObstacleFusionParams {
     GroundPlaneParams ground;
     DecisionParams decision;
     BaseRowParams base;
-    BoxBaseParams box_base;           // RoiKind::Detector: the base searched for in and below the box ...
-    double box_max_distance_m = 4.0;  // ... no higher than the floor row this far ahead (gyro attitude)
-    bool box_out_of_view_by_track = true;  // RoiKind::Detector: the distance track's prediction puts the
-                                           // foot below the image: no camera reading from the box (the
-                                           // lowest edge in view is then some upper edge of the obstacle)
+    BoxBaseParams box_base;             // RoiKind::Detector: the base searched for in and below the box ...
+    double box_max_distance_m = 4.0;    // ... no higher than the floor row this far ahead (gyro attitude)
+    double box_ultrasonic_max_m = 1.8;  // RoiKind::Detector, walls: an ultrasonic reading up to this far
+    double box_ultrasonic_tolerance = 0.1;  // (beyond ~1.9 m its cone meets the floor) picks the lowest base
+                                            // candidate within this share of it (a wall's shadow on the
+                                            // floor ends in a lower step edge); none within: the lowest
+    double box_line_tolerance_px = 8.0;     // RoiKind::Detector: the base line across the box keeps the bands
+                                            // whose base lies this near the central one (a face turned by 15
+                                            // degrees, 1 m ahead: ~6 px at the box's side bands)
+    bool box_out_of_view_by_track = true;   // RoiKind::Detector: the distance track's prediction puts the
+                                            // foot below the image: no camera reading from the box (the
+                                            // lowest edge in view is then some upper edge of the obstacle)
     StairGeometryParams stairs;
     SlopeGeometryParams slope;
     WallGeometryParams wall;
