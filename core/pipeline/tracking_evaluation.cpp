@@ -104,8 +104,9 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
         o << (k ? "," : "") << "{\"id\":" << ob.id << ",\"x\":" << ob.centre.x << ",\"y\":" << ob.centre.y
           << ",\"bbox\":[" << ob.bbox.x << "," << ob.bbox.y << "," << ob.bbox.width << "," << ob.bbox.height
           << "],\"features\":" << ob.features << ",\"age\":" << ob.age << ",\"vx\":" << ob.velocity.x
-          << ",\"vy\":" << ob.velocity.y << ",\"in_box\":" << in_box << ",\"centre_on\":\""
-          << label_kind(label_at(ob.centre)) << "\",\"on\":{";
+          << ",\"vy\":" << ob.velocity.y << ",\"carried\":" << (ob.carried ? 1 : 0)
+          << ",\"in_box\":" << in_box << ",\"centre_on\":\"" << label_kind(label_at(ob.centre))
+          << "\",\"on\":{";
         std::map<std::string, int> on;
         std::map<int, int> on_mover;
         for (const auto& f : r.flow) {

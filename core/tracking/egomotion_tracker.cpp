@@ -531,6 +531,7 @@ void EgoMotionTracker::reset() {
     last_boxes_.clear();
     last_mover_.clear();
     history_.clear();
+    carried_.clear();
     frame_ = 0;
 }
 
@@ -630,6 +631,10 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     cv::Mat grey = to_grey(frame);
     std::vector<ObjectDetection> detections;
     std::vector<std::vector<int>> members;  // flow indices per detection
+    std::vector<int> quiet;                 // carry_members: objects not reported while coasting
+    std::vector<cv::Rect> group_boxes;      // this frame's groups' boxes
+    std::unordered_map<int, std::vector<int>> carry_alive;  // object key -> its members alive now
+    std::vector<int> carry_ids, carry_still;                // per flow index: corner id, frames still
     if (grey.empty()) {
         klt_.reset();
         streak_.clear();
@@ -700,6 +705,35 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         }
         background_ = fit_motion(vectors, grey.size(), result.frame);
         if (background_.valid) {
+            // A detection from a set of flow indices: centre (centroid, or median with
+            // detection_median_centre), box, and the median of their motions as its velocity.
+            auto detection_of = [&](const std::vector<int>& g) {
+                std::vector<cv::Point2f> pts;
+                for (int i : g) pts.push_back(to[i]);
+                TrackedObject o = object_from_points(pts, 0);
+                std::vector<float> vx, vy;
+                for (int i : g) {
+                    // The object's own motion (kalman_ego_compensation) or its image motion.
+                    const cv::Point2f v = params_.kalman_ego_compensation
+                                              ? to[i] - predict(background_, from[i])
+                                              : to[i] - from[i];
+                    vx.push_back(v.x), vy.push_back(v.y);
+                }
+                std::nth_element(vx.begin(), vx.begin() + vx.size() / 2, vx.end());
+                std::nth_element(vy.begin(), vy.begin() + vy.size() / 2, vy.end());
+                if (params_.detection_median_centre) {
+                    std::vector<float> xs, ys;
+                    for (const auto& p : pts) xs.push_back(p.x), ys.push_back(p.y);
+                    std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+                    std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+                    o.centre = {xs[xs.size() / 2], ys[ys.size() / 2]};
+                }
+                ObjectDetection d;
+                d.centre = o.centre, d.bbox = o.bbox, d.features = o.features;
+                d.velocity = cv::Point2f(vx[vx.size() / 2], vy[vy.size() / 2]);
+                d.has_velocity = true;
+                return d;
+            };
             // Movers: tracks that the background's motion does not explain, by more than the larger of
             // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),
             // for mover_streak frames in a row (a corner's id lives as long as it is tracked).
@@ -849,26 +883,31 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 }
             }
             std::vector<std::vector<int>> kept;
-            for (auto& g : members) {
-                if (static_cast<int>(g.size()) < params_.min_object_features) continue;
+            // The moving-shadow test of a group (false: drop it; it may keep only its rescued corners).
+            auto not_shadow = [&](std::vector<int>& g, int min_size) {
+                if (params_.shadow_max_achromatic >= 1.0) return true;
                 std::vector<cv::Point2f> pts;
                 for (int i : g) pts.push_back(to[i]);
-                if (params_.shadow_max_achromatic < 1.0 &&
-                    achromatic_change(frame, prev_frame_, background_.model, pts, 3) >
-                        params_.shadow_max_achromatic) {
-                    // A moving shadow: the floor got darker (or lighter), its colour stayed. Or a person
-                    // grouped with their shadow: the corners whose own window changed colour are theirs.
-                    if (params_.shadow_rescue_max_achromatic < 0) continue;
-                    std::vector<int> rescued;
-                    for (int i : g) {
-                        const float a = achromatic_change(frame, prev_frame_, background_.model, {to[i]}, 3);
-                        if (a >= 0 && a <= params_.shadow_rescue_max_achromatic) rescued.push_back(i);
-                    }
-                    if (static_cast<int>(rescued.size()) < params_.min_object_features) continue;
-                    g = std::move(rescued);
-                    pts.clear();
-                    for (int i : g) pts.push_back(to[i]);
+                if (achromatic_change(frame, prev_frame_, background_.model, pts, 3) <=
+                    params_.shadow_max_achromatic)
+                    return true;
+                // A moving shadow: the floor got darker (or lighter), its colour stayed. Or a person
+                // grouped with their shadow: the corners whose own window changed colour are theirs.
+                if (params_.shadow_rescue_max_achromatic < 0) return false;
+                std::vector<int> rescued;
+                for (int i : g) {
+                    const float a = achromatic_change(frame, prev_frame_, background_.model, {to[i]}, 3);
+                    if (a >= 0 && a <= params_.shadow_rescue_max_achromatic) rescued.push_back(i);
                 }
+                if (static_cast<int>(rescued.size()) < min_size) return false;
+                g = std::move(rescued);
+                return true;
+            };
+            for (auto& g : members) {
+                if (static_cast<int>(g.size()) < params_.min_object_features) continue;
+                if (!not_shadow(g, params_.min_object_features)) continue;
+                std::vector<cv::Point2f> pts;
+                for (int i : g) pts.push_back(to[i]);
                 TrackedObject o = object_from_points(pts, 0);
                 if (params_.group_min_mover_share > 0) {
                     // Scattered single movers among many still corners (LK slips on a repetitive texture)
@@ -878,31 +917,209 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         inside += o.bbox.contains(cv::Point(cvRound(to[i].x), cvRound(to[i].y)));
                     if (static_cast<double>(g.size()) < params_.group_min_mover_share * inside) continue;
                 }
-                std::vector<float> vx, vy;
-                for (int i : g) {
-                    // The object's own motion (kalman_ego_compensation) or its image motion.
-                    const cv::Point2f v = params_.kalman_ego_compensation
-                                              ? to[i] - predict(background_, from[i])
-                                              : to[i] - from[i];
-                    vx.push_back(v.x), vy.push_back(v.y);
-                }
-                std::nth_element(vx.begin(), vx.begin() + vx.size() / 2, vx.end());
-                std::nth_element(vy.begin(), vy.begin() + vy.size() / 2, vy.end());
-                detections.push_back(
-                    {o.centre, o.bbox, o.features, cv::Point2f(vx[vx.size() / 2], vy[vy.size() / 2]), true});
+                detections.push_back(detection_of(g));
                 kept.push_back(std::move(g));
             }
             members = std::move(kept);
+            for (const auto& d : detections) group_boxes.push_back(d.bbox);
+            if (params_.carry_members > 0) {
+                // Objects carried by their corners (session 7). A member moves when its residual (or its
+                // window sum, steadily) exceeds carry_moving_factor x this frame's mover thresholds.
+                const double f = params_.carry_moving_factor;
+                std::vector<uchar> moving(n, 0);
+                for (int i = 0; i < n; ++i) {
+                    const double now = params_.carry_moving_rule == 1 ? threshold : f * threshold;
+                    const double wf = params_.carry_window_factor > 0 ? params_.carry_window_factor : f;
+                    moving[i] = residual[i] > now || (window[i] > wf * window_threshold && steady[i]);
+                    hist[i]->still = moving[i] ? 0 : hist[i]->still + 1;
+                }
+                std::unordered_map<int, int> index_of;
+                index_of.reserve(n);
+                for (int i = 0; i < n; ++i) index_of[vectors[i].track_id] = i;
+                // Each object's members alive in this frame (flow indices), and corner -> object.
+                std::unordered_map<int, std::vector<int>> alive;
+                std::unordered_map<int, int> key_of;
+                for (const auto& [key, ids] : carried_) {
+                    auto& a = alive[key];
+                    for (int id : ids) {
+                        auto it = index_of.find(id);
+                        if (it == index_of.end()) continue;
+                        a.push_back(it->second);
+                        key_of.emplace(it->second, key);
+                    }
+                }
+                // A group holding carry_overlap of its corners from one object's members is that object's;
+                // the groups of one object are merged (a person's legs and body).
+                std::vector<int> group_key(members.size(), -1), group_votes(members.size(), 0);
+                for (std::size_t gi = 0; gi < members.size(); ++gi) {
+                    std::unordered_map<int, int> votes;
+                    for (int i : members[gi])
+                        if (auto it = key_of.find(i); it != key_of.end()) ++votes[it->second];
+                    int best = -1, best_votes = 0;
+                    for (const auto& [key, v] : votes)
+                        if (v > best_votes || (v == best_votes && key < best)) best = key, best_votes = v;
+                    if (best_votes >= std::max(2.0, params_.carry_overlap * members[gi].size()))
+                        group_key[gi] = best, group_votes[gi] = best_votes;
+                }
+                // The group with the most votes holds the key; the others of that key join it when their
+                // boxes are within carry_merge_gap_px of its box, else they are groups of their own.
+                auto box_of = [&](const std::vector<int>& g) {
+                    std::vector<cv::Point2f> pts;
+                    for (int i : g) pts.push_back(to[i]);
+                    return object_from_points(pts, 0).bbox;
+                };
+                const int gap = static_cast<int>(params_.carry_merge_gap_px);
+                auto near_box = [&](const cv::Rect& a, const cv::Rect& b) {
+                    const cv::Rect grown(a.x - gap, a.y - gap, a.width + 2 * gap, a.height + 2 * gap);
+                    return (grown & b).area() > 0;
+                };
+                std::vector<std::vector<int>> merged;
+                std::vector<int> merged_key;
+                std::vector<int> order(members.size());
+                std::iota(order.begin(), order.end(), 0);
+                std::stable_sort(order.begin(), order.end(),
+                                 [&](int a, int b) { return group_votes[a] > group_votes[b]; });
+                std::vector<cv::Rect> merged_box;
+                for (int gi : order) {
+                    int key = group_key[gi];
+                    auto at =
+                        key < 0 ? merged_key.end() : std::find(merged_key.begin(), merged_key.end(), key);
+                    const cv::Rect box = box_of(members[gi]);
+                    if (at != merged_key.end() && params_.carry_fragments == 1) continue;  // dropped
+                    if (at != merged_key.end() && gap >= 0 &&
+                        !near_box(merged_box[at - merged_key.begin()], box))
+                        at = merged_key.end(), key = -1;
+                    if (at == merged_key.end()) {
+                        merged.push_back(members[gi]);
+                        merged_key.push_back(key);
+                        merged_box.push_back(box);
+                    } else {
+                        const std::size_t k = at - merged_key.begin();
+                        merged[k].insert(merged[k].end(), members[gi].begin(), members[gi].end());
+                        merged_box[k] |= box;
+                    }
+                }
+                // The object's members that move now but were not movers join its group.
+                std::vector<uchar> in_group(n, 0);
+                for (const auto& g : merged)
+                    for (int i : g) in_group[i] = 1;
+                for (std::size_t k = 0; k < merged.size() && params_.carry_augment; ++k) {
+                    if (merged_key[k] < 0) continue;
+                    const cv::Rect box = merged_box[k];
+                    const cv::Rect near(box.x - gap, box.y - gap, box.width + 2 * gap, box.height + 2 * gap);
+                    for (int i : alive[merged_key[k]]) {
+                        if (!moving[i] || in_group[i]) continue;
+                        if (gap >= 0 && !near.contains(cv::Point(cvRound(to[i].x), cvRound(to[i].y))))
+                            continue;
+                        if (params_.shadow_max_achromatic < 1.0 &&
+                            achromatic_change(frame, prev_frame_, background_.model, {to[i]}, 3) >
+                                params_.shadow_max_achromatic)
+                            continue;  // a shadow's corner
+                        merged[k].push_back(i), in_group[i] = 1;
+                    }
+                }
+                detections.clear();
+                for (std::size_t k = 0; k < merged.size(); ++k) {
+                    detections.push_back(detection_of(merged[k]));
+                    detections.back().track_key = merged_key[k];
+                }
+                // Confirmed objects without a group: carried by their moving members, or quiet (not
+                // reported coasting) when most of their alive members stand still.
+                for (const auto& [key, confirmed] : objects_.keys()) {
+                    if (!confirmed ||
+                        std::find(merged_key.begin(), merged_key.end(), key) != merged_key.end())
+                        continue;
+                    const auto& a = alive[key];
+                    std::vector<int> mv;
+                    for (int i : a)
+                        if (moving[i] && !in_group[i]) mv.push_back(i);
+                    const int need = params_.carry_min_members;
+                    if (static_cast<int>(mv.size()) >= need && 2 * mv.size() >= a.size() &&
+                        not_shadow(mv, need)) {
+                        detections.push_back(detection_of(mv));
+                        detections.back().track_key = key;
+                        detections.back().carried = true;
+                        for (int i : mv) in_group[i] = 1;
+                        merged.push_back(std::move(mv));
+                    } else if (params_.carry_still && static_cast<int>(a.size()) >= need) {
+                        // Standing still (or momentarily slow): reported where its corners are, as a
+                        // coasting object (report_coasting_frames).
+                        std::vector<int> st;
+                        for (int i : a)
+                            if (!in_group[i]) st.push_back(i);
+                        if (static_cast<int>(st.size()) >= need) {
+                            detections.push_back(detection_of(st));
+                            detections.back().track_key = key;
+                            detections.back().carried = detections.back().still = true;
+                            for (int i : st) in_group[i] = 1;
+                            merged.push_back(std::move(st));
+                        }
+                    } else if (params_.carry_quiet && static_cast<int>(a.size()) >= need) {
+                        quiet.push_back(key);
+                    }
+                }
+                members = std::move(merged);
+                carry_alive = std::move(alive);
+                carry_ids.resize(n);
+                carry_still.resize(n);
+                for (int i = 0; i < n; ++i)
+                    carry_ids[i] = vectors[i].track_id, carry_still[i] = hist[i]->still;
+            }
         }
         history_ = std::move(history);
     }
     if (params_.shadow_max_achromatic < 1.0 && frame.type() == CV_8UC3) frame.copyTo(prev_frame_);
-    last_boxes_.clear();
-    for (const auto& d : detections) last_boxes_.push_back(d.bbox);
+    // The groups' boxes (before carry_members changes the detections: the corners it tops up stay those
+    // of the groups).
+    last_boxes_ = std::move(group_boxes);
     std::vector<int> det_to_obj;
     if (params_.kalman_ego_compensation && background_.valid && !grey.empty())
         objects_.warp([this](const cv::Point2f& p) { return predict(background_, p); });
-    result.objects = objects_.update(detections, &det_to_obj);
+    std::vector<int> det_to_key;
+    result.objects = objects_.update(detections, &det_to_obj, &det_to_key, &quiet);
+    if (params_.carry_members > 0) {
+        // Each object's members: this frame's group (or carried corners) and its earlier members still
+        // alive, less those still for carry_prune_frames while the object moves and those far from the
+        // members' median.
+        std::unordered_map<int, std::vector<int>> next;
+        // A corner in this frame's group of one object is no longer another's member.
+        std::vector<uchar> taken(carry_ids.size(), 0);
+        for (std::size_t j = 0; j < detections.size() && j < members.size(); ++j)
+            for (int i : members[j]) taken[i] = 1;
+        for (std::size_t j = 0; j < detections.size() && j < members.size(); ++j) {
+            const int key = det_to_key[j];
+            if (key < 0 || carry_ids.empty()) continue;
+            std::vector<int> pts = members[j];
+            std::vector<uchar> mark = taken;
+            if (auto it = carry_alive.find(key);
+                it != carry_alive.end() && (params_.carry_accumulate || detections[j].carried))
+                for (int i : it->second)
+                    if (!mark[i] && carry_still[i] < params_.carry_prune_frames)
+                        pts.push_back(i), mark[i] = 1;
+            std::vector<float> xs, ys;
+            for (int i : members[j]) xs.push_back(result.flow[i].to.x), ys.push_back(result.flow[i].to.y);
+            std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+            std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+            const cv::Point2f med(xs[xs.size() / 2], ys[ys.size() / 2]);
+            std::vector<float> dist;
+            for (int i : pts) dist.push_back(static_cast<float>(cv::norm(result.flow[i].to - med)));
+            std::vector<float> sorted = dist;
+            std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+            const double limit =
+                std::max(params_.carry_min_spread_px, params_.carry_max_spread * sorted[sorted.size() / 2]);
+            auto& ids = next[key];
+            for (std::size_t k = 0; k < pts.size(); ++k)
+                if (dist[k] <= limit) ids.push_back(carry_ids[pts[k]]);
+        }
+        // Objects alive without a detection keep their members.
+        for (const auto& [key, confirmed] : objects_.keys()) {
+            (void)confirmed;
+            if (next.count(key)) continue;
+            auto it = carried_.find(key);
+            if (it != carried_.end()) next[key] = std::move(it->second);
+        }
+        carried_ = std::move(next);
+    }
     if (params_.report_coasting_frames > 0 && !grey.empty()) {
         // Coasting objects (no features this frame) only while their predicted box stays in the frame.
         const cv::Rect inside(0, 0, grey.cols, grey.rows);

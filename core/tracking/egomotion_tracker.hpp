@@ -149,8 +149,10 @@ class EgoMotionTracker : public Tracker {
         int background_frames = 0;  // frames as a background inlier since it was last a mover
         cv::Point2f residuals[16];  // last residual vectors (ring, TrackerParams::residual_window)
         int count = 0, head = 0;
+        int still = 0;  // carry_members: consecutive frames it did not move
     };
-    std::unordered_map<int, CornerHistory> history_;  // corner id -> its history (live corners only)
+    std::unordered_map<int, std::vector<int>> carried_;  // object key -> member corner ids
+    std::unordered_map<int, CornerHistory> history_;     // corner id -> its history (live corners only)
     int frame_ = 0;
 };
 

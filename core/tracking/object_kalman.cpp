@@ -1,6 +1,7 @@
 #include "tracking/object_kalman.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "tracking/hungarian.hpp"
@@ -60,11 +61,31 @@ void ObjectTrackSet::reset() {
     next_id_ = 1;
 }
 
+std::vector<std::pair<int, bool>> ObjectTrackSet::keys() const {
+    std::vector<std::pair<int, bool>> out;
+    for (const auto& t : tracks_) out.emplace_back(t.key, t.confirmed);
+    return out;
+}
+
 std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetection>& detections,
-                                                  std::vector<int>* detection_to_object) {
+                                                  std::vector<int>* detection_to_object,
+                                                  std::vector<int>* detection_to_key,
+                                                  const std::vector<int>* quiet) {
     for (auto& t : tracks_) {
         t.filter.predict();
         ++t.age;
+        t.carried = t.still = false;
+    }
+    // Detections that name their track (carry_members) skip the assignment.
+    std::vector<int> forced(detections.size(), -1);
+    std::vector<uchar> claimed(tracks_.size(), 0);
+    for (std::size_t j = 0; j < detections.size(); ++j) {
+        if (detections[j].track_key < 0) continue;
+        for (std::size_t i = 0; i < tracks_.size(); ++i)
+            if (tracks_[i].key == detections[j].track_key && !claimed[i]) {
+                forced[j] = static_cast<int>(i), claimed[i] = 1;
+                break;
+            }
     }
     // Cost: distance from prediction to detection; pairs beyond the gate cost a large constant and are
     // rejected after the assignment.
@@ -76,16 +97,36 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
         // Coasting tracks grow their gate with their uncertainty.
         const double g = gate + std::sqrt(tracks_[i].filter.position_variance()) * 0.5;
         for (std::size_t j = 0; j < detections.size(); ++j) {
+            if (claimed[i] || forced[j] >= 0 || detections[j].carried) continue;
             const cv::Point2f d = detections[j].centre - p;
             const double dist = std::hypot(d.x, d.y);
             if (dist <= g) cost[i][j] = dist;
         }
     }
     std::vector<int> match = solve_assignment(cost);
+    if (match.size() < tracks_.size()) match.assign(tracks_.size(), -1);
+    for (std::size_t i = 0; i < tracks_.size(); ++i)
+        if (claimed[i]) match[i] = -1;
+    for (std::size_t j = 0; j < detections.size(); ++j)
+        if (forced[j] >= 0) match[forced[j]] = static_cast<int>(j), cost[forced[j]][j] = 0;
     std::vector<int> det_track(detections.size(), -1);
     for (std::size_t i = 0; i < tracks_.size(); ++i) {
-        const int j = match.empty() ? -1 : match[i];
-        if (j >= 0 && cost[i][j] < big) {
+        const int j = match[i];
+        if (j >= 0 && cost[i][j] < big && detections[j].carried) {
+            // Measured from the track's own corners: followed, but not a hit.
+            det_track[j] = static_cast<int>(i);
+            if (detections[j].has_velocity && params_.velocity_noise > 0)
+                tracks_[i].filter.update(detections[j].centre, detections[j].velocity,
+                                         params_.velocity_noise);
+            else
+                tracks_[i].filter.update(detections[j].centre);
+            tracks_[i].missed += 1;
+            tracks_[i].carried = true;
+            tracks_[i].still = detections[j].still;
+            tracks_[i].bbox = detections[j].bbox;
+            tracks_[i].features = detections[j].features;
+            tracks_[i].updated_at = tracks_[i].filter.position();
+        } else if (j >= 0 && cost[i][j] < big) {
             det_track[j] = static_cast<int>(i);
             if (detections[j].has_velocity && params_.velocity_noise > 0)
                 tracks_[i].filter.update(detections[j].centre, detections[j].velocity,
@@ -107,18 +148,26 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
     for (std::size_t i = 0; i < tracks_.size(); ++i) {
         const Track& t = tracks_[i];
         const bool drop = t.confirmed ? t.missed > params_.max_missed_frames : t.missed > 0;
-        if (drop) continue;
+        if (drop) {
+            for (auto& dt : det_track)
+                if (dt == static_cast<int>(i)) dt = -2;  // its carried detection dies with it
+            continue;
+        }
         remap[i] = static_cast<int>(kept.size());
         kept.push_back(t);
     }
     tracks_ = std::move(kept);
     for (auto& dt : det_track)
         if (dt >= 0) dt = remap[dt];
-    // New tentative tracks for unmatched detections.
+    // New tentative tracks for unmatched detections (not for carried ones: their track is gone).
     for (std::size_t j = 0; j < detections.size(); ++j) {
-        if (det_track[j] >= 0) continue;
+        if (det_track[j] >= 0 || det_track[j] == -2 || detections[j].carried) {
+            if (det_track[j] == -2) det_track[j] = -1;
+            continue;
+        }
         Track t{
             0,
+            next_key_++,
             ConstantVelocityKalman(detections[j].centre, params_.process_noise, params_.measurement_noise),
             1,
             0,
@@ -136,8 +185,17 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
     // Report confirmed tracks seen in this frame.
     std::vector<TrackedObject> out;
     if (detection_to_object) detection_to_object->assign(detections.size(), -1);
+    if (detection_to_key) detection_to_key->assign(detections.size(), -1);
     for (std::size_t j = 0; j < detections.size(); ++j) {
+        if (det_track[j] < 0) continue;
         Track& t = tracks_[det_track[j]];
+        if (detection_to_key) (*detection_to_key)[j] = t.key;
+        if (t.carried &&
+            (!t.confirmed || t.missed > params_.carry_report_frames || t.hits < params_.carry_min_hits))
+            continue;
+        if (t.carried && t.still &&
+            (t.missed > params_.report_coasting_frames || t.hits < params_.coast_min_hits))
+            continue;
         if (!t.confirmed && t.hits >= params_.confirm_frames) {
             t.confirmed = true;
             t.id = next_id_++;
@@ -146,19 +204,21 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
         if (!t.confirmed) continue;
         TrackedObject o;
         o.id = t.id;
-        o.centre = params_.report_filtered_centre ? t.filter.position() : detections[j].centre;
+        o.centre = params_.report_filtered_centre && !t.carried ? t.filter.position() : detections[j].centre;
         o.bbox = detections[j].bbox;
         o.features = detections[j].features;
         o.velocity = t.filter.velocity();
         o.age = t.age - t.first_reported_age;
+        o.carried = t.carried;
         if (detection_to_object) (*detection_to_object)[j] = static_cast<int>(out.size());
         out.push_back(o);
     }
     if (params_.report_coasting_frames > 0) {
         for (const Track& t : tracks_) {
-            if (!t.confirmed || t.missed < 1 || t.missed > params_.report_coasting_frames ||
+            if (!t.confirmed || t.carried || t.missed < 1 || t.missed > params_.report_coasting_frames ||
                 t.hits < params_.coast_min_hits)
                 continue;
+            if (quiet && std::find(quiet->begin(), quiet->end(), t.key) != quiet->end()) continue;
             TrackedObject o;
             o.id = t.id;
             o.centre = t.filter.position();

@@ -46,6 +46,11 @@ struct ObjectDetection {
     int features = 0;
     cv::Point2f velocity{};     // median flow of its features (px/frame)
     bool has_velocity = false;  // ... when measured
+    int track_key = -1;         // >= 0: belongs to the track with this key (ObjectTrackSet::keys()), no
+                                // assignment (TrackerParams::carry_members: it holds that track's corners)
+    bool carried = false;       // ... measured from the track's own corners while no group was found: the
+                                // filter is updated, but it is no hit (the track counts as missed)
+    bool still = false;         // ... from corners that do not move: reported as a coasting track is
 };
 
 class ObjectTrackSet {
@@ -56,8 +61,14 @@ class ObjectTrackSet {
     /// (TrackerParams::report_coasting_frames > 0) the confirmed ones missed for at most that many frames
     /// at their prediction, with the last box moved along. The
     /// assignment for each detection (index into the returned list, or -1) goes to `detection_to_object`.
+    /// `detection_to_key` (may be null) gets each detection's track key; tracks whose key is in `quiet`
+    /// are not reported while coasting.
     std::vector<TrackedObject> update(const std::vector<ObjectDetection>& detections,
-                                      std::vector<int>* detection_to_object = nullptr);
+                                      std::vector<int>* detection_to_object = nullptr,
+                                      std::vector<int>* detection_to_key = nullptr,
+                                      const std::vector<int>* quiet = nullptr);
+    /// Keys of the live tracks (stable for a track's life, tentative tracks too) and whether confirmed.
+    std::vector<std::pair<int, bool>> keys() const;
     void reset();
     /// Moves every track's position (and its last box) by where `motion` carries it: the background's
     /// image motion since the last update (TrackerParams::kalman_ego_compensation), so the filters'
@@ -77,6 +88,7 @@ class ObjectTrackSet {
   private:
     struct Track {
         int id = 0;
+        int key = 0;
         ConstantVelocityKalman filter;
         int hits = 0;    // frames with a detection
         int missed = 0;  // consecutive frames without one
@@ -86,10 +98,13 @@ class ObjectTrackSet {
         cv::Rect bbox;  // the last detection's box
         int features = 0;
         cv::Point2f updated_at;  // the filter's position after that detection (moved along by warp())
+        bool carried = false;    // this frame's measurement came from its own corners (no group)
+        bool still = false;      // ... that do not move
     };
     TrackerParams params_;
     std::vector<Track> tracks_;
     int next_id_ = 1;
+    int next_key_ = 1;
 };
 
 }  // namespace ers::tracking

@@ -56,6 +56,7 @@ Status validate(const TrackerParams& p) {
         return bad("camera_hfov_deg", "must be in (1, 179)");
     if (p.background_solver < 0 || p.background_solver > 4)
         return bad("background_solver", "must be in 0..4");
+    if (p.carry_min_members < 1) return bad("carry_min_members", "must be >= 1");
     if (p.ransac_threshold_px <= 0) return bad("ransac_threshold_px", "must be > 0");
     if (p.residual_min_px <= 0) return bad("residual_min_px", "must be > 0");
     if (p.residual_noise_factor < 0) return bad("residual_noise_factor", "must be >= 0");
@@ -166,6 +167,24 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(background_cell_px, i)
     ERS_PARAM(background_cell_cap, i)
     ERS_PARAM(background_veteran_frames, i)
+    ERS_PARAM(carry_members, i)
+    ERS_PARAM(carry_min_members, i)
+    ERS_PARAM(carry_overlap, v)
+    ERS_PARAM(carry_moving_factor, v)
+    ERS_PARAM(carry_prune_frames, i)
+    ERS_PARAM(carry_window_factor, v)
+    ERS_PARAM(carry_moving_rule, i)
+    ERS_PARAM(carry_max_spread, v)
+    ERS_PARAM(carry_min_spread_px, v)
+    ERS_PARAM(carry_report_frames, i)
+    ERS_PARAM(carry_quiet, v != 0)
+    ERS_PARAM(carry_accumulate, v != 0)
+    ERS_PARAM(carry_augment, v != 0)
+    ERS_PARAM(carry_fragments, i)
+    ERS_PARAM(carry_merge_gap_px, v)
+    ERS_PARAM(carry_min_hits, i)
+    ERS_PARAM(carry_still, v != 0)
+    ERS_PARAM(detection_median_centre, v != 0)
 #undef ERS_PARAM
     return Error{"unknown tracker parameter", name};
 }

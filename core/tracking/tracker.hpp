@@ -184,6 +184,40 @@ struct TrackerParams {
                                                 // them), their own fit is used if it explains 70 % of
                                                 // them: a near person's fresh corners outnumbered the
                                                 // floor's (session 6 default; 0 = off, as before)
+    // --- Session 7 (egomotion accuracy: objects carried by their corners; docs/tracking.md) ---
+    int carry_members = 1;  // > 0 (session 7 default): an object keeps the ids of the corners that made it
+                            // (members); a group holding carry_overlap of its corners from one
+                            // object's members is that object's (groups of one object are
+                            // merged), and an object missed this frame is reported where its
+                            // moving members are (median, their box) instead of at the
+                            // Kalman prediction; 0 = off (as before)
+    int carry_min_members = 3;         // ... when at least this many of its members are alive and moving
+    double carry_overlap = 0.3;        // ... share of a group's corners that must be one object's members
+    double carry_merge_gap_px = -1;    // >= 0: groups of one object merge (and its moving members join
+                                       // a group) only within this gap of the best group's box
+    bool carry_accumulate = true;      // a detected object keeps its earlier members (false: its
+                                       // members are its latest group's corners)
+    bool carry_augment = true;         // an object's moving members join its group
+    int carry_fragments = 0;           // the other groups of one object: 0 merged, 1 dropped
+    double carry_moving_factor = 0.5;  // a member moves when its residual exceeds this times the frame's
+                                       // mover threshold (or its window sum this times the window's)
+    double carry_window_factor = 0;    // > 0: the window's test at this factor instead
+    int carry_moving_rule = 0;         // 1: a member moves now only above the full mover threshold (the
+                                       // window's test stays at carry_moving_factor)
+    int carry_prune_frames = 3;        // a member that did not move in this many frames in a row is dropped
+    double carry_max_spread = 3.0;     // ... and one farther from the members' median than this times
+                                       // their median distance (at least carry_min_spread_px)
+    double carry_min_spread_px = 20.0;
+    int carry_report_frames = 8;  // a carried object is reported this many frames after its last
+                                  // detection at most
+    int carry_min_hits = 5;       // ... and when it was detected in at least this many frames
+    bool carry_quiet = false;     // an object whose alive members (>= carry_min_members) mostly do
+                                  // not move is not reported while coasting (it stopped, or was LK's
+                                  // slips on still structure)
+    bool carry_still = false;     // an object whose alive members mostly do not move is reported
+                                  // while coasting (report_coasting_frames, coast_min_hits) where its
+                                  // members are (median, box), not at the Kalman prediction
+    bool detection_median_centre = false;  // a group's centre is its corners' median, not their centroid
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
@@ -203,6 +237,7 @@ struct TrackedObject {
     int features = 0;      // flow vectors supporting it in this frame
     cv::Point2f velocity;  // image velocity (pixels per frame); egomotion: the Kalman estimate
     int age = 0;           // frames since first reported (0 = new this frame)
+    bool carried = false;  // egomotion, carry_members: placed by its own corners, not by a group
 };
 
 struct TrackResult {

@@ -98,3 +98,61 @@ TEST(ObjectTrackSet, ReportsAnEstablishedTrackWhileItCoasts) {
     ASSERT_EQ(young.update({det(103)}).size(), 1u);
     EXPECT_TRUE(young.update({}).empty());
 }
+
+TEST(ObjectTrackSet, CarriedDetectionKeepsTheIdAtItsOwnCentre) {
+    // carry_members: a detection naming its track's key skips the assignment; a carried one (from the
+    // track's own corners, no group) is reported at its centre, keeps the id, but is no hit, so the track
+    // ends after max_missed_frames of carrying; and only after carry_min_hits detections.
+    TrackerParams p;
+    p.confirm_frames = 2;
+    p.carry_min_hits = 3;
+    p.carry_report_frames = 8;
+    p.max_missed_frames = 4;
+    ObjectTrackSet tracks(p);
+    std::vector<int> keys;
+    std::vector<TrackedObject> out;
+    for (int i = 0; i < 3; ++i) out = tracks.update({det(100.0f + i)}, nullptr, &keys);
+    ASSERT_EQ(out.size(), 1u);
+    const int id = out[0].id, key = keys[0];
+    // A detection far beyond the gate that names the key still belongs to that track.
+    ObjectDetection far = det(200);
+    far.track_key = key;
+    out = tracks.update({far}, nullptr, &keys);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].id, id);
+    EXPECT_EQ(keys[0], key);
+    EXPECT_FALSE(out[0].carried);
+    // Carried: reported at the detection's centre, not the filter's.
+    for (int i = 1; i <= 4; ++i) {
+        ObjectDetection c = det(200.0f + 2 * i);
+        c.track_key = key;
+        c.carried = true;
+        out = tracks.update({c}, nullptr, &keys);
+        ASSERT_EQ(out.size(), 1u) << i;
+        EXPECT_EQ(out[0].id, id);
+        EXPECT_TRUE(out[0].carried);
+        EXPECT_FLOAT_EQ(out[0].centre.x, 200.0f + 2 * i);
+    }
+    // The fifth carried frame exceeds max_missed_frames: the track and its carried detection end.
+    ObjectDetection c = det(210);
+    c.track_key = key;
+    c.carried = true;
+    out = tracks.update({c}, nullptr, &keys);
+    EXPECT_TRUE(out.empty());
+    EXPECT_EQ(keys[0], -1);
+    EXPECT_EQ(tracks.alive(), 0);
+}
+
+TEST(ObjectTrackSet, CarriedTrackNeedsItsHits) {
+    TrackerParams p;
+    p.confirm_frames = 2;
+    p.carry_min_hits = 5;
+    ObjectTrackSet tracks(p);
+    std::vector<int> keys;
+    for (int i = 0; i < 3; ++i) tracks.update({det(100.0f + i)}, nullptr, &keys);
+    ObjectDetection c = det(104);
+    c.track_key = keys[0];
+    c.carried = true;
+    EXPECT_TRUE(tracks.update({c}).empty());  // 3 hits < 5: not reported, still alive
+    EXPECT_EQ(tracks.alive(), 1);
+}
