@@ -980,12 +980,27 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 std::stable_sort(order.begin(), order.end(),
                                  [&](int a, int b) { return group_votes[a] > group_votes[b]; });
                 std::vector<cv::Rect> merged_box;
+                auto median_residual = [&](const std::vector<int>& g) {
+                    std::vector<float> xs, ys;
+                    for (int i : g) xs.push_back(residual_vec[i].x), ys.push_back(residual_vec[i].y);
+                    std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+                    std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+                    return cv::Point2f(xs[xs.size() / 2], ys[ys.size() / 2]);
+                };
                 for (int gi : order) {
                     int key = group_key[gi];
                     auto at =
                         key < 0 ? merged_key.end() : std::find(merged_key.begin(), merged_key.end(), key);
                     const cv::Rect box = box_of(members[gi]);
                     if (at != merged_key.end() && params_.carry_fragments == 1) continue;  // dropped
+                    if (at != merged_key.end() && params_.carry_merge_coherence_px > 0) {
+                        // A fragment joins only when its residual motion agrees with the object's group.
+                        const cv::Point2f a = median_residual(merged[at - merged_key.begin()]);
+                        const cv::Point2f b = median_residual(members[gi]);
+                        const double limit = std::max(params_.carry_merge_coherence_px,
+                                                      0.5 * std::max(cv::norm(a), cv::norm(b)));
+                        if (cv::norm(a - b) > limit) at = merged_key.end(), key = -1;
+                    }
                     if (at != merged_key.end() && gap >= 0 &&
                         !near_box(merged_box[at - merged_key.begin()], box))
                         at = merged_key.end(), key = -1;

@@ -110,6 +110,7 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
     for (std::size_t j = 0; j < detections.size(); ++j)
         if (forced[j] >= 0) match[forced[j]] = static_cast<int>(j), cost[forced[j]][j] = 0;
     std::vector<int> det_track(detections.size(), -1);
+    auto forced_by = [&](std::size_t i, int j) { return forced[j] == static_cast<int>(i); };
     for (std::size_t i = 0; i < tracks_.size(); ++i) {
         const int j = match[i];
         if (j >= 0 && cost[i][j] < big && detections[j].carried) {
@@ -128,7 +129,15 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
             tracks_[i].updated_at = tracks_[i].filter.position();
         } else if (j >= 0 && cost[i][j] < big) {
             det_track[j] = static_cast<int>(i);
-            if (detections[j].has_velocity && params_.velocity_noise > 0)
+            const cv::Point2f jump = detections[j].centre - tracks_[i].filter.position();
+            if (forced_by(i, j) && params_.carry_restart_px > 0 &&
+                std::hypot(jump.x, jump.y) > params_.carry_restart_px) {
+                // A detection named by its corners far from the prediction (a fragment joined, a
+                // group re-formed): the filter restarts there instead of averaging the two.
+                tracks_[i].filter = ConstantVelocityKalman(detections[j].centre, params_.process_noise,
+                                                           params_.measurement_noise);
+                if (detections[j].has_velocity) tracks_[i].filter.set_velocity(detections[j].velocity);
+            } else if (detections[j].has_velocity && params_.velocity_noise > 0)
                 tracks_[i].filter.update(detections[j].centre, detections[j].velocity,
                                          params_.velocity_noise);
             else
