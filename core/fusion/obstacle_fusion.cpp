@@ -327,6 +327,14 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             const SlopeEstimate s = estimate_slope(d, latest ? latest->ultrasonic_m : kNaN,
                                                    latest ? latest->infrared_m : kNaN, params_.slope);
             if (s.ok) g.slope_deg = s.angle_deg;
+        } else if (in.cls == ObstacleClass::Wall) {
+            const WallEstimate w = estimate_wall(in.frame, roi, in.intrinsics, pose, d, params_.wall);
+            g.height_m = w.height_m;
+            g.width_m = w.width_m;
+        }
+        // The echoes on the ramp, kept for fit_slope(); on every frame of the track when its class may
+        // flip (a slope called a wall on some frames, at some phase of the gait's sway, would bias the fit).
+        if (in.cls == ObstacleClass::Slope || params_.keep_track_over_class_flips) {
             const SlopeGeometryParams& sp = params_.slope;
             auto& points = history_.slope_points;
             for (const Telemetry& sample : in.telemetry) {
@@ -344,10 +352,6 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                                         sp.infrared_tilt_deg * M_PI / 180.0, sp.infrared_offset_m));
             }
             while (!points.empty() && points.front().t < in.t - sp.fit_window_s) points.erase(points.begin());
-        } else if (in.cls == ObstacleClass::Wall) {
-            const WallEstimate w = estimate_wall(in.frame, roi, in.intrinsics, pose, d, params_.wall);
-            g.height_m = w.height_m;
-            g.width_m = w.width_m;
         }
     }
     out.frame_geometry = g;

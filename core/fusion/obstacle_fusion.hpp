@@ -36,10 +36,11 @@ struct ObstacleFusionParams {
     BaseRowParams base;
     BoxBaseParams box_base;             // RoiKind::Detector: the base searched for in and below the box ...
     double box_max_distance_m = 4.0;    // ... no higher than the floor row this far ahead (gyro attitude)
-    double box_ultrasonic_max_m = 1.8;  // RoiKind::Detector, walls: an ultrasonic reading up to this far
-    double box_ultrasonic_tolerance = 0.1;  // (beyond ~1.9 m its cone meets the floor) picks the lowest base
-                                            // candidate within this share of it (a wall's shadow on the
-                                            // floor ends in a lower step edge); none within: the lowest
+    double box_ultrasonic_max_m = 3.0;  // RoiKind::Detector, walls: an ultrasonic echo up to this far picks
+    double box_ultrasonic_tolerance = 0.1;  // the lowest base candidate within this share of it (a wall's
+                                            // shadow on the floor ends in a lower step edge); none within:
+                                            // the lowest (beyond ~1.9 m the cone meets the floor first, so
+                                            // a shorter echo may be the floor's, a longer one is the wall's)
     double box_line_tolerance_px = 8.0;     // RoiKind::Detector: the base line across the box keeps the bands
                                             // whose base lies this near the central one (a face turned by 15
                                             // degrees, 1 m ahead: ~6 px at the box's side bands)
