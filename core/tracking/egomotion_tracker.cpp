@@ -635,6 +635,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     std::vector<cv::Rect> group_boxes;      // this frame's groups' boxes
     std::unordered_map<int, std::vector<int>> carry_alive;  // object key -> its members alive now
     std::vector<int> carry_ids, carry_still;                // per flow index: corner id, frames still
+    std::vector<cv::Point2f> carry_res;                     // ... and its residual vector
     if (grey.empty()) {
         klt_.reset();
         streak_.clear();
@@ -1079,6 +1080,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 carry_still.resize(n);
                 for (int i = 0; i < n; ++i)
                     carry_ids[i] = vectors[i].track_id, carry_still[i] = hist[i]->still;
+                carry_res = residual_vec;
             }
         }
         history_ = std::move(history);
@@ -1106,10 +1108,23 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             if (key < 0 || carry_ids.empty()) continue;
             std::vector<int> pts = members[j];
             std::vector<uchar> mark = taken;
+            // With carry_member_coherence_px: earlier members stay only while their residual agrees with
+            // the median residual of this frame's corners (another mover's or the floor's do not).
+            cv::Point2f core(0, 0);
+            double core_limit = std::numeric_limits<double>::infinity();
+            if (params_.carry_member_coherence_px > 0 && !carry_res.empty()) {
+                std::vector<float> rx, ry;
+                for (int i : members[j]) rx.push_back(carry_res[i].x), ry.push_back(carry_res[i].y);
+                std::nth_element(rx.begin(), rx.begin() + rx.size() / 2, rx.end());
+                std::nth_element(ry.begin(), ry.begin() + ry.size() / 2, ry.end());
+                core = {rx[rx.size() / 2], ry[ry.size() / 2]};
+                core_limit = std::max(params_.carry_member_coherence_px, 0.5 * cv::norm(core));
+            }
             if (auto it = carry_alive.find(key);
                 it != carry_alive.end() && (params_.carry_accumulate || detections[j].carried))
                 for (int i : it->second)
-                    if (!mark[i] && carry_still[i] < params_.carry_prune_frames)
+                    if (!mark[i] && carry_still[i] < params_.carry_prune_frames &&
+                        (carry_res.empty() || cv::norm(carry_res[i] - core) <= core_limit))
                         pts.push_back(i), mark[i] = 1;
             std::vector<float> xs, ys;
             for (int i : members[j]) xs.push_back(result.flow[i].to.x), ys.push_back(result.flow[i].to.y);

@@ -178,6 +178,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(carry_min_spread_px, v)
     ERS_PARAM(carry_report_frames, i)
     ERS_PARAM(carry_quiet, v != 0)
+    ERS_PARAM(carry_member_coherence_px, v)
     ERS_PARAM(carry_restart_px, v)
     ERS_PARAM(carry_merge_coherence_px, v)
     ERS_PARAM(carry_accumulate, v != 0)

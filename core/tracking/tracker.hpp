@@ -191,23 +191,26 @@ struct TrackerParams {
                             // merged), and an object missed this frame is reported where its
                             // moving members are (median, their box) instead of at the
                             // Kalman prediction; 0 = off (as before)
-    int carry_min_members = 3;            // ... when at least this many of its members are alive and moving
-    double carry_overlap = 0.3;           // ... share of a group's corners that must be one object's members
-    double carry_merge_gap_px = -1;       // >= 0: groups of one object merge (and its moving members join
-                                          // a group) only within this gap of the best group's box
-    bool carry_accumulate = true;         // a detected object keeps its earlier members (false: its
-                                          // members are its latest group's corners)
-    bool carry_augment = true;            // an object's moving members join its group
-    double carry_merge_coherence_px = 0;  // > 0: a fragment merges only when its median residual is
-                                          // within max(this, half the larger) of the group's
-    double carry_restart_px = 0;          // > 0: a track whose corners' detection lies farther than this
-                                          // from its prediction restarts its filter there
-    int carry_fragments = 0;              // the other groups of one object: 0 merged, 1 dropped
-    double carry_moving_factor = 0.5;     // a member moves when its residual exceeds this times the frame's
-                                          // mover threshold (or its window sum this times the window's)
-    double carry_window_factor = 0;       // > 0: the window's test at this factor instead
-    int carry_moving_rule = 0;            // 1: a member moves now only above the full mover threshold (the
-                                          // window's test stays at carry_moving_factor)
+    int carry_min_members = 3;             // ... when at least this many of its members are alive and moving
+    double carry_overlap = 0.3;            // ... share of a group's corners that must be one object's members
+    double carry_merge_gap_px = -1;        // >= 0: groups of one object merge (and its moving members join
+                                           // a group) only within this gap of the best group's box
+    bool carry_accumulate = true;          // a detected object keeps its earlier members (false: its
+                                           // members are its latest group's corners)
+    bool carry_augment = true;             // an object's moving members join its group
+    double carry_merge_coherence_px = 0;   // > 0: a fragment merges only when its median residual is
+                                           // within max(this, half the larger) of the group's
+    double carry_member_coherence_px = 0;  // > 0: an earlier member stays only while its residual is
+                                           // within max(this, half its size) of the median residual of
+                                           // the object's corners in this frame
+    double carry_restart_px = 0;           // > 0: a track whose corners' detection lies farther than this
+                                           // from its prediction restarts its filter there
+    int carry_fragments = 0;               // the other groups of one object: 0 merged, 1 dropped
+    double carry_moving_factor = 0.5;      // a member moves when its residual exceeds this times the frame's
+                                           // mover threshold (or its window sum this times the window's)
+    double carry_window_factor = 0;        // > 0: the window's test at this factor instead
+    int carry_moving_rule = 0;             // 1: a member moves now only above the full mover threshold (the
+                                           // window's test stays at carry_moving_factor)
     int carry_prune_frames = 3;     // a member that did not move in this many frames in a row is dropped
     double carry_max_spread = 3.0;  // ... and one farther from the members' median than this times
                                     // their median distance (at least carry_min_spread_px)
