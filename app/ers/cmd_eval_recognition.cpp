@@ -50,8 +50,9 @@ int run_eval_recognition(const std::vector<std::string>& args) {
                                  "with --breakdown: write every 10th lost frame of each cause and stream "
                                  "(boxes drawn) into this existing directory");
     auto& classify_scale = opts.add_double(
-        "classify-scale", 1.0,
-        "with --breakdown (experiment): classify each detection grown by this factor about its centre");
+        "classify-scale", -1,
+        "with --breakdown: classify each detection grown by this factor about its centre (overrides manifest "
+        "detection \"classify_scale\"; -1: the bundle's)");
     auto& classify_votes = opts.add_int(
         "classify-votes", -1,
         "with --breakdown: the class is the majority of the box and N (<= 8) shifted / scaled copies of it "
@@ -60,6 +61,10 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         "verifier-votes", -1,
         "with --breakdown: the verifier's margin is the mean over the box and N (<= 8) shifted / scaled "
         "copies (overrides manifest detection \"verifier_votes\"; -1: the bundle's)");
+    auto& looks = opts.add_flag(
+        "looks",
+        "with --breakdown: also a table of each stream's look (obstacle size / angle, materials, "
+        "light, distance and ROI size over the stream)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (quick) {
         if (!opts.given("per-class")) per_class = 60;
@@ -87,6 +92,7 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         bp.classify_scale = classify_scale;
         bp.verifier_votes = static_cast<int>(verifier_votes);
         bp.classify_votes = static_cast<int>(classify_votes);
+        bp.looks = looks;
         return cli::run_recognition_breakdown(bp);
     }
     namespace fs = std::filesystem;

@@ -13,6 +13,7 @@
 #include "cmd_eval_recognition_breakdown.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -57,7 +58,74 @@ struct StreamBreakdown {
     int predicted[4] = {};  // over the category's frames
     int oracle_ok = 0;      // classifier right on the TRUE context square (obstacle frames)
     int oracle_accept = 0;  // verifier accepts the TRUE context square
+    std::string look;       // --looks: the scene's parameters
+    double min_distance = 1e9, max_distance = -1e9;  // truth distance over the category's frames
+    double roi_w = 0, roi_h = 0, square = 0;         // summed truth ROI size and context-square side
 };
+
+const char* texture_name(sim::TextureKind k) {
+    switch (k) {
+        case sim::TextureKind::Flat:
+            return "flat";
+        case sim::TextureKind::Bricks:
+            return "bricks";
+        case sim::TextureKind::Tiles:
+            return "tiles";
+        case sim::TextureKind::Wood:
+            return "wood";
+        case sim::TextureKind::Carpet:
+            return "carpet";
+        case sim::TextureKind::Concrete:
+            return "concrete";
+        case sim::TextureKind::Plaster:
+            return "plaster";
+        case sim::TextureKind::Noise:
+            return "noise";
+        case sim::TextureKind::Image:
+            return "image";
+    }
+    return "?";
+}
+
+// "bricks 0.25 m c0.6 L0.45": texture, period, contrast, luminance of the main colour (BGR in [0, 1]).
+std::string material_look(const sim::Material& m) {
+    char b[96];
+    const double lum = 0.114 * m.colour[0] + 0.587 * m.colour[1] + 0.299 * m.colour[2];
+    std::snprintf(b, sizeof b, "%s %.2f m c%.2f L%.2f", texture_name(m.texture), m.scale_m, m.contrast, lum);
+    return b;
+}
+
+// The drawn obstacle, materials and light of a built-in scenario, one table cell.
+std::string scene_look(const sim::Scenario& s) {
+    char b[400];
+    std::string o;
+    for (const auto& w : s.scene.walls) {
+        std::snprintf(b, sizeof b, "wall %.2f x %.2f m at %.2f m, yaw %.0f deg, %s; ", w.width_m, w.height_m,
+                      w.centre.x(), w.yaw * 180 / M_PI, material_look(w.material).c_str());
+        o += b;
+    }
+    for (const auto& st : s.scene.stairs) {
+        std::snprintf(b, sizeof b,
+                      "stairs %d x riser %.3f / tread %.3f m, width %.2f, at %.2f m, yaw %.0f deg, tread %s, "
+                      "riser %s; ",
+                      st.steps, st.riser_m, st.tread_m, st.width_m, st.start.x(), st.yaw * 180 / M_PI,
+                      material_look(st.tread_material).c_str(), material_look(st.riser_material).c_str());
+        o += b;
+    }
+    for (const auto& sl : s.scene.slopes) {
+        std::snprintf(b, sizeof b,
+                      "slope %.1f deg x %.2f m, width %.2f, top %.2f, at %.2f m, yaw %.0f deg, %s; ",
+                      sl.angle_deg, sl.length_m, sl.width_m, sl.top_m, sl.start.x(), sl.yaw * 180 / M_PI,
+                      material_look(sl.material).c_str());
+        o += b;
+    }
+    const auto& l = s.scene.light;
+    const double elev = std::asin(std::clamp(-l.direction.z() / l.direction.norm(), -1.0, 1.0)) * 180 / M_PI;
+    std::snprintf(b, sizeof b, "floor %s; light elev %.0f deg, dir %.2f, amb %.2f%s; %zu boxes, %zu movers",
+                  material_look(s.scene.floor).c_str(), elev, l.directional, l.ambient,
+                  l.shadows ? ", shadows" : "", s.scene.boxes.size(), s.scene.movers.size());
+    return o + b;
+}
 
 }  // namespace
 
@@ -111,10 +179,16 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             rp.verifier_votes = p.verifier_votes;
             rec->set_params(rp);
         }
+        if (p.classify_scale > 0) {
+            recognition::RecognizerParams rp = rec->params();
+            rp.classify_scale = p.classify_scale;
+            rec->set_params(rp);
+        }
         for (int j = b; j < e; ++j) {
             StreamBreakdown& r = jobs[static_cast<std::size_t>(j)];
             auto s = sim::load_scenario(r.scenario, r.seed);
             if (!s) continue;
+            if (p.looks) r.look = scene_look(*s);
             sim::SimulatedRobot robot(std::move(*s), {320, 240}, r.seed);
             pipeline::SimCameraView views(robot);
             std::ostringstream lines;
@@ -129,6 +203,13 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 ++r.frames;
                 const auto& t = frame.truth.obstacle.roi;
                 const cv::Rect roi(t[0], t[1], t[2], t[3]);
+                if (truth != ObstacleClass::None && roi.area() > 0) {
+                    r.min_distance = std::min(r.min_distance, frame.truth.obstacle.distance_m);
+                    r.max_distance = std::max(r.max_distance, frame.truth.obstacle.distance_m);
+                    r.roi_w += roi.width;
+                    r.roi_h += roi.height;
+                    r.square += recognition::context_square(roi, frame.image.size()).width;
+                }
                 cv::Mat grey;
                 cv::cvtColor(frame.image, grey, cv::COLOR_BGR2GRAY);
                 const auto found = rec->detect(grey, view);
@@ -149,16 +230,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     if (ov >= 0.5) any_on_truth = true;
                     const bool want_class = chosen < 0 && m > 0;
                     recognition::Recognition c;
-                    cv::Rect cbox = d.box;
-                    if (p.classify_scale != 1.0) {
-                        const int side =
-                            std::min(static_cast<int>(std::lround(d.box.width * p.classify_scale)),
-                                     std::min(grey.cols, grey.rows));
-                        cbox =
-                            cv::Rect(std::clamp(d.box.x + d.box.width / 2 - side / 2, 0, grey.cols - side),
-                                     std::clamp(d.box.y + d.box.height / 2 - side / 2, 0, grey.rows - side),
-                                     side, side);
-                    }
+                    const cv::Rect cbox =
+                        recognition::scaled_box(d.box, grey.size(), rec->params().classify_scale);
                     if (want_class || jsonl.is_open()) c = rec->classify(grey, cbox);
                     const int votes = rec->params().classify_votes;
                     if (want_class && votes > 0) {  // as recognize() votes
@@ -281,6 +354,24 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             o << " | - | - |\n";
         else
             o << " | " << t.oracle_ok << " | " << t.oracle_accept << " |\n";
+    }
+    if (p.looks) {
+        o << "\nLooks per stream (the scenario's draw; distance: truth near-edge distance over the stream's "
+             "frames; ROI: mean truth box; square: mean context-square side):\n\n";
+        o << "| stream | seed | ok | distance m | ROI w x h | square | look "
+             "|\n|---|---|---|---|---|---|---|\n";
+        for (const auto& r : jobs) {
+            char b[160];
+            if (r.category == ObstacleClass::None || r.frames == 0)
+                std::snprintf(b, sizeof b, "| %s | %llu | %d | - | - | - | ", r.scenario.c_str(),
+                              static_cast<unsigned long long>(r.seed), r.cause[kOk]);
+            else
+                std::snprintf(b, sizeof b, "| %s | %llu | %d | %.2f-%.2f | %.0f x %.0f | %.0f | ",
+                              r.scenario.c_str(), static_cast<unsigned long long>(r.seed), r.cause[kOk],
+                              r.min_distance, r.max_distance, r.roi_w / r.frames, r.roi_h / r.frames,
+                              r.square / r.frames);
+            o << b << r.look << " |\n";
+        }
     }
     std::cout << o.str();
     return 0;

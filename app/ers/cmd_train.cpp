@@ -214,6 +214,17 @@ int run_train(const std::vector<std::string>& args) {
         "cascade does not); that validation then scores the classifier on frames it saw");
     auto& samples_per_frame = opts.add_int(
         "classifier-samples", 5, "jittered true context squares per obstacle frame for the classifier");
+    auto& walk_offset = opts.add_int(
+        "walk-offset", 0,
+        "simulated streams: each draw's frames start at a random frame in [0, N) of its walk (gait phase, "
+        "distance walked; 0: the walk's first frame)");
+    auto& cell_rows = opts.add_int("gradient-cell-rows", 0,
+                                   "gradients: cell height in pixels of the resized ROI (0: --gradient-cell; "
+                                   "e.g. 5 with 10-px cells: 5 x 10 cells, finer rows)");
+    auto& svm_c = opts.add_double("svm-C", 0,
+                                  "SVM stages: this C and --svm-gamma without cross-validation (0: by "
+                                  "cross-validation)");
+    auto& svm_gamma = opts.add_double("svm-gamma", 0, "SVM stages: gamma with --svm-C");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (!recognition::is_contrast_mode(contrast)) {
         std::cerr << "ers train: --contrast must be none, equalize, clahe or stretch\n";
@@ -225,11 +236,14 @@ int run_train(const std::vector<std::string>& args) {
             return 2;
         }
         std::string error;
+        int offset = static_cast<int>(walk_offset);
         if (!cli_train::data_options_from_bundle(models, window, per_class, seed, source,
-                                                 background_scenarios, data, error)) {
+                                                 background_scenarios, data, error,
+                                                 opts.given("walk-offset") ? nullptr : &offset)) {
             std::cerr << "ers train: " << error << "\n";
             return 2;
         }
+        walk_offset = offset;
     } else if (out.empty()) {
         std::cerr << "ers train: --out is required\n";
         return 2;
@@ -302,6 +316,7 @@ int run_train(const std::vector<std::string>& args) {
             sp.seed = static_cast<std::uint64_t>(seed);
             sp.threads = threads;
             sp.frames_per_draw = std::max(1, static_cast<int>(per_draw));
+            sp.walk_offset_frames = std::max(0, static_cast<int>(walk_offset));
             sp.background = std::max(0, static_cast<int>(background));
             sp.background_scenarios.clear();
             std::stringstream list(background_scenarios);
@@ -318,6 +333,7 @@ int run_train(const std::vector<std::string>& args) {
         data_desc["stream_frames_per_class"] = n_streams;
         data_desc["seed"] = seed;
         data_desc["background_scenarios"] = background_scenarios;
+        if (walk_offset > 0) data_desc["walk_offset_frames"] = static_cast<int>(walk_offset);
     }
     int counts[4] = {0, 0, 0, 0};
     for (const auto& f : frames) counts[static_cast<int>(f.cls)]++;
@@ -337,12 +353,18 @@ int run_train(const std::vector<std::string>& args) {
     tp.kernel = *k;
     tp.vector_kind = *vector_kind;
     tp.gradient_cell = cell;
+    tp.gradient_cell_rows = std::max(0, static_cast<int>(cell_rows));
     tp.svm.k_fold = cv_folds;
     tp.classifier_detections_per_frame = std::max(0, static_cast<int>(detections));
     tp.classifier_all_frames = classifier_all;
     tp.classifier_detection_jitter = std::max(0, static_cast<int>(detection_jitter));
     tp.classifier_samples_per_frame = std::max(1, static_cast<int>(samples_per_frame));
     tp.svm.grid_step = grid_step;
+    if (svm_c > 0 && svm_gamma > 0) {
+        tp.svm.cross_validate = false;
+        tp.svm.C = svm_c;
+        tp.svm.gamma = svm_gamma;
+    }
     tp.seed = static_cast<std::uint64_t>(seed);
     tp.threads = threads;
     tp.cascade.max_stages = stages;

@@ -27,7 +27,7 @@ Result<Json> read_manifest(const std::string& dir) {
 
 bool data_options_from_bundle(const std::string& dir, int& window, int& per_class, int& seed,
                               std::string& source, std::string& background_scenarios, std::string& data_path,
-                              std::string& error) {
+                              std::string& error, int* walk_offset) {
     auto m = read_manifest(dir);
     if (!m) {
         error = m.error().what();
@@ -48,6 +48,7 @@ bool data_options_from_bundle(const std::string& dir, int& window, int& per_clas
         source = n_dataset == 0 ? "streams" : (n_streams == 0 ? "dataset" : "both");
     }
     seed = static_cast<int>(d.at("seed").as_number(seed));
+    if (walk_offset) *walk_offset = static_cast<int>(d.at("walk_offset_frames").as_number(*walk_offset));
     if (d.at("background_scenarios").is_string())
         background_scenarios = d.at("background_scenarios").as_string();
     return true;

@@ -12,10 +12,11 @@ namespace ers::cli_train {
 
 /// The bundle's cascade window and recorded training data (manifest "window", "data"): simulator per-class
 /// frames, seed, source, background scenarios, or a dataset path. Fields the manifest lacks are left as they
-/// are. false with a message in `error` when the bundle or its manifest cannot be read.
+/// are (`walk_offset`, when given: data "walk_offset_frames"). false with a message in `error` when the
+/// bundle or its manifest cannot be read.
 bool data_options_from_bundle(const std::string& dir, int& window, int& per_class, int& seed,
                               std::string& source, std::string& background_scenarios, std::string& data_path,
-                              std::string& error);
+                              std::string& error, int* walk_offset = nullptr);
 
 struct VerifierCliOptions {
     bool cross_validate = false;  // C and gamma by 3-fold cross-validation (else the wall stage's)

@@ -55,6 +55,11 @@ std::vector<LabelledFrame> frames_of_draw(const std::string& scenario, std::uint
         s->mount.hfov_deg = 57.0 + 7.0 * u(rng);
     }
     sim::SimulatedRobot robot(std::move(*s), p.size, seed);
+    if (p.walk_offset_frames > 0) {
+        std::mt19937_64 rng(seed ^ 0x2545f4914f6cdd1dull);
+        const int skip = static_cast<int>(rng() % static_cast<std::uint64_t>(p.walk_offset_frames));
+        for (int i = 0; i < skip; ++i) robot.next_frame();
+    }
     const int total = p.frames_per_draw * std::max(1, p.frame_step);
     for (int i = 0; i < total; ++i) {
         auto f = robot.next_frame();

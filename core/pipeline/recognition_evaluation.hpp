@@ -26,6 +26,9 @@ struct SimulatedFramesParams {
     std::uint64_t seed = 1;   // scenario draws use seeds seed * 1e6 + k (never the evaluation's)
     int frames_per_draw = 2;  // frames taken from one scenario draw (its walk, frame_step apart)
     int frame_step = 4;       // frames between takes (30 fps)
+    /// > 0: each draw's takes start at a random frame in [0, N) of its walk (the gait phase, the distance
+    /// walked), drawn from the draw's seed; 0: at the walk's first frame (as before).
+    int walk_offset_frames = 0;
     cv::Size size{320, 240};
     bool vary_camera =
         true;          // camera height (x0.8-1.25), pitch (+-6 deg) and field of view (50-64 deg) per draw

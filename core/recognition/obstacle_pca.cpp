@@ -86,6 +86,8 @@ Status ObstaclePca::save(const std::string& path) const {
         if (spec_.kind == RoiVectorKind::Gradients)
             fs << "cell" << spec_.cell << "bins" << spec_.bins << "block_normalise"
                << (spec_.block_normalise ? 1 : 0);
+        if (spec_.kind == RoiVectorKind::Gradients && spec_.cell_rows > 0 && spec_.cell_rows != spec_.cell)
+            fs << "cell_rows" << spec_.cell_rows;  // absent: square cells (every earlier bundle)
         fs << "whiten" << (whiten_ ? 1 : 0);
         fs << "mean" << pca_.mean << "eigenvalues" << pca_.eigenvalues << "eigenvectors" << pca_.eigenvectors;
     } catch (const cv::Exception& e) {
@@ -118,6 +120,10 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
             out.spec_.cell = static_cast<int>(fs["cell"]);
             out.spec_.bins = static_cast<int>(fs["bins"]);
             out.spec_.block_normalise = flag("block_normalise", true);
+            if (!fs["cell_rows"].empty()) {
+                if (!fs["cell_rows"].isInt()) return Error{"field 'cell_rows' is not an integer", path};
+                out.spec_.cell_rows = static_cast<int>(fs["cell_rows"]);
+            }
         }
         out.whiten_ = flag("whiten", false);
         fs["mean"] >> out.pca_.mean;

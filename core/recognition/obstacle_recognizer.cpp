@@ -44,6 +44,7 @@ Json RecognizerParams::to_json() const {
     o["track_scale"] = track_scale;
     o["classify_votes"] = classify_votes;
     o["verifier_votes"] = verifier_votes;
+    o["classify_scale"] = classify_scale;
     return o;
 }
 
@@ -70,6 +71,8 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.track_scale = j.at("track_scale").as_number(p.track_scale);
     p.classify_votes = static_cast<int>(j.at("classify_votes").as_number(p.classify_votes));
     p.verifier_votes = static_cast<int>(j.at("verifier_votes").as_number(p.verifier_votes));
+    p.classify_scale = j.at("classify_scale").as_number(p.classify_scale);
+    if (!(p.classify_scale > 0)) p.classify_scale = 1.0;
     return p;
 }
 
@@ -504,9 +507,13 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
         std::vector<Detection> found = detect_gated(grey, gates, around);
         std::vector<cv::Rect> vote_rois;     // the accepted candidate's verifier vote boxes
         std::vector<cv::Mat> vote_features;  // and their PCA features (empty: a box outside the frame)
+        const double scale = impl_->params.classify_scale;
+        cv::Rect class_box;  // the box the class is decided on (and voted around): the ROI, or scaled
         if (!has_verifier()) {
             if (!found.empty()) {
-                r = classify(grey, found.front().box);
+                class_box = scaled_box(found.front().box, grey.size(), scale);
+                r = classify(grey, class_box);
+                r.roi = found.front().box & cv::Rect(0, 0, grey.cols, grey.rows);
                 r.neighbours = found.front().neighbours;
             }
         } else {
@@ -538,7 +545,19 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                     m /= static_cast<double>(vote_rois.size() + 1);
                 }
                 if (m <= 0) continue;
-                r = classify_features(b, features, box);
+                if (scale == 1.0) {
+                    class_box = box;
+                    r = classify_features(b, features, box);
+                } else {
+                    // The class box, and below its vote boxes, reuse the verifier's features of any
+                    // identical box (scale 1.15 is the verifier's vote box 5 exactly).
+                    class_box = scaled_box(box, grey.size(), scale);
+                    cv::Mat cf;
+                    for (std::size_t i = 0; i < vote_rois.size() && i < vote_features.size(); ++i)
+                        if (vote_rois[i] == class_box && !vote_features[i].empty()) cf = vote_features[i];
+                    if (cf.empty()) cf = b.pca.project(b.pca.vector_of(grey, class_box));
+                    r = classify_features(b, cf, box);
+                }
                 r.neighbours = d.neighbours;
                 r.object_margin = m;
                 break;
@@ -551,14 +570,24 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             // class's count plus the copies left; another class once it is strictly above).
             const ModelBundle& b = impl_->bundle;
             const cv::Rect image(0, 0, grey.cols, grey.rows);
-            const std::vector<cv::Rect> vb = vote_boxes(r.roi, grey.size(), impl_->params.classify_votes);
+            const std::vector<cv::Rect> vb = vote_boxes(class_box, grey.size(), impl_->params.classify_votes);
             const int first = static_cast<int>(r.cls);
             int counts[4] = {};
             if (first >= 0 && first < 4) ++counts[first];
             std::vector<int> classes;
             for (std::size_t i = 0; i < vb.size(); ++i) {
                 const cv::Rect vr = vb[i] & image;
-                const bool cached = i < vote_features.size() && i < vote_rois.size() && vote_rois[i] == vb[i];
+                // The verifier's features of the same box (the same vote box when class_box is the ROI;
+                // with classify_scale any identical box).
+                bool cached = i < vote_features.size() && i < vote_rois.size() && vote_rois[i] == vb[i];
+                std::size_t at = i;
+                if (!cached && class_box != r.roi)
+                    for (std::size_t k = 0; k < vote_rois.size() && k < vote_features.size(); ++k)
+                        if (vote_rois[k] == vb[i] && !vote_features[k].empty()) {
+                            cached = true;
+                            at = k;
+                            break;
+                        }
                 int c;
                 if (vr.area() <= 0)
                     c = static_cast<int>(
@@ -566,7 +595,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 else
                     c = static_cast<int>(
                         classify_features(
-                            b, cached ? vote_features[i] : b.pca.project(b.pca.vector_of(grey, vr)), vr)
+                            b, cached ? vote_features[at] : b.pca.project(b.pca.vector_of(grey, vr)), vr)
                             .cls);
                 classes.push_back(c);
                 if (c >= 0 && c < 4) ++counts[c];

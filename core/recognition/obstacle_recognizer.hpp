@@ -98,12 +98,17 @@ struct RecognizerParams {
     /// With a verifier: a detection's verifier margin is the mean over it and this many copies of it
     /// (vote_boxes, at most 8). 0: the detection's own margin.
     int verifier_votes = 0;
+    /// The class is decided on the accepted detection grown by this factor about its centre
+    /// (scaled_box in training_samples.hpp; the votes are copies of that box), while the verifier, the
+    /// reported ROI and the score's box stay the detection. The cascade's boxes are 0.55-0.70 x the true
+    /// context square the classifier mostly learns from (session 7). 1: the detection itself.
+    double classify_scale = 1.0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
     /// "level_step_min_px", "level_phases", "level_thin_fine", "band_min_u", "band_max_u", "track_every",
     /// "track_margin", "track_scale", "classify_votes",
-    /// "verifier_votes"}
+    /// "verifier_votes", "classify_scale"}
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);

@@ -244,6 +244,7 @@ RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params) {
             if (spec.side % c == 0 && std::abs(c * 5 - spec.side) < std::abs(spec.cell * 5 - spec.side))
                 spec.cell = c;
     }
+    spec.cell_rows = params.gradient_cell_rows;
     spec.bins = params.gradient_bins;
     return spec;
 }

@@ -19,13 +19,16 @@ Result<RoiVectorKind> roi_vector_kind_from_string(const std::string& s) {
 int RoiVectorSpec::size() const {
     if (kind == RoiVectorKind::Pixels) return side * side;
     const int cells = cell > 0 ? side / cell : 0;
-    return cells * cells * bins;
+    const int rows = cell_height() > 0 ? side / cell_height() : 0;
+    return cells * rows * bins;
 }
 
 std::string RoiVectorSpec::check() const {
     if (side < 4) return "ROI side must be >= 4 pixels";
     if (kind == RoiVectorKind::Gradients) {
         if (cell < 2 || side % cell != 0) return "gradient cell must be >= 2 pixels and divide the ROI side";
+        if (cell_rows < 0 || (cell_rows > 0 && (cell_rows < 2 || side % cell_rows != 0)))
+            return "gradient cell rows must be >= 2 pixels and divide the ROI side";
         if (bins < 2 || bins > 36) return "gradient bins must be 2..36";
     }
     return {};
@@ -88,19 +91,23 @@ void central_differences(const cv::Mat& f, cv::Mat& gx, cv::Mat& gy) {
 // Unsigned orientation histograms of the gradient (central differences) per cell, each bin shared linearly
 // between its two nearest orientations, then each cell divided by the L2 norm of its 3 x 3 neighbourhood.
 void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row) {
+    // cells across, rows of cells down (rows == cells unless spec.cell_rows gives shorter cells)
     const int side = spec.side, cell = spec.cell, bins = spec.bins, cells = side / cell;
+    const int cell_h = spec.cell_height(), rows = side / cell_h;
     cv::Mat gx, gy, mag, ang;
     central_differences(f, gx, gy);  // cv::Sobel(f, g, CV_32F, 1, 0, 1) and (0, 1, 1), bit for bit
     cv::cartToPolar(gx, gy, mag, ang, /*angleInDegrees=*/true);
-    std::vector<float> hist(static_cast<std::size_t>(cells * cells * bins), 0.0f);
+    std::vector<float> hist(static_cast<std::size_t>(cells * rows * bins), 0.0f);
     const float per_bin = 180.0f / static_cast<float>(bins);
     // The cell of each column and row, once (no integer division per pixel).
     std::vector<int> cell_of(static_cast<std::size_t>(cells * cell));
     for (int x = 0; x < cells * cell; ++x) cell_of[static_cast<std::size_t>(x)] = x / cell;
-    for (int y = 0; y < cells * cell; ++y) {
+    std::vector<int> row_of(static_cast<std::size_t>(rows * cell_h));
+    for (int y = 0; y < rows * cell_h; ++y) row_of[static_cast<std::size_t>(y)] = y / cell_h;
+    for (int y = 0; y < rows * cell_h; ++y) {
         const float* m = mag.ptr<float>(y);
         const float* a = ang.ptr<float>(y);
-        float* hrow = &hist[static_cast<std::size_t>(cell_of[static_cast<std::size_t>(y)] * cells * bins)];
+        float* hrow = &hist[static_cast<std::size_t>(row_of[static_cast<std::size_t>(y)] * cells * bins)];
         for (int x = 0; x < cells * cell; ++x) {
             if (m[x] <= 0.0f) continue;
             // std::fmod(a, 180) without the libm call (most of this loop's time): for a in [180, 360)
@@ -128,9 +135,9 @@ void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row)
             h[b1] += m[x] * w1;
         }
     }
-    std::vector<float> energy(static_cast<std::size_t>(cells * cells), 0.0f);
+    std::vector<float> energy(static_cast<std::size_t>(cells * rows), 0.0f);
     double total = 0;
-    for (int c = 0; c < cells * cells; ++c) {
+    for (int c = 0; c < cells * rows; ++c) {
         float e = 0;
         for (int b = 0; b < bins; ++b)
             e += hist[static_cast<std::size_t>(c * bins + b)] * hist[static_cast<std::size_t>(c * bins + b)];
@@ -140,17 +147,17 @@ void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row)
     if (total <= 1e-6) return;  // flat: zeros
     // A floor under the neighbourhood norm so that a nearly flat cell among flat cells stays small
     // instead of blowing its noise up to full contrast.
-    const float floor_energy = static_cast<float>(0.01 * total / (cells * cells));
+    const float floor_energy = static_cast<float>(0.01 * total / (cells * rows));
     float* out = row.ptr<float>(0);
-    for (int cy = 0; cy < cells; ++cy)
+    for (int cy = 0; cy < rows; ++cy)
         for (int cx = 0; cx < cells; ++cx) {
             float e = floor_energy;
             if (spec.block_normalise) {
-                for (int ny = std::max(0, cy - 1); ny <= std::min(cells - 1, cy + 1); ++ny)
+                for (int ny = std::max(0, cy - 1); ny <= std::min(rows - 1, cy + 1); ++ny)
                     for (int nx = std::max(0, cx - 1); nx <= std::min(cells - 1, cx + 1); ++nx)
                         e += energy[static_cast<std::size_t>(ny * cells + nx)];
             } else {
-                e += static_cast<float>(total / (cells * cells)) * 9.0f;
+                e += static_cast<float>(total / (cells * rows)) * 9.0f;
             }
             const float k = 1.0f / std::sqrt(e);
             const int c = cy * cells + cx;

@@ -29,13 +29,19 @@ struct RoiVectorSpec {
     int side = 25;                    // the ROI is resized to side x side pixels (25 or 50; >= 4)
     bool canonical_polarity = false;  // pixels: negate when the centre is darker than the whole
     int cell = 5;                     // gradients: cell side in pixels of the resized ROI (divides side)
-    int bins = 9;                     // gradients: unsigned orientation bins over 0..180 degrees
+    /// Gradients: cell height in pixels (divides side); 0: `cell` (square cells). Shorter cells resolve
+    /// the rows of a wide, low obstacle (the stairs' nosings, a ramp's top and foot edges) that a
+    /// context square (1.1 x the longer edge) squeezes into one or two rows of square cells.
+    int cell_rows = 0;
+    int bins = 9;  // gradients: unsigned orientation bins over 0..180 degrees
     /// Gradients: each cell's histogram is divided by the L2 norm of the 3 x 3 cells around it (local
     /// contrast normalisation), so a dim part of the obstacle and a brightly lit one weigh the same.
     bool block_normalise = true;
 
-    /// Length of the vector: side^2 for pixels, (side / cell)^2 * bins for gradients.
+    /// Length of the vector: side^2 for pixels, (side / cell) * (side / cell height) * bins for gradients.
     int size() const;
+    /// Gradients: the cell height in pixels (cell_rows, or cell when 0).
+    int cell_height() const { return cell_rows > 0 ? cell_rows : cell; }
     /// An error text when the spec cannot make vectors (bad side, cell or bins), else empty.
     std::string check() const;
 };

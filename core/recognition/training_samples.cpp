@@ -164,3 +164,16 @@ int centre_row_gate(const std::vector<cv::Rect>& rois, const std::vector<cv::Siz
 }
 
 }  // namespace ers::recognition
+
+namespace ers::recognition {
+
+cv::Rect scaled_box(const cv::Rect& box, cv::Size frame, double scale) {
+    if (scale == 1.0 || frame.width <= 0 || frame.height <= 0)
+        return box & cv::Rect(0, 0, frame.width, frame.height);
+    const int side = std::max(
+        1, std::min(static_cast<int>(std::lround(box.width * scale)), std::min(frame.width, frame.height)));
+    return {std::clamp(box.x + box.width / 2 - side / 2, 0, frame.width - side),
+            std::clamp(box.y + box.height / 2 - side / 2, 0, frame.height - side), side, side};
+}
+
+}  // namespace ers::recognition

@@ -75,6 +75,10 @@ cv::Rect jittered_square(const cv::Rect& roi, cv::Size frame, const AugmentParam
 /// the frame. Session 6: the class of the cascade's box alone moves with a few pixels of the box (slope
 /// streams called stairs where the true context square is right).
 std::vector<cv::Rect> vote_boxes(const cv::Rect& box, cv::Size frame, int n);
+/// The box grown (or shrunk) by `scale` about its centre, its side min(round(width x scale), the frame's
+/// shorter side), moved inside the frame (RecognizerParams::classify_scale; the session-6 breakdown's
+/// --classify-scale). scale 1 gives the box itself (clipped to the frame).
+cv::Rect scaled_box(const cv::Rect& box, cv::Size frame, double scale);
 /// The majority class of `first` (the box's own class, which wins ties) and the classes of `classes`.
 int majority_class(int first, const std::vector<int>& classes);
 

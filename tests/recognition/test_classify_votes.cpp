@@ -55,5 +55,22 @@ TEST(ClassifyVotes, ManifestKeyRoundTripsAndDefaultsToOff) {
     EXPECT_EQ(RecognizerParams::from_json(p.to_json()).verifier_votes, 8);
 }
 
+// classify_scale (session 7): the class box is the detection grown about its centre, square, inside the
+// frame; scale 1 is the box itself; 1.15 is exactly vote box 5 (the recogniser reuses its features).
+TEST(ClassifyVotes, ClassifyScaleBoxAndManifestKey) {
+    const cv::Size frame(320, 240);
+    const cv::Rect box(100, 80, 100, 100);
+    EXPECT_EQ(scaled_box(box, frame, 1.0), box);
+    EXPECT_EQ(scaled_box(box, frame, 1.2), cv::Rect(90, 70, 120, 120));
+    EXPECT_EQ(scaled_box(cv::Rect(250, 180, 60, 60), frame, 1.5), cv::Rect(230, 150, 90, 90));  // moved in
+    EXPECT_EQ(scaled_box(cv::Rect(0, 0, 220, 220), frame, 1.5).height, 240);  // at most the frame's height
+    EXPECT_EQ(scaled_box(box, frame, 1.15), vote_boxes(box, frame, 8)[5]);
+    RecognizerParams p;
+    EXPECT_EQ(p.classify_scale, 1.0);
+    EXPECT_EQ(RecognizerParams::from_json(Json::object()).classify_scale, 1.0);
+    p.classify_scale = 1.15;
+    EXPECT_DOUBLE_EQ(RecognizerParams::from_json(p.to_json()).classify_scale, 1.15);
+}
+
 }  // namespace
 }  // namespace ers::recognition

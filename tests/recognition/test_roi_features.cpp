@@ -80,6 +80,42 @@ TEST(RoiFeatures, GradientsTellStepEdgesFromVerticalEdges) {
     EXPECT_GT(v[0] + v[8], 5 * v[4]);
 }
 
+// Shorter cells (cell_rows): 10 px wide, 5 px tall cells of a 50x50 ROI are 5 across and 10 down; square
+// cells given as cell_rows == cell are the old vector exactly; pca.yml keeps the cell height.
+TEST(RoiFeatures, RectangularCellsResolveRows) {
+    RoiVectorSpec rect = gradients(50);
+    rect.cell = 10;
+    rect.cell_rows = 5;
+    EXPECT_TRUE(rect.check().empty());
+    EXPECT_EQ(rect.size(), 5 * 10 * 9);
+    RoiVectorSpec bad = rect;
+    bad.cell_rows = 7;  // does not divide 50
+    EXPECT_FALSE(bad.check().empty());
+    std::mt19937_64 rng(5);
+    const cv::Mat img = stripes(true, 6, rng);
+    RoiVectorSpec square = gradients(50), same = gradients(50);
+    square.cell = same.cell = 10;
+    same.cell_rows = 10;
+    EXPECT_EQ(cv::norm(patch_vector(img, square), patch_vector(img, same), cv::NORM_INF), 0.0);
+    const cv::Mat v = patch_vector(img, rect);
+    ASSERT_EQ(v.cols, 450);
+    const auto e = orientation_energy(v, 9);
+    EXPECT_GT(e[4], 5 * (e[0] + e[8]));  // still the steps' orientation
+
+    cv::Mat rows;
+    for (int i = 0; i < 30; ++i) rows.push_back(patch_vector(stripes(i % 2 == 0, 4 + i % 5, rng), rect));
+    auto pca = ObstaclePca::fit(rows, 8, rect);
+    ASSERT_TRUE(pca.ok()) << pca.error().what();
+    const std::string path = (std::filesystem::temp_directory_path() / "ers_test_pca_rows.yml").string();
+    ASSERT_TRUE(pca->save(path).ok());
+    auto back = ObstaclePca::load(path);
+    ASSERT_TRUE(back.ok()) << back.error().what();
+    EXPECT_EQ(back->spec().cell, 10);
+    EXPECT_EQ(back->spec().cell_rows, 5);
+    EXPECT_EQ(back->spec().size(), 450);
+    std::filesystem::remove(path);
+}
+
 TEST(RoiFeatures, PcaRecordsItsVectorAndOldFilesLoadAsPixels) {
     std::mt19937_64 rng(4);
     const RoiVectorSpec spec = gradients(25);
