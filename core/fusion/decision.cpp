@@ -137,14 +137,6 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
         verdict.climbable = verdict.cls == ObstacleClass::Stairs || verdict.cls == ObstacleClass::Slope;
     }
     Action proposed = propose(verdict, free_side, mover_in_path);
-    // A robot cannot climb what it was given no riser, tread and count or angle for (ers-robot-sim refuses
-    // such a command, as a real controller would): it stops in front until the geometry is measured, or the
-    // operator takes over. A forced verdict is the operator's call and goes through.
-    const ObstacleGeometry& g = verdict.geometry;
-    if (!verdict.forced && proposed != current_.action &&
-        ((proposed == Action::ClimbStairs && !(g.riser_m > 0 && g.tread_m > 0 && g.steps > 0)) ||
-         (proposed == Action::ClimbSlope && !(g.slope_deg > 0))))
-        proposed = Action::Stop;
     const bool acting = current_.action != Action::Walk && current_.action != Action::Stop;
     if (acting && proposed == Action::Walk && !verdict.forced) {
         // Released only by the same obstacle seen clearly farther away, or by a long enough quiet spell.
@@ -159,6 +151,15 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
     } else {
         quiet_frames_ = 0;
     }
+    // A new climb needs its geometry: a robot cannot climb what it was given no riser, tread and count or
+    // angle for (ers-robot-sim refuses such a command, as a real controller would): it stops in front until
+    // the geometry is measured, or the operator takes over. A forced verdict is the operator's call and goes
+    // through.
+    const ObstacleGeometry& g = verdict.geometry;
+    if (!verdict.forced && proposed != current_.action &&
+        ((proposed == Action::ClimbStairs && !(g.riser_m > 0 && g.tread_m > 0 && g.steps > 0)) ||
+         (proposed == Action::ClimbSlope && !(g.slope_deg > 0))))
+        proposed = Action::Stop;
     const bool immediate = override_.forced_class.has_value() || params_.hold_frames <= 1;
     if (proposed == current_.action) {
         candidate_frames_ = 0;

@@ -111,6 +111,12 @@ TEST(Decision, AClimbWaitsForItsGeometry) {
     for (int i = 0; i < 5; ++i) dec.update(v);
     EXPECT_EQ(dec.current().action, Action::ClimbSlope);
     EXPECT_DOUBLE_EQ(dec.current().slope_deg, 12.0);
+    // An avoid in force is not stopped by a slope without an angle (after the turn the wall is seen
+    // askew and read as a slope): the manoeuvre is seen through.
+    Decision avoiding;
+    for (int i = 0; i < 5; ++i) avoiding.update(verdict(ObstacleClass::Wall, 0.5), FreeSide::Left);
+    for (int i = 0; i < 20; ++i) avoiding.update(verdict(ObstacleClass::Slope, 0.4));
+    EXPECT_EQ(avoiding.current().action, Action::AvoidLeft);
 }
 
 TEST(Decision, ChangesAfterHoldFrames) {
