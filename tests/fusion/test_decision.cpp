@@ -38,27 +38,24 @@ TEST(Decision, ActsOnAFlickeringRecognitionByItsMajority) {
     Decision dec;
     const ObstacleClass pattern[] = {ObstacleClass::Wall,   ObstacleClass::None, ObstacleClass::Wall,
                                      ObstacleClass::Stairs, ObstacleClass::None, ObstacleClass::Wall};
-    Command c;
-    for (int i = 0; i < 18; ++i) {
-        const ObstacleClass k = pattern[i % 6];
-        c = dec.update(verdict(k, k == ObstacleClass::Stairs ? 1.0
-                                  : k == ObstacleClass::Wall ? 0.45
-                                                             : NAN),
-                       FreeSide::Left);
-    }
+    // Six frames of flicker, three times over: the wall frames at 0.45 m, the stairs frame at 1 m.
+    auto feed = [&](Decision& d) {
+        Command c;
+        for (int i = 0; i < 18; ++i) {
+            const ObstacleClass k = pattern[i % 6];
+            const double m = k == ObstacleClass::Stairs ? 1.0 : k == ObstacleClass::Wall ? 0.45 : NAN;
+            c = d.update(verdict(k, m), FreeSide::Left);
+        }
+        return c;
+    };
+    Command c = feed(dec);
     EXPECT_EQ(c.action, Action::AvoidLeft);
     EXPECT_DOUBLE_EQ(c.distance_m, 0.45);
     // With the vote off, the same stream never holds a proposal for three frames.
     DecisionParams p;
     p.class_window = 1;
     Decision newest_only(p);
-    for (int i = 0; i < 18; ++i) {
-        const ObstacleClass k = pattern[i % 6];
-        c = newest_only.update(verdict(k, k == ObstacleClass::Stairs ? 1.0
-                                          : k == ObstacleClass::Wall ? 0.45
-                                                                     : NAN),
-                               FreeSide::Left);
-    }
+    c = feed(newest_only);
     EXPECT_EQ(c.action, Action::Walk);
     // Once the obstacle is gone from most of the window, the robot walks on.
     for (int i = 0; i < 45; ++i) c = dec.update(verdict(ObstacleClass::None, NAN));
