@@ -174,7 +174,6 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
                     dump << j.dump(6) << "\n";
                 }
             }
-            run.rise_m = std::max(0.0, run.rise_m);
             judge(run);
             e.runs.push_back(run);
         }
