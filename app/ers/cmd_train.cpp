@@ -1,6 +1,7 @@
 // `ers train`: trains an obstacle-recogniser bundle (cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml,
 // manifest.json) from an `ers dataset` directory or, without --data, from data the simulator makes.
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -225,6 +226,12 @@ int run_train(const std::vector<std::string>& args) {
                                   "SVM stages: this C and --svm-gamma without cross-validation (0: by "
                                   "cross-validation)");
     auto& svm_gamma = opts.add_double("svm-gamma", 0, "SVM stages: gamma with --svm-C");
+    auto& roi_band = opts.add_string("roi-band", "",
+                                     "classifier vector from the box's rows TOP,BOTTOM (fractions of its "
+                                     "height, e.g. 0.15,0.85), resized anisotropically (default: all)");
+    auto& roi_profile = opts.add_string("roi-profile", "",
+                                        "LAGS[,WEIGHT]: append the vertical shape descriptor (row-profile "
+                                        "autocorrelations, roi_features.hpp) to the classifier vector");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (!recognition::is_contrast_mode(contrast)) {
         std::cerr << "ers train: --contrast must be none, equalize, clahe or stretch\n";
@@ -354,6 +361,16 @@ int run_train(const std::vector<std::string>& args) {
     tp.vector_kind = *vector_kind;
     tp.gradient_cell = cell;
     tp.gradient_cell_rows = std::max(0, static_cast<int>(cell_rows));
+    if (!roi_band.empty() && std::sscanf(roi_band.c_str(), "%lf,%lf", &tp.vector_shape.band_top,
+                                         &tp.vector_shape.band_bottom) != 2) {
+        std::cerr << "ers train: --roi-band wants TOP,BOTTOM\n";
+        return 2;
+    }
+    if (!roi_profile.empty() && std::sscanf(roi_profile.c_str(), "%d,%lf", &tp.vector_shape.profile_lags,
+                                            &tp.vector_shape.profile_weight) < 1) {
+        std::cerr << "ers train: --roi-profile wants LAGS[,WEIGHT]\n";
+        return 2;
+    }
     tp.svm.k_fold = cv_folds;
     tp.classifier_detections_per_frame = std::max(0, static_cast<int>(detections));
     tp.classifier_all_frames = classifier_all;

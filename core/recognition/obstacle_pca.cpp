@@ -88,6 +88,11 @@ Status ObstaclePca::save(const std::string& path) const {
                << (spec_.block_normalise ? 1 : 0);
         if (spec_.kind == RoiVectorKind::Gradients && spec_.cell_rows > 0 && spec_.cell_rows != spec_.cell)
             fs << "cell_rows" << spec_.cell_rows;  // absent: square cells (every earlier bundle)
+        if (spec_.shape.band_top != 0.0 || spec_.shape.band_bottom != 1.0)
+            fs << "band_top" << spec_.shape.band_top << "band_bottom" << spec_.shape.band_bottom;
+        if (spec_.shape.profile_lags > 0)
+            fs << "profile_lags" << spec_.shape.profile_lags << "profile_weight"
+               << spec_.shape.profile_weight;
         fs << "whiten" << (whiten_ ? 1 : 0);
         fs << "mean" << pca_.mean << "eigenvalues" << pca_.eigenvalues << "eigenvectors" << pca_.eigenvectors;
     } catch (const cv::Exception& e) {
@@ -124,6 +129,21 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
                 if (!fs["cell_rows"].isInt()) return Error{"field 'cell_rows' is not an integer", path};
                 out.spec_.cell_rows = static_cast<int>(fs["cell_rows"]);
             }
+        }
+        // Session 8 keys (absent: the whole ROI, no shape descriptor, as every earlier bundle).
+        auto real = [&](const char* key, double& v) {
+            if (fs[key].empty()) return true;
+            if (!fs[key].isReal() && !fs[key].isInt()) return false;
+            v = static_cast<double>(fs[key]);
+            return true;
+        };
+        if (!real("band_top", out.spec_.shape.band_top) ||
+            !real("band_bottom", out.spec_.shape.band_bottom) ||
+            !real("profile_weight", out.spec_.shape.profile_weight))
+            return Error{"fields 'band_top', 'band_bottom', 'profile_weight' must be numbers", path};
+        if (!fs["profile_lags"].empty()) {
+            if (!fs["profile_lags"].isInt()) return Error{"field 'profile_lags' is not an integer", path};
+            out.spec_.shape.profile_lags = static_cast<int>(fs["profile_lags"]);
         }
         out.whiten_ = flag("whiten", false);
         fs["mean"] >> out.pca_.mean;

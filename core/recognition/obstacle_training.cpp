@@ -246,6 +246,7 @@ RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params) {
     }
     spec.cell_rows = params.gradient_cell_rows;
     spec.bins = params.gradient_bins;
+    spec.shape = params.vector_shape;
     return spec;
 }
 

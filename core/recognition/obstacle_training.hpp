@@ -45,9 +45,10 @@ struct ObstacleTrainingParams {
     RoiVectorKind vector_kind = RoiVectorKind::Gradients;
     int gradient_cell = 0;  // gradients: cell side, pixels of the resized ROI (0: the divisor of the side
                             // nearest side / 5: 5 x 5 cells for 25 and 50)
-    int gradient_cell_rows = 0;  // gradients: cell height, pixels of the resized ROI (0: gradient_cell)
-    int gradient_bins = 9;       // gradients: orientation bins over 0..180 deg
-    bool whiten = false;         // PCA components scaled to unit variance
+    int gradient_cell_rows = 0;   // gradients: cell height, pixels of the resized ROI (0: gradient_cell)
+    int gradient_bins = 9;        // gradients: orientation bins over 0..180 deg
+    RoiVectorShape vector_shape;  // band of the ROI, shape descriptor (roi_features.hpp; default: none)
+    bool whiten = false;          // PCA components scaled to unit variance
     SvmKernel kernel = SvmKernel::Rbf;
     int positives_per_frame = 3;  // augmented context squares per obstacle frame for the cascade
     int classifier_samples_per_frame =

@@ -16,11 +16,25 @@ Result<RoiVectorKind> roi_vector_kind_from_string(const std::string& s) {
     return Error{"unknown ROI vector kind '" + s + "' (pixels or gradients)", "vector"};
 }
 
+namespace {
+// The vector's length without the shape descriptor.
+int base_size(const RoiVectorSpec& s) {
+    if (s.kind == RoiVectorKind::Pixels) return s.side * s.side;
+    const int cells = s.cell > 0 ? s.side / s.cell : 0;
+    const int rows = s.cell_height() > 0 ? s.side / s.cell_height() : 0;
+    return cells * rows * s.bins;
+}
+}  // namespace
+
+cv::Rect RoiVectorShape::band_of(const cv::Rect& roi) const {
+    if (band_top == 0.0 && band_bottom == 1.0) return roi;
+    const int y0 = static_cast<int>(std::lround(band_top * roi.height));
+    const int y1 = std::max(y0 + 1, static_cast<int>(std::lround(band_bottom * roi.height)));
+    return cv::Rect(roi.x, roi.y + y0, roi.width, std::min(y1, roi.height) - y0);
+}
+
 int RoiVectorSpec::size() const {
-    if (kind == RoiVectorKind::Pixels) return side * side;
-    const int cells = cell > 0 ? side / cell : 0;
-    const int rows = cell_height() > 0 ? side / cell_height() : 0;
-    return cells * rows * bins;
+    return base_size(*this) + (shape.profile_lags > 0 ? 2 * shape.profile_lags + 1 : 0);
 }
 
 std::string RoiVectorSpec::check() const {
@@ -31,6 +45,10 @@ std::string RoiVectorSpec::check() const {
             return "gradient cell rows must be >= 2 pixels and divide the ROI side";
         if (bins < 2 || bins > 36) return "gradient bins must be 2..36";
     }
+    if (!(shape.band_top >= 0.0 && shape.band_bottom <= 1.0 && shape.band_bottom - shape.band_top >= 0.1))
+        return "ROI band must satisfy 0 <= top, top + 0.1 <= bottom <= 1";
+    if (shape.profile_lags < 0 || shape.profile_lags > side / 2) return "profile lags must be 0..side / 2";
+    if (shape.profile_lags > 0 && !(shape.profile_weight > 0.0)) return "profile weight must be > 0";
     return {};
 }
 
@@ -60,7 +78,53 @@ void pixels_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row) {
         const int w = std::max(1, spec.side - 2 * q);
         if (cv::mean(g(cv::Rect(q, q, w, w)))[0] < 0) g = -g;
     }
-    g.reshape(1, 1).copyTo(row);
+    cv::Mat dst = row.colRange(0, spec.side * spec.side);
+    g.reshape(1, 1).copyTo(dst);
+}
+
+// The vertical shape descriptor (RoiVectorShape::profile_lags) of a resized grey patch, into out[0 ..
+// 2 lags]: autocorrelations of the per-row horizontal-edge energy sum |dI/dy| and of the per-row brightness
+// derivative sum dI/dy at lags 1..lags (rows 1..h-2: central differences), then the share of |dI/dy| in
+// |dI/dx| + |dI/dy|; all times the weight.
+void profile_vector(const cv::Mat& f, int lags, float weight, float* out) {
+    const int w = f.cols, h = f.rows;
+    std::vector<double> e(static_cast<std::size_t>(h), 0.0), d(static_cast<std::size_t>(h), 0.0);
+    double ex = 0, ey = 0;
+    for (int y = 1; y + 1 < h; ++y) {
+        const float* r = f.ptr<float>(y);
+        const float* up = f.ptr<float>(y - 1);
+        const float* dn = f.ptr<float>(y + 1);
+        double se = 0, sd = 0;
+        for (int x = 0; x < w; ++x) {
+            const double g = static_cast<double>(dn[x]) - up[x];
+            se += std::abs(g);
+            sd += g;
+        }
+        for (int x = 1; x + 1 < w; ++x) ex += std::abs(static_cast<double>(r[x + 1]) - r[x - 1]);
+        e[static_cast<std::size_t>(y)] = se;
+        d[static_cast<std::size_t>(y)] = sd;
+        ey += se;
+    }
+    auto autocorr = [&](const std::vector<double>& v, float* o) {
+        const int n = h - 2;  // rows 1..h-2
+        double m = 0;
+        for (int y = 1; y + 1 < h; ++y) m += v[static_cast<std::size_t>(y)];
+        m /= std::max(1, n);
+        double var = 0;
+        for (int y = 1; y + 1 < h; ++y) {
+            const double c = v[static_cast<std::size_t>(y)] - m;
+            var += c * c;
+        }
+        for (int l = 1; l <= lags; ++l) {
+            double s = 0;
+            for (int y = 1; y + l + 1 < h; ++y)
+                s += (v[static_cast<std::size_t>(y)] - m) * (v[static_cast<std::size_t>(y + l)] - m);
+            o[l - 1] = var > 1e-9 ? static_cast<float>(s / var) * weight : 0.0f;
+        }
+    };
+    autocorr(e, out);
+    autocorr(d, out + lags);
+    out[2 * lags] = ex + ey > 1e-9 ? static_cast<float>(ey / (ex + ey)) * weight : 0.0f;
 }
 
 // cv::Sobel(f, gx, CV_32F, 1, 0, 1) and cv::Sobel(f, gy, CV_32F, 0, 1, 1) (kernel [-1 0 1], no smoothing,
@@ -171,11 +235,16 @@ void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row)
 cv::Mat patch_vector(const cv::Mat& patch, const RoiVectorSpec& spec) {
     cv::Mat row = cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
     if (patch.empty() || !spec.check().empty()) return row;
-    const cv::Mat f = resized_grey(patch, spec.side);
+    const cv::Mat band =
+        spec.shape.is_default() ? patch : patch(spec.shape.band_of(cv::Rect(0, 0, patch.cols, patch.rows)));
+    const cv::Mat f = resized_grey(band, spec.side);
     if (spec.kind == RoiVectorKind::Pixels)
         pixels_vector(f, spec, row);
     else
         gradients_vector(f, spec, row);
+    if (spec.shape.profile_lags > 0)
+        profile_vector(f, spec.shape.profile_lags, static_cast<float>(spec.shape.profile_weight),
+                       row.ptr<float>(0) + base_size(spec));
     return row;
 }
 

@@ -23,6 +23,26 @@ const char* to_string(RoiVectorKind k);
 /// Accepts "pixels" / "grey", "gradients" / "grad" / "hog".
 Result<RoiVectorKind> roi_vector_kind_from_string(const std::string& s);
 
+/// Where in the ROI the vector looks, and what it appends (session 8; the defaults are the vector of every
+/// earlier bundle, and pca.yml omits them).
+struct RoiVectorShape {
+    /// The vector is made of the ROI's rows [band_top, band_bottom) (fractions of its height), resized
+    /// anisotropically to side x side: the cascade's square boxes hold a wide, low obstacle in about rows
+    /// 0.27..0.71 (the context square in 0.35..0.65), so a band gives it more of the cell rows.
+    double band_top = 0.0;
+    double band_bottom = 1.0;
+    /// > 0: appends 2 x profile_lags + 1 values, a vertical shape descriptor of the (band of the) resized
+    /// ROI: the normalised autocorrelation at lags 1..profile_lags of the per-row horizontal-edge energy and
+    /// of the per-row brightness derivative (stairs: edges and tread / riser shading repeating with the
+    /// step; a ramp: a smooth ramp plus texture), and the horizontal-edge share of the gradient energy.
+    /// Shift-invariant vertically: the same wherever the obstacle sits in the box.
+    int profile_lags = 0;
+    double profile_weight = 1.0;  // the descriptor's values are multiplied by this before PCA
+    bool is_default() const { return band_top == 0.0 && band_bottom == 1.0 && profile_lags == 0; }
+    /// The band's rows of an ROI (clipped to it; at least one row).
+    cv::Rect band_of(const cv::Rect& roi) const;
+};
+
 /// How an ROI becomes the classifier's vector.
 struct RoiVectorSpec {
     RoiVectorKind kind = RoiVectorKind::Pixels;
@@ -37,8 +57,10 @@ struct RoiVectorSpec {
     /// Gradients: each cell's histogram is divided by the L2 norm of the 3 x 3 cells around it (local
     /// contrast normalisation), so a dim part of the obstacle and a brightly lit one weigh the same.
     bool block_normalise = true;
+    RoiVectorShape shape;  // band of the ROI, appended shape descriptor (defaults: none)
 
-    /// Length of the vector: side^2 for pixels, (side / cell) * (side / cell height) * bins for gradients.
+    /// Length of the vector: side^2 for pixels, (side / cell) * (side / cell height) * bins for gradients,
+    /// plus 2 x shape.profile_lags + 1 with the shape descriptor.
     int size() const;
     /// Gradients: the cell height in pixels (cell_rows, or cell when 0).
     int cell_height() const { return cell_rows > 0 ? cell_rows : cell; }

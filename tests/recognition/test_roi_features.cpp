@@ -116,6 +116,71 @@ TEST(RoiFeatures, RectangularCellsResolveRows) {
     std::filesystem::remove(path);
 }
 
+// Session 8's vector shape: a band of the ROI's rows is the vector of those rows cut out by hand; the shape
+// descriptor appends 2 x lags + 1 values that see a step pattern's period wherever it sits (periodic
+// horizontal edges correlate at the period, a smooth ramp does not); pca.yml keeps the keys and a file
+// without them is the whole ROI, no descriptor.
+TEST(RoiFeatures, BandAndProfileShape) {
+    std::mt19937_64 rng(8);
+    const cv::Mat img = stripes(true, 5, rng);
+    RoiVectorSpec spec = gradients(50);
+    EXPECT_TRUE(spec.shape.is_default());
+    RoiVectorSpec band = spec;
+    band.shape.band_top = 0.25;
+    band.shape.band_bottom = 0.75;
+    ASSERT_TRUE(band.check().empty());
+    EXPECT_EQ(band.size(), spec.size());
+    EXPECT_EQ(cv::norm(roi_vector(img, cv::Rect(0, 0, 80, 80), band),
+                       patch_vector(img(cv::Rect(0, 20, 80, 40)), spec), cv::NORM_INF),
+              0.0);
+    RoiVectorSpec bad = band;
+    bad.shape.band_bottom = 0.3;
+    EXPECT_FALSE(bad.check().empty());
+
+    RoiVectorSpec prof = spec;
+    prof.shape.profile_lags = 12;
+    ASSERT_TRUE(prof.check().empty());
+    EXPECT_EQ(prof.size(), spec.size() + 25);
+    const cv::Mat v = patch_vector(img, prof);
+    ASSERT_EQ(v.cols, spec.size() + 25);
+    EXPECT_EQ(cv::norm(v.colRange(0, spec.size()), patch_vector(img, spec), cv::NORM_INF), 0.0);
+    // Stripes of period 10 in the 80-px patch: 6.25 rows of the 50-row patch; edge energy repeats every
+    // half period (3.1 rows): lag 3 correlates, lag 1 (an edge next to a flat row) less.
+    const float* d = v.ptr<float>(0) + spec.size();
+    EXPECT_GT(d[2], d[0]);
+    EXPECT_GT(d[24], 0.8f);  // almost all gradient energy is vertical (horizontal edges)
+    cv::Mat ramp(80, 80, CV_8U);
+    for (int y = 0; y < 80; ++y) ramp.row(y).setTo(40 + 2 * y);
+    const cv::Mat r = patch_vector(ramp, prof);
+    EXPECT_LT(r.at<float>(0, spec.size() + 2), d[2]);
+
+    cv::Mat rows;
+    prof.shape.band_top = 0.1;
+    prof.shape.profile_weight = 0.5;
+    for (int i = 0; i < 30; ++i) rows.push_back(patch_vector(stripes(i % 2 == 0, 4 + i % 5, rng), prof));
+    auto pca = ObstaclePca::fit(rows, 8, prof);
+    ASSERT_TRUE(pca.ok()) << pca.error().what();
+    const std::string path = (std::filesystem::temp_directory_path() / "ers_test_pca_shape.yml").string();
+    ASSERT_TRUE(pca->save(path).ok());
+    auto back = ObstaclePca::load(path);
+    ASSERT_TRUE(back.ok()) << back.error().what();
+    EXPECT_EQ(back->spec().shape.profile_lags, 12);
+    EXPECT_DOUBLE_EQ(back->spec().shape.profile_weight, 0.5);
+    EXPECT_DOUBLE_EQ(back->spec().shape.band_top, 0.1);
+    EXPECT_DOUBLE_EQ(back->spec().shape.band_bottom, 1.0);
+    auto plain = ObstaclePca::fit(rows.colRange(0, spec.size()).clone(), 8, spec);
+    ASSERT_TRUE(plain.ok());
+    ASSERT_TRUE(plain->save(path).ok());
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.find("band_top"), std::string::npos);
+    EXPECT_EQ(text.find("profile_lags"), std::string::npos);
+    auto plain_back = ObstaclePca::load(path);
+    ASSERT_TRUE(plain_back.ok());
+    EXPECT_TRUE(plain_back->spec().shape.is_default());
+    std::filesystem::remove(path);
+}
+
 TEST(RoiFeatures, PcaRecordsItsVectorAndOldFilesLoadAsPixels) {
     std::mt19937_64 rng(4);
     const RoiVectorSpec spec = gradients(25);
