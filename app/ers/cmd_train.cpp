@@ -232,6 +232,31 @@ int run_train(const std::vector<std::string>& args) {
     auto& roi_profile = opts.add_string("roi-profile", "",
                                         "LAGS[,WEIGHT]: append the vertical shape descriptor (row-profile "
                                         "autocorrelations, roi_features.hpp) to the classifier vector");
+    auto& dataset_materials = opts.add_string(
+        "dataset-materials", "pool",
+        "random views: materials from a seeded pool (pool: 50 per stairs / slope surface) or drawn per item "
+        "from the whole parameter space (full)");
+    auto& hard_looks = opts.add_double(
+        "hard-looks", 0,
+        "random views: share of stairs / slope items with the confused looks (low risers, tread = riser "
+        "material; planked, bricked, tiled or noisy ramps)");
+    auto& walk_phases = opts.add_int(
+        "walk-phases", 0,
+        "simulated streams: each take at a random frame in [0, N) of its walk, skipped to without rendering "
+        "(several gait phases / distances per walk; 0: --walk-offset / consecutive takes)");
+    auto& mine_rounds = opts.add_int(
+        "mine-rounds", 0,
+        "hard-example mining for the classifier: rounds of (recognise a fresh pool, add the frames it gets "
+        "wrong and a share of the right ones, retrain the head)");
+    auto& mine_pool = opts.add_int("mine-pool", 400,
+                                   "mining: fresh obstacle frames per class per round (training seeds only; "
+                                   "split as --source, walks at random frames of their first 2 s)");
+    auto& mine_keep = opts.add_double("mine-keep-right", 0.25, "mining: share of right pool frames added");
+    auto& detection_from = opts.add_string(
+        "detection-from", "",
+        "a bundle whose manifest \"detection\" (run-time search, votes) the new bundle gets, used for the "
+        "held-out figures, mining and --with-verifier (the classifier's ROIs still from --scale-factor / "
+        "--min-neighbors / --run-*)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (!recognition::is_contrast_mode(contrast)) {
         std::cerr << "ers train: --contrast must be none, equalize, clahe or stretch\n";
@@ -286,6 +311,10 @@ int run_train(const std::vector<std::string>& args) {
         std::cerr << "ers train: --source must be dataset, streams or both\n";
         return 2;
     }
+    if (dataset_materials != "pool" && dataset_materials != "full") {
+        std::cerr << "ers train: --dataset-materials must be pool or full\n";
+        return 2;
+    }
     if (boost != "gentle" && boost != "discrete") {
         std::cerr << "ers train: --boost must be gentle or discrete\n";
         return 2;
@@ -311,6 +340,8 @@ int run_train(const std::vector<std::string>& args) {
             dp.window = window;
             dp.seed = static_cast<std::uint64_t>(seed);
             dp.threads = threads;
+            dp.full_materials = dataset_materials == "full";
+            dp.hard_looks = std::clamp(static_cast<double>(hard_looks), 0.0, 1.0);
             std::cout << "data: generating " << n_dataset << " random views per class with the simulator\n"
                       << std::flush;
             auto part = pipeline::frames_from_dataset(sim::generate_dataset(dp));
@@ -324,6 +355,7 @@ int run_train(const std::vector<std::string>& args) {
             sp.threads = threads;
             sp.frames_per_draw = std::max(1, static_cast<int>(per_draw));
             sp.walk_offset_frames = std::max(0, static_cast<int>(walk_offset));
+            sp.phase_frames = std::max(0, static_cast<int>(walk_phases));
             sp.background = std::max(0, static_cast<int>(background));
             sp.background_scenarios.clear();
             std::stringstream list(background_scenarios);
@@ -341,6 +373,9 @@ int run_train(const std::vector<std::string>& args) {
         data_desc["seed"] = seed;
         data_desc["background_scenarios"] = background_scenarios;
         if (walk_offset > 0) data_desc["walk_offset_frames"] = static_cast<int>(walk_offset);
+        if (walk_phases > 0) data_desc["walk_phase_frames"] = static_cast<int>(walk_phases);
+        if (dataset_materials != "pool") data_desc["dataset_materials"] = dataset_materials;
+        if (hard_looks > 0) data_desc["hard_looks"] = static_cast<double>(hard_looks);
     }
     int counts[4] = {0, 0, 0, 0};
     for (const auto& f : frames) counts[static_cast<int>(f.cls)]++;
@@ -424,6 +459,59 @@ int run_train(const std::vector<std::string>& args) {
             tp.detection.min_size_px * static_cast<double>(run_reference) / tp.detection.reference_height));
         if (run_neighbors > 0) run.min_neighbors = static_cast<int>(run_neighbors);
         tp.run_detection = run;
+    }
+    if (!detection_from.empty()) {
+        const std::string path =
+            std::filesystem::is_directory(detection_from)
+                ? recognition::bundle_path(detection_from, recognition::bundle_file::kManifest)
+                : detection_from;
+        std::ifstream in(path);
+        std::stringstream text;
+        text << in.rdbuf();
+        auto m = Json::parse(text.str());
+        if (!in || !m || !m->is_object() || !m->at("detection").is_object()) {
+            std::cerr << "ers train: --detection-from: no manifest with \"detection\" at " << path << "\n";
+            return 2;
+        }
+        tp.manifest_detection = recognition::RecognizerParams::from_json(m->at("detection"));
+    }
+    if (mine_rounds > 0 && data.empty()) {
+        tp.mine_rounds = static_cast<int>(mine_rounds);
+        tp.mine_keep_right = std::clamp(static_cast<double>(mine_keep), 0.0, 1.0);
+        const int pool_n = std::max(1, static_cast<int>(mine_pool));
+        const int pool_dataset = source == "streams" ? 0 : (source == "both" ? pool_n / 2 : pool_n);
+        const bool full = dataset_materials == "full";
+        const double hard = std::clamp(static_cast<double>(hard_looks), 0.0, 1.0);
+        const int s = static_cast<int>(seed), th = static_cast<int>(threads);
+        tp.mine_pool = [pool_n, pool_dataset, full, hard, s, th](int round) {
+            std::vector<recognition::LabelledFrame> pool;
+            if (pool_dataset > 0) {  // other dataset seeds: other views, materials, light
+                sim::DatasetParams dp;
+                dp.per_class = pool_dataset;
+                dp.negatives_per_class = 1;
+                dp.seed = static_cast<std::uint64_t>(s) + 1000ull * static_cast<std::uint64_t>(round + 1);
+                dp.threads = th;
+                dp.full_materials = full;
+                dp.hard_looks = hard;
+                pool = pipeline::frames_from_dataset(sim::generate_dataset(dp));
+            }
+            if (pool_n - pool_dataset > 0) {  // scenario draws seed * 1e6 + 500000 + 100000 x round + k
+                pipeline::SimulatedFramesParams sp;
+                sp.per_class = pool_n - pool_dataset;
+                sp.background = -1;
+                sp.seed = static_cast<std::uint64_t>(s);
+                sp.draw_offset = 500000ull + 100000ull * static_cast<std::uint64_t>(round);
+                sp.frames_per_draw = 1;
+                sp.phase_frames = 60;
+                sp.threads = th;
+                auto part = pipeline::simulated_training_frames(sp);
+                pool.insert(pool.end(), std::make_move_iterator(part.begin()),
+                            std::make_move_iterator(part.end()));
+            }
+            std::cout << "mining: pool of " << pool.size() << " frames for round " << round + 1 << "\n"
+                      << std::flush;
+            return pool;
+        };
     }
     tp.data_description = data_desc;
     if (!reuse_cascade.empty()) {

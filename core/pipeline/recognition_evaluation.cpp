@@ -55,6 +55,26 @@ std::vector<LabelledFrame> frames_of_draw(const std::string& scenario, std::uint
         s->mount.hfov_deg = 57.0 + 7.0 * u(rng);
     }
     sim::SimulatedRobot robot(std::move(*s), p.size, seed);
+    if (p.phase_frames > 0) {
+        std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
+        std::vector<int> at(static_cast<std::size_t>(std::max(1, p.frames_per_draw)));
+        for (int& a : at) a = static_cast<int>(rng() % static_cast<std::uint64_t>(p.phase_frames));
+        std::sort(at.begin(), at.end());
+        at.erase(std::unique(at.begin(), at.end()), at.end());
+        const double fps = robot.scenario().fps;  // frame i is at t = i / fps
+        int next = 0;                             // the frame next_frame() gives
+        for (int a : at) {
+            if (a > next) robot.advance_to((a - 0.5) / fps);
+            auto f = robot.next_frame();
+            next = a + 1;
+            const ObstacleClass c = f.truth.obstacle.cls;
+            if (c != want) continue;
+            const cv::Rect roi = roi_of(f.truth.obstacle);
+            if (want != ObstacleClass::None && roi.area() < 64) continue;
+            out.push_back({keep(f.image, p.grey), c, want == ObstacleClass::None ? cv::Rect() : roi});
+        }
+        return out;
+    }
     if (p.walk_offset_frames > 0) {
         std::mt19937_64 rng(seed ^ 0x2545f4914f6cdd1dull);
         const int skip = static_cast<int>(rng() % static_cast<std::uint64_t>(p.walk_offset_frames));
@@ -80,7 +100,7 @@ std::vector<LabelledFrame> simulated_training_frames(const SimulatedFramesParams
         ObstacleClass cls;
         int count;
     };
-    const int background = p.background > 0 ? p.background : 2 * p.per_class;
+    const int background = p.background > 0 ? p.background : (p.background < 0 ? 0 : 2 * p.per_class);
     const std::vector<Want> wants{{ObstacleClass::Wall, p.per_class},
                                   {ObstacleClass::Stairs, p.per_class},
                                   {ObstacleClass::Slope, p.per_class},
@@ -104,7 +124,7 @@ std::vector<LabelledFrame> simulated_training_frames(const SimulatedFramesParams
                                              : bg.empty() ? (d % 2 == 0 ? "open-floor" : "people-crossing")
                                                           : bg[static_cast<std::size_t>(d % bg.size())];
                     per[static_cast<std::size_t>(k)] =
-                        frames_of_draw(name, p.seed * 1000000ull + d, w.cls, p);
+                        frames_of_draw(name, p.seed * 1000000ull + p.draw_offset + d, w.cls, p);
                 }
             });
             draw += static_cast<std::uint64_t>(draws);

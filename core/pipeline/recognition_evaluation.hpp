@@ -19,7 +19,7 @@ namespace ers::pipeline {
 
 struct SimulatedFramesParams {
     int per_class = 500;  // frames per obstacle class (wall, stairs, slope)
-    int background = 0;   // obstacle-free frames (open-floor, people-crossing); 0: 2 x per_class
+    int background = 0;   // obstacle-free frames (open-floor, people-crossing); 0: 2 x per_class; < 0: none
     /// Scenarios the obstacle-free frames come from, in turn (frames whose truth is none: for corridor or
     /// mixed-walk, the far walls and stairs beyond the 3 m range).
     std::vector<std::string> background_scenarios{"open-floor", "people-crossing"};
@@ -29,6 +29,13 @@ struct SimulatedFramesParams {
     /// > 0: each draw's takes start at a random frame in [0, N) of its walk (the gait phase, the distance
     /// walked), drawn from the draw's seed; 0: at the walk's first frame (as before).
     int walk_offset_frames = 0;
+    /// > 0: each take is at its own random frame in [0, N) of the draw's walk (the takes sorted; frames
+    /// between skipped without rendering, SimulatedRobot::advance_to), replacing frame_step and
+    /// walk_offset_frames: several gait phases and distances per walk at the cost of one frame each.
+    int phase_frames = 0;
+    /// Scenario draws use seeds seed * 1e6 + draw_offset + k (a mining pool: an offset no training set of
+    /// the same seed reaches; the evaluation's seeds, 9e8 + ..., stay out of reach).
+    std::uint64_t draw_offset = 0;
     cv::Size size{320, 240};
     bool vary_camera =
         true;          // camera height (x0.8-1.25), pitch (+-6 deg) and field of view (50-64 deg) per draw

@@ -191,9 +191,9 @@ Result<CascadeTrainingResult> train_roi_cascade(const std::vector<LabelledFrame>
 
 std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame>& frames,
                                                  cv::CascadeClassifier& cascade,
-                                                 const ObstacleTrainingParams& params) {
+                                                 const ObstacleTrainingParams& params, int from) {
     std::vector<ClassifierSample> out;
-    for (int i = 0; i < static_cast<int>(frames.size()); ++i) {
+    for (int i = std::max(0, from); i < static_cast<int>(frames.size()); ++i) {
         const auto& f = frames[static_cast<std::size_t>(i)];
         if (f.cls == ObstacleClass::None || f.roi.area() <= 0 || f.image.empty()) continue;
         const cv::Mat grey = grey_of(f.image);
@@ -288,6 +288,60 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
     return ClassifierHead{std::move(*pca), std::move(*svm)};
 }
 
+Json MiningRound::to_json() const {
+    Json o = Json::object();
+    o["pool_frames"] = pool;
+    o["wrong_frames"] = wrong_frame;
+    o["wrong_true_squares"] = wrong_square;
+    o["added_frames"] = added;
+    Json w = Json::object();
+    for (ObstacleClass c : {ObstacleClass::Wall, ObstacleClass::Stairs, ObstacleClass::Slope}) {
+        Json k = Json::object();
+        k["pool"] = pool_by_class[idx(c)];
+        k["wrong"] = wrong_by_class[idx(c)];
+        w[to_string(c)] = k;
+    }
+    o["by_class"] = w;
+    o["seconds"] = seconds;
+    return o;
+}
+
+std::vector<LabelledFrame> mine_hard_frames(const ObstacleRecognizer& recognizer,
+                                            std::vector<LabelledFrame> pool, double keep_right,
+                                            std::uint64_t seed, int threads, MiningRound& round) {
+    const auto t0 = Clock::now();
+    // 0: not an obstacle frame, 1: right, 2: frame wrong, 3: square wrong, 4: both.
+    std::vector<int> verdict(pool.size(), 0);
+    parallel_chunks(static_cast<int>(pool.size()), threads, [&](int b, int e) {
+        for (int k = b; k < e; ++k) {
+            const auto& f = pool[static_cast<std::size_t>(k)];
+            if (f.image.empty() || f.cls == ObstacleClass::None || f.roi.area() <= 0) continue;
+            const bool frame_wrong = recognizer.recognize(f.image).cls != f.cls;
+            const bool square_wrong =
+                recognizer.classify(f.image, context_square(f.roi, f.image.size())).cls != f.cls;
+            verdict[static_cast<std::size_t>(k)] =
+                frame_wrong && square_wrong ? 4 : (square_wrong ? 3 : (frame_wrong ? 2 : 1));
+        }
+    });
+    std::vector<LabelledFrame> out;
+    for (std::size_t k = 0; k < pool.size(); ++k) {
+        const int v = verdict[k];
+        if (v == 0) continue;
+        const int c = idx(pool[k].cls);
+        round.pool++;
+        round.pool_by_class[c]++;
+        if (v == 2 || v == 4) round.wrong_frame++;
+        if (v >= 3) round.wrong_square++;
+        if (v >= 2) round.wrong_by_class[c]++;
+        std::mt19937_64 rng(seed * 1000003ull + k);
+        const bool keep = v >= 2 || std::uniform_real_distribution<double>(0.0, 1.0)(rng) < keep_right;
+        if (keep) out.push_back(std::move(pool[k]));
+    }
+    round.added = static_cast<int>(out.size());
+    round.seconds = seconds_since(t0);
+    return out;
+}
+
 Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledFrame>& frames,
                                                      const ObstacleTrainingParams& params,
                                                      const std::string& out_dir,
@@ -336,14 +390,53 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
         all_frames = train;
         all_frames.insert(all_frames.end(), held_out.begin(), held_out.end());
     }
-    const std::vector<LabelledFrame>& head_frames = params.classifier_all_frames ? all_frames : train;
+    std::vector<LabelledFrame> mined_frames;  // the head's frames plus the mined ones (mining only)
+    const std::vector<LabelledFrame>& base_frames = params.classifier_all_frames ? all_frames : train;
+    if (params.mine_rounds > 0 && params.mine_pool) mined_frames = base_frames;
+    const std::vector<LabelledFrame>& head_frames =
+        params.mine_rounds > 0 && params.mine_pool ? mined_frames : base_frames;
     std::vector<ClassifierSample> samples = classifier_samples(head_frames, cc, params);
-    rep.classifier_samples = static_cast<int>(samples.size());
     if (log)
         log("classifier: " + std::to_string(samples.size()) + " ROIs (detections and jittered squares" +
             (params.classifier_all_frames ? ", training and held-out frames)" : ")"));
     auto head = train_classifier_head(head_frames, samples, params);
     if (!head) return head.error();
+    const RecognizerParams final_detection =
+        params.manifest_detection.value_or(params.run_detection.value_or(params.detection));
+    for (int round = 0; round < params.mine_rounds && params.mine_pool; ++round) {
+        Json tmp = Json::object();
+        tmp["format"] = "ers-obstacle-bundle-1";
+        tmp["window"] = params.window;
+        tmp["detection"] = final_detection.to_json();
+        if (auto st = save_bundle_parts(out_dir, head->pca, head->svm, tmp); !st) return st.error();
+        auto rec = ObstacleRecognizer::load(out_dir, final_detection);
+        if (!rec) return rec.error();
+        std::vector<LabelledFrame> pool = params.mine_pool(round);
+        MiningRound mr;
+        std::vector<LabelledFrame> hard =
+            mine_hard_frames(*rec, std::move(pool), params.mine_keep_right,
+                             params.seed * 131ull + static_cast<std::uint64_t>(round), params.threads, mr);
+        const int from = static_cast<int>(mined_frames.size());
+        for (auto& f : hard) mined_frames.push_back(std::move(f));
+        std::vector<ClassifierSample> more = classifier_samples(mined_frames, cc, params, from);
+        samples.insert(samples.end(), more.begin(), more.end());
+        if (log) {
+            char buf[300];
+            std::snprintf(
+                buf, sizeof buf,
+                "mining round %d: %d pool obstacle frames, %d recognised wrong, %d wrong on the true "
+                "square (wall %d/%d, stairs %d/%d, slope %d/%d wrong); %d frames added (%zu ROIs), "
+                "%.1f s",
+                round + 1, mr.pool, mr.wrong_frame, mr.wrong_square, mr.wrong_by_class[1],
+                mr.pool_by_class[1], mr.wrong_by_class[2], mr.pool_by_class[2], mr.wrong_by_class[3],
+                mr.pool_by_class[3], mr.added, more.size(), mr.seconds);
+            log(buf);
+        }
+        rep.mining.push_back(mr);
+        head = train_classifier_head(mined_frames, samples, params);
+        if (!head) return head.error();
+    }
+    rep.classifier_samples = static_cast<int>(samples.size());
     rep.seconds_classifier = seconds_since(t0);
     if (log)
         log("classifier: wall stage " + head->svm.describe_wall_stage() + "; stairs stage " +
@@ -362,7 +455,7 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     m["boost"] = params.cascade.boost == BoostType::Gentle ? "gentle" : "discrete";
     m["seed"] = static_cast<double>(params.seed);
     m["data"] = params.data_description;
-    m["detection"] = params.run_detection.value_or(params.detection).to_json();
+    m["detection"] = final_detection.to_json();
     Json c = Json::object();
     c["stages"] = static_cast<int>(rep.cascade.cascade.stages.size());
     c["weak_classifiers"] = rep.cascade.cascade.weak_count();
@@ -381,10 +474,18 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
         m["classifier_detection_jitter"] = params.classifier_detection_jitter;
     m["classifier_frames"] =
         params.classifier_all_frames ? "all (validation frames included)" : "training split";
+    if (!rep.mining.empty()) {
+        Json mj = Json::object();
+        mj["rounds"] = static_cast<int>(rep.mining.size());
+        mj["keep_right"] = params.mine_keep_right;
+        mj["per_round"] = Json::array();
+        for (const auto& r : rep.mining) mj["per_round"].push_back(r.to_json());
+        m["mining"] = mj;
+    }
     if (auto st = save_bundle_parts(out_dir, head->pca, head->svm, m); !st) return st.error();
 
     // Held-out accuracy of the bundle as written, through the runtime recogniser.
-    auto rec = ObstacleRecognizer::load(out_dir, params.run_detection.value_or(params.detection));
+    auto rec = ObstacleRecognizer::load(out_dir, final_detection);
     if (!rec) return rec.error();
     rep.validation = measure_accuracy(*rec, held_out);
     rep.seconds_total = seconds_since(t_start);

@@ -76,10 +76,37 @@ struct ObstacleTrainingParams {
     /// Non-empty: step 1 is skipped and this existing cascade.xml is copied into the bundle (the PCA and
     /// SVM are trained on the same split as usual; `ers train --reuse-cascade DIR`).
     std::string reuse_cascade;
+    /// When set: the manifest's "detection" (e.g. a shipped bundle's run-time block, votes included), used
+    /// for the held-out validation and for mining; the classifier's ROIs still come from `run_detection` /
+    /// `detection` (`ers train --detection-from DIR`).
+    std::optional<RecognizerParams> manifest_detection;
+    /// Hard-example mining for the classifier head (session 8; the cascade's bootstrapping idea applied to
+    /// the classes): after the head is trained, `mine_pool(round)` gives fresh labelled frames (training
+    /// seeds, never the evaluation's); the bundle so far recognises each obstacle frame as at run time
+    /// (manifest detection) and classifies its true context square; frames where either is wrong, and a
+    /// `mine_keep_right` share of the others, join the head's frames and the head is trained again.
+    int mine_rounds = 0;
+    double mine_keep_right = 0.25;
+    std::function<std::vector<LabelledFrame>(int round)> mine_pool;
     std::uint64_t seed = 1;
     int threads = 0;        // 0: hardware concurrency
     Json data_description;  // what the frames were (recorded in manifest.json as "data")
 };
+
+/// What one mining round found: pool obstacle frames, those recognised wrong (whole frame as at run
+/// time) or classified wrong on the true context square, and how many frames joined the head's set.
+struct MiningRound {
+    int pool = 0, wrong_frame = 0, wrong_square = 0, added = 0;
+    int wrong_by_class[4] = {0, 0, 0, 0};
+    int pool_by_class[4] = {0, 0, 0, 0};
+    double seconds = 0;
+    Json to_json() const;
+};
+/// The pool frames a bundle gets wrong (MiningRound's rules), plus a seeded `keep_right` share of the
+/// right ones; obstacle frames only.
+std::vector<LabelledFrame> mine_hard_frames(const ObstacleRecognizer& recognizer,
+                                            std::vector<LabelledFrame> pool, double keep_right,
+                                            std::uint64_t seed, int threads, MiningRound& round);
 
 /// Per-class accuracy of a recogniser on labelled frames: the share of frames of each class recognised as
 /// that class (None: no ROI found), and the mean time per frame.
@@ -101,6 +128,7 @@ struct ObstacleTrainingReport {
     int classifier_samples = 0;
     ClassAccuracy validation;
     double seconds_cascade = 0, seconds_classifier = 0, seconds_total = 0;
+    std::vector<MiningRound> mining;
     Json manifest;
 };
 
@@ -126,9 +154,10 @@ struct ClassifierSample {
 };
 /// Step 2: the ROIs the classifier learns from, for every obstacle frame: the cascade's detections that
 /// overlap the truth (at most two) and classifier_samples_per_frame jittered context squares.
+/// `from` > 0: only frames from that index on (their samples keep their indices into `frames`).
 std::vector<ClassifierSample> classifier_samples(const std::vector<LabelledFrame>& frames,
                                                  cv::CascadeClassifier& cascade,
-                                                 const ObstacleTrainingParams& params);
+                                                 const ObstacleTrainingParams& params, int from = 0);
 /// The ROI vector the classifier head of `params` uses (kind, side from roi_side / components, polarity,
 /// gradient cell and bins).
 RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params);

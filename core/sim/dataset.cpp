@@ -26,7 +26,7 @@ constexpr int kAttempts = 12;
 // cache warm and generation fast while the looks still vary widely.
 class MaterialPool {
   public:
-    explicit MaterialPool(std::uint64_t seed) {
+    explicit MaterialPool(std::uint64_t seed, bool full = false) : full_(full) {
         Rng rng(seed, streams::kDataset);
         rng = rng.fork(0xfeedULL);
         const std::pair<SurfaceUse, int> sizes[] = {
@@ -36,9 +36,13 @@ class MaterialPool {
         for (const auto& [use, n] : sizes)
             for (int i = 0; i < n; ++i) pool_[static_cast<int>(use)].push_back(random_material(rng, use));
     }
-    const Material& pick(Rng& rng, SurfaceUse use) const { return rng.pick(pool_[static_cast<int>(use)]); }
+    Material pick(Rng& rng, SurfaceUse use) const {
+        if (full_) return random_material(rng, use);
+        return rng.pick(pool_[static_cast<int>(use)]);
+    }
 
   private:
+    bool full_ = false;
     std::vector<Material> pool_[9];
 };
 
@@ -110,7 +114,12 @@ CameraPose random_camera(Rng& rng, CameraPose* previous) {
     return pose_at(t);
 }
 
-void place_obstacle(const MaterialPool& pool, Rng& rng, ObstacleClass cls, Scene& scene) {
+bool striped(const Material& m) {
+    return m.texture == TextureKind::Wood || m.texture == TextureKind::Bricks ||
+           m.texture == TextureKind::Tiles || m.texture == TextureKind::Noise;
+}
+
+void place_obstacle(const MaterialPool& pool, Rng& rng, ObstacleClass cls, Scene& scene, bool hard) {
     const double d = rng.uniform(0.3, 3.0);
     const double yaw = rng.uniform(-35.0, 35.0) * kDeg;
     const double lateral = rng.uniform(-0.5, 0.5) * std::min(1.0, d);
@@ -136,6 +145,11 @@ void place_obstacle(const MaterialPool& pool, Rng& rng, ObstacleClass cls, Scene
         s.landing_m = rng.uniform(0.2, 1.2);
         s.tread_material = pool.pick(rng, SurfaceUse::StairsTread);
         s.riser_material = rng.chance(0.5) ? s.tread_material : pool.pick(rng, SurfaceUse::StairsRiser);
+        if (hard) {  // a low riser, tread and riser of one material
+            s.riser_m = rng.uniform(0.025, 0.05);
+            s.tread_m = rng.uniform(std::max(0.08, s.riser_m / 0.4), 0.2);
+            s.riser_material = s.tread_material;
+        }
         scene.stairs.push_back(s);
     } else {
         Slope s;
@@ -146,6 +160,8 @@ void place_obstacle(const MaterialPool& pool, Rng& rng, ObstacleClass cls, Scene
         s.width_m = rng.uniform(0.5, 2.2);
         s.top_m = rng.uniform(0.2, 1.0);
         s.material = pool.pick(rng, SurfaceUse::Slope);
+        for (int k = 0; hard && k < 16 && !striped(s.material); ++k)
+            s.material = pool.pick(rng, SurfaceUse::Slope);
         scene.slopes.push_back(s);
     }
 }
@@ -174,13 +190,16 @@ Item make_positive(const MaterialPool& pool, const DatasetParams& p, ObstacleCla
     const CameraIntrinsics K =
         CameraIntrinsics::from_hfov(p.frame_size.width, p.frame_size.height, rng.uniform(50.0, 64.0));
     const int min_pixels = std::max(200, p.frame_size.area() / 150);
+    // Drawn apart from the item's generator so that hard_looks = 0 leaves every item as it was.
+    const bool hard = p.hard_looks > 0 && cls != ObstacleClass::Wall &&
+                      rng.fork(0x4a7dULL).uniform(0.0, 1.0) < p.hard_looks;
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
         Rng r = rng.fork(static_cast<std::uint64_t>(attempt));
         Scene scene;
         scene.floor = pool.pick(r, SurfaceUse::Floor);
         scene.light = random_light(r, 0.75);
         scene.sky_colour = random_sky(r);
-        place_obstacle(pool, r, cls, scene);
+        place_obstacle(pool, r, cls, scene, hard);
         add_clutter(pool, r, scene, 3, 0.9);
         if (r.chance(0.2)) scene.movers.push_back(random_person(pool, r, 1));
         CameraPose previous;
@@ -266,7 +285,7 @@ Dataset generate_dataset(const DatasetParams& params) {
     const ObstacleClass classes[3] = {ObstacleClass::Wall, ObstacleClass::Slope, ObstacleClass::Stairs};
     std::vector<Item> items(static_cast<std::size_t>(total));
     const Rng root(p.seed, streams::kDataset);
-    const MaterialPool pool(p.seed);
+    const MaterialPool pool(p.seed, p.full_materials);
     std::atomic<int> next{0};
     auto worker = [&] {
         for (int i = next++; i < total; i = next++) {

@@ -20,6 +20,13 @@ struct DatasetParams {
     cv::Size frame_size{320, 240};
     std::uint64_t seed = 1;
     int threads = 0;  // 0: hardware concurrency
+    /// false (as before): materials from a seeded pool (50 per stairs / slope surface, 110 floors and
+    /// walls); true: every item draws its own from the whole parameter space (random_material).
+    bool full_materials = false;
+    /// Share of stairs and slope items drawn with the looks the recogniser confuses (session 7): low
+    /// risers (2.5-5 cm, riser / tread <= 0.4) with tread = riser material; ramps of planks, bricks, tiles
+    /// or noise (striped or strongly textured). 0: as before.
+    double hard_looks = 0.0;
 };
 
 /// One full frame of an obstacle (or of an obstacle-free scene) with its exact truth.

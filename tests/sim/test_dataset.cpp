@@ -71,3 +71,32 @@ TEST(Dataset, WriteAndReadBack) {
     EXPECT_EQ(back->frames[0].roi, d.frames[0].roi);
     EXPECT_FALSE(read_dataset(dir + "/missing").ok());
 }
+
+TEST(Dataset, HardLooksAndFullMaterialsLeaveTheDefaultAlone) {
+    DatasetParams p = small(2);
+    const Dataset base = generate_dataset(p);
+    p.hard_looks = 1.0;
+    const Dataset hard = generate_dataset(p);
+    ASSERT_EQ(base.frames.size(), hard.frames.size());
+    int stairs = 0;
+    for (std::size_t i = 0; i < hard.frames.size(); ++i) {
+        const auto& f = hard.frames[i];
+        if (f.cls == ObstacleClass::Wall || f.cls == ObstacleClass::None) {  // walls, negatives unchanged
+            EXPECT_EQ(cv::norm(f.image, base.frames[i].image, cv::NORM_INF), 0.0) << i;
+        }
+        if (f.cls != ObstacleClass::Stairs) continue;
+        ++stairs;
+        EXPECT_LE(f.truth.riser_m, 0.05 + 1e-9) << i;  // low risers only
+        EXPECT_LE(f.truth.riser_m / f.truth.tread_m, 0.4 + 1e-9) << i;
+    }
+    EXPECT_EQ(stairs, 4);
+    p.hard_looks = 0.0;
+    p.full_materials = true;
+    const Dataset full = generate_dataset(p);
+    ASSERT_EQ(full.frames.size(), base.frames.size());
+    EXPECT_GT(cv::norm(full.frames[0].image, base.frames[0].image, cv::NORM_L1), 0.0);
+    p.threads = 1;  // still the same whatever the threads
+    const Dataset full1 = generate_dataset(p);
+    for (std::size_t i = 0; i < full.frames.size(); ++i)
+        EXPECT_EQ(cv::norm(full.frames[i].image, full1.frames[i].image, cv::NORM_INF), 0.0) << i;
+}
