@@ -24,6 +24,8 @@ int run_eval_mission(const std::vector<std::string>& args) {
         opts.add_string("models", "", "obstacle model bundle directory (default: the shipped one)");
     auto& every = opts.add_int("recognize-every", 1, "run the recogniser on every k-th frame");
     auto& no_recognition = opts.add_flag("no-recognition", "switch the recogniser off (a blind baseline)");
+    auto& no_memory = opts.add_flag(
+        "no-track-memory", "the verdict follows the recogniser frame by frame, a lost obstacle is forgotten");
     auto& dump = opts.add_string("dump", "", "also write one JSON line per frame to FILE");
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     if (int rc = opts.parse(args); rc >= 0) return rc;
@@ -50,6 +52,7 @@ int run_eval_mission(const std::vector<std::string>& args) {
     p.recognize_every = every;
     p.dump_jsonl = dump;
     p.recognition = !no_recognition;
+    p.track_memory = !no_memory;
     p.scenarios.clear();
     std::stringstream ss(scenarios);
     for (std::string s; std::getline(ss, s, ',');)

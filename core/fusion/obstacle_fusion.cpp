@@ -11,17 +11,35 @@ ObstacleFusion::ObstacleFusion(ObstacleFusionParams params)
     : params_(params), filter_(params.distance), decision_(params.decision) {}
 
 void ObstacleFusion::reset() {
-    filter_.reset();
+    forget_track();
     decision_.reset();
-    track_class_ = ObstacleClass::None;
     frames_without_ = 0;
-    camera_disagreements_ = 0;
-    stair_frames_ = 0;
     stair_fits_ = 0;
-    history_.clear();
     step_times_.clear();
     has_step_count_ = false;
     odometry_speed_ = kNaN;
+}
+
+void ObstacleFusion::forget_track() {
+    filter_.reset();
+    camera_disagreements_ = 0;
+    history_.clear();
+    stair_frames_ = 0;
+    track_class_ = ObstacleClass::None;
+    track_seen_frames_ = 0;
+    track_classes_.clear();
+}
+
+ObstacleClass ObstacleFusion::track_majority() const {
+    int wall = 0, stairs = 0, slope = 0;
+    for (ObstacleClass c : track_classes_) {
+        wall += c == ObstacleClass::Wall;
+        stairs += c == ObstacleClass::Stairs;
+        slope += c == ObstacleClass::Slope;
+    }
+    if (wall == 0 && stairs == 0 && slope == 0) return ObstacleClass::None;
+    if (wall >= stairs && wall >= slope) return ObstacleClass::Wall;
+    return stairs >= slope ? ObstacleClass::Stairs : ObstacleClass::Slope;
 }
 
 double ObstacleFusion::cadence_hz() const {
@@ -48,6 +66,8 @@ double push_median(std::vector<double>& h, double value, int window) {
 ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     ObstacleFusionOutput out;
     Verdict& v = out.verdict;
+    // present: the recogniser sees the obstacle this frame; reported: the verdict has one (seen, or an
+    // established track carried on, see persist_frames).
     const bool present = in.detected && in.cls != ObstacleClass::None && in.roi.area() > 0;
     v.cls = present ? in.cls : ObstacleClass::None;
     v.climbable = v.cls == ObstacleClass::Stairs || v.cls == ObstacleClass::Slope;
@@ -73,33 +93,58 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         out.command = decision_.update(v, FreeSide::Unknown, false);
         return out;
     }
+    const Telemetry* latest = in.telemetry.empty() ? in.latest_telemetry : &in.telemetry.back();
     // The geometry converts only the pixels it looks at (the ROI's rows), not the whole frame.
     const bool have_frame = !in.frame.empty();
 
+    bool remembered = false;
     if (present) {
         if (in.cls != track_class_) {
             if (!params_.keep_track_over_class_flips || track_class_ == ObstacleClass::None) {
                 filter_.reset();
                 history_.clear();
                 stair_frames_ = 0;
+                track_seen_frames_ = 0;
+                track_classes_.clear();
             }
             track_class_ = in.cls;
         }
         frames_without_ = 0;
-    } else if (++frames_without_ > params_.forget_after_frames) {
-        filter_.reset();
-        camera_disagreements_ = 0;
-        history_.clear();
-        stair_frames_ = 0;
-        track_class_ = ObstacleClass::None;
+        ++track_seen_frames_;
+        track_classes_.push_back(in.cls);
+        while (static_cast<int>(track_classes_.size()) > std::max(1, params_.track_class_window))
+            track_classes_.pop_front();
+        if (latest) last_seen_yaw_ = latest->yaw;
+    } else {
+        ++frames_without_;
+        const Action acting = decision_.current().action;
+        const bool walking_on = acting == Action::Walk || acting == Action::Stop;
+        const bool heading_kept =
+            !latest || std::abs(std::remainder(latest->yaw - last_seen_yaw_, 2.0 * M_PI)) <=
+                           params_.persist_max_turn_deg * M_PI / 180.0;
+        // Something must still answer the range sensors: a false alarm on open floor has no echo.
+        const bool echo = latest && (params_.distance.ultrasonic.in_range(latest->ultrasonic_m) ||
+                                     params_.distance.infrared.in_range(latest->infrared_m));
+        remembered = params_.persist_frames > 0 && echo && track_seen_frames_ >= params_.established_frames &&
+                     frames_without_ <= params_.persist_frames && filter_.initialised() && walking_on &&
+                     heading_kept && filter_.predict(in.t).distance_m > 0.0;
+        if (!remembered && frames_without_ > params_.forget_after_frames) forget_track();
     }
+    const bool reported = present || remembered;
+    // The class fusion works with: the track's majority over its recent sightings.
+    const ObstacleClass cls = !reported                        ? ObstacleClass::None
+                              : params_.track_class_window > 1 ? track_majority()
+                                                               : in.cls;
+    v.cls = cls;
+    v.climbable = cls == ObstacleClass::Stairs || cls == ObstacleClass::Slope;
+    v.remembered = remembered;
 
     // Stairs whose first riser's foot has no edge (nearly all recent stair fits said so): the base edge is
     // the first nose, at the riser's height on the base row's ray, nearer than that ray's floor point by r /
     // h.
     double base_scale = 1.0;
     double hidden_share = kNaN;  // share of the window's stair fits that found the first riser's foot hidden
-    if (present && in.cls == ObstacleClass::Stairs && !history_.hidden.empty()) {
+    if (present && cls == ObstacleClass::Stairs && !history_.hidden.empty()) {
         double votes = 0;
         for (double h : history_.hidden) votes += h;
         hidden_share = votes / static_cast<double>(history_.hidden.size());
@@ -128,7 +173,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         // the lowest, the echo may have come off the floor).
         const Telemetry* newest = in.telemetry.empty() ? in.latest_telemetry : &in.telemetry.back();
         const RangeSensorModel& us = params_.distance.ultrasonic;
-        if (in.cls == ObstacleClass::Wall && params_.use_range_sensors && newest &&
+        if (cls == ObstacleClass::Wall && params_.use_range_sensors && newest &&
             us.in_range(newest->ultrasonic_m) && newest->ultrasonic_m <= params_.box_ultrasonic_max_m &&
             !candidates.empty()) {
             const double echo = newest->ultrasonic_m + us.offset_m;
@@ -196,7 +241,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             m.sd_m *= base_scale;
             out.measurements.push_back(m);
         }
-    } else if (present && have_frame && in.cls == ObstacleClass::Stairs && params_.use_camera &&
+    } else if (present && have_frame && cls == ObstacleClass::Stairs && params_.use_camera &&
                params_.locate_stairs_out_of_view && filter_.initialised()) {
         // The flight's foot is below the image, its upper edges are not: with the riser and tread measured
         // while the foot was in view, they place the flight (the distance no longer coasts on the filter's
@@ -218,14 +263,13 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     // The range sensors look straight ahead at their own height: they see a wall's face, but on stairs and
     // slopes they meet a higher step or the ramp's surface, so there they feed the geometry, not the
     // distance.
-    const Telemetry* latest = in.telemetry.empty() ? in.latest_telemetry : &in.telemetry.back();
-    if (params_.use_range_sensors && (!present || in.cls == ObstacleClass::Wall)) {
+    if (params_.use_range_sensors && (!reported || cls == ObstacleClass::Wall)) {
         for (const Telemetry& s : in.telemetry) {
             out.measurements.push_back({DistanceSource::Ultrasonic, s.ultrasonic_m, kNaN});
             out.measurements.push_back({DistanceSource::Infrared, s.infrared_m, kNaN});
         }
     }
-    if (present) {
+    if (reported) {
         // A standing robot (its gait stopped, or it bumped into the obstacle) does not close in: without
         // this the filter would coast on at its last closing speed whenever the camera loses the foot.
         if (latest && !latest->walking && params_.standing_rate_sd_m_s > 0) {
@@ -279,8 +323,9 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     ObstacleGeometry g;
     g.base_row_px = base_row;
     const double d = v.distance.valid ? v.distance.distance_m : kNaN;
-    if (present && std::isfinite(d) && have_frame) {
-        if (in.cls == ObstacleClass::Stairs && base_visible &&
+    if (reported && std::isfinite(d) && have_frame) {
+        // The image's geometry needs this frame's ROI; the range sensors' (a slope's angle) does not.
+        if (present && cls == ObstacleClass::Stairs && base_visible &&
             stair_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
             // The fit is anchored on the base edge's floor point (its own hypotheses say which edge it is).
             // Both placements of the first riser (its foot on the base edge, or hidden below the base
@@ -323,18 +368,18 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 }
                 g.width_m = s.width_m;
             }
-        } else if (in.cls == ObstacleClass::Slope) {
+        } else if (cls == ObstacleClass::Slope) {
             const SlopeEstimate s = estimate_slope(d, latest ? latest->ultrasonic_m : kNaN,
                                                    latest ? latest->infrared_m : kNaN, params_.slope);
             if (s.ok) g.slope_deg = s.angle_deg;
-        } else if (in.cls == ObstacleClass::Wall) {
+        } else if (present && cls == ObstacleClass::Wall) {
             const WallEstimate w = estimate_wall(in.frame, roi, in.intrinsics, pose, d, params_.wall);
             g.height_m = w.height_m;
             g.width_m = w.width_m;
         }
         // The echoes on the ramp, kept for fit_slope(); on every frame of the track when its class may
         // flip (a slope called a wall on some frames, at some phase of the gait's sway, would bias the fit).
-        if (in.cls == ObstacleClass::Slope || params_.keep_track_over_class_flips) {
+        if (cls == ObstacleClass::Slope || params_.keep_track_over_class_flips) {
             const SlopeGeometryParams& sp = params_.slope;
             auto& points = history_.slope_points;
             for (const Telemetry& sample : in.telemetry) {
@@ -355,13 +400,13 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         }
     }
     out.frame_geometry = g;
-    if (present) {
+    if (reported) {
         const int n = params_.geometry_window;
         v.geometry.riser_m = push_median(history_.riser, g.riser_m, n);
         v.geometry.tread_m = push_median(history_.tread, g.tread_m, n);
         v.geometry.width_m = push_median(history_.width, g.width_m, n);
         v.geometry.slope_deg = push_median(history_.slope, g.slope_deg, n);
-        if (in.cls == ObstacleClass::Slope && params_.fit_slope_over_time) {
+        if (cls == ObstacleClass::Slope && params_.fit_slope_over_time) {
             const SlopeEstimate fit = fit_slope(history_.slope_points, params_.slope);
             v.geometry.slope_deg = fit.ok ? fit.angle_deg : kNaN;  // one reading's angle is worse than none
         }
@@ -370,20 +415,20 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         v.geometry.steps = std::isfinite(steps) ? static_cast<int>(steps) : 0;
         v.geometry.base_row_px = g.base_row_px;
         // A flight whose inner edges are at the texture's level: the fit found texture, not steps.
-        if (in.cls == ObstacleClass::Stairs && params_.stair_min_inner_edge > 0 &&
+        if (cls == ObstacleClass::Stairs && params_.stair_min_inner_edge > 0 &&
             push_median(history_.inner_edge, kNaN, n) < params_.stair_min_inner_edge) {
             v.geometry.riser_m = v.geometry.tread_m = v.geometry.height_m = kNaN;
             v.geometry.steps = 0;
         }
         // The window may hold another class's estimates (keep_track_over_class_flips): only this class's.
-        if (in.cls != ObstacleClass::Stairs) {
+        if (cls != ObstacleClass::Stairs) {
             v.geometry.riser_m = v.geometry.tread_m = kNaN;
             v.geometry.steps = 0;
         }
-        if (in.cls != ObstacleClass::Slope) v.geometry.slope_deg = kNaN;
-        if (in.cls != ObstacleClass::Wall) v.geometry.height_m = kNaN;
-        if (in.cls == ObstacleClass::Slope) v.geometry.width_m = kNaN;
-        if (in.cls == ObstacleClass::Stairs && std::isfinite(v.geometry.riser_m) && v.geometry.steps > 0)
+        if (cls != ObstacleClass::Slope) v.geometry.slope_deg = kNaN;
+        if (cls != ObstacleClass::Wall) v.geometry.height_m = kNaN;
+        if (cls == ObstacleClass::Slope) v.geometry.width_m = kNaN;
+        if (cls == ObstacleClass::Stairs && std::isfinite(v.geometry.riser_m) && v.geometry.steps > 0)
             v.geometry.height_m = v.geometry.riser_m * v.geometry.steps;
     } else {
         v.geometry = ObstacleGeometry{};

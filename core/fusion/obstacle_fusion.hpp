@@ -70,14 +70,29 @@ struct ObstacleFusionParams {
                                               // the geometry's window go on (a new obstacle restarts the
                                               // track by its gating, or after forget_after_frames); the
                                               // verdict gives only the current class's quantities
-    bool use_range_sensors = true;            // ultrasonic / infrared readings enter the filter
-    bool use_camera = true;                   // the ground-plane camera reading enters the filter
-    bool fit_slope_over_time = true;          // the slope's angle from a line through the echoes of the last
-                                              // seconds (fit_slope()), not the median of one-reading angles
-    bool locate_stairs_out_of_view = true;    // stairs whose foot left the image: their upper edges and the
-                                              // measured riser / tread give the camera's distance
-    double standing_rate_sd_m_s = 0.01;       // the telemetry says the robot stands (walking == false): its
-                                              // closing speed is 0 +- this (m/s; 0: not used)
+    /// The verdict's class is the most frequent of the recogniser's classes over the track's last this-many
+    /// frames that saw it (ties in the paper's order: wall, stairs, slope; 1: this frame's class alone). At
+    /// 0.3-0.8 m a slope is called wall or none on every other frame, and a wall's ultrasonic reading then
+    /// pulled the slope's distance to where the beam meets the ramp.
+    int track_class_window = 45;
+    /// A track seen on at least `established_frames` frames is not dropped when the recogniser loses it:
+    /// it stays in the verdict (Verdict::remembered) at the distance its filter carries on by odometry and
+    /// the range sensors, for up to `persist_frames` frames, while the robot walks on towards it (no
+    /// manoeuvre in force, heading within `persist_max_turn_deg` of where it was last seen, the predicted
+    /// distance positive, an ultrasonic or infrared echo in range). Closer than ~0.8 m a ramp or a flight
+    /// fills the view or leaves it at the bottom and the cascade stops firing: without this the robot walked
+    /// into a slope it had seen for 200 frames (ers eval mission slope-ahead seed 3). 0: off.
+    int established_frames = 30;
+    int persist_frames = 90;
+    double persist_max_turn_deg = 15.0;
+    bool use_range_sensors = true;          // ultrasonic / infrared readings enter the filter
+    bool use_camera = true;                 // the ground-plane camera reading enters the filter
+    bool fit_slope_over_time = true;        // the slope's angle from a line through the echoes of the last
+                                            // seconds (fit_slope()), not the median of one-reading angles
+    bool locate_stairs_out_of_view = true;  // stairs whose foot left the image: their upper edges and the
+                                            // measured riser / tread give the camera's distance
+    double standing_rate_sd_m_s = 0.01;     // the telemetry says the robot stands (walking == false): its
+                                            // closing speed is 0 +- this (m/s; 0: not used)
     double stride_m = 0.0;  // the gait's forward distance per step (metres; 0: unknown). With it, the cadence
                             // measured from the telemetry's step counter gives the closing speed while
                             // the robot walks (odometry), so the filter no longer coasts on a speed
@@ -160,6 +175,11 @@ class ObstacleFusion {
     ObstacleClass track_class_ = ObstacleClass::None;
     double odometry_speed_ = kNaN;
     int frames_without_ = 0;
+    int track_seen_frames_ = 0;                // frames on which the recogniser saw the current track
+    std::deque<ObstacleClass> track_classes_;  // its classes on the last track_class_window of them
+    double last_seen_yaw_ = 0.0;               // the robot's heading when it was last seen (radians)
+    ObstacleClass track_majority() const;
+    void forget_track();
     int camera_disagreements_ = 0;  // frames in a row whose box camera reading the track held back
     int stair_frames_ = 0;          // frames of the current stairs track (stair_fit_every)
     int stair_fits_ = 0;            // stair fits run (stair_anchor_recheck)

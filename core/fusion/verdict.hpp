@@ -51,8 +51,9 @@ struct ObstacleGeometry {
 /// The fused verdict on the obstacle ahead.
 struct Verdict {
     ObstacleClass cls = ObstacleClass::None;
-    bool climbable = false;  // stairs or slope
-    bool forced = false;     // the operator forced this class
+    bool climbable = false;   // stairs or slope
+    bool forced = false;      // the operator forced this class
+    bool remembered = false;  // not seen by the recogniser this frame: an established track carried on
     FusedDistance distance;
     ObstacleGeometry geometry;
 };

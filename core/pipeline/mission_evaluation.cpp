@@ -116,6 +116,7 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
             pp.recognize_every = std::max(1, params.recognize_every);
             pp.drive_simulated_robot = true;
             pp.recognition_enabled = params.recognition;
+            pp.track_memory = params.track_memory;
             pp.require_models = params.recognition;
             pp.max_frames = params.frames;
             auto opened = Pipeline::open(spec.str(), pp);
@@ -167,6 +168,12 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
                     j["recognised"] = to_string(r->recognition.cls);
                     j["distance_m"] = Json::number_or_null(r->verdict.distance.distance_m);
                     j["action"] = action;
+                    // The verdict's geometry, as the decision saw it (null: not measured this frame).
+                    const fusion::ObstacleGeometry& g = r->verdict.geometry;
+                    j["riser_m"] = Json::number_or_null(g.riser_m);
+                    j["tread_m"] = Json::number_or_null(g.tread_m);
+                    j["steps"] = g.steps;
+                    j["slope_deg"] = Json::number_or_null(g.slope_deg);
                     j["x"] = t.camera.position.x();
                     j["y"] = t.camera.position.y();
                     j["z"] = t.camera.position.z();

@@ -26,8 +26,9 @@ struct MissionParams {
     std::string camera = "walking";  // fixed or walking
     std::string models_dir;          // empty: the shipped bundle
     int recognize_every = 1;
-    bool recognition = true;  // false: the recogniser is off (the robot is told of no obstacle)
-    std::string dump_jsonl;   // non-empty: one JSON line per frame (truth, verdict, command, robot state)
+    bool recognition = true;   // false: the recogniser is off (the robot is told of no obstacle)
+    bool track_memory = true;  // false: PipelineParams::track_memory off (the verdict as before session 8)
+    std::string dump_jsonl;    // non-empty: one JSON line per frame (truth, verdict, command, robot state)
 };
 
 /// One closed-loop run.

@@ -194,6 +194,10 @@ struct Pipeline::Impl {
         fp.distance = params.distance;
         fp.ground = params.ground;
         fp.decision = params.decision;
+        if (!params.track_memory) {
+            fp.track_class_window = 1;
+            fp.persist_frames = 0;
+        }
         if (sim) fp.stride_m = sim->robot().scenario().gait.stride_m;  // the robot knows its own gait
         fuser = fusion::ObstacleFusion(fp);
         return {};
@@ -614,6 +618,7 @@ Json to_json(const FrameResult& r) {
     jv["height_m"] = Json::number_or_null(v.geometry.height_m);
     jv["width_m"] = Json::number_or_null(v.geometry.width_m);
     jv["forced"] = v.forced;
+    jv["remembered"] = v.remembered;
     j["verdict"] = jv;
     j["command"] = to_json(r.command);
     return j;

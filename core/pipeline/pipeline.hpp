@@ -58,6 +58,9 @@ struct PipelineParams {
     fusion::DistanceFilterParams distance;
     fusion::GroundPlaneParams ground;
     fusion::DecisionParams decision;
+    /// The obstacle track's memory (ObstacleFusionParams::track_class_window / persist_frames); false: the
+    /// verdict follows the recogniser frame by frame and a lost obstacle is forgotten after 6 frames.
+    bool track_memory = true;
     CameraMount mount;  // camera height / pitch / hfov for non-simulated sources (sim: the scenario's own)
     bool use_source_telemetry = true;    // sim: the simulated robot's telemetry feeds fusion
     bool drive_simulated_robot = false;  // sim: send each command to the robot (closed loop; the frames then

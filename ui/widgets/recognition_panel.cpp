@@ -140,7 +140,9 @@ void RecognitionPanel::showResult(const pipeline::FrameResult& r) {
     detected_->setOn(detected);
     movable_->setOn(detected && (v.climbable || r.recognition.climbable));
     const auto cls = v.cls != fusion::ObstacleClass::None ? v.cls : r.recognition.cls;
-    class_->setText(QString::fromLatin1(fusion::to_string(cls)) + (v.forced ? tr(" (forced)") : QString()));
+    class_->setText(QString::fromLatin1(fusion::to_string(cls)) + (v.forced       ? tr(" (forced)")
+                                                                   : v.remembered ? tr(" (remembered)")
+                                                                                  : QString()));
     distance_->setText(distance_text(v.distance));
     QStringList used;
     for (auto s : {fusion::DistanceSource::Camera, fusion::DistanceSource::Ultrasonic,
