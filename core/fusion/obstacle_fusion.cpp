@@ -115,6 +115,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         while (static_cast<int>(track_classes_.size()) > std::max(1, params_.track_class_window))
             track_classes_.pop_front();
         if (latest) last_seen_yaw_ = latest->yaw;
+        last_seen_t_ = in.t;
     } else {
         ++frames_without_;
         const Action acting = decision_.current().action;
@@ -316,6 +317,11 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         }
         v.distance = filter_.update(in.t, readings);
         if (held_back) v.distance.rejected |= static_cast<std::uint8_t>(DistanceSource::Camera);
+        // The filter takes each frame's odometry as a fresh measurement of the closing speed, so its own sd
+        // hardly grows while nothing sees the obstacle: the verdict owns up to the dead reckoning.
+        if (remembered && !v.distance.used)
+            v.distance.sd_m =
+                std::hypot(v.distance.sd_m, params_.odometry_rate_sd_m_s * (in.t - last_seen_t_));
     } else {
         v.distance = FusedDistance{};
     }

@@ -178,6 +178,7 @@ class ObstacleFusion {
     int track_seen_frames_ = 0;                // frames on which the recogniser saw the current track
     std::deque<ObstacleClass> track_classes_;  // its classes on the last track_class_window of them
     double last_seen_yaw_ = 0.0;               // the robot's heading when it was last seen (radians)
+    double last_seen_t_ = 0.0;                 // ... and the time (seconds)
     ObstacleClass track_majority() const;
     void forget_track();
     int camera_disagreements_ = 0;  // frames in a row whose box camera reading the track held back

@@ -69,6 +69,8 @@ TEST(TrackMemory, AnEstablishedObstacleStaysWhenTheRecogniserLosesIt) {
         ASSERT_TRUE(v[i].distance.valid) << i;
     }
     EXPECT_NEAR(v[60].distance.distance_m - v[110].distance.distance_m, 0.12 * 50 / 30.0, 0.05);
+    // Dead reckoning: the uncertainty grows with the time since it was seen.
+    EXPECT_GT(v[110].distance.sd_m, v[61].distance.sd_m + 0.01);
 }
 
 TEST(TrackMemory, ItEndsAfterPersistFrames) {
