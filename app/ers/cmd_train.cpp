@@ -229,6 +229,9 @@ int run_train(const std::vector<std::string>& args) {
     auto& roi_band = opts.add_string("roi-band", "",
                                      "classifier vector from the box's rows TOP,BOTTOM (fractions of its "
                                      "height, e.g. 0.15,0.85), resized anisotropically (default: all)");
+    auto& roi_widen = opts.add_double("roi-widen", 1.0,
+                                      "classifier vector from the box grown by this factor horizontally "
+                                      "(about its centre, clipped to the frame; default 1: the box)");
     auto& roi_profile = opts.add_string("roi-profile", "",
                                         "LAGS[,WEIGHT]: append the vertical shape descriptor (row-profile "
                                         "autocorrelations, roi_features.hpp) to the classifier vector");
@@ -401,6 +404,7 @@ int run_train(const std::vector<std::string>& args) {
         std::cerr << "ers train: --roi-band wants TOP,BOTTOM\n";
         return 2;
     }
+    tp.vector_shape.widen = roi_widen;
     if (!roi_profile.empty() && std::sscanf(roi_profile.c_str(), "%d,%lf", &tp.vector_shape.profile_lags,
                                             &tp.vector_shape.profile_weight) < 1) {
         std::cerr << "ers train: --roi-profile wants LAGS[,WEIGHT]\n";

@@ -90,6 +90,7 @@ Status ObstaclePca::save(const std::string& path) const {
             fs << "cell_rows" << spec_.cell_rows;  // absent: square cells (every earlier bundle)
         if (spec_.shape.band_top != 0.0 || spec_.shape.band_bottom != 1.0)
             fs << "band_top" << spec_.shape.band_top << "band_bottom" << spec_.shape.band_bottom;
+        if (spec_.shape.widen != 1.0) fs << "widen" << spec_.shape.widen;
         if (spec_.shape.profile_lags > 0)
             fs << "profile_lags" << spec_.shape.profile_lags << "profile_weight"
                << spec_.shape.profile_weight;
@@ -139,8 +140,8 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
         };
         if (!real("band_top", out.spec_.shape.band_top) ||
             !real("band_bottom", out.spec_.shape.band_bottom) ||
-            !real("profile_weight", out.spec_.shape.profile_weight))
-            return Error{"fields 'band_top', 'band_bottom', 'profile_weight' must be numbers", path};
+            !real("profile_weight", out.spec_.shape.profile_weight) || !real("widen", out.spec_.shape.widen))
+            return Error{"fields 'band_top', 'band_bottom', 'profile_weight', 'widen' must be numbers", path};
         if (!fs["profile_lags"].empty()) {
             if (!fs["profile_lags"].isInt()) return Error{"field 'profile_lags' is not an integer", path};
             out.spec_.shape.profile_lags = static_cast<int>(fs["profile_lags"]);

@@ -253,13 +253,13 @@ RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params) {
 cv::Mat training_roi_vector(const cv::Mat& image, const cv::Rect& roi, std::uint64_t augment_seed,
                             const RoiVectorSpec& spec, const AugmentParams& augment) {
     if (augment_seed == 0) return roi_vector(image, roi, spec);
-    const cv::Rect r = roi & cv::Rect(0, 0, image.cols, image.rows);
+    const cv::Rect r = spec.shape.region_of(roi, image.size());  // roi & image unless widened / banded
     cv::Mat patch = grey_of(image)(r).clone();
     std::mt19937_64 rng(augment_seed);
     AugmentParams ap = augment;
     ap.rotation_deg = 0;
     patch = augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
-    return patch_vector(patch, spec);
+    return region_vector(patch, spec);
 }
 
 Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& frames,

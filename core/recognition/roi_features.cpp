@@ -33,6 +33,17 @@ cv::Rect RoiVectorShape::band_of(const cv::Rect& roi) const {
     return cv::Rect(roi.x, roi.y + y0, roi.width, std::min(y1, roi.height) - y0);
 }
 
+cv::Rect RoiVectorShape::region_of(const cv::Rect& roi, cv::Size frame) const {
+    cv::Rect r = roi;
+    if (widen > 1.0) {
+        const int w = static_cast<int>(std::lround(roi.width * widen));
+        r = cv::Rect(roi.x - (w - roi.width) / 2, roi.y, w, roi.height);
+    }
+    r &= cv::Rect(0, 0, frame.width, frame.height);
+    if (r.area() <= 0) return r;
+    return band_of(r);
+}
+
 int RoiVectorSpec::size() const {
     return base_size(*this) + (shape.profile_lags > 0 ? 2 * shape.profile_lags + 1 : 0);
 }
@@ -49,6 +60,7 @@ std::string RoiVectorSpec::check() const {
         return "ROI band must satisfy 0 <= top, top + 0.1 <= bottom <= 1";
     if (shape.profile_lags < 0 || shape.profile_lags > side / 2) return "profile lags must be 0..side / 2";
     if (shape.profile_lags > 0 && !(shape.profile_weight > 0.0)) return "profile weight must be > 0";
+    if (!(shape.widen >= 1.0 && shape.widen <= 4.0)) return "ROI widen must be 1..4";
     return {};
 }
 
@@ -233,10 +245,13 @@ void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row)
 }  // namespace
 
 cv::Mat patch_vector(const cv::Mat& patch, const RoiVectorSpec& spec) {
+    if (patch.empty()) return cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
+    return region_vector(patch(spec.shape.band_of(cv::Rect(0, 0, patch.cols, patch.rows))), spec);
+}
+
+cv::Mat region_vector(const cv::Mat& band, const RoiVectorSpec& spec) {
     cv::Mat row = cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
-    if (patch.empty() || !spec.check().empty()) return row;
-    const cv::Mat band =
-        spec.shape.is_default() ? patch : patch(spec.shape.band_of(cv::Rect(0, 0, patch.cols, patch.rows)));
+    if (band.empty() || !spec.check().empty()) return row;
     const cv::Mat f = resized_grey(band, spec.side);
     if (spec.kind == RoiVectorKind::Pixels)
         pixels_vector(f, spec, row);
@@ -249,9 +264,9 @@ cv::Mat patch_vector(const cv::Mat& patch, const RoiVectorSpec& spec) {
 }
 
 cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, const RoiVectorSpec& spec) {
-    const cv::Rect r = roi & cv::Rect(0, 0, image.cols, image.rows);
+    const cv::Rect r = spec.shape.region_of(roi, image.size());
     if (r.area() <= 0) return cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
-    return patch_vector(image(r), spec);
+    return region_vector(image(r), spec);
 }
 
 }  // namespace ers::recognition

@@ -31,6 +31,11 @@ struct RoiVectorShape {
     /// 0.27..0.71 (the context square in 0.35..0.65), so a band gives it more of the cell rows.
     double band_top = 0.0;
     double band_bottom = 1.0;
+    /// > 1: the box is first grown by this factor horizontally about its centre (clipped to the frame;
+    /// roi_vector only, a bare patch has no outside): the cascade's boxes cut a wide obstacle's ends off
+    /// (its sides reach -0.33..1.29 of the box width, median), and the sides are what tell a ramp's
+    /// straight slant from a flight's stepped outline.
+    double widen = 1.0;
     /// > 0: appends 2 x profile_lags + 1 values, a vertical shape descriptor of the (band of the) resized
     /// ROI: the normalised autocorrelation at lags 1..profile_lags of the per-row horizontal-edge energy and
     /// of the per-row brightness derivative (stairs: edges and tread / riser shading repeating with the
@@ -38,9 +43,14 @@ struct RoiVectorShape {
     /// Shift-invariant vertically: the same wherever the obstacle sits in the box.
     int profile_lags = 0;
     double profile_weight = 1.0;  // the descriptor's values are multiplied by this before PCA
-    bool is_default() const { return band_top == 0.0 && band_bottom == 1.0 && profile_lags == 0; }
+    bool is_default() const {
+        return band_top == 0.0 && band_bottom == 1.0 && profile_lags == 0 && widen == 1.0;
+    }
     /// The band's rows of an ROI (clipped to it; at least one row).
     cv::Rect band_of(const cv::Rect& roi) const;
+    /// The part of a frame of `frame` size the vector of `roi` is made of: roi widened, clipped to the
+    /// frame, then its band.
+    cv::Rect region_of(const cv::Rect& roi, cv::Size frame) const;
 };
 
 /// How an ROI becomes the classifier's vector.
@@ -72,7 +82,9 @@ struct RoiVectorSpec {
 /// to the image and resized with area interpolation to side x side. An empty ROI after clipping, or a flat
 /// one, gives an all-zero row.
 cv::Mat roi_vector(const cv::Mat& image, const cv::Rect& roi, const RoiVectorSpec& spec);
-/// The same for a patch that is already the ROI (any size).
+/// The vector of a patch that is already the spec's region (shape.region_of: no widening or band applied).
+cv::Mat region_vector(const cv::Mat& region, const RoiVectorSpec& spec);
+/// The same for a patch that is already the ROI (any size; its band is taken, widen does not apply).
 cv::Mat patch_vector(const cv::Mat& patch, const RoiVectorSpec& spec);
 
 }  // namespace ers::recognition

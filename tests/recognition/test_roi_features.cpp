@@ -136,6 +136,15 @@ TEST(RoiFeatures, BandAndProfileShape) {
     RoiVectorSpec bad = band;
     bad.shape.band_bottom = 0.3;
     EXPECT_FALSE(bad.check().empty());
+    // widen: the box grown horizontally about its centre (clipped to the frame), then the band.
+    RoiVectorSpec wide = band;
+    wide.shape.widen = 1.5;
+    ASSERT_TRUE(wide.check().empty());
+    EXPECT_EQ(wide.shape.region_of(cv::Rect(20, 0, 40, 80), img.size()), cv::Rect(10, 20, 60, 40));
+    EXPECT_EQ(wide.shape.region_of(cv::Rect(0, 0, 40, 80), img.size()), cv::Rect(0, 20, 50, 40));
+    EXPECT_EQ(cv::norm(roi_vector(img, cv::Rect(20, 0, 40, 80), wide),
+                       patch_vector(img(cv::Rect(10, 20, 60, 40)), spec), cv::NORM_INF),
+              0.0);
 
     RoiVectorSpec prof = spec;
     prof.shape.profile_lags = 12;
@@ -157,6 +166,7 @@ TEST(RoiFeatures, BandAndProfileShape) {
     cv::Mat rows;
     prof.shape.band_top = 0.1;
     prof.shape.profile_weight = 0.5;
+    prof.shape.widen = 1.25;
     for (int i = 0; i < 30; ++i) rows.push_back(patch_vector(stripes(i % 2 == 0, 4 + i % 5, rng), prof));
     auto pca = ObstaclePca::fit(rows, 8, prof);
     ASSERT_TRUE(pca.ok()) << pca.error().what();
@@ -168,6 +178,7 @@ TEST(RoiFeatures, BandAndProfileShape) {
     EXPECT_DOUBLE_EQ(back->spec().shape.profile_weight, 0.5);
     EXPECT_DOUBLE_EQ(back->spec().shape.band_top, 0.1);
     EXPECT_DOUBLE_EQ(back->spec().shape.band_bottom, 1.0);
+    EXPECT_DOUBLE_EQ(back->spec().shape.widen, 1.25);
     auto plain = ObstaclePca::fit(rows.colRange(0, spec.size()).clone(), 8, spec);
     ASSERT_TRUE(plain.ok());
     ASSERT_TRUE(plain->save(path).ok());
@@ -175,6 +186,7 @@ TEST(RoiFeatures, BandAndProfileShape) {
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(text.find("band_top"), std::string::npos);
     EXPECT_EQ(text.find("profile_lags"), std::string::npos);
+    EXPECT_EQ(text.find("widen"), std::string::npos);
     auto plain_back = ObstaclePca::load(path);
     ASSERT_TRUE(plain_back.ok());
     EXPECT_TRUE(plain_back->spec().shape.is_default());
