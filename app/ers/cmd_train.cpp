@@ -255,6 +255,8 @@ int run_train(const std::vector<std::string>& args) {
                                    "mining: fresh obstacle frames per class per round (training seeds only; "
                                    "split as --source, walks at random frames of their first 2 s)");
     auto& mine_keep = opts.add_double("mine-keep-right", 0.25, "mining: share of right pool frames added");
+    auto& mine_source =
+        opts.add_string("mine-source", "", "mining pool: dataset, streams or both (empty: as --source)");
     auto& detection_from = opts.add_string(
         "detection-from", "",
         "a bundle whose manifest \"detection\" (run-time search, votes) the new bundle gets, used for the "
@@ -483,7 +485,12 @@ int run_train(const std::vector<std::string>& args) {
         tp.mine_rounds = static_cast<int>(mine_rounds);
         tp.mine_keep_right = std::clamp(static_cast<double>(mine_keep), 0.0, 1.0);
         const int pool_n = std::max(1, static_cast<int>(mine_pool));
-        const int pool_dataset = source == "streams" ? 0 : (source == "both" ? pool_n / 2 : pool_n);
+        const std::string ms = mine_source.empty() ? source : mine_source;
+        if (ms != "dataset" && ms != "streams" && ms != "both") {
+            std::cerr << "ers train: --mine-source must be dataset, streams or both\n";
+            return 2;
+        }
+        const int pool_dataset = ms == "streams" ? 0 : (ms == "both" ? pool_n / 2 : pool_n);
         const bool full = dataset_materials == "full";
         const double hard = std::clamp(static_cast<double>(hard_looks), 0.0, 1.0);
         const int s = static_cast<int>(seed), th = static_cast<int>(threads);
