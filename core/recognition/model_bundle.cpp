@@ -50,7 +50,12 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
             "malformed manifest: detection.contrast must be \"none\", \"equalize\", \"clahe\" or \"stretch\"",
             manifest_path};
     b.manifest = std::move(*manifest);
-    auto verifier = load_verifier(bundle_path(dir, bundle_file::kSvmObject), b.pca.components());
+    if (const std::string vp = bundle_path(dir, bundle_file::kPcaObject); std::filesystem::exists(vp)) {
+        auto vpca = ObstaclePca::load(vp);
+        if (!vpca) return vpca.error();
+        b.verifier_pca = std::move(*vpca);
+    }
+    auto verifier = load_verifier(bundle_path(dir, bundle_file::kSvmObject), b.object_pca().components());
     if (!verifier) return verifier.error();
     b.verifier = std::move(*verifier);
     return b;

@@ -23,6 +23,7 @@ inline constexpr const char* kSvmWall = "svm-wall.yml";
 inline constexpr const char* kSvmStairs = "svm-stairs.yml";
 inline constexpr const char* kManifest = "manifest.json";
 inline constexpr const char* kSvmObject = "svm-object.yml";  // optional verifier (stage 0)
+inline constexpr const char* kPcaObject = "pca-object.yml";  // optional: the verifier's own PCA (session 8)
 }  // namespace bundle_file
 
 struct ModelBundle {
@@ -36,6 +37,12 @@ struct ModelBundle {
     /// label 0 = obstacle, 1 = background (a cascade detection with no obstacle in it). Empty when the
     /// bundle has no svm-object.yml: the recogniser then takes the strongest detection as before.
     cv::Ptr<cv::ml::SVM> verifier;
+    /// Optional pca-object.yml: the verifier's own vector and PCA (e.g. a bundle's previous pca.yml, whose
+    /// svm-object.yml it was trained on, kept when a new classifier head changes the vector). Empty: the
+    /// verifier reads pca.yml's features, as in every earlier bundle.
+    ObstaclePca verifier_pca;
+    /// The PCA the verifier reads (verifier_pca when present, else pca).
+    const ObstaclePca& object_pca() const { return verifier_pca.empty() ? pca : verifier_pca; }
 
     /// Loads every file; a missing or malformed one gives an error whose `where` is that file's path
     /// (svm-object.yml may be missing; present but malformed, or of another feature size, it is an error).

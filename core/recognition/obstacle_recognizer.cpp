@@ -450,7 +450,8 @@ double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& r
     const ModelBundle& b = impl_->bundle;
     const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
     if (r.area() <= 0) return 0.0;
-    return verifier_margin(impl_->verifier, b.pca.project(b.pca.vector_of(frame, r)));
+    const ObstaclePca& vp = b.object_pca();
+    return verifier_margin(impl_->verifier, vp.project(vp.vector_of(frame, r)));
 }
 
 bool ObstacleRecognizer::has_verifier() const {
@@ -522,12 +523,16 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             // candidate's vote-box features (the same boxes: vote_boxes is a prefix in n).
             const ModelBundle& b = impl_->bundle;
             const cv::Rect image(0, 0, grey.cols, grey.rows);
+            // A verifier with its own PCA (pca-object.yml): its features are not the classifier's, so
+            // nothing is shared (the class box and its votes are vectorised with pca.yml below).
+            const ObstaclePca& vp = b.object_pca();
+            const bool shared = b.verifier_pca.empty();
             int tried = 0;
             for (const Detection& d : found) {
                 ++tried;
                 const cv::Rect box = d.box & image;
                 if (box.area() <= 0) continue;
-                const cv::Mat features = b.pca.project(b.pca.vector_of(grey, box));
+                const cv::Mat features = vp.project(vp.vector_of(grey, box));
                 double m = verifier_margin(impl_->verifier, features);
                 vote_features.clear();
                 if (const int n = impl_->params.verifier_votes; n > 0) {  // cascade task (session 6)
@@ -539,13 +544,18 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                             vote_features.emplace_back();
                             continue;  // object_margin's 0
                         }
-                        vote_features.push_back(b.pca.project(b.pca.vector_of(grey, vr)));
+                        vote_features.push_back(vp.project(vp.vector_of(grey, vr)));
                         m += verifier_margin(impl_->verifier, vote_features.back());
                     }
                     m /= static_cast<double>(vote_rois.size() + 1);
                 }
                 if (m <= 0) continue;
-                if (scale == 1.0) {
+                if (!shared) {
+                    vote_features.clear();  // the verifier's, not the classifier's
+                    vote_rois.clear();
+                    class_box = scaled_box(box, grey.size(), scale);
+                    r = classify_features(b, b.pca.project(b.pca.vector_of(grey, class_box)), box);
+                } else if (scale == 1.0) {
                     class_box = box;
                     r = classify_features(b, features, box);
                 } else {

@@ -139,6 +139,41 @@ TEST_F(VerifierBundle, AnAcceptingVerifierChangesNothing) {
     fs::remove_all(dir);
 }
 
+// pca-object.yml (session 8): the verifier reads its own PCA, the classifier pca.yml. With a copy of
+// pca.yml there the answers are exactly those of the shared features (votes on: the separate path
+// vectorises the class box and its copies anew); a malformed one is an error naming it.
+TEST_F(VerifierBundle, AVerifierWithItsOwnPcaDecidesAsWithTheSharedOne) {
+    cv::Mat real, far;
+    feature_sets(real, far);
+    const std::string dir = with_verifier("ownpca", real, far);
+    auto shared = ObstacleRecognizer::load(dir);
+    ASSERT_TRUE(shared.ok());
+    fs::copy_file(bundle_path(dir, bundle_file::kPca), bundle_path(dir, bundle_file::kPcaObject));
+    auto own = ObstacleRecognizer::load(dir);
+    ASSERT_TRUE(own.ok()) << own.error().what();
+    for (double scale : {1.0, 1.15}) {
+        RecognizerParams p = shared->params();
+        p.classify_votes = 8;
+        p.verifier_votes = 8;
+        p.classify_scale = scale;
+        shared->set_params(p);
+        own->set_params(p);
+        for (const auto& f : *held_out_) {
+            Recognition a = shared->recognize(f.image), b = own->recognize(f.image);
+            EXPECT_EQ(a.detected, b.detected);
+            EXPECT_EQ(a.roi, b.roi);
+            EXPECT_EQ(a.cls, b.cls);
+            EXPECT_EQ(a.object_margin, b.object_margin);
+            EXPECT_EQ(a.wall_margin, b.wall_margin);
+        }
+    }
+    std::ofstream(bundle_path(dir, bundle_file::kPcaObject)) << "%YAML:1.0\nside: [\n";
+    auto bad = ObstacleRecognizer::load(dir);
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().where, bundle_path(dir, bundle_file::kPcaObject));
+    fs::remove_all(dir);
+}
+
 TEST_F(VerifierBundle, AMalformedOrMismatchedFileIsAnErrorNamingIt) {
     const std::string copy = dir_ + "-broken";
     fs::remove_all(copy);
