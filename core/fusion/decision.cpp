@@ -38,6 +38,7 @@ void Decision::reset() {
     candidate_ = Action::Walk;
     candidate_frames_ = 0;
     quiet_frames_ = 0;
+    issued_frames_ = 0;
     current_class_ = ObstacleClass::None;
     last_free_side_ = FreeSide::Unknown;
     recent_.clear();
@@ -161,13 +162,28 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
          (proposed == Action::ClimbSlope && !(g.slope_deg > 0))))
         proposed = Action::Stop;
     const bool immediate = override_.forced_class.has_value() || params_.hold_frames <= 1;
+    ++issued_frames_;
     if (proposed == current_.action) {
         candidate_frames_ = 0;
         // Refresh distances and geometry from a verdict about the same obstacle only.
         if (verdict.cls == current_class_ || current_.action == Action::Walk ||
             current_.action == Action::Stop) {
+            const int renewal = current_.renewal;
             current_ = make_command(proposed, verdict);
+            current_.renewal = renewal;
             current_class_ = verdict.cls;
+        }
+        // The turn is done and the wall is not seen clear (that would have released the avoid): still
+        // ahead and near, or not recognised at all (once: a wall seen askew often is not), so turn once more.
+        const bool avoiding = proposed == Action::AvoidLeft || proposed == Action::AvoidRight;
+        const bool wall_near = verdict.cls == ObstacleClass::Wall && verdict.distance.valid &&
+                               verdict.distance.distance_m <= params_.act_distance_m;
+        const bool unseen = verdict.cls == ObstacleClass::None && current_.renewal == 0;
+        if (avoiding && params_.avoid_renew_frames > 0 && issued_frames_ >= params_.avoid_renew_frames &&
+            current_.renewal < params_.avoid_max_renewals && (wall_near || unseen)) {
+            ++current_.renewal;
+            issued_frames_ = 0;
+            quiet_frames_ = 0;  // the renewed turn is seen through before a release
         }
     } else {
         if (proposed == candidate_) {
@@ -180,6 +196,7 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
             current_ = make_command(proposed, verdict);
             current_class_ = verdict.cls;
             candidate_frames_ = 0;
+            issued_frames_ = 0;
         } else if (current_.action != Action::Walk) {
             // Keep the current command but let its figures follow the newest verdict of the same class.
             if (verdict.distance.valid) current_.distance_m = verdict.distance.distance_m;

@@ -34,6 +34,9 @@ struct Command {
     double slope_deg = kNaN;   // climb_slope
     std::string reason;        // why ("wall at 0.52 m", "emergency stop", "manual", "mover in path")
     bool manual = false;       // chosen by the operator
+    /// Renewals of this action without another in between (an avoid turned once more, see
+    /// DecisionParams::avoid_renew_frames): a link sends the command when the action or this changes.
+    int renewal = 0;
 };
 
 /// Which side of the obstacle is free, as the pipeline sees it (from where the obstacle sits in the image).
@@ -65,6 +68,15 @@ struct DecisionParams {
     /// recogniser then says "none" or another class on many frames, which used to turn a half-done avoid
     /// back into walking (into the wall).
     int release_frames = 30;
+    /// An avoid turns the robot by a fixed angle (45 degrees): in front of a wide wall it then walks on into
+    /// it (ers eval mission wall-ahead seeds 5-7 bumped). So an avoid in force at least this many frames
+    /// (the turn takes ~40 frames at 30 fps) whose wall is not seen clear (beyond release_distance_m:
+    /// that releases it) is renewed (Command::renewal + 1: the robot turns once more) while the wall is
+    /// still ahead within act_distance_m, or once when nothing is recognised (a wall seen askew after the
+    /// turn often is not: wall-ahead seed 6 walked into it unseen), at most `avoid_max_renewals` times.
+    /// 0: never.
+    int avoid_renew_frames = 45;
+    int avoid_max_renewals = 3;
     // While an avoid or climb is in force, another avoid / climb is not taken up (the manoeuvre is finished
     // first); a stop (a mover in the path, an override) still is.
 };
@@ -99,10 +111,9 @@ class Decision {
     Command current_;
     Action candidate_ = Action::Walk;
     int candidate_frames_ = 0;
-    int quiet_frames_ = 0;
-    ObstacleClass current_class_ =
-        ObstacleClass::None;  // the class the current command acts on  // consecutive frames without the
-                              // acted-on obstacle within release distance
+    int quiet_frames_ = 0;   // consecutive frames without the acted-on obstacle within release distance
+    int issued_frames_ = 0;  // frames since the current command's action was issued (or renewed)
+    ObstacleClass current_class_ = ObstacleClass::None;  // the class the current command acts on
     FreeSide last_free_side_ = FreeSide::Unknown;
     std::deque<Verdict> recent_;  // the last class_window verdicts, newest last
 };

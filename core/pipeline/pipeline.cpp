@@ -30,6 +30,7 @@ struct Pipeline::Impl {
     std::unique_ptr<FrameSource> source;
     SimFrameSource* sim = nullptr;
     std::optional<fusion::Action> robot_action;  // the action last sent to the simulated robot
+    int robot_renewal = 0;                       // ... and its Command::renewal
     CameraIntrinsics intrinsics;
     CameraMount mount;
 
@@ -325,8 +326,9 @@ struct Pipeline::Impl {
     // Sent when the action changes, as the console's link does: the robot carries a command out on its own
     // (an avoid turn of 45 degrees, a climb), so repeating it every frame would restart it every frame.
     void apply_to_robot(const fusion::Command& c) {
-        if (robot_action == c.action) return;
+        if (robot_action == c.action && robot_renewal == c.renewal) return;
         robot_action = c.action;
+        robot_renewal = c.renewal;
         sim::MotionCommand m;
         switch (c.action) {
             case fusion::Action::Walk:

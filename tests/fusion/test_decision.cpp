@@ -2,6 +2,8 @@
 // overrides that always win.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "fusion/decision.hpp"
 
 using namespace ers::fusion;
@@ -57,9 +59,52 @@ TEST(Decision, ActsOnAFlickeringRecognitionByItsMajority) {
     Decision newest_only(p);
     c = feed(newest_only);
     EXPECT_EQ(c.action, Action::Walk);
-    // Once the obstacle is gone from most of the window, the robot walks on.
-    for (int i = 0; i < 45; ++i) c = dec.update(verdict(ObstacleClass::None, NAN));
+    // Once the obstacle is gone from most of the window, the robot walks on (after one more turn: the
+    // wall was never seen clear).
+    for (int i = 0; i < 90; ++i) c = dec.update(verdict(ObstacleClass::None, NAN));
     EXPECT_EQ(c.action, Action::Walk);
+}
+
+// An avoid turns the robot by 45 degrees: a wide wall still ahead and near after the turn, or not
+// recognised at all, gets the avoid renewed (sent again: Command::renewal), a bounded number of times.
+TEST(Decision, AnAvoidIsRenewedWhileItsWallIsStillAhead) {
+    DecisionParams p;
+    Decision dec(p);
+    for (int i = 0; i < 5; ++i) dec.update(verdict(ObstacleClass::Wall, 0.55), FreeSide::Right);
+    ASSERT_EQ(dec.current().action, Action::AvoidRight);
+    EXPECT_EQ(dec.current().renewal, 0);
+    // The turn takes its time: no renewal before avoid_renew_frames.
+    for (int i = 0; i < p.avoid_renew_frames - 3; ++i) dec.update(verdict(ObstacleClass::Wall, 0.5));
+    EXPECT_EQ(dec.current().renewal, 0);
+    for (int i = 0; i < 5; ++i) dec.update(verdict(ObstacleClass::Wall, 0.5));
+    EXPECT_EQ(dec.current().action, Action::AvoidRight);
+    EXPECT_EQ(dec.current().renewal, 1);
+    // Still there: renewed up to avoid_max_renewals, never more.
+    for (int i = 0; i < 10 * p.avoid_renew_frames; ++i) dec.update(verdict(ObstacleClass::Wall, 0.5));
+    EXPECT_EQ(dec.current().action, Action::AvoidRight);
+    EXPECT_EQ(dec.current().renewal, p.avoid_max_renewals);
+    // Seen clear, far away: released; a new avoid starts counting afresh.
+    for (int i = 0; i < 5; ++i) dec.update(verdict(ObstacleClass::Wall, 1.5));
+    EXPECT_EQ(dec.current().action, Action::Walk);
+    EXPECT_EQ(dec.current().renewal, 0);
+
+    // Seen during the turn, unrecognised after it: renewed once, then released by the quiet spell.
+    Decision unseen(p);
+    for (int i = 0; i < 20; ++i) unseen.update(verdict(ObstacleClass::Wall, 0.55), FreeSide::Left);
+    int max_renewal = 0, frames = 0;
+    while (unseen.current().action != Action::Walk && frames++ < 300) {
+        unseen.update(verdict(ObstacleClass::None, NAN));
+        max_renewal = std::max(max_renewal, unseen.current().renewal);
+    }
+    EXPECT_EQ(max_renewal, 1);
+    EXPECT_LT(frames, 300);
+
+    // Off: never renewed.
+    p.avoid_renew_frames = 0;
+    Decision never(p);
+    for (int i = 0; i < 200; ++i) never.update(verdict(ObstacleClass::Wall, 0.5), FreeSide::Left);
+    EXPECT_EQ(never.current().action, Action::AvoidLeft);
+    EXPECT_EQ(never.current().renewal, 0);
 }
 
 // An avoid in force outlives the frames where the wall, now filling the view, is not recognised, and a

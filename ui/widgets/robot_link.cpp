@@ -287,8 +287,10 @@ void RobotLink::sendEmergencyStop(bool release) {
 
 void RobotLink::forward(const pipeline::FrameResult& r) {
     if (!wanted_ || !link_.transportOpen()) return;
-    if (!manual_ && (!have_last_action_ || r.command.action != last_action_)) {
+    if (!manual_ &&
+        (!have_last_action_ || r.command.action != last_action_ || r.command.renewal != last_renewal_)) {
         last_action_ = r.command.action;
+        last_renewal_ = r.command.renewal;
         have_last_action_ = true;
         if (!r.command.manual) sendCommand(r.command);
     }

@@ -83,6 +83,7 @@ class RobotLink : public QObject {
     QString robot_state_;
     fusion::Action last_action_ = fusion::Action::Walk;
     bool have_last_action_ = false;
+    int last_renewal_ = 0;  // Command::renewal of the last command sent (a renewed avoid is sent again)
     fusion::Verdict last_verdict_;
     std::chrono::steady_clock::time_point last_verdict_sent_{};
     bool manual_ = false;
