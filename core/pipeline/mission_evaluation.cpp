@@ -174,6 +174,11 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
                     j["tread_m"] = Json::number_or_null(g.tread_m);
                     j["steps"] = g.steps;
                     j["slope_deg"] = Json::number_or_null(g.slope_deg);
+                    j["reason"] = r->command.reason;
+                    Json movers = Json::array();
+                    for (const auto& o : r->tracking.objects)
+                        movers.push_back(Json::array({o.bbox.x, o.bbox.y, o.bbox.width, o.bbox.height}));
+                    j["movers"] = movers;
                     j["x"] = t.camera.position.x();
                     j["y"] = t.camera.position.y();
                     j["z"] = t.camera.position.z();
