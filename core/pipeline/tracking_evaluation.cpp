@@ -81,8 +81,9 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
                       const sim::FrameTruth& truth, const cv::Mat& labels, const TrackingScore& before,
                       const TrackingScore& after, const std::vector<sim::Mover>& movers, double fps,
                       const TrackingEvalParams& params, const tracking::BackgroundMotion* bg,
-                      const cv::Mat& image, const cv::Mat& prev) {
+                      const cv::Mat& image, const cv::Mat& prev, const tracking::EgoMotionTracker* ego) {
     std::ostringstream o;
+    const auto* cd = ego && ego->corner_diag().size() == r.flow.size() ? &ego->corner_diag() : nullptr;
     auto inside = [](const std::array<int, 4>& b, const cv::Point2f& p) {
         return p.x >= b[0] && p.y >= b[1] && p.x < b[0] + b[2] && p.y < b[1] + b[3];
     };
@@ -140,12 +141,21 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
         for (const auto& ob : r.objects) recalled = recalled || inside(t.bbox, ob.centre);
         int flow_in = 0, flow_on = 0, obj_flow_on = 0;
         std::vector<float> res;  // residuals after the background model of the corners on the mover
-        for (const auto& f : r.flow) {
+        std::vector<float> win;  // their window sums (egomotion)
+        int movers_on = 0;
+        std::array<int, 4> fates{0, 0, 0, 0};
+        for (std::size_t fi = 0; fi < r.flow.size(); ++fi) {
+            const auto& f = r.flow[fi];
             if (!inside(t.bbox, f.to)) continue;
             ++flow_in;
             const bool on = label_at(f.to) == sim::label::kMoverBase + t.id;
             flow_on += on;
             obj_flow_on += on && f.object;
+            if (on && cd) {
+                win.push_back((*cd)[fi].window);
+                movers_on += (*cd)[fi].mover;
+                ++fates[(*cd)[fi].fate];
+            }
             if (on && bg && bg->valid)
                 res.push_back(static_cast<float>(cv::norm(f.to - tracking::predict(*bg, f.from))));
         }
@@ -157,10 +167,82 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
           << ",\"recalled\":" << (recalled ? "true" : "false") << ",\"flow_in\":" << flow_in
           << ",\"flow_on\":" << flow_on << ",\"obj_flow_on\":" << obj_flow_on
           << ",\"res_med\":" << (res.empty() ? -1.0f : res[res.size() / 2])
-          << ",\"res_max\":" << (res.empty() ? -1.0f : res.back()) << "}";
+          << ",\"res_max\":" << (res.empty() ? -1.0f : res.back());
+        if (cd) {
+            std::sort(win.begin(), win.end());
+            o << ",\"win_med\":" << (win.empty() ? -1.0f : win[win.size() / 2])
+              << ",\"win_max\":" << (win.empty() ? -1.0f : win.back()) << ",\"movers_on\":" << movers_on
+              << ",\"fates\":[" << fates[0] << "," << fates[1] << "," << fates[2] << "," << fates[3] << "]";
+        }
+        o << "}";
         first = false;
     }
     o << "]";
+    if (cd) {
+        // The frame's corners: how many, how many on true movers, and the median residual of the others
+        // (how well the background model fits the static scene).
+        int on_movers = 0;
+        std::vector<float> static_res;
+        for (std::size_t fi = 0; fi < r.flow.size(); ++fi) {
+            const std::uint16_t l = label_at(r.flow[fi].to);
+            if (l >= sim::label::kMoverBase && l < sim::label::kWallBase)
+                ++on_movers;
+            else
+                static_res.push_back((*cd)[fi].residual);
+        }
+        std::sort(static_res.begin(), static_res.end());
+        // The same floor model fitted to the static corners only (an oracle: how well it could fit).
+        std::vector<cv::Point2f> sf, st;
+        for (const auto& f : r.flow) {
+            const std::uint16_t l = label_at(f.to);
+            if (!(l >= sim::label::kMoverBase && l < sim::label::kWallBase))
+                sf.push_back(f.from), st.push_back(f.to);
+        }
+        float oracle_med = -1, model_med = -1;
+        if (sf.size() >= 8 && bg && bg->valid) {
+            const auto& tp = params.tracker;
+            tracking::FloorGeometry fg;
+            fg.height_m = tp.camera_height_m, fg.pitch_deg = tp.camera_pitch_deg;
+            fg.max_translation_m = tp.camera_max_translation_m;
+            const auto om = tracking::fit_rotation_floor(sf, st, tp.ransac_threshold_px, image.size(),
+                                                         tp.camera_hfov_deg, fg);
+            std::vector<float> a, b;
+            for (std::size_t k = 0; k < sf.size(); ++k) {
+                a.push_back(static_cast<float>(cv::norm(st[k] - tracking::predict(om, sf[k]))));
+                b.push_back(static_cast<float>(cv::norm(st[k] - tracking::predict(*bg, sf[k]))));
+            }
+            std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
+            if (om.valid) oracle_med = a[a.size() / 2];
+            model_med = b[b.size() / 2];
+        }
+        o << ",\"oracle_med\":" << oracle_med << ",\"model_med\":" << model_med;
+        // Static corners away (> 8 px) from every true box, by label: count and median residual.
+        std::map<std::string, std::vector<float>> away;
+        for (std::size_t fi = 0; fi < r.flow.size(); ++fi) {
+            const auto& f = r.flow[fi];
+            const std::uint16_t l = label_at(f.to);
+            if (l >= sim::label::kMoverBase && l < sim::label::kWallBase) continue;
+            bool near = false;
+            for (const auto& t : truth.objects) {
+                const std::array<int, 4> g{t.bbox[0] - 8, t.bbox[1] - 8, t.bbox[2] + 16, t.bbox[3] + 16};
+                near = near || (t.bbox[2] > 0 && inside(g, f.to));
+            }
+            away[near ? std::string("near") : std::string(label_kind(l))].push_back((*cd)[fi].residual);
+        }
+        o << ",\"static_by\":{";
+        bool fst = true;
+        for (auto& [k, v] : away) {
+            std::sort(v.begin(), v.end());
+            o << (fst ? "" : ",") << "\"" << k << "\":[" << v.size() << "," << v[v.size() / 2] << "]";
+            fst = false;
+        }
+        o << "}";
+        o << ",\"n_flow\":" << r.flow.size() << ",\"n_on_movers\":" << on_movers
+          << ",\"static_res_med\":" << (static_res.empty() ? -1.0f : static_res[static_res.size() / 2]);
+    }
+    if (cd)
+        o << ",\"thr\":" << ego->mover_threshold()
+          << ",\"wthr\":" << (std::isfinite(ego->window_threshold()) ? ego->window_threshold() : -1.0);
     if (bg && bg->valid && !prev.empty()) {
         // Shadow-test values of the frame's residual movers on true movers and on the floor (diagnostics).
         std::vector<cv::Point2f> on_mover, on_floor;
@@ -445,9 +527,9 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                     const TrackingScore before = stream_score;
                     score_frame(r, truths[i], movers, fps, params, stream_score);
                     if (diag && stream_score.frames > before.frames)
-                        diag_out << diag_line(s, stream->recipe, i, r, truths[i], labels[i], before,
-                                              stream_score, movers, fps, params,
-                                              ego ? &ego->background() : nullptr, frames[i], frames[i - 1]);
+                        diag_out << diag_line(
+                            s, stream->recipe, i, r, truths[i], labels[i], before, stream_score, movers, fps,
+                            params, ego ? &ego->background() : nullptr, frames[i], frames[i - 1], ego);
                     if (!params.dump_dir.empty() && stream_score.frames > before.frames &&
                         stream_score.correct == before.correct) {
                         char name[160];

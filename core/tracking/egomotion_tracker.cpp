@@ -628,6 +628,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     const auto t0 = std::chrono::steady_clock::now();
     TrackResult result;
     result.frame = frame_++;
+    diag_.clear();
     cv::Mat grey = to_grey(frame);
     std::vector<ObjectDetection> detections;
     std::vector<std::vector<int>> members;  // flow indices per detection
@@ -740,12 +741,16 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             // for mover_streak frames in a row (a corner's id lives as long as it is tracked).
             std::vector<float> residual(n), plain(n), window(n, -1.0f);
             std::vector<cv::Point2f> residual_vec(n);
+            std::vector<cv::Point2f> velocity(n);  // mean residual velocity over the window (px/frame)
+            std::vector<float> straightness(
+                n, -1.0f);                    // |window sum| / its path length (group_straightness_frames)
             std::vector<uchar> steady(n, 0);  // this frame's residual carries on the window's direction
             std::vector<uchar> edge_like(n, 0);
             const int wn = params_.residual_window;
             for (int i = 0; i < n; ++i) {
                 const cv::Point2f r = to[i] - predict(background_, from[i]);
                 residual_vec[i] = r;
+                velocity[i] = r;
                 plain[i] = static_cast<float>(cv::norm(r));
                 cv::Vec3d g;
                 if (params_.residual_structure_radius > 0) {
@@ -765,6 +770,21 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     if (h.count >= 2) {
                         cv::Point2f sum(0, 0);
                         for (int k = 0; k < h.count; ++k) sum += h.residuals[k];
+                        if (h.count >= std::max(2, params_.group_straightness_frames)) {
+                            double path = 0;
+                            for (int k = 0; k < h.count; ++k) path += cv::norm(h.residuals[k]);
+                            straightness[i] = path > 0 ? static_cast<float>(cv::norm(sum) / path) : 0.0f;
+                        }
+                        const int vk = params_.group_coherence_frames > 0
+                                           ? std::min(h.count, params_.group_coherence_frames)
+                                           : h.count;
+                        if (vk == h.count) {
+                            velocity[i] = sum / static_cast<float>(h.count);
+                        } else {
+                            cv::Point2f recent(0, 0);  // the latest vk residuals (head is the next slot)
+                            for (int k = 1; k <= vk; ++k) recent += h.residuals[(h.head - k + wn) % wn];
+                            velocity[i] = recent / static_cast<float>(vk);
+                        }
                         window[i] = params_.residual_structure_radius > 0 ? visible_residual(g, sum)
                                                                           : static_cast<float>(cv::norm(sum));
                         // A corner that moved and stopped (stuck on an occluder's edge, say) keeps a large
@@ -789,19 +809,70 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                                                 params_.residual_noise_factor * w[w.size() / 2]);
                 }
             }
+            // Local noise (local_noise_radius_px): the frame's median is the movers' own motion when
+            // several people fill the view, and then hides a slower or farther mover. Away from the clear
+            // movers (farther than the radius from every one), the thresholds come from the corners there.
+            std::vector<double> thr_at(n, threshold), wthr_at(n, window_threshold);
+            if (params_.local_noise_radius_px > 0) {
+                std::vector<int> strong;
+                for (int i = 0; i < n; ++i)
+                    if (!edge_like[i] &&
+                        (residual[i] > threshold || (window[i] > window_threshold && steady[i])))
+                        strong.push_back(i);
+                if (!strong.empty()) {
+                    const float r2 =
+                        static_cast<float>(params_.local_noise_radius_px * params_.local_noise_radius_px);
+                    std::vector<uchar> far(n, 1);
+                    std::vector<float> fr, fw;
+                    for (int i = 0; i < n; ++i) {
+                        for (int j : strong) {
+                            const cv::Point2f d = to[i] - to[j];
+                            if (d.dot(d) <= r2) {
+                                far[i] = 0;
+                                break;
+                            }
+                        }
+                        if (!far[i]) continue;
+                        fr.push_back(residual[i]);
+                        if (window[i] >= 0) fw.push_back(window[i]);
+                    }
+                    if (static_cast<int>(fr.size()) >= params_.local_noise_min_corners) {
+                        std::nth_element(fr.begin(), fr.begin() + fr.size() / 2, fr.end());
+                        const double t = std::max(params_.residual_min_px,
+                                                  params_.residual_noise_factor * fr[fr.size() / 2]);
+                        double wt = window_threshold;
+                        if (!fw.empty()) {
+                            std::nth_element(fw.begin(), fw.begin() + fw.size() / 2, fw.end());
+                            wt = std::max(params_.residual_window_min_px,
+                                          params_.residual_noise_factor * fw[fw.size() / 2]);
+                        }
+                        for (int i = 0; i < n; ++i)
+                            if (far[i])
+                                thr_at[i] = std::min(threshold, t),
+                                wthr_at[i] = std::min(window_threshold, wt);
+                    }
+                }
+            }
             std::unordered_map<int, int> streaks;
             std::vector<int> movers;
             std::vector<uchar> is_mover(n, 0);
             for (int i = 0; i < n; ++i) {
-                const bool now = residual[i] > threshold, slow = window[i] > window_threshold && steady[i];
+                const bool now = residual[i] > thr_at[i], slow = window[i] > wthr_at[i] && steady[i];
                 if (!(now || slow) || edge_like[i]) continue;
                 auto it = streak_.find(vectors[i].track_id);
                 const int streak = (it == streak_.end() ? 0 : it->second) + 1;
                 streaks[vectors[i].track_id] = streak;
-                if (streak >= params_.mover_streak || !params_.reuse_features)
-                    movers.push_back(i), is_mover[i] = 1;
+                // A corner over the local thresholds only must have been over them for longer.
+                const bool local_only =
+                    !(residual[i] > threshold || (window[i] > window_threshold && steady[i]));
+                const int need = local_only ? std::max(params_.mover_streak, params_.local_noise_streak)
+                                            : params_.mover_streak;
+                if (streak >= need || !params_.reuse_features) movers.push_back(i), is_mover[i] = 1;
             }
             streak_ = std::move(streaks);
+            diag_.assign(n, {});
+            for (int i = 0; i < n; ++i) diag_[i] = {residual[i], window[i], is_mover[i] != 0};
+            diag_threshold_ = threshold, diag_window_threshold_ = window_threshold;
             for (int i = 0; i < n; ++i) {
                 if (is_mover[i])
                     hist[i]->background_frames = 0;
@@ -820,7 +891,16 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             for (int a = 0; a < m; ++a)
                 for (int b = a + 1; b < m; ++b) {
                     const cv::Point2f d = to[movers[a]] - to[movers[b]];
-                    if (d.dot(d) <= radius2) parent[find_root(parent, a)] = find_root(parent, b);
+                    if (d.dot(d) > radius2) continue;
+                    if (params_.group_coherence_px > 0) {
+                        // Near is not enough: their motions over the last frames must agree.
+                        const cv::Point2f va = velocity[movers[a]], vb = velocity[movers[b]];
+                        const double limit =
+                            std::max(params_.group_coherence_px,
+                                     params_.group_coherence_share * std::max(cv::norm(va), cv::norm(vb)));
+                        if (cv::norm(va - vb) > limit) continue;
+                    }
+                    parent[find_root(parent, a)] = find_root(parent, b);
                 }
             std::vector<int> group_of(m, -1);
             for (int a = 0; a < m; ++a) {
@@ -831,7 +911,17 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 }
                 members[group_of[root]].push_back(movers[a]);
             }
+            // The groups before any split: their kept boxes stay the top-up regions
+            // (group_split_same_top_up), so a split changes the objects, not the corners.
+            std::vector<std::vector<int>> unsplit;
+            bool split_any = false;
+            if (params_.group_split_min_px > 0 && params_.group_split_same_top_up) unsplit = members;
+            std::vector<int> family(members.size());  // the unsplit group each group comes from
+            std::iota(family.begin(), family.end(), 0);
             if (params_.group_split_min_px > 0) {
+                // group_split_history: on each corner's mean residual velocity over the window instead.
+                const std::vector<cv::Point2f>& split_vec =
+                    params_.group_split_history ? velocity : residual_vec;
                 // A group whose corners move two clearly different ways (two people crossing, a ball in
                 // front of a person) is split in two by 2-means on their residual vectors, when both
                 // parts are substantial and their mean motions differ by more than the larger of
@@ -846,18 +936,17 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         int best = g[0];
                         double d = -1;
                         for (int i : g)
-                            if (cv::norm(residual_vec[i] - c) > d)
-                                d = cv::norm(residual_vec[i] - c), best = i;
+                            if (cv::norm(split_vec[i] - c) > d) d = cv::norm(split_vec[i] - c), best = i;
                         return best;
                     };
-                    cv::Point2f c0 = residual_vec[farthest(residual_vec[g[0]])];
-                    cv::Point2f c1 = residual_vec[farthest(c0)];
+                    cv::Point2f c0 = split_vec[farthest(split_vec[g[0]])];
+                    cv::Point2f c1 = split_vec[farthest(c0)];
                     std::vector<uchar> side(g.size(), 0);
                     for (int it = 0; it < 8; ++it) {
                         cv::Point2f s0(0, 0), s1(0, 0);
                         int n0 = 0, n1 = 0;
                         for (std::size_t k = 0; k < g.size(); ++k) {
-                            const cv::Point2f r = residual_vec[g[k]];
+                            const cv::Point2f r = split_vec[g[k]];
                             side[k] = cv::norm(r - c1) < cv::norm(r - c0);
                             if (side[k])
                                 s1 += r, ++n1;
@@ -873,13 +962,31 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         std::max(min_part, static_cast<int>(params_.group_split_min_share * g.size()));
                     const double sep = cv::norm(c0 - c1);
                     if (n0 < need || n1 < need ||
-                        sep <=
-                            std::max(params_.group_split_min_px, 0.5 * std::max(cv::norm(c0), cv::norm(c1))))
+                        sep <= std::max(params_.group_split_min_px,
+                                        params_.group_split_relative * std::max(cv::norm(c0), cv::norm(c1))))
                         continue;
+                    if (params_.group_split_min_angle_deg > 0) {
+                        // Only parts moving different ways (two people crossing, a ball rolling past a
+                        // cart), not a person's legs and body moving one way at different speeds.
+                        const double l0 = cv::norm(c0), l1 = cv::norm(c1);
+                        if (l0 < 1e-6 || l1 < 1e-6 ||
+                            c0.dot(c1) / (l0 * l1) >
+                                std::cos(params_.group_split_min_angle_deg * CV_PI / 180.0))
+                            continue;
+                    }
                     std::vector<int> a, b;
                     for (std::size_t k = 0; k < g.size(); ++k) (side[k] ? b : a).push_back(g[k]);
-                    g = std::move(a);
-                    members.push_back(std::move(b));
+                    split_any = true;
+                    const double r0 = cv::norm(c0), r1 = cv::norm(c1);
+                    if (params_.group_split_drop_slow > 0 &&
+                        std::min(r0, r1) < params_.group_split_drop_slow * std::max(r0, r1)) {
+                        // The slow part is the floor / static corners the mover's group took in.
+                        g = r0 < r1 ? std::move(b) : std::move(a);
+                    } else {
+                        g = std::move(a);
+                        members.push_back(std::move(b));
+                        family.push_back(family[gi]);
+                    }
                     --gi;  // the part left here may split again
                 }
             }
@@ -904,25 +1011,53 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 g = std::move(rescued);
                 return true;
             };
-            for (auto& g : members) {
-                if (static_cast<int>(g.size()) < params_.min_object_features) continue;
-                if (!not_shadow(g, params_.min_object_features)) continue;
-                std::vector<cv::Point2f> pts;
-                for (int i : g) pts.push_back(to[i]);
-                TrackedObject o = object_from_points(pts, 0);
-                if (params_.group_min_mover_share > 0) {
-                    // Scattered single movers among many still corners (LK slips on a repetitive texture)
-                    // are not an object: the group must hold that share of the corners in its box.
-                    int inside = 0;
-                    for (int i = 0; i < n; ++i)
-                        inside += o.bbox.contains(cv::Point(cvRound(to[i].x), cvRound(to[i].y)));
-                    if (static_cast<double>(g.size()) < params_.group_min_mover_share * inside) continue;
+            // The groups that are detections: big enough, not a moving shadow (or their rescued corners).
+            std::vector<int> kept_family;
+            auto keep_groups = [&](std::vector<std::vector<int>>& groups, std::vector<ObjectDetection>& out,
+                                   std::vector<std::vector<int>>& kept, const std::vector<int>* fam) {
+                for (std::size_t gk = 0; gk < groups.size(); ++gk) {
+                    auto& g = groups[gk];
+                    for (int i : g) diag_[i].fate = 1;  // grouped, dropped for its size
+                    if (static_cast<int>(g.size()) < params_.min_object_features) continue;
+                    for (int i : g) diag_[i].fate = 2;  // ... dropped as a shadow
+                    if (!not_shadow(g, params_.min_object_features)) continue;
+                    for (int i : g) diag_[i].fate = 3;  // a detection
+                    if (params_.group_min_straightness > 0) {
+                        // Moved consistently: LK's slips and jitter on still structure go back and forth.
+                        std::vector<float> st;
+                        for (int i : g)
+                            if (straightness[i] >= 0) st.push_back(straightness[i]);
+                        if (static_cast<int>(st.size()) >= params_.min_object_features) {
+                            std::nth_element(st.begin(), st.begin() + st.size() / 2, st.end());
+                            if (st[st.size() / 2] < params_.group_min_straightness) continue;
+                        }
+                    }
+                    std::vector<cv::Point2f> pts;
+                    for (int i : g) pts.push_back(to[i]);
+                    TrackedObject o = object_from_points(pts, 0);
+                    if (params_.group_min_mover_share > 0) {
+                        // Scattered single movers among many still corners (LK slips on a repetitive texture)
+                        // are not an object: the group must hold that share of the corners in its box.
+                        int inside = 0;
+                        for (int i = 0; i < n; ++i)
+                            inside += o.bbox.contains(cv::Point(cvRound(to[i].x), cvRound(to[i].y)));
+                        if (static_cast<double>(g.size()) < params_.group_min_mover_share * inside) continue;
+                    }
+                    out.push_back(detection_of(g));
+                    kept.push_back(std::move(g));
+                    if (fam) kept_family.push_back((*fam)[gk]);
                 }
-                detections.push_back(detection_of(g));
-                kept.push_back(std::move(g));
+            };
+            if (split_any && !unsplit.empty()) {
+                std::vector<ObjectDetection> before;
+                std::vector<std::vector<int>> unused;
+                keep_groups(unsplit, before, unused, nullptr);
+                for (const auto& d : before) group_boxes.push_back(d.bbox);
             }
+            keep_groups(members, detections, kept, &family);
             members = std::move(kept);
-            for (const auto& d : detections) group_boxes.push_back(d.bbox);
+            if (!(split_any && !unsplit.empty()))
+                for (const auto& d : detections) group_boxes.push_back(d.bbox);
             if (params_.carry_members > 0) {
                 // Objects carried by their corners (session 7). A member moves when its residual (or its
                 // window sum, steadily) exceeds carry_moving_factor x this frame's mover thresholds.
@@ -981,6 +1116,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 std::stable_sort(order.begin(), order.end(),
                                  [&](int a, int b) { return group_votes[a] > group_votes[b]; });
                 std::vector<cv::Rect> merged_box;
+                std::vector<std::vector<int>> merged_family;
                 auto median_residual = [&](const std::vector<int>& g) {
                     std::vector<float> xs, ys;
                     for (int i : g) xs.push_back(residual_vec[i].x), ys.push_back(residual_vec[i].y);
@@ -993,6 +1129,13 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     auto at =
                         key < 0 ? merged_key.end() : std::find(merged_key.begin(), merged_key.end(), key);
                     const cv::Rect box = box_of(members[gi]);
+                    if (at != merged_key.end() && params_.group_split_keep_apart && split_any) {
+                        // Parts of one split group stay apart even when they hold one object's members.
+                        const std::size_t k = at - merged_key.begin();
+                        if (std::find(merged_family[k].begin(), merged_family[k].end(), kept_family[gi]) !=
+                            merged_family[k].end())
+                            at = merged_key.end(), key = -1;
+                    }
                     if (at != merged_key.end() && params_.carry_fragments == 1) continue;  // dropped
                     if (at != merged_key.end() && params_.carry_merge_coherence_px > 0) {
                         // A fragment joins only when its residual motion agrees with the object's group.
@@ -1009,10 +1152,12 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         merged.push_back(members[gi]);
                         merged_key.push_back(key);
                         merged_box.push_back(box);
+                        merged_family.push_back({kept_family[gi]});
                     } else {
                         const std::size_t k = at - merged_key.begin();
                         merged[k].insert(merged[k].end(), members[gi].begin(), members[gi].end());
                         merged_box[k] |= box;
+                        merged_family[k].push_back(kept_family[gi]);
                     }
                 }
                 // The object's members that move now but were not movers join its group.

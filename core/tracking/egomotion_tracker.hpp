@@ -132,6 +132,16 @@ class EgoMotionTracker : public Tracker {
     const TrackerParams& params() const override { return params_; }
     /// The background model of the last frame (for the console and tests).
     const BackgroundMotion& background() const { return background_; }
+    /// Per flow vector of the last result (diagnostics): its visible residual, its window sum's visible
+    /// part (-1 without a window), whether it was a mover; and the frame's two mover thresholds.
+    struct CornerDiag {
+        float residual = -1, window = -1;
+        bool mover = false;
+        int fate = 0;  // movers: 1 in a group too small, 2 in a group dropped as a shadow, 3 detected
+    };
+    const std::vector<CornerDiag>& corner_diag() const { return diag_; }
+    double mover_threshold() const { return diag_threshold_; }
+    double window_threshold() const { return diag_window_threshold_; }
 
   private:
     /// The background's motion fitted to `vectors` (without the recent movers' corners), for this frame.
@@ -154,6 +164,8 @@ class EgoMotionTracker : public Tracker {
     std::unordered_map<int, std::vector<int>> carried_;  // object key -> member corner ids
     std::unordered_map<int, CornerHistory> history_;     // corner id -> its history (live corners only)
     int frame_ = 0;
+    std::vector<CornerDiag> diag_;
+    double diag_threshold_ = 0, diag_window_threshold_ = 0;
 };
 
 }  // namespace ers::tracking

@@ -188,6 +188,20 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(carry_min_hits, i)
     ERS_PARAM(carry_still, v != 0)
     ERS_PARAM(detection_median_centre, v != 0)
+    ERS_PARAM(group_coherence_px, v)
+    ERS_PARAM(group_coherence_share, v)
+    ERS_PARAM(group_coherence_frames, i)
+    ERS_PARAM(group_split_history, v != 0)
+    ERS_PARAM(group_split_drop_slow, v)
+    ERS_PARAM(group_split_relative, v)
+    ERS_PARAM(group_min_straightness, v)
+    ERS_PARAM(group_straightness_frames, i)
+    ERS_PARAM(group_split_keep_apart, v != 0)
+    ERS_PARAM(group_split_same_top_up, v != 0)
+    ERS_PARAM(group_split_min_angle_deg, v)
+    ERS_PARAM(local_noise_radius_px, v)
+    ERS_PARAM(local_noise_min_corners, i)
+    ERS_PARAM(local_noise_streak, i)
 #undef ERS_PARAM
     return Error{"unknown tracker parameter", name};
 }

@@ -225,6 +225,41 @@ struct TrackerParams {
                                   // while coasting (report_coasting_frames, coast_min_hits) where its
                                   // members are (median, box), not at the Kalman prediction
     bool detection_median_centre = false;  // a group's centre is its corners' median, not their centroid
+    // --- Session 8 (egomotion accuracy: grouping on each corner's motion history; docs/tracking.md) ---
+    double group_coherence_px = 0;  // > 0: two movers within group_radius_px link only when their mean
+                                    // residual velocities over the window (residual_window; px/frame)
+                                    // differ by at most max(this, group_coherence_share x the larger):
+                                    // a person and the floor / static corners beside them, or two
+                                    // people side by side, are then separate groups (0 = off)
+    double group_coherence_share = 0.5;
+    bool group_split_history = false;      // group_split_min_px splits on those mean velocities, not on this
+                                           // frame's residual vectors
+    double group_split_relative = 0.5;     // ... and by more than this times the larger mean motion
+    double group_split_min_angle_deg = 0;  // > 0: ... and only when their mean motions' directions differ
+                                           // by at least this (degrees)
+    bool group_split_same_top_up = true;   // the next frame's top-up regions stay the unsplit groups'
+                                           // boxes (a split changes the objects, not the corners)
+    bool group_split_keep_apart = false;   // carry_members: the parts of a split group are not merged
+                                           // again for holding one object's members
+    double group_min_straightness = 0.3;   // > 0 (session 8 default): a group is dropped when the median
+                                           // over its corners (those with group_straightness_frames of
+                                           // history) of |window sum| / the window's path length (sum of
+                                           // the residuals' lengths) is below this: its corners went back
+                                           // and forth (LK's slips and jitter on still structure), not
+                                           // one way (0 = off, as before)
+    int group_straightness_frames = 3;     // ... corners with at least this many frames of history count
+                                           // (a group with fewer than min_object_features such is kept)
+    double group_split_drop_slow = 0;      // > 0: of a split group's two parts, the one whose mean motion is
+                                           // below this times the other's is dropped (not a group)
+    double local_noise_radius_px = 0;      // > 0: corners farther than this from every mover found with the
+                                           // frame's thresholds get thresholds from the median residual (and
+                                           // window sum) of those far corners alone, when lower (0 = off)
+    int local_noise_min_corners = 12;      // ... when at least this many corners are that far
+    int local_noise_streak = 1;      // ... and a corner over those lower thresholds only is a mover after
+                                     // this many frames in a row over them (LK's noise on still
+                                     // structure does not last; a slow mover's motion does)
+    int group_coherence_frames = 0;  // > 0: the mean velocity over at most this many of the window's
+                                     // latest frames (0 = the whole window)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
