@@ -859,6 +859,9 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             for (int i = 0; i < n; ++i) {
                 const bool now = residual[i] > thr_at[i], slow = window[i] > wthr_at[i] && steady[i];
                 if (!(now || slow) || edge_like[i]) continue;
+                if (params_.mover_min_straightness > 0 && straightness[i] >= 0 &&
+                    straightness[i] < params_.mover_min_straightness)
+                    continue;  // went back and forth over the window
                 auto it = streak_.find(vectors[i].track_id);
                 const int streak = (it == streak_.end() ? 0 : it->second) + 1;
                 streaks[vectors[i].track_id] = streak;

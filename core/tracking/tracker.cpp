@@ -195,6 +195,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(group_split_drop_slow, v)
     ERS_PARAM(group_split_relative, v)
     ERS_PARAM(group_min_straightness, v)
+    ERS_PARAM(mover_min_straightness, v)
     ERS_PARAM(group_straightness_frames, i)
     ERS_PARAM(group_split_keep_apart, v != 0)
     ERS_PARAM(group_split_same_top_up, v != 0)

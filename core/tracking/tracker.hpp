@@ -249,6 +249,8 @@ struct TrackerParams {
                                            // one way (0 = off, as before)
     int group_straightness_frames = 3;     // ... corners with at least this many frames of history count
                                            // (a group with fewer than min_object_features such is kept)
+    double mover_min_straightness = 0;     // > 0: a corner is no mover when that ratio of its own is below
+                                           // this (0 = off)
     double group_split_drop_slow = 0;      // > 0: of a split group's two parts, the one whose mean motion is
                                            // below this times the other's is dropped (not a group)
     double local_noise_radius_px = 0;      // > 0: corners farther than this from every mover found with the
