@@ -166,6 +166,29 @@ TEST(EgoMotionTracker, ABigFreshMoverDoesNotBecomeTheBackground) {
     EXPECT_GT(false_frames(p), 10);
 }
 
+TEST(EgoMotionTracker, APatchThatGoesBackAndForthIsNoObject) {
+    // group_min_straightness (session 8): a group whose corners went back and forth over the residual
+    // window (LK's slips and jitter on still structure) is no object; the same patch counts without it.
+    cv::Mat bg = texture({640, 480}, 16);
+    const cv::Mat patch_texture = texture({36, 60}, 17, 1.2);
+    auto camera = [](int) { return translation(-160, -120); };
+    auto frames_with_objects = [&](const TrackerParams& p) {
+        EgoMotionTracker tracker{p};
+        int count = 0;
+        for (int i = 0; i < 30; ++i) {
+            // 3 px right on even frames, back on odd ones.
+            const std::vector<Patch> patch{{patch_texture, {140.0f + 3.0f * (i % 2), 90}, {0, 0}}};
+            auto r = tracker.process(render(bg, camera, patch, i));
+            count += i >= 8 && !r.objects.empty();
+        }
+        return count;
+    };
+    TrackerParams p;
+    EXPECT_EQ(frames_with_objects(p), 0);
+    p.group_min_straightness = 0;
+    EXPECT_GT(frames_with_objects(p), 10);
+}
+
 TEST(EgoMotionTracker, IdSurvivesAShortOcclusion) {
     EgoMotionTracker tracker{TrackerParams{}};
     cv::Mat bg = texture({640, 480}, 14);
