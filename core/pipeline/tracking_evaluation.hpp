@@ -52,8 +52,11 @@ struct TrackingEvalParams {
     std::string dump_dir;             // when set: every wrongly scored frame as a PNG (2x), flow, objects,
                                       // truth boxes (green: true mover, yellow: other visible mover)
     std::string diag_file;            // when set: one JSON line per scored frame (reported objects with
-                                      // what their features lie on, true objects with their flow counts),
-                                      // for the per-class breakdown of misses and false alarms
+                                      // what their features lie on, true objects with their flow counts;
+                                      // egomotion also: per true object its corners' window sums and
+                                      // what became of its movers, per frame the mover thresholds and
+                                      // the static corners' residuals), for the per-class breakdown of
+                                      // misses and false alarms (docs/tracking.md, session 8)
 };
 
 /// Counts for one (method, mount, features) configuration; ratios computed on demand.
