@@ -142,7 +142,13 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
     if (acting && proposed == Action::Walk && !verdict.forced) {
         // Released only by the same obstacle seen clearly farther away, or by a long enough quiet spell.
         const bool same_class_far = verdict.cls == current_class_ && verdict.distance.valid;
-        if (!same_class_far && ++quiet_frames_ < params_.release_frames) proposed = current_.action;
+        // An avoid's turn is not cut short: half-way round, the wall seen askew reads farther than it is
+        // (wall-ahead seed 3: 0.89 m for 0.57 m released the avoid after 19 frames, the robot walked on).
+        const bool turning =
+            (current_.action == Action::AvoidLeft || current_.action == Action::AvoidRight) &&
+            issued_frames_ < params_.avoid_renew_frames;
+        const bool quiet = !same_class_far && ++quiet_frames_ < params_.release_frames;
+        if (turning || quiet) proposed = current_.action;
     } else if (acting && proposed != Action::Stop && !verdict.forced) {
         // A manoeuvre in force is seen through: at the foot of a flight the riser fills the view and reads as
         // a wall, on a ramp its surface as stairs, and turning away there (or changing climbs) is worse than

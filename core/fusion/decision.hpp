@@ -74,7 +74,7 @@ struct DecisionParams {
     /// that releases it) is renewed (Command::renewal + 1: the robot turns once more) while the wall is
     /// still ahead within act_distance_m, or once when nothing is recognised (a wall seen askew after the
     /// turn often is not: wall-ahead seed 6 walked into it unseen), at most `avoid_max_renewals` times.
-    /// 0: never.
+    /// 0: never. An avoid is not released (by its wall seen far) before this many frames either.
     int avoid_renew_frames = 45;
     int avoid_max_renewals = 3;
     // While an avoid or climb is in force, another avoid / climb is not taken up (the manoeuvre is finished

@@ -119,14 +119,16 @@ TEST(Decision, AnAvoidInForceIsReleasedOnlyByItsObstacleOrAQuietSpell) {
     for (int i = 0; i < 12; ++i) dec.update(verdict(ObstacleClass::Stairs, 1.2));
     EXPECT_EQ(dec.current().action, Action::AvoidLeft);
     EXPECT_DOUBLE_EQ(dec.current().distance_m, 0.5);  // the stairs' reading is not the wall's
-    for (int i = 0; i < 8; ++i) dec.update(verdict(ObstacleClass::Wall, 1.2));
+    // (not before its turn is done: avoid_renew_frames)
+    for (int i = 0; i < p.avoid_renew_frames; ++i) dec.update(verdict(ObstacleClass::Wall, 1.2));
     EXPECT_EQ(dec.current().action, Action::Walk);
     Decision quiet(p);
     for (int i = 0; i < 5; ++i) quiet.update(verdict(ObstacleClass::Wall, 0.5), FreeSide::Left);
     int frames = 0;
     while (quiet.update(verdict(ObstacleClass::None, NAN)).action != Action::Walk && frames < 100) ++frames;
     EXPECT_GE(frames, p.release_frames - 1);
-    EXPECT_LE(frames, p.release_frames + p.class_window + p.hold_frames);
+    // (an avoid's turn is not cut short, and a wall unseen after it gets one more turn: avoid_renew_frames)
+    EXPECT_LE(frames, 2 * p.avoid_renew_frames + p.class_window + p.hold_frames);
 }
 
 // At the foot of a flight the riser fills the view and is recognised as a wall: the climb in force is
