@@ -100,13 +100,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     bool remembered = false;
     if (present) {
         if (in.cls != track_class_) {
-            if (!params_.keep_track_over_class_flips || track_class_ == ObstacleClass::None) {
-                filter_.reset();
-                history_.clear();
-                stair_frames_ = 0;
-                track_seen_frames_ = 0;
-                track_classes_.clear();
-            }
+            if (!params_.keep_track_over_class_flips || track_class_ == ObstacleClass::None) forget_track();
             track_class_ = in.cls;
         }
         frames_without_ = 0;
@@ -172,12 +166,11 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         if (!candidates.empty()) box_base = candidates.front();
         // A wall's face answers the ultrasonic sensor: the base is the lowest candidate it confirms (none:
         // the lowest, the echo may have come off the floor).
-        const Telemetry* newest = in.telemetry.empty() ? in.latest_telemetry : &in.telemetry.back();
         const RangeSensorModel& us = params_.distance.ultrasonic;
-        if (cls == ObstacleClass::Wall && params_.use_range_sensors && newest &&
-            us.in_range(newest->ultrasonic_m) && newest->ultrasonic_m <= params_.box_ultrasonic_max_m &&
+        if (cls == ObstacleClass::Wall && params_.use_range_sensors && latest &&
+            us.in_range(latest->ultrasonic_m) && latest->ultrasonic_m <= params_.box_ultrasonic_max_m &&
             !candidates.empty()) {
-            const double echo = newest->ultrasonic_m + us.offset_m;
+            const double echo = latest->ultrasonic_m + us.offset_m;
             for (const double row : candidates) {
                 const double d =
                     ground_plane_distance(in.intrinsics, pose, roi.x + roi.width / 2.0, row, params_.ground)
