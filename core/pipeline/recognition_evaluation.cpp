@@ -55,6 +55,14 @@ std::vector<LabelledFrame> frames_of_draw(const std::string& scenario, std::uint
         s->mount.hfov_deg = 57.0 + 7.0 * u(rng);
     }
     sim::SimulatedRobot robot(std::move(*s), p.size, seed);
+    // A rendered frame joins the set when it shows `want` (an obstacle's ROI of at least 8 x 8 px).
+    auto take = [&](const auto& f) {
+        const ObstacleClass c = f.truth.obstacle.cls;
+        if (c != want) return;
+        const cv::Rect roi = roi_of(f.truth.obstacle);
+        if (want != ObstacleClass::None && roi.area() < 64) return;
+        out.push_back({keep(f.image, p.grey), c, want == ObstacleClass::None ? cv::Rect() : roi});
+    };
     if (p.phase_frames > 0) {
         std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ull);
         std::vector<int> at(static_cast<std::size_t>(std::max(1, p.frames_per_draw)));
@@ -65,13 +73,8 @@ std::vector<LabelledFrame> frames_of_draw(const std::string& scenario, std::uint
         int next = 0;                             // the frame next_frame() gives
         for (int a : at) {
             if (a > next) robot.advance_to((a - 0.5) / fps);
-            auto f = robot.next_frame();
+            take(robot.next_frame());
             next = a + 1;
-            const ObstacleClass c = f.truth.obstacle.cls;
-            if (c != want) continue;
-            const cv::Rect roi = roi_of(f.truth.obstacle);
-            if (want != ObstacleClass::None && roi.area() < 64) continue;
-            out.push_back({keep(f.image, p.grey), c, want == ObstacleClass::None ? cv::Rect() : roi});
         }
         return out;
     }
@@ -83,12 +86,7 @@ std::vector<LabelledFrame> frames_of_draw(const std::string& scenario, std::uint
     const int total = p.frames_per_draw * std::max(1, p.frame_step);
     for (int i = 0; i < total; ++i) {
         auto f = robot.next_frame();
-        if (i % std::max(1, p.frame_step) != 0) continue;
-        const ObstacleClass c = f.truth.obstacle.cls;
-        if (c != want) continue;
-        const cv::Rect roi = roi_of(f.truth.obstacle);
-        if (want != ObstacleClass::None && roi.area() < 64) continue;
-        out.push_back({keep(f.image, p.grey), c, want == ObstacleClass::None ? cv::Rect() : roi});
+        if (i % std::max(1, p.frame_step) == 0) take(f);
     }
     return out;
 }
