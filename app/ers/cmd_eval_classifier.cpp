@@ -143,6 +143,8 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     auto& streams = opts.add_int("streams", 10, "held-out streams per category");
     auto& frames = opts.add_int("frames", 60, "frames per held-out stream");
     auto& seed = opts.add_int("seed", 1, "seed of training data and held-out streams (as ers eval)");
+    auto& test_seed =
+        opts.add_int("test-seed", 0, "seed of the held-out streams when other than --seed (0: --seed)");
     auto& components = opts.add_int("components", 50, "PCA components");
     auto& side = opts.add_int("side", 0, "ROI side in pixels (0: 25 for 25 components, else 50)");
     auto& vector = opts.add_string("vector", "pixels", "ROI vector kind (recognition/roi_features.hpp)");
@@ -158,6 +160,10 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     auto& whiten = opts.add_flag("whiten", "PCA components scaled to unit variance");
     auto& cell = opts.add_int("cell", 0, "gradients: cell side in pixels (0: a fifth of the ROI side)");
     auto& bins = opts.add_int("bins", 9, "gradients: orientation bins");
+    auto& widen = opts.add_double("widen", 1.0, "vector from the square grown this much horizontally");
+    auto& signed_bins = opts.add_flag("signed", "gradients: signed orientation over 0..360 degrees");
+    auto& fine_cell = opts.add_int("fine-cell", 0, "gradients: a finer grid of cells of this side too");
+    auto& fine_rows = opts.add_int("fine-cell-rows", 0, "gradients: the fine cells' height (0: square)");
     auto& train_fraction =
         opts.add_double("train-fraction", 1.0,
                         "train on this share of the training frames (stratified, seeded as ers train)");
@@ -188,7 +194,8 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     if (!fs::exists(fs::path(cache) / "test.txt")) {
         std::cerr << "rendering training frames and held-out streams into " << cache << "\n";
         auto tr = training_frames(per_class, static_cast<std::uint64_t>(seed), threads);
-        auto te = held_out_frames(streams, frames, static_cast<std::uint64_t>(seed), threads);
+        auto te = held_out_frames(streams, frames,
+                                  static_cast<std::uint64_t>(test_seed > 0 ? test_seed : seed), threads);
         if (!write_cache(cache, "train", tr) || !write_cache(cache, "test", te)) {
             std::cerr << "ers eval classifier: cannot write " << cache << "\n";
             return 2;
@@ -223,6 +230,10 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     tp.whiten = whiten;
     tp.gradient_cell = cell;
     tp.gradient_bins = bins;
+    tp.vector_shape.widen = widen;
+    tp.vector_shape.signed_orientation = signed_bins;
+    tp.vector_shape.fine_cell = fine_cell;
+    tp.vector_shape.fine_cell_rows = fine_rows;
     tp.kernel = *k;
     tp.seed = static_cast<std::uint64_t>(seed);
     tp.threads = threads;

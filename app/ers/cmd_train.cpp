@@ -232,6 +232,13 @@ int run_train(const std::vector<std::string>& args) {
     auto& roi_widen = opts.add_double("roi-widen", 1.0,
                                       "classifier vector from the box grown by this factor horizontally "
                                       "(about its centre, clipped to the frame; default 1: the box)");
+    auto& roi_signed = opts.add_flag("roi-signed",
+                                     "gradients: signed orientation bins over 0..360 degrees (with --bins "
+                                     "18: as many bins per 180 degrees as today's 9)");
+    auto& roi_fine = opts.add_string("roi-fine-cell", "",
+                                     "gradients: W[,H] appends a finer grid of W x H px cells (e.g. 5) to "
+                                     "the classifier vector (default: none)");
+    auto& bins = opts.add_int("bins", 9, "gradients: orientation bins");
     auto& roi_profile = opts.add_string("roi-profile", "",
                                         "LAGS[,WEIGHT]: append the vertical shape descriptor (row-profile "
                                         "autocorrelations, roi_features.hpp) to the classifier vector");
@@ -407,6 +414,13 @@ int run_train(const std::vector<std::string>& args) {
         return 2;
     }
     tp.vector_shape.widen = roi_widen;
+    tp.vector_shape.signed_orientation = roi_signed;
+    tp.gradient_bins = bins;
+    if (!roi_fine.empty() && std::sscanf(roi_fine.c_str(), "%d,%d", &tp.vector_shape.fine_cell,
+                                         &tp.vector_shape.fine_cell_rows) < 1) {
+        std::cerr << "ers train: --roi-fine-cell wants W[,H]\n";
+        return 2;
+    }
     if (!roi_profile.empty() && std::sscanf(roi_profile.c_str(), "%d,%lf", &tp.vector_shape.profile_lags,
                                             &tp.vector_shape.profile_weight) < 1) {
         std::cerr << "ers train: --roi-profile wants LAGS[,WEIGHT]\n";

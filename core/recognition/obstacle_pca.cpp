@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 namespace ers::recognition {
 
@@ -94,6 +95,12 @@ Status ObstaclePca::save(const std::string& path) const {
         if (spec_.shape.profile_lags > 0)
             fs << "profile_lags" << spec_.shape.profile_lags << "profile_weight"
                << spec_.shape.profile_weight;
+        // Session 9 keys (absent: unsigned orientation, no fine grid, as every earlier bundle).
+        if (spec_.shape.signed_orientation) fs << "signed" << 1;
+        if (spec_.shape.fine_cell > 0) fs << "fine_cell" << spec_.shape.fine_cell;
+        if (spec_.shape.fine_cell > 0 && spec_.shape.fine_cell_rows > 0 &&
+            spec_.shape.fine_cell_rows != spec_.shape.fine_cell)
+            fs << "fine_cell_rows" << spec_.shape.fine_cell_rows;
         fs << "whiten" << (whiten_ ? 1 : 0);
         fs << "mean" << pca_.mean << "eigenvalues" << pca_.eigenvalues << "eigenvectors" << pca_.eigenvectors;
     } catch (const cv::Exception& e) {
@@ -146,6 +153,14 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
             if (!fs["profile_lags"].isInt()) return Error{"field 'profile_lags' is not an integer", path};
             out.spec_.shape.profile_lags = static_cast<int>(fs["profile_lags"]);
         }
+        out.spec_.shape.signed_orientation = flag("signed", false);
+        for (auto [key, v] : {std::pair<const char*, int*>{"fine_cell", &out.spec_.shape.fine_cell},
+                              {"fine_cell_rows", &out.spec_.shape.fine_cell_rows}})
+            if (!fs[key].empty()) {
+                if (!fs[key].isInt())
+                    return Error{std::string("field '") + key + "' is not an integer", path};
+                *v = static_cast<int>(fs[key]);
+            }
         out.whiten_ = flag("whiten", false);
         fs["mean"] >> out.pca_.mean;
         fs["eigenvalues"] >> out.pca_.eigenvalues;

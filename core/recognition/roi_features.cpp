@@ -22,7 +22,10 @@ int base_size(const RoiVectorSpec& s) {
     if (s.kind == RoiVectorKind::Pixels) return s.side * s.side;
     const int cells = s.cell > 0 ? s.side / s.cell : 0;
     const int rows = s.cell_height() > 0 ? s.side / s.cell_height() : 0;
-    return cells * rows * s.bins;
+    const int fine = s.kind == RoiVectorKind::Gradients && s.shape.fine_cell > 0
+                         ? (s.side / s.shape.fine_cell) * (s.side / s.shape.fine_cell_height())
+                         : 0;
+    return (cells * rows + fine) * s.bins;
 }
 }  // namespace
 
@@ -55,6 +58,11 @@ std::string RoiVectorSpec::check() const {
         if (cell_rows < 0 || (cell_rows > 0 && (cell_rows < 2 || side % cell_rows != 0)))
             return "gradient cell rows must be >= 2 pixels and divide the ROI side";
         if (bins < 2 || bins > 36) return "gradient bins must be 2..36";
+        const int fc = shape.fine_cell, fr = shape.fine_cell_rows;
+        if (fc < 0 || (fc > 0 && (fc < 2 || side % fc != 0)))
+            return "fine gradient cell must be >= 2 pixels and divide the ROI side";
+        if (fr < 0 || (fr > 0 && (fr < 2 || side % fr != 0)))
+            return "fine gradient cell rows must be >= 2 pixels and divide the ROI side";
     }
     if (!(shape.band_top >= 0.0 && shape.band_bottom <= 1.0 && shape.band_bottom - shape.band_top >= 0.1))
         return "ROI band must satisfy 0 <= top, top + 0.1 <= bottom <= 1";
@@ -164,17 +172,17 @@ void central_differences(const cv::Mat& f, cv::Mat& gx, cv::Mat& gy) {
     }
 }
 
-// Unsigned orientation histograms of the gradient (central differences) per cell, each bin shared linearly
-// between its two nearest orientations, then each cell divided by the L2 norm of its 3 x 3 neighbourhood.
-void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row) {
-    // cells across, rows of cells down (rows == cells unless spec.cell_rows gives shorter cells)
-    const int side = spec.side, cell = spec.cell, bins = spec.bins, cells = side / cell;
-    const int cell_h = spec.cell_height(), rows = side / cell_h;
-    cv::Mat gx, gy, mag, ang;
-    central_differences(f, gx, gy);  // cv::Sobel(f, g, CV_32F, 1, 0, 1) and (0, 1, 1), bit for bit
-    cv::cartToPolar(gx, gy, mag, ang, /*angleInDegrees=*/true);
+// Orientation histograms of the gradient (magnitude `mag`, angle `ang` in degrees) in cells of cell x
+// cell_h pixels, each bin shared linearly between its two nearest orientations (unsigned: over 0..180,
+// signed: 0..360), then each cell divided by the L2 norm of its 3 x 3 neighbourhood; into out[0 ..
+// cells * rows * bins). Leaves out at zero when the grid holds no gradient energy.
+void cell_histograms(const cv::Mat& mag, const cv::Mat& ang, int side, int cell, int cell_h, int bins,
+                     bool signed_orientation, bool block_normalise, float* out) {
+    // cells across, rows of cells down
+    const int cells = side / cell, rows = side / cell_h;
     std::vector<float> hist(static_cast<std::size_t>(cells * rows * bins), 0.0f);
-    const float per_bin = 180.0f / static_cast<float>(bins);
+    const float range = signed_orientation ? 360.0f : 180.0f;
+    const float per_bin = range / static_cast<float>(bins);
     // The cell of each column and row, once (no integer division per pixel).
     std::vector<int> cell_of(static_cast<std::size_t>(cells * cell));
     for (int x = 0; x < cells * cell; ++x) cell_of[static_cast<std::size_t>(x)] = x / cell;
@@ -188,10 +196,11 @@ void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row)
             if (m[x] <= 0.0f) continue;
             // std::fmod(a, 180) without the libm call (most of this loop's time): for a in [180, 360)
             // a - 180 is exact (Sterbenz), as fmod's result is; anything else (360, NaN) goes to fmod.
+            // Signed: cartToPolar's angles are in [0, 360] already, only 360 itself folds (fmod).
             const float ax = a[x];
-            const float folded = ax >= 0.0f && ax < 180.0f     ? ax
-                                 : ax >= 180.0f && ax < 360.0f ? ax - 180.0f
-                                                               : std::fmod(ax, 180.0f);
+            const float folded = ax >= 0.0f && ax < range                             ? ax
+                                 : !signed_orientation && ax >= 180.0f && ax < 360.0f ? ax - 180.0f
+                                                                                      : std::fmod(ax, range);
             float t = folded / per_bin - 0.5f;  // bin centres at (b + 0.5) * per_bin
             if (t < 0) t += static_cast<float>(bins);
             int b0, b1;
@@ -224,11 +233,10 @@ void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row)
     // A floor under the neighbourhood norm so that a nearly flat cell among flat cells stays small
     // instead of blowing its noise up to full contrast.
     const float floor_energy = static_cast<float>(0.01 * total / (cells * rows));
-    float* out = row.ptr<float>(0);
     for (int cy = 0; cy < rows; ++cy)
         for (int cx = 0; cx < cells; ++cx) {
             float e = floor_energy;
-            if (spec.block_normalise) {
+            if (block_normalise) {
                 for (int ny = std::max(0, cy - 1); ny <= std::min(rows - 1, cy + 1); ++ny)
                     for (int nx = std::max(0, cx - 1); nx <= std::min(cells - 1, cx + 1); ++nx)
                         e += energy[static_cast<std::size_t>(ny * cells + nx)];
@@ -240,6 +248,22 @@ void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row)
             for (int b = 0; b < bins; ++b)
                 out[c * bins + b] = hist[static_cast<std::size_t>(c * bins + b)] * k;
         }
+}
+
+// The gradient vector: the coarse grid's histograms, then (spec.fine_cell > 0) the fine grid's.
+void gradients_vector(const cv::Mat& f, const RoiVectorSpec& spec, cv::Mat& row) {
+    cv::Mat gx, gy, mag, ang;
+    central_differences(f, gx, gy);  // cv::Sobel(f, g, CV_32F, 1, 0, 1) and (0, 1, 1), bit for bit
+    cv::cartToPolar(gx, gy, mag, ang, /*angleInDegrees=*/true);
+    float* out = row.ptr<float>(0);
+    const RoiVectorShape& sh = spec.shape;
+    cell_histograms(mag, ang, spec.side, spec.cell, spec.cell_height(), spec.bins, sh.signed_orientation,
+                    spec.block_normalise, out);
+    if (sh.fine_cell > 0) {
+        const int coarse = (spec.side / spec.cell) * (spec.side / spec.cell_height()) * spec.bins;
+        cell_histograms(mag, ang, spec.side, sh.fine_cell, sh.fine_cell_height(), spec.bins,
+                        sh.signed_orientation, spec.block_normalise, out + coarse);
+    }
 }
 
 }  // namespace

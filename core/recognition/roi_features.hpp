@@ -23,8 +23,8 @@ const char* to_string(RoiVectorKind k);
 /// Accepts "pixels" / "grey", "gradients" / "grad" / "hog".
 Result<RoiVectorKind> roi_vector_kind_from_string(const std::string& s);
 
-/// Where in the ROI the vector looks, and what it appends (session 8; the defaults are the vector of every
-/// earlier bundle, and pca.yml omits them).
+/// Where in the ROI the vector looks, and what it appends (sessions 8 and 9; the defaults are the vector of
+/// every earlier bundle, and pca.yml omits them).
 struct RoiVectorShape {
     /// The vector is made of the ROI's rows [band_top, band_bottom) (fractions of its height), resized
     /// anisotropically to side x side: the cascade's square boxes hold a wide, low obstacle in about rows
@@ -43,8 +43,24 @@ struct RoiVectorShape {
     /// Shift-invariant vertically: the same wherever the obstacle sits in the box.
     int profile_lags = 0;
     double profile_weight = 1.0;  // the descriptor's values are multiplied by this before PCA
+    /// Session 9, gradient vectors only:
+    /// Gradients: the bins span 0..360 degrees (a gradient and its reverse in different bins: a
+    /// bright-above-dark edge is not a dark-above-bright one), e.g. 18 bins; false: unsigned, 0..180
+    /// (pca.yml key "signed", absent in every earlier bundle).
+    bool signed_orientation = false;
+    /// Gradients: > 0 appends a second, finer grid of cells of this width (and fine_cell_rows height; 0:
+    /// square) over the same resized ROI, block-normalised on its own grid, before PCA: the coarse cells
+    /// keep the obstacle's outline, the fine ones the spacing of step edges (pca.yml "fine_cell",
+    /// "fine_cell_rows"; absent: none).
+    int fine_cell = 0;
+    int fine_cell_rows = 0;
     bool is_default() const {
-        return band_top == 0.0 && band_bottom == 1.0 && profile_lags == 0 && widen == 1.0;
+        return band_top == 0.0 && band_bottom == 1.0 && profile_lags == 0 && widen == 1.0 &&
+               !signed_orientation && fine_cell == 0 && fine_cell_rows == 0;
+    }
+    /// The fine grid's cell height (fine_cell_rows, or fine_cell when 0); 0 without a fine grid.
+    int fine_cell_height() const {
+        return fine_cell <= 0 ? 0 : (fine_cell_rows > 0 ? fine_cell_rows : fine_cell);
     }
     /// The band's rows of an ROI (clipped to it; at least one row).
     cv::Rect band_of(const cv::Rect& roi) const;
@@ -63,14 +79,14 @@ struct RoiVectorSpec {
     /// the rows of a wide, low obstacle (the stairs' nosings, a ramp's top and foot edges) that a
     /// context square (1.1 x the longer edge) squeezes into one or two rows of square cells.
     int cell_rows = 0;
-    int bins = 9;  // gradients: unsigned orientation bins over 0..180 degrees
+    int bins = 9;  // gradients: orientation bins over 0..180 degrees (0..360 with shape.signed_orientation)
     /// Gradients: each cell's histogram is divided by the L2 norm of the 3 x 3 cells around it (local
     /// contrast normalisation), so a dim part of the obstacle and a brightly lit one weigh the same.
     bool block_normalise = true;
     RoiVectorShape shape;  // band of the ROI, appended shape descriptor (defaults: none)
 
-    /// Length of the vector: side^2 for pixels, (side / cell) * (side / cell height) * bins for gradients,
-    /// plus 2 x shape.profile_lags + 1 with the shape descriptor.
+    /// Length of the vector: side^2 for pixels, (side / cell) * (side / cell height) * bins for gradients
+    /// (plus the same for the fine grid), plus 2 x shape.profile_lags + 1 with the shape descriptor.
     int size() const;
     /// Gradients: the cell height in pixels (cell_rows, or cell when 0).
     int cell_height() const { return cell_rows > 0 ? cell_rows : cell; }

@@ -193,6 +193,81 @@ TEST(RoiFeatures, BandAndProfileShape) {
     std::filesystem::remove(path);
 }
 
+// Session 9's vector keys: signed orientation tells a bright-above-dark edge from its reverse (unsigned
+// does not), the fine grid appends its own cells after the coarse ones (which stay the plain vector), and
+// pca.yml keeps both keys (absent in a plain file).
+TEST(RoiFeatures, SignedOrientationAndFineGrid) {
+    std::mt19937_64 rng(9);
+    cv::Mat up = testing::noise_image({80, 80}, rng, 100, 2);
+    up.rowRange(0, 40) += 80;  // bright above dark
+    cv::Mat down;
+    cv::flip(up, down, 0);  // dark above bright
+    RoiVectorSpec plain = gradients(50);
+    plain.cell = 10;  // as ers train's: 5 x 5 cells of 10 px
+    // Unsigned: the edge and its reverse fill the same (90 deg) bin alike.
+    const float pu = orientation_energy(patch_vector(up, plain), 9)[4];
+    const float pd = orientation_energy(patch_vector(down, plain), 9)[4];
+    EXPECT_NEAR(pu, pd, 0.1 * pu);
+    RoiVectorSpec sgn = plain;
+    sgn.bins = 18;
+    sgn.shape.signed_orientation = true;
+    ASSERT_TRUE(sgn.check().empty());
+    EXPECT_FALSE(sgn.shape.is_default());
+    EXPECT_EQ(sgn.size(), 5 * 5 * 18);
+    const auto eu = orientation_energy(patch_vector(up, sgn), 18);
+    const auto ed = orientation_energy(patch_vector(down, sgn), 18);
+    // bright above dark: dI/dy < 0 (rows grow downwards), angle 270 deg, bin 13 of 20-deg bins; the
+    // flipped edge: 90 deg, bin 4.
+    EXPECT_GT(eu[13], 3 * eu[4]);
+    EXPECT_GT(ed[4], 3 * ed[13]);
+
+    RoiVectorSpec fine = plain;
+    fine.shape.fine_cell = 5;
+    ASSERT_TRUE(fine.check().empty());
+    EXPECT_EQ(fine.size(), (25 + 100) * 9);
+    const cv::Mat img = stripes(true, 5, rng);
+    const cv::Mat v = patch_vector(img, fine);
+    EXPECT_EQ(cv::norm(v.colRange(0, plain.size()), patch_vector(img, plain), cv::NORM_INF), 0.0);
+    RoiVectorSpec as_coarse = plain;
+    as_coarse.cell = 5;  // the fine part is the vector of 5-px cells alone
+    EXPECT_EQ(cv::norm(v.colRange(plain.size(), fine.size()), patch_vector(img, as_coarse), cv::NORM_INF),
+              0.0);
+    fine.shape.fine_cell_rows = 5;
+    fine.shape.fine_cell = 10;
+    EXPECT_EQ(fine.size(), (25 + 50) * 9);
+    RoiVectorSpec bad = plain;
+    bad.shape.fine_cell = 7;
+    EXPECT_FALSE(bad.check().empty());
+
+    fine.shape.signed_orientation = true;
+    fine.bins = 18;
+    cv::Mat rows;
+    for (int i = 0; i < 30; ++i) rows.push_back(patch_vector(stripes(i % 2 == 0, 4 + i % 5, rng), fine));
+    auto pca = ObstaclePca::fit(rows, 8, fine);
+    ASSERT_TRUE(pca.ok()) << pca.error().what();
+    const std::string path = (std::filesystem::temp_directory_path() / "ers_test_pca_signed.yml").string();
+    ASSERT_TRUE(pca->save(path).ok());
+    auto back = ObstaclePca::load(path);
+    ASSERT_TRUE(back.ok()) << back.error().what();
+    EXPECT_TRUE(back->spec().shape.signed_orientation);
+    EXPECT_EQ(back->spec().shape.fine_cell, 10);
+    EXPECT_EQ(back->spec().shape.fine_cell_rows, 5);
+    EXPECT_EQ(back->spec().bins, 18);
+    EXPECT_EQ(back->spec().size(), fine.size());
+    auto p2 = ObstaclePca::fit(rows.colRange(0, 25 * 18).clone(), 8, [&] {
+        RoiVectorSpec s = plain;
+        s.bins = 18;
+        return s;
+    }());
+    ASSERT_TRUE(p2.ok()) << p2.error().what();
+    ASSERT_TRUE(p2->save(path).ok());
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.find("signed"), std::string::npos);
+    EXPECT_EQ(text.find("fine_cell"), std::string::npos);
+    std::filesystem::remove(path);
+}
+
 TEST(RoiFeatures, PcaRecordsItsVectorAndOldFilesLoadAsPixels) {
     std::mt19937_64 rng(4);
     const RoiVectorSpec spec = gradients(25);
