@@ -1,5 +1,6 @@
 // `ers train`: trains an obstacle-recogniser bundle (cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml,
 // manifest.json) from an `ers dataset` directory or, without --data, from data the simulator makes.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -269,7 +270,45 @@ int run_train(const std::vector<std::string>& args) {
         "a bundle whose manifest \"detection\" (run-time search, votes) the new bundle gets, used for the "
         "held-out figures, mining and --with-verifier (the classifier's ROIs still from --scale-factor / "
         "--min-neighbors / --run-*)");
+    auto& vmine_rounds = opts.add_int(
+        "verifier-mine-rounds", 0,
+        "verifier mining: rounds of (recognise a fresh pool with the verifier so far, add the detections of "
+        "the frames it is to blame for: obstacle-free frames that fire, obstacle frames called none or boxed "
+        "off the truth; retrain the verifier)");
+    auto& vmine_none = opts.add_int("verifier-mine-none", 800,
+                                    "verifier mining: fresh obstacle-free frames per round (training seeds, "
+                                    "random frames of the first 2 s)");
+    auto& vmine_obstacles = opts.add_int("verifier-mine-obstacles", 200,
+                                         "verifier mining: fresh walk frames per class per round");
+    auto& vmine_scenarios = opts.add_string("verifier-mine-scenarios", "open-floor,people-crossing",
+                                            "verifier mining: scenarios of the obstacle-free pool frames");
+    auto& vmine_keep = opts.add_double("verifier-mine-keep-right", 0.25,
+                                       "verifier mining: share of right pool frames added");
+    auto& cv_by_frame = opts.add_flag(
+        "cv-by-frame",
+        "SVM stages: one C and gamma for both by FRAME-disjoint cross-validation (--cv-folds folds, every "
+        "ROI "
+        "of a frame in one fold) over --cv-C-list x --cv-gamma-list (the final head only, when mining)");
+    auto& cv_c_list =
+        opts.add_string("cv-C-list", "1,10,100", "--cv-by-frame / --verifier-cv-by-frame: C grid");
+    auto& cv_gamma_list =
+        opts.add_string("cv-gamma-list", "0.1,0.3,1,3", "--cv-by-frame / --verifier-cv-by-frame: gamma grid");
+    auto& verifier_cv_frame =
+        opts.add_flag("verifier-cv-by-frame",
+                      "verifier: C and gamma by frame-disjoint 3-fold cross-validation over the grids");
     if (int rc = opts.parse(args); rc >= 0) return rc;
+    auto parse_list = [](const std::string& text, std::vector<double>& out) {
+        out.clear();
+        std::stringstream list(text);
+        for (std::string v; std::getline(list, v, ',');)
+            if (!v.empty()) out.push_back(std::atof(v.c_str()));
+        return !out.empty() && std::all_of(out.begin(), out.end(), [](double x) { return x > 0; });
+    };
+    std::vector<double> cv_c_values, cv_gamma_values;
+    if (!parse_list(cv_c_list, cv_c_values) || !parse_list(cv_gamma_list, cv_gamma_values)) {
+        std::cerr << "ers train: --cv-C-list / --cv-gamma-list want positive numbers, comma-separated\n";
+        return 2;
+    }
     if (!recognition::is_contrast_mode(contrast)) {
         std::cerr << "ers train: --contrast must be none, equalize, clahe or stretch\n";
         return 2;
@@ -437,6 +476,9 @@ int run_train(const std::vector<std::string>& args) {
         tp.svm.C = svm_c;
         tp.svm.gamma = svm_gamma;
     }
+    tp.cv_by_frame = cv_by_frame;
+    tp.cv_C = cv_c_values;
+    tp.cv_gamma = cv_gamma_values;
     tp.seed = static_cast<std::uint64_t>(seed);
     tp.threads = threads;
     tp.cascade.max_stages = stages;
@@ -551,12 +593,39 @@ int run_train(const std::vector<std::string>& args) {
     if (cascade_only) return write_cascade_only(frames, tp, out, t0);
     cli_train::VerifierCliOptions vo;
     vo.cross_validate = verifier_cv;
+    vo.cv_by_frame = verifier_cv_frame;
+    vo.cv_C = cv_c_values;
+    vo.cv_gamma = cv_gamma_values;
     vo.max_samples = std::max(2, static_cast<int>(verifier_samples));
     vo.threads = threads;
     vo.all_frames = verifier_all;
     vo.jittered_positives = static_cast<int>(verifier_jitter);
     vo.positive_detections = static_cast<int>(verifier_detections);
     vo.negative_detections = static_cast<int>(verifier_negatives);
+    if (vmine_rounds > 0 && data.empty()) {
+        vo.mine_rounds = static_cast<int>(vmine_rounds);
+        vo.mine_keep_right = std::clamp(static_cast<double>(vmine_keep), 0.0, 1.0);
+        pipeline::SimulatedFramesParams sp;
+        sp.per_class = std::max(0, static_cast<int>(vmine_obstacles));
+        sp.background = std::max(1, static_cast<int>(vmine_none));
+        sp.background_scenarios.clear();
+        std::stringstream list(vmine_scenarios);
+        for (std::string name; std::getline(list, name, ',');)
+            if (!name.empty()) sp.background_scenarios.push_back(name);
+        sp.seed = static_cast<std::uint64_t>(seed);
+        sp.frames_per_draw = 1;
+        sp.phase_frames = 60;
+        sp.threads = threads;
+        vo.mine_pool = [sp](int round) {  // scenario draws seed * 1e6 + 800000 + 100000 x round + k
+            pipeline::SimulatedFramesParams p = sp;
+            p.draw_offset = 800000ull + 100000ull * static_cast<std::uint64_t>(round);
+            auto pool = pipeline::simulated_training_frames(p);
+            std::cout << "verifier mining: pool of " << pool.size() << " frames for round " << round + 1
+                      << "\n"
+                      << std::flush;
+            return pool;
+        };
+    }
     if (verifier_only) return cli_train::train_verifier_into(frames, tp, models, vo);
     auto rep = recognition::train_obstacle_bundle(frames, tp, out, [](const std::string& line) {
         std::cout << line << "\n" << std::flush;

@@ -72,6 +72,9 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
     vp.threads = opts.threads;
     vp.max_samples = opts.max_samples;
     vp.cross_validate = opts.cross_validate;
+    vp.cv_by_frame = opts.cv_by_frame;
+    vp.cv_C = opts.cv_C;
+    vp.cv_gamma = opts.cv_gamma;
     vp.augment = tp.augment;
     vp.jittered_positives = std::max(0, opts.jittered_positives);
     vp.positive_detections = std::max(0, opts.positive_detections);
@@ -89,15 +92,75 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
         all = train;
         all.insert(all.end(), held_out.begin(), held_out.end());
     }
-    auto v = recognition::train_verifier(opts.all_frames ? all : train, cascade_path, bundle->pca, vp);
+    std::vector<recognition::LabelledFrame> used = opts.all_frames ? all : train;
+    std::vector<recognition::VerifierSample> pos, neg;
+    if (bundle->pca.empty()) {
+        std::cerr << "ers train: no PCA to train the verifier on\n";
+        return 1;
+    }
+    if (auto st = recognition::verifier_training_samples(used, cascade_path, vp, pos, neg); !st) {
+        std::cerr << "ers train: " << st.error().what() << "\n";
+        return 1;
+    }
+    auto v = recognition::train_verifier_on(used, pos, neg, bundle->pca, vp);
     if (!v) {
         std::cerr << "ers train: " << v.error().what() << "\n";
         return v.error().where == "data" ? 2 : 1;
+    }
+    const std::string svm_path = recognition::bundle_path(dir, recognition::bundle_file::kSvmObject);
+    Json mining = Json::array();
+    for (int round = 0; round < opts.mine_rounds && opts.mine_pool; ++round) {
+        const auto tr = Clock::now();
+        try {
+            v->svm->save(svm_path);
+        } catch (const cv::Exception& e) {
+            std::cerr << "ers train: cannot write " << svm_path << ": " << e.what() << "\n";
+            return 1;
+        }
+        auto rec = recognition::ObstacleRecognizer::load(dir);
+        if (!rec) {
+            std::cerr << "ers train: " << rec.error().what() << "\n";
+            return 1;
+        }
+        std::vector<recognition::LabelledFrame> pool = opts.mine_pool(round);
+        recognition::VerifierMiningRound mr;
+        const std::vector<int> hard = recognition::verifier_hard_frames(
+            *rec, pool, vp.positive_overlap, opts.mine_keep_right,
+            tp.seed * 7919ull + static_cast<std::uint64_t>(round), opts.threads, mr);
+        std::vector<recognition::LabelledFrame> hard_frames;
+        for (int k : hard) hard_frames.push_back(pool[static_cast<std::size_t>(k)]);
+        auto more = recognition::verifier_samples(hard_frames, cascade_path, vp, /*with_jitter=*/true);
+        if (!more) {
+            std::cerr << "ers train: " << more.error().what() << "\n";
+            return 1;
+        }
+        const int base = static_cast<int>(used.size());
+        for (auto& f : hard_frames) used.push_back(std::move(f));
+        for (auto s : *more) {
+            s.frame += base;
+            (s.obstacle ? pos : neg).push_back(s);
+            (s.obstacle ? mr.added_positives : mr.added_negatives)++;
+        }
+        v = recognition::train_verifier_on(used, pos, neg, bundle->pca, vp);
+        if (!v) {
+            std::cerr << "ers train: " << v.error().what() << "\n";
+            return v.error().where == "data" ? 2 : 1;
+        }
+        mr.seconds = std::chrono::duration<double>(Clock::now() - tr).count();
+        std::cout << "verifier mining round " << round + 1 << ": " << mr.pool_none
+                  << " obstacle-free frames, " << mr.fired_none << " fired; " << mr.pool_obstacle
+                  << " obstacle frames, " << mr.lost_obstacle << " called none, " << mr.wrong_box
+                  << " box off the truth; " << mr.added_frames << " frames added (" << mr.added_positives
+                  << " obstacle, " << mr.added_negatives << " background ROIs); " << v->describe << " ("
+                  << mr.seconds << " s)\n"
+                  << std::flush;
+        mining.push_back(mr.to_json());
     }
     const double train_s = std::chrono::duration<double>(Clock::now() - t0).count();
     std::cout << "verifier: " << v->positives << " obstacle ROIs, " << v->negatives << " background ROIs; "
               << v->describe << " (" << train_s << " s)\n"
               << std::flush;
+    if (!v->cv_note.empty()) std::cout << "verifier: frame-disjoint cross-validation: " << v->cv_note << "\n";
     auto score = recognition::score_verifier(v->svm, held_out, cascade_path, bundle->pca, vp);
     if (!score) {
         std::cerr << "ers train: " << score.error().what() << "\n";
@@ -106,7 +169,6 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
     std::cout << "verifier held-out detections: " << score->positives_kept << " / " << score->positives
               << " obstacle kept, " << score->negatives_rejected << " / " << score->negatives
               << " background rejected\n";
-    const std::string svm_path = recognition::bundle_path(dir, recognition::bundle_file::kSvmObject);
     try {
         v->svm->save(svm_path);
     } catch (const cv::Exception& e) {
@@ -120,11 +182,18 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
     vj["positives"] = v->positives;
     vj["negatives"] = v->negatives;
     vj["cross_validated"] = opts.cross_validate;
+    if (opts.cv_by_frame) vj["cv_by_frame"] = v->cv_note;
     vj["frames"] = opts.all_frames ? "all (validation frames included)" : "training split";
     vj["jittered_positives"] = vp.jittered_positives;
     vj["positive_detections"] = vp.positive_detections;
     vj["negative_detections"] = vp.negative_detections;
     vj["held_out"] = score->to_json();
+    if (mining.size() > 0) {
+        Json mj = Json::object();
+        mj["keep_right"] = opts.mine_keep_right;
+        mj["per_round"] = mining;
+        vj["mining"] = mj;
+    }
     vj["seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
     m["verifier"] = vj;
     const std::string manifest_path = recognition::bundle_path(dir, recognition::bundle_file::kManifest);

@@ -3,6 +3,7 @@
 // background) into an existing bundle, on that bundle's training split (same data, seed and split as the
 // bundle), with its cascade, PCA and detection settings; adds "verifier" to its manifest.json.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,19 @@ bool data_options_from_bundle(const std::string& dir, int& window, int& per_clas
 
 struct VerifierCliOptions {
     bool cross_validate = false;  // C and gamma by 3-fold cross-validation (else the wall stage's)
-    int max_samples = 4000;       // positives and negatives each at most
+    bool cv_by_frame = false;     // C and gamma by frame-disjoint 3-fold cross-validation over the grids
+    std::vector<double> cv_C{1.0, 10.0, 100.0}, cv_gamma{0.1, 0.3, 1.0, 3.0};
+    int max_samples = 4000;  // positives and negatives each at most
     int threads = 0;
     bool all_frames = false;      // train on the bundle's held-out 20 % too (as --classifier-all-frames)
     int jittered_positives = 2;   // jittered true context squares per obstacle frame
     int positive_detections = 2;  // detections on the truth per obstacle frame
     int negative_detections = 4;  // detections per obstacle-free frame
+    /// Verifier mining (session 9, recognition::verifier_hard_frames): rounds of a fresh pool recognised by
+    /// the bundle with the verifier so far; the frames it is to blame for join the verifier's samples.
+    int mine_rounds = 0;
+    double mine_keep_right = 0.25;
+    std::function<std::vector<recognition::LabelledFrame>(int round)> mine_pool;
 };
 
 /// Trains svm-object.yml into `dir` from `frames` (split as the bundle was with tp.validation_fraction and

@@ -1,6 +1,7 @@
 #include "recognition/obstacle_training.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -264,7 +265,7 @@ cv::Mat training_roi_vector(const cv::Mat& image, const cv::Rect& roi, std::uint
 
 Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& frames,
                                              const std::vector<ClassifierSample>& samples,
-                                             const ObstacleTrainingParams& params) {
+                                             const ObstacleTrainingParams& params, GroupedCvResult* cv_out) {
     const RoiVectorSpec spec = classifier_vector_spec(params);
     if (std::string e = spec.check(); !e.empty()) return Error{e, "vector"};
     if (samples.empty()) return Error{"no classifier samples", "data"};
@@ -283,9 +284,135 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
     cv::Mat features = pca->project(rows);
     HierarchicalSvmParams sp = params.svm;
     sp.kernel = params.kernel;
+    if (params.cv_by_frame) {
+        std::vector<int> groups(samples.size());
+        for (std::size_t k = 0; k < samples.size(); ++k) groups[k] = samples[k].frame;
+        auto g = grouped_cv_hierarchical(features, classes, groups, sp, params.cv_C, params.cv_gamma,
+                                         std::max(2, sp.k_fold), params.seed, params.threads);
+        if (!g) return g.error();
+        sp.cross_validate = false;
+        sp.C = g->C;
+        sp.gamma = g->gamma;
+        if (cv_out) *cv_out = std::move(*g);
+    }
     auto svm = HierarchicalSvm::train(features, classes, sp);
     if (!svm) return svm.error();
     return ClassifierHead{std::move(*pca), std::move(*svm)};
+}
+
+std::vector<int> group_folds(const std::vector<int>& groups, int folds, std::uint64_t seed) {
+    std::vector<int> ids = groups;
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    std::vector<int> order(ids.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937_64 rng(seed * 2654435761ull + 17);
+    std::shuffle(order.begin(), order.end(), rng);
+    std::vector<int> fold_of_group(ids.size());  // indexed like the sorted ids
+    for (std::size_t i = 0; i < order.size(); ++i)
+        fold_of_group[static_cast<std::size_t>(order[i])] =
+            static_cast<int>(i % static_cast<std::size_t>(std::max(1, folds)));
+    std::vector<int> fold_of_row(groups.size());
+    for (std::size_t r = 0; r < groups.size(); ++r)
+        fold_of_row[r] = fold_of_group[static_cast<std::size_t>(
+            std::lower_bound(ids.begin(), ids.end(), groups[r]) - ids.begin())];
+    return fold_of_row;
+}
+
+Json GroupedCvResult::to_json() const {
+    Json o = Json::object();
+    o["C"] = C;
+    o["gamma"] = gamma;
+    o["error"] = error;
+    o["grid"] = Json::array();
+    for (const auto& c : cells) {
+        Json k = Json::object();
+        k["C"] = c.C;
+        k["gamma"] = c.gamma;
+        k["error"] = c.error;
+        k["wall"] = c.class_error[idx(ObstacleClass::Wall)];
+        k["stairs"] = c.class_error[idx(ObstacleClass::Stairs)];
+        k["slope"] = c.class_error[idx(ObstacleClass::Slope)];
+        o["grid"].push_back(k);
+    }
+    return o;
+}
+
+Result<GroupedCvResult> grouped_cv_hierarchical(
+    const cv::Mat& features, const std::vector<ObstacleClass>& classes, const std::vector<int>& groups,
+    const HierarchicalSvmParams& base, const std::vector<double>& Cs, const std::vector<double>& gammas,
+    int folds, std::uint64_t seed, int threads) {
+    if (Cs.empty() || gammas.empty()) return Error{"empty C or gamma grid", "svm"};
+    const std::vector<int> fold = group_folds(groups, folds, seed);
+    const int n_cells = static_cast<int>(Cs.size() * gammas.size());
+    const int n_jobs = n_cells * folds;
+    // errors[job][class], frames[job][class]
+    std::vector<std::array<int, 4>> wrong(static_cast<std::size_t>(n_jobs)),
+        seen(static_cast<std::size_t>(n_jobs));
+    std::vector<std::string> failed(static_cast<std::size_t>(n_jobs));
+    parallel_chunks(n_jobs, threads, [&](int b, int e) {
+        for (int j = b; j < e; ++j) {
+            const int cell = j / folds, f = j % folds;
+            HierarchicalSvmParams p = base;
+            p.cross_validate = false;
+            p.C = Cs[static_cast<std::size_t>(cell) / gammas.size()];
+            p.gamma = gammas[static_cast<std::size_t>(cell) % gammas.size()];
+            std::vector<int> tr, te;
+            for (int r = 0; r < features.rows; ++r)
+                (fold[static_cast<std::size_t>(r)] == f ? te : tr).push_back(r);
+            cv::Mat xtr(static_cast<int>(tr.size()), features.cols, CV_32F);
+            std::vector<ObstacleClass> ytr(tr.size());
+            for (std::size_t i = 0; i < tr.size(); ++i) {
+                features.row(tr[i]).copyTo(xtr.row(static_cast<int>(i)));
+                ytr[i] = classes[static_cast<std::size_t>(tr[i])];
+            }
+            auto svm = HierarchicalSvm::train(xtr, ytr, p);
+            if (!svm) {
+                failed[static_cast<std::size_t>(j)] = svm.error().what();
+                continue;
+            }
+            auto& w = wrong[static_cast<std::size_t>(j)];
+            auto& s = seen[static_cast<std::size_t>(j)];
+            w.fill(0);
+            s.fill(0);
+            for (int r : te) {
+                const ObstacleClass c = classes[static_cast<std::size_t>(r)];
+                if (c == ObstacleClass::None) continue;
+                s[static_cast<std::size_t>(idx(c))]++;
+                if (svm->predict(features.row(r)).cls != c) w[static_cast<std::size_t>(idx(c))]++;
+            }
+        }
+    });
+    for (const auto& m : failed)
+        if (!m.empty()) return Error{"grouped cross-validation: " + m, "svm"};
+    GroupedCvResult res;
+    for (int cell = 0; cell < n_cells; ++cell) {
+        GroupedCvCell g;
+        g.C = Cs[static_cast<std::size_t>(cell) / gammas.size()];
+        g.gamma = gammas[static_cast<std::size_t>(cell) % gammas.size()];
+        double sum = 0;
+        int n = 0;
+        for (ObstacleClass c : {ObstacleClass::Wall, ObstacleClass::Stairs, ObstacleClass::Slope}) {
+            int w = 0, s = 0;
+            for (int f = 0; f < folds; ++f) {
+                w += wrong[static_cast<std::size_t>(cell * folds + f)][static_cast<std::size_t>(idx(c))];
+                s += seen[static_cast<std::size_t>(cell * folds + f)][static_cast<std::size_t>(idx(c))];
+            }
+            g.class_error[idx(c)] = s ? static_cast<double>(w) / s : 0.0;
+            if (s) {
+                sum += g.class_error[idx(c)];
+                ++n;
+            }
+        }
+        g.error = n ? sum / n : 1.0;
+        if (g.error < res.error) {
+            res.error = g.error;
+            res.C = g.C;
+            res.gamma = g.gamma;
+        }
+        res.cells.push_back(g);
+    }
+    return res;
 }
 
 Json MiningRound::to_json() const {
@@ -399,7 +526,13 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     if (log)
         log("classifier: " + std::to_string(samples.size()) + " ROIs (detections and jittered squares" +
             (params.classifier_all_frames ? ", training and held-out frames)" : ")"));
-    auto head = train_classifier_head(head_frames, samples, params);
+    ObstacleTrainingParams round_params = params;  // mining rounds' heads: no grouped cross-validation
+    round_params.cv_by_frame = false;
+    const bool mining = params.mine_rounds > 0 && static_cast<bool>(params.mine_pool);
+    std::optional<GroupedCvResult> head_cv;
+    if (params.cv_by_frame) head_cv.emplace();
+    auto head = train_classifier_head(head_frames, samples, mining ? round_params : params,
+                                      head_cv ? &*head_cv : nullptr);
     if (!head) return head.error();
     const RecognizerParams final_detection =
         params.manifest_detection.value_or(params.run_detection.value_or(params.detection));
@@ -433,11 +566,24 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
             log(buf);
         }
         rep.mining.push_back(mr);
-        head = train_classifier_head(mined_frames, samples, params);
+        head = train_classifier_head(mined_frames, samples,
+                                     round + 1 == params.mine_rounds ? params : round_params,
+                                     head_cv ? &*head_cv : nullptr);
         if (!head) return head.error();
     }
     rep.classifier_samples = static_cast<int>(samples.size());
     rep.seconds_classifier = seconds_since(t0);
+    if (log && head_cv) {
+        std::string line = "classifier: frame-disjoint cross-validation (mean class error):";
+        for (const auto& c : head_cv->cells) {
+            char buf[96];
+            std::snprintf(buf, sizeof buf, " C %g gamma %g %.4f;", c.C, c.gamma, c.error);
+            line += buf;
+        }
+        char buf[96];
+        std::snprintf(buf, sizeof buf, " chosen C %g gamma %g", head_cv->C, head_cv->gamma);
+        log(line + buf);
+    }
     if (log)
         log("classifier: wall stage " + head->svm.describe_wall_stage() + "; stairs stage " +
             head->svm.describe_stairs_stage());
@@ -474,6 +620,7 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
         m["classifier_detection_jitter"] = params.classifier_detection_jitter;
     m["classifier_frames"] =
         params.classifier_all_frames ? "all (validation frames included)" : "training split";
+    if (head_cv) m["svm_cv_by_frame"] = head_cv->to_json();
     if (!rep.mining.empty()) {
         Json mj = Json::object();
         mj["rounds"] = static_cast<int>(rep.mining.size());

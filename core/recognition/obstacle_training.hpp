@@ -88,6 +88,14 @@ struct ObstacleTrainingParams {
     int mine_rounds = 0;
     double mine_keep_right = 0.25;
     std::function<std::vector<LabelledFrame>(int round)> mine_pool;
+    /// C and gamma of both SVM stages by FRAME-disjoint cross-validation (session 9): trainAuto's folds split
+    /// ROIs, so a frame's jittered copies sit in training and test folds alike. Here every ROI of a frame
+    /// (its detections, jittered squares) falls in one fold; one (C, gamma) for both stages, the one with
+    /// the lowest mean per-class error of the whole hierarchy (svm.k_fold folds). Only the final head is
+    /// cross-validated (mining rounds train with svm's C / gamma). Overrides svm.cross_validate.
+    bool cv_by_frame = false;
+    std::vector<double> cv_C{1.0, 10.0, 100.0};
+    std::vector<double> cv_gamma{0.1, 0.3, 1.0, 3.0};
     std::uint64_t seed = 1;
     int threads = 0;        // 0: hardware concurrency
     Json data_description;  // what the frames were (recorded in manifest.json as "data")
@@ -166,14 +174,35 @@ RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params);
 /// The classifier head and the verifier train on exactly these vectors.
 cv::Mat training_roi_vector(const cv::Mat& image, const cv::Rect& roi, std::uint64_t augment_seed,
                             const RoiVectorSpec& spec, const AugmentParams& augment);
+/// Frame-disjoint cross-validation of one (C, gamma) for both stages of the hierarchical SVM: rows of one
+/// group (frame) are all in one of `folds` folds (seeded); error = mean over wall / stairs / slope of the
+/// held-out rows' per-class error of HierarchicalSvm::predict. `base` gives kernel and poly settings.
+struct GroupedCvCell {
+    double C = 0, gamma = 0, error = 1;
+    double class_error[4] = {0, 0, 0, 0};  // indexed by ObstacleClass
+};
+struct GroupedCvResult {
+    double C = 0, gamma = 0, error = 1;
+    std::vector<GroupedCvCell> cells;
+    Json to_json() const;
+};
+Result<GroupedCvResult> grouped_cv_hierarchical(
+    const cv::Mat& features, const std::vector<ObstacleClass>& classes, const std::vector<int>& groups,
+    const HierarchicalSvmParams& base, const std::vector<double>& Cs, const std::vector<double>& gammas,
+    int folds, std::uint64_t seed, int threads);
+/// Fold of each row: groups shuffled (seeded), dealt round-robin into `folds` folds.
+std::vector<int> group_folds(const std::vector<int>& groups, int folds, std::uint64_t seed);
+
 /// Step 3: PCA and the hierarchical SVM on those ROIs.
 struct ClassifierHead {
     ObstaclePca pca;
     HierarchicalSvm svm;
 };
+/// `cv_out`: with params.cv_by_frame, the grid and the choice.
 Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& frames,
                                              const std::vector<ClassifierSample>& samples,
-                                             const ObstacleTrainingParams& params);
+                                             const ObstacleTrainingParams& params,
+                                             GroupedCvResult* cv_out = nullptr);
 
 /// Splits frames into training and held-out sets, stratified by class (seeded).
 void split_frames(const std::vector<LabelledFrame>& frames, double held_out_fraction, std::uint64_t seed,

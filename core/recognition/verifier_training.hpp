@@ -9,6 +9,7 @@
 //   v->svm->save(bundle_path(dir, bundle_file::kSvmObject));
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,12 @@ struct VerifierTrainingParams {
     double gamma = 0.01;
     int k_fold = 3;
     double grid_step = 10.0;
+    /// C and gamma by frame-disjoint folds (session 9; every ROI of a frame in one fold, k_fold folds) over
+    /// this grid, the pair with the lowest mean of the obstacle and background error; overrides
+    /// cross_validate.
+    bool cv_by_frame = false;
+    std::vector<double> cv_C{1.0, 10.0, 100.0};
+    std::vector<double> cv_gamma{0.1, 0.3, 1.0, 3.0};
     AugmentParams augment;
     std::uint64_t seed = 1;
     int threads = 0;  // 0: hardware concurrency
@@ -50,6 +57,7 @@ struct VerifierTrainingResult {
     cv::Ptr<cv::ml::SVM> svm;  // label 0 = obstacle, 1 = background
     int positives = 0, negatives = 0;
     std::string describe;  // kernel, C, gamma, support vectors
+    std::string cv_note;   // cv_by_frame: the grid's held-out errors and the choice
 };
 
 /// An ROI sample for the verifier: frame index, box, obstacle or not, augmentation seed (0: none).
@@ -71,6 +79,37 @@ cv::Mat verifier_features(const std::vector<LabelledFrame>& frames,
 Result<VerifierTrainingResult> train_verifier(const std::vector<LabelledFrame>& frames,
                                               const std::string& cascade_path, const ObstaclePca& pca,
                                               const VerifierTrainingParams& params);
+/// The samples of train_verifier, split into obstacle (pos) and background (neg) and each subsampled to
+/// params.max_samples (seeded), as train_verifier takes them.
+Status verifier_training_samples(const std::vector<LabelledFrame>& frames, const std::string& cascade_path,
+                                 const VerifierTrainingParams& params, std::vector<VerifierSample>& pos,
+                                 std::vector<VerifierSample>& neg);
+/// The SVM of train_verifier on given samples (indices into `frames`); train_verifier is
+/// verifier_training_samples then this.
+Result<VerifierTrainingResult> train_verifier_on(const std::vector<LabelledFrame>& frames,
+                                                 const std::vector<VerifierSample>& pos,
+                                                 const std::vector<VerifierSample>& neg,
+                                                 const ObstaclePca& pca,
+                                                 const VerifierTrainingParams& params);
+
+/// Bootstrapping the verifier with the whole recogniser in the loop (session 9): a fresh pool of labelled
+/// frames (training seeds) is recognised as at run time (verifier, votes and class included); the frames
+/// the verifier is to blame for are kept: an obstacle-free frame that fires, an obstacle frame called none
+/// (every box rejected, or no box), an obstacle frame whose accepted box misses the truth (overlap of the
+/// smaller box < positive_overlap); plus a seeded `keep_right` share of the others. Their detections (and
+/// jittered true squares) then join the verifier's samples.
+struct VerifierMiningRound {
+    int pool_none = 0, fired_none = 0;                        // obstacle-free frames, those that fired
+    int pool_obstacle = 0, lost_obstacle = 0, wrong_box = 0;  // obstacle frames: none, box off the truth
+    int added_frames = 0, added_positives = 0, added_negatives = 0;
+    double seconds = 0;
+    Json to_json() const;
+};
+/// The indices of the pool frames mined (MiningRound's rules above), in pool order.
+std::vector<int> verifier_hard_frames(const ObstacleRecognizer& recognizer,
+                                      const std::vector<LabelledFrame>& pool, double positive_overlap,
+                                      double keep_right, std::uint64_t seed, int threads,
+                                      VerifierMiningRound& round);
 /// The verifier's calls on the detections of `frames` (no jittered squares).
 Result<VerifierScore> score_verifier(const cv::Ptr<cv::ml::SVM>& svm,
                                      const std::vector<LabelledFrame>& frames,

@@ -7,6 +7,7 @@
 #include "pipeline/recognition_evaluation.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/obstacle_training.hpp"
+#include "recognition/verifier_training.hpp"
 
 namespace ers::pipeline {
 namespace {
@@ -63,6 +64,60 @@ TEST(RecognitionTrainingData, MiningKeepsTheWrongFramesAndAShareOfTheRight) {
     }
     EXPECT_EQ(static_cast<int>(recognition::mine_hard_frames(*rec, pool, 1.0, 1, 2, all).size()), all.pool);
     EXPECT_EQ(all.wrong_frame, none.wrong_frame);
+}
+
+TEST(RecognitionTrainingData, VerifierMiningKeepsTheFramesTheVerifierIsToBlameFor) {
+    auto rec = recognition::ObstacleRecognizer::load(resource_path("models/obstacles"));
+    ASSERT_TRUE(rec.ok()) << rec.error().what();
+    SimulatedFramesParams p = pool_params(2);
+    p.per_class = 2;
+    p.background = 6;  // obstacle-free frames too
+    p.draw_offset = 800000;
+    const auto pool = simulated_training_frames(p);
+    ASSERT_EQ(pool.size(), 12u);
+    recognition::VerifierMiningRound none, all;
+    const auto hard = recognition::verifier_hard_frames(*rec, pool, 0.5, 0.0, 1, 2, none);
+    EXPECT_EQ(none.pool_none, 6);
+    EXPECT_EQ(none.pool_obstacle, 6);
+    EXPECT_EQ(none.added_frames, static_cast<int>(hard.size()));
+    EXPECT_EQ(none.added_frames, none.fired_none + none.lost_obstacle + none.wrong_box);
+    for (int k : hard) {  // each: an obstacle-free frame that fired, an obstacle called none or boxed off it
+        const auto& f = pool[static_cast<std::size_t>(k)];
+        const auto r = rec->recognize(f.image);
+        if (f.cls == ObstacleClass::None) {
+            EXPECT_NE(r.cls, ObstacleClass::None) << k;
+        } else {
+            const double inter = (r.roi & f.roi).area();
+            const double smaller = std::min(r.roi.area(), f.roi.area());
+            EXPECT_TRUE(r.cls == ObstacleClass::None || smaller <= 0 || inter / smaller < 0.5) << k;
+        }
+    }
+    EXPECT_EQ(recognition::verifier_hard_frames(*rec, pool, 0.5, 1.0, 1, 1, all).size(), pool.size());
+    EXPECT_EQ(all.fired_none, none.fired_none);
+    EXPECT_EQ(all.lost_obstacle, none.lost_obstacle);
+}
+
+TEST(RecognitionTrainingData, GroupFoldsKeepAFramesRoisInOneFold) {
+    std::vector<int> groups;
+    for (int g = 0; g < 30; ++g)
+        for (int c = 0; c < 1 + g % 4; ++c) groups.push_back(g * 7);
+    const auto fold = recognition::group_folds(groups, 3, 5);
+    ASSERT_EQ(fold.size(), groups.size());
+    int per_fold[3] = {0, 0, 0};
+    for (std::size_t r = 0; r < groups.size(); ++r) {
+        ASSERT_GE(fold[r], 0);
+        ASSERT_LT(fold[r], 3);
+        for (std::size_t q = 0; q < groups.size(); ++q)
+            if (groups[q] == groups[r]) {
+                EXPECT_EQ(fold[q], fold[r]);
+            }
+    }
+    for (std::size_t r = 0; r < groups.size(); ++r)
+        if (r == 0 || groups[r] != groups[r - 1]) per_fold[fold[r]]++;
+    EXPECT_EQ(per_fold[0], 10);  // groups dealt round-robin
+    EXPECT_EQ(per_fold[1], 10);
+    EXPECT_EQ(per_fold[2], 10);
+    EXPECT_EQ(recognition::group_folds(groups, 3, 5), fold);
 }
 
 }  // namespace
