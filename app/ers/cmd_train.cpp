@@ -296,6 +296,8 @@ int run_train(const std::vector<std::string>& args) {
     auto& verifier_cv_frame =
         opts.add_flag("verifier-cv-by-frame",
                       "verifier: C and gamma by frame-disjoint 3-fold cross-validation over the grids");
+    auto& verifier_weight = opts.add_double(
+        "verifier-obstacle-weight", 1.0, "verifier: C x this for the obstacle class (class weight; 1: none)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     auto parse_list = [](const std::string& text, std::vector<double>& out) {
         out.clear();
@@ -594,6 +596,7 @@ int run_train(const std::vector<std::string>& args) {
     cli_train::VerifierCliOptions vo;
     vo.cross_validate = verifier_cv;
     vo.cv_by_frame = verifier_cv_frame;
+    vo.obstacle_weight = std::max(1e-3, static_cast<double>(verifier_weight));
     vo.cv_C = cv_c_values;
     vo.cv_gamma = cv_gamma_values;
     vo.max_samples = std::max(2, static_cast<int>(verifier_samples));

@@ -73,6 +73,7 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
     vp.max_samples = opts.max_samples;
     vp.cross_validate = opts.cross_validate;
     vp.cv_by_frame = opts.cv_by_frame;
+    vp.obstacle_weight = opts.obstacle_weight;
     vp.cv_C = opts.cv_C;
     vp.cv_gamma = opts.cv_gamma;
     vp.augment = tp.augment;
@@ -183,6 +184,7 @@ int train_verifier_into(const std::vector<recognition::LabelledFrame>& frames,
     vj["negatives"] = v->negatives;
     vj["cross_validated"] = opts.cross_validate;
     if (opts.cv_by_frame) vj["cv_by_frame"] = v->cv_note;
+    if (opts.obstacle_weight != 1.0) vj["obstacle_weight"] = opts.obstacle_weight;
     vj["frames"] = opts.all_frames ? "all (validation frames included)" : "training split";
     vj["jittered_positives"] = vp.jittered_positives;
     vj["positive_detections"] = vp.positive_detections;

@@ -31,6 +31,7 @@ struct VerifierCliOptions {
     int negative_detections = 4;  // detections per obstacle-free frame
     /// Verifier mining (session 9, recognition::verifier_hard_frames): rounds of a fresh pool recognised by
     /// the bundle with the verifier so far; the frames it is to blame for join the verifier's samples.
+    double obstacle_weight = 1.0;  // C x this for the obstacle class
     int mine_rounds = 0;
     double mine_keep_right = 0.25;
     std::function<std::vector<recognition::LabelledFrame>(int round)> mine_pool;

@@ -157,6 +157,8 @@ Result<VerifierTrainingResult> train_verifier_on(const std::vector<LabelledFrame
     svm->setC(params.C);
     svm->setGamma(params.gamma);
     svm->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 20000, 1e-4));
+    if (params.obstacle_weight != 1.0)
+        svm->setClassWeights((cv::Mat_<double>(2, 1) << params.obstacle_weight, 1.0));
     std::string cv_note;
     if (params.cv_by_frame && !params.cv_C.empty() && !params.cv_gamma.empty()) {
         std::vector<int> groups(both.size());
@@ -185,6 +187,8 @@ Result<VerifierTrainingResult> train_verifier_on(const std::vector<LabelledFrame
                 m->setGamma(params.cv_gamma[static_cast<std::size_t>(cell) % params.cv_gamma.size()]);
                 m->setTermCriteria(
                     cv::TermCriteria(cv::TermCriteria::MAX_ITER + cv::TermCriteria::EPS, 20000, 1e-4));
+                if (params.obstacle_weight != 1.0)
+                    m->setClassWeights((cv::Mat_<double>(2, 1) << params.obstacle_weight, 1.0));
                 auto& t = tally[static_cast<std::size_t>(j)];
                 t.fill(0);
                 try {

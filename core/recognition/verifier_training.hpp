@@ -41,6 +41,8 @@ struct VerifierTrainingParams {
     bool cv_by_frame = false;
     std::vector<double> cv_C{1.0, 10.0, 100.0};
     std::vector<double> cv_gamma{0.1, 0.3, 1.0, 3.0};
+    /// C x this for the obstacle class (cv::ml::SVM class weights; 1: unweighted, as before).
+    double obstacle_weight = 1.0;
     AugmentParams augment;
     std::uint64_t seed = 1;
     int threads = 0;  // 0: hardware concurrency
