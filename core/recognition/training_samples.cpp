@@ -100,8 +100,13 @@ AugmentedFrame augment_frame(const cv::Mat& grey, const cv::Rect& roi, const Aug
         if (s > 0.2) cv::GaussianBlur(f, f, cv::Size(0, 0), s);
     }
     if (p.noise_sigma > 0) {
+        // From a generator seeded by the caller's, not cv::randn's cv::theRNG(): that one is OpenCV's
+        // per-thread state, so a crop's noise depended on which worker made it and what it drew before,
+        // and a bundle on the thread count.
+        const double sigma = p.noise_sigma * u01(rng) / 255.0;
+        cv::RNG noise_rng(rng());
         cv::Mat n(f.size(), CV_32F);
-        cv::randn(n, 0.0, p.noise_sigma * u01(rng) / 255.0);
+        noise_rng.fill(n, cv::RNG::NORMAL, 0.0, sigma);
         f += n;
     }
     f.convertTo(out.grey, CV_8U, 255.0);
