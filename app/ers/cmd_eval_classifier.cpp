@@ -160,6 +160,7 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     auto& whiten = opts.add_flag("whiten", "PCA components scaled to unit variance");
     auto& cell = opts.add_int("cell", 0, "gradients: cell side in pixels (0: a fifth of the ROI side)");
     auto& bins = opts.add_int("bins", 9, "gradients: orientation bins");
+    auto& cell_rows = opts.add_int("cell-rows", 0, "gradients: cell height in pixels (0: --cell)");
     auto& widen = opts.add_double("widen", 1.0, "vector from the square grown this much horizontally");
     auto& signed_bins = opts.add_flag("signed", "gradients: signed orientation over 0..360 degrees");
     auto& fine_cell = opts.add_int("fine-cell", 0, "gradients: a finer grid of cells of this side too");
@@ -230,6 +231,7 @@ int run_eval_classifier(const std::vector<std::string>& args) {
     tp.whiten = whiten;
     tp.gradient_cell = cell;
     tp.gradient_bins = bins;
+    tp.gradient_cell_rows = cell_rows;
     tp.vector_shape.widen = widen;
     tp.vector_shape.signed_orientation = signed_bins;
     tp.vector_shape.fine_cell = fine_cell;

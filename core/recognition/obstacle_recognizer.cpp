@@ -45,6 +45,11 @@ Json RecognizerParams::to_json() const {
     o["classify_votes"] = classify_votes;
     o["verifier_votes"] = verifier_votes;
     o["classify_scale"] = classify_scale;
+    if (!widen_votes.empty()) {
+        Json w = Json::array();
+        for (double v : widen_votes) w.push_back(v);
+        o["widen_votes"] = w;
+    }
     return o;
 }
 
@@ -73,6 +78,9 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.verifier_votes = static_cast<int>(j.at("verifier_votes").as_number(p.verifier_votes));
     p.classify_scale = j.at("classify_scale").as_number(p.classify_scale);
     if (!(p.classify_scale > 0)) p.classify_scale = 1.0;
+    if (const Json& w = j.at("widen_votes"); w.is_array())
+        for (std::size_t i = 0; i < w.size(); ++i)
+            if (const double v = w[i].as_number(0.0); v >= 1.0 && v <= 4.0) p.widen_votes.push_back(v);
     return p;
 }
 
@@ -574,7 +582,8 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             }
             r.candidates = tried;
         }
-        if (r.detected && impl_->params.classify_votes > 0) {  // cascade task (session 6)
+        const std::vector<double>& widens = impl_->params.widen_votes;
+        if (r.detected && (impl_->params.classify_votes > 0 || !widens.empty())) {  // session 6 (and 9)
             // majority_class(r.cls, classes of the copies), stopping as soon as no remaining copy can
             // change its answer (the ROI's class wins ties: it is decided once it is at least every other
             // class's count plus the copies left; another class once it is strictly above).
@@ -585,6 +594,15 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             int counts[4] = {};
             if (first >= 0 && first < 4) ++counts[first];
             std::vector<int> classes;
+            // The class box's vectors at the other widen factors vote first (session 9).
+            for (double w : widens) {
+                RoiVectorSpec spec = b.pca.spec();
+                spec.shape.widen = w;
+                const int c = static_cast<int>(
+                    classify_features(b, b.pca.project(roi_vector(grey, class_box, spec)), class_box).cls);
+                classes.push_back(c);
+                if (c >= 0 && c < 4) ++counts[c];
+            }
             for (std::size_t i = 0; i < vb.size(); ++i) {
                 const cv::Rect vr = vb[i] & image;
                 // The verifier's features of the same box (the same vote box when class_box is the ROI;

@@ -103,12 +103,16 @@ struct RecognizerParams {
     /// reported ROI and the score's box stay the detection. The cascade's boxes are 0.55-0.70 x the true
     /// context square the classifier mostly learns from (session 7). 1: the detection itself.
     double classify_scale = 1.0;
+    /// Session 9: the class vote (classify_votes) also counts the class of the class box's vector made at
+    /// each of these widen factors instead of pca.yml's (RoiVectorShape::widen; e.g. {1.3, 1.9} around a
+    /// head trained at 1.6). Empty: none (manifest key "widen_votes", absent in earlier bundles).
+    std::vector<double> widen_votes;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
     /// "level_step_min_px", "level_phases", "level_thin_fine", "band_min_u", "band_max_u", "track_every",
     /// "track_margin", "track_scale", "classify_votes",
-    /// "verifier_votes", "classify_scale"}
+    /// "verifier_votes", "classify_scale"}, and "widen_votes" when not empty
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);

@@ -72,5 +72,24 @@ TEST(ClassifyVotes, ClassifyScaleBoxAndManifestKey) {
     EXPECT_DOUBLE_EQ(RecognizerParams::from_json(p.to_json()).classify_scale, 1.15);
 }
 
+// widen_votes (session 9): absent by default and then not written (manifests stay as before); a list of
+// factors round-trips, factors outside 1..4 are dropped.
+TEST(ClassifyVotes, WidenVotesManifestKey) {
+    RecognizerParams p;
+    EXPECT_TRUE(p.widen_votes.empty());
+    EXPECT_TRUE(p.to_json().at("widen_votes").is_null());
+    EXPECT_TRUE(RecognizerParams::from_json(Json::object()).widen_votes.empty());
+    p.widen_votes = {1.3, 1.9};
+    const auto back = RecognizerParams::from_json(p.to_json());
+    ASSERT_EQ(back.widen_votes.size(), 2u);
+    EXPECT_DOUBLE_EQ(back.widen_votes[0], 1.3);
+    EXPECT_DOUBLE_EQ(back.widen_votes[1], 1.9);
+    Json j = Json::object();
+    j["widen_votes"] = Json::array();
+    j["widen_votes"].push_back(0.5);
+    j["widen_votes"].push_back(1.4);
+    EXPECT_EQ(RecognizerParams::from_json(j).widen_votes, std::vector<double>{1.4});
+}
+
 }  // namespace
 }  // namespace ers::recognition
