@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <map>
 #include <opencv2/core/utility.hpp>
@@ -81,17 +82,21 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
                       const sim::FrameTruth& truth, const cv::Mat& labels, const TrackingScore& before,
                       const TrackingScore& after, const std::vector<sim::Mover>& movers, double fps,
                       const TrackingEvalParams& params, const tracking::BackgroundMotion* bg,
-                      const cv::Mat& image, const cv::Mat& prev, const tracking::EgoMotionTracker* ego) {
+                      const cv::Mat& image, const cv::Mat& prev, const tracking::EgoMotionTracker* ego,
+                      const cv::Mat& prev_labels,
+                      const std::function<bool(const cv::Point2f&, cv::Point2f&)>& static_flow,
+                      const std::function<cv::Point2f(const cv::Point2f&)>& rotation_flow) {
     std::ostringstream o;
     const auto* cd = ego && ego->corner_diag().size() == r.flow.size() ? &ego->corner_diag() : nullptr;
     auto inside = [](const std::array<int, 4>& b, const cv::Point2f& p) {
         return p.x >= b[0] && p.y >= b[1] && p.x < b[0] + b[2] && p.y < b[1] + b[3];
     };
-    auto label_at = [&](const cv::Point2f& p) -> std::uint16_t {
+    auto label_in = [](const cv::Mat& l, const cv::Point2f& p) -> std::uint16_t {
         const int x = cvRound(p.x), y = cvRound(p.y);
-        if (labels.empty() || x < 0 || y < 0 || x >= labels.cols || y >= labels.rows) return 0;
-        return labels.at<std::uint16_t>(y, x);
+        if (l.empty() || x < 0 || y < 0 || x >= l.cols || y >= l.rows) return 0;
+        return l.at<std::uint16_t>(y, x);
     };
+    auto label_at = [&](const cv::Point2f& p) { return label_in(labels, p); };
     o << "{\"stream\":" << stream << ",\"recipe\":\"" << recipe << "\",\"frame\":" << frame
       << ",\"ok\":" << (after.correct > before.correct ? "true" : "false")
       << ",\"mover_frame\":" << (after.mover_frames > before.mover_frames ? "true" : "false")
@@ -140,8 +145,11 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
         bool recalled = false;
         for (const auto& ob : r.objects) recalled = recalled || inside(t.bbox, ob.centre);
         int flow_in = 0, flow_on = 0, obj_flow_on = 0;
-        std::vector<float> res;  // residuals after the background model of the corners on the mover
-        std::vector<float> win;  // their window sums (egomotion)
+        int flow_on2 = 0;              // on the mover in the previous frame too (a corner that follows it)
+        std::vector<cv::Point2f> raw;  // their image motions
+        std::vector<float> own;        // ... less a static point's there (true ego-motion): their own
+        std::vector<float> res;        // residuals after the background model of the corners on the mover
+        std::vector<float> win;        // their window sums (egomotion)
         int movers_on = 0;
         std::array<int, 4> fates{0, 0, 0, 0};
         for (std::size_t fi = 0; fi < r.flow.size(); ++fi) {
@@ -151,6 +159,12 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
             const bool on = label_at(f.to) == sim::label::kMoverBase + t.id;
             flow_on += on;
             obj_flow_on += on && f.object;
+            flow_on2 += on && label_in(prev_labels, f.from) == label_at(f.to);
+            if (on) raw.push_back(f.to - f.from);
+            cv::Point2f q;
+            if (on && label_in(prev_labels, f.from) == label_at(f.to) && static_flow &&
+                static_flow(f.from, q))
+                own.push_back(static_cast<float>(cv::norm(f.to - q)));
             if (on && cd) {
                 win.push_back((*cd)[fi].window);
                 movers_on += (*cd)[fi].mover;
@@ -165,7 +179,22 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
           << t.bbox[3] << "],\"vis\":" << t.visible_fraction << ",\"dist\":" << t.distance_m
           << ",\"speed\":" << speed << ",\"sig\":" << (sig ? "true" : "false")
           << ",\"recalled\":" << (recalled ? "true" : "false") << ",\"flow_in\":" << flow_in
-          << ",\"flow_on\":" << flow_on << ",\"obj_flow_on\":" << obj_flow_on
+          << ",\"flow_on\":" << flow_on << ",\"flow_on2\":" << flow_on2 << ",\"own_med\":" <<
+            [&] {
+                if (own.empty()) return -1.0f;
+                std::sort(own.begin(), own.end());
+                return own[own.size() / 2];
+            }()
+          << ",\"raw_med\":[" <<
+            [&] {
+                if (raw.empty()) return std::string("0,0");
+                std::vector<float> xs, ys;
+                for (const auto& v : raw) xs.push_back(v.x), ys.push_back(v.y);
+                std::sort(xs.begin(), xs.end()), std::sort(ys.begin(), ys.end());
+                return std::to_string(xs[xs.size() / 2]) + "," + std::to_string(ys[ys.size() / 2]);
+            }()
+          << "]"
+          << ",\"obj_flow_on\":" << obj_flow_on
           << ",\"res_med\":" << (res.empty() ? -1.0f : res[res.size() / 2])
           << ",\"res_max\":" << (res.empty() ? -1.0f : res.back());
         if (cd) {
@@ -216,6 +245,28 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
             model_med = b[b.size() / 2];
         }
         o << ",\"oracle_med\":" << oracle_med << ",\"model_med\":" << model_med;
+        // The background model against the true ego-motion (static pixels at both ends, depth known):
+        // median |model's prediction - true position|, and the median true residual of those corners.
+        if (static_flow && bg && bg->valid) {
+            std::vector<float> err, tres;
+            for (const auto& f : r.flow) {
+                const std::uint16_t l0 = label_in(prev_labels, f.from), l1 = label_at(f.to);
+                const bool mover0 = l0 >= sim::label::kMoverBase && l0 < sim::label::kWallBase;
+                const bool mover1 = l1 >= sim::label::kMoverBase && l1 < sim::label::kWallBase;
+                cv::Point2f q;
+                if (mover0 || mover1 || !static_flow(f.from, q)) continue;
+                err.push_back(static_cast<float>(cv::norm(tracking::predict(*bg, f.from) - q)));
+                tres.push_back(static_cast<float>(cv::norm(f.to - q)));
+            }
+            std::sort(err.begin(), err.end()), std::sort(tres.begin(), tres.end());
+            const cv::Point2f c(0.5f * (image.cols - 1), 0.5f * (image.rows - 1));
+            const cv::Point2f rt = rotation_flow(c) - c, rm = tracking::apply(bg->model, c) - c;
+            o << ",\"rot_true\":[" << rt.x << "," << rt.y << "],\"rot_model\":[" << rm.x << "," << rm.y
+              << "]";
+            o << ",\"ego_err\":" << (err.empty() ? -1.0f : err[err.size() / 2])
+              << ",\"ego_err_max\":" << (err.empty() ? -1.0f : err.back())
+              << ",\"static_true_res\":" << (tres.empty() ? -1.0f : tres[tres.size() / 2]);
+        }
         // Static corners away (> 8 px) from every true box, by label: count and median residual.
         std::map<std::string, std::vector<float>> away;
         for (std::size_t fi = 0; fi < r.flow.size(); ++fi) {
@@ -500,12 +551,14 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
             const double fps = stream->scenario.fps;
             sim::SimulatedRobot robot(stream->scenario, params.size,
                                       params.seed + static_cast<std::uint64_t>(s));
-            std::vector<cv::Mat> frames, labels;
+            std::vector<cv::Mat> frames, labels, depths;
+            const CameraIntrinsics K = CameraIntrinsics::from_hfov(params.size.width, params.size.height,
+                                                                   stream->scenario.mount.hfov_deg);
             std::vector<sim::FrameTruth> truths;
             for (int i = 0; i < params.frames; ++i) {
                 auto f = robot.next_frame();
                 frames.push_back(f.image);
-                if (diag) labels.push_back(f.labels);
+                if (diag) labels.push_back(f.labels), depths.push_back(f.depth);
                 truths.push_back(std::move(f.truth));
             }
             int with_movers = 0;
@@ -529,7 +582,33 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                     if (diag && stream_score.frames > before.frames)
                         diag_out << diag_line(
                             s, stream->recipe, i, r, truths[i], labels[i], before, stream_score, movers, fps,
-                            params, ego ? &ego->background() : nullptr, frames[i], frames[i - 1], ego);
+                            params, ego ? &ego->background() : nullptr, frames[i], frames[i - 1], ego,
+                            labels[i - 1],
+                            [&](const cv::Point2f& from, cv::Point2f& q) {
+                                const cv::Mat& dp = depths[i - 1];
+                                const int x = cvRound(from.x), y = cvRound(from.y);
+                                if (dp.empty() || x < 0 || y < 0 || x >= dp.cols || y >= dp.rows)
+                                    return false;
+                                const float z = dp.at<float>(y, x);
+                                if (!std::isfinite(z) || z <= 0) return false;
+                                const Eigen::Vector3d pc = K.ray(from.x + 0.5, from.y + 0.5) * z;
+                                const Eigen::Vector3d pw = truths[i - 1].camera.camera_to_world(pc);
+                                const Eigen::Vector3d pn = truths[i].camera.world_to_camera(pw);
+                                if (pn.z() <= 0.01) return false;
+                                const cv::Point2d u = K.project(pn);
+                                q = cv::Point2f(static_cast<float>(u.x - 0.5), static_cast<float>(u.y - 0.5));
+                                return true;
+                            },
+                            [&](const cv::Point2f& from) {
+                                // A point at infinity: the camera's rotation only.
+                                const Eigen::Vector3d d = K.ray(from.x + 0.5, from.y + 0.5);
+                                const Eigen::Vector3d dw = truths[i - 1].camera.world_from_camera() * d;
+                                const Eigen::Vector3d dn =
+                                    truths[i].camera.world_from_camera().transpose() * dw;
+                                const cv::Point2d u = K.project(dn);
+                                return cv::Point2f(static_cast<float>(u.x - 0.5),
+                                                   static_cast<float>(u.y - 0.5));
+                            });
                     if (!params.dump_dir.empty() && stream_score.frames > before.frames &&
                         stream_score.correct == before.correct) {
                         char name[160];
