@@ -298,6 +298,7 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
     auto near_prior = [&](const Vec7& p) { return near_rotation_prior(p.val, prior, ga, gb, f); };
     // The camera cannot move faster than it walks: a sample whose floor moves faster is a mover on it.
     auto plausible_translation = [&](const Vec7& p) {
+        if (floor.max_lateral_m > 0 && std::abs(p[4]) > floor.max_lateral_m) return false;
         return p[4] * p[4] + p[5] * p[5] + p[6] * p[6] <= floor.max_translation_m * floor.max_translation_m;
     };
     // Support of a sample: its inlier count, or with floor.cell_px the number of grid cells holding an
@@ -330,8 +331,8 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
         return k * (n + 1) + c;
     };
     cv::RNG rng(0x5eed);
-    int best = -1, best_near = -1, best_count = 0, best_near_count = 0;
-    Vec7 best_p = Vec7::all(0), best_near_p;
+    int best = -1, best_near = -1, best_count = 0, best_near_count = 0, wild_count = 0;
+    Vec7 best_p = Vec7::all(0), best_near_p, wild_p = Vec7::all(0);
     const int iterations = 200;
     for (int it = 0; it < iterations; ++it) {
         std::vector<int> sample;
@@ -341,6 +342,13 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
         }
         Vec7 p;
         if (!solve(sample, p) || !plausible_translation(p)) continue;
+        if (floor.max_yaw_px > 0 && !floor.yaw_sequential &&
+            std::abs(-f * p[1] - floor.yaw_centre_px) > floor.max_yaw_px) {
+            // Outside the yaw bound: kept only as the fallback when no sample within it explains 3.
+            const int c = count(p, nullptr);
+            if (c > wild_count) wild_count = c, wild_p = p;
+            continue;
+        }
         int cnt = 0;
         const int c = support(p, cnt);
         if (c > best) best = c, best_p = p, best_count = cnt;
@@ -349,12 +357,16 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
     }
     if (prior && best_near_count >= std::max(3.0, prior->min_share * best_count))
         best_count = best_near_count, best_p = best_near_p;
+    if (best_count < 3 && wild_count >= 3) best_count = wild_count, best_p = wild_p;
     if (best_count < 3) return bg;
     for (int pass = 0; pass < 2; ++pass) {
         std::vector<int> in;
         count(best_p, &in);
         Vec7 p;
         if (in.size() < 4 || !solve(in, p) || !plausible_translation(p)) break;
+        if (floor.max_yaw_px > 0 && std::abs(-f * p[1] - floor.yaw_centre_px) > floor.max_yaw_px &&
+            std::abs(-f * best_p[1] - floor.yaw_centre_px) <= floor.max_yaw_px)
+            break;  // the refit left the yaw bound
         best_p = p;
     }
     const cv::Vec4d w(best_p[0], best_p[1], best_p[2], best_p[3]);
@@ -365,6 +377,29 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
     bg.floor = true;
     bg.valid = bg.homography = true;
     bg.inliers = count(best_p, nullptr);
+    if (floor.max_yaw_px > 0 && floor.yaw_sequential &&
+        std::abs(-f * best_p[1] - floor.yaw_centre_px) > floor.max_yaw_px) {
+        // The largest consistent set moves the way no head turns (a crowd or a cart moving one way):
+        // the background is the best set within the bound among the vectors that set leaves.
+        std::vector<cv::Point2f> rest_from, rest_to;
+        for (int i = 0; i < n; ++i)
+            if (error2(best_p, i) > t2) rest_from.push_back(from[i]), rest_to.push_back(to[i]);
+        FloorGeometry bounded = floor;
+        bounded.yaw_sequential = false;
+        BackgroundMotion second =
+            fit_rotation_floor(rest_from, rest_to, threshold, image, hfov_deg, bounded, prior);
+        if (second.valid && std::abs(-f * second.rotation[1] - floor.yaw_centre_px) <= floor.max_yaw_px &&
+            second.inliers >= std::max(static_cast<double>(floor.yaw_min_inliers), floor.yaw_min_share * n)) {
+            const double tt = threshold * threshold;
+            int c = 0;
+            for (int i = 0; i < n; ++i) {
+                const cv::Point2f d = to[i] - predict(second, from[i]);
+                c += d.dot(d) <= tt;
+            }
+            second.inliers = c;
+            return second;
+        }
+    }
     return bg;
 }
 
@@ -532,6 +567,7 @@ void EgoMotionTracker::reset() {
     last_mover_.clear();
     history_.clear();
     carried_.clear();
+    yaw_mean_px_ = 0;
     frame_ = 0;
 }
 
@@ -584,6 +620,11 @@ BackgroundMotion EgoMotionTracker::fit_motion(const std::vector<KltVector>& vect
         floor.max_translation_m = params_.camera_max_translation_m;
         floor.cell_px = params_.background_cell_px;
         floor.cell_cap = params_.background_cell_cap;
+        floor.max_yaw_px = params_.background_max_yaw_px;
+        floor.max_lateral_m = params_.background_max_lateral_m;
+        floor.yaw_sequential = params_.background_yaw_sequential;
+        floor.yaw_min_share = params_.background_yaw_min_share;
+        floor.yaw_centre_px = params_.background_yaw_mean_frames > 0 ? yaw_mean_px_ : 0.0;
         BackgroundMotion bg =
             fit_rotation_floor(excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
                                size, params_.camera_hfov_deg, floor, use_prior ? &prior : nullptr);
@@ -706,6 +747,15 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             hist[i] = &h;
         }
         background_ = fit_motion(vectors, grey.size(), result.frame);
+        if (params_.background_max_yaw_px > 0 && params_.background_yaw_mean_frames > 0 &&
+            background_.rotation_valid) {
+            // The bound's centre follows the fitted yaw slowly (a turn), not the sway.
+            const double yaw = -background_.focal * background_.rotation[1];
+            const double a = 1.0 / params_.background_yaw_mean_frames;
+            yaw_mean_px_ += a * (std::clamp(yaw, yaw_mean_px_ - params_.background_max_yaw_px,
+                                            yaw_mean_px_ + params_.background_max_yaw_px) -
+                                 yaw_mean_px_);
+        }
         if (background_.valid) {
             // A detection from a set of flow indices: centre (centroid, or median with
             // detection_median_centre), box, and the median of their motions as its velocity.
@@ -1180,6 +1230,70 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                                 params_.shadow_max_achromatic)
                             continue;  // a shadow's corner
                         merged[k].push_back(i), in_group[i] = 1;
+                    }
+                }
+                if (params_.group_split_x_aspect > 0) {
+                    // Two objects side by side in one group (people walking abreast, a ball by a cart):
+                    // the group's corners form two modes along x, farther apart than group_split_x_aspect
+                    // times the group's height (one upright person is narrower than that; their feet and
+                    // shadow lie below them, not beside them). 2-means on x; the part holding more of the
+                    // object's members keeps its key, the other starts a track of its own.
+                    const int min_part = params_.min_object_features;
+                    for (std::size_t k = 0; k < merged.size() && merged.size() < 64; ++k) {
+                        std::vector<int>& g = merged[k];
+                        if (static_cast<int>(g.size()) < 2 * min_part) continue;
+                        std::vector<int> sorted_g = g;
+                        std::sort(sorted_g.begin(), sorted_g.end(),
+                                  [&](int a, int b) { return to[a].x < to[b].x; });
+                        const int gn = static_cast<int>(sorted_g.size());
+                        float y0 = to[sorted_g[0]].y, y1 = y0;
+                        for (int i : sorted_g) y0 = std::min(y0, to[i].y), y1 = std::max(y1, to[i].y);
+                        const double height = std::max(1.0f, y1 - y0);
+                        // The best 2-means cut of the sorted x positions (least within-part scatter).
+                        std::vector<double> pre(gn + 1, 0), pre2(gn + 1, 0);
+                        for (int t = 0; t < gn; ++t) {
+                            const double x = to[sorted_g[t]].x;
+                            pre[t + 1] = pre[t] + x, pre2[t + 1] = pre2[t] + x * x;
+                        }
+                        auto scatter = [&](int a, int b) {  // [a, b)
+                            const double m = b - a, sx = pre[b] - pre[a];
+                            return pre2[b] - pre2[a] - sx * sx / m;
+                        };
+                        const int need =
+                            std::max(min_part, static_cast<int>(params_.group_split_x_share * gn));
+                        int cut = -1;
+                        double best_cost = std::numeric_limits<double>::infinity();
+                        for (int t = need; t <= gn - need; ++t) {
+                            const double c = scatter(0, t) + scatter(t, gn);
+                            if (c < best_cost) best_cost = c, cut = t;
+                        }
+                        if (cut < 0) continue;
+                        const double ma = (pre[cut]) / cut, mb = (pre[gn] - pre[cut]) / (gn - cut);
+                        if (mb - ma < params_.group_split_x_aspect * height) continue;
+                        std::vector<int> a(sorted_g.begin(), sorted_g.begin() + cut),
+                            b(sorted_g.begin() + cut, sorted_g.end());
+                        // Both parts span most of the group's height (two objects side by side), not a
+                        // sliver at one side (the wall's or the floor's corners beside one object).
+                        auto span = [&](const std::vector<int>& part) {
+                            float lo = to[part[0]].y, hi = lo;
+                            for (int i : part) lo = std::min(lo, to[i].y), hi = std::max(hi, to[i].y);
+                            return static_cast<double>(hi - lo);
+                        };
+                        if (std::min(span(a), span(b)) < params_.group_split_x_min_height * height) continue;
+                        int key = merged_key[k], votes_a = 0, votes_b = 0;
+                        if (key >= 0) {
+                            for (int i : a)
+                                if (auto it = key_of.find(i); it != key_of.end() && it->second == key)
+                                    ++votes_a;
+                            for (int i : b)
+                                if (auto it = key_of.find(i); it != key_of.end() && it->second == key)
+                                    ++votes_b;
+                        }
+                        if (votes_b > votes_a) std::swap(a, b);
+                        g = std::move(a);
+                        merged.push_back(std::move(b));
+                        merged_key.push_back(-1);
+                        --k;  // the part left here may split again
                     }
                 }
                 detections.clear();

@@ -50,6 +50,18 @@ struct FloorGeometry {
     double max_translation_m = 0.01;  // per frame: samples implying a faster camera are rejected
     int cell_px = 0;   // > 0: RANSAC support = the inliers counted at most cell_cap per grid cell of this
     int cell_cap = 1;  // size, then all inliers
+    // > 0: the head's yaw is bounded: samples whose horizontal rotation flow at the image centre (f wy,
+    // pixels per frame) differs from yaw_centre_px by more than this are skipped (when at least one
+    // sample within the bound explains 3 vectors; else unbounded as before).
+    double max_yaw_px = 0;
+    double yaw_centre_px = 0;
+    // With yaw_sequential: RANSAC unbounded first; when its model is outside the yaw bound, the best
+    // model within the bound among the vectors it leaves (at least yaw_min_inliers and yaw_min_share of
+    // all) is the background instead.
+    bool yaw_sequential = false;
+    int yaw_min_inliers = 6;
+    double yaw_min_share = 0.1;
+    double max_lateral_m = 0;  // > 0: samples moving the camera sideways (|t_x|) faster than this are refused
 };
 
 /// Temporal prior of the rotation model (TrackerParams::background_max_change_px): hypotheses whose flow
@@ -166,6 +178,7 @@ class EgoMotionTracker : public Tracker {
     int frame_ = 0;
     std::vector<CornerDiag> diag_;
     double diag_threshold_ = 0, diag_window_threshold_ = 0;
+    double yaw_mean_px_ = 0;  // background_max_yaw_px: running mean of the fitted yaw flow (f wy)
 };
 
 }  // namespace ers::tracking

@@ -262,6 +262,30 @@ struct TrackerParams {
                                      // structure does not last; a slow mover's motion does)
     int group_coherence_frames = 0;  // > 0: the mean velocity over at most this many of the window's
                                      // latest frames (0 = the whole window)
+    // --- Session 9 (egomotion accuracy: the background's yaw is bounded; docs/tracking.md) ---
+    double background_max_yaw_px = 0;     // > 0 (floor model): RANSAC samples whose yaw (the horizontal
+                                          // rotation flow at the image centre, px per frame) differs by more
+                                          // than this from the running mean of the fitted yaw are skipped:
+                                          // the walking head's yaw sways by ~1.3 px per frame, a crowd's or a
+                                          // cart's corners moving one way look like a yaw of 3-6 px (0 = off)
+    double background_max_lateral_m = 0;  // > 0 (floor model): samples moving the camera sideways faster
+                                          // than this (m per frame; the simulated gait's sway peaks at
+                                          // ~0.003) are refused, so the floor's parallax cannot take up
+                                          // what the yaw bound refuses (0 = off)
+    bool background_yaw_sequential = false;  // background_max_yaw_px: instead of skipping the samples
+                                             // outside the bound, fit unbounded first and, when that
+                                             // model is outside it, fit the vectors it leaves (within
+                                             // the bound; kept with background_yaw_min_share of all)
+    double background_yaw_min_share = 0.1;
+    int background_yaw_mean_frames = 30;  // ... that mean's time constant in frames (0: the bound is
+                                          // about a yaw of 0)
+    double group_split_x_aspect = 0;      // > 0 (carry_members): a group whose corners form two modes along x
+                                          // (best 2-means cut of their x) whose means lie farther apart than
+                                          // this times the group's height is two objects (0 = off)
+    double group_split_x_share = 0.2;     // ... each part holding at least this share of the corners (and
+                                          // min_object_features)
+    double group_split_x_min_height = 0;  // ... and each part's corners spanning at least this share of
+                                          // the group's height
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

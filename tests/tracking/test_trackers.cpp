@@ -242,6 +242,35 @@ TEST(EgoMotionFloorModel, ExplainsTheFloorsParallaxThatTheRotationModelLeaves) {
     EXPECT_LT(cv::norm(slow.translation), 0.0011);
 }
 
+TEST(EgoMotionFloorModel, YawBoundKeepsACrowdMovingOneWayFromBeingTheBackground) {
+    // 60 corners on movers that all shift 5 px to the left (what a yaw of 5 px per frame would do) and
+    // 20 still background corners: unbounded, the movers are the background; with the yaw bound
+    // (background_max_yaw_px 2 px, background_yaw_sequential) the still corners are, and the movers keep
+    // their residual. (Skipping the samples outside the bound does not find them: 4 still corners out of
+    // 80 come up in ~1 of 200 samples.)
+    const cv::Size size(320, 240);
+    std::vector<cv::Point2f> from, to;
+    for (int k = 0; k < 60; ++k) {
+        const cv::Point2f p(static_cast<float>(100 + (k % 10) * 8), static_cast<float>(60 + (k / 10) * 15));
+        from.push_back(p), to.push_back(p + cv::Point2f(-5.0f, 0.0f));
+    }
+    for (int k = 0; k < 20; ++k) {
+        const cv::Point2f p(static_cast<float>(10 + (k % 5) * 70), static_cast<float>(20 + (k / 5) * 60));
+        from.push_back(p), to.push_back(p);
+    }
+    FloorGeometry floor;
+    const BackgroundMotion free = fit_rotation_floor(from, to, 0.5, size, 56.0, floor);
+    ASSERT_TRUE(free.valid);
+    EXPECT_LT(cv::norm(to[0] - predict(free, from[0])), 1.0);  // the movers taken for the background
+    floor.max_yaw_px = 2.0;
+    floor.max_lateral_m = 0.003;  // else the floor's sideways parallax takes up the rest
+    floor.yaw_sequential = true;  // a second fit, within the bound, to the vectors the first leaves
+    const BackgroundMotion second = fit_rotation_floor(from, to, 0.5, size, 56.0, floor);
+    ASSERT_TRUE(second.valid);
+    for (std::size_t i = 60; i < from.size(); ++i) EXPECT_LT(cv::norm(to[i] - predict(second, from[i])), 0.5);
+    EXPECT_GT(cv::norm(to[0] - predict(second, from[0])), 3.0);
+}
+
 TEST(Method, ParsesBothNames) {
     EXPECT_EQ(*method_from_string("paper"), Method::Paper);
     EXPECT_EQ(*method_from_string("egomotion"), Method::EgoMotion);
