@@ -50,6 +50,9 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     auto& diag = opts.add_string("diag", "",
                                  "write one JSON line per scored frame to FILE (reported objects and what "
                                  "their features lie on, true objects; for the breakdown of errors)");
+    auto& oracle = opts.add_flag("oracle-background",
+                                 "diagnostics: egomotion's background model fitted to the true ego-motion "
+                                 "(simulator depth and poses) of static pixels instead of the tracks");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     ers::pipeline::TrackingEvalParams p;
@@ -105,6 +108,7 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     p.seed = static_cast<std::uint64_t>(seed);
     p.dump_dir = dump;
     p.diag_file = diag;
+    p.oracle_background = oracle;
     p.tracker.clusters = clusters;
     if (auto st = ers::tracking::set_params(p.tracker, set); !st) {
         std::cerr << "ers eval tracking: --set: " << st.error().what() << "\n";

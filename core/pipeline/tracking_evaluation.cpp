@@ -558,7 +558,7 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
             for (int i = 0; i < params.frames; ++i) {
                 auto f = robot.next_frame();
                 frames.push_back(f.image);
-                if (diag) labels.push_back(f.labels), depths.push_back(f.depth);
+                if (diag || params.oracle_background) labels.push_back(f.labels), depths.push_back(f.depth);
                 truths.push_back(std::move(f.truth));
             }
             int with_movers = 0;
@@ -570,8 +570,36 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                 tracking::TrackerParams tp = params.tracker;
                 tp.features = row.features;
                 auto tracker = tracking::make_tracker(row.method, tp);
-                const auto* ego = dynamic_cast<const tracking::EgoMotionTracker*>(tracker.get());
+                auto* ego = dynamic_cast<tracking::EgoMotionTracker*>(tracker.get());
                 for (int i = 0; i < params.frames; ++i) {
+                    if (ego && params.oracle_background && i > 0) {
+                        // The floor model fitted to the true motion of static pixels (every 8th).
+                        ego->set_background_oracle([&, i](cv::Size size) {
+                            std::vector<cv::Point2f> from, to;
+                            const cv::Mat& dp = depths[i - 1];
+                            const cv::Mat& lb = labels[i - 1];
+                            for (int y = 4; y < dp.rows; y += 8)
+                                for (int x = 4; x < dp.cols; x += 8) {
+                                    const std::uint16_t l = lb.at<std::uint16_t>(y, x);
+                                    if (l >= sim::label::kMoverBase && l < sim::label::kWallBase) continue;
+                                    const float z = dp.at<float>(y, x);
+                                    if (!std::isfinite(z) || z <= 0) continue;
+                                    const Eigen::Vector3d pw = truths[i - 1].camera.camera_to_world(
+                                        K.ray(x + 0.5, y + 0.5) * static_cast<double>(z));
+                                    const Eigen::Vector3d pn = truths[i].camera.world_to_camera(pw);
+                                    if (pn.z() <= 0.01) continue;
+                                    const cv::Point2d u = K.project(pn);
+                                    from.emplace_back(static_cast<float>(x), static_cast<float>(y));
+                                    to.emplace_back(static_cast<float>(u.x - 0.5),
+                                                    static_cast<float>(u.y - 0.5));
+                                }
+                            tracking::FloorGeometry fg;
+                            fg.height_m = tp.camera_height_m, fg.pitch_deg = tp.camera_pitch_deg;
+                            fg.max_translation_m = tp.camera_max_translation_m;
+                            return tracking::fit_rotation_floor(from, to, tp.ransac_threshold_px, size,
+                                                                tp.camera_hfov_deg, fg);
+                        });
+                    }
                     const double c0 = thread_cpu_ms();
                     auto r = tracker->process(frames[i]);
                     stream_score.processed += 1;

@@ -51,6 +51,9 @@ struct TrackingEvalParams {
     bool single_thread = true;        // cv::setNumThreads(1) for the timing (the paper's one core)
     std::string dump_dir;             // when set: every wrongly scored frame as a PNG (2x), flow, objects,
                                       // truth boxes (green: true mover, yellow: other visible mover)
+    bool oracle_background = false;   // diagnostics: egomotion's background model is the floor model fitted
+                                      // to the true ego-motion (simulator depth and camera poses) of a grid
+                                      // of static pixels, not to the tracks
     std::string diag_file;            // when set: one JSON line per scored frame (reported objects with
                                       // what their features lie on, true objects with their flow counts;
                                       // egomotion also: per true object its corners' window sums and

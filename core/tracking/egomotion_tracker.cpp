@@ -746,7 +746,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             if (it != history_.end()) h = it->second;
             hist[i] = &h;
         }
-        background_ = fit_motion(vectors, grey.size(), result.frame);
+        background_ = oracle_ ? oracle_(grey.size()) : fit_motion(vectors, grey.size(), result.frame);
         if (params_.background_max_yaw_px > 0 && params_.background_yaw_mean_frames > 0 &&
             background_.rotation_valid) {
             // The bound's centre follows the fitted yaw slowly (a turn), not the sway.

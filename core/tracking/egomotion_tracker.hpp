@@ -18,6 +18,7 @@
 //
 // Thread-safety: one thread per instance.
 
+#include <functional>
 #include <unordered_map>
 
 #include "tracking/klt_tracker.hpp"
@@ -153,6 +154,11 @@ class EgoMotionTracker : public Tracker {
     };
     const std::vector<CornerDiag>& corner_diag() const { return diag_; }
     double mover_threshold() const { return diag_threshold_; }
+    /// Diagnostics only (ers eval tracking --oracle-background): when set, each frame's background model
+    /// is this function's (called with the frame size) instead of the one fitted to the tracks.
+    void set_background_oracle(std::function<BackgroundMotion(cv::Size)> oracle) {
+        oracle_ = std::move(oracle);
+    }
     double window_threshold() const { return diag_window_threshold_; }
 
   private:
@@ -178,7 +184,9 @@ class EgoMotionTracker : public Tracker {
     int frame_ = 0;
     std::vector<CornerDiag> diag_;
     double diag_threshold_ = 0, diag_window_threshold_ = 0;
-    double yaw_mean_px_ = 0;  // background_max_yaw_px: running mean of the fitted yaw flow (f wy)
+    double yaw_mean_px_ = 0;
+    std::function<BackgroundMotion(cv::Size)>
+        oracle_;  // background_max_yaw_px: running mean of the fitted yaw flow (f wy)
 };
 
 }  // namespace ers::tracking
