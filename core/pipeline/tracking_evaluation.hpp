@@ -58,8 +58,10 @@ struct TrackingEvalParams {
                                       // what their features lie on, true objects with their flow counts;
                                       // egomotion also: per true object its corners' window sums and
                                       // what became of its movers, per frame the mover thresholds and
-                                      // the static corners' residuals), for the per-class breakdown of
-                                      // misses and false alarms (docs/tracking.md, session 8)
+                                      // the static corners' residuals; session 9: the true ego-motion
+                                      // from the simulator's depth and poses, the model's error against
+                                      // it, each true mover's own motion), for the per-class breakdown
+                                      // of misses and false alarms (docs/tracking.md, sessions 8 and 9)
 };
 
 /// Counts for one (method, mount, features) configuration; ratios computed on demand.
