@@ -310,6 +310,9 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         }
         v.distance = filter_.update(in.t, readings);
         if (held_back) v.distance.rejected |= static_cast<std::uint8_t>(DistanceSource::Camera);
+        if (v.distance.valid && params_.distance_sd_floor_relative > 0)
+            v.distance.sd_m =
+                std::hypot(v.distance.sd_m, params_.distance_sd_floor_relative * v.distance.distance_m);
         // The filter takes each frame's odometry as a fresh measurement of the closing speed, so its own sd
         // hardly grows while nothing sees the obstacle: the verdict owns up to the dead reckoning.
         if (remembered && !v.distance.used)

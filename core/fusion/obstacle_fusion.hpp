@@ -97,8 +97,15 @@ struct ObstacleFusionParams {
                             // measured from the telemetry's step counter gives the closing speed while
                             // the robot walks (odometry), so the filter no longer coasts on a speed
                             // guessed from the camera alone once the obstacle's foot leaves the image
-    double odometry_rate_sd_m_s = 0.012;    // that closing speed's uncertainty (stride length, sway, m/s)
-    double odometry_window_s = 4.0;         // cadence from the step counter's increments over this long
+    double odometry_rate_sd_m_s = 0.012;  // that closing speed's uncertainty (stride length, sway, m/s)
+    double odometry_window_s = 4.0;       // cadence from the step counter's increments over this long
+    /// The verdict's distance sd is at least this share of the distance (0: the filter's own sd). The
+    /// filter takes each frame's camera reading and odometry as independent, but their errors (the pose's
+    /// pitch and height, the base's row, the stride) persist from frame to frame, so its own sd falls to
+    /// a few millimetres (the console showed "0.89 +- 0.00 m") while the error is centimetres. Only the
+    /// stated sd: the filter, its gates and the estimate are unchanged. 0.01 is from `ers eval fusion
+    /// --recognizer`'s sd calibration (docs/fusion.md, session 9).
+    double distance_sd_floor_relative = 0.01;
     double attitude_extrapolation_s = 0.1;  // carry the newest attitude sample to the frame's time by its
                                             // gyro rates, over at most this long (0: use it as it is)
     double stair_min_inner_edge = 1.4;      // grey levels per pixel: when the window's stair fits found the

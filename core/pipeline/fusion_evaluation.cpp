@@ -71,6 +71,8 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
         if (in_range) ++b.in_range;
         if (std::isfinite(err)) b.errors.push_back(err);
     };
+    // Per class: (|fused - truth|, stated sd) of each scored frame, for the sd calibration.
+    std::map<std::string, std::vector<std::pair<double, double>>> sd_pairs;
     const auto& fp = params.fusion;
     constexpr double kBin = 0.25;
     std::map<std::pair<std::string, int>, std::vector<double>> binned;  // (quantity, bin) -> signed errors
@@ -163,6 +165,9 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     same_class && out.verdict.distance.valid ? out.verdict.distance.distance_m : NAN;
                 add({"distance", cls, "fused", "%", 5.0}, rel(fused), true);
                 if (std::isfinite(fused)) seed_distance.push_back(rel(fused));
+                if (std::isfinite(fused) && std::isfinite(out.verdict.distance.sd_m))
+                    for (const std::string& k : {cls, std::string("all")})
+                        sd_pairs[k].emplace_back(std::abs(fused - d), out.verdict.distance.sd_m);
                 add({"distance", "all", "fused", "%", 5.0}, rel(fused), true);
                 const auto& g = out.verdict.geometry;
                 if (ob.cls == sim::ObstacleClass::Stairs) {
@@ -351,6 +356,27 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
         median_p90(f, st.fit_median_ms, st.fit_p90_ms);
         e.fusion_cpu.push_back(st);
     }
+    for (const char* k : {"wall", "stairs", "slope", "all"}) {
+        auto it = sd_pairs.find(k);
+        if (it == sd_pairs.end() || it->second.empty()) continue;
+        FusionEvaluation::SdCalibration c;
+        c.obstacle = k;
+        c.frames = static_cast<int>(it->second.size());
+        std::vector<double> sds, errs;
+        int in1 = 0, in2 = 0;
+        for (const auto& [err, sd] : it->second) {
+            in1 += err <= sd;
+            in2 += err <= 2.0 * sd;
+            sds.push_back(sd);
+            errs.push_back(err);
+        }
+        c.within_1sd = 100.0 * in1 / c.frames;
+        c.within_2sd = 100.0 * in2 / c.frames;
+        double q90 = 0;
+        median_p90(sds, c.median_sd_m, q90);
+        median_p90(errs, c.median_error_m, q90);
+        e.sd_calibration.push_back(c);
+    }
     for (const char* q : {"distance", "riser", "tread", "tread (fit)"})
         for (auto& [key, errors] : binned) {
             if (key.first != q) continue;
@@ -404,6 +430,18 @@ std::string to_markdown(const FusionEvaluation& e, bool per_seed) {
         o << buf;
     }
     o << "\n";
+    if (!e.sd_calibration.empty()) {
+        o << "\nFused distance's stated sd against its error (share of the frames within 1 / 2 sd; a "
+             "calibrated Gaussian: 68 / 95 %):";
+        for (const auto& c : e.sd_calibration) {
+            std::snprintf(buf, sizeof buf,
+                          " %s %.1f / %.1f %% (median sd %.1f cm, error %.1f cm, %d frames);",
+                          c.obstacle.c_str(), c.within_1sd, c.within_2sd, 100.0 * c.median_sd_m,
+                          100.0 * c.median_error_m, c.frames);
+            o << buf;
+        }
+        o << "\n";
+    }
     if (e.params.by_distance && !e.by_distance.empty()) {
         o << "\nStairs by true distance (estimate - truth; the verdict's riser / tread / fused distance, and "
              "\"tread (fit)\": the frame's own stair fit, on the frames it ran):\n\n";
@@ -487,6 +525,18 @@ Json to_json(const FusionEvaluation& e) {
         seeds.push_back(js);
     }
     j["per_seed"] = seeds;
+    Json cal = Json::array();
+    for (const auto& c : e.sd_calibration) {
+        Json jc = Json::object();
+        jc["obstacle"] = c.obstacle;
+        jc["frames"] = c.frames;
+        jc["within_1sd_pct"] = c.within_1sd;
+        jc["within_2sd_pct"] = c.within_2sd;
+        jc["median_sd_m"] = c.median_sd_m;
+        jc["median_error_m"] = c.median_error_m;
+        cal.push_back(jc);
+    }
+    j["sd_calibration"] = cal;
     Json cpu = Json::array();
     for (const auto& st : e.fusion_cpu) {
         Json jc = Json::object();

@@ -89,6 +89,16 @@ struct FusionEvaluation {
         double fit_mean_ms = 0, fit_median_ms = 0, fit_p90_ms = 0;
     };
     std::vector<StageTime> fusion_cpu;  // per scenario
+    /// Whether the fused distance's stated sd means what it says: the share of the frames (fused estimate
+    /// of the right class, in range) whose error is within 1 and 2 of that sd; a calibrated Gaussian
+    /// gives 68 and 95 %.
+    struct SdCalibration {
+        std::string obstacle;  // "wall", "stairs", "slope", "all"
+        int frames = 0;
+        double within_1sd = 0, within_2sd = 0;  // %
+        double median_sd_m = 0, median_error_m = 0;
+    };
+    std::vector<SdCalibration> sd_calibration;
     int frames_total = 0;
     double seconds = 0;
 };

@@ -127,3 +127,25 @@ TEST(TrackMemory, TheClassIsTheTracksMajority) {
     EXPECT_EQ(v[60].cls, ObstacleClass::Wall);
     EXPECT_EQ(v[61].cls, ObstacleClass::Slope);
 }
+
+// Not the memory, but the same scripted walk: the filter's own sd falls to millimetres over a few dozen
+// frames of readings it takes as independent; the verdict states at least distance_sd_floor_relative of the
+// distance.
+TEST(TrackMemory, TheStatedSdIsNotBelowTheFloor) {
+    FrameScript script;
+    script.seen = [](int) { return true; };
+    script.cls = [](int) { return ObstacleClass::Wall; };  // its echoes enter the filter every frame
+    ObstacleFusionParams bare;
+    bare.distance_sd_floor_relative = 0;
+    const auto own = run(script, 90, bare);
+    const auto stated = run(script, 90);
+    const double floor = ObstacleFusionParams{}.distance_sd_floor_relative;
+    ASSERT_GT(floor, 0);
+    ASSERT_TRUE(own[89].distance.valid && stated[89].distance.valid);
+    EXPECT_LT(own[89].distance.sd_m, floor * own[89].distance.distance_m) << "the floor would not matter";
+    EXPECT_DOUBLE_EQ(own[89].distance.distance_m, stated[89].distance.distance_m) << "estimate unchanged";
+    for (int i = 10; i < 90; ++i) {
+        ASSERT_TRUE(stated[i].distance.valid) << i;
+        EXPECT_GE(stated[i].distance.sd_m, floor * stated[i].distance.distance_m - 1e-12) << i;
+    }
+}
