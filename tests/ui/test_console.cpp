@@ -123,6 +123,27 @@ class ConsoleTest : public QObject {
         QVERIFY(panel->distanceText().contains(" m"));
     }
 
+    void recognitionPanelStatesGeometryAndSd() {
+        // One line in centimetres (a wrapped metre string was clipped by the next row), and the distance's
+        // sd as the verdict states it (fusion's floor keeps it above "0.00").
+        RecognitionPanel panel;
+        pipeline::FrameResult r;
+        r.verdict.cls = fusion::ObstacleClass::Stairs;
+        r.verdict.climbable = true;
+        r.verdict.distance.valid = true;
+        r.verdict.distance.distance_m = 0.89;
+        r.verdict.distance.sd_m = 0.012;
+        r.verdict.geometry.riser_m = 0.025;
+        r.verdict.geometry.tread_m = 0.19;
+        r.verdict.geometry.steps = 4;
+        panel.showResult(r);
+        QCOMPARE(panel.geometryText(), QString("riser 2.5 cm, tread 19.0 cm, 4 steps"));
+        QCOMPARE(panel.distanceText(), QString("0.89 \u00b1 0.01 m"));
+        r.verdict.geometry.steps = 1;
+        panel.showResult(r);
+        QVERIFY(panel.geometryText().endsWith("1 step"));
+    }
+
     void ptyLinkShowsTelemetry() {
         Console c(tmp_.filePath("link.ini"));
         QVERIFY(c.session.openScenario("open-floor", 1, /*connect_robot=*/true));

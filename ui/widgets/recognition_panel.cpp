@@ -32,9 +32,11 @@ QString geometry_text(const fusion::Verdict& v) {
     switch (v.cls) {
         case fusion::ObstacleClass::Stairs: {
             QStringList parts;
-            if (finite(g.riser_m)) parts << QObject::tr("riser %1 m").arg(g.riser_m, 0, 'f', 3);
-            if (finite(g.tread_m)) parts << QObject::tr("tread %1 m").arg(g.tread_m, 0, 'f', 3);
-            if (g.steps > 0) parts << QObject::tr("%n step(s)", nullptr, g.steps);
+            // Centimetres, one line: the panel is narrow, and a wrapped line was clipped by the next row.
+            if (finite(g.riser_m)) parts << QObject::tr("riser %1 cm").arg(100.0 * g.riser_m, 0, 'f', 1);
+            if (finite(g.tread_m)) parts << QObject::tr("tread %1 cm").arg(100.0 * g.tread_m, 0, 'f', 1);
+            if (g.steps > 0)
+                parts << (g.steps == 1 ? QObject::tr("1 step") : QObject::tr("%1 steps").arg(g.steps));
             return parts.isEmpty() ? QObject::tr("stairs (geometry not measured)") : parts.join(", ");
         }
         case fusion::ObstacleClass::Slope:
