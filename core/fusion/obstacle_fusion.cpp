@@ -410,6 +410,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         v.geometry.slope_deg = push_median(history_.slope, g.slope_deg, n);
         if (cls == ObstacleClass::Slope && params_.fit_slope_over_time) {
             const SlopeEstimate fit = fit_slope(history_.slope_points, params_.slope);
+            out.slope_fit = fit;
             v.geometry.slope_deg = fit.ok ? fit.angle_deg : kNaN;  // one reading's angle is worse than none
         }
         v.geometry.height_m = push_median(history_.height, g.height_m, n);

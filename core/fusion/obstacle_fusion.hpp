@@ -159,6 +159,7 @@ struct ObstacleFusionOutput {
     CameraPose pose;
     bool stair_fit = false;                 // the stair fit (estimate_stairs) ran on this frame
     int stair_segments = 0;                 // near-horizontal segments found in the stairs ROI
+    SlopeEstimate slope_fit;                // the track's fit_slope() on this frame (slope verdicts)
     double stair_score = 0;                 // the stair fit's score over the profile's noise level
     double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)
     bool stair_first_riser_hidden = false;  // the stair fit put the base edge on the first nose (this frame)

@@ -40,6 +40,9 @@ SlopeEstimate fit_slope(const std::vector<SlopePoint>& points, const SlopeGeomet
     const double cot_sd = std::sqrt(spread / std::max(1.0, n - 1)) / sz * std::sqrt(n);
     const double angle = std::atan2(1.0, cot) * 180.0 / M_PI;
     out.sd_deg = cot_sd / (1.0 + cot * cot) * 180.0 / M_PI;
+    double off = 0;
+    for (const auto& q : points) off += std::pow(q.height_m - q.run_m / cot, 2);
+    out.height_rms_m = std::sqrt(off / n);
     out.source = "ultrasonic fit";
     if (!std::isfinite(angle) || angle < p.min_angle_deg || angle > p.max_angle_deg) return out;
     out.ok = true;

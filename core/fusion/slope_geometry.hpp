@@ -41,6 +41,9 @@ struct SlopeEstimate {
     bool ok = false;
     double angle_deg = 0;
     double sd_deg = 0;
+    /// fit_slope(): RMS of the points' heights off the fitted line (metres). A ramp's echoes lie on it
+    /// within the sensor's sway; a flight's cluster on its riser faces, off any line through the foot.
+    double height_rms_m = 0;
     const char* source = "";  // "ultrasonic", "infrared"
 };
 

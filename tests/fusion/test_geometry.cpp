@@ -86,6 +86,22 @@ TEST(SlopeGeometry, NoAngleFromEchoesNearTheFoot) {
     EXPECT_NEAR(s.angle_deg, std::atan2(0.08, 0.3) / kDeg, 1e-6);
 }
 
+TEST(SlopeGeometry, FitResidualIsSmallOnARampAndLargeOnRiserFaces) {
+    // Echoes on a 15-degree ramp, and echoes on the riser faces of a flight (runs 0 and 0.3 m, heights
+    // anywhere up the face): the line through the foot fits the first, not the second.
+    std::vector<SlopePoint> ramp, flight;
+    const double t = std::tan(15.0 * kDeg);
+    for (int k = 0; k < 40; ++k) {
+        const double run = 0.2 + 0.01 * k;
+        ramp.push_back({k / 20.0, run, run * t});
+        flight.push_back({k / 20.0, k % 2 ? 0.3 : 0.02, 0.06 + 0.004 * k});
+    }
+    const SlopeEstimate r = fit_slope(ramp), f = fit_slope(flight);
+    ASSERT_TRUE(r.ok);
+    EXPECT_LT(r.height_rms_m, 1e-9);
+    EXPECT_GT(f.height_rms_m, 0.05);
+}
+
 TEST(FusionAttitude, GyroCarriesTheSampleToTheFrameTime) {
     CameraMount mount;
     Telemetry sample;
