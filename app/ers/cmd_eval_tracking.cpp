@@ -53,6 +53,9 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     auto& oracle = opts.add_flag("oracle-background",
                                  "diagnostics: egomotion's background model fitted to the true ego-motion "
                                  "(simulator depth and poses) of static pixels instead of the tracks");
+    auto& gyro = opts.add_flag("gyro",
+                               "egomotion: a rotation prior per frame from the simulated gyro as the robot "
+                               "reports it (with its bias and noise; TrackerParams::gyro_weight)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     ers::pipeline::TrackingEvalParams p;
@@ -109,6 +112,7 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     p.dump_dir = dump;
     p.diag_file = diag;
     p.oracle_background = oracle;
+    p.gyro = gyro;
     p.tracker.clusters = clusters;
     if (auto st = ers::tracking::set_params(p.tracker, set); !st) {
         std::cerr << "ers eval tracking: --set: " << st.error().what() << "\n";

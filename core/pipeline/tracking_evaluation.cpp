@@ -540,6 +540,7 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
         for (auto method : params.methods)
             for (int f : params.features) rows.push_back({method, mount, f, {}});
 
+    std::vector<double> gyro_err;  // --gyro --verbose: the prior's error against the true rotation
     for (auto mount : params.mounts) {
         for (int s = 0; s < params.streams; ++s) {
             auto stream = tracking_stream(s, mount, params.seed + static_cast<std::uint64_t>(s));
@@ -555,8 +556,11 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
             const CameraIntrinsics K = CameraIntrinsics::from_hfov(params.size.width, params.size.height,
                                                                    stream->scenario.mount.hfov_deg);
             std::vector<sim::FrameTruth> truths;
+            std::vector<Telemetry> telemetry;  // the robot's samples, due by the last frame's time
             for (int i = 0; i < params.frames; ++i) {
                 auto f = robot.next_frame();
+                if (params.gyro)
+                    for (auto& tm : robot.telemetry_until(f.t)) telemetry.push_back(tm);
                 frames.push_back(f.image);
                 if (diag || params.oracle_background) labels.push_back(f.labels), depths.push_back(f.depth);
                 truths.push_back(std::move(f.truth));
@@ -601,6 +605,26 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                         });
                     }
                     const double c0 = thread_cpu_ms();
+                    if (params.gyro && i > 0) {
+                        // Causal: only the samples due by this frame's time (telemetry_until's order).
+                        std::vector<Telemetry> due;
+                        for (const auto& tm : telemetry)
+                            if (tm.t <= truths[i].t) due.push_back(tm);
+                        const cv::Matx33d rg = tracking::gyro_rotation(due, truths[i - 1].t, truths[i].t);
+                        tracker->set_rotation_prior(rg);
+                        if (progress && row.method == tracking::Method::EgoMotion) {
+                            // The prior's yaw and pitch flow at the image centre against the truth's.
+                            const Eigen::Matrix3d rt = truths[i].camera.world_from_camera().transpose() *
+                                                       truths[i - 1].camera.world_from_camera();
+                            cv::Matx33d rtc;
+                            for (int a = 0; a < 3; ++a)
+                                for (int b = 0; b < 3; ++b) rtc(a, b) = rt(a, b);
+                            const cv::Vec3d wg = tracking::rotation_coefficients(rg),
+                                            wt = tracking::rotation_coefficients(rtc);
+                            gyro_err.push_back(K.fx * std::abs(wg[1] - wt[1]));
+                            gyro_err.push_back(K.fx * std::abs(wg[0] - wt[0]));
+                        }
+                    }
                     auto r = tracker->process(frames[i]);
                     stream_score.processed += 1;
                     stream_score.ms_sum += thread_cpu_ms() - c0;
@@ -660,6 +684,13 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                           << "/" << params.frames << " frames with a visible mover)\n"
                           << per_row.str() << std::flush;
         }
+    }
+    if (progress && !gyro_err.empty()) {
+        std::sort(gyro_err.begin(), gyro_err.end());
+        *progress
+            << "gyro prior: |rotation flow error| at the image centre (yaw and pitch, px per frame): median "
+            << gyro_err[gyro_err.size() / 2] << ", 90 % " << gyro_err[gyro_err.size() * 9 / 10] << ", max "
+            << gyro_err.back() << "\n";
     }
     cv::setNumThreads(threads_before);
     return rows;

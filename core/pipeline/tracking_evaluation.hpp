@@ -54,6 +54,9 @@ struct TrackingEvalParams {
     bool oracle_background = false;   // diagnostics: egomotion's background model is the floor model fitted
                                       // to the true ego-motion (simulator depth and camera poses) of a grid
                                       // of static pixels, not to the tracks
+    bool gyro = false;                // egomotion: each frame's rotation prior from the simulated gyro as
+                                      // the robot reports it (bias and noise; tracking::gyro_rotation over
+                                      // the telemetry samples due by the frame's time)
     std::string diag_file;            // when set: one JSON line per scored frame (reported objects with
                                       // what their features lie on, true objects with their flow counts;
                                       // egomotion also: per true object its corners' window sums and

@@ -231,6 +231,11 @@ void floor_rows(double a, double b, double rho, double* rx, double* ry) {
 
 }  // namespace
 
+cv::Vec3d rotation_coefficients(const cv::Matx33d& R) {
+    // rotation_homography's matrix is, to first order, R itself: R(1,2) = wx, R(2,0) = wy, R(0,1) = wz.
+    return {0.5 * (R(1, 2) - R(2, 1)), 0.5 * (R(2, 0) - R(0, 2)), 0.5 * (R(0, 1) - R(1, 0))};
+}
+
 cv::Point2f predict(const BackgroundMotion& bg, const cv::Point2f& p) {
     const cv::Point2f q = apply(bg.model, p);
     if (!bg.floor) return q;
@@ -265,6 +270,11 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
     // Ridge on the translation: a few corners' worth of "no translation", so samples without floor corners
     // still solve (as the rotation model) and the translation stays small unless the floor shows it.
     const double ridge = 0.02;
+    const cv::Vec3d prior_weight = floor.rotation_prior_weight;
+    const bool with_prior = prior_weight[0] > 0 || prior_weight[1] > 0 || prior_weight[2] > 0;
+    const int sample_size = with_prior ? std::clamp(floor.rotation_prior_sample, 1, 4) : 4;
+    bool refitting =
+        false;  // the refits on the inliers pull to the prior with rotation_prior_refit x its weight
     auto solve = [&](const std::vector<int>& use, Vec7& p) {
         Mat7 ata = Mat7::zeros();
         Vec7 atb = Vec7::all(0);
@@ -277,6 +287,11 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
             }
         }
         for (int k = 4; k < 7; ++k) ata(k, k) += ridge;
+        const double scale = refitting ? floor.rotation_prior_refit : 1.0;
+        if (with_prior) ata(3, 3) += scale * floor.rotation_prior_sigma_weight;
+        for (int k = 0; k < 3; ++k)
+            ata(k, k) += scale * prior_weight[k],
+                atb[k] += scale * prior_weight[k] * floor.rotation_prior_w[k];
         return cv::solve(ata, atb, p, cv::DECOMP_CHOLESKY);
     };
     const double t2 = (threshold / f) * (threshold / f);
@@ -336,7 +351,7 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
     const int iterations = 200;
     for (int it = 0; it < iterations; ++it) {
         std::vector<int> sample;
-        while (static_cast<int>(sample.size()) < 4) {
+        while (static_cast<int>(sample.size()) < std::min(sample_size, n)) {
             const int k = rng.uniform(0, n);
             if (std::find(sample.begin(), sample.end(), k) == sample.end()) sample.push_back(k);
         }
@@ -358,12 +373,23 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
     if (prior && best_near_count >= std::max(3.0, prior->min_share * best_count))
         best_count = best_near_count, best_p = best_near_p;
     if (best_count < 3 && wild_count >= 3) best_count = wild_count, best_p = wild_p;
+    bool prior_only = false;
+    if (best_count < 3 && with_prior) {
+        // Nothing in view moves like the prior's rotation allows (every corner on a mover or its
+        // shadow): the background is the prior's rotation alone, so the movers still show.
+        best_p = Vec7::all(0);
+        for (int k = 0; k < 3; ++k) best_p[k] = floor.rotation_prior_w[k];
+        best_count = 3, prior_only = true;
+    }
     if (best_count < 3) return bg;
-    for (int pass = 0; pass < 2; ++pass) {
+    refitting = true;
+    for (int pass = 0; pass < 2 && !prior_only; ++pass) {
         std::vector<int> in;
         count(best_p, &in);
         Vec7 p;
-        if (in.size() < 4 || !solve(in, p) || !plausible_translation(p)) break;
+        if (static_cast<int>(in.size()) < std::min(sample_size, 4) || !solve(in, p) ||
+            !plausible_translation(p))
+            break;
         if (floor.max_yaw_px > 0 && std::abs(-f * p[1] - floor.yaw_centre_px) > floor.max_yaw_px &&
             std::abs(-f * best_p[1] - floor.yaw_centre_px) <= floor.max_yaw_px)
             break;  // the refit left the yaw bound
@@ -568,6 +594,7 @@ void EgoMotionTracker::reset() {
     history_.clear();
     carried_.clear();
     yaw_mean_px_ = 0;
+    has_rotation_prior_ = false;
     frame_ = 0;
 }
 
@@ -625,9 +652,28 @@ BackgroundMotion EgoMotionTracker::fit_motion(const std::vector<KltVector>& vect
         floor.yaw_sequential = params_.background_yaw_sequential;
         floor.yaw_min_share = params_.background_yaw_min_share;
         floor.yaw_centre_px = params_.background_yaw_mean_frames > 0 ? yaw_mean_px_ : 0.0;
+        if (has_rotation_prior_ && (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0)) {
+            floor.rotation_prior_weight =
+                cv::Vec3d(params_.gyro_pitch_weight, params_.gyro_weight, params_.gyro_weight);
+            floor.rotation_prior_w = rotation_coefficients(rotation_prior_);
+            floor.rotation_prior_sample = params_.gyro_sample;
+            floor.rotation_prior_refit = params_.gyro_refit;
+            floor.rotation_prior_sigma_weight = params_.gyro_sigma_weight;
+        }
         BackgroundMotion bg =
             fit_rotation_floor(excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px,
                                size, params_.camera_hfov_deg, floor, use_prior ? &prior : nullptr);
+        if (floor.rotation_prior_weight[0] > 0 && params_.gyro_pitch_min_share > 0) {
+            // The gyro's pitch misses or smears the heel strikes' jolts (a 20 Hz point sample of a ~60 ms
+            // pulse): when the fit with the gyro's pitch explains far fewer vectors than one with the
+            // pitch free, the pitch is free for this frame.
+            FloorGeometry free_pitch = floor;
+            free_pitch.rotation_prior_weight[0] = 0;
+            BackgroundMotion alt = fit_rotation_floor(
+                excluded ? bg_from : from, excluded ? bg_to : to, params_.ransac_threshold_px, size,
+                params_.camera_hfov_deg, free_pitch, use_prior ? &prior : nullptr);
+            if (alt.valid && (!bg.valid || bg.inliers < params_.gyro_pitch_min_share * alt.inliers)) bg = alt;
+        }
         if (params_.background_veteran_frames > 0 && bg.valid) {
             // The corners that were background inliers in that many frames since they were last movers
             // ("veterans"): if the fit explains fewer than half of them, it took a mover's fresh corners
@@ -846,8 +892,17 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             }
             std::vector<float> sorted = residual;
             std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
-            const double threshold =
+            double threshold =
                 std::max(params_.residual_min_px, params_.residual_noise_factor * (n ? sorted[n / 2] : 0.0f));
+            // residual_max_px: where every corner moves (all on movers and their shadows), the median is
+            // the movers' own motion; with a background from the gyro the relative threshold is capped.
+            const bool gyro_frame =
+                has_rotation_prior_ && (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
+            const double residual_max = gyro_frame ? params_.gyro_residual_max_px : params_.residual_max_px;
+            const double window_max =
+                gyro_frame ? params_.gyro_residual_window_max_px : params_.residual_window_max_px;
+            if (residual_max > 0)
+                threshold = std::max(params_.residual_min_px, std::min(threshold, residual_max));
             double window_threshold = std::numeric_limits<double>::infinity();
             if (wn > 0) {
                 std::vector<float> w;
@@ -857,6 +912,9 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
                     window_threshold = std::max(params_.residual_window_min_px,
                                                 params_.residual_noise_factor * w[w.size() / 2]);
+                    if (window_max > 0)
+                        window_threshold =
+                            std::max(params_.residual_window_min_px, std::min(window_threshold, window_max));
                 }
             }
             // Local noise (local_noise_radius_px): the frame's median is the movers' own motion when
@@ -941,16 +999,19 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             std::vector<int> parent(m);
             std::iota(parent.begin(), parent.end(), 0);
             const float radius2 = static_cast<float>(params_.group_radius_px * params_.group_radius_px);
+            const double coherence = has_rotation_prior_ && params_.gyro_group_coherence_px > 0 &&
+                                             (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0)
+                                         ? params_.gyro_group_coherence_px
+                                         : params_.group_coherence_px;
             for (int a = 0; a < m; ++a)
                 for (int b = a + 1; b < m; ++b) {
                     const cv::Point2f d = to[movers[a]] - to[movers[b]];
                     if (d.dot(d) > radius2) continue;
-                    if (params_.group_coherence_px > 0) {
+                    if (coherence > 0) {
                         // Near is not enough: their motions over the last frames must agree.
                         const cv::Point2f va = velocity[movers[a]], vb = velocity[movers[b]];
-                        const double limit =
-                            std::max(params_.group_coherence_px,
-                                     params_.group_coherence_share * std::max(cv::norm(va), cv::norm(vb)));
+                        const double limit = std::max(
+                            coherence, params_.group_coherence_share * std::max(cv::norm(va), cv::norm(vb)));
                         if (cv::norm(va - vb) > limit) continue;
                     }
                     parent[find_root(parent, a)] = find_root(parent, b);
@@ -1425,6 +1486,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         }
     }
     result.moving_object = !result.objects.empty();
+    has_rotation_prior_ = false;  // the prior was for this frame only
     result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return result;
 }

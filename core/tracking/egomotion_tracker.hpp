@@ -63,7 +63,23 @@ struct FloorGeometry {
     int yaw_min_inliers = 6;
     double yaw_min_share = 0.1;
     double max_lateral_m = 0;  // > 0: samples moving the camera sideways (|t_x|) faster than this are refused
+    // Rotation prior (Tracker::set_rotation_prior, e.g. from the gyro; TrackerParams::gyro_weight): when
+    // a weight is > 0, every least-squares solve (samples and refits) pulls that rotation coefficient
+    // (wx pitch, wy yaw, wz roll) to rotation_prior_w's with this many vectors' worth of weight (sigma and
+    // the translation stay free), and the RANSAC samples take rotation_prior_sample vectors instead of 4:
+    // with the rotation known, 2 background vectors fix the rest, so a background of 20 corners among 80
+    // movers is sampled in ~1 of 16 draws instead of ~1 of 256.
+    cv::Vec3d rotation_prior_weight{0, 0, 0};
+    cv::Vec3d rotation_prior_w{0, 0, 0};
+    int rotation_prior_sample = 2;
+    double rotation_prior_refit = 1;         // the refits on the inliers use this times the weights
+    double rotation_prior_sigma_weight = 0;  // with a prior: sigma (expansion) pulled to 0 with this weight
 };
+
+/// The first-order rotation (wx, wy, wz) of the rotation models (fit_rotation: flow / f = rotation_rows . w)
+/// for a camera rotation R (camera frame x right, y down, z forward; a ray d of the previous frame is R d
+/// in the next one): the antisymmetric part of R.
+cv::Vec3d rotation_coefficients(const cv::Matx33d& R);
 
 /// Temporal prior of the rotation model (TrackerParams::background_max_change_px): hypotheses whose flow
 /// differs from `w` by more than `max_change_px` anywhere on a 3x3 grid over the image are skipped, unless
@@ -160,6 +176,9 @@ class EgoMotionTracker : public Tracker {
         oracle_ = std::move(oracle);
     }
     double window_threshold() const { return diag_window_threshold_; }
+    void set_rotation_prior(const cv::Matx33d& R) override {
+        rotation_prior_ = R, has_rotation_prior_ = true;
+    }
 
   private:
     /// The background's motion fitted to `vectors` (without the recent movers' corners), for this frame.
@@ -185,6 +204,8 @@ class EgoMotionTracker : public Tracker {
     std::vector<CornerDiag> diag_;
     double diag_threshold_ = 0, diag_window_threshold_ = 0;
     double yaw_mean_px_ = 0;
+    cv::Matx33d rotation_prior_ = cv::Matx33d::eye();  // set_rotation_prior, for the next process() only
+    bool has_rotation_prior_ = false;
     std::function<BackgroundMotion(cv::Size)>
         oracle_;  // background_max_yaw_px: running mean of the fitted yaw flow (f wy)
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "common/camera.hpp"
 #include "tracking/egomotion_tracker.hpp"
 #include "tracking/paper_tracker.hpp"
 
@@ -171,6 +172,17 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(group_split_x_share, v)
     ERS_PARAM(group_split_x_min_height, v)
     ERS_PARAM(background_max_lateral_m, v)
+    ERS_PARAM(gyro_weight, v)
+    ERS_PARAM(gyro_sample, i)
+    ERS_PARAM(gyro_pitch_weight, v)
+    ERS_PARAM(gyro_refit, v)
+    ERS_PARAM(gyro_residual_max_px, v)
+    ERS_PARAM(gyro_residual_window_max_px, v)
+    ERS_PARAM(gyro_group_coherence_px, v)
+    ERS_PARAM(residual_max_px, v)
+    ERS_PARAM(residual_window_max_px, v)
+    ERS_PARAM(gyro_sigma_weight, v)
+    ERS_PARAM(gyro_pitch_min_share, v)
     ERS_PARAM(background_yaw_sequential, v != 0)
     ERS_PARAM(background_yaw_min_share, v)
     ERS_PARAM(background_cell_cap, i)
@@ -229,6 +241,37 @@ Status set_params(TrackerParams& p, const std::string& list) {
         pos = comma + 1;
     }
     return {};
+}
+
+cv::Matx33d gyro_rotation(const std::vector<Telemetry>& samples, double t0, double t1) {
+    if (samples.empty() || !(t1 > t0)) return cv::Matx33d::eye();
+    // The newest sample at or before t (else the first): its rates hold until the next sample.
+    auto at = [&](double t) {
+        std::size_t k = 0;
+        while (k + 1 < samples.size() && samples[k + 1].t <= t) ++k;
+        return k;
+    };
+    auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };
+    const Telemetry& base = samples[at(t0)];
+    CameraPose a;
+    const double lead = std::max(0.0, t0 - base.t);
+    a.roll = finite(base.roll) + finite(base.gyro_rad_s[0]) * lead;
+    a.pitch = finite(base.pitch) + finite(base.gyro_rad_s[1]) * lead;
+    a.yaw = finite(base.yaw) + finite(base.gyro_rad_s[2]) * lead;
+    CameraPose b = a;
+    for (std::size_t k = at(t0); k < samples.size() && samples[k].t < t1; ++k) {
+        const double from = std::max(t0, k == at(t0) ? t0 : samples[k].t);
+        const double to = k + 1 < samples.size() ? std::min(t1, samples[k + 1].t) : t1;
+        if (to <= from) continue;
+        b.roll += finite(samples[k].gyro_rad_s[0]) * (to - from);
+        b.pitch += finite(samples[k].gyro_rad_s[1]) * (to - from);
+        b.yaw += finite(samples[k].gyro_rad_s[2]) * (to - from);
+    }
+    const Eigen::Matrix3d r = b.world_from_camera().transpose() * a.world_from_camera();
+    cv::Matx33d out;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) out(i, j) = r(i, j);
+    return out;
 }
 
 std::unique_ptr<Tracker> make_tracker(Method method, const TrackerParams& params) {

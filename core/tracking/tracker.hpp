@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/result.hpp"
+#include "common/telemetry.hpp"
 
 namespace ers::tracking {
 
@@ -263,11 +264,35 @@ struct TrackerParams {
     int group_coherence_frames = 0;  // > 0: the mean velocity over at most this many of the window's
                                      // latest frames (0 = the whole window)
     // --- Session 9 (egomotion accuracy: the background's yaw is bounded; docs/tracking.md) ---
-    double background_max_yaw_px = 0;     // > 0 (floor model): RANSAC samples whose yaw (the horizontal
-                                          // rotation flow at the image centre, px per frame) differs by more
-                                          // than this from the running mean of the fitted yaw are skipped:
-                                          // the walking head's yaw sways by ~1.3 px per frame, a crowd's or a
-                                          // cart's corners moving one way look like a yaw of 3-6 px (0 = off)
+    double background_max_yaw_px = 0;  // > 0 (floor model): RANSAC samples whose yaw (the horizontal
+                                       // rotation flow at the image centre, px per frame) differs by more
+                                       // than this from the running mean of the fitted yaw are skipped:
+                                       // the walking head's yaw sways by ~1.3 px per frame, a crowd's or a
+                                       // cart's corners moving one way look like a yaw of 3-6 px (0 = off)
+    // Rotation prior (Tracker::set_rotation_prior, e.g. the gyro's: gyro_rotation), floor model only:
+    // the fitted yaw and roll (gyro_weight) and pitch (gyro_pitch_weight) are pulled to the prior's with
+    // this many vectors' worth of weight (0: that axis free; both 0: prior ignored), and RANSAC draws
+    // gyro_sample vectors per sample instead of 4 (FloorGeometry). The pitch is free by default: the
+    // simulated gait's heel strikes jump the pitch within a frame, which a 20 Hz gyro sample misses or
+    // holds for 50 ms (docs/tracking.md, "Session 9: a gyro prior").
+    double gyro_weight = 1000;
+    double gyro_pitch_weight = 0;
+    // Frames with the prior use these instead of residual_max_px, residual_window_max_px and (when > 0)
+    // group_coherence_px: with the background from the gyro, where every corner moves the frame's median
+    // residual is the movers' (session 9's oracle runs); frames without it are unchanged.
+    double gyro_residual_max_px = 1.0;
+    double gyro_residual_window_max_px = 3.0;
+    double gyro_group_coherence_px = 1.0;
+    double gyro_pitch_min_share = 0;  // > 0 with gyro_pitch_weight: a second fit with the pitch free wins
+                                      // when the gyro-pitch fit explains fewer than this share of its vectors
+    int gyro_sample = 2;
+    double gyro_refit = 0;       // the least-squares refits on the inliers use gyro_refit x those weights (0:
+                                 // the prior picks the inliers, they alone fit the model: the 20 Hz gyro's
+                                 // rates lag the sway by 0.2-1 px per frame)
+    double residual_max_px = 0;  // > 0: residual_noise_factor's threshold is at most this (px),
+    double residual_window_max_px = 0;    // and the window's at most this (session 9, with the gyro prior)
+    double gyro_sigma_weight = 1000;      // with the prior: the expansion pulled to 0 with this weight (same
+                                          // units; else a near mover's sideways motion reads as a zoom)
     double background_max_lateral_m = 0;  // > 0 (floor model): samples moving the camera sideways faster
                                           // than this (m per frame; the simulated gait's sway peaks at
                                           // ~0.003) are refused, so the floor's parallax cannot take up
@@ -326,7 +351,20 @@ class Tracker {
     virtual void reset() = 0;
     virtual Method method() const = 0;
     virtual const TrackerParams& params() const = 0;
+    /// Optional input for the next process() call only: the camera's rotation from the previous frame to
+    /// that one (camera frame x right, y down, z forward; a ray d of the previous frame is R d in the next),
+    /// e.g. from the gyro (gyro_rotation). The egomotion method uses it as a prior on its background's
+    /// rotation (TrackerParams::gyro_weight); without it, or for the paper method, nothing changes.
+    virtual void set_rotation_prior(const cv::Matx33d& R) { (void)R; }
 };
+
+/// The camera's rotation from time t0 to t1 (as set_rotation_prior takes it) from the gyro as the robot
+/// reports it (Telemetry::gyro_rad_s: the head's roll, pitch, yaw rates with their bias and noise): each
+/// sample's rates held from its time to the next sample's (zero-order hold; samples in time order, only
+/// those up to t1 used, the first one before it), integrated over [t0, t1] and applied to the attitude
+/// estimate (Telemetry::roll / pitch) of the newest sample at or before t0, carried to t0 by its rates.
+/// Identity without samples.
+cv::Matx33d gyro_rotation(const std::vector<Telemetry>& samples, double t0, double t1);
 
 /// Checks the parameters (features > 0, clusters >= 2, ...); an Error names the first bad field.
 Status validate(const TrackerParams& params);

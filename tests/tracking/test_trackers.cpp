@@ -341,3 +341,57 @@ TEST(KltTracker, TrackIsTrackForwardThenFinishWithEveryVectorChecked) {
         }
     }
 }
+
+TEST(EgoMotionFloorModel, GyroPriorKeepsTheBackgroundUnderACrowdOfMovers) {
+    // A pure camera rotation (yaw and a little roll, as the gyro reports it) seen by 20 corners, and 60
+    // corners on movers that all shift 5 px to the left: fitted free, the crowd is the background; with the
+    // rotation prior (FloorGeometry::rotation_prior_*, as TrackerParams::gyro_weight sets it) the rotation's
+    // corners are, and the movers keep their residual.
+    const cv::Size size(320, 240);
+    const double f = 0.5 * size.width / std::tan(0.5 * 56.0 * CV_PI / 180.0);
+    const double cx = 0.5 * (size.width - 1), cy = 0.5 * (size.height - 1);
+    const cv::Matx33d k(f, 0, cx, 0, f, cy, 0, 0, 1);
+    const double yaw = 0.006, roll = 0.002;  // rad per frame, about camera y and z
+    const cv::Matx33d ry(std::cos(yaw), 0, std::sin(yaw), 0, 1, 0, -std::sin(yaw), 0, std::cos(yaw));
+    const cv::Matx33d rz(std::cos(roll), -std::sin(roll), 0, std::sin(roll), std::cos(roll), 0, 0, 0, 1);
+    const cv::Matx33d r = rz * ry;
+    const cv::Matx33d h = k * r * k.inv();
+    std::vector<cv::Point2f> from, to;
+    for (int i = 0; i < 60; ++i) {
+        const cv::Point2f p(static_cast<float>(100 + (i % 10) * 8), static_cast<float>(60 + (i / 10) * 15));
+        from.push_back(p), to.push_back(apply(h, p) + cv::Point2f(-5.0f, 0.0f));
+    }
+    for (int i = 0; i < 20; ++i) {
+        const cv::Point2f p(static_cast<float>(10 + (i % 5) * 70), static_cast<float>(20 + (i / 5) * 60));
+        from.push_back(p), to.push_back(apply(h, p));
+    }
+    FloorGeometry floor;
+    const BackgroundMotion free = fit_rotation_floor(from, to, 0.5, size, 56.0, floor);
+    ASSERT_TRUE(free.valid);
+    EXPECT_LT(cv::norm(to[0] - predict(free, from[0])), 1.0);  // the movers taken for the background
+    floor.rotation_prior_weight = cv::Vec3d(1000, 1000, 1000);
+    floor.rotation_prior_w = rotation_coefficients(r);
+    const BackgroundMotion prior = fit_rotation_floor(from, to, 0.5, size, 56.0, floor);
+    ASSERT_TRUE(prior.valid);
+    for (std::size_t i = 60; i < from.size(); ++i) EXPECT_LT(cv::norm(to[i] - predict(prior, from[i])), 0.5);
+    for (std::size_t i = 0; i < 60; ++i) EXPECT_GT(cv::norm(to[i] - predict(prior, from[i])), 3.0);
+}
+
+TEST(EgoMotionFloorModel, GyroRotationIntegratesTheRatesOverTheFrame) {
+    std::vector<ers::Telemetry> samples(3);
+    for (int i = 0; i < 3; ++i) {
+        samples[i].t = 0.05 * i;
+        samples[i].pitch = 0.2;                         // the mount's pitch, looking down
+        samples[i].gyro_rad_s[2] = i == 1 ? 0.3 : 0.1;  // yaw rate (turning left)
+    }
+    // 0.04 .. 0.07: 10 ms at 0.1 rad/s, then 20 ms at 0.3 rad/s (the sample at 0.10 is not yet due).
+    const cv::Vec3d w = rotation_coefficients(gyro_rotation(samples, 0.04, 0.07));
+    const double turn = 0.01 * 0.1 + 0.02 * 0.3;
+    // Turning left moves the scene right in the image (flow x = -f wy at the centre); looking down, part
+    // of the yaw is a roll of the image.
+    EXPECT_NEAR(-w[1], turn * std::cos(0.2), 1e-4);
+    EXPECT_NEAR(std::abs(w[2]), turn * std::sin(0.2), 1e-4);
+    EXPECT_NEAR(w[0], 0.0, 1e-6);
+    const cv::Matx33d none = gyro_rotation({}, 0.0, 0.033);
+    EXPECT_EQ(none, cv::Matx33d::eye());
+}
