@@ -69,6 +69,8 @@ struct Pipeline::Impl {
     bool external_seen = false;
     Telemetry last_telemetry;
     bool has_telemetry = false;
+    std::vector<Telemetry> gyro_samples;  // the last second's telemetry, for the tracker's rotation prior
+    double previous_frame_t = std::nan("");
 
     mutable std::mutex override_mutex;
     fusion::OperatorOverride override_state;
@@ -225,6 +227,23 @@ struct Pipeline::Impl {
         return samples;
     }
 
+    // The gyro's rotation from the previous frame to this one, for the tracker, when the samples cover
+    // that interval: one at or before its start and one within 0.1 s of its end (telemetry on another
+    // clock, or a stalled link, gives no prior rather than a wrong one).
+    void set_rotation_prior(const std::vector<Telemetry>& samples, double t) {
+        for (const Telemetry& s : samples) gyro_samples.push_back(s);
+        while (!gyro_samples.empty() && gyro_samples.front().t < t - 1.0)
+            gyro_samples.erase(gyro_samples.begin());
+        const double t0 = previous_frame_t;
+        previous_frame_t = t;
+        if (!params.gyro_prior || !tracker || !(t > t0) || gyro_samples.empty()) return;
+        std::vector<Telemetry> due;
+        for (const Telemetry& s : gyro_samples)
+            if (s.t <= t) due.push_back(s);
+        if (due.empty() || due.front().t > t0 || due.back().t < t - 0.1) return;
+        tracker->set_rotation_prior(tracking::gyro_rotation(due, t0, t));
+    }
+
     FrameResult run_frame(const cv::Mat& frame, int index, double t, Clock::time_point captured,
                           const std::optional<sim::FrameTruth>& truth,
                           const std::vector<Telemetry>& samples) {
@@ -240,6 +259,7 @@ struct Pipeline::Impl {
         }
         // Tracking.
         auto t0 = Clock::now();
+        set_rotation_prior(samples, t);
         if (tracking_on && tracker) {
             r.tracking = tracker->process(frame);
             r.tracking.frame = index;

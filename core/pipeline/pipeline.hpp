@@ -37,6 +37,11 @@ struct PipelineParams {
     tracking::Method tracker_method = tracking::Method::EgoMotion;
     tracking::TrackerParams tracker;  // features, clusters, ...
     bool tracking_enabled = true;
+    /// Give the egomotion tracker the camera's rotation between frames from the telemetry's gyro
+    /// (tracking::gyro_rotation, Tracker::set_rotation_prior), on frames whose interval the samples cover:
+    /// where movers crowd the image its own background fit takes their motion for the head's yaw (docs/
+    /// tracking.md, session 9). Without telemetry, or with samples on another clock, nothing changes.
+    bool gyro_prior = true;
     // --- Recognition (paper 2.3) ---
     std::string models_dir;   // model bundle directory; empty: the shipped resources/models/obstacles
     int recognize_every = 1;  // run the recogniser on every k-th frame (>= 1); between runs the last

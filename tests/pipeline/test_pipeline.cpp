@@ -202,3 +202,39 @@ TEST(Pipeline, JsonLineHasTheDocumentedKeys) {
     auto parsed = Json::parse(j.dump());
     EXPECT_TRUE(parsed);
 }
+
+namespace {
+/// Per frame: how many flow vectors the tracker put on moving objects (what the prior changes first).
+std::vector<int> object_vectors(PipelineParams params, int frames, bool foreign_clock) {
+    params.max_frames = frames;
+    auto p = Pipeline::open("sim:people-crossing,seed=3,camera=walking", params);
+    EXPECT_TRUE(p);
+    std::vector<int> out;
+    if (!p) return out;
+    for (int i = 0; i < frames; ++i) {
+        if (foreign_clock) {  // a robot whose clock is not the camera's
+            Telemetry t;
+            t.t = 1000.0 + i / 30.0;
+            t.gyro_rad_s[2] = 0.5;
+            (*p)->push_telemetry(t);
+        }
+        auto r = (*p)->step();
+        if (!r) break;
+        int n = 0;
+        for (const auto& v : r->tracking.flow) n += v.object ? 1 : 0;
+        out.push_back(n);
+    }
+    return out;
+}
+}  // namespace
+
+TEST(Pipeline, TheGyroReachesTheTrackerOnlyWhenItsSamplesCoverTheFrame) {
+    PipelineParams with = no_models(), without = no_models();
+    with.gyro_prior = true;
+    without.gyro_prior = false;
+    const auto a = object_vectors(with, 60, false), b = object_vectors(without, 60, false);
+    ASSERT_EQ(a.size(), 60u);
+    EXPECT_NE(a, b) << "the simulated robot's gyro changed nothing";
+    // Samples on another clock never cover a frame's interval: no prior rather than a wrong one.
+    EXPECT_EQ(object_vectors(with, 40, true), object_vectors(without, 40, true));
+}
