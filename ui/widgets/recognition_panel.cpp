@@ -32,7 +32,7 @@ QString geometry_text(const fusion::Verdict& v) {
     switch (v.cls) {
         case fusion::ObstacleClass::Stairs: {
             QStringList parts;
-            // Centimetres, one line: the panel is narrow, and a wrapped line was clipped by the next row.
+            // Centimetres: shorter than metres with three decimals, and what a flight is measured in.
             if (finite(g.riser_m)) parts << QObject::tr("riser %1 cm").arg(100.0 * g.riser_m, 0, 'f', 1);
             if (finite(g.tread_m)) parts << QObject::tr("tread %1 cm").arg(100.0 * g.tread_m, 0, 'f', 1);
             if (g.steps > 0)
@@ -90,6 +90,9 @@ RecognitionPanel::RecognitionPanel(QWidget* parent) : QWidget(parent) {
     geometry_ = new QLabel("-", this);
     geometry_->setObjectName("geometryLabel");
     geometry_->setWordWrap(true);
+    // Two lines' room: a narrow dock wraps "riser .. cm, tread .. cm, n steps", and QFormLayout gives a
+    // word-wrapped label only one line's height, so the next row covered the second.
+    geometry_->setMinimumHeight(2 * geometry_->fontMetrics().lineSpacing() + 2);
     command_ = new QLabel("-", this);
     command_->setObjectName("commandLabel");
     command_->setWordWrap(true);
