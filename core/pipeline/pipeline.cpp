@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
 #include <mutex>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
@@ -69,7 +70,7 @@ struct Pipeline::Impl {
     bool external_seen = false;
     Telemetry last_telemetry;
     bool has_telemetry = false;
-    std::vector<Telemetry> gyro_samples;  // the last second's telemetry, for the tracker's rotation prior
+    std::deque<Telemetry> gyro_samples;  // the last second's telemetry, for the tracker's rotation prior
     double previous_frame_t = std::nan("");
 
     mutable std::mutex override_mutex;
@@ -232,8 +233,7 @@ struct Pipeline::Impl {
     // clock, or a stalled link, gives no prior rather than a wrong one).
     void set_rotation_prior(const std::vector<Telemetry>& samples, double t) {
         for (const Telemetry& s : samples) gyro_samples.push_back(s);
-        while (!gyro_samples.empty() && gyro_samples.front().t < t - 1.0)
-            gyro_samples.erase(gyro_samples.begin());
+        while (!gyro_samples.empty() && gyro_samples.front().t < t - 1.0) gyro_samples.pop_front();
         const double t0 = previous_frame_t;
         previous_frame_t = t;
         if (!params.gyro_prior || !tracker || !(t > t0) || gyro_samples.empty()) return;
