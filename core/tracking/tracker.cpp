@@ -252,15 +252,16 @@ cv::Matx33d gyro_rotation(const std::vector<Telemetry>& samples, double t0, doub
         return k;
     };
     auto finite = [](double v) { return std::isfinite(v) ? v : 0.0; };
-    const Telemetry& base = samples[at(t0)];
+    const std::size_t first = at(t0);
+    const Telemetry& base = samples[first];
     CameraPose a;
     const double lead = std::max(0.0, t0 - base.t);
     a.roll = finite(base.roll) + finite(base.gyro_rad_s[0]) * lead;
     a.pitch = finite(base.pitch) + finite(base.gyro_rad_s[1]) * lead;
     a.yaw = finite(base.yaw) + finite(base.gyro_rad_s[2]) * lead;
     CameraPose b = a;
-    for (std::size_t k = at(t0); k < samples.size() && samples[k].t < t1; ++k) {
-        const double from = std::max(t0, k == at(t0) ? t0 : samples[k].t);
+    for (std::size_t k = first; k < samples.size() && samples[k].t < t1; ++k) {
+        const double from = std::max(t0, k == first ? t0 : samples[k].t);
         const double to = k + 1 < samples.size() ? std::min(t1, samples[k + 1].t) : t1;
         if (to <= from) continue;
         b.roll += finite(samples[k].gyro_rad_s[0]) * (to - from);
