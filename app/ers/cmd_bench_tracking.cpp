@@ -1,5 +1,7 @@
 // `ers bench tracking`: the tracker's cost against bare OpenCV (goodFeaturesToTrack + calcOpticalFlowPyrLK)
 // on the same simulated frames, side by side in one run, on one core (issue 3: target <= 1.3x at 320x240).
+// The tracker runs twice: image only, and with the gyro's rotation prior as the pipeline feeds it (the
+// simulated robot's telemetry, bias and noise included), since that is what the console runs.
 #include <cstdio>
 #include <iostream>
 #include <opencv2/core/utility.hpp>
@@ -52,10 +54,20 @@ int run_bench_tracking(const std::vector<std::string>& args) {
     }
     ers::sim::SimulatedRobot robot(stream->scenario, {w, h}, static_cast<std::uint64_t>(seed));
     std::vector<cv::Mat> frames;
+    std::vector<double> times;
+    // Per frame, the telemetry of the last second due by its time (causal, the pipeline's window):
+    // gathered here so the timed pass pays only for gyro_rotation, as the pipeline does.
+    std::vector<std::vector<ers::Telemetry>> due;
+    std::vector<ers::Telemetry> telemetry;
     for (int i = 0; i < frames_n; ++i) {
+        auto f = robot.next_frame();
+        for (auto& tm : robot.telemetry_until(f.t)) telemetry.push_back(tm);
+        std::erase_if(telemetry, [&](const ers::Telemetry& tm) { return tm.t < f.t - 1.0; });
         cv::Mat grey;
-        cv::cvtColor(robot.next_frame().image, grey, cv::COLOR_BGR2GRAY);
+        cv::cvtColor(f.image, grey, cv::COLOR_BGR2GRAY);
         frames.push_back(grey);
+        times.push_back(f.t);
+        due.push_back(telemetry);
     }
     cv::setNumThreads(1);
     ers::pipeline::keep_freed_memory();
@@ -86,19 +98,25 @@ int run_bench_tracking(const std::vector<std::string>& args) {
         }
         return (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
     };
-    auto tracker_pass = [&] {
+    auto tracker_pass = [&](bool gyro) {
         auto tracker = ers::tracking::make_tracker(*method, tracker_params);
         tracker->process(frames[0]);
         const double t0 = ers::pipeline::process_cpu_ms();
-        for (std::size_t i = 1; i < frames.size(); ++i) sink += tracker->process(frames[i]).flow.size();
+        for (std::size_t i = 1; i < frames.size(); ++i) {
+            if (gyro)
+                tracker->set_rotation_prior(ers::tracking::gyro_rotation(due[i], times[i - 1], times[i]));
+            sink += tracker->process(frames[i]).flow.size();
+        }
         return (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);
     };
-    bare_pass();  // warm-up of both (first-touch of buffers, OpenCV's lazy initialisation)
-    tracker_pass();
-    double best_bare = 1e30, best_tracker = 1e30;
-    for (int r = 0; r < repeats; ++r) {  // alternating passes, so a neighbour's load hits both alike
+    bare_pass();  // warm-up of all three (first-touch of buffers, OpenCV's lazy initialisation)
+    tracker_pass(false);
+    tracker_pass(true);
+    double best_bare = 1e30, best_tracker = 1e30, best_gyro = 1e30;
+    for (int r = 0; r < repeats; ++r) {  // alternating passes, so a neighbour's load hits all alike
         best_bare = std::min(best_bare, bare_pass());
-        best_tracker = std::min(best_tracker, tracker_pass());
+        best_tracker = std::min(best_tracker, tracker_pass(false));
+        best_gyro = std::min(best_gyro, tracker_pass(true));
     }
     if (sink == 0) std::cerr << "(no vectors)\n";
     std::printf(
@@ -109,7 +127,11 @@ int run_bench_tracking(const std::vector<std::string>& args) {
     std::printf("  tracker (%s):%*s %.3f ms/frame\n", ers::tracking::to_string(*method),
                 static_cast<int>(29 - std::string(ers::tracking::to_string(*method)).size()), "",
                 best_tracker);
+    std::printf("  tracker (%s), gyro prior:%*s %.3f ms/frame\n", ers::tracking::to_string(*method),
+                static_cast<int>(17 - std::string(ers::tracking::to_string(*method)).size()), "", best_gyro);
     std::printf("  ratio tracker / bare: %.2fx (target <= 1.30x)\n", best_tracker / best_bare);
+    std::printf("  ratio tracker with the gyro prior / bare: %.2fx (what the pipeline runs)\n",
+                best_gyro / best_bare);
     return 0;
 }
 
