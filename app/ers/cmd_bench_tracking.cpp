@@ -10,6 +10,7 @@
 
 #include "command.hpp"
 #include "options.hpp"
+#include "pipeline/gyro_window.hpp"
 #include "pipeline/tracking_evaluation.hpp"
 #include "sim/robot.hpp"
 #include "tracking/tracker.hpp"
@@ -55,19 +56,16 @@ int run_bench_tracking(const std::vector<std::string>& args) {
     ers::sim::SimulatedRobot robot(stream->scenario, {w, h}, static_cast<std::uint64_t>(seed));
     std::vector<cv::Mat> frames;
     std::vector<double> times;
-    // Per frame, the telemetry of the last second due by its time (causal, the pipeline's window):
-    // gathered here so the timed pass pays only for gyro_rotation, as the pipeline does.
-    std::vector<std::vector<ers::Telemetry>> due;
-    std::vector<ers::Telemetry> telemetry;
+    // Per frame, the telemetry that arrived since the previous one (the timed pass feeds it to a
+    // GyroWindow, as the pipeline does).
+    std::vector<std::vector<ers::Telemetry>> arrived;
     for (int i = 0; i < frames_n; ++i) {
         auto f = robot.next_frame();
-        for (auto& tm : robot.telemetry_until(f.t)) telemetry.push_back(tm);
-        std::erase_if(telemetry, [&](const ers::Telemetry& tm) { return tm.t < f.t - 1.0; });
+        arrived.push_back(robot.telemetry_until(f.t));
         cv::Mat grey;
         cv::cvtColor(f.image, grey, cv::COLOR_BGR2GRAY);
         frames.push_back(grey);
         times.push_back(f.t);
-        due.push_back(telemetry);
     }
     cv::setNumThreads(1);
     ers::pipeline::keep_freed_memory();
@@ -100,11 +98,16 @@ int run_bench_tracking(const std::vector<std::string>& args) {
     };
     auto tracker_pass = [&](bool gyro) {
         auto tracker = ers::tracking::make_tracker(*method, tracker_params);
+        ers::pipeline::GyroWindow window;
+        window.add(arrived[0]);
+        (void)window.rotation_to(times[0]);
         tracker->process(frames[0]);
         const double t0 = ers::pipeline::process_cpu_ms();
         for (std::size_t i = 1; i < frames.size(); ++i) {
-            if (gyro)
-                tracker->set_rotation_prior(ers::tracking::gyro_rotation(due[i], times[i - 1], times[i]));
+            if (gyro) {
+                window.add(arrived[i]);
+                if (auto R = window.rotation_to(times[i])) tracker->set_rotation_prior(*R);
+            }
             sink += tracker->process(frames[i]).flow.size();
         }
         return (ers::pipeline::process_cpu_ms() - t0) / static_cast<double>(frames.size() - 1);

@@ -9,6 +9,7 @@
 #include "common/json.hpp"
 #include "options.hpp"
 #include "pipeline/frame_source.hpp"
+#include "pipeline/gyro_window.hpp"
 #include "tracking/track_drawing.hpp"
 #include "tracking/tracker.hpp"
 
@@ -45,6 +46,10 @@ int run_track(const std::vector<std::string>& args) {
     auto& jsonl = opts.add_string("jsonl", "", "write one JSON object per frame to FILE ('-' = stdout)");
     auto& annotate =
         opts.add_string("annotate", "", "write the frames with flow and objects drawn (MJPG .avi)");
+    auto& gyro_mode = opts.add_string(
+        "gyro", "auto",
+        "the gyro's rotation prior for the egomotion method: auto (when the input carries telemetry: "
+        "sim:), on (an error without telemetry), off (image only)");
     auto& max_frames = opts.add_int("frames", 0,
                                     "stop after N frames (0 = the whole input; needed for cam: "
                                     "and sim: without frames=)");
@@ -71,6 +76,19 @@ int run_track(const std::vector<std::string>& args) {
         std::cerr << "ers track: cannot open input " << source.error().what() << "\n";
         return 2;
     }
+    // Only the simulator carries telemetry; a video or a camera has none (the console gets the robot's
+    // over the link).
+    auto* sim_source = dynamic_cast<ers::pipeline::SimFrameSource*>(source->get());
+    if (gyro_mode != "auto" && gyro_mode != "on" && gyro_mode != "off") {
+        std::cerr << "ers track: --gyro: expected auto, on or off, got '" << gyro_mode << "'\n";
+        return 2;
+    }
+    if (gyro_mode == "on" && !sim_source) {
+        std::cerr << "ers track: --gyro on: input " << input << " carries no telemetry (only sim: does)\n";
+        return 2;
+    }
+    const bool use_gyro = gyro_mode != "off" && sim_source != nullptr;
+    ers::pipeline::GyroWindow gyro;
     ers::cli::JsonlOutput output;
     if (!output.open(jsonl, "ers track")) return 2;
     std::ostream* out = output.stream();
@@ -81,6 +99,10 @@ int run_track(const std::vector<std::string>& args) {
     double total_ms = 0;
     int with_objects = 0;
     while ((max_frames == 0 || n < max_frames) && (*source)->read(frame)) {
+        if (use_gyro) {
+            gyro.add(sim_source->telemetry());
+            if (auto R = gyro.rotation_to(sim_source->truth().t)) tracker->set_rotation_prior(*R);
+        }
         auto result = tracker->process(frame);
         total_ms += result.ms;
         with_objects += result.objects.empty() ? 0 : 1;
@@ -107,7 +129,7 @@ int run_track(const std::vector<std::string>& args) {
     }
     std::cerr << "ers track: " << n << " frames, " << with_objects << " with moving objects, "
               << (n ? total_ms / n : 0.0) << " ms/frame (" << ers::tracking::to_string(*method) << ", "
-              << features << " features)\n";
+              << features << " features" << (use_gyro ? ", gyro prior" : "") << ")\n";
     return 0;
 }
 

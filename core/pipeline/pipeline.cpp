@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cmath>
 #include <condition_variable>
-#include <deque>
 #include <mutex>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
@@ -13,6 +12,7 @@
 #include "common/resources.hpp"
 #include "fusion/camera_distance.hpp"
 #include "fusion/obstacle_fusion.hpp"
+#include "pipeline/gyro_window.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 
 namespace ers::pipeline {
@@ -70,8 +70,7 @@ struct Pipeline::Impl {
     bool external_seen = false;
     Telemetry last_telemetry;
     bool has_telemetry = false;
-    std::deque<Telemetry> gyro_samples;  // the last second's telemetry, for the tracker's rotation prior
-    double previous_frame_t = std::nan("");
+    GyroWindow gyro;  // the last second's telemetry, for the tracker's rotation prior
 
     mutable std::mutex override_mutex;
     fusion::OperatorOverride override_state;
@@ -228,20 +227,12 @@ struct Pipeline::Impl {
         return samples;
     }
 
-    // The gyro's rotation from the previous frame to this one, for the tracker, when the samples cover
-    // that interval: one at or before its start and one within 0.1 s of its end (telemetry on another
-    // clock, or a stalled link, gives no prior rather than a wrong one).
+    // The gyro's rotation from the previous frame to this one, for the tracker (GyroWindow: only when the
+    // samples cover that interval).
     void set_rotation_prior(const std::vector<Telemetry>& samples, double t) {
-        for (const Telemetry& s : samples) gyro_samples.push_back(s);
-        while (!gyro_samples.empty() && gyro_samples.front().t < t - 1.0) gyro_samples.pop_front();
-        const double t0 = previous_frame_t;
-        previous_frame_t = t;
-        if (!params.gyro_prior || !tracker || !(t > t0) || gyro_samples.empty()) return;
-        std::vector<Telemetry> due;
-        for (const Telemetry& s : gyro_samples)
-            if (s.t <= t) due.push_back(s);
-        if (due.empty() || due.front().t > t0 || due.back().t < t - 0.1) return;
-        tracker->set_rotation_prior(tracking::gyro_rotation(due, t0, t));
+        gyro.add(samples);
+        const auto R = gyro.rotation_to(t);
+        if (R && params.gyro_prior && tracker) tracker->set_rotation_prior(*R);
     }
 
     FrameResult run_frame(const cv::Mat& frame, int index, double t, Clock::time_point captured,
