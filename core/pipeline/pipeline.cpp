@@ -229,10 +229,12 @@ struct Pipeline::Impl {
 
     // The gyro's rotation from the previous frame to this one, for the tracker (GyroWindow: only when the
     // samples cover that interval).
-    void set_rotation_prior(const std::vector<Telemetry>& samples, double t) {
+    bool set_rotation_prior(const std::vector<Telemetry>& samples, double t) {
         gyro.add(samples);
         const auto R = gyro.rotation_to(t);
-        if (R && params.gyro_prior && tracker) tracker->set_rotation_prior(*R);
+        if (!R || !params.gyro_prior || !tracker) return false;
+        tracker->set_rotation_prior(*R);
+        return true;
     }
 
     FrameResult run_frame(const cv::Mat& frame, int index, double t, Clock::time_point captured,
@@ -250,8 +252,9 @@ struct Pipeline::Impl {
         }
         // Tracking.
         auto t0 = Clock::now();
-        set_rotation_prior(samples, t);
+        const bool prior = set_rotation_prior(samples, t);
         if (tracking_on && tracker) {
+            r.gyro_prior = prior;
             r.tracking = tracker->process(frame);
             r.tracking.frame = index;
             r.tracking_ran = true;
@@ -602,6 +605,7 @@ Json to_json(const FrameResult& r) {
         objects.push_back(jo);
     }
     j["objects"] = objects;
+    j["gyro_prior"] = r.gyro_prior;
     Json rec = Json::object();
     rec["ran"] = r.recognition.ran;
     rec["detected"] = r.recognition.detected;

@@ -108,6 +108,8 @@ struct FrameResult {
     std::chrono::steady_clock::time_point finished;  // when the result was complete
     bool tracking_ran = false;
     tracking::TrackResult tracking;  // flow vectors with cluster labels, objects with ids
+    bool gyro_prior =
+        false;  // the tracker had the gyro's rotation for this frame (PipelineParams::gyro_prior)
     RecognitionOutput recognition;
     std::vector<fusion::DistanceMeasurement> measurements;  // readings offered to the filter this frame
     fusion::Verdict verdict;  // class, fused distance with sd and sources, geometry
@@ -119,6 +121,7 @@ struct FrameResult {
 };
 
 /// One `ers run` JSON line: {"frame", "ms": {track, recognize, fuse, total}, "objects": [...as ers track...],
+/// "gyro_prior": bool,
 /// "verdict": {class, distance_m, distance_sd_m, riser_m, tread_m, steps, slope_deg, height_m, ...},
 /// "command": {"action", ...}}.
 Json to_json(const FrameResult& result);

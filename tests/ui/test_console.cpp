@@ -156,6 +156,9 @@ class ConsoleTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(link.status().received > 5, kTimeoutMs);  // telemetry keeps flowing
         QCOMPARE(link.status().crc_errors, 0u);
         QVERIFY(c.window.statusLinkLabel()->text().contains("up"));
+        // The robot's gyro, as the link brings it, reaches the ego-motion tracker and the panel says so.
+        QTRY_VERIFY_WITH_TIMEOUT(c.last.gyro_prior, kTimeoutMs);
+        QTRY_COMPARE_WITH_TIMEOUT(c.window.trackingPanel()->rotationText(), QString("gyro"), kTimeoutMs);
     }
 
     void emergencyStopReachesRobot() {

@@ -41,6 +41,11 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent) {
     objects_ = new QLabel("-", this);
     vectors_ = new QLabel("-", this);
     ms_ = new QLabel("-", this);
+    rotation_ = new QLabel("-", this);
+    rotation_->setObjectName("cameraRotation");
+    rotation_->setToolTip(
+        tr("Where the ego-motion tracker takes the camera's rotation between frames from: the robot's gyro "
+           "(when its samples cover the frame) or the image alone"));
 
     auto* form = new QFormLayout;
     form->addRow(tr("Method"), method_);
@@ -48,6 +53,7 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("Moving objects"), objects_);
     form->addRow(tr("Flow vectors"), vectors_);
     form->addRow(tr("Tracking time"), ms_);
+    form->addRow(tr("Camera rotation"), rotation_);
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(tracking_);
     layout->addWidget(show_distance_);
@@ -94,12 +100,16 @@ tracking::Method TrackingPanel::method() const {
 int TrackingPanel::features() const {
     return features_->value();
 }
+QString TrackingPanel::rotationText() const {
+    return rotation_->text();
+}
 
 void TrackingPanel::showResult(const pipeline::FrameResult& r) {
     if (!r.tracking_ran) {
         objects_->setText(tr("(off)"));
         vectors_->setText(tr("(off)"));
         ms_->setText("-");
+        rotation_->setText("-");
         return;
     }
     QStringList ids;
@@ -108,6 +118,10 @@ void TrackingPanel::showResult(const pipeline::FrameResult& r) {
                                     : QStringLiteral("%1  (%2)").arg(ids.size()).arg(ids.join(' ')));
     vectors_->setText(QString::number(r.tracking.flow.size()));
     ms_->setText(QStringLiteral("%1 ms").arg(r.ms.track_ms, 0, 'f', 1));
+    if (method() == tracking::Method::Paper)
+        rotation_->setText(tr("not used (paper method)"));
+    else
+        rotation_->setText(r.gyro_prior ? tr("gyro") : tr("image only (no gyro samples)"));
 }
 
 }  // namespace ers::ui

@@ -29,8 +29,9 @@ class TrackingPanel : public QWidget {
     bool showDistance() const;
     tracking::Method method() const;
     int features() const;
-    /// The last frame's tracking output (objects, vectors, ms).
+    /// The last frame's tracking output (objects, vectors, ms, where the camera's rotation came from).
     void showResult(const pipeline::FrameResult& result);
+    QString rotationText() const;
 
     QPushButton* trackingButton() const { return tracking_; }
     QCheckBox* showDistanceBox() const { return show_distance_; }
@@ -49,6 +50,7 @@ class TrackingPanel : public QWidget {
     QLabel* objects_ = nullptr;
     QLabel* vectors_ = nullptr;
     QLabel* ms_ = nullptr;
+    QLabel* rotation_ = nullptr;  // where the background's rotation comes from: the gyro or the image
 };
 
 }  // namespace ers::ui
