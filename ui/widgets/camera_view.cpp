@@ -2,8 +2,10 @@
 
 #include <QPainter>
 #include <QPainterPath>
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 namespace ers::ui {
 
@@ -85,6 +87,10 @@ void CameraView::drawOverlays(QPainter& p) const {
         }
     }
     if (options_.objects && r.tracking_ran) {
+        // Ids sit above their boxes on a dark plate; when boxes are close (a person reported in parts) a
+        // plate that would cover an earlier one moves down until it is clear, so every id stays readable.
+        const QFontMetricsF fm(p.font());
+        std::vector<QRectF> plates;
         for (std::size_t i = 0; i < r.tracking.objects.size(); ++i) {
             const auto& o = r.tracking.objects[i];
             const QColor c = object_colour(static_cast<int>(i));
@@ -101,8 +107,19 @@ void CameraView::drawOverlays(QPainter& p) const {
             const QPointF ctr(o.centre.x, o.centre.y);
             p.drawLine(ctr - QPointF(5 * s, 0), ctr + QPointF(5 * s, 0));
             p.drawLine(ctr - QPointF(0, 5 * s), ctr + QPointF(0, 5 * s));
+            const QString id = QStringLiteral("#%1").arg(o.id);
+            QRectF plate(o.bbox.x, std::max(0.0, o.bbox.y - fm.height() - 2), fm.horizontalAdvance(id) + 4,
+                         fm.height() + 2);
+            for (int tries = 0; tries < 8; ++tries) {
+                const bool clear = std::none_of(plates.begin(), plates.end(),
+                                                [&](const QRectF& q) { return q.intersects(plate); });
+                if (clear) break;
+                plate.translate(0, plate.height());
+            }
+            plates.push_back(plate);
+            p.fillRect(plate, QColor(0, 0, 0, 140));
             p.setPen(c);
-            p.drawText(QPointF(o.bbox.x, o.bbox.y - 3), QStringLiteral("#%1").arg(o.id));
+            p.drawText(plate, Qt::AlignCenter, id);
         }
     }
     if (options_.roi && r.recognition.available && r.recognition.detected) {
