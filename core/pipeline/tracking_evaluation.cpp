@@ -111,8 +111,7 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
           << ",\"bbox\":[" << ob.bbox.x << "," << ob.bbox.y << "," << ob.bbox.width << "," << ob.bbox.height
           << "],\"features\":" << ob.features << ",\"age\":" << ob.age << ",\"vx\":" << ob.velocity.x
           << ",\"vy\":" << ob.velocity.y << ",\"carried\":" << (ob.carried ? 1 : 0)
-          << ",\"in_box\":" << in_box << ",\"centre_on\":\"" << label_kind(label_at(ob.centre))
-          << "\",\"on\":{";
+          << ",\"in_box\":" << in_box << ",\"centre_on\":\"" << label_kind(label_at(ob.centre)) << "\",";
         std::map<std::string, int> on;
         std::map<int, int> on_mover;
         for (const auto& f : r.flow) {
@@ -122,6 +121,15 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
             if (l >= sim::label::kMoverBase && l < sim::label::kWallBase)
                 ++on_mover[l - sim::label::kMoverBase];
         }
+        if (bg && bg->valid && !prev.empty()) {
+            // The shadow test's share over the object's features: the rotation's homography, the floor's.
+            std::vector<cv::Point2f> pts;
+            for (const auto& f : r.flow)
+                if (f.cluster == static_cast<int>(k) && f.object) pts.push_back(f.to);
+            o << "\"sh\":[" << tracking::achromatic_change(image, prev, bg->model, pts, 3) << ","
+              << tracking::achromatic_change(image, prev, *bg, pts, 3) << "],";
+        }
+        o << "\"on\":{";
         bool first = true;
         for (const auto& [name, c] : on) o << (first ? "" : ",") << "\"" << name << "\":" << c, first = false;
         o << "},\"on_mover\":{";

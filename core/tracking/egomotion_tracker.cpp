@@ -545,16 +545,38 @@ float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotrop
 
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const cv::Matx33d& prev_to_cur,
                         const std::vector<cv::Point2f>& points, int radius) {
+    const cv::Matx33d back = prev_to_cur.inv();
+    return achromatic_change(
+        cur, prev, [&back](const cv::Point2f& q) { return apply(back, q); }, points, radius);
+}
+
+cv::Point2f predict_inverse(const BackgroundMotion& bg, const cv::Point2f& q) {
+    cv::Point2f p = apply(bg.model.inv(), q);
+    if (!bg.floor) return p;
+    // The floor's parallax depends on the previous position: fixed-point steps (the motion is small).
+    for (int k = 0; k < 3; ++k) p += q - predict(bg, p);
+    return p;
+}
+
+float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg,
+                        const std::vector<cv::Point2f>& points, int radius) {
+    if (!bg.floor) return achromatic_change(cur, prev, bg.model, points, radius);
+    return achromatic_change(
+        cur, prev, [&bg](const cv::Point2f& q) { return predict_inverse(bg, q); }, points, radius);
+}
+
+float achromatic_change(const cv::Mat& cur, const cv::Mat& prev,
+                        const std::function<cv::Point2f(const cv::Point2f&)>& back,
+                        const std::vector<cv::Point2f>& points, int radius) {
     if (cur.type() != CV_8UC3 || prev.type() != CV_8UC3 || cur.size() != prev.size() || points.empty())
         return -1.0f;
-    const cv::Matx33d back = prev_to_cur.inv();
     int changed = 0, achromatic = 0;
     for (const auto& p : points) {
         const int cx = cvRound(p.x), cy = cvRound(p.y);
         for (int y = std::max(0, cy - radius); y <= std::min(cur.rows - 1, cy + radius); ++y) {
             const cv::Vec3b* row = cur.ptr<cv::Vec3b>(y);
             for (int x = std::max(0, cx - radius); x <= std::min(cur.cols - 1, cx + radius); ++x) {
-                const cv::Point2f q = apply(back, cv::Point2f(static_cast<float>(x), static_cast<float>(y)));
+                const cv::Point2f q = back(cv::Point2f(static_cast<float>(x), static_cast<float>(y)));
                 const int px = cvRound(q.x), py = cvRound(q.y);
                 if (px < 0 || py < 0 || px >= prev.cols || py >= prev.rows) continue;
                 const cv::Vec3b c = row[x], o = prev.at<cv::Vec3b>(py, px);
@@ -570,6 +592,18 @@ float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const cv::Matx3
         }
     }
     return changed < 8 ? -1.0f : static_cast<float>(achromatic) / changed;
+}
+
+cv::Point2f medoid(const std::vector<cv::Point2f>& pts) {
+    if (pts.empty()) return {0, 0};
+    std::size_t best = 0;
+    double best_sum = std::numeric_limits<double>::infinity();
+    for (std::size_t a = 0; a < pts.size(); ++a) {
+        double sum = 0;
+        for (std::size_t b = 0; b < pts.size() && sum < best_sum; ++b) sum += cv::norm(pts[a] - pts[b]);
+        if (sum < best_sum) best_sum = sum, best = a;
+    }
+    return pts[best];
 }
 
 namespace {
@@ -802,6 +836,10 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                                             yaw_mean_px_ + params_.background_max_yaw_px) -
                                  yaw_mean_px_);
         }
+        const bool gyro_frame =
+            has_rotation_prior_ && (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
+        const bool median_centre =
+            params_.detection_median_centre || (gyro_frame && params_.gyro_median_centre);
         if (background_.valid) {
             // A detection from a set of flow indices: centre (centroid, or median with
             // detection_median_centre), box, and the median of their motions as its velocity.
@@ -819,7 +857,9 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 }
                 std::nth_element(vx.begin(), vx.begin() + vx.size() / 2, vx.end());
                 std::nth_element(vy.begin(), vy.begin() + vy.size() / 2, vy.end());
-                if (params_.detection_median_centre) {
+                if (params_.detection_medoid_centre) {
+                    o.centre = medoid(pts);
+                } else if (median_centre) {
                     std::vector<float> xs, ys;
                     for (const auto& p : pts) xs.push_back(p.x), ys.push_back(p.y);
                     std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
@@ -896,8 +936,6 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 std::max(params_.residual_min_px, params_.residual_noise_factor * (n ? sorted[n / 2] : 0.0f));
             // residual_max_px: where every corner moves (all on movers and their shadows), the median is
             // the movers' own motion; with a background from the gyro the relative threshold is capped.
-            const bool gyro_frame =
-                has_rotation_prior_ && (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
             const double residual_max = gyro_frame ? params_.gyro_residual_max_px : params_.residual_max_px;
             const double window_max =
                 gyro_frame ? params_.gyro_residual_window_max_px : params_.residual_window_max_px;
@@ -1105,20 +1143,23 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 }
             }
             std::vector<std::vector<int>> kept;
+            auto shadow_share = [&](const std::vector<cv::Point2f>& pts, int radius) {
+                return params_.shadow_floor_warp
+                           ? achromatic_change(frame, prev_frame_, background_, pts, radius)
+                           : achromatic_change(frame, prev_frame_, background_.model, pts, radius);
+            };
             // The moving-shadow test of a group (false: drop it; it may keep only its rescued corners).
             auto not_shadow = [&](std::vector<int>& g, int min_size) {
                 if (params_.shadow_max_achromatic >= 1.0) return true;
                 std::vector<cv::Point2f> pts;
                 for (int i : g) pts.push_back(to[i]);
-                if (achromatic_change(frame, prev_frame_, background_.model, pts, 3) <=
-                    params_.shadow_max_achromatic)
-                    return true;
+                if (shadow_share(pts, 3) <= params_.shadow_max_achromatic) return true;
                 // A moving shadow: the floor got darker (or lighter), its colour stayed. Or a person
                 // grouped with their shadow: the corners whose own window changed colour are theirs.
                 if (params_.shadow_rescue_max_achromatic < 0) return false;
                 std::vector<int> rescued;
                 for (int i : g) {
-                    const float a = achromatic_change(frame, prev_frame_, background_.model, {to[i]}, 3);
+                    const float a = shadow_share({to[i]}, 3);
                     if (a >= 0 && a <= params_.shadow_rescue_max_achromatic) rescued.push_back(i);
                 }
                 if (static_cast<int>(rescued.size()) < min_size) return false;
@@ -1287,8 +1328,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         if (gap >= 0 && !near.contains(cv::Point(cvRound(to[i].x), cvRound(to[i].y))))
                             continue;
                         if (params_.shadow_max_achromatic < 1.0 &&
-                            achromatic_change(frame, prev_frame_, background_.model, {to[i]}, 3) >
-                                params_.shadow_max_achromatic)
+                            shadow_share({to[i]}, 3) > params_.shadow_max_achromatic)
                             continue;  // a shadow's corner
                         merged[k].push_back(i), in_group[i] = 1;
                     }

@@ -151,6 +151,18 @@ float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotrop
 /// an object replaces its colour. -1 when too few pixels changed or the frames are not BGR.
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const cv::Matx33d& prev_to_cur,
                         const std::vector<cv::Point2f>& points, int radius);
+/// The same with the pixels' previous positions from `back` (this frame -> previous frame).
+float achromatic_change(const cv::Mat& cur, const cv::Mat& prev,
+                        const std::function<cv::Point2f(const cv::Point2f&)>& back,
+                        const std::vector<cv::Point2f>& points, int radius);
+/// The same through the background model's inverse, the floor's parallax included (floor model: a
+/// shadow on the floor is compared with the floor where it was, not only where the rotation put it).
+float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg,
+                        const std::vector<cv::Point2f>& points, int radius);
+/// The point of `pts` with the least summed distance to the others ({0, 0} when empty).
+cv::Point2f medoid(const std::vector<cv::Point2f>& pts);
+/// Where the background point now at q was in the previous frame (predict's inverse).
+cv::Point2f predict_inverse(const BackgroundMotion& bg, const cv::Point2f& q);
 
 class EgoMotionTracker : public Tracker {
   public:

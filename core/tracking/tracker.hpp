@@ -283,6 +283,8 @@ struct TrackerParams {
     double gyro_residual_max_px = 1.0;
     double gyro_residual_window_max_px = 3.0;
     double gyro_group_coherence_px = 1.0;
+    bool gyro_median_centre = true;   // frames with the prior: detection_median_centre (session 10: +1.7 to
+                                      // +3.4 points on seeds 1 / 21 / 61 with it, -1 to -1.8 without it)
     double gyro_pitch_min_share = 0;  // > 0 with gyro_pitch_weight: a second fit with the pitch free wins
                                       // when the gyro-pitch fit explains fewer than this share of its vectors
     int gyro_sample = 2;
@@ -311,6 +313,15 @@ struct TrackerParams {
                                           // min_object_features)
     double group_split_x_min_height = 0;  // ... and each part's corners spanning at least this share of
                                           // the group's height
+    // Session 10. The shadow test (shadow_max_achromatic) compares each pixel with the previous frame
+    // where the background model puts it back: with the floor's parallax (floor model), not only the
+    // rotation's homography (a walking camera's floor moves by a few px more than the rotation).
+    bool shadow_floor_warp = false;
+    // A group's centre is its medoid: the corner with the least summed distance to the others (a corner
+    // of the group, so on the mover that holds most of them; a centroid or a coordinate-wise median of a
+    // group spanning two movers, or a mover and its shadow, falls between them). Overrides
+    // detection_median_centre.
+    bool detection_medoid_centre = false;
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

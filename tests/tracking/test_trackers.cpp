@@ -395,3 +395,39 @@ TEST(EgoMotionFloorModel, GyroRotationIntegratesTheRatesOverTheFrame) {
     const cv::Matx33d none = gyro_rotation({}, 0.0, 0.033);
     EXPECT_EQ(none, cv::Matx33d::eye());
 }
+
+TEST(EgoMotionTracker, WithTheGyroAGroupsCentreIsItsCornersMedian) {
+    // A mover (a big textured patch) trailing a chain of small patches that move with it (as a person's
+    // shadow or a second mover linked to the first): one group, most of its corners on the big patch. Its
+    // centroid lies right of the big patch; the median of its corners (gyro_median_centre, frames with a
+    // rotation prior) on it. The camera stands still and the prior says so.
+    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
+    for (int k = 0; k < 12; ++k) {
+        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
+        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
+    }
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    std::vector<Patch> patches{{texture({44, 60}, 70, 1.2), {40, 80}, {3, 0}}};
+    for (int k = 0; k < 4; ++k)
+        patches.push_back({texture({16, 16}, 71u + k, 1.2), {96.0f + 28.0f * k, 100}, {3, 0}});
+    auto centre_x = [&](bool median) {
+        TrackerParams p;
+        p.gyro_median_centre = median;
+        EgoMotionTracker tracker(p);
+        std::vector<float> xs;
+        for (int i = 0; i < 14; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(render(bg, camera, patches, i));
+            if (i >= 6 && r.objects.size() == 1) xs.push_back(r.objects[0].centre.x - 3.0f * i);
+        }
+        return xs;
+    };
+    const std::vector<float> with = centre_x(true), without = centre_x(false);
+    ASSERT_GE(with.size(), 6u);
+    for (float x : with)
+        EXPECT_LT(x, 40.0f + 44.0f) << "the median lies on the big patch";  // its right edge at 84
+    ASSERT_GE(without.size(), 6u);
+    float mean = 0;
+    for (float x : without) mean += x / static_cast<float>(without.size());
+    EXPECT_GT(mean, 84.0f) << "the centroid lies beside it";
+}
