@@ -312,9 +312,16 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
             if (l == sim::label::kFloor) on_floor.push_back(f.to);
         }
         // [count, share] per set: the pooled shadow test (achromatic_change) of those corners.
+        // then with the gain test (achromatic_change's gain_tolerance 0.1, 0.2) and the floor's warp.
         o << ",\"sh_mover\":[" << on_mover.size() << ","
-          << tracking::achromatic_change(image, prev, bg->model, on_mover, 3) << "],\"sh_floor\":["
-          << on_floor.size() << "," << tracking::achromatic_change(image, prev, bg->model, on_floor, 3);
+          << tracking::achromatic_change(image, prev, bg->model, on_mover, 3) << ","
+          << tracking::achromatic_change(image, prev, bg->model, on_mover, 3, 0.1) << ","
+          << tracking::achromatic_change(image, prev, bg->model, on_mover, 3, 0.2) << ","
+          << tracking::achromatic_change(image, prev, *bg, on_mover, 3, 0.1) << "],\"sh_floor\":["
+          << on_floor.size() << "," << tracking::achromatic_change(image, prev, bg->model, on_floor, 3) << ","
+          << tracking::achromatic_change(image, prev, bg->model, on_floor, 3, 0.1) << ","
+          << tracking::achromatic_change(image, prev, bg->model, on_floor, 3, 0.2) << ","
+          << tracking::achromatic_change(image, prev, *bg, on_floor, 3, 0.1);
         o << "]";
     }
     o << "}\n";

@@ -544,10 +544,10 @@ float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotrop
 }
 
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const cv::Matx33d& prev_to_cur,
-                        const std::vector<cv::Point2f>& points, int radius) {
+                        const std::vector<cv::Point2f>& points, int radius, double gain_tolerance) {
     const cv::Matx33d back = prev_to_cur.inv();
     return achromatic_change(
-        cur, prev, [&back](const cv::Point2f& q) { return apply(back, q); }, points, radius);
+        cur, prev, [&back](const cv::Point2f& q) { return apply(back, q); }, points, radius, gain_tolerance);
 }
 
 cv::Point2f predict_inverse(const BackgroundMotion& bg, const cv::Point2f& q) {
@@ -559,18 +559,20 @@ cv::Point2f predict_inverse(const BackgroundMotion& bg, const cv::Point2f& q) {
 }
 
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg,
-                        const std::vector<cv::Point2f>& points, int radius) {
-    if (!bg.floor) return achromatic_change(cur, prev, bg.model, points, radius);
+                        const std::vector<cv::Point2f>& points, int radius, double gain_tolerance) {
+    if (!bg.floor) return achromatic_change(cur, prev, bg.model, points, radius, gain_tolerance);
     return achromatic_change(
-        cur, prev, [&bg](const cv::Point2f& q) { return predict_inverse(bg, q); }, points, radius);
+        cur, prev, [&bg](const cv::Point2f& q) { return predict_inverse(bg, q); }, points, radius,
+        gain_tolerance);
 }
 
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev,
                         const std::function<cv::Point2f(const cv::Point2f&)>& back,
-                        const std::vector<cv::Point2f>& points, int radius) {
+                        const std::vector<cv::Point2f>& points, int radius, double gain_tolerance) {
     if (cur.type() != CV_8UC3 || prev.type() != CV_8UC3 || cur.size() != prev.size() || points.empty())
         return -1.0f;
     int changed = 0, achromatic = 0;
+    std::vector<float> darker, lighter;  // gain_tolerance: log gains of the achromatic changed pixels
     for (const auto& p : points) {
         const int cx = cvRound(p.x), cy = cvRound(p.y);
         for (int y = std::max(0, cy - radius); y <= std::min(cur.rows - 1, cy + radius); ++y) {
@@ -587,8 +589,23 @@ float achromatic_change(const cv::Mat& cur, const cv::Mat& prev,
                 float d = 0;
                 for (int k = 0; k < 3; ++k)
                     d = std::max(d, std::abs(static_cast<float>(c[k]) / sc - static_cast<float>(o[k]) / so));
-                achromatic += d < 0.04f;
+                if (d >= 0.04f) continue;
+                if (gain_tolerance > 0)
+                    (sc < so ? darker : lighter).push_back(std::log(static_cast<float>(sc) / so));
+                else
+                    ++achromatic;
             }
+        }
+    }
+    if (gain_tolerance > 0) {
+        // A shadow scales the floor by one factor (the light's share it blocks): the pixels it reaches
+        // darken by that factor, those it leaves brighten by its inverse, whatever the floor's texture. An
+        // object over a floor of its own colour changes them by as many factors as its texture has shades.
+        for (auto* v : {&darker, &lighter}) {
+            if (v->empty()) continue;
+            std::nth_element(v->begin(), v->begin() + v->size() / 2, v->end());
+            const float m = (*v)[v->size() / 2];
+            for (float g : *v) achromatic += std::abs(g - m) <= gain_tolerance;
         }
     }
     return changed < 8 ? -1.0f : static_cast<float>(achromatic) / changed;
@@ -999,6 +1016,20 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     }
                 }
             }
+            const double parallax_m =
+                gyro_frame ? params_.gyro_residual_parallax_m : params_.residual_parallax_m;
+            if (parallax_m > 0 && background_.floor) {
+                // The floor's parallax grows towards the camera, and with it the image error of the fitted
+                // translation: a floor corner's thresholds are at least the image motion that a
+                // translation error of parallax_m metres per frame gives there.
+                for (int i = 0; i < n; ++i) {
+                    const double b = (from[i].y - background_.cy) / background_.focal;
+                    const double t = parallax_m * background_.focal * floor_inverse_depth(background_, b);
+                    thr_at[i] = std::max(thr_at[i], t);
+                    const int c = std::max(1, hist[i]->count);
+                    if (std::isfinite(wthr_at[i])) wthr_at[i] = std::max(wthr_at[i], t * c);
+                }
+            }
             std::unordered_map<int, int> streaks;
             std::vector<int> movers;
             std::vector<uchar> is_mover(n, 0);
@@ -1144,9 +1175,10 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             }
             std::vector<std::vector<int>> kept;
             auto shadow_share = [&](const std::vector<cv::Point2f>& pts, int radius) {
+                const double g = params_.shadow_gain_tolerance;
                 return params_.shadow_floor_warp
-                           ? achromatic_change(frame, prev_frame_, background_, pts, radius)
-                           : achromatic_change(frame, prev_frame_, background_.model, pts, radius);
+                           ? achromatic_change(frame, prev_frame_, background_, pts, radius, g)
+                           : achromatic_change(frame, prev_frame_, background_.model, pts, radius, g);
             };
             // The moving-shadow test of a group (false: drop it; it may keep only its rescued corners).
             auto not_shadow = [&](std::vector<int>& g, int min_size) {

@@ -149,16 +149,19 @@ float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotrop
 /// brightness changed by 15 %+ against the previous frame carried by the background model, the share whose
 /// colour (chromaticity b, g, r over their sum) stayed within 0.04: a shadow only scales the floor's shade,
 /// an object replaces its colour. -1 when too few pixels changed or the frames are not BGR.
+/// With gain_tolerance > 0 (TrackerParams::shadow_gain_tolerance) a changed pixel counts only when its
+/// brightness gain (log of this frame's sum over the previous one's) also lies within that of the median
+/// gain of the pixels changing the same way: a shadow scales every floor pixel it reaches by one factor.
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const cv::Matx33d& prev_to_cur,
-                        const std::vector<cv::Point2f>& points, int radius);
+                        const std::vector<cv::Point2f>& points, int radius, double gain_tolerance = 0);
 /// The same with the pixels' previous positions from `back` (this frame -> previous frame).
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev,
                         const std::function<cv::Point2f(const cv::Point2f&)>& back,
-                        const std::vector<cv::Point2f>& points, int radius);
+                        const std::vector<cv::Point2f>& points, int radius, double gain_tolerance = 0);
 /// The same through the background model's inverse, the floor's parallax included (floor model: a
 /// shadow on the floor is compared with the floor where it was, not only where the rotation put it).
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg,
-                        const std::vector<cv::Point2f>& points, int radius);
+                        const std::vector<cv::Point2f>& points, int radius, double gain_tolerance = 0);
 /// The point of `pts` with the least summed distance to the others ({0, 0} when empty).
 cv::Point2f medoid(const std::vector<cv::Point2f>& pts);
 /// Where the background point now at q was in the previous frame (predict's inverse).

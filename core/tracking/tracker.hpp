@@ -317,6 +317,16 @@ struct TrackerParams {
     // where the background model puts it back: with the floor's parallax (floor model), not only the
     // rotation's homography (a walking camera's floor moves by a few px more than the rotation).
     bool shadow_floor_warp = false;
+    // > 0: the shadow test also asks the changed pixels' brightness gains to agree within this (log
+    // units; achromatic_change): a shadow scales the floor by one factor, a grey object over a grey floor
+    // does not (0 = off: colour only).
+    double shadow_gain_tolerance = 0;
+    // > 0 (floor model): a corner's mover thresholds are at least the floor's image motion there for a
+    // camera translation of this many metres per frame (f / depth x this; the fitted translation's
+    // error shows most near the feet; 0 = off).
+    double residual_parallax_m = 0;
+    double gyro_residual_parallax_m = 0.004;  // frames with the prior: the same (session 10: seeds 1 / 21 /
+                                              // 61 +1.0 / +1.3 / +0.1 points; image-only it lost 0.7 / 4.5)
     // A group's centre is its medoid: the corner with the least summed distance to the others (a corner
     // of the group, so on the mover that holds most of them; a centroid or a coordinate-wise median of a
     // group spanning two movers, or a mover and its shadow, falls between them). Overrides

@@ -431,3 +431,28 @@ TEST(EgoMotionTracker, WithTheGyroAGroupsCentreIsItsCornersMedian) {
     for (float x : without) mean += x / static_cast<float>(without.size());
     EXPECT_GT(mean, 84.0f) << "the centroid lies beside it";
 }
+
+TEST(EgoMotionTracker, WithTheGyroASlowCreepNearTheFeetIsWithinTheFloorsError) {
+    // gyro_residual_parallax_m: near the bottom of the view the floor is a metre away, and a few mm of
+    // error in the fitted translation moves it by more than a pixel, so there a residual of 0.8 px per
+    // frame is not a mover (without the floor's bound it is: the frame's threshold is 0.5 px). Higher up
+    // the same creep is reported.
+    cv::Mat bg = texture({320, 240}, 80);
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    auto reported = [&](double parallax_m, float y) {
+        TrackerParams p;
+        p.gyro_residual_parallax_m = parallax_m;
+        EgoMotionTracker tracker(p);
+        std::vector<Patch> patch{{texture({50, 30}, 81, 1.2), {100, y}, {0.8f, 0}}};
+        int frames = 0;
+        for (int i = 0; i < 16; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(render(bg, camera, patch, i));
+            frames += i >= 4 && !r.objects.empty();
+        }
+        return frames;
+    };
+    EXPECT_EQ(reported(TrackerParams{}.gyro_residual_parallax_m, 205), 0);
+    EXPECT_GE(reported(0, 205), 8);
+    EXPECT_GE(reported(TrackerParams{}.gyro_residual_parallax_m, 100), 8);
+}
