@@ -55,7 +55,11 @@ int run_eval_tracking(const std::vector<std::string>& args) {
                                  "(simulator depth and poses) of static pixels instead of the tracks");
     auto& gyro = opts.add_flag("gyro",
                                "egomotion: a rotation prior per frame from the simulated gyro as the robot "
-                               "reports it (with its bias and noise; TrackerParams::gyro_weight)");
+                               "reports it (with its bias and noise; TrackerParams::gyro_weight); the "
+                               "default since session 10, as the robot's pipeline has it");
+    auto& no_gyro = opts.add_flag("no-gyro",
+                                  "egomotion image-only, without the gyro prior (the paper method never has "
+                                  "it; the table's gyro column says which a row used)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
     ers::pipeline::TrackingEvalParams p;
@@ -112,7 +116,11 @@ int run_eval_tracking(const std::vector<std::string>& args) {
     p.dump_dir = dump;
     p.diag_file = diag;
     p.oracle_background = oracle;
-    p.gyro = gyro;
+    if (gyro && no_gyro) {
+        std::cerr << "ers eval tracking: --gyro and --no-gyro exclude each other\n";
+        return 2;
+    }
+    p.gyro = !no_gyro;
     p.tracker.clusters = clusters;
     if (auto st = ers::tracking::set_params(p.tracker, set); !st) {
         std::cerr << "ers eval tracking: --set: " << st.error().what() << "\n";

@@ -553,7 +553,8 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
     std::vector<TrackingEvalRow> rows;
     for (auto mount : params.mounts)
         for (auto method : params.methods)
-            for (int f : params.features) rows.push_back({method, mount, f, {}});
+            for (int f : params.features)
+                rows.push_back({method, mount, f, params.gyro && method == tracking::Method::EgoMotion, {}});
 
     std::vector<double> gyro_err;  // --gyro --verbose: the prior's error against the true rotation
     for (auto mount : params.mounts) {
@@ -620,7 +621,7 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                         });
                     }
                     const double c0 = thread_cpu_ms();
-                    if (params.gyro && i > 0) {
+                    if (row.gyro && i > 0) {
                         // Causal: only the samples due by this frame's time (telemetry_until's order).
                         std::vector<Telemetry> due;
                         for (const auto& tm : telemetry)
@@ -730,8 +731,9 @@ std::string tracking_markdown(const std::vector<TrackingEvalRow>& rows) {
     for (auto method : methods) {
         out << "\nMethod `" << tracking::to_string(method) << "`\n\n"
             << "| camera | num_features | processing time (ms) | tracking accuracy (%) | recall (%) | "
-               "centre error (px) | accuracy, mover frames (%) | accuracy, empty frames (%) | frames |\n"
-            << "|---|---|---|---|---|---|---|---|---|\n";
+               "centre error (px) | accuracy, mover frames (%) | accuracy, empty frames (%) | frames | gyro "
+               "|\n"
+            << "|---|---|---|---|---|---|---|---|---|---|\n";
         TrackingScore total;
         int n = 0;
         for (const auto& r : rows) {
@@ -740,7 +742,8 @@ std::string tracking_markdown(const std::vector<TrackingEvalRow>& rows) {
             out << "| " << mount_name(r.camera) << " | " << r.features << " | " << fmt(s.ms_per_frame(), 2)
                 << " | " << fmt(s.accuracy(), 2) << " | " << fmt(s.recall(), 2) << " | "
                 << fmt(s.mean_centre_error(), 1) << " | " << fmt(s.mover_accuracy(), 2) << " | "
-                << fmt(s.empty_accuracy(), 2) << " | " << s.frames << " |\n";
+                << fmt(s.empty_accuracy(), 2) << " | " << s.frames << " | " << (r.gyro ? "yes" : "no")
+                << " |\n";
             add_score(total, s);
             ++n;
         }
@@ -748,7 +751,7 @@ std::string tracking_markdown(const std::vector<TrackingEvalRow>& rows) {
             out << "| average | | " << fmt(total.ms_per_frame(), 2) << " | " << fmt(total.accuracy(), 2)
                 << " | " << fmt(total.recall(), 2) << " | " << fmt(total.mean_centre_error(), 1) << " | "
                 << fmt(total.mover_accuracy(), 2) << " | " << fmt(total.empty_accuracy(), 2) << " | "
-                << total.frames << " |\n";
+                << total.frames << " | |\n";
     }
     return out.str();
 }
@@ -757,7 +760,7 @@ std::string tracking_csv(const std::vector<TrackingEvalRow>& rows) {
     std::ostringstream out;
     out << "method,camera,features,ms_per_frame,accuracy,recall,centre_error_px,accuracy_mover_frames,"
            "accuracy_empty_frames,frames,mover_frames,correct,true_movers,recalled,false_alarm_frames,"
-           "missed_frames\n";
+           "missed_frames,gyro\n";
     for (const auto& r : rows) {
         const auto& s = r.score;
         out << tracking::to_string(r.method) << "," << mount_name(r.camera) << "," << r.features << ","
@@ -765,7 +768,7 @@ std::string tracking_csv(const std::vector<TrackingEvalRow>& rows) {
             << fmt(s.mean_centre_error(), 3) << "," << fmt(s.mover_accuracy(), 3) << ","
             << fmt(s.empty_accuracy(), 3) << "," << s.frames << "," << s.mover_frames << "," << s.correct
             << "," << s.true_movers << "," << s.recalled << "," << s.false_alarm_frames << ","
-            << s.missed_frames << "\n";
+            << s.missed_frames << "," << (r.gyro ? 1 : 0) << "\n";
     }
     return out.str();
 }

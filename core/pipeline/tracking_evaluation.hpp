@@ -100,6 +100,7 @@ struct TrackingEvalRow {
     tracking::Method method = tracking::Method::Paper;
     sim::MountKind camera = sim::MountKind::Fixed;
     int features = 300;
+    bool gyro = false;  // the egomotion rows of a run with TrackingEvalParams::gyro (the paper's never)
     TrackingScore score;
 };
 
@@ -131,7 +132,8 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
 /// Table 1's shape (camera, features, ms/frame, accuracy) plus recall, centre error and the split of
 /// accuracy over frames with and without a mover; one table per method.
 std::string tracking_markdown(const std::vector<TrackingEvalRow>& rows);
-/// method,camera,features,ms_per_frame,accuracy,recall,centre_error_px,frames,mover_frames,...
+/// method,camera,features,ms_per_frame,accuracy,recall,centre_error_px,frames,mover_frames,...,gyro (the
+/// last column: 1 when the row's tracker had the gyro prior).
 std::string tracking_csv(const std::vector<TrackingEvalRow>& rows);
 
 }  // namespace ers::pipeline

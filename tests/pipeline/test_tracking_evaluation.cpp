@@ -108,6 +108,41 @@ TEST(TrackingEvaluation, AccuracyFloorOnAFixedSeedStream) {
     }
 }
 
+// The gyro prior (TrackingEvalParams::gyro, `ers eval tracking`'s default since session 10) reaches the
+// egomotion rows only, and the markdown table and the CSV say which rows had it (the CSV's old columns
+// first, as before).
+TEST(TrackingEvaluation, GyroRowsAreMarkedInTheTableAndTheCsv) {
+    TrackingEvalParams p;
+    p.streams = 2;
+    p.frames = 12;
+    p.features = {300};
+    p.mounts = {sim::MountKind::Walking};
+    p.gyro = true;
+    auto rows = evaluate_tracking(p);
+    ASSERT_TRUE(rows.ok()) << rows.error().what();
+    ASSERT_EQ(rows->size(), 2u);
+    for (const auto& r : *rows) EXPECT_EQ(r.gyro, r.method == tracking::Method::EgoMotion);
+    const std::string csv = tracking_csv(*rows);
+    EXPECT_EQ(csv.substr(0, csv.find('\n')),
+              "method,camera,features,ms_per_frame,accuracy,recall,centre_error_px,accuracy_mover_frames,"
+              "accuracy_empty_frames,frames,mover_frames,correct,true_movers,recalled,false_alarm_frames,"
+              "missed_frames,gyro");
+    auto line_of = [&](const std::string& method) {
+        const std::size_t a = csv.find("\n" + method + ",walking,300,");
+        return a == std::string::npos ? std::string() : csv.substr(a + 1, csv.find('\n', a + 1) - a - 1);
+    };
+    EXPECT_EQ(line_of("paper").substr(line_of("paper").size() - 2), ",0");
+    EXPECT_EQ(line_of("egomotion").substr(line_of("egomotion").size() - 2), ",1");
+    const std::string md = tracking_markdown(*rows);
+    EXPECT_NE(md.find("| frames | gyro |"), std::string::npos);
+    EXPECT_NE(md.find(" | yes |"), std::string::npos);
+    EXPECT_NE(md.find(" | no |"), std::string::npos);
+    p.gyro = false;
+    auto plain = evaluate_tracking(p);
+    ASSERT_TRUE(plain.ok());
+    for (const auto& r : *plain) EXPECT_FALSE(r.gyro);
+}
+
 // KNOWN FAILING (disabled, see docs/tracking.md "Not done"): in the simulator a person splits into several
 // residual groups (legs, body, shadow) whose ids alternate, so the id inside the box changes ~46 times in 90
 // frames (29 with the grouping of commit 4685c16, 30 with session 3's rotation model and velocity-measuring
