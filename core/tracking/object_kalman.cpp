@@ -56,6 +56,16 @@ void ConstantVelocityKalman::shift(const cv::Point2f& d) {
 
 ObjectTrackSet::ObjectTrackSet(const TrackerParams& params) : params_(params) {}
 
+void ObjectTrackSet::note_extent(Track& t, const ObjectDetection& det, double shrink) {
+    const cv::Rect& b = det.bbox;
+    const cv::Point2f d = det.has_velocity ? det.velocity : t.filter.position() - t.updated_at;
+    const cv::Rect u = t.extent.area() > 0 ? (t.extent + cv::Point(cvRound(d.x), cvRound(d.y))) | b : b;
+    // Each side part of the way back to the newest box: a part lost long ago stops widening the extent.
+    auto toward = [shrink](int from, int to) { return from + cvRound(shrink * (to - from)); };
+    t.extent = cv::Rect(cv::Point(toward(u.x, b.x), toward(u.y, b.y)),
+                        cv::Point(toward(u.br().x, b.br().x), toward(u.br().y, b.br().y)));
+}
+
 void ObjectTrackSet::reset() {
     tracks_.clear();
     next_id_ = 1;
@@ -63,7 +73,8 @@ void ObjectTrackSet::reset() {
 
 std::vector<std::pair<int, bool>> ObjectTrackSet::keys() const {
     std::vector<std::pair<int, bool>> out;
-    for (const auto& t : tracks_) out.emplace_back(t.key, t.confirmed);
+    for (const auto& t : tracks_)
+        if (!t.retired) out.emplace_back(t.key, t.confirmed);
     return out;
 }
 
@@ -71,6 +82,7 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
                                                   std::vector<int>* detection_to_object,
                                                   std::vector<int>* detection_to_key,
                                                   const std::vector<int>* quiet) {
+    std::erase_if(tracks_, [](const Track& t) { return t.retired; });
     for (auto& t : tracks_) {
         t.filter.predict();
         ++t.age;
@@ -124,6 +136,7 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
             tracks_[i].missed += 1;
             tracks_[i].carried = true;
             tracks_[i].still = detections[j].still;
+            note_extent(tracks_[i], detections[j], params_.part_extent_shrink);
             tracks_[i].bbox = detections[j].bbox;
             tracks_[i].features = detections[j].features;
             tracks_[i].updated_at = tracks_[i].filter.position();
@@ -144,6 +157,7 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
                 tracks_[i].filter.update(detections[j].centre);
             tracks_[i].hits += 1;
             tracks_[i].missed = 0;
+            note_extent(tracks_[i], detections[j], params_.part_extent_shrink);
             tracks_[i].bbox = detections[j].bbox;
             tracks_[i].features = detections[j].features;
             tracks_[i].updated_at = tracks_[i].filter.position();
@@ -186,6 +200,7 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
             detections[j].bbox,
             detections[j].features,
             detections[j].centre};
+        t.extent = detections[j].bbox;
         if (detections[j].has_velocity && params_.velocity_noise > 0)
             t.filter.set_velocity(detections[j].velocity);
         det_track[j] = static_cast<int>(tracks_.size());
@@ -205,10 +220,38 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
         if (t.carried && t.still &&
             (t.missed > params_.report_coasting_frames || t.hits < params_.coast_min_hits))
             continue;
+        if (!t.confirmed && t.hits >= params_.confirm_frames && params_.hold_parts) {
+            // Inside the recent extent of an object seen in this frame: its other part, held back.
+            const cv::Point c(cvRound(detections[j].centre.x), cvRound(detections[j].centre.y));
+            const bool part = std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& u) {
+                return &u != &t && u.confirmed && !u.retired && u.missed == 0 &&
+                       u.bbox.area() < params_.part_max_box_share * u.extent.area() && u.extent.contains(c);
+            });
+            if (part) continue;
+        }
         if (!t.confirmed && t.hits >= params_.confirm_frames) {
             t.confirmed = true;
             t.id = next_id_++;
             t.first_reported_age = t.age;
+            if (params_.id_handover) {
+                // A confirmed track missed in this frame whose prediction the new box holds: the same
+                // object, re-formed (its legs' group lost, its body's found). The new track goes on with
+                // its id and age; the old one ends here.
+                const cv::Rect box = detections[j].bbox;
+                Track* heir = nullptr;
+                for (Track& u : tracks_)
+                    if (&u != &t && u.confirmed && !u.retired && u.missed >= 1 && !u.carried &&
+                        box.contains(
+                            cv::Point(cvRound(u.filter.position().x), cvRound(u.filter.position().y))) &&
+                        (!heir || u.first_reported_age < heir->first_reported_age))
+                        heir = &u;
+                if (heir) {
+                    --next_id_;
+                    t.id = heir->id;
+                    t.first_reported_age = t.age - (heir->age - heir->first_reported_age);
+                    heir->retired = true;
+                }
+            }
         }
         if (!t.confirmed) continue;
         TrackedObject o;
@@ -222,12 +265,19 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
         if (detection_to_object) (*detection_to_object)[j] = static_cast<int>(out.size());
         out.push_back(o);
     }
+    const std::ptrdiff_t detected = static_cast<std::ptrdiff_t>(out.size());
     if (params_.report_coasting_frames > 0) {
         for (const Track& t : tracks_) {
             if (!t.confirmed || t.carried || t.missed < 1 || t.missed > params_.report_coasting_frames ||
                 t.hits < params_.coast_min_hits)
                 continue;
             if (quiet && std::find(quiet->begin(), quiet->end(), t.key) != quiet->end()) continue;
+            if (t.retired) continue;
+            const cv::Point centre(cvRound(t.filter.position().x), cvRound(t.filter.position().y));
+            if (params_.coast_hidden_by_detected &&
+                std::any_of(out.begin(), out.begin() + detected,
+                            [&](const TrackedObject& d) { return d.bbox.contains(centre); }))
+                continue;
             TrackedObject o;
             o.id = t.id;
             o.centre = t.filter.position();

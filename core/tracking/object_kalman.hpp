@@ -80,6 +80,7 @@ class ObjectTrackSet {
             const cv::Point2f d = motion(p) - p;
             t.filter.shift(d);
             t.updated_at += d;
+            t.extent += cv::Point(cvRound(d.x), cvRound(d.y));
         }
     }
     /// Tracks alive (confirmed or not, seen or coasting).
@@ -100,7 +101,13 @@ class ObjectTrackSet {
         cv::Point2f updated_at;  // the filter's position after that detection (moved along by warp())
         bool carried = false;    // this frame's measurement came from its own corners (no group)
         bool still = false;      // ... that do not move
+        bool retired = false;    // its id went to a re-formed track (id_handover): gone at the next update
+        cv::Rect extent{};       // its recent boxes' union, at updated_at (TrackerParams::hold_parts)
     };
+    // Moves t.extent on by the detection's own motion (its median flow; else the filter's move since its
+    // last update, which a part lost or found makes jump) and joins this frame's box to it. Call after the
+    // filter's update, before updated_at moves on.
+    static void note_extent(Track& t, const ObjectDetection& d, double shrink);
     TrackerParams params_;
     std::vector<Track> tracks_;
     int next_id_ = 1;

@@ -84,6 +84,8 @@ Status validate(const TrackerParams& p) {
     if (p.group_min_mover_share < 0 || p.group_min_mover_share > 1)
         return bad("group_min_mover_share", "must be in [0, 1]");
     if (p.coast_min_hits < 1) return bad("coast_min_hits", "must be >= 1");
+    if (p.part_extent_shrink < 0 || p.part_extent_shrink > 1)
+        return bad("part_extent_shrink", "must be in [0, 1]");
     return {};
 }
 
@@ -158,6 +160,11 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(residual_window_min_px, v)
     ERS_PARAM(report_coasting_frames, i)
     ERS_PARAM(coast_min_hits, i)
+    ERS_PARAM(id_handover, v != 0)
+    ERS_PARAM(coast_hidden_by_detected, v != 0)
+    ERS_PARAM(hold_parts, v != 0)
+    ERS_PARAM(part_extent_shrink, v)
+    ERS_PARAM(part_max_box_share, v)
     ERS_PARAM(background_max_change_px, v)
     ERS_PARAM(background_prior_min_share, v)
     ERS_PARAM(background_excludes_boxes_px, v)

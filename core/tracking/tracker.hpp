@@ -151,6 +151,21 @@ struct TrackerParams {
                                           // detection, at the Kalman prediction (0 = detected objects only)
     int coast_min_hits = 5;               // ... when it was detected in at least this many frames, and its
                                           // predicted box is still inside the frame
+    // Session 10 (ids of one object; docs/tracking.md): a person's group often re-forms (the legs' group
+    // lost, the body's found) as a new track while the old one coasts beside it, and the id changes.
+    bool id_handover = true;  // a track confirmed while a confirmed one coasts where it is (the new box
+                              // holds the old prediction) takes the old id, and the old track ends
+    bool coast_hidden_by_detected = false;  // a coasting object is not reported when its predicted centre is
+                                            // inside an object detected in this frame (one thing, two ids;
+                                            // off: it also hides a person coasting behind another, and
+                                            // trades recall for accuracy, docs/tracking.md session 10)
+    bool hold_parts = true;  // a new track inside the recent extent of an object detected in this frame (the
+                             // union of its boxes, each side shrinking 10 % a frame towards the newest)
+                             // is not confirmed while it stays there: the object's other part (the feet
+                             // below a pole that hides the body), not a second object
+    double part_extent_shrink = 0.1;       // ... the share of the way each side moves back per frame
+    double part_max_box_share = 0.5;       // ... while the object's box in this frame covers less than this
+                                           // share of its extent (it lost parts: a whole one holds nothing)
     double background_max_change_px = -1;  // rotation model: prefer the best sample whose flow differs
                                            // from the last frame's model by at most this anywhere on the
                                            // image (the head turns smoothly; a big near mover's corners

@@ -143,13 +143,10 @@ TEST(TrackingEvaluation, GyroRowsAreMarkedInTheTableAndTheCsv) {
     for (const auto& r : *plain) EXPECT_FALSE(r.gyro);
 }
 
-// KNOWN FAILING (disabled, see docs/tracking.md "Not done"): in the simulator a person splits into several
-// residual groups (legs, body, shadow) whose ids alternate, so the id inside the box changes ~46 times in 90
-// frames (29 with the grouping of commit 4685c16, 30 with session 3's rotation model and velocity-measuring
-// Kalman filter: still far from one or two; 54 with session 4's defaults, which also report an established
-// object for 3 frames after its last detection, so more of a person's parts alternate).
-// The synthetic-stream test tests/tracking EgoMotionTracker.IdSurvivesAShortOcclusion passes.
-TEST(EgoMotionInSimulation, DISABLED_IdStaysStableThroughAShortOcclusion) {
+// Failed from session 2 to 9 (a person split into parts whose ids alternated: 54 id changes in 90 frames
+// with session 4's defaults, 12 at session 9's); passes since session 10's id handover and held parts
+// (TrackerParams::id_handover, hold_parts; docs/tracking.md "Session 10: ids").
+TEST(EgoMotionInSimulation, IdStaysStableThroughAShortOcclusion) {
     // A person walks behind a pillar in front of a fixed camera: the id before and after must match when the
     // gap is short. Built by hand so the gap is known: the pillar is narrow.
     auto stream = tracking_stream(6, sim::MountKind::Fixed, 3);

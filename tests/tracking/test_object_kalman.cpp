@@ -156,3 +156,98 @@ TEST(ObjectTrackSet, CarriedTrackNeedsItsHits) {
     EXPECT_TRUE(tracks.update({c}).empty());  // 3 hits < 5: not reported, still alive
     EXPECT_EQ(tracks.alive(), 1);
 }
+
+namespace {
+// A detection with its own box (centre at the box's centre).
+ObjectDetection boxed(int x, int y, int w, int h) {
+    ObjectDetection d;
+    d.bbox = cv::Rect(x, y, w, h);
+    d.centre = {x + 0.5f * w, y + 0.5f * h};
+    d.features = 8;
+    return d;
+}
+// ... moving by (vx, 0) px/frame, as its features' median flow says.
+ObjectDetection moving(int x, int y, int w, int h, float vx) {
+    ObjectDetection d = boxed(x, y, w, h);
+    d.velocity = {vx, 0};
+    d.has_velocity = true;
+    return d;
+}
+TrackerParams id_params() {
+    TrackerParams p;
+    p.confirm_frames = 2;
+    p.max_missed_frames = 8;
+    p.report_coasting_frames = 3;
+    p.coast_min_hits = 5;
+    return p;
+}
+}  // namespace
+
+TEST(ObjectTrackSet, AReformedGroupOverTheCoastingPredictionKeepsItsId) {
+    // A person's legs' group (small box at the bottom) is lost and the body's group (a tall box, its centre
+    // beyond the gate from the legs' prediction) is found: with id_handover the new track takes the id.
+    for (bool handover : {true, false}) {
+        TrackerParams p = id_params();
+        p.id_handover = handover;
+        p.coast_hidden_by_detected = handover;  // else the old one, coasting inside the new box, is hidden
+        ObjectTrackSet set(p);
+        std::vector<TrackedObject> r;
+        for (int i = 0; i < 8; ++i) r = set.update({boxed(100 + 2 * i, 150, 20, 20)});
+        ASSERT_EQ(r.size(), 1u);
+        const int id = r[0].id;
+        // The body: 140 px tall, its centre 60 px above the legs' prediction (beyond the gate), its box
+        // over that prediction.
+        set.update({boxed(118, 30, 24, 140)});
+        r = set.update({boxed(120, 30, 24, 140)});
+        std::vector<int> ids;
+        for (const auto& o : r) ids.push_back(o.id);
+        if (handover) {
+            ASSERT_EQ(ids, std::vector<int>{id}) << "one object, the old id";
+        } else {
+            ASSERT_EQ(ids.size(), 2u) << "a new id beside the coasting old one";
+            EXPECT_NE(ids[0], id);
+        }
+    }
+}
+
+TEST(ObjectTrackSet, ACoastingObjectInsideADetectedOneIsNotReportedTwice) {
+    for (bool hide : {true, false}) {
+        TrackerParams p = id_params();
+        p.id_handover = false;
+        p.hold_parts = false;
+        p.coast_hidden_by_detected = hide;
+        ObjectTrackSet set(p);
+        std::vector<TrackedObject> r;
+        // A (small, moving right) and B (large, still, beside it) both established.
+        for (int i = 0; i < 8; ++i) r = set.update({boxed(90 + 2 * i, 100, 10, 10), boxed(112, 60, 60, 100)});
+        ASSERT_EQ(r.size(), 2u);
+        // A is lost where B's box covers its prediction.
+        r = set.update({boxed(112, 60, 60, 100)});
+        r = set.update({boxed(112, 60, 60, 100)});
+        EXPECT_EQ(r.size(), hide ? 1u : 2u);
+    }
+}
+
+TEST(ObjectTrackSet, APartInsideAnObjectsRecentExtentIsHeldBack) {
+    // A tall object, then only its top part is found while a second group appears low inside its recent
+    // extent (the feet below an occluder): held back, not a second object; once it leaves, it is confirmed.
+    for (bool hold : {true, false}) {
+        TrackerParams p = id_params();
+        p.hold_parts = hold;
+        ObjectTrackSet set(p);
+        std::vector<TrackedObject> r;
+        for (int i = 0; i < 6; ++i) r = set.update({moving(100 + 2 * i, 20, 20, 120, 2)});
+        ASSERT_EQ(r.size(), 1u);
+        const int id = r[0].id;
+        for (int i = 0; i < 3; ++i) {
+            r = set.update({moving(112 + 2 * i, 40, 20, 40, 2), moving(114 + 2 * i, 110, 14, 16, 2)});
+            if (hold) {
+                ASSERT_EQ(r.size(), 1u) << "frame " << i;
+                EXPECT_EQ(r[0].id, id);
+            }
+        }
+        if (!hold) {
+            EXPECT_EQ(r.size(), 2u);
+        }
+    }
+}
