@@ -295,7 +295,7 @@ struct TrackerParams {
     // Frames with the prior use these instead of residual_max_px, residual_window_max_px and (when > 0)
     // group_coherence_px: with the background from the gyro, where every corner moves the frame's median
     // residual is the movers' (session 9's oracle runs); frames without it are unchanged.
-    double gyro_residual_max_px = 1.0;
+    double gyro_residual_max_px = 1.2;  // session 10 (1.0 in session 9): seeds 1 / 21 / 61 +1.5 / 0 / +1.0
     double gyro_residual_window_max_px = 3.0;
     double gyro_group_coherence_px = 1.0;
     bool gyro_median_centre = true;   // frames with the prior: detection_median_centre (session 10: +1.7 to
