@@ -104,7 +104,9 @@ void CameraView::drawOverlays(QPainter& p) const {
             }
             p.setPen(QPen(c, 1.5 * s));
             p.drawRect(QRectF(o.bbox.x, o.bbox.y, o.bbox.width, o.bbox.height));
+            // The centre as the paper's Fig. 13-14 mark it: a coloured circle (with a cross at its middle).
             const QPointF ctr(o.centre.x, o.centre.y);
+            p.drawEllipse(ctr, 4 * s, 4 * s);
             p.drawLine(ctr - QPointF(5 * s, 0), ctr + QPointF(5 * s, 0));
             p.drawLine(ctr - QPointF(0, 5 * s), ctr + QPointF(0, 5 * s));
             const QString id = QStringLiteral("#%1").arg(o.id);
