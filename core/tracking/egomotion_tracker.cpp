@@ -611,6 +611,43 @@ float achromatic_change(const cv::Mat& cur, const cv::Mat& prev,
     return changed < 8 ? -1.0f : static_cast<float>(achromatic) / changed;
 }
 
+bool brighter_than_floor(const cv::Mat& bgr, const std::vector<cv::Point2f>& points, int radius,
+                         double factor) {
+    if (bgr.type() != CV_8UC3 || points.empty()) return false;
+    auto brightness = [&](int x, int y) {
+        const cv::Vec3b c = bgr.at<cv::Vec3b>(y, x);
+        return c[0] + c[1] + c[2];
+    };
+    // The surroundings' brightness: the median over a ring around the corners' box (as wide as half the
+    // box, at least 8 px): a shadow's box holds the shadow, the ring the lit floor around it.
+    float x0 = points[0].x, y0 = points[0].y, x1 = x0, y1 = y0;
+    for (const auto& p : points)
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+    const cv::Rect box(cvFloor(x0), cvFloor(y0), cvFloor(x1) - cvFloor(x0) + 1,
+                       cvFloor(y1) - cvFloor(y0) + 1);
+    const int m = std::max(8, std::max(box.width, box.height) / 2);
+    const cv::Rect grown = cv::Rect(box.x - m, box.y - m, box.width + 2 * m, box.height + 2 * m) &
+                           cv::Rect(0, 0, bgr.cols, bgr.rows);
+    std::vector<int> ring;
+    for (int y = grown.y; y < grown.y + grown.height; y += 2)
+        for (int x = grown.x; x < grown.x + grown.width; x += 2)
+            if (!box.contains(cv::Point(x, y))) ring.push_back(brightness(x, y));
+    if (ring.size() < 16) return false;
+    std::nth_element(ring.begin(), ring.begin() + ring.size() / 2, ring.end());
+    const double ref = ring[ring.size() / 2];
+    std::vector<int> v;
+    for (const auto& p : points) {
+        const int cx = cvRound(p.x), cy = cvRound(p.y);
+        for (int y = std::max(0, cy - radius); y <= std::min(bgr.rows - 1, cy + radius); ++y)
+            for (int x = std::max(0, cx - radius); x <= std::min(bgr.cols - 1, cx + radius); ++x)
+                v.push_back(brightness(x, y));
+    }
+    if (v.empty()) return false;
+    const std::size_t k = v.size() * 9 / 10;
+    std::nth_element(v.begin(), v.begin() + k, v.end());
+    return v[k] > factor * ref;
+}
+
 cv::Point2f medoid(const std::vector<cv::Point2f>& pts) {
     if (pts.empty()) return {0, 0};
     std::size_t best = 0;
@@ -1186,6 +1223,21 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 std::vector<cv::Point2f> pts;
                 for (int i : g) pts.push_back(to[i]);
                 if (shadow_share(pts, 3) <= params_.shadow_max_achromatic) return true;
+                if (params_.shadow_max_brightness > 0 && frame.type() == CV_8UC3 && background_.floor) {
+                    // On the floor (the corners' median row below the horizon), a shadow only darkens:
+                    // a group brighter than the floor around it is an object (a white ball on grey).
+                    std::vector<float> ys;
+                    for (const auto& p : pts) ys.push_back(p.y);
+                    std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+                    const double b = (ys[ys.size() / 2] - background_.cy) / background_.focal;
+                    std::vector<float> rs;  // and moving clearly (a static box's parallax is slower)
+                    for (int i : g) rs.push_back(plain[i]);
+                    std::nth_element(rs.begin(), rs.begin() + rs.size() / 2, rs.end());
+                    if (floor_inverse_depth(background_, b) > 0 &&
+                        rs[rs.size() / 2] > params_.shadow_brightness_min_px &&
+                        brighter_than_floor(frame, pts, 3, params_.shadow_max_brightness))
+                        return true;
+                }
                 // A moving shadow: the floor got darker (or lighter), its colour stayed. Or a person
                 // grouped with their shadow: the corners whose own window changed colour are theirs.
                 if (params_.shadow_rescue_max_achromatic < 0) return false;

@@ -162,6 +162,12 @@ float achromatic_change(const cv::Mat& cur, const cv::Mat& prev,
 /// shadow on the floor is compared with the floor where it was, not only where the rotation put it).
 float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg,
                         const std::vector<cv::Point2f>& points, int radius, double gain_tolerance = 0);
+/// Whether the 90th percentile of the brightness (b + g + r) in the (2 radius + 1)^2 windows around
+/// `points` exceeds `factor` times the median brightness of a ring around their box (what surrounds
+/// them: a moving shadow's is the lit floor): a shadow only darkens the floor, so a group brighter than
+/// its surroundings is an object (TrackerParams::shadow_max_brightness).
+bool brighter_than_floor(const cv::Mat& bgr, const std::vector<cv::Point2f>& points, int radius,
+                         double factor);
 /// The point of `pts` with the least summed distance to the others ({0, 0} when empty).
 cv::Point2f medoid(const std::vector<cv::Point2f>& pts);
 /// Where the background point now at q was in the previous frame (predict's inverse).

@@ -179,6 +179,8 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(group_split_x_share, v)
     ERS_PARAM(group_split_x_min_height, v)
     ERS_PARAM(shadow_floor_warp, v != 0)
+    ERS_PARAM(shadow_max_brightness, v)
+    ERS_PARAM(shadow_brightness_min_px, v)
     ERS_PARAM(residual_parallax_m, v)
     ERS_PARAM(gyro_residual_parallax_m, v)
     ERS_PARAM(shadow_gain_tolerance, v)

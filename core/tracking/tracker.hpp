@@ -336,6 +336,10 @@ struct TrackerParams {
     // units; achromatic_change): a shadow scales the floor by one factor, a grey object over a grey floor
     // does not (0 = off: colour only).
     double shadow_gain_tolerance = 0;
+    // > 0: a group the shadow test would drop is kept when its windows' 90th-percentile brightness exceeds
+    // this times its surroundings' (a ring around its box): a shadow only darkens (0 = off).
+    double shadow_max_brightness = 0;
+    double shadow_brightness_min_px = 0;  // ... and only when its corners' median residual exceeds this
     // > 0 (floor model): a corner's mover thresholds are at least the floor's image motion there for a
     // camera translation of this many metres per frame (f / depth x this; the fitted translation's
     // error shows most near the feet; 0 = off).

@@ -456,3 +456,17 @@ TEST(EgoMotionTracker, WithTheGyroASlowCreepNearTheFeetIsWithinTheFloorsError) {
     EXPECT_GE(reported(0, 205), 8);
     EXPECT_GE(reported(TrackerParams{}.gyro_residual_parallax_m, 100), 8);
 }
+
+TEST(EgoMotionShadow, AGroupBrighterThanTheFloorAroundItIsNoShadow) {
+    // brighter_than_floor (TrackerParams::shadow_max_brightness): a shadow only darkens the floor, so
+    // corners on a white ball over a grey floor are an object, corners on a dark patch (a shadow's edge)
+    // are not told apart by it.
+    cv::Mat img(240, 320, CV_8UC3, cv::Scalar(110, 110, 110));
+    cv::circle(img, {100, 150}, 14, cv::Scalar(230, 230, 230), -1);
+    cv::rectangle(img, cv::Rect(200, 140, 40, 20), cv::Scalar(55, 55, 55), -1);
+    const std::vector<cv::Point2f> ball{{90, 140}, {110, 140}, {90, 160}, {110, 160}, {100, 150}};
+    const std::vector<cv::Point2f> shadow{{200, 140}, {240, 140}, {200, 160}, {240, 160}, {220, 150}};
+    EXPECT_TRUE(brighter_than_floor(img, ball, 3, 1.25));
+    EXPECT_FALSE(brighter_than_floor(img, shadow, 3, 1.25));
+    EXPECT_FALSE(brighter_than_floor(cv::Mat(240, 320, CV_8UC1, cv::Scalar(0)), ball, 3, 1.25));
+}
