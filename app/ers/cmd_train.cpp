@@ -243,6 +243,18 @@ int run_train(const std::vector<std::string>& args) {
     auto& roi_profile = opts.add_string("roi-profile", "",
                                         "LAGS[,WEIGHT]: append the vertical shape descriptor (row-profile "
                                         "autocorrelations, roi_features.hpp) to the classifier vector");
+    auto& stairs_profile = opts.add_string(
+        "stairs-profile", "",
+        "ROWS[,SPECTRUM[,WEIGHT[,BAND_TOP,BAND_BOTTOM]]]: stage 2 (stairs vs slope) also reads the box's "
+        "native-resolution row profile (ROWS resampled values of brightness and of vertical gradient, "
+        "SPECTRUM spectrum bins of each; WEIGHT x the PCA features' variance, default 1; default: none)");
+    auto& stairs_profile_groups = opts.add_flag(
+        "stairs-profile-groups",
+        "--stairs-profile: scale its four parts (brightness rows, gradient rows, spectra, statistics) as "
+        "groups, each WEIGHT / 4 of the variance (default: every value standardised alike)");
+    auto& stage2_from = opts.add_string(
+        "stage2-from", "",
+        "keep this bundle's pca.yml and svm-wall.yml; train only stage 2 (svm-stairs.yml) on its PCA");
     auto& dataset_materials = opts.add_string(
         "dataset-materials", "pool",
         "random views: materials from a seeded pool (pool: 50 per stairs / slope surface) or drawn per item "
@@ -467,6 +479,24 @@ int run_train(const std::vector<std::string>& args) {
         std::cerr << "ers train: --roi-profile wants LAGS[,WEIGHT]\n";
         return 2;
     }
+    if (!stairs_profile.empty()) {
+        {
+            double band_top = 0.0, band_bottom = 1.0;
+            const int got =
+                std::sscanf(stairs_profile.c_str(), "%d,%d,%lf,%lf,%lf", &tp.stairs_profile.rows,
+                            &tp.stairs_profile.spectrum, &tp.stairs_profile_weight, &band_top, &band_bottom);
+            tp.stairs_profile.row_lo = band_top;
+            tp.stairs_profile.row_hi = band_bottom;
+            if (got < 1 || got == 4 || !tp.stairs_profile.check().empty() ||
+                !(tp.stairs_profile_weight > 0)) {
+                std::cerr << "ers train: --stairs-profile wants ROWS[,SPECTRUM[,WEIGHT[,TOP,BOTTOM]]] ("
+                          << tp.stairs_profile.check() << ")\n";
+                return 2;
+            }
+        }
+    }
+    tp.stairs_profile_by_group = stairs_profile_groups;
+    tp.stage2_from = stage2_from;
     tp.svm.k_fold = cv_folds;
     tp.classifier_detections_per_frame = std::max(0, static_cast<int>(detections));
     tp.classifier_all_frames = classifier_all;

@@ -208,9 +208,12 @@ std::string describe(const cv::Ptr<cv::ml::SVM>& svm) {
 
 Result<HierarchicalSvm> HierarchicalSvm::train(const cv::Mat& features,
                                                const std::vector<ObstacleClass>& classes,
-                                               const HierarchicalSvmParams& params) {
+                                               const HierarchicalSvmParams& params,
+                                               const cv::Mat& stage2_extra) {
     if (features.type() != CV_32F || features.rows != static_cast<int>(classes.size()))
         return Error{"features must be N x D CV_32F with one class per row", "svm"};
+    if (!stage2_extra.empty() && (stage2_extra.type() != CV_32F || stage2_extra.rows != features.rows))
+        return Error{"stage-2 block must be N x E CV_32F, one row per feature row", "svm"};
     cv::Mat x1, y1, x2, y2;
     int walls = 0, stairs = 0, slopes = 0;
     for (int i = 0; i < features.rows; ++i) {
@@ -222,7 +225,13 @@ Result<HierarchicalSvm> HierarchicalSvm::train(const cv::Mat& features,
             ++walls;
             continue;
         }
-        x2.push_back(features.row(i));
+        if (stage2_extra.empty()) {
+            x2.push_back(features.row(i));
+        } else {
+            cv::Mat r;
+            cv::hconcat(features.row(i), stage2_extra.row(i), r);
+            x2.push_back(r);
+        }
         y2.push_back(c == ObstacleClass::Stairs ? 0 : 1);
         (c == ObstacleClass::Stairs ? stairs : slopes)++;
     }
@@ -242,7 +251,45 @@ Result<HierarchicalSvm> HierarchicalSvm::train(const cv::Mat& features,
     return out;
 }
 
+Status HierarchicalSvm::retrain_stairs(const cv::Mat& features, const std::vector<ObstacleClass>& classes,
+                                       const HierarchicalSvmParams& params, const cv::Mat& stage2_extra) {
+    if (!wall_) return Error{"no stage 1 to keep", "svm"};
+    if (features.type() != CV_32F || features.rows != static_cast<int>(classes.size()) ||
+        features.cols != wall_->getVarCount())
+        return Error{"features must be N x (stage 1's size) CV_32F with one class per row", "svm"};
+    if (!stage2_extra.empty() && (stage2_extra.type() != CV_32F || stage2_extra.rows != features.rows))
+        return Error{"stage-2 block must be N x E CV_32F, one row per feature row", "svm"};
+    cv::Mat x2, y2;
+    int stairs = 0, slopes = 0;
+    for (int i = 0; i < features.rows; ++i) {
+        const ObstacleClass c = classes[static_cast<std::size_t>(i)];
+        if (c != ObstacleClass::Stairs && c != ObstacleClass::Slope) continue;
+        if (stage2_extra.empty()) {
+            x2.push_back(features.row(i));
+        } else {
+            cv::Mat r;
+            cv::hconcat(features.row(i), stage2_extra.row(i), r);
+            x2.push_back(r);
+        }
+        y2.push_back(c == ObstacleClass::Stairs ? 0 : 1);
+        (c == ObstacleClass::Stairs ? stairs : slopes)++;
+    }
+    if (stairs < 2 || slopes < 2) return Error{"need at least 2 samples of each of stairs and slope", "svm"};
+    try {
+        stairs_ = train_stage(x2, y2, params);
+        make_margins();
+    } catch (const cv::Exception& e) {
+        return Error{std::string("SVM training failed: ") + e.what(), "svm"};
+    }
+    return {};
+}
+
 HierarchicalSvm::Decision HierarchicalSvm::predict(const cv::Mat& row) const {
+    return predict_impl(row, {});
+}
+
+HierarchicalSvm::Decision HierarchicalSvm::predict_impl(const cv::Mat& row,
+                                                        const std::function<cv::Mat()>& stage2_block) const {
     Decision d;
     if (empty()) return d;
     cv::Mat r = row.type() == CV_32F ? row : cv::Mat();
@@ -257,7 +304,24 @@ HierarchicalSvm::Decision HierarchicalSvm::predict(const cv::Mat& row) const {
         return d;
     }
     d.reached_stage2 = true;
-    d.stairs_margin = raw_margin(stairs_margin_, r);
+    const int d1 = wall_->getVarCount();
+    if (const int extra = stage2_extra(); extra > 0) {  // session 10: the stage-2 block appended
+        cv::Mat block = stage2_block ? stage2_block() : cv::Mat();
+        if (block.empty() || block.cols != extra || block.type() != CV_32F)
+            block = cv::Mat::zeros(1, extra, CV_32F);
+        cv::Mat r2;
+        cv::hconcat(r, block, r2);
+        auto margin = [&](const cv::Ptr<cv::ml::SVM>& s, const SvmMargin& m) {
+            return raw_margin(m, s->getVarCount() == d1 ? r : r2.colRange(0, s->getVarCount()));
+        };
+        double sum = margin(stairs_, stairs_margin_);
+        for (std::size_t i = 0; i < members_.size(); ++i) sum += margin(members_[i], member_margins_[i]);
+        d.stairs_margin = members_.empty() ? sum : sum / static_cast<double>(members_.size() + 1);
+    } else {
+        double sum = raw_margin(stairs_margin_, r);
+        for (const SvmMargin& m : member_margins_) sum += raw_margin(m, r);
+        d.stairs_margin = members_.empty() ? sum : sum / static_cast<double>(members_.size() + 1);
+    }
     d.cls = d.stairs_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
     return d;
 }
@@ -265,6 +329,31 @@ HierarchicalSvm::Decision HierarchicalSvm::predict(const cv::Mat& row) const {
 void HierarchicalSvm::make_margins() {
     wall_margin_ = SvmMargin(wall_);
     stairs_margin_ = SvmMargin(stairs_);
+    member_margins_.clear();
+    for (const auto& m : members_) member_margins_.emplace_back(m);
+}
+
+int HierarchicalSvm::stage2_extra() const {
+    int e = 0;
+    for (int x : stage2_extras()) e = std::max(e, x);
+    return e;
+}
+
+std::vector<int> HierarchicalSvm::stage2_extras() const {
+    std::vector<int> out;
+    if (!wall_ || !stairs_) return out;
+    out.push_back(stairs_->getVarCount() - wall_->getVarCount());
+    for (const auto& m : members_) out.push_back(m->getVarCount() - wall_->getVarCount());
+    return out;
+}
+
+Status HierarchicalSvm::add_stairs_member(const cv::Ptr<cv::ml::SVM>& svm) {
+    if (!wall_ || !svm || !svm->isTrained()) return Error{"no stage 1, or an untrained SVM", "svm"};
+    if (svm->getVarCount() < wall_->getVarCount())
+        return Error{"stage-2 member reads fewer features than stage 1", "svm"};
+    members_.push_back(svm);
+    make_margins();
+    return {};
 }
 
 std::string HierarchicalSvm::describe_wall_stage() const {
@@ -300,12 +389,16 @@ Result<cv::Ptr<cv::ml::SVM>> load_stage(const std::string& path) {
 }
 }  // namespace
 
+Result<cv::Ptr<cv::ml::SVM>> load_svm_file(const std::string& path) {
+    return load_stage(path);
+}
+
 Result<HierarchicalSvm> HierarchicalSvm::load(const std::string& wall_path, const std::string& stairs_path) {
     auto w = load_stage(wall_path);
     if (!w) return w.error();
     auto s = load_stage(stairs_path);
     if (!s) return s.error();
-    if ((*w)->getVarCount() != (*s)->getVarCount())
+    if ((*w)->getVarCount() > (*s)->getVarCount())  // stage 2 may read a block after them (session 10)
         return Error{"feature size differs from svm-wall.yml's (" + std::to_string((*w)->getVarCount()) + ")",
                      stairs_path};
     HierarchicalSvm out;

@@ -6,6 +6,7 @@
 //   auto svm = HierarchicalSvm::train(features, classes, {.kernel = SvmKernel::Rbf});
 //   HierarchicalSvm::Decision d = svm->predict(features.row(0));   // d.cls, d.reached_stage2
 
+#include <functional>
 #include <opencv2/core.hpp>
 #include <opencv2/ml.hpp>
 #include <string>
@@ -59,6 +60,9 @@ class SvmMargin {
     std::vector<int> index_;
 };
 
+/// One cv::ml::SVM file (errors name it).
+Result<cv::Ptr<cv::ml::SVM>> load_svm_file(const std::string& path);
+
 class HierarchicalSvm {
   public:
     /// What the two stages said about one feature row.
@@ -75,11 +79,34 @@ class HierarchicalSvm {
 
     /// features: N x D CV_32F (PCA coefficients); classes: N labels among Wall, Stairs, Slope (None rows
     /// are ignored). Needs at least 2 rows of each of wall, climbable, stairs and slope.
+    /// stage2_extra (session 10): N x E CV_32F values appended to the features of stage 2's rows only
+    /// (the stairs-versus-slope block, ObstaclePca::stairs_features); empty: none.
     static Result<HierarchicalSvm> train(const cv::Mat& features, const std::vector<ObstacleClass>& classes,
-                                         const HierarchicalSvmParams& params = {});
+                                         const HierarchicalSvmParams& params = {},
+                                         const cv::Mat& stage2_extra = cv::Mat());
+    /// Trains stage 2 again (stage 1 kept bit for bit) on these rows (walls ignored), with stage2_extra as
+    /// in train().
+    Status retrain_stairs(const cv::Mat& features, const std::vector<ObstacleClass>& classes,
+                          const HierarchicalSvmParams& params, const cv::Mat& stage2_extra = cv::Mat());
 
-    /// One feature row (1 x D CV_32F). Thread-safe (cv::ml::SVM::predict is const).
+    /// One feature row (1 x D CV_32F). Thread-safe (cv::ml::SVM::predict is const). With a stage-2 block
+    /// (stage2_extra() > 0) its values are taken as zeros (the training mean); use the overload below.
     Decision predict(const cv::Mat& row) const;
+    /// The same; stage 2's block (1 x stage2_extra()) is asked for only when stage 2 is reached.
+    template <class ExtraFn>
+    Decision predict(const cv::Mat& row, ExtraFn&& stage2_block) const {
+        return predict_impl(row, [&]() -> cv::Mat { return stage2_block(); });
+    }
+    /// Values stage 2 reads after the PCA features (0: none): the most any of its SVMs reads.
+    int stage2_extra() const;
+    /// Session 10: another stage-2 SVM (reading the PCA features, or them and the block); stage 2 then
+    /// decides on the mean decision value of svm-stairs.yml's SVM and these. Errors: fewer inputs than
+    /// stage 1's.
+    Status add_stairs_member(const cv::Ptr<cv::ml::SVM>& svm);
+    /// Stage 2's SVMs: svm-stairs.yml's first, then the members.
+    int stairs_members() const { return stairs_ ? 1 + static_cast<int>(members_.size()) : 0; }
+    /// Values each stage-2 SVM reads after the PCA features.
+    std::vector<int> stage2_extras() const;
 
     bool empty() const { return wall_.empty() || stairs_.empty(); }
     int feature_size() const { return wall_ ? wall_->getVarCount() : 0; }
@@ -95,10 +122,13 @@ class HierarchicalSvm {
     static Result<HierarchicalSvm> load(const std::string& wall_path, const std::string& stairs_path);
 
   private:
+    Decision predict_impl(const cv::Mat& row, const std::function<cv::Mat()>& stage2_block) const;
     void make_margins();
-    cv::Ptr<cv::ml::SVM> wall_;              // label 0 = wall, 1 = climbable
-    cv::Ptr<cv::ml::SVM> stairs_;            // label 0 = stairs, 1 = slope
-    SvmMargin wall_margin_, stairs_margin_;  // their predict(RAW_OUTPUT), bit for bit
+    cv::Ptr<cv::ml::SVM> wall_;                  // label 0 = wall, 1 = climbable
+    cv::Ptr<cv::ml::SVM> stairs_;                // label 0 = stairs, 1 = slope
+    SvmMargin wall_margin_, stairs_margin_;      // their predict(RAW_OUTPUT), bit for bit
+    std::vector<cv::Ptr<cv::ml::SVM>> members_;  // more stage-2 SVMs (session 10)
+    std::vector<SvmMargin> member_margins_;
 };
 
 }  // namespace ers::recognition

@@ -36,6 +36,25 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
         return Error{"SVM expects " + std::to_string(b.svm.feature_size()) + " features but pca.yml gives " +
                          std::to_string(b.pca.components()),
                      bundle_path(dir, bundle_file::kSvmWall)};
+    for (int k = 1;; ++k) {  // session 10: more stage-2 SVMs
+        const std::string mp =
+            bundle_path(dir, bundle_file::kSvmStairsMemberPrefix + std::to_string(k) + ".yml");
+        if (!std::filesystem::exists(mp)) break;
+        auto member = load_svm_file(mp);
+        if (!member) return member.error();
+        if (auto st = b.svm.add_stairs_member(*member); !st) return Error{st.error().message, mp};
+    }
+    {  // session 10's stage-2 block: each stage-2 SVM reads none of it or all of it
+        const std::vector<int> extras = b.svm.stage2_extras();
+        for (std::size_t k = 0; k < extras.size(); ++k)
+            if (extras[k] != 0 && extras[k] != b.pca.stairs_profile_spec().size())
+                return Error{"stairs SVM reads " + std::to_string(extras[k]) +
+                                 " values after the PCA features but pca.yml's stairs profile gives " +
+                                 std::to_string(b.pca.stairs_profile_spec().size()),
+                             k == 0 ? bundle_path(dir, bundle_file::kSvmStairs)
+                                    : bundle_path(dir, bundle_file::kSvmStairsMemberPrefix +
+                                                           std::to_string(k) + ".yml")};
+    }
     const std::string manifest_path = bundle_path(dir, bundle_file::kManifest);
     std::ifstream in(manifest_path);
     if (!in) return Error{"missing or unreadable manifest", manifest_path};

@@ -23,6 +23,9 @@ inline constexpr const char* kSvmWall = "svm-wall.yml";
 inline constexpr const char* kSvmStairs = "svm-stairs.yml";
 inline constexpr const char* kManifest = "manifest.json";
 inline constexpr const char* kSvmObject = "svm-object.yml";  // optional verifier (stage 0)
+/// Optional (session 10): more stage-2 SVMs, svm-stairs-1.yml, svm-stairs-2.yml, ... (the first missing
+/// number ends the list); stage 2 decides on the mean of all their decision values and svm-stairs.yml's.
+inline constexpr const char* kSvmStairsMemberPrefix = "svm-stairs-";
 inline constexpr const char* kPcaObject = "pca-object.yml";  // optional: the verifier's own PCA (session 8)
 }  // namespace bundle_file
 

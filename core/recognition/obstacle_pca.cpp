@@ -3,6 +3,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <utility>
+#include <vector>
 
 namespace ers::recognition {
 
@@ -78,6 +79,69 @@ double ObstaclePca::reconstruction_error(const cv::Mat& samples) const {
     return sq / static_cast<double>(samples.total());
 }
 
+cv::Mat ObstaclePca::scale_stairs_profile(const cv::Mat& raw) const {
+    if (!profile_.enabled() || raw.empty()) return {};
+    cv::Mat out(raw.rows, raw.cols, CV_32F);
+    for (int r = 0; r < raw.rows; ++r) {
+        const float* a = raw.ptr<float>(r);
+        const float* m = profile_mean_.ptr<float>(0);
+        const float* k = profile_scale_.ptr<float>(0);
+        float* o = out.ptr<float>(r);
+        for (int c = 0; c < raw.cols; ++c) o[c] = (a[c] - m[c]) * k[c];
+    }
+    return out;
+}
+
+cv::Mat ObstaclePca::stairs_features(const cv::Mat& image, const cv::Rect& box) const {
+    if (!profile_.enabled()) return {};
+    return scale_stairs_profile(stairs_profile(image, box, profile_));
+}
+
+void ObstaclePca::set_stairs_profile(const StairsProfileSpec& spec, double weight, const cv::Mat& raw,
+                                     const cv::Mat& features, bool by_group) {
+    profile_ = spec;
+    profile_weight_ = weight;
+    profile_by_group_ = by_group;
+    const int n = spec.size();
+    profile_mean_ = cv::Mat::zeros(1, std::max(1, n), CV_32F);
+    profile_scale_ = cv::Mat::zeros(1, std::max(1, n), CV_32F);
+    if (!spec.enabled() || raw.rows < 2 || raw.cols != n) return;
+    double feature_var = 0;
+    for (int c = 0; c < features.cols; ++c) {
+        cv::Scalar m, sd;
+        cv::meanStdDev(features.col(c), m, sd);
+        feature_var += sd[0] * sd[0];
+    }
+    const double per_value = std::sqrt(weight * feature_var / n);
+    std::vector<double> sds(static_cast<std::size_t>(n));
+    for (int c = 0; c < n; ++c) {
+        cv::Scalar m, sd;
+        cv::meanStdDev(raw.col(c), m, sd);
+        profile_mean_.at<float>(0, c) = static_cast<float>(m[0]);
+        sds[static_cast<std::size_t>(c)] = sd[0];
+        profile_scale_.at<float>(0, c) = sd[0] > 1e-6 ? static_cast<float>(per_value / sd[0]) : 0.0f;
+    }
+    if (!by_group) return;
+    // Parts [begin, end): brightness rows, gradient rows, spectra, statistics (standardised each).
+    const int r = spec.rows, k = 2 * spec.spectrum;
+    const int parts[4][2] = {{0, r}, {r, 2 * r}, {2 * r, 2 * r + k}, {2 * r + k, n}};
+    const int n_parts = k > 0 ? 4 : 3;
+    for (const auto& part : parts) {
+        if (part[1] <= part[0]) continue;
+        const bool stats = part[0] == 2 * r + k;
+        double var = 0;
+        for (int c = part[0]; c < part[1]; ++c)
+            var += stats ? (sds[static_cast<std::size_t>(c)] > 1e-6 ? 1.0 : 0.0)
+                         : sds[static_cast<std::size_t>(c)] * sds[static_cast<std::size_t>(c)];
+        const double g = var > 1e-12 ? std::sqrt(weight * feature_var / n_parts / var) : 0.0;
+        for (int c = part[0]; c < part[1]; ++c) {
+            const double sd = sds[static_cast<std::size_t>(c)];
+            profile_scale_.at<float>(0, c) =
+                static_cast<float>(stats ? (sd > 1e-6 ? g / sd : 0.0) : (sd > 1e-6 ? g : 0.0));
+        }
+    }
+}
+
 Status ObstaclePca::save(const std::string& path) const {
     try {
         cv::FileStorage fs(path, cv::FileStorage::WRITE);
@@ -101,6 +165,13 @@ Status ObstaclePca::save(const std::string& path) const {
         if (spec_.shape.fine_cell > 0 && spec_.shape.fine_cell_rows > 0 &&
             spec_.shape.fine_cell_rows != spec_.shape.fine_cell)
             fs << "fine_cell_rows" << spec_.shape.fine_cell_rows;
+        if (profile_.enabled())  // session 10 (absent: no stage-2 profile block)
+            fs << "stairs_profile_rows" << profile_.rows << "stairs_profile_spectrum" << profile_.spectrum
+               << "stairs_profile_cols" << std::vector<double>{profile_.col_lo, profile_.col_hi}
+               << "stairs_profile_band" << std::vector<double>{profile_.row_lo, profile_.row_hi}
+               << "stairs_profile_weight" << profile_weight_ << "stairs_profile_scaling"
+               << (profile_by_group_ ? "groups" : "values") << "stairs_profile_mean" << profile_mean_
+               << "stairs_profile_scale" << profile_scale_;
         fs << "whiten" << (whiten_ ? 1 : 0);
         fs << "mean" << pca_.mean << "eigenvalues" << pca_.eigenvalues << "eigenvectors" << pca_.eigenvectors;
     } catch (const cv::Exception& e) {
@@ -161,6 +232,38 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
                     return Error{std::string("field '") + key + "' is not an integer", path};
                 *v = static_cast<int>(fs[key]);
             }
+        if (!fs["stairs_profile_rows"].empty()) {  // session 10
+            StairsProfileSpec ps;
+            if (!fs["stairs_profile_rows"].isInt() || fs["stairs_profile_spectrum"].empty() ||
+                !fs["stairs_profile_spectrum"].isInt())
+                return Error{"fields 'stairs_profile_rows' / 'stairs_profile_spectrum' must be integers",
+                             path};
+            ps.rows = static_cast<int>(fs["stairs_profile_rows"]);
+            ps.spectrum = static_cast<int>(fs["stairs_profile_spectrum"]);
+            std::vector<double> cols, band;
+            fs["stairs_profile_cols"] >> cols;
+            fs["stairs_profile_band"] >> band;
+            if (cols.size() != 2 || band.size() != 2)
+                return Error{"fields 'stairs_profile_cols' / 'stairs_profile_band' must be 2 numbers", path};
+            ps.col_lo = cols[0];
+            ps.col_hi = cols[1];
+            ps.row_lo = band[0];
+            ps.row_hi = band[1];
+            if (std::string e = ps.check(); !e.empty()) return Error{"bad stairs profile: " + e, path};
+            out.profile_ = ps;
+            if (!real("stairs_profile_weight", out.profile_weight_))
+                return Error{"field 'stairs_profile_weight' must be a number", path};
+            out.profile_by_group_ = !fs["stairs_profile_scaling"].empty() &&
+                                    fs["stairs_profile_scaling"].isString() &&
+                                    static_cast<std::string>(fs["stairs_profile_scaling"]) == "groups";
+            fs["stairs_profile_mean"] >> out.profile_mean_;
+            fs["stairs_profile_scale"] >> out.profile_scale_;
+            for (const cv::Mat* m : {&out.profile_mean_, &out.profile_scale_})
+                if (m->rows != 1 || m->cols != ps.size() || m->type() != CV_32F)
+                    return Error{"fields 'stairs_profile_mean' / 'stairs_profile_scale' must be 1 x " +
+                                     std::to_string(ps.size()) + " float matrices",
+                                 path};
+        }
         out.whiten_ = flag("whiten", false);
         fs["mean"] >> out.pca_.mean;
         fs["eigenvalues"] >> out.pca_.eigenvalues;

@@ -64,6 +64,27 @@ class ObstaclePca {
         return roi_vector(image, roi, spec_);
     }
 
+    /// Session 10: stage 2's native-resolution row-profile block (roi_features.hpp StairsProfileSpec),
+    /// standardised with the training rows' mean and scaled (per value) so that the block's variance is
+    /// `weight` times the PCA features' (pca.yml "stairs_profile_rows", "_spectrum", "_cols", "_band",
+    /// "_weight", "_mean", "_scale"; absent: no block, as every earlier bundle).
+    bool has_stairs_profile() const { return profile_.enabled(); }
+    const StairsProfileSpec& stairs_profile_spec() const { return profile_; }
+    double stairs_profile_weight() const { return profile_weight_; }
+    /// The block's values for `box` of `image` (1 x profile size, standardised and scaled); empty without
+    /// a block.
+    cv::Mat stairs_features(const cv::Mat& image, const cv::Rect& box) const;
+    /// Standardises raw blocks (rows of stairs_profile()) as stairs_features() does.
+    cv::Mat scale_stairs_profile(const cv::Mat& raw) const;
+    /// Sets the block and fits its standardisation: raw (N x size) blocks of the training rows, features
+    /// (N x components) their PCA features (for the variance ratio).
+    /// by_group: each of the block's four parts (brightness rows, gradient rows, the two spectra, the
+    /// statistics) gets weight / 4 of the variance, its values keeping their relative scale (only the
+    /// statistics are standardised one by one); false: every value standardised alike.
+    void set_stairs_profile(const StairsProfileSpec& spec, double weight, const cv::Mat& raw,
+                            const cv::Mat& features, bool by_group = false);
+    bool stairs_profile_by_group() const { return profile_by_group_; }
+
     /// cv::FileStorage YAML: vector (kind, side, cell, bins, block_normalise, canonical_polarity),
     /// components, whiten, mean, eigenvalues, eigenvectors.
     Status save(const std::string& path) const;
@@ -76,6 +97,10 @@ class ObstaclePca {
     RoiVectorSpec spec_;
     bool whiten_ = false;
     cv::Mat scale_;  // 1 x components: 1 / sqrt(eigenvalue) when whitened
+    StairsProfileSpec profile_;
+    double profile_weight_ = 0.0;
+    bool profile_by_group_ = false;
+    cv::Mat profile_mean_, profile_scale_;  // 1 x profile size each
 };
 
 }  // namespace ers::recognition

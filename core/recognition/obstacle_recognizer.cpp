@@ -423,12 +423,15 @@ std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, co
 }
 
 namespace {
-// The hierarchical SVM's answer for the PCA features of a clipped ROI.
-Recognition classify_features(const ModelBundle& b, const cv::Mat& features, const cv::Rect& roi) {
+// The hierarchical SVM's answer for the PCA features of a clipped ROI (reported as `roi`); the features were
+// made of `box` of `frame`, over which stage 2's row-profile block (session 10) is made when it has one.
+Recognition classify_features(const ModelBundle& b, const cv::Mat& features, const cv::Rect& roi,
+                              const cv::Mat& frame, const cv::Rect& box) {
     Recognition r;
     r.detected = true;
     r.roi = roi;
-    HierarchicalSvm::Decision d = b.svm.predict(features);
+    HierarchicalSvm::Decision d =
+        b.svm.predict(features, [&]() { return b.pca.stairs_features(frame, box); });
     r.cls = d.cls;
     r.climbable = is_climbable(d.cls);
     r.score = d.score();
@@ -450,7 +453,7 @@ double verifier_margin(const SvmMargin& verifier, const cv::Mat& features) {
 Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {
     const ModelBundle& b = impl_->bundle;
     const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
-    return classify_features(b, b.pca.project(b.pca.vector_of(frame, r)), r);
+    return classify_features(b, b.pca.project(b.pca.vector_of(frame, r)), r, frame, r);
 }
 
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {
@@ -562,10 +565,11 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                     vote_features.clear();  // the verifier's, not the classifier's
                     vote_rois.clear();
                     class_box = scaled_box(box, grey.size(), scale);
-                    r = classify_features(b, b.pca.project(b.pca.vector_of(grey, class_box)), box);
+                    r = classify_features(b, b.pca.project(b.pca.vector_of(grey, class_box)), box, grey,
+                                          class_box);
                 } else if (scale == 1.0) {
                     class_box = box;
-                    r = classify_features(b, features, box);
+                    r = classify_features(b, features, box, grey, box);
                 } else {
                     // The class box, and below its vote boxes, reuse the verifier's features of any
                     // identical box (scale 1.15 is the verifier's vote box 5 exactly).
@@ -574,7 +578,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                     for (std::size_t i = 0; i < vote_rois.size() && i < vote_features.size(); ++i)
                         if (vote_rois[i] == class_box && !vote_features[i].empty()) cf = vote_features[i];
                     if (cf.empty()) cf = b.pca.project(b.pca.vector_of(grey, class_box));
-                    r = classify_features(b, cf, box);
+                    r = classify_features(b, cf, box, grey, class_box);
                 }
                 r.neighbours = d.neighbours;
                 r.object_margin = m;
@@ -598,8 +602,10 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             for (double w : widens) {
                 RoiVectorSpec spec = b.pca.spec();
                 spec.shape.widen = w;
-                const int c = static_cast<int>(
-                    classify_features(b, b.pca.project(roi_vector(grey, class_box, spec)), class_box).cls);
+                const int c =
+                    static_cast<int>(classify_features(b, b.pca.project(roi_vector(grey, class_box, spec)),
+                                                       class_box, grey, class_box)
+                                         .cls);
                 classes.push_back(c);
                 if (c >= 0 && c < 4) ++counts[c];
             }
@@ -619,12 +625,13 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 int c;
                 if (vr.area() <= 0)
                     c = static_cast<int>(
-                        classify_features(b, b.pca.project(b.pca.vector_of(grey, vr)), vr).cls);
+                        classify_features(b, b.pca.project(b.pca.vector_of(grey, vr)), vr, grey, vr).cls);
                 else
-                    c = static_cast<int>(
-                        classify_features(
-                            b, cached ? vote_features[at] : b.pca.project(b.pca.vector_of(grey, vr)), vr)
-                            .cls);
+                    c = static_cast<int>(classify_features(b,
+                                                           cached ? vote_features[at]
+                                                                  : b.pca.project(b.pca.vector_of(grey, vr)),
+                                                           vr, grey, vr)
+                                             .cls);
                 classes.push_back(c);
                 if (c >= 0 && c < 4) ++counts[c];
                 const int left = static_cast<int>(vb.size() - i - 1);

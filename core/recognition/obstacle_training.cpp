@@ -263,11 +263,37 @@ cv::Mat training_roi_vector(const cv::Mat& image, const cv::Rect& roi, std::uint
     return region_vector(patch, spec);
 }
 
+cv::Mat training_stairs_profile(const cv::Mat& image, const cv::Rect& roi, std::uint64_t augment_seed,
+                                const StairsProfileSpec& spec, const AugmentParams& augment) {
+    if (augment_seed == 0) return stairs_profile(image, roi, spec);
+    const cv::Rect r = roi & cv::Rect(0, 0, image.cols, image.rows);
+    if (r.area() <= 0) return stairs_profile(image, r, spec);
+    cv::Mat patch = grey_of(image)(r).clone();
+    std::mt19937_64 rng(augment_seed);
+    AugmentParams ap = augment;
+    ap.rotation_deg = 0;
+    patch = augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
+    return stairs_profile(patch, cv::Rect(0, 0, patch.cols, patch.rows), spec);
+}
+
 Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& frames,
                                              const std::vector<ClassifierSample>& samples,
                                              const ObstacleTrainingParams& params, GroupedCvResult* cv_out) {
-    const RoiVectorSpec spec = classifier_vector_spec(params);
+    std::optional<ClassifierHead> kept;  // --stage2-from: its PCA and stage 1
+    if (!params.stage2_from.empty()) {
+        auto p = ObstaclePca::load(bundle_path(params.stage2_from, bundle_file::kPca));
+        if (!p) return p.error();
+        auto v = HierarchicalSvm::load(bundle_path(params.stage2_from, bundle_file::kSvmWall),
+                                       bundle_path(params.stage2_from, bundle_file::kSvmStairs));
+        if (!v) return v.error();
+        kept = ClassifierHead{std::move(*p), std::move(*v)};
+        if (params.cv_by_frame) return Error{"--stage2-from and --cv-by-frame do not combine", "svm"};
+    }
+    if (params.cv_by_frame && params.stairs_profile.enabled())
+        return Error{"the stairs profile and --cv-by-frame do not combine", "svm"};
+    const RoiVectorSpec spec = kept ? kept->pca.spec() : classifier_vector_spec(params);
     if (std::string e = spec.check(); !e.empty()) return Error{e, "vector"};
+    if (std::string e = params.stairs_profile.check(); !e.empty()) return Error{e, "stairs_profile"};
     if (samples.empty()) return Error{"no classifier samples", "data"};
     cv::Mat rows(static_cast<int>(samples.size()), spec.size(), CV_32F);
     std::vector<ObstacleClass> classes(samples.size());
@@ -279,11 +305,46 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
             classes[static_cast<std::size_t>(k)] = s.cls;
         }
     });
-    auto pca = ObstaclePca::fit(rows, params.components, spec, params.whiten);
+    Result<ObstaclePca> pca = kept ? Result<ObstaclePca>(kept->pca)
+                                   : ObstaclePca::fit(rows, params.components, spec, params.whiten);
     if (!pca) return pca.error();
     cv::Mat features = pca->project(rows);
     HierarchicalSvmParams sp = params.svm;
     sp.kernel = params.kernel;
+    cv::Mat block;  // session 10: stage 2's row-profile block, standardised (stairs / slope rows only)
+    if (params.stairs_profile.enabled()) {
+        cv::Mat raw = cv::Mat::zeros(static_cast<int>(samples.size()), params.stairs_profile.size(), CV_32F);
+        parallel_chunks(static_cast<int>(samples.size()), params.threads, [&](int b, int e) {
+            for (int k = b; k < e; ++k) {
+                const auto& s = samples[static_cast<std::size_t>(k)];
+                if (s.cls != ObstacleClass::Stairs && s.cls != ObstacleClass::Slope) continue;
+                const cv::Mat& image = frames[static_cast<std::size_t>(s.frame)].image;
+                training_stairs_profile(image, s.roi, s.augment_seed, params.stairs_profile, params.augment)
+                    .copyTo(raw.row(k));
+            }
+        });
+        cv::Mat raw2, feat2;  // the standardisation is fitted on stage 2's rows
+        for (int k = 0; k < raw.rows; ++k)
+            if (classes[static_cast<std::size_t>(k)] == ObstacleClass::Stairs ||
+                classes[static_cast<std::size_t>(k)] == ObstacleClass::Slope) {
+                raw2.push_back(raw.row(k));
+                feat2.push_back(features.row(k));
+            }
+        const StairsProfileSpec& ks = pca->stairs_profile_spec();
+        const StairsProfileSpec& ps = params.stairs_profile;
+        const bool same_block = kept && pca->has_stairs_profile() && ks.rows == ps.rows &&
+                                ks.spectrum == ps.spectrum && ks.col_lo == ps.col_lo &&
+                                ks.col_hi == ps.col_hi && ks.row_lo == ps.row_lo && ks.row_hi == ps.row_hi;
+        if (!same_block)  // --stage2-from a bundle with this block: its standardisation is kept
+            pca->set_stairs_profile(params.stairs_profile, params.stairs_profile_weight, raw2, feat2,
+                                    params.stairs_profile_by_group);
+        block = pca->scale_stairs_profile(raw);
+    }
+    if (kept) {
+        HierarchicalSvm svm = std::move(kept->svm);
+        if (auto st = svm.retrain_stairs(features, classes, sp, block); !st) return st.error();
+        return ClassifierHead{std::move(*pca), std::move(svm)};
+    }
     if (params.cv_by_frame) {
         std::vector<int> groups(samples.size());
         for (std::size_t k = 0; k < samples.size(); ++k) groups[k] = samples[k].frame;
@@ -295,7 +356,7 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
         sp.gamma = g->gamma;
         if (cv_out) *cv_out = std::move(*g);
     }
-    auto svm = HierarchicalSvm::train(features, classes, sp);
+    auto svm = HierarchicalSvm::train(features, classes, sp, block);
     if (!svm) return svm.error();
     return ClassifierHead{std::move(*pca), std::move(*svm)};
 }
@@ -598,6 +659,19 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
     m["kernels"] = Json::object();
     m["kernels"]["wall"] = head->svm.describe_wall_stage();
     m["kernels"]["stairs"] = head->svm.describe_stairs_stage();
+    if (head->pca.has_stairs_profile()) {  // session 10
+        const StairsProfileSpec& ps = head->pca.stairs_profile_spec();
+        Json j = Json::object();
+        j["rows"] = ps.rows;
+        j["spectrum"] = ps.spectrum;
+        j["columns"] = Json::array({ps.col_lo, ps.col_hi});
+        j["band"] = Json::array({ps.row_lo, ps.row_hi});
+        j["weight"] = head->pca.stairs_profile_weight();
+        j["scaling"] = head->pca.stairs_profile_by_group() ? "groups" : "values";
+        j["values"] = ps.size();
+        m["stairs_profile"] = j;
+    }
+    if (!params.stage2_from.empty()) m["stage2_from"] = params.stage2_from;
     m["boost"] = params.cascade.boost == BoostType::Gentle ? "gentle" : "discrete";
     m["seed"] = static_cast<double>(params.seed);
     m["data"] = params.data_description;

@@ -96,6 +96,15 @@ struct ObstacleTrainingParams {
     bool cv_by_frame = false;
     std::vector<double> cv_C{1.0, 10.0, 100.0};
     std::vector<double> cv_gamma{0.1, 0.3, 1.0, 3.0};
+    /// Session 10: stage 2 (stairs versus slope) also reads a native-resolution row-profile block of each
+    /// ROI (roi_features.hpp StairsProfileSpec; rows 0: none), scaled to `stairs_profile_weight` x the PCA
+    /// features' variance (`ers train --stairs-profile ROWS[,SPECTRUM[,WEIGHT]]`).
+    StairsProfileSpec stairs_profile;
+    double stairs_profile_weight = 1.0;
+    bool stairs_profile_by_group = false;  // ObstaclePca::set_stairs_profile's by_group
+    /// Non-empty: a bundle directory whose pca.yml and svm-wall.yml are kept bit for bit; only stage 2 is
+    /// trained (on those PCA features, plus the block) (`ers train --stage2-from DIR`).
+    std::string stage2_from;
     std::uint64_t seed = 1;
     int threads = 0;        // 0: hardware concurrency
     Json data_description;  // what the frames were (recorded in manifest.json as "data")
@@ -174,6 +183,10 @@ RoiVectorSpec classifier_vector_spec(const ObstacleTrainingParams& params);
 /// The classifier head and the verifier train on exactly these vectors.
 cv::Mat training_roi_vector(const cv::Mat& image, const cv::Rect& roi, std::uint64_t augment_seed,
                             const RoiVectorSpec& spec, const AugmentParams& augment);
+/// The raw stage-2 block (stairs_profile) of one training ROI, its pixels varied as training_roi_vector
+/// varies them (same seed; the box itself, not the vector's widened region).
+cv::Mat training_stairs_profile(const cv::Mat& image, const cv::Rect& roi, std::uint64_t augment_seed,
+                                const StairsProfileSpec& spec, const AugmentParams& augment);
 /// Frame-disjoint cross-validation of one (C, gamma) for both stages of the hierarchical SVM: rows of one
 /// group (frame) are all in one of `folds` folds (seeded); error = mean over wall / stairs / slope of the
 /// held-out rows' per-class error of HierarchicalSvm::predict. `base` gives kernel and poly settings.

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 namespace ers::recognition {
 
@@ -284,6 +286,150 @@ cv::Mat region_vector(const cv::Mat& band, const RoiVectorSpec& spec) {
     if (spec.shape.profile_lags > 0)
         profile_vector(f, spec.shape.profile_lags, static_cast<float>(spec.shape.profile_weight),
                        row.ptr<float>(0) + base_size(spec));
+    return row;
+}
+
+std::string StairsProfileSpec::check() const {
+    if (rows < 0 || rows > 128) return "stairs profile rows must be 0..128";
+    if (spectrum < 0 || spectrum > 32) return "stairs profile spectrum bins must be 0..32";
+    if (!(col_lo >= 0.0 && col_hi <= 1.0 && col_hi - col_lo >= 0.05))
+        return "stairs profile columns must satisfy 0 <= lo, lo + 0.05 <= hi <= 1";
+    if (!(row_lo >= 0.0 && row_hi <= 1.0 && row_hi - row_lo >= 0.1))
+        return "stairs profile rows must satisfy 0 <= lo, lo + 0.1 <= hi <= 1";
+    return {};
+}
+
+namespace {
+// v (n values) resampled to m values: area averaging when shrinking, linear when stretching.
+void resample(const std::vector<double>& v, int m, double* out) {
+    const int n = static_cast<int>(v.size());
+    if (n == 0) {
+        std::fill(out, out + m, 0.0);
+        return;
+    }
+    if (n >= m) {
+        const double step = static_cast<double>(n) / m;
+        for (int i = 0; i < m; ++i) {
+            const double a = i * step, b = (i + 1) * step;
+            double s = 0;
+            for (int k = static_cast<int>(a); k < n && k < static_cast<int>(std::ceil(b)); ++k) {
+                const double lo = std::max(a, static_cast<double>(k)), hi = std::min(b, k + 1.0);
+                if (hi > lo) s += v[static_cast<std::size_t>(k)] * (hi - lo);
+            }
+            out[i] = s / step;
+        }
+    } else {
+        for (int i = 0; i < m; ++i) {
+            const double x = std::clamp((i + 0.5) * n / m - 0.5, 0.0, n - 1.0);
+            const int k = std::min(static_cast<int>(x), n - 2 < 0 ? 0 : n - 2);
+            const double t = n > 1 ? x - k : 0.0;
+            out[i] = n > 1 ? v[static_cast<std::size_t>(k)] * (1 - t) + v[static_cast<std::size_t>(k + 1)] * t
+                           : v[0];
+        }
+    }
+}
+// Magnitudes of bins 1..bins of the DFT of 64 resampled values (mean removed), L2-normalised.
+void spectrum_of(const std::vector<double>& v, int bins, float* out) {
+    constexpr int kN = 64;
+    double x[kN];
+    resample(v, kN, x);
+    double m = 0;
+    for (double a : x) m += a;
+    m /= kN;
+    double total = 0;
+    std::vector<double> mag(static_cast<std::size_t>(bins));
+    for (int k = 1; k <= bins; ++k) {
+        double re = 0, im = 0;
+        for (int i = 0; i < kN; ++i) {
+            const double ph = 2.0 * M_PI * k * i / kN;
+            re += (x[i] - m) * std::cos(ph);
+            im -= (x[i] - m) * std::sin(ph);
+        }
+        mag[static_cast<std::size_t>(k - 1)] = std::sqrt(re * re + im * im);
+        total += re * re + im * im;
+    }
+    const double norm = total > 1e-18 ? 1.0 / std::sqrt(total) : 0.0;
+    for (int k = 0; k < bins; ++k) out[k] = static_cast<float>(mag[static_cast<std::size_t>(k)] * norm);
+}
+}  // namespace
+
+cv::Mat stairs_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
+    cv::Mat row = cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
+    if (!spec.enabled() || !spec.check().empty() || image.empty()) return row;
+    const cv::Rect b = box & cv::Rect(0, 0, image.cols, image.rows);
+    const int x0 = b.x + static_cast<int>(std::lround(spec.col_lo * b.width));
+    const int x1 = b.x + static_cast<int>(std::lround(spec.col_hi * b.width));
+    const int y0 = b.y + static_cast<int>(std::lround(spec.row_lo * b.height));
+    const int y1 = b.y + static_cast<int>(std::lround(spec.row_hi * b.height));
+    if (x1 - x0 < 2 || y1 - y0 < 4) return row;
+    cv::Mat grey;
+    if (image.channels() == 3)
+        cv::cvtColor(image(cv::Rect(x0, std::max(0, y0 - 1), x1 - x0,
+                                    std::min(image.rows, y1 + 1) - std::max(0, y0 - 1))),
+                     grey, cv::COLOR_BGR2GRAY);
+    else if (image.channels() == 4)
+        cv::cvtColor(image(cv::Rect(x0, std::max(0, y0 - 1), x1 - x0,
+                                    std::min(image.rows, y1 + 1) - std::max(0, y0 - 1))),
+                     grey, cv::COLOR_BGRA2GRAY);
+    else
+        grey = image(
+            cv::Rect(x0, std::max(0, y0 - 1), x1 - x0, std::min(image.rows, y1 + 1) - std::max(0, y0 - 1)));
+    const int off = y0 - std::max(0, y0 - 1);  // grey's row of y0 (0 or 1)
+    const int n = y1 - y0, w = x1 - x0;
+    std::vector<double> bright(static_cast<std::size_t>(n)), grad(static_cast<std::size_t>(n));
+    double abs_sum = 0;
+    for (int y = 0; y < n; ++y) {
+        const int gy = y + off;
+        const std::uint8_t* r = grey.ptr<std::uint8_t>(gy);
+        const std::uint8_t* up = grey.ptr<std::uint8_t>(std::max(0, gy - 1));
+        const std::uint8_t* dn = grey.ptr<std::uint8_t>(std::min(grey.rows - 1, gy + 1));
+        long sb = 0, sg = 0, sa = 0;
+        for (int x = 0; x < w; ++x) {
+            sb += r[x];
+            const int g = static_cast<int>(dn[x]) - static_cast<int>(up[x]);
+            sg += g;
+            sa += g < 0 ? -g : g;
+        }
+        bright[static_cast<std::size_t>(y)] = static_cast<double>(sb) / w;
+        grad[static_cast<std::size_t>(y)] = static_cast<double>(sg) / w;
+        abs_sum += static_cast<double>(sa) / w;
+    }
+    double mean = 0;
+    for (double v : bright) mean += v;
+    mean /= n;
+    double var = 0;
+    for (double v : bright) var += (v - mean) * (v - mean);
+    var /= n;
+    const double abs_mean = abs_sum / n;
+    if (var < 1e-6 && abs_mean < 1e-6) return row;  // flat
+    const double sd = std::sqrt(std::max(var, 1e-12));
+    double m3 = 0, m4 = 0;
+    for (double& v : bright) {
+        v = var > 1e-6 ? (v - mean) / sd : 0.0;
+        m3 += v * v * v;
+        m4 += v * v * v * v;
+    }
+    double coh = 0;
+    for (double& g : grad) {
+        g = abs_mean > 1e-9 ? g / abs_mean : 0.0;
+        coh += std::abs(g);
+    }
+    float* out = row.ptr<float>(0);
+    std::vector<double> tmp(static_cast<std::size_t>(spec.rows));
+    resample(bright, spec.rows, tmp.data());
+    for (int i = 0; i < spec.rows; ++i) out[i] = static_cast<float>(tmp[static_cast<std::size_t>(i)]);
+    resample(grad, spec.rows, tmp.data());
+    for (int i = 0; i < spec.rows; ++i)
+        out[spec.rows + i] = static_cast<float>(tmp[static_cast<std::size_t>(i)]);
+    int at = 2 * spec.rows;
+    if (spec.spectrum > 0) {
+        spectrum_of(bright, spec.spectrum, out + at);
+        spectrum_of(grad, spec.spectrum, out + at + spec.spectrum);
+        at += 2 * spec.spectrum;
+    }
+    out[at] = var > 1e-6 ? static_cast<float>(m3 / n) : 0.0f;
+    out[at + 1] = var > 1e-6 ? static_cast<float>(m4 / n - 3.0) : 0.0f;
+    out[at + 2] = static_cast<float>(coh / n);
     return row;
 }
 

@@ -94,6 +94,32 @@ struct RoiVectorSpec {
     std::string check() const;
 };
 
+/// Session 10: stage 2's row-profile block (stairs versus slope), made at the frame's NATIVE resolution over
+/// the box itself (not widened, not resized to side x side): a 5-step flight in a 150-px box is ~3 px a step
+/// once the box is resized to 50 rows, below the 10-px gradient cells, but ~17 px a step in the frame. Over
+/// the box's central columns [col_lo, col_hi) and rows [row_lo, row_hi), per row: the mean brightness
+/// (z-scored over the rows) and the mean signed vertical gradient (I(y+1) - I(y-1), divided by the region's
+/// mean |dI/dy|: coherent horizontal edges near +-1, texture near 0); each resampled to `rows` values
+/// (position-dependent), and the magnitude spectrum (bins 1..spectrum of the profiles resampled to 64 rows,
+/// each spectrum L2-normalised: period- and shift-invariant: a flight is a step pattern of shaded bands, a
+/// planked ramp thin seams on one shade), then 3 statistics of the native brightness profile (skewness,
+/// kurtosis - 3, mean |gradient coherence|). It assumes light from above: treads and risers are told by
+/// their shading rows, which a light from the side or below changes (docs/recognition.md, Session 10).
+/// Raw values; ObstaclePca standardises and weighs them (pca.yml "stairs_profile_*").
+struct StairsProfileSpec {
+    int rows = 0;      // 0: no block (every earlier bundle)
+    int spectrum = 0;  // spectrum bins per profile (0..32)
+    double col_lo = 0.25, col_hi = 0.75;
+    double row_lo = 0.0, row_hi = 1.0;
+    bool enabled() const { return rows > 0; }
+    int size() const { return rows > 0 ? 2 * rows + 2 * spectrum + 3 : 0; }
+    /// An error text when the spec cannot make a block, else empty.
+    std::string check() const;
+};
+/// The block of `box` (clipped to the frame; grey CV_8UC1 or BGR) as one 1 x spec.size() CV_32F row; a
+/// box under 4 x 4 pixels or a flat one gives zeros.
+cv::Mat stairs_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec);
+
 /// The ROI of a grey (CV_8UC1) or BGR frame as one CV_32F row of spec.size() values; the ROI is clipped
 /// to the image and resized with area interpolation to side x side. An empty ROI after clipping, or a flat
 /// one, gives an all-zero row.
