@@ -1223,7 +1223,9 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 std::vector<cv::Point2f> pts;
                 for (int i : g) pts.push_back(to[i]);
                 if (shadow_share(pts, 3) <= params_.shadow_max_achromatic) return true;
-                if (params_.shadow_max_brightness > 0 && frame.type() == CV_8UC3 && background_.floor) {
+                const double brightness =
+                    gyro_frame ? params_.gyro_shadow_max_brightness : params_.shadow_max_brightness;
+                if (brightness > 0 && frame.type() == CV_8UC3 && background_.floor) {
                     // On the floor (the corners' median row below the horizon), a shadow only darkens:
                     // a group brighter than the floor around it is an object (a white ball on grey).
                     std::vector<float> ys;
@@ -1233,9 +1235,9 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     std::vector<float> rs;  // and moving clearly (a static box's parallax is slower)
                     for (int i : g) rs.push_back(plain[i]);
                     std::nth_element(rs.begin(), rs.begin() + rs.size() / 2, rs.end());
-                    if (floor_inverse_depth(background_, b) > 0 &&
+                    if (floor_inverse_depth(background_, b) > 1.0 / params_.shadow_brightness_max_depth_m &&
                         rs[rs.size() / 2] > params_.shadow_brightness_min_px &&
-                        brighter_than_floor(frame, pts, 3, params_.shadow_max_brightness))
+                        brighter_than_floor(frame, pts, 3, brightness))
                         return true;
                 }
                 // A moving shadow: the floor got darker (or lighter), its colour stayed. Or a person

@@ -339,7 +339,13 @@ struct TrackerParams {
     // > 0: a group the shadow test would drop is kept when its windows' 90th-percentile brightness exceeds
     // this times its surroundings' (a ring around its box): a shadow only darkens (0 = off).
     double shadow_max_brightness = 0;
-    double shadow_brightness_min_px = 0;  // ... and only when its corners' median residual exceeds this
+    double gyro_shadow_max_brightness = 1.25;  // frames with the prior: the same (session 10: seeds 1 / 21
+                                               // / 61 +0.3 / +3.2 / -0.6 points, recall +0.7 / +7.7 / +2.0;
+                                               // image-only it lost 0 / 0.8 / 0.6)
+    double shadow_brightness_min_px = 2;       // ... and only when its corners' median residual exceeds
+                                               // this (a static box's parallax is slower)
+    double shadow_brightness_max_depth_m = 4;  // ... and the floor at its median row is nearer than this
+                                               // (not a wall's edge against the sky at the horizon)
     // > 0 (floor model): a corner's mover thresholds are at least the floor's image motion there for a
     // camera translation of this many metres per frame (f / depth x this; the fitted translation's
     // error shows most near the feet; 0 = off).
