@@ -144,6 +144,97 @@ double base_row_gate(const RecognizerParams& params, cv::Size frame, const Camer
     return v * frame.height / view.intrinsics.height;
 }
 
+void group_rectangles(std::vector<cv::Rect>& rects, std::vector<int>& weights, int group_threshold,
+                      double eps) {
+    // OpenCV 4.6 objdetect/src/cascadedetect.cpp groupRectangles(rectList, groupThreshold, eps, &weights, 0).
+    if (group_threshold <= 0 || rects.empty()) {
+        weights.assign(rects.size(), 1);
+        return;
+    }
+    const int n = static_cast<int>(rects.size());
+    const cv::SimilarRects similar(eps);
+    // The components of the "similar" graph (cv::partition's), pairs found through the x order: similar
+    // rects have |x1 - x2| <= eps (min w + min h) / 2 <= eps (w1 + h1) / 2.
+    std::vector<int> parent(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
+    auto find = [&](int i) {
+        while (parent[static_cast<std::size_t>(i)] != i) {
+            parent[static_cast<std::size_t>(i)] =
+                parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(i)])];
+            i = parent[static_cast<std::size_t>(i)];
+        }
+        return i;
+    };
+    std::vector<int> order(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        return rects[static_cast<std::size_t>(a)].x < rects[static_cast<std::size_t>(b)].x;
+    });
+    for (int a = 0; a < n; ++a) {
+        const cv::Rect& ri = rects[static_cast<std::size_t>(order[static_cast<std::size_t>(a)])];
+        const double reach = ri.x + eps * (ri.width + ri.height) * 0.5;
+        for (int b = a + 1; b < n; ++b) {
+            const cv::Rect& rj = rects[static_cast<std::size_t>(order[static_cast<std::size_t>(b)])];
+            if (rj.x > reach) break;
+            if (!similar(ri, rj)) continue;
+            const int x = find(order[static_cast<std::size_t>(a)]),
+                      y = find(order[static_cast<std::size_t>(b)]);
+            if (x != y) parent[static_cast<std::size_t>(std::max(x, y))] = std::min(x, y);
+        }
+    }
+    // Classes numbered by first appearance in index order (partition's final pass).
+    std::vector<int> label_of_root(static_cast<std::size_t>(n), -1), labels(static_cast<std::size_t>(n));
+    int nclasses = 0;
+    for (int i = 0; i < n; ++i) {
+        int& l = label_of_root[static_cast<std::size_t>(find(i))];
+        if (l < 0) l = nclasses++;
+        labels[static_cast<std::size_t>(i)] = l;
+    }
+    std::vector<cv::Rect> rrects(static_cast<std::size_t>(nclasses));
+    std::vector<int> rweights(static_cast<std::size_t>(nclasses), 0);
+    for (int i = 0; i < n; ++i) {
+        const auto c = static_cast<std::size_t>(labels[static_cast<std::size_t>(i)]);
+        const cv::Rect& r = rects[static_cast<std::size_t>(i)];
+        rrects[c].x += r.x;
+        rrects[c].y += r.y;
+        rrects[c].width += r.width;
+        rrects[c].height += r.height;
+        rweights[c]++;
+    }
+    for (int i = 0; i < nclasses; ++i) {
+        const cv::Rect r = rrects[static_cast<std::size_t>(i)];
+        const float s = 1.f / static_cast<float>(rweights[static_cast<std::size_t>(i)]);
+        rrects[static_cast<std::size_t>(i)] =
+            cv::Rect(cv::saturate_cast<int>(static_cast<float>(r.x) * s),
+                     cv::saturate_cast<int>(static_cast<float>(r.y) * s),
+                     cv::saturate_cast<int>(static_cast<float>(r.width) * s),
+                     cv::saturate_cast<int>(static_cast<float>(r.height) * s));
+    }
+    rects.clear();
+    weights.clear();
+    for (int i = 0; i < nclasses; ++i) {
+        const cv::Rect r1 = rrects[static_cast<std::size_t>(i)];
+        const int n1 = rweights[static_cast<std::size_t>(i)];
+        if (n1 <= group_threshold) continue;
+        // Drop small rectangles inside large ones.
+        int j = 0;
+        for (; j < nclasses; ++j) {
+            const int n2 = rweights[static_cast<std::size_t>(j)];
+            if (j == i || n2 <= group_threshold) continue;
+            const cv::Rect r2 = rrects[static_cast<std::size_t>(j)];
+            const int dx = cv::saturate_cast<int>(r2.width * eps);
+            const int dy = cv::saturate_cast<int>(r2.height * eps);
+            if (r1.x >= r2.x - dx && r1.y >= r2.y - dy && r1.x + r1.width <= r2.x + r2.width + dx &&
+                r1.y + r1.height <= r2.y + r2.height + dy && (n2 > std::max(3, n1) || n1 < 3))
+                break;
+        }
+        if (j == nclasses) {
+            rects.push_back(r1);
+            weights.push_back(n1);
+        }
+    }
+}
+
 namespace {
 // detectMultiScale with params.level_step and the horizon band (see RecognizerParams; horizon in pixels of
 // `img`, NaN: no band): grouped boxes and their raw-window counts.
@@ -209,7 +300,7 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
                                  cvRound(b.width * q), cvRound(b.height * q));
         }
     }
-    cv::groupRectangles(raw, neighbours, min_neighbors, 0.2);  // detectMultiScale's GROUP_EPS
+    group_rectangles(raw, neighbours, min_neighbors, 0.2);  // detectMultiScale's GROUP_EPS
     boxes = std::move(raw);
 }
 
@@ -294,7 +385,7 @@ void search_around(cv::CascadeClassifier& cascade, const cv::Mat& img, const Rec
             }
         }
     }
-    cv::groupRectangles(raw, neighbours, std::max(0, p.min_neighbors), 0.2);  // detectMultiScale's GROUP_EPS
+    group_rectangles(raw, neighbours, std::max(0, p.min_neighbors), 0.2);  // detectMultiScale's GROUP_EPS
     for (cv::Rect& b : raw) b &= image;  // as detectMultiScale clips its (grouped) boxes to the image
     boxes = std::move(raw);
 }

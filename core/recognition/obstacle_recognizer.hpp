@@ -205,6 +205,13 @@ std::vector<Detection> detect_obstacles(cv::CascadeClassifier& cascade, const cv
                                         const RecognizerParams& params, const SearchRegion& around,
                                         double min_base_row_px = 0.0);
 
+/// cv::groupRectangles(rects, weights, group_threshold, eps) exactly (the same boxes and weights in the
+/// same order: OpenCV's partition numbers the classes by first appearance in index order, which any
+/// connected-components pass reproduces), but the similar pairs are found on the rects sorted by x instead
+/// of by testing all N^2 pairs (session 10: 0.5-1 ms a frame on obstacle scenes with 18 neighbours).
+void group_rectangles(std::vector<cv::Rect>& rects, std::vector<int>& weights, int group_threshold,
+                      double eps);
+
 /// The base-row gate for a frame of `frame` size seen with `view` (frame pixels): floor_row_px at
 /// params.gate_distance_m, scaled to the frame; -1 when there is no gate (gate_distance_m <= 0, or that
 /// floor is not in view: then nothing is dropped).
