@@ -1087,6 +1087,96 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 if (streak >= need || !params_.reuse_features) movers.push_back(i), is_mover[i] = 1;
             }
             streak_ = std::move(streaks);
+            // Approaching objects (expansion_radius_px, frames with the prior): groups of non-movers whose
+            // recent mean residuals expand about a point inside them.
+            std::vector<std::vector<int>> expanding;
+            if (gyro_frame && params_.expansion_radius_px > 0 && wn > 0) {
+                const int ek = std::clamp(params_.expansion_frames, 1, wn);
+                std::vector<int> cand;
+                std::vector<cv::Point2f> mean_r;
+                for (int i = 0; i < n; ++i) {
+                    const CornerHistory& h = *hist[i];
+                    if (is_mover[i] || edge_like[i] || h.count < ek) continue;
+                    if (params_.expansion_min_depth_m > 0 && background_.floor &&
+                        floor_inverse_depth(background_, (to[i].y - background_.cy) / background_.focal) >
+                            1.0 / params_.expansion_min_depth_m)
+                        continue;
+                    cv::Point2f sum(0, 0);
+                    for (int k = 1; k <= ek; ++k) sum += h.residuals[(h.head - k + wn) % wn];
+                    cand.push_back(i), mean_r.push_back(sum / static_cast<float>(ek));
+                }
+                struct Fit {
+                    double s = 0, spread = 0, fit = 0, centre = 0;  // centre: |c - mean| / spread
+                };
+                // r_j = s p_j + t by least squares over the given candidates (c = -t / s).
+                auto divergence = [&](const std::vector<int>& idx) {
+                    Fit f;
+                    cv::Point2d pm(0, 0), rm(0, 0);
+                    for (int j : idx) pm += cv::Point2d(to[cand[j]]), rm += cv::Point2d(mean_r[j]);
+                    pm /= static_cast<double>(idx.size()), rm /= static_cast<double>(idx.size());
+                    double spp = 0, spr = 0, srr = 0;
+                    for (int j : idx) {
+                        const cv::Point2d dp = cv::Point2d(to[cand[j]]) - pm,
+                                          dr = cv::Point2d(mean_r[j]) - rm;
+                        spp += dp.dot(dp), spr += dp.dot(dr), srr += dr.dot(dr);
+                    }
+                    if (spp <= 0) return f;
+                    f.s = spr / spp;
+                    f.spread = std::sqrt(spp / idx.size());
+                    f.fit = srr > 0 ? (spr * spr / spp) / srr : 0;  // explained share of the variance
+                    f.centre = std::abs(f.s) > 1e-9 ? cv::norm(rm) / std::abs(f.s) / f.spread : 1e9;
+                    return f;
+                };
+                const int nc = static_cast<int>(cand.size());
+                const float er2 =
+                    static_cast<float>(params_.expansion_radius_px * params_.expansion_radius_px);
+                std::vector<std::vector<int>> hood(nc);
+                std::vector<Fit> fits(nc);
+                std::vector<double> scales;
+                for (int a = 0; a < nc; ++a) {
+                    for (int b = 0; b < nc; ++b) {
+                        const cv::Point2f d = to[cand[a]] - to[cand[b]];
+                        if (d.dot(d) <= er2) hood[a].push_back(b);
+                    }
+                    if (static_cast<int>(hood[a].size()) < params_.expansion_min_corners) continue;
+                    fits[a] = divergence(hood[a]);
+                    scales.push_back(fits[a].s);
+                }
+                if (!scales.empty()) {
+                    std::nth_element(scales.begin(), scales.begin() + scales.size() / 2, scales.end());
+                    const double base = std::max(0.0, scales[scales.size() / 2]);
+                    auto passes = [&](const Fit& f) {
+                        return f.s > base + params_.expansion_min_scale &&
+                               (params_.expansion_max_scale <= 0 || f.s <= params_.expansion_max_scale) &&
+                               f.s * f.spread > params_.expansion_min_px &&
+                               f.fit >= params_.expansion_min_fit && f.centre <= params_.expansion_centre;
+                    };
+                    std::vector<int> root(nc);
+                    std::iota(root.begin(), root.end(), 0);
+                    std::vector<uchar> in(nc, 0);
+                    for (int a = 0; a < nc; ++a) {
+                        if (static_cast<int>(hood[a].size()) < params_.expansion_min_corners ||
+                            !passes(fits[a]))
+                            continue;
+                        for (int b : hood[a]) in[b] = 1, root[find_root(root, b)] = find_root(root, a);
+                    }
+                    std::unordered_map<int, std::vector<int>> groups;
+                    for (int a = 0; a < nc; ++a)
+                        if (in[a]) groups[find_root(root, a)].push_back(a);
+                    for (auto& [r, g] : groups) {
+                        if (static_cast<int>(g.size()) <
+                            std::max(params_.expansion_min_corners, params_.min_object_features))
+                            continue;
+                        const Fit gf = divergence(g);
+                        if (!passes(gf)) continue;
+                        std::vector<int> flow;
+                        for (int a : g) flow.push_back(cand[a]);
+                        std::sort(flow.begin(), flow.end());
+                        expanding.push_back(std::move(flow));
+                    }
+                    std::sort(expanding.begin(), expanding.end());
+                }
+            }
             diag_.assign(n, {});
             for (int i = 0; i < n; ++i) diag_[i] = {residual[i], window[i], is_mover[i] != 0};
             diag_threshold_ = threshold, diag_window_threshold_ = window_threshold;
@@ -1297,6 +1387,12 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             }
             keep_groups(members, detections, kept, &family);
             members = std::move(kept);
+            for (auto& g : expanding) {
+                for (int i : g) diag_[i].mover = true, diag_[i].fate = 3;
+                detections.push_back(detection_of(g));
+                members.push_back(std::move(g));
+                kept_family.push_back(-static_cast<int>(members.size()));  // a family of its own
+            }
             if (!(split_any && !unsplit.empty()))
                 for (const auto& d : detections) group_boxes.push_back(d.bbox);
             if (params_.carry_members > 0) {

@@ -344,6 +344,24 @@ struct TrackerParams {
                                                // image-only it lost 0 / 0.8 / 0.6)
     double shadow_brightness_min_px = 2;       // ... and only when its corners' median residual exceeds
                                                // this (a static box's parallax is slower)
+    // Frames with the prior, > 0 (session 10b, issue 3's "towards"): an approaching object expands about
+    // a point inside itself, so its residuals are small near that point and grow outward (a residual
+    // threshold misses it). Over the corners that are not movers, each one's neighbourhood within this
+    // radius (px) gets a least-squares divergence fit r_j = s (p_j - c) to the corners' mean residuals
+    // over the last expansion_frames frames; neighbourhoods whose s exceeds the frame's median local s by
+    // expansion_min_scale, whose rim moves by expansion_min_px (s x rms spread), which the fit explains
+    // (expansion_min_fit of the residuals' variance) and whose centre c lies within expansion_centre x
+    // the rms spread of their mean position are joined into groups, refitted, and reported (0 = off).
+    double expansion_radius_px = 0;
+    int expansion_frames = 8;
+    double expansion_min_scale = 0.004;  // per frame
+    double expansion_max_scale = 0;      // > 0: and at most this (near static structure expands faster)
+    double expansion_min_px = 0.08;      // px per frame
+    double expansion_min_fit = 0.35;
+    double expansion_centre = 1.0;
+    int expansion_min_corners = 6;
+    double expansion_min_depth_m = 4;  // > 0 (floor model): only corners where the floor is farther than
+                                       // this (or above the horizon): the fitted floor's error expands too
     double shadow_brightness_max_depth_m = 4;  // ... and the floor at its median row is nearer than this
                                                // (not a wall's edge against the sky at the horizon)
     // > 0 (floor model): a corner's mover thresholds are at least the floor's image motion there for a

@@ -470,3 +470,46 @@ TEST(EgoMotionShadow, AGroupBrighterThanTheFloorAroundItIsNoShadow) {
     EXPECT_FALSE(brighter_than_floor(img, shadow, 3, 1.25));
     EXPECT_FALSE(brighter_than_floor(cv::Mat(240, 320, CV_8UC1, cv::Scalar(0)), ball, 3, 1.25));
 }
+
+TEST(EgoMotionTracker, WithTheGyroAnExpandingPatchIsAnApproachingObject) {
+    // expansion_radius_px (session 10b): a textured patch growing about its own centre by 1.5 % per frame
+    // (an object walking at the camera) on a still textured background: its corners' residuals are 0 at
+    // the centre and ~0.2 px per frame at its rim, below the mover thresholds, so without the divergence
+    // fit nothing is reported; with it the patch is an object, centred on it.
+    cv::Mat bg = texture({320, 240}, 90);
+    const cv::Mat tex = texture({60, 60}, 91, 1.2);
+    const cv::Point2f c(200, 36);
+    auto frame_at = [&](int i) {
+        cv::Mat frame;
+        cv::cvtColor(bg, frame, cv::COLOR_GRAY2BGR);
+        const double sc = 0.6 * std::pow(1.015, i);  // 36 px wide at first
+        const cv::Mat m =
+            (cv::Mat_<double>(2, 3) << sc, 0, c.x - sc * tex.cols / 2.0, 0, sc, c.y - sc * tex.rows / 2.0);
+        cv::Mat warped, mask, warped_mask(tex.size(), CV_8UC1, cv::Scalar(255));
+        cv::warpAffine(tex, warped, m, bg.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT);
+        cv::warpAffine(warped_mask, mask, m, bg.size(), cv::INTER_NEAREST, cv::BORDER_CONSTANT);
+        cv::Mat warped_bgr;
+        cv::cvtColor(warped, warped_bgr, cv::COLOR_GRAY2BGR);
+        warped_bgr.copyTo(frame, mask);
+        return frame;
+    };
+    auto reported = [&](double radius, int* near_centre) {
+        TrackerParams p;
+        p.expansion_radius_px = radius;
+        EgoMotionTracker tracker(p);
+        int frames = 0;
+        *near_centre = 0;
+        for (int i = 0; i < 30; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(frame_at(i));
+            if (i < 10) continue;
+            frames += !r.objects.empty();
+            for (const auto& o : r.objects) *near_centre += cv::norm(o.centre - c) < 12;
+        }
+        return frames;
+    };
+    int near_without = 0, near_with = 0;
+    EXPECT_EQ(reported(0, &near_without), 0) << "below the residual thresholds";
+    EXPECT_GE(reported(30, &near_with), 8);
+    EXPECT_GE(near_with, 8);
+}
