@@ -1,5 +1,6 @@
 #include "recognition/hierarchical_svm.hpp"
 
+#include <immintrin.h>
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -111,6 +112,80 @@ __attribute__((target_clones("avx2", "default"))) void rbf_exponents(int n, int 
     for (int j = 0; j < n; ++j) out[j] = static_cast<float>(s[j] * neg_gamma);
 }
 
+// The same floats with AVX-512 (session 10), on the support vectors in blocks of 32 (svb: per block d rows
+// of 32 floats, the last block padded with zeros): the 32 sums stay in four registers over all d variables
+// instead of going through memory every 4 variables. Each lane still does calc_rbf's operations in its
+// order: the float difference, its square and the pair sum in double, s += pair, no FMA (fp-contract off).
+// GCC 12 warns on its own headers' _mm512_undefined_* placeholders here (a known false positive).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#define ERS_LO(v) _mm512_cvtps_pd(_mm512_castps512_ps256(v))
+#define ERS_HI(v) _mm512_cvtps_pd(_mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1)))
+// s += t0*t0 + t1*t1 of the float differences da, db (converted to double).
+#define ERS_SQ2(s, da, db)                                                                     \
+    do {                                                                                       \
+        const __m512d t0_ = (da), t1_ = (db);                                                  \
+        s = _mm512_add_pd(s, _mm512_add_pd(_mm512_mul_pd(t0_, t0_), _mm512_mul_pd(t1_, t1_))); \
+    } while (0)
+#define ERS_SQ1(s, da)                                 \
+    do {                                               \
+        const __m512d t0_ = (da);                      \
+        s = _mm512_add_pd(s, _mm512_mul_pd(t0_, t0_)); \
+    } while (0)
+// One block of 32 support vectors (blk: d rows of 32) against x: 32 floats to out.
+__attribute__((target("avx512f"), optimize("fp-contract=off"))) void rbf_block_512(int d, const float* blk,
+                                                                                   const float* x,
+                                                                                   double neg_gamma,
+                                                                                   float* out) {
+    const __m512d g = _mm512_set1_pd(neg_gamma);
+    {
+        __m512d s0 = _mm512_setzero_pd(), s1 = s0, s2 = s0, s3 = s0;
+        int k = 0;
+        for (; k <= d - 4; k += 4) {
+            const float* a = blk + static_cast<std::size_t>(k) * 32;
+            for (int h = 0; h < 2; ++h) {  // variables (k, k + 1), then (k + 2, k + 3)
+                const float* p = a + 64 * h;
+                const __m512 va = _mm512_set1_ps(x[k + 2 * h]), vb = _mm512_set1_ps(x[k + 2 * h + 1]);
+                const __m512 a0 = _mm512_sub_ps(_mm512_loadu_ps(p), va);
+                const __m512 a1 = _mm512_sub_ps(_mm512_loadu_ps(p + 16), va);
+                const __m512 b0 = _mm512_sub_ps(_mm512_loadu_ps(p + 32), vb);
+                const __m512 b1 = _mm512_sub_ps(_mm512_loadu_ps(p + 48), vb);
+                ERS_SQ2(s0, ERS_LO(a0), ERS_LO(b0));
+                ERS_SQ2(s1, ERS_HI(a0), ERS_HI(b0));
+                ERS_SQ2(s2, ERS_LO(a1), ERS_LO(b1));
+                ERS_SQ2(s3, ERS_HI(a1), ERS_HI(b1));
+            }
+        }
+        for (; k < d; ++k) {
+            const float* a = blk + static_cast<std::size_t>(k) * 32;
+            const __m512 va = _mm512_set1_ps(x[k]);
+            const __m512 a0 = _mm512_sub_ps(_mm512_loadu_ps(a), va);
+            const __m512 a1 = _mm512_sub_ps(_mm512_loadu_ps(a + 16), va);
+            ERS_SQ1(s0, ERS_LO(a0));
+            ERS_SQ1(s1, ERS_HI(a0));
+            ERS_SQ1(s2, ERS_LO(a1));
+            ERS_SQ1(s3, ERS_HI(a1));
+        }
+        float* o = out;
+        _mm256_storeu_ps(o, _mm512_cvtpd_ps(_mm512_mul_pd(s0, g)));
+        _mm256_storeu_ps(o + 8, _mm512_cvtpd_ps(_mm512_mul_pd(s1, g)));
+        _mm256_storeu_ps(o + 16, _mm512_cvtpd_ps(_mm512_mul_pd(s2, g)));
+        _mm256_storeu_ps(o + 24, _mm512_cvtpd_ps(_mm512_mul_pd(s3, g)));
+    }
+}
+__attribute__((target("avx512f"), optimize("fp-contract=off"))) void rbf_exponents_512(
+    int blocks, int d, const float* svb, const float* x, double neg_gamma, float* out) {
+    for (int b = 0; b < blocks; ++b)
+        rbf_block_512(d, svb + static_cast<std::size_t>(b) * d * 32, x, neg_gamma,
+                      out + static_cast<std::size_t>(b) * 32);
+}
+#undef ERS_LO
+#undef ERS_HI
+#undef ERS_SQ2
+#undef ERS_SQ1
+#pragma GCC diagnostic pop
+
 }  // namespace
 
 SvmMargin::SvmMargin(const cv::Ptr<cv::ml::SVM>& svm) : svm_(svm) {
@@ -145,6 +220,13 @@ SvmMargin::SvmMargin(const cv::Ptr<cv::ml::SVM>& svm) : svm_(svm) {
     svt_.resize(static_cast<std::size_t>(n) * d);
     for (int j = 0; j < n; ++j)
         for (int k = 0; k < d; ++k) svt_[static_cast<std::size_t>(k) * n + j] = sv.at<float>(j, k);
+    if (__builtin_cpu_supports("avx512f")) {  // rbf_exponents_512's blocks of 32
+        const int blocks = (n + 31) / 32;
+        svb_.assign(static_cast<std::size_t>(blocks) * d * 32, 0.0f);
+        for (int j = 0; j < n; ++j)
+            for (int k = 0; k < d; ++k)
+                svb_[(static_cast<std::size_t>(j / 32) * d + k) * 32 + j % 32] = sv.at<float>(j, k);
+    }
     alpha_.assign(alpha.ptr<double>(), alpha.ptr<double>() + alpha.total());
     index_.assign(index.ptr<int>(), index.ptr<int>() + index.total());
     gamma_ = -svm->getGamma();
@@ -171,9 +253,15 @@ float SvmMargin::operator()(const cv::Mat& row) const {
         return svm_->predict(row, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
     thread_local std::vector<double> s;
     thread_local std::vector<float> k;
-    s.resize(static_cast<std::size_t>(n_));
-    k.resize(static_cast<std::size_t>(n_));
-    rbf_exponents(n_, d_, svt_.data(), row.ptr<float>(0), gamma_, s.data(), k.data());
+    if (!svb_.empty()) {
+        const int blocks = (n_ + 31) / 32;
+        k.resize(static_cast<std::size_t>(blocks) * 32);
+        rbf_exponents_512(blocks, d_, svb_.data(), row.ptr<float>(0), gamma_, k.data());
+    } else {
+        s.resize(static_cast<std::size_t>(n_));
+        k.resize(static_cast<std::size_t>(n_));
+        rbf_exponents(n_, d_, svt_.data(), row.ptr<float>(0), gamma_, s.data(), k.data());
+    }
     cv::Mat K(1, n_, CV_32F, k.data());
     cv::exp(K, K);
     const float max_val = static_cast<float>(FLT_MAX * 1e-3);  // SVMKernelImpl::calc's clamp

@@ -56,6 +56,7 @@ class SvmMargin {
     double gamma_ = 0.0;  // -gamma, as calc_rbf multiplies
     double rho_ = 0.0;
     std::vector<float> svt_;  // d_ x n_: the support vectors, dimension-major
+    std::vector<float> svb_;  // with AVX-512: blocks of 32 support vectors, d_ x 32 each (zero-padded)
     std::vector<double> alpha_;
     std::vector<int> index_;
 };
