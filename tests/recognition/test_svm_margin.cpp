@@ -2,6 +2,8 @@
 // (the recogniser's votes rely on it: same margins, same labels), on trained toy SVMs and the shipped bundle.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include <cstring>
 #include <random>
 
@@ -77,6 +79,13 @@ TEST(SvmMargin, ShippedBundlesSvmsBitForBit) {
         if (svm.empty()) continue;
         EXPECT_TRUE(SvmMargin(svm).vectorised());
         expect_predicts_bits(svm, 7, 2000);
+    }
+    // Session 10's stage-2 ensemble members (two of them on 117 values: the AVX-512 blocks' tails).
+    for (const char* name : {"svm-stairs-1.yml", "svm-stairs-2.yml", "svm-stairs-3.yml"}) {
+        auto svm = load_svm_file(resource_path(std::string("models/obstacles/") + name));
+        if (!svm) continue;
+        EXPECT_TRUE(SvmMargin(*svm).vectorised()) << name;
+        expect_predicts_bits(*svm, 11, 1000);
     }
 }
 
