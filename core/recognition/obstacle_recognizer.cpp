@@ -170,11 +170,15 @@ void group_rectangles(std::vector<cv::Rect>& rects, std::vector<int>& weights, i
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
         return rects[static_cast<std::size_t>(a)].x < rects[static_cast<std::size_t>(b)].x;
     });
+    std::vector<cv::Rect> sorted(static_cast<std::size_t>(n));  // rects in x order, contiguous
+    for (int a = 0; a < n; ++a)
+        sorted[static_cast<std::size_t>(a)] =
+            rects[static_cast<std::size_t>(order[static_cast<std::size_t>(a)])];
     for (int a = 0; a < n; ++a) {
-        const cv::Rect& ri = rects[static_cast<std::size_t>(order[static_cast<std::size_t>(a)])];
+        const cv::Rect ri = sorted[static_cast<std::size_t>(a)];
         const double reach = ri.x + eps * (ri.width + ri.height) * 0.5;
         for (int b = a + 1; b < n; ++b) {
-            const cv::Rect& rj = rects[static_cast<std::size_t>(order[static_cast<std::size_t>(b)])];
+            const cv::Rect& rj = sorted[static_cast<std::size_t>(b)];
             if (rj.x > reach) break;
             if (!similar(ri, rj)) continue;
             const int x = find(order[static_cast<std::size_t>(a)]),
