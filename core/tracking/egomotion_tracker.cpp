@@ -1107,6 +1107,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 }
                 struct Fit {
                     double s = 0, spread = 0, fit = 0, centre = 0;  // centre: |c - mean| / spread
+                    cv::Point2d c{0, 0};
                 };
                 // r_j = s p_j + t by least squares over the given candidates (c = -t / s).
                 auto divergence = [&](const std::vector<int>& idx) {
@@ -1125,6 +1126,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     f.spread = std::sqrt(spp / idx.size());
                     f.fit = srr > 0 ? (spr * spr / spp) / srr : 0;  // explained share of the variance
                     f.centre = std::abs(f.s) > 1e-9 ? cv::norm(rm) / std::abs(f.s) / f.spread : 1e9;
+                    if (std::abs(f.s) > 1e-9) f.c = pm - rm / f.s;
                     return f;
                 };
                 const int nc = static_cast<int>(cand.size());
@@ -1154,11 +1156,16 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     std::vector<int> root(nc);
                     std::iota(root.begin(), root.end(), 0);
                     std::vector<uchar> in(nc, 0);
+                    std::vector<uchar> ok(nc, 0);
+                    for (int a = 0; a < nc; ++a)
+                        ok[a] = static_cast<int>(hood[a].size()) >= params_.expansion_min_corners &&
+                                passes(fits[a]);
                     for (int a = 0; a < nc; ++a) {
-                        if (static_cast<int>(hood[a].size()) < params_.expansion_min_corners ||
-                            !passes(fits[a]))
-                            continue;
-                        for (int b : hood[a]) in[b] = 1, root[find_root(root, b)] = find_root(root, a);
+                        if (!ok[a]) continue;
+                        in[a] = 1;
+                        for (int b : hood[a])
+                            if (!params_.expansion_seeds_only || ok[b])
+                                in[b] = 1, root[find_root(root, b)] = find_root(root, a);
                     }
                     std::unordered_map<int, std::vector<int>> groups;
                     for (int a = 0; a < nc; ++a)
@@ -1167,8 +1174,25 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         if (static_cast<int>(g.size()) <
                             std::max(params_.expansion_min_corners, params_.min_object_features))
                             continue;
-                        const Fit gf = divergence(g);
+                        Fit gf = divergence(g);
                         if (!passes(gf)) continue;
+                        if (params_.expansion_inlier_px > 0) {
+                            // Only the corners the fit explains (not the still background the
+                            // neighbourhoods took in around the object), refitted.
+                            std::vector<int> inl;
+                            for (int a : g) {
+                                const cv::Point2d pred = gf.s * (cv::Point2d(to[cand[a]]) - gf.c);
+                                if (cv::norm(cv::Point2d(mean_r[a]) - pred) <=
+                                    params_.expansion_inlier_px + 0.5 * cv::norm(pred))
+                                    inl.push_back(a);
+                            }
+                            if (static_cast<int>(inl.size()) <
+                                std::max(params_.expansion_min_corners, params_.min_object_features))
+                                continue;
+                            g = std::move(inl);
+                            gf = divergence(g);
+                            if (!passes(gf)) continue;
+                        }
                         std::vector<int> flow;
                         for (int a : g) flow.push_back(cand[a]);
                         std::sort(flow.begin(), flow.end());
@@ -1387,9 +1411,15 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             }
             keep_groups(members, detections, kept, &family);
             members = std::move(kept);
+            const std::size_t n_detected = detections.size();
             for (auto& g : expanding) {
+                ObjectDetection d = detection_of(g);
+                bool overlaps = false;
+                for (std::size_t k = 0; k < n_detected && params_.expansion_skip_detected; ++k)
+                    overlaps |= (d.bbox & detections[k].bbox).area() > 0;
+                if (overlaps) continue;
                 for (int i : g) diag_[i].mover = true, diag_[i].fate = 3;
-                detections.push_back(detection_of(g));
+                detections.push_back(d);
                 members.push_back(std::move(g));
                 kept_family.push_back(-static_cast<int>(members.size()));  // a family of its own
             }

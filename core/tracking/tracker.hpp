@@ -352,15 +352,20 @@ struct TrackerParams {
     // expansion_min_scale, whose rim moves by expansion_min_px (s x rms spread), which the fit explains
     // (expansion_min_fit of the residuals' variance) and whose centre c lies within expansion_centre x
     // the rms spread of their mean position are joined into groups, refitted, and reported (0 = off).
-    double expansion_radius_px = 0;
+    double expansion_radius_px = 30;  // session 10b: seeds 1 / 21 / 61 +0.2 / +1.4 / 0 points
     int expansion_frames = 8;
     double expansion_min_scale = 0.004;  // per frame
     double expansion_max_scale = 0;      // > 0: and at most this (near static structure expands faster)
     double expansion_min_px = 0.08;      // px per frame
     double expansion_min_fit = 0.35;
     double expansion_centre = 1.0;
-    int expansion_min_corners = 6;
-    double expansion_min_depth_m = 4;  // > 0 (floor model): only corners where the floor is farther than
+    int expansion_min_corners = 10;  // per neighbourhood and group
+    double expansion_inlier_px = 0;  // > 0: a group keeps the corners within this (+ half the predicted
+                                     // motion) of its fit, refitted
+    bool expansion_seeds_only =
+        false;  // groups of the passing neighbourhoods' own corners, not all they hold
+    bool expansion_skip_detected = false;  // no expanding group overlapping a detection's box
+    double expansion_min_depth_m = 4;      // > 0 (floor model): only corners where the floor is farther than
                                        // this (or above the horizon): the fitted floor's error expands too
     double shadow_brightness_max_depth_m = 4;  // ... and the floor at its median row is nearer than this
                                                // (not a wall's edge against the sky at the horizon)
