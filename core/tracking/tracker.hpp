@@ -352,7 +352,7 @@ struct TrackerParams {
     // expansion_min_scale, whose rim moves by expansion_min_px (s x rms spread), which the fit explains
     // (expansion_min_fit of the residuals' variance) and whose centre c lies within expansion_centre x
     // the rms spread of their mean position are joined into groups, refitted, and reported (0 = off).
-    double expansion_radius_px = 30;  // session 10b: seeds 1 / 21 / 61 +0.2 / +1.4 / 0 points
+    double expansion_radius_px = 0;  // 30: seeds 1 / 21 / 61 +0.2 / +1.4 / 0, held out 41 / 81 0 / -2.6
     int expansion_frames = 8;
     double expansion_min_scale = 0.004;  // per frame
     double expansion_max_scale = 0;      // > 0: and at most this (near static structure expands faster)
