@@ -292,6 +292,14 @@ std::string describe(const cv::Ptr<cv::ml::SVM>& svm) {
     return o.str();
 }
 
+// Stage 2's training row i: the features, with the stage-2 block's row appended when there is one.
+cv::Mat stage2_row(const cv::Mat& features, const cv::Mat& stage2_extra, int i) {
+    if (stage2_extra.empty()) return features.row(i);
+    cv::Mat r;
+    cv::hconcat(features.row(i), stage2_extra.row(i), r);
+    return r;
+}
+
 }  // namespace
 
 Result<HierarchicalSvm> HierarchicalSvm::train(const cv::Mat& features,
@@ -313,13 +321,7 @@ Result<HierarchicalSvm> HierarchicalSvm::train(const cv::Mat& features,
             ++walls;
             continue;
         }
-        if (stage2_extra.empty()) {
-            x2.push_back(features.row(i));
-        } else {
-            cv::Mat r;
-            cv::hconcat(features.row(i), stage2_extra.row(i), r);
-            x2.push_back(r);
-        }
+        x2.push_back(stage2_row(features, stage2_extra, i));
         y2.push_back(c == ObstacleClass::Stairs ? 0 : 1);
         (c == ObstacleClass::Stairs ? stairs : slopes)++;
     }
@@ -352,13 +354,7 @@ Status HierarchicalSvm::retrain_stairs(const cv::Mat& features, const std::vecto
     for (int i = 0; i < features.rows; ++i) {
         const ObstacleClass c = classes[static_cast<std::size_t>(i)];
         if (c != ObstacleClass::Stairs && c != ObstacleClass::Slope) continue;
-        if (stage2_extra.empty()) {
-            x2.push_back(features.row(i));
-        } else {
-            cv::Mat r;
-            cv::hconcat(features.row(i), stage2_extra.row(i), r);
-            x2.push_back(r);
-        }
+        x2.push_back(stage2_row(features, stage2_extra, i));
         y2.push_back(c == ObstacleClass::Stairs ? 0 : 1);
         (c == ObstacleClass::Stairs ? stairs : slopes)++;
     }
