@@ -230,28 +230,26 @@ std::vector<TrackedObject> ObjectTrackSet::update(const std::vector<ObjectDetect
             if (part) continue;
         }
         if (!t.confirmed && t.hits >= params_.confirm_frames) {
-            t.confirmed = true;
-            t.id = next_id_++;
-            t.first_reported_age = t.age;
+            // id_handover: a confirmed track missed in this frame whose prediction the new box holds is
+            // the same object, re-formed (its legs' group lost, its body's found). The new track goes on
+            // with its id and age (the longest-reported such track's); the old one ends here.
+            Track* predecessor = nullptr;
             if (params_.id_handover) {
-                // A confirmed track missed in this frame whose prediction the new box holds: the same
-                // object, re-formed (its legs' group lost, its body's found). The new track goes on with
-                // its id and age; the old one ends here.
-                const cv::Rect box = detections[j].bbox;
-                Track* heir = nullptr;
-                for (Track& u : tracks_)
+                const cv::Rect& box = detections[j].bbox;
+                for (Track& u : tracks_) {
+                    const cv::Point p(cvRound(u.filter.position().x), cvRound(u.filter.position().y));
                     if (&u != &t && u.confirmed && !u.retired && u.missed >= 1 && !u.carried &&
-                        box.contains(
-                            cv::Point(cvRound(u.filter.position().x), cvRound(u.filter.position().y))) &&
-                        (!heir || u.first_reported_age < heir->first_reported_age))
-                        heir = &u;
-                if (heir) {
-                    --next_id_;
-                    t.id = heir->id;
-                    t.first_reported_age = t.age - (heir->age - heir->first_reported_age);
-                    heir->retired = true;
+                        box.contains(p) &&
+                        (!predecessor ||
+                         u.age - u.first_reported_age > predecessor->age - predecessor->first_reported_age))
+                        predecessor = &u;
                 }
             }
+            t.confirmed = true;
+            t.id = predecessor ? predecessor->id : next_id_++;
+            t.first_reported_age =
+                predecessor ? t.age - (predecessor->age - predecessor->first_reported_age) : t.age;
+            if (predecessor) predecessor->retired = true;
         }
         if (!t.confirmed) continue;
         TrackedObject o;
