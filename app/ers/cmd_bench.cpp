@@ -206,7 +206,9 @@ int run_bench(const std::vector<std::string>& args) {
                 const cv::Mat x = bundle->pca.project(v);
                 pca_ms.push_back(since(t0));
                 t0 = now();
-                bundle->svm.predict(x);
+                // Stage 2's row-profile block (session 10) is made when stage 2 is reached, as recognize()
+                // does.
+                bundle->svm.predict(x, [&] { return bundle->pca.stairs_features(grey, found.front().box); });
                 svm_ms.push_back(since(t0));
             }
         } else {
