@@ -15,6 +15,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "pipeline/gyro_window.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
 #include "tracking/egomotion_tracker.hpp"
@@ -572,11 +573,12 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
             const CameraIntrinsics K = CameraIntrinsics::from_hfov(params.size.width, params.size.height,
                                                                    stream->scenario.mount.hfov_deg);
             std::vector<sim::FrameTruth> truths;
-            std::vector<Telemetry> telemetry;  // the robot's samples, due by the last frame's time
+            // The robot's samples that arrived by each frame's time (telemetry_until's order), fed to a
+            // GyroWindow as the pipeline feeds its own.
+            std::vector<std::vector<Telemetry>> arrived(static_cast<std::size_t>(params.frames));
             for (int i = 0; i < params.frames; ++i) {
                 auto f = robot.next_frame();
-                if (params.gyro)
-                    for (auto& tm : robot.telemetry_until(f.t)) telemetry.push_back(tm);
+                if (params.gyro) arrived[static_cast<std::size_t>(i)] = robot.telemetry_until(f.t);
                 frames.push_back(f.image);
                 if (diag || params.oracle_background) labels.push_back(f.labels), depths.push_back(f.depth);
                 truths.push_back(std::move(f.truth));
@@ -591,6 +593,7 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                 tp.features = row.features;
                 auto tracker = tracking::make_tracker(row.method, tp);
                 auto* ego = dynamic_cast<tracking::EgoMotionTracker*>(tracker.get());
+                GyroWindow gyro;
                 for (int i = 0; i < params.frames; ++i) {
                     if (ego && params.oracle_background && i > 0) {
                         // The floor model fitted to the true motion of static pixels (every 8th).
@@ -621,12 +624,10 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                         });
                     }
                     const double c0 = thread_cpu_ms();
-                    if (row.gyro && i > 0) {
-                        // Causal: only the samples due by this frame's time (telemetry_until's order).
-                        std::vector<Telemetry> due;
-                        for (const auto& tm : telemetry)
-                            if (tm.t <= truths[i].t) due.push_back(tm);
-                        const cv::Matx33d rg = tracking::gyro_rotation(due, truths[i - 1].t, truths[i].t);
+                    if (row.gyro) gyro.add(arrived[static_cast<std::size_t>(i)]);
+                    const auto prior = row.gyro ? gyro.rotation_to(truths[i].t) : std::nullopt;
+                    if (prior) {
+                        const cv::Matx33d& rg = *prior;
                         tracker->set_rotation_prior(rg);
                         if (progress && row.method == tracking::Method::EgoMotion) {
                             // The prior's yaw and pitch flow at the image centre against the truth's.
