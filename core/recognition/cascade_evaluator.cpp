@@ -95,8 +95,8 @@ int layout_offset(int dx, int dy, int stride, int half, int step, int parity) {
 }  // namespace
 
 const CascadeEvaluator::Offsets& CascadeEvaluator::offsets(const CascadeLevel& l, int parity) const {
-    std::lock_guard<std::mutex> lock(cache_mutex_);
-    for (const auto& o : cache_)
+    std::lock_guard<std::mutex> lock(cache_->mutex);
+    for (const auto& o : cache_->tables)
         if (o->stride == l.stride && o->half == l.half && o->step == l.step && o->parity == parity) return *o;
     auto o = std::make_unique<Offsets>();
     o->stride = l.stride;
@@ -112,8 +112,8 @@ const CascadeEvaluator::Offsets& CascadeEvaluator::offsets(const CascadeLevel& l
     const int xs[4] = {nr.x, nr.x + nr.width, nr.x, nr.x + nr.width};
     const int ys[4] = {nr.y, nr.y, nr.y + nr.height, nr.y + nr.height};
     for (int k = 0; k < 4; ++k) o->norm[k] = layout_offset(xs[k], ys[k], l.stride, l.half, l.step, parity);
-    cache_.push_back(std::move(o));
-    return *cache_.back();
+    cache_->tables.push_back(std::move(o));
+    return *cache_->tables.back();
 }
 
 void CascadeEvaluator::prepare(const cv::Mat& level, int step, CascadeLevel& out) const {

@@ -103,8 +103,11 @@ class CascadeEvaluator {
     std::vector<Stage> stages_;
     double norm_area_ = 0;
     CascadeIsa isa_ = CascadeIsa::Scalar;
-    mutable std::mutex cache_mutex_;
-    mutable std::vector<std::unique_ptr<Offsets>> cache_;
+    struct OffsetCache {
+        std::mutex mutex;
+        std::vector<std::unique_ptr<Offsets>> tables;
+    };
+    std::shared_ptr<OffsetCache> cache_ = std::make_shared<OffsetCache>();  // copies share it (same stumps)
 };
 
 /// The rows detectMultiScale scans at one scale: y < this (window rows of the level). Its invoker cuts the

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
+#include "recognition/cascade_evaluator.hpp"
+#include "recognition/cascade_xml.hpp"
 #include "recognition/model_bundle.hpp"
 #include "recognition/training_samples.hpp"
 
@@ -84,12 +87,29 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     return p;
 }
 
+namespace {
+// The own evaluator's buffers (one level's integral images, the hits of one scan).
+struct OwnCascadeWork {
+    CascadeLevel level;
+    std::vector<cv::Point> hits;
+};
+struct OwnCascade {
+    const CascadeEvaluator* ev = nullptr;
+    OwnCascadeWork* work = nullptr;
+};
+}  // namespace
+
 struct ObstacleRecognizer::Impl {
     ModelBundle bundle;
     RecognizerParams params;
     bool use_verifier = true;
     SvmMargin verifier;               // bundle.verifier's predict(RAW_OUTPUT), bit for bit
     mutable std::mutex detect_mutex;  // guards bundle.cascade (detectMultiScale is not reentrant)
+    // The cascade's own evaluator (session 11): the same raw windows as detectMultiScale, several at once.
+    // Used by the per-level search (level_step 2 or a search region) unless ERS_CASCADE=opencv.
+    CascadeEvaluator own;
+    bool use_own = false;
+    mutable OwnCascadeWork own_work;  // under detect_mutex
 };
 
 ObstacleRecognizer::ObstacleRecognizer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -105,6 +125,14 @@ Result<ObstacleRecognizer> ObstacleRecognizer::load(const std::string& bundle_di
     impl->bundle = std::move(*bundle);
     if (!impl->bundle.verifier.empty()) impl->verifier = SvmMargin(impl->bundle.verifier);
     impl->params = params ? *params : RecognizerParams::from_json(impl->bundle.manifest.at("detection"));
+    const char* which = std::getenv("ERS_CASCADE");
+    if (!(which && std::string(which) == "opencv")) {
+        if (auto haar = read_cascade_xml(bundle_path(bundle_dir, bundle_file::kCascade));
+            haar && haar->window == impl->bundle.cascade.getOriginalWindowSize()) {
+            impl->own = CascadeEvaluator(*haar);
+            impl->use_own = !impl->own.empty();
+        }
+    }
     return ObstacleRecognizer(std::move(impl));
 }
 
@@ -315,7 +343,8 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
 // shifts of that grid).
 void search_around(cv::CascadeClassifier& cascade, const cv::Mat& img, const RecognizerParams& p,
                    int min_side, int max_side, const cv::Rect2d& region, double side_lo, double side_hi,
-                   int step_min_side, std::vector<cv::Rect>& boxes, std::vector<int>& neighbours) {
+                   int step_min_side, std::vector<cv::Rect>& boxes, std::vector<int>& neighbours,
+                   OwnCascade* own) {
     const double sf = std::max(1.01, p.scale_factor);
     const cv::Size win = cascade.getOriginalWindowSize();
     const cv::Size max_win = max_side > 0 ? cv::Size(max_side, max_side) : img.size();
@@ -364,10 +393,27 @@ void search_around(cv::CascadeClassifier& cascade, const cv::Mat& img, const Rec
         const int phases = coarse ? std::clamp(p.level_phases, 1, 4) : 1;
         const bool thin =
             p.level_thin_fine && p.level_step == 2 && (p.level_phases == 1 || p.level_phases == 2) && sc < 2;
+        if (own) own->ev->prepare(level, step, own->work->level);
         for (int ph = 0; ph < phases; ++ph) {
             const cv::Point o = kPhases[ph];
             const int cx = x0 + o.x, cy = y0 + o.y;
             if (cx > x1 || cy > y1) continue;
+            if (own) {
+                // The crop's detectMultiScale, on the level's integral image: positions (cx, cy) + step k up
+                // to (x1, y1), its rows cut by its stripes (one scale: the crop's own working size), the
+                // windows level_thin_fine drops run through the first stage only (they decide the skip).
+                const int y_end = cy + opencv_row_limit(y1 - cy + 1, step, opencv_stripes(x1 - cx + 1));
+                const CascadeThin t = !thin                 ? CascadeThin::None
+                                      : p.level_phases == 2 ? CascadeThin::Checker
+                                                            : CascadeThin::EvenQuarter;
+                std::vector<cv::Point>& found = own->work->hits;
+                found.clear();
+                own->ev->scan(own->work->level, cx, cy, x1, y_end - 1, t, found);
+                for (const cv::Point& h : found)
+                    raw.emplace_back(cvRound(static_cast<float>(h.x) * sc),
+                                     cvRound(static_cast<float>(h.y) * sc), box.width, box.height);
+                continue;
+            }
             const cv::Mat crop = level(cv::Rect(cx, cy, x1 - cx + win.width, y1 - cy + win.height));
             if (step == 2) {
                 cascade.detectMultiScale(crop, hits, sf, 0, 0, win, win);
@@ -415,7 +461,7 @@ SearchImage search_image(const cv::Mat& frame_grey, const RecognizerParams& p) {
 namespace {
 std::vector<Detection> detect_in(cv::CascadeClassifier& cascade, const cv::Mat& frame_grey,
                                  const RecognizerParams& p, double min_base_row_px, double horizon_row_px,
-                                 const SearchRegion* around) {
+                                 const SearchRegion* around, OwnCascade* own = nullptr) {
     std::vector<Detection> out;
     if (frame_grey.empty() || cascade.empty()) return out;
     const SearchImage si = search_image(frame_grey, p);
@@ -431,11 +477,12 @@ std::vector<Detection> detect_in(cv::CascadeClassifier& cascade, const cv::Mat& 
         const cv::Rect2d region(around->region.x / back, around->region.y / back, around->region.width / back,
                                 around->region.height / back);
         search_around(cascade, searched, p, min_side, max_side, region, around->min_side / back,
-                      around->max_side > 0 ? around->max_side / back : 1e9, step_min_side, boxes, neighbours);
+                      around->max_side > 0 ? around->max_side / back : 1e9, step_min_side, boxes, neighbours,
+                      own);
     } else if (p.level_step == 2 && !band) {
         search_around(cascade, searched, p, min_side, max_side,
                       cv::Rect2d(0, 0, searched.cols, searched.rows), 0.0, 1e9, step_min_side, boxes,
-                      neighbours);
+                      neighbours, own);
     } else {
         search_cascade(cascade, searched, p, min_side, max_side, step_min_side, horizon_row_px / back, boxes,
                        neighbours);
@@ -514,7 +561,9 @@ std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, co
     if (frame.empty()) return {};
     cv::Mat grey = to_grey(frame);
     std::lock_guard<std::mutex> lock(impl_->detect_mutex);
-    return detect_in(impl_->bundle.cascade, grey, impl_->params, gates.base_row, gates.horizon, around);
+    OwnCascade own{&impl_->own, &impl_->own_work};
+    return detect_in(impl_->bundle.cascade, grey, impl_->params, gates.base_row, gates.horizon, around,
+                     impl_->use_own ? &own : nullptr);
 }
 
 namespace {
