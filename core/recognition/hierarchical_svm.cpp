@@ -188,7 +188,7 @@ __attribute__((target("avx512f"), optimize("fp-contract=off"))) void rbf_exponen
 
 }  // namespace
 
-SvmMargin::SvmMargin(const cv::Ptr<cv::ml::SVM>& svm) : svm_(svm) {
+SvmMargin::SvmMargin(const cv::Ptr<cv::ml::SVM>& svm, SvmPath path) : svm_(svm) {
     if (!svm || !svm->isTrained() || svm->getType() != cv::ml::SVM::C_SVC ||
         svm->getKernelType() != cv::ml::SVM::RBF)
         return;
@@ -217,6 +217,28 @@ SvmMargin::SvmMargin(const cv::Ptr<cv::ml::SVM>& svm) : svm_(svm) {
     if (d != svm->getVarCount()) return;
     for (int i = 0; i < static_cast<int>(index.total()); ++i)
         if (index.at<int>(i) < 0 || index.at<int>(i) >= n) return;
+    // Rows to check a path against predict() on: support vectors and their mean.
+    cv::Mat mean;
+    cv::reduce(sv, mean, 0, cv::REDUCE_AVG, CV_32F);
+    const cv::Mat checks[] = {sv.row(0).clone(), sv.row(n - 1).clone(), mean};
+    if (path != SvmPath::Exact) {  // session 11: the fast kernel, one coefficient per support vector
+        std::vector<double> a(static_cast<std::size_t>(n), 0.0);
+        for (int i = 0; i < static_cast<int>(index.total()); ++i)
+            a[static_cast<std::size_t>(index.at<int>(i))] += alpha.at<double>(i);
+        fast_ = RbfDotKernel(sv, a, svm->getGamma(), rho_, path);
+        bool ok = !fast_.empty();
+        for (const cv::Mat& r : checks) {
+            if (!ok) break;
+            const float want = svm->predict(r, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
+            const float got = fast_(r.ptr<float>(0));
+            ok = std::abs(got - want) <= 2e-3f * (1.0f + std::abs(want));
+        }
+        if (ok) {
+            d_ = d;
+            return;
+        }
+        fast_ = RbfDotKernel();  // a kernel that does not agree: the exact path below
+    }
     svt_.resize(static_cast<std::size_t>(n) * d);
     for (int j = 0; j < n; ++j)
         for (int k = 0; k < d; ++k) svt_[static_cast<std::size_t>(k) * n + j] = sv.at<float>(j, k);
@@ -234,10 +256,7 @@ SvmMargin::SvmMargin(const cv::Ptr<cv::ml::SVM>& svm) : svm_(svm) {
     d_ = d;
     // A check against predict() on a few rows (support vectors and their mean): any difference (an OpenCV
     // whose predict() differs from the one this mirrors) turns the vectorised path off.
-    cv::Mat mean;
-    cv::reduce(sv, mean, 0, cv::REDUCE_AVG, CV_32F);
-    for (const cv::Mat& row : {sv.row(0), sv.row(n - 1), mean}) {
-        const cv::Mat r = row.clone();
+    for (const cv::Mat& r : checks) {
         const float want = svm->predict(r, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
         const float got = (*this)(r);
         if (std::memcmp(&want, &got, sizeof want) != 0) {
@@ -249,6 +268,8 @@ SvmMargin::SvmMargin(const cv::Ptr<cv::ml::SVM>& svm) : svm_(svm) {
 
 float SvmMargin::operator()(const cv::Mat& row) const {
     if (svm_.empty()) return 0.0f;
+    if (!fast_.empty() && row.type() == CV_32F && row.rows == 1 && row.cols == d_ && row.isContinuous())
+        return fast_(row.ptr<float>(0));
     if (n_ <= 0 || row.type() != CV_32F || row.rows != 1 || row.cols != d_ || !row.isContinuous())
         return svm_->predict(row, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT);
     thread_local std::vector<double> s;
@@ -272,12 +293,16 @@ float SvmMargin::operator()(const cv::Mat& row) const {
     return static_cast<float>(sum);
 }
 
-namespace {
-
-double raw_margin(const SvmMargin& margin, const cv::Mat& row) {
-    // OpenCV's two-class decision value is positive towards the smaller label (0 here).
-    return margin(row);
+void SvmMargin::margins(const float* const* x, int rows, float* out) const {
+    if (!fast_.empty()) {
+        fast_.margins(x, rows, out);
+        return;
+    }
+    const int d = n_ > 0 ? d_ : (svm_ ? svm_->getVarCount() : 0);
+    for (int i = 0; i < rows; ++i) out[i] = (*this)(cv::Mat(1, d, CV_32F, const_cast<float*>(x[i])));
 }
+
+namespace {
 
 std::string describe(const cv::Ptr<cv::ml::SVM>& svm) {
     if (!svm) return "untrained";
@@ -374,47 +399,103 @@ HierarchicalSvm::Decision HierarchicalSvm::predict(const cv::Mat& row) const {
 
 HierarchicalSvm::Decision HierarchicalSvm::predict_impl(const cv::Mat& row,
                                                         const std::function<cv::Mat()>& stage2_block) const {
-    Decision d;
-    if (empty()) return d;
-    cv::Mat r = row.type() == CV_32F ? row : cv::Mat();
-    if (r.empty()) row.convertTo(r, CV_32F);
+    if (empty()) return Decision{};
+    std::function<cv::Mat(int)> block;
+    if (stage2_block) block = [&](int) { return stage2_block(); };
+    return predict_batch({row}, block).front();
+}
+
+std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
+    const std::vector<cv::Mat>& rows, const std::function<cv::Mat(int)>& stage2_block) const {
+    const int n = static_cast<int>(rows.size());
+    std::vector<Decision> out(rows.size());
+    if (empty() || n == 0) return out;
     // One kernel evaluation per stage: OpenCV's two-class label is the smaller one (0) exactly when the
     // decision value is > 0 (SVMImpl::predict votes `sum > 0 ? i : j`), so the label is read off the
     // margin instead of a second predict() over every support vector (tests/recognition/
     // test_hierarchical_svm.cpp checks that they agree).
-    d.wall_margin = raw_margin(wall_margin_, r);
-    if (d.wall_margin > 0) {
-        d.cls = ObstacleClass::Wall;
-        return d;
-    }
-    d.reached_stage2 = true;
     const int d1 = wall_->getVarCount();
-    if (const int extra = stage2_extra(); extra > 0) {  // session 10: the stage-2 block appended
-        cv::Mat block = stage2_block ? stage2_block() : cv::Mat();
-        if (block.empty() || block.cols != extra || block.type() != CV_32F)
-            block = cv::Mat::zeros(1, extra, CV_32F);
-        cv::Mat r2;
-        cv::hconcat(r, block, r2);
-        auto margin = [&](const cv::Ptr<cv::ml::SVM>& s, const SvmMargin& m) {
-            return raw_margin(m, s->getVarCount() == d1 ? r : r2.colRange(0, s->getVarCount()));
-        };
-        double sum = margin(stairs_, stairs_margin_);
-        for (std::size_t i = 0; i < members_.size(); ++i) sum += margin(members_[i], member_margins_[i]);
-        d.stairs_margin = members_.empty() ? sum : sum / static_cast<double>(members_.size() + 1);
-    } else {
-        double sum = raw_margin(stairs_margin_, r);
-        for (const SvmMargin& m : member_margins_) sum += raw_margin(m, r);
-        d.stairs_margin = members_.empty() ? sum : sum / static_cast<double>(members_.size() + 1);
+    std::vector<cv::Mat> r(rows.size());
+    std::vector<const float*> x(rows.size());
+    for (int i = 0; i < n; ++i) {
+        const cv::Mat& row = rows[static_cast<std::size_t>(i)];
+        cv::Mat& ri = r[static_cast<std::size_t>(i)];
+        if (row.type() == CV_32F && row.isContinuous()) {
+            ri = row;
+        } else {
+            row.convertTo(ri, CV_32F);
+            if (!ri.isContinuous()) ri = ri.clone();
+        }
+        if (static_cast<int>(ri.total()) != d1) {
+            (void)wall_->predict(ri);  // a row of the wrong size: predict()'s own error, as before
+            cv::Mat z = cv::Mat::zeros(1, d1, CV_32F);
+            const int c = std::min(d1, static_cast<int>(ri.total()));
+            ri.reshape(1, 1).colRange(0, c).copyTo(z.colRange(0, c));
+            ri = z;
+        }
+        x[static_cast<std::size_t>(i)] = ri.ptr<float>(0);
     }
-    d.cls = d.stairs_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
-    return d;
+    std::vector<float> m(rows.size());
+    wall_margin_.margins(x.data(), n, m.data());
+    std::vector<int> climb;  // the rows stage 2 is asked about
+    for (int i = 0; i < n; ++i) {
+        Decision& d = out[static_cast<std::size_t>(i)];
+        d.wall_margin = m[static_cast<std::size_t>(i)];
+        if (d.wall_margin > 0) {
+            d.cls = ObstacleClass::Wall;
+        } else {
+            d.reached_stage2 = true;
+            climb.push_back(i);
+        }
+    }
+    if (climb.empty()) return out;
+    const int k = static_cast<int>(climb.size());
+    // Stage 2's rows: the features, and with a stage-2 block (session 10) the block appended (zeros when
+    // none is given or it has the wrong shape); a member reading fewer values reads the row's prefix.
+    const int extra = stage2_extra();
+    std::vector<cv::Mat> r2(climb.size());
+    std::vector<const float*> x2(climb.size());
+    for (int j = 0; j < k; ++j) {
+        const int i = climb[static_cast<std::size_t>(j)];
+        const cv::Mat& ri = r[static_cast<std::size_t>(i)];
+        cv::Mat& rj = r2[static_cast<std::size_t>(j)];
+        if (extra > 0) {
+            cv::Mat block = stage2_block ? stage2_block(i) : cv::Mat();
+            if (block.empty() || block.cols != extra || block.type() != CV_32F)
+                block = cv::Mat::zeros(1, extra, CV_32F);
+            cv::hconcat(ri.reshape(1, 1).colRange(0, d1), block, rj);
+        } else {
+            rj = ri;
+        }
+        x2[static_cast<std::size_t>(j)] = rj.ptr<float>(0);
+    }
+    std::vector<double> sum(climb.size(), 0.0);
+    std::vector<float> mm(climb.size());
+    auto add = [&](const SvmMargin& margin) {
+        margin.margins(x2.data(), k, mm.data());
+        for (int j = 0; j < k; ++j) sum[static_cast<std::size_t>(j)] += mm[static_cast<std::size_t>(j)];
+    };
+    add(stairs_margin_);
+    for (const SvmMargin& mg : member_margins_) add(mg);
+    for (int j = 0; j < k; ++j) {
+        Decision& d = out[static_cast<std::size_t>(climb[static_cast<std::size_t>(j)])];
+        const double s = sum[static_cast<std::size_t>(j)];
+        d.stairs_margin = members_.empty() ? s : s / static_cast<double>(members_.size() + 1);
+        d.cls = d.stairs_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
+    }
+    return out;
 }
 
 void HierarchicalSvm::make_margins() {
-    wall_margin_ = SvmMargin(wall_);
-    stairs_margin_ = SvmMargin(stairs_);
+    wall_margin_ = SvmMargin(wall_, path_);
+    stairs_margin_ = SvmMargin(stairs_, path_);
     member_margins_.clear();
-    for (const auto& m : members_) member_margins_.emplace_back(m);
+    for (const auto& m : members_) member_margins_.emplace_back(m, path_);
+}
+
+void HierarchicalSvm::set_svm_path(SvmPath path) {
+    path_ = path;
+    if (wall_ && stairs_) make_margins();
 }
 
 int HierarchicalSvm::stage2_extra() const {

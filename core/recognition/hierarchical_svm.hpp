@@ -14,6 +14,7 @@
 
 #include "common/result.hpp"
 #include "recognition/obstacle_class.hpp"
+#include "recognition/svm_kernels.hpp"
 
 namespace ers::recognition {
 
@@ -34,24 +35,34 @@ struct HierarchicalSvmParams {
     double poly_coef0 = 1.0;
 };
 
-/// cv::ml::SVM::predict(row, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT) of one feature row, bit for bit,
-/// faster for a two-class RBF C-SVC: OpenCV's kernel sums (SVMKernelImpl::calc_rbf: per support vector a
-/// double sum of float differences squared, in pairs, in the same order; then cv::exp on the floats, the
-/// same clamp, and the decision sum over the support vectors in order) evaluated over all support vectors
-/// at once (vectorised across them, AVX2 where the CPU has it, never fused multiply-adds) instead of one
-/// after another. Any other SVM is handed to predict().
+/// cv::ml::SVM::predict(row, cv::noArray(), cv::ml::StatModel::RAW_OUTPUT) of one feature row for a
+/// two-class RBF C-SVC, faster; any other SVM is handed to predict().
+/// SvmPath::Exact: bit for bit OpenCV's (SVMKernelImpl::calc_rbf: per support vector a double sum of float
+/// differences squared, in pairs, in the same order; then cv::exp on the floats, the same clamp, and the
+/// decision sum over the support vectors in order), vectorised across the support vectors (AVX-512 or
+/// AVX2 where the CPU has it, never fused multiply-adds).
+/// Otherwise (session 11, svm_kernels.hpp): RbfDotKernel, ||x||^2 + ||sv||^2 - 2 x.sv in float, a
+/// vectorised exp: not bit for bit (within ~1e-4 on the shipped SVMs), 2-6x faster. Either is checked
+/// against predict() at construction (the exact one bit for bit, the fast one within 2e-3 (1 + |m|)); a
+/// fast kernel that fails falls back to the exact one, an exact one that fails to predict().
 class SvmMargin {
   public:
     SvmMargin() = default;
-    explicit SvmMargin(const cv::Ptr<cv::ml::SVM>& svm);
+    explicit SvmMargin(const cv::Ptr<cv::ml::SVM>& svm, SvmPath path = default_svm_path());
     /// The raw two-class decision value (OpenCV's float) of a 1 x var_count CV_32F row.
     float operator()(const cv::Mat& row) const;
-    /// True when the vectorised path is used (two-class RBF C-SVC).
-    bool vectorised() const { return n_ > 0; }
+    /// Session 11: rows values at once (x[i]: var_count floats; out[i] = (*this)(row i), the same floats):
+    /// the fast kernel reads each support vector once per 8 rows; the exact one loops.
+    void margins(const float* const* x, int rows, float* out) const;
+    /// True when a vectorised path is used (two-class RBF C-SVC).
+    bool vectorised() const { return n_ > 0 || !fast_.empty(); }
+    /// The path taken: Exact, or the fast kernel's Avx512 / Avx2 / Scalar (Exact also for predict()).
+    SvmPath path() const { return fast_.empty() ? SvmPath::Exact : fast_.path(); }
     bool empty() const { return svm_.empty(); }
 
   private:
     cv::Ptr<cv::ml::SVM> svm_;
+    RbfDotKernel fast_;   // session 11: the fast path (empty: exact or predict())
     int n_ = 0, d_ = 0;   // support vectors, variables
     double gamma_ = 0.0;  // -gamma, as calc_rbf multiplies
     double rho_ = 0.0;
@@ -98,6 +109,11 @@ class HierarchicalSvm {
     Decision predict(const cv::Mat& row, ExtraFn&& stage2_block) const {
         return predict_impl(row, [&]() -> cv::Mat { return stage2_block(); });
     }
+    /// Session 11: several rows at once, each decided exactly as predict(rows[i], [&] { return
+    /// stage2_block(i); }) decides it (the same margins): each SVM's support vectors are read once per 8 rows
+    /// instead of once per row. stage2_block(i) is asked for only for rows that reach stage 2 (null: zeros).
+    std::vector<Decision> predict_batch(const std::vector<cv::Mat>& rows,
+                                        const std::function<cv::Mat(int)>& stage2_block) const;
     /// Values stage 2 reads after the PCA features (0: none): the most any of its SVMs reads.
     int stage2_extra() const;
     /// Session 10: another stage-2 SVM (reading the PCA features, or them and the block); stage 2 then
@@ -113,6 +129,10 @@ class HierarchicalSvm {
     int feature_size() const { return wall_ ? wall_->getVarCount() : 0; }
     const cv::Ptr<cv::ml::SVM>& wall_stage() const { return wall_; }
     const cv::Ptr<cv::ml::SVM>& stairs_stage() const { return stairs_; }
+    /// Session 11: the kernel path of every stage's SvmMargin (rebuilt); by default default_svm_path().
+    void set_svm_path(SvmPath path);
+    SvmPath svm_path() const { return path_; }
+
     /// A short text of each stage's kernel and chosen C / gamma, for manifests and logs.
     std::string describe_wall_stage() const;
     std::string describe_stairs_stage() const;
@@ -130,6 +150,7 @@ class HierarchicalSvm {
     SvmMargin wall_margin_, stairs_margin_;      // their predict(RAW_OUTPUT), bit for bit
     std::vector<cv::Ptr<cv::ml::SVM>> members_;  // more stage-2 SVMs (session 10)
     std::vector<SvmMargin> member_margins_;
+    SvmPath path_ = default_svm_path();
 };
 
 }  // namespace ers::recognition
