@@ -272,10 +272,29 @@ namespace {
 // `img`, NaN: no band): grouped boxes and their raw-window counts.
 void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const RecognizerParams& p,
                     int min_side, int max_side, int step_min_side, double horizon,
-                    std::vector<cv::Rect>& boxes, std::vector<int>& neighbours) {
+                    std::vector<cv::Rect>& boxes, std::vector<int>& neighbours, const OwnCascade* own) {
     const double sf = std::max(1.01, p.scale_factor);
     const int min_neighbors = std::max(0, p.min_neighbors);
     const bool band = std::isfinite(horizon) && (p.band_min_u != 0.0 || p.band_max_u != 0.0);
+    if (p.level_step != 2 && !band && own) {
+        // detectMultiScale: its raw windows, grouped, then clipObjects (boxes cut to the image, empty
+        // dropped).
+        boxes = cascade_detect_raw(*own->ev, img, sf, cv::Size(min_side, min_side),
+                                   cv::Size(max_side, max_side), own->ev->isa());
+        group_rectangles(boxes, neighbours, min_neighbors, 0.2);
+        const cv::Rect image(0, 0, img.cols, img.rows);
+        std::size_t j = 0;
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+            const cv::Rect r = boxes[i] & image;
+            if (r.area() <= 0) continue;
+            boxes[j] = r;
+            neighbours[j] = neighbours[i];
+            ++j;
+        }
+        boxes.resize(j);
+        neighbours.resize(j);
+        return;
+    }
     if (p.level_step != 2 && !band) {
         cascade.detectMultiScale(img, boxes, neighbours, sf, min_neighbors, 0, cv::Size(min_side, min_side),
                                  cv::Size(max_side, max_side));
@@ -485,7 +504,7 @@ std::vector<Detection> detect_in(cv::CascadeClassifier& cascade, const cv::Mat& 
                       neighbours, own);
     } else {
         search_cascade(cascade, searched, p, min_side, max_side, step_min_side, horizon_row_px / back, boxes,
-                       neighbours);
+                       neighbours, own);
     }
     out.reserve(boxes.size());
     const cv::Rect frame(0, 0, frame_grey.cols, frame_grey.rows);

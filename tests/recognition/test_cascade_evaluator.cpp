@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <random>
@@ -184,6 +185,52 @@ TEST(CascadeEvaluator, ThinScansKeepTheirShareAndDecideTheSkipOnTheRest) {
             }
         }
     }
+}
+
+TEST(CascadeEvaluator, TheRecogniserDetectsAsWithDetectMultiScale) {
+    // The shipped bundle with its own evaluator and with ERS_CASCADE=opencv (detectMultiScale on level
+    // crops or on the whole image), on the shipped settings and the other searches: the same detections
+    // (boxes, neighbour counts, order) on every frame, and the same stream answers (temporal search).
+    const std::string dir = resource_path("models/obstacles");
+    cv::setNumThreads(1);
+    ::setenv("ERS_CASCADE", "opencv", 1);
+    auto ocv = ObstacleRecognizer::load(dir);
+    ::unsetenv("ERS_CASCADE");
+    auto own = ObstacleRecognizer::load(dir);
+    ASSERT_TRUE(ocv && own);
+    const RecognizerParams shipped_p = own->params();
+    std::vector<RecognizerParams> variants(6, shipped_p);
+    variants[1].level_step = 0;    // detectMultiScale on the whole image
+    variants[2].level_phases = 1;  // the quarter grid + level_thin_fine
+    variants[3].level_phases = 4;
+    variants[3].level_thin_fine = false;
+    variants[4].level_step = 0;
+    variants[4].min_size_px = 0;
+    variants[5].track_every = 3;  // search around the last ROI
+    int frames = 0, boxes = 0;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        ocv->set_params(variants[v]);
+        own->set_params(variants[v]);
+        RecognizerStream sa, sb;
+        for (const cv::Mat& img : images()) {
+            const std::vector<Detection> a = ocv->detect(img), b = own->detect(img);
+            ASSERT_EQ(a.size(), b.size()) << "variant " << v;
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                EXPECT_EQ(a[i].box, b[i].box) << "variant " << v;
+                EXPECT_EQ(a[i].neighbours, b[i].neighbours) << "variant " << v;
+            }
+            boxes += static_cast<int>(a.size());
+            ++frames;
+            if (variants[v].track_every > 0) {
+                const Recognition ra = ocv->recognize(img, sa), rb = own->recognize(img, sb);
+                EXPECT_EQ(ra.roi, rb.roi);
+                EXPECT_EQ(ra.neighbours, rb.neighbours);
+                EXPECT_EQ(ra.searched_around, rb.searched_around);
+                EXPECT_EQ(ra.score, rb.score);
+            }
+        }
+    }
+    EXPECT_GT(boxes, frames / 2);
 }
 
 TEST(CascadeEvaluator, ScratchTimer) {
