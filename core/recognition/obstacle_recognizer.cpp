@@ -772,40 +772,65 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 classes.push_back(c);
                 if (c >= 0 && c < 4) ++counts[c];
             }
-            for (std::size_t i = 0; i < vb.size(); ++i) {
+            // The copies' features: the verifier's of the same box (the same vote box when class_box is
+            // the ROI; with classify_scale any identical box), else made here.
+            auto features_of = [&](std::size_t i) -> cv::Mat {
                 const cv::Rect vr = vb[i] & image;
-                // The verifier's features of the same box (the same vote box when class_box is the ROI;
-                // with classify_scale any identical box).
-                bool cached = i < vote_features.size() && i < vote_rois.size() && vote_rois[i] == vb[i];
-                std::size_t at = i;
-                if (!cached && class_box != r.roi)
-                    for (std::size_t k = 0; k < vote_rois.size() && k < vote_features.size(); ++k)
-                        if (vote_rois[k] == vb[i] && !vote_features[k].empty()) {
-                            cached = true;
-                            at = k;
+                if (vr.area() > 0) {
+                    if (i < vote_features.size() && i < vote_rois.size() && vote_rois[i] == vb[i])
+                        return vote_features[i];
+                    if (class_box != r.roi)
+                        for (std::size_t k = 0; k < vote_rois.size() && k < vote_features.size(); ++k)
+                            if (vote_rois[k] == vb[i] && !vote_features[k].empty()) return vote_features[k];
+                }
+                return b.pca.project(b.pca.vector_of(grey, vr));
+            };
+            // decided(): no remaining copy can change majority_class's answer.
+            auto decided = [&](const int* cnt, int left) {
+                const int lead = majority_class(first, classes);
+                for (int k = 0; k < 4; ++k) {
+                    if (k == lead) continue;
+                    if (lead == first ? cnt[k] + left > cnt[lead] : cnt[k] + left >= cnt[lead]) return false;
+                }
+                return true;
+            };
+            // Session 11: the copies in batches, each the fewest further copies after which the majority
+            // could be decided (all of them going to one class), so no copy is classified that the
+            // one-at-a-time loop would not reach; a batch is one HierarchicalSvm::predict_batch (each SVM's
+            // support vectors read once per batch instead of once per copy: the sums are memory-bound).
+            std::size_t i = 0;
+            bool done = false;
+            while (!done && i < vb.size()) {
+                const int remaining = static_cast<int>(vb.size() - i);
+                int m = remaining;
+                for (int t = 1; t < remaining && m == remaining; ++t)
+                    for (int c = 0; c < 4; ++c) {
+                        const int have = counts[c] + t;
+                        bool can = true;
+                        for (int k = 0; k < 4 && can; ++k)
+                            if (k != c)
+                                can = c == first ? counts[k] + remaining - t <= have
+                                                 : counts[k] + remaining - t < have;
+                        if (can) {
+                            m = t;
                             break;
                         }
-                int c;
-                if (vr.area() <= 0)
-                    c = static_cast<int>(
-                        classify_features(b, b.pca.project(b.pca.vector_of(grey, vr)), vr, grey, vr).cls);
-                else
-                    c = static_cast<int>(classify_features(b,
-                                                           cached ? vote_features[at]
-                                                                  : b.pca.project(b.pca.vector_of(grey, vr)),
-                                                           vr, grey, vr)
-                                             .cls);
-                classes.push_back(c);
-                if (c >= 0 && c < 4) ++counts[c];
-                const int left = static_cast<int>(vb.size() - i - 1);
-                const int lead = majority_class(first, classes);
-                bool decided = true;
-                for (int k = 0; k < 4 && decided; ++k) {
-                    if (k == lead) continue;
-                    if (lead == first ? counts[k] + left > counts[lead] : counts[k] + left >= counts[lead])
-                        decided = false;
+                    }
+                std::vector<cv::Mat> feats;
+                std::vector<cv::Rect> boxes;
+                for (int j = 0; j < m; ++j) {
+                    feats.push_back(features_of(i + static_cast<std::size_t>(j)));
+                    boxes.push_back(vb[i + static_cast<std::size_t>(j)] & image);
                 }
-                if (decided) break;
+                const auto ds = b.svm.predict_batch(feats, [&](int j) {
+                    return b.pca.stairs_features(grey, boxes[static_cast<std::size_t>(j)]);
+                });
+                for (int j = 0; j < m && !done; ++j, ++i) {
+                    const int c = static_cast<int>(ds[static_cast<std::size_t>(j)].cls);
+                    classes.push_back(c);
+                    if (c >= 0 && c < 4) ++counts[c];
+                    done = decided(counts, static_cast<int>(vb.size() - i - 1));
+                }
             }
             r.cls = static_cast<ObstacleClass>(majority_class(first, classes));
             r.climbable = is_climbable(r.cls);
