@@ -28,7 +28,10 @@ const char* to_string(SvmPath p);
 Result<SvmPath> svm_path_from_string(const std::string& s);
 
 /// The path when none is named (kDefaultSvmPath unless ERS_SVM_PATH or set_default_svm_path say otherwise).
-inline constexpr SvmPath kDefaultSvmPath = SvmPath::Exact;
+/// Fast by default since session 11: `ers eval recognition --oracle-roi --threads 1 --streams 10 --seed S`
+/// gives the session-10 figures on seeds 1-4 and `ers recognize sim:S,seed=1` the same classes, ROIs and
+/// detections as the exact path on four scenarios (docs/recognition.md, "Session 11: the SVMs' cost").
+inline constexpr SvmPath kDefaultSvmPath = SvmPath::Fast;
 SvmPath default_svm_path();
 /// For SvmMargins constructed after the call (HierarchicalSvm::set_svm_path rebuilds a loaded one's).
 void set_default_svm_path(SvmPath p);

@@ -54,7 +54,8 @@ int expect_predicts_bits(const cv::Ptr<cv::ml::SVM>& svm, std::uint64_t seed, in
     return differ;
 }
 
-// The fast paths' bound on |margin - predict(RAW_OUTPUT)| (measured on the shipped SVMs: <= 1e-4).
+// The fast paths' bound on |margin - predict(RAW_OUTPUT)| (measured on the shipped SVMs, 600 rows each:
+// <= 1.3e-4).
 constexpr double kFastTolerance = 5e-4;
 
 // The paths this CPU runs (Scalar always).
