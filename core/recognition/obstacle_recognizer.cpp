@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
@@ -199,19 +200,50 @@ void group_rectangles(std::vector<cv::Rect>& rects, std::vector<int>& weights, i
         return rects[static_cast<std::size_t>(a)].x < rects[static_cast<std::size_t>(b)].x;
     });
     std::vector<cv::Rect> sorted(static_cast<std::size_t>(n));  // rects in x order, contiguous
-    for (int a = 0; a < n; ++a)
-        sorted[static_cast<std::size_t>(a)] =
-            rects[static_cast<std::size_t>(order[static_cast<std::size_t>(a)])];
+    int max_side = 0;
+    for (int a = 0; a < n; ++a) {
+        const cv::Rect& r = rects[static_cast<std::size_t>(order[static_cast<std::size_t>(a)])];
+        sorted[static_cast<std::size_t>(a)] = r;
+        max_side = std::max({max_side, std::abs(r.width), std::abs(r.height)});
+    }
+    // SimilarRects on integers: delta = eps * (min w + min h) * 0.5 and every difference is an integer d, so
+    // |d| <= delta exactly when |d| <= floor(delta), tabulated per min w + min h (the same double product).
+    const bool tabulate = max_side < 4096 && std::isfinite(eps);
+    std::vector<int> floor_delta;
+    if (tabulate) {
+        floor_delta.resize(static_cast<std::size_t>(2 * max_side + 1));
+        for (std::size_t k = 0; k < floor_delta.size(); ++k)
+            floor_delta[k] = static_cast<int>(std::floor(eps * static_cast<int>(k) * 0.5));
+    }
     for (int a = 0; a < n; ++a) {
         const cv::Rect ri = sorted[static_cast<std::size_t>(a)];
         const double reach = ri.x + eps * (ri.width + ri.height) * 0.5;
+        // rj.x > reach for an integer rj.x is rj.x > floor(reach).
+        const int reach_px = std::isfinite(reach) && std::abs(reach) < 1e9
+                                 ? static_cast<int>(std::floor(reach))
+                             : reach > 0 ? std::numeric_limits<int>::max()
+                                         : std::numeric_limits<int>::min();
+        int root_a = -1;  // find(order[a]), kept up to date through this a's unions
         for (int b = a + 1; b < n; ++b) {
             const cv::Rect& rj = sorted[static_cast<std::size_t>(b)];
-            if (rj.x > reach) break;
-            if (!similar(ri, rj)) continue;
-            const int x = find(order[static_cast<std::size_t>(a)]),
-                      y = find(order[static_cast<std::size_t>(b)]);
-            if (x != y) parent[static_cast<std::size_t>(std::max(x, y))] = std::min(x, y);
+            if (rj.x > reach_px) break;
+            bool sim = false;
+            const int mw = std::min(ri.width, rj.width), mh = std::min(ri.height, rj.height);
+            if (tabulate && mw >= 0 && mh >= 0) {
+                const int d = floor_delta[static_cast<std::size_t>(mw + mh)];
+                sim = std::abs(ri.x - rj.x) <= d && std::abs(ri.y - rj.y) <= d &&
+                      std::abs(ri.x + ri.width - rj.x - rj.width) <= d &&
+                      std::abs(ri.y + ri.height - rj.y - rj.height) <= d;
+            } else {
+                sim = similar(ri, rj);
+            }
+            if (!sim) continue;
+            if (root_a < 0) root_a = find(order[static_cast<std::size_t>(a)]);
+            const int y = find(order[static_cast<std::size_t>(b)]);
+            if (root_a != y) {
+                parent[static_cast<std::size_t>(std::max(root_a, y))] = std::min(root_a, y);
+                root_a = std::min(root_a, y);
+            }
         }
     }
     // Classes numbered by first appearance in index order (partition's final pass).
