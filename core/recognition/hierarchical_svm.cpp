@@ -302,6 +302,24 @@ void SvmMargin::margins(const float* const* x, int rows, float* out) const {
     for (int i = 0; i < rows; ++i) out[i] = (*this)(cv::Mat(1, d, CV_32F, const_cast<float*>(x[i])));
 }
 
+void SvmMargin::margins(const std::vector<cv::Mat>& rows, float* out) const {
+    const int d = n_ > 0 || !fast_.empty() ? d_ : -1;
+    std::vector<const float*> x;
+    std::vector<int> at;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const cv::Mat& r = rows[i];
+        if (d > 0 && r.type() == CV_32F && r.rows == 1 && r.cols == d && r.isContinuous()) {
+            x.push_back(r.ptr<float>(0));
+            at.push_back(static_cast<int>(i));
+        } else {
+            out[i] = (*this)(r);
+        }
+    }
+    std::vector<float> m(x.size());
+    margins(x.data(), static_cast<int>(x.size()), m.data());
+    for (std::size_t j = 0; j < at.size(); ++j) out[at[j]] = m[j];
+}
+
 namespace {
 
 std::string describe(const cv::Ptr<cv::ml::SVM>& svm) {

@@ -54,6 +54,9 @@ class SvmMargin {
     /// Session 11: rows values at once (x[i]: var_count floats; out[i] = (*this)(row i), the same floats):
     /// the fast kernel reads each support vector once per 8 rows; the exact one loops.
     void margins(const float* const* x, int rows, float* out) const;
+    /// The same for rows given as Mats (out[i] = (*this)(rows[i]); a row that is not a continuous 1 x
+    /// var_count CV_32F row goes alone through operator()).
+    void margins(const std::vector<cv::Mat>& rows, float* out) const;
     /// True when a vectorised path is used (two-class RBF C-SVC).
     bool vectorised() const { return n_ > 0 || !fast_.empty(); }
     /// The path taken: Exact, or the fast kernel's Avx512 / Avx2 / Scalar (Exact also for predict()).
