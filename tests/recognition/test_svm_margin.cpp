@@ -98,11 +98,11 @@ double expect_fast_close(const cv::Ptr<cv::ml::SVM>& svm, SvmPath p, std::uint64
             if (!same_bits(out[i], single[at + i])) ++differ;
     }
     EXPECT_EQ(differ, 0) << to_string(p);
-    // Rows as Mats, one of them CV_64F (not the kernel's type: through operator() alone).
+    // Rows as Mats, one of them a row view of a larger matrix.
     std::vector<cv::Mat> mats(r.begin(), r.begin() + std::min<std::size_t>(r.size(), 10));
-    cv::Mat dbl;
-    mats.front().convertTo(dbl, CV_64F);
-    mats.insert(mats.begin() + 1, dbl);
+    cv::Mat big;
+    cv::vconcat(mats, big);
+    mats.push_back(big.row(3));
     std::vector<float> out(mats.size());
     margin.margins(mats, out.data());
     for (std::size_t i = 0; i < mats.size(); ++i) EXPECT_TRUE(same_bits(out[i], margin(mats[i]))) << i;
