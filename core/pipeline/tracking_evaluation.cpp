@@ -130,6 +130,25 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
             o << "\"sh\":[" << tracking::achromatic_change(image, prev, bg->model, pts, 3) << ","
               << tracking::achromatic_change(image, prev, *bg, pts, 3) << "],";
         }
+        if (cd) {
+            // The change map's values at the object's corners (change_cell_px): the share on change.
+            int nc = 0, on_change = 0;
+            for (std::size_t fi = 0; fi < r.flow.size(); ++fi) {
+                const auto& f = r.flow[fi];
+                if (f.cluster != static_cast<int>(k) || !f.object || (*cd)[fi].change < 0) continue;
+                ++nc, on_change += (*cd)[fi].change > ego->params().change_min;
+            }
+            if (nc) {
+                o << "\"chg\":" << static_cast<double>(on_change) / nc << ",\"chgv\":[";
+                bool first_c = true;
+                for (std::size_t fi = 0; fi < r.flow.size(); ++fi) {
+                    const auto& f = r.flow[fi];
+                    if (f.cluster != static_cast<int>(k) || !f.object || (*cd)[fi].change < 0) continue;
+                    o << (first_c ? "" : ",") << (*cd)[fi].change, first_c = false;
+                }
+                o << "],";
+            }
+        }
         o << "\"on\":{";
         bool first = true;
         for (const auto& [name, c] : on) o << (first ? "" : ",") << "\"" << name << "\":" << c, first = false;
@@ -686,6 +705,13 @@ Result<std::vector<TrackingEvalRow>> evaluate_tracking(const TrackingEvalParams&
                             tracking::to_string(row.method), row.features, i,
                             stream_score.false_alarm_frames > before.false_alarm_frames ? "false" : "missed");
                         dump_frame(params.dump_dir, name, frames[i], r, truths[i], params);
+                        if (ego && !ego->change().empty()) {
+                            // The change map (change_cell_px): 1 - correlation, 0..1 as black..white.
+                            cv::Mat c8;
+                            ego->change().convertTo(c8, CV_8U, 255.0);
+                            cv::resize(c8, c8, frames[i].size() * 2, 0, 0, cv::INTER_NEAREST);
+                            cv::imwrite(params.dump_dir + "/" + name + "_change.png", c8);
+                        }
                     }
                 }
                 add_score(row.score, stream_score);

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <unordered_map>
 
 #include "tracking/paper_tracker.hpp"
@@ -648,6 +650,92 @@ bool brighter_than_floor(const cv::Mat& bgr, const std::vector<cv::Point2f>& poi
     return v[k] > factor * ref;
 }
 
+cv::Mat change_input(const cv::Mat& grey, int cell) {
+    cv::Mat small, out;
+    if (grey.empty() || cell < 1) return out;
+    cv::resize(grey, small, cv::Size(std::max(1, grey.cols / cell), std::max(1, grey.rows / cell)), 0, 0,
+               cv::INTER_AREA);
+    small.convertTo(out, CV_32F);
+    return out;
+}
+
+cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg, int cell, int radius,
+                   double min_std) {
+    return change_map(cur, prev, std::vector<BackgroundMotion>{bg}, cell, radius, min_std);
+}
+
+cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const std::vector<BackgroundMotion>& chain,
+                   int cell, int radius, double min_std) {
+    cv::Mat out = cv::Mat::zeros(cur.size(), CV_32F);
+    bool valid = !chain.empty();
+    for (const auto& bg : chain) valid = valid && bg.valid;
+    if (cur.empty() || prev.size() != cur.size() || cur.type() != CV_32F || prev.type() != CV_32F || !valid ||
+        cell < 1)
+        return out;
+    // Where each cell's centre was in the previous frame (full-resolution pixels, then cells).
+    cv::Mat mx(cur.size(), CV_32F), my(cur.size(), CV_32F);
+    std::vector<cv::Matx33d> inv;
+    for (const auto& bg : chain) inv.push_back(bg.model.inv());
+    const float c = static_cast<float>(cell);
+    for (int y = 0; y < cur.rows; ++y) {
+        float* px = mx.ptr<float>(y);
+        float* py = my.ptr<float>(y);
+        for (int x = 0; x < cur.cols; ++x) {
+            cv::Point2f p((x + 0.5f) * c - 0.5f, (y + 0.5f) * c - 0.5f);
+            for (std::size_t m = 0; m < chain.size(); ++m) {
+                const cv::Point2f q = p;
+                p = apply(inv[m], q);
+                if (chain[m].floor)
+                    for (int k = 0; k < 2; ++k) p += q - predict(chain[m], p);
+            }
+            px[x] = (p.x + 0.5f) / c - 0.5f, py[x] = (p.y + 0.5f) / c - 0.5f;
+        }
+    }
+    cv::Mat warped;
+    cv::remap(prev, warped, mx, my, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(-1e6));
+    // Cells that came from outside the previous view compare with themselves (no evidence).
+    for (int y = 0; y < cur.rows; ++y) {
+        float* w = warped.ptr<float>(y);
+        const float* a = cur.ptr<float>(y);
+        const float* px = mx.ptr<float>(y);
+        const float* py = my.ptr<float>(y);
+        for (int x = 0; x < cur.cols; ++x)
+            if (px[x] < 0 || py[x] < 0 || px[x] > cur.cols - 1 || py[x] > cur.rows - 1 || w[x] < -1e5f)
+                w[x] = a[x];
+    }
+    const cv::Size k(2 * radius + 1, 2 * radius + 1);
+    cv::Mat ma, mb, maa, mbb, mab;
+    cv::boxFilter(cur, ma, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    cv::boxFilter(warped, mb, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    cv::boxFilter(cur.mul(cur), maa, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    cv::boxFilter(warped.mul(warped), mbb, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    cv::boxFilter(cur.mul(warped), mab, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    const float v_min = static_cast<float>(min_std * min_std);
+    for (int y = 0; y < cur.rows; ++y) {
+        float* o = out.ptr<float>(y);
+        for (int x = 0; x < cur.cols; ++x) {
+            const float a = ma.at<float>(y, x), b = mb.at<float>(y, x);
+            const float va = std::max(0.0f, maa.at<float>(y, x) - a * a);
+            const float vb = std::max(0.0f, mbb.at<float>(y, x) - b * b);
+            if (std::max(va, vb) < v_min) continue;  // flat on both sides
+            const float cov = mab.at<float>(y, x) - a * b;
+            o[x] = 1.0f - cov / std::sqrt((va + 1.0f) * (vb + 1.0f));
+        }
+    }
+    return out;
+}
+
+float change_at(const cv::Mat& change, const cv::Point2f& p, int cell, int dilate) {
+    if (change.empty() || cell < 1) return -1.0f;
+    const int cx = std::clamp(static_cast<int>(p.x / cell), 0, change.cols - 1);
+    const int cy = std::clamp(static_cast<int>(p.y / cell), 0, change.rows - 1);
+    float best = 0;
+    for (int y = std::max(0, cy - dilate); y <= std::min(change.rows - 1, cy + dilate); ++y)
+        for (int x = std::max(0, cx - dilate); x <= std::min(change.cols - 1, cx + dilate); ++x)
+            best = std::max(best, change.at<float>(y, x));
+    return best;
+}
+
 cv::Point2f medoid(const std::vector<cv::Point2f>& pts) {
     if (pts.empty()) return {0, 0};
     std::size_t best = 0;
@@ -677,6 +765,10 @@ void EgoMotionTracker::reset() {
     background_ = {};
     streak_.clear();
     prev_frame_.release();
+    prev_small_.release();
+    prev2_small_.release();
+    prev_bg_ = {};
+    change_.release();
     last_boxes_.clear();
     last_mover_.clear();
     history_.clear();
@@ -817,6 +909,8 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         streak_.clear();
         last_mover_.clear();
         history_.clear();
+        prev_small_.release();
+        prev2_small_.release();
     } else {
         // The boxes of the last frame's movers (tentative ones too), grown by the dense-region margin:
         // denser corners there for the top-up after this frame's flow, and the partial top-ups cover them.
@@ -894,6 +988,25 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             has_rotation_prior_ && (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
         const bool median_centre =
             params_.detection_median_centre || (gyro_frame && params_.gyro_median_centre);
+        // The motion-compensated change map (change_cell_px, frames with the prior).
+        cv::Mat small;
+        change_.release();
+        if (params_.change_cell_px > 0) {
+            small = change_input(grey, params_.change_cell_px);
+            if (params_.change_gap >= 2 && gyro_frame && background_.valid && prev_bg_.valid &&
+                prev2_small_.size() == small.size())
+                change_ =
+                    change_map(small, prev2_small_, std::vector<BackgroundMotion>{background_, prev_bg_},
+                               params_.change_cell_px, params_.change_radius, params_.change_min_std);
+            else if (params_.change_gap < 2 && gyro_frame && background_.valid &&
+                     prev_small_.size() == small.size())
+                change_ = change_map(small, prev_small_, background_, params_.change_cell_px,
+                                     params_.change_radius, params_.change_min_std);
+        }
+        cv::Mat blob_labels;  // change_split: the change mask's connected components (lazily)
+        auto on_change = [&](const cv::Point2f& p) {
+            return change_at(change_, p, params_.change_cell_px, params_.change_dilate) > params_.change_min;
+        };
         if (background_.valid) {
             // A detection from a set of flow indices: centre (centroid, or median with
             // detection_median_centre), box, and the median of their motions as its velocity.
@@ -1202,7 +1315,12 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 }
             }
             diag_.assign(n, {});
-            for (int i = 0; i < n; ++i) diag_[i] = {residual[i], window[i], is_mover[i] != 0};
+            for (int i = 0; i < n; ++i) {
+                diag_[i] = {residual[i], window[i], is_mover[i] != 0};
+                if (!change_.empty())
+                    diag_[i].change =
+                        change_at(change_, to[i], params_.change_cell_px, params_.change_dilate);
+            }
             diag_threshold_ = threshold, diag_window_threshold_ = window_threshold;
             for (int i = 0; i < n; ++i) {
                 if (is_mover[i])
@@ -1376,6 +1494,13 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     if (static_cast<int>(g.size()) < params_.min_object_features) continue;
                     for (int i : g) diag_[i].fate = 2;  // ... dropped as a shadow
                     if (!not_shadow(g, params_.min_object_features)) continue;
+                    if (params_.change_min_share > 0 && !change_.empty()) {
+                        // On no change: floor corners moved by the fitted translation's error, a static
+                        // box's parallax, a wall (the image there is the previous one, warped).
+                        int on = 0;
+                        for (int i : g) on += on_change(to[i]);
+                        if (on < params_.change_min_share * static_cast<double>(g.size())) continue;
+                    }
                     for (int i : g) diag_[i].fate = 3;  // a detection
                     if (params_.group_min_straightness > 0) {
                         // Moved consistently: LK's slips and jitter on still structure go back and forth.
@@ -1545,6 +1670,117 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         merged[k].push_back(i), in_group[i] = 1;
                     }
                 }
+                std::vector<std::vector<int>> centre_part(
+                    merged.size());  // change_centre: the corners its centre is of
+                if ((params_.change_split || params_.change_centre) && !change_.empty()) {
+                    // One group over two change blobs (a ball rolling beside a cart, two people): the
+                    // corners on each connected component of the change mask are a part; parts holding
+                    // at least change_split_min_share of the group (and min_object_features) are split
+                    // off, the corners on no blob go with the nearest part's median. The part holding
+                    // more of the object's members keeps its key, the others start tracks of their own.
+                    if (blob_labels.empty()) {
+                        cv::Mat mask = change_ > params_.change_min;
+                        if (params_.change_dilate > 0)
+                            cv::dilate(mask, mask,
+                                       cv::getStructuringElement(cv::MORPH_RECT,
+                                                                 cv::Size(2 * params_.change_dilate + 1,
+                                                                          2 * params_.change_dilate + 1)));
+                        cv::connectedComponents(mask, blob_labels, 8, CV_32S);
+                    }
+                    const int cell = params_.change_cell_px;
+                    auto blob_of = [&](int i) {
+                        const int cx = std::clamp(static_cast<int>(to[i].x / cell), 0, blob_labels.cols - 1);
+                        const int cy = std::clamp(static_cast<int>(to[i].y / cell), 0, blob_labels.rows - 1);
+                        return blob_labels.at<int>(cy, cx);
+                    };
+                    const int min_part = params_.min_object_features;
+                    const std::size_t groups_before = merged.size();
+                    for (std::size_t k = 0; k < groups_before && merged.size() < 64; ++k) {
+                        std::vector<int>& g = merged[k];
+                        if (static_cast<int>(g.size()) < 2 * min_part) continue;
+                        std::map<int, std::vector<int>> parts;
+                        std::vector<int> loose;
+                        for (int i : g) {
+                            const int b = blob_of(i);
+                            (b > 0 ? parts[b] : loose).push_back(i);
+                        }
+                        const int need = std::max(
+                            min_part, static_cast<int>(std::ceil(params_.change_split_min_share * g.size())));
+                        std::vector<std::vector<int>> big;
+                        std::vector<int> small_parts;
+                        for (auto& [b, part] : parts) {
+                            if (static_cast<int>(part.size()) >= need)
+                                big.push_back(std::move(part));
+                            else
+                                small_parts.insert(small_parts.end(), part.begin(), part.end());
+                        }
+                        if (big.size() >= 2 && params_.change_split_side_by_side) {
+                            // Only parts side by side (a ball beside a cart, people abreast), not one
+                            // person's parts stacked (legs, body, the feet's shadow): their corners'
+                            // 10-90 % x ranges must not overlap, pairwise with the largest part.
+                            auto range = [&](const std::vector<int>& part) {
+                                std::vector<float> xs;
+                                for (int i : part) xs.push_back(to[i].x);
+                                std::sort(xs.begin(), xs.end());
+                                return cv::Vec2f(xs[xs.size() / 10], xs[(xs.size() * 9) / 10]);
+                            };
+                            std::sort(big.begin(), big.end(),
+                                      [](const auto& a, const auto& b) { return a.size() > b.size(); });
+                            const cv::Vec2f r0 = range(big[0]);
+                            std::vector<std::vector<int>> apart{std::move(big[0])};
+                            for (std::size_t q = 1; q < big.size(); ++q) {
+                                const cv::Vec2f r = range(big[q]);
+                                if (r[1] < r0[0] || r[0] > r0[1])
+                                    apart.push_back(std::move(big[q]));
+                                else
+                                    small_parts.insert(small_parts.end(), big[q].begin(), big[q].end());
+                            }
+                            big = std::move(apart);
+                        }
+                        if (big.size() < 2) continue;
+                        if (params_.change_centre) {
+                            std::size_t largest = 0;
+                            for (std::size_t q = 1; q < big.size(); ++q)
+                                if (big[q].size() > big[largest].size()) largest = q;
+                            centre_part[k] = big[largest];
+                            continue;
+                        }
+                        loose.insert(loose.end(), small_parts.begin(), small_parts.end());
+                        std::vector<cv::Point2f> med(big.size());
+                        for (std::size_t q = 0; q < big.size(); ++q) {
+                            std::vector<float> xs, ys;
+                            for (int i : big[q]) xs.push_back(to[i].x), ys.push_back(to[i].y);
+                            std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+                            std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+                            med[q] = {xs[xs.size() / 2], ys[ys.size() / 2]};
+                        }
+                        for (int i : loose) {
+                            std::size_t best = 0;
+                            double bd = std::numeric_limits<double>::infinity();
+                            for (std::size_t q = 0; q < big.size(); ++q)
+                                if (cv::norm(to[i] - med[q]) < bd) bd = cv::norm(to[i] - med[q]), best = q;
+                            big[best].push_back(i);
+                        }
+                        const int key = merged_key[k];
+                        std::size_t keeper = 0;
+                        if (key >= 0) {
+                            int best_votes = -1;
+                            for (std::size_t q = 0; q < big.size(); ++q) {
+                                int v = 0;
+                                for (int i : big[q])
+                                    if (auto it = key_of.find(i); it != key_of.end() && it->second == key)
+                                        ++v;
+                                if (v > best_votes) best_votes = v, keeper = q;
+                            }
+                        }
+                        g = std::move(big[keeper]);
+                        for (std::size_t q = 0; q < big.size(); ++q) {
+                            if (q == keeper) continue;
+                            merged.push_back(std::move(big[q]));
+                            merged_key.push_back(-1);
+                        }
+                    }
+                }
                 if (params_.group_split_x_aspect > 0) {
                     // Two objects side by side in one group (people walking abreast, a ball by a cart):
                     // the group's corners form two modes along x, farther apart than group_split_x_aspect
@@ -1603,6 +1839,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                                     ++votes_b;
                         }
                         if (votes_b > votes_a) std::swap(a, b);
+                        if (k < centre_part.size()) centre_part[k].clear();
                         g = std::move(a);
                         merged.push_back(std::move(b));
                         merged_key.push_back(-1);
@@ -1612,6 +1849,8 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 detections.clear();
                 for (std::size_t k = 0; k < merged.size(); ++k) {
                     detections.push_back(detection_of(merged[k]));
+                    if (k < centre_part.size() && !centre_part[k].empty())
+                        detections.back().centre = detection_of(centre_part[k]).centre;
                     detections.back().track_key = merged_key[k];
                 }
                 // Confirmed objects without a group: carried by their moving members, or quiet (not
@@ -1659,6 +1898,10 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             }
         }
         history_ = std::move(history);
+        if (params_.change_cell_px > 0) {
+            prev2_small_ = prev_small_, prev_small_ = small;
+            prev_bg_ = gyro_frame ? background_ : BackgroundMotion{};  // a chain link only with the prior
+        }
     }
     if (params_.shadow_max_achromatic < 1.0 && frame.type() == CV_8UC3) frame.copyTo(prev_frame_);
     // The groups' boxes (before carry_members changes the detections: the corners it tops up stay those

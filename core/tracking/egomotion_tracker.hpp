@@ -168,6 +168,22 @@ float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const Backgroun
 /// its surroundings is an object (TrackerParams::shadow_max_brightness).
 bool brighter_than_floor(const cv::Mat& bgr, const std::vector<cv::Point2f>& points, int radius,
                          double factor);
+/// `grey` (CV_8UC1) downsampled by `cell` (INTER_AREA) as CV_32F: the change map's input.
+cv::Mat change_input(const cv::Mat& grey, int cell);
+/// Motion-compensated change (TrackerParams::change_cell_px): `prev` and `cur` are change_input()s of two
+/// consecutive frames; `prev` is warped onto `cur` where the background model puts each cell back
+/// (predict_inverse, in full-resolution pixels), and each cell gets 1 - the zero-mean normalised
+/// correlation of the two over (2 radius + 1)^2 cells: ~0 for the same texture up to a gain and an offset
+/// (the static scene, a shadow over it), up to 2 where a mover replaced it. 0 where both sides are flat
+/// (local std below min_std: no evidence) or the cell was out of the previous view. CV_32F, cur's size.
+cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg, int cell, int radius,
+                   double min_std);
+/// The same against an earlier frame: `chain` holds the background models from `cur` back to `prev`
+/// (this frame's first), applied in turn.
+cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const std::vector<BackgroundMotion>& chain,
+                   int cell, int radius, double min_std);
+/// The largest change_map value within `dilate` cells of the full-resolution point p.
+float change_at(const cv::Mat& change, const cv::Point2f& p, int cell, int dilate);
 /// The point of `pts` with the least summed distance to the others ({0, 0} when empty).
 cv::Point2f medoid(const std::vector<cv::Point2f>& pts);
 /// Where the background point now at q was in the previous frame (predict's inverse).
@@ -187,7 +203,8 @@ class EgoMotionTracker : public Tracker {
     struct CornerDiag {
         float residual = -1, window = -1;
         bool mover = false;
-        int fate = 0;  // movers: 1 in a group too small, 2 in a group dropped as a shadow, 3 detected
+        int fate = 0;       // movers: 1 in a group too small, 2 in a group dropped as a shadow, 3 detected
+        float change = -1;  // change_at() with change_dilate (-1: no change map this frame)
     };
     const std::vector<CornerDiag>& corner_diag() const { return diag_; }
     double mover_threshold() const { return diag_threshold_; }
@@ -197,6 +214,8 @@ class EgoMotionTracker : public Tracker {
         oracle_ = std::move(oracle);
     }
     double window_threshold() const { return diag_window_threshold_; }
+    /// The last frame's change map (change_map; empty when change_cell_px is 0 or it had no prior).
+    const cv::Mat& change() const { return change_; }
     void set_rotation_prior(const cv::Matx33d& R) override {
         rotation_prior_ = R, has_rotation_prior_ = true;
     }
@@ -211,6 +230,10 @@ class EgoMotionTracker : public Tracker {
     BackgroundMotion background_;
     std::unordered_map<int, int> streak_;      // corner id -> consecutive frames as a mover
     cv::Mat prev_frame_;                       // last BGR frame (the shadow test)
+    cv::Mat prev_small_;                       // last change_input() (change_cell_px)
+    cv::Mat prev2_small_;                      // the one before (change_gap 2)
+    BackgroundMotion prev_bg_;                 // the last frame's background (change_gap 2)
+    cv::Mat change_;                           // this frame's change map
     std::unordered_map<int, int> last_mover_;  // corner id -> last frame it was a mover
     std::vector<cv::Rect> last_boxes_;         // this frame's detections, dense top-up regions of the next
     struct CornerHistory {

@@ -79,6 +79,9 @@ Status validate(const TrackerParams& p) {
     if (p.background_history_weight < 0) return bad("background_history_weight", "must be >= 0");
     if (p.background_history_cap < 0) return bad("background_history_cap", "must be >= 0");
     if (p.residual_window < 0 || p.residual_window > 16) return bad("residual_window", "must be in 0..16");
+    if (p.change_cell_px < 0 || p.change_cell_px > 32) return bad("change_cell_px", "must be in 0..32");
+    if (p.change_radius < 0 || p.change_radius > 8) return bad("change_radius", "must be in 0..8");
+    if (p.change_dilate < 0 || p.change_dilate > 8) return bad("change_dilate", "must be in 0..8");
     if (p.residual_window_min_px <= 0) return bad("residual_window_min_px", "must be > 0");
     if (p.report_coasting_frames < 0) return bad("report_coasting_frames", "must be >= 0");
     if (p.group_min_mover_share < 0 || p.group_min_mover_share > 1)
@@ -199,6 +202,17 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(gyro_residual_parallax_m, v)
     ERS_PARAM(shadow_gain_tolerance, v)
     ERS_PARAM(detection_medoid_centre, v != 0)
+    ERS_PARAM(change_cell_px, i)
+    ERS_PARAM(change_radius, i)
+    ERS_PARAM(change_min, v)
+    ERS_PARAM(change_min_std, v)
+    ERS_PARAM(change_dilate, i)
+    ERS_PARAM(change_min_share, v)
+    ERS_PARAM(change_split, v != 0)
+    ERS_PARAM(change_centre, v != 0)
+    ERS_PARAM(change_split_side_by_side, v != 0)
+    ERS_PARAM(change_gap, i)
+    ERS_PARAM(change_split_min_share, v)
     ERS_PARAM(background_max_lateral_m, v)
     ERS_PARAM(gyro_weight, v)
     ERS_PARAM(gyro_sample, i)

@@ -380,6 +380,29 @@ struct TrackerParams {
     // group spanning two movers, or a mover and its shadow, falls between them). Overrides
     // detection_median_centre.
     bool detection_medoid_centre = false;
+    // Session 11, frames with the prior, change_cell_px > 0: a motion-compensated change map. The previous
+    // grey frame, downsampled by this factor (cells of change_cell_px^2 pixels, INTER_AREA), is warped onto
+    // this one's by the background model (rotation and the floor's parallax: predict_inverse) and compared
+    // cell by cell with a zero-mean normalised correlation over (2 change_radius + 1)^2 cells (change_map):
+    // a shadow scales the floor (a gain change: correlation ~1), a mover replaces the texture. A cell is
+    // changed when 1 - correlation exceeds change_min and either side's local std exceeds change_min_std
+    // (grey levels; flat on both sides: no evidence, unchanged). 0 = off.
+    int change_cell_px = 0;
+    int change_gap = 1;  // 2: against the frame before the last (two models chained; slow movers)
+    int change_radius = 1;
+    double change_min = 0.3;
+    double change_min_std = 2.0;
+    int change_dilate = 1;  // a corner is on change when a changed cell lies within this many cells
+    // > 0: a group (a detection) with fewer than this share of its corners on change is dropped (floor
+    // corners moved by the fitted translation's error, a static box's parallax, walls).
+    double change_min_share = 0;
+    // With the change map: a group (after carry_members' merge) whose corners lie on two or more
+    // connected components of the change mask (> change_min, dilated by change_dilate cells), each
+    // holding change_split_min_share of its corners, is split into them (a ball beside a cart).
+    bool change_split = false;
+    bool change_centre = false;  // instead: the group stays whole, its centre is its largest part's median
+    double change_split_min_share = 0.2;
+    bool change_split_side_by_side = false;  // ... only parts whose x ranges do not overlap
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

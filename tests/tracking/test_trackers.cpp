@@ -513,3 +513,117 @@ TEST(EgoMotionTracker, WithTheGyroAnExpandingPatchIsAnApproachingObject) {
     EXPECT_GE(reported(30, &near_with), 8);
     EXPECT_GE(near_with, 8);
 }
+
+TEST(EgoMotionChange, TheWarpedSceneAndAShadowChangeLittleAReplacedPatchMuch) {
+    // change_map: the previous frame warped by the background model onto this one. The camera moved by
+    // (-4, 2) px; a shadow (the texture darkened by 0.55) changes the gain only; a patch of other texture
+    // changes the image. Without the warp (identity) the whole textured scene changes.
+    const cv::Mat world = texture({400, 320}, 90, 2.0);
+    const cv::Mat prev = render(
+        world, [](int) { return translation(0, 0); }, {}, 0);
+    cv::Mat cur = render(
+        world, [](int) { return translation(-4, 2); }, {}, 0);
+    const cv::Rect shadow(40, 40, 80, 64), replaced(200, 120, 64, 64), still(40, 150, 120, 70);
+    cur(shadow).convertTo(cur(shadow), -1, 0.55);
+    texture(replaced.size(), 91, 2.0).copyTo(cur(replaced));
+    BackgroundMotion bg;
+    bg.valid = true;
+    bg.model = translation(-4, 2);
+    const int cell = 4;
+    auto mean_in = [&](const cv::Mat& change, cv::Rect r) {
+        // the cells well inside r (one window's margin: the rim mixes both sides)
+        const cv::Rect c(r.x / cell + 2, r.y / cell + 2, r.width / cell - 4, r.height / cell - 4);
+        return cv::mean(change(c))[0];
+    };
+    const cv::Mat change = change_map(change_input(cur, cell), change_input(prev, cell), bg, cell, 1, 2.0);
+    ASSERT_EQ(change.size(), cv::Size(80, 60));
+    EXPECT_LT(mean_in(change, still), 0.1);
+    EXPECT_LT(mean_in(change, shadow), 0.15) << "a gain change is no change";
+    EXPECT_GT(mean_in(change, replaced), 0.6);
+    EXPECT_GT(change_at(change, {232, 152}, cell, 0), 0.3f);
+    BackgroundMotion none;
+    none.valid = true;
+    const cv::Mat raw = change_map(change_input(cur, cell), change_input(prev, cell), none, cell, 1, 2.0);
+    EXPECT_GT(mean_in(raw, still), 0.3) << "the camera's motion itself, uncompensated";
+}
+
+namespace {
+/// Frames of a still camera over a flat floor with a few textured marks (the fit's background) and two
+/// textured patches moving together side by side, 24 px apart (one group at group_radius_px 40): a
+/// ball rolling beside a cart. The number of frames (of 18, from the 6th) with two objects, one centre
+/// on each patch.
+int frames_with_both(const TrackerParams& p) {
+    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
+    for (int k = 0; k < 12; ++k) {
+        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
+        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
+    }
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patches{{texture({60, 56}, 70, 1.2), {40, 80}, {3, 0}},
+                                     {texture({32, 32}, 71, 1.2), {124, 104}, {3, 0}}};
+    EgoMotionTracker tracker(p);
+    int both = 0;
+    for (int i = 0; i < 18; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const auto r = tracker.process(render(bg, camera, patches, i));
+        if (i < 6 || r.objects.size() != 2) continue;
+        int on[2] = {0, 0};
+        for (const auto& o : r.objects)
+            for (int k = 0; k < 2; ++k) {
+                const cv::Point2f tl = patches[k].origin + patches[k].velocity * static_cast<float>(i);
+                on[k] += cv::Rect2f(tl, cv::Size2f(patches[k].texture.size())).contains(o.centre);
+            }
+        both += on[0] == 1 && on[1] == 1;
+    }
+    return both;
+}
+}  // namespace
+
+TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsSplit) {
+    // change_split: the group spans two connected components of the change mask (the floor between
+    // them is flat: no change), so it becomes two objects.
+    TrackerParams p;
+    p.change_cell_px = 4;
+    const int without = frames_with_both(p);
+    p.change_split = true;
+    p.change_split_side_by_side = true;
+    p.change_dilate = 0;
+    const int with = frames_with_both(p);
+    EXPECT_EQ(without, 0);
+    EXPECT_GE(with, 8);
+}
+
+TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsCentredOnTheLarger) {
+    // change_centre: two patches of about one size side by side, one group; the median of all its
+    // corners lies at the inner edge of one of them (as far from either centre as it can be), the median
+    // of the larger blob's corners near that patch's centre.
+    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
+    for (int k = 0; k < 12; ++k) {
+        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
+        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
+    }
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patches{{texture({44, 56}, 72, 1.2), {40, 80}, {3, 0}},
+                                     {texture({40, 56}, 73, 1.2), {108, 80}, {3, 0}}};
+    auto off_centre = [&](bool centre) {  // mean |x - the nearer patch's centre x| over the frames
+        TrackerParams p;
+        p.change_cell_px = 4;
+        p.change_dilate = 0;
+        p.change_centre = centre;
+        EgoMotionTracker tracker(p);
+        std::vector<float> d;
+        for (int i = 0; i < 18; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(render(bg, camera, patches, i));
+            if (i < 6 || r.objects.size() != 1) continue;
+            const float x = r.objects[0].centre.x;
+            d.push_back(std::min(std::abs(x - patches[0].centre(i).x), std::abs(x - patches[1].centre(i).x)));
+        }
+        float mean = 0;
+        for (float v : d) mean += v / static_cast<float>(d.size());
+        return d.size() >= 8 ? mean : 1e9f;
+    };
+    const float without = off_centre(false), with = off_centre(true);
+    EXPECT_GT(without, 14.0f) << "the inner edge";
+    EXPECT_LT(with, 8.0f);
+}
