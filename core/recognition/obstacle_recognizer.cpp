@@ -376,8 +376,17 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
         for (int ph = 0; ph < phases; ++ph) {
             const cv::Point o = kPhases[ph];
             if (src.cols - o.x < side.width + 1 || r1 - r0 - o.y < side.height + 1) continue;
-            cascade.detectMultiScale(src(cv::Rect(o.x, r0 + o.y, src.cols - o.x, r1 - r0 - o.y)), level, sf,
-                                     0, 0, side, side);
+            const cv::Mat crop = src(cv::Rect(o.x, r0 + o.y, src.cols - o.x, r1 - r0 - o.y));
+            if (own) {
+                // detectMultiScale(crop, sf, 0 neighbours, side, side): its raw windows, then clipObjects.
+                level = cascade_detect_raw(*own->ev, crop, sf, side, side, own->ev->isa());
+                std::erase_if(level, [&](cv::Rect& b) {
+                    b &= cv::Rect(0, 0, crop.cols, crop.rows);
+                    return b.area() <= 0;
+                });
+            } else {
+                cascade.detectMultiScale(crop, level, sf, 0, 0, side, side);
+            }
             for (const cv::Rect& b : level)
                 raw.emplace_back(cvRound((b.x + o.x) * q), cvRound((b.y + r0 + o.y) * q),
                                  cvRound(b.width * q), cvRound(b.height * q));

@@ -190,7 +190,8 @@ TEST(CascadeEvaluator, ThinScansKeepTheirShareAndDecideTheSkipOnTheRest) {
 TEST(CascadeEvaluator, TheRecogniserDetectsAsWithDetectMultiScale) {
     // The shipped bundle with its own evaluator and with ERS_CASCADE=opencv (detectMultiScale on level
     // crops or on the whole image), on the shipped settings and the other searches: the same detections
-    // (boxes, neighbour counts, order) on every frame, and the same stream answers (temporal search).
+    // (boxes, neighbour counts, order) on every frame, and the same stream answers (temporal search); the
+    // horizon band with a camera view.
     const std::string dir = resource_path("models/obstacles");
     cv::setNumThreads(1);
     ::setenv("ERS_CASCADE", "opencv", 1);
@@ -199,27 +200,39 @@ TEST(CascadeEvaluator, TheRecogniserDetectsAsWithDetectMultiScale) {
     auto own = ObstacleRecognizer::load(dir);
     ASSERT_TRUE(ocv && own);
     const RecognizerParams shipped_p = own->params();
-    std::vector<RecognizerParams> variants(6, shipped_p);
+    std::vector<RecognizerParams> variants(9, shipped_p);
     variants[1].level_step = 0;    // detectMultiScale on the whole image
     variants[2].level_phases = 1;  // the quarter grid + level_thin_fine
     variants[3].level_phases = 4;
     variants[3].level_thin_fine = false;
     variants[4].level_step = 0;
     variants[4].min_size_px = 0;
-    variants[5].track_every = 3;  // search around the last ROI
-    int frames = 0, boxes = 0;
+    variants[5].track_every = 3;   // search around the last ROI
+    variants[6].band_min_u = 0.4;  // the horizon band (with a camera view): per-level crops
+    variants[6].band_max_u = 1.4;
+    variants[7] = variants[6];
+    variants[7].level_step = 0;
+    variants[8] = variants[7];
+    variants[8].band_min_u = -100;
+    variants[8].band_max_u = 100;
+    int frames = 0, boxes = 0, band_boxes = 0;
     for (std::size_t v = 0; v < variants.size(); ++v) {
         ocv->set_params(variants[v]);
         own->set_params(variants[v]);
         RecognizerStream sa, sb;
         for (const cv::Mat& img : images()) {
-            const std::vector<Detection> a = ocv->detect(img), b = own->detect(img);
+            CameraView view{CameraIntrinsics::from_hfov(img.cols, img.rows), {}};
+            view.pose.position = Eigen::Vector3d(0, 0, 0.45);
+            const bool band = variants[v].band_min_u != 0.0;
+            const std::vector<Detection> a = band ? ocv->detect(img, view) : ocv->detect(img),
+                                         b = band ? own->detect(img, view) : own->detect(img);
             ASSERT_EQ(a.size(), b.size()) << "variant " << v;
             for (std::size_t i = 0; i < a.size(); ++i) {
                 EXPECT_EQ(a[i].box, b[i].box) << "variant " << v;
                 EXPECT_EQ(a[i].neighbours, b[i].neighbours) << "variant " << v;
             }
             boxes += static_cast<int>(a.size());
+            if (band) band_boxes += static_cast<int>(a.size());
             ++frames;
             if (variants[v].track_every > 0) {
                 const Recognition ra = ocv->recognize(img, sa), rb = own->recognize(img, sb);
@@ -231,6 +244,9 @@ TEST(CascadeEvaluator, TheRecogniserDetectsAsWithDetectMultiScale) {
         }
     }
     EXPECT_GT(boxes, frames / 2);
+    EXPECT_GT(band_boxes, 20);
+    std::printf("[ CascadeEvaluator ] %d frames x settings, %d detections (%d with a band)\n", frames, boxes,
+                band_boxes);
 }
 
 TEST(CascadeEvaluator, ScratchTimer) {
