@@ -120,6 +120,11 @@ struct StairsProfileSpec {
 /// box under 4 x 4 pixels or a flat one gives zeros.
 cv::Mat stairs_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec);
 
+/// Session 11: cv::resize(src, dst, dsize, 0, 0, cv::INTER_AREA) bit for bit for a CV_8UC1 src shrunk by
+/// non-integer factors (both >= 1), about 3x faster; false (dst untouched) for anything else (another type,
+/// an integer factor, upsampling, the same size), which cv::resize then does.
+bool resize_area_exact(const cv::Mat& src, cv::Size dsize, cv::Mat& dst);
+
 /// The ROI of a grey (CV_8UC1) or BGR frame as one CV_32F row of spec.size() values; the ROI is clipped
 /// to the image and resized with area interpolation to side x side. An empty ROI after clipping, or a flat
 /// one, gives an all-zero row.

@@ -365,3 +365,54 @@ TEST(RoiFeatures, CascadePositivesLeaveTheTrainingFramesAlone) {
 
 }  // namespace
 }  // namespace ers::recognition
+
+namespace ers::recognition {
+namespace {
+
+// Session 11: resize_area_exact is cv::resize(INTER_AREA) bit for bit on every size it takes (grey noise,
+// smooth ramps, saturated patches; views into a larger frame), and declines what it does not take.
+TEST(RoiFeatures, ResizeAreaExactIsOpenCVsBitForBit) {
+    std::mt19937_64 rng(11);
+    std::uniform_int_distribution<int> side(2, 330), pick(0, 3), dst_side(1, 60);
+    cv::Mat frame(480, 640, CV_8UC1);
+    int taken = 0, declined = 0, differ = 0;
+    for (int i = 0; i < 3000; ++i) {
+        switch (pick(rng)) {
+            case 0:
+                cv::randu(frame, 0, 256);
+                break;
+            case 1:
+                for (int y = 0; y < frame.rows; ++y)
+                    for (int x = 0; x < frame.cols; ++x)
+                        frame.at<uchar>(y, x) = static_cast<uchar>((x * 7 + y * 3) % 256);
+                break;
+            case 2:
+                frame.setTo(255);
+                break;
+            default:
+                cv::randu(frame, 100, 140);
+                break;
+        }
+        const int w = side(rng), h = std::min(side(rng), 240);
+        const cv::Mat src = frame(cv::Rect(i % 300, i % 240, w, h));
+        const cv::Size dsize = i % 2 ? cv::Size(50, 50) : cv::Size(dst_side(rng), dst_side(rng));
+        cv::Mat want, got;
+        cv::resize(src, want, dsize, 0, 0, cv::INTER_AREA);
+        if (!resize_area_exact(src, dsize, got)) {
+            ++declined;
+            continue;
+        }
+        ++taken;
+        if (cv::norm(want, got, cv::NORM_INF) != 0 || want.size() != got.size()) ++differ;
+    }
+    EXPECT_EQ(differ, 0);
+    EXPECT_GT(taken, 2000);
+    EXPECT_GT(declined, 0);
+    cv::Mat out;
+    EXPECT_FALSE(resize_area_exact(cv::Mat(100, 100, CV_8UC1, cv::Scalar(3)), {50, 50}, out));  // factor 2
+    EXPECT_FALSE(resize_area_exact(cv::Mat(40, 100, CV_8UC1, cv::Scalar(3)), {50, 50}, out));   // upsampling
+    EXPECT_FALSE(resize_area_exact(cv::Mat(90, 90, CV_32F, cv::Scalar(3)), {50, 50}, out));     // type
+}
+
+}  // namespace
+}  // namespace ers::recognition
