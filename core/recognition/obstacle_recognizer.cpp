@@ -629,6 +629,19 @@ std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, co
 namespace {
 // The hierarchical SVM's answer for the PCA features of a clipped ROI (reported as `roi`); the features were
 // made of `box` of `frame`, over which stage 2's row-profile block (session 10) is made when it has one.
+// The Recognition of a clipped ROI (reported as `roi`) that the hierarchical SVM decided d.
+Recognition recognition_of(const HierarchicalSvm::Decision& d, const cv::Rect& roi) {
+    Recognition r;
+    r.detected = true;
+    r.roi = roi;
+    r.cls = d.cls;
+    r.climbable = is_climbable(d.cls);
+    r.score = d.score();
+    r.wall_margin = d.wall_margin;
+    r.stairs_margin = d.stairs_margin;
+    return r;
+}
+
 Recognition classify_features(const ModelBundle& b, const cv::Mat& features, const cv::Rect& roi,
                               const cv::Mat& frame, const cv::Rect& box) {
     Recognition r;
@@ -645,12 +658,14 @@ Recognition classify_features(const ModelBundle& b, const cv::Mat& features, con
 }
 
 // The verifier's decision value for the PCA features of an ROI (see object_margin).
+double verifier_margin_of(double raw) {
+    return raw > 0 ? std::max(raw, 1e-9) : -std::abs(raw);
+}
 double verifier_margin(const SvmMargin& verifier, const cv::Mat& features) {
     // One kernel sum: OpenCV's two-class label is the smaller one (0 = obstacle) exactly when the decision
     // value is > 0 (as HierarchicalSvm::predict reads its stages), so the label is read off the margin
     // instead of a second predict() over every support vector.
-    const double raw = verifier(features);
-    return raw > 0 ? std::max(raw, 1e-9) : -std::abs(raw);
+    return verifier_margin_of(verifier(features));
 }
 }  // namespace
 
@@ -723,6 +738,9 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
         std::vector<Detection> found = detect_gated(grey, gates, around);
         std::vector<cv::Rect> vote_rois;     // the accepted candidate's verifier vote boxes
         std::vector<cv::Mat> vote_features;  // and their PCA features (empty: a box outside the frame)
+        // The class votes' first batch when it was decided with the ROI (session 11), and its boxes.
+        std::vector<HierarchicalSvm::Decision> first_votes;
+        std::vector<cv::Rect> first_vote_boxes;
         const double scale = impl_->params.classify_scale;
         cv::Rect class_box;  // the box the class is decided on (and voted around): the ROI, or scaled
         if (!has_verifier()) {
@@ -748,9 +766,12 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 const cv::Rect box = d.box & image;
                 if (box.area() <= 0) continue;
                 const cv::Mat features = vp.project(vp.vector_of(grey, box));
-                double m = verifier_margin(impl_->verifier, features);
                 vote_features.clear();
-                if (const int n = impl_->params.verifier_votes; n > 0) {  // cascade task (session 6)
+                // The box's and its vote boxes' verifier margins in one SvmMargin::margins call (session
+                // 11: the support vectors read once for them all; the same margins, summed in order).
+                std::vector<cv::Mat> vrows{features};
+                const int n = impl_->params.verifier_votes;
+                if (n > 0) {  // cascade task (session 6)
                     vote_rois = vote_boxes(box, grey.size(), n);
                     for (const cv::Rect& v : vote_rois) {
                         // object_margin(grey, v): v lies inside the frame (vote_boxes clamps it).
@@ -760,10 +781,14 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                             continue;  // object_margin's 0
                         }
                         vote_features.push_back(vp.project(vp.vector_of(grey, vr)));
-                        m += verifier_margin(impl_->verifier, vote_features.back());
+                        vrows.push_back(vote_features.back());
                     }
-                    m /= static_cast<double>(vote_rois.size() + 1);
                 }
+                std::vector<float> raw(vrows.size());
+                impl_->verifier.margins(vrows, raw.data());
+                double m = verifier_margin_of(raw[0]);
+                for (std::size_t j = 1; j < raw.size(); ++j) m += verifier_margin_of(raw[j]);
+                if (n > 0) m /= static_cast<double>(vote_rois.size() + 1);
                 if (m <= 0) continue;
                 if (!shared) {
                     vote_features.clear();  // the verifier's, not the classifier's
@@ -773,7 +798,32 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                                           class_box);
                 } else if (scale == 1.0) {
                     class_box = box;
-                    r = classify_features(b, features, box, grey, box);
+                    // Session 11: the box and the first batch of its class votes (below: the copies are
+                    // the verifier's vote boxes, vote_boxes being a prefix in n) in one predict_batch. That
+                    // batch is floor(votes / 2) copies (with the box's own vote, the fewest after which the
+                    // majority can be decided), which the vote loop always classifies: no extra work.
+                    std::vector<cv::Mat> rows{features};
+                    std::vector<cv::Rect> rboxes{box};
+                    const int nv = impl_->params.classify_votes;
+                    if (nv > 0 && impl_->params.widen_votes.empty() &&
+                        nv <= static_cast<int>(vote_rois.size()) &&
+                        vote_features.size() == vote_rois.size()) {
+                        const int m0 = std::max(1, nv / 2);
+                        for (int j = 0; j < m0 && !vote_features[static_cast<std::size_t>(j)].empty(); ++j) {
+                            rows.push_back(vote_features[static_cast<std::size_t>(j)]);
+                            rboxes.push_back(vote_rois[static_cast<std::size_t>(j)] & image);
+                        }
+                        if (static_cast<int>(rows.size()) != m0 + 1) {
+                            rows.resize(1);
+                            rboxes.resize(1);
+                        }
+                    }
+                    const auto ds = b.svm.predict_batch(rows, [&](int j) {
+                        return b.pca.stairs_features(grey, rboxes[static_cast<std::size_t>(j)]);
+                    });
+                    r = recognition_of(ds[0], box);
+                    first_votes.assign(ds.begin() + 1, ds.end());
+                    first_vote_boxes.assign(rboxes.begin() + 1, rboxes.end());
                 } else {
                     // The class box, and below its vote boxes, reuse the verifier's features of any
                     // identical box (scale 1.15 is the verifier's vote box 5 exactly).
@@ -859,13 +909,16 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                     }
                 std::vector<cv::Mat> feats;
                 std::vector<cv::Rect> boxes;
-                for (int j = 0; j < m; ++j) {
-                    feats.push_back(features_of(i + static_cast<std::size_t>(j)));
-                    boxes.push_back(vb[i + static_cast<std::size_t>(j)] & image);
+                for (int j = 0; j < m; ++j) boxes.push_back(vb[i + static_cast<std::size_t>(j)] & image);
+                std::vector<HierarchicalSvm::Decision> ds;
+                if (i == 0 && boxes == first_vote_boxes && static_cast<int>(first_votes.size()) == m) {
+                    ds = first_votes;  // classified with the ROI
+                } else {
+                    for (int j = 0; j < m; ++j) feats.push_back(features_of(i + static_cast<std::size_t>(j)));
+                    ds = b.svm.predict_batch(feats, [&](int j) {
+                        return b.pca.stairs_features(grey, boxes[static_cast<std::size_t>(j)]);
+                    });
                 }
-                const auto ds = b.svm.predict_batch(feats, [&](int j) {
-                    return b.pca.stairs_features(grey, boxes[static_cast<std::size_t>(j)]);
-                });
                 for (int j = 0; j < m && !done; ++j, ++i) {
                     const int c = static_cast<int>(ds[static_cast<std::size_t>(j)].cls);
                     classes.push_back(c);
