@@ -441,9 +441,29 @@ void resample(const std::vector<double>& v, int m, double* out) {
         }
     }
 }
+// cos and sin of 2 pi k i / 64 for k = 1..32, i = 0..63, the phase computed as spectrum_of always did (the
+// same doubles: session 11 tabulates them instead of 2 x 64 x bins libm calls per spectrum).
+struct DftTable {
+    static constexpr int kN = 64, kBins = 32;
+    double c[kBins][kN], s[kBins][kN];
+    DftTable() {
+        for (int k = 1; k <= kBins; ++k)
+            for (int i = 0; i < kN; ++i) {
+                const double ph = 2.0 * M_PI * k * i / kN;
+                c[k - 1][i] = std::cos(ph);
+                s[k - 1][i] = std::sin(ph);
+            }
+    }
+};
+const DftTable& dft_table() {
+    static const DftTable t;
+    return t;
+}
+
 // Magnitudes of bins 1..bins of the DFT of 64 resampled values (mean removed), L2-normalised.
 void spectrum_of(const std::vector<double>& v, int bins, float* out) {
-    constexpr int kN = 64;
+    constexpr int kN = DftTable::kN;
+    const DftTable& tab = dft_table();
     double x[kN];
     resample(v, kN, x);
     double m = 0;
@@ -453,10 +473,11 @@ void spectrum_of(const std::vector<double>& v, int bins, float* out) {
     std::vector<double> mag(static_cast<std::size_t>(bins));
     for (int k = 1; k <= bins; ++k) {
         double re = 0, im = 0;
+        const double* ck = tab.c[k - 1];
+        const double* sk = tab.s[k - 1];
         for (int i = 0; i < kN; ++i) {
-            const double ph = 2.0 * M_PI * k * i / kN;
-            re += (x[i] - m) * std::cos(ph);
-            im -= (x[i] - m) * std::sin(ph);
+            re += (x[i] - m) * ck[i];
+            im -= (x[i] - m) * sk[i];
         }
         mag[static_cast<std::size_t>(k - 1)] = std::sqrt(re * re + im * im);
         total += re * re + im * im;
