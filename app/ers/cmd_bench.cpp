@@ -1,7 +1,9 @@
 // `ers bench [--json] [--size WxH]`: milliseconds per frame of a bare OpenCV goodFeaturesToTrack +
 // calcOpticalFlowPyrLK baseline, the tracker, the recogniser and the whole pipeline, on the same simulated
 // frames, in one run, on one core (issue 5 targets: pipeline <= 8 ms at 320x240, <= 20 ms at 640x480).
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -56,6 +58,83 @@ Stat stat(std::vector<double> v) {
     return s;
 }
 
+// `--svm-kernels` (session 11): each SVM of the bundle (stage 1, the stage-2 members, the verifier) timed on
+// its own: microseconds of thread CPU per row, OpenCV's exact floats (ERS_SVM_PATH=exact) against the fast
+// kernel one row at a time and in batches of 4, with the L2 cache flushed (8 MB touched) before each call, as
+// in the recogniser, where the cascade and the other SVMs run in between. Rows: support vectors moved a
+// little (fixed seed). Also the largest |fast - exact| margin over those rows.
+int bench_svm_kernels(const std::string& models) {
+    namespace rec = ers::recognition;
+    const std::string dir = models.empty() ? ers::resource_path("models/obstacles") : models;
+    std::vector<std::pair<std::string, cv::Ptr<cv::ml::SVM>>> svms;
+    for (const std::string name : {"svm-wall.yml", "svm-stairs.yml", "svm-stairs-1.yml", "svm-stairs-2.yml",
+                                   "svm-stairs-3.yml", "svm-stairs-4.yml", "svm-object.yml"})
+        if (auto svm = rec::load_svm_file(rec::bundle_path(dir, name))) svms.emplace_back(name, *svm);
+    if (svms.empty()) {
+        std::cerr << "ers bench: no SVM files in " << dir << "\n";
+        return 2;
+    }
+    std::vector<char> junk(std::size_t{8} << 20, 1);
+    volatile int sink = 0;
+    auto flush = [&] {
+        for (std::size_t i = 0; i < junk.size(); i += 64) sink = sink + junk[i];
+    };
+    std::printf(
+        "ers bench --svm-kernels: %s, us of thread CPU per row, L2 flushed before each call, fast = %s\n",
+        dir.c_str(), rec::to_string(rec::resolve_svm_path(rec::SvmPath::Fast)));
+    std::printf("%-18s %6s %4s %10s %10s %14s %10s %10s %16s\n", "SVM", "SVs", "vars", "exact", "fast",
+                "fast, 4 rows", "exact hot", "fast hot", "max |fast-exact|");
+    cv::RNG rng(11);
+    for (const auto& [name, svm] : svms) {
+        const rec::SvmMargin exact(svm, rec::SvmPath::Exact), fast(svm, rec::SvmPath::Fast);
+        const cv::Mat sv = svm->getSupportVectors();
+        constexpr int kRows = 120;
+        std::vector<cv::Mat> rows;
+        for (int i = 0; i < kRows; ++i) {
+            cv::Mat r = sv.row(rng.uniform(0, sv.rows)).clone();
+            cv::Mat noise(r.size(), CV_32F);
+            rng.fill(noise, cv::RNG::NORMAL, 0.0, 0.1);
+            rows.push_back(r + noise);
+        }
+        double te = 0, tf = 0, tb = 0, worst = 0;
+        for (int i = 0; i < kRows; ++i) {
+            flush();
+            auto t0 = now();
+            const float e = exact(rows[static_cast<std::size_t>(i)]);
+            te += since(t0);
+            flush();
+            t0 = now();
+            const float f = fast(rows[static_cast<std::size_t>(i)]);
+            tf += since(t0);
+            worst = std::max(worst, static_cast<double>(std::abs(e - f)));
+        }
+        double he = 0, hf = 0;  // hot: the same SVM over and over (its support vectors stay in L2)
+        for (int i = 0; i < kRows; ++i) {
+            auto t0 = now();
+            sink = sink + (exact(rows[static_cast<std::size_t>(i)]) > 0);
+            he += since(t0);
+        }
+        for (int i = 0; i < kRows; ++i) {
+            auto t0 = now();
+            sink = sink + (fast(rows[static_cast<std::size_t>(i)]) > 0);
+            hf += since(t0);
+        }
+        for (int i = 0; i + 4 <= kRows; i += 4) {
+            const float* x[4];
+            float out[4];
+            for (int j = 0; j < 4; ++j) x[j] = rows[static_cast<std::size_t>(i + j)].ptr<float>(0);
+            flush();
+            const auto t0 = now();
+            fast.margins(x, 4, out);
+            tb += since(t0);
+        }
+        std::printf("%-18s %6d %4d %10.1f %10.1f %14.1f %10.1f %10.1f %16.2g\n", name.c_str(), sv.rows,
+                    sv.cols, te * 1e3 / kRows, tf * 1e3 / kRows, tb * 1e3 / kRows, he * 1e3 / kRows,
+                    hf * 1e3 / kRows, worst);
+    }
+    return 0;
+}
+
 int run_bench(const std::vector<std::string>& args) {
     ers::cli::Options opts(
         "ers bench",
@@ -73,7 +152,14 @@ int run_bench(const std::vector<std::string>& args) {
     auto& wall = opts.add_flag("wall", "time by the wall clock instead of the thread's CPU time");
     auto& every = opts.add_int(
         "recognize-every", 3, "also time the pipeline with the recogniser on every k-th frame (paper 3.2.2)");
+    auto& svm_kernels = opts.add_flag(
+        "svm-kernels", "instead: each SVM of the bundle alone, exact against the fast kernel (us per row)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
+    if (svm_kernels) {
+        cv::setNumThreads(1);
+        g_wall = wall;
+        return bench_svm_kernels(models);
+    }
     int w = 0, h = 0;
     if (!ers::cli::parse_size(size_text, w, h) || w < 16 || h < 16) {
         std::cerr << "ers bench: --size wants WxH, got '" << size_text << "'\n";
