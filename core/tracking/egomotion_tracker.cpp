@@ -660,28 +660,34 @@ cv::Mat change_input(const cv::Mat& grey, int cell) {
 }
 
 cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg, int cell, int radius,
-                   double min_std) {
-    return change_map(cur, prev, std::vector<BackgroundMotion>{bg}, cell, radius, min_std);
+                   double min_std, cv::Rect roi) {
+    return change_map(cur, prev, std::vector<BackgroundMotion>{bg}, cell, radius, min_std, roi);
 }
 
 cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const std::vector<BackgroundMotion>& chain,
-                   int cell, int radius, double min_std) {
+                   int cell, int radius, double min_std, cv::Rect roi) {
     cv::Mat out = cv::Mat::zeros(cur.size(), CV_32F);
     bool valid = !chain.empty();
     for (const auto& bg : chain) valid = valid && bg.valid;
     if (cur.empty() || prev.size() != cur.size() || cur.type() != CV_32F || prev.type() != CV_32F || !valid ||
         cell < 1)
         return out;
+    const cv::Rect all(0, 0, cur.cols, cur.rows);
+    roi = roi.area() > 0 ? roi & all : all;
+    if (roi.area() <= 0) return out;
+    // The cells computed: the ROI and the windows' margin around it.
+    const cv::Rect R =
+        cv::Rect(roi.x - radius, roi.y - radius, roi.width + 2 * radius, roi.height + 2 * radius) & all;
     // Where each cell's centre was in the previous frame (full-resolution pixels, then cells).
-    cv::Mat mx(cur.size(), CV_32F), my(cur.size(), CV_32F);
+    cv::Mat mx(R.size(), CV_32F), my(R.size(), CV_32F);
     std::vector<cv::Matx33d> inv;
     for (const auto& bg : chain) inv.push_back(bg.model.inv());
     const float c = static_cast<float>(cell);
-    for (int y = 0; y < cur.rows; ++y) {
+    for (int y = 0; y < R.height; ++y) {
         float* px = mx.ptr<float>(y);
         float* py = my.ptr<float>(y);
-        for (int x = 0; x < cur.cols; ++x) {
-            cv::Point2f p((x + 0.5f) * c - 0.5f, (y + 0.5f) * c - 0.5f);
+        for (int x = 0; x < R.width; ++x) {
+            cv::Point2f p((x + R.x + 0.5f) * c - 0.5f, (y + R.y + 0.5f) * c - 0.5f);
             for (std::size_t m = 0; m < chain.size(); ++m) {
                 const cv::Point2f q = p;
                 p = apply(inv[m], q);
@@ -693,32 +699,37 @@ cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const std::vector<Ba
     }
     cv::Mat warped;
     cv::remap(prev, warped, mx, my, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(-1e6));
+    const cv::Mat a_img = cur(R);
     // Cells that came from outside the previous view compare with themselves (no evidence).
-    for (int y = 0; y < cur.rows; ++y) {
+    for (int y = 0; y < R.height; ++y) {
         float* w = warped.ptr<float>(y);
-        const float* a = cur.ptr<float>(y);
+        const float* a = a_img.ptr<float>(y);
         const float* px = mx.ptr<float>(y);
         const float* py = my.ptr<float>(y);
-        for (int x = 0; x < cur.cols; ++x)
+        for (int x = 0; x < R.width; ++x)
             if (px[x] < 0 || py[x] < 0 || px[x] > cur.cols - 1 || py[x] > cur.rows - 1 || w[x] < -1e5f)
                 w[x] = a[x];
     }
     const cv::Size k(2 * radius + 1, 2 * radius + 1);
     cv::Mat ma, mb, maa, mbb, mab;
-    cv::boxFilter(cur, ma, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    cv::boxFilter(a_img, ma, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
     cv::boxFilter(warped, mb, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
-    cv::boxFilter(cur.mul(cur), maa, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    cv::boxFilter(a_img.mul(a_img), maa, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
     cv::boxFilter(warped.mul(warped), mbb, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
-    cv::boxFilter(cur.mul(warped), mab, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
+    cv::boxFilter(a_img.mul(warped), mab, CV_32F, k, cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
     const float v_min = static_cast<float>(min_std * min_std);
-    for (int y = 0; y < cur.rows; ++y) {
+    for (int y = roi.y; y < roi.y + roi.height; ++y) {
         float* o = out.ptr<float>(y);
-        for (int x = 0; x < cur.cols; ++x) {
-            const float a = ma.at<float>(y, x), b = mb.at<float>(y, x);
-            const float va = std::max(0.0f, maa.at<float>(y, x) - a * a);
-            const float vb = std::max(0.0f, mbb.at<float>(y, x) - b * b);
+        const int ly = y - R.y;
+        const float *pa = ma.ptr<float>(ly), *pb = mb.ptr<float>(ly), *paa = maa.ptr<float>(ly),
+                    *pbb = mbb.ptr<float>(ly), *pab = mab.ptr<float>(ly);
+        for (int x = roi.x; x < roi.x + roi.width; ++x) {
+            const int lx = x - R.x;
+            const float a = pa[lx], b = pb[lx];
+            const float va = std::max(0.0f, paa[lx] - a * a);
+            const float vb = std::max(0.0f, pbb[lx] - b * b);
             if (std::max(va, vb) < v_min) continue;  // flat on both sides
-            const float cov = mab.at<float>(y, x) - a * b;
+            const float cov = pab[lx] - a * b;
             o[x] = 1.0f - cov / std::sqrt((va + 1.0f) * (vb + 1.0f));
         }
     }
@@ -988,21 +999,28 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             has_rotation_prior_ && (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
         const bool median_centre =
             params_.detection_median_centre || (gyro_frame && params_.gyro_median_centre);
-        // The motion-compensated change map (change_cell_px, frames with the prior).
+        // The motion-compensated change map (change_cell_px, frames with the prior): over the whole view
+        // for change_min_share and change_full_frame, else only where a group needs it (make_change).
         cv::Mat small;
         change_.release();
+        bool change_possible = false;
+        const bool change_gap2 = params_.change_gap >= 2;
         if (params_.change_cell_px > 0) {
             small = change_input(grey, params_.change_cell_px);
-            if (params_.change_gap >= 2 && gyro_frame && background_.valid && prev_bg_.valid &&
-                prev2_small_.size() == small.size())
-                change_ =
-                    change_map(small, prev2_small_, std::vector<BackgroundMotion>{background_, prev_bg_},
-                               params_.change_cell_px, params_.change_radius, params_.change_min_std);
-            else if (params_.change_gap < 2 && gyro_frame && background_.valid &&
-                     prev_small_.size() == small.size())
-                change_ = change_map(small, prev_small_, background_, params_.change_cell_px,
-                                     params_.change_radius, params_.change_min_std);
+            change_possible = gyro_frame && background_.valid &&
+                              (change_gap2 ? prev_bg_.valid && prev2_small_.size() == small.size()
+                                           : prev_small_.size() == small.size());
         }
+        auto make_change = [&](cv::Rect roi_cells) {
+            if (!change_possible) return;
+            change_ = change_gap2 ? change_map(small, prev2_small_,
+                                               std::vector<BackgroundMotion>{background_, prev_bg_},
+                                               params_.change_cell_px, params_.change_radius,
+                                               params_.change_min_std, roi_cells)
+                                  : change_map(small, prev_small_, background_, params_.change_cell_px,
+                                               params_.change_radius, params_.change_min_std, roi_cells);
+        };
+        if (params_.change_min_share > 0 || params_.change_full_frame) make_change({});
         cv::Mat blob_labels;  // change_split: the change mask's connected components (lazily)
         auto on_change = [&](const cv::Point2f& p) {
             return change_at(change_, p, params_.change_cell_px, params_.change_dilate) > params_.change_min;
@@ -1672,6 +1690,25 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 }
                 std::vector<std::vector<int>> centre_part(
                     merged.size());  // change_centre: the corners its centre is of
+                if ((params_.change_split || params_.change_centre) && change_possible && change_.empty()) {
+                    // Only the cells the groups that may split cover (and the dilation's margin).
+                    const int cell = params_.change_cell_px, margin = params_.change_dilate + 1;
+                    cv::Rect roi;
+                    for (const auto& g : merged) {
+                        if (static_cast<int>(g.size()) < 2 * params_.min_object_features) continue;
+                        std::vector<cv::Point2f> pts;
+                        for (int i : g) pts.push_back(to[i]);
+                        const cv::Rect b = cv::boundingRect(pts);
+                        const cv::Rect c(b.x / cell - margin, b.y / cell - margin,
+                                         b.width / cell + 1 + 2 * margin, b.height / cell + 1 + 2 * margin);
+                        roi = roi.area() > 0 ? (roi | c) : c;
+                    }
+                    if (roi.area() > 0) {
+                        make_change(roi);
+                        for (int i = 0; i < n; ++i)
+                            diag_[i].change = change_at(change_, to[i], cell, params_.change_dilate);
+                    }
+                }
                 if ((params_.change_split || params_.change_centre) && !change_.empty()) {
                     // One group over two change blobs (a ball rolling beside a cart, two people): the
                     // corners on each connected component of the change mask are a part; parts holding
@@ -1736,6 +1773,22 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                                     small_parts.insert(small_parts.end(), big[q].begin(), big[q].end());
                             }
                             big = std::move(apart);
+                        }
+                        if (big.size() >= 2 && params_.change_split_min_aspect > 0) {
+                            // Only upright parts besides the largest: a shadow on the floor is wide and low.
+                            std::sort(big.begin(), big.end(),
+                                      [](const auto& a, const auto& b) { return a.size() > b.size(); });
+                            std::vector<std::vector<int>> upright{std::move(big[0])};
+                            for (std::size_t q = 1; q < big.size(); ++q) {
+                                std::vector<cv::Point2f> pts;
+                                for (int i : big[q]) pts.push_back(to[i]);
+                                const cv::Rect b = cv::boundingRect(pts);
+                                if (b.height >= params_.change_split_min_aspect * b.width)
+                                    upright.push_back(std::move(big[q]));
+                                else
+                                    small_parts.insert(small_parts.end(), big[q].begin(), big[q].end());
+                            }
+                            big = std::move(upright);
                         }
                         if (big.size() < 2) continue;
                         if (params_.change_centre) {

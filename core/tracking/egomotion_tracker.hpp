@@ -176,12 +176,13 @@ cv::Mat change_input(const cv::Mat& grey, int cell);
 /// correlation of the two over (2 radius + 1)^2 cells: ~0 for the same texture up to a gain and an offset
 /// (the static scene, a shadow over it), up to 2 where a mover replaced it. 0 where both sides are flat
 /// (local std below min_std: no evidence) or the cell was out of the previous view. CV_32F, cur's size.
+/// With `roi` (cells, non-empty): only the cells inside it (the rest 0).
 cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const BackgroundMotion& bg, int cell, int radius,
-                   double min_std);
+                   double min_std, cv::Rect roi = {});
 /// The same against an earlier frame: `chain` holds the background models from `cur` back to `prev`
 /// (this frame's first), applied in turn.
 cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const std::vector<BackgroundMotion>& chain,
-                   int cell, int radius, double min_std);
+                   int cell, int radius, double min_std, cv::Rect roi = {});
 /// The largest change_map value within `dilate` cells of the full-resolution point p.
 float change_at(const cv::Mat& change, const cv::Point2f& p, int cell, int dilate);
 /// The point of `pts` with the least summed distance to the others ({0, 0} when empty).

@@ -392,7 +392,8 @@ struct TrackerParams {
     int change_radius = 1;
     double change_min = 0.3;
     double change_min_std = 2.0;
-    int change_dilate = 1;  // a corner is on change when a changed cell lies within this many cells
+    int change_dilate = 1;           // a corner is on change when a changed cell lies within this many cells
+    bool change_full_frame = false;  // the map over the whole view in every frame (diagnostics: --diag's chg)
     // > 0: a group (a detection) with fewer than this share of its corners on change is dropped (floor
     // corners moved by the fitted translation's error, a static box's parallax, walls).
     double change_min_share = 0;
@@ -403,6 +404,7 @@ struct TrackerParams {
     bool change_centre = false;  // instead: the group stays whole, its centre is its largest part's median
     double change_split_min_share = 0.2;
     bool change_split_side_by_side = false;  // ... only parts whose x ranges do not overlap
+    double change_split_min_aspect = 0;  // > 0: ... and parts (but the largest) at least this tall per width
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
