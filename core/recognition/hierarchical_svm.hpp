@@ -42,7 +42,8 @@ struct HierarchicalSvmParams {
 /// decision sum over the support vectors in order), vectorised across the support vectors (AVX-512 or
 /// AVX2 where the CPU has it, never fused multiply-adds).
 /// Otherwise (session 11, svm_kernels.hpp): RbfDotKernel, ||x||^2 + ||sv||^2 - 2 x.sv in float, a
-/// vectorised exp: not bit for bit (within ~1e-4 on the shipped SVMs), 2-6x faster. Either is checked
+/// vectorised exp: not bit for bit (within 1.3e-4 on the shipped SVMs); per row 1.3-1.7x faster from L3, 2-4x
+/// from L2, and margins() of 4 rows ~4x less per row (ers bench --svm-kernels). Either is checked
 /// against predict() at construction (the exact one bit for bit, the fast one within 2e-3 (1 + |m|)); a
 /// fast kernel that fails falls back to the exact one, an exact one that fails to predict().
 class SvmMargin {

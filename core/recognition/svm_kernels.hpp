@@ -2,7 +2,7 @@
 // Session 11: a fast two-class RBF decision value for SvmMargin (hierarchical_svm.hpp), not bit for bit
 // OpenCV's: the squared distances as ||x||^2 + ||sv||^2 - 2 x.sv (a float matrix-vector product over the
 // support vectors, FMA), a vectorised float exp, the decision sum in double. On the shipped SVMs its margins
-// are within ~1e-4 of predict(RAW_OUTPUT) (tests/recognition/test_svm_margin.cpp states the bound).
+// are within 1.3e-4 of predict(RAW_OUTPUT) (tests/recognition/test_svm_margin.cpp states the bound).
 // Three code paths, chosen at run time: AVX-512 (avx512f + fma), AVX2 (avx2 + fma), scalar.
 //   RbfDotKernel k(svm->getSupportVectors(), alpha_per_sv, svm->getGamma(), rho, SvmPath::Fast);
 //   float margin = k(row.ptr<float>(0));
