@@ -582,13 +582,11 @@ int frames_with_both(const TrackerParams& p) {
 TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsSplit) {
     // change_split: the group spans two connected components of the change mask (the floor between
     // them is flat: no change), so it becomes two objects.
-    TrackerParams p;
-    p.change_cell_px = 4;
-    const int without = frames_with_both(p);
-    p.change_split = true;
-    p.change_split_side_by_side = true;
+    TrackerParams p;  // the defaults (session 11: change_split on), but a tighter mask
     p.change_dilate = 0;
     const int with = frames_with_both(p);
+    p.change_split = false;
+    const int without = frames_with_both(p);
     EXPECT_EQ(without, 0);
     EXPECT_GE(with, 8);
 }
@@ -607,8 +605,8 @@ TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsCentredOnTheLarger) {
                                      {texture({40, 56}, 73, 1.2), {108, 80}, {3, 0}}};
     auto off_centre = [&](bool centre) {  // mean |x - the nearer patch's centre x| over the frames
         TrackerParams p;
-        p.change_cell_px = 4;
         p.change_dilate = 0;
+        p.change_split = false;
         p.change_centre = centre;
         EgoMotionTracker tracker(p);
         std::vector<float> d;
