@@ -778,6 +778,7 @@ void EgoMotionTracker::reset() {
     prev_frame_.release();
     prev_small_.release();
     prev2_small_.release();
+    prev_grey_.release();
     prev_bg_ = {};
     change_.release();
     last_boxes_.clear();
@@ -922,6 +923,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         history_.clear();
         prev_small_.release();
         prev2_small_.release();
+        prev_grey_.release();
     } else {
         // The boxes of the last frame's movers (tentative ones too), grown by the dense-region margin:
         // denser corners there for the top-up after this frame's flow, and the partial top-ups cover them.
@@ -1005,14 +1007,20 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         change_.release();
         bool change_possible = false;
         const bool change_gap2 = params_.change_gap >= 2;
-        if (params_.change_cell_px > 0) {
+        cv::Rect change_roi;  // the cells change_ covers
+        if (params_.change_cell_px > 0 && gyro_frame) {
+            // Only frames with the prior pay: the previous frame is downsampled here when it had none.
             small = change_input(grey, params_.change_cell_px);
+            if (prev_small_.empty() && !prev_grey_.empty())
+                prev_small_ = change_input(prev_grey_, params_.change_cell_px);
             change_possible = gyro_frame && background_.valid &&
                               (change_gap2 ? prev_bg_.valid && prev2_small_.size() == small.size()
                                            : prev_small_.size() == small.size());
         }
         auto make_change = [&](cv::Rect roi_cells) {
             if (!change_possible) return;
+            change_roi = roi_cells.area() > 0 ? roi_cells & cv::Rect(0, 0, small.cols, small.rows)
+                                              : cv::Rect(0, 0, small.cols, small.rows);
             change_ = change_gap2 ? change_map(small, prev2_small_,
                                                std::vector<BackgroundMotion>{background_, prev_bg_},
                                                params_.change_cell_px, params_.change_radius,
@@ -1715,19 +1723,26 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     // at least change_split_min_share of the group (and min_object_features) are split
                     // off, the corners on no blob go with the nearest part's median. The part holding
                     // more of the object's members keeps its key, the others start tracks of their own.
+                    // The mask's components over the cells the map covers and the dilation's reach
+                    // around them (outside, the map is 0).
+                    const int dl = params_.change_dilate;
+                    const cv::Rect lab = cv::Rect(change_roi.x - dl, change_roi.y - dl,
+                                                  change_roi.width + 2 * dl, change_roi.height + 2 * dl) &
+                                         cv::Rect(0, 0, change_.cols, change_.rows);
                     if (blob_labels.empty()) {
-                        cv::Mat mask = change_ > params_.change_min;
-                        if (params_.change_dilate > 0)
-                            cv::dilate(mask, mask,
-                                       cv::getStructuringElement(cv::MORPH_RECT,
-                                                                 cv::Size(2 * params_.change_dilate + 1,
-                                                                          2 * params_.change_dilate + 1)));
+                        cv::Mat mask = change_(lab) > params_.change_min;
+                        if (dl > 0)
+                            cv::dilate(
+                                mask, mask,
+                                cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * dl + 1, 2 * dl + 1)),
+                                cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
                         cv::connectedComponents(mask, blob_labels, 8, CV_32S);
                     }
                     const int cell = params_.change_cell_px;
                     auto blob_of = [&](int i) {
-                        const int cx = std::clamp(static_cast<int>(to[i].x / cell), 0, blob_labels.cols - 1);
-                        const int cy = std::clamp(static_cast<int>(to[i].y / cell), 0, blob_labels.rows - 1);
+                        const int cx = static_cast<int>(to[i].x / cell) - lab.x;
+                        const int cy = static_cast<int>(to[i].y / cell) - lab.y;
+                        if (cx < 0 || cy < 0 || cx >= blob_labels.cols || cy >= blob_labels.rows) return 0;
                         return blob_labels.at<int>(cy, cx);
                     };
                     const int min_part = params_.min_object_features;
@@ -1952,8 +1967,16 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         }
         history_ = std::move(history);
         if (params_.change_cell_px > 0) {
-            prev2_small_ = prev_small_, prev_small_ = small;
-            prev_bg_ = gyro_frame ? background_ : BackgroundMotion{};  // a chain link only with the prior
+            if (gyro_frame) {
+                prev2_small_ = prev_small_, prev_small_ = small;
+                prev_bg_ = background_;
+            } else {
+                prev2_small_.release(), prev_small_.release();
+                prev_bg_ = {};  // a chain link only with the prior
+            }
+            // This frame for the next one, downsampled only if that one has the prior (grey may be the
+            // caller's own image: then a copy).
+            prev_grey_ = grey.data == frame.data ? grey.clone() : grey;
         }
     }
     if (params_.shadow_max_achromatic < 1.0 && frame.type() == CV_8UC3) frame.copyTo(prev_frame_);

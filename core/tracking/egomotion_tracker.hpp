@@ -233,6 +233,7 @@ class EgoMotionTracker : public Tracker {
     cv::Mat prev_frame_;                       // last BGR frame (the shadow test)
     cv::Mat prev_small_;                       // last change_input() (change_cell_px)
     cv::Mat prev2_small_;                      // the one before (change_gap 2)
+    cv::Mat prev_grey_;                        // last grey frame (its change_input() when needed)
     BackgroundMotion prev_bg_;                 // the last frame's background (change_gap 2)
     cv::Mat change_;                           // this frame's change map
     std::unordered_map<int, int> last_mover_;  // corner id -> last frame it was a mover
