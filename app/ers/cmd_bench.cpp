@@ -245,9 +245,12 @@ int run_bench(const std::vector<std::string>& args) {
     // does exactly these).
     std::vector<double> recognize, grey_ms, detect_ms, vector_ms, pca_ms, svm_ms, no_votes_ms, votes_ms;
     std::string recognizer_note;
+    std::string
+        detector;  // ObstacleRecognizer::detector(): "opencv" (the default) or "own" (ERS_CASCADE=own)
     {
         const std::string dir = models.empty() ? ers::resource_path("models/obstacles") : models;
         auto rec = ers::recognition::ObstacleRecognizer::load(dir);
+        if (rec) detector = rec->detector();
         auto bundle = ers::recognition::ModelBundle::load(dir);
         if (rec && bundle) {
             // The stream call, as the pipeline makes it (the bundle's track_every applies; 0: recognize()).
@@ -356,6 +359,7 @@ int run_bench(const std::vector<std::string>& args) {
         j["fuse_p90_ms"] = fu.p90;
         j["recognize_p90_ms"] = ers::Json::number_or_null(r.p90);
         j["recognize_over_bare"] = ers::Json::number_or_null(r.median / b.median);
+        j["recognize_detector"] = detector;
         // The recogniser's split (medians; the classifier steps over the frames with a detection).
         j["recognize_grey_ms"] = ers::Json::number_or_null(stat(grey_ms).median);
         j["recognize_detect_ms"] = ers::Json::number_or_null(stat(detect_ms).median);
@@ -385,7 +389,9 @@ int run_bench(const std::vector<std::string>& args) {
             std::printf("%-28s %10.3f %10.3f %10.3f%s\n", name, s.median, s.p90, s.mean, note);
         };
         row("  grey conversion", grey_ms, "");
-        row("  detection (cascade)", detect_ms, "");
+        const std::string detector_note =
+            "   (" + detector + (detector == "own" ? ": ERS_CASCADE=own" : ": detectMultiScale") + ")";
+        row("  detection (cascade)", detect_ms, detector_note.c_str());
         char note[64];
         std::snprintf(note, sizeof note, "   (%zu frames with a detection)", vector_ms.size());
         row("  ROI vector", vector_ms, note);

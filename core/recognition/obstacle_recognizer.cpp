@@ -107,7 +107,8 @@ struct ObstacleRecognizer::Impl {
     SvmMargin verifier;               // bundle.verifier's predict(RAW_OUTPUT), bit for bit
     mutable std::mutex detect_mutex;  // guards bundle.cascade (detectMultiScale is not reentrant)
     // The cascade's own evaluator (session 11): the same raw windows as detectMultiScale, several at once.
-    // Used by the per-level search (level_step 2 or a search region) unless ERS_CASCADE=opencv.
+    // Used by the searches only with ERS_CASCADE=own: issue 4 asks for OpenCV's detection, so
+    // detectMultiScale is the default and this is the measured opt-in.
     CascadeEvaluator own;
     bool use_own = false;
     mutable OwnCascadeWork own_work;  // under detect_mutex
@@ -127,7 +128,7 @@ Result<ObstacleRecognizer> ObstacleRecognizer::load(const std::string& bundle_di
     if (!impl->bundle.verifier.empty()) impl->verifier = SvmMargin(impl->bundle.verifier);
     impl->params = params ? *params : RecognizerParams::from_json(impl->bundle.manifest.at("detection"));
     const char* which = std::getenv("ERS_CASCADE");
-    if (!(which && std::string(which) == "opencv")) {
+    if (which && std::string(which) == "own") {
         if (auto haar = read_cascade_xml(bundle_path(bundle_dir, bundle_file::kCascade));
             haar && haar->window == impl->bundle.cascade.getOriginalWindowSize()) {
             impl->own = CascadeEvaluator(*haar);
@@ -937,6 +938,9 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
 
 const RecognizerParams& ObstacleRecognizer::params() const {
     return impl_->params;
+}
+const char* ObstacleRecognizer::detector() const {
+    return impl_->use_own ? "own" : "opencv";
 }
 void ObstacleRecognizer::set_params(const RecognizerParams& params) {
     impl_->params = params;

@@ -227,6 +227,9 @@ class ObstacleRecognizer {
     /// A missing or malformed file gives an error whose `where` is that file. Without `params` the
     /// detection settings are the ones the bundle was trained with (manifest "detection"; defaults when
     /// the manifest has none).
+    /// Detection is OpenCV's (cv::CascadeClassifier::detectMultiScale), as issue 4 asks. ERS_CASCADE=own
+    /// switches the searches to the project's CascadeEvaluator (cascade_evaluator.hpp: the same raw windows,
+    /// several at once with SIMD; ~6x faster on obstacle frames), an opt-in measured in docs/recognition.md.
     static Result<ObstacleRecognizer> load(const std::string& bundle_dir,
                                            const std::optional<RecognizerParams>& params = std::nullopt);
 
@@ -260,6 +263,8 @@ class ObstacleRecognizer {
     Recognition classify(const cv::Mat& frame, const cv::Rect& roi) const;
 
     const RecognizerParams& params() const;
+    /// The detector in use: "opencv" (detectMultiScale, the default) or "own" (ERS_CASCADE=own).
+    const char* detector() const;
     void set_params(const RecognizerParams& params);
     int window() const;      // cascade window side, pixels (25 or 30)
     int roi_side() const;    // PCA input side, pixels (25 or 50)

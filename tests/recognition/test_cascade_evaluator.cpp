@@ -188,17 +188,20 @@ TEST(CascadeEvaluator, ThinScansKeepTheirShareAndDecideTheSkipOnTheRest) {
 }
 
 TEST(CascadeEvaluator, TheRecogniserDetectsAsWithDetectMultiScale) {
-    // The shipped bundle with its own evaluator and with ERS_CASCADE=opencv (detectMultiScale on level
+    // The shipped bundle with its own evaluator (ERS_CASCADE=own) and by default (detectMultiScale on level
     // crops or on the whole image), on the shipped settings and the other searches: the same detections
     // (boxes, neighbour counts, order) on every frame, and the same stream answers (temporal search); the
     // horizon band with a camera view.
     const std::string dir = resource_path("models/obstacles");
     cv::setNumThreads(1);
-    ::setenv("ERS_CASCADE", "opencv", 1);
-    auto ocv = ObstacleRecognizer::load(dir);
     ::unsetenv("ERS_CASCADE");
+    auto ocv = ObstacleRecognizer::load(dir);  // the default: OpenCV's detectMultiScale
+    ::setenv("ERS_CASCADE", "own", 1);
     auto own = ObstacleRecognizer::load(dir);
+    ::unsetenv("ERS_CASCADE");
     ASSERT_TRUE(ocv && own);
+    EXPECT_STREQ(ocv->detector(), "opencv");
+    EXPECT_STREQ(own->detector(), "own");
     const RecognizerParams shipped_p = own->params();
     std::vector<RecognizerParams> variants(9, shipped_p);
     variants[1].level_step = 0;    // detectMultiScale on the whole image
