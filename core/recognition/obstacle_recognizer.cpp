@@ -628,8 +628,6 @@ std::vector<Detection> ObstacleRecognizer::detect_gated(const cv::Mat& frame, co
 }
 
 namespace {
-// The hierarchical SVM's answer for the PCA features of a clipped ROI (reported as `roi`); the features were
-// made of `box` of `frame`, over which stage 2's row-profile block (session 10) is made when it has one.
 // The Recognition of a clipped ROI (reported as `roi`) that the hierarchical SVM decided d.
 Recognition recognition_of(const HierarchicalSvm::Decision& d, const cv::Rect& roi) {
     Recognition r;
@@ -643,19 +641,11 @@ Recognition recognition_of(const HierarchicalSvm::Decision& d, const cv::Rect& r
     return r;
 }
 
+// The hierarchical SVM's answer for the PCA features of a clipped ROI (reported as `roi`); the features were
+// made of `box` of `frame`, over which stage 2's row-profile block (session 10) is made when it has one.
 Recognition classify_features(const ModelBundle& b, const cv::Mat& features, const cv::Rect& roi,
                               const cv::Mat& frame, const cv::Rect& box) {
-    Recognition r;
-    r.detected = true;
-    r.roi = roi;
-    HierarchicalSvm::Decision d =
-        b.svm.predict(features, [&]() { return b.pca.stairs_features(frame, box); });
-    r.cls = d.cls;
-    r.climbable = is_climbable(d.cls);
-    r.score = d.score();
-    r.wall_margin = d.wall_margin;
-    r.stairs_margin = d.stairs_margin;
-    return r;
+    return recognition_of(b.svm.predict(features, [&]() { return b.pca.stairs_features(frame, box); }), roi);
 }
 
 // The verifier's decision value for the PCA features of an ROI (see object_margin).
