@@ -1,10 +1,14 @@
 // `ers train`: trains an obstacle-recogniser bundle (cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml,
 // manifest.json) from an `ers dataset` directory or, without --data, from data the simulator makes.
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -22,6 +26,118 @@ namespace {
 
 using namespace ers;
 using recognition::ObstacleClass;
+
+// ERS_TRAIN_CACHE=DIR (scripts/train-default-bundle.sh): the simulated frames a command draws (its data, its
+// mining pools, its verifier-mining pools) are stored in DIR under a key naming every parameter that draws
+// them (not the thread count: the frames do not depend on it, TrainingDeterminism), and read back bit for bit
+// by any later command that asks for the same frames. Unset: nothing is stored or read.
+std::string dataset_key(const sim::DatasetParams& dp) {
+    char buf[256];
+    std::snprintf(
+        buf, sizeof buf,
+        "dataset per_class=%d negatives=%d window=%d size=%dx%d seed=%llu full=%d hard=%.17g grey=1",
+        dp.per_class, dp.negatives_per_class, dp.window, dp.frame_size.width, dp.frame_size.height,
+        static_cast<unsigned long long>(dp.seed), dp.full_materials ? 1 : 0, dp.hard_looks);
+    return buf;
+}
+
+std::string streams_key(const pipeline::SimulatedFramesParams& sp) {
+    std::string scen;
+    for (const auto& s : sp.background_scenarios) scen += s + ",";
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "streams per_class=%d background=%d seed=%llu per_draw=%d step=%d offset=%d phases=%d "
+                  "draw_offset=%llu size=%dx%d vary_camera=%d grey=%d scenarios=",
+                  sp.per_class, sp.background, static_cast<unsigned long long>(sp.seed), sp.frames_per_draw,
+                  sp.frame_step, sp.walk_offset_frames, sp.phase_frames,
+                  static_cast<unsigned long long>(sp.draw_offset), sp.size.width, sp.size.height,
+                  sp.vary_camera ? 1 : 0, sp.grey ? 1 : 0);
+    return buf + scen;
+}
+
+std::vector<recognition::LabelledFrame> cached_frames(
+    const std::string& key, const std::function<std::vector<recognition::LabelledFrame>()>& make) {
+    const char* dir = std::getenv("ERS_TRAIN_CACHE");
+    if (!dir || !*dir) return make();
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the key
+    for (unsigned char c : key) h = (h ^ c) * 1099511628211ull;
+    char name[40];
+    std::snprintf(name, sizeof name, "%016llx.frames", static_cast<unsigned long long>(h));
+    const std::filesystem::path path = std::filesystem::path(dir) / name;
+    const std::string magic = "ers-train-frames-1";
+    auto read_i32 = [](std::istream& in) {
+        std::int32_t v = 0;
+        in.read(reinterpret_cast<char*>(&v), sizeof v);
+        return v;
+    };
+    if (std::ifstream in(path, std::ios::binary); in) {
+        std::string m(magic.size(), '\0');
+        in.read(m.data(), static_cast<std::streamsize>(m.size()));
+        const std::int32_t key_n = read_i32(in);
+        std::string k(static_cast<std::size_t>(std::max(0, key_n)), '\0');
+        in.read(k.data(), static_cast<std::streamsize>(k.size()));
+        const std::int32_t n = read_i32(in);
+        std::vector<recognition::LabelledFrame> frames;
+        if (in && m == magic && k == key && n >= 0) {
+            frames.resize(static_cast<std::size_t>(n));
+            for (auto& f : frames) {
+                f.cls = static_cast<ObstacleClass>(read_i32(in));
+                f.roi.x = read_i32(in);
+                f.roi.y = read_i32(in);
+                f.roi.width = read_i32(in);
+                f.roi.height = read_i32(in);
+                const int rows = read_i32(in), cols = read_i32(in), type = read_i32(in);
+                if (!in || rows < 0 || cols < 0) break;
+                if (rows > 0 && cols > 0) {
+                    f.image.create(rows, cols, type);
+                    in.read(reinterpret_cast<char*>(f.image.data),
+                            static_cast<std::streamsize>(f.image.total() * f.image.elemSize()));
+                }
+            }
+            if (in) {
+                std::cout << "data cache: read " << n << " frames from " << path.string() << "\n"
+                          << std::flush;
+                return frames;
+            }
+        }
+        std::cerr << "data cache: " << path.string() << " unreadable or of another key; drawing anew\n";
+    }
+    std::vector<recognition::LabelledFrame> frames = make();
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
+    {
+        std::ofstream out(tmp, std::ios::binary);
+        auto write_i32 = [&out](std::int32_t v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); };
+        out.write(magic.data(), static_cast<std::streamsize>(magic.size()));
+        write_i32(static_cast<std::int32_t>(key.size()));
+        out.write(key.data(), static_cast<std::streamsize>(key.size()));
+        write_i32(static_cast<std::int32_t>(frames.size()));
+        for (const auto& f : frames) {
+            write_i32(static_cast<std::int32_t>(f.cls));
+            write_i32(f.roi.x);
+            write_i32(f.roi.y);
+            write_i32(f.roi.width);
+            write_i32(f.roi.height);
+            const cv::Mat img = f.image.isContinuous() ? f.image : f.image.clone();
+            write_i32(img.rows);
+            write_i32(img.cols);
+            write_i32(img.type());
+            if (!img.empty())
+                out.write(reinterpret_cast<const char*>(img.data),
+                          static_cast<std::streamsize>(img.total() * img.elemSize()));
+        }
+        if (!out) {
+            std::cerr << "data cache: cannot write " << tmp.string() << "\n";
+            return frames;
+        }
+    }
+    std::filesystem::rename(tmp, path, ec);
+    if (!ec)
+        std::cout << "data cache: wrote " << frames.size() << " frames to " << path.string() << "\n"
+                  << std::flush;
+    return frames;
+}
 
 // --cascade-only: step 1 of train_obstacle_bundle on the same training split, cascade.xml and a manifest.
 int write_cascade_only(const std::vector<recognition::LabelledFrame>& frames,
@@ -310,7 +426,19 @@ int run_train(const std::vector<std::string>& args) {
                       "verifier: C and gamma by frame-disjoint 3-fold cross-validation over the grids");
     auto& verifier_weight = opts.add_double(
         "verifier-obstacle-weight", 1.0, "verifier: C x this for the obstacle class (class weight; 1: none)");
+    auto& prerender = opts.add_string(
+        "prerender", "",
+        "with ERS_TRAIN_CACHE=DIR: only draw this command's simulated frame sets into the cache and exit, a "
+        "comma list of data (the training frames), mining (the --mine-rounds pools) and verifier (the "
+        "--verifier-mine-rounds pools); a later command with the same data options reads them back");
     if (int rc = opts.parse(args); rc >= 0) return rc;
+    const auto wants = [&prerender](const std::string& what) {
+        return ("," + prerender + ",").find("," + what + ",") != std::string::npos;
+    };
+    if (!prerender.empty() && !std::getenv("ERS_TRAIN_CACHE")) {
+        std::cerr << "ers train: --prerender needs ERS_TRAIN_CACHE=DIR\n";
+        return 2;
+    }
     auto parse_list = [](const std::string& text, std::vector<double>& out) {
         out.clear();
         std::stringstream list(text);
@@ -396,7 +524,7 @@ int run_train(const std::vector<std::string>& args) {
         frames = pipeline::frames_from_dataset(*d);
         data_desc["source"] = "dataset directory";
         data_desc["path"] = data;
-    } else {
+    } else if (prerender.empty() || wants("data")) {
         const int n_dataset = source == "streams" ? 0 : (source == "both" ? per_class / 2 : per_class);
         const int n_streams = per_class - n_dataset;
         if (n_dataset > 0) {
@@ -409,7 +537,8 @@ int run_train(const std::vector<std::string>& args) {
             dp.hard_looks = std::clamp(static_cast<double>(hard_looks), 0.0, 1.0);
             std::cout << "data: generating " << n_dataset << " random views per class with the simulator\n"
                       << std::flush;
-            auto part = pipeline::frames_from_dataset(sim::generate_dataset(dp));
+            auto part = cached_frames(
+                dataset_key(dp), [&] { return pipeline::frames_from_dataset(sim::generate_dataset(dp)); });
             frames.insert(frames.end(), std::make_move_iterator(part.begin()),
                           std::make_move_iterator(part.end()));
         }
@@ -428,7 +557,8 @@ int run_train(const std::vector<std::string>& args) {
                 if (!name.empty()) sp.background_scenarios.push_back(name);
             std::cout << "data: walking the built-in scenarios for " << n_streams << " frames per class\n"
                       << std::flush;
-            auto part = pipeline::simulated_training_frames(sp);
+            auto part =
+                cached_frames(streams_key(sp), [&] { return pipeline::simulated_training_frames(sp); });
             frames.insert(frames.end(), std::make_move_iterator(part.begin()),
                           std::make_move_iterator(part.end()));
         }
@@ -592,7 +722,9 @@ int run_train(const std::vector<std::string>& args) {
                 dp.threads = th;
                 dp.full_materials = full;
                 dp.hard_looks = hard;
-                pool = pipeline::frames_from_dataset(sim::generate_dataset(dp));
+                pool = cached_frames(dataset_key(dp), [&] {
+                    return pipeline::frames_from_dataset(sim::generate_dataset(dp));
+                });
             }
             if (pool_n - pool_dataset > 0) {  // scenario draws seed * 1e6 + 500000 + 100000 x round + k
                 pipeline::SimulatedFramesParams sp;
@@ -603,7 +735,8 @@ int run_train(const std::vector<std::string>& args) {
                 sp.frames_per_draw = 1;
                 sp.phase_frames = 60;
                 sp.threads = th;
-                auto part = pipeline::simulated_training_frames(sp);
+                auto part =
+                    cached_frames(streams_key(sp), [&] { return pipeline::simulated_training_frames(sp); });
                 pool.insert(pool.end(), std::make_move_iterator(part.begin()),
                             std::make_move_iterator(part.end()));
             }
@@ -652,12 +785,21 @@ int run_train(const std::vector<std::string>& args) {
         vo.mine_pool = [sp](int round) {  // scenario draws seed * 1e6 + 800000 + 100000 x round + k
             pipeline::SimulatedFramesParams p = sp;
             p.draw_offset = 800000ull + 100000ull * static_cast<std::uint64_t>(round);
-            auto pool = pipeline::simulated_training_frames(p);
+            auto pool = cached_frames(streams_key(p), [&] { return pipeline::simulated_training_frames(p); });
             std::cout << "verifier mining: pool of " << pool.size() << " frames for round " << round + 1
                       << "\n"
                       << std::flush;
             return pool;
         };
+    }
+    if (!prerender.empty()) {
+        if (wants("mining") && tp.mine_pool)
+            for (int r = 0; r < tp.mine_rounds; ++r) tp.mine_pool(r);
+        if (wants("verifier") && vo.mine_pool)
+            for (int r = 0; r < vo.mine_rounds; ++r) vo.mine_pool(r);
+        const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::cout << "train: prerendered " << prerender << " in " << total << " s\n";
+        return 0;
     }
     if (verifier_only) return cli_train::train_verifier_into(frames, tp, models, vo);
     auto rep = recognition::train_obstacle_bundle(frames, tp, out, [](const std::string& line) {
