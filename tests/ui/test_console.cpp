@@ -144,6 +144,29 @@ class ConsoleTest : public QObject {
         QVERIFY(panel.geometryText().endsWith("1 step"));
     }
 
+    void recognitionPanelSaysWhenTheDistanceIsOnlyPredicted() {
+        // A distance with no sensor accepted this frame is the filter's dead reckoning: the panel says so
+        // and names the sensors that were gated out, instead of a bare "-" beside a number.
+        RecognitionPanel panel;
+        pipeline::FrameResult r;
+        r.verdict.cls = fusion::ObstacleClass::Wall;
+        r.verdict.distance.valid = true;
+        r.verdict.distance.distance_m = 2.24;
+        r.verdict.distance.sd_m = 0.05;
+        r.verdict.distance.used = static_cast<std::uint8_t>(fusion::DistanceSource::Camera) |
+                                  static_cast<std::uint8_t>(fusion::DistanceSource::Ultrasonic);
+        panel.showResult(r);
+        QCOMPARE(panel.sourcesText(), QString("camera, ultrasonic"));
+        r.verdict.distance.used = 0;
+        r.verdict.distance.rejected = static_cast<std::uint8_t>(fusion::DistanceSource::Ultrasonic);
+        r.verdict.distance.out_of_range = static_cast<std::uint8_t>(fusion::DistanceSource::Infrared);
+        panel.showResult(r);
+        QCOMPARE(panel.sourcesText(), QString("prediction; rejected: ultrasonic"));
+        r.verdict.distance = fusion::FusedDistance{};
+        panel.showResult(r);
+        QCOMPARE(panel.sourcesText(), QString("-"));
+    }
+
     void ptyLinkShowsTelemetry() {
         Console c(tmp_.filePath("link.ini"));
         QVERIFY(c.session.openScenario("open-floor", 1, /*connect_robot=*/true));

@@ -20,11 +20,26 @@ void style_toggle(QPushButton* b, bool on) {
 bool finite(double v) {
     return std::isfinite(v);
 }
+QString source_names(std::uint8_t bits) {  // DistanceSource bits -> "camera, ultrasonic"
+    QStringList out;
+    for (auto s : {fusion::DistanceSource::Camera, fusion::DistanceSource::Ultrasonic,
+                   fusion::DistanceSource::Infrared})
+        if (bits & static_cast<std::uint8_t>(s)) out << QString::fromLatin1(fusion::to_string(s));
+    return out.join(", ");
+}
 }  // namespace
 
 QString distance_text(const fusion::FusedDistance& d) {
     if (!d.valid || !finite(d.distance_m)) return QStringLiteral("-");
     return QStringLiteral("%1 \u00b1 %2 m").arg(d.distance_m, 0, 'f', 2).arg(d.sd_m, 0, 'f', 2);
+}
+
+QString sources_text(const fusion::FusedDistance& d) {
+    if (!d.valid) return QStringLiteral("-");
+    QStringList parts;
+    parts << (d.used ? source_names(d.used) : QObject::tr("prediction"));
+    if (d.rejected) parts << QObject::tr("rejected: %1").arg(source_names(d.rejected));
+    return parts.join(QStringLiteral("; "));
 }
 
 QString geometry_text(const fusion::Verdict& v) {
@@ -87,6 +102,9 @@ RecognitionPanel::RecognitionPanel(QWidget* parent) : QWidget(parent) {
     distance_ = new QLabel("-", this);
     distance_->setObjectName("distanceLabel");
     sources_ = new QLabel("-", this);
+    sources_->setObjectName("sourcesLabel");
+    sources_->setWordWrap(true);
+    sources_->setMinimumHeight(2 * sources_->fontMetrics().lineSpacing() + 2);  // as geometry_, below
     geometry_ = new QLabel("-", this);
     geometry_->setObjectName("geometryLabel");
     geometry_->setWordWrap(true);
@@ -149,11 +167,10 @@ void RecognitionPanel::showResult(const pipeline::FrameResult& r) {
                                                                    : v.remembered ? tr(" (remembered)")
                                                                                   : QString()));
     distance_->setText(distance_text(v.distance));
-    QStringList used;
-    for (auto s : {fusion::DistanceSource::Camera, fusion::DistanceSource::Ultrasonic,
-                   fusion::DistanceSource::Infrared})
-        if (v.distance.uses(s)) used << QString::fromLatin1(fusion::to_string(s));
-    sources_->setText(used.isEmpty() ? QStringLiteral("-") : used.join(", "));
+    sources_->setText(sources_text(v.distance));
+    sources_->setToolTip(v.distance.out_of_range
+                             ? tr("Out of range this frame: %1").arg(source_names(v.distance.out_of_range))
+                             : QString());
     geometry_->setText(geometry_text(v));
     command_->setText(command_text(r.command));
 }
@@ -169,6 +186,9 @@ QString RecognitionPanel::className() const {
 }
 QString RecognitionPanel::distanceText() const {
     return distance_->text();
+}
+QString RecognitionPanel::sourcesText() const {
+    return sources_->text();
 }
 QString RecognitionPanel::geometryText() const {
     return geometry_->text();

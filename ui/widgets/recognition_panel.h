@@ -32,6 +32,7 @@ class RecognitionPanel : public QWidget {
     bool movable() const;
     QString className() const;
     QString distanceText() const;
+    QString sourcesText() const;
     QString geometryText() const;
     QString commandText() const;
     QPushButton* recognitionButton() const { return recognition_; }
@@ -53,6 +54,11 @@ class RecognitionPanel : public QWidget {
 
 /// "0.84 +- 0.03 m" (or "-" when invalid); "stairs: riser 0.15 m, tread 0.28 m, 3 steps" etc.
 QString distance_text(const fusion::FusedDistance& d);
+/// The sensors this frame's distance update accepted ("camera, ultrasonic"). With none accepted the
+/// distance is the filter's prediction (dead reckoning): "prediction", and the sources that were offered
+/// but gated out follow, so the operator can tell a blind sensor (the link panel's "no echo") from a
+/// disagreeing one.
+QString sources_text(const fusion::FusedDistance& d);
 QString geometry_text(const fusion::Verdict& v);
 QString command_text(const fusion::Command& c);
 
