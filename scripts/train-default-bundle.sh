@@ -1,0 +1,172 @@
+#!/usr/bin/env bash
+# The whole default obstacle bundle (resources/models/obstacles/) from nothing, by the project's own
+# `ers train`: cascade + classifier head (PCA, wall SVM, stairs SVM) with hard-example mining, the mined
+# verifier (svm-object.yml), and the three other members of the stage-2 ensemble (session 10: the row-profile
+# block P5, its seed-2 twin, a seed-2 member without the block). Nothing is taken from the shipped bundle but
+# its manifest's "detection" block (hand-set run-time search and votes: scale factor, neighbours, sizes,
+# contrast, levels, votes), copied into WORK/detection.json and given with --detection-from.
+#
+#   scripts/train-default-bundle.sh OUT_DIR
+#
+# Environment: ERS (the ers binary; default build/bin/ers), WORK (scratch; default OUT_DIR.work, removed
+# first), DETECTION (a manifest whose "detection" block the bundle gets; default the shipped manifest),
+# MODE=parallel (default) | serial. parallel: the simulated frames are drawn once into a cache
+# (ERS_TRAIN_CACHE, read back bit for bit by every later step that asks for the same frames), the
+# mining / verifier / seed-2 frames are drawn by a niced job while the cascade trains, and the four steps
+# after the head (verifier, P5 -> P6, N2) run side by side. serial: the steps one after the other on 2
+# threads, no cache (the old way). Both give the same files (the frames, hence every output, do not depend
+# on the thread count or on the cache: TrainingDeterminism, docs/recognition.md "Session 12").
+# Per step: WORK/<step>.log (the trainer's lines) and WORK/<step>.time (/usr/bin/time -v); a summary of
+# wall / user / sys per step is printed at the end and written to WORK/timings.txt.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OUT=${1:?usage: scripts/train-default-bundle.sh OUT_DIR}
+ERS=${ERS:-build/bin/ers}
+WORK=${WORK:-$OUT.work}
+DETECTION=${DETECTION:-resources/models/obstacles/manifest.json}
+MODE=${MODE:-parallel}
+[ -x "$ERS" ] || { echo "no ers binary at $ERS (set ERS=...)" >&2; exit 2; }
+rm -rf "$WORK" "$OUT"
+mkdir -p "$WORK"
+jq '{detection: .detection}' "$DETECTION" > "$WORK/detection.json"
+T0=$(date +%s.%N)
+
+# The options every step shares: session 5's cascade / session 8's head command (manifest made_by).
+COMMON=(--per-class 400 --frames-per-draw 1 --components 50 --min-size 80 --min-hit-rate 0.99 --max-weak 60
+        --negatives 4000 --scale-factor 1.25 --min-neighbors 24 --classifier-detections 2
+        --classifier-all-frames --contrast equalize --svm-C 10 --svm-gamma 1
+        --detection-from "$WORK/detection.json" --roi-widen 1.6 --mine-rounds 2 --mine-pool 400
+        --mine-source streams)
+VERIFIER=(--frames-per-draw 1 --verifier-cv --verifier-all-frames --verifier-jitter 4 --verifier-mine-rounds 2
+          --verifier-mine-obstacles 600)
+PROFILE=(--stairs-profile 16,16,0.3 --stairs-profile-groups)
+# A plumbing test only (not the recipe): TRAIN_EXTRA / VERIFIER_EXTRA are appended (the last value of an
+# option wins), e.g. TRAIN_EXTRA="--per-class 24 --stages 3 --max-weak 10 --negatives 200 --mine-pool 12".
+read -r -a extra <<< "${TRAIN_EXTRA:-}"
+read -r -a vextra <<< "${VERIFIER_EXTRA:-}"
+COMMON+=("${extra[@]}")
+VERIFIER+=("${vextra[@]}")
+
+# step NAME CMD...: runs CMD under /usr/bin/time -v, its output in WORK/NAME.log.
+step() {
+  local name=$1
+  shift
+  echo "[$(date -u +%T)] $name: start" >&2
+  if ! /usr/bin/time -v -o "$WORK/$name.time" "$@" > "$WORK/$name.log" 2>&1; then
+    echo "[$(date -u +%T)] $name: FAILED (see $WORK/$name.log)" >&2
+    return 1
+  fi
+  echo "[$(date -u +%T)] $name: done" >&2
+}
+
+if [ "$MODE" = serial ]; then
+  TH=2
+  unset ERS_TRAIN_CACHE
+else
+  TH=1
+  export ERS_TRAIN_CACHE="$WORK/cache"
+fi
+
+# 1. cascade + head (PCA, wall SVM, stairs SVM without the block; 2 mining rounds), seed 1.
+#    parallel: the frames the later steps draw are drawn meanwhile, niced, on the idle share of the cores.
+PRE=""
+if [ "$MODE" != serial ]; then
+  ( step prerender-s1 nice -n 10 "$ERS" train --out "$WORK/pre" "${COMMON[@]}" "${VERIFIER[@]:2}" --seed 1 \
+      --threads 1 --prerender mining,verifier &&
+    step prerender-s2 nice -n 10 "$ERS" train --out "$WORK/pre" "${COMMON[@]}" --seed 2 --threads 1 \
+      --prerender data,mining ) &
+  PRE=$!
+fi
+step head "$ERS" train --out "$WORK/A" "${COMMON[@]}" --seed 1 --threads 2
+[ -z "$PRE" ] || wait "$PRE" || echo "prerendering failed: later steps draw their own frames" >&2
+cp -r "$WORK/A" "$WORK/V"
+
+# 2. the verifier (svm-object.yml) on the head's bundle, with 2 verifier-mining rounds.
+# 3. P5: stage 2 with the row-profile block on the head's PCA and stage 1 (seed 1), then P6: the same with
+#    --seed 2 on P5 (P5's block standardisation kept).
+# 4. N2: stage 2 without the block, seed 2.
+verifier() { step verifier "$ERS" train --verifier-only --models "$WORK/V" "${VERIFIER[@]}" --threads "$1"; }
+p5() {
+  step p5 "$ERS" train --out "$WORK/P5" "${COMMON[@]}" --seed 1 --threads "$1" --reuse-cascade "$WORK/A" \
+    --stage2-from "$WORK/A" "${PROFILE[@]}"
+}
+p6() {
+  step p6 "$ERS" train --out "$WORK/P6" "${COMMON[@]}" --seed 2 --threads "$1" --reuse-cascade "$WORK/A" \
+    --stage2-from "$WORK/P5" "${PROFILE[@]}"
+}
+n2() {
+  step n2 "$ERS" train --out "$WORK/N2" "${COMMON[@]}" --seed 2 --threads "$1" --reuse-cascade "$WORK/A" \
+    --stage2-from "$WORK/A"
+}
+if [ "$MODE" = serial ]; then
+  verifier 2
+  p5 2
+  p6 2
+  n2 2
+else
+  verifier 2 &
+  J1=$!
+  (p5 1 && p6 1) &
+  J2=$!
+  n2 1 &
+  J3=$!
+  rc=0
+  wait $J1 || rc=1
+  wait $J2 || rc=1
+  wait $J3 || rc=1
+  [ $rc = 0 ] || { echo "a step failed" >&2; exit 1; }
+fi
+T1=$(date +%s.%N)
+
+# 5. the bundle: P5's cascade (the head's), pca.yml (the head's PCA + the block) and svm-wall.yml (the
+#    head's), its svm-stairs.yml; the verifier; members 1..3 = the head's, P6's, N2's svm-stairs.yml.
+mkdir -p "$OUT"
+cp "$WORK/P5/"{cascade.xml,pca.yml,svm-wall.yml,svm-stairs.yml} "$OUT/"
+cp "$WORK/V/svm-object.yml" "$OUT/"
+[ ! -f "$WORK/V/pca-object.yml" ] || cp "$WORK/V/pca-object.yml" "$OUT/"
+cp "$WORK/A/svm-stairs.yml" "$OUT/svm-stairs-1.yml"
+cp "$WORK/P6/svm-stairs.yml" "$OUT/svm-stairs-2.yml"
+cp "$WORK/N2/svm-stairs.yml" "$OUT/svm-stairs-3.yml"
+
+# Per-step figures from /usr/bin/time -v: wall (h:mm:ss or m:ss), user, sys seconds.
+secs() { awk -F: '{ if (NF == 3) print $1 * 3600 + $2 * 60 + $3; else print $1 * 60 + $2 }'; }
+timings=$WORK/timings.txt
+: > "$timings"
+steps_json="{}"
+for f in "$WORK"/*.time; do
+  name=$(basename "$f" .time)
+  wall=$(grep 'Elapsed (wall clock)' "$f" | sed 's/.*): //' | secs)
+  user=$(grep 'User time' "$f" | awk '{print $NF}')
+  sys=$(grep 'System time' "$f" | awk '{print $NF}')
+  printf '%-14s wall %7.1f s  user %7.1f s  sys %5.1f s\n' "$name" "$wall" "$user" "$sys" >> "$timings"
+  steps_json=$(jq -c --arg n "$name" --argjson w "$wall" --argjson u "$user" --argjson s "$sys" \
+    '. + {($n): {wall_s: $w, user_s: $u, sys_s: $s}}' <<< "$steps_json")
+done
+total=$(echo "$T1 - $T0" | bc)
+printf 'total (steps 1-4) wall %.1f s, mode %s, load average at the end: %s\n' "$total" "$MODE" \
+  "$(cut -d' ' -f1-3 /proc/loadavg)" >> "$timings"
+cat "$timings"
+
+member() {  # member FILE DIR READS_PROFILE SEED: a stairs_ensemble entry from DIR's manifest
+  jq -c --arg f "$1" --argjson p "$3" --argjson s "$4" \
+    '{file: $f, reads_profile: $p, kernel: .kernels.stairs, data_seed: $s, mining: .mining}' "$2/manifest.json"
+}
+members=$(jq -s -c '.' <(member svm-stairs.yml "$WORK/P5" true 1) <(member svm-stairs-1.yml "$WORK/A" false 1) \
+  <(member svm-stairs-2.yml "$WORK/P6" true 2) <(member svm-stairs-3.yml "$WORK/N2" false 2))
+rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+made_by="scripts/train-default-bundle.sh (MODE=$MODE) at commit $rev: every file trained from nothing by ers \
+train; the detection block from $DETECTION. head (cascade, pca.yml's PCA, svm-wall.yml, svm-stairs-1.yml): \
+ers train --out A ${COMMON[*]} --seed 1 --threads 2 (--detection-from: that detection block); verifier \
+(svm-object.yml): ers train --verifier-only --models A ${VERIFIER[*]}; svm-stairs.yml + pca.yml's block \
+(P5): ers train --out P5 ${COMMON[*]} --seed 1 --reuse-cascade A --stage2-from A ${PROFILE[*]}; \
+svm-stairs-2.yml: the same with --seed 2 --stage2-from P5; svm-stairs-3.yml: the same with --seed 2 \
+--stage2-from A and without --stairs-profile. Steps 1-4 took $(printf '%.0f' "$total") s wall \
+(docs/recognition.md, 'Session 12')."
+made_by=$(sed "s|$WORK/||g" <<< "$made_by")
+jq --slurpfile v "$WORK/V/manifest.json" --argjson members "$members" --argjson steps "$steps_json" \
+   --arg made_by "$made_by" --arg mode "$MODE" --argjson total "$total" \
+  '.verifier = $v[0].verifier | del(.stage2_from) | .stairs_ensemble = {decision: "mean of the stage-2 SVMs decision values (svm-stairs.yml and svm-stairs-1..3.yml)", members: $members}
+   | .recipe_time = {mode: $mode, total_wall_s: $total, steps: $steps} | .made_by = $made_by' \
+  "$WORK/P5/manifest.json" > "$OUT/manifest.json"
+"$ERS" recognize sim:stairs-ahead,seed=1 --frames 3 --models "$OUT" --jsonl "$WORK/recognize-check.jsonl" > /dev/null
+echo "wrote $OUT (check: $(wc -l < "$WORK/recognize-check.jsonl") frames recognised, $WORK/recognize-check.jsonl)"
