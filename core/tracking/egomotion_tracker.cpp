@@ -1,7 +1,10 @@
 #include "tracking/egomotion_tracker.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -89,6 +92,45 @@ BackgroundMotion fit_homography_guided(const std::vector<cv::Point2f>& from,
 
 namespace {
 
+/// cv::solve(A, b, x, DECOMP_CHOLESKY) for a small symmetric positive-definite system, without its Mat
+/// wrappers and copies (the RANSAC loops solve ~175 of them per frame): the same operations in the same
+/// order as OpenCV's hal::Cholesky64f (CholImpl), so x is bit-identical; false (x = 0) when not positive
+/// definite, as cv::solve.
+template <int N>
+bool cholesky_solve(cv::Matx<double, N, N> L, const cv::Vec<double, N>& rhs, cv::Vec<double, N>& x) {
+    x = rhs;
+    double s;
+    for (int i = 0; i < N; ++i) {
+        int j = 0;
+        for (; j < i; ++j) {
+            s = L(i, j);
+            for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+            L(i, j) = s * L(j, j);
+        }
+        s = L(i, i);
+        for (int k = 0; k < j; ++k) {
+            const double t = L(i, k);
+            s -= t * t;
+        }
+        if (s < std::numeric_limits<double>::epsilon()) {
+            x = cv::Vec<double, N>::all(0);
+            return false;
+        }
+        L(i, i) = 1. / std::sqrt(s);
+    }
+    for (int i = 0; i < N; ++i) {
+        s = x[i];
+        for (int k = 0; k < i; ++k) s -= L(i, k) * x[k];
+        x[i] = s * L(i, i);
+    }
+    for (int i = N - 1; i >= 0; --i) {
+        s = x[i];
+        for (int k = N - 1; k > i; --k) s -= L(k, i) * x[k];
+        x[i] = s * L(i, i);
+    }
+    return true;
+}
+
 /// Rows of the linear rotation + expansion flow model at normalised point (a, b): flow / f =
 /// [a b, -(1 + a^2), b, a] . w (x), [1 + b^2, -a b, -a, b] . w (y), w = (wx, wy, wz, sigma).
 void rotation_rows(double a, double b, double* rx, double* ry) {
@@ -109,7 +151,7 @@ bool solve_rotation(const std::vector<cv::Point2d>& a, const std::vector<cv::Poi
             atb[r] += rx[r] * d[i].x + ry[r] * d[i].y;
         }
     }
-    return cv::solve(ata, atb, w, cv::DECOMP_CHOLESKY);
+    return cholesky_solve(ata, atb, w);
 }
 
 /// True when rotation coefficients `w` (the first four of a model) move no point of a 3x3 grid over the
@@ -294,7 +336,7 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
         for (int k = 0; k < 3; ++k)
             ata(k, k) += scale * prior_weight[k],
                 atb[k] += scale * prior_weight[k] * floor.rotation_prior_w[k];
-        return cv::solve(ata, atb, p, cv::DECOMP_CHOLESKY);
+        return cholesky_solve(ata, atb, p);
     };
     const double t2 = (threshold / f) * (threshold / f);
     auto error2 = [&](const Vec7& p, int i) {
@@ -653,8 +695,57 @@ bool brighter_than_floor(const cv::Mat& bgr, const std::vector<cv::Point2f>& poi
 cv::Mat change_input(const cv::Mat& grey, int cell) {
     cv::Mat small, out;
     if (grey.empty() || cell < 1) return out;
-    cv::resize(grey, small, cv::Size(std::max(1, grey.cols / cell), std::max(1, grey.rows / cell)), 0, 0,
-               cv::INTER_AREA);
+    const cv::Size size(std::max(1, grey.cols / cell), std::max(1, grey.rows / cell));
+    if (grey.type() == CV_8UC1 && size.width * cell == grey.cols && size.height * cell == grey.rows &&
+        cell >= 3 && cell <= 16) {
+        // A whole number of cells: INTER_AREA is the cell's mean, rounded to 8 bits as OpenCV's
+        // resizeAreaFast_ rounds it (saturate_cast<uchar>(sum * (1.f / area)); cell 2 has a SIMD path
+        // that rounds halves up, so it stays with cv::resize), so the result is
+        // cv::resize's (test EgoMotionChange.ChangeInputIsOpenCVsAreaResize), without its generic
+        // offset-table loop, and straight to float.
+        out.create(size, CV_32F);
+        const float scale = 1.f / static_cast<float>(cell * cell);
+        if (cell == 4 && grey.cols % 8 == 0 && std::endian::native == std::endian::little) {
+            // The default cell, eight pixels at a time: the byte pairs' sums in 16-bit lanes of a 64-bit
+            // word, summed over the cell's four rows (<= 2040 per lane), then each cell's two pairs.
+            constexpr std::uint64_t lanes = 0x00FF00FF00FF00FFull;
+            std::vector<std::uint64_t> acc(grey.cols / 8);
+            for (int y = 0; y < size.height; ++y) {
+                std::fill(acc.begin(), acc.end(), 0);
+                for (int r = 0; r < 4; ++r) {
+                    const uchar* g = grey.ptr<uchar>(y * 4 + r);
+                    for (std::size_t w = 0; w < acc.size(); ++w) {
+                        std::uint64_t v;
+                        std::memcpy(&v, g + 8 * w, 8);
+                        acc[w] += (v & lanes) + ((v >> 8) & lanes);
+                    }
+                }
+                float* o = out.ptr<float>(y);
+                for (std::size_t w = 0; w < acc.size(); ++w) {
+                    const std::uint64_t a = acc[w] + (acc[w] >> 16);
+                    o[2 * w] = cv::saturate_cast<uchar>(static_cast<int>(a & 0xFFFF) * scale);
+                    o[2 * w + 1] = cv::saturate_cast<uchar>(static_cast<int>((a >> 32) & 0xFFFF) * scale);
+                }
+            }
+            return out;
+        }
+        std::vector<int> cols(grey.cols);  // the cell rows' column sums
+        for (int y = 0; y < size.height; ++y) {
+            std::fill(cols.begin(), cols.end(), 0);
+            for (int r = 0; r < cell; ++r) {
+                const uchar* g = grey.ptr<uchar>(y * cell + r);
+                for (int x = 0; x < grey.cols; ++x) cols[x] += g[x];
+            }
+            float* o = out.ptr<float>(y);
+            for (int x = 0; x < size.width; ++x) {
+                int sum = 0;
+                for (int k = 0; k < cell; ++k) sum += cols[x * cell + k];
+                o[x] = cv::saturate_cast<uchar>(sum * scale);
+            }
+        }
+        return out;
+    }
+    cv::resize(grey, small, size, 0, 0, cv::INTER_AREA);
     small.convertTo(out, CV_32F);
     return out;
 }
@@ -1975,8 +2066,11 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 prev_bg_ = {};  // a chain link only with the prior
             }
             // This frame for the next one, downsampled only if that one has the prior (grey may be the
-            // caller's own image: then a copy).
-            prev_grey_ = grey.data == frame.data ? grey.clone() : grey;
+            // caller's own image: then a copy). A frame with the prior left its change_input() instead.
+            if (gyro_frame)
+                prev_grey_.release();
+            else
+                prev_grey_ = grey.data == frame.data ? grey.clone() : grey;
         }
     }
     if (params_.shadow_max_achromatic < 1.0 && frame.type() == CV_8UC3) frame.copyTo(prev_frame_);

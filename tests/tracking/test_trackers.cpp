@@ -547,6 +547,27 @@ TEST(EgoMotionChange, TheWarpedSceneAndAShadowChangeLittleAReplacedPatchMuch) {
     EXPECT_GT(mean_in(raw, still), 0.3) << "the camera's motion itself, uncompensated";
 }
 
+TEST(EgoMotionChange, ChangeInputIsOpenCVsAreaResize) {
+    // change_input's own cell mean (whole cells) equals cv::resize INTER_AREA + convertTo, value for
+    // value, on random and on textured images; other sizes take cv::resize itself.
+    cv::RNG rng(12);
+    for (int cell : {2, 3, 4, 8}) {
+        for (const cv::Size size : {cv::Size(320, 240), cv::Size(96, 48), cv::Size(322, 241)}) {
+            cv::Mat grey(size, CV_8UC1);
+            rng.fill(grey, cv::RNG::UNIFORM, 0, 256);
+            texture({size.width / 2, size.height}, 90, 2.0)
+                .copyTo(grey(cv::Rect(0, 0, size.width / 2, size.height)));
+            cv::Mat small, want;
+            cv::resize(grey, small, cv::Size(size.width / cell, size.height / cell), 0, 0, cv::INTER_AREA);
+            small.convertTo(want, CV_32F);
+            const cv::Mat got = change_input(grey, cell);
+            ASSERT_EQ(got.size(), want.size());
+            ASSERT_EQ(got.type(), CV_32F);
+            EXPECT_EQ(cv::norm(got, want, cv::NORM_INF), 0.0) << "cell " << cell << ", " << size;
+        }
+    }
+}
+
 namespace {
 /// Frames of a still camera over a flat floor with a few textured marks (the fit's background) and two
 /// textured patches moving together side by side, 24 px apart (one group at group_radius_px 40): a
