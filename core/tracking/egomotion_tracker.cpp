@@ -1007,6 +1007,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     std::unordered_map<int, std::vector<int>> carry_alive;  // object key -> its members alive now
     std::vector<int> carry_ids, carry_still;                // per flow index: corner id, frames still
     std::vector<cv::Point2f> carry_res;                     // ... and its residual vector
+    std::vector<cv::Point2f> moving_now;                    // coast_min_moving: corners that move now
     if (grey.empty()) {
         klt_.reset();
         streak_.clear();
@@ -1317,6 +1318,13 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 if (streak >= need || !params_.reuse_features) movers.push_back(i), is_mover[i] = 1;
             }
             streak_ = std::move(streaks);
+            if (gyro_frame && params_.coast_min_moving > 0) {
+                const double f = params_.coast_moving_factor;
+                for (int i = 0; i < n; ++i)
+                    if (!edge_like[i] &&
+                        (residual[i] > f * thr_at[i] || (window[i] > f * wthr_at[i] && steady[i])))
+                        moving_now.push_back(to[i]);
+            }
             // Approaching objects (expansion_radius_px, frames with the prior): groups of non-movers whose
             // recent mean residuals expand about a point inside them.
             std::vector<std::vector<int>> expanding;
@@ -2143,6 +2151,28 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         const cv::Rect inside(0, 0, grey.cols, grey.rows);
         std::erase_if(result.objects,
                       [&](const TrackedObject& o) { return o.features == 0 && (o.bbox & inside) != o.bbox; });
+    }
+    if (params_.coast_min_moving > 0 && has_rotation_prior_ && !grey.empty() && background_.valid &&
+        (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0)) {
+        // Coasting objects only while corners still move under their predicted box (coast_min_moving).
+        const int m = static_cast<int>(std::lround(params_.coast_moving_margin_px));
+        std::vector<int> remap(result.objects.size(), -1);
+        std::vector<TrackedObject> kept;
+        for (std::size_t k = 0; k < result.objects.size(); ++k) {
+            const TrackedObject& o = result.objects[k];
+            if (o.features == 0) {
+                const cv::Rect r(o.bbox.x - m, o.bbox.y - m, o.bbox.width + 2 * m, o.bbox.height + 2 * m);
+                int c = 0;
+                for (const auto& p : moving_now) c += r.contains(cv::Point(cvRound(p.x), cvRound(p.y)));
+                if (c < params_.coast_min_moving) continue;
+            }
+            remap[k] = static_cast<int>(kept.size());
+            kept.push_back(o);
+        }
+        if (kept.size() != result.objects.size()) {
+            result.objects = std::move(kept);
+            for (int& d : det_to_obj) d = d >= 0 ? remap[d] : -1;
+        }
     }
     for (std::size_t j = 0; j < members.size(); ++j) {
         for (int i : members[j]) {

@@ -388,7 +388,7 @@ struct TrackerParams {
     // changed when 1 - correlation exceeds change_min and either side's local std exceeds change_min_std
     // (grey levels; flat on both sides: no evidence, unchanged). 0 = off.
     int change_cell_px = 4;  // session 11 default (with change_split): see change_split
-    int change_gap = 1;  // 2: against the frame before the last (two models chained; slow movers)
+    int change_gap = 1;      // 2: against the frame before the last (two models chained; slow movers)
     int change_radius = 1;
     double change_min = 0.3;
     double change_min_std = 2.0;
@@ -400,12 +400,21 @@ struct TrackerParams {
     // With the change map: a group (after carry_members' merge) whose corners lie on two or more
     // connected components of the change mask (> change_min, dilated by change_dilate cells), each
     // holding change_split_min_share of its corners, is split into them (a ball beside a cart).
-    bool change_split = true;  // session 11: seeds 1 / 21 / 61 -0.3 / +0.4 / +0.2 points, recall +0.1 /
-                               // +0.3 / +2.6; held out 41 / 81 +2.6 / +2.1, recall +5.9 / +6.4
+    bool change_split = true;    // session 11: seeds 1 / 21 / 61 -0.3 / +0.4 / +0.2 points, recall +0.1 /
+                                 // +0.3 / +2.6; held out 41 / 81 +2.6 / +2.1, recall +5.9 / +6.4
     bool change_centre = false;  // instead: the group stays whole, its centre is its largest part's median
     double change_split_min_share = 0.15;
     bool change_split_side_by_side = true;  // ... only parts whose x ranges do not overlap
-    double change_split_min_aspect = 1.0;  // > 0: ... and parts (but the largest) at least this tall per width
+    double change_split_min_aspect =
+        1.0;  // > 0: ... and parts (but the largest) at least this tall per width
+    // Session 12, frames with the prior: a coasting object (no features this frame) is reported only while
+    // its predicted box (grown by coast_moving_margin_px) holds at least this many corners that move now
+    // (residual over coast_moving_factor x their mover threshold, or their window sum steadily over its
+    // threshold): a person hidden behind another still moves under the box, a vanished shadow or floor
+    // group leaves still floor there. 0 = off.
+    int coast_min_moving = 1;          // session 12: seeds 1 / 21 / 61 +0.7 / +0.2 / +1.1 points, recall 0 /
+    double coast_moving_factor = 0.3;  // 0 / -0.1
+    double coast_moving_margin_px = 0;
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

@@ -612,6 +612,39 @@ TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsSplit) {
     EXPECT_GE(with, 8);
 }
 
+TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillFloor) {
+    // coast_min_moving: a patch moves for 10 frames, then is gone (the flat floor again). Its track
+    // coasts (report_coasting_frames 3); with the rule it is not reported, as nothing moves under its
+    // predicted box. While the patch is there, it is reported either way.
+    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
+    for (int k = 0; k < 12; ++k) {
+        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
+        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
+    }
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patch{{texture({48, 48}, 74, 1.2), {60, 90}, {3, 0}}};
+    auto reported = [&](int min_moving, int& while_there) {  // objects reported after it vanished
+        TrackerParams p;
+        p.coast_min_moving = min_moving;
+        EgoMotionTracker tracker(p);
+        int after = 0;
+        while_there = 0;
+        for (int i = 0; i < 16; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const bool there = i < 10;
+            const auto r = tracker.process(render(bg, camera, there ? patch : std::vector<Patch>{}, i));
+            (there ? while_there : after) += static_cast<int>(r.objects.size());
+        }
+        return after;
+    };
+    int there_without = 0, there_with = 0;
+    const int without = reported(0, there_without), with = reported(1, there_with);
+    EXPECT_GE(without, 1) << "the track coasts";
+    EXPECT_EQ(with, 0);
+    EXPECT_GE(there_without, 4);
+    EXPECT_EQ(there_with, there_without);
+}
+
 TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsCentredOnTheLarger) {
     // change_centre: two patches of about one size side by side, one group; the median of all its
     // corners lies at the inner edge of one of them (as far from either centre as it can be), the median
