@@ -2,15 +2,18 @@
 # The whole default obstacle bundle (resources/models/obstacles/) from nothing, by the project's own
 # `ers train`: cascade + classifier head (PCA, wall SVM, stairs SVM) with hard-example mining, the mined
 # verifier (svm-object.yml), and the three other members of the stage-2 ensemble (session 10: the row-profile
-# block P5, its seed-2 twin, a seed-2 member without the block). Nothing is taken from the shipped bundle but
-# its manifest's "detection" block (hand-set run-time search and votes: scale factor, neighbours, sizes,
-# contrast, levels, votes), copied into WORK/detection.json and given with --detection-from.
+# block P5, its seed-2 twin, a seed-2 member without the block). Nothing trained is taken from the shipped
+# bundle. Hand-set run-time settings: the training (held-out figures, mining, the verifier) runs with the
+# detection block of TRAIN_DETECTION (default resources/models/obstacles/training-detection.json: the shipped
+# block of sessions 5-6 that the shipped head and verifier were trained with), given with --detection-from;
+# at the end the bundle gets RUN_DETECTION's detection block and its cascade is cut to RUN_DETECTION's
+# cascade.stages (default the shipped manifest's: session 12 ships 12 of 14 stages and the quarter grid),
+# as was done to the shipped bundle (CASCADE_STAGES=N overrides the count; 0: keep all).
 #
 #   scripts/train-default-bundle.sh OUT_DIR
 #
 # Environment: ERS (the ers binary; default build/bin/ers), WORK (scratch; default OUT_DIR.work, removed
-# first), DETECTION (a manifest whose "detection" block the bundle gets; default the shipped manifest),
-# MODE=parallel (default) | serial. parallel: the simulated frames are drawn once into a cache
+# first), TRAIN_DETECTION, RUN_DETECTION, CASCADE_STAGES (above), MODE=parallel (default) | serial. parallel: the simulated frames are drawn once into a cache
 # (ERS_TRAIN_CACHE, read back bit for bit by every later step that asks for the same frames), the
 # mining / verifier / seed-2 frames are drawn by a niced job while the cascade trains, and the four steps
 # after the head (verifier, P5 -> P6, N2) run side by side. serial: the steps one after the other on 2
@@ -23,12 +26,16 @@ cd "$(dirname "$0")/.."
 OUT=${1:?usage: scripts/train-default-bundle.sh OUT_DIR}
 ERS=${ERS:-build/bin/ers}
 WORK=${WORK:-$OUT.work}
-DETECTION=${DETECTION:-resources/models/obstacles/manifest.json}
+TRAIN_DETECTION=${TRAIN_DETECTION:-resources/models/obstacles/training-detection.json}
+RUN_DETECTION=${RUN_DETECTION:-resources/models/obstacles/manifest.json}
 MODE=${MODE:-parallel}
 [ -x "$ERS" ] || { echo "no ers binary at $ERS (set ERS=...)" >&2; exit 2; }
 rm -rf "$WORK" "$OUT"
 mkdir -p "$WORK"
-jq '{detection: .detection}' "$DETECTION" > "$WORK/detection.json"
+jq '{detection: .detection}' "$TRAIN_DETECTION" > "$WORK/detection.json"
+# read now: OUT_DIR may be the shipped bundle itself
+jq '{detection: .detection, stages: (.cascade.stages // 0)}' "$RUN_DETECTION" > "$WORK/run-detection.json"
+CASCADE_STAGES=${CASCADE_STAGES:-$(jq -r .stages "$WORK/run-detection.json")}
 T0=$(date +%s.%N)
 
 # The options every step shares: session 5's cascade / session 8's head command (manifest made_by).
@@ -69,16 +76,20 @@ fi
 
 # 1. cascade + head (PCA, wall SVM, stairs SVM without the block; 2 mining rounds), seed 1.
 #    parallel: the frames the later steps draw are drawn meanwhile, niced, on the idle share of the cores.
+# The frames come in the order the steps ask for them: the head's mining pools (after its cascade), the
+# seed-2 data (N2, P6), the verifier-mining pools, the seed-2 mining pools. The later steps do not wait for
+# this job: a set it has not drawn yet they draw themselves (and cache).
 PRE=""
 if [ "$MODE" != serial ]; then
-  ( step prerender-s1 nice -n 10 "$ERS" train --out "$WORK/pre" "${COMMON[@]}" "${VERIFIER[@]:2}" --seed 1 \
-      --threads 1 --prerender mining,verifier &&
-    step prerender-s2 nice -n 10 "$ERS" train --out "$WORK/pre" "${COMMON[@]}" --seed 2 --threads 1 \
-      --prerender data,mining ) &
+  pre() {
+    local name=$1 seed=$2 what=$3
+    step "prerender-$name" nice -n 10 "$ERS" train --out "$WORK/pre" "${COMMON[@]}" "${VERIFIER[@]:2}" \
+      --seed "$seed" --threads 1 --prerender "$what"
+  }
+  (pre s1-mining 1 mining && pre s2-data 2 data && pre s1-verifier 1 verifier && pre s2-mining 2 mining) &
   PRE=$!
 fi
 step head "$ERS" train --out "$WORK/A" "${COMMON[@]}" --seed 1 --threads 2
-[ -z "$PRE" ] || wait "$PRE" || echo "prerendering failed: later steps draw their own frames" >&2
 cp -r "$WORK/A" "$WORK/V"
 
 # 2. the verifier (svm-object.yml) on the head's bundle, with 2 verifier-mining rounds.
@@ -115,6 +126,7 @@ else
   wait $J2 || rc=1
   wait $J3 || rc=1
   [ $rc = 0 ] || { echo "a step failed" >&2; exit 1; }
+  [ -z "$PRE" ] || wait "$PRE" || echo "prerendering failed: the steps drew their own frames" >&2
 fi
 T1=$(date +%s.%N)
 
@@ -155,7 +167,8 @@ members=$(jq -s -c '.' <(member svm-stairs.yml "$WORK/P5" true 1) <(member svm-s
   <(member svm-stairs-2.yml "$WORK/P6" true 2) <(member svm-stairs-3.yml "$WORK/N2" false 2))
 rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 made_by="scripts/train-default-bundle.sh (MODE=$MODE) at commit $rev: every file trained from nothing by ers \
-train; the detection block from $DETECTION. head (cascade, pca.yml's PCA, svm-wall.yml, svm-stairs-1.yml): \
+train; training with the detection block of $TRAIN_DETECTION; at the end the detection block of $RUN_DETECTION \
+and the cascade cut to its first $CASCADE_STAGES stages (0: all). head (cascade, pca.yml's PCA, svm-wall.yml, svm-stairs-1.yml): \
 ers train --out A ${COMMON[*]} --seed 1 --threads 2 (--detection-from: that detection block); verifier \
 (svm-object.yml): ers train --verifier-only --models A ${VERIFIER[*]}; svm-stairs.yml + pca.yml's block \
 (P5): ers train --out P5 ${COMMON[*]} --seed 1 --reuse-cascade A --stage2-from A ${PROFILE[*]}; \
@@ -168,5 +181,30 @@ jq --slurpfile v "$WORK/V/manifest.json" --argjson members "$members" --argjson 
   '.verifier = $v[0].verifier | del(.stage2_from) | .stairs_ensemble = {decision: "mean of the stage-2 SVMs decision values (svm-stairs.yml and svm-stairs-1..3.yml)", members: $members}
    | .recipe_time = {mode: $mode, total_wall_s: $total, steps: $steps} | .made_by = $made_by' \
   "$WORK/P5/manifest.json" > "$OUT/manifest.json"
+# 6. the run-time settings: RUN_DETECTION's detection block; the cascade cut to its first CASCADE_STAGES
+#    stages (the XML's first stages and stageNum; features unused by the kept stages stay in the file).
+cp "$OUT/cascade.xml" "$WORK/cascade-trained.xml"
+python3 - "$OUT/cascade.xml" "$CASCADE_STAGES" > "$WORK/cascade-cut.json" <<'PY'
+import json, sys
+import xml.etree.ElementTree as ET
+path, k = sys.argv[1], int(sys.argv[2])
+tree = ET.parse(path)
+cascade = tree.getroot().find("cascade")
+stages = cascade.find("stages")
+kept = list(stages)
+if 0 < k < len(kept):
+    for st in kept[k:]:
+        stages.remove(st)
+    kept = kept[:k]
+    cascade.find("stageNum").text = str(k)
+    tree.write(path, xml_declaration=True, encoding="utf-8")
+weak = sum(int(st.find("maxWeakCount").text) for st in kept)
+print(json.dumps({"stages": len(kept), "weak_classifiers": weak}))
+PY
+jq --slurpfile r "$WORK/run-detection.json" --slurpfile c "$WORK/cascade-cut.json" \
+  '.detection = $r[0].detection | .cascade.trained_stages = .cascade.stages
+   | .cascade.trained_weak_classifiers = .cascade.weak_classifiers | .cascade.stages = $c[0].stages
+   | .cascade.weak_classifiers = $c[0].weak_classifiers' "$OUT/manifest.json" > "$WORK/manifest.json"
+mv "$WORK/manifest.json" "$OUT/manifest.json"
 "$ERS" recognize sim:stairs-ahead,seed=1 --frames 3 --models "$OUT" --jsonl "$WORK/recognize-check.jsonl" > /dev/null
 echo "wrote $OUT (check: $(wc -l < "$WORK/recognize-check.jsonl") frames recognised, $WORK/recognize-check.jsonl)"
