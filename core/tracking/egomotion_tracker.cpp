@@ -838,6 +838,30 @@ float change_at(const cv::Mat& change, const cv::Point2f& p, int cell, int dilat
     return best;
 }
 
+std::vector<TrackedObject> without_feet(const std::vector<TrackedObject>& objs, const TrackerParams& p,
+                                        std::vector<int>* remap) {
+    std::vector<TrackedObject> kept;
+    if (remap) remap->assign(objs.size(), -1);
+    for (std::size_t b = 0; b < objs.size(); ++b) {
+        const cv::Rect& B = objs[b].bbox;
+        bool feet = false;
+        for (std::size_t a = 0; a < objs.size() && !feet && p.feet_below_share > 0; ++a) {
+            const cv::Rect& A = objs[a].bbox;
+            if (a == b || B.height >= A.height || B.area() >= A.area() ||
+                A.height < p.feet_min_aspect * A.width)
+                continue;
+            const cv::Point2f c = objs[b].centre;
+            const double mx = p.feet_x_share * A.width;
+            feet = c.x >= A.x - mx && c.x <= A.x + A.width + mx && c.y >= A.y + p.feet_top_share * A.height &&
+                   c.y <= A.y + A.height + p.feet_below_share * A.height;
+        }
+        if (feet) continue;
+        if (remap) (*remap)[b] = static_cast<int>(kept.size());
+        kept.push_back(objs[b]);
+    }
+    return kept;
+}
+
 cv::Point2f medoid(const std::vector<cv::Point2f>& pts) {
     if (pts.empty()) return {0, 0};
     std::size_t best = 0;
@@ -2169,6 +2193,16 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             remap[k] = static_cast<int>(kept.size());
             kept.push_back(o);
         }
+        if (kept.size() != result.objects.size()) {
+            result.objects = std::move(kept);
+            for (int& d : det_to_obj) d = d >= 0 ? remap[d] : -1;
+        }
+    }
+    if (params_.feet_below_share > 0 && has_rotation_prior_ && !grey.empty() && background_.valid &&
+        (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0) && result.objects.size() >= 2) {
+        // An object at another's feet (feet_below_share): the person's feet or shadow, tracked apart.
+        std::vector<int> remap;
+        std::vector<TrackedObject> kept = without_feet(result.objects, params_, &remap);
         if (kept.size() != result.objects.size()) {
             result.objects = std::move(kept);
             for (int& d : det_to_obj) d = d >= 0 ? remap[d] : -1;

@@ -169,6 +169,11 @@ float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const Backgroun
 bool brighter_than_floor(const cv::Mat& bgr, const std::vector<cv::Point2f>& points, int radius,
                          double factor);
 /// `grey` (CV_8UC1) downsampled by `cell` (INTER_AREA) as CV_32F: the change map's input.
+/// The objects less those at another's feet (TrackerParams::feet_below_share, feet_top_share, feet_x_share,
+/// feet_min_aspect; nothing dropped when feet_below_share <= 0); `remap` (may be null) gets each input's
+/// index in the result, or -1.
+std::vector<TrackedObject> without_feet(const std::vector<TrackedObject>& objects,
+                                        const TrackerParams& params, std::vector<int>* remap = nullptr);
 cv::Mat change_input(const cv::Mat& grey, int cell);
 /// Motion-compensated change (TrackerParams::change_cell_px): `prev` and `cur` are change_input()s of two
 /// consecutive frames; `prev` is warped onto `cur` where the background model puts each cell back

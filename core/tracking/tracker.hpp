@@ -415,6 +415,14 @@ struct TrackerParams {
     int coast_min_moving = 1;          // session 12: seeds 1 / 21 / 61 +0.7 / +0.2 / +1.1 points, recall 0 /
     double coast_moving_factor = 0.3;  // 0 / -0.1
     double coast_moving_margin_px = 0;
+    // Session 12, frames with the prior: a reported object at another's feet is not reported: its centre
+    // lies within the other's x range (grown by feet_x_share of its width each side), below feet_top_share
+    // of the other's height and at most feet_below_share of it below the other's bottom, and it is
+    // smaller (a person's feet or shadow tracked apart from the person). 0 = off.
+    double feet_below_share = 0.3;  // session 12: seeds 1 / 21 / 61 +0.8 / +1.2 / +0.7 points, recall -0.6 /
+    double feet_top_share = 0.8;    // 0 / -0.2 (feet_min_aspect 1.5: +0.4 / +0.5 / 0, recall 0)
+    double feet_x_share = 0;
+    double feet_min_aspect = 0;  // ... and the other is upright: height >= this x width (one person)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

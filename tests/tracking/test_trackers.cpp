@@ -645,6 +645,36 @@ TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillF
     EXPECT_EQ(there_with, there_without);
 }
 
+TEST(EgoMotionFeet, AnObjectAtAPersonsFeetIsNotReported) {
+    // without_feet (feet_below_share): a small object centred in a person's lowest fifth or just below
+    // their box (their feet, their shadow) goes; one beside the person, one higher up and a larger one
+    // stay; off, nothing goes.
+    auto obj = [](int id, cv::Rect box) {
+        TrackedObject o;
+        o.id = id, o.bbox = box;
+        o.centre = cv::Point2f(box.x + box.width / 2.0f, box.y + box.height / 2.0f);
+        o.features = 8;
+        return o;
+    };
+    const std::vector<TrackedObject> objs{obj(1, {100, 10, 40, 110}),   // the person, bottom at 120
+                                          obj(2, {105, 112, 24, 16}),   // at the feet (centre y 120)
+                                          obj(3, {150, 110, 20, 20}),   // beside them
+                                          obj(4, {110, 40, 20, 20}),    // on them, higher up
+                                          obj(5, {90, 125, 60, 140})};  // below, larger
+    TrackerParams p;
+    p.feet_below_share = 0.3, p.feet_top_share = 0.8, p.feet_x_share = 0, p.feet_min_aspect = 0;
+    std::vector<int> remap;
+    const auto kept = without_feet(objs, p, &remap);
+    std::vector<int> ids;
+    for (const auto& o : kept) ids.push_back(o.id);
+    EXPECT_EQ(ids, (std::vector<int>{1, 3, 4, 5}));
+    EXPECT_EQ(remap, (std::vector<int>{0, -1, 1, 2, 3}));
+    p.feet_below_share = 0;
+    EXPECT_EQ(without_feet(objs, p).size(), objs.size());
+    p.feet_below_share = 0.3, p.feet_min_aspect = 3.0;  // the person is not that upright
+    EXPECT_EQ(without_feet(objs, p).size(), objs.size());
+}
+
 TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsCentredOnTheLarger) {
     // change_centre: two patches of about one size side by side, one group; the median of all its
     // corners lies at the inner edge of one of them (as far from either centre as it can be), the median
