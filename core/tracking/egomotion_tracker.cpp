@@ -11,6 +11,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "tracking/paper_tracker.hpp"
 
@@ -1603,6 +1604,17 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 if (params_.shadow_max_achromatic >= 1.0) return true;
                 std::vector<cv::Point2f> pts;
                 for (int i : g) pts.push_back(to[i]);
+                if (gyro_frame && params_.shadow_upright_aspect > 0 && !pts.empty()) {
+                    const cv::Rect b = cv::boundingRect(pts);
+                    std::vector<float> ys;
+                    for (const auto& q : pts) ys.push_back(q.y);
+                    std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+                    const bool far = !background_.floor ||
+                                     floor_inverse_depth(background_, (ys[ys.size() / 2] - background_.cy) /
+                                                                          background_.focal) <
+                                         1.0 / params_.shadow_brightness_max_depth_m;
+                    if (far && b.height >= params_.shadow_upright_aspect * std::max(1, b.width)) return true;
+                }
                 if (shadow_share(pts, 3) <= params_.shadow_max_achromatic) return true;
                 const double brightness =
                     gyro_frame ? params_.gyro_shadow_max_brightness : params_.shadow_max_brightness;
@@ -1635,12 +1647,34 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             };
             // The groups that are detections: big enough, not a moving shadow (or their rescued corners).
             std::vector<int> kept_family;
+            std::unordered_set<int> confirmed_members;  // floor_group_tracked_share (lazily)
             auto keep_groups = [&](std::vector<std::vector<int>>& groups, std::vector<ObjectDetection>& out,
                                    std::vector<std::vector<int>>& kept, const std::vector<int>* fam) {
                 for (std::size_t gk = 0; gk < groups.size(); ++gk) {
                     auto& g = groups[gk];
                     for (int i : g) diag_[i].fate = 1;  // grouped, dropped for its size
                     if (static_cast<int>(g.size()) < params_.min_object_features) continue;
+                    if (gyro_frame && params_.floor_group_min_features > 0 && background_.floor &&
+                        static_cast<int>(g.size()) < params_.floor_group_min_features) {
+                        std::vector<float> ys;
+                        for (int i : g) ys.push_back(to[i].y);
+                        std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+                        int tracked = 0;
+                        if (params_.floor_group_tracked_share > 0) {
+                            if (confirmed_members.empty())
+                                for (const auto& [key, confirmed] : objects_.keys())
+                                    if (auto it = carried_.find(key); confirmed && it != carried_.end())
+                                        confirmed_members.insert(it->second.begin(), it->second.end());
+                            for (int i : g) tracked += confirmed_members.count(vectors[i].track_id) > 0;
+                        }
+                        const bool tracked_on = params_.floor_group_tracked_share > 0 &&
+                                                tracked >= params_.floor_group_tracked_share * g.size();
+                        if (!tracked_on &&
+                            floor_inverse_depth(background_,
+                                                (ys[ys.size() / 2] - background_.cy) / background_.focal) >
+                                1.0 / params_.floor_group_max_depth_m)
+                            continue;  // a small group on the near floor
+                    }
                     for (int i : g) diag_[i].fate = 2;  // ... dropped as a shadow
                     if (!not_shadow(g, params_.min_object_features)) continue;
                     if (params_.change_min_share > 0 && !change_.empty()) {

@@ -422,6 +422,17 @@ struct TrackerParams {
     double feet_below_share = 0.3;  // session 12: seeds 1 / 21 / 61 +0.8 / +1.2 / +0.7 points, recall -0.6 /
     double feet_top_share = 0.8;    // 0 / -0.2 (feet_min_aspect 1.5: +0.4 / +0.5 / 0, recall 0)
     double feet_x_share = 0;
+    // Session 12, frames with the prior, > 0: a group at least this many times taller than wide is no
+    // moving shadow (the shadow test is skipped: a floor shadow lies wide and low; a far person's group
+    // is upright). 0 = off.
+    double shadow_upright_aspect = 0;
+    // Session 12, frames with the prior, > 0: a group whose corners' median row shows the floor nearer
+    // than floor_group_max_depth_m needs at least this many corners (floor groups: shadows, the fitted
+    // translation's error near the feet, are small). 0 = off.
+    int floor_group_min_features = 0;
+    double floor_group_max_depth_m = 3;
+    double floor_group_tracked_share = 0;  // > 0: ... unless this share of its corners are a confirmed
+                                           // object's members (carry_members: a tracked ball rolls on)
     double feet_min_aspect = 0;  // ... and the other is upright: height >= this x width (one person)
 };
 
