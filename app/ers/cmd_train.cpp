@@ -1,6 +1,5 @@
 // `ers train`: trains an obstacle-recogniser bundle (cascade.xml, pca.yml, svm-wall.yml, svm-stairs.yml,
 // manifest.json) from an `ers dataset` directory or, without --data, from data the simulator makes.
-#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -17,6 +16,7 @@
 #include "options.hpp"
 #include "pipeline/recognition_evaluation.hpp"
 #include "recognition/cascade_xml.hpp"
+#include "recognition/frame_cache.hpp"
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_training.hpp"
 #include "sim/dataset.hpp"
@@ -58,85 +58,8 @@ std::string streams_key(const pipeline::SimulatedFramesParams& sp) {
 std::vector<recognition::LabelledFrame> cached_frames(
     const std::string& key, const std::function<std::vector<recognition::LabelledFrame>()>& make) {
     const char* dir = std::getenv("ERS_TRAIN_CACHE");
-    if (!dir || !*dir) return make();
-    std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the key
-    for (unsigned char c : key) h = (h ^ c) * 1099511628211ull;
-    char name[40];
-    std::snprintf(name, sizeof name, "%016llx.frames", static_cast<unsigned long long>(h));
-    const std::filesystem::path path = std::filesystem::path(dir) / name;
-    const std::string magic = "ers-train-frames-1";
-    auto read_i32 = [](std::istream& in) {
-        std::int32_t v = 0;
-        in.read(reinterpret_cast<char*>(&v), sizeof v);
-        return v;
-    };
-    if (std::ifstream in(path, std::ios::binary); in) {
-        std::string m(magic.size(), '\0');
-        in.read(m.data(), static_cast<std::streamsize>(m.size()));
-        const std::int32_t key_n = read_i32(in);
-        std::string k(static_cast<std::size_t>(std::max(0, key_n)), '\0');
-        in.read(k.data(), static_cast<std::streamsize>(k.size()));
-        const std::int32_t n = read_i32(in);
-        std::vector<recognition::LabelledFrame> frames;
-        if (in && m == magic && k == key && n >= 0) {
-            frames.resize(static_cast<std::size_t>(n));
-            for (auto& f : frames) {
-                f.cls = static_cast<ObstacleClass>(read_i32(in));
-                f.roi.x = read_i32(in);
-                f.roi.y = read_i32(in);
-                f.roi.width = read_i32(in);
-                f.roi.height = read_i32(in);
-                const int rows = read_i32(in), cols = read_i32(in), type = read_i32(in);
-                if (!in || rows < 0 || cols < 0) break;
-                if (rows > 0 && cols > 0) {
-                    f.image.create(rows, cols, type);
-                    in.read(reinterpret_cast<char*>(f.image.data),
-                            static_cast<std::streamsize>(f.image.total() * f.image.elemSize()));
-                }
-            }
-            if (in) {
-                std::cout << "data cache: read " << n << " frames from " << path.string() << "\n"
-                          << std::flush;
-                return frames;
-            }
-        }
-        std::cerr << "data cache: " << path.string() << " unreadable or of another key; drawing anew\n";
-    }
-    std::vector<recognition::LabelledFrame> frames = make();
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(::getpid());
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        auto write_i32 = [&out](std::int32_t v) { out.write(reinterpret_cast<const char*>(&v), sizeof v); };
-        out.write(magic.data(), static_cast<std::streamsize>(magic.size()));
-        write_i32(static_cast<std::int32_t>(key.size()));
-        out.write(key.data(), static_cast<std::streamsize>(key.size()));
-        write_i32(static_cast<std::int32_t>(frames.size()));
-        for (const auto& f : frames) {
-            write_i32(static_cast<std::int32_t>(f.cls));
-            write_i32(f.roi.x);
-            write_i32(f.roi.y);
-            write_i32(f.roi.width);
-            write_i32(f.roi.height);
-            const cv::Mat img = f.image.isContinuous() ? f.image : f.image.clone();
-            write_i32(img.rows);
-            write_i32(img.cols);
-            write_i32(img.type());
-            if (!img.empty())
-                out.write(reinterpret_cast<const char*>(img.data),
-                          static_cast<std::streamsize>(img.total() * img.elemSize()));
-        }
-        if (!out) {
-            std::cerr << "data cache: cannot write " << tmp.string() << "\n";
-            return frames;
-        }
-    }
-    std::filesystem::rename(tmp, path, ec);
-    if (!ec)
-        std::cout << "data cache: wrote " << frames.size() << " frames to " << path.string() << "\n"
-                  << std::flush;
-    return frames;
+    return recognition::cached_frames(dir ? std::filesystem::path(dir) : std::filesystem::path(), key, make,
+                                      &std::cout);
 }
 
 // --cascade-only: step 1 of train_obstacle_bundle on the same training split, cascade.xml and a manifest.
