@@ -345,10 +345,32 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
         for (int k = 0; k < 7; ++k) ex -= rx[7 * i + k] * p[k], ey -= ry[7 * i + k] * p[k];
         return ex * ex + ey * ey;
     };
+    // error2 for every vector at once, from the rows stored by coefficient (the same operations in the
+    // same order per vector, so the same values; the loop over the vectors vectorises).
+    std::vector<double> soa(14 * static_cast<std::size_t>(n)), e2(n);
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < 7; ++k) soa[k * n + i] = rx[7 * i + k], soa[(7 + k) * n + i] = ry[7 * i + k];
+    auto errors2 = [&](const Vec7& p) {
+        const double* X = soa.data();
+        const double* Y = X + 7 * static_cast<std::size_t>(n);
+        const double p0 = p[0], p1 = p[1], p2 = p[2], p3 = p[3], p4 = p[4], p5 = p[5], p6 = p[6];
+        for (int i = 0; i < n; ++i) {
+            double ex = dx[i], ey = dy[i];
+            ex -= X[i] * p0, ey -= Y[i] * p0;
+            ex -= X[n + i] * p1, ey -= Y[n + i] * p1;
+            ex -= X[2 * n + i] * p2, ey -= Y[2 * n + i] * p2;
+            ex -= X[3 * n + i] * p3, ey -= Y[3 * n + i] * p3;
+            ex -= X[4 * n + i] * p4, ey -= Y[4 * n + i] * p4;
+            ex -= X[5 * n + i] * p5, ey -= Y[5 * n + i] * p5;
+            ex -= X[6 * n + i] * p6, ey -= Y[6 * n + i] * p6;
+            e2[i] = ex * ex + ey * ey;
+        }
+    };
     auto count = [&](const Vec7& p, std::vector<int>* in) {
         int c = 0;
+        errors2(p);
         for (int i = 0; i < n; ++i)
-            if (error2(p, i) <= t2) {
+            if (e2[i] <= t2) {
                 ++c;
                 if (in) in->push_back(i);
             }
@@ -383,8 +405,9 @@ BackgroundMotion fit_rotation_floor(const std::vector<cv::Point2f>& from, const 
         std::fill(covered.begin(), covered.end(), 0);
         c = 0;
         int k = 0;
+        errors2(p);
         for (int i = 0; i < n; ++i)
-            if (error2(p, i) <= t2) {
+            if (e2[i] <= t2) {
                 ++c;
                 k += covered[cell_of[i]]++ < cap;
             }
