@@ -93,45 +93,6 @@ BackgroundMotion fit_homography_guided(const std::vector<cv::Point2f>& from,
 
 namespace {
 
-/// cv::solve(A, b, x, DECOMP_CHOLESKY) for a small symmetric positive-definite system, without its Mat
-/// wrappers and copies (the RANSAC loops solve ~175 of them per frame): the same operations in the same
-/// order as OpenCV's hal::Cholesky64f (CholImpl), so x is bit-identical; false (x = 0) when not positive
-/// definite, as cv::solve.
-template <int N>
-bool cholesky_solve(cv::Matx<double, N, N> L, const cv::Vec<double, N>& rhs, cv::Vec<double, N>& x) {
-    x = rhs;
-    double s;
-    for (int i = 0; i < N; ++i) {
-        int j = 0;
-        for (; j < i; ++j) {
-            s = L(i, j);
-            for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-            L(i, j) = s * L(j, j);
-        }
-        s = L(i, i);
-        for (int k = 0; k < j; ++k) {
-            const double t = L(i, k);
-            s -= t * t;
-        }
-        if (s < std::numeric_limits<double>::epsilon()) {
-            x = cv::Vec<double, N>::all(0);
-            return false;
-        }
-        L(i, i) = 1. / std::sqrt(s);
-    }
-    for (int i = 0; i < N; ++i) {
-        s = x[i];
-        for (int k = 0; k < i; ++k) s -= L(i, k) * x[k];
-        x[i] = s * L(i, i);
-    }
-    for (int i = N - 1; i >= 0; --i) {
-        s = x[i];
-        for (int k = N - 1; k > i; --k) s -= L(k, i) * x[k];
-        x[i] = s * L(i, i);
-    }
-    return true;
-}
-
 /// Rows of the linear rotation + expansion flow model at normalised point (a, b): flow / f =
 /// [a b, -(1 + a^2), b, a] . w (x), [1 + b^2, -a b, -a, b] . w (y), w = (wx, wy, wz, sigma).
 void rotation_rows(double a, double b, double* rx, double* ry) {

@@ -18,7 +18,9 @@
 //
 // Thread-safety: one thread per instance.
 
+#include <cmath>
 #include <functional>
+#include <limits>
 #include <unordered_map>
 
 #include "tracking/klt_tracker.hpp"
@@ -168,12 +170,51 @@ float achromatic_change(const cv::Mat& cur, const cv::Mat& prev, const Backgroun
 /// its surroundings is an object (TrackerParams::shadow_max_brightness).
 bool brighter_than_floor(const cv::Mat& bgr, const std::vector<cv::Point2f>& points, int radius,
                          double factor);
-/// `grey` (CV_8UC1) downsampled by `cell` (INTER_AREA) as CV_32F: the change map's input.
+/// cv::solve(A, b, x, DECOMP_CHOLESKY) for a small symmetric positive-definite system, without its Mat
+/// wrappers and copies (the RANSAC loops solve ~175 of them per frame): the same operations in the same
+/// order as OpenCV's hal::Cholesky64f (CholImpl), so x is bit-identical; false (x = 0) when not positive
+/// definite, as cv::solve.
+template <int N>
+inline bool cholesky_solve(cv::Matx<double, N, N> L, const cv::Vec<double, N>& rhs, cv::Vec<double, N>& x) {
+    x = rhs;
+    double s;
+    for (int i = 0; i < N; ++i) {
+        int j = 0;
+        for (; j < i; ++j) {
+            s = L(i, j);
+            for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
+            L(i, j) = s * L(j, j);
+        }
+        s = L(i, i);
+        for (int k = 0; k < j; ++k) {
+            const double t = L(i, k);
+            s -= t * t;
+        }
+        if (s < std::numeric_limits<double>::epsilon()) {
+            x = cv::Vec<double, N>::all(0);
+            return false;
+        }
+        L(i, i) = 1. / std::sqrt(s);
+    }
+    for (int i = 0; i < N; ++i) {
+        s = x[i];
+        for (int k = 0; k < i; ++k) s -= L(i, k) * x[k];
+        x[i] = s * L(i, i);
+    }
+    for (int i = N - 1; i >= 0; --i) {
+        s = x[i];
+        for (int k = N - 1; k > i; --k) s -= L(k, i) * x[k];
+        x[i] = s * L(i, i);
+    }
+    return true;
+}
+
 /// The objects less those at another's feet (TrackerParams::feet_below_share, feet_top_share, feet_x_share,
 /// feet_min_aspect; nothing dropped when feet_below_share <= 0); `remap` (may be null) gets each input's
 /// index in the result, or -1.
 std::vector<TrackedObject> without_feet(const std::vector<TrackedObject>& objects,
                                         const TrackerParams& params, std::vector<int>* remap = nullptr);
+/// `grey` (CV_8UC1) downsampled by `cell` (INTER_AREA) as CV_32F: the change map's input.
 cv::Mat change_input(const cv::Mat& grey, int cell);
 /// Motion-compensated change (TrackerParams::change_cell_px): `prev` and `cur` are change_input()s of two
 /// consecutive frames; `prev` is warped onto `cur` where the background model puts each cell back

@@ -547,6 +547,36 @@ TEST(EgoMotionChange, TheWarpedSceneAndAShadowChangeLittleAReplacedPatchMuch) {
     EXPECT_GT(mean_in(raw, still), 0.3) << "the camera's motion itself, uncompensated";
 }
 
+TEST(EgoMotionRansac, CholeskySolveIsOpenCVsBitForBit) {
+    // cholesky_solve (the RANSACs' small normal equations) gives cv::solve(DECOMP_CHOLESKY)'s x exactly,
+    // on random positive-definite 4 x 4 and 7 x 7 systems, and fails (x = 0) where it fails.
+    cv::RNG rng(3);
+    auto check = [&](auto tag) {
+        constexpr int N = decltype(tag)::value;
+        for (int trial = 0; trial < 200; ++trial) {
+            cv::Matx<double, N, N> a, ata;
+            cv::Vec<double, N> b, want, got;
+            for (int r = 0; r < N; ++r) {
+                b[r] = rng.uniform(-1.0, 1.0);
+                for (int c = 0; c < N; ++c)
+                    a(r, c) = rng.uniform(-1.0, 1.0) * std::pow(10.0, rng.uniform(-3, 2));
+            }
+            ata = a.t() * a;
+            for (int k = 0; k < N; ++k) ata(k, k) += trial % 3 == 0 ? 0.0 : 1e-3;
+            const bool ok_cv = cv::solve(ata, b, want, cv::DECOMP_CHOLESKY);
+            const bool ok = cholesky_solve(ata, b, got);
+            ASSERT_EQ(ok, ok_cv);
+            for (int k = 0; k < N; ++k) ASSERT_EQ(got[k], want[k]) << "N " << N << " trial " << trial;
+        }
+        cv::Matx<double, N, N> singular = cv::Matx<double, N, N>::zeros();
+        cv::Vec<double, N> b = cv::Vec<double, N>::all(1), x;
+        EXPECT_FALSE(cholesky_solve(singular, b, x));
+        EXPECT_EQ(cv::norm(x), 0.0);
+    };
+    check(std::integral_constant<int, 4>{});
+    check(std::integral_constant<int, 7>{});
+}
+
 TEST(EgoMotionChange, ChangeInputIsOpenCVsAreaResize) {
     // change_input's own cell mean (whole cells) equals cv::resize INTER_AREA + convertTo, value for
     // value, on random and on textured images; other sizes take cv::resize itself.
