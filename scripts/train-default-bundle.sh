@@ -30,6 +30,9 @@ TRAIN_DETECTION=${TRAIN_DETECTION:-resources/models/obstacles/training-detection
 RUN_DETECTION=${RUN_DETECTION:-resources/models/obstacles/manifest.json}
 MODE=${MODE:-parallel}
 [ -x "$ERS" ] || { echo "no ers binary at $ERS (set ERS=...)" >&2; exit 2; }
+for tool in jq bc python3; do  # the manifest's JSON, the timings, the cascade cut
+  command -v "$tool" > /dev/null || { echo "needs $tool (scripts/setup.sh installs it)" >&2; exit 2; }
+done
 rm -rf "$WORK" "$OUT"
 mkdir -p "$WORK"
 jq '{detection: .detection}' "$TRAIN_DETECTION" > "$WORK/detection.json"
