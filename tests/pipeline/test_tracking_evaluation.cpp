@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "pipeline/gyro_window.hpp"
 #include "pipeline/tracking_evaluation.hpp"
 #include "sim/robot.hpp"
 
@@ -175,6 +176,37 @@ TEST(EgoMotionInSimulation, IdStaysStableThroughAShortOcclusion) {
     ASSERT_FALSE(ids.empty()) << "the person was never tracked";
     // One id for the person over the stream, allowing one re-acquisition.
     EXPECT_LE(ids.size(), 2u);
+}
+
+TEST(EgoMotionInSimulation, FlowLabelsNameTheObjectTheyBelongTo) {
+    // Every flow vector marked as an object's names a reported object that has features this frame (the
+    // console colours it by that index), also after objects were dropped from the list (coasting ones, a
+    // person's feet tracked apart): a drop must not shift the labels of the objects after it. Walking
+    // camera with the gyro prior, as the pipeline runs it, over streams with several movers and occlusions.
+    int labelled = 0;
+    for (int index : {3, 5, 7, 8}) {
+        auto stream = tracking_stream(index, sim::MountKind::Walking, 21);
+        ASSERT_TRUE(stream.ok()) << stream.error().what();
+        sim::SimulatedRobot robot(stream->scenario, {320, 240}, 21);
+        auto tracker = tracking::make_tracker(tracking::Method::EgoMotion);
+        GyroWindow gyro;
+        for (int i = 0; i < 100; ++i) {
+            auto f = robot.next_frame();
+            gyro.add(robot.telemetry_until(f.t));
+            if (auto prior = gyro.rotation_to(f.t)) tracker->set_rotation_prior(*prior);
+            const auto r = tracker->process(f.image);
+            for (const auto& v : r.flow) {
+                if (!v.object) continue;
+                ++labelled;
+                ASSERT_GE(v.cluster, 0) << "stream " << index << " frame " << i;
+                ASSERT_LT(v.cluster, static_cast<int>(r.objects.size()))
+                    << "stream " << index << " frame " << i;
+                EXPECT_GT(r.objects[static_cast<std::size_t>(v.cluster)].features, 0)
+                    << "stream " << index << " frame " << i << ": a vector labelled with a coasting object";
+            }
+        }
+    }
+    EXPECT_GT(labelled, 1000);
 }
 
 TEST(ErsTrack, MissingFileFailsWithStatus2NamingIt) {
