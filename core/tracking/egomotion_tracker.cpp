@@ -2188,43 +2188,46 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         }
         carried_ = std::move(next);
     }
-    if (params_.report_coasting_frames > 0 && !grey.empty()) {
-        // Coasting objects (no features this frame) only while their predicted box stays in the frame.
-        const cv::Rect inside(0, 0, grey.cols, grey.rows);
-        std::erase_if(result.objects,
-                      [&](const TrackedObject& o) { return o.features == 0 && (o.bbox & inside) != o.bbox; });
-    }
-    if (params_.coast_min_moving > 0 && has_rotation_prior_ && !grey.empty() && background_.valid &&
-        (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0)) {
-        // Coasting objects only while corners still move under their predicted box (coast_min_moving).
-        const int m = static_cast<int>(std::lround(params_.coast_moving_margin_px));
+    // Drops the objects `drop` picks, keeping det_to_obj (each detection's object index, which labels its
+    // flow vectors) pointing at the same objects.
+    auto drop_objects = [&](const auto& drop) {
         std::vector<int> remap(result.objects.size(), -1);
         std::vector<TrackedObject> kept;
         for (std::size_t k = 0; k < result.objects.size(); ++k) {
-            const TrackedObject& o = result.objects[k];
-            if (o.features == 0) {
-                const cv::Rect r(o.bbox.x - m, o.bbox.y - m, o.bbox.width + 2 * m, o.bbox.height + 2 * m);
-                int c = 0;
-                for (const auto& p : moving_now) c += r.contains(cv::Point(cvRound(p.x), cvRound(p.y)));
-                if (c < params_.coast_min_moving) continue;
-            }
+            if (drop(k)) continue;
             remap[k] = static_cast<int>(kept.size());
-            kept.push_back(o);
+            kept.push_back(std::move(result.objects[k]));
         }
-        if (kept.size() != result.objects.size()) {
-            result.objects = std::move(kept);
-            for (int& d : det_to_obj) d = d >= 0 ? remap[d] : -1;
-        }
+        result.objects = std::move(kept);
+        for (int& d : det_to_obj) d = d >= 0 ? remap[d] : -1;
+    };
+    if (params_.report_coasting_frames > 0 && !grey.empty()) {
+        // Coasting objects (no features this frame) only while their predicted box stays in the frame.
+        const cv::Rect inside(0, 0, grey.cols, grey.rows);
+        drop_objects([&](std::size_t k) {
+            const TrackedObject& o = result.objects[k];
+            return o.features == 0 && (o.bbox & inside) != o.bbox;
+        });
     }
-    if (params_.feet_below_share > 0 && has_rotation_prior_ && !grey.empty() && background_.valid &&
-        (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0) && result.objects.size() >= 2) {
+    const bool prior_frame = has_rotation_prior_ && !grey.empty() && background_.valid &&
+                             (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
+    if (params_.coast_min_moving > 0 && prior_frame) {
+        // Coasting objects only while corners still move under their predicted box (coast_min_moving).
+        const int m = static_cast<int>(std::lround(params_.coast_moving_margin_px));
+        drop_objects([&](std::size_t k) {
+            const TrackedObject& o = result.objects[k];
+            if (o.features != 0) return false;
+            const cv::Rect r(o.bbox.x - m, o.bbox.y - m, o.bbox.width + 2 * m, o.bbox.height + 2 * m);
+            int c = 0;
+            for (const auto& p : moving_now) c += r.contains(cv::Point(cvRound(p.x), cvRound(p.y)));
+            return c < params_.coast_min_moving;
+        });
+    }
+    if (params_.feet_below_share > 0 && prior_frame && result.objects.size() >= 2) {
         // An object at another's feet (feet_below_share): the person's feet or shadow, tracked apart.
-        std::vector<int> remap;
-        std::vector<TrackedObject> kept = without_feet(result.objects, params_, &remap);
-        if (kept.size() != result.objects.size()) {
-            result.objects = std::move(kept);
-            for (int& d : det_to_obj) d = d >= 0 ? remap[d] : -1;
-        }
+        std::vector<int> feet;
+        without_feet(result.objects, params_, &feet);  // -1: at another's feet
+        drop_objects([&](std::size_t k) { return feet[k] < 0; });
     }
     for (std::size_t j = 0; j < members.size(); ++j) {
         for (int i : members[j]) {
