@@ -19,6 +19,17 @@ inline cv::Mat texture(cv::Size size, unsigned seed, double blur_sigma = 1.5) {
     return out;
 }
 
+/// A flat grey floor with 12 small textured anchors along its top and bottom edges: few static corners,
+/// so the movers' groups dominate while the background model still has points to fit.
+inline cv::Mat anchored_flat_background() {
+    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
+    for (int k = 0; k < 12; ++k) {
+        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
+        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
+    }
+    return bg;
+}
+
 /// A moving patch: its own texture, top-left corner at `origin + velocity * frame` (pixels).
 struct Patch {
     cv::Mat texture;  // CV_8UC1

@@ -401,11 +401,7 @@ TEST(EgoMotionTracker, WithTheGyroAGroupsCentreIsItsCornersMedian) {
     // shadow or a second mover linked to the first): one group, most of its corners on the big patch. Its
     // centroid lies right of the big patch; the median of its corners (gyro_median_centre, frames with a
     // rotation prior) on it. The camera stands still and the prior says so.
-    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
-    for (int k = 0; k < 12; ++k) {
-        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
-        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
-    }
+    const cv::Mat bg = anchored_flat_background();
     auto camera = [](int) { return cv::Matx33d::eye(); };
     std::vector<Patch> patches{{texture({44, 60}, 70, 1.2), {40, 80}, {3, 0}}};
     for (int k = 0; k < 4; ++k)
@@ -604,11 +600,7 @@ namespace {
 /// ball rolling beside a cart. The number of frames (of 18, from the 6th) with two objects, one centre
 /// on each patch.
 int frames_with_both(const TrackerParams& p) {
-    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
-    for (int k = 0; k < 12; ++k) {
-        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
-        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
-    }
+    const cv::Mat bg = anchored_flat_background();
     auto camera = [](int) { return cv::Matx33d::eye(); };
     const std::vector<Patch> patches{{texture({60, 56}, 70, 1.2), {40, 80}, {3, 0}},
                                      {texture({32, 32}, 71, 1.2), {124, 104}, {3, 0}}};
@@ -646,11 +638,7 @@ TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillF
     // coast_min_moving: a patch moves for 10 frames, then is gone (the flat floor again). Its track
     // coasts (report_coasting_frames 3); with the rule it is not reported, as nothing moves under its
     // predicted box. While the patch is there, it is reported either way.
-    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
-    for (int k = 0; k < 12; ++k) {
-        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
-        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
-    }
+    const cv::Mat bg = anchored_flat_background();
     auto camera = [](int) { return cv::Matx33d::eye(); };
     const std::vector<Patch> patch{{texture({48, 48}, 74, 1.2), {60, 90}, {3, 0}}};
     auto reported = [&](int min_moving, int& while_there) {  // objects reported after it vanished
@@ -709,11 +697,7 @@ TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsCentredOnTheLarger) {
     // change_centre: two patches of about one size side by side, one group; the median of all its
     // corners lies at the inner edge of one of them (as far from either centre as it can be), the median
     // of the larger blob's corners near that patch's centre.
-    cv::Mat bg(240, 320, CV_8UC1, cv::Scalar(128));
-    for (int k = 0; k < 12; ++k) {
-        const cv::Rect r(10 + (k % 6) * 52, 10 + (k / 6) * 200, 12, 12);
-        texture(r.size(), 60u + k, 1.2).copyTo(bg(r));
-    }
+    const cv::Mat bg = anchored_flat_background();
     auto camera = [](int) { return cv::Matx33d::eye(); };
     const std::vector<Patch> patches{{texture({44, 56}, 72, 1.2), {40, 80}, {3, 0}},
                                      {texture({40, 56}, 73, 1.2), {108, 80}, {3, 0}}};
