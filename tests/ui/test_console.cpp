@@ -167,6 +167,37 @@ class ConsoleTest : public QObject {
         QCOMPARE(panel.sourcesText(), QString("-"));
     }
 
+    void recognitionPanelNamesTheClimbInForce() {
+        // Climbing a flight, the camera sees the landing's far wall and fusion's class turns "wall": the
+        // panel still names the stairs being climbed, with the geometry sent, and what the camera sees.
+        RecognitionPanel panel;
+        pipeline::FrameResult r;
+        r.verdict.cls = fusion::ObstacleClass::Wall;
+        r.verdict.distance.valid = true;
+        r.verdict.distance.distance_m = 0.1;
+        r.verdict.distance.sd_m = 0.01;
+        r.command.action = fusion::Action::ClimbStairs;
+        r.command.riser_m = 0.035;
+        r.command.tread_m = 0.105;
+        r.command.steps = 3;
+        panel.showResult(r);
+        QCOMPARE(panel.className(), QString("stairs (climbing; camera sees wall)"));
+        QCOMPARE(panel.geometryText(), QString("riser 3.5 cm, tread 10.5 cm, 3 steps"));
+        QVERIFY(panel.movable());
+        r.verdict.cls = fusion::ObstacleClass::Stairs;
+        r.verdict.geometry.riser_m = 0.036;
+        panel.showResult(r);
+        QCOMPARE(panel.className(), QString("stairs (climbing)"));
+        QVERIFY(panel.geometryText().startsWith("riser 3.6 cm"));  // the verdict's own, when it agrees
+        r.command.manual = true;  // the operator drives: no claim about a climb
+        r.verdict.cls = fusion::ObstacleClass::Wall;
+        panel.showResult(r);
+        QCOMPARE(panel.className(), QString("wall"));
+        r.command = fusion::Command{};
+        panel.showResult(r);
+        QCOMPARE(panel.className(), QString("wall"));
+    }
+
     void ptyLinkShowsTelemetry() {
         Console c(tmp_.filePath("link.ini"));
         QVERIFY(c.session.openScenario("open-floor", 1, /*connect_robot=*/true));

@@ -157,15 +157,36 @@ void RecognitionPanel::setAvailable(bool available, const QString& why) {
 }
 
 void RecognitionPanel::showResult(const pipeline::FrameResult& r) {
-    const auto& v = r.verdict;
+    // A climb in force: the robot is on the flight or the ramp, and the camera looks past it (a landing's
+    // far wall reads "wall"). The panel names what is being climbed, with the geometry it was sent, and
+    // what the camera sees now.
+    const fusion::Command& c = r.command;
+    const auto climbed = c.manual                                  ? fusion::ObstacleClass::None
+                         : c.action == fusion::Action::ClimbStairs ? fusion::ObstacleClass::Stairs
+                         : c.action == fusion::Action::ClimbSlope  ? fusion::ObstacleClass::Slope
+                                                                   : fusion::ObstacleClass::None;
+    fusion::Verdict v = r.verdict;
+    QString note = v.forced ? tr(" (forced)") : v.remembered ? tr(" (remembered)") : QString();
+    if (climbed != fusion::ObstacleClass::None && !v.forced) {
+        const auto seen = v.cls != fusion::ObstacleClass::None ? v.cls : r.recognition.cls;
+        note = seen == climbed
+                   ? tr(" (climbing)")
+                   : tr(" (climbing; camera sees %1)").arg(QString::fromLatin1(fusion::to_string(seen)));
+        if (v.cls != climbed) {
+            v.cls = climbed;
+            v.climbable = true;
+            v.geometry.riser_m = c.riser_m;
+            v.geometry.tread_m = c.tread_m;
+            v.geometry.steps = c.steps;
+            v.geometry.slope_deg = c.slope_deg;
+        }
+    }
     const bool detected =
         v.cls != fusion::ObstacleClass::None || (r.recognition.available && r.recognition.detected);
     detected_->setOn(detected);
     movable_->setOn(detected && (v.climbable || r.recognition.climbable));
     const auto cls = v.cls != fusion::ObstacleClass::None ? v.cls : r.recognition.cls;
-    class_->setText(QString::fromLatin1(fusion::to_string(cls)) + (v.forced       ? tr(" (forced)")
-                                                                   : v.remembered ? tr(" (remembered)")
-                                                                                  : QString()));
+    class_->setText(QString::fromLatin1(fusion::to_string(cls)) + note);
     distance_->setText(distance_text(v.distance));
     sources_->setText(sources_text(v.distance));
     sources_->setToolTip(v.distance.out_of_range
