@@ -162,9 +162,11 @@ int run_headless(ui::ConsoleSession& session, const ConsoleOptions& o) {
                 static_cast<unsigned long long>(stats.dropped));
     std::printf("  recognition %s%s\n", c.recognitionAvailable() ? "on" : "unavailable: ",
                 c.recognitionAvailable() ? "" : qPrintable(c.recognitionError()));
-    std::printf("  last frame %d: verdict %s, distance %s, %s; command %s\n", last.frame,
-                fusion::to_string(last.verdict.cls), qPrintable(ui::distance_text(last.verdict.distance)),
-                qPrintable(ui::geometry_text(last.verdict)), qPrintable(ui::command_text(last.command)));
+    QString note;
+    const fusion::Verdict v = ui::shown_verdict(last, &note);
+    std::printf("  last frame %d: verdict %s%s, distance %s, %s; command %s\n", last.frame,
+                fusion::to_string(v.cls), qPrintable(note), qPrintable(ui::distance_text(v.distance)),
+                qPrintable(ui::geometry_text(v)), qPrintable(ui::command_text(last.command)));
     std::printf("  commands over the run:");
     for (const auto& [a, n] : actions) std::printf(" %s=%d", a.c_str(), n);
     std::printf(

@@ -156,22 +156,19 @@ void RecognitionPanel::setAvailable(bool available, const QString& why) {
     unavailable_->setText(tr("Recognition unavailable: %1").arg(why));
 }
 
-void RecognitionPanel::showResult(const pipeline::FrameResult& r) {
-    // A climb in force: the robot is on the flight or the ramp, and the camera looks past it (a landing's
-    // far wall reads "wall"). The panel names what is being climbed, with the geometry it was sent, and
-    // what the camera sees now.
+fusion::Verdict shown_verdict(const pipeline::FrameResult& r, QString* note) {
     const fusion::Command& c = r.command;
     const auto climbed = c.manual                                  ? fusion::ObstacleClass::None
                          : c.action == fusion::Action::ClimbStairs ? fusion::ObstacleClass::Stairs
                          : c.action == fusion::Action::ClimbSlope  ? fusion::ObstacleClass::Slope
                                                                    : fusion::ObstacleClass::None;
     fusion::Verdict v = r.verdict;
-    QString note = v.forced ? tr(" (forced)") : v.remembered ? tr(" (remembered)") : QString();
+    QString n = v.forced ? QObject::tr(" (forced)") : v.remembered ? QObject::tr(" (remembered)") : QString();
     if (climbed != fusion::ObstacleClass::None && !v.forced) {
         const auto seen = v.cls != fusion::ObstacleClass::None ? v.cls : r.recognition.cls;
-        note = seen == climbed
-                   ? tr(" (climbing)")
-                   : tr(" (climbing; camera sees %1)").arg(QString::fromLatin1(fusion::to_string(seen)));
+        n = seen == climbed ? QObject::tr(" (climbing)")
+                            : QObject::tr(" (climbing; camera sees %1)")
+                                  .arg(QString::fromLatin1(fusion::to_string(seen)));
         if (v.cls != climbed) {
             v.cls = climbed;
             v.climbable = true;
@@ -181,6 +178,13 @@ void RecognitionPanel::showResult(const pipeline::FrameResult& r) {
             v.geometry.slope_deg = c.slope_deg;
         }
     }
+    if (note) *note = n;
+    return v;
+}
+
+void RecognitionPanel::showResult(const pipeline::FrameResult& r) {
+    QString note;
+    const fusion::Verdict v = shown_verdict(r, &note);
     const bool detected =
         v.cls != fusion::ObstacleClass::None || (r.recognition.available && r.recognition.detected);
     detected_->setOn(detected);

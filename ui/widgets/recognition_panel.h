@@ -60,6 +60,11 @@ QString distance_text(const fusion::FusedDistance& d);
 /// disagreeing one.
 QString sources_text(const fusion::FusedDistance& d);
 QString geometry_text(const fusion::Verdict& v);
+/// The verdict as the operator reads it, and the note after its class (" (forced)", " (remembered)"). While
+/// a climb is in force the robot is on the flight or the ramp and the camera looks past it (a landing's far
+/// wall reads "wall"): the class is the one climbed, with the geometry sent, and the note says "(climbing)"
+/// or "(climbing; camera sees wall)".
+fusion::Verdict shown_verdict(const pipeline::FrameResult& r, QString* note);
 QString command_text(const fusion::Command& c);
 
 }  // namespace ers::ui
