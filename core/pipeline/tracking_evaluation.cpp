@@ -149,6 +149,82 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
                 o << "],";
             }
         }
+        if (bg && bg->valid && bg->floor) {
+            // Plane + parallax: a static corner off the floor moves, after the model, along the
+            // translation's flow direction there (away from the heading); its share among the object's
+            // corners (cos > 0.9, residual > 0.3 px) and their median cos.
+            std::vector<double> cs, ct, ctr, own;
+            int along = 0;
+            for (const auto& f : r.flow) {
+                if (f.cluster != static_cast<int>(k) || !f.object) continue;
+                const cv::Point2f res = f.to - tracking::predict(*bg, f.from);
+                const double a = (f.from.x - bg->cx) / bg->focal, b = (f.from.y - bg->cy) / bg->focal;
+                const cv::Vec3d& t = bg->translation;
+                const double dx = -t[0] + a * t[2], dy = -t[1] + b * t[2];
+                const double nr = std::hypot(res.x, res.y), nd = std::hypot(dx, dy);
+                if (nr < 1e-6 || nd < 1e-12) continue;
+                const double c = (res.x * dx + res.y * dy) / (nr * nd);
+                cs.push_back(c);
+                along += c > 0.9 && nr > 0.3;
+                cv::Point2f qs;
+                if (static_flow && static_flow(f.from, qs)) {
+                    const cv::Point2f tr = qs - rotation_flow(f.from);  // the true translation's flow
+                    const double ntr = std::hypot(tr.x, tr.y);
+                    if (ntr > 1e-6) {
+                        ct.push_back((tr.x * dx + tr.y * dy) / (ntr * nd));
+                        const cv::Point2f rt = f.to - qs;  // the corner's own motion (truth)
+                        ctr.push_back((res.x * tr.x + res.y * tr.y) / (nr * ntr));
+                        own.push_back(std::hypot(rt.x, rt.y));
+                    }
+                }
+            }
+            if (!cs.empty()) {
+                std::sort(cs.begin(), cs.end());
+                o << "\"par\":[" << cs.size() << "," << static_cast<double>(along) / cs.size() << ","
+                  << cs[cs.size() / 2] << "],";
+                auto med = [](std::vector<double> v) {
+                    if (v.empty()) return -9.0;
+                    std::sort(v.begin(), v.end());
+                    return v[v.size() / 2];
+                };
+                o << "\"part\":[" << med(ct) << "," << med(ctr) << "," << med(own) << "],";
+                // The object's median residual against the median residual of the other corners in a
+                // ring around its box (the local background: a static structure's parallax is shared).
+                std::vector<double> ox, oy, rx, ry;
+                const cv::Rect bb = ob.bbox;
+                for (const auto& f : r.flow) {
+                    const cv::Point2f res = f.to - tracking::predict(*bg, f.from);
+                    if (f.cluster == static_cast<int>(k) && f.object) {
+                        ox.push_back(res.x), oy.push_back(res.y);
+                        continue;
+                    }
+                    if (f.object) continue;
+                    const double ddx = std::max({bb.x - f.to.x, 0.0f, f.to.x - (bb.x + bb.width)});
+                    const double ddy = std::max({bb.y - f.to.y, 0.0f, f.to.y - (bb.y + bb.height)});
+                    const double dd = std::max(ddx, ddy);
+                    if (dd > 0 && dd <= 25) rx.push_back(res.x), ry.push_back(res.y);
+                }
+                {
+                    // cos of each corner's residual with the ray from the heading's focus (the image
+                    // centre's column on the horizon row) through it: static parallax is radial.
+                    const double ex = bg->cx, ey = bg->cy - bg->focal * bg->floor_sin / bg->floor_cos;
+                    std::vector<double> cr;
+                    for (const auto& f : r.flow) {
+                        if (f.cluster != static_cast<int>(k) || !f.object) continue;
+                        const cv::Point2f res = f.to - tracking::predict(*bg, f.from);
+                        const double px = f.from.x - ex, py = f.from.y - ey;
+                        const double nr = std::hypot(res.x, res.y), np = std::hypot(px, py);
+                        if (nr > 1e-6 && np > 1e-6) cr.push_back((res.x * px + res.y * py) / (nr * np));
+                    }
+                    if (!cr.empty()) o << "\"rad\":" << med(cr) << ",";
+                }
+                if (!rx.empty() && !ox.empty()) {
+                    const double mox = med(ox), moy = med(oy), mrx = med(rx), mry = med(ry);
+                    o << "\"ring\":[" << rx.size() << "," << std::hypot(mrx, mry) << ","
+                      << std::hypot(mox, moy) << "," << std::hypot(mox - mrx, moy - mry) << "],";
+                }
+            }
+        }
         o << "\"on\":{";
         bool first = true;
         for (const auto& [name, c] : on) o << (first ? "" : ",") << "\"" << name << "\":" << c, first = false;

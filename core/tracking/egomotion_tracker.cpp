@@ -885,6 +885,7 @@ void EgoMotionTracker::reset() {
     last_mover_.clear();
     history_.clear();
     carried_.clear();
+    still_history_.clear();
     yaw_mean_px_ = 0;
     has_rotation_prior_ = false;
     frame_ = 0;
@@ -1017,6 +1018,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     std::vector<int> carry_ids, carry_still;                // per flow index: corner id, frames still
     std::vector<cv::Point2f> carry_res;                     // ... and its residual vector
     std::vector<cv::Point2f> moving_now;                    // coast_min_moving: corners that move now
+    std::vector<float> det_change;  // still_small_max_features: per detection, its corners' median change
     if (grey.empty()) {
         klt_.reset();
         streak_.clear();
@@ -2107,6 +2109,47 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             }
         }
         history_ = std::move(history);
+        if (params_.still_small_max_features > 0 && change_possible && !detections.empty()) {
+            // still_small_max_features: the median change under each small detection's corners (the map
+            // made, or grown, over the cells they cover).
+            const int cell = params_.change_cell_px, margin = params_.change_dilate + 1;
+            cv::Rect roi;
+            for (std::size_t j = 0; j < detections.size() && j < members.size(); ++j) {
+                const auto& g = members[j];
+                if (g.empty() || static_cast<int>(g.size()) > params_.still_small_max_features) continue;
+                std::vector<cv::Point2f> pts;
+                for (int i : g) pts.push_back(result.flow[i].to);
+                const cv::Rect b = cv::boundingRect(pts);
+                const cv::Rect c(b.x / cell - margin, b.y / cell - margin, b.width / cell + 1 + 2 * margin,
+                                 b.height / cell + 1 + 2 * margin);
+                roi = roi.area() > 0 ? (roi | c) : c;
+            }
+            if (roi.area() > 0) {
+                roi &= cv::Rect(0, 0, small.cols, small.rows);
+                if (change_.empty() || change_roi.area() == 0) {
+                    make_change(roi);
+                } else if ((roi & change_roi) != roi) {
+                    // Only the new cells (a cell's value does not depend on the ROI it was made in).
+                    const cv::Mat have = change_;
+                    const cv::Rect had = change_roi;
+                    make_change(roi);
+                    have(had).copyTo(change_(had));
+                    change_roi = roi | had;
+                }
+                for (std::size_t i = 0; i < diag_.size(); ++i)
+                    diag_[i].change = change_at(change_, result.flow[i].to, cell, params_.change_dilate);
+                det_change.assign(detections.size(), -1.f);
+                for (std::size_t j = 0; j < detections.size() && j < members.size(); ++j) {
+                    const auto& g = members[j];
+                    if (g.empty() || static_cast<int>(g.size()) > params_.still_small_max_features) continue;
+                    std::vector<float> v;
+                    for (int i : g)
+                        v.push_back(change_at(change_, result.flow[i].to, cell, params_.change_dilate));
+                    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+                    det_change[j] = v[v.size() / 2];
+                }
+            }
+        }
         if (params_.change_cell_px > 0) {
             if (gyro_frame) {
                 prev2_small_ = prev_small_, prev_small_ = small;
@@ -2222,6 +2265,47 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             for (const auto& p : moving_now) c += r.contains(cv::Point(cvRound(p.x), cvRound(p.y)));
             return c < params_.coast_min_moving;
         });
+    }
+    if (params_.still_small_max_features > 0 && prior_frame && !det_change.empty()) {
+        // A small object that stayed on no change (still_small_max_features): a corner sliding where a
+        // near edge crosses a far one, not a mover; reported only while another object is (apart from it).
+        std::vector<uchar> still(result.objects.size(), 0);
+        const int win = std::clamp(params_.still_small_frames, 1, 31);
+        for (std::size_t j = 0; j < det_change.size() && j < det_to_obj.size(); ++j) {
+            const int k = det_to_obj[j], key = j < det_to_key.size() ? det_to_key[j] : -1;
+            if (k < 0 || key < 0 || det_change[j] < 0) continue;
+            const TrackedObject& o = result.objects[static_cast<std::size_t>(k)];
+            if (o.features <= 0 || o.features > params_.still_small_max_features) continue;
+            const bool now = det_change[j] < params_.still_small_max_change;
+            auto& h = still_history_[key];
+            h.bits = ((h.bits << 1) | (now ? 1u : 0u)) & ((1u << win) - 1u);
+            h.count = std::min(h.count + 1, win);
+            if (now && h.count >= win && std::popcount(h.bits) >= params_.still_small_min_frames)
+                still[static_cast<std::size_t>(k)] = 1;
+        }
+        const int apart = static_cast<int>(std::lround(params_.still_small_apart_px));
+        auto gap = [](const cv::Rect& a, const cv::Rect& b) {
+            return std::max({a.x - (b.x + b.width), b.x - (a.x + a.width), a.y - (b.y + b.height),
+                             b.y - (a.y + a.height), 0});
+        };
+        std::vector<uchar> drop(result.objects.size(), 0);
+        for (std::size_t k = 0; k < result.objects.size(); ++k) {
+            if (!still[k]) continue;
+            const TrackedObject& o = result.objects[k];
+            for (std::size_t m = 0; m < result.objects.size() && !drop[k]; ++m)
+                drop[k] = m != k && result.objects[m].features >= o.features &&
+                          gap(result.objects[m].bbox, o.bbox) > apart;
+        }
+        drop_objects([&](std::size_t k) { return drop[k] != 0; });
+        // Forget the tracks that ended.
+        if (still_history_.size() > 2 * result.objects.size() + 8) {
+            std::unordered_map<int, StillHistory> alive;
+            for (const auto& [key, confirmed] : objects_.keys()) {
+                (void)confirmed;
+                if (auto it = still_history_.find(key); it != still_history_.end()) alive.emplace(*it);
+            }
+            still_history_ = std::move(alive);
+        }
     }
     if (params_.feet_below_share > 0 && prior_frame && result.objects.size() >= 2) {
         // An object at another's feet (feet_below_share): the person's feet or shadow, tracked apart.

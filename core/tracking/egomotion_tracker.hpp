@@ -292,6 +292,11 @@ class EgoMotionTracker : public Tracker {
     };
     std::unordered_map<int, std::vector<int>> carried_;  // object key -> member corner ids
     std::unordered_map<int, CornerHistory> history_;     // corner id -> its history (live corners only)
+    struct StillHistory {
+        unsigned bits = 0;  // still_small_max_features: the last frames' "on no change" flags (bit 0: now)
+        int count = 0;
+    };
+    std::unordered_map<int, StillHistory> still_history_;  // object key -> its small detections' flags
     int frame_ = 0;
     std::vector<CornerDiag> diag_;
     double diag_threshold_ = 0, diag_window_threshold_ = 0;

@@ -407,6 +407,20 @@ struct TrackerParams {
     bool change_split_side_by_side = true;  // ... only parts whose x ranges do not overlap
     double change_split_min_aspect =
         1.0;  // > 0: ... and parts (but the largest) at least this tall per width
+    // Session 13, frames with the prior and the change map, > 0: a reported object of at most this many
+    // features whose corners' median change (change_at, change_dilate) is under still_small_max_change is
+    // not reported (a corner sliding where a near edge crosses a far one: a pillar's edge on the horizon,
+    // a box's end; the static scene's own LK slips). The map is made over such detections' cells too.
+    // Only when the track's detection was also on no change in still_small_min_frames of its last
+    // still_small_frames small detections (a static slip persists; a slow mover's parts flicker) and
+    // another reported object with at least as many features lies more than still_small_apart_px from its
+    // box (so the frame still reports a mover; parts of one object lie within it).
+    int still_small_max_features =
+        16;  // session 13: seeds 1 / 21 / 61 +0.2 / +0.1 / +1.4 points, recall 0 / -0.2 / -0.1
+    double still_small_max_change = 0.5;
+    int still_small_frames = 5;
+    int still_small_min_frames = 4;
+    double still_small_apart_px = 20;
     // Session 12, frames with the prior: a coasting object (no features this frame) is reported only while
     // its predicted box (grown by coast_moving_margin_px) holds at least this many corners that move now
     // (residual over coast_moving_factor x their mover threshold, or their window sum steadily over its

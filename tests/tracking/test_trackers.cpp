@@ -723,3 +723,42 @@ TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsCentredOnTheLarger) {
     EXPECT_GT(without, 14.0f) << "the inner edge";
     EXPECT_LT(with, 8.0f);
 }
+
+namespace {
+/// Frames of a still camera over the anchored flat floor: a large finely textured patch moving 3 px per
+/// frame (a mover: the change map lights up under it) and, ~100 px from it, a small smooth patch creeping
+/// 1.2 px per frame (its residual is over the mover threshold, but a smooth texture shifted by about a
+/// pixel correlates with itself over the map's cells: no change). Summed over the frames from the 8th:
+/// {objects reported, of them centred on the small patch}.
+std::pair<int, int> still_small_reports(const TrackerParams& p) {
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patches{{texture({56, 56}, 81, 1.2), {40, 40}, {3, 0}},
+                                     {texture({24, 24}, 82, 2.0), {200, 150}, {1.2f, 0}}};
+    EgoMotionTracker tracker(p);
+    int reported = 0, on_small = 0;
+    for (int i = 0; i < 20; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const auto r = tracker.process(render(bg, camera, patches, i));
+        if (i < 8) continue;
+        const cv::Point2f tl = patches[1].origin + patches[1].velocity * static_cast<float>(i);
+        const cv::Rect2f small(tl - cv::Point2f(4, 4), cv::Size2f(28, 28));
+        reported += static_cast<int>(r.objects.size());
+        for (const auto& o : r.objects) on_small += small.contains(o.centre);
+    }
+    return {reported, on_small};
+}
+}  // namespace
+
+TEST(EgoMotionStill, WithTheGyroASmallGroupLongOnNoChangeIsNotReportedBesideAnother) {
+    // still_small_max_features: the small group stays on no change frame after frame while the large
+    // mover is reported apart from it, so it is not reported; off, it is.
+    TrackerParams p;
+    p.still_small_max_features = 0;
+    const auto [without_all, without_small] = still_small_reports(p);
+    p.still_small_max_features = 16;
+    const auto [with_all, with_small] = still_small_reports(p);
+    EXPECT_GE(without_small, 8) << "the creeping patch is a mover without the rule";
+    EXPECT_EQ(with_small, 0);
+    EXPECT_EQ(with_all - with_small, without_all - without_small) << "the large mover stays";
+}
