@@ -2272,12 +2272,12 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         std::vector<uchar> still(result.objects.size(), 0);
         const int win = std::clamp(params_.still_small_frames, 1, 31);
         for (std::size_t j = 0; j < det_change.size() && j < det_to_obj.size(); ++j) {
-            const int k = det_to_obj[j], key = j < det_to_key.size() ? det_to_key[j] : -1;
-            if (k < 0 || key < 0 || det_change[j] < 0) continue;
+            const int k = det_to_obj[j];
+            if (k < 0 || det_change[j] < 0) continue;
             const TrackedObject& o = result.objects[static_cast<std::size_t>(k)];
             if (o.features <= 0 || o.features > params_.still_small_max_features) continue;
             const bool now = det_change[j] < params_.still_small_max_change;
-            auto& h = still_history_[key];
+            auto& h = still_history_[o.id];
             h.bits = ((h.bits << 1) | (now ? 1u : 0u)) & ((1u << win) - 1u);
             h.count = std::min(h.count + 1, win);
             if (now && h.count >= win && std::popcount(h.bits) >= params_.still_small_min_frames)
@@ -2300,10 +2300,8 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         // Forget the tracks that ended.
         if (still_history_.size() > 2 * result.objects.size() + 8) {
             std::unordered_map<int, StillHistory> alive;
-            for (const auto& [key, confirmed] : objects_.keys()) {
-                (void)confirmed;
-                if (auto it = still_history_.find(key); it != still_history_.end()) alive.emplace(*it);
-            }
+            for (const auto& o : result.objects)
+                if (auto it = still_history_.find(o.id); it != still_history_.end()) alive.emplace(*it);
             still_history_ = std::move(alive);
         }
     }

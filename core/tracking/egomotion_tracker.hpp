@@ -296,7 +296,7 @@ class EgoMotionTracker : public Tracker {
         unsigned bits = 0;  // still_small_max_features: the last frames' "on no change" flags (bit 0: now)
         int count = 0;
     };
-    std::unordered_map<int, StillHistory> still_history_;  // object key -> its small detections' flags
+    std::unordered_map<int, StillHistory> still_history_;  // object id -> its small detections' flags
     int frame_ = 0;
     std::vector<CornerDiag> diag_;
     double diag_threshold_ = 0, diag_window_threshold_ = 0;
