@@ -2296,14 +2296,14 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 drop[k] = m != k && result.objects[m].features >= o.features &&
                           gap(result.objects[m].bbox, o.bbox) > apart;
         }
-        drop_objects([&](std::size_t k) { return drop[k] != 0; });
-        // Forget the tracks that ended.
+        // Forget the objects that ended (those reported now, the dropped ones too, stay).
         if (still_history_.size() > 2 * result.objects.size() + 8) {
             std::unordered_map<int, StillHistory> alive;
             for (const auto& o : result.objects)
                 if (auto it = still_history_.find(o.id); it != still_history_.end()) alive.emplace(*it);
             still_history_ = std::move(alive);
         }
+        drop_objects([&](std::size_t k) { return drop[k] != 0; });
     }
     if (params_.feet_below_share > 0 && prior_frame && result.objects.size() >= 2) {
         // An object at another's feet (feet_below_share): the person's feet or shadow, tracked apart.
