@@ -291,6 +291,16 @@ int run_train(const std::vector<std::string>& args) {
         "stairs-profile-groups",
         "--stairs-profile: scale its four parts (brightness rows, gradient rows, spectra, statistics) as "
         "groups, each WEIGHT / 4 of the variance (default: every value standardised alike)");
+    auto& stairs_side = opts.add_string(
+        "stairs-side", "",
+        "OUT,IN[,WEIGHT]: --stairs-profile also reads the box's two ends (a strip from OUT x the box width "
+        "outside each side edge to IN x it inside: the edge's slant, its residual about a line, periodic "
+        "share; 12 values, WEIGHT x the PCA features' variance, default 0.25; default: none)");
+    auto& stairs_bands = opts.add_string(
+        "stairs-bands", "",
+        "WEIGHT: --stairs-profile also reads 5 band values of its native row profile (edge sparsity, step "
+        "against seam, band-height asymmetry; WEIGHT x the PCA features' variance with the side values, "
+        "overriding --stairs-side's; default: none)");
     auto& stage2_from = opts.add_string(
         "stage2-from", "",
         "keep this bundle's pca.yml and svm-wall.yml; train only stage 2 (svm-stairs.yml) on its PCA");
@@ -546,6 +556,24 @@ int run_train(const std::vector<std::string>& args) {
                           << tp.stairs_profile.check() << ")\n";
                 return 2;
             }
+        }
+    }
+    if (!stairs_side.empty()) {
+        const int got = std::sscanf(stairs_side.c_str(), "%lf,%lf,%lf", &tp.stairs_profile.side_out,
+                                    &tp.stairs_profile.side_in, &tp.stairs_side_weight);
+        if (got < 2 || !tp.stairs_profile.enabled() || !tp.stairs_profile.has_side() ||
+            !tp.stairs_profile.check().empty() || !(tp.stairs_side_weight > 0)) {
+            std::cerr << "ers train: --stairs-side wants OUT,IN[,WEIGHT] with --stairs-profile ("
+                      << tp.stairs_profile.check() << ")\n";
+            return 2;
+        }
+    }
+    if (!stairs_bands.empty()) {
+        tp.stairs_profile.bands = true;
+        if (std::sscanf(stairs_bands.c_str(), "%lf", &tp.stairs_side_weight) != 1 ||
+            !tp.stairs_profile.enabled() || !(tp.stairs_side_weight > 0)) {
+            std::cerr << "ers train: --stairs-bands wants WEIGHT (> 0) with --stairs-profile\n";
+            return 2;
         }
     }
     tp.stairs_profile_by_group = stairs_profile_groups;

@@ -47,7 +47,8 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
     {  // session 10's stage-2 block: each stage-2 SVM reads none of it or all of it
         const std::vector<int> extras = b.svm.stage2_extras();
         for (std::size_t k = 0; k < extras.size(); ++k)
-            if (extras[k] != 0 && extras[k] != b.pca.stairs_profile_spec().size())
+            if (extras[k] != 0 && extras[k] != b.pca.stairs_profile_spec().size() &&
+                extras[k] != b.pca.stairs_profile_spec().base_size())  // session 13: without its newer values
                 return Error{"stairs SVM reads " + std::to_string(extras[k]) +
                                  " values after the PCA features but pca.yml's stairs profile gives " +
                                  std::to_string(b.pca.stairs_profile_spec().size()),

@@ -97,8 +97,57 @@ cv::Mat ObstaclePca::stairs_features(const cv::Mat& image, const cv::Rect& box) 
     return scale_stairs_profile(stairs_profile(image, box, profile_));
 }
 
+namespace {
+double features_variance(const cv::Mat& features) {
+    double v = 0;
+    for (int c = 0; c < features.cols; ++c) {
+        cv::Scalar m, sd;
+        cv::meanStdDev(features.col(c), m, sd);
+        v += sd[0] * sd[0];
+    }
+    return v;
+}
+}  // namespace
+
+Status ObstaclePca::set_stairs_side(const StairsProfileSpec& spec, double side_weight, const cv::Mat& raw,
+                                    const cv::Mat& features) {
+    const StairsProfileSpec& k = profile_;
+    if (!spec.has_extra() || !k.enabled() || k.rows != spec.rows || k.spectrum != spec.spectrum ||
+        k.col_lo != spec.col_lo || k.col_hi != spec.col_hi || k.row_lo != spec.row_lo ||
+        k.row_hi != spec.row_hi)
+        return Error{"the session-13 values need the same stairs profile block without them",
+                     "stairs_profile"};
+    if (raw.cols != spec.size() || raw.type() != CV_32F)
+        return Error{"raw blocks must be N x " + std::to_string(spec.size()), "stairs_profile"};
+    const int nb = spec.base_size(), n = spec.size();
+    cv::Mat mean = cv::Mat::zeros(1, n, CV_32F), scale = cv::Mat::zeros(1, n, CV_32F);
+    profile_mean_.colRange(0, nb).copyTo(mean.colRange(0, nb));
+    profile_scale_.colRange(0, nb).copyTo(scale.colRange(0, nb));
+    const double per_value = std::sqrt(side_weight * features_variance(features) / (n - nb));
+    for (int c = nb; c < n; ++c) {
+        cv::Scalar m, sd;
+        cv::meanStdDev(raw.col(c), m, sd);
+        mean.at<float>(0, c) = static_cast<float>(m[0]);
+        scale.at<float>(0, c) = sd[0] > 1e-6 ? static_cast<float>(per_value / sd[0]) : 0.0f;
+    }
+    profile_ = spec;
+    profile_side_weight_ = side_weight;
+    profile_mean_ = mean;
+    profile_scale_ = scale;
+    return {};
+}
+
 void ObstaclePca::set_stairs_profile(const StairsProfileSpec& spec, double weight, const cv::Mat& raw,
-                                     const cv::Mat& features, bool by_group) {
+                                     const cv::Mat& features, bool by_group, double side_weight) {
+    if (spec.has_extra()) {  // session 13: the session-10 part as without the side / band values, then them
+        const StairsProfileSpec base = spec.base();
+        set_stairs_profile(base, weight,
+                           raw.cols == spec.size() ? cv::Mat(raw.colRange(0, base.size())) : raw, features,
+                           by_group);
+        if (raw.rows >= 2 && raw.cols == spec.size()) (void)set_stairs_side(spec, side_weight, raw, features);
+        return;
+    }
+    profile_side_weight_ = 0.0;
     profile_ = spec;
     profile_weight_ = weight;
     profile_by_group_ = by_group;
@@ -172,6 +221,10 @@ Status ObstaclePca::save(const std::string& path) const {
                << "stairs_profile_weight" << profile_weight_ << "stairs_profile_scaling"
                << (profile_by_group_ ? "groups" : "values") << "stairs_profile_mean" << profile_mean_
                << "stairs_profile_scale" << profile_scale_;
+        if (profile_.has_side())  // session 13 (absent: no side values)
+            fs << "stairs_profile_side" << std::vector<double>{profile_.side_out, profile_.side_in};
+        if (profile_.has_bands()) fs << "stairs_profile_bands" << 1;  // session 13 (absent: none)
+        if (profile_.has_extra()) fs << "stairs_profile_extra_weight" << profile_side_weight_;
         fs << "whiten" << (whiten_ ? 1 : 0);
         fs << "mean" << pca_.mean << "eigenvalues" << pca_.eigenvalues << "eigenvectors" << pca_.eigenvectors;
     } catch (const cv::Exception& e) {
@@ -249,6 +302,17 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
             ps.col_hi = cols[1];
             ps.row_lo = band[0];
             ps.row_hi = band[1];
+            if (!fs["stairs_profile_side"].empty()) {  // session 13
+                std::vector<double> side;
+                fs["stairs_profile_side"] >> side;
+                if (side.size() != 2) return Error{"field 'stairs_profile_side' must be 2 numbers", path};
+                ps.side_out = side[0];
+                ps.side_in = side[1];
+            }
+            ps.bands = !fs["stairs_profile_bands"].empty() && fs["stairs_profile_bands"].isInt() &&
+                       static_cast<int>(fs["stairs_profile_bands"]) != 0;
+            if (ps.has_extra() && !real("stairs_profile_extra_weight", out.profile_side_weight_))
+                return Error{"field 'stairs_profile_extra_weight' must be a number", path};
             if (std::string e = ps.check(); !e.empty()) return Error{"bad stairs profile: " + e, path};
             out.profile_ = ps;
             if (!real("stairs_profile_weight", out.profile_weight_))

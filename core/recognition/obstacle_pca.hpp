@@ -82,8 +82,17 @@ class ObstaclePca {
     /// statistics) gets weight / 4 of the variance, its values keeping their relative scale (only the
     /// statistics are standardised one by one); false: every value standardised alike.
     void set_stairs_profile(const StairsProfileSpec& spec, double weight, const cv::Mat& raw,
-                            const cv::Mat& features, bool by_group = false);
+                            const cv::Mat& features, bool by_group = false, double side_weight = 0.25);
     bool stairs_profile_by_group() const { return profile_by_group_; }
+    /// Session 13: with spec.has_extra(), set_stairs_profile fits the session-10 part as without it and then
+    /// calls this. Appends (or refits) the side / band values (roi_features.hpp stairs_side_values,
+    /// stairs_band_values) keeping the session-10 part's standardisation bit for bit: spec must equal this
+    /// model's block but for them; raw (N x spec.size()) the training rows' blocks. They are standardised one
+    /// by one, together `side_weight` x the PCA features' variance (pca.yml "stairs_profile_side",
+    /// "stairs_profile_bands", "stairs_profile_extra_weight").
+    Status set_stairs_side(const StairsProfileSpec& spec, double side_weight, const cv::Mat& raw,
+                           const cv::Mat& features);
+    double stairs_side_weight() const { return profile_side_weight_; }
 
     /// cv::FileStorage YAML: vector (kind, side, cell, bins, block_normalise, canonical_polarity),
     /// components, whiten, mean, eigenvalues, eigenvectors.
@@ -100,6 +109,7 @@ class ObstaclePca {
     StairsProfileSpec profile_;
     double profile_weight_ = 0.0;
     bool profile_by_group_ = false;
+    double profile_side_weight_ = 0.0;
     cv::Mat profile_mean_, profile_scale_;  // 1 x profile size each
 };
 

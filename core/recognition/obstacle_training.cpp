@@ -266,6 +266,33 @@ cv::Mat training_roi_vector(const cv::Mat& image, const cv::Rect& roi, std::uint
 cv::Mat training_stairs_profile(const cv::Mat& image, const cv::Rect& roi, std::uint64_t augment_seed,
                                 const StairsProfileSpec& spec, const AugmentParams& augment) {
     if (augment_seed == 0) return stairs_profile(image, roi, spec);
+    if (spec.has_extra()) {  // session 13: the session-10 part as before, then the side / band values
+        const StairsProfileSpec base = spec.base();
+        cv::Mat row = cv::Mat::zeros(1, spec.size(), CV_32F);
+        training_stairs_profile(image, roi, augment_seed, base, augment).copyTo(row.colRange(0, base.size()));
+        auto varied = [&](const cv::Rect& r) {  // r's pixels varied as the session-10 part's
+            cv::Mat patch = grey_of(image)(r).clone();
+            std::mt19937_64 rng(augment_seed);
+            AugmentParams ap = augment;
+            ap.rotation_deg = 0;
+            return augment_frame(patch, cv::Rect(0, 0, patch.cols, patch.rows), ap, rng).grey;
+        };
+        int at = base.size();
+        if (spec.has_side()) {  // on a patch of both strips
+            const cv::Rect r = stairs_side_region(roi, image.size(), spec);
+            if (r.area() > 0)
+                stairs_side_values(varied(r), roi - r.tl(), spec)
+                    .copyTo(row.colRange(at, at + StairsProfileSpec::kSideValues));
+            at += StairsProfileSpec::kSideValues;
+        }
+        if (spec.has_bands()) {  // on the box's patch, as the session-10 part
+            const cv::Rect r = roi & cv::Rect(0, 0, image.cols, image.rows);
+            if (r.area() > 0)
+                stairs_band_values(varied(r), cv::Rect(0, 0, r.width, r.height), spec)
+                    .copyTo(row.colRange(at, at + StairsProfileSpec::kBandValues));
+        }
+        return row;
+    }
     const cv::Rect r = roi & cv::Rect(0, 0, image.cols, image.rows);
     if (r.area() <= 0) return stairs_profile(image, r, spec);
     cv::Mat patch = grey_of(image)(r).clone();
@@ -332,12 +359,18 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
             }
         const StairsProfileSpec& ks = pca->stairs_profile_spec();
         const StairsProfileSpec& ps = params.stairs_profile;
-        const bool same_block = kept && pca->has_stairs_profile() && ks.rows == ps.rows &&
-                                ks.spectrum == ps.spectrum && ks.col_lo == ps.col_lo &&
-                                ks.col_hi == ps.col_hi && ks.row_lo == ps.row_lo && ks.row_hi == ps.row_hi;
-        if (!same_block)  // --stage2-from a bundle with this block: its standardisation is kept
+        const bool same_base = kept && pca->has_stairs_profile() && ks.rows == ps.rows &&
+                               ks.spectrum == ps.spectrum && ks.col_lo == ps.col_lo &&
+                               ks.col_hi == ps.col_hi && ks.row_lo == ps.row_lo && ks.row_hi == ps.row_hi;
+        const bool same_block =
+            same_base && ks.side_out == ps.side_out && ks.side_in == ps.side_in && ks.bands == ps.bands;
+        if (same_base && !same_block && ps.has_extra()) {  // session 13: the kept block + side / band values
+            if (auto st = pca->set_stairs_side(ps, params.stairs_side_weight, raw2, feat2); !st)
+                return st.error();
+        } else if (!same_block) {  // --stage2-from a bundle with this block: its standardisation is kept
             pca->set_stairs_profile(params.stairs_profile, params.stairs_profile_weight, raw2, feat2,
-                                    params.stairs_profile_by_group);
+                                    params.stairs_profile_by_group, params.stairs_side_weight);
+        }
         block = pca->scale_stairs_profile(raw);
     }
     if (kept) {
@@ -669,6 +702,9 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
         j["weight"] = head->pca.stairs_profile_weight();
         j["scaling"] = head->pca.stairs_profile_by_group() ? "groups" : "values";
         j["values"] = ps.size();
+        if (ps.has_side()) j["side"] = Json::array({ps.side_out, ps.side_in});  // session 13
+        if (ps.has_bands()) j["bands"] = true;
+        if (ps.has_extra()) j["extra_weight"] = head->pca.stairs_side_weight();
         m["stairs_profile"] = j;
     }
     if (!params.stage2_from.empty()) m["stage2_from"] = params.stage2_from;

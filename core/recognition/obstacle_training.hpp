@@ -102,6 +102,9 @@ struct ObstacleTrainingParams {
     StairsProfileSpec stairs_profile;
     double stairs_profile_weight = 1.0;
     bool stairs_profile_by_group = false;  // ObstaclePca::set_stairs_profile's by_group
+    /// Session 13: the side / band values' share (stairs_profile.side_out / side_in > 0, .bands;
+    /// ObstaclePca::set_stairs_side; `ers train --stairs-side OUT,IN[,WEIGHT]`, `--stairs-bands WEIGHT`).
+    double stairs_side_weight = 0.25;
     /// Non-empty: a bundle directory whose pca.yml and svm-wall.yml are kept bit for bit; only stage 2 is
     /// trained (on those PCA features, plus the block) (`ers train --stage2-from DIR`).
     std::string stage2_from;

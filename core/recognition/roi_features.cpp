@@ -409,6 +409,8 @@ std::string StairsProfileSpec::check() const {
         return "stairs profile columns must satisfy 0 <= lo, lo + 0.05 <= hi <= 1";
     if (!(row_lo >= 0.0 && row_hi <= 1.0 && row_hi - row_lo >= 0.1))
         return "stairs profile rows must satisfy 0 <= lo, lo + 0.1 <= hi <= 1";
+    if (!(side_out >= 0.0 && side_in >= 0.0 && side_out <= 1.0 && side_in <= 0.5))
+        return "stairs profile side strip must satisfy 0 <= out <= 1, 0 <= in <= 0.5";
     return {};
 }
 
@@ -487,7 +489,9 @@ void spectrum_of(const std::vector<double>& v, int bins, float* out) {
 }
 }  // namespace
 
-cv::Mat stairs_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
+namespace {
+// The session-10 part of stairs_profile (a 1 x size() row, the side values left zero).
+cv::Mat base_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
     cv::Mat row = cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
     if (!spec.enabled() || !spec.check().empty() || image.empty()) return row;
     const cv::Rect b = box & cv::Rect(0, 0, image.cols, image.rows);
@@ -564,6 +568,260 @@ cv::Mat stairs_profile(const cv::Mat& image, const cv::Rect& box, const StairsPr
     out[at] = var > 1e-6 ? static_cast<float>(m3 / n) : 0.0f;
     out[at + 1] = var > 1e-6 ? static_cast<float>(m4 / n - 3.0) : 0.0f;
     out[at + 2] = static_cast<float>(coh / n);
+    return row;
+}
+
+cv::Mat grey_region(const cv::Mat& image, const cv::Rect& r) {
+    cv::Mat grey;
+    if (image.channels() == 3)
+        cv::cvtColor(image(r), grey, cv::COLOR_BGR2GRAY);
+    else if (image.channels() == 4)
+        cv::cvtColor(image(r), grey, cv::COLOR_BGRA2GRAY);
+    else
+        grey = image(r);
+    return grey;
+}
+
+// One end's six values (stairs_side_values) over the grey strip; `mirror`: x runs from the strip's right.
+void side_values_of(const cv::Mat& grey, bool mirror, float* out) {
+    std::fill(out, out + 6, 0.0f);
+    const int n = grey.rows, w = grey.cols;
+    if (n < 8 || w < 6) return;
+    // Squared horizontal gradient per pixel, summed over 3 rows and 3 columns (the edge of a row is the
+    // column where it peaks: a single strong end edge, not the strip's texture, decides it).
+    std::vector<double> e(static_cast<std::size_t>(n) * w, 0.0);
+    double ex_all = 0, ey_all = 0;
+    for (int y = 0; y < n; ++y) {
+        const std::uint8_t* r = grey.ptr<std::uint8_t>(y);
+        const std::uint8_t* up = grey.ptr<std::uint8_t>(std::max(0, y - 1));
+        const std::uint8_t* dn = grey.ptr<std::uint8_t>(std::min(n - 1, y + 1));
+        double* ey = e.data() + static_cast<std::size_t>(y) * w;
+        for (int x = 1; x + 1 < w; ++x) {
+            const double g = static_cast<double>(r[x + 1]) - static_cast<double>(r[x - 1]);
+            const double gy = static_cast<double>(dn[x]) - static_cast<double>(up[x]);
+            ey[x] = g * g;
+            ex_all += g * g;
+            ey_all += gy * gy;
+        }
+    }
+    if (ex_all + ey_all < 1e-9) return;
+    for (int y = 0; y < n; ++y) {  // 3-column sums in place (h[x] = e[x - 1] + e[x] + e[x + 1])
+        double* ey = e.data() + static_cast<std::size_t>(y) * w;
+        double prev = 0;
+        for (int x = 1; x + 1 < w; ++x) {
+            const double cur = ey[x];
+            ey[x] = prev + cur + ey[x + 1];
+            prev = cur;
+        }
+    }
+    std::vector<double> pos(static_cast<std::size_t>(n)), wt(static_cast<std::size_t>(n));
+    for (int y = 0; y < n; ++y) {
+        const double* e0 = e.data() + static_cast<std::size_t>(std::max(0, y - 1)) * w;
+        const double* e1 = e.data() + static_cast<std::size_t>(y) * w;
+        const double* e2 = e.data() + static_cast<std::size_t>(std::min(n - 1, y + 1)) * w;
+        double best = -1;
+        int at = w / 2;
+        for (int x = 1; x + 1 < w; ++x) {
+            const double s = (y > 0 ? e0[x] : 0.0) + e1[x] + (y + 1 < n ? e2[x] : 0.0);
+            if (s > best) {
+                best = s;
+                at = x;
+            }
+        }
+        pos[static_cast<std::size_t>(y)] = static_cast<double>(mirror ? (w - 1 - at) : at) / w;
+        wt[static_cast<std::size_t>(y)] = std::max(best, 0.0);
+    }
+    // Rows whose peak is under a fifth of the strongest row's (no end edge: the floor or the wall above)
+    // take no part.
+    const double wmax = *std::max_element(wt.begin(), wt.end());
+    for (double& c : wt)
+        if (c < 0.2 * wmax) c = 0.0;
+    // Weighted line pos = a + b t, t = y / n.
+    double sw = 0, st = 0, sp = 0, stt = 0, stp = 0;
+    for (int y = 0; y < n; ++y) {
+        const double t = static_cast<double>(y) / n, c = wt[static_cast<std::size_t>(y)];
+        const double p = pos[static_cast<std::size_t>(y)];
+        sw += c;
+        st += c * t;
+        sp += c * p;
+        stt += c * t * t;
+        stp += c * t * p;
+    }
+    double a = 0.5, b = 0;
+    if (sw > 1e-9) {
+        const double den = sw * stt - st * st;
+        b = std::abs(den) > 1e-12 ? (sw * stp - st * sp) / den : 0.0;
+        a = (sp - b * st) / sw;
+    }
+    // The residual over the edge rows (0 elsewhere), and the edge's moves between consecutive edge rows.
+    std::vector<double> res(static_cast<std::size_t>(n), 0.0), jumps;
+    double rss = 0, jump_sum = 0;
+    int last = -1;
+    for (int y = 0; y < n; ++y) {
+        if (wt[static_cast<std::size_t>(y)] <= 0.0) continue;
+        const double r = pos[static_cast<std::size_t>(y)] - (a + b * static_cast<double>(y) / n);
+        res[static_cast<std::size_t>(y)] = r;
+        rss += wt[static_cast<std::size_t>(y)] * r * r;
+        if (last >= 0) {
+            jumps.push_back(std::abs(pos[static_cast<std::size_t>(y)] - pos[static_cast<std::size_t>(last)]));
+            jump_sum += jumps.back();
+        }
+        last = y;
+    }
+    // The share of the edge's total movement made in its largest 10 % of moves (a stepped end moves in a
+    // few jumps, a slant a little every row).
+    double top_sum = 0;
+    if (!jumps.empty()) {
+        const int top = std::max(1, static_cast<int>(jumps.size()) / 10);
+        std::nth_element(jumps.begin(), jumps.begin() + (top - 1), jumps.end(), std::greater<double>());
+        std::sort(jumps.begin(), jumps.begin() + top, std::greater<double>());
+        for (int k = 0; k < top; ++k) top_sum += jumps[static_cast<std::size_t>(k)];
+    }
+    float spec[32];
+    spectrum_of(res, 32, spec);
+    double peak = 0, share = 0;
+    for (int k = 2; k <= 12; ++k) {
+        const double m2 = static_cast<double>(spec[k - 1]) * spec[k - 1];
+        peak = std::max(peak, m2);
+        share += m2;
+    }
+    out[0] = static_cast<float>(b);
+    out[1] = static_cast<float>(sw > 1e-9 ? std::sqrt(rss / sw) : 0.0);
+    out[2] = static_cast<float>(peak);
+    out[3] = static_cast<float>(share);
+    out[4] = static_cast<float>(jump_sum > 1e-12 ? top_sum / jump_sum : 0.0);
+    out[5] = static_cast<float>(ex_all / (ex_all + ey_all));
+}
+
+// The two strips of `box` (left, right), clipped to a frame of `frame` size (possibly empty).
+void side_strips(const cv::Rect& box, cv::Size frame, const StairsProfileSpec& spec, cv::Rect* left,
+                 cv::Rect* right) {
+    const cv::Rect all(0, 0, frame.width, frame.height);
+    const int y0 = box.y + static_cast<int>(std::lround(spec.row_lo * box.height));
+    const int y1 = box.y + static_cast<int>(std::lround(spec.row_hi * box.height));
+    const int out = static_cast<int>(std::lround(spec.side_out * box.width));
+    const int in = static_cast<int>(std::lround(spec.side_in * box.width));
+    *left = cv::Rect(box.x - out, y0, out + in, y1 - y0) & all;
+    *right = cv::Rect(box.x + box.width - in, y0, out + in, y1 - y0) & all;
+}
+}  // namespace
+
+cv::Rect stairs_side_region(const cv::Rect& box, cv::Size frame, const StairsProfileSpec& spec) {
+    const cv::Rect all(0, 0, frame.width, frame.height);
+    if (!spec.has_side()) return box & all;
+    cv::Rect l, r;
+    side_strips(box, frame, spec, &l, &r);
+    cv::Rect u = l | r;
+    return u.area() > 0 ? u : (box & all);
+}
+
+cv::Mat stairs_side_values(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
+    cv::Mat row = cv::Mat::zeros(1, StairsProfileSpec::kSideValues, CV_32F);
+    if (!spec.has_side() || image.empty() || box.width < 4 || box.height < 4) return row;
+    cv::Rect l, r;
+    side_strips(box, image.size(), spec, &l, &r);
+    if (l.area() > 0) side_values_of(grey_region(image, l), false, row.ptr<float>(0));
+    if (r.area() > 0) side_values_of(grey_region(image, r), true, row.ptr<float>(0) + 6);
+    return row;
+}
+
+cv::Mat stairs_band_values(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
+    cv::Mat row = cv::Mat::zeros(1, StairsProfileSpec::kBandValues, CV_32F);
+    if (!spec.has_bands() || image.empty()) return row;
+    const cv::Rect b = box & cv::Rect(0, 0, image.cols, image.rows);
+    const int x0 = b.x + static_cast<int>(std::lround(spec.col_lo * b.width));
+    const int x1 = b.x + static_cast<int>(std::lround(spec.col_hi * b.width));
+    const int y0 = b.y + static_cast<int>(std::lround(spec.row_lo * b.height));
+    const int y1 = b.y + static_cast<int>(std::lround(spec.row_hi * b.height));
+    if (x1 - x0 < 2 || y1 - y0 < 12) return row;
+    const cv::Mat grey = grey_region(image, cv::Rect(x0, y0, x1 - x0, y1 - y0));
+    const int n = grey.rows, w = grey.cols;
+    std::vector<double> br(static_cast<std::size_t>(n));
+    for (int y = 0; y < n; ++y) {
+        const std::uint8_t* r = grey.ptr<std::uint8_t>(y);
+        long sum = 0;
+        for (int x = 0; x < w; ++x) sum += r[x];
+        br[static_cast<std::size_t>(y)] = static_cast<double>(sum) / w;
+    }
+    const auto B = [&](int y) { return br[static_cast<std::size_t>(std::clamp(y, 0, n - 1))]; };
+    std::vector<double> d(static_cast<std::size_t>(n), 0.0);
+    double m = 0, abs_sum = 0, dmax = 0;
+    for (int y = 1; y + 1 < n; ++y) {
+        d[static_cast<std::size_t>(y)] = B(y + 1) - B(y - 1);
+        m += d[static_cast<std::size_t>(y)];
+        abs_sum += std::abs(d[static_cast<std::size_t>(y)]);
+        dmax = std::max(dmax, std::abs(d[static_cast<std::size_t>(y)]));
+    }
+    if (dmax < 1e-9) return row;
+    const int nd = n - 2;
+    m /= nd;
+    double m2 = 0, m4 = 0;
+    for (int y = 1; y + 1 < n; ++y) {
+        const double v = d[static_cast<std::size_t>(y)] - m;
+        m2 += v * v;
+        m4 += v * v * v * v;
+    }
+    m2 /= nd;
+    m4 /= nd;
+    float* out = row.ptr<float>(0);
+    out[0] = static_cast<float>(m2 > 1e-12 ? std::clamp(m4 / (m2 * m2) - 3.0, -3.0, 30.0) : 0.0);
+    std::vector<double> a(d.begin() + 1, d.end() - 1);
+    for (double& v : a) v = std::abs(v);
+    const int top = std::max(1, nd / 10);
+    std::nth_element(a.begin(), a.begin() + (top - 1), a.end(), std::greater<double>());
+    std::sort(a.begin(), a.begin() + top, std::greater<double>());
+    double top_sum = 0;
+    for (int k = 0; k < top; ++k) top_sum += a[static_cast<std::size_t>(k)];
+    out[1] = static_cast<float>(abs_sum > 1e-12 ? top_sum / abs_sum : 0.0);
+    std::vector<int> peaks;
+    std::vector<double> ratios;
+    for (int y = 1; y + 1 < n; ++y) {
+        const double v = std::abs(d[static_cast<std::size_t>(y)]);
+        if (v < 0.3 * dmax) continue;
+        bool is_max = true;
+        for (int k = std::max(1, y - 3); k <= std::min(n - 2, y + 3) && is_max; ++k)
+            if (k != y && (std::abs(d[static_cast<std::size_t>(k)]) > v ||
+                           (std::abs(d[static_cast<std::size_t>(k)]) == v && k < y)))
+                is_max = false;
+        if (!is_max) continue;
+        peaks.push_back(y);
+        ratios.push_back(std::min(6.0, std::abs(B(y + 4) - B(y - 4)) / v));
+    }
+    if (!ratios.empty()) {
+        std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());
+        out[2] = static_cast<float>(ratios[ratios.size() / 2]);
+    }
+    if (peaks.size() >= 4) {
+        double even = 0, odd = 0, all = 0;
+        int ne = 0, no = 0;
+        for (std::size_t k = 0; k + 1 < peaks.size(); ++k) {
+            const double g = peaks[k + 1] - peaks[k];
+            all += g;
+            if (k % 2 == 0) {
+                even += g;
+                ++ne;
+            } else {
+                odd += g;
+                ++no;
+            }
+        }
+        all /= static_cast<double>(peaks.size() - 1);
+        out[3] = static_cast<float>(all > 0 ? std::abs(even / ne - odd / no) / all : 0.0);
+    }
+    out[4] = static_cast<float>(static_cast<double>(peaks.size()) / 10.0);
+    return row;
+}
+
+cv::Mat stairs_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
+    cv::Mat row = base_profile(image, box, spec);
+    if (!spec.check().empty()) return row;
+    int at = spec.base_size();
+    if (spec.has_side()) {
+        stairs_side_values(image, box, spec).copyTo(row.colRange(at, at + StairsProfileSpec::kSideValues));
+        at += StairsProfileSpec::kSideValues;
+    }
+    if (spec.has_bands())
+        stairs_band_values(image, box, spec).copyTo(row.colRange(at, at + StairsProfileSpec::kBandValues));
     return row;
 }
 

@@ -111,14 +111,62 @@ struct StairsProfileSpec {
     int spectrum = 0;  // spectrum bins per profile (0..32)
     double col_lo = 0.25, col_hi = 0.75;
     double row_lo = 0.0, row_hi = 1.0;
+    /// Session 13: > 0 appends kSideValues values after the block above (stairs_side_values: the box's two
+    /// ends, a flight's stepped outline against a ramp's straight slant), read over a strip from side_out x
+    /// the box width outside each side edge to side_in x it inside (clipped to the frame), the block's rows.
+    /// pca.yml "stairs_profile_side" [out, in]; absent: none (every earlier bundle).
+    static constexpr int kSideValues = 12;
+    double side_out = 0.0, side_in = 0.0;
+    /// Session 13: true appends kBandValues values after those (stairs_band_values: the native row
+    /// profile's edges, a flight's sharp steps between flat bands against seams and smooth grain) (pca.yml
+    /// "stairs_profile_bands" 1; absent: none).
+    static constexpr int kBandValues = 5;
+    bool bands = false;
     bool enabled() const { return rows > 0; }
-    int size() const { return rows > 0 ? 2 * rows + 2 * spectrum + 3 : 0; }
+    bool has_side() const { return rows > 0 && side_out + side_in > 0.0; }
+    bool has_bands() const { return rows > 0 && bands; }
+    /// Values after the session-10 part (side values, band values).
+    bool has_extra() const { return has_side() || has_bands(); }
+    /// The session-10 part's length (what a member trained without the session-13 values reads).
+    int base_size() const { return rows > 0 ? 2 * rows + 2 * spectrum + 3 : 0; }
+    int size() const {
+        return base_size() + (has_side() ? kSideValues : 0) + (has_bands() ? kBandValues : 0);
+    }
+    /// The same block without the session-13 values.
+    StairsProfileSpec base() const {
+        StairsProfileSpec b = *this;
+        b.side_out = b.side_in = 0.0;
+        b.bands = false;
+        return b;
+    }
     /// An error text when the spec cannot make a block, else empty.
     std::string check() const;
 };
 /// The block of `box` (clipped to the frame; grey CV_8UC1 or BGR) as one 1 x spec.size() CV_32F row; a
 /// box under 4 x 4 pixels or a flat one gives zeros.
 cv::Mat stairs_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec);
+/// Session 13: the side values alone (1 x kSideValues CV_32F; zeros without spec.has_side()). Per end (left,
+/// then right mirrored so that x runs inwards), over its strip: per row the column where the squared
+/// horizontal gradient summed over 3 x 3 pixels peaks (the end's edge), rows whose peak is under 0.2 x the
+/// strongest row's left out, a line fitted to the rest weighted by their peaks, and (1) the line's slope
+/// (strip widths per box height), (2) the weighted RMS residual (strip widths), (3) the largest and (4) the
+/// summed share of the residual's spectrum in bins 2..12 of 64 (a stepped outline is a sawtooth about the
+/// line, a straight slant leaves noise), (5) the share of the edge's total movement made in its largest 10 %
+/// of moves (steps jump, a slant moves every row), (6) the horizontal-gradient share of the strip's gradient
+/// energy. stairs_profile appends them; training calls this on its widened patch (stairs_side_region).
+cv::Mat stairs_side_values(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec);
+/// The part of a frame of `frame` size that stairs_side_values reads for `box` (both strips' bounding box,
+/// clipped); the box itself without side values.
+cv::Rect stairs_side_region(const cv::Rect& box, cv::Size frame, const StairsProfileSpec& spec);
+/// Session 13: the band values alone (1 x kBandValues CV_32F; zeros without spec.has_bands()), over the
+/// block's region (the box's central columns, its rows) at native resolution: with b(y) the rows' mean
+/// brightness and d(y) = b(y + 1) - b(y - 1), (1) the excess kurtosis of d (sparse sharp edges against
+/// smooth grain, clamped to -3..30), (2) the share of sum |d| in its largest 10 % of rows, and over d's
+/// peaks (|d| a maximum within +-3 rows and >= 0.3 x the largest): (3) the median of |b(y + 4) - b(y - 4)| /
+/// |d(y)| (a step between two flat bands ~1, a thin seam on one shade ~0, a smooth band > 2; clamped to
+/// 0..6), (4) the asymmetry of the gaps between consecutive peaks, |mean(even gaps) - mean(odd gaps)| /
+/// mean(gap) (tread and riser bands of different heights), (5) the peaks' number / 10.
+cv::Mat stairs_band_values(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec);
 
 /// Session 11: cv::resize(src, dst, dsize, 0, 0, cv::INTER_AREA) bit for bit for a CV_8UC1 src shrunk by
 /// non-integer factors (both >= 1), about 3x faster; false (dst untouched) for anything else (another type,
