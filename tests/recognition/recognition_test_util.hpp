@@ -3,6 +3,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <random>
+#include <utility>
 
 namespace ers::recognition::testing {
 
@@ -35,6 +36,7 @@ inline cv::Mat square_window(int window, std::mt19937_64& rng) {
 
 }  // namespace ers::recognition::testing
 
+#include "recognition/obstacle_pca.hpp"
 #include "recognition/obstacle_training.hpp"
 
 namespace ers::recognition::testing {
@@ -90,6 +92,17 @@ inline ObstacleTrainingParams tiny_training_params() {
     p.threads = 2;
     p.seed = 4;
     return p;
+}
+
+/// A PCA fitted to 40 random rows of 9 orientation bins x 25 cells (5 components), and those rows: the model
+/// the stage-2 block tests extend, which need its feature scale, not its meaning.
+inline std::pair<cv::Mat, Result<ObstaclePca>> random_gradient_pca() {
+    cv::Mat rows(40, 9 * 25, CV_32F);
+    cv::randu(rows, 0.0f, 1.0f);
+    RoiVectorSpec vs;
+    vs.kind = RoiVectorKind::Gradients;
+    vs.side = 25;
+    return {rows, ObstaclePca::fit(rows, 5, vs)};
 }
 
 }  // namespace ers::recognition::testing

@@ -159,12 +159,7 @@ TEST(StairsProfile, StageTwoReadsTheBlockThePcaFeaturesLack) {
 
 TEST(StairsProfile, PcaYmlKeepsTheBlockAndOldFilesHaveNone) {
     std::mt19937_64 rng(3);
-    cv::Mat rows(40, 9 * 25, CV_32F);
-    cv::randu(rows, 0.0f, 1.0f);
-    RoiVectorSpec vs;
-    vs.kind = RoiVectorKind::Gradients;
-    vs.side = 25;
-    auto pca = ObstaclePca::fit(rows, 5, vs);
+    auto [rows, pca] = testing::random_gradient_pca();
     ASSERT_TRUE(pca);
     const auto dir = std::filesystem::temp_directory_path() / "ers_test_stairs_profile";
     std::filesystem::create_directories(dir);

@@ -152,12 +152,7 @@ TEST(StairsSide, BandValuesTellStepsFromSeamsAndGrain) {
 
 TEST(StairsSide, PcaYmlKeepsTheStripAndTheSessionTenStandardisation) {
     std::mt19937_64 rng(3);
-    cv::Mat rows(40, 9 * 25, CV_32F);
-    cv::randu(rows, 0.0f, 1.0f);
-    RoiVectorSpec vs;
-    vs.kind = RoiVectorKind::Gradients;
-    vs.side = 25;
-    auto pca = ObstaclePca::fit(rows, 5, vs);
+    auto [rows, pca] = testing::random_gradient_pca();
     ASSERT_TRUE(pca);
     StairsProfileSpec base = side_spec();
     base.side_out = base.side_in = 0.0;
