@@ -41,8 +41,11 @@ jq '{detection: .detection, stages: (.cascade.stages // 0)}' "$RUN_DETECTION" > 
 CASCADE_STAGES=${CASCADE_STAGES:-$(jq -r .stages "$WORK/run-detection.json")}
 T0=$(date +%s.%N)
 
-# The options every step shares: session 5's cascade / session 8's head command (manifest made_by).
-COMMON=(--per-class 400 --frames-per-draw 1 --components 50 --min-size 80 --min-hit-rate 0.99 --max-weak 60
+# The options every step shares: session 5's cascade / session 8's head command (manifest made_by), but
+# the cascade trained to the 12 stages that run, at a held-out hit rate of 0.9875 per stage instead of 0.99
+# (session 13: at 0.99 this cascade fires on about twice the obstacle-free frames of the session-5 one,
+# most of the none gap; docs/recognition.md "Session 13"). The later steps reuse the cascade.
+COMMON=(--per-class 400 --frames-per-draw 1 --components 50 --min-size 80 --min-hit-rate 0.9875 --stages 12 --max-weak 60
         --negatives 4000 --scale-factor 1.25 --min-neighbors 24 --classifier-detections 2
         --classifier-all-frames --contrast equalize --svm-C 10 --svm-gamma 1
         --detection-from "$WORK/detection.json" --roi-widen 1.6 --mine-rounds 2 --mine-pool 400
@@ -177,7 +180,7 @@ ers train --out A ${COMMON[*]} --seed 1 --threads 2 (--detection-from: that dete
 (P5): ers train --out P5 ${COMMON[*]} --seed 1 --reuse-cascade A --stage2-from A ${PROFILE[*]}; \
 svm-stairs-2.yml: the same with --seed 2 --stage2-from P5; svm-stairs-3.yml: the same with --seed 2 \
 --stage2-from A and without --stairs-profile. Steps 1-4 took $(printf '%.0f' "$total") s wall \
-(docs/recognition.md, 'Session 12')."
+(docs/recognition.md, 'Session 12' and 'Session 13')."
 made_by=$(sed "s|$WORK/||g" <<< "$made_by")
 jq --slurpfile v "$WORK/V/manifest.json" --argjson members "$members" --argjson steps "$steps_json" \
    --arg made_by "$made_by" --arg mode "$MODE" --argjson total "$total" \
