@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libopencv-dev libeigen3-dev
-  qt6-base-dev libqt6serialport6-dev qt6-charts-dev libqt6charts6-dev libqt6opengl6-dev
+  qt6-base-dev qt6-serialport-dev qt6-charts-dev libqt6opengl6-dev
   libxkbcommon-dev libgl-dev libqt6svg6
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth imagemagick
