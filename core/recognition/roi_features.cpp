@@ -490,28 +490,37 @@ void spectrum_of(const std::vector<double>& v, int bins, float* out) {
 }  // namespace
 
 namespace {
-// The session-10 part of stairs_profile (a 1 x size() row, the side values left zero).
-cv::Mat base_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
-    cv::Mat row = cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
-    if (!spec.enabled() || !spec.check().empty() || image.empty()) return row;
-    const cv::Rect b = box & cv::Rect(0, 0, image.cols, image.rows);
+// The pixels the row profile reads: the box (cut to the image) between its spec's column and row shares.
+cv::Rect profile_area(const cv::Rect& box, cv::Size image, const StairsProfileSpec& spec) {
+    const cv::Rect b = box & cv::Rect(0, 0, image.width, image.height);
     const int x0 = b.x + static_cast<int>(std::lround(spec.col_lo * b.width));
     const int x1 = b.x + static_cast<int>(std::lround(spec.col_hi * b.width));
     const int y0 = b.y + static_cast<int>(std::lround(spec.row_lo * b.height));
     const int y1 = b.y + static_cast<int>(std::lround(spec.row_hi * b.height));
-    if (x1 - x0 < 2 || y1 - y0 < 4) return row;
+    return {x0, y0, x1 - x0, y1 - y0};
+}
+
+cv::Mat grey_region(const cv::Mat& image, const cv::Rect& r) {
     cv::Mat grey;
     if (image.channels() == 3)
-        cv::cvtColor(image(cv::Rect(x0, std::max(0, y0 - 1), x1 - x0,
-                                    std::min(image.rows, y1 + 1) - std::max(0, y0 - 1))),
-                     grey, cv::COLOR_BGR2GRAY);
+        cv::cvtColor(image(r), grey, cv::COLOR_BGR2GRAY);
     else if (image.channels() == 4)
-        cv::cvtColor(image(cv::Rect(x0, std::max(0, y0 - 1), x1 - x0,
-                                    std::min(image.rows, y1 + 1) - std::max(0, y0 - 1))),
-                     grey, cv::COLOR_BGRA2GRAY);
+        cv::cvtColor(image(r), grey, cv::COLOR_BGRA2GRAY);
     else
-        grey = image(
-            cv::Rect(x0, std::max(0, y0 - 1), x1 - x0, std::min(image.rows, y1 + 1) - std::max(0, y0 - 1)));
+        grey = image(r);
+    return grey;
+}
+
+// The session-10 part of stairs_profile (a 1 x size() row, the side values left zero).
+cv::Mat base_profile(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
+    cv::Mat row = cv::Mat::zeros(1, std::max(1, spec.size()), CV_32F);
+    if (!spec.enabled() || !spec.check().empty() || image.empty()) return row;
+    const cv::Rect area = profile_area(box, image.size(), spec);
+    const int x0 = area.x, x1 = area.x + area.width, y0 = area.y, y1 = area.y + area.height;
+    if (x1 - x0 < 2 || y1 - y0 < 4) return row;
+    // One row of margin above and below, for the vertical gradient.
+    const cv::Mat grey = grey_region(image, cv::Rect(x0, std::max(0, y0 - 1), x1 - x0,
+                                                     std::min(image.rows, y1 + 1) - std::max(0, y0 - 1)));
     const int off = y0 - std::max(0, y0 - 1);  // grey's row of y0 (0 or 1)
     const int n = y1 - y0, w = x1 - x0;
     std::vector<double> bright(static_cast<std::size_t>(n)), grad(static_cast<std::size_t>(n));
@@ -569,17 +578,6 @@ cv::Mat base_profile(const cv::Mat& image, const cv::Rect& box, const StairsProf
     out[at + 1] = var > 1e-6 ? static_cast<float>(m4 / n - 3.0) : 0.0f;
     out[at + 2] = static_cast<float>(coh / n);
     return row;
-}
-
-cv::Mat grey_region(const cv::Mat& image, const cv::Rect& r) {
-    cv::Mat grey;
-    if (image.channels() == 3)
-        cv::cvtColor(image(r), grey, cv::COLOR_BGR2GRAY);
-    else if (image.channels() == 4)
-        cv::cvtColor(image(r), grey, cv::COLOR_BGRA2GRAY);
-    else
-        grey = image(r);
-    return grey;
 }
 
 // One end's six values (stairs_side_values) over the grey strip; `mirror`: x runs from the strip's right.
@@ -728,13 +726,9 @@ cv::Mat stairs_side_values(const cv::Mat& image, const cv::Rect& box, const Stai
 cv::Mat stairs_band_values(const cv::Mat& image, const cv::Rect& box, const StairsProfileSpec& spec) {
     cv::Mat row = cv::Mat::zeros(1, StairsProfileSpec::kBandValues, CV_32F);
     if (!spec.has_bands() || image.empty()) return row;
-    const cv::Rect b = box & cv::Rect(0, 0, image.cols, image.rows);
-    const int x0 = b.x + static_cast<int>(std::lround(spec.col_lo * b.width));
-    const int x1 = b.x + static_cast<int>(std::lround(spec.col_hi * b.width));
-    const int y0 = b.y + static_cast<int>(std::lround(spec.row_lo * b.height));
-    const int y1 = b.y + static_cast<int>(std::lround(spec.row_hi * b.height));
-    if (x1 - x0 < 2 || y1 - y0 < 12) return row;
-    const cv::Mat grey = grey_region(image, cv::Rect(x0, y0, x1 - x0, y1 - y0));
+    const cv::Rect area = profile_area(box, image.size(), spec);
+    if (area.width < 2 || area.height < 12) return row;
+    const cv::Mat grey = grey_region(image, area);
     const int n = grey.rows, w = grey.cols;
     std::vector<double> br(static_cast<std::size_t>(n));
     for (int y = 0; y < n; ++y) {
