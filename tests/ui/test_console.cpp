@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "camera_view.h"
+#include "charts_panel.h"
 #include "link_panel.h"
 #include "log_panel.h"
 #include "main_window.h"
@@ -317,6 +318,39 @@ class ConsoleTest : public QObject {
         QVERIFY(c.waitFrames(5));
         QVERIFY(c.frames > before);
         QVERIFY(c.session.controller().sourceSpec().endsWith("video.avi"));
+    }
+
+    void chartsTimeAxisFollowsTheFramesNotOneSpike() {
+        ChartsPanel charts;
+        charts.show();
+        // 10 s of ~10 ms frames, the first one 223 ms (the models' load): the axis must show the 10 ms
+        // frames, and the title the clipped spike.
+        for (int i = 0; i < 300; ++i) {
+            pipeline::FrameResult r;
+            r.t = i / 30.0;
+            r.ms.track_ms = 1.0;
+            r.ms.recognize_ms = 4.0 + (i % 7);
+            r.ms.fuse_ms = 0.1;
+            r.ms.total_ms = i == 0 ? 223.0 : 6.0 + (i % 7);
+            charts.addFrame(r);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(charts.timingAxisTop() > 0.0, 3000);
+        QVERIFY2(charts.timingAxisTop() >= 12.0 && charts.timingAxisTop() <= 30.0,
+                 qPrintable(QString::number(charts.timingAxisTop())));
+        QVERIFY2(charts.timingTitle().contains("peak 223 ms"), qPrintable(charts.timingTitle()));
+
+        // A window with no spike: every frame on the scale, the plain title.
+        ChartsPanel steady;
+        steady.show();
+        for (int i = 0; i < 60; ++i) {
+            pipeline::FrameResult r;
+            r.t = i / 30.0;
+            r.ms.total_ms = 40.0 + (i % 3);
+            steady.addFrame(r);
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(steady.timingAxisTop() > 0.0, 3000);
+        QVERIFY(steady.timingAxisTop() >= 42.0);
+        QCOMPARE(steady.timingTitle(), QString("Per-stage time"));
     }
 
     void headlessWithoutDisplaySaysSo() {

@@ -6,7 +6,9 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <QValueAxis>
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ers::ui {
 
@@ -110,15 +112,51 @@ void ChartsPanel::redraw() {
     if (!dirty_) return;
     dirty_ = false;
     const double t_min = last_t_ - window_s_;
-    double ms_max = 5.0;
-    for (auto* s : stage_) {
-        trim(s, t_min);
-        for (int i = 0; i < s->count(); ++i) ms_max = std::max(ms_max, s->at(i).y());
-    }
+    for (auto* s : stage_) trim(s, t_min);
     for (auto* s : distances_) trim(s, t_min);
     timing_x_->setRange(std::max(0.0, t_min), std::max(window_s_, last_t_));
     distance_x_->setRange(std::max(0.0, t_min), std::max(window_s_, last_t_));
-    timing_y_->setRange(0, std::ceil(ms_max * 1.15));
+
+    // The time axis follows the bulk of the window's frames, not one spike (the first frame loads the
+    // models, a page-fault burst): with the spike on the scale a 223 ms first frame flattened 10 ms
+    // frames onto the axis. Its top is the 95th percentile of each frame's largest stage time plus a
+    // quarter, at least 5 ms; a peak above that runs off the top and the title names it.
+    int n = stage_[0]->count();
+    for (auto* s : stage_) n = std::min(n, static_cast<int>(s->count()));
+    std::vector<double> per_frame;
+    per_frame.reserve(static_cast<std::size_t>(std::max(0, n)));
+    double peak = 0.0, peak_t = 0.0;
+    for (int i = 0; i < n; ++i) {
+        double ms = 0.0;
+        for (auto* s : stage_) ms = std::max(ms, s->at(i).y());
+        per_frame.push_back(ms);
+        if (ms > peak) {
+            peak = ms;
+            peak_t = stage_[0]->at(i).x();
+        }
+    }
+    double top = 5.0;
+    if (!per_frame.empty()) {
+        const auto k =
+            per_frame.begin() + static_cast<long>(0.95 * static_cast<double>(per_frame.size() - 1));
+        std::nth_element(per_frame.begin(), k, per_frame.end());
+        top = std::max(top, 1.25 * *k);
+    }
+    timing_y_->setRange(0, top);
+    timing_y_->applyNiceNumbers();
+    timing_top_ = timing_y_->max();
+    timing_->setTitle(peak > timing_top_ ? tr("Per-stage time (peak %1 ms at %2 s, off the scale)")
+                                               .arg(peak, 0, 'f', 0)
+                                               .arg(peak_t, 0, 'f', 1)
+                                         : tr("Per-stage time"));
+}
+
+double ChartsPanel::timingAxisTop() const {
+    return timing_top_;
+}
+
+QString ChartsPanel::timingTitle() const {
+    return timing_->title();
 }
 
 }  // namespace ers::ui

@@ -28,6 +28,9 @@ class ChartsPanel : public QWidget {
     /// Window length in seconds of source time.
     void setWindow(double seconds) { window_s_ = seconds; }
     int stagePoints() const;  // tests
+    /// The per-stage time axis's top (ms) and the chart's title, as last drawn (tests).
+    double timingAxisTop() const;
+    QString timingTitle() const;
 
   private:
     void redraw();
@@ -44,8 +47,7 @@ class ChartsPanel : public QWidget {
     QTimer* redraw_timer_ = nullptr;
     double window_s_ = 20.0;
     double last_t_ = 0.0;
-    double telemetry_t0_ = -1.0;
-    double frame_t0_ = -1.0;
+    double timing_top_ = 0.0;
     bool dirty_ = false;
 };
 
