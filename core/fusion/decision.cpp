@@ -41,6 +41,8 @@ void Decision::reset() {
     issued_frames_ = 0;
     current_class_ = ObstacleClass::None;
     last_free_side_ = FreeSide::Unknown;
+    mover_in_path_ = false;
+    mover_distance_m_ = kNaN;
     recent_.clear();
 }
 
@@ -101,6 +103,11 @@ Command Decision::make_command(Action a, const Verdict& v) const {
         std::snprintf(buf, sizeof buf, "slope at %.2f m", c.distance_m);
     } else if (a == Action::AvoidLeft || a == Action::AvoidRight) {
         std::snprintf(buf, sizeof buf, "wall at %.2f m", c.distance_m);
+    } else if (a == Action::Stop && mover_in_path_ && params_.stop_for_movers) {
+        if (std::isfinite(mover_distance_m_))
+            std::snprintf(buf, sizeof buf, "moving object in the path at %.2f m", mover_distance_m_);
+        else
+            std::snprintf(buf, sizeof buf, "moving object in the path");
     } else if (a == Action::Stop && is_climbable(v.cls) && std::isfinite(c.distance_m) &&
                c.distance_m <= params_.act_distance_m) {
         std::snprintf(buf, sizeof buf, "%s at %.2f m: geometry not measured", to_string(v.cls), c.distance_m);
@@ -113,8 +120,11 @@ Command Decision::make_command(Action a, const Verdict& v) const {
     return c;
 }
 
-Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mover_in_path) {
+Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mover_in_path,
+                         double mover_distance_m) {
     if (free_side != FreeSide::Unknown) last_free_side_ = free_side;
+    mover_in_path_ = mover_in_path;
+    mover_distance_m_ = mover_distance_m;
     recent_.push_back(verdict_in);  // also under an override, so the vote is current when it is lifted
     while (static_cast<int>(recent_.size()) > std::max(1, params_.class_window)) recent_.pop_front();
     // Overrides win at once, in this order, and leave the hysteresis state untouched underneath.

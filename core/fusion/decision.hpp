@@ -32,7 +32,8 @@ struct Command {
     double tread_m = kNaN;     // climb_stairs
     int steps = 0;             // climb_stairs
     double slope_deg = kNaN;   // climb_slope
-    std::string reason;        // why ("wall at 0.52 m", "emergency stop", "manual", "mover in path")
+    std::string reason;        // why ("wall at 0.52 m", "emergency stop", "manual",
+                               // "moving object in the path at 0.84 m")
     bool manual = false;       // chosen by the operator
     /// Renewals of this action without another in between (an avoid turned once more, see
     /// DecisionParams::avoid_renew_frames): a link sends the command when the action or this changes.
@@ -85,10 +86,11 @@ class Decision {
   public:
     explicit Decision(DecisionParams params = {});
 
-    /// One frame: the verdict, the free side for avoiding, and whether a moving object blocks the path.
-    /// Returns the command in force after this frame.
-    Command update(const Verdict& verdict, FreeSide free_side = FreeSide::Unknown,
-                   bool mover_in_path = false);
+    /// One frame: the verdict, the free side for avoiding, and whether a moving object blocks the path
+    /// (with the nearest such mover's distance, for the command's reason). Returns the command in force
+    /// after this frame.
+    Command update(const Verdict& verdict, FreeSide free_side = FreeSide::Unknown, bool mover_in_path = false,
+                   double mover_distance_m = kNaN);
 
     /// The operator's overrides; they take effect on the next update() and always win.
     void set_override(const OperatorOverride& o) { override_ = o; }
@@ -111,8 +113,10 @@ class Decision {
     Command current_;
     Action candidate_ = Action::Walk;
     int candidate_frames_ = 0;
-    int quiet_frames_ = 0;   // consecutive frames without the acted-on obstacle within release distance
-    int issued_frames_ = 0;  // frames since the current command's action was issued (or renewed)
+    int quiet_frames_ = 0;        // consecutive frames without the acted-on obstacle within release distance
+    int issued_frames_ = 0;       // frames since the current command's action was issued (or renewed)
+    bool mover_in_path_ = false;  // this frame's, for make_command's reason
+    double mover_distance_m_ = kNaN;
     ObstacleClass current_class_ = ObstacleClass::None;  // the class the current command acts on
     FreeSide last_free_side_ = FreeSide::Unknown;
     std::deque<Verdict> recent_;  // the last class_window verdicts, newest last

@@ -63,6 +63,28 @@ double push_median(std::vector<double>& h, double value, int window) {
 }
 }  // namespace
 
+std::vector<MoverOnFloor> ObstacleFusion::movers_on_floor(const ObstacleFusionInput& in,
+                                                          const CameraPose& pose) const {
+    std::vector<MoverOnFloor> out;
+    out.reserve(in.movers.size());
+    for (const cv::Rect& box : in.movers) {
+        MoverOnFloor m;
+        const auto foot =
+            point_on_horizontal_plane(in.intrinsics, pose, box.x + box.width / 2.0, box.y + box.height, 0.0);
+        // Beyond the ground plane's range (6 m) a row is worth metres, and a box ending there is more
+        // often a mover's upper part tracked alone (its foot hidden) than a foot: not placed.
+        if (foot && foot->x() > 0 && foot->x() <= params_.ground.max_distance_m) {
+            m.distance_m = foot->x();
+            m.lateral_m = foot->y();
+            m.in_path = m.distance_m < params_.decision.mover_stop_distance_m &&
+                        std::abs(m.lateral_m) < params_.corridor_half_width_m;
+        }
+        m.cut_off = box.y + box.height >= (in.frame.empty() ? in.intrinsics.height : in.frame.rows) - 2;
+        out.push_back(m);
+    }
+    return out;
+}
+
 ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     ObstacleFusionOutput out;
     Verdict& v = out.verdict;
@@ -90,6 +112,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     odometry_speed_ = kNaN;
 
     if (!in.enabled) {
+        out.movers = movers_on_floor(in, pose);  // shown, not acted on: fusion is off
+        for (MoverOnFloor& m : out.movers) m.in_path = false;
         out.command = decision_.update(v, FreeSide::Unknown, false);
         return out;
     }
@@ -442,14 +466,13 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         const double centre = roi.x + roi.width / 2.0;
         out.free_side = centre > in.intrinsics.cx ? FreeSide::Left : FreeSide::Right;
     }
-    for (const cv::Rect& box : in.movers) {
-        const auto foot =
-            point_on_horizontal_plane(in.intrinsics, pose, box.x + box.width / 2.0, box.y + box.height, 0.0);
-        if (foot && foot->x() > 0 && foot->x() < params_.decision.mover_stop_distance_m &&
-            std::abs(foot->y()) < params_.corridor_half_width_m)
-            out.mover_in_path = true;
-    }
-    out.command = decision_.update(v, out.free_side, out.mover_in_path);
+    out.movers = movers_on_floor(in, pose);
+    double nearest_in_path = kNaN;
+    for (const MoverOnFloor& m : out.movers)
+        if (m.in_path && (std::isnan(nearest_in_path) || m.distance_m < nearest_in_path))
+            nearest_in_path = m.distance_m;
+    out.mover_in_path = std::isfinite(nearest_in_path);
+    out.command = decision_.update(v, out.free_side, out.mover_in_path, nearest_in_path);
     return out;
 }
 

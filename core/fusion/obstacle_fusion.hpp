@@ -14,6 +14,7 @@
 #include "fusion/camera_distance.hpp"
 #include "fusion/decision.hpp"
 #include "fusion/distance_filter.hpp"
+#include "fusion/mover_on_floor.hpp"
 #include "fusion/obstacle_base.hpp"
 #include "fusion/slope_geometry.hpp"
 #include "fusion/stair_geometry.hpp"
@@ -149,6 +150,7 @@ struct ObstacleFusionInput {
 
 struct ObstacleFusionOutput {
     std::vector<DistanceMeasurement> measurements;  // offered to the filter this frame
+    std::vector<MoverOnFloor> movers;               // one per ObstacleFusionInput::movers box, same order
     Verdict verdict;
     Command command;
     FreeSide free_side = FreeSide::Unknown;
@@ -177,6 +179,8 @@ class ObstacleFusion {
     const ObstacleFusionParams& params() const { return params_; }
 
   private:
+    std::vector<MoverOnFloor> movers_on_floor(const ObstacleFusionInput& in, const CameraPose& pose) const;
+
     ObstacleFusionParams params_;
     DistanceFilter filter_;
     Decision decision_;

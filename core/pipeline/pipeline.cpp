@@ -328,6 +328,7 @@ struct Pipeline::Impl {
         r.measurements = std::move(out.measurements);
         r.verdict = out.verdict;
         r.command = out.command;
+        r.movers = std::move(out.movers);
         auto t3 = Clock::now();
         r.ms.fuse_ms = ms_between(t2, t3);
         if (sim && params.drive_simulated_robot) apply_to_robot(r.command);
@@ -595,13 +596,21 @@ Json to_json(const FrameResult& r) {
     ms["total"] = r.ms.total_ms;
     j["ms"] = ms;
     Json objects = Json::array();
-    for (const auto& o : r.tracking.objects) {
+    for (std::size_t i = 0; i < r.tracking.objects.size(); ++i) {
+        const auto& o = r.tracking.objects[i];
         Json jo = Json::object();
         jo["id"] = o.id;
         jo["x"] = o.centre.x;
         jo["y"] = o.centre.y;
         jo["bbox"] = Json::array({o.bbox.x, o.bbox.y, o.bbox.width, o.bbox.height});
         jo["features"] = o.features;
+        if (i < r.movers.size()) {
+            const fusion::MoverOnFloor& m = r.movers[i];
+            jo["distance_m"] = Json::number_or_null(m.distance_m);
+            jo["lateral_m"] = Json::number_or_null(m.lateral_m);
+            jo["cut_off"] = m.cut_off;
+            jo["in_path"] = m.in_path;
+        }
         objects.push_back(jo);
     }
     j["objects"] = objects;

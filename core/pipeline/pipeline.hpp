@@ -24,6 +24,7 @@
 #include "fusion/camera_distance.hpp"
 #include "fusion/decision.hpp"
 #include "fusion/distance_filter.hpp"
+#include "fusion/mover_on_floor.hpp"
 #include "fusion/verdict.hpp"
 #include "pipeline/frame_source.hpp"
 #include "pipeline/latest_slot.hpp"
@@ -112,18 +113,19 @@ struct FrameResult {
         false;  // the tracker had the gyro's rotation for this frame (PipelineParams::gyro_prior)
     RecognitionOutput recognition;
     std::vector<fusion::DistanceMeasurement> measurements;  // readings offered to the filter this frame
-    fusion::Verdict verdict;  // class, fused distance with sd and sources, geometry
-    fusion::Command command;  // what the robot is told
+    fusion::Verdict verdict;                   // class, fused distance with sd and sources, geometry
+    fusion::Command command;                   // what the robot is told
+    std::vector<fusion::MoverOnFloor> movers;  // where each of tracking.objects stands, same order
     bool has_telemetry = false;
     Telemetry telemetry;  // the newest sample fusion used
     StageTimes ms;
     std::optional<sim::FrameTruth> truth;  // sim sources: the frame's exact ground truth
 };
 
-/// One `ers run` JSON line: {"frame", "ms": {track, recognize, fuse, total}, "objects": [...as ers track...],
-/// "gyro_prior": bool,
-/// "verdict": {class, distance_m, distance_sd_m, riser_m, tread_m, steps, slope_deg, height_m, ...},
-/// "command": {"action", ...}}.
+/// One `ers run` JSON line: {"frame", "ms": {track, recognize, fuse, total}, "objects": [...as ers track,
+/// plus "distance_m" (null: not on the floor ahead), "lateral_m", "cut_off", "in_path":
+/// fusion::MoverOnFloor...], "gyro_prior": bool, "verdict": {class, distance_m, distance_sd_m, riser_m,
+/// tread_m, steps, slope_deg, height_m, ...}, "command": {"action", ...}}.
 Json to_json(const FrameResult& result);
 Json to_json(const fusion::Command& command);
 

@@ -320,6 +320,35 @@ class ConsoleTest : public QObject {
         QVERIFY(c.session.controller().sourceSpec().endsWith("video.avi"));
     }
 
+    void trackingPanelPlacesMoversOnTheFloor() {
+        pipeline::FrameResult r;
+        r.tracking_ran = true;
+        for (int id : {3, 7, 9}) {
+            tracking::TrackedObject o;
+            o.id = id;
+            r.tracking.objects.push_back(o);
+        }
+        fusion::MoverOnFloor near, cut, sky;
+        near.distance_m = 0.84;
+        near.in_path = true;
+        cut.distance_m = 1.9;
+        cut.cut_off = true;  // its foot is below the frame: nearer than that
+        r.movers = {near, cut, sky};
+        QCOMPARE(mover_text(r, 0), QString("#3 0.84 m in path"));
+        QCOMPARE(mover_text(r, 1), QString::fromUtf8("#7 \u2264 1.90 m"));
+        QCOMPARE(mover_text(r, 2), QString("#9"));         // not standing on the floor ahead
+        QCOMPARE(mover_text(r, 1, false), QString("#7"));  // "Show distance" off in the camera view
+        r.movers.clear();                                  // a replay without fusion's placement
+        QCOMPARE(mover_text(r, 0), QString("#3"));
+
+        r.movers = {near, cut, sky};
+        TrackingPanel panel;
+        panel.showResult(r);
+        auto* row = panel.findChild<QLabel*>("movingObjects");
+        QVERIFY(row);
+        QCOMPARE(row->text(), QString::fromUtf8("3  (#3 0.84 m in path, #7 \u2264 1.90 m, #9)"));
+    }
+
     void chartsTimeAxisFollowsTheFramesNotOneSpike() {
         ChartsPanel charts;
         charts.show();

@@ -7,6 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "tracking_panel.h"  // mover_text
+
 namespace ers::ui {
 
 namespace {
@@ -109,7 +111,7 @@ void CameraView::drawOverlays(QPainter& p) const {
             p.drawEllipse(ctr, 4 * s, 4 * s);
             p.drawLine(ctr - QPointF(5 * s, 0), ctr + QPointF(5 * s, 0));
             p.drawLine(ctr - QPointF(0, 5 * s), ctr + QPointF(0, 5 * s));
-            const QString id = QStringLiteral("#%1").arg(o.id);
+            const QString id = mover_text(r, i, options_.distance);
             QRectF plate(o.bbox.x, std::max(0.0, o.bbox.y - fm.height() - 2), fm.horizontalAdvance(id) + 4,
                          fm.height() + 2);
             for (int tries = 0; tries < 8; ++tries) {

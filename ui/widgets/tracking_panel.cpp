@@ -8,6 +8,7 @@
 #include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <cmath>
 
 namespace ers::ui {
 
@@ -39,6 +40,8 @@ TrackingPanel::TrackingPanel(QWidget* parent) : QWidget(parent) {
     features_->setValue(300);
     features_->setSuffix(tr(" features"));
     objects_ = new QLabel("-", this);
+    objects_->setObjectName("movingObjects");
+    objects_->setWordWrap(true);
     vectors_ = new QLabel("-", this);
     ms_ = new QLabel("-", this);
     rotation_ = new QLabel("-", this);
@@ -113,15 +116,27 @@ void TrackingPanel::showResult(const pipeline::FrameResult& r) {
         return;
     }
     QStringList ids;
-    for (const auto& o : r.tracking.objects) ids << QStringLiteral("#%1").arg(o.id);
+    for (std::size_t i = 0; i < r.tracking.objects.size(); ++i) ids << mover_text(r, i);
     objects_->setText(ids.isEmpty() ? tr("none")
-                                    : QStringLiteral("%1  (%2)").arg(ids.size()).arg(ids.join(' ')));
+                                    : QStringLiteral("%1  (%2)").arg(ids.size()).arg(ids.join(", ")));
     vectors_->setText(QString::number(r.tracking.flow.size()));
     ms_->setText(QStringLiteral("%1 ms").arg(r.ms.track_ms, 0, 'f', 1));
     if (method() == tracking::Method::Paper)
         rotation_->setText(tr("not used (paper method)"));
     else
         rotation_->setText(r.gyro_prior ? tr("gyro") : tr("image only (no gyro samples)"));
+}
+
+QString mover_text(const pipeline::FrameResult& r, std::size_t i, bool with_distance) {
+    QString text = QStringLiteral("#%1").arg(r.tracking.objects[i].id);
+    if (i >= r.movers.size()) return text;
+    const fusion::MoverOnFloor& m = r.movers[i];
+    if (with_distance && std::isfinite(m.distance_m))
+        text += QStringLiteral(" %1%2 m")
+                    .arg(m.cut_off ? QStringLiteral("\u2264 ") : QString())
+                    .arg(m.distance_m, 0, 'f', 2);
+    if (m.in_path) text += QObject::tr(" in path");
+    return text;
 }
 
 }  // namespace ers::ui

@@ -53,4 +53,9 @@ class TrackingPanel : public QWidget {
     QLabel* rotation_ = nullptr;  // where the background's rotation comes from: the gyro or the image
 };
 
+/// A tracked object as the operator reads it: "#3", with its foot's distance on the floor "#3 1.83 m"
+/// (fusion's MoverOnFloor; "<= 0.90 m" when its foot is below the frame, so it is nearer), and " in path"
+/// when the robot stops for it. `i` indexes r.tracking.objects.
+QString mover_text(const pipeline::FrameResult& r, std::size_t i, bool with_distance = true);
+
 }  // namespace ers::ui
