@@ -14,6 +14,7 @@
 #include "camera_view.h"
 #include "main_window.h"
 #include "recognition_panel.h"
+#include "tracking_panel.h"
 
 namespace ers::console {
 
@@ -137,12 +138,16 @@ int run_headless(ui::ConsoleSession& session, const ConsoleOptions& o) {
     std::uint64_t telemetry = 0;
     pipeline::FrameResult last;
     std::map<std::string, int> actions;
+    int mover_frames = 0, in_path_frames = 0;
     QObject::connect(&session.link(), &ui::RobotLink::telemetryReceived,
                      [&](const Telemetry&) { ++telemetry; });
     QObject::connect(&c, &ui::ConsoleController::frameReady, [&](const pipeline::FrameResult& r) {
         probe.sample(r.frame, r.captured, r.ms.total_ms);
         probe.recognition(r);
         ++actions[fusion::to_string(r.command.action)];
+        if (!r.tracking.objects.empty()) ++mover_frames;
+        if (std::any_of(r.movers.begin(), r.movers.end(), [](const auto& m) { return m.in_path; }))
+            ++in_path_frames;
         last = r;
         ++shown;
         if (o.bench_s <= 0 && shown >= o.frames) QCoreApplication::quit();
@@ -167,6 +172,11 @@ int run_headless(ui::ConsoleSession& session, const ConsoleOptions& o) {
     std::printf("  last frame %d: verdict %s%s, distance %s, %s; command %s\n", last.frame,
                 fusion::to_string(v.cls), qPrintable(note), qPrintable(ui::distance_text(v.distance)),
                 qPrintable(ui::geometry_text(v)), qPrintable(ui::command_text(last.command)));
+    QStringList movers;
+    for (std::size_t i = 0; i < last.tracking.objects.size(); ++i) movers << ui::mover_text(last, i);
+    std::printf("  tracking %s: moving objects on %d of %d frames (in the path on %d); last frame %s\n",
+                last.tracking_ran ? "on" : "off", mover_frames, shown, in_path_frames,
+                movers.isEmpty() ? "none" : qPrintable(movers.join(", ")));
     std::printf("  commands over the run:");
     for (const auto& [a, n] : actions) std::printf(" %s=%d", a.c_str(), n);
     std::printf(
