@@ -1992,6 +1992,123 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         }
                     }
                 }
+                if (gyro_frame && params_.motion_split_min_px > 0) {
+                    // Two movers side by side whose change blobs touch (a ball rolling beside a cart, a
+                    // ball at a person's side) are one group after change_split, centred on the larger.
+                    // 2-means on the corners' residual motions, started from a cut across their principal
+                    // direction; the parts must differ clearly in motion, lie side by side (their corners'
+                    // x ranges between the motion_split_x_quantile's apart: a person's legs swing under
+                    // the body, not beside it), keep the difference over the last frames and not be
+                    // moving shadows. The part holding more of the object's members keeps its key;
+                    // repeated on the parts. Session 14: measured, not a gain (docs/tracking.md).
+                    const std::vector<cv::Point2f>& mv =
+                        params_.motion_split_history ? velocity : residual_vec;
+                    const int min_part = params_.min_object_features;
+                    auto x_range = [&](const std::vector<int>& part) {
+                        std::vector<float> xs;
+                        for (int i : part) xs.push_back(to[i].x);
+                        std::sort(xs.begin(), xs.end());
+                        const double q = params_.motion_split_x_quantile;
+                        const auto at = [&](double f) {
+                            return xs[std::min(xs.size() - 1, static_cast<std::size_t>(f * xs.size()))];
+                        };
+                        return cv::Vec2f(at(q), at(1 - q));
+                    };
+                    for (std::size_t k = 0; k < merged.size() && merged.size() < 64; ++k) {
+                        const std::vector<int>& g = merged[k];
+                        const int gn = static_cast<int>(g.size());
+                        if (gn < 2 * std::max(min_part, params_.motion_split_min_features)) continue;
+                        cv::Point2f mean(0, 0);
+                        for (int i : g) mean += mv[i];
+                        mean /= static_cast<float>(gn);
+                        double sxx = 0, sxy = 0, syy = 0;
+                        for (int i : g) {
+                            const cv::Point2f d = mv[i] - mean;
+                            sxx += d.x * d.x, sxy += d.x * d.y, syy += d.y * d.y;
+                        }
+                        const double a = 0.5 * std::atan2(2 * sxy, sxx - syy);
+                        const cv::Point2f dir(static_cast<float>(std::cos(a)),
+                                              static_cast<float>(std::sin(a)));
+                        std::vector<uchar> side(gn);
+                        for (int q = 0; q < gn; ++q) side[q] = (mv[g[q]] - mean).dot(dir) > 0;
+                        cv::Point2f c0, c1;
+                        int n0 = 0, n1 = 0;
+                        for (int it = 0; it < 8; ++it) {
+                            cv::Point2f s0(0, 0), s1(0, 0);
+                            n0 = n1 = 0;
+                            for (int q = 0; q < gn; ++q)
+                                if (side[q])
+                                    s1 += mv[g[q]], ++n1;
+                                else
+                                    s0 += mv[g[q]], ++n0;
+                            if (!n0 || !n1) break;
+                            c0 = s0 / n0, c1 = s1 / n1;
+                            bool moved = false;
+                            for (int q = 0; q < gn; ++q) {
+                                const uchar s = cv::norm(mv[g[q]] - c1) < cv::norm(mv[g[q]] - c0);
+                                moved |= s != side[q], side[q] = s;
+                            }
+                            if (!moved) break;
+                        }
+                        n1 = static_cast<int>(std::count(side.begin(), side.end(), 1)), n0 = gn - n1;
+                        const int need =
+                            std::max(std::max(min_part, params_.motion_split_min_features),
+                                     static_cast<int>(std::ceil(params_.motion_split_min_share * gn)));
+                        const double sep = cv::norm(c0 - c1);
+                        if (n0 < need || n1 < need) continue;
+                        if (sep <=
+                            std::max(params_.motion_split_min_px,
+                                     params_.motion_split_relative * std::max(cv::norm(c0), cv::norm(c1))))
+                            continue;
+                        std::vector<int> pa, pb;
+                        for (int q = 0; q < gn; ++q) (side[q] ? pb : pa).push_back(g[q]);
+                        const cv::Vec2f ra = x_range(pa), rb = x_range(pb);
+                        if (!(rb[1] < ra[0] || rb[0] > ra[1])) continue;
+                        if (params_.motion_split_frames > 0 && wn > 0) {
+                            // Two objects keep their difference in motion; a person's parts swap it as
+                            // the legs swing and stand: in each of the last frames, part b's mean residual
+                            // must lead part a's along the split's direction by motion_split_lead_px.
+                            const cv::Point2f u = (c1 - c0) / static_cast<float>(sep);
+                            const int frames = std::min(params_.motion_split_frames, wn);
+                            bool lead = true;
+                            for (int lag = 1; lag <= frames && lead; ++lag) {
+                                cv::Point2f sa(0, 0), sb(0, 0);
+                                int na = 0, nb = 0;
+                                for (int q = 0; q < gn; ++q) {
+                                    const CornerHistory& h = *hist[g[q]];
+                                    if (h.count < lag) continue;
+                                    const cv::Point2f r = h.residuals[(h.head - lag + wn) % wn];
+                                    if (side[q])
+                                        sb += r, ++nb;
+                                    else
+                                        sa += r, ++na;
+                                }
+                                if (na < min_part || nb < min_part) break;  // too little history left
+                                lead = (sb / nb - sa / na).dot(u) > params_.motion_split_lead_px;
+                            }
+                            if (!lead) continue;
+                        }
+                        if (params_.motion_split_shadow_test) {
+                            // Neither part a moving shadow (a person's shadow moves unlike the body).
+                            std::vector<int> ca = pa, cb = pb;
+                            if (!not_shadow(ca, need) || !not_shadow(cb, need)) continue;
+                        }
+                        const int key = merged_key[k];
+                        if (key >= 0) {
+                            int va = 0, vb = 0;
+                            for (int i : pa)
+                                if (auto it = key_of.find(i); it != key_of.end() && it->second == key) ++va;
+                            for (int i : pb)
+                                if (auto it = key_of.find(i); it != key_of.end() && it->second == key) ++vb;
+                            if (vb > va) std::swap(pa, pb);
+                        }
+                        if (k < centre_part.size()) centre_part[k].clear();
+                        merged[k] = std::move(pa);
+                        merged.push_back(std::move(pb));
+                        merged_key.push_back(-1);
+                        --k;  // the part left here may split again
+                    }
+                }
                 if (params_.group_split_x_aspect > 0) {
                     // Two objects side by side in one group (people walking abreast, a ball by a cart):
                     // the group's corners form two modes along x, farther apart than group_split_x_aspect

@@ -89,6 +89,9 @@ Status validate(const TrackerParams& p) {
     if (p.coast_min_hits < 1) return bad("coast_min_hits", "must be >= 1");
     if (p.part_extent_shrink < 0 || p.part_extent_shrink > 1)
         return bad("part_extent_shrink", "must be in [0, 1]");
+    if (p.motion_split_x_quantile < 0 || p.motion_split_x_quantile >= 0.5)
+        return bad("motion_split_x_quantile", "must be in [0, 0.5)");
+    if (p.motion_split_frames < 0) return bad("motion_split_frames", "must be >= 0");
     return {};
 }
 
@@ -215,6 +218,15 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(change_split_min_aspect, v)
     ERS_PARAM(change_gap, i)
     ERS_PARAM(change_split_min_share, v)
+    ERS_PARAM(motion_split_min_px, v)
+    ERS_PARAM(motion_split_relative, v)
+    ERS_PARAM(motion_split_min_share, v)
+    ERS_PARAM(motion_split_history, v != 0)
+    ERS_PARAM(motion_split_min_features, i)
+    ERS_PARAM(motion_split_x_quantile, v)
+    ERS_PARAM(motion_split_shadow_test, v != 0)
+    ERS_PARAM(motion_split_frames, i)
+    ERS_PARAM(motion_split_lead_px, v)
     ERS_PARAM(still_small_max_features, i)
     ERS_PARAM(still_small_max_change, v)
     ERS_PARAM(still_small_frames, i)

@@ -407,6 +407,29 @@ struct TrackerParams {
     bool change_split_side_by_side = true;  // ... only parts whose x ranges do not overlap
     double change_split_min_aspect =
         1.0;  // > 0: ... and parts (but the largest) at least this tall per width
+    // Session 14, frames with the prior (carry_members), > 0: a group whose corners move two clearly
+    // different ways side by side is split in two (a ball rolling beside a cart, a ball at a person's
+    // side: their change blobs touch, so change_split keeps them whole and the group's centre lies on the
+    // larger). 2-means on the corners' residual motions (motion_split_history: their mean over the
+    // residual window, else this frame's); split when both parts hold motion_split_min_share of the group
+    // and motion_split_min_features (and min_object_features), their mean motions differ by more than
+    // the larger of this (pixels per frame) and motion_split_relative x the larger mean, their corners'
+    // x ranges between the motion_split_x_quantile and 1 - it do not overlap (a person's legs swing under
+    // the body, not beside it), in each of the last motion_split_frames frames (0: not tested) the one
+    // part's mean residual led the other's along the split's direction by motion_split_lead_px (two
+    // objects keep their difference; a person's legs and body swap it), and, with
+    // motion_split_shadow_test, neither part is a moving shadow. Repeated on the parts. 0 = off: it
+    // gains recall (seed 1 +0.9 to +3.3 points: the ball beside the cart) but splits people into legs,
+    // feet and body, and loses accuracy on every seed (docs/tracking.md, "Session 14").
+    double motion_split_min_px = 0;
+    double motion_split_relative = 0.25;
+    double motion_split_min_share = 0.15;
+    bool motion_split_history = true;
+    int motion_split_min_features = 12;
+    double motion_split_x_quantile = 0.1;
+    bool motion_split_shadow_test = true;
+    int motion_split_frames = 8;
+    double motion_split_lead_px = 0.5;
     // Session 13, frames with the prior and the change map, > 0: a reported object of at most this many
     // features whose corners' median change (change_at, change_dilate) is under still_small_max_change is
     // not reported (a corner sliding where a near edge crosses a far one: a pillar's edge on the horizon,

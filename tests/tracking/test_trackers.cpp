@@ -634,6 +634,58 @@ TEST(EgoMotionChange, WithTheGyroAGroupOverTwoChangeBlobsIsSplit) {
     EXPECT_GE(with, 8);
 }
 
+namespace {
+/// Frames of a still camera over the anchored flat floor with two textured patches side by side, 6 px
+/// apart at first (one group at group_radius_px 40 while closer than that), the right one at `right_speed`
+/// px / frame, the left one at 3: a ball overtaking a cart. Per frame from the 6th of 16, the reported
+/// objects' centres; `both` gets the number of frames with two objects, one centre on each patch.
+std::vector<std::vector<cv::Point2f>> side_by_side(const TrackerParams& p, float right_speed, int& both) {
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patches{{texture({56, 56}, 75, 1.2), {40, 90}, {3, 0}},
+                                     {texture({44, 44}, 76, 1.2), {102, 96}, {right_speed, 0}}};
+    EgoMotionTracker tracker(p);
+    std::vector<std::vector<cv::Point2f>> centres;
+    both = 0;
+    for (int i = 0; i < 16; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const auto r = tracker.process(render(bg, camera, patches, i));
+        if (i < 6) continue;
+        centres.emplace_back();
+        int on[2] = {0, 0};
+        for (const auto& o : r.objects) {
+            centres.back().push_back(o.centre);
+            for (int k = 0; k < 2; ++k) {
+                const cv::Point2f tl = patches[k].origin + patches[k].velocity * static_cast<float>(i);
+                on[k] += cv::Rect2f(tl, cv::Size2f(patches[k].texture.size())).contains(o.centre);
+            }
+        }
+        both += r.objects.size() == 2 && on[0] == 1 && on[1] == 1;
+    }
+    return centres;
+}
+}  // namespace
+
+TEST(EgoMotionMotionSplit, WithTheGyroAGroupOfTwoPatchesMovingApartIsSplit) {
+    // motion_split_min_px (off by default): the right patch moves 1.8 px / frame faster than the left
+    // one, so the group's corners form two clusters of residual motion, side by side, with the
+    // difference kept over the window: two objects, one centre on each. change_split is off in both runs
+    // (its blobs would split the group once the gap shows), so only the motion split can act. Patches
+    // moving together are one object with it as without (nothing to split).
+    TrackerParams p;
+    p.change_split = false;
+    int without = 0, with = 0, still_without = 0, still_with = 0;
+    side_by_side(p, 4.8f, without);
+    const auto together_without = side_by_side(p, 3.0f, still_without);
+    p.motion_split_min_px = 1.0;
+    side_by_side(p, 4.8f, with);
+    const auto together_with = side_by_side(p, 3.0f, still_with);
+    EXPECT_EQ(without, 0);
+    EXPECT_GE(with, 5);
+    EXPECT_EQ(together_with, together_without);
+    EXPECT_EQ(still_with, 0);
+}
+
 TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillFloor) {
     // coast_min_moving: a patch moves for 10 frames, then is gone (the flat floor again). Its track
     // coasts (report_coasting_frames 3); with the rule it is not reported, as nothing moves under its
