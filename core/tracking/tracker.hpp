@@ -419,7 +419,7 @@ struct TrackerParams {
     // part's mean residual led the other's along the split's direction by motion_split_lead_px (two
     // objects keep their difference; a person's legs and body swap it), and, with
     // motion_split_shadow_test, neither part is a moving shadow. Repeated on the parts. 0 = off: it
-    // gains recall (seed 1 +0.9 to +3.3 points: the ball beside the cart) but splits people into legs,
+    // gains recall (seed 1 +0.9 to +3.7 points: the ball beside the cart) but splits people into legs,
     // feet and body, and loses accuracy on every seed (docs/tracking.md, "Session 14").
     double motion_split_min_px = 0;
     double motion_split_relative = 0.25;
