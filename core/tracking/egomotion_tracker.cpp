@@ -871,6 +871,7 @@ EgoMotionTracker::EgoMotionTracker(const TrackerParams& params)
     : params_(params), klt_(klt_params(params)), objects_(params) {}
 
 void EgoMotionTracker::reset() {
+    motion_split_streak_.clear();
     klt_.reset();
     objects_.reset();
     background_ = {};
@@ -2000,7 +2001,9 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                     // x ranges between the motion_split_x_quantile's apart: a person's legs swing under
                     // the body, not beside it), keep the difference over the last frames and not be
                     // moving shadows. The part holding more of the object's members keeps its key;
-                    // repeated on the parts. Session 14: measured, not a gain (docs/tracking.md).
+                    // repeated on the parts. Only after the object's group passed the tests in
+                    // motion_split_persist_frames frames in a row: a walking person's legs, feet and
+                    // shadow move apart for part of a step, two objects for longer (docs/tracking.md).
                     const std::vector<cv::Point2f>& mv =
                         params_.motion_split_history ? velocity : residual_vec;
                     const int min_part = params_.min_object_features;
@@ -2094,6 +2097,17 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                             if (!not_shadow(ca, need) || !not_shadow(cb, need)) continue;
                         }
                         const int key = merged_key[k];
+                        if (params_.motion_split_persist_frames > 1) {
+                            // Two objects stay two for a while; a person's parts move apart only for part
+                            // of a step: the object's group must have passed the tests in this many frames
+                            // in a row (an object's id is its key).
+                            if (key < 0) continue;
+                            auto& st = motion_split_streak_[key];
+                            if (st.frame != result.frame)  // (a part left here may pass again)
+                                st.count = st.frame == result.frame - 1 ? st.count + 1 : 1;
+                            st.frame = result.frame;
+                            if (st.count < params_.motion_split_persist_frames) continue;
+                        }
                         if (key >= 0) {
                             int va = 0, vb = 0;
                             for (int i : pa)
@@ -2108,6 +2122,10 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                         merged_key.push_back(-1);
                         --k;  // the part left here may split again
                     }
+                    if (motion_split_streak_.size() > 64)
+                        for (auto it = motion_split_streak_.begin(); it != motion_split_streak_.end();)
+                            it = it->second.frame < result.frame ? motion_split_streak_.erase(it)
+                                                                 : std::next(it);
                 }
                 if (params_.group_split_x_aspect > 0) {
                     // Two objects side by side in one group (people walking abreast, a ball by a cart):

@@ -297,6 +297,10 @@ class EgoMotionTracker : public Tracker {
         int count = 0;
     };
     std::unordered_map<int, StillHistory> still_history_;  // object id -> its small detections' flags
+    struct SplitStreak {
+        int frame = -2, count = 0;  // the last frame the object's group passed motion_split's tests
+    };
+    std::unordered_map<int, SplitStreak> motion_split_streak_;  // object key -> (motion_split_persist_frames)
     int frame_ = 0;
     std::vector<CornerDiag> diag_;
     double diag_threshold_ = 0, diag_window_threshold_ = 0;

@@ -227,6 +227,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(motion_split_shadow_test, v != 0)
     ERS_PARAM(motion_split_frames, i)
     ERS_PARAM(motion_split_lead_px, v)
+    ERS_PARAM(motion_split_persist_frames, i)
     ERS_PARAM(still_small_max_features, i)
     ERS_PARAM(still_small_max_change, v)
     ERS_PARAM(still_small_frames, i)

@@ -416,20 +416,20 @@ struct TrackerParams {
     // the larger of this (pixels per frame) and motion_split_relative x the larger mean, their corners'
     // x ranges between the motion_split_x_quantile and 1 - it do not overlap (a person's legs swing under
     // the body, not beside it), in each of the last motion_split_frames frames (0: not tested) the one
-    // part's mean residual led the other's along the split's direction by motion_split_lead_px (two
-    // objects keep their difference; a person's legs and body swap it), and, with
-    // motion_split_shadow_test, neither part is a moving shadow. Repeated on the parts. 0 = off: it
-    // gains recall (seed 1 +0.9 to +3.7 points: the ball beside the cart) but splits people into legs,
-    // feet and body, and loses accuracy on every seed (docs/tracking.md, "Session 14").
-    double motion_split_min_px = 0;
-    double motion_split_relative = 0.25;
-    double motion_split_min_share = 0.15;
+    // part's mean residual led the other's along the split's direction by motion_split_lead_px, with
+    // motion_split_shadow_test neither part is a moving shadow, and the object's group passed all this in
+    // motion_split_persist_frames frames in a row (two objects stay two; a walking person's legs, feet
+    // and shadow move apart for part of a step only). Repeated on the parts. 0 = off.
+    double motion_split_min_px = 1.0;      // session 14: seeds 1 / 21 / 61 0 / +0.2 / 0 points, recall +1.6 /
+    double motion_split_relative = 0.25;   // -0.1 / +0.1 (without persistence: recall +0.9 to +3.7, accuracy
+    double motion_split_min_share = 0.15;  // -0.3 to -2.9 on seed 1)
     bool motion_split_history = true;
-    int motion_split_min_features = 12;
-    double motion_split_x_quantile = 0.1;
+    int motion_split_min_features = 8;
+    double motion_split_x_quantile = 0.25;
     bool motion_split_shadow_test = true;
     int motion_split_frames = 8;
     double motion_split_lead_px = 0.5;
+    int motion_split_persist_frames = 4;
     // Session 13, frames with the prior and the change map, > 0: a reported object of at most this many
     // features whose corners' median change (change_at, change_dilate) is under still_small_max_change is
     // not reported (a corner sliding where a near edge crosses a far one: a pillar's edge on the horizon,

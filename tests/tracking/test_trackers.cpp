@@ -667,21 +667,21 @@ std::vector<std::vector<cv::Point2f>> side_by_side(const TrackerParams& p, float
 }  // namespace
 
 TEST(EgoMotionMotionSplit, WithTheGyroAGroupOfTwoPatchesMovingApartIsSplit) {
-    // motion_split_min_px (off by default): the right patch moves 1.8 px / frame faster than the left
+    // motion_split_min_px (session 14 default): the right patch moves 1.8 px / frame faster than the left
     // one, so the group's corners form two clusters of residual motion, side by side, with the
-    // difference kept over the window: two objects, one centre on each. change_split is off in both runs
-    // (its blobs would split the group once the gap shows), so only the motion split can act. Patches
-    // moving together are one object with it as without (nothing to split).
-    TrackerParams p;
+    // difference kept over the window and over motion_split_persist_frames: two objects, one centre on
+    // each. change_split is off in all runs (its blobs would split the group once the gap shows), so
+    // only the motion split can act. Patches moving together are one object with it as without.
+    TrackerParams p;  // the defaults, but change_split
     p.change_split = false;
     int without = 0, with = 0, still_without = 0, still_with = 0;
-    side_by_side(p, 4.8f, without);
-    const auto together_without = side_by_side(p, 3.0f, still_without);
-    p.motion_split_min_px = 1.0;
     side_by_side(p, 4.8f, with);
     const auto together_with = side_by_side(p, 3.0f, still_with);
+    p.motion_split_min_px = 0;
+    side_by_side(p, 4.8f, without);
+    const auto together_without = side_by_side(p, 3.0f, still_without);
     EXPECT_EQ(without, 0);
-    EXPECT_GE(with, 5);
+    EXPECT_GE(with, 5) << "with " << with << " of 10";
     EXPECT_EQ(together_with, together_without);
     EXPECT_EQ(still_with, 0);
 }
