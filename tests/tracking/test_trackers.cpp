@@ -686,6 +686,39 @@ TEST(EgoMotionMotionSplit, WithTheGyroAGroupOfTwoPatchesMovingApartIsSplit) {
     EXPECT_EQ(still_with, 0);
 }
 
+TEST(EgoMotionMotionSplit, WithTheGyroAGroupWhosePartsMoveApartForAFewFramesOnlyIsNotSplit) {
+    // motion_split_persist_frames: the right patch is 1.8 px / frame faster than the left one for 3
+    // frames, then as fast for 3, and so on (a leg's swing and stance beside the body); on this frame's
+    // residuals and without the lead test, the group passes the other tests in the fast frames only.
+    // Split at once (persistence 1) it becomes two objects (11 of 12 frames: the new track lives on);
+    // with the default 4 in none.
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const cv::Mat left = texture({56, 56}, 75, 1.2), right = texture({44, 44}, 76, 1.2);
+    auto right_x = [](int i) {  // 3 px per frame, plus 1.8 in the first 3 frames of every 6
+        float x = 102;
+        for (int k = 0; k < i; ++k) x += 3.0f + (k % 6 < 3 ? 1.8f : 0.0f);
+        return x;
+    };
+    auto two_objects = [&](int persist) {
+        TrackerParams p;
+        p.change_split = false;
+        p.motion_split_history = false, p.motion_split_frames = 0, p.motion_split_persist_frames = persist;
+        EgoMotionTracker tracker(p);
+        int frames = 0;
+        for (int i = 0; i < 18; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const std::vector<Patch> patches{{left, {40.0f + 3.0f * i, 90}, {0, 0}},
+                                             {right, {right_x(i), 96}, {0, 0}}};
+            const auto r = tracker.process(render(bg, camera, patches, i));
+            frames += i >= 6 && r.objects.size() == 2;
+        }
+        return frames;
+    };
+    EXPECT_GE(two_objects(1), 5);
+    EXPECT_EQ(two_objects(4), 0);
+}
+
 TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillFloor) {
     // coast_min_moving: a patch moves for 10 frames, then is gone (the flat floor again). Its track
     // coasts (report_coasting_frames 3); with the rule it is not reported, as nothing moves under its
