@@ -65,6 +65,10 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         "looks",
         "with --breakdown: also a table of each stream's look (obstacle size / angle, materials, "
         "light, distance and ROI size over the stream)");
+    auto& probe_verifier = opts.add_flag(
+        "probe-verifier",
+        "with --breakdown --frames-jsonl: each box's verifier margins under other boxes and widen factors "
+        "(\"probe\", for offline replays; slow)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (quick) {
         if (!opts.given("per-class")) per_class = 60;
@@ -93,6 +97,7 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         bp.verifier_votes = static_cast<int>(verifier_votes);
         bp.classify_votes = static_cast<int>(classify_votes);
         bp.looks = looks;
+        bp.probe_verifier = probe_verifier;
         return cli::run_recognition_breakdown(bp);
     }
     namespace fs = std::filesystem;

@@ -127,6 +127,36 @@ std::string scene_look(const sim::Scenario& s) {
     return o + b;
 }
 
+// --probe-verifier: the verifier's margins of one detection under other looks, for offline replays:
+// [the box and its 8 vote boxes one by one (pca.yml's widen); the mean over those 9 boxes at widen 1.0,
+// 1.3, 2.0, 2.4; the mean over the box grown x1.2 / x1.4 about its centre and its 8 vote boxes; the same for
+// the box moved down / up by 0.15 of its side; class of classify() on the box grown x1.2 / x1.4].
+Json verifier_probe(const recognition::ObstacleRecognizer& rec, const cv::Mat& grey, const cv::Rect& box) {
+    Json out = Json::array();
+    const auto vb = recognition::vote_boxes(box, grey.size(), 8);
+    out.push_back(rec.object_margin(grey, box));
+    for (const cv::Rect& v : vb) out.push_back(rec.object_margin(grey, v));
+    auto mean_over = [&](const cv::Rect& c, double widen) {
+        double m = widen > 0 ? rec.object_margin(grey, c, widen) : rec.object_margin(grey, c);
+        const auto cv = recognition::vote_boxes(c, grey.size(), 8);
+        for (const cv::Rect& v : cv)
+            m += widen > 0 ? rec.object_margin(grey, v, widen) : rec.object_margin(grey, v);
+        return m / static_cast<double>(cv.size() + 1);
+    };
+    for (double w : {1.0, 1.3, 2.0, 2.4}) out.push_back(mean_over(box, w));
+    const cv::Rect g12 = recognition::scaled_box(box, grey.size(), 1.2);
+    const cv::Rect g14 = recognition::scaled_box(box, grey.size(), 1.4);
+    out.push_back(mean_over(g12, 0));
+    out.push_back(mean_over(g14, 0));
+    const cv::Rect frame(0, 0, grey.cols, grey.rows);
+    const int dy = static_cast<int>(std::lround(0.15 * box.height));
+    out.push_back(mean_over((box + cv::Point(0, dy)) & frame, 0));
+    out.push_back(mean_over((box - cv::Point(0, dy)) & frame, 0));
+    out.push_back(recognition::to_string(rec.classify(grey, g12).cls));
+    out.push_back(recognition::to_string(rec.classify(grey, g14).cls));
+    return out;
+}
+
 }  // namespace
 
 int run_recognition_breakdown(const BreakdownParams& p) {
@@ -220,12 +250,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 recognition::Recognition got;
                 for (std::size_t q = 0; q < found.size(); ++q) {
                     const auto& d = found[q];
-                    double m = rec->object_margin(grey, d.box);
-                    if (const int n = rec->params().verifier_votes; n > 0) {  // as recognize() averages
-                        const auto vb = recognition::vote_boxes(d.box, grey.size(), n);
-                        for (const cv::Rect& v : vb) m += rec->object_margin(grey, v);
-                        m /= static_cast<double>(vb.size() + 1);
-                    }
+                    // as recognize() decides (the vote boxes' mean; the second look when it is on)
+                    const double m = rec->detection_margin(grey, d.box);
                     const double ov = roi.area() > 0 ? overlap_of_smaller(d.box, roi) : 0.0;
                     if (ov >= 0.5) any_on_truth = true;
                     const bool want_class = chosen < 0 && m > 0;
@@ -245,10 +271,13 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         chosen = static_cast<int>(q);
                         got = c;
                     }
-                    if (jsonl.is_open() && q < 8)
-                        boxes.push_back(
+                    if (jsonl.is_open() && q < 8) {
+                        Json row =
                             Json::array({d.box.x, d.box.y, d.box.width, d.box.height, d.neighbours, ov, m,
-                                         recognition::to_string(c.cls), c.wall_margin, c.stairs_margin}));
+                                         recognition::to_string(c.cls), c.wall_margin, c.stairs_margin});
+                        if (p.probe_verifier) row.push_back(verifier_probe(*rec, grey, d.box));
+                        boxes.push_back(row);
+                    }
                 }
                 const ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
                 r.predicted[static_cast<int>(cls)]++;

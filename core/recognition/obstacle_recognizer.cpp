@@ -54,6 +54,10 @@ Json RecognizerParams::to_json() const {
         for (double v : widen_votes) w.push_back(v);
         o["widen_votes"] = w;
     }
+    if (second_look_widen > 0) {
+        o["second_look_widen"] = second_look_widen;
+        o["second_look_margin"] = second_look_margin;
+    }
     return o;
 }
 
@@ -85,6 +89,9 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     if (const Json& w = j.at("widen_votes"); w.is_array())
         for (std::size_t i = 0; i < w.size(); ++i)
             if (const double v = w[i].as_number(0.0); v >= 1.0 && v <= 4.0) p.widen_votes.push_back(v);
+    p.second_look_widen = j.at("second_look_widen").as_number(p.second_look_widen);
+    if (!(p.second_look_widen >= 1.0 && p.second_look_widen <= 4.0)) p.second_look_widen = 0.0;
+    p.second_look_margin = j.at("second_look_margin").as_number(p.second_look_margin);
     return p;
 }
 
@@ -658,6 +665,24 @@ double verifier_margin(const SvmMargin& verifier, const cv::Mat& features) {
     // instead of a second predict() over every support vector.
     return verifier_margin_of(verifier(features));
 }
+// The second look (RecognizerParams::second_look_widen): the mean verifier margin over `box` and its vote
+// boxes `votes` (frame pixels, inside `image`) with the vector made at widen factor `widen`, in one margins
+// call; a box outside the frame counts 0, as in the first look.
+double second_look_mean(const SvmMargin& verifier, const ObstaclePca& vp, const cv::Mat& grey,
+                        const cv::Rect& box, const std::vector<cv::Rect>& votes, double widen) {
+    RoiVectorSpec spec = vp.spec();
+    spec.shape.widen = widen;
+    const cv::Rect image(0, 0, grey.cols, grey.rows);
+    std::vector<cv::Mat> rows{vp.project(roi_vector(grey, box, spec))};
+    for (const cv::Rect& v : votes)
+        if (const cv::Rect vr = v & image; vr.area() > 0)
+            rows.push_back(vp.project(roi_vector(grey, vr, spec)));
+    std::vector<float> raw(rows.size());
+    verifier.margins(rows, raw.data());
+    double m = 0;
+    for (float r : raw) m += verifier_margin_of(r);
+    return m / static_cast<double>(votes.size() + 1);
+}
 }  // namespace
 
 Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {
@@ -673,6 +698,38 @@ double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& r
     if (r.area() <= 0) return 0.0;
     const ObstaclePca& vp = b.object_pca();
     return verifier_margin(impl_->verifier, vp.project(vp.vector_of(frame, r)));
+}
+
+double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi, double widen) const {
+    if (!has_verifier()) return 1.0;
+    const ModelBundle& b = impl_->bundle;
+    const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
+    if (r.area() <= 0) return 0.0;
+    const ObstaclePca& vp = b.object_pca();
+    RoiVectorSpec spec = vp.spec();
+    spec.shape.widen = widen;
+    return verifier_margin(impl_->verifier, vp.project(roi_vector(frame, r, spec)));
+}
+
+double ObstacleRecognizer::detection_margin(const cv::Mat& frame, const cv::Rect& roi,
+                                            bool* second_look) const {
+    if (second_look) *second_look = false;
+    if (!has_verifier()) return 1.0;
+    const RecognizerParams& p = impl_->params;
+    const cv::Rect box = roi & cv::Rect(0, 0, frame.cols, frame.rows);
+    if (box.area() <= 0) return 0.0;
+    const std::vector<cv::Rect> votes =
+        p.verifier_votes > 0 ? vote_boxes(box, frame.size(), p.verifier_votes) : std::vector<cv::Rect>{};
+    double m = object_margin(frame, box);
+    for (const cv::Rect& v : votes) m += object_margin(frame, v);
+    if (!votes.empty()) m /= static_cast<double>(votes.size() + 1);
+    if (m > 0 || !(p.second_look_widen > 0)) return m;
+    const double m2 = second_look_mean(impl_->verifier, impl_->bundle.object_pca(), frame, box, votes,
+                                       p.second_look_widen) -
+                      p.second_look_margin;
+    if (!(m2 > 0)) return m;
+    if (second_look) *second_look = true;
+    return m2;
 }
 
 bool ObstacleRecognizer::has_verifier() const {
@@ -780,6 +837,17 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 double m = verifier_margin_of(raw[0]);
                 for (std::size_t j = 1; j < raw.size(); ++j) m += verifier_margin_of(raw[j]);
                 if (n > 0) m /= static_cast<double>(vote_rois.size() + 1);
+                bool second = false;
+                if (m <= 0 && impl_->params.second_look_widen > 0) {  // session 14
+                    const double m2 = second_look_mean(impl_->verifier, vp, grey, box,
+                                                       n > 0 ? vote_rois : std::vector<cv::Rect>{},
+                                                       impl_->params.second_look_widen) -
+                                      impl_->params.second_look_margin;
+                    if (m2 > 0) {
+                        m = m2;
+                        second = true;
+                    }
+                }
                 if (m <= 0) continue;
                 if (!shared) {
                     vote_features.clear();  // the verifier's, not the classifier's
@@ -827,6 +895,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 }
                 r.neighbours = d.neighbours;
                 r.object_margin = m;
+                r.second_look = second;
                 break;
             }
             r.candidates = tried;

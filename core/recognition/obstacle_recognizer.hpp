@@ -107,12 +107,23 @@ struct RecognizerParams {
     /// each of these widen factors instead of pca.yml's (RoiVectorShape::widen; e.g. {1.3, 1.9} around a
     /// head trained at 1.6). Empty: none (manifest key "widen_votes", absent in earlier bundles).
     std::vector<double> widen_votes;
+    /// Session 14, the verifier's second look: a detection the verifier rejects (its mean margin over the
+    /// box and its verifier_votes vote boxes <= 0) is still accepted when the mean margin over the same
+    /// boxes with the vector made at this widen factor instead of its PCA's exceeds second_look_margin.
+    /// The widened vector (pca.yml widen 1.6) holds the box's sides for the classifier; on a low-contrast
+    /// obstacle before a strongly textured floor that context can outweigh the obstacle (session 14: a
+    /// plaster ramp on planks, -0.36 median margin at 1.6, 1.77 at 1.0), while the box alone looks like
+    /// an obstacle with a margin few background boxes reach. 0: off (manifest "second_look_widen", absent
+    /// in earlier bundles).
+    double second_look_widen = 0.0;
+    double second_look_margin = 1.4;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
     /// "level_step_min_px", "level_phases", "level_thin_fine", "band_min_u", "band_max_u", "track_every",
     /// "track_margin", "track_scale", "classify_votes",
-    /// "verifier_votes", "classify_scale"}, and "widen_votes" when not empty
+    /// "verifier_votes", "classify_scale"}, "widen_votes" when not empty, "second_look_widen" and
+    /// "second_look_margin" when the second look is on
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -149,7 +160,9 @@ struct Recognition {
     double stairs_margin = 0.0;    // stage-2 decision value, > 0 towards stairs (0 for a wall)
     int neighbours = 0;            // grouped cascade windows behind the ROI
     int candidates = 0;            // cascade detections the verifier was asked about (0 without a verifier)
-    double object_margin = 0.0;    // verifier decision value of the ROI, > 0 towards obstacle (0: none)
+    double object_margin = 0.0;    // verifier decision value of the ROI, > 0 towards obstacle (0: none);
+                                   // accepted by the second look: its mean margin - second_look_margin
+    bool second_look = false;      // the verifier accepted the ROI on its second look only
     double gate_row = -1.0;        // base-row gate used (frame pixels; -1: none)
     bool searched_around = false;  // the stream call searched only around the last ROI (track_every)
     double ms = 0.0;               // wall-clock time of this call, milliseconds
@@ -255,6 +268,14 @@ class ObstacleRecognizer {
     std::vector<Detection> detect(const cv::Mat& frame, const CameraView& view) const;
     /// The verifier's decision value for an ROI (> 0: obstacle, <= 0: background); +1 without a verifier.
     double object_margin(const cv::Mat& frame, const cv::Rect& roi) const;
+    /// The same with the verifier's vector made at widen factor `widen` instead of its PCA's
+    /// (RoiVectorShape::widen; the features still projected with that PCA).
+    double object_margin(const cv::Mat& frame, const cv::Rect& roi, double widen) const;
+    /// The verifier's call on one detection box as recognize() makes it (frame pixels): the mean margin over
+    /// the box and its params().verifier_votes vote boxes, and when that is <= 0, the second look's mean
+    /// margin minus second_look_margin if that is > 0 (then *second_look is set). > 0: accepted. +1 without
+    /// a verifier.
+    double detection_margin(const cv::Mat& frame, const cv::Rect& box, bool* second_look = nullptr) const;
     /// True when the bundle has svm-object.yml and it is in use (set_use_verifier).
     bool has_verifier() const;
     /// Turns an available verifier off (false: the strongest detection is classified, as without one).

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
@@ -172,6 +173,82 @@ TEST_F(VerifierBundle, AVerifierWithItsOwnPcaDecidesAsWithTheSharedOne) {
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error().where, bundle_path(dir, bundle_file::kPcaObject));
     fs::remove_all(dir);
+}
+
+// The second look (session 14): a verifier that calls the detections' vectors at widen 2.5 obstacles and
+// their vectors at the PCA's widen background rejects them on the first look; with second_look_widen 2.5
+// the recogniser accepts the first detection whose second-look mean margin beats second_look_margin, as
+// detection_margin() says, and with the second look off (or an unreachable margin) it is as before.
+TEST_F(VerifierBundle, TheSecondLookAcceptsWhatTheWidenedLookRejects) {
+    auto b = ModelBundle::load(dir_);
+    ASSERT_TRUE(b.ok());
+    ASSERT_EQ(b->pca.spec().shape.widen, 1.0);
+    RoiVectorSpec wide = b->pca.spec();
+    wide.shape.widen = 2.5;
+    auto plain = ObstacleRecognizer::load(dir_);
+    ASSERT_TRUE(plain.ok());
+    cv::Mat at_wide, at_pca;
+    for (const auto& f : *frames_)
+        for (const Detection& d : plain->detect(f.image)) {
+            at_wide.push_back(b->pca.project(roi_vector(f.image, d.box, wide)));
+            at_pca.push_back(b->pca.project(b->pca.vector_of(f.image, d.box)));
+        }
+    ASSERT_GT(at_pca.rows, 4);
+    const std::string dir = with_verifier("second", at_wide, at_pca);
+    auto rec = ObstacleRecognizer::load(dir);
+    ASSERT_TRUE(rec.ok()) << rec.error().what();
+    RecognizerParams p = rec->params();
+    p.verifier_votes = 8;
+    rec->set_params(p);
+    auto detected_frames = [&]() {
+        int n = 0;
+        for (const auto& f : *held_out_) n += rec->recognize(f.image).detected;
+        return n;
+    };
+    const int first_only = detected_frames();
+    p.second_look_widen = 2.5;
+    p.second_look_margin = 1e9;  // unreachable: as without the second look
+    rec->set_params(p);
+    EXPECT_EQ(detected_frames(), first_only);
+    p.second_look_margin = 0.0;
+    rec->set_params(p);
+    int second_looks = 0;
+    for (const auto& f : *held_out_) {
+        const Recognition r = rec->recognize(f.image);
+        // recognize()'s walk: the first detection detection_margin() accepts.
+        std::optional<cv::Rect> accepted;
+        double margin = 0;
+        bool second = false;
+        for (const Detection& d : rec->detect(f.image)) {
+            margin = rec->detection_margin(f.image, d.box, &second);
+            if (margin > 0) {
+                accepted = d.box;
+                break;
+            }
+        }
+        ASSERT_EQ(r.detected, accepted.has_value());
+        if (!accepted) continue;
+        EXPECT_EQ(r.roi, *accepted);
+        EXPECT_NEAR(r.object_margin, margin, 1e-9);
+        EXPECT_EQ(r.second_look, second);
+        second_looks += r.second_look;
+    }
+    EXPECT_GT(second_looks, 0);
+    EXPECT_GT(detected_frames(), first_only);
+    fs::remove_all(dir);
+}
+
+TEST(RecognizerParamsSecondLook, TheManifestKeysRoundTripAndAreAbsentWhenOff) {
+    RecognizerParams off;
+    const Json j = off.to_json();
+    EXPECT_TRUE(j.at("second_look_widen").is_null());
+    EXPECT_EQ(RecognizerParams::from_json(j).second_look_widen, 0.0);
+    RecognizerParams on;
+    on.second_look_widen = 1.0;
+    on.second_look_margin = 1.25;
+    const RecognizerParams back = RecognizerParams::from_json(on.to_json());
+    EXPECT_EQ(back.second_look_widen, 1.0);
+    EXPECT_EQ(back.second_look_margin, 1.25);
 }
 
 TEST_F(VerifierBundle, AMalformedOrMismatchedFileIsAnErrorNamingIt) {
