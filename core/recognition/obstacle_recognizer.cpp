@@ -683,6 +683,20 @@ double second_look_mean(const SvmMargin& verifier, const ObstaclePca& vp, const 
     for (float r : raw) m += verifier_margin_of(r);
     return m / static_cast<double>(votes.size() + 1);
 }
+// The verifier's decision on a first-look mean margin `m`: a rejected box (m <= 0) gets the second look
+// when the parameters ask for one; returns its margin less second_look_margin when that accepts (and sets
+// *second), else m. recognize() and detection_margin() both decide through this.
+double with_second_look(double m, const RecognizerParams& p, const SvmMargin& verifier, const ObstaclePca& vp,
+                        const cv::Mat& grey, const cv::Rect& box, const std::vector<cv::Rect>& votes,
+                        bool* second) {
+    *second = false;
+    if (m > 0 || !(p.second_look_widen > 0)) return m;
+    const double m2 =
+        second_look_mean(verifier, vp, grey, box, votes, p.second_look_widen) - p.second_look_margin;
+    if (!(m2 > 0)) return m;
+    *second = true;
+    return m2;
+}
 }  // namespace
 
 Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& roi) const {
@@ -723,13 +737,10 @@ double ObstacleRecognizer::detection_margin(const cv::Mat& frame, const cv::Rect
     double m = object_margin(frame, box);
     for (const cv::Rect& v : votes) m += object_margin(frame, v);
     if (!votes.empty()) m /= static_cast<double>(votes.size() + 1);
-    if (m > 0 || !(p.second_look_widen > 0)) return m;
-    const double m2 = second_look_mean(impl_->verifier, impl_->bundle.object_pca(), frame, box, votes,
-                                       p.second_look_widen) -
-                      p.second_look_margin;
-    if (!(m2 > 0)) return m;
-    if (second_look) *second_look = true;
-    return m2;
+    bool second = false;
+    m = with_second_look(m, p, impl_->verifier, impl_->bundle.object_pca(), frame, box, votes, &second);
+    if (second_look) *second_look = second;
+    return m;
 }
 
 bool ObstacleRecognizer::has_verifier() const {
@@ -838,16 +849,8 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 for (std::size_t j = 1; j < raw.size(); ++j) m += verifier_margin_of(raw[j]);
                 if (n > 0) m /= static_cast<double>(vote_rois.size() + 1);
                 bool second = false;
-                if (m <= 0 && impl_->params.second_look_widen > 0) {  // session 14
-                    const double m2 = second_look_mean(impl_->verifier, vp, grey, box,
-                                                       n > 0 ? vote_rois : std::vector<cv::Rect>{},
-                                                       impl_->params.second_look_widen) -
-                                      impl_->params.second_look_margin;
-                    if (m2 > 0) {
-                        m = m2;
-                        second = true;
-                    }
-                }
+                m = with_second_look(m, impl_->params, impl_->verifier, vp, grey, box,
+                                     n > 0 ? vote_rois : std::vector<cv::Rect>{}, &second);
                 if (m <= 0) continue;
                 if (!shared) {
                     vote_features.clear();  // the verifier's, not the classifier's
