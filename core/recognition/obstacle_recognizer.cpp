@@ -706,12 +706,7 @@ Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& r
 }
 
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {
-    if (!has_verifier()) return 1.0;
-    const ModelBundle& b = impl_->bundle;
-    const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
-    if (r.area() <= 0) return 0.0;
-    const ObstaclePca& vp = b.object_pca();
-    return verifier_margin(impl_->verifier, vp.project(vp.vector_of(frame, r)));
+    return object_margin(frame, roi, impl_->bundle.object_pca().spec().shape.widen);
 }
 
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi, double widen) const {
