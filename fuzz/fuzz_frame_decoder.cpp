@@ -1,7 +1,9 @@
 // libFuzzer target for the link's byte-facing code (docs/fuzzing.md): the streaming FrameDecoder fed in
 // chunks the input itself chooses, a LinkSupervisor on the same bytes, and the round trip of every frame
 // it accepts. Crashes, sanitizer reports and broken invariants (abort) are findings.
-//   clang++ -std=c++20 -fsanitize=fuzzer,address,undefined -I core fuzz/fuzz_frame_decoder.cpp core/link/*.cpp
+// Built by CMake with -DERS_FUZZ=ON and clang++ (docs/fuzzing.md); by hand, one command line:
+//   clang++ -std=c++20 -fsanitize=fuzzer,address,undefined -I core
+//           fuzz/fuzz_frame_decoder.cpp core/link/*.cpp
 
 #include <cstdint>
 #include <cstdlib>
@@ -30,12 +32,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     auto a = whole.feed(stream, 0.0);
     std::vector<DecodedFrame> b, tmp;
     for (std::size_t i = 0; i < stream.size(); i += chunk) {
-        pieces.feed(stream.subspan(i, std::min(chunk, stream.size() - i)), 0.001 * static_cast<double>(i), tmp);
+        pieces.feed(stream.subspan(i, std::min(chunk, stream.size() - i)), 0.001 * static_cast<double>(i),
+                    tmp);
         b.insert(b.end(), tmp.begin(), tmp.end());
     }
     // Chunking never changes what is decoded.
     check(a.size() == b.size());
-    for (std::size_t i = 0; i < a.size(); ++i) check(a[i].message == b[i].message && a[i].sequence == b[i].sequence);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        check(a[i].message == b[i].message && a[i].sequence == b[i].sequence);
     check(whole.stats().frames == a.size());
     check(whole.stats().bytes == stream.size());
 
@@ -52,7 +56,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     double now = 0.0;
     LinkSupervisor sup({.role = Role::Host}, [&] { return now; });
     sup.set_handlers({.on_message = [&](const DecodedFrame& f) {
-        if (auto* c = std::get_if<Command>(&f.message)) sup.acknowledge(MessageId::Command, c->command_id, AckResult::Accepted);
+        if (auto* c = std::get_if<Command>(&f.message))
+            sup.acknowledge(MessageId::Command, c->command_id, AckResult::Accepted);
     }});
     sup.send_command({.kind = CommandKind::Walk});
     for (std::size_t i = 0; i < stream.size(); i += chunk) {

@@ -1,11 +1,12 @@
 // Writes the seed corpus for fuzz_frame_decoder (fuzz/corpus/frame_decoder): every message as one frame,
 // a mixed stream, and streams with garbage and truncation. Run once; the files are committed.
-//   g++ -std=c++20 -I core fuzz/make_corpus.cpp build/core/link/libers_link.a -o /tmp/mc && /tmp/mc fuzz/corpus/frame_decoder
+//   g++ -std=c++20 -I core fuzz/make_corpus.cpp build/core/link/libers_link.a -o /tmp/mc
+//   /tmp/mc fuzz/corpus/frame_decoder
 #include <fstream>
 #include <string>
 
-#include "link/frame_codec.hpp"
 #include "../tests/link/link_test_messages.hpp"
+#include "link/frame_codec.hpp"
 
 using namespace ers::link;
 

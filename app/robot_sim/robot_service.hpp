@@ -39,13 +39,11 @@ struct RobotServiceParams {
     std::string scenario = "open-floor";  // a built-in name or a scenario file (sim/scenario.hpp)
     std::uint64_t seed = 1;
     double failsafe_timeout_s = 0.6;  // stop walking after this long without a host heartbeat (< 1 s)
-    bool wait_for_host = true;
-    double autonomous_hold_s = 3.0;  // autonomous mode: at most one verdict-driven action per this long //
-                                     // stand still until the host's first heartbeat, then walk as scripted
-    std::string log_path{};  // optional JSON-lines log of every received message and event
-    std::string raw_log_path{};
-    bool log_to_stderr = false;  // also print events and received commands (not verdicts) on stderr       //
-                                 // optional raw byte log of both directions (link/raw_log.hpp)
+    bool wait_for_host = true;        // stand still until the host's first heartbeat, then walk as scripted
+    double autonomous_hold_s = 3.0;   // autonomous mode: at most one verdict-driven action per this long
+    std::string log_path{};           // optional JSON-lines log of every received message and event
+    std::string raw_log_path{};       // optional raw byte log of both directions (link/raw_log.hpp)
+    bool log_to_stderr = false;       // also print events and received commands (not verdicts) on stderr
 };
 
 /// A snapshot of the robot's state, for tests and the console.
