@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth imagemagick
   jq bc python3
+  clang-format
 )
 
 missing=()

@@ -30,3 +30,14 @@ foreach(dir ${_areas})
     add_subdirectory("${dir}")
   endif()
 endforeach()
+
+# The style the project keeps (.clang-format): a test, so a file that drifts fails the suite, named.
+find_program(ERS_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(ERS_CLANG_FORMAT)
+  add_test(NAME style.clang_format
+           COMMAND "${CMAKE_COMMAND}" -DCLANG_FORMAT=${ERS_CLANG_FORMAT} -DROOT=${CMAKE_SOURCE_DIR}
+                   -P "${ERS_TEST_SUPPORT_DIR}/check_format.cmake")
+  set_tests_properties(style.clang_format PROPERTIES LABELS style)
+else()
+  message(STATUS "clang-format not found: the style test (style.clang_format) is not registered")
+endif()

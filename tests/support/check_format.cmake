@@ -1,0 +1,25 @@
+# cmake -DCLANG_FORMAT=PATH -DROOT=SOURCE_DIR -P check_format.cmake
+# Fails, naming each file, when a C++ source of the project does not follow .clang-format (the style the
+# project keeps; `clang-format -i FILE` mends it). Run by CTest as style.clang_format.
+set(_dirs core ui app tests bench fuzz)
+set(_files "")
+foreach(d ${_dirs})
+  file(GLOB_RECURSE _found "${ROOT}/${d}/*.cpp" "${ROOT}/${d}/*.hpp" "${ROOT}/${d}/*.h")
+  list(APPEND _files ${_found})
+endforeach()
+list(LENGTH _files _n)
+if(_n EQUAL 0)
+  message(FATAL_ERROR "check_format: no C++ files found under ${ROOT}")
+endif()
+execute_process(COMMAND "${CLANG_FORMAT}" --style=file --dry-run --Werror ${_files}
+                WORKING_DIRECTORY "${ROOT}" RESULT_VARIABLE _rc ERROR_VARIABLE _err)
+if(NOT _rc EQUAL 0)
+  string(REGEX MATCHALL "[^\n]*: error: code should be clang-formatted" _bad "${_err}")
+  list(REMOVE_DUPLICATES _bad)
+  string(REPLACE ": error: code should be clang-formatted" "" _bad "${_bad}")
+  string(REGEX REPLACE ":[0-9]+:[0-9]+" "" _bad "${_bad}")
+  list(REMOVE_DUPLICATES _bad)
+  string(REPLACE ";" "\n  " _list "${_bad}")
+  message(FATAL_ERROR "check_format: not formatted as .clang-format says (clang-format -i FILE):\n  ${_list}")
+endif()
+message(STATUS "check_format: ${_n} files follow .clang-format")
