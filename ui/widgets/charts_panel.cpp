@@ -42,7 +42,7 @@ QChart* make_chart(const QString& title, std::array<QLineSeries*, 4>& series, co
 ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     setObjectName("ChartsPanel");
     timing_ =
-        make_chart(tr("Per-stage time"), stage_, {tr("track"), tr("recognise"), tr("fuse"), tr("total")},
+        make_chart(tr("Per-stage time"), stage_, {tr("track"), tr("recognise"), tr("fuse"), tr("frame step")},
                    {QColor(30, 136, 229), QColor(229, 57, 53), QColor(67, 160, 71), QColor(90, 90, 90)},
                    timing_x_, timing_y_, tr("ms"));
     distance_ =
@@ -54,6 +54,12 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     auto* tv = new QChartView(timing_, this);
     auto* dv = new QChartView(distance_, this);
     tv->setRenderHint(QPainter::Antialiasing);
+    // With the recogniser on its own thread (the default) its line can lie above the frame step's: it runs
+    // beside the step, not inside it. Said here because the lines alone read as a contradiction.
+    tv->setToolTip(
+        tr("track, fuse, frame step: the camera thread's time per frame (frame step: from the "
+           "frame read to its result)\nrecognise: the recogniser's time for the answer that came with "
+           "the frame; on its own thread (the default) it runs beside the frame step, not in it"));
     dv->setRenderHint(QPainter::Antialiasing);
     tv->setMinimumHeight(170);
     dv->setMinimumHeight(170);
