@@ -18,6 +18,7 @@
 //
 // Thread-safety: one thread per instance.
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -233,6 +234,10 @@ cv::Mat change_map(const cv::Mat& cur, const cv::Mat& prev, const std::vector<Ba
 float change_at(const cv::Mat& change, const cv::Point2f& p, int cell, int dilate);
 /// The point of `pts` with the least summed distance to the others ({0, 0} when empty).
 cv::Point2f medoid(const std::vector<cv::Point2f>& pts);
+/// 1 / depth of the floor seen along normalised ray (a, b), times the camera height: 0 above the horizon.
+inline double floor_inverse_depth(const BackgroundMotion& bg, double b) {
+    return std::max(0.0, b * bg.floor_cos + bg.floor_sin) / bg.floor_h;
+}
 /// Where the background point now at q was in the previous frame (predict's inverse).
 cv::Point2f predict_inverse(const BackgroundMotion& bg, const cv::Point2f& q);
 
@@ -270,6 +275,70 @@ class EgoMotionTracker : public Tracker {
   private:
     /// The background's motion fitted to `vectors` (without the recent movers' corners), for this frame.
     BackgroundMotion fit_motion(const std::vector<KltVector>& vectors, cv::Size size, int frame) const;
+
+    // process() in stages, in the order it calls them; Frame (egomotion_process.cpp) is what they hand on.
+    // Each stage is a mechanism of docs/tracking.md's sessions, with its TrackerParams switches inside it.
+    struct Frame;
+    /// LK on the re-used tracks (topped up denser in the last movers' boxes), the forward-backward check
+    /// only where the background does not explain a track (LK's slips must not read as movers), each live
+    /// corner's history.
+    void track_flow(Frame& fs);
+    /// The background's motion (without the recent movers' corners) and the change map's inputs.
+    void fit_frame_background(Frame& fs);
+    /// Residuals after the background, their window sums (a slow mover's add up) and the mover thresholds:
+    /// the frame's noise, capped; local away from clear movers; raised by the floor's parallax.
+    void compute_residuals(Frame& fs);
+    /// Movers: over the thresholds for mover_streak frames in a row (one frame's LK error is no mover).
+    void select_movers(Frame& fs);
+    /// Approaching objects (expansion_radius_px): their corners expand about a point instead of moving.
+    void find_expanding(Frame& fs);
+    /// Diagnostics per corner, background frames and last_mover_ (the next fit leaves recent movers out).
+    void record_corners(Frame& fs);
+    /// Single-linkage grouping of the movers, near and moving alike (coherence).
+    void group_movers(Frame& fs);
+    /// group_split_min_px: a group moving two clearly different ways split by 2-means on residuals.
+    void split_groups(Frame& fs);
+    /// The groups that are detections (keep_groups), then the approaching objects; the top-up boxes.
+    void detect_groups(Frame& fs);
+    /// Size, near-floor, shadow, change, straightness and mover-share tests: what is not an object.
+    void keep_groups(Frame& fs, std::vector<std::vector<int>>& groups, std::vector<ObjectDetection>& out,
+                     std::vector<std::vector<int>>& kept, const std::vector<int>* fam);
+    /// carry_members (session 7): groups take their object's key from its members and merge by key (a
+    /// person's legs and body); members that move join.
+    void carry_groups(Frame& fs);
+    /// change_split (session 11): a group over two change blobs side by side is two objects.
+    void change_split(Frame& fs);
+    /// motion_split_min_px (session 14): two movers whose blobs touch, apart by motion over several frames.
+    void motion_split(Frame& fs);
+    /// group_split_x_aspect: a group with two modes along x wider apart than it is tall.
+    void x_aspect_split(Frame& fs);
+    /// The detections of the merged groups; confirmed objects without a group carried by their moving
+    /// members, reported still, or quiet.
+    void carried_detections(Frame& fs);
+    /// still_small_max_features (session 13): the median change under each small detection's corners.
+    void still_small_change(Frame& fs);
+    /// This frame's change_input / grey / background for the next frame's change map.
+    void keep_previous_frames(Frame& fs);
+    /// The Kalman tracks (Hungarian association, coasting) updated with the detections.
+    void associate(Frame& fs);
+    /// carry_members: each object's members for the next frame (pruned of still and far corners).
+    void update_members(Frame& fs);
+    /// Coasting objects only inside the view and while corners move under them (coast_min_moving).
+    void drop_coasting(Frame& fs);
+    /// A small object that stayed on no change is static structure (still_small_max_features).
+    void drop_still_small(Frame& fs);
+    /// An object at another's feet is its feet or shadow (feet_below_share).
+    void drop_feet(Frame& fs);
+    // Helpers of several stages.
+    /// The change map over these cells (all with an empty rect), on frames where it can be made.
+    void make_change(Frame& fs, cv::Rect roi_cells);
+    bool on_change(const cv::Point2f& p) const;  // the change map over change_min there
+    /// A detection from flow indices: centre, box, median own motion as velocity.
+    ObjectDetection detection_of(const Frame& fs, const std::vector<int>& g) const;
+    /// achromatic_change around the points (the moving-shadow test's measure).
+    float shadow_share(const Frame& fs, const std::vector<cv::Point2f>& pts, int radius) const;
+    /// The moving-shadow test of a group (false: drop it; it may keep only its rescued corners).
+    bool not_shadow(const Frame& fs, std::vector<int>& g, int min_size) const;
 
     TrackerParams params_;
     KltTracker klt_;
