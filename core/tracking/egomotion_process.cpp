@@ -1682,7 +1682,14 @@ void EgoMotionTracker::drop_still_small(Frame& fs) {
             auto& h = still_history_[o.id];
             h.bits = ((h.bits << 1) | (now ? 1u : 0u)) & ((1u << win) - 1u);
             h.count = std::min(h.count + 1, win);
-            if (now && h.count >= win && std::popcount(h.bits) >= params_.still_small_min_frames)
+            // still_small_young_age: a track reported for the first frames has no history to persist in.
+            const bool young =
+                params_.still_small_young_age >= 0 && o.age <= params_.still_small_young_age &&
+                (params_.still_small_young_max_depth_m <= 0 ||
+                 (background_.floor &&
+                  floor_inverse_depth(background_, (o.centre.y - background_.cy) / background_.focal) >
+                      1.0 / params_.still_small_young_max_depth_m));
+            if (now && (young || (h.count >= win && std::popcount(h.bits) >= params_.still_small_min_frames)))
                 still[static_cast<std::size_t>(k)] = 1;
         }
         const int apart = static_cast<int>(std::lround(params_.still_small_apart_px));

@@ -444,6 +444,14 @@ struct TrackerParams {
     int still_small_frames = 5;
     int still_small_min_frames = 4;
     double still_small_apart_px = 20;
+    // Session 15, >= 0: ... also an object reported for at most this many frames (TrackedObject::age) on
+    // this frame's flag alone (a static slip's track is young and has no history to persist in; a slow
+    // mover's flickers on an old track), when its centre lies on the floor nearer than
+    // still_small_young_max_depth_m (> 0; the young true movers dropped without it were heads against the
+    // sky and people at the view's edge). -1 = off. Seeds 1 / 21 / 61 +0.2 / +0.2 / +1.7 points, recall
+    // -0.1 / 0 / -0.1.
+    int still_small_young_age = 4;
+    double still_small_young_max_depth_m = 8;
     // Session 12, frames with the prior: a coasting object (no features this frame) is reported only while
     // its predicted box (grown by coast_moving_margin_px) holds at least this many corners that move now
     // (residual over coast_moving_factor x their mover threshold, or their window sum steadily over its

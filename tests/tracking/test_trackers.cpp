@@ -815,7 +815,7 @@ namespace {
 /// 1.2 px per frame (its residual is over the mover threshold, but a smooth texture shifted by about a
 /// pixel correlates with itself over the map's cells: no change). Summed over the frames from the 8th:
 /// {objects reported, of them centred on the small patch}.
-std::pair<int, int> still_small_reports(const TrackerParams& p) {
+std::pair<int, int> still_small_reports(const TrackerParams& p, int from = 8) {
     const cv::Mat bg = anchored_flat_background();
     auto camera = [](int) { return cv::Matx33d::eye(); };
     const std::vector<Patch> patches{{texture({56, 56}, 81, 1.2), {40, 40}, {3, 0}},
@@ -825,7 +825,7 @@ std::pair<int, int> still_small_reports(const TrackerParams& p) {
     for (int i = 0; i < 20; ++i) {
         if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
         const auto r = tracker.process(render(bg, camera, patches, i));
-        if (i < 8) continue;
+        if (i < from) continue;
         const cv::Point2f tl = patches[1].origin + patches[1].velocity * static_cast<float>(i);
         const cv::Rect2f small(tl - cv::Point2f(4, 4), cv::Size2f(28, 28));
         reported += static_cast<int>(r.objects.size());
@@ -846,4 +846,21 @@ TEST(EgoMotionStill, WithTheGyroASmallGroupLongOnNoChangeIsNotReportedBesideAnot
     EXPECT_GE(without_small, 8) << "the creeping patch is a mover without the rule";
     EXPECT_EQ(with_small, 0);
     EXPECT_EQ(with_all - with_small, without_all - without_small) << "the large mover stays";
+}
+
+TEST(EgoMotionStill, WithTheGyroAYoungSmallGroupOnNoChangeOnTheNearFloorIsNotReportedInItsFirstFrames) {
+    // still_small_young_age: the persistence rule above reports the small group until it has 5 small
+    // detections of history; a track reported for at most 4 frames is dropped on this frame's flag, when
+    // its centre lies on the floor nearer than still_small_young_max_depth_m (the patch: ~1.3 m).
+    TrackerParams p;
+    p.still_small_young_age = -1;
+    const auto [old_all, old_small] = still_small_reports(p, 0);
+    p.still_small_young_age = 4, p.still_small_young_max_depth_m = 8;
+    const auto [young_all, young_small] = still_small_reports(p, 0);
+    p.still_small_young_max_depth_m = 1;  // the patch is beyond: the persistence rule only
+    const auto [far_all, far_small] = still_small_reports(p, 0);
+    EXPECT_GE(old_small, 2) << "reported in its first frames without the young rule";
+    EXPECT_EQ(young_small, 0);
+    EXPECT_EQ(far_small, old_small);
+    EXPECT_EQ(young_all - young_small, old_all - old_small) << "the large mover stays";
 }
