@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The whole default obstacle bundle (resources/models/obstacles/) from nothing, by the project's own
 # `ers train`: cascade + classifier head (PCA, wall SVM, stairs SVM) with hard-example mining, the mined
-# verifier (svm-object.yml), and the three other members of the stage-2 ensemble (session 10: the row-profile
-# block P5, its seed-2 twin, a seed-2 member without the block). Nothing trained is taken from the shipped
-# bundle. Hand-set run-time settings: the training (held-out figures, mining, the verifier) runs with the
+# verifier (svm-object.yml), and the three other members of the stage-2 ensemble (session 10's row-profile
+# block P5 and a seed-2 member without the block, N2; session 15: a seed-3 member without the block, N3, in
+# place of P5's seed-2 twin P6). Nothing trained is taken from the shipped bundle. Hand-set run-time
+# settings: the training (held-out figures, mining, the verifier) runs with the
 # detection block of TRAIN_DETECTION (default resources/models/obstacles/training-detection.json: the shipped
 # block of sessions 5-6 that the shipped head and verifier were trained with), given with --detection-from;
 # at the end the bundle gets RUN_DETECTION's detection block and its cascade is cut to RUN_DETECTION's
@@ -13,10 +14,11 @@
 #   scripts/train-default-bundle.sh OUT_DIR
 #
 # Environment: ERS (the ers binary; default build/bin/ers), WORK (scratch; default OUT_DIR.work, removed
-# first), TRAIN_DETECTION, RUN_DETECTION, CASCADE_STAGES (above), MODE=parallel (default) | serial. parallel: the simulated frames are drawn once into a cache
+# first), TRAIN_DETECTION, RUN_DETECTION, CASCADE_STAGES (above), SECOND_LOOK_MARGIN (below),
+# MODE=parallel (default) | serial. parallel: the simulated frames are drawn once into a cache
 # (ERS_TRAIN_CACHE, read back bit for bit by every later step that asks for the same frames), the
 # mining / verifier / seed-2 frames are drawn by a niced job while the cascade trains, and the four steps
-# after the head (verifier, P5 -> P6, N2) run side by side. serial: the steps one after the other on 2
+# after the head (verifier, P5 -> N3, N2) run side by side. serial: the steps one after the other on 2
 # threads, no cache (the old way). Both give the same files (the frames, hence every output, do not depend
 # on the thread count or on the cache: TrainingDeterminism, docs/recognition.md "Session 12").
 # Per step: WORK/<step>.log (the trainer's lines) and WORK/<step>.time (/usr/bin/time -v); a summary of
@@ -39,6 +41,13 @@ jq '{detection: .detection}' "$TRAIN_DETECTION" > "$WORK/detection.json"
 # read now: OUT_DIR may be the shipped bundle itself
 jq '{detection: .detection, stages: (.cascade.stages // 0)}' "$RUN_DETECTION" > "$WORK/run-detection.json"
 CASCADE_STAGES=${CASCADE_STAGES:-$(jq -r .stages "$WORK/run-detection.json")}
+# The verifier's second look (session 14): a box the verifier rejects is accepted when its unwidened look's
+# margin exceeds second_look_margin. RUN_DETECTION's 1.4 was set on the shipped verifier; on the recipe's
+# verifier 1.0 brings back more of the plaster ramp 900001103 (docs/recognition.md "Session 15").
+# SECOND_LOOK_MARGIN=run keeps RUN_DETECTION's value.
+SECOND_LOOK_MARGIN=${SECOND_LOOK_MARGIN:-1.0}
+[ "$SECOND_LOOK_MARGIN" != run ] ||
+  SECOND_LOOK_MARGIN=$(jq -r '.detection.second_look_margin // "unset"' "$WORK/run-detection.json")
 T0=$(date +%s.%N)
 
 # The options every step shares: session 5's cascade / session 8's head command (manifest made_by), but
@@ -50,8 +59,10 @@ COMMON=(--per-class 400 --frames-per-draw 1 --components 50 --min-size 80 --min-
         --classifier-all-frames --contrast equalize --svm-C 10 --svm-gamma 1
         --detection-from "$WORK/detection.json" --roi-widen 1.6 --mine-rounds 2 --mine-pool 400
         --mine-source streams)
+# The verifier's mining pools draw their obstacle-free frames from people-crossing only (session 14's V1: the
+# recipe's verifier let seed 2's people-crossing frames through; kept in session 15).
 VERIFIER=(--frames-per-draw 1 --verifier-cv --verifier-all-frames --verifier-jitter 4 --verifier-mine-rounds 2
-          --verifier-mine-obstacles 600)
+          --verifier-mine-obstacles 600 --verifier-mine-scenarios people-crossing)
 PROFILE=(--stairs-profile 16,16,0.3 --stairs-profile-groups)
 # A plumbing test only (not the recipe): TRAIN_EXTRA / VERIFIER_EXTRA are appended (the last value of an
 # option wins), e.g. TRAIN_EXTRA="--per-class 24 --stages 3 --max-weak 10 --negatives 200 --mine-pool 12".
@@ -83,8 +94,8 @@ fi
 # 1. cascade + head (PCA, wall SVM, stairs SVM without the block; 2 mining rounds), seed 1.
 #    parallel: the frames the later steps draw are drawn meanwhile, niced, on the idle share of the cores.
 # The frames come in the order the steps ask for them: the head's mining pools (after its cascade), the
-# seed-2 data (N2, P6), the verifier-mining pools, the seed-2 mining pools. The later steps do not wait for
-# this job: a set it has not drawn yet they draw themselves (and cache).
+# seed-2 data (N2), the verifier-mining pools, the seed-2 mining pools, the seed-3 data and pools (N3). The
+# later steps do not wait for this job: a set it has not drawn yet they draw themselves (and cache).
 PRE=""
 if [ "$MODE" != serial ]; then
   pre() {
@@ -92,24 +103,25 @@ if [ "$MODE" != serial ]; then
     step "prerender-$name" nice -n 10 "$ERS" train --out "$WORK/pre" "${COMMON[@]}" "${VERIFIER[@]:2}" \
       --seed "$seed" --threads 1 --prerender "$what"
   }
-  (pre s1-mining 1 mining && pre s2-data 2 data && pre s1-verifier 1 verifier && pre s2-mining 2 mining) &
+  (pre s1-mining 1 mining && pre s2-data 2 data && pre s1-verifier 1 verifier && pre s2-mining 2 mining &&
+    pre s3-data 3 data && pre s3-mining 3 mining) &
   PRE=$!
 fi
 step head "$ERS" train --out "$WORK/A" "${COMMON[@]}" --seed 1 --threads 2
 cp -r "$WORK/A" "$WORK/V"
 
 # 2. the verifier (svm-object.yml) on the head's bundle, with 2 verifier-mining rounds.
-# 3. P5: stage 2 with the row-profile block on the head's PCA and stage 1 (seed 1), then P6: the same with
-#    --seed 2 on P5 (P5's block standardisation kept).
+# 3. P5: stage 2 with the row-profile block on the head's PCA and stage 1 (seed 1), then N3: stage 2 without
+#    the block, seed 3 (session 15: in place of P6, P5's seed-2 twin: one block member of four, not two).
 # 4. N2: stage 2 without the block, seed 2.
 verifier() { step verifier "$ERS" train --verifier-only --models "$WORK/V" "${VERIFIER[@]}" --threads "$1"; }
 p5() {
   step p5 "$ERS" train --out "$WORK/P5" "${COMMON[@]}" --seed 1 --threads "$1" --reuse-cascade "$WORK/A" \
     --stage2-from "$WORK/A" "${PROFILE[@]}"
 }
-p6() {
-  step p6 "$ERS" train --out "$WORK/P6" "${COMMON[@]}" --seed 2 --threads "$1" --reuse-cascade "$WORK/A" \
-    --stage2-from "$WORK/P5" "${PROFILE[@]}"
+n3() {
+  step n3 "$ERS" train --out "$WORK/N3" "${COMMON[@]}" --seed 3 --threads "$1" --reuse-cascade "$WORK/A" \
+    --stage2-from "$WORK/A"
 }
 n2() {
   step n2 "$ERS" train --out "$WORK/N2" "${COMMON[@]}" --seed 2 --threads "$1" --reuse-cascade "$WORK/A" \
@@ -118,12 +130,12 @@ n2() {
 if [ "$MODE" = serial ]; then
   verifier 2
   p5 2
-  p6 2
+  n3 2
   n2 2
 else
   verifier 2 &
   J1=$!
-  (p5 1 && p6 1) &
+  (p5 1 && n3 1) &
   J2=$!
   n2 1 &
   J3=$!
@@ -137,14 +149,14 @@ fi
 T1=$(date +%s.%N)
 
 # 5. the bundle: P5's cascade (the head's), pca.yml (the head's PCA + the block) and svm-wall.yml (the
-#    head's), its svm-stairs.yml; the verifier; members 1..3 = the head's, P6's, N2's svm-stairs.yml.
+#    head's), its svm-stairs.yml; the verifier; members 1..3 = the head's, N2's, N3's svm-stairs.yml.
 mkdir -p "$OUT"
 cp "$WORK/P5/"{cascade.xml,pca.yml,svm-wall.yml,svm-stairs.yml} "$OUT/"
 cp "$WORK/V/svm-object.yml" "$OUT/"
 [ ! -f "$WORK/V/pca-object.yml" ] || cp "$WORK/V/pca-object.yml" "$OUT/"
 cp "$WORK/A/svm-stairs.yml" "$OUT/svm-stairs-1.yml"
-cp "$WORK/P6/svm-stairs.yml" "$OUT/svm-stairs-2.yml"
-cp "$WORK/N2/svm-stairs.yml" "$OUT/svm-stairs-3.yml"
+cp "$WORK/N2/svm-stairs.yml" "$OUT/svm-stairs-2.yml"
+cp "$WORK/N3/svm-stairs.yml" "$OUT/svm-stairs-3.yml"
 
 # Per-step figures from /usr/bin/time -v: wall (h:mm:ss or m:ss), user, sys seconds.
 secs() { awk -F: '{ if (NF == 3) print $1 * 3600 + $2 * 60 + $3; else print $1 * 60 + $2 }'; }
@@ -170,7 +182,7 @@ member() {  # member FILE DIR READS_PROFILE SEED: a stairs_ensemble entry from D
     '{file: $f, reads_profile: $p, kernel: .kernels.stairs, data_seed: $s, mining: .mining}' "$2/manifest.json"
 }
 members=$(jq -s -c '.' <(member svm-stairs.yml "$WORK/P5" true 1) <(member svm-stairs-1.yml "$WORK/A" false 1) \
-  <(member svm-stairs-2.yml "$WORK/P6" true 2) <(member svm-stairs-3.yml "$WORK/N2" false 2))
+  <(member svm-stairs-2.yml "$WORK/N2" false 2) <(member svm-stairs-3.yml "$WORK/N3" false 3))
 rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 made_by="scripts/train-default-bundle.sh (MODE=$MODE) at commit $rev: every file trained from nothing by ers \
 train; training with the detection block of $TRAIN_DETECTION; at the end the detection block of $RUN_DETECTION \
@@ -178,16 +190,16 @@ and the cascade cut to its first $CASCADE_STAGES stages (0: all). head (cascade,
 ers train --out A ${COMMON[*]} --seed 1 --threads 2 (--detection-from: that detection block); verifier \
 (svm-object.yml): ers train --verifier-only --models A ${VERIFIER[*]}; svm-stairs.yml + pca.yml's block \
 (P5): ers train --out P5 ${COMMON[*]} --seed 1 --reuse-cascade A --stage2-from A ${PROFILE[*]}; \
-svm-stairs-2.yml: the same with --seed 2 --stage2-from P5; svm-stairs-3.yml: the same with --seed 2 \
---stage2-from A and without --stairs-profile. Steps 1-4 took $(printf '%.0f' "$total") s wall \
-(docs/recognition.md, 'Session 12' and 'Session 13')."
+svm-stairs-2.yml / svm-stairs-3.yml: the same with --seed 2 / --seed 3 and without --stairs-profile; \
+detection second_look_margin $SECOND_LOOK_MARGIN. Steps 1-4 took $(printf '%.0f' "$total") s wall \
+(docs/recognition.md, 'Session 12', 'Session 13' and 'Session 15')."
 made_by=$(sed "s|$WORK/||g" <<< "$made_by")
 jq --slurpfile v "$WORK/V/manifest.json" --argjson members "$members" --argjson steps "$steps_json" \
    --arg made_by "$made_by" --arg mode "$MODE" --argjson total "$total" \
   '.verifier = $v[0].verifier | del(.stage2_from) | .stairs_ensemble = {decision: "mean of the stage-2 SVMs decision values (svm-stairs.yml and svm-stairs-1..3.yml)", members: $members}
    | .recipe_time = {mode: $mode, total_wall_s: $total, steps: $steps} | .made_by = $made_by' \
   "$WORK/P5/manifest.json" > "$OUT/manifest.json"
-# 6. the run-time settings: RUN_DETECTION's detection block; the cascade cut to its first CASCADE_STAGES
+# 6. the run-time settings: RUN_DETECTION's detection block (second_look_margin: SECOND_LOOK_MARGIN); the cascade cut to its first CASCADE_STAGES
 #    stages (the XML's first stages and stageNum; features unused by the kept stages stay in the file).
 cp "$OUT/cascade.xml" "$WORK/cascade-trained.xml"
 python3 - "$OUT/cascade.xml" "$CASCADE_STAGES" > "$WORK/cascade-cut.json" <<'PY'
@@ -207,8 +219,10 @@ if 0 < k < len(kept):
 weak = sum(int(st.find("maxWeakCount").text) for st in kept)
 print(json.dumps({"stages": len(kept), "weak_classifiers": weak}))
 PY
-jq --slurpfile r "$WORK/run-detection.json" --slurpfile c "$WORK/cascade-cut.json" \
-  '.detection = $r[0].detection | .cascade.trained_stages = .cascade.stages
+jq --slurpfile r "$WORK/run-detection.json" --slurpfile c "$WORK/cascade-cut.json" --arg slm "$SECOND_LOOK_MARGIN" \
+  '.detection = $r[0].detection
+   | if $slm == "unset" then . else .detection.second_look_margin = ($slm | tonumber) end
+   | .cascade.trained_stages = .cascade.stages
    | .cascade.trained_weak_classifiers = .cascade.weak_classifiers | .cascade.stages = $c[0].stages
    | .cascade.weak_classifiers = $c[0].weak_classifiers' "$OUT/manifest.json" > "$WORK/manifest.json"
 mv "$WORK/manifest.json" "$OUT/manifest.json"
