@@ -254,6 +254,7 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
         std::vector<float> own;        // ... less a static point's there (true ego-motion): their own
         std::vector<float> res;        // residuals after the background model of the corners on the mover
         std::vector<float> win;        // their window sums (egomotion)
+        std::vector<float> chg;        // the change map under them (egomotion, -1: none)
         int movers_on = 0;
         std::array<int, 4> fates{0, 0, 0, 0};
         for (std::size_t fi = 0; fi < r.flow.size(); ++fi) {
@@ -271,6 +272,7 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
                 own.push_back(static_cast<float>(cv::norm(f.to - q)));
             if (on && cd) {
                 win.push_back((*cd)[fi].window);
+                chg.push_back((*cd)[fi].change);
                 movers_on += (*cd)[fi].mover;
                 ++fates[(*cd)[fi].fate];
             }
@@ -304,7 +306,13 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
         if (cd) {
             std::sort(win.begin(), win.end());
             o << ",\"win_med\":" << (win.empty() ? -1.0f : win[win.size() / 2])
-              << ",\"win_max\":" << (win.empty() ? -1.0f : win.back()) << ",\"movers_on\":" << movers_on
+              << ",\"win_max\":" << (win.empty() ? -1.0f : win.back()) << ",\"chg_med\":" <<
+                [&] {
+                    if (chg.empty()) return -1.0f;
+                    std::sort(chg.begin(), chg.end());
+                    return chg[chg.size() / 2];
+                }()
+              << ",\"movers_on\":" << movers_on
               << ",\"fates\":[" << fates[0] << "," << fates[1] << "," << fates[2] << "," << fates[3] << "]";
         }
         o << "}";
