@@ -312,8 +312,8 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
                     std::sort(chg.begin(), chg.end());
                     return chg[chg.size() / 2];
                 }()
-              << ",\"movers_on\":" << movers_on
-              << ",\"fates\":[" << fates[0] << "," << fates[1] << "," << fates[2] << "," << fates[3] << "]";
+              << ",\"movers_on\":" << movers_on << ",\"fates\":[" << fates[0] << "," << fates[1] << ","
+              << fates[2] << "," << fates[3] << "]";
         }
         o << "}";
         first = false;
