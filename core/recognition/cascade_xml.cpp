@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <fstream>
 
+#include "common/opencv_error.hpp"
+
 namespace ers::recognition {
 
 Status write_cascade_xml(const HaarCascade& c, const std::string& path, const CascadeXmlInfo& info) {
@@ -143,7 +145,7 @@ Result<HaarCascade> read_cascade_xml(const std::string& path) {
                 if (st.feature < 0 || st.feature >= static_cast<int>(c.features.size()))
                     return Error{"a weak classifier names a feature that does not exist", path};
     } catch (const cv::Exception& e) {
-        return Error{std::string("malformed cascade: ") + e.what(), path};
+        return Error{"malformed cascade: " + opencv_error_text(e), path};
     }
     return c;
 }

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/opencv_error.hpp"
+
 namespace ers::recognition {
 
 const char* to_string(SvmKernel k) {
@@ -564,7 +566,7 @@ Result<cv::Ptr<cv::ml::SVM>> load_stage(const std::string& path) {
     try {
         svm = cv::Algorithm::load<cv::ml::SVM>(path);
     } catch (const cv::Exception& e) {
-        return Error{std::string("malformed SVM model: ") + e.what(), path};
+        return Error{"malformed SVM model: " + opencv_error_text(e), path};
     }
     if (!svm || !svm->isTrained() || svm->getSupportVectors().empty())
         return Error{"malformed SVM model (no trained opencv_ml_svm found)", path};

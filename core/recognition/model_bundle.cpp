@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/opencv_error.hpp"
 #include "recognition/training_samples.hpp"
 
 namespace ers::recognition {
@@ -23,7 +24,7 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
             return Error{"malformed cascade (cv::CascadeClassifier cannot load it)", cascade_path};
         b.window = b.cascade.getOriginalWindowSize();
     } catch (const cv::Exception& e) {
-        return Error{std::string("malformed cascade: ") + e.what(), cascade_path};
+        return Error{"malformed cascade: " + opencv_error_text(e), cascade_path};
     }
     auto pca = ObstaclePca::load(bundle_path(dir, bundle_file::kPca));
     if (!pca) return pca.error();
@@ -89,7 +90,7 @@ Result<cv::Ptr<cv::ml::SVM>> load_verifier(const std::string& path, int features
     try {
         svm = cv::Algorithm::load<cv::ml::SVM>(path);
     } catch (const cv::Exception& e) {
-        return Error{std::string("malformed verifier SVM: ") + e.what(), path};
+        return Error{"malformed verifier SVM: " + opencv_error_text(e), path};
     }
     if (!svm || !svm->isTrained() || svm->getSupportVectors().empty())
         return Error{"malformed verifier SVM (no trained opencv_ml_svm found)", path};

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "common/opencv_error.hpp"
+
 namespace ers::recognition {
 
 cv::Mat patch_vector(const cv::Mat& patch, int side, bool canonical_polarity) {
@@ -333,7 +335,7 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
         fs["eigenvalues"] >> out.pca_.eigenvalues;
         fs["eigenvectors"] >> out.pca_.eigenvectors;
     } catch (const cv::Exception& e) {
-        return Error{std::string("malformed PCA model: ") + e.what(), path};
+        return Error{"malformed PCA model: " + opencv_error_text(e), path};
     }
     if (std::string e = out.spec_.check(); !e.empty()) return Error{"bad vector fields: " + e, path};
     const int d = out.spec_.size();

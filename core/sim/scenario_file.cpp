@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "common/opencv_error.hpp"
 #include "sim/scenario.hpp"
 #include "sim/scenario_file_reader.hpp"
 
@@ -264,7 +265,7 @@ Result<Scenario> load_scenario_file(const std::string& path, std::uint64_t seed)
         if (!fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | format))
             return Error{"cannot parse scenario file", path};
     } catch (const cv::Exception& e) {
-        return Error{"malformed file: " + e.err, path};
+        return Error{"malformed file: " + opencv_error_text(e), path};
     }
     const cv::FileNode root = fs.root();
     const auto slash = path.rfind('/');
@@ -283,7 +284,7 @@ Result<Scenario> load_scenario_file(const std::string& path, std::uint64_t seed)
     try {
         read_scenario(reader, root, s);
     } catch (const cv::Exception& e) {
-        return Error{"malformed file: " + e.err, path};
+        return Error{"malformed file: " + opencv_error_text(e), path};
     }
     if (reader.failed()) return Error{reader.error(), path};
     return s;

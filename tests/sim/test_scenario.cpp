@@ -90,6 +90,13 @@ TEST(ScenarioFile, TyposMalformedAndMissingFilesAreErrors) {
     auto broken = load_scenario(write_temp("broken.json", R"({"scene": [1, 2)"), 1);
     ASSERT_FALSE(broken.ok());
     EXPECT_NE(broken.error().what().find("broken.json"), std::string::npos);
+    // OpenCV's parser names its own function where the message belongs; the error gives the line instead.
+    auto late =
+        load_scenario(write_temp("late.json", "{\n  \"scene\": {\n    \"walls\": [1,,]\n  }\n}\n"), 1);
+    ASSERT_FALSE(late.ok());
+    EXPECT_NE(late.error().what().find("late.json: malformed file: line 3: "), std::string::npos)
+        << late.error().what();
+    EXPECT_EQ(late.error().what().find("parseValue"), std::string::npos) << late.error().what();
     auto missing = load_scenario("/nonexistent/dir/x.yml", 1);
     ASSERT_FALSE(missing.ok());
     EXPECT_NE(missing.error().what().find("/nonexistent/dir/x.yml"), std::string::npos);
