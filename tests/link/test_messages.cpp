@@ -63,6 +63,17 @@ TEST(Messages, DocumentedCrcExtraValues) {
     EXPECT_EQ(*crc_extra(19), 0xCD);
 }
 
+TEST(Messages, TheDocumentedExampleFramesAreTheBytesOnTheWire) {
+    // docs/protocol.md, "Examples": a peer written from the document alone must see these bytes.
+    using Bytes = std::vector<std::uint8_t>;
+    EXPECT_EQ(encode_frame(Heartbeat{Role::Robot, OperatingMode::Autonomous, RobotState::Walking, 1000}, 0),
+              (Bytes{0xEB, 0x07, 0x01, 0x00, 0x00, 0x00, 0x00, 0x01, 0xE8, 0x03, 0x00, 0x00, 0x0A, 0xBC}));
+    EXPECT_EQ(encode_frame(EmergencyStop{.command_id = 42, .release = false}, 7),
+              (Bytes{0xEB, 0x03, 0x01, 0x13, 0x07, 0x2A, 0x00, 0x00, 0x8C, 0x59}));
+    EXPECT_EQ(encode_frame(Ack{MessageId::EmergencyStop, 42, AckResult::Accepted}, 9),
+              (Bytes{0xEB, 0x04, 0x01, 0x02, 0x09, 0x13, 0x2A, 0x00, 0x00, 0xF5, 0x7A}));
+}
+
 TEST(Messages, OutOfRangeEnumsAreRejected) {
     auto payload = encode_payload(Command{.command_id = 1, .kind = CommandKind::Walk});
     payload[2] = 8;  // kind past AvoidRight
