@@ -1,4 +1,8 @@
 // Little-endian payload encoding and checked decoding of every message (docs/protocol.md, "Messages").
+//
+// Each message's wire layout is written once, as a `fields(io, m)` list that both directions walk: the Writer
+// appends each field, the Reader fills it in and flags values out of range. So encoding and decoding cannot
+// drift apart; docs/protocol.md's tables and message_definition() (the CRC_EXTRA hash) must follow the lists.
 #include <cstring>
 
 #include "link/messages.hpp"
@@ -21,43 +25,56 @@ class Writer {
         std::memcpy(&bits, &v, 4);
         u32(bits);
     }
+    void boolean(bool v) { u8(v ? 1 : 0); }
+    template <typename E>
+    void enumeration(E v, std::uint8_t /*max_value*/) {
+        u8(static_cast<std::uint8_t>(v));
+    }
     std::vector<std::uint8_t> take() { return std::move(out_); }
 
   private:
     std::vector<std::uint8_t> out_;
 };
 
+/// Reads fields in order; a short payload, a bool other than 0 / 1 or an enum past its last value makes ok()
+/// false (the fields read after that hold zeros or the stray value, and are thrown away with the message).
 class Reader {
   public:
     explicit Reader(std::span<const std::uint8_t> in) : in_(in) {}
-    std::uint8_t u8() { return pos_ < in_.size() ? in_[pos_++] : (ok_ = false, 0); }
-    std::uint16_t u16() {
-        std::uint16_t lo = u8();
-        std::uint16_t hi = u8();
-        return static_cast<std::uint16_t>(lo | (hi << 8));
+    void u8(std::uint8_t& v) { v = pos_ < in_.size() ? in_[pos_++] : (ok_ = false, 0); }
+    void u16(std::uint16_t& v) {
+        std::uint8_t lo, hi;
+        u8(lo);
+        u8(hi);
+        v = static_cast<std::uint16_t>(lo | (hi << 8));
     }
-    std::uint32_t u32() {
-        std::uint32_t v = 0;
-        for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(u8()) << (8 * i);
-        return v;
+    void u32(std::uint32_t& v) {
+        v = 0;
+        for (int i = 0; i < 4; ++i) {
+            std::uint8_t b;
+            u8(b);
+            v |= static_cast<std::uint32_t>(b) << (8 * i);
+        }
     }
-    float f32() {
-        std::uint32_t bits = u32();
-        float v;
+    void f32(float& v) {
+        std::uint32_t bits;
+        u32(bits);
         std::memcpy(&v, &bits, 4);
-        return v;
     }
-    bool boolean() {
-        std::uint8_t b = u8();
+    void boolean(bool& v) {
+        std::uint8_t b;
+        u8(b);
         if (b > 1) ok_ = false;
-        return b == 1;
+        v = b == 1;
     }
     template <typename E>
-    E enumeration(std::uint8_t max_value) {
-        std::uint8_t v = u8();
-        if (v > max_value) ok_ = false;
-        return static_cast<E>(v);
+    void enumeration(E& v, std::uint8_t max_value) {
+        std::uint8_t b;
+        u8(b);
+        if (b > max_value) ok_ = false;
+        v = static_cast<E>(b);
     }
+    /// Every byte read, none left over, nothing out of range.
     bool ok() const { return ok_ && pos_ == in_.size(); }
 
   private:
@@ -66,161 +83,122 @@ class Reader {
     bool ok_ = true;
 };
 
+template <typename Io>
+void fields(Io& io, Heartbeat& m) {
+    io.enumeration(m.role, 1);
+    io.enumeration(m.mode, 1);
+    io.enumeration(m.state, 6);
+    io.u32(m.uptime_ms);
+}
+
+template <typename Io>
+void fields(Io& io, Telemetry& m) {
+    io.u32(m.time_ms);
+    io.f32(m.ultrasonic_m);
+    io.f32(m.infrared_m);
+    io.f32(m.infrared_voltage);
+    for (float& g : m.gyro_rad_s) io.f32(g);
+    io.f32(m.roll_rad);
+    io.f32(m.pitch_rad);
+    io.f32(m.yaw_rad);
+    io.f32(m.gait_phase);
+    io.u32(m.step_count);
+    io.u16(m.battery_mv);
+    io.u16(m.status_flags);
+}
+
+template <typename Io>
+void fields(Io& io, Ack& m) {
+    io.enumeration(m.acked_id, 255);  // the ids are not contiguous: valid() checks it
+    io.u16(m.command_id);
+    io.enumeration(m.result, 4);
+}
+
+template <typename Io>
+void fields(Io& io, Command& m) {
+    io.u16(m.command_id);
+    io.enumeration(m.kind, 7);
+    io.f32(m.speed_scale);
+    io.f32(m.turn_rate_rad_s);
+    io.f32(m.side_step_m);
+    io.f32(m.stair_height_m);
+    io.f32(m.stair_depth_m);
+    io.u8(m.stair_count);
+    io.f32(m.slope_deg);
+}
+
+template <typename Io>
+void fields(Io& io, Verdict& m) {
+    io.enumeration(m.cls, 3);
+    io.boolean(m.climbable);
+    io.f32(m.distance_m);
+    io.f32(m.distance_sigma_m);
+    io.f32(m.height_m);
+    io.f32(m.stair_height_m);
+    io.f32(m.stair_depth_m);
+    io.u8(m.stair_count);
+    io.f32(m.slope_deg);
+}
+
+template <typename Io>
+void fields(Io& io, Mode& m) {
+    io.u16(m.command_id);
+    io.enumeration(m.mode, 1);
+}
+
+template <typename Io>
+void fields(Io& io, EmergencyStop& m) {
+    io.u16(m.command_id);
+    io.boolean(m.release);
+}
+
+/// What a field's own range cannot say.
+template <typename M>
+bool valid(const M&) {
+    return true;
+}
+bool valid(const Ack& m) {
+    return is_acknowledged(m.acked_id);
+}
+
+template <typename M>
+std::optional<Message> read(std::span<const std::uint8_t> payload) {
+    Reader r(payload);
+    M m;
+    fields(r, m);
+    if (!r.ok() || !valid(m)) return std::nullopt;
+    return m;
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_payload(const Message& message) {
     Writer w;
-    struct Visitor {
-        Writer& w;
-        void operator()(const Heartbeat& m) {
-            w.u8(static_cast<std::uint8_t>(m.role));
-            w.u8(static_cast<std::uint8_t>(m.mode));
-            w.u8(static_cast<std::uint8_t>(m.state));
-            w.u32(m.uptime_ms);
-        }
-        void operator()(const Telemetry& m) {
-            w.u32(m.time_ms);
-            w.f32(m.ultrasonic_m);
-            w.f32(m.infrared_m);
-            w.f32(m.infrared_voltage);
-            for (float g : m.gyro_rad_s) w.f32(g);
-            w.f32(m.roll_rad);
-            w.f32(m.pitch_rad);
-            w.f32(m.yaw_rad);
-            w.f32(m.gait_phase);
-            w.u32(m.step_count);
-            w.u16(m.battery_mv);
-            w.u16(m.status_flags);
-        }
-        void operator()(const Ack& m) {
-            w.u8(static_cast<std::uint8_t>(m.acked_id));
-            w.u16(m.command_id);
-            w.u8(static_cast<std::uint8_t>(m.result));
-        }
-        void operator()(const Command& m) {
-            w.u16(m.command_id);
-            w.u8(static_cast<std::uint8_t>(m.kind));
-            w.f32(m.speed_scale);
-            w.f32(m.turn_rate_rad_s);
-            w.f32(m.side_step_m);
-            w.f32(m.stair_height_m);
-            w.f32(m.stair_depth_m);
-            w.u8(m.stair_count);
-            w.f32(m.slope_deg);
-        }
-        void operator()(const Verdict& m) {
-            w.u8(static_cast<std::uint8_t>(m.cls));
-            w.u8(m.climbable ? 1 : 0);
-            w.f32(m.distance_m);
-            w.f32(m.distance_sigma_m);
-            w.f32(m.height_m);
-            w.f32(m.stair_height_m);
-            w.f32(m.stair_depth_m);
-            w.u8(m.stair_count);
-            w.f32(m.slope_deg);
-        }
-        void operator()(const Mode& m) {
-            w.u16(m.command_id);
-            w.u8(static_cast<std::uint8_t>(m.mode));
-        }
-        void operator()(const EmergencyStop& m) {
-            w.u16(m.command_id);
-            w.u8(m.release ? 1 : 0);
-        }
-    };
-    std::visit(Visitor{w}, message);
+    // By value: fields() takes the message mutably so that one list serves both directions.
+    std::visit([&w](auto m) { fields(w, m); }, message);
     return w.take();
 }
 
 std::optional<Message> decode_payload(std::uint8_t id, std::span<const std::uint8_t> payload) {
     auto size = payload_size(id);
     if (!size || payload.size() != *size) return std::nullopt;
-    Reader r(payload);
-    Message out;
     switch (static_cast<MessageId>(id)) {
-        case MessageId::Heartbeat: {
-            Heartbeat m;
-            m.role = r.enumeration<Role>(1);
-            m.mode = r.enumeration<OperatingMode>(1);
-            m.state = r.enumeration<RobotState>(6);
-            m.uptime_ms = r.u32();
-            out = m;
-            break;
-        }
-        case MessageId::Telemetry: {
-            Telemetry m;
-            m.time_ms = r.u32();
-            m.ultrasonic_m = r.f32();
-            m.infrared_m = r.f32();
-            m.infrared_voltage = r.f32();
-            for (float& g : m.gyro_rad_s) g = r.f32();
-            m.roll_rad = r.f32();
-            m.pitch_rad = r.f32();
-            m.yaw_rad = r.f32();
-            m.gait_phase = r.f32();
-            m.step_count = r.u32();
-            m.battery_mv = r.u16();
-            m.status_flags = r.u16();
-            out = m;
-            break;
-        }
-        case MessageId::Ack: {
-            Ack m;
-            std::uint8_t acked = r.u8();
-            if (!is_acknowledged(static_cast<MessageId>(acked))) return std::nullopt;
-            m.acked_id = static_cast<MessageId>(acked);
-            m.command_id = r.u16();
-            m.result = r.enumeration<AckResult>(4);
-            out = m;
-            break;
-        }
-        case MessageId::Command: {
-            Command m;
-            m.command_id = r.u16();
-            m.kind = r.enumeration<CommandKind>(7);
-            m.speed_scale = r.f32();
-            m.turn_rate_rad_s = r.f32();
-            m.side_step_m = r.f32();
-            m.stair_height_m = r.f32();
-            m.stair_depth_m = r.f32();
-            m.stair_count = r.u8();
-            m.slope_deg = r.f32();
-            out = m;
-            break;
-        }
-        case MessageId::Verdict: {
-            Verdict m;
-            m.cls = r.enumeration<VerdictClass>(3);
-            m.climbable = r.boolean();
-            m.distance_m = r.f32();
-            m.distance_sigma_m = r.f32();
-            m.height_m = r.f32();
-            m.stair_height_m = r.f32();
-            m.stair_depth_m = r.f32();
-            m.stair_count = r.u8();
-            m.slope_deg = r.f32();
-            out = m;
-            break;
-        }
-        case MessageId::Mode: {
-            Mode m;
-            m.command_id = r.u16();
-            m.mode = r.enumeration<OperatingMode>(1);
-            out = m;
-            break;
-        }
-        case MessageId::EmergencyStop: {
-            EmergencyStop m;
-            m.command_id = r.u16();
-            m.release = r.boolean();
-            out = m;
-            break;
-        }
-        default:
-            return std::nullopt;
+        case MessageId::Heartbeat:
+            return read<Heartbeat>(payload);
+        case MessageId::Telemetry:
+            return read<Telemetry>(payload);
+        case MessageId::Ack:
+            return read<Ack>(payload);
+        case MessageId::Command:
+            return read<Command>(payload);
+        case MessageId::Verdict:
+            return read<Verdict>(payload);
+        case MessageId::Mode:
+            return read<Mode>(payload);
+        case MessageId::EmergencyStop:
+            return read<EmergencyStop>(payload);
     }
-    if (!r.ok()) return std::nullopt;
-    return out;
+    return std::nullopt;
 }
 
 }  // namespace ers::link
