@@ -320,6 +320,22 @@ class ConsoleTest : public QObject {
         QVERIFY(c.session.controller().sourceSpec().endsWith("video.avi"));
     }
 
+    void labelPlatesKeepClearOfTheCounterAndOfEachOther() {
+        // A box at the top of the frame: its plate would sit at y = 0, over the frame counter.
+        const QRectF counter(6, 4, 90, 12);
+        std::vector<QRectF> taken{counter};
+        const QRectF first = place_label(taken, QRectF(10, 0, 60, 14));
+        QVERIFY(!first.intersects(counter));
+        QCOMPARE(first.left(), 10.0);  // moved down only
+        QVERIFY(first.top() >= counter.bottom());
+        // Two parts of one person: the second plate stacks under the first.
+        const QRectF second = place_label(taken, QRectF(30, 0, 60, 14));
+        QVERIFY(!second.intersects(first) && !second.intersects(counter));
+        // A plate with room stays where it was asked.
+        QCOMPARE(place_label(taken, QRectF(200, 100, 40, 14)), QRectF(200, 100, 40, 14));
+        QCOMPARE(taken.size(), std::size_t{4});
+    }
+
     void trackingPanelPlacesMoversOnTheFloor() {
         pipeline::FrameResult r;
         r.tracking_ran = true;

@@ -27,6 +27,17 @@ QColor object_colour(int index) {
     return palette[(index < 0 ? 0 : index) % 6];
 }
 
+QRectF place_label(std::vector<QRectF>& taken, QRectF plate) {
+    for (int tries = 0; tries < 8; ++tries) {
+        const bool clear =
+            std::none_of(taken.begin(), taken.end(), [&](const QRectF& q) { return q.intersects(plate); });
+        if (clear) break;
+        plate.translate(0, plate.height());
+    }
+    taken.push_back(plate);
+    return plate;
+}
+
 CameraView::CameraView(QWidget* parent) : QWidget(parent) {
     setAttribute(Qt::WA_OpaquePaintEvent);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
@@ -77,9 +88,13 @@ void CameraView::countOverlays() {
     drawn_roi_ = options_.roi && result_.recognition.available && result_.recognition.detected;
 }
 
-void CameraView::drawOverlays(QPainter& p) const {
+void CameraView::drawOverlays(QPainter& p, const QRectF& keep_clear) const {
     const auto& r = result_;
     const double s = std::max(1.0, image_.width() / 320.0);  // line widths scale with the frame
+    // Labels sit above their boxes on a dark plate, clear of each other and of the frame counter.
+    std::vector<QRectF> plates;
+    if (!keep_clear.isEmpty()) plates.push_back(keep_clear);
+    const auto place = [&plates](const QRectF& plate) { return place_label(plates, plate); };
     if (options_.flow && r.tracking_ran) {
         for (const auto& v : r.tracking.flow) {
             const QColor c = v.object ? object_colour(v.cluster) : kBackgroundFlow;
@@ -89,10 +104,7 @@ void CameraView::drawOverlays(QPainter& p) const {
         }
     }
     if (options_.objects && r.tracking_ran) {
-        // Ids sit above their boxes on a dark plate; when boxes are close (a person reported in parts) a
-        // plate that would cover an earlier one moves down until it is clear, so every id stays readable.
         const QFontMetricsF fm(p.font());
-        std::vector<QRectF> plates;
         for (std::size_t i = 0; i < r.tracking.objects.size(); ++i) {
             const auto& o = r.tracking.objects[i];
             const QColor c = object_colour(static_cast<int>(i));
@@ -112,15 +124,8 @@ void CameraView::drawOverlays(QPainter& p) const {
             p.drawLine(ctr - QPointF(5 * s, 0), ctr + QPointF(5 * s, 0));
             p.drawLine(ctr - QPointF(0, 5 * s), ctr + QPointF(0, 5 * s));
             const QString id = mover_text(r, i, options_.distance);
-            QRectF plate(o.bbox.x, std::max(0.0, o.bbox.y - fm.height() - 2), fm.horizontalAdvance(id) + 4,
-                         fm.height() + 2);
-            for (int tries = 0; tries < 8; ++tries) {
-                const bool clear = std::none_of(plates.begin(), plates.end(),
-                                                [&](const QRectF& q) { return q.intersects(plate); });
-                if (clear) break;
-                plate.translate(0, plate.height());
-            }
-            plates.push_back(plate);
+            const QRectF plate = place(QRectF(o.bbox.x, std::max(0.0, o.bbox.y - fm.height() - 2),
+                                              fm.horizontalAdvance(id) + 4, fm.height() + 2));
             p.fillRect(plate, QColor(0, 0, 0, 140));
             p.setPen(c);
             p.drawText(plate, Qt::AlignCenter, id);
@@ -141,8 +146,8 @@ void CameraView::drawOverlays(QPainter& p) const {
         if (r.recognition.age_frames >= 3)
             label += QStringLiteral(" (%1 frames old)").arg(r.recognition.age_frames);
         const QFontMetricsF fm(p.font());
-        const QRectF box(roi.left(), std::max(0.0, roi.top() - fm.height() - 2),
-                         fm.horizontalAdvance(label) + 6, fm.height() + 2);
+        const QRectF box = place(QRectF(roi.left(), std::max(0.0, roi.top() - fm.height() - 2),
+                                        fm.horizontalAdvance(label) + 6, fm.height() + 2));
         p.fillRect(box, QColor(0, 0, 0, 160));
         p.setPen(c);
         p.drawText(box, Qt::AlignCenter, label);
@@ -170,6 +175,15 @@ void CameraView::paintEvent(QPaintEvent*) {
                             scaled.height());
         p.setRenderHint(QPainter::SmoothPixmapTransform);
         p.drawImage(target, image_);
+        // Frame index and source time, small, top left (drawn last, in widget coordinates; the labels keep
+        // clear of it).
+        const QString counter =
+            QStringLiteral("frame %1  t=%2 s").arg(result_.frame).arg(result_.t, 0, 'f', 2);
+        const QFontMetricsF counter_fm(p.font());
+        const double to_image = image_.width() / target.width();  // the same both ways: aspect kept
+        const QRectF counter_in_image(6 * to_image, 4 * to_image,
+                                      counter_fm.horizontalAdvance(counter) * to_image,
+                                      counter_fm.height() * to_image);
         p.save();
         p.translate(target.topLeft());
         p.scale(target.width() / image_.width(), target.height() / image_.height());
@@ -177,12 +191,10 @@ void CameraView::paintEvent(QPaintEvent*) {
         QFont f = p.font();
         f.setPixelSize(std::max(9, image_.height() / 22));
         p.setFont(f);
-        drawOverlays(p);
+        drawOverlays(p, counter_in_image);
         p.restore();
-        // Frame index and source time, small, top left.
         p.setPen(QColor(230, 230, 230));
-        p.drawText(target.adjusted(6, 4, 0, 0), Qt::AlignLeft | Qt::AlignTop,
-                   QStringLiteral("frame %1  t=%2 s").arg(result_.frame).arg(result_.t, 0, 'f', 2));
+        p.drawText(target.adjusted(6, 4, 0, 0), Qt::AlignLeft | Qt::AlignTop, counter);
     }
     if (!message_.isEmpty()) {
         QFont f = font();

@@ -8,9 +8,11 @@
 #include <QHash>
 #include <QImage>
 #include <QPointF>
+#include <QRectF>
 #include <QVector>
 #include <QWidget>
 #include <chrono>
+#include <vector>
 
 #include "pipeline/pipeline.hpp"
 
@@ -54,7 +56,8 @@ class CameraView : public QWidget {
     void paintEvent(QPaintEvent* event) override;
 
   private:
-    void drawOverlays(QPainter& p) const;
+    /// `keep_clear` (image coordinates): where the labels must not go, such as the frame counter on top.
+    void drawOverlays(QPainter& p, const QRectF& keep_clear = {}) const;
     void countOverlays();
 
     pipeline::FrameResult result_;
@@ -70,5 +73,10 @@ class CameraView : public QWidget {
 
 /// The colour of object `index` (and of its flow vectors); background vectors use a grey-blue.
 QColor object_colour(int index);
+
+/// Where a label's plate goes: `plate`, moved down by its own height (at most 8 times) until it covers none
+/// of `taken`, then added to `taken`. Keeps every id readable when boxes are close (a person reported in
+/// parts) or reach the top of the frame, under the frame counter.
+QRectF place_label(std::vector<QRectF>& taken, QRectF plate);
 
 }  // namespace ers::ui
