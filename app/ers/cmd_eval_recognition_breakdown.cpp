@@ -222,6 +222,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             sim::SimulatedRobot robot(std::move(*s), {320, 240}, r.seed);
             pipeline::SimCameraView views(robot);
             std::ostringstream lines;
+            // The stream's evidence (manifest evidence_frames), as the stream call keeps it. Frames of
+            // another class than the stream's are skipped here, so they do not reach it.
+            recognition::ObstacleEvidence evidence;
             for (int f = 0; f < p.frames; ++f) {
                 auto frame = robot.next_frame();
                 const recognition::CameraView view = views.at(frame.truth.t);
@@ -279,7 +282,16 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         boxes.push_back(row);
                     }
                 }
-                const ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
+                ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
+                const ObstacleClass frame_cls = cls;
+                if (const int n = rec->params().evidence_frames; n > 1) {
+                    if (chosen >= 0)
+                        cls = evidence.add(found[static_cast<std::size_t>(chosen)].box &
+                                               cv::Rect(0, 0, grey.cols, grey.rows),
+                                           cls, n);
+                    else
+                        evidence.miss();
+                }
                 r.predicted[static_cast<int>(cls)]++;
                 Cause cause = kOk;
                 if (truth == ObstacleClass::None) {
@@ -325,6 +337,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     Json line =
                         frame_record(r.scenario, r.seed, f, truth, roi, frame.truth.obstacle.distance_m);
                     line["class"] = recognition::to_string(cls);
+                    if (rec->params().evidence_frames > 1)
+                        line["frame_class"] = recognition::to_string(frame_cls);
                     line["cause"] = kCauseNames[cause];
                     line["chosen"] = chosen;
                     line["boxes"] = boxes;

@@ -58,6 +58,7 @@ Json RecognizerParams::to_json() const {
         o["second_look_widen"] = second_look_widen;
         o["second_look_margin"] = second_look_margin;
     }
+    if (evidence_frames > 0) o["evidence_frames"] = evidence_frames;
     return o;
 }
 
@@ -92,6 +93,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.second_look_widen = j.at("second_look_widen").as_number(p.second_look_widen);
     if (!(p.second_look_widen >= 1.0 && p.second_look_widen <= 4.0)) p.second_look_widen = 0.0;
     p.second_look_margin = j.at("second_look_margin").as_number(p.second_look_margin);
+    p.evidence_frames = std::max(0, static_cast<int>(j.at("evidence_frames").as_number(p.evidence_frames)));
     return p;
 }
 
@@ -641,6 +643,7 @@ Recognition recognition_of(const HierarchicalSvm::Decision& d, const cv::Rect& r
     r.detected = true;
     r.roi = roi;
     r.cls = d.cls;
+    r.frame_cls = d.cls;
     r.climbable = is_climbable(d.cls);
     r.score = d.score();
     r.wall_margin = d.wall_margin;
@@ -779,6 +782,15 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
     stream.since_full = r.searched_around ? stream.since_full + 1 : 0;
     stream.has_roi = r.detected;
     stream.roi = r.roi;
+    if (p.evidence_frames > 1) {
+        if (r.detected) {
+            r.cls = stream.evidence.add(r.roi, r.frame_cls, p.evidence_frames);
+            r.climbable = is_climbable(r.cls);
+            r.evidence = stream.evidence.size();
+        } else {
+            stream.evidence.miss();
+        }
+    }
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }
@@ -988,6 +1000,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             r.climbable = is_climbable(r.cls);
         }
     }
+    r.frame_cls = r.cls;
     r.gate_row = gates.base_row > 0 ? gates.base_row : -1.0;
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;

@@ -24,6 +24,7 @@
 #include "common/json.hpp"
 #include "common/result.hpp"
 #include "recognition/obstacle_class.hpp"
+#include "recognition/obstacle_evidence.hpp"
 
 namespace ers::recognition {
 
@@ -117,13 +118,19 @@ struct RecognizerParams {
     /// in earlier bundles).
     double second_look_widen = 0.0;
     double second_look_margin = 1.4;
+    /// Session 16, evidence over a stream's frames, used only by the stream calls: a frame's class is the
+    /// majority of the classes of the last evidence_frames frames whose boxes follow one another
+    /// (ObstacleEvidence, obstacle_evidence.hpp; this frame's class wins ties), so a stray frame on an
+    /// obstacle seen right in the frames before it takes their class. Detection, ROI, margins and score stay
+    /// this frame's. 0 (or 1): this frame alone (manifest "evidence_frames", absent in earlier bundles).
+    int evidence_frames = 0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
     /// "level_step_min_px", "level_phases", "level_thin_fine", "band_min_u", "band_max_u", "track_every",
     /// "track_margin", "track_scale", "classify_votes",
     /// "verifier_votes", "classify_scale"}, "widen_votes" when not empty, "second_look_widen" and
-    /// "second_look_margin" when the second look is on
+    /// "second_look_margin" when the second look is on, "evidence_frames" when > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -165,16 +172,19 @@ struct Recognition {
     bool second_look = false;      // the verifier accepted the ROI on its second look only
     double gate_row = -1.0;        // base-row gate used (frame pixels; -1: none)
     bool searched_around = false;  // the stream call searched only around the last ROI (track_every)
-    double ms = 0.0;               // wall-clock time of this call, milliseconds
+    ObstacleClass frame_cls = ObstacleClass::None;  // this frame's own class (cls unless evidence_frames)
+    int evidence = 0;  // frames cls was decided over (evidence_frames; 0: this frame alone)
+    double ms = 0.0;   // wall-clock time of this call, milliseconds
 };
 
 /// What the stream calls (ObstacleRecognizer::recognize(frame, [view,] stream)) keep from one frame to the
-/// next of one stream: the last ROI and how long ago the whole frame was searched. One per stream;
-/// reset() (or a fresh one) when a new stream starts.
+/// next of one stream: the last ROI, how long ago the whole frame was searched and the evidence of the last
+/// frames' classes (evidence_frames). One per stream; reset() (or a fresh one) when a new stream starts.
 struct RecognizerStream {
     bool has_roi = false;
     cv::Rect roi;        // the last frame's ROI, frame pixels
     int since_full = 0;  // frames since the last whole-frame search
+    ObstacleEvidence evidence;
     void reset() { *this = RecognizerStream{}; }
 };
 
@@ -259,8 +269,9 @@ class ObstacleRecognizer {
     /// whose base lies above the floor row at params().gate_distance_m are dropped (base_row_gate).
     Recognition recognize(const cv::Mat& frame, const CameraView& view) const;
     /// One frame of a stream (video, simulation, camera) with params().track_every's temporal search:
-    /// `stream` carries the last ROI from frame to frame (see RecognizerStream). With track_every 0 the
-    /// answer is recognize(frame[, view])'s.
+    /// `stream` carries the last ROI from frame to frame (see RecognizerStream), and with
+    /// params().evidence_frames the class is decided over the stream's last frames. With track_every 0 and
+    /// evidence_frames 0 the answer is recognize(frame[, view])'s.
     Recognition recognize(const cv::Mat& frame, RecognizerStream& stream) const;
     Recognition recognize(const cv::Mat& frame, const CameraView& view, RecognizerStream& stream) const;
     /// Cascade detections only, strongest first (neighbours, then area).

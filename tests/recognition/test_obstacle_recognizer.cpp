@@ -418,6 +418,65 @@ TEST_F(SyntheticBundle, TheStreamCallSearchesAroundTheLastRoiBetweenWholeFrameSe
     EXPECT_EQ(RecognizerParams::from_json(Json::object()).track_every, 0);
 }
 
+// Session 16, evidence_frames: without the key every stream frame is recognize()'s, class included; with
+// it a frame the classifier alone calls stairs, on the box of the walls seen in the frames before it, is
+// decided a wall (its own class kept in frame_cls), while a fresh stream decides it alone.
+TEST_F(SyntheticBundle, TheStreamEvidenceDecidesAStrayFrameByTheFramesBeforeIt) {
+    RecognizerParams params = testing::tiny_training_params().detection;
+    EXPECT_EQ(params.evidence_frames, 0);
+    EXPECT_EQ(RecognizerParams::from_json(Json::object()).evidence_frames, 0);
+    EXPECT_TRUE(params.to_json().at("evidence_frames").is_null());  // absent: bundles stay as they were
+    auto rec = ObstacleRecognizer::load(dir_, params);
+    ASSERT_TRUE(rec.ok());
+    // A wall frame and the same frame with stairs' bars painted over the wall's patch, on which the
+    // classifier alone says stairs on an overlapping box.
+    cv::Mat wall, stairs;
+    Recognition w, s;
+    std::mt19937_64 rng(16);
+    for (int tries = 0; tries < 40; ++tries) {
+        const LabelledFrame f = testing::synthetic_frame(ObstacleClass::Wall, rng);
+        wall = f.image;
+        stairs = f.image.clone();
+        std::uniform_int_distribution<int> n(-8, 8);
+        cv::Mat patch = stairs(f.roi);
+        for (int y = 0; y < patch.rows; ++y)
+            for (int x = 0; x < patch.cols; ++x)
+                patch.at<uchar>(y, x) = cv::saturate_cast<uchar>(((y / 5) % 2 ? 30 : 230) + n(rng));
+        w = rec->recognize(wall);
+        s = rec->recognize(stairs);
+        if (w.detected && w.cls == ObstacleClass::Wall && s.detected && s.cls == ObstacleClass::Stairs &&
+            box_iou(w.roi, s.roi) >= ObstacleEvidence::kMinIou)
+            break;
+    }
+    ASSERT_EQ(w.cls, ObstacleClass::Wall);
+    ASSERT_EQ(s.cls, ObstacleClass::Stairs);
+    const std::vector<cv::Mat> frames{wall, wall, wall, stairs};
+    RecognizerStream off;
+    for (const cv::Mat& f : frames) {
+        const Recognition a = rec->recognize(f), b = rec->recognize(f, off);
+        EXPECT_EQ(b.detected, a.detected);
+        EXPECT_EQ(b.roi, a.roi);
+        EXPECT_EQ(b.cls, a.cls);
+        EXPECT_EQ(b.frame_cls, a.cls);
+        EXPECT_EQ(b.score, a.score);
+        EXPECT_EQ(b.evidence, 0);
+    }
+    params.evidence_frames = 5;
+    EXPECT_EQ(RecognizerParams::from_json(params.to_json()).evidence_frames, 5);
+    rec->set_params(params);
+    RecognizerStream on;
+    Recognition last;
+    for (const cv::Mat& f : frames) last = rec->recognize(f, on);
+    EXPECT_EQ(last.cls, ObstacleClass::Wall);  // the run's class
+    EXPECT_FALSE(last.climbable);
+    EXPECT_EQ(last.frame_cls, ObstacleClass::Stairs);
+    EXPECT_EQ(last.evidence, 4);
+    EXPECT_EQ(last.roi, s.roi);
+    EXPECT_EQ(last.score, s.score);
+    on.reset();
+    EXPECT_EQ(rec->recognize(stairs, on).cls, ObstacleClass::Stairs);  // a new stream starts afresh
+}
+
 TEST(CentreRowGate, IsTheLowQuantileOfTheContextSquaresCentresLessTheMargin) {
     const cv::Size frame(320, 240);
     // Context squares (1.1 x the longer side) centred on rows 170, 150 and 130.

@@ -1,0 +1,32 @@
+#include "recognition/obstacle_evidence.hpp"
+
+#include <vector>
+
+#include "recognition/training_samples.hpp"
+
+namespace ers::recognition {
+
+double box_iou(const cv::Rect& a, const cv::Rect& b) {
+    const double i = (a & b).area();
+    const double u = static_cast<double>(a.area()) + static_cast<double>(b.area()) - i;
+    return u > 0 ? i / u : 0.0;
+}
+
+ObstacleClass ObstacleEvidence::add(const cv::Rect& box, ObstacleClass cls, int frames) {
+    if (frames <= 1) {
+        run_.clear();
+        return cls;
+    }
+    if (!run_.empty() && box_iou(run_.back().box, box) < kMinIou) run_.clear();  // another obstacle
+    run_.push_back({box, cls});
+    while (static_cast<int>(run_.size()) > frames) run_.pop_front();
+    std::vector<int> earlier;
+    for (std::size_t i = 0; i + 1 < run_.size(); ++i) earlier.push_back(static_cast<int>(run_[i].cls));
+    return static_cast<ObstacleClass>(majority_class(static_cast<int>(cls), earlier));
+}
+
+void ObstacleEvidence::miss() {
+    if (!run_.empty()) run_.pop_front();
+}
+
+}  // namespace ers::recognition

@@ -1,0 +1,52 @@
+#pragma once
+// Evidence over a stream's frames (session 16, issue 4): the robot sees one obstacle over many frames as it
+// walks up, and a frame the classifier gets wrong on an obstacle it gets right in the frames around it is
+// usually a stray one. ObstacleEvidence keeps the classes of the last frames whose boxes follow one another
+// (each overlaps the one before it) and decides a frame's class as their majority, so a stray frame inside
+// a run takes the run's class while a new obstacle (a box that does not overlap) starts afresh. Causal: only
+// earlier frames and this one count.
+//   ObstacleEvidence ev;                                   // one per stream, frames in order
+//   cls = detected ? ev.add(roi, cls, 5) : (ev.miss(), ObstacleClass::None);
+//
+// The classes, not the SVMs' decision values, are accumulated: each frame's class is already the vote of the
+// box and its shifted / scaled copies (classify_votes), which is worth more than one box's margins (session
+// 16 replayed a running mean of the box's stage-1 / stage-2 margins: it lost 7-10 points on slope / stairs
+// where the class majority gained).
+
+#include <deque>
+#include <opencv2/core/types.hpp>
+
+#include "recognition/obstacle_class.hpp"
+
+namespace ers::recognition {
+
+class ObstacleEvidence {
+  public:
+    /// A box continues the run when its intersection over union with the run's last box is at least this.
+    /// Consecutive boxes on one obstacle overlap by 0.77 or more in 99 % of the simulated frames (the
+    /// camera sways with the gait); 0.1-0.7 gave the same decisions on seeds 1-4.
+    static constexpr double kMinIou = 0.3;
+
+    /// One frame with a box: `box` (frame pixels) and this frame's own class (wall, stairs or slope).
+    /// Returns the majority of the classes of the run's last `frames` frames, this one included (this
+    /// frame's class wins ties). frames <= 1: this frame's class (nothing kept).
+    ObstacleClass add(const cv::Rect& box, ObstacleClass cls, int frames);
+    /// One frame without a box: the evidence decays (the run's oldest frame is forgotten), so an obstacle
+    /// lost for a frame or two keeps its run, and a run lost for longer is gone.
+    void miss();
+    /// Frames in the run (at most the last `frames` of add()).
+    int size() const { return static_cast<int>(run_.size()); }
+    void reset() { run_.clear(); }
+
+  private:
+    struct Frame {
+        cv::Rect box;
+        ObstacleClass cls = ObstacleClass::None;
+    };
+    std::deque<Frame> run_;  // oldest first
+};
+
+/// Intersection over union of two boxes (0 when either is empty).
+double box_iou(const cv::Rect& a, const cv::Rect& b);
+
+}  // namespace ers::recognition
