@@ -249,6 +249,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 // recognize()'s walk: the first detection the verifier accepts is classified.
                 Json boxes = Json::array();
                 int chosen = -1;
+                double chosen_margin = 0.0;
                 bool any_on_truth = false;
                 recognition::Recognition got;
                 for (std::size_t q = 0; q < found.size(); ++q) {
@@ -272,6 +273,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     }
                     if (want_class) {
                         chosen = static_cast<int>(q);
+                        chosen_margin = m;
                         got = c;
                     }
                     if (jsonl.is_open() && q < 8) {
@@ -285,12 +287,17 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
                 const ObstacleClass frame_cls = cls;
                 if (const int n = rec->params().evidence_frames; n > 1) {
-                    if (chosen >= 0)
+                    const double start = rec->params().evidence_start_margin;
+                    if (chosen >= 0) {
                         cls = evidence.add(found[static_cast<std::size_t>(chosen)].box &
                                                cv::Rect(0, 0, grey.cols, grey.rows),
                                            cls, n);
-                    else
+                        // a run's first box the verifier is unsure of waits for the next frame
+                        if (evidence.size() == 1 && start > 0 && chosen_margin <= start)
+                            cls = ObstacleClass::None;
+                    } else {
                         evidence.miss();
+                    }
                 }
                 r.predicted[static_cast<int>(cls)]++;
                 Cause cause = kOk;

@@ -58,7 +58,10 @@ Json RecognizerParams::to_json() const {
         o["second_look_widen"] = second_look_widen;
         o["second_look_margin"] = second_look_margin;
     }
-    if (evidence_frames > 0) o["evidence_frames"] = evidence_frames;
+    if (evidence_frames > 0) {
+        o["evidence_frames"] = evidence_frames;
+        o["evidence_start_margin"] = evidence_start_margin;
+    }
     return o;
 }
 
@@ -94,6 +97,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     if (!(p.second_look_widen >= 1.0 && p.second_look_widen <= 4.0)) p.second_look_widen = 0.0;
     p.second_look_margin = j.at("second_look_margin").as_number(p.second_look_margin);
     p.evidence_frames = std::max(0, static_cast<int>(j.at("evidence_frames").as_number(p.evidence_frames)));
+    p.evidence_start_margin = j.at("evidence_start_margin").as_number(p.evidence_start_margin);
     return p;
 }
 
@@ -787,6 +791,14 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
             r.cls = stream.evidence.add(r.roi, r.frame_cls, p.evidence_frames);
             r.climbable = is_climbable(r.cls);
             r.evidence = stream.evidence.size();
+            if (r.evidence == 1 && p.evidence_start_margin > 0 &&
+                r.object_margin <= p.evidence_start_margin) {
+                r.held = true;  // the obstacle's first sight, the verifier unsure: wait for the next frame
+                r.detected = false;
+                r.roi = cv::Rect();
+                r.cls = ObstacleClass::None;
+                r.climbable = false;
+            }
         } else {
             stream.evidence.miss();
         }

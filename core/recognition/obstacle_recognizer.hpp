@@ -124,13 +124,21 @@ struct RecognizerParams {
     /// obstacle seen right in the frames before it takes their class. Detection, ROI, margins and score stay
     /// this frame's. 0 (or 1): this frame alone (manifest "evidence_frames", absent in earlier bundles).
     int evidence_frames = 0;
+    /// With evidence_frames: a box that starts a run (nothing in the evidence overlaps it: the stream's first
+    /// sight of this obstacle) is reported only when its verifier margin (object_margin) exceeds this; else
+    /// the frame is reported as None (frame_cls keeps its class) and the box joins the evidence, so the next
+    /// frame on it is reported. An obstacle is then seen a frame later when the verifier is unsure of it,
+    /// and a stray box on the floor (obstacle-free streams fire in single frames) not at all. 0: every
+    /// accepted box (manifest "evidence_start_margin"; needs a verifier).
+    double evidence_start_margin = 0.0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
     /// "level_step_min_px", "level_phases", "level_thin_fine", "band_min_u", "band_max_u", "track_every",
     /// "track_margin", "track_scale", "classify_votes",
     /// "verifier_votes", "classify_scale"}, "widen_votes" when not empty, "second_look_widen" and
-    /// "second_look_margin" when the second look is on, "evidence_frames" when > 0
+    /// "second_look_margin" when the second look is on, "evidence_frames" and "evidence_start_margin" when
+    /// evidence_frames > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -173,8 +181,9 @@ struct Recognition {
     double gate_row = -1.0;        // base-row gate used (frame pixels; -1: none)
     bool searched_around = false;  // the stream call searched only around the last ROI (track_every)
     ObstacleClass frame_cls = ObstacleClass::None;  // this frame's own class (cls unless evidence_frames)
-    int evidence = 0;  // frames cls was decided over (evidence_frames; 0: this frame alone)
-    double ms = 0.0;   // wall-clock time of this call, milliseconds
+    int evidence = 0;   // frames cls was decided over (evidence_frames; 0: this frame alone)
+    bool held = false;  // a run's first box below evidence_start_margin: reported as None (not detected)
+    double ms = 0.0;    // wall-clock time of this call, milliseconds
 };
 
 /// What the stream calls (ObstacleRecognizer::recognize(frame, [view,] stream)) keep from one frame to the

@@ -475,6 +475,20 @@ TEST_F(SyntheticBundle, TheStreamEvidenceDecidesAStrayFrameByTheFramesBeforeIt) 
     EXPECT_EQ(last.score, s.score);
     on.reset();
     EXPECT_EQ(rec->recognize(stairs, on).cls, ObstacleClass::Stairs);  // a new stream starts afresh
+    // evidence_start_margin: a run's first box the verifier is not that sure of is held back one frame.
+    EXPECT_FALSE(last.held);
+    params.evidence_start_margin = 1e9;
+    EXPECT_EQ(RecognizerParams::from_json(params.to_json()).evidence_start_margin, 1e9);
+    rec->set_params(params);
+    RecognizerStream held;
+    const Recognition first = rec->recognize(wall, held), second = rec->recognize(wall, held);
+    EXPECT_TRUE(first.held);
+    EXPECT_FALSE(first.detected);
+    EXPECT_EQ(first.cls, ObstacleClass::None);
+    EXPECT_EQ(first.frame_cls, ObstacleClass::Wall);
+    EXPECT_FALSE(second.held);
+    EXPECT_EQ(second.cls, ObstacleClass::Wall);
+    EXPECT_EQ(second.roi, w.roi);
 }
 
 TEST(CentreRowGate, IsTheLowQuantileOfTheContextSquaresCentresLessTheMargin) {
