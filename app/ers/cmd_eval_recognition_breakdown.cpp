@@ -8,6 +8,7 @@
 //   wrong_box   the classified box does not overlap the truth by >= 0.5 of the smaller box
 //   wrong_class the classified box is on the truth, the classifier's class is wrong
 //   false_alarm an obstacle-free frame given a class
+//   held        an obstacle frame whose box the stream's evidence held back (evidence_start_margin)
 // --frames-jsonl F writes one line per frame with every detection (box, neighbours, overlap, verifier
 // margin, class of classify()), so other verifier thresholds can be replayed offline.
 #include "cmd_eval_recognition_breakdown.hpp"
@@ -44,9 +45,9 @@ double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
     return m > 0 ? i / m : 0.0;
 }
 
-enum Cause { kOk, kNoBox, kRejected, kRejectedOnTruth, kWrongBox, kWrongClass, kFalseAlarm, kCauses };
-const char* kCauseNames[kCauses] = {"ok",        "no_box",      "rejected",   "rejected_on_truth",
-                                    "wrong_box", "wrong_class", "false_alarm"};
+enum Cause { kOk, kNoBox, kRejected, kRejectedOnTruth, kWrongBox, kWrongClass, kFalseAlarm, kHeld, kCauses };
+const char* kCauseNames[kCauses] = {"ok",        "no_box",      "rejected",    "rejected_on_truth",
+                                    "wrong_box", "wrong_class", "false_alarm", "held"};
 
 struct StreamBreakdown {
     std::string scenario;
@@ -250,6 +251,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 Json boxes = Json::array();
                 int chosen = -1;
                 double chosen_margin = 0.0;
+                bool held = false;
                 bool any_on_truth = false;
                 recognition::Recognition got;
                 for (std::size_t q = 0; q < found.size(); ++q) {
@@ -293,8 +295,10 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                                                cv::Rect(0, 0, grey.cols, grey.rows),
                                            cls, n);
                         // a run's first box the verifier is unsure of waits for the next frame
-                        if (evidence.size() == 1 && start > 0 && chosen_margin <= start)
+                        if (evidence.size() == 1 && start > 0 && chosen_margin <= start) {
                             cls = ObstacleClass::None;
+                            held = true;
+                        }
                     } else {
                         evidence.miss();
                     }
@@ -307,6 +311,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     cause = kOk;
                 } else if (found.empty()) {
                     cause = kNoBox;
+                } else if (held) {
+                    cause = kHeld;
                 } else if (chosen < 0) {
                     cause = any_on_truth ? kRejectedOnTruth : kRejected;
                 } else if (overlap_of_smaller(found[static_cast<std::size_t>(chosen)].box, roi) < 0.5) {
@@ -369,9 +375,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
          "box, (on truth): one of them was on the truth):\n\n";
     o << "| stream | seed | frames | ok | no box | rejected | rejected (on truth) | wrong box | wrong class "
          "| "
-         "false alarm | predicted none / wall / stairs / slope | oracle class ok | verifier accepts truth "
-         "|\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "false alarm | held | predicted none / wall / stairs / slope | oracle class ok | verifier accepts "
+         "truth |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     StreamBreakdown tot[4];
     for (const auto& r : jobs) {
         o << "| " << r.scenario << " | " << r.seed << " | " << r.frames;
