@@ -66,8 +66,11 @@ int run_recognize(const std::vector<std::string>& args) {
     std::ostream* out = output.stream() ? output.stream() : &std::cout;
     int counts[4] = {0, 0, 0, 0}, unreadable = 0;
     double total_ms = 0;
-    auto emit = [&](Json head, const cv::Mat& image) {
-        recognition::Recognition r = rec->recognize(image);
+    // Images are decided alone; a video's or a simulation's frames are one stream, in order, through the
+    // stream call as the pipeline makes it (the bundle's track_every and evidence_frames apply).
+    recognition::RecognizerStream stream;
+    auto emit = [&](Json head, const cv::Mat& image, bool in_stream) {
+        recognition::Recognition r = in_stream ? rec->recognize(image, stream) : rec->recognize(image);
         const Json body = recognition::to_json(r);
         for (const auto& [k, v] : body.members()) head[k] = v;
         *out << head.dump() << "\n";
@@ -97,7 +100,7 @@ int run_recognize(const std::vector<std::string>& args) {
                 ++unreadable;
                 continue;
             }
-            emit(head, img);
+            emit(head, img, false);
         }
     } else if (!is_sim && is_image_path(input)) {
         if (!fs::exists(input, ec)) {
@@ -113,7 +116,7 @@ int run_recognize(const std::vector<std::string>& args) {
             std::cerr << "ers recognize: " << input << ": unreadable image\n";
             return 2;
         }
-        emit(head, img);
+        emit(head, img, false);
     } else {
         auto src = pipeline::FrameSource::open(input);
         if (!src) {
@@ -128,7 +131,7 @@ int run_recognize(const std::vector<std::string>& args) {
             head["frame"] = (*src)->index();
             // The simulator knows the truth: it rides along for whoever scores the stream.
             if (sim_src) head["truth"] = sim::to_string(sim_src->truth().obstacle.cls);
-            emit(head, frame);
+            emit(head, frame, true);
         }
     }
     out->flush();
