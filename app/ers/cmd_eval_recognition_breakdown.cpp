@@ -8,6 +8,7 @@
 //   wrong_box   the classified box does not overlap the truth by >= 0.5 of the smaller box
 //   wrong_class the classified box is on the truth, the classifier's class is wrong
 //   false_alarm an obstacle-free frame given a class
+//   held        an obstacle frame whose box the stream's evidence held back (evidence_start_margin)
 // --frames-jsonl F writes one line per frame with every detection (box, neighbours, overlap, verifier
 // margin, class of classify()), so other verifier thresholds can be replayed offline.
 #include "cmd_eval_recognition_breakdown.hpp"
@@ -44,9 +45,9 @@ double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
     return m > 0 ? i / m : 0.0;
 }
 
-enum Cause { kOk, kNoBox, kRejected, kRejectedOnTruth, kWrongBox, kWrongClass, kFalseAlarm, kCauses };
-const char* kCauseNames[kCauses] = {"ok",        "no_box",      "rejected",   "rejected_on_truth",
-                                    "wrong_box", "wrong_class", "false_alarm"};
+enum Cause { kOk, kNoBox, kRejected, kRejectedOnTruth, kWrongBox, kWrongClass, kFalseAlarm, kHeld, kCauses };
+const char* kCauseNames[kCauses] = {"ok",        "no_box",      "rejected",    "rejected_on_truth",
+                                    "wrong_box", "wrong_class", "false_alarm", "held"};
 
 struct StreamBreakdown {
     std::string scenario;
@@ -222,6 +223,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             sim::SimulatedRobot robot(std::move(*s), {320, 240}, r.seed);
             pipeline::SimCameraView views(robot);
             std::ostringstream lines;
+            // The stream's evidence (manifest evidence_frames), as the stream call keeps it. Frames of
+            // another class than the stream's are skipped here, so they do not reach it.
+            recognition::ObstacleEvidence evidence;
             for (int f = 0; f < p.frames; ++f) {
                 auto frame = robot.next_frame();
                 const recognition::CameraView view = views.at(frame.truth.t);
@@ -246,6 +250,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 // recognize()'s walk: the first detection the verifier accepts is classified.
                 Json boxes = Json::array();
                 int chosen = -1;
+                double chosen_margin = 0.0;
+                bool held = false;
                 bool any_on_truth = false;
                 recognition::Recognition got;
                 for (std::size_t q = 0; q < found.size(); ++q) {
@@ -269,6 +275,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     }
                     if (want_class) {
                         chosen = static_cast<int>(q);
+                        chosen_margin = m;
                         got = c;
                     }
                     if (jsonl.is_open() && q < 8) {
@@ -279,7 +286,23 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         boxes.push_back(row);
                     }
                 }
-                const ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
+                ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
+                const ObstacleClass frame_cls = cls;
+                if (const int n = rec->params().evidence_frames; n > 1) {
+                    const double start = rec->params().evidence_start_margin;
+                    if (chosen >= 0) {
+                        cls = evidence.add(found[static_cast<std::size_t>(chosen)].box &
+                                               cv::Rect(0, 0, grey.cols, grey.rows),
+                                           cls, n);
+                        // a run's first box the verifier is unsure of waits for the next frame
+                        if (evidence.size() == 1 && start > 0 && chosen_margin <= start) {
+                            cls = ObstacleClass::None;
+                            held = true;
+                        }
+                    } else {
+                        evidence.miss();
+                    }
+                }
                 r.predicted[static_cast<int>(cls)]++;
                 Cause cause = kOk;
                 if (truth == ObstacleClass::None) {
@@ -288,6 +311,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     cause = kOk;
                 } else if (found.empty()) {
                     cause = kNoBox;
+                } else if (held) {
+                    cause = kHeld;
                 } else if (chosen < 0) {
                     cause = any_on_truth ? kRejectedOnTruth : kRejected;
                 } else if (overlap_of_smaller(found[static_cast<std::size_t>(chosen)].box, roi) < 0.5) {
@@ -325,6 +350,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     Json line =
                         frame_record(r.scenario, r.seed, f, truth, roi, frame.truth.obstacle.distance_m);
                     line["class"] = recognition::to_string(cls);
+                    if (rec->params().evidence_frames > 1)
+                        line["frame_class"] = recognition::to_string(frame_cls);
                     line["cause"] = kCauseNames[cause];
                     line["chosen"] = chosen;
                     line["boxes"] = boxes;
@@ -348,9 +375,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
          "box, (on truth): one of them was on the truth):\n\n";
     o << "| stream | seed | frames | ok | no box | rejected | rejected (on truth) | wrong box | wrong class "
          "| "
-         "false alarm | predicted none / wall / stairs / slope | oracle class ok | verifier accepts truth "
-         "|\n";
-    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+         "false alarm | held | predicted none / wall / stairs / slope | oracle class ok | verifier accepts "
+         "truth |\n";
+    o << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     StreamBreakdown tot[4];
     for (const auto& r : jobs) {
         o << "| " << r.scenario << " | " << r.seed << " | " << r.frames;
