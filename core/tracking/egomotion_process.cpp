@@ -106,18 +106,14 @@ struct EgoMotionTracker::Frame {
 };
 
 void EgoMotionTracker::make_change(Frame& fs, cv::Rect roi_cells) {
-    auto& small = fs.small;
-    const bool change_possible = fs.change_possible;
-    const bool change_gap2 = fs.change_gap2;
-    auto& change_roi = fs.change_roi;
-    if (!change_possible) return;
-    change_roi = roi_cells.area() > 0 ? roi_cells & cv::Rect(0, 0, small.cols, small.rows)
-                                      : cv::Rect(0, 0, small.cols, small.rows);
+    if (!fs.change_possible) return;
+    fs.change_roi = roi_cells.area() > 0 ? roi_cells & cv::Rect(0, 0, fs.small.cols, fs.small.rows)
+                                         : cv::Rect(0, 0, fs.small.cols, fs.small.rows);
     change_ =
-        change_gap2
-            ? change_map(small, prev2_small_, std::vector<BackgroundMotion>{background_, prev_bg_},
+        fs.change_gap2
+            ? change_map(fs.small, prev2_small_, std::vector<BackgroundMotion>{background_, prev_bg_},
                          params_.change_cell_px, params_.change_radius, params_.change_min_std, roi_cells)
-            : change_map(small, prev_small_, background_, params_.change_cell_px, params_.change_radius,
+            : change_map(fs.small, prev_small_, background_, params_.change_cell_px, params_.change_radius,
                          params_.change_min_std, roi_cells);
 }
 
@@ -126,24 +122,21 @@ bool EgoMotionTracker::on_change(const cv::Point2f& p) const {
 }
 
 ObjectDetection EgoMotionTracker::detection_of(const Frame& fs, const std::vector<int>& g) const {
-    auto& from = fs.from;
-    auto& to = fs.to;
-    const bool median_centre = fs.median_centre;
     std::vector<cv::Point2f> pts;
-    for (int i : g) pts.push_back(to[i]);
+    for (int i : g) pts.push_back(fs.to[i]);
     TrackedObject o = object_from_points(pts, 0);
     std::vector<float> vx, vy;
     for (int i : g) {
         // The object's own motion (kalman_ego_compensation) or its image motion.
-        const cv::Point2f v =
-            params_.kalman_ego_compensation ? to[i] - predict(background_, from[i]) : to[i] - from[i];
+        const cv::Point2f v = params_.kalman_ego_compensation ? fs.to[i] - predict(background_, fs.from[i])
+                                                              : fs.to[i] - fs.from[i];
         vx.push_back(v.x), vy.push_back(v.y);
     }
     std::nth_element(vx.begin(), vx.begin() + vx.size() / 2, vx.end());
     std::nth_element(vy.begin(), vy.begin() + vy.size() / 2, vy.end());
     if (params_.detection_medoid_centre) {
         o.centre = medoid(pts);
-    } else if (median_centre) {
+    } else if (fs.median_centre) {
         std::vector<float> xs, ys;
         for (const auto& p : pts) xs.push_back(p.x), ys.push_back(p.y);
         std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
@@ -158,22 +151,17 @@ ObjectDetection EgoMotionTracker::detection_of(const Frame& fs, const std::vecto
 }
 
 float EgoMotionTracker::shadow_share(const Frame& fs, const std::vector<cv::Point2f>& pts, int radius) const {
-    const cv::Mat& frame = fs.frame;
     const double g = params_.shadow_gain_tolerance;
     return params_.shadow_floor_warp
-               ? achromatic_change(frame, prev_frame_, background_, pts, radius, g)
-               : achromatic_change(frame, prev_frame_, background_.model, pts, radius, g);
+               ? achromatic_change(fs.frame, prev_frame_, background_, pts, radius, g)
+               : achromatic_change(fs.frame, prev_frame_, background_.model, pts, radius, g);
 }
 
 bool EgoMotionTracker::not_shadow(const Frame& fs, std::vector<int>& g, int min_size) const {
-    const cv::Mat& frame = fs.frame;
-    auto& to = fs.to;
-    const bool gyro_frame = fs.gyro_frame;
-    auto& plain = fs.plain;
     if (params_.shadow_max_achromatic >= 1.0) return true;
     std::vector<cv::Point2f> pts;
-    for (int i : g) pts.push_back(to[i]);
-    if (gyro_frame && params_.shadow_upright_aspect > 0 && !pts.empty()) {
+    for (int i : g) pts.push_back(fs.to[i]);
+    if (fs.gyro_frame && params_.shadow_upright_aspect > 0 && !pts.empty()) {
         const cv::Rect b = cv::boundingRect(pts);
         std::vector<float> ys;
         for (const auto& q : pts) ys.push_back(q.y);
@@ -185,8 +173,9 @@ bool EgoMotionTracker::not_shadow(const Frame& fs, std::vector<int>& g, int min_
         if (far && b.height >= params_.shadow_upright_aspect * std::max(1, b.width)) return true;
     }
     if (shadow_share(fs, pts, 3) <= params_.shadow_max_achromatic) return true;
-    const double brightness = gyro_frame ? params_.gyro_shadow_max_brightness : params_.shadow_max_brightness;
-    if (brightness > 0 && frame.type() == CV_8UC3 && background_.floor) {
+    const double brightness =
+        fs.gyro_frame ? params_.gyro_shadow_max_brightness : params_.shadow_max_brightness;
+    if (brightness > 0 && fs.frame.type() == CV_8UC3 && background_.floor) {
         // On the floor (the corners' median row below the horizon), a shadow only darkens:
         // a group brighter than the floor around it is an object (a white ball on grey).
         std::vector<float> ys;
@@ -194,11 +183,11 @@ bool EgoMotionTracker::not_shadow(const Frame& fs, std::vector<int>& g, int min_
         std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
         const double b = (ys[ys.size() / 2] - background_.cy) / background_.focal;
         std::vector<float> rs;  // and moving clearly (a static box's parallax is slower)
-        for (int i : g) rs.push_back(plain[i]);
+        for (int i : g) rs.push_back(fs.plain[i]);
         std::nth_element(rs.begin(), rs.begin() + rs.size() / 2, rs.end());
         if (floor_inverse_depth(background_, b) > 1.0 / params_.shadow_brightness_max_depth_m &&
             rs[rs.size() / 2] > params_.shadow_brightness_min_px &&
-            brighter_than_floor(frame, pts, 3, brightness))
+            brighter_than_floor(fs.frame, pts, 3, brightness))
             return true;
     }
     // A moving shadow: the floor got darker (or lighter), its colour stayed. Or a person
@@ -206,7 +195,7 @@ bool EgoMotionTracker::not_shadow(const Frame& fs, std::vector<int>& g, int min_
     if (params_.shadow_rescue_max_achromatic < 0) return false;
     std::vector<int> rescued;
     for (int i : g) {
-        const float a = shadow_share(fs, {to[i]}, 3);
+        const float a = shadow_share(fs, {fs.to[i]}, 3);
         if (a >= 0 && a <= params_.shadow_rescue_max_achromatic) rescued.push_back(i);
     }
     if (static_cast<int>(rescued.size()) < min_size) return false;
@@ -217,29 +206,22 @@ bool EgoMotionTracker::not_shadow(const Frame& fs, std::vector<int>& g, int min_
 void EgoMotionTracker::keep_groups(Frame& fs, std::vector<std::vector<int>>& groups,
                                    std::vector<ObjectDetection>& out, std::vector<std::vector<int>>& kept,
                                    const std::vector<int>* fam) {
-    auto& vectors = fs.vectors;
-    const int n = fs.n;
-    auto& to = fs.to;
-    const bool gyro_frame = fs.gyro_frame;
-    auto& straightness = fs.straightness;
-    auto& kept_family = fs.kept_family;
-    auto& confirmed_members = fs.confirmed_members;
     for (std::size_t gk = 0; gk < groups.size(); ++gk) {
         auto& g = groups[gk];
         for (int i : g) diag_[i].fate = 1;  // grouped, dropped for its size
         if (static_cast<int>(g.size()) < params_.min_object_features) continue;
-        if (gyro_frame && params_.floor_group_min_features > 0 && background_.floor &&
+        if (fs.gyro_frame && params_.floor_group_min_features > 0 && background_.floor &&
             static_cast<int>(g.size()) < params_.floor_group_min_features) {
             std::vector<float> ys;
-            for (int i : g) ys.push_back(to[i].y);
+            for (int i : g) ys.push_back(fs.to[i].y);
             std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
             int tracked = 0;
             if (params_.floor_group_tracked_share > 0) {
-                if (confirmed_members.empty())
+                if (fs.confirmed_members.empty())
                     for (const auto& [key, confirmed] : objects_.keys())
                         if (auto it = carried_.find(key); confirmed && it != carried_.end())
-                            confirmed_members.insert(it->second.begin(), it->second.end());
-                for (int i : g) tracked += confirmed_members.count(vectors[i].track_id) > 0;
+                            fs.confirmed_members.insert(it->second.begin(), it->second.end());
+                for (int i : g) tracked += fs.confirmed_members.count(fs.vectors[i].track_id) > 0;
             }
             const bool tracked_on = params_.floor_group_tracked_share > 0 &&
                                     tracked >= params_.floor_group_tracked_share * g.size();
@@ -254,7 +236,7 @@ void EgoMotionTracker::keep_groups(Frame& fs, std::vector<std::vector<int>>& gro
             // On no change: floor corners moved by the fitted translation's error, a static
             // box's parallax, a wall (the image there is the previous one, warped).
             int on = 0;
-            for (int i : g) on += on_change(to[i]);
+            for (int i : g) on += on_change(fs.to[i]);
             if (on < params_.change_min_share * static_cast<double>(g.size())) continue;
         }
         for (int i : g) diag_[i].fate = 3;  // a detection
@@ -262,32 +244,30 @@ void EgoMotionTracker::keep_groups(Frame& fs, std::vector<std::vector<int>>& gro
             // Moved consistently: LK's slips and jitter on still structure go back and forth.
             std::vector<float> st;
             for (int i : g)
-                if (straightness[i] >= 0) st.push_back(straightness[i]);
+                if (fs.straightness[i] >= 0) st.push_back(fs.straightness[i]);
             if (static_cast<int>(st.size()) >= params_.min_object_features) {
                 std::nth_element(st.begin(), st.begin() + st.size() / 2, st.end());
                 if (st[st.size() / 2] < params_.group_min_straightness) continue;
             }
         }
         std::vector<cv::Point2f> pts;
-        for (int i : g) pts.push_back(to[i]);
+        for (int i : g) pts.push_back(fs.to[i]);
         TrackedObject o = object_from_points(pts, 0);
         if (params_.group_min_mover_share > 0) {
             // Scattered single movers among many still corners (LK slips on a repetitive texture)
             // are not an object: the group must hold that share of the corners in its box.
             int inside = 0;
-            for (int i = 0; i < n; ++i)
-                inside += o.bbox.contains(cv::Point(cvRound(to[i].x), cvRound(to[i].y)));
+            for (int i = 0; i < fs.n; ++i)
+                inside += o.bbox.contains(cv::Point(cvRound(fs.to[i].x), cvRound(fs.to[i].y)));
             if (static_cast<double>(g.size()) < params_.group_min_mover_share * inside) continue;
         }
         out.push_back(detection_of(fs, g));
         kept.push_back(std::move(g));
-        if (fam) kept_family.push_back((*fam)[gk]);
+        if (fam) fs.kept_family.push_back((*fam)[gk]);
     }
 }
 
 void EgoMotionTracker::track_flow(Frame& fs) {
-    const cv::Mat& grey = fs.grey;
-    auto& result = fs.result;
     // The boxes of the last frame's movers (tentative ones too), grown by the dense-region margin:
     // denser corners there for the top-up after this frame's flow, and the partial top-ups cover them.
     auto grown_mover_boxes = [&] {
@@ -305,48 +285,46 @@ void EgoMotionTracker::track_flow(Frame& fs) {
         const BackgroundMotion last = background_;
         klt_.set_expected([last](const cv::Point2f& p) { return predict(last, p); });
     }
-    auto& vectors = fs.vectors;
     if (params_.fb_residual_px > 0 && params_.reuse_features) {
         // The forward-backward check only where it matters: for the tracks that this frame's
         // background model (fitted to the unchecked tracks, as below) does not explain. A track that
         // lands where the background puts it is background whether LK lost it or not; the check
         // exists to keep LK's slips from reading as movers.
-        vectors = klt_.track_forward(grey, true);
-        const BackgroundMotion pre = fit_motion(vectors, grey.size(), result.frame);
-        std::vector<uchar> check(vectors.size(), 1);
+        fs.vectors = klt_.track_forward(fs.grey, true);
+        const BackgroundMotion pre = fit_motion(fs.vectors, fs.grey.size(), fs.result.frame);
+        std::vector<uchar> check(fs.vectors.size(), 1);
         if (pre.valid) {
             const float c2 = static_cast<float>(params_.fb_residual_px * params_.fb_residual_px);
-            for (std::size_t k = 0; k < vectors.size(); ++k) {
-                const cv::Point2f d = vectors[k].to - predict(pre, vectors[k].from);
+            for (std::size_t k = 0; k < fs.vectors.size(); ++k) {
+                const cv::Point2f d = fs.vectors[k].to - predict(pre, fs.vectors[k].from);
                 check[k] = d.dot(d) > c2;
             }
         }
         const std::vector<uchar> ok = klt_.finish(check);
         std::size_t k = 0;
-        for (std::size_t i = 0; i < vectors.size(); ++i)
-            if (ok[i]) vectors[k++] = vectors[i];
-        vectors.resize(k);
+        for (std::size_t i = 0; i < fs.vectors.size(); ++i)
+            if (ok[i]) fs.vectors[k++] = fs.vectors[i];
+        fs.vectors.resize(k);
     } else {
-        vectors = klt_.track(grey, params_.reuse_features);
+        fs.vectors = klt_.track(fs.grey, params_.reuse_features);
     }
-    const int n = static_cast<int>(vectors.size());
-    result.flow.reserve(n);
+    const int n = static_cast<int>(fs.vectors.size());
+    fs.result.flow.reserve(n);
     std::vector<cv::Point2f> from(n), to(n);
     for (int i = 0; i < n; ++i) {
-        from[i] = vectors[i].from;
-        to[i] = vectors[i].to;
-        result.flow.push_back({from[i], to[i], -1, false});
+        from[i] = fs.vectors[i].from;
+        to[i] = fs.vectors[i].to;
+        fs.result.flow.push_back({from[i], to[i], -1, false});
     }
     // The background is fitted without the corners that were movers in the previous frame (a corner's
     // id lives as long as it is tracked), so a mover that grows to cover much of the view (a near cart,
     // a person walking up) does not become the "background" once it has more corners than the floor.
     // Each live corner's history (background frames, last residuals); corners lost are forgotten.
-    auto& history = fs.history;
-    history.reserve(n);
+    fs.history.reserve(n);
     std::vector<CornerHistory*> hist(n);
     for (int i = 0; i < n; ++i) {
-        auto it = history_.find(vectors[i].track_id);
-        CornerHistory& h = history[vectors[i].track_id];
+        auto it = history_.find(fs.vectors[i].track_id);
+        CornerHistory& h = fs.history[fs.vectors[i].track_id];
         if (it != history_.end()) h = it->second;
         hist[i] = &h;
     }
@@ -357,10 +335,7 @@ void EgoMotionTracker::track_flow(Frame& fs) {
 }
 
 void EgoMotionTracker::fit_frame_background(Frame& fs) {
-    const cv::Mat& grey = fs.grey;
-    auto& result = fs.result;
-    auto& vectors = fs.vectors;
-    background_ = oracle_ ? oracle_(grey.size()) : fit_motion(vectors, grey.size(), result.frame);
+    background_ = oracle_ ? oracle_(fs.grey.size()) : fit_motion(fs.vectors, fs.grey.size(), fs.result.frame);
     if (params_.background_max_yaw_px > 0 && params_.background_yaw_mean_frames > 0 &&
         background_.rotation_valid) {
         // The bound's centre follows the fitted yaw slowly (a turn), not the sway.
@@ -381,7 +356,7 @@ void EgoMotionTracker::fit_frame_background(Frame& fs) {
 
     if (params_.change_cell_px > 0 && gyro_frame) {
         // Only frames with the prior pay: the previous frame is downsampled here when it had none.
-        small = change_input(grey, params_.change_cell_px);
+        small = change_input(fs.grey, params_.change_cell_px);
         if (prev_small_.empty() && !prev_grey_.empty())
             prev_small_ = change_input(prev_grey_, params_.change_cell_px);
         change_possible = gyro_frame && background_.valid &&
@@ -396,31 +371,26 @@ void EgoMotionTracker::fit_frame_background(Frame& fs) {
 }
 
 void EgoMotionTracker::compute_residuals(Frame& fs) {
-    const cv::Mat& grey = fs.grey;
-    const int n = fs.n;
-    auto& from = fs.from;
-    auto& to = fs.to;
-    auto& hist = fs.hist;
-    const bool gyro_frame = fs.gyro_frame;
     // Movers: tracks that the background's motion does not explain, by more than the larger of
     // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),
     // for mover_streak frames in a row (a corner's id lives as long as it is tracked).
-    std::vector<float> residual(n), plain(n), window(n, -1.0f);
-    std::vector<cv::Point2f> residual_vec(n);
-    std::vector<cv::Point2f> velocity(n);       // mean residual velocity over the window (px/frame)
-    std::vector<float> straightness(n, -1.0f);  // |window sum| / its path length (group_straightness_frames)
-    std::vector<uchar> steady(n, 0);            // this frame's residual carries on the window's direction
-    std::vector<uchar> edge_like(n, 0);
+    std::vector<float> residual(fs.n), plain(fs.n), window(fs.n, -1.0f);
+    std::vector<cv::Point2f> residual_vec(fs.n);
+    std::vector<cv::Point2f> velocity(fs.n);  // mean residual velocity over the window (px/frame)
+    std::vector<float> straightness(fs.n,
+                                    -1.0f);  // |window sum| / its path length (group_straightness_frames)
+    std::vector<uchar> steady(fs.n, 0);      // this frame's residual carries on the window's direction
+    std::vector<uchar> edge_like(fs.n, 0);
     const int wn = params_.residual_window;
-    for (int i = 0; i < n; ++i) {
-        const cv::Point2f r = to[i] - predict(background_, from[i]);
+    for (int i = 0; i < fs.n; ++i) {
+        const cv::Point2f r = fs.to[i] - predict(background_, fs.from[i]);
         residual_vec[i] = r;
         velocity[i] = r;
         plain[i] = static_cast<float>(cv::norm(r));
         cv::Vec3d g;
         if (params_.residual_structure_radius > 0) {
             double isotropy = 1.0;
-            g = structure_tensor(grey, to[i], params_.residual_structure_radius);
+            g = structure_tensor(fs.grey, fs.to[i], params_.residual_structure_radius);
             residual[i] = visible_residual(g, r, &isotropy);
             edge_like[i] = isotropy < params_.mover_min_isotropy;
         } else {
@@ -428,7 +398,7 @@ void EgoMotionTracker::compute_residuals(Frame& fs) {
         }
         if (wn > 0) {
             // The residual vectors of the last wn frames, summed: a slow mover's add up.
-            CornerHistory& h = *hist[i];
+            CornerHistory& h = *fs.hist[i];
             h.residuals[h.head] = r;
             h.head = (h.head + 1) % wn;
             h.count = std::min(h.count + 1, wn);
@@ -460,14 +430,14 @@ void EgoMotionTracker::compute_residuals(Frame& fs) {
         }
     }
     std::vector<float> sorted = residual;
-    std::nth_element(sorted.begin(), sorted.begin() + n / 2, sorted.end());
+    std::nth_element(sorted.begin(), sorted.begin() + fs.n / 2, sorted.end());
     double threshold =
-        std::max(params_.residual_min_px, params_.residual_noise_factor * (n ? sorted[n / 2] : 0.0f));
+        std::max(params_.residual_min_px, params_.residual_noise_factor * (fs.n ? sorted[fs.n / 2] : 0.0f));
     // residual_max_px: where every corner moves (all on movers and their shadows), the median is
     // the movers' own motion; with a background from the gyro the relative threshold is capped.
-    const double residual_max = gyro_frame ? params_.gyro_residual_max_px : params_.residual_max_px;
+    const double residual_max = fs.gyro_frame ? params_.gyro_residual_max_px : params_.residual_max_px;
     const double window_max =
-        gyro_frame ? params_.gyro_residual_window_max_px : params_.residual_window_max_px;
+        fs.gyro_frame ? params_.gyro_residual_window_max_px : params_.residual_window_max_px;
     if (residual_max > 0) threshold = std::max(params_.residual_min_px, std::min(threshold, residual_max));
     double window_threshold = std::numeric_limits<double>::infinity();
     if (wn > 0) {
@@ -486,20 +456,20 @@ void EgoMotionTracker::compute_residuals(Frame& fs) {
     // Local noise (local_noise_radius_px): the frame's median is the movers' own motion when
     // several people fill the view, and then hides a slower or farther mover. Away from the clear
     // movers (farther than the radius from every one), the thresholds come from the corners there.
-    std::vector<double> thr_at(n, threshold), wthr_at(n, window_threshold);
+    std::vector<double> thr_at(fs.n, threshold), wthr_at(fs.n, window_threshold);
     if (params_.local_noise_radius_px > 0) {
         std::vector<int> strong;
-        for (int i = 0; i < n; ++i)
+        for (int i = 0; i < fs.n; ++i)
             if (!edge_like[i] && (residual[i] > threshold || (window[i] > window_threshold && steady[i])))
                 strong.push_back(i);
         if (!strong.empty()) {
             const float r2 =
                 static_cast<float>(params_.local_noise_radius_px * params_.local_noise_radius_px);
-            std::vector<uchar> far(n, 1);
+            std::vector<uchar> far(fs.n, 1);
             std::vector<float> fr, fw;
-            for (int i = 0; i < n; ++i) {
+            for (int i = 0; i < fs.n; ++i) {
                 for (int j : strong) {
-                    const cv::Point2f d = to[i] - to[j];
+                    const cv::Point2f d = fs.to[i] - fs.to[j];
                     if (d.dot(d) <= r2) {
                         far[i] = 0;
                         break;
@@ -519,22 +489,22 @@ void EgoMotionTracker::compute_residuals(Frame& fs) {
                     wt = std::max(params_.residual_window_min_px,
                                   params_.residual_noise_factor * fw[fw.size() / 2]);
                 }
-                for (int i = 0; i < n; ++i)
+                for (int i = 0; i < fs.n; ++i)
                     if (far[i])
                         thr_at[i] = std::min(threshold, t), wthr_at[i] = std::min(window_threshold, wt);
             }
         }
     }
-    const double parallax_m = gyro_frame ? params_.gyro_residual_parallax_m : params_.residual_parallax_m;
+    const double parallax_m = fs.gyro_frame ? params_.gyro_residual_parallax_m : params_.residual_parallax_m;
     if (parallax_m > 0 && background_.floor) {
         // The floor's parallax grows towards the camera, and with it the image error of the fitted
         // translation: a floor corner's thresholds are at least the image motion that a
         // translation error of parallax_m metres per frame gives there.
-        for (int i = 0; i < n; ++i) {
-            const double b = (from[i].y - background_.cy) / background_.focal;
+        for (int i = 0; i < fs.n; ++i) {
+            const double b = (fs.from[i].y - background_.cy) / background_.focal;
             const double t = parallax_m * background_.focal * floor_inverse_depth(background_, b);
             thr_at[i] = std::max(thr_at[i], t);
-            const int c = std::max(1, hist[i]->count);
+            const int c = std::max(1, fs.hist[i]->count);
             if (std::isfinite(wthr_at[i])) wthr_at[i] = std::max(wthr_at[i], t * c);
         }
     }
@@ -554,73 +524,54 @@ void EgoMotionTracker::compute_residuals(Frame& fs) {
 }
 
 void EgoMotionTracker::select_movers(Frame& fs) {
-    auto& moving_now = fs.moving_now;
-    auto& vectors = fs.vectors;
-    const int n = fs.n;
-    auto& to = fs.to;
-    const bool gyro_frame = fs.gyro_frame;
-    auto& residual = fs.residual;
-    auto& window = fs.window;
-    auto& straightness = fs.straightness;
-    auto& steady = fs.steady;
-    auto& edge_like = fs.edge_like;
-    const double threshold = fs.threshold;
-    const double window_threshold = fs.window_threshold;
-    auto& thr_at = fs.thr_at;
-    auto& wthr_at = fs.wthr_at;
     std::unordered_map<int, int> streaks;
     std::vector<int> movers;
-    std::vector<uchar> is_mover(n, 0);
-    for (int i = 0; i < n; ++i) {
-        const bool now = residual[i] > thr_at[i], slow = window[i] > wthr_at[i] && steady[i];
-        if (!(now || slow) || edge_like[i]) continue;
-        if (params_.mover_min_straightness > 0 && straightness[i] >= 0 &&
-            straightness[i] < params_.mover_min_straightness)
+    std::vector<uchar> is_mover(fs.n, 0);
+    for (int i = 0; i < fs.n; ++i) {
+        const bool now = fs.residual[i] > fs.thr_at[i], slow = fs.window[i] > fs.wthr_at[i] && fs.steady[i];
+        if (!(now || slow) || fs.edge_like[i]) continue;
+        if (params_.mover_min_straightness > 0 && fs.straightness[i] >= 0 &&
+            fs.straightness[i] < params_.mover_min_straightness)
             continue;  // went back and forth over the window
-        auto it = streak_.find(vectors[i].track_id);
+        auto it = streak_.find(fs.vectors[i].track_id);
         const int streak = (it == streak_.end() ? 0 : it->second) + 1;
-        streaks[vectors[i].track_id] = streak;
+        streaks[fs.vectors[i].track_id] = streak;
         // A corner over the local thresholds only must have been over them for longer.
-        const bool local_only = !(residual[i] > threshold || (window[i] > window_threshold && steady[i]));
+        const bool local_only =
+            !(fs.residual[i] > fs.threshold || (fs.window[i] > fs.window_threshold && fs.steady[i]));
         const int need =
             local_only ? std::max(params_.mover_streak, params_.local_noise_streak) : params_.mover_streak;
         if (streak >= need || !params_.reuse_features) movers.push_back(i), is_mover[i] = 1;
     }
     streak_ = std::move(streaks);
-    if (gyro_frame && params_.coast_min_moving > 0) {
+    if (fs.gyro_frame && params_.coast_min_moving > 0) {
         const double f = params_.coast_moving_factor;
-        for (int i = 0; i < n; ++i)
-            if (!edge_like[i] && (residual[i] > f * thr_at[i] || (window[i] > f * wthr_at[i] && steady[i])))
-                moving_now.push_back(to[i]);
+        for (int i = 0; i < fs.n; ++i)
+            if (!fs.edge_like[i] &&
+                (fs.residual[i] > f * fs.thr_at[i] || (fs.window[i] > f * fs.wthr_at[i] && fs.steady[i])))
+                fs.moving_now.push_back(fs.to[i]);
     }
     fs.movers = std::move(movers);
     fs.is_mover = std::move(is_mover);
 }
 
 void EgoMotionTracker::find_expanding(Frame& fs) {
-    const int n = fs.n;
-    auto& to = fs.to;
-    auto& hist = fs.hist;
-    const bool gyro_frame = fs.gyro_frame;
-    auto& edge_like = fs.edge_like;
-    const int wn = fs.wn;
-    auto& is_mover = fs.is_mover;
     // Approaching objects (expansion_radius_px, frames with the prior): groups of non-movers whose
     // recent mean residuals expand about a point inside them.
     std::vector<std::vector<int>> expanding;
-    if (gyro_frame && params_.expansion_radius_px > 0 && wn > 0) {
-        const int ek = std::clamp(params_.expansion_frames, 1, wn);
+    if (fs.gyro_frame && params_.expansion_radius_px > 0 && fs.wn > 0) {
+        const int ek = std::clamp(params_.expansion_frames, 1, fs.wn);
         std::vector<int> cand;
         std::vector<cv::Point2f> mean_r;
-        for (int i = 0; i < n; ++i) {
-            const CornerHistory& h = *hist[i];
-            if (is_mover[i] || edge_like[i] || h.count < ek) continue;
+        for (int i = 0; i < fs.n; ++i) {
+            const CornerHistory& h = *fs.hist[i];
+            if (fs.is_mover[i] || fs.edge_like[i] || h.count < ek) continue;
             if (params_.expansion_min_depth_m > 0 && background_.floor &&
-                floor_inverse_depth(background_, (to[i].y - background_.cy) / background_.focal) >
+                floor_inverse_depth(background_, (fs.to[i].y - background_.cy) / background_.focal) >
                     1.0 / params_.expansion_min_depth_m)
                 continue;
             cv::Point2f sum(0, 0);
-            for (int k = 1; k <= ek; ++k) sum += h.residuals[(h.head - k + wn) % wn];
+            for (int k = 1; k <= ek; ++k) sum += h.residuals[(h.head - k + fs.wn) % fs.wn];
             cand.push_back(i), mean_r.push_back(sum / static_cast<float>(ek));
         }
         struct Fit {
@@ -631,11 +582,11 @@ void EgoMotionTracker::find_expanding(Frame& fs) {
         auto divergence = [&](const std::vector<int>& idx) {
             Fit f;
             cv::Point2d pm(0, 0), rm(0, 0);
-            for (int j : idx) pm += cv::Point2d(to[cand[j]]), rm += cv::Point2d(mean_r[j]);
+            for (int j : idx) pm += cv::Point2d(fs.to[cand[j]]), rm += cv::Point2d(mean_r[j]);
             pm /= static_cast<double>(idx.size()), rm /= static_cast<double>(idx.size());
             double spp = 0, spr = 0, srr = 0;
             for (int j : idx) {
-                const cv::Point2d dp = cv::Point2d(to[cand[j]]) - pm, dr = cv::Point2d(mean_r[j]) - rm;
+                const cv::Point2d dp = cv::Point2d(fs.to[cand[j]]) - pm, dr = cv::Point2d(mean_r[j]) - rm;
                 spp += dp.dot(dp), spr += dp.dot(dr), srr += dr.dot(dr);
             }
             if (spp <= 0) return f;
@@ -653,7 +604,7 @@ void EgoMotionTracker::find_expanding(Frame& fs) {
         std::vector<double> scales;
         for (int a = 0; a < nc; ++a) {
             for (int b = 0; b < nc; ++b) {
-                const cv::Point2f d = to[cand[a]] - to[cand[b]];
+                const cv::Point2f d = fs.to[cand[a]] - fs.to[cand[b]];
                 if (d.dot(d) <= er2) hood[a].push_back(b);
             }
             if (static_cast<int>(hood[a].size()) < params_.expansion_min_corners) continue;
@@ -696,7 +647,7 @@ void EgoMotionTracker::find_expanding(Frame& fs) {
                     // neighbourhoods took in around the object), refitted.
                     std::vector<int> inl;
                     for (int a : g) {
-                        const cv::Point2d pred = gf.s * (cv::Point2d(to[cand[a]]) - gf.c);
+                        const cv::Point2d pred = gf.s * (cv::Point2d(fs.to[cand[a]]) - gf.c);
                         if (cv::norm(cv::Point2d(mean_r[a]) - pred) <=
                             params_.expansion_inlier_px + 0.5 * cv::norm(pred))
                             inl.push_back(a);
@@ -720,43 +671,28 @@ void EgoMotionTracker::find_expanding(Frame& fs) {
 }
 
 void EgoMotionTracker::record_corners(Frame& fs) {
-    auto& result = fs.result;
-    auto& vectors = fs.vectors;
-    const int n = fs.n;
-    auto& to = fs.to;
-    auto& hist = fs.hist;
-    auto& residual = fs.residual;
-    auto& plain = fs.plain;
-    auto& window = fs.window;
-    const double threshold = fs.threshold;
-    const double window_threshold = fs.window_threshold;
-    auto& movers = fs.movers;
-    auto& is_mover = fs.is_mover;
-    diag_.assign(n, {});
-    for (int i = 0; i < n; ++i) {
-        diag_[i] = {residual[i], window[i], is_mover[i] != 0};
+    diag_.assign(fs.n, {});
+    for (int i = 0; i < fs.n; ++i) {
+        diag_[i] = {fs.residual[i], fs.window[i], fs.is_mover[i] != 0};
         if (!change_.empty())
-            diag_[i].change = change_at(change_, to[i], params_.change_cell_px, params_.change_dilate);
+            diag_[i].change = change_at(change_, fs.to[i], params_.change_cell_px, params_.change_dilate);
     }
-    diag_threshold_ = threshold, diag_window_threshold_ = window_threshold;
-    for (int i = 0; i < n; ++i) {
-        if (is_mover[i])
-            hist[i]->background_frames = 0;
-        else if (plain[i] <= params_.ransac_threshold_px)
-            ++hist[i]->background_frames;
+    diag_threshold_ = fs.threshold, diag_window_threshold_ = fs.window_threshold;
+    for (int i = 0; i < fs.n; ++i) {
+        if (fs.is_mover[i])
+            fs.hist[i]->background_frames = 0;
+        else if (fs.plain[i] <= params_.ransac_threshold_px)
+            ++fs.hist[i]->background_frames;
     }
-    for (int i : movers) last_mover_[vectors[i].track_id] = result.frame;
+    for (int i : fs.movers) last_mover_[fs.vectors[i].track_id] = fs.result.frame;
     for (auto it = last_mover_.begin(); it != last_mover_.end();)
-        it = result.frame - it->second > params_.mover_memory_frames ? last_mover_.erase(it) : std::next(it);
+        it = fs.result.frame - it->second > params_.mover_memory_frames ? last_mover_.erase(it)
+                                                                        : std::next(it);
 }
 
 void EgoMotionTracker::group_movers(Frame& fs) {
-    auto& members = fs.members;
-    auto& to = fs.to;
-    auto& velocity = fs.velocity;
-    auto& movers = fs.movers;
     // Single-linkage grouping of the movers' current positions.
-    const int m = static_cast<int>(movers.size());
+    const int m = static_cast<int>(fs.movers.size());
     std::vector<int> parent(m);
     std::iota(parent.begin(), parent.end(), 0);
     const float radius2 = static_cast<float>(params_.group_radius_px * params_.group_radius_px);
@@ -766,11 +702,11 @@ void EgoMotionTracker::group_movers(Frame& fs) {
                                  : params_.group_coherence_px;
     for (int a = 0; a < m; ++a)
         for (int b = a + 1; b < m; ++b) {
-            const cv::Point2f d = to[movers[a]] - to[movers[b]];
+            const cv::Point2f d = fs.to[fs.movers[a]] - fs.to[fs.movers[b]];
             if (d.dot(d) > radius2) continue;
             if (coherence > 0) {
                 // Near is not enough: their motions over the last frames must agree.
-                const cv::Point2f va = velocity[movers[a]], vb = velocity[movers[b]];
+                const cv::Point2f va = fs.velocity[fs.movers[a]], vb = fs.velocity[fs.movers[b]];
                 const double limit =
                     std::max(coherence, params_.group_coherence_share * std::max(cv::norm(va), cv::norm(vb)));
                 if (cv::norm(va - vb) > limit) continue;
@@ -781,34 +717,32 @@ void EgoMotionTracker::group_movers(Frame& fs) {
     for (int a = 0; a < m; ++a) {
         const int root = find_root(parent, a);
         if (group_of[root] < 0) {
-            group_of[root] = static_cast<int>(members.size());
-            members.emplace_back();
+            group_of[root] = static_cast<int>(fs.members.size());
+            fs.members.emplace_back();
         }
-        members[group_of[root]].push_back(movers[a]);
+        fs.members[group_of[root]].push_back(fs.movers[a]);
     }
 }
 
 void EgoMotionTracker::split_groups(Frame& fs) {
-    auto& members = fs.members;
-    auto& residual_vec = fs.residual_vec;
-    auto& velocity = fs.velocity;
     // The groups before any split: their kept boxes stay the top-up regions
     // (group_split_same_top_up), so a split changes the objects, not the corners.
     std::vector<std::vector<int>> unsplit;
     bool split_any = false;
-    if (params_.group_split_min_px > 0 && params_.group_split_same_top_up) unsplit = members;
-    std::vector<int> family(members.size());  // the unsplit group each group comes from
+    if (params_.group_split_min_px > 0 && params_.group_split_same_top_up) unsplit = fs.members;
+    std::vector<int> family(fs.members.size());  // the unsplit group each group comes from
     std::iota(family.begin(), family.end(), 0);
     if (params_.group_split_min_px > 0) {
         // group_split_history: on each corner's mean residual velocity over the window instead.
-        const std::vector<cv::Point2f>& split_vec = params_.group_split_history ? velocity : residual_vec;
+        const std::vector<cv::Point2f>& split_vec =
+            params_.group_split_history ? fs.velocity : fs.residual_vec;
         // A group whose corners move two clearly different ways (two people crossing, a ball in
         // front of a person) is split in two by 2-means on their residual vectors, when both
         // parts are substantial and their mean motions differ by more than the larger of
         // group_split_min_px and half the larger one; repeated on the parts.
         const int min_part = params_.min_object_features;
-        for (std::size_t gi = 0; gi < members.size() && members.size() < 64; ++gi) {
-            std::vector<int>& g = members[gi];
+        for (std::size_t gi = 0; gi < fs.members.size() && fs.members.size() < 64; ++gi) {
+            std::vector<int>& g = fs.members[gi];
             if (static_cast<int>(g.size()) < 2 * min_part) continue;
             // Seeds: the two residuals farthest apart (from the first, the farthest; from it, the
             // farthest).
@@ -862,7 +796,7 @@ void EgoMotionTracker::split_groups(Frame& fs) {
                 g = r0 < r1 ? std::move(b) : std::move(a);
             } else {
                 g = std::move(a);
-                members.push_back(std::move(b));
+                fs.members.push_back(std::move(b));
                 family.push_back(family[gi]);
             }
             --gi;  // the part left here may split again
@@ -874,66 +808,45 @@ void EgoMotionTracker::split_groups(Frame& fs) {
 }
 
 void EgoMotionTracker::detect_groups(Frame& fs) {
-    auto& detections = fs.detections;
-    auto& members = fs.members;
-    auto& group_boxes = fs.group_boxes;
-    auto& expanding = fs.expanding;
-    auto& unsplit = fs.unsplit;
-    const bool split_any = fs.split_any;
-    auto& family = fs.family;
-    auto& kept_family = fs.kept_family;
     std::vector<std::vector<int>> kept;
-    if (split_any && !unsplit.empty()) {
+    if (fs.split_any && !fs.unsplit.empty()) {
         std::vector<ObjectDetection> before;
         std::vector<std::vector<int>> unused;
-        keep_groups(fs, unsplit, before, unused, nullptr);
-        for (const auto& d : before) group_boxes.push_back(d.bbox);
+        keep_groups(fs, fs.unsplit, before, unused, nullptr);
+        for (const auto& d : before) fs.group_boxes.push_back(d.bbox);
     }
-    keep_groups(fs, members, detections, kept, &family);
-    members = std::move(kept);
-    const std::size_t n_detected = detections.size();
-    for (auto& g : expanding) {
+    keep_groups(fs, fs.members, fs.detections, kept, &fs.family);
+    fs.members = std::move(kept);
+    const std::size_t n_detected = fs.detections.size();
+    for (auto& g : fs.expanding) {
         ObjectDetection d = detection_of(fs, g);
         bool overlaps = false;
         for (std::size_t k = 0; k < n_detected && params_.expansion_skip_detected; ++k)
-            overlaps |= (d.bbox & detections[k].bbox).area() > 0;
+            overlaps |= (d.bbox & fs.detections[k].bbox).area() > 0;
         if (overlaps) continue;
         for (int i : g) diag_[i].mover = true, diag_[i].fate = 3;
-        detections.push_back(d);
-        members.push_back(std::move(g));
-        kept_family.push_back(-static_cast<int>(members.size()));  // a family of its own
+        fs.detections.push_back(d);
+        fs.members.push_back(std::move(g));
+        fs.kept_family.push_back(-static_cast<int>(fs.members.size()));  // a family of its own
     }
-    if (!(split_any && !unsplit.empty()))
-        for (const auto& d : detections) group_boxes.push_back(d.bbox);
+    if (!(fs.split_any && !fs.unsplit.empty()))
+        for (const auto& d : fs.detections) fs.group_boxes.push_back(d.bbox);
 }
 
 void EgoMotionTracker::carry_groups(Frame& fs) {
-    auto& members = fs.members;
-    auto& vectors = fs.vectors;
-    const int n = fs.n;
-    auto& to = fs.to;
-    auto& hist = fs.hist;
-    auto& residual = fs.residual;
-    auto& window = fs.window;
-    auto& residual_vec = fs.residual_vec;
-    auto& steady = fs.steady;
-    const double threshold = fs.threshold;
-    const double window_threshold = fs.window_threshold;
-    const bool split_any = fs.split_any;
-    auto& kept_family = fs.kept_family;
     // Objects carried by their corners (session 7). A member moves when its residual (or its
     // window sum, steadily) exceeds carry_moving_factor x this frame's mover thresholds.
     const double f = params_.carry_moving_factor;
-    std::vector<uchar> moving(n, 0);
-    for (int i = 0; i < n; ++i) {
-        const double now = params_.carry_moving_rule == 1 ? threshold : f * threshold;
+    std::vector<uchar> moving(fs.n, 0);
+    for (int i = 0; i < fs.n; ++i) {
+        const double now = params_.carry_moving_rule == 1 ? fs.threshold : f * fs.threshold;
         const double wf = params_.carry_window_factor > 0 ? params_.carry_window_factor : f;
-        moving[i] = residual[i] > now || (window[i] > wf * window_threshold && steady[i]);
-        hist[i]->still = moving[i] ? 0 : hist[i]->still + 1;
+        moving[i] = fs.residual[i] > now || (fs.window[i] > wf * fs.window_threshold && fs.steady[i]);
+        fs.hist[i]->still = moving[i] ? 0 : fs.hist[i]->still + 1;
     }
     std::unordered_map<int, int> index_of;
-    index_of.reserve(n);
-    for (int i = 0; i < n; ++i) index_of[vectors[i].track_id] = i;
+    index_of.reserve(fs.n);
+    for (int i = 0; i < fs.n; ++i) index_of[fs.vectors[i].track_id] = i;
     // Each object's members alive in this frame (flow indices), and corner -> object.
     std::unordered_map<int, std::vector<int>> alive;
     std::unordered_map<int, int> key_of;
@@ -948,22 +861,22 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
     }
     // A group holding carry_overlap of its corners from one object's members is that object's;
     // the groups of one object are merged (a person's legs and body).
-    std::vector<int> group_key(members.size(), -1), group_votes(members.size(), 0);
-    for (std::size_t gi = 0; gi < members.size(); ++gi) {
+    std::vector<int> group_key(fs.members.size(), -1), group_votes(fs.members.size(), 0);
+    for (std::size_t gi = 0; gi < fs.members.size(); ++gi) {
         std::unordered_map<int, int> votes;
-        for (int i : members[gi])
+        for (int i : fs.members[gi])
             if (auto it = key_of.find(i); it != key_of.end()) ++votes[it->second];
         int best = -1, best_votes = 0;
         for (const auto& [key, v] : votes)
             if (v > best_votes || (v == best_votes && key < best)) best = key, best_votes = v;
-        if (best_votes >= std::max(2.0, params_.carry_overlap * members[gi].size()))
+        if (best_votes >= std::max(2.0, params_.carry_overlap * fs.members[gi].size()))
             group_key[gi] = best, group_votes[gi] = best_votes;
     }
     // The group with the most votes holds the key; the others of that key join it when their
     // boxes are within carry_merge_gap_px of its box, else they are groups of their own.
     auto box_of = [&](const std::vector<int>& g) {
         std::vector<cv::Point2f> pts;
-        for (int i : g) pts.push_back(to[i]);
+        for (int i : g) pts.push_back(fs.to[i]);
         return object_from_points(pts, 0).bbox;
     };
     const int gap = static_cast<int>(params_.carry_merge_gap_px);
@@ -973,7 +886,7 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
     };
     std::vector<std::vector<int>> merged;
     std::vector<int> merged_key;
-    std::vector<int> order(members.size());
+    std::vector<int> order(fs.members.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](int a, int b) { return group_votes[a] > group_votes[b]; });
@@ -981,7 +894,7 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
     std::vector<std::vector<int>> merged_family;
     auto median_residual = [&](const std::vector<int>& g) {
         std::vector<float> xs, ys;
-        for (int i : g) xs.push_back(residual_vec[i].x), ys.push_back(residual_vec[i].y);
+        for (int i : g) xs.push_back(fs.residual_vec[i].x), ys.push_back(fs.residual_vec[i].y);
         std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
         std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
         return cv::Point2f(xs[xs.size() / 2], ys[ys.size() / 2]);
@@ -989,11 +902,11 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
     for (int gi : order) {
         int key = group_key[gi];
         auto at = key < 0 ? merged_key.end() : std::find(merged_key.begin(), merged_key.end(), key);
-        const cv::Rect box = box_of(members[gi]);
-        if (at != merged_key.end() && params_.group_split_keep_apart && split_any) {
+        const cv::Rect box = box_of(fs.members[gi]);
+        if (at != merged_key.end() && params_.group_split_keep_apart && fs.split_any) {
             // Parts of one split group stay apart even when they hold one object's members.
             const std::size_t k = at - merged_key.begin();
-            if (std::find(merged_family[k].begin(), merged_family[k].end(), kept_family[gi]) !=
+            if (std::find(merged_family[k].begin(), merged_family[k].end(), fs.kept_family[gi]) !=
                 merged_family[k].end())
                 at = merged_key.end(), key = -1;
         }
@@ -1001,7 +914,7 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
         if (at != merged_key.end() && params_.carry_merge_coherence_px > 0) {
             // A fragment joins only when its residual motion agrees with the object's group.
             const cv::Point2f a = median_residual(merged[at - merged_key.begin()]);
-            const cv::Point2f b = median_residual(members[gi]);
+            const cv::Point2f b = median_residual(fs.members[gi]);
             const double limit =
                 std::max(params_.carry_merge_coherence_px, 0.5 * std::max(cv::norm(a), cv::norm(b)));
             if (cv::norm(a - b) > limit) at = merged_key.end(), key = -1;
@@ -1009,19 +922,19 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
         if (at != merged_key.end() && gap >= 0 && !near_box(merged_box[at - merged_key.begin()], box))
             at = merged_key.end(), key = -1;
         if (at == merged_key.end()) {
-            merged.push_back(members[gi]);
+            merged.push_back(fs.members[gi]);
             merged_key.push_back(key);
             merged_box.push_back(box);
-            merged_family.push_back({kept_family[gi]});
+            merged_family.push_back({fs.kept_family[gi]});
         } else {
             const std::size_t k = at - merged_key.begin();
-            merged[k].insert(merged[k].end(), members[gi].begin(), members[gi].end());
+            merged[k].insert(merged[k].end(), fs.members[gi].begin(), fs.members[gi].end());
             merged_box[k] |= box;
-            merged_family[k].push_back(kept_family[gi]);
+            merged_family[k].push_back(fs.kept_family[gi]);
         }
     }
     // The object's members that move now but were not movers join its group.
-    std::vector<uchar> in_group(n, 0);
+    std::vector<uchar> in_group(fs.n, 0);
     for (const auto& g : merged)
         for (int i : g) in_group[i] = 1;
     for (std::size_t k = 0; k < merged.size() && params_.carry_augment; ++k) {
@@ -1030,9 +943,9 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
         const cv::Rect near(box.x - gap, box.y - gap, box.width + 2 * gap, box.height + 2 * gap);
         for (int i : alive[merged_key[k]]) {
             if (!moving[i] || in_group[i]) continue;
-            if (gap >= 0 && !near.contains(cv::Point(cvRound(to[i].x), cvRound(to[i].y)))) continue;
+            if (gap >= 0 && !near.contains(cv::Point(cvRound(fs.to[i].x), cvRound(fs.to[i].y)))) continue;
             if (params_.shadow_max_achromatic < 1.0 &&
-                shadow_share(fs, {to[i]}, 3) > params_.shadow_max_achromatic)
+                shadow_share(fs, {fs.to[i]}, 3) > params_.shadow_max_achromatic)
                 continue;  // a shadow's corner
             merged[k].push_back(i), in_group[i] = 1;
         }
@@ -1048,23 +961,14 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
 }
 
 void EgoMotionTracker::change_split(Frame& fs) {
-    const int n = fs.n;
-    auto& to = fs.to;
-    const bool change_possible = fs.change_possible;
-    auto& change_roi = fs.change_roi;
-    auto& blob_labels = fs.blob_labels;
-    auto& key_of = fs.key_of;
-    auto& merged = fs.merged;
-    auto& merged_key = fs.merged_key;
-    auto& centre_part = fs.centre_part;
-    if ((params_.change_split || params_.change_centre) && change_possible && change_.empty()) {
+    if ((params_.change_split || params_.change_centre) && fs.change_possible && change_.empty()) {
         // Only the cells the groups that may split cover (and the dilation's margin).
         const int cell = params_.change_cell_px, margin = params_.change_dilate + 1;
         cv::Rect roi;
-        for (const auto& g : merged) {
+        for (const auto& g : fs.merged) {
             if (static_cast<int>(g.size()) < 2 * params_.min_object_features) continue;
             std::vector<cv::Point2f> pts;
-            for (int i : g) pts.push_back(to[i]);
+            for (int i : g) pts.push_back(fs.to[i]);
             const cv::Rect b = cv::boundingRect(pts);
             const cv::Rect c(b.x / cell - margin, b.y / cell - margin, b.width / cell + 1 + 2 * margin,
                              b.height / cell + 1 + 2 * margin);
@@ -1072,8 +976,8 @@ void EgoMotionTracker::change_split(Frame& fs) {
         }
         if (roi.area() > 0) {
             make_change(fs, roi);
-            for (int i = 0; i < n; ++i)
-                diag_[i].change = change_at(change_, to[i], cell, params_.change_dilate);
+            for (int i = 0; i < fs.n; ++i)
+                diag_[i].change = change_at(change_, fs.to[i], cell, params_.change_dilate);
         }
     }
     if ((params_.change_split || params_.change_centre) && !change_.empty()) {
@@ -1085,28 +989,28 @@ void EgoMotionTracker::change_split(Frame& fs) {
         // The mask's components over the cells the map covers and the dilation's reach
         // around them (outside, the map is 0).
         const int dl = params_.change_dilate;
-        const cv::Rect lab = cv::Rect(change_roi.x - dl, change_roi.y - dl, change_roi.width + 2 * dl,
-                                      change_roi.height + 2 * dl) &
+        const cv::Rect lab = cv::Rect(fs.change_roi.x - dl, fs.change_roi.y - dl,
+                                      fs.change_roi.width + 2 * dl, fs.change_roi.height + 2 * dl) &
                              cv::Rect(0, 0, change_.cols, change_.rows);
-        if (blob_labels.empty()) {
+        if (fs.blob_labels.empty()) {
             cv::Mat mask = change_(lab) > params_.change_min;
             if (dl > 0)
                 cv::dilate(mask, mask,
                            cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * dl + 1, 2 * dl + 1)),
                            cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-            cv::connectedComponents(mask, blob_labels, 8, CV_32S);
+            cv::connectedComponents(mask, fs.blob_labels, 8, CV_32S);
         }
         const int cell = params_.change_cell_px;
         auto blob_of = [&](int i) {
-            const int cx = static_cast<int>(to[i].x / cell) - lab.x;
-            const int cy = static_cast<int>(to[i].y / cell) - lab.y;
-            if (cx < 0 || cy < 0 || cx >= blob_labels.cols || cy >= blob_labels.rows) return 0;
-            return blob_labels.at<int>(cy, cx);
+            const int cx = static_cast<int>(fs.to[i].x / cell) - lab.x;
+            const int cy = static_cast<int>(fs.to[i].y / cell) - lab.y;
+            if (cx < 0 || cy < 0 || cx >= fs.blob_labels.cols || cy >= fs.blob_labels.rows) return 0;
+            return fs.blob_labels.at<int>(cy, cx);
         };
         const int min_part = params_.min_object_features;
-        const std::size_t groups_before = merged.size();
-        for (std::size_t k = 0; k < groups_before && merged.size() < 64; ++k) {
-            std::vector<int>& g = merged[k];
+        const std::size_t groups_before = fs.merged.size();
+        for (std::size_t k = 0; k < groups_before && fs.merged.size() < 64; ++k) {
+            std::vector<int>& g = fs.merged[k];
             if (static_cast<int>(g.size()) < 2 * min_part) continue;
             std::map<int, std::vector<int>> parts;
             std::vector<int> loose;
@@ -1130,7 +1034,7 @@ void EgoMotionTracker::change_split(Frame& fs) {
                 // 10-90 % x ranges must not overlap, pairwise with the largest part.
                 auto range = [&](const std::vector<int>& part) {
                     std::vector<float> xs;
-                    for (int i : part) xs.push_back(to[i].x);
+                    for (int i : part) xs.push_back(fs.to[i].x);
                     std::sort(xs.begin(), xs.end());
                     return cv::Vec2f(xs[xs.size() / 10], xs[(xs.size() * 9) / 10]);
                 };
@@ -1154,7 +1058,7 @@ void EgoMotionTracker::change_split(Frame& fs) {
                 std::vector<std::vector<int>> upright{std::move(big[0])};
                 for (std::size_t q = 1; q < big.size(); ++q) {
                     std::vector<cv::Point2f> pts;
-                    for (int i : big[q]) pts.push_back(to[i]);
+                    for (int i : big[q]) pts.push_back(fs.to[i]);
                     const cv::Rect b = cv::boundingRect(pts);
                     if (b.height >= params_.change_split_min_aspect * b.width)
                         upright.push_back(std::move(big[q]));
@@ -1168,14 +1072,14 @@ void EgoMotionTracker::change_split(Frame& fs) {
                 std::size_t largest = 0;
                 for (std::size_t q = 1; q < big.size(); ++q)
                     if (big[q].size() > big[largest].size()) largest = q;
-                centre_part[k] = big[largest];
+                fs.centre_part[k] = big[largest];
                 continue;
             }
             loose.insert(loose.end(), small_parts.begin(), small_parts.end());
             std::vector<cv::Point2f> med(big.size());
             for (std::size_t q = 0; q < big.size(); ++q) {
                 std::vector<float> xs, ys;
-                for (int i : big[q]) xs.push_back(to[i].x), ys.push_back(to[i].y);
+                for (int i : big[q]) xs.push_back(fs.to[i].x), ys.push_back(fs.to[i].y);
                 std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
                 std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
                 med[q] = {xs[xs.size() / 2], ys[ys.size() / 2]};
@@ -1184,43 +1088,32 @@ void EgoMotionTracker::change_split(Frame& fs) {
                 std::size_t best = 0;
                 double bd = std::numeric_limits<double>::infinity();
                 for (std::size_t q = 0; q < big.size(); ++q)
-                    if (cv::norm(to[i] - med[q]) < bd) bd = cv::norm(to[i] - med[q]), best = q;
+                    if (cv::norm(fs.to[i] - med[q]) < bd) bd = cv::norm(fs.to[i] - med[q]), best = q;
                 big[best].push_back(i);
             }
-            const int key = merged_key[k];
+            const int key = fs.merged_key[k];
             std::size_t keeper = 0;
             if (key >= 0) {
                 int best_votes = -1;
                 for (std::size_t q = 0; q < big.size(); ++q) {
                     int v = 0;
                     for (int i : big[q])
-                        if (auto it = key_of.find(i); it != key_of.end() && it->second == key) ++v;
+                        if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++v;
                     if (v > best_votes) best_votes = v, keeper = q;
                 }
             }
             g = std::move(big[keeper]);
             for (std::size_t q = 0; q < big.size(); ++q) {
                 if (q == keeper) continue;
-                merged.push_back(std::move(big[q]));
-                merged_key.push_back(-1);
+                fs.merged.push_back(std::move(big[q]));
+                fs.merged_key.push_back(-1);
             }
         }
     }
 }
 
 void EgoMotionTracker::motion_split(Frame& fs) {
-    auto& result = fs.result;
-    auto& to = fs.to;
-    auto& hist = fs.hist;
-    const bool gyro_frame = fs.gyro_frame;
-    auto& residual_vec = fs.residual_vec;
-    auto& velocity = fs.velocity;
-    const int wn = fs.wn;
-    auto& key_of = fs.key_of;
-    auto& merged = fs.merged;
-    auto& merged_key = fs.merged_key;
-    auto& centre_part = fs.centre_part;
-    if (gyro_frame && params_.motion_split_min_px > 0) {
+    if (fs.gyro_frame && params_.motion_split_min_px > 0) {
         // Two movers side by side whose change blobs touch (a ball rolling beside a cart, a
         // ball at a person's side) are one group after change_split, centred on the larger.
         // 2-means on the corners' residual motions, started from a cut across their principal
@@ -1231,11 +1124,11 @@ void EgoMotionTracker::motion_split(Frame& fs) {
         // repeated on the parts. Only after the object's group passed the tests in
         // motion_split_persist_frames frames in a row: a walking person's legs, feet and
         // shadow move apart for part of a step, two objects for longer (docs/tracking.md).
-        const std::vector<cv::Point2f>& mv = params_.motion_split_history ? velocity : residual_vec;
+        const std::vector<cv::Point2f>& mv = params_.motion_split_history ? fs.velocity : fs.residual_vec;
         const int min_part = params_.min_object_features;
         auto x_range = [&](const std::vector<int>& part) {
             std::vector<float> xs;
-            for (int i : part) xs.push_back(to[i].x);
+            for (int i : part) xs.push_back(fs.to[i].x);
             std::sort(xs.begin(), xs.end());
             const double q = params_.motion_split_x_quantile;
             const auto at = [&](double f) {
@@ -1243,8 +1136,8 @@ void EgoMotionTracker::motion_split(Frame& fs) {
             };
             return cv::Vec2f(at(q), at(1 - q));
         };
-        for (std::size_t k = 0; k < merged.size() && merged.size() < 64; ++k) {
-            const std::vector<int>& g = merged[k];
+        for (std::size_t k = 0; k < fs.merged.size() && fs.merged.size() < 64; ++k) {
+            const std::vector<int>& g = fs.merged[k];
             const int gn = static_cast<int>(g.size());
             if (gn < 2 * std::max(min_part, params_.motion_split_min_features)) continue;
             cv::Point2f mean(0, 0);
@@ -1290,20 +1183,20 @@ void EgoMotionTracker::motion_split(Frame& fs) {
             for (int q = 0; q < gn; ++q) (side[q] ? pb : pa).push_back(g[q]);
             const cv::Vec2f ra = x_range(pa), rb = x_range(pb);
             if (!(rb[1] < ra[0] || rb[0] > ra[1])) continue;
-            if (params_.motion_split_frames > 0 && wn > 0) {
+            if (params_.motion_split_frames > 0 && fs.wn > 0) {
                 // Two objects keep their difference in motion; a person's parts swap it as
                 // the legs swing and stand: in each of the last frames, part b's mean residual
                 // must lead part a's along the split's direction by motion_split_lead_px.
                 const cv::Point2f u = (c1 - c0) / static_cast<float>(sep);
-                const int frames = std::min(params_.motion_split_frames, wn);
+                const int frames = std::min(params_.motion_split_frames, fs.wn);
                 bool lead = true;
                 for (int lag = 1; lag <= frames && lead; ++lag) {
                     cv::Point2f sa(0, 0), sb(0, 0);
                     int na = 0, nb = 0;
                     for (int q = 0; q < gn; ++q) {
-                        const CornerHistory& h = *hist[g[q]];
+                        const CornerHistory& h = *fs.hist[g[q]];
                         if (h.count < lag) continue;
-                        const cv::Point2f r = h.residuals[(h.head - lag + wn) % wn];
+                        const cv::Point2f r = h.residuals[(h.head - lag + fs.wn) % fs.wn];
                         if (side[q])
                             sb += r, ++nb;
                         else
@@ -1319,44 +1212,39 @@ void EgoMotionTracker::motion_split(Frame& fs) {
                 std::vector<int> ca = pa, cb = pb;
                 if (!not_shadow(fs, ca, need) || !not_shadow(fs, cb, need)) continue;
             }
-            const int key = merged_key[k];
+            const int key = fs.merged_key[k];
             if (params_.motion_split_persist_frames > 1) {
                 // Two objects stay two for a while; a person's parts move apart only for part
                 // of a step: the object's group must have passed the tests in this many frames
                 // in a row (an object's id is its key).
                 if (key < 0) continue;
                 auto& st = motion_split_streak_[key];
-                if (st.frame != result.frame)  // (a part left here may pass again)
-                    st.count = st.frame == result.frame - 1 ? st.count + 1 : 1;
-                st.frame = result.frame;
+                if (st.frame != fs.result.frame)  // (a part left here may pass again)
+                    st.count = st.frame == fs.result.frame - 1 ? st.count + 1 : 1;
+                st.frame = fs.result.frame;
                 if (st.count < params_.motion_split_persist_frames) continue;
             }
             if (key >= 0) {
                 int va = 0, vb = 0;
                 for (int i : pa)
-                    if (auto it = key_of.find(i); it != key_of.end() && it->second == key) ++va;
+                    if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++va;
                 for (int i : pb)
-                    if (auto it = key_of.find(i); it != key_of.end() && it->second == key) ++vb;
+                    if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++vb;
                 if (vb > va) std::swap(pa, pb);
             }
-            if (k < centre_part.size()) centre_part[k].clear();
-            merged[k] = std::move(pa);
-            merged.push_back(std::move(pb));
-            merged_key.push_back(-1);
+            if (k < fs.centre_part.size()) fs.centre_part[k].clear();
+            fs.merged[k] = std::move(pa);
+            fs.merged.push_back(std::move(pb));
+            fs.merged_key.push_back(-1);
             --k;  // the part left here may split again
         }
         if (motion_split_streak_.size() > 64)
             for (auto it = motion_split_streak_.begin(); it != motion_split_streak_.end();)
-                it = it->second.frame < result.frame ? motion_split_streak_.erase(it) : std::next(it);
+                it = it->second.frame < fs.result.frame ? motion_split_streak_.erase(it) : std::next(it);
     }
 }
 
 void EgoMotionTracker::x_aspect_split(Frame& fs) {
-    auto& to = fs.to;
-    auto& key_of = fs.key_of;
-    auto& merged = fs.merged;
-    auto& merged_key = fs.merged_key;
-    auto& centre_part = fs.centre_part;
     if (params_.group_split_x_aspect > 0) {
         // Two objects side by side in one group (people walking abreast, a ball by a cart):
         // the group's corners form two modes along x, farther apart than group_split_x_aspect
@@ -1364,19 +1252,20 @@ void EgoMotionTracker::x_aspect_split(Frame& fs) {
         // shadow lie below them, not beside them). 2-means on x; the part holding more of the
         // object's members keeps its key, the other starts a track of its own.
         const int min_part = params_.min_object_features;
-        for (std::size_t k = 0; k < merged.size() && merged.size() < 64; ++k) {
-            std::vector<int>& g = merged[k];
+        for (std::size_t k = 0; k < fs.merged.size() && fs.merged.size() < 64; ++k) {
+            std::vector<int>& g = fs.merged[k];
             if (static_cast<int>(g.size()) < 2 * min_part) continue;
             std::vector<int> sorted_g = g;
-            std::sort(sorted_g.begin(), sorted_g.end(), [&](int a, int b) { return to[a].x < to[b].x; });
+            std::sort(sorted_g.begin(), sorted_g.end(),
+                      [&](int a, int b) { return fs.to[a].x < fs.to[b].x; });
             const int gn = static_cast<int>(sorted_g.size());
-            float y0 = to[sorted_g[0]].y, y1 = y0;
-            for (int i : sorted_g) y0 = std::min(y0, to[i].y), y1 = std::max(y1, to[i].y);
+            float y0 = fs.to[sorted_g[0]].y, y1 = y0;
+            for (int i : sorted_g) y0 = std::min(y0, fs.to[i].y), y1 = std::max(y1, fs.to[i].y);
             const double height = std::max(1.0f, y1 - y0);
             // The best 2-means cut of the sorted x positions (least within-part scatter).
             std::vector<double> pre(gn + 1, 0), pre2(gn + 1, 0);
             for (int t = 0; t < gn; ++t) {
-                const double x = to[sorted_g[t]].x;
+                const double x = fs.to[sorted_g[t]].x;
                 pre[t + 1] = pre[t] + x, pre2[t + 1] = pre2[t] + x * x;
             }
             auto scatter = [&](int a, int b) {  // [a, b)
@@ -1398,152 +1287,126 @@ void EgoMotionTracker::x_aspect_split(Frame& fs) {
             // Both parts span most of the group's height (two objects side by side), not a
             // sliver at one side (the wall's or the floor's corners beside one object).
             auto span = [&](const std::vector<int>& part) {
-                float lo = to[part[0]].y, hi = lo;
-                for (int i : part) lo = std::min(lo, to[i].y), hi = std::max(hi, to[i].y);
+                float lo = fs.to[part[0]].y, hi = lo;
+                for (int i : part) lo = std::min(lo, fs.to[i].y), hi = std::max(hi, fs.to[i].y);
                 return static_cast<double>(hi - lo);
             };
             if (std::min(span(a), span(b)) < params_.group_split_x_min_height * height) continue;
-            int key = merged_key[k], votes_a = 0, votes_b = 0;
+            int key = fs.merged_key[k], votes_a = 0, votes_b = 0;
             if (key >= 0) {
                 for (int i : a)
-                    if (auto it = key_of.find(i); it != key_of.end() && it->second == key) ++votes_a;
+                    if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++votes_a;
                 for (int i : b)
-                    if (auto it = key_of.find(i); it != key_of.end() && it->second == key) ++votes_b;
+                    if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++votes_b;
             }
             if (votes_b > votes_a) std::swap(a, b);
-            if (k < centre_part.size()) centre_part[k].clear();
+            if (k < fs.centre_part.size()) fs.centre_part[k].clear();
             g = std::move(a);
-            merged.push_back(std::move(b));
-            merged_key.push_back(-1);
+            fs.merged.push_back(std::move(b));
+            fs.merged_key.push_back(-1);
             --k;  // the part left here may split again
         }
     }
 }
 
 void EgoMotionTracker::carried_detections(Frame& fs) {
-    auto& detections = fs.detections;
-    auto& members = fs.members;
-    auto& quiet = fs.quiet;
-    auto& carry_alive = fs.carry_alive;
-    auto& carry_ids = fs.carry_ids;
-    auto& carry_still = fs.carry_still;
-    auto& carry_res = fs.carry_res;
-    auto& vectors = fs.vectors;
-    const int n = fs.n;
-    auto& hist = fs.hist;
-    auto& residual_vec = fs.residual_vec;
-    auto& moving = fs.moving;
-    auto& alive = fs.alive;
-    auto& merged = fs.merged;
-    auto& merged_key = fs.merged_key;
-    auto& in_group = fs.in_group;
-    auto& centre_part = fs.centre_part;
-    detections.clear();
-    for (std::size_t k = 0; k < merged.size(); ++k) {
-        detections.push_back(detection_of(fs, merged[k]));
-        if (k < centre_part.size() && !centre_part[k].empty())
-            detections.back().centre = detection_of(fs, centre_part[k]).centre;
-        detections.back().track_key = merged_key[k];
+    fs.detections.clear();
+    for (std::size_t k = 0; k < fs.merged.size(); ++k) {
+        fs.detections.push_back(detection_of(fs, fs.merged[k]));
+        if (k < fs.centre_part.size() && !fs.centre_part[k].empty())
+            fs.detections.back().centre = detection_of(fs, fs.centre_part[k]).centre;
+        fs.detections.back().track_key = fs.merged_key[k];
     }
     // Confirmed objects without a group: carried by their moving members, or quiet (not
     // reported coasting) when most of their alive members stand still.
     for (const auto& [key, confirmed] : objects_.keys()) {
-        if (!confirmed || std::find(merged_key.begin(), merged_key.end(), key) != merged_key.end()) continue;
-        const auto& a = alive[key];
+        if (!confirmed || std::find(fs.merged_key.begin(), fs.merged_key.end(), key) != fs.merged_key.end())
+            continue;
+        const auto& a = fs.alive[key];
         std::vector<int> mv;
         for (int i : a)
-            if (moving[i] && !in_group[i]) mv.push_back(i);
+            if (fs.moving[i] && !fs.in_group[i]) mv.push_back(i);
         const int need = params_.carry_min_members;
         if (static_cast<int>(mv.size()) >= need && 2 * mv.size() >= a.size() && not_shadow(fs, mv, need)) {
-            detections.push_back(detection_of(fs, mv));
-            detections.back().track_key = key;
-            detections.back().carried = true;
-            for (int i : mv) in_group[i] = 1;
-            merged.push_back(std::move(mv));
+            fs.detections.push_back(detection_of(fs, mv));
+            fs.detections.back().track_key = key;
+            fs.detections.back().carried = true;
+            for (int i : mv) fs.in_group[i] = 1;
+            fs.merged.push_back(std::move(mv));
         } else if (params_.carry_still && static_cast<int>(a.size()) >= need) {
             // Standing still (or momentarily slow): reported where its corners are, as a
             // coasting object (report_coasting_frames).
             std::vector<int> st;
             for (int i : a)
-                if (!in_group[i]) st.push_back(i);
+                if (!fs.in_group[i]) st.push_back(i);
             if (static_cast<int>(st.size()) >= need) {
-                detections.push_back(detection_of(fs, st));
-                detections.back().track_key = key;
-                detections.back().carried = detections.back().still = true;
-                for (int i : st) in_group[i] = 1;
-                merged.push_back(std::move(st));
+                fs.detections.push_back(detection_of(fs, st));
+                fs.detections.back().track_key = key;
+                fs.detections.back().carried = fs.detections.back().still = true;
+                for (int i : st) fs.in_group[i] = 1;
+                fs.merged.push_back(std::move(st));
             }
         } else if (params_.carry_quiet && static_cast<int>(a.size()) >= need) {
-            quiet.push_back(key);
+            fs.quiet.push_back(key);
         }
     }
-    members = std::move(merged);
-    carry_alive = std::move(alive);
-    carry_ids.resize(n);
-    carry_still.resize(n);
-    for (int i = 0; i < n; ++i) carry_ids[i] = vectors[i].track_id, carry_still[i] = hist[i]->still;
-    carry_res = residual_vec;
+    fs.members = std::move(fs.merged);
+    fs.carry_alive = std::move(fs.alive);
+    fs.carry_ids.resize(fs.n);
+    fs.carry_still.resize(fs.n);
+    for (int i = 0; i < fs.n; ++i)
+        fs.carry_ids[i] = fs.vectors[i].track_id, fs.carry_still[i] = fs.hist[i]->still;
+    fs.carry_res = fs.residual_vec;
 }
 
 void EgoMotionTracker::still_small_change(Frame& fs) {
-    auto& result = fs.result;
-    auto& detections = fs.detections;
-    auto& members = fs.members;
-    auto& det_change = fs.det_change;
-    auto& small = fs.small;
-    const bool change_possible = fs.change_possible;
-    auto& change_roi = fs.change_roi;
-    if (params_.still_small_max_features > 0 && change_possible && !detections.empty()) {
+    if (params_.still_small_max_features > 0 && fs.change_possible && !fs.detections.empty()) {
         // still_small_max_features: the median change under each small detection's corners (the map
         // made, or grown, over the cells they cover).
         const int cell = params_.change_cell_px, margin = params_.change_dilate + 1;
         cv::Rect roi;
-        for (std::size_t j = 0; j < detections.size() && j < members.size(); ++j) {
-            const auto& g = members[j];
+        for (std::size_t j = 0; j < fs.detections.size() && j < fs.members.size(); ++j) {
+            const auto& g = fs.members[j];
             if (g.empty() || static_cast<int>(g.size()) > params_.still_small_max_features) continue;
             std::vector<cv::Point2f> pts;
-            for (int i : g) pts.push_back(result.flow[i].to);
+            for (int i : g) pts.push_back(fs.result.flow[i].to);
             const cv::Rect b = cv::boundingRect(pts);
             const cv::Rect c(b.x / cell - margin, b.y / cell - margin, b.width / cell + 1 + 2 * margin,
                              b.height / cell + 1 + 2 * margin);
             roi = roi.area() > 0 ? (roi | c) : c;
         }
         if (roi.area() > 0) {
-            roi &= cv::Rect(0, 0, small.cols, small.rows);
-            if (change_.empty() || change_roi.area() == 0) {
+            roi &= cv::Rect(0, 0, fs.small.cols, fs.small.rows);
+            if (change_.empty() || fs.change_roi.area() == 0) {
                 make_change(fs, roi);
-            } else if ((roi & change_roi) != roi) {
+            } else if ((roi & fs.change_roi) != roi) {
                 // Only the new cells (a cell's value does not depend on the ROI it was made in).
                 const cv::Mat have = change_;
-                const cv::Rect had = change_roi;
+                const cv::Rect had = fs.change_roi;
                 make_change(fs, roi);
                 have(had).copyTo(change_(had));
-                change_roi = roi | had;
+                fs.change_roi = roi | had;
             }
             for (std::size_t i = 0; i < diag_.size(); ++i)
-                diag_[i].change = change_at(change_, result.flow[i].to, cell, params_.change_dilate);
-            det_change.assign(detections.size(), -1.f);
-            for (std::size_t j = 0; j < detections.size() && j < members.size(); ++j) {
-                const auto& g = members[j];
+                diag_[i].change = change_at(change_, fs.result.flow[i].to, cell, params_.change_dilate);
+            fs.det_change.assign(fs.detections.size(), -1.f);
+            for (std::size_t j = 0; j < fs.detections.size() && j < fs.members.size(); ++j) {
+                const auto& g = fs.members[j];
                 if (g.empty() || static_cast<int>(g.size()) > params_.still_small_max_features) continue;
                 std::vector<float> v;
                 for (int i : g)
-                    v.push_back(change_at(change_, result.flow[i].to, cell, params_.change_dilate));
+                    v.push_back(change_at(change_, fs.result.flow[i].to, cell, params_.change_dilate));
                 std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-                det_change[j] = v[v.size() / 2];
+                fs.det_change[j] = v[v.size() / 2];
             }
         }
     }
 }
 
 void EgoMotionTracker::keep_previous_frames(Frame& fs) {
-    const cv::Mat& frame = fs.frame;
-    const cv::Mat& grey = fs.grey;
-    const bool gyro_frame = fs.gyro_frame;
-    auto& small = fs.small;
     if (params_.change_cell_px > 0) {
-        if (gyro_frame) {
-            prev2_small_ = prev_small_, prev_small_ = small;
+        if (fs.gyro_frame) {
+            prev2_small_ = prev_small_, prev_small_ = fs.small;
             prev_bg_ = background_;
         } else {
             prev2_small_.release(), prev_small_.release();
@@ -1551,79 +1414,66 @@ void EgoMotionTracker::keep_previous_frames(Frame& fs) {
         }
         // This frame for the next one, downsampled only if that one has the prior (grey may be the
         // caller's own image: then a copy). A frame with the prior left its change_input() instead.
-        if (gyro_frame)
+        if (fs.gyro_frame)
             prev_grey_.release();
         else
-            prev_grey_ = grey.data == frame.data ? grey.clone() : grey;
+            prev_grey_ = fs.grey.data == fs.frame.data ? fs.grey.clone() : fs.grey;
     }
 }
 
 void EgoMotionTracker::associate(Frame& fs) {
-    const cv::Mat& grey = fs.grey;
-    auto& result = fs.result;
-    auto& detections = fs.detections;
-    auto& quiet = fs.quiet;
-    auto& det_to_obj = fs.det_to_obj;
-    auto& det_to_key = fs.det_to_key;
-    if (params_.kalman_ego_compensation && background_.valid && !grey.empty())
+    if (params_.kalman_ego_compensation && background_.valid && !fs.grey.empty())
         objects_.warp([this](const cv::Point2f& p) { return predict(background_, p); });
-    result.objects = objects_.update(detections, &det_to_obj, &det_to_key, &quiet);
+    fs.result.objects = objects_.update(fs.detections, &fs.det_to_obj, &fs.det_to_key, &fs.quiet);
 }
 
 void EgoMotionTracker::update_members(Frame& fs) {
-    auto& result = fs.result;
-    auto& detections = fs.detections;
-    auto& members = fs.members;
-    auto& carry_alive = fs.carry_alive;
-    auto& carry_ids = fs.carry_ids;
-    auto& carry_still = fs.carry_still;
-    auto& carry_res = fs.carry_res;
-    auto& det_to_key = fs.det_to_key;
     // Each object's members: this frame's group (or carried corners) and its earlier members still
     // alive, less those still for carry_prune_frames while the object moves and those far from the
     // members' median.
     std::unordered_map<int, std::vector<int>> next;
     // A corner in this frame's group of one object is no longer another's member.
-    std::vector<uchar> taken(carry_ids.size(), 0);
-    for (std::size_t j = 0; j < detections.size() && j < members.size(); ++j)
-        for (int i : members[j]) taken[i] = 1;
-    for (std::size_t j = 0; j < detections.size() && j < members.size(); ++j) {
-        const int key = det_to_key[j];
-        if (key < 0 || carry_ids.empty()) continue;
-        std::vector<int> pts = members[j];
+    std::vector<uchar> taken(fs.carry_ids.size(), 0);
+    for (std::size_t j = 0; j < fs.detections.size() && j < fs.members.size(); ++j)
+        for (int i : fs.members[j]) taken[i] = 1;
+    for (std::size_t j = 0; j < fs.detections.size() && j < fs.members.size(); ++j) {
+        const int key = fs.det_to_key[j];
+        if (key < 0 || fs.carry_ids.empty()) continue;
+        std::vector<int> pts = fs.members[j];
         std::vector<uchar> mark = taken;
         // With carry_member_coherence_px: earlier members stay only while their residual agrees with
         // the median residual of this frame's corners (another mover's or the floor's do not).
         cv::Point2f core(0, 0);
         double core_limit = std::numeric_limits<double>::infinity();
-        if (params_.carry_member_coherence_px > 0 && !carry_res.empty()) {
+        if (params_.carry_member_coherence_px > 0 && !fs.carry_res.empty()) {
             std::vector<float> rx, ry;
-            for (int i : members[j]) rx.push_back(carry_res[i].x), ry.push_back(carry_res[i].y);
+            for (int i : fs.members[j]) rx.push_back(fs.carry_res[i].x), ry.push_back(fs.carry_res[i].y);
             std::nth_element(rx.begin(), rx.begin() + rx.size() / 2, rx.end());
             std::nth_element(ry.begin(), ry.begin() + ry.size() / 2, ry.end());
             core = {rx[rx.size() / 2], ry[ry.size() / 2]};
             core_limit = std::max(params_.carry_member_coherence_px, 0.5 * cv::norm(core));
         }
-        if (auto it = carry_alive.find(key);
-            it != carry_alive.end() && (params_.carry_accumulate || detections[j].carried))
+        if (auto it = fs.carry_alive.find(key);
+            it != fs.carry_alive.end() && (params_.carry_accumulate || fs.detections[j].carried))
             for (int i : it->second)
-                if (!mark[i] && carry_still[i] < params_.carry_prune_frames &&
-                    (carry_res.empty() || cv::norm(carry_res[i] - core) <= core_limit))
+                if (!mark[i] && fs.carry_still[i] < params_.carry_prune_frames &&
+                    (fs.carry_res.empty() || cv::norm(fs.carry_res[i] - core) <= core_limit))
                     pts.push_back(i), mark[i] = 1;
         std::vector<float> xs, ys;
-        for (int i : members[j]) xs.push_back(result.flow[i].to.x), ys.push_back(result.flow[i].to.y);
+        for (int i : fs.members[j])
+            xs.push_back(fs.result.flow[i].to.x), ys.push_back(fs.result.flow[i].to.y);
         std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
         std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
         const cv::Point2f med(xs[xs.size() / 2], ys[ys.size() / 2]);
         std::vector<float> dist;
-        for (int i : pts) dist.push_back(static_cast<float>(cv::norm(result.flow[i].to - med)));
+        for (int i : pts) dist.push_back(static_cast<float>(cv::norm(fs.result.flow[i].to - med)));
         std::vector<float> sorted = dist;
         std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
         const double limit =
             std::max(params_.carry_min_spread_px, params_.carry_max_spread * sorted[sorted.size() / 2]);
         auto& ids = next[key];
         for (std::size_t k = 0; k < pts.size(); ++k)
-            if (dist[k] <= limit) ids.push_back(carry_ids[pts[k]]);
+            if (dist[k] <= limit) ids.push_back(fs.carry_ids[pts[k]]);
     }
     // Objects alive without a detection keep their members.
     for (const auto& [key, confirmed] : objects_.keys()) {
@@ -1636,49 +1486,40 @@ void EgoMotionTracker::update_members(Frame& fs) {
 }
 
 void EgoMotionTracker::drop_coasting(Frame& fs) {
-    const cv::Mat& grey = fs.grey;
-    auto& result = fs.result;
-    auto& moving_now = fs.moving_now;
-    auto& det_to_obj = fs.det_to_obj;
-    const bool prior_frame = fs.prior_frame;
-    if (params_.report_coasting_frames > 0 && !grey.empty()) {
+    if (params_.report_coasting_frames > 0 && !fs.grey.empty()) {
         // Coasting objects (no features this frame) only while their predicted box stays in the frame.
-        const cv::Rect inside(0, 0, grey.cols, grey.rows);
-        drop_objects(result.objects, det_to_obj, [&](std::size_t k) {
-            const TrackedObject& o = result.objects[k];
+        const cv::Rect inside(0, 0, fs.grey.cols, fs.grey.rows);
+        drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) {
+            const TrackedObject& o = fs.result.objects[k];
             return o.features == 0 && (o.bbox & inside) != o.bbox;
         });
     }
-    if (params_.coast_min_moving > 0 && prior_frame) {
+    if (params_.coast_min_moving > 0 && fs.prior_frame) {
         // Coasting objects only while corners still move under their predicted box (coast_min_moving).
         const int m = static_cast<int>(std::lround(params_.coast_moving_margin_px));
-        drop_objects(result.objects, det_to_obj, [&](std::size_t k) {
-            const TrackedObject& o = result.objects[k];
+        drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) {
+            const TrackedObject& o = fs.result.objects[k];
             if (o.features != 0) return false;
             const cv::Rect r(o.bbox.x - m, o.bbox.y - m, o.bbox.width + 2 * m, o.bbox.height + 2 * m);
             int c = 0;
-            for (const auto& p : moving_now) c += r.contains(cv::Point(cvRound(p.x), cvRound(p.y)));
+            for (const auto& p : fs.moving_now) c += r.contains(cv::Point(cvRound(p.x), cvRound(p.y)));
             return c < params_.coast_min_moving;
         });
     }
 }
 
 void EgoMotionTracker::drop_still_small(Frame& fs) {
-    auto& result = fs.result;
-    auto& det_change = fs.det_change;
-    auto& det_to_obj = fs.det_to_obj;
-    const bool prior_frame = fs.prior_frame;
-    if (params_.still_small_max_features > 0 && prior_frame && !det_change.empty()) {
+    if (params_.still_small_max_features > 0 && fs.prior_frame && !fs.det_change.empty()) {
         // A small object that stayed on no change (still_small_max_features): a corner sliding where a
         // near edge crosses a far one, not a mover; reported only while another object is (apart from it).
-        std::vector<uchar> still(result.objects.size(), 0);
+        std::vector<uchar> still(fs.result.objects.size(), 0);
         const int win = std::clamp(params_.still_small_frames, 1, 31);
-        for (std::size_t j = 0; j < det_change.size() && j < det_to_obj.size(); ++j) {
-            const int k = det_to_obj[j];
-            if (k < 0 || det_change[j] < 0) continue;
-            const TrackedObject& o = result.objects[static_cast<std::size_t>(k)];
+        for (std::size_t j = 0; j < fs.det_change.size() && j < fs.det_to_obj.size(); ++j) {
+            const int k = fs.det_to_obj[j];
+            if (k < 0 || fs.det_change[j] < 0) continue;
+            const TrackedObject& o = fs.result.objects[static_cast<std::size_t>(k)];
             if (o.features <= 0 || o.features > params_.still_small_max_features) continue;
-            const bool now = det_change[j] < params_.still_small_max_change;
+            const bool now = fs.det_change[j] < params_.still_small_max_change;
             auto& h = still_history_[o.id];
             h.bits = ((h.bits << 1) | (now ? 1u : 0u)) & ((1u << win) - 1u);
             h.count = std::min(h.count + 1, win);
@@ -1697,46 +1538,41 @@ void EgoMotionTracker::drop_still_small(Frame& fs) {
             return std::max({a.x - (b.x + b.width), b.x - (a.x + a.width), a.y - (b.y + b.height),
                              b.y - (a.y + a.height), 0});
         };
-        std::vector<uchar> drop(result.objects.size(), 0);
-        for (std::size_t k = 0; k < result.objects.size(); ++k) {
+        std::vector<uchar> drop(fs.result.objects.size(), 0);
+        for (std::size_t k = 0; k < fs.result.objects.size(); ++k) {
             if (!still[k]) continue;
-            const TrackedObject& o = result.objects[k];
-            for (std::size_t m = 0; m < result.objects.size() && !drop[k]; ++m)
-                drop[k] = m != k && result.objects[m].features >= o.features &&
-                          gap(result.objects[m].bbox, o.bbox) > apart;
+            const TrackedObject& o = fs.result.objects[k];
+            for (std::size_t m = 0; m < fs.result.objects.size() && !drop[k]; ++m)
+                drop[k] = m != k && fs.result.objects[m].features >= o.features &&
+                          gap(fs.result.objects[m].bbox, o.bbox) > apart;
         }
         // Forget the objects that ended (those reported now, the dropped ones too, stay).
-        if (still_history_.size() > 2 * result.objects.size() + 8) {
+        if (still_history_.size() > 2 * fs.result.objects.size() + 8) {
             std::unordered_map<int, StillHistory> alive;
-            for (const auto& o : result.objects)
+            for (const auto& o : fs.result.objects)
                 if (auto it = still_history_.find(o.id); it != still_history_.end()) alive.emplace(*it);
             still_history_ = std::move(alive);
         }
-        drop_objects(result.objects, det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
+        drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
     }
 }
 
 void EgoMotionTracker::drop_feet(Frame& fs) {
-    auto& result = fs.result;
-    auto& det_to_obj = fs.det_to_obj;
-    const bool prior_frame = fs.prior_frame;
-    if (params_.feet_below_share > 0 && prior_frame && result.objects.size() >= 2) {
+    if (params_.feet_below_share > 0 && fs.prior_frame && fs.result.objects.size() >= 2) {
         // An object at another's feet (feet_below_share): the person's feet or shadow, tracked apart.
         std::vector<int> feet;
-        without_feet(result.objects, params_, &feet);  // -1: at another's feet
-        drop_objects(result.objects, det_to_obj, [&](std::size_t k) { return feet[k] < 0; });
+        without_feet(fs.result.objects, params_, &feet);  // -1: at another's feet
+        drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) { return feet[k] < 0; });
     }
 }
 
 TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     const auto t0 = std::chrono::steady_clock::now();
     Frame fs(frame);
-    TrackResult& result = fs.result;
-    result.frame = frame_++;
+    fs.result.frame = frame_++;
     diag_.clear();
     fs.grey = to_grey(frame);
-    const cv::Mat& grey = fs.grey;
-    if (grey.empty()) {
+    if (fs.grey.empty()) {
         klt_.reset();
         streak_.clear();
         last_mover_.clear();
@@ -1773,7 +1609,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     // of the groups).
     last_boxes_ = std::move(fs.group_boxes);
     associate(fs);
-    fs.prior_frame = has_rotation_prior_ && !grey.empty() && background_.valid &&
+    fs.prior_frame = has_rotation_prior_ && !fs.grey.empty() && background_.valid &&
                      (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
     if (params_.carry_members > 0) update_members(fs);
     drop_coasting(fs);
@@ -1781,14 +1617,14 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     drop_feet(fs);
     for (std::size_t j = 0; j < fs.members.size(); ++j) {
         for (int i : fs.members[j]) {
-            result.flow[i].cluster = fs.det_to_obj[j];
-            result.flow[i].object = fs.det_to_obj[j] >= 0;
+            fs.result.flow[i].cluster = fs.det_to_obj[j];
+            fs.result.flow[i].object = fs.det_to_obj[j] >= 0;
         }
     }
-    result.moving_object = !result.objects.empty();
+    fs.result.moving_object = !fs.result.objects.empty();
     has_rotation_prior_ = false;  // the prior was for this frame only
-    result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    return std::move(result);
+    fs.result.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(fs.result);
 }
 
 }  // namespace ers::tracking
