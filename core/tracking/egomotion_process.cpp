@@ -1309,6 +1309,30 @@ void EgoMotionTracker::x_aspect_split(Frame& fs) {
     }
 }
 
+void EgoMotionTracker::upright_centre(Frame& fs) {
+    if (params_.upright_centre_band <= 0 || !fs.gyro_frame) return;
+    const int need = std::max(params_.min_object_features, params_.upright_centre_min_features);
+    fs.centre_part.resize(std::max(fs.centre_part.size(), fs.merged.size()));  // the splits' new parts
+    for (std::size_t k = 0; k < fs.merged.size(); ++k) {
+        const std::vector<int>& g = fs.merged[k];
+        if (static_cast<int>(g.size()) < need || !fs.centre_part[k].empty()) continue;
+        float y0 = fs.to[g[0]].y, y1 = y0;
+        for (int i : g) y0 = std::min(y0, fs.to[i].y), y1 = std::max(y1, fs.to[i].y);
+        const float top = y1 - static_cast<float>(params_.upright_centre_band) * (y1 - y0);
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;  // the upper corners' x range
+        int upper = 0;
+        for (int i : g)
+            if (fs.to[i].y < top) lo = std::min(lo, fs.to[i].x), hi = std::max(hi, fs.to[i].x), ++upper;
+        if (upper < params_.min_object_features) continue;
+        lo -= static_cast<float>(params_.upright_centre_margin_px);
+        hi += static_cast<float>(params_.upright_centre_margin_px);
+        std::vector<int> part;
+        for (int i : g)
+            if (fs.to[i].x >= lo && fs.to[i].x <= hi) part.push_back(i);
+        if (part.size() < g.size()) fs.centre_part[k] = std::move(part);
+    }
+}
+
 void EgoMotionTracker::carried_detections(Frame& fs) {
     fs.detections.clear();
     for (std::size_t k = 0; k < fs.merged.size(); ++k) {
@@ -1597,6 +1621,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 change_split(fs);
                 motion_split(fs);
                 x_aspect_split(fs);
+                upright_centre(fs);
                 carried_detections(fs);
             }
         }

@@ -312,6 +312,8 @@ class EgoMotionTracker : public Tracker {
     void motion_split(Frame& fs);
     /// group_split_x_aspect: a group with two modes along x wider apart than it is tall.
     void x_aspect_split(Frame& fs);
+    /// upright_centre_band (session 16): a group's centre from its upright part, not the floor beside it.
+    void upright_centre(Frame& fs);
     /// The detections of the merged groups; confirmed objects without a group carried by their moving
     /// members, reported still, or quiet.
     void carried_detections(Frame& fs);

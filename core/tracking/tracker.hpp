@@ -452,6 +452,15 @@ struct TrackerParams {
     // -0.1 / 0 / -0.1.
     int still_small_young_age = 4;
     double still_small_young_max_depth_m = 8;
+    // Session 16, frames with the prior (carry_members), > 0: a group of at least upright_centre_min_features
+    // corners is centred on its upright part: the corners within the x range of those above its lowest
+    // upright_centre_band share of its height. A shadow or the floor beside a mover's feet lies low and to
+    // its side, and pulls the centre out of the mover's box. 0 = off. The candidate 0.3 (margin 3): seeds
+    // 1 / 21 / 61 +0.2 / +0.1 / +0.4 points, recall +0.3 / 0 / -0.1; held out 41 / 81 0 / -0.3 points,
+    // recall +0.2 / +0.3 (no accuracy gain held out: off).
+    double upright_centre_band = 0;
+    int upright_centre_min_features = 16;
+    double upright_centre_margin_px = 3;  // ... the x range grown by this each side
     // Session 12, frames with the prior: a coasting object (no features this frame) is reported only while
     // its predicted box (grown by coast_moving_margin_px) holds at least this many corners that move now
     // (residual over coast_moving_factor x their mover threshold, or their window sum steadily over its

@@ -864,3 +864,34 @@ TEST(EgoMotionStill, WithTheGyroAYoungSmallGroupOnNoChangeOnTheNearFloorIsNotRep
     EXPECT_EQ(far_small, old_small);
     EXPECT_EQ(young_all - young_small, old_all - old_small) << "the large mover stays";
 }
+
+TEST(EgoMotionCentre, WithTheGyroAGroupIsCentredOnItsUprightPartNotTheStripBesideItsFoot) {
+    // upright_centre_band: an upright patch (a person) with a wide low strip beside its bottom, moving
+    // with it (its shadow on the floor): one group, most of its corners on the strip, so the corners'
+    // median lies beside the upright patch. Centred on the corners within the x range of those above
+    // the group's lowest 30 %, it lies on the upright patch.
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patches{{texture({30, 90}, 91, 1.2), {40, 40}, {3, 0}},
+                                     {texture({170, 22}, 92, 1.2), {70, 108}, {3, 0}}};
+    auto on_upright = [&](double band) {  // {frames with one object, of them centred on the upright patch}
+        TrackerParams p;
+        p.upright_centre_band = band, p.upright_centre_margin_px = 3;
+        EgoMotionTracker tracker(p);
+        int one = 0, on = 0;
+        for (int i = 0; i < 16; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(render(bg, camera, patches, i));
+            if (i < 6 || r.objects.size() != 1) continue;
+            const cv::Point2f tl = patches[0].origin + patches[0].velocity * static_cast<float>(i);
+            ++one, on += cv::Rect2f(tl, cv::Size2f(patches[0].texture.size())).contains(r.objects[0].centre);
+        }
+        return std::pair<int, int>{one, on};
+    };
+    const auto [one_without, on_without] = on_upright(0);
+    const auto [one_with, on_with] = on_upright(0.3);
+    ASSERT_GE(one_without, 8);
+    EXPECT_EQ(on_without, 0) << "the median lies on the strip";
+    EXPECT_EQ(one_with, one_without);
+    EXPECT_EQ(on_with, one_with);
+}
