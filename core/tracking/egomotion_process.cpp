@@ -42,6 +42,20 @@ void drop_objects(std::vector<TrackedObject>& objects, std::vector<int>& det_to_
     objects = std::move(kept);
     for (int& d : det_to_obj) d = d >= 0 ? remap[d] : -1;
 }
+// The two parts of a split group, the one holding more of the object `key`'s members (key_of: corner ->
+// object) first: it keeps the key, the other starts a track of its own (key < 0: as they are).
+void members_first(const std::unordered_map<int, int>& key_of, int key, std::vector<int>& a,
+                   std::vector<int>& b) {
+    if (key < 0) return;
+    auto members = [&](const std::vector<int>& part) {
+        int v = 0;
+        for (int i : part)
+            if (auto it = key_of.find(i); it != key_of.end() && it->second == key) ++v;
+        return v;
+    };
+    const int va = members(a), vb = members(b);
+    if (vb > va) std::swap(a, b);
+}
 }  // namespace
 
 // What process()'s stages hand on to each other for one frame. Per flow index (this frame's vectors): i in
@@ -308,30 +322,26 @@ void EgoMotionTracker::track_flow(Frame& fs) {
     } else {
         fs.vectors = klt_.track(fs.grey, params_.reuse_features);
     }
-    const int n = static_cast<int>(fs.vectors.size());
-    fs.result.flow.reserve(n);
-    std::vector<cv::Point2f> from(n), to(n);
-    for (int i = 0; i < n; ++i) {
-        from[i] = fs.vectors[i].from;
-        to[i] = fs.vectors[i].to;
-        fs.result.flow.push_back({from[i], to[i], -1, false});
+    fs.n = static_cast<int>(fs.vectors.size());
+    fs.result.flow.reserve(fs.n);
+    fs.from.resize(fs.n), fs.to.resize(fs.n);
+    for (int i = 0; i < fs.n; ++i) {
+        fs.from[i] = fs.vectors[i].from;
+        fs.to[i] = fs.vectors[i].to;
+        fs.result.flow.push_back({fs.from[i], fs.to[i], -1, false});
     }
     // The background is fitted without the corners that were movers in the previous frame (a corner's
     // id lives as long as it is tracked), so a mover that grows to cover much of the view (a near cart,
     // a person walking up) does not become the "background" once it has more corners than the floor.
     // Each live corner's history (background frames, last residuals); corners lost are forgotten.
-    fs.history.reserve(n);
-    std::vector<CornerHistory*> hist(n);
-    for (int i = 0; i < n; ++i) {
+    fs.history.reserve(fs.n);
+    fs.hist.resize(fs.n);
+    for (int i = 0; i < fs.n; ++i) {
         auto it = history_.find(fs.vectors[i].track_id);
         CornerHistory& h = fs.history[fs.vectors[i].track_id];
         if (it != history_.end()) h = it->second;
-        hist[i] = &h;
+        fs.hist[i] = &h;
     }
-    fs.n = n;
-    fs.from = std::move(from);
-    fs.to = std::move(to);
-    fs.hist = std::move(hist);
 }
 
 void EgoMotionTracker::fit_frame_background(Frame& fs) {
@@ -345,122 +355,116 @@ void EgoMotionTracker::fit_frame_background(Frame& fs) {
                                         yaw_mean_px_ + params_.background_max_yaw_px) -
                              yaw_mean_px_);
     }
-    const bool gyro_frame = has_rotation_prior_ && (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
-    const bool median_centre = params_.detection_median_centre || (gyro_frame && params_.gyro_median_centre);
+    fs.gyro_frame = has_rotation_prior_ && (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
+    fs.median_centre = params_.detection_median_centre || (fs.gyro_frame && params_.gyro_median_centre);
     // The motion-compensated change map (change_cell_px, frames with the prior): over the whole view
     // for change_min_share and change_full_frame, else only where a group needs it (make_change).
-    cv::Mat small;
     change_.release();
-    bool change_possible = false;
-    const bool change_gap2 = params_.change_gap >= 2;
+    fs.change_gap2 = params_.change_gap >= 2;
 
-    if (params_.change_cell_px > 0 && gyro_frame) {
+    if (params_.change_cell_px > 0 && fs.gyro_frame) {
         // Only frames with the prior pay: the previous frame is downsampled here when it had none.
-        small = change_input(fs.grey, params_.change_cell_px);
+        fs.small = change_input(fs.grey, params_.change_cell_px);
         if (prev_small_.empty() && !prev_grey_.empty())
             prev_small_ = change_input(prev_grey_, params_.change_cell_px);
-        change_possible = gyro_frame && background_.valid &&
-                          (change_gap2 ? prev_bg_.valid && prev2_small_.size() == small.size()
-                                       : prev_small_.size() == small.size());
+        fs.change_possible = fs.gyro_frame && background_.valid &&
+                             (fs.change_gap2 ? prev_bg_.valid && prev2_small_.size() == fs.small.size()
+                                             : prev_small_.size() == fs.small.size());
     }
-    fs.gyro_frame = gyro_frame;
-    fs.median_centre = median_centre;
-    fs.small = std::move(small);
-    fs.change_possible = change_possible;
-    fs.change_gap2 = change_gap2;
 }
 
 void EgoMotionTracker::compute_residuals(Frame& fs) {
     // Movers: tracks that the background's motion does not explain, by more than the larger of
     // residual_min_px and residual_noise_factor times the median residual (the frame's own noise),
     // for mover_streak frames in a row (a corner's id lives as long as it is tracked).
-    std::vector<float> residual(fs.n), plain(fs.n), window(fs.n, -1.0f);
-    std::vector<cv::Point2f> residual_vec(fs.n);
-    std::vector<cv::Point2f> velocity(fs.n);  // mean residual velocity over the window (px/frame)
-    std::vector<float> straightness(fs.n,
-                                    -1.0f);  // |window sum| / its path length (group_straightness_frames)
-    std::vector<uchar> steady(fs.n, 0);      // this frame's residual carries on the window's direction
-    std::vector<uchar> edge_like(fs.n, 0);
-    const int wn = params_.residual_window;
+    fs.residual.resize(fs.n), fs.plain.resize(fs.n), fs.window.assign(fs.n, -1.0f);
+    fs.residual_vec.resize(fs.n);
+    fs.velocity.resize(fs.n);             // mean residual velocity over the window (px/frame)
+    fs.straightness.assign(fs.n, -1.0f);  // |window sum| / its path length (group_straightness_frames)
+    fs.steady.assign(fs.n, 0);            // this frame's residual carries on the window's direction
+    fs.edge_like.assign(fs.n, 0);
+    fs.wn = params_.residual_window;
     for (int i = 0; i < fs.n; ++i) {
         const cv::Point2f r = fs.to[i] - predict(background_, fs.from[i]);
-        residual_vec[i] = r;
-        velocity[i] = r;
-        plain[i] = static_cast<float>(cv::norm(r));
+        fs.residual_vec[i] = r;
+        fs.velocity[i] = r;
+        fs.plain[i] = static_cast<float>(cv::norm(r));
         cv::Vec3d g;
         if (params_.residual_structure_radius > 0) {
             double isotropy = 1.0;
             g = structure_tensor(fs.grey, fs.to[i], params_.residual_structure_radius);
-            residual[i] = visible_residual(g, r, &isotropy);
-            edge_like[i] = isotropy < params_.mover_min_isotropy;
+            fs.residual[i] = visible_residual(g, r, &isotropy);
+            fs.edge_like[i] = isotropy < params_.mover_min_isotropy;
         } else {
-            residual[i] = plain[i];
+            fs.residual[i] = fs.plain[i];
         }
-        if (wn > 0) {
+        if (fs.wn > 0) {
             // The residual vectors of the last wn frames, summed: a slow mover's add up.
             CornerHistory& h = *fs.hist[i];
             h.residuals[h.head] = r;
-            h.head = (h.head + 1) % wn;
-            h.count = std::min(h.count + 1, wn);
+            h.head = (h.head + 1) % fs.wn;
+            h.count = std::min(h.count + 1, fs.wn);
             if (h.count >= 2) {
                 cv::Point2f sum(0, 0);
                 for (int k = 0; k < h.count; ++k) sum += h.residuals[k];
                 if (h.count >= std::max(2, params_.group_straightness_frames)) {
                     double path = 0;
                     for (int k = 0; k < h.count; ++k) path += cv::norm(h.residuals[k]);
-                    straightness[i] = path > 0 ? static_cast<float>(cv::norm(sum) / path) : 0.0f;
+                    fs.straightness[i] = path > 0 ? static_cast<float>(cv::norm(sum) / path) : 0.0f;
                 }
                 const int vk = params_.group_coherence_frames > 0
                                    ? std::min(h.count, params_.group_coherence_frames)
                                    : h.count;
                 if (vk == h.count) {
-                    velocity[i] = sum / static_cast<float>(h.count);
+                    fs.velocity[i] = sum / static_cast<float>(h.count);
                 } else {
                     cv::Point2f recent(0, 0);  // the latest vk residuals (head is the next slot)
-                    for (int k = 1; k <= vk; ++k) recent += h.residuals[(h.head - k + wn) % wn];
-                    velocity[i] = recent / static_cast<float>(vk);
+                    for (int k = 1; k <= vk; ++k) recent += h.residuals[(h.head - k + fs.wn) % fs.wn];
+                    fs.velocity[i] = recent / static_cast<float>(vk);
                 }
-                window[i] = params_.residual_structure_radius > 0 ? visible_residual(g, sum)
-                                                                  : static_cast<float>(cv::norm(sum));
+                fs.window[i] = params_.residual_structure_radius > 0 ? visible_residual(g, sum)
+                                                                     : static_cast<float>(cv::norm(sum));
                 // A corner that moved and stopped (stuck on an occluder's edge, say) keeps a large
                 // sum for a while: it counts only while it still moves at half its mean rate.
                 const double len = cv::norm(sum);
-                steady[i] = len > 0 && r.dot(sum) / len >= 0.5 * len / h.count;
+                fs.steady[i] = len > 0 && r.dot(sum) / len >= 0.5 * len / h.count;
             }
         }
     }
-    std::vector<float> sorted = residual;
+    std::vector<float> sorted = fs.residual;
     std::nth_element(sorted.begin(), sorted.begin() + fs.n / 2, sorted.end());
-    double threshold =
+    fs.threshold =
         std::max(params_.residual_min_px, params_.residual_noise_factor * (fs.n ? sorted[fs.n / 2] : 0.0f));
     // residual_max_px: where every corner moves (all on movers and their shadows), the median is
     // the movers' own motion; with a background from the gyro the relative threshold is capped.
     const double residual_max = fs.gyro_frame ? params_.gyro_residual_max_px : params_.residual_max_px;
     const double window_max =
         fs.gyro_frame ? params_.gyro_residual_window_max_px : params_.residual_window_max_px;
-    if (residual_max > 0) threshold = std::max(params_.residual_min_px, std::min(threshold, residual_max));
-    double window_threshold = std::numeric_limits<double>::infinity();
-    if (wn > 0) {
+    if (residual_max > 0)
+        fs.threshold = std::max(params_.residual_min_px, std::min(fs.threshold, residual_max));
+    fs.window_threshold = std::numeric_limits<double>::infinity();
+    if (fs.wn > 0) {
         std::vector<float> w;
-        for (float v : window)
+        for (float v : fs.window)
             if (v >= 0) w.push_back(v);
         if (!w.empty()) {
             std::nth_element(w.begin(), w.begin() + w.size() / 2, w.end());
-            window_threshold =
+            fs.window_threshold =
                 std::max(params_.residual_window_min_px, params_.residual_noise_factor * w[w.size() / 2]);
             if (window_max > 0)
-                window_threshold =
-                    std::max(params_.residual_window_min_px, std::min(window_threshold, window_max));
+                fs.window_threshold =
+                    std::max(params_.residual_window_min_px, std::min(fs.window_threshold, window_max));
         }
     }
     // Local noise (local_noise_radius_px): the frame's median is the movers' own motion when
     // several people fill the view, and then hides a slower or farther mover. Away from the clear
     // movers (farther than the radius from every one), the thresholds come from the corners there.
-    std::vector<double> thr_at(fs.n, threshold), wthr_at(fs.n, window_threshold);
+    fs.thr_at.assign(fs.n, fs.threshold), fs.wthr_at.assign(fs.n, fs.window_threshold);
     if (params_.local_noise_radius_px > 0) {
         std::vector<int> strong;
         for (int i = 0; i < fs.n; ++i)
-            if (!edge_like[i] && (residual[i] > threshold || (window[i] > window_threshold && steady[i])))
+            if (!fs.edge_like[i] &&
+                (fs.residual[i] > fs.threshold || (fs.window[i] > fs.window_threshold && fs.steady[i])))
                 strong.push_back(i);
         if (!strong.empty()) {
             const float r2 =
@@ -476,14 +480,14 @@ void EgoMotionTracker::compute_residuals(Frame& fs) {
                     }
                 }
                 if (!far[i]) continue;
-                fr.push_back(residual[i]);
-                if (window[i] >= 0) fw.push_back(window[i]);
+                fr.push_back(fs.residual[i]);
+                if (fs.window[i] >= 0) fw.push_back(fs.window[i]);
             }
             if (static_cast<int>(fr.size()) >= params_.local_noise_min_corners) {
                 std::nth_element(fr.begin(), fr.begin() + fr.size() / 2, fr.end());
                 const double t =
                     std::max(params_.residual_min_px, params_.residual_noise_factor * fr[fr.size() / 2]);
-                double wt = window_threshold;
+                double wt = fs.window_threshold;
                 if (!fw.empty()) {
                     std::nth_element(fw.begin(), fw.begin() + fw.size() / 2, fw.end());
                     wt = std::max(params_.residual_window_min_px,
@@ -491,7 +495,8 @@ void EgoMotionTracker::compute_residuals(Frame& fs) {
                 }
                 for (int i = 0; i < fs.n; ++i)
                     if (far[i])
-                        thr_at[i] = std::min(threshold, t), wthr_at[i] = std::min(window_threshold, wt);
+                        fs.thr_at[i] = std::min(fs.threshold, t),
+                        fs.wthr_at[i] = std::min(fs.window_threshold, wt);
             }
         }
     }
@@ -503,30 +508,16 @@ void EgoMotionTracker::compute_residuals(Frame& fs) {
         for (int i = 0; i < fs.n; ++i) {
             const double b = (fs.from[i].y - background_.cy) / background_.focal;
             const double t = parallax_m * background_.focal * floor_inverse_depth(background_, b);
-            thr_at[i] = std::max(thr_at[i], t);
+            fs.thr_at[i] = std::max(fs.thr_at[i], t);
             const int c = std::max(1, fs.hist[i]->count);
-            if (std::isfinite(wthr_at[i])) wthr_at[i] = std::max(wthr_at[i], t * c);
+            if (std::isfinite(fs.wthr_at[i])) fs.wthr_at[i] = std::max(fs.wthr_at[i], t * c);
         }
     }
-    fs.residual = std::move(residual);
-    fs.plain = std::move(plain);
-    fs.window = std::move(window);
-    fs.residual_vec = std::move(residual_vec);
-    fs.velocity = std::move(velocity);
-    fs.straightness = std::move(straightness);
-    fs.steady = std::move(steady);
-    fs.edge_like = std::move(edge_like);
-    fs.wn = wn;
-    fs.threshold = threshold;
-    fs.window_threshold = window_threshold;
-    fs.thr_at = std::move(thr_at);
-    fs.wthr_at = std::move(wthr_at);
 }
 
 void EgoMotionTracker::select_movers(Frame& fs) {
     std::unordered_map<int, int> streaks;
-    std::vector<int> movers;
-    std::vector<uchar> is_mover(fs.n, 0);
+    fs.is_mover.assign(fs.n, 0);
     for (int i = 0; i < fs.n; ++i) {
         const bool now = fs.residual[i] > fs.thr_at[i], slow = fs.window[i] > fs.wthr_at[i] && fs.steady[i];
         if (!(now || slow) || fs.edge_like[i]) continue;
@@ -541,7 +532,7 @@ void EgoMotionTracker::select_movers(Frame& fs) {
             !(fs.residual[i] > fs.threshold || (fs.window[i] > fs.window_threshold && fs.steady[i]));
         const int need =
             local_only ? std::max(params_.mover_streak, params_.local_noise_streak) : params_.mover_streak;
-        if (streak >= need || !params_.reuse_features) movers.push_back(i), is_mover[i] = 1;
+        if (streak >= need || !params_.reuse_features) fs.movers.push_back(i), fs.is_mover[i] = 1;
     }
     streak_ = std::move(streaks);
     if (fs.gyro_frame && params_.coast_min_moving > 0) {
@@ -551,14 +542,11 @@ void EgoMotionTracker::select_movers(Frame& fs) {
                 (fs.residual[i] > f * fs.thr_at[i] || (fs.window[i] > f * fs.wthr_at[i] && fs.steady[i])))
                 fs.moving_now.push_back(fs.to[i]);
     }
-    fs.movers = std::move(movers);
-    fs.is_mover = std::move(is_mover);
 }
 
 void EgoMotionTracker::find_expanding(Frame& fs) {
     // Approaching objects (expansion_radius_px, frames with the prior): groups of non-movers whose
     // recent mean residuals expand about a point inside them.
-    std::vector<std::vector<int>> expanding;
     if (fs.gyro_frame && params_.expansion_radius_px > 0 && fs.wn > 0) {
         const int ek = std::clamp(params_.expansion_frames, 1, fs.wn);
         std::vector<int> cand;
@@ -662,12 +650,11 @@ void EgoMotionTracker::find_expanding(Frame& fs) {
                 std::vector<int> flow;
                 for (int a : g) flow.push_back(cand[a]);
                 std::sort(flow.begin(), flow.end());
-                expanding.push_back(std::move(flow));
+                fs.expanding.push_back(std::move(flow));
             }
-            std::sort(expanding.begin(), expanding.end());
+            std::sort(fs.expanding.begin(), fs.expanding.end());
         }
     }
-    fs.expanding = std::move(expanding);
 }
 
 void EgoMotionTracker::record_corners(Frame& fs) {
@@ -727,11 +714,9 @@ void EgoMotionTracker::group_movers(Frame& fs) {
 void EgoMotionTracker::split_groups(Frame& fs) {
     // The groups before any split: their kept boxes stay the top-up regions
     // (group_split_same_top_up), so a split changes the objects, not the corners.
-    std::vector<std::vector<int>> unsplit;
-    bool split_any = false;
-    if (params_.group_split_min_px > 0 && params_.group_split_same_top_up) unsplit = fs.members;
-    std::vector<int> family(fs.members.size());  // the unsplit group each group comes from
-    std::iota(family.begin(), family.end(), 0);
+    if (params_.group_split_min_px > 0 && params_.group_split_same_top_up) fs.unsplit = fs.members;
+    fs.family.resize(fs.members.size());  // the unsplit group each group comes from
+    std::iota(fs.family.begin(), fs.family.end(), 0);
     if (params_.group_split_min_px > 0) {
         // group_split_history: on each corner's mean residual velocity over the window instead.
         const std::vector<cv::Point2f>& split_vec =
@@ -788,7 +773,7 @@ void EgoMotionTracker::split_groups(Frame& fs) {
             }
             std::vector<int> a, b;
             for (std::size_t k = 0; k < g.size(); ++k) (side[k] ? b : a).push_back(g[k]);
-            split_any = true;
+            fs.split_any = true;
             const double r0 = cv::norm(c0), r1 = cv::norm(c1);
             if (params_.group_split_drop_slow > 0 &&
                 std::min(r0, r1) < params_.group_split_drop_slow * std::max(r0, r1)) {
@@ -797,14 +782,11 @@ void EgoMotionTracker::split_groups(Frame& fs) {
             } else {
                 g = std::move(a);
                 fs.members.push_back(std::move(b));
-                family.push_back(family[gi]);
+                fs.family.push_back(fs.family[gi]);
             }
             --gi;  // the part left here may split again
         }
     }
-    fs.unsplit = std::move(unsplit);
-    fs.split_any = split_any;
-    fs.family = std::move(family);
 }
 
 void EgoMotionTracker::detect_groups(Frame& fs) {
@@ -837,26 +819,24 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
     // Objects carried by their corners (session 7). A member moves when its residual (or its
     // window sum, steadily) exceeds carry_moving_factor x this frame's mover thresholds.
     const double f = params_.carry_moving_factor;
-    std::vector<uchar> moving(fs.n, 0);
+    fs.moving.assign(fs.n, 0);
     for (int i = 0; i < fs.n; ++i) {
         const double now = params_.carry_moving_rule == 1 ? fs.threshold : f * fs.threshold;
         const double wf = params_.carry_window_factor > 0 ? params_.carry_window_factor : f;
-        moving[i] = fs.residual[i] > now || (fs.window[i] > wf * fs.window_threshold && fs.steady[i]);
-        fs.hist[i]->still = moving[i] ? 0 : fs.hist[i]->still + 1;
+        fs.moving[i] = fs.residual[i] > now || (fs.window[i] > wf * fs.window_threshold && fs.steady[i]);
+        fs.hist[i]->still = fs.moving[i] ? 0 : fs.hist[i]->still + 1;
     }
     std::unordered_map<int, int> index_of;
     index_of.reserve(fs.n);
     for (int i = 0; i < fs.n; ++i) index_of[fs.vectors[i].track_id] = i;
     // Each object's members alive in this frame (flow indices), and corner -> object.
-    std::unordered_map<int, std::vector<int>> alive;
-    std::unordered_map<int, int> key_of;
     for (const auto& [key, ids] : carried_) {
-        auto& a = alive[key];
+        auto& a = fs.alive[key];
         for (int id : ids) {
             auto it = index_of.find(id);
             if (it == index_of.end()) continue;
             a.push_back(it->second);
-            key_of.emplace(it->second, key);
+            fs.key_of.emplace(it->second, key);
         }
     }
     // A group holding carry_overlap of its corners from one object's members is that object's;
@@ -865,7 +845,7 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
     for (std::size_t gi = 0; gi < fs.members.size(); ++gi) {
         std::unordered_map<int, int> votes;
         for (int i : fs.members[gi])
-            if (auto it = key_of.find(i); it != key_of.end()) ++votes[it->second];
+            if (auto it = fs.key_of.find(i); it != fs.key_of.end()) ++votes[it->second];
         int best = -1, best_votes = 0;
         for (const auto& [key, v] : votes)
             if (v > best_votes || (v == best_votes && key < best)) best = key, best_votes = v;
@@ -884,8 +864,6 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
         const cv::Rect grown(a.x - gap, a.y - gap, a.width + 2 * gap, a.height + 2 * gap);
         return (grown & b).area() > 0;
     };
-    std::vector<std::vector<int>> merged;
-    std::vector<int> merged_key;
     std::vector<int> order(fs.members.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
@@ -901,63 +879,56 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
     };
     for (int gi : order) {
         int key = group_key[gi];
-        auto at = key < 0 ? merged_key.end() : std::find(merged_key.begin(), merged_key.end(), key);
+        auto at = key < 0 ? fs.merged_key.end() : std::find(fs.merged_key.begin(), fs.merged_key.end(), key);
         const cv::Rect box = box_of(fs.members[gi]);
-        if (at != merged_key.end() && params_.group_split_keep_apart && fs.split_any) {
+        if (at != fs.merged_key.end() && params_.group_split_keep_apart && fs.split_any) {
             // Parts of one split group stay apart even when they hold one object's members.
-            const std::size_t k = at - merged_key.begin();
+            const std::size_t k = at - fs.merged_key.begin();
             if (std::find(merged_family[k].begin(), merged_family[k].end(), fs.kept_family[gi]) !=
                 merged_family[k].end())
-                at = merged_key.end(), key = -1;
+                at = fs.merged_key.end(), key = -1;
         }
-        if (at != merged_key.end() && params_.carry_fragments == 1) continue;  // dropped
-        if (at != merged_key.end() && params_.carry_merge_coherence_px > 0) {
+        if (at != fs.merged_key.end() && params_.carry_fragments == 1) continue;  // dropped
+        if (at != fs.merged_key.end() && params_.carry_merge_coherence_px > 0) {
             // A fragment joins only when its residual motion agrees with the object's group.
-            const cv::Point2f a = median_residual(merged[at - merged_key.begin()]);
+            const cv::Point2f a = median_residual(fs.merged[at - fs.merged_key.begin()]);
             const cv::Point2f b = median_residual(fs.members[gi]);
             const double limit =
                 std::max(params_.carry_merge_coherence_px, 0.5 * std::max(cv::norm(a), cv::norm(b)));
-            if (cv::norm(a - b) > limit) at = merged_key.end(), key = -1;
+            if (cv::norm(a - b) > limit) at = fs.merged_key.end(), key = -1;
         }
-        if (at != merged_key.end() && gap >= 0 && !near_box(merged_box[at - merged_key.begin()], box))
-            at = merged_key.end(), key = -1;
-        if (at == merged_key.end()) {
-            merged.push_back(fs.members[gi]);
-            merged_key.push_back(key);
+        if (at != fs.merged_key.end() && gap >= 0 && !near_box(merged_box[at - fs.merged_key.begin()], box))
+            at = fs.merged_key.end(), key = -1;
+        if (at == fs.merged_key.end()) {
+            fs.merged.push_back(fs.members[gi]);
+            fs.merged_key.push_back(key);
             merged_box.push_back(box);
             merged_family.push_back({fs.kept_family[gi]});
         } else {
-            const std::size_t k = at - merged_key.begin();
-            merged[k].insert(merged[k].end(), fs.members[gi].begin(), fs.members[gi].end());
+            const std::size_t k = at - fs.merged_key.begin();
+            fs.merged[k].insert(fs.merged[k].end(), fs.members[gi].begin(), fs.members[gi].end());
             merged_box[k] |= box;
             merged_family[k].push_back(fs.kept_family[gi]);
         }
     }
     // The object's members that move now but were not movers join its group.
-    std::vector<uchar> in_group(fs.n, 0);
-    for (const auto& g : merged)
-        for (int i : g) in_group[i] = 1;
-    for (std::size_t k = 0; k < merged.size() && params_.carry_augment; ++k) {
-        if (merged_key[k] < 0) continue;
+    fs.in_group.assign(fs.n, 0);
+    for (const auto& g : fs.merged)
+        for (int i : g) fs.in_group[i] = 1;
+    for (std::size_t k = 0; k < fs.merged.size() && params_.carry_augment; ++k) {
+        if (fs.merged_key[k] < 0) continue;
         const cv::Rect box = merged_box[k];
         const cv::Rect near(box.x - gap, box.y - gap, box.width + 2 * gap, box.height + 2 * gap);
-        for (int i : alive[merged_key[k]]) {
-            if (!moving[i] || in_group[i]) continue;
+        for (int i : fs.alive[fs.merged_key[k]]) {
+            if (!fs.moving[i] || fs.in_group[i]) continue;
             if (gap >= 0 && !near.contains(cv::Point(cvRound(fs.to[i].x), cvRound(fs.to[i].y)))) continue;
             if (params_.shadow_max_achromatic < 1.0 &&
                 shadow_share(fs, {fs.to[i]}, 3) > params_.shadow_max_achromatic)
                 continue;  // a shadow's corner
-            merged[k].push_back(i), in_group[i] = 1;
+            fs.merged[k].push_back(i), fs.in_group[i] = 1;
         }
     }
-    std::vector<std::vector<int>> centre_part(merged.size());  // change_centre: the corners its centre is of
-    fs.moving = std::move(moving);
-    fs.alive = std::move(alive);
-    fs.key_of = std::move(key_of);
-    fs.merged = std::move(merged);
-    fs.merged_key = std::move(merged_key);
-    fs.in_group = std::move(in_group);
-    fs.centre_part = std::move(centre_part);
+    fs.centre_part.resize(fs.merged.size());  // change_centre: the corners its centre is of
 }
 
 void EgoMotionTracker::change_split(Frame& fs) {
@@ -1224,14 +1195,7 @@ void EgoMotionTracker::motion_split(Frame& fs) {
                 st.frame = fs.result.frame;
                 if (st.count < params_.motion_split_persist_frames) continue;
             }
-            if (key >= 0) {
-                int va = 0, vb = 0;
-                for (int i : pa)
-                    if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++va;
-                for (int i : pb)
-                    if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++vb;
-                if (vb > va) std::swap(pa, pb);
-            }
+            members_first(fs.key_of, key, pa, pb);
             if (k < fs.centre_part.size()) fs.centre_part[k].clear();
             fs.merged[k] = std::move(pa);
             fs.merged.push_back(std::move(pb));
@@ -1292,14 +1256,7 @@ void EgoMotionTracker::x_aspect_split(Frame& fs) {
                 return static_cast<double>(hi - lo);
             };
             if (std::min(span(a), span(b)) < params_.group_split_x_min_height * height) continue;
-            int key = fs.merged_key[k], votes_a = 0, votes_b = 0;
-            if (key >= 0) {
-                for (int i : a)
-                    if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++votes_a;
-                for (int i : b)
-                    if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second == key) ++votes_b;
-            }
-            if (votes_b > votes_a) std::swap(a, b);
+            members_first(fs.key_of, fs.merged_key[k], a, b);
             if (k < fs.centre_part.size()) fs.centre_part[k].clear();
             g = std::move(a);
             fs.merged.push_back(std::move(b));
