@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "common/resources.hpp"
+#include "fusion/camera_distance.hpp"
 #include "pipeline/frame_source.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 
@@ -92,6 +93,9 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
             fusion::ObstacleFusionParams run_fp = fp;
             if (params.odometry) run_fp.stride_m = src.robot().scenario().gait.stride_m;
             fusion::ObstacleFusion fusion_stage(run_fp);
+            // The recogniser as the pipeline calls it: one stream, frames in order, with the camera view of
+            // the newest telemetry (the bundle's track_every, base-row gate and evidence_frames apply).
+            recognition::RecognizerStream rec_stream;
             Telemetry latest;
             bool has_latest = false;
             cv::Mat frame;
@@ -116,7 +120,10 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                 in.latest_telemetry = has_latest ? &latest : nullptr;
                 const auto& ob = truth.obstacle;
                 if (recognizer) {
-                    const auto rec = recognizer->recognize(frame);
+                    const recognition::CameraView view{
+                        in.intrinsics, fusion::camera_pose(in.mount, in.latest_telemetry, truth.t)};
+                    const auto rec = has_latest ? recognizer->recognize(frame, view, rec_stream)
+                                                : recognizer->recognize(frame, rec_stream);
                     in.detected = rec.detected;
                     in.roi = rec.roi;
                     in.cls = rec.cls;
