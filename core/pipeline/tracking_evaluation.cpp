@@ -218,6 +218,13 @@ std::string diag_line(int stream, const std::string& recipe, int frame, const tr
                     }
                     if (!cr.empty()) o << "\"rad\":" << med(cr) << ",";
                 }
+                if (!ox.empty()) {
+                    // Each corner's residual length (px), for quantiles beyond the median.
+                    o << "\"resv\":[";
+                    for (std::size_t q = 0; q < ox.size(); ++q)
+                        o << (q ? "," : "") << std::hypot(ox[q], oy[q]);
+                    o << "],";
+                }
                 if (!rx.empty() && !ox.empty()) {
                     const double mox = med(ox), moy = med(oy), mrx = med(rx), mry = med(ry);
                     o << "\"ring\":[" << rx.size() << "," << std::hypot(mrx, mry) << ","

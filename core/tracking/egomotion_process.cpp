@@ -1557,6 +1557,46 @@ void EgoMotionTracker::drop_still_small(Frame& fs) {
     }
 }
 
+void EgoMotionTracker::drop_still_slow(Frame& fs) {
+    if (params_.still_slow_max_residual_px > 0 && fs.prior_frame && fs.result.objects.size() >= 2 &&
+        fs.residual_vec.size() == static_cast<std::size_t>(fs.n)) {
+        // A young small object whose corners all stay with the background (still_slow_max_residual_px): LK
+        // corners sliding on static structure that the change rule leaves (change at a parallax edge).
+        const float r2 =
+            static_cast<float>(params_.still_slow_max_residual_px * params_.still_slow_max_residual_px);
+        std::vector<uchar> still(fs.result.objects.size(), 0);
+        for (std::size_t j = 0; j < fs.members.size() && j < fs.det_to_obj.size(); ++j) {
+            const int k = fs.det_to_obj[j];
+            if (k < 0) continue;
+            const TrackedObject& o = fs.result.objects[static_cast<std::size_t>(k)];
+            const auto& g = fs.members[j];
+            if (g.empty() || o.features <= 0 || o.features > params_.still_small_max_features ||
+                o.age > params_.still_slow_max_age)
+                continue;
+            bool slow = true;
+            for (int i : g) {
+                const cv::Point2f r = fs.residual_vec[static_cast<std::size_t>(i)];
+                slow = slow && r.x * r.x + r.y * r.y < r2;
+            }
+            still[static_cast<std::size_t>(k)] = slow;
+        }
+        const int apart = static_cast<int>(std::lround(params_.still_small_apart_px));
+        auto gap = [](const cv::Rect& a, const cv::Rect& b) {
+            return std::max({a.x - (b.x + b.width), b.x - (a.x + a.width), a.y - (b.y + b.height),
+                             b.y - (a.y + a.height), 0});
+        };
+        std::vector<uchar> drop(fs.result.objects.size(), 0);
+        for (std::size_t k = 0; k < fs.result.objects.size(); ++k) {
+            if (!still[k]) continue;
+            const TrackedObject& o = fs.result.objects[k];
+            for (std::size_t m = 0; m < fs.result.objects.size() && !drop[k]; ++m)
+                drop[k] = m != k && fs.result.objects[m].features >= o.features &&
+                          gap(fs.result.objects[m].bbox, o.bbox) > apart;
+        }
+        drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
+    }
+}
+
 void EgoMotionTracker::drop_feet(Frame& fs) {
     if (params_.feet_below_share > 0 && fs.prior_frame && fs.result.objects.size() >= 2) {
         // An object at another's feet (feet_below_share): the person's feet or shadow, tracked apart.
@@ -1614,6 +1654,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     if (params_.carry_members > 0) update_members(fs);
     drop_coasting(fs);
     drop_still_small(fs);
+    drop_still_slow(fs);
     drop_feet(fs);
     for (std::size_t j = 0; j < fs.members.size(); ++j) {
         for (int i : fs.members[j]) {

@@ -327,6 +327,8 @@ class EgoMotionTracker : public Tracker {
     void drop_coasting(Frame& fs);
     /// A small object that stayed on no change is static structure (still_small_max_features).
     void drop_still_small(Frame& fs);
+    /// A young small object none of whose corners moves is static structure (still_slow_max_residual_px).
+    void drop_still_slow(Frame& fs);
     /// An object at another's feet is its feet or shadow (feet_below_share).
     void drop_feet(Frame& fs);
     // Helpers of several stages.

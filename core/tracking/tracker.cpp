@@ -235,6 +235,8 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(still_small_apart_px, v)
     ERS_PARAM(still_small_young_age, i)
     ERS_PARAM(still_small_young_max_depth_m, v)
+    ERS_PARAM(still_slow_max_residual_px, v)
+    ERS_PARAM(still_slow_max_age, i)
     ERS_PARAM(coast_min_moving, i)
     ERS_PARAM(coast_moving_factor, v)
     ERS_PARAM(coast_moving_margin_px, v)

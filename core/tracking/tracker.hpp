@@ -452,6 +452,16 @@ struct TrackerParams {
     // -0.1 / 0 / -0.1.
     int still_small_young_age = 4;
     double still_small_young_max_depth_m = 8;
+    // Session 16, frames with the prior, > 0: a reported object of at most still_small_max_features
+    // features, reported for at most still_slow_max_age frames, none of whose corners moves more than this
+    // (px, after the background's motion) is not reported while another object at least as large lies more
+    // than still_small_apart_px from its box. The static slips the change rule leaves: a box's top edge
+    // against the sky or its end at the view's edge, where the motion-compensated difference shows change
+    // (parallax at the edge) but the LK corners move under a pixel or so; a true mover's corners do not
+    // all stay that still (its parts over the floor included). 0 = off.
+    double still_slow_max_residual_px =
+        1.5;  // session 16: seeds 1 / 21 / 61 +0.1 / +0.2 / +0.9 points, recall 0 / 0 / -0.2
+    int still_slow_max_age = 16;
     // Session 12, frames with the prior: a coasting object (no features this frame) is reported only while
     // its predicted box (grown by coast_moving_margin_px) holds at least this many corners that move now
     // (residual over coast_moving_factor x their mover threshold, or their window sum steadily over its

@@ -815,11 +815,11 @@ namespace {
 /// 1.2 px per frame (its residual is over the mover threshold, but a smooth texture shifted by about a
 /// pixel correlates with itself over the map's cells: no change). Summed over the frames from the 8th:
 /// {objects reported, of them centred on the small patch}.
-std::pair<int, int> still_small_reports(const TrackerParams& p, int from = 8) {
+std::pair<int, int> still_small_reports(const TrackerParams& p, int from = 8, float creep_px = 1.2f) {
     const cv::Mat bg = anchored_flat_background();
     auto camera = [](int) { return cv::Matx33d::eye(); };
     const std::vector<Patch> patches{{texture({56, 56}, 81, 1.2), {40, 40}, {3, 0}},
-                                     {texture({24, 24}, 82, 2.0), {200, 150}, {1.2f, 0}}};
+                                     {texture({24, 24}, 82, 2.0), {200, 150}, {creep_px, 0}}};
     EgoMotionTracker tracker(p);
     int reported = 0, on_small = 0;
     for (int i = 0; i < 20; ++i) {
@@ -854,6 +854,7 @@ TEST(EgoMotionStill, WithTheGyroAYoungSmallGroupOnNoChangeOnTheNearFloorIsNotRep
     // its centre lies on the floor nearer than still_small_young_max_depth_m (the patch: ~1.3 m).
     TrackerParams p;
     p.still_small_young_age = -1;
+    p.still_slow_max_residual_px = 0;  // it drops this patch too (below)
     const auto [old_all, old_small] = still_small_reports(p, 0);
     p.still_small_young_age = 4, p.still_small_young_max_depth_m = 8;
     const auto [young_all, young_small] = still_small_reports(p, 0);
@@ -863,4 +864,27 @@ TEST(EgoMotionStill, WithTheGyroAYoungSmallGroupOnNoChangeOnTheNearFloorIsNotRep
     EXPECT_EQ(young_small, 0);
     EXPECT_EQ(far_small, old_small);
     EXPECT_EQ(young_all - young_small, old_all - old_small) << "the large mover stays";
+}
+
+TEST(EgoMotionStill,
+     WithTheGyroAYoungSmallGroupWhoseCornersAllStayUnderAPixelAndAHalfIsNotReportedBesideAnother) {
+    // still_slow_max_residual_px: the change rules off (no detection counts as on no change), the small
+    // group creeping 1.0 px per frame is reported beside the large mover; with the rule at 1.5 px none of
+    // its corners moves that much and it is not reported while young; at 0.8 px (under its motion) it is.
+    TrackerParams p;
+    p.still_small_max_change = 0, p.still_small_young_age = -1;
+    p.still_slow_max_residual_px = 0;
+    const auto [off_all, off_small] = still_small_reports(p, 0, 1.0f);
+    p.still_slow_max_residual_px = 1.5, p.still_slow_max_age = 100;
+    const auto [on_all, on_small] = still_small_reports(p, 0, 1.0f);
+    p.still_slow_max_age = 8;  // older tracks are reported again
+    const auto [aged_all, aged_small] = still_small_reports(p, 0, 1.0f);
+    p.still_slow_max_residual_px = 0.8, p.still_slow_max_age = 100;
+    const auto [low_all, low_small] = still_small_reports(p, 0, 1.0f);
+    EXPECT_GE(off_small, 8) << "the creeping patch is a mover without the rule";
+    EXPECT_EQ(on_small, 0);
+    EXPECT_GT(aged_small, 0);
+    EXPECT_LT(aged_small, off_small);
+    EXPECT_EQ(low_small, off_small);
+    EXPECT_EQ(on_all - on_small, off_all - off_small) << "the large mover stays";
 }
