@@ -238,6 +238,8 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(upright_centre_band, v)
     ERS_PARAM(upright_centre_min_features, i)
     ERS_PARAM(upright_centre_margin_px, v)
+    ERS_PARAM(still_slow_max_residual_px, v)
+    ERS_PARAM(still_slow_max_age, i)
     ERS_PARAM(coast_min_moving, i)
     ERS_PARAM(coast_moving_factor, v)
     ERS_PARAM(coast_moving_margin_px, v)
