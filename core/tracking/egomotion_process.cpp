@@ -42,6 +42,24 @@ void drop_objects(std::vector<TrackedObject>& objects, std::vector<int>& det_to_
     objects = std::move(kept);
     for (int& d : det_to_obj) d = d >= 0 ? remap[d] : -1;
 }
+// Drops each object flagged in `still` while another object with at least as many features lies more than
+// `apart_px` from its box (the still-small rules: a lone still object may be the only mover, so it stays).
+void drop_still_beside_larger(std::vector<TrackedObject>& objects, std::vector<int>& det_to_obj,
+                              const std::vector<uchar>& still, double apart_px) {
+    const int apart = static_cast<int>(std::lround(apart_px));
+    auto gap = [](const cv::Rect& a, const cv::Rect& b) {
+        return std::max({a.x - (b.x + b.width), b.x - (a.x + a.width), a.y - (b.y + b.height),
+                         b.y - (a.y + a.height), 0});
+    };
+    std::vector<uchar> drop(objects.size(), 0);
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+        if (!still[k]) continue;
+        for (std::size_t m = 0; m < objects.size() && !drop[k]; ++m)
+            drop[k] = m != k && objects[m].features >= objects[k].features &&
+                      gap(objects[m].bbox, objects[k].bbox) > apart;
+    }
+    drop_objects(objects, det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
+}
 // The two parts of a split group, the one holding more of the object `key`'s members (key_of: corner ->
 // object) first: it keeps the key, the other starts a track of its own (key < 0: as they are).
 void members_first(const std::unordered_map<int, int>& key_of, int key, std::vector<int>& a,
@@ -1514,19 +1532,6 @@ void EgoMotionTracker::drop_still_small(Frame& fs) {
             if (now && (young || (h.count >= win && std::popcount(h.bits) >= params_.still_small_min_frames)))
                 still[static_cast<std::size_t>(k)] = 1;
         }
-        const int apart = static_cast<int>(std::lround(params_.still_small_apart_px));
-        auto gap = [](const cv::Rect& a, const cv::Rect& b) {
-            return std::max({a.x - (b.x + b.width), b.x - (a.x + a.width), a.y - (b.y + b.height),
-                             b.y - (a.y + a.height), 0});
-        };
-        std::vector<uchar> drop(fs.result.objects.size(), 0);
-        for (std::size_t k = 0; k < fs.result.objects.size(); ++k) {
-            if (!still[k]) continue;
-            const TrackedObject& o = fs.result.objects[k];
-            for (std::size_t m = 0; m < fs.result.objects.size() && !drop[k]; ++m)
-                drop[k] = m != k && fs.result.objects[m].features >= o.features &&
-                          gap(fs.result.objects[m].bbox, o.bbox) > apart;
-        }
         // Forget the objects that ended (those reported now, the dropped ones too, stay).
         if (still_history_.size() > 2 * fs.result.objects.size() + 8) {
             std::unordered_map<int, StillHistory> alive;
@@ -1534,7 +1539,7 @@ void EgoMotionTracker::drop_still_small(Frame& fs) {
                 if (auto it = still_history_.find(o.id); it != still_history_.end()) alive.emplace(*it);
             still_history_ = std::move(alive);
         }
-        drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
+        drop_still_beside_larger(fs.result.objects, fs.det_to_obj, still, params_.still_small_apart_px);
     }
 }
 
@@ -1561,20 +1566,7 @@ void EgoMotionTracker::drop_still_slow(Frame& fs) {
             }
             still[static_cast<std::size_t>(k)] = slow;
         }
-        const int apart = static_cast<int>(std::lround(params_.still_small_apart_px));
-        auto gap = [](const cv::Rect& a, const cv::Rect& b) {
-            return std::max({a.x - (b.x + b.width), b.x - (a.x + a.width), a.y - (b.y + b.height),
-                             b.y - (a.y + a.height), 0});
-        };
-        std::vector<uchar> drop(fs.result.objects.size(), 0);
-        for (std::size_t k = 0; k < fs.result.objects.size(); ++k) {
-            if (!still[k]) continue;
-            const TrackedObject& o = fs.result.objects[k];
-            for (std::size_t m = 0; m < fs.result.objects.size() && !drop[k]; ++m)
-                drop[k] = m != k && fs.result.objects[m].features >= o.features &&
-                          gap(fs.result.objects[m].bbox, o.bbox) > apart;
-        }
-        drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
+        drop_still_beside_larger(fs.result.objects, fs.det_to_obj, still, params_.still_small_apart_px);
     }
 }
 
