@@ -366,7 +366,21 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 if (sum == 0) sp.anchors = StairAnchors::FootOnly;
                 if (sum == recent) sp.anchors = StairAnchors::HiddenFootOnly;
             }
-            const StairEstimate s = estimate_stairs(in.frame, roi, in.intrinsics, pose, d / base_scale, sp);
+            StairEstimate s = estimate_stairs(in.frame, roi, in.intrinsics, pose, d / base_scale, sp);
+            if (detector_roi && params_.box_stair_refit_steps >= 0 && s.ok && s.edge_rows.size() >= 4) {
+                // The box reaches above the flight: fit again on the box cut near the flight's top.
+                const std::size_t n = s.edge_rows.size();
+                const double top_nose = s.edge_rows[n - 1], step_px = s.edge_rows[n - 3] - top_nose;
+                const int bottom = roi.y + roi.height;
+                const int top =
+                    static_cast<int>(std::floor(top_nose - params_.box_stair_refit_steps * step_px));
+                if (std::isfinite(top_nose) && std::isfinite(step_px) && top > roi.y && bottom - top >= 8) {
+                    const cv::Rect cut(roi.x, top, roi.width, bottom - top);
+                    const StairEstimate again =
+                        estimate_stairs(in.frame, cut, in.intrinsics, pose, d / base_scale, sp);
+                    if (again.ok) s = again;
+                }
+            }
             out.stair_fit = true;
             out.stair_segments = static_cast<int>(s.segments.size());
             out.stair_score = s.score;

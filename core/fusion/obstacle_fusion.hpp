@@ -129,6 +129,13 @@ struct ObstacleFusionParams {
                                                 // riser's foot without an edge (StairEstimate::
                                                 // first_riser_hidden), the camera's base edge is taken as the
                                                 // first nose, at the riser's height, not on the floor
+    /// RoiKind::Detector, stairs: the box's top lies up to ~45 px above the flight's (a context square; the
+    /// flight at 2 m is 35-60 px tall), so the fit's profile held the background above the landing. The
+    /// stair fit runs again on the box cut at its first fit's top nose less this many of that fit's steps
+    /// (in rows: the spacing of its two top noses), when that cuts something off (negative: off). With the
+    /// recogniser, stairs-ahead seeds 1-8: tread p90 2.44 -> 1.68 cm, the fit's cost about doubles
+    /// (docs/fusion.md, session 16, fus19).
+    double box_stair_refit_steps = 1.0;
 };
 
 struct ObstacleFusionInput {

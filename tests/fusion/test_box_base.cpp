@@ -72,3 +72,30 @@ TEST(BoxBase, RecogniserRoiDistanceWithinToleranceAtP90) {
             }
     }
 }
+
+// The recogniser's box reaches up to ~45 px above a flight (a context square; the flight at 2 m is 35-60 px
+// tall), so the stair fit's profile held the background above its landing: stairs-ahead 1 and 7 gave tread
+// p90 2.39 / 2.96 cm with the box against 0.11 / 2.96 cm on the truth's ROI. The fit now runs again on the
+// box cut one step above its first fit's top nose (ObstacleFusionParams::box_stair_refit_steps).
+TEST(BoxBase, StairFitOnTheBoxCutAtTheFlightsTop) {
+    for (const int seed : {1, 7}) {
+        double p90[2] = {0, 0};
+        for (const bool refit : {false, true}) {
+            pipeline::FusionEvaluationParams p;
+            p.scenarios = {"stairs-ahead"};
+            p.seeds = 1;
+            p.first_seed = seed;
+            p.use_recognizer = true;
+            p.fusion.box_stair_refit_steps = refit ? 1.0 : -1.0;
+            auto e = pipeline::evaluate_fusion(p);
+            ASSERT_TRUE(e) << e.error().what();
+            for (const auto& r : e->rows)
+                if (r.quantity == "tread" && r.obstacle == "stairs" && r.source == "vision") {
+                    EXPECT_GT(r.n, 150) << "seed " << seed;
+                    p90[refit] = r.p90;
+                }
+        }
+        EXPECT_GT(p90[0], 2.0) << "seed " << seed << ": the box's background no longer hurts the fit";
+        EXPECT_LT(p90[1], 2.0) << "seed " << seed;  // cm (was 2.39 / 2.96)
+    }
+}
