@@ -26,6 +26,7 @@ void DistanceFilter::reset() {
 }
 
 void DistanceFilter::initialise(double t, double d, double sd) {
+    ++starts_;
     initialised_ = true;
     t_ = t;
     last_accept_t_ = t;

@@ -66,6 +66,8 @@ class DistanceFilter {
     /// Forgets the obstacle (a new one will start afresh).
     void reset();
     bool initialised() const { return initialised_; }
+    /// How many times the track was started (a first reading, or a restart after its readings disagreed).
+    int starts() const { return starts_; }
     const FusedDistance& estimate() const { return estimate_; }
     const DistanceFilterParams& params() const { return params_; }
     /// The noise model of a source.
@@ -81,6 +83,7 @@ class DistanceFilter {
     double t_ = 0.0;
     double last_accept_t_ = 0.0;
     int rejection_streak_ = 0;
+    int starts_ = 0;
     Eigen::Vector2d x_{0, 0};  // distance (m), rate (m/s)
     Eigen::Matrix2d P_ = Eigen::Matrix2d::Identity();
     FusedDistance estimate_;

@@ -23,6 +23,7 @@ void ObstacleFusion::reset() {
 void ObstacleFusion::forget_track() {
     filter_.reset();
     camera_disagreements_ = 0;
+    camera_readings_ = 0;
     history_.clear();
     stair_frames_ = 0;
     track_class_ = ObstacleClass::None;
@@ -303,7 +304,9 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         }
         std::vector<DistanceMeasurement> readings = out.measurements;
         bool held_back = false;
-        if (detector_roi && params_.box_camera_patience > 0 && filter_.initialised()) {
+        bool restarted = false;  // the patience ran out: the track starts afresh from the camera
+        if (detector_roi && params_.box_camera_patience > 0 && filter_.initialised() &&
+            camera_readings_ >= params_.box_camera_patience_after) {
             // The box's camera reading that disagrees with the track is held back for a while (see
             // box_camera_patience); a reading that agrees ends the streak.
             const FusedDistance predicted = filter_.predict(in.t);
@@ -329,10 +332,17 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 } else {
                     filter_.reset();
                     camera_disagreements_ = 0;
+                    camera_readings_ = 0;
+                    restarted = true;
                 }
             }
         }
+        const int starts = filter_.starts();
+        const bool was_initialised = filter_.initialised();
         v.distance = filter_.update(in.t, readings);
+        if (params_.clear_geometry_on_restart && filter_.starts() != starts && (was_initialised || restarted))
+            history_.clear();
+        if (v.distance.used & static_cast<std::uint8_t>(DistanceSource::Camera)) ++camera_readings_;
         if (held_back) v.distance.rejected |= static_cast<std::uint8_t>(DistanceSource::Camera);
         if (v.distance.valid && params_.distance_sd_floor_relative > 0)
             v.distance.sd_m =

@@ -136,6 +136,18 @@ struct ObstacleFusionParams {
     /// recogniser, stairs-ahead seeds 1-8: tread p90 2.44 -> 1.68 cm, the fit's cost about doubles
     /// (docs/fusion.md, session 16, fus19).
     double box_stair_refit_steps = 1.0;
+    /// RoiKind::Detector: the patience (box_camera_patience) holds back camera readings only once the
+    /// track took this many (0: from its first, as before). A track that starts on an outlier (the box's
+    /// base on a wrong edge) otherwise keeps it for box_camera_patience frames against every right reading:
+    /// with session 16's evidence keys a run's first box is held back, so stairs-ahead 8 started on frame
+    /// 1's outlier (1.37 m, truth 1.98) and kept it 15 frames. Off: measured with the evidence bundle only.
+    int box_camera_patience_after = 0;
+    /// The distance track restarts inside one obstacle's track (patience run out, or the filter's readings
+    /// disagreed): the geometry's window (stair fits, the ramp's echoes relative to the foot) was made at
+    /// the old distance and is cleared. With 3 above, seeds 1-8: evidence bundle riser p90 3.01 -> 0.63 cm,
+    /// slope angle 4.36 -> 1.86 deg; shipped bundle slope angle 1.79 -> 1.58 deg on 47 % of the frames (49);
+    /// not measured on wall-ahead or seeds 9-16, so off (docs/fusion.md, session 16, fus19).
+    bool clear_geometry_on_restart = false;
 };
 
 struct ObstacleFusionInput {
@@ -201,6 +213,7 @@ class ObstacleFusion {
     ObstacleClass track_majority() const;
     void forget_track();
     int camera_disagreements_ = 0;  // frames in a row whose box camera reading the track held back
+    int camera_readings_ = 0;       // camera readings the current track took
     int stair_frames_ = 0;          // frames of the current stairs track (stair_fit_every)
     int stair_fits_ = 0;            // stair fits run (stair_anchor_recheck)
     std::deque<std::pair<double, std::uint32_t>> step_times_;  // (t, count) where the step counter rose

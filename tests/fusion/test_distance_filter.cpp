@@ -97,6 +97,17 @@ TEST(DistanceFilter, NewObstacleReinitialisesAfterPersistentDisagreement) {
     EXPECT_NEAR(d.distance_m, 0.8, 0.05);
 }
 
+// Fusion clears the geometry's window when the track restarts (ObstacleFusionParams::
+// clear_geometry_on_restart): the filter counts its starts, the first reading's and a re-initialisation's.
+TEST(DistanceFilter, CountsItsStarts) {
+    DistanceFilter f;
+    EXPECT_EQ(f.starts(), 0);
+    for (int i = 0; i < 10; ++i) f.update(i / 30.0, {{DistanceSource::Camera, 2.0, 0.02}});
+    EXPECT_EQ(f.starts(), 1);
+    for (int i = 10; i < 20; ++i) f.update(i / 30.0, {{DistanceSource::Camera, 0.8, 0.02}});
+    EXPECT_EQ(f.starts(), 2);
+}
+
 TEST(DistanceFilter, PredictionGrowsUncertainty) {
     DistanceFilter f;
     const auto a = f.update(0.0, {{DistanceSource::Camera, 1.0, 0.02}});
