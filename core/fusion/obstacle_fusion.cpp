@@ -382,9 +382,11 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 const std::size_t n = s.edge_rows.size();
                 const double top_nose = s.edge_rows[n - 1], step_px = s.edge_rows[n - 3] - top_nose;
                 const int bottom = roi.y + roi.height;
-                const int top =
-                    static_cast<int>(std::floor(top_nose - params_.box_stair_refit_steps * step_px));
-                if (std::isfinite(top_nose) && std::isfinite(step_px) && top > roi.y && bottom - top >= 8) {
+                const double cut_row = top_nose - params_.box_stair_refit_steps * step_px;
+                const int top = std::isfinite(cut_row) && cut_row > roi.y && cut_row < bottom
+                                    ? static_cast<int>(std::floor(cut_row))
+                                    : roi.y;  // no finite row inside the box: nothing to cut
+                if (top > roi.y && bottom - top >= 8) {
                     const cv::Rect cut(roi.x, top, roi.width, bottom - top);
                     const StairEstimate again =
                         estimate_stairs(in.frame, cut, in.intrinsics, pose, d / base_scale, sp);
