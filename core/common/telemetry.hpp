@@ -21,6 +21,9 @@ struct Telemetry {
     std::uint32_t step_count = 0;
     double battery_v = 7.4;
     bool walking = false;
+    /// The robot stopped against something in its way (a bump): the motion it was told cannot be carried
+    /// out. Cleared by its next motion command.
+    bool blocked = false;
 };
 
 }  // namespace ers

@@ -44,6 +44,7 @@ void Decision::reset() {
     mover_in_path_ = false;
     mover_distance_m_ = kNaN;
     recent_.clear();
+    blocked_stop_ = false;
 }
 
 Verdict Decision::voted(const Verdict& newest) const {
@@ -120,8 +121,35 @@ Command Decision::make_command(Action a, const Verdict& v) const {
     return c;
 }
 
+std::optional<Command> Decision::when_blocked(const Verdict& v) {
+    const bool avoiding = current_.action == Action::AvoidLeft || current_.action == Action::AvoidRight;
+    const bool advancing = current_.action == Action::Walk || current_.action == Action::ClimbStairs ||
+                           current_.action == Action::ClimbSlope;
+    // issued_frames_ + 1: this frame counts, as it does in update().
+    if (!advancing && !(avoiding && issued_frames_ + 1 >= params_.blocked_settle_frames)) return std::nullopt;
+    candidate_frames_ = 0;
+    quiet_frames_ = 0;
+    issued_frames_ = 0;
+    current_class_ = ObstacleClass::Wall;
+    if (avoiding && current_.renewal >= params_.avoid_max_renewals) {
+        blocked_stop_ = true;
+        current_ = make_command(Action::Stop, v);
+        current_.reason = "blocked after every turn: stopped for the operator";
+        return current_;
+    }
+    if (avoiding) {
+        ++current_.renewal;
+    } else {
+        const Action a = last_free_side_ == FreeSide::Right ? Action::AvoidRight : Action::AvoidLeft;
+        current_ = make_command(a, v);
+    }
+    current_.distance_m = kNaN;  // against it: the verdict's distance is what missed it
+    current_.reason = "blocked: the robot stopped against something ahead";
+    return current_;
+}
+
 Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mover_in_path,
-                         double mover_distance_m) {
+                         double mover_distance_m, bool robot_blocked) {
     if (free_side != FreeSide::Unknown) last_free_side_ = free_side;
     mover_in_path_ = mover_in_path;
     mover_distance_m_ = mover_distance_m;
@@ -141,6 +169,9 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
         c.manual = true;
         return c;
     }
+    if (blocked_stop_) return current_;
+    if (robot_blocked && params_.avoid_when_blocked)
+        if (auto c = when_blocked(verdict_in)) return *c;
     Verdict verdict = override_.forced_class ? verdict_in : voted(verdict_in);
     if (override_.forced_class) {
         verdict.cls = *override_.forced_class;

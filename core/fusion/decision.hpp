@@ -49,6 +49,7 @@ struct OperatorOverride {
     bool manual = false;                        // the operator drives: `manual_action` is the command
     Action manual_action = Action::Stop;        // in manual mode
     std::optional<ObstacleClass> forced_class;  // replaces the recogniser's class (autonomous mode)
+    bool operator==(const OperatorOverride&) const = default;
 };
 
 struct DecisionParams {
@@ -78,6 +79,16 @@ struct DecisionParams {
     /// 0: never. An avoid is not released (by its wall seen far) before this many frames either.
     int avoid_renew_frames = 45;
     int avoid_max_renewals = 3;
+    /// The robot reports that it stopped against something in its way (Telemetry::blocked): whatever the
+    /// verdict says, it cannot go on. An advance (walk, climb) is then turned into an avoid to the free side
+    /// at once, as for a wall at contact; an avoid in force is renewed (the robot turns once more) when it
+    /// is blocked again at least `blocked_settle_frames` after it was issued (earlier reports are the same
+    /// bump, sent before the robot heard the avoid), at most `avoid_max_renewals` times, then it stops for
+    /// the operator (latched until the operator's overrides change). Without this a robot that walked into a
+    /// flight it was told was a slope stood against it for minutes while the decision, seeing the wall of a
+    /// box 2 m off, told it to walk.
+    bool avoid_when_blocked = true;
+    int blocked_settle_frames = 15;
     // While an avoid or climb is in force, another avoid / climb is not taken up (the manoeuvre is finished
     // first); a stop (a mover in the path, an override) still is.
 };
@@ -89,11 +100,16 @@ class Decision {
     /// One frame: the verdict, the free side for avoiding, and whether a moving object blocks the path
     /// (with the nearest such mover's distance, for the command's reason). Returns the command in force
     /// after this frame.
+    /// `robot_blocked`: the newest telemetry's Telemetry::blocked (see DecisionParams::avoid_when_blocked).
     Command update(const Verdict& verdict, FreeSide free_side = FreeSide::Unknown, bool mover_in_path = false,
-                   double mover_distance_m = kNaN);
+                   double mover_distance_m = kNaN, bool robot_blocked = false);
 
     /// The operator's overrides; they take effect on the next update() and always win.
-    void set_override(const OperatorOverride& o) { override_ = o; }
+    /// A change of them also lifts a stop latched by avoid_when_blocked.
+    void set_override(const OperatorOverride& o) {
+        if (!(o == override_)) blocked_stop_ = false;
+        override_ = o;
+    }
     const OperatorOverride& override_state() const { return override_; }
 
     /// The action the verdict alone would ask for on this frame (no hysteresis, no vote, no override).
@@ -107,6 +123,8 @@ class Decision {
 
   private:
     Command make_command(Action a, const Verdict& v) const;
+    /// The command in force when the robot reports itself blocked; nullopt: the rule does not apply.
+    std::optional<Command> when_blocked(const Verdict& v);
 
     DecisionParams params_;
     OperatorOverride override_;
@@ -120,6 +138,7 @@ class Decision {
     ObstacleClass current_class_ = ObstacleClass::None;  // the class the current command acts on
     FreeSide last_free_side_ = FreeSide::Unknown;
     std::deque<Verdict> recent_;  // the last class_window verdicts, newest last
+    bool blocked_stop_ = false;   // blocked after every turn: stopped until the operator acts
 };
 
 }  // namespace ers::fusion

@@ -498,7 +498,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         if (m.in_path && (std::isnan(nearest_in_path) || m.distance_m < nearest_in_path))
             nearest_in_path = m.distance_m;
     out.mover_in_path = std::isfinite(nearest_in_path);
-    out.command = decision_.update(v, out.free_side, out.mover_in_path, nearest_in_path);
+    out.command =
+        decision_.update(v, out.free_side, out.mover_in_path, nearest_in_path, latest && latest->blocked);
     return out;
 }
 

@@ -278,6 +278,7 @@ Telemetry to_message(const ers::Telemetry& t, std::uint16_t status_flags) {
     m.status_flags = status_flags;
     if (t.walking) m.status_flags |= status::kWalking;
     if (t.battery_v < 6.8) m.status_flags |= status::kBatteryLow;
+    if (t.blocked) m.status_flags |= status::kBlocked;
     return m;
 }
 
@@ -295,6 +296,7 @@ ers::Telemetry from_message(const Telemetry& m) {
     t.step_count = m.step_count;
     t.battery_v = m.battery_mv / 1000.0;
     t.walking = (m.status_flags & status::kWalking) != 0;
+    t.blocked = (m.status_flags & status::kBlocked) != 0;
     // True values are unknown on the host side: NaN, not a copy of the measurement.
     t.ultrasonic_true_m = t.infrared_true_m = std::numeric_limits<double>::quiet_NaN();
     for (double& g : t.gyro_true_rad_s) g = std::numeric_limits<double>::quiet_NaN();

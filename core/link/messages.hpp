@@ -60,6 +60,7 @@ constexpr std::uint16_t kFailSafe = 1u << 3;       // stopped because the host's
 constexpr std::uint16_t kManualMode = 1u << 4;
 constexpr std::uint16_t kHostLinkUp = 1u << 5;  // the robot hears the host's heartbeat
 constexpr std::uint16_t kBatteryLow = 1u << 6;  // below 6.8 V
+constexpr std::uint16_t kBlocked = 1u << 7;  // stopped against something in its way (ers::Telemetry::blocked)
 }  // namespace status
 
 /// 20 Hz robot to host: the sensors of paper 2.1. Distances NaN = no echo / out of range.

@@ -129,6 +129,7 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
             run.first_action_truth_m = run.first_action_estimate_m = run.bump_truth_m = fusion::kNaN;
             double z0 = fusion::kNaN;
             std::string last_action;
+            std::uint32_t bumps_before = robot.bumps();
             while (auto r = p.step()) {
                 const sim::FrameTruth& t = *r->truth;
                 if (run.frames == 0) {
@@ -151,7 +152,10 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
                 }
                 // The camera's own height follows the gait's bob (a few cm); the climb is what stays.
                 run.rise_m = std::max(run.rise_m, t.camera.position.z() - z0 - 0.02);
-                const bool bumped = robot.bumped();
+                // Counted, not only read off bumped(): the decision's answer to the robot's blocked report
+                // clears that within the frame.
+                const bool bumped = robot.bumped() || robot.bumps() > bumps_before;
+                bumps_before = robot.bumps();
                 if (bumped && !run.bumped) {
                     run.bumped = true;
                     run.bump_frame = r->frame;

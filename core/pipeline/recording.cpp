@@ -22,6 +22,7 @@ Json telemetry_to_json(const Telemetry& t) {
     o["step_count"] = static_cast<unsigned>(t.step_count);
     o["battery_v"] = t.battery_v;
     o["walking"] = t.walking;
+    o["blocked"] = t.blocked;
     return o;
 }
 

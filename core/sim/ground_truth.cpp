@@ -87,6 +87,7 @@ Json to_json(const Telemetry& s) {
     j["step_count"] = static_cast<unsigned long>(s.step_count);
     j["battery_v"] = s.battery_v;
     j["walking"] = s.walking;
+    j["blocked"] = s.blocked;
     return j;
 }
 
@@ -107,6 +108,7 @@ Telemetry telemetry_from_json(const Json& j) {
     s.step_count = static_cast<std::uint32_t>(j.at("step_count").as_number(0));
     s.battery_v = j.at("battery_v").as_number(0);
     s.walking = j.at("walking").as_bool(false);
+    s.blocked = j.at("blocked").as_bool(false);  // absent in files written before session 17
     return s;
 }
 

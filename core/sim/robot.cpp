@@ -92,6 +92,7 @@ struct SimulatedRobot::Impl {
         out.step_count = s.steps;
         out.battery_v = 8.2 - 0.8 * std::min(1.0, t / 1800.0);  // a 2S pack draining over half an hour
         out.walking = s.walking;
+        out.blocked = s.bumped;
         return out;
     }
 };
@@ -182,6 +183,9 @@ bool SimulatedRobot::walking() const {
 }
 bool SimulatedRobot::bumped() const {
     return impl_->state_at(impl_->now).bumped;
+}
+std::uint32_t SimulatedRobot::bumps() const {
+    return impl_->state_at(impl_->now).bumps;
 }
 double SimulatedRobot::time() const {
     return impl_->now;

@@ -60,6 +60,9 @@ class SimulatedRobot {
     /// The base was stopped by something in the way (a wall, a box, stairs or a slope it was not told to
     /// climb) and has not been commanded since.
     bool bumped() const;
+    /// Bumps so far. A bump is cleared by the next command (Telemetry::blocked tells the host, which may
+    /// answer within the same frame), so whoever scores a run counts these, not bumped() after the frame.
+    std::uint32_t bumps() const;
 
     double time() const;
     const Scenario& scenario() const;

@@ -181,6 +181,7 @@ BaseState MotionModel::step(const BaseState& in) const {
     const double ny = s.y + (forward * sn + lateral * c) * a * dt;
     s.yaw = std::remainder(yaw, 2 * M_PI);
     if ((nx != s.x || ny != s.y) && blocked(in, nx, ny)) {
+        if (!s.bumped) ++s.bumps;
         s.bumped = true;
         s.kind = K::Stop;
         s.walking = false;

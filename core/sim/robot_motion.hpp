@@ -24,6 +24,7 @@ struct BaseState {
     double amplitude = 0.0;   // 0 standing .. 1 walking: gait motion and speed ramp with it
     bool walking = false;     // the legs are told to step
     bool bumped = false;      // stopped by something in the way
+    std::uint32_t bumps = 0;  // bumps so far (a command clears `bumped`, not this)
     std::uint32_t steps = 0;  // heel strikes so far
     // The command being carried out.
     MotionCommand::Kind kind = MotionCommand::Kind::Stop;

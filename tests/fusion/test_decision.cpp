@@ -232,3 +232,56 @@ TEST(Decision, ActionNamesRoundTrip) {
         EXPECT_EQ(action_from_string(to_string(a)), a);
     EXPECT_FALSE(action_from_string("fly").has_value());
 }
+
+// The robot reports a bump while the decision, from a verdict that missed the obstacle, tells it to walk or
+// climb: it turns away at once, turns once more only on a bump after its turn had time to start, and after
+// avoid_max_renewals turns it stops until the operator acts.
+TEST(Decision, ABlockedRobotTurnsAwayThenStopsForTheOperator) {
+    DecisionParams p;
+    Decision dec(p);
+    const Verdict far_wall = verdict(ObstacleClass::Wall, 2.07);
+    for (int i = 0; i < 5; ++i) ASSERT_EQ(dec.update(far_wall, FreeSide::Right).action, Action::Walk);
+    Command c = dec.update(far_wall, FreeSide::Right, false, NAN, true);
+    EXPECT_EQ(c.action, Action::AvoidRight);
+    EXPECT_EQ(c.renewal, 0);
+    EXPECT_EQ(c.reason, "blocked: the robot stopped against something ahead");
+    EXPECT_TRUE(std::isnan(c.distance_m));
+    // The same bump, reported until the robot heard the avoid: nothing more.
+    for (int i = 1; i < p.blocked_settle_frames; ++i)
+        EXPECT_EQ(dec.update(far_wall, FreeSide::Right, false, NAN, true).renewal, 0);
+    for (int k = 1; k <= p.avoid_max_renewals; ++k) {
+        c = dec.update(far_wall, FreeSide::Right, false, NAN, true);
+        EXPECT_EQ(c.action, Action::AvoidRight);
+        EXPECT_EQ(c.renewal, k);
+        for (int i = 1; i < p.blocked_settle_frames; ++i) dec.update(far_wall, FreeSide::Right);
+    }
+    c = dec.update(far_wall, FreeSide::Right, false, NAN, true);
+    EXPECT_EQ(c.action, Action::Stop);
+    EXPECT_EQ(c.reason, "blocked after every turn: stopped for the operator");
+    // Latched: the robot is no longer blocked (it heard the stop), the verdict asks for nothing, still stop.
+    for (int i = 0; i < 40; ++i)
+        EXPECT_EQ(dec.update(verdict(ObstacleClass::None, NAN)).action, Action::Stop);
+    // The operator acts (here: forces a verdict, then lifts it): the latch is gone.
+    OperatorOverride o;
+    o.forced_class = ObstacleClass::None;
+    dec.set_override(o);
+    dec.update(verdict(ObstacleClass::None, NAN));
+    dec.set_override({});
+    for (int i = 0; i < 5; ++i) c = dec.update(verdict(ObstacleClass::None, NAN));
+    EXPECT_EQ(c.action, Action::Walk);
+}
+
+TEST(Decision, ABlockedClimbTurnsAwayAndTheRuleCanBeSwitchedOff) {
+    Decision dec;
+    for (int i = 0; i < 5; ++i) dec.update(verdict(ObstacleClass::Stairs, 0.5), FreeSide::Left);
+    ASSERT_EQ(dec.current().action, Action::ClimbStairs);
+    EXPECT_EQ(dec.update(verdict(ObstacleClass::Stairs, 0.3), FreeSide::Left, false, NAN, true).action,
+              Action::AvoidLeft);
+
+    DecisionParams off;
+    off.avoid_when_blocked = false;
+    Decision plain(off);
+    for (int i = 0; i < 5; ++i) plain.update(verdict(ObstacleClass::Stairs, 0.5));
+    EXPECT_EQ(plain.update(verdict(ObstacleClass::Stairs, 0.3), FreeSide::Left, false, NAN, true).action,
+              Action::ClimbStairs);
+}

@@ -105,6 +105,20 @@ TEST(Messages, TelemetryConversionKeepsTheSensors) {
     EXPECT_FLOAT_EQ(static_cast<float>(back.ultrasonic_m), 0.75f);
     EXPECT_EQ(back.step_count, 12u);
     EXPECT_TRUE(back.walking);
+    EXPECT_FALSE(back.blocked);
+    EXPECT_FALSE(m.status_flags & status::kBlocked);
+}
+
+// A bump travels as status bit 7, beside the other flags, and comes back as Telemetry::blocked.
+TEST(Messages, ABlockedRobotSaysSoInItsStatusFlags) {
+    ers::Telemetry t;
+    t.blocked = true;
+    const auto m = to_message(t, status::kHostLinkUp);
+    EXPECT_EQ(m.status_flags, status::kBlocked | status::kHostLinkUp);
+    EXPECT_EQ(status::kBlocked, 0x80);
+    const auto back = from_message(m);
+    EXPECT_TRUE(back.blocked);
+    EXPECT_FALSE(back.walking);
 }
 
 }  // namespace

@@ -158,6 +158,14 @@ TEST(SimulatedRobot, WalksAtStrideTimesFrequencyAndStopsAtAWall) {
     EXPECT_FALSE(robot.walking());
     EXPECT_LT(robot.camera_pose().position.x(), 0.6 - 0.05);  // bumped, did not walk through
     EXPECT_GT(robot.camera_pose().position.x(), 0.35);
+    // It says so in its telemetry, until it is told to move again.
+    EXPECT_TRUE(robot.bumped());
+    EXPECT_TRUE(robot.telemetry_now().blocked);
+    EXPECT_EQ(robot.bumps(), 1u);
+    robot.command({MotionCommand::Kind::Stop, 0.0});
+    robot.next_frame();
+    EXPECT_FALSE(robot.telemetry_now().blocked);
+    EXPECT_EQ(robot.bumps(), 1u);  // the count stays for whoever scores the run
 }
 
 TEST(SimulatedRobot, CommandsTurnStopAndClimb) {

@@ -72,7 +72,13 @@ RobotLink::RobotLink(QObject* parent) : QObject(parent), link_(this) {
     qRegisterMetaType<ers::Telemetry>();
     qRegisterMetaType<ers::ui::LinkStatus>();
     connect(&link_, &transport::RobotLink::telemetryReceived, this,
-            [this](const ers::Telemetry& t, const link::Telemetry&) { emit telemetryReceived(t); });
+            [this](const ers::Telemetry& t, const link::Telemetry&) {
+                // A bump is news for the operator: once per bump, not on every sample that repeats it.
+                if (t.blocked && !blocked_)
+                    emit message(tr("Robot blocked: it stopped against something in its way"), true);
+                blocked_ = t.blocked;
+                emit telemetryReceived(t);
+            });
     connect(&link_, &transport::RobotLink::heartbeatReceived, this,
             [this](const link::Heartbeat& hb) { robot_state_ = robot_state_text(hb.state); });
     connect(&link_, &transport::RobotLink::linkStateChanged, this, [this](link::LinkState s) {
@@ -174,6 +180,7 @@ void RobotLink::close() {
     robot_.reset();
     have_last_action_ = false;
     robot_state_.clear();
+    blocked_ = false;
     if (was_wanted) emit statusChanged(status());
 }
 
@@ -201,6 +208,7 @@ LinkStatus RobotLink::status() const {
         s.rx_bytes_per_s = c.rx_bytes_per_s;
     }
     s.robot_state = robot_state_;
+    if (blocked_ && !s.robot_state.isEmpty()) s.robot_state += tr(" (blocked)");
     return s;
 }
 

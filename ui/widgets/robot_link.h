@@ -81,6 +81,7 @@ class RobotLink : public QObject {
     QString endpoint_;
     QTimer status_timer_;
     QString robot_state_;
+    bool blocked_ = false;  // the newest telemetry's Telemetry::blocked
     fusion::Action last_action_ = fusion::Action::Walk;
     bool have_last_action_ = false;
     int last_renewal_ = 0;  // Command::renewal of the last command sent (a renewed avoid is sent again)
