@@ -1579,6 +1579,30 @@ void EgoMotionTracker::drop_feet(Frame& fs) {
     }
 }
 
+void EgoMotionTracker::drop_below_part(Frame& fs) {
+    if (params_.below_part_max_dv_px <= 0 || !fs.prior_frame || fs.result.objects.size() < 2) return;
+    // A flat part wholly below a larger co-moving one (below_part_max_dv_px): the feet or the shadow of a
+    // person whose body or legs are another object. Every object is tested against the frame's objects
+    // as reported so far (one pass, then the drops).
+    const auto& objs = fs.result.objects;
+    const double dv2 = params_.below_part_max_dv_px * params_.below_part_max_dv_px;
+    std::vector<uchar> drop(objs.size(), 0);
+    for (std::size_t b = 0; b < objs.size(); ++b) {
+        const cv::Rect& B = objs[b].bbox;
+        if (B.width < params_.below_part_min_aspect * B.height) continue;
+        for (std::size_t a = 0; a < objs.size() && !drop[b]; ++a) {
+            const cv::Rect& A = objs[a].bbox;
+            if (a == b || objs[a].features <= 0 ||
+                (objs[a].features <= objs[b].features && A.area() <= B.area()))
+                continue;
+            const cv::Point2f dv = objs[a].velocity - objs[b].velocity;
+            drop[b] = A.x < B.x + B.width && B.x < A.x + A.width &&
+                      B.y >= A.y + A.height - params_.below_part_tol_px && dv.x * dv.x + dv.y * dv.y <= dv2;
+        }
+    }
+    drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
+}
+
 TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     const auto t0 = std::chrono::steady_clock::now();
     Frame fs(frame);
@@ -1630,6 +1654,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     drop_still_small(fs);
     drop_still_slow(fs);
     drop_feet(fs);
+    drop_below_part(fs);
     for (std::size_t j = 0; j < fs.members.size(); ++j) {
         for (int i : fs.members[j]) {
             fs.result.flow[i].cluster = fs.det_to_obj[j];

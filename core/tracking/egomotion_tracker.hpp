@@ -333,6 +333,9 @@ class EgoMotionTracker : public Tracker {
     void drop_still_slow(Frame& fs);
     /// An object at another's feet is its feet or shadow (feet_below_share).
     void drop_feet(Frame& fs);
+    /// A flat object below a larger one that moves with it is that one's feet or shadow
+    /// (below_part_max_dv_px).
+    void drop_below_part(Frame& fs);
     // Helpers of several stages.
     /// The change map over these cells (all with an empty rect), on frames where it can be made.
     void make_change(Frame& fs, cv::Rect roi_cells);

@@ -498,6 +498,16 @@ struct TrackerParams {
     double floor_group_tracked_share = 0;  // > 0: ... unless this share of its corners are a confirmed
                                            // object's members (carry_members: a tracked ball rolls on)
     double feet_min_aspect = 0;  // ... and the other is upright: height >= this x width (one person)
+    // Session 17, frames with the prior, > 0: a reported object that lies flat (width >=
+    // below_part_min_aspect x height) wholly below another one (its top at most below_part_tol_px above the
+    // other's bottom), their x ranges overlapping, is not reported while the two move together (Kalman
+    // velocities within this, px per frame) and the other is larger (more features or a larger box): a
+    // person's feet or shadow tracked as a part of its own under the person's body or legs, whose centre lies
+    // below the person's box. The feet rule above misses them when the upper part is itself only a part of
+    // the person (its height is small). 0 = off.
+    double below_part_max_dv_px = 0;
+    double below_part_tol_px = 10;
+    double below_part_min_aspect = 1.0;
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

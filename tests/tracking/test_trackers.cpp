@@ -919,3 +919,46 @@ TEST(EgoMotionStill,
     EXPECT_EQ(low_small, off_small);
     EXPECT_EQ(on_all - on_small, off_all - off_small) << "the large mover stays";
 }
+
+TEST(EgoMotionBelow, WithTheGyroAFlatPartBelowALargerOneMovingWithItIsNotReported) {
+    // below_part_max_dv_px: an upright patch (a person's body) and, 50 px below its bottom, a wide low
+    // patch moving with it (the feet or the shadow, tracked as a part of its own: too far below for the
+    // feet rule). With the rule the low part is not reported; the upright one is, as without. A low part
+    // that moves the other way (another object) and an upright one below stay.
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const Patch body{texture({40, 80}, 95, 1.2), {60, 20}, {3, 0}};
+    auto reports = [&](double max_dv, const Patch& low) {  // {frames with the body, with the low part}
+        TrackerParams p;
+        p.below_part_max_dv_px = max_dv, p.below_part_tol_px = 10, p.below_part_min_aspect = 1.0;
+        EgoMotionTracker tracker(p);
+        int on_body = 0, on_low = 0;
+        for (int i = 0; i < 16; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(render(bg, camera, {body, low}, i));
+            if (i < 6) continue;
+            auto box = [&](const Patch& q) {
+                return cv::Rect2f(q.origin + q.velocity * static_cast<float>(i),
+                                  cv::Size2f(q.texture.size()));
+            };
+            bool b = false, l = false;
+            for (const auto& o : r.objects)
+                b = b || box(body).contains(o.centre), l = l || box(low).contains(o.centre);
+            on_body += b, on_low += l;
+        }
+        return std::pair<int, int>{on_body, on_low};
+    };
+    const Patch feet{texture({70, 20}, 96, 1.2), {45, 150}, {3, 0}};
+    const auto [body_off, feet_off] = reports(0, feet);
+    const auto [body_on, feet_on] = reports(6, feet);
+    ASSERT_GE(feet_off, 6) << "the low part is an object of its own without the rule";
+    ASSERT_GE(body_off, 6);
+    EXPECT_EQ(feet_on, 0);
+    EXPECT_EQ(body_on, body_off);
+    const Patch other{texture({70, 20}, 96, 1.2), {120, 150}, {-4, 0}};  // dv 7 px per frame
+    EXPECT_GE(reports(0, other).second, 6);
+    EXPECT_EQ(reports(6, other).second, reports(0, other).second);
+    const Patch upright{texture({20, 40}, 96, 1.2), {70, 150}, {3, 0}};
+    EXPECT_EQ(reports(6, upright).second, reports(0, upright).second);
+    EXPECT_GE(reports(0, upright).second, 6);
+}
