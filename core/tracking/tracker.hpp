@@ -505,7 +505,8 @@ struct TrackerParams {
     // person's feet or shadow tracked as a part of its own under the person's body or legs, whose centre lies
     // below the person's box. The feet rule above misses them when the upper part is itself only a part of
     // the person (its height is small). 0 = off.
-    double below_part_max_dv_px = 0;
+    double below_part_max_dv_px = 6;  // session 17: seeds 1 / 21 / 61 +0.3 / +0.5 / +0.5 points, recall 0;
+                                      // held out 41 / 81 +0.5 / +0.3, recall -0.2 / 0
     double below_part_tol_px = 10;
     double below_part_min_aspect = 1.0;
 };
