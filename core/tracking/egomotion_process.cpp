@@ -1603,6 +1603,19 @@ void EgoMotionTracker::drop_below_part(Frame& fs) {
     drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
 }
 
+void EgoMotionTracker::centre_into_box(Frame& fs) {
+    if (!params_.centre_in_box || !fs.prior_frame) return;
+    // The Kalman centre kept inside the box of the features that placed it (centre_in_box); a coasting
+    // object (no features) keeps its prediction.
+    for (TrackedObject& o : fs.result.objects) {
+        if (o.features <= 0 || o.bbox.width <= 0 || o.bbox.height <= 0) continue;
+        o.centre.x =
+            std::clamp(o.centre.x, static_cast<float>(o.bbox.x), static_cast<float>(o.bbox.br().x - 1));
+        o.centre.y =
+            std::clamp(o.centre.y, static_cast<float>(o.bbox.y), static_cast<float>(o.bbox.br().y - 1));
+    }
+}
+
 TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     const auto t0 = std::chrono::steady_clock::now();
     Frame fs(frame);
@@ -1655,6 +1668,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     drop_still_slow(fs);
     drop_feet(fs);
     drop_below_part(fs);
+    centre_into_box(fs);
     for (std::size_t j = 0; j < fs.members.size(); ++j) {
         for (int i : fs.members[j]) {
             fs.result.flow[i].cluster = fs.det_to_obj[j];

@@ -249,6 +249,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(below_part_max_dv_px, v)
     ERS_PARAM(below_part_tol_px, v)
     ERS_PARAM(below_part_min_aspect, v)
+    ERS_PARAM(centre_in_box, v != 0)
     ERS_PARAM(floor_group_min_features, i)
     ERS_PARAM(floor_group_max_depth_m, v)
     ERS_PARAM(floor_group_tracked_share, v)

@@ -509,6 +509,11 @@ struct TrackerParams {
                                       // held out 41 / 81 +0.5 / +0.3, recall -0.2 / 0
     double below_part_tol_px = 10;
     double below_part_min_aspect = 1.0;
+    // Session 17, frames with the prior: an object seen in this frame is reported with its Kalman centre
+    // moved into the box of this frame's features (report_filtered_centre): the filter runs on past the
+    // box where the object's centroid stops (a mover leaving the view: its visible part shrinks to the
+    // edge while the filter keeps its velocity, and reports a centre beyond the image). false = off.
+    bool centre_in_box = false;
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

@@ -962,3 +962,36 @@ TEST(EgoMotionBelow, WithTheGyroAFlatPartBelowALargerOneMovingWithItIsNotReporte
     EXPECT_EQ(reports(6, upright).second, reports(0, upright).second);
     EXPECT_GE(reports(0, upright).second, 6);
 }
+
+TEST(EgoMotionCentre, WithTheGyroAMoverLeavingTheViewIsReportedInsideItsBox) {
+    // centre_in_box: a patch leaves the view at the right edge, 8 px per frame. Its visible part shrinks to
+    // the edge while the Kalman filter keeps its velocity: the filtered centre runs beyond its box and the
+    // image. With the rule it stays inside the box; while the whole patch is seen the centres are the same.
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patch{{texture({50, 80}, 95, 1.2), {180, 60}, {8, 0}}};
+    auto centres = [&](bool in_box, int& outside) {  // the centres while it is whole; outside its box
+        TrackerParams p;
+        p.centre_in_box = in_box;
+        EgoMotionTracker tracker(p);
+        std::vector<cv::Point2f> whole;
+        outside = 0;
+        for (int i = 0; i < 20; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(render(bg, camera, patch, i));
+            for (const auto& o : r.objects) {
+                if (patch[0].centre(i).x + 25 < 320) whole.push_back(o.centre);
+                const cv::Rect2f box(o.bbox);
+                outside += o.features > 0 && !box.contains(o.centre);
+            }
+        }
+        return whole;
+    };
+    int outside_off = 0, outside_on = 0;
+    const auto whole_off = centres(false, outside_off);
+    const auto whole_on = centres(true, outside_on);
+    EXPECT_GE(outside_off, 1) << "the filter runs beyond the box";
+    EXPECT_EQ(outside_on, 0);
+    ASSERT_GE(whole_off.size(), 6u);
+    EXPECT_EQ(whole_on, whole_off);
+}
