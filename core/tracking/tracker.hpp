@@ -513,7 +513,8 @@ struct TrackerParams {
     // moved into the box of this frame's features (report_filtered_centre): the filter runs on past the
     // box where the object's centroid stops (a mover leaving the view: its visible part shrinks to the
     // edge while the filter keeps its velocity, and reports a centre beyond the image). false = off.
-    bool centre_in_box = false;
+    bool centre_in_box = true;  // session 17: seed 61 +0.6 points, recall +0.2 (1, 21: 0); held out 41
+                                // +0.3, recall +0.1 (81: 0)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
