@@ -498,6 +498,23 @@ struct TrackerParams {
     double floor_group_tracked_share = 0;  // > 0: ... unless this share of its corners are a confirmed
                                            // object's members (carry_members: a tracked ball rolls on)
     double feet_min_aspect = 0;  // ... and the other is upright: height >= this x width (one person)
+    // Session 17, frames with the prior, > 0: a reported object that lies flat (width >=
+    // below_part_min_aspect x height) wholly below another one (its top at most below_part_tol_px above the
+    // other's bottom), their x ranges overlapping, is not reported while the two move together (Kalman
+    // velocities within this, px per frame) and the other is larger (more features or a larger box): a
+    // person's feet or shadow tracked as a part of its own under the person's body or legs, whose centre lies
+    // below the person's box. The feet rule above misses them when the upper part is itself only a part of
+    // the person (its height is small). 0 = off.
+    double below_part_max_dv_px = 6;  // session 17: seeds 1 / 21 / 61 +0.3 / +0.5 / +0.5 points, recall 0;
+                                      // held out 41 / 81 +0.5 / +0.3, recall -0.2 / 0
+    double below_part_tol_px = 10;
+    double below_part_min_aspect = 1.0;
+    // Session 17, frames with the prior: an object seen in this frame is reported with its Kalman centre
+    // moved into the box of this frame's features (report_filtered_centre): the filter runs on past the
+    // box where the object's centroid stops (a mover leaving the view: its visible part shrinks to the
+    // edge while the filter keeps its velocity, and reports a centre beyond the image). false = off.
+    bool centre_in_box = true;  // session 17: seed 61 +0.6 points, recall +0.2 (1, 21: 0); held out 41
+                                // +0.3, recall +0.1 (81: 0)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
