@@ -334,6 +334,12 @@ class ConsoleTest : public QObject {
         // A plate with room stays where it was asked.
         QCOMPARE(place_label(taken, QRectF(200, 100, 40, 14)), QRectF(200, 100, 40, 14));
         QCOMPARE(taken.size(), std::size_t{4});
+        // A box at the frame's right edge (a person walking out of view): its plate stays in the picture.
+        const QRectF frame(0, 0, 320, 240);
+        const QRectF edge = place_label(taken, QRectF(300, 150, 60, 14), frame);
+        QCOMPARE(edge.right(), 320.0);
+        QCOMPARE(edge.top(), 150.0);
+        QCOMPARE(place_label(taken, QRectF(-5, 200, 40, 14), frame).left(), 0.0);
     }
 
     void trackingPanelPlacesMoversOnTheFloor() {

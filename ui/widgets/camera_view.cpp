@@ -27,7 +27,12 @@ QColor object_colour(int index) {
     return palette[(index < 0 ? 0 : index) % 6];
 }
 
-QRectF place_label(std::vector<QRectF>& taken, QRectF plate) {
+QRectF place_label(std::vector<QRectF>& taken, QRectF plate, const QRectF& bounds) {
+    if (!bounds.isEmpty()) {
+        // Inside the frame first: a box at its right edge would push its id off the picture.
+        if (plate.right() > bounds.right()) plate.moveRight(bounds.right());
+        if (plate.left() < bounds.left()) plate.moveLeft(bounds.left());
+    }
     for (int tries = 0; tries < 8; ++tries) {
         const bool clear =
             std::none_of(taken.begin(), taken.end(), [&](const QRectF& q) { return q.intersects(plate); });
@@ -94,7 +99,8 @@ void CameraView::drawOverlays(QPainter& p, const QRectF& keep_clear) const {
     // Labels sit above their boxes on a dark plate, clear of each other and of the frame counter.
     std::vector<QRectF> plates;
     if (!keep_clear.isEmpty()) plates.push_back(keep_clear);
-    const auto place = [&plates](const QRectF& plate) { return place_label(plates, plate); };
+    const QRectF frame(0, 0, image_.width(), image_.height());
+    const auto place = [&plates, &frame](const QRectF& plate) { return place_label(plates, plate, frame); };
     if (options_.flow && r.tracking_ran) {
         for (const auto& v : r.tracking.flow) {
             const QColor c = v.object ? object_colour(v.cluster) : kBackgroundFlow;
@@ -193,6 +199,10 @@ void CameraView::paintEvent(QPaintEvent*) {
         p.setFont(f);
         drawOverlays(p, counter_in_image);
         p.restore();
+        // On a dark plate, as the labels: light grey text alone vanished against a pale wall or sky.
+        const QRectF counter_box(target.left() + 4, target.top() + 3,
+                                 counter_fm.horizontalAdvance(counter) + 4, counter_fm.height() + 2);
+        p.fillRect(counter_box, QColor(0, 0, 0, 140));
         p.setPen(QColor(230, 230, 230));
         p.drawText(target.adjusted(6, 4, 0, 0), Qt::AlignLeft | Qt::AlignTop, counter);
     }

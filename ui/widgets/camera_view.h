@@ -74,9 +74,10 @@ class CameraView : public QWidget {
 /// The colour of object `index` (and of its flow vectors); background vectors use a grey-blue.
 QColor object_colour(int index);
 
-/// Where a label's plate goes: `plate`, moved down by its own height (at most 8 times) until it covers none
-/// of `taken`, then added to `taken`. Keeps every id readable when boxes are close (a person reported in
-/// parts) or reach the top of the frame, under the frame counter.
-QRectF place_label(std::vector<QRectF>& taken, QRectF plate);
+/// Where a label's plate goes: `plate`, shifted sideways into `bounds` (the frame; empty: no bounds), then
+/// moved down by its own height (at most 8 times) until it covers none of `taken`, then added to `taken`.
+/// Keeps every id readable when boxes are close (a person reported in parts), reach the top of the frame
+/// (under the frame counter) or its right edge.
+QRectF place_label(std::vector<QRectF>& taken, QRectF plate, const QRectF& bounds = {});
 
 }  // namespace ers::ui
