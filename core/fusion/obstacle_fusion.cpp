@@ -26,6 +26,7 @@ void ObstacleFusion::forget_track() {
     camera_readings_ = 0;
     history_.clear();
     stair_frames_ = 0;
+    geometry_restarted_ = false;
     track_class_ = ObstacleClass::None;
     track_seen_frames_ = 0;
     track_classes_.clear();
@@ -41,6 +42,10 @@ ObstacleClass ObstacleFusion::track_majority() const {
     if (wall == 0 && stairs == 0 && slope == 0) return ObstacleClass::None;
     if (wall >= stairs && wall >= slope) return ObstacleClass::Wall;
     return stairs >= slope ? ObstacleClass::Stairs : ObstacleClass::Slope;
+}
+
+int ObstacleFusion::stair_min_fits() const {
+    return std::max(params_.stair_min_fits, geometry_restarted_ ? params_.stair_min_fits_after_restart : 0);
 }
 
 double ObstacleFusion::cadence_hz() const {
@@ -170,7 +175,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         hidden_share = votes / static_cast<double>(history_.hidden.size());
         const double riser = push_median(history_.riser, kNaN, params_.geometry_window);
         const double h = pose.position.z();
-        if (params_.correct_hidden_first_riser && hidden_share > params_.hidden_vote_share &&
+        const bool enough = static_cast<int>(history_.hidden.size()) >= params_.hidden_vote_min_fits;
+        if (params_.correct_hidden_first_riser && enough && hidden_share > params_.hidden_vote_share &&
             std::isfinite(riser) && riser < h)
             base_scale = (h - riser) / h;
     }
@@ -340,8 +346,11 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         const int starts = filter_.starts();
         const bool was_initialised = filter_.initialised();
         v.distance = filter_.update(in.t, readings);
-        if (params_.clear_geometry_on_restart && filter_.starts() != starts && (was_initialised || restarted))
+        if (params_.clear_geometry_on_restart && filter_.starts() != starts &&
+            (was_initialised || restarted)) {
             history_.clear();
+            geometry_restarted_ = true;
+        }
         if (v.distance.used & static_cast<std::uint8_t>(DistanceSource::Camera)) ++camera_readings_;
         if (held_back) v.distance.rejected |= static_cast<std::uint8_t>(DistanceSource::Camera);
         if (v.distance.valid && params_.distance_sd_floor_relative > 0)
@@ -361,8 +370,11 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     const double d = v.distance.valid ? v.distance.distance_m : kNaN;
     if (reported && std::isfinite(d) && have_frame) {
         // The image's geometry needs this frame's ROI; the range sensors' (a slope's angle) does not.
+        const bool filling =
+            params_.stair_fit_every_filling > 0 && static_cast<int>(history_.riser.size()) < stair_min_fits();
+        const int fit_every = filling ? params_.stair_fit_every_filling : params_.stair_fit_every;
         if (present && cls == ObstacleClass::Stairs && base_visible &&
-            stair_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
+            stair_frames_++ % std::max(1, fit_every) == 0) {
             // The fit is anchored on the base edge's floor point (its own hypotheses say which edge it is).
             // Both placements of the first riser (its foot on the base edge, or hidden below the base
             // edge's ray) while the recent fits disagree, and every `stair_anchor_recheck`-th fit; only the
@@ -470,6 +482,22 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         // A flight whose inner edges are at the texture's level: the fit found texture, not steps.
         if (cls == ObstacleClass::Stairs && params_.stair_min_inner_edge > 0 &&
             push_median(history_.inner_edge, kNaN, n) < params_.stair_min_inner_edge) {
+            v.geometry.riser_m = v.geometry.tread_m = v.geometry.height_m = kNaN;
+            v.geometry.steps = 0;
+        }
+        // The window's fits disagree on the riser: no flight is stated (stair_agreement_share).
+        if (cls == ObstacleClass::Stairs && params_.stair_agreement_share > 0 &&
+            std::isfinite(v.geometry.riser_m)) {
+            int agree = 0;
+            for (double r : history_.riser)
+                agree += std::abs(r - v.geometry.riser_m) <= params_.stair_agreement_m;
+            if (agree < params_.stair_agreement_share * static_cast<double>(history_.riser.size())) {
+                v.geometry.riser_m = v.geometry.tread_m = v.geometry.height_m = kNaN;
+                v.geometry.steps = 0;
+            }
+        }
+        // Too few fits in the window: one fit's error would be stated (stair_min_fits).
+        if (cls == ObstacleClass::Stairs && static_cast<int>(history_.riser.size()) < stair_min_fits()) {
             v.geometry.riser_m = v.geometry.tread_m = v.geometry.height_m = kNaN;
             v.geometry.steps = 0;
         }

@@ -148,6 +148,28 @@ struct ObstacleFusionParams {
     /// slope angle 4.36 -> 1.86 deg; shipped bundle slope angle 1.79 -> 1.58 deg on 47 % of the frames (49);
     /// not measured on wall-ahead or seeds 9-16, so off (docs/fusion.md, session 16, fus19).
     bool clear_geometry_on_restart = false;
+    /// Stairs: the verdict states riser, tread, steps and total rise only once the geometry's window holds
+    /// this many stair fits' estimates (0 or 1: from the first). A robot may climb by a stated riser, so
+    /// "no estimate" for a few frames beats a wrong one: a window of one or two fits (a track's start, or
+    /// after clear_geometry_on_restart) has the single fit's error, up to 10 cm in tread.
+    int stair_min_fits = 0;
+    /// The same, only in a window cleared by a restart of the distance track (clear_geometry_on_restart),
+    /// until the track is dropped (0: off).
+    int stair_min_fits_after_restart = 0;
+    /// Stairs: the verdict states riser, tread, steps and total rise only while at least this share of the
+    /// window's risers lie within stair_agreement_m of their median (0: off). Two flights that fit one
+    /// image alike (stairs-ahead 5: riser 5 or 11 cm from fit to fit) give a median that flips between
+    /// them; the robot should not climb by either.
+    double stair_agreement_share = 0.0;
+    double stair_agreement_m = 0.01;
+    /// The first riser's hidden-foot vote (hidden_vote_share) corrects the base edge only once this many
+    /// stair fits voted (0 or 1: from the first). One or two fits of a ramp called stairs for a few frames
+    /// said "hidden" and moved its distance by r / h.
+    int hidden_vote_min_fits = 0;
+    /// While the window holds fewer than stair_min_fits estimates, the stair fit runs on every this-many-th
+    /// frame instead of stair_fit_every (0: at stair_fit_every), so the wait for a stated riser is frames,
+    /// not stair_min_fits x stair_fit_every.
+    int stair_fit_every_filling = 0;
 };
 
 struct ObstacleFusionInput {
@@ -212,10 +234,12 @@ class ObstacleFusion {
     double last_seen_t_ = 0.0;                 // ... and the time (seconds)
     ObstacleClass track_majority() const;
     void forget_track();
-    int camera_disagreements_ = 0;  // frames in a row whose box camera reading the track held back
-    int camera_readings_ = 0;       // camera readings the current track took
-    int stair_frames_ = 0;          // frames of the current stairs track (stair_fit_every)
-    int stair_fits_ = 0;            // stair fits run (stair_anchor_recheck)
+    int camera_disagreements_ = 0;     // frames in a row whose box camera reading the track held back
+    int camera_readings_ = 0;          // camera readings the current track took
+    int stair_frames_ = 0;             // frames of the current stairs track (stair_fit_every)
+    int stair_fits_ = 0;               // stair fits run (stair_anchor_recheck)
+    bool geometry_restarted_ = false;  // the window was cleared by a restart inside this track
+    int stair_min_fits() const;        // stated riser / tread need this many fits in the window
     std::deque<std::pair<double, std::uint32_t>> step_times_;  // (t, count) where the step counter rose
     std::uint32_t last_step_count_ = 0;
     bool has_step_count_ = false;
