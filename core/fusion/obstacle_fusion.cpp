@@ -370,11 +370,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     const double d = v.distance.valid ? v.distance.distance_m : kNaN;
     if (reported && std::isfinite(d) && have_frame) {
         // The image's geometry needs this frame's ROI; the range sensors' (a slope's angle) does not.
-        const bool filling =
-            params_.stair_fit_every_filling > 0 && static_cast<int>(history_.riser.size()) < stair_min_fits();
-        const int fit_every = filling ? params_.stair_fit_every_filling : params_.stair_fit_every;
         if (present && cls == ObstacleClass::Stairs && base_visible &&
-            stair_frames_++ % std::max(1, fit_every) == 0) {
+            stair_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
             // The fit is anchored on the base edge's floor point (its own hypotheses say which edge it is).
             // Both placements of the first riser (its foot on the base edge, or hidden below the base
             // edge's ray) while the recent fits disagree, and every `stair_anchor_recheck`-th fit; only the

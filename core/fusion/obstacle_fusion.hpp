@@ -140,36 +140,38 @@ struct ObstacleFusionParams {
     /// track took this many (0: from its first, as before). A track that starts on an outlier (the box's
     /// base on a wrong edge) otherwise keeps it for box_camera_patience frames against every right reading:
     /// with session 16's evidence keys a run's first box is held back, so stairs-ahead 8 started on frame
-    /// 1's outlier (1.37 m, truth 1.98) and kept it 15 frames. Off: measured with the evidence bundle only.
+    /// 1's outlier (1.37 m, truth 1.98) and kept it 15 frames. Off: at 3 it costs wall-ahead's distance p90
+    /// 1.98 -> 2.12 % on both bundles (seeds 1-8, wall-ahead 1: 1.38 -> 2.42 %; session 17).
     int box_camera_patience_after = 0;
     /// The distance track restarts inside one obstacle's track (patience run out, or the filter's readings
     /// disagreed): the geometry's window (stair fits, the ramp's echoes relative to the foot) was made at
-    /// the old distance and is cleared. With 3 above, seeds 1-8: evidence bundle riser p90 3.01 -> 0.63 cm,
-    /// slope angle 4.36 -> 1.86 deg; shipped bundle slope angle 1.79 -> 1.58 deg on 47 % of the frames (49);
-    /// not measured on wall-ahead or seeds 9-16, so off (docs/fusion.md, session 16, fus19).
-    bool clear_geometry_on_restart = false;
+    /// the old distance and is cleared. On since session 17 with the hold below (docs/fusion.md, fus20).
+    bool clear_geometry_on_restart = true;
     /// Stairs: the verdict states riser, tread, steps and total rise only once the geometry's window holds
     /// this many stair fits' estimates (0 or 1: from the first). A robot may climb by a stated riser, so
-    /// "no estimate" for a few frames beats a wrong one: a window of one or two fits (a track's start, or
-    /// after clear_geometry_on_restart) has the single fit's error, up to 10 cm in tread.
+    /// "no estimate" for a few frames beats a wrong one. Off: measured with the evidence bundle only, before
+    /// the agreement below (seeds 1-8, box_camera_patience_after 3): at 5 the coverage fell 76 -> 68 % and
+    /// the riser's pooled p90 tipped onto stairs-ahead 5's double-riser frames (5.64 cm).
     int stair_min_fits = 0;
     /// The same, only in a window cleared by a restart of the distance track (clear_geometry_on_restart),
-    /// until the track is dropped (0: off).
-    int stair_min_fits_after_restart = 0;
+    /// until the track is dropped (0: off). The first fits after a restart were made at the restarted
+    /// track's first readings (evidence bundle, stairs-ahead 8: tread p90 3.91 cm with the clear alone).
+    int stair_min_fits_after_restart = 5;
     /// Stairs: the verdict states riser, tread, steps and total rise only while at least this share of the
-    /// window's risers lie within stair_agreement_m of their median (0: off). Two flights that fit one
-    /// image alike (stairs-ahead 5: riser 5 or 11 cm from fit to fit) give a median that flips between
-    /// them; the robot should not climb by either.
+    /// window's risers lie within stair_agreement_m of their median (0: off). Two flights fit some images
+    /// alike (stairs-ahead 5: riser 5 or 11 cm from fit to fit, on the truth's ROI too) and the median
+    /// stated the wrong one on most frames; the robot should not climb by either. At 0.75, seeds 1-8,
+    /// shipped bundle: riser p90 0.60 -> 0.22 cm, tread 1.68 -> 1.03 cm, their coverage 76 -> 66 %. Off:
+    /// in the closed loop stairs-ahead 5 then never climbs (`ers eval mission --first-seed 5`: 13 / 16
+    /// against 14 / 16), where the window had the right riser by the time the robot stood at the foot.
     double stair_agreement_share = 0.0;
     double stair_agreement_m = 0.01;
     /// The first riser's hidden-foot vote (hidden_vote_share) corrects the base edge only once this many
-    /// stair fits voted (0 or 1: from the first). One or two fits of a ramp called stairs for a few frames
-    /// said "hidden" and moved its distance by r / h.
+    /// stair fits voted (0 or 1: from the first). One or two fits of a ramp called stairs said "hidden"
+    /// and moved its distance by r / h (evidence bundle, slope-ahead 7). At 3, seeds 1-8: evidence bundle
+    /// slope distance p90 2.65 -> 2.54 %; but a flight whose foot is hidden waits for its correction
+    /// (stairs-ahead 7: 1.34 -> 2.71 %), shipped bundle stairs distance 3.20 -> 3.29 %: off.
     int hidden_vote_min_fits = 0;
-    /// While the window holds fewer than stair_min_fits estimates, the stair fit runs on every this-many-th
-    /// frame instead of stair_fit_every (0: at stair_fit_every), so the wait for a stated riser is frames,
-    /// not stair_min_fits x stair_fit_every.
-    int stair_fit_every_filling = 0;
 };
 
 struct ObstacleFusionInput {

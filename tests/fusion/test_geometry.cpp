@@ -261,10 +261,12 @@ TEST(FusionGeometry, StairsAtTheTexturesLevelGiveNoEstimate) {
     EXPECT_LT(tread->n, 0.1 * tread->frames_in_range);
     EXPECT_LT(distance->p90, 5.0);  // %
     // A flight with clear edges is still measured (seed 3's are the weakest of seeds 1-16 that fit right).
+    // Seed 3's distance track restarts at 0.9 m and the stair window's hold after a restart
+    // (stair_min_fits_after_restart, session 17) states nothing for 30 frames: 247 -> 213 of 247 frames.
     const auto e3 = evaluate("stairs-ahead", 1, 3);
     const auto* tread3 = row(e3, "tread", "stairs", "vision");
     ASSERT_TRUE(tread3);
-    EXPECT_GT(tread3->n, 0.9 * tread3->frames_in_range);
+    EXPECT_GT(tread3->n, 0.8 * tread3->frames_in_range);
     EXPECT_LT(tread3->p90, 2.0);  // cm
 }
 

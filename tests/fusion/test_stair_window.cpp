@@ -76,6 +76,8 @@ TEST(StairWindow, NoRiserFromOneFitAfterTheTrackRestarts) {
     for (const int seed : {2, 4}) {
         ObstacleFusionParams off;
         off.clear_geometry_on_restart = true;
+        off.stair_min_fits_after_restart = 0;
+        off.stair_agreement_share = 0;  // the flight's fits agree, the hold alone is tested
         ObstacleFusionParams on = off;
         on.stair_min_fits_after_restart = 5;
         const auto a = run(seed, off, kFrom, kTo, 5.0);
@@ -103,4 +105,28 @@ TEST(StairWindow, NoRiserFromOneFitAfterTheTrackRestarts) {
         EXPECT_EQ(bad_b, 0) << "seed " << seed;
         EXPECT_LT(stated_b, stated_a) << "seed " << seed;
     }
+}
+
+// stairs-ahead 5 (riser 5.2 cm): the fit finds a flight of 5 cm risers on some frames and one of 11 cm (every
+// other nose) on most, on the truth's ROI as with the recogniser's box; the window's median stated 11 cm on
+// most frames. While fewer than 75 % of the window's risers agree within 1 cm (stair_agreement_share), the
+// verdict states no flight.
+TEST(StairWindow, NoRiserWhileTheWindowsFitsDisagree) {
+    const ObstacleFusionParams off;
+    ObstacleFusionParams on;
+    on.stair_agreement_share = 0.75;
+    const auto a = run(5, off, 0, 0, 0.0);
+    const auto b = run(5, on, 0, 0, 0.0);
+    ASSERT_EQ(a.size(), b.size());
+    int stated_a = 0, stated_b = 0, bad_a = 0, bad_b = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (std::isfinite(a[i].riser_m))
+            ++stated_a, bad_a += std::abs(a[i].riser_m - a[i].riser_true_m) > 0.01;
+        if (std::isfinite(b[i].riser_m))
+            ++stated_b, bad_b += std::abs(b[i].riser_m - b[i].riser_true_m) > 0.01;
+    }
+    // Measured: 156 of 300 stated frames off by more than 1 cm without, 24 of 90 with.
+    EXPECT_GT(bad_a, 100);
+    EXPECT_LT(bad_b, 40);
+    EXPECT_LT(stated_b, stated_a);
 }
