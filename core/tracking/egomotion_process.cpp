@@ -124,6 +124,7 @@ struct EgoMotionTracker::Frame {
     std::vector<int> family;  // the unsplit group each group comes from
     std::vector<int> kept_family;
     std::unordered_set<int> confirmed_members;  // floor_group_tracked_share (lazily)
+    std::vector<cv::Rect> small_boxes;          // small_persist_min_features: this frame's small groups
     // carry_groups and the splits after it
     std::vector<uchar> moving;
     std::unordered_map<int, std::vector<int>> alive;
@@ -235,13 +236,34 @@ bool EgoMotionTracker::not_shadow(const Frame& fs, std::vector<int>& g, int min_
     return true;
 }
 
+bool EgoMotionTracker::small_persists(Frame& fs, const std::vector<int>& g) {
+    if (params_.small_persist_min_features <= 0 || !fs.gyro_frame ||
+        static_cast<int>(g.size()) < params_.small_persist_min_features)
+        return false;
+    std::vector<cv::Point2f> pts;
+    for (int i : g) pts.push_back(fs.to[i]);
+    const cv::Rect b = cv::boundingRect(pts);
+    if (params_.small_persist_min_depth_m > 0 && background_.floor) {
+        std::vector<float> ys;
+        for (const auto& p : pts) ys.push_back(p.y);
+        std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+        if (floor_inverse_depth(background_, (ys[ys.size() / 2] - background_.cy) / background_.focal) >
+            1.0 / params_.small_persist_min_depth_m)
+            return false;  // on the near floor: a shadow, the floor's parallax
+    }
+    fs.small_boxes.push_back(b);
+    for (const auto& last : small_boxes_)
+        if ((last & b).area() > 0) return true;
+    return false;
+}
+
 void EgoMotionTracker::keep_groups(Frame& fs, std::vector<std::vector<int>>& groups,
                                    std::vector<ObjectDetection>& out, std::vector<std::vector<int>>& kept,
                                    const std::vector<int>* fam) {
     for (std::size_t gk = 0; gk < groups.size(); ++gk) {
         auto& g = groups[gk];
         for (int i : g) diag_[i].fate = 1;  // grouped, dropped for its size
-        if (static_cast<int>(g.size()) < params_.min_object_features) continue;
+        if (static_cast<int>(g.size()) < params_.min_object_features && !small_persists(fs, g)) continue;
         if (fs.gyro_frame && params_.floor_group_min_features > 0 && background_.floor &&
             static_cast<int>(g.size()) < params_.floor_group_min_features) {
             std::vector<float> ys;
@@ -1615,6 +1637,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             }
         }
         history_ = std::move(fs.history);
+        small_boxes_ = std::move(fs.small_boxes);
         still_small_change(fs);
         keep_previous_frames(fs);
     }

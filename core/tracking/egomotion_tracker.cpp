@@ -869,6 +869,7 @@ void EgoMotionTracker::reset() {
     last_mover_.clear();
     history_.clear();
     carried_.clear();
+    small_boxes_.clear();
     still_history_.clear();
     yaw_mean_px_ = 0;
     has_rotation_prior_ = false;

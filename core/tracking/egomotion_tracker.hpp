@@ -343,6 +343,8 @@ class EgoMotionTracker : public Tracker {
     float shadow_share(const Frame& fs, const std::vector<cv::Point2f>& pts, int radius) const;
     /// The moving-shadow test of a group (false: drop it; it may keep only its rescued corners).
     bool not_shadow(const Frame& fs, std::vector<int>& g, int min_size) const;
+    /// small_persist_min_features (session 17): a small group where last frame had one is kept.
+    bool small_persists(Frame& fs, const std::vector<int>& g);
 
     TrackerParams params_;
     KltTracker klt_;
@@ -363,6 +365,7 @@ class EgoMotionTracker : public Tracker {
         int count = 0, head = 0;
         int still = 0;  // carry_members: consecutive frames it did not move
     };
+    std::vector<cv::Rect> small_boxes_;  // small_persist_min_features: last frame's small groups' boxes
     std::unordered_map<int, std::vector<int>> carried_;  // object key -> member corner ids
     std::unordered_map<int, CornerHistory> history_;     // corner id -> its history (live corners only)
     struct StillHistory {

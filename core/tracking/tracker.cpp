@@ -249,6 +249,8 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(floor_group_min_features, i)
     ERS_PARAM(floor_group_max_depth_m, v)
     ERS_PARAM(floor_group_tracked_share, v)
+    ERS_PARAM(small_persist_min_features, i)
+    ERS_PARAM(small_persist_min_depth_m, v)
     ERS_PARAM(shadow_upright_aspect, v)
     ERS_PARAM(feet_min_aspect, v)
     ERS_PARAM(background_max_lateral_m, v)

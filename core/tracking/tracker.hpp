@@ -498,6 +498,13 @@ struct TrackerParams {
     double floor_group_tracked_share = 0;  // > 0: ... unless this share of its corners are a confirmed
                                            // object's members (carry_members: a tracked ball rolls on)
     double feet_min_aspect = 0;  // ... and the other is upright: height >= this x width (one person)
+    // Session 17, frames with the prior, > 0: a group of at least this many corners but fewer than
+    // min_object_features is kept when last frame's group of that kind overlapped its box (persistence
+    // instead of the per-frame size: a person entering at the view's edge shows a few corners in a row of
+    // frames), unless its corners' median row shows the floor nearer than small_persist_min_depth_m (a
+    // shadow's or the floor's small groups persist too). 0 = off.
+    int small_persist_min_features = 3;    // session 17: seeds 1 / 21 / 61 0 / +0.1 / 0 points, recall 0 /
+    double small_persist_min_depth_m = 8;  // +0.2 / 0; held out 41 +0.1 / +0.1, 81 0 / 0 (0 = no depth test)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.

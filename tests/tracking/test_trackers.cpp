@@ -919,3 +919,44 @@ TEST(EgoMotionStill,
     EXPECT_EQ(low_small, off_small);
     EXPECT_EQ(on_all - on_small, off_all - off_small) << "the large mover stays";
 }
+
+namespace {
+// Frames (of 20) in which a 24 x 24 px patch moving 3 px / frame is reported, every group counting as
+// small (min_object_features above any group's size): only small_persist_min_features can report it.
+int small_persist_reports(const TrackerParams& base, cv::Point2f origin) {
+    TrackerParams p = base;
+    p.min_object_features = 500;
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patches{{texture({24, 24}, 83, 1.2), origin, {3, 0}}};
+    EgoMotionTracker tracker(p);
+    int on = 0;
+    for (int i = 0; i < 20; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const auto r = tracker.process(render(bg, camera, patches, i));
+        const cv::Point2f tl = patches[0].origin + patches[0].velocity * static_cast<float>(i);
+        const cv::Rect2f box(tl - cv::Point2f(4, 4), cv::Size2f(32, 32));
+        for (const auto& o : r.objects) on += box.contains(o.centre);
+    }
+    return on;
+}
+}  // namespace
+
+TEST(EgoMotionStill, WithTheGyroASmallGroupThatPersistsWhereLastFramesWasIsReportedUnlessOnTheNearFloor) {
+    // small_persist_min_features: a group under min_object_features is kept when last frame's small group
+    // overlapped it; above the horizon (rows 40-64) it is reported, on the floor ~1.3 m away (rows
+    // 150-174) it stays dropped while small_persist_min_depth_m is 8, and is reported without the depth
+    // test.
+    TrackerParams p;
+    p.small_persist_min_features = 0;
+    const int off_high = small_persist_reports(p, {40, 40});
+    p.small_persist_min_features = 3, p.small_persist_min_depth_m = 8;
+    const int on_high = small_persist_reports(p, {40, 40});
+    const int on_floor = small_persist_reports(p, {40, 150});
+    p.small_persist_min_depth_m = 0;
+    const int on_floor_no_depth = small_persist_reports(p, {40, 150});
+    EXPECT_EQ(off_high, 0) << "every group is small: nothing without the rule";
+    EXPECT_GE(on_high, 8);
+    EXPECT_EQ(on_floor, 0);
+    EXPECT_GE(on_floor_no_depth, 8);
+}
