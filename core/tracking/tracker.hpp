@@ -515,6 +515,13 @@ struct TrackerParams {
     // edge while the filter keeps its velocity, and reports a centre beyond the image). false = off.
     bool centre_in_box = true;  // session 17: seed 61 +0.6 points, recall +0.2 (1, 21: 0); held out 41
                                 // +0.3, recall +0.1 (81: 0)
+    // Session 17, frames with the prior, > 0: a group of at least this many corners but fewer than
+    // min_object_features is kept when last frame's group of that kind overlapped its box (persistence
+    // instead of the per-frame size: a person entering at the view's edge shows a few corners in a row of
+    // frames), unless its corners' median row shows the floor nearer than small_persist_min_depth_m (a
+    // shadow's or the floor's small groups persist too). 0 = off.
+    int small_persist_min_features = 3;    // session 17: seeds 1 / 21 / 61 0 / +0.1 / 0 points, recall 0 /
+    double small_persist_min_depth_m = 8;  // +0.2 / 0; held out 41 +0.1 / +0.1, 81 0 / 0 (0 = no depth test)
 };
 
 /// One optical-flow vector from the previous frame to this one, with the clustering's verdict.
