@@ -994,6 +994,8 @@ TEST(EgoMotionCentre, WithTheGyroAMoverLeavingTheViewIsReportedInsideItsBox) {
     EXPECT_EQ(outside_on, 0);
     ASSERT_GE(whole_off.size(), 6u);
     EXPECT_EQ(whole_on, whole_off);
+}
+
 namespace {
 // Frames (of 20) in which a 24 x 24 px patch moving 3 px / frame is reported, every group counting as
 // small (min_object_features above any group's size): only small_persist_min_features can report it.
