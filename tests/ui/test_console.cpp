@@ -1,7 +1,7 @@
 // The operator console under QTest (issue 7's list): stage toggles reach the pipeline and the overlays; a
 // stairs scenario lights the recognition panel; the pty link shows telemetry; the emergency stop reaches the
 // simulated robot; settings survive a restart; a bad video is a message, not a crash; a recording replays;
-// without a display the binary runs headless and says so. Runs with QT_QPA_PLATFORM=offscreen.
+// a robot walked into a wall says "(blocked)"; without a display the binary runs headless and says so. Runs with QT_QPA_PLATFORM=offscreen.
 #include <QApplication>
 #include <QCheckBox>
 #include <QDir>
@@ -232,6 +232,30 @@ class ConsoleTest : public QObject {
         // Release clears it on the robot too.
         QTest::mouseClick(c.window.emergencyStopButton()->releaseButton(), Qt::LeftButton);
         QTRY_VERIFY_WITH_TIMEOUT(!link.simulatedRobot()->status().emergency_stopped, kTimeoutMs);
+    }
+
+    void aBlockedRobotSaysSoInThePanelAndTheLog() {
+        // A wall 0.45 m ahead; the operator drives and walks the robot into it.
+        const QString yml = tmp_.filePath("wall-near.yml");
+        {
+            QFile f(yml);
+            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Text));
+            f.write(
+                "base: open-floor\nscene:\n  walls:\n    - {centre: [0.5, 0.0], width_m: 2.0, height_m: 1.0, "
+                "thickness_m: 0.1}\n");
+        }
+        Console c(tmp_.filePath("blocked.ini"));
+        QVERIFY(c.session.openScenario(yml, 1, true));
+        auto& link = c.session.link();
+        QTRY_COMPARE_WITH_TIMEOUT(link.status().state, QString("up"), kTimeoutMs);
+        QVERIFY(!c.window.linkPanel()->robotStateText().contains("blocked"));
+        link.sendMode(true);
+        link.sendManual(ManualAction::Walk);
+        // 0.37 m at the gait's 0.12 m/s: the bump comes after about 3 s.
+        QTRY_VERIFY_WITH_TIMEOUT(c.window.linkPanel()->robotStateText().contains("(blocked)"),
+                                 2 * kTimeoutMs);
+        QVERIFY(c.window.logPanel()->text().contains("Robot blocked"));
+        QVERIFY(link.simulatedRobot()->status().step_count > 0);
     }
 
     void settingsSurviveRestart() {

@@ -189,5 +189,8 @@ QString LinkPanel::telemetryText() const {
 QString LinkPanel::stateText() const {
     return state_;
 }
+QString LinkPanel::robotStateText() const {
+    return robot_state_->text();
+}
 
 }  // namespace ers::ui

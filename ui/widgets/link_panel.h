@@ -39,6 +39,7 @@ class LinkPanel : public QWidget {
     // For tests.
     QString telemetryText() const;
     QString stateText() const;
+    QString robotStateText() const;  // the robot's own state ("walking", "stopped (blocked)")
     QPushButton* connectButton() const { return connect_; }
 
   signals:
