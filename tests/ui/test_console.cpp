@@ -1,7 +1,8 @@
 // The operator console under QTest (issue 7's list): stage toggles reach the pipeline and the overlays; a
 // stairs scenario lights the recognition panel; the pty link shows telemetry; the emergency stop reaches the
 // simulated robot; settings survive a restart; a bad video is a message, not a crash; a recording replays;
-// a robot walked into a wall says "(blocked)"; without a display the binary runs headless and says so. Runs with QT_QPA_PLATFORM=offscreen.
+// a robot walked into a wall says "(blocked)"; without a display the binary runs headless and says so.
+// Runs with QT_QPA_PLATFORM=offscreen.
 #include <QApplication>
 #include <QCheckBox>
 #include <QDir>
