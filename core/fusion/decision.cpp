@@ -45,6 +45,22 @@ void Decision::reset() {
     mover_distance_m_ = kNaN;
     recent_.clear();
     blocked_stop_ = false;
+    range_near_samples_ = 0;
+    range_stop_ = false;
+    range_holding_ = false;
+    range_held_frames_ = 0;
+    range_m_ = kNaN;
+}
+
+void Decision::observe_range(double nearest_m) {
+    range_m_ = nearest_m;
+    if (params_.range_stop_m <= 0) return;
+    const bool near = std::isfinite(nearest_m) && nearest_m < params_.range_stop_m;
+    range_near_samples_ = near ? range_near_samples_ + 1 : 0;
+    if (range_near_samples_ >= std::max(1, params_.range_stop_samples)) range_stop_ = true;
+    // No echo at all is clear too: the sensors' range ends far beyond the release distance.
+    if (range_stop_ && !(std::isfinite(nearest_m) && nearest_m <= params_.range_release_m))
+        range_stop_ = false;
 }
 
 Verdict Decision::voted(const Verdict& newest) const {
@@ -248,6 +264,32 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
             // Keep the current command but let its figures follow the newest verdict of the same class.
             if (verdict.distance.valid) current_.distance_m = verdict.distance.distance_m;
         }
+    }
+    if (range_stop_ &&
+        (current_.action == Action::Walk || (range_holding_ && current_.action == Action::Stop))) {
+        candidate_frames_ = 0;
+        issued_frames_ = 0;
+        char buf[112];
+        if (params_.range_stop_patience_frames > 0 &&
+            ++range_held_frames_ >= params_.range_stop_patience_frames) {
+            const Action a = last_free_side_ == FreeSide::Right ? Action::AvoidRight : Action::AvoidLeft;
+            current_ = make_command(a, verdict);
+            current_class_ = ObstacleClass::Wall;
+            std::snprintf(buf, sizeof buf, "range sensors: something %.2f m ahead for %d frames", range_m_,
+                          range_held_frames_);
+            range_holding_ = false;
+            range_held_frames_ = 0;
+        } else {
+            current_ = make_command(Action::Stop, verdict);
+            current_class_ = verdict.cls;
+            std::snprintf(buf, sizeof buf, "range sensors: something %.2f m ahead", range_m_);
+            range_holding_ = true;
+        }
+        current_.distance_m = range_m_;
+        current_.reason = buf;
+    } else {
+        range_holding_ = false;
+        range_held_frames_ = 0;
     }
     return current_;
 }

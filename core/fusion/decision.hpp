@@ -89,6 +89,22 @@ struct DecisionParams {
     /// box 2 m off, told it to walk.
     bool avoid_when_blocked = true;
     int blocked_settle_frames = 15;
+    /// The range sensors look ahead from the body, below much of the camera's view at contact: a person
+    /// walking into the robot, a ball or a cart at its feet fill or leave the picture, and the tracker and
+    /// recogniser lose them just when they matter (corridor seed 4: both sensors at 0.23 m, the console
+    /// said "walk - path clear" to a wall 2.47 m off). So a walk is not sent while the nearest ultrasonic or
+    /// infrared reading (observe_range()) has been under `range_stop_m` for `range_stop_samples` samples
+    /// in a row (one stray echo is not enough); the stop holds until a reading beyond `range_release_m`.
+    /// Manoeuvres are left alone: on a flight or a ramp the sensors meet the steps or the surface, and an
+    /// avoid turns away from what they see. 0: off.
+    /// A passer-by leaves within a second or so; what is still there after `range_stop_patience_frames`
+    /// frames of the stop is in the way (a wall the camera does not recognise at contact: corridor seed 4
+    /// stood 19 s before one), so the robot turns away from it as from a wall (0: it waits for the
+    /// operator).
+    double range_stop_m = 0.25;
+    double range_release_m = 0.35;
+    int range_stop_samples = 2;
+    int range_stop_patience_frames = 60;
     // While an avoid or climb is in force, another avoid / climb is not taken up (the manoeuvre is finished
     // first); a stop (a mover in the path, an override) still is.
 };
@@ -103,6 +119,12 @@ class Decision {
     /// `robot_blocked`: the newest telemetry's Telemetry::blocked (see DecisionParams::avoid_when_blocked).
     Command update(const Verdict& verdict, FreeSide free_side = FreeSide::Unknown, bool mover_in_path = false,
                    double mover_distance_m = kNaN, bool robot_blocked = false);
+
+    /// One telemetry sample's nearest range reading (the smaller of ultrasonic and infrared in range; NaN:
+    /// neither echoes), in the order received, before the frame's update(). See DecisionParams::range_stop_m.
+    void observe_range(double nearest_m);
+    /// Whether the range sensors hold a walk back now (DecisionParams::range_stop_m).
+    bool range_stop() const { return range_stop_; }
 
     /// The operator's overrides; they take effect on the next update() and always win.
     /// A change of them also lifts a stop latched by avoid_when_blocked.
@@ -139,6 +161,11 @@ class Decision {
     FreeSide last_free_side_ = FreeSide::Unknown;
     std::deque<Verdict> recent_;  // the last class_window verdicts, newest last
     bool blocked_stop_ = false;   // blocked after every turn: stopped until the operator acts
+    int range_near_samples_ = 0;  // observe_range(): samples in a row under range_stop_m
+    bool range_stop_ = false;
+    bool range_holding_ = false;  // the command in force is the range sensors' stop
+    int range_held_frames_ = 0;   // ... for this many frames
+    double range_m_ = kNaN;       // the newest range reading (for the stop's reason)
 };
 
 }  // namespace ers::fusion

@@ -523,6 +523,12 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         if (m.in_path && (std::isnan(nearest_in_path) || m.distance_m < nearest_in_path))
             nearest_in_path = m.distance_m;
     out.mover_in_path = std::isfinite(nearest_in_path);
+    for (const Telemetry& s : in.telemetry) {
+        const auto& d = params_.distance;
+        const double us = d.ultrasonic.in_range(s.ultrasonic_m) ? s.ultrasonic_m : kNaN;
+        const double ir = d.infrared.in_range(s.infrared_m) ? s.infrared_m : kNaN;
+        decision_.observe_range(std::isnan(us) ? ir : std::isnan(ir) ? us : std::min(us, ir));
+    }
     out.command =
         decision_.update(v, out.free_side, out.mover_in_path, nearest_in_path, latest && latest->blocked);
     return out;

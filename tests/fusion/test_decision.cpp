@@ -285,3 +285,63 @@ TEST(Decision, ABlockedClimbTurnsAwayAndTheRuleCanBeSwitchedOff) {
     EXPECT_EQ(plain.update(verdict(ObstacleClass::Stairs, 0.3), FreeSide::Left, false, NAN, true).action,
               Action::ClimbStairs);
 }
+
+// The range sensors see something close that the camera does not (a person walking into the robot, a ball
+// at its feet): no walk is sent into it; one stray echo is not enough; the stop holds until the reading is
+// clearly farther; a climb in force is left alone (its sensors meet the steps).
+TEST(Decision, ANearRangeReadingHoldsAWalkBack) {
+    DecisionParams p;
+    Decision dec(p);
+    const Verdict far_wall = verdict(ObstacleClass::Wall, 2.47);
+    for (int i = 0; i < 5; ++i) ASSERT_EQ(dec.update(far_wall).action, Action::Walk);
+    // One stray echo between clear ones: still walking.
+    dec.observe_range(0.20);
+    dec.observe_range(1.80);
+    EXPECT_EQ(dec.update(far_wall).action, Action::Walk);
+    dec.observe_range(0.23);
+    EXPECT_EQ(dec.update(far_wall).action, Action::Walk);
+    dec.observe_range(0.22);
+    Command c = dec.update(far_wall);
+    EXPECT_EQ(c.action, Action::Stop);
+    EXPECT_EQ(c.reason, "range sensors: something 0.22 m ahead");
+    EXPECT_NEAR(c.distance_m, 0.22, 1e-9);
+    // Between the stop and the release distance: the stop holds (not long enough to turn away).
+    for (int i = 0; i < 10; ++i) {
+        dec.observe_range(0.30);
+        EXPECT_EQ(dec.update(far_wall).action, Action::Stop);
+    }
+    // Clear (farther, or no echo at all): walking again after the usual hold.
+    dec.observe_range(NAN);
+    EXPECT_FALSE(dec.range_stop());
+    for (int i = 0; i < p.hold_frames; ++i) c = dec.update(far_wall);
+    EXPECT_EQ(c.action, Action::Walk);
+
+    // Still there after the patience: it is in the way, the robot turns away as from a wall.
+    Decision stays(p);
+    for (int i = 0; i < 5; ++i) stays.update(far_wall, FreeSide::Right);
+    for (int i = 1; i < p.range_stop_patience_frames; ++i) {
+        stays.observe_range(0.24);
+        stays.observe_range(0.24);
+        ASSERT_EQ(stays.update(verdict(ObstacleClass::None, NAN)).action, Action::Stop) << i;
+    }
+    stays.observe_range(0.24);
+    c = stays.update(verdict(ObstacleClass::None, NAN));
+    EXPECT_EQ(c.action, Action::AvoidRight);
+    EXPECT_EQ(c.reason, "range sensors: something 0.24 m ahead for 60 frames");
+
+    // A climb in force: the sensors meet the flight's steps, the climb goes on.
+    Decision climb;
+    for (int i = 0; i < 5; ++i) climb.update(verdict(ObstacleClass::Stairs, 0.5));
+    ASSERT_EQ(climb.current().action, Action::ClimbStairs);
+    for (int i = 0; i < 5; ++i) {
+        climb.observe_range(0.12);
+        EXPECT_EQ(climb.update(verdict(ObstacleClass::Stairs, 0.3)).action, Action::ClimbStairs);
+    }
+    // Switched off: walks on.
+    p.range_stop_m = 0;
+    Decision off(p);
+    for (int i = 0; i < 5; ++i) {
+        off.observe_range(0.1);
+        EXPECT_EQ(off.update(far_wall).action, Action::Walk);
+    }
+}
