@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "tracking/lk_flow.hpp"
+
 namespace ers::tracking {
 
 float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
@@ -566,8 +568,8 @@ std::vector<KltVector> KltTracker::track_forward(const cv::Mat& grey_in, bool re
         // No error output: LK then skips the extra level-0 pass that measures it (~10 % of the flow's
         // time). That pass also drops points that end a window or more outside the frame, which the
         // bounds test below drops anyway (and whose round trip would fail), so nothing changes.
-        cv::calcOpticalFlowPyrLK(prev_pyramid_, spare_pyramid_, prev_points_, next, status, cv::noArray(),
-                                 win, params_.lk_levels, term(), flags, params_.lk_min_eigen);
+        lk_flow(prev_pyramid_, spare_pyramid_, prev_points_, next, status, win, params_.lk_levels, term(),
+                flags, params_.lk_min_eigen);
         const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
         out.reserve(next.size());
         pending_index_.reserve(next.size());
@@ -604,9 +606,9 @@ std::vector<uchar> KltTracker::finish(const std::vector<uchar>& check) {
     }
     if (!checked.empty()) {
         std::vector<uchar> st;
-        cv::calcOpticalFlowPyrLK(spare_pyramid_, prev_pyramid_, check_from, check_back, st, cv::noArray(),
-                                 win, std::min(params_.fb_levels, params_.lk_levels), term(),
-                                 cv::OPTFLOW_USE_INITIAL_FLOW);
+        // (1e-4: calcOpticalFlowPyrLK's default minimum eigenvalue, which this pass has always used.)
+        lk_flow(spare_pyramid_, prev_pyramid_, check_from, check_back, st, win,
+                std::min(params_.fb_levels, params_.lk_levels), term(), cv::OPTFLOW_USE_INITIAL_FLOW, 1e-4);
         const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
         for (std::size_t j = 0; j < checked.size(); ++j) {
             const cv::Point2f d = check_back[j] - prev_points_[pending_index_[checked[j]]];

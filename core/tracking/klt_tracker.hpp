@@ -2,7 +2,8 @@
 // Paper 2.2.3 steps 1-2: Shi-Tomasi good features to track and pyramidal Lucas-Kanade flow to the next
 // frame, with a forward-backward check that drops tracks whose round trip does not come back home.
 // Optionally keeps the surviving tracks as the next frame's features and tops them up only where they thin
-// out (re-detection is masked around the tracks it keeps), which saves most corner detections.
+// out (re-detection is masked around the tracks it keeps), which saves most corner detections. The flow
+// is lk_flow's (calcOpticalFlowPyrLK's points bit for bit, in about half its instructions).
 //   KltTracker klt(params);
 //   auto flow = klt.track(grey);   // vectors from the previous frame to this one (empty on the first)
 //
