@@ -83,11 +83,13 @@ struct Level {
 };
 
 /// LKTrackerInvoker's body for one point at one level. `prev` is the point at this level, `next` its
-/// current estimate at this level (updated in place); `win_img`, `win_deriv` hold the window.
+/// current estimate at this level (updated in place); `win_img`, `win_deriv` hold the window. `kSide` > 0:
+/// compiled for that square window (the tail loops unrolled), else `win`'s.
+template <int kSide>
 void track_point(const Level& lv, cv::Point2f prev, cv::Point2f& next, uchar* status, bool base, cv::Size win,
                  int max_count, double eps2, float min_eigen, short* win_img, short* win_deriv) {
-    const int W = win.width, H = win.height;
-    const cv::Point2f half((win.width - 1) * 0.5f, (win.height - 1) * 0.5f);
+    const int W = kSide > 0 ? kSide : win.width, H = kSide > 0 ? kSide : win.height;
+    const cv::Point2f half((W - 1) * 0.5f, (H - 1) * 0.5f);
     const cv::Mat& I = *lv.img;
     const cv::Mat& D = *lv.deriv;
     const cv::Mat& J = *lv.next;
@@ -148,8 +150,7 @@ void track_point(const Level& lv, cv::Point2f prev, cv::Point2f& next, uchar* st
     s22 += cv::v_reduce_sum(q22);
     const float A11 = s11 * kScale, A12 = s12 * kScale, A22 = s22 * kScale;
     float det = A11 * A22 - A12 * A12;
-    const float min_eig =
-        (A22 + A11 - std::sqrt((A11 - A22) * (A11 - A22) + 4.f * A12 * A12)) / (2 * win.width * win.height);
+    const float min_eig = (A22 + A11 - std::sqrt((A11 - A22) * (A11 - A22) + 4.f * A12 * A12)) / (2 * W * H);
     if (min_eig < min_eigen || det < FLT_EPSILON) {
         if (base) *status = 0;
         return;
@@ -266,8 +267,12 @@ void lk_flow(const std::vector<cv::Mat>& prev_pyr, const std::vector<cv::Mat>& n
             const cv::Point2f prev = prev_pts[i] * scale;
             cv::Point2f next =
                 level == max_level ? (initial ? next_pts[i] * scale : prev) : next_pts[i] * 2.f;
-            track_point(lv, prev, next, &status[i], level == 0, win, max_count, eps,
-                        static_cast<float>(min_eigen), buf.data(), buf.data() + win.area());
+            if (win == cv::Size(15, 15))  // the trackers' window
+                track_point<15>(lv, prev, next, &status[i], level == 0, win, max_count, eps,
+                                static_cast<float>(min_eigen), buf.data(), buf.data() + win.area());
+            else
+                track_point<0>(lv, prev, next, &status[i], level == 0, win, max_count, eps,
+                               static_cast<float>(min_eigen), buf.data(), buf.data() + win.area());
             next_pts[i] = next;
         }
     }
