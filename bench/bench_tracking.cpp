@@ -9,6 +9,7 @@
 
 #include "pipeline/tracking_evaluation.hpp"
 #include "sim/robot.hpp"
+#include "tracking/lk_flow.hpp"
 #include "tracking/tracker.hpp"
 
 namespace {
@@ -69,8 +70,42 @@ void BM_Tracker(benchmark::State& state, ers::tracking::Method method) {
     }
 }
 
+// LK alone, on the same pyramids (with derivatives) and corners as the trackers' forward pass (window 15,
+// one level above the base, up to 20 iterations): OpenCV's calcOpticalFlowPyrLK against lk_flow, which
+// gives the same points bit for bit.
+void BM_Lk(benchmark::State& state, bool own) {
+    cv::setNumThreads(1);
+    const auto& f = frames();
+    ers::tracking::TrackerParams p;
+    const cv::Size win(p.lk_window_px, p.lk_window_px);
+    const cv::TermCriteria term(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, p.lk_iterations, 0.03);
+    std::vector<std::vector<cv::Mat>> pyramids(f.size());
+    std::vector<std::vector<cv::Point2f>> corners(f.size());
+    for (std::size_t k = 0; k < f.size(); ++k) {
+        cv::buildOpticalFlowPyramid(f[k], pyramids[k], win, 1, true);
+        cv::goodFeaturesToTrack(f[k], corners[k], 300, p.quality_level, p.min_distance_px, cv::noArray(),
+                                p.block_size);
+    }
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const std::size_t a = i % f.size(), b = (i + 1) % f.size();
+        std::vector<cv::Point2f> moved;
+        std::vector<uchar> status;
+        if (own)
+            ers::tracking::lk_flow(pyramids[a], pyramids[b], corners[a], moved, status, win, 1, term, 0,
+                                   3e-3);
+        else
+            cv::calcOpticalFlowPyrLK(pyramids[a], pyramids[b], corners[a], moved, status, cv::noArray(), win,
+                                     1, term, 0, 3e-3);
+        benchmark::DoNotOptimize(moved.data());
+        ++i;
+    }
+}
+
 }  // namespace
 
+BENCHMARK_CAPTURE(BM_Lk, opencv, false)->Name("320x240/lk_opencv")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Lk, own, true)->Name("320x240/lk_flow")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BareOpenCV)
     ->Name("320x240/bare_gftt_lk")
     ->Arg(200)
