@@ -87,6 +87,13 @@ float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
 
 namespace {
 
+/// At least `n` elements, never fewer: the top-up's regions differ in size from call to call, and a
+/// resize back up would zero the regrown part (every element used is written before it is read).
+template <typename T>
+void grow(std::vector<T>& v, std::size_t n) {
+    if (v.size() < n) v.resize(n);
+}
+
 /// goodFeaturesToTrack's selection on a score map `eig` (floor, 3x3 maxima, sort, minimum distance).
 void select_corners(const cv::Mat& eig, std::vector<cv::Point2f>& corners, int max_corners, double quality,
                     double min_distance, const cv::Mat& mask, GoodFeaturesScratch& scratch);
@@ -102,8 +109,8 @@ void sobel_min_eigen(const cv::Mat& image, cv::Mat& eig, GoodFeaturesScratch& sc
     // else reflected (BORDER_REFLECT_101), as Sobel reads them.
     cv::copyMakeBorder(image, scratch.padded, 1, 1, 1, 1, cv::BORDER_REFLECT_101);
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    scratch.sums.resize(3 * n + 3 * static_cast<std::size_t>(w + 2));
-    scratch.derivs.resize(2 * static_cast<std::size_t>(w));
+    grow(scratch.sums, 3 * n + 3 * static_cast<std::size_t>(w + 2));
+    grow(scratch.derivs, 2 * static_cast<std::size_t>(w));
     int* const ra = scratch.sums.data() + 3 * n;  // one row of products dx^2, dx dy, dy^2, w + 2 wide
     int* const rb = ra + (w + 2);
     int* const rc = rb + (w + 2);
@@ -259,7 +266,7 @@ void select_corners(const cv::Mat& eig, std::vector<cv::Point2f>& corners, int m
     // The floored scores (row by row), their maxima over 3 along each row, then down 3 rows: OpenCV's
     // dilation, for the pixels off the outer ring, which are the only ones it looks at.
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    scratch.floored.resize(2 * n);
+    grow(scratch.floored, 2 * n);
     float* const fl = scratch.floored.data();
     float* const hm = fl + n;
     const cv::v_float32x4 vthr = cv::v_setall_f32(thr), zero = cv::v_setzero_f32();
