@@ -532,17 +532,21 @@ cv::Vec3d structure_tensor(const cv::Mat& grey, const cv::Point2f& at, int radiu
     const int cx = cvRound(at.x), cy = cvRound(at.y);
     const int x0 = std::max(1, cx - radius), x1 = std::min(grey.cols - 2, cx + radius);
     const int y0 = std::max(1, cy - radius), y1 = std::min(grey.rows - 2, cy + radius);
-    double gxx = 0, gxy = 0, gyy = 0;
+    // In integers (the same sums a double adds exactly: products <= 255^2, far under 2^53), 64-bit for any
+    // radius.
+    std::int64_t gxx = 0, gxy = 0, gyy = 0;
     for (int y = y0; y <= y1; ++y) {
         const uchar* up = grey.ptr<uchar>(y - 1);
         const uchar* row = grey.ptr<uchar>(y);
         const uchar* down = grey.ptr<uchar>(y + 1);
+        int rxx = 0, rxy = 0, ryy = 0;  // one row: at most 2^31 / 255^2 = 33025 pixels
         for (int x = x0; x <= x1; ++x) {
-            const double ix = row[x + 1] - row[x - 1], iy = down[x] - up[x];
-            gxx += ix * ix, gxy += ix * iy, gyy += iy * iy;
+            const int ix = row[x + 1] - row[x - 1], iy = down[x] - up[x];
+            rxx += ix * ix, rxy += ix * iy, ryy += iy * iy;
         }
+        gxx += rxx, gxy += rxy, gyy += ryy;
     }
-    return {gxx, gxy, gyy};
+    return {static_cast<double>(gxx), static_cast<double>(gxy), static_cast<double>(gyy)};
 }
 
 float visible_residual(const cv::Vec3d& g, const cv::Point2f& r, double* isotropy) {
