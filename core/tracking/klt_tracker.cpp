@@ -9,6 +9,8 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
+#include "tracking/lk_flow.hpp"
+
 namespace ers::tracking {
 
 float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
@@ -41,6 +43,27 @@ float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
             q12 = q12 + fx1 * fy1;
             q11 = q11 + fx1 * fx1;
         }
+        if (x < win && win >= 8) {
+            // The scalar columns' products from one more (overlapping) SIMD step, summed one by one in
+            // OpenCV's order (as lk_flow does).
+            const int tail = win - 8;
+            cv::v_int16x8 ix, iy;
+            cv::v_load_deinterleave(row + 2 * tail, ix, iy);
+            cv::v_int32x4 lo, hi;
+            alignas(16) float p11[8], p12[8], p22[8];
+            cv::v_mul_expand(ix, ix, lo, hi);
+            cv::v_store_aligned(p11, cv::v_cvt_f32(lo)), cv::v_store_aligned(p11 + 4, cv::v_cvt_f32(hi));
+            cv::v_mul_expand(ix, iy, lo, hi);
+            cv::v_store_aligned(p12, cv::v_cvt_f32(lo)), cv::v_store_aligned(p12 + 4, cv::v_cvt_f32(hi));
+            cv::v_mul_expand(iy, iy, lo, hi);
+            cv::v_store_aligned(p22, cv::v_cvt_f32(lo)), cv::v_store_aligned(p22 + 4, cv::v_cvt_f32(hi));
+            for (int k = x - tail; k < 8; ++k) {
+                s11 += p11[k];
+                s12 += p12[k];
+                s22 += p22[k];
+            }
+            x = win;
+        }
         for (; x < win; ++x) {
             const int ix = row[2 * x], iy = row[2 * x + 1];
             s11 += static_cast<float>(ix * ix);
@@ -64,6 +87,13 @@ float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
 
 namespace {
 
+/// At least `n` elements, never fewer: the top-up's regions differ in size from call to call, and a
+/// resize back up would zero the regrown part (every element used is written before it is read).
+template <typename T>
+void grow(std::vector<T>& v, std::size_t n) {
+    if (v.size() < n) v.resize(n);
+}
+
 /// goodFeaturesToTrack's selection on a score map `eig` (floor, 3x3 maxima, sort, minimum distance).
 void select_corners(const cv::Mat& eig, std::vector<cv::Point2f>& corners, int max_corners, double quality,
                     double min_distance, const cv::Mat& mask, GoodFeaturesScratch& scratch);
@@ -79,8 +109,8 @@ void sobel_min_eigen(const cv::Mat& image, cv::Mat& eig, GoodFeaturesScratch& sc
     // else reflected (BORDER_REFLECT_101), as Sobel reads them.
     cv::copyMakeBorder(image, scratch.padded, 1, 1, 1, 1, cv::BORDER_REFLECT_101);
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    scratch.sums.resize(3 * n + 3 * static_cast<std::size_t>(w + 2));
-    scratch.derivs.resize(2 * static_cast<std::size_t>(w));
+    grow(scratch.sums, 3 * n + 3 * static_cast<std::size_t>(w + 2));
+    grow(scratch.derivs, 2 * static_cast<std::size_t>(w));
     int* const ra = scratch.sums.data() + 3 * n;  // one row of products dx^2, dx dy, dy^2, w + 2 wide
     int* const rb = ra + (w + 2);
     int* const rc = rb + (w + 2);
@@ -236,7 +266,7 @@ void select_corners(const cv::Mat& eig, std::vector<cv::Point2f>& corners, int m
     // The floored scores (row by row), their maxima over 3 along each row, then down 3 rows: OpenCV's
     // dilation, for the pixels off the outer ring, which are the only ones it looks at.
     const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-    scratch.floored.resize(2 * n);
+    grow(scratch.floored, 2 * n);
     float* const fl = scratch.floored.data();
     float* const hm = fl + n;
     const cv::v_float32x4 vthr = cv::v_setall_f32(thr), zero = cv::v_setzero_f32();
@@ -566,8 +596,8 @@ std::vector<KltVector> KltTracker::track_forward(const cv::Mat& grey_in, bool re
         // No error output: LK then skips the extra level-0 pass that measures it (~10 % of the flow's
         // time). That pass also drops points that end a window or more outside the frame, which the
         // bounds test below drops anyway (and whose round trip would fail), so nothing changes.
-        cv::calcOpticalFlowPyrLK(prev_pyramid_, spare_pyramid_, prev_points_, next, status, cv::noArray(),
-                                 win, params_.lk_levels, term(), flags, params_.lk_min_eigen);
+        lk_flow(prev_pyramid_, spare_pyramid_, prev_points_, next, status, win, params_.lk_levels, term(),
+                flags, params_.lk_min_eigen);
         const float w = static_cast<float>(grey.cols), h = static_cast<float>(grey.rows);
         out.reserve(next.size());
         pending_index_.reserve(next.size());
@@ -604,9 +634,9 @@ std::vector<uchar> KltTracker::finish(const std::vector<uchar>& check) {
     }
     if (!checked.empty()) {
         std::vector<uchar> st;
-        cv::calcOpticalFlowPyrLK(spare_pyramid_, prev_pyramid_, check_from, check_back, st, cv::noArray(),
-                                 win, std::min(params_.fb_levels, params_.lk_levels), term(),
-                                 cv::OPTFLOW_USE_INITIAL_FLOW);
+        // (1e-4: calcOpticalFlowPyrLK's default minimum eigenvalue, which this pass has always used.)
+        lk_flow(spare_pyramid_, prev_pyramid_, check_from, check_back, st, win,
+                std::min(params_.fb_levels, params_.lk_levels), term(), cv::OPTFLOW_USE_INITIAL_FLOW, 1e-4);
         const float max_err2 = static_cast<float>(params_.fb_max_error_px * params_.fb_max_error_px);
         for (std::size_t j = 0; j < checked.size(); ++j) {
             const cv::Point2f d = check_back[j] - prev_points_[pending_index_[checked[j]]];
