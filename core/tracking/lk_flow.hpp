@@ -9,6 +9,8 @@
 // overlapping the previous one, for their integer interpolations (exact in any order); only their float
 // sums stay scalar, in OpenCV's order, so every float is the same. Elsewhere (another CPU, an error output,
 // a window under 8 columns, a pyramid without derivatives) it calls calcOpticalFlowPyrLK itself.
+// The arithmetic (fixed-point weights, rounding, the order of the sums, the stopping rules) is that of
+// OpenCV's LKTrackerInvoker (modules/video/src/lkpyramid.cpp, Apache-2.0), which it must equal.
 
 #include <opencv2/core.hpp>
 #include <vector>
