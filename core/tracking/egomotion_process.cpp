@@ -1625,6 +1625,39 @@ void EgoMotionTracker::drop_below_part(Frame& fs) {
     drop_objects(fs.result.objects, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
 }
 
+void EgoMotionTracker::centre_above_band(Frame& fs) {
+    if (params_.band_centre_share <= 0 || !fs.prior_frame) return;
+    // A near person's shadow: floor corners in the group's lowest rows reaching out beside the person, the
+    // group's centre over them. The report (not the track) moves to the mean of the corners above them.
+    for (std::size_t j = 0; j < fs.members.size() && j < fs.det_to_obj.size(); ++j) {
+        const int k = fs.det_to_obj[j];
+        const std::vector<int>& g = fs.members[j];
+        if (k < 0 || static_cast<int>(g.size()) < params_.band_centre_min_features) continue;
+        float y0 = fs.result.flow[g[0]].to.y, y1 = y0;
+        for (int i : g) y0 = std::min(y0, fs.result.flow[i].to.y), y1 = std::max(y1, fs.result.flow[i].to.y);
+        const float top = y1 - static_cast<float>(params_.band_centre_share) * (y1 - y0);
+        cv::Point2f sum(0, 0);
+        int upper = 0;
+        float ux0 = std::numeric_limits<float>::infinity(), ux1 = -ux0, bx0 = ux0, bx1 = -ux0;
+        for (int i : g) {
+            const cv::Point2f& p = fs.result.flow[i].to;
+            if (p.y < top)
+                sum += p, ++upper, ux0 = std::min(ux0, p.x), ux1 = std::max(ux1, p.x);
+            else
+                bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x);
+        }
+        if (upper < params_.min_object_features || upper == static_cast<int>(g.size())) continue;
+        // The band reaches past the upper corners' x range on a side, by band_centre_overhang x their width.
+        if (std::max(bx1 - ux1, ux0 - bx0) < static_cast<float>(params_.band_centre_overhang) * (ux1 - ux0))
+            continue;
+        // ... and the centre stands over the band alone (beside every upper corner): a ball rolling low
+        // beside a person in one group leaves the centre within the person's x range.
+        TrackedObject& o = fs.result.objects[static_cast<std::size_t>(k)];
+        if (params_.band_centre_beside && o.centre.x >= ux0 && o.centre.x <= ux1) continue;
+        o.centre = sum / upper;
+    }
+}
+
 void EgoMotionTracker::centre_into_box(Frame& fs) {
     if (!params_.centre_in_box || !fs.prior_frame) return;
     // The Kalman centre kept inside the box of the features that placed it (centre_in_box); a coasting
@@ -1691,6 +1724,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     drop_still_slow(fs);
     drop_feet(fs);
     drop_below_part(fs);
+    centre_above_band(fs);
     centre_into_box(fs);
     for (std::size_t j = 0; j < fs.members.size(); ++j) {
         for (int i : fs.members[j]) {

@@ -336,6 +336,8 @@ class EgoMotionTracker : public Tracker {
     /// A flat object below a larger one that moves with it is that one's feet or shadow
     /// (below_part_max_dv_px).
     void drop_below_part(Frame& fs);
+    /// A large object reported at its corners above its lowest (shadow) rows (band_centre_share).
+    void centre_above_band(Frame& fs);
     /// A seen object's reported centre within its features' box (centre_in_box).
     void centre_into_box(Frame& fs);
     // Helpers of several stages.

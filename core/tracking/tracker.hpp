@@ -515,6 +515,17 @@ struct TrackerParams {
     // edge while the filter keeps its velocity, and reports a centre beyond the image). false = off.
     bool centre_in_box = true;  // session 17: seed 61 +0.6 points, recall +0.2 (1, 21: 0); held out 41
                                 // +0.3, recall +0.1 (81: 0)
+    // Session 18, frames with the prior, > 0: a reported object of at least band_centre_min_features corners
+    // is reported (not tracked) at the mean of its corners above its lowest rows (this share of its
+    // corners' row span) when the corners in those rows reach past the upper ones' x range on a side (by
+    // band_centre_overhang x the upper ones' width) and its centre lies beside the upper ones' x range: a
+    // near person's shadow lies on the floor at the group's lowest rows and reaches out beside the person,
+    // and the group's centre falls over the shadow, outside the person's box. 0 = off.
+    // Session 18: seeds 1 / 21 / 61 0 / +0.2 / +1.1 points, recall +0.1 / +0.1 / +0.2.
+    double band_centre_share = 0.35;
+    int band_centre_min_features = 16;
+    double band_centre_overhang = 1;
+    bool band_centre_beside = true;
     // Session 17, frames with the prior, > 0: a group of at least this many corners but fewer than
     // min_object_features is kept when last frame's group of that kind overlapped its box (persistence
     // instead of the per-frame size: a person entering at the view's edge shows a few corners in a row of

@@ -878,6 +878,7 @@ TEST(EgoMotionCentre, WithTheGyroAGroupIsCentredOnItsUprightPartNotTheStripBesid
     auto on_upright = [&](double band) {  // {frames with one object, of them centred on the upright patch}
         TrackerParams p;
         p.upright_centre_band = band, p.upright_centre_margin_px = 3;
+        p.band_centre_share = 0;  // the report-only band rule (session 18) also moves this centre
         EgoMotionTracker tracker(p);
         int one = 0, on = 0;
         for (int i = 0; i < 16; ++i) {
@@ -994,6 +995,45 @@ TEST(EgoMotionCentre, WithTheGyroAMoverLeavingTheViewIsReportedInsideItsBox) {
     EXPECT_EQ(outside_on, 0);
     ASSERT_GE(whole_off.size(), 6u);
     EXPECT_EQ(whole_on, whole_off);
+}
+
+TEST(EgoMotionBand, WithTheGyroAPersonsShadowReachingBesideIsReportedAtThePerson) {
+    // band_centre_share: an upright patch (a near person) and, at its bottom, a wide flat patch reaching
+    // out to its right (the shadow on the floor), moving together: one group whose centre falls over the
+    // shadow, beside the person. With the rule the report moves to the corners above the lowest rows,
+    // into the person; a flat patch under the person alone (no reach beside it) is reported as without.
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const Patch person{texture({30, 80}, 97, 1.2), {60, 30}, {3, 0}};
+    auto reports = [&](double share, const Patch& low, std::vector<cv::Point2f>* centres = nullptr) {
+        TrackerParams p;
+        p.band_centre_share = share;
+        EgoMotionTracker tracker(p);
+        int on_person = 0;
+        for (int i = 0; i < 16; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(render(bg, camera, {person, low}, i));
+            if (i < 6) continue;
+            const cv::Rect2f box(person.origin + person.velocity * static_cast<float>(i),
+                                 cv::Size2f(person.texture.size()));
+            bool in = !r.objects.empty();
+            for (const auto& o : r.objects) {
+                in = in && box.contains(o.centre);
+                if (centres) centres->push_back(o.centre);
+            }
+            on_person += in;
+        }
+        return on_person;
+    };
+    const Patch shadow{texture({200, 24}, 98, 1.2), {60, 110}, {3, 0}};
+    const int off = reports(0, shadow), on = reports(0.35, shadow);
+    EXPECT_LE(off, 2) << "without the rule the centre lies beside the person";
+    EXPECT_GE(on, 8);
+    const Patch under{texture({30, 24}, 98, 1.2), {60, 110}, {3, 0}};  // the feet: no reach beside
+    std::vector<cv::Point2f> under_off, under_on;
+    reports(0, under, &under_off), reports(0.35, under, &under_on);
+    ASSERT_GE(under_off.size(), 6u);
+    EXPECT_EQ(under_on, under_off);
 }
 
 namespace {
