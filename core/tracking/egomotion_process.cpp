@@ -1654,6 +1654,18 @@ void EgoMotionTracker::centre_above_band(Frame& fs) {
         // beside a person in one group leaves the centre within the person's x range.
         TrackedObject& o = fs.result.objects[static_cast<std::size_t>(k)];
         if (params_.band_centre_beside && o.centre.x >= ux0 && o.centre.x <= ux1) continue;
+        if (params_.band_centre_min_aspect > 0) {
+            // ... and the band's part beside the upper corners lies flat (a shadow; a ball is as tall as
+            // wide): its corners' x span at least band_centre_min_aspect x their row span.
+            float ox0 = std::numeric_limits<float>::infinity(), ox1 = -ox0, oy0 = ox0, oy1 = -ox0;
+            for (int i : g) {
+                const cv::Point2f& p = fs.result.flow[i].to;
+                if (p.y < top || (p.x >= ux0 && p.x <= ux1)) continue;
+                ox0 = std::min(ox0, p.x), ox1 = std::max(ox1, p.x), oy0 = std::min(oy0, p.y),
+                oy1 = std::max(oy1, p.y);
+            }
+            if (ox1 - ox0 < static_cast<float>(params_.band_centre_min_aspect) * (oy1 - oy0)) continue;
+        }
         o.centre = sum / upper;
     }
 }

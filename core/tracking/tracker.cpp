@@ -254,6 +254,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(band_centre_min_features, i)
     ERS_PARAM(band_centre_overhang, v)
     ERS_PARAM(band_centre_beside, v != 0)
+    ERS_PARAM(band_centre_min_aspect, v)
     ERS_PARAM(floor_group_min_features, i)
     ERS_PARAM(floor_group_max_depth_m, v)
     ERS_PARAM(floor_group_tracked_share, v)

@@ -521,11 +521,15 @@ struct TrackerParams {
     // band_centre_overhang x the upper ones' width) and its centre lies beside the upper ones' x range: a
     // near person's shadow lies on the floor at the group's lowest rows and reaches out beside the person,
     // and the group's centre falls over the shadow, outside the person's box. 0 = off.
-    // Session 18: seeds 1 / 21 / 61 0 / +0.2 / +1.1 points, recall +0.1 / +0.1 / +0.2.
-    double band_centre_share = 0.35;
+    // Session 18 at 0.35: seeds 1 / 21 / 61 0 / +0.2 / +1.1 points, recall +0.1 / +0.1 / +0.2, but held out
+    // 41 / 81 0 / 0, recall -0.8 / 0 (a ball rolling low beside a person, in the person's group, is such a
+    // band too), so off.
+    double band_centre_share = 0;
     int band_centre_min_features = 16;
     double band_centre_overhang = 1;
     bool band_centre_beside = true;
+    double band_centre_min_aspect = 0;  // > 0: ... and the band's corners beside the upper ones lie flat
+                                        // (x span >= this x row span; a ball is as tall as wide)
     // Session 17, frames with the prior, > 0: a group of at least this many corners but fewer than
     // min_object_features is kept when last frame's group of that kind overlapped its box (persistence
     // instead of the per-frame size: a person entering at the view's edge shows a few corners in a row of
