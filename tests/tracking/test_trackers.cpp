@@ -2,6 +2,8 @@
 // on their own. The same contract for both methods, then what only the ego-motion tracker promises.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "synthetic_frames.hpp"
 #include "tracking/egomotion_tracker.hpp"
 #include "tracking/klt_tracker.hpp"
@@ -1034,6 +1036,41 @@ TEST(EgoMotionBand, WithTheGyroAPersonsShadowReachingBesideIsReportedAtThePerson
     reports(0, under, &under_off), reports(0.35, under, &under_on);
     ASSERT_GE(under_off.size(), 6u);
     EXPECT_EQ(under_on, under_off);
+}
+
+TEST(EgoMotionBand, WithTheGyroABallLowBesideAPersonIsNotMovedWithAFlatBandRequired) {
+    // band_centre_min_aspect: a compact patch (a ball, 60 x 44 px) rolls low beside an upright one (a
+    // person), in its group and wholly in the group's lowest half, the group's centre on it: the band rule
+    // alone moves that centre onto the person (the ball is lost); with a flat band required (1.5) it stays.
+    // A flat strip there (a shadow) is still moved.
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const Patch person{texture({30, 80}, 97, 1.2), {60, 30}, {3, 0}};
+    auto centres = [&](double share, double aspect, const Patch& low) {
+        TrackerParams p;
+        p.band_centre_share = share, p.band_centre_min_aspect = aspect;
+        EgoMotionTracker tracker(p);
+        std::vector<cv::Point2f> out;
+        for (int i = 0; i < 16; ++i) {
+            if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+            const auto r = tracker.process(render(bg, camera, {person, low}, i));
+            if (i < 6) continue;
+            for (const auto& o : r.objects) out.push_back(o.centre - low.velocity * static_cast<float>(i));
+        }
+        return out;  // relative to the low patch's motion: its frame-0 box holds the centres on it
+    };
+    const Patch ball{texture({60, 44}, 99, 1.2), {90, 96}, {3, 0}};
+    const cv::Rect2f ball_box(ball.origin, cv::Size2f(ball.texture.size()));
+    auto on_ball = [&](const std::vector<cv::Point2f>& cs) {
+        return std::count_if(cs.begin(), cs.end(),
+                             [&](const cv::Point2f& c) { return ball_box.contains(c); });
+    };
+    const auto plain = centres(0, 0, ball), moved = centres(0.5, 0, ball), kept = centres(0.5, 1.5, ball);
+    ASSERT_GE(on_ball(plain), 8) << "the group's centre lies on the ball";
+    EXPECT_EQ(on_ball(moved), 0);
+    EXPECT_EQ(kept, plain);
+    const Patch shadow{texture({200, 24}, 98, 1.2), {60, 110}, {3, 0}};
+    EXPECT_NE(centres(0.5, 1.5, shadow), centres(0, 0, shadow));
 }
 
 namespace {
