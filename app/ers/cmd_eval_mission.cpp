@@ -26,6 +26,9 @@ int run_eval_mission(const std::vector<std::string>& args) {
     auto& no_recognition = opts.add_flag("no-recognition", "switch the recogniser off (a blind baseline)");
     auto& no_memory = opts.add_flag(
         "no-track-memory", "the verdict follows the recogniser frame by frame, a lost obstacle is forgotten");
+    auto& no_range_stop = opts.add_flag(
+        "no-range-stop",
+        "no stop for an ultrasonic / infrared reading under 0.25 m (DecisionParams::range_stop_m)");
     auto& dump = opts.add_string("dump", "", "also write one JSON line per frame to FILE");
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     if (int rc = opts.parse(args); rc >= 0) return rc;
@@ -53,6 +56,7 @@ int run_eval_mission(const std::vector<std::string>& args) {
     p.dump_jsonl = dump;
     p.recognition = !no_recognition;
     p.track_memory = !no_memory;
+    p.range_stop = !no_range_stop;
     p.scenarios.clear();
     std::stringstream ss(scenarios);
     for (std::string s; std::getline(ss, s, ',');)

@@ -117,6 +117,7 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
             pp.drive_simulated_robot = true;
             pp.recognition_enabled = params.recognition;
             pp.track_memory = params.track_memory;
+            if (!params.range_stop) pp.decision.range_stop_m = 0;
             pp.require_models = params.recognition;
             pp.max_frames = params.frames;
             auto opened = Pipeline::open(spec.str(), pp);

@@ -28,6 +28,7 @@ struct MissionParams {
     int recognize_every = 1;
     bool recognition = true;   // false: the recogniser is off (the robot is told of no obstacle)
     bool track_memory = true;  // false: PipelineParams::track_memory off (the verdict as before session 8)
+    bool range_stop = true;    // false: DecisionParams::range_stop_m 0 (no stop for a near range reading)
     std::string dump_jsonl;    // non-empty: one JSON line per frame (truth, verdict, command, robot state)
 };
 

@@ -1,6 +1,6 @@
 // The closed-loop mission check: the pipeline's commands drive the simulated robot, and the run is judged by
-// what the robot did. A blind robot (no recogniser) must be seen walking into the wall; open floor is a
-// success that the robot walks on.
+// what the robot did. A blind robot (no recogniser, no range stop) must be seen walking into the wall; with
+// the range stop its sensors alone turn it away; open floor is a success that the robot walks on.
 #include <gtest/gtest.h>
 
 #include "pipeline/mission_evaluation.hpp"
@@ -14,6 +14,7 @@ TEST(MissionEvaluation, ABlindRobotIsSeenToBumpIntoTheWall) {
     p.seeds = 1;
     p.frames = 500;
     p.recognition = false;
+    p.range_stop = false;
     auto e = evaluate_missions(p);
     ASSERT_TRUE(e.ok()) << e.error().what();
     ASSERT_EQ(e->runs.size(), 1u);
@@ -25,6 +26,14 @@ TEST(MissionEvaluation, ABlindRobotIsSeenToBumpIntoTheWall) {
     EXPECT_LT(r.bump_truth_m, 0.2);
     EXPECT_EQ(r.outcome.rfind("bumped", 0), 0u) << r.outcome;
     EXPECT_NE(to_markdown(*e).find("FAIL: bumped"), std::string::npos);
+
+    // The same blind robot with the range stop: the sensors stop it short of the wall, and it turns away.
+    p.range_stop = true;
+    e = evaluate_missions(p);
+    ASSERT_TRUE(e.ok()) << e.error().what();
+    const MissionRun& s = e->runs[0];
+    EXPECT_FALSE(s.bumped) << s.outcome;
+    EXPECT_TRUE(s.first_action == "avoid_left" || s.first_action == "avoid_right") << s.first_action;
 }
 
 TEST(MissionEvaluation, OpenFloorIsWalkedOn) {
