@@ -26,6 +26,7 @@ void ObstacleFusion::forget_track() {
     camera_readings_ = 0;
     history_.clear();
     stair_frames_ = 0;
+    probe_frames_ = 0;
     geometry_restarted_ = false;
     track_class_ = ObstacleClass::None;
     track_seen_frames_ = 0;
@@ -69,6 +70,58 @@ double push_median(std::vector<double>& h, double value, int window) {
 }
 }  // namespace
 
+void ObstacleFusion::push_flight(const StairEstimate& s) {
+    const int n = params_.geometry_window;
+    // As in the stair window (drop_contradicting_stair_fits): a fit that placed the first riser against
+    // the window's vote (hidden while most saw the foot, or on the foot while most said hidden) is an
+    // outlier; it votes, its flight does not count (stairs-ahead 6: such fits found 5 steps, the others 3).
+    auto& votes = history_.flight_hidden;
+    if (!votes.empty() && params_.drop_contradicting_stair_fits) {
+        const double share =
+            std::accumulate(votes.begin(), votes.end(), 0.0) / static_cast<double>(votes.size());
+        const bool against = s.first_riser_hidden ? share < 0.5 : share > params_.hidden_vote_share;
+        push_median(votes, s.first_riser_hidden ? 1.0 : 0.0, n);
+        if (against) return;
+    } else {
+        push_median(votes, s.first_riser_hidden ? 1.0 : 0.0, n);
+    }
+    push_median(history_.flight_riser, s.riser_m, n);
+    push_median(history_.flight_steps, s.steps > 0 ? s.steps : kNaN, n);
+    push_median(history_.flight_inner_edge, s.inner_edge_grey, n);
+}
+
+bool ObstacleFusion::window_holds_a_flight() const {
+    const auto& risers = history_.flight_riser;
+    const auto& steps = history_.flight_steps;
+    if (static_cast<int>(risers.size()) < std::max(1, params_.flight_min_fits) || steps.empty()) return false;
+    auto median = [](std::vector<double> v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+    };
+    if (params_.stair_min_inner_edge > 0 &&
+        (history_.flight_inner_edge.empty() ||
+         median(history_.flight_inner_edge) < params_.stair_min_inner_edge))
+        return false;
+    const double riser = median(risers);
+    if (riser < params_.stairs.min_riser_m + params_.flight_riser_above_min_m) return false;
+    int agree = 0;
+    for (double r : risers) agree += std::abs(r - riser) <= params_.stair_agreement_m;
+    if (agree < params_.flight_riser_share * static_cast<double>(risers.size())) return false;
+    // The most frequent step count (the smaller on a tie).
+    std::vector<double> sorted = steps;
+    std::sort(sorted.begin(), sorted.end());
+    double mode = sorted.front();
+    std::size_t best = 0;
+    for (std::size_t i = 0; i < sorted.size();) {
+        std::size_t j = i;
+        while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
+        if (j - i > best) best = j - i, mode = sorted[i];
+        i = j;
+    }
+    return static_cast<double>(best) >= params_.flight_steps_share * static_cast<double>(sorted.size()) &&
+           mode <= params_.stairs.max_steps - params_.flight_max_steps_below_model;
+}
+
 std::vector<MoverOnFloor> ObstacleFusion::movers_on_floor(const ObstacleFusionInput& in,
                                                           const CameraPose& pose) const {
     std::vector<MoverOnFloor> out;
@@ -89,6 +142,29 @@ std::vector<MoverOnFloor> ObstacleFusion::movers_on_floor(const ObstacleFusionIn
         out.push_back(m);
     }
     return out;
+}
+
+StairEstimate ObstacleFusion::fit_stairs(const ObstacleFusionInput& in, const cv::Rect& roi,
+                                         const CameraPose& pose, double distance_m,
+                                         const StairGeometryParams& sp) const {
+    StairEstimate s = estimate_stairs(in.frame, roi, in.intrinsics, pose, distance_m, sp);
+    if (in.roi_kind == RoiKind::Detector && params_.box_stair_refit_steps >= 0 && s.ok &&
+        s.edge_rows.size() >= 4) {
+        // The box reaches above the flight: fit again on the box cut near the flight's top.
+        const std::size_t n = s.edge_rows.size();
+        const double top_nose = s.edge_rows[n - 1], step_px = s.edge_rows[n - 3] - top_nose;
+        const int bottom = roi.y + roi.height;
+        const double cut_row = top_nose - params_.box_stair_refit_steps * step_px;
+        const int top = std::isfinite(cut_row) && cut_row > roi.y && cut_row < bottom
+                            ? static_cast<int>(std::floor(cut_row))
+                            : roi.y;  // no finite row inside the box: nothing to cut
+        if (top > roi.y && bottom - top >= 8) {
+            const cv::Rect cut(roi.x, top, roi.width, bottom - top);
+            const StairEstimate again = estimate_stairs(in.frame, cut, in.intrinsics, pose, distance_m, sp);
+            if (again.ok) s = again;
+        }
+    }
+    return s;
 }
 
 ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
@@ -157,9 +233,14 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     }
     const bool reported = present || remembered;
     // The class fusion works with: the track's majority over its recent sightings.
-    const ObstacleClass cls = !reported                        ? ObstacleClass::None
-                              : params_.track_class_window > 1 ? track_majority()
-                                                               : in.cls;
+    ObstacleClass cls = !reported                        ? ObstacleClass::None
+                        : params_.track_class_window > 1 ? track_majority()
+                                                         : in.cls;
+    // The recogniser's slope whose stair window holds a flight (the fits of this track's earlier frames).
+    if (cls == ObstacleClass::Slope && params_.stairs_over_slope && window_holds_a_flight()) {
+        cls = ObstacleClass::Stairs;
+        out.stairs_over_slope = true;
+    }
     v.cls = cls;
     v.climbable = cls == ObstacleClass::Stairs || cls == ObstacleClass::Slope;
     v.remembered = remembered;
@@ -385,23 +466,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 if (sum == 0) sp.anchors = StairAnchors::FootOnly;
                 if (sum == recent) sp.anchors = StairAnchors::HiddenFootOnly;
             }
-            StairEstimate s = estimate_stairs(in.frame, roi, in.intrinsics, pose, d / base_scale, sp);
-            if (detector_roi && params_.box_stair_refit_steps >= 0 && s.ok && s.edge_rows.size() >= 4) {
-                // The box reaches above the flight: fit again on the box cut near the flight's top.
-                const std::size_t n = s.edge_rows.size();
-                const double top_nose = s.edge_rows[n - 1], step_px = s.edge_rows[n - 3] - top_nose;
-                const int bottom = roi.y + roi.height;
-                const double cut_row = top_nose - params_.box_stair_refit_steps * step_px;
-                const int top = std::isfinite(cut_row) && cut_row > roi.y && cut_row < bottom
-                                    ? static_cast<int>(std::floor(cut_row))
-                                    : roi.y;  // no finite row inside the box: nothing to cut
-                if (top > roi.y && bottom - top >= 8) {
-                    const cv::Rect cut(roi.x, top, roi.width, bottom - top);
-                    const StairEstimate again =
-                        estimate_stairs(in.frame, cut, in.intrinsics, pose, d / base_scale, sp);
-                    if (again.ok) s = again;
-                }
-            }
+            const StairEstimate s = fit_stairs(in, roi, pose, d / base_scale, sp);
             out.stair_fit = true;
             out.stair_segments = static_cast<int>(s.segments.size());
             out.stair_score = s.score;
@@ -410,6 +475,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 out.stair_first_riser_hidden = s.first_riser_hidden;
                 out.stair_inner_edge = s.inner_edge_grey;
                 push_median(history_.inner_edge, s.inner_edge_grey, params_.geometry_window);
+                push_flight(s);
                 // Only a fit that tried both placements votes (one that tried one would vote for it).
                 if (sp.anchors == StairAnchors::Both) {
                     history_.hidden.push_back(s.first_riser_hidden ? 1.0 : 0.0);
@@ -430,6 +496,23 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 g.width_m = s.width_m;
             }
         } else if (cls == ObstacleClass::Slope) {
+            if (present && base_visible && params_.stairs_over_slope &&
+                probe_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
+                // The recogniser says ramp; the stair fit says whether the image holds a flight's edges.
+                // Its riser / tread / steps enter the window (the verdict states them only for stairs).
+                const StairEstimate p = fit_stairs(in, roi, pose, d, params_.stairs);
+                out.stair_probe = true;
+                out.stair_score = p.score;
+                if (p.ok) {
+                    out.stair_distance_m = p.distance_m;
+                    out.stair_first_riser_hidden = p.first_riser_hidden;
+                    out.stair_inner_edge = p.inner_edge_grey;
+                    out.probe_riser_m = p.riser_m;
+                    out.probe_tread_m = p.tread_m;
+                    out.probe_steps = p.steps;
+                    push_flight(p);
+                }
+            }
             const SlopeEstimate s = estimate_slope(d, latest ? latest->ultrasonic_m : kNaN,
                                                    latest ? latest->infrared_m : kNaN, params_.slope);
             if (s.ok) g.slope_deg = s.angle_deg;

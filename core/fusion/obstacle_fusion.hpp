@@ -172,6 +172,27 @@ struct ObstacleFusionParams {
     /// slope distance p90 2.65 -> 2.54 %; but a flight whose foot is hidden waits for its correction
     /// (stairs-ahead 7: 1.34 -> 2.71 %), shipped bundle stairs distance 3.20 -> 3.29 %: off.
     int hidden_vote_min_fits = 0;
+    /// A track the recogniser calls a slope is given the stair fit too (every stair_fit_every-th frame while
+    /// its foot is in view), and the verdict says stairs while the track's stair fits, whatever its class
+    /// when each was made, hold one flight (window_holds_a_flight()): the image classifier cannot tell some
+    /// flights from ramps (stairs-ahead 3 and 6, docs/recognition.md "What meets, what misses"), and the
+    /// robot was told to climb a slope of 19 / 13 degrees and walked into the first riser. On a ramp the
+    /// fits disagree on the step count from fit to fit, or their "steps" run on to the model's last (the
+    /// ramp's texture goes on up: 9-10 of max_steps 10), or their riser sits on the grid's lower bound, or
+    /// the inner edges are at the texture's level (seeds 1-8: no ramp frame passes, docs/mission.md,
+    /// session 18). The stated riser / tread / steps still come from the stairs verdicts' own window. Costs
+    /// one stair fit (3-5 ms) every stair_fit_every frames of a slope track. On since session 18:
+    /// `ers eval mission` 15 -> 16 / 16 (seeds 1-4) and 14 -> 15 / 16 (5-8); seeds 1-8, riser / tread p90
+    /// 0.60 / 1.68 -> 0.49 / 1.54 cm on 76 -> 93 % of the stair frames, slope rows unchanged.
+    bool stairs_over_slope = true;
+    int flight_min_fits = 5;               // window_holds_a_flight(): at least this many fits, ...
+    double flight_steps_share = 0.7;       // ... the most frequent step count on this share of them ...
+    int flight_max_steps_below_model = 3;  // ... and at least this many below stairs.max_steps (10), ...
+    double flight_riser_share = 0.75;      // ... this share of the risers within stair_agreement_m of their
+                                           // median, which lies at least ...
+    double flight_riser_above_min_m = 0.005;  // ... this far above stairs.min_riser_m (a fit pinned to
+                                              // the grid's bound measured nothing), and the median inner
+                                              // edge at least stair_min_inner_edge.
 };
 
 struct ObstacleFusionInput {
@@ -209,6 +230,11 @@ struct ObstacleFusionOutput {
     double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)
     bool stair_first_riser_hidden = false;  // the stair fit put the base edge on the first nose (this frame)
     double stair_inner_edge = 0;  // the stair fit's inner-edge strength (StairEstimate::inner_edge_grey)
+    bool stair_probe = false;     // the stair fit ran on a slope track (stairs_over_slope); its flight
+    double probe_riser_m = kNaN;  // (NaN / 0: none), the stair_* fields above are its too
+    double probe_tread_m = kNaN;
+    int probe_steps = 0;
+    bool stairs_over_slope = false;  // the recogniser's track said slope, its stair fits a flight
 };
 
 class ObstacleFusion {
@@ -220,9 +246,17 @@ class ObstacleFusion {
     void set_override(const OperatorOverride& o) { decision_.set_override(o); }
     void reset();
     const ObstacleFusionParams& params() const { return params_; }
+    /// The track's stair fits, whatever its class when each was made, hold one flight (see
+    /// stairs_over_slope): enough fits, agreeing on the step count and the riser, edges above the texture.
+    bool window_holds_a_flight() const;
 
   private:
     std::vector<MoverOnFloor> movers_on_floor(const ObstacleFusionInput& in, const CameraPose& pose) const;
+    /// The stair fit on `roi` at `distance_m`, refitted on the box cut near the flight's top
+    /// (box_stair_refit_steps).
+    StairEstimate fit_stairs(const ObstacleFusionInput& in, const cv::Rect& roi, const CameraPose& pose,
+                             double distance_m, const StairGeometryParams& sp) const;
+    void push_flight(const StairEstimate& s);  // a stair fit into window_holds_a_flight()'s window
 
     ObstacleFusionParams params_;
     DistanceFilter filter_;
@@ -239,6 +273,7 @@ class ObstacleFusion {
     int camera_disagreements_ = 0;     // frames in a row whose box camera reading the track held back
     int camera_readings_ = 0;          // camera readings the current track took
     int stair_frames_ = 0;             // frames of the current stairs track (stair_fit_every)
+    int probe_frames_ = 0;             // frames of the current slope track (stairs_over_slope)
     int stair_fits_ = 0;               // stair fits run (stair_anchor_recheck)
     bool geometry_restarted_ = false;  // the window was cleared by a restart inside this track
     int stair_min_fits() const;        // stated riser / tread need this many fits in the window
@@ -251,9 +286,12 @@ class ObstacleFusion {
         std::vector<double> hidden;            // per stair fit: 1 when its first riser's foot was hidden
         std::vector<double> inner_edge;        // per stair fit: its inner edges' strength (grey levels / px)
         std::vector<SlopePoint> slope_points;  // range echoes on the ramp (fit_slope()), oldest first
+        // Every stair fit of the track, whatever its class then (window_holds_a_flight()).
+        std::vector<double> flight_riser, flight_steps, flight_inner_edge, flight_hidden;
         void clear() {
             riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();
             hidden.clear(), inner_edge.clear();
+            flight_riser.clear(), flight_steps.clear(), flight_inner_edge.clear(), flight_hidden.clear();
             slope_points.clear();
         }
     } history_;

@@ -253,6 +253,11 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["stair_d"] = num(out.stair_distance_m);
                     j["stair_hidden"] = out.stair_first_riser_hidden;
                     j["stair_inner_edge"] = out.stair_inner_edge;
+                    j["stair_probe"] = out.stair_probe;
+                    j["stairs_over_slope"] = out.stairs_over_slope;
+                    j["probe_riser"] = num(out.probe_riser_m);
+                    j["probe_tread"] = num(out.probe_tread_m);
+                    j["probe_steps"] = out.probe_steps;
                     j["pitch_err_deg"] = (out.pose.pitch - truth.camera.pitch) * 180.0 / M_PI;
                     j["roll_err_deg"] = (out.pose.roll - truth.camera.roll) * 180.0 / M_PI;
                     j["height_err_m"] = out.pose.position.z() - truth.camera.position.z();
