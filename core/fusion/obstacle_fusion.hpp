@@ -181,10 +181,12 @@ struct ObstacleFusionParams {
     /// ramp's texture goes on up: 9-10 of max_steps 10), or their riser sits on the grid's lower bound, or
     /// the inner edges are at the texture's level (seeds 1-8: no ramp frame passes, docs/mission.md,
     /// session 18). The stated riser / tread / steps still come from the stairs verdicts' own window. Costs
-    /// one stair fit (3-5 ms) every stair_fit_every frames of a slope track. On since session 18:
-    /// `ers eval mission` 15 -> 16 / 16 (seeds 1-4) and 14 -> 15 / 16 (5-8); seeds 1-8, riser / tread p90
-    /// 0.60 / 1.68 -> 0.49 / 1.54 cm on 76 -> 93 % of the stair frames, slope rows unchanged.
-    bool stairs_over_slope = true;
+    /// one stair fit (3-6 ms) every stair_fit_every frames of a slope track. Off: on seeds 1-8 `ers eval
+    /// mission` gains 15 -> 16 / 16 and 14 -> 15 / 16 and every fusion figure holds or improves, but on the
+    /// held-out seeds 9-16 ramps pass too (slope-ahead 16: 5 steps of 5.5 cm on every fit, stated as stairs
+    /// for 71 frames; slope-ahead 9: 2 "steps" of 22 cm, whose hidden-riser correction halved its distance,
+    /// p90 1.40 -> 19.7 %).
+    bool stairs_over_slope = false;
     int flight_min_fits = 5;               // window_holds_a_flight(): at least this many fits, ...
     double flight_steps_share = 0.7;       // ... the most frequent step count on this share of them ...
     int flight_max_steps_below_model = 3;  // ... and at least this many below stairs.max_steps (10), ...
