@@ -8,6 +8,7 @@
 
 #include "fusion/obstacle_fusion.hpp"
 #include "pipeline/frame_source.hpp"
+#include "truth_feed.hpp"
 
 using namespace ers;
 using namespace ers::fusion;
@@ -37,24 +38,12 @@ std::vector<Frame> run(int seed, ObstacleFusionParams params, int fault_from, in
     pipeline::SimFrameSource& src = **source;
     params.stride_m = src.robot().scenario().gait.stride_m;
     ObstacleFusion fusion(params);
-    Telemetry latest;
-    bool has_latest = false;
+    TruthFeed feed;
     cv::Mat image;
     for (int i = 0; i < 300 && src.read(image); ++i) {
         const sim::FrameTruth& truth = src.truth();
-        ObstacleFusionInput in;
-        in.frame = image;
-        in.t = truth.t;
-        in.intrinsics = src.robot().intrinsics();
-        in.mount = src.robot().scenario().mount;
-        in.telemetry = src.telemetry();
-        if (!in.telemetry.empty()) latest = in.telemetry.back(), has_latest = true;
-        in.latest_telemetry = has_latest ? &latest : nullptr;
         const auto& ob = truth.obstacle;
-        in.detected = ob.cls != sim::ObstacleClass::None && ob.roi[2] > 0 && ob.roi[3] > 0;
-        in.roi = cv::Rect(ob.roi[0], ob.roi[1], ob.roi[2], ob.roi[3]);
-        in.roi_kind = RoiKind::Outline;
-        in.cls = ob.cls;
+        ObstacleFusionInput in = feed.input(src, image);
         CameraPose faulty = camera_pose(in.mount, in.latest_telemetry, in.t);
         faulty.pitch += fault_pitch_deg * kDeg;
         if (i >= fault_from && i < fault_to) in.pose_override = &faulty;

@@ -9,6 +9,7 @@
 
 #include "fusion/obstacle_fusion.hpp"
 #include "pipeline/frame_source.hpp"
+#include "truth_feed.hpp"
 
 using namespace ers;
 using namespace ers::fusion;
@@ -40,24 +41,13 @@ Walk walk(const std::string& scenario, int seed, bool stairs_over_slope, int fra
     params.stairs_over_slope = stairs_over_slope;
     params.stride_m = src.robot().scenario().gait.stride_m;
     ObstacleFusion fusion(params);
-    Telemetry latest;
-    bool has_latest = false;
+    TruthFeed feed;
     cv::Mat image;
     for (int i = 0; i < frames && src.read(image); ++i) {
         const sim::FrameTruth& truth = src.truth();
-        ObstacleFusionInput in;
-        in.frame = image;
-        in.t = truth.t;
-        in.intrinsics = src.robot().intrinsics();
-        in.mount = src.robot().scenario().mount;
-        in.telemetry = src.telemetry();
-        if (!in.telemetry.empty()) latest = in.telemetry.back(), has_latest = true;
-        in.latest_telemetry = has_latest ? &latest : nullptr;
         const auto& ob = truth.obstacle;
-        in.detected = ob.cls != sim::ObstacleClass::None && ob.roi[2] > 0 && ob.roi[3] > 0;
-        in.roi = cv::Rect(ob.roi[0], ob.roi[1], ob.roi[2], ob.roi[3]);
-        in.roi_kind = RoiKind::Outline;
-        in.cls = in.detected ? ObstacleClass::Slope : ObstacleClass::None;
+        ObstacleFusionInput in = feed.input(src, image);
+        if (in.detected) in.cls = ObstacleClass::Slope;
         const ObstacleFusionOutput o = fusion.update(in);
         if (in.detected) {
             ++r.frames;
