@@ -10,6 +10,7 @@
 #include <opencv2/video/tracking.hpp>
 
 #include "tracking/lk_flow.hpp"
+#include "tracking/lk_tail_sums.hpp"
 
 namespace ers::tracking {
 
@@ -47,21 +48,7 @@ float lk_min_eigen_at(const cv::Mat& deriv, cv::Point p, int win, float* det) {
             // The scalar columns' products from one more (overlapping) SIMD step, summed one by one in
             // OpenCV's order (as lk_flow does).
             const int tail = win - 8;
-            cv::v_int16x8 ix, iy;
-            cv::v_load_deinterleave(row + 2 * tail, ix, iy);
-            cv::v_int32x4 lo, hi;
-            alignas(16) float p11[8], p12[8], p22[8];
-            cv::v_mul_expand(ix, ix, lo, hi);
-            cv::v_store_aligned(p11, cv::v_cvt_f32(lo)), cv::v_store_aligned(p11 + 4, cv::v_cvt_f32(hi));
-            cv::v_mul_expand(ix, iy, lo, hi);
-            cv::v_store_aligned(p12, cv::v_cvt_f32(lo)), cv::v_store_aligned(p12 + 4, cv::v_cvt_f32(hi));
-            cv::v_mul_expand(iy, iy, lo, hi);
-            cv::v_store_aligned(p22, cv::v_cvt_f32(lo)), cv::v_store_aligned(p22 + 4, cv::v_cvt_f32(hi));
-            for (int k = x - tail; k < 8; ++k) {
-                s11 += p11[k];
-                s12 += p12[k];
-                s22 += p22[k];
-            }
+            add_tail_tensor(row + 2 * tail, x - tail, s11, s12, s22);
             x = win;
         }
         for (; x < win; ++x) {

@@ -1,4 +1,5 @@
 #include "tracking/lk_flow.hpp"
+#include "tracking/lk_tail_sums.hpp"
 
 #include <algorithm>
 #include <cfloat>
@@ -108,7 +109,6 @@ void track_point(const Level& lv, cv::Point2f prev, cv::Point2f& next, uchar* st
     Weights w = weights(prev.x - static_cast<float>(ipx), prev.y - static_cast<float>(ipy));
     cv::v_float32x4 q11 = cv::v_setzero_f32(), q12 = cv::v_setzero_f32(), q22 = cv::v_setzero_f32();
     float s11 = 0, s12 = 0, s22 = 0;
-    alignas(16) float f11[4 * 2], f12[4 * 2], f22[4 * 2];
     for (int y = 0; y < H; ++y) {
         const uchar* src = I.ptr() + (y + ipy) * step_i + ipx;
         const short* dsrc = reinterpret_cast<const short*>(D.ptr()) + (y + ipy) * step_d + ipx * 2;
@@ -129,20 +129,7 @@ void track_point(const Level& lv, cv::Point2f prev, cv::Point2f& next, uchar* st
             cv::v_store(wi + tail, image_at(src + tail, step_i, w));
             cv::v_store(wd + 2 * tail, deriv_at(dsrc + 2 * tail, step_d, w));
             cv::v_store(wd + 2 * tail + 8, deriv_at(dsrc + 2 * tail + 8, step_d, w));
-            cv::v_int16x8 ix, iy;
-            cv::v_load_deinterleave(wd + 2 * tail, ix, iy);
-            cv::v_int32x4 lo, hi;
-            cv::v_mul_expand(ix, ix, lo, hi);
-            cv::v_store_aligned(f11, cv::v_cvt_f32(lo)), cv::v_store_aligned(f11 + 4, cv::v_cvt_f32(hi));
-            cv::v_mul_expand(ix, iy, lo, hi);
-            cv::v_store_aligned(f12, cv::v_cvt_f32(lo)), cv::v_store_aligned(f12 + 4, cv::v_cvt_f32(hi));
-            cv::v_mul_expand(iy, iy, lo, hi);
-            cv::v_store_aligned(f22, cv::v_cvt_f32(lo)), cv::v_store_aligned(f22 + 4, cv::v_cvt_f32(hi));
-            for (int k = first; k < 8; ++k) {
-                s11 += f11[k];
-                s12 += f12[k];
-                s22 += f22[k];
-            }
+            add_tail_tensor(wd + 2 * tail, first, s11, s12, s22);
         }
     }
     s11 += cv::v_reduce_sum(q11);
