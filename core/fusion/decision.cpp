@@ -130,6 +130,12 @@ Command Decision::make_command(Action a, const Verdict& v) const {
         std::snprintf(buf, sizeof buf, "%s at %.2f m: geometry not measured", to_string(v.cls), c.distance_m);
     } else if (a == Action::Stop) {
         std::snprintf(buf, sizeof buf, "blocked");
+    } else if (a == Action::Walk && v.cls != ObstacleClass::None) {
+        // The operator sees the obstacle in the recognition panel: say why the robot walks on anyway.
+        if (std::isfinite(c.distance_m))
+            std::snprintf(buf, sizeof buf, "%s at %.2f m, not near yet", to_string(v.cls), c.distance_m);
+        else
+            std::snprintf(buf, sizeof buf, "%s seen, distance not measured", to_string(v.cls));
     } else {
         std::snprintf(buf, sizeof buf, "path clear");
     }

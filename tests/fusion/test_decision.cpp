@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "fusion/decision.hpp"
 
@@ -181,6 +182,21 @@ TEST(Decision, FarObstacleKeepsWalkingAndClimbCarriesGeometry) {
     EXPECT_EQ(c.action, Action::ClimbStairs);
     EXPECT_DOUBLE_EQ(c.riser_m, 0.05);
     EXPECT_EQ(c.steps, 4);
+}
+
+TEST(Decision, AWalkPastASeenObstacleSaysWhy) {
+    // "path clear" beside a panel that shows a slope reads as a contradiction to the operator.
+    Decision dec;
+    EXPECT_EQ(dec.update(verdict(ObstacleClass::None, NAN)).reason, "path clear");
+    Decision far;
+    Command c;
+    for (int i = 0; i < 5; ++i) c = far.update(verdict(ObstacleClass::Stairs, 2.5));
+    EXPECT_EQ(c.action, Action::Walk);
+    EXPECT_EQ(c.reason, "stairs at 2.50 m, not near yet");
+    Decision unmeasured;
+    for (int i = 0; i < 5; ++i) c = unmeasured.update(verdict(ObstacleClass::Slope, NAN));
+    EXPECT_EQ(c.action, Action::Walk);
+    EXPECT_EQ(c.reason, "slope seen, distance not measured");
 }
 
 TEST(Decision, WallAvoidsTowardsTheFreeSide) {
