@@ -971,6 +971,109 @@ void EgoMotionTracker::carry_groups(Frame& fs) {
     fs.centre_part.resize(fs.merged.size());  // change_centre: the corners its centre is of
 }
 
+void EgoMotionTracker::own_split(Frame& fs) {
+    if (!fs.gyro_frame || params_.own_split_min_members <= 0) return;
+    // carry_groups gives a group the key of the object holding most of its corners; a second object whose
+    // members are in it too (a ball that rolled up to a cart) then finds no group, coasts and dies, though
+    // its corners still say which are its own. Split the group between the two when the second had a group
+    // of its own in each of the last own_split_min_frames frames (a person's feet or shadow split off for a
+    // frame or two merge back as before) and the parts lie side by side.
+    const int frame = fs.result.frame;
+    const int min_part = params_.min_object_features;
+    std::vector<int> confirmed;
+    for (const auto& [key, c] : objects_.keys())
+        if (c) confirmed.push_back(key);
+    auto has_group = [&](int key) {
+        return std::find(fs.merged_key.begin(), fs.merged_key.end(), key) != fs.merged_key.end();
+    };
+    auto median_of = [](std::vector<float>& v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+    };
+    auto centre = [&](const std::vector<int>& part) {  // median position and window-mean motion
+        std::vector<float> px, py, vx, vy;
+        for (int i : part) {
+            px.push_back(fs.to[i].x), py.push_back(fs.to[i].y);
+            vx.push_back(fs.velocity[i].x), vy.push_back(fs.velocity[i].y);
+        }
+        return std::pair<cv::Point2f, cv::Point2f>{{median_of(px), median_of(py)},
+                                                   {median_of(vx), median_of(vy)}};
+    };
+    auto x_range = [&](const std::vector<int>& part) {
+        std::vector<float> xs;
+        for (int i : part) xs.push_back(fs.to[i].x);
+        std::sort(xs.begin(), xs.end());
+        const double q = params_.own_split_x_quantile;
+        const auto at = [&](double f) {
+            return xs[std::min(xs.size() - 1, static_cast<std::size_t>(f * xs.size()))];
+        };
+        return cv::Vec2f(at(q), at(1 - q));
+    };
+    const std::size_t groups_before = fs.merged.size();
+    for (std::size_t k = 0; k < groups_before && fs.merged.size() < 64; ++k) {
+        const int key = fs.merged_key[k];
+        if (key < 0) continue;
+        std::unordered_map<int, int> votes;
+        for (int i : fs.merged[k])
+            if (auto it = fs.key_of.find(i); it != fs.key_of.end() && it->second != key) ++votes[it->second];
+        // The confirmed object with the most members here that had a group of its own until last frame.
+        int other = -1, best = 0;
+        for (const auto& [kk, v] : votes) {
+            if (v < params_.own_split_min_members || v < best || (v == best && kk > other)) continue;
+            if (std::find(confirmed.begin(), confirmed.end(), kk) == confirmed.end() || has_group(kk))
+                continue;
+            const auto st = own_group_streak_.find(kk);
+            if (st == own_group_streak_.end() || st->second.frame != frame - 1 ||
+                st->second.count < params_.own_split_min_frames)
+                continue;
+            other = kk, best = v;
+        }
+        if (other < 0) continue;
+        // Each object's own corners; the rest to the nearer by position and window-mean motion.
+        std::vector<int> pa, pb, loose;
+        for (int i : fs.merged[k]) {
+            const auto it = fs.key_of.find(i);
+            const int o = it == fs.key_of.end() ? -1 : it->second;
+            (o == key ? pa : o == other ? pb : loose).push_back(i);
+        }
+        if (static_cast<int>(pa.size()) < min_part || static_cast<int>(pb.size()) < min_part) continue;
+        const auto [ca, va] = centre(pa);
+        const auto [cb, vb] = centre(pb);
+        const double w = params_.own_split_motion_weight;
+        for (int i : loose) {
+            const double da = cv::norm(fs.to[i] - ca) + w * cv::norm(fs.velocity[i] - va);
+            const double db = cv::norm(fs.to[i] - cb) + w * cv::norm(fs.velocity[i] - vb);
+            (db < da ? pb : pa).push_back(i);
+        }
+        if (params_.own_split_x_quantile > 0) {
+            const cv::Vec2f ra = x_range(pa), rb = x_range(pb);
+            if (!(rb[1] < ra[0] || rb[0] > ra[1])) continue;
+        }
+        fs.merged[k] = std::move(pa);
+        fs.merged.push_back(std::move(pb));
+        fs.merged_key.push_back(other);
+    }
+    fs.centre_part.resize(fs.merged.size());
+}
+
+void EgoMotionTracker::note_own_groups(Frame& fs) {
+    if (!fs.gyro_frame || params_.own_split_min_members <= 0) return;
+    // The objects detected in this frame by a group of their own (not carried by their members), whichever
+    // stage made the group (a motion_split part is an object's only once associated).
+    const int frame = fs.result.frame;
+    for (std::size_t j = 0; j < fs.detections.size() && j < fs.det_to_key.size(); ++j) {
+        const int key = fs.det_to_key[j];
+        if (key < 0 || fs.detections[j].carried) continue;
+        auto& st = own_group_streak_[key];
+        if (st.frame == frame) continue;
+        st.count = st.frame == frame - 1 ? st.count + 1 : 1;
+        st.frame = frame;
+    }
+    if (own_group_streak_.size() > 64)
+        for (auto it = own_group_streak_.begin(); it != own_group_streak_.end();)
+            it = it->second.frame < frame - 1 ? own_group_streak_.erase(it) : std::next(it);
+}
+
 void EgoMotionTracker::change_split(Frame& fs) {
     if ((params_.change_split || params_.change_centre) && fs.change_possible && change_.empty()) {
         // Only the cells the groups that may split cover (and the dilation's margin).
@@ -1711,6 +1814,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
             detect_groups(fs);
             if (params_.carry_members > 0) {
                 carry_groups(fs);
+                own_split(fs);
                 change_split(fs);
                 motion_split(fs);
                 x_aspect_split(fs);
@@ -1728,6 +1832,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     // of the groups).
     last_boxes_ = std::move(fs.group_boxes);
     associate(fs);
+    note_own_groups(fs);
     fs.prior_frame = has_rotation_prior_ && !fs.grey.empty() && background_.valid &&
                      (params_.gyro_weight > 0 || params_.gyro_pitch_weight > 0);
     if (params_.carry_members > 0) update_members(fs);

@@ -859,6 +859,7 @@ EgoMotionTracker::EgoMotionTracker(const TrackerParams& params)
 
 void EgoMotionTracker::reset() {
     motion_split_streak_.clear();
+    own_group_streak_.clear();
     klt_.reset();
     objects_.reset();
     background_ = {};

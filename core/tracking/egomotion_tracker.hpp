@@ -306,6 +306,9 @@ class EgoMotionTracker : public Tracker {
     /// carry_members (session 7): groups take their object's key from its members and merge by key (a
     /// person's legs and body); members that move join.
     void carry_groups(Frame& fs);
+    /// own_split_min_members (session 19): a group holding two objects' members that were apart before is
+    /// split between them, each keeping its own corners.
+    void own_split(Frame& fs);
     /// change_split (session 11): a group over two change blobs side by side is two objects.
     void change_split(Frame& fs);
     /// motion_split_min_px (session 14): two movers whose blobs touch, apart by motion over several frames.
@@ -323,6 +326,8 @@ class EgoMotionTracker : public Tracker {
     void keep_previous_frames(Frame& fs);
     /// The Kalman tracks (Hungarian association, coasting) updated with the detections.
     void associate(Frame& fs);
+    /// own_split_min_members: which objects had a group of their own in this frame.
+    void note_own_groups(Frame& fs);
     /// carry_members: each object's members for the next frame (pruned of still and far corners).
     void update_members(Frame& fs);
     /// Coasting objects only inside the view and while corners move under them (coast_min_moving).
@@ -384,6 +389,8 @@ class EgoMotionTracker : public Tracker {
         int frame = -2, count = 0;  // the last frame the object's group passed motion_split's tests
     };
     std::unordered_map<int, SplitStreak> motion_split_streak_;  // object key -> (motion_split_persist_frames)
+    std::unordered_map<int, SplitStreak> own_group_streak_;  // object key -> frames in a row with a group of
+                                                             // its own (own_split_min_members)
     int frame_ = 0;
     std::vector<CornerDiag> diag_;
     double diag_threshold_ = 0, diag_window_threshold_ = 0;

@@ -430,6 +430,19 @@ struct TrackerParams {
     int motion_split_frames = 8;
     double motion_split_lead_px = 0.5;
     int motion_split_persist_frames = 4;
+    // Session 19, frames with the prior (carry_members), > 0: ownership over time. A group that holds at
+    // least this many members of a second confirmed object, one that had a group of its own in each of the
+    // last own_split_min_frames frames (two objects that were apart: a ball that rolled up to a cart, or
+    // that motion_split split off), is split between the two instead of the one with more members taking
+    // it and the other coasting out: each object keeps its own members, the other corners go to the
+    // nearer object by position plus own_split_motion_weight (px per px/frame) x the distance between their
+    // window-mean residual motion and the object's. Both parts need min_object_features; with
+    // own_split_x_quantile > 0 their corners' x ranges between that quantile and 1 - it must not overlap.
+    // 0 = off.
+    int own_split_min_members = 0;
+    int own_split_min_frames = 3;
+    double own_split_motion_weight = 10;
+    double own_split_x_quantile = 0;
     // Session 13, frames with the prior and the change map, > 0: a reported object of at most this many
     // features whose corners' median change (change_at, change_dilate) is under still_small_max_change is
     // not reported (a corner sliding where a near edge crosses a far one: a pillar's edge on the horizon,

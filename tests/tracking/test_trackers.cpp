@@ -721,6 +721,50 @@ TEST(EgoMotionMotionSplit, WithTheGyroAGroupWhosePartsMoveApartForAFewFramesOnly
     EXPECT_EQ(two_objects(4), 0);
 }
 
+namespace {
+/// Frames of a still camera over the anchored flat floor with two textured patches on one row, 64 px apart
+/// at first (two groups, two tracks), the left one at 5 and the right one at 1 px / frame for 10 frames,
+/// then both at 3 (24 px apart: one group at group_radius_px 40, moving together): a ball that rolled up
+/// to a cart. The number of frames (of 14, from the 14th) with two objects, one centre on each patch.
+int frames_with_both_after_meeting(const TrackerParams& p) {
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const cv::Mat left = texture({56, 56}, 77, 1.2), right = texture({44, 44}, 78, 1.2);
+    EgoMotionTracker tracker(p);
+    int both = 0;
+    for (int i = 0; i < 28; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const int a = std::min(i, 10), b = i - a;  // frames approaching, frames together
+        const std::vector<Patch> patches{{left, {20.0f + 5.0f * a + 3.0f * b, 90}, {0, 0}},
+                                         {right, {140.0f + 1.0f * a + 3.0f * b, 96}, {0, 0}}};
+        const auto r = tracker.process(render(bg, camera, patches, i));
+        if (i < 14 || r.objects.size() != 2) continue;
+        int on[2] = {0, 0};
+        for (const auto& o : r.objects)
+            for (int k = 0; k < 2; ++k)
+                on[k] +=
+                    cv::Rect2f(patches[k].origin, cv::Size2f(patches[k].texture.size())).contains(o.centre);
+        both += on[0] == 1 && on[1] == 1;
+    }
+    return both;
+}
+}  // namespace
+
+TEST(EgoMotionOwnSplit, WithTheGyroTwoTracksWhoseGroupsMergeKeepTheirOwnCorners) {
+    // own_split_min_members: once the patches are one group, the track holding more of its corners takes
+    // it and the other coasts out (one object); with the rule the group is split between the two tracks by
+    // their members, two objects with one centre on each. change_split and motion_split are off in all
+    // runs (the patches move together once they meet; the change blobs would split them too).
+    TrackerParams p;
+    p.change_split = false, p.motion_split_min_px = 0;
+    p.own_split_min_members = 0;
+    const int without = frames_with_both_after_meeting(p);
+    p.own_split_min_members = 6, p.own_split_x_quantile = 0.1;
+    const int with = frames_with_both_after_meeting(p);
+    EXPECT_LE(without, 2) << "without " << without << " of 14";
+    EXPECT_GE(with, 10) << "with " << with << " of 14";
+}
+
 TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillFloor) {
     // coast_min_moving: a patch moves for 10 frames, then is gone (the flat floor again). Its track
     // coasts (report_coasting_frames 3); with the rule it is not reported, as nothing moves under its
