@@ -439,10 +439,13 @@ struct TrackerParams {
     // window-mean residual motion and the object's. Both parts need min_object_features; with
     // own_split_x_quantile > 0 their corners' x ranges between that quantile and 1 - it must not overlap.
     // 0 = off.
-    int own_split_min_members = 0;
+    // Session 19 (6, 0.1): seeds 1 / 21 / 61 +0.2 / +0.1 / +0.3 points, recall +3.5 / +0.4 / +0.4 (rolling's
+    // ball beside the cart); held out 41 / 81 / 101 0 / +0.6 / 0, recall +0.3 / +0.7 / 0. Without the x
+    // test seed 1 loses 0.4 points (a person's feet, split off for a few frames, kept apart).
+    int own_split_min_members = 6;
     int own_split_min_frames = 3;
     double own_split_motion_weight = 10;
-    double own_split_x_quantile = 0;
+    double own_split_x_quantile = 0.1;
     // Session 13, frames with the prior and the change map, > 0: a reported object of at most this many
     // features whose corners' median change (change_at, change_dilate) is under still_small_max_change is
     // not reported (a corner sliding where a near edge crosses a far one: a pillar's edge on the horizon,
