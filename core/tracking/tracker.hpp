@@ -441,7 +441,7 @@ struct TrackerParams {
     // 0 = off.
     // Session 19 (6, 0.1): seeds 1 / 21 / 61 +0.2 / +0.1 / +0.3 points, recall +3.5 / +0.4 / +0.4 (rolling's
     // ball beside the cart); held out 41 / 81 / 101 0 / +0.6 / 0, recall +0.3 / +0.7 / 0. Without the x
-    // test seed 1 loses 0.4 points (a person's feet, split off for a few frames, kept apart).
+    // test seed 1 is 95.50 (-0.4 against main: a person's feet, split off for a few frames, kept apart).
     int own_split_min_members = 6;
     int own_split_min_frames = 3;
     double own_split_motion_weight = 10;
