@@ -1683,6 +1683,83 @@ void EgoMotionTracker::centre_into_box(Frame& fs) {
     }
 }
 
+void EgoMotionTracker::report_change_blobs(Frame& fs) {
+    if (params_.change_blob_frames <= 0) return;
+    if (!fs.result.objects.empty() || !fs.prior_frame) {
+        // A frame that reports objects (or has no prior) is what a silent frame continues from.
+        blob_boxes_.clear();
+        for (const auto& o : fs.result.objects)
+            if (o.features > 0 || params_.change_blob_coasting) blob_boxes_.push_back({o.bbox, o.id});
+        blob_age_ = blob_boxes_.empty() ? params_.change_blob_frames + 1 : 0;
+        return;
+    }
+    // A silent frame within change_blob_frames of the last one that reported an object (a seen one, or
+    // with change_blob_coasting a coasting one).
+    if (++blob_age_ > params_.change_blob_frames || blob_boxes_.empty() || !fs.change_possible ||
+        prev2_small_.size() != fs.small.size())
+        return;
+    // The map over the whole view at change_blob_cell_px, from the change map's inputs (this frame's and
+    // the last one's: keep_previous_frames has moved that one to prev2_small_), averaged down by a whole
+    // factor.
+    const int f = std::max(1, params_.change_blob_cell_px / params_.change_cell_px);
+    const int cell = f * params_.change_cell_px;
+    cv::Mat cur = fs.small, prev = prev2_small_;
+    if (f > 1) {
+        const cv::Size size(std::max(1, fs.small.cols / f), std::max(1, fs.small.rows / f));
+        cv::resize(fs.small, cur, size, 0, 0, cv::INTER_AREA);
+        cv::resize(prev2_small_, prev, size, 0, 0, cv::INTER_AREA);
+    }
+    const cv::Mat map =
+        change_map(cur, prev, background_, cell, params_.change_radius, params_.change_min_std);
+    const cv::Mat mask = map > params_.change_blob_min;
+    cv::Mat labels, stats, centroids;
+    const int count = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    // The blob with the most movers (then the most cells) beside a last reported box: one report, the
+    // object's continuation (its id).
+    const int near = static_cast<int>(std::lround(params_.change_blob_near_px));
+    int best = -1, best_id = 0, best_area = 0;
+    std::vector<cv::Point2f> best_in;
+    cv::Rect best_box;
+    for (int l = 1; l < count; ++l) {
+        const int area = stats.at<int>(l, cv::CC_STAT_AREA);
+        if (area < params_.change_blob_min_cells) continue;
+        const cv::Rect box(
+            stats.at<int>(l, cv::CC_STAT_LEFT) * cell, stats.at<int>(l, cv::CC_STAT_TOP) * cell,
+            stats.at<int>(l, cv::CC_STAT_WIDTH) * cell, stats.at<int>(l, cv::CC_STAT_HEIGHT) * cell);
+        const cv::Rect grown(box.x - near, box.y - near, box.width + 2 * near, box.height + 2 * near);
+        int id = 0;
+        for (const auto& [b, bid] : blob_boxes_)
+            if ((b & grown).area() > 0) id = bid;
+        if (id == 0) continue;
+        std::vector<cv::Point2f> in;
+        for (int i : fs.movers)
+            if (box.contains(fs.to[i])) in.push_back(fs.to[i]);
+        if (static_cast<int>(in.size()) < params_.change_blob_min_movers) continue;
+        const int n = static_cast<int>(in.size());
+        if (best < 0 || n > static_cast<int>(best_in.size()) ||
+            (n == static_cast<int>(best_in.size()) && area > best_area))
+            best = l, best_id = id, best_area = area, best_in = std::move(in), best_box = box;
+    }
+    if (best < 0) return;
+    TrackedObject o;
+    o.id = best_id;
+    o.bbox = best_box;
+    o.features = static_cast<int>(best_in.size());
+    o.age = blob_age_;
+    if (!best_in.empty()) {
+        // The movers' median: the blob may reach onto a wall edge beside the mover.
+        std::vector<float> xs, ys;
+        for (const auto& p : best_in) xs.push_back(p.x), ys.push_back(p.y);
+        std::nth_element(xs.begin(), xs.begin() + xs.size() / 2, xs.end());
+        std::nth_element(ys.begin(), ys.begin() + ys.size() / 2, ys.end());
+        o.centre = {xs[xs.size() / 2], ys[ys.size() / 2]};
+    } else {
+        o.centre = {static_cast<float>((centroids.at<double>(best, 0) + 0.5) * cell),
+                    static_cast<float>((centroids.at<double>(best, 1) + 0.5) * cell)};
+    }
+    fs.result.objects.push_back(o);
+}
+
 TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     const auto t0 = std::chrono::steady_clock::now();
     Frame fs(frame);
@@ -1697,6 +1774,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
         prev_small_.release();
         prev2_small_.release();
         prev_grey_.release();
+        blob_boxes_.clear();
     } else {
         track_flow(fs);
         fit_frame_background(fs);
@@ -1738,6 +1816,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     drop_below_part(fs);
     centre_above_band(fs);
     centre_into_box(fs);
+    report_change_blobs(fs);
     for (std::size_t j = 0; j < fs.members.size(); ++j) {
         for (int i : fs.members[j]) {
             fs.result.flow[i].cluster = fs.det_to_obj[j];

@@ -874,6 +874,8 @@ void EgoMotionTracker::reset() {
     history_.clear();
     carried_.clear();
     small_boxes_.clear();
+    blob_boxes_.clear();
+    blob_age_ = 0;
     still_history_.clear();
     yaw_mean_px_ = 0;
     has_rotation_prior_ = false;

@@ -340,6 +340,9 @@ class EgoMotionTracker : public Tracker {
     void centre_above_band(Frame& fs);
     /// A seen object's reported centre within its features' box (centre_in_box).
     void centre_into_box(Frame& fs);
+    /// A silent frame just after objects were reported: the change blob with movers on their boxes
+    /// (change_blob_frames).
+    void report_change_blobs(Frame& fs);
     // Helpers of several stages.
     /// The change map over these cells (all with an empty rect), on frames where it can be made.
     void make_change(Frame& fs, cv::Rect roi_cells);
@@ -373,6 +376,10 @@ class EgoMotionTracker : public Tracker {
         int still = 0;  // carry_members: consecutive frames it did not move
     };
     std::vector<cv::Rect> small_boxes_;  // small_persist_min_features: last frame's small groups' boxes
+    // change_blob_frames: the boxes (and ids) of the seen objects of the last frame that reported any,
+    // and the frames since.
+    std::vector<std::pair<cv::Rect, int>> blob_boxes_;
+    int blob_age_ = 0;
     std::unordered_map<int, std::vector<int>> carried_;  // object key -> member corner ids
     std::unordered_map<int, CornerHistory> history_;     // corner id -> its history (live corners only)
     struct StillHistory {

@@ -82,6 +82,8 @@ Status validate(const TrackerParams& p) {
     if (p.change_cell_px < 0 || p.change_cell_px > 32) return bad("change_cell_px", "must be in 0..32");
     if (p.change_radius < 0 || p.change_radius > 8) return bad("change_radius", "must be in 0..8");
     if (p.change_dilate < 0 || p.change_dilate > 8) return bad("change_dilate", "must be in 0..8");
+    if (p.change_blob_cell_px < 1 || p.change_blob_cell_px > 64)
+        return bad("change_blob_cell_px", "must be in 1..64");
     if (p.residual_window_min_px <= 0) return bad("residual_window_min_px", "must be > 0");
     if (p.report_coasting_frames < 0) return bad("report_coasting_frames", "must be >= 0");
     if (p.group_min_mover_share < 0 || p.group_min_mover_share > 1)
@@ -218,6 +220,13 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(change_split_min_aspect, v)
     ERS_PARAM(change_gap, i)
     ERS_PARAM(change_split_min_share, v)
+    ERS_PARAM(change_blob_frames, i)
+    ERS_PARAM(change_blob_cell_px, i)
+    ERS_PARAM(change_blob_min, v)
+    ERS_PARAM(change_blob_min_cells, i)
+    ERS_PARAM(change_blob_min_movers, i)
+    ERS_PARAM(change_blob_near_px, v)
+    ERS_PARAM(change_blob_coasting, v != 0)
     ERS_PARAM(motion_split_min_px, v)
     ERS_PARAM(motion_split_relative, v)
     ERS_PARAM(motion_split_min_share, v)

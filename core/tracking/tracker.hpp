@@ -407,6 +407,27 @@ struct TrackerParams {
     bool change_split_side_by_side = true;  // ... only parts whose x ranges do not overlap
     double change_split_min_aspect =
         1.0;  // > 0: ... and parts (but the largest) at least this tall per width
+    // Session 19, frames with the prior and the change map, > 0: change blobs as detections. A frame that
+    // reports no object within this many frames of one that reported any makes the change map over the
+    // whole view at change_blob_cell_px (the change map's inputs averaged down by a whole factor; session
+    // 11's warp and correlation), cuts it at change_blob_min into connected blobs of at least
+    // change_blob_min_cells cells and reports the one holding the most residual movers (at least
+    // change_blob_min_movers; then the largest) among those within change_blob_near_px of a box that
+    // frame reported (a coasting object's predicted box too with change_blob_coasting), at its movers'
+    // median, with that object's id: a track that the shadow or size tests ended while its mover still
+    // changes the image (an approaching person, a person entering at the view's edge). A blob anywhere
+    // else is no evidence: a walking camera's map lights up the horizon, near pillars, walls and shadow
+    // edges in every frame, empty ones too (session 19: no rule over a blob's run of frames, movers, size
+    // or strength kept the empty frames). Session 19 at 2: seeds 1 / 21 / 61 +0.6 / +0.4 / +0.1 points,
+    // recall +0.6 / +0.4 / +0.1; held out 41 / 81 / 101 -0.7 / -0.1 / +0.1 (false tracks continued into
+    // empty frames), so off. 0 = off.
+    int change_blob_frames = 0;
+    int change_blob_cell_px = 4;
+    double change_blob_min = 0.3;
+    int change_blob_min_cells = 4;
+    int change_blob_min_movers = 1;
+    double change_blob_near_px = 0;
+    bool change_blob_coasting = true;  // ... a coasting object's (predicted) box counts too
     // Session 14, frames with the prior (carry_members), > 0: a group whose corners move two clearly
     // different ways side by side is split in two (a ball rolling beside a cart, a ball at a person's
     // side: their change blobs touch, so change_split keeps them whole and the group's centre lies on the

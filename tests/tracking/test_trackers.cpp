@@ -1113,3 +1113,50 @@ TEST(EgoMotionStill, WithTheGyroASmallGroupThatPersistsWhereLastFramesWasIsRepor
     EXPECT_EQ(on_floor, 0);
     EXPECT_GE(on_floor_no_depth, 8);
 }
+
+namespace {
+// Frames (of 8, after the first 10) with an object reported on a textured patch moving 3 px / frame: 48 x
+// 48 px for 10 frames (a reported track), then a 12 x 12 px patch of another texture moving on in its
+// place (few corners, none the track's members: its groups fall under min_object_features, as a person's
+// whose track the shadow or size tests ended). `elsewhere`: the objects reported off the small patch.
+int blob_reports(const TrackerParams& base, int& elsewhere) {
+    TrackerParams p = base;
+    p.min_object_features = 8, p.small_persist_min_features = 0;
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> big{{texture({48, 48}, 84, 1.2), {60, 40}, {3, 0}}};
+    const std::vector<Patch> small{{texture({12, 12}, 85, 1.2), {60, 40}, {3, 0}}};
+    EgoMotionTracker tracker(p);
+    int on = 0;
+    elsewhere = 0;
+    for (int i = 0; i < 18; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const auto r = tracker.process(render(bg, camera, i < 10 ? big : small, i));
+        if (i < 10) continue;
+        const cv::Point2f tl = small[0].origin + small[0].velocity * static_cast<float>(i);
+        const cv::Rect2f box(tl - cv::Point2f(4, 4), cv::Size2f(20, 20));
+        bool any = false;
+        for (const auto& o : r.objects)
+            any = any || box.contains(o.centre), elsewhere += !box.contains(o.centre);
+        on += any;
+    }
+    return on;
+}
+}  // namespace
+
+TEST(EgoMotionChangeBlob, WithTheGyroAMoverWhoseGroupsFellUnderTheSizeLimitIsReportedOnItsChangeBlob) {
+    // change_blob_frames: after the track coasts out (2 frames, off the small patch), the frames are
+    // silent without the rule; with it, the change blob holding the small patch's movers beside the
+    // coasting box is reported in the 2 frames after the last report, on the patch.
+    TrackerParams p;
+    p.change_blob_frames = 0;
+    int elsewhere_off = 0, elsewhere_on = 0;
+    const int off = blob_reports(p, elsewhere_off);
+    p.change_blob_frames = 2;
+    const int on = blob_reports(p, elsewhere_on);
+    EXPECT_EQ(off, 0);
+    EXPECT_GE(on, 2);
+    EXPECT_EQ(elsewhere_on, elsewhere_off) << "the coasting reports only";
+    p.change_blob_coasting = false;  // the coasting box is what the blob continues here
+    EXPECT_EQ(blob_reports(p, elsewhere_on), 0);
+}
