@@ -1689,7 +1689,8 @@ void EgoMotionTracker::report_change_blobs(Frame& fs) {
         // A frame that reports objects (or has no prior) is what a silent frame continues from.
         blob_boxes_.clear();
         for (const auto& o : fs.result.objects)
-            if (o.features > 0 || params_.change_blob_coasting) blob_boxes_.push_back({o.bbox, o.id});
+            if ((o.features > 0 || params_.change_blob_coasting) && o.age >= params_.change_blob_min_age)
+                blob_boxes_.push_back({o.bbox, o.id});
         blob_age_ = blob_boxes_.empty() ? params_.change_blob_frames + 1 : 0;
         return;
     }

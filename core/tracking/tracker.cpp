@@ -227,6 +227,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(change_blob_min_movers, i)
     ERS_PARAM(change_blob_near_px, v)
     ERS_PARAM(change_blob_coasting, v != 0)
+    ERS_PARAM(change_blob_min_age, i)
     ERS_PARAM(motion_split_min_px, v)
     ERS_PARAM(motion_split_relative, v)
     ERS_PARAM(motion_split_min_share, v)

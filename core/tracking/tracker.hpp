@@ -428,6 +428,10 @@ struct TrackerParams {
     int change_blob_min_movers = 1;
     double change_blob_near_px = 0;
     bool change_blob_coasting = true;  // ... a coasting object's (predicted) box counts too
+    // ... and only an object reported for at least this many frames before (TrackedObject::age; held out
+    // 41 / 81, session 19: 5 of the 8 empty frames lost continued an object in its first frame; the tuning
+    // seeds' gains all continue objects of age 4+). Not judged held out.
+    int change_blob_min_age = 0;
     // Session 14, frames with the prior (carry_members), > 0: a group whose corners move two clearly
     // different ways side by side is split in two (a ball rolling beside a cart, a ball at a person's
     // side: their change blobs touch, so change_split keeps them whole and the group's centre lies on the
