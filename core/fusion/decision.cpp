@@ -50,6 +50,7 @@ void Decision::reset() {
     range_holding_ = false;
     range_held_frames_ = 0;
     range_m_ = kNaN;
+    unmeasured_frames_ = 0;
 }
 
 void Decision::observe_range(double nearest_m) {
@@ -118,6 +119,10 @@ Command Decision::make_command(Action a, const Verdict& v) const {
     } else if (a == Action::ClimbSlope) {
         c.slope_deg = v.geometry.slope_deg;
         std::snprintf(buf, sizeof buf, "slope at %.2f m", c.distance_m);
+    } else if ((a == Action::AvoidLeft || a == Action::AvoidRight) && is_climbable(v.cls)) {
+        // unmeasured_patience_frames: the climb that never got its geometry.
+        std::snprintf(buf, sizeof buf, "%s at %.2f m: geometry not measured, turning away", to_string(v.cls),
+                      c.distance_m);
     } else if (a == Action::AvoidLeft || a == Action::AvoidRight) {
         std::snprintf(buf, sizeof buf, "wall at %.2f m", c.distance_m);
     } else if (a == Action::Stop && mover_in_path_ && params_.stop_for_movers) {
@@ -220,10 +225,13 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
     // the geometry is measured, or the operator takes over. A forced verdict is the operator's call and goes
     // through.
     const ObstacleGeometry& g = verdict.geometry;
+    bool unmeasured = false;  // the climb this frame asks for waits for its geometry
     if (!verdict.forced && proposed != current_.action &&
         ((proposed == Action::ClimbStairs && !(g.riser_m > 0 && g.tread_m > 0 && g.steps > 0)) ||
-         (proposed == Action::ClimbSlope && !(g.slope_deg > 0))))
+         (proposed == Action::ClimbSlope && !(g.slope_deg > 0)))) {
         proposed = Action::Stop;
+        unmeasured = true;
+    }
     const bool immediate = override_.forced_class.has_value() || params_.hold_frames <= 1;
     ++issued_frames_;
     if (proposed == current_.action) {
@@ -264,6 +272,21 @@ Command Decision::update(const Verdict& verdict_in, FreeSide free_side, bool mov
             // Keep the current command but let its figures follow the newest verdict of the same class.
             if (verdict.distance.valid) current_.distance_m = verdict.distance.distance_m;
         }
+    }
+    // Waited long enough for a geometry that does not come (unmeasured_patience_frames): turn away.
+    unmeasured_frames_ = unmeasured && current_.action == Action::Stop ? unmeasured_frames_ + 1 : 0;
+    if (params_.unmeasured_patience_frames > 0 && unmeasured_frames_ >= params_.unmeasured_patience_frames) {
+        const Action a = last_free_side_ == FreeSide::Right ? Action::AvoidRight : Action::AvoidLeft;
+        const std::string waited = current_.reason;
+        current_ = make_command(a, verdict);
+        current_class_ = verdict.cls;
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "%s for %d frames: turning away", waited.c_str(), unmeasured_frames_);
+        current_.reason = buf;
+        candidate_frames_ = 0;
+        issued_frames_ = 0;
+        quiet_frames_ = 0;
+        unmeasured_frames_ = 0;
     }
     if (range_stop_ &&
         (current_.action == Action::Walk || (range_holding_ && current_.action == Action::Stop))) {

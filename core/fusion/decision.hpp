@@ -105,6 +105,13 @@ struct DecisionParams {
     double range_release_m = 0.35;
     int range_stop_samples = 2;
     int range_stop_patience_frames = 60;
+    /// A climb waits for its geometry (a stop, "stairs at 0.59 m: geometry not measured"), but a robot that
+    /// stands there learns nothing new: the obstacle's foot has left the image and a standing camera's
+    /// view does not change (slope-ahead 8, recognised as stairs whose fits found no flight, stood for the
+    /// last 395 frames of its run). Still waiting after this many frames, the robot turns away from it as
+    /// from an obstacle it cannot climb, and the reason says so ("... geometry not measured for 90 frames:
+    /// turning away"); the operator may force the class to climb it. 0: it waits for the operator.
+    int unmeasured_patience_frames = 90;
     // While an avoid or climb is in force, another avoid / climb is not taken up (the manoeuvre is finished
     // first); a stop (a mover in the path, an override) still is.
 };
@@ -166,6 +173,7 @@ class Decision {
     bool range_holding_ = false;  // the command in force is the range sensors' stop
     int range_held_frames_ = 0;   // ... for this many frames
     double range_m_ = kNaN;       // the newest range reading (for the stop's reason)
+    int unmeasured_frames_ = 0;   // frames in a row of a stop that waits for a climb's geometry
 };
 
 }  // namespace ers::fusion

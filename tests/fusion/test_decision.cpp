@@ -163,6 +163,35 @@ TEST(Decision, AClimbWaitsForItsGeometry) {
     EXPECT_EQ(avoiding.current().action, Action::AvoidLeft);
 }
 
+// A standing robot learns nothing new about an obstacle whose foot has left the image: a climb that has
+// waited unmeasured_patience_frames for its geometry turns away and says why, instead of standing for ever.
+TEST(Decision, AClimbThatNeverGetsItsGeometryTurnsAway) {
+    Verdict v = verdict(ObstacleClass::Stairs, 0.57);
+    v.geometry.riser_m = v.geometry.tread_m = NAN;
+    v.geometry.steps = 0;
+    Decision dec;
+    Command c;
+    int stops = 0;
+    for (int i = 0; i < 200 && c.action != Action::AvoidRight; ++i) {
+        c = dec.update(v, FreeSide::Right);
+        stops += c.action == Action::Stop;
+    }
+    EXPECT_EQ(c.action, Action::AvoidRight);
+    EXPECT_EQ(stops, 89);  // the hold's 3 frames of walk, then 89 of stop; the 90th turns away
+    EXPECT_EQ(c.reason, "stairs at 0.57 m: geometry not measured for 90 frames: turning away");
+    // The turn is seen through while the flight is still in view, and says why.
+    for (int i = 0; i < 20; ++i) c = dec.update(v);
+    EXPECT_EQ(c.action, Action::AvoidRight);
+    EXPECT_EQ(c.reason, "stairs at 0.57 m: geometry not measured, turning away");
+    // Off: the robot waits for the operator.
+    DecisionParams p;
+    p.unmeasured_patience_frames = 0;
+    Decision waiting(p);
+    for (int i = 0; i < 400; ++i) c = waiting.update(v, FreeSide::Right);
+    EXPECT_EQ(c.action, Action::Stop);
+    EXPECT_EQ(c.reason, "stairs at 0.57 m: geometry not measured");
+}
+
 TEST(Decision, ChangesAfterHoldFrames) {
     DecisionParams p;
     p.hold_frames = 3;
