@@ -30,6 +30,8 @@ int run_eval_mission(const std::vector<std::string>& args) {
         "no-range-stop",
         "no stop for an ultrasonic / infrared reading under 0.25 m (DecisionParams::range_stop_m)");
     auto& dump = opts.add_string("dump", "", "also write one JSON line per frame to FILE");
+    auto& switches = opts.add_string(
+        "fusion-switch", "", "fusion switches NAME=on|off[,...]: stairs_over_slope, slope_over_stairs");
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 
@@ -57,6 +59,7 @@ int run_eval_mission(const std::vector<std::string>& args) {
     p.recognition = !no_recognition;
     p.track_memory = !no_memory;
     p.range_stop = !no_range_stop;
+    p.fusion_switches = switches;
     p.scenarios.clear();
     std::stringstream ss(scenarios);
     for (std::string s; std::getline(ss, s, ',');)

@@ -7,6 +7,32 @@
 
 namespace ers::fusion {
 
+bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on) {
+    if (name == "stairs_over_slope") return p.stairs_over_slope = on, true;
+    if (name == "slope_over_stairs") return p.slope_over_stairs = on, true;
+    return false;
+}
+
+bool set_fusion_switches(ObstacleFusionParams& p, const std::string& text, std::string* bad) {
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t end = text.find(',', start);
+        if (end == std::string::npos) end = text.size();
+        const std::string item = text.substr(start, end - start);
+        start = end + 1;
+        if (item.empty()) continue;
+        const std::size_t eq = item.find('=');
+        const std::string name = item.substr(0, eq),
+                          value = eq == std::string::npos ? "" : item.substr(eq + 1);
+        const bool known_value = value == "on" || value == "off";
+        if (!known_value || !set_fusion_switch(p, name, value == "on")) {
+            if (bad) *bad = item;
+            return false;
+        }
+    }
+    return true;
+}
+
 ObstacleFusion::ObstacleFusion(ObstacleFusionParams params)
     : params_(params), filter_(params.distance), decision_(params.decision) {}
 
@@ -90,36 +116,72 @@ void ObstacleFusion::push_flight(const StairEstimate& s) {
     push_median(history_.flight_inner_edge, s.inner_edge_grey, n);
 }
 
-bool ObstacleFusion::window_holds_a_flight() const {
+FlightWindow ObstacleFusion::flight_window() const {
+    FlightWindow w;
     const auto& risers = history_.flight_riser;
     const auto& steps = history_.flight_steps;
-    if (static_cast<int>(risers.size()) < std::max(1, params_.flight_min_fits) || steps.empty()) return false;
+    w.fits = static_cast<int>(risers.size());
+    if (risers.empty() || steps.empty()) return w;
     auto median = [](std::vector<double> v) {
         std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
         return v[v.size() / 2];
     };
-    if (params_.stair_min_inner_edge > 0 &&
-        (history_.flight_inner_edge.empty() ||
-         median(history_.flight_inner_edge) < params_.stair_min_inner_edge))
-        return false;
-    const double riser = median(risers);
-    if (riser < params_.stairs.min_riser_m + params_.flight_riser_above_min_m) return false;
+    if (!history_.flight_inner_edge.empty()) w.inner_edge = median(history_.flight_inner_edge);
+    w.riser_m = median(risers);
     int agree = 0;
-    for (double r : risers) agree += std::abs(r - riser) <= params_.stair_agreement_m;
-    if (agree < params_.flight_riser_share * static_cast<double>(risers.size())) return false;
+    for (double r : risers) agree += std::abs(r - w.riser_m) <= params_.stair_agreement_m;
+    w.riser_agree = agree;
     // The most frequent step count (the smaller on a tie).
     std::vector<double> sorted = steps;
     std::sort(sorted.begin(), sorted.end());
-    double mode = sorted.front();
     std::size_t best = 0;
     for (std::size_t i = 0; i < sorted.size();) {
         std::size_t j = i;
         while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
-        if (j - i > best) best = j - i, mode = sorted[i];
+        if (j - i > best) best = j - i, w.steps = static_cast<int>(sorted[i]);
         i = j;
     }
-    return static_cast<double>(best) >= params_.flight_steps_share * static_cast<double>(sorted.size()) &&
-           mode <= params_.stairs.max_steps - params_.flight_max_steps_below_model;
+    w.steps_agree = static_cast<int>(best);
+    const double ramp_steps = params_.stairs.max_steps - params_.ramp_steps_below_model;
+    w.steps_at_model_end = static_cast<int>(
+        std::count_if(sorted.begin(), sorted.end(), [&](double n) { return n >= ramp_steps; }));
+    w.step_fits = static_cast<int>(sorted.size());
+    return w;
+}
+
+bool ObstacleFusion::window_holds_a_flight(double camera_height_m) const {
+    const FlightWindow w = flight_window();
+    if (w.fits < std::max(1, params_.flight_min_fits) || w.steps == 0) return false;
+    if (w.steps < params_.flight_min_steps) return false;
+    if (params_.flight_max_riser_of_height > 0 && std::isfinite(camera_height_m) &&
+        w.riser_m > params_.flight_max_riser_of_height * camera_height_m)
+        return false;
+    if (params_.stair_min_inner_edge > 0 && !(w.inner_edge >= params_.stair_min_inner_edge)) return false;
+    if (w.riser_m < params_.stairs.min_riser_m + params_.flight_riser_above_min_m) return false;
+    if (w.riser_agree < params_.flight_riser_share * static_cast<double>(w.fits)) return false;
+    return static_cast<double>(w.steps_agree) >=
+               params_.flight_steps_share * static_cast<double>(w.step_fits) &&
+           w.steps <= params_.stairs.max_steps - params_.flight_max_steps_below_model;
+}
+
+bool ObstacleFusion::window_holds_a_ramp() const {
+    const FlightWindow w = flight_window();
+    if (w.fits < std::max(1, params_.flight_min_fits) || w.step_fits == 0) return false;
+    // A ramp's signatures in its stair fits (fus21's): "steps" that run on to the model's last, or a riser
+    // pinned to the grid's bound.
+    const bool runs_on = static_cast<double>(w.steps_at_model_end) >=
+                         params_.flight_steps_share * static_cast<double>(w.step_fits);
+    const bool riser_on_bound = w.riser_m < params_.stairs.min_riser_m + params_.flight_riser_above_min_m;
+    if (!runs_on && !riser_on_bound) return false;
+    const auto& a = history_.ramp_angles;
+    const int k = std::max(1, params_.ramp_fit_frames);
+    if (static_cast<int>(a.size()) < k) return false;
+    double lo = 1e9, hi = -1e9;
+    for (auto it = a.end() - k; it != a.end(); ++it) {
+        if (!std::isfinite(*it)) return false;
+        lo = std::min(lo, *it), hi = std::max(hi, *it);
+    }
+    return hi - lo <= params_.ramp_angle_spread_deg;
 }
 
 std::vector<MoverOnFloor> ObstacleFusion::movers_on_floor(const ObstacleFusionInput& in,
@@ -237,9 +299,16 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                         : params_.track_class_window > 1 ? track_majority()
                                                          : in.cls;
     // The recogniser's slope whose stair window holds a flight (the fits of this track's earlier frames).
-    if (cls == ObstacleClass::Slope && params_.stairs_over_slope && window_holds_a_flight()) {
+    if (cls == ObstacleClass::Slope && params_.stairs_over_slope &&
+        window_holds_a_flight(pose.position.z())) {
         cls = ObstacleClass::Stairs;
         out.stairs_over_slope = true;
+    }
+    // The recogniser's stairs whose stair fits found a ramp's texture and whose slope fit holds one angle.
+    if (!out.stairs_over_slope && cls == ObstacleClass::Stairs && params_.slope_over_stairs &&
+        window_holds_a_ramp()) {
+        cls = ObstacleClass::Slope;
+        out.slope_over_stairs = true;
     }
     v.cls = cls;
     v.climbable = cls == ObstacleClass::Stairs || cls == ObstacleClass::Slope;
@@ -550,10 +619,17 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         v.geometry.tread_m = push_median(history_.tread, g.tread_m, n);
         v.geometry.width_m = push_median(history_.width, g.width_m, n);
         v.geometry.slope_deg = push_median(history_.slope, g.slope_deg, n);
-        if (cls == ObstacleClass::Slope && params_.fit_slope_over_time) {
+        if (params_.fit_slope_over_time) {
+            // On every class's track: the slope fit on a track called stairs is evidence too (diagnostics).
             const SlopeEstimate fit = fit_slope(history_.slope_points, params_.slope);
             out.slope_fit = fit;
-            v.geometry.slope_deg = fit.ok ? fit.angle_deg : kNaN;  // one reading's angle is worse than none
+            auto& angles = history_.ramp_angles;
+            angles.push_back(fit.ok ? fit.angle_deg : kNaN);
+            if (static_cast<int>(angles.size()) > std::max(1, params_.ramp_fit_frames))
+                angles.erase(angles.begin());
+            if (cls == ObstacleClass::Slope)
+                v.geometry.slope_deg =
+                    fit.ok ? fit.angle_deg : kNaN;  // one reading's angle is worse than none
         }
         v.geometry.height_m = push_median(history_.height, g.height_m, n);
         const double steps = push_median(history_.steps, g.steps > 0 ? g.steps : kNaN, n);
@@ -600,6 +676,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         const double centre = roi.x + roi.width / 2.0;
         out.free_side = centre > in.intrinsics.cx ? FreeSide::Left : FreeSide::Right;
     }
+    out.flight = flight_window();
     out.movers = movers_on_floor(in, pose);
     double nearest_in_path = kNaN;
     for (const MoverOnFloor& m : out.movers)

@@ -7,6 +7,7 @@
 
 #include <deque>
 #include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "common/camera.hpp"
@@ -194,7 +195,40 @@ struct ObstacleFusionParams {
                                            // median, which lies at least ...
     double flight_riser_above_min_m = 0.005;  // ... this far above stairs.min_riser_m (a fit pinned to
                                               // the grid's bound measured nothing), and the median inner
-                                              // edge at least stair_min_inner_edge.
+                                              // edge at least stair_min_inner_edge; ...
+    /// ... and no flight of fewer than this many steps (0: any), nor one whose riser exceeds this share of
+    /// the camera's height (0: any). fus21's held-out ramps: slope-ahead 9's fits, and stairs-ahead 15's (a
+    /// flight read wrong), held 2 "steps" of 22 cm, the ramp's foot and crest (camera 0.44 m high), and the
+    /// hidden-first-riser correction then halved the ramp's distance. Used by stairs_over_slope only.
+    int flight_min_steps = 3;
+    double flight_max_riser_of_height = 0.5;
+    /// The mirror of stairs_over_slope: a track the recogniser calls stairs is a slope while its stair fits
+    /// show a ramp's signature and its slope fit holds one angle (window_holds_a_ramp()). On a ramp the
+    /// stair fit matches the texture rows with a staircase whose noses lie on the surface: its "steps" run
+    /// on to the model's last (slope-ahead 8: 9-10 of max_steps 10 on every fit, inner edges at the
+    /// texture's level; the stair verdict had no riser to state and the robot stood at 0.59 m for the rest
+    /// of the run), or its riser sits on the grid's bound (slope-ahead 7 on the truth's ROI: 2.1 cm, told
+    /// to climb stairs). The flights of seeds 1-16 give 3-6 steps a fit and a median riser of 3.0 cm or
+    /// more; a real flight of 9 or more visible steps would show the first signature too. The range
+    /// sensors' slope fit is no cue alone: on flights it is as steady (stairs-ahead 2: 11.7-12.2 deg).
+    bool slope_over_stairs = false;
+    int ramp_steps_below_model = 1;  // window_holds_a_ramp(): flight_min_fits fits or more, and
+                                     // flight_steps_share of them with at least max_steps - this steps
+                                     // or their median riser under min_riser_m + flight_riser_above_min_m;
+    int ramp_fit_frames = 30;        // the slope fit in the plausible range (SlopeGeometryParams) on
+    double ramp_angle_spread_deg = 2.0;  // each of the last this-many frames, within this of each other
+};
+
+/// What the track's stair fits say (ObstacleFusion::flight_window()), whatever its class when each was made.
+struct FlightWindow {
+    int fits = 0;                // fits with a riser in the window
+    double riser_m = kNaN;       // their median riser ...
+    int riser_agree = 0;         // ... and how many lie within stair_agreement_m of it
+    int steps = 0;               // the most frequent step count (the smaller on a tie; 0: none) ...
+    int steps_agree = 0;         // ... how many fits found it ...
+    int step_fits = 0;           // ... of this many with a step count
+    int steps_at_model_end = 0;  // fits with max_steps - ramp_steps_below_model steps or more (a ramp's)
+    double inner_edge = kNaN;    // the median inner-edge strength (grey levels per pixel)
 };
 
 struct ObstacleFusionInput {
@@ -227,7 +261,7 @@ struct ObstacleFusionOutput {
     CameraPose pose;
     bool stair_fit = false;                 // the stair fit (estimate_stairs) ran on this frame
     int stair_segments = 0;                 // near-horizontal segments found in the stairs ROI
-    SlopeEstimate slope_fit;                // the track's fit_slope() on this frame (slope verdicts)
+    SlopeEstimate slope_fit;                // the track's fit_slope() on this frame (every class)
     double stair_score = 0;                 // the stair fit's score over the profile's noise level
     double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)
     bool stair_first_riser_hidden = false;  // the stair fit put the base edge on the first nose (this frame)
@@ -237,7 +271,16 @@ struct ObstacleFusionOutput {
     double probe_tread_m = kNaN;
     int probe_steps = 0;
     bool stairs_over_slope = false;  // the recogniser's track said slope, its stair fits a flight
+    bool slope_over_stairs = false;  // the recogniser's track said stairs, its fits a ramp
+    FlightWindow flight;             // the track's stair fits after this frame (flight_window())
 };
+
+/// Sets a boolean switch of `p` by its field's name (the ones measured on and off from the command line:
+/// "stairs_over_slope", "slope_over_stairs"); false: no such switch.
+bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on);
+/// Applies "NAME=on,NAME=off,..." (set_fusion_switch); the first name or value it does not know is returned
+/// in `bad`, and false.
+bool set_fusion_switches(ObstacleFusionParams& p, const std::string& text, std::string* bad = nullptr);
 
 class ObstacleFusion {
   public:
@@ -250,7 +293,12 @@ class ObstacleFusion {
     const ObstacleFusionParams& params() const { return params_; }
     /// The track's stair fits, whatever its class when each was made, hold one flight (see
     /// stairs_over_slope): enough fits, agreeing on the step count and the riser, edges above the texture.
-    bool window_holds_a_flight() const;
+    /// `camera_height_m`: the camera's height above the floor (flight_max_riser_of_height; NaN: not checked).
+    bool window_holds_a_flight(double camera_height_m = kNaN) const;
+    FlightWindow flight_window() const;
+    /// The track's stair fits show a ramp's signature (steps to the model's last, or a riser on the grid's
+    /// bound) and its slope fit has held one plausible angle (see slope_over_stairs).
+    bool window_holds_a_ramp() const;
 
   private:
     std::vector<MoverOnFloor> movers_on_floor(const ObstacleFusionInput& in, const CameraPose& pose) const;
@@ -290,11 +338,12 @@ class ObstacleFusion {
         std::vector<SlopePoint> slope_points;  // range echoes on the ramp (fit_slope()), oldest first
         // Every stair fit of the track, whatever its class then (window_holds_a_flight()).
         std::vector<double> flight_riser, flight_steps, flight_inner_edge, flight_hidden;
+        std::vector<double> ramp_angles;  // the slope fit's angle on the track's last frames (NaN: none)
         void clear() {
             riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();
             hidden.clear(), inner_edge.clear();
             flight_riser.clear(), flight_steps.clear(), flight_inner_edge.clear(), flight_hidden.clear();
-            slope_points.clear();
+            ramp_angles.clear(), slope_points.clear();
         }
     } history_;
 };

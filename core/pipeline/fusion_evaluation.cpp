@@ -258,6 +258,15 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["probe_riser"] = num(out.probe_riser_m);
                     j["probe_tread"] = num(out.probe_tread_m);
                     j["probe_steps"] = out.probe_steps;
+                    j["flight_fits"] = out.flight.fits;
+                    j["flight_riser"] = num(out.flight.riser_m);
+                    j["flight_riser_agree"] = out.flight.riser_agree;
+                    j["flight_steps"] = out.flight.steps;
+                    j["flight_steps_agree"] = out.flight.steps_agree;
+                    j["flight_step_fits"] = out.flight.step_fits;
+                    j["flight_inner_edge"] = num(out.flight.inner_edge);
+                    j["flight_at_model_end"] = out.flight.steps_at_model_end;
+                    j["slope_over_stairs"] = out.slope_over_stairs;
                     j["pitch_err_deg"] = (out.pose.pitch - truth.camera.pitch) * 180.0 / M_PI;
                     j["roll_err_deg"] = (out.pose.roll - truth.camera.roll) * 180.0 / M_PI;
                     j["height_err_m"] = out.pose.position.z() - truth.camera.position.z();

@@ -117,6 +117,7 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
             pp.drive_simulated_robot = true;
             pp.recognition_enabled = params.recognition;
             pp.track_memory = params.track_memory;
+            pp.fusion_switches = params.fusion_switches;
             if (!params.range_stop) pp.decision.range_stop_m = 0;
             pp.require_models = params.recognition;
             pp.max_frames = params.frames;
@@ -180,6 +181,18 @@ Result<MissionEvaluation> evaluate_missions(const MissionParams& params) {
                     j["steps"] = g.steps;
                     j["slope_deg"] = Json::number_or_null(g.slope_deg);
                     j["reason"] = r->command.reason;
+                    j["slope_fit_deg"] = r->slope_fit.ok ? Json(r->slope_fit.angle_deg) : Json();
+                    j["slope_fit_rms_m"] = Json::number_or_null(r->slope_fit.height_rms_m);
+                    j["flight_fits"] = r->flight.fits;
+                    j["flight_riser"] = Json::number_or_null(r->flight.riser_m);
+                    j["flight_riser_agree"] = r->flight.riser_agree;
+                    j["flight_steps"] = r->flight.steps;
+                    j["flight_steps_agree"] = r->flight.steps_agree;
+                    j["flight_step_fits"] = r->flight.step_fits;
+                    j["flight_inner_edge"] = Json::number_or_null(r->flight.inner_edge);
+                    j["flight_at_model_end"] = r->flight.steps_at_model_end;
+                    j["slope_over_stairs"] = r->slope_over_stairs;
+                    j["stairs_over_slope"] = r->stairs_over_slope;
                     Json movers = Json::array();
                     for (const auto& o : r->tracking.objects)
                         movers.push_back(Json::array({o.bbox.x, o.bbox.y, o.bbox.width, o.bbox.height}));

@@ -26,10 +26,11 @@ struct MissionParams {
     std::string camera = "walking";  // fixed or walking
     std::string models_dir;          // empty: the shipped bundle
     int recognize_every = 1;
-    bool recognition = true;   // false: the recogniser is off (the robot is told of no obstacle)
-    bool track_memory = true;  // false: PipelineParams::track_memory off (the verdict as before session 8)
-    bool range_stop = true;    // false: DecisionParams::range_stop_m 0 (no stop for a near range reading)
-    std::string dump_jsonl;    // non-empty: one JSON line per frame (truth, verdict, command, robot state)
+    bool recognition = true;      // false: the recogniser is off (the robot is told of no obstacle)
+    bool track_memory = true;     // false: PipelineParams::track_memory off (the verdict as before session 8)
+    bool range_stop = true;       // false: DecisionParams::range_stop_m 0 (no stop for a near range reading)
+    std::string fusion_switches;  // PipelineParams::fusion_switches ("slope_over_stairs=on", ...)
+    std::string dump_jsonl;       // non-empty: one JSON line per frame (truth, verdict, command, robot state)
 };
 
 /// One closed-loop run.

@@ -201,6 +201,8 @@ struct Pipeline::Impl {
             fp.track_class_window = 1;
             fp.persist_frames = 0;
         }
+        if (std::string bad; !fusion::set_fusion_switches(fp, params.fusion_switches, &bad))
+            return Error{"unknown fusion switch (NAME=on|off: stairs_over_slope, slope_over_stairs)", bad};
         if (sim) fp.stride_m = sim->robot().scenario().gait.stride_m;  // the robot knows its own gait
         fuser = fusion::ObstacleFusion(fp);
         return {};
@@ -329,6 +331,10 @@ struct Pipeline::Impl {
         r.verdict = out.verdict;
         r.command = out.command;
         r.movers = std::move(out.movers);
+        r.slope_fit = out.slope_fit;
+        r.flight = out.flight;
+        r.slope_over_stairs = out.slope_over_stairs;
+        r.stairs_over_slope = out.stairs_over_slope;
         auto t3 = Clock::now();
         r.ms.fuse_ms = ms_between(t2, t3);
         if (sim && params.drive_simulated_robot) apply_to_robot(r.command);

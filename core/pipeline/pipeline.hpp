@@ -25,6 +25,7 @@
 #include "fusion/decision.hpp"
 #include "fusion/distance_filter.hpp"
 #include "fusion/mover_on_floor.hpp"
+#include "fusion/obstacle_fusion.hpp"
 #include "fusion/verdict.hpp"
 #include "pipeline/frame_source.hpp"
 #include "pipeline/latest_slot.hpp"
@@ -67,6 +68,9 @@ struct PipelineParams {
     /// The obstacle track's memory (ObstacleFusionParams::track_class_window / persist_frames); false: the
     /// verdict follows the recogniser frame by frame and a lost obstacle is forgotten after 6 frames.
     bool track_memory = true;
+    /// fusion::ObstacleFusionParams switches by name, "NAME=on,NAME=off" (fusion::set_fusion_switches; empty:
+    /// the defaults). open() fails on a name it does not know.
+    std::string fusion_switches;
     CameraMount mount;  // camera height / pitch / hfov for non-simulated sources (sim: the scenario's own)
     bool use_source_telemetry = true;    // sim: the simulated robot's telemetry feeds fusion
     bool drive_simulated_robot = false;  // sim: send each command to the robot (closed loop; the frames then
@@ -116,6 +120,11 @@ struct FrameResult {
     fusion::Verdict verdict;                   // class, fused distance with sd and sources, geometry
     fusion::Command command;                   // what the robot is told
     std::vector<fusion::MoverOnFloor> movers;  // where each of tracking.objects stands, same order
+    // Diagnostics (ers eval mission --dump): the track's slope fit and what its stair fits say.
+    fusion::SlopeEstimate slope_fit;
+    fusion::FlightWindow flight;
+    bool slope_over_stairs = false;  // fusion::ObstacleFusionOutput::slope_over_stairs
+    bool stairs_over_slope = false;  // ... and stairs_over_slope
     bool has_telemetry = false;
     Telemetry telemetry;  // the newest sample fusion used
     StageTimes ms;
