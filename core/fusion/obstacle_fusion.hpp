@@ -211,7 +211,11 @@ struct ObstacleFusionParams {
     /// to climb stairs). The flights of seeds 1-16 give 3-6 steps a fit and a median riser of 3.0 cm or
     /// more; a real flight of 9 or more visible steps would show the first signature too. The range
     /// sensors' slope fit is no cue alone: on flights it is as steady (stairs-ahead 2: 11.7-12.2 deg).
-    bool slope_over_stairs = false;
+    /// On since session 19: `ers eval mission` seeds 5-8 14 -> 15 / 16 (slope-ahead 8 climbs), 1-4 and the
+    /// fresh seeds 17-20 as before; `ers eval fusion --recognizer` seeds 1-8 slope distance p90 2.40 ->
+    /// 2.26 %, angle 1.58 -> 1.52 deg on 47 -> 56 % of the frames, stairs rows identical; on 17-24 it fired
+    /// on one ramp only (docs/mission.md, session 19, fus22).
+    bool slope_over_stairs = true;
     int ramp_steps_below_model = 1;  // window_holds_a_ramp(): flight_min_fits fits or more, and
                                      // flight_steps_share of them with at least max_steps - this steps
                                      // or their median riser under min_riser_m + flight_riser_above_min_m;
