@@ -186,7 +186,8 @@ struct ObstacleFusionParams {
     /// mission` gains 15 -> 16 / 16 and 14 -> 15 / 16 and every fusion figure holds or improves, but on the
     /// held-out seeds 9-16 ramps pass too (slope-ahead 16: 5 steps of 5.5 cm on every fit, stated as stairs
     /// for 71 frames; slope-ahead 9: 2 "steps" of 22 cm, whose hidden-riser correction halved its distance,
-    /// p90 1.40 -> 19.7 %).
+    /// p90 1.40 -> 19.7 %). With the limits below, the fresh seeds 17-24 still show two ramps passing
+    /// (slope-ahead 20, 22: consistent 6 / 4 steps of 4.1-4.5 cm; docs/mission.md, session 19).
     bool stairs_over_slope = false;
     int flight_min_fits = 5;               // window_holds_a_flight(): at least this many fits, ...
     double flight_steps_share = 0.7;       // ... the most frequent step count on this share of them ...
