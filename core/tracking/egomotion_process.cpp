@@ -1351,6 +1351,155 @@ void EgoMotionTracker::motion_split(Frame& fs) {
     }
 }
 
+void EgoMotionTracker::rigid_split(Frame& fs) {
+    if (!fs.gyro_frame || params_.rigid_split_min_features <= 0) return;
+    // A ball's corners share one similarity motion field v(p) = t + [s -w; w s] (p - c) of their window-mean
+    // residual motion; a person's swinging limbs do not. A group that one field fits poorly and two fit well
+    // holds a second object, the second field's corners (RANSAC on pairs; a fixed seed per frame).
+    const int need = std::max(params_.min_object_features, params_.rigid_split_min_features);
+    const double tol = params_.rigid_split_tol_px, smax = params_.rigid_split_max_scale;
+    const std::vector<cv::Point2f>& mv = fs.velocity;
+    cv::RNG rng(0x5eed + static_cast<uint64>(fs.result.frame));
+    // The corners of `idx` the best field fits (mask over idx).
+    auto best_field = [&](const std::vector<int>& idx, std::vector<uchar>& fit) {
+        const int n = static_cast<int>(idx.size());
+        int best = 0;
+        std::vector<uchar> cur(n);
+        fit.assign(n, 0);
+        for (int it = 0; it < 64; ++it) {
+            const int a = rng.uniform(0, n), b = rng.uniform(0, n);
+            if (a == b) continue;
+            const cv::Point2f d = fs.to[idx[a]] - fs.to[idx[b]], dv = mv[idx[a]] - mv[idx[b]];
+            const double dd = d.dot(d);
+            if (dd < 4.0) continue;  // too close to tell a rotation from noise
+            const double s = (dv.x * d.x + dv.y * d.y) / dd, w = (dv.y * d.x - dv.x * d.y) / dd;
+            if (std::abs(s) > smax || std::abs(w) > smax) continue;
+            const cv::Point2f pa = fs.to[idx[a]], va = mv[idx[a]];
+            int in = 0;
+            for (int q = 0; q < n; ++q) {
+                const cv::Point2f r = fs.to[idx[q]] - pa;
+                const double px = va.x + s * r.x - w * r.y, py = va.y + w * r.x + s * r.y;
+                cur[q] = std::hypot(mv[idx[q]].x - px, mv[idx[q]].y - py) <= tol;
+                in += cur[q];
+            }
+            if (in > best) best = in, fit = cur;
+        }
+        return best;
+    };
+    for (std::size_t k = 0; k < fs.merged.size() && fs.merged.size() < 64; ++k) {
+        const std::vector<int>& g = fs.merged[k];
+        const int gn = static_cast<int>(g.size());
+        if (gn < 2 * need) continue;
+        std::vector<uchar> fit1, fit2;
+        const int n1 = best_field(g, fit1);
+        if (n1 >= params_.rigid_split_one_share * gn) continue;  // one motion: one object
+        std::vector<int> rest;
+        for (int q = 0; q < gn; ++q)
+            if (!fit1[q]) rest.push_back(g[q]);
+        if (static_cast<int>(rest.size()) < need) continue;
+        const int n2 = best_field(rest, fit2);
+        if (n2 < need || n1 + n2 < params_.rigid_split_two_share * gn) continue;
+        const int key = fs.merged_key[k];
+        if (params_.rigid_split_persist_frames > 1) {
+            // Two objects fit two motions frame after frame; a person's limbs for part of a step.
+            if (key < 0) continue;
+            auto& st = rigid_split_streak_[key];
+            if (st.frame != fs.result.frame) st.count = st.frame == fs.result.frame - 1 ? st.count + 1 : 1;
+            st.frame = fs.result.frame;
+            if (st.count < params_.rigid_split_persist_frames) continue;
+        }
+        std::vector<int> pa, pb;
+        for (int q = 0; q < gn; ++q)
+            if (fit1[q]) pa.push_back(g[q]);
+        for (std::size_t q = 0; q < rest.size(); ++q) (fit2[q] ? pb : pa).push_back(rest[q]);
+        members_first(fs.key_of, key, pa, pb);
+        if (k < fs.centre_part.size()) fs.centre_part[k].clear();
+        fs.merged[k] = std::move(pa);
+        fs.merged.push_back(std::move(pb));
+        fs.merged_key.push_back(-1);
+    }
+    fs.centre_part.resize(fs.merged.size());
+    if (rigid_split_streak_.size() > 64)
+        for (auto it = rigid_split_streak_.begin(); it != rigid_split_streak_.end();)
+            it = it->second.frame < fs.result.frame ? rigid_split_streak_.erase(it) : std::next(it);
+}
+
+void EgoMotionTracker::floor_split(Frame& fs) {
+    if (!fs.gyro_frame || params_.floor_split_min_dy_px <= 0) return;
+    // Two movers at different distances stand on different image rows: a group whose corners, cut once in x,
+    // have their lowest rows (the floor_split_bottom_quantile of y per part) floor_split_min_dy_px apart is
+    // two objects side by side (a ball rolling in front of a person, at the person's side), when the cut
+    // passes in floor_split_persist_frames frames in a row (a walking person's feet step apart briefly).
+    const int need = params_.min_object_features;
+    const double q = params_.floor_split_bottom_quantile;
+    auto bottom = [&](std::vector<float> ys) {
+        const std::size_t at = std::min(ys.size() - 1, static_cast<std::size_t>(q * ys.size()));
+        std::nth_element(ys.begin(), ys.begin() + at, ys.end());
+        return ys[at];
+    };
+    for (std::size_t k = 0; k < fs.merged.size() && fs.merged.size() < 64; ++k) {
+        std::vector<int> g = fs.merged[k];
+        const int gn = static_cast<int>(g.size());
+        if (gn < 2 * need) continue;
+        std::sort(g.begin(), g.end(), [&](int a, int b) { return fs.to[a].x < fs.to[b].x; });
+        int best_cut = -1;
+        double best_dy = params_.floor_split_min_dy_px;
+        for (int c = need; c <= gn - need; ++c) {
+            if (fs.to[g[c - 1]].x == fs.to[g[c]].x) continue;
+            std::vector<float> yl, yr;
+            for (int q2 = 0; q2 < gn; ++q2) (q2 < c ? yl : yr).push_back(fs.to[g[q2]].y);
+            const float bl = bottom(yl), br = bottom(yr);
+            const double dy = std::abs(bl - br);
+            if (dy < best_dy) continue;
+            if (params_.floor_split_top_test) {
+                // The nearer part (its floor row lower) lies wholly below the farther one's middle row: a
+                // ball before a person, not a person's body beside their raised arm (its lowest rows high).
+                const bool left_near = bl > br;
+                std::vector<float>& ny = left_near ? yl : yr;
+                std::vector<float>& fy = left_near ? yr : yl;
+                const float near_top = *std::min_element(ny.begin(), ny.end());
+                const auto [fmin, fmax] = std::minmax_element(fy.begin(), fy.end());
+                if (near_top < 0.5f * (*fmin + *fmax)) continue;
+            }
+            if (params_.floor_split_max_aspect > 0) {
+                // The nearer part not a flat band (the floor or a shadow beside a person's feet).
+                const bool left_near = bl > br;
+                float x0 = 1e9f, x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
+                for (int q2 = left_near ? 0 : c; q2 < (left_near ? c : gn); ++q2) {
+                    const cv::Point2f& pt = fs.to[g[q2]];
+                    x0 = std::min(x0, pt.x), x1 = std::max(x1, pt.x), y0 = std::min(y0, pt.y),
+                    y1 = std::max(y1, pt.y);
+                }
+                if (x1 - x0 > params_.floor_split_max_aspect * std::max(1.0f, y1 - y0)) continue;
+            }
+            best_dy = dy, best_cut = c;
+        }
+        if (best_cut < 0) continue;
+        const int key = fs.merged_key[k];
+        if (params_.floor_split_persist_frames > 1) {
+            if (key < 0) continue;
+            auto& st = floor_split_streak_[key];
+            if (st.frame != fs.result.frame) st.count = st.frame == fs.result.frame - 1 ? st.count + 1 : 1;
+            st.frame = fs.result.frame;
+            if (st.count < params_.floor_split_persist_frames) continue;
+        }
+        std::vector<int> pa(g.begin(), g.begin() + best_cut), pb(g.begin() + best_cut, g.end());
+        if (params_.floor_split_shadow_test) {
+            std::vector<int> ca = pa, cb = pb;
+            if (!not_shadow(fs, ca, need) || !not_shadow(fs, cb, need)) continue;
+        }
+        members_first(fs.key_of, key, pa, pb);
+        if (k < fs.centre_part.size()) fs.centre_part[k].clear();
+        fs.merged[k] = std::move(pa);
+        fs.merged.push_back(std::move(pb));
+        fs.merged_key.push_back(-1);
+    }
+    fs.centre_part.resize(fs.merged.size());
+    if (floor_split_streak_.size() > 64)
+        for (auto it = floor_split_streak_.begin(); it != floor_split_streak_.end();)
+            it = it->second.frame < fs.result.frame ? floor_split_streak_.erase(it) : std::next(it);
+}
+
 void EgoMotionTracker::x_aspect_split(Frame& fs) {
     if (params_.group_split_x_aspect > 0) {
         // Two objects side by side in one group (people walking abreast, a ball by a cart):
@@ -1817,6 +1966,8 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 own_split(fs);
                 change_split(fs);
                 motion_split(fs);
+                rigid_split(fs);
+                floor_split(fs);
                 x_aspect_split(fs);
                 upright_centre(fs);
                 carried_detections(fs);

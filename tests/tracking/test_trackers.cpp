@@ -765,6 +765,49 @@ TEST(EgoMotionOwnSplit, WithTheGyroTwoTracksWhoseGroupsMergeKeepTheirOwnCorners)
     EXPECT_GE(with, 10) << "with " << with << " of 14";
 }
 
+namespace {
+/// Frames of a still camera over the anchored flat floor: a tall patch (40 x 110, a person, its lowest row
+/// 130) and a small one low beside it (36 x 36, a ball nearer the camera, its lowest row 170), 6 px apart,
+/// both moving 3 px / frame (one group, one motion). The number of frames (of 12, from the 8th) with two
+/// objects, one centre on each patch.
+int frames_with_person_and_ball(const TrackerParams& p) {
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const cv::Mat person = texture({40, 110}, 79, 1.2), ball = texture({36, 36}, 80, 1.2);
+    EgoMotionTracker tracker(p);
+    int both = 0;
+    for (int i = 0; i < 20; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const std::vector<Patch> patches{{person, {102.0f + 3.0f * i, 20}, {0, 0}},
+                                         {ball, {60.0f + 3.0f * i, 134}, {0, 0}}};
+        const auto r = tracker.process(render(bg, camera, patches, i));
+        if (i < 8 || r.objects.size() != 2) continue;
+        int on[2] = {0, 0};
+        for (const auto& o : r.objects)
+            for (int k = 0; k < 2; ++k)
+                on[k] +=
+                    cv::Rect2f(patches[k].origin, cv::Size2f(patches[k].texture.size())).contains(o.centre);
+        both += on[0] == 1 && on[1] == 1;
+    }
+    return both;
+}
+}  // namespace
+
+TEST(EgoMotionFloorSplit, WithTheGyroTwoMoversOnRowsFarApartInOneGroupAreTwoObjects) {
+    // floor_split_min_dy_px: the two patches move as one and are one group, one object centred between
+    // them; with the rule the group is cut in x where the parts' lowest rows lie 25+ px apart (the ball's
+    // top below the person's middle row), two objects with one centre on each. change_split and
+    // motion_split are off in both runs.
+    TrackerParams p;
+    p.change_split = false, p.motion_split_min_px = 0;
+    p.floor_split_min_dy_px = 0;
+    const int without = frames_with_person_and_ball(p);
+    p.floor_split_min_dy_px = 25, p.floor_split_top_test = true;
+    const int with = frames_with_person_and_ball(p);
+    EXPECT_LE(without, 2) << "without " << without << " of 12";
+    EXPECT_GE(with, 8) << "with " << with << " of 12";
+}
+
 TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillFloor) {
     // coast_min_moving: a patch moves for 10 frames, then is gone (the flat floor again). Its track
     // coasts (report_coasting_frames 3); with the rule it is not reported, as nothing moves under its
