@@ -1351,79 +1351,6 @@ void EgoMotionTracker::motion_split(Frame& fs) {
     }
 }
 
-void EgoMotionTracker::rigid_split(Frame& fs) {
-    if (!fs.gyro_frame || params_.rigid_split_min_features <= 0) return;
-    // A ball's corners share one similarity motion field v(p) = t + [s -w; w s] (p - c) of their window-mean
-    // residual motion; a person's swinging limbs do not. A group that one field fits poorly and two fit well
-    // holds a second object, the second field's corners (RANSAC on pairs; a fixed seed per frame).
-    const int need = std::max(params_.min_object_features, params_.rigid_split_min_features);
-    const double tol = params_.rigid_split_tol_px, smax = params_.rigid_split_max_scale;
-    const std::vector<cv::Point2f>& mv = fs.velocity;
-    cv::RNG rng(0x5eed + static_cast<uint64>(fs.result.frame));
-    // The corners of `idx` the best field fits (mask over idx).
-    auto best_field = [&](const std::vector<int>& idx, std::vector<uchar>& fit) {
-        const int n = static_cast<int>(idx.size());
-        int best = 0;
-        std::vector<uchar> cur(n);
-        fit.assign(n, 0);
-        for (int it = 0; it < 64; ++it) {
-            const int a = rng.uniform(0, n), b = rng.uniform(0, n);
-            if (a == b) continue;
-            const cv::Point2f d = fs.to[idx[a]] - fs.to[idx[b]], dv = mv[idx[a]] - mv[idx[b]];
-            const double dd = d.dot(d);
-            if (dd < 4.0) continue;  // too close to tell a rotation from noise
-            const double s = (dv.x * d.x + dv.y * d.y) / dd, w = (dv.y * d.x - dv.x * d.y) / dd;
-            if (std::abs(s) > smax || std::abs(w) > smax) continue;
-            const cv::Point2f pa = fs.to[idx[a]], va = mv[idx[a]];
-            int in = 0;
-            for (int q = 0; q < n; ++q) {
-                const cv::Point2f r = fs.to[idx[q]] - pa;
-                const double px = va.x + s * r.x - w * r.y, py = va.y + w * r.x + s * r.y;
-                cur[q] = std::hypot(mv[idx[q]].x - px, mv[idx[q]].y - py) <= tol;
-                in += cur[q];
-            }
-            if (in > best) best = in, fit = cur;
-        }
-        return best;
-    };
-    for (std::size_t k = 0; k < fs.merged.size() && fs.merged.size() < 64; ++k) {
-        const std::vector<int>& g = fs.merged[k];
-        const int gn = static_cast<int>(g.size());
-        if (gn < 2 * need) continue;
-        std::vector<uchar> fit1, fit2;
-        const int n1 = best_field(g, fit1);
-        if (n1 >= params_.rigid_split_one_share * gn) continue;  // one motion: one object
-        std::vector<int> rest;
-        for (int q = 0; q < gn; ++q)
-            if (!fit1[q]) rest.push_back(g[q]);
-        if (static_cast<int>(rest.size()) < need) continue;
-        const int n2 = best_field(rest, fit2);
-        if (n2 < need || n1 + n2 < params_.rigid_split_two_share * gn) continue;
-        const int key = fs.merged_key[k];
-        if (params_.rigid_split_persist_frames > 1) {
-            // Two objects fit two motions frame after frame; a person's limbs for part of a step.
-            if (key < 0) continue;
-            auto& st = rigid_split_streak_[key];
-            if (st.frame != fs.result.frame) st.count = st.frame == fs.result.frame - 1 ? st.count + 1 : 1;
-            st.frame = fs.result.frame;
-            if (st.count < params_.rigid_split_persist_frames) continue;
-        }
-        std::vector<int> pa, pb;
-        for (int q = 0; q < gn; ++q)
-            if (fit1[q]) pa.push_back(g[q]);
-        for (std::size_t q = 0; q < rest.size(); ++q) (fit2[q] ? pb : pa).push_back(rest[q]);
-        members_first(fs.key_of, key, pa, pb);
-        if (k < fs.centre_part.size()) fs.centre_part[k].clear();
-        fs.merged[k] = std::move(pa);
-        fs.merged.push_back(std::move(pb));
-        fs.merged_key.push_back(-1);
-    }
-    fs.centre_part.resize(fs.merged.size());
-    if (rigid_split_streak_.size() > 64)
-        for (auto it = rigid_split_streak_.begin(); it != rigid_split_streak_.end();)
-            it = it->second.frame < fs.result.frame ? rigid_split_streak_.erase(it) : std::next(it);
-}
-
 void EgoMotionTracker::floor_split(Frame& fs) {
     if (!fs.gyro_frame || params_.floor_split_min_dy_px <= 0) return;
     // Two movers at different distances stand on different image rows: a group whose corners, cut once in x,
@@ -1966,7 +1893,6 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 own_split(fs);
                 change_split(fs);
                 motion_split(fs);
-                rigid_split(fs);
                 floor_split(fs);
                 x_aspect_split(fs);
                 upright_centre(fs);

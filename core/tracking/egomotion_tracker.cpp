@@ -859,7 +859,6 @@ EgoMotionTracker::EgoMotionTracker(const TrackerParams& params)
 
 void EgoMotionTracker::reset() {
     motion_split_streak_.clear();
-    rigid_split_streak_.clear();
     floor_split_streak_.clear();
     own_group_streak_.clear();
     klt_.reset();

@@ -309,9 +309,6 @@ class EgoMotionTracker : public Tracker {
     /// own_split_min_members (session 19): a group holding two objects' members that were apart before is
     /// split between them, each keeping its own corners.
     void own_split(Frame& fs);
-    /// rigid_split_min_features (session 19): a group whose corners fit two rigid motions far better than one
-    /// is two objects (a ball inside a person's or a cart's group).
-    void rigid_split(Frame& fs);
     /// floor_split_min_dy_px (session 19): a group whose two x parts stand on rows far apart is two objects.
     void floor_split(Frame& fs);
     /// change_split (session 11): a group over two change blobs side by side is two objects.
@@ -394,10 +391,7 @@ class EgoMotionTracker : public Tracker {
         int frame = -2, count = 0;  // the last frame the object's group passed motion_split's tests
     };
     std::unordered_map<int, SplitStreak> motion_split_streak_;  // object key -> (motion_split_persist_frames)
-    std::unordered_map<int, SplitStreak> rigid_split_streak_;
-    std::unordered_map<int, SplitStreak>
-        floor_split_streak_;  // object key -> (floor_split_persist_frames)  // object key ->
-                              // (rigid_split_persist_frames)
+    std::unordered_map<int, SplitStreak> floor_split_streak_;   // object key -> (floor_split_persist_frames)
     std::unordered_map<int, SplitStreak> own_group_streak_;  // object key -> frames in a row with a group of
                                                              // its own (own_split_min_members)
     int frame_ = 0;

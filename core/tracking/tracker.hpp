@@ -446,30 +446,20 @@ struct TrackerParams {
     int own_split_min_frames = 3;
     double own_split_motion_weight = 10;
     double own_split_x_quantile = 0.1;
-    // Session 19 (trk25), frames with the prior (carry_members), > 0: two rigid motions in one group. A
-    // ball's or a cart's corners share one similarity motion field (translation, scale, rotation of their
-    // window-mean residual motion over the image), a person's limbs do not. A group of at least 2 x this many
-    // corners that one such field (RANSAC, inliers within rigid_split_tol_px per frame) fits for under
-    // rigid_split_one_share of its corners, while a second field fits at least this many of the rest and
-    // the two together rigid_split_two_share, is split: the second field's corners are an object of their
-    // own when the group passed the test in rigid_split_persist_frames frames in a row (a person's limbs
-    // fit two motions for part of a step). For a ball inside a person's or a cart's group from its first
-    // frame (no second owner for own_split). 0 = off.
-    int rigid_split_min_features = 0;
-    double rigid_split_tol_px = 0.3;
-    double rigid_split_one_share = 0.6;
-    double rigid_split_two_share = 0.85;
-    int rigid_split_persist_frames = 3;
-    double rigid_split_max_scale = 0.05;  // |scale| and |rotation| of a field, per frame
-    // Session 19 (trk25), frames with the prior (carry_members), > 0: floor contact. A group cut once in x
-    // whose parts' lowest rows (floor_split_bottom_quantile of their corners' y) lie this many px apart, in
-    // floor_split_persist_frames frames in a row, is two objects (movers at different distances). 0 = off.
+    // Session 19 (trk25), frames with the prior (carry_members), > 0: floor contact. Two movers at different
+    // distances stand on different image rows (a ball rolling before a person, whose motions in the image
+    // agree): a group cut once in x whose parts' lowest rows (floor_split_bottom_quantile of their corners'
+    // y) lie this many px apart, in floor_split_persist_frames frames in a row, is two objects. 0 = off.
+    // Session 19 (25 with the tests below): seeds 1 / 21 / 61 0 / 0 / -0.2 points, recall +2.7 / +0.5 / 0
+    // (seed 1 `several`'s ball +24 frames); fresh 141 / 161 +0.1 / -0.1, recall 0 / -0.1: off.
     double floor_split_min_dy_px = 0;
     double floor_split_bottom_quantile = 0.9;
     int floor_split_persist_frames = 3;
-    bool floor_split_top_test = false;     // the nearer part wholly below the farther one's middle row
-    bool floor_split_shadow_test = false;  // neither part a moving shadow (not_shadow)
-    double floor_split_max_aspect = 0;     // > 0: the nearer part's corners' box at most this wide per height
+    bool floor_split_top_test = true;     // the nearer part wholly below the farther one's middle row (not a
+                                          // body beside its raised arm)
+    bool floor_split_shadow_test = true;  // neither part a moving shadow (not_shadow)
+    double floor_split_max_aspect = 1.0;  // > 0: the nearer part's corners' box at most this wide per height
+                                          // (not a band of floor or shadow at the feet)
     // Session 13, frames with the prior and the change map, > 0: a reported object of at most this many
     // features whose corners' median change (change_at, change_dilate) is under still_small_max_change is
     // not reported (a corner sliding where a near edge crosses a far one: a pillar's edge on the horizon,
