@@ -1351,6 +1351,82 @@ void EgoMotionTracker::motion_split(Frame& fs) {
     }
 }
 
+void EgoMotionTracker::floor_split(Frame& fs) {
+    if (!fs.gyro_frame || params_.floor_split_min_dy_px <= 0) return;
+    // Two movers at different distances stand on different image rows: a group whose corners, cut once in x,
+    // have their lowest rows (the floor_split_bottom_quantile of y per part) floor_split_min_dy_px apart is
+    // two objects side by side (a ball rolling in front of a person, at the person's side), when the cut
+    // passes in floor_split_persist_frames frames in a row (a walking person's feet step apart briefly).
+    const int need = params_.min_object_features;
+    const double q = params_.floor_split_bottom_quantile;
+    auto bottom = [&](std::vector<float> ys) {
+        const std::size_t at = std::min(ys.size() - 1, static_cast<std::size_t>(q * ys.size()));
+        std::nth_element(ys.begin(), ys.begin() + at, ys.end());
+        return ys[at];
+    };
+    for (std::size_t k = 0; k < fs.merged.size() && fs.merged.size() < 64; ++k) {
+        std::vector<int> g = fs.merged[k];
+        const int gn = static_cast<int>(g.size());
+        if (gn < 2 * need) continue;
+        std::sort(g.begin(), g.end(), [&](int a, int b) { return fs.to[a].x < fs.to[b].x; });
+        int best_cut = -1;
+        double best_dy = params_.floor_split_min_dy_px;
+        for (int c = need; c <= gn - need; ++c) {
+            if (fs.to[g[c - 1]].x == fs.to[g[c]].x) continue;
+            std::vector<float> yl, yr;
+            for (int q2 = 0; q2 < gn; ++q2) (q2 < c ? yl : yr).push_back(fs.to[g[q2]].y);
+            const float bl = bottom(yl), br = bottom(yr);
+            const double dy = std::abs(bl - br);
+            if (dy < best_dy) continue;
+            if (params_.floor_split_top_test) {
+                // The nearer part (its floor row lower) lies wholly below the farther one's middle row: a
+                // ball before a person, not a person's body beside their raised arm (its lowest rows high).
+                const bool left_near = bl > br;
+                std::vector<float>& ny = left_near ? yl : yr;
+                std::vector<float>& fy = left_near ? yr : yl;
+                const float near_top = *std::min_element(ny.begin(), ny.end());
+                const auto [fmin, fmax] = std::minmax_element(fy.begin(), fy.end());
+                if (near_top < 0.5f * (*fmin + *fmax)) continue;
+            }
+            if (params_.floor_split_max_aspect > 0) {
+                // The nearer part not a flat band (the floor or a shadow beside a person's feet).
+                const bool left_near = bl > br;
+                float x0 = 1e9f, x1 = -1e9f, y0 = 1e9f, y1 = -1e9f;
+                for (int q2 = left_near ? 0 : c; q2 < (left_near ? c : gn); ++q2) {
+                    const cv::Point2f& pt = fs.to[g[q2]];
+                    x0 = std::min(x0, pt.x), x1 = std::max(x1, pt.x), y0 = std::min(y0, pt.y),
+                    y1 = std::max(y1, pt.y);
+                }
+                if (x1 - x0 > params_.floor_split_max_aspect * std::max(1.0f, y1 - y0)) continue;
+            }
+            best_dy = dy, best_cut = c;
+        }
+        if (best_cut < 0) continue;
+        const int key = fs.merged_key[k];
+        if (params_.floor_split_persist_frames > 1) {
+            if (key < 0) continue;
+            auto& st = floor_split_streak_[key];
+            if (st.frame != fs.result.frame) st.count = st.frame == fs.result.frame - 1 ? st.count + 1 : 1;
+            st.frame = fs.result.frame;
+            if (st.count < params_.floor_split_persist_frames) continue;
+        }
+        std::vector<int> pa(g.begin(), g.begin() + best_cut), pb(g.begin() + best_cut, g.end());
+        if (params_.floor_split_shadow_test) {
+            std::vector<int> ca = pa, cb = pb;
+            if (!not_shadow(fs, ca, need) || !not_shadow(fs, cb, need)) continue;
+        }
+        members_first(fs.key_of, key, pa, pb);
+        if (k < fs.centre_part.size()) fs.centre_part[k].clear();
+        fs.merged[k] = std::move(pa);
+        fs.merged.push_back(std::move(pb));
+        fs.merged_key.push_back(-1);
+    }
+    fs.centre_part.resize(fs.merged.size());
+    if (floor_split_streak_.size() > 64)
+        for (auto it = floor_split_streak_.begin(); it != floor_split_streak_.end();)
+            it = it->second.frame < fs.result.frame ? floor_split_streak_.erase(it) : std::next(it);
+}
+
 void EgoMotionTracker::x_aspect_split(Frame& fs) {
     if (params_.group_split_x_aspect > 0) {
         // Two objects side by side in one group (people walking abreast, a ball by a cart):
@@ -1896,6 +1972,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
                 own_split(fs);
                 change_split(fs);
                 motion_split(fs);
+                floor_split(fs);
                 x_aspect_split(fs);
                 upright_centre(fs);
                 carried_detections(fs);
