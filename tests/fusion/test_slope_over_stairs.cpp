@@ -29,14 +29,9 @@ struct Walk {
 /// confusion on slope-ahead 8), `frames` frames of an open-loop walk.
 Walk walk(const std::string& scenario, int seed, bool slope_over_stairs, int frames) {
     Walk r;
-    auto spec = pipeline::parse_sim_spec("sim:" + scenario + ",seed=" + std::to_string(seed) +
-                                         ",camera=walking,size=320x240");
-    EXPECT_TRUE(spec);
-    if (!spec) return r;
-    auto source = pipeline::SimFrameSource::create(*spec);
-    EXPECT_TRUE(source);
+    const auto source = open_walk(scenario, seed);
     if (!source) return r;
-    pipeline::SimFrameSource& src = **source;
+    pipeline::SimFrameSource& src = *source;
     ObstacleFusionParams params;
     params.slope_over_stairs = slope_over_stairs;
     params.stride_m = src.robot().scenario().gait.stride_m;

@@ -3,7 +3,11 @@
 // camera model, the telemetry since the last frame and the newest sample kept across frames (the tests that
 // walk a scenario open-loop through ObstacleFusion share it).
 //   TruthFeed feed;  while (src.read(image)) { ObstacleFusionInput in = feed.input(src, image); ... }
+#include <gtest/gtest.h>
+
+#include <memory>
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "common/telemetry.hpp"
 #include "fusion/obstacle_fusion.hpp"
@@ -36,5 +40,18 @@ struct TruthFeed {
         return in;
     }
 };
+
+/// `scenario` `seed` on the walking camera at 320x240, for an open-loop walk through fusion; null (with a
+/// test failure) when the source cannot be made.
+inline std::unique_ptr<pipeline::SimFrameSource> open_walk(const std::string& scenario, int seed) {
+    auto spec = pipeline::parse_sim_spec("sim:" + scenario + ",seed=" + std::to_string(seed) +
+                                         ",camera=walking,size=320x240");
+    EXPECT_TRUE(spec);
+    if (!spec) return nullptr;
+    auto source = pipeline::SimFrameSource::create(*spec);
+    EXPECT_TRUE(source);
+    if (!source) return nullptr;
+    return std::move(*source);
+}
 
 }  // namespace ers::fusion
