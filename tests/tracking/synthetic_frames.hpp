@@ -35,6 +35,9 @@ struct Patch {
     cv::Mat texture;  // CV_8UC1
     cv::Point2f origin;
     cv::Point2f velocity;  // pixels per frame
+    cv::Rect2f box(int frame) const {
+        return {origin + velocity * static_cast<float>(frame), cv::Size2f(texture.size())};
+    }
     cv::Point2f centre(int frame) const {
         return origin + velocity * static_cast<float>(frame) +
                cv::Point2f(texture.cols / 2.0f, texture.rows / 2.0f);

@@ -597,6 +597,16 @@ TEST(EgoMotionChange, ChangeInputIsOpenCVsAreaResize) {
 }
 
 namespace {
+/// Two objects reported, one centre on each of the two patches (where they are in frame `frame`).
+template <class Objects>
+bool one_centre_on_each(const std::vector<Patch>& patches, int frame, const Objects& objects) {
+    if (objects.size() != 2) return false;
+    int on[2] = {0, 0};
+    for (const auto& o : objects)
+        for (int k = 0; k < 2; ++k) on[k] += patches[k].box(frame).contains(o.centre);
+    return on[0] == 1 && on[1] == 1;
+}
+
 /// Frames of a still camera over a flat floor with a few textured marks (the fit's background) and two
 /// textured patches moving together side by side, 24 px apart (one group at group_radius_px 40): a
 /// ball rolling beside a cart. The number of frames (of 18, from the 6th) with two objects, one centre
@@ -611,14 +621,7 @@ int frames_with_both(const TrackerParams& p) {
     for (int i = 0; i < 18; ++i) {
         if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
         const auto r = tracker.process(render(bg, camera, patches, i));
-        if (i < 6 || r.objects.size() != 2) continue;
-        int on[2] = {0, 0};
-        for (const auto& o : r.objects)
-            for (int k = 0; k < 2; ++k) {
-                const cv::Point2f tl = patches[k].origin + patches[k].velocity * static_cast<float>(i);
-                on[k] += cv::Rect2f(tl, cv::Size2f(patches[k].texture.size())).contains(o.centre);
-            }
-        both += on[0] == 1 && on[1] == 1;
+        if (i >= 6) both += one_centre_on_each(patches, i, r.objects);
     }
     return both;
 }
@@ -654,15 +657,8 @@ std::vector<std::vector<cv::Point2f>> side_by_side(const TrackerParams& p, float
         const auto r = tracker.process(render(bg, camera, patches, i));
         if (i < 6) continue;
         centres.emplace_back();
-        int on[2] = {0, 0};
-        for (const auto& o : r.objects) {
-            centres.back().push_back(o.centre);
-            for (int k = 0; k < 2; ++k) {
-                const cv::Point2f tl = patches[k].origin + patches[k].velocity * static_cast<float>(i);
-                on[k] += cv::Rect2f(tl, cv::Size2f(patches[k].texture.size())).contains(o.centre);
-            }
-        }
-        both += r.objects.size() == 2 && on[0] == 1 && on[1] == 1;
+        for (const auto& o : r.objects) centres.back().push_back(o.centre);
+        both += one_centre_on_each(patches, i, r.objects);
     }
     return centres;
 }
@@ -738,13 +734,7 @@ int frames_with_both_after_meeting(const TrackerParams& p) {
         const std::vector<Patch> patches{{left, {20.0f + 5.0f * a + 3.0f * b, 90}, {0, 0}},
                                          {right, {140.0f + 1.0f * a + 3.0f * b, 96}, {0, 0}}};
         const auto r = tracker.process(render(bg, camera, patches, i));
-        if (i < 14 || r.objects.size() != 2) continue;
-        int on[2] = {0, 0};
-        for (const auto& o : r.objects)
-            for (int k = 0; k < 2; ++k)
-                on[k] +=
-                    cv::Rect2f(patches[k].origin, cv::Size2f(patches[k].texture.size())).contains(o.centre);
-        both += on[0] == 1 && on[1] == 1;
+        if (i >= 14) both += one_centre_on_each(patches, 0, r.objects);  // origins are this frame's
     }
     return both;
 }
@@ -781,13 +771,7 @@ int frames_with_person_and_ball(const TrackerParams& p) {
         const std::vector<Patch> patches{{person, {102.0f + 3.0f * i, 20}, {0, 0}},
                                          {ball, {60.0f + 3.0f * i, 134}, {0, 0}}};
         const auto r = tracker.process(render(bg, camera, patches, i));
-        if (i < 8 || r.objects.size() != 2) continue;
-        int on[2] = {0, 0};
-        for (const auto& o : r.objects)
-            for (int k = 0; k < 2; ++k)
-                on[k] +=
-                    cv::Rect2f(patches[k].origin, cv::Size2f(patches[k].texture.size())).contains(o.centre);
-        both += on[0] == 1 && on[1] == 1;
+        if (i >= 8) both += one_centre_on_each(patches, 0, r.objects);  // origins are this frame's
     }
     return both;
 }
