@@ -28,14 +28,9 @@ struct Frame {
 std::vector<Frame> run(int seed, ObstacleFusionParams params, int fault_from, int fault_to,
                        double fault_pitch_deg) {
     std::vector<Frame> out;
-    auto spec = pipeline::parse_sim_spec("sim:stairs-ahead,seed=" + std::to_string(seed) +
-                                         ",camera=walking,size=320x240");
-    EXPECT_TRUE(spec);
-    if (!spec) return out;
-    auto source = pipeline::SimFrameSource::create(*spec);
-    EXPECT_TRUE(source);
+    const auto source = open_walk("stairs-ahead", seed);
     if (!source) return out;
-    pipeline::SimFrameSource& src = **source;
+    pipeline::SimFrameSource& src = *source;
     params.stride_m = src.robot().scenario().gait.stride_m;
     ObstacleFusion fusion(params);
     TruthFeed feed;
