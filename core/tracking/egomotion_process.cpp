@@ -1064,14 +1064,9 @@ void EgoMotionTracker::note_own_groups(Frame& fs) {
     for (std::size_t j = 0; j < fs.detections.size() && j < fs.det_to_key.size(); ++j) {
         const int key = fs.det_to_key[j];
         if (key < 0 || fs.detections[j].carried) continue;
-        auto& st = own_group_streak_[key];
-        if (st.frame == frame) continue;
-        st.count = st.frame == frame - 1 ? st.count + 1 : 1;
-        st.frame = frame;
+        own_group_streak_[key].note(frame);
     }
-    if (own_group_streak_.size() > 64)
-        for (auto it = own_group_streak_.begin(); it != own_group_streak_.end();)
-            it = it->second.frame < frame - 1 ? own_group_streak_.erase(it) : std::next(it);
+    forget_old(own_group_streak_, frame - 1);
 }
 
 void EgoMotionTracker::change_split(Frame& fs) {
@@ -1332,11 +1327,9 @@ void EgoMotionTracker::motion_split(Frame& fs) {
                 // of a step: the object's group must have passed the tests in this many frames
                 // in a row (an object's id is its key).
                 if (key < 0) continue;
-                auto& st = motion_split_streak_[key];
-                if (st.frame != fs.result.frame)  // (a part left here may pass again)
-                    st.count = st.frame == fs.result.frame - 1 ? st.count + 1 : 1;
-                st.frame = fs.result.frame;
-                if (st.count < params_.motion_split_persist_frames) continue;
+                // (A part left here may pass again in this frame: noted once.)
+                if (motion_split_streak_[key].note(fs.result.frame) < params_.motion_split_persist_frames)
+                    continue;
             }
             members_first(fs.key_of, key, pa, pb);
             if (k < fs.centre_part.size()) fs.centre_part[k].clear();
@@ -1345,9 +1338,7 @@ void EgoMotionTracker::motion_split(Frame& fs) {
             fs.merged_key.push_back(-1);
             --k;  // the part left here may split again
         }
-        if (motion_split_streak_.size() > 64)
-            for (auto it = motion_split_streak_.begin(); it != motion_split_streak_.end();)
-                it = it->second.frame < fs.result.frame ? motion_split_streak_.erase(it) : std::next(it);
+        forget_old(motion_split_streak_, fs.result.frame);
     }
 }
 
@@ -1405,10 +1396,7 @@ void EgoMotionTracker::floor_split(Frame& fs) {
         const int key = fs.merged_key[k];
         if (params_.floor_split_persist_frames > 1) {
             if (key < 0) continue;
-            auto& st = floor_split_streak_[key];
-            if (st.frame != fs.result.frame) st.count = st.frame == fs.result.frame - 1 ? st.count + 1 : 1;
-            st.frame = fs.result.frame;
-            if (st.count < params_.floor_split_persist_frames) continue;
+            if (floor_split_streak_[key].note(fs.result.frame) < params_.floor_split_persist_frames) continue;
         }
         std::vector<int> pa(g.begin(), g.begin() + best_cut), pb(g.begin() + best_cut, g.end());
         if (params_.floor_split_shadow_test) {
@@ -1422,9 +1410,7 @@ void EgoMotionTracker::floor_split(Frame& fs) {
         fs.merged_key.push_back(-1);
     }
     fs.centre_part.resize(fs.merged.size());
-    if (floor_split_streak_.size() > 64)
-        for (auto it = floor_split_streak_.begin(); it != floor_split_streak_.end();)
-            it = it->second.frame < fs.result.frame ? floor_split_streak_.erase(it) : std::next(it);
+    forget_old(floor_split_streak_, fs.result.frame);
 }
 
 void EgoMotionTracker::x_aspect_split(Frame& fs) {

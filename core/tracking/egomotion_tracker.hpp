@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <unordered_map>
 
@@ -395,8 +396,22 @@ class EgoMotionTracker : public Tracker {
     };
     std::unordered_map<int, StillHistory> still_history_;  // object id -> its small detections' flags
     struct SplitStreak {
-        int frame = -2, count = 0;  // the last frame the object's group passed motion_split's tests
+        int frame = -2,
+            count = 0;  // the last frame noted (e.g. a group passed a split's tests), frames in a row
+        /// Notes frame `f` (again in the same frame: no change); the frames in a row up to it.
+        int note(int f) {
+            if (frame != f) count = frame == f - 1 ? count + 1 : 1;
+            frame = f;
+            return count;
+        }
     };
+    /// Once `streaks` holds more than 64 keys, forgets those last noted before frame `keep_from` (ids of
+    /// objects long gone).
+    static void forget_old(std::unordered_map<int, SplitStreak>& streaks, int keep_from) {
+        if (streaks.size() <= 64) return;
+        for (auto it = streaks.begin(); it != streaks.end();)
+            it = it->second.frame < keep_from ? streaks.erase(it) : std::next(it);
+    }
     std::unordered_map<int, SplitStreak> motion_split_streak_;  // object key -> (motion_split_persist_frames)
     std::unordered_map<int, SplitStreak> floor_split_streak_;   // object key -> (floor_split_persist_frames)
     std::unordered_map<int, SplitStreak> own_group_streak_;  // object key -> frames in a row with a group of
