@@ -101,24 +101,36 @@ std::vector<double> find_base_rows_in_box(const cv::Mat& frame, const cv::Rect& 
                              box.y + static_cast<int>(params.top_fraction * box.height)});
     const int y1 = frame.rows - 1 - std::max({1, params.bottom_margin_px, gap + w});
     if (y1 < y0) return rows;
-    const cv::Rect area = cv::Rect(box.x + margin, y0 - gap - w - 2, std::max(1, box.width - 2 * margin),
-                                   y1 - y0 + 2 * (gap + w + 2) + 1) &
-                          cv::Rect(0, 0, frame.cols, frame.rows);
-    cv::Mat smooth;
-    cv::GaussianBlur(frame(area), smooth, cv::Size(3, 3), 0.8);
-    const int nc = smooth.channels();
-    // Per channel, the mean of each row over the columns (index: image row).
-    std::vector<std::vector<double>> mean(static_cast<std::size_t>(nc),
-                                          std::vector<double>(static_cast<std::size_t>(frame.rows), 0.0));
-    for (int y = 0; y < smooth.rows; ++y) {
-        const std::uint8_t* row = smooth.ptr<std::uint8_t>(y);
-        for (int c = 0; c < nc; ++c) {
-            double s = 0;
-            for (int x = 0; x < smooth.cols; ++x) s += row[x * nc + c];
-            mean[static_cast<std::size_t>(c)][static_cast<std::size_t>(area.y + y)] = s / smooth.cols;
+    const bool line_test = params.line_gap_px > gap && params.line_side_px > 0;
+    const int reach = line_test ? params.line_gap_px : gap;  // rows a step reads either side of its edge
+    const int slack = line_test ? std::max(0, params.line_rows_px) : 0;
+    const cv::Rect rows_span(0, y0 - reach - w - 2 - slack, frame.cols,
+                             y1 - y0 + 2 * (reach + w + 2 + slack) + 1);
+    // Per channel, the mean of each row over columns [x0, x1) (index: image row; 0 outside rows_span).
+    using RowMeans = std::vector<std::vector<double>>;
+    auto row_means = [&](int x0, int x1) {
+        const int nc = frame.channels();
+        RowMeans mean(static_cast<std::size_t>(nc),
+                      std::vector<double>(static_cast<std::size_t>(frame.rows), 0.0));
+        const cv::Rect area = cv::Rect(x0, rows_span.y, std::max(1, x1 - x0), rows_span.height) &
+                              cv::Rect(0, 0, frame.cols, frame.rows);
+        if (area.area() <= 0) return mean;
+        cv::Mat smooth;
+        cv::GaussianBlur(frame(area), smooth, cv::Size(3, 3), 0.8);
+        for (int y = 0; y < smooth.rows; ++y) {
+            const std::uint8_t* row = smooth.ptr<std::uint8_t>(y);
+            for (int c = 0; c < nc; ++c) {
+                double sum = 0;
+                for (int x = 0; x < smooth.cols; ++x) sum += row[x * nc + c];
+                mean[static_cast<std::size_t>(c)][static_cast<std::size_t>(area.y + y)] = sum / smooth.cols;
+            }
         }
-    }
-    const int lo = area.y + 1, hi = area.y + smooth.rows - 2;  // rows whose gradient is defined
+        return mean;
+    };
+    const RowMeans mean = row_means(box.x + margin, box.x + box.width - margin);
+    const int nc = frame.channels();
+    const int lo = std::max(0, rows_span.y) + 1, hi = std::min(frame.rows, rows_span.y + rows_span.height) -
+                                                      2;  // rows whose gradient is defined
     auto gradient = [&](int y) {
         double g = 0;
         for (int c = 0; c < nc; ++c) {
@@ -128,18 +140,38 @@ std::vector<double> find_base_rows_in_box(const cv::Mat& frame, const cv::Rect& 
         }
         return g;
     };
-    auto step = [&](int y) {
+    auto step_in = [&](const RowMeans& means, int y, int left_out) {
         double best = 0;
-        for (int c = 0; c < nc; ++c) {
-            const auto& m = mean[static_cast<std::size_t>(c)];
+        for (const auto& m : means) {
             double above = 0, below = 0;
             for (int k = 0; k < w; ++k) {
-                above += m[static_cast<std::size_t>(y - gap - k)];
-                below += m[static_cast<std::size_t>(y + gap + k)];
+                above += m[static_cast<std::size_t>(std::max(0, y - left_out - k))];
+                below += m[static_cast<std::size_t>(std::min(frame.rows - 1, y + left_out + k))];
             }
             best = std::max(best, std::abs(below - above) / w);
         }
         return best;
+    };
+    auto step = [&](int y) { return step_in(mean, y, gap); };
+    // A line on the floor beside the obstacle: the step vanishes when its own few rows are left out, and the
+    // same step is there (within a few rows: the camera rolls) left and right of the box, wherever there is
+    // room. A thin tread or nose of a distant flight is such a line too, but it ends at the flight's sides.
+    std::vector<RowMeans> sides;
+    if (line_test) {
+        const int left0 = std::max(0, box.x - params.line_side_px),
+                  right1 = std::min(frame.cols, box.br().x + params.line_side_px);
+        if (box.x - left0 >= params.line_min_side_px) sides.push_back(row_means(left0, box.x));
+        if (right1 - box.br().x >= params.line_min_side_px) sides.push_back(row_means(box.br().x, right1));
+    }
+    auto floor_line = [&](int y) {
+        if (sides.empty() || step_in(mean, y, params.line_gap_px) >= params.min_step) return false;
+        for (const RowMeans& side : sides) {
+            bool there = false;
+            for (int dy = -slack; dy <= slack && !there; ++dy)
+                there = step_in(side, y + dy, gap) >= params.min_step;
+            if (!there) return false;
+        }
+        return true;
     };
     struct Candidate {
         int y;
@@ -152,7 +184,7 @@ std::vector<double> find_base_rows_in_box(const cv::Mat& frame, const cv::Rect& 
         if (g < params.min_gradient || g < std::abs(gradient(y - 1)) || g < std::abs(gradient(y + 1)))
             continue;
         const double s = step(y);
-        if (s < params.min_step) continue;
+        if (s < params.min_step || floor_line(y)) continue;
         candidates.push_back({y, s});
         strongest = std::max(strongest, s);
     }

@@ -47,6 +47,16 @@ struct BoxBaseParams {
                                 // so a thin line on the floor, a tile joint, is no step) ...
     double min_step = 8.0;      // ... differ by at least this (grey levels, strongest channel) ...
     double lowest_step_fraction = 0.3;  // ... and by this share of the strongest step's; the lowest one wins
+    // A line across the floor (a tile joint: near the camera 4-5 px of dark grout with the same tile on both
+    // sides) passes the step test above and, being the lowest, won over the obstacle's foot (slope-ahead 17:
+    // a ramp at 2 m measured at 0.8 m). A candidate is such a line when its step vanishes with line_gap_px
+    // rows left out at the edge and the same step lies within line_rows_px rows in the line_side_px columns
+    // left and right of the box (each side with at least line_min_side_px columns in the image; none: kept).
+    // A distant flight's thin tread is a line too, but it ends at the flight's sides. 0: no such test.
+    int line_gap_px = 5;
+    int line_side_px = 40;
+    int line_min_side_px = 10;
+    int line_rows_px = 3;
 };
 
 /// The obstacle's base inside (or below) a detector's box: the lowest step edge (floor below, something else

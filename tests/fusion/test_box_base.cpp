@@ -53,6 +53,58 @@ TEST(BoxBase, NoHigherThanTheCallersBound) {
     EXPECT_TRUE(std::isnan(find_base_row_in_box(frame, cv::Rect(100, 0, 130, 130), 160.0)));
 }
 
+// Near the camera a tile joint is 4-5 px of dark grout between two rows of the same tile: the narrow step
+// test sees the dark side of it as a step and, being the lowest, it won over the obstacle's foot (slope-ahead
+// 17: the base at row 193, 0.83 m, for a ramp's foot at row 116, 2.0 m). A distant flight's thin tread is a
+// line too, but only inside the flight's columns: it stays a base.
+TEST(BoxBase, AJointAcrossTheFloorIsNoBaseAThinTreadIs) {
+    // The ramp's foot a step of 25 grey levels, the joint 30 darker: strong enough against the foot's step
+    // (lowest_step_fraction) to be the lowest base without the line test.
+    cv::Mat frame(240, 320, CV_8UC3, cv::Scalar(150, 165, 170));         // grey tiles
+    frame(cv::Rect(100, 60, 130, 56)).setTo(cv::Scalar(135, 180, 195));  // a wooden ramp, foot at 116
+    frame.rowRange(193, 197).setTo(cv::Scalar(120, 135, 140));           // a 4 px joint across the floor
+    cv::Mat noise(frame.size(), CV_16SC3);
+    cv::RNG rng(20);  // its own generator: the frame must not depend on the tests run before it
+    rng.fill(noise, cv::RNG::NORMAL, 0, 2);
+    cv::Mat noisy;
+    cv::add(frame, noise, noisy, cv::noArray(), CV_8UC3);
+    frame = noisy;
+    const cv::Rect box(90, 16, 146, 146);
+    BoxBaseParams no_line_test;
+    no_line_test.line_gap_px = 0;
+    EXPECT_NEAR(find_base_row_in_box(frame, box, 0.0, no_line_test), 195.0, 2.5);  // one of the joint's edges
+    EXPECT_NEAR(find_base_row_in_box(frame, box, 0.0), 116.0, 1.0);                // the default: the foot
+
+    // The same joint, but only inside the box's columns (a light 4 px tread of a flight under the ramp's
+    // colour): it is the obstacle's, so one of its edges stays the lowest base.
+    cv::Mat tread = frame.clone();
+    tread.rowRange(193, 197).setTo(cv::Scalar(150, 165, 170));
+    tread(cv::Rect(100, 193, 130, 4)).setTo(cv::Scalar(120, 135, 140));
+    const double v = find_base_row_in_box(tread, box, 0.0);
+    EXPECT_GT(v, 191.0);
+    EXPECT_LT(v, 199.0);
+}
+
+// The scene that showed it: the recogniser's box on slope-ahead 17, whose fused distance read 0.6 m down to
+// -0.1 m for a ramp 2.0-1.3 m away (p90 102 %): its track had started from the joint's reading.
+TEST(BoxBase, RecogniserRoiOnATiledFloorFindsTheRampsFoot) {
+    pipeline::FusionEvaluationParams p;
+    p.scenarios = {"slope-ahead"};
+    p.seeds = 1;
+    p.first_seed = 17;
+    p.use_recognizer = true;
+    auto e = pipeline::evaluate_fusion(p);
+    ASSERT_TRUE(e) << e.error().what();
+    bool seen = false;
+    for (const auto& r : e->rows)
+        if (r.quantity == "distance" && r.obstacle == "slope" && r.source == "fused") {
+            seen = true;
+            EXPECT_GT(r.n, 200);
+            EXPECT_LT(r.p90, 5.0);
+        }
+    EXPECT_TRUE(seen);
+}
+
 // The recogniser's ROI (the shipped bundle) on seeds whose class it gets right nearly always: the fused
 // distance within 5 % at p90 (before session 7: 47.9 % and 50.5 %, the base searched near the box's bottom).
 TEST(BoxBase, RecogniserRoiDistanceWithinToleranceAtP90) {
