@@ -1393,6 +1393,9 @@ void EgoMotionTracker::floor_split(Frame& fs) {
             best_dy = dy, best_cut = c;
         }
         if (best_cut < 0) continue;
+        // The parts whole objects: where the rows differ most at a few corners (a person's leg, a hand or
+        // their head's edge; the floor beside their feet), the group is one object, not cut elsewhere.
+        if (std::min(best_cut, gn - best_cut) < params_.floor_split_min_part_features) continue;
         const int key = fs.merged_key[k];
         if (params_.floor_split_persist_frames > 1) {
             if (key < 0) continue;

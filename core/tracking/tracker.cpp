@@ -270,6 +270,7 @@ Status set_param(TrackerParams& p, const std::string& name, double v) {
     ERS_PARAM(floor_split_top_test, v != 0)
     ERS_PARAM(floor_split_shadow_test, v != 0)
     ERS_PARAM(floor_split_max_aspect, v)
+    ERS_PARAM(floor_split_min_part_features, i)
     ERS_PARAM(band_centre_share, v)
     ERS_PARAM(band_centre_min_features, i)
     ERS_PARAM(band_centre_overhang, v)

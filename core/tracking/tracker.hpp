@@ -485,6 +485,11 @@ struct TrackerParams {
     bool floor_split_shadow_test = true;  // neither part a moving shadow (not_shadow)
     double floor_split_max_aspect = 1.0;  // > 0: the nearer part's corners' box at most this wide per height
                                           // (not a band of floor or shadow at the feet)
+    // Session 20 (trk27): the parts whole objects. A group whose best cut leaves either part under this many
+    // corners is not split (a person's leg, hand or head's edge, a patch of floor beside the feet; a ball
+    // before a person has 16-56). Seeds 1 / 21 / 61 with dy 25: 0 -> 12 +0.1 / 0 / +0.2 points (the same at
+    // 16-24; 8-10 lose seed 61's `several` 88-99). 0 = off.
+    int floor_split_min_part_features = 12;
     // Session 13, frames with the prior and the change map, > 0: a reported object of at most this many
     // features whose corners' median change (change_at, change_dilate) is under still_small_max_change is
     // not reported (a corner sliding where a near edge crosses a far one: a pillar's edge on the horizon,

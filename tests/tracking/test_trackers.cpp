@@ -792,6 +792,53 @@ TEST(EgoMotionFloorSplit, WithTheGyroTwoMoversOnRowsFarApartInOneGroupAreTwoObje
     EXPECT_GE(with, 8) << "with " << with << " of 12";
 }
 
+namespace {
+/// As frames_with_person_and_ball, but beside the person a thin low patch (6 x 36, its lowest row 170, its
+/// top below the person's middle row: a leg or an arm's edge, 8-9 corners) instead of the ball. The
+/// number of frames (of 12, from the 8th) with an object centred on that patch, and (out) with one on the
+/// person.
+int frames_with_a_centre_on_the_leg(const TrackerParams& p, int& on_person) {
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const cv::Mat person = texture({40, 110}, 79, 1.2), leg = texture({6, 36}, 81, 3.0);
+    EgoMotionTracker tracker(p);
+    int on_leg = 0;
+    on_person = 0;
+    for (int i = 0; i < 20; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const std::vector<Patch> patches{{person, {102.0f + 3.0f * i, 20}, {0, 0}},
+                                         {leg, {92.0f + 3.0f * i, 134}, {0, 0}}};
+        const auto r = tracker.process(render(bg, camera, patches, i));
+        if (i < 8) continue;
+        bool l = false, q = false;
+        for (const auto& o : r.objects)
+            l |= patches[1].box(0).contains(o.centre), q |= patches[0].box(0).contains(o.centre);
+        on_leg += l, on_person += q;
+    }
+    return on_leg;
+}
+}  // namespace
+
+TEST(EgoMotionFloorSplit, WithTheGyroAFewCornersLowBesideAPersonAreNotCutOff) {
+    // floor_split_min_part_features: the thin patch's lowest row is 40 px below the person's, so the
+    // floor rule alone cuts its few corners off as an object of their own (in 12 of 12 frames); with the
+    // rule a part needs 12 corners and the patch stays in the person's group (no object centred on it).
+    // The ball of the test above (30+ corners) is split either way.
+    TrackerParams p;
+    p.change_split = false, p.motion_split_min_px = 0;
+    p.floor_split_min_dy_px = 25, p.floor_split_top_test = true, p.floor_split_min_part_features = 0;
+    int person_without = 0, person_with = 0;
+    const int without = frames_with_a_centre_on_the_leg(p, person_without);
+    const int ball_without = frames_with_person_and_ball(p);
+    p.floor_split_min_part_features = 12;
+    const int with = frames_with_a_centre_on_the_leg(p, person_with);
+    const int ball_with = frames_with_person_and_ball(p);
+    EXPECT_GE(without, 6) << "without " << without << " of 12";
+    EXPECT_EQ(with, 0) << "with " << with << " of 12";
+    EXPECT_GE(person_with, 10) << "with " << person_with << " of 12";
+    EXPECT_GE(ball_with, 8) << "ball " << ball_with << " of 12 (without the rule " << ball_without << ")";
+}
+
 TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillFloor) {
     // coast_min_moving: a patch moves for 10 frames, then is gone (the flat floor again). Its track
     // coasts (report_coasting_frames 3); with the rule it is not reported, as nothing moves under its
