@@ -476,8 +476,10 @@ struct TrackerParams {
     // agree): a group cut once in x whose parts' lowest rows (floor_split_bottom_quantile of their corners'
     // y) lie this many px apart, in floor_split_persist_frames frames in a row, is two objects. 0 = off.
     // Session 19 (25 with the tests below): seeds 1 / 21 / 61 0 / 0 / -0.2 points, recall +2.7 / +0.5 / 0
-    // (seed 1 `several`'s ball +24 frames); fresh 141 / 161 +0.1 / -0.1, recall 0 / -0.1: off.
-    double floor_split_min_dy_px = 0;
+    // (seed 1 `several`'s ball +24 frames); fresh 141 / 161 +0.1 / -0.1, recall 0 / -0.1: off. Session 20
+    // (with floor_split_min_part_features 12): +0.1 / 0 / 0, recall +2.8 / +0.5 / 0; fresh 221 / 241 0 /
+    // +0.1, recall 0 / +0.1: on (spent 121 -0.7: a floor patch beside a far person at the view's edge).
+    double floor_split_min_dy_px = 25;
     double floor_split_bottom_quantile = 0.9;
     int floor_split_persist_frames = 3;
     bool floor_split_top_test = true;     // the nearer part wholly below the farther one's middle row (not a
