@@ -1350,10 +1350,8 @@ void EgoMotionTracker::floor_split(Frame& fs) {
     // passes in floor_split_persist_frames frames in a row (a walking person's feet step apart briefly).
     const int need = params_.min_object_features;
     const double q = params_.floor_split_bottom_quantile;
-    auto bottom = [&](std::vector<float> ys) {
-        const std::size_t at = std::min(ys.size() - 1, static_cast<std::size_t>(q * ys.size()));
-        std::nth_element(ys.begin(), ys.begin() + at, ys.end());
-        return ys[at];
+    auto bottom = [&](const std::vector<float>& sorted) {
+        return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
     };
     for (std::size_t k = 0; k < fs.merged.size() && fs.merged.size() < 64; ++k) {
         std::vector<int> g = fs.merged[k];
@@ -1362,10 +1360,20 @@ void EgoMotionTracker::floor_split(Frame& fs) {
         std::sort(g.begin(), g.end(), [&](int a, int b) { return fs.to[a].x < fs.to[b].x; });
         int best_cut = -1;
         double best_dy = params_.floor_split_min_dy_px;
+        // Both parts' rows kept sorted while the cut moves right (one row from the right part to the left
+        // per step): each cut's quantiles and extremes are read off, not searched (session 20: the search per
+        // cut cost 0.7 % of process() over 100 frames).
+        std::vector<float> yl, yr;
+        for (int q2 = 0; q2 < gn; ++q2) (q2 < need ? yl : yr).push_back(fs.to[g[q2]].y);
+        std::sort(yl.begin(), yl.end());
+        std::sort(yr.begin(), yr.end());
         for (int c = need; c <= gn - need; ++c) {
+            if (c > need) {
+                const float y = fs.to[g[c - 1]].y;
+                yr.erase(std::lower_bound(yr.begin(), yr.end(), y));
+                yl.insert(std::upper_bound(yl.begin(), yl.end(), y), y);
+            }
             if (fs.to[g[c - 1]].x == fs.to[g[c]].x) continue;
-            std::vector<float> yl, yr;
-            for (int q2 = 0; q2 < gn; ++q2) (q2 < c ? yl : yr).push_back(fs.to[g[q2]].y);
             const float bl = bottom(yl), br = bottom(yr);
             const double dy = std::abs(bl - br);
             if (dy < best_dy) continue;
@@ -1373,11 +1381,9 @@ void EgoMotionTracker::floor_split(Frame& fs) {
                 // The nearer part (its floor row lower) lies wholly below the farther one's middle row: a
                 // ball before a person, not a person's body beside their raised arm (its lowest rows high).
                 const bool left_near = bl > br;
-                std::vector<float>& ny = left_near ? yl : yr;
-                std::vector<float>& fy = left_near ? yr : yl;
-                const float near_top = *std::min_element(ny.begin(), ny.end());
-                const auto [fmin, fmax] = std::minmax_element(fy.begin(), fy.end());
-                if (near_top < 0.5f * (*fmin + *fmax)) continue;
+                const std::vector<float>& ny = left_near ? yl : yr;
+                const std::vector<float>& fy = left_near ? yr : yl;
+                if (ny.front() < 0.5f * (fy.front() + fy.back())) continue;
             }
             if (params_.floor_split_max_aspect > 0) {
                 // The nearer part not a flat band (the floor or a shadow beside a person's feet).
