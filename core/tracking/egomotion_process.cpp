@@ -1835,6 +1835,52 @@ void EgoMotionTracker::centre_above_band(Frame& fs) {
     }
 }
 
+void EgoMotionTracker::drop_remnants(Frame& fs) {
+    if (params_.remnant_window_frames <= 0 || !fs.prior_frame) return;
+    // A track shrunk to a few corners low in the box it had (remnant_window_frames): what a person gone
+    // behind an occluder left on the floor (their shadow, their feet), not the person, who comes out as a
+    // track of its own. Not reported while its groups stay that small.
+    const int frame = fs.result.frame, window = params_.remnant_window_frames;
+    auto& objs = fs.result.objects;
+    std::vector<uchar> drop(objs.size(), 0);
+    for (std::size_t k = 0; k < objs.size(); ++k) {
+        const TrackedObject& o = objs[k];
+        if (o.features <= 0) {
+            const auto it = remnants_.find(o.id);
+            drop[k] = it != remnants_.end() && it->second.old_size > 0;
+            continue;
+        }
+        Remnant& r = remnants_[o.id];
+        std::erase_if(r.seen, [&](const Remnant::Seen& s) { return s.frame < frame - window; });
+        const auto peak = std::max_element(r.seen.begin(), r.seen.end(), [](const auto& a, const auto& b) {
+            return a.features < b.features;
+        });
+        if (r.old_size == 0 && o.features <= params_.remnant_max_features && peak != r.seen.end() &&
+            o.features < params_.remnant_max_share * peak->features &&
+            o.bbox.y + 0.5 * o.bbox.height >=
+                peak->box.y + (1.0 - params_.remnant_low_share) * peak->box.height &&
+            std::abs(o.bbox.x + 0.5 * o.bbox.width - (peak->box.x + 0.5 * peak->box.width)) <=
+                0.5 * peak->box.width)  // ... and within its columns: what it left there
+            r.old_size = peak->features;
+        if (r.old_size > 0 && (o.features > params_.remnant_max_features ||
+                               o.features >= params_.remnant_max_share * r.old_size))
+            r.old_size = 0;  // it grew back: the object itself again
+        drop[k] = r.old_size > 0;
+        r.frame = frame;
+        r.seen.push_back({frame, o.features, o.bbox});
+    }
+    if (remnants_.size() > 64) {
+        // Forget the tracks long gone (a track lives max_missed_frames without a detection).
+        for (auto it = remnants_.begin(); it != remnants_.end();)
+            it = it->second.frame < frame - params_.max_missed_frames - 2 ? remnants_.erase(it)
+                                                                          : std::next(it);
+    }
+    if (params_.remnant_alone)
+        drop_objects(objs, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });
+    else
+        drop_still_beside_larger(objs, fs.det_to_obj, drop, params_.still_small_apart_px);
+}
+
 void EgoMotionTracker::centre_into_box(Frame& fs) {
     if (!params_.centre_in_box || !fs.prior_frame) return;
     // The Kalman centre kept inside the box of the features that placed it (centre_in_box); a coasting
@@ -1985,6 +2031,7 @@ TrackResult EgoMotionTracker::process(const cv::Mat& frame) {
     drop_below_part(fs);
     centre_above_band(fs);
     centre_into_box(fs);
+    drop_remnants(fs);
     report_change_blobs(fs);
     for (std::size_t j = 0; j < fs.members.size(); ++j) {
         for (int i : fs.members[j]) {

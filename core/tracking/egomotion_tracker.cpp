@@ -879,6 +879,7 @@ void EgoMotionTracker::reset() {
     blob_boxes_.clear();
     blob_age_ = 0;
     still_history_.clear();
+    remnants_.clear();
     yaw_mean_px_ = 0;
     has_rotation_prior_ = false;
     frame_ = 0;

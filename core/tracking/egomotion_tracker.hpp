@@ -344,6 +344,9 @@ class EgoMotionTracker : public Tracker {
     /// A flat object below a larger one that moves with it is that one's feet or shadow
     /// (below_part_max_dv_px).
     void drop_below_part(Frame& fs);
+    /// A track shrunk to a small group low in its recent box is the shadow or feet a person left behind an
+    /// occluder, not reported while it stays small (remnant_window_frames).
+    void drop_remnants(Frame& fs);
     /// A large object reported at its corners above its lowest (shadow) rows (band_centre_share).
     void centre_above_band(Frame& fs);
     /// A seen object's reported centre within its features' box (centre_in_box).
@@ -395,6 +398,16 @@ class EgoMotionTracker : public Tracker {
         int count = 0;
     };
     std::unordered_map<int, StillHistory> still_history_;  // object id -> its small detections' flags
+    struct Remnant {
+        struct Seen {
+            int frame = 0, features = 0;
+            cv::Rect box;
+        };
+        std::vector<Seen> seen;  // remnant_window_frames: the object's last frames with features
+        int frame = -1;          // ... the last of them
+        int old_size = 0;        // > 0: shrunk to a remnant; the group size it shrank from
+    };
+    std::unordered_map<int, Remnant> remnants_;  // object id -> (remnant_gap_frames)
     struct SplitStreak {
         int frame = -2,
             count = 0;  // the last frame noted (e.g. a group passed a split's tests), frames in a row

@@ -432,6 +432,17 @@ struct TrackerParams {
     // 41 / 81, session 19: 5 of the 8 empty frames lost continued an object in its first frame; the tuning
     // seeds' gains all continue objects of age 4+). Not judged held out.
     int change_blob_min_age = 0;
+    // Session 20 (trk26), frames with the prior, > 0: an object whose group shrank to under
+    // remnant_max_share of the most corners it had in the last this many frames (and to
+    // remnant_max_features or fewer), low in the box it had then (its box's centre in that box's lowest
+    // remnant_low_share of rows, or below), is not reported while its groups stay that small (its coasting
+    // frames too): a person gone behind an occluder whose track kept the shadow or the feet they left on
+    // the floor (seed 1 `occluded` 71-82). Report-only: the track is not changed.
+    int remnant_window_frames = 0;
+    double remnant_max_share = 0.25;
+    int remnant_max_features = 12;
+    double remnant_low_share = 0.2;
+    bool remnant_alone = false;  // ... also when no larger object is reported apart from it (else only then)
     // Session 14, frames with the prior (carry_members), > 0: a group whose corners move two clearly
     // different ways side by side is split in two (a ball rolling beside a cart, a ball at a person's
     // side: their change blobs touch, so change_split keeps them whole and the group's centre lies on the

@@ -792,6 +792,56 @@ TEST(EgoMotionFloorSplit, WithTheGyroTwoMoversOnRowsFarApartInOneGroupAreTwoObje
     EXPECT_GE(with, 8) << "with " << with << " of 12";
 }
 
+namespace {
+/// Frames of a still camera over the anchored flat floor: a tall patch (40 x 110, a person) walking at 3 px
+/// / frame behind an occluder as flat as the floor (x 110-230, rows 0-149) that leaves its lowest 10 rows
+/// in view (its feet, or its shadow), and a second tall patch walking down at 2.5 px / frame apart from it on
+/// the right. Over frames 22-31 (the first one wholly behind), the number of frames with an object reported
+/// on the feet (its centre in the occluder's columns, below row 140), and with one on the second patch.
+struct RemnantFrames {
+    int on_feet = 0, on_other = 0;
+};
+RemnantFrames remnant_frames(const TrackerParams& p) {
+    const cv::Mat bg = anchored_flat_background();
+    auto camera = [](int) { return cv::Matx33d::eye(); };
+    const std::vector<Patch> patches{{texture({40, 80}, 81, 1.2), {40, 80}, {3, 0}},
+                                     {texture({32, 32}, 82, 1.2), {262, 60}, {0, 3}}};
+    const cv::Rect occluder(110, 0, 120, 150);
+    EgoMotionTracker tracker(p);
+    RemnantFrames n;
+    for (int i = 0; i < 32; ++i) {
+        if (i > 0) tracker.set_rotation_prior(cv::Matx33d::eye());
+        const auto r = tracker.process(render(bg, camera, patches, i, {320, 240}, occluder));
+        if (i < 22) continue;
+        bool feet = false, other = false;
+        for (const auto& o : r.objects) {
+            feet = feet || (o.centre.x >= 110 && o.centre.x < 230 && o.centre.y >= 140);
+            other = other || patches[1].box(i).contains(o.centre);
+        }
+        n.on_feet += feet, n.on_other += other;
+    }
+    return n;
+}
+}  // namespace
+
+TEST(EgoMotionRemnant, WithTheGyroATrackShrunkToTheFeetBelowAnOccluderIsNotReportedBesideAnother) {
+    // remnant_window_frames: the first patch's group shrinks from ~80 corners to the ~21 on its feet
+    // strip below the occluder, low in (and within the columns of) the box it had 5 frames before, and its
+    // track goes on there; without the rule that strip is reported in most frames (8 of 10), with it in none
+    // while the second patch is reported (it is reported either way). The size limits are the strip's
+    // (the defaults, 12 corners and a quarter, are for the 320 x 240 walking streams' people).
+    TrackerParams p;
+    p.remnant_max_features = 24, p.remnant_max_share = 0.4;  // the strip keeps ~21 of the patch's 50-80
+    p.remnant_window_frames = 0;
+    const RemnantFrames without = remnant_frames(p);
+    p.remnant_window_frames = 5;
+    const RemnantFrames with = remnant_frames(p);
+    EXPECT_GE(without.on_feet, 6) << "without " << without.on_feet << " of 10";
+    EXPECT_LE(with.on_feet, 1) << "with " << with.on_feet << " of 10";
+    EXPECT_GE(without.on_other, 8);
+    EXPECT_GE(with.on_other, 8);
+}
+
 TEST(EgoMotionCoasting, WithTheGyroAVanishedGroupIsNotReportedCoastingOverStillFloor) {
     // coast_min_moving: a patch moves for 10 frames, then is gone (the flat floor again). Its track
     // coasts (report_coasting_frames 3); with the rule it is not reported, as nothing moves under its
