@@ -435,10 +435,13 @@ struct TrackerParams {
     // Session 20 (trk26), frames with the prior, > 0: an object whose group shrank to under
     // remnant_max_share of the most corners it had in the last this many frames (and to
     // remnant_max_features or fewer), low in the box it had then (its box's centre in that box's lowest
-    // remnant_low_share of rows, or below), is not reported while its groups stay that small (its coasting
-    // frames too): a person gone behind an occluder whose track kept the shadow or the feet they left on
-    // the floor (seed 1 `occluded` 71-82). Report-only: the track is not changed.
-    int remnant_window_frames = 0;
+    // remnant_low_share of rows, or below) and within its columns, is not reported while its groups stay
+    // that small (its coasting frames too) and another object with as many corners is reported apart from
+    // it (still_small_apart_px; remnant_alone: also without one): a person gone behind an occluder whose
+    // track kept the shadow or the feet they left on the floor (seed 1 `occluded` 78-82). Report-only: the
+    // track is not changed. Session 20 default 5: seeds 1 / 21 / 61 +0.55 / +0.11 / +0.11 points, recall
+    // unchanged; fresh seeds 181 / 201 unchanged (docs/tracking.md).
+    int remnant_window_frames = 5;
     double remnant_max_share = 0.25;
     int remnant_max_features = 12;
     double remnant_low_share = 0.2;
