@@ -407,7 +407,7 @@ class EgoMotionTracker : public Tracker {
         int frame = -1;          // ... the last of them
         int old_size = 0;        // > 0: shrunk to a remnant; the group size it shrank from
     };
-    std::unordered_map<int, Remnant> remnants_;  // object id -> (remnant_gap_frames)
+    std::unordered_map<int, Remnant> remnants_;  // object id -> (remnant_window_frames)
     struct SplitStreak {
         int frame = -2,
             count = 0;  // the last frame noted (e.g. a group passed a split's tests), frames in a row
