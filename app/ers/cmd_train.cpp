@@ -304,6 +304,10 @@ int run_train(const std::vector<std::string>& args) {
     auto& stage2_from = opts.add_string(
         "stage2-from", "",
         "keep this bundle's pca.yml and svm-wall.yml; train only stage 2 (svm-stairs.yml) on its PCA");
+    auto& stage1_member = opts.add_flag(
+        "stage1-member",
+        "with --stage2-from: also train stage 1 again on this run's rows, after mining (which keeps the "
+        "bundle's stage 1); the svm-wall.yml written is a stage-1 member (svm-wall-N.yml) for that bundle");
     auto& dataset_materials = opts.add_string(
         "dataset-materials", "pool",
         "random views: materials from a seeded pool (pool: 50 per stairs / slope surface) or drawn per item "
@@ -578,6 +582,11 @@ int run_train(const std::vector<std::string>& args) {
     }
     tp.stairs_profile_by_group = stairs_profile_groups;
     tp.stage2_from = stage2_from;
+    if (stage1_member && stage2_from.empty()) {
+        std::cerr << "ers train: --stage1-member needs --stage2-from\n";
+        return 2;
+    }
+    tp.stage1_member = stage1_member;
     tp.svm.k_fold = cv_folds;
     tp.classifier_detections_per_frame = std::max(0, static_cast<int>(detections));
     tp.classifier_all_frames = classifier_all;

@@ -413,6 +413,32 @@ Status HierarchicalSvm::retrain_stairs(const cv::Mat& features, const std::vecto
     return {};
 }
 
+Status HierarchicalSvm::retrain_wall(const cv::Mat& features, const std::vector<ObstacleClass>& classes,
+                                     const HierarchicalSvmParams& params) {
+    if (!wall_) return Error{"no stage 1 to replace", "svm"};
+    if (features.type() != CV_32F || features.rows != static_cast<int>(classes.size()) ||
+        features.cols != wall_->getVarCount())
+        return Error{"features must be N x (stage 1's size) CV_32F with one class per row", "svm"};
+    cv::Mat x1, y1;
+    int walls = 0, climbable = 0;
+    for (int i = 0; i < features.rows; ++i) {
+        const ObstacleClass c = classes[static_cast<std::size_t>(i)];
+        if (c == ObstacleClass::None) continue;
+        x1.push_back(features.row(i));
+        y1.push_back(c == ObstacleClass::Wall ? 0 : 1);
+        (c == ObstacleClass::Wall ? walls : climbable)++;
+    }
+    if (walls < 2 || climbable < 2)
+        return Error{"need at least 2 samples of each of wall and climbable", "svm"};
+    try {
+        wall_ = train_stage(x1, y1, params);
+        make_margins();
+    } catch (const cv::Exception& e) {
+        return Error{std::string("SVM training failed: ") + e.what(), "svm"};
+    }
+    return {};
+}
+
 HierarchicalSvm::Decision HierarchicalSvm::predict(const cv::Mat& row) const {
     return predict_impl(row, {});
 }
@@ -457,10 +483,20 @@ std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
     }
     std::vector<float> m(rows.size());
     wall_margin_.margins(x.data(), n, m.data());
+    std::vector<double> wsum;  // session 20: stage 1's members, the mean of every margin (none: m as is)
+    if (!wall_members_.empty()) {
+        wsum.assign(m.begin(), m.end());
+        std::vector<float> mw(rows.size());
+        for (const SvmMargin& mg : wall_member_margins_) {
+            mg.margins(x.data(), n, mw.data());
+            for (int i = 0; i < n; ++i) wsum[static_cast<std::size_t>(i)] += mw[static_cast<std::size_t>(i)];
+        }
+        for (double& w : wsum) w /= static_cast<double>(wall_members_.size() + 1);
+    }
     std::vector<int> climb;  // the rows stage 2 is asked about
     for (int i = 0; i < n; ++i) {
         Decision& d = out[static_cast<std::size_t>(i)];
-        d.wall_margin = m[static_cast<std::size_t>(i)];
+        d.wall_margin = wsum.empty() ? m[static_cast<std::size_t>(i)] : wsum[static_cast<std::size_t>(i)];
         if (d.wall_margin > 0) {
             d.cls = ObstacleClass::Wall;
         } else {
@@ -511,6 +547,8 @@ void HierarchicalSvm::make_margins() {
     stairs_margin_ = SvmMargin(stairs_, path_);
     member_margins_.clear();
     for (const auto& m : members_) member_margins_.emplace_back(m, path_);
+    wall_member_margins_.clear();
+    for (const auto& m : wall_members_) wall_member_margins_.emplace_back(m, path_);
 }
 
 void HierarchicalSvm::set_svm_path(SvmPath path) {
@@ -537,6 +575,15 @@ Status HierarchicalSvm::add_stairs_member(const cv::Ptr<cv::ml::SVM>& svm) {
     if (svm->getVarCount() < wall_->getVarCount())
         return Error{"stage-2 member reads fewer features than stage 1", "svm"};
     members_.push_back(svm);
+    make_margins();
+    return {};
+}
+
+Status HierarchicalSvm::add_wall_member(const cv::Ptr<cv::ml::SVM>& svm) {
+    if (!wall_ || !svm || !svm->isTrained()) return Error{"no stage 1, or an untrained SVM", "svm"};
+    if (svm->getVarCount() != wall_->getVarCount())
+        return Error{"stage-1 member reads another number of features than stage 1", "svm"};
+    wall_members_.push_back(svm);
     make_margins();
     return {};
 }

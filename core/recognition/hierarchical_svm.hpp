@@ -104,6 +104,10 @@ class HierarchicalSvm {
     /// in train().
     Status retrain_stairs(const cv::Mat& features, const std::vector<ObstacleClass>& classes,
                           const HierarchicalSvmParams& params, const cv::Mat& stage2_extra = cv::Mat());
+    /// Session 20: trains stage 1 again (stage 2 and the members kept) on these rows (wall against
+    /// stairs + slope), e.g. on another data seed's rows, to make a stage-1 member of another bundle.
+    Status retrain_wall(const cv::Mat& features, const std::vector<ObstacleClass>& classes,
+                        const HierarchicalSvmParams& params);
 
     /// One feature row (1 x D CV_32F). Thread-safe (cv::ml::SVM::predict is const). With a stage-2 block
     /// (stage2_extra() > 0) its values are taken as zeros (the training mean); use the overload below.
@@ -126,6 +130,13 @@ class HierarchicalSvm {
     Status add_stairs_member(const cv::Ptr<cv::ml::SVM>& svm);
     /// Stage 2's SVMs: svm-stairs.yml's first, then the members.
     int stairs_members() const { return stairs_ ? 1 + static_cast<int>(members_.size()) : 0; }
+    /// Session 20: another stage-1 SVM on the same PCA features (stage 2's ensemble, for wall against
+    /// climbable: members trained on other data seeds); stage 1 then decides on the mean decision value of
+    /// svm-wall.yml's SVM and these. Without members stage 1 is svm-wall.yml's margin, bit for bit.
+    /// Errors: another input size than stage 1's.
+    Status add_wall_member(const cv::Ptr<cv::ml::SVM>& svm);
+    /// Stage 1's SVMs: svm-wall.yml's first, then the members.
+    int wall_members() const { return wall_ ? 1 + static_cast<int>(wall_members_.size()) : 0; }
     /// Values each stage-2 SVM reads after the PCA features.
     std::vector<int> stage2_extras() const;
 
@@ -154,6 +165,8 @@ class HierarchicalSvm {
     SvmMargin wall_margin_, stairs_margin_;      // their predict(RAW_OUTPUT), bit for bit
     std::vector<cv::Ptr<cv::ml::SVM>> members_;  // more stage-2 SVMs (session 10)
     std::vector<SvmMargin> member_margins_;
+    std::vector<cv::Ptr<cv::ml::SVM>> wall_members_;  // more stage-1 SVMs (session 20)
+    std::vector<SvmMargin> wall_member_margins_;
     SvmPath path_ = default_svm_path();
 };
 

@@ -45,6 +45,14 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
         if (!member) return member.error();
         if (auto st = b.svm.add_stairs_member(*member); !st) return Error{st.error().message, mp};
     }
+    for (int k = 1;; ++k) {  // session 20: more stage-1 SVMs
+        const std::string mp =
+            bundle_path(dir, bundle_file::kSvmWallMemberPrefix + std::to_string(k) + ".yml");
+        if (!std::filesystem::exists(mp)) break;
+        auto member = load_svm_file(mp);
+        if (!member) return member.error();
+        if (auto st = b.svm.add_wall_member(*member); !st) return Error{st.error().message, mp};
+    }
     {  // session 10's stage-2 block: each stage-2 SVM reads none of it or all of it
         const std::vector<int> extras = b.svm.stage2_extras();
         for (std::size_t k = 0; k < extras.size(); ++k)

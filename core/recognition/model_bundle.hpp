@@ -26,6 +26,9 @@ inline constexpr const char* kSvmObject = "svm-object.yml";  // optional verifie
 /// Optional (session 10): more stage-2 SVMs, svm-stairs-1.yml, svm-stairs-2.yml, ... (the first missing
 /// number ends the list); stage 2 decides on the mean of all their decision values and svm-stairs.yml's.
 inline constexpr const char* kSvmStairsMemberPrefix = "svm-stairs-";
+/// Optional (session 20): more stage-1 SVMs, svm-wall-1.yml, svm-wall-2.yml, ... (the same numbering); stage
+/// 1 decides on the mean of their decision values and svm-wall.yml's. None: svm-wall.yml alone, as before.
+inline constexpr const char* kSvmWallMemberPrefix = "svm-wall-";
 inline constexpr const char* kPcaObject = "pca-object.yml";  // optional: the verifier's own PCA (session 8)
 }  // namespace bundle_file
 

@@ -376,6 +376,8 @@ Result<ClassifierHead> train_classifier_head(const std::vector<LabelledFrame>& f
     if (kept) {
         HierarchicalSvm svm = std::move(kept->svm);
         if (auto st = svm.retrain_stairs(features, classes, sp, block); !st) return st.error();
+        if (params.stage1_member)
+            if (auto st = svm.retrain_wall(features, classes, sp); !st) return st.error();
         return ClassifierHead{std::move(*pca), std::move(svm)};
     }
     if (params.cv_by_frame) {
@@ -622,6 +624,7 @@ Result<ObstacleTrainingReport> train_obstacle_bundle(const std::vector<LabelledF
             (params.classifier_all_frames ? ", training and held-out frames)" : ")"));
     ObstacleTrainingParams round_params = params;  // mining rounds' heads: no grouped cross-validation
     round_params.cv_by_frame = false;
+    round_params.stage1_member = false;  // mining decides with the kept stage 1 (session 20)
     const bool mining = params.mine_rounds > 0 && static_cast<bool>(params.mine_pool);
     std::optional<GroupedCvResult> head_cv;
     if (params.cv_by_frame) head_cv.emplace();

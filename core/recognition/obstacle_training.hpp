@@ -108,6 +108,10 @@ struct ObstacleTrainingParams {
     /// Non-empty: a bundle directory whose pca.yml and svm-wall.yml are kept bit for bit; only stage 2 is
     /// trained (on those PCA features, plus the block) (`ers train --stage2-from DIR`).
     std::string stage2_from;
+    /// Session 20, with stage2_from: the final head's stage 1 is trained again on this run's rows (its
+    /// svm-wall.yml is then a stage-1 member, svm-wall-N.yml, for the kept bundle). The mining rounds still
+    /// run with the kept stage 1, so stage 2 comes out as without it (`ers train --stage1-member`).
+    bool stage1_member = false;
     std::uint64_t seed = 1;
     int threads = 0;        // 0: hardware concurrency
     Json data_description;  // what the frames were (recorded in manifest.json as "data")

@@ -141,6 +141,78 @@ TEST(HierarchicalSvm, SaveLoadSameDecisionsAndBadFilesNamed) {
     std::filesystem::remove(s);
 }
 
+// Session 20: stage-1 members. Without one stage 1 is svm-wall.yml's margin; with members it is the mean of
+// every stage-1 margin, and a row goes to stage 2 exactly when that mean is <= 0.
+TEST(HierarchicalSvm, StageOneMembersDecideOnTheMeanMargin) {
+    cv::Mat x, x2, xt;
+    std::vector<ObstacleClass> y, y2, yt;
+    clusters(120, 5, x, y);
+    clusters(120, 6, x2, y2);
+    clusters(300, 7, xt, yt);
+    HierarchicalSvmParams p;
+    p.cross_validate = false;
+    p.C = 1.0;
+    p.gamma = 0.5;
+    auto base = HierarchicalSvm::train(x, y, p);
+    ASSERT_TRUE(base.ok());
+    HierarchicalSvm other = *base;
+    ASSERT_TRUE(other.retrain_wall(x2, y2, p).ok());
+    HierarchicalSvm both = *base;
+    EXPECT_EQ(both.wall_members(), 1);
+    ASSERT_TRUE(both.add_wall_member(other.wall_stage()).ok());
+    EXPECT_EQ(both.wall_members(), 2);
+    for (int i = 0; i < xt.rows; ++i) {
+        // Rows near the wall / climbable border, where the two stage-1 SVMs may disagree.
+        cv::Mat row = xt.row(i).clone();
+        row.at<float>(0) *= 0.5f;
+        const auto a = base->predict(row), b = other.predict(row), d = both.predict(row);
+        EXPECT_NEAR(d.wall_margin, (a.wall_margin + b.wall_margin) / 2, 1e-6);
+        EXPECT_EQ(d.cls == ObstacleClass::Wall, d.wall_margin > 0);
+        EXPECT_EQ(d.reached_stage2, d.wall_margin <= 0);
+        if (d.reached_stage2 && a.reached_stage2) {
+            EXPECT_EQ(d.stairs_margin, a.stairs_margin);
+        }
+    }
+    cv::Mat wrong = cv::Mat::zeros(30, 4, CV_32F);
+    std::vector<ObstacleClass> wy(30);
+    for (int i = 0; i < 30; ++i) {
+        wrong.at<float>(i, i % 4) = 1.f + static_cast<float>(i);
+        wy[static_cast<std::size_t>(i)] = i % 3 == 0   ? ObstacleClass::Wall
+                                          : i % 3 == 1 ? ObstacleClass::Stairs
+                                                       : ObstacleClass::Slope;
+    }
+    auto small = HierarchicalSvm::train(wrong, wy, p);
+    ASSERT_TRUE(small.ok());
+    EXPECT_FALSE(both.add_wall_member(small->wall_stage()).ok());  // 4 features, not 6
+}
+
+// retrain_wall replaces stage 1 only: stage 2's margins are the same floats.
+TEST(HierarchicalSvm, RetrainWallKeepsStageTwo) {
+    cv::Mat x, x2;
+    std::vector<ObstacleClass> y, y2;
+    clusters(90, 8, x, y);
+    clusters(90, 9, x2, y2);
+    HierarchicalSvmParams p;
+    p.cross_validate = false;
+    auto svm = HierarchicalSvm::train(x, y, p);
+    ASSERT_TRUE(svm.ok());
+    HierarchicalSvm re = *svm;
+    ASSERT_TRUE(re.retrain_wall(x2, y2, p).ok());
+    EXPECT_NE(re.wall_stage()->getSupportVectors().rows, 0);
+    EXPECT_NE(re.wall_stage().get(), svm->wall_stage().get());
+    int compared = 0;
+    for (int i = 0; i < x.rows; ++i) {
+        const auto a = svm->predict(x.row(i)), b = re.predict(x.row(i));
+        if (!a.reached_stage2 || !b.reached_stage2) continue;
+        EXPECT_EQ(a.stairs_margin, b.stairs_margin);
+        ++compared;
+    }
+    EXPECT_GT(compared, 0);
+    EXPECT_FALSE(re.retrain_wall(cv::Mat::zeros(3, 6, CV_32F),
+                                 {ObstacleClass::Wall, ObstacleClass::Wall, ObstacleClass::Stairs}, p)
+                     .ok());
+}
+
 TEST(HierarchicalSvm, RejectsTooFewSamplesAndUnknownKernels) {
     cv::Mat x = cv::Mat::zeros(3, 4, CV_32F);
     std::vector<ObstacleClass> y{ObstacleClass::Wall, ObstacleClass::Stairs, ObstacleClass::Slope};

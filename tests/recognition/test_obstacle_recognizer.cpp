@@ -273,6 +273,57 @@ TEST_F(SyntheticBundle, AHorizonBandSearchesEachLevelOnItsRowsOnly) {
     EXPECT_EQ(back.level_phases, 2);
 }
 
+// Session 20: `--stage2-from DIR --stage1-member` trains stage 1 again on its own rows and leaves stage 2
+// as without the flag; its svm-wall.yml, put into DIR as svm-wall-1.yml, makes stage 1 decide on the mean of
+// the two margins (a bundle without svm-wall-N.yml decides as before).
+TEST_F(SyntheticBundle, AStageOneMemberFromAnotherSeedJoinsStageOne) {
+    const fs::path tmp = fs::temp_directory_path();
+    const std::string with = (tmp / "ers_test_bundle_w1").string(),
+                      without = (tmp / "ers_test_bundle_n1").string(),
+                      ens = (tmp / "ers_test_bundle_ens").string();
+    for (const auto& d : {with, without, ens}) fs::remove_all(d);
+    ObstacleTrainingParams tp = testing::tiny_training_params();
+    tp.reuse_cascade = bundle_path(dir_, bundle_file::kCascade);
+    tp.stage2_from = dir_;
+    tp.seed = 2;
+    const auto frames = testing::synthetic_frames(40, 2);
+    auto r0 = train_obstacle_bundle(frames, tp, without);
+    ASSERT_TRUE(r0.ok()) << r0.error().what();
+    tp.stage1_member = true;
+    auto r1 = train_obstacle_bundle(frames, tp, with);
+    ASSERT_TRUE(r1.ok()) << r1.error().what();
+    auto bytes = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(bytes(bundle_path(with, bundle_file::kSvmStairs)),
+              bytes(bundle_path(without, bundle_file::kSvmStairs)));
+    EXPECT_EQ(bytes(bundle_path(without, bundle_file::kSvmWall)),
+              bytes(bundle_path(dir_, bundle_file::kSvmWall)));
+    EXPECT_NE(bytes(bundle_path(with, bundle_file::kSvmWall)),
+              bytes(bundle_path(dir_, bundle_file::kSvmWall)));
+
+    fs::copy(dir_, ens);
+    fs::copy_file(bundle_path(with, bundle_file::kSvmWall), bundle_path(ens, "svm-wall-1.yml"));
+    auto one = ModelBundle::load(dir_), member = ModelBundle::load(with), two = ModelBundle::load(ens);
+    ASSERT_TRUE(one.ok() && member.ok() && two.ok());
+    EXPECT_EQ(one->svm.wall_members(), 1);
+    EXPECT_EQ(two->svm.wall_members(), 2);
+    cv::Mat x(60, one->pca.components(), CV_32F);
+    cv::randn(x, 0.0, 1.0);
+    for (int i = 0; i < x.rows; ++i) {
+        const auto a = one->svm.predict(x.row(i)), b = member->svm.predict(x.row(i)),
+                   d = two->svm.predict(x.row(i));
+        EXPECT_NEAR(d.wall_margin, (a.wall_margin + b.wall_margin) / 2, 1e-5);
+        EXPECT_EQ(d.cls == ObstacleClass::Wall, d.wall_margin > 0);
+    }
+    std::ofstream(bundle_path(ens, "svm-wall-2.yml")) << "%YAML:1.0\nopencv_ml_svm:\n  format: 3\n";
+    auto bad = ModelBundle::load(ens);  // a malformed member is an error naming it
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().where, bundle_path(ens, "svm-wall-2.yml"));
+    for (const auto& d : {with, without, ens}) fs::remove_all(d);
+}
+
 // The search around a known ROI (temporal search, track_every) makes each pyramid level as OpenCV does and
 // searches crops of it on OpenCV's grid: a region holding the whole frame must give exactly
 // detectMultiScale's raw windows and grouped detections, and a smaller one only raw windows inside it, of
