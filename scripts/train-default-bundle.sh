@@ -3,9 +3,10 @@
 # `ers train`: cascade + classifier head (PCA, wall SVM, stairs SVM) with hard-example mining, the mined
 # verifier (svm-object.yml), and the three other members of the stage-2 ensemble (session 10's row-profile
 # block P5 and a seed-2 member without the block, N2; session 15: a seed-3 member without the block, N3, in
-# place of P5's seed-2 twin P6). Nothing trained is taken from the shipped bundle. Hand-set run-time
-# settings: the training (held-out figures, mining, the verifier) runs with the
-# detection block of TRAIN_DETECTION (default resources/models/obstacles/training-detection.json: the shipped
+# place of P5's seed-2 twin P6); session 20: N2 and N3 also train stage 1 again on their seed-2 / seed-3 rows
+# (--stage1-member), the stage-1 members svm-wall-1.yml / svm-wall-2.yml. Nothing trained is taken from the
+# shipped bundle. Hand-set run-time settings: the training (held-out figures, mining, the verifier) runs
+# with the detection block of TRAIN_DETECTION (default resources/models/obstacles/training-detection.json: the shipped
 # block of sessions 5-6 that the shipped head and verifier were trained with), given with --detection-from;
 # at the end the bundle gets RUN_DETECTION's detection block and its cascade is cut to RUN_DETECTION's
 # cascade.stages (default the shipped manifest's: session 12 ships 12 of 14 stages and the quarter grid),
@@ -114,6 +115,8 @@ cp -r "$WORK/A" "$WORK/V"
 # 3. P5: stage 2 with the row-profile block on the head's PCA and stage 1 (seed 1), then N3: stage 2 without
 #    the block, seed 3 (session 15: in place of P6, P5's seed-2 twin: one block member of four, not two).
 # 4. N2: stage 2 without the block, seed 2.
+# N3 and N2 also train a stage-1 SVM on their own rows after their mining (which keeps A's stage 1, so their
+# svm-stairs.yml is as without it): the stage-1 members (session 20: seed 1's slope called wall, 900001100).
 verifier() { step verifier "$ERS" train --verifier-only --models "$WORK/V" "${VERIFIER[@]}" --threads "$1"; }
 p5() {
   step p5 "$ERS" train --out "$WORK/P5" "${COMMON[@]}" --seed 1 --threads "$1" --reuse-cascade "$WORK/A" \
@@ -121,11 +124,11 @@ p5() {
 }
 n3() {
   step n3 "$ERS" train --out "$WORK/N3" "${COMMON[@]}" --seed 3 --threads "$1" --reuse-cascade "$WORK/A" \
-    --stage2-from "$WORK/A"
+    --stage2-from "$WORK/A" --stage1-member
 }
 n2() {
   step n2 "$ERS" train --out "$WORK/N2" "${COMMON[@]}" --seed 2 --threads "$1" --reuse-cascade "$WORK/A" \
-    --stage2-from "$WORK/A"
+    --stage2-from "$WORK/A" --stage1-member
 }
 if [ "$MODE" = serial ]; then
   verifier 2
@@ -149,7 +152,8 @@ fi
 T1=$(date +%s.%N)
 
 # 5. the bundle: P5's cascade (the head's), pca.yml (the head's PCA + the block) and svm-wall.yml (the
-#    head's), its svm-stairs.yml; the verifier; members 1..3 = the head's, N2's, N3's svm-stairs.yml.
+#    head's), its svm-stairs.yml; the verifier; members 1..3 = the head's, N2's, N3's svm-stairs.yml;
+#    stage-1 members 1, 2 = N2's, N3's svm-wall.yml.
 mkdir -p "$OUT"
 cp "$WORK/P5/"{cascade.xml,pca.yml,svm-wall.yml,svm-stairs.yml} "$OUT/"
 cp "$WORK/V/svm-object.yml" "$OUT/"
@@ -157,6 +161,8 @@ cp "$WORK/V/svm-object.yml" "$OUT/"
 cp "$WORK/A/svm-stairs.yml" "$OUT/svm-stairs-1.yml"
 cp "$WORK/N2/svm-stairs.yml" "$OUT/svm-stairs-2.yml"
 cp "$WORK/N3/svm-stairs.yml" "$OUT/svm-stairs-3.yml"
+cp "$WORK/N2/svm-wall.yml" "$OUT/svm-wall-1.yml"
+cp "$WORK/N3/svm-wall.yml" "$OUT/svm-wall-2.yml"
 
 # Per-step figures from /usr/bin/time -v: wall (h:mm:ss or m:ss), user, sys seconds.
 secs() { awk -F: '{ if (NF == 3) print $1 * 3600 + $2 * 60 + $3; else print $1 * 60 + $2 }'; }
@@ -183,6 +189,11 @@ member() {  # member FILE DIR READS_PROFILE SEED: a stairs_ensemble entry from D
 }
 members=$(jq -s -c '.' <(member svm-stairs.yml "$WORK/P5" true 1) <(member svm-stairs-1.yml "$WORK/A" false 1) \
   <(member svm-stairs-2.yml "$WORK/N2" false 2) <(member svm-stairs-3.yml "$WORK/N3" false 3))
+wall_member() {  # wall_member FILE DIR SEED: a wall_ensemble entry
+  jq -c --arg f "$1" --argjson s "$3" '{file: $f, kernel: .kernels.wall, data_seed: $s, mining: .mining}' "$2/manifest.json"
+}
+wall_members=$(jq -s -c '.' <(wall_member svm-wall.yml "$WORK/A" 1) <(wall_member svm-wall-1.yml "$WORK/N2" 2) \
+  <(wall_member svm-wall-2.yml "$WORK/N3" 3))
 rev=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 made_by="scripts/train-default-bundle.sh (MODE=$MODE) at commit $rev: every file trained from nothing by ers \
 train; training with the detection block of $TRAIN_DETECTION; at the end the detection block of $RUN_DETECTION \
@@ -190,13 +201,16 @@ and the cascade cut to its first $CASCADE_STAGES stages (0: all). head (cascade,
 ers train --out A ${COMMON[*]} --seed 1 --threads 2 (--detection-from: that detection block); verifier \
 (svm-object.yml): ers train --verifier-only --models A ${VERIFIER[*]}; svm-stairs.yml + pca.yml's block \
 (P5): ers train --out P5 ${COMMON[*]} --seed 1 --reuse-cascade A --stage2-from A ${PROFILE[*]}; \
-svm-stairs-2.yml / svm-stairs-3.yml: the same with --seed 2 / --seed 3 and without --stairs-profile; \
+svm-stairs-2.yml / svm-stairs-3.yml: the same with --seed 2 / --seed 3 and without --stairs-profile, with \
+--stage1-member (their svm-wall.yml: svm-wall-1.yml / svm-wall-2.yml); \
 detection second_look_margin $SECOND_LOOK_MARGIN. Steps 1-4 took $(printf '%.0f' "$total") s wall \
-(docs/recognition.md, 'Session 12', 'Session 13' and 'Session 15')."
+(docs/recognition.md, 'Session 12', 'Session 13', 'Session 15' and 'Session 20')."
 made_by=$(sed "s|$WORK/||g" <<< "$made_by")
-jq --slurpfile v "$WORK/V/manifest.json" --argjson members "$members" --argjson steps "$steps_json" \
+jq --slurpfile v "$WORK/V/manifest.json" --argjson members "$members" --argjson wmembers "$wall_members" \
+   --argjson steps "$steps_json" \
    --arg made_by "$made_by" --arg mode "$MODE" --argjson total "$total" \
   '.verifier = $v[0].verifier | del(.stage2_from) | .stairs_ensemble = {decision: "mean of the stage-2 SVMs decision values (svm-stairs.yml and svm-stairs-1..3.yml)", members: $members}
+   | .wall_ensemble = {decision: "mean of the stage-1 SVMs decision values (svm-wall.yml and svm-wall-1..2.yml)", members: $wmembers}
    | .recipe_time = {mode: $mode, total_wall_s: $total, steps: $steps} | .made_by = $made_by' \
   "$WORK/P5/manifest.json" > "$OUT/manifest.json"
 # 6. the run-time settings: RUN_DETECTION's detection block (second_look_margin: SECOND_LOOK_MARGIN); the cascade cut to its first CASCADE_STAGES
