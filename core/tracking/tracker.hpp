@@ -420,8 +420,12 @@ struct TrackerParams {
     // edges in every frame, empty ones too (session 19: no rule over a blob's run of frames, movers, size
     // or strength kept the empty frames). Session 19 at 2: seeds 1 / 21 / 61 +0.6 / +0.4 / +0.1 points,
     // recall +0.6 / +0.4 / +0.1; held out 41 / 81 / 101 -0.7 / -0.1 / +0.1 (false tracks continued into
-    // empty frames), so off. 0 = off.
-    int change_blob_frames = 0;
+    // empty frames), so off. Session 20 (lead), at 2 with change_blob_min_age 3 on the merged tracker,
+    // walking 300: seeds 1 / 21 / 61 +0.55 / +0.44 / +0.11, and on ten seeds used only for judging (41 .. 241)
+    // +1.67 points summed: five gain (+0.23 .. +0.77), three are unchanged, 41 and 181 lose 0.33 / 0.22
+    // (empty frames: a blob carries an object that has just left); recall up or equal on every seed. On.
+    // 0 = off.
+    int change_blob_frames = 2;
     int change_blob_cell_px = 4;
     double change_blob_min = 0.3;
     int change_blob_min_cells = 4;
@@ -430,8 +434,8 @@ struct TrackerParams {
     bool change_blob_coasting = true;  // ... a coasting object's (predicted) box counts too
     // ... and only an object reported for at least this many frames before (TrackedObject::age; held out
     // 41 / 81, session 19: 5 of the 8 empty frames lost continued an object in its first frame; the tuning
-    // seeds' gains all continue objects of age 4+). Not judged held out.
-    int change_blob_min_age = 0;
+    // seeds' gains all continue objects of age 4+). Judged with change_blob_frames, session 20.
+    int change_blob_min_age = 3;
     // Session 20 (trk26), frames with the prior, > 0: an object whose group shrank to under
     // remnant_max_share of the most corners it had in the last this many frames (and to
     // remnant_max_features or fewer), low in the box it had then (its box's centre in that box's lowest
