@@ -9,7 +9,7 @@ packages=(
   libxkbcommon-dev libgl-dev libqt6svg6
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth imagemagick
-  jq bc python3
+  jq bc python3 time procps
   clang-format
 )
 

@@ -33,7 +33,8 @@ TRAIN_DETECTION=${TRAIN_DETECTION:-resources/models/obstacles/training-detection
 RUN_DETECTION=${RUN_DETECTION:-resources/models/obstacles/manifest.json}
 MODE=${MODE:-parallel}
 [ -x "$ERS" ] || { echo "no ers binary at $ERS (set ERS=...)" >&2; exit 2; }
-for tool in jq bc python3; do  # the manifest's JSON, the timings, the cascade cut
+# the manifest's JSON, the timings, the cascade cut, each step's figures, stopping the prerender job
+for tool in jq bc python3 /usr/bin/time pgrep; do
   command -v "$tool" > /dev/null || { echo "needs $tool (scripts/setup.sh installs it)" >&2; exit 2; }
 done
 rm -rf "$WORK" "$OUT"
@@ -147,7 +148,19 @@ else
   wait $J2 || rc=1
   wait $J3 || rc=1
   [ $rc = 0 ] || { echo "a step failed" >&2; exit 1; }
-  [ -z "$PRE" ] || wait "$PRE" || echo "prerendering failed: the steps drew their own frames" >&2
+  # The steps are done, and what the prerender job had not drawn by then they drew themselves: on a loaded
+  # machine it may still be rendering sets nobody will read (session 20: it held the script up and left a
+  # cut-off .time file). Stop it and its children.
+  if [ -n "$PRE" ] && kill -0 "$PRE" 2> /dev/null; then
+    kill_tree() {
+      local child
+      for child in $(pgrep -P "$1"); do kill_tree "$child"; done
+      kill "$1" 2> /dev/null || true
+    }
+    echo "the steps are done: stopping the prerender job" >&2
+    kill_tree "$PRE"
+  fi
+  [ -z "$PRE" ] || wait "$PRE" 2> /dev/null || true
 fi
 T1=$(date +%s.%N)
 
@@ -171,6 +184,8 @@ timings=$WORK/timings.txt
 steps_json="{}"
 for f in "$WORK"/*.time; do
   name=$(basename "$f" .time)
+  # A step stopped before it ended (the prerender job above) has no figures.
+  grep -q 'Elapsed (wall clock)' "$f" || { echo "$name: stopped before it ended, no figures" >&2; continue; }
   wall=$(grep 'Elapsed (wall clock)' "$f" | sed 's/.*): //' | secs)
   user=$(grep 'User time' "$f" | awk '{print $NF}')
   sys=$(grep 'System time' "$f" | awk '{print $NF}')
