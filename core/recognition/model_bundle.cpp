@@ -37,22 +37,25 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
         return Error{"SVM expects " + std::to_string(b.svm.feature_size()) + " features but pca.yml gives " +
                          std::to_string(b.pca.components()),
                      bundle_path(dir, bundle_file::kSvmWall)};
-    for (int k = 1;; ++k) {  // session 10: more stage-2 SVMs
-        const std::string mp =
-            bundle_path(dir, bundle_file::kSvmStairsMemberPrefix + std::to_string(k) + ".yml");
-        if (!std::filesystem::exists(mp)) break;
-        auto member = load_svm_file(mp);
-        if (!member) return member.error();
-        if (auto st = b.svm.add_stairs_member(*member); !st) return Error{st.error().message, mp};
-    }
-    for (int k = 1;; ++k) {  // session 20: more stage-1 SVMs
-        const std::string mp =
-            bundle_path(dir, bundle_file::kSvmWallMemberPrefix + std::to_string(k) + ".yml");
-        if (!std::filesystem::exists(mp)) break;
-        auto member = load_svm_file(mp);
-        if (!member) return member.error();
-        if (auto st = b.svm.add_wall_member(*member); !st) return Error{st.error().message, mp};
-    }
+    // A stage's further members, PREFIX1.yml, PREFIX2.yml, ... up to the first missing number.
+    auto load_members = [&](const std::string& prefix, auto add) -> Status {
+        for (int k = 1;; ++k) {
+            const std::string mp = bundle_path(dir, prefix + std::to_string(k) + ".yml");
+            if (!std::filesystem::exists(mp)) return {};
+            auto member = load_svm_file(mp);
+            if (!member) return member.error();
+            if (auto st = add(*member); !st) return Error{st.error().message, mp};
+        }
+    };
+    // session 10: more stage-2 SVMs; session 20: more stage-1 SVMs
+    if (auto st = load_members(bundle_file::kSvmStairsMemberPrefix,
+                               [&](const cv::Ptr<cv::ml::SVM>& m) { return b.svm.add_stairs_member(m); });
+        !st)
+        return st.error();
+    if (auto st = load_members(bundle_file::kSvmWallMemberPrefix,
+                               [&](const cv::Ptr<cv::ml::SVM>& m) { return b.svm.add_wall_member(m); });
+        !st)
+        return st.error();
     {  // session 10's stage-2 block: each stage-2 SVM reads none of it or all of it
         const std::vector<int> extras = b.svm.stage2_extras();
         for (std::size_t k = 0; k < extras.size(); ++k)
