@@ -1875,14 +1875,15 @@ void EgoMotionTracker::drop_remnants(Frame& fs) {
                                o.features >= params_.remnant_max_share * r.old_size))
             r.old_size = 0;  // it grew back: the object itself again
         drop[k] = r.old_size > 0;
-        r.frame = frame;
         r.seen.push_back({frame, o.features, o.bbox});
     }
     if (remnants_.size() > 64) {
         // Forget the tracks long gone (a track lives max_missed_frames without a detection).
         for (auto it = remnants_.begin(); it != remnants_.end();)
-            it = it->second.frame < frame - params_.max_missed_frames - 2 ? remnants_.erase(it)
-                                                                          : std::next(it);
+            it = it->second.seen.empty() ||
+                         it->second.seen.back().frame < frame - params_.max_missed_frames - 2
+                     ? remnants_.erase(it)
+                     : std::next(it);
     }
     if (params_.remnant_alone)
         drop_objects(objs, fs.det_to_obj, [&](std::size_t k) { return drop[k] != 0; });

@@ -404,7 +404,6 @@ class EgoMotionTracker : public Tracker {
             cv::Rect box;
         };
         std::vector<Seen> seen;  // remnant_window_frames: the object's last frames with features
-        int frame = -1;          // ... the last of them
         int old_size = 0;        // > 0: shrunk to a remnant; the group size it shrank from
     };
     std::unordered_map<int, Remnant> remnants_;  // object id -> (remnant_window_frames)
