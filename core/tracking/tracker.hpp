@@ -421,8 +421,8 @@ struct TrackerParams {
     // or strength kept the empty frames). Session 19 at 2: seeds 1 / 21 / 61 +0.6 / +0.4 / +0.1 points,
     // recall +0.6 / +0.4 / +0.1; held out 41 / 81 / 101 -0.7 / -0.1 / +0.1 (false tracks continued into
     // empty frames), so off. Session 20 (lead), at 2 with change_blob_min_age 3 on the merged tracker,
-    // walking 300: seeds 1 / 21 / 61 +0.55 / +0.44 / +0.11, and on ten seeds used only for judging (41 .. 241)
-    // +1.67 points summed: five gain (+0.23 .. +0.77), three are unchanged, 41 and 181 lose 0.33 / 0.22
+    // walking 300: seeds 1 / 21 / 61 +0.55 / +0.44 / +0.11, and on ten seeds used only for judging (41 to
+    // 241) +1.67 points summed: five gain (+0.23 .. +0.77), three are unchanged, 41 and 181 lose 0.33 / 0.22
     // (empty frames: a blob carries an object that has just left); recall up or equal on every seed. On.
     // 0 = off.
     int change_blob_frames = 2;
