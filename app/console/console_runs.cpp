@@ -179,9 +179,16 @@ int run_headless(ui::ConsoleSession& session, const ConsoleOptions& o) {
                 movers.isEmpty() ? "none" : qPrintable(movers.join(", ")));
     std::printf("  commands over the run:");
     for (const auto& [a, n] : actions) std::printf(" %s=%d", a.c_str(), n);
+    // A source of frames alone (a video, a camera, sim:...) has no robot behind it: say how to get one.
+    const QString endpoint = !link.endpoint.isEmpty() ? link.endpoint
+                             : !o.source.isEmpty()
+                                 ? QStringLiteral(
+                                       "no robot: --source gives frames only; --scenario runs the "
+                                       "simulated robot, --serial / --tcp a real one")
+                                 : QStringLiteral("no robot");
     std::printf(
         "\n  link %s (%s): %llu frames received, %llu lost, %llu CRC errors, %llu telemetry samples\n",
-        qPrintable(link.state), qPrintable(link.endpoint), static_cast<unsigned long long>(link.received),
+        qPrintable(link.state), qPrintable(endpoint), static_cast<unsigned long long>(link.received),
         static_cast<unsigned long long>(link.lost), static_cast<unsigned long long>(link.crc_errors),
         static_cast<unsigned long long>(telemetry));
     if (o.bench_s > 0 &&

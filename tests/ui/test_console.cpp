@@ -453,6 +453,25 @@ class ConsoleTest : public QObject {
         QVERIFY(QString::fromLocal8Bit(bad.readAllStandardError()).contains("/nonexistent/video.avi"));
     }
 
+    // A --source of frames has no robot behind it: the summary says so and names the options that give one.
+    void headlessSourceSaysThereIsNoRobot() {
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        env.remove("QT_QPA_PLATFORM");
+        p.setProcessEnvironment(env);
+        p.start(ERS_TEST_BINARY_DIR "/bin/ers-console",
+                {"--frames", "10", "--source", "sim:open-floor,seed=3", "--models",
+                 "/nonexistent/ers-test-no-models"});
+        QVERIFY(p.waitForFinished(30000));
+        const QString out = QString::fromLocal8Bit(p.readAllStandardOutput());
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY2(out.contains("10 frames shown"), qPrintable(out));
+        QVERIFY2(out.contains("link closed (no robot: --source gives frames only; --scenario"),
+                 qPrintable(out));
+    }
+
   private:
     QTemporaryDir tmp_;
 };
