@@ -517,6 +517,9 @@ std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
         cv::Mat& rj = r2[static_cast<std::size_t>(j)];
         if (extra > 0) {
             cv::Mat block = stage2_block ? stage2_block(i) : cv::Mat();
+            // session 21: a longer block (a bundle's view no member reads) gives its prefix
+            if (block.rows == 1 && block.cols > extra && block.type() == CV_32F)
+                block = block.colRange(0, extra);
             if (block.empty() || block.cols != extra || block.type() != CV_32F)
                 block = cv::Mat::zeros(1, extra, CV_32F);
             cv::hconcat(ri.reshape(1, 1).colRange(0, d1), block, rj);
@@ -540,6 +543,28 @@ std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
         d.cls = d.stairs_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
     }
     return out;
+}
+
+double HierarchicalSvm::stage2_margin(const cv::Mat& row, const cv::Mat& stage2_block) const {
+    if (empty()) return 0.0;
+    const int d1 = wall_->getVarCount(), extra = stage2_extra();
+    cv::Mat r = row.reshape(1, 1).colRange(0, d1).clone();
+    if (extra > 0) {
+        cv::Mat block = stage2_block;
+        if (block.rows == 1 && block.cols > extra && block.type() == CV_32F) block = block.colRange(0, extra);
+        if (block.empty() || block.cols != extra || block.type() != CV_32F)
+            block = cv::Mat::zeros(1, extra, CV_32F);
+        cv::hconcat(r, block, r);
+    }
+    const float* x = r.ptr<float>(0);
+    float m = 0.f;
+    stairs_margin_.margins(&x, 1, &m);
+    double s = m;
+    for (const SvmMargin& mg : member_margins_) {
+        mg.margins(&x, 1, &m);
+        s += m;
+    }
+    return members_.empty() ? s : s / static_cast<double>(members_.size() + 1);
 }
 
 void HierarchicalSvm::make_margins() {

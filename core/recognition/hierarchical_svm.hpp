@@ -122,6 +122,9 @@ class HierarchicalSvm {
     /// instead of once per row. stage2_block(i) is asked for only for rows that reach stage 2 (null: zeros).
     std::vector<Decision> predict_batch(const std::vector<cv::Mat>& rows,
                                         const std::function<cv::Mat(int)>& stage2_block) const;
+    /// Session 21 (diagnostics): stage 2's decision value for a row whatever stage 1 says (the mean over
+    /// its SVMs, as predict_batch makes it; block as there).
+    double stage2_margin(const cv::Mat& row, const cv::Mat& stage2_block) const;
     /// Values stage 2 reads after the PCA features (0: none): the most any of its SVMs reads.
     int stage2_extra() const;
     /// Session 10: another stage-2 SVM (reading the PCA features, or them and the block); stage 2 then

@@ -60,13 +60,19 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
         const std::vector<int> extras = b.svm.stage2_extras();
         for (std::size_t k = 0; k < extras.size(); ++k)
             if (extras[k] != 0 && extras[k] != b.pca.stairs_profile_spec().size() &&
-                extras[k] != b.pca.stairs_profile_spec().base_size())  // session 13: without its newer values
-                return Error{"stairs SVM reads " + std::to_string(extras[k]) +
-                                 " values after the PCA features but pca.yml's stairs profile gives " +
-                                 std::to_string(b.pca.stairs_profile_spec().size()),
-                             k == 0 ? bundle_path(dir, bundle_file::kSvmStairs)
-                                    : bundle_path(dir, bundle_file::kSvmStairsMemberPrefix +
-                                                           std::to_string(k) + ".yml")};
+                extras[k] !=
+                    b.pca.stairs_profile_spec().base_size() &&  // session 13: without its newer values
+                extras[k] != b.pca.stairs_features_size())      // session 21: with the view
+                return Error{
+                    "stairs SVM reads " + std::to_string(extras[k]) +
+                        " values after the PCA features but pca.yml's stairs profile gives " +
+                        std::to_string(b.pca.stairs_profile_spec().size()) +
+                        (b.pca.has_stairs_view()
+                             ? " (" + std::to_string(b.pca.stairs_features_size()) + " with its view)"
+                             : std::string()),
+                    k == 0
+                        ? bundle_path(dir, bundle_file::kSvmStairs)
+                        : bundle_path(dir, bundle_file::kSvmStairsMemberPrefix + std::to_string(k) + ".yml")};
     }
     const std::string manifest_path = bundle_path(dir, bundle_file::kManifest);
     std::ifstream in(manifest_path);

@@ -95,8 +95,39 @@ cv::Mat ObstaclePca::scale_stairs_profile(const cv::Mat& raw) const {
 }
 
 cv::Mat ObstaclePca::stairs_features(const cv::Mat& image, const cv::Rect& box) const {
-    if (!profile_.enabled()) return {};
-    return scale_stairs_profile(stairs_profile(image, box, profile_));
+    if (!has_stairs_view()) {
+        if (!profile_.enabled()) return {};
+        return scale_stairs_profile(stairs_profile(image, box, profile_));
+    }
+    cv::Mat view = stairs_view_features(image, box);
+    if (!profile_.enabled()) return view;
+    cv::Mat out;
+    cv::hconcat(scale_stairs_profile(stairs_profile(image, box, profile_)), view, out);
+    return out;
+}
+
+cv::Mat ObstaclePca::stairs_view_features(const cv::Mat& image, const cv::Rect& box) const {
+    if (!has_stairs_view()) return {};
+    cv::Mat p = view_pca_.project(aligned_view_vector(image, box, view_));
+    if (view_scale_ != 1.0) p *= view_scale_;
+    return p;
+}
+
+Status ObstaclePca::set_stairs_view(const AlignedViewSpec& spec, const cv::PCA& pca, double scale) {
+    if (std::string e = spec.check(); !e.empty()) return Error{e, "stairs_view"};
+    const int d = spec.size();
+    if (pca.mean.rows != 1 || pca.mean.cols != d || pca.mean.type() != CV_32F || pca.eigenvectors.empty() ||
+        pca.eigenvectors.cols != d || pca.eigenvectors.type() != CV_32F)
+        return Error{"the view's PCA must have a 1 x " + std::to_string(d) + " mean and K x " +
+                         std::to_string(d) + " eigenvectors (float)",
+                     "stairs_view"};
+    view_ = spec;
+    view_pca_ = cv::PCA();
+    view_pca_.mean = pca.mean.clone();
+    view_pca_.eigenvectors = pca.eigenvectors.clone();
+    view_pca_.eigenvalues = pca.eigenvalues.clone();
+    view_scale_ = scale;
+    return {};
 }
 
 namespace {
@@ -227,6 +258,12 @@ Status ObstaclePca::save(const std::string& path) const {
             fs << "stairs_profile_side" << std::vector<double>{profile_.side_out, profile_.side_in};
         if (profile_.has_bands()) fs << "stairs_profile_bands" << 1;  // session 13 (absent: none)
         if (profile_.has_extra()) fs << "stairs_profile_extra_weight" << profile_side_weight_;
+        if (has_stairs_view())  // session 21 (absent: no aligned view)
+            fs << "stairs_view_size" << std::vector<int>{view_.width, view_.height} << "stairs_view_cell"
+               << std::vector<int>{view_.cell_w, view_.cell_h} << "stairs_view_bins" << view_.bins
+               << "stairs_view_signed" << (view_.signed_orientation ? 1 : 0) << "stairs_view_pad" << view_.pad
+               << "stairs_view_scale" << view_scale_ << "stairs_view_mean" << view_pca_.mean
+               << "stairs_view_eigenvectors" << view_pca_.eigenvectors;
         fs << "whiten" << (whiten_ ? 1 : 0);
         fs << "mean" << pca_.mean << "eigenvalues" << pca_.eigenvalues << "eigenvectors" << pca_.eigenvectors;
     } catch (const cv::Exception& e) {
@@ -329,6 +366,31 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
                     return Error{"fields 'stairs_profile_mean' / 'stairs_profile_scale' must be 1 x " +
                                      std::to_string(ps.size()) + " float matrices",
                                  path};
+        }
+        if (!fs["stairs_view_size"].empty()) {  // session 21
+            AlignedViewSpec vs;
+            std::vector<int> size, cell;
+            fs["stairs_view_size"] >> size;
+            fs["stairs_view_cell"] >> cell;
+            if (size.size() != 2 || cell.size() != 2 || !fs["stairs_view_bins"].isInt())
+                return Error{
+                    "fields 'stairs_view_size' / 'stairs_view_cell' must be 2 integers and "
+                    "'stairs_view_bins' an integer",
+                    path};
+            vs.width = size[0];
+            vs.height = size[1];
+            vs.cell_w = cell[0];
+            vs.cell_h = cell[1];
+            vs.bins = static_cast<int>(fs["stairs_view_bins"]);
+            vs.signed_orientation = flag("stairs_view_signed", false);
+            double scale = 1.0;
+            if (!real("stairs_view_pad", vs.pad) || !real("stairs_view_scale", scale))
+                return Error{"fields 'stairs_view_pad' / 'stairs_view_scale' must be numbers", path};
+            cv::PCA vp;
+            fs["stairs_view_mean"] >> vp.mean;
+            fs["stairs_view_eigenvectors"] >> vp.eigenvectors;
+            if (auto st = out.set_stairs_view(vs, vp, scale); !st)
+                return Error{"bad aligned view: " + st.error().message, path};
         }
         out.whiten_ = flag("whiten", false);
         fs["mean"] >> out.pca_.mean;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/result.hpp"
+#include "recognition/aligned_view.hpp"
 #include "recognition/roi_features.hpp"
 
 namespace ers::recognition {
@@ -71,8 +72,8 @@ class ObstaclePca {
     bool has_stairs_profile() const { return profile_.enabled(); }
     const StairsProfileSpec& stairs_profile_spec() const { return profile_; }
     double stairs_profile_weight() const { return profile_weight_; }
-    /// The block's values for `box` of `image` (1 x profile size, standardised and scaled); empty without
-    /// a block.
+    /// The block's values for `box` of `image` (1 x profile size, standardised and scaled), then the
+    /// session-21 view's components when there is one; empty without either.
     cv::Mat stairs_features(const cv::Mat& image, const cv::Rect& box) const;
     /// Standardises raw blocks (rows of stairs_profile()) as stairs_features() does.
     cv::Mat scale_stairs_profile(const cv::Mat& raw) const;
@@ -94,6 +95,23 @@ class ObstaclePca {
                            const cv::Mat& features);
     double stairs_side_weight() const { return profile_side_weight_; }
 
+    /// Session 21: stage 2's obstacle-aligned view (aligned_view.hpp), its own PCA, appended after the
+    /// row-profile block in stairs_features() (a member trained without it reads the prefix, so every
+    /// earlier member decides bit for bit as before). Its components are multiplied by `scale` (the
+    /// member's kernel sees them beside the block at a chosen weight). pca.yml "stairs_view_size",
+    /// "_cell", "_bins", "_signed", "_pad", "_scale", "_mean", "_eigenvectors"; absent: none (every
+    /// earlier bundle). Only a bundle with a member that reads it should carry it: it costs every box that
+    /// reaches stage 2 its HOG.
+    bool has_stairs_view() const { return !view_pca_.mean.empty(); }
+    const AlignedViewSpec& stairs_view_spec() const { return view_; }
+    int stairs_view_components() const { return has_stairs_view() ? view_pca_.eigenvectors.rows : 0; }
+    /// The view's components of `box` (1 x stairs_view_components(), scaled); empty without a view.
+    cv::Mat stairs_view_features(const cv::Mat& image, const cv::Rect& box) const;
+    /// Sets the view: its spec, its PCA (mean 1 x spec.size(), eigenvectors K x spec.size()) and scale.
+    Status set_stairs_view(const AlignedViewSpec& spec, const cv::PCA& pca, double scale);
+    /// Values stairs_features() gives: the profile block's and the view's components.
+    int stairs_features_size() const { return profile_.size() + stairs_view_components(); }
+
     /// cv::FileStorage YAML: vector (kind, side, cell, bins, block_normalise, canonical_polarity),
     /// components, whiten, mean, eigenvalues, eigenvectors.
     Status save(const std::string& path) const;
@@ -111,6 +129,9 @@ class ObstaclePca {
     bool profile_by_group_ = false;
     double profile_side_weight_ = 0.0;
     cv::Mat profile_mean_, profile_scale_;  // 1 x profile size each
+    AlignedViewSpec view_;                  // session 21
+    cv::PCA view_pca_;
+    double view_scale_ = 1.0;
 };
 
 }  // namespace ers::recognition

@@ -1,0 +1,141 @@
+#include "recognition/aligned_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+#include <vector>
+
+namespace ers::recognition {
+
+namespace {
+
+cv::HOGDescriptor hog_of(const AlignedViewSpec& s) {
+    const cv::Size cell(s.cell_w, s.cell_h);
+    return cv::HOGDescriptor(cv::Size(s.width, s.height), cell * 2, cell, cell, s.bins, 1, -1,
+                             cv::HOGDescriptor::L2Hys, 0.2, false, cv::HOGDescriptor::DEFAULT_NLEVELS,
+                             s.signed_orientation);
+}
+
+cv::Mat grey_of(const cv::Mat& image) {
+    if (image.channels() == 1) return image;
+    cv::Mat g;
+    cv::cvtColor(image, g, cv::COLOR_BGR2GRAY);
+    return g;
+}
+
+}  // namespace
+
+std::string AlignedViewSpec::check() const {
+    if (width < 16 || height < 8 || cell_w < 2 || cell_h < 2 || bins < 2)
+        return "aligned view: width >= 16, height >= 8, cells >= 2 px, bins >= 2";
+    if (width % cell_w != 0 || height % cell_h != 0) return "aligned view: cells must divide the view";
+    if (pad < 0.0 || pad > 1.0) return "aligned view: pad in 0..1";
+    return {};
+}
+
+int AlignedViewSpec::size() const {
+    if (!check().empty()) return 0;
+    return static_cast<int>(hog_of(*this).getDescriptorSize());
+}
+
+cv::Rect obstacle_band(const cv::Mat& image, const cv::Rect& box) {
+    const cv::Mat grey = grey_of(image);
+    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (b.width < 8 || b.height < 8) return b;
+    const cv::Rect fallback(b.x, b.y + static_cast<int>(std::lround(0.3 * b.height)), b.width,
+                            std::max(1, static_cast<int>(std::lround(0.4 * b.height))));
+    const int c0 = b.x + static_cast<int>(0.2 * b.width),
+              c1 = b.x + static_cast<int>(std::ceil(0.8 * b.width));
+    const int n = b.height;
+    std::vector<double> m(static_cast<std::size_t>(n)), g(static_cast<std::size_t>(n));
+    for (int y = 0; y < n; ++y) {
+        const uchar* p = grey.ptr<uchar>(b.y + y);
+        double sm = 0, sg = 0;
+        for (int x = c0; x < c1; ++x) {
+            sm += p[x];
+            const int xl = std::max(x - 1, 0), xr = std::min(x + 1, grey.cols - 1);
+            sg += std::abs(static_cast<int>(p[xr]) - static_cast<int>(p[xl]));
+        }
+        const double w = std::max(1, c1 - c0);
+        m[static_cast<std::size_t>(y)] = sm / w;
+        g[static_cast<std::size_t>(y)] = sg / w;
+    }
+    auto spread = [](const std::vector<double>& v) {
+        double mu = 0, s2 = 0;
+        for (double x : v) mu += x;
+        mu /= static_cast<double>(v.size());
+        for (double x : v) s2 += (x - mu) * (x - mu);
+        return std::sqrt(s2 / static_cast<double>(v.size())) + 1e-6;
+    };
+    const double sm = spread(m), sg = spread(g);
+    const int k = std::max(2, static_cast<int>(std::lround(0.12 * n)));
+    auto mean_rows = [&](const std::vector<double>& v, int lo, int hi) {
+        double s = 0;
+        for (int y = lo; y < hi; ++y) s += v[static_cast<std::size_t>(y)];
+        return s / std::max(1, hi - lo);
+    };
+    const double mb = mean_rows(m, n - k, n), gb = mean_rows(g, n - k, n);
+    const double mt = mean_rows(m, 0, k), gt = mean_rows(g, 0, k);
+    std::vector<double> raw(static_cast<std::size_t>(n)), o(static_cast<std::size_t>(n));
+    for (int y = 0; y < n; ++y) {
+        const double dm_b = (m[static_cast<std::size_t>(y)] - mb) / sm,
+                     dg_b = (g[static_cast<std::size_t>(y)] - gb) / sg;
+        const double dm_t = (m[static_cast<std::size_t>(y)] - mt) / sm,
+                     dg_t = (g[static_cast<std::size_t>(y)] - gt) / sg;
+        raw[static_cast<std::size_t>(y)] = std::min(std::hypot(dm_b, dg_b), std::hypot(dm_t, dg_t));
+    }
+    for (int y = 0; y < n; ++y) {
+        double s = 0;
+        int c = 0;
+        for (int d = -2; d <= 2; ++d)
+            if (y + d >= 0 && y + d < n) s += raw[static_cast<std::size_t>(y + d)], ++c;
+        o[static_cast<std::size_t>(y)] = s / c;
+    }
+    const int lo = static_cast<int>(0.2 * n), hi = static_cast<int>(std::ceil(0.8 * n));
+    int best = lo;
+    for (int y = lo; y < hi; ++y)
+        if (o[static_cast<std::size_t>(y)] > o[static_cast<std::size_t>(best)]) best = y;
+    const double peak = o[static_cast<std::size_t>(best)];
+    if (peak <= 1e-3) return fallback;
+    const double t = 0.4 * peak;
+    auto grow = [&](int dir) {
+        int edge = best, gap = 0;
+        for (int y = best + dir; y >= 0 && y < n; y += dir) {
+            if (o[static_cast<std::size_t>(y)] >= t) {
+                edge = y;
+                gap = 0;
+            } else if (++gap > 3) {
+                break;
+            }
+        }
+        return edge;
+    };
+    const int top = grow(-1), bottom = grow(+1);
+    if (bottom - top + 1 < 0.12 * n) return fallback;
+    return {b.x, b.y + top, b.width, bottom - top + 1};
+}
+
+cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const AlignedViewSpec& spec) {
+    const int size = spec.size();
+    cv::Mat out = cv::Mat::zeros(1, std::max(size, 1), CV_32F);
+    if (size <= 0) return out;
+    const cv::Mat grey = grey_of(image);
+    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (b.width < 8 || b.height < 8) return out;
+    const cv::Rect band = obstacle_band(grey, b);
+    const int pad = static_cast<int>(std::lround(spec.pad * band.height));
+    const cv::Rect r = cv::Rect(band.x, band.y - pad, band.width, band.height + 2 * pad) & b;
+    if (r.width < 2 || r.height < 2) return out;
+    cv::Mat view;
+    const bool shrink = r.width >= spec.width && r.height >= spec.height;
+    cv::resize(grey(r), view, cv::Size(spec.width, spec.height), 0, 0,
+               shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+    std::vector<float> d;
+    hog_of(spec).compute(view, d);
+    if (static_cast<int>(d.size()) != size) return out;
+    std::copy(d.begin(), d.end(), out.ptr<float>(0));
+    return out;
+}
+
+}  // namespace ers::recognition

@@ -1,0 +1,42 @@
+#pragma once
+// Session 21: stage 2 (stairs versus slope) on an obstacle-ALIGNED view. The cascade's box is a square of
+// mostly floor and background around an obstacle a third of its height; resized to 50 x 50 a 4-step flight
+// is ~3 px a step. Here the obstacle's rows are found in the box from the image alone (the band whose rows
+// differ both from the floor at the box's foot and from what lies at its top), that band is resampled
+// with its own aspect (e.g. 96 x 32: ~8 px a step) and described by HOG with small cells.
+//   AlignedViewSpec spec;                          // 96 x 32, 8 x 4 cells, 9 unsigned bins
+//   cv::Rect band = obstacle_band(grey, box);      // frame pixels, inside box
+//   cv::Mat row = aligned_view_vector(grey, box, spec);   // 1 x spec.size(), CV_32F
+
+#include <opencv2/core.hpp>
+#include <string>
+
+namespace ers::recognition {
+
+struct AlignedViewSpec {
+    int width = 96, height = 32;      // the band is resampled to width x height
+    int cell_w = 8, cell_h = 4;       // HOG cells; blocks are 2 x 2 cells, a cell apart
+    int bins = 9;                     // orientation bins over 0..180 (0..360 signed)
+    bool signed_orientation = false;  // a bright-above-dark edge is not a dark-above-bright one
+    /// The band's rows are padded by this fraction of its height on each side (the nosing and foot edges).
+    double pad = 0.15;
+    int size() const;
+    /// An error text when cv::HOGDescriptor cannot take the geometry, else empty.
+    std::string check() const;
+};
+
+/// The obstacle's rows inside `box` (clipped to the frame) as a rectangle of the box's width: over the box's
+/// central columns [0.2, 0.8], per row the mean brightness and the mean horizontal-gradient magnitude
+/// (texture), both scaled by their spread over the box; a row's score is its distance to the foot rows'
+/// (bottom 12 %: the floor under the obstacle) or to the top rows' (top 12 %: background or far floor),
+/// whichever is nearer, smoothed over 5 rows. The band grows from the best-scoring row of the box's middle
+/// [0.2, 0.8] while rows score >= 0.4 x that (gaps of up to 3 rows bridged). A band under 0.12 of the box
+/// (a flat box, or an obstacle of the floor's look) falls back to the box's rows [0.3, 0.7].
+cv::Rect obstacle_band(const cv::Mat& grey, const cv::Rect& box);
+
+/// The HOG of obstacle_band(grey, box) padded by spec.pad (clipped to the box), resampled to spec's
+/// width x height (area interpolation shrinking, linear growing), as one CV_32F row of spec.size() values;
+/// a box under 8 x 8 pixels after clipping gives zeros. grey: CV_8UC1 (BGR is converted).
+cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const AlignedViewSpec& spec);
+
+}  // namespace ers::recognition

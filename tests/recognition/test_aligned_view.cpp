@@ -1,0 +1,154 @@
+// Session 21: stage 2's obstacle-aligned view. obstacle_band finds the rows of an obstacle that differs from
+// the floor under it and from what lies above it, wherever it sits in the box; a box of one look falls back
+// to its middle rows. aligned_view_vector is the HOG of that band resampled to the spec's aspect: the same
+// for the obstacle wherever it sits in the box, different for stepped and smooth bands. pca.yml keeps the
+// view after the row-profile block, and every earlier member reads its prefix: the shipped bundle decides bit
+// for bit as before with the longer block.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "common/resources.hpp"
+#include "recognition/aligned_view.hpp"
+#include "recognition/model_bundle.hpp"
+#include "recognition/obstacle_pca.hpp"
+#include "recognition_test_util.hpp"
+
+namespace ers::recognition {
+namespace {
+
+const cv::Rect kBox(40, 20, 140, 140);
+
+// Floor (grey 90, noise) with a brighter band of rows [top, top + h) across the box's width: stepped
+// (alternating tread / riser shades every `step` rows) or smooth (one shade).
+cv::Mat band_scene(int top, int h, bool stepped, std::mt19937_64& rng, int step = 8) {
+    cv::Mat m = testing::noise_image({240, 200}, rng, 90, 8);
+    for (int y = top; y < top + h; ++y)
+        for (int x = kBox.x + 10; x < kBox.x + kBox.width - 10; ++x) {
+            const int add = stepped ? ((y - top) / step % 2 == 0 ? 90 : 50) : 70;
+            m.at<uchar>(y, x) = cv::saturate_cast<uchar>(m.at<uchar>(y, x) + add);
+        }
+    return m;
+}
+
+TEST(AlignedView, BandFindsTheObstacleRowsWhereverTheySit) {
+    std::mt19937_64 rng(3);
+    for (int top : {50, 70, 95}) {
+        const cv::Mat img = band_scene(top, 40, true, rng);
+        const cv::Rect b = obstacle_band(img, kBox);
+        EXPECT_NEAR(b.y, top, 3) << top;
+        EXPECT_NEAR(b.y + b.height, top + 40, 3) << top;
+        EXPECT_EQ(b.x, kBox.x);
+        EXPECT_EQ(b.width, kBox.width);
+    }
+}
+
+TEST(AlignedView, FlatBoxFallsBackToItsMiddleRows) {
+    std::mt19937_64 rng(4);
+    const cv::Mat img = testing::noise_image({240, 200}, rng, 90, 0);
+    const cv::Rect b = obstacle_band(img, kBox);
+    EXPECT_EQ(b.y, kBox.y + 42);
+    EXPECT_EQ(b.height, 56);
+}
+
+TEST(AlignedView, VectorIsAlignedOnTheObstacleAndTellsStepsFromASmoothBand) {
+    AlignedViewSpec spec;
+    ASSERT_TRUE(spec.check().empty());
+    ASSERT_GT(spec.size(), 0);
+    std::mt19937_64 rng(5);
+    const cv::Mat hi = aligned_view_vector(band_scene(50, 40, true, rng), kBox, spec);
+    const cv::Mat lo = aligned_view_vector(band_scene(90, 40, true, rng), kBox, spec);
+    const cv::Mat smooth = aligned_view_vector(band_scene(50, 40, false, rng), kBox, spec);
+    ASSERT_EQ(hi.cols, spec.size());
+    ASSERT_EQ(hi.type(), CV_32F);
+    // The same flight higher or lower in the box: nearly the same vector; a smooth band: far from it.
+    EXPECT_LT(cv::norm(hi, lo), 0.5 * cv::norm(hi, smooth));
+    // Too small a box: zeros.
+    EXPECT_EQ(cv::countNonZero(aligned_view_vector(band_scene(50, 40, true, rng), {0, 0, 6, 6}, spec)), 0);
+    spec.cell_w = 7;
+    EXPECT_FALSE(spec.check().empty());
+    EXPECT_EQ(spec.size(), 0);
+}
+
+// A PCA of the view over band scenes (stepped and smooth, several heights).
+cv::PCA view_pca(const AlignedViewSpec& spec, std::mt19937_64& rng) {
+    cv::Mat rows;
+    for (int i = 0; i < 12; ++i)
+        rows.push_back(aligned_view_vector(band_scene(45 + 4 * i, 30 + i, i % 2 == 0, rng), kBox, spec));
+    return cv::PCA(rows, cv::Mat(), cv::PCA::DATA_AS_ROW, 6);
+}
+
+TEST(AlignedView, PcaYmlKeepsTheViewAfterTheBlockAndOldFilesHaveNone) {
+    std::mt19937_64 rng(6);
+    auto [rows, pca] = testing::random_gradient_pca();
+    ASSERT_TRUE(pca);
+    StairsProfileSpec ps;
+    ps.rows = 8;
+    ps.spectrum = 4;
+    cv::Mat raw;
+    for (int i = 0; i < 10; ++i) raw.push_back(stairs_profile(band_scene(60, 40, i % 2 == 0, rng), kBox, ps));
+    pca->set_stairs_profile(ps, 0.5, raw, pca->project(rows));
+    const cv::Mat img = band_scene(70, 36, true, rng);
+    const cv::Mat before = pca->stairs_features(img, kBox);
+    EXPECT_FALSE(pca->has_stairs_view());
+    EXPECT_EQ(pca->stairs_features_size(), ps.size());
+
+    AlignedViewSpec spec;
+    spec.signed_orientation = true;
+    spec.bins = 18;
+    ASSERT_TRUE(pca->set_stairs_view(spec, view_pca(spec, rng), 0.7));
+    const auto dir = std::filesystem::temp_directory_path() / "ers_test_aligned_view";
+    std::filesystem::create_directories(dir);
+    ASSERT_TRUE(pca->save((dir / "view.yml").string()));
+    auto back = ObstaclePca::load((dir / "view.yml").string());
+    ASSERT_TRUE(back) << back.error().what();
+    ASSERT_TRUE(back->has_stairs_view());
+    EXPECT_EQ(back->stairs_view_components(), 6);
+    EXPECT_TRUE(back->stairs_view_spec().signed_orientation);
+    EXPECT_EQ(back->stairs_features_size(), ps.size() + 6);
+    const cv::Mat after = back->stairs_features(img, kBox);
+    ASSERT_EQ(after.cols, ps.size() + 6);
+    // The block's values bit for bit, then the view's components (scaled).
+    EXPECT_EQ(cv::norm(after.colRange(0, ps.size()), before), 0.0);
+    EXPECT_EQ(cv::norm(after.colRange(ps.size(), after.cols), pca->stairs_view_features(img, kBox)), 0.0);
+    EXPECT_GT(cv::norm(after.colRange(ps.size(), after.cols)), 0.0);
+    // A bad view is refused naming the field.
+    AlignedViewSpec bad = spec;
+    bad.cell_w = 7;
+    EXPECT_FALSE(pca->set_stairs_view(bad, view_pca(spec, rng), 1.0));
+    std::filesystem::remove_all(dir);
+}
+
+TEST(AlignedView, TheShippedMembersReadALongerBlocksPrefixBitForBit) {
+    auto b = ModelBundle::load(resource_path("models/obstacles"));
+    if (!b) GTEST_SKIP() << b.error().what();
+    EXPECT_FALSE(b->pca.has_stairs_view());
+    const int e = b->svm.stage2_extra();
+    ASSERT_GT(e, 0);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<float> g(0.f, 1.f);
+    const cv::Mat sv = b->svm.wall_stage()->getSupportVectors();
+    std::vector<cv::Mat> rows, blocks, longer;
+    for (int i = 0; i < 29; ++i) {
+        cv::Mat r = sv.row(i * 17 % sv.rows).clone();
+        for (int k = 0; k < r.cols; ++k) r.at<float>(k) += 0.2f * g(rng);
+        rows.push_back(r);
+        cv::Mat bl(1, e + 50, CV_32F);
+        for (int k = 0; k < bl.cols; ++k) bl.at<float>(k) = 0.5f * g(rng);
+        longer.push_back(bl);
+        blocks.push_back(bl.colRange(0, e).clone());
+    }
+    const auto want = b->svm.predict_batch(rows, [&](int i) { return blocks[static_cast<std::size_t>(i)]; });
+    const auto got = b->svm.predict_batch(rows, [&](int i) { return longer[static_cast<std::size_t>(i)]; });
+    int stage2 = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(got[i].cls, want[i].cls) << i;
+        EXPECT_EQ(got[i].stairs_margin, want[i].stairs_margin) << i;
+        stage2 += want[i].reached_stage2;
+    }
+    EXPECT_GT(stage2, 0);
+}
+
+}  // namespace
+}  // namespace ers::recognition
