@@ -15,6 +15,7 @@
 #include "command.hpp"
 #include "options.hpp"
 #include "pipeline/recognition_evaluation.hpp"
+#include "pipeline/sim_camera_view.hpp"
 #include "recognition/aligned_view.hpp"
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
@@ -26,6 +27,12 @@ namespace {
 
 using namespace ers;
 using recognition::ObstacleClass;
+
+// The share of the smaller of two boxes that lies in both.
+double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
+    const double s = std::min(a.area(), b.area());
+    return s > 0 ? (a & b).area() / s : 0.0;
+}
 
 std::vector<int> int_list(const std::string& s) {
     std::vector<int> out;
@@ -49,6 +56,9 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
     auto& frames = opts.add_int("frames", 60, "frames per stream");
     auto& jitter =
         opts.add_int("jitter", 2, "extra jittered squares per training frame (scale 0.9-1.3, shift)");
+    auto& detections = opts.add_int("detections", 0,
+                                    "also train on up to N of the bundle's cascade detections per frame "
+                                    "(those covering >= 0.5 of the truth or it of them)");
     auto& components = opts.add_int("components", 50, "PCA components of the view");
     auto& width = opts.add_int("width", 96, "view width");
     auto& height = opts.add_int("height", 32, "view height");
@@ -63,8 +73,8 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
                                         "that their variance is this times the bundle's PCA features'");
     auto& write_bundle = opts.add_string(
         "write-bundle", "",
-        "with --with-bundle-features: copy --models here, add the view to pca.yml and the SVM as the next "
-        "svm-stairs-N.yml (or as svm-stairs-K.yml with --member K)");
+        "copy --models here and add the view to pca.yml and the SVM: svm-stairs-view.yml (the view alone), "
+        "or with --with-bundle-features the next svm-stairs-N.yml (svm-stairs-K.yml with --member K)");
     auto& member =
         opts.add_int("member", 0, "with --write-bundle: replace svm-stairs-K.yml (0: a new member)");
     auto& threads = opts.add_int("threads", 1, "threads for the training frames");
@@ -112,6 +122,16 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
         if (f.cls != ObstacleClass::Stairs && f.cls != ObstacleClass::Slope) continue;
         if (f.roi.area() <= 0) continue;
         const cv::Rect base = recognition::context_square(f.roi, f.image.size());
+        if (detections > 0) {
+            int taken = 0;
+            for (const auto& d : rec->detect(f.image)) {
+                if (overlap_of_smaller(d.box, f.roi) < 0.5) continue;
+                views.push_back(recognition::aligned_view_vector(f.image, d.box, spec));
+                if (with_bundle) extra.push_back(bundle_row(f.image, d.box));
+                labels.push_back(f.cls == ObstacleClass::Stairs ? 0 : 1);
+                if (++taken == detections) break;
+            }
+        }
         for (int j = 0; j <= jitter; ++j) {
             cv::Rect sq = base;
             if (j > 0) {
@@ -126,10 +146,6 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
         }
     }
     std::cerr << "stage2-view: " << views.rows << " training rows of " << views.cols << " values\n";
-    if (!write_bundle.empty() && !with_bundle) {
-        std::cerr << "ers eval stage2-view: --write-bundle needs --with-bundle-features\n";
-        return 2;
-    }
     cv::PCA pca(views, cv::Mat(), cv::PCA::DATA_AS_ROW, components);
     cv::Mat x = pca.project(views);
     double scale = 1.0;
@@ -177,15 +193,20 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
             std::cerr << "ers eval stage2-view: " << st.error().what() << "\n";
             return 2;
         }
+        std::string mp;
         int k = member;
-        if (k <= 0)
+        if (!with_bundle) {  // the view alone: svm-stairs-view.yml
+            mp = recognition::bundle_path(write_bundle, recognition::bundle_file::kSvmStairsView);
+        } else if (k <= 0) {
             for (k = 1; fs::exists(recognition::bundle_path(
                      write_bundle,
                      recognition::bundle_file::kSvmStairsMemberPrefix + std::to_string(k) + ".yml"));
                  ++k) {
             }
-        const std::string mp = recognition::bundle_path(
-            write_bundle, recognition::bundle_file::kSvmStairsMemberPrefix + std::to_string(k) + ".yml");
+        }
+        if (mp.empty())
+            mp = recognition::bundle_path(
+                write_bundle, recognition::bundle_file::kSvmStairsMemberPrefix + std::to_string(k) + ".yml");
         svm->save(mp);
         std::cerr << "stage2-view: wrote " << mp << " and the view into pca.yml\n";
     }
@@ -194,7 +215,8 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
     const char* scen[] = {"slope-ahead", "stairs-ahead"};
     const ObstacleClass cls[] = {ObstacleClass::Slope, ObstacleClass::Stairs};
     for (int seed : int_list(seeds)) {
-        int tot_f[2] = {0, 0}, tot_v[2] = {0, 0}, tot_b[2] = {0, 0}, tot_2[2] = {0, 0};
+        int tot_f[2] = {0, 0}, tot_v[2] = {0, 0}, tot_b[2] = {0, 0}, tot_2[2] = {0, 0}, tot_d[2] = {0, 0},
+            tot_dv[2] = {0, 0}, tot_d2[2] = {0, 0};
         for (int c = 0; c < 2; ++c)
             for (int i = 0; i < streams; ++i) {
                 const std::uint64_t s = 900000000ull + static_cast<std::uint64_t>(seed) * 1000ull +
@@ -202,7 +224,8 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
                 auto sc = sim::load_scenario(scen[c], s);
                 if (!sc) continue;
                 sim::SimulatedRobot robot(std::move(*sc), {320, 240}, s);
-                int nf = 0, nv = 0, nb = 0, n2 = 0;
+                pipeline::SimCameraView cams(robot);
+                int nf = 0, nv = 0, nb = 0, n2 = 0, nd = 0, ndv = 0, nd2 = 0;
                 double iou = 0;
                 for (int k = 0; k < frames; ++k) {
                     auto fr = robot.next_frame();
@@ -224,6 +247,20 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
                     if (with_bundle) cv::hconcat(bundle_row(grey, sq), row, row);
                     const int lab = static_cast<int>(svm->predict(row));
                     if ((lab == 0) == (cls[c] == ObstacleClass::Stairs)) ++nv;
+                    // The first cascade detection on the truth (as the recogniser's walk would meet it).
+                    for (const auto& d : rec->detect(grey, cams.at(fr.truth.t))) {
+                        if (overlap_of_smaller(d.box, roi) < 0.5) continue;
+                        ++nd;
+                        cv::Mat dr = pca.project(recognition::aligned_view_vector(grey, d.box, spec)) * scale;
+                        if (with_bundle) cv::hconcat(bundle_row(grey, d.box), dr, dr);
+                        if ((static_cast<int>(svm->predict(dr)) == 0) == (cls[c] == ObstacleClass::Stairs))
+                            ++ndv;
+                        const cv::Mat f = bundle->pca.project(bundle->pca.vector_of(grey, d.box));
+                        const double m2 =
+                            bundle->svm.stage2_margin(f, bundle->pca.stairs_features(grey, d.box));
+                        if ((m2 > 0) == (cls[c] == ObstacleClass::Stairs)) ++nd2;
+                        break;
+                    }
                     const cv::Rect band = recognition::obstacle_band(grey, sq);
                     const int a0 = std::max(band.y, roi.y),
                               a1 = std::min(band.y + band.height, roi.y + roi.height);
@@ -235,14 +272,19 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
                 tot_v[c] += nv;
                 tot_b[c] += nb;
                 tot_2[c] += n2;
+                tot_d[c] += nd;
+                tot_dv[c] += ndv;
+                tot_d2[c] += nd2;
                 char line[200];
-                std::snprintf(line, sizeof line, "| %s %llu | %d | %d | %d | %d | %.2f |\n", scen[c],
-                              static_cast<unsigned long long>(s), nf, nv, n2, nb, nf ? iou / nf : 0.0);
+                std::snprintf(line, sizeof line, "| %s %llu | %d | %d | %d | %d | %.2f | %d | %d | %d |\n",
+                              scen[c], static_cast<unsigned long long>(s), nf, nv, n2, nb,
+                              nf ? iou / nf : 0.0, nd, ndv, nd2);
                 std::cout << line << std::flush;
             }
         for (int c = 0; c < 2; ++c)
             std::cout << "| seed " << seed << " " << scen[c] << " | " << tot_f[c] << " | " << tot_v[c]
-                      << " | " << tot_2[c] << " | " << tot_b[c] << " | |\n";
+                      << " | " << tot_2[c] << " | " << tot_b[c] << " | | " << tot_d[c] << " | " << tot_dv[c]
+                      << " | " << tot_d2[c] << " |\n";
     }
     return 0;
 }

@@ -536,10 +536,20 @@ std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
     };
     add(stairs_margin_);
     for (const SvmMargin& mg : member_margins_) add(mg);
+    if (!view_members_.empty()) {  // session 21: each reads its slice of the block
+        std::vector<const float*> xv(climb.size());
+        for (std::size_t v = 0; v < view_members_.size(); ++v) {
+            for (int j = 0; j < k; ++j)
+                xv[static_cast<std::size_t>(j)] = x2[static_cast<std::size_t>(j)] + d1 + view_offsets_[v];
+            view_member_margins_[v].margins(xv.data(), k, mm.data());
+            for (int j = 0; j < k; ++j) sum[static_cast<std::size_t>(j)] += mm[static_cast<std::size_t>(j)];
+        }
+    }
+    const std::size_t others = members_.size() + view_members_.size();
     for (int j = 0; j < k; ++j) {
         Decision& d = out[static_cast<std::size_t>(climb[static_cast<std::size_t>(j)])];
         const double s = sum[static_cast<std::size_t>(j)];
-        d.stairs_margin = members_.empty() ? s : s / static_cast<double>(members_.size() + 1);
+        d.stairs_margin = others == 0 ? s : s / static_cast<double>(others + 1);
         d.cls = d.stairs_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
     }
     return out;
@@ -564,7 +574,13 @@ double HierarchicalSvm::stage2_margin(const cv::Mat& row, const cv::Mat& stage2_
         mg.margins(&x, 1, &m);
         s += m;
     }
-    return members_.empty() ? s : s / static_cast<double>(members_.size() + 1);
+    for (std::size_t v = 0; v < view_members_.size(); ++v) {
+        const float* xv = x + d1 + view_offsets_[v];
+        view_member_margins_[v].margins(&xv, 1, &m);
+        s += m;
+    }
+    const std::size_t others = members_.size() + view_members_.size();
+    return others == 0 ? s : s / static_cast<double>(others + 1);
 }
 
 void HierarchicalSvm::make_margins() {
@@ -572,6 +588,8 @@ void HierarchicalSvm::make_margins() {
     stairs_margin_ = SvmMargin(stairs_, path_);
     member_margins_.clear();
     for (const auto& m : members_) member_margins_.emplace_back(m, path_);
+    view_member_margins_.clear();
+    for (const auto& m : view_members_) view_member_margins_.emplace_back(m, path_);
     wall_member_margins_.clear();
     for (const auto& m : wall_members_) wall_member_margins_.emplace_back(m, path_);
 }
@@ -584,7 +602,18 @@ void HierarchicalSvm::set_svm_path(SvmPath path) {
 int HierarchicalSvm::stage2_extra() const {
     int e = 0;
     for (int x : stage2_extras()) e = std::max(e, x);
+    for (std::size_t v = 0; v < view_members_.size(); ++v)
+        e = std::max(e, view_offsets_[v] + view_members_[v]->getVarCount());
     return e;
+}
+
+Status HierarchicalSvm::add_stairs_view_member(const cv::Ptr<cv::ml::SVM>& svm, int offset) {
+    if (!wall_ || !svm || !svm->isTrained() || offset < 0)
+        return Error{"no stage 1, an untrained SVM or a negative offset", "svm"};
+    view_members_.push_back(svm);
+    view_offsets_.push_back(offset);
+    make_margins();
+    return {};
 }
 
 std::vector<int> HierarchicalSvm::stage2_extras() const {

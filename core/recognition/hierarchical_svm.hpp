@@ -125,14 +125,22 @@ class HierarchicalSvm {
     /// Session 21 (diagnostics): stage 2's decision value for a row whatever stage 1 says (the mean over
     /// its SVMs, as predict_batch makes it; block as there).
     double stage2_margin(const cv::Mat& row, const cv::Mat& stage2_block) const;
-    /// Values stage 2 reads after the PCA features (0: none): the most any of its SVMs reads.
+    /// Values stage 2 reads after the PCA features (0: none): the most any of its SVMs reads (a view
+    /// member: its offset plus its inputs).
     int stage2_extra() const;
     /// Session 10: another stage-2 SVM (reading the PCA features, or them and the block); stage 2 then
     /// decides on the mean decision value of svm-stairs.yml's SVM and these. Errors: fewer inputs than
     /// stage 1's.
     Status add_stairs_member(const cv::Ptr<cv::ml::SVM>& svm);
-    /// Stage 2's SVMs: svm-stairs.yml's first, then the members.
-    int stairs_members() const { return stairs_ ? 1 + static_cast<int>(members_.size()) : 0; }
+    /// Session 21: a stage-2 SVM that reads only the block's values [offset, offset + its inputs) (the
+    /// aligned view's components after the row profile), not the PCA features: it joins the mean as the
+    /// members do. Errors: no stage 1, an untrained SVM, a negative offset.
+    Status add_stairs_view_member(const cv::Ptr<cv::ml::SVM>& svm, int offset);
+    int stairs_view_members() const { return static_cast<int>(view_members_.size()); }
+    /// Stage 2's SVMs: svm-stairs.yml's first, then the members (view members included).
+    int stairs_members() const {
+        return stairs_ ? 1 + static_cast<int>(members_.size() + view_members_.size()) : 0;
+    }
     /// Session 20: another stage-1 SVM on the same PCA features (stage 2's ensemble, for wall against
     /// climbable: members trained on other data seeds); stage 1 then decides on the mean decision value of
     /// svm-wall.yml's SVM and these. Without members stage 1 is svm-wall.yml's margin, bit for bit.
@@ -168,6 +176,9 @@ class HierarchicalSvm {
     SvmMargin wall_margin_, stairs_margin_;      // their predict(RAW_OUTPUT), bit for bit
     std::vector<cv::Ptr<cv::ml::SVM>> members_;  // more stage-2 SVMs (session 10)
     std::vector<SvmMargin> member_margins_;
+    std::vector<cv::Ptr<cv::ml::SVM>> view_members_;  // stage-2 SVMs on a slice of the block (session 21)
+    std::vector<SvmMargin> view_member_margins_;
+    std::vector<int> view_offsets_;
     std::vector<cv::Ptr<cv::ml::SVM>> wall_members_;  // more stage-1 SVMs (session 20)
     std::vector<SvmMargin> wall_member_margins_;
     SvmPath path_ = default_svm_path();

@@ -56,6 +56,17 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
                                [&](const cv::Ptr<cv::ml::SVM>& m) { return b.svm.add_wall_member(m); });
         !st)
         return st.error();
+    if (const std::string vp = bundle_path(dir, bundle_file::kSvmStairsView); std::filesystem::exists(vp)) {
+        auto view = load_svm_file(vp);  // session 21
+        if (!view) return view.error();
+        if (!b.pca.has_stairs_view() || (*view)->getVarCount() != b.pca.stairs_view_components())
+            return Error{"the view SVM reads " + std::to_string((*view)->getVarCount()) +
+                             " values but pca.yml's aligned view gives " +
+                             std::to_string(b.pca.stairs_view_components()),
+                         vp};
+        if (auto st = b.svm.add_stairs_view_member(*view, b.pca.stairs_profile_spec().size()); !st)
+            return Error{st.error().message, vp};
+    }
     {  // session 10's stage-2 block: each stage-2 SVM reads none of it or all of it
         const std::vector<int> extras = b.svm.stage2_extras();
         for (std::size_t k = 0; k < extras.size(); ++k)

@@ -29,6 +29,9 @@ inline constexpr const char* kSvmStairsMemberPrefix = "svm-stairs-";
 /// Optional (session 20): more stage-1 SVMs, svm-wall-1.yml, svm-wall-2.yml, ... (the same numbering); stage
 /// 1 decides on the mean of their decision values and svm-wall.yml's. None: svm-wall.yml alone, as before.
 inline constexpr const char* kSvmWallMemberPrefix = "svm-wall-";
+/// Optional (session 21): a stage-2 SVM on the aligned view's components alone (pca.yml's stairs_view_*
+/// block, after the row profile); it joins stage 2's mean. Needs the view in pca.yml.
+inline constexpr const char* kSvmStairsView = "svm-stairs-view.yml";
 inline constexpr const char* kPcaObject = "pca-object.yml";  // optional: the verifier's own PCA (session 8)
 }  // namespace bundle_file
 

@@ -150,5 +150,53 @@ TEST(AlignedView, TheShippedMembersReadALongerBlocksPrefixBitForBit) {
     EXPECT_GT(stage2, 0);
 }
 
+// A view member reads only its slice of the block and joins stage 2's mean: (sum of the others + its margin)
+// / (members + 1); the others read the prefix as before.
+TEST(AlignedView, AViewMemberJoinsStageTwoOnItsSliceOfTheBlock) {
+    auto b = ModelBundle::load(resource_path("models/obstacles"));
+    if (!b) GTEST_SKIP() << b.error().what();
+    const int e = b->svm.stage2_extra(), n = b->svm.stairs_members(), k = 6;
+    std::mt19937_64 rng(8);
+    std::normal_distribution<float> g(0.f, 1.f);
+    cv::Mat x(60, k, CV_32F), y(60, 1, CV_32S);
+    for (int i = 0; i < x.rows; ++i) {
+        y.at<int>(i) = i % 2;
+        for (int c = 0; c < k; ++c) x.at<float>(i, c) = g(rng) + (i % 2 == 0 ? 1.f : -1.f);
+    }
+    auto view = cv::ml::SVM::create();
+    view->setKernel(cv::ml::SVM::RBF);
+    view->setC(1.0);
+    view->setGamma(0.5);
+    view->train(x, cv::ml::ROW_SAMPLE, y);
+    HierarchicalSvm with = b->svm;
+    ASSERT_TRUE(with.add_stairs_view_member(view, e));
+    EXPECT_EQ(with.stairs_members(), n + 1);
+    EXPECT_EQ(with.stage2_extra(), e + k);
+    EXPECT_FALSE(with.add_stairs_view_member(view, -1));
+    const cv::Mat sv = b->svm.wall_stage()->getSupportVectors();
+    std::vector<cv::Mat> rows, blocks;
+    for (int i = 0; i < 23; ++i) {
+        cv::Mat r = sv.row(i * 29 % sv.rows).clone();
+        rows.push_back(r);
+        cv::Mat bl(1, e + k, CV_32F);
+        for (int c = 0; c < bl.cols; ++c) bl.at<float>(c) = 0.5f * g(rng);
+        blocks.push_back(bl);
+    }
+    const SvmMargin vm(view);
+    const auto got = with.predict_batch(rows, [&](int i) { return blocks[static_cast<std::size_t>(i)]; });
+    int stage2 = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const double before = b->svm.stage2_margin(rows[i], blocks[i].colRange(0, e).clone());
+        const double v = vm(blocks[i].colRange(e, e + k).clone());
+        const double want = (before * n + v) / (n + 1);
+        EXPECT_DOUBLE_EQ(with.stage2_margin(rows[i], blocks[i]), want) << i;
+        if (got[i].reached_stage2) {
+            ++stage2;
+            EXPECT_DOUBLE_EQ(got[i].stairs_margin, want) << i;
+        }
+    }
+    EXPECT_GT(stage2, 0);
+}
+
 }  // namespace
 }  // namespace ers::recognition
