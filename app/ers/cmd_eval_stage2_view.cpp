@@ -64,6 +64,7 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
     auto& height = opts.add_int("height", 32, "view height");
     auto& cell_w = opts.add_int("cell-w", 8, "HOG cell width");
     auto& cell_h = opts.add_int("cell-h", 4, "HOG cell height");
+    auto& align_columns = opts.add_flag("align-columns", "cut the view to the obstacle's columns too");
     auto& signed_bins = opts.add_flag("signed", "signed orientations (18 bins over 360)");
     auto& with_bundle = opts.add_flag("with-bundle-features",
                                       "the SVM reads the bundle's stage-2 row (PCA features + its stairs "
@@ -85,6 +86,7 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
     spec.height = height;
     spec.cell_w = cell_w;
     spec.cell_h = cell_h;
+    spec.align_columns = align_columns;
     if (signed_bins) {
         spec.signed_orientation = true;
         spec.bins = 18;

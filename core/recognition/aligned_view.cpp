@@ -116,6 +116,84 @@ cv::Rect obstacle_band(const cv::Mat& image, const cv::Rect& box) {
     return {b.x, b.y + top, b.width, bottom - top + 1};
 }
 
+cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band) {
+    const cv::Mat grey = grey_of(image);
+    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    const cv::Rect bd = band & b;
+    if (bd.width < 8 || bd.height < 2) return bd;
+    const int strip = std::max(3, bd.height / 3);
+    cv::Rect floor(bd.x, bd.y + bd.height + 2, bd.width, strip);
+    floor &= b;
+    if (floor.height < 3) floor = cv::Rect(bd.x, bd.y - 2 - strip, bd.width, strip) & b;
+    if (floor.height < 3) return bd;
+    const int n = bd.width;
+    auto column_stats = [&](const cv::Rect& r, std::vector<double>& m, std::vector<double>& g) {
+        m.assign(static_cast<std::size_t>(n), 0.0);
+        g.assign(static_cast<std::size_t>(n), 0.0);
+        for (int y = r.y; y < r.y + r.height; ++y) {
+            const uchar* p = grey.ptr<uchar>(y);
+            const uchar* up = grey.ptr<uchar>(std::max(y - 1, 0));
+            const uchar* dn = grey.ptr<uchar>(std::min(y + 1, grey.rows - 1));
+            for (int x = 0; x < n; ++x) {
+                m[static_cast<std::size_t>(x)] += p[bd.x + x];
+                g[static_cast<std::size_t>(x)] += std::abs(static_cast<int>(dn[bd.x + x]) - up[bd.x + x]);
+            }
+        }
+        for (int x = 0; x < n; ++x) {
+            m[static_cast<std::size_t>(x)] /= r.height;
+            g[static_cast<std::size_t>(x)] /= r.height;
+        }
+    };
+    std::vector<double> mb, gb, mf, gf;
+    column_stats(bd, mb, gb);
+    column_stats(floor, mf, gf);
+    auto spread = [](const std::vector<double>& v) {
+        double mu = 0, s2 = 0;
+        for (double x : v) mu += x;
+        mu /= static_cast<double>(v.size());
+        for (double x : v) s2 += (x - mu) * (x - mu);
+        return std::sqrt(s2 / static_cast<double>(v.size())) + 1.0;
+    };
+    std::vector<double> all_m = mb, all_g = gb;
+    all_m.insert(all_m.end(), mf.begin(), mf.end());
+    all_g.insert(all_g.end(), gf.begin(), gf.end());
+    const double sm = spread(all_m), sg = spread(all_g);
+    std::vector<double> raw(static_cast<std::size_t>(n)), o(static_cast<std::size_t>(n));
+    for (int x = 0; x < n; ++x) {
+        const auto i = static_cast<std::size_t>(x);
+        raw[i] = std::abs(mb[i] - mf[i]) / sm + std::abs(gb[i] - gf[i]) / sg;
+    }
+    for (int x = 0; x < n; ++x) {
+        double s = 0;
+        int c = 0;
+        for (int d = -2; d <= 2; ++d)
+            if (x + d >= 0 && x + d < n) s += raw[static_cast<std::size_t>(x + d)], ++c;
+        o[static_cast<std::size_t>(x)] = s / c;
+    }
+    const int lo = static_cast<int>(0.3 * n), hi = static_cast<int>(std::ceil(0.7 * n));
+    int best = lo;
+    for (int x = lo; x < hi; ++x)
+        if (o[static_cast<std::size_t>(x)] > o[static_cast<std::size_t>(best)]) best = x;
+    const double t = 0.3 * o[static_cast<std::size_t>(best)];
+    if (o[static_cast<std::size_t>(best)] <= 1e-3) return bd;
+    auto grow = [&](int dir) {
+        int edge = best, gap = 0;
+        for (int x = best + dir; x >= 0 && x < n; x += dir) {
+            if (o[static_cast<std::size_t>(x)] >= t) {
+                edge = x;
+                gap = 0;
+            } else if (++gap > 4) {
+                break;
+            }
+        }
+        return edge;
+    };
+    const int left = grow(-1), right = grow(+1);
+    if (right - left + 1 < 0.3 * b.width) return bd;
+    const int pad = static_cast<int>(std::lround(0.05 * b.width));
+    return cv::Rect(bd.x + left - pad, bd.y, right - left + 1 + 2 * pad, bd.height) & b;
+}
+
 cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const AlignedViewSpec& spec) {
     const int size = spec.size();
     cv::Mat out = cv::Mat::zeros(1, std::max(size, 1), CV_32F);
@@ -125,7 +203,11 @@ cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const Ali
     if (b.width < 8 || b.height < 8) return out;
     const cv::Rect band = obstacle_band(grey, b);
     const int pad = static_cast<int>(std::lround(spec.pad * band.height));
-    const cv::Rect r = cv::Rect(band.x, band.y - pad, band.width, band.height + 2 * pad) & b;
+    cv::Rect r = cv::Rect(band.x, band.y - pad, band.width, band.height + 2 * pad) & b;
+    if (spec.align_columns) {
+        const cv::Rect cols = obstacle_columns(grey, b, band);
+        r = cv::Rect(cols.x, r.y, cols.width, r.height) & b;
+    }
     if (r.width < 2 || r.height < 2) return out;
     cv::Mat view;
     const bool shrink = r.width >= spec.width && r.height >= spec.height;

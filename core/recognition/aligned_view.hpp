@@ -20,6 +20,8 @@ struct AlignedViewSpec {
     bool signed_orientation = false;  // a bright-above-dark edge is not a dark-above-bright one
     /// The band's rows are padded by this fraction of its height on each side (the nosing and foot edges).
     double pad = 0.15;
+    /// true: the view is also cut to the obstacle's columns (obstacle_columns); false: the box's width.
+    bool align_columns = false;
     int size() const;
     /// An error text when cv::HOGDescriptor cannot take the geometry, else empty.
     std::string check() const;
@@ -34,7 +36,15 @@ struct AlignedViewSpec {
 /// (a flat box, or an obstacle of the floor's look) falls back to the box's rows [0.3, 0.7].
 cv::Rect obstacle_band(const cv::Mat& grey, const cv::Rect& box);
 
-/// The HOG of obstacle_band(grey, box) padded by spec.pad (clipped to the box), resampled to spec's
+/// The obstacle's columns inside `band` (obstacle_band's) of `box`: per column the mean brightness and mean
+/// vertical-gradient magnitude over the band's rows against the same over a strip of floor just below it
+/// (above it when the band reaches the box's foot), scaled by their spread; the span grows from the
+/// best-scoring column of the middle [0.3, 0.7] while columns score >= 0.3 x that (gaps of up to 4 bridged),
+/// padded by 5 % of the box width. Under 0.3 of the box wide: the band itself.
+cv::Rect obstacle_columns(const cv::Mat& grey, const cv::Rect& box, const cv::Rect& band);
+
+/// The HOG of obstacle_band(grey, box) padded by spec.pad (clipped to the box; with spec.align_columns cut to
+/// obstacle_columns), resampled to spec's
 /// width x height (area interpolation shrinking, linear growing), as one CV_32F row of spec.size() values;
 /// a box under 8 x 8 pixels after clipping gives zeros. grey: CV_8UC1 (BGR is converted).
 cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const AlignedViewSpec& spec);

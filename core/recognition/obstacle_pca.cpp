@@ -258,6 +258,7 @@ Status ObstaclePca::save(const std::string& path) const {
             fs << "stairs_profile_side" << std::vector<double>{profile_.side_out, profile_.side_in};
         if (profile_.has_bands()) fs << "stairs_profile_bands" << 1;  // session 13 (absent: none)
         if (profile_.has_extra()) fs << "stairs_profile_extra_weight" << profile_side_weight_;
+        if (has_stairs_view() && view_.align_columns) fs << "stairs_view_columns" << 1;
         if (has_stairs_view())  // session 21 (absent: no aligned view)
             fs << "stairs_view_size" << std::vector<int>{view_.width, view_.height} << "stairs_view_cell"
                << std::vector<int>{view_.cell_w, view_.cell_h} << "stairs_view_bins" << view_.bins
@@ -383,6 +384,7 @@ Result<ObstaclePca> ObstaclePca::load(const std::string& path) {
             vs.cell_h = cell[1];
             vs.bins = static_cast<int>(fs["stairs_view_bins"]);
             vs.signed_orientation = flag("stairs_view_signed", false);
+            vs.align_columns = flag("stairs_view_columns", false);
             double scale = 1.0;
             if (!real("stairs_view_pad", vs.pad) || !real("stairs_view_scale", scale))
                 return Error{"fields 'stairs_view_pad' / 'stairs_view_scale' must be numbers", path};

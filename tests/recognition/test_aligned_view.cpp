@@ -44,6 +44,25 @@ TEST(AlignedView, BandFindsTheObstacleRowsWhereverTheySit) {
     }
 }
 
+TEST(AlignedView, ColumnsFindTheObstacleSpanInsideTheBand) {
+    std::mt19937_64 rng(9);
+    cv::Mat img = testing::noise_image({240, 200}, rng, 90, 8);
+    for (int y = 70; y < 110; ++y)
+        for (int x = 80; x < 150; ++x)
+            img.at<uchar>(y, x) =
+                cv::saturate_cast<uchar>(img.at<uchar>(y, x) + ((y - 70) / 8 % 2 ? 50 : 90));
+    const cv::Rect band = obstacle_band(img, kBox);
+    const cv::Rect cols = obstacle_columns(img, kBox, band);
+    const int pad = 7;  // 5 % of the box width
+    EXPECT_NEAR(cols.x, 80 - pad, 3);
+    EXPECT_NEAR(cols.x + cols.width, 150 + pad, 3);
+    EXPECT_EQ(cols.y, band.y);
+    EXPECT_EQ(cols.height, band.height);
+    // A band of the floor's look: the band itself.
+    const cv::Mat flat = testing::noise_image({240, 200}, rng, 90, 0);
+    EXPECT_EQ(obstacle_columns(flat, kBox, band), band);
+}
+
 TEST(AlignedView, FlatBoxFallsBackToItsMiddleRows) {
     std::mt19937_64 rng(4);
     const cv::Mat img = testing::noise_image({240, 200}, rng, 90, 0);
