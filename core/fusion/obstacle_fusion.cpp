@@ -10,6 +10,9 @@ namespace ers::fusion {
 bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on) {
     if (name == "stairs_over_slope") return p.stairs_over_slope = on, true;
     if (name == "slope_over_stairs") return p.slope_over_stairs = on, true;
+    if (name == "box_floor_point") return p.box_floor_point_walk_m = on ? 0.15 : 0.0, true;
+    // The box base's floor-line test (BoxBaseParams::line_gap_px; off: the search before session 20).
+    if (name == "box_line_test") return p.box_base.line_gap_px = on ? BoxBaseParams{}.line_gap_px : 0, true;
     return false;
 }
 
@@ -44,12 +47,14 @@ void ObstacleFusion::reset() {
     step_times_.clear();
     has_step_count_ = false;
     odometry_speed_ = kNaN;
+    walked_t_ = kNaN;
 }
 
 void ObstacleFusion::forget_track() {
     filter_.reset();
     camera_disagreements_ = 0;
     camera_readings_ = 0;
+    floor_points_.clear();
     history_.clear();
     stair_frames_ = 0;
     probe_frames_ = 0;
@@ -229,6 +234,62 @@ StairEstimate ObstacleFusion::fit_stairs(const ObstacleFusionInput& in, const cv
     return s;
 }
 
+bool ObstacleFusion::latest_walking(const ObstacleFusionInput& in) {
+    const Telemetry* latest = in.telemetry.empty() ? in.latest_telemetry : &in.telemetry.back();
+    return latest && latest->walking;
+}
+
+void ObstacleFusion::follow_floor_points(const ObstacleFusionInput& in, const CameraPose& pose,
+                                         ObstacleClass cls, const std::vector<double>& candidates) {
+    // Slopes only: a wall's range sensors carry its track, and a low flight's noses (stairs-ahead 1: a
+    // riser of 3.5 cm) stay within the tolerance over the walk like floor. Standing (or no cadence yet): no
+    // walk to test against.
+    if (params_.box_floor_point_walk_m <= 0 || cls != ObstacleClass::Slope || params_.stride_m <= 0 ||
+        !latest_walking(in) || !std::isfinite(cadence_hz()))
+        return;
+    // Every candidate is followed as a floor point: it joins the nearest one within the tolerance, or
+    // starts its own; one not seen for box_floor_point_misses frames ends.
+    auto& points = floor_points_;
+    for (FloorPoint& p : points) p.seen = false;
+    const double column = in.roi.x + in.roi.width / 2.0;
+    for (const double row : candidates) {
+        const double d = ground_plane_distance(in.intrinsics, pose, column, row, params_.ground).distance_m;
+        if (!std::isfinite(d)) continue;
+        const double key = d + walked_m_;  // a floor point's distance plus the walk stays the same
+        FloorPoint* best = nullptr;
+        double best_err = params_.box_floor_point_tolerance * d + 0.02;
+        for (FloorPoint& p : points) {
+            const double err = std::abs(key - p.sum_m / p.n);
+            if (!p.seen && err <= best_err) best = &p, best_err = err;
+        }
+        if (!best) {
+            points.push_back({0.0, 0, walked_m_, 0, false, row});
+            best = &points.back();
+        }
+        best->sum_m += key, ++best->n, best->misses = 0, best->seen = true, best->row = row;
+    }
+    points.erase(std::remove_if(points.begin(), points.end(),
+                                [&](FloorPoint& p) {
+                                    if (!p.seen) ++p.misses;
+                                    return p.misses > params_.box_floor_point_misses;
+                                }),
+                 points.end());
+    if (points.size() > 16) points.erase(points.begin(), points.end() - 16);
+}
+
+double ObstacleFusion::floor_beyond_track() const {
+    // A ramp leaves no floor in view beyond its foot: the farthest floor point seen this frame
+    // that held over the walk is the nearest the foot can be (nearer ones may be lines on the floor in
+    // front of it).
+    double row = NAN, farthest = filter_.estimate().distance_m + 0.1;
+    for (const FloorPoint& p : floor_points_) {
+        const double d = p.sum_m / p.n - walked_m_;
+        if (p.seen && walked_m_ - p.walk_start_m >= params_.box_floor_point_walk_m && d > farthest)
+            row = p.row, farthest = d;
+    }
+    return row;
+}
+
 ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     ObstacleFusionOutput out;
     Verdict& v = out.verdict;
@@ -254,6 +315,13 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     while (!step_times_.empty() && step_times_.front().first < in.t - params_.odometry_window_s)
         step_times_.pop_front();
     odometry_speed_ = kNaN;
+    reseeded_ = false;
+    // The walk so far by odometry (box_floor_point_walk_m): stride x cadence while walking.
+    if (std::isfinite(walked_t_) && latest_walking(in) && params_.stride_m > 0) {
+        const double cadence = cadence_hz();
+        if (std::isfinite(cadence)) walked_m_ += params_.stride_m * cadence * (in.t - walked_t_);
+    }
+    walked_t_ = in.t;
 
     if (!in.enabled) {
         out.movers = movers_on_floor(in, pose);  // shown, not acted on: fusion is off
@@ -345,6 +413,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         const std::vector<double> candidates =
             find_base_rows_in_box(in.frame, roi, std::isfinite(far_row) ? far_row : 0.0, params_.box_base);
         if (!candidates.empty()) box_base = candidates.front();
+        out.box_candidates = candidates;
+        follow_floor_points(in, pose, cls, candidates);
         // A wall's face answers the ultrasonic sensor: the base is the lowest candidate it confirms (none:
         // the lowest, the echo may have come off the floor).
         const RangeSensorModel& us = params_.distance.ultrasonic;
@@ -367,8 +437,24 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             // The track says the foot is below the image: the lowest edge in view is one of the obstacle's.
             const double row =
                 image_row_of(in.intrinsics, pose, Eigen::Vector3d(filter_.estimate().distance_m, 0.0, 0.0));
+            out.track_row_px = row;
             if (std::isfinite(row) && row > in.frame.rows + 2.0) base_visible = false;
+            out.box_out_of_view = !base_visible;
+            if (!base_visible && params_.box_floor_point_walk_m > 0) {
+                const double floor_row = floor_beyond_track();
+                if (std::isfinite(floor_row)) {
+                    // Floor in view beyond the track's foot: the track is wrong, it restarts from there.
+                    filter_.reset();
+                    camera_disagreements_ = 0;
+                    camera_readings_ = 0;
+                    reseeded_ = true;
+                    box_base = floor_row;
+                    base_visible = true;
+                }
+            }
         }
+        out.box_reseeded = reseeded_;
+        out.box_base_row_px = box_base;
         if (std::isfinite(box_base)) {
             const int bottom = std::min(in.frame.rows, static_cast<int>(std::ceil(box_base)) + 1);
             const int top = std::min(roi.y, bottom - 8);
@@ -497,7 +583,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         const bool was_initialised = filter_.initialised();
         v.distance = filter_.update(in.t, readings);
         if (params_.clear_geometry_on_restart && filter_.starts() != starts &&
-            (was_initialised || restarted)) {
+            (was_initialised || restarted || reseeded_)) {
             history_.clear();
             geometry_restarted_ = true;
         }

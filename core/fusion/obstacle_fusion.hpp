@@ -49,6 +49,20 @@ struct ObstacleFusionParams {
     bool box_out_of_view_by_track = true;   // RoiKind::Detector: the distance track's prediction puts the
                                             // foot below the image: no camera reading from the box (the
                                             // lowest edge in view is then some upper edge of the obstacle)
+    /// ... but not against the image for long (slopes): while the track puts the foot below the image, a
+    /// base candidate in the box that stays where a floor point would (its distance plus the walk since,
+    /// by odometry, within box_floor_point_tolerance of its distance plus 2 cm) over this much walking is
+    /// floor beyond the track's foot, where a ramp leaves no floor in view: the track restarts from the
+    /// farthest such point. An upper edge at height z closes in h / (h - z) times faster than the walk and
+    /// leaves the tolerance; a standing robot (or no cadence yet) tells nothing. Not for stairs: a low
+    /// flight's noses (stairs-ahead 1, riser 3.5 cm) stay within it like floor, and a wall's range sensors
+    /// carry its track. A track that started on a floor line (slope-ahead 17 without session 20's line
+    /// test: a tile joint that then left the image) otherwise held the foot below the image for 168 frames,
+    /// down to -0.14 m at a true 1.29 m, while the box showed the ramp's foot. 0: off (the default: it
+    /// fired on no run of seeds 1-16 and 33-40 with the line test, docs/fusion.md session 21, fus23).
+    double box_floor_point_walk_m = 0.0;
+    double box_floor_point_tolerance = 0.03;
+    int box_floor_point_misses = 5;  // frames in a row without a candidate there end the floor point
     StairGeometryParams stairs;
     SlopeGeometryParams slope;
     WallGeometryParams wall;
@@ -275,13 +289,19 @@ struct ObstacleFusionOutput {
     double probe_riser_m = kNaN;  // (NaN / 0: none), the stair_* fields above are its too
     double probe_tread_m = kNaN;
     int probe_steps = 0;
-    bool stairs_over_slope = false;  // the recogniser's track said slope, its stair fits a flight
-    bool slope_over_stairs = false;  // the recogniser's track said stairs, its fits a ramp
-    FlightWindow flight;             // the track's stair fits after this frame (flight_window())
+    bool stairs_over_slope = false;      // the recogniser's track said slope, its stair fits a flight
+    bool slope_over_stairs = false;      // the recogniser's track said stairs, its fits a ramp
+    FlightWindow flight;                 // the track's stair fits after this frame (flight_window())
+    std::vector<double> box_candidates;  // RoiKind::Detector: the box's base candidates (rows, lowest first)
+    bool box_reseeded = false;      // RoiKind::Detector: the track restarted from a floor point in the box
+    double box_base_row_px = kNaN;  // RoiKind::Detector: the base the box's search picked (NaN: none) ...
+    bool box_out_of_view = false;   // ... and the track's prediction put the foot below the image
+    double track_row_px = kNaN;     // ... at this row (the track's distance before this frame's update)
 };
 
 /// Sets a boolean switch of `p` by its field's name (the ones measured on and off from the command line:
-/// "stairs_over_slope", "slope_over_stairs"); false: no such switch.
+/// "stairs_over_slope", "slope_over_stairs"; "box_floor_point": box_floor_point_walk_m 0.15 m or 0;
+/// "box_line_test": box_base.line_gap_px as shipped or 0); false: no such switch.
 bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on);
 /// Applies "NAME=on,NAME=off,..." (set_fusion_switch); the first name or value it does not know is returned
 /// in `bad`, and false.
@@ -312,6 +332,13 @@ class ObstacleFusion {
     StairEstimate fit_stairs(const ObstacleFusionInput& in, const cv::Rect& roi, const CameraPose& pose,
                              double distance_m, const StairGeometryParams& sp) const;
     void push_flight(const StairEstimate& s);  // a stair fit into window_holds_a_flight()'s window
+    static bool latest_walking(const ObstacleFusionInput& in);
+    /// box_floor_point_walk_m: follows the box's base candidates as floor points (their distance plus the
+    /// walk); the row of the farthest one seen this frame that held over the walk beyond the track's foot
+    /// (NaN: none).
+    void follow_floor_points(const ObstacleFusionInput& in, const CameraPose& pose, ObstacleClass cls,
+                             const std::vector<double>& candidates);
+    double floor_beyond_track() const;
 
     ObstacleFusionParams params_;
     DistanceFilter filter_;
@@ -325,8 +352,22 @@ class ObstacleFusion {
     double last_seen_t_ = 0.0;                 // ... and the time (seconds)
     ObstacleClass track_majority() const;
     void forget_track();
-    int camera_disagreements_ = 0;     // frames in a row whose box camera reading the track held back
-    int camera_readings_ = 0;          // camera readings the current track took
+    int camera_disagreements_ = 0;  // frames in a row whose box camera reading the track held back
+    int camera_readings_ = 0;       // camera readings the current track took
+    // box_floor_point_walk_m: the walk so far (odometry, metres) and the box's candidates followed as floor
+    // points (the sum of their distance plus the walk when seen, sightings, the walk at the first, misses).
+    double walked_m_ = 0.0;
+    double walked_t_ = kNaN;
+    struct FloorPoint {
+        double sum_m = 0.0;
+        int n = 0;
+        double walk_start_m = 0.0;
+        int misses = 0;
+        bool seen = false;  // this frame
+        double row = 0.0;   // the row it was last seen at
+    };
+    std::vector<FloorPoint> floor_points_;
+    bool reseeded_ = false;            // this frame's track restarted from such a floor point
     int stair_frames_ = 0;             // frames of the current stairs track (stair_fit_every)
     int probe_frames_ = 0;             // frames of the current slope track (stairs_over_slope)
     int stair_fits_ = 0;               // stair fits run (stair_anchor_recheck)

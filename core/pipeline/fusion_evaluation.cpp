@@ -267,6 +267,16 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["flight_inner_edge"] = num(out.flight.inner_edge);
                     j["flight_at_model_end"] = out.flight.steps_at_model_end;
                     j["slope_over_stairs"] = out.slope_over_stairs;
+                    j["box_base_row"] = num(out.box_base_row_px);
+                    {
+                        Json c = Json::array();
+                        for (double row : out.box_candidates) c.push_back(row);
+                        j["box_candidates"] = c;
+                    }
+                    j["box_out_of_view"] = out.box_out_of_view;
+                    j["box_reseeded"] = out.box_reseeded;
+                    j["track_row"] = num(out.track_row_px);
+                    j["d_track"] = num(out.verdict.distance.valid ? out.verdict.distance.distance_m : NAN);
                     j["pitch_err_deg"] = (out.pose.pitch - truth.camera.pitch) * 180.0 / M_PI;
                     j["roll_err_deg"] = (out.pose.roll - truth.camera.roll) * 180.0 / M_PI;
                     j["height_err_m"] = out.pose.position.z() - truth.camera.position.z();
