@@ -241,6 +241,7 @@ bool ObstacleFusion::latest_walking(const ObstacleFusionInput& in) {
 
 void ObstacleFusion::follow_floor_points(const ObstacleFusionInput& in, const CameraPose& pose,
                                          ObstacleClass cls, const std::vector<double>& candidates) {
+    for (FloorPoint& p : floor_points_) p.seen = false;  // floor_beyond_track() looks at this frame's only
     // Slopes only: a wall's range sensors carry its track, and a low flight's noses (stairs-ahead 1: a
     // riser of 3.5 cm) stay within the tolerance over the walk like floor. Standing (or no cadence yet): no
     // walk to test against.
@@ -250,7 +251,6 @@ void ObstacleFusion::follow_floor_points(const ObstacleFusionInput& in, const Ca
     // Every candidate is followed as a floor point: it joins the nearest one within the tolerance, or
     // starts its own; one not seen for box_floor_point_misses frames ends.
     auto& points = floor_points_;
-    for (FloorPoint& p : points) p.seen = false;
     const double column = in.roi.x + in.roi.width / 2.0;
     for (const double row : candidates) {
         const double d = ground_plane_distance(in.intrinsics, pose, column, row, params_.ground).distance_m;

@@ -58,8 +58,10 @@ struct ObstacleFusionParams {
     /// flight's noses (stairs-ahead 1, riser 3.5 cm) stay within it like floor, and a wall's range sensors
     /// carry its track. A track that started on a floor line (slope-ahead 17 without session 20's line
     /// test: a tile joint that then left the image) otherwise held the foot below the image for 168 frames,
-    /// down to -0.14 m at a true 1.29 m, while the box showed the ramp's foot. 0: off (the default: it
-    /// fired on no run of seeds 1-16 and 33-40 with the line test, docs/fusion.md session 21, fus23).
+    /// down to -0.14 m at a true 1.29 m, while the box showed the ramp's foot (with it: from frame 112 on,
+    /// median 81.7 -> 0.8 %, p90 102 -> 86 %). 0: off, the default: with the line test it fires on no open-
+    /// loop run of seeds 1-16 and 33-40, but in the closed loop on flights the recogniser calls a slope
+    /// (stairs-ahead 6: a right track at 0.66 m restarted at 1.26 m; docs/fusion.md session 21, fus23).
     double box_floor_point_walk_m = 0.0;
     double box_floor_point_tolerance = 0.03;
     int box_floor_point_misses = 5;  // frames in a row without a candidate there end the floor point
