@@ -10,6 +10,8 @@ namespace ers::fusion {
 bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on) {
     if (name == "stairs_over_slope") return p.stairs_over_slope = on, true;
     if (name == "slope_over_stairs") return p.slope_over_stairs = on, true;
+    if (name == "drop_ambiguous_stair_fits") return p.drop_ambiguous_stair_fits = on, true;
+    if (name == "drop_stair_fits_on_bound") return p.drop_stair_fits_on_bound = on, true;
     return false;
 }
 
@@ -539,6 +541,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             out.stair_fit = true;
             out.stair_segments = static_cast<int>(s.segments.size());
             out.stair_score = s.score;
+            out.stair_rival_score = s.rival_score;
+            out.stair_ambiguous = s.ambiguous;
             if (s.ok) {
                 out.stair_distance_m = s.distance_m;
                 out.stair_first_riser_hidden = s.first_riser_hidden;
@@ -557,7 +561,14 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 const bool against =
                     std::isfinite(hidden_share) &&
                     (s.first_riser_hidden ? hidden_share < 0.5 : hidden_share > params_.hidden_vote_share);
-                if (!against || !params_.drop_contradicting_stair_fits) {
+                // Nor does a fit that a flight of half or twice its riser explains as well (the lines
+                // across a brick or wooden riser), or one whose riser sits on the grid's lower bound (it
+                // measured nothing): "no estimate" beats a riser off by a whole step.
+                const bool unsure =
+                    (params_.drop_ambiguous_stair_fits && s.ambiguous) ||
+                    (params_.drop_stair_fits_on_bound &&
+                     s.riser_m < params_.stairs.min_riser_m + params_.flight_riser_above_min_m);
+                if ((!against || !params_.drop_contradicting_stair_fits) && !unsure) {
                     g.riser_m = s.riser_m;
                     g.tread_m = s.tread_m;
                     g.steps = s.steps;

@@ -167,6 +167,16 @@ struct ObstacleFusionParams {
     /// against 14 / 16), where the window had the right riser by the time the robot stood at the foot.
     double stair_agreement_share = 0.0;
     double stair_agreement_m = 0.01;
+    /// A stair fit that a flight of half or twice its riser explains about as well (StairEstimate::ambiguous,
+    /// stairs.rival_ratio) gives no riser / tread / steps to the verdict's window. stairs-ahead 5 (brick
+    /// risers with a mortar line across each): the fit alternated between 5 x 5.2 cm and 4 x 11 cm, whose
+    /// noses are the mortar lines, and the window stated 11 cm on 80 % of its frames; on seeds 1-8 every
+    /// fit off by over 1 cm had a rival at >= 0.80 of its score, 33 of 722 right ones on seeds 1-16 and
+    /// 25-32 too (docs/fusion.md, session 21).
+    bool drop_ambiguous_stair_fits = true;
+    /// Nor does one whose riser lies within flight_riser_above_min_m of stairs.min_riser_m (stairs-ahead
+    /// 30, wood grain: 7-8 "steps" of 2.0 cm stated for a 6 x 5.2 cm flight).
+    bool drop_stair_fits_on_bound = true;
     /// The first riser's hidden-foot vote (hidden_vote_share) corrects the base edge only once this many
     /// stair fits voted (0 or 1: from the first). One or two fits of a ramp called stairs said "hidden"
     /// and moved its distance by r / h (evidence bundle, slope-ahead 7). At 3, seeds 1-8: evidence bundle
@@ -268,6 +278,8 @@ struct ObstacleFusionOutput {
     int stair_segments = 0;                 // near-horizontal segments found in the stairs ROI
     SlopeEstimate slope_fit;                // the track's fit_slope() on this frame (every class)
     double stair_score = 0;                 // the stair fit's score over the profile's noise level
+    double stair_rival_score = 0;  // its rival flight's (StairEstimate::rival_score)
+    bool stair_ambiguous = false;  // the rival explained the edges as well: the fit's riser was not used
     double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)
     bool stair_first_riser_hidden = false;  // the stair fit put the base edge on the first nose (this frame)
     double stair_inner_edge = 0;  // the stair fit's inner-edge strength (StairEstimate::inner_edge_grey)

@@ -640,6 +640,47 @@ StairEstimate estimate_stairs(const cv::Mat& frame, const cv::Rect& roi_in, cons
     }
     if (best.score <= 0) return out;
     if (best.score < 2.0 * mean_abs) return out;  // nothing like a flight of steps in the profile
+    // The rival flights: half and twice the riser, any tread, the first riser where the best fit put it.
+    // A line across every riser (a brick course's mortar, wood grain) gives both the same edges: the
+    // flight of twice the riser takes the lines for its noses, the one of half the riser the lines for
+    // every other edge (stairs-ahead 5 and 30). Stops at the first rival within rival_ratio of the best.
+    if (P.rival_ratio > 0) {
+        const double threshold = P.rival_ratio * best.score;
+        double rival = -1;
+        std::vector<double> all_treads;
+        for (double t = P.min_tread_m; t <= P.max_tread_m + 1e-9; t += P.grid_step_m * scale_t)
+            all_treads.push_back(t);
+        for (const double factor : {0.5, 2.0}) {
+            const double rc = factor * best.riser, span = std::max(P.grid_step_m, P.rival_span * rc);
+            for (double r = rc - span; r <= rc + span + 1e-9 && rival < threshold; r += P.grid_step_m) {
+                if (r < P.min_riser_m || r > P.max_riser_m) continue;
+                for (double dd = -0.01; dd <= 0.01 + 1e-9 && rival < threshold; dd += 0.005) {
+                    const double d = best.distance + dd;
+                    if (d <= 0.05) continue;
+                    auto search = [&](auto& self, std::size_t j0, std::size_t j1) -> void {
+                        if (rival >= threshold) return;
+                        if (j1 - j0 > 2) {
+                            if (!flight_may_beat(ev, bounds, d, r, all_treads[j0], all_treads[j1 - 1],
+                                                 threshold, true))
+                                return;
+                            const std::size_t mid = (j0 + j1) / 2;
+                            self(self, j0, mid);
+                            self(self, mid, j1);
+                            return;
+                        }
+                        for (std::size_t j = j0; j < j1 && rival < threshold; ++j) {
+                            int n = 0;
+                            const double sc = score(d, r, all_treads[j], &n);
+                            if (sc > rival) rival = sc, out.rival_riser_m = r;
+                        }
+                    };
+                    search(search, 0, all_treads.size());
+                }
+            }
+        }
+        out.rival_score = rival > 0 ? rival / mean_abs : 0.0;
+        out.ambiguous = rival >= threshold;
+    }
     const int steps = best.edges;
     for (int k = 0; k < steps; ++k) {
         const double x = best.distance + k * best.tread;

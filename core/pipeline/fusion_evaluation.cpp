@@ -246,6 +246,8 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     j["cls_in"] = in.detected ? std::string(ers::to_string(in.cls)) : std::string("none");
                     j["segments"] = out.stair_segments;
                     j["stair_score"] = out.stair_score;
+                    j["stair_rival"] = out.stair_rival_score;
+                    j["stair_ambiguous"] = out.stair_ambiguous;
                     j["slope_fit_deg"] = out.slope_fit.ok ? Json(out.slope_fit.angle_deg) : Json();
                     j["slope_fit_rms_m"] = num(out.slope_fit.height_rms_m);
                     j["slope_fit_sd_deg"] = num(out.slope_fit.sd_deg);

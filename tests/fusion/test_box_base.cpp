@@ -151,3 +151,29 @@ TEST(BoxBase, StairFitOnTheBoxCutAtTheFlightsTop) {
         EXPECT_LT(p90[1], 2.0) << "seed " << seed;  // cm (was 2.39 / 2.96)
     }
 }
+
+// stairs-ahead 5 has brick risers with a mortar line across each: a flight of twice the riser whose noses are
+// those lines fits the edges about as well as the true one (4 x 11 cm against 5 x 5.2 cm), the fit took
+// either from frame to frame and the window stated 11 cm on most frames (riser p90 5.77 cm). A fit whose
+// rival of half or twice its riser scores within 80 % of it now gives no riser (drop_ambiguous_stair_fits):
+// fewer frames have an estimate, the ones that do are right.
+TEST(BoxBase, AmbiguousStairFitsStateNoRiser) {
+    double p90[2] = {0, 0};
+    int n[2] = {0, 0};
+    for (const bool drop : {false, true}) {
+        pipeline::FusionEvaluationParams p;
+        p.scenarios = {"stairs-ahead"};
+        p.seeds = 1;
+        p.first_seed = 5;
+        p.use_recognizer = true;
+        p.fusion.drop_ambiguous_stair_fits = drop;
+        auto e = pipeline::evaluate_fusion(p);
+        ASSERT_TRUE(e) << e.error().what();
+        for (const auto& r : e->rows)
+            if (r.quantity == "riser" && r.obstacle == "stairs" && r.source == "vision")
+                p90[drop] = r.p90, n[drop] = r.n;
+    }
+    EXPECT_GT(p90[0], 5.0) << "the mortar lines no longer mislead the fit";
+    EXPECT_LT(p90[1], 1.0);  // cm (was 5.77)
+    EXPECT_GT(n[1], 50);     // frames with a riser (182 before, 93 after)
+}
