@@ -32,9 +32,10 @@ int run_eval_fusion(const std::vector<std::string>& args) {
         "by-distance", "also print the stairs' signed / absolute errors per 0.25 m of true distance");
     auto& truth_pose = opts.add_flag(
         "truth-pose", "diagnostics: give fusion the simulator's true camera pose instead of the telemetry's");
-    auto& switches = opts.add_string(
-        "fusion-switch", "", "fusion switches NAME=on|off[,...]: stairs_over_slope, slope_over_stairs, "
-        "drop_ambiguous_stair_fits, drop_stair_fits_on_bound");
+    auto& switches =
+        opts.add_string("fusion-switch", "",
+                        "fusion switches NAME=on|off[,...]: stairs_over_slope, slope_over_stairs, "
+                        "drop_ambiguous_stair_fits, drop_stair_fits_on_bound");
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     auto& quick = opts.add_flag("quick", "1 seed x 200 frames per scenario");
     if (int rc = opts.parse(args); rc >= 0) return rc;

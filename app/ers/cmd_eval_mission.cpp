@@ -30,9 +30,10 @@ int run_eval_mission(const std::vector<std::string>& args) {
         "no-range-stop",
         "no stop for an ultrasonic / infrared reading under 0.25 m (DecisionParams::range_stop_m)");
     auto& dump = opts.add_string("dump", "", "also write one JSON line per frame to FILE");
-    auto& switches = opts.add_string(
-        "fusion-switch", "", "fusion switches NAME=on|off[,...]: stairs_over_slope, slope_over_stairs, "
-        "drop_ambiguous_stair_fits, drop_stair_fits_on_bound");
+    auto& switches =
+        opts.add_string("fusion-switch", "",
+                        "fusion switches NAME=on|off[,...]: stairs_over_slope, slope_over_stairs, "
+                        "drop_ambiguous_stair_fits, drop_stair_fits_on_bound");
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 

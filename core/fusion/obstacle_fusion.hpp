@@ -274,13 +274,13 @@ struct ObstacleFusionOutput {
     // pose fusion used, and the stair fit's evidence.
     ObstacleGeometry frame_geometry;
     CameraPose pose;
-    bool stair_fit = false;                 // the stair fit (estimate_stairs) ran on this frame
-    int stair_segments = 0;                 // near-horizontal segments found in the stairs ROI
-    SlopeEstimate slope_fit;                // the track's fit_slope() on this frame (every class)
-    double stair_score = 0;                 // the stair fit's score over the profile's noise level
-    double stair_rival_score = 0;  // its rival flight's (StairEstimate::rival_score)
-    bool stair_ambiguous = false;  // the rival explained the edges as well: the fit's riser was not used
-    double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)
+    bool stair_fit = false;          // the stair fit (estimate_stairs) ran on this frame
+    int stair_segments = 0;          // near-horizontal segments found in the stairs ROI
+    SlopeEstimate slope_fit;         // the track's fit_slope() on this frame (every class)
+    double stair_score = 0;          // the stair fit's score over the profile's noise level
+    double stair_rival_score = 0;    // its rival flight's (StairEstimate::rival_score)
+    bool stair_ambiguous = false;    // the rival explained the edges as well: the fit's riser was not used
+    double stair_distance_m = kNaN;  // first riser as the stair fit placed it (metres)
     bool stair_first_riser_hidden = false;  // the stair fit put the base edge on the first nose (this frame)
     double stair_inner_edge = 0;  // the stair fit's inner-edge strength (StairEstimate::inner_edge_grey)
     bool stair_probe = false;     // the stair fit ran on a slope track (stairs_over_slope); its flight

@@ -44,9 +44,9 @@ struct StairGeometryParams {
                                      // foot and far landing edge cannot outvote its weaker inner edges
     bool hidden_first_riser = true;  // also try flights whose first riser's foot shows no edge (floor and
                                      // riser of one colour): the base edge is then the first nose
-    double edge_interaction_sigma_px = 1.0;     // the edge profile's blur (pixels, 1 sd): each edge is looked
-                                                // for where its blurred peak lies, pushed away by its
-                                                // neighbours of opposite sign (0: at the edge itself)
+    double edge_interaction_sigma_px = 1.0;  // the edge profile's blur (pixels, 1 sd): each edge is looked
+                                             // for where its blurred peak lies, pushed away by its
+                                             // neighbours of opposite sign (0: at the edge itself)
     double rival_ratio = 0.8;  // a fit whose rival flight of half or twice its riser (any tread, the same
                                // first riser) scores at least this share of its score is ambiguous
                                // (StairEstimate::ambiguous; 0: no rival is searched)
@@ -67,11 +67,11 @@ struct StairEstimate {
     double inner_edge_grey = 0;       // median |vertical gradient| at the flight's inner edges (all but
                                       // its first foot and last nose), strongest channel, in grey levels
                                       // per pixel (a clipped value counts as its cap)
-    bool ambiguous = false;   // a rival flight of half or twice the riser explains the edges about as
-                              // well (rival_ratio): either may be the flight, the caller should state
-                              // neither
-    double rival_score = 0;   // the best rival's score (as score; searched up to the first ambiguous one)
-    double rival_riser_m = 0;  // ... its riser
+    bool ambiguous = false;           // a flight of half or twice the riser explains the edges about
+                                      // as well (rival_ratio): either may be it, state neither
+    double rival_score = 0;           // that rival's score (as score; searched up to the first one
+                                      // within rival_ratio)
+    double rival_riser_m = 0;         // ... and its riser
     std::vector<cv::Vec4f> segments;  // near-horizontal segments used (x1, y1, x2, y2), image pixels
     std::vector<double> edge_rows;    // predicted edge rows of the fitted flight (image pixels, ROI centre)
 };

@@ -202,8 +202,10 @@ struct Pipeline::Impl {
             fp.persist_frames = 0;
         }
         if (std::string bad; !fusion::set_fusion_switches(fp, params.fusion_switches, &bad))
-            return Error{"unknown fusion switch (NAME=on|off: stairs_over_slope, slope_over_stairs, "
-                         "drop_ambiguous_stair_fits, drop_stair_fits_on_bound)", bad};
+            return Error{
+                "unknown fusion switch (NAME=on|off: stairs_over_slope, slope_over_stairs, "
+                "drop_ambiguous_stair_fits, drop_stair_fits_on_bound)",
+                bad};
         if (sim) fp.stride_m = sim->robot().scenario().gait.stride_m;  // the robot knows its own gait
         fuser = fusion::ObstacleFusion(fp);
         return {};
