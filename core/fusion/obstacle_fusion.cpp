@@ -325,7 +325,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         double votes = 0;
         for (double h : history_.hidden) votes += h;
         hidden_share = votes / static_cast<double>(history_.hidden.size());
-        const double riser = push_median(history_.riser, kNaN, params_.geometry_window);
+        const double riser = push_median(history_.fit_riser, kNaN, params_.geometry_window);
         const double h = pose.position.z();
         const bool enough = static_cast<int>(history_.hidden.size()) >= params_.hidden_vote_min_fits;
         if (params_.correct_hidden_first_riser && enough && hidden_share > params_.hidden_vote_share &&
@@ -423,8 +423,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         // The flight's foot is below the image, its upper edges are not: with the riser and tread measured
         // while the foot was in view, they place the flight (the distance no longer coasts on the filter's
         // closing speed alone).
-        const double riser = push_median(history_.riser, kNaN, params_.geometry_window);
-        const double tread = push_median(history_.tread, kNaN, params_.geometry_window);
+        const double riser = push_median(history_.fit_riser, kNaN, params_.geometry_window);
+        const double tread = push_median(history_.fit_tread, kNaN, params_.geometry_window);
         if (std::isfinite(riser) && std::isfinite(tread)) {
             const FusedDistance predicted = filter_.predict(in.t);
             const double search = std::clamp(3.0 * predicted.sd_m, 0.03, 0.45 * tread);
@@ -519,6 +519,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
 
     ObstacleGeometry g;
     g.base_row_px = base_row;
+    double fit_riser = kNaN, fit_tread = kNaN;  // this frame's stair fit, stated or not
     const double d = v.distance.valid ? v.distance.distance_m : kNaN;
     if (reported && std::isfinite(d) && have_frame) {
         // The image's geometry needs this frame's ROI; the range sensors' (a slope's angle) does not.
@@ -568,10 +569,14 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                     (params_.drop_ambiguous_stair_fits && s.ambiguous) ||
                     (params_.drop_stair_fits_on_bound &&
                      s.riser_m < params_.stairs.min_riser_m + params_.flight_riser_above_min_m);
-                if ((!against || !params_.drop_contradicting_stair_fits) && !unsure) {
-                    g.riser_m = s.riser_m;
-                    g.tread_m = s.tread_m;
-                    g.steps = s.steps;
+                if (!against || !params_.drop_contradicting_stair_fits) {
+                    fit_riser = s.riser_m;
+                    fit_tread = s.tread_m;
+                    if (!unsure) {
+                        g.riser_m = s.riser_m;
+                        g.tread_m = s.tread_m;
+                        g.steps = s.steps;
+                    }
                 }
                 g.width_m = s.width_m;
             }
@@ -626,6 +631,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     out.frame_geometry = g;
     if (reported) {
         const int n = params_.geometry_window;
+        push_median(history_.fit_riser, fit_riser, n);
+        push_median(history_.fit_tread, fit_tread, n);
         v.geometry.riser_m = push_median(history_.riser, g.riser_m, n);
         v.geometry.tread_m = push_median(history_.tread, g.tread_m, n);
         v.geometry.width_m = push_median(history_.width, g.width_m, n);

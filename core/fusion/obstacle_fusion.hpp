@@ -356,7 +356,11 @@ class ObstacleFusion {
         // Every stair fit of the track, whatever its class then (window_holds_a_flight()).
         std::vector<double> flight_riser, flight_steps, flight_inner_edge, flight_hidden;
         std::vector<double> ramp_angles;  // the slope fit's angle on the track's last frames (NaN: none)
+        // Every stair fit's riser / tread, the ambiguous ones too (drop_ambiguous_stair_fits): where the
+        // flight stands (the hidden first riser's correction, locate_stairs) takes them as before.
+        std::vector<double> fit_riser, fit_tread;
         void clear() {
+            fit_riser.clear(), fit_tread.clear();
             riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();
             hidden.clear(), inner_edge.clear();
             flight_riser.clear(), flight_steps.clear(), flight_inner_edge.clear(), flight_hidden.clear();
