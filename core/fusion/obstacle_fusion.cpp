@@ -520,6 +520,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     ObstacleGeometry g;
     g.base_row_px = base_row;
     double fit_riser = kNaN, fit_tread = kNaN;  // this frame's stair fit, stated or not
+    bool unsure_fit = false;                    // ... and it was not stated (ambiguous, on the bound)
     const double d = v.distance.valid ? v.distance.distance_m : kNaN;
     if (reported && std::isfinite(d) && have_frame) {
         // The image's geometry needs this frame's ROI; the range sensors' (a slope's angle) does not.
@@ -577,6 +578,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                         g.tread_m = s.tread_m;
                         g.steps = s.steps;
                     }
+                    unsure_fit = unsure;
                 }
                 g.width_m = s.width_m;
             }
@@ -633,6 +635,12 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         const int n = params_.geometry_window;
         push_median(history_.fit_riser, fit_riser, n);
         push_median(history_.fit_tread, fit_tread, n);
+        // An unsure fit ages the stated window as a fit would: the values it holds are the stated ones
+        // among the recent fits, not the last ones stated however long ago (stairs-ahead 5 on the truth's
+        // ROI: the fits beyond 2 m said 10.6 cm, every later one was ambiguous, and 10.6 stood).
+        if (unsure_fit)
+            for (auto* h : {&history_.riser, &history_.tread, &history_.steps})
+                if (!h->empty()) h->erase(h->begin());
         v.geometry.riser_m = push_median(history_.riser, g.riser_m, n);
         v.geometry.tread_m = push_median(history_.tread, g.tread_m, n);
         v.geometry.width_m = push_median(history_.width, g.width_m, n);
