@@ -531,6 +531,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             // edge's ray) while the recent fits disagree, and every `stair_anchor_recheck`-th fit; only the
             // one they agreed on otherwise (the fit's cost halves).
             StairGeometryParams sp = params_.stairs;
+            if (!params_.drop_ambiguous_stair_fits) sp.rival_ratio = 0;  // no rival searched for nothing
             const auto& votes = history_.hidden;
             const int recent = std::min<int>(static_cast<int>(votes.size()), params_.stair_anchor_agreement);
             if (recent >= params_.stair_anchor_agreement && recent > 0 &&
@@ -587,7 +588,9 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 probe_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
                 // The recogniser says ramp; the stair fit says whether the image holds a flight's edges.
                 // Its riser / tread / steps enter the window (the verdict states them only for stairs).
-                const StairEstimate p = fit_stairs(in, roi, pose, d, params_.stairs);
+                StairGeometryParams sp = params_.stairs;
+                sp.rival_ratio = 0;  // the probe's fits do not state a riser
+                const StairEstimate p = fit_stairs(in, roi, pose, d, sp);
                 out.stair_probe = true;
                 out.stair_score = p.score;
                 if (p.ok) {

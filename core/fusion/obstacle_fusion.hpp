@@ -173,10 +173,13 @@ struct ObstacleFusionParams {
     /// noses are the mortar lines, and the window stated 11 cm on 80 % of its frames; on seeds 1-8 every
     /// fit off by over 1 cm had a rival at >= 0.80 of its score, 33 of 722 right ones on seeds 1-16 and
     /// 25-32 too (docs/fusion.md, session 21).
-    bool drop_ambiguous_stair_fits = true;
+    /// Off: it did not gain on the fresh seeds 41-48 (riser p90 1.02 cm either way, tread 8.08 -> 8.55 cm,
+    /// coverage 96 -> 86 %), and in the closed loop stairs-ahead 5 then avoids its flight instead of climbing
+    /// it (`ers eval mission --first-seed 5`: 14 / 16 against 15 / 16). While off no rival is searched.
+    bool drop_ambiguous_stair_fits = false;
     /// Nor does one whose riser lies within flight_riser_above_min_m of stairs.min_riser_m (stairs-ahead
     /// 30, wood grain: 7-8 "steps" of 2.0 cm stated for a 6 x 5.2 cm flight).
-    bool drop_stair_fits_on_bound = true;
+    bool drop_stair_fits_on_bound = false;  // off with the above (measured only together with it)
     /// The first riser's hidden-foot vote (hidden_vote_share) corrects the base edge only once this many
     /// stair fits voted (0 or 1: from the first). One or two fits of a ramp called stairs said "hidden"
     /// and moved its distance by r / h (evidence bundle, slope-ahead 7). At 3, seeds 1-8: evidence bundle

@@ -139,6 +139,9 @@ TEST(BoxBase, StairFitOnTheBoxCutAtTheFlightsTop) {
             p.first_seed = seed;
             p.use_recognizer = true;
             p.fusion.box_stair_refit_steps = refit ? 1.0 : -1.0;
+            // The refit alone: the unsure fits' drop takes seed 1's tread p90 to 1.39 cm without it.
+            p.fusion.drop_ambiguous_stair_fits = false;
+            p.fusion.drop_stair_fits_on_bound = false;
             auto e = pipeline::evaluate_fusion(p);
             ASSERT_TRUE(e) << e.error().what();
             for (const auto& r : e->rows)
@@ -167,6 +170,7 @@ TEST(BoxBase, AmbiguousStairFitsStateNoRiser) {
         p.first_seed = 5;
         p.use_recognizer = true;
         p.fusion.drop_ambiguous_stair_fits = drop;
+        p.fusion.drop_stair_fits_on_bound = drop;
         auto e = pipeline::evaluate_fusion(p);
         ASSERT_TRUE(e) << e.error().what();
         for (const auto& r : e->rows)
