@@ -13,6 +13,8 @@ bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on
     if (name == "box_floor_point") return p.box_floor_point_walk_m = on ? 0.15 : 0.0, true;
     // The box base's floor-line test (BoxBaseParams::line_gap_px; off: the search before session 20).
     if (name == "box_line_test") return p.box_base.line_gap_px = on ? BoxBaseParams{}.line_gap_px : 0, true;
+    if (name == "drop_ambiguous_stair_fits") return p.drop_ambiguous_stair_fits = on, true;
+    if (name == "drop_stair_fits_on_bound") return p.drop_stair_fits_on_bound = on, true;
     return false;
 }
 
@@ -391,7 +393,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         double votes = 0;
         for (double h : history_.hidden) votes += h;
         hidden_share = votes / static_cast<double>(history_.hidden.size());
-        const double riser = push_median(history_.riser, kNaN, params_.geometry_window);
+        const double riser = push_median(history_.fit_riser, kNaN, params_.geometry_window);
         const double h = pose.position.z();
         const bool enough = static_cast<int>(history_.hidden.size()) >= params_.hidden_vote_min_fits;
         if (params_.correct_hidden_first_riser && enough && hidden_share > params_.hidden_vote_share &&
@@ -507,8 +509,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
         // The flight's foot is below the image, its upper edges are not: with the riser and tread measured
         // while the foot was in view, they place the flight (the distance no longer coasts on the filter's
         // closing speed alone).
-        const double riser = push_median(history_.riser, kNaN, params_.geometry_window);
-        const double tread = push_median(history_.tread, kNaN, params_.geometry_window);
+        const double riser = push_median(history_.fit_riser, kNaN, params_.geometry_window);
+        const double tread = push_median(history_.fit_tread, kNaN, params_.geometry_window);
         if (std::isfinite(riser) && std::isfinite(tread)) {
             const FusedDistance predicted = filter_.predict(in.t);
             const double search = std::clamp(3.0 * predicted.sd_m, 0.03, 0.45 * tread);
@@ -603,6 +605,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
 
     ObstacleGeometry g;
     g.base_row_px = base_row;
+    double fit_riser = kNaN, fit_tread = kNaN;  // this frame's stair fit, stated or not
+    bool unsure_fit = false;                    // ... and it was not stated (ambiguous, on the bound)
     const double d = v.distance.valid ? v.distance.distance_m : kNaN;
     if (reported && std::isfinite(d) && have_frame) {
         // The image's geometry needs this frame's ROI; the range sensors' (a slope's angle) does not.
@@ -613,6 +617,7 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             // edge's ray) while the recent fits disagree, and every `stair_anchor_recheck`-th fit; only the
             // one they agreed on otherwise (the fit's cost halves).
             StairGeometryParams sp = params_.stairs;
+            if (!params_.drop_ambiguous_stair_fits) sp.rival_ratio = 0;  // no rival searched for nothing
             const auto& votes = history_.hidden;
             const int recent = std::min<int>(static_cast<int>(votes.size()), params_.stair_anchor_agreement);
             if (recent >= params_.stair_anchor_agreement && recent > 0 &&
@@ -625,6 +630,8 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
             out.stair_fit = true;
             out.stair_segments = static_cast<int>(s.segments.size());
             out.stair_score = s.score;
+            out.stair_rival_score = s.rival_score;
+            out.stair_ambiguous = s.ambiguous;
             if (s.ok) {
                 out.stair_distance_m = s.distance_m;
                 out.stair_first_riser_hidden = s.first_riser_hidden;
@@ -643,10 +650,22 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 const bool against =
                     std::isfinite(hidden_share) &&
                     (s.first_riser_hidden ? hidden_share < 0.5 : hidden_share > params_.hidden_vote_share);
+                // Nor does a fit that a flight of half or twice its riser explains as well (the lines
+                // across a brick or wooden riser), or one whose riser sits on the grid's lower bound (it
+                // measured nothing): "no estimate" beats a riser off by a whole step.
+                const bool unsure =
+                    (params_.drop_ambiguous_stair_fits && s.ambiguous) ||
+                    (params_.drop_stair_fits_on_bound &&
+                     s.riser_m < params_.stairs.min_riser_m + params_.flight_riser_above_min_m);
                 if (!against || !params_.drop_contradicting_stair_fits) {
-                    g.riser_m = s.riser_m;
-                    g.tread_m = s.tread_m;
-                    g.steps = s.steps;
+                    fit_riser = s.riser_m;
+                    fit_tread = s.tread_m;
+                    if (!unsure) {
+                        g.riser_m = s.riser_m;
+                        g.tread_m = s.tread_m;
+                        g.steps = s.steps;
+                    }
+                    unsure_fit = unsure;
                 }
                 g.width_m = s.width_m;
             }
@@ -655,7 +674,9 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 probe_frames_++ % std::max(1, params_.stair_fit_every) == 0) {
                 // The recogniser says ramp; the stair fit says whether the image holds a flight's edges.
                 // Its riser / tread / steps enter the window (the verdict states them only for stairs).
-                const StairEstimate p = fit_stairs(in, roi, pose, d, params_.stairs);
+                StairGeometryParams sp = params_.stairs;
+                sp.rival_ratio = 0;  // the probe's fits do not state a riser
+                const StairEstimate p = fit_stairs(in, roi, pose, d, sp);
                 out.stair_probe = true;
                 out.stair_score = p.score;
                 if (p.ok) {
@@ -701,6 +722,14 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
     out.frame_geometry = g;
     if (reported) {
         const int n = params_.geometry_window;
+        push_median(history_.fit_riser, fit_riser, n);
+        push_median(history_.fit_tread, fit_tread, n);
+        // An unsure fit ages the stated window as a fit would: the values it holds are the stated ones
+        // among the recent fits, not the last ones stated however long ago (stairs-ahead 5 on the truth's
+        // ROI: the fits beyond 2 m said 10.6 cm, every later one was ambiguous, and 10.6 stood).
+        if (unsure_fit)
+            for (auto* h : {&history_.riser, &history_.tread, &history_.steps})
+                if (!h->empty()) h->erase(h->begin());
         v.geometry.riser_m = push_median(history_.riser, g.riser_m, n);
         v.geometry.tread_m = push_median(history_.tread, g.tread_m, n);
         v.geometry.width_m = push_median(history_.width, g.width_m, n);

@@ -183,6 +183,19 @@ struct ObstacleFusionParams {
     /// against 14 / 16), where the window had the right riser by the time the robot stood at the foot.
     double stair_agreement_share = 0.0;
     double stair_agreement_m = 0.01;
+    /// A stair fit that a flight of half or twice its riser explains about as well (StairEstimate::ambiguous,
+    /// stairs.rival_ratio) gives no riser / tread / steps to the verdict's window. stairs-ahead 5 (brick
+    /// risers with a mortar line across each): the fit alternated between 5 x 5.2 cm and 4 x 11 cm, whose
+    /// noses are the mortar lines, and the window stated 11 cm on 80 % of its frames; on seeds 1-8 every
+    /// fit off by over 1 cm had a rival at >= 0.80 of its score, 33 of 722 right ones on seeds 1-16 and
+    /// 25-32 too (docs/fusion.md, session 21).
+    /// Off: it did not gain on the fresh seeds 41-48 (riser p90 1.02 cm either way, tread 8.08 -> 8.55 cm,
+    /// coverage 96 -> 86 %), and in the closed loop stairs-ahead 5 then avoids its flight instead of climbing
+    /// it (`ers eval mission --first-seed 5`: 14 / 16 against 15 / 16). While off no rival is searched.
+    bool drop_ambiguous_stair_fits = false;
+    /// Nor does one whose riser lies within flight_riser_above_min_m of stairs.min_riser_m (stairs-ahead
+    /// 30, wood grain: 7-8 "steps" of 2.0 cm stated for a 6 x 5.2 cm flight).
+    bool drop_stair_fits_on_bound = false;  // off with the above (measured only together with it)
     /// The first riser's hidden-foot vote (hidden_vote_share) corrects the base edge only once this many
     /// stair fits voted (0 or 1: from the first). One or two fits of a ramp called stairs said "hidden"
     /// and moved its distance by r / h (evidence bundle, slope-ahead 7). At 3, seeds 1-8: evidence bundle
@@ -280,11 +293,13 @@ struct ObstacleFusionOutput {
     // pose fusion used, and the stair fit's evidence.
     ObstacleGeometry frame_geometry;
     CameraPose pose;
-    bool stair_fit = false;                 // the stair fit (estimate_stairs) ran on this frame
-    int stair_segments = 0;                 // near-horizontal segments found in the stairs ROI
-    SlopeEstimate slope_fit;                // the track's fit_slope() on this frame (every class)
-    double stair_score = 0;                 // the stair fit's score over the profile's noise level
-    double stair_distance_m = kNaN;         // first riser as the stair fit placed it (metres)
+    bool stair_fit = false;          // the stair fit (estimate_stairs) ran on this frame
+    int stair_segments = 0;          // near-horizontal segments found in the stairs ROI
+    SlopeEstimate slope_fit;         // the track's fit_slope() on this frame (every class)
+    double stair_score = 0;          // the stair fit's score over the profile's noise level
+    double stair_rival_score = 0;    // its rival flight's (StairEstimate::rival_score)
+    bool stair_ambiguous = false;    // the rival explained the edges as well: the fit's riser was not used
+    double stair_distance_m = kNaN;  // first riser as the stair fit placed it (metres)
     bool stair_first_riser_hidden = false;  // the stair fit put the base edge on the first nose (this frame)
     double stair_inner_edge = 0;  // the stair fit's inner-edge strength (StairEstimate::inner_edge_grey)
     bool stair_probe = false;     // the stair fit ran on a slope track (stairs_over_slope); its flight
@@ -387,7 +402,11 @@ class ObstacleFusion {
         // Every stair fit of the track, whatever its class then (window_holds_a_flight()).
         std::vector<double> flight_riser, flight_steps, flight_inner_edge, flight_hidden;
         std::vector<double> ramp_angles;  // the slope fit's angle on the track's last frames (NaN: none)
+        // Every stair fit's riser / tread, the ambiguous ones too (drop_ambiguous_stair_fits): where the
+        // flight stands (the hidden first riser's correction, locate_stairs) takes them as before.
+        std::vector<double> fit_riser, fit_tread;
         void clear() {
+            fit_riser.clear(), fit_tread.clear();
             riser.clear(), tread.clear(), width.clear(), slope.clear(), height.clear(), steps.clear();
             hidden.clear(), inner_edge.clear();
             flight_riser.clear(), flight_steps.clear(), flight_inner_edge.clear(), flight_hidden.clear();

@@ -139,6 +139,9 @@ TEST(BoxBase, StairFitOnTheBoxCutAtTheFlightsTop) {
             p.first_seed = seed;
             p.use_recognizer = true;
             p.fusion.box_stair_refit_steps = refit ? 1.0 : -1.0;
+            // The refit alone: the unsure fits' drop takes seed 1's tread p90 to 1.39 cm without it.
+            p.fusion.drop_ambiguous_stair_fits = false;
+            p.fusion.drop_stair_fits_on_bound = false;
             auto e = pipeline::evaluate_fusion(p);
             ASSERT_TRUE(e) << e.error().what();
             for (const auto& r : e->rows)
@@ -149,5 +152,35 @@ TEST(BoxBase, StairFitOnTheBoxCutAtTheFlightsTop) {
         }
         EXPECT_GT(p90[0], 2.0) << "seed " << seed << ": the box's background no longer hurts the fit";
         EXPECT_LT(p90[1], 2.0) << "seed " << seed;  // cm (was 2.39 / 2.96)
+    }
+}
+
+// stairs-ahead 5 has brick risers with a mortar line across each: a flight of twice the riser whose noses are
+// those lines fits the edges about as well as the true one (4 x 11 cm against 5 x 5.2 cm), the fit took
+// either from frame to frame and the window stated 11 cm on most frames (riser p90 5.77 cm). A fit whose
+// rival of half or twice its riser scores within 80 % of it now gives no riser (drop_ambiguous_stair_fits):
+// nearly every fit there is ambiguous, so few frames have an estimate, and the ones that do are right.
+TEST(BoxBase, AmbiguousStairFitsStateNoRiser) {
+    double p90[2] = {0, 0};
+    int n[2] = {0, 0};
+    for (const bool drop : {false, true}) {
+        pipeline::FusionEvaluationParams p;
+        p.scenarios = {"stairs-ahead"};
+        p.seeds = 1;
+        p.first_seed = 5;
+        p.use_recognizer = true;
+        p.fusion.drop_ambiguous_stair_fits = drop;
+        p.fusion.drop_stair_fits_on_bound = drop;
+        auto e = pipeline::evaluate_fusion(p);
+        ASSERT_TRUE(e) << e.error().what();
+        for (const auto& r : e->rows)
+            if (r.quantity == "riser" && r.obstacle == "stairs" && r.source == "vision")
+                p90[drop] = r.p90, n[drop] = r.n;
+    }
+    EXPECT_GT(p90[0], 5.0) << "the mortar lines no longer mislead the fit";
+    EXPECT_GT(n[0], 150);
+    EXPECT_LT(n[1], n[0] / 2);  // frames with a riser (182 before, 12 after)
+    if (n[1] > 0) {
+        EXPECT_LT(p90[1], 1.0);  // cm (was 5.77)
     }
 }
