@@ -151,17 +151,9 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
     cv::PCA pca(views, cv::Mat(), cv::PCA::DATA_AS_ROW, components);
     cv::Mat x = pca.project(views);
     double scale = 1.0;
-    auto variance = [](const cv::Mat& m) {
-        double v = 0;
-        for (int c = 0; c < m.cols; ++c) {
-            cv::Scalar mu, sd;
-            cv::meanStdDev(m.col(c), mu, sd);
-            v += sd[0] * sd[0];
-        }
-        return v;
-    };
     if (with_bundle) {
-        const double vp = variance(extra.colRange(0, bundle->pca.components())), vv = variance(x);
+        const double vp = recognition::features_variance(extra.colRange(0, bundle->pca.components())),
+                     vv = recognition::features_variance(x);
         scale = std::sqrt(view_weight * vp / std::max(vv, 1e-12));
         x *= scale;
         cv::hconcat(extra, x, x);

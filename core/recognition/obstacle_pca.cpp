@@ -130,7 +130,6 @@ Status ObstaclePca::set_stairs_view(const AlignedViewSpec& spec, const cv::PCA& 
     return {};
 }
 
-namespace {
 double features_variance(const cv::Mat& features) {
     double v = 0;
     for (int c = 0; c < features.cols; ++c) {
@@ -140,7 +139,6 @@ double features_variance(const cv::Mat& features) {
     }
     return v;
 }
-}  // namespace
 
 Status ObstaclePca::set_stairs_side(const StairsProfileSpec& spec, double side_weight, const cv::Mat& raw,
                                     const cv::Mat& features) {

@@ -134,4 +134,8 @@ class ObstaclePca {
     double view_scale_ = 1.0;
 };
 
+/// The summed variance of a feature matrix's columns (one sample a row): what the stage-2 block's extra
+/// values and the aligned view are weighed against.
+double features_variance(const cv::Mat& features);
+
 }  // namespace ers::recognition

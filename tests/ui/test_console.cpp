@@ -431,10 +431,7 @@ class ConsoleTest : public QObject {
 
     void headlessWithoutDisplaySaysSo() {
         QProcess p;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.remove("DISPLAY");
-        env.remove("WAYLAND_DISPLAY");
-        env.remove("QT_QPA_PLATFORM");
+        const QProcessEnvironment env = without_display();
         p.setProcessEnvironment(env);
         p.start(ERS_TEST_BINARY_DIR "/bin/ers-console", {"--frames", "20", "--scenario", "open-floor",
                                                          "--models", "/nonexistent/ers-test-no-models"});
@@ -456,10 +453,7 @@ class ConsoleTest : public QObject {
     // A --source of frames has no robot behind it: the summary says so and names the options that give one.
     void headlessSourceSaysThereIsNoRobot() {
         QProcess p;
-        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-        env.remove("DISPLAY");
-        env.remove("WAYLAND_DISPLAY");
-        env.remove("QT_QPA_PLATFORM");
+        const QProcessEnvironment env = without_display();
         p.setProcessEnvironment(env);
         p.start(ERS_TEST_BINARY_DIR "/bin/ers-console",
                 {"--frames", "10", "--source", "sim:open-floor,seed=3", "--models",
@@ -473,6 +467,15 @@ class ConsoleTest : public QObject {
     }
 
   private:
+    // The console's environment with no display of any kind: it must run headless.
+    static QProcessEnvironment without_display() {
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        env.remove("QT_QPA_PLATFORM");
+        return env;
+    }
+
     QTemporaryDir tmp_;
 };
 
