@@ -439,6 +439,19 @@ Status HierarchicalSvm::retrain_wall(const cv::Mat& features, const std::vector<
     return {};
 }
 
+namespace {
+// Stage 2's row: the first d1 features and the stage-2 block (zeros when none is given or it has the wrong
+// shape; a longer block, a bundle's view that no plain member reads, gives its prefix).
+cv::Mat stage2_row(const cv::Mat& features, int d1, cv::Mat block, int extra) {
+    if (block.rows == 1 && block.cols > extra && block.type() == CV_32F) block = block.colRange(0, extra);
+    if (block.empty() || block.cols != extra || block.type() != CV_32F)
+        block = cv::Mat::zeros(1, extra, CV_32F);
+    cv::Mat r;
+    cv::hconcat(features.reshape(1, 1).colRange(0, d1), block, r);
+    return r;
+}
+}  // namespace
+
 HierarchicalSvm::Decision HierarchicalSvm::predict(const cv::Mat& row) const {
     return predict_impl(row, {});
 }
@@ -515,72 +528,48 @@ std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
         const int i = climb[static_cast<std::size_t>(j)];
         const cv::Mat& ri = r[static_cast<std::size_t>(i)];
         cv::Mat& rj = r2[static_cast<std::size_t>(j)];
-        if (extra > 0) {
-            cv::Mat block = stage2_block ? stage2_block(i) : cv::Mat();
-            // session 21: a longer block (a bundle's view no member reads) gives its prefix
-            if (block.rows == 1 && block.cols > extra && block.type() == CV_32F)
-                block = block.colRange(0, extra);
-            if (block.empty() || block.cols != extra || block.type() != CV_32F)
-                block = cv::Mat::zeros(1, extra, CV_32F);
-            cv::hconcat(ri.reshape(1, 1).colRange(0, d1), block, rj);
-        } else {
-            rj = ri;
-        }
+        rj = extra > 0 ? stage2_row(ri, d1, stage2_block ? stage2_block(i) : cv::Mat(), extra) : ri;
         x2[static_cast<std::size_t>(j)] = rj.ptr<float>(0);
     }
-    std::vector<double> sum(climb.size(), 0.0);
-    std::vector<float> mm(climb.size());
-    auto add = [&](const SvmMargin& margin) {
-        margin.margins(x2.data(), k, mm.data());
-        for (int j = 0; j < k; ++j) sum[static_cast<std::size_t>(j)] += mm[static_cast<std::size_t>(j)];
-    };
-    add(stairs_margin_);
-    for (const SvmMargin& mg : member_margins_) add(mg);
-    if (!view_members_.empty()) {  // session 21: each reads its slice of the block
-        std::vector<const float*> xv(climb.size());
-        for (std::size_t v = 0; v < view_members_.size(); ++v) {
-            for (int j = 0; j < k; ++j)
-                xv[static_cast<std::size_t>(j)] = x2[static_cast<std::size_t>(j)] + d1 + view_offsets_[v];
-            view_member_margins_[v].margins(xv.data(), k, mm.data());
-            for (int j = 0; j < k; ++j) sum[static_cast<std::size_t>(j)] += mm[static_cast<std::size_t>(j)];
-        }
-    }
-    const std::size_t others = members_.size() + view_members_.size();
+    std::vector<double> mean(climb.size(), 0.0);
+    stage2_means(x2.data(), k, d1, mean.data());
     for (int j = 0; j < k; ++j) {
         Decision& d = out[static_cast<std::size_t>(climb[static_cast<std::size_t>(j)])];
-        const double s = sum[static_cast<std::size_t>(j)];
-        d.stairs_margin = others == 0 ? s : s / static_cast<double>(others + 1);
+        d.stairs_margin = mean[static_cast<std::size_t>(j)];
         d.cls = d.stairs_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
     }
     return out;
 }
 
+void HierarchicalSvm::stage2_means(const float* const* x, int k, int d1, double* mean) const {
+    std::vector<float> mm(static_cast<std::size_t>(k));
+    std::fill(mean, mean + k, 0.0);
+    auto add = [&](const SvmMargin& margin, const float* const* rows) {
+        margin.margins(rows, k, mm.data());
+        for (int j = 0; j < k; ++j) mean[j] += mm[static_cast<std::size_t>(j)];
+    };
+    add(stairs_margin_, x);
+    for (const SvmMargin& mg : member_margins_) add(mg, x);
+    if (!view_members_.empty()) {  // session 21: each reads its slice of the block
+        std::vector<const float*> xv(static_cast<std::size_t>(k));
+        for (std::size_t v = 0; v < view_members_.size(); ++v) {
+            for (int j = 0; j < k; ++j) xv[static_cast<std::size_t>(j)] = x[j] + d1 + view_offsets_[v];
+            add(view_member_margins_[v], xv.data());
+        }
+    }
+    const std::size_t others = members_.size() + view_members_.size();
+    if (others > 0)
+        for (int j = 0; j < k; ++j) mean[j] /= static_cast<double>(others + 1);
+}
+
 double HierarchicalSvm::stage2_margin(const cv::Mat& row, const cv::Mat& stage2_block) const {
     if (empty()) return 0.0;
     const int d1 = wall_->getVarCount(), extra = stage2_extra();
-    cv::Mat r = row.reshape(1, 1).colRange(0, d1).clone();
-    if (extra > 0) {
-        cv::Mat block = stage2_block;
-        if (block.rows == 1 && block.cols > extra && block.type() == CV_32F) block = block.colRange(0, extra);
-        if (block.empty() || block.cols != extra || block.type() != CV_32F)
-            block = cv::Mat::zeros(1, extra, CV_32F);
-        cv::hconcat(r, block, r);
-    }
+    const cv::Mat r = extra > 0 ? stage2_row(row, d1, stage2_block, extra) : row.reshape(1, 1);
     const float* x = r.ptr<float>(0);
-    float m = 0.f;
-    stairs_margin_.margins(&x, 1, &m);
-    double s = m;
-    for (const SvmMargin& mg : member_margins_) {
-        mg.margins(&x, 1, &m);
-        s += m;
-    }
-    for (std::size_t v = 0; v < view_members_.size(); ++v) {
-        const float* xv = x + d1 + view_offsets_[v];
-        view_member_margins_[v].margins(&xv, 1, &m);
-        s += m;
-    }
-    const std::size_t others = members_.size() + view_members_.size();
-    return others == 0 ? s : s / static_cast<double>(others + 1);
+    double mean = 0.0;
+    stage2_means(&x, 1, d1, &mean);
+    return mean;
 }
 
 void HierarchicalSvm::make_margins() {

@@ -171,6 +171,8 @@ class HierarchicalSvm {
   private:
     Decision predict_impl(const cv::Mat& row, const std::function<cv::Mat()>& stage2_block) const;
     void make_margins();
+    /// Stage 2's mean margin over svm-stairs.yml and every member for k rows of d1 features + block.
+    void stage2_means(const float* const* x, int k, int d1, double* mean) const;
     cv::Ptr<cv::ml::SVM> wall_;                  // label 0 = wall, 1 = climbable
     cv::Ptr<cv::ml::SVM> stairs_;                // label 0 = stairs, 1 = slope
     SvmMargin wall_margin_, stairs_margin_;      // their predict(RAW_OUTPUT), bit for bit
