@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace ers::recognition {
@@ -22,6 +24,46 @@ cv::Mat grey_of(const cv::Mat& image) {
     cv::Mat g;
     cv::cvtColor(image, g, cv::COLOR_BGR2GRAY);
     return g;
+}
+
+// A 5-tap moving mean (fewer taps at the ends).
+std::vector<double> smoothed(const std::vector<double>& raw) {
+    const int n = static_cast<int>(raw.size());
+    std::vector<double> o(raw.size());
+    for (int i = 0; i < n; ++i) {
+        double s = 0;
+        int c = 0;
+        for (int d = -2; d <= 2; ++d)
+            if (i + d >= 0 && i + d < n) s += raw[static_cast<std::size_t>(i + d)], ++c;
+        o[static_cast<std::size_t>(i)] = s / c;
+    }
+    return o;
+}
+
+// The run around the strongest value in [lo, hi): grown both ways while values reach share x that peak,
+// across gaps of at most max_gap; first and last index, or none when the peak is (nearly) zero.
+std::optional<std::pair<int, int>> strongest_run(const std::vector<double>& o, int lo, int hi, double share,
+                                                 int max_gap) {
+    const int n = static_cast<int>(o.size());
+    int best = lo;
+    for (int i = lo; i < hi; ++i)
+        if (o[static_cast<std::size_t>(i)] > o[static_cast<std::size_t>(best)]) best = i;
+    const double peak = o[static_cast<std::size_t>(best)];
+    if (peak <= 1e-3) return std::nullopt;
+    const double t = share * peak;
+    auto grow = [&](int dir) {
+        int edge = best, gap = 0;
+        for (int i = best + dir; i >= 0 && i < n; i += dir) {
+            if (o[static_cast<std::size_t>(i)] >= t) {
+                edge = i;
+                gap = 0;
+            } else if (++gap > max_gap) {
+                break;
+            }
+        }
+        return edge;
+    };
+    return std::make_pair(grow(-1), grow(+1));
 }
 
 }  // namespace
@@ -77,7 +119,7 @@ cv::Rect obstacle_band(const cv::Mat& image, const cv::Rect& box) {
     };
     const double mb = mean_rows(m, n - k, n), gb = mean_rows(g, n - k, n);
     const double mt = mean_rows(m, 0, k), gt = mean_rows(g, 0, k);
-    std::vector<double> raw(static_cast<std::size_t>(n)), o(static_cast<std::size_t>(n));
+    std::vector<double> raw(static_cast<std::size_t>(n));
     for (int y = 0; y < n; ++y) {
         const double dm_b = (m[static_cast<std::size_t>(y)] - mb) / sm,
                      dg_b = (g[static_cast<std::size_t>(y)] - gb) / sg;
@@ -85,33 +127,11 @@ cv::Rect obstacle_band(const cv::Mat& image, const cv::Rect& box) {
                      dg_t = (g[static_cast<std::size_t>(y)] - gt) / sg;
         raw[static_cast<std::size_t>(y)] = std::min(std::hypot(dm_b, dg_b), std::hypot(dm_t, dg_t));
     }
-    for (int y = 0; y < n; ++y) {
-        double s = 0;
-        int c = 0;
-        for (int d = -2; d <= 2; ++d)
-            if (y + d >= 0 && y + d < n) s += raw[static_cast<std::size_t>(y + d)], ++c;
-        o[static_cast<std::size_t>(y)] = s / c;
-    }
-    const int lo = static_cast<int>(0.2 * n), hi = static_cast<int>(std::ceil(0.8 * n));
-    int best = lo;
-    for (int y = lo; y < hi; ++y)
-        if (o[static_cast<std::size_t>(y)] > o[static_cast<std::size_t>(best)]) best = y;
-    const double peak = o[static_cast<std::size_t>(best)];
-    if (peak <= 1e-3) return fallback;
-    const double t = 0.4 * peak;
-    auto grow = [&](int dir) {
-        int edge = best, gap = 0;
-        for (int y = best + dir; y >= 0 && y < n; y += dir) {
-            if (o[static_cast<std::size_t>(y)] >= t) {
-                edge = y;
-                gap = 0;
-            } else if (++gap > 3) {
-                break;
-            }
-        }
-        return edge;
-    };
-    const int top = grow(-1), bottom = grow(+1);
+    const std::vector<double> o = smoothed(raw);
+    const auto run =
+        strongest_run(o, static_cast<int>(0.2 * n), static_cast<int>(std::ceil(0.8 * n)), 0.4, 3);
+    if (!run) return fallback;
+    const auto [top, bottom] = *run;
     if (bottom - top + 1 < 0.12 * n) return fallback;
     return {b.x, b.y + top, b.width, bottom - top + 1};
 }
@@ -158,37 +178,16 @@ cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::R
     all_m.insert(all_m.end(), mf.begin(), mf.end());
     all_g.insert(all_g.end(), gf.begin(), gf.end());
     const double sm = spread(all_m), sg = spread(all_g);
-    std::vector<double> raw(static_cast<std::size_t>(n)), o(static_cast<std::size_t>(n));
+    std::vector<double> raw(static_cast<std::size_t>(n));
     for (int x = 0; x < n; ++x) {
         const auto i = static_cast<std::size_t>(x);
         raw[i] = std::abs(mb[i] - mf[i]) / sm + std::abs(gb[i] - gf[i]) / sg;
     }
-    for (int x = 0; x < n; ++x) {
-        double s = 0;
-        int c = 0;
-        for (int d = -2; d <= 2; ++d)
-            if (x + d >= 0 && x + d < n) s += raw[static_cast<std::size_t>(x + d)], ++c;
-        o[static_cast<std::size_t>(x)] = s / c;
-    }
-    const int lo = static_cast<int>(0.3 * n), hi = static_cast<int>(std::ceil(0.7 * n));
-    int best = lo;
-    for (int x = lo; x < hi; ++x)
-        if (o[static_cast<std::size_t>(x)] > o[static_cast<std::size_t>(best)]) best = x;
-    const double t = 0.3 * o[static_cast<std::size_t>(best)];
-    if (o[static_cast<std::size_t>(best)] <= 1e-3) return bd;
-    auto grow = [&](int dir) {
-        int edge = best, gap = 0;
-        for (int x = best + dir; x >= 0 && x < n; x += dir) {
-            if (o[static_cast<std::size_t>(x)] >= t) {
-                edge = x;
-                gap = 0;
-            } else if (++gap > 4) {
-                break;
-            }
-        }
-        return edge;
-    };
-    const int left = grow(-1), right = grow(+1);
+    const std::vector<double> o = smoothed(raw);
+    const auto run =
+        strongest_run(o, static_cast<int>(0.3 * n), static_cast<int>(std::ceil(0.7 * n)), 0.3, 4);
+    if (!run) return bd;
+    const auto [left, right] = *run;
     if (right - left + 1 < 0.3 * b.width) return bd;
     const int pad = static_cast<int>(std::lround(0.05 * b.width));
     return cv::Rect(bd.x + left - pad, bd.y, right - left + 1 + 2 * pad, bd.height) & b;
