@@ -188,9 +188,55 @@ std::vector<double> find_base_rows_in_box(const cv::Mat& frame, const cv::Rect& 
         candidates.push_back({y, s});
         strongest = std::max(strongest, s);
     }
-    for (auto it = candidates.rbegin(); it != candidates.rend(); ++it) {
-        if (it->step < params.lowest_step_fraction * strongest) continue;
-        const int best = it->y;
+    std::vector<int> kept;  // the candidates strong enough, lowest first
+    for (auto it = candidates.rbegin(); it != candidates.rend(); ++it)
+        if (it->step >= params.lowest_step_fraction * strongest) kept.push_back(it->y);
+    // The near edge of a shadow on the floor: the band up to the next candidate above is the floor below
+    // it, darker by one factor in every channel.
+    auto shadow_edge = [&](int y, int upper) {
+        const int a0 = upper + gap, a1 = y - gap;  // the band's rows, its edges left out
+        if (a1 - a0 + 1 < params.shadow_min_rows || nc != 3) return false;
+        double lo_k = 1e9, hi_k = -1e9;
+        for (int c = 0; c < nc; ++c) {
+            const auto& m = mean[static_cast<std::size_t>(c)];
+            double band = 0, floor = 0;
+            for (int r = a0; r <= a1; ++r) band += m[static_cast<std::size_t>(r)];
+            for (int k = 0; k < w; ++k)
+                floor += m[static_cast<std::size_t>(std::min(frame.rows - 1, y + gap + k))];
+            band /= a1 - a0 + 1, floor /= w;
+            if (floor < params.shadow_min_level) return false;
+            lo_k = std::min(lo_k, band / floor), hi_k = std::max(hi_k, band / floor);
+        }
+        if (!(hi_k <= params.shadow_max_ratio && hi_k - lo_k <= params.shadow_ratio_spread)) return false;
+        // ... and one colour from row to row, as the floor below is (a dark riser above a shadow, one
+        // band with it, holds its nose's highlight and the dark line at its foot: stairs-ahead 44).
+        auto spread = [&](int r0, int r1) {
+            double lo = 1e9, hi = -1e9, sum = 0;
+            for (int r = r0; r <= r1; ++r) {
+                double g = 0;
+                for (int c = 0; c < nc; ++c)
+                    g += mean[static_cast<std::size_t>(c)][static_cast<std::size_t>(r)];
+                lo = std::min(lo, g), hi = std::max(hi, g), sum += g;
+            }
+            return (hi - lo) / std::max(1.0, sum / (r1 - r0 + 1));
+        };
+        const int below1 = std::min(frame.rows - 1, y + gap + w - 1);
+        if (spread(a0, a1) > params.shadow_row_spread + spread(y + gap, below1)) return false;
+        // ... and darker than what lies above it too (stairs-ahead 5: the lower course of a brick riser
+        // has the floor's colours darker, and the course above its mortar line is darker still).
+        for (int c = 0; c < nc; ++c) {
+            const auto& m = mean[static_cast<std::size_t>(c)];
+            double band = 0, above = 0;
+            for (int r = a0; r <= a1; ++r) band += m[static_cast<std::size_t>(r)];
+            for (int k = 0; k < w; ++k) above += m[static_cast<std::size_t>(std::max(0, upper - gap - k))];
+            band /= a1 - a0 + 1, above /= w;
+            if (above < params.shadow_min_above * band) return false;
+        }
+        return true;
+    };
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+        const int best = kept[i];
+        if (params.shadow_max_ratio > 0 && i + 1 < kept.size() && shadow_edge(best, kept[i + 1])) continue;
         const double a = std::abs(gradient(best - 1)), b = std::abs(gradient(best)),
                      c = std::abs(gradient(best + 1));
         const double denom = a - 2 * b + c;

@@ -57,6 +57,27 @@ struct BoxBaseParams {
     int line_side_px = 40;
     int line_min_side_px = 10;
     int line_rows_px = 3;
+    // A flight lit from behind casts its shadow on the floor towards the camera: the lowest step is then the
+    // shadow's near edge, not the foot (stairs-ahead 43: 6-12 px below it, the flight 7-30 % too near, and
+    // the stair fits, anchored there, took the foot for hidden and made it worse). Under one white light a
+    // shadow is the floor without the direct light: its colours are the floor's scaled down alike in every
+    // channel. A candidate is that near edge, and no base, when there is a candidate above it and the band
+    // between the two (their edges left out, at least shadow_min_rows rows) holds the floor's colours below
+    // it times one factor (at most shadow_max_ratio; the channels' factors within shadow_ratio_spread of
+    // each other; each channel at least shadow_min_level grey levels on the floor), is one colour from row
+    // to row (its rows' spread at most shadow_row_spread of their mean more than the floor's below: a dark
+    // riser merged with the shadow above it holds its nose's highlight, stairs-ahead 44), and is darker than
+    // what lies above it by shadow_min_above in every channel (the lower course of a brick riser has the
+    // floor's colours darker too, but the course above its mortar line is darker still: stairs-ahead 5).
+    // 0: no such test. On since session 22: `ers eval fusion --recognizer`, seeds 41-48 stairs distance p90
+    // 24.5 -> 7.0 % (stairs-ahead 43: 55.4 -> 2.4 %), seeds 9-16 wall 1.74 -> 1.45 % (wall-ahead 9: a
+    // wall's shadow, 4.75 -> 0.75 %), seeds 1-8 every pooled row as before (docs/fusion.md, fus25).
+    double shadow_max_ratio = 0.85;
+    double shadow_ratio_spread = 0.06;
+    double shadow_min_level = 20.0;
+    int shadow_min_rows = 3;
+    double shadow_row_spread = 0.12;
+    double shadow_min_above = 1.05;
 };
 
 /// The obstacle's base inside (or below) a detector's box: the lowest step edge (floor below, something else
