@@ -69,10 +69,13 @@ struct BoxBaseParams {
     // riser merged with the shadow above it holds its nose's highlight, stairs-ahead 44), and is darker than
     // what lies above it by shadow_min_above in every channel (the lower course of a brick riser has the
     // floor's colours darker too, but the course above its mortar line is darker still: stairs-ahead 5).
-    // 0: no such test. On since session 22: `ers eval fusion --recognizer`, seeds 41-48 stairs distance p90
-    // 24.5 -> 7.0 % (stairs-ahead 43: 55.4 -> 2.4 %), seeds 9-16 wall 1.74 -> 1.45 % (wall-ahead 9: a
-    // wall's shadow, 4.75 -> 0.75 %), seeds 1-8 every pooled row as before (docs/fusion.md, fus25).
-    double shadow_max_ratio = 0.85;
+    // 0: no such test, the default. Off: it gains on the seeds it was built for (`ers eval fusion
+    // --recognizer`, seeds 41-48 stairs distance p90 24.5 -> 7.0 %, stairs-ahead 43 55.4 -> 2.4 %; seeds
+    // 9-16 wall 1.74 -> 1.45 %, a wall's shadow; seeds 1-8 every pooled row as before), but a dark riser
+    // of about the floor's hue under a lighter tread passes as a shadow too (seeds 25-32: stairs-ahead 28
+    // and 29, distance p90 1.2 -> 17.6 / 11.7 %, stairs 1.71 -> 10.70 %; docs/fusion.md, session 22).
+    // 0.85 with the switch (set_fusion_switch "box_shadow_test").
+    double shadow_max_ratio = 0.0;
     double shadow_ratio_spread = 0.06;
     double shadow_min_level = 20.0;
     int shadow_min_rows = 3;

@@ -13,10 +13,9 @@ bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on
     if (name == "box_floor_point") return p.box_floor_point_walk_m = on ? 0.15 : 0.0, true;
     // The box base's floor-line test (BoxBaseParams::line_gap_px; off: the search before session 20).
     if (name == "box_line_test") return p.box_base.line_gap_px = on ? BoxBaseParams{}.line_gap_px : 0, true;
-    // The box base's shadow test (BoxBaseParams::shadow_max_ratio as shipped or 0: the search before
-    // session 22).
-    if (name == "box_shadow_test")
-        return p.box_base.shadow_max_ratio = on ? BoxBaseParams{}.shadow_max_ratio : 0.0, true;
+    // The box base's shadow test (BoxBaseParams::shadow_max_ratio; off: 0, the default and the search
+    // before session 22).
+    if (name == "box_shadow_test") return p.box_base.shadow_max_ratio = on ? 0.85 : 0.0, true;
     if (name == "drop_ambiguous_stair_fits") return p.drop_ambiguous_stair_fits = on, true;
     if (name == "drop_stair_fits_on_bound") return p.drop_stair_fits_on_bound = on, true;
     return false;

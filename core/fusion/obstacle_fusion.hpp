@@ -318,8 +318,8 @@ struct ObstacleFusionOutput {
 
 /// Sets a boolean switch of `p` by its field's name (the ones measured on and off from the command line:
 /// "stairs_over_slope", "slope_over_stairs"; "box_floor_point": box_floor_point_walk_m 0.15 m or 0;
-/// "box_line_test": box_base.line_gap_px as shipped or 0; "box_shadow_test": box_base.shadow_max_ratio as
-/// shipped or 0); false: no such switch.
+/// "box_line_test": box_base.line_gap_px as shipped or 0; "box_shadow_test": box_base.shadow_max_ratio 0.85
+/// or 0); false: no such switch.
 bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on);
 /// Applies "NAME=on,NAME=off,..." (set_fusion_switch); the first name or value it does not know is returned
 /// in `bad`, and false.

@@ -13,10 +13,10 @@ using namespace ers;
 using namespace ers::fusion;
 
 namespace {
-BoxBaseParams without_shadow_test() {
+BoxBaseParams with_shadow_test() {
     BoxBaseParams p;
     ObstacleFusionParams f;
-    EXPECT_TRUE(set_fusion_switch(f, "box_shadow_test", false));
+    EXPECT_TRUE(set_fusion_switch(f, "box_shadow_test", true));
     p.shadow_max_ratio = f.box_base.shadow_max_ratio;
     return p;
 }
@@ -41,9 +41,8 @@ TEST(ShadowBase, TheShadowsNearEdgeIsNoBase) {
     const cv::Scalar floor(120, 130, 140);
     const cv::Mat frame = flight(floor, floor * 0.55, 10);
     const cv::Rect box(80, 50, 170, 140);
-    EXPECT_NEAR(find_base_row_in_box(frame, box, 0.0, without_shadow_test()), 160.0,
-                1.0);                                                // the shadow's edge
-    EXPECT_NEAR(find_base_row_in_box(frame, box, 0.0), 150.0, 1.0);  // the default: the foot
+    EXPECT_NEAR(find_base_row_in_box(frame, box, 0.0), 160.0, 1.0);  // off (the default): the shadow's edge
+    EXPECT_NEAR(find_base_row_in_box(frame, box, 0.0, with_shadow_test()), 150.0, 1.0);  // the foot
 }
 
 TEST(ShadowBase, ADarkBandOfAnotherColourOrUnderADarkerOneIsKept) {
@@ -51,7 +50,7 @@ TEST(ShadowBase, ADarkBandOfAnotherColourOrUnderADarkerOneIsKept) {
     const cv::Rect box(80, 50, 170, 140);
     // Not the floor's colours darker: a dark blue mat in front of the flight is the lowest step still.
     const cv::Mat mat = flight(floor, cv::Scalar(110, 60, 40), 10);
-    EXPECT_NEAR(find_base_row_in_box(mat, box, 0.0), 160.0, 1.0);
+    EXPECT_NEAR(find_base_row_in_box(mat, box, 0.0, with_shadow_test()), 160.0, 1.0);
     // The floor's colours darker, but what lies above the band is darker still (a riser's lower course
     // under its mortar line and a darker course).
     cv::Mat courses = flight(floor, floor * 0.55, 10);
@@ -61,7 +60,7 @@ TEST(ShadowBase, ADarkBandOfAnotherColourOrUnderADarkerOneIsKept) {
     rng.fill(noise, cv::RNG::NORMAL, 0, 2);
     cv::Mat noisy;
     cv::add(courses, noise, noisy, cv::noArray(), CV_8UC3);
-    EXPECT_NEAR(find_base_row_in_box(noisy, box, 0.0), 160.0, 1.0);
+    EXPECT_NEAR(find_base_row_in_box(noisy, box, 0.0, with_shadow_test()), 160.0, 1.0);
 }
 
 // The scene that showed it: stairs-ahead 43 with the recogniser (a grey flight on a grey floor, lit from
