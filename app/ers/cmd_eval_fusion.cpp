@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "fusion/obstacle_fusion.hpp"
 #include "options.hpp"
 #include "pipeline/fusion_evaluation.hpp"
 
@@ -34,8 +35,7 @@ int run_eval_fusion(const std::vector<std::string>& args) {
         "truth-pose", "diagnostics: give fusion the simulator's true camera pose instead of the telemetry's");
     auto& switches = opts.add_string(
         "fusion-switch", "",
-        "fusion switches NAME=on|off[,...]: stairs_over_slope, slope_over_stairs, box_line_test, "
-        "box_floor_point, drop_ambiguous_stair_fits, drop_stair_fits_on_bound");
+        std::string("fusion switches NAME=on|off[,...]: ") + ers::fusion::fusion_switch_names());
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     auto& quick = opts.add_flag("quick", "1 seed x 200 frames per scenario");
     if (int rc = opts.parse(args); rc >= 0) return rc;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "fusion/obstacle_fusion.hpp"
 #include "options.hpp"
 #include "pipeline/mission_evaluation.hpp"
 
@@ -32,8 +33,7 @@ int run_eval_mission(const std::vector<std::string>& args) {
     auto& dump = opts.add_string("dump", "", "also write one JSON line per frame to FILE");
     auto& switches = opts.add_string(
         "fusion-switch", "",
-        "fusion switches NAME=on|off[,...]: stairs_over_slope, slope_over_stairs, box_line_test, "
-        "box_floor_point, drop_ambiguous_stair_fits, drop_stair_fits_on_bound");
+        std::string("fusion switches NAME=on|off[,...]: ") + ers::fusion::fusion_switch_names());
     auto& json = opts.add_flag("json", "print JSON instead of the markdown table");
     if (int rc = opts.parse(args); rc >= 0) return rc;
 

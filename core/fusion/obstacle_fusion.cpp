@@ -21,6 +21,11 @@ bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on
     return false;
 }
 
+const char* fusion_switch_names() {
+    return "stairs_over_slope, slope_over_stairs, box_line_test, box_shadow_test, box_floor_point, "
+           "drop_ambiguous_stair_fits, drop_stair_fits_on_bound";
+}
+
 bool set_fusion_switches(ObstacleFusionParams& p, const std::string& text, std::string* bad) {
     std::size_t start = 0;
     while (start < text.size()) {

@@ -321,6 +321,8 @@ struct ObstacleFusionOutput {
 /// "box_line_test": box_base.line_gap_px as shipped or 0; "box_shadow_test": box_base.shadow_max_ratio 0.85
 /// or 0); false: no such switch.
 bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on);
+/// The switch names set_fusion_switch() knows, comma-separated, for help texts and error messages.
+const char* fusion_switch_names();
 /// Applies "NAME=on,NAME=off,..." (set_fusion_switch); the first name or value it does not know is returned
 /// in `bad`, and false.
 bool set_fusion_switches(ObstacleFusionParams& p, const std::string& text, std::string* bad = nullptr);

@@ -203,8 +203,7 @@ struct Pipeline::Impl {
         }
         if (std::string bad; !fusion::set_fusion_switches(fp, params.fusion_switches, &bad))
             return Error{
-                "unknown fusion switch (NAME=on|off: stairs_over_slope, slope_over_stairs, box_line_test, "
-                "box_floor_point, drop_ambiguous_stair_fits, drop_stair_fits_on_bound)",
+                std::string("unknown fusion switch (NAME=on|off: ") + fusion::fusion_switch_names() + ")",
                 bad};
         if (sim) fp.stride_m = sim->robot().scenario().gait.stride_m;  // the robot knows its own gait
         fuser = fusion::ObstacleFusion(fp);
