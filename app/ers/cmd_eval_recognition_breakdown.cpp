@@ -39,6 +39,20 @@ namespace {
 
 using recognition::ObstacleClass;
 
+// Session 22: the view decider's margin on `box` grown {down, up, each side} by these fractions of its
+// height / width (the regions the view rule's view_down / view_up / view_side can choose from).
+const double kViewRegions[][3] = {
+    {0, 0, 0},       {0.25, 0.1, 0.25},  {0.2, 0, 0.15}, {0.2, 0.15, 0.15}, {0.3, 0, 0.15}, {0.3, 0.15, 0.15},
+    {0.45, 0, 0.15}, {0.45, 0.15, 0.15}, {0.2, 0, 0.25}, {0.2, 0.15, 0.25}, {0.3, 0, 0.25}, {0.3, 0.15, 0.25},
+    {0.45, 0, 0.25}, {0.45, 0.15, 0.25}, {0.2, 0, 0.35}, {0.2, 0.15, 0.35}, {0.3, 0, 0.35}, {0.3, 0.15, 0.35},
+    {0.45, 0, 0.35}, {0.45, 0.15, 0.35}, {0.2, 0, 0.5},  {0.2, 0.15, 0.5},  {0.3, 0, 0.5},  {0.3, 0.15, 0.5},
+    {0.45, 0, 0.5},  {0.45, 0.15, 0.5}};
+Json view_grid(const recognition::ObstacleRecognizer& rec, const cv::Mat& grey, const cv::Rect& box) {
+    Json g = Json::array();
+    for (const auto& r : kViewRegions) g.push_back(rec.view_margin(grey, box, r[0], r[1], r[2]));
+    return g;
+}
+
 double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
     const double i = (a & b).area();
     const double m = std::min(a.area(), b.area());
@@ -254,6 +268,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 bool held = false;
                 bool any_on_truth = false;
                 recognition::Recognition got;
+                Json view_record = Json::object();
                 for (std::size_t q = 0; q < found.size(); ++q) {
                     const auto& d = found[q];
                     // as recognize() decides (the vote boxes' mean; the second look when it is on)
@@ -273,6 +288,14 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         c.cls = static_cast<ObstacleClass>(
                             recognition::majority_class(static_cast<int>(c.cls), classes));
                     }
+                    if (want_class && jsonl.is_open() && rec->has_view_decider()) {
+                        // session 22: the view rule's inputs, to replay it offline (voted class, the
+                        // class box's stage-2 mean, the view's margin over a grid of regions)
+                        view_record["voted"] = recognition::to_string(c.cls);
+                        view_record["m"] = c.stairs_margin;
+                        view_record["v"] = view_grid(*rec, grey, cbox);
+                    }
+                    if (want_class) c = rec->apply_view_rule(grey, cbox, c);  // session 22, as recognize()
                     if (want_class) {
                         chosen = static_cast<int>(q);
                         chosen_margin = m;
@@ -340,7 +363,13 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 std::string oracle_cls;
                 if (truth != ObstacleClass::None && roi.area() > 0) {
                     const cv::Rect sq = recognition::context_square(roi, grey.size());
-                    const auto o = rec->classify(grey, sq);
+                    auto o = rec->classify(grey, sq);
+                    if (jsonl.is_open() && rec->has_view_decider()) {
+                        view_record["oracle_voted"] = recognition::to_string(o.cls);
+                        view_record["oracle_m"] = o.stairs_margin;
+                        view_record["oracle_v"] = Json::array({rec->view_margin(grey, sq, 0, 0)});
+                    }
+                    o = rec->apply_view_rule(grey, sq, o);  // session 22: as recognize() decides its box
                     oracle_cls = recognition::to_string(o.cls);
                     if (o.cls == truth) ++r.oracle_ok;
                     oracle_margin = rec->object_margin(grey, sq);
@@ -359,6 +388,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         line["oracle_class"] = oracle_cls;
                         line["oracle_object_margin"] = oracle_margin;
                     }
+                    if (view_record.size() > 0) line["view"] = view_record;
                     lines << line.dump() << "\n";
                 }
             }

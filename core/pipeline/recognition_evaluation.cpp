@@ -290,8 +290,9 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
                     if (p.oracle_roi && truth != ObstacleClass::None) {
                         const cv::Rect roi = roi_of(frame.truth.obstacle);
                         if (roi.area() <= 0) continue;
-                        auto o = recs[k].classify(frame.image,
-                                                  recognition::context_square(roi, frame.image.size()));
+                        const cv::Rect sq = recognition::context_square(roi, frame.image.size());
+                        // session 22: with its view rule, as recognize() decides its class box
+                        auto o = recs[k].apply_view_rule(frame.image, sq, recs[k].classify(frame.image, sq));
                         auto& q = local_oracle[k];
                         q.frames[static_cast<int>(truth)]++;
                         q.confusion[static_cast<int>(truth)][static_cast<int>(o.cls)]++;

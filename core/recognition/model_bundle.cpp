@@ -9,6 +9,12 @@
 
 namespace ers::recognition {
 
+cv::Mat ModelBundle::stage2_block(const cv::Mat& image, const cv::Rect& box) const {
+    if (pca.has_stairs_view() && svm.stage2_extra() <= pca.stairs_profile_spec().size())
+        return pca.stairs_profile_features(image, box);
+    return pca.stairs_features(image, box);
+}
+
 std::string bundle_path(const std::string& dir, const std::string& file) {
     return (std::filesystem::path(dir) / file).string();
 }
@@ -56,6 +62,20 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
                                [&](const cv::Ptr<cv::ml::SVM>& m) { return b.svm.add_wall_member(m); });
         !st)
         return st.error();
+    const std::string manifest_path = bundle_path(dir, bundle_file::kManifest);
+    std::ifstream in(manifest_path);
+    if (!in) return Error{"missing or unreadable manifest", manifest_path};
+    std::stringstream text;
+    text << in.rdbuf();
+    auto manifest = Json::parse(text.str());
+    if (!manifest) return Error{"malformed manifest: " + manifest.error().what(), manifest_path};
+    if (!manifest->is_object()) return Error{"malformed manifest: not a JSON object", manifest_path};
+    if (const Json& c = manifest->at("detection").at("contrast");
+        !c.is_null() && !(c.is_string() && is_contrast_mode(c.as_string())))
+        return Error{
+            "malformed manifest: detection.contrast must be \"none\", \"equalize\", \"clahe\" or \"stretch\"",
+            manifest_path};
+    b.manifest = std::move(*manifest);
     if (const std::string vp = bundle_path(dir, bundle_file::kSvmStairsView); std::filesystem::exists(vp)) {
         auto view = load_svm_file(vp);  // session 21
         if (!view) return view.error();
@@ -64,8 +84,11 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
                              " values but pca.yml's aligned view gives " +
                              std::to_string(b.pca.stairs_view_components()),
                          vp};
-        if (auto st = b.svm.add_stairs_view_member(*view, b.pca.stairs_profile_spec().size()); !st)
+        if (b.manifest.at("detection").at("view_weight").as_number(0.0) > 0) {
+            b.view_decider = *view;  // session 22: decides beside the mean, not in it
+        } else if (auto st = b.svm.add_stairs_view_member(*view, b.pca.stairs_profile_spec().size()); !st) {
             return Error{st.error().message, vp};
+        }
     }
     {  // session 10's stage-2 block: each stage-2 SVM reads none of it or all of it
         const std::vector<int> extras = b.svm.stage2_extras();
@@ -85,20 +108,6 @@ Result<ModelBundle> ModelBundle::load(const std::string& dir) {
                         ? bundle_path(dir, bundle_file::kSvmStairs)
                         : bundle_path(dir, bundle_file::kSvmStairsMemberPrefix + std::to_string(k) + ".yml")};
     }
-    const std::string manifest_path = bundle_path(dir, bundle_file::kManifest);
-    std::ifstream in(manifest_path);
-    if (!in) return Error{"missing or unreadable manifest", manifest_path};
-    std::stringstream text;
-    text << in.rdbuf();
-    auto manifest = Json::parse(text.str());
-    if (!manifest) return Error{"malformed manifest: " + manifest.error().what(), manifest_path};
-    if (!manifest->is_object()) return Error{"malformed manifest: not a JSON object", manifest_path};
-    if (const Json& c = manifest->at("detection").at("contrast");
-        !c.is_null() && !(c.is_string() && is_contrast_mode(c.as_string())))
-        return Error{
-            "malformed manifest: detection.contrast must be \"none\", \"equalize\", \"clahe\" or \"stretch\"",
-            manifest_path};
-    b.manifest = std::move(*manifest);
     if (const std::string vp = bundle_path(dir, bundle_file::kPcaObject); std::filesystem::exists(vp)) {
         auto vpca = ObstaclePca::load(vp);
         if (!vpca) return vpca.error();

@@ -30,7 +30,9 @@ inline constexpr const char* kSvmStairsMemberPrefix = "svm-stairs-";
 /// 1 decides on the mean of their decision values and svm-wall.yml's. None: svm-wall.yml alone, as before.
 inline constexpr const char* kSvmWallMemberPrefix = "svm-wall-";
 /// Optional (session 21): a stage-2 SVM on the aligned view's components alone (pca.yml's stairs_view_*
-/// block, after the row profile); it joins stage 2's mean. Needs the view in pca.yml.
+/// block, after the row profile); it joins stage 2's mean. Needs the view in pca.yml. Session 22: with
+/// manifest "detection" "view_weight" > 0 it does not join the mean but decides beside it
+/// (ModelBundle::view_decider, RecognizerParams::view_weight).
 inline constexpr const char* kSvmStairsView = "svm-stairs-view.yml";
 inline constexpr const char* kPcaObject = "pca-object.yml";  // optional: the verifier's own PCA (session 8)
 }  // namespace bundle_file
@@ -52,6 +54,13 @@ struct ModelBundle {
     ObstaclePca verifier_pca;
     /// The PCA the verifier reads (verifier_pca when present, else pca).
     const ObstaclePca& object_pca() const { return verifier_pca.empty() ? pca : verifier_pca; }
+    /// Session 22: svm-stairs-view.yml when the manifest's "detection" has "view_weight" > 0: the aligned
+    /// view's SVM kept out of stage 2's mean (a fifth voice among four confidently wrong members is outvoted)
+    /// and asked once per frame, on the class box, by the recogniser's view rule. Empty otherwise.
+    cv::Ptr<cv::ml::SVM> view_decider;
+    /// Stage 2's block for `box` as its SVMs read it: pca.stairs_features(), without the view's components
+    /// when no stage-2 SVM reads them (a view decider: no HOG for every box that reaches stage 2).
+    cv::Mat stage2_block(const cv::Mat& image, const cv::Rect& box) const;
 
     /// Loads every file; a missing or malformed one gives an error whose `where` is that file's path
     /// (svm-object.yml may be missing; present but malformed, or of another feature size, it is an error).

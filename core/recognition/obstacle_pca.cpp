@@ -106,6 +106,11 @@ cv::Mat ObstaclePca::stairs_features(const cv::Mat& image, const cv::Rect& box) 
     return out;
 }
 
+cv::Mat ObstaclePca::stairs_profile_features(const cv::Mat& image, const cv::Rect& box) const {
+    if (!profile_.enabled()) return {};
+    return scale_stairs_profile(stairs_profile(image, box, profile_));
+}
+
 cv::Mat ObstaclePca::stairs_view_features(const cv::Mat& image, const cv::Rect& box) const {
     if (!has_stairs_view()) return {};
     cv::Mat p = view_pca_.project(aligned_view_vector(image, box, view_));

@@ -75,6 +75,9 @@ class ObstaclePca {
     /// The block's values for `box` of `image` (1 x profile size, standardised and scaled), then the
     /// session-21 view's components when there is one; empty without either.
     cv::Mat stairs_features(const cv::Mat& image, const cv::Rect& box) const;
+    /// Session 22: stairs_features() without the view (the row-profile block alone; empty without one),
+    /// for a bundle whose view decides beside stage 2's mean instead of joining it.
+    cv::Mat stairs_profile_features(const cv::Mat& image, const cv::Rect& box) const;
     /// Standardises raw blocks (rows of stairs_profile()) as stairs_features() does.
     cv::Mat scale_stairs_profile(const cv::Mat& raw) const;
     /// Sets the block and fits its standardisation: raw (N x size) blocks of the training rows, features

@@ -62,6 +62,13 @@ Json RecognizerParams::to_json() const {
         o["evidence_frames"] = evidence_frames;
         o["evidence_start_margin"] = evidence_start_margin;
     }
+    if (view_weight > 0) {
+        o["view_weight"] = view_weight;
+        o["view_threshold"] = view_threshold;
+        o["view_down"] = view_down;
+        o["view_up"] = view_up;
+        o["view_side"] = view_side;
+    }
     return o;
 }
 
@@ -98,6 +105,11 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.second_look_margin = j.at("second_look_margin").as_number(p.second_look_margin);
     p.evidence_frames = std::max(0, static_cast<int>(j.at("evidence_frames").as_number(p.evidence_frames)));
     p.evidence_start_margin = j.at("evidence_start_margin").as_number(p.evidence_start_margin);
+    p.view_weight = std::max(0.0, j.at("view_weight").as_number(p.view_weight));
+    p.view_threshold = j.at("view_threshold").as_number(p.view_threshold);
+    p.view_down = std::clamp(j.at("view_down").as_number(p.view_down), 0.0, 2.0);
+    p.view_up = std::clamp(j.at("view_up").as_number(p.view_up), 0.0, 2.0);
+    p.view_side = std::clamp(j.at("view_side").as_number(p.view_side), 0.0, 2.0);
     return p;
 }
 
@@ -118,6 +130,7 @@ struct ObstacleRecognizer::Impl {
     RecognizerParams params;
     bool use_verifier = true;
     SvmMargin verifier;               // bundle.verifier's predict(RAW_OUTPUT), bit for bit
+    SvmMargin view;                   // session 22: bundle.view_decider's, likewise
     mutable std::mutex detect_mutex;  // guards bundle.cascade (detectMultiScale is not reentrant)
     // The cascade's own evaluator (session 11): the same raw windows as detectMultiScale, several at once.
     // Used by the searches only with ERS_CASCADE=own: issue 4 asks for OpenCV's detection, so
@@ -139,6 +152,7 @@ Result<ObstacleRecognizer> ObstacleRecognizer::load(const std::string& bundle_di
     auto impl = std::make_unique<Impl>();
     impl->bundle = std::move(*bundle);
     if (!impl->bundle.verifier.empty()) impl->verifier = SvmMargin(impl->bundle.verifier);
+    if (!impl->bundle.view_decider.empty()) impl->view = SvmMargin(impl->bundle.view_decider);
     impl->params = params ? *params : RecognizerParams::from_json(impl->bundle.manifest.at("detection"));
     const char* which = std::getenv("ERS_CASCADE");
     if (which && std::string(which) == "own") {
@@ -659,7 +673,7 @@ Recognition recognition_of(const HierarchicalSvm::Decision& d, const cv::Rect& r
 // made of `box` of `frame`, over which stage 2's row-profile block (session 10) is made when it has one.
 Recognition classify_features(const ModelBundle& b, const cv::Mat& features, const cv::Rect& roi,
                               const cv::Mat& frame, const cv::Rect& box) {
-    return recognition_of(b.svm.predict(features, [&]() { return b.pca.stairs_features(frame, box); }), roi);
+    return recognition_of(b.svm.predict(features, [&]() { return b.stage2_block(frame, box); }), roi);
 }
 
 // The verifier's decision value for the PCA features of an ROI (see object_margin).
@@ -710,6 +724,49 @@ Recognition ObstacleRecognizer::classify(const cv::Mat& frame, const cv::Rect& r
     const ModelBundle& b = impl_->bundle;
     const cv::Rect r = roi & cv::Rect(0, 0, frame.cols, frame.rows);
     return classify_features(b, b.pca.project(b.pca.vector_of(frame, r)), r, frame, r);
+}
+
+ObstacleClass view_rule_class(ObstacleClass voted, double box_margin, double view_margin, double weight,
+                              double threshold) {
+    if (!is_climbable(voted) || !(weight > 0) || view_margin == 0) return voted;
+    const ObstacleClass view = view_margin > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope;
+    if (view == voted) return voted;
+    const double side = view_margin > 0 ? 1.0 : -1.0;  // box_margin on the view's side helps it
+    return weight * std::abs(view_margin) + side * box_margin > threshold ? view : voted;
+}
+
+bool ObstacleRecognizer::has_view_rule() const {
+    return impl_->params.view_weight > 0 && !impl_->view.empty();
+}
+
+bool ObstacleRecognizer::has_view_decider() const {
+    return !impl_->view.empty();
+}
+
+double ObstacleRecognizer::view_margin(const cv::Mat& frame, const cv::Rect& box, double down, double up,
+                                       double side) const {
+    if (impl_->view.empty()) return 0.0;
+    const int y0 = box.y - static_cast<int>(std::lround(up * box.height));
+    const int y1 = box.y + box.height + static_cast<int>(std::lround(down * box.height));
+    const int dx = static_cast<int>(std::lround(side * box.width));
+    const cv::Rect region =
+        cv::Rect(box.x - dx, y0, box.width + 2 * dx, y1 - y0) & cv::Rect(0, 0, frame.cols, frame.rows);
+    if (region.area() <= 0) return 0.0;
+    const cv::Mat f = impl_->bundle.pca.stairs_view_features(frame, region);
+    return f.empty() ? 0.0 : static_cast<double>(impl_->view(f));
+}
+
+Recognition ObstacleRecognizer::apply_view_rule(const cv::Mat& frame, const cv::Rect& class_box,
+                                                Recognition r) const {
+    if (!has_view_rule() || !r.detected || !is_climbable(r.cls)) return r;
+    const RecognizerParams& p = impl_->params;
+    r.view_margin = view_margin(frame, class_box, p.view_down, p.view_up, p.view_side);
+    const ObstacleClass c =
+        view_rule_class(r.cls, r.stairs_margin, r.view_margin, p.view_weight, p.view_threshold);
+    r.view_overruled = c != r.cls;
+    r.cls = c;
+    r.climbable = is_climbable(c);
+    return r;
 }
 
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {
@@ -900,7 +957,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                         }
                     }
                     const auto ds = b.svm.predict_batch(rows, [&](int j) {
-                        return b.pca.stairs_features(grey, rboxes[static_cast<std::size_t>(j)]);
+                        return b.stage2_block(grey, rboxes[static_cast<std::size_t>(j)]);
                     });
                     r = recognition_of(ds[0], box);
                     first_votes.assign(ds.begin() + 1, ds.end());
@@ -998,7 +1055,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 } else {
                     for (int j = 0; j < m; ++j) feats.push_back(features_of(i + static_cast<std::size_t>(j)));
                     ds = b.svm.predict_batch(feats, [&](int j) {
-                        return b.pca.stairs_features(grey, boxes[static_cast<std::size_t>(j)]);
+                        return b.stage2_block(grey, boxes[static_cast<std::size_t>(j)]);
                     });
                 }
                 for (int j = 0; j < m && !done; ++j, ++i) {
@@ -1011,6 +1068,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             r.cls = static_cast<ObstacleClass>(majority_class(first, classes));
             r.climbable = is_climbable(r.cls);
         }
+        if (r.detected) r = apply_view_rule(grey, class_box, r);  // session 22 (off: r as it is)
     }
     r.frame_cls = r.cls;
     r.gate_row = gates.base_row > 0 ? gates.base_row : -1.0;

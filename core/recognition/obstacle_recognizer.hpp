@@ -131,6 +131,23 @@ struct RecognizerParams {
     /// and a stray box on the floor (obstacle-free streams fire in single frames) not at all. 0: every
     /// accepted box (manifest "evidence_start_margin"; needs a verifier).
     double evidence_start_margin = 0.0;
+    /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
+    /// svm-stairs-view.yml kept out of stage 2's mean by this key in its manifest). A frame whose voted class
+    /// is stairs or slope is decided again, once, on its class box: with m the class box's stage-2 mean
+    /// (its members' margin, 0 when stage 1 called the box a wall) and v the view's margin, the class is
+    /// the view's (v > 0: stairs) when it differs from the voted class and w |v| > |m| + view_threshold
+    /// with m counted against the view (m of the view's sign helps it, m of the voted class's sign
+    /// opposes it: w v + m against the threshold), else the voted class. Four members trained on the same
+    /// 50 x 50 view are confidently wrong together on wood ramps (planks across) and low flights; a fifth
+    /// voice in their mean is outvoted. 0: off (manifest "view_weight", absent in earlier bundles).
+    double view_weight = 0.0;
+    double view_threshold = 0.0;
+    /// The view's region: the class box grown down / up by these fractions of its height (clipped to the
+    /// frame), where the cascade's box cuts off a flight's foot or sits above it (manifest "view_down",
+    /// "view_up").
+    double view_down = 0.0;
+    double view_up = 0.0;
+    double view_side = 0.0;  // and by this fraction of its width on each side (manifest "view_side")
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
@@ -138,11 +155,19 @@ struct RecognizerParams {
     /// "track_margin", "track_scale", "classify_votes",
     /// "verifier_votes", "classify_scale"}, "widen_votes" when not empty, "second_look_widen" and
     /// "second_look_margin" when the second look is on, "evidence_frames" and "evidence_start_margin" when
-    /// evidence_frames > 0
+    /// evidence_frames > 0, "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when
+    /// view_weight > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
 };
+
+/// Session 22, the view rule's decision (RecognizerParams::view_weight): `voted` (stairs or slope; any
+/// other class is returned as it is) against the view's margin v (> 0 stairs) and the class box's
+/// stage-2 mean m (> 0 stairs): the view's class when it differs from voted and weight |v| + m s >
+/// threshold (s = +1 when the view says stairs, -1 slope: m of the view's side helps it), else voted.
+ObstacleClass view_rule_class(ObstacleClass voted, double box_margin, double view_margin, double weight,
+                              double threshold);
 
 /// The camera's view of the floor for one frame: what the robot knows from its head's attitude estimate
 /// (gyro) and mounting (see fusion::camera_pose). Only the pose's height (position.z), pitch and roll are
@@ -183,7 +208,10 @@ struct Recognition {
     ObstacleClass frame_cls = ObstacleClass::None;  // this frame's own class (cls unless evidence_frames)
     int evidence = 0;   // frames cls was decided over (evidence_frames; 0: this frame alone)
     bool held = false;  // a run's first box below evidence_start_margin: reported as None (not detected)
-    double ms = 0.0;    // wall-clock time of this call, milliseconds
+    double view_margin =
+        0.0;  // session 22: the view rule's margin on the class box (> 0 stairs; 0: not asked)
+    bool view_overruled = false;  // session 22: the view rule changed the voted class
+    double ms = 0.0;              // wall-clock time of this call, milliseconds
 };
 
 /// What the stream calls (ObstacleRecognizer::recognize(frame, [view,] stream)) keep from one frame to the
@@ -302,6 +330,19 @@ class ObstacleRecognizer {
     void set_use_verifier(bool use);
     /// PCA + hierarchical SVM on a given ROI (image pixels; clipped to the frame); `detected` is true.
     Recognition classify(const cv::Mat& frame, const cv::Rect& roi) const;
+    /// Session 22: true when the view rule is on (params().view_weight > 0 and the bundle's view decider).
+    bool has_view_rule() const;
+    /// True when the bundle has a view decider (whatever params().view_weight is).
+    bool has_view_decider() const;
+    /// The view decider's margin (> 0: stairs) on `box` grown down / up by these fractions of its height
+    /// and by `side` of its width on each side (clipped to the frame); 0 without a view decider.
+    double view_margin(const cv::Mat& frame, const cv::Rect& box, double down, double up,
+                       double side = 0.0) const;
+    /// The view rule (RecognizerParams::view_weight) on `r`, a class box's voted Recognition (its cls the
+    /// vote's, its stairs_margin the box's own): r unchanged unless the rule is on and r.cls is stairs or
+    /// slope; then view_margin (on class_box grown by view_down / view_up) and view_overruled are set and
+    /// cls / climbable are the rule's. recognize() calls it after the class vote.
+    Recognition apply_view_rule(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
 
     const RecognizerParams& params() const;
     /// The detector in use: "opencv" (detectMultiScale, the default) or "own" (ERS_CASCADE=own).
