@@ -132,22 +132,23 @@ struct RecognizerParams {
     /// accepted box (manifest "evidence_start_margin"; needs a verifier).
     double evidence_start_margin = 0.0;
     /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
-    /// svm-stairs-view.yml kept out of stage 2's mean by this key in its manifest). A frame whose voted class
-    /// is stairs or slope is decided again, once, on its class box: with m the class box's stage-2 mean
-    /// (its members' margin, 0 when stage 1 called the box a wall) and v the view's margin, the class is
-    /// the view's (v > 0: stairs) when it differs from the voted class and w |v| > |m| + view_threshold
-    /// with m counted against the view (m of the view's sign helps it, m of the voted class's sign
-    /// opposes it: w v + m against the threshold), else the voted class. Four members trained on the same
-    /// 50 x 50 view are confidently wrong together on wood ramps (planks across) and low flights; a fifth
-    /// voice in their mean is outvoted. 0: off (manifest "view_weight", absent in earlier bundles).
+    /// svm-stairs-view.yml, kept out of stage 2's mean by this key in its manifest). The four members, all
+    /// on the same 50 x 50 view, are confidently wrong together on wood ramps (planks across) and low
+    /// flights, so a fifth voice in their mean is outvoted. Instead a frame whose voted class is stairs or
+    /// slope is decided again, once, on its class box: the view's class (its margin v > 0: stairs) wins
+    /// when it differs from the vote and view_weight |v| + m s > view_threshold (m the class box's stage-2
+    /// mean, 0 when stage 1 called the box a wall; s = +1 when the view says stairs, -1 slope: m on the
+    /// view's side helps it, on the vote's side opposes it); view_rule_class. 0: off (manifest
+    /// "view_weight", absent in earlier bundles).
     double view_weight = 0.0;
     double view_threshold = 0.0;
-    /// The view's region: the class box grown down / up by these fractions of its height (clipped to the
-    /// frame), where the cascade's box cuts off a flight's foot or sits above it (manifest "view_down",
-    /// "view_up").
+    /// The view's region: the class box grown down / up by these fractions of its height and by view_side
+    /// of its width on each side (clipped to the frame). The cascade's box is narrower than the obstacle's
+    /// context square and cuts off a flight's foot or sits above it; the band and columns are then found in
+    /// the larger region (manifest "view_down", "view_up", "view_side").
     double view_down = 0.0;
     double view_up = 0.0;
-    double view_side = 0.0;  // and by this fraction of its width on each side (manifest "view_side")
+    double view_side = 0.0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
