@@ -296,8 +296,9 @@ int run_bench(const std::vector<std::string>& args) {
                 pca_ms.push_back(since(t0));
                 t0 = now();
                 // Stage 2's row-profile block (session 10) is made when stage 2 is reached, as recognize()
-                // does.
-                bundle->svm.predict(x, [&] { return bundle->pca.stairs_features(grey, found.front().box); });
+                // does (session 22: without a view decider's HOG, which recognize() makes once, after the
+                // vote).
+                bundle->svm.predict(x, [&] { return bundle->stage2_block(grey, found.front().box); });
                 svm_ms.push_back(since(t0));
             }
         } else {
