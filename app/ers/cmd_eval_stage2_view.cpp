@@ -59,6 +59,11 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
     auto& detections = opts.add_int("detections", 0,
                                     "also train on up to N of the bundle's cascade detections per frame "
                                     "(those covering >= 0.5 of the truth or it of them)");
+    auto& det_region =
+        opts.add_string("detection-region", "",
+                        "session 22: \"D,U,S\": each cascade detection (training and scoring) "
+                        "grown down / up by D / U of its height and by S of its width each side "
+                        "(view_region), as the view rule's view_down / view_up / view_side");
     auto& components = opts.add_int("components", 50, "PCA components of the view");
     auto& width = opts.add_int("width", 96, "view width");
     auto& height = opts.add_int("height", 32, "view height");
@@ -95,6 +100,15 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
         std::cerr << "ers eval stage2-view: " << e << "\n";
         return 2;
     }
+    double grow[3] = {0, 0, 0};
+    if (!det_region.empty() &&
+        std::sscanf(det_region.c_str(), "%lf,%lf,%lf", &grow[0], &grow[1], &grow[2]) != 3) {
+        std::cerr << "ers eval stage2-view: --detection-region wants D,U,S\n";
+        return 2;
+    }
+    auto grown = [&](const cv::Rect& box, cv::Size size) {
+        return recognition::view_region(box, size, grow[0], grow[1], grow[2]);
+    };
     auto bundle = recognition::ModelBundle::load(models);
     auto rec = recognition::ObstacleRecognizer::load(models);
     if (!bundle || !rec) {
@@ -128,7 +142,8 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
             int taken = 0;
             for (const auto& d : rec->detect(f.image)) {
                 if (overlap_of_smaller(d.box, f.roi) < 0.5) continue;
-                views.push_back(recognition::aligned_view_vector(f.image, d.box, spec));
+                views.push_back(
+                    recognition::aligned_view_vector(f.image, grown(d.box, f.image.size()), spec));
                 if (with_bundle) extra.push_back(bundle_row(f.image, d.box));
                 labels.push_back(f.cls == ObstacleClass::Stairs ? 0 : 1);
                 if (++taken == detections) break;
@@ -245,7 +260,9 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
                     for (const auto& d : rec->detect(grey, cams.at(fr.truth.t))) {
                         if (overlap_of_smaller(d.box, roi) < 0.5) continue;
                         ++nd;
-                        cv::Mat dr = pca.project(recognition::aligned_view_vector(grey, d.box, spec)) * scale;
+                        cv::Mat dr = pca.project(recognition::aligned_view_vector(
+                                         grey, grown(d.box, grey.size()), spec)) *
+                                     scale;
                         if (with_bundle) cv::hconcat(bundle_row(grey, d.box), dr, dr);
                         if ((static_cast<int>(svm->predict(dr)) == 0) == (cls[c] == ObstacleClass::Stairs))
                             ++ndv;

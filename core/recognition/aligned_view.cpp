@@ -219,4 +219,11 @@ cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const Ali
     return out;
 }
 
+cv::Rect view_region(const cv::Rect& box, cv::Size size, double down, double up, double side) {
+    const int y0 = box.y - static_cast<int>(std::lround(up * box.height));
+    const int y1 = box.y + box.height + static_cast<int>(std::lround(down * box.height));
+    const int dx = static_cast<int>(std::lround(side * box.width));
+    return cv::Rect(box.x - dx, y0, box.width + 2 * dx, y1 - y0) & cv::Rect(0, 0, size.width, size.height);
+}
+
 }  // namespace ers::recognition

@@ -43,6 +43,11 @@ cv::Rect obstacle_band(const cv::Mat& grey, const cv::Rect& box);
 /// padded by 5 % of the box width. Under 0.3 of the box wide: the band itself.
 cv::Rect obstacle_columns(const cv::Mat& grey, const cv::Rect& box, const cv::Rect& band);
 
+/// Session 22: `box` grown down / up by these fractions of its height and by `side` of its width on each
+/// side, clipped to a frame of `size`: the region the view rule searches the band in around the cascade's
+/// box, which is narrower than the obstacle's context square and can cut off a flight's foot.
+cv::Rect view_region(const cv::Rect& box, cv::Size size, double down, double up, double side);
+
 /// The HOG of obstacle_band(grey, box) padded by spec.pad (clipped to the box; with spec.align_columns cut to
 /// obstacle_columns), resampled to spec's
 /// width x height (area interpolation shrinking, linear growing), as one CV_32F row of spec.size() values;

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
+#include "recognition/aligned_view.hpp"
 #include "recognition/cascade_evaluator.hpp"
 #include "recognition/cascade_xml.hpp"
 #include "recognition/model_bundle.hpp"
@@ -746,11 +747,7 @@ bool ObstacleRecognizer::has_view_decider() const {
 double ObstacleRecognizer::view_margin(const cv::Mat& frame, const cv::Rect& box, double down, double up,
                                        double side) const {
     if (impl_->view.empty()) return 0.0;
-    const int y0 = box.y - static_cast<int>(std::lround(up * box.height));
-    const int y1 = box.y + box.height + static_cast<int>(std::lround(down * box.height));
-    const int dx = static_cast<int>(std::lround(side * box.width));
-    const cv::Rect region =
-        cv::Rect(box.x - dx, y0, box.width + 2 * dx, y1 - y0) & cv::Rect(0, 0, frame.cols, frame.rows);
+    const cv::Rect region = view_region(box, frame.size(), down, up, side);
     if (region.area() <= 0) return 0.0;
     const cv::Mat f = impl_->bundle.pca.stairs_view_features(frame, region);
     return f.empty() ? 0.0 : static_cast<double>(impl_->view(f));

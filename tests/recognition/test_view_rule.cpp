@@ -39,6 +39,14 @@ TEST(ViewRule, OverrulesAClimbableVoteOnlyWhenTheWeighedViewOutweighsTheBoxMargi
     EXPECT_EQ(view_rule_class(St, 0.8, 0.0, 4.0, 0.0), St);
 }
 
+TEST(ViewRule, TheRegionGrowsTheBoxDownUpAndSidewaysWithinTheFrame) {
+    // 0.3 / 0.15 of the height down / up, 0.35 of the width each side.
+    EXPECT_EQ(view_region({100, 80, 100, 100}, {320, 240}, 0.3, 0.15, 0.35), cv::Rect(65, 65, 170, 145));
+    EXPECT_EQ(view_region({0, 150, 100, 80}, {320, 240}, 0.5, 0.0, 0.2),
+              cv::Rect(0, 150, 120, 90));  // clipped
+    EXPECT_EQ(view_region({10, 20, 30, 40}, {320, 240}, 0, 0, 0), cv::Rect(10, 20, 30, 40));
+}
+
 // Floor (grey 90, noise) with a brighter band of rows [top, top + h): stepped or smooth (as
 // test_aligned_view).
 cv::Mat band_scene(int top, int h, bool stepped, std::mt19937_64& rng) {
