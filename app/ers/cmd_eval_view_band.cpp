@@ -96,9 +96,10 @@ double row_ripple(const cv::Mat& grey, const cv::Rect& r0) {
 }
 
 // Side jaggedness: per row of the box's middle 80 %, the x of the strongest horizontal brightness step
-// near its left and its right edge (sub-pixel); a least-squares line through each side's x(y); the RMS of
-// the residuals in px, mean of both sides. A ramp's side is one straight line; a flight's is a staircase
-// (vertical riser edges between the treads' slanted ones).
+// near its left and its right edge (sub-pixel); a line through each side's x(y) (rows of a clear edge only,
+// refitted without the rows over 2 px off); the kept rows' median |residual| in px, mean of both sides; -1
+// when a side has under 4 edge rows. A ramp's side is one straight line; a flight's is a staircase (vertical
+// riser edges between the treads' slanted ones).
 double side_jaggedness(const cv::Mat& grey, const cv::Rect& r0) {
     const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
     if (r.height < 10 || r.width < 16) return 0.0;
@@ -110,7 +111,7 @@ double side_jaggedness(const cv::Mat& grey, const cv::Rect& r0) {
         const int lo = side == 0 ? r.x - r.width / 10 : r.x + r.width - r.width * 35 / 100,
                   hi = side == 0 ? r.x + r.width * 35 / 100 : r.x + r.width + r.width / 10;
         const int x0 = std::max(1, lo), x1 = std::min(grey.cols - 1, hi);
-        std::vector<double> ys, xs;
+        std::vector<double> ys, xs, ws;
         for (int y = r.y + r.height / 10; y < r.y + r.height - r.height / 10; ++y) {
             const float* p = gx.ptr<float>(y);
             int best = x0;
@@ -124,25 +125,48 @@ double side_jaggedness(const cv::Mat& grey, const cv::Rect& r0) {
             }
             ys.push_back(y);
             xs.push_back(xb);
+            ws.push_back(std::abs(p[best]));
         }
-        const double n = static_cast<double>(ys.size());
-        if (n < 4) return 0.0;
-        double my = 0, mx = 0;
-        for (std::size_t i = 0; i < ys.size(); ++i) my += ys[i], mx += xs[i];
-        my /= n;
-        mx /= n;
-        double syy = 0, sxy = 0;
+        // Rows without a clear edge (the side of a tread of the floor's look) are left out: only rows whose
+        // step reaches half the side's upper-quartile step; the line is fitted twice, the second time
+        // without the rows over 2 px off the first; the cue is the median |residual| of the kept rows.
+        std::vector<double> sorted = ws;
+        std::sort(sorted.begin(), sorted.end());
+        const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
+        std::vector<char> use(ys.size());
+        for (std::size_t i = 0; i < ys.size(); ++i) use[i] = ws[i] >= keep;
+        std::vector<double> res(ys.size(), 0.0);
+        for (int pass = 0; pass < 2; ++pass) {
+            double n = 0, my = 0, mx = 0;
+            for (std::size_t i = 0; i < ys.size(); ++i)
+                if (use[i]) n += 1, my += ys[i], mx += xs[i];
+            if (n < 4) return -1.0;
+            my /= n;
+            mx /= n;
+            double syy = 0, sxy = 0;
+            for (std::size_t i = 0; i < ys.size(); ++i)
+                if (use[i]) syy += (ys[i] - my) * (ys[i] - my), sxy += (ys[i] - my) * (xs[i] - mx);
+            const double b = syy > 0 ? sxy / syy : 0.0;
+            for (std::size_t i = 0; i < ys.size(); ++i) res[i] = std::abs(xs[i] - (mx + b * (ys[i] - my)));
+            if (pass == 0)
+                for (std::size_t i = 0; i < ys.size(); ++i) use[i] = use[i] && res[i] <= 2.0;
+        }
+        std::vector<double> kept;
         for (std::size_t i = 0; i < ys.size(); ++i)
-            syy += (ys[i] - my) * (ys[i] - my), sxy += (ys[i] - my) * (xs[i] - mx);
-        const double b = syy > 0 ? sxy / syy : 0.0;
-        double e2 = 0;
-        for (std::size_t i = 0; i < ys.size(); ++i) {
-            const double e = xs[i] - (mx + b * (ys[i] - my));
-            e2 += e * e;
-        }
-        total += std::sqrt(e2 / n);
+            if (use[i]) kept.push_back(res[i]);
+        std::nth_element(kept.begin(), kept.begin() + static_cast<long>(kept.size() / 2), kept.end());
+        total += kept[kept.size() / 2];
     }
     return total / 2;
+}
+
+// The same on the view's rectangle resampled as the view resamples it: does the resampling keep the cue?
+double resampled_jaggedness(const cv::Mat& grey, const cv::Rect& r, cv::Size size) {
+    if (r.width < 2 || r.height < 2) return -1.0;
+    cv::Mat v;
+    const bool shrink = r.width >= size.width && r.height >= size.height;
+    cv::resize(grey(r), v, size, 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
+    return side_jaggedness(v, cv::Rect(0, 0, size.width, size.height));
 }
 
 cv::Mat magnified(const cv::Mat& grey, const cv::Rect& r, cv::Size size, int scale) {
@@ -247,7 +271,7 @@ int run_eval_view_band(const std::vector<std::string>& args) {
     if (!frames_csv.empty()) {
         csv.open(frames_csv.c_str());
         csv << "stream,class,look,frame,roi_y,roi_h,roi_x,roi_w,box,top,bottom,left,right,ripple_truth,"
-               "ripple_view,jag_truth,jag_view\n";
+               "ripple_view,jag_truth,jag_view,jag_view64,jag_view192\n";
     }
     std::cout << "| stream | look | box | frames | band top | band bottom | columns left | columns right |\n"
                  "|---|---|---|---|---|---|---|---|\n";
@@ -303,7 +327,9 @@ int run_eval_view_band(const std::vector<std::string>& args) {
                                 << acc[b].bottom.back() << "," << acc[b].left.back() << ","
                                 << acc[b].right.back() << "," << row_ripple(grey, roi) << ","
                                 << row_ripple(grey, cut.view) << "," << side_jaggedness(grey, roi) << ","
-                                << side_jaggedness(grey, cut.view) << "\n";
+                                << side_jaggedness(grey, cut.view) << ","
+                                << resampled_jaggedness(grey, cut.view, {64, 24}) << ","
+                                << resampled_jaggedness(grey, cut.view, {192, 64}) << "\n";
                         if (!dump.empty() && to_dump.count(static_cast<long long>(s)) &&
                             k % std::max(1, static_cast<int>(dump_every)) == 0)
                             rows[b] = panel_row(grey, boxes[b], cut, roi);
