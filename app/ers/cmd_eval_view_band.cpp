@@ -95,78 +95,13 @@ double row_ripple(const cv::Mat& grey, const cv::Rect& r0) {
     return std::sqrt(res2 / r.height) / (std::sqrt(var / r.height) + 1.0);
 }
 
-// Side jaggedness: per row of the box's middle 80 %, the x of the strongest horizontal brightness step
-// near its left and its right edge (sub-pixel); a line through each side's x(y) (rows of a clear edge only,
-// refitted without the rows over 2 px off); the kept rows' median |residual| in px, mean of both sides; -1
-// when a side has under 4 edge rows. A ramp's side is one straight line; a flight's is a staircase (vertical
-// riser edges between the treads' slanted ones).
-double side_jaggedness(const cv::Mat& grey, const cv::Rect& r0) {
-    const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
-    if (r.height < 10 || r.width < 16) return 0.0;
-    cv::Mat s, gx;
-    cv::GaussianBlur(grey, s, cv::Size(3, 3), 0.8);
-    cv::Sobel(s, gx, CV_32F, 1, 0, 3);
-    double total = 0;
-    for (int side = 0; side < 2; ++side) {
-        const int lo = side == 0 ? r.x - r.width / 10 : r.x + r.width - r.width * 35 / 100,
-                  hi = side == 0 ? r.x + r.width * 35 / 100 : r.x + r.width + r.width / 10;
-        const int x0 = std::max(1, lo), x1 = std::min(grey.cols - 1, hi);
-        std::vector<double> ys, xs, ws;
-        for (int y = r.y + r.height / 10; y < r.y + r.height - r.height / 10; ++y) {
-            const float* p = gx.ptr<float>(y);
-            int best = x0;
-            for (int x = x0; x < x1; ++x)
-                if (std::abs(p[x]) > std::abs(p[best])) best = x;
-            double xb = best;
-            if (best > x0 && best < x1 - 1) {
-                const double a = std::abs(p[best - 1]), b = std::abs(p[best]), c = std::abs(p[best + 1]);
-                const double den = a - 2 * b + c;
-                if (std::abs(den) > 1e-6) xb += 0.5 * (a - c) / den;
-            }
-            ys.push_back(y);
-            xs.push_back(xb);
-            ws.push_back(std::abs(p[best]));
-        }
-        // Rows without a clear edge (the side of a tread of the floor's look) are left out: only rows whose
-        // step reaches half the side's upper-quartile step; the line is fitted twice, the second time
-        // without the rows over 2 px off the first; the cue is the median |residual| of the kept rows.
-        std::vector<double> sorted = ws;
-        std::sort(sorted.begin(), sorted.end());
-        const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
-        std::vector<char> use(ys.size());
-        for (std::size_t i = 0; i < ys.size(); ++i) use[i] = ws[i] >= keep;
-        std::vector<double> res(ys.size(), 0.0);
-        for (int pass = 0; pass < 2; ++pass) {
-            double n = 0, my = 0, mx = 0;
-            for (std::size_t i = 0; i < ys.size(); ++i)
-                if (use[i]) n += 1, my += ys[i], mx += xs[i];
-            if (n < 4) return -1.0;
-            my /= n;
-            mx /= n;
-            double syy = 0, sxy = 0;
-            for (std::size_t i = 0; i < ys.size(); ++i)
-                if (use[i]) syy += (ys[i] - my) * (ys[i] - my), sxy += (ys[i] - my) * (xs[i] - mx);
-            const double b = syy > 0 ? sxy / syy : 0.0;
-            for (std::size_t i = 0; i < ys.size(); ++i) res[i] = std::abs(xs[i] - (mx + b * (ys[i] - my)));
-            if (pass == 0)
-                for (std::size_t i = 0; i < ys.size(); ++i) use[i] = use[i] && res[i] <= 2.0;
-        }
-        std::vector<double> kept;
-        for (std::size_t i = 0; i < ys.size(); ++i)
-            if (use[i]) kept.push_back(res[i]);
-        std::nth_element(kept.begin(), kept.begin() + static_cast<long>(kept.size() / 2), kept.end());
-        total += kept[kept.size() / 2];
-    }
-    return total / 2;
-}
-
 // The same on the view's rectangle resampled as the view resamples it: does the resampling keep the cue?
 double resampled_jaggedness(const cv::Mat& grey, const cv::Rect& r, cv::Size size) {
     if (r.width < 2 || r.height < 2) return -1.0;
     cv::Mat v;
     const bool shrink = r.width >= size.width && r.height >= size.height;
     cv::resize(grey(r), v, size, 0, 0, shrink ? cv::INTER_AREA : cv::INTER_LINEAR);
-    return side_jaggedness(v, cv::Rect(0, 0, size.width, size.height));
+    return recognition::side_jaggedness(v, cv::Rect(0, 0, size.width, size.height));
 }
 
 cv::Mat magnified(const cv::Mat& grey, const cv::Rect& r, cv::Size size, int scale) {
@@ -251,7 +186,8 @@ int run_eval_view_band(const std::vector<std::string>& args) {
     auto& dump = opts.add_string("dump", "", "directory for PNG panels of --dump-streams");
     auto& dump_streams = opts.add_string("dump-streams", "", "stream seeds (e.g. 900004200) to dump");
     auto& dump_every = opts.add_int("dump-every", 15, "dump every N-th frame of those streams");
-    auto& frames_csv = opts.add_string("frames-csv", "", "one row a frame: errors and the ripple cue");
+    auto& frames_csv =
+        opts.add_string("frames-csv", "", "one row a frame: errors, row ripple and side jaggedness");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     double g[3] = {0, 0, 0};
     if (std::sscanf(region.c_str(), "%lf,%lf,%lf", &g[0], &g[1], &g[2]) != 3) {
@@ -326,8 +262,9 @@ int run_eval_view_band(const std::vector<std::string>& args) {
                                 << (b ? "cascade" : "true") << "," << acc[b].top.back() << ","
                                 << acc[b].bottom.back() << "," << acc[b].left.back() << ","
                                 << acc[b].right.back() << "," << row_ripple(grey, roi) << ","
-                                << row_ripple(grey, cut.view) << "," << side_jaggedness(grey, roi) << ","
-                                << side_jaggedness(grey, cut.view) << ","
+                                << row_ripple(grey, cut.view) << ","
+                                << recognition::side_jaggedness(grey, roi) << ","
+                                << recognition::side_jaggedness(grey, cut.view) << ","
                                 << resampled_jaggedness(grey, cut.view, {64, 24}) << ","
                                 << resampled_jaggedness(grey, cut.view, {192, 64}) << "\n";
                         if (!dump.empty() && to_dump.count(static_cast<long long>(s)) &&

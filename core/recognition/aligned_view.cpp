@@ -219,6 +219,67 @@ cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const Ali
     return out;
 }
 
+double side_jaggedness(const cv::Mat& image, const cv::Rect& r0) {
+    const cv::Mat grey = grey_of(image);
+    const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (r.height < 10 || r.width < 16) return 0.0;
+    cv::Mat s, gx;
+    cv::GaussianBlur(grey, s, cv::Size(3, 3), 0.8);
+    cv::Sobel(s, gx, CV_32F, 1, 0, 3);
+    double total = 0;
+    for (int side = 0; side < 2; ++side) {
+        const int lo = side == 0 ? r.x - r.width / 10 : r.x + r.width - r.width * 35 / 100,
+                  hi = side == 0 ? r.x + r.width * 35 / 100 : r.x + r.width + r.width / 10;
+        const int x0 = std::max(1, lo), x1 = std::min(grey.cols - 1, hi);
+        std::vector<double> ys, xs, ws;
+        for (int y = r.y + r.height / 10; y < r.y + r.height - r.height / 10; ++y) {
+            const float* p = gx.ptr<float>(y);
+            int best = x0;
+            for (int x = x0; x < x1; ++x)
+                if (std::abs(p[x]) > std::abs(p[best])) best = x;
+            double xb = best;
+            if (best > x0 && best < x1 - 1) {
+                const double a = std::abs(p[best - 1]), b = std::abs(p[best]), c = std::abs(p[best + 1]);
+                const double den = a - 2 * b + c;
+                if (std::abs(den) > 1e-6) xb += 0.5 * (a - c) / den;
+            }
+            ys.push_back(y);
+            xs.push_back(xb);
+            ws.push_back(std::abs(p[best]));
+        }
+        // Rows without a clear edge (the side of a tread of the floor's look) are left out: only rows whose
+        // step reaches half the side's upper-quartile step; the line is fitted twice, the second time
+        // without the rows over 2 px off the first; the cue is the median |residual| of the kept rows.
+        std::vector<double> sorted = ws;
+        std::sort(sorted.begin(), sorted.end());
+        const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
+        std::vector<char> use(ys.size());
+        for (std::size_t i = 0; i < ys.size(); ++i) use[i] = ws[i] >= keep;
+        std::vector<double> res(ys.size(), 0.0);
+        for (int pass = 0; pass < 2; ++pass) {
+            double n = 0, my = 0, mx = 0;
+            for (std::size_t i = 0; i < ys.size(); ++i)
+                if (use[i]) n += 1, my += ys[i], mx += xs[i];
+            if (n < 4) return -1.0;
+            my /= n;
+            mx /= n;
+            double syy = 0, sxy = 0;
+            for (std::size_t i = 0; i < ys.size(); ++i)
+                if (use[i]) syy += (ys[i] - my) * (ys[i] - my), sxy += (ys[i] - my) * (xs[i] - mx);
+            const double b = syy > 0 ? sxy / syy : 0.0;
+            for (std::size_t i = 0; i < ys.size(); ++i) res[i] = std::abs(xs[i] - (mx + b * (ys[i] - my)));
+            if (pass == 0)
+                for (std::size_t i = 0; i < ys.size(); ++i) use[i] = use[i] && res[i] <= 2.0;
+        }
+        std::vector<double> kept;
+        for (std::size_t i = 0; i < ys.size(); ++i)
+            if (use[i]) kept.push_back(res[i]);
+        std::nth_element(kept.begin(), kept.begin() + static_cast<long>(kept.size() / 2), kept.end());
+        total += kept[kept.size() / 2];
+    }
+    return total / 2;
+}
+
 cv::Rect view_region(const cv::Rect& box, cv::Size size, double down, double up, double side) {
     const int y0 = box.y - static_cast<int>(std::lround(up * box.height));
     const int y1 = box.y + box.height + static_cast<int>(std::lround(down * box.height));

@@ -48,6 +48,16 @@ cv::Rect obstacle_columns(const cv::Mat& grey, const cv::Rect& box, const cv::Re
 /// box, which is narrower than the obstacle's context square and can cut off a flight's foot.
 cv::Rect view_region(const cv::Rect& box, cv::Size size, double down, double up, double side);
 
+/// Session 22 (rec21), a measured cue, not used by the recogniser: how far an obstacle's two ends are from
+/// straight lines. Per row of `rect`'s middle 80 %, the sub-pixel x of the strongest horizontal brightness
+/// step near its left end ([-0.1, 0.35] of its width) and near its right end; a line through each side's x(y)
+/// over the rows with a clear edge (>= half the side's upper-quartile step), refitted without the rows over 2
+/// px off; the kept rows' median |residual| in px, the mean of both sides. A ramp's side is one straight
+/// slanted line (~0.1-0.2 px); a flight's is a staircase of notches (~0.5-1 px at the frame's resolution;
+/// under a pixel, so a 64 x 24 view loses it). -1 when a side has under 4 edge rows (an end of the floor's
+/// look), 0 for a rectangle under 16 x 10 px.
+double side_jaggedness(const cv::Mat& grey, const cv::Rect& rect);
+
 /// The HOG of obstacle_band(grey, box) padded by spec.pad (clipped to the box; with spec.align_columns cut to
 /// obstacle_columns), resampled to spec's
 /// width x height (area interpolation shrinking, linear growing), as one CV_32F row of spec.size() values;

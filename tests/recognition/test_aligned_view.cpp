@@ -217,5 +217,24 @@ TEST(AlignedView, AViewMemberJoinsStageTwoOnItsSliceOfTheBlock) {
     EXPECT_GT(stage2, 0);
 }
 
+// Session 22 (rec21): side_jaggedness, the cue that told the low flights from the ramps at the frame's
+// resolution: a trapezoid with straight slanted ends is near 0; the same outline as a staircase (each
+// 10-row step 4 px wider on each side than the one above) is about a quarter of a step's offset or more.
+TEST(AlignedView, SideJaggednessTellsAStaircaseOutlineFromStraightEnds) {
+    std::mt19937_64 rng(5);
+    const cv::Rect r(30, 50, 140, 70);
+    cv::Mat ramp = testing::noise_image({240, 200}, rng, 170, 4);
+    const std::vector<cv::Point> poly{{66, 58}, {134, 58}, {158, 118}, {42, 118}};
+    cv::fillConvexPoly(ramp, poly, cv::Scalar(80), cv::LINE_AA);
+    cv::Mat flight = testing::noise_image({240, 200}, rng, 170, 4);
+    for (int i = 0; i < 6; ++i)
+        cv::rectangle(flight, cv::Rect(62 - 4 * i, 58 + 10 * i, 76 + 8 * i, 10), cv::Scalar(80), cv::FILLED);
+    const double straight = side_jaggedness(ramp, r), stepped = side_jaggedness(flight, r);
+    EXPECT_GE(straight, 0.0);
+    EXPECT_LT(straight, 0.3);
+    EXPECT_GT(stepped, 0.6);
+    EXPECT_EQ(side_jaggedness(ramp, cv::Rect(30, 50, 12, 8)), 0.0);  // too small to measure
+}
+
 }  // namespace
 }  // namespace ers::recognition
