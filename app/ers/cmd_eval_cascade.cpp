@@ -24,6 +24,7 @@
 #include "recognition/cascade_xml.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/model_bundle.hpp"
+#include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/training_samples.hpp"
 #include "sim/robot.hpp"
@@ -41,12 +42,7 @@ double thread_cpu_ms() {
     return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
 }
 
-double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
-    const double i = (a & b).area();
-    const double m = std::min(a.area(), b.area());
-    return m > 0 ? i / m : 0.0;
-}
-
+using recognition::overlap_of_smaller;
 struct StreamResult {
     std::string scenario;
     std::uint64_t seed = 0;

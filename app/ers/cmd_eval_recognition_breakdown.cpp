@@ -28,6 +28,7 @@
 #include "frame_record.hpp"
 #include "pipeline/sim_camera_view.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
+#include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/training_samples.hpp"
 #include "sim/robot.hpp"
@@ -53,11 +54,7 @@ Json view_grid(const recognition::ObstacleRecognizer& rec, const cv::Mat& grey, 
     return g;
 }
 
-double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
-    const double i = (a & b).area();
-    const double m = std::min(a.area(), b.area());
-    return m > 0 ? i / m : 0.0;
-}
+using recognition::overlap_of_smaller;
 
 enum Cause { kOk, kNoBox, kRejected, kRejectedOnTruth, kWrongBox, kWrongClass, kFalseAlarm, kHeld, kCauses };
 const char* kCauseNames[kCauses] = {"ok",        "no_box",      "rejected",    "rejected_on_truth",

@@ -18,6 +18,7 @@
 #include "pipeline/sim_camera_view.hpp"
 #include "recognition/aligned_view.hpp"
 #include "recognition/model_bundle.hpp"
+#include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/training_samples.hpp"
 #include "sim/robot.hpp"
@@ -28,11 +29,7 @@ namespace {
 using namespace ers;
 using recognition::ObstacleClass;
 
-// The share of the smaller of two boxes that lies in both.
-double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
-    const double s = std::min(a.area(), b.area());
-    return s > 0 ? (a & b).area() / s : 0.0;
-}
+using recognition::overlap_of_smaller;
 
 std::vector<int> int_list(const std::string& s) {
     std::vector<int> out;

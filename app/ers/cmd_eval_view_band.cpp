@@ -20,6 +20,7 @@
 #include "options.hpp"
 #include "pipeline/sim_camera_view.hpp"
 #include "recognition/aligned_view.hpp"
+#include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/training_samples.hpp"
 #include "sim/robot.hpp"
@@ -30,10 +31,7 @@ namespace {
 using namespace ers;
 using recognition::ObstacleClass;
 
-double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
-    const double s = std::min(a.area(), b.area());
-    return s > 0 ? (a & b).area() / s : 0.0;
-}
+using recognition::overlap_of_smaller;
 
 std::vector<long long> ll_list(const std::string& s) {
     std::vector<long long> out;

@@ -1,5 +1,6 @@
 #include "recognition/obstacle_evidence.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "recognition/training_samples.hpp"
@@ -10,6 +11,11 @@ double box_iou(const cv::Rect& a, const cv::Rect& b) {
     const double i = (a & b).area();
     const double u = static_cast<double>(a.area()) + static_cast<double>(b.area()) - i;
     return u > 0 ? i / u : 0.0;
+}
+
+double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
+    const double m = std::min(a.area(), b.area());
+    return m > 0 ? (a & b).area() / m : 0.0;
 }
 
 ObstacleClass ObstacleEvidence::add(const cv::Rect& box, ObstacleClass cls, int frames) {

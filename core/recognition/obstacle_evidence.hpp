@@ -48,5 +48,8 @@ class ObstacleEvidence {
 
 /// Intersection over union of two boxes (0 when either is empty).
 double box_iou(const cv::Rect& a, const cv::Rect& b);
+/// The share of the smaller box that lies in both (0 when either is empty): a detection "covers" the truth
+/// when either holds most of the other, whatever their sizes.
+double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b);
 
 }  // namespace ers::recognition

@@ -11,6 +11,7 @@
 
 #include "recognition/cascade_xml.hpp"
 #include "recognition/model_bundle.hpp"
+#include "recognition/obstacle_evidence.hpp"
 
 namespace ers::recognition {
 
@@ -33,11 +34,6 @@ int idx(ObstacleClass c) {
 const ObstacleClass kClasses[] = {ObstacleClass::None, ObstacleClass::Wall, ObstacleClass::Stairs,
                                   ObstacleClass::Slope};
 
-double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
-    const double i = (a & b).area();
-    const double m = std::min(a.area(), b.area());
-    return m > 0 ? i / m : 0.0;
-}
 }  // namespace
 
 double ClassAccuracy::accuracy(ObstacleClass c) const {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "recognition/haar_cascade_trainer.hpp"
+#include "recognition/obstacle_evidence.hpp"
 
 namespace ers::recognition {
 
@@ -17,11 +18,6 @@ cv::Mat grey_of(const cv::Mat& m) {
     cv::Mat g;
     cv::cvtColor(m, g, m.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
     return g;
-}
-double overlap_of_smaller(const cv::Rect& a, const cv::Rect& b) {
-    const double i = (a & b).area();
-    const double m = std::min(a.area(), b.area());
-    return m > 0 ? i / m : 0.0;
 }
 // Keeps at most n of v (seeded shuffle, then the original order restored).
 void subsample(std::vector<VerifierSample>& v, int n, std::uint64_t seed) {
