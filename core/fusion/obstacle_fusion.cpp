@@ -18,12 +18,13 @@ bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on
     if (name == "box_shadow_test") return p.box_base.shadow_max_ratio = on ? 0.85 : 0.0, true;
     if (name == "drop_ambiguous_stair_fits") return p.drop_ambiguous_stair_fits = on, true;
     if (name == "drop_stair_fits_on_bound") return p.drop_stair_fits_on_bound = on, true;
+    if (name == "tread_agreement") return p.stair_tread_agreement_share = on ? 0.5 : 0.0, true;
     return false;
 }
 
 const char* fusion_switch_names() {
     return "stairs_over_slope, slope_over_stairs, box_line_test, box_shadow_test, box_floor_point, "
-           "drop_ambiguous_stair_fits, drop_stair_fits_on_bound";
+           "drop_ambiguous_stair_fits, drop_stair_fits_on_bound, tread_agreement";
 }
 
 bool set_fusion_switches(ObstacleFusionParams& p, const std::string& text, std::string* bad) {
@@ -774,6 +775,16 @@ ObstacleFusionOutput ObstacleFusion::update(const ObstacleFusionInput& in) {
                 v.geometry.riser_m = v.geometry.tread_m = v.geometry.height_m = kNaN;
                 v.geometry.steps = 0;
             }
+        }
+        // The window's fits disagree on the tread: its median is one of them, not a measurement
+        // (stair_tread_agreement_share).
+        if (cls == ObstacleClass::Stairs && params_.stair_tread_agreement_share > 0 &&
+            std::isfinite(v.geometry.tread_m)) {
+            int agree = 0;
+            for (double t : history_.tread)
+                agree += std::abs(t - v.geometry.tread_m) <= params_.stair_tread_agreement_m;
+            if (agree < params_.stair_tread_agreement_share * static_cast<double>(history_.tread.size()))
+                v.geometry.tread_m = kNaN;
         }
         // Too few fits in the window: one fit's error would be stated (stair_min_fits).
         if (cls == ObstacleClass::Stairs && static_cast<int>(history_.riser.size()) < stair_min_fits()) {

@@ -183,6 +183,14 @@ struct ObstacleFusionParams {
     /// against 14 / 16), where the window had the right riser by the time the robot stood at the foot.
     double stair_agreement_share = 0.0;
     double stair_agreement_m = 0.01;
+    /// Stairs: the verdict states the tread only while at least this share of the window's treads lie
+    /// within stair_tread_agreement_m of their median (0: off; the riser, steps and rise are still stated).
+    /// On flights lit from behind (stairs-ahead 50 / 54 / 56, each unlit riser one dark band with the
+    /// shadow it casts on the tread below) the fits take shadow and texture edges for feet and their
+    /// treads scatter over 6-45 cm from fit to fit, while on seeds 1-16 they agree within a few cm; the
+    /// window's median then states whichever wrong tread is in the middle (docs/fusion.md, session 22 fus26).
+    double stair_tread_agreement_share = 0.0;
+    double stair_tread_agreement_m = 0.03;
     /// A stair fit that a flight of half or twice its riser explains about as well (StairEstimate::ambiguous,
     /// stairs.rival_ratio) gives no riser / tread / steps to the verdict's window. stairs-ahead 5 (brick
     /// risers with a mortar line across each): the fit alternated between 5 x 5.2 cm and 4 x 11 cm, whose
