@@ -18,13 +18,15 @@ bool set_fusion_switch(ObstacleFusionParams& p, const std::string& name, bool on
     if (name == "box_shadow_test") return p.box_base.shadow_max_ratio = on ? 0.85 : 0.0, true;
     if (name == "drop_ambiguous_stair_fits") return p.drop_ambiguous_stair_fits = on, true;
     if (name == "drop_stair_fits_on_bound") return p.drop_stair_fits_on_bound = on, true;
+    if (name == "stair_foot_sign") return p.stairs.free_first_foot_sign = on, true;
     if (name == "tread_agreement") return p.stair_tread_agreement_share = on ? 0.5 : 0.0, true;
     return false;
 }
 
 const char* fusion_switch_names() {
     return "stairs_over_slope, slope_over_stairs, box_line_test, box_shadow_test, box_floor_point, "
-           "drop_ambiguous_stair_fits, drop_stair_fits_on_bound, tread_agreement";
+           "drop_ambiguous_stair_fits, drop_stair_fits_on_bound, tread_agreement, "
+           "stair_foot_sign";
 }
 
 bool set_fusion_switches(ObstacleFusionParams& p, const std::string& text, std::string* bad) {

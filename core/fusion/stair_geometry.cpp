@@ -199,6 +199,7 @@ struct Evidence {
         acc[2] += b * v[2] + a * v[5];
     }
     int max_steps = 0;
+    bool free_first_foot = false;     // StairGeometryParams::free_first_foot_sign
     double interaction_sigma = 0;     // the profile's blur (pixels, 1 sd); 0: edges do not interact
     std::vector<double> interaction;  // peak shift over sigma, per 1/16 of (separation / sigma)
     double interaction_scale = 0;     // 16 / interaction_sigma: table entries per pixel of separation
@@ -241,6 +242,7 @@ Evidence gather_evidence(const cv::Mat& frame, const cv::Rect& roi_in, const Cam
                          std::vector<cv::Vec4f>* segments) {
     Evidence ev;
     ev.max_steps = P.max_steps;
+    ev.free_first_foot = P.free_first_foot_sign;
     ev.interaction_sigma = P.edge_interaction_sigma_px;
     if (ev.interaction_sigma > 0) ev.interaction = interaction_table();
     if (ev.interaction_sigma > 0) ev.interaction_scale = 16.0 / ev.interaction_sigma;
@@ -360,10 +362,11 @@ double flight_score(const Evidence& ev, double d, double r, double t, int* n_ste
             at[i + 1] -= s;
         }
     int n = 0;
+    double first[3] = {0, 0, 0};  // the first foot's own sum (free_first_foot)
     for (int k = 0; 2 * k + 1 < m; ++k) {
         const double foot = rows[2 * k], nose = rows[2 * k + 1];
         if (foot <= ev.bottom) {
-            ev.add_at(at[2 * k], 1.0, sum);
+            ev.add_at(at[2 * k], 1.0, k == 0 && ev.free_first_foot ? first : sum);
             ++n;
         }
         if (nose <= ev.bottom) {
@@ -371,7 +374,9 @@ double flight_score(const Evidence& ev, double d, double r, double t, int* n_ste
             ++n;
         }
         if (k >= 1 && n > 0) {
-            const double s = (std::abs(sum[0]) + std::abs(sum[1]) + std::abs(sum[2])) / ev.sqrt_n[n];
+            const double s = (std::abs(sum[0]) + std::abs(sum[1]) + std::abs(sum[2]) + std::abs(first[0]) +
+                              std::abs(first[1]) + std::abs(first[2])) /
+                             ev.sqrt_n[n];
             if (s > best_score) {
                 best_score = s;
                 if (n_steps) *n_steps = k + 1;
@@ -472,8 +477,19 @@ bool flight_may_beat(const Evidence& ev, const BoundTable& B, double d, double r
             if (e > 0 && std::max(lo[e] - hi[e - 1], lo[e - 1] - hi[e]) < B.reach) widen += B.shift;
             if (e + 1 >= m || std::max(lo[e] - hi[e + 1], lo[e + 1] - hi[e]) < B.reach) widen += B.shift;
         }
-        if (lo[e] <= ev.bottom)
-            B.add(lo[e] - widen, hi[e] + widen, e % 2 == 0 ? 1.0 : -1.0, hi[e] > ev.bottom, up, down);
+        if (lo[e] <= ev.bottom) {
+            if (e == 0 && ev.free_first_foot) {
+                // Either sign: its largest magnitude adds to both bounds.
+                double u[3] = {0, 0, 0}, dn[3] = {0, 0, 0};
+                B.add(lo[e] - widen, hi[e] + widen, 1.0, hi[e] > ev.bottom, u, dn);
+                for (int c = 0; c < 3; ++c) {
+                    up[c] += std::max(u[c], dn[c]);
+                    down[c] += std::max(u[c], dn[c]);
+                }
+            } else {
+                B.add(lo[e] - widen, hi[e] + widen, e % 2 == 0 ? 1.0 : -1.0, hi[e] > ev.bottom, up, down);
+            }
+        }
         if (hi[e] <= ev.bottom) ++n_sure;
         if (e % 2 == 1 && e >= 3) {
             double sum = 0;

@@ -51,6 +51,11 @@ struct StairGeometryParams {
                                // first riser) scores at least this share of its score is ambiguous
                                // (StairEstimate::ambiguous; 0: no rival is searched)
     double rival_span = 0.1;   // ... the rival's riser searched within +- this share of it
+    bool free_first_foot_sign = false;  // the first riser's foot (floor against riser) counts with its own
+                                        // sign per channel, not as the other feet (tread against riser): a
+                                        // floor lighter than the riser under treads darker than it
+                                        // (stairs-ahead 54) puts the foot at a nose's sign, and the true
+                                        // flight lost it to one with its first nose there (hidden foot)
     StairAnchors anchors = StairAnchors::Both;  // which of the two the fit tries (the caller may try only
                                                 // the one its recent fits agreed on: half the cost)
 };
