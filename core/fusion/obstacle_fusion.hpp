@@ -185,10 +185,11 @@ struct ObstacleFusionParams {
     double stair_agreement_m = 0.01;
     /// Stairs: the verdict states the tread only while at least this share of the window's treads lie
     /// within stair_tread_agreement_m of their median (0: off; the riser, steps and rise are still stated).
-    /// On flights lit from behind (stairs-ahead 50 / 54 / 56, each unlit riser one dark band with the
-    /// shadow it casts on the tread below) the fits take shadow and texture edges for feet and their
-    /// treads scatter over 6-45 cm from fit to fit, while on seeds 1-16 they agree within a few cm; the
-    /// window's median then states whichever wrong tread is in the middle (docs/fusion.md, session 22 fus26).
+    /// On stairs-ahead 50 / 54 / 56 the fits' treads scatter over 6-46 cm from fit to fit (texture fits,
+    /// a hidden first riser that is not, the horizon) and the window's median states one of them. At 0.5,
+    /// stairs-ahead with the recogniser, tread p90: seeds 1-8 1.68 -> 1.67 cm, 9-16 1.38 -> 1.22, 41-48
+    /// 8.08 (same), 49-56 5.56 -> 4.33, held-out 57-64 9.26 -> 2.35 cm, coverage 91 -> 86 % there. Off: not
+    /// yet run in the closed loop (a riser stated without a tread; docs/fusion.md, session 22 fus26).
     double stair_tread_agreement_share = 0.0;
     double stair_tread_agreement_m = 0.03;
     /// A stair fit that a flight of half or twice its riser explains about as well (StairEstimate::ambiguous,

@@ -55,7 +55,9 @@ struct StairGeometryParams {
                                         // sign per channel, not as the other feet (tread against riser): a
                                         // floor lighter than the riser under treads darker than it
                                         // (stairs-ahead 54) puts the foot at a nose's sign, and the true
-                                        // flight lost it to one with its first nose there (hidden foot)
+                                        // flight lost it to one with its first nose there (hidden foot).
+                                        // Off: held-out 57-64 riser / tread p90 4.09 / 9.26 -> 0.49 / 1.42
+                                        // cm, but seeds 1-8 tread 1.68 -> 3.26 cm (fus26)
     StairAnchors anchors = StairAnchors::Both;  // which of the two the fit tries (the caller may try only
                                                 // the one its recent fits agreed on: half the cost)
 };
