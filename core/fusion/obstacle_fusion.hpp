@@ -183,6 +183,15 @@ struct ObstacleFusionParams {
     /// against 14 / 16), where the window had the right riser by the time the robot stood at the foot.
     double stair_agreement_share = 0.0;
     double stair_agreement_m = 0.01;
+    /// Stairs: the verdict states the tread only while at least this share of the window's treads lie
+    /// within stair_tread_agreement_m of their median (0: off; the riser, steps and rise are still stated).
+    /// On stairs-ahead 50 / 54 / 56 the fits' treads scatter over 6-46 cm from fit to fit (texture fits,
+    /// a hidden first riser that is not, the horizon) and the window's median states one of them. At 0.5,
+    /// stairs-ahead with the recogniser, tread p90: seeds 1-8 1.68 -> 1.67 cm, 9-16 1.38 -> 1.22, 41-48
+    /// 8.08 (same), 49-56 5.56 -> 4.33, held-out 57-64 9.26 -> 2.35 cm, coverage 91 -> 86 % there. Off: not
+    /// yet run in the closed loop (a riser stated without a tread; docs/fusion.md, session 22 fus26).
+    double stair_tread_agreement_share = 0.0;
+    double stair_tread_agreement_m = 0.03;
     /// A stair fit that a flight of half or twice its riser explains about as well (StairEstimate::ambiguous,
     /// stairs.rival_ratio) gives no riser / tread / steps to the verdict's window. stairs-ahead 5 (brick
     /// risers with a mortar line across each): the fit alternated between 5 x 5.2 cm and 4 x 11 cm, whose
