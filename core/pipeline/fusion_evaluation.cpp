@@ -183,7 +183,9 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
                     seed_row.truth_tread_m = ob.tread_m;
                     if (same_class && std::isfinite(g.riser_m)) {
                         seed_riser.push_back(100.0 * std::abs(g.riser_m - ob.riser_m));
-                        seed_tread.push_back(100.0 * std::abs(g.tread_m - ob.tread_m));
+                        // A riser may come without a tread (stair_tread_agreement_share): no NaN in the p90.
+                        if (std::isfinite(g.tread_m))
+                            seed_tread.push_back(100.0 * std::abs(g.tread_m - ob.tread_m));
                     }
                     if (same_class) {
                         add_binned("tread", d, 100.0 * (g.tread_m - ob.tread_m));
@@ -355,7 +357,7 @@ Result<FusionEvaluation> evaluate_fusion(const FusionEvaluationParams& params) {
             if (seed_geometry_frames > 0)
                 seed_row.geometry_coverage =
                     100.0 *
-                    static_cast<double>(std::isfinite(seed_row.truth_riser_m) ? seed_tread.size()
+                    static_cast<double>(std::isfinite(seed_row.truth_riser_m) ? seed_riser.size()
                                                                               : seed_slope.size()) /
                     seed_geometry_frames;
             seed_row.distance_p90 = p90_of(seed_distance);
