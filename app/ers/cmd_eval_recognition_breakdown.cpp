@@ -295,7 +295,16 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         view_record["m"] = c.stairs_margin;
                         view_record["v"] = view_grid(*rec, grey, cbox);
                     }
-                    if (want_class) c = rec->apply_view_rule(grey, cbox, c);  // session 22, as recognize()
+                    if (want_class && jsonl.is_open()) {
+                        // session 22 (rec22): the outline cue on the class box grown by s17's region and
+                        // by none, to replay the outline rule offline (with the view rule's inputs above)
+                        view_record["voted"] = recognition::to_string(c.cls);
+                        view_record["m"] = c.stairs_margin;
+                        view_record["jag"] = Json::array({rec->outline_cue(grey, cbox, 0.3, 0.15, 0.35),
+                                                          rec->outline_cue(grey, cbox, 0, 0, 0)});
+                    }
+                    if (want_class) c = rec->apply_view_rule(grey, cbox, c);     // session 22, as recognize()
+                    if (want_class) c = rec->apply_outline_rule(grey, cbox, c);  // rec22, as recognize()
                     if (want_class) {
                         chosen = static_cast<int>(q);
                         chosen_margin = m;
@@ -369,7 +378,12 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         view_record["oracle_m"] = o.stairs_margin;
                         view_record["oracle_v"] = Json::array({rec->view_margin(grey, sq, 0, 0)});
                     }
-                    o = rec->apply_view_rule(grey, sq, o);  // session 22: as recognize() decides its box
+                    if (jsonl.is_open()) {
+                        view_record["oracle_voted"] = recognition::to_string(o.cls);
+                        view_record["oracle_jag"] = Json::array({rec->outline_cue(grey, sq, 0, 0, 0)});
+                    }
+                    o = rec->apply_view_rule(grey, sq, o);     // session 22: as recognize() decides its box
+                    o = rec->apply_outline_rule(grey, sq, o);  // rec22
                     oracle_cls = recognition::to_string(o.cls);
                     if (o.cls == truth) ++r.oracle_ok;
                     oracle_margin = rec->object_margin(grey, sq);

@@ -293,6 +293,7 @@ Result<std::vector<RecognitionEvalRow>> run_recognition_evaluation(
                         const cv::Rect sq = recognition::context_square(roi, frame.image.size());
                         // session 22: with its view rule, as recognize() decides its class box
                         auto o = recs[k].apply_view_rule(frame.image, sq, recs[k].classify(frame.image, sq));
+                        o = recs[k].apply_outline_rule(frame.image, sq, o);
                         auto& q = local_oracle[k];
                         q.frames[static_cast<int>(truth)]++;
                         q.confusion[static_cast<int>(truth)][static_cast<int>(o.cls)]++;

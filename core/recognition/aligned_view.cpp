@@ -193,20 +193,26 @@ cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::R
     return cv::Rect(bd.x + left - pad, bd.y, right - left + 1 + 2 * pad, bd.height) & b;
 }
 
+cv::Rect view_rectangle(const cv::Mat& image, const cv::Rect& box, double pad, bool align_columns) {
+    const cv::Mat grey = grey_of(image);
+    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (b.width < 8 || b.height < 8) return {};
+    const cv::Rect band = obstacle_band(grey, b);
+    const int p = static_cast<int>(std::lround(pad * band.height));
+    cv::Rect r = cv::Rect(band.x, band.y - p, band.width, band.height + 2 * p) & b;
+    if (align_columns) {
+        const cv::Rect cols = obstacle_columns(grey, b, band);
+        r = cv::Rect(cols.x, r.y, cols.width, r.height) & b;
+    }
+    return r;
+}
+
 cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const AlignedViewSpec& spec) {
     const int size = spec.size();
     cv::Mat out = cv::Mat::zeros(1, std::max(size, 1), CV_32F);
     if (size <= 0) return out;
     const cv::Mat grey = grey_of(image);
-    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
-    if (b.width < 8 || b.height < 8) return out;
-    const cv::Rect band = obstacle_band(grey, b);
-    const int pad = static_cast<int>(std::lround(spec.pad * band.height));
-    cv::Rect r = cv::Rect(band.x, band.y - pad, band.width, band.height + 2 * pad) & b;
-    if (spec.align_columns) {
-        const cv::Rect cols = obstacle_columns(grey, b, band);
-        r = cv::Rect(cols.x, r.y, cols.width, r.height) & b;
-    }
+    const cv::Rect r = view_rectangle(grey, box, spec.pad, spec.align_columns);
     if (r.width < 2 || r.height < 2) return out;
     cv::Mat view;
     const bool shrink = r.width >= spec.width && r.height >= spec.height;

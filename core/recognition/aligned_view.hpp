@@ -58,6 +58,11 @@ cv::Rect view_region(const cv::Rect& box, cv::Size size, double down, double up,
 /// look), 0 for a rectangle under 16 x 10 px.
 double side_jaggedness(const cv::Mat& grey, const cv::Rect& rect);
 
+/// Session 22 (rec22): the rectangle aligned_view_vector resamples: obstacle_band(grey, box) padded by `pad`
+/// of its height (clipped to the box), with `align_columns` cut to obstacle_columns; empty for a box under
+/// 8 x 8 px after clipping. The outline rule measures side_jaggedness on it at frame resolution.
+cv::Rect view_rectangle(const cv::Mat& grey, const cv::Rect& box, double pad, bool align_columns);
+
 /// The HOG of obstacle_band(grey, box) padded by spec.pad (clipped to the box; with spec.align_columns cut to
 /// obstacle_columns), resampled to spec's
 /// width x height (area interpolation shrinking, linear growing), as one CV_32F row of spec.size() values;

@@ -66,10 +66,14 @@ Json RecognizerParams::to_json() const {
     if (view_weight > 0) {
         o["view_weight"] = view_weight;
         o["view_threshold"] = view_threshold;
+    }
+    if (view_weight > 0 || outline_stairs > 0 || outline_slope > 0) {
         o["view_down"] = view_down;
         o["view_up"] = view_up;
         o["view_side"] = view_side;
     }
+    if (outline_stairs > 0) o["outline_stairs"] = outline_stairs;
+    if (outline_slope > 0) o["outline_slope"] = outline_slope;
     return o;
 }
 
@@ -111,6 +115,8 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.view_down = std::clamp(j.at("view_down").as_number(p.view_down), 0.0, 2.0);
     p.view_up = std::clamp(j.at("view_up").as_number(p.view_up), 0.0, 2.0);
     p.view_side = std::clamp(j.at("view_side").as_number(p.view_side), 0.0, 2.0);
+    p.outline_stairs = std::max(0.0, j.at("outline_stairs").as_number(p.outline_stairs));
+    p.outline_slope = std::max(0.0, j.at("outline_slope").as_number(p.outline_slope));
     return p;
 }
 
@@ -766,6 +772,37 @@ Recognition ObstacleRecognizer::apply_view_rule(const cv::Mat& frame, const cv::
     return r;
 }
 
+ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope) {
+    if (cls == ObstacleClass::Slope && to_stairs > 0 && cue >= to_stairs) return ObstacleClass::Stairs;
+    if (cls == ObstacleClass::Stairs && to_slope > 0 && cue > 0 && cue <= to_slope)
+        return ObstacleClass::Slope;
+    return cls;
+}
+
+bool ObstacleRecognizer::has_outline_rule() const {
+    return impl_->params.outline_stairs > 0 || impl_->params.outline_slope > 0;
+}
+
+double ObstacleRecognizer::outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up,
+                                       double side) const {
+    const cv::Rect region = view_region(box, frame.size(), down, up, side);
+    if (region.area() <= 0) return 0.0;
+    const cv::Rect r = view_rectangle(frame, region, 0.15, true);
+    return r.area() > 0 ? side_jaggedness(frame, r) : 0.0;
+}
+
+Recognition ObstacleRecognizer::apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box,
+                                                   Recognition r) const {
+    if (!has_outline_rule() || !r.detected || !is_climbable(r.cls)) return r;
+    const RecognizerParams& p = impl_->params;
+    r.outline = outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side);
+    const ObstacleClass c = outline_rule_class(r.cls, r.outline, p.outline_stairs, p.outline_slope);
+    r.outline_overruled = c != r.cls;
+    r.cls = c;
+    r.climbable = is_climbable(c);
+    return r;
+}
+
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {
     return object_margin(frame, roi, impl_->bundle.object_pca().spec().shape.widen);
 }
@@ -1065,7 +1102,8 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             r.cls = static_cast<ObstacleClass>(majority_class(first, classes));
             r.climbable = is_climbable(r.cls);
         }
-        if (r.detected) r = apply_view_rule(grey, class_box, r);  // session 22 (off: r as it is)
+        if (r.detected) r = apply_view_rule(grey, class_box, r);     // session 22 (off: r as it is)
+        if (r.detected) r = apply_outline_rule(grey, class_box, r);  // session 22, rec22 (off: as it is)
     }
     r.frame_cls = r.cls;
     r.gate_row = gates.base_row > 0 ? gates.base_row : -1.0;

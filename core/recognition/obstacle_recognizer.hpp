@@ -149,6 +149,16 @@ struct RecognizerParams {
     double view_down = 0.0;
     double view_up = 0.0;
     double view_side = 0.0;
+    /// Session 22 (rec22), the side-outline rule: a frame voted stairs or slope (after the view rule, when
+    /// that is on) is looked at once more on the view's rectangle (view_rectangle, pad 0.15, columns aligned)
+    /// of its class box grown by view_down / view_up / view_side: side_jaggedness at frame resolution. A
+    /// flight's ends step out riser by riser (0.6-0.8 px median on seeds 1-4, the 3-4 cm flights too), a
+    /// ramp's are straight lines (0.16-0.22), which no 50 x 50 or 64 x 24 view keeps. A slope whose cue is
+    /// >= outline_stairs becomes stairs; a stairs whose cue is measurable (> 0) and <= outline_slope becomes
+    /// slope (outline_rule_class). 0: that half off (manifest "outline_stairs", "outline_slope", absent in
+    /// earlier bundles).
+    double outline_stairs = 0.0;
+    double outline_slope = 0.0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
@@ -157,7 +167,8 @@ struct RecognizerParams {
     /// "verifier_votes", "classify_scale"}, "widen_votes" when not empty, "second_look_widen" and
     /// "second_look_margin" when the second look is on, "evidence_frames" and "evidence_start_margin" when
     /// evidence_frames > 0, "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when
-    /// view_weight > 0
+    /// view_weight > 0 (the three region keys also when an outline key is on), "outline_stairs" /
+    /// "outline_slope" when > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -169,6 +180,12 @@ struct RecognizerParams {
 /// threshold (s = +1 when the view says stairs, -1 slope: m of the view's side helps it), else voted.
 ObstacleClass view_rule_class(ObstacleClass voted, double box_margin, double view_margin, double weight,
                               double threshold);
+
+/// Session 22 (rec22), the outline rule's decision (RecognizerParams::outline_stairs / outline_slope):
+/// `cls` (stairs or slope; any other class is returned as it is) against the side jaggedness `cue` (px; <= 0:
+/// not measurable): slope -> stairs when to_stairs > 0 and cue >= to_stairs, stairs -> slope when to_slope >
+/// 0 and 0 < cue <= to_slope, else cls.
+ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope);
 
 /// The camera's view of the floor for one frame: what the robot knows from its head's attitude estimate
 /// (gyro) and mounting (see fusion::camera_pose). Only the pose's height (position.z), pitch and roll are
@@ -211,8 +228,10 @@ struct Recognition {
     bool held = false;  // a run's first box below evidence_start_margin: reported as None (not detected)
     double view_margin =
         0.0;  // session 22: the view rule's margin on the class box (> 0 stairs; 0: not asked)
-    bool view_overruled = false;  // session 22: the view rule changed the voted class
-    double ms = 0.0;              // wall-clock time of this call, milliseconds
+    bool view_overruled = false;     // session 22: the view rule changed the voted class
+    double outline = 0.0;            // session 22 (rec22): the outline rule's cue (0: not asked / measurable)
+    bool outline_overruled = false;  // the outline rule changed the class
+    double ms = 0.0;                 // wall-clock time of this call, milliseconds
 };
 
 /// What the stream calls (ObstacleRecognizer::recognize(frame, [view,] stream)) keep from one frame to the
@@ -344,6 +363,13 @@ class ObstacleRecognizer {
     /// slope; then view_margin (on class_box grown by view_down / view_up) and view_overruled are set and
     /// cls / climbable are the rule's. recognize() calls it after the class vote.
     Recognition apply_view_rule(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
+    /// Session 22 (rec22): true when an outline key is on (params().outline_stairs or outline_slope > 0).
+    bool has_outline_rule() const;
+    /// side_jaggedness on view_rectangle (pad 0.15, columns aligned) of `box` grown by down / up / side.
+    double outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up, double side) const;
+    /// The outline rule on `r` (after apply_view_rule): r unchanged unless the rule is on and r.cls is stairs
+    /// or slope; then outline and outline_overruled are set and cls / climbable are the rule's.
+    Recognition apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
 
     const RecognizerParams& params() const;
     /// The detector in use: "opencv" (detectMultiScale, the default) or "own" (ERS_CASCADE=own).

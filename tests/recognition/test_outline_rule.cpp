@@ -1,0 +1,131 @@
+// Session 22 (rec22): the side-outline rule. With manifest "detection" "outline_stairs" / "outline_slope" a
+// frame voted slope whose side jaggedness (frame resolution, the view's rectangle of the class box grown by
+// the view region) reaches outline_stairs becomes stairs, and one voted stairs whose measurable jaggedness is
+// at most outline_slope becomes slope. Without the keys every bundle decides as before.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "common/resources.hpp"
+#include "pipeline/frame_source.hpp"
+#include "recognition/aligned_view.hpp"
+#include "recognition/obstacle_recognizer.hpp"
+
+namespace ers::recognition {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(OutlineRule, SwapsSlopeAndStairsOnlyPastItsThresholds) {
+    const auto St = ObstacleClass::Stairs, Sl = ObstacleClass::Slope;
+    EXPECT_EQ(outline_rule_class(Sl, 0.5, 0.45, 0.0), St);
+    EXPECT_EQ(outline_rule_class(Sl, 0.45, 0.45, 0.0), St);
+    EXPECT_EQ(outline_rule_class(Sl, 0.44, 0.45, 0.0), Sl);
+    EXPECT_EQ(outline_rule_class(Sl, 0.9, 0.0, 0.2), Sl);  // that half off
+    EXPECT_EQ(outline_rule_class(St, 0.15, 0.45, 0.2), Sl);
+    EXPECT_EQ(outline_rule_class(St, 0.25, 0.45, 0.2), St);
+    EXPECT_EQ(outline_rule_class(St, -1.0, 0.45, 0.2), St);  // not measurable: as it is
+    EXPECT_EQ(outline_rule_class(St, 0.0, 0.45, 0.2), St);
+    EXPECT_EQ(outline_rule_class(St, 0.1, 0.45, 0.0), St);
+    EXPECT_EQ(outline_rule_class(ObstacleClass::Wall, 0.9, 0.45, 0.2), ObstacleClass::Wall);
+    EXPECT_EQ(outline_rule_class(ObstacleClass::None, 0.9, 0.45, 0.2), ObstacleClass::None);
+}
+
+// The shipped bundle with the outline keys written into its manifest's "detection", in a temp directory.
+std::string bundle_with_outline(const std::string& name, double to_stairs, double to_slope) {
+    const fs::path src = resource_path("models/obstacles");
+    const fs::path dir = fs::temp_directory_path() / name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (const auto& e : fs::directory_iterator(src))
+        if (e.path().filename() != "manifest.json")
+            fs::create_symlink(fs::absolute(e.path()), dir / e.path().filename());
+    std::ifstream in(src / "manifest.json");
+    std::stringstream text;
+    text << in.rdbuf();
+    auto manifest = Json::parse(text.str());
+    if (!manifest) return {};
+    Json& d = (*manifest)["detection"];
+    d["outline_stairs"] = to_stairs;
+    d["outline_slope"] = to_slope;
+    d["view_down"] = 0.3;
+    d["view_up"] = 0.15;
+    d["view_side"] = 0.35;
+    std::ofstream(dir / "manifest.json") << manifest->dump();
+    return dir.string();
+}
+
+std::vector<cv::Mat> frames_of(const std::string& scenario) {
+    std::vector<cv::Mat> out;
+    auto spec = pipeline::parse_sim_spec("sim:" + scenario + ",seed=3");
+    if (!spec) return out;
+    auto src = pipeline::SimFrameSource::create(*spec);
+    if (!src) return out;
+    cv::Mat f, grey;
+    for (int i = 0; i < 60 && (*src)->read(f); ++i) {
+        if (i % 6 != 0) continue;
+        cv::cvtColor(f, grey, f.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+        out.push_back(grey.clone());
+    }
+    return out;
+}
+
+TEST(OutlineRule, RecognizeAppliesItOnTheClassBoxAndWithoutTheKeysNothingChanges) {
+    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    if (!shipped) GTEST_SKIP() << shipped.error().what();
+    EXPECT_FALSE(shipped->has_outline_rule());
+    EXPECT_FALSE(shipped->params().to_json().contains("outline_stairs"));
+    // Thresholds every measurable cue passes: each climbable frame with a measurable outline swaps class.
+    const std::string dir = bundle_with_outline("ers_test_outline_rule", 1e-9, 1e9);
+    ASSERT_FALSE(dir.empty());
+    auto rec = ObstacleRecognizer::load(dir);
+    ASSERT_TRUE(rec) << rec.error().what();
+    ASSERT_TRUE(rec->has_outline_rule());
+    const RecognizerParams& p = rec->params();
+    EXPECT_EQ(RecognizerParams::from_json(p.to_json()).outline_slope, 1e9);
+    EXPECT_EQ(RecognizerParams::from_json(p.to_json()).view_side, 0.35);
+    int swapped = 0;
+    for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
+        for (const cv::Mat& grey : frames_of(sc)) {
+            const Recognition r0 = shipped->recognize(grey);
+            const Recognition r1 = rec->recognize(grey);
+            ASSERT_EQ(r1.detected, r0.detected);
+            ASSERT_EQ(r1.roi, r0.roi);
+            EXPECT_EQ(r1.stairs_margin, r0.stairs_margin);
+            EXPECT_FALSE(r0.outline_overruled);
+            if (!r0.detected || !is_climbable(r0.cls)) {
+                EXPECT_EQ(r1.cls, r0.cls);
+                EXPECT_FALSE(r1.outline_overruled);
+                continue;
+            }
+            const double cue = rec->outline_cue(grey, r0.roi, p.view_down, p.view_up, p.view_side);
+            EXPECT_EQ(r1.outline, cue);
+            const ObstacleClass other =
+                r0.cls == ObstacleClass::Stairs ? ObstacleClass::Slope : ObstacleClass::Stairs;
+            EXPECT_EQ(r1.cls, cue > 0 ? other : r0.cls);
+            EXPECT_EQ(r1.climbable, true);
+            swapped += r1.outline_overruled;
+        }
+    EXPECT_GT(swapped, 3);
+    fs::remove_all(dir);
+}
+
+TEST(OutlineRule, TheCueIsTheJaggednessOfTheViewsRectangleInTheGrownBox) {
+    cv::Mat grey(240, 320, CV_8UC1, cv::Scalar(80));
+    // A 4-step flight outline: each riser a 4 px wider bright band than the one above.
+    for (int s = 0; s < 4; ++s)
+        cv::rectangle(grey, cv::Rect(120 - 4 * s, 100 + 15 * s, 80 + 8 * s, 15), cv::Scalar(170), cv::FILLED);
+    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    if (!shipped) GTEST_SKIP();
+    const cv::Rect box(110, 90, 100, 80);
+    const cv::Rect region = view_region(box, grey.size(), 0.3, 0.15, 0.35);
+    const double want = side_jaggedness(grey, view_rectangle(grey, region, 0.15, true));
+    EXPECT_EQ(shipped->outline_cue(grey, box, 0.3, 0.15, 0.35), want);
+    EXPECT_GT(want, 0.4);
+}
+
+}  // namespace
+}  // namespace ers::recognition
