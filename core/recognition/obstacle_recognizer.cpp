@@ -74,6 +74,7 @@ Json RecognizerParams::to_json() const {
     }
     if (outline_stairs > 0) o["outline_stairs"] = outline_stairs;
     if (outline_slope > 0) o["outline_slope"] = outline_slope;
+    if (outline_stairs_floor > 0) o["outline_stairs_floor"] = outline_stairs_floor;
     return o;
 }
 
@@ -117,6 +118,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.view_side = std::clamp(j.at("view_side").as_number(p.view_side), 0.0, 2.0);
     p.outline_stairs = std::max(0.0, j.at("outline_stairs").as_number(p.outline_stairs));
     p.outline_slope = std::max(0.0, j.at("outline_slope").as_number(p.outline_slope));
+    p.outline_stairs_floor = std::max(0.0, j.at("outline_stairs_floor").as_number(p.outline_stairs_floor));
     return p;
 }
 
@@ -772,8 +774,11 @@ Recognition ObstacleRecognizer::apply_view_rule(const cv::Mat& frame, const cv::
     return r;
 }
 
-ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope) {
-    if (cls == ObstacleClass::Slope && to_stairs > 0 && cue >= to_stairs) return ObstacleClass::Stairs;
+ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope,
+                                 double box_margin, double floor) {
+    if (cls == ObstacleClass::Slope && to_stairs > 0 && cue >= to_stairs &&
+        (!(floor > 0) || box_margin >= -floor))
+        return ObstacleClass::Stairs;
     if (cls == ObstacleClass::Stairs && to_slope > 0 && cue > 0 && cue <= to_slope)
         return ObstacleClass::Slope;
     return cls;
@@ -796,7 +801,8 @@ Recognition ObstacleRecognizer::apply_outline_rule(const cv::Mat& frame, const c
     if (!has_outline_rule() || !r.detected || !is_climbable(r.cls)) return r;
     const RecognizerParams& p = impl_->params;
     r.outline = outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side);
-    const ObstacleClass c = outline_rule_class(r.cls, r.outline, p.outline_stairs, p.outline_slope);
+    const ObstacleClass c = outline_rule_class(r.cls, r.outline, p.outline_stairs, p.outline_slope,
+                                               r.stairs_margin, p.outline_stairs_floor);
     r.outline_overruled = c != r.cls;
     r.cls = c;
     r.climbable = is_climbable(c);

@@ -159,6 +159,11 @@ struct RecognizerParams {
     /// earlier bundles).
     double outline_stairs = 0.0;
     double outline_slope = 0.0;
+    /// The slope -> stairs half only when the class box's stage-2 mean m >= -outline_stairs_floor: a third
+    /// of the slopes' frames have a jagged-looking side on the cascade's region (far floor, texture), but
+    /// those the ensemble calls slope with confidence (median m -1.1 against -0.5 / -1.0 on the 3-4 cm
+    /// flights). 0: no such gate (manifest "outline_stairs_floor").
+    double outline_stairs_floor = 0.0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
@@ -168,7 +173,7 @@ struct RecognizerParams {
     /// "second_look_margin" when the second look is on, "evidence_frames" and "evidence_start_margin" when
     /// evidence_frames > 0, "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when
     /// view_weight > 0 (the three region keys also when an outline key is on), "outline_stairs" /
-    /// "outline_slope" when > 0
+    /// "outline_slope" / "outline_stairs_floor" when > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -184,8 +189,10 @@ ObstacleClass view_rule_class(ObstacleClass voted, double box_margin, double vie
 /// Session 22 (rec22), the outline rule's decision (RecognizerParams::outline_stairs / outline_slope):
 /// `cls` (stairs or slope; any other class is returned as it is) against the side jaggedness `cue` (px; <= 0:
 /// not measurable): slope -> stairs when to_stairs > 0 and cue >= to_stairs, stairs -> slope when to_slope >
-/// 0 and 0 < cue <= to_slope, else cls.
-ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope);
+/// 0 and 0 < cue <= to_slope, else cls. floor > 0: slope -> stairs only when box_margin (the class box's
+/// stage-2 mean, > 0 stairs) >= -floor.
+ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope,
+                                 double box_margin = 0.0, double floor = 0.0);
 
 /// The camera's view of the floor for one frame: what the robot knows from its head's attitude estimate
 /// (gyro) and mounting (see fusion::camera_pose). Only the pose's height (position.z), pitch and roll are

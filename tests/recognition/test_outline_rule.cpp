@@ -30,6 +30,11 @@ TEST(OutlineRule, SwapsSlopeAndStairsOnlyPastItsThresholds) {
     EXPECT_EQ(outline_rule_class(St, -1.0, 0.45, 0.2), St);  // not measurable: as it is
     EXPECT_EQ(outline_rule_class(St, 0.0, 0.45, 0.2), St);
     EXPECT_EQ(outline_rule_class(St, 0.1, 0.45, 0.0), St);
+    // The floor gate: slope -> stairs only while the box's stage-2 mean is not confidently slope.
+    EXPECT_EQ(outline_rule_class(Sl, 0.9, 0.45, 0.0, -0.5, 0.75), St);
+    EXPECT_EQ(outline_rule_class(Sl, 0.9, 0.45, 0.0, -0.8, 0.75), Sl);
+    EXPECT_EQ(outline_rule_class(Sl, 0.9, 0.45, 0.0, -3.0, 0.0), St);   // 0: no gate
+    EXPECT_EQ(outline_rule_class(St, 0.1, 0.45, 0.2, -3.0, 0.75), Sl);  // the stairs half is not gated
     EXPECT_EQ(outline_rule_class(ObstacleClass::Wall, 0.9, 0.45, 0.2), ObstacleClass::Wall);
     EXPECT_EQ(outline_rule_class(ObstacleClass::None, 0.9, 0.45, 0.2), ObstacleClass::None);
 }
