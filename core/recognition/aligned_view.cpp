@@ -229,8 +229,13 @@ double side_jaggedness(const cv::Mat& image, const cv::Rect& r0) {
     const cv::Mat grey = grey_of(image);
     const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
     if (r.height < 10 || r.width < 16) return 0.0;
+    // Only the rectangle widened by a tenth on each side is read; the blur and the derivative run on that
+    // crop plus 4 px (their 3 x 3 kernels then see what they see on the whole frame): the same values.
+    const cv::Rect crop =
+        cv::Rect(r.x - r.width / 10 - 4, r.y - 4, r.width + 2 * (r.width / 10) + 8, r.height + 8) &
+        cv::Rect(0, 0, grey.cols, grey.rows);
     cv::Mat s, gx;
-    cv::GaussianBlur(grey, s, cv::Size(3, 3), 0.8);
+    cv::GaussianBlur(grey(crop).clone(), s, cv::Size(3, 3), 0.8);
     cv::Sobel(s, gx, CV_32F, 1, 0, 3);
     double total = 0;
     for (int side = 0; side < 2; ++side) {
@@ -239,19 +244,20 @@ double side_jaggedness(const cv::Mat& image, const cv::Rect& r0) {
         const int x0 = std::max(1, lo), x1 = std::min(grey.cols - 1, hi);
         std::vector<double> ys, xs, ws;
         for (int y = r.y + r.height / 10; y < r.y + r.height - r.height / 10; ++y) {
-            const float* p = gx.ptr<float>(y);
+            const float* row = gx.ptr<float>(y - crop.y);
+            const auto p = [&](int x) { return row[x - crop.x]; };  // frame x
             int best = x0;
             for (int x = x0; x < x1; ++x)
-                if (std::abs(p[x]) > std::abs(p[best])) best = x;
+                if (std::abs(p(x)) > std::abs(p(best))) best = x;
             double xb = best;
             if (best > x0 && best < x1 - 1) {
-                const double a = std::abs(p[best - 1]), b = std::abs(p[best]), c = std::abs(p[best + 1]);
+                const double a = std::abs(p(best - 1)), b = std::abs(p(best)), c = std::abs(p(best + 1));
                 const double den = a - 2 * b + c;
                 if (std::abs(den) > 1e-6) xb += 0.5 * (a - c) / den;
             }
             ys.push_back(y);
             xs.push_back(xb);
-            ws.push_back(std::abs(p[best]));
+            ws.push_back(std::abs(p(best)));
         }
         // Rows without a clear edge (the side of a tread of the floor's look) are left out: only rows whose
         // step reaches half the side's upper-quartile step; the line is fitted twice, the second time
