@@ -188,9 +188,10 @@ struct ObstacleFusionParams {
     /// On stairs-ahead 50 / 54 / 56 the fits' treads scatter over 6-46 cm from fit to fit (texture fits,
     /// a hidden first riser that is not, the horizon) and the window's median states one of them. At 0.5,
     /// stairs-ahead with the recogniser, tread p90: seeds 1-8 1.68 -> 1.67 cm, 9-16 1.38 -> 1.22, 41-48
-    /// 8.08 (same), 49-56 5.56 -> 4.33, held-out 57-64 9.26 -> 2.35 cm, coverage 91 -> 86 % there. Off: not
-    /// yet run in the closed loop (a riser stated without a tread; docs/fusion.md, session 22 fus26).
-    double stair_tread_agreement_share = 0.0;
+    /// 8.08 (same), 49-56 5.56 -> 4.33, held-out 57-64 9.26 -> 2.35 cm, coverage 91 -> 86 % there. On since
+    /// session 22 (lead): the closed loop `ers eval mission --seeds 4 --frames 600 [--first-seed 5]` is 15 /
+    /// 16 and 15 / 16 with it, as without (a climb waits for its tread: decision.cpp's unmeasured rule).
+    double stair_tread_agreement_share = 0.5;
     double stair_tread_agreement_m = 0.03;
     /// A stair fit that a flight of half or twice its riser explains about as well (StairEstimate::ambiguous,
     /// stairs.rival_ratio) gives no riser / tread / steps to the verdict's window. stairs-ahead 5 (brick

@@ -1,9 +1,9 @@
 // stairs-ahead 54 (tan risers, dark blue treads, a floor lighter than the risers): the stair fit scored the
 // first riser's foot (floor against riser) with the sign of the other feet (tread against riser), so the true
 // flight lost that edge and a flight with its first nose there (hidden foot, 0.85 of the distance, 6.5 x 7 cm
-// for 7.3 x 15.3 cm) won on about half the fits (docs/fusion.md, session 22 fus26). Two switches, both off by
-// default: the foot's own sign (StairGeometryParams::free_first_foot_sign) and the tread's agreement
-// (ObstacleFusionParams::stair_tread_agreement_share).
+// for 7.3 x 15.3 cm) won on about half the fits (docs/fusion.md, session 22 fus26). Two switches: the foot's
+// own sign (StairGeometryParams::free_first_foot_sign, off by default) and the tread's agreement
+// (ObstacleFusionParams::stair_tread_agreement_share, on by default since session 22).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,8 +41,8 @@ Rows stairs_ahead_54(const std::string& switches) {
 }  // namespace
 
 TEST(StairFitTread, TheFirstFootsOwnSignKeepsTheTrueFlight) {
-    const Rows off = stairs_ahead_54("");
-    const Rows on = stairs_ahead_54("stair_foot_sign=on");
+    const Rows off = stairs_ahead_54("tread_agreement=off");
+    const Rows on = stairs_ahead_54("tread_agreement=off,stair_foot_sign=on");
     EXPECT_GT(off.riser_p90, 3.0) << "the hidden-foot flight no longer wins";  // cm (3.91)
     EXPECT_GT(off.tread_p90, 15.0);                                            // cm (23.7)
     EXPECT_GE(on.riser_n, off.riser_n);
@@ -51,8 +51,8 @@ TEST(StairFitTread, TheFirstFootsOwnSignKeepsTheTrueFlight) {
 }
 
 TEST(StairFitTread, ATreadTheWindowDisagreesOnIsNotStated) {
-    const Rows off = stairs_ahead_54("");
-    const Rows on = stairs_ahead_54("tread_agreement=on");
+    const Rows off = stairs_ahead_54("tread_agreement=off");
+    const Rows on = stairs_ahead_54("");     // the default
     EXPECT_GT(off.tread_p90, 15.0);          // cm (23.7)
     EXPECT_EQ(on.riser_n, off.riser_n);      // the riser is still stated
     EXPECT_LT(on.tread_n, off.tread_n / 2);  // frames with a tread (201 -> 75)
