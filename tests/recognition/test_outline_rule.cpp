@@ -13,6 +13,7 @@
 #include "pipeline/frame_source.hpp"
 #include "recognition/aligned_view.hpp"
 #include "recognition/obstacle_recognizer.hpp"
+#include "shipped_bundle_copy.hpp"
 
 namespace ers::recognition {
 namespace {
@@ -41,41 +42,16 @@ TEST(OutlineRule, SwapsSlopeAndStairsOnlyPastItsThresholds) {
 
 // The shipped bundle with the outline keys written into its manifest's "detection", in a temp directory.
 std::string bundle_with_outline(const std::string& name, double to_stairs, double to_slope) {
-    const fs::path src = resource_path("models/obstacles");
-    const fs::path dir = fs::temp_directory_path() / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    for (const auto& e : fs::directory_iterator(src))
-        if (e.path().filename() != "manifest.json")
-            fs::create_symlink(fs::absolute(e.path()), dir / e.path().filename());
-    std::ifstream in(src / "manifest.json");
-    std::stringstream text;
-    text << in.rdbuf();
-    auto manifest = Json::parse(text.str());
-    if (!manifest) return {};
-    Json& d = (*manifest)["detection"];
-    d["outline_stairs"] = to_stairs;
-    d["outline_slope"] = to_slope;
-    d["view_down"] = 0.3;
-    d["view_up"] = 0.15;
-    d["view_side"] = 0.35;
-    std::ofstream(dir / "manifest.json") << manifest->dump();
-    return dir.string();
-}
-
-std::vector<cv::Mat> frames_of(const std::string& scenario) {
-    std::vector<cv::Mat> out;
-    auto spec = pipeline::parse_sim_spec("sim:" + scenario + ",seed=3");
-    if (!spec) return out;
-    auto src = pipeline::SimFrameSource::create(*spec);
-    if (!src) return out;
-    cv::Mat f, grey;
-    for (int i = 0; i < 60 && (*src)->read(f); ++i) {
-        if (i % 6 != 0) continue;
-        cv::cvtColor(f, grey, f.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-        out.push_back(grey.clone());
-    }
-    return out;
+    return testing::shipped_bundle_copy(name, {},
+                                        [&](Json& m) {
+                                            Json& d = m["detection"];
+                                            d["outline_stairs"] = to_stairs;
+                                            d["outline_slope"] = to_slope;
+                                            d["view_down"] = 0.3;
+                                            d["view_up"] = 0.15;
+                                            d["view_side"] = 0.35;
+                                        })
+        .string();
 }
 
 TEST(OutlineRule, RecognizeAppliesItOnTheClassBoxAndWithoutTheKeysNothingChanges) {
@@ -94,7 +70,7 @@ TEST(OutlineRule, RecognizeAppliesItOnTheClassBoxAndWithoutTheKeysNothingChanges
     EXPECT_EQ(RecognizerParams::from_json(p.to_json()).view_side, 0.35);
     int swapped = 0;
     for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
-        for (const cv::Mat& grey : frames_of(sc)) {
+        for (const cv::Mat& grey : testing::sim_grey_frames(sc)) {
             const Recognition r0 = shipped->recognize(grey);
             const Recognition r1 = rec->recognize(grey);
             ASSERT_EQ(r1.detected, r0.detected);

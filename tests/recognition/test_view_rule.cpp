@@ -17,6 +17,7 @@
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition_test_util.hpp"
+#include "shipped_bundle_copy.hpp"
 
 namespace ers::recognition {
 namespace {
@@ -63,12 +64,15 @@ cv::Mat band_scene(int top, int h, bool stepped, std::mt19937_64& rng) {
 // `weight` > 0 writes manifest "detection" "view_weight" (and the region keys).
 std::string bundle_with_view(const std::string& name, double weight) {
     const fs::path src = resource_path("models/obstacles");
-    const fs::path dir = fs::temp_directory_path() / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    for (const auto& e : fs::directory_iterator(src))
-        if (e.path().filename() != "pca.yml" && e.path().filename() != "manifest.json")
-            fs::create_symlink(fs::absolute(e.path()), dir / e.path().filename());
+    const fs::path dir = testing::shipped_bundle_copy(name, {"pca.yml"}, [&](Json& m) {
+        if (weight <= 0) return;
+        Json& d = m["detection"];
+        d["view_weight"] = weight;
+        d["view_threshold"] = 0.5;
+        d["view_down"] = 0.15;
+        d["view_side"] = 0.1;
+    });
+    if (dir.empty()) return {};
     auto pca = ObstaclePca::load((src / "pca.yml").string());
     if (!pca) return {};
     std::mt19937_64 rng(22);
@@ -90,36 +94,7 @@ std::string bundle_with_view(const std::string& name, double weight) {
     view->setC(1.0);
     view->train(x, cv::ml::ROW_SAMPLE, y);
     view->save((dir / bundle_file::kSvmStairsView).string());
-    std::ifstream in(src / "manifest.json");
-    std::stringstream text;
-    text << in.rdbuf();
-    auto manifest = Json::parse(text.str());
-    if (!manifest) return {};
-    if (weight > 0) {
-        Json& d = (*manifest)["detection"];
-        d["view_weight"] = weight;
-        d["view_threshold"] = 0.5;
-        d["view_down"] = 0.15;
-        d["view_side"] = 0.1;
-    }
-    std::ofstream(dir / "manifest.json") << manifest->dump();
     return dir.string();
-}
-
-// Grey simulated frames of a scenario, every 6th of its first 60.
-std::vector<cv::Mat> frames_of(const std::string& scenario) {
-    std::vector<cv::Mat> out;
-    auto spec = pipeline::parse_sim_spec("sim:" + scenario + ",seed=3");
-    if (!spec) return out;
-    auto src = pipeline::SimFrameSource::create(*spec);
-    if (!src) return out;
-    cv::Mat f, grey;
-    for (int i = 0; i < 60 && (*src)->read(f); ++i) {
-        if (i % 6 != 0) continue;
-        cv::cvtColor(f, grey, f.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-        out.push_back(grey.clone());
-    }
-    return out;
 }
 
 TEST(ViewRule, TheKeyKeepsTheViewOutOfTheMeanAndRecognizeAppliesItOnTheClassBox) {
@@ -145,7 +120,7 @@ TEST(ViewRule, TheKeyKeepsTheViewOutOfTheMeanAndRecognizeAppliesItOnTheClassBox)
 
     int climbable = 0, overruled = 0;
     for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
-        for (const cv::Mat& grey : frames_of(sc)) {
+        for (const cv::Mat& grey : testing::sim_grey_frames(sc)) {
             const Recognition r0 = shipped->recognize(grey);
             const Recognition r1 = rec->recognize(grey);
             // The ensemble's own decision is the shipped one bit for bit: the view is not in its mean.
