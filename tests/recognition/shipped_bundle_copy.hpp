@@ -1,5 +1,8 @@
 // The shipped bundle's variants the decision-rule tests make (a copy of resources/models/obstacles in a temp
-// directory, some files the test's own, manifest keys written) and the simulated frames they decide.
+// directory, some files the test's own, manifest keys written) and the simulated frames they decide. Since
+// session 23 the shipped bundle carries both rules; the copy starts from it without them (no
+// svm-stairs-view.yml, no view_* / outline_* keys: the four-member ensemble as it decided in session 22), so
+// a test adds exactly the rule it is about.
 #pragma once
 
 #include <filesystem>
@@ -14,11 +17,19 @@
 #include "common/json.hpp"
 #include "common/resources.hpp"
 #include "pipeline/frame_source.hpp"
+#include "recognition/model_bundle.hpp"
 
 namespace ers::recognition::testing {
 
-/// A fresh temp directory `name` linking every shipped file but manifest.json and the `own` ones (the test
-/// writes those), with the shipped manifest after `edit`. Empty: the shipped manifest did not parse.
+/// The manifest "detection" keys of the decision rules after stage 2's mean: the view rule and the
+/// side-outline rule (and the region both read).
+inline bool is_decision_rule_key(const std::string& key) {
+    return key.rfind("view_", 0) == 0 || key.rfind("outline_", 0) == 0;
+}
+
+/// A fresh temp directory `name` linking every shipped file but manifest.json, svm-stairs-view.yml and the
+/// `own` ones (the test writes those), with the shipped manifest less its decision-rule keys after `edit`.
+/// Empty: the shipped manifest did not parse.
 inline std::filesystem::path shipped_bundle_copy(const std::string& name, const std::set<std::string>& own,
                                                  const std::function<void(Json&)>& edit) {
     namespace fs = std::filesystem;
@@ -28,7 +39,7 @@ inline std::filesystem::path shipped_bundle_copy(const std::string& name, const 
     fs::create_directories(dir);
     for (const auto& e : fs::directory_iterator(src)) {
         const std::string file = e.path().filename().string();
-        if (file != "manifest.json" && !own.count(file))
+        if (file != "manifest.json" && file != bundle_file::kSvmStairsView && !own.count(file))
             fs::create_symlink(fs::absolute(e.path()), dir / e.path().filename());
     }
     std::ifstream in(src / "manifest.json");
@@ -36,9 +47,18 @@ inline std::filesystem::path shipped_bundle_copy(const std::string& name, const 
     text << in.rdbuf();
     auto manifest = Json::parse(text.str());
     if (!manifest) return {};
+    Json detection = Json::object();
+    for (const auto& [key, value] : manifest->at("detection").members())
+        if (!is_decision_rule_key(key)) detection[key] = value;
+    (*manifest)["detection"] = detection;
     edit(*manifest);
     std::ofstream(dir / "manifest.json") << manifest->dump();
     return dir;
+}
+
+/// The shipped bundle without its decision rules, as above with nothing of the test's own.
+inline std::filesystem::path rule_free_bundle_copy(const std::string& name) {
+    return shipped_bundle_copy(name, {}, [](Json&) {});
 }
 
 /// Grey frames of `sim:SCENARIO,seed=3`, every 6th of its first 60.

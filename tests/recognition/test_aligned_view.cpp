@@ -142,7 +142,8 @@ TEST(AlignedView, PcaYmlKeepsTheViewAfterTheBlockAndOldFilesHaveNone) {
 TEST(AlignedView, TheShippedMembersReadALongerBlocksPrefixBitForBit) {
     auto b = ModelBundle::load(resource_path("models/obstacles"));
     if (!b) GTEST_SKIP() << b.error().what();
-    EXPECT_FALSE(b->pca.has_stairs_view());
+    // Since session 23 the shipped view decides beside the mean (view rule), not in it.
+    EXPECT_EQ(b->svm.stairs_view_members(), 0);
     const int e = b->svm.stage2_extra();
     ASSERT_GT(e, 0);
     std::mt19937_64 rng(7);

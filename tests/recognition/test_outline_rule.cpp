@@ -55,10 +55,14 @@ std::string bundle_with_outline(const std::string& name, double to_stairs, doubl
 }
 
 TEST(OutlineRule, RecognizeAppliesItOnTheClassBoxAndWithoutTheKeysNothingChanges) {
-    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
-    if (!shipped) GTEST_SKIP() << shipped.error().what();
-    EXPECT_FALSE(shipped->has_outline_rule());
-    EXPECT_FALSE(shipped->params().to_json().contains("outline_stairs"));
+    if (!ObstacleRecognizer::load(resource_path("models/obstacles"))) GTEST_SKIP();
+    const fs::path base_dir = testing::rule_free_bundle_copy("ers_test_outline_rule_base");
+    ASSERT_FALSE(base_dir.empty());
+    auto base = ObstacleRecognizer::load(base_dir.string());  // the shipped bundle without its rules
+    ASSERT_TRUE(base) << base.error().what();
+    EXPECT_FALSE(base->has_outline_rule());
+    EXPECT_FALSE(base->has_view_rule());
+    EXPECT_FALSE(base->params().to_json().contains("outline_stairs"));
     // Thresholds every measurable cue passes: each climbable frame with a measurable outline swaps class.
     const std::string dir = bundle_with_outline("ers_test_outline_rule", 1e-9, 1e9);
     ASSERT_FALSE(dir.empty());
@@ -71,7 +75,7 @@ TEST(OutlineRule, RecognizeAppliesItOnTheClassBoxAndWithoutTheKeysNothingChanges
     int swapped = 0;
     for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
         for (const cv::Mat& grey : testing::sim_grey_frames(sc)) {
-            const Recognition r0 = shipped->recognize(grey);
+            const Recognition r0 = base->recognize(grey);
             const Recognition r1 = rec->recognize(grey);
             ASSERT_EQ(r1.detected, r0.detected);
             ASSERT_EQ(r1.roi, r0.roi);
@@ -92,6 +96,7 @@ TEST(OutlineRule, RecognizeAppliesItOnTheClassBoxAndWithoutTheKeysNothingChanges
         }
     EXPECT_GT(swapped, 3);
     fs::remove_all(dir);
+    fs::remove_all(base_dir);
 }
 
 TEST(OutlineRule, TheCueIsTheJaggednessOfTheViewsRectangleInTheGrownBox) {
@@ -106,6 +111,46 @@ TEST(OutlineRule, TheCueIsTheJaggednessOfTheViewsRectangleInTheGrownBox) {
     const double want = side_jaggedness(grey, view_rectangle(grey, region, 0.15, true));
     EXPECT_EQ(shipped->outline_cue(grey, box, 0.3, 0.15, 0.35), want);
     EXPECT_GT(want, 0.4);
+}
+
+// Session 23: the shipped bundle carries both rules (rec20's view rule, then rec22's outline rule) over the
+// four-member ensemble it had without them; the ensemble's own call is that bundle's bit for bit.
+TEST(ShippedRules, TheViewRuleThenTheOutlineRuleOnTheEnsemblesCall) {
+    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    if (!shipped) GTEST_SKIP() << shipped.error().what();
+    ASSERT_TRUE(shipped->has_view_rule());
+    ASSERT_TRUE(shipped->has_outline_rule());
+    const RecognizerParams& p = shipped->params();
+    const fs::path base_dir = testing::rule_free_bundle_copy("ers_test_shipped_rules_base");
+    auto base = ObstacleRecognizer::load(base_dir.string());
+    ASSERT_TRUE(base) << base.error().what();
+    ASSERT_FALSE(base->has_view_rule());
+    ASSERT_FALSE(base->has_outline_rule());
+    int climbable = 0, changed = 0;
+    for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
+        for (const cv::Mat& grey : testing::sim_grey_frames(sc)) {
+            const Recognition r0 = base->recognize(grey);
+            const Recognition r1 = shipped->recognize(grey);
+            ASSERT_EQ(r1.detected, r0.detected);
+            ASSERT_EQ(r1.roi, r0.roi);
+            EXPECT_EQ(r1.wall_margin, r0.wall_margin);
+            EXPECT_EQ(r1.stairs_margin, r0.stairs_margin);
+            if (!r0.detected || !is_climbable(r0.cls)) {
+                EXPECT_EQ(r1.cls, r0.cls);
+                continue;
+            }
+            ++climbable;
+            const double v = shipped->view_margin(grey, r0.roi, p.view_down, p.view_up, p.view_side);
+            const ObstacleClass after_view =
+                view_rule_class(r0.cls, r0.stairs_margin, v, p.view_weight, p.view_threshold);
+            const double cue = shipped->outline_cue(grey, r0.roi, p.view_down, p.view_up, p.view_side);
+            EXPECT_EQ(r1.cls, outline_rule_class(after_view, cue, p.outline_stairs, p.outline_slope,
+                                                 r0.stairs_margin, p.outline_stairs_floor));
+            changed += r1.cls != r0.cls;
+        }
+    EXPECT_GT(climbable, 3);
+    RecordProperty("changed", changed);
+    fs::remove_all(base_dir);
 }
 
 }  // namespace

@@ -60,8 +60,8 @@ cv::Mat band_scene(int top, int h, bool stepped, std::mt19937_64& rng) {
     return m;
 }
 
-// The shipped bundle plus a small aligned view (6 components) and a view SVM on it, in a temp directory;
-// `weight` > 0 writes manifest "detection" "view_weight" (and the region keys).
+// The shipped bundle without its rules plus a small aligned view (6 components) and a view SVM on it, in a
+// temp directory; `weight` > 0 writes manifest "detection" "view_weight" (and the region keys).
 std::string bundle_with_view(const std::string& name, double weight) {
     const fs::path src = resource_path("models/obstacles");
     const fs::path dir = testing::shipped_bundle_copy(name, {"pca.yml"}, [&](Json& m) {
@@ -98,13 +98,18 @@ std::string bundle_with_view(const std::string& name, double weight) {
 }
 
 TEST(ViewRule, TheKeyKeepsTheViewOutOfTheMeanAndRecognizeAppliesItOnTheClassBox) {
-    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
-    if (!shipped) GTEST_SKIP() << shipped.error().what();
+    if (!ModelBundle::load(resource_path("models/obstacles"))) GTEST_SKIP();
+    // The shipped bundle without its rules: the four-member ensemble the view is added to.
+    const fs::path base_dir = testing::rule_free_bundle_copy("ers_test_view_rule_base");
+    ASSERT_FALSE(base_dir.empty());
+    auto base = ObstacleRecognizer::load(base_dir.string());
+    ASSERT_TRUE(base) << base.error().what();
+    ASSERT_FALSE(base->has_view_decider());
     const std::string dir = bundle_with_view("ers_test_view_rule", 1000.0);
     ASSERT_FALSE(dir.empty());
     auto b = ModelBundle::load(dir);
     ASSERT_TRUE(b) << b.error().what();
-    auto sb = ModelBundle::load(resource_path("models/obstacles"));
+    auto sb = ModelBundle::load(base_dir.string());
     ASSERT_TRUE(sb);
     EXPECT_FALSE(b->view_decider.empty());
     EXPECT_EQ(b->svm.stairs_view_members(), 0);
@@ -121,9 +126,9 @@ TEST(ViewRule, TheKeyKeepsTheViewOutOfTheMeanAndRecognizeAppliesItOnTheClassBox)
     int climbable = 0, overruled = 0;
     for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
         for (const cv::Mat& grey : testing::sim_grey_frames(sc)) {
-            const Recognition r0 = shipped->recognize(grey);
+            const Recognition r0 = base->recognize(grey);
             const Recognition r1 = rec->recognize(grey);
-            // The ensemble's own decision is the shipped one bit for bit: the view is not in its mean.
+            // The ensemble's own decision is the base's bit for bit: the view is not in its mean.
             ASSERT_EQ(r1.detected, r0.detected);
             ASSERT_EQ(r1.roi, r0.roi);
             EXPECT_EQ(r1.wall_margin, r0.wall_margin);
@@ -147,11 +152,12 @@ TEST(ViewRule, TheKeyKeepsTheViewOutOfTheMeanAndRecognizeAppliesItOnTheClassBox)
             const Recognition got = rec->apply_view_rule(grey, r0.roi, against);
             EXPECT_EQ(got.cls, v > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope);
             EXPECT_TRUE(got.view_overruled);
-            EXPECT_EQ(shipped->apply_view_rule(grey, r0.roi, against).cls, against.cls);  // no view: as it is
+            EXPECT_EQ(base->apply_view_rule(grey, r0.roi, against).cls, against.cls);  // no view: as it is
         }
     EXPECT_GT(climbable, 3);
     RecordProperty("overruled", overruled);
     fs::remove_all(dir);
+    fs::remove_all(base_dir);
 }
 
 TEST(ViewRule, WithoutTheKeyTheViewJoinsTheMeanAsInSession21) {
@@ -160,7 +166,10 @@ TEST(ViewRule, WithoutTheKeyTheViewJoinsTheMeanAsInSession21) {
     ASSERT_FALSE(dir.empty());
     auto b = ModelBundle::load(dir);
     ASSERT_TRUE(b) << b.error().what();
-    auto sb = ModelBundle::load(resource_path("models/obstacles"));
+    const fs::path base_dir = testing::rule_free_bundle_copy("ers_test_view_member_base");
+    auto sb = ModelBundle::load(base_dir.string());
+    ASSERT_TRUE(sb) << sb.error().what();
+    EXPECT_TRUE(sb->view_decider.empty());
     EXPECT_TRUE(b->view_decider.empty());
     EXPECT_EQ(b->svm.stairs_view_members(), 1);
     EXPECT_EQ(b->svm.stairs_members(), sb->svm.stairs_members() + 1);
@@ -175,6 +184,7 @@ TEST(ViewRule, WithoutTheKeyTheViewJoinsTheMeanAsInSession21) {
     EXPECT_EQ(rec->apply_view_rule(grey, {100, 80, 100, 100}, r).cls, ObstacleClass::Stairs);
     EXPECT_EQ(rec->view_margin(grey, {100, 80, 100, 100}, 0, 0), 0.0);
     fs::remove_all(dir);
+    fs::remove_all(base_dir);
 }
 
 }  // namespace
