@@ -12,10 +12,16 @@
 # cascade.stages (default the shipped manifest's: session 12 ships 12 of 14 stages and the quarter grid),
 # as was done to the shipped bundle (CASCADE_STAGES=N overrides the count; 0: keep all).
 #
+# Session 23: the shipped bundle also has stage 2's aligned view (pca.yml stairs_view_*, svm-stairs-view.yml)
+# and the view / side-outline rules after the mean (manifest detection view_* / outline_*). VIEW=on trains
+# the view on the recipe's bundle as the shipped one's was (ers eval stage2-view, step 7) and keeps
+# RUN_DETECTION's rule keys; VIEW=off (default: the 10 minutes of steps 1-4 have no room for it) drops the
+# rule keys, so the recipe's bundle decides as the shipped one did before session 23.
+#
 #   scripts/train-default-bundle.sh OUT_DIR
 #
 # Environment: ERS (the ers binary; default build/bin/ers), WORK (scratch; default OUT_DIR.work, removed
-# first), TRAIN_DETECTION, RUN_DETECTION, CASCADE_STAGES (above), SECOND_LOOK_MARGIN (below),
+# first), TRAIN_DETECTION, RUN_DETECTION, CASCADE_STAGES (above), SECOND_LOOK_MARGIN (below), VIEW (above),
 # MODE=parallel (default) | serial. parallel: the simulated frames are drawn once into a cache
 # (ERS_TRAIN_CACHE, read back bit for bit by every later step that asks for the same frames), the
 # mining / verifier / seed-2 frames are drawn by a niced job while the cascade trains, and the four steps
@@ -32,6 +38,8 @@ WORK=${WORK:-$OUT.work}
 TRAIN_DETECTION=${TRAIN_DETECTION:-resources/models/obstacles/training-detection.json}
 RUN_DETECTION=${RUN_DETECTION:-resources/models/obstacles/manifest.json}
 MODE=${MODE:-parallel}
+VIEW=${VIEW:-off}
+case "$VIEW" in on | off) ;; *) echo "VIEW must be on or off, not '$VIEW'" >&2; exit 2 ;; esac
 [ -x "$ERS" ] || { echo "no ers binary at $ERS (set ERS=...)" >&2; exit 2; }
 # the manifest's JSON, the timings, the cascade cut, each step's figures, stopping the prerender job
 for tool in jq bc python3 /usr/bin/time pgrep; do
@@ -254,6 +262,24 @@ jq --slurpfile r "$WORK/run-detection.json" --slurpfile c "$WORK/cascade-cut.jso
    | .cascade.trained_stages = .cascade.stages
    | .cascade.trained_weak_classifiers = .cascade.weak_classifiers | .cascade.stages = $c[0].stages
    | .cascade.weak_classifiers = $c[0].weak_classifiers' "$OUT/manifest.json" > "$WORK/manifest.json"
+mv "$WORK/manifest.json" "$OUT/manifest.json"
+# 7. the aligned view (VIEW=on): trained on the finished bundle's cascade boxes and written into its pca.yml,
+#    with session 21's command for the shipped one (docs/recognition.md "Session 21", "Session 23").
+if [ "$VIEW" = on ]; then
+  /usr/bin/time -v -o "$WORK/view.time" "$ERS" eval stage2-view --models "$OUT" --write-bundle "$WORK/VIEW" \
+    --detections 2 --align-columns --width 64 --height 24 --components 30 --per-class 400 --seeds 1,2,3,4 \
+    --streams 10 --frames 60 --threads 2 > "$WORK/view.md" 2> "$WORK/view.log"
+  cp "$WORK/VIEW/"{pca.yml,svm-stairs-view.yml} "$OUT/"
+  view_wall=$(grep 'Elapsed (wall clock)' "$WORK/view.time" | sed 's/.*): //' | secs)
+  printf '%-14s wall %7.1f s  user %7.1f s (step 7, after steps 1-4)\n' view "$view_wall" \
+    "$(grep 'User time' "$WORK/view.time" | awk '{print $NF}')" | tee -a "$timings"
+  jq --arg w "$view_wall" '.made_by += " Step 7 (VIEW=on, \($w) s wall): pca.yml stairs_view_* and svm-stairs-view.yml: ers eval stage2-view --models OUT --write-bundle DIR --detections 2 --align-columns --width 64 --height 24 --components 30 --per-class 400 --seeds 1,2,3,4 --streams 10 --frames 60 --threads 2; the detection block'"'"'s view_* / outline_* rule keys kept."' \
+    "$OUT/manifest.json" > "$WORK/manifest.json"
+else
+  jq '.detection |= with_entries(select(.key | test("^(view|outline)_") | not))
+      | .made_by += " VIEW=off: no aligned view, the detection block'"'"'s view_* / outline_* rule keys dropped."' \
+    "$OUT/manifest.json" > "$WORK/manifest.json"
+fi
 mv "$WORK/manifest.json" "$OUT/manifest.json"
 "$ERS" recognize sim:stairs-ahead,seed=1 --frames 3 --models "$OUT" --jsonl "$WORK/recognize-check.jsonl" > /dev/null
 echo "wrote $OUT (check: $(wc -l < "$WORK/recognize-check.jsonl") frames recognised, $WORK/recognize-check.jsonl)"
