@@ -19,6 +19,7 @@
 #include "common/resources.hpp"
 #include "fusion/camera_distance.hpp"
 #include "pipeline/frame_source.hpp"
+#include "recognition/aligned_view.hpp"
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "sim/robot.hpp"
@@ -95,7 +96,20 @@ const SplitFrames& split_frames() {
     return cached;
 }
 
-enum class Step { Grey, Detect, DetectRaw, Recognize, RoiVector, Pca, Svm };
+// ViewRectangle / ViewMargin / OutlineCue: the decision rules' parts on the strongest detection grown by the
+// bundle's view region (session 23: both rules search the same band and columns).
+enum class Step {
+    Grey,
+    Detect,
+    DetectRaw,
+    Recognize,
+    RoiVector,
+    Pca,
+    Svm,
+    ViewRectangle,
+    ViewMargin,
+    OutlineCue
+};
 
 void BM_Split(benchmark::State& state, Step step) {
     cv::setNumThreads(1);
@@ -166,6 +180,26 @@ void BM_Split(benchmark::State& state, Step step) {
                 benchmark::DoNotOptimize(d);
                 break;
             }
+            case Step::ViewRectangle: {
+                const auto& p = rec->params();
+                const cv::Rect region = ers::recognition::view_region(roi[k], f.grey[k].size(), p.view_down,
+                                                                      p.view_up, p.view_side);
+                cv::Rect r = ers::recognition::view_rectangle(f.grey[k], region, 0.15, true);
+                benchmark::DoNotOptimize(r);
+                break;
+            }
+            case Step::ViewMargin: {
+                const auto& p = rec->params();
+                double v = rec->view_margin(f.grey[k], roi[k], p.view_down, p.view_up, p.view_side);
+                benchmark::DoNotOptimize(v);
+                break;
+            }
+            case Step::OutlineCue: {
+                const auto& p = rec->params();
+                double c = rec->outline_cue(f.grey[k], roi[k], p.view_down, p.view_up, p.view_side);
+                benchmark::DoNotOptimize(c);
+                break;
+            }
         }
     }
     state.counters["detections_per_frame"] = detections / static_cast<double>(f.grey.size());
@@ -179,5 +213,8 @@ BENCHMARK_CAPTURE(BM_Split, detect_no_grouping, Step::DetectRaw)->Unit(benchmark
 BENCHMARK_CAPTURE(BM_Split, roi_vector, Step::RoiVector)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Split, pca, Step::Pca)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Split, svm, Step::Svm)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Split, view_rectangle, Step::ViewRectangle)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Split, view_margin, Step::ViewMargin)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Split, outline_cue, Step::OutlineCue)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -208,11 +208,17 @@ cv::Rect view_rectangle(const cv::Mat& image, const cv::Rect& box, double pad, b
 }
 
 cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const AlignedViewSpec& spec) {
+    const cv::Mat grey = grey_of(image);
+    return aligned_view_of_rectangle(grey, view_rectangle(grey, box, spec.pad, spec.align_columns), spec);
+}
+
+cv::Mat aligned_view_of_rectangle(const cv::Mat& image, const cv::Rect& rectangle,
+                                  const AlignedViewSpec& spec) {
     const int size = spec.size();
     cv::Mat out = cv::Mat::zeros(1, std::max(size, 1), CV_32F);
     if (size <= 0) return out;
     const cv::Mat grey = grey_of(image);
-    const cv::Rect r = view_rectangle(grey, box, spec.pad, spec.align_columns);
+    const cv::Rect r = rectangle & cv::Rect(0, 0, grey.cols, grey.rows);
     if (r.width < 2 || r.height < 2) return out;
     cv::Mat view;
     const bool shrink = r.width >= spec.width && r.height >= spec.height;

@@ -68,5 +68,9 @@ cv::Rect view_rectangle(const cv::Mat& grey, const cv::Rect& box, double pad, bo
 /// width x height (area interpolation shrinking, linear growing), as one CV_32F row of spec.size() values;
 /// a box under 8 x 8 pixels after clipping gives zeros. grey: CV_8UC1 (BGR is converted).
 cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const AlignedViewSpec& spec);
+/// The same HOG on a rectangle view_rectangle already found (aligned_view_vector without the band and
+/// column search): the view and outline rules share one search per frame.
+cv::Mat aligned_view_of_rectangle(const cv::Mat& image, const cv::Rect& rectangle,
+                                  const AlignedViewSpec& spec);
 
 }  // namespace ers::recognition

@@ -118,6 +118,14 @@ cv::Mat ObstaclePca::stairs_view_features(const cv::Mat& image, const cv::Rect& 
     return p;
 }
 
+cv::Mat ObstaclePca::stairs_view_features_of_rectangle(const cv::Mat& image,
+                                                       const cv::Rect& rectangle) const {
+    if (!has_stairs_view()) return {};
+    cv::Mat p = view_pca_.project(aligned_view_of_rectangle(image, rectangle, view_));
+    if (view_scale_ != 1.0) p *= view_scale_;
+    return p;
+}
+
 Status ObstaclePca::set_stairs_view(const AlignedViewSpec& spec, const cv::PCA& pca, double scale) {
     if (std::string e = spec.check(); !e.empty()) return Error{e, "stairs_view"};
     const int d = spec.size();

@@ -110,6 +110,9 @@ class ObstaclePca {
     int stairs_view_components() const { return has_stairs_view() ? view_pca_.eigenvectors.rows : 0; }
     /// The view's components of `box` (1 x stairs_view_components(), scaled); empty without a view.
     cv::Mat stairs_view_features(const cv::Mat& image, const cv::Rect& box) const;
+    /// The same on the view's rectangle already found (view_rectangle with stairs_view_spec()'s pad /
+    /// columns).
+    cv::Mat stairs_view_features_of_rectangle(const cv::Mat& image, const cv::Rect& rectangle) const;
     /// Sets the view: its spec, its PCA (mean 1 x spec.size(), eigenvectors K x spec.size()) and scale.
     Status set_stairs_view(const AlignedViewSpec& spec, const cv::PCA& pca, double scale);
     /// Values stairs_features() gives: the profile block's and the view's components.

@@ -761,17 +761,27 @@ double ObstacleRecognizer::view_margin(const cv::Mat& frame, const cv::Rect& box
     return f.empty() ? 0.0 : static_cast<double>(impl_->view(f));
 }
 
-Recognition ObstacleRecognizer::apply_view_rule(const cv::Mat& frame, const cv::Rect& class_box,
-                                                Recognition r) const {
-    if (!has_view_rule() || !r.detected || !is_climbable(r.cls)) return r;
+double ObstacleRecognizer::view_margin_of_rectangle(const cv::Mat& frame, const cv::Rect& rectangle) const {
+    if (impl_->view.empty()) return 0.0;
+    const cv::Mat f = impl_->bundle.pca.stairs_view_features_of_rectangle(frame, rectangle);
+    return f.empty() ? 0.0 : static_cast<double>(impl_->view(f));
+}
+
+Recognition ObstacleRecognizer::with_view_margin(Recognition r, double margin) const {
     const RecognizerParams& p = impl_->params;
-    r.view_margin = view_margin(frame, class_box, p.view_down, p.view_up, p.view_side);
-    const ObstacleClass c =
-        view_rule_class(r.cls, r.stairs_margin, r.view_margin, p.view_weight, p.view_threshold);
+    r.view_margin = margin;
+    const ObstacleClass c = view_rule_class(r.cls, r.stairs_margin, margin, p.view_weight, p.view_threshold);
     r.view_overruled = c != r.cls;
     r.cls = c;
     r.climbable = is_climbable(c);
     return r;
+}
+
+Recognition ObstacleRecognizer::apply_view_rule(const cv::Mat& frame, const cv::Rect& class_box,
+                                                Recognition r) const {
+    if (!has_view_rule() || !r.detected || !is_climbable(r.cls)) return r;
+    const RecognizerParams& p = impl_->params;
+    return with_view_margin(r, view_margin(frame, class_box, p.view_down, p.view_up, p.view_side));
 }
 
 ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope,
@@ -788,25 +798,54 @@ bool ObstacleRecognizer::has_outline_rule() const {
     return impl_->params.outline_stairs > 0 || impl_->params.outline_slope > 0;
 }
 
+namespace {
+// The outline cue's rectangle: rec21's band pad, columns aligned.
+constexpr double kOutlinePad = 0.15;
+}  // namespace
+
 double ObstacleRecognizer::outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up,
                                        double side) const {
     const cv::Rect region = view_region(box, frame.size(), down, up, side);
     if (region.area() <= 0) return 0.0;
-    const cv::Rect r = view_rectangle(frame, region, 0.15, true);
+    const cv::Rect r = view_rectangle(frame, region, kOutlinePad, true);
     return r.area() > 0 ? side_jaggedness(frame, r) : 0.0;
+}
+
+Recognition ObstacleRecognizer::with_outline_cue(Recognition r, double cue) const {
+    const RecognizerParams& p = impl_->params;
+    r.outline = cue;
+    const ObstacleClass c = outline_rule_class(r.cls, cue, p.outline_stairs, p.outline_slope, r.stairs_margin,
+                                               p.outline_stairs_floor);
+    r.outline_overruled = c != r.cls;
+    r.cls = c;
+    r.climbable = is_climbable(c);
+    return r;
 }
 
 Recognition ObstacleRecognizer::apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box,
                                                    Recognition r) const {
     if (!has_outline_rule() || !r.detected || !is_climbable(r.cls)) return r;
     const RecognizerParams& p = impl_->params;
-    r.outline = outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side);
-    const ObstacleClass c = outline_rule_class(r.cls, r.outline, p.outline_stairs, p.outline_slope,
-                                               r.stairs_margin, p.outline_stairs_floor);
-    r.outline_overruled = c != r.cls;
-    r.cls = c;
-    r.climbable = is_climbable(c);
-    return r;
+    return with_outline_cue(r, outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side));
+}
+
+Recognition ObstacleRecognizer::apply_rules(const cv::Mat& frame, const cv::Rect& class_box,
+                                            Recognition r) const {
+    const bool view_rule = has_view_rule(), outline_rule = has_outline_rule();
+    if (!r.detected || !is_climbable(r.cls) || !(view_rule || outline_rule)) return r;
+    const RecognizerParams& p = impl_->params;
+    const AlignedViewSpec& spec = impl_->bundle.pca.stairs_view_spec();
+    // Both rules read the band and columns of the same grown box; with the view's pad and columns the
+    // outline's (the shipped bundle's), that search is made once (the calls below give the same values as
+    // apply_view_rule and apply_outline_rule: test ShippedRules).
+    if (!(view_rule && outline_rule && spec.pad == kOutlinePad && spec.align_columns))
+        return apply_outline_rule(frame, class_box, apply_view_rule(frame, class_box, r));
+    const cv::Rect region = view_region(class_box, frame.size(), p.view_down, p.view_up, p.view_side);
+    if (region.area() <= 0) return with_outline_cue(with_view_margin(r, 0.0), 0.0);
+    const cv::Rect rect = view_rectangle(frame, region, kOutlinePad, true);
+    r = with_view_margin(r, view_margin_of_rectangle(frame, rect));
+    if (!is_climbable(r.cls)) return r;
+    return with_outline_cue(r, rect.area() > 0 ? side_jaggedness(frame, rect) : 0.0);
 }
 
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {
@@ -1108,8 +1147,8 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
             r.cls = static_cast<ObstacleClass>(majority_class(first, classes));
             r.climbable = is_climbable(r.cls);
         }
-        if (r.detected) r = apply_view_rule(grey, class_box, r);     // session 22 (off: r as it is)
-        if (r.detected) r = apply_outline_rule(grey, class_box, r);  // session 22, rec22 (off: as it is)
+        // Sessions 22-23: the view rule, then the outline rule (off: r as it is).
+        if (r.detected) r = apply_rules(grey, class_box, r);
     }
     r.frame_cls = r.cls;
     r.gate_row = gates.base_row > 0 ? gates.base_row : -1.0;

@@ -396,6 +396,12 @@ class ObstacleRecognizer {
         double horizon = NAN;    // horizon row for the band (frame pixels; NaN: none)
     };
     Gates gates_of(const cv::Mat& frame, const CameraView& view) const;
+    // The decision rules' parts: the view's margin on a rectangle already found, and a rule's call on `r`
+    // given its margin / cue; apply_rules is recognize()'s view rule then outline rule, one band search.
+    double view_margin_of_rectangle(const cv::Mat& frame, const cv::Rect& rectangle) const;
+    Recognition with_view_margin(Recognition r, double margin) const;
+    Recognition with_outline_cue(Recognition r, double cue) const;
+    Recognition apply_rules(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
     Recognition recognize_gated(const cv::Mat& frame, const Gates& gates,
                                 const SearchRegion* around = nullptr) const;
     Recognition recognize_stream(const cv::Mat& frame, const Gates& gates, RecognizerStream& stream) const;

@@ -90,6 +90,29 @@ TEST(AlignedView, VectorIsAlignedOnTheObstacleAndTellsStepsFromASmoothBand) {
     EXPECT_EQ(spec.size(), 0);
 }
 
+// Session 23: the view and outline rules share one band / column search; the HOG of the rectangle found is
+// the vector itself, bit for bit.
+TEST(AlignedView, TheVectorOfTheRectangleFoundIsTheVector) {
+    std::mt19937_64 rng(6);
+    for (const bool align : {false, true}) {
+        AlignedViewSpec spec;
+        spec.width = 64, spec.height = 24, spec.align_columns = align;
+        for (const bool stepped : {true, false}) {
+            const cv::Mat grey = band_scene(60, 36, stepped, rng);
+            const cv::Rect r = view_rectangle(grey, kBox, spec.pad, spec.align_columns);
+            ASSERT_GT(r.area(), 0);
+            const cv::Mat want = aligned_view_vector(grey, kBox, spec);
+            const cv::Mat got = aligned_view_of_rectangle(grey, r, spec);
+            ASSERT_EQ(got.size(), want.size());
+            EXPECT_EQ(cv::norm(got, want, cv::NORM_INF), 0.0);
+            EXPECT_GT(cv::countNonZero(got), 0);
+        }
+    }
+    // An empty rectangle: zeros, as a box too small for the search.
+    EXPECT_EQ(
+        cv::countNonZero(aligned_view_of_rectangle(band_scene(60, 36, true, rng), {}, AlignedViewSpec{})), 0);
+}
+
 // A PCA of the view over band scenes (stepped and smooth, several heights).
 cv::PCA view_pca(const AlignedViewSpec& spec, std::mt19937_64& rng) {
     cv::Mat rows;
