@@ -237,6 +237,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             // The stream's evidence (manifest evidence_frames), as the stream call keeps it. Frames of
             // another class than the stream's are skipped here, so they do not reach it.
             recognition::ObstacleEvidence evidence;
+            // rec24: the verifier's margins over the last frames (manifest verifier_frames), as the stream
+            // call keeps them
+            recognition::VerifierWindow window;
             for (int f = 0; f < p.frames; ++f) {
                 auto frame = robot.next_frame();
                 const recognition::CameraView view = views.at(frame.truth.t);
@@ -266,10 +269,12 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 bool any_on_truth = false;
                 recognition::Recognition got;
                 Json view_record = Json::object();
+                std::vector<double> margins;  // each detection's, as recognize() decides it
                 for (std::size_t q = 0; q < found.size(); ++q) {
                     const auto& d = found[q];
                     // as recognize() decides (the vote boxes' mean; the second look when it is on)
                     const double m = rec->detection_margin(grey, d.box);
+                    margins.push_back(m);
                     const double ov = roi.area() > 0 ? overlap_of_smaller(d.box, roi) : 0.0;
                     if (ov >= 0.5) any_on_truth = true;
                     const bool want_class = chosen < 0 && m > 0;
@@ -317,9 +322,34 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 }
                 ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
                 const ObstacleClass frame_cls = cls;
+                double window_margin = 0.0;
+                if (const int n = rec->params().verifier_frames; n > 0 && rec->has_verifier()) {
+                    // the frame's best box: the accepted one, else the rejected one scored highest
+                    const cv::Rect image(0, 0, grey.cols, grey.rows);
+                    cv::Rect best;
+                    double best_m = 0.0;
+                    if (chosen >= 0) {
+                        best = found[static_cast<std::size_t>(chosen)].box & image;
+                        best_m = chosen_margin;
+                    } else {
+                        for (std::size_t q = 0; q < found.size(); ++q) {
+                            const cv::Rect bq = found[q].box & image;
+                            if (bq.area() <= 0) continue;
+                            if (best.area() <= 0 || margins[q] > best_m) best = bq, best_m = margins[q];
+                        }
+                    }
+                    window.add(best, best_m, n);
+                    if (chosen >= 0) {
+                        window_margin = window.mean_margin(best);
+                        if (!(window_margin > rec->params().verifier_frames_margin)) {
+                            cls = ObstacleClass::None;
+                            held = true;
+                        }
+                    }
+                }
                 if (const int n = rec->params().evidence_frames; n > 1) {
                     const double start = rec->params().evidence_start_margin;
-                    if (chosen >= 0) {
+                    if (chosen >= 0 && !held) {
                         cls = evidence.add(found[static_cast<std::size_t>(chosen)].box &
                                                cv::Rect(0, 0, grey.cols, grey.rows),
                                            cls, n);
@@ -390,8 +420,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     Json line =
                         frame_record(r.scenario, r.seed, f, truth, roi, frame.truth.obstacle.distance_m);
                     line["class"] = recognition::to_string(cls);
-                    if (rec->params().evidence_frames > 1)
+                    if (rec->params().evidence_frames > 1 || rec->params().verifier_frames > 0)
                         line["frame_class"] = recognition::to_string(frame_cls);
+                    if (rec->params().verifier_frames > 0) line["window_margin"] = window_margin;
                     line["cause"] = kCauseNames[cause];
                     line["chosen"] = chosen;
                     line["boxes"] = boxes;

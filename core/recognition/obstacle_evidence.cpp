@@ -35,4 +35,17 @@ void ObstacleEvidence::miss() {
     if (!run_.empty()) run_.pop_front();
 }
 
+void VerifierWindow::add(const cv::Rect& box, double margin, int frames) {
+    frames_.push_back({box, box.area() > 0 ? margin : 0.0});
+    while (static_cast<int>(frames_.size()) > std::max(frames, 1)) frames_.pop_front();
+}
+
+double VerifierWindow::mean_margin(const cv::Rect& box) const {
+    if (frames_.empty()) return 0.0;
+    double sum = 0.0;
+    for (const Frame& f : frames_)
+        if (f.box.area() > 0 && box_iou(f.box, box) >= ObstacleEvidence::kMinIou) sum += f.margin;
+    return sum / static_cast<double>(frames_.size());
+}
+
 }  // namespace ers::recognition

@@ -46,6 +46,34 @@ class ObstacleEvidence {
     std::deque<Frame> run_;  // oldest first
 };
 
+/// Session 23 (rec24, issue 4): the verifier's margins over a stream's last frames. On an obstacle-free
+/// floor the cascade often fires on the same patch frame after frame (texture, the horizon, a box at the
+/// side) and the verifier's mean margin there hovers about 0: accepted on some frames by a little, rejected
+/// on the others. A real obstacle's box is accepted frame after frame. So each frame's best box (the
+/// accepted detection, else the rejected one the verifier scored highest) is kept with its margin, rejected
+/// ones' negative margins too, and a box is reported only when the mean margin over the kept frames of
+/// the boxes that overlap it exceeds a threshold (RecognizerParams::verifier_frames). Causal: only earlier
+/// frames and this one count.
+class VerifierWindow {
+  public:
+    /// One frame: `box` (frame pixels; empty when the cascade found nothing) and the verifier's margin on
+    /// it; only the last `frames` frames are kept.
+    void add(const cv::Rect& box, double margin, int frames);
+    /// The mean over the kept frames of the margins of the boxes that overlap `box` by IoU >=
+    /// ObstacleEvidence::kMinIou; a frame whose box does not (or that had none) counts 0. Fewer frames
+    /// than `frames` at a stream's start: the mean over those. 0 when nothing is kept.
+    double mean_margin(const cv::Rect& box) const;
+    int size() const { return static_cast<int>(frames_.size()); }
+    void reset() { frames_.clear(); }
+
+  private:
+    struct Frame {
+        cv::Rect box;
+        double margin = 0.0;
+    };
+    std::deque<Frame> frames_;  // oldest first
+};
+
 /// Intersection over union of two boxes (0 when either is empty).
 double box_iou(const cv::Rect& a, const cv::Rect& b);
 /// The share of the smaller box that lies in both (0 when either is empty): a detection "covers" the truth

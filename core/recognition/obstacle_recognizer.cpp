@@ -63,6 +63,10 @@ Json RecognizerParams::to_json() const {
         o["evidence_frames"] = evidence_frames;
         o["evidence_start_margin"] = evidence_start_margin;
     }
+    if (verifier_frames > 0) {
+        o["verifier_frames"] = verifier_frames;
+        o["verifier_frames_margin"] = verifier_frames_margin;
+    }
     if (view_weight > 0) {
         o["view_weight"] = view_weight;
         o["view_threshold"] = view_threshold;
@@ -111,6 +115,8 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.second_look_margin = j.at("second_look_margin").as_number(p.second_look_margin);
     p.evidence_frames = std::max(0, static_cast<int>(j.at("evidence_frames").as_number(p.evidence_frames)));
     p.evidence_start_margin = j.at("evidence_start_margin").as_number(p.evidence_start_margin);
+    p.verifier_frames = std::max(0, static_cast<int>(j.at("verifier_frames").as_number(p.verifier_frames)));
+    p.verifier_frames_margin = j.at("verifier_frames_margin").as_number(p.verifier_frames_margin);
     p.view_weight = std::max(0.0, j.at("view_weight").as_number(p.view_weight));
     p.view_threshold = j.at("view_threshold").as_number(p.view_threshold);
     p.view_down = std::clamp(j.at("view_down").as_number(p.view_down), 0.0, 2.0);
@@ -872,17 +878,36 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
     const auto t0 = std::chrono::steady_clock::now();
     const RecognizerParams& p = impl_->params;
     Recognition r;
+    Rejected rejected;
     if (p.track_every > 0 && stream.has_roi && stream.since_full + 1 < p.track_every) {
         const SearchRegion around = search_region_around(stream.roi, frame.size(), p);
-        r = recognize_gated(frame, gates, &around);
+        r = recognize_gated(frame, gates, &around, &rejected);
         r.searched_around = true;
-        if (!r.detected) r = recognize_gated(frame, gates);  // lost around the last ROI: the whole frame
+        if (!r.detected) {  // lost around the last ROI: the whole frame
+            rejected = {};
+            r = recognize_gated(frame, gates, nullptr, &rejected);
+        }
     } else {
-        r = recognize_gated(frame, gates);
+        r = recognize_gated(frame, gates, nullptr, &rejected);
     }
     stream.since_full = r.searched_around ? stream.since_full + 1 : 0;
     stream.has_roi = r.detected;
     stream.roi = r.roi;
+    if (p.verifier_frames > 0 && has_verifier()) {
+        // rec24: the frame's best box joins the window, a rejected one with its (negative) margin too
+        stream.verifier.add(r.detected ? r.roi : rejected.box, r.detected ? r.object_margin : rejected.margin,
+                            p.verifier_frames);
+        if (r.detected) {
+            r.window_margin = stream.verifier.mean_margin(r.roi);
+            if (!(r.window_margin > p.verifier_frames_margin)) {
+                r.held = true;  // the verifier over the last frames is not sure of this patch
+                r.detected = false;
+                r.roi = cv::Rect();
+                r.cls = ObstacleClass::None;
+                r.climbable = false;
+            }
+        }
+    }
     if (p.evidence_frames > 1) {
         if (r.detected) {
             r.cls = stream.evidence.add(r.roi, r.frame_cls, p.evidence_frames);
@@ -905,7 +930,7 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
 }
 
 Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gates& gates,
-                                                const SearchRegion* around) const {
+                                                const SearchRegion* around, Rejected* rejected) const {
     const auto t0 = std::chrono::steady_clock::now();
     Recognition r;
     if (!frame.empty()) {
@@ -967,7 +992,10 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 bool second = false;
                 m = with_second_look(m, impl_->params, impl_->verifier, vp, grey, box,
                                      n > 0 ? vote_rois : std::vector<cv::Rect>{}, &second);
-                if (m <= 0) continue;
+                if (m <= 0) {
+                    if (rejected && (rejected->box.area() <= 0 || m > rejected->margin)) *rejected = {box, m};
+                    continue;
+                }
                 if (!shared) {
                     vote_features.clear();  // the verifier's, not the classifier's
                     vote_rois.clear();

@@ -131,6 +131,17 @@ struct RecognizerParams {
     /// and a stray box on the floor (obstacle-free streams fire in single frames) not at all. 0: every
     /// accepted box (manifest "evidence_start_margin"; needs a verifier).
     double evidence_start_margin = 0.0;
+    /// Session 23 (rec24), the verifier over a stream's frames, used only by the stream calls: an accepted
+    /// box is reported only when the verifier's mean margin over the stream's last verifier_frames frames
+    /// exceeds verifier_frames_margin, each frame counting the margin of its best box (the accepted one,
+    /// else the rejected detection scored highest: negative) when that overlaps this box, else 0
+    /// (VerifierWindow, obstacle_evidence.hpp; fewer frames at a stream's start: the mean over those).
+    /// Obstacle-free floors fire on one patch frame after frame with the verifier hovering about 0
+    /// (accepted by a little, rejected the next frame); the frame is then reported as None (`held`, its
+    /// class in frame_cls). Before evidence_frames (a held frame is a frame without a box there). 0: off
+    /// (manifest "verifier_frames" / "verifier_frames_margin", absent in earlier bundles; needs a verifier).
+    int verifier_frames = 0;
+    double verifier_frames_margin = 0.0;
     /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
     /// svm-stairs-view.yml, kept out of stage 2's mean by this key in its manifest). The four members, all
     /// on the same 50 x 50 view, are confidently wrong together on wood ramps (planks across) and low
@@ -171,9 +182,10 @@ struct RecognizerParams {
     /// "track_margin", "track_scale", "classify_votes",
     /// "verifier_votes", "classify_scale"}, "widen_votes" when not empty, "second_look_widen" and
     /// "second_look_margin" when the second look is on, "evidence_frames" and "evidence_start_margin" when
-    /// evidence_frames > 0, "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when
-    /// view_weight > 0 (the three region keys also when an outline key is on), "outline_stairs" /
-    /// "outline_slope" / "outline_stairs_floor" when > 0
+    /// evidence_frames > 0, "verifier_frames" and "verifier_frames_margin" when verifier_frames > 0,
+    /// "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when view_weight > 0 (the
+    /// three region keys also when an outline key is on), "outline_stairs" / "outline_slope" /
+    /// "outline_stairs_floor" when > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -232,7 +244,9 @@ struct Recognition {
     bool searched_around = false;  // the stream call searched only around the last ROI (track_every)
     ObstacleClass frame_cls = ObstacleClass::None;  // this frame's own class (cls unless evidence_frames)
     int evidence = 0;   // frames cls was decided over (evidence_frames; 0: this frame alone)
-    bool held = false;  // a run's first box below evidence_start_margin: reported as None (not detected)
+    bool held = false;  // a run's first box below evidence_start_margin, or a box whose verifier_frames
+                        // mean margin is not above verifier_frames_margin: reported as None (not detected)
+    double window_margin = 0.0;  // verifier_frames: the window's mean margin on the ROI (0: not asked)
     double view_margin =
         0.0;  // session 22: the view rule's margin on the class box (> 0 stairs; 0: not asked)
     bool view_overruled = false;     // session 22: the view rule changed the voted class
@@ -249,6 +263,7 @@ struct RecognizerStream {
     cv::Rect roi;        // the last frame's ROI, frame pixels
     int since_full = 0;  // frames since the last whole-frame search
     ObstacleEvidence evidence;
+    VerifierWindow verifier;  // the last frames' best boxes and verifier margins (verifier_frames)
     void reset() { *this = RecognizerStream{}; }
 };
 
@@ -396,8 +411,13 @@ class ObstacleRecognizer {
         double horizon = NAN;    // horizon row for the band (frame pixels; NaN: none)
     };
     Gates gates_of(const cv::Mat& frame, const CameraView& view) const;
+    /// The detection the verifier scored highest when it accepted none (box empty: no detection).
+    struct Rejected {
+        cv::Rect box;
+        double margin = 0.0;
+    };
     Recognition recognize_gated(const cv::Mat& frame, const Gates& gates,
-                                const SearchRegion* around = nullptr) const;
+                                const SearchRegion* around = nullptr, Rejected* rejected = nullptr) const;
     Recognition recognize_stream(const cv::Mat& frame, const Gates& gates, RecognizerStream& stream) const;
     std::vector<Detection> detect_gated(const cv::Mat& frame, const Gates& gates,
                                         const SearchRegion* around = nullptr) const;

@@ -1,6 +1,7 @@
 // Evidence over a stream's frames (session 16): a stray frame inside a run of frames on one obstacle takes
 // the run's class, a box that does not overlap the run starts afresh, frames without a box let the run
-// decay, and frames <= 1 is this frame alone.
+// decay, and frames <= 1 is this frame alone. Session 23 (rec24): VerifierWindow, the verifier's margins over
+// the last frames.
 #include <gtest/gtest.h>
 
 #include "recognition/obstacle_evidence.hpp"
@@ -68,6 +69,40 @@ TEST(ObstacleEvidence, OneFrameIsThisFrameAlone) {
     EXPECT_EQ(ev.add(swayed(4), ObstacleClass::Slope, 1), ObstacleClass::Slope);
     EXPECT_EQ(ev.add(swayed(5), ObstacleClass::Slope, 0), ObstacleClass::Slope);
     EXPECT_EQ(ev.size(), 0);
+}
+
+// Session 23 (rec24): the verifier's margins over a stream's last frames.
+TEST(VerifierWindow, IsTheMeanMarginOfTheOverlappingBoxesOverTheLastFrames) {
+    VerifierWindow w;
+    EXPECT_EQ(w.mean_margin(swayed(0)), 0.0);  // nothing kept
+    w.add(swayed(0), 0.6, 4);
+    EXPECT_DOUBLE_EQ(w.mean_margin(swayed(0)), 0.6);  // a stream's first frame: that frame alone
+    w.add(swayed(1), 0.2, 4);
+    EXPECT_DOUBLE_EQ(w.mean_margin(swayed(1)), 0.4);
+    // A frame without a box, and one whose box is elsewhere, count 0 for this box.
+    w.add({}, 5.0, 4);
+    w.add({0, 0, 40, 40}, 2.0, 4);
+    EXPECT_DOUBLE_EQ(w.mean_margin(swayed(1)), 0.8 / 4);
+    EXPECT_DOUBLE_EQ(w.mean_margin({0, 0, 40, 40}), 2.0 / 4);
+    EXPECT_EQ(w.size(), 4);
+    // Only the last 4 frames: the 0.6 is gone.
+    w.add(swayed(2), 0.3, 4);
+    EXPECT_EQ(w.size(), 4);
+    EXPECT_DOUBLE_EQ(w.mean_margin(swayed(2)), 0.5 / 4);
+    w.reset();
+    EXPECT_EQ(w.size(), 0);
+}
+
+TEST(VerifierWindow, ARejectedBoxOnThePatchPullsTheMeanDown) {
+    // A floor patch the verifier accepts by a little on some frames and rejects on the others: the mean
+    // stays about 0, while a box accepted frame after frame keeps its margin.
+    VerifierWindow floor, obstacle;
+    for (int i = 0; i < 10; ++i) {
+        floor.add(swayed(i), i % 2 ? 0.15 : -0.2, 10);
+        obstacle.add(swayed(i), 0.15, 10);
+    }
+    EXPECT_LT(floor.mean_margin(swayed(9)), 0.0);
+    EXPECT_DOUBLE_EQ(obstacle.mean_margin(swayed(9)), 0.15);
 }
 
 TEST(BoxIou, IsTheIntersectionOverTheUnion) {
