@@ -48,6 +48,9 @@ const double kViewRegions[][3] = {
     {0.45, 0, 0.25}, {0.45, 0.15, 0.25}, {0.2, 0, 0.35}, {0.2, 0.15, 0.35}, {0.3, 0, 0.35}, {0.3, 0.15, 0.35},
     {0.45, 0, 0.35}, {0.45, 0.15, 0.35}, {0.2, 0, 0.5},  {0.2, 0.15, 0.5},  {0.3, 0, 0.5},  {0.3, 0.15, 0.5},
     {0.45, 0, 0.5},  {0.45, 0.15, 0.5}};
+// Session 23 (rec25): the column searches' bridges (ColumnSearch::bridge) the jsonl's "jag_bridge" and
+// "recentred" records are taken with.
+const double kBridges[] = {0.0, 0.15, 0.3, 0.5, 1.0};
 Json view_grid(const recognition::ObstacleRecognizer& rec, const cv::Mat& grey, const cv::Rect& box) {
     Json g = Json::array();
     for (const auto& r : kViewRegions) g.push_back(rec.view_margin(grey, box, r[0], r[1], r[2]));
@@ -299,6 +302,28 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         view_record["m"] = c.stairs_margin;
                         view_record["jag"] = Json::array({rec->outline_cue(grey, cbox, 0.3, 0.15, 0.35),
                                                           rec->outline_cue(grey, cbox, 0, 0, 0)});
+                        // session 23 (rec25): the cue on s17's region with the columns found by a
+                        // bridging search (kBridges), and stage 2 on the context square of the view's
+                        // rectangle there (the class box re-centred on the obstacle the view found)
+                        Json jb = Json::array(), rc = Json::array();
+                        for (const double b : kBridges) {
+                            recognition::ColumnSearch s;
+                            s.bridge = b;
+                            jb.push_back(rec->outline_cue(grey, cbox, 0.3, 0.15, 0.35, s));
+                            const cv::Rect vr = recognition::view_rectangle(
+                                grey, recognition::view_region(cbox, grey.size(), 0.3, 0.15, 0.35), 0.15,
+                                true, s);
+                            if (vr.area() > 0) {
+                                const cv::Rect sq = recognition::context_square(vr, grey.size());
+                                const auto k = rec->classify(grey, sq);
+                                rc.push_back(Json::array({recognition::to_string(k.cls), k.stairs_margin,
+                                                          rec->view_margin(grey, sq, 0, 0, 0)}));
+                            } else {
+                                rc.push_back(Json());
+                            }
+                        }
+                        view_record["jag_bridge"] = jb;
+                        view_record["recentred"] = rc;
                     }
                     if (want_class) c = rec->apply_view_rule(grey, cbox, c);     // session 22, as recognize()
                     if (want_class) c = rec->apply_outline_rule(grey, cbox, c);  // rec22, as recognize()

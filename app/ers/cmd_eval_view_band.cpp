@@ -53,11 +53,11 @@ struct Cut {
     cv::Rect band, cols, view;
 };
 
-Cut cut_of(const cv::Mat& grey, const cv::Rect& box, double pad) {
+Cut cut_of(const cv::Mat& grey, const cv::Rect& box, double pad, const recognition::ColumnSearch& search) {
     const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
     Cut c;
     c.band = recognition::obstacle_band(grey, b);
-    c.cols = recognition::obstacle_columns(grey, b, c.band);
+    c.cols = recognition::obstacle_columns(grey, b, c.band, search);
     const int p = static_cast<int>(std::lround(pad * c.band.height));
     c.view = cv::Rect(c.cols.x, c.band.y - p, c.cols.width, c.band.height + 2 * p) & b;
     return c;
@@ -91,6 +91,84 @@ double row_ripple(const cv::Mat& grey, const cv::Rect& r0) {
         var += (m[static_cast<std::size_t>(y)] - mu) * (m[static_cast<std::size_t>(y)] - mu);
     }
     return std::sqrt(res2 / r.height) / (std::sqrt(var / r.height) + 1.0);
+}
+
+// Session 23 (rec25), screening only: side_jaggedness with the line found by consensus instead of a least-
+// squares fit and one 2 px rejection: of the rows with a clear edge, the pair of rows whose line has the most
+// rows within 2 px (ties: the smaller residual sum), refitted on those; the inliers' median |residual|. The
+// least-squares line through a side's real edge rows and rows of far floor lies near neither, so few rows
+// stay within 2 px and the cue is undefined (900004205 on 37 of 60 frames).
+double consensus_jaggedness(const cv::Mat& grey, const cv::Rect& r0) {
+    const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (r.height < 10 || r.width < 16) return 0.0;
+    const cv::Rect crop =
+        cv::Rect(r.x - r.width / 10 - 4, r.y - 4, r.width + 2 * (r.width / 10) + 8, r.height + 8) &
+        cv::Rect(0, 0, grey.cols, grey.rows);
+    cv::Mat sm, gx;
+    cv::GaussianBlur(grey(crop).clone(), sm, cv::Size(3, 3), 0.8);
+    cv::Sobel(sm, gx, CV_32F, 1, 0, 3);
+    double total = 0;
+    for (int side = 0; side < 2; ++side) {
+        const int lo = side == 0 ? r.x - r.width / 10 : r.x + r.width - r.width * 35 / 100,
+                  hi = side == 0 ? r.x + r.width * 35 / 100 : r.x + r.width + r.width / 10;
+        const int x0 = std::max(1, lo), x1 = std::min(grey.cols - 1, hi);
+        std::vector<double> ys, xs, ws;
+        for (int y = r.y + r.height / 10; y < r.y + r.height - r.height / 10; ++y) {
+            const float* row = gx.ptr<float>(y - crop.y);
+            const auto p = [&](int x) { return row[x - crop.x]; };
+            int best = x0;
+            for (int x = x0; x < x1; ++x)
+                if (std::abs(p(x)) > std::abs(p(best))) best = x;
+            double xb = best;
+            if (best > x0 && best < x1 - 1) {
+                const double a = std::abs(p(best - 1)), b = std::abs(p(best)), c = std::abs(p(best + 1));
+                const double den = a - 2 * b + c;
+                if (std::abs(den) > 1e-6) xb += 0.5 * (a - c) / den;
+            }
+            ys.push_back(y);
+            xs.push_back(xb);
+            ws.push_back(std::abs(p(best)));
+        }
+        std::vector<double> sorted = ws;
+        std::sort(sorted.begin(), sorted.end());
+        const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
+        std::vector<std::size_t> idx;
+        for (std::size_t i = 0; i < ys.size(); ++i)
+            if (ws[i] >= keep) idx.push_back(i);
+        if (idx.size() < 4) return -1.0;
+        int best_n = 0;
+        double best_sum = 1e18, bs = 0, bx = 0, by = 0;
+        for (std::size_t a = 0; a < idx.size(); ++a)
+            for (std::size_t b = a + 1; b < idx.size(); ++b) {
+                const double dy = ys[idx[b]] - ys[idx[a]];
+                if (dy == 0) continue;
+                const double slope = (xs[idx[b]] - xs[idx[a]]) / dy;
+                int n = 0;
+                double sum = 0;
+                for (std::size_t i : idx) {
+                    const double e = std::abs(xs[i] - (xs[idx[a]] + slope * (ys[i] - ys[idx[a]])));
+                    if (e <= 2.0) ++n, sum += e;
+                }
+                if (n > best_n || (n == best_n && sum < best_sum))
+                    best_n = n, best_sum = sum, bs = slope, bx = xs[idx[a]], by = ys[idx[a]];
+            }
+        if (best_n < 4) return -1.0;
+        double n = 0, my = 0, mx = 0;
+        std::vector<std::size_t> in;
+        for (std::size_t i : idx)
+            if (std::abs(xs[i] - (bx + bs * (ys[i] - by))) <= 2.0)
+                in.push_back(i), n += 1, my += ys[i], mx += xs[i];
+        my /= n;
+        mx /= n;
+        double syy = 0, sxy = 0;
+        for (std::size_t i : in) syy += (ys[i] - my) * (ys[i] - my), sxy += (ys[i] - my) * (xs[i] - mx);
+        const double b = syy > 0 ? sxy / syy : 0.0;
+        std::vector<double> res;
+        for (std::size_t i : in) res.push_back(std::abs(xs[i] - (mx + b * (ys[i] - my))));
+        std::nth_element(res.begin(), res.begin() + static_cast<long>(res.size() / 2), res.end());
+        total += res[res.size() / 2];
+    }
+    return total / 2;
 }
 
 // The same on the view's rectangle resampled as the view resamples it: does the resampling keep the cue?
@@ -186,7 +264,15 @@ int run_eval_view_band(const std::vector<std::string>& args) {
     auto& dump_every = opts.add_int("dump-every", 15, "dump every N-th frame of those streams");
     auto& frames_csv =
         opts.add_string("frames-csv", "", "one row a frame: errors, row ripple and side jaggedness");
+    auto& share = opts.add_double("share", 0.3, "session 23: the columns' share of the peak (ColumnSearch)");
+    auto& bridge = opts.add_double("bridge", 0.0, "session 23: gaps bridged, fraction of the band's width");
+    auto& profile = opts.add_string("profile", "", "session 23: stream seeds whose column scores to print");
     if (int rc = opts.parse(args); rc >= 0) return rc;
+    recognition::ColumnSearch search;
+    search.share = share;
+    search.bridge = bridge;
+    std::set<long long> to_profile;
+    for (long long s : ll_list(profile)) to_profile.insert(s);
     double g[3] = {0, 0, 0};
     if (std::sscanf(region.c_str(), "%lf,%lf,%lf", &g[0], &g[1], &g[2]) != 3) {
         std::cerr << "ers eval view-band: --region wants D,U,S\n";
@@ -205,7 +291,7 @@ int run_eval_view_band(const std::vector<std::string>& args) {
     if (!frames_csv.empty()) {
         csv.open(frames_csv.c_str());
         csv << "stream,class,look,frame,roi_y,roi_h,roi_x,roi_w,box,top,bottom,left,right,ripple_truth,"
-               "ripple_view,jag_truth,jag_view,jag_view64,jag_view192\n";
+               "ripple_view,jag_truth,jag_view,jag_view64,jag_view192,cjag_truth,cjag_view\n";
     }
     std::cout << "| stream | look | box | frames | band top | band bottom | columns left | columns right |\n"
                  "|---|---|---|---|---|---|---|---|\n";
@@ -252,7 +338,16 @@ int run_eval_view_band(const std::vector<std::string>& args) {
                     cv::Mat rows[2];
                     for (int b = 0; b < 2; ++b) {
                         if (boxes[b].area() <= 0) continue;
-                        const Cut cut = cut_of(grey, boxes[b], pad);
+                        const Cut cut = cut_of(grey, boxes[b], pad, search);
+                        if (to_profile.count(static_cast<long long>(s))) {
+                            const cv::Rect bb = boxes[b] & cv::Rect(0, 0, grey.cols, grey.rows);
+                            std::cerr << s << " f" << k << (b ? " cascade" : " true") << " band x "
+                                      << cut.band.x << " truth " << roi.x << "-" << roi.x + roi.width
+                                      << " cols " << cut.cols.x << "-" << cut.cols.x + cut.cols.width << ":";
+                            for (double v : recognition::obstacle_column_scores(grey, bb, cut.band))
+                                std::cerr << " " << static_cast<int>(std::lround(10 * v));
+                            std::cerr << "\n";
+                        }
                         acc[b].add(cut, roi);
                         if (csv.is_open())
                             csv << s << "," << (c ? "stairs" : "slope") << ",\"" << look << "\"," << k << ","
@@ -264,7 +359,9 @@ int run_eval_view_band(const std::vector<std::string>& args) {
                                 << recognition::side_jaggedness(grey, roi) << ","
                                 << recognition::side_jaggedness(grey, cut.view) << ","
                                 << resampled_jaggedness(grey, cut.view, {64, 24}) << ","
-                                << resampled_jaggedness(grey, cut.view, {192, 64}) << "\n";
+                                << resampled_jaggedness(grey, cut.view, {192, 64}) << ","
+                                << consensus_jaggedness(grey, roi) << ","
+                                << consensus_jaggedness(grey, cut.view) << "\n";
                         if (!dump.empty() && to_dump.count(static_cast<long long>(s)) &&
                             k % std::max(1, static_cast<int>(dump_every)) == 0)
                             rows[b] = panel_row(grey, boxes[b], cut, roi);

@@ -136,16 +136,16 @@ cv::Rect obstacle_band(const cv::Mat& image, const cv::Rect& box) {
     return {b.x, b.y + top, b.width, bottom - top + 1};
 }
 
-cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band) {
+std::vector<double> obstacle_column_scores(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band) {
     const cv::Mat grey = grey_of(image);
     const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
     const cv::Rect bd = band & b;
-    if (bd.width < 8 || bd.height < 2) return bd;
+    if (bd.width < 8 || bd.height < 2) return {};
     const int strip = std::max(3, bd.height / 3);
     cv::Rect floor(bd.x, bd.y + bd.height + 2, bd.width, strip);
     floor &= b;
     if (floor.height < 3) floor = cv::Rect(bd.x, bd.y - 2 - strip, bd.width, strip) & b;
-    if (floor.height < 3) return bd;
+    if (floor.height < 3) return {};
     const int n = bd.width;
     auto column_stats = [&](const cv::Rect& r, std::vector<double>& m, std::vector<double>& g) {
         m.assign(static_cast<std::size_t>(n), 0.0);
@@ -183,9 +183,24 @@ cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::R
         const auto i = static_cast<std::size_t>(x);
         raw[i] = std::abs(mb[i] - mf[i]) / sm + std::abs(gb[i] - gf[i]) / sg;
     }
-    const std::vector<double> o = smoothed(raw);
+    return smoothed(raw);
+}
+
+cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band) {
+    return obstacle_columns(image, box, band, ColumnSearch{});
+}
+
+cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band,
+                          const ColumnSearch& search) {
+    const cv::Mat grey = grey_of(image);
+    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    const cv::Rect bd = band & b;
+    const std::vector<double> o = obstacle_column_scores(grey, b, bd);
+    if (o.empty()) return bd;
+    const int n = static_cast<int>(o.size());
+    const int gap = std::max(search.max_gap, static_cast<int>(search.bridge * n));
     const auto run =
-        strongest_run(o, static_cast<int>(0.3 * n), static_cast<int>(std::ceil(0.7 * n)), 0.3, 4);
+        strongest_run(o, static_cast<int>(0.3 * n), static_cast<int>(std::ceil(0.7 * n)), search.share, gap);
     if (!run) return bd;
     const auto [left, right] = *run;
     if (right - left + 1 < 0.3 * b.width) return bd;
@@ -194,6 +209,11 @@ cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::R
 }
 
 cv::Rect view_rectangle(const cv::Mat& image, const cv::Rect& box, double pad, bool align_columns) {
+    return view_rectangle(image, box, pad, align_columns, ColumnSearch{});
+}
+
+cv::Rect view_rectangle(const cv::Mat& image, const cv::Rect& box, double pad, bool align_columns,
+                        const ColumnSearch& search) {
     const cv::Mat grey = grey_of(image);
     const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
     if (b.width < 8 || b.height < 8) return {};
@@ -201,7 +221,7 @@ cv::Rect view_rectangle(const cv::Mat& image, const cv::Rect& box, double pad, b
     const int p = static_cast<int>(std::lround(pad * band.height));
     cv::Rect r = cv::Rect(band.x, band.y - p, band.width, band.height + 2 * p) & b;
     if (align_columns) {
-        const cv::Rect cols = obstacle_columns(grey, b, band);
+        const cv::Rect cols = obstacle_columns(grey, b, band, search);
         r = cv::Rect(cols.x, r.y, cols.width, r.height) & b;
     }
     return r;

@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 namespace ers::recognition {
 
@@ -43,6 +44,25 @@ cv::Rect obstacle_band(const cv::Mat& grey, const cv::Rect& box);
 /// padded by 5 % of the box width. Under 0.3 of the box wide: the band itself.
 cv::Rect obstacle_columns(const cv::Mat& grey, const cv::Rect& box, const cv::Rect& band);
 
+/// Session 23 (rec25): how far obstacle_columns' span may reach across columns that score under its share of
+/// the peak. A flight of the floor's look (wood on wood) scores low over its treads and high only at its
+/// shaded, notched end, 60-80 px from the middle's peak: bridging 4 px cuts that end off, and with it the
+/// side outline the outline rule reads. The defaults are obstacle_columns' own (bit for bit).
+struct ColumnSearch {
+    double share = 0.3;  ///< columns scoring >= share x the middle's peak belong to the span
+    int max_gap = 4;     ///< gaps of up to this many px are bridged ...
+    /// ... or of up to this fraction of the band's width when larger (0: max_gap alone). 1: the span from
+    /// the first to the last column of the band that reaches the share, whatever lies between.
+    double bridge = 0.0;
+    bool is_default() const { return share == 0.3 && max_gap == 4 && !(bridge > 0); }
+};
+cv::Rect obstacle_columns(const cv::Mat& grey, const cv::Rect& box, const cv::Rect& band,
+                          const ColumnSearch& search);
+
+/// obstacle_columns' per-column score over `band` (smoothed over 5 columns, one per column of band & box),
+/// empty when no floor strip fits; a measurement hook for `ers eval view-band --profile`.
+std::vector<double> obstacle_column_scores(const cv::Mat& grey, const cv::Rect& box, const cv::Rect& band);
+
 /// Session 22: `box` grown down / up by these fractions of its height and by `side` of its width on each
 /// side, clipped to a frame of `size`: the region the view rule searches the band in around the cascade's
 /// box, which is narrower than the obstacle's context square and can cut off a flight's foot.
@@ -62,6 +82,9 @@ double side_jaggedness(const cv::Mat& grey, const cv::Rect& rect);
 /// of its height (clipped to the box), with `align_columns` cut to obstacle_columns; empty for a box under
 /// 8 x 8 px after clipping. The outline rule measures side_jaggedness on it at frame resolution.
 cv::Rect view_rectangle(const cv::Mat& grey, const cv::Rect& box, double pad, bool align_columns);
+/// The same with the columns found by `search` (session 23; the default search is the call above).
+cv::Rect view_rectangle(const cv::Mat& grey, const cv::Rect& box, double pad, bool align_columns,
+                        const ColumnSearch& search);
 
 /// The HOG of obstacle_band(grey, box) padded by spec.pad (clipped to the box; with spec.align_columns cut to
 /// obstacle_columns), resampled to spec's

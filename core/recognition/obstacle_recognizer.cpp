@@ -75,6 +75,10 @@ Json RecognizerParams::to_json() const {
     if (outline_stairs > 0) o["outline_stairs"] = outline_stairs;
     if (outline_slope > 0) o["outline_slope"] = outline_slope;
     if (outline_stairs_floor > 0) o["outline_stairs_floor"] = outline_stairs_floor;
+    if (!outline_search().is_default()) {
+        o["outline_columns_share"] = outline_columns_share;
+        o["outline_columns_bridge"] = outline_columns_bridge;
+    }
     return o;
 }
 
@@ -119,6 +123,10 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.outline_stairs = std::max(0.0, j.at("outline_stairs").as_number(p.outline_stairs));
     p.outline_slope = std::max(0.0, j.at("outline_slope").as_number(p.outline_slope));
     p.outline_stairs_floor = std::max(0.0, j.at("outline_stairs_floor").as_number(p.outline_stairs_floor));
+    p.outline_columns_share =
+        std::clamp(j.at("outline_columns_share").as_number(p.outline_columns_share), 0.01, 1.0);
+    p.outline_columns_bridge =
+        std::clamp(j.at("outline_columns_bridge").as_number(p.outline_columns_bridge), 0.0, 1.0);
     return p;
 }
 
@@ -790,9 +798,14 @@ bool ObstacleRecognizer::has_outline_rule() const {
 
 double ObstacleRecognizer::outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up,
                                        double side) const {
+    return outline_cue(frame, box, down, up, side, impl_->params.outline_search());
+}
+
+double ObstacleRecognizer::outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up,
+                                       double side, const ColumnSearch& search) const {
     const cv::Rect region = view_region(box, frame.size(), down, up, side);
     if (region.area() <= 0) return 0.0;
-    const cv::Rect r = view_rectangle(frame, region, 0.15, true);
+    const cv::Rect r = view_rectangle(frame, region, 0.15, true, search);
     return r.area() > 0 ? side_jaggedness(frame, r) : 0.0;
 }
 

@@ -23,6 +23,7 @@
 #include "common/camera.hpp"
 #include "common/json.hpp"
 #include "common/result.hpp"
+#include "recognition/aligned_view.hpp"
 #include "recognition/obstacle_class.hpp"
 #include "recognition/obstacle_evidence.hpp"
 
@@ -164,6 +165,19 @@ struct RecognizerParams {
     /// those the ensemble calls slope with confidence (median m -1.1 against -0.5 / -1.0 on the 3-4 cm
     /// flights). 0: no such gate (manifest "outline_stairs_floor").
     double outline_stairs_floor = 0.0;
+    /// Session 23 (rec25): the outline cue's view rectangle with its columns found by this search
+    /// (ColumnSearch: share of the peak, gaps bridged as a fraction of the band's width) instead of
+    /// obstacle_columns' own, which cuts a wood-on-wood flight's notched end off (60-80 px from the middle).
+    /// Only the cue's rectangle: the view decider's features are untouched. Default: obstacle_columns' own
+    /// (manifest "outline_columns_share", "outline_columns_bridge", absent in earlier bundles).
+    double outline_columns_share = 0.3;
+    double outline_columns_bridge = 0.0;
+    ColumnSearch outline_search() const {
+        ColumnSearch s;
+        s.share = outline_columns_share;
+        s.bridge = outline_columns_bridge;
+        return s;
+    }
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
@@ -173,7 +187,8 @@ struct RecognizerParams {
     /// "second_look_margin" when the second look is on, "evidence_frames" and "evidence_start_margin" when
     /// evidence_frames > 0, "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when
     /// view_weight > 0 (the three region keys also when an outline key is on), "outline_stairs" /
-    /// "outline_slope" / "outline_stairs_floor" when > 0
+    /// "outline_slope" / "outline_stairs_floor" when > 0, "outline_columns_share" / "outline_columns_bridge"
+    /// when not the default search
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -374,6 +389,10 @@ class ObstacleRecognizer {
     bool has_outline_rule() const;
     /// side_jaggedness on view_rectangle (pad 0.15, columns aligned) of `box` grown by down / up / side.
     double outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up, double side) const;
+    /// The same with the view rectangle's columns found by `search` (session 23; the call above uses
+    /// params().outline_search()).
+    double outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up, double side,
+                       const ColumnSearch& search) const;
     /// The outline rule on `r` (after apply_view_rule): r unchanged unless the rule is on and r.cls is stairs
     /// or slope; then outline and outline_overruled are set and cls / climbable are the rule's.
     Recognition apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;

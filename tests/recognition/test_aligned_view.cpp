@@ -63,6 +63,33 @@ TEST(AlignedView, ColumnsFindTheObstacleSpanInsideTheBand) {
     EXPECT_EQ(obstacle_columns(flat, kBox, band), band);
 }
 
+// Session 23 (rec25): a flight of the floor's look scores only at its shaded end, 30 px of floor-like
+// treads away from its middle; the default search cuts that end off, a bridging one keeps it, and the default
+// ColumnSearch is obstacle_columns' own.
+TEST(AlignedView, ABridgingColumnSearchKeepsAFlightsNotchedEnd) {
+    std::mt19937_64 rng(9);
+    cv::Mat img = testing::noise_image({240, 200}, rng, 90, 8);
+    for (int y = 70; y < 110; ++y) {
+        for (int x = 70; x < 125; ++x)
+            img.at<uchar>(y, x) =
+                cv::saturate_cast<uchar>(img.at<uchar>(y, x) + ((y - 70) / 8 % 2 ? 50 : 90));
+        for (int x = 155; x < 168; ++x)
+            img.at<uchar>(y, x) = cv::saturate_cast<uchar>(img.at<uchar>(y, x) - 60);
+    }
+    const cv::Rect band = obstacle_band(img, kBox);
+    const cv::Rect cols0 = obstacle_columns(img, kBox, band);
+    EXPECT_EQ(obstacle_columns(img, kBox, band, ColumnSearch{}), cols0);
+    EXPECT_EQ(view_rectangle(img, kBox, 0.15, true, ColumnSearch{}), view_rectangle(img, kBox, 0.15, true));
+    EXPECT_LT(cols0.x + cols0.width, 145);  // the end is cut off
+    ColumnSearch bridging;
+    bridging.bridge = 0.35;
+    EXPECT_FALSE(bridging.is_default());
+    const cv::Rect cols1 = obstacle_columns(img, kBox, band, bridging);
+    EXPECT_NEAR(cols1.x, cols0.x, 2);
+    EXPECT_NEAR(cols1.x + cols1.width, 168 + 7, 3);  // the end and the 5 % pad
+    EXPECT_EQ(obstacle_column_scores(img, kBox, band).size(), static_cast<std::size_t>(band.width));
+}
+
 TEST(AlignedView, FlatBoxFallsBackToItsMiddleRows) {
     std::mt19937_64 rng(4);
     const cv::Mat img = testing::noise_image({240, 200}, rng, 90, 0);

@@ -108,5 +108,50 @@ TEST(OutlineRule, TheCueIsTheJaggednessOfTheViewsRectangleInTheGrownBox) {
     EXPECT_GT(want, 0.4);
 }
 
+// Session 23 (rec25): the cue's rectangle may find its columns with a bridging search (manifest
+// "outline_columns_share" / "outline_columns_bridge"); absent, the view's own columns as before.
+TEST(OutlineRule, ItsColumnSearchIsAManifestKeyAndAbsentIsTheViewsOwn) {
+    const RecognizerParams d;
+    EXPECT_TRUE(d.outline_search().is_default());
+    EXPECT_FALSE(d.to_json().contains("outline_columns_bridge"));
+    EXPECT_FALSE(d.to_json().contains("outline_columns_share"));
+    Json j = d.to_json();
+    j["outline_columns_bridge"] = 0.4;
+    const RecognizerParams q = RecognizerParams::from_json(j);
+    EXPECT_EQ(q.outline_columns_bridge, 0.4);
+    EXPECT_FALSE(q.outline_search().is_default());
+    EXPECT_EQ(RecognizerParams::from_json(q.to_json()).outline_columns_bridge, 0.4);
+    EXPECT_EQ(RecognizerParams::from_json(q.to_json()).outline_columns_share, 0.3);
+
+    // A flight of the floor's look: faint treads, and a dark notched end 40 px right of them.
+    cv::Mat grey(240, 320, CV_8UC1, cv::Scalar(80));
+    for (int s = 0; s < 4; ++s) {
+        cv::rectangle(grey, cv::Rect(110 - 4 * s, 100 + 12 * s, 70 + 4 * s, 12), cv::Scalar(150), cv::FILLED);
+        cv::rectangle(grey, cv::Rect(220 + 4 * s, 100 + 12 * s, 10, 12), cv::Scalar(20), cv::FILLED);
+    }
+    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    if (!shipped) GTEST_SKIP();
+    const std::string dir = testing::shipped_bundle_copy("ers_test_outline_columns", {}, [&](Json& m) {
+                                Json& det = m["detection"];
+                                det["outline_stairs"] = 0.6;
+                                det["outline_columns_bridge"] = 0.4;
+                                det["view_down"] = 0.3;
+                                det["view_up"] = 0.15;
+                                det["view_side"] = 0.35;
+                            }).string();
+    ASSERT_FALSE(dir.empty());
+    auto rec = ObstacleRecognizer::load(dir);
+    ASSERT_TRUE(rec) << rec.error().what();
+    EXPECT_EQ(rec->params().outline_columns_bridge, 0.4);
+    const cv::Rect box(110, 90, 100, 60);
+    const cv::Rect region = view_region(box, grey.size(), 0.3, 0.15, 0.35);
+    const cv::Rect own = view_rectangle(grey, region, 0.15, true);
+    const cv::Rect bridged = view_rectangle(grey, region, 0.15, true, rec->params().outline_search());
+    EXPECT_GT(bridged.x + bridged.width, own.x + own.width + 20);  // the notched end kept
+    EXPECT_EQ(rec->outline_cue(grey, box, 0.3, 0.15, 0.35), side_jaggedness(grey, bridged));
+    EXPECT_EQ(shipped->outline_cue(grey, box, 0.3, 0.15, 0.35), side_jaggedness(grey, own));
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ers::recognition
