@@ -323,6 +323,14 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                             }
                         }
                         view_record["jag_bridge"] = jb;
+                        // the consensus fit (SideFit::Consensus) on the default and a 0.15 bridge's columns
+                        recognition::ColumnSearch b15;
+                        b15.bridge = 0.15;
+                        view_record["jag_consensus"] = Json::array(
+                            {rec->outline_cue(grey, cbox, 0.3, 0.15, 0.35, recognition::ColumnSearch{},
+                                              recognition::SideFit::Consensus),
+                             rec->outline_cue(grey, cbox, 0.3, 0.15, 0.35, b15,
+                                              recognition::SideFit::Consensus)});
                         view_record["recentred"] = rc;
                     }
                     if (want_class) c = rec->apply_view_rule(grey, cbox, c);     // session 22, as recognize()

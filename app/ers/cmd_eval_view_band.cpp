@@ -93,84 +93,6 @@ double row_ripple(const cv::Mat& grey, const cv::Rect& r0) {
     return std::sqrt(res2 / r.height) / (std::sqrt(var / r.height) + 1.0);
 }
 
-// Session 23 (rec25), screening only: side_jaggedness with the line found by consensus instead of a least-
-// squares fit and one 2 px rejection: of the rows with a clear edge, the pair of rows whose line has the most
-// rows within 2 px (ties: the smaller residual sum), refitted on those; the inliers' median |residual|. The
-// least-squares line through a side's real edge rows and rows of far floor lies near neither, so few rows
-// stay within 2 px and the cue is undefined (900004205 on 37 of 60 frames).
-double consensus_jaggedness(const cv::Mat& grey, const cv::Rect& r0) {
-    const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
-    if (r.height < 10 || r.width < 16) return 0.0;
-    const cv::Rect crop =
-        cv::Rect(r.x - r.width / 10 - 4, r.y - 4, r.width + 2 * (r.width / 10) + 8, r.height + 8) &
-        cv::Rect(0, 0, grey.cols, grey.rows);
-    cv::Mat sm, gx;
-    cv::GaussianBlur(grey(crop).clone(), sm, cv::Size(3, 3), 0.8);
-    cv::Sobel(sm, gx, CV_32F, 1, 0, 3);
-    double total = 0;
-    for (int side = 0; side < 2; ++side) {
-        const int lo = side == 0 ? r.x - r.width / 10 : r.x + r.width - r.width * 35 / 100,
-                  hi = side == 0 ? r.x + r.width * 35 / 100 : r.x + r.width + r.width / 10;
-        const int x0 = std::max(1, lo), x1 = std::min(grey.cols - 1, hi);
-        std::vector<double> ys, xs, ws;
-        for (int y = r.y + r.height / 10; y < r.y + r.height - r.height / 10; ++y) {
-            const float* row = gx.ptr<float>(y - crop.y);
-            const auto p = [&](int x) { return row[x - crop.x]; };
-            int best = x0;
-            for (int x = x0; x < x1; ++x)
-                if (std::abs(p(x)) > std::abs(p(best))) best = x;
-            double xb = best;
-            if (best > x0 && best < x1 - 1) {
-                const double a = std::abs(p(best - 1)), b = std::abs(p(best)), c = std::abs(p(best + 1));
-                const double den = a - 2 * b + c;
-                if (std::abs(den) > 1e-6) xb += 0.5 * (a - c) / den;
-            }
-            ys.push_back(y);
-            xs.push_back(xb);
-            ws.push_back(std::abs(p(best)));
-        }
-        std::vector<double> sorted = ws;
-        std::sort(sorted.begin(), sorted.end());
-        const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
-        std::vector<std::size_t> idx;
-        for (std::size_t i = 0; i < ys.size(); ++i)
-            if (ws[i] >= keep) idx.push_back(i);
-        if (idx.size() < 4) return -1.0;
-        int best_n = 0;
-        double best_sum = 1e18, bs = 0, bx = 0, by = 0;
-        for (std::size_t a = 0; a < idx.size(); ++a)
-            for (std::size_t b = a + 1; b < idx.size(); ++b) {
-                const double dy = ys[idx[b]] - ys[idx[a]];
-                if (dy == 0) continue;
-                const double slope = (xs[idx[b]] - xs[idx[a]]) / dy;
-                int n = 0;
-                double sum = 0;
-                for (std::size_t i : idx) {
-                    const double e = std::abs(xs[i] - (xs[idx[a]] + slope * (ys[i] - ys[idx[a]])));
-                    if (e <= 2.0) ++n, sum += e;
-                }
-                if (n > best_n || (n == best_n && sum < best_sum))
-                    best_n = n, best_sum = sum, bs = slope, bx = xs[idx[a]], by = ys[idx[a]];
-            }
-        if (best_n < 4) return -1.0;
-        double n = 0, my = 0, mx = 0;
-        std::vector<std::size_t> in;
-        for (std::size_t i : idx)
-            if (std::abs(xs[i] - (bx + bs * (ys[i] - by))) <= 2.0)
-                in.push_back(i), n += 1, my += ys[i], mx += xs[i];
-        my /= n;
-        mx /= n;
-        double syy = 0, sxy = 0;
-        for (std::size_t i : in) syy += (ys[i] - my) * (ys[i] - my), sxy += (ys[i] - my) * (xs[i] - mx);
-        const double b = syy > 0 ? sxy / syy : 0.0;
-        std::vector<double> res;
-        for (std::size_t i : in) res.push_back(std::abs(xs[i] - (mx + b * (ys[i] - my))));
-        std::nth_element(res.begin(), res.begin() + static_cast<long>(res.size() / 2), res.end());
-        total += res[res.size() / 2];
-    }
-    return total / 2;
-}
-
 // The same on the view's rectangle resampled as the view resamples it: does the resampling keep the cue?
 double resampled_jaggedness(const cv::Mat& grey, const cv::Rect& r, cv::Size size) {
     if (r.width < 2 || r.height < 2) return -1.0;
@@ -360,8 +282,11 @@ int run_eval_view_band(const std::vector<std::string>& args) {
                                 << recognition::side_jaggedness(grey, cut.view) << ","
                                 << resampled_jaggedness(grey, cut.view, {64, 24}) << ","
                                 << resampled_jaggedness(grey, cut.view, {192, 64}) << ","
-                                << consensus_jaggedness(grey, roi) << ","
-                                << consensus_jaggedness(grey, cut.view) << "\n";
+                                << recognition::side_jaggedness(grey, roi, recognition::SideFit::Consensus)
+                                << ","
+                                << recognition::side_jaggedness(grey, cut.view,
+                                                                recognition::SideFit::Consensus)
+                                << "\n";
                         if (!dump.empty() && to_dump.count(static_cast<long long>(s)) &&
                             k % std::max(1, static_cast<int>(dump_every)) == 0)
                             rows[b] = panel_row(grey, boxes[b], cut, roi);

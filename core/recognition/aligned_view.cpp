@@ -245,7 +245,53 @@ cv::Mat aligned_view_vector(const cv::Mat& image, const cv::Rect& box, const Ali
     return out;
 }
 
+namespace {
+
+// Session 23 (rec25): one side's median |residual| about the line most of its clear-edge rows `idx` lie on:
+// of all pairs of those rows, the line through the pair with the most rows within 2 px (ties: the smaller sum
+// of residuals), refitted by least squares on those rows. -1 when under 4 rows agree.
+double consensus_side(const std::vector<double>& ys, const std::vector<double>& xs,
+                      const std::vector<std::size_t>& idx) {
+    if (idx.size() < 4) return -1.0;
+    int best_n = 0;
+    double best_sum = 1e18, bs = 0, bx = 0, by = 0;
+    for (std::size_t a = 0; a < idx.size(); ++a)
+        for (std::size_t b = a + 1; b < idx.size(); ++b) {
+            const double dy = ys[idx[b]] - ys[idx[a]];
+            if (dy == 0) continue;
+            const double slope = (xs[idx[b]] - xs[idx[a]]) / dy;
+            int n = 0;
+            double sum = 0;
+            for (std::size_t i : idx) {
+                const double e = std::abs(xs[i] - (xs[idx[a]] + slope * (ys[i] - ys[idx[a]])));
+                if (e <= 2.0) ++n, sum += e;
+            }
+            if (n > best_n || (n == best_n && sum < best_sum))
+                best_n = n, best_sum = sum, bs = slope, bx = xs[idx[a]], by = ys[idx[a]];
+        }
+    if (best_n < 4) return -1.0;
+    std::vector<std::size_t> in;
+    double my = 0, mx = 0;
+    for (std::size_t i : idx)
+        if (std::abs(xs[i] - (bx + bs * (ys[i] - by))) <= 2.0) in.push_back(i), my += ys[i], mx += xs[i];
+    my /= static_cast<double>(in.size());
+    mx /= static_cast<double>(in.size());
+    double syy = 0, sxy = 0;
+    for (std::size_t i : in) syy += (ys[i] - my) * (ys[i] - my), sxy += (ys[i] - my) * (xs[i] - mx);
+    const double b = syy > 0 ? sxy / syy : 0.0;
+    std::vector<double> res;
+    for (std::size_t i : in) res.push_back(std::abs(xs[i] - (mx + b * (ys[i] - my))));
+    std::nth_element(res.begin(), res.begin() + static_cast<long>(res.size() / 2), res.end());
+    return res[res.size() / 2];
+}
+
+}  // namespace
+
 double side_jaggedness(const cv::Mat& image, const cv::Rect& r0) {
+    return side_jaggedness(image, r0, SideFit::LeastSquares);
+}
+
+double side_jaggedness(const cv::Mat& image, const cv::Rect& r0, SideFit fit) {
     const cv::Mat grey = grey_of(image);
     const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
     if (r.height < 10 || r.width < 16) return 0.0;
@@ -285,6 +331,15 @@ double side_jaggedness(const cv::Mat& image, const cv::Rect& r0) {
         std::vector<double> sorted = ws;
         std::sort(sorted.begin(), sorted.end());
         const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
+        if (fit == SideFit::Consensus) {
+            std::vector<std::size_t> idx;
+            for (std::size_t i = 0; i < ys.size(); ++i)
+                if (ws[i] >= keep) idx.push_back(i);
+            const double side_cue = consensus_side(ys, xs, idx);
+            if (side_cue < 0) return -1.0;
+            total += side_cue;
+            continue;
+        }
         std::vector<char> use(ys.size());
         for (std::size_t i = 0; i < ys.size(); ++i) use[i] = ws[i] >= keep;
         std::vector<double> res(ys.size(), 0.0);

@@ -78,6 +78,15 @@ cv::Rect view_region(const cv::Rect& box, cv::Size size, double down, double up,
 /// look), 0 for a rectangle under 16 x 10 px.
 double side_jaggedness(const cv::Mat& grey, const cv::Rect& rect);
 
+/// Session 23 (rec25): how each side's line is fitted. LeastSquares: side_jaggedness above (one fit, one 2 px
+/// rejection, a refit). Consensus: of the clear-edge rows, the pair of rows whose line has the most rows
+/// within 2 px, refitted on those; the median |residual| of those. When a rectangle's rows reach above the
+/// obstacle (far floor: a strongest step anywhere), the least-squares line lies near neither the end's rows
+/// nor those, under 4 rows stay and the cue is undefined (900004205: 37 of 60 frames on the cascade's
+/// region); the consensus line is the end's.
+enum class SideFit { LeastSquares, Consensus };
+double side_jaggedness(const cv::Mat& grey, const cv::Rect& rect, SideFit fit);
+
 /// Session 22 (rec22): the rectangle aligned_view_vector resamples: obstacle_band(grey, box) padded by `pad`
 /// of its height (clipped to the box), with `align_columns` cut to obstacle_columns; empty for a box under
 /// 8 x 8 px after clipping. The outline rule measures side_jaggedness on it at frame resolution.

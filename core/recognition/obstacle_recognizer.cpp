@@ -75,6 +75,7 @@ Json RecognizerParams::to_json() const {
     if (outline_stairs > 0) o["outline_stairs"] = outline_stairs;
     if (outline_slope > 0) o["outline_slope"] = outline_slope;
     if (outline_stairs_floor > 0) o["outline_stairs_floor"] = outline_stairs_floor;
+    if (outline_consensus) o["outline_consensus"] = true;
     if (!outline_search().is_default()) {
         o["outline_columns_share"] = outline_columns_share;
         o["outline_columns_bridge"] = outline_columns_bridge;
@@ -123,6 +124,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.outline_stairs = std::max(0.0, j.at("outline_stairs").as_number(p.outline_stairs));
     p.outline_slope = std::max(0.0, j.at("outline_slope").as_number(p.outline_slope));
     p.outline_stairs_floor = std::max(0.0, j.at("outline_stairs_floor").as_number(p.outline_stairs_floor));
+    if (j.at("outline_consensus").is_bool()) p.outline_consensus = j.at("outline_consensus").as_bool();
     p.outline_columns_share =
         std::clamp(j.at("outline_columns_share").as_number(p.outline_columns_share), 0.01, 1.0);
     p.outline_columns_bridge =
@@ -798,15 +800,16 @@ bool ObstacleRecognizer::has_outline_rule() const {
 
 double ObstacleRecognizer::outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up,
                                        double side) const {
-    return outline_cue(frame, box, down, up, side, impl_->params.outline_search());
+    return outline_cue(frame, box, down, up, side, impl_->params.outline_search(),
+                       impl_->params.outline_consensus ? SideFit::Consensus : SideFit::LeastSquares);
 }
 
 double ObstacleRecognizer::outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up,
-                                       double side, const ColumnSearch& search) const {
+                                       double side, const ColumnSearch& search, SideFit fit) const {
     const cv::Rect region = view_region(box, frame.size(), down, up, side);
     if (region.area() <= 0) return 0.0;
     const cv::Rect r = view_rectangle(frame, region, 0.15, true, search);
-    return r.area() > 0 ? side_jaggedness(frame, r) : 0.0;
+    return r.area() > 0 ? side_jaggedness(frame, r, fit) : 0.0;
 }
 
 Recognition ObstacleRecognizer::apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box,

@@ -172,6 +172,9 @@ struct RecognizerParams {
     /// (manifest "outline_columns_share", "outline_columns_bridge", absent in earlier bundles).
     double outline_columns_share = 0.3;
     double outline_columns_bridge = 0.0;
+    /// Session 23 (rec25): the cue's line fit (side_jaggedness's SideFit); false: least squares as before
+    /// (manifest "outline_consensus", absent in earlier bundles).
+    bool outline_consensus = false;
     ColumnSearch outline_search() const {
         ColumnSearch s;
         s.share = outline_columns_share;
@@ -188,7 +191,7 @@ struct RecognizerParams {
     /// evidence_frames > 0, "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when
     /// view_weight > 0 (the three region keys also when an outline key is on), "outline_stairs" /
     /// "outline_slope" / "outline_stairs_floor" when > 0, "outline_columns_share" / "outline_columns_bridge"
-    /// when not the default search
+    /// when not the default search, "outline_consensus" when true
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -392,7 +395,7 @@ class ObstacleRecognizer {
     /// The same with the view rectangle's columns found by `search` (session 23; the call above uses
     /// params().outline_search()).
     double outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up, double side,
-                       const ColumnSearch& search) const;
+                       const ColumnSearch& search, SideFit fit = SideFit::LeastSquares) const;
     /// The outline rule on `r` (after apply_view_rule): r unchanged unless the rule is on and r.cls is stairs
     /// or slope; then outline and outline_overruled are set and cls / climbable are the rule's.
     Recognition apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;

@@ -263,5 +263,36 @@ TEST(AlignedView, SideJaggednessTellsAStaircaseOutlineFromStraightEnds) {
     EXPECT_EQ(side_jaggedness(ramp, cv::Rect(30, 50, 12, 8)), 0.0);  // too small to measure
 }
 
+// Session 23 (rec25): a rectangle that reaches above the obstacle over far floor of strong texture (every
+// row's strongest step somewhere else): the consensus fit still finds each end's line and tells the flight's
+// stepped ends from the ramp's straight ones; on the clean rectangle it agrees with the least-squares fit.
+TEST(AlignedView, ConsensusFitKeepsTheEndsLineWhenRowsOfFarFloorJoinTheRectangle) {
+    std::mt19937_64 rng(5);
+    const cv::Rect tall(30, 14, 140, 106);
+    cv::Mat ramp = testing::noise_image({240, 200}, rng, 170, 4);
+    const std::vector<cv::Point> poly{{66, 58}, {134, 58}, {158, 118}, {42, 118}};
+    cv::fillConvexPoly(ramp, poly, cv::Scalar(80), cv::LINE_AA);
+    cv::Mat flight = testing::noise_image({240, 200}, rng, 170, 4);
+    for (int i = 0; i < 6; ++i)
+        cv::rectangle(flight, cv::Rect(62 - 4 * i, 58 + 10 * i, 76 + 8 * i, 10), cv::Scalar(80), cv::FILLED);
+    std::uniform_int_distribution<int> grain(130, 210);
+    for (cv::Mat* m : {&ramp, &flight})
+        for (int y = 14; y < 56; ++y)
+            for (int x = 0; x < m->cols; x += 3) {
+                const int v = grain(rng);
+                for (int k = 0; k < 3 && x + k < m->cols; ++k) m->at<uchar>(y, x + k) = static_cast<uchar>(v);
+            }
+    const double straight = side_jaggedness(ramp, tall, SideFit::Consensus);
+    const double stepped = side_jaggedness(flight, tall, SideFit::Consensus);
+    EXPECT_GE(straight, 0.0);
+    EXPECT_LT(straight, 0.3);
+    EXPECT_GT(stepped, 0.5);
+    const cv::Rect r(30, 50, 140, 70);  // the obstacle's own rows
+    EXPECT_LT(side_jaggedness(ramp, r, SideFit::Consensus), 0.3);
+    EXPECT_GT(side_jaggedness(flight, r, SideFit::Consensus), 0.6);
+    EXPECT_EQ(side_jaggedness(ramp, r), side_jaggedness(ramp, r, SideFit::LeastSquares));
+    EXPECT_GT(side_jaggedness(ramp, tall), 0.5);  // the least-squares fit takes the ramp for a flight
+}
+
 }  // namespace
 }  // namespace ers::recognition

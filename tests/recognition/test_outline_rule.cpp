@@ -109,7 +109,8 @@ TEST(OutlineRule, TheCueIsTheJaggednessOfTheViewsRectangleInTheGrownBox) {
 }
 
 // Session 23 (rec25): the cue's rectangle may find its columns with a bridging search (manifest
-// "outline_columns_share" / "outline_columns_bridge"); absent, the view's own columns as before.
+// "outline_columns_share" / "outline_columns_bridge") and its sides' lines by consensus
+// ("outline_consensus"); absent, the view's own columns and the least-squares fit as before.
 TEST(OutlineRule, ItsColumnSearchIsAManifestKeyAndAbsentIsTheViewsOwn) {
     const RecognizerParams d;
     EXPECT_TRUE(d.outline_search().is_default());
@@ -122,6 +123,10 @@ TEST(OutlineRule, ItsColumnSearchIsAManifestKeyAndAbsentIsTheViewsOwn) {
     EXPECT_FALSE(q.outline_search().is_default());
     EXPECT_EQ(RecognizerParams::from_json(q.to_json()).outline_columns_bridge, 0.4);
     EXPECT_EQ(RecognizerParams::from_json(q.to_json()).outline_columns_share, 0.3);
+    EXPECT_FALSE(d.outline_consensus);
+    EXPECT_FALSE(d.to_json().contains("outline_consensus"));
+    j["outline_consensus"] = true;
+    EXPECT_TRUE(RecognizerParams::from_json(RecognizerParams::from_json(j).to_json()).outline_consensus);
 
     // A flight of the floor's look: faint treads, and a dark notched end 40 px right of them.
     cv::Mat grey(240, 320, CV_8UC1, cv::Scalar(80));
@@ -150,6 +155,8 @@ TEST(OutlineRule, ItsColumnSearchIsAManifestKeyAndAbsentIsTheViewsOwn) {
     EXPECT_GT(bridged.x + bridged.width, own.x + own.width + 20);  // the notched end kept
     EXPECT_EQ(rec->outline_cue(grey, box, 0.3, 0.15, 0.35), side_jaggedness(grey, bridged));
     EXPECT_EQ(shipped->outline_cue(grey, box, 0.3, 0.15, 0.35), side_jaggedness(grey, own));
+    EXPECT_EQ(shipped->outline_cue(grey, box, 0.3, 0.15, 0.35, ColumnSearch{}, SideFit::Consensus),
+              side_jaggedness(grey, own, SideFit::Consensus));
     fs::remove_all(dir);
 }
 
