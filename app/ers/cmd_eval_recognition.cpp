@@ -69,6 +69,11 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         "probe-verifier",
         "with --breakdown --frames-jsonl: each box's verifier margins under other boxes and widen factors "
         "(\"probe\", for offline replays; slow)");
+    auto& outline_records = opts.add_flag("outline-records",
+                                          "with --breakdown --frames-jsonl: also the outline cue with "
+                                          "bridged columns and the consensus fit and "
+                                          "stage 2 on the re-centred square (\"jag_bridge\", "
+                                          "\"jag_consensus\", \"recentred\"; session 23, slower)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (quick) {
         if (!opts.given("per-class")) per_class = 60;
@@ -98,6 +103,7 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         bp.classify_votes = static_cast<int>(classify_votes);
         bp.looks = looks;
         bp.probe_verifier = probe_verifier;
+        bp.outline_records = outline_records;
         return cli::run_recognition_breakdown(bp);
     }
     namespace fs = std::filesystem;

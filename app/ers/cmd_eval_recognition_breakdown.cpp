@@ -302,6 +302,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         view_record["m"] = c.stairs_margin;
                         view_record["jag"] = Json::array({rec->outline_cue(grey, cbox, 0.3, 0.15, 0.35),
                                                           rec->outline_cue(grey, cbox, 0, 0, 0)});
+                    }
+                    if (want_class && jsonl.is_open() && p.outline_records) {
                         // session 23 (rec25): the cue on s17's region with the columns found by a
                         // bridging search (kBridges), and stage 2 on the context square of the view's
                         // rectangle there (the class box re-centred on the obstacle the view found)
