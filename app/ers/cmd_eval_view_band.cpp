@@ -53,11 +53,11 @@ struct Cut {
     cv::Rect band, cols, view;
 };
 
-Cut cut_of(const cv::Mat& grey, const cv::Rect& box, double pad) {
+Cut cut_of(const cv::Mat& grey, const cv::Rect& box, double pad, const recognition::ColumnSearch& search) {
     const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
     Cut c;
     c.band = recognition::obstacle_band(grey, b);
-    c.cols = recognition::obstacle_columns(grey, b, c.band);
+    c.cols = recognition::obstacle_columns(grey, b, c.band, search);
     const int p = static_cast<int>(std::lround(pad * c.band.height));
     c.view = cv::Rect(c.cols.x, c.band.y - p, c.cols.width, c.band.height + 2 * p) & b;
     return c;
@@ -186,7 +186,15 @@ int run_eval_view_band(const std::vector<std::string>& args) {
     auto& dump_every = opts.add_int("dump-every", 15, "dump every N-th frame of those streams");
     auto& frames_csv =
         opts.add_string("frames-csv", "", "one row a frame: errors, row ripple and side jaggedness");
+    auto& share = opts.add_double("share", 0.3, "session 23: the columns' share of the peak (ColumnSearch)");
+    auto& bridge = opts.add_double("bridge", 0.0, "session 23: gaps bridged, fraction of the band's width");
+    auto& profile = opts.add_string("profile", "", "session 23: stream seeds whose column scores to print");
     if (int rc = opts.parse(args); rc >= 0) return rc;
+    recognition::ColumnSearch search;
+    search.share = share;
+    search.bridge = bridge;
+    std::set<long long> to_profile;
+    for (long long s : ll_list(profile)) to_profile.insert(s);
     double g[3] = {0, 0, 0};
     if (std::sscanf(region.c_str(), "%lf,%lf,%lf", &g[0], &g[1], &g[2]) != 3) {
         std::cerr << "ers eval view-band: --region wants D,U,S\n";
@@ -205,7 +213,7 @@ int run_eval_view_band(const std::vector<std::string>& args) {
     if (!frames_csv.empty()) {
         csv.open(frames_csv.c_str());
         csv << "stream,class,look,frame,roi_y,roi_h,roi_x,roi_w,box,top,bottom,left,right,ripple_truth,"
-               "ripple_view,jag_truth,jag_view,jag_view64,jag_view192\n";
+               "ripple_view,jag_truth,jag_view,jag_view64,jag_view192,cjag_truth,cjag_view\n";
     }
     std::cout << "| stream | look | box | frames | band top | band bottom | columns left | columns right |\n"
                  "|---|---|---|---|---|---|---|---|\n";
@@ -252,7 +260,16 @@ int run_eval_view_band(const std::vector<std::string>& args) {
                     cv::Mat rows[2];
                     for (int b = 0; b < 2; ++b) {
                         if (boxes[b].area() <= 0) continue;
-                        const Cut cut = cut_of(grey, boxes[b], pad);
+                        const Cut cut = cut_of(grey, boxes[b], pad, search);
+                        if (to_profile.count(static_cast<long long>(s))) {
+                            const cv::Rect bb = boxes[b] & cv::Rect(0, 0, grey.cols, grey.rows);
+                            std::cerr << s << " f" << k << (b ? " cascade" : " true") << " band x "
+                                      << cut.band.x << " truth " << roi.x << "-" << roi.x + roi.width
+                                      << " cols " << cut.cols.x << "-" << cut.cols.x + cut.cols.width << ":";
+                            for (double v : recognition::obstacle_column_scores(grey, bb, cut.band))
+                                std::cerr << " " << static_cast<int>(std::lround(10 * v));
+                            std::cerr << "\n";
+                        }
                         acc[b].add(cut, roi);
                         if (csv.is_open())
                             csv << s << "," << (c ? "stairs" : "slope") << ",\"" << look << "\"," << k << ","
@@ -264,7 +281,12 @@ int run_eval_view_band(const std::vector<std::string>& args) {
                                 << recognition::side_jaggedness(grey, roi) << ","
                                 << recognition::side_jaggedness(grey, cut.view) << ","
                                 << resampled_jaggedness(grey, cut.view, {64, 24}) << ","
-                                << resampled_jaggedness(grey, cut.view, {192, 64}) << "\n";
+                                << resampled_jaggedness(grey, cut.view, {192, 64}) << ","
+                                << recognition::side_jaggedness(grey, roi, recognition::SideFit::Consensus)
+                                << ","
+                                << recognition::side_jaggedness(grey, cut.view,
+                                                                recognition::SideFit::Consensus)
+                                << "\n";
                         if (!dump.empty() && to_dump.count(static_cast<long long>(s)) &&
                             k % std::max(1, static_cast<int>(dump_every)) == 0)
                             rows[b] = panel_row(grey, boxes[b], cut, roi);

@@ -136,16 +136,16 @@ cv::Rect obstacle_band(const cv::Mat& image, const cv::Rect& box) {
     return {b.x, b.y + top, b.width, bottom - top + 1};
 }
 
-cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band) {
+std::vector<double> obstacle_column_scores(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band) {
     const cv::Mat grey = grey_of(image);
     const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
     const cv::Rect bd = band & b;
-    if (bd.width < 8 || bd.height < 2) return bd;
+    if (bd.width < 8 || bd.height < 2) return {};
     const int strip = std::max(3, bd.height / 3);
     cv::Rect floor(bd.x, bd.y + bd.height + 2, bd.width, strip);
     floor &= b;
     if (floor.height < 3) floor = cv::Rect(bd.x, bd.y - 2 - strip, bd.width, strip) & b;
-    if (floor.height < 3) return bd;
+    if (floor.height < 3) return {};
     const int n = bd.width;
     auto column_stats = [&](const cv::Rect& r, std::vector<double>& m, std::vector<double>& g) {
         m.assign(static_cast<std::size_t>(n), 0.0);
@@ -183,9 +183,24 @@ cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::R
         const auto i = static_cast<std::size_t>(x);
         raw[i] = std::abs(mb[i] - mf[i]) / sm + std::abs(gb[i] - gf[i]) / sg;
     }
-    const std::vector<double> o = smoothed(raw);
+    return smoothed(raw);
+}
+
+cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band) {
+    return obstacle_columns(image, box, band, ColumnSearch{});
+}
+
+cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::Rect& band,
+                          const ColumnSearch& search) {
+    const cv::Mat grey = grey_of(image);
+    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    const cv::Rect bd = band & b;
+    const std::vector<double> o = obstacle_column_scores(grey, b, bd);
+    if (o.empty()) return bd;
+    const int n = static_cast<int>(o.size());
+    const int gap = std::max(search.max_gap, static_cast<int>(search.bridge * n));
     const auto run =
-        strongest_run(o, static_cast<int>(0.3 * n), static_cast<int>(std::ceil(0.7 * n)), 0.3, 4);
+        strongest_run(o, static_cast<int>(0.3 * n), static_cast<int>(std::ceil(0.7 * n)), search.share, gap);
     if (!run) return bd;
     const auto [left, right] = *run;
     if (right - left + 1 < 0.3 * b.width) return bd;
@@ -194,6 +209,11 @@ cv::Rect obstacle_columns(const cv::Mat& image, const cv::Rect& box, const cv::R
 }
 
 cv::Rect view_rectangle(const cv::Mat& image, const cv::Rect& box, double pad, bool align_columns) {
+    return view_rectangle(image, box, pad, align_columns, ColumnSearch{});
+}
+
+cv::Rect view_rectangle(const cv::Mat& image, const cv::Rect& box, double pad, bool align_columns,
+                        const ColumnSearch& search) {
     const cv::Mat grey = grey_of(image);
     const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
     if (b.width < 8 || b.height < 8) return {};
@@ -201,7 +221,7 @@ cv::Rect view_rectangle(const cv::Mat& image, const cv::Rect& box, double pad, b
     const int p = static_cast<int>(std::lround(pad * band.height));
     cv::Rect r = cv::Rect(band.x, band.y - p, band.width, band.height + 2 * p) & b;
     if (align_columns) {
-        const cv::Rect cols = obstacle_columns(grey, b, band);
+        const cv::Rect cols = obstacle_columns(grey, b, band, search);
         r = cv::Rect(cols.x, r.y, cols.width, r.height) & b;
     }
     return r;
@@ -231,7 +251,53 @@ cv::Mat aligned_view_of_rectangle(const cv::Mat& image, const cv::Rect& rectangl
     return out;
 }
 
+namespace {
+
+// Session 23 (rec25): one side's median |residual| about the line most of its clear-edge rows `idx` lie on:
+// of all pairs of those rows, the line through the pair with the most rows within 2 px (ties: the smaller sum
+// of residuals), refitted by least squares on those rows. -1 when under 4 rows agree.
+double consensus_side(const std::vector<double>& ys, const std::vector<double>& xs,
+                      const std::vector<std::size_t>& idx) {
+    if (idx.size() < 4) return -1.0;
+    int best_n = 0;
+    double best_sum = 1e18, bs = 0, bx = 0, by = 0;
+    for (std::size_t a = 0; a < idx.size(); ++a)
+        for (std::size_t b = a + 1; b < idx.size(); ++b) {
+            const double dy = ys[idx[b]] - ys[idx[a]];
+            if (dy == 0) continue;
+            const double slope = (xs[idx[b]] - xs[idx[a]]) / dy;
+            int n = 0;
+            double sum = 0;
+            for (std::size_t i : idx) {
+                const double e = std::abs(xs[i] - (xs[idx[a]] + slope * (ys[i] - ys[idx[a]])));
+                if (e <= 2.0) ++n, sum += e;
+            }
+            if (n > best_n || (n == best_n && sum < best_sum))
+                best_n = n, best_sum = sum, bs = slope, bx = xs[idx[a]], by = ys[idx[a]];
+        }
+    if (best_n < 4) return -1.0;
+    std::vector<std::size_t> in;
+    double my = 0, mx = 0;
+    for (std::size_t i : idx)
+        if (std::abs(xs[i] - (bx + bs * (ys[i] - by))) <= 2.0) in.push_back(i), my += ys[i], mx += xs[i];
+    my /= static_cast<double>(in.size());
+    mx /= static_cast<double>(in.size());
+    double syy = 0, sxy = 0;
+    for (std::size_t i : in) syy += (ys[i] - my) * (ys[i] - my), sxy += (ys[i] - my) * (xs[i] - mx);
+    const double b = syy > 0 ? sxy / syy : 0.0;
+    std::vector<double> res;
+    for (std::size_t i : in) res.push_back(std::abs(xs[i] - (mx + b * (ys[i] - my))));
+    std::nth_element(res.begin(), res.begin() + static_cast<long>(res.size() / 2), res.end());
+    return res[res.size() / 2];
+}
+
+}  // namespace
+
 double side_jaggedness(const cv::Mat& image, const cv::Rect& r0) {
+    return side_jaggedness(image, r0, SideFit::LeastSquares);
+}
+
+double side_jaggedness(const cv::Mat& image, const cv::Rect& r0, SideFit fit) {
     const cv::Mat grey = grey_of(image);
     const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
     if (r.height < 10 || r.width < 16) return 0.0;
@@ -271,6 +337,15 @@ double side_jaggedness(const cv::Mat& image, const cv::Rect& r0) {
         std::vector<double> sorted = ws;
         std::sort(sorted.begin(), sorted.end());
         const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
+        if (fit == SideFit::Consensus) {
+            std::vector<std::size_t> idx;
+            for (std::size_t i = 0; i < ys.size(); ++i)
+                if (ws[i] >= keep) idx.push_back(i);
+            const double side_cue = consensus_side(ys, xs, idx);
+            if (side_cue < 0) return -1.0;
+            total += side_cue;
+            continue;
+        }
         std::vector<char> use(ys.size());
         for (std::size_t i = 0; i < ys.size(); ++i) use[i] = ws[i] >= keep;
         std::vector<double> res(ys.size(), 0.0);

@@ -79,6 +79,11 @@ Json RecognizerParams::to_json() const {
     if (outline_stairs > 0) o["outline_stairs"] = outline_stairs;
     if (outline_slope > 0) o["outline_slope"] = outline_slope;
     if (outline_stairs_floor > 0) o["outline_stairs_floor"] = outline_stairs_floor;
+    if (outline_consensus) o["outline_consensus"] = true;
+    if (!outline_search().is_default()) {
+        o["outline_columns_share"] = outline_columns_share;
+        o["outline_columns_bridge"] = outline_columns_bridge;
+    }
     return o;
 }
 
@@ -125,6 +130,11 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.outline_stairs = std::max(0.0, j.at("outline_stairs").as_number(p.outline_stairs));
     p.outline_slope = std::max(0.0, j.at("outline_slope").as_number(p.outline_slope));
     p.outline_stairs_floor = std::max(0.0, j.at("outline_stairs_floor").as_number(p.outline_stairs_floor));
+    if (j.at("outline_consensus").is_bool()) p.outline_consensus = j.at("outline_consensus").as_bool();
+    p.outline_columns_share =
+        std::clamp(j.at("outline_columns_share").as_number(p.outline_columns_share), 0.01, 1.0);
+    p.outline_columns_bridge =
+        std::clamp(j.at("outline_columns_bridge").as_number(p.outline_columns_bridge), 0.0, 1.0);
     return p;
 }
 
@@ -811,10 +821,16 @@ constexpr double kOutlinePad = 0.15;
 
 double ObstacleRecognizer::outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up,
                                        double side) const {
+    return outline_cue(frame, box, down, up, side, impl_->params.outline_search(),
+                       impl_->params.outline_consensus ? SideFit::Consensus : SideFit::LeastSquares);
+}
+
+double ObstacleRecognizer::outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up,
+                                       double side, const ColumnSearch& search, SideFit fit) const {
     const cv::Rect region = view_region(box, frame.size(), down, up, side);
     if (region.area() <= 0) return 0.0;
-    const cv::Rect r = view_rectangle(frame, region, kOutlinePad, true);
-    return r.area() > 0 ? side_jaggedness(frame, r) : 0.0;
+    const cv::Rect r = view_rectangle(frame, region, kOutlinePad, true, search);
+    return r.area() > 0 ? side_jaggedness(frame, r, fit) : 0.0;
 }
 
 Recognition ObstacleRecognizer::with_outline_cue(Recognition r, double cue) const {
@@ -842,9 +858,11 @@ Recognition ObstacleRecognizer::apply_rules(const cv::Mat& frame, const cv::Rect
     const RecognizerParams& p = impl_->params;
     const AlignedViewSpec& spec = impl_->bundle.pca.stairs_view_spec();
     // Both rules read the band and columns of the same grown box; with the view's pad and columns the
-    // outline's (the shipped bundle's), that search is made once (the calls below give the same values as
-    // apply_view_rule and apply_outline_rule: test ShippedRules).
-    if (!(view_rule && outline_rule && spec.pad == kOutlinePad && spec.align_columns))
+    // outline's and the outline's default column search and fit (the shipped bundle's), that search is made
+    // once (the calls below give the same values as apply_view_rule and apply_outline_rule: test
+    // ShippedRules).
+    if (!(view_rule && outline_rule && spec.pad == kOutlinePad && spec.align_columns &&
+          p.outline_search().is_default() && !p.outline_consensus))
         return apply_outline_rule(frame, class_box, apply_view_rule(frame, class_box, r));
     const cv::Rect region = view_region(class_box, frame.size(), p.view_down, p.view_up, p.view_side);
     if (region.area() <= 0) return with_outline_cue(with_view_margin(r, 0.0), 0.0);
