@@ -151,6 +151,7 @@ TEST(ShippedRules, TheViewRuleThenTheOutlineRuleOnTheEnsemblesCall) {
     EXPECT_GT(climbable, 3);
     RecordProperty("changed", changed);
     fs::remove_all(base_dir);
+}
 
 // Session 23 (rec25): the cue's rectangle may find its columns with a bridging search (manifest
 // "outline_columns_share" / "outline_columns_bridge") and its sides' lines by consensus
