@@ -3,7 +3,8 @@
 // (detect(frame, view)) are walked as recognize() walks them (strongest first, the first one the verifier
 // accepts is classified), so the class is recognize()'s, and every frame gets one cause:
 //   ok          the class is right
-//   no_box      the cascade gave no detection (after the base-row gate)
+//   no_box      the cascade gave no detection (after the base-row gate; or only fallback groups, all
+//               rejected: RecognizerParams::fallback_neighbors)
 //   rejected    the verifier rejected every detection (on_truth: one of them overlapped the truth)
 //   wrong_box   the classified box does not overlap the truth by >= 0.5 of the smaller box
 //   wrong_class the classified box is on the truth, the classifier's class is wrong
@@ -272,11 +273,12 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     const double m = rec->detection_margin(grey, d.box);
                     const double ov = roi.area() > 0 ? overlap_of_smaller(d.box, roi) : 0.0;
                     if (ov >= 0.5) any_on_truth = true;
-                    const bool want_class = chosen < 0 && m > 0;
                     recognition::Recognition c;
                     const cv::Rect cbox =
                         recognition::scaled_box(d.box, grey.size(), rec->params().classify_scale);
-                    if (want_class || jsonl.is_open()) c = rec->classify(grey, cbox);
+                    if ((chosen < 0 && m > 0) || jsonl.is_open()) c = rec->classify(grey, cbox);
+                    // session 23: a fallback box also needs its stage-1 wall margin (as recognize())
+                    const bool want_class = chosen < 0 && rec->accepts(d, m, c.wall_margin);
                     const int votes = rec->params().classify_votes;
                     if (want_class && votes > 0) {  // as recognize() votes
                         std::vector<int> classes;
@@ -312,6 +314,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                             Json::array({d.box.x, d.box.y, d.box.width, d.box.height, d.neighbours, ov, m,
                                          recognition::to_string(c.cls), c.wall_margin, c.stairs_margin});
                         if (p.probe_verifier) row.push_back(verifier_probe(*rec, grey, d.box));
+                        if (d.fallback) row.push_back("fallback");  // session 23 (after the probe)
                         boxes.push_back(row);
                     }
                 }
@@ -338,8 +341,10 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     cause = cls == ObstacleClass::None ? kOk : kFalseAlarm;
                 } else if (cls == truth) {
                     cause = kOk;
-                } else if (found.empty()) {
-                    cause = kNoBox;
+                } else if (found.empty() ||
+                           (chosen < 0 && std::all_of(found.begin(), found.end(),
+                                                      [](const auto& d) { return d.fallback; }))) {
+                    cause = kNoBox;  // session 23: fallback groups all rejected count as no box, as before
                 } else if (held) {
                     cause = kHeld;
                 } else if (chosen < 0) {

@@ -75,6 +75,12 @@ Json RecognizerParams::to_json() const {
     if (outline_stairs > 0) o["outline_stairs"] = outline_stairs;
     if (outline_slope > 0) o["outline_slope"] = outline_slope;
     if (outline_stairs_floor > 0) o["outline_stairs_floor"] = outline_stairs_floor;
+    if (fallback_neighbors > 0) {
+        o["fallback_neighbors"] = fallback_neighbors;
+        o["fallback_min_side_px"] = fallback_min_side_px;
+        o["fallback_margin"] = fallback_margin;
+        o["fallback_wall_margin"] = fallback_wall_margin;
+    }
     return o;
 }
 
@@ -119,6 +125,10 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.outline_stairs = std::max(0.0, j.at("outline_stairs").as_number(p.outline_stairs));
     p.outline_slope = std::max(0.0, j.at("outline_slope").as_number(p.outline_slope));
     p.outline_stairs_floor = std::max(0.0, j.at("outline_stairs_floor").as_number(p.outline_stairs_floor));
+    p.fallback_neighbors = std::max(0, static_cast<int>(j.at("fallback_neighbors").as_number(0)));
+    p.fallback_min_side_px = std::max(0, static_cast<int>(j.at("fallback_min_side_px").as_number(0)));
+    p.fallback_margin = j.at("fallback_margin").as_number(p.fallback_margin);
+    p.fallback_wall_margin = j.at("fallback_wall_margin").as_number(p.fallback_wall_margin);
     return p;
 }
 
@@ -341,7 +351,8 @@ namespace {
 // `img`, NaN: no band): grouped boxes and their raw-window counts.
 void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const RecognizerParams& p,
                     int min_side, int max_side, int step_min_side, double horizon,
-                    std::vector<cv::Rect>& boxes, std::vector<int>& neighbours, const OwnCascade* own) {
+                    std::vector<cv::Rect>& boxes, std::vector<int>& neighbours, const OwnCascade* own,
+                    std::vector<cv::Rect>* raw_out = nullptr) {
     const double sf = std::max(1.01, p.scale_factor);
     const int min_neighbors = std::max(0, p.min_neighbors);
     const bool band = std::isfinite(horizon) && (p.band_min_u != 0.0 || p.band_max_u != 0.0);
@@ -350,6 +361,7 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
         // dropped).
         boxes = cascade_detect_raw(*own->ev, img, sf, cv::Size(min_side, min_side),
                                    cv::Size(max_side, max_side), own->ev->isa());
+        if (raw_out) *raw_out = boxes;
         group_rectangles(boxes, neighbours, min_neighbors, 0.2);
         const cv::Rect image(0, 0, img.cols, img.rows);
         std::size_t j = 0;
@@ -365,6 +377,14 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
         return;
     }
     if (p.level_step != 2 && !band) {
+        if (raw_out) {
+            // detectMultiScale's raw windows (0 neighbours: no grouping, clipped), grouped as it groups them.
+            cascade.detectMultiScale(img, *raw_out, sf, 0, 0, cv::Size(min_side, min_side),
+                                     cv::Size(max_side, max_side));
+            boxes = *raw_out;
+            group_rectangles(boxes, neighbours, min_neighbors, 0.2);
+            return;
+        }
         cascade.detectMultiScale(img, boxes, neighbours, sf, min_neighbors, 0, cv::Size(min_side, min_side),
                                  cv::Size(max_side, max_side));
         return;
@@ -429,6 +449,7 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
                                  cvRound(b.width * q), cvRound(b.height * q));
         }
     }
+    if (raw_out) *raw_out = raw;
     group_rectangles(raw, neighbours, min_neighbors, 0.2);  // detectMultiScale's GROUP_EPS
     boxes = std::move(raw);
 }
@@ -441,7 +462,7 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
 void search_around(cv::CascadeClassifier& cascade, const cv::Mat& img, const RecognizerParams& p,
                    int min_side, int max_side, const cv::Rect2d& region, double side_lo, double side_hi,
                    int step_min_side, std::vector<cv::Rect>& boxes, std::vector<int>& neighbours,
-                   OwnCascade* own) {
+                   OwnCascade* own, std::vector<cv::Rect>* raw_out = nullptr) {
     const double sf = std::max(1.01, p.scale_factor);
     const cv::Size win = cascade.getOriginalWindowSize();
     const cv::Size max_win = max_side > 0 ? cv::Size(max_side, max_side) : img.size();
@@ -532,6 +553,7 @@ void search_around(cv::CascadeClassifier& cascade, const cv::Mat& img, const Rec
             }
         }
     }
+    if (raw_out) *raw_out = raw;
     group_rectangles(raw, neighbours, std::max(0, p.min_neighbors), 0.2);  // detectMultiScale's GROUP_EPS
     for (cv::Rect& b : raw) b &= image;  // as detectMultiScale clips its (grouped) boxes to the image
     boxes = std::move(raw);
@@ -570,35 +592,53 @@ std::vector<Detection> detect_in(cv::CascadeClassifier& cascade, const cv::Mat& 
     const int max_side = p.max_size_px > 0 ? static_cast<int>(std::lround(p.max_size_px * k)) : 0;
     const int step_min_side = static_cast<int>(std::lround(p.level_step_min_px * k));
     const bool band = std::isfinite(horizon_row_px) && (p.band_min_u != 0.0 || p.band_max_u != 0.0);
+    // Session 23: the raw windows, kept for the fallback grouping (only when it can be wanted).
+    const bool fallback = p.fallback_neighbors > 0 && p.fallback_neighbors < p.min_neighbors;
+    std::vector<cv::Rect> raw;
+    std::vector<cv::Rect>* raw_out = fallback ? &raw : nullptr;
     if (around) {
         const cv::Rect2d region(around->region.x / back, around->region.y / back, around->region.width / back,
                                 around->region.height / back);
         search_around(cascade, searched, p, min_side, max_side, region, around->min_side / back,
                       around->max_side > 0 ? around->max_side / back : 1e9, step_min_side, boxes, neighbours,
-                      own);
+                      own, raw_out);
     } else if (p.level_step == 2 && !band) {
         search_around(cascade, searched, p, min_side, max_side,
                       cv::Rect2d(0, 0, searched.cols, searched.rows), 0.0, 1e9, step_min_side, boxes,
-                      neighbours, own);
+                      neighbours, own, raw_out);
     } else {
         search_cascade(cascade, searched, p, min_side, max_side, step_min_side, horizon_row_px / back, boxes,
-                       neighbours, own);
+                       neighbours, own, raw_out);
     }
     out.reserve(boxes.size());
     const cv::Rect frame(0, 0, frame_grey.cols, frame_grey.rows);
     const double gate = p.min_centre_row_px * k;      // searched pixels
     const double base_gate = min_base_row_px / back;  // searched pixels
-    for (std::size_t i = 0; i < boxes.size(); ++i) {
-        cv::Rect b = boxes[i];
-        if (gate > 0 && b.y + 0.5 * b.height < gate) continue;
-        if (base_gate > 0 && b.y + p.gate_box_fraction * b.height < base_gate) continue;
-        if (back != 1.0) {
-            b = cv::Rect(static_cast<int>(std::lround(b.x * back)), static_cast<int>(std::lround(b.y * back)),
-                         static_cast<int>(std::lround(b.width * back)),
-                         static_cast<int>(std::lround(b.height * back))) &
-                frame;
+    auto keep = [&](const std::vector<cv::Rect>& bs, const std::vector<int>& ns, bool fb, double min_w) {
+        for (std::size_t i = 0; i < bs.size(); ++i) {
+            cv::Rect b = bs[i];
+            if (b.width < min_w) continue;
+            if (gate > 0 && b.y + 0.5 * b.height < gate) continue;
+            if (base_gate > 0 && b.y + p.gate_box_fraction * b.height < base_gate) continue;
+            if (back != 1.0) {
+                b = cv::Rect(static_cast<int>(std::lround(b.x * back)),
+                             static_cast<int>(std::lround(b.y * back)),
+                             static_cast<int>(std::lround(b.width * back)),
+                             static_cast<int>(std::lround(b.height * back))) &
+                    frame;
+            }
+            out.push_back({b, i < ns.size() ? ns[i] : 0, fb});
         }
-        out.push_back({b, i < neighbours.size() ? neighbours[i] : 0});
+    };
+    keep(boxes, neighbours, false, 0.0);
+    if (out.empty() && fallback && !raw.empty()) {
+        // No group reached min_neighbors (or the gates dropped them): the same raw windows at the lower
+        // threshold, large ones only, clipped as the searches clip their boxes.
+        std::vector<int> fn;
+        group_rectangles(raw, fn, p.fallback_neighbors, 0.2);
+        const cv::Rect image(0, 0, searched.cols, searched.rows);
+        for (cv::Rect& b : raw) b &= image;
+        keep(raw, fn, true, std::max(1.0, p.fallback_min_side_px * k));
     }
     std::stable_sort(out.begin(), out.end(), [](const Detection& a, const Detection& b) {
         if (a.neighbours != b.neighbours) return a.neighbours > b.neighbours;
@@ -842,6 +882,13 @@ double ObstacleRecognizer::detection_margin(const cv::Mat& frame, const cv::Rect
     return m;
 }
 
+bool ObstacleRecognizer::accepts(const Detection& d, double margin, double wall_margin) const {
+    if (!(margin > 0)) return false;
+    if (!d.fallback) return true;
+    const RecognizerParams& p = impl_->params;
+    return margin > p.fallback_margin && wall_margin > p.fallback_wall_margin;
+}
+
 bool ObstacleRecognizer::has_verifier() const {
     return impl_->use_verifier && !impl_->bundle.verifier.empty();
 }
@@ -924,6 +971,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 r = classify(grey, class_box);
                 r.roi = found.front().box & cv::Rect(0, 0, grey.cols, grey.rows);
                 r.neighbours = found.front().neighbours;
+                if (!accepts(found.front(), 1.0, r.wall_margin)) r = Recognition{};
             }
         } else {
             // The verifier and the classifier share each candidate's PCA features (object_margin() and
@@ -967,7 +1015,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 bool second = false;
                 m = with_second_look(m, impl_->params, impl_->verifier, vp, grey, box,
                                      n > 0 ? vote_rois : std::vector<cv::Rect>{}, &second);
-                if (m <= 0) continue;
+                if (m <= 0 || (d.fallback && !(m > impl_->params.fallback_margin))) continue;
                 if (!shared) {
                     vote_features.clear();  // the verifier's, not the classifier's
                     vote_rois.clear();
@@ -1011,6 +1059,13 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                         if (vote_rois[i] == class_box && !vote_features[i].empty()) cf = vote_features[i];
                     if (cf.empty()) cf = b.pca.project(b.pca.vector_of(grey, class_box));
                     r = classify_features(b, cf, box, grey, class_box);
+                }
+                if (!accepts(d, m,
+                             r.wall_margin)) {  // session 23: a fallback box stage 1 does not call a wall
+                    r = Recognition{};
+                    first_votes.clear();
+                    first_vote_boxes.clear();
+                    continue;
                 }
                 r.neighbours = d.neighbours;
                 r.object_margin = m;

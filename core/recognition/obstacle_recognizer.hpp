@@ -164,6 +164,20 @@ struct RecognizerParams {
     /// those the ensemble calls slope with confidence (median m -1.1 against -0.5 / -1.0 on the 3-4 cm
     /// flights). 0: no such gate (manifest "outline_stairs_floor").
     double outline_stairs_floor = 0.0;
+    /// Session 23 (rec23), the wall fallback: when no group of raw cascade windows reaches min_neighbors
+    /// (after the gates), the same raw windows grouped at fallback_neighbors are detections too (marked
+    /// Detection::fallback), those of side >= fallback_min_side_px (reference pixels) only. A fallback box
+    /// is accepted only when its verifier margin (detection_margin) exceeds fallback_margin and stage 1 calls
+    /// its class box a wall by more than fallback_wall_margin (accepts()). Why: a wall of an unusual look
+    /// (session 23: a bright noise-textured wall filling the frame's top at 2.5-2.7 m) gets 2-5 raw windows
+    /// where a wall gets hundreds, so no threshold of the neighbour count keeps it and not the floor; the
+    /// large groups of obstacle-free frames are floor and backdrop, which stage 1 calls climbable and the
+    /// verifier accepts weakly. A missed wall is the robot's dangerous miss. 0: off (manifest
+    /// "fallback_neighbors", absent in earlier bundles).
+    int fallback_neighbors = 0;
+    int fallback_min_side_px = 0;
+    double fallback_margin = 0.0;
+    double fallback_wall_margin = 0.0;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
@@ -173,7 +187,8 @@ struct RecognizerParams {
     /// "second_look_margin" when the second look is on, "evidence_frames" and "evidence_start_margin" when
     /// evidence_frames > 0, "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when
     /// view_weight > 0 (the three region keys also when an outline key is on), "outline_stairs" /
-    /// "outline_slope" / "outline_stairs_floor" when > 0
+    /// "outline_slope" / "outline_stairs_floor" when > 0, "fallback_neighbors", "fallback_min_side_px",
+    /// "fallback_margin" and "fallback_wall_margin" when fallback_neighbors > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -212,6 +227,7 @@ double floor_row_px(const CameraIntrinsics& K, const CameraPose& pose, double di
 struct Detection {
     cv::Rect box;
     int neighbours = 0;
+    bool fallback = false;  // session 23: a group below min_neighbors (RecognizerParams::fallback_neighbors)
 };
 
 /// The recogniser's answer for one frame (the JSON object of `ers recognize`, see to_json()).
@@ -351,6 +367,11 @@ class ObstacleRecognizer {
     /// margin minus second_look_margin if that is > 0 (then *second_look is set). > 0: accepted. +1 without
     /// a verifier.
     double detection_margin(const cv::Mat& frame, const cv::Rect& box, bool* second_look = nullptr) const;
+    /// Session 23 (rec23): whether recognize() takes detection `d` with verifier margin `margin`
+    /// (detection_margin; 1 without a verifier) and stage-1 margin `wall_margin` of its class box
+    /// (classify(frame, scaled_box(d.box, classify_scale))'s, before the class vote): margin > 0, and for a
+    /// fallback box margin > fallback_margin and wall_margin > fallback_wall_margin.
+    bool accepts(const Detection& d, double margin, double wall_margin) const;
     /// True when the bundle has svm-object.yml and it is in use (set_use_verifier).
     bool has_verifier() const;
     /// Turns an available verifier off (false: the strongest detection is classified, as without one).

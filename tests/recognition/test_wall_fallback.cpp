@@ -1,0 +1,131 @@
+// Session 23 (rec23): the wall fallback. With manifest "detection" "fallback_neighbors" a frame where no
+// group of raw cascade windows reaches min_neighbors gets the same windows grouped at the lower threshold
+// (large boxes only) as fallback detections, which recognize() takes only when the verifier is sure of them
+// and stage 1 calls them a wall. Without the keys every bundle detects and decides as before.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <opencv2/imgproc.hpp>
+
+#include "common/resources.hpp"
+#include "pipeline/frame_source.hpp"
+#include "recognition/obstacle_recognizer.hpp"
+#include "shipped_bundle_copy.hpp"
+
+namespace ers::recognition {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The session-23 wall the cascade barely fires on (bright noise texture, 2.5-2.7 m; held-out seed 13's
+// 900013003, no box on all 60 frames with the shipped detection): grey frames 0, 3, ..., 57.
+std::vector<cv::Mat> silent_wall_frames() {
+    std::vector<cv::Mat> out;
+    auto spec = pipeline::parse_sim_spec("sim:wall-ahead,seed=900013003");
+    if (!spec) return out;
+    auto src = pipeline::SimFrameSource::create(*spec);
+    if (!src) return out;
+    cv::Mat f, grey;
+    for (int i = 0; i < 60 && (*src)->read(f); ++i) {
+        if (i % 3 != 0) continue;
+        cv::cvtColor(f, grey, f.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
+        out.push_back(grey.clone());
+    }
+    return out;
+}
+
+std::string bundle_with_fallback(const std::string& name, int neighbours, int min_side, double margin,
+                                 double wall_margin) {
+    return testing::shipped_bundle_copy(name, {},
+                                        [&](Json& m) {
+                                            Json& d = m["detection"];
+                                            d["fallback_neighbors"] = neighbours;
+                                            d["fallback_min_side_px"] = min_side;
+                                            d["fallback_margin"] = margin;
+                                            d["fallback_wall_margin"] = wall_margin;
+                                        })
+        .string();
+}
+
+TEST(WallFallback, KeysRoundTripAndAreAbsentFromTheShippedBundle) {
+    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    if (!shipped) GTEST_SKIP() << shipped.error().what();
+    EXPECT_EQ(shipped->params().fallback_neighbors, 0);
+    EXPECT_FALSE(shipped->params().to_json().contains("fallback_neighbors"));
+    RecognizerParams p;
+    p.fallback_neighbors = 2;
+    p.fallback_min_side_px = 80;
+    p.fallback_margin = 0.65;
+    p.fallback_wall_margin = 0.6;
+    const RecognizerParams q = RecognizerParams::from_json(p.to_json());
+    EXPECT_EQ(q.fallback_neighbors, 2);
+    EXPECT_EQ(q.fallback_min_side_px, 80);
+    EXPECT_EQ(q.fallback_margin, 0.65);
+    EXPECT_EQ(q.fallback_wall_margin, 0.6);
+}
+
+TEST(WallFallback, AFallbackBoxNeedsTheVerifiersMarginAndAStageOneWall) {
+    const std::string dir = bundle_with_fallback("ers_test_wall_fallback_accepts", 1, 80, 0.65, 0.6);
+    ASSERT_FALSE(dir.empty());
+    auto rec = ObstacleRecognizer::load(dir);
+    if (!rec) GTEST_SKIP() << rec.error().what();
+    const Detection box{cv::Rect(0, 0, 200, 200), 30, false}, fb{cv::Rect(0, 0, 200, 200), 3, true};
+    EXPECT_TRUE(rec->accepts(box, 0.1, -2.0));  // an ordinary detection: the verifier alone
+    EXPECT_FALSE(rec->accepts(box, 0.0, 2.0));
+    EXPECT_TRUE(rec->accepts(fb, 0.7, 0.61));
+    EXPECT_FALSE(rec->accepts(fb, 0.65, 2.0));  // strictly above both
+    EXPECT_FALSE(rec->accepts(fb, 0.9, 0.6));
+    EXPECT_FALSE(rec->accepts(fb, 2.0, -1.0));  // a climbable call
+    fs::remove_all(dir);
+}
+
+TEST(WallFallback, TheSilentWallIsFoundAndEveryOtherFrameDecidesAsBefore) {
+    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    if (!shipped) GTEST_SKIP() << shipped.error().what();
+    const std::string dir = bundle_with_fallback("ers_test_wall_fallback", 1, 80, 0.65, 0.6);
+    ASSERT_FALSE(dir.empty());
+    auto rec = ObstacleRecognizer::load(dir);
+    ASSERT_TRUE(rec) << rec.error().what();
+    const auto frames = silent_wall_frames();
+    ASSERT_EQ(frames.size(), 20u);
+    int silent = 0, fallback_boxes = 0, walls = 0;
+    for (const cv::Mat& grey : frames) {
+        const auto d0 = shipped->detect(grey);
+        const auto d1 = rec->detect(grey);
+        const Recognition r0 = shipped->recognize(grey);
+        const Recognition r1 = rec->recognize(grey);
+        if (!d0.empty()) {  // the cascade fired: the same detections, the same decision
+            ASSERT_EQ(d1.size(), d0.size());
+            for (std::size_t i = 0; i < d0.size(); ++i) {
+                EXPECT_EQ(d1[i].box, d0[i].box);
+                EXPECT_EQ(d1[i].neighbours, d0[i].neighbours);
+                EXPECT_FALSE(d1[i].fallback);
+            }
+            EXPECT_EQ(r1.cls, r0.cls);
+            EXPECT_EQ(r1.roi, r0.roi);
+            continue;
+        }
+        ++silent;
+        EXPECT_EQ(r0.cls, ObstacleClass::None);
+        for (const Detection& d : d1) {
+            EXPECT_TRUE(d.fallback);
+            EXPECT_LT(d.neighbours, shipped->params().min_neighbors + 1);
+            EXPECT_GE(d.box.width, 160);  // 80 reference pixels in a 240-row frame
+        }
+        fallback_boxes += !d1.empty();
+        if (r1.detected) {
+            EXPECT_GT(r1.object_margin, 0.65);
+            EXPECT_GT(r1.wall_margin, 0.6);
+        }
+        walls += r1.cls == ObstacleClass::Wall;
+    }
+    // Measured (session 23): all 20 frames silent, 15 with a fallback box, 14 of them walls (none without
+    // the keys).
+    EXPECT_GT(silent, 15);
+    EXPECT_GT(fallback_boxes, 10);
+    EXPECT_GT(walls, 10);
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ers::recognition
