@@ -464,17 +464,11 @@ HierarchicalSvm::Decision HierarchicalSvm::predict_impl(const cv::Mat& row,
     return predict_batch({row}, block).front();
 }
 
-std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
-    const std::vector<cv::Mat>& rows, const std::function<cv::Mat(int)>& stage2_block) const {
+void HierarchicalSvm::stage1_margins(const std::vector<cv::Mat>& rows, std::vector<cv::Mat>& r,
+                                     std::vector<double>& wm) const {
     const int n = static_cast<int>(rows.size());
-    std::vector<Decision> out(rows.size());
-    if (empty() || n == 0) return out;
-    // One kernel evaluation per stage: OpenCV's two-class label is the smaller one (0) exactly when the
-    // decision value is > 0 (SVMImpl::predict votes `sum > 0 ? i : j`), so the label is read off the
-    // margin instead of a second predict() over every support vector (tests/recognition/
-    // test_hierarchical_svm.cpp checks that they agree).
     const int d1 = wall_->getVarCount();
-    std::vector<cv::Mat> r(rows.size());
+    r.assign(rows.size(), cv::Mat());
     std::vector<const float*> x(rows.size());
     for (int i = 0; i < n; ++i) {
         const cv::Mat& row = rows[static_cast<std::size_t>(i)];
@@ -506,10 +500,37 @@ std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
         }
         for (double& w : wsum) w /= static_cast<double>(wall_members_.size() + 1);
     }
+    wm.resize(rows.size());
+    for (int i = 0; i < n; ++i)
+        wm[static_cast<std::size_t>(i)] =
+            wsum.empty() ? m[static_cast<std::size_t>(i)] : wsum[static_cast<std::size_t>(i)];
+}
+
+double HierarchicalSvm::wall_margin(const cv::Mat& row) const {
+    if (empty()) return 0.0;
+    std::vector<cv::Mat> r;
+    std::vector<double> wm;
+    stage1_margins({row}, r, wm);
+    return wm.front();
+}
+
+std::vector<HierarchicalSvm::Decision> HierarchicalSvm::predict_batch(
+    const std::vector<cv::Mat>& rows, const std::function<cv::Mat(int)>& stage2_block) const {
+    const int n = static_cast<int>(rows.size());
+    std::vector<Decision> out(rows.size());
+    if (empty() || n == 0) return out;
+    // One kernel evaluation per stage: OpenCV's two-class label is the smaller one (0) exactly when the
+    // decision value is > 0 (SVMImpl::predict votes `sum > 0 ? i : j`), so the label is read off the
+    // margin instead of a second predict() over every support vector (tests/recognition/
+    // test_hierarchical_svm.cpp checks that they agree).
+    const int d1 = wall_->getVarCount();
+    std::vector<cv::Mat> r(rows.size());
+    std::vector<double> wm;
+    stage1_margins(rows, r, wm);
     std::vector<int> climb;  // the rows stage 2 is asked about
     for (int i = 0; i < n; ++i) {
         Decision& d = out[static_cast<std::size_t>(i)];
-        d.wall_margin = wsum.empty() ? m[static_cast<std::size_t>(i)] : wsum[static_cast<std::size_t>(i)];
+        d.wall_margin = wm[static_cast<std::size_t>(i)];
         if (d.wall_margin > 0) {
             d.cls = ObstacleClass::Wall;
         } else {

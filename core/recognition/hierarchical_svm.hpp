@@ -122,6 +122,8 @@ class HierarchicalSvm {
     /// instead of once per row. stage2_block(i) is asked for only for rows that reach stage 2 (null: zeros).
     std::vector<Decision> predict_batch(const std::vector<cv::Mat>& rows,
                                         const std::function<cv::Mat(int)>& stage2_block) const;
+    /// Session 23: stage 1's decision value alone (predict(row).wall_margin, bit for bit; stage 2 not asked).
+    double wall_margin(const cv::Mat& row) const;
     /// Session 21 (diagnostics): stage 2's decision value for a row whatever stage 1 says (the mean over
     /// its SVMs, as predict_batch makes it; block as there).
     double stage2_margin(const cv::Mat& row, const cv::Mat& stage2_block) const;
@@ -170,6 +172,9 @@ class HierarchicalSvm {
 
   private:
     Decision predict_impl(const cv::Mat& row, const std::function<cv::Mat()>& stage2_block) const;
+    /// Stage 1 of predict_batch: the rows as CV_32F (r, the rows the SVMs read) and their stage-1 margins.
+    void stage1_margins(const std::vector<cv::Mat>& rows, std::vector<cv::Mat>& r,
+                        std::vector<double>& wm) const;
     void make_margins();
     /// Stage 2's mean margin over svm-stairs.yml and every member for k rows of d1 features + block.
     void stage2_means(const float* const* x, int k, int d1, double* mean) const;

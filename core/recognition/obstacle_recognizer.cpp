@@ -989,6 +989,15 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 const cv::Rect box = d.box & image;
                 if (box.area() <= 0) continue;
                 const cv::Mat features = vp.project(vp.vector_of(grey, box));
+                if (d.fallback) {
+                    // Session 23: stage 1 on the class box first (one SVM where the verifier reads nine
+                    // boxes): most fallback groups of obstacle-free frames are called climbable. The same
+                    // margin as the classification's below (accepts() decides on both).
+                    const cv::Rect cb = scaled_box(box, grey.size(), scale);
+                    const double wm = b.svm.wall_margin(
+                        shared && cb == box ? features : b.pca.project(b.pca.vector_of(grey, cb)));
+                    if (!(wm > impl_->params.fallback_wall_margin)) continue;
+                }
                 vote_features.clear();
                 // The box's and its vote boxes' verifier margins in one SvmMargin::margins call (session
                 // 11: the support vectors read once for them all; the same margins, summed in order).

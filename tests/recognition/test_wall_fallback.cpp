@@ -9,6 +9,7 @@
 
 #include "common/resources.hpp"
 #include "pipeline/frame_source.hpp"
+#include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "shipped_bundle_copy.hpp"
 
@@ -77,6 +78,22 @@ TEST(WallFallback, AFallbackBoxNeedsTheVerifiersMarginAndAStageOneWall) {
     EXPECT_FALSE(rec->accepts(fb, 0.9, 0.6));
     EXPECT_FALSE(rec->accepts(fb, 2.0, -1.0));  // a climbable call
     fs::remove_all(dir);
+}
+
+TEST(WallFallback, StageOneAloneGivesPredictsWallMarginBitForBit) {
+    auto b = ModelBundle::load(resource_path("models/obstacles"));
+    if (!b) GTEST_SKIP() << b.error().what();
+    int walls = 0, climbable = 0;
+    for (const std::string sc : {"wall-ahead", "slope-ahead", "open-floor"})
+        for (const cv::Mat& grey : testing::sim_grey_frames(sc))
+            for (const cv::Rect& box : {cv::Rect(40, 0, 240, 240), cv::Rect(100, 60, 120, 120)}) {
+                const cv::Mat f = b->pca.project(b->pca.vector_of(grey, box));
+                const auto d = b->svm.predict(f);
+                EXPECT_EQ(b->svm.wall_margin(f), d.wall_margin);
+                (d.wall_margin > 0 ? walls : climbable)++;
+            }
+    EXPECT_GT(walls, 0);
+    EXPECT_GT(climbable, 0);
 }
 
 TEST(WallFallback, TheSilentWallIsFoundAndEveryOtherFrameDecidesAsBefore) {
