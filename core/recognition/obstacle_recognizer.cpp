@@ -377,16 +377,13 @@ void search_cascade(cv::CascadeClassifier& cascade, const cv::Mat& img, const Re
         return;
     }
     if (p.level_step != 2 && !band) {
-        if (raw_out) {
-            // detectMultiScale's raw windows (0 neighbours: no grouping, clipped), grouped as it groups them.
-            cascade.detectMultiScale(img, *raw_out, sf, 0, 0, cv::Size(min_side, min_side),
-                                     cv::Size(max_side, max_side));
-            boxes = *raw_out;
-            group_rectangles(boxes, neighbours, min_neighbors, 0.2);
-            return;
-        }
         cascade.detectMultiScale(img, boxes, neighbours, sf, min_neighbors, 0, cv::Size(min_side, min_side),
                                  cv::Size(max_side, max_side));
+        // The fallback's raw windows (0 neighbours: ungrouped, clipped) from a second search, only when no
+        // group was found at all (the boxes above stay detectMultiScale's own).
+        if (raw_out && boxes.empty())
+            cascade.detectMultiScale(img, *raw_out, sf, 0, 0, cv::Size(min_side, min_side),
+                                     cv::Size(max_side, max_side));
         return;
     }
     // The levels OpenCV would search (CascadeClassifierImpl::detectMultiScaleNoGrouping): factors sf^i

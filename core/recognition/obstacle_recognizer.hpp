@@ -166,14 +166,15 @@ struct RecognizerParams {
     double outline_stairs_floor = 0.0;
     /// Session 23 (rec23), the wall fallback: when no group of raw cascade windows reaches min_neighbors
     /// (after the gates), the same raw windows grouped at fallback_neighbors are detections too (marked
-    /// Detection::fallback), those of side >= fallback_min_side_px (reference pixels) only. A fallback box
-    /// is accepted only when its verifier margin (detection_margin) exceeds fallback_margin and stage 1 calls
-    /// its class box a wall by more than fallback_wall_margin (accepts()). Why: a wall of an unusual look
-    /// (session 23: a bright noise-textured wall filling the frame's top at 2.5-2.7 m) gets 2-5 raw windows
-    /// where a wall gets hundreds, so no threshold of the neighbour count keeps it and not the floor; the
-    /// large groups of obstacle-free frames are floor and backdrop, which stage 1 calls climbable and the
-    /// verifier accepts weakly. A missed wall is the robot's dangerous miss. 0: off (manifest
-    /// "fallback_neighbors", absent in earlier bundles).
+    /// Detection::fallback), those of side >= fallback_min_side_px (reference pixels) only (on OpenCV's plain
+    /// search, level_step 0 without the band: only when no group was found at all, its raw windows then from
+    /// a second search). A fallback box is accepted only when its verifier margin (detection_margin) exceeds
+    /// fallback_margin and stage 1 calls its class box a wall by more than fallback_wall_margin (accepts()).
+    /// Why: a wall of an unusual look (session 23: a bright noise-textured wall filling the frame's top
+    /// at 2.5-2.7 m) gets 2-5 raw windows where a wall gets hundreds, so no threshold of the neighbour count
+    /// keeps it and not the floor; the large groups of obstacle-free frames are floor and backdrop, which
+    /// stage 1 calls climbable and the verifier accepts weakly. A missed wall is the robot's dangerous miss.
+    /// 0: off (manifest "fallback_neighbors", absent in earlier bundles).
     int fallback_neighbors = 0;
     int fallback_min_side_px = 0;
     double fallback_margin = 0.0;

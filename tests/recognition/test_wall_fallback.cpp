@@ -144,5 +144,51 @@ TEST(WallFallback, TheSilentWallIsFoundAndEveryOtherFrameDecidesAsBefore) {
     fs::remove_all(dir);
 }
 
+TEST(WallFallback, OnOpenCVsPlainSearchTheBoxesStayDetectMultiScalesOwn) {
+    // level_step 0: detectMultiScale groups the windows itself; its raw windows are asked for only when it
+    // found no group.
+    auto plain = [](const std::string& name, bool keys) {
+        return testing::shipped_bundle_copy(name, {},
+                                            [&](Json& m) {
+                                                Json& d = m["detection"];
+                                                d["level_step"] = 0;
+                                                if (!keys) return;
+                                                d["fallback_neighbors"] = 1;
+                                                d["fallback_min_side_px"] = 80;
+                                                d["fallback_margin"] = 0.65;
+                                                d["fallback_wall_margin"] = 0.6;
+                                            })
+            .string();
+    };
+    const std::string d0 = plain("ers_test_wall_fallback_plain0", false);
+    const std::string d1 = plain("ers_test_wall_fallback_plain1", true);
+    ASSERT_FALSE(d0.empty());
+    auto r0 = ObstacleRecognizer::load(d0);
+    if (!r0) GTEST_SKIP() << r0.error().what();
+    auto r1 = ObstacleRecognizer::load(d1);
+    ASSERT_TRUE(r1) << r1.error().what();
+    int silent = 0, fallback_boxes = 0;
+    for (const cv::Mat& grey : silent_wall_frames()) {
+        const auto a = r0->detect(grey);
+        const auto b = r1->detect(grey);
+        if (!a.empty()) {
+            ASSERT_EQ(b.size(), a.size());
+            for (std::size_t i = 0; i < a.size(); ++i) {
+                EXPECT_EQ(b[i].box, a[i].box);
+                EXPECT_EQ(b[i].neighbours, a[i].neighbours);
+                EXPECT_FALSE(b[i].fallback);
+            }
+            continue;
+        }
+        ++silent;
+        for (const Detection& d : b) EXPECT_TRUE(d.fallback);
+        fallback_boxes += !b.empty();
+    }
+    EXPECT_GT(silent, 5);
+    EXPECT_GT(fallback_boxes, 0);
+    fs::remove_all(d0);
+    fs::remove_all(d1);
+}
+
 }  // namespace
 }  // namespace ers::recognition
