@@ -44,7 +44,11 @@ TEST(VerifierFrames, WithoutTheKeysEveryStreamFrameIsRecognizesAndWithThemTheWin
     ASSERT_TRUE(rec.ok()) << rec.error().what();
     ASSERT_TRUE(rec->has_verifier());
     RecognizerParams params = rec->params();
-    EXPECT_EQ(params.verifier_frames, 0);  // the shipped bundle has no such key
+    EXPECT_EQ(params.verifier_frames, 10);  // shipped since session 23
+    // Without the keys, as every bundle before session 23.
+    params.verifier_frames = 0;
+    params.verifier_frames_margin = 0.0;
+    rec->set_params(params);
     EXPECT_EQ(RecognizerParams::from_json(Json::object()).verifier_frames, 0);
     EXPECT_TRUE(params.to_json().at("verifier_frames").is_null());  // absent: bundles stay as they were
     const std::vector<cv::Mat> frames = stream_frames();
