@@ -5,6 +5,8 @@
 // a test adds exactly the rule it is about.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -18,6 +20,7 @@
 #include "common/resources.hpp"
 #include "pipeline/frame_source.hpp"
 #include "recognition/model_bundle.hpp"
+#include "recognition/obstacle_recognizer.hpp"
 
 namespace ers::recognition::testing {
 
@@ -25,6 +28,14 @@ namespace ers::recognition::testing {
 /// side-outline rule (and the region both read).
 inline bool is_decision_rule_key(const std::string& key) {
     return key.rfind("view_", 0) == 0 || key.rfind("outline_", 0) == 0;
+}
+
+/// Removes the manifest's "detection" keys `drop` names.
+inline void drop_detection_keys(Json& manifest, const std::function<bool(const std::string&)>& drop) {
+    Json detection = Json::object();
+    for (const auto& [key, value] : manifest.at("detection").members())
+        if (!drop(key)) detection[key] = value;
+    manifest["detection"] = detection;
 }
 
 /// A fresh temp directory `name` linking every shipped file but manifest.json, svm-stairs-view.yml and the
@@ -47,10 +58,7 @@ inline std::filesystem::path shipped_bundle_copy(const std::string& name, const 
     text << in.rdbuf();
     auto manifest = Json::parse(text.str());
     if (!manifest) return {};
-    Json detection = Json::object();
-    for (const auto& [key, value] : manifest->at("detection").members())
-        if (!is_decision_rule_key(key)) detection[key] = value;
-    (*manifest)["detection"] = detection;
+    drop_detection_keys(*manifest, is_decision_rule_key);
     edit(*manifest);
     std::ofstream(dir / "manifest.json") << manifest->dump();
     return dir;
@@ -75,6 +83,35 @@ inline std::vector<cv::Mat> sim_grey_frames(const std::string& scenario) {
         out.push_back(grey.clone());
     }
     return out;
+}
+
+/// The decision-rule tests' frames (stairs-, slope-, wall-ahead) decided by `base` and by `ruled`, a bundle
+/// with a rule on: the ensemble's own call (box, margins) is the same, a frame not voted stairs / slope keeps
+/// its class and no rule flag, and `check` gets every frame voted stairs / slope (grey, base's, ruled's).
+/// Returns how many frames `check` got.
+inline int compare_rule_frames(
+    const ObstacleRecognizer& base, const ObstacleRecognizer& ruled,
+    const std::function<void(const cv::Mat&, const Recognition&, const Recognition&)>& check) {
+    int climbable = 0;
+    for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
+        for (const cv::Mat& grey : sim_grey_frames(sc)) {
+            const Recognition r0 = base.recognize(grey);
+            const Recognition r1 = ruled.recognize(grey);
+            EXPECT_FALSE(r0.view_overruled || r0.outline_overruled);
+            EXPECT_EQ(r1.detected, r0.detected);
+            EXPECT_EQ(r1.roi, r0.roi);
+            if (r1.detected != r0.detected || r1.roi != r0.roi) continue;
+            EXPECT_EQ(r1.wall_margin, r0.wall_margin);
+            EXPECT_EQ(r1.stairs_margin, r0.stairs_margin);
+            if (!r0.detected || !is_climbable(r0.cls)) {
+                EXPECT_EQ(r1.cls, r0.cls);
+                EXPECT_FALSE(r1.view_overruled || r1.outline_overruled);
+                continue;
+            }
+            ++climbable;
+            check(grey, r0, r1);
+        }
+    return climbable;
 }
 
 }  // namespace ers::recognition::testing

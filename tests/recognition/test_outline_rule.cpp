@@ -73,19 +73,8 @@ TEST(OutlineRule, RecognizeAppliesItOnTheClassBoxAndWithoutTheKeysNothingChanges
     EXPECT_EQ(RecognizerParams::from_json(p.to_json()).outline_slope, 1e9);
     EXPECT_EQ(RecognizerParams::from_json(p.to_json()).view_side, 0.35);
     int swapped = 0;
-    for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
-        for (const cv::Mat& grey : testing::sim_grey_frames(sc)) {
-            const Recognition r0 = base->recognize(grey);
-            const Recognition r1 = rec->recognize(grey);
-            ASSERT_EQ(r1.detected, r0.detected);
-            ASSERT_EQ(r1.roi, r0.roi);
-            EXPECT_EQ(r1.stairs_margin, r0.stairs_margin);
-            EXPECT_FALSE(r0.outline_overruled);
-            if (!r0.detected || !is_climbable(r0.cls)) {
-                EXPECT_EQ(r1.cls, r0.cls);
-                EXPECT_FALSE(r1.outline_overruled);
-                continue;
-            }
+    testing::compare_rule_frames(
+        *base, *rec, [&](const cv::Mat& grey, const Recognition& r0, const Recognition& r1) {
             const double cue = rec->outline_cue(grey, r0.roi, p.view_down, p.view_up, p.view_side);
             EXPECT_EQ(r1.outline, cue);
             const ObstacleClass other =
@@ -93,7 +82,7 @@ TEST(OutlineRule, RecognizeAppliesItOnTheClassBoxAndWithoutTheKeysNothingChanges
             EXPECT_EQ(r1.cls, cue > 0 ? other : r0.cls);
             EXPECT_EQ(r1.climbable, true);
             swapped += r1.outline_overruled;
-        }
+        });
     EXPECT_GT(swapped, 3);
     fs::remove_all(dir);
     fs::remove_all(base_dir);
@@ -126,20 +115,9 @@ TEST(ShippedRules, TheViewRuleThenTheOutlineRuleOnTheEnsemblesCall) {
     ASSERT_TRUE(base) << base.error().what();
     ASSERT_FALSE(base->has_view_rule());
     ASSERT_FALSE(base->has_outline_rule());
-    int climbable = 0, changed = 0;
-    for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
-        for (const cv::Mat& grey : testing::sim_grey_frames(sc)) {
-            const Recognition r0 = base->recognize(grey);
-            const Recognition r1 = shipped->recognize(grey);
-            ASSERT_EQ(r1.detected, r0.detected);
-            ASSERT_EQ(r1.roi, r0.roi);
-            EXPECT_EQ(r1.wall_margin, r0.wall_margin);
-            EXPECT_EQ(r1.stairs_margin, r0.stairs_margin);
-            if (!r0.detected || !is_climbable(r0.cls)) {
-                EXPECT_EQ(r1.cls, r0.cls);
-                continue;
-            }
-            ++climbable;
+    int changed = 0;
+    const int climbable = testing::compare_rule_frames(
+        *base, *shipped, [&](const cv::Mat& grey, const Recognition& r0, const Recognition& r1) {
             const double v = shipped->view_margin(grey, r0.roi, p.view_down, p.view_up, p.view_side);
             const ObstacleClass after_view =
                 view_rule_class(r0.cls, r0.stairs_margin, v, p.view_weight, p.view_threshold);
@@ -147,7 +125,7 @@ TEST(ShippedRules, TheViewRuleThenTheOutlineRuleOnTheEnsemblesCall) {
             EXPECT_EQ(r1.cls, outline_rule_class(after_view, cue, p.outline_stairs, p.outline_slope,
                                                  r0.stairs_margin, p.outline_stairs_floor));
             changed += r1.cls != r0.cls;
-        }
+        });
     EXPECT_GT(climbable, 3);
     RecordProperty("changed", changed);
     fs::remove_all(base_dir);

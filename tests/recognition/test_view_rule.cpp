@@ -123,22 +123,10 @@ TEST(ViewRule, TheKeyKeepsTheViewOutOfTheMeanAndRecognizeAppliesItOnTheClassBox)
     EXPECT_EQ(p.view_side, 0.1);
     EXPECT_EQ(RecognizerParams::from_json(p.to_json()).view_threshold, 0.5);
 
-    int climbable = 0, overruled = 0;
-    for (const std::string sc : {"stairs-ahead", "slope-ahead", "wall-ahead"})
-        for (const cv::Mat& grey : testing::sim_grey_frames(sc)) {
-            const Recognition r0 = base->recognize(grey);
-            const Recognition r1 = rec->recognize(grey);
-            // The ensemble's own decision is the base's bit for bit: the view is not in its mean.
-            ASSERT_EQ(r1.detected, r0.detected);
-            ASSERT_EQ(r1.roi, r0.roi);
-            EXPECT_EQ(r1.wall_margin, r0.wall_margin);
-            EXPECT_EQ(r1.stairs_margin, r0.stairs_margin);
-            if (!r0.detected || !is_climbable(r0.cls)) {
-                EXPECT_EQ(r1.cls, r0.cls);
-                EXPECT_FALSE(r1.view_overruled);
-                continue;
-            }
-            ++climbable;
+    int overruled = 0;
+    // The ensemble's own decision is the base's bit for bit: the view is not in its mean.
+    const int climbable = testing::compare_rule_frames(
+        *base, *rec, [&](const cv::Mat& grey, const Recognition& r0, const Recognition& r1) {
             // classify_scale 1: the class box is the ROI.
             const double v = rec->view_margin(grey, r0.roi, p.view_down, p.view_up, p.view_side);
             EXPECT_EQ(r1.view_margin, v);
@@ -153,7 +141,7 @@ TEST(ViewRule, TheKeyKeepsTheViewOutOfTheMeanAndRecognizeAppliesItOnTheClassBox)
             EXPECT_EQ(got.cls, v > 0 ? ObstacleClass::Stairs : ObstacleClass::Slope);
             EXPECT_TRUE(got.view_overruled);
             EXPECT_EQ(base->apply_view_rule(grey, r0.roi, against).cls, against.cls);  // no view: as it is
-        }
+        });
     EXPECT_GT(climbable, 3);
     RecordProperty("overruled", overruled);
     fs::remove_all(dir);
