@@ -35,6 +35,17 @@ std::vector<cv::Mat> silent_wall_frames() {
     return out;
 }
 
+bool is_fallback_key(const std::string& key) {
+    return key.rfind("fallback_", 0) == 0;
+}
+
+// The shipped bundle without its wall fallback (shipped since session 23), as every bundle before it.
+std::string bundle_without_fallback(const std::string& name) {
+    return testing::shipped_bundle_copy(name, {},
+                                        [](Json& m) { testing::drop_detection_keys(m, is_fallback_key); })
+        .string();
+}
+
 std::string bundle_with_fallback(const std::string& name, int neighbours, int min_side, double margin,
                                  double wall_margin) {
     return testing::shipped_bundle_copy(name, {},
@@ -48,11 +59,16 @@ std::string bundle_with_fallback(const std::string& name, int neighbours, int mi
         .string();
 }
 
-TEST(WallFallback, KeysRoundTripAndAreAbsentFromTheShippedBundle) {
+TEST(WallFallback, KeysRoundTripAndAreAbsentWithoutThem) {
     auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
     if (!shipped) GTEST_SKIP() << shipped.error().what();
-    EXPECT_EQ(shipped->params().fallback_neighbors, 0);
-    EXPECT_FALSE(shipped->params().to_json().contains("fallback_neighbors"));
+    EXPECT_EQ(shipped->params().fallback_neighbors, 1);  // shipped since session 23
+    const std::string base_dir = bundle_without_fallback("ers_test_wall_fallback_keys");
+    auto base = ObstacleRecognizer::load(base_dir);
+    ASSERT_TRUE(base) << base.error().what();
+    EXPECT_EQ(base->params().fallback_neighbors, 0);
+    EXPECT_FALSE(base->params().to_json().contains("fallback_neighbors"));
+    fs::remove_all(base_dir);
     RecognizerParams p;
     p.fallback_neighbors = 2;
     p.fallback_min_side_px = 80;
@@ -97,8 +113,10 @@ TEST(WallFallback, StageOneAloneGivesPredictsWallMarginBitForBit) {
 }
 
 TEST(WallFallback, TheSilentWallIsFoundAndEveryOtherFrameDecidesAsBefore) {
-    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
-    if (!shipped) GTEST_SKIP() << shipped.error().what();
+    if (!ObstacleRecognizer::load(resource_path("models/obstacles"))) GTEST_SKIP();
+    const std::string base_dir = bundle_without_fallback("ers_test_wall_fallback_base");
+    auto base = ObstacleRecognizer::load(base_dir);  // the shipped bundle without the fallback
+    ASSERT_TRUE(base) << base.error().what();
     const std::string dir = bundle_with_fallback("ers_test_wall_fallback", 1, 80, 0.65, 0.6);
     ASSERT_FALSE(dir.empty());
     auto rec = ObstacleRecognizer::load(dir);
@@ -107,9 +125,9 @@ TEST(WallFallback, TheSilentWallIsFoundAndEveryOtherFrameDecidesAsBefore) {
     ASSERT_EQ(frames.size(), 20u);
     int silent = 0, fallback_boxes = 0, walls = 0;
     for (const cv::Mat& grey : frames) {
-        const auto d0 = shipped->detect(grey);
+        const auto d0 = base->detect(grey);
         const auto d1 = rec->detect(grey);
-        const Recognition r0 = shipped->recognize(grey);
+        const Recognition r0 = base->recognize(grey);
         const Recognition r1 = rec->recognize(grey);
         if (!d0.empty()) {  // the cascade fired: the same detections, the same decision
             ASSERT_EQ(d1.size(), d0.size());
@@ -126,7 +144,7 @@ TEST(WallFallback, TheSilentWallIsFoundAndEveryOtherFrameDecidesAsBefore) {
         EXPECT_EQ(r0.cls, ObstacleClass::None);
         for (const Detection& d : d1) {
             EXPECT_TRUE(d.fallback);
-            EXPECT_LT(d.neighbours, shipped->params().min_neighbors + 1);
+            EXPECT_LT(d.neighbours, base->params().min_neighbors + 1);
             EXPECT_GE(d.box.width, 160);  // 80 reference pixels in a 240-row frame
         }
         fallback_boxes += !d1.empty();
@@ -142,6 +160,7 @@ TEST(WallFallback, TheSilentWallIsFoundAndEveryOtherFrameDecidesAsBefore) {
     EXPECT_GT(fallback_boxes, 10);
     EXPECT_GT(walls, 10);
     fs::remove_all(dir);
+    fs::remove_all(base_dir);
 }
 
 TEST(WallFallback, OnOpenCVsPlainSearchTheBoxesStayDetectMultiScalesOwn) {
@@ -152,6 +171,7 @@ TEST(WallFallback, OnOpenCVsPlainSearchTheBoxesStayDetectMultiScalesOwn) {
                                             [&](Json& m) {
                                                 Json& d = m["detection"];
                                                 d["level_step"] = 0;
+                                                testing::drop_detection_keys(m, is_fallback_key);
                                                 if (!keys) return;
                                                 d["fallback_neighbors"] = 1;
                                                 d["fallback_min_side_px"] = 80;
