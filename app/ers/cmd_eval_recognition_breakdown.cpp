@@ -379,7 +379,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     window.add(best, best_m, n);
                     if (chosen >= 0) {
                         window_margin = window.mean_margin(best);
-                        if (!(window_margin > rec->params().verifier_frames_margin)) {
+                        if (!(window_margin > rec->params().verifier_frames_margin) &&
+                            (rec->params().verifier_frames_walls || cls != ObstacleClass::Wall)) {
                             cls = ObstacleClass::None;
                             held = true;
                         }

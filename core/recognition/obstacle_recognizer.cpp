@@ -66,6 +66,7 @@ Json RecognizerParams::to_json() const {
     if (verifier_frames > 0) {
         o["verifier_frames"] = verifier_frames;
         o["verifier_frames_margin"] = verifier_frames_margin;
+        if (!verifier_frames_walls) o["verifier_frames_walls"] = false;
     }
     if (view_weight > 0) {
         o["view_weight"] = view_weight;
@@ -128,6 +129,8 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.evidence_start_margin = j.at("evidence_start_margin").as_number(p.evidence_start_margin);
     p.verifier_frames = std::max(0, static_cast<int>(j.at("verifier_frames").as_number(p.verifier_frames)));
     p.verifier_frames_margin = j.at("verifier_frames_margin").as_number(p.verifier_frames_margin);
+    if (j.at("verifier_frames_walls").is_bool())
+        p.verifier_frames_walls = j.at("verifier_frames_walls").as_bool();
     p.view_weight = std::max(0.0, j.at("view_weight").as_number(p.view_weight));
     p.view_threshold = j.at("view_threshold").as_number(p.view_threshold);
     p.view_down = std::clamp(j.at("view_down").as_number(p.view_down), 0.0, 2.0);
@@ -1000,7 +1003,8 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
                             p.verifier_frames);
         if (r.detected) {
             r.window_margin = stream.verifier.mean_margin(r.roi);
-            if (!(r.window_margin > p.verifier_frames_margin)) {
+            if (!(r.window_margin > p.verifier_frames_margin) &&
+                (p.verifier_frames_walls || r.cls != ObstacleClass::Wall)) {
                 r.held = true;  // the verifier over the last frames is not sure of this patch
                 r.detected = false;
                 r.roi = cv::Rect();

@@ -143,6 +143,11 @@ struct RecognizerParams {
     /// (manifest "verifier_frames" / "verifier_frames_margin", absent in earlier bundles; needs a verifier).
     int verifier_frames = 0;
     double verifier_frames_margin = 0.0;
+    /// Session 23 (lead): false: a frame called wall is never held by the window. A wall first rejected
+    /// and then accepted as the robot walks in was held on 19 of its frames (held-out seed 22's
+    /// 900022004), where the false alarms the window holds are nearly all called slope / stairs; a missed
+    /// wall is the robot's dangerous miss (manifest "verifier_frames_walls", default true as rec24's).
+    bool verifier_frames_walls = true;
     /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
     /// svm-stairs-view.yml, kept out of stage 2's mean by this key in its manifest). The four members, all
     /// on the same 50 x 50 view, are confidently wrong together on wood ramps (planks across) and low
@@ -214,7 +219,8 @@ struct RecognizerParams {
     /// "track_margin", "track_scale", "classify_votes",
     /// "verifier_votes", "classify_scale"}, "widen_votes" when not empty, "second_look_widen" and
     /// "second_look_margin" when the second look is on, "evidence_frames" and "evidence_start_margin" when
-    /// evidence_frames > 0, "verifier_frames" and "verifier_frames_margin" when verifier_frames > 0,
+    /// evidence_frames > 0, "verifier_frames" and "verifier_frames_margin" when verifier_frames > 0 (and
+    /// "verifier_frames_walls" when false),
     /// "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when view_weight > 0 (the
     /// three region keys also when an outline key is on), "outline_stairs" / "outline_slope" /
     /// "outline_stairs_floor" when > 0, "outline_columns_share" / "outline_columns_bridge" when not the

@@ -122,5 +122,39 @@ TEST(VerifierFrames, WithoutTheKeysEveryStreamFrameIsRecognizesAndWithThemTheWin
     RecordProperty("held", held);
 }
 
+// Session 23 (lead): with "verifier_frames_walls" false the window holds no frame called wall (a missed wall
+// is the dangerous miss), and still holds the others.
+TEST(VerifierFrames, WithoutWallsAFrameCalledWallIsNeverHeld) {
+    auto rec = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    ASSERT_TRUE(rec.ok()) << rec.error().what();
+    EXPECT_TRUE(RecognizerParams::from_json(Json::object()).verifier_frames_walls);
+    RecognizerParams params = rec->params();
+    params.verifier_frames = 10;
+    params.verifier_frames_margin = 1e9;  // every other accepted frame is held
+    params.verifier_frames_walls = false;
+    EXPECT_FALSE(RecognizerParams::from_json(params.to_json()).verifier_frames_walls);
+    rec->set_params(params);
+    int walls = 0, held = 0;
+    for (const char* sc : {"wall-ahead", "stairs-ahead"}) {
+        RecognizerStream stream;
+        for (const cv::Mat& f : testing::sim_grey_frames(sc)) {
+            const Recognition a = rec->recognize(f), b = rec->recognize(f, stream);
+            if (!a.detected) continue;
+            if (a.cls == ObstacleClass::Wall) {
+                ++walls;
+                EXPECT_TRUE(b.detected);
+                EXPECT_FALSE(b.held);
+                EXPECT_EQ(b.cls, ObstacleClass::Wall);
+            } else {
+                ++held;
+                EXPECT_TRUE(b.held);
+                EXPECT_FALSE(b.detected);
+            }
+        }
+    }
+    EXPECT_GT(walls, 3);
+    EXPECT_GT(held, 3);
+}
+
 }  // namespace
 }  // namespace ers::recognition
