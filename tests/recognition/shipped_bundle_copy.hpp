@@ -69,16 +69,16 @@ inline std::filesystem::path rule_free_bundle_copy(const std::string& name) {
     return shipped_bundle_copy(name, {}, [](Json&) {});
 }
 
-/// Grey frames of `sim:SCENARIO,seed=3`, every 6th of its first 60.
-inline std::vector<cv::Mat> sim_grey_frames(const std::string& scenario) {
+/// Grey frames of `sim:SCENARIO,seed=SEED`, every `every`-th of its first 60.
+inline std::vector<cv::Mat> sim_grey_frames(const std::string& scenario, long long seed = 3, int every = 6) {
     std::vector<cv::Mat> out;
-    auto spec = pipeline::parse_sim_spec("sim:" + scenario + ",seed=3");
+    auto spec = pipeline::parse_sim_spec("sim:" + scenario + ",seed=" + std::to_string(seed));
     if (!spec) return out;
     auto src = pipeline::SimFrameSource::create(*spec);
     if (!src) return out;
     cv::Mat f, grey;
     for (int i = 0; i < 60 && (*src)->read(f); ++i) {
-        if (i % 6 != 0) continue;
+        if (i % every != 0) continue;
         cv::cvtColor(f, grey, f.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
         out.push_back(grey.clone());
     }

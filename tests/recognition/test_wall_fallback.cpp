@@ -5,10 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <opencv2/imgproc.hpp>
 
 #include "common/resources.hpp"
-#include "pipeline/frame_source.hpp"
 #include "recognition/model_bundle.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "shipped_bundle_copy.hpp"
@@ -21,18 +19,7 @@ namespace fs = std::filesystem;
 // The session-23 wall the cascade barely fires on (bright noise texture, 2.5-2.7 m; held-out seed 13's
 // 900013003, no box on all 60 frames with the shipped detection): grey frames 0, 3, ..., 57.
 std::vector<cv::Mat> silent_wall_frames() {
-    std::vector<cv::Mat> out;
-    auto spec = pipeline::parse_sim_spec("sim:wall-ahead,seed=900013003");
-    if (!spec) return out;
-    auto src = pipeline::SimFrameSource::create(*spec);
-    if (!src) return out;
-    cv::Mat f, grey;
-    for (int i = 0; i < 60 && (*src)->read(f); ++i) {
-        if (i % 3 != 0) continue;
-        cv::cvtColor(f, grey, f.channels() == 4 ? cv::COLOR_BGRA2GRAY : cv::COLOR_BGR2GRAY);
-        out.push_back(grey.clone());
-    }
-    return out;
+    return testing::sim_grey_frames("wall-ahead", 900013003, 3);
 }
 
 bool is_fallback_key(const std::string& key) {
