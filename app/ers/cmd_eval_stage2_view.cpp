@@ -48,7 +48,9 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
     auto& models = opts.add_string("models", "", "bundle scored beside it on the same boxes", true);
     auto& per_class = opts.add_int("per-class", 400, "training frames per class (stairs, slope)");
     auto& train_seed = opts.add_int("train-seed", 1, "seed of the training frames");
-    auto& seeds = opts.add_string("seeds", "1,2,3,4", "held-out stream seeds");
+    auto& seeds = opts.add_string("seeds", "1,2,3,4",
+                                  "held-out stream seeds (\"none\": no scoring, only --write-bundle's files: "
+                                  "the training does not read them)");
     auto& streams = opts.add_int("streams", 10, "streams per class and seed");
     auto& frames = opts.add_int("frames", 60, "frames per stream");
     auto& jitter =
@@ -216,6 +218,7 @@ int run_eval_stage2_view(const std::vector<std::string>& args) {
         svm->save(mp);
         std::cerr << "stage2-view: wrote " << mp << " and the view into pca.yml\n";
     }
+    if (seeds == "none") return 0;  // the recipe's step 7: the files only
     std::cout << "| stream | frames | view ok | bundle stage 2 ok | bundle ok | band IoU "
                  "|\n|---|---|---|---|---|---|\n";
     const char* scen[] = {"slope-ahead", "stairs-ahead"};
