@@ -10,6 +10,8 @@
 #include <random>
 #include <thread>
 
+#include "recognition/stump_search.hpp"
+
 namespace ers::recognition {
 
 void parallel_chunks(int n, int threads, const std::function<void(int, int)>& fn) {
@@ -140,54 +142,6 @@ Bootstrap bootstrap(const HaarCascade& cascade, const std::vector<cv::Mat>& back
     return b;
 }
 
-struct Stump {
-    int pool_index = -1;
-    float threshold = 0, left = 0, right = 0;
-    double error = 1e300;
-};
-
-// Best stump of one feature given its samples sorted by value.
-Stump best_stump(const float* values, const std::uint16_t* order, int n, const double* w, const double* wy,
-                 double w_total, double wy_total, double wpos_total, BoostType boost) {
-    Stump best;
-    double wl = 0, wyl = 0;
-    for (int k = 0; k + 1 < n; ++k) {
-        const int i = order[k];
-        wl += w[i];
-        wyl += wy[i];
-        const float v0 = values[i], v1 = values[order[k + 1]];
-        if (!(v0 < v1)) continue;
-        const double wr = w_total - wl, wyr = wy_total - wyl;
-        if (wl <= 1e-300 || wr <= 1e-300) continue;
-        double err;
-        float left, right;
-        if (boost == BoostType::Gentle) {
-            err = w_total - (wyl * wyl / wl + wyr * wyr / wr);
-            left = static_cast<float>(wyl / wl);
-            right = static_cast<float>(wyr / wr);
-        } else {
-            const double wpl = 0.5 * (wl + wyl), wnl = 0.5 * (wl - wyl);  // positive / negative weight left
-            const double wpr = wpos_total - wpl, wnr = (w_total - wpos_total) - wnl;
-            const double e1 = wpl + wnr;  // left says negative, right positive
-            const double e2 = wnl + wpr;  // left positive, right negative
-            err = std::min(e1, e2) / w_total;
-            const double e = std::clamp(err, 1e-10, 1 - 1e-10);
-            const float alpha = static_cast<float>(0.5 * std::log((1 - e) / e));
-            left = e1 <= e2 ? -alpha : alpha;
-            right = -left;
-        }
-        if (err < best.error) {
-            best.error = err;
-            float thr = 0.5f * (v0 + v1);
-            if (!(thr > v0)) thr = v1;  // adjacent floats: keep v0 < thr <= v1
-            best.threshold = thr;
-            best.left = left;
-            best.right = right;
-        }
-    }
-    return best;
-}
-
 std::vector<WindowSample> to_samples(const std::vector<cv::Mat>& crops, int threads) {
     std::vector<WindowSample> s(crops.size());
     parallel_chunks(static_cast<int>(crops.size()), threads, [&](int b, int e) {
@@ -300,23 +254,36 @@ Result<CascadeTrainingResult> HaarCascadeTrainer::train(
         std::vector<float> values(static_cast<std::size_t>(nf) * n);
         std::vector<std::uint16_t> order(static_cast<std::size_t>(nf) * n);
         parallel_chunks(nf, threads, [&](int b, int e) {
+            // Samples in blocks that stay in cache while every feature of the chunk reads them (the
+            // integral images of all samples are megabytes; one pass per feature went to memory each time).
+            constexpr int kBlock = 96;
+            for (int i0 = 0; i0 < n; i0 += kBlock) {
+                const int i1 = std::min(n, i0 + kBlock);
+                for (int j = b; j < e; ++j) {
+                    const HaarFeature& f =
+                        all_features[static_cast<std::size_t>(pool[static_cast<std::size_t>(j)])];
+                    float* v = &values[static_cast<std::size_t>(j) * n];
+                    for (int i = i0; i < i1; ++i)
+                        v[i] = f.evaluate(train[static_cast<std::size_t>(i)]->sum_ptr(),
+                                          train[static_cast<std::size_t>(i)]->step()) *
+                               train[static_cast<std::size_t>(i)]->norm_factor;
+                }
+            }
+            std::vector<float> scratch(static_cast<std::size_t>(n));
             for (int j = b; j < e; ++j) {
-                const HaarFeature& f =
-                    all_features[static_cast<std::size_t>(pool[static_cast<std::size_t>(j)])];
                 float* v = &values[static_cast<std::size_t>(j) * n];
-                for (int i = 0; i < n; ++i)
-                    v[i] = f.evaluate(train[static_cast<std::size_t>(i)]->sum_ptr(),
-                                      train[static_cast<std::size_t>(i)]->step()) *
-                           train[static_cast<std::size_t>(i)]->norm_factor;
                 std::uint16_t* o = &order[static_cast<std::size_t>(j) * n];
                 std::iota(o, o + n, std::uint16_t{0});
                 std::sort(o, o + n, [v](std::uint16_t a, std::uint16_t c) { return v[a] < v[c]; });
+                // In sorted order from now on: each round's search reads them in that order.
+                for (int k = 0; k < n; ++k) scratch[static_cast<std::size_t>(k)] = v[o[k]];
+                std::copy(scratch.begin(), scratch.end(), v);
             }
         });
 
         // 3. Boosting rounds until the held-out rates are met.
-        std::vector<double> w(static_cast<std::size_t>(n)), y(static_cast<std::size_t>(n)),
-            wy(static_cast<std::size_t>(n));
+        std::vector<double> w(static_cast<std::size_t>(n)), y(static_cast<std::size_t>(n));
+        std::vector<BoostWeight> wy(static_cast<std::size_t>(n));
         const int n_train_neg = n - n_train_pos;
         for (int i = 0; i < n; ++i) {
             y[static_cast<std::size_t>(i)] = i < n_train_pos ? 1.0 : -1.0;
@@ -326,6 +293,7 @@ Result<CascadeTrainingResult> HaarCascadeTrainer::train(
         std::vector<double> train_sum(static_cast<std::size_t>(n), 0.0), pos_val_sum(pos_val.size(), 0.0),
             neg_val_sum(neg_val.size(), 0.0);
         HaarStage st;
+        std::vector<float> v(static_cast<std::size_t>(n));  // the chosen feature's values, sample order
         double hit = 0, fa = 1, train_hit = 0;
         const int max_weak = p.first_stage_weak > 0
                                  ? std::min(p.max_weak_per_stage, p.first_stage_weak * (stage + 1))
@@ -333,23 +301,24 @@ Result<CascadeTrainingResult> HaarCascadeTrainer::train(
         for (int round = 0; round < max_weak; ++round) {
             double w_total = 0, wy_total = 0, wpos = 0;
             for (int i = 0; i < n; ++i) {
-                wy[static_cast<std::size_t>(i)] =
-                    w[static_cast<std::size_t>(i)] * y[static_cast<std::size_t>(i)];
+                wy[static_cast<std::size_t>(i)] = {
+                    w[static_cast<std::size_t>(i)],
+                    w[static_cast<std::size_t>(i)] * y[static_cast<std::size_t>(i)]};
                 w_total += w[static_cast<std::size_t>(i)];
-                wy_total += wy[static_cast<std::size_t>(i)];
+                wy_total += wy[static_cast<std::size_t>(i)].wy;
                 if (y[static_cast<std::size_t>(i)] > 0) wpos += w[static_cast<std::size_t>(i)];
             }
-            std::vector<Stump> best_per_thread(static_cast<std::size_t>(threads));
+            std::vector<StumpSplit> best_per_thread(static_cast<std::size_t>(threads));
             std::atomic<int> next_chunk{0};
             parallel_chunks(threads, threads, [&](int tb, int te) {
                 for (int t = tb; t < te; ++t) {
-                    Stump best;
+                    StumpSplit best;
                     const int lo = static_cast<int>(static_cast<long long>(nf) * t / threads);
                     const int hi = static_cast<int>(static_cast<long long>(nf) * (t + 1) / threads);
                     for (int j = lo; j < hi; ++j) {
-                        Stump s = best_stump(&values[static_cast<std::size_t>(j) * n],
-                                             &order[static_cast<std::size_t>(j) * n], n, w.data(), wy.data(),
-                                             w_total, wy_total, wpos, p.boost);
+                        StumpSplit s = best_stump(&values[static_cast<std::size_t>(j) * n],
+                                                  &order[static_cast<std::size_t>(j) * n], n, wy.data(),
+                                                  w_total, wy_total, wpos, p.boost);
                         if (s.error < best.error) {
                             s.pool_index = j;
                             best = s;
@@ -359,7 +328,7 @@ Result<CascadeTrainingResult> HaarCascadeTrainer::train(
                 }
             });
             (void)next_chunk;
-            Stump best;
+            StumpSplit best;
             for (const auto& s : best_per_thread)
                 if (s.pool_index >= 0 && (best.pool_index < 0 || s.error < best.error)) best = s;
             if (best.pool_index < 0) break;
@@ -375,8 +344,10 @@ Result<CascadeTrainingResult> HaarCascadeTrainer::train(
                 slot_index = slot->second;
             }
             st.stumps.push_back({slot_index, best.threshold, best.left, best.right});
-            // Weights and sums.
-            const float* v = &values[static_cast<std::size_t>(best.pool_index) * n];
+            // Weights and sums (the chosen feature's values back in sample order).
+            const float* chosen = &values[static_cast<std::size_t>(best.pool_index) * n];
+            const std::uint16_t* o = &order[static_cast<std::size_t>(best.pool_index) * n];
+            for (int k = 0; k < n; ++k) v[o[k]] = chosen[k];
             double norm = 0;
             for (int i = 0; i < n; ++i) {
                 const double h = v[i] < best.threshold ? best.left : best.right;
