@@ -14,9 +14,9 @@
 #
 # Session 23: the shipped bundle also has stage 2's aligned view (pca.yml stairs_view_*, svm-stairs-view.yml)
 # and the view / side-outline rules after the mean (manifest detection view_* / outline_*). VIEW=on trains
-# the view on the recipe's bundle as the shipped one's was (ers eval stage2-view, step 7) and keeps
-# RUN_DETECTION's rule keys; VIEW=off (default: the 10 minutes of steps 1-4 have no room for it) drops the
-# rule keys, so the recipe's bundle decides as the shipped one did before session 23.
+# the view as the shipped one's was (ers eval stage2-view, step 7) and keeps RUN_DETECTION's rule keys;
+# VIEW=off drops the rule keys, so the recipe's bundle decides as the shipped one did before session 23.
+# Session 24: step 7 runs beside N3 on P5's files and skips the command's held-out scoring (the same files).
 #
 #   scripts/train-default-bundle.sh OUT_DIR
 #
@@ -93,6 +93,28 @@ step() {
   echo "[$(date -u +%T)] $name: done" >&2
 }
 
+# cut_cascade FILE: FILE's cascade cut to its first CASCADE_STAGES stages (0: all; the XML's first stages and
+# stageNum; features unused by the kept stages stay in the file); prints the kept stages / weak count as JSON.
+cut_cascade() {
+  python3 - "$1" "$CASCADE_STAGES" <<'PY'
+import json, sys
+import xml.etree.ElementTree as ET
+path, k = sys.argv[1], int(sys.argv[2])
+tree = ET.parse(path)
+cascade = tree.getroot().find("cascade")
+stages = cascade.find("stages")
+kept = list(stages)
+if 0 < k < len(kept):
+    for st in kept[k:]:
+        stages.remove(st)
+    kept = kept[:k]
+    cascade.find("stageNum").text = str(k)
+    tree.write(path, xml_declaration=True, encoding="utf-8")
+weak = sum(int(st.find("maxWeakCount").text) for st in kept)
+print(json.dumps({"stages": len(kept), "weak_classifiers": weak}))
+PY
+}
+
 if [ "$MODE" = serial ]; then
   TH=2
   unset ERS_TRAIN_CACHE
@@ -139,15 +161,40 @@ n2() {
   step n2 "$ERS" train --out "$WORK/N2" "${COMMON[@]}" --seed 2 --threads "$1" --reuse-cascade "$WORK/A" \
     --stage2-from "$WORK/A" --stage1-member
 }
+# 7. (VIEW=on) the aligned view (docs/recognition.md "Session 21", "Session 23", "Session 24"): trained on
+#    the cascade boxes of the bundle as it will run, i.e. P5's files (the bundle's cascade, pca.yml,
+#    svm-wall.yml, svm-stairs.yml) with the cascade cut and RUN_DETECTION's detection block (the boxes
+#    depend on nothing else), and written into P5's pca.yml. `--seeds none`: the command's held-out scoring
+#    (half its time, and not read by the training) is skipped. So it runs as soon as P5 is done, beside N3.
+view_step() {
+  mkdir -p "$WORK/VB"
+  cp "$WORK/P5/"{cascade.xml,pca.yml,svm-wall.yml,svm-stairs.yml} "$WORK/VB/"
+  cut_cascade "$WORK/VB/cascade.xml" > /dev/null
+  jq --slurpfile r "$WORK/run-detection.json" '.detection = $r[0].detection' "$WORK/P5/manifest.json" \
+    > "$WORK/VB/manifest.json"
+  step view "$ERS" eval stage2-view --models "$WORK/VB" --write-bundle "$WORK/VIEW" "${VIEW_ARGS[@]}" \
+    --threads "$1"
+}
+VIEW_ARGS=(--detections 2 --align-columns --width 64 --height 24 --components 30 --per-class 400 --seeds none)
+p5_then() {  # P5, then N3 (and the view beside it)
+  p5 1 || return 1
+  [ "$VIEW" = on ] || { n3 1; return; }
+  n3 1 &
+  local j=$! rc=0
+  view_step 2 || rc=1
+  wait "$j" || rc=1
+  return $rc
+}
 if [ "$MODE" = serial ]; then
   verifier 2
   p5 2
   n3 2
   n2 2
+  [ "$VIEW" = off ] || view_step 2
 else
   verifier 2 &
   J1=$!
-  (p5 1 && n3 1) &
+  p5_then &
   J2=$!
   n2 1 &
   J3=$!
@@ -202,8 +249,8 @@ for f in "$WORK"/*.time; do
     '. + {($n): {wall_s: $w, user_s: $u, sys_s: $s}}' <<< "$steps_json")
 done
 total=$(echo "$T1 - $T0" | bc)
-printf 'total (steps 1-4) wall %.1f s, mode %s, load average at the end: %s\n' "$total" "$MODE" \
-  "$(cut -d' ' -f1-3 /proc/loadavg)" >> "$timings"
+printf 'total (steps 1-4, and 7 with VIEW=on) wall %.1f s, mode %s, view %s, load average at the end: %s\n' "$total" "$MODE" \
+  "$VIEW" "$(cut -d' ' -f1-3 /proc/loadavg)" >> "$timings"
 cat "$timings"
 
 member() {  # member FILE DIR READS_PROFILE SEED: a stairs_ensemble entry from DIR's manifest
@@ -239,23 +286,7 @@ jq --slurpfile v "$WORK/V/manifest.json" --argjson members "$members" --argjson 
 # 6. the run-time settings: RUN_DETECTION's detection block (second_look_margin: SECOND_LOOK_MARGIN); the cascade cut to its first CASCADE_STAGES
 #    stages (the XML's first stages and stageNum; features unused by the kept stages stay in the file).
 cp "$OUT/cascade.xml" "$WORK/cascade-trained.xml"
-python3 - "$OUT/cascade.xml" "$CASCADE_STAGES" > "$WORK/cascade-cut.json" <<'PY'
-import json, sys
-import xml.etree.ElementTree as ET
-path, k = sys.argv[1], int(sys.argv[2])
-tree = ET.parse(path)
-cascade = tree.getroot().find("cascade")
-stages = cascade.find("stages")
-kept = list(stages)
-if 0 < k < len(kept):
-    for st in kept[k:]:
-        stages.remove(st)
-    kept = kept[:k]
-    cascade.find("stageNum").text = str(k)
-    tree.write(path, xml_declaration=True, encoding="utf-8")
-weak = sum(int(st.find("maxWeakCount").text) for st in kept)
-print(json.dumps({"stages": len(kept), "weak_classifiers": weak}))
-PY
+cut_cascade "$OUT/cascade.xml" > "$WORK/cascade-cut.json"
 jq --slurpfile r "$WORK/run-detection.json" --slurpfile c "$WORK/cascade-cut.json" --arg slm "$SECOND_LOOK_MARGIN" \
   '.detection = $r[0].detection
    | if $slm == "unset" then . else .detection.second_look_margin = ($slm | tonumber) end
@@ -263,17 +294,10 @@ jq --slurpfile r "$WORK/run-detection.json" --slurpfile c "$WORK/cascade-cut.jso
    | .cascade.trained_weak_classifiers = .cascade.weak_classifiers | .cascade.stages = $c[0].stages
    | .cascade.weak_classifiers = $c[0].weak_classifiers' "$OUT/manifest.json" > "$WORK/manifest.json"
 mv "$WORK/manifest.json" "$OUT/manifest.json"
-# 7. the aligned view (VIEW=on): trained on the finished bundle's cascade boxes and written into its pca.yml,
-#    with session 21's command for the shipped one (docs/recognition.md "Session 21", "Session 23").
+# 7. the aligned view (VIEW=on; trained beside N3, above): its pca.yml (P5's with the view) and SVM.
 if [ "$VIEW" = on ]; then
-  /usr/bin/time -v -o "$WORK/view.time" "$ERS" eval stage2-view --models "$OUT" --write-bundle "$WORK/VIEW" \
-    --detections 2 --align-columns --width 64 --height 24 --components 30 --per-class 400 --seeds 1,2,3,4 \
-    --streams 10 --frames 60 --threads 2 > "$WORK/view.md" 2> "$WORK/view.log"
   cp "$WORK/VIEW/"{pca.yml,svm-stairs-view.yml} "$OUT/"
-  view_wall=$(grep 'Elapsed (wall clock)' "$WORK/view.time" | sed 's/.*): //' | secs)
-  printf '%-14s wall %7.1f s  user %7.1f s (step 7, after steps 1-4)\n' view "$view_wall" \
-    "$(grep 'User time' "$WORK/view.time" | awk '{print $NF}')" | tee -a "$timings"
-  jq --arg w "$view_wall" '.made_by += " Step 7 (VIEW=on, \($w) s wall): pca.yml stairs_view_* and svm-stairs-view.yml: ers eval stage2-view --models OUT --write-bundle DIR --detections 2 --align-columns --width 64 --height 24 --components 30 --per-class 400 --seeds 1,2,3,4 --streams 10 --frames 60 --threads 2; the detection block'"'"'s view_* / outline_* rule keys kept."' \
+  jq --arg args "${VIEW_ARGS[*]}" '.made_by += " Step 7 (VIEW=on, beside N3; in the steps'"'"' time): pca.yml stairs_view_* and svm-stairs-view.yml: ers eval stage2-view --models VB --write-bundle DIR \($args) --threads 2, VB = P5'"'"'s cascade (cut), pca.yml, svm-wall.yml, svm-stairs.yml and this detection block; the detection block'"'"'s view_* / outline_* rule keys kept."' \
     "$OUT/manifest.json" > "$WORK/manifest.json"
 else
   jq '.detection |= with_entries(select(.key | test("^(view|outline)_") | not))
