@@ -74,6 +74,10 @@ int run_eval_recognition(const std::vector<std::string>& args) {
                                           "bridged columns and the consensus fit and "
                                           "stage 2 on the re-centred square (\"jag_bridge\", "
                                           "\"jag_consensus\", \"recentred\"; session 23, slower)");
+    auto& stream =
+        opts.add_string("stream", "",
+                        "with --breakdown: only this stream, SCENARIO:SEED (e.g. stairs-ahead:3, the "
+                        "run `ers eval mission` makes with that seed; session 24)");
     if (int rc = opts.parse(args); rc >= 0) return rc;
     if (quick) {
         if (!opts.given("per-class")) per_class = 60;
@@ -104,6 +108,7 @@ int run_eval_recognition(const std::vector<std::string>& args) {
         bp.looks = looks;
         bp.probe_verifier = probe_verifier;
         bp.outline_records = outline_records;
+        bp.stream = stream;
         return cli::run_recognition_breakdown(bp);
     }
     namespace fs = std::filesystem;

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -193,6 +194,20 @@ int run_recognition_breakdown(const BreakdownParams& p) {
         s.scenario = i % 2 == 0 ? "open-floor" : "people-crossing";
         s.seed = base + 300u + static_cast<unsigned>(i);
         jobs.push_back(s);
+    }
+    if (!p.stream.empty()) {
+        // session 24: one named stream (e.g. a mission's run) in place of the held-out set
+        const auto colon = p.stream.rfind(':');
+        StreamBreakdown s;
+        s.scenario = p.stream.substr(0, colon);
+        s.seed = colon == std::string::npos ? 0 : std::strtoull(p.stream.c_str() + colon + 1, nullptr, 10);
+        for (int c = 0; c < 3; ++c)
+            if (s.scenario == scenarios[c]) s.category = classes[c];
+        if (colon == std::string::npos || !sim::load_scenario(s.scenario, s.seed)) {
+            std::cerr << "ers eval recognition: --stream wants SCENARIO:SEED, got '" << p.stream << "'\n";
+            return 2;
+        }
+        jobs.assign(1, s);
     }
     std::ofstream jsonl;
     if (!p.frames_jsonl.empty()) {

@@ -23,6 +23,9 @@ struct BreakdownParams {
     bool probe_verifier = false;   // --frames-jsonl: each box also gets "probe", its verifier margins under
                                    // other boxes and widen factors (see cmd_eval_recognition_breakdown.cpp)
     bool outline_records = false;  // --frames-jsonl: also "jag_bridge", "jag_consensus", "recentred" (rec25)
+    /// Session 24: "SCENARIO:SEED" scores that one stream instead of the held-out set (the scenario's seed
+    /// as `sim:SCENARIO,seed=SEED` and `ers eval mission` draw it; no none streams). "": the held-out set.
+    std::string stream;
 };
 
 /// Prints the markdown table; 0 on success, 2 when the bundle or the jsonl file cannot be opened.
