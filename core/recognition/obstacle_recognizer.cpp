@@ -80,6 +80,8 @@ Json RecognizerParams::to_json() const {
     if (outline_stairs > 0) o["outline_stairs"] = outline_stairs;
     if (outline_slope > 0) o["outline_slope"] = outline_slope;
     if (outline_stairs_floor > 0) o["outline_stairs_floor"] = outline_stairs_floor;
+    if (view_stairs_outline > 0) o["view_stairs_outline"] = view_stairs_outline;
+    if (outline_stairs_view > 0) o["outline_stairs_view"] = outline_stairs_view;
     if (outline_consensus) o["outline_consensus"] = true;
     if (!outline_search().is_default()) {
         o["outline_columns_share"] = outline_columns_share;
@@ -139,6 +141,8 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.outline_stairs = std::max(0.0, j.at("outline_stairs").as_number(p.outline_stairs));
     p.outline_slope = std::max(0.0, j.at("outline_slope").as_number(p.outline_slope));
     p.outline_stairs_floor = std::max(0.0, j.at("outline_stairs_floor").as_number(p.outline_stairs_floor));
+    p.view_stairs_outline = std::max(0.0, j.at("view_stairs_outline").as_number(p.view_stairs_outline));
+    p.outline_stairs_view = std::max(0.0, j.at("outline_stairs_view").as_number(p.outline_stairs_view));
     if (j.at("outline_consensus").is_bool()) p.outline_consensus = j.at("outline_consensus").as_bool();
     p.outline_columns_share =
         std::clamp(j.at("outline_columns_share").as_number(p.outline_columns_share), 0.01, 1.0);
@@ -800,6 +804,11 @@ ObstacleClass view_rule_class(ObstacleClass voted, double box_margin, double vie
     return weight * std::abs(view_margin) + side * box_margin > threshold ? view : voted;
 }
 
+ObstacleClass view_stairs_gate(ObstacleClass voted, ObstacleClass ruled, double cue, double min_cue) {
+    const bool to_stairs = voted == ObstacleClass::Slope && ruled == ObstacleClass::Stairs;
+    return to_stairs && min_cue > 0 && cue > 0 && cue < min_cue ? voted : ruled;
+}
+
 bool ObstacleRecognizer::has_view_rule() const {
     return impl_->params.view_weight > 0 && !impl_->view.empty();
 }
@@ -823,10 +832,12 @@ double ObstacleRecognizer::view_margin_of_rectangle(const cv::Mat& frame, const 
     return f.empty() ? 0.0 : static_cast<double>(impl_->view(f));
 }
 
-Recognition ObstacleRecognizer::with_view_margin(Recognition r, double margin) const {
+Recognition ObstacleRecognizer::with_view_margin(Recognition r, double margin, double cue) const {
     const RecognizerParams& p = impl_->params;
     r.view_margin = margin;
-    const ObstacleClass c = view_rule_class(r.cls, r.stairs_margin, margin, p.view_weight, p.view_threshold);
+    const ObstacleClass c = view_stairs_gate(
+        r.cls, view_rule_class(r.cls, r.stairs_margin, margin, p.view_weight, p.view_threshold), cue,
+        p.view_stairs_outline);
     r.view_overruled = c != r.cls;
     r.cls = c;
     r.climbable = is_climbable(c);
@@ -837,13 +848,15 @@ Recognition ObstacleRecognizer::apply_view_rule(const cv::Mat& frame, const cv::
                                                 Recognition r) const {
     if (!has_view_rule() || !r.detected || !is_climbable(r.cls)) return r;
     const RecognizerParams& p = impl_->params;
-    return with_view_margin(r, view_margin(frame, class_box, p.view_down, p.view_up, p.view_side));
+    const double cue =
+        p.view_stairs_outline > 0 ? outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side) : 0.0;
+    return with_view_margin(r, view_margin(frame, class_box, p.view_down, p.view_up, p.view_side), cue);
 }
 
 ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope,
-                                 double box_margin, double floor) {
+                                 double box_margin, double floor, double view_margin, double view_floor) {
     if (cls == ObstacleClass::Slope && to_stairs > 0 && cue >= to_stairs &&
-        (!(floor > 0) || box_margin >= -floor))
+        (!(floor > 0) || box_margin >= -floor) && (!(view_floor > 0) || view_margin > -view_floor))
         return ObstacleClass::Stairs;
     if (cls == ObstacleClass::Stairs && to_slope > 0 && cue > 0 && cue <= to_slope)
         return ObstacleClass::Slope;
@@ -877,7 +890,7 @@ Recognition ObstacleRecognizer::with_outline_cue(Recognition r, double cue) cons
     const RecognizerParams& p = impl_->params;
     r.outline = cue;
     const ObstacleClass c = outline_rule_class(r.cls, cue, p.outline_stairs, p.outline_slope, r.stairs_margin,
-                                               p.outline_stairs_floor);
+                                               p.outline_stairs_floor, r.view_margin, p.outline_stairs_view);
     r.outline_overruled = c != r.cls;
     r.cls = c;
     r.climbable = is_climbable(c);
@@ -907,9 +920,10 @@ Recognition ObstacleRecognizer::apply_rules(const cv::Mat& frame, const cv::Rect
     const cv::Rect region = view_region(class_box, frame.size(), p.view_down, p.view_up, p.view_side);
     if (region.area() <= 0) return with_outline_cue(with_view_margin(r, 0.0), 0.0);
     const cv::Rect rect = view_rectangle(frame, region, kOutlinePad, true);
-    r = with_view_margin(r, view_margin_of_rectangle(frame, rect));
+    const double cue = rect.area() > 0 ? side_jaggedness(frame, rect) : 0.0;  // the view's gate reads it too
+    r = with_view_margin(r, view_margin_of_rectangle(frame, rect), cue);
     if (!is_climbable(r.cls)) return r;
-    return with_outline_cue(r, rect.area() > 0 ? side_jaggedness(frame, rect) : 0.0);
+    return with_outline_cue(r, cue);
 }
 
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {

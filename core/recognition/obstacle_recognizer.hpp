@@ -181,6 +181,16 @@ struct RecognizerParams {
     /// those the ensemble calls slope with confidence (median m -1.1 against -0.5 / -1.0 on the 3-4 cm
     /// flights). 0: no such gate (manifest "outline_stairs_floor").
     double outline_stairs_floor = 0.0;
+    /// Session 24 (rec26): the two rules' slope -> stairs swaps each need the other cue not to say slope.
+    /// The view rule turns a slope vote into stairs only when the outline cue is not measured straight
+    /// (cue <= 0, not measurable, or cue >= view_stairs_outline): on seed 16 the wood ramp 900016107 lost
+    /// 24 frames to the view (v 0.85-1.64) with its sides measured straight (cue 0.09-0.20), where the
+    /// flights the view turns right measure 0.24-0.94 (seeds 1-4, 24). The outline rule turns a slope into
+    /// stairs only when the view margin v > -outline_stairs_view: most slope frames it loses on seeds 15,
+    /// 16, 24 have the view confidently slope (v -1.0 .. -2.3). 0: no such gate (manifest
+    /// "view_stairs_outline", "outline_stairs_view", absent in earlier bundles).
+    double view_stairs_outline = 0.0;
+    double outline_stairs_view = 0.0;
     /// Session 23 (rec25): the outline cue's view rectangle with its columns found by this search
     /// (ColumnSearch: share of the peak, gaps bridged as a fraction of the band's width) instead of
     /// obstacle_columns' own, which cuts a wood-on-wood flight's notched end off (60-80 px from the middle).
@@ -223,9 +233,10 @@ struct RecognizerParams {
     /// "verifier_frames_walls" when false),
     /// "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when view_weight > 0 (the
     /// three region keys also when an outline key is on), "outline_stairs" / "outline_slope" /
-    /// "outline_stairs_floor" when > 0, "outline_columns_share" / "outline_columns_bridge" when not the
-    /// default search, "outline_consensus" when true, "fallback_neighbors", "fallback_min_side_px",
-    /// "fallback_margin" and "fallback_wall_margin" when fallback_neighbors > 0
+    /// "outline_stairs_floor", "view_stairs_outline" and "outline_stairs_view" when > 0,
+    /// "outline_columns_share" / "outline_columns_bridge" when not the default search, "outline_consensus"
+    /// when true, "fallback_neighbors", "fallback_min_side_px", "fallback_margin" and "fallback_wall_margin"
+    /// when fallback_neighbors > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -238,13 +249,20 @@ struct RecognizerParams {
 ObstacleClass view_rule_class(ObstacleClass voted, double box_margin, double view_margin, double weight,
                               double threshold);
 
+/// Session 24 (rec26), the gate on the view rule's slope -> stairs (RecognizerParams::view_stairs_outline):
+/// `ruled` (view_rule_class's call on `voted`) unless it turned a slope vote into stairs while the outline
+/// cue is measurable (> 0) and below `min_cue` (> 0; 0: no gate); then `voted`.
+ObstacleClass view_stairs_gate(ObstacleClass voted, ObstacleClass ruled, double cue, double min_cue);
+
 /// Session 22 (rec22), the outline rule's decision (RecognizerParams::outline_stairs / outline_slope):
 /// `cls` (stairs or slope; any other class is returned as it is) against the side jaggedness `cue` (px; <= 0:
 /// not measurable): slope -> stairs when to_stairs > 0 and cue >= to_stairs, stairs -> slope when to_slope >
 /// 0 and 0 < cue <= to_slope, else cls. floor > 0: slope -> stairs only when box_margin (the class box's
-/// stage-2 mean, > 0 stairs) >= -floor.
+/// stage-2 mean, > 0 stairs) >= -floor. view_floor > 0 (session 24, RecognizerParams::outline_stairs_view):
+/// slope -> stairs only when view_margin (the view rule's, > 0 stairs; 0: not asked) > -view_floor.
 ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope,
-                                 double box_margin = 0.0, double floor = 0.0);
+                                 double box_margin = 0.0, double floor = 0.0, double view_margin = 0.0,
+                                 double view_floor = 0.0);
 
 /// The camera's view of the floor for one frame: what the robot knows from its head's attitude estimate
 /// (gyro) and mounting (see fusion::camera_pose). Only the pose's height (position.z), pitch and roll are
@@ -464,7 +482,8 @@ class ObstacleRecognizer {
     // The decision rules' parts: the view's margin on a rectangle already found, and a rule's call on `r`
     // given its margin / cue; apply_rules is recognize()'s view rule then outline rule, one band search.
     double view_margin_of_rectangle(const cv::Mat& frame, const cv::Rect& rectangle) const;
-    Recognition with_view_margin(Recognition r, double margin) const;
+    // cue: the outline cue of the same rectangle, for view_stairs_outline (0: not measured)
+    Recognition with_view_margin(Recognition r, double margin, double cue = 0.0) const;
     Recognition with_outline_cue(Recognition r, double cue) const;
     Recognition apply_rules(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
     /// The detection the verifier scored highest when it accepted none (box empty: no detection).
