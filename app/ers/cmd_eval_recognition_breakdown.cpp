@@ -11,7 +11,9 @@
 //   false_alarm an obstacle-free frame given a class
 //   held        an obstacle frame whose box the stream's evidence held back (evidence_start_margin)
 // --frames-jsonl F writes one line per frame with every detection (box, neighbours, overlap, verifier
-// margin, class of classify()), so other verifier thresholds can be replayed offline.
+// margin, class of classify()), so other verifier thresholds can be replayed offline; session 24: also the
+// movers in view ("movers": people's boxes from the simulator's truth) and the head's attitude estimate
+// ("pose": roll, pitch, yaw), to tell a false alarm on a person from one on the horizon or a shadow.
 #include "cmd_eval_recognition_breakdown.hpp"
 
 #include <algorithm>
@@ -472,6 +474,17 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         line["oracle_object_margin"] = oracle_margin;
                     }
                     if (view_record.size() > 0) line["view"] = view_record;
+                    if (!frame.truth.objects.empty()) {
+                        // session 24 (rec28): the movers in view (people, balls, carts), to tell which
+                        // false alarms sit on a person: [x, y, w, h, distance m, visible fraction]
+                        Json movers = Json::array();
+                        for (const auto& o : frame.truth.objects)
+                            movers.push_back(Json::array({o.bbox[0], o.bbox[1], o.bbox[2], o.bbox[3],
+                                                          o.distance_m, o.visible_fraction}));
+                        line["movers"] = movers;
+                    }
+                    // rec28: the head's attitude estimate the gate uses (radians), for the egomotion
+                    line["pose"] = Json::array({view.pose.roll, view.pose.pitch, view.pose.yaw});
                     lines << line.dump() << "\n";
                 }
             }
