@@ -246,6 +246,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             // rec24: the verifier's margins over the last frames (manifest verifier_frames), as the stream
             // call keeps them
             recognition::VerifierWindow window;
+            recognition::LateralDrift drift_window;  // rec28 (manifest drift_frames)
             for (int f = 0; f < p.frames; ++f) {
                 auto frame = robot.next_frame();
                 const recognition::CameraView view = views.at(frame.truth.t);
@@ -388,6 +389,32 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         }
                     }
                 }
+                double drift = 0.0;
+                if (const int n = rec->params().drift_frames; n > 0 && rec->has_verifier()) {
+                    // rec28: the best box's sideways drift over the last frames (manifest drift_frames), as
+                    // the stream call keeps it: the same best box as the verifier window's
+                    const cv::Rect image(0, 0, grey.cols, grey.rows);
+                    cv::Rect best;
+                    double best_m = 0.0;
+                    if (chosen >= 0) {
+                        best = found[static_cast<std::size_t>(chosen)].box & image;
+                    } else {
+                        for (std::size_t q = 0; q < found.size(); ++q) {
+                            const cv::Rect bq = found[q].box & image;
+                            if (bq.area() <= 0 || found[q].fallback) continue;  // as recognize()
+                            if (best.area() <= 0 || margins[q] > best_m) best = bq, best_m = margins[q];
+                        }
+                    }
+                    drift_window.add(best, n);
+                    if (chosen >= 0 && !held && recognition::is_climbable(cls)) {
+                        drift = drift_window.drift_px(best);
+                        const double sure = rec->params().verifier_frames > 0 ? window_margin : chosen_margin;
+                        if (std::abs(drift) > rec->params().drift_px && sure <= rec->params().drift_margin) {
+                            cls = ObstacleClass::None;
+                            held = true;
+                        }
+                    }
+                }
                 if (const int n = rec->params().evidence_frames; n > 1) {
                     const double start = rec->params().evidence_start_margin;
                     if (chosen >= 0 && !held) {
@@ -466,6 +493,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     if (rec->params().evidence_frames > 1 || rec->params().verifier_frames > 0)
                         line["frame_class"] = recognition::to_string(frame_cls);
                     if (rec->params().verifier_frames > 0) line["window_margin"] = window_margin;
+                    if (rec->params().drift_frames > 0 && std::isfinite(drift)) line["drift_px"] = drift;
                     line["cause"] = kCauseNames[cause];
                     line["chosen"] = chosen;
                     line["boxes"] = boxes;

@@ -1,6 +1,7 @@
 #include "recognition/obstacle_evidence.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "recognition/training_samples.hpp"
@@ -46,6 +47,28 @@ double VerifierWindow::mean_margin(const cv::Rect& box) const {
     for (const Frame& f : frames_)
         if (f.box.area() > 0 && box_iou(f.box, box) >= ObstacleEvidence::kMinIou) sum += f.margin;
     return sum / static_cast<double>(frames_.size());
+}
+
+void LateralDrift::add(const cv::Rect& box, int frames) {
+    frames_.push_back(box);
+    while (static_cast<int>(frames_.size()) > std::max(frames, 1)) frames_.pop_front();
+}
+
+double LateralDrift::drift_px(const cv::Rect& box) const {
+    double n = 0, st = 0, sx = 0, stt = 0, stx = 0;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+        const cv::Rect& f = frames_[i];
+        if (f.area() <= 0 || box_iou(f, box) < ObstacleEvidence::kMinIou) continue;
+        const double t = static_cast<double>(i), x = f.x + 0.5 * f.width;
+        n += 1;
+        st += t;
+        sx += x;
+        stt += t * t;
+        stx += t * x;
+    }
+    const double var = stt - st * st / std::max(n, 1.0);
+    if (n < kMinBoxes || !(var > 0)) return std::numeric_limits<double>::quiet_NaN();
+    return (stx - st * sx / n) / var;
 }
 
 }  // namespace ers::recognition

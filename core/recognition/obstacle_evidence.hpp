@@ -74,6 +74,28 @@ class VerifierWindow {
     std::deque<Frame> frames_;  // oldest first
 };
 
+/// Session 24 (rec28, issue 4): how fast a box moves sideways over a stream's last frames. The obstacle-free
+/// streams' false alarms that the verifier accepts frame after frame are mostly people's long shadows and
+/// legs and the horizon behind them, which cross the view with the people; a wall, a flight or a ramp the
+/// robot walks up stays where it is (the camera's sway moves it back and forth, not one way). Each frame's
+/// best box (the verifier window's) is kept; the drift of a box is the least-squares slope of the centre
+/// column of the kept boxes that overlap it against their frame index. Causal: earlier frames and this one.
+class LateralDrift {
+  public:
+    /// Fewest overlapping boxes the slope is fitted to; with fewer, drift_px() is NaN.
+    static constexpr int kMinBoxes = 4;
+    /// One frame: `box` (frame pixels; empty when the frame had none); only the last `frames` are kept.
+    void add(const cv::Rect& box, int frames);
+    /// The centre column's slope, frame pixels per frame (signed), over the kept boxes that overlap `box`
+    /// by IoU >= ObstacleEvidence::kMinIou; NaN when fewer than kMinBoxes do.
+    double drift_px(const cv::Rect& box) const;
+    int size() const { return static_cast<int>(frames_.size()); }
+    void reset() { frames_.clear(); }
+
+  private:
+    std::deque<cv::Rect> frames_;  // oldest first; empty rects for frames without a box
+};
+
 /// Intersection over union of two boxes (0 when either is empty).
 double box_iou(const cv::Rect& a, const cv::Rect& b);
 /// The share of the smaller box that lies in both (0 when either is empty): a detection "covers" the truth

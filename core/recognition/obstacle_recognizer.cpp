@@ -68,6 +68,11 @@ Json RecognizerParams::to_json() const {
         o["verifier_frames_margin"] = verifier_frames_margin;
         if (!verifier_frames_walls) o["verifier_frames_walls"] = false;
     }
+    if (drift_frames > 0) {
+        o["drift_frames"] = drift_frames;
+        o["drift_px"] = drift_px;
+        o["drift_margin"] = drift_margin;
+    }
     if (view_weight > 0) {
         o["view_weight"] = view_weight;
         o["view_threshold"] = view_threshold;
@@ -131,6 +136,9 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.verifier_frames_margin = j.at("verifier_frames_margin").as_number(p.verifier_frames_margin);
     if (j.at("verifier_frames_walls").is_bool())
         p.verifier_frames_walls = j.at("verifier_frames_walls").as_bool();
+    p.drift_frames = std::max(0, static_cast<int>(j.at("drift_frames").as_number(p.drift_frames)));
+    p.drift_px = j.at("drift_px").as_number(p.drift_px);
+    p.drift_margin = j.at("drift_margin").as_number(p.drift_margin);
     p.view_weight = std::max(0.0, j.at("view_weight").as_number(p.view_weight));
     p.view_threshold = j.at("view_threshold").as_number(p.view_threshold);
     p.view_down = std::clamp(j.at("view_down").as_number(p.view_down), 0.0, 2.0);
@@ -997,15 +1005,30 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
     stream.since_full = r.searched_around ? stream.since_full + 1 : 0;
     stream.has_roi = r.detected;
     stream.roi = r.roi;
+    const cv::Rect best_box = r.detected ? r.roi : rejected.box;  // the frame's best box (the windows')
     if (p.verifier_frames > 0 && has_verifier()) {
         // rec24: the frame's best box joins the window, a rejected one with its (negative) margin too
-        stream.verifier.add(r.detected ? r.roi : rejected.box, r.detected ? r.object_margin : rejected.margin,
-                            p.verifier_frames);
+        stream.verifier.add(best_box, r.detected ? r.object_margin : rejected.margin, p.verifier_frames);
         if (r.detected) {
             r.window_margin = stream.verifier.mean_margin(r.roi);
             if (!(r.window_margin > p.verifier_frames_margin) &&
                 (p.verifier_frames_walls || r.cls != ObstacleClass::Wall)) {
                 r.held = true;  // the verifier over the last frames is not sure of this patch
+                r.detected = false;
+                r.roi = cv::Rect();
+                r.cls = ObstacleClass::None;
+                r.climbable = false;
+            }
+        }
+    }
+    if (p.drift_frames > 0 && has_verifier()) {
+        // rec28: a climbable call on a box that crosses the view, the verifier unsure of it, is held
+        stream.drift.add(best_box, p.drift_frames);  // the held frames' boxes too
+        if (r.detected && is_climbable(r.cls)) {
+            const double drift = stream.drift.drift_px(r.roi);
+            const double sure = p.verifier_frames > 0 ? r.window_margin : r.object_margin;
+            if (std::abs(drift) > p.drift_px && sure <= p.drift_margin) {
+                r.held = true;
                 r.detected = false;
                 r.roi = cv::Rect();
                 r.cls = ObstacleClass::None;

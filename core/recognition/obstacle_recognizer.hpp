@@ -148,6 +148,18 @@ struct RecognizerParams {
     /// 900022004), where the false alarms the window holds are nearly all called slope / stairs; a missed
     /// wall is the robot's dangerous miss (manifest "verifier_frames_walls", default true as rec24's).
     bool verifier_frames_walls = true;
+    /// Session 24 (rec28), used only by the stream calls: a frame called stairs or slope is held (None,
+    /// `held`) when its box moved sideways faster than drift_px frame pixels per frame over the stream's
+    /// last drift_frames frames (LateralDrift, obstacle_evidence.hpp: the least-squares slope of the centre
+    /// column of the overlapping best boxes, at least 4 of them) and the verifier is not sure of it: the
+    /// verifier window's mean margin (verifier_frames; else the frame's own margin) is at most
+    /// drift_margin. People's shadows and legs and the horizon behind them cross the view; an obstacle the
+    /// robot walks up to does not. A frame called wall is never held (a missed wall is the dangerous miss).
+    /// The drift is not corrected for the robot's own turning (the camera view carries no yaw). 0: off
+    /// (manifest "drift_frames" / "drift_px" / "drift_margin", absent in earlier bundles; needs a verifier).
+    int drift_frames = 0;
+    double drift_px = 1.0;
+    double drift_margin = 0.5;
     /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
     /// svm-stairs-view.yml, kept out of stage 2's mean by this key in its manifest). The four members, all
     /// on the same 50 x 50 view, are confidently wrong together on wood ramps (planks across) and low
@@ -305,6 +317,7 @@ struct RecognizerStream {
     int since_full = 0;  // frames since the last whole-frame search
     ObstacleEvidence evidence;
     VerifierWindow verifier;  // the last frames' best boxes and verifier margins (verifier_frames)
+    LateralDrift drift;       // the last frames' best boxes (drift_frames)
     void reset() { *this = RecognizerStream{}; }
 };
 
