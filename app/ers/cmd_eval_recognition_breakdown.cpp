@@ -11,7 +11,9 @@
 //   false_alarm an obstacle-free frame given a class
 //   held        an obstacle frame whose box the stream's evidence held back (evidence_start_margin)
 // --frames-jsonl F writes one line per frame with every detection (box, neighbours, overlap, verifier
-// margin, class of classify()), so other verifier thresholds can be replayed offline.
+// margin, class of classify()), so other verifier thresholds can be replayed offline; session 24: also the
+// movers in view ("movers": people's boxes from the simulator's truth) and the head's attitude estimate
+// ("pose": roll, pitch, yaw), to tell a false alarm on a person from one on the horizon or a shadow.
 #include "cmd_eval_recognition_breakdown.hpp"
 
 #include <algorithm>
@@ -259,6 +261,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             // rec24: the verifier's margins over the last frames (manifest verifier_frames), as the stream
             // call keeps them
             recognition::VerifierWindow window;
+            recognition::LateralDrift drift_window;  // rec28 (manifest drift_frames)
             for (int f = 0; f < p.frames; ++f) {
                 auto frame = robot.next_frame();
                 const recognition::CameraView view = views.at(frame.truth.t);
@@ -401,6 +404,32 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         }
                     }
                 }
+                double drift = 0.0;
+                if (const int n = rec->params().drift_frames; n > 0 && rec->has_verifier()) {
+                    // rec28: the best box's sideways drift over the last frames (manifest drift_frames), as
+                    // the stream call keeps it: the same best box as the verifier window's
+                    const cv::Rect image(0, 0, grey.cols, grey.rows);
+                    cv::Rect best;
+                    double best_m = 0.0;
+                    if (chosen >= 0) {
+                        best = found[static_cast<std::size_t>(chosen)].box & image;
+                    } else {
+                        for (std::size_t q = 0; q < found.size(); ++q) {
+                            const cv::Rect bq = found[q].box & image;
+                            if (bq.area() <= 0 || found[q].fallback) continue;  // as recognize()
+                            if (best.area() <= 0 || margins[q] > best_m) best = bq, best_m = margins[q];
+                        }
+                    }
+                    drift_window.add(best, n);
+                    if (chosen >= 0 && !held && recognition::is_climbable(cls)) {
+                        drift = drift_window.drift_px(best);
+                        const double sure = rec->params().verifier_frames > 0 ? window_margin : chosen_margin;
+                        if (std::abs(drift) > rec->params().drift_px && sure <= rec->params().drift_margin) {
+                            cls = ObstacleClass::None;
+                            held = true;
+                        }
+                    }
+                }
                 if (const int n = rec->params().evidence_frames; n > 1) {
                     const double start = rec->params().evidence_start_margin;
                     if (chosen >= 0 && !held) {
@@ -479,6 +508,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     if (rec->params().evidence_frames > 1 || rec->params().verifier_frames > 0)
                         line["frame_class"] = recognition::to_string(frame_cls);
                     if (rec->params().verifier_frames > 0) line["window_margin"] = window_margin;
+                    if (rec->params().drift_frames > 0 && std::isfinite(drift)) line["drift_px"] = drift;
                     line["cause"] = kCauseNames[cause];
                     line["chosen"] = chosen;
                     line["boxes"] = boxes;
@@ -487,6 +517,17 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         line["oracle_object_margin"] = oracle_margin;
                     }
                     if (view_record.size() > 0) line["view"] = view_record;
+                    if (!frame.truth.objects.empty()) {
+                        // session 24 (rec28): the movers in view (people, balls, carts), to tell which
+                        // false alarms sit on a person: [x, y, w, h, distance m, visible fraction]
+                        Json movers = Json::array();
+                        for (const auto& o : frame.truth.objects)
+                            movers.push_back(Json::array({o.bbox[0], o.bbox[1], o.bbox[2], o.bbox[3],
+                                                          o.distance_m, o.visible_fraction}));
+                        line["movers"] = movers;
+                    }
+                    // rec28: the head's attitude estimate the gate uses (radians), for the egomotion
+                    line["pose"] = Json::array({view.pose.roll, view.pose.pitch, view.pose.yaw});
                     lines << line.dump() << "\n";
                 }
             }
