@@ -16,7 +16,9 @@
 # and the view / side-outline rules after the mean (manifest detection view_* / outline_*). VIEW=on trains
 # the view as the shipped one's was (ers eval stage2-view, step 7) and keeps RUN_DETECTION's rule keys;
 # VIEW=off drops the rule keys, so the recipe's bundle decides as the shipped one did before session 23.
-# Session 24: step 7 runs beside N3 on P5's files and skips the command's held-out scoring (the same files).
+# Session 24: step 7 runs beside N3 on P5's files and skips the command's held-out scoring (the same files),
+# and the cascade trainer's stump search is twice as fast (the same cascade): the whole recipe with the view
+# took 8 min 15 s idle, so VIEW=on is the default.
 #
 #   scripts/train-default-bundle.sh OUT_DIR
 #
@@ -38,7 +40,7 @@ WORK=${WORK:-$OUT.work}
 TRAIN_DETECTION=${TRAIN_DETECTION:-resources/models/obstacles/training-detection.json}
 RUN_DETECTION=${RUN_DETECTION:-resources/models/obstacles/manifest.json}
 MODE=${MODE:-parallel}
-VIEW=${VIEW:-off}
+VIEW=${VIEW:-on}
 case "$VIEW" in on | off) ;; *) echo "VIEW must be on or off, not '$VIEW'" >&2; exit 2 ;; esac
 [ -x "$ERS" ] || { echo "no ers binary at $ERS (set ERS=...)" >&2; exit 2; }
 # the manifest's JSON, the timings, the cascade cut, each step's figures, stopping the prerender job
