@@ -1,8 +1,8 @@
 // Session 24 (rec26): the gates on the two rules' slope -> stairs swaps. With manifest "detection"
 // "view_stairs_outline" G the view rule turns a slope vote into stairs only when the outline cue is not
 // measured straight (not measurable, or >= G); with "outline_stairs_view" V the outline rule turns a slope
-// into stairs only when the view margin is above -V. Without the keys the shipped bundle decides as before
-// (tests ShippedRules, OutlineRule.*, ViewRule.*).
+// into stairs only when the view margin is above -V. Without the keys a bundle decides as before (tests
+// OutlineRule.*, ViewRule.*); the shipped bundle has them since session 24.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -57,10 +57,11 @@ TEST(RuleGates, TheKeysRoundTripAndAbsentAreOff) {
     EXPECT_EQ(q.outline_stairs_view, 1.75);
     j["view_stairs_outline"] = -1.0;
     EXPECT_EQ(RecognizerParams::from_json(j).view_stairs_outline, 0.0);
+    // Session 24 (lead): the shipped bundle carries the gates (docs/recognition.md "Session 24 (lead)").
     auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
     if (!shipped) GTEST_SKIP();
-    EXPECT_EQ(shipped->params().view_stairs_outline, 0.0);
-    EXPECT_EQ(shipped->params().outline_stairs_view, 0.0);
+    EXPECT_EQ(shipped->params().view_stairs_outline, 0.2);
+    EXPECT_EQ(shipped->params().outline_stairs_view, 1.75);
 }
 
 // The shipped bundle, rules and view decider included, with `edit` applied to its manifest's "detection".
@@ -87,7 +88,13 @@ fs::path shipped_with(const std::string& name, const std::function<void(Json&)>&
 // decides as the gates on the rule-free ensemble's call say, and every frame that changes against the shipped
 // bundle is a stairs the gates give back to slope.
 TEST(RuleGates, OnSeed16sRampsTheGatedRulesGiveStairsBackToSlope) {
-    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    // "shipped": the shipped bundle with its gates off (0), as it decided before they shipped.
+    const fs::path ungated_dir = shipped_with("ers_test_rule_gates_ungated", [](Json& d) {
+        d["view_stairs_outline"] = 0.0;
+        d["outline_stairs_view"] = 0.0;
+    });
+    ASSERT_FALSE(ungated_dir.empty());
+    auto shipped = ObstacleRecognizer::load(ungated_dir.string());
     if (!shipped) GTEST_SKIP() << shipped.error().what();
     ASSERT_TRUE(shipped->has_view_rule() && shipped->has_outline_rule());
     const fs::path base_dir = testing::rule_free_bundle_copy("ers_test_rule_gates_base");
@@ -134,6 +141,7 @@ TEST(RuleGates, OnSeed16sRampsTheGatedRulesGiveStairsBackToSlope) {
     RecordProperty("view_gated", view_gated);
     RecordProperty("outline_gated", outline_gated);
     fs::remove_all(dir);
+    fs::remove_all(ungated_dir);
     fs::remove_all(base_dir);
 }
 
