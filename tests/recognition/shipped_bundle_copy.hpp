@@ -38,11 +38,11 @@ inline void drop_detection_keys(Json& manifest, const std::function<bool(const s
     manifest["detection"] = detection;
 }
 
-/// A fresh temp directory `name` linking every shipped file but manifest.json, svm-stairs-view.yml and the
-/// `own` ones (the test writes those), with the shipped manifest less its decision-rule keys after `edit`.
-/// Empty: the shipped manifest did not parse.
-inline std::filesystem::path shipped_bundle_copy(const std::string& name, const std::set<std::string>& own,
-                                                 const std::function<void(Json&)>& edit) {
+/// A fresh temp directory `name` linking the shipped files `link` accepts (manifest.json never: the copy
+/// writes its own), with the shipped manifest after `edit`. Empty: the shipped manifest did not parse.
+inline std::filesystem::path shipped_variant(const std::string& name,
+                                             const std::function<bool(const std::string&)>& link,
+                                             const std::function<void(Json&)>& edit) {
     namespace fs = std::filesystem;
     const fs::path src = resource_path("models/obstacles");
     const fs::path dir = fs::temp_directory_path() / name;
@@ -50,7 +50,7 @@ inline std::filesystem::path shipped_bundle_copy(const std::string& name, const 
     fs::create_directories(dir);
     for (const auto& e : fs::directory_iterator(src)) {
         const std::string file = e.path().filename().string();
-        if (file != "manifest.json" && file != bundle_file::kSvmStairsView && !own.count(file))
+        if (file != "manifest.json" && link(file))
             fs::create_symlink(fs::absolute(e.path()), dir / e.path().filename());
     }
     std::ifstream in(src / "manifest.json");
@@ -58,10 +58,23 @@ inline std::filesystem::path shipped_bundle_copy(const std::string& name, const 
     text << in.rdbuf();
     auto manifest = Json::parse(text.str());
     if (!manifest) return {};
-    drop_detection_keys(*manifest, is_decision_rule_key);
     edit(*manifest);
     std::ofstream(dir / "manifest.json") << manifest->dump();
     return dir;
+}
+
+/// A fresh temp directory `name` linking every shipped file but manifest.json, svm-stairs-view.yml and the
+/// `own` ones (the test writes those), with the shipped manifest less its decision-rule keys after `edit`.
+/// Empty: the shipped manifest did not parse.
+inline std::filesystem::path shipped_bundle_copy(const std::string& name, const std::set<std::string>& own,
+                                                 const std::function<void(Json&)>& edit) {
+    return shipped_variant(
+        name,
+        [&](const std::string& file) { return file != bundle_file::kSvmStairsView && !own.count(file); },
+        [&](Json& manifest) {
+            drop_detection_keys(manifest, is_decision_rule_key);
+            edit(manifest);
+        });
 }
 
 /// The shipped bundle without its decision rules, as above with nothing of the test's own.

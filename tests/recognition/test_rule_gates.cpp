@@ -6,9 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include "common/resources.hpp"
 #include "recognition/obstacle_recognizer.hpp"
@@ -66,21 +64,8 @@ TEST(RuleGates, TheKeysRoundTripAndAbsentAreOff) {
 
 // The shipped bundle, rules and view decider included, with `edit` applied to its manifest's "detection".
 fs::path shipped_with(const std::string& name, const std::function<void(Json&)>& edit) {
-    const fs::path src = resource_path("models/obstacles");
-    const fs::path dir = fs::temp_directory_path() / name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    for (const auto& e : fs::directory_iterator(src))
-        if (e.path().filename() != "manifest.json")
-            fs::create_symlink(fs::absolute(e.path()), dir / e.path().filename());
-    std::ifstream in(src / "manifest.json");
-    std::stringstream text;
-    text << in.rdbuf();
-    auto manifest = Json::parse(text.str());
-    if (!manifest) return {};
-    edit((*manifest)["detection"]);
-    std::ofstream(dir / "manifest.json") << manifest->dump();
-    return dir;
+    return testing::shipped_variant(
+        name, [](const std::string&) { return true; }, [&](Json& manifest) { edit(manifest["detection"]); });
 }
 
 // Seed 16's wood ramp 900016107 (the view called 24 of its 60 frames stairs, its sides measured straight) and
