@@ -378,22 +378,23 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 }
                 ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
                 const ObstacleClass frame_cls = cls;
+                // The frame's best box and its margin: the accepted one, else the rejected one scored
+                // highest (what the verifier window and the drift rule keep, as recognize() does).
+                const auto best_box = [&]() {
+                    const cv::Rect image(0, 0, grey.cols, grey.rows);
+                    std::pair<cv::Rect, double> best{cv::Rect(), 0.0};
+                    if (chosen >= 0)
+                        return std::pair{found[static_cast<std::size_t>(chosen)].box & image, chosen_margin};
+                    for (std::size_t q = 0; q < found.size(); ++q) {
+                        const cv::Rect bq = found[q].box & image;
+                        if (bq.area() <= 0 || found[q].fallback) continue;  // as recognize()
+                        if (best.first.area() <= 0 || margins[q] > best.second) best = {bq, margins[q]};
+                    }
+                    return best;
+                };
                 double window_margin = 0.0;
                 if (const int n = rec->params().verifier_frames; n > 0 && rec->has_verifier()) {
-                    // the frame's best box: the accepted one, else the rejected one scored highest
-                    const cv::Rect image(0, 0, grey.cols, grey.rows);
-                    cv::Rect best;
-                    double best_m = 0.0;
-                    if (chosen >= 0) {
-                        best = found[static_cast<std::size_t>(chosen)].box & image;
-                        best_m = chosen_margin;
-                    } else {
-                        for (std::size_t q = 0; q < found.size(); ++q) {
-                            const cv::Rect bq = found[q].box & image;
-                            if (bq.area() <= 0 || found[q].fallback) continue;  // as recognize()
-                            if (best.area() <= 0 || margins[q] > best_m) best = bq, best_m = margins[q];
-                        }
-                    }
+                    const auto [best, best_m] = best_box();
                     window.add(best, best_m, n);
                     if (chosen >= 0) {
                         window_margin = window.mean_margin(best);
@@ -408,18 +409,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 if (const int n = rec->params().drift_frames; n > 0 && rec->has_verifier()) {
                     // rec28: the best box's sideways drift over the last frames (manifest drift_frames), as
                     // the stream call keeps it: the same best box as the verifier window's
-                    const cv::Rect image(0, 0, grey.cols, grey.rows);
-                    cv::Rect best;
-                    double best_m = 0.0;
-                    if (chosen >= 0) {
-                        best = found[static_cast<std::size_t>(chosen)].box & image;
-                    } else {
-                        for (std::size_t q = 0; q < found.size(); ++q) {
-                            const cv::Rect bq = found[q].box & image;
-                            if (bq.area() <= 0 || found[q].fallback) continue;  // as recognize()
-                            if (best.area() <= 0 || margins[q] > best_m) best = bq, best_m = margins[q];
-                        }
-                    }
+                    const cv::Rect best = best_box().first;
                     drift_window.add(best, n);
                     if (chosen >= 0 && !held && recognition::is_climbable(cls)) {
                         drift = drift_window.drift_px(best);
