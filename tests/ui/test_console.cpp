@@ -200,6 +200,27 @@ class ConsoleTest : public QObject {
         QCOMPARE(panel.className(), QString("wall"));
     }
 
+    void roiLabelNamesTheClimbInForce() {
+        // The camera box on the landing's far wall stays "wall" (what the camera sees), and says what is
+        // climbed, so a red plate alone does not read as an alarm while the robot is on the flight.
+        pipeline::FrameResult r;
+        r.verdict.cls = fusion::ObstacleClass::Wall;
+        r.verdict.distance.valid = true;
+        r.verdict.distance.distance_m = 1.25;
+        QCOMPARE(roi_label(r, true), QString("wall 1.25 m"));
+        QCOMPARE(roi_label(r, false), QString("wall"));
+        r.command.action = fusion::Action::ClimbStairs;
+        QCOMPARE(roi_label(r, true), QString("wall 1.25 m, climbing stairs"));
+        r.verdict.cls = fusion::ObstacleClass::Stairs;  // the camera sees the flight climbed: nothing to add
+        QCOMPARE(roi_label(r, true), QString("stairs 1.25 m"));
+        r.verdict.cls = fusion::ObstacleClass::Wall;
+        r.command.manual = true;  // the operator drives: no claim about a climb
+        QCOMPARE(roi_label(r, true), QString("wall 1.25 m"));
+        r.command = fusion::Command{};
+        r.command.action = fusion::Action::ClimbSlope;
+        r.recognition.age_frames = 4;
+        QCOMPARE(roi_label(r, false), QString("wall (4 frames old), climbing slope"));
+    }
     void ptyLinkShowsTelemetry() {
         Console c(tmp_.filePath("link.ini"));
         QVERIFY(c.session.openScenario("open-floor", 1, /*connect_robot=*/true));

@@ -7,7 +7,8 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
-#include "tracking_panel.h"  // mover_text
+#include "recognition_panel.h"  // climb_in_force
+#include "tracking_panel.h"     // mover_text
 
 namespace ers::ui {
 
@@ -20,6 +21,20 @@ QString class_text(const pipeline::FrameResult& r) {
     return QString::fromLatin1(fusion::to_string(cls));
 }
 }  // namespace
+
+QString roi_label(const pipeline::FrameResult& r, bool with_distance) {
+    QString label = class_text(r);
+    if (with_distance && r.verdict.distance.valid)
+        label += QStringLiteral(" %1 m").arg(r.verdict.distance.distance_m, 0, 'f', 2);
+    // The recogniser's own thread may lag: say so when its ROI is from a visibly older frame.
+    if (r.recognition.age_frames >= 3)
+        label += QStringLiteral(" (%1 frames old)").arg(r.recognition.age_frames);
+    const auto climbed = climb_in_force(r.command);
+    const auto seen = r.verdict.cls != fusion::ObstacleClass::None ? r.verdict.cls : r.recognition.cls;
+    if (climbed != fusion::ObstacleClass::None && climbed != seen && !r.verdict.forced)
+        label += QObject::tr(", climbing %1").arg(QString::fromLatin1(fusion::to_string(climbed)));
+    return label;
+}
 
 QColor object_colour(int index) {
     static const QColor palette[] = {QColor(255, 80, 60),  QColor(255, 200, 40), QColor(80, 220, 120),
@@ -145,12 +160,7 @@ void CameraView::drawOverlays(QPainter& p, const QRectF& keep_clear) const {
         p.setPen(QPen(c, 2.0 * s));
         p.setBrush(Qt::NoBrush);
         p.drawRect(roi);
-        QString label = class_text(r);
-        if (options_.distance && r.verdict.distance.valid)
-            label += QStringLiteral(" %1 m").arg(r.verdict.distance.distance_m, 0, 'f', 2);
-        // The recogniser's own thread may lag: say so when its ROI is from a visibly older frame.
-        if (r.recognition.age_frames >= 3)
-            label += QStringLiteral(" (%1 frames old)").arg(r.recognition.age_frames);
+        const QString label = roi_label(r, options_.distance);
         const QFontMetricsF fm(p.font());
         const QRectF box = place(QRectF(roi.left(), std::max(0.0, roi.top() - fm.height() - 2),
                                         fm.horizontalAdvance(label) + 6, fm.height() + 2));

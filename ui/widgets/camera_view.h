@@ -71,6 +71,12 @@ class CameraView : public QWidget {
     bool painted_ = true;
 };
 
+/// The text on the obstacle ROI's plate: what the camera sees ("wall"), the fused distance when asked, the
+/// recogniser's lag, and, while a climb is in force and the camera sees something else, what is climbed
+/// ("wall 1.25 m, climbing stairs": on the flight the camera looks at the landing's far wall, and a red
+/// "wall" alone reads as an alarm).
+QString roi_label(const pipeline::FrameResult& r, bool with_distance);
+
 /// The colour of object `index` (and of its flow vectors); background vectors use a grey-blue.
 QColor object_colour(int index);
 

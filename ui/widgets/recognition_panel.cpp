@@ -156,12 +156,16 @@ void RecognitionPanel::setAvailable(bool available, const QString& why) {
     unavailable_->setText(tr("Recognition unavailable: %1").arg(why));
 }
 
+fusion::ObstacleClass climb_in_force(const fusion::Command& c) {
+    return c.manual                                  ? fusion::ObstacleClass::None
+           : c.action == fusion::Action::ClimbStairs ? fusion::ObstacleClass::Stairs
+           : c.action == fusion::Action::ClimbSlope  ? fusion::ObstacleClass::Slope
+                                                     : fusion::ObstacleClass::None;
+}
+
 fusion::Verdict shown_verdict(const pipeline::FrameResult& r, QString* note) {
     const fusion::Command& c = r.command;
-    const auto climbed = c.manual                                  ? fusion::ObstacleClass::None
-                         : c.action == fusion::Action::ClimbStairs ? fusion::ObstacleClass::Stairs
-                         : c.action == fusion::Action::ClimbSlope  ? fusion::ObstacleClass::Slope
-                                                                   : fusion::ObstacleClass::None;
+    const auto climbed = climb_in_force(c);
     fusion::Verdict v = r.verdict;
     QString n = v.forced ? QObject::tr(" (forced)") : v.remembered ? QObject::tr(" (remembered)") : QString();
     if (climbed != fusion::ObstacleClass::None && !v.forced) {

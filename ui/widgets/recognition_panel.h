@@ -65,6 +65,9 @@ QString geometry_text(const fusion::Verdict& v);
 /// wall reads "wall"): the class is the one climbed, with the geometry sent, and the note says "(climbing)"
 /// or "(climbing; camera sees wall)".
 fusion::Verdict shown_verdict(const pipeline::FrameResult& r, QString* note);
+/// The class being climbed by the command in force (stairs or slope), or None: no climb, or the operator
+/// drives (a manual command claims nothing about a climb).
+fusion::ObstacleClass climb_in_force(const fusion::Command& c);
 QString command_text(const fusion::Command& c);
 
 }  // namespace ers::ui
