@@ -54,6 +54,18 @@ void LateralDrift::add(const cv::Rect& box, int frames) {
     while (static_cast<int>(frames_.size()) > std::max(frames, 1)) frames_.pop_front();
 }
 
+void WallMemory::add(const cv::Rect& box, int frames) {
+    frames_.push_back(box);
+    while (static_cast<int>(frames_.size()) > std::max(frames, 1)) frames_.pop_front();
+}
+
+int WallMemory::count(const cv::Rect& box, double min_iou) const {
+    int n = 0;
+    for (const cv::Rect& f : frames_)
+        if (f.area() > 0 && box_iou(f, box) >= min_iou) ++n;
+    return n;
+}
+
 double LateralDrift::drift_px(const cv::Rect& box) const {
     double n = 0, st = 0, sx = 0, stt = 0, stx = 0;
     for (std::size_t i = 0; i < frames_.size(); ++i) {

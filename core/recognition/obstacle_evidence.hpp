@@ -96,6 +96,24 @@ class LateralDrift {
     std::deque<cv::Rect> frames_;  // oldest first; empty rects for frames without a box
 };
 
+/// Session 25 (rec29, issue 4): where a stream called a wall over its last frames. A plain wall the verifier
+/// is unsure of is accepted on some frames and rejected on the next ones, at the same place; the wall memory
+/// (RecognizerParams::wall_memory_frames) takes such a rejected box back as a wall when the stream called
+/// walls there before. Causal: earlier frames only (the caller asks before adding this frame).
+class WallMemory {
+  public:
+    /// One frame: the box it was called a wall on (frame pixels; empty when it was not called a wall);
+    /// only the last `frames` are kept.
+    void add(const cv::Rect& box, int frames);
+    /// How many kept frames were called a wall on a box overlapping `box` by IoU >= `min_iou`.
+    int count(const cv::Rect& box, double min_iou) const;
+    int size() const { return static_cast<int>(frames_.size()); }
+    void reset() { frames_.clear(); }
+
+  private:
+    std::deque<cv::Rect> frames_;  // oldest first; empty rects for frames not called wall
+};
+
 /// Intersection over union of two boxes (0 when either is empty).
 double box_iou(const cv::Rect& a, const cv::Rect& b);
 /// The share of the smaller box that lies in both (0 when either is empty): a detection "covers" the truth

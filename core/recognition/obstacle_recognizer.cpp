@@ -98,6 +98,13 @@ Json RecognizerParams::to_json() const {
         o["fallback_margin"] = fallback_margin;
         o["fallback_wall_margin"] = fallback_wall_margin;
     }
+    if (wall_memory_frames > 0) {
+        o["wall_memory_frames"] = wall_memory_frames;
+        o["wall_memory_count"] = wall_memory_count;
+        o["wall_memory_iou"] = wall_memory_iou;
+        o["wall_memory_margin"] = wall_memory_margin;
+        o["wall_memory_wall_margin"] = wall_memory_wall_margin;
+    }
     return o;
 }
 
@@ -160,6 +167,12 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.fallback_min_side_px = std::max(0, static_cast<int>(j.at("fallback_min_side_px").as_number(0)));
     p.fallback_margin = j.at("fallback_margin").as_number(p.fallback_margin);
     p.fallback_wall_margin = j.at("fallback_wall_margin").as_number(p.fallback_wall_margin);
+    p.wall_memory_frames = std::max(0, static_cast<int>(j.at("wall_memory_frames").as_number(0)));
+    p.wall_memory_count =
+        std::max(1, static_cast<int>(j.at("wall_memory_count").as_number(p.wall_memory_count)));
+    p.wall_memory_iou = j.at("wall_memory_iou").as_number(p.wall_memory_iou);
+    p.wall_memory_margin = j.at("wall_memory_margin").as_number(p.wall_memory_margin);
+    p.wall_memory_wall_margin = j.at("wall_memory_wall_margin").as_number(p.wall_memory_wall_margin);
     return p;
 }
 
@@ -974,6 +987,26 @@ bool ObstacleRecognizer::accepts(const Detection& d, double margin, double wall_
     return margin > p.fallback_margin && wall_margin > p.fallback_wall_margin;
 }
 
+Recognition ObstacleRecognizer::remembered_wall(const cv::Mat& frame, const cv::Rect& box) const {
+    const RecognizerParams& p = impl_->params;
+    const cv::Mat grey = to_grey(frame);
+    const cv::Rect cbox = scaled_box(box, grey.size(), p.classify_scale);
+    Recognition r = classify(grey, cbox);
+    r.roi = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (!(r.wall_margin > p.wall_memory_wall_margin)) {
+        r.cls = ObstacleClass::None;
+        return r;
+    }
+    if (p.classify_votes > 0) {  // the class vote, as recognize() votes (one box at a time: a rare frame)
+        std::vector<int> classes;
+        for (const cv::Rect& v : vote_boxes(cbox, grey.size(), p.classify_votes))
+            classes.push_back(static_cast<int>(classify(grey, v).cls));
+        r.cls = static_cast<ObstacleClass>(majority_class(static_cast<int>(r.cls), classes));
+        r.climbable = is_climbable(r.cls);
+    }
+    return r;
+}
+
 bool ObstacleRecognizer::has_verifier() const {
     return impl_->use_verifier && !impl_->bundle.verifier.empty();
 }
@@ -1019,6 +1052,23 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
     stream.since_full = r.searched_around ? stream.since_full + 1 : 0;
     stream.has_roi = r.detected;
     stream.roi = r.roi;
+    if (p.wall_memory_frames > 0 && has_verifier() && !r.detected && rejected.box.area() > 0 &&
+        rejected.margin > -p.wall_memory_margin &&
+        stream.walls.count(rejected.box, p.wall_memory_iou) >= p.wall_memory_count) {
+        // rec29: a rejected box where the stream called walls before, stage 1 sure it is a wall (after the
+        // tracking state above: the next frame's search does not start from a remembered box)
+        Recognition w = remembered_wall(frame, rejected.box);
+        if (w.cls == ObstacleClass::Wall) {
+            w.detected = true;
+            w.climbable = false;
+            w.object_margin = rejected.margin;
+            w.remembered = true;
+            w.candidates = r.candidates;
+            w.gate_row = r.gate_row;
+            w.frame_cls = w.cls;
+            r = w;
+        }
+    }
     const cv::Rect best_box = r.detected ? r.roi : rejected.box;  // the frame's best box (the windows')
     if (p.verifier_frames > 0 && has_verifier()) {
         // rec24: the frame's best box joins the window, a rejected one with its (negative) margin too
@@ -1067,6 +1117,9 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
             stream.evidence.miss();
         }
     }
+    if (p.wall_memory_frames > 0 && has_verifier())  // the frame's call, the remembered walls not counted
+        stream.walls.add(r.detected && r.cls == ObstacleClass::Wall && !r.remembered ? r.roi : cv::Rect(),
+                         p.wall_memory_frames);
     r.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }

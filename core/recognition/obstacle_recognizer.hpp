@@ -234,6 +234,22 @@ struct RecognizerParams {
     int fallback_min_side_px = 0;
     double fallback_margin = 0.0;
     double fallback_wall_margin = 0.0;
+    /// Session 25 (rec29), used only by the stream calls: a frame whose boxes the verifier all rejected
+    /// takes its best rejected box (the verifier window's) as a wall when the stream called a box
+    /// overlapping it (IoU >= wall_memory_iou) a wall on at least wall_memory_count of its last
+    /// wall_memory_frames frames, the verifier's margin on it is above -wall_memory_margin, stage 1 calls
+    /// its class box a wall by more than wall_memory_wall_margin and the class vote says wall (WallMemory,
+    /// obstacle_evidence.hpp; the frames it keeps are not counted as calls). Why: a plain bright wall
+    /// filling the frame's top (held-out seed 34's 900034001: noise texture L1.00 at 2.3-2.5 m) sits on the
+    /// verifier's boundary, accepted on one frame and rejected on the next, while stage 1 calls it a wall
+    /// throughout; an obstacle-free frame is rarely called wall three times on one place. A missed wall is
+    /// the robot's dangerous miss. 0: off (manifest "wall_memory_frames", absent in earlier bundles; needs a
+    /// verifier).
+    int wall_memory_frames = 0;
+    int wall_memory_count = 3;
+    double wall_memory_iou = 0.7;
+    double wall_memory_margin = 0.5;
+    double wall_memory_wall_margin = 0.5;
 
     /// {"scale_factor", "min_neighbors", "min_size_px", "max_size_px", "reference_height",
     /// "min_centre_row_px", "gate_distance_m", "gate_box_fraction", "contrast", "level_step",
@@ -248,7 +264,8 @@ struct RecognizerParams {
     /// "outline_stairs_floor", "view_stairs_outline" and "outline_stairs_view" when > 0,
     /// "outline_columns_share" / "outline_columns_bridge" when not the default search, "outline_consensus"
     /// when true, "fallback_neighbors", "fallback_min_side_px", "fallback_margin" and "fallback_wall_margin"
-    /// when fallback_neighbors > 0
+    /// when fallback_neighbors > 0, "wall_memory_frames" / "_count" / "_iou" / "_margin" / "_wall_margin"
+    /// when wall_memory_frames > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
     static RecognizerParams from_json(const Json& j);
@@ -323,6 +340,7 @@ struct Recognition {
     bool view_overruled = false;     // session 22: the view rule changed the voted class
     double outline = 0.0;            // session 22 (rec22): the outline rule's cue (0: not asked / measurable)
     bool outline_overruled = false;  // the outline rule changed the class
+    bool remembered = false;         // session 25: a rejected box taken as a wall (wall_memory_frames)
     double ms = 0.0;                 // wall-clock time of this call, milliseconds
 };
 
@@ -336,6 +354,7 @@ struct RecognizerStream {
     ObstacleEvidence evidence;
     VerifierWindow verifier;  // the last frames' best boxes and verifier margins (verifier_frames)
     LateralDrift drift;       // the last frames' best boxes (drift_frames)
+    WallMemory walls;         // the last frames' boxes called wall (wall_memory_frames)
     void reset() { *this = RecognizerStream{}; }
 };
 
@@ -443,6 +462,11 @@ class ObstacleRecognizer {
     /// (classify(frame, scaled_box(d.box, classify_scale))'s, before the class vote): margin > 0, and for a
     /// fallback box margin > fallback_margin and wall_margin > fallback_wall_margin.
     bool accepts(const Detection& d, double margin, double wall_margin) const;
+    /// Session 25 (rec29): `box` (frame pixels) classified as recognize() classifies an accepted box (the
+    /// class box scaled by classify_scale, then the class vote; the rules change only climbable classes),
+    /// for the wall memory (RecognizerParams::wall_memory_frames): its class when stage 1 calls the class
+    /// box a wall by more than wall_memory_wall_margin, else None (wall_margin is set either way).
+    Recognition remembered_wall(const cv::Mat& frame, const cv::Rect& box) const;
     /// True when the bundle has svm-object.yml and it is in use (set_use_verifier).
     bool has_verifier() const;
     /// Turns an available verifier off (false: the strongest detection is classified, as without one).
