@@ -262,6 +262,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
             // call keeps them
             recognition::VerifierWindow window;
             recognition::LateralDrift drift_window;  // rec28 (manifest drift_frames)
+            recognition::WallMemory walls;           // rec29 (manifest wall_memory_frames)
             for (int f = 0; f < p.frames; ++f) {
                 auto frame = robot.next_frame();
                 const recognition::CameraView view = views.at(frame.truth.t);
@@ -377,7 +378,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     }
                 }
                 ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
-                const ObstacleClass frame_cls = cls;
+                ObstacleClass frame_cls = cls;
                 // The frame's best box and its margin: the accepted one, else the rejected one scored
                 // highest (what the verifier window and the drift rule keep, as recognize() does).
                 const auto best_box = [&]() {
@@ -392,6 +393,28 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     }
                     return best;
                 };
+                bool remembered = false;
+                if (const auto& rp = rec->params();
+                    rp.wall_memory_frames > 0 && rec->has_verifier() && chosen < 0) {
+                    // rec29: the best rejected box taken as a wall where the stream called walls before, as
+                    // the stream call does (remembered_wall: stage 1 and the class vote)
+                    const auto [best, best_m] = best_box();
+                    if (best.area() > 0 && best_m > -rp.wall_memory_margin &&
+                        walls.count(best, rp.wall_memory_iou) >= rp.wall_memory_count) {
+                        const auto w = rec->remembered_wall(grey, best);
+                        if (w.cls == ObstacleClass::Wall) {
+                            for (std::size_t q = 0; q < found.size() && chosen < 0; ++q)
+                                if (!found[q].fallback &&
+                                    (found[q].box & cv::Rect(0, 0, grey.cols, grey.rows)) == best &&
+                                    margins[q] == best_m)
+                                    chosen = static_cast<int>(q);
+                            chosen_margin = best_m;
+                            got = w;
+                            cls = frame_cls = ObstacleClass::Wall;
+                            remembered = true;
+                        }
+                    }
+                }
                 double window_margin = 0.0;
                 if (const int n = rec->params().verifier_frames; n > 0 && rec->has_verifier()) {
                     const auto [best, best_m] = best_box();
@@ -435,6 +458,12 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         evidence.miss();
                     }
                 }
+                if (const int n = rec->params().wall_memory_frames; n > 0 && rec->has_verifier())
+                    walls.add(chosen >= 0 && cls == ObstacleClass::Wall && !remembered
+                                  ? found[static_cast<std::size_t>(chosen)].box &
+                                        cv::Rect(0, 0, grey.cols, grey.rows)
+                                  : cv::Rect(),
+                              n);
                 r.predicted[static_cast<int>(cls)]++;
                 Cause cause = kOk;
                 if (truth == ObstacleClass::None) {
@@ -499,6 +528,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         line["frame_class"] = recognition::to_string(frame_cls);
                     if (rec->params().verifier_frames > 0) line["window_margin"] = window_margin;
                     if (rec->params().drift_frames > 0 && std::isfinite(drift)) line["drift_px"] = drift;
+                    if (remembered) line["remembered"] = true;
                     line["cause"] = kCauseNames[cause];
                     line["chosen"] = chosen;
                     line["boxes"] = boxes;
