@@ -87,6 +87,10 @@ Json RecognizerParams::to_json() const {
     if (outline_stairs_floor > 0) o["outline_stairs_floor"] = outline_stairs_floor;
     if (view_stairs_outline > 0) o["view_stairs_outline"] = view_stairs_outline;
     if (outline_stairs_view > 0) o["outline_stairs_view"] = outline_stairs_view;
+    if (straight_slope > 0) {
+        o["straight_slope"] = straight_slope;
+        o["straight_slope_view"] = straight_slope_view;
+    }
     if (outline_consensus) o["outline_consensus"] = true;
     if (!outline_search().is_default()) {
         o["outline_columns_share"] = outline_columns_share;
@@ -151,6 +155,8 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.outline_stairs_floor = std::max(0.0, j.at("outline_stairs_floor").as_number(p.outline_stairs_floor));
     p.view_stairs_outline = std::max(0.0, j.at("view_stairs_outline").as_number(p.view_stairs_outline));
     p.outline_stairs_view = std::max(0.0, j.at("outline_stairs_view").as_number(p.outline_stairs_view));
+    p.straight_slope = std::max(0.0, j.at("straight_slope").as_number(p.straight_slope));
+    p.straight_slope_view = std::max(0.0, j.at("straight_slope_view").as_number(p.straight_slope_view));
     if (j.at("outline_consensus").is_bool()) p.outline_consensus = j.at("outline_consensus").as_bool();
     p.outline_columns_share =
         std::clamp(j.at("outline_columns_share").as_number(p.outline_columns_share), 0.01, 1.0);
@@ -872,7 +878,15 @@ ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs
 }
 
 bool ObstacleRecognizer::has_outline_rule() const {
-    return impl_->params.outline_stairs > 0 || impl_->params.outline_slope > 0;
+    return impl_->params.outline_stairs > 0 || impl_->params.outline_slope > 0 ||
+           impl_->params.straight_slope > 0;
+}
+
+ObstacleClass straight_sides_class(ObstacleClass cls, double cue, double view_margin, double max_cue,
+                                   double view_floor) {
+    if (cls == ObstacleClass::Stairs && max_cue > 0 && cue > 0 && cue < max_cue && view_margin < -view_floor)
+        return ObstacleClass::Slope;
+    return cls;
 }
 
 namespace {
@@ -905,11 +919,30 @@ Recognition ObstacleRecognizer::with_outline_cue(Recognition r, double cue) cons
     return r;
 }
 
+Recognition ObstacleRecognizer::with_straight_sides(Recognition r, const cv::Mat& frame,
+                                                    const cv::Rect& rectangle) const {
+    const RecognizerParams& p = impl_->params;
+    if (!(p.straight_slope > 0) || r.cls != ObstacleClass::Stairs) return r;
+    r.straight = rectangle.area() > 0 ? side_jaggedness(frame, rectangle, SideFit::Consensus) : 0.0;
+    const ObstacleClass c =
+        straight_sides_class(r.cls, r.straight, r.view_margin, p.straight_slope, p.straight_slope_view);
+    r.straight_overruled = c != r.cls;
+    r.cls = c;
+    r.climbable = is_climbable(c);
+    return r;
+}
+
 Recognition ObstacleRecognizer::apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box,
                                                    Recognition r) const {
     if (!has_outline_rule() || !r.detected || !is_climbable(r.cls)) return r;
     const RecognizerParams& p = impl_->params;
-    return with_outline_cue(r, outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side));
+    r = with_outline_cue(r, outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side));
+    if (!(p.straight_slope > 0) || r.cls != ObstacleClass::Stairs) return r;
+    // the outline cue's rectangle (outline_cue's), its sides fitted by consensus
+    const cv::Rect region = view_region(class_box, frame.size(), p.view_down, p.view_up, p.view_side);
+    const cv::Rect rect =
+        region.area() > 0 ? view_rectangle(frame, region, kOutlinePad, true, p.outline_search()) : cv::Rect();
+    return with_straight_sides(r, frame, rect);
 }
 
 Recognition ObstacleRecognizer::apply_rules(const cv::Mat& frame, const cv::Rect& class_box,
@@ -931,7 +964,7 @@ Recognition ObstacleRecognizer::apply_rules(const cv::Mat& frame, const cv::Rect
     const double cue = rect.area() > 0 ? side_jaggedness(frame, rect) : 0.0;  // the view's gate reads it too
     r = with_view_margin(r, view_margin_of_rectangle(frame, rect), cue);
     if (!is_climbable(r.cls)) return r;
-    return with_outline_cue(r, cue);
+    return with_straight_sides(with_outline_cue(r, cue), frame, rect);
 }
 
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {

@@ -203,6 +203,17 @@ struct RecognizerParams {
     /// "view_stairs_outline", "outline_stairs_view", absent in earlier bundles).
     double view_stairs_outline = 0.0;
     double outline_stairs_view = 0.0;
+    /// Session 25 (rec30), the straight-sides rule: a frame called stairs (after the view and outline rules)
+    /// becomes slope when both cues that do not read the planks across a ramp say slope: its two ends
+    /// measured straight by the consensus fit (side_jaggedness, SideFit::Consensus, on the outline rule's
+    /// rectangle: 0 < cue < straight_slope px) and the view's margin v < -straight_slope_view. Ramps with
+    /// lines across them (wood, bricks) are called stairs by stage 2's ensemble on the cascade's box; the
+    /// least-squares cue is often not measurable on them, the consensus fit always is (seeds 1, 2, 4, 23:
+    /// the ramp frames called stairs median 0.30 px, the flights called stairs p5 0.38, median 0.76). Alone,
+    /// cue < 0.2 takes back 45 ramp frames there for 24 flight frames. 0: off (manifest "straight_slope",
+    /// "straight_slope_view", absent in earlier bundles).
+    double straight_slope = 0.0;
+    double straight_slope_view = 0.75;
     /// Session 23 (rec25): the outline cue's view rectangle with its columns found by this search
     /// (ColumnSearch: share of the peak, gaps bridged as a fraction of the band's width) instead of
     /// obstacle_columns' own, which cuts a wood-on-wood flight's notched end off (60-80 px from the middle).
@@ -246,6 +257,7 @@ struct RecognizerParams {
     /// "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when view_weight > 0 (the
     /// three region keys also when an outline key is on), "outline_stairs" / "outline_slope" /
     /// "outline_stairs_floor", "view_stairs_outline" and "outline_stairs_view" when > 0,
+    /// "straight_slope" and "straight_slope_view" when straight_slope > 0,
     /// "outline_columns_share" / "outline_columns_bridge" when not the default search, "outline_consensus"
     /// when true, "fallback_neighbors", "fallback_min_side_px", "fallback_margin" and "fallback_wall_margin"
     /// when fallback_neighbors > 0
@@ -275,6 +287,12 @@ ObstacleClass view_stairs_gate(ObstacleClass voted, ObstacleClass ruled, double 
 ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs, double to_slope,
                                  double box_margin = 0.0, double floor = 0.0, double view_margin = 0.0,
                                  double view_floor = 0.0);
+
+/// Session 25 (rec30), the straight-sides rule's decision (RecognizerParams::straight_slope): slope when
+/// `cls` is stairs, max_cue > 0, the consensus-fit side jaggedness `cue` is measured (> 0) and below
+/// max_cue, and the view margin (> 0 stairs; 0: not asked) is below -view_floor; else cls.
+ObstacleClass straight_sides_class(ObstacleClass cls, double cue, double view_margin, double max_cue,
+                                   double view_floor);
 
 /// The camera's view of the floor for one frame: what the robot knows from its head's attitude estimate
 /// (gyro) and mounting (see fusion::camera_pose). Only the pose's height (position.z), pitch and roll are
@@ -323,7 +341,9 @@ struct Recognition {
     bool view_overruled = false;     // session 22: the view rule changed the voted class
     double outline = 0.0;            // session 22 (rec22): the outline rule's cue (0: not asked / measurable)
     bool outline_overruled = false;  // the outline rule changed the class
-    double ms = 0.0;                 // wall-clock time of this call, milliseconds
+    double straight = 0.0;           // session 25 (rec30): the consensus cue read (0: not asked / measurable)
+    bool straight_overruled = false;  // the straight-sides rule changed the class
+    double ms = 0.0;                  // wall-clock time of this call, milliseconds
 };
 
 /// What the stream calls (ObstacleRecognizer::recognize(frame, [view,] stream)) keep from one frame to the
@@ -471,7 +491,9 @@ class ObstacleRecognizer {
     double outline_cue(const cv::Mat& frame, const cv::Rect& box, double down, double up, double side,
                        const ColumnSearch& search, SideFit fit = SideFit::LeastSquares) const;
     /// The outline rule on `r` (after apply_view_rule): r unchanged unless the rule is on and r.cls is stairs
-    /// or slope; then outline and outline_overruled are set and cls / climbable are the rule's.
+    /// or slope; then outline and outline_overruled are set and cls / climbable are the rule's. Then the
+    /// straight-sides rule (session 25, params().straight_slope > 0) on a stairs call: straight and
+    /// straight_overruled set, cls / climbable the rule's.
     Recognition apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
 
     const RecognizerParams& params() const;
@@ -498,6 +520,9 @@ class ObstacleRecognizer {
     // cue: the outline cue of the same rectangle, for view_stairs_outline (0: not measured)
     Recognition with_view_margin(Recognition r, double margin, double cue = 0.0) const;
     Recognition with_outline_cue(Recognition r, double cue) const;
+    // Session 25: the straight-sides rule on `r` with the consensus cue of `rectangle` (measured only when
+    // the rule is on and r is called stairs)
+    Recognition with_straight_sides(Recognition r, const cv::Mat& frame, const cv::Rect& rectangle) const;
     Recognition apply_rules(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
     /// The detection the verifier scored highest when it accepted none (box empty: no detection).
     struct Rejected {
