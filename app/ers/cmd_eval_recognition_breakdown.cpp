@@ -32,6 +32,7 @@
 #include "frame_record.hpp"
 #include "pipeline/sim_camera_view.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
+#include "recognition/horizon_step.hpp"
 #include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/training_samples.hpp"
@@ -420,6 +421,17 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         }
                     }
                 }
+                if (const double t = rec->params().horizon_wall_step;
+                    t > 0 && chosen >= 0 && !held && cls == ObstacleClass::Wall) {
+                    // rec31: a box called wall that shows the horizon (as the stream call holds it)
+                    const recognition::HorizonLine hl =
+                        recognition::horizon_line(view.intrinsics, view.pose, grey.size());
+                    const cv::Rect cb = found[static_cast<std::size_t>(chosen)].box;
+                    if (recognition::horizon_step(grey, cb, hl) > t) {
+                        cls = ObstacleClass::None;
+                        held = true;
+                    }
+                }
                 if (const int n = rec->params().evidence_frames; n > 1) {
                     const double start = rec->params().evidence_start_margin;
                     if (chosen >= 0 && !held) {
@@ -518,6 +530,20 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     }
                     // rec28: the head's attitude estimate the gate uses (radians), for the egomotion
                     line["pose"] = Json::array({view.pose.roll, view.pose.pitch, view.pose.yaw});
+                    if (chosen >= 0) {
+                        // session 25 (rec31): the horizon's step inside the chosen box (search 3, 0, 6 rows)
+                        const recognition::HorizonLine hl =
+                            recognition::horizon_line(view.intrinsics, view.pose, grey.size());
+                        const cv::Rect cb = found[static_cast<std::size_t>(chosen)].box;
+                        Json hs = Json::array();
+                        for (const int search : {3, 0, 6}) {
+                            recognition::HorizonStepParams hp;
+                            hp.search_px = search;
+                            hs.push_back(recognition::horizon_step(grey, cb, hl, hp));
+                        }
+                        line["horizon_step"] = hs;
+                        line["floor_step"] = recognition::floor_step(grey, cb, hl);
+                    }
                     lines << line.dump() << "\n";
                 }
             }

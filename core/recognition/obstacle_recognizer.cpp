@@ -73,6 +73,7 @@ Json RecognizerParams::to_json() const {
         o["drift_px"] = drift_px;
         o["drift_margin"] = drift_margin;
     }
+    if (horizon_wall_step > 0) o["horizon_wall_step"] = horizon_wall_step;
     if (view_weight > 0) {
         o["view_weight"] = view_weight;
         o["view_threshold"] = view_threshold;
@@ -141,6 +142,7 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.drift_frames = std::max(0, static_cast<int>(j.at("drift_frames").as_number(p.drift_frames)));
     p.drift_px = j.at("drift_px").as_number(p.drift_px);
     p.drift_margin = j.at("drift_margin").as_number(p.drift_margin);
+    p.horizon_wall_step = std::max(0.0, j.at("horizon_wall_step").as_number(p.horizon_wall_step));
     p.view_weight = std::max(0.0, j.at("view_weight").as_number(p.view_weight));
     p.view_threshold = j.at("view_threshold").as_number(p.view_threshold);
     p.view_down = std::clamp(j.at("view_down").as_number(p.view_down), 0.0, 2.0);
@@ -718,6 +720,7 @@ ObstacleRecognizer::Gates ObstacleRecognizer::gates_of(const cv::Mat& frame, con
         const double v = floor_row_px(view.intrinsics, view.pose, 1e4);  // the horizon
         if (std::isfinite(v)) g.horizon = v * frame.rows / view.intrinsics.height;
     }
+    if (p.horizon_wall_step > 0) g.line = horizon_line(view.intrinsics, view.pose, frame.size());
     return g;
 }
 
@@ -1048,6 +1051,17 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
                 r.cls = ObstacleClass::None;
                 r.climbable = false;
             }
+        }
+    }
+    if (p.horizon_wall_step > 0 && gates.line.valid() && r.detected && r.cls == ObstacleClass::Wall) {
+        // rec31: a wall within range hides the horizon; a box called wall that shows it is the open floor
+        const double step = horizon_step(to_grey(frame), r.roi, gates.line);
+        if (step > p.horizon_wall_step) {
+            r.held = true;
+            r.detected = false;
+            r.roi = cv::Rect();
+            r.cls = ObstacleClass::None;
+            r.climbable = false;
         }
     }
     if (p.evidence_frames > 1) {

@@ -24,6 +24,7 @@
 #include "common/json.hpp"
 #include "common/result.hpp"
 #include "recognition/aligned_view.hpp"
+#include "recognition/horizon_step.hpp"
 #include "recognition/obstacle_class.hpp"
 #include "recognition/obstacle_evidence.hpp"
 
@@ -160,6 +161,16 @@ struct RecognizerParams {
     int drift_frames = 0;
     double drift_px = 1.0;
     double drift_margin = 0.5;
+    /// Session 25 (rec31), used only by the stream calls with a camera view: a frame called wall is held
+    /// (None, `held`) when its box shows the horizon, a brightness step of more than horizon_wall_step
+    /// grey levels on the horizon row across the box's middle (horizon_step in horizon_step.hpp). A wall
+    /// within range is taller than the camera (0.8-2 m against 0.45 m), so its face hides the horizon in
+    /// its columns (the walls of seeds 1-4 and 29-34, 1.3-2.9 m ahead: a step of at most 21 grey levels;
+    /// the obstacle-free frames called wall that show it: 41-160). It reaches false alarms called wall,
+    /// which no verifier window holds (verifier_frames_walls false). Stairs and ramps are lower than the
+    /// camera, so their boxes show the horizon too: climbable calls are left alone. 0: off (manifest
+    /// "horizon_wall_step", absent in earlier bundles).
+    double horizon_wall_step = 0.0;
     /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
     /// svm-stairs-view.yml, kept out of stage 2's mean by this key in its manifest). The four members, all
     /// on the same 50 x 50 view, are confidently wrong together on wood ramps (planks across) and low
@@ -490,6 +501,7 @@ class ObstacleRecognizer {
     struct Gates {
         double base_row = -1.0;  // base_row_gate (frame pixels; <= 0: none)
         double horizon = NAN;    // horizon row for the band (frame pixels; NaN: none)
+        HorizonLine line;        // the horizon across the frame, for horizon_wall_step (invalid: none)
     };
     Gates gates_of(const cv::Mat& frame, const CameraView& view) const;
     // The decision rules' parts: the view's margin on a rectangle already found, and a rule's call on `r`
