@@ -168,8 +168,11 @@ struct RecognizerParams {
     /// its columns (the walls of seeds 1-4 and 29-34, 1.3-2.9 m ahead: a step of at most 21 grey levels;
     /// the obstacle-free frames called wall that show it: 41-160). It reaches false alarms called wall,
     /// which no verifier window holds (verifier_frames_walls false). Stairs and ramps are lower than the
-    /// camera, so their boxes show the horizon too: climbable calls are left alone. 0: off (manifest
-    /// "horizon_wall_step", absent in earlier bundles).
+    /// camera, so their boxes show the horizon too: climbable calls are left alone. Not shipped: walls
+    /// nearer than 0.75 m fill the frame and their own texture gives steps of 30-47 (900003002,
+    /// 900031000 walked 300 frames), and the wall calls on a ramp's horizon a slope mission needs are
+    /// held too (docs/recognition.md, "Session 25 (rec31)"). 0: off (manifest "horizon_wall_step",
+    /// absent in earlier bundles).
     double horizon_wall_step = 0.0;
     /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
     /// svm-stairs-view.yml, kept out of stage 2's mean by this key in its manifest). The four members, all
