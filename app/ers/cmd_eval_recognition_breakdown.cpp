@@ -45,6 +45,34 @@ namespace {
 
 using recognition::ObstacleClass;
 
+// Session 25 (rec31): the spread (standard deviation, grey levels) of the 8 rows above the horizon
+// line (1 row apart from it) in the box's middle 60 % of columns: the backdrop is flat, a wall's face is
+// not. NaN when the horizon row at the box's middle column is outside the box or no row is in the frame.
+double backdrop_spread(const cv::Mat& grey, const cv::Rect& box, const recognition::HorizonLine& h) {
+    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (!h.valid() || b.area() <= 0) return NAN;
+    const double centre = h.at(b.x + 0.5 * b.width);
+    if (!(centre >= b.y && centre < b.y + b.height)) return NAN;
+    const double k = grey.rows / 240.0;
+    const int gap = static_cast<int>(std::lround(k)),
+              rows = std::max(1, static_cast<int>(std::lround(8 * k)));
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (int c = b.x + static_cast<int>(0.2 * b.width); c < b.x + b.width - static_cast<int>(0.2 * b.width);
+         ++c) {
+        const int v = static_cast<int>(std::lround(h.at(c + 0.5)));
+        for (int r = std::max(0, v - gap - rows); r < std::min(grey.rows, v - gap); ++r) {
+            const double g = grey.at<std::uint8_t>(r, c);
+            sum += g;
+            sum2 += g * g;
+            ++n;
+        }
+    }
+    if (n == 0) return NAN;
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
 // Session 22: the view decider's margin on `box` grown {down, up, each side} by these fractions of its
 // height / width (the regions the view rule's view_down / view_up / view_side can choose from).
 const double kViewRegions[][3] = {
@@ -543,6 +571,8 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         }
                         line["horizon_step"] = hs;
                         line["floor_step"] = recognition::floor_step(grey, cb, hl);
+                        if (const double sp = backdrop_spread(grey, cb, hl); std::isfinite(sp))
+                            line["backdrop_spread"] = sp;
                     }
                     lines << line.dump() << "\n";
                 }
