@@ -32,6 +32,7 @@
 #include "frame_record.hpp"
 #include "pipeline/sim_camera_view.hpp"
 #include "recognition/haar_cascade_trainer.hpp"
+#include "recognition/horizon_step.hpp"
 #include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "recognition/training_samples.hpp"
@@ -43,6 +44,34 @@ namespace ers::cli {
 namespace {
 
 using recognition::ObstacleClass;
+
+// Session 25 (rec31): the spread (standard deviation, grey levels) of the 8 rows above the horizon
+// line (1 row apart from it) in the box's middle 60 % of columns: the backdrop is flat, a wall's face is
+// not. NaN when the horizon row at the box's middle column is outside the box or no row is in the frame.
+double backdrop_spread(const cv::Mat& grey, const cv::Rect& box, const recognition::HorizonLine& h) {
+    const cv::Rect b = box & cv::Rect(0, 0, grey.cols, grey.rows);
+    if (!h.valid() || b.area() <= 0) return NAN;
+    const double centre = h.at(b.x + 0.5 * b.width);
+    if (!(centre >= b.y && centre < b.y + b.height)) return NAN;
+    const double k = grey.rows / 240.0;
+    const int gap = static_cast<int>(std::lround(k)),
+              rows = std::max(1, static_cast<int>(std::lround(8 * k)));
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (int c = b.x + static_cast<int>(0.2 * b.width); c < b.x + b.width - static_cast<int>(0.2 * b.width);
+         ++c) {
+        const int v = static_cast<int>(std::lround(h.at(c + 0.5)));
+        for (int r = std::max(0, v - gap - rows); r < std::min(grey.rows, v - gap); ++r) {
+            const double g = grey.at<std::uint8_t>(r, c);
+            sum += g;
+            sum2 += g * g;
+            ++n;
+        }
+    }
+    if (n == 0) return NAN;
+    const double mean = sum / n;
+    return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
 
 // Session 22: the view decider's margin on `box` grown {down, up, each side} by these fractions of its
 // height / width (the regions the view rule's view_down / view_up / view_side can choose from).
@@ -443,6 +472,17 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         }
                     }
                 }
+                if (const double t = rec->params().horizon_wall_step;
+                    t > 0 && chosen >= 0 && !held && cls == ObstacleClass::Wall) {
+                    // rec31: a box called wall that shows the horizon (as the stream call holds it)
+                    const recognition::HorizonLine hl =
+                        recognition::horizon_line(view.intrinsics, view.pose, grey.size());
+                    const cv::Rect cb = found[static_cast<std::size_t>(chosen)].box;
+                    if (recognition::horizon_step(grey, cb, hl) > t) {
+                        cls = ObstacleClass::None;
+                        held = true;
+                    }
+                }
                 if (const int n = rec->params().evidence_frames; n > 1) {
                     const double start = rec->params().evidence_start_margin;
                     if (chosen >= 0 && !held) {
@@ -548,6 +588,22 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     }
                     // rec28: the head's attitude estimate the gate uses (radians), for the egomotion
                     line["pose"] = Json::array({view.pose.roll, view.pose.pitch, view.pose.yaw});
+                    if (chosen >= 0) {
+                        // session 25 (rec31): the horizon's step inside the chosen box (search 3, 0, 6 rows)
+                        const recognition::HorizonLine hl =
+                            recognition::horizon_line(view.intrinsics, view.pose, grey.size());
+                        const cv::Rect cb = found[static_cast<std::size_t>(chosen)].box;
+                        Json hs = Json::array();
+                        for (const int search : {3, 0, 6}) {
+                            recognition::HorizonStepParams hp;
+                            hp.search_px = search;
+                            hs.push_back(recognition::horizon_step(grey, cb, hl, hp));
+                        }
+                        line["horizon_step"] = hs;
+                        line["floor_step"] = recognition::floor_step(grey, cb, hl);
+                        if (const double sp = backdrop_spread(grey, cb, hl); std::isfinite(sp))
+                            line["backdrop_spread"] = sp;
+                    }
                     lines << line.dump() << "\n";
                 }
             }
