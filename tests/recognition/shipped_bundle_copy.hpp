@@ -1,8 +1,8 @@
 // The shipped bundle's variants the decision-rule tests make (a copy of resources/models/obstacles in a temp
 // directory, some files the test's own, manifest keys written) and the simulated frames they decide. Since
-// session 23 the shipped bundle carries both rules; the copy starts from it without them (no
-// svm-stairs-view.yml, no view_* / outline_* keys: the four-member ensemble as it decided in session 22), so
-// a test adds exactly the rule it is about.
+// session 23 the shipped bundle carries both rules (and since session 25 the straight-sides rule); the copy
+// starts from it without them (no svm-stairs-view.yml, no view_* / outline_* / straight_* keys: the
+// four-member ensemble as it decided in session 22), so a test adds exactly the rule it is about.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -24,10 +24,10 @@
 
 namespace ers::recognition::testing {
 
-/// The manifest "detection" keys of the decision rules after stage 2's mean: the view rule and the
-/// side-outline rule (and the region both read).
+/// The manifest "detection" keys of the decision rules after stage 2's mean: the view rule, the side-outline
+/// rule (and the region both read) and, since session 25, the straight-sides rule.
 inline bool is_decision_rule_key(const std::string& key) {
-    return key.rfind("view_", 0) == 0 || key.rfind("outline_", 0) == 0;
+    return key.rfind("view_", 0) == 0 || key.rfind("outline_", 0) == 0 || key.rfind("straight_", 0) == 0;
 }
 
 /// Removes the manifest's "detection" keys `drop` names.

@@ -102,8 +102,9 @@ TEST(OutlineRule, TheCueIsTheJaggednessOfTheViewsRectangleInTheGrownBox) {
     EXPECT_GT(want, 0.4);
 }
 
-// Session 23: the shipped bundle carries both rules (rec20's view rule, then rec22's outline rule) over the
-// four-member ensemble it had without them; the ensemble's own call is that bundle's bit for bit.
+// Session 23: the shipped bundle carries both rules (rec20's view rule, then rec22's outline rule; since
+// session 25 rec30's straight-sides rule after them) over the four-member ensemble it had without them; the
+// ensemble's own call is that bundle's bit for bit.
 TEST(ShippedRules, TheViewRuleThenTheOutlineRuleOnTheEnsemblesCall) {
     auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
     if (!shipped) GTEST_SKIP() << shipped.error().what();
@@ -122,8 +123,13 @@ TEST(ShippedRules, TheViewRuleThenTheOutlineRuleOnTheEnsemblesCall) {
             const ObstacleClass after_view =
                 view_rule_class(r0.cls, r0.stairs_margin, v, p.view_weight, p.view_threshold);
             const double cue = shipped->outline_cue(grey, r0.roi, p.view_down, p.view_up, p.view_side);
-            EXPECT_EQ(r1.cls, outline_rule_class(after_view, cue, p.outline_stairs, p.outline_slope,
-                                                 r0.stairs_margin, p.outline_stairs_floor));
+            const ObstacleClass after_outline = outline_rule_class(
+                after_view, cue, p.outline_stairs, p.outline_slope, r0.stairs_margin, p.outline_stairs_floor);
+            // session 25: then the straight-sides rule, on the consensus fit of the same rectangle
+            const double straight = shipped->outline_cue(grey, r0.roi, p.view_down, p.view_up, p.view_side,
+                                                         p.outline_search(), SideFit::Consensus);
+            EXPECT_EQ(r1.cls, straight_sides_class(after_outline, straight, v, p.straight_slope,
+                                                   p.straight_slope_view));
             changed += r1.cls != r0.cls;
         });
     EXPECT_GT(climbable, 3);

@@ -1,7 +1,8 @@
 // Session 25 (rec30): the straight-sides rule. With manifest "detection" "straight_slope" T (and
 // "straight_slope_view" V) a frame called stairs after the view and outline rules becomes slope when its
 // ends, fitted by consensus on the outline rule's rectangle, are measured straight (0 < cue < T) and the view
-// margin is below -V. Without the key a bundle decides as before; the shipped bundle does not carry it.
+// margin is below -V. Without the key a bundle decides as before; the shipped bundle carries it since session
+// 25.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -45,26 +46,28 @@ TEST(StraightSides, TheKeysRoundTripAndAbsentAreOff) {
     EXPECT_EQ(RecognizerParams::from_json(j).straight_slope, 0.0);
     auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
     if (!shipped) GTEST_SKIP();
-    EXPECT_EQ(shipped->params().straight_slope, 0.0);
+    EXPECT_EQ(shipped->params().straight_slope, 0.25);  // shipped in session 25
+    EXPECT_EQ(shipped->params().straight_slope_view, 0.75);
 }
 
 // Seed 2's wood ramp 900002104 (the ensemble calls it stairs on the cascade's box; its ends measure straight
-// by the consensus fit, the view says slope) and a flight of seed 2 (900002203): every frame decides as the
-// shipped bundle, but for stairs calls whose consensus cue on the outline rule's rectangle is straight with
-// the view below -V: those become slope. The ramp gets frames back.
+// by the consensus fit, the view says slope) and a flight of seed 2 (900002203): the shipped bundle decides
+// every frame as it does without the straight_* keys, but for stairs calls whose consensus cue on the
+// outline rule's rectangle is straight with the view below -V: those become slope. The ramp gets frames back.
 TEST(StraightSides, OnSeed2sWoodRampTheRuleGivesStairsBackToSlope) {
-    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
-    if (!shipped) GTEST_SKIP() << shipped.error().what();
-    ASSERT_TRUE(shipped->has_view_rule() && shipped->has_outline_rule());
+    auto ruled = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    if (!ruled) GTEST_SKIP() << ruled.error().what();
+    ASSERT_TRUE(ruled->has_view_rule() && ruled->has_outline_rule());
     const fs::path dir = testing::shipped_variant(
         "ers_test_straight_sides", [](const std::string&) { return true; },
         [](Json& m) {
-            m["detection"]["straight_slope"] = 0.25;
-            m["detection"]["straight_slope_view"] = 0.75;
+            testing::drop_detection_keys(
+                m, [](const std::string& key) { return key.rfind("straight_", 0) == 0; });
         });
     ASSERT_FALSE(dir.empty());
-    auto ruled = ObstacleRecognizer::load(dir.string());
-    ASSERT_TRUE(ruled) << ruled.error().what();
+    auto shipped = ObstacleRecognizer::load(dir.string());  // the shipped bundle without the rule
+    ASSERT_TRUE(shipped) << shipped.error().what();
+    ASSERT_EQ(shipped->params().straight_slope, 0.0);
     const RecognizerParams& p = ruled->params();
     ASSERT_EQ(p.straight_slope, 0.25);
     int given_back = 0, flight_stairs = 0, flight_frames = 0;

@@ -49,14 +49,16 @@ TEST(WallMemory, CountsTheKeptWallBoxesOverlappingABox) {
     EXPECT_EQ(w.count(wall, 0.0), 0);
 }
 
-TEST(WallMemory, KeysRoundTripAndAreOffInTheShippedBundle) {
+TEST(WallMemory, KeysRoundTripAbsentAreOffAndTheShippedBundleCarriesThem) {
+    const RecognizerParams off = RecognizerParams::from_json(Json::object());
+    EXPECT_EQ(off.wall_memory_frames, 0);
+    EXPECT_TRUE(off.to_json().at("wall_memory_frames").is_null());  // absent: bundles stay as they were
+    EXPECT_TRUE(off.to_json().at("wall_memory_count").is_null());
     auto rec = ObstacleRecognizer::load(resource_path("models/obstacles"));
     ASSERT_TRUE(rec.ok()) << rec.error().what();
     const RecognizerParams shipped = rec->params();
-    EXPECT_EQ(shipped.wall_memory_frames, 0);
-    EXPECT_EQ(RecognizerParams::from_json(Json::object()).wall_memory_frames, 0);
-    EXPECT_TRUE(shipped.to_json().at("wall_memory_frames").is_null());  // absent: bundles stay as they were
-    EXPECT_TRUE(shipped.to_json().at("wall_memory_count").is_null());
+    EXPECT_EQ(shipped.wall_memory_frames, 10);  // shipped in session 25
+    EXPECT_EQ(shipped.wall_memory_count, 3);
     RecognizerParams on = shipped;
     on.wall_memory_frames = 12;
     on.wall_memory_count = 4;
@@ -81,6 +83,9 @@ TEST(WallMemory, ARejectedBoxIsCalledWallOnlyWhereTheStreamCalledWallsBefore) {
     auto rec = ObstacleRecognizer::load(resource_path("models/obstacles"));
     ASSERT_TRUE(rec.ok()) << rec.error().what();
     ASSERT_TRUE(rec->has_verifier());
+    RecognizerParams shipped_off = rec->params();  // the shipped bundle without its wall memory
+    shipped_off.wall_memory_frames = 0;
+    rec->set_params(shipped_off);
     RecognizerParams on = rec->params();
     on.wall_memory_frames = 10;
     on.wall_memory_count = 3;
