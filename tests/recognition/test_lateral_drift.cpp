@@ -12,6 +12,7 @@
 #include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "shipped_bundle_copy.hpp"
+#include "verifier_walk.hpp"
 
 namespace ers::recognition {
 namespace {
@@ -21,16 +22,7 @@ namespace {
 cv::Rect best_box(const ObstacleRecognizer& rec, const cv::Mat& grey) {
     const Recognition r = rec.recognize(grey);
     if (r.detected) return r.roi;
-    const cv::Rect image(0, 0, grey.cols, grey.rows);
-    cv::Rect best;
-    double best_m = 0.0;
-    for (const Detection& d : rec.detect(grey)) {
-        const cv::Rect b = d.box & image;
-        if (b.area() <= 0 || d.fallback) continue;
-        const double m = rec.detection_margin(grey, d.box);
-        if (best.area() <= 0 || m > best_m) best = b, best_m = m;
-    }
-    return best;
+    return testing::verifier_walk(rec, grey, true).best;
 }
 
 TEST(LateralDrift, IsTheSlopeOfTheOverlappingBoxesCentreColumn) {

@@ -10,6 +10,7 @@
 #include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "shipped_bundle_copy.hpp"
+#include "verifier_walk.hpp"
 
 namespace ers::recognition {
 namespace {
@@ -26,17 +27,9 @@ std::vector<cv::Mat> stream_frames() {
 // The frame's best box as the rule keeps it, from detect() and detection_margin() alone: the first
 // detection the verifier accepts (recognize()'s walk), else the one it scores highest.
 std::pair<cv::Rect, double> best_box(const ObstacleRecognizer& rec, const cv::Mat& grey) {
-    const cv::Rect image(0, 0, grey.cols, grey.rows);
-    cv::Rect best;
-    double best_m = 0.0;
-    for (const Detection& d : rec.detect(grey)) {
-        const cv::Rect b = d.box & image;
-        if (b.area() <= 0) continue;
-        const double m = rec.detection_margin(grey, d.box);
-        if (m > 0) return {b, m};
-        if (best.area() <= 0 || m > best_m) best = b, best_m = m;
-    }
-    return {best, best_m};
+    const testing::VerifierWalk w = testing::verifier_walk(rec, grey, false);
+    if (w.accepted.area() > 0) return {w.accepted, w.accepted_margin};
+    return {w.best, w.best_margin};
 }
 
 TEST(VerifierFrames, WithoutTheKeysEveryStreamFrameIsRecognizesAndWithThemTheWindowDecides) {

@@ -11,6 +11,7 @@
 #include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "shipped_bundle_copy.hpp"
+#include "verifier_walk.hpp"
 
 namespace ers::recognition {
 namespace {
@@ -18,17 +19,9 @@ namespace {
 // The frame's best rejected box as the stream call keeps it (the verifier window's), from detect() and
 // detection_margin() alone, and its margin; an empty box when a detection is accepted.
 std::pair<cv::Rect, double> best_rejected(const ObstacleRecognizer& rec, const cv::Mat& grey) {
-    const cv::Rect image(0, 0, grey.cols, grey.rows);
-    cv::Rect best;
-    double best_m = 0.0;
-    for (const Detection& d : rec.detect(grey)) {
-        const cv::Rect b = d.box & image;
-        if (b.area() <= 0 || d.fallback) continue;
-        const double m = rec.detection_margin(grey, d.box);
-        if (m > 0) return {cv::Rect(), 0.0};
-        if (best.area() <= 0 || m > best_m) best = b, best_m = m;
-    }
-    return {best, best_m};
+    const testing::VerifierWalk w = testing::verifier_walk(rec, grey, true);
+    if (w.accepted.area() > 0) return {cv::Rect(), 0.0};
+    return {w.best, w.best_margin};
 }
 
 TEST(WallMemory, CountsTheKeptWallBoxesOverlappingABox) {
