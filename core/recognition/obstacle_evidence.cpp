@@ -49,12 +49,7 @@ double VerifierWindow::mean_margin(const cv::Rect& box) const {
     return sum / static_cast<double>(frames_.size());
 }
 
-void LateralDrift::add(const cv::Rect& box, int frames) {
-    frames_.push_back(box);
-    while (static_cast<int>(frames_.size()) > std::max(frames, 1)) frames_.pop_front();
-}
-
-void WallMemory::add(const cv::Rect& box, int frames) {
+void RecentBoxes::add(const cv::Rect& box, int frames) {
     frames_.push_back(box);
     while (static_cast<int>(frames_.size()) > std::max(frames, 1)) frames_.pop_front();
 }

@@ -74,44 +74,43 @@ class VerifierWindow {
     std::deque<Frame> frames_;  // oldest first
 };
 
+/// One box per frame over a stream's last frames (empty rects for frames without one): what the stream rules
+/// that look back at their boxes (LateralDrift, WallMemory) keep.
+class RecentBoxes {
+  public:
+    /// One frame: `box` (frame pixels; empty when the frame had none); only the last `frames` are kept.
+    void add(const cv::Rect& box, int frames);
+    int size() const { return static_cast<int>(frames_.size()); }
+    void reset() { frames_.clear(); }
+
+  protected:
+    std::deque<cv::Rect> frames_;  // oldest first
+};
+
 /// Session 24 (rec28, issue 4): how fast a box moves sideways over a stream's last frames. The obstacle-free
 /// streams' false alarms that the verifier accepts frame after frame are mostly people's long shadows and
 /// legs and the horizon behind them, which cross the view with the people; a wall, a flight or a ramp the
 /// robot walks up stays where it is (the camera's sway moves it back and forth, not one way). Each frame's
 /// best box (the verifier window's) is kept; the drift of a box is the least-squares slope of the centre
 /// column of the kept boxes that overlap it against their frame index. Causal: earlier frames and this one.
-class LateralDrift {
+class LateralDrift : public RecentBoxes {
   public:
     /// Fewest overlapping boxes the slope is fitted to; with fewer, drift_px() is NaN.
     static constexpr int kMinBoxes = 4;
-    /// One frame: `box` (frame pixels; empty when the frame had none); only the last `frames` are kept.
-    void add(const cv::Rect& box, int frames);
     /// The centre column's slope, frame pixels per frame (signed), over the kept boxes that overlap `box`
     /// by IoU >= ObstacleEvidence::kMinIou; NaN when fewer than kMinBoxes do.
     double drift_px(const cv::Rect& box) const;
-    int size() const { return static_cast<int>(frames_.size()); }
-    void reset() { frames_.clear(); }
-
-  private:
-    std::deque<cv::Rect> frames_;  // oldest first; empty rects for frames without a box
 };
 
 /// Session 25 (rec29, issue 4): where a stream called a wall over its last frames. A plain wall the verifier
 /// is unsure of is accepted on some frames and rejected on the next ones, at the same place; the wall memory
 /// (RecognizerParams::wall_memory_frames) takes such a rejected box back as a wall when the stream called
 /// walls there before. Causal: earlier frames only (the caller asks before adding this frame).
-class WallMemory {
+class WallMemory : public RecentBoxes {
   public:
-    /// One frame: the box it was called a wall on (frame pixels; empty when it was not called a wall);
-    /// only the last `frames` are kept.
-    void add(const cv::Rect& box, int frames);
+    /// (add(): the box the frame was called a wall on; empty when it was not called a wall.)
     /// How many kept frames were called a wall on a box overlapping `box` by IoU >= `min_iou`.
     int count(const cv::Rect& box, double min_iou) const;
-    int size() const { return static_cast<int>(frames_.size()); }
-    void reset() { frames_.clear(); }
-
-  private:
-    std::deque<cv::Rect> frames_;  // oldest first; empty rects for frames not called wall
 };
 
 /// Intersection over union of two boxes (0 when either is empty).

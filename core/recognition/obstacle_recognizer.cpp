@@ -935,13 +935,18 @@ Recognition ObstacleRecognizer::with_outline_cue(Recognition r, double cue) cons
     return r;
 }
 
+namespace {
+// The straight-sides rule reads its consensus fit only on a stairs call whose view already says slope
+// (flights' views rarely do): the fit, and the outline rectangle it is made on, cost nothing elsewhere.
+bool straight_fit_asked(const RecognizerParams& p, const Recognition& r) {
+    return p.straight_slope > 0 && r.cls == ObstacleClass::Stairs && r.view_margin < -p.straight_slope_view;
+}
+}  // namespace
+
 Recognition ObstacleRecognizer::with_straight_sides(Recognition r, const cv::Mat& frame,
                                                     const cv::Rect& rectangle) const {
     const RecognizerParams& p = impl_->params;
-    // the view first: the fit is made only when the view already says slope (flights' views rarely do)
-    if (!(p.straight_slope > 0) || r.cls != ObstacleClass::Stairs ||
-        !(r.view_margin < -p.straight_slope_view))
-        return r;
+    if (!straight_fit_asked(p, r)) return r;
     r.straight = rectangle.area() > 0 ? side_jaggedness(frame, rectangle, SideFit::Consensus) : 0.0;
     const ObstacleClass c =
         straight_sides_class(r.cls, r.straight, r.view_margin, p.straight_slope, p.straight_slope_view);
@@ -956,9 +961,7 @@ Recognition ObstacleRecognizer::apply_outline_rule(const cv::Mat& frame, const c
     if (!has_outline_rule() || !r.detected || !is_climbable(r.cls)) return r;
     const RecognizerParams& p = impl_->params;
     r = with_outline_cue(r, outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side));
-    if (!(p.straight_slope > 0) || r.cls != ObstacleClass::Stairs ||
-        !(r.view_margin < -p.straight_slope_view))
-        return r;
+    if (!straight_fit_asked(p, r)) return r;
     // the outline cue's rectangle (outline_cue's), its sides fitted by consensus
     const cv::Rect region = view_region(class_box, frame.size(), p.view_down, p.view_up, p.view_side);
     const cv::Rect rect =
