@@ -38,7 +38,9 @@ std::string dataset_key(const sim::DatasetParams& dp) {
         "dataset per_class=%d negatives=%d window=%d size=%dx%d seed=%llu full=%d hard=%.17g grey=1",
         dp.per_class, dp.negatives_per_class, dp.window, dp.frame_size.width, dp.frame_size.height,
         static_cast<unsigned long long>(dp.seed), dp.full_materials ? 1 : 0, dp.hard_looks);
-    return buf;
+    // --slope-lined: named only when set, so the keys of the frames drawn without it stay as they were
+    if (dp.slope_lined <= 0) return buf;
+    return std::string(buf) + " slope_lined=" + std::to_string(dp.slope_lined);
 }
 
 std::string streams_key(const pipeline::SimulatedFramesParams& sp) {
@@ -52,6 +54,7 @@ std::string streams_key(const pipeline::SimulatedFramesParams& sp) {
                   sp.frame_step, sp.walk_offset_frames, sp.phase_frames,
                   static_cast<unsigned long long>(sp.draw_offset), sp.size.width, sp.size.height,
                   sp.vary_camera ? 1 : 0, sp.grey ? 1 : 0);
+    if (sp.slope_lined > 0) return buf + scen + " slope_lined=" + std::to_string(sp.slope_lined);
     return buf + scen;
 }
 
@@ -316,6 +319,10 @@ int run_train(const std::vector<std::string>& args) {
         "hard-looks", 0,
         "random views: share of stairs / slope items with the confused looks (low risers, tread = riser "
         "material; planked, bricked, tiled or noisy ramps)");
+    auto& slope_lined = opts.add_double(
+        "slope-lined", 0,
+        "training data and mining pools only: share of ramps (random views and slope-ahead draws) whose "
+        "surface is wood planks or bricks (the evaluation streams never change; default 0: as before)");
     auto& walk_phases = opts.add_int(
         "walk-phases", 0,
         "simulated streams: each take at a random frame in [0, N) of its walk, skipped to without rendering "
@@ -472,6 +479,7 @@ int run_train(const std::vector<std::string>& args) {
             dp.threads = threads;
             dp.full_materials = dataset_materials == "full";
             dp.hard_looks = std::clamp(static_cast<double>(hard_looks), 0.0, 1.0);
+            dp.slope_lined = std::clamp(static_cast<double>(slope_lined), 0.0, 1.0);
             std::cout << "data: generating " << n_dataset << " random views per class with the simulator\n"
                       << std::flush;
             auto part = cached_frames(
@@ -488,6 +496,7 @@ int run_train(const std::vector<std::string>& args) {
             sp.walk_offset_frames = std::max(0, static_cast<int>(walk_offset));
             sp.phase_frames = std::max(0, static_cast<int>(walk_phases));
             sp.background = std::max(0, static_cast<int>(background));
+            sp.slope_lined = std::clamp(static_cast<double>(slope_lined), 0.0, 1.0);
             sp.background_scenarios.clear();
             std::stringstream list(background_scenarios);
             for (std::string name; std::getline(list, name, ',');)
@@ -508,6 +517,7 @@ int run_train(const std::vector<std::string>& args) {
         if (walk_phases > 0) data_desc["walk_phase_frames"] = static_cast<int>(walk_phases);
         if (dataset_materials != "pool") data_desc["dataset_materials"] = dataset_materials;
         if (hard_looks > 0) data_desc["hard_looks"] = static_cast<double>(hard_looks);
+        if (slope_lined > 0) data_desc["slope_lined"] = static_cast<double>(slope_lined);
     }
     int counts[4] = {0, 0, 0, 0};
     for (const auto& f : frames) counts[static_cast<int>(f.cls)]++;
@@ -671,8 +681,9 @@ int run_train(const std::vector<std::string>& args) {
         const int pool_dataset = ms == "streams" ? 0 : (ms == "both" ? pool_n / 2 : pool_n);
         const bool full = dataset_materials == "full";
         const double hard = std::clamp(static_cast<double>(hard_looks), 0.0, 1.0);
+        const double lined = std::clamp(static_cast<double>(slope_lined), 0.0, 1.0);
         const int s = static_cast<int>(seed), th = static_cast<int>(threads);
-        tp.mine_pool = [pool_n, pool_dataset, full, hard, s, th](int round) {
+        tp.mine_pool = [pool_n, pool_dataset, full, hard, lined, s, th](int round) {
             std::vector<recognition::LabelledFrame> pool;
             if (pool_dataset > 0) {  // other dataset seeds: other views, materials, light
                 sim::DatasetParams dp;
@@ -682,6 +693,7 @@ int run_train(const std::vector<std::string>& args) {
                 dp.threads = th;
                 dp.full_materials = full;
                 dp.hard_looks = hard;
+                dp.slope_lined = lined;
                 pool = cached_frames(dataset_key(dp), [&] {
                     return pipeline::frames_from_dataset(sim::generate_dataset(dp));
                 });
@@ -694,6 +706,7 @@ int run_train(const std::vector<std::string>& args) {
                 sp.draw_offset = 500000ull + 100000ull * static_cast<std::uint64_t>(round);
                 sp.frames_per_draw = 1;
                 sp.phase_frames = 60;
+                sp.slope_lined = lined;
                 sp.threads = th;
                 auto part =
                     cached_frames(streams_key(sp), [&] { return pipeline::simulated_training_frames(sp); });

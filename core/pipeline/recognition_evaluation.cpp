@@ -15,6 +15,7 @@
 #include "recognition/haar_cascade_trainer.hpp"
 #include "recognition/model_bundle.hpp"
 #include "recognition/training_samples.hpp"
+#include "sim/materials.hpp"
 #include "sim/robot.hpp"
 #include "sim/scenario.hpp"
 
@@ -53,6 +54,10 @@ std::vector<LabelledFrame> frames_of_draw(const std::string& scenario, std::uint
         s->mount.height_m *= 1.0 + (u(rng) > 0 ? 0.25 : 0.2) * std::abs(u(rng));
         s->mount.pitch_deg += 6.0 * u(rng);
         s->mount.hfov_deg = 57.0 + 7.0 * u(rng);
+    }
+    if (want == ObstacleClass::Slope && p.slope_lined > 0) {  // training only: the evaluation never sets it
+        sim::Rng rng(seed, 0x11edULL);
+        sim::line_slopes(s->scene, rng, p.slope_lined);
     }
     sim::SimulatedRobot robot(std::move(*s), p.size, seed);
     // A rendered frame joins the set when it shows `want` (an obstacle's ROI of at least 8 x 8 px).

@@ -36,6 +36,10 @@ struct SimulatedFramesParams {
     /// Scenario draws use seeds seed * 1e6 + draw_offset + k (a mining pool: an offset no training set of
     /// the same seed reaches; the evaluation's seeds, 9e8 + ..., stay out of reach).
     std::uint64_t draw_offset = 0;
+    /// Share of slope-ahead draws whose ramp is wood planks or bricks (sim::lined_material), drawn from the
+    /// draw's seed apart from the scenario's generator (training only; the evaluation never reads it).
+    /// 0: as before, bit for bit.
+    double slope_lined = 0.0;
     cv::Size size{320, 240};
     bool vary_camera =
         true;          // camera height (x0.8-1.25), pitch (+-6 deg) and field of view (50-64 deg) per draw

@@ -193,6 +193,9 @@ Item make_positive(const MaterialPool& pool, const DatasetParams& p, ObstacleCla
     // Drawn apart from the item's generator so that hard_looks = 0 leaves every item as it was.
     const bool hard = p.hard_looks > 0 && cls != ObstacleClass::Wall &&
                       rng.fork(0x4a7dULL).uniform(0.0, 1.0) < p.hard_looks;
+    // The same for a lined ramp: its own fork, so slope_lined = 0 draws nothing new.
+    const bool lined = p.slope_lined > 0 && cls == ObstacleClass::Slope &&
+                       rng.fork(0x11edULL).uniform(0.0, 1.0) < p.slope_lined;
     for (int attempt = 0; attempt < kAttempts; ++attempt) {
         Rng r = rng.fork(static_cast<std::uint64_t>(attempt));
         Scene scene;
@@ -200,6 +203,10 @@ Item make_positive(const MaterialPool& pool, const DatasetParams& p, ObstacleCla
         scene.light = random_light(r, 0.75);
         scene.sky_colour = random_sky(r);
         place_obstacle(pool, r, cls, scene, hard);
+        if (lined) {
+            Rng lr = r.fork(0x11edULL);
+            for (Slope& sl : scene.slopes) sl.material = lined_material(lr);
+        }
         add_clutter(pool, r, scene, 3, 0.9);
         if (r.chance(0.2)) scene.movers.push_back(random_person(pool, r, 1));
         CameraPose previous;

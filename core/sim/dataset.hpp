@@ -27,6 +27,9 @@ struct DatasetParams {
     /// risers (2.5-5 cm, riser / tread <= 0.4) with tread = riser material; ramps of planks, bricks, tiles
     /// or noise (striped or strongly textured). 0: as before.
     double hard_looks = 0.0;
+    /// Share of slope items whose surface is wood planks or bricks (lined_material; session 25: wood ramps
+    /// are rare in random_material while treads are wood half the time). 0: as before, bit for bit.
+    double slope_lined = 0.0;
 };
 
 /// One full frame of an obstacle (or of an obstacle-free scene) with its exact truth.

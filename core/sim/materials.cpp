@@ -130,6 +130,17 @@ Material random_material(Rng& rng, SurfaceUse use) {
     return {};
 }
 
+Material lined_material(Rng& rng) {
+    return rng.chance(0.5) ? make(rng, TextureKind::Wood, kWood, 0.1, 0.4, 0.3, 0.8)
+                           : make(rng, TextureKind::Bricks, kBrick, 0.18, 0.35, 0.4, 0.9);
+}
+
+bool line_slopes(Scene& scene, Rng& rng, double share) {
+    if (share <= 0 || !rng.chance(share)) return false;
+    for (Slope& sl : scene.slopes) sl.material = lined_material(rng);
+    return true;
+}
+
 Light random_light(Rng& rng, double shadow_probability) {
     Light l;
     // Mostly from behind the camera (x < 0 side), so surfaces facing the robot are usually lit.

@@ -46,6 +46,36 @@ TEST(RecognitionTrainingData, RandomPhasesAndDrawOffsetGiveOtherFramesWhateverTh
     EXPECT_GT(cv::norm(a[0].image, c[0].image, cv::NORM_L1), 0.0);
 }
 
+// Session 25 (rec32): --slope-lined changes the slope-ahead draws' ramps and nothing else.
+TEST(RecognitionTrainingData, SlopeLinedChangesOnlyTheRampFrames) {
+    SimulatedFramesParams p = pool_params(2);
+    p.per_class = 6;
+    p.frames_per_draw = 1;
+    const auto base = simulated_training_frames(p);
+    p.slope_lined = 1.0;
+    const auto lined = simulated_training_frames(p);
+    ASSERT_EQ(base.size(), lined.size());
+    int slopes = 0, changed = 0;
+    for (std::size_t i = 0; i < base.size(); ++i) {
+        ASSERT_EQ(base[i].cls, lined[i].cls) << i;
+        const double diff = cv::norm(base[i].image, lined[i].image, cv::NORM_INF);
+        if (base[i].cls != ObstacleClass::Slope) {
+            EXPECT_EQ(diff, 0.0) << i;
+            continue;
+        }
+        ++slopes;
+        EXPECT_EQ(base[i].roi, lined[i].roi) << i;  // the same ramp, walk and view: only its surface
+        changed += diff > 0;
+    }
+    EXPECT_EQ(slopes, 6);
+    EXPECT_GE(changed, 4);
+    p.slope_lined = 0.0;  // and 0 is today's draw, bit for bit
+    const auto zero = simulated_training_frames(p);
+    ASSERT_EQ(zero.size(), base.size());
+    for (std::size_t i = 0; i < base.size(); ++i)
+        EXPECT_EQ(cv::norm(base[i].image, zero[i].image, cv::NORM_INF), 0.0) << i;
+}
+
 TEST(RecognitionTrainingData, MiningKeepsTheWrongFramesAndAShareOfTheRight) {
     auto rec = recognition::ObstacleRecognizer::load(resource_path("models/obstacles"));
     ASSERT_TRUE(rec.ok()) << rec.error().what();

@@ -4,6 +4,8 @@
 #include <filesystem>
 
 #include "sim/dataset.hpp"
+#include "sim/materials.hpp"
+#include "sim/scenario.hpp"
 
 using namespace ers::sim;
 
@@ -99,4 +101,62 @@ TEST(Dataset, HardLooksAndFullMaterialsLeaveTheDefaultAlone) {
     const Dataset full1 = generate_dataset(p);
     for (std::size_t i = 0; i < full.frames.size(); ++i)
         EXPECT_EQ(cv::norm(full.frames[i].image, full1.frames[i].image, cv::NORM_INF), 0.0) << i;
+}
+
+// Session 25 (rec32): training ramps of planks or bricks (ers train --slope-lined).
+TEST(Dataset, SlopeLinedChangesTheRampsOnly) {
+    DatasetParams p = small(2);
+    const Dataset base = generate_dataset(p);
+    p.slope_lined = 1.0;
+    const Dataset lined = generate_dataset(p);
+    ASSERT_EQ(base.frames.size(), lined.frames.size());
+    int slopes = 0, changed = 0;
+    for (std::size_t i = 0; i < lined.frames.size(); ++i) {
+        const auto& f = lined.frames[i];
+        ASSERT_EQ(f.cls, base.frames[i].cls);
+        const double diff = cv::norm(f.image, base.frames[i].image, cv::NORM_INF);
+        if (f.cls != ObstacleClass::Slope) {
+            EXPECT_EQ(diff, 0.0) << i;  // walls, stairs, negatives as before
+            continue;
+        }
+        ++slopes;
+        changed += diff > 0;
+    }
+    EXPECT_EQ(slopes, 4);
+    EXPECT_GE(changed, 3);  // a pooled material may already be wood or bricks, never all four alike
+}
+
+TEST(Dataset, LineSlopesGivesPlanksOrBricksWithItsShare) {
+    auto s = load_scenario("slope-ahead", 900001100);  // an evaluation stream's draw
+    ASSERT_TRUE(s.ok());
+    ASSERT_EQ(s->scene.slopes.size(), 1u);
+    const Material before = s->scene.slopes[0].material;
+    Scene none = s->scene;
+    Rng r0(1, 0x11edULL);
+    EXPECT_FALSE(line_slopes(none, r0, 0.0));  // share 0: nothing drawn, nothing changed
+    EXPECT_EQ(none.slopes[0].material.seed, before.seed);
+    EXPECT_EQ(r0.next(), Rng(1, 0x11edULL).next());
+    int lined = 0, wood = 0;
+    for (std::uint64_t seed = 0; seed < 400; ++seed) {
+        Scene scene = s->scene;
+        Rng rng(seed, 0x11edULL);
+        const bool did = line_slopes(scene, rng, 0.5);
+        const TextureKind t = scene.slopes[0].material.texture;
+        if (!did) {
+            EXPECT_EQ(scene.slopes[0].material.seed, before.seed) << seed;
+            continue;
+        }
+        ++lined;
+        EXPECT_TRUE(t == TextureKind::Wood || t == TextureKind::Bricks) << seed;
+        wood += t == TextureKind::Wood;
+    }
+    EXPECT_GT(lined, 160);
+    EXPECT_LT(lined, 240);
+    EXPECT_GT(wood, lined / 3);
+    EXPECT_LT(wood, 2 * lined / 3);
+    // The scenario itself (what the evaluation streams load) is untouched by any of it.
+    auto again = load_scenario("slope-ahead", 900001100);
+    ASSERT_TRUE(again.ok());
+    EXPECT_EQ(again->scene.slopes[0].material.seed, before.seed);
+    EXPECT_EQ(again->scene.slopes[0].material.texture, before.texture);
 }
