@@ -409,8 +409,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 ObstacleClass cls = chosen >= 0 ? got.cls : ObstacleClass::None;
                 ObstacleClass frame_cls = cls;
                 // The frame's best box and its margin: the accepted one, else the rejected one scored
-                // highest (what the verifier window and the drift rule keep, as recognize() does).
-                const auto best_box = [&]() {
+                // highest (what the wall memory, the verifier window and the drift rule keep, as
+                // recognize() does; a remembered wall is that same rejected box).
+                const auto [best_box, best_margin] = [&]() {
                     const cv::Rect image(0, 0, grey.cols, grey.rows);
                     std::pair<cv::Rect, double> best{cv::Rect(), 0.0};
                     if (chosen >= 0)
@@ -421,13 +422,14 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         if (best.first.area() <= 0 || margins[q] > best.second) best = {bq, margins[q]};
                     }
                     return best;
-                };
+                }();
                 bool remembered = false;
                 if (const auto& rp = rec->params();
                     rp.wall_memory_frames > 0 && rec->has_verifier() && chosen < 0) {
                     // rec29: the best rejected box taken as a wall where the stream called walls before, as
                     // the stream call does (remembered_wall: stage 1 and the class vote)
-                    const auto [best, best_m] = best_box();
+                    const cv::Rect& best = best_box;
+                    const double best_m = best_margin;
                     if (best.area() > 0 && best_m > -rp.wall_memory_margin &&
                         walls.count(best, rp.wall_memory_iou) >= rp.wall_memory_count) {
                         const auto w = rec->remembered_wall(grey, best);
@@ -446,10 +448,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 }
                 double window_margin = 0.0;
                 if (const int n = rec->params().verifier_frames; n > 0 && rec->has_verifier()) {
-                    const auto [best, best_m] = best_box();
-                    window.add(best, best_m, n);
+                    window.add(best_box, best_margin, n);
                     if (chosen >= 0) {
-                        window_margin = window.mean_margin(best);
+                        window_margin = window.mean_margin(best_box);
                         if (!(window_margin > rec->params().verifier_frames_margin) &&
                             (rec->params().verifier_frames_walls || cls != ObstacleClass::Wall)) {
                             cls = ObstacleClass::None;
@@ -461,10 +462,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                 if (const int n = rec->params().drift_frames; n > 0 && rec->has_verifier()) {
                     // rec28: the best box's sideways drift over the last frames (manifest drift_frames), as
                     // the stream call keeps it: the same best box as the verifier window's
-                    const cv::Rect best = best_box().first;
-                    drift_window.add(best, n);
+                    drift_window.add(best_box, n);
                     if (chosen >= 0 && !held && recognition::is_climbable(cls)) {
-                        drift = drift_window.drift_px(best);
+                        drift = drift_window.drift_px(best_box);
                         const double sure = rec->params().verifier_frames > 0 ? window_margin : chosen_margin;
                         if (std::abs(drift) > rec->params().drift_px && sure <= rec->params().drift_margin) {
                             cls = ObstacleClass::None;
