@@ -483,6 +483,22 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         held = true;
                     }
                 }
+                if (const auto& rp = rec->params();
+                    rp.place_margin > 0 && chosen >= 0 && !held && !remembered) {
+                    // rec35: the verifier unsure of a box where no obstacle in range sits (as the stream
+                    // call)
+                    const recognition::HorizonLine hl =
+                        recognition::horizon_line(view.intrinsics, view.pose, grey.size());
+                    const double u = recognition::horizon_place(
+                        found[static_cast<std::size_t>(chosen)].box & cv::Rect(0, 0, grey.cols, grey.rows),
+                        hl);
+                    const double sure = rp.verifier_frames > 0 ? window_margin : chosen_margin;
+                    const double most = cls == ObstacleClass::Wall ? rp.place_wall_margin : rp.place_margin;
+                    if (hl.valid() && (u > rp.place_above || u < -rp.place_below) && sure <= most) {
+                        cls = ObstacleClass::None;
+                        held = true;
+                    }
+                }
                 if (const int n = rec->params().evidence_frames; n > 1) {
                     const double start = rec->params().evidence_start_margin;
                     if (chosen >= 0 && !held) {

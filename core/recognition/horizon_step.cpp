@@ -104,4 +104,9 @@ double floor_step(const cv::Mat& grey, const cv::Rect& box, const HorizonLine& h
     return best;
 }
 
+double horizon_place(const cv::Rect& box, const HorizonLine& horizon) {
+    if (!horizon.valid() || box.area() <= 0) return NAN;
+    return (horizon.at(box.x + 0.5 * box.width) - box.y) / box.height;
+}
+
 }  // namespace ers::recognition

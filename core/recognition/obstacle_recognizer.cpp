@@ -74,6 +74,12 @@ Json RecognizerParams::to_json() const {
         o["drift_margin"] = drift_margin;
     }
     if (horizon_wall_step > 0) o["horizon_wall_step"] = horizon_wall_step;
+    if (place_margin > 0) {
+        o["place_margin"] = place_margin;
+        if (std::isfinite(place_wall_margin)) o["place_wall_margin"] = place_wall_margin;
+        o["place_above"] = place_above;
+        o["place_below"] = place_below;
+    }
     if (view_weight > 0) {
         o["view_weight"] = view_weight;
         o["view_threshold"] = view_threshold;
@@ -154,6 +160,10 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.drift_px = j.at("drift_px").as_number(p.drift_px);
     p.drift_margin = j.at("drift_margin").as_number(p.drift_margin);
     p.horizon_wall_step = std::max(0.0, j.at("horizon_wall_step").as_number(p.horizon_wall_step));
+    p.place_margin = std::max(0.0, j.at("place_margin").as_number(p.place_margin));
+    p.place_wall_margin = j.at("place_wall_margin").as_number(p.place_wall_margin);
+    p.place_above = j.at("place_above").as_number(p.place_above);
+    p.place_below = j.at("place_below").as_number(p.place_below);
     p.view_weight = std::max(0.0, j.at("view_weight").as_number(p.view_weight));
     p.view_threshold = j.at("view_threshold").as_number(p.view_threshold);
     p.view_down = std::clamp(j.at("view_down").as_number(p.view_down), 0.0, 2.0);
@@ -739,7 +749,8 @@ ObstacleRecognizer::Gates ObstacleRecognizer::gates_of(const cv::Mat& frame, con
         const double v = floor_row_px(view.intrinsics, view.pose, 1e4);  // the horizon
         if (std::isfinite(v)) g.horizon = v * frame.rows / view.intrinsics.height;
     }
-    if (p.horizon_wall_step > 0) g.line = horizon_line(view.intrinsics, view.pose, frame.size());
+    if (p.horizon_wall_step > 0 || p.place_margin > 0)
+        g.line = horizon_line(view.intrinsics, view.pose, frame.size());
     return g;
 }
 
@@ -1148,6 +1159,19 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
         // rec31: a wall within range hides the horizon; a box called wall that shows it is the open floor
         const double step = horizon_step(to_grey(frame), r.roi, gates.line);
         if (step > p.horizon_wall_step) {
+            r.held = true;
+            r.detected = false;
+            r.roi = cv::Rect();
+            r.cls = ObstacleClass::None;
+            r.climbable = false;
+        }
+    }
+    if (p.place_margin > 0 && gates.line.valid() && r.detected && !r.remembered) {
+        // rec35: the verifier unsure of a box where no obstacle in range sits (the horizon, the floor)
+        const double u = horizon_place(r.roi, gates.line);
+        const double sure = p.verifier_frames > 0 ? r.window_margin : r.object_margin;
+        const double most = r.cls == ObstacleClass::Wall ? p.place_wall_margin : p.place_margin;
+        if ((u > p.place_above || u < -p.place_below) && sure <= most) {
             r.held = true;
             r.detected = false;
             r.roi = cv::Rect();

@@ -174,6 +174,22 @@ struct RecognizerParams {
     /// held too (docs/recognition.md, "Session 25 (rec31)"). 0: off (manifest "horizon_wall_step",
     /// absent in earlier bundles).
     double horizon_wall_step = 0.0;
+    /// Session 26 (rec35), used only by the stream calls with a camera view: a frame the verifier window
+    /// is not sure of, on a box where no obstacle of the eval's range sits, is held (None, `held`). The
+    /// box's horizon place u (horizon_place in horizon_step.hpp) is above place_above (the box reaches up
+    /// into the backdrop: the open floor's horizon) or below -place_below (the box lies on the floor under
+    /// the horizon: a person's shadow, the floor's texture), and the verifier window's mean margin
+    /// (verifier_frames; else the frame's own margin) is at most place_margin for a climbable call, at most
+    /// place_wall_margin for a wall call. The right obstacle frames of seeds 1-4 and 19-42 lie within u
+    /// -0.1 .. 0.25 (p5-p95) with a window of 0.5-0.75 or more (p5); the false alarms sit at 0.36 (the
+    /// horizon) or -0.14 (shadows) with 0.1-0.5 (docs/recognition.md, "Session 26 (rec35)"). A
+    /// remembered wall (wall_memory_frames) is left alone. place_margin 0: off; place_wall_margin NaN
+    /// (absent): walls are never held (manifest "place_margin", "place_wall_margin", "place_above",
+    /// "place_below", absent in earlier bundles).
+    double place_margin = 0.0;
+    double place_wall_margin = NAN;
+    double place_above = 0.3;
+    double place_below = 0.15;
     /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
     /// svm-stairs-view.yml, kept out of stage 2's mean by this key in its manifest). The four members, all
     /// on the same 50 x 50 view, are confidently wrong together on wood ramps (planks across) and low
@@ -550,7 +566,7 @@ class ObstacleRecognizer {
     struct Gates {
         double base_row = -1.0;  // base_row_gate (frame pixels; <= 0: none)
         double horizon = NAN;    // horizon row for the band (frame pixels; NaN: none)
-        HorizonLine line;        // the horizon across the frame, for horizon_wall_step (invalid: none)
+        HorizonLine line;  // the horizon across the frame, horizon_wall_step / place_margin (invalid: none)
     };
     Gates gates_of(const cv::Mat& frame, const CameraView& view) const;
     // The decision rules' parts: the view's margin on a rectangle already found, and a rule's call on `r`
