@@ -61,7 +61,7 @@ double floor_step(const cv::Mat& grey, const cv::Rect& box, const HorizonLine& h
 /// Where the horizon lies in `box` (session 26, rec35): (horizon row at the box's centre column - the
 /// box's top row) / its side. 0: the horizon on the top edge; > 0 below it (the box reaches up into the
 /// backdrop); < 0 the whole box under the horizon, on the floor. The obstacles the eval's streams box
-/// right 1.3-3 m ahead lie within about -0.1 .. 0.25 (the cascade places a box of the size it finds at
+/// right 1.3-3 m ahead lie within -0.12 .. 0.25 (p5-p95; the cascade places a box of the size it finds at
 /// the rows such an obstacle has). NaN when the line is invalid or the box is empty.
 double horizon_place(const cv::Rect& box, const HorizonLine& horizon);
 

@@ -180,10 +180,12 @@ struct RecognizerParams {
     /// into the backdrop: the open floor's horizon) or below -place_below (the box lies on the floor under
     /// the horizon: a person's shadow, the floor's texture), and the verifier window's mean margin
     /// (verifier_frames; else the frame's own margin) is at most place_margin for a climbable call, at most
-    /// place_wall_margin for a wall call. The right obstacle frames of seeds 1-4 and 19-42 lie within u
-    /// -0.1 .. 0.25 (p5-p95) with a window of 0.5-0.75 or more (p5); the false alarms sit at 0.36 (the
-    /// horizon) or -0.14 (shadows) with 0.1-0.5 (docs/recognition.md, "Session 26 (rec35)"). A
-    /// remembered wall (wall_memory_frames) is left alone. place_margin 0: off; place_wall_margin NaN
+    /// place_wall_margin for a wall call. The right obstacle frames of seeds 1-4, 41 and 42 lie within u
+    /// -0.12 .. 0.25 (p5-p95), their window above 0.53-0.75 (p5); the horizon's false alarms reach up to
+    /// 0.32 (p90), the shadows' down to -0.37 (p10), with windows of 0.27 / 0.47 (medians; docs/
+    /// recognition.md, "Session 26 (rec35)"). Walls held this way include near walls (0.55-0.8 m) in the
+    /// missions, so the wall margin is not recommended. A remembered wall (wall_memory_frames) is left
+    /// alone. place_margin 0: off; place_wall_margin NaN
     /// (absent): walls are never held (manifest "place_margin", "place_wall_margin", "place_above",
     /// "place_below", absent in earlier bundles).
     double place_margin = 0.0;
