@@ -102,6 +102,10 @@ Json RecognizerParams::to_json() const {
         o["fallback_min_side_px"] = fallback_min_side_px;
         o["fallback_margin"] = fallback_margin;
         o["fallback_wall_margin"] = fallback_wall_margin;
+        if (fallback_sure_margin > 0) {
+            o["fallback_sure_margin"] = fallback_sure_margin;
+            o["fallback_sure_wall_margin"] = fallback_sure_wall_margin;
+        }
     }
     if (wall_memory_frames > 0) {
         o["wall_memory_frames"] = wall_memory_frames;
@@ -175,6 +179,8 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.fallback_min_side_px = std::max(0, static_cast<int>(j.at("fallback_min_side_px").as_number(0)));
     p.fallback_margin = j.at("fallback_margin").as_number(p.fallback_margin);
     p.fallback_wall_margin = j.at("fallback_wall_margin").as_number(p.fallback_wall_margin);
+    p.fallback_sure_margin = std::max(0.0, j.at("fallback_sure_margin").as_number(0));
+    p.fallback_sure_wall_margin = j.at("fallback_sure_wall_margin").as_number(p.fallback_sure_wall_margin);
     p.wall_memory_frames = std::max(0, static_cast<int>(j.at("wall_memory_frames").as_number(0)));
     p.wall_memory_count =
         std::max(1, static_cast<int>(j.at("wall_memory_count").as_number(p.wall_memory_count)));
@@ -1027,8 +1033,7 @@ double ObstacleRecognizer::detection_margin(const cv::Mat& frame, const cv::Rect
 bool ObstacleRecognizer::accepts(const Detection& d, double margin, double wall_margin) const {
     if (!(margin > 0)) return false;
     if (!d.fallback) return true;
-    const RecognizerParams& p = impl_->params;
-    return margin > p.fallback_margin && wall_margin > p.fallback_wall_margin;
+    return impl_->params.fallback_takes(margin, wall_margin);
 }
 
 Recognition ObstacleRecognizer::remembered_wall(const cv::Mat& frame, const cv::Rect& box) const {
@@ -1217,6 +1222,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                 const cv::Rect box = d.box & image;
                 if (box.area() <= 0) continue;
                 const cv::Mat features = vp.project(vp.vector_of(grey, box));
+                double fallback_wm = 0.0;  // stage 1 on a fallback box's class box
                 if (d.fallback) {
                     // Session 23: stage 1 on the class box first (one SVM where the verifier reads nine
                     // boxes): most fallback groups of obstacle-free frames are called climbable. The same
@@ -1224,7 +1230,8 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                     const cv::Rect cb = scaled_box(box, grey.size(), scale);
                     const double wm = b.svm.wall_margin(
                         shared && cb == box ? features : b.pca.project(b.pca.vector_of(grey, cb)));
-                    if (!(wm > impl_->params.fallback_wall_margin)) continue;
+                    if (!(wm > impl_->params.fallback_wall_floor())) continue;
+                    fallback_wm = wm;
                 }
                 vote_features.clear();
                 // The box's and its vote boxes' verifier margins in one SvmMargin::margins call (session
@@ -1259,7 +1266,7 @@ Recognition ObstacleRecognizer::recognize_gated(const cv::Mat& frame, const Gate
                         *rejected = {box, m};
                     continue;
                 }
-                if (d.fallback && !(m > impl_->params.fallback_margin)) continue;
+                if (d.fallback && !impl_->params.fallback_takes(m, fallback_wm)) continue;
                 if (!shared) {
                     vote_features.clear();  // the verifier's, not the classifier's
                     vote_rois.clear();

@@ -12,6 +12,7 @@
 // detection step is serialised by an internal mutex. For parallel throughput load one recogniser per
 // thread (loading is cheap: a few milliseconds). Copies are not allowed; instances move.
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <opencv2/core.hpp>
@@ -259,6 +260,27 @@ struct RecognizerParams {
     int fallback_min_side_px = 0;
     double fallback_margin = 0.0;
     double fallback_wall_margin = 0.0;
+    /// Session 26 (rec34), a second pair of fallback gates: a fallback box is also accepted when its verifier
+    /// margin exceeds fallback_sure_margin and stage 1 calls its class box a wall by more than
+    /// fallback_sure_wall_margin (fallback_takes()). Why: a wall stage 1 is unsure of (held-out seed 42's
+    /// 900042003: concrete at 2.4-2.7 m, its top out of the frame) gets fallback boxes the verifier is sure
+    /// of (> 0.8 on most frames) whose stage-1 wall margin is 0 .. 0.5, under fallback_wall_margin; the
+    /// fallback boxes of obstacle-free frames the verifier is that sure of are called climbable by far
+    /// (wall margin -0.5 .. -2.5). 0: off (manifest "fallback_sure_margin", absent in earlier bundles).
+    double fallback_sure_margin = 0.0;
+    double fallback_sure_wall_margin = 0.0;
+    /// Whether a fallback box with verifier margin `margin` and stage-1 wall margin `wall_margin` passes
+    /// either pair of gates.
+    bool fallback_takes(double margin, double wall_margin) const {
+        if (margin > fallback_margin && wall_margin > fallback_wall_margin) return true;
+        return fallback_sure_margin > 0 && margin > fallback_sure_margin &&
+               wall_margin > fallback_sure_wall_margin;
+    }
+    /// The stage-1 wall margin a fallback box must exceed to pass either pair (asked before the verifier).
+    double fallback_wall_floor() const {
+        return fallback_sure_margin > 0 ? std::min(fallback_wall_margin, fallback_sure_wall_margin)
+                                        : fallback_wall_margin;
+    }
     /// Session 25 (rec29), used only by the stream calls: a frame whose boxes the verifier all rejected
     /// takes its best rejected box (the verifier window's) as a wall when the stream called a box
     /// overlapping it (IoU >= wall_memory_iou) a wall on at least wall_memory_count of its last
@@ -290,7 +312,8 @@ struct RecognizerParams {
     /// "straight_slope" and "straight_slope_view" when straight_slope > 0,
     /// "outline_columns_share" / "outline_columns_bridge" when not the default search, "outline_consensus"
     /// when true, "fallback_neighbors", "fallback_min_side_px", "fallback_margin" and "fallback_wall_margin"
-    /// when fallback_neighbors > 0, "wall_memory_frames" / "_count" / "_iou" / "_margin" / "_wall_margin"
+    /// when fallback_neighbors > 0 ("fallback_sure_margin" and "fallback_sure_wall_margin" also when
+    /// fallback_sure_margin > 0), "wall_memory_frames" / "_count" / "_iou" / "_margin" / "_wall_margin"
     /// when wall_memory_frames > 0
     Json to_json() const;
     /// Reads the keys of to_json(); missing keys keep this struct's defaults.
@@ -494,7 +517,8 @@ class ObstacleRecognizer {
     /// Session 23 (rec23): whether recognize() takes detection `d` with verifier margin `margin`
     /// (detection_margin; 1 without a verifier) and stage-1 margin `wall_margin` of its class box
     /// (classify(frame, scaled_box(d.box, classify_scale))'s, before the class vote): margin > 0, and for a
-    /// fallback box margin > fallback_margin and wall_margin > fallback_wall_margin.
+    /// fallback box margin > fallback_margin and wall_margin > fallback_wall_margin, or (session 26, when on)
+    /// margin > fallback_sure_margin and wall_margin > fallback_sure_wall_margin.
     bool accepts(const Detection& d, double margin, double wall_margin) const;
     /// Session 25 (rec29): `box` (frame pixels) classified as recognize() classifies an accepted box (the
     /// class box scaled by classify_scale, then the class vote; the rules change only climbable classes),
