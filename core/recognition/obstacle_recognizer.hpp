@@ -264,9 +264,10 @@ struct RecognizerParams {
     /// margin exceeds fallback_sure_margin and stage 1 calls its class box a wall by more than
     /// fallback_sure_wall_margin (fallback_takes()). Why: a wall stage 1 is unsure of (held-out seed 42's
     /// 900042003: concrete at 2.4-2.7 m, its top out of the frame) gets fallback boxes the verifier is sure
-    /// of (> 0.8 on most frames) whose stage-1 wall margin is 0 .. 0.5, under fallback_wall_margin; the
-    /// fallback boxes of obstacle-free frames the verifier is that sure of are called climbable by far
-    /// (wall margin -0.5 .. -2.5). 0: off (manifest "fallback_sure_margin", absent in earlier bundles).
+    /// of (> 0.8 on 40 of 60 frames) whose stage-1 wall margin is mostly under fallback_wall_margin (median
+    /// +0.13); on obstacle-free frames the verifier is that sure of few fallback boxes, and stage 1 calls
+    /// those climbable (32 seeds: median -1.35, at most +0.29). 0: off (manifest "fallback_sure_margin",
+    /// absent in earlier bundles).
     double fallback_sure_margin = 0.0;
     double fallback_sure_wall_margin = 0.0;
     /// Whether a fallback box with verifier margin `margin` and stage-1 wall margin `wall_margin` passes
