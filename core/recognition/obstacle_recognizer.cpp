@@ -12,6 +12,7 @@
 #include "recognition/cascade_evaluator.hpp"
 #include "recognition/cascade_xml.hpp"
 #include "recognition/model_bundle.hpp"
+#include "recognition/side_steps.hpp"
 #include "recognition/training_samples.hpp"
 
 namespace ers::recognition {
@@ -88,6 +89,11 @@ Json RecognizerParams::to_json() const {
     if (outline_stairs_floor > 0) o["outline_stairs_floor"] = outline_stairs_floor;
     if (view_stairs_outline > 0) o["view_stairs_outline"] = view_stairs_outline;
     if (outline_stairs_view > 0) o["outline_stairs_view"] = outline_stairs_view;
+    if (stepped_stairs > 0) {
+        o["stepped_stairs"] = stepped_stairs;
+        o["stepped_stairs_view"] = stepped_stairs_view;
+        o["stepped_stairs_floor"] = stepped_stairs_floor;
+    }
     if (straight_slope > 0) {
         o["straight_slope"] = straight_slope;
         o["straight_slope_view"] = straight_slope_view;
@@ -166,6 +172,9 @@ RecognizerParams RecognizerParams::from_json(const Json& j) {
     p.outline_stairs_view = std::max(0.0, j.at("outline_stairs_view").as_number(p.outline_stairs_view));
     p.straight_slope = std::max(0.0, j.at("straight_slope").as_number(p.straight_slope));
     p.straight_slope_view = std::max(0.0, j.at("straight_slope_view").as_number(p.straight_slope_view));
+    p.stepped_stairs = std::max(0.0, j.at("stepped_stairs").as_number(p.stepped_stairs));
+    p.stepped_stairs_view = std::max(0.0, j.at("stepped_stairs_view").as_number(p.stepped_stairs_view));
+    p.stepped_stairs_floor = std::max(0.0, j.at("stepped_stairs_floor").as_number(p.stepped_stairs_floor));
     if (j.at("outline_consensus").is_bool()) p.outline_consensus = j.at("outline_consensus").as_bool();
     p.outline_columns_share =
         std::clamp(j.at("outline_columns_share").as_number(p.outline_columns_share), 0.01, 1.0);
@@ -895,7 +904,17 @@ ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs
 
 bool ObstacleRecognizer::has_outline_rule() const {
     return impl_->params.outline_stairs > 0 || impl_->params.outline_slope > 0 ||
-           impl_->params.straight_slope > 0;
+           impl_->params.straight_slope > 0 || impl_->params.stepped_stairs > 0;
+}
+
+ObstacleClass stepped_ends_class(ObstacleClass cls, double left, double right, double view_margin,
+                                 double box_margin, double min_steps, double view_floor,
+                                 double margin_floor) {
+    if (cls == ObstacleClass::Slope && min_steps > 0 && left >= min_steps && right >= min_steps &&
+        (!(view_floor > 0) || view_margin > -view_floor) &&
+        (!(margin_floor > 0) || box_margin >= -margin_floor))
+        return ObstacleClass::Stairs;
+    return cls;
 }
 
 ObstacleClass straight_sides_class(ObstacleClass cls, double cue, double view_margin, double max_cue,
@@ -941,6 +960,13 @@ namespace {
 bool straight_fit_asked(const RecognizerParams& p, const Recognition& r) {
     return p.straight_slope > 0 && r.cls == ObstacleClass::Stairs && r.view_margin < -p.straight_slope_view;
 }
+// The stepped-ends rule reads the ends only on a slope call the straight-sides rule did not make, whose view
+// and stage-2 gates already pass.
+bool stepped_asked(const RecognizerParams& p, const Recognition& r) {
+    return p.stepped_stairs > 0 && r.cls == ObstacleClass::Slope && !r.straight_overruled &&
+           (!(p.stepped_stairs_view > 0) || r.view_margin > -p.stepped_stairs_view) &&
+           (!(p.stepped_stairs_floor > 0) || r.stairs_margin >= -p.stepped_stairs_floor);
+}
 }  // namespace
 
 Recognition ObstacleRecognizer::with_straight_sides(Recognition r, const cv::Mat& frame,
@@ -956,17 +982,33 @@ Recognition ObstacleRecognizer::with_straight_sides(Recognition r, const cv::Mat
     return r;
 }
 
+Recognition ObstacleRecognizer::with_stepped_ends(Recognition r, const cv::Mat& frame,
+                                                  const cv::Rect& region) const {
+    const RecognizerParams& p = impl_->params;
+    if (!stepped_asked(p, r)) return r;
+    const EndSteps e = region.area() > 0 ? side_steps(frame, region) : EndSteps{};
+    r.steps_left = e.left;
+    r.steps_right = e.right;
+    const ObstacleClass c =
+        stepped_ends_class(r.cls, e.left, e.right, r.view_margin, r.stairs_margin, p.stepped_stairs,
+                           p.stepped_stairs_view, p.stepped_stairs_floor);
+    r.stepped_overruled = c != r.cls;
+    r.cls = c;
+    r.climbable = is_climbable(c);
+    return r;
+}
+
 Recognition ObstacleRecognizer::apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box,
                                                    Recognition r) const {
     if (!has_outline_rule() || !r.detected || !is_climbable(r.cls)) return r;
     const RecognizerParams& p = impl_->params;
     r = with_outline_cue(r, outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side));
-    if (!straight_fit_asked(p, r)) return r;
-    // the outline cue's rectangle (outline_cue's), its sides fitted by consensus
+    if (!straight_fit_asked(p, r) && !stepped_asked(p, r)) return r;
+    // the outline cue's rectangle (outline_cue's), its sides fitted by consensus; the region's ends' steps
     const cv::Rect region = view_region(class_box, frame.size(), p.view_down, p.view_up, p.view_side);
     const cv::Rect rect =
         region.area() > 0 ? view_rectangle(frame, region, kOutlinePad, true, p.outline_search()) : cv::Rect();
-    return with_straight_sides(r, frame, rect);
+    return with_stepped_ends(with_straight_sides(r, frame, rect), frame, region);
 }
 
 Recognition ObstacleRecognizer::apply_rules(const cv::Mat& frame, const cv::Rect& class_box,
@@ -988,7 +1030,7 @@ Recognition ObstacleRecognizer::apply_rules(const cv::Mat& frame, const cv::Rect
     const double cue = rect.area() > 0 ? side_jaggedness(frame, rect) : 0.0;  // the view's gate reads it too
     r = with_view_margin(r, view_margin_of_rectangle(frame, rect), cue);
     if (!is_climbable(r.cls)) return r;
-    return with_straight_sides(with_outline_cue(r, cue), frame, rect);
+    return with_stepped_ends(with_straight_sides(with_outline_cue(r, cue), frame, rect), frame, region);
 }
 
 double ObstacleRecognizer::object_margin(const cv::Mat& frame, const cv::Rect& roi) const {

@@ -228,6 +228,21 @@ struct RecognizerParams {
     /// "straight_slope_view", absent in earlier bundles).
     double straight_slope = 0.0;
     double straight_slope_view = 0.75;
+    /// Session 26 (rec33), the stepped-ends rule: a frame called slope (after the view, outline and
+    /// straight-sides rules; not one the straight-sides rule made slope) becomes stairs when both its ends
+    /// step on the class box grown by view_down / view_up / view_side (the view's region, not its band and
+    /// columns, which a flight without shading bands does not give): side_steps (side_steps.hpp) >=
+    /// stepped_stairs on the left and on the right end. Low-riser flights (3-4.5 cm risers, shaded as the
+    /// treads) are called slope by stage 2 and by the view even on the truth's box, and their ends' notches
+    /// (3-4 px at 1-2 m) are too large for the least-squares and consensus fits, which keep the rows within
+    /// 2 px of one line; an end that stands still for a step's rows and then jumps is what a ramp's straight
+    /// slanted end does not show (seeds 1-4, 41, 42: >= 0.4 on 5 of 3396 right slope frames).
+    /// stepped_stairs_view > 0: only when the view margin v > -stepped_stairs_view; stepped_stairs_floor > 0:
+    /// only when the stage-2 mean m >= -stepped_stairs_floor. 0: off (manifest "stepped_stairs",
+    /// "stepped_stairs_view", "stepped_stairs_floor", absent in earlier bundles).
+    double stepped_stairs = 0.0;
+    double stepped_stairs_view = 0.0;
+    double stepped_stairs_floor = 0.0;
     /// Session 23 (rec25): the outline cue's view rectangle with its columns found by this search
     /// (ColumnSearch: share of the peak, gaps bridged as a fraction of the band's width) instead of
     /// obstacle_columns' own, which cuts a wood-on-wood flight's notched end off (60-80 px from the middle).
@@ -287,7 +302,8 @@ struct RecognizerParams {
     /// "view_weight", "view_threshold", "view_down", "view_up" and "view_side" when view_weight > 0 (the
     /// three region keys also when an outline key is on), "outline_stairs" / "outline_slope" /
     /// "outline_stairs_floor", "view_stairs_outline" and "outline_stairs_view" when > 0,
-    /// "straight_slope" and "straight_slope_view" when straight_slope > 0,
+    /// "straight_slope" and "straight_slope_view" when straight_slope > 0, "stepped_stairs",
+    /// "stepped_stairs_view" and "stepped_stairs_floor" when stepped_stairs > 0,
     /// "outline_columns_share" / "outline_columns_bridge" when not the default search, "outline_consensus"
     /// when true, "fallback_neighbors", "fallback_min_side_px", "fallback_margin" and "fallback_wall_margin"
     /// when fallback_neighbors > 0, "wall_memory_frames" / "_count" / "_iou" / "_margin" / "_wall_margin"
@@ -324,6 +340,13 @@ ObstacleClass outline_rule_class(ObstacleClass cls, double cue, double to_stairs
 /// max_cue, and the view margin (> 0 stairs; 0: not asked) is below -view_floor; else cls.
 ObstacleClass straight_sides_class(ObstacleClass cls, double cue, double view_margin, double max_cue,
                                    double view_floor);
+
+/// Session 26 (rec33), the stepped-ends rule's decision (RecognizerParams::stepped_stairs): stairs when
+/// `cls` is slope, min_steps > 0, both ends' stepping (side_steps; -1: not measurable) is >= min_steps, the
+/// view margin (> 0 stairs) is above -view_floor (view_floor 0: no gate) and the stage-2 mean is >=
+/// -margin_floor (margin_floor 0: no gate); else cls.
+ObstacleClass stepped_ends_class(ObstacleClass cls, double left, double right, double view_margin,
+                                 double box_margin, double min_steps, double view_floor, double margin_floor);
 
 /// The camera's view of the floor for one frame: what the robot knows from its head's attitude estimate
 /// (gyro) and mounting (see fusion::camera_pose). Only the pose's height (position.z), pitch and roll are
@@ -375,7 +398,10 @@ struct Recognition {
     bool remembered = false;         // session 25: a rejected box taken as a wall (wall_memory_frames)
     double straight = 0.0;           // session 25 (rec30): the consensus cue read (0: not asked / measurable)
     bool straight_overruled = false;  // the straight-sides rule changed the class
-    double ms = 0.0;                  // wall-clock time of this call, milliseconds
+    double steps_left = -1.0;  // session 26 (rec33): the ends' stepping read (-1: not asked / measurable)
+    double steps_right = -1.0;
+    bool stepped_overruled = false;  // the stepped-ends rule changed the class
+    double ms = 0.0;                 // wall-clock time of this call, milliseconds
 };
 
 /// What the stream calls (ObstacleRecognizer::recognize(frame, [view,] stream)) keep from one frame to the
@@ -531,7 +557,8 @@ class ObstacleRecognizer {
     /// The outline rule on `r` (after apply_view_rule): r unchanged unless the rule is on and r.cls is stairs
     /// or slope; then outline and outline_overruled are set and cls / climbable are the rule's. Then the
     /// straight-sides rule (session 25, params().straight_slope > 0) on a stairs call: straight and
-    /// straight_overruled set, cls / climbable the rule's.
+    /// straight_overruled set, cls / climbable the rule's. Then the stepped-ends rule (session 26,
+    /// params().stepped_stairs > 0) on a slope call: steps_left / steps_right and stepped_overruled set.
     Recognition apply_outline_rule(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
 
     const RecognizerParams& params() const;
@@ -562,6 +589,9 @@ class ObstacleRecognizer {
     // Session 25: the straight-sides rule on `r` with the consensus cue of `rectangle` (measured only when
     // the rule is on and r is called stairs)
     Recognition with_straight_sides(Recognition r, const cv::Mat& frame, const cv::Rect& rectangle) const;
+    // Session 26: the stepped-ends rule on `r` with the ends' stepping of `region` (the class box grown by
+    // the view's region; measured only when the rule is on and r is called slope)
+    Recognition with_stepped_ends(Recognition r, const cv::Mat& frame, const cv::Rect& region) const;
     Recognition apply_rules(const cv::Mat& frame, const cv::Rect& class_box, Recognition r) const;
     /// The detection the verifier scored highest when it accepted none (box empty: no detection).
     struct Rejected {
