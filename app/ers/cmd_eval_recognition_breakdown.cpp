@@ -35,6 +35,7 @@
 #include "recognition/horizon_step.hpp"
 #include "recognition/obstacle_evidence.hpp"
 #include "recognition/obstacle_recognizer.hpp"
+#include "recognition/side_steps.hpp"
 #include "recognition/training_samples.hpp"
 #include "sim/robot.hpp"
 #include "sim/scenario.hpp"
@@ -357,6 +358,26 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         view_record["m"] = c.stairs_margin;
                         view_record["jag"] = Json::array({rec->outline_cue(grey, cbox, 0.3, 0.15, 0.35),
                                                           rec->outline_cue(grey, cbox, 0, 0, 0)});
+                        // session 26 (rec33): on the outline rule's rectangle, the two ends' step agreement
+                        // and the consensus fit's jaggedness
+                        const auto& rp = rec->params();
+                        const cv::Rect rg = recognition::view_region(cbox, grey.size(), rp.view_down,
+                                                                     rp.view_up, rp.view_side);
+                        const cv::Rect rr = rg.area() > 0 ? recognition::view_rectangle(grey, rg, 0.15, true,
+                                                                                        rp.outline_search())
+                                                          : cv::Rect();
+                        const recognition::EndSteps es = recognition::side_steps(grey, rr);
+                        // and on the grown region itself, and on its band without the column search
+                        const recognition::EndSteps eg = recognition::side_steps(grey, rg);
+                        const cv::Rect rb =
+                            rg.area() > 0 ? recognition::view_rectangle(grey, rg, 0.15, false) : cv::Rect();
+                        const recognition::EndSteps eb = recognition::side_steps(grey, rb);
+                        view_record["steps_region"] = Json::array({eg.left, eg.right, eb.left, eb.right});
+                        view_record["steps"] =
+                            Json::array({es.left, es.right,
+                                         rr.area() > 0 ? recognition::side_jaggedness(
+                                                             grey, rr, recognition::SideFit::Consensus)
+                                                       : 0.0});
                     }
                     if (want_class && jsonl.is_open() && p.outline_records) {
                         // session 23 (rec25): the cue on s17's region with the columns found by a
@@ -552,6 +573,9 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                     if (jsonl.is_open()) {
                         view_record["oracle_voted"] = recognition::to_string(o.cls);
                         view_record["oracle_jag"] = Json::array({rec->outline_cue(grey, sq, 0, 0, 0)});
+                        const cv::Rect orr = recognition::view_rectangle(grey, sq, 0.15, true);
+                        const recognition::EndSteps oes = recognition::side_steps(grey, orr);
+                        view_record["oracle_steps"] = Json::array({oes.left, oes.right});
                     }
                     o = rec->apply_view_rule(grey, sq, o);     // session 22: as recognize() decides its box
                     o = rec->apply_outline_rule(grey, sq, o);  // rec22
