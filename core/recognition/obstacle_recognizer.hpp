@@ -236,7 +236,7 @@ struct RecognizerParams {
     /// treads) are called slope by stage 2 and by the view even on the truth's box, and their ends' notches
     /// (3-4 px at 1-2 m) are too large for the least-squares and consensus fits, which keep the rows within
     /// 2 px of one line; an end that stands still for a step's rows and then jumps is what a ramp's straight
-    /// slanted end does not show (seeds 1-4, 41, 42: >= 0.4 on 5 of 3396 right slope frames).
+    /// slanted end does not show (seeds 1-4, 41, 42: both >= 0.4 on 4 of 3396 right slope frames).
     /// stepped_stairs_view > 0: only when the view margin v > -stepped_stairs_view; stepped_stairs_floor > 0:
     /// only when the stage-2 mean m >= -stepped_stairs_floor. 0: off (manifest "stepped_stairs",
     /// "stepped_stairs_view", "stepped_stairs_floor", absent in earlier bundles).
