@@ -1,8 +1,9 @@
 // The shipped bundle's variants the decision-rule tests make (a copy of resources/models/obstacles in a temp
 // directory, some files the test's own, manifest keys written) and the simulated frames they decide. Since
-// session 23 the shipped bundle carries both rules (and since session 25 the straight-sides rule); the copy
-// starts from it without them (no svm-stairs-view.yml, no view_* / outline_* / straight_* keys: the
-// four-member ensemble as it decided in session 22), so a test adds exactly the rule it is about.
+// session 23 the shipped bundle carries both rules (since session 25 the straight-sides rule, since session
+// 26 the stepped-ends rule); the copy starts from it without them (no svm-stairs-view.yml, no view_* /
+// outline_* / straight_* / stepped_* keys: the four-member ensemble as it decided in session 22), so a test
+// adds exactly the rule it is about.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -25,9 +26,11 @@
 namespace ers::recognition::testing {
 
 /// The manifest "detection" keys of the decision rules after stage 2's mean: the view rule, the side-outline
-/// rule (and the region both read) and, since session 25, the straight-sides rule.
+/// rule (and the region both read), since session 25 the straight-sides rule and since session 26 the
+/// stepped-ends rule.
 inline bool is_decision_rule_key(const std::string& key) {
-    return key.rfind("view_", 0) == 0 || key.rfind("outline_", 0) == 0 || key.rfind("straight_", 0) == 0;
+    return key.rfind("view_", 0) == 0 || key.rfind("outline_", 0) == 0 || key.rfind("straight_", 0) == 0 ||
+           key.rfind("stepped_", 0) == 0;
 }
 
 /// Removes the manifest's "detection" keys `drop` names.
@@ -75,6 +78,15 @@ inline std::filesystem::path shipped_bundle_copy(const std::string& name, const 
             drop_detection_keys(manifest, is_decision_rule_key);
             edit(manifest);
         });
+}
+
+/// The whole shipped bundle (every file, every other rule) less the manifest "detection" keys `drop` names:
+/// the bundle as it decided before a shipped rule, for the tests that compare a rule against its absence.
+inline std::filesystem::path shipped_without(const std::string& name,
+                                             const std::function<bool(const std::string&)>& drop) {
+    return shipped_variant(
+        name, [](const std::string&) { return true; },
+        [&](Json& manifest) { drop_detection_keys(manifest, drop); });
 }
 
 /// The shipped bundle without its decision rules, as above with nothing of the test's own.

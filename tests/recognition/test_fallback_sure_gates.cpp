@@ -33,12 +33,18 @@ fs::path shipped_with_sure_gates(const std::string& name, double margin, double 
         });
 }
 
-TEST(FallbackSureGates, KeysRoundTripAndAreOffInTheShippedBundle) {
+TEST(FallbackSureGates, KeysRoundTripAndAreAbsentWithoutThem) {
     auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
     if (!shipped) GTEST_SKIP() << shipped.error().what();
-    EXPECT_EQ(shipped->params().fallback_sure_margin, 0.0);
-    EXPECT_FALSE(shipped->params().to_json().contains("fallback_sure_margin"));
-    EXPECT_FALSE(shipped->params().to_json().contains("fallback_sure_wall_margin"));
+    EXPECT_EQ(shipped->params().fallback_sure_margin, 0.8);  // shipped since session 26
+    EXPECT_EQ(shipped->params().fallback_sure_wall_margin, 0.3);
+    const fs::path off = shipped_with_sure_gates("ers_test_fallback_sure_keys", 0, 0);
+    auto base = ObstacleRecognizer::load(off.string());
+    ASSERT_TRUE(base) << base.error().what();
+    EXPECT_EQ(base->params().fallback_sure_margin, 0.0);
+    EXPECT_FALSE(base->params().to_json().contains("fallback_sure_margin"));
+    EXPECT_FALSE(base->params().to_json().contains("fallback_sure_wall_margin"));
+    fs::remove_all(off);
     RecognizerParams p;
     p.fallback_neighbors = 1;
     p.fallback_margin = 0.65;

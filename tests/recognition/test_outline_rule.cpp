@@ -13,6 +13,7 @@
 #include "pipeline/frame_source.hpp"
 #include "recognition/aligned_view.hpp"
 #include "recognition/obstacle_recognizer.hpp"
+#include "recognition/side_steps.hpp"
 #include "shipped_bundle_copy.hpp"
 
 namespace ers::recognition {
@@ -103,8 +104,8 @@ TEST(OutlineRule, TheCueIsTheJaggednessOfTheViewsRectangleInTheGrownBox) {
 }
 
 // Session 23: the shipped bundle carries both rules (rec20's view rule, then rec22's outline rule; since
-// session 25 rec30's straight-sides rule after them) over the four-member ensemble it had without them; the
-// ensemble's own call is that bundle's bit for bit.
+// session 25 rec30's straight-sides rule after them, since session 26 rec33's stepped-ends rule last) over
+// the four-member ensemble it had without them; the ensemble's own call is that bundle's bit for bit.
 TEST(ShippedRules, TheViewRuleThenTheOutlineRuleOnTheEnsemblesCall) {
     auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
     if (!shipped) GTEST_SKIP() << shipped.error().what();
@@ -128,8 +129,18 @@ TEST(ShippedRules, TheViewRuleThenTheOutlineRuleOnTheEnsemblesCall) {
             // session 25: then the straight-sides rule, on the consensus fit of the same rectangle
             const double straight = shipped->outline_cue(grey, r0.roi, p.view_down, p.view_up, p.view_side,
                                                          p.outline_search(), SideFit::Consensus);
-            EXPECT_EQ(r1.cls, straight_sides_class(after_outline, straight, v, p.straight_slope,
-                                                   p.straight_slope_view));
+            const ObstacleClass after_straight =
+                straight_sides_class(after_outline, straight, v, p.straight_slope, p.straight_slope_view);
+            // session 26: then the stepped-ends rule, on a slope call the straight-sides rule did not make,
+            // with both ends' steps on the class box grown by the view's region
+            ObstacleClass want = after_straight;
+            if (after_outline == ObstacleClass::Slope) {
+                const EndSteps e =
+                    side_steps(grey, view_region(r0.roi, grey.size(), p.view_down, p.view_up, p.view_side));
+                want = stepped_ends_class(after_straight, e.left, e.right, v, r0.stairs_margin,
+                                          p.stepped_stairs, p.stepped_stairs_view, p.stepped_stairs_floor);
+            }
+            EXPECT_EQ(r1.cls, want);
             changed += r1.cls != r0.cls;
         });
     EXPECT_GT(climbable, 3);

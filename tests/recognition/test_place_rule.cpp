@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "pipeline/sim_camera_view.hpp"
 #include "recognition/horizon_step.hpp"
 #include "recognition/obstacle_recognizer.hpp"
+#include "shipped_bundle_copy.hpp"
 #include "sim/robot.hpp"
 #include "sim/scenario.hpp"
 
@@ -40,11 +42,26 @@ RecognizerParams with_place(RecognizerParams p) {
     return p;
 }
 
-TEST(PlaceRule, KeysRoundTripAndAreOffInTheShippedBundle) {
-    auto rec = ObstacleRecognizer::load(resource_path("models/obstacles"));
+bool is_place_key(const std::string& key) {
+    return key.rfind("place_", 0) == 0;
+}
+
+// The shipped bundle as it decided before the place rule (shipped since session 26, walls never held).
+std::filesystem::path shipped_without_place(const std::string& name) {
+    return testing::shipped_without(name, is_place_key);
+}
+
+TEST(PlaceRule, KeysRoundTripAndAreAbsentWithoutThem) {
+    auto with = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    ASSERT_TRUE(with.ok()) << with.error().what();
+    EXPECT_EQ(with->params().place_margin, 0.5);                // shipped since session 26
+    EXPECT_TRUE(std::isnan(with->params().place_wall_margin));  // walls never held
+    const std::filesystem::path dir = shipped_without_place("ers_test_place_keys");
+    auto rec = ObstacleRecognizer::load(dir.string());
     ASSERT_TRUE(rec.ok()) << rec.error().what();
+    std::filesystem::remove_all(dir);
     const RecognizerParams shipped = rec->params();
-    EXPECT_EQ(shipped.place_margin, 0.0);  // not shipped
+    EXPECT_EQ(shipped.place_margin, 0.0);
     EXPECT_TRUE(std::isnan(shipped.place_wall_margin));
     const Json j = shipped.to_json();
     for (const char* k : {"place_margin", "place_wall_margin", "place_above", "place_below"})
@@ -90,9 +107,10 @@ std::vector<StreamCall> stream_calls(const ObstacleRecognizer& rec, const std::s
 }
 
 TEST(PlaceRule, OnlyCallsTheVerifierIsUnsureOfOutsideTheObstaclesPlaceAreHeld) {
-    auto rec = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    const std::filesystem::path dir = shipped_without_place("ers_test_place_rule");
+    auto rec = ObstacleRecognizer::load(dir.string());
     ASSERT_TRUE(rec.ok()) << rec.error().what();
-    auto ruled = ObstacleRecognizer::load(resource_path("models/obstacles"));
+    auto ruled = ObstacleRecognizer::load(dir.string());
     ASSERT_TRUE(ruled.ok());
     const RecognizerParams on = with_place(rec->params());
     ruled->set_params(on);
@@ -138,6 +156,7 @@ TEST(PlaceRule, OnlyCallsTheVerifierIsUnsureOfOutsideTheObstaclesPlaceAreHeld) {
     EXPECT_GE(held, 20);
     RecordProperty("held", held);
     RecordProperty("calls", calls);
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

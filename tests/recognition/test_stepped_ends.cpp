@@ -21,6 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+bool is_stepped_key(const std::string& key) {
+    return key.rfind("stepped_", 0) == 0;
+}
+
 // A dark ramp outline with straight slanted ends (rows 58-118, 0.4 px wider a row on each side) and the same
 // outline as a 6-step staircase (each 10-row step 4 px wider on each side than the one above), on light
 // noise.
@@ -90,21 +94,33 @@ TEST(SteppedEnds, TheKeysRoundTripAndAbsentAreOff) {
     EXPECT_EQ(RecognizerParams::from_json(j).stepped_stairs, 0.0);
     auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
     if (!shipped) GTEST_SKIP();
-    EXPECT_EQ(shipped->params().stepped_stairs, 0.0);  // not shipped
+    EXPECT_EQ(shipped->params().stepped_stairs, 0.4);  // shipped since session 26
+    EXPECT_EQ(shipped->params().stepped_stairs_view, 0.75);
+    const fs::path off = testing::shipped_without("ers_test_stepped_keys", is_stepped_key);
+    auto base = ObstacleRecognizer::load(off.string());
+    ASSERT_TRUE(base) << base.error().what();
+    EXPECT_EQ(base->params().stepped_stairs, 0.0);
+    EXPECT_FALSE(base->params().to_json().contains("stepped_stairs"));
+    fs::remove_all(off);
 }
 
 // Seed 42's low-riser flight 900042201 (5 x 3.6 cm, plaster on plaster: stage 2 calls a third of its frames
 // slope, on the truth's box too) and a ramp of the same seed (900042103): a shipped copy with the key decides
-// every frame as the shipped bundle, but for slope calls whose ends, measured apart on the class box grown by
-// the view's region, both step: those become stairs. Without the rule no frame would change and the test
-// would fail.
+// every frame as the shipped bundle without it (the rule is shipped since session 26), but for slope calls
+// whose ends, measured apart on the class box grown by the view's region, both step: those become stairs.
+// Without the rule no frame would change and the test would fail.
 TEST(SteppedEnds, OnALowRiserFlightTheRuleGivesSlopeCallsBackToStairs) {
-    auto shipped = ObstacleRecognizer::load(resource_path("models/obstacles"));
-    if (!shipped) GTEST_SKIP() << shipped.error().what();
+    if (!ObstacleRecognizer::load(resource_path("models/obstacles"))) GTEST_SKIP();
+    const fs::path base_dir = testing::shipped_without("ers_test_stepped_ends_base", is_stepped_key);
+    auto shipped = ObstacleRecognizer::load(base_dir.string());
+    ASSERT_TRUE(shipped) << shipped.error().what();
     ASSERT_EQ(shipped->params().stepped_stairs, 0.0);
     const fs::path dir = testing::shipped_variant(
         "ers_test_stepped_ends", [](const std::string&) { return true; },
-        [](Json& m) { m["detection"]["stepped_stairs"] = 0.5; });
+        [](Json& m) {
+            testing::drop_detection_keys(m, is_stepped_key);
+            m["detection"]["stepped_stairs"] = 0.5;
+        });
     ASSERT_FALSE(dir.empty());
     auto ruled = ObstacleRecognizer::load(dir.string());
     ASSERT_TRUE(ruled) << ruled.error().what();
@@ -142,6 +158,7 @@ TEST(SteppedEnds, OnALowRiserFlightTheRuleGivesSlopeCallsBackToStairs) {
     RecordProperty("given_back", given_back);
     RecordProperty("ramp_lost", ramp_lost);
     fs::remove_all(dir);
+    fs::remove_all(base_dir);
 }
 
 }  // namespace

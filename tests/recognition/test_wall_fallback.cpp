@@ -37,6 +37,9 @@ std::string bundle_with_fallback(const std::string& name, int neighbours, int mi
                                  double wall_margin) {
     return testing::shipped_bundle_copy(name, {},
                                         [&](Json& m) {
+                                            // rec23's pair alone: not rec34's second pair (shipped since
+                                            // session 26)
+                                            testing::drop_detection_keys(m, is_fallback_key);
                                             Json& d = m["detection"];
                                             d["fallback_neighbors"] = neighbours;
                                             d["fallback_min_side_px"] = min_side;
