@@ -1,12 +1,15 @@
 #include "recognition/aligned_view.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
 #include <optional>
 #include <utility>
 #include <vector>
+
+#include "recognition/end_edges.hpp"
 
 namespace ers::recognition {
 
@@ -301,42 +304,13 @@ double side_jaggedness(const cv::Mat& image, const cv::Rect& r0, SideFit fit) {
     const cv::Mat grey = grey_of(image);
     const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
     if (r.height < 10 || r.width < 16) return 0.0;
-    // Only the rectangle widened by a tenth on each side is read; the blur and the derivative run on that
-    // crop plus 4 px (their 3 x 3 kernels then see what they see on the whole frame): the same values.
-    const cv::Rect crop =
-        cv::Rect(r.x - r.width / 10 - 4, r.y - 4, r.width + 2 * (r.width / 10) + 8, r.height + 8) &
-        cv::Rect(0, 0, grey.cols, grey.rows);
-    cv::Mat s, gx;
-    cv::GaussianBlur(grey(crop).clone(), s, cv::Size(3, 3), 0.8);
-    cv::Sobel(s, gx, CV_32F, 1, 0, 3);
+    const std::array<EndEdges, 2> ends = end_edges(grey, r);
     double total = 0;
-    for (int side = 0; side < 2; ++side) {
-        const int lo = side == 0 ? r.x - r.width / 10 : r.x + r.width - r.width * 35 / 100,
-                  hi = side == 0 ? r.x + r.width * 35 / 100 : r.x + r.width + r.width / 10;
-        const int x0 = std::max(1, lo), x1 = std::min(grey.cols - 1, hi);
-        std::vector<double> ys, xs, ws;
-        for (int y = r.y + r.height / 10; y < r.y + r.height - r.height / 10; ++y) {
-            const float* row = gx.ptr<float>(y - crop.y);
-            const auto p = [&](int x) { return row[x - crop.x]; };  // frame x
-            int best = x0;
-            for (int x = x0; x < x1; ++x)
-                if (std::abs(p(x)) > std::abs(p(best))) best = x;
-            double xb = best;
-            if (best > x0 && best < x1 - 1) {
-                const double a = std::abs(p(best - 1)), b = std::abs(p(best)), c = std::abs(p(best + 1));
-                const double den = a - 2 * b + c;
-                if (std::abs(den) > 1e-6) xb += 0.5 * (a - c) / den;
-            }
-            ys.push_back(y);
-            xs.push_back(xb);
-            ws.push_back(std::abs(p(best)));
-        }
-        // Rows without a clear edge (the side of a tread of the floor's look) are left out: only rows whose
-        // step reaches half the side's upper-quartile step; the line is fitted twice, the second time
+    for (const EndEdges& e : ends) {
+        const std::vector<double>&ys = e.ys, &xs = e.xs, &ws = e.ws;
+        // Rows without a clear edge are left out (below e.keep); the line is fitted twice, the second time
         // without the rows over 2 px off the first; the cue is the median |residual| of the kept rows.
-        std::vector<double> sorted = ws;
-        std::sort(sorted.begin(), sorted.end());
-        const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
+        const double keep = e.keep;
         if (fit == SideFit::Consensus) {
             std::vector<std::size_t> idx;
             for (std::size_t i = 0; i < ys.size(); ++i)

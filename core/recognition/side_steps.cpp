@@ -1,40 +1,22 @@
 #include "recognition/side_steps.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <vector>
+
+#include "recognition/end_edges.hpp"
 
 namespace ers::recognition {
 
 namespace {
 
-// One end's edge per row (side_jaggedness's search): x, or NaN where the row's step is not clear.
-std::vector<double> end_edge(const cv::Mat& gx, const cv::Rect& crop, const cv::Rect& r, int side, int cols) {
-    const int lo = side == 0 ? r.x - r.width / 10 : r.x + r.width - r.width * 35 / 100,
-              hi = side == 0 ? r.x + r.width * 35 / 100 : r.x + r.width + r.width / 10;
-    const int x0 = std::max(1, lo), x1 = std::min(cols - 1, hi);
-    std::vector<double> xs, ws;
-    for (int y = r.y + r.height / 10; y < r.y + r.height - r.height / 10; ++y) {
-        const float* row = gx.ptr<float>(y - crop.y);
-        const auto p = [&](int x) { return row[x - crop.x]; };  // frame x
-        int best = x0;
-        for (int x = x0; x < x1; ++x)
-            if (std::abs(p(x)) > std::abs(p(best))) best = x;
-        double xb = best;
-        if (best > x0 && best < x1 - 1) {
-            const double a = std::abs(p(best - 1)), b = std::abs(p(best)), c = std::abs(p(best + 1));
-            const double den = a - 2 * b + c;
-            if (std::abs(den) > 1e-6) xb += 0.5 * (a - c) / den;
-        }
-        xs.push_back(xb);
-        ws.push_back(std::abs(p(best)));
-    }
-    std::vector<double> sorted = ws;
-    std::sort(sorted.begin(), sorted.end());
-    const double keep = sorted.empty() ? 0.0 : 0.5 * sorted[sorted.size() * 3 / 4];
+// One end's edge per row, NaN where the row's step is not clear (under the end's keep).
+std::vector<double> kept_edge(const EndEdges& e) {
+    std::vector<double> xs = e.xs;
     for (std::size_t i = 0; i < xs.size(); ++i)
-        if (!(ws[i] >= keep) || !(ws[i] > 0)) xs[i] = NAN;
+        if (!(e.ws[i] >= e.keep) || !(e.ws[i] > 0)) xs[i] = NAN;
     return xs;
 }
 
@@ -83,16 +65,10 @@ EndSteps side_steps(const cv::Mat& image, const cv::Rect& r0, double max_jump_px
     if (image.channels() != 1) cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
     const cv::Rect r = r0 & cv::Rect(0, 0, grey.cols, grey.rows);
     if (r.height < 10 || r.width < 16) return {};
-    // side_jaggedness's crop, blur and derivative: the same edges
-    const cv::Rect crop =
-        cv::Rect(r.x - r.width / 10 - 4, r.y - 4, r.width + 2 * (r.width / 10) + 8, r.height + 8) &
-        cv::Rect(0, 0, grey.cols, grey.rows);
-    cv::Mat s, gx;
-    cv::GaussianBlur(grey(crop).clone(), s, cv::Size(3, 3), 0.8);
-    cv::Sobel(s, gx, CV_32F, 1, 0, 3);
+    const std::array<EndEdges, 2> ends = end_edges(grey, r);  // side_jaggedness's edges
     EndSteps e;
-    e.left = end_stepping(end_edge(gx, crop, r, 0, grey.cols), 0, max_jump_px, min_run);
-    e.right = end_stepping(end_edge(gx, crop, r, 1, grey.cols), 1, max_jump_px, min_run);
+    e.left = end_stepping(kept_edge(ends[0]), 0, max_jump_px, min_run);
+    e.right = end_stepping(kept_edge(ends[1]), 1, max_jump_px, min_run);
     return e;
 }
 
