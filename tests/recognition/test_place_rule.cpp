@@ -11,12 +11,10 @@
 #include <vector>
 
 #include "common/resources.hpp"
-#include "pipeline/sim_camera_view.hpp"
 #include "recognition/horizon_step.hpp"
 #include "recognition/obstacle_recognizer.hpp"
 #include "shipped_bundle_copy.hpp"
-#include "sim/robot.hpp"
-#include "sim/scenario.hpp"
+#include "stream_calls.hpp"
 
 namespace ers::recognition {
 namespace {
@@ -89,20 +87,14 @@ struct StreamCall {
 std::vector<StreamCall> stream_calls(const ObstacleRecognizer& rec, const std::string& scenario,
                                      std::uint64_t seed) {
     std::vector<StreamCall> out;
-    auto s = sim::load_scenario(scenario, seed);
-    if (!s) return out;
-    sim::SimulatedRobot robot(std::move(*s), {320, 240}, seed);
-    pipeline::SimCameraView views(robot);
-    RecognizerStream stream;
-    for (int f = 0; f < 60; ++f) {
-        auto frame = robot.next_frame();
-        const CameraView view = views.at(frame.truth.t);
-        StreamCall c;
-        c.r = rec.recognize(frame.image, view, stream);
-        if (c.r.detected)
-            c.u = horizon_place(c.r.roi, horizon_line(view.intrinsics, view.pose, frame.image.size()));
-        out.push_back(c);
-    }
+    testing::for_each_stream_call(
+        rec, scenario, seed, [&](const cv::Mat& image, const CameraView& view, const Recognition& r) {
+            StreamCall c;
+            c.r = r;
+            if (r.detected)
+                c.u = horizon_place(r.roi, horizon_line(view.intrinsics, view.pose, image.size()));
+            out.push_back(c);
+        });
     return out;
 }
 
