@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 #include <utility>
+#include <vector>
 
 namespace ers::recognition::testing {
 
@@ -32,6 +33,19 @@ inline cv::Mat square_window(int window, std::mt19937_64& rng) {
     const int off = (window - side) / 2;
     draw_dark_square(w, cv::Rect(off + jitter(rng), off + jitter(rng), side, side), rng);
     return w;
+}
+
+/// A dark ramp outline with straight slanted ends (rows 58-118, 0.4 px wider a row on each side) and the same
+/// outline as a 6-step staircase (each 10-row step 4 px wider on each side than the one above), on light
+/// noise (240 x 200): what the end cues (side_jaggedness, side_steps) must tell apart.
+inline std::pair<cv::Mat, cv::Mat> ramp_and_flight(std::mt19937_64& rng) {
+    cv::Mat ramp = noise_image({240, 200}, rng, 170, 4);
+    const std::vector<cv::Point> poly{{66, 58}, {134, 58}, {158, 118}, {42, 118}};
+    cv::fillConvexPoly(ramp, poly, cv::Scalar(80), cv::LINE_AA);
+    cv::Mat flight = noise_image({240, 200}, rng, 170, 4);
+    for (int i = 0; i < 6; ++i)
+        cv::rectangle(flight, cv::Rect(62 - 4 * i, 58 + 10 * i, 76 + 8 * i, 10), cv::Scalar(80), cv::FILLED);
+    return {ramp, flight};
 }
 
 }  // namespace ers::recognition::testing

@@ -268,25 +268,13 @@ TEST(AlignedView, AViewMemberJoinsStageTwoOnItsSliceOfTheBlock) {
     EXPECT_GT(stage2, 0);
 }
 
-// A dark ramp outline with straight slanted ends (rows 58-118) and the same outline as a 6-step staircase
-// (each 10-row step 4 px wider on each side than the one above), on light noise.
-std::pair<cv::Mat, cv::Mat> ramp_and_flight(std::mt19937_64& rng) {
-    cv::Mat ramp = testing::noise_image({240, 200}, rng, 170, 4);
-    const std::vector<cv::Point> poly{{66, 58}, {134, 58}, {158, 118}, {42, 118}};
-    cv::fillConvexPoly(ramp, poly, cv::Scalar(80), cv::LINE_AA);
-    cv::Mat flight = testing::noise_image({240, 200}, rng, 170, 4);
-    for (int i = 0; i < 6; ++i)
-        cv::rectangle(flight, cv::Rect(62 - 4 * i, 58 + 10 * i, 76 + 8 * i, 10), cv::Scalar(80), cv::FILLED);
-    return {ramp, flight};
-}
-
 // Session 22 (rec21): side_jaggedness, the cue that told the low flights from the ramps at the frame's
 // resolution: a trapezoid with straight slanted ends is near 0; the same outline as a staircase (each
 // 10-row step 4 px wider on each side than the one above) is about a quarter of a step's offset or more.
 TEST(AlignedView, SideJaggednessTellsAStaircaseOutlineFromStraightEnds) {
     std::mt19937_64 rng(5);
     const cv::Rect r(30, 50, 140, 70);
-    auto [ramp, flight] = ramp_and_flight(rng);
+    auto [ramp, flight] = testing::ramp_and_flight(rng);
     const double straight = side_jaggedness(ramp, r), stepped = side_jaggedness(flight, r);
     EXPECT_GE(straight, 0.0);
     EXPECT_LT(straight, 0.3);
@@ -300,7 +288,7 @@ TEST(AlignedView, SideJaggednessTellsAStaircaseOutlineFromStraightEnds) {
 TEST(AlignedView, ConsensusFitKeepsTheEndsLineWhenRowsOfFarFloorJoinTheRectangle) {
     std::mt19937_64 rng(5);
     const cv::Rect tall(30, 14, 140, 106);
-    auto [ramp, flight] = ramp_and_flight(rng);
+    auto [ramp, flight] = testing::ramp_and_flight(rng);
     std::uniform_int_distribution<int> grain(130, 210);
     for (cv::Mat* m : {&ramp, &flight})
         for (int y = 14; y < 56; ++y)

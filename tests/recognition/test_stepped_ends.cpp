@@ -25,23 +25,10 @@ bool is_stepped_key(const std::string& key) {
     return key.rfind("stepped_", 0) == 0;
 }
 
-// A dark ramp outline with straight slanted ends (rows 58-118, 0.4 px wider a row on each side) and the same
-// outline as a 6-step staircase (each 10-row step 4 px wider on each side than the one above), on light
-// noise.
-std::pair<cv::Mat, cv::Mat> ramp_and_flight(std::mt19937_64& rng) {
-    cv::Mat ramp = testing::noise_image({240, 200}, rng, 170, 4);
-    const std::vector<cv::Point> poly{{66, 58}, {134, 58}, {158, 118}, {42, 118}};
-    cv::fillConvexPoly(ramp, poly, cv::Scalar(80), cv::LINE_AA);
-    cv::Mat flight = testing::noise_image({240, 200}, rng, 170, 4);
-    for (int i = 0; i < 6; ++i)
-        cv::rectangle(flight, cv::Rect(62 - 4 * i, 58 + 10 * i, 76 + 8 * i, 10), cv::Scalar(80), cv::FILLED);
-    return {ramp, flight};
-}
-
 TEST(SideSteps, AStaircaseEndStandsStillAndJumpsAStraightSlantedEndMovesOnEveryRow) {
     std::mt19937_64 rng(5);
     const cv::Rect r(30, 50, 140, 70);
-    auto [ramp, flight] = ramp_and_flight(rng);
+    auto [ramp, flight] = testing::ramp_and_flight(rng);
     const EndSteps straight = side_steps(ramp, r), stepped = side_steps(flight, r);
     EXPECT_LT(straight.left, 0.3);
     EXPECT_LT(straight.right, 0.3);
