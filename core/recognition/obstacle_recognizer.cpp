@@ -1020,11 +1020,14 @@ Recognition ObstacleRecognizer::apply_outline_rule(const cv::Mat& frame, const c
     if (!has_outline_rule() || !r.detected || !is_climbable(r.cls)) return r;
     const RecognizerParams& p = impl_->params;
     r = with_outline_cue(r, outline_cue(frame, class_box, p.view_down, p.view_up, p.view_side));
-    if (!straight_fit_asked(p, r) && !stepped_asked(p, r)) return r;
-    // the outline cue's rectangle (outline_cue's), its sides fitted by consensus; the region's ends' steps
+    const bool straight = straight_fit_asked(p, r);
+    if (!straight && !stepped_asked(p, r)) return r;
+    // the outline cue's rectangle (outline_cue's), its sides fitted by consensus, for the straight-sides rule
+    // only; the stepped-ends rule reads the region's ends
     const cv::Rect region = view_region(class_box, frame.size(), p.view_down, p.view_up, p.view_side);
-    const cv::Rect rect =
-        region.area() > 0 ? view_rectangle(frame, region, kOutlinePad, true, p.outline_search()) : cv::Rect();
+    const cv::Rect rect = straight && region.area() > 0
+                              ? view_rectangle(frame, region, kOutlinePad, true, p.outline_search())
+                              : cv::Rect();
     return with_stepped_ends(with_straight_sides(r, frame, rect), frame, region);
 }
 
