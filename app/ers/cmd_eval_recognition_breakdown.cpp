@@ -514,8 +514,7 @@ int run_recognition_breakdown(const BreakdownParams& p) {
                         found[static_cast<std::size_t>(chosen)].box & cv::Rect(0, 0, grey.cols, grey.rows),
                         hl);
                     const double sure = rp.verifier_frames > 0 ? window_margin : chosen_margin;
-                    const double most = cls == ObstacleClass::Wall ? rp.place_wall_margin : rp.place_margin;
-                    if (hl.valid() && (u > rp.place_above || u < -rp.place_below) && sure <= most) {
+                    if (hl.valid() && rp.place_holds(u, cls, sure)) {
                         cls = ObstacleClass::None;
                         held = true;
                     }

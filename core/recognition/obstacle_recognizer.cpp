@@ -1218,10 +1218,8 @@ Recognition ObstacleRecognizer::recognize_stream(const cv::Mat& frame, const Gat
     }
     if (p.place_margin > 0 && gates.line.valid() && r.detected && !r.remembered) {
         // rec35: the verifier unsure of a box where no obstacle in range sits (the horizon, the floor)
-        const double u = horizon_place(r.roi, gates.line);
         const double sure = p.verifier_frames > 0 ? r.window_margin : r.object_margin;
-        const double most = r.cls == ObstacleClass::Wall ? p.place_wall_margin : p.place_margin;
-        if ((u > p.place_above || u < -p.place_below) && sure <= most) {
+        if (p.place_holds(horizon_place(r.roi, gates.line), r.cls, sure)) {
             r.held = true;
             r.detected = false;
             r.roi = cv::Rect();

@@ -193,6 +193,12 @@ struct RecognizerParams {
     double place_wall_margin = NAN;
     double place_above = 0.3;
     double place_below = 0.15;
+    /// Whether the place rule holds a `cls` call whose box has horizon place `u` (NaN: no horizon, never)
+    /// and whose verifier margin is `sure` (the window's when verifier_frames, else the frame's).
+    bool place_holds(double u, ObstacleClass cls, double sure) const {
+        const double most = cls == ObstacleClass::Wall ? place_wall_margin : place_margin;
+        return place_margin > 0 && (u > place_above || u < -place_below) && sure <= most;
+    }
     /// Session 22, stage 2's aligned view as a decider (needs ModelBundle::view_decider: the bundle's
     /// svm-stairs-view.yml, kept out of stage 2's mean by this key in its manifest). The four members, all
     /// on the same 50 x 50 view, are confidently wrong together on wood ramps (planks across) and low
